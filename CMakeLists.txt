@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.20)
+project(eomgen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Options default on only when eomgen is the top-level project.
+set(eomgen_top_level OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(eomgen_top_level ON)
+endif()
+option(EOMGEN_BUILD_TESTS "Build the test suites" ${eomgen_top_level})
+option(EOMGEN_BUILD_EXAMPLES "Build the examples" ${eomgen_top_level})
+option(EOMGEN_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
+option(EOMGEN_WERROR "Treat warnings as errors" ${eomgen_top_level})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Warnings for eomgen's own targets (not pushed onto consumers of eomgen::runtime).
+add_library(eomgen_warnings INTERFACE)
+target_compile_options(eomgen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${EOMGEN_WERROR}>:-Werror>)
+
+# The numeric reference: header-only, Eigen only.
+add_library(eomgen_runtime INTERFACE)
+add_library(eomgen::runtime ALIAS eomgen_runtime)
+target_include_directories(eomgen_runtime INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(eomgen_runtime INTERFACE Eigen3::Eigen)
+target_compile_features(eomgen_runtime INTERFACE cxx_std_17)
+
+if(EOMGEN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(EOMGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EOMGEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+install(DIRECTORY runtime/include/eomgen DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS eomgen_runtime EXPORT eomgenTargets)
+install(EXPORT eomgenTargets NAMESPACE eomgen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eomgen)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/eomgenConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/eomgenConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eomgen)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/eomgenConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/eomgenConfig.cmake ${PROJECT_BINARY_DIR}/eomgenConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eomgen)

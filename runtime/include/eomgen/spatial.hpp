@@ -1,0 +1,223 @@
+// SE(3) and se(3) in the conventions of the notes: a twist is V = (omega, v), a wrench is
+// F = (m, f), angular part first. Everything is templated on the scalar and works on fixed-size
+// Eigen types only, so nothing here allocates.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace eomgen {
+
+template <class S> using Vec3 = Eigen::Matrix<S, 3, 1>;
+template <class S> using Vec6 = Eigen::Matrix<S, 6, 1>;
+template <class S> using Mat3 = Eigen::Matrix<S, 3, 3>;
+template <class S> using Mat4 = Eigen::Matrix<S, 4, 4>;
+template <class S> using Mat6 = Eigen::Matrix<S, 6, 6>;
+
+/// [w]: the skew-symmetric matrix with [w] x = w cross x.
+template <class S> Mat3<S> skew(const Vec3<S>& w) {
+  Mat3<S> W;
+  W << S(0), -w.z(), w.y(),  //
+      w.z(), S(0), -w.x(),   //
+      -w.y(), w.x(), S(0);
+  return W;
+}
+
+/// The vector of a skew-symmetric matrix (the inverse of skew).
+template <class S> Vec3<S> unskew(const Mat3<S>& W) { return Vec3<S>(W(2, 1), W(0, 2), W(1, 0)); }
+
+/// A rigid transform T = (R, p) in SE(3): T x = R x + p. T_ab is the pose of {b} in {a}.
+template <class S> struct Transform {
+  Mat3<S> R = Mat3<S>::Identity();
+  Vec3<S> p = Vec3<S>::Zero();
+
+  static Transform identity() { return {}; }
+  static Transform from_matrix(const Mat4<S>& T) { return {T.template topLeftCorner<3, 3>(), T.template topRightCorner<3, 1>()}; }
+  Mat4<S> matrix() const {
+    Mat4<S> T = Mat4<S>::Identity();
+    T.template topLeftCorner<3, 3>() = R;
+    T.template topRightCorner<3, 1>() = p;
+    return T;
+  }
+  Transform inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
+  Transform operator*(const Transform& o) const { return {R * o.R, R * o.p + p}; }
+
+  /// Ad_T V: the twist V of frame {b} expressed in {a}, for T = T_ab.
+  Vec6<S> act(const Vec6<S>& V) const {
+    Vec6<S> out;
+    out.template head<3>().noalias() = R * V.template head<3>();
+    out.template tail<3>().noalias() = R * V.template tail<3>();
+    out.template tail<3>() += p.cross(out.template head<3>());
+    return out;
+  }
+  /// Ad_T^T F: a wrench F given in {a} expressed in {b}, for T = T_ab.
+  Vec6<S> act_transpose(const Vec6<S>& F) const {
+    Vec6<S> out;
+    const Vec3<S> m = F.template head<3>() - p.cross(F.template tail<3>());
+    out.template head<3>().noalias() = R.transpose() * m;
+    out.template tail<3>().noalias() = R.transpose() * F.template tail<3>();
+    return out;
+  }
+  /// The 6x6 matrix [Ad_T] = [[R, 0], [[p] R, R]].
+  Mat6<S> adjoint() const {
+    Mat6<S> A = Mat6<S>::Zero();
+    A.template topLeftCorner<3, 3>() = R;
+    A.template bottomRightCorner<3, 3>() = R;
+    A.template bottomLeftCorner<3, 3>() = skew<S>(p) * R;
+    return A;
+  }
+};
+
+/// [ad_V] = [[ [w], 0 ], [ [v], [w] ]] for V = (w, v).
+template <class S> Mat6<S> ad_matrix(const Vec6<S>& V) {
+  Mat6<S> A = Mat6<S>::Zero();
+  const Mat3<S> W = skew<S>(V.template head<3>());
+  A.template topLeftCorner<3, 3>() = W;
+  A.template bottomRightCorner<3, 3>() = W;
+  A.template bottomLeftCorner<3, 3>() = skew<S>(V.template tail<3>());
+  return A;
+}
+
+/// [ad_V] X, the Lie bracket of twists V and X.
+template <class S> Vec6<S> ad(const Vec6<S>& V, const Vec6<S>& X) {
+  const auto w = V.template head<3>();
+  const auto v = V.template tail<3>();
+  Vec6<S> out;
+  out.template head<3>() = w.cross(X.template head<3>());
+  out.template tail<3>() = v.cross(X.template head<3>()) + w.cross(X.template tail<3>());
+  return out;
+}
+
+/// [ad_V]^T F for a twist V and a wrench F.
+template <class S> Vec6<S> ad_transpose(const Vec6<S>& V, const Vec6<S>& F) {
+  const auto w = V.template head<3>();
+  const auto v = V.template tail<3>();
+  Vec6<S> out;
+  out.template head<3>() = -(w.cross(F.template head<3>()) + v.cross(F.template tail<3>()));
+  out.template tail<3>() = -w.cross(F.template tail<3>());
+  return out;
+}
+
+/// exp([w] theta) for a unit axis w (Rodrigues' formula).
+template <class S> Mat3<S> exp_so3(const Vec3<S>& w_unit, const S& theta) {
+  using std::cos;
+  using std::sin;
+  const Mat3<S> W = skew<S>(w_unit);
+  return Mat3<S>::Identity() + sin(theta) * W + (S(1) - cos(theta)) * W * W;
+}
+
+/// exp([S] theta) for a screw axis S = (w, v): the closed form of the notes, for any |w|
+/// (|w| = 0 is a pure translation).
+template <class S> Transform<S> exp_se3(const Vec6<S>& screw, const S& theta) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Vec3<S> w = screw.template head<3>();
+  const Vec3<S> v = screw.template tail<3>();
+  const S wn = w.norm();
+  if (wn == S(0)) return {Mat3<S>::Identity(), v * theta};
+  const Vec3<S> wu = w / wn;
+  const Vec3<S> vu = v / wn;
+  const S phi = theta * wn;
+  const Mat3<S> W = skew<S>(wu);
+  const Mat3<S> W2 = W * W;
+  const S s = sin(phi), c = cos(phi);
+  Transform<S> T;
+  T.R = Mat3<S>::Identity() + s * W + (S(1) - c) * W2;
+  T.p = (phi * Mat3<S>::Identity() + (S(1) - c) * W + (phi - s) * W2) * vu;
+  return T;
+}
+
+/// log of a rotation: the vector w theta with exp([w] theta) = R, theta in [0, pi].
+template <class S> Vec3<S> log_so3(const Mat3<S>& R) {
+  const Eigen::AngleAxis<S> aa(R);
+  return aa.axis() * aa.angle();
+}
+
+/// A spatial inertia about the origin of its frame, in the compact form (m, h, I):
+/// G = [[I, [h]], [[h]^T, m I3]] with h = m c (c the centre of mass) and I the rotational inertia
+/// about the frame's origin. At the centre of mass h = 0 and G = diag(I_c, m I3), as in the notes.
+template <class S> struct SpatialInertia {
+  S m = S(0);
+  Vec3<S> h = Vec3<S>::Zero();
+  Mat3<S> I = Mat3<S>::Zero();
+
+  /// Mass m with its centre of mass at c, and rotational inertia I_c about the centre of mass
+  /// (axes of this frame): Steiner's theorem I = I_c + m [c]^T [c].
+  static SpatialInertia from_com(const S& m, const Vec3<S>& c, const Mat3<S>& I_c) {
+    const Mat3<S> C = skew<S>(c);
+    return {m, m * c, I_c - m * C * C};
+  }
+  /// Reads the compact form off a 6x6 spatial inertia matrix of the structure above.
+  static SpatialInertia from_matrix(const Mat6<S>& G) {
+    SpatialInertia out;
+    out.m = G(3, 3);
+    out.h = unskew<S>(Mat3<S>(G.template topRightCorner<3, 3>()));
+    out.I = G.template topLeftCorner<3, 3>();
+    return out;
+  }
+  Mat6<S> matrix() const {
+    Mat6<S> G;
+    const Mat3<S> H = skew<S>(h);
+    G << I, H, H.transpose(), m * Mat3<S>::Identity();
+    return G;
+  }
+  Vec3<S> com() const { return m == S(0) ? Vec3<S>::Zero() : Vec3<S>(h / m); }
+
+  /// G V for a twist V = (w, v): the momentum (I w + h x v, m v - h x w).
+  Vec6<S> operator*(const Vec6<S>& V) const {
+    const auto w = V.template head<3>();
+    const auto v = V.template tail<3>();
+    Vec6<S> out;
+    out.template head<3>().noalias() = I * w;
+    out.template head<3>() += h.cross(v);
+    out.template tail<3>() = m * v - h.cross(w);
+    return out;
+  }
+  SpatialInertia& operator+=(const SpatialInertia& o) {
+    m += o.m;
+    h += o.h;
+    I += o.I;
+    return *this;
+  }
+
+  /// Ad_T^T G Ad_T for T = T_ab: this inertia, given in {a}, expressed in {b}.
+  SpatialInertia transformed_by(const Transform<S>& T_ab) const {
+    // Pose of {a} in {b}: rotation Rt = R^T, origin pt = -R^T p.
+    const Mat3<S> Rt = T_ab.R.transpose();
+    const Vec3<S> pt = -(Rt * T_ab.p);
+    const Vec3<S> k = Rt * h;
+    SpatialInertia out;
+    out.m = m;
+    out.h = k + m * pt;
+    // I' = Rt I Rt^T - ([k][pt] + [pt][k]) - m [pt][pt], with [a][b] = b a^T - (a.b) I3.
+    const S kp = k.dot(pt);
+    out.I.noalias() = Rt * I * Rt.transpose();
+    out.I -= pt * k.transpose() + k * pt.transpose() - (S(2) * kp) * Mat3<S>::Identity();
+    out.I -= m * (pt * pt.transpose() - pt.squaredNorm() * Mat3<S>::Identity());
+    return out;
+  }
+};
+
+/// Ad_T^T X Ad_T for a general 6x6 matrix X (used for articulated-body inertias), blockwise:
+/// with X = [[A, B], [B^T, C]] and P = [p], the result is
+/// [[R^T (A + B P - P B^T - P C P) R, R^T (B - P C) R], [.., R^T C R]].
+template <class S> Mat6<S> congruence_ad(const Transform<S>& T, const Mat6<S>& X) {
+  const Mat3<S> P = skew<S>(T.p);
+  const Mat3<S> A = X.template topLeftCorner<3, 3>();
+  const Mat3<S> B = X.template topRightCorner<3, 3>();
+  const Mat3<S> C = X.template bottomRightCorner<3, 3>();
+  const Mat3<S> PC = P * C;
+  const Mat3<S> Bp = B - PC;
+  const Mat3<S> Ap = A + B * P - P * B.transpose() - PC * P;
+  const Mat3<S> Rt = T.R.transpose();
+  Mat6<S> out;
+  out.template topLeftCorner<3, 3>().noalias() = Rt * Ap * T.R;
+  out.template topRightCorner<3, 3>().noalias() = Rt * Bp * T.R;
+  out.template bottomLeftCorner<3, 3>() = out.template topRightCorner<3, 3>().transpose();
+  out.template bottomRightCorner<3, 3>().noalias() = Rt * C * T.R;
+  return out;
+}
+
+}  // namespace eomgen

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages eomgen needs for a purpose, skipping those already present.
+#   scripts/install-deps.sh build|test|bench ...
+set -euo pipefail
+
+packages=(cmake ninja-build g++ pkg-config libeigen3-dev)
+for purpose in "$@"; do
+  case "$purpose" in
+    build) ;;
+    test) packages+=(doctest-dev clang) ;;
+    bench) packages+=(libbenchmark-dev clang) ;;
+    *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
+  esac
+done
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then missing+=("$p"); fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+echo "installing: ${missing[*]}" >&2
+"${sudo[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

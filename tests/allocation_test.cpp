@@ -1,0 +1,71 @@
+// No algorithm call allocates: the global operator new is replaced by one that counts, and every
+// call is made with the counter watching after a first warm-up call.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "support/robots.hpp"
+
+// g++ sees the replaced operator new inline and warns that free() does not match it; it does.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace eomgen;
+using namespace eomgen::testing;
+
+namespace {
+template <class F> long allocations_in(F&& call) {
+  call();  // warm-up, outside the count
+  const long before = allocations.load();
+  for (int k = 0; k < 3; ++k) call();
+  return allocations.load() - before;
+}
+}  // namespace
+
+TEST_CASE("the runtime's algorithms do not allocate") {
+  for (const auto& model : {ur5(), panda(), random_chain(12, 7)}) {
+    CAPTURE(model.name);
+    const int n = model.dof();
+    Data<double> data(model);
+    ClosedForm<double> cf(model);
+    std::vector<Transform<double>> T(static_cast<std::size_t>(n));
+    Matrix6X<double> J(6, n);
+    std::mt19937 rng(1);
+    const VectorX<double> q = random_state(rng, n), qd = random_state(rng, n), qdd = random_state(rng, n);
+    Vec6<double> F = Vec6<double>::Ones();
+    double sink = 0;
+    CHECK(allocations_in([&] { sink += rnea(model, data, q, qd, qdd, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += crba(model, data, q)(0, 0); }) == 0);
+    CHECK(allocations_in([&] { sink += nonlinear_effects(model, data, q, qd)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += gravity_vector(model, data, q)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += coriolis_vector(model, data, q, qd)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += coriolis_matrix(model, data, q, qd)(0, 0); }) == 0);
+    CHECK(allocations_in([&] { sink += aba(model, data, q, qd, qdd, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += forward_dynamics(model, data, q, qd, qdd, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += tip_wrench_torque(model, data, q, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { body_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
+    CHECK(allocations_in([&] { space_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
+    CHECK(allocations_in([&] { sink += kinetic_energy(model, data, q, qd) + potential_energy(model, data, q); }) == 0);
+    CHECK(allocations_in([&] { sink += cf.inverse_dynamics(model, q, qd, qdd, T, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += cf.mass_matrix(model, q, T)(0, 0); }) == 0);
+    CHECK(sink == sink);  // keeps the calls observable
+  }
+}

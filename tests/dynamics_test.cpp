@@ -1,0 +1,272 @@
+// The runtime's dynamics against the notes' closed forms, against each other, and against the
+// properties every rigid-body model has.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "support/checks.hpp"
+#include "support/robots.hpp"
+
+using namespace eomgen;
+using namespace eomgen::testing;
+using VecX = VectorX<double>;
+using MatX = MatrixX<double>;
+
+namespace {
+
+/// M, c, g of a model at a state, by the runtime's recursive algorithms.
+struct Equations {
+  MatX M;
+  VecX c, g;
+};
+Equations equations(const Model<double>& model, const VecX& q, const VecX& qd) {
+  Data<double> data(model);
+  return {crba(model, data, q), coriolis_vector(model, data, q, qd), gravity_vector(model, data, q)};
+}
+
+std::vector<Model<double>> test_robots() {
+  return {planar_2r(1.3, 0.7, 0.9, 0.6, 9.81), planar_rp(1.1, 0.8, 0.5, 9.81), cartesian_ppp(2, 1.5, 1, 9.81),
+          ur5(), panda(), random_chain(7, 11), random_chain(12, 12)};
+}
+
+/// Classical RK4 on x = (q, qd, W) with qdd = ABA(q, qd, tau(t)) and Wdot = qd^T tau(t): the work
+/// done by tau is integrated to the same order as the motion.
+template <class Torque>
+void rk4_step(const Model<double>& model, Data<double>& data, VecX& q, VecX& qd, double& work, double t, double dt,
+              Torque tau) {
+  const auto acc = [&](const VecX& qq, const VecX& vv, double tt) -> VecX { return aba(model, data, qq, vv, tau(tt)); };
+  const double h = 0.5 * dt;
+  const VecX k1q = qd, k1v = acc(q, qd, t);
+  const double k1w = qd.dot(tau(t));
+  const VecX k2q = qd + h * k1v, k2v = acc(q + h * k1q, k2q, t + h);
+  const double k2w = k2q.dot(tau(t + h));
+  const VecX k3q = qd + h * k2v, k3v = acc(q + h * k2q, k3q, t + h);
+  const double k3w = k3q.dot(tau(t + h));
+  const VecX k4q = qd + dt * k3v, k4v = acc(q + dt * k3q, k4q, t + dt);
+  const double k4w = k4q.dot(tau(t + dt));
+  q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+  qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  work += dt / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+}
+
+}  // namespace
+
+TEST_CASE("planar 2R (notes, example 2): M, c, g equal the printed closed forms") {
+  std::mt19937 rng(21);
+  for (int k = 0; k < 50; ++k) {
+    std::uniform_real_distribution<double> pos(0.2, 3.0);
+    const double m1 = pos(rng), m2 = pos(rng), L1 = pos(rng), L2 = pos(rng), g = 9.81;
+    const VecX q = random_state(rng, 2, M_PI), qd = random_state(rng, 2, 3.0);
+    const auto e = equations(planar_2r(m1, m2, L1, L2, g), q, qd);
+    const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    MatX M(2, 2);
+    M << m1 * L1 * L1 + m2 * (L1 * L1 + 2 * L1 * L2 * c2 + L2 * L2), m2 * (L1 * L2 * c2 + L2 * L2),
+        m2 * (L1 * L2 * c2 + L2 * L2), m2 * L2 * L2;
+    VecX c(2), gv(2);
+    c << -m2 * L1 * L2 * s2 * (2 * qd[0] * qd[1] + qd[1] * qd[1]), m2 * L1 * L2 * qd[0] * qd[0] * s2;
+    gv << (m1 + m2) * L1 * g * std::cos(q[0]) + m2 * g * L2 * std::cos(q[0] + q[1]), m2 * g * L2 * std::cos(q[0] + q[1]);
+    CHECK_CLOSE(e.M, M, 1e-13);
+    CHECK_CLOSE(e.c, c, 1e-13);
+    CHECK_CLOSE(e.g, gv, 1e-13);
+  }
+}
+
+TEST_CASE("planar RP (notes, example 3): M, c, g equal the hand derivation") {
+  // p1 = L1 (cos t, sin t), p2 = d (cos t, sin t); K = 1/2 m1 L1^2 td^2 + 1/2 m2 (dd^2 + d^2 td^2),
+  // P = (m1 L1 + m2 d) g sin t. Lagrange:
+  //   tau = (m1 L1^2 + m2 d^2) tdd + 2 m2 d dd td + (m1 L1 + m2 d) g cos t
+  //   f   = m2 ddd - m2 d td^2 + m2 g sin t
+  std::mt19937 rng(22);
+  for (int k = 0; k < 50; ++k) {
+    std::uniform_real_distribution<double> pos(0.2, 3.0);
+    const double m1 = pos(rng), m2 = pos(rng), L1 = pos(rng), g = 9.81;
+    const VecX q = random_state(rng, 2, 2.0), qd = random_state(rng, 2, 3.0);
+    const double t = q[0], d = q[1], td = qd[0], dd = qd[1];
+    const auto e = equations(planar_rp(m1, m2, L1, g), q, qd);
+    MatX M(2, 2);
+    M << m1 * L1 * L1 + m2 * d * d, 0, 0, m2;
+    VecX c(2), gv(2);
+    c << 2 * m2 * d * dd * td, -m2 * d * td * td;
+    gv << (m1 * L1 + m2 * d) * g * std::cos(t), m2 * g * std::sin(t);
+    CHECK_CLOSE(e.M, M, 1e-13);
+    CHECK_CLOSE(e.c, c, 1e-13);
+    CHECK_CLOSE(e.g, gv, 1e-13);
+  }
+}
+
+TEST_CASE("Cartesian PPP (notes, example 4): M = diag of carried masses, c = 0, g lifts all three") {
+  std::mt19937 rng(23);
+  const double m1 = 2, m2 = 1.5, m3 = 1, g = 9.81;
+  const auto model = cartesian_ppp(m1, m2, m3, g);
+  for (int k = 0; k < 20; ++k) {
+    const VecX q = random_state(rng, 3, 1.0), qd = random_state(rng, 3, 2.0);
+    const auto e = equations(model, q, qd);
+    MatX M = MatX::Zero(3, 3);
+    M.diagonal() << m1 + m2 + m3, m2 + m3, m3;
+    VecX gv(3);
+    gv << (m1 + m2 + m3) * g, 0, 0;
+    CHECK_CLOSE(e.M, M, 1e-14);
+    CHECK(e.c.norm() < 1e-14);
+    CHECK_CLOSE(e.g, gv, 1e-14);
+  }
+}
+
+TEST_CASE("RNEA equals the notes' closed form, and CRBA equals RNEA by columns") {
+  for (const int n : {1, 2, 7, 12}) {
+    CAPTURE(n);
+    const auto model = random_chain(n, 100 + static_cast<unsigned>(n));
+    Data<double> data(model);
+    ClosedForm<double> cf(model);
+    std::vector<Transform<double>> T(static_cast<std::size_t>(n));
+    std::mt19937 rng(31);
+    for (int k = 0; k < 20; ++k) {
+      const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0), qdd = random_state(rng, n, 5.0);
+      Vec6d F_tip;
+      F_tip << random_vector(rng, 2), random_vector(rng, 10);
+      const VecX tau = rnea(model, data, q, qd, qdd, F_tip);
+      CHECK_CLOSE(cf.inverse_dynamics(model, q, qd, qdd, T, F_tip), tau, 1e-12);
+      const MatX M = crba(model, data, q);
+      CHECK_CLOSE(cf.mass_matrix(model, q, T), M, 1e-12);
+      const VecX g = gravity_vector(model, data, q);
+      MatX M_by_columns(n, n);
+      for (int j = 0; j < n; ++j) M_by_columns.col(j) = rnea(model, data, q, data.zero, VecX::Unit(n, j)) - g;
+      CHECK_CLOSE(M, M_by_columns, 1e-12);
+      CHECK_CLOSE(M * qdd + coriolis_vector(model, data, q, qd) + g + tip_wrench_torque(model, data, q, F_tip), tau,
+                  1e-12);
+    }
+    // L = (I - W)^-1, and W is nilpotent of order n.
+    cf.update(model, random_state(rng, n, M_PI), T);
+    const MatX I = MatX::Identity(6 * n, 6 * n);
+    CHECK_CLOSE(cf.L * (I - cf.W), I, 1e-12);
+    MatX Wn = I;
+    for (int j = 0; j < n; ++j) Wn = Wn * cf.W;
+    CHECK(Wn.norm() < 1e-12);
+  }
+}
+
+TEST_CASE("M is symmetric positive definite and K = 1/2 qd^T M qd; g = dP/dq") {
+  for (const auto& model : test_robots()) {
+    CAPTURE(model.name);
+    const int n = model.dof();
+    Data<double> data(model);
+    std::mt19937 rng(41);
+    for (int k = 0; k < 10; ++k) {
+      const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0);
+      const MatX M = crba(model, data, q);
+      CHECK_CLOSE(M, M.transpose(), 1e-15);
+      CHECK(Eigen::SelfAdjointEigenSolver<MatX>(M).eigenvalues().minCoeff() > 0);
+      CHECK(std::abs(kinetic_energy(model, data, q, qd) - 0.5 * qd.dot(M * qd)) < 1e-12 * (1 + qd.dot(M * qd)));
+      VecX dP(n);
+      const double h = 1e-6;
+      for (int j = 0; j < n; ++j) {
+        const VecX e = VecX::Unit(n, j) * h;
+        dP[j] = (potential_energy(model, data, VecX(q + e)) - potential_energy(model, data, VecX(q - e))) / (2 * h);
+      }
+      CHECK_CLOSE(dP, gravity_vector(model, data, q), 1e-7);
+    }
+  }
+}
+
+TEST_CASE("forward dynamics inverts inverse dynamics: ABA and LDLT agree") {
+  for (const auto& model : test_robots()) {
+    CAPTURE(model.name);
+    const int n = model.dof();
+    Data<double> data(model);
+    std::mt19937 rng(51);
+    for (int k = 0; k < 20; ++k) {
+      const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0), qdd = random_state(rng, n, 5.0);
+      Vec6d F_tip;
+      F_tip << random_vector(rng, 2), random_vector(rng, 10);
+      const VecX tau = rnea(model, data, q, qd, qdd, F_tip);
+      CHECK_CLOSE(aba(model, data, q, qd, tau, F_tip), qdd, 1e-9);
+      CHECK_CLOSE(forward_dynamics(model, data, q, qd, tau, F_tip), qdd, 1e-9);
+    }
+  }
+}
+
+TEST_CASE("Coriolis matrix: c = C qd and Mdot - 2C is skew-symmetric") {
+  for (const auto& model : test_robots()) {
+    CAPTURE(model.name);
+    const int n = model.dof();
+    Data<double> data(model);
+    std::mt19937 rng(61);
+    for (int k = 0; k < 10; ++k) {
+      const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0);
+      const MatX C = coriolis_matrix(model, data, q, qd);
+      CHECK_CLOSE(C * qd, coriolis_vector(model, data, q, qd), 1e-12);
+      // Mdot = dM/dq . qd, by central differences along qd.
+      const double h = 1e-6;
+      const MatX Mp = crba(model, data, VecX(q + h * qd));
+      const MatX Mm = crba(model, data, VecX(q - h * qd));
+      const MatX N = (Mp - Mm) / (2 * h) - 2 * C;
+      CHECK((N + N.transpose()).norm() < 1e-7 * std::max(1.0, C.norm()));
+    }
+  }
+}
+
+TEST_CASE("the tip wrench enters as J_b^T F_tip, and the Jacobians differentiate the tip pose") {
+  for (const auto& model : test_robots()) {
+    CAPTURE(model.name);
+    const int n = model.dof();
+    Data<double> data(model);
+    Matrix6X<double> Jb(6, n), Js(6, n);
+    std::mt19937 rng(71);
+    for (int k = 0; k < 10; ++k) {
+      const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0), qdd = random_state(rng, n, 5.0);
+      Vec6d F_tip;
+      F_tip << random_vector(rng, 2), random_vector(rng, 10);
+      body_jacobian(model, data, q, Jb);
+      space_jacobian(model, data, q, Js);
+      const VecX tau_free = rnea(model, data, q, qd, qdd);
+      CHECK_CLOSE(VecX(rnea(model, data, q, qd, qdd, F_tip) - tau_free), VecX(Jb.transpose() * F_tip), 1e-12);
+      // Spatial twist of the tip: [V_s] = Tdot T^-1, by central differences.
+      const double h = 1e-6;
+      const Mat4<double> Tdot =
+          (tip_pose(model, data, VecX(q + h * qd)).matrix() - tip_pose(model, data, VecX(q - h * qd)).matrix()) / (2 * h);
+      const Mat4<double> Vs = Tdot * tip_pose(model, data, q).inverse().matrix();
+      Vec6d V_fd;
+      V_fd << unskew<double>(Mat3d(Vs.topLeftCorner<3, 3>())), Vs.topRightCorner<3, 1>();
+      CHECK_CLOSE(VecX(Js * qd), VecX(V_fd), 1e-7);
+      CHECK_CLOSE(VecX(tip_pose(model, data, q).act(Jb * qd)), VecX(Js * qd), 1e-12);
+    }
+  }
+}
+
+TEST_CASE("power balance: d/dt (K + P) = qd^T tau along a simulated trajectory, and energy is conserved at tau = 0") {
+  for (const auto& model : test_robots()) {
+    CAPTURE(model.name);
+    const int n = model.dof();
+    Data<double> data(model);
+    std::mt19937 rng(81);
+    const VecX q0 = random_state(rng, n, 1.0), qd0 = random_state(rng, n, 1.0);
+    // Torques that give accelerations of order one on every joint, whatever its inertia.
+    const VecX amp = crba(model, data, q0) * random_state(rng, n, 2.0);
+    const auto energy = [&](const VecX& q, const VecX& qd) {
+      return kinetic_energy(model, data, q, qd) + potential_energy(model, data, q);
+    };
+    for (const bool driven : {false, true}) {
+      CAPTURE(driven);
+      const auto tau = [&](double t) -> VecX { return driven ? VecX(amp * std::sin(3 * t)) : VecX::Zero(n); };
+      // The balance error of RK4 must be small and shrink 16x when the step halves: an error in the
+      // dynamics (a wrong c, a missing term) would leave a residue that does not converge.
+      double error[2] = {0, 0}, scale = 1;
+      for (int refine = 0; refine < 2; ++refine) {
+        const int steps = 500 << refine;
+        const double dt = 0.5 / steps;
+        VecX q = q0, qd = qd0;
+        const double E0 = energy(q, qd);
+        double work = 0;
+        for (int s = 0; s < steps; ++s) {
+          rk4_step(model, data, q, qd, work, s * dt, dt, tau);
+          scale = std::max({scale, kinetic_energy(model, data, q, qd), std::abs(work)});
+        }
+        error[refine] = std::abs(energy(q, qd) - E0 - work);
+      }
+      CAPTURE(scale);
+      CAPTURE(error[0]);
+      CAPTURE(error[1]);
+      CHECK(error[1] < 1e-7 * scale);
+      CHECK((error[1] < error[0] / 8 || error[1] < 1e-12 * scale));
+    }
+  }
+}
