@@ -13,6 +13,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cassert>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,6 +25,18 @@ namespace eomgen {
 template <class S> using VectorX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 template <class S> using MatrixX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 template <class S> using Matrix6X = Eigen::Matrix<S, 6, Eigen::Dynamic>;
+
+/// s = sin(x), c = cos(x) in one call where the C library has one (clang does not fuse the two
+/// calls itself; g++ does).
+template <class S> inline void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+template <> inline void sin_cos<double>(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 
 /// T_{i,i-1}(theta) = exp(-[A_i] theta) M_{i,i-1}, expanded once per joint so that evaluating it
 /// costs one sin/cos pair and a few multiply-adds:
@@ -59,11 +72,11 @@ template <class S> struct JointMotion {
 
   /// T_{i,i-1} at joint coordinate theta.
   void transform(const S& theta, Transform<S>& T) const {
-    using std::cos;
-    using std::sin;
     const S phi = -scale * theta;
     if (revolute) {
-      const S s = sin(phi), omc = S(1) - cos(phi);
+      S s, c;
+      sin_cos(phi, s, c);
+      const S omc = S(1) - c;
       T.R = R0 + s * K1 + omc * K2;
       T.p = a0 + s * a1 + omc * a2 + phi * a3;
     } else {
@@ -146,6 +159,7 @@ template <class S> struct Data {
   std::vector<Vec6<S>> pa, c_bias, U;
   std::vector<S> D, u;
   std::vector<Matrix6X<S>> J, Jd;  // body Jacobians of each link and their time derivatives
+  Matrix6X<S> Fc;                  // CRBA: the column wrenches Ic_k A_k, carried down the chain
   VectorX<S> tau, qdd, h, g, c, rhs, zero;
   MatrixX<S> Mq, C;
   Eigen::LDLT<MatrixX<S>> ldlt;
@@ -166,6 +180,7 @@ template <class S> struct Data {
     u.assign(un, S(0));
     J.assign(un, Matrix6X<S>::Zero(6, n));
     Jd.assign(un, Matrix6X<S>::Zero(6, n));
+    Fc = Matrix6X<S>::Zero(6, n);
     tau = qdd = h = g = c = rhs = zero = VectorX<S>::Zero(n);
     Mq = C = MatrixX<S>::Zero(n, n);
     ldlt = Eigen::LDLT<MatrixX<S>>(n);

@@ -14,6 +14,9 @@ template <class S> using Vec6 = Eigen::Matrix<S, 6, 1>;
 template <class S> using Mat3 = Eigen::Matrix<S, 3, 3>;
 template <class S> using Mat4 = Eigen::Matrix<S, 4, 4>;
 template <class S> using Mat6 = Eigen::Matrix<S, 6, 6>;
+/// A twist (omega, v) and a wrench (m, f): six numbers, angular part first.
+template <class S> using Twist = Vec6<S>;
+template <class S> using Wrench = Vec6<S>;
 
 /// [w]: the skew-symmetric matrix with [w] x = w cross x.
 template <class S> Mat3<S> skew(const Vec3<S>& w) {
@@ -43,20 +46,36 @@ template <class S> struct Transform {
   Transform inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
   Transform operator*(const Transform& o) const { return {R * o.R, R * o.p + p}; }
 
+  // act and act_transpose are written out in scalars: they sit in every inner loop of the
+  // runtime, and Eigen's small temporaries cost store-forwarding stalls there.
+
   /// Ad_T V: the twist V of frame {b} expressed in {a}, for T = T_ab.
-  Vec6<S> act(const Vec6<S>& V) const {
+  template <class D> Vec6<S> act(const Eigen::MatrixBase<D>& V) const {
+    const S w0 = R(0, 0) * V[0] + R(0, 1) * V[1] + R(0, 2) * V[2];
+    const S w1 = R(1, 0) * V[0] + R(1, 1) * V[1] + R(1, 2) * V[2];
+    const S w2 = R(2, 0) * V[0] + R(2, 1) * V[1] + R(2, 2) * V[2];
     Vec6<S> out;
-    out.template head<3>().noalias() = R * V.template head<3>();
-    out.template tail<3>().noalias() = R * V.template tail<3>();
-    out.template tail<3>() += p.cross(out.template head<3>());
+    out[0] = w0;
+    out[1] = w1;
+    out[2] = w2;
+    out[3] = R(0, 0) * V[3] + R(0, 1) * V[4] + R(0, 2) * V[5] + (p[1] * w2 - p[2] * w1);
+    out[4] = R(1, 0) * V[3] + R(1, 1) * V[4] + R(1, 2) * V[5] + (p[2] * w0 - p[0] * w2);
+    out[5] = R(2, 0) * V[3] + R(2, 1) * V[4] + R(2, 2) * V[5] + (p[0] * w1 - p[1] * w0);
     return out;
   }
   /// Ad_T^T F: a wrench F given in {a} expressed in {b}, for T = T_ab.
-  Vec6<S> act_transpose(const Vec6<S>& F) const {
+  template <class D> Vec6<S> act_transpose(const Eigen::MatrixBase<D>& F) const {
+    const S f0 = F[3], f1 = F[4], f2 = F[5];
+    const S m0 = F[0] - (p[1] * f2 - p[2] * f1);
+    const S m1 = F[1] - (p[2] * f0 - p[0] * f2);
+    const S m2 = F[2] - (p[0] * f1 - p[1] * f0);
     Vec6<S> out;
-    const Vec3<S> m = F.template head<3>() - p.cross(F.template tail<3>());
-    out.template head<3>().noalias() = R.transpose() * m;
-    out.template tail<3>().noalias() = R.transpose() * F.template tail<3>();
+    out[0] = R(0, 0) * m0 + R(1, 0) * m1 + R(2, 0) * m2;
+    out[1] = R(0, 1) * m0 + R(1, 1) * m1 + R(2, 1) * m2;
+    out[2] = R(0, 2) * m0 + R(1, 2) * m1 + R(2, 2) * m2;
+    out[3] = R(0, 0) * f0 + R(1, 0) * f1 + R(2, 0) * f2;
+    out[4] = R(0, 1) * f0 + R(1, 1) * f1 + R(2, 1) * f2;
+    out[5] = R(0, 2) * f0 + R(1, 2) * f1 + R(2, 2) * f2;
     return out;
   }
   /// The 6x6 matrix [Ad_T] = [[R, 0], [[p] R, R]].
@@ -127,12 +146,6 @@ template <class S> Transform<S> exp_se3(const Vec6<S>& screw, const S& theta) {
   T.R = Mat3<S>::Identity() + s * W + (S(1) - c) * W2;
   T.p = (phi * Mat3<S>::Identity() + (S(1) - c) * W + (phi - s) * W2) * vu;
   return T;
-}
-
-/// log of a rotation: the vector w theta with exp([w] theta) = R, theta in [0, pi].
-template <class S> Vec3<S> log_so3(const Mat3<S>& R) {
-  const Eigen::AngleAxis<S> aa(R);
-  return aa.axis() * aa.angle();
 }
 
 /// A spatial inertia about the origin of its frame, in the compact form (m, h, I):
