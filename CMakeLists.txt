@@ -33,6 +33,7 @@ target_include_directories(eomgen_runtime INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(eomgen_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(eomgen_runtime INTERFACE cxx_std_17)
+set_target_properties(eomgen_runtime PROPERTIES EXPORT_NAME runtime)
 
 if(EOMGEN_BUILD_EXAMPLES)
   add_subdirectory(examples)

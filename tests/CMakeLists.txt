@@ -5,7 +5,7 @@ target_link_libraries(eomgen_test_main PUBLIC doctest::doctest)
 
 # The runtime's suites: the notes' examples, cross-checks between algorithms, properties, and the
 # Modern Robotics facade against the textbook library's documented values.
-add_executable(runtime_test spatial_test.cpp dynamics_test.cpp modern_robotics_test.cpp)
+add_executable(runtime_test spatial_test.cpp dynamics_test.cpp modern_robotics_test.cpp autodiff_test.cpp)
 target_link_libraries(runtime_test PRIVATE eomgen_test_main eomgen::runtime eomgen_warnings)
 target_include_directories(runtime_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME runtime COMMAND runtime_test)
@@ -15,3 +15,8 @@ add_executable(allocation_test allocation_test.cpp)
 target_link_libraries(allocation_test PRIVATE eomgen_test_main eomgen::runtime eomgen_warnings)
 target_include_directories(allocation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME allocation COMMAND allocation_test)
+
+# The installed package works from a separate project (find_package(eomgen), eomgen::runtime).
+add_test(NAME installed_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)

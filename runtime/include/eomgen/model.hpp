@@ -7,7 +7,8 @@
 //   G[i-1]  = G_i: the spatial inertia of link i in {i};
 //   M_tip   = M_{n+1,n}; gravity: the vector g in {0} (Vdot_0 = (0, -g)).
 // A Model is constant once made by make_model(); all algorithms write into a Data made from it,
-// which holds every buffer they need, so no algorithm call allocates.
+// which holds every buffer they need, so no algorithm call allocates. An algorithm returns a const
+// reference into its Data (data.tau, data.Mq, ...): copy it before the next call on the same Data.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -164,7 +165,7 @@ template <class S> struct Data {
   MatrixX<S> Mq, C;
   Eigen::LDLT<MatrixX<S>> ldlt;
 
-  explicit Data(const Model<S>& model) {
+  explicit Data(const Model<S>& model) : ldlt(model.dof()) {
     const int n = model.dof();
     const auto un = static_cast<std::size_t>(n);
     T.resize(un);
@@ -183,7 +184,6 @@ template <class S> struct Data {
     Fc = Matrix6X<S>::Zero(6, n);
     tau = qdd = h = g = c = rhs = zero = VectorX<S>::Zero(n);
     Mq = C = MatrixX<S>::Zero(n, n);
-    ldlt = Eigen::LDLT<MatrixX<S>>(n);
   }
 };
 
