@@ -5,12 +5,19 @@
 
 namespace eomgen {
 
-/// T_{0,n+1}(q): the pose of the tip frame in the base.
-template <class S> Transform<S> tip_pose(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
-  update_transforms(model, data, q);
+namespace detail {
+/// T_{0,n+1} from the link transforms already in data.T.
+template <class S> Transform<S> tip_pose_of(const Model<S>& model, const Data<S>& data) {
   Transform<S> T_0i;
   for (int i = 0; i < model.dof(); ++i) T_0i = T_0i * data.T[i].inverse();
   return T_0i * model.M_tip.inverse();
+}
+}  // namespace detail
+
+/// T_{0,n+1}(q): the pose of the tip frame in the base.
+template <class S> Transform<S> tip_pose(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
+  update_transforms(model, data, q);
+  return detail::tip_pose_of(model, data);
 }
 
 /// The body Jacobian of the tip, in {n+1}: column i is [Ad_{T_{n+1,i}}] A_i.
@@ -28,7 +35,7 @@ void body_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Mat
 template <class S>
 void space_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_s) {
   body_jacobian(model, data, q, J_s);
-  const Transform<S> T_0tip = tip_pose(model, data, q);
+  const Transform<S> T_0tip = detail::tip_pose_of(model, data);
   for (int i = 0; i < model.dof(); ++i) J_s.col(i) = T_0tip.act(Vec6<S>(J_s.col(i)));
 }
 

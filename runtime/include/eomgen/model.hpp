@@ -72,7 +72,7 @@ template <class S> struct JointMotion {
   }
 
   /// T_{i,i-1} at joint coordinate theta.
-  void transform(const S& theta, Transform<S>& T) const {
+  EOMGEN_INLINE void transform(const S& theta, Transform<S>& T) const {
     const S phi = -scale * theta;
     if (revolute) {
       S s, c;

@@ -7,6 +7,14 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+// The small spatial operations below sit in every inner loop. g++ would call them out of line;
+// clang inlines them by itself and schedules CRBA worse when forced (measured with bench/).
+#if defined(__GNUC__) && !defined(__clang__)
+#define EOMGEN_INLINE inline __attribute__((always_inline))
+#else
+#define EOMGEN_INLINE inline
+#endif
+
 namespace eomgen {
 
 template <class S> using Vec3 = Eigen::Matrix<S, 3, 1>;
@@ -50,7 +58,7 @@ template <class S> struct Transform {
   // runtime, and Eigen's small temporaries cost store-forwarding stalls there.
 
   /// Ad_T V: the twist V of frame {b} expressed in {a}, for T = T_ab.
-  template <class D> Vec6<S> act(const Eigen::MatrixBase<D>& V) const {
+  template <class D> EOMGEN_INLINE Vec6<S> act(const Eigen::MatrixBase<D>& V) const {
     const S w0 = R(0, 0) * V[0] + R(0, 1) * V[1] + R(0, 2) * V[2];
     const S w1 = R(1, 0) * V[0] + R(1, 1) * V[1] + R(1, 2) * V[2];
     const S w2 = R(2, 0) * V[0] + R(2, 1) * V[1] + R(2, 2) * V[2];
@@ -64,7 +72,7 @@ template <class S> struct Transform {
     return out;
   }
   /// Ad_T^T F: a wrench F given in {a} expressed in {b}, for T = T_ab.
-  template <class D> Vec6<S> act_transpose(const Eigen::MatrixBase<D>& F) const {
+  template <class D> EOMGEN_INLINE Vec6<S> act_transpose(const Eigen::MatrixBase<D>& F) const {
     const S f0 = F[3], f1 = F[4], f2 = F[5];
     const S m0 = F[0] - (p[1] * f2 - p[2] * f1);
     const S m1 = F[1] - (p[2] * f0 - p[0] * f2);
@@ -98,23 +106,27 @@ template <class S> Mat6<S> ad_matrix(const Vec6<S>& V) {
   return A;
 }
 
-/// [ad_V] X, the Lie bracket of twists V and X.
-template <class S> Vec6<S> ad(const Vec6<S>& V, const Vec6<S>& X) {
-  const auto w = V.template head<3>();
-  const auto v = V.template tail<3>();
+/// [ad_V] X, the Lie bracket of twists V = (w, v) and X = (x, y): (w x x, v x x + w x y).
+template <class S> EOMGEN_INLINE Vec6<S> ad(const Vec6<S>& V, const Vec6<S>& X) {
   Vec6<S> out;
-  out.template head<3>() = w.cross(X.template head<3>());
-  out.template tail<3>() = v.cross(X.template head<3>()) + w.cross(X.template tail<3>());
+  out[0] = V[1] * X[2] - V[2] * X[1];
+  out[1] = V[2] * X[0] - V[0] * X[2];
+  out[2] = V[0] * X[1] - V[1] * X[0];
+  out[3] = V[4] * X[2] - V[5] * X[1] + V[1] * X[5] - V[2] * X[4];
+  out[4] = V[5] * X[0] - V[3] * X[2] + V[2] * X[3] - V[0] * X[5];
+  out[5] = V[3] * X[1] - V[4] * X[0] + V[0] * X[4] - V[1] * X[3];
   return out;
 }
 
-/// [ad_V]^T F for a twist V and a wrench F.
-template <class S> Vec6<S> ad_transpose(const Vec6<S>& V, const Vec6<S>& F) {
-  const auto w = V.template head<3>();
-  const auto v = V.template tail<3>();
+/// [ad_V]^T F for a twist V = (w, v) and a wrench F = (n, f): -(w x n + v x f, w x f).
+template <class S> EOMGEN_INLINE Vec6<S> ad_transpose(const Vec6<S>& V, const Vec6<S>& F) {
   Vec6<S> out;
-  out.template head<3>() = -(w.cross(F.template head<3>()) + v.cross(F.template tail<3>()));
-  out.template tail<3>() = -w.cross(F.template tail<3>());
+  out[0] = -(V[1] * F[2] - V[2] * F[1] + V[4] * F[5] - V[5] * F[4]);
+  out[1] = -(V[2] * F[0] - V[0] * F[2] + V[5] * F[3] - V[3] * F[5]);
+  out[2] = -(V[0] * F[1] - V[1] * F[0] + V[3] * F[4] - V[4] * F[3]);
+  out[3] = -(V[1] * F[5] - V[2] * F[4]);
+  out[4] = -(V[2] * F[3] - V[0] * F[5]);
+  out[5] = -(V[0] * F[4] - V[1] * F[3]);
   return out;
 }
 
@@ -179,13 +191,14 @@ template <class S> struct SpatialInertia {
   Vec3<S> com() const { return m == S(0) ? Vec3<S>::Zero() : Vec3<S>(h / m); }
 
   /// G V for a twist V = (w, v): the momentum (I w + h x v, m v - h x w).
-  Vec6<S> operator*(const Vec6<S>& V) const {
-    const auto w = V.template head<3>();
-    const auto v = V.template tail<3>();
+  EOMGEN_INLINE Vec6<S> operator*(const Vec6<S>& V) const {
     Vec6<S> out;
-    out.template head<3>().noalias() = I * w;
-    out.template head<3>() += h.cross(v);
-    out.template tail<3>() = m * v - h.cross(w);
+    out[0] = I(0, 0) * V[0] + I(0, 1) * V[1] + I(0, 2) * V[2] + (h[1] * V[5] - h[2] * V[4]);
+    out[1] = I(1, 0) * V[0] + I(1, 1) * V[1] + I(1, 2) * V[2] + (h[2] * V[3] - h[0] * V[5]);
+    out[2] = I(2, 0) * V[0] + I(2, 1) * V[1] + I(2, 2) * V[2] + (h[0] * V[4] - h[1] * V[3]);
+    out[3] = m * V[3] - (h[1] * V[2] - h[2] * V[1]);
+    out[4] = m * V[4] - (h[2] * V[0] - h[0] * V[2]);
+    out[5] = m * V[5] - (h[0] * V[1] - h[1] * V[0]);
     return out;
   }
   SpatialInertia& operator+=(const SpatialInertia& o) {
