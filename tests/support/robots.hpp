@@ -62,7 +62,7 @@ inline JointFrame<double> joint(const char* name, Vec3d xyz, Vec3d rpy, Vec3d ax
   JointFrame<double> j;
   j.name = name;
   j.origin = transform_xyz_rpy<double>(xyz, rpy);
-  j.axis = axis;
+  j.screw = revolute_screw<double>(axis);
   j.mass = m;
   j.com = com;
   j.inertia = I;

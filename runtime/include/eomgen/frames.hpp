@@ -1,6 +1,7 @@
 // A Model from joint frames, the way URDF states a chain: each joint has an origin (its frame
-// {j_i} in the previous joint frame, at q = 0), an axis in {j_i}, and the link it moves carries a
-// mass, a centre of mass and an inertia about that centre, in {j_i}'s axes.
+// {j_i} in the previous joint frame, at q = 0), a screw axis in {j_i} (for URDF: the axis through
+// the origin of {j_i}), and the link it moves carries a mass, a centre of mass and an inertia
+// about that centre, in {j_i}'s axes.
 //
 // The model's link frame {i} is placed at the centre of mass, with {j_i}'s axes, as in the notes;
 // so G_i = diag(I_c, m I3). A massless link keeps {i} = {j_i}.
@@ -25,11 +26,22 @@ template <class S> Transform<S> transform_xyz_rpy(const Vec3<S>& xyz, const Vec3
   return {rotation_rpy<S>(rpy.x(), rpy.y(), rpy.z()), xyz};
 }
 
+/// The screw of a revolute joint about a unit axis through the origin, and of a prismatic one.
+template <class S> Vec6<S> revolute_screw(const Vec3<S>& axis) {
+  Vec6<S> A;
+  A << axis / axis.norm(), Vec3<S>::Zero();
+  return A;
+}
+template <class S> Vec6<S> prismatic_screw(const Vec3<S>& axis) {
+  Vec6<S> A;
+  A << Vec3<S>::Zero(), axis / axis.norm();
+  return A;
+}
+
 template <class S> struct JointFrame {
   std::string name;
   Transform<S> origin;         // {j_i} in {j_{i-1}} ({j_0} is the base {0}) at q = 0
-  Vec3<S> axis = Vec3<S>::UnitZ();  // in {j_i}; normalized by the builder
-  bool prismatic = false;
+  Vec6<S> screw = revolute_screw<S>(Vec3<S>::UnitZ());  // in {j_i}
   S mass = S(0);
   Vec3<S> com = Vec3<S>::Zero();         // in {j_i}
   Mat3<S> inertia = Mat3<S>::Zero();     // about the centre of mass, {j_i}'s axes
@@ -53,13 +65,7 @@ Model<S> make_model_from_frames(const std::vector<JointFrame<S>>& joints, const 
     const Transform<S> T_ji{Mat3<S>::Identity(), jf.com};  // {i} in {j_i}
     const Transform<S> T_0i = T_0j * T_ji;
     M_i_im1.push_back(T_0i.inverse() * T_0prev);
-    const Vec3<S> axis = jf.axis / jf.axis.norm();
-    Vec6<S> screw_j;
-    if (jf.prismatic)
-      screw_j << Vec3<S>::Zero(), axis;
-    else
-      screw_j << axis, Vec3<S>::Zero();
-    A.push_back(T_ji.inverse().act(screw_j));
+    A.push_back(T_ji.inverse().act(jf.screw));
     G.push_back(SpatialInertia<S>{jf.mass, Vec3<S>::Zero(), jf.inertia});
     armature[static_cast<Eigen::Index>(i)] = jf.armature;
     T_0prev = T_0i;

@@ -1,0 +1,125 @@
+// The Model: the one meeting point of eomgen. Parsers (YAML, URDF) produce it; the symbolic
+// engine and, through to_runtime(), the numeric runtime consume it. Nothing downstream of it reads
+// a description file.
+//
+// Every number is a GiNaC expression over the named parameters, so a description may keep masses
+// and lengths symbolic; evaluate() folds them at their default values.
+//
+// Frames: joint i has a frame {j_i}, fixed in link i; `origin` is {j_i} in {j_{i-1}} at q = 0
+// ({j_0} is the base {0}), `screw` the joint's screw axis in {j_i} (unit: |omega| = 1, or
+// omega = 0 and |v| = 1). The link's body (mass, centre of mass, inertia about the centre of
+// mass) is stated in {j_i}. A joint offset is folded into `origin` by the parsers.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eomgen/model.hpp"
+
+namespace eomgen::model {
+
+using GiNaC::ex;
+
+/// Where something was written: file, 1-based line and column (0 when unknown).
+struct Location {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;  // "file:line:column", or "file" alone when the line is unknown
+};
+
+/// A 3x1 or 3x3 matrix of expressions.
+using Vec3 = GiNaC::matrix;
+using Mat3 = GiNaC::matrix;
+Vec3 vec3(const ex& x, const ex& y, const ex& z);
+Mat3 identity3();
+Mat3 zero3();
+
+/// A rigid transform (R, p), as in the runtime: T x = R x + p.
+struct Pose {
+  Mat3 R = identity3();
+  Vec3 p = vec3(0, 0, 0);
+  Pose operator*(const Pose& o) const;
+  Pose inverse() const;
+};
+/// R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's convention), exact for exact angles.
+Mat3 rotation_rpy(const ex& roll, const ex& pitch, const ex& yaw);
+Mat3 rotation_about(int axis /* 0 = x, 1 = y, 2 = z */, const ex& angle);
+
+/// A rigid body: mass, centre of mass and rotational inertia about the centre of mass.
+struct Body {
+  ex mass = 0;
+  Vec3 com = vec3(0, 0, 0);
+  Mat3 inertia = zero3();
+};
+
+enum class JointType { revolute, prismatic };
+
+struct Limits {
+  std::optional<ex> lower, upper, velocity, effort;
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::revolute;
+  Location where;
+  Pose origin;                      // {j_i} in {j_{i-1}} at q = 0
+  GiNaC::matrix screw{6, 1};        // in {j_i}, angular part first
+  GiNaC::symbol q, qd, qdd;         // coordinate, velocity, acceleration
+  ex viscous = 0, coulomb = 0;      // friction: tau_f = viscous qd + coulomb sign(qd)
+  ex armature = 0;                  // rotor inertia reflected to the joint
+  Limits limits;
+  std::string link_name;
+  Body link;                        // everything the joint moves up to the next joint (fixed links merged)
+};
+
+struct Parameter {
+  std::string name;
+  GiNaC::symbol symbol;
+  double value = 0;                 // the default
+  std::string unit, description;
+  Location where;
+};
+
+struct Model {
+  std::string name, description;
+  std::string source;               // the file it was read from
+  std::vector<Parameter> parameters;  // in description order
+  std::vector<Joint> joints;
+  Pose tip;                         // the tip frame {n+1} in {j_n}
+  std::string tip_name;
+  Vec3 gravity = vec3(0, 0, GiNaC::numeric(-981, 100));
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  /// parameter symbol -> default value, for evaluate().
+  GiNaC::exmap defaults() const;
+  const Parameter* parameter(const std::string& name) const;
+};
+
+/// A symbol named `name` (a C identifier) whose LaTeX name is derived from it: m1 -> m_{1},
+/// theta2 -> \theta_{2}, L_1 -> L_{1}.
+GiNaC::symbol make_symbol(const std::string& name);
+/// LaTeX for a coordinate's base name with a dot count: ("theta", "1", 1) -> \dot{\theta}_{1}.
+std::string latex_name(const std::string& base, const std::string& index, int dots);
+/// The coordinate, velocity and acceleration symbols for a coordinate name: q1 -> q1, qd1, qdd1;
+/// theta1 -> theta1, thetad1, thetadd1.
+void make_joint_symbols(Joint& joint, const std::string& coordinate);
+
+/// The value of e with every parameter at its default (or at `values`), as a double. Throws
+/// std::domain_error if e does not evaluate to a finite real number.
+double evaluate(const ex& e, const GiNaC::exmap& values);
+
+/// The numeric runtime model at the parameters' defaults (or at `values`): link frames {i} at the
+/// links' centres of mass, as in the notes.
+eomgen::Model<double> to_runtime(const Model& model);
+eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values);
+
+/// Numeric views used by validation and by `eomgen info`.
+Eigen::Vector3d evaluate_vec3(const Vec3& v, const GiNaC::exmap& values);
+Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values);
+
+}  // namespace eomgen::model
