@@ -3,7 +3,8 @@
 #   scripts/install-deps.sh build|test|bench ...
 set -euo pipefail
 
-packages=(cmake ninja-build g++ pkg-config libeigen3-dev)
+packages=(cmake ninja-build g++ pkg-config libeigen3-dev libginac-dev libcln-dev libyaml-cpp-dev liburdfdom-dev
+  libtinyxml-dev libcli11-dev libfmt-dev)
 for purpose in "$@"; do
   case "$purpose" in
     build) ;;

@@ -5,12 +5,11 @@
 #include <cmath>
 
 #include "support/checks.hpp"
+#include "support/properties.hpp"
 #include "support/robots.hpp"
 
 using namespace eomgen;
 using namespace eomgen::testing;
-using VecX = VectorX<double>;
-using MatX = MatrixX<double>;
 
 namespace {
 
@@ -27,26 +26,6 @@ Equations equations(const Model<double>& model, const VecX& q, const VecX& qd) {
 std::vector<Model<double>> test_robots() {
   return {planar_2r(1.3, 0.7, 0.9, 0.6, 9.81), planar_rp(1.1, 0.8, 0.5, 9.81), cartesian_ppp(2, 1.5, 1, 9.81),
           ur5(), panda(), random_chain(7, 11), random_chain(12, 12)};
-}
-
-/// Classical RK4 on x = (q, qd, W) with qdd = ABA(q, qd, tau(t)) and Wdot = qd^T tau(t): the work
-/// done by tau is integrated to the same order as the motion.
-template <class Torque>
-void rk4_step(const Model<double>& model, Data<double>& data, VecX& q, VecX& qd, double& work, double t, double dt,
-              Torque tau) {
-  const auto acc = [&](const VecX& qq, const VecX& vv, double tt) -> VecX { return aba(model, data, qq, vv, tau(tt)); };
-  const double h = 0.5 * dt;
-  const VecX k1q = qd, k1v = acc(q, qd, t);
-  const double k1w = qd.dot(tau(t));
-  const VecX k2q = qd + h * k1v, k2v = acc(q + h * k1q, k2q, t + h);
-  const double k2w = k2q.dot(tau(t + h));
-  const VecX k3q = qd + h * k2v, k3v = acc(q + h * k2q, k3q, t + h);
-  const double k3w = k3q.dot(tau(t + h));
-  const VecX k4q = qd + dt * k3v, k4v = acc(q + dt * k3q, k4q, t + dt);
-  const double k4w = k4q.dot(tau(t + dt));
-  q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-  qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  work += dt / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
 }
 
 }  // namespace
@@ -233,40 +212,5 @@ TEST_CASE("the tip wrench enters as J_b^T F_tip, and the Jacobians differentiate
 }
 
 TEST_CASE("power balance: d/dt (K + P) = qd^T tau along a simulated trajectory, and energy is conserved at tau = 0") {
-  for (const auto& model : test_robots()) {
-    CAPTURE(model.name);
-    const int n = model.dof();
-    Data<double> data(model);
-    std::mt19937 rng(81);
-    const VecX q0 = random_state(rng, n, 1.0), qd0 = random_state(rng, n, 1.0);
-    // Torques that give accelerations of order one on every joint, whatever its inertia.
-    const VecX amp = crba(model, data, q0) * random_state(rng, n, 2.0);
-    const auto energy = [&](const VecX& q, const VecX& qd) {
-      return kinetic_energy(model, data, q, qd) + potential_energy(model, data, q);
-    };
-    for (const bool driven : {false, true}) {
-      CAPTURE(driven);
-      const auto tau = [&](double t) -> VecX { return driven ? VecX(amp * std::sin(3 * t)) : VecX::Zero(n); };
-      // The balance error of RK4 must be small and shrink 16x when the step halves: an error in the
-      // dynamics (a wrong c, a missing term) would leave a residue that does not converge.
-      double error[2] = {0, 0}, scale = 1;
-      for (int refine = 0; refine < 2; ++refine) {
-        const int steps = 500 << refine;
-        const double dt = 0.5 / steps;
-        VecX q = q0, qd = qd0;
-        const double E0 = energy(q, qd);
-        double work = 0;
-        for (int s = 0; s < steps; ++s) {
-          rk4_step(model, data, q, qd, work, s * dt, dt, tau);
-          scale = std::max({scale, kinetic_energy(model, data, q, qd), std::abs(work)});
-        }
-        error[refine] = std::abs(energy(q, qd) - E0 - work);
-      }
-      CAPTURE(scale);
-      CAPTURE(error[0]);
-      CAPTURE(error[1]);
-      CHECK(error[1] < 1e-7 * scale);
-      CHECK((error[1] < error[0] / 8 || error[1] < 1e-12 * scale));
-    }
-  }
+  for (const auto& model : test_robots()) check_power_balance(model);
 }

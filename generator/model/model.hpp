@@ -97,7 +97,7 @@ struct Model {
   int dof() const { return static_cast<int>(joints.size()); }
   /// parameter symbol -> default value, for evaluate().
   GiNaC::exmap defaults() const;
-  const Parameter* parameter(const std::string& name) const;
+  const Parameter* parameter(const std::string& parameter_name) const;
 };
 
 /// A symbol named `name` (a C identifier) whose LaTeX name is derived from it: m1 -> m_{1},
@@ -108,6 +108,10 @@ std::string latex_name(const std::string& base, const std::string& index, int do
 /// The coordinate, velocity and acceleration symbols for a coordinate name: q1 -> q1, qd1, qdd1;
 /// theta1 -> theta1, thetad1, thetadd1.
 void make_joint_symbols(Joint& joint, const std::string& coordinate);
+
+/// A double as the shortest decimal that reads back to it (0.1 stays 0.1, not 0.1000000000000000055),
+/// so that numbers imported from binary sources print as they were written.
+GiNaC::numeric decimal(double x);
 
 /// The value of e with every parameter at its default (or at `values`), as a double. Throws
 /// std::domain_error if e does not evaluate to a finite real number.

@@ -1,0 +1,73 @@
+#include "info.hpp"
+
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace eomgen::cli {
+
+namespace {
+std::string vec(const Eigen::VectorXd& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += fmt::format("{}{:.6g}", i ? ", " : "", v[i] == 0 ? 0.0 : v[i]);
+  return s + "]";
+}
+std::string mat(const Eigen::MatrixXd& m, const std::string& indent) {
+  std::string s;
+  for (Eigen::Index r = 0; r < m.rows(); ++r) s += indent + vec(m.row(r).transpose()) + "\n";
+  return s;
+}
+std::string expr(const GiNaC::ex& e) {
+  std::ostringstream os;
+  os << e;
+  return os.str();
+}
+}  // namespace
+
+std::string info_text(const model::Model& m) {
+  const GiNaC::exmap values = m.defaults();
+  std::string out;
+  out += fmt::format("robot {} ({}): {} joints\n", m.name, m.source, m.dof());
+  if (!m.description.empty()) out += "  " + m.description + "\n";
+  if (!m.parameters.empty()) {
+    out += "parameters:\n";
+    for (const auto& p : m.parameters)
+      out += fmt::format("  {} = {:.6g}{}{}\n", p.name, p.value, p.unit.empty() ? "" : " " + p.unit,
+                         p.description.empty() ? "" : "  (" + p.description + ")");
+  }
+  out += "gravity in {0}: " + vec(model::evaluate_vec3(m.gravity, values)) + "\n";
+  out += "joints (frame {j_i} of joint i, bodies in {j_i}):\n";
+  double total = 0;
+  for (int i = 0; i < m.dof(); ++i) {
+    const model::Joint& j = m.joints[i];
+    const double mass = model::evaluate(j.link.mass, values);
+    total += mass;
+    out += fmt::format("  {} {}: {} {}, coordinate {}, moves link {}\n", i + 1, j.name,
+                       j.type == model::JointType::revolute ? "revolute" : "prismatic",
+                       j.type == model::JointType::revolute ? "(rad)" : "(m)", j.q.get_name(), j.link_name);
+    const std::string symbolic = GiNaC::is_a<GiNaC::numeric>(j.link.mass) ? "" : " = " + expr(j.link.mass);
+    out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
+                       vec(model::evaluate_vec3(j.link.com, values)));
+    out += "      inertia about the centre of mass (kg m^2):\n" + mat(model::evaluate_mat3(j.link.inertia, values), "        ");
+    if (!j.viscous.is_zero() || !j.coulomb.is_zero())
+      out += fmt::format("      friction: viscous {:.6g}, Coulomb {:.6g}\n", model::evaluate(j.viscous, values),
+                         model::evaluate(j.coulomb, values));
+    if (!j.armature.is_zero()) out += fmt::format("      armature {:.6g}\n", model::evaluate(j.armature, values));
+    if (j.limits.lower || j.limits.upper)
+      out += fmt::format("      limits [{:.6g}, {:.6g}]\n", j.limits.lower ? model::evaluate(*j.limits.lower, values) : -INFINITY,
+                         j.limits.upper ? model::evaluate(*j.limits.upper, values) : INFINITY);
+  }
+  out += fmt::format("total mass {:.6g} kg\n", total);
+
+  const eomgen::Model<double> rt = model::to_runtime(m, values);
+  out += "numeric model in the notes' terms (link frames {i} at the centres of mass):\n";
+  for (int i = 0; i < rt.dof(); ++i) {
+    out += fmt::format("  M_{{{},{}}} =\n", i + 1, i) + mat(rt.M[i].matrix(), "    ");
+    out += fmt::format("  A_{} = {}\n", i + 1, vec(rt.A[i]));
+    out += fmt::format("  G_{} =\n", i + 1) + mat(rt.G[i].matrix(), "    ");
+  }
+  out += fmt::format("  M_{{{},{}}} =\n", rt.dof() + 1, rt.dof()) + mat(rt.M_tip.matrix(), "    ");
+  return out;
+}
+
+}  // namespace eomgen::cli

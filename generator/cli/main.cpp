@@ -1,0 +1,78 @@
+// The eomgen command line: a thin layer over eomgen_core. Every error is one line on stderr and
+// exit status 2; output files are written atomically.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "description/error.hpp"
+#include "description/load.hpp"
+#include "description/yaml_writer.hpp"
+#include "info.hpp"
+
+namespace {
+
+/// Writes `text` to `path` through a temporary file in the same directory and a rename, so a
+/// failed run leaves no partial file.
+void write_atomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    out << text;
+    if (!out.flush()) throw std::runtime_error(path + ": cannot write");
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw std::runtime_error(path + ": cannot write (" + ec.message() + ")");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"eomgen: equations of motion of robot manipulators, derived from the Lagrangian"};
+  app.require_subcommand(1);
+  std::string robot, output;
+  std::string tip;
+
+  auto* info = app.add_subcommand("info", "print the model: joints, parameters, masses, inertias, and M_{i,i-1}, A_i, G_i");
+  info->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  info->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+
+  auto* convert = app.add_subcommand("convert", "convert a description (e.g. a URDF) to eomgen's YAML (frames form)");
+  convert->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  convert->add_option("-o,--output", output, "the YAML file to write")->required();
+  convert->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    eomgen::description::LoadOptions options;
+    if (!tip.empty()) options.tip = tip;
+    const eomgen::model::Model model = eomgen::description::load(robot, options);
+    if (*info) {
+      std::cout << eomgen::cli::info_text(model);
+    } else if (*convert) {
+      write_atomically(output, eomgen::description::write_yaml(model));
+    }
+    return 0;
+  } catch (const eomgen::DescriptionError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "eomgen: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,24 @@
+#include "description/load.hpp"
+
+#include "description/error.hpp"
+#include "description/urdf.hpp"
+#include "description/yaml_description.hpp"
+
+namespace eomgen::description {
+
+namespace {
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+model::Model load(const std::string& path, const LoadOptions& options) {
+  if (ends_with(path, ".urdf") || ends_with(path, ".xml")) return load_urdf(path, options.tip);
+  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) {
+    if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF files only");
+    return load_yaml(path);
+  }
+  throw DescriptionError({path}, "", "unknown description format: expected a .yaml, .yml or .urdf file");
+}
+
+}  // namespace eomgen::description

@@ -1,0 +1,584 @@
+#include "description/urdf.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "description/error.hpp"
+#include "description/inertia.hpp"
+#include "eomgen/frames.hpp"
+
+namespace eomgen::description {
+
+namespace {
+
+using model::ex;
+using model::Location;
+
+// ---------------------------------------------------------------------------------------------
+// Numbers as written
+
+/// A double as an expression: exact zeros and small integers stay exact (they simplify in the
+/// symbolic engine), everything else is a GiNaC float.
+ex num(double x) {
+  if (x == 0) return 0;
+  if (std::abs(x) < 1e15 && x == std::floor(x)) return GiNaC::numeric(static_cast<long>(x));
+  return GiNaC::numeric(x);
+}
+
+std::string format_double(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+std::vector<std::string> split_ws(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string word;
+  while (in >> word) out.push_back(word);
+  return out;
+}
+
+/// Every error of the importer goes through here.
+struct Document {
+  std::string path;
+  TiXmlDocument xml;
+  TiXmlElement* robot = nullptr;
+  std::map<std::string, TiXmlElement*> links, joints;
+  std::vector<std::string> link_order;  // document order, for messages
+
+  Location at(const TiXmlNode* node) const {
+    if (node == nullptr) return {path};
+    return {path, node->Row(), node->Column()};
+  }
+  [[noreturn]] void fail(const TiXmlNode* node, const std::string& field, const std::string& message) const {
+    throw DescriptionError(at(node), field, message);
+  }
+
+  /// A number attribute: nullopt when absent; an error when it is not a finite number.
+  std::optional<double> number(const TiXmlElement* e, const char* attribute, const std::string& field) const {
+    if (e == nullptr) return std::nullopt;
+    const char* text = e->Attribute(attribute);
+    if (text == nullptr) return std::nullopt;
+    const std::vector<std::string> words = split_ws(text);
+    if (words.size() != 1) fail(e, field, "expected a number, found '" + std::string(text) + "'");
+    const double x = parse(e, words[0], field, text);
+    return x;
+  }
+
+  /// A vector attribute of three numbers (xyz, rpy): `fallback` when absent.
+  Eigen::Vector3d vector3(const TiXmlElement* e, const char* attribute, const std::string& field,
+                          const Eigen::Vector3d& fallback) const {
+    if (e == nullptr) return fallback;
+    const char* text = e->Attribute(attribute);
+    if (text == nullptr) return fallback;
+    const std::vector<std::string> words = split_ws(text);
+    if (words.size() != 3) fail(e, field, "expected 3 numbers, found '" + std::string(text) + "'");
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) v[k] = parse(e, words[static_cast<std::size_t>(k)], field, text);
+    return v;
+  }
+
+ private:
+  double parse(const TiXmlElement* e, const std::string& word, const std::string& field, const char* text) const {
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    if (end == word.c_str() || *end != '\0')
+      fail(e, field, "expected a number, found '" + std::string(text) + "'");
+    if (!std::isfinite(x))
+      fail(e, field, "expected a finite number, found '" + std::string(text) + "'");
+    return x;
+  }
+};
+
+std::string joint_field(const std::string& name, const std::string& rest) { return "joint[" + name + "]." + rest; }
+std::string link_field(const std::string& name, const std::string& rest) { return "link[" + name + "]." + rest; }
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DescriptionError({path}, "", "cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Collects urdfdom's messages instead of printing them.
+class LogCapture : public console_bridge::OutputHandler {
+ public:
+  LogCapture() { console_bridge::useOutputHandler(this); }
+  ~LogCapture() override { console_bridge::restorePreviousOutputHandler(); }
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
+  }
+  std::vector<std::string> errors;
+};
+
+/// TinyXML pass: well-formedness, the element index, numbers, and the tree structure (urdfdom
+/// silently accepts a link that is the child of two joints).
+void index_document(Document& doc, const std::string& text) {
+  doc.xml.SetTabSize(1);
+  doc.xml.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  if (doc.xml.Error()) {
+    Location where{doc.path};
+    if (doc.xml.ErrorRow() > 0) where = {doc.path, doc.xml.ErrorRow(), doc.xml.ErrorCol()};
+    throw DescriptionError(where, "", std::string("malformed XML: ") + doc.xml.ErrorDesc());
+  }
+  doc.robot = doc.xml.RootElement();
+  if (doc.robot == nullptr) throw DescriptionError({doc.path}, "", "empty file: expected a <robot> element");
+  if (std::string(doc.robot->Value()) != "robot")
+    doc.fail(doc.robot, "", "expected a <robot> element at the top, found <" + std::string(doc.robot->Value()) + ">");
+
+  for (TiXmlElement* e = doc.robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr) doc.fail(e, "link.name", "expected a name attribute, found none");
+    if (doc.links.count(name))
+      doc.fail(e, link_field(name, "name"),
+               "expected unique link names, found a second link '" + std::string(name) + "' (the first is at line " +
+                   std::to_string(doc.links[name]->Row()) + ")");
+    doc.links[name] = e;
+    doc.link_order.push_back(name);
+  }
+  for (TiXmlElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr) doc.fail(e, "joint.name", "expected a name attribute, found none");
+    if (doc.joints.count(name))
+      doc.fail(e, joint_field(name, "name"),
+               "expected unique joint names, found a second joint '" + std::string(name) + "' (the first is at line " +
+                   std::to_string(doc.joints[name]->Row()) + ")");
+    doc.joints[name] = e;
+  }
+
+  // Every number urdfdom would read, so that a NaN or a typo gets a position and a field.
+  for (const auto& [name, e] : doc.joints) {
+    const TiXmlElement* origin = e->FirstChildElement("origin");
+    doc.vector3(origin, "xyz", joint_field(name, "origin.xyz"), Eigen::Vector3d::Zero());
+    doc.vector3(origin, "rpy", joint_field(name, "origin.rpy"), Eigen::Vector3d::Zero());
+    doc.vector3(e->FirstChildElement("axis"), "xyz", joint_field(name, "axis"), Eigen::Vector3d::UnitX());
+    const TiXmlElement* limit = e->FirstChildElement("limit");
+    for (const char* a : {"lower", "upper", "velocity", "effort"}) doc.number(limit, a, joint_field(name, std::string("limit.") + a));
+    const TiXmlElement* dynamics = e->FirstChildElement("dynamics");
+    for (const char* a : {"damping", "friction"}) doc.number(dynamics, a, joint_field(name, std::string("dynamics.") + a));
+  }
+  for (const auto& [name, e] : doc.links) {
+    const TiXmlElement* inertial = e->FirstChildElement("inertial");
+    if (inertial == nullptr) continue;
+    const TiXmlElement* origin = inertial->FirstChildElement("origin");
+    doc.vector3(origin, "xyz", link_field(name, "inertial.origin.xyz"), Eigen::Vector3d::Zero());
+    doc.vector3(origin, "rpy", link_field(name, "inertial.origin.rpy"), Eigen::Vector3d::Zero());
+    doc.number(inertial->FirstChildElement("mass"), "value", link_field(name, "inertial.mass"));
+    const TiXmlElement* inertia = inertial->FirstChildElement("inertia");
+    for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+      doc.number(inertia, a, link_field(name, std::string("inertial.inertia.") + a));
+  }
+
+  // A tree: every link the child of at most one joint, and no cycle.
+  std::map<std::string, std::string> parent_joint;  // child link -> joint
+  std::map<std::string, std::string> parent_link;   // child link -> parent link
+  for (TiXmlElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const std::string name = e->Attribute("name");
+    const TiXmlElement* child = e->FirstChildElement("child");
+    const TiXmlElement* parent = e->FirstChildElement("parent");
+    const char* child_name = child ? child->Attribute("link") : nullptr;
+    const char* parent_name = parent ? parent->Attribute("link") : nullptr;
+    if (child_name == nullptr || parent_name == nullptr) continue;  // urdfdom says so below
+    if (std::string(child_name) == parent_name)
+      doc.fail(e, joint_field(name, "child"),
+               "expected a tree, found a loop: link '" + std::string(child_name) + "' is its own parent");
+    if (parent_joint.count(child_name))
+      doc.fail(e, joint_field(name, "child"),
+               "expected a tree, found a loop: link '" + std::string(child_name) + "' is the child of joint '" +
+                   parent_joint[child_name] + "' and of joint '" + name + "'");
+    parent_joint[child_name] = name;
+    parent_link[child_name] = parent_name;
+  }
+  for (const auto& entry : parent_link) {
+    std::set<std::string> seen{entry.first};
+    std::string link = entry.first;
+    while (parent_link.count(link)) {
+      link = parent_link[link];
+      if (link == entry.first) {
+        const std::string joint = parent_joint[entry.first];
+        doc.fail(doc.joints.count(joint) ? doc.joints[joint] : doc.robot, joint_field(joint, "child"),
+                 "expected a tree, found a loop of joints through link '" + entry.first + "'");
+      }
+      if (!seen.insert(link).second) break;  // a cycle further up; reported from one of its links
+    }
+  }
+}
+
+/// urdfdom's reading of the text; its error messages become one DescriptionError, placed at the
+/// first joint or link they name.
+urdf::ModelInterfaceSharedPtr parse_urdfdom(const Document& doc, const std::string& text) {
+  LogCapture capture;
+  urdf::ModelInterfaceSharedPtr robot;
+  try {
+    robot = urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    capture.errors.push_back(e.what());
+  }
+  if (robot) return robot;
+  std::string message;
+  const TiXmlNode* where = doc.robot;
+  bool placed = false;
+  for (const std::string& m : capture.errors) {
+    if (!message.empty()) message += "; ";
+    message += m;
+    for (std::size_t open = m.find('['); !placed && open != std::string::npos; open = m.find('[', open + 1)) {
+      const std::size_t close = m.find(']', open);
+      if (close == std::string::npos) break;
+      const std::string name = m.substr(open + 1, close - open - 1);
+      if (auto j = doc.joints.find(name); j != doc.joints.end()) where = j->second, placed = true;
+      else if (auto l = doc.links.find(name); l != doc.links.end()) where = l->second, placed = true;
+    }
+  }
+  if (message.empty()) message = "not a valid URDF";
+  doc.fail(where, "", "urdfdom cannot read it: " + message);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Building the chain
+
+using Transform = eomgen::Transform<double>;
+
+Transform origin_of(const Document& doc, const TiXmlElement* element, const std::string& field) {
+  const TiXmlElement* origin = element ? element->FirstChildElement("origin") : nullptr;
+  const Eigen::Vector3d xyz = doc.vector3(origin, "xyz", field + ".xyz", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field + ".rpy", Eigen::Vector3d::Zero());
+  return transform_xyz_rpy<double>(xyz, rpy);
+}
+
+model::Pose pose_of(const Document& doc, const TiXmlElement* element, const std::string& field) {
+  const TiXmlElement* origin = element ? element->FirstChildElement("origin") : nullptr;
+  const Eigen::Vector3d xyz = doc.vector3(origin, "xyz", field + ".xyz", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field + ".rpy", Eigen::Vector3d::Zero());
+  model::Pose pose;
+  pose.R = model::rotation_rpy(num(rpy[0]), num(rpy[1]), num(rpy[2]));
+  pose.p = model::vec3(num(xyz[0]), num(xyz[1]), num(xyz[2]));
+  return pose;
+}
+
+struct NumericBody {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+
+std::string inertia_text(const Eigen::Matrix3d& I) {
+  return "ixx=" + format_double(I(0, 0)) + " iyy=" + format_double(I(1, 1)) + " izz=" + format_double(I(2, 2)) +
+         " ixy=" + format_double(I(0, 1)) + " ixz=" + format_double(I(0, 2)) + " iyz=" + format_double(I(1, 2));
+}
+
+/// A link's <inertial>, checked, in the link frame; nullopt when the link has none.
+std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link) {
+  const TiXmlElement* element = doc.links.at(link);
+  const TiXmlElement* inertial = element->FirstChildElement("inertial");
+  if (inertial == nullptr) return std::nullopt;
+  NumericBody body;
+  body.mass = doc.number(inertial->FirstChildElement("mass"), "value", link_field(link, "inertial.mass")).value_or(0.0);
+  if (body.mass < 0)
+    doc.fail(element, link_field(link, "inertial.mass"),
+             "expected a mass >= 0, found " + format_double(body.mass));
+  const TiXmlElement* inertia = inertial->FirstChildElement("inertia");
+  const auto moment = [&](const char* a) {
+    return doc.number(inertia, a, link_field(link, std::string("inertial.inertia.") + a)).value_or(0.0);
+  };
+  Eigen::Matrix3d I;
+  I << moment("ixx"), moment("ixy"), moment("ixz"), moment("ixy"), moment("iyy"), moment("iyz"), moment("ixz"),
+      moment("iyz"), moment("izz");
+  if (const auto problem = inertia_problem(I))
+    doc.fail(element, link_field(link, "inertial.inertia"),
+             "expected a physical inertia (positive semi-definite, principal moments satisfying the triangle "
+             "inequality), found " + inertia_text(I) + ": " + *problem);
+  const Transform T = origin_of(doc, inertial, link_field(link, "inertial.origin"));
+  body.com = T.p;
+  body.inertia = T.R.isIdentity(0) ? I : Eigen::Matrix3d(T.R * I * T.R.transpose());
+  return body;
+}
+
+bool is_zero(const NumericBody& b) { return b.mass == 0 && b.inertia.isZero(0); }
+
+/// The bodies moved to a common frame, summed: mass, mass-weighted centre, Steiner's theorem.
+NumericBody sum_bodies(const std::vector<NumericBody>& bodies) {
+  std::vector<NumericBody> parts;
+  for (const NumericBody& b : bodies)
+    if (!is_zero(b)) parts.push_back(b);
+  if (parts.empty()) return {};
+  if (parts.size() == 1) return parts.front();  // as written, not rounded through m c / m
+  NumericBody out;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const NumericBody& b : parts) {
+    out.mass += b.mass;
+    moment += b.mass * b.com;
+  }
+  if (out.mass > 0) out.com = moment / out.mass;
+  for (const NumericBody& b : parts) {
+    const Eigen::Vector3d d = b.com - out.com;
+    out.inertia += b.inertia + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  out.inertia = (0.5 * (out.inertia + out.inertia.transpose())).eval();
+  // Rounding left by the rotations and the sums (1e-19 where the parts cancel) is not a value
+  // anyone wrote; zero it rather than carry it into the equations.
+  const auto clean = [](auto& v) {
+    const double scale = v.cwiseAbs().maxCoeff();
+    for (Eigen::Index k = 0; k < v.size(); ++k)
+      if (std::abs(v.data()[k]) < 1e-15 * scale) v.data()[k] = 0;
+  };
+  clean(out.com);
+  clean(out.inertia);
+  return out;
+}
+
+model::Body to_body(const NumericBody& b) {
+  model::Body body;
+  body.mass = num(b.mass);
+  body.com = model::vec3(num(b.com[0]), num(b.com[1]), num(b.com[2]));
+  body.inertia = model::zero3();
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = num(b.inertia(static_cast<int>(r), static_cast<int>(c)));
+  return body;
+}
+
+const std::set<std::string>& cpp_keywords() {
+  static const std::set<std::string> words = {
+      "alignas",   "alignof",      "and",          "and_eq",      "asm",       "auto",         "bitand",
+      "bitor",     "bool",         "break",        "case",        "catch",     "char",         "char8_t",
+      "char16_t",  "char32_t",     "class",        "compl",       "concept",   "const",        "consteval",
+      "constexpr", "constinit",    "const_cast",   "continue",    "co_await",  "co_return",    "co_yield",
+      "decltype",  "default",      "delete",       "do",          "double",    "dynamic_cast", "else",
+      "enum",      "explicit",     "export",       "extern",      "false",     "float",        "for",
+      "friend",    "goto",         "if",           "inline",      "int",       "long",         "mutable",
+      "namespace", "new",          "noexcept",     "not",         "not_eq",    "nullptr",      "operator",
+      "or",        "or_eq",        "private",      "protected",   "public",    "register",     "reinterpret_cast",
+      "requires",  "return",       "short",        "signed",      "sizeof",    "static",       "static_assert",
+      "static_cast", "struct",     "switch",       "template",    "this",      "thread_local", "throw",
+      "true",      "try",          "typedef",      "typeid",      "typename",  "union",        "unsigned",
+      "using",     "virtual",      "void",         "volatile",    "wchar_t",   "while",        "xor",
+      "xor_eq"};
+  return words;
+}
+
+/// The robot's name as a C++ identifier (the namespace of generated code).
+std::string identifier_for(const std::string& name) {
+  std::string out;
+  for (const char ch : name) {
+    const auto u = static_cast<unsigned char>(ch);
+    out += (std::isalnum(u) || ch == '_') && u < 128 ? ch : '_';
+  }
+  if (out.empty()) out = "robot";
+  if (std::isdigit(static_cast<unsigned char>(out[0]))) out = "robot_" + out;
+  if (cpp_keywords().count(out)) out += "_robot";
+  return out;
+}
+
+std::string few(const std::vector<std::string>& names, std::size_t count) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size() && i < count; ++i) out += (i ? ", " : "") + names[i];
+  if (names.size() > count) out += ", ... (" + std::to_string(names.size()) + " links)";
+  return out;
+}
+
+}  // namespace
+
+model::Model load_urdf(const std::string& path, const std::optional<std::string>& tip_link) {
+  const std::string text = read_file(path);
+  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
+    throw DescriptionError({path}, "", "empty file: expected a URDF <robot> element");
+
+  Document doc;
+  doc.path = path;
+  index_document(doc, text);
+  const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc, text);
+
+  // Does a link's subtree hold a moving joint?
+  std::map<std::string, bool> moving_below;
+  std::function<bool(const urdf::Link&)> has_moving = [&](const urdf::Link& link) {
+    if (auto it = moving_below.find(link.name); it != moving_below.end()) return it->second;
+    bool any = false;
+    for (const auto& j : link.child_joints) {
+      if (j->type != urdf::Joint::FIXED) any = true;
+      const urdf::LinkConstSharedPtr child = robot->getLink(j->child_link_name);
+      if (child && has_moving(*child)) any = true;
+    }
+    moving_below[link.name] = any;
+    return any;
+  };
+  const auto child_link = [&](const urdf::JointSharedPtr& j) { return robot->getLink(j->child_link_name); };
+
+  const urdf::LinkConstSharedPtr root = robot->getRoot();
+  urdf::LinkConstSharedPtr tip;
+  if (tip_link) {
+    tip = robot->getLink(*tip_link);
+    if (!tip)
+      throw DescriptionError(doc.at(doc.robot), "--tip",
+                             "expected the name of a link, found '" + *tip_link + "'; the links are " +
+                                 few(doc.link_order, 8));
+  } else {
+    // Follow the only branch with moving joints; past the last one, follow fixed joints while
+    // there is just one way to go.
+    tip = root;
+    for (;;) {
+      std::vector<urdf::LinkConstSharedPtr> moving;
+      for (const auto& j : tip->child_joints) {
+        const auto child = child_link(j);
+        if (child && (j->type != urdf::Joint::FIXED || has_moving(*child))) moving.push_back(child);
+      }
+      if (moving.size() > 1) {
+        std::vector<std::string> names;
+        for (const auto& c : moving) names.push_back(c->name);
+        std::string list;
+        for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + names[i];
+        doc.fail(doc.links.at(tip->name), "",
+                 "the tree branches at link " + tip->name + " (children " + list + "); choose a chain with --tip LINK");
+      }
+      if (moving.size() == 1) {
+        tip = moving.front();
+        continue;
+      }
+      if (tip->child_joints.size() == 1 && child_link(tip->child_joints.front())) {
+        tip = child_link(tip->child_joints.front());
+        continue;
+      }
+      break;
+    }
+  }
+
+  // The joints from the root to the tip.
+  std::vector<urdf::JointSharedPtr> path_joints;
+  for (urdf::LinkConstSharedPtr link = tip; link && link->parent_joint; link = link->getParent())
+    path_joints.push_back(link->parent_joint);
+  std::reverse(path_joints.begin(), path_joints.end());
+
+  for (const auto& j : path_joints) {
+    const TiXmlElement* element = doc.joints.at(j->name);
+    const char* written = element->Attribute("type");
+    const std::string type = written ? written : "";
+    if (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR || j->type == urdf::Joint::UNKNOWN)
+      doc.fail(element, joint_field(j->name, "type"),
+               "expected revolute, continuous, prismatic or fixed on a fixed-base chain, found " + type);
+    if (j->mimic)
+      doc.fail(element, joint_field(j->name, "mimic"),
+               "mimic joints are not supported (joint " + j->name + " mimics " + j->mimic->joint_name +
+                   "); choose a chain without it with --tip LINK");
+  }
+
+  model::Model m;
+  m.name = identifier_for(robot->getName());
+  m.source = path;
+  m.tip_name = tip->name;
+
+  // Links rigidly attached to a link (itself and everything below it through fixed joints), with
+  // their poses in its frame.
+  std::function<void(const urdf::Link&, const Transform&, std::vector<NumericBody>&)> collect =
+      [&](const urdf::Link& link, const Transform& T, std::vector<NumericBody>& bodies) {
+        if (auto b = inertial_of(doc, link.name)) {
+          NumericBody placed = *b;
+          placed.com = T.R * b->com + T.p;
+          placed.inertia = T.R * b->inertia * T.R.transpose();
+          if (T.R.isIdentity(0)) placed.inertia = b->inertia;
+          bodies.push_back(placed);
+        }
+        for (const auto& j : link.child_joints) {
+          if (j->type != urdf::Joint::FIXED) continue;
+          const auto child = child_link(j);
+          if (!child) continue;
+          collect(*child, T * origin_of(doc, doc.joints.at(j->name), joint_field(j->name, "origin")), bodies);
+        }
+      };
+
+  model::Pose pending;  // fixed joints since the last moving one
+  std::vector<std::string> skipped;
+  for (const auto& j : path_joints) {
+    const TiXmlElement* element = doc.joints.at(j->name);
+    const model::Pose origin = pose_of(doc, element, joint_field(j->name, "origin"));
+    if (j->type == urdf::Joint::FIXED) {
+      pending = pending * origin;
+      continue;
+    }
+    model::Joint joint;
+    joint.name = j->name;
+    joint.where = doc.at(element);
+    joint.link_name = j->child_link_name;
+    joint.origin = pending * origin;
+    pending = model::Pose{};
+    joint.type = j->type == urdf::Joint::PRISMATIC ? model::JointType::prismatic : model::JointType::revolute;
+
+    const Eigen::Vector3d axis =
+        doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j->name, "axis"), Eigen::Vector3d::UnitX());
+    const double norm = axis.norm();
+    if (!(norm > 0))
+      doc.fail(element, joint_field(j->name, "axis"),
+               "expected an axis of non-zero length, found " + format_double(axis[0]) + " " + format_double(axis[1]) +
+                   " " + format_double(axis[2]));
+    const Eigen::Vector3d u = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
+    joint.screw = GiNaC::matrix(6, 1);
+    for (unsigned k = 0; k < 3; ++k) {
+      const ex a = num(u[static_cast<int>(k)]);
+      joint.screw(joint.type == model::JointType::revolute ? k : k + 3, 0) = a;
+    }
+
+    if (const TiXmlElement* dynamics = element->FirstChildElement("dynamics")) {
+      joint.viscous = num(doc.number(dynamics, "damping", joint_field(j->name, "dynamics.damping")).value_or(0.0));
+      joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j->name, "dynamics.friction")).value_or(0.0));
+    }
+    if (const TiXmlElement* limit = element->FirstChildElement("limit")) {
+      const auto value = [&](const char* a) -> std::optional<ex> {
+        if (auto x = doc.number(limit, a, joint_field(j->name, std::string("limit.") + a))) return num(*x);
+        return std::nullopt;
+      };
+      if (j->type != urdf::Joint::CONTINUOUS) {
+        joint.limits.lower = value("lower");
+        joint.limits.upper = value("upper");
+      }
+      joint.limits.velocity = value("velocity");
+      joint.limits.effort = value("effort");
+    }
+
+    std::vector<NumericBody> bodies;
+    const auto child = child_link(j);
+    if (child) collect(*child, Transform::identity(), bodies);
+    joint.link = to_body(sum_bodies(bodies));
+
+    model::make_joint_symbols(joint, "q" + std::to_string(m.joints.size() + 1));
+    m.joints.push_back(std::move(joint));
+  }
+  if (m.joints.empty())
+    doc.fail(doc.robot, tip_link ? "--tip" : "",
+             "expected at least one moving joint between the root link " + root->name + " and the tip link " +
+                 tip->name + ", found none");
+  m.tip = pending;
+
+  // What the chain leaves out: moving joints hanging off it.
+  std::set<std::string> on_chain;
+  for (const auto& j : path_joints) on_chain.insert(j->name);
+  for (const auto& [name, joint] : robot->joints_)
+    if (joint->type != urdf::Joint::FIXED && !on_chain.count(name)) skipped.push_back(name);
+  m.description = "Imported from the URDF robot " + robot->getName() + ": the chain from link " + root->name +
+                  " to link " + tip->name + ".";
+  if (!skipped.empty()) {
+    m.description += " Not modelled (off the chain):";
+    for (std::size_t i = 0; i < skipped.size(); ++i) m.description += (i ? ", " : " ") + skipped[i];
+    m.description += ".";
+  }
+  return m;
+}
+
+}  // namespace eomgen::description

@@ -1,0 +1,645 @@
+#include "description/yaml_description.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "description/error.hpp"
+#include "description/inertia.hpp"
+
+namespace eomgen::description {
+
+using model::ex;
+using model::Location;
+
+bool is_cpp_keyword(const std::string& name) {
+  static const std::set<std::string> keywords = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+  return keywords.count(name) > 0;
+}
+
+bool is_identifier(const std::string& name) {
+  static const std::regex id("[A-Za-z_][A-Za-z0-9_]*");
+  return std::regex_match(name, id) && !is_cpp_keyword(name);
+}
+
+namespace {
+
+const std::set<std::string>& function_names() {
+  static const std::set<std::string> names = {"sin", "cos", "tan", "asin", "acos", "atan", "sqrt", "exp", "log", "abs"};
+  return names;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean 'x'?)" for the closest candidate within two edits, or "".
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = 3;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+
+class Reader {
+ public:
+  Reader(std::string file) : file_(std::move(file)) { symbols_["pi"] = GiNaC::Pi; }
+
+  model::Model read(const YAML::Node& root) {
+    if (root.IsNull()) throw DescriptionError({file_, 1, 1}, "", "empty file: expected a robot description (a map with name, kinematics, joints)");
+    if (!root.IsMap()) fail(root, "", "expected a map with name, kinematics and joints, found " + describe(root));
+    keys(root, "", {"name", "description", "parameters", "gravity", "kinematics", "convention", "joints", "tip"});
+    model::Model m;
+    m.source = file_;
+    m.name = scalar(require(root, "name", ""), "name");
+    if (!is_identifier(m.name))
+      fail(root["name"], "name",
+           "expected a C++ identifier that is not a keyword (it names the generated namespace), found '" + m.name + "'");
+    if (root["description"]) m.description = scalar(root["description"], "description");
+    if (root["parameters"]) read_parameters(root["parameters"], m);
+    defaults_ = m.defaults();
+    if (root["gravity"]) m.gravity = vector3(root["gravity"], "gravity");
+
+    const YAML::Node kin = require(root, "kinematics", "");
+    const std::string form = scalar(kin, "kinematics");
+    if (form != "frames" && form != "dh" && form != "poe")
+      fail(kin, "kinematics", "expected frames, dh or poe, found '" + form + "'" + did_you_mean(form, {"frames", "dh", "poe"}));
+    form_ = form;
+    if (form == "dh") {
+      const YAML::Node conv = require(root, "convention", "");
+      const std::string c = scalar(conv, "convention");
+      if (c != "standard" && c != "modified")
+        fail(conv, "convention", "expected standard or modified, found '" + c + "'" + did_you_mean(c, {"standard", "modified"}));
+      modified_dh_ = c == "modified";
+    } else if (root["convention"]) {
+      fail(root["convention"], "convention", "applies to kinematics: dh only (this file is " + form + ")");
+    }
+
+    const YAML::Node joints = require(root, "joints", "");
+    if (!joints.IsSequence()) fail(joints, "joints", "expected a list of joints, found " + describe(joints));
+    read_joints(joints, m);
+    if (root["tip"]) read_tip(root["tip"], m);
+    m.tip = pending_ * m.tip;
+    return m;
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& message) const {
+    throw DescriptionError(where(n), field, message);
+  }
+  Location where(const YAML::Node& n) const {
+    const YAML::Mark mark = n.Mark();
+    if (mark.line < 0) return {file_};
+    return {file_, mark.line + 1, mark.column + 1};
+  }
+
+  /// Fails on a key that is not allowed (with a hint) or repeated.
+  void keys(const YAML::Node& map, const std::string& field, const std::vector<std::string>& allowed) const {
+    if (!map.IsMap()) fail(map, field, "expected a map, found " + describe(map));
+    std::set<std::string> seen;
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      const std::string path = field.empty() ? key : field + "." + key;
+      if (!seen.insert(key).second) fail(kv.first, path, "duplicate key");
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        fail(kv.first, path, "unknown field" + did_you_mean(key, allowed) + "; expected one of " + join(allowed));
+    }
+  }
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& field) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, field.empty() ? key : field + "." + key, "missing field");
+    return n;
+  }
+  std::string scalar(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(n, field, "expected a single value, found " + describe(n));
+    return n.Scalar();
+  }
+
+  /// A number or an expression over the parameters; it must evaluate to a finite real number.
+  ex expression(const YAML::Node& n, const std::string& field) const {
+    const std::string text = scalar(n, field);
+    static const std::regex word("[A-Za-z_][A-Za-z0-9_]*");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), word); it != std::sregex_iterator(); ++it) {
+      const std::string w = it->str();
+      const auto pos = static_cast<std::size_t>(it->position());
+      // Digits before a letter belong to a number such as 1e-3.
+      if (pos > 0 && (std::isdigit(static_cast<unsigned char>(text[pos - 1])) || text[pos - 1] == '.')) continue;
+      if (symbols_.count(w) || function_names().count(w)) continue;
+      std::vector<std::string> names;
+      for (const auto& s : symbols_) names.push_back(s.first);
+      fail(n, field, "undefined parameter '" + w + "'" + did_you_mean(w, names) +
+                         (names.size() > 1 ? "; parameters are " + join(names) : "; no parameters are defined"));
+    }
+    ex e;
+    try {
+      GiNaC::parser reader(symbols_, true);
+      e = reader(text);
+    } catch (const std::exception&) {
+      fail(n, field, "expected a number or an expression over the parameters, found '" + text + "'");
+    }
+    try {
+      model::evaluate(e, defaults_);
+    } catch (const std::domain_error& err) {
+      fail(n, field, "expected a finite real number, found '" + text + "' (which " + err.what() + ")");
+    }
+    return e;
+  }
+  double number(const YAML::Node& n, const std::string& field) const {
+    return model::evaluate(expression(n, field), defaults_);
+  }
+  std::vector<ex> list(const YAML::Node& n, const std::string& field, std::size_t size) const {
+    if (!n.IsSequence() || n.size() != size)
+      fail(n, field, "expected a list of " + std::to_string(size) + " numbers, found " +
+                         (n.IsSequence() ? "a list of " + std::to_string(n.size()) : describe(n)));
+    std::vector<ex> out;
+    for (std::size_t i = 0; i < size; ++i) out.push_back(expression(n[i], field + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  model::Vec3 vector3(const YAML::Node& n, const std::string& field) const {
+    const auto v = list(n, field, 3);
+    return model::vec3(v[0], v[1], v[2]);
+  }
+  model::Vec3 nonzero_vector3(const YAML::Node& n, const std::string& field) const {
+    const model::Vec3 v = vector3(n, field);
+    if (model::evaluate_vec3(v, defaults_).norm() < 1e-12) fail(n, field, "expected a direction, found a vector of zero length");
+    return v;
+  }
+  /// A 3x3 rotation matrix, checked orthonormal with determinant +1.
+  model::Mat3 rotation_matrix(const YAML::Node& n, const std::string& field, unsigned size = 3) const {
+    if (!n.IsSequence() || n.size() != size) fail(n, field, "expected " + std::to_string(size) + " rows");
+    model::Mat3 R(3, 3);
+    for (unsigned r = 0; r < 3; ++r) {
+      const auto row = list(n[r], field + "[" + std::to_string(r) + "]", size);
+      for (unsigned c = 0; c < 3; ++c) R(r, c) = row[c];
+    }
+    const Eigen::Matrix3d Rn = model::evaluate_mat3(R, defaults_);
+    const double off = (Rn.transpose() * Rn - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (off > 1e-6 || Rn.determinant() < 0) {
+      std::ostringstream os;
+      os << "expected a rotation (orthonormal, determinant +1), found a matrix with |R^T R - I| = " << off
+         << " and determinant " << Rn.determinant();
+      fail(n, field, os.str());
+    }
+    return R;
+  }
+  /// {rpy: [...]} or {matrix: [[...] x3]}.
+  model::Mat3 rotation(const YAML::Node& n, const std::string& field) const {
+    keys(n, field, {"rpy", "matrix"});
+    if (n["rpy"] && n["matrix"]) fail(n, field, "give either rpy or matrix, not both");
+    if (n["matrix"]) return rotation_matrix(n["matrix"], field + ".matrix");
+    if (n["rpy"]) {
+      const auto rpy = list(n["rpy"], field + ".rpy", 3);
+      return model::rotation_rpy(rpy[0], rpy[1], rpy[2]);
+    }
+    return model::identity3();
+  }
+  /// {xyz, rpy} or {matrix: 4x4 or 3x4}.
+  model::Pose pose(const YAML::Node& n, const std::string& field, const std::vector<std::string>& extra = {}) const {
+    std::vector<std::string> allowed = {"xyz", "rpy", "matrix"};
+    allowed.insert(allowed.end(), extra.begin(), extra.end());
+    keys(n, field, allowed);
+    model::Pose p;
+    if (n["matrix"]) {
+      if (n["xyz"] || n["rpy"]) fail(n, field, "give either xyz/rpy or matrix, not both");
+      const YAML::Node M = n["matrix"];
+      if (!M.IsSequence() || (M.size() != 4 && M.size() != 3)) fail(M, field + ".matrix", "expected a 4x4 (or 3x4) matrix");
+      model::Mat3 R(3, 3);
+      for (unsigned r = 0; r < 3; ++r) {
+        const auto row = list(M[r], field + ".matrix[" + std::to_string(r) + "]", 4);
+        for (unsigned c = 0; c < 3; ++c) R(r, c) = row[c];
+        p.p(r, 0) = row[3];
+      }
+      if (M.size() == 4) {
+        const auto last = list(M[3], field + ".matrix[3]", 4);
+        for (unsigned c = 0; c < 4; ++c)
+          if (model::evaluate(last[c], defaults_) != (c == 3 ? 1.0 : 0.0))
+            fail(M[3], field + ".matrix[3]", "expected the last row [0, 0, 0, 1]");
+      }
+      const Eigen::Matrix3d Rn = model::evaluate_mat3(R, defaults_);
+      if ((Rn.transpose() * Rn - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || Rn.determinant() < 0)
+        fail(M, field + ".matrix", "expected a rigid transform: its 3x3 block is not a rotation (orthonormal, determinant +1)");
+      p.R = R;
+      return p;
+    }
+    if (n["xyz"]) p.p = vector3(n["xyz"], field + ".xyz");
+    if (n["rpy"]) {
+      const auto rpy = list(n["rpy"], field + ".rpy", 3);
+      p.R = model::rotation_rpy(rpy[0], rpy[1], rpy[2]);
+    }
+    return p;
+  }
+
+  void read_parameters(const YAML::Node& n, model::Model& m) {
+    if (!n.IsMap()) fail(n, "parameters", "expected a map of name: default value, found " + describe(n));
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string name = kv.first.Scalar();
+      const std::string field = "parameters." + name;
+      if (!seen.insert(name).second) fail(kv.first, field, "duplicate parameter");
+      if (is_cpp_keyword(name))
+        fail(kv.first, field, "a parameter may not be named like a C++ keyword (it becomes a field of Params): '" + name + "'");
+      if (!is_identifier(name)) fail(kv.first, field, "expected a C identifier as the parameter name, found '" + name + "'");
+      if (name == "pi") fail(kv.first, field, "'pi' is predefined");
+      model::Parameter p;
+      p.name = name;
+      p.symbol = model::make_symbol(name);
+      p.where = where(kv.first);
+      const YAML::Node v = kv.second;
+      // (A yaml-cpp Node is a handle: assigning one to another overwrites the node, so none is reassigned.)
+      if (v.IsMap()) {
+        keys(v, field, {"value", "unit", "description"});
+        if (v["unit"]) p.unit = scalar(v["unit"], field + ".unit");
+        if (v["description"]) p.description = scalar(v["description"], field + ".description");
+      }
+      const YAML::Node value = v.IsMap() ? require(v, "value", field) : v;
+      // A default is a number or an expression over the parameters before it.
+      defaults_ = m.defaults();
+      p.value = number(value, v.IsMap() ? field + ".value" : field);
+      m.parameters.push_back(p);
+      symbols_[name] = p.symbol;
+    }
+  }
+
+  model::Mat3 inertia(const YAML::Node& n, const std::string& field, const ex& mass) const {
+    if (n.IsScalar()) {
+      if (n.Scalar() == "point") return model::zero3();
+      fail(n, field, "expected point or a map (a tensor or a primitive), found '" + n.Scalar() + "'");
+    }
+    static const std::vector<std::string> allowed = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz", "matrix", "rod",
+                                                     "box", "cylinder", "sphere", "ellipsoid", "rotation"};
+    keys(n, field, allowed);
+    std::vector<std::string> given;
+    for (const char* k : {"matrix", "rod", "box", "cylinder", "sphere", "ellipsoid"})
+      if (n[k]) given.push_back(k);
+    const bool tensor = n["ixx"] || n["iyy"] || n["izz"] || n["ixy"] || n["ixz"] || n["iyz"];
+    if (given.size() + (tensor ? 1 : 0) > 1)
+      fail(n, field, "give one inertia: a tensor (ixx ...), a matrix or one primitive; found " +
+                         join(tensor ? (given.push_back("ixx..."), given) : given));
+    model::Mat3 I = model::zero3();
+    if (tensor) {
+      const auto get = [&](const char* k) { return n[k] ? expression(n[k], field + "." + k) : ex(0); };
+      I = GiNaC::matrix(3, 3, GiNaC::lst{get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"),
+                                         get("ixz"), get("iyz"), get("izz")});
+    } else if (n["matrix"]) {
+      const YAML::Node M = n["matrix"];
+      if (!M.IsSequence() || M.size() != 3) fail(M, field + ".matrix", "expected 3 rows");
+      for (unsigned r = 0; r < 3; ++r) {
+        const auto row = list(M[r], field + ".matrix[" + std::to_string(r) + "]", 3);
+        for (unsigned c = 0; c < 3; ++c) I(r, c) = row[c];
+      }
+    } else if (!given.empty()) {
+      const std::string shape = given.front();
+      const YAML::Node s = n[shape];
+      const std::string sf = field + "." + shape;
+      const auto dim = [&](const char* k) {
+        const ex d = expression(require(s, k, sf), sf + "." + k);
+        if (model::evaluate(d, defaults_) < 0) fail(s[k], sf + "." + k, "expected a length >= 0");
+        return d;
+      };
+      const auto axis_of = [&]() {
+        if (!s["axis"]) return 2;
+        const std::string a = scalar(s["axis"], sf + ".axis");
+        if (a == "x") return 0;
+        if (a == "y") return 1;
+        if (a == "z") return 2;
+        fail(s["axis"], sf + ".axis", "expected x, y or z, found '" + a + "'");
+      };
+      if (shape == "rod") {
+        keys(s, sf, {"length", "axis"});
+        I = primitive_inertia(Primitive::rod, mass, {dim("length")}, axis_of());
+      } else if (shape == "box") {
+        keys(s, sf, {"size"});
+        const auto d = list(require(s, "size", sf), sf + ".size", 3);
+        I = primitive_inertia(Primitive::box, mass, d);
+      } else if (shape == "cylinder") {
+        keys(s, sf, {"radius", "length", "axis"});
+        I = primitive_inertia(Primitive::cylinder, mass, {dim("radius"), dim("length")}, axis_of());
+      } else if (shape == "sphere") {
+        keys(s, sf, {"radius"});
+        I = primitive_inertia(Primitive::sphere, mass, {dim("radius")});
+      } else {
+        keys(s, sf, {"semi_axes"});
+        I = primitive_inertia(Primitive::ellipsoid, mass, list(require(s, "semi_axes", sf), sf + ".semi_axes", 3));
+      }
+    }
+    if (n["rotation"]) I = rotate_inertia(rotation(n["rotation"], field + ".rotation"), I);
+    if (const auto problem = inertia_problem(model::evaluate_mat3(I, defaults_))) fail(n, field, *problem);
+    return I;
+  }
+
+  ex mass(const YAML::Node& n, const std::string& field) const {
+    const ex m = expression(n, field);
+    const double v = model::evaluate(m, defaults_);
+    if (v < 0) {
+      std::ostringstream os;
+      os << "expected a mass >= 0, found " << v;
+      fail(n, field, os.str());
+    }
+    return m;
+  }
+
+  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name) const {
+    keys(n, field, {"name", "mass", "com", "inertia", "bodies"});
+    if (n["name"]) name = scalar(n["name"], field + ".name");
+    if (n["bodies"]) {
+      for (const char* k : {"mass", "com", "inertia"})
+        if (n[k]) fail(n[k], field + "." + k, "a composite link states each body's mass and inertia under bodies, not here");
+      const YAML::Node bodies = n["bodies"];
+      if (!bodies.IsSequence() || bodies.size() == 0)
+        fail(bodies, field + ".bodies", "expected a non-empty list of bodies, found " + describe(bodies));
+      std::vector<model::Body> parts;
+      for (std::size_t k = 0; k < bodies.size(); ++k) {
+        const std::string bf = field + ".bodies[" + std::to_string(k) + "]";
+        const YAML::Node b = bodies[k];
+        keys(b, bf, {"name", "mass", "origin", "inertia"});
+        model::Body body;
+        body.mass = mass(require(b, "mass", bf), bf + ".mass");
+        if (b["inertia"]) body.inertia = inertia(b["inertia"], bf + ".inertia", body.mass);
+        const model::Pose at = b["origin"] ? pose(b["origin"], bf + ".origin") : model::Pose{};
+        parts.push_back(transform_body(body, at));
+      }
+      return combine(parts, defaults_);
+    }
+    model::Body body;
+    if (n["mass"]) body.mass = mass(n["mass"], field + ".mass");
+    if (n["com"]) body.com = vector3(n["com"], field + ".com");
+    if (n["inertia"]) body.inertia = inertia(n["inertia"], field + ".inertia", body.mass);
+    return body;
+  }
+
+  void read_joints(const YAML::Node& joints, model::Model& m) {
+    std::set<std::string> names, links, coordinates;
+    for (const auto& p : m.parameters) coordinates.insert(p.name);
+    model::Pose M_0prev;  // poe: the previous link frame's home pose in {0}
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const YAML::Node j = joints[i];
+      const std::string field = "joints[" + std::to_string(i) + "]";
+      std::vector<std::string> allowed = {"name", "type", "coordinate", "offset", "friction", "armature", "limits", "link"};
+      if (form_ == "frames") allowed.insert(allowed.end(), {"origin", "axis"});
+      if (form_ == "dh") allowed.insert(allowed.end(), {"a", "alpha", "d", "theta"});
+      if (form_ == "poe") allowed.insert(allowed.end(), {"screw", "axis", "point", "pitch", "home"});
+      keys(j, field, allowed);
+      model::Joint joint;
+      joint.where = where(j);
+      joint.name = scalar(require(j, "name", field), field + ".name");
+      if (!names.insert(joint.name).second) fail(j["name"], field + ".name", "duplicate joint name '" + joint.name + "'");
+      const std::string type = scalar(require(j, "type", field), field + ".type");
+      const bool fixed = type == "fixed";
+      if (type == "prismatic")
+        joint.type = model::JointType::prismatic;
+      else if (type != "revolute" && !(fixed && form_ == "frames"))
+        fail(j["type"], field + ".type",
+             std::string("expected revolute or prismatic") + (form_ == "frames" ? " or fixed" : "") + ", found '" + type +
+                 "'" + did_you_mean(type, {"revolute", "prismatic", "fixed"}));
+
+      std::string link_name = joint.name + "_link";
+      model::Body body;
+      if (j["link"]) body = link_body(j["link"], field + ".link", link_name);
+      if (!links.insert(link_name).second)
+        fail(j["link"] && j["link"]["name"] ? j["link"]["name"] : j["link"] ? j["link"] : j, field + ".link.name",
+             "duplicate link name '" + link_name + "'");
+
+      if (fixed) {
+        for (const char* k : {"axis", "coordinate", "offset", "friction", "armature", "limits"})
+          if (j[k]) fail(j[k], field + "." + k, "a fixed joint has no " + std::string(k));
+        const model::Pose origin = j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{};
+        pending_ = pending_ * origin;
+        if (!m.joints.empty()) {
+          model::Body& prev = m.joints.back().link;
+          prev = combine({prev, transform_body(body, pending_)}, defaults_);
+        }
+        continue;
+      }
+
+      const std::string coordinate =
+          j["coordinate"] ? scalar(j["coordinate"], field + ".coordinate") : "q" + std::to_string(m.joints.size() + 1);
+      if (!is_identifier(coordinate))
+        fail(j["coordinate"], field + ".coordinate", "expected a C identifier, found '" + coordinate + "'");
+      if (!coordinates.insert(coordinate).second)
+        fail(j["coordinate"] ? j["coordinate"] : j, field + ".coordinate",
+             "'" + coordinate + "' is already a parameter or another joint's coordinate");
+      model::make_joint_symbols(joint, coordinate);
+      for (const GiNaC::symbol& s : {joint.qd, joint.qdd})
+        if (!coordinates.insert(s.get_name()).second)
+          fail(j, field + ".coordinate", "the velocity or acceleration name '" + s.get_name() + "' is already taken");
+      const ex offset = j["offset"] ? expression(j["offset"], field + ".offset") : ex(0);
+
+      if (form_ == "frames") {
+        joint.origin = pending_ * (j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{});
+        const model::Vec3 axis = unit(nonzero_vector3(require(j, "axis", field), field + ".axis"));
+        set_screw(joint, axis, model::vec3(0, 0, 0));
+        pending_ = model::Pose{};
+      } else if (form_ == "dh") {
+        const auto get = [&](const char* k) { return j[k] ? expression(j[k], field + "." + k) : ex(0); };
+        const ex a = get("a"), alpha = get("alpha"), d = get("d"), theta = get("theta");
+        const model::Pose Rz{model::rotation_about(2, theta), model::vec3(0, 0, 0)};
+        const model::Pose Tz{model::identity3(), model::vec3(0, 0, d)};
+        const model::Pose Tx{model::identity3(), model::vec3(a, 0, 0)};
+        const model::Pose Rx{model::rotation_about(0, alpha), model::vec3(0, 0, 0)};
+        const model::Vec3 z = model::vec3(0, 0, 1);
+        if (modified_dh_) {
+          joint.origin = Rx * Tx * Rz * Tz;  // T_{i-1,i}; the joint moves about z_i
+          set_screw(joint, z, model::vec3(0, 0, 0));
+        } else {
+          joint.origin = Rz * Tz * Tx * Rx;  // the joint moves about z_{i-1}: its screw, moved into {i}
+          set_screw(joint, z, model::vec3(0, 0, 0));
+          joint.screw = adjoint(joint.origin.inverse(), joint.screw);
+        }
+      } else {
+        GiNaC::matrix S(6, 1);
+        if (j["screw"]) {
+          for (const char* k : {"axis", "point", "pitch"})
+            if (j[k]) fail(j[k], field + "." + k, "give either screw or axis/point, not both");
+          const auto s = list(j["screw"], field + ".screw", 6);
+          for (unsigned k = 0; k < 6; ++k) S(k, 0) = s[k];
+          check_screw(j["screw"], field + ".screw", S, joint.type);
+        } else {
+          const model::Vec3 w = unit(nonzero_vector3(require(j, "axis", field), field + ".axis"));
+          if (joint.type == model::JointType::prismatic) {
+            if (j["point"] || j["pitch"]) fail(j, field, "a prismatic joint's screw is its axis alone");
+            for (unsigned k = 0; k < 3; ++k) S(k + 3, 0) = w(k, 0);
+          } else {
+            const model::Vec3 r = j["point"] ? vector3(j["point"], field + ".point") : model::vec3(0, 0, 0);
+            const ex h = j["pitch"] ? expression(j["pitch"], field + ".pitch") : ex(0);
+            const model::Vec3 v = cross(r, w);  // -w x r
+            for (unsigned k = 0; k < 3; ++k) S(k, 0) = w(k, 0), S(k + 3, 0) = (v(k, 0) + h * w(k, 0)).expand();
+          }
+        }
+        const model::Pose M_0i = pose(require(j, "home", field), field + ".home");
+        joint.origin = M_0prev.inverse() * M_0i;
+        joint.screw = adjoint(M_0i.inverse(), S);
+        M_0prev = M_0i;
+      }
+      if (offset != 0) joint.origin = joint.origin * screw_motion(joint.screw, offset);
+
+      if (j["friction"]) {
+        const YAML::Node f = j["friction"];
+        keys(f, field + ".friction", {"viscous", "coulomb"});
+        if (f["viscous"]) joint.viscous = non_negative(f["viscous"], field + ".friction.viscous");
+        if (f["coulomb"]) joint.coulomb = non_negative(f["coulomb"], field + ".friction.coulomb");
+      }
+      if (j["armature"]) joint.armature = non_negative(j["armature"], field + ".armature");
+      if (j["limits"]) read_limits(j["limits"], field + ".limits", joint);
+      joint.link_name = link_name;
+      joint.link = body;
+      m.joints.push_back(joint);
+    }
+    if (m.joints.empty()) fail(joints, "joints", "expected at least one moving joint");
+  }
+
+  ex non_negative(const YAML::Node& n, const std::string& field) const {
+    const ex e = expression(n, field);
+    if (model::evaluate(e, defaults_) < 0) fail(n, field, "expected a value >= 0, found '" + n.Scalar() + "'");
+    return e;
+  }
+
+  void read_limits(const YAML::Node& n, const std::string& field, model::Joint& joint) const {
+    keys(n, field, {"lower", "upper", "velocity", "effort"});
+    if (n["lower"]) joint.limits.lower = expression(n["lower"], field + ".lower");
+    if (n["upper"]) joint.limits.upper = expression(n["upper"], field + ".upper");
+    if (n["velocity"]) joint.limits.velocity = non_negative(n["velocity"], field + ".velocity");
+    if (n["effort"]) joint.limits.effort = non_negative(n["effort"], field + ".effort");
+    if (joint.limits.lower && joint.limits.upper &&
+        model::evaluate(*joint.limits.lower, defaults_) > model::evaluate(*joint.limits.upper, defaults_))
+      fail(n, field, "expected lower <= upper, found lower " + n["lower"].Scalar() + " > upper " + n["upper"].Scalar());
+  }
+
+  void read_tip(const YAML::Node& n, model::Model& m) const {
+    model::Pose tip = pose(n, "tip", {"name"});
+    if (n["name"]) m.tip_name = scalar(n["name"], "tip.name");
+    // poe: the tip's home pose is given in {0}; the others give it in the last joint's frame.
+    if (form_ == "poe") {
+      model::Pose M_0n;
+      for (const auto& joint : m.joints) M_0n = M_0n * joint.origin;
+      tip = M_0n.inverse() * tip;
+    }
+    m.tip = tip;
+  }
+
+  void check_screw(const YAML::Node& n, const std::string& field, const GiNaC::matrix& S, model::JointType type) const {
+    Eigen::Matrix<double, 6, 1> s;
+    for (unsigned k = 0; k < 6; ++k) s[k] = model::evaluate(S(k, 0), defaults_);
+    const double w = s.head<3>().norm(), v = s.tail<3>().norm();
+    if (type == model::JointType::revolute && std::abs(w - 1) > 1e-9)
+      fail(n, field, "expected a revolute screw with |omega| = 1, found |omega| = " + std::to_string(w));
+    if (type == model::JointType::prismatic && (w > 1e-12 || std::abs(v - 1) > 1e-9))
+      fail(n, field, "expected a prismatic screw (0, v) with |v| = 1, found |omega| = " + std::to_string(w) +
+                         ", |v| = " + std::to_string(v));
+  }
+
+  static model::Vec3 unit(const model::Vec3& v) {
+    const ex n2 = (v(0, 0) * v(0, 0) + v(1, 0) * v(1, 0) + v(2, 0) * v(2, 0)).expand();
+    if (n2 == 1) return v;
+    const ex n = GiNaC::sqrt(n2);
+    return model::vec3((v(0, 0) / n).normal(), (v(1, 0) / n).normal(), (v(2, 0) / n).normal());
+  }
+  static model::Vec3 cross(const model::Vec3& a, const model::Vec3& b) {
+    return model::vec3((a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0)).expand(), (a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0)).expand(),
+                       (a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0)).expand());
+  }
+  void set_screw(model::Joint& joint, const model::Vec3& axis, const model::Vec3&) const {
+    joint.screw = GiNaC::matrix(6, 1);
+    const unsigned at = joint.type == model::JointType::revolute ? 0 : 3;
+    for (unsigned k = 0; k < 3; ++k) joint.screw(at + k, 0) = axis(k, 0);
+  }
+  /// [Ad_T] S = (R w, p x R w + R v).
+  static GiNaC::matrix adjoint(const model::Pose& T, const GiNaC::matrix& S) {
+    const model::Vec3 w = model::vec3(S(0, 0), S(1, 0), S(2, 0)), v = model::vec3(S(3, 0), S(4, 0), S(5, 0));
+    const GiNaC::matrix Rw = T.R.mul(w), Rv = T.R.mul(v);
+    const model::Vec3 pRw = cross(T.p, Rw);
+    GiNaC::matrix out(6, 1);
+    for (unsigned k = 0; k < 3; ++k) out(k, 0) = Rw(k, 0).expand(), out(k + 3, 0) = (pRw(k, 0) + Rv(k, 0)).expand();
+    return out;
+  }
+  /// exp([S] theta) for a unit screw S, exactly.
+  static model::Pose screw_motion(const GiNaC::matrix& S, const ex& theta) {
+    const model::Vec3 w = model::vec3(S(0, 0), S(1, 0), S(2, 0)), v = model::vec3(S(3, 0), S(4, 0), S(5, 0));
+    const bool rotating = !(w(0, 0).is_zero() && w(1, 0).is_zero() && w(2, 0).is_zero());
+    if (!rotating) return {model::identity3(), model::vec3(v(0, 0) * theta, v(1, 0) * theta, v(2, 0) * theta)};
+    const GiNaC::matrix W(3, 3, GiNaC::lst{0, -w(2, 0), w(1, 0), w(2, 0), 0, -w(0, 0), -w(1, 0), w(0, 0), 0});
+    const GiNaC::matrix W2 = W.mul(W);
+    const ex s = GiNaC::sin(theta), c = GiNaC::cos(theta);
+    const GiNaC::matrix R = model::identity3().add(W.mul_scalar(s)).add(W2.mul_scalar(1 - c));
+    const GiNaC::matrix G = model::identity3().mul_scalar(theta).add(W.mul_scalar(1 - c)).add(W2.mul_scalar(theta - s));
+    model::Pose out{R, G.mul(v)};
+    return out * model::Pose{};  // expands the entries
+  }
+
+  std::string file_;
+  GiNaC::symtab symbols_;
+  GiNaC::exmap defaults_;
+  std::string form_;
+  bool modified_dh_ = false;
+  model::Pose pending_;  // frames: fixed joints' origins since the last moving joint
+};
+
+}  // namespace
+
+model::Model parse_yaml(const std::string& text, const std::string& path) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw DescriptionError({path, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+  }
+  if (documents.size() > 1) {  // YAML::Load would silently drop the rest
+    const YAML::Mark mark = documents[1].Mark();
+    throw DescriptionError(mark.line < 0 ? Location{path} : Location{path, mark.line + 1, mark.column + 1}, "",
+                           "expected one YAML document, found a second one");
+  }
+  return Reader(path).read(documents.empty() ? YAML::Node() : documents.front());
+}
+
+model::Model load_yaml(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DescriptionError({path}, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_yaml(text.str(), path);
+}
+
+}  // namespace eomgen::description

@@ -1,0 +1,19 @@
+// Reads a robot description in eomgen's YAML format (docs/description-format.md) into a Model.
+// Every problem is a DescriptionError naming the file, line, column and field.
+#pragma once
+
+#include <string>
+
+#include "model/model.hpp"
+
+namespace eomgen::description {
+
+model::Model load_yaml(const std::string& path);
+/// The same from text already read; `path` is used in messages only.
+model::Model parse_yaml(const std::string& text, const std::string& path);
+
+/// True for a C identifier that is not a C++ keyword (nor one of the names eomgen reserves).
+bool is_identifier(const std::string& name);
+bool is_cpp_keyword(const std::string& name);
+
+}  // namespace eomgen::description

@@ -1,0 +1,163 @@
+#include "model/model.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <stdexcept>
+
+#include "eomgen/frames.hpp"
+
+namespace eomgen::model {
+
+std::string Location::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+Vec3 vec3(const ex& x, const ex& y, const ex& z) { return GiNaC::matrix(3, 1, GiNaC::lst{x, y, z}); }
+Mat3 identity3() { return GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(3)); }
+Mat3 zero3() { return GiNaC::matrix(3, 3); }
+
+namespace {
+GiNaC::matrix simplified(const GiNaC::matrix& m) {
+  GiNaC::matrix out(m.rows(), m.cols());
+  for (unsigned r = 0; r < m.rows(); ++r)
+    for (unsigned c = 0; c < m.cols(); ++c) out(r, c) = m(r, c).expand();
+  return out;
+}
+}  // namespace
+
+Pose Pose::operator*(const Pose& o) const { return {simplified(R.mul(o.R)), simplified(R.mul(o.p).add(p))}; }
+
+Pose Pose::inverse() const {
+  const GiNaC::matrix Rt = R.transpose();
+  return {Rt, simplified(Rt.mul(p).mul_scalar(-1))};
+}
+
+Mat3 rotation_about(int axis, const ex& angle) {
+  const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
+  switch (axis) {
+    case 0: return GiNaC::matrix(3, 3, GiNaC::lst{1, 0, 0, 0, c, -s, 0, s, c});
+    case 1: return GiNaC::matrix(3, 3, GiNaC::lst{c, 0, s, 0, 1, 0, -s, 0, c});
+    default: return GiNaC::matrix(3, 3, GiNaC::lst{c, -s, 0, s, c, 0, 0, 0, 1});
+  }
+}
+
+Mat3 rotation_rpy(const ex& roll, const ex& pitch, const ex& yaw) {
+  return simplified(rotation_about(2, yaw).mul(rotation_about(1, pitch)).mul(rotation_about(0, roll)));
+}
+
+GiNaC::exmap Model::defaults() const {
+  GiNaC::exmap values;
+  for (const auto& p : parameters) values[p.symbol] = GiNaC::numeric(p.value);
+  return values;
+}
+
+const Parameter* Model::parameter(const std::string& parameter_name) const {
+  for (const auto& p : parameters)
+    if (p.name == parameter_name) return &p;
+  return nullptr;
+}
+
+namespace {
+const std::set<std::string>& greek() {
+  static const std::set<std::string> names = {"alpha", "beta",  "gamma", "delta", "epsilon", "zeta",  "eta",
+                                              "theta", "iota",  "kappa", "lambda", "mu",     "nu",    "xi",
+                                              "rho",   "sigma", "tau",   "upsilon", "phi",   "chi",   "psi",
+                                              "omega", "Gamma", "Delta", "Theta", "Lambda",  "Xi",    "Pi",
+                                              "Sigma", "Phi",   "Psi",   "Omega"};
+  return names;
+}
+std::string latex_base(const std::string& base) { return greek().count(base) ? "\\" + base : base; }
+
+/// Splits "theta12" into ("theta", "12") and "L_1" into ("L", "1").
+std::pair<std::string, std::string> split_index(const std::string& name) {
+  std::size_t end = name.size();
+  while (end > 0 && std::isdigit(static_cast<unsigned char>(name[end - 1]))) --end;
+  std::string base = name.substr(0, end), index = name.substr(end);
+  if (!index.empty() && !base.empty() && base.back() == '_') base.pop_back();
+  if (base.empty()) return {name, ""};
+  return {base, index};
+}
+}  // namespace
+
+std::string latex_name(const std::string& base, const std::string& index, int dots) {
+  std::string s = latex_base(base);
+  if (dots == 1) s = "\\dot{" + s + "}";
+  if (dots == 2) s = "\\ddot{" + s + "}";
+  if (!index.empty()) s += "_{" + index + "}";
+  return s;
+}
+
+GiNaC::symbol make_symbol(const std::string& name) {
+  const auto [base, index] = split_index(name);
+  return GiNaC::symbol(name, latex_name(base, index, 0));
+}
+
+void make_joint_symbols(Joint& joint, const std::string& coordinate) {
+  const auto [base, index] = split_index(coordinate);
+  joint.q = GiNaC::symbol(coordinate, latex_name(base, index, 0));
+  joint.qd = GiNaC::symbol(base + "d" + index, latex_name(base, index, 1));
+  joint.qdd = GiNaC::symbol(base + "dd" + index, latex_name(base, index, 2));
+}
+
+GiNaC::numeric decimal(double x) {
+  if (x == std::floor(x) && std::abs(x) < 1e15) return GiNaC::numeric(static_cast<long>(x));
+  char buf[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return GiNaC::numeric(buf);
+}
+
+double evaluate(const ex& e, const GiNaC::exmap& values) {
+  const ex v = e.subs(values).evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    throw std::domain_error("does not evaluate to a real number");
+  const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  if (!std::isfinite(d)) throw std::domain_error("is not finite");
+  return d;
+}
+
+Eigen::Vector3d evaluate_vec3(const Vec3& v, const GiNaC::exmap& values) {
+  return {evaluate(v(0, 0), values), evaluate(v(1, 0), values), evaluate(v(2, 0), values)};
+}
+
+Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values) {
+  Eigen::Matrix3d out;
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c) out(r, c) = evaluate(m(r, c), values);
+  return out;
+}
+
+namespace {
+Transform<double> evaluate_pose(const Pose& pose, const GiNaC::exmap& values) {
+  return {evaluate_mat3(pose.R, values), evaluate_vec3(pose.p, values)};
+}
+}  // namespace
+
+eomgen::Model<double> to_runtime(const Model& model) { return to_runtime(model, model.defaults()); }
+
+eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values) {
+  std::vector<JointFrame<double>> frames;
+  for (const Joint& j : model.joints) {
+    JointFrame<double> f;
+    f.name = j.name;
+    f.origin = evaluate_pose(j.origin, values);
+    for (unsigned k = 0; k < 6; ++k) f.screw[k] = evaluate(j.screw(k, 0), values);
+    f.mass = evaluate(j.link.mass, values);
+    f.com = evaluate_vec3(j.link.com, values);
+    f.inertia = evaluate_mat3(j.link.inertia, values);
+    f.armature = evaluate(j.armature, values);
+    frames.push_back(f);
+  }
+  auto runtime = make_model_from_frames<double>(frames, evaluate_pose(model.tip, values),
+                                                evaluate_vec3(model.gravity, values));
+  runtime.name = model.name;
+  return runtime;
+}
+
+}  // namespace eomgen::model
