@@ -57,23 +57,6 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
 }
 
 namespace {
-/// M, c, g and the tip pose of two models agree on random states.
-void check_same_dynamics(const Model<double>& a, const Model<double>& b, double tol) {
-  REQUIRE(a.dof() == b.dof());
-  const int n = a.dof();
-  Data<double> da(a), db(b);
-  std::mt19937 rng(3);
-  for (int k = 0; k < 10; ++k) {
-    const testing::VecX q = testing::random_state(rng, n, M_PI), qd = testing::random_state(rng, n, 2.0);
-    const testing::MatX Ma = crba(a, da, q), Mb = crba(b, db, q);
-    CHECK_CLOSE(Ma, Mb, tol);
-    const testing::VecX ca = coriolis_vector(a, da, q, qd), cb = coriolis_vector(b, db, q, qd);
-    CHECK_CLOSE(ca, cb, tol);
-    const testing::VecX ga = gravity_vector(a, da, q), gb = gravity_vector(b, db, q);
-    CHECK_CLOSE(ga, gb, tol);
-    CHECK_CLOSE(tip_pose(a, da, q).matrix(), tip_pose(b, db, q).matrix(), tol);
-  }
-}
 Model<double> runtime_of(const std::string& path, std::optional<std::string> tip = std::nullopt) {
   return model::to_runtime(description::load(path, {tip}));
 }
@@ -88,14 +71,14 @@ TEST_CASE("the YAML arms agree with the URDFs they were transcribed from") {
                                          {"panda.yaml", "panda_arm.urdf", "panda_link8"},
                                          {"iiwa14.yaml", "iiwa14.urdf", "iiwa_link_ee"}}) {
     CAPTURE(p.yaml);
-    check_same_dynamics(runtime_of((robots / p.yaml).string()), runtime_of((urdf / p.urdf).string(), p.tip), 1e-12);
+    testing::check_same_dynamics(runtime_of((robots / p.yaml).string()), runtime_of((urdf / p.urdf).string(), p.tip), 1e-12);
   }
 }
 
 TEST_CASE("the UR5 as DH gives the UR5 of the URDF") {
   // ur5_dh.yaml uses exact pi/2 where the URDF writes 1.57079632679 (4.9e-12 short of it).
   const fs::path robots = fs::path(EOMGEN_SOURCE_DIR) / "robots";
-  check_same_dynamics(runtime_of((robots / "ur5_dh.yaml").string()), runtime_of((robots / "ur5.yaml").string()), 1e-9);
+  testing::check_same_dynamics(runtime_of((robots / "ur5_dh.yaml").string()), runtime_of((robots / "ur5.yaml").string()), 1e-9);
 }
 
 TEST_CASE("eomgen convert writes a YAML description that loads back to the same robot") {
@@ -107,7 +90,7 @@ TEST_CASE("eomgen convert writes a YAML description that loads back to the same 
     fs::remove(out);
     const std::string cmd = std::string(EOMGEN_CLI) + " convert '" + source + "' -o '" + out.string() + "'";
     REQUIRE(std::system(cmd.c_str()) == 0);
-    check_same_dynamics(runtime_of(out.string()), runtime_of(source), 1e-12);
+    testing::check_same_dynamics(runtime_of(out.string()), runtime_of(source), 1e-12);
   }
   fs::remove(out);
 }

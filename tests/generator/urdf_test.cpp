@@ -14,7 +14,7 @@
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
 #include "eomgen/runtime.hpp"
-#include "support/robots.hpp"
+#include "support/properties.hpp"
 
 namespace fs = std::filesystem;
 using eomgen::DescriptionError;
@@ -24,39 +24,6 @@ using eomgen::description::write_yaml;
 namespace {
 
 const std::string shared_urdf = std::string(EOMGEN_SHARED_DIR) + "/robots/urdf/";
-
-double rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(1e-300, b.norm()); }
-
-/// The numeric M(q), c(q, qd), g(q) of a model, copied out of its Data.
-struct Dynamics {
-  Eigen::MatrixXd M;
-  Eigen::VectorXd c, g;
-};
-Dynamics dynamics(const eomgen::Model<double>& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  eomgen::Data<double> data(model);
-  Dynamics d;
-  d.M = eomgen::crba(model, data, q);
-  d.c = eomgen::coriolis_vector(model, data, q, qd);
-  d.g = eomgen::gravity_vector(model, data, q);
-  return d;
-}
-
-void check_same_dynamics(const eomgen::Model<double>& a, const eomgen::Model<double>& b, unsigned seed) {
-  REQUIRE(a.dof() == b.dof());
-  std::mt19937 rng(seed);
-  for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::VectorXd q = eomgen::testing::random_state(rng, a.dof(), 3.0);
-    const Eigen::VectorXd qd = eomgen::testing::random_state(rng, a.dof(), 2.0);
-    const Dynamics da = dynamics(a, q, qd), db = dynamics(b, q, qd);
-    CHECK(rel(da.M, db.M) < 1e-12);
-    CHECK(rel(da.c, db.c) < 1e-12);
-    CHECK(rel(da.g, db.g) < 1e-12);
-    eomgen::Data<double> data_a(a), data_b(b);
-    const eomgen::Transform<double> Ta = eomgen::tip_pose(a, data_a, q), Tb = eomgen::tip_pose(b, data_b, q);
-    CHECK((Ta.R - Tb.R).norm() < 1e-12);
-    CHECK((Ta.p - Tb.p).norm() < 1e-12);
-  }
-}
 
 /// A scratch directory for the bad URDFs, removed at the end.
 struct Scratch {
@@ -222,7 +189,7 @@ TEST_CASE("urdf: the UR5 has the dynamics and tip of the hand-written model") {
   REQUIRE(m.dof() == 6);
   CHECK(m.joints[0].name == "shoulder_pan_joint");
   CHECK(m.joints[0].link_name == "shoulder_link");
-  check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::ur5(), 1);
+  eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::ur5(), 1e-12, 1);
   // Without a tip the chain ends at the last moving link (wrist_3_link has two fixed children).
   CHECK(load_urdf(shared_urdf + "ur5.urdf", std::nullopt).tip_name == "wrist_3_link");
 }
@@ -231,7 +198,7 @@ TEST_CASE("urdf: the Panda has the dynamics and tip of the hand-written model") 
   const auto m = load_urdf(shared_urdf + "panda_arm.urdf", std::nullopt);
   CHECK(m.name == "panda");
   CHECK(m.tip_name == "panda_link8");
-  check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::panda(), 2);
+  eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::panda(), 1e-12, 2);
 }
 
 TEST_CASE("urdf: the frames form written for a URDF reads back to the same model") {
@@ -245,7 +212,7 @@ TEST_CASE("urdf: the frames form written for a URDF reads back to the same model
     REQUIRE_NOTHROW(back = eomgen::description::parse_yaml(yaml, std::string(file) + ".yaml"));
     CHECK(back.dof() == m.dof());
     CHECK(back.tip_name == m.tip_name);
-    check_same_dynamics(eomgen::model::to_runtime(back), eomgen::model::to_runtime(m), 3);
+    eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(back), eomgen::model::to_runtime(m), 1e-12, 3);
   }
 }
 
@@ -467,7 +434,7 @@ TEST_CASE("urdf: the YAML writer keeps expressions and exact angles, and moves o
   CHECK(yaml.find("gravity: [0, -9.81, 0]") != std::string::npos);
   eomgen::model::Model back;
   REQUIRE_NOTHROW(back = eomgen::description::parse_yaml(yaml, "written.yaml"));
-  check_same_dynamics(to_runtime(back), to_runtime(m), 4);
+  eomgen::testing::check_same_dynamics(to_runtime(back), to_runtime(m), 1e-12, 4);
 
   // A screw with a pitch has no frames form.
   Model pitched = m;

@@ -9,33 +9,13 @@
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "support/checks.hpp"
-#include "support/robots.hpp"
+#include "support/properties.hpp"
 
 using namespace eomgen;
 using namespace eomgen::testing;
 using description::parse_yaml;
-using VecX = VectorX<double>;
-using MatX = MatrixX<double>;
 
 namespace {
-
-/// M, c, g of two runtime models agree on random states.
-void check_same_dynamics(const Model<double>& a, const Model<double>& b, double tol = 1e-12) {
-  REQUIRE(a.dof() == b.dof());
-  const int n = a.dof();
-  Data<double> da(a), db(b);
-  std::mt19937 rng(5);
-  for (int k = 0; k < 10; ++k) {
-    const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0);
-    const MatX Ma = crba(a, da, q), Mb = crba(b, db, q);
-    CHECK_CLOSE(Ma, Mb, tol);
-    const VecX ca = coriolis_vector(a, da, q, qd), cb = coriolis_vector(b, db, q, qd);
-    CHECK_CLOSE(ca, cb, tol);
-    const VecX ga = gravity_vector(a, da, q), gb = gravity_vector(b, db, q);
-    CHECK_CLOSE(ga, gb, tol);
-    CHECK_CLOSE(tip_pose(a, da, q).matrix(), tip_pose(b, db, q).matrix(), tol);
-  }
-}
 
 const char* planar_2r_yaml = R"(
 name: planar_2r

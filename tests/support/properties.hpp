@@ -92,4 +92,22 @@ inline void check_mass_matrix_and_inverse(const Model<double>& model) {
   }
 }
 
+/// Two models are the same robot: M, c, g and the tip pose agree on random states.
+inline void check_same_dynamics(const Model<double>& a, const Model<double>& b, double tol = 1e-12, unsigned seed = 5) {
+  REQUIRE(a.dof() == b.dof());
+  const int n = a.dof();
+  Data<double> da(a), db(b);
+  std::mt19937 rng(seed);
+  for (int k = 0; k < 20; ++k) {
+    const VecX q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2.0);
+    const MatX Ma = crba(a, da, q), Mb = crba(b, db, q);
+    CHECK_CLOSE(Ma, Mb, tol);
+    const VecX ca = coriolis_vector(a, da, q, qd), cb = coriolis_vector(b, db, q, qd);
+    CHECK_CLOSE(ca, cb, tol);
+    const VecX ga = gravity_vector(a, da, q), gb = gravity_vector(b, db, q);
+    CHECK_CLOSE(ga, gb, tol);
+    CHECK_CLOSE(tip_pose(a, da, q).matrix(), tip_pose(b, db, q).matrix(), tol);
+  }
+}
+
 }  // namespace eomgen::testing
