@@ -6,7 +6,7 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 
-file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

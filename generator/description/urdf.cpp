@@ -30,13 +30,9 @@ using model::Location;
 // ---------------------------------------------------------------------------------------------
 // Numbers as written
 
-/// A double as an expression: exact zeros and small integers stay exact (they simplify in the
-/// symbolic engine), everything else is a GiNaC float.
-ex num(double x) {
-  if (x == 0) return 0;
-  if (std::abs(x) < 1e15 && x == std::floor(x)) return GiNaC::numeric(static_cast<long>(x));
-  return GiNaC::numeric(x);
-}
+/// A double as an expression: exact zeros and integers stay exact (they simplify in the symbolic
+/// engine), everything else is the shortest decimal that reads back to it.
+ex num(double x) { return model::decimal(x); }
 
 std::string format_double(double x) {
   std::ostringstream s;

@@ -514,7 +514,7 @@ class Reader {
         joint.screw = adjoint(M_0i.inverse(), S);
         M_0prev = M_0i;
       }
-      if (offset != 0) joint.origin = joint.origin * screw_motion(joint.screw, offset);
+      if (offset != 0) joint.origin = joint.origin * model::screw_motion(joint.screw, offset);
 
       if (j["friction"]) {
         const YAML::Node f = j["friction"];
@@ -595,20 +595,6 @@ class Reader {
     for (unsigned k = 0; k < 3; ++k) out(k, 0) = Rw(k, 0).expand(), out(k + 3, 0) = (pRw(k, 0) + Rv(k, 0)).expand();
     return out;
   }
-  /// exp([S] theta) for a unit screw S, exactly.
-  static model::Pose screw_motion(const GiNaC::matrix& S, const ex& theta) {
-    const model::Vec3 w = model::vec3(S(0, 0), S(1, 0), S(2, 0)), v = model::vec3(S(3, 0), S(4, 0), S(5, 0));
-    const bool rotating = !(w(0, 0).is_zero() && w(1, 0).is_zero() && w(2, 0).is_zero());
-    if (!rotating) return {model::identity3(), model::vec3(v(0, 0) * theta, v(1, 0) * theta, v(2, 0) * theta)};
-    const GiNaC::matrix W(3, 3, GiNaC::lst{0, -w(2, 0), w(1, 0), w(2, 0), 0, -w(0, 0), -w(1, 0), w(0, 0), 0});
-    const GiNaC::matrix W2 = W.mul(W);
-    const ex s = GiNaC::sin(theta), c = GiNaC::cos(theta);
-    const GiNaC::matrix R = model::identity3().add(W.mul_scalar(s)).add(W2.mul_scalar(1 - c));
-    const GiNaC::matrix G = model::identity3().mul_scalar(theta).add(W.mul_scalar(1 - c)).add(W2.mul_scalar(theta - s));
-    model::Pose out{R, G.mul(v)};
-    return out * model::Pose{};  // expands the entries
-  }
-
   std::string file_;
   GiNaC::symtab symbols_;
   GiNaC::exmap defaults_;

@@ -49,6 +49,18 @@ Mat3 rotation_rpy(const ex& roll, const ex& pitch, const ex& yaw) {
   return simplified(rotation_about(2, yaw).mul(rotation_about(1, pitch)).mul(rotation_about(0, roll)));
 }
 
+Pose screw_motion(const GiNaC::matrix& S, const ex& theta) {
+  const Vec3 w = vec3(S(0, 0), S(1, 0), S(2, 0)), v = vec3(S(3, 0), S(4, 0), S(5, 0));
+  if (w(0, 0).is_zero() && w(1, 0).is_zero() && w(2, 0).is_zero())
+    return {identity3(), vec3(v(0, 0) * theta, v(1, 0) * theta, v(2, 0) * theta)};
+  const GiNaC::matrix W(3, 3, GiNaC::lst{0, -w(2, 0), w(1, 0), w(2, 0), 0, -w(0, 0), -w(1, 0), w(0, 0), 0});
+  const GiNaC::matrix W2 = W.mul(W);
+  const ex s = GiNaC::sin(theta), c = GiNaC::cos(theta);
+  const GiNaC::matrix R = identity3().add(W.mul_scalar(s)).add(W2.mul_scalar(1 - c));
+  const GiNaC::matrix G = identity3().mul_scalar(theta).add(W.mul_scalar(1 - c)).add(W2.mul_scalar(theta - s));
+  return Pose{simplified(R), simplified(G.mul(v))};
+}
+
 GiNaC::exmap Model::defaults() const {
   GiNaC::exmap values;
   for (const auto& p : parameters) values[p.symbol] = GiNaC::numeric(p.value);

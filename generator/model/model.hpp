@@ -50,6 +50,10 @@ struct Pose {
 Mat3 rotation_rpy(const ex& roll, const ex& pitch, const ex& yaw);
 Mat3 rotation_about(int axis /* 0 = x, 1 = y, 2 = z */, const ex& angle);
 
+/// exp([S] theta) for a unit screw S (6x1, angular part first), exactly: a pure translation when
+/// its angular part is zero.
+Pose screw_motion(const GiNaC::matrix& S, const ex& theta);
+
 /// A rigid body: mass, centre of mass and rotational inertia about the centre of mass.
 struct Body {
   ex mass = 0;

@@ -259,7 +259,7 @@ TEST_CASE("urdf: fixed joints merge their links and compose their origins") {
   // weld's origin composed into j2's: (0, 0, 1) + Rz(pi/2) (0, 0.5, 0).
   CHECK((evaluate_vec3(j2.origin.p, none) - Eigen::Vector3d(-0.5, 0, 1)).norm() < 1e-15);
   CHECK(evaluate(j2.link.mass, none) == 0.0);
-  CHECK(*j2.limits.upper == GiNaC::numeric(0.3));
+  CHECK(eomgen::model::evaluate(*j2.limits.upper, {}) == 0.3);
   CHECK(m.tip_name == "tool");
   CHECK((evaluate_vec3(m.tip.p, none) - Eigen::Vector3d(0, 0, 0.1)).norm() < 1e-15);
   // A keyword as a robot name becomes an identifier.

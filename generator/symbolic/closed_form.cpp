@@ -1,0 +1,109 @@
+#include "symbolic/closed_form.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "symbolic/trig.hpp"
+
+namespace eomgen::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+struct Context {
+  std::vector<GiNaC::symbol> angles;
+  ex normal(const ex& e) const { return linearize_trig(e, angles); }
+  GiNaC::matrix normal(const GiNaC::matrix& m) const {
+    GiNaC::matrix out(m.rows(), m.cols());
+    for (unsigned r = 0; r < m.rows(); ++r)
+      for (unsigned k = 0; k < m.cols(); ++k) out(r, k) = normal(m(r, k));
+    return out;
+  }
+};
+
+ex dot(const GiNaC::matrix& a, const GiNaC::matrix& b) {
+  ex s = 0;
+  for (unsigned k = 0; k < a.rows(); ++k) s += a(k, 0) * b(k, 0);
+  return s;
+}
+
+}  // namespace
+
+Equations derive_closed_form(const model::Model& model, bool force) {
+  const int n = model.dof();
+  if (n > closed_form_max_dof && !force)
+    throw std::invalid_argument("the closed form is derived for up to " + std::to_string(closed_form_max_dof) +
+                                " joints; " + model.name + " has " + std::to_string(n));
+  Equations eq;
+  Context ctx;
+  for (const auto& j : model.joints) {
+    eq.q.push_back(j.q);
+    eq.qd.push_back(j.qd);
+    eq.qdd.push_back(j.qdd);
+    ctx.angles.push_back(j.q);
+  }
+
+  // Kinematics, base to tip: the pose of {j_i} in {0}, the centre of mass p_i in {0}, and the
+  // angular velocity omega_i in {j_i}.
+  model::Pose T_0i;
+  GiNaC::matrix omega = model::vec3(0, 0, 0);
+  ex K = 0, P = 0;
+  for (int i = 0; i < n; ++i) {
+    const model::Joint& j = model.joints[i];
+    const model::Pose T_rel = j.origin * model::screw_motion(j.screw, j.q);
+    T_0i = T_0i * T_rel;
+    T_0i = {ctx.normal(T_0i.R), ctx.normal(T_0i.p)};
+    const GiNaC::matrix w_axis = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
+    omega = ctx.normal(T_rel.R.transpose().mul(omega).add(w_axis.mul_scalar(j.qd)));
+    const GiNaC::matrix p = ctx.normal(T_0i.R.mul(j.link.com).add(T_0i.p));
+    GiNaC::matrix v(3, 1);
+    for (unsigned r = 0; r < 3; ++r) {
+      ex vr = 0;
+      for (int k = 0; k <= i; ++k) vr += p(r, 0).diff(eq.q[k]) * eq.qd[k];
+      v(r, 0) = vr;
+    }
+    K += j.link.mass * dot(v, v) / 2 + dot(omega, j.link.inertia.mul(omega)) / 2 + j.armature * j.qd * j.qd / 2;
+    P -= j.link.mass * dot(model.gravity, p);
+  }
+  eq.K = ctx.normal(K);
+  eq.P = ctx.normal(P);
+
+  eq.M = GiNaC::matrix(n, n);
+  eq.g = GiNaC::matrix(n, 1);
+  eq.friction = GiNaC::matrix(n, 1);
+  for (int r = 0; r < n; ++r) {
+    const ex dK = eq.K.diff(eq.qd[r]);
+    for (int k = 0; k < n; ++k) eq.M(r, k) = ctx.normal(dK.diff(eq.qd[k]));
+    eq.g(r, 0) = ctx.normal(eq.P.diff(eq.q[r]));
+    const auto& j = model.joints[r];
+    eq.friction(r, 0) = j.viscous * j.qd + j.coulomb * GiNaC::csgn(j.qd);
+  }
+  // Christoffel symbols of the first kind: C_rk = sum_l 1/2 (dM_rk/dq_l + dM_rl/dq_k - dM_kl/dq_r) qd_l.
+  eq.C = GiNaC::matrix(n, n);
+  eq.c = GiNaC::matrix(n, 1);
+  for (int r = 0; r < n; ++r) {
+    ex c_r = 0;
+    for (int k = 0; k < n; ++k) {
+      ex C_rk = 0;
+      for (int l = 0; l < n; ++l)
+        C_rk += (eq.M(r, k).diff(eq.q[l]) + eq.M(r, l).diff(eq.q[k]) - eq.M(k, l).diff(eq.q[r])) * eq.qd[l] / 2;
+      eq.C(r, k) = ctx.normal(C_rk);
+      c_r += eq.C(r, k) * eq.qd[k];
+    }
+    eq.c(r, 0) = ctx.normal(c_r);
+  }
+  // Lagrange's equations, L = K - P: tau_r = d/dt dL/dqd_r - dL/dq_r, with
+  // d/dt = sum_k qd_k d/dq_k + qdd_k d/dqd_k.
+  const ex L = eq.K - eq.P;
+  eq.tau = GiNaC::matrix(n, 1);
+  for (int r = 0; r < n; ++r) {
+    const ex p_r = L.diff(eq.qd[r]);
+    ex dt = 0;
+    for (int k = 0; k < n; ++k) dt += p_r.diff(eq.q[k]) * eq.qd[k] + p_r.diff(eq.qd[k]) * eq.qdd[k];
+    eq.tau(r, 0) = ctx.normal(dt - L.diff(eq.q[r]));
+  }
+  return eq;
+}
+
+}  // namespace eomgen::symbolic

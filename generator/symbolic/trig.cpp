@@ -1,0 +1,103 @@
+#include "symbolic/trig.hpp"
+
+namespace eomgen::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+struct Trig {
+  bool is_sin;
+  ex arg;
+};
+
+/// Canonical sign of an angle: sin(-a) = -sin(a), cos(-a) = cos(a).
+ex canonical(bool is_sin, const ex& arg, const std::vector<GiNaC::symbol>& angles, ex& sign) {
+  const ex a = arg.expand();
+  sign = 1;
+  for (const auto& s : angles) {
+    const ex c = a.coeff(s, 1);
+    if (c.is_zero()) continue;
+    if (GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative()) {
+      if (is_sin) sign = -1;
+      return -a;
+    }
+    return a;
+  }
+  return a;
+}
+
+ex make(bool is_sin, const ex& arg, const std::vector<GiNaC::symbol>& angles) {
+  ex sign;
+  const ex a = canonical(is_sin, arg, angles, sign);
+  return sign * (is_sin ? GiNaC::sin(a) : GiNaC::cos(a));
+}
+
+/// coeff * prod(factors): products of two factors become sums, recursively.
+ex reduce(const ex& coeff, std::vector<Trig> factors, const std::vector<GiNaC::symbol>& angles) {
+  if (factors.empty()) return coeff;
+  if (factors.size() == 1) return coeff * make(factors[0].is_sin, factors[0].arg, angles);
+  const Trig a = factors.back();
+  factors.pop_back();
+  const Trig b = factors.back();
+  factors.pop_back();
+  const ex sum = (a.arg + b.arg).expand(), diff = (a.arg - b.arg).expand();
+  // cos a cos b = (cos(a-b) + cos(a+b))/2;  sin a sin b = (cos(a-b) - cos(a+b))/2;
+  // sin a cos b = (sin(a+b) + sin(a-b))/2.
+  std::vector<std::pair<ex, Trig>> terms;
+  if (!a.is_sin && !b.is_sin) terms = {{ex(1) / 2, {false, diff}}, {ex(1) / 2, {false, sum}}};
+  if (a.is_sin && b.is_sin) terms = {{ex(1) / 2, {false, diff}}, {-ex(1) / 2, {false, sum}}};
+  if (a.is_sin && !b.is_sin) terms = {{ex(1) / 2, {true, sum}}, {ex(1) / 2, {true, diff}}};
+  if (!a.is_sin && b.is_sin) terms = {{ex(1) / 2, {true, sum}}, {-ex(1) / 2, {true, diff}}};
+  ex out = 0;
+  for (const auto& [c, t] : terms) {
+    // A zero angle: cos(0) = 1 leaves the other factors; sin(0) = 0 drops the term.
+    if (t.arg.is_zero()) {
+      if (!t.is_sin) out += reduce(coeff * c, factors, angles);
+      continue;
+    }
+    std::vector<Trig> next = factors;
+    next.push_back(t);
+    out += reduce(coeff * c, next, angles);
+  }
+  return out;
+}
+
+ex linearize_term(const ex& term, const std::vector<GiNaC::symbol>& angles) {
+  ex coeff = 1;
+  std::vector<Trig> factors;
+  const auto take = [&](const ex& f) {
+    ex base = f;
+    long power = 1;
+    if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+        GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
+      base = f.op(0);
+      power = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
+    }
+    const bool s = GiNaC::is_the_function<GiNaC::sin_SERIAL>(base), c = GiNaC::is_the_function<GiNaC::cos_SERIAL>(base);
+    if (!s && !c) {
+      coeff *= f;
+      return;
+    }
+    for (long k = 0; k < power; ++k) factors.push_back({s, base.op(0)});
+  };
+  if (GiNaC::is_a<GiNaC::mul>(term))
+    for (const auto& f : term) take(f);
+  else
+    take(term);
+  return reduce(coeff, factors, angles);
+}
+
+}  // namespace
+
+ex linearize_trig(const ex& e, const std::vector<GiNaC::symbol>& angles) {
+  const ex x = e.expand();
+  ex out = 0;
+  if (GiNaC::is_a<GiNaC::add>(x))
+    for (const auto& term : x) out += linearize_term(term, angles);
+  else
+    out = linearize_term(x, angles);
+  return out.expand();
+}
+
+}  // namespace eomgen::symbolic
