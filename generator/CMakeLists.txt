@@ -5,15 +5,15 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+find_package(fmt REQUIRED)
 
-file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp emit/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eomgen_core PUBLIC eomgen::runtime PkgConfig::GINAC
-                      PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp eomgen_warnings)
+                      PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp fmt::fmt eomgen_warnings)
 
-find_package(fmt REQUIRED)
 add_executable(eomgen cli/main.cpp cli/info.cpp)
 target_link_libraries(eomgen PRIVATE eomgen_core fmt::fmt eomgen_warnings)
 if(TARGET CLI11::CLI11)
