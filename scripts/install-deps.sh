@@ -8,7 +8,7 @@ packages=(cmake ninja-build g++ pkg-config libeigen3-dev libginac-dev libcln-dev
 for purpose in "$@"; do
   case "$purpose" in
     build) ;;
-    test) packages+=(doctest-dev clang) ;;
+    test) packages+=(doctest-dev clang texlive-latex-base) ;;
     bench) packages+=(libbenchmark-dev clang) ;;
     *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
   esac
