@@ -23,17 +23,6 @@ using GiNaC::numeric;
 // ---------------------------------------------------------------------------------------------
 // Expressions
 
-/// The shortest %g form that reads back to the same double.
-std::string double_text(double x) {
-  if (x == 0) return "0";  // also -0
-  char buf[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-    if (std::strtod(buf, nullptr) == x) break;
-  }
-  return buf;
-}
-
 constexpr double kPi = 3.14159265358979323846;
 
 enum Precedence { sum = 1, product = 2, power_ = 3, atom = 4 };
@@ -69,7 +58,7 @@ Printed print_number(const numeric& n) {
     s << ex(n);
     return {s.str(), negative ? sum : product};
   }
-  return {double_text(n.to_double()), negative ? sum : atom};
+  return {model::shortest_decimal(n.to_double()), negative ? sum : atom};
 }
 
 /// coefficient * numerator / denominator, with the coefficient's sign in front.
@@ -327,10 +316,10 @@ std::string write_yaml(const model::Model& m) {
     for (const model::Parameter& p : m.parameters) {
       out << YAML::Key << p.name << YAML::Value;
       if (p.unit.empty() && p.description.empty()) {
-        out << double_text(p.value);
+        out << model::shortest_decimal(p.value);
         continue;
       }
-      out << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value << double_text(p.value);
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value << model::shortest_decimal(p.value);
       if (!p.unit.empty()) out << YAML::Key << "unit" << YAML::Value << p.unit;
       if (!p.description.empty()) out << YAML::Key << "description" << YAML::Value << p.description;
       out << YAML::EndMap;

@@ -115,14 +115,19 @@ void make_joint_symbols(Joint& joint, const std::string& coordinate) {
   joint.qdd = GiNaC::symbol(base + "dd" + index, latex_name(base, index, 2));
 }
 
-GiNaC::numeric decimal(double x) {
-  if (x == std::floor(x) && std::abs(x) < 1e15) return GiNaC::numeric(static_cast<long>(x));
+std::string shortest_decimal(double x) {
+  if (x == 0) return "0";  // also -0
   char buf[40];
-  for (int digits = 15; digits <= 17; ++digits) {
+  for (int digits = 1; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     if (std::strtod(buf, nullptr) == x) break;
   }
-  return GiNaC::numeric(buf);
+  return buf;
+}
+
+GiNaC::numeric decimal(double x) {
+  if (x == std::floor(x) && std::abs(x) < 1e15) return GiNaC::numeric(static_cast<long>(x));
+  return GiNaC::numeric(shortest_decimal(x).c_str());
 }
 
 double evaluate(const ex& e, const GiNaC::exmap& values) {

@@ -116,6 +116,8 @@ void make_joint_symbols(Joint& joint, const std::string& coordinate);
 /// A double as the shortest decimal that reads back to it (0.1 stays 0.1, not 0.1000000000000000055),
 /// so that numbers imported from binary sources print as they were written.
 GiNaC::numeric decimal(double x);
+/// The shortest %g text that reads back to x ("0.1", "1e-05", "3").
+std::string shortest_decimal(double x);
 
 /// The value of e with every parameter at its default (or at `values`), as a double. Throws
 /// std::domain_error if e does not evaluate to a finite real number.
