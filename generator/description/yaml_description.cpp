@@ -471,7 +471,7 @@ class Reader {
       if (form_ == "frames") {
         joint.origin = pending_ * (j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{});
         const model::Vec3 axis = unit(nonzero_vector3(require(j, "axis", field), field + ".axis"));
-        set_screw(joint, axis, model::vec3(0, 0, 0));
+        set_screw(joint, axis);
         pending_ = model::Pose{};
       } else if (form_ == "dh") {
         const auto get = [&](const char* k) { return j[k] ? expression(j[k], field + "." + k) : ex(0); };
@@ -483,10 +483,10 @@ class Reader {
         const model::Vec3 z = model::vec3(0, 0, 1);
         if (modified_dh_) {
           joint.origin = Rx * Tx * Rz * Tz;  // T_{i-1,i}; the joint moves about z_i
-          set_screw(joint, z, model::vec3(0, 0, 0));
+          set_screw(joint, z);
         } else {
           joint.origin = Rz * Tz * Tx * Rx;  // the joint moves about z_{i-1}: its screw, moved into {i}
-          set_screw(joint, z, model::vec3(0, 0, 0));
+          set_screw(joint, z);
           joint.screw = adjoint(joint.origin.inverse(), joint.screw);
         }
       } else {
@@ -581,7 +581,8 @@ class Reader {
     return model::vec3((a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0)).expand(), (a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0)).expand(),
                        (a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0)).expand());
   }
-  void set_screw(model::Joint& joint, const model::Vec3& axis, const model::Vec3&) const {
+  /// The screw of a joint about (revolute) or along (prismatic) a unit axis through the origin.
+  static void set_screw(model::Joint& joint, const model::Vec3& axis) {
     joint.screw = GiNaC::matrix(6, 1);
     const unsigned at = joint.type == model::JointType::revolute ? 0 : 3;
     for (unsigned k = 0; k < 3; ++k) joint.screw(at + k, 0) = axis(k, 0);

@@ -72,7 +72,7 @@ inline void check_power_balance(const Model<double>& model) {
   }
 }
 
-/// M symmetric positive definite, equal to RNEA by columns and to the closed form; ABA inverts RNEA.
+/// M symmetric positive definite and equal to the closed form; RNEA equals the closed form; ABA inverts RNEA.
 inline void check_mass_matrix_and_inverse(const Model<double>& model) {
   CAPTURE(model.name);
   const int n = model.dof();
