@@ -10,7 +10,9 @@
 #include "description/error.hpp"
 #include "description/load.hpp"
 #include "description/yaml_writer.hpp"
+#include "emit/print.hpp"
 #include "info.hpp"
+#include "symbolic/verify.hpp"
 
 namespace {
 
@@ -51,6 +53,22 @@ int main(int argc, char** argv) {
   convert->add_option("-o,--output", output, "the YAML file to write")->required();
   convert->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
+  std::string format = "text", only;
+  bool ascii = false, standalone = false;
+  auto* print = app.add_subcommand("print", "print the closed-form equations of motion: M, c, C, g, tau, K, P");
+  print->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  print->add_option("--format", format, "text, latex, markdown or json (default text)");
+  print->add_option("--only", only, "a comma-separated subset of M,c,C,g,tau,K,P (default all)");
+  print->add_flag("--ascii", ascii, "text: ASCII instead of Unicode");
+  print->add_flag("--standalone", standalone, "latex: a complete document for pdflatex");
+  print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+
+  int samples = 100;
+  auto* verify = app.add_subcommand("verify", "compare the symbolic equations with the numeric Newton-Euler reference at random states");
+  verify->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  verify->add_option("--samples", samples, "how many random states (default 100)")->check(CLI::Range(1, 100000));
+  verify->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,6 +77,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    eomgen::emit::PrintOptions print_options;
+    if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
     eomgen::description::LoadOptions options;
     if (!tip.empty()) options.tip = tip;
     const eomgen::model::Model model = eomgen::description::load(robot, options);
@@ -66,6 +86,12 @@ int main(int argc, char** argv) {
       std::cout << eomgen::cli::info_text(model);
     } else if (*convert) {
       write_atomically(output, eomgen::description::write_yaml(model));
+    } else if (*print) {
+      std::cout << eomgen::emit::print_closed_form(model, print_options);
+    } else if (*verify) {
+      const eomgen::symbolic::VerifyResult result = eomgen::symbolic::verify(model, samples);
+      std::cout << result.text(model.name);
+      return result.passed() ? 0 : 1;
     }
     return 0;
   } catch (const eomgen::DescriptionError& e) {

@@ -1,0 +1,437 @@
+#include "emit/expression_printer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+namespace eomgen::emit {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+
+namespace {
+
+const std::map<std::string, std::string>& greek() {
+  static const std::map<std::string, std::string> letters{
+      {"alpha", "α"},  {"beta", "β"},   {"gamma", "γ"}, {"delta", "δ"},   {"epsilon", "ε"}, {"zeta", "ζ"},
+      {"eta", "η"},    {"theta", "θ"},  {"iota", "ι"},  {"kappa", "κ"},   {"lambda", "λ"},  {"mu", "μ"},
+      {"nu", "ν"},     {"xi", "ξ"},     {"pi", "π"},    {"rho", "ρ"},     {"sigma", "σ"},   {"tau", "τ"},
+      {"upsilon", "υ"}, {"phi", "φ"},   {"chi", "χ"},   {"psi", "ψ"},     {"omega", "ω"},   {"Gamma", "Γ"},
+      {"Delta", "Δ"},  {"Theta", "Θ"},  {"Lambda", "Λ"}, {"Xi", "Ξ"},     {"Pi", "Π"},      {"Sigma", "Σ"},
+      {"Phi", "Φ"},    {"Psi", "Ψ"},    {"Omega", "Ω"}};
+  return letters;
+}
+
+std::string subscript_digits(const std::string& digits) {
+  std::string out;
+  for (char d : digits) out += std::string("\xE2\x82") + static_cast<char>('\x80' + (d - '0'));
+  return out;
+}
+
+std::string superscript(long k) {
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out = k < 0 ? "⁻" : "";
+  for (char d : std::to_string(std::labs(k))) out += digits[d - '0'];
+  return out;
+}
+
+void collect_symbols(const ex& e, std::vector<GiNaC::symbol>& out) {
+  if (is_a<GiNaC::symbol>(e)) {
+    out.push_back(ex_to<GiNaC::symbol>(e));
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+}
+
+
+bool is_integer_exponent(const ex& e) { return is_a<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_integer(); }
+
+}  // namespace
+
+std::pair<std::string, std::string> split_name(const std::string& name) {
+  size_t k = name.size();
+  while (k > 0 && std::isdigit(static_cast<unsigned char>(name[k - 1]))) --k;
+  if (k == 0 || k == name.size()) return {name, ""};
+  std::string base = name.substr(0, k);
+  if (base.size() > 1 && base.back() == '_') base.pop_back();
+  return {base, name.substr(k)};
+}
+
+std::string unicode_name(const std::string& base, const std::string& index, int dots) {
+  const auto g = greek().find(base);
+  std::string out = g == greek().end() ? base : g->second;
+  if (dots == 1) out += "\xCC\x87";  // U+0307 combining dot above
+  if (dots == 2) out += "\xCC\x88";  // U+0308 combining diaeresis
+  if (!index.empty()) out += subscript_digits(index);
+  return out;
+}
+
+struct ExpressionPrinter::FactorKey {
+  int cls = 0;        // 0 number, 1 parameters, 2 q, 3 qd, 4 qdd, 5 other symbols, 6 functions, 7 other sums
+  int lead = 0;       // the lowest-ranked symbol in the factor
+  int is_sum = 0;     // a single symbol before a sum
+  double neg_degree = 0;
+  std::string text;   // the factor in GiNaC syntax: the total tie-break
+  bool operator<(const FactorKey& o) const {
+    return std::tie(cls, lead, is_sum, neg_degree, text) < std::tie(o.cls, o.lead, o.is_sum, o.neg_degree, o.text);
+  }
+  bool operator==(const FactorKey& o) const {
+    return std::tie(cls, lead, is_sum, neg_degree, text) == std::tie(o.cls, o.lead, o.is_sum, o.neg_degree, o.text);
+  }
+};
+
+ExpressionPrinter::ExpressionPrinter(const model::Model& model, Style style) : style_(style) {
+  int i = 0;
+  for (const auto& p : model.parameters) {
+    const auto [base, index] = split_name(p.name);
+    symbols_[p.symbol] = {1, i++, p.name, unicode_name(base, index, 0), p.symbol.get_TeX_name()};
+  }
+  for (int j = 0; j < model.dof(); ++j) {
+    const auto& joint = model.joints[j];
+    const auto [base, index] = split_name(joint.q.get_name());
+    const GiNaC::symbol* syms[] = {&joint.q, &joint.qd, &joint.qdd};
+    for (int dots = 0; dots < 3; ++dots)
+      symbols_[*syms[dots]] = {2 + dots, j, syms[dots]->get_name(), unicode_name(base, index, dots),
+                               syms[dots]->get_TeX_name()};
+  }
+}
+
+const SymbolInfo& ExpressionPrinter::info(const GiNaC::symbol& s) const {
+  const auto known = symbols_.find(s);
+  if (known != symbols_.end()) return known->second;
+  auto other = others_.find(s);
+  if (other == others_.end()) {
+    const auto [base, index] = split_name(s.get_name());
+    std::string tex = s.get_TeX_name();
+    other = others_.emplace(s, SymbolInfo{5, 0, s.get_name(), unicode_name(base, index, 0), tex}).first;
+  }
+  return other->second;
+}
+
+ExpressionPrinter::Product ExpressionPrinter::canonical(const ex& term) const {
+  Product p;
+  if (is_a<GiNaC::numeric>(term)) {
+    p.coefficient = ex_to<GiNaC::numeric>(term);
+    return p;
+  }
+  std::vector<ex> list;
+  if (is_a<GiNaC::mul>(term))
+    for (size_t i = 0; i < term.nops(); ++i) list.push_back(term.op(i));
+  else
+    list.push_back(term);
+  std::vector<ex> irrational_sums;
+  for (const ex& f : list) {
+    if (is_a<GiNaC::numeric>(f)) {
+      p.coefficient *= ex_to<GiNaC::numeric>(f);
+    } else if (is_a<GiNaC::add>(f)) {
+      // GiNaC keeps a numeric content of a sum inside a product in a form of its own choosing;
+      // take it out again by a rule that depends on the sum's meaning only: its rational
+      // content (1 if a coefficient is not rational), signed so the first term is positive.
+      GiNaC::numeric gcd_num = 0, lcm_den = 1;
+      bool rational = true;
+      for (size_t i = 0; i < f.nops(); ++i) {
+        const GiNaC::numeric c = coefficient(f.op(i));
+        if (!c.is_rational()) {
+          rational = false;
+          break;
+        }
+        gcd_num = GiNaC::gcd(gcd_num, GiNaC::abs(c.numer()));
+        lcm_den = GiNaC::lcm(lcm_den, c.denom());
+      }
+      if (!rational) {
+        // A sum with floating-point coefficients takes the whole numeric coefficient in.
+        irrational_sums.push_back(f);
+        continue;
+      }
+      GiNaC::numeric k = !gcd_num.is_zero() ? gcd_num / lcm_den : GiNaC::numeric(1);
+      if (leads_negative(f)) k = -k;
+      if (k == 1) {
+        p.factors.push_back(f);
+      } else {
+        ex scaled = 0;
+        for (size_t i = 0; i < f.nops(); ++i) scaled += f.op(i) * k.inverse();
+        p.factors.push_back(scaled);
+        p.coefficient *= k;
+      }
+    } else {
+      p.factors.push_back(f);
+    }
+  }
+  for (size_t j = 0; j < irrational_sums.size(); ++j) {
+    const ex& f = irrational_sums[j];
+    const GiNaC::numeric k = j == 0 ? p.coefficient : GiNaC::numeric(1);
+    ex scaled = 0;
+    for (size_t i = 0; i < f.nops(); ++i) scaled += f.op(i) * k;
+    const bool negative = leads_negative(scaled);
+    p.factors.push_back(negative ? ex(0) - scaled : scaled);
+    p.coefficient = (j == 0 ? GiNaC::numeric(1) : p.coefficient) * (negative ? -1 : 1);
+  }
+  return p;
+}
+
+GiNaC::numeric ExpressionPrinter::coefficient(const ex& term) const { return canonical(term).coefficient; }
+
+bool ExpressionPrinter::is_negative(const ex& term) const {
+  const GiNaC::numeric c = coefficient(term);
+  return c.is_real() && c.is_negative();
+}
+
+ExpressionPrinter::FactorKey ExpressionPrinter::factor_key(const ex& f) const {
+  FactorKey key;
+  ex base = f;
+  if (is_a<GiNaC::power>(f)) {
+    base = f.op(0);
+    if (is_a<GiNaC::numeric>(f.op(1)) && ex_to<GiNaC::numeric>(f.op(1)).is_real())
+      key.neg_degree = -ex_to<GiNaC::numeric>(f.op(1)).to_double();
+    else
+      key.neg_degree = -1;
+  } else {
+    key.neg_degree = -1;
+  }
+  std::vector<GiNaC::symbol> syms;
+  collect_symbols(f, syms);
+  int max_class = 0;
+  key.lead = 1 << 30;
+  for (const auto& s : syms) {
+    const SymbolInfo& i = info(s);
+    max_class = std::max(max_class, i.rank_class);
+    key.lead = std::min(key.lead, i.rank_class * 100000 + i.index);
+  }
+  if (is_a<GiNaC::numeric>(base)) {
+    key.cls = 0;
+  } else if (is_a<GiNaC::function>(base)) {
+    key.cls = 6;
+  } else if (is_a<GiNaC::add>(base)) {
+    key.is_sum = 1;
+    key.cls = max_class <= 1 ? 1 : 7;
+  } else {
+    key.cls = max_class;
+  }
+  key.text = print_factor(f, Style::ginac);
+  return key;
+}
+
+std::vector<ExpressionPrinter::FactorKey> ExpressionPrinter::term_key(const ex& term) const {
+  std::vector<FactorKey> keys;
+  for (const ex& f : canonical(term).factors) keys.push_back(factor_key(f));
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<ex> ExpressionPrinter::sorted_terms(const ex& sum) const {
+  struct Entry {
+    std::vector<FactorKey> key;
+    GiNaC::numeric coefficient;
+    ex term;
+  };
+  std::vector<Entry> entries;
+  for (size_t i = 0; i < sum.nops(); ++i) entries.push_back({term_key(sum.op(i)), coefficient(sum.op(i)), sum.op(i)});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.key.empty() != b.key.empty()) return b.key.empty();  // a pure number last
+    if (a.key != b.key) return a.key < b.key;
+    return a.coefficient.to_double() < b.coefficient.to_double();
+  });
+  std::vector<ex> out;
+  for (auto& e : entries) out.push_back(e.term);
+  return out;
+}
+
+std::vector<ex> ExpressionPrinter::sorted_factors(const std::vector<ex>& factors) const {
+  std::vector<std::pair<FactorKey, ex>> entries;
+  for (const ex& f : factors) entries.push_back({factor_key(f), f});
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ex> out;
+  for (auto& e : entries) out.push_back(e.second);
+  return out;
+}
+
+std::string ExpressionPrinter::print(const ex& e) const { return print_as(e, style_); }
+
+std::string ExpressionPrinter::print_as(const ex& e, Style s) const {
+  if (is_a<GiNaC::add>(e)) return join(terms_as(e, s));
+  if (is_negative(e)) return "-" + print_product(e, s, true);
+  return print_product(e, s);
+}
+
+std::vector<SignedTerm> ExpressionPrinter::terms(const ex& e) const { return terms_as(e, style_); }
+
+std::vector<SignedTerm> ExpressionPrinter::terms_as(const ex& e, Style s) const {
+  std::vector<SignedTerm> out;
+  const std::vector<ex> list = is_a<GiNaC::add>(e) ? sorted_terms(e) : std::vector<ex>{e};
+  for (const ex& t : list) {
+    if (is_negative(t))
+      out.push_back({true, print_product(t, s, true)});
+    else
+      out.push_back({false, print_product(t, s)});
+  }
+  return out;
+}
+
+bool ExpressionPrinter::leads_negative(const ex& e) const {
+  if (!is_a<GiNaC::add>(e)) return is_negative(e);
+  return is_negative(sorted_terms(e).front());
+}
+
+std::string ExpressionPrinter::join(const std::vector<SignedTerm>& terms) {
+  std::string out;
+  for (size_t i = 0; i < terms.size(); ++i) {
+    if (i == 0)
+      out += terms[i].negative ? "-" : "";
+    else
+      out += terms[i].negative ? " - " : " + ";
+    out += terms[i].text;
+  }
+  return out.empty() ? "0" : out;
+}
+
+SignedTerm ExpressionPrinter::coefficient_times(const ex& coefficient_expr, const ex& symbol) const {
+  const std::string sym = print(symbol);
+  if (coefficient_expr.is_equal(1)) return {false, sym};
+  if (coefficient_expr.is_equal(-1)) return {true, sym};
+  if (is_a<GiNaC::add>(coefficient_expr)) return {false, "(" + print(coefficient_expr) + ")" + product_separator(style_) + sym};
+  const bool negative = is_negative(coefficient_expr);
+  return {negative, print_product(coefficient_expr, style_, negative) + product_separator(style_) + sym};
+}
+
+std::string ExpressionPrinter::product_separator(Style s) {
+  return s == Style::ascii || s == Style::ginac ? "*" : " ";
+}
+
+std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) const {
+  std::ostringstream out;
+  if (n.is_integer()) {
+    out << n;
+    return out.str();
+  }
+  if (n.is_rational()) {
+    const GiNaC::numeric p = n.numer(), q = n.denom();
+    std::ostringstream ps, qs;
+    ps << p;
+    qs << q;
+    if (s == Style::ginac) return ps.str() + "/" + qs.str();
+    // A denominator 2^a 5^b of 10 or more is a finite decimal as written (9.81); others are fractions.
+    GiNaC::numeric r = q;
+    int twos = 0, fives = 0;
+    while (GiNaC::irem(r, 2).is_zero()) r = r / 2, ++twos;
+    while (GiNaC::irem(r, 5).is_zero()) r = r / 5, ++fives;
+    if (r == 1 && q >= 10) {
+      const int k = std::max(twos, fives);
+      const GiNaC::numeric scaled = GiNaC::abs(p) * GiNaC::numeric(10).power(GiNaC::numeric(k)) / q;
+      std::ostringstream ds;
+      ds << scaled;
+      std::string digits = ds.str();
+      if (static_cast<int>(digits.size()) <= k) digits = std::string(k + 1 - digits.size(), '0') + digits;
+      digits.insert(digits.size() - k, ".");
+      return (p.is_negative() ? "-" : "") + digits;
+    }
+    if (s == Style::latex) return (p.is_negative() ? "-" : "") + std::string("\\frac{") + (ps.str()[0] == '-' ? ps.str().substr(1) : ps.str()) + "}{" + qs.str() + "}";
+    return ps.str() + "/" + qs.str();
+  }
+  if (n.is_real()) return model::shortest_decimal(n.to_double());
+  out << n;
+  return out.str();
+}
+
+std::string ExpressionPrinter::print_symbol(const GiNaC::symbol& sym, Style s) const {
+  const SymbolInfo& i = info(sym);
+  switch (s) {
+    case Style::unicode: return i.unicode;
+    case Style::latex: return i.latex.empty() ? i.name : i.latex;
+    default: return i.name;
+  }
+}
+
+std::string ExpressionPrinter::print_function(const ex& e, Style s, const std::string& latex_power) const {
+  const auto& f = ex_to<GiNaC::function>(e);
+  std::string name = f.get_name();
+  std::vector<std::string> args;
+  for (size_t i = 0; i < e.nops(); ++i) args.push_back(print_as(e.op(i), s));
+  std::string joined;
+  for (size_t i = 0; i < args.size(); ++i) joined += (i ? ", " : "") + args[i];
+  if (s == Style::ginac) return name + "(" + joined + ")";
+  if (name == "csgn") name = "sgn";
+  if (s != Style::latex) return name + "(" + joined + ")";
+  static const std::set<std::string> known{"sin", "cos", "tan", "exp", "log", "sinh", "cosh", "tanh"};
+  std::string head = known.count(name) ? "\\" + name : "\\operatorname{" + name + "}";
+  head += latex_power;
+  // \cos\theta_{2} for a single symbol, \cos(\theta_{1} + \theta_{2}) otherwise.
+  if (e.nops() == 1 && is_a<GiNaC::symbol>(e.op(0))) return head + (joined[0] == '\\' ? "" : " ") + joined;
+  return head + "(" + joined + ")";
+}
+
+std::string ExpressionPrinter::print_power(const ex& base, const ex& exponent, Style s) const {
+  std::string exp_text;
+  if (is_integer_exponent(exponent)) {
+    const long k = ex_to<GiNaC::numeric>(exponent).to_long();
+    if (s == Style::unicode)
+      exp_text = superscript(k);
+    else if (s == Style::latex)
+      exp_text = "^{" + std::to_string(k) + "}";
+    else
+      exp_text = k < 0 ? "^(" + std::to_string(k) + ")" : "^" + std::to_string(k);
+  } else {
+    const std::string x = print_as(exponent, s);
+    exp_text = s == Style::latex ? "^{" + x + "}" : "^(" + x + ")";
+  }
+  if (is_a<GiNaC::symbol>(base)) return print_symbol(ex_to<GiNaC::symbol>(base), s) + exp_text;
+  if (is_a<GiNaC::function>(base)) {
+    if (s == Style::latex) return print_function(base, s, exp_text);
+    return print_function(base, s, "") + exp_text;
+  }
+  if (is_a<GiNaC::numeric>(base) && ex_to<GiNaC::numeric>(base).is_integer() && !ex_to<GiNaC::numeric>(base).is_negative())
+    return print_number(ex_to<GiNaC::numeric>(base), s) + exp_text;
+  const std::string inner = print_as(base, s);
+  return (s == Style::latex ? "\\left(" + inner + "\\right)" : "(" + inner + ")") + exp_text;
+}
+
+std::string ExpressionPrinter::print_factor(const ex& f, Style s) const {
+  if (is_a<GiNaC::add>(f)) return "(" + print_as(f, s) + ")";
+  if (is_a<GiNaC::power>(f)) return print_power(f.op(0), f.op(1), s);
+  if (is_a<GiNaC::symbol>(f)) return print_symbol(ex_to<GiNaC::symbol>(f), s);
+  if (is_a<GiNaC::function>(f)) return print_function(f, s, "");
+  if (is_a<GiNaC::numeric>(f)) return print_number(ex_to<GiNaC::numeric>(f), s);
+  if (is_a<GiNaC::mul>(f)) return "(" + print_as(f, s) + ")";
+  std::ostringstream out;  // anything else (never produced by the engine): GiNaC's own spelling
+  out << f;
+  return out.str();
+}
+
+std::string ExpressionPrinter::print_product(const ex& e, Style s, bool negate) const {
+  Product product = canonical(e);
+  const GiNaC::numeric c = negate ? -product.coefficient : product.coefficient;
+  if (product.factors.empty()) return print_number(c, s);
+  const std::string sep = product_separator(s);
+  std::vector<std::string> numerator, denominator;
+  for (const ex& f : sorted_factors(product.factors)) {
+    if (s != Style::ginac && is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+        ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+      denominator.push_back(print_factor(GiNaC::pow(f.op(0), -f.op(1)), s));
+    else
+      numerator.push_back(print_factor(f, s));
+  }
+  std::string coef = c == 1 ? "" : print_number(c, s);
+  const bool fraction = s != Style::ginac && c.is_rational() && !c.is_integer() && coef.find('.') == std::string::npos;
+  if (fraction && !denominator.empty()) {
+    if (!(c.numer() == 1)) numerator.insert(numerator.begin(), print_number(c.numer(), s));
+    denominator.insert(denominator.begin(), print_number(c.denom(), s));
+    coef.clear();
+  }
+  auto joined = [&](const std::vector<std::string>& parts) {
+    std::string out;
+    for (size_t i = 0; i < parts.size(); ++i) out += (i ? sep : "") + parts[i];
+    return out;
+  };
+  if (!coef.empty()) numerator.insert(numerator.begin(), coef);
+  const std::string num = numerator.empty() ? "1" : joined(numerator);
+  if (denominator.empty()) return num;
+  if (s == Style::latex) return "\\frac{" + num + "}{" + joined(denominator) + "}";
+  const std::string den = denominator.size() == 1 ? denominator[0] : "(" + joined(denominator) + ")";
+  return (numerator.size() > 1 ? "(" + num + ")" : num) + "/" + den;
+}
+
+}  // namespace eomgen::emit

@@ -1,0 +1,48 @@
+// `eomgen print`: the closed-form equations of motion for people (text, LaTeX, Markdown) and for
+// programs (JSON, expressions in GiNaC's syntax). docs/print-formats.md describes the formats.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/model.hpp"
+#include "symbolic/closed_form.hpp"
+
+namespace eomgen::emit {
+
+/// What an emitter cannot do (bad options, a robot too large for the closed form): one line.
+class EmitError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Format { text, latex, markdown, json };
+enum class Quantity { M, c, C, g, tau, K, P };
+
+struct PrintOptions {
+  Format format = Format::text;
+  std::vector<Quantity> only{Quantity::M, Quantity::c, Quantity::C, Quantity::g,
+                             Quantity::tau, Quantity::K, Quantity::P};  // printed in this order
+  bool ascii = false;       // text: ASCII instead of Unicode
+  bool standalone = false;  // latex: a complete document
+};
+
+/// The options from the command line's strings: format "text|latex|markdown|json", only a
+/// comma-separated list of M, c, C, g, tau, K, P (empty: all). Throws EmitError.
+PrintOptions parse_print_options(const std::string& format, const std::string& only, bool ascii, bool standalone);
+
+/// The equations grouped for reading (grouping.hpp), every entry checked equal to the engine's.
+struct GroupedEquations {
+  GiNaC::matrix M, C, c, g, friction;
+  GiNaC::ex K, P;
+};
+GroupedEquations group_equations(const model::Model& model, const symbolic::Equations& eq);
+
+/// The printed equations. Deterministic: the same model gives the same bytes.
+std::string print_equations(const model::Model& model, const symbolic::Equations& eq, const PrintOptions& options);
+
+/// Derives the closed form and prints it; throws EmitError above symbolic::closed_form_max_dof
+/// joints (the structured form is not implemented yet).
+std::string print_closed_form(const model::Model& model, const PrintOptions& options);
+
+}  // namespace eomgen::emit

@@ -1,0 +1,304 @@
+// `eomgen print`: the grouping pass (equal to the engine's expressions, the notes' 2R text), the
+// stable printer (the same bytes on every run and for the same robot parsed twice), the golden
+// files of the 2R (tests/data/planar_2r.{txt,tex,json}; EOMGEN_UPDATE_GOLDEN=1 rewrites them), the
+// JSON read back by GiNaC's parser, and the command line's errors.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "description/load.hpp"
+#include "emit/grouping.hpp"
+#include "emit/print.hpp"
+#include "symbolic/closed_form.hpp"
+
+using namespace eomgen;
+using GiNaC::ex;
+namespace fs = std::filesystem;
+
+namespace {
+
+model::Model load_robot(const std::string& name) {
+  return description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());
+}
+
+bool same_value(const ex& a, const ex& b) {
+  ex d = (a - b).expand();
+  if (!d.is_zero()) d = d.normal();
+  return d.is_zero();
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+/// Runs a shell command; its exit status, or -1 when it did not exit normally.
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  if (status == -1 || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+emit::PrintOptions options(const std::string& format, const std::string& only = "", bool ascii = false) {
+  return emit::parse_print_options(format, only, ascii, false);
+}
+
+// A minimal JSON reader, enough for the print format: objects, arrays, strings, numbers.
+struct Json {
+  enum Kind { string, number, array, object } kind = string;
+  std::string text;
+  double value = 0;
+  std::vector<Json> items;
+  std::map<std::string, Json> members;
+  const Json& operator[](const std::string& key) const {
+    REQUIRE(members.count(key) == 1);
+    return members.at(key);
+  }
+};
+
+struct JsonReader {
+  const std::string& s;
+  size_t i = 0;
+  void space() {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+  }
+  std::string string_literal() {
+    REQUIRE(s[i] == '"');
+    std::string out;
+    for (++i; s[i] != '"'; ++i) {
+      if (s[i] == '\\') ++i;
+      out += s[i];
+    }
+    ++i;
+    return out;
+  }
+  Json value() {
+    space();
+    Json j;
+    if (s[i] == '"') {
+      j.text = string_literal();
+    } else if (s[i] == '[') {
+      j.kind = Json::array;
+      ++i;
+      space();
+      while (s[i] != ']') {
+        j.items.push_back(value());
+        space();
+        if (s[i] == ',') ++i;
+        space();
+      }
+      ++i;
+    } else if (s[i] == '{') {
+      j.kind = Json::object;
+      ++i;
+      space();
+      while (s[i] != '}') {
+        space();
+        const std::string key = string_literal();
+        space();
+        REQUIRE(s[i] == ':');
+        ++i;
+        j.members[key] = value();
+        space();
+        if (s[i] == ',') ++i;
+        space();
+      }
+      ++i;
+    } else {
+      j.kind = Json::number;
+      size_t used = 0;
+      j.value = std::stod(s.substr(i), &used);
+      i += used;
+    }
+    return j;
+  }
+};
+
+/// Compares `text` with the golden file, or rewrites it when EOMGEN_UPDATE_GOLDEN=1.
+void check_golden(const std::string& file, const std::string& text) {
+  const fs::path path = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / file;
+  const char* update = std::getenv("EOMGEN_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+    MESSAGE("rewrote " << path.string());
+  }
+  REQUIRE_MESSAGE(fs::exists(path), path.string() << " is missing; run with EOMGEN_UPDATE_GOLDEN=1");
+  CHECK_MESSAGE(read_text(path) == text, file << " differs from the printed output; review, then rewrite with EOMGEN_UPDATE_GOLDEN=1");
+}
+
+}  // namespace
+
+TEST_CASE("print: the 2R equations read as the notes print them (Example 2)") {
+  const model::Model m = load_robot("planar_2r");
+  const std::string text = emit::print_equations(m, symbolic::derive_closed_form(m), options("text", "M,c,g", true));
+  CAPTURE(text);
+  CHECK(text.find("M11 = m1*L1^2 + m2*(L1^2 + 2*L1*L2*cos(theta2) + L2^2)\n") != std::string::npos);
+  CHECK(text.find("M12 = m2*(L1*L2*cos(theta2) + L2^2)\n") != std::string::npos);
+  CHECK(text.find("M22 = m2*L2^2\n") != std::string::npos);
+  CHECK(text.find("c1 = -m2*L1*L2*sin(theta2)*(2*thetad1*thetad2 + thetad2^2)\n") != std::string::npos);
+  CHECK(text.find("c2 = m2*L1*L2*thetad1^2*sin(theta2)\n") != std::string::npos);
+  CHECK(text.find("g1 = (m1 + m2)*L1*g*cos(theta1) + m2*L2*g*cos(theta1 + theta2)\n") != std::string::npos);
+  CHECK(text.find("g2 = m2*L2*g*cos(theta1 + theta2)\n") != std::string::npos);
+  const std::string unicode = emit::print_equations(m, symbolic::derive_closed_form(m), options("text", "M,c"));
+  CHECK(unicode.find("M₁₁ = m₁ L₁² + m₂ (L₁² + 2 L₁ L₂ cos(θ₂) + L₂²)\n") != std::string::npos);
+  CHECK(unicode.find("c₁ = -m₂ L₁ L₂ sin(θ₂) (2 θ̇₁ θ̇₂ + θ̇₂²)\n") != std::string::npos);
+}
+
+TEST_CASE("print: the grouped form equals the engine's expressions") {
+  for (const char* name : {"example1_1dof", "planar_2r", "planar_rp", "cartesian_ppp", "compound_body", "scara"}) {
+    CAPTURE(name);
+    const model::Model m = load_robot(name);
+    const auto eq = symbolic::derive_closed_form(m);
+    const emit::GroupedEquations ge = emit::group_equations(m, eq);
+    for (int r = 0; r < m.dof(); ++r) {
+      for (int k = 0; k < m.dof(); ++k) {
+        CHECK(same_value(ge.M(r, k), eq.M(r, k)));
+        CHECK(same_value(ge.C(r, k), eq.C(r, k)));
+      }
+      CHECK(same_value(ge.c(r, 0), eq.c(r, 0)));
+      CHECK(same_value(ge.g(r, 0), eq.g(r, 0)));
+    }
+    CHECK(same_value(ge.K, eq.K));
+    CHECK(same_value(ge.P, eq.P));
+  }
+}
+
+TEST_CASE("print: grouping picks the candidate with the fewest operations") {
+  const model::Model m = load_robot("planar_2r");
+  const emit::ExpressionPrinter order(m, emit::Style::ginac);
+  const auto masses = emit::mass_symbols(m);
+  REQUIRE(masses.size() == 2);
+  const GiNaC::symbol a("a"), b("b");
+  CHECK(emit::operation_count(a * b + a) == 2);
+  CHECK(emit::operation_count(-a * b) == 1);
+  CHECK(emit::operation_count(GiNaC::cos(a + b)) == 2);
+  // m1 cos(a) + m2 cos(a): by mass 5 operations, by trigonometric atom (m1 + m2) cos(a), 3.
+  const ex m1 = masses[0], m2 = masses[1];
+  const ex grouped = emit::group_for_reading(m1 * GiNaC::cos(a) + m2 * GiNaC::cos(a), masses, order);
+  CHECK(emit::operation_count(grouped) == 3);
+  CHECK(same_value(grouped, (m1 + m2) * GiNaC::cos(a)));
+}
+
+TEST_CASE("print: the same robot always gives the same bytes") {
+  for (const char* name : {"planar_2r", "planar_rp", "cartesian_ppp", "scara"}) {
+    CAPTURE(name);
+    for (const char* format : {"text", "latex", "markdown", "json"}) {
+      CAPTURE(format);
+      const model::Model first = load_robot(name), second = load_robot(name);  // distinct GiNaC symbols
+      const std::string a = emit::print_equations(first, symbolic::derive_closed_form(first), options(format));
+      const std::string b = emit::print_equations(first, symbolic::derive_closed_form(first), options(format));
+      const std::string c = emit::print_equations(second, symbolic::derive_closed_form(second), options(format));
+      CHECK(a == b);
+      CHECK(a == c);
+    }
+  }
+}
+
+TEST_CASE("print: golden files of the 2R (text, LaTeX, JSON)") {
+  const model::Model m = load_robot("planar_2r");
+  const auto eq = symbolic::derive_closed_form(m);
+  check_golden("planar_2r.txt", emit::print_equations(m, eq, options("text")));
+  check_golden("planar_2r.tex", emit::print_equations(m, eq, options("latex")));
+  check_golden("planar_2r.json", emit::print_equations(m, eq, options("json")));
+}
+
+TEST_CASE("print: the JSON reads back through GiNaC's parser to the engine's expressions") {
+  for (const char* name : {"planar_2r", "planar_rp", "compound_body", "example1_1dof"}) {
+    CAPTURE(name);
+    const model::Model m = load_robot(name);
+    const auto eq = symbolic::derive_closed_form(m);
+    const std::string text = emit::print_equations(m, eq, options("json"));
+    JsonReader reader{text};
+    const Json json = reader.value();
+    CHECK(json["name"].text == m.name);
+    GiNaC::symtab table;
+    for (const auto& p : m.parameters) {
+      table[p.name] = p.symbol;
+      CHECK(json["parameters"][p.name].value == doctest::Approx(p.value));
+    }
+    for (int i = 0; i < m.dof(); ++i) {
+      table[eq.q[i].get_name()] = eq.q[i];
+      table[eq.qd[i].get_name()] = eq.qd[i];
+      table[eq.qdd[i].get_name()] = eq.qdd[i];
+      CHECK(json["coordinates"].items[i].text == eq.q[i].get_name());
+      CHECK(json["velocities"].items[i].text == eq.qd[i].get_name());
+      CHECK(json["accelerations"].items[i].text == eq.qdd[i].get_name());
+    }
+    GiNaC::parser parse(table, true);  // strict: an unknown name is an error
+    const int n = m.dof();
+    REQUIRE(json["M"].items.size() == size_t(n));
+    for (int r = 0; r < n; ++r) {
+      for (int k = 0; k < n; ++k) {
+        CHECK(same_value(parse(json["M"].items[r].items[k].text), eq.M(r, k)));
+        CHECK(same_value(parse(json["C"].items[r].items[k].text), eq.C(r, k)));
+      }
+      CHECK(same_value(parse(json["c"].items[r].text), eq.c(r, 0)));
+      CHECK(same_value(parse(json["g"].items[r].text), eq.g(r, 0)));
+      CHECK(same_value(parse(json["tau"].items[r].text), eq.tau(r, 0) + eq.friction(r, 0)));
+      CHECK(same_value(parse(json["friction"].items[r].text), eq.friction(r, 0)));
+    }
+    CHECK(same_value(parse(json["K"].text), eq.K));
+    CHECK(same_value(parse(json["P"].text), eq.P));
+  }
+}
+
+TEST_CASE("print: options") {
+  CHECK_THROWS_AS(options("html"), emit::EmitError);
+  CHECK_THROWS_AS(options("text", "M,x"), emit::EmitError);
+  CHECK_THROWS_AS(options("text", "M,"), emit::EmitError);
+  const auto o = options("json", "tau,M");
+  REQUIRE(o.only.size() == 2);
+  CHECK(o.only[0] == emit::Quantity::M);  // always printed in the fixed order
+  CHECK(o.only[1] == emit::Quantity::tau);
+}
+
+#ifdef EOMGEN_CLI
+TEST_CASE("print: the command line prints the golden text, and rejects bad flags with one line and status 2") {
+  const std::string cli = EOMGEN_CLI;
+  const fs::path dir = fs::temp_directory_path() / "eomgen_print_test";
+  fs::create_directories(dir);
+  const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
+  auto redirect = [&] { return " > '" + out + "' 2> '" + err + "'"; };
+  auto lines = [](const std::string& s) { return std::count(s.begin(), s.end(), '\n'); };
+
+  REQUIRE(run(cli + " print '" + robot + "'" + redirect()) == 0);
+  CHECK(read_text(out) == read_text(fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / "planar_2r.txt"));
+  REQUIRE(run(cli + " print '" + robot + "' --format json" + redirect()) == 0);
+  CHECK(read_text(out) == read_text(fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / "planar_2r.json"));
+
+  for (const std::string flags : {"--format html", "--only M,q"}) {
+    CAPTURE(flags);
+    CHECK(run(cli + " print '" + robot + "' " + flags + redirect()) == 2);
+    CHECK(lines(read_text(err)) == 1);
+    CHECK(read_text(out).empty());
+  }
+  const std::string ur5 = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "ur5.yaml").string();
+  CHECK(run(cli + " print '" + ur5 + "'" + redirect()) == 2);
+  const std::string message = read_text(err);
+  CHECK(lines(message) == 1);
+  CHECK(message.find("structured form is not implemented yet") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("print: the standalone LaTeX of the 2R compiles with pdflatex") {
+  // scripts/test.sh installs texlive-latex-base; without pdflatex this test fails, it does not skip.
+  REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
+  const fs::path dir = fs::temp_directory_path() / "eomgen_print_latex";
+  fs::create_directories(dir);
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
+  REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --format latex --standalone > '" +
+              (dir / "planar_2r.tex").string() + "'") == 0);
+  CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error planar_2r.tex > /dev/null 2>&1") == 0);
+  CHECK(fs::exists(dir / "planar_2r.pdf"));
+  fs::remove_all(dir);
+}
+#endif
