@@ -10,6 +10,7 @@
 #include "description/error.hpp"
 #include "description/load.hpp"
 #include "description/yaml_writer.hpp"
+#include "emit/derivation.hpp"
 #include "emit/print.hpp"
 #include "info.hpp"
 #include "symbolic/verify.hpp"
@@ -54,13 +55,15 @@ int main(int argc, char** argv) {
   convert->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
   std::string format = "text", only;
-  bool ascii = false, standalone = false;
+  bool ascii = false, standalone = false, derivation = false;
   auto* print = app.add_subcommand("print", "print the closed-form equations of motion: M, c, C, g, tau, K, P");
   print->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
   print->add_option("--format", format, "text, latex, markdown or json (default text)");
   print->add_option("--only", only, "a comma-separated subset of M,c,C,g,tau,K,P (default all)");
   print->add_flag("--ascii", ascii, "text: ASCII instead of Unicode");
   print->add_flag("--standalone", standalone, "latex: a complete document for pdflatex");
+  print->add_flag("--derivation", derivation,
+                  "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
   print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
   int samples = 100;
@@ -87,7 +90,8 @@ int main(int argc, char** argv) {
     } else if (*convert) {
       write_atomically(output, eomgen::description::write_yaml(model));
     } else if (*print) {
-      std::cout << eomgen::emit::print_closed_form(model, print_options);
+      std::cout << (derivation ? eomgen::emit::print_closed_form_derivation(model, print_options)
+                               : eomgen::emit::print_closed_form(model, print_options));
     } else if (*verify) {
       const eomgen::symbolic::VerifyResult result = eomgen::symbolic::verify(model, samples);
       std::cout << result.text(model.name);

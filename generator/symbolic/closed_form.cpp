@@ -41,8 +41,11 @@ Equations derive_closed_form(const model::Model& model, bool force) {
     eq.q.push_back(j.q);
     eq.qd.push_back(j.qd);
     eq.qdd.push_back(j.qdd);
-    ctx.angles.push_back(j.q);
+    eq.angles.push_back(j.q);
   }
+  // Constant angles (a parameter phi) get a canonical sign too: cos(-phi) is printed cos(phi).
+  for (const auto& p : model.parameters) eq.angles.push_back(p.symbol);
+  ctx.angles = eq.angles;
 
   // Kinematics, base to tip: the pose of {j_i} in {0}, the centre of mass p_i in {0}, and the
   // angular velocity omega_i in {j_i}.
@@ -63,8 +66,11 @@ Equations derive_closed_form(const model::Model& model, bool force) {
       for (int k = 0; k <= i; ++k) vr += p(r, 0).diff(eq.q[k]) * eq.qd[k];
       v(r, 0) = vr;
     }
-    K += j.link.mass * dot(v, v) / 2 + dot(omega, j.link.inertia.mul(omega)) / 2 + j.armature * j.qd * j.qd / 2;
-    P -= j.link.mass * dot(model.gravity, p);
+    const ex K_i = j.link.mass * dot(v, v) / 2 + dot(omega, j.link.inertia.mul(omega)) / 2 + j.armature * j.qd * j.qd / 2;
+    const ex P_i = -j.link.mass * dot(model.gravity, p);
+    K += K_i;
+    P += P_i;
+    eq.links.push_back({p, v, omega, K_i, P_i});
   }
   eq.K = ctx.normal(K);
   eq.P = ctx.normal(P);
@@ -96,12 +102,15 @@ Equations derive_closed_form(const model::Model& model, bool force) {
   // Lagrange's equations, L = K - P: tau_r = d/dt dL/dqd_r - dL/dq_r, with
   // d/dt = sum_k qd_k d/dq_k + qdd_k d/dqd_k.
   const ex L = eq.K - eq.P;
+  eq.L = L;
   eq.tau = GiNaC::matrix(n, 1);
   for (int r = 0; r < n; ++r) {
     const ex p_r = L.diff(eq.qd[r]);
     ex dt = 0;
     for (int k = 0; k < n; ++k) dt += p_r.diff(eq.q[k]) * eq.qd[k] + p_r.diff(eq.qd[k]) * eq.qdd[k];
-    eq.tau(r, 0) = ctx.normal(dt - L.diff(eq.q[r]));
+    const ex dL_dq = L.diff(eq.q[r]);
+    eq.tau(r, 0) = ctx.normal(dt - dL_dq);
+    eq.lagrange.push_back({p_r, dt, dL_dq});
   }
   return eq;
 }

@@ -33,10 +33,18 @@ ex make(bool is_sin, const ex& arg, const std::vector<GiNaC::symbol>& angles) {
   return sign * (is_sin ? GiNaC::sin(a) : GiNaC::cos(a));
 }
 
-/// coeff * prod(factors): products of two factors become sums, recursively.
-ex reduce(const ex& coeff, std::vector<Trig> factors, const std::vector<GiNaC::symbol>& angles) {
-  if (factors.empty()) return coeff;
-  if (factors.size() == 1) return coeff * make(factors[0].is_sin, factors[0].arg, angles);
+/// Appends coeff * prod(factors) to out as single sines and cosines: products of two factors
+/// become sums, recursively. (Terms are collected in a vector and summed once: adding them one by
+/// one to a GiNaC sum costs quadratic time in the number of terms.)
+void reduce(const ex& coeff, std::vector<Trig> factors, const std::vector<GiNaC::symbol>& angles, GiNaC::exvector& out) {
+  if (factors.empty()) {
+    out.push_back(coeff);
+    return;
+  }
+  if (factors.size() == 1) {
+    out.push_back(coeff * make(factors[0].is_sin, factors[0].arg, angles));
+    return;
+  }
   const Trig a = factors.back();
   factors.pop_back();
   const Trig b = factors.back();
@@ -49,21 +57,19 @@ ex reduce(const ex& coeff, std::vector<Trig> factors, const std::vector<GiNaC::s
   if (a.is_sin && b.is_sin) terms = {{ex(1) / 2, {false, diff}}, {-ex(1) / 2, {false, sum}}};
   if (a.is_sin && !b.is_sin) terms = {{ex(1) / 2, {true, sum}}, {ex(1) / 2, {true, diff}}};
   if (!a.is_sin && b.is_sin) terms = {{ex(1) / 2, {true, sum}}, {-ex(1) / 2, {true, diff}}};
-  ex out = 0;
   for (const auto& [c, t] : terms) {
     // A zero angle: cos(0) = 1 leaves the other factors; sin(0) = 0 drops the term.
     if (t.arg.is_zero()) {
-      if (!t.is_sin) out += reduce(coeff * c, factors, angles);
+      if (!t.is_sin) reduce(coeff * c, factors, angles, out);
       continue;
     }
     std::vector<Trig> next = factors;
     next.push_back(t);
-    out += reduce(coeff * c, next, angles);
+    reduce(coeff * c, next, angles, out);
   }
-  return out;
 }
 
-ex linearize_term(const ex& term, const std::vector<GiNaC::symbol>& angles) {
+void linearize_term(const ex& term, const std::vector<GiNaC::symbol>& angles, GiNaC::exvector& out) {
   ex coeff = 1;
   std::vector<Trig> factors;
   const auto take = [&](const ex& f) {
@@ -85,19 +91,19 @@ ex linearize_term(const ex& term, const std::vector<GiNaC::symbol>& angles) {
     for (const auto& f : term) take(f);
   else
     take(term);
-  return reduce(coeff, factors, angles);
+  reduce(coeff, factors, angles, out);
 }
 
 }  // namespace
 
 ex linearize_trig(const ex& e, const std::vector<GiNaC::symbol>& angles) {
   const ex x = e.expand();
-  ex out = 0;
+  GiNaC::exvector out;
   if (GiNaC::is_a<GiNaC::add>(x))
-    for (const auto& term : x) out += linearize_term(term, angles);
+    for (const auto& term : x) linearize_term(term, angles, out);
   else
-    out = linearize_term(x, angles);
-  return out.expand();
+    linearize_term(x, angles, out);
+  return ex(GiNaC::add(out)).expand();
 }
 
 }  // namespace eomgen::symbolic

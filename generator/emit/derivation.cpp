@@ -1,0 +1,387 @@
+#include "emit/derivation.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "emit/expression_printer.hpp"
+#include "emit/grouping.hpp"
+#include "symbolic/trig.hpp"
+
+namespace eomgen::emit {
+
+using GiNaC::ex;
+
+namespace {
+
+std::string latex_escape(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '_': case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
+      case '\\': out += "\\textbackslash{}"; break;
+      case '^': out += "\\^{}"; break;
+      case '~': out += "\\~{}"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+/// How the derivation's names print in one style: x_1, xd_1, K_1, dL/dqd_1, ...
+struct Names {
+  Style style;
+  const ExpressionPrinter& p;
+
+  bool latex() const { return style == Style::latex; }
+  std::string index(int i) const {
+    const std::string d = std::to_string(i);
+    if (style == Style::unicode) return unicode_name("", d, 0);
+    if (latex()) return "_{" + d + "}";
+    return d;
+  }
+  std::string indices(int r, int k) const {
+    if (latex()) return "_{" + std::to_string(r) + std::to_string(k) + "}";
+    return index(r) + index(k);
+  }
+  /// x_i, or its time derivative with dots = 1.
+  std::string coordinate(char axis, int i, int dots) const {
+    const std::string a(1, axis);
+    if (latex()) return (dots ? "\\dot{" + a + "}" : a) + index(i);
+    if (style == Style::unicode) return unicode_name(a, std::to_string(i), dots);
+    return a + (dots ? "d" : "") + index(i);
+  }
+  std::string omega(int i) const {
+    if (latex()) return "\\boldsymbol{\\omega}" + index(i);
+    return (style == Style::unicode ? "ω" : "omega") + index(i);
+  }
+  std::string K(const std::string& sub = "") const { return latex() ? "\\mathcal{K}" + sub : "K" + sub; }
+  std::string P(const std::string& sub = "") const { return latex() ? "\\mathcal{P}" + sub : "P" + sub; }
+  std::string L() const { return latex() ? "\\mathcal{L}" : "L"; }
+  std::string partial(const GiNaC::symbol& s) const {
+    if (latex()) return "\\frac{\\partial \\mathcal{L}}{\\partial " + p.print(s) + "}";
+    if (style == Style::unicode) return "∂L/∂" + p.print(s);
+    return "dL/d" + p.print(s);
+  }
+  std::string ddt(const GiNaC::symbol& s) const {
+    if (latex()) return "\\frac{d}{dt}" + partial(s);
+    return "d/dt " + partial(s);
+  }
+  std::string tau(const std::string& sub = "") const {
+    if (latex()) return "\\tau" + sub;
+    return (style == Style::unicode ? "τ" : "tau") + sub;
+  }
+  std::string minus() const { return "-"; }
+  std::string eq_sign() const { return latex() ? " &= " : " = "; }
+};
+
+/// The base name shared by every joint coordinate (theta), or q.
+std::string coordinate_base(const model::Model& model) {
+  std::string base;
+  for (const auto& j : model.joints) {
+    const std::string b = split_name(j.q.get_name()).first;
+    if (base.empty()) base = b;
+    if (b != base) return "q";
+  }
+  return base.empty() ? "q" : base;
+}
+
+/// One line of a step: a label and an expression.
+struct Line {
+  std::string label, value;
+  std::vector<SignedTerm> terms;  // value's terms, where LaTeX may break a long line (empty: never)
+};
+
+struct Section {
+  std::string heading;  // plain text (LaTeX-escaped when printed as LaTeX); may hold a formula
+  std::string formula;  // the step's general formula, in the style
+  std::vector<Line> lines;
+  std::string note;     // a remark after the lines, plain text
+};
+
+std::vector<Section> sections(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
+                              Style style) {
+  const ExpressionPrinter p(model, style);
+  const Names nm{style, p};
+  const int n = model.dof();
+  const std::string base = coordinate_base(model);
+  const std::string i_sub = style == Style::unicode ? "ᵢ" : (style == Style::latex ? "_{i}" : "_i");
+  auto sym = [&](int dots) {
+    if (style == Style::latex) {
+      const std::string tex = base == "q" ? "q" : eq.q[0].get_TeX_name().substr(0, eq.q[0].get_TeX_name().find("_{"));
+      return (dots == 1 ? "\\dot{" + tex + "}" : tex) + i_sub;
+    }
+    if (style == Style::unicode) return unicode_name(base, "", dots) + i_sub;
+    return base + (dots ? "d" : "") + i_sub;
+  };
+  auto row = [&](const GiNaC::matrix& m) {
+    std::string s = style == Style::latex ? "\\begin{bmatrix} " : "(";
+    for (unsigned r = 0; r < 3; ++r)
+      s += (r ? (style == Style::latex ? " & " : ", ") : "") + p.print(m(r, 0));
+    return s + (style == Style::latex ? " \\end{bmatrix}^{T}" : ")");
+  };
+  auto line = [&](const std::string& label, const ex& e) { return Line{label, p.print(e), p.terms(e)}; };
+  // e, linear in vars, as sum_k (coefficient_k) var_k + the rest, each part grouped for reading:
+  // dL/dqd_i = (M_i1) qd_1 + ..., d/dt dL/dqd_i = (M_i1) qdd_1 + ... + the rest.
+  const ExpressionPrinter order(model, Style::ginac);
+  const std::vector<GiNaC::symbol> masses = mass_symbols(model);
+  auto regroup = [&](const ex& e) { return group_for_reading(symbolic::linearize_trig(e, eq.angles), masses, order); };
+  auto collected = [&](const std::string& label, const ex& e, const std::vector<GiNaC::symbol>& vars) {
+    const ex x = e.expand();
+    for (const auto& v : vars)
+      if (x.degree(v) > 1 || x.ldegree(v) < 0) return line(label, e);
+    std::vector<SignedTerm> terms;
+    ex rest = x;
+    for (const auto& v : vars) {
+      const ex c = x.coeff(v, 1);
+      if (c.is_zero()) continue;
+      terms.push_back(p.coefficient_times(regroup(c), v));
+      rest -= c * v;
+    }
+    for (const auto& t : p.terms(regroup(rest)))
+      if (!(t.text == "0" && !t.negative)) terms.push_back(t);
+    if (terms.empty()) return line(label, e);
+    return Line{label, ExpressionPrinter::join(terms), terms};
+  };
+  const char axis_names[3] = {'x', 'y', 'z'};
+  const bool latex = style == Style::latex;
+  const std::string half = latex ? "\\frac{1}{2}" : "1/2";
+  const std::string T = style == Style::unicode ? "ᵀ" : "^T";
+  std::vector<Section> out;
+
+  // 1. Kinematics.
+  Section kin;
+  kin.heading = "1. Kinematics: each link's centre of mass in {0}, its velocity, and its angular velocity "
+                "in the link's joint frame";
+  for (int i = 0; i < n; ++i) {
+    const auto& l = d.links[i];
+    for (int a = 0; a < 3; ++a)
+      if (d.axes[a]) kin.lines.push_back(line(nm.coordinate(axis_names[a], i + 1, 0), l.p(a, 0)));
+    for (int a = 0; a < 3; ++a)
+      if (d.axes[a]) kin.lines.push_back(line(nm.coordinate(axis_names[a], i + 1, 1), l.v(a, 0)));
+    kin.lines.push_back({nm.omega(i + 1), row(l.omega), {}});
+  }
+  std::string zero;
+  for (int a = 0; a < 3; ++a)
+    if (!d.axes[a]) zero += std::string(zero.empty() ? "" : " and ") + axis_names[a];
+  if (!zero.empty()) kin.note = "(the " + zero + " components of every link's position and velocity are zero)";
+  out.push_back(kin);
+
+  // 2. The links' energies.
+  Section energy;
+  energy.heading = "2. Each link's kinetic and potential energy";
+  if (latex) {
+    energy.formula = "\\mathcal{K}_{i} = \\frac{1}{2} m_{i} \\mathbf{v}_{i}^{T} \\mathbf{v}_{i} + \\frac{1}{2} "
+                     "\\boldsymbol{\\omega}_{i}^{T} \\mathbf{I}_{i} \\boldsymbol{\\omega}_{i}, \\quad "
+                     "\\mathcal{P}_{i} = -m_{i} \\mathbf{g}^{T} \\mathbf{p}_{i}";
+  } else {
+    const std::string w = style == Style::unicode ? "ω" : "omega";
+    energy.formula = "K" + i_sub + " = " + half + " m" + i_sub + " v" + i_sub + T + " v" + i_sub + " + " + half + " " + w +
+                     i_sub + T + " I" + i_sub + " " + w + i_sub + ",  P" + i_sub + " = -m" + i_sub + " g" + T + " p" + i_sub;
+  }
+  for (int i = 0; i < n; ++i) {
+    energy.lines.push_back(line(nm.K(nm.index(i + 1)), d.links[i].K));
+    energy.lines.push_back(line(nm.P(nm.index(i + 1)), d.links[i].P));
+  }
+  bool armature = false;
+  for (const auto& j : model.joints) armature = armature || !j.armature.is_zero();
+  if (armature) energy.note = "(K of a link includes its joint's rotor inertia, 1/2 I_a qd^2)";
+  out.push_back(energy);
+
+  // 3. The Lagrangian.
+  Section lag;
+  lag.heading = "3. The Lagrangian";
+  std::string sumK, sumP;
+  for (int i = 0; i < n; ++i) {
+    sumK += (i ? " + " : "") + nm.K(nm.index(i + 1));
+    sumP += (i ? " + " : "") + nm.P(nm.index(i + 1));
+  }
+  lag.formula = nm.K() + " = " + sumK + (latex ? ", \\quad " : ",  ") + nm.P() + " = " + sumP +
+                (latex ? ", \\quad " : ",  ") + nm.L() + " = " + nm.K() + " " + nm.minus() + " " + nm.P();
+  lag.lines.push_back(line(nm.K(), d.K));
+  lag.lines.push_back(line(nm.P(), d.P));
+  lag.lines.push_back(line(nm.L(), d.L));
+  out.push_back(lag);
+
+  // 4. Lagrange's equations, each tau_i collected as the notes write it: the accelerations' terms,
+  // then the velocities', then gravity's (and friction's).
+  const GroupedEquations& ge = d.grouped;
+  bool friction = false;
+  for (int r = 0; r < n; ++r) friction = friction || !ge.friction(r, 0).is_zero();
+  auto tau_line = [&](int r) {
+    std::vector<SignedTerm> terms;
+    for (int k = 0; k < n; ++k)
+      if (!ge.M(r, k).is_zero()) terms.push_back(p.coefficient_times(ge.M(r, k), eq.qdd[k]));
+    for (const ex* part : {&ge.c(r, 0), &ge.g(r, 0), &ge.friction(r, 0)})
+      if (!part->is_zero())
+        for (const auto& t : p.terms(*part)) terms.push_back(t);
+    return Line{nm.tau(nm.index(r + 1)), terms.empty() ? "0" : ExpressionPrinter::join(terms), terms};
+  };
+  Section eqs;
+  eqs.heading = "4. Lagrange's equations";
+  if (latex)
+    eqs.formula = "\\tau_{i} = \\frac{d}{dt}\\frac{\\partial \\mathcal{L}}{\\partial " + sym(1) +
+                  "} - \\frac{\\partial \\mathcal{L}}{\\partial " + sym(0) + "}" +
+                  (friction ? " + \\tau_{f,i}" : "");
+  else
+    eqs.formula = nm.tau(i_sub) + " = d/dt " + (style == Style::unicode ? "∂L/∂" : "dL/d") + sym(1) + " " + nm.minus() +
+                  " " + (style == Style::unicode ? "∂L/∂" : "dL/d") + sym(0) + (friction ? " + friction" + i_sub : "");
+  for (int r = 0; r < n; ++r) {
+    const auto& j = d.joints[r];
+    eqs.lines.push_back(collected(nm.partial(eq.qd[r]), j.dL_dqd, eq.qd));
+    eqs.lines.push_back(collected(nm.ddt(eq.qd[r]), j.ddt_dL_dqd, eq.qdd));
+    eqs.lines.push_back(line(nm.partial(eq.q[r]), j.dL_dq));
+    eqs.lines.push_back(tau_line(r));
+  }
+  out.push_back(eqs);
+
+  // 5. The grouping into M, c, g.
+  Section group;
+  group.heading = "5. Gathered into the textbook form";
+  {
+    const std::string q = latex ? "\\boldsymbol{" + sym(0).substr(0, sym(0).size() - i_sub.size()) + "}"
+                                : sym(0).substr(0, sym(0).size() - i_sub.size());
+    const std::string qd = latex ? "\\dot{" + q + "}" : (style == Style::unicode ? unicode_name(base, "", 1) : base + "d");
+    const std::string qdd = latex ? "\\ddot{" + q + "}" : (style == Style::unicode ? unicode_name(base, "", 2) : base + "dd");
+    if (latex)
+      group.formula = "\\boldsymbol{\\tau} = \\mathbf{M}(" + q + ")" + qdd + " + \\mathbf{c}(" + q + ", " + qd +
+                      ") + \\mathbf{g}(" + q + ")" + (friction ? " + \\boldsymbol{\\tau}_{f}(" + qd + ")" : "");
+    else
+      group.formula = nm.tau() + " = M(" + q + ") " + qdd + " + c(" + q + ", " + qd + ") + g(" + q + ")" +
+                      (friction ? " + friction" : "");
+  }
+  for (int r = 0; r < n; ++r)
+    for (int k = 0; k < n; ++k) group.lines.push_back(line("M" + nm.indices(r + 1, k + 1), ge.M(r, k)));
+  for (int r = 0; r < n; ++r) group.lines.push_back(line("c" + nm.index(r + 1), ge.c(r, 0)));
+  for (int r = 0; r < n; ++r) group.lines.push_back(line("g" + nm.index(r + 1), ge.g(r, 0)));
+  if (friction)
+    for (int r = 0; r < n; ++r)
+      group.lines.push_back({(latex ? "\\tau_{f" + std::to_string(r + 1) + "}" : "friction" + nm.index(r + 1)),
+                             p.print(ge.friction(r, 0)), p.terms(ge.friction(r, 0))});
+  out.push_back(group);
+  return out;
+}
+
+/// A line's value in LaTeX, broken before a term when the line grows past what fits on the page
+/// (about 140 characters of LaTeX source per printed line): a \\ and "&\quad + term".
+std::string latex_broken(const Line& l) {
+  constexpr size_t width = 140;
+  if (l.value.size() <= width || l.terms.size() < 2) return l.value;
+  std::string out, current;
+  for (size_t i = 0; i < l.terms.size(); ++i) {
+    const SignedTerm& t = l.terms[i];
+    const std::string piece = i == 0 ? (t.negative ? "-" : "") + t.text : (t.negative ? " - " : " + ") + t.text;
+    if (i > 0 && current.size() + piece.size() > width) {
+      out += current + " \\\\\n  &\\quad";
+      current.clear();
+    }
+    current += piece;
+  }
+  return out + current;
+}
+
+std::string header_text(const model::Model& model, const ExpressionPrinter& p) {
+  std::ostringstream out;
+  out << "coordinates:";
+  for (int i = 0; i < model.dof(); ++i) out << (i ? ", " : " ") << p.print(model.joints[i].q);
+  out << "\n";
+  if (!model.parameters.empty()) {
+    out << "parameters:";
+    for (size_t i = 0; i < model.parameters.size(); ++i) {
+      const auto& par = model.parameters[i];
+      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << model::shortest_decimal(par.value)
+          << (par.unit.empty() ? "" : " " + par.unit);
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string print_text(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
+                       const PrintOptions& options) {
+  const Style style = options.ascii ? Style::ascii : Style::unicode;
+  const ExpressionPrinter p(model, style);
+  std::ostringstream out;
+  out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
+  out << "The equations of motion derived from the Lagrangian, step by step\n";
+  out << header_text(model, p);
+  for (const Section& s : sections(model, eq, d, style)) {
+    out << "\n" << s.heading << (s.formula.empty() ? ":" : ":\n  " + s.formula) << "\n";
+    for (const Line& l : s.lines) out << "  " << l.label << " = " << l.value << "\n";
+    if (!s.note.empty()) out << "  " << s.note << "\n";
+  }
+  return out.str();
+}
+
+std::string print_latex(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
+                        const PrintOptions& options) {
+  std::ostringstream out;
+  if (options.standalone) {
+    out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\begin{document}\n"
+        << "\\section*{" << latex_escape(model.name) << ": the derivation of the equations of motion}\n";
+    if (!model.description.empty()) out << latex_escape(model.description) << "\n";
+  } else {
+    out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
+  }
+  for (const Section& s : sections(model, eq, d, Style::latex)) {
+    if (options.standalone)
+      out << "\n\\subsection*{" << latex_escape(s.heading) << "}\n";
+    else
+      out << "\n% " << s.heading << "\n";
+    if (!s.formula.empty()) out << "\\[\n" << s.formula << "\n\\]\n";
+    out << "\\begin{align*}\n";
+    for (size_t i = 0; i < s.lines.size(); ++i)
+      out << s.lines[i].label << " &= " << latex_broken(s.lines[i]) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
+    out << "\\end{align*}\n";
+    if (!s.note.empty()) out << (options.standalone ? "" : "% ") << latex_escape(s.note) << "\n";
+  }
+  if (options.standalone) out << "\n\\end{document}\n";
+  return out.str();
+}
+
+}  // namespace
+
+DerivationSteps derivation_steps(const model::Model& model, const symbolic::Equations& eq) {
+  const ExpressionPrinter order(model, Style::ginac);
+  const std::vector<GiNaC::symbol> masses = mass_symbols(model);
+  auto group = [&](const ex& e) { return group_for_reading(symbolic::linearize_trig(e, eq.angles), masses, order); };
+  auto group3 = [&](const GiNaC::matrix& m) {
+    GiNaC::matrix out(3, 1);
+    for (unsigned r = 0; r < 3; ++r) out(r, 0) = group(m(r, 0));
+    return out;
+  };
+  DerivationSteps d;
+  for (int i = 0; i < model.dof(); ++i) {
+    const auto& l = eq.links.at(i);
+    DerivationSteps::Link link{model.joints[i].link_name, model.joints[i].link.mass, group3(l.p), group3(l.v),
+                               group3(l.omega), group(l.K), group(l.P)};
+    for (int a = 0; a < 3; ++a) d.axes[a] = d.axes[a] || !link.p(a, 0).is_zero() || !link.v(a, 0).is_zero();
+    d.links.push_back(link);
+  }
+  d.K = group(eq.K);
+  d.P = group(eq.P);
+  d.L = group(eq.L);
+  for (int r = 0; r < model.dof(); ++r) {
+    const auto& t = eq.lagrange.at(r);
+    d.joints.push_back({group(t.dL_dqd), group(t.ddt_dL_dqd), group(t.dL_dq), group(t.ddt_dL_dqd - t.dL_dq)});
+  }
+  d.grouped = group_equations(model, eq);
+  return d;
+}
+
+std::string print_derivation(const model::Model& model, const symbolic::Equations& eq, const PrintOptions& options) {
+  if (options.format != Format::text && options.format != Format::latex)
+    throw EmitError("print: --derivation is printed as text or latex, not " +
+                    std::string(options.format == Format::json ? "json" : "markdown"));
+  const DerivationSteps d = derivation_steps(model, eq);
+  return options.format == Format::text ? print_text(model, eq, d, options) : print_latex(model, eq, d, options);
+}
+
+std::string print_closed_form_derivation(const model::Model& model, const PrintOptions& options) {
+  if (model.dof() > symbolic::closed_form_max_dof)
+    throw EmitError("print: " + model.name + " has " + std::to_string(model.dof()) +
+                    " joints; the derivation is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
+                    " joints");
+  return print_derivation(model, symbolic::derive_closed_form(model), options);
+}
+
+}  // namespace eomgen::emit
