@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   print->add_option("--only", only, "a comma-separated subset of M,c,C,g,tau,K,P (default all)");
   print->add_flag("--ascii", ascii, "text: ASCII instead of Unicode");
   print->add_flag("--standalone", standalone, "latex: a complete document for pdflatex");
+  bool closed_form = false;
+  print->add_flag("--closed-form", closed_form, "print the closed form also for more than 4 joints (it grows fast)");
   print->add_flag("--derivation", derivation,
                   "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
   print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
@@ -82,6 +84,7 @@ int main(int argc, char** argv) {
   try {
     eomgen::emit::PrintOptions print_options;
     if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
+    print_options.closed_form = closed_form;
     eomgen::description::LoadOptions options;
     if (!tip.empty()) options.tip = tip;
     const eomgen::model::Model model = eomgen::description::load(robot, options);

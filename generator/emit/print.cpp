@@ -424,11 +424,11 @@ std::string print_equations(const model::Model& model, const symbolic::Equations
 }
 
 std::string print_closed_form(const model::Model& model, const PrintOptions& options) {
-  if (model.dof() > symbolic::closed_form_max_dof)
+  if (model.dof() > symbolic::closed_form_max_dof && !options.closed_form)
     throw EmitError("print: " + model.name + " has " + std::to_string(model.dof()) +
                     " joints; the closed form is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
-                    " joints and the structured form is not implemented yet");
-  return print_equations(model, symbolic::derive_closed_form(model), options);
+                    " joints (--closed-form prints it anyway) and the structured form is not implemented yet");
+  return print_equations(model, symbolic::derive_closed_form(model, options.closed_form), options);
 }
 
 }  // namespace eomgen::emit

@@ -25,6 +25,7 @@ struct PrintOptions {
                              Quantity::tau, Quantity::K, Quantity::P};  // printed in this order
   bool ascii = false;       // text: ASCII instead of Unicode
   bool standalone = false;  // latex: a complete document
+  bool closed_form = false; // print the closed form also above symbolic::closed_form_max_dof joints
 };
 
 /// The options from the command line's strings: format "text|latex|markdown|json", only a

@@ -1,5 +1,8 @@
 #include "symbolic/trig.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace eomgen::symbolic {
 
 using GiNaC::ex;
@@ -104,6 +107,33 @@ ex linearize_trig(const ex& e, const std::vector<GiNaC::symbol>& angles) {
   else
     linearize_term(x, angles, out);
   return ex(GiNaC::add(out)).expand();
+}
+
+namespace {
+/// The numeric factor of a term (1 when there is none).
+GiNaC::numeric coefficient(const ex& term) {
+  if (GiNaC::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
+  if (GiNaC::is_a<GiNaC::mul>(term))
+    for (const auto& f : term)
+      if (GiNaC::is_a<GiNaC::numeric>(f)) return GiNaC::ex_to<GiNaC::numeric>(f);
+  return 1;
+}
+}  // namespace
+
+ex drop_float_noise(const ex& e, double relative) {
+  if (!GiNaC::is_a<GiNaC::add>(e)) return e;
+  double largest = 0;
+  for (const auto& term : e) {
+    const GiNaC::numeric c = coefficient(term);
+    if (!c.is_rational()) largest = std::max(largest, std::abs(c.to_double()));
+  }
+  if (largest == 0) return e;
+  GiNaC::exvector kept;
+  for (const auto& term : e) {
+    const GiNaC::numeric c = coefficient(term);
+    if (c.is_rational() || std::abs(c.to_double()) >= relative * largest) kept.push_back(term);
+  }
+  return GiNaC::add(kept);
 }
 
 }  // namespace eomgen::symbolic

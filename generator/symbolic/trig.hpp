@@ -14,4 +14,9 @@ namespace eomgen::symbolic {
 /// first angle (in this order) that occurs in it is positive.
 GiNaC::ex linearize_trig(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& angles);
 
+/// Drops the terms of a sum whose numeric coefficient is a floating-point number below `relative`
+/// times the largest floating-point coefficient of the sum: round-off left by terms that cancel
+/// exactly in real arithmetic (1e-22 cos(2 q1) in a PUMA's M11). Exact coefficients stay.
+GiNaC::ex drop_float_noise(const GiNaC::ex& e, double relative = 1e-14);
+
 }  // namespace eomgen::symbolic

@@ -133,3 +133,20 @@ TEST_CASE("the closed form of every robot of up to four joints equals the runtim
     }
   }
 }
+
+TEST_CASE("a six-joint closed form on request: the PUMA 560's M11 does not depend on q1") {
+  // Terms that cancel in real arithmetic leave floating-point residues (1e-22 cos(2 q1)); the
+  // engine drops them, and only them.
+  const model::Model m = load_robot("puma560");
+  CHECK_THROWS_AS(symbolic::derive_closed_form(m), std::invalid_argument);
+  const auto eq = symbolic::derive_closed_form(m, true);
+  for (int k = 0; k < 6; ++k) CHECK(!eq.M(0, k).has(eq.q[0]));
+  CHECK(!eq.g(0, 0).has(eq.q[0]));
+  const GiNaC::symbol x("x");
+  CHECK(zero(symbolic::drop_float_noise(GiNaC::numeric(1.5) * x + GiNaC::numeric(1e-20) * GiNaC::cos(x) + ex(1) / 3) -
+             (GiNaC::numeric(1.5) * x + ex(1) / 3)));
+  const std::string cmd = std::string(EOMGEN_CLI) + " print '" +
+                          (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string() +
+                          "' --closed-form --only M > /dev/null";
+  CHECK(std::system(cmd.c_str()) == 0);
+}
