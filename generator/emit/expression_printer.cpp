@@ -260,6 +260,10 @@ std::string ExpressionPrinter::print_as(const ex& e, Style s) const {
 
 std::vector<SignedTerm> ExpressionPrinter::terms(const ex& e) const { return terms_as(e, style_); }
 
+std::vector<ex> ExpressionPrinter::ordered_terms(const ex& e) const {
+  return is_a<GiNaC::add>(e) ? sorted_terms(e) : std::vector<ex>{e};
+}
+
 std::vector<SignedTerm> ExpressionPrinter::terms_as(const ex& e, Style s) const {
   std::vector<SignedTerm> out;
   const std::vector<ex> list = is_a<GiNaC::add>(e) ? sorted_terms(e) : std::vector<ex>{e};

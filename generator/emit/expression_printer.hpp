@@ -56,6 +56,8 @@ class ExpressionPrinter {
   std::string print(const GiNaC::ex& e) const;
   /// The terms of e in the stable order (one term if e is not a sum).
   std::vector<SignedTerm> terms(const GiNaC::ex& e) const;
+  /// The terms of e as expressions, in the order terms() prints them (one term if e is not a sum).
+  std::vector<GiNaC::ex> ordered_terms(const GiNaC::ex& e) const;
   /// `coefficient times symbol` as a textbook writes a term of M qdd: the coefficient first,
   /// in parentheses if it is a sum: (m1 L1^2 + ...) qdd1.
   SignedTerm coefficient_times(const GiNaC::ex& coefficient, const GiNaC::ex& symbol) const;

@@ -1,7 +1,10 @@
 #include "emit/print.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "emit/expression_printer.hpp"
@@ -122,20 +125,114 @@ std::vector<SignedTerm> tau_terms(const GroupedEquations& ge, const symbolic::Eq
   return out;
 }
 
-/// tau_r in LaTeX, a line per group after the first: a &= M qdd \\ &\quad + c \\ ...
-std::string latex_tau(const GroupedEquations& ge, const symbolic::Equations& eq, int r, const ExpressionPrinter& p) {
-  std::string out;
-  bool first = true;
-  for (const auto& group : tau_groups(ge, eq, r, p)) {
-    if (group.empty()) continue;
-    if (first) {
-      out += ExpressionPrinter::join(group);
-      first = false;
+// ---- LaTeX line breaking ----------------------------------------------------------------------
+//
+// A display wider than the page stops pdflatex ("Dimension too large") or runs off the page, so a
+// long expression is printed over lines: its terms fill a line up to line_width, and a term wider
+// than a line (a factor times a long sum) is expanded into its own terms first. Widths are
+// estimated from the LaTeX source (latex_width); about 4.5pt a unit, the article's text is some 77
+// units wide. Expressions up to long_width stay on one line as before (the 2R's K is 84).
+
+constexpr size_t line_width = 64;
+constexpr size_t long_width = 88;
+constexpr size_t no_limit = std::numeric_limits<size_t>::max();
+
+/// The width of LaTeX math as typeset, roughly, in characters: braces, spaces and script markers
+/// count nothing, nor do the control words that only decorate (\dot, \mathbf, \left, ...);
+/// function names count their letters, other control words (\theta) one, + - = two.
+size_t latex_width(const std::string& s) {
+  static const std::set<std::string> silent = {"dot", "ddot", "mathbf", "boldsymbol", "frac",
+                                               "left", "right", "operatorname", "mathrm", "quad"};
+  static const std::set<std::string> functions = {"sin", "cos", "tan", "exp", "log", "ln", "sinh", "cosh", "tanh"};
+  size_t width = 0;
+  for (size_t i = 0; i < s.size();) {
+    if (s[i] == '\\') {
+      size_t j = i + 1;
+      while (j < s.size() && std::isalpha(static_cast<unsigned char>(s[j]))) ++j;
+      if (j == i + 1) {  // \\ or an escaped character
+        width += 1;
+        i += 2;
+        continue;
+      }
+      const std::string word = s.substr(i + 1, j - i - 1);
+      width += silent.count(word) ? 0 : functions.count(word) ? word.size() : 1;
+      i = j;
       continue;
     }
-    std::vector<SignedTerm> rest(group.begin() + 1, group.end());
-    out += " \\\\\n  &\\quad " + std::string(group[0].negative ? "- " : "+ ") + group[0].text;
-    for (const auto& t : rest) out += (t.negative ? " - " : " + ") + t.text;
+    const char ch = s[i++];
+    if (ch == '+' || ch == '-' || ch == '=')
+      width += 2;
+    else if (ch != '{' && ch != '}' && ch != ' ' && ch != '_' && ch != '^' && ch != '&')
+      width += 1;
+  }
+  return width;
+}
+
+/// Appends `term` (whose value is `value`) to `out`, or, if it is wider than a line and expands
+/// into a sum, the terms of its expansion.
+void append_breakable(std::vector<SignedTerm>& out, const SignedTerm& term, const ex& value, const ExpressionPrinter& p) {
+  const ex expanded = latex_width(term.text) > line_width ? value.expand() : value;
+  if (!GiNaC::is_a<GiNaC::add>(expanded)) {
+    out.push_back(term);
+    return;
+  }
+  for (const ex& t : p.ordered_terms(expanded)) append_breakable(out, p.terms(t).front(), t, p);
+}
+
+std::vector<SignedTerm> breakable_terms(const ex& e, const ExpressionPrinter& p) {
+  std::vector<SignedTerm> out;
+  for (const ex& t : p.ordered_terms(e)) append_breakable(out, p.terms(t).front(), t, p);
+  return out;
+}
+
+/// The terms joined with + and -, a new line ("\\ &\quad + ...") before a term that would make the
+/// line wider than `limit`, and before the first term if `new_line`.
+std::string latex_lines(const std::vector<SignedTerm>& terms, bool new_line, size_t limit) {
+  std::string out;
+  size_t width = 0;
+  for (size_t i = 0; i < terms.size(); ++i) {
+    const SignedTerm& t = terms[i];
+    const size_t w = latex_width(t.text) + 2;
+    if (i == 0 ? new_line : width + w > limit) {
+      out += " \\\\\n  &\\quad " + std::string(t.negative ? "- " : "+ ");
+      width = w;
+    } else if (i == 0) {
+      out += t.negative ? "-" : "";
+      width = w;
+    } else {
+      out += t.negative ? " - " : " + ";
+      width += w;
+    }
+    out += t.text;
+  }
+  return terms.empty() && !new_line ? "0" : out;
+}
+
+/// tau_r in LaTeX, a line per group after the first: a &= M qdd \\ &\quad + c \\ ...; with
+/// `break_long`, a group wider than long_width goes on as many lines as it needs.
+std::string latex_tau(const GroupedEquations& ge, const symbolic::Equations& eq, int r, const ExpressionPrinter& p,
+                      bool break_long) {
+  std::vector<std::vector<SignedTerm>> groups = tau_groups(ge, eq, r, p);
+  if (break_long) {
+    std::vector<std::vector<ex>> values(1);  // the values of the groups' terms, in the same order
+    for (unsigned k = 0; k < ge.M.cols(); ++k)
+      if (!ge.M(r, k).is_zero()) values[0].push_back(ge.M(r, k) * eq.qdd[k]);
+    for (const ex* part : {&ge.c(r, 0), &ge.g(r, 0), &ge.friction(r, 0)})
+      if (!part->is_zero()) values.push_back(p.ordered_terms(*part));
+    for (size_t i = 0; i < groups.size(); ++i) {
+      if (latex_width(ExpressionPrinter::join(groups[i])) <= long_width) continue;
+      std::vector<SignedTerm> broken;
+      for (size_t j = 0; j < groups[i].size(); ++j) append_breakable(broken, groups[i][j], values[i][j], p);
+      groups[i] = broken;
+    }
+  }
+  std::string out;
+  bool first = true;
+  for (const auto& group : groups) {
+    if (group.empty()) continue;
+    const bool long_group = break_long && latex_width(ExpressionPrinter::join(group)) > long_width;
+    out += latex_lines(group, !first, long_group ? line_width : no_limit);
+    first = false;
   }
   return first ? "0" : out;
 }
@@ -208,6 +305,8 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
 // ---- LaTeX and Markdown ----------------------------------------------------------------------
 
 /// The LaTeX of one display: a bmatrix for M and C, a column for c and g, aligned lines for tau.
+/// With `break_long` (LaTeX, not Markdown), a matrix too wide for the page is printed as one
+/// aligned equation per entry (M_{11} &= ...), and long expressions over several lines.
 struct LatexBlock {
   std::string heading;
   std::string body;     // the math, without delimiters
@@ -215,7 +314,7 @@ struct LatexBlock {
 };
 
 std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::Equations& eq,
-                                     const GroupedEquations& ge, const PrintOptions& options) {
+                                     const GroupedEquations& ge, const PrintOptions& options, bool break_long) {
   const ExpressionPrinter p(model, Style::latex);
   const VectorNames v = vector_names(model, Style::latex);
   const int n = model.dof();
@@ -228,6 +327,31 @@ std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::
     }
     return s + "\\end{bmatrix}";
   };
+  auto too_wide = [&](const GiNaC::matrix& m) {
+    if (!break_long) return false;
+    for (unsigned r = 0; r < m.rows(); ++r) {
+      size_t width = 16;  // \mathbf{C}(q, qd) =
+      for (unsigned k = 0; k < m.cols(); ++k) width += latex_width(p.print(m(r, k))) + 3;
+      if (width > long_width) return true;
+    }
+    return false;
+  };
+  auto display = [&](const std::string& heading, const std::string& lhs, const char* name, const GiNaC::matrix& m) {
+    if (!too_wide(m)) return LatexBlock{heading, lhs + " = " + bmatrix(m)};
+    const char* separator = m.rows() > 9 || m.cols() > 9 ? "," : "";
+    std::string body;
+    for (unsigned r = 0; r < m.rows(); ++r)
+      for (unsigned k = 0; k < m.cols(); ++k) {
+        body += std::string(body.empty() ? "" : " \\\\\n") + name + "_{" + std::to_string(r + 1);
+        if (m.cols() > 1) body += separator + std::to_string(k + 1);
+        body += "} &= " + latex_lines(breakable_terms(m(r, k), p), false, line_width);
+      }
+    return LatexBlock{heading, body, true};
+  };
+  auto scalar = [&](const std::string& heading, const std::string& name, const ex& e) {
+    if (!break_long || latex_width(p.print(e)) <= long_width) return LatexBlock{heading, name + " = " + p.print(e)};
+    return LatexBlock{heading, name + " &= " + latex_lines(breakable_terms(e, p), false, line_width), true};
+  };
   const std::string of_q = "(" + v.q + ")", of_q_qd = "(" + v.q + ", " + v.qd + ")";
   std::vector<LatexBlock> blocks;
   blocks.push_back({"Equations of motion",
@@ -236,24 +360,22 @@ std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::
                     false});
   for (Quantity q : options.only) {
     switch (q) {
-      case Quantity::M: blocks.push_back({"Mass matrix", "\\mathbf{M}" + of_q + " = " + bmatrix(ge.M)}); break;
+      case Quantity::M: blocks.push_back(display("Mass matrix", "\\mathbf{M}" + of_q, "M", ge.M)); break;
       case Quantity::c:
-        blocks.push_back({"Coriolis and centripetal terms", "\\mathbf{c}" + of_q_qd + " = " + bmatrix(ge.c)});
+        blocks.push_back(display("Coriolis and centripetal terms", "\\mathbf{c}" + of_q_qd, "c", ge.c));
         break;
-      case Quantity::C:
-        blocks.push_back({"Coriolis matrix", "\\mathbf{C}" + of_q_qd + " = " + bmatrix(ge.C)});
-        break;
-      case Quantity::g: blocks.push_back({"Gravity terms", "\\mathbf{g}" + of_q + " = " + bmatrix(ge.g)}); break;
+      case Quantity::C: blocks.push_back(display("Coriolis matrix", "\\mathbf{C}" + of_q_qd, "C", ge.C)); break;
+      case Quantity::g: blocks.push_back(display("Gravity terms", "\\mathbf{g}" + of_q, "g", ge.g)); break;
       case Quantity::tau: {
         std::string body;
         for (int r = 0; r < n; ++r)
-          body += "\\tau_{" + std::to_string(r + 1) + "} &= " + latex_tau(ge, eq, r, p) +
+          body += "\\tau_{" + std::to_string(r + 1) + "} &= " + latex_tau(ge, eq, r, p, break_long) +
                   (r + 1 < n ? " \\\\\n" : "");
         blocks.push_back({"Joint torques and forces", body, true});
         break;
       }
-      case Quantity::K: blocks.push_back({"Kinetic energy", "K = " + p.print(ge.K)}); break;
-      case Quantity::P: blocks.push_back({"Potential energy", "P = " + p.print(ge.P)}); break;
+      case Quantity::K: blocks.push_back(scalar("Kinetic energy", "K", ge.K)); break;
+      case Quantity::P: blocks.push_back(scalar("Potential energy", "P", ge.P)); break;
     }
   }
   return blocks;
@@ -269,7 +391,7 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
   } else {
     out << "% " << model.name << ": the closed-form equations of motion (eomgen print); needs amsmath\n";
   }
-  for (const LatexBlock& b : latex_blocks(model, eq, ge, options)) {
+  for (const LatexBlock& b : latex_blocks(model, eq, ge, options, true)) {
     out << "\n% " << b.heading << "\n";
     if (b.aligned)
       out << "\\begin{align*}\n" << b.body << "\n\\end{align*}\n";
@@ -285,7 +407,7 @@ std::string print_markdown(const model::Model& model, const symbolic::Equations&
   std::ostringstream out;
   out << "# " << model.name << "\n";
   if (!model.description.empty()) out << "\n" << model.description << "\n";
-  for (const LatexBlock& b : latex_blocks(model, eq, ge, options)) {
+  for (const LatexBlock& b : latex_blocks(model, eq, ge, options, false)) {
     out << "\n## " << b.heading << "\n\n$$\n";
     if (b.aligned)
       out << "\\begin{aligned}\n" << b.body << "\n\\end{aligned}\n";

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -299,6 +300,28 @@ TEST_CASE("print: the standalone LaTeX of the 2R compiles with pdflatex") {
               (dir / "planar_2r.tex").string() + "'") == 0);
   CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error planar_2r.tex > /dev/null 2>&1") == 0);
   CHECK(fs::exists(dir / "planar_2r.pdf"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("print: the standalone LaTeX of the PUMA 560's closed form compiles with pdflatex, within the page") {
+  // Entries of a few hundred terms: printed one equation per entry, broken over lines.
+  REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
+  const fs::path dir = fs::temp_directory_path() / "eomgen_print_latex_puma";
+  fs::create_directories(dir);
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string();
+  REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --closed-form --format latex --standalone > '" +
+              (dir / "puma560.tex").string() + "'") == 0);
+  CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error puma560.tex > /dev/null 2>&1") == 0);
+  CHECK(fs::exists(dir / "puma560.pdf"));
+  // No line runs off the page by more than 50pt: "Overfull \hbox (12.3pt too wide)".
+  std::istringstream log(read_text(dir / "puma560.log"));
+  std::string line;
+  double widest = 0;
+  while (std::getline(log, line)) {
+    const std::string mark = "Overfull \\hbox (";
+    if (line.rfind(mark, 0) == 0) widest = std::max(widest, std::atof(line.c_str() + mark.size()));
+  }
+  CHECK(widest <= 50);
   fs::remove_all(dir);
 }
 #endif
