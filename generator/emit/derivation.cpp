@@ -13,19 +13,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string latex_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '_': case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
-      case '\\': out += "\\textbackslash{}"; break;
-      case '^': out += "\\^{}"; break;
-      case '~': out += "\\~{}"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
 
 /// How the derivation's names print in one style: x_1, xd_1, K_1, dL/dqd_1, ...
 struct Names {

@@ -438,4 +438,18 @@ std::string ExpressionPrinter::print_product(const ex& e, Style s, bool negate) 
   return (numerator.size() > 1 ? "(" + num + ")" : num) + "/" + den;
 }
 
+std::string latex_escape(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '_': case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
+      case '\\': out += "\\textbackslash{}"; break;
+      case '^': out += "\\^{}"; break;
+      case '~': out += "\\~{}"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
 }  // namespace eomgen::emit

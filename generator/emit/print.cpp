@@ -43,19 +43,6 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-std::string latex_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '_': case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
-      case '\\': out += "\\textbackslash{}"; break;
-      case '^': out += "\\^{}"; break;
-      case '~': out += "\\~{}"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
 
 /// Unicode subscript of a 1-based index (joint numbers stay below 10 in the closed form).
 std::string index_text(Style style, std::initializer_list<int> indices) {

@@ -6,18 +6,17 @@
 #include <filesystem>
 
 #include "description/load.hpp"
+#include "support/robot_files.hpp"
 #include "support/properties.hpp"
 #include "symbolic/closed_form.hpp"
 #include "symbolic/trig.hpp"
 
 using namespace eomgen;
+using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
 namespace {
-model::Model load_robot(const std::string& name) {
-  return description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());
-}
 ex param(const model::Model& m, const std::string& name) {
   REQUIRE(m.parameter(name) != nullptr);
   return m.parameter(name)->symbol;

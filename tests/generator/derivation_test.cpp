@@ -13,20 +13,19 @@
 #include <sstream>
 
 #include "description/load.hpp"
+#include "support/robot_files.hpp"
 #include "emit/derivation.hpp"
 #include "emit/print.hpp"
 #include "symbolic/closed_form.hpp"
 #include "symbolic/trig.hpp"
 
 using namespace eomgen;
+using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
 namespace {
 
-model::Model load_robot(const std::string& name) {
-  return description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());
-}
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

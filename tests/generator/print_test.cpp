@@ -13,19 +13,18 @@
 #include <sstream>
 
 #include "description/load.hpp"
+#include "support/robot_files.hpp"
 #include "emit/grouping.hpp"
 #include "emit/print.hpp"
 #include "symbolic/closed_form.hpp"
 
 using namespace eomgen;
+using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
 namespace {
 
-model::Model load_robot(const std::string& name) {
-  return description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());
-}
 
 bool same_value(const ex& a, const ex& b) {
   ex d = (a - b).expand();

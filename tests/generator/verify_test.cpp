@@ -6,15 +6,12 @@
 
 #include "symbolic/verify.hpp"
 #include "description/load.hpp"
+#include "support/robot_files.hpp"
 
 using namespace eomgen;
+using eomgen::testing::load_robot;
 namespace fs = std::filesystem;
 
-namespace {
-model::Model load_robot(const std::string& name) {
-  return description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());
-}
-}  // namespace
 
 TEST_CASE("verify passes on every robot of up to six joints, and refuses longer chains") {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
