@@ -18,6 +18,7 @@
 
 #include "description/error.hpp"
 #include "description/inertia.hpp"
+#include "description/yaml_description.hpp"
 #include "eomgen/frames.hpp"
 
 namespace eomgen::description {
@@ -353,25 +354,6 @@ model::Body to_body(const NumericBody& b) {
   return body;
 }
 
-const std::set<std::string>& cpp_keywords() {
-  static const std::set<std::string> words = {
-      "alignas",   "alignof",      "and",          "and_eq",      "asm",       "auto",         "bitand",
-      "bitor",     "bool",         "break",        "case",        "catch",     "char",         "char8_t",
-      "char16_t",  "char32_t",     "class",        "compl",       "concept",   "const",        "consteval",
-      "constexpr", "constinit",    "const_cast",   "continue",    "co_await",  "co_return",    "co_yield",
-      "decltype",  "default",      "delete",       "do",          "double",    "dynamic_cast", "else",
-      "enum",      "explicit",     "export",       "extern",      "false",     "float",        "for",
-      "friend",    "goto",         "if",           "inline",      "int",       "long",         "mutable",
-      "namespace", "new",          "noexcept",     "not",         "not_eq",    "nullptr",      "operator",
-      "or",        "or_eq",        "private",      "protected",   "public",    "register",     "reinterpret_cast",
-      "requires",  "return",       "short",        "signed",      "sizeof",    "static",       "static_assert",
-      "static_cast", "struct",     "switch",       "template",    "this",      "thread_local", "throw",
-      "true",      "try",          "typedef",      "typeid",      "typename",  "union",        "unsigned",
-      "using",     "virtual",      "void",         "volatile",    "wchar_t",   "while",        "xor",
-      "xor_eq"};
-  return words;
-}
-
 /// The robot's name as a C++ identifier (the namespace of generated code).
 std::string identifier_for(const std::string& name) {
   std::string out;
@@ -381,7 +363,7 @@ std::string identifier_for(const std::string& name) {
   }
   if (out.empty()) out = "robot";
   if (std::isdigit(static_cast<unsigned char>(out[0]))) out = "robot_" + out;
-  if (cpp_keywords().count(out)) out += "_robot";
+  if (is_cpp_keyword(out)) out += "_robot";
   return out;
 }
 

@@ -266,23 +266,6 @@ std::string latex_broken(const Line& l) {
   return out + current;
 }
 
-std::string header_text(const model::Model& model, const ExpressionPrinter& p) {
-  std::ostringstream out;
-  out << "coordinates:";
-  for (int i = 0; i < model.dof(); ++i) out << (i ? ", " : " ") << p.print(model.joints[i].q);
-  out << "\n";
-  if (!model.parameters.empty()) {
-    out << "parameters:";
-    for (size_t i = 0; i < model.parameters.size(); ++i) {
-      const auto& par = model.parameters[i];
-      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << model::shortest_decimal(par.value)
-          << (par.unit.empty() ? "" : " " + par.unit);
-    }
-    out << "\n";
-  }
-  return out.str();
-}
-
 std::string print_text(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
                        const PrintOptions& options) {
   const Style style = options.ascii ? Style::ascii : Style::unicode;
@@ -290,7 +273,7 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
   std::ostringstream out;
   out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
   out << "The equations of motion derived from the Lagrangian, step by step\n";
-  out << header_text(model, p);
+  out << coordinates_and_parameters(model, p);
   for (const Section& s : sections(model, eq, d, style)) {
     out << "\n" << s.heading << (s.formula.empty() ? ":" : ":\n  " + s.formula) << "\n";
     for (const Line& l : s.lines) out << "  " << l.label << " = " << l.value << "\n";

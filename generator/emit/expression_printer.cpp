@@ -452,4 +452,21 @@ std::string latex_escape(const std::string& s) {
   return out;
 }
 
+std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p) {
+  std::ostringstream out;
+  out << "coordinates:";
+  for (int i = 0; i < model.dof(); ++i) out << (i ? ", " : " ") << p.print(model.joints[i].q);
+  out << "\n";
+  if (!model.parameters.empty()) {
+    out << "parameters:";
+    for (size_t i = 0; i < model.parameters.size(); ++i) {
+      const auto& par = model.parameters[i];
+      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << model::shortest_decimal(par.value)
+          << (par.unit.empty() ? "" : " " + par.unit);
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
 }  // namespace eomgen::emit

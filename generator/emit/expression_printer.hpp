@@ -107,4 +107,7 @@ std::pair<std::string, std::string> split_name(const std::string& name);
 /// Text for LaTeX's text mode: the characters that TeX treats specially, escaped.
 std::string latex_escape(const std::string& s);
 
+/// The lines "coordinates: q1, q2" and "parameters: m1 = 1 kg, ..." of a printout.
+std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p);
+
 }  // namespace eomgen::emit

@@ -243,18 +243,7 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
   out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
   out << tau << " = M(" << v.q << ") " << v.qdd << " + c(" << v.q << ", " << v.qd << ") + g(" << v.q << ")"
       << (has_friction(ge) ? " + friction" : "") << "\n";
-  out << "coordinates:";
-  for (int i = 0; i < n; ++i) out << (i ? ", " : " ") << p.print(eq.q[i]);
-  out << "\n";
-  if (!model.parameters.empty()) {
-    out << "parameters:";
-    for (size_t i = 0; i < model.parameters.size(); ++i) {
-      const auto& par = model.parameters[i];
-      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << model::shortest_decimal(par.value)
-          << (par.unit.empty() ? "" : " " + par.unit);
-    }
-    out << "\n";
-  }
+  out << coordinates_and_parameters(model, p);
   auto matrix = [&](const char* title, const char* name, const GiNaC::matrix& m) {
     out << "\n" << title << "\n";
     for (unsigned r = 0; r < m.rows(); ++r)

@@ -7,6 +7,8 @@
 // can be read off the literal.
 #include <doctest/doctest.h>
 
+#include "support/robot_files.hpp"
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -1009,26 +1011,17 @@ joints: [{name: a, type: revolute, axis: [0, 0, 1]}]
 }
 
 #ifdef EOMGEN_CLI
+using eomgen::testing::read_text;
+using eomgen::testing::run;
+
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 bool exists(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0;
 }
 
-/// Runs a shell command; its exit status, or -1 when it did not exit normally.
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  if (status == -1 || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
-}
 
 }  // namespace
 

@@ -24,21 +24,13 @@ using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
+using eomgen::testing::read_text;
+using eomgen::testing::run;
+
 namespace {
 
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  if (status == -1 || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
-}
 
 void check_golden(const std::string& file, const std::string& text) {
   const fs::path path = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / file;

@@ -23,6 +23,9 @@ using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
+using eomgen::testing::read_text;
+using eomgen::testing::run;
+
 namespace {
 
 
@@ -32,19 +35,7 @@ bool same_value(const ex& a, const ex& b) {
   return d.is_zero();
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
-/// Runs a shell command; its exit status, or -1 when it did not exit normally.
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  if (status == -1 || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
-}
 
 emit::PrintOptions options(const std::string& format, const std::string& only = "", bool ascii = false) {
   return emit::parse_print_options(format, only, ascii, false);
