@@ -32,4 +32,10 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// What an emitter cannot do (bad options, a robot too large for a form, a template that does
+/// not match its variables): one line.
+class EmitError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace eomgen

@@ -6,15 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "description/error.hpp"
 #include "model/model.hpp"
 #include "symbolic/closed_form.hpp"
 
 namespace eomgen::emit {
 
-/// What an emitter cannot do (bad options, a robot too large for the closed form): one line.
-class EmitError : public std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using eomgen::EmitError;
 
 enum class Format { text, latex, markdown, json };
 enum class Quantity { M, c, C, g, tau, K, P };

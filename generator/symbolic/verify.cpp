@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <random>
-#include <stdexcept>
 
 #include "eomgen/runtime.hpp"
-#include "symbolic/closed_form.hpp"
 
 namespace eomgen::symbolic {
 
@@ -15,67 +15,159 @@ bool VerifyResult::passed() const {
   return std::all_of(rows.begin(), rows.end(), [&](const Row& r) { return r.worst <= threshold; });
 }
 
+const VerifyResult::Row* VerifyResult::find(const std::string& form, const std::string& quantity) const {
+  for (const Row& r : rows)
+    if (r.form == form && r.quantity == quantity) return &r;
+  return nullptr;
+}
+
 std::string VerifyResult::text(const std::string& robot) const {
-  std::string out = fmt::format("{}: the closed form against the runtime (RNEA, CRBA), {} random states\n", robot, samples);
-  for (const Row& r : rows) out += fmt::format("  {:<4} worst relative error {:.3g}\n", r.quantity, r.worst);
+  std::vector<std::string> forms, quantities;
+  for (const Row& r : rows) {
+    if (std::find(forms.begin(), forms.end(), r.form) == forms.end()) forms.push_back(r.form);
+    if (std::find(quantities.begin(), quantities.end(), r.quantity) == quantities.end()) quantities.push_back(r.quantity);
+  }
+  std::string out = fmt::format("{}: the symbolic equations against the runtime (RNEA, CRBA), {} random states\n", robot, samples);
+  out += fmt::format("  {:<22}", "worst relative error");
+  for (const auto& f : forms) out += fmt::format("  {:<11}", f);
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  out += "\n";
+  for (const auto& q : quantities) {
+    out += fmt::format("  {:<22}", q);
+    for (const auto& f : forms) {
+      const Row* r = find(f, q);
+      out += r ? fmt::format("  {:<11.3g}", r->worst) : fmt::format("  {:<11}", "-");
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    out += "\n";
+  }
   out += passed() ? fmt::format("PASS (every error <= {:.0e})\n", threshold)
                   : fmt::format("FAIL (threshold {:.0e})\n", threshold);
   return out;
 }
 
 namespace {
+
 /// ||a - b|| / ||b||, with ||b|| floored so that an exact zero compares absolutely.
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-9);
-}
-}  // namespace
+double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(b.norm(), 1e-9); }
 
-VerifyResult verify(const model::Model& model, int samples, unsigned seed) {
-  if (model.dof() > verify_max_dof)
-    throw std::invalid_argument(fmt::format(
-        "{} has {} joints: verify derives the closed form for up to {}; longer chains need the structured form, "
-        "which is not written yet", model.name, model.dof(), verify_max_dof));
-  return verify(model, derive_closed_form(model, true), samples, seed);
-}
+/// One random state: the joint values, a tip wrench, and the symbol values for GiNaC.
+struct State {
+  Eigen::VectorXd q, qd, qdd;
+  Vec6<double> F_tip;
+};
 
-VerifyResult verify(const model::Model& model, const symbolic::Equations& eq, int samples, unsigned seed) {
+/// What a symbolic form gives at one state.
+struct Quantities {
+  Eigen::MatrixXd M, C;
+  Eigen::VectorXd c, g, tau;
+  std::optional<Eigen::VectorXd> tip;  // J_b^T F_tip, where the form has it
+  double K = 0, P = 0;
+};
+
+void compare(const model::Model& model, const std::string& form, int samples, unsigned seed,
+             const std::function<Quantities(const State&)>& evaluate, VerifyResult& result) {
   const Model<double> rt = model::to_runtime(model);
   Data<double> data(rt);
   const int n = model.dof();
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
+  const std::size_t first = result.rows.size();
+  for (const char* q : {"M", "c", "C", "g", "tau", "J^T F_tip", "K", "P"}) result.rows.push_back({form, q, 0});
+  bool has_tip = false;
+  const auto worst = [&](std::size_t row, double e) {
+    result.rows[first + row].worst = std::max(result.rows[first + row].worst, e);
+  };
+  for (int s = 0; s < samples; ++s) {
+    State x{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Vec6<double>()};
+    for (int k = 0; k < n; ++k) x.q[k] = angle(rng), x.qd[k] = rate(rng), x.qdd[k] = accel(rng);
+    for (int k = 0; k < 6; ++k) x.F_tip[k] = wrench(rng);
+    const Quantities v = evaluate(x);
+    worst(0, relative(v.M, crba(rt, data, x.q)));
+    worst(1, relative(v.c, coriolis_vector(rt, data, x.q, x.qd)));
+    worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd)));
+    worst(3, relative(v.g, gravity_vector(rt, data, x.q)));
+    worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd)));
+    if (v.tip) {
+      has_tip = true;
+      worst(5, relative(*v.tip, tip_wrench_torque(rt, data, x.q, x.F_tip)));
+    }
+    const double K = kinetic_energy(rt, data, x.q, x.qd), P = potential_energy(rt, data, x.q);
+    worst(6, std::abs(v.K - K) / std::max(std::abs(K), 1e-9));
+    // P is defined up to a constant; both place the zero at the base origin.
+    worst(7, std::abs(v.P - P) / std::max(std::abs(P), 1e-9));
+  }
+  if (!has_tip) result.rows.erase(result.rows.begin() + static_cast<std::ptrdiff_t>(first + 5));
+}
+
+GiNaC::exmap symbol_values(const model::Model& model, const std::vector<GiNaC::symbol>& q,
+                           const std::vector<GiNaC::symbol>& qd, const std::vector<GiNaC::symbol>& qdd, const State& x) {
+  GiNaC::exmap at = model.defaults();
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    at[q[k]] = x.q[i], at[qd[k]] = x.qd[i], at[qdd[k]] = x.qdd[i];
+  }
+  return at;
+}
+
+}  // namespace
+
+VerifyResult verify(const model::Model& model, int samples, unsigned seed) {
+  VerifyResult result = verify(model, derive_structured(model), samples, seed);
+  if (model.dof() <= verify_closed_form_max_dof) {
+    VerifyResult closed = verify(model, derive_closed_form(model, true), samples, seed);
+    closed.rows.insert(closed.rows.end(), result.rows.begin(), result.rows.end());
+    return closed;
+  }
+  return result;
+}
+
+VerifyResult verify(const model::Model& model, const Equations& eq, int samples, unsigned seed) {
+  const auto n = static_cast<unsigned>(model.dof());
   VerifyResult result;
   result.samples = samples;
-  result.rows = {{"M", 0}, {"c", 0}, {"C", 0}, {"g", 0}, {"tau", 0}, {"K", 0}, {"P", 0}};
-  const auto worst = [&](std::size_t row, double e) { result.rows[row].worst = std::max(result.rows[row].worst, e); };
-  for (int s = 0; s < samples; ++s) {
-    Eigen::VectorXd q(n), qd(n), qdd(n);
-    GiNaC::exmap at = model.defaults();
-    for (int k = 0; k < n; ++k) {
-      q[k] = angle(rng), qd[k] = rate(rng), qdd[k] = accel(rng);
-      at[eq.q[k]] = q[k], at[eq.qd[k]] = qd[k], at[eq.qdd[k]] = qdd[k];
-    }
-    Eigen::MatrixXd M(n, n), C(n, n);
-    Eigen::VectorXd c(n), g(n), tau(n);
-    for (int r = 0; r < n; ++r) {
-      for (int k = 0; k < n; ++k) {
-        M(r, k) = model::evaluate(eq.M(r, k), at);
-        C(r, k) = model::evaluate(eq.C(r, k), at);
+  compare(model, "closed form", samples, seed, [&](const State& x) {
+    const GiNaC::exmap at = symbol_values(model, eq.q, eq.qd, eq.qdd, x);
+    Quantities v{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
+                 std::nullopt, model::evaluate(eq.K, at), model::evaluate(eq.P, at)};
+    for (unsigned r = 0; r < n; ++r) {
+      for (unsigned k = 0; k < n; ++k) {
+        v.M(r, k) = model::evaluate(eq.M(r, k), at);
+        v.C(r, k) = model::evaluate(eq.C(r, k), at);
       }
-      c[r] = model::evaluate(eq.c(r, 0), at);
-      g[r] = model::evaluate(eq.g(r, 0), at);
-      tau[r] = model::evaluate(eq.tau(r, 0), at);
+      v.c[r] = model::evaluate(eq.c(r, 0), at);
+      v.g[r] = model::evaluate(eq.g(r, 0), at);
+      v.tau[r] = model::evaluate(eq.tau(r, 0), at);
     }
-    worst(0, relative(M, crba(rt, data, q)));
-    worst(1, relative(c, coriolis_vector(rt, data, q, qd)));
-    worst(2, relative(C, coriolis_matrix(rt, data, q, qd)));
-    worst(3, relative(g, gravity_vector(rt, data, q)));
-    worst(4, relative(tau, rnea(rt, data, q, qd, qdd)));
-    const double K = kinetic_energy(rt, data, q, qd), P = potential_energy(rt, data, q);
-    worst(5, std::abs(model::evaluate(eq.K, at) - K) / std::max(std::abs(K), 1e-9));
-    // P is defined up to a constant; both place the zero at the base origin.
-    worst(6, std::abs(model::evaluate(eq.P, at) - P) / std::max(std::abs(P), 1e-9));
+    return v;
+  }, result);
+  return result;
+}
+
+VerifyResult verify(const model::Model& model, const StructuredEquations& eq, int samples, unsigned seed) {
+  const auto n = static_cast<unsigned>(model.dof());
+  // Every output in one evaluator, so the shared nodes are computed once per state.
+  std::vector<GiNaC::ex> outputs{eq.K, eq.P};
+  for (unsigned r = 0; r < n; ++r) {
+    for (unsigned k = 0; k < n; ++k) outputs.push_back(eq.M(r, k)), outputs.push_back(eq.C(r, k));
+    for (const GiNaC::matrix* m : {&eq.c, &eq.g, &eq.tau, &eq.tip}) outputs.push_back((*m)(r, 0));
   }
+  const Dag::Evaluator evaluate(eq.dag, outputs);
+  VerifyResult result;
+  result.samples = samples;
+  compare(model, "structured", samples, seed, [&](const State& x) {
+    GiNaC::exmap at = symbol_values(model, eq.q, eq.qd, eq.qdd, x);
+    for (int k = 0; k < 6; ++k) at[eq.F_tip[static_cast<std::size_t>(k)]] = x.F_tip[k];
+    const std::vector<double> values = evaluate(at);
+    Quantities v{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
+                 Eigen::VectorXd(n), values[0], values[1]};
+    std::size_t o = 2;
+    for (unsigned r = 0; r < n; ++r) {
+      for (unsigned k = 0; k < n; ++k) v.M(r, k) = values[o++], v.C(r, k) = values[o++];
+      v.c[r] = values[o++], v.g[r] = values[o++], v.tau[r] = values[o++], (*v.tip)[r] = values[o++];
+    }
+    return v;
+  }, result);
   return result;
 }
 

@@ -1,5 +1,6 @@
 // `eomgen verify`: the symbolic equations evaluated at random states against the numeric
-// runtime (RNEA, CRBA, the Coriolis matrix, the energies).
+// runtime (RNEA, CRBA, the Coriolis matrix, the tip-wrench torques, the energies): the structured
+// form for every robot, and the closed form too where it is derived.
 #pragma once
 
 #include <string>
@@ -7,29 +8,32 @@
 
 #include "model/model.hpp"
 #include "symbolic/closed_form.hpp"
+#include "symbolic/structured.hpp"
 
 namespace eomgen::symbolic {
 
 struct VerifyResult {
   struct Row {
-    std::string quantity;
-    double worst;  // the largest relative error over the samples
+    std::string form;      // "closed form" or "structured"
+    std::string quantity;  // M, c, C, g, tau, J^T F, K, P
+    double worst;          // the largest relative error over the samples
   };
-  std::vector<Row> rows;
+  std::vector<Row> rows;  // per form, in the order above
   int samples = 0;
   double threshold = 1e-10;
   bool passed() const;
+  const Row* find(const std::string& form, const std::string& quantity) const;
   std::string text(const std::string& robot) const;
 };
 
-/// The most joints verify() derives the closed form for (about a second at six joints; the
-/// structured form for longer chains is not written yet).
-constexpr int verify_max_dof = 6;
+/// The most joints verify() also derives the closed form for (about a second at six joints).
+constexpr int verify_closed_form_max_dof = 6;
 
-/// Derives the closed form of `model` and compares it with the runtime at `samples` random states.
-/// Throws std::invalid_argument above verify_max_dof joints.
+/// Derives the structured form of `model` (and its closed form up to verify_closed_form_max_dof
+/// joints) and compares them with the runtime at `samples` random states.
 VerifyResult verify(const model::Model& model, int samples, unsigned seed = 1);
 /// The same for equations already derived (for instance, to show that a wrong one fails).
-VerifyResult verify(const model::Model& model, const symbolic::Equations& eq, int samples, unsigned seed = 1);
+VerifyResult verify(const model::Model& model, const Equations& eq, int samples, unsigned seed = 1);
+VerifyResult verify(const model::Model& model, const StructuredEquations& eq, int samples, unsigned seed = 1);
 
 }  // namespace eomgen::symbolic

@@ -1,4 +1,4 @@
-// `eomgen verify`: the closed form of every small robot passes against the runtime, and a wrong
+// `eomgen verify`: both symbolic forms of every robot pass against the runtime, and a wrong
 // equation does not.
 #include <doctest/doctest.h>
 
@@ -13,17 +13,16 @@ using eomgen::testing::load_robot;
 namespace fs = std::filesystem;
 
 
-TEST_CASE("verify passes on every robot of up to six joints, and refuses longer chains") {
+TEST_CASE("verify passes on every robot: the structured form always, the closed form up to six joints") {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
     const model::Model m = description::load(e.path().string());
     CAPTURE(m.name);
-    if (m.dof() > symbolic::verify_max_dof) {
-      CHECK_THROWS_AS(symbolic::verify(m, 1), std::invalid_argument);
-      continue;
-    }
     const symbolic::VerifyResult r = symbolic::verify(m, 20);
     CHECK(r.passed());
-    CHECK(r.rows.size() == 7);
+    // closed form: M c C g tau K P; structured: the same and J^T F_tip.
+    CHECK(r.rows.size() == (m.dof() <= symbolic::verify_closed_form_max_dof ? 15u : 8u));
+    CHECK(r.find("structured", "J^T F_tip") != nullptr);
+    CHECK((r.find("closed form", "M") != nullptr) == (m.dof() <= symbolic::verify_closed_form_max_dof));
     for (const auto& row : r.rows) CHECK(row.worst < 1e-12);
   }
 }
@@ -38,5 +37,17 @@ TEST_CASE("verify fails when one term of the equations is wrong") {
   CHECK(!r.passed());
   CHECK(r.rows[1].quantity == "c");
   CHECK(r.rows[1].worst > 1e-3);
+  CHECK(r.rows[0].worst < 1e-12);  // M is untouched
   CHECK(r.text(m.name).find("FAIL") != std::string::npos);
+}
+
+TEST_CASE("verify fails when a node of the structured form is wrong") {
+  const model::Model m = load_robot("puma560");
+  symbolic::StructuredEquations s = symbolic::derive_structured(m);
+  REQUIRE(symbolic::verify(m, s, 5).passed());
+  s.g(1, 0) = s.dag.node(s.g(1, 0) * GiNaC::numeric(1001, 1000));
+  const symbolic::VerifyResult r = symbolic::verify(m, s, 5);
+  CHECK(!r.passed());
+  CHECK(r.find("structured", "g")->worst > 1e-4);
+  CHECK(r.find("structured", "M")->worst < 1e-12);
 }

@@ -1,0 +1,349 @@
+#include "symbolic/dag.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+#include <stdexcept>
+
+#include "symbolic/trig.hpp"
+
+namespace eomgen::symbolic {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+
+namespace {
+
+/// The symbols of e, each once, in a deterministic order (GiNaC's canonical order of e).
+void collect_symbols(const ex& e, std::vector<ex>& out, std::set<ex, GiNaC::ex_is_less>& seen) {
+  if (is_a<GiNaC::symbol>(e)) {
+    if (seen.insert(e).second) out.push_back(e);
+    return;
+  }
+  for (std::size_t k = 0; k < e.nops(); ++k) collect_symbols(e.op(k), out, seen);
+}
+
+std::vector<ex> symbols_of(const ex& e) {
+  std::vector<ex> out;
+  std::set<ex, GiNaC::ex_is_less> seen;
+  collect_symbols(e, out, seen);
+  return out;
+}
+
+/// A number, a symbol, or a number times a symbol: cheaper inline than as a node.
+bool is_atom(const ex& e) {
+  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e)) return true;
+  if (!is_a<GiNaC::mul>(e) || e.nops() != 2) return false;
+  return (is_a<GiNaC::numeric>(e.op(0)) && is_a<GiNaC::symbol>(e.op(1))) ||
+         (is_a<GiNaC::symbol>(e.op(0)) && is_a<GiNaC::numeric>(e.op(1)));
+}
+
+}  // namespace
+
+void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC::symbol& qdd, bool revolute,
+                    const std::string& index) {
+  const int k = joints();
+  if (k >= max_joints) throw std::invalid_argument("the structured form takes at most 64 joints");
+  Joint j{q, qd, qdd, std::nullopt, std::nullopt};
+  leaves_[q] = {k, 0};
+  leaves_[qd] = {k, 1};
+  leaves_[qdd] = {k, 2};
+  if (revolute) {
+    j.s = GiNaC::symbol("s" + index, "s_{" + index + "}");
+    j.c = GiNaC::symbol("c" + index, "c_{" + index + "}");
+    leaves_[*j.s] = {k, 3};
+    leaves_[*j.c] = {k, 4};
+    trig_to_leaves_[GiNaC::sin(q)] = *j.s;
+    trig_to_leaves_[GiNaC::cos(q)] = *j.c;
+  }
+  joints_.push_back(j);
+}
+
+ex Dag::to_leaves(const ex& e) const { return trig_to_leaves_.empty() ? e : e.subs(trig_to_leaves_); }
+
+const Dag::Leaf* Dag::leaf(const ex& e) const {
+  const auto it = leaves_.find(e);
+  return it == leaves_.end() ? nullptr : &it->second;
+}
+
+bool Dag::is_node(const ex& e) const { return is_a<GiNaC::symbol>(e) && by_symbol_.count(e) != 0; }
+
+std::size_t Dag::index(const ex& node_symbol) const {
+  const auto it = by_symbol_.find(node_symbol);
+  if (it == by_symbol_.end()) throw std::logic_error("not a node of this DAG");
+  return it->second;
+}
+
+std::optional<std::pair<int, bool>> Dag::trig_leaf(const ex& e) const {
+  const Leaf* l = leaf(e);
+  if (l == nullptr || l->kind < 3) return std::nullopt;
+  return std::make_pair(l->joint, l->kind == 3);
+}
+
+int Dag::variable(const GiNaC::symbol& x) const {
+  const Leaf* l = leaf(x);
+  if (l == nullptr || l->kind > 2) throw std::logic_error("not a variable of this DAG: " + x.get_name());
+  return 3 * l->joint + l->kind;
+}
+
+Dag::Dependencies Dag::dependencies(const ex& e) const {
+  if (is_a<GiNaC::symbol>(e)) {
+    if (const auto it = by_symbol_.find(e); it != by_symbol_.end()) return nodes_[it->second].depends;
+    Dependencies d;
+    if (const Leaf* l = leaf(e)) d.set(static_cast<std::size_t>(3 * l->joint + (l->kind >= 3 ? 0 : l->kind)));  // sin and cos depend on q
+    return d;
+  }
+  Dependencies d;
+  for (std::size_t k = 0; k < e.nops(); ++k) d |= dependencies(e.op(k));
+  return d;
+}
+
+ex Dag::node(const ex& definition) {
+  const ex d = drop_float_noise(definition);
+  if (is_atom(d)) return d;
+  if (const auto it = by_definition_.find(d); it != by_definition_.end()) return nodes_[it->second].symbol;
+  const std::size_t i = nodes_.size();
+  Node n{GiNaC::symbol("t" + std::to_string(i)), d, dependencies(d), symbols_of(d)};
+  by_symbol_[n.symbol] = i;
+  by_definition_[d] = i;
+  nodes_.push_back(std::move(n));
+  return nodes_.back().symbol;
+}
+
+GiNaC::matrix Dag::node(const GiNaC::matrix& m) {
+  GiNaC::matrix out(m.rows(), m.cols());
+  for (unsigned r = 0; r < m.rows(); ++r)
+    for (unsigned k = 0; k < m.cols(); ++k) out(r, k) = node(m(r, k));
+  return out;
+}
+
+ex Dag::diff_symbol(const ex& s, const GiNaC::symbol& x, int v) {
+  if (s.is_equal(x)) return 1;
+  if (const auto it = by_symbol_.find(s); it != by_symbol_.end()) {
+    const std::size_t i = it->second;
+    if (!nodes_[i].depends.test(static_cast<std::size_t>(v))) return 0;
+    const auto key = std::make_pair(i, v);
+    if (const auto m = diff_memo_.find(key); m != diff_memo_.end()) return m->second;
+    const Node& n = nodes_[i];
+    const ex def = n.definition;
+    const std::vector<ex> operands = n.operands;
+    ex sum = 0;
+    for (const ex& o : operands) {
+      const ex d = diff_symbol(o, x, v);
+      if (!d.is_zero()) sum += def.diff(ex_to<GiNaC::symbol>(o)) * d;
+    }
+    const ex result = node(sum);
+    diff_memo_[key] = result;
+    return result;
+  }
+  if (const Leaf* l = leaf(s); l != nullptr && l->kind >= 3 && 3 * l->joint == v) {
+    const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
+    return l->kind == 3 ? ex(*j.c) : ex(-*j.s);
+  }
+  return 0;
+}
+
+ex Dag::diff(const ex& e, const GiNaC::symbol& x) {
+  const int v = variable(x);
+  if (!dependencies(e).test(static_cast<std::size_t>(v))) return 0;
+  if (is_a<GiNaC::symbol>(e)) return diff_symbol(e, x, v);
+  ex sum = 0;
+  for (const ex& s : symbols_of(e)) {
+    const ex d = diff_symbol(s, x, v);
+    if (!d.is_zero()) sum += e.diff(ex_to<GiNaC::symbol>(s)) * d;
+  }
+  return node(sum);
+}
+
+ex Dag::time_derivative_symbol(const ex& s) {
+  if (const auto it = by_symbol_.find(s); it != by_symbol_.end()) {
+    const std::size_t i = it->second;
+    if (nodes_[i].depends.none()) return 0;
+    if (const auto m = time_derivative_memo_.find(i); m != time_derivative_memo_.end()) return m->second;
+    const ex def = nodes_[i].definition;
+    const std::vector<ex> operands = nodes_[i].operands;
+    ex sum = 0;
+    for (const ex& o : operands) {
+      const ex d = time_derivative_symbol(o);
+      if (!d.is_zero()) sum += def.diff(ex_to<GiNaC::symbol>(o)) * d;
+    }
+    const ex result = node(sum);
+    time_derivative_memo_[i] = result;
+    return result;
+  }
+  const Leaf* l = leaf(s);
+  if (l == nullptr) return 0;  // a parameter
+  const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
+  switch (l->kind) {
+    case 0: return j.qd;
+    case 1: return j.qdd;
+    case 3: return *j.c * j.qd;
+    case 4: return -*j.s * j.qd;
+    default: throw std::logic_error("time derivative of an acceleration");
+  }
+}
+
+ex Dag::time_derivative(const ex& e) {
+  if (is_a<GiNaC::symbol>(e)) return time_derivative_symbol(e);
+  ex sum = 0;
+  for (const ex& s : symbols_of(e)) {
+    const ex d = time_derivative_symbol(s);
+    if (!d.is_zero()) sum += e.diff(ex_to<GiNaC::symbol>(s)) * d;
+  }
+  return node(sum);
+}
+
+std::vector<ex> Dag::gradient(const ex& y, const std::vector<GiNaC::symbol>& xs) {
+  Dependencies wanted;
+  for (const auto& x : xs) wanted.set(static_cast<std::size_t>(variable(x)));
+  const auto relevant = [&](const ex& s) { return (dependencies(s) & wanted).any(); };
+  // Adjoint contributions, per node (processed from the highest index down, so every node's
+  // adjoint is complete before it propagates) and per leaf.
+  std::map<std::size_t, GiNaC::exvector> pending;
+  std::map<ex, GiNaC::exvector, GiNaC::ex_is_less> at_leaf;
+  const auto push = [&](const ex& s, const ex& term) {
+    if (term.is_zero()) return;
+    if (const auto it = by_symbol_.find(s); it != by_symbol_.end())
+      pending[it->second].push_back(term);
+    else
+      at_leaf[s].push_back(term);
+  };
+  for (const ex& s : symbols_of(y))
+    if (relevant(s)) push(s, is_a<GiNaC::symbol>(y) ? ex(1) : y.diff(ex_to<GiNaC::symbol>(s)));
+  while (!pending.empty()) {
+    const auto last = std::prev(pending.end());
+    const std::size_t i = last->first;
+    const ex adjoint = node(GiNaC::add(last->second));
+    pending.erase(last);
+    if (adjoint.is_zero()) continue;
+    const ex def = nodes_[i].definition;
+    const std::vector<ex> operands = nodes_[i].operands;
+    for (const ex& o : operands)
+      if (relevant(o)) push(o, adjoint * def.diff(ex_to<GiNaC::symbol>(o)));
+  }
+  const auto total = [&](const ex& leaf_symbol) -> ex {
+    const auto it = at_leaf.find(leaf_symbol);
+    return it == at_leaf.end() ? ex(0) : node(GiNaC::add(it->second));
+  };
+  std::vector<ex> out;
+  for (const auto& x : xs) {
+    ex g = total(x);
+    const Leaf* l = leaf(x);
+    const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
+    if (l->kind == 0 && j.s) g = node(g + total(*j.s) * *j.c - total(*j.c) * *j.s);
+    out.push_back(g);
+  }
+  return out;
+}
+
+std::vector<ex> Dag::substitute(const std::vector<ex>& es, const GiNaC::exmap& values) {
+  Dependencies touched;
+  for (const auto& [k, v] : values) touched.set(static_cast<std::size_t>(variable(ex_to<GiNaC::symbol>(k))));
+  std::map<std::size_t, ex> memo;
+  std::function<ex(const ex&)> replace = [&](const ex& e) -> ex {
+    if ((dependencies(e) & touched).none()) return e;
+    if (is_a<GiNaC::symbol>(e)) {
+      if (const auto it = by_symbol_.find(e); it != by_symbol_.end()) {
+        if (const auto m = memo.find(it->second); m != memo.end()) return m->second;
+        const ex result = replace(nodes_[it->second].definition);
+        memo[it->second] = result;
+        return result;
+      }
+      const auto v = values.find(e);
+      return v == values.end() ? e : v->second;
+    }
+    GiNaC::exmap inner;
+    for (const ex& s : symbols_of(e)) {
+      const ex r = replace(s);
+      if (!r.is_equal(s)) inner[s] = r;
+    }
+    return node(e.subs(inner));
+  };
+  std::vector<ex> out;
+  for (const ex& e : es) out.push_back(replace(e));
+  return out;
+}
+
+std::vector<std::size_t> Dag::reachable(const std::vector<ex>& es) const {
+  std::vector<bool> seen(nodes_.size(), false);
+  std::vector<ex> stack;
+  for (const ex& e : es)
+    for (const ex& s : symbols_of(e)) stack.push_back(s);
+  while (!stack.empty()) {
+    const ex s = stack.back();
+    stack.pop_back();
+    const auto it = by_symbol_.find(s);
+    if (it == by_symbol_.end() || seen[it->second]) continue;
+    seen[it->second] = true;
+    for (const ex& o : nodes_[it->second].operands) stack.push_back(o);
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (seen[i]) out.push_back(i);
+  return out;
+}
+
+ex Dag::inline_all(const ex& e) const {
+  GiNaC::exmap expanded;
+  for (const std::size_t i : reachable({e})) expanded[nodes_[i].symbol] = nodes_[i].definition.subs(expanded);
+  GiNaC::exmap trig;
+  for (const Joint& j : joints_)
+    if (j.s) trig[*j.s] = GiNaC::sin(j.q), trig[*j.c] = GiNaC::cos(j.q);
+  return e.subs(expanded).subs(trig);
+}
+
+Dag::Evaluator::Evaluator(const Dag& dag, const std::vector<ex>& outputs)
+    : dag_(dag), outputs_(outputs), order_(dag.reachable(outputs)), node_values_(dag.size(), 0.0) {}
+
+double Dag::Evaluator::value(const ex& e) const {
+  if (is_a<GiNaC::numeric>(e)) return ex_to<GiNaC::numeric>(e).to_double();
+  if (is_a<GiNaC::symbol>(e)) {
+    if (const auto it = dag_.by_symbol_.find(e); it != dag_.by_symbol_.end()) return node_values_[it->second];
+    const auto it = leaves_.find(e);
+    if (it == leaves_.end()) throw std::invalid_argument("no value for " + ex_to<GiNaC::symbol>(e).get_name());
+    return it->second;
+  }
+  if (is_a<GiNaC::add>(e)) {
+    double s = 0;
+    for (std::size_t k = 0; k < e.nops(); ++k) s += value(e.op(k));
+    return s;
+  }
+  if (is_a<GiNaC::mul>(e)) {
+    double p = 1;
+    for (std::size_t k = 0; k < e.nops(); ++k) p *= value(e.op(k));
+    return p;
+  }
+  if (is_a<GiNaC::power>(e)) return std::pow(value(e.op(0)), value(e.op(1)));
+  if (is_a<GiNaC::function>(e)) {
+    const std::string name = ex_to<GiNaC::function>(e).get_name();
+    const double x = value(e.op(0));
+    if (name == "sin") return std::sin(x);
+    if (name == "cos") return std::cos(x);
+    if (name == "csgn") return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0);
+    if (name == "abs") return std::abs(x);
+    throw std::invalid_argument("cannot evaluate " + name);
+  }
+  if (is_a<GiNaC::constant>(e)) return GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double();
+  throw std::invalid_argument("cannot evaluate an expression of this kind");
+}
+
+std::vector<double> Dag::Evaluator::operator()(const GiNaC::exmap& values) const {
+  leaves_.clear();
+  for (const auto& [k, v] : values) leaves_[k] = ex_to<GiNaC::numeric>(v.evalf()).to_double();
+  for (const Joint& j : dag_.joints_) {
+    if (!j.s) continue;
+    const auto it = leaves_.find(j.q);
+    if (it == leaves_.end()) continue;
+    leaves_[*j.s] = std::sin(it->second);
+    leaves_[*j.c] = std::cos(it->second);
+  }
+  for (const std::size_t i : order_) node_values_[i] = value(dag_.nodes_[i].definition);
+  std::vector<double> out;
+  out.reserve(outputs_.size());
+  for (const ex& e : outputs_) out.push_back(value(e));
+  return out;
+}
+
+}  // namespace eomgen::symbolic

@@ -1,0 +1,124 @@
+// The structured form's DAG: every intermediate quantity is a node, a GiNaC symbol bound to a
+// small definition over earlier nodes and leaves, and all calculus is done on the DAG without
+// ever expanding it (ALGORITHMS.md).
+//
+// Leaves: the variables (each joint's q, qd, qdd), the trigonometric leaves s_i = sin(q_i) and
+// c_i = cos(q_i) of revolute joints, and the model's parameters (constants here). Nodes are
+// hash-consed (the same definition gives the same node) and folded at creation: a number, a leaf
+// or a number times a symbol is returned as it is, so zeros and ones of a numeric model never
+// become nodes. Node indices are creation order, which is a topological order.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <bitset>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eomgen::symbolic {
+
+class Dag {
+ public:
+  /// The most joints a Dag takes (three variables per joint in a fixed-size dependency set).
+  static constexpr int max_joints = 64;
+  using Dependencies = std::bitset<3 * max_joints>;
+
+  /// Registers joint k's variables (in joint order). A revolute joint gets the leaves
+  /// s_k = sin(q), c_k = cos(q); `index` names them (s1, c1 for index "1").
+  void add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC::symbol& qdd, bool revolute,
+                 const std::string& index);
+  int joints() const { return static_cast<int>(joints_.size()); }
+  /// sin(q_k) and cos(q_k) of a revolute joint k (0-based).
+  const GiNaC::symbol& sin_leaf(int k) const { return *joints_.at(k).s; }
+  const GiNaC::symbol& cos_leaf(int k) const { return *joints_.at(k).c; }
+  bool revolute(int k) const { return joints_.at(k).s.has_value(); }
+  const GiNaC::symbol& q(int k) const { return joints_.at(k).q; }
+  const GiNaC::symbol& qd(int k) const { return joints_.at(k).qd; }
+  const GiNaC::symbol& qdd(int k) const { return joints_.at(k).qdd; }
+
+  /// Rewrites sin(q_k), cos(q_k) of the registered revolute joints as their leaves.
+  GiNaC::ex to_leaves(const GiNaC::ex& e) const;
+  /// A node for `definition` (an expression over leaves and earlier nodes), or the definition
+  /// itself if it is a number, a symbol, or a number times a symbol.
+  GiNaC::ex node(const GiNaC::ex& definition);
+  /// node() of every entry.
+  GiNaC::matrix node(const GiNaC::matrix& m);
+
+  /// d e / d x for x a registered variable; memoized per (node, variable), zero at once where a
+  /// node does not depend on x.
+  GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& x);
+  /// d e / d t = sum_k (d e / d q_k) qd_k + (d e / d qd_k) qdd_k, forward over the DAG, memoized.
+  /// e must not depend on an acceleration.
+  GiNaC::ex time_derivative(const GiNaC::ex& e);
+  /// The gradient of the scalar y with respect to each of xs (registered variables) by one
+  /// reverse sweep over y's DAG: a constant times the size of that DAG.
+  std::vector<GiNaC::ex> gradient(const GiNaC::ex& y, const std::vector<GiNaC::symbol>& xs);
+  /// The expressions with variables replaced by the given values (a number or another leaf),
+  /// node by node; nodes that depend on none of them stay as they are.
+  std::vector<GiNaC::ex> substitute(const std::vector<GiNaC::ex>& es, const GiNaC::exmap& values);
+
+  /// e with every node replaced by its definition, recursively, and the trig leaves by sin and
+  /// cos: an expression over the variables and parameters (for small robots and tests only).
+  GiNaC::ex inline_all(const GiNaC::ex& e) const;
+
+  /// The nodes e depends on, in index order (a topological order).
+  std::vector<std::size_t> reachable(const std::vector<GiNaC::ex>& es) const;
+  std::size_t size() const { return nodes_.size(); }
+  bool is_node(const GiNaC::ex& e) const;
+  std::size_t index(const GiNaC::ex& node_symbol) const;
+  const GiNaC::symbol& symbol(std::size_t i) const { return nodes_[i].symbol; }
+  const GiNaC::ex& definition(std::size_t i) const { return nodes_[i].definition; }
+  /// The trigonometric leaf's joint and whether it is the sine, or nullopt.
+  std::optional<std::pair<int, bool>> trig_leaf(const GiNaC::ex& e) const;
+  Dependencies dependencies(const GiNaC::ex& e) const;
+
+  /// Numeric evaluation of many expressions at many points: the needed nodes once, in order.
+  class Evaluator {
+   public:
+    Evaluator(const Dag& dag, const std::vector<GiNaC::ex>& outputs);
+    /// `values`: every variable and parameter the outputs use (sin and cos leaves are computed).
+    std::vector<double> operator()(const GiNaC::exmap& values) const;
+
+   private:
+    double value(const GiNaC::ex& e) const;
+    const Dag& dag_;
+    std::vector<GiNaC::ex> outputs_;
+    std::vector<std::size_t> order_;
+    mutable std::vector<double> node_values_;
+    mutable std::map<GiNaC::ex, double, GiNaC::ex_is_less> leaves_;
+  };
+
+ private:
+  struct Joint {
+    GiNaC::symbol q, qd, qdd;
+    std::optional<GiNaC::symbol> s, c;
+  };
+  struct Node {
+    GiNaC::symbol symbol;
+    GiNaC::ex definition;
+    Dependencies depends;
+    std::vector<GiNaC::ex> operands;  // the nodes and leaves of the definition, each once
+  };
+  struct Leaf {
+    int joint = 0;
+    int kind = 0;  // 0 q, 1 qd, 2 qdd, 3 sin q, 4 cos q
+  };
+  const Leaf* leaf(const GiNaC::ex& e) const;
+  GiNaC::ex diff_symbol(const GiNaC::ex& s, const GiNaC::symbol& x, int variable);
+  GiNaC::ex time_derivative_symbol(const GiNaC::ex& s);
+  int variable(const GiNaC::symbol& x) const;
+
+  std::vector<Joint> joints_;
+  std::map<GiNaC::ex, Leaf, GiNaC::ex_is_less> leaves_;
+  std::vector<Node> nodes_;
+  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_symbol_;
+  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_definition_;
+  std::map<std::pair<std::size_t, int>, GiNaC::ex> diff_memo_;
+  std::map<std::size_t, GiNaC::ex> time_derivative_memo_;
+  GiNaC::exmap trig_to_leaves_;
+};
+
+}  // namespace eomgen::symbolic

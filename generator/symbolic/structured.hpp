@@ -1,0 +1,39 @@
+// The structured form of the equations of motion, for code and for chains of any length: every
+// quantity a node of a DAG (dag.hpp), derived from the Lagrangian without expanding it.
+//
+//   kinematics  base to tip, in each joint frame {j_i}: omega_i = R^T omega_{i-1} + w_i qd_i,
+//               v_i = R^T (v_{i-1} + omega_{i-1} x p) + v_i^axis qd_i (R, p: {j_i} in {j_{i-1}}),
+//               the gravity vector in {j_i} and the height g . p_{0,i}, one recursion each;
+//   energies    K = sum 1/2 (m |v_i + omega_i x c_i|^2 + omega_i^T I_i omega_i + armature qd_i^2),
+//               P = -sum m_i g . p_{com,i};
+//   dynamics    one reverse sweep of K gives every dK/dqd and dK/dq, the forward time derivative of
+//               dK/dqd adds d/dt: tau = d/dt(dK/dqd) - dK/dq + dP/dq (Lagrange's equations, O(n)
+//               in operations); g = dP/dq; c = tau(q, qd, 0) - g; M_rk = d(dK/dqd_r)/dqd_k;
+//               C_rk = 1/2 dc_r/dqd_k (c = C qd with the Christoffel symbols, Mdot - 2C skew);
+//               the tip wrench's torques J_b^T F_tip = d(F_tip . V_tip)/dqd.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "model/model.hpp"
+#include "symbolic/dag.hpp"
+
+namespace eomgen::symbolic {
+
+struct StructuredEquations {
+  Dag dag;                                // owns every node below
+  std::vector<GiNaC::symbol> q, qd, qdd;  // the joints' symbols, in joint order
+  std::vector<GiNaC::symbol> F_tip;       // the tip wrench (m, f) in the tip frame {n+1}
+  GiNaC::ex K, P;                         // kinetic and potential energy
+  GiNaC::matrix M, C;                     // n x n
+  GiNaC::matrix c, g, tau;                // n x 1; tau = M qdd + c + g (no friction, no tip wrench)
+  GiNaC::matrix friction;                 // n x 1: viscous qd + Coulomb sign(qd), outside the DAG
+  GiNaC::matrix tip;                      // n x 1: J_b^T F_tip
+};
+
+/// Derives the structured form of `model`. Polynomial in the number of joints.
+StructuredEquations derive_structured(const model::Model& model);
+
+}  // namespace eomgen::symbolic

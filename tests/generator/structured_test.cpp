@@ -1,0 +1,141 @@
+// The structured form: the DAG's calculus on small cases, the structured equations equal to the
+// closed form symbolically for the notes' examples, their own consistency (M = d2K/dqd2,
+// Mdot - 2C skew) on every robot, and tau's size linear in the number of joints.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "description/load.hpp"
+#include "description/synthetic.hpp"
+#include "description/yaml_description.hpp"
+#include "support/robot_files.hpp"
+#include "symbolic/closed_form.hpp"
+#include "symbolic/structured.hpp"
+#include "symbolic/trig.hpp"
+
+using namespace eomgen;
+using eomgen::testing::load_robot;
+using GiNaC::ex;
+namespace fs = std::filesystem;
+
+TEST_CASE("DAG: hash-consing, folding, derivatives, gradients, time derivatives, substitution") {
+  symbolic::Dag dag;
+  const GiNaC::symbol q("q"), qd("qd"), qdd("qdd"), x("x"), y("y"), yd("yd"), ydd("ydd"), a("a");
+  dag.add_joint(q, qd, qdd, true, "1");
+  dag.add_joint(y, yd, ydd, false, "2");
+  const ex s = dag.sin_leaf(0), c = dag.cos_leaf(0);
+  // Folding: numbers, symbols and number * symbol are not nodes; the same definition is one node.
+  CHECK(dag.node(0 * s + 1 * c).is_equal(c));
+  CHECK(dag.node(-3 * s).is_equal(-3 * s));
+  const ex t1 = dag.node(a * s * y);
+  const ex t2 = dag.node(y * s * a);
+  CHECK(t1.is_equal(t2));
+  CHECK(dag.size() == 1);
+  const ex t3 = dag.node(t1 * c + qd * qd);
+  // Derivatives against the inlined expression.
+  const ex inlined = dag.inline_all(t3);
+  CHECK((inlined - (a * GiNaC::sin(q) * y * GiNaC::cos(q) + qd * qd)).expand().is_zero());
+  const auto same = [&](const ex& on_dag, const ex& expected) {
+    return (dag.inline_all(on_dag) - expected).expand().is_zero();
+  };
+  CHECK(same(dag.diff(t3, q), inlined.diff(q)));
+  CHECK(same(dag.diff(t3, y), inlined.diff(y)));
+  CHECK(same(dag.diff(t3, qd), 2 * qd));
+  CHECK(dag.diff(t1, qd).is_zero());
+  CHECK(same(dag.time_derivative(t3), inlined.diff(q) * qd + inlined.diff(y) * yd + inlined.diff(qd) * qdd));
+  const std::vector<ex> grad = dag.gradient(t3, {q, qd, y, yd});
+  CHECK(same(grad[0], inlined.diff(q)));
+  CHECK(same(grad[1], inlined.diff(qd)));
+  CHECK(same(grad[2], inlined.diff(y)));
+  CHECK(grad[3].is_zero());
+  const std::vector<ex> at_rest = dag.substitute({t3}, {{qd, 0}});
+  CHECK(same(at_rest[0], a * GiNaC::sin(q) * y * GiNaC::cos(q)));
+  // Numeric evaluation.
+  const symbolic::Dag::Evaluator evaluate(dag, {t3, grad[0]});
+  const std::vector<double> v = evaluate({{q, 0.3}, {qd, 2.0}, {y, 1.5}, {a, 0.5}});
+  CHECK(v[0] == doctest::Approx(0.5 * std::sin(0.3) * 1.5 * std::cos(0.3) + 4.0));
+  CHECK(v[1] == doctest::Approx(0.5 * 1.5 * std::cos(0.6)));
+}
+
+TEST_CASE("the structured form equals the closed form symbolically for the notes' examples and small robots") {
+  for (const std::string name : {"example1_1dof", "planar_2r", "planar_rp", "cartesian_ppp", "compound_body", "scara"}) {
+    CAPTURE(name);
+    const model::Model m = load_robot(name);
+    const symbolic::Equations closed = symbolic::derive_closed_form(m);
+    const symbolic::StructuredEquations s = symbolic::derive_structured(m);
+    // Equal: the difference in trig normal form is zero over the rationals, or, for decimal
+    // models, every term left is round-off (a float coefficient below 1e-14).
+    const auto equal = [&](const ex& structured, const ex& expected) {
+      const ex d = symbolic::linearize_trig(s.dag.inline_all(structured) - expected, closed.angles).normal().expand();
+      if (d.is_zero()) return true;
+      const GiNaC::exvector terms = GiNaC::is_a<GiNaC::add>(d) ? GiNaC::exvector(d.begin(), d.end()) : GiNaC::exvector{d};
+      for (const ex& t : terms) {
+        const ex c = GiNaC::is_a<GiNaC::mul>(t) ? t.op(t.nops() - 1) : t;
+        if (!GiNaC::is_a<GiNaC::numeric>(c) || GiNaC::ex_to<GiNaC::numeric>(c).is_rational() ||
+            std::abs(GiNaC::ex_to<GiNaC::numeric>(c).to_double()) > 1e-14)
+          return false;
+      }
+      return true;
+    };
+    CHECK(equal(s.K, closed.K));
+    CHECK(equal(s.P, closed.P));
+    for (unsigned r = 0; r < static_cast<unsigned>(m.dof()); ++r) {
+      CAPTURE(r);
+      CHECK(equal(s.c(r, 0), closed.c(r, 0)));
+      CHECK(equal(s.g(r, 0), closed.g(r, 0)));
+      CHECK(equal(s.tau(r, 0), closed.tau(r, 0)));
+      for (unsigned k = 0; k < static_cast<unsigned>(m.dof()); ++k) {
+        CHECK(equal(s.M(r, k), closed.M(r, k)));
+        CHECK(equal(s.C(r, k), closed.C(r, k)));
+      }
+    }
+  }
+}
+
+TEST_CASE("structured form on every robot: M = d2K/dqd2 and Mdot - 2C skew, at random states") {
+  std::vector<model::Model> models;
+  for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
+    models.push_back(description::load(e.path().string()));
+  models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
+  for (const model::Model& m : models) {
+    CAPTURE(m.name);
+    symbolic::StructuredEquations s = symbolic::derive_structured(m);
+    const auto n = static_cast<unsigned>(m.dof());
+    std::vector<ex> outputs;
+    for (unsigned r = 0; r < n; ++r) {
+      const ex dK = s.dag.diff(s.K, s.qd[r]);
+      for (unsigned k = 0; k < n; ++k) {
+        outputs.push_back(s.M(r, k) - s.dag.diff(dK, s.qd[k]));
+        outputs.push_back(s.dag.time_derivative(s.M(r, k)) - 2 * s.C(r, k));
+      }
+    }
+    const symbolic::Dag::Evaluator evaluate(s.dag, outputs);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int sample = 0; sample < 5; ++sample) {
+      GiNaC::exmap at = m.defaults();
+      for (unsigned k = 0; k < n; ++k) at[s.q[k]] = u(rng), at[s.qd[k]] = u(rng);
+      const std::vector<double> v = evaluate(at);
+      for (unsigned r = 0; r < n; ++r)
+        for (unsigned k = 0; k < n; ++k) {
+          CHECK(std::abs(v[2 * (r * n + k)]) < 1e-9);                                    // M = d2K/dqd2
+          CHECK(std::abs(v[2 * (r * n + k) + 1] + v[2 * (k * n + r) + 1]) < 1e-9);       // skew
+        }
+    }
+  }
+}
+
+TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly with the chain") {
+  const auto tau_nodes = [](int n) {
+    const model::Model m = description::parse_yaml(description::synthetic_chain_yaml(n), "chain.yaml");
+    const symbolic::StructuredEquations s = symbolic::derive_structured(m);
+    std::vector<ex> tau;
+    for (unsigned r = 0; r < static_cast<unsigned>(n); ++r) tau.push_back(s.tau(r, 0));
+    return static_cast<double>(s.dag.reachable(tau).size());
+  };
+  const double n5 = tau_nodes(5), n10 = tau_nodes(10), n20 = tau_nodes(20);
+  MESSAGE("tau nodes: n=5 " << n5 << ", n=10 " << n10 << ", n=20 " << n20);
+  // Linear growth: the nodes added per joint stay constant (within 20%) from 5 to 20 joints.
+  CHECK((n20 - n10) / 10 < 1.2 * (n10 - n5) / 5);
+}
