@@ -7,16 +7,31 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(fmt REQUIRED)
 
-file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp emit/*.cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(eomgen_core PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eomgen_core PUBLIC eomgen::runtime PkgConfig::GINAC
                       PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp fmt::fmt eomgen_warnings)
 
+# The templates of templates/ compiled into eomgen_core at build time (emit/template.hpp), so an
+# installed eomgen needs no templates/; editing or adding one regenerates the source.
+file(GLOB_RECURSE template_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
+list(FILTER template_files EXCLUDE REGEX "/templates/(.*/)?\\.|~$")  # hidden files, editors' backups
+set(embedded_templates_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp)
+add_custom_command(OUTPUT ${embedded_templates_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded_templates_cpp} -DTEMPLATE_DIR=${PROJECT_SOURCE_DIR}/templates
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake -- ${template_files}
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake ${template_files}
+  COMMENT "Embedding templates/ into eomgen_core"
+  VERBATIM)
+target_sources(eomgen_core PRIVATE ${embedded_templates_cpp})
+
 add_executable(eomgen cli/main.cpp cli/info.cpp)
+add_executable(eomgen::eomgen ALIAS eomgen)
 target_link_libraries(eomgen PRIVATE eomgen_core fmt::fmt eomgen_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(eomgen PRIVATE CLI11::CLI11)
 endif()
-install(TARGETS eomgen)
+install(TARGETS eomgen EXPORT eomgenTargets)

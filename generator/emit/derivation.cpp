@@ -5,6 +5,7 @@
 
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
+#include "emit/template.hpp"
 #include "symbolic/trig.hpp"
 
 namespace eomgen::emit {
@@ -285,13 +286,8 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
 std::string print_latex(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
                         const PrintOptions& options) {
   std::ostringstream out;
-  if (options.standalone) {
-    out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\begin{document}\n"
-        << "\\section*{" << latex_escape(model.name) << ": the derivation of the equations of motion}\n";
-    if (!model.description.empty()) out << latex_escape(model.description) << "\n";
-  } else {
+  if (!options.standalone)
     out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
-  }
   for (const Section& s : sections(model, eq, d, Style::latex)) {
     if (options.standalone)
       out << "\n\\subsection*{" << latex_escape(s.heading) << "}\n";
@@ -304,8 +300,13 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     out << "\\end{align*}\n";
     if (!s.note.empty()) out << (options.standalone ? "" : "% ") << latex_escape(s.note) << "\n";
   }
-  if (options.standalone) out << "\n\\end{document}\n";
-  return out.str();
+  if (!options.standalone) return out.str();
+  std::string body = out.str();
+  if (!body.empty()) body.pop_back();  // its final newline: the template's line ends it
+  return render("latex_document.tex", embedded_template("latex_document.tex"),
+                {{"title", latex_escape(model.name) + ": the derivation of the equations of motion"},
+                 {"description", latex_escape(model.description)},
+                 {"body", body}});
 }
 
 }  // namespace

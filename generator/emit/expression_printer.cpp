@@ -40,6 +40,17 @@ std::string superscript(long k) {
   return out;
 }
 
+/// A decimal as shortest_decimal() writes it, with its exponent as a reader writes one in the
+/// latex (2.527 \times 10^{-5}) and unicode (2.527×10⁻⁵) styles; ascii and ginac keep 2.527e-05.
+std::string spell_decimal(const std::string& decimal, Style s) {
+  const size_t e = decimal.find('e');
+  if (e == std::string::npos || s == Style::ascii || s == Style::ginac) return decimal;
+  const std::string mantissa = decimal.substr(0, e);
+  const long exponent = std::strtol(decimal.c_str() + e + 1, nullptr, 10);
+  if (s == Style::latex) return mantissa + " \\times 10^{" + std::to_string(exponent) + "}";
+  return mantissa + "×10" + superscript(exponent);
+}
+
 void collect_symbols(const ex& e, std::vector<GiNaC::symbol>& out) {
   if (is_a<GiNaC::symbol>(e)) {
     out.push_back(ex_to<GiNaC::symbol>(e));
@@ -336,7 +347,7 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
     if (s == Style::latex) return (p.is_negative() ? "-" : "") + std::string("\\frac{") + (ps.str()[0] == '-' ? ps.str().substr(1) : ps.str()) + "}{" + qs.str() + "}";
     return ps.str() + "/" + qs.str();
   }
-  if (n.is_real()) return model::shortest_decimal(n.to_double());
+  if (n.is_real()) return spell_decimal(model::shortest_decimal(n.to_double()), s);
   out << n;
   return out.str();
 }
@@ -461,7 +472,7 @@ std::string coordinates_and_parameters(const model::Model& model, const Expressi
     out << "parameters:";
     for (size_t i = 0; i < model.parameters.size(); ++i) {
       const auto& par = model.parameters[i];
-      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << model::shortest_decimal(par.value)
+      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << spell_decimal(model::shortest_decimal(par.value), p.style())
           << (par.unit.empty() ? "" : " " + par.unit);
     }
     out << "\n";

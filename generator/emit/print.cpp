@@ -9,6 +9,7 @@
 
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
+#include "emit/template.hpp"
 
 namespace eomgen::emit {
 
@@ -360,13 +361,8 @@ std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::
 std::string print_latex(const model::Model& model, const symbolic::Equations& eq, const GroupedEquations& ge,
                         const PrintOptions& options) {
   std::ostringstream out;
-  if (options.standalone) {
-    out << "\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\begin{document}\n"
-        << "\\section*{" << latex_escape(model.name) << "}\n";
-    if (!model.description.empty()) out << latex_escape(model.description) << "\n";
-  } else {
+  if (!options.standalone)
     out << "% " << model.name << ": the closed-form equations of motion (eomgen print); needs amsmath\n";
-  }
   for (const LatexBlock& b : latex_blocks(model, eq, ge, options, true)) {
     out << "\n% " << b.heading << "\n";
     if (b.aligned)
@@ -374,8 +370,11 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     else
       out << "\\[\n" << b.body << "\n\\]\n";
   }
-  if (options.standalone) out << "\n\\end{document}\n";
-  return out.str();
+  if (!options.standalone) return out.str();
+  std::string body = out.str();
+  if (!body.empty()) body.pop_back();  // its final newline: the template's line ends it
+  return render("latex_document.tex", embedded_template("latex_document.tex"),
+                {{"title", latex_escape(model.name)}, {"description", latex_escape(model.description)}, {"body", body}});
 }
 
 std::string print_markdown(const model::Model& model, const symbolic::Equations& eq, const GroupedEquations& ge,

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "description/load.hpp"
+#include "description/yaml_description.hpp"
 #include "support/robot_files.hpp"
 #include "emit/grouping.hpp"
 #include "emit/print.hpp"
@@ -315,3 +316,65 @@ TEST_CASE("print: the standalone LaTeX of the PUMA 560's closed form compiles wi
   fs::remove_all(dir);
 }
 #endif
+
+TEST_CASE("print: a float with an exponent reads 2.527 \\times 10^{-5} in LaTeX and 2.527×10⁻⁵ in Unicode") {
+  model::Model m = load_robot("planar_2r");
+  const GiNaC::symbol theta2 = m.joints[1].q;
+  auto in = [&](emit::Style s, const ex& e) { return emit::ExpressionPrinter(m, s).print(e); };
+  using emit::Style;
+  const ex small = GiNaC::numeric(2.527e-05), large = GiNaC::numeric(6.02e+23);
+  CHECK(in(Style::latex, small) == "2.527 \\times 10^{-5}");
+  CHECK(in(Style::unicode, small) == "2.527×10⁻⁵");
+  CHECK(in(Style::ascii, small) == "2.527e-05");
+  CHECK(in(Style::ginac, small) == "2.527e-05");
+  CHECK(in(Style::latex, -small) == "-2.527 \\times 10^{-5}");
+  CHECK(in(Style::unicode, -small) == "-2.527×10⁻⁵");
+  CHECK(in(Style::latex, large) == "6.02 \\times 10^{23}");
+  CHECK(in(Style::unicode, large) == "6.02×10²³");
+  CHECK(in(Style::ascii, large) == "6.02e+23");
+  // Numbers without an exponent print as before.
+  CHECK(in(Style::latex, GiNaC::numeric(0.25)) == "0.25");
+  CHECK(in(Style::unicode, GiNaC::numeric(-1.5)) == "-1.5");
+  CHECK(in(Style::latex, GiNaC::numeric(1, 2)) == "\\frac{1}{2}");
+
+  // In an expression: a coefficient and a constant term.
+  const ex e = small * GiNaC::cos(theta2) - large;
+  CHECK(in(Style::latex, e) == "2.527 \\times 10^{-5} \\cos\\theta_{2} - 6.02 \\times 10^{23}");
+  CHECK(in(Style::unicode, e) == "2.527×10⁻⁵ cos(θ₂) - 6.02×10²³");
+  CHECK(in(Style::ascii, e) == "2.527e-05*cos(theta2) - 6.02e+23");
+  // GiNaC's syntax still reads back.
+  GiNaC::symtab table;
+  table["theta2"] = theta2;
+  const ex parsed = GiNaC::parser(table, true)(in(Style::ginac, e));
+  const GiNaC::exmap at{{theta2, 0.3}};
+  const double want = GiNaC::ex_to<GiNaC::numeric>(e.subs(at).evalf()).to_double();
+  CHECK(GiNaC::ex_to<GiNaC::numeric>(parsed.subs(at).evalf()).to_double() == doctest::Approx(want));
+  const ex parsed_small = GiNaC::parser(table, true)(in(Style::ginac, small * GiNaC::cos(theta2)));
+  CHECK(GiNaC::ex_to<GiNaC::numeric>(parsed_small.subs(at).evalf()).to_double() ==
+        doctest::Approx(2.527e-05 * std::cos(0.3)).epsilon(1e-12));
+
+  // A parameter's value in the text printout.
+  m.parameters[0].value = 2.527e-05;
+  const auto eq = symbolic::derive_closed_form(m);
+  CHECK(emit::print_equations(m, eq, options("text")).find("parameters: m₁ = 2.527×10⁻⁵ kg, ") != std::string::npos);
+  CHECK(emit::print_equations(m, eq, options("text", "", true)).find("parameters: m1 = 2.527e-05 kg, ") != std::string::npos);
+
+  // A model with such a number in its equations, printed in LaTeX.
+  const model::Model tiny = description::parse_yaml(R"(name: tiny
+parameters:
+  L: {value: 0.5, unit: m}
+gravity: [0, 0, 0]
+kinematics: frames
+joints:
+  - name: joint1
+    type: revolute
+    coordinate: theta
+    origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    axis: [0, 0, 1]
+    link: {name: link1, mass: 2.527e-05, com: [L, 0, 0], inertia: point}
+)", "tiny.yaml");
+  const std::string latex = emit::print_equations(tiny, symbolic::derive_closed_form(tiny), options("latex", "M"));
+  CAPTURE(latex);
+  CHECK(latex.find("\\begin{bmatrix}\n  2.527 \\times 10^{-5} L^{2}\n\\end{bmatrix}") != std::string::npos);
+  CHECK(latex.find("e-05") == std::string::npos);
+}
