@@ -36,6 +36,7 @@ target_link_libraries(eomgen_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(eomgen_runtime INTERFACE cxx_std_17)
 set_target_properties(eomgen_runtime PROPERTIES EXPORT_NAME runtime)
 
+include(cmake/eomgenGenerate.cmake)  # eomgen_generate(), also installed with the package
 if(EOMGEN_BUILD_GENERATOR)
   add_subdirectory(generator)
 endif()
@@ -61,4 +62,5 @@ configure_package_config_file(cmake/eomgenConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/eomgenConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/eomgenConfig.cmake ${PROJECT_BINARY_DIR}/eomgenConfigVersion.cmake
+              cmake/eomgenGenerate.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eomgen)

@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 
 #include "description/error.hpp"
 #include "description/load.hpp"
+#include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
+#include "emit/cpp_header.hpp"
 #include "emit/derivation.hpp"
 #include "emit/print.hpp"
 #include "info.hpp"
@@ -74,6 +77,15 @@ int main(int argc, char** argv) {
   verify->add_option("--samples", samples, "how many random states (default 100)")->check(CLI::Range(1, 100000));
   verify->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
+  std::string name;
+  bool stats = false;
+  auto* generate = app.add_subcommand("generate", "emit the C++ header NAME.hpp: M, c, C, g, inverse and forward dynamics, energies");
+  generate->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  generate->add_option("-o,--output", output, "the directory to write NAME.hpp into (created if missing)")->required();
+  generate->add_option("--name", name, "the header's namespace and file name (default: the robot's name)");
+  generate->add_flag("--stats", stats, "print the operation counts of each function");
+  generate->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -95,6 +107,17 @@ int main(int argc, char** argv) {
     } else if (*print) {
       std::cout << (derivation ? eomgen::emit::print_closed_form_derivation(model, print_options)
                                : eomgen::emit::print_closed_form(model, print_options));
+    } else if (*generate) {
+      if (!name.empty() && !eomgen::description::is_identifier(name))
+        throw eomgen::EmitError("--name: expected a C++ identifier, found '" + name + "'");
+      if (!name.empty() && eomgen::description::is_cpp_keyword(name))
+        throw eomgen::EmitError("--name: '" + name + "' is a C++ keyword");
+      std::ifstream in(robot, std::ios::binary);
+      const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const eomgen::emit::Header header = eomgen::emit::generate_header(model, {name, robot, source_text});
+      std::filesystem::create_directories(output);
+      write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
+      if (stats) std::cout << eomgen::emit::stats_text(header);
     } else if (*verify) {
       const eomgen::symbolic::VerifyResult result = eomgen::symbolic::verify(model, samples);
       std::cout << result.text(model.name);

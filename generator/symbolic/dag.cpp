@@ -5,6 +5,7 @@
 #include <functional>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "symbolic/trig.hpp"
 
@@ -23,13 +24,6 @@ void collect_symbols(const ex& e, std::vector<ex>& out, std::set<ex, GiNaC::ex_i
     return;
   }
   for (std::size_t k = 0; k < e.nops(); ++k) collect_symbols(e.op(k), out, seen);
-}
-
-std::vector<ex> symbols_of(const ex& e) {
-  std::vector<ex> out;
-  std::set<ex, GiNaC::ex_is_less> seen;
-  collect_symbols(e, out, seen);
-  return out;
 }
 
 /// A number, a symbol, or a number times a symbol: cheaper inline than as a node.
@@ -62,6 +56,20 @@ void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC
 }
 
 ex Dag::to_leaves(const ex& e) const { return trig_to_leaves_.empty() ? e : e.subs(trig_to_leaves_); }
+
+std::vector<ex> Dag::symbols_of(const ex& e) const {
+  std::vector<ex> out;
+  std::set<ex, GiNaC::ex_is_less> seen;
+  collect_symbols(e, out, seen);
+  const auto key = [&](const ex& s) {
+    if (const auto it = by_symbol_.find(s); it != by_symbol_.end())
+      return std::make_tuple(0, it->second, std::string());
+    if (const Leaf* l = leaf(s)) return std::make_tuple(1, static_cast<std::size_t>(5 * l->joint + l->kind), std::string());
+    return std::make_tuple(2, std::size_t{0}, ex_to<GiNaC::symbol>(s).get_name());
+  };
+  std::sort(out.begin(), out.end(), [&](const ex& a, const ex& b) { return key(a) < key(b); });
+  return out;
+}
 
 const Dag::Leaf* Dag::leaf(const ex& e) const {
   const auto it = leaves_.find(e);
@@ -247,7 +255,8 @@ std::vector<ex> Dag::substitute(const std::vector<ex>& es, const GiNaC::exmap& v
     if (is_a<GiNaC::symbol>(e)) {
       if (const auto it = by_symbol_.find(e); it != by_symbol_.end()) {
         if (const auto m = memo.find(it->second); m != memo.end()) return m->second;
-        const ex result = replace(nodes_[it->second].definition);
+        const ex definition = nodes_[it->second].definition;  // a copy: replace() may grow nodes_
+        const ex result = replace(definition);
         memo[it->second] = result;
         return result;
       }

@@ -74,6 +74,10 @@ class Dag {
   /// The trigonometric leaf's joint and whether it is the sine, or nullopt.
   std::optional<std::pair<int, bool>> trig_leaf(const GiNaC::ex& e) const;
   Dependencies dependencies(const GiNaC::ex& e) const;
+  /// The symbols of e, each once, in an order that does not depend on GiNaC's hash order (nodes
+  /// by index, then leaves by joint and kind, then other symbols by name), so that the DAG is built
+  /// the same way on every run.
+  std::vector<GiNaC::ex> symbols_of(const GiNaC::ex& e) const;
 
   /// Numeric evaluation of many expressions at many points: the needed nodes once, in order.
   class Evaluator {
@@ -107,6 +111,7 @@ class Dag {
     int kind = 0;  // 0 q, 1 qd, 2 qdd, 3 sin q, 4 cos q
   };
   const Leaf* leaf(const GiNaC::ex& e) const;
+
   GiNaC::ex diff_symbol(const GiNaC::ex& s, const GiNaC::symbol& x, int variable);
   GiNaC::ex time_derivative_symbol(const GiNaC::ex& s);
   int variable(const GiNaC::symbol& x) const;

@@ -1,0 +1,45 @@
+// `eomgen generate`: the C++ header of a robot, from its structured form through the IR
+// (ir/routine.hpp) and templates/header.hpp. The header depends only on Eigen and <cmath>, has
+// no loops, branches (but the sign of Coulomb friction), allocation or exceptions, and is
+// templated on the scalar.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ir/routine.hpp"
+#include "model/model.hpp"
+#include "symbolic/structured.hpp"
+
+namespace eomgen::emit {
+
+struct HeaderOptions {
+  std::string name;         // the namespace and file name; empty: the model's name
+  std::string source;       // the description's path as the banner shows it
+  std::string source_text;  // its bytes, for the banner's sha256
+};
+
+struct RoutineStats {
+  std::string name;
+  ir::OpCount ops;
+};
+
+struct Header {
+  std::string name;  // NAME of NAME.hpp
+  std::string text;
+  std::vector<RoutineStats> stats;  // in the header's order
+};
+
+/// The routines of the header, in the header's order: mass_matrix, coriolis_vector,
+/// coriolis_matrix, gravity_vector, inverse_dynamics, forward_dynamics, kinetic_energy,
+/// potential_energy, friction_torque (zero when the model has no friction), tip_wrench_torque.
+/// forward_dynamics's input torques are the symbols `tau_in` it makes.
+std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
+                                        std::vector<GiNaC::symbol>& tau_in);
+
+Header generate_header(const model::Model& model, const HeaderOptions& options);
+
+/// The text of `eomgen generate --stats`: one line per routine.
+std::string stats_text(const Header& header);
+
+}  // namespace eomgen::emit

@@ -1,0 +1,138 @@
+#include "emit/cpp_printer.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
+#include "description/error.hpp"
+#include "model/model.hpp"
+
+namespace eomgen::emit {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+
+std::string cpp_double(double x) {
+  std::string s = model::shortest_decimal(x);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+namespace {
+
+/// A term's numeric coefficient and the rest.
+std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term) {
+  if (is_a<GiNaC::numeric>(term)) return {ex_to<GiNaC::numeric>(term), 1};
+  if (!is_a<GiNaC::mul>(term)) return {1, term};
+  GiNaC::numeric c = 1;
+  GiNaC::exvector rest;
+  for (std::size_t k = 0; k < term.nops(); ++k) {
+    if (is_a<GiNaC::numeric>(term.op(k)))
+      c *= ex_to<GiNaC::numeric>(term.op(k));
+    else
+      rest.push_back(term.op(k));
+  }
+  return {c, GiNaC::mul(rest)};
+}
+
+}  // namespace
+
+std::string CppPrinter::operand(const ex& e, Precedence needed) const {
+  Precedence p = atom;
+  const std::string text = print(e, p);
+  return p < needed ? "(" + text + ")" : text;
+}
+
+std::string CppPrinter::print(const ex& e) const {
+  Precedence p = atom;
+  return print(e, p);
+}
+
+std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
+  precedence = atom;
+  if (is_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric& n = ex_to<GiNaC::numeric>(e);
+    if (!n.is_real()) throw EmitError("a complex number cannot be emitted as C++");
+    const std::string text = cpp_double(n.to_double());
+    if (text[0] == '-') precedence = sum;
+    return text;
+  }
+  if (is_a<GiNaC::symbol>(e)) {
+    const auto it = spellings_.find(e);
+    return it == spellings_.end() ? ex_to<GiNaC::symbol>(e).get_name() : it->second;
+  }
+  if (is_a<GiNaC::constant>(e)) return cpp_double(ex_to<GiNaC::numeric>(e.evalf()).to_double());
+  if (is_a<GiNaC::add>(e)) {
+    // Terms as (negative, magnitude text), ordered by the text; a positive term leads if any.
+    std::vector<std::pair<std::string, bool>> terms;
+    for (std::size_t k = 0; k < e.nops(); ++k) {
+      const auto [c, rest] = split_coefficient(e.op(k));
+      const bool negative = c.is_negative();
+      const ex magnitude = negative ? ex(-c) * rest : e.op(k);
+      terms.push_back({operand(magnitude, product), negative});
+    }
+    std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? !a.second : a.first < b.first;
+    });
+    std::string out = terms[0].second ? "-" + terms[0].first : terms[0].first;
+    for (std::size_t k = 1; k < terms.size(); ++k) out += (terms[k].second ? " - " : " + ") + terms[k].first;
+    precedence = sum;
+    return out;
+  }
+  if (is_a<GiNaC::mul>(e)) {
+    const auto [c, rest] = split_coefficient(e);
+    std::vector<std::string> numerator, denominator;
+    GiNaC::exvector factors = is_a<GiNaC::mul>(rest) ? GiNaC::exvector(rest.begin(), rest.end()) : GiNaC::exvector{rest};
+    for (const ex& f : factors) {
+      if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) && ex_to<GiNaC::numeric>(f.op(1)).is_integer() &&
+          ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+        denominator.push_back(operand(GiNaC::pow(f.op(0), -f.op(1)), atom));
+      else if (!f.is_equal(1))
+        numerator.push_back(operand(f, product));
+    }
+    std::sort(numerator.begin(), numerator.end());
+    std::sort(denominator.begin(), denominator.end());
+    const GiNaC::numeric magnitude = GiNaC::abs(c);
+    std::string out;
+    if (magnitude != 1 || numerator.empty()) out = cpp_double(magnitude.to_double());
+    for (const std::string& f : numerator) out += (out.empty() ? "" : " * ") + f;
+    for (const std::string& f : denominator) out += " / " + f;
+    if (c.is_negative()) {
+      precedence = sum;
+      return "-" + out;
+    }
+    precedence = product;
+    return out;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    const ex& base = e.op(0);
+    const ex& exponent = e.op(1);
+    if (is_a<GiNaC::numeric>(exponent) && ex_to<GiNaC::numeric>(exponent).is_integer()) {
+      const long k = ex_to<GiNaC::numeric>(exponent).to_long();
+      const std::string b = operand(base, atom);
+      std::string out = b;
+      for (long i = 1; i < std::labs(k); ++i) out += " * " + b;
+      if (k < 0) {
+        precedence = product;
+        return "1.0 / " + (std::labs(k) > 1 ? "(" + out + ")" : out);
+      }
+      precedence = std::labs(k) > 1 ? product : atom;
+      return out;
+    }
+    if (exponent.is_equal(GiNaC::numeric(1, 2))) return "sqrt(" + print(base) + ")";
+    return "pow(" + print(base) + ", " + print(exponent) + ")";
+  }
+  if (is_a<GiNaC::function>(e)) {
+    std::string name = ex_to<GiNaC::function>(e).get_name();
+    if (name == "csgn") name = "detail::sign";
+    else if (name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
+      throw EmitError("the function " + name + " cannot be emitted as C++");
+    std::string args;
+    for (std::size_t k = 0; k < e.nops(); ++k) args += (k ? ", " : "") + print(e.op(k));
+    return name + "(" + args + ")";
+  }
+  throw EmitError("an expression of this kind cannot be emitted as C++");
+}
+
+}  // namespace eomgen::emit

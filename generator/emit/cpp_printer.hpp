@@ -1,0 +1,31 @@
+// C++ text of the IR's expressions, for the emitted headers: every symbol spelled as the caller
+// says (q[0], p.m1, t17), numbers as double literals, integer powers as products, sums and
+// products in an order fixed by their text (never by GiNaC's hash order).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+
+namespace eomgen::emit {
+
+class CppPrinter {
+ public:
+  /// `spellings`: the C++ text of each symbol an expression may hold; a symbol missing from it
+  /// prints as its name.
+  explicit CppPrinter(std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings) : spellings_(std::move(spellings)) {}
+  std::string print(const GiNaC::ex& e) const;
+  void spell(const GiNaC::ex& symbol, std::string text) { spellings_[symbol] = std::move(text); }
+
+ private:
+  enum Precedence { sum = 1, product = 2, atom = 3 };
+  std::string print(const GiNaC::ex& e, Precedence& precedence) const;
+  std::string operand(const GiNaC::ex& e, Precedence needed) const;
+  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings_;
+};
+
+/// A double as a C++ literal that reads back to the same value: "0.5", "2.0", "1.0000000000000001e-05".
+std::string cpp_double(double x);
+
+}  // namespace eomgen::emit

@@ -1,0 +1,229 @@
+#include "ir/routine.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <map>
+
+namespace eomgen::ir {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+
+OpCount& OpCount::operator+=(const OpCount& o) {
+  add += o.add, mul += o.mul, div += o.div, trig += o.trig, sqrt += o.sqrt, other += o.other;
+  return *this;
+}
+
+std::string OpCount::text() const {
+  std::string out = fmt::format("{} add, {} mul", add, mul);
+  if (div) out += fmt::format(", {} div", div);
+  if (trig) out += fmt::format(", {} sin/cos", trig);
+  if (sqrt) out += fmt::format(", {} sqrt", sqrt);
+  if (other) out += fmt::format(", {} other", other);
+  return out;
+}
+
+namespace {
+
+bool is_unit(const ex& e) { return e.is_equal(1) || e.is_equal(-1); }
+
+/// The integer exponent of a power, or 1 for anything else.
+long exponent_of(const ex& f) {
+  if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) && ex_to<GiNaC::numeric>(f.op(1)).is_integer())
+    return ex_to<GiNaC::numeric>(f.op(1)).to_long();
+  return 1;
+}
+
+}  // namespace
+
+OpCount count_ops(const ex& e) {
+  OpCount n;
+  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e) || is_a<GiNaC::constant>(e)) return n;
+  if (is_a<GiNaC::add>(e)) {
+    n.add += static_cast<int>(e.nops()) - 1;
+    for (std::size_t k = 0; k < e.nops(); ++k) n += count_ops(e.op(k));
+    return n;
+  }
+  if (is_a<GiNaC::mul>(e)) {
+    int numerator = 0, denominator = 0;
+    bool scaled = false;
+    for (std::size_t k = 0; k < e.nops(); ++k) {
+      const ex& f = e.op(k);
+      if (is_a<GiNaC::numeric>(f)) {
+        scaled = !is_unit(f);
+        continue;
+      }
+      const long p = exponent_of(f);
+      (p < 0 ? denominator : numerator) += 1;
+      // The factor's own cost, as a positive power (the division is counted here).
+      n += count_ops(p < 0 ? GiNaC::pow(f.op(0), -p) : f);
+    }
+    n.mul += std::max(numerator - 1, 0) + (scaled ? 1 : 0);
+    n.div += denominator > 0 ? 1 : 0;
+    n.mul += std::max(denominator - 1, 0);
+    return n;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    const long p = exponent_of(e);
+    n += count_ops(e.op(0));
+    if (is_a<GiNaC::numeric>(e.op(1)) && ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
+      n.mul += static_cast<int>(std::labs(p) - 1);
+      if (p < 0) n.div += 1;
+    } else if (e.op(1).is_equal(GiNaC::numeric(1, 2))) {
+      n.sqrt += 1;
+    } else {
+      n.other += 1;
+    }
+    return n;
+  }
+  if (is_a<GiNaC::function>(e)) {
+    const std::string name = ex_to<GiNaC::function>(e).get_name();
+    (name == "sin" || name == "cos" ? n.trig : n.other) += 1;
+    for (std::size_t k = 0; k < e.nops(); ++k) n += count_ops(e.op(k));
+    return n;
+  }
+  n.other += 1;
+  return n;
+}
+
+Output matrix_output(const std::string& name, const GiNaC::matrix& m, bool symmetric) {
+  Output o{name, m.rows(), m.cols(), {}, symmetric};
+  for (unsigned r = 0; r < m.rows(); ++r)
+    for (unsigned k = 0; k < m.cols(); ++k) o.entries.push_back(m(r, k));
+  return o;
+}
+
+Output scalar_output(const std::string& name, const ex& e) { return Output{name, 1, 1, {e}, false}; }
+
+namespace {
+
+/// The entries a routine computes: all, or a symmetric output's upper triangle.
+template <class F>
+void for_each_computed(std::vector<Output>& outputs, F f) {
+  for (Output& o : outputs)
+    for (unsigned r = 0; r < o.rows; ++r)
+      for (unsigned k = o.symmetric ? r : 0; k < o.cols; ++k) f(o.at(r, k));
+}
+
+/// Adds to `uses` how often each symbol of e is used: a power counts its exponent's magnitude.
+void count_uses(const ex& e, std::map<ex, int, GiNaC::ex_is_less>& uses, int weight = 1) {
+  if (is_a<GiNaC::symbol>(e)) {
+    uses[e] += weight;
+    return;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    const long p = exponent_of(e);
+    count_uses(e.op(0), uses, weight * static_cast<int>(std::max(std::labs(p), 1L)));
+    return;
+  }
+  for (std::size_t k = 0; k < e.nops(); ++k) count_uses(e.op(k), uses, weight);
+}
+
+}  // namespace
+
+Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs,
+                     const RoutineOptions& options) {
+  // Post-order over the nodes, from the computed entries in order, operands in the DAG's
+  // deterministic order.
+  std::vector<std::size_t> order;
+  std::vector<char> state(dag.size(), 0);  // 0 new, 1 open, 2 done
+  std::vector<bool> trig_used(2 * static_cast<std::size_t>(dag.joints()), false);
+  const auto note_leaf = [&](const ex& s) {
+    if (const auto t = dag.trig_leaf(s)) trig_used[2 * static_cast<std::size_t>(t->first) + (t->second ? 0 : 1)] = true;
+  };
+  const auto visit = [&](const ex& root) {
+    std::vector<std::pair<std::size_t, bool>> stack;  // (node, operands pushed)
+    for (const ex& s : dag.symbols_of(root)) {
+      note_leaf(s);
+      if (!dag.is_node(s)) continue;
+      stack.push_back({dag.index(s), false});
+      while (!stack.empty()) {
+        auto [i, expanded] = stack.back();
+        if (state[i] == 2) {
+          stack.pop_back();
+          continue;
+        }
+        if (expanded) {
+          state[i] = 2;
+          order.push_back(i);
+          stack.pop_back();
+          continue;
+        }
+        stack.back().second = true;
+        state[i] = 1;
+        const std::vector<ex> operands = dag.symbols_of(dag.definition(i));
+        for (auto it = operands.rbegin(); it != operands.rend(); ++it) {
+          note_leaf(*it);
+          if (dag.is_node(*it) && state[dag.index(*it)] == 0) stack.push_back({dag.index(*it), false});
+        }
+      }
+    }
+  };
+  for_each_computed(outputs, [&](ex& e) { visit(e); });
+
+  std::map<ex, int, GiNaC::ex_is_less> uses;
+  for (const std::size_t i : order) count_uses(dag.definition(i), uses);
+  std::map<ex, bool, GiNaC::ex_is_less> is_whole_entry;  // a node that is an output entry by itself
+  for_each_computed(outputs, [&](ex& e) {
+    count_uses(e, uses);
+    if (dag.is_node(e)) is_whole_entry[e] = true;
+  });
+
+  Routine routine;
+  routine.name = name;
+  for (int k = 0; k < dag.joints(); ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    if (trig_used[2 * uk]) routine.assignments.push_back({dag.sin_leaf(k), GiNaC::sin(dag.q(k))});
+    if (trig_used[2 * uk + 1]) routine.assignments.push_back({dag.cos_leaf(k), GiNaC::cos(dag.q(k))});
+  }
+  GiNaC::exmap renamed;
+  int next = 0;
+  for (const std::size_t i : order) {
+    const ex node = dag.symbol(i);
+    const ex value = dag.definition(i).subs(renamed);
+    const int n_uses = uses[node];
+    if (n_uses == 1 && (count_ops(value).total() <= options.inline_max_ops || is_whole_entry.count(node))) {
+      renamed[node] = value;
+      continue;
+    }
+    const GiNaC::symbol t("t" + std::to_string(next++));
+    renamed[node] = t;
+    routine.assignments.push_back({t, value});
+  }
+  for_each_computed(outputs, [&](ex& e) { e = e.subs(renamed); });
+  // Inlining can cancel a symbol (t1 = a + b, t2 = t1 - a is b): drop what is no longer used,
+  // from the last assignment back.
+  std::map<ex, int, GiNaC::ex_is_less> live;
+  for_each_computed(outputs, [&](ex& e) { count_uses(e, live); });
+  std::vector<Assignment> kept;
+  for (auto it = routine.assignments.rbegin(); it != routine.assignments.rend(); ++it) {
+    if (!live.count(it->target)) continue;
+    count_uses(it->value, live);
+    kept.push_back(*it);
+  }
+  routine.assignments.assign(kept.rbegin(), kept.rend());
+  routine.outputs = std::move(outputs);
+  return routine;
+}
+
+OpCount Routine::ops() const {
+  OpCount n;
+  for (const Assignment& a : assignments) n += count_ops(a.value);
+  for (const Output& o : outputs)
+    for (unsigned r = 0; r < o.rows; ++r)
+      for (unsigned k = o.symmetric ? r : 0; k < o.cols; ++k) n += count_ops(o.at(r, k));
+  return n;
+}
+
+std::vector<ex> inline_routine(const Routine& routine) {
+  GiNaC::exmap values;
+  for (const Assignment& a : routine.assignments) values[a.target] = a.value.subs(values);
+  std::vector<ex> out;
+  for (const Output& o : routine.outputs)
+    for (const ex& e : o.entries) out.push_back(e.subs(values));
+  return out;
+}
+
+}  // namespace eomgen::ir

@@ -1,0 +1,70 @@
+// The IR between the structured form and the emitters: a routine is its outputs and an ordered
+// list of assignments (temporary, expression) that computes them; no target-language text. The
+// DAG already is the common-subexpression elimination: a routine takes the nodes reachable from
+// its outputs, numbers them by a fixed walk (outputs row-major, each in post-order), and inlines
+// the nodes used once where that keeps an expression small.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "symbolic/dag.hpp"
+
+namespace eomgen::ir {
+
+/// Floating-point operations, as a compiler would do them without fusing.
+struct OpCount {
+  int add = 0;   // additions and subtractions
+  int mul = 0;   // multiplications (a negation is free: it folds into an addition)
+  int div = 0;
+  int trig = 0;  // sin and cos (a joint's pair counts two)
+  int sqrt = 0;
+  int other = 0; // sign, pow, ...
+  int total() const { return add + mul + div + trig + sqrt + other; }
+  OpCount& operator+=(const OpCount& o);
+  std::string text() const;  // "123 add, 140 mul, 2 div, 12 sin/cos"
+};
+OpCount count_ops(const GiNaC::ex& e);
+
+struct Assignment {
+  GiNaC::symbol target;  // s1, c1 (the sine and cosine of joint 1), t0, t1, ...
+  GiNaC::ex value;       // over the inputs and earlier targets
+};
+
+struct Output {
+  std::string name;
+  unsigned rows = 1, cols = 1;
+  std::vector<GiNaC::ex> entries;  // row-major; for a symmetric output, only r <= k is used
+  bool symmetric = false;
+  GiNaC::ex& at(unsigned r, unsigned k) { return entries[r * cols + k]; }
+  const GiNaC::ex& at(unsigned r, unsigned k) const { return entries[r * cols + k]; }
+};
+
+Output matrix_output(const std::string& name, const GiNaC::matrix& m, bool symmetric = false);
+Output scalar_output(const std::string& name, const GiNaC::ex& e);
+
+struct Routine {
+  std::string name;
+  std::vector<Assignment> assignments;
+  std::vector<Output> outputs;  // over the inputs and the targets
+  /// The operations of the assignments and of every output entry computed (a symmetric
+  /// output's upper triangle).
+  OpCount ops() const;
+};
+
+struct RoutineOptions {
+  /// Inline a node used once when its definition has at most this many operations.
+  int inline_max_ops = 4;
+};
+
+/// The routine computing `outputs` (expressions over the DAG's nodes and leaves).
+Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs,
+                     const RoutineOptions& options = {});
+
+/// The outputs with every assignment substituted back: a check that the routine computes what
+/// it was made from (`round trip`), for small routines.
+std::vector<GiNaC::ex> inline_routine(const Routine& routine);
+
+}  // namespace eomgen::ir

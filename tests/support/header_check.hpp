@@ -1,0 +1,108 @@
+// The checks every generated header goes through (tests/generated/header_test.cpp.in): its
+// functions against the runtime (RNEA, CRBA, ABA, ...) on the model loaded from the same
+// description, and its autodiff instantiation against central differences.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <Eigen/Core>
+#include <random>
+#include <string>
+
+#include "description/load.hpp"
+#include "eomgen/runtime.hpp"
+#include "model/model.hpp"
+
+namespace eomgen::testing {
+
+template <int N>
+struct HeaderValues {
+  Eigen::Matrix<double, N, N> M, C;
+  Eigen::Matrix<double, N, 1> c, g, tau, qdd, friction, tip;
+  double K = 0, P = 0;
+};
+
+/// ||a - b|| / ||b||, floored at 1e-9 so that an exact zero compares absolutely.
+template <class A, class B>
+double relative(const A& a, const B& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-9);
+}
+
+/// Compares `evaluate` (the header's functions at one state) with the runtime on 1,000 seeded
+/// random states; `robot` is the description the header came from, `tip` its URDF tip link.
+template <int N, class F>
+void check_header_against_runtime(const std::string& robot, const std::string& tip, bool has_friction, F evaluate) {
+  description::LoadOptions options;
+  if (!tip.empty()) options.tip = tip;
+  const model::Model m = description::load(robot, options);
+  REQUIRE(m.dof() == N);
+  const Model<double> rt = model::to_runtime(m);
+  Data<double> data(rt);
+  Eigen::Matrix<double, N, 1> viscous, coulomb;
+  for (int k = 0; k < N; ++k) {
+    viscous[k] = model::evaluate(m.joints[k].viscous, m.defaults());
+    coulomb[k] = model::evaluate(m.joints[k].coulomb, m.defaults());
+  }
+  CHECK(has_friction == (viscous.norm() + coulomb.norm() > 0));
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
+  double worst[10] = {};
+  const char* names[10] = {"M", "c", "C", "g", "tau", "qdd", "K", "P", "friction", "J^T F_tip"};
+  for (int s = 0; s < 1000; ++s) {
+    Eigen::Matrix<double, N, 1> q, qd, qdd, tau;
+    Eigen::Matrix<double, 6, 1> F_tip;
+    for (int k = 0; k < N; ++k) q[k] = angle(rng), qd[k] = rate(rng), qdd[k] = accel(rng), tau[k] = 10 * accel(rng);
+    for (int k = 0; k < 6; ++k) F_tip[k] = wrench(rng);
+    const HeaderValues<N> v = evaluate(q, qd, qdd, tau, F_tip);
+    Eigen::Matrix<double, N, 1> friction;
+    for (int k = 0; k < N; ++k) friction[k] = viscous[k] * qd[k] + coulomb[k] * (qd[k] > 0 ? 1.0 : (qd[k] < 0 ? -1.0 : 0.0));
+    const auto at = [&](int i, double e) { worst[i] = std::max(worst[i], e); };
+    at(0, relative(v.M, crba(rt, data, q)));
+    at(1, relative(v.c, coriolis_vector(rt, data, q, qd)));
+    at(2, relative(v.C, coriolis_matrix(rt, data, q, qd)));
+    at(3, relative(v.g, gravity_vector(rt, data, q)));
+    at(4, relative(v.tau, rnea(rt, data, q, qd, qdd) + friction));
+    const Eigen::Matrix<double, N, 1> driving = tau - friction;
+    at(5, relative(v.qdd, aba(rt, data, q, qd, driving)));
+    const double K = kinetic_energy(rt, data, q, qd), P = potential_energy(rt, data, q);
+    at(6, std::abs(v.K - K) / std::max(std::abs(K), 1e-9));
+    at(7, std::abs(v.P - P) / std::max(std::abs(P), 1e-9));
+    at(8, relative(v.friction, friction));
+    at(9, relative(v.tip, tip_wrench_torque(rt, data, q, F_tip)));
+  }
+  for (int i = 0; i < 10; ++i) {
+    const std::string quantity = names[i];
+    CAPTURE(quantity);
+    CHECK(worst[i] < 1e-10);
+  }
+}
+
+/// d tau/d q by the autodiff instantiation against central differences of the double one.
+template <int N, class FAD, class F>
+void check_header_autodiff(FAD tau_ad, F tau) {
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int s = 0; s < 5; ++s) {
+    Eigen::Matrix<double, N, 1> q, qd, qdd;
+    for (int k = 0; k < N; ++k) q[k] = u(rng), qd[k] = u(rng), qdd[k] = u(rng);
+    Eigen::Matrix<AD, N, 1> q_ad, qd_ad, qdd_ad;
+    for (int k = 0; k < N; ++k) {
+      q_ad[k] = AD(q[k], N, k);
+      qd_ad[k] = AD(qd[k], Eigen::Matrix<double, N, 1>::Zero());
+      qdd_ad[k] = AD(qdd[k], Eigen::Matrix<double, N, 1>::Zero());
+    }
+    const Eigen::Matrix<AD, N, 1> t = tau_ad(q_ad, qd_ad, qdd_ad);
+    Eigen::Matrix<double, N, N> J, J_fd;
+    const double h = 1e-6;
+    for (int k = 0; k < N; ++k) {
+      for (int r = 0; r < N; ++r) J(r, k) = t[r].derivatives()[k];
+      Eigen::Matrix<double, N, 1> qp = q, qm = q;
+      qp[k] += h, qm[k] -= h;
+      J_fd.col(k) = (tau(qp, qd, qdd) - tau(qm, qd, qdd)) / (2 * h);
+    }
+    CHECK(relative(J, J_fd) < 1e-6);
+  }
+}
+
+}  // namespace eomgen::testing
