@@ -153,7 +153,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = (tau[0] - (p.m1 + p.m2 + p.m3) * p.g) / (p.m1 + p.m2 + p.m3);
+  qdd(0) = -((p.m1 + p.m2 + p.m3) * p.g - tau[0]) / (p.m1 + p.m2 + p.m3);
   qdd(1) = tau[1] / (p.m2 + p.m3);
   qdd(2) = tau[2] / p.m3;
   return qdd;

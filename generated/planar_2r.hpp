@@ -274,7 +274,7 @@ S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const P
   const S s2 = sin(q[1]);
   const S c2 = cos(q[1]);
   const S t0 = -p.g * s1;
-  const S t1 = -(p.L1 * t0 - (c1 * p.g * s2 - c2 * t0) * p.L2) * p.m2;
+  const S t1 = ((c1 * p.g * s2 - c2 * t0) * p.L2 - p.L1 * t0) * p.m2;
   return S(t1 - p.L1 * p.m1 * t0);
 }
 

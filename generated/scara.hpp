@@ -167,7 +167,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t4 = (0.1375 * qd[0] + 0.1375 * qd[1] + t0) * p.m2;
   const S t5 = c4 * t2 + p.m3 * t0 + s4 * t3 + t4;
   const S t6 = c4 * t3 + p.m2 * t1 + p.m3 * t1 - s4 * t2;
-  const S t7 = -(-0.325 * qd[0] - 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.55 * c2 * qd[0] * qd[1] * s2;
+  const S t7 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.55 * c2 * qd[0] * qd[1] * s2;
   const S t8 = p.m2 * t7;
   const S t9 = 0.325 * c2 * qd[0] * qd[1];
   const S t10 = c4 * t7 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t9;
@@ -176,9 +176,9 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t13 = p.m4 * t12;
   const S t14 = c4 * qd[3] * t3 + c4 * t11 + p.m3 * t7 + s4 * t13 + t8 - qd[3] * s4 * t2;
   const S t15 = (p.m2 + p.m3) * t9 + c4 * t13 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t11;
-  const S t16 = (-0.325 * qd[0] - 0.55 * c2 * qd[0]) * t5;
+  const S t16 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
   const S t17 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
-  const S t18 = -(t0 * t2 + t1 * t3) * s4 - (t1 * t2 - t0 * t3) * c4;
+  const S t18 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
   Vector<S> c = Vector<S>::Zero();
   c(0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t15 + (0.325 * t6 - 0.55 * s2 * t5) * c2 * qd[1] + (0.325 + 0.55 * c2) * qd[1] * s2 * t5 + 0.1375 * t8 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t14;
   c(1) = 0.1375 * t8 + s2 * t16 - 0.275 * t14 - c2 * t17;
@@ -200,7 +200,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t3 = (c4 * t1 + s4 * t0) * p.m4;
   const S t4 = (0.1375 + t0) * p.m2 + c4 * t2 + p.m3 * t0 + s4 * t3;
   const S t5 = (p.m2 + p.m3) * t1 + c4 * t3 - s4 * t2;
-  const S t6 = -(-0.325 - 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2;
+  const S t6 = (0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2;
   const S t7 = p.m2 * t6;
   const S t8 = 0.325 * c2 * qd[1];
   const S t9 = c4 * t6 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t8;
@@ -212,7 +212,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t15 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t14 + ((0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2) * t4 + 0.1375 * t7 + 0.325 * c2 * qd[1] * t5 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t13;
   const S t16 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
   const S t17 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
-  const S t18 = -(s4 * t17 - c4 * t16) * p.m4;
+  const S t18 = (c4 * t16 - s4 * t17) * p.m4;
   const S t19 = (c4 * t17 + s4 * t16) * p.m4;
   const S t20 = (0.1375 * qd[0] + 0.1375 * qd[1] + t16) * p.m2;
   const S t21 = c4 * t18 + p.m3 * t16 + s4 * t19 + t20;
@@ -221,7 +221,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t24 = -0.275 * p.m4 * s4;
   const S t25 = c4 * t23 + s4 * t24 - 0.1375 * p.m2 - 0.275 * p.m3;
   const S t26 = c4 * t24 - s4 * t23;
-  const S t27 = -(-0.325 * qd[0] - 0.55 * c2 * qd[0]) * s2 - 0.55 * c2 * qd[0] * s2;
+  const S t27 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * s2 - 0.55 * c2 * qd[0] * s2;
   const S t28 = p.m2 * t27;
   const S t29 = 0.325 * c2 * qd[0];
   const S t30 = 0.275 * qd[3] * s4 + c4 * t27 - s4 * t29;
@@ -234,10 +234,10 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t37 = -(c4 * t17 + s4 * t16) * p.m4;
   const S t38 = c4 * t19 + c4 * t37;
   const S t39 = -((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t38 - ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (s4 * t19 + s4 * t37);
-  const S t40 = (-0.325 * qd[0] - 0.55 * c2 * qd[0]) * t4 + (-0.325 - 0.55 * c2) * t21;
+  const S t40 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t4 - (0.325 + 0.55 * c2) * t21;
   const S t41 = 0.325 * qd[0] * t5 + 0.325 * t22 - 0.55 * qd[0] * s2 * t4 - 0.55 * s2 * t21;
   const S t42 = 0.1375 * t7 + s2 * t40 - 0.275 * t13 - c2 * t41;
-  const S t43 = (-0.325 * qd[0] - 0.55 * c2 * qd[0]) * t25;
+  const S t43 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t25;
   const S t44 = 0.325 * qd[0] * t26 - 0.55 * qd[0] * s2 * t25;
   const S t45 = 0.1375 * t28 + s2 * t43 - 0.275 * t34 - c2 * t44;
   const S t46 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
@@ -280,8 +280,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t6 = c4 * t3 + p.m2 * t1 + p.m3 * t1 - s4 * t2;
   const S t7 = -qdd[0] - qdd[1];
   const S t8 = 0.5 * (qdd[3] + t7) * p.m4 * p.r4 * p.r4;
-  const S t9 = -((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * qdd[0] - (-0.325 * qd[0] - 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.275 * qdd[1] - 0.55 * c2 * qd[0] * qd[1] * s2;
-  const S t10 = (t9 - 0.1375 * t7) * p.m2;
+  const S t9 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * qd[1] * s2 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * qdd[0] - 0.275 * qdd[1] - 0.55 * c2 * qd[0] * qd[1] * s2;
+  const S t10 = -(0.1375 * t7 - t9) * p.m2;
   const S t11 = 0.006302083333333333 * p.m2 * t7 + t8 - 0.1375 * t10;
   const S t12 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * qdd[0] + 0.325 * c2 * qd[0] * qd[1];
   const S t13 = c4 * t9 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t12;
@@ -290,7 +290,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t16 = p.m4 * t15;
   const S t17 = c4 * qd[3] * t3 + c4 * t14 + p.m3 * t9 + s4 * t16 + t10 - qd[3] * s4 * t2;
   const S t18 = (p.m2 + p.m3) * t12 + c4 * t16 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t14;
-  const S t19 = (-0.325 * qd[0] - 0.55 * c2 * qd[0]) * t5;
+  const S t19 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
   const S t20 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
   const S t21 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
   Vector<S> tau = Vector<S>::Zero();
@@ -316,7 +316,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t4 = (0.1375 * qd[0] + 0.1375 * qd[1] + t0) * p.m2;
   const S t5 = c4 * t2 + p.m3 * t0 + s4 * t3 + t4;
   const S t6 = c4 * t3 + p.m2 * t1 + p.m3 * t1 - s4 * t2;
-  const S t7 = -(-0.325 * qd[0] - 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.55 * c2 * qd[0] * qd[1] * s2;
+  const S t7 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.55 * c2 * qd[0] * qd[1] * s2;
   const S t8 = p.m2 * t7;
   const S t9 = 0.325 * c2 * qd[0] * qd[1];
   const S t10 = c4 * t7 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t9;
@@ -331,7 +331,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t19 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
   const S t20 = (0.1375 + t19) * p.m2;
   const S t21 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
-  const S t22 = -(s4 * t21 - c4 * t19) * p.m4;
+  const S t22 = (c4 * t19 - s4 * t21) * p.m4;
   const S t23 = (c4 * t21 + s4 * t19) * p.m4;
   const S t24 = c4 * t22 + p.m3 * t19 + s4 * t23 + t20;
   const S t25 = (p.m2 + p.m3) * t21 + c4 * t23 - s4 * t22;
@@ -341,7 +341,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t29 = -0.275 * c4 * p.m4;
   const S t30 = -0.275 * p.m4 * s4;
   const S t31 = c4 * t29 + s4 * t30 - 0.1375 * p.m2 - 0.275 * p.m3;
-  const S t32 = -((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t31 - ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (s4 * t29 - c4 * t30) - t28;
+  const S t32 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t30 - s4 * t29) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t31 - t28;
   const S t33 = t27 * t32;
   const S t34 = 0.5 * p.m4 * p.r4 * p.r4;
   const S t35 = -t27 * t34;
@@ -349,8 +349,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t37 = 1.0 / t36;
   const S t38 = -(t26 * t33 * t35 + t34) * t37;
   const S t39 = t34 - t26 * t35 * t35 - t36 * t38 * t38;
-  const S t40 = -(t0 * t2 + t1 * t3) * s4 - (t1 * t2 - t0 * t3) * c4;
-  const S t41 = (-0.325 * qd[0] - 0.55 * c2 * qd[0]) * t5;
+  const S t40 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
+  const S t41 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
   const S t42 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
   const S t43 = 0.1375 * t8 + s2 * t41 - 0.275 * t14 - c2 * t42;
   const S t44 = tau[1] - t17 * t33 - t43;
@@ -389,7 +389,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 template <class S>
 S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
   const S t0 = 9.81 * q[2] - 3.79647;
-  return S(3.79647 * p.m1 + 3.79647 * p.m2 - (t0 - 4.905 * p.l3) * p.m3 - p.m4 * t0);
+  return S((4.905 * p.l3 - t0) * p.m3 + 3.79647 * p.m1 + 3.79647 * p.m2 - p.m4 * t0);
 }
 
 template <class S>
@@ -408,7 +408,7 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]
   const S c4 = cos(q[3]);
   const S t0 = F_tip[3] * s4 + F_tip[4] * c4;
   Vector<S> tau_tip = Vector<S>::Zero();
-  tau_tip(0) = -((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t0 - ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (F_tip[4] * s4 - F_tip[3] * c4) - F_tip[2];
+  tau_tip(0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (F_tip[3] * c4 - F_tip[4] * s4) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t0 - F_tip[2];
   tau_tip(1) = -0.275 * t0 - F_tip[2];
   tau_tip(2) = F_tip[5];
   tau_tip(3) = F_tip[2];

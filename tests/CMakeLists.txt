@@ -28,7 +28,8 @@ if(EOMGEN_BUILD_GENERATOR)
   target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_warnings)
   target_include_directories(generator_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(generator_test PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             EOMGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" EOMGEN_CLI="$<TARGET_FILE:eomgen>")
+                             EOMGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" EOMGEN_CLI="$<TARGET_FILE:eomgen>"
+                             EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(generator_test eomgen)
   add_test(NAME generator COMMAND generator_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

@@ -6,6 +6,7 @@
 
 #include "description/error.hpp"
 #include "model/model.hpp"
+#include "symbolic/canonical.hpp"
 
 namespace eomgen::emit {
 
@@ -21,22 +22,71 @@ std::string cpp_double(double x) {
 
 namespace {
 
-/// A term's numeric coefficient and the rest.
-std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term) {
-  if (is_a<GiNaC::numeric>(term)) return {ex_to<GiNaC::numeric>(term), 1};
-  if (!is_a<GiNaC::mul>(term)) return {1, term};
-  GiNaC::numeric c = 1;
-  GiNaC::exvector rest;
-  for (std::size_t k = 0; k < term.nops(); ++k) {
-    if (is_a<GiNaC::numeric>(term.op(k)))
-      c *= ex_to<GiNaC::numeric>(term.op(k));
-    else
-      rest.push_back(term.op(k));
-  }
-  return {c, GiNaC::mul(rest)};
-}
+using symbolic::split_coefficient;
 
 }  // namespace
+
+std::pair<std::string, bool> CppPrinter::product_parts(const ex& e) const {
+  if (!is_a<GiNaC::mul>(e)) {
+    if (is_a<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_negative())
+      return {cpp_double(-ex_to<GiNaC::numeric>(e).to_double()), true};
+    return {operand(e, product), false};
+  }
+  const auto [c, rest] = split_coefficient(e);
+  bool negative = c.is_negative();
+  std::vector<std::string> numerator, denominator;
+  GiNaC::exvector factors = is_a<GiNaC::mul>(rest) ? GiNaC::exvector(rest.begin(), rest.end()) : GiNaC::exvector{rest};
+  for (const ex& f : factors) {
+    const bool inverse = is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+                         ex_to<GiNaC::numeric>(f.op(1)).is_integer() && ex_to<GiNaC::numeric>(f.op(1)).is_negative();
+    const ex g = inverse ? GiNaC::pow(f.op(0), -f.op(1)) : f;
+    if (g.is_equal(1)) continue;
+    // A sum (or an integer power of one) as a factor: in the canonical sign of
+    // symbolic::flip_sum, whatever sign GiNaC gave it.
+    const bool power_of_sum = is_a<GiNaC::power>(g) && is_a<GiNaC::add>(g.op(0)) &&
+                              is_a<GiNaC::numeric>(g.op(1)) && ex_to<GiNaC::numeric>(g.op(1)).is_integer();
+    std::string text;
+    if (is_a<GiNaC::add>(g) || power_of_sum) {
+      auto terms = sum_terms(power_of_sum ? g.op(0) : g);
+      if (symbolic::flip_sum(terms)) {
+        for (auto& t : terms) t.second = !t.second;
+        if (!power_of_sum || ex_to<GiNaC::numeric>(g.op(1)).is_odd()) negative = !negative;
+      }
+      const std::string base = "(" + join(terms) + ")";
+      text = base;
+      const long k = power_of_sum ? ex_to<GiNaC::numeric>(g.op(1)).to_long() : 1;
+      for (long i = 1; i < k; ++i) text += " * " + base;
+      if (k > 1 && inverse) text = "(" + text + ")";
+    } else {
+      text = operand(g, inverse ? atom : product);
+    }
+    (inverse ? denominator : numerator).push_back(text);
+  }
+  std::sort(numerator.begin(), numerator.end());
+  std::sort(denominator.begin(), denominator.end());
+  const GiNaC::numeric magnitude = GiNaC::abs(c);
+  std::string out;
+  if (magnitude != 1 || numerator.empty()) out = cpp_double(magnitude.to_double());
+  for (const std::string& f : numerator) out += (out.empty() ? "" : " * ") + f;
+  for (const std::string& f : denominator) out += " / " + f;
+  return {out, negative};
+}
+
+std::vector<std::pair<std::string, bool>> CppPrinter::sum_terms(const ex& e) const {
+  std::vector<std::pair<std::string, bool>> terms;
+  for (std::size_t k = 0; k < e.nops(); ++k) terms.push_back(product_parts(e.op(k)));
+  return terms;
+}
+
+std::string CppPrinter::join(std::vector<std::pair<std::string, bool>> terms) {
+  // Positive terms first, each group in the order of its text.
+  std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? !a.second : a.first < b.first;
+  });
+  std::string out = terms[0].second ? "-" + terms[0].first : terms[0].first;
+  for (std::size_t k = 1; k < terms.size(); ++k) out += (terms[k].second ? " - " : " + ") + terms[k].first;
+  return out;
+}
 
 std::string CppPrinter::operand(const ex& e, Precedence needed) const {
   Precedence p = atom;
@@ -64,46 +114,13 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
   }
   if (is_a<GiNaC::constant>(e)) return cpp_double(ex_to<GiNaC::numeric>(e.evalf()).to_double());
   if (is_a<GiNaC::add>(e)) {
-    // Terms as (negative, magnitude text), ordered by the text; a positive term leads if any.
-    std::vector<std::pair<std::string, bool>> terms;
-    for (std::size_t k = 0; k < e.nops(); ++k) {
-      const auto [c, rest] = split_coefficient(e.op(k));
-      const bool negative = c.is_negative();
-      const ex magnitude = negative ? ex(-c) * rest : e.op(k);
-      terms.push_back({operand(magnitude, product), negative});
-    }
-    std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
-      return a.second != b.second ? !a.second : a.first < b.first;
-    });
-    std::string out = terms[0].second ? "-" + terms[0].first : terms[0].first;
-    for (std::size_t k = 1; k < terms.size(); ++k) out += (terms[k].second ? " - " : " + ") + terms[k].first;
     precedence = sum;
-    return out;
+    return join(sum_terms(e));
   }
   if (is_a<GiNaC::mul>(e)) {
-    const auto [c, rest] = split_coefficient(e);
-    std::vector<std::string> numerator, denominator;
-    GiNaC::exvector factors = is_a<GiNaC::mul>(rest) ? GiNaC::exvector(rest.begin(), rest.end()) : GiNaC::exvector{rest};
-    for (const ex& f : factors) {
-      if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) && ex_to<GiNaC::numeric>(f.op(1)).is_integer() &&
-          ex_to<GiNaC::numeric>(f.op(1)).is_negative())
-        denominator.push_back(operand(GiNaC::pow(f.op(0), -f.op(1)), atom));
-      else if (!f.is_equal(1))
-        numerator.push_back(operand(f, product));
-    }
-    std::sort(numerator.begin(), numerator.end());
-    std::sort(denominator.begin(), denominator.end());
-    const GiNaC::numeric magnitude = GiNaC::abs(c);
-    std::string out;
-    if (magnitude != 1 || numerator.empty()) out = cpp_double(magnitude.to_double());
-    for (const std::string& f : numerator) out += (out.empty() ? "" : " * ") + f;
-    for (const std::string& f : denominator) out += " / " + f;
-    if (c.is_negative()) {
-      precedence = sum;
-      return "-" + out;
-    }
-    precedence = product;
-    return out;
+    const auto [text, negative] = product_parts(e);
+    precedence = negative ? sum : product;
+    return negative ? "-" + text : text;
   }
   if (is_a<GiNaC::power>(e)) {
     const ex& base = e.op(0);

@@ -7,6 +7,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace eomgen::emit {
 
@@ -22,6 +24,11 @@ class CppPrinter {
   enum Precedence { sum = 1, product = 2, atom = 3 };
   std::string print(const GiNaC::ex& e, Precedence& precedence) const;
   std::string operand(const GiNaC::ex& e, Precedence needed) const;
+  /// A term as its text without the sign, and whether it is negative.
+  std::pair<std::string, bool> product_parts(const GiNaC::ex& e) const;
+  /// A sum's terms: (text without the sign, negative).
+  std::vector<std::pair<std::string, bool>> sum_terms(const GiNaC::ex& e) const;
+  static std::string join(std::vector<std::pair<std::string, bool>> terms);
   std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings_;
 };
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "symbolic/canonical.hpp"
 #include "symbolic/trig.hpp"
 
 namespace eomgen::symbolic {
@@ -111,11 +112,13 @@ Dag::Dependencies Dag::dependencies(const ex& e) const {
 ex Dag::node(const ex& definition) {
   const ex d = drop_float_noise(definition);
   if (is_atom(d)) return d;
-  if (const auto it = by_definition_.find(d); it != by_definition_.end()) return nodes_[it->second].symbol;
+  // Keyed by a text independent of GiNaC's hash order, so the DAG is the same on every run.
+  std::string key = canonical_text(d);
+  if (const auto it = by_definition_.find(key); it != by_definition_.end()) return nodes_[it->second].symbol;
   const std::size_t i = nodes_.size();
   Node n{GiNaC::symbol("t" + std::to_string(i)), d, dependencies(d), symbols_of(d)};
   by_symbol_[n.symbol] = i;
-  by_definition_[d] = i;
+  by_definition_[std::move(key)] = i;
   nodes_.push_back(std::move(n));
   return nodes_.back().symbol;
 }

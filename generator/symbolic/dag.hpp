@@ -120,7 +120,7 @@ class Dag {
   std::map<GiNaC::ex, Leaf, GiNaC::ex_is_less> leaves_;
   std::vector<Node> nodes_;
   std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_symbol_;
-  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_definition_;
+  std::map<std::string, std::size_t> by_definition_;  // canonical_text() of a definition -> node
   std::map<std::pair<std::size_t, int>, GiNaC::ex> diff_memo_;
   std::map<std::size_t, GiNaC::ex> time_derivative_memo_;
   GiNaC::exmap trig_to_leaves_;

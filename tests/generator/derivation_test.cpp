@@ -23,25 +23,12 @@ using namespace eomgen;
 using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
+using eomgen::testing::check_data_golden;
 
 using eomgen::testing::read_text;
 using eomgen::testing::run;
 
 namespace {
-
-
-
-
-void check_golden(const std::string& file, const std::string& text) {
-  const fs::path path = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / file;
-  const char* update = std::getenv("EOMGEN_UPDATE_GOLDEN");
-  if (update != nullptr && std::string(update) == "1") {
-    std::ofstream(path, std::ios::binary) << text;
-    MESSAGE("rewrote " << path.string());
-  }
-  REQUIRE_MESSAGE(fs::exists(path), path.string() << " is missing; run with EOMGEN_UPDATE_GOLDEN=1");
-  CHECK_MESSAGE(read_text(path) == text, file << " differs from the printed output; review, then rewrite with EOMGEN_UPDATE_GOLDEN=1");
-}
 
 emit::PrintOptions options(const std::string& format, bool ascii = false, bool standalone = false) {
   return emit::parse_print_options(format, "", ascii, standalone);
@@ -149,8 +136,8 @@ TEST_CASE("derivation: deterministic, and the golden files of the 2R (text, LaTe
   CHECK(text == emit::print_derivation(m, symbolic::derive_closed_form(m), options("text")));
   const std::string latex = emit::print_derivation(m, eq, options("latex"));
   CHECK(latex == emit::print_derivation(m, symbolic::derive_closed_form(m), options("latex")));
-  check_golden("planar_2r_derivation.txt", text);
-  check_golden("planar_2r_derivation.tex", latex);
+  check_data_golden("planar_2r_derivation.txt", text);
+  check_data_golden("planar_2r_derivation.tex", latex);
   CHECK_THROWS_AS(emit::print_derivation(m, eq, options("json")), emit::EmitError);
 }
 

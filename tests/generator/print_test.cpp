@@ -23,6 +23,7 @@ using namespace eomgen;
 using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
+using eomgen::testing::check_data_golden;
 
 using eomgen::testing::read_text;
 using eomgen::testing::run;
@@ -113,18 +114,6 @@ struct JsonReader {
   }
 };
 
-/// Compares `text` with the golden file, or rewrites it when EOMGEN_UPDATE_GOLDEN=1.
-void check_golden(const std::string& file, const std::string& text) {
-  const fs::path path = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / file;
-  const char* update = std::getenv("EOMGEN_UPDATE_GOLDEN");
-  if (update != nullptr && std::string(update) == "1") {
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    MESSAGE("rewrote " << path.string());
-  }
-  REQUIRE_MESSAGE(fs::exists(path), path.string() << " is missing; run with EOMGEN_UPDATE_GOLDEN=1");
-  CHECK_MESSAGE(read_text(path) == text, file << " differs from the printed output; review, then rewrite with EOMGEN_UPDATE_GOLDEN=1");
-}
 
 }  // namespace
 
@@ -197,9 +186,9 @@ TEST_CASE("print: the same robot always gives the same bytes") {
 TEST_CASE("print: golden files of the 2R (text, LaTeX, JSON)") {
   const model::Model m = load_robot("planar_2r");
   const auto eq = symbolic::derive_closed_form(m);
-  check_golden("planar_2r.txt", emit::print_equations(m, eq, options("text")));
-  check_golden("planar_2r.tex", emit::print_equations(m, eq, options("latex")));
-  check_golden("planar_2r.json", emit::print_equations(m, eq, options("json")));
+  check_data_golden("planar_2r.txt", emit::print_equations(m, eq, options("text")));
+  check_data_golden("planar_2r.tex", emit::print_equations(m, eq, options("latex")));
+  check_data_golden("planar_2r.json", emit::print_equations(m, eq, options("json")));
 }
 
 TEST_CASE("print: the JSON reads back through GiNaC's parser to the engine's expressions") {

@@ -1,6 +1,7 @@
 // The generator's tests: loading a description from robots/ by name, reading files, running the CLI.
 #pragma once
 
+#include <doctest/doctest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -24,6 +25,25 @@ inline std::string read_text(const std::filesystem::path& path) {
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
+}
+
+/// Compares `text` with the golden file at `path`, or rewrites the file when the environment has
+/// EOMGEN_UPDATE_GOLDEN=1 (a reviewer then reads the diff).
+inline void check_golden(const std::filesystem::path& path, const std::string& text) {
+  const char* update = std::getenv("EOMGEN_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+    MESSAGE("rewrote " << path.string());
+  }
+  REQUIRE_MESSAGE(std::filesystem::exists(path), path.string() << " is missing; run with EOMGEN_UPDATE_GOLDEN=1");
+  CHECK_MESSAGE(read_text(path) == text,
+                path.filename().string() << " differs from the output; review, then rewrite with EOMGEN_UPDATE_GOLDEN=1");
+}
+
+/// check_golden() for a file of tests/data.
+inline void check_data_golden(const std::string& file, const std::string& text) {
+  check_golden(std::filesystem::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / file, text);
 }
 
 /// Runs a shell command; its exit status, or -1 when it did not exit normally.
