@@ -23,7 +23,7 @@
 //   coriolis_matrix    0 add, 0 mul
 //   gravity_vector     2 add, 1 mul
 //   inverse_dynamics   6 add, 4 mul
-//   forward_dynamics   6 add, 1 mul, 3 div
+//   forward_dynamics   4 add, 1 mul, 3 div
 //   kinetic_energy     5 add, 12 mul
 //   potential_energy   2 add, 4 mul
 //   friction_torque    0 add, 0 mul
@@ -78,7 +78,7 @@ template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.
-/// 6 add, 1 mul, 3 div.
+/// 4 add, 1 mul, 3 div.
 template <class S>
 Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
@@ -152,8 +152,9 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 
 template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+  const S t0 = -p.m1 - p.m2 - p.m3;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -((p.m1 + p.m2 + p.m3) * p.g - tau[0]) / (p.m1 + p.m2 + p.m3);
+  qdd(0) = -(p.g * t0 + tau[0]) / t0;
   qdd(1) = tau[1] / (p.m2 + p.m3);
   qdd(2) = tau[2] / p.m3;
   return qdd;

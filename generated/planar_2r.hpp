@@ -19,10 +19,10 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        5 add, 15 mul, 2 sin/cos
 //   coriolis_vector    8 add, 32 mul, 2 sin/cos
-//   coriolis_matrix    17 add, 62 mul, 2 sin/cos
+//   coriolis_matrix    15 add, 55 mul, 2 sin/cos
 //   gravity_vector     4 add, 15 mul, 4 sin/cos
 //   inverse_dynamics   19 add, 55 mul, 4 sin/cos
-//   forward_dynamics   24 add, 68 mul, 2 div, 4 sin/cos
+//   forward_dynamics   24 add, 67 mul, 2 div, 4 sin/cos
 //   kinetic_energy     4 add, 13 mul, 2 sin/cos
 //   potential_energy   3 add, 9 mul, 4 sin/cos
 //   friction_torque    0 add, 0 mul
@@ -63,7 +63,7 @@ template <class S>
 Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 17 add, 62 mul, 2 sin/cos.
+/// 15 add, 55 mul, 2 sin/cos.
 template <class S>
 Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
@@ -78,7 +78,7 @@ template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.
-/// 24 add, 68 mul, 2 div, 4 sin/cos.
+/// 24 add, 67 mul, 2 div, 4 sin/cos.
 template <class S>
 Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
@@ -120,11 +120,11 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
   const S s2 = sin(q[1]);
   const S c2 = cos(q[1]);
   const S t0 = (c2 * p.L1 + p.L2) * p.m2;
-  const S t1 = p.L2 * p.m2;
-  const S t2 = p.L2 * t1;
+  const S t1 = -p.L2 * p.m2;
+  const S t2 = -p.L2 * t1;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = c2 * p.L1 * t0 + p.L1 * p.L1 * p.m1 + p.L1 * p.L1 * p.m2 * s2 * s2 + p.L2 * t0;
-  M(0, 1) = c2 * p.L1 * t1 + t2;
+  M(0, 1) = t2 - c2 * p.L1 * t1;
   M(1, 1) = t2;
   M(1, 0) = M(0, 1);
   return M;
@@ -161,17 +161,16 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t4 = c2 * p.L1 * p.L1 * p.m2 * qd[1] * s2 + c2 * p.L1 * qd[1] * t1 + c2 * p.L1 * t2 + t3 - p.L1 * qd[1] * s2 * t0;
   const S t5 = c2 * p.L1 * qd[0];
   const S t6 = ((qd[0] + qd[1]) * p.L2 + t5) * p.m2;
-  const S t7 = p.L1 * p.m2 * qd[0] * s2;
-  const S t8 = p.L2 * p.m2;
-  const S t9 = -p.L1 * p.m2 * qd[0] * s2;
-  const S t10 = p.L2 * t9;
-  const S t11 = c2 * p.L1 * t7 + c2 * p.L1 * t9 + p.L1 * p.m2 * s2 * t5 + t10 - p.L1 * qd[1] * s2 * t8 - p.L1 * s2 * t6;
-  const S t12 = (p.L1 * qd[0] * t1 + p.L1 * t7) * c2 - (p.L1 * qd[0] * t0 + p.L1 * t6) * s2;
+  const S t7 = -p.L2 * p.m2;
+  const S t8 = p.L1 * p.m2 * qd[0] * s2;
+  const S t9 = -p.L2 * t8;
+  const S t10 = p.L1 * p.m2 * s2 * t5 + p.L1 * qd[1] * s2 * t7 + t9 - p.L1 * s2 * t6;
+  const S t11 = (p.L1 * qd[0] * t1 + p.L1 * t8) * c2 - (p.L1 * qd[0] * t0 + p.L1 * t6) * s2;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = 0.5 * t4;
-  C(0, 1) = 0.5 * t11;
-  C(1, 0) = 0.5 * t3 - 0.5 * t12;
-  C(1, 1) = 0.5 * p.L1 * qd[0] * s2 * t8 + 0.5 * t10;
+  C(0, 1) = 0.5 * t10;
+  C(1, 0) = 0.5 * t3 - 0.5 * t11;
+  C(1, 1) = 0.5 * t9 - 0.5 * p.L1 * qd[0] * s2 * t7;
   return C;
 }
 
@@ -239,16 +238,15 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t10 = (c2 * p.L1 + p.L2) * p.m2;
   const S t11 = c2 * p.L1 * t10 + p.L1 * p.L1 * p.m1 + p.L1 * p.L1 * p.m2 * s2 * s2 + p.L2 * t10;
   const S t12 = 1.0 / t11;
-  const S t13 = p.L2 * p.m2;
-  const S t14 = p.L2 * t13;
-  const S t15 = (c2 * p.L1 * t13 + t14) * t12;
-  const S t16 = p.g * s1 * s2 * t0 - c1 * c2 * p.g * t0;
-  const S t17 = c2 * p.L1 * qd[0] * t5 - p.L1 * qd[0] * s2 * t4;
-  const S t18 = t17 + tau[1] - t15 * t9 - t16 - t7;
-  const S t19 = -t18 / (t11 * t15 * t15 - t14);
+  const S t13 = -p.L2 * t0;
+  const S t14 = -(c2 * p.L1 * t0 - t13) * t12;
+  const S t15 = p.g * s1 * s2 * t0 - c1 * c2 * p.g * t0;
+  const S t16 = c2 * p.L1 * qd[0] * t5 - p.L1 * qd[0] * s2 * t4;
+  const S t17 = t16 + tau[1] - t14 * t9 - t15 - t7;
+  const S t18 = -t17 / (t11 * t14 * t14 - t13);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t12 * t9 - t15 * t19;
-  qdd(1) = t19;
+  qdd(0) = t12 * t9 - t14 * t18;
+  qdd(1) = t18;
   return qdd;
 }
 

@@ -19,12 +19,12 @@
 //   q[3] joint4 (revolute, rad)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix        35 add, 62 mul, 4 sin/cos
+//   mass_matrix        35 add, 59 mul, 4 sin/cos
 //   coriolis_vector    51 add, 111 mul, 4 sin/cos
-//   coriolis_matrix    124 add, 258 mul, 4 sin/cos
+//   coriolis_matrix    116 add, 239 mul, 4 sin/cos
 //   gravity_vector     1 add, 2 mul
 //   inverse_dynamics   68 add, 133 mul, 4 sin/cos
-//   forward_dynamics   101 add, 194 mul, 4 div, 4 sin/cos
+//   forward_dynamics   100 add, 190 mul, 4 div, 4 sin/cos
 //   kinetic_energy     20 add, 45 mul, 4 sin/cos
 //   potential_energy   5 add, 6 mul
 //   friction_torque    0 add, 0 mul
@@ -57,7 +57,7 @@ template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 
 /// M(q): the mass matrix, symmetric positive definite.
-/// 35 add, 62 mul, 4 sin/cos.
+/// 35 add, 59 mul, 4 sin/cos.
 template <class S>
 Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
 
@@ -67,7 +67,7 @@ template <class S>
 Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 124 add, 258 mul, 4 sin/cos.
+/// 116 add, 239 mul, 4 sin/cos.
 template <class S>
 Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
@@ -82,7 +82,7 @@ template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.
-/// 101 add, 194 mul, 4 div, 4 sin/cos.
+/// 100 add, 190 mul, 4 div, 4 sin/cos.
 template <class S>
 Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
@@ -137,15 +137,14 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
   const S t9 = -0.275 * c4 * p.m4;
   const S t10 = -0.275 * p.m4 * s4;
   const S t11 = c4 * t9 + s4 * t10 - 0.1375 * p.m2 - 0.275 * p.m3;
-  const S t12 = 0.5 * p.m4 * p.r4 * p.r4;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t7 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t2 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t6 - t0;
   M(0, 1) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t10 - s4 * t9) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t11 - t8;
-  M(0, 3) = -t12;
+  M(0, 3) = t0;
   M(1, 1) = -0.275 * t11 - t8;
-  M(1, 3) = -t12;
+  M(1, 3) = t0;
   M(2, 2) = p.m3 + p.m4;
-  M(3, 3) = t12;
+  M(3, 3) = -t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
@@ -231,28 +230,23 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t34 = c4 * qd[3] * t24 + c4 * t31 + p.m3 * t27 + s4 * t33 + t28 - qd[3] * s4 * t23;
   const S t35 = (p.m2 + p.m3) * t29 + c4 * t33 - c4 * qd[3] * t23 - qd[3] * s4 * t24 - s4 * t31;
   const S t36 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t35 + ((0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2) * t25 + (0.325 * t22 - 0.55 * s2 * t21) * c2 + (0.325 + 0.55 * c2) * s2 * t21 + 0.1375 * t28 + 0.325 * c2 * qd[1] * t26 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t34;
-  const S t37 = -(c4 * t17 + s4 * t16) * p.m4;
-  const S t38 = c4 * t19 + c4 * t37;
-  const S t39 = -((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t38 - ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (s4 * t19 + s4 * t37);
-  const S t40 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t4 - (0.325 + 0.55 * c2) * t21;
-  const S t41 = 0.325 * qd[0] * t5 + 0.325 * t22 - 0.55 * qd[0] * s2 * t4 - 0.55 * s2 * t21;
-  const S t42 = 0.1375 * t7 + s2 * t40 - 0.275 * t13 - c2 * t41;
-  const S t43 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t25;
-  const S t44 = 0.325 * qd[0] * t26 - 0.55 * qd[0] * s2 * t25;
-  const S t45 = 0.1375 * t28 + s2 * t43 - 0.275 * t34 - c2 * t44;
-  const S t46 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
-  const S t47 = t0 * t19 + t16 * t3 - t1 * t18 - t17 * t2;
-  const S t48 = t16 * t23 + t17 * t24 - 0.275 * t18;
-  const S t49 = t16 * t24 - 0.275 * t19 - t17 * t23;
+  const S t37 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t4 - (0.325 + 0.55 * c2) * t21;
+  const S t38 = 0.325 * qd[0] * t5 + 0.325 * t22 - 0.55 * qd[0] * s2 * t4 - 0.55 * s2 * t21;
+  const S t39 = 0.1375 * t7 + s2 * t37 - 0.275 * t13 - c2 * t38;
+  const S t40 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t25;
+  const S t41 = 0.325 * qd[0] * t26 - 0.55 * qd[0] * s2 * t25;
+  const S t42 = 0.1375 * t28 + s2 * t40 - 0.275 * t34 - c2 * t41;
+  const S t43 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
+  const S t44 = t0 * t19 + t16 * t3 - t1 * t18 - t17 * t2;
+  const S t45 = t16 * t23 + t17 * t24 - 0.275 * t18;
+  const S t46 = t16 * t24 - 0.275 * t19 - t17 * t23;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = 0.5 * t15;
   C(0, 1) = 0.5 * t36;
-  C(0, 3) = 0.5 * t39;
-  C(1, 0) = 0.5 * t42;
-  C(1, 1) = 0.5 * t45;
-  C(1, 3) = -0.1375 * t38;
-  C(3, 0) = 0.5 * s4 * t46 - 0.5 * c4 * t47;
-  C(3, 1) = 0.5 * s4 * t48 - 0.5 * c4 * t49;
+  C(1, 0) = 0.5 * t39;
+  C(1, 1) = 0.5 * t42;
+  C(3, 0) = 0.5 * s4 * t43 - 0.5 * c4 * t44;
+  C(3, 1) = 0.5 * s4 * t45 - 0.5 * c4 * t46;
   return C;
 }
 
@@ -343,25 +337,25 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t31 = c4 * t29 + s4 * t30 - 0.1375 * p.m2 - 0.275 * p.m3;
   const S t32 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t30 - s4 * t29) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t31 - t28;
   const S t33 = t27 * t32;
-  const S t34 = 0.5 * p.m4 * p.r4 * p.r4;
-  const S t35 = -t27 * t34;
-  const S t36 = -0.275 * t31 - t26 * t33 * t33 - t28;
-  const S t37 = 1.0 / t36;
-  const S t38 = -(t26 * t33 * t35 + t34) * t37;
-  const S t39 = t34 - t26 * t35 * t35 - t36 * t38 * t38;
-  const S t40 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
-  const S t41 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
-  const S t42 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
-  const S t43 = 0.1375 * t8 + s2 * t41 - 0.275 * t14 - c2 * t42;
-  const S t44 = tau[1] - t17 * t33 - t43;
-  const S t45 = t40 + tau[3] - t17 * t35 - t38 * t44;
-  const S t46 = t45 / t39;
-  const S t47 = t37 * t44 - t38 * t46;
+  const S t34 = t18 * t27;
+  const S t35 = -0.275 * t31 - t26 * t33 * t33 - t28;
+  const S t36 = 1.0 / t35;
+  const S t37 = (t18 - t26 * t33 * t34) * t36;
+  const S t38 = -t18 - t26 * t34 * t34 - t35 * t37 * t37;
+  const S t39 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
+  const S t40 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
+  const S t41 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
+  const S t42 = 0.1375 * t8 + s2 * t40 - 0.275 * t14 - c2 * t41;
+  const S t43 = tau[1] - t17 * t33 - t42;
+  const S t44 = t39 + tau[3] - t17 * t34 - t37 * t43;
+  const S t45 = t44 / t38;
+  const S t46 = t36 * t43 - t37 * t45;
+  const S t47 = -p.m3 - p.m4;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t17 * t27 - t33 * t47 - t35 * t46;
-  qdd(1) = t47;
-  qdd(2) = (9.81 * p.m3 + 9.81 * p.m4 + tau[2]) / (p.m3 + p.m4);
-  qdd(3) = t46;
+  qdd(0) = t17 * t27 - t33 * t46 - t34 * t45;
+  qdd(1) = t46;
+  qdd(2) = (9.81 * t47 - tau[2]) / t47;
+  qdd(3) = t45;
   return qdd;
 }
 

@@ -65,8 +65,10 @@ int main(int argc, char** argv) {
   print->add_option("--only", only, "a comma-separated subset of M,c,C,g,tau,K,P (default all)");
   print->add_flag("--ascii", ascii, "text: ASCII instead of Unicode");
   print->add_flag("--standalone", standalone, "latex: a complete document for pdflatex");
-  bool closed_form = false;
+  bool closed_form = false, structured = false;
   print->add_flag("--closed-form", closed_form, "print the closed form also for more than 4 joints (it grows fast)");
+  print->add_flag("--structured", structured,
+                  "print the structured form (intermediate quantities, each once; the default above 4 joints)");
   print->add_flag("--derivation", derivation,
                   "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
   print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
@@ -97,6 +99,8 @@ int main(int argc, char** argv) {
     eomgen::emit::PrintOptions print_options;
     if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
     print_options.closed_form = closed_form;
+    print_options.structured = structured;
+    if (closed_form && structured) throw eomgen::EmitError("print: --closed-form and --structured exclude each other");
     eomgen::description::LoadOptions options;
     if (!tip.empty()) options.tip = tip;
     const eomgen::model::Model model = eomgen::description::load(robot, options);
@@ -106,7 +110,7 @@ int main(int argc, char** argv) {
       write_atomically(output, eomgen::description::write_yaml(model));
     } else if (*print) {
       std::cout << (derivation ? eomgen::emit::print_closed_form_derivation(model, print_options)
-                               : eomgen::emit::print_closed_form(model, print_options));
+                               : eomgen::emit::print(model, print_options));
     } else if (*generate) {
       if (!name.empty() && !eomgen::description::is_identifier(name))
         throw eomgen::EmitError("--name: expected a C++ identifier, found '" + name + "'");

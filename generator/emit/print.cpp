@@ -10,6 +10,8 @@
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
 #include "emit/template.hpp"
+#include "ir/routine.hpp"
+#include "symbolic/structured.hpp"
 
 namespace eomgen::emit {
 
@@ -524,8 +526,193 @@ std::string print_closed_form(const model::Model& model, const PrintOptions& opt
   if (model.dof() > symbolic::closed_form_max_dof && !options.closed_form)
     throw EmitError("print: " + model.name + " has " + std::to_string(model.dof()) +
                     " joints; the closed form is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
-                    " joints (--closed-form prints it anyway) and the structured form is not implemented yet");
+                    " joints (--closed-form prints it anyway; --structured prints the structured form)");
   return print_equations(model, symbolic::derive_closed_form(model, options.closed_form), options);
+}
+
+// ---- The structured form --------------------------------------------------------------------
+
+namespace {
+
+/// One printed quantity of the structured form: its entries over the routine's intermediates.
+struct StructuredQuantity {
+  Quantity quantity;
+  const ir::Output* output;
+  bool scalar() const { return quantity == Quantity::K || quantity == Quantity::P; }
+  bool matrix() const { return quantity == Quantity::M || quantity == Quantity::C; }
+};
+
+std::string structured_text(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs,
+                            const PrintOptions& options, bool friction) {
+  const Style style = options.ascii ? Style::ascii : Style::unicode;
+  const ExpressionPrinter p(model, style);
+  const VectorNames v = vector_names(model, style);
+  const std::string tau = style == Style::unicode ? "τ" : "tau";
+  std::ostringstream out;
+  out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
+  out << tau << " = M(" << v.q << ") " << v.qdd << " + c(" << v.q << ", " << v.qd << ") + g(" << v.q << ")"
+      << (friction ? " + friction" : "") << "\n";
+  out << coordinates_and_parameters(model, p);
+  out << "\nThe structured form: " << r.assignments.size() << " intermediate quantities, each computed once ("
+      << r.ops().text() << " in all).\n";
+  out << "\nIntermediate quantities:\n";
+  for (const auto& a : r.assignments) out << "  " << p.print(a.target) << " = " << p.print(a.value) << "\n";
+  for (const StructuredQuantity& sq : qs) {
+    const ir::Output& o = *sq.output;
+    switch (sq.quantity) {
+      case Quantity::M: out << "\nM(" << v.q << "), the mass matrix (symmetric):\n"; break;
+      case Quantity::c: out << "\nc(" << v.q << ", " << v.qd << "), the Coriolis and centripetal terms:\n"; break;
+      case Quantity::C: out << "\nC(" << v.q << ", " << v.qd << "), the Coriolis matrix (c = C " << v.qd << "):\n"; break;
+      case Quantity::g: out << "\ng(" << v.q << "), the gravity terms:\n"; break;
+      case Quantity::tau: out << "\n" << tau << " = M " << v.qdd << " + c + g, Lagrange's equations:\n"; break;
+      case Quantity::K: out << "\nK, the kinetic energy:\n"; break;
+      case Quantity::P: out << "\nP, the potential energy:\n"; break;
+    }
+    const std::string name = sq.quantity == Quantity::tau ? tau : quantity_name(sq.quantity);
+    for (unsigned i = 0; i < o.rows; ++i)
+      for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
+        const std::string index = sq.scalar()   ? ""
+                                  : sq.matrix() ? index_text(style, {int(i) + 1, int(k) + 1})
+                                                : index_text(style, {int(i) + 1});
+        out << "  " << name << index << " = " << p.print(o.at(i, k)) << "\n";
+      }
+  }
+  return out.str();
+}
+
+std::string structured_latex_body(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs,
+                                  bool markdown, std::ostringstream& out) {
+  const ExpressionPrinter p(model, Style::latex);
+  const auto block = [&](const std::string& heading, const std::vector<std::pair<std::string, std::string>>& lines) {
+    if (lines.empty()) return;
+    out << (markdown ? "\n## " + heading + "\n\n$$\n\\begin{aligned}\n" : "\n% " + heading + "\n\\begin{align*}\n");
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      out << "  " << lines[k].first << " &= " << lines[k].second << (k + 1 < lines.size() ? " \\\\\n" : "\n");
+    out << (markdown ? "\\end{aligned}\n$$\n" : "\\end{align*}\n");
+  };
+  // A right-hand side wider than the page goes on over lines (LaTeX; Markdown viewers scroll).
+  const auto rhs = [&](const ex& value) {
+    std::string text = p.print(value);
+    if (!markdown && latex_width(text) > long_width) text = latex_lines(breakable_terms(value, p), false, line_width);
+    return text;
+  };
+  std::vector<std::pair<std::string, std::string>> lines;
+  for (const auto& a : r.assignments) lines.push_back({p.print(a.target), rhs(a.value)});
+  block("Intermediate quantities", lines);
+  for (const StructuredQuantity& sq : qs) {
+    const ir::Output& o = *sq.output;
+    lines.clear();
+    const std::string name = sq.quantity == Quantity::tau ? "\\tau" : quantity_name(sq.quantity);
+    for (unsigned i = 0; i < o.rows; ++i)
+      for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
+        const std::string index = sq.scalar()   ? ""
+                                  : sq.matrix() ? "_{" + std::to_string(i + 1) + std::to_string(k + 1) + "}"
+                                                : "_{" + std::to_string(i + 1) + "}";
+        lines.push_back({name + index, rhs(o.at(i, k))});
+      }
+    block(std::string(quantity_name(sq.quantity)), lines);
+  }
+  return out.str();
+}
+
+std::string structured_json(const model::Model& model, const symbolic::StructuredEquations& eq, const ir::Routine& r,
+                            const std::vector<StructuredQuantity>& qs) {
+  const ExpressionPrinter p(model, Style::ginac);
+  std::ostringstream out;
+  const auto names = [&](const std::vector<GiNaC::symbol>& syms) {
+    std::string s = "[";
+    for (size_t i = 0; i < syms.size(); ++i) s += (i ? ", " : "") + json_string(syms[i].get_name());
+    return s + "]";
+  };
+  out << "{\n  \"name\": " << json_string(model.name) << ",\n  \"form\": \"structured\",\n";
+  out << "  \"coordinates\": " << names(eq.q) << ",\n";
+  out << "  \"velocities\": " << names(eq.qd) << ",\n";
+  out << "  \"accelerations\": " << names(eq.qdd) << ",\n";
+  out << "  \"parameters\": {";
+  for (size_t i = 0; i < model.parameters.size(); ++i)
+    out << (i ? ", " : "") << json_string(model.parameters[i].name) << ": " << model::shortest_decimal(model.parameters[i].value);
+  out << "},\n  \"intermediates\": [";
+  for (std::size_t k = 0; k < r.assignments.size(); ++k)
+    out << (k ? ",\n    [" : "\n    [") << json_string(r.assignments[k].target.get_name()) << ", "
+        << json_string(p.print(r.assignments[k].value)) << "]";
+  out << "\n  ]";
+  for (const StructuredQuantity& sq : qs) {
+    const ir::Output& o = *sq.output;
+    out << ",\n  " << json_string(quantity_name(sq.quantity)) << ": ";
+    if (sq.scalar()) {
+      out << json_string(p.print(o.at(0, 0)));
+      continue;
+    }
+    out << "[";
+    for (unsigned i = 0; i < o.rows; ++i) {
+      out << (i ? ",\n    " : "\n    ");
+      if (!sq.matrix()) {
+        out << json_string(p.print(o.at(i, 0)));
+        continue;
+      }
+      out << "[";
+      for (unsigned k = 0; k < o.cols; ++k)
+        out << (k ? ", " : "") << json_string(p.print(o.symmetric && k < i ? o.at(k, i) : o.at(i, k)));
+      out << "]";
+    }
+    out << "\n  ]";
+  }
+  out << "\n}\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string print_structured(const model::Model& model, const PrintOptions& options) {
+  symbolic::StructuredEquations eq = symbolic::derive_structured(model);
+  std::vector<ir::Output> outputs;
+  for (Quantity q : options.only) {
+    switch (q) {
+      case Quantity::M: outputs.push_back(ir::matrix_output("M", eq.M, true)); break;
+      case Quantity::c: outputs.push_back(ir::matrix_output("c", eq.c)); break;
+      case Quantity::C: outputs.push_back(ir::matrix_output("C", eq.C)); break;
+      case Quantity::g: outputs.push_back(ir::matrix_output("g", eq.g)); break;
+      case Quantity::tau: outputs.push_back(ir::matrix_output("tau", eq.tau)); break;
+      case Quantity::K: outputs.push_back(ir::scalar_output("K", eq.K)); break;
+      case Quantity::P: outputs.push_back(ir::scalar_output("P", eq.P)); break;
+    }
+  }
+  // All quantities over one set of intermediates; nodes used once are inlined up to a size a
+  // reader takes in at a glance.
+  const ir::Routine r = ir::make_routine(eq.dag, "equations", std::move(outputs), {6});
+  std::vector<StructuredQuantity> qs;
+  for (std::size_t k = 0; k < options.only.size(); ++k) qs.push_back({options.only[k], &r.outputs[k]});
+  bool friction = false;
+  for (const auto& j : model.joints) friction = friction || !j.viscous.is_zero() || !j.coulomb.is_zero();
+  switch (options.format) {
+    case Format::text: return structured_text(model, r, qs, options, friction);
+    case Format::json: return structured_json(model, eq, r, qs);
+    case Format::markdown: {
+      std::ostringstream out;
+      out << "# " << model.name << ": the structured form\n";
+      if (!model.description.empty()) out << "\n" << model.description << "\n";
+      return structured_latex_body(model, r, qs, true, out);
+    }
+    case Format::latex: {
+      std::ostringstream out;
+      if (!options.standalone)
+        out << "% " << model.name << ": the structured form of the equations of motion (eomgen print --structured); needs amsmath\n";
+      std::string body = structured_latex_body(model, r, qs, false, out);
+      if (!options.standalone) return body;
+      if (!body.empty()) body.pop_back();
+      return render("latex_document.tex", embedded_template("latex_document.tex"),
+                    {{"title", latex_escape(model.name) + ": the structured form of the equations of motion"},
+                     {"description", latex_escape(model.description)},
+                     {"body", body}});
+    }
+  }
+  return {};
+}
+
+std::string print(const model::Model& model, const PrintOptions& options) {
+  if (options.structured || (model.dof() > symbolic::closed_form_max_dof && !options.closed_form))
+    return print_structured(model, options);
+  return print_closed_form(model, options);
 }
 
 }  // namespace eomgen::emit

@@ -24,6 +24,7 @@ struct PrintOptions {
   bool ascii = false;       // text: ASCII instead of Unicode
   bool standalone = false;  // latex: a complete document
   bool closed_form = false; // print the closed form also above symbolic::closed_form_max_dof joints
+  bool structured = false;  // print the structured form whatever the number of joints
 };
 
 /// The options from the command line's strings: format "text|latex|markdown|json", only a
@@ -41,7 +42,15 @@ GroupedEquations group_equations(const model::Model& model, const symbolic::Equa
 std::string print_equations(const model::Model& model, const symbolic::Equations& eq, const PrintOptions& options);
 
 /// Derives the closed form and prints it; throws EmitError above symbolic::closed_form_max_dof
-/// joints (the structured form is not implemented yet).
+/// joints unless options.closed_form.
 std::string print_closed_form(const model::Model& model, const PrintOptions& options);
+
+/// The structured form (symbolic/structured.hpp): the intermediate quantities, each once, and
+/// M, c, C, g, tau, K, P over them. Any number of joints.
+std::string print_structured(const model::Model& model, const PrintOptions& options);
+
+/// What `eomgen print` prints: the closed form up to symbolic::closed_form_max_dof joints (or
+/// beyond with options.closed_form), the structured form above that or with options.structured.
+std::string print(const model::Model& model, const PrintOptions& options);
 
 }  // namespace eomgen::emit

@@ -188,7 +188,8 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
       renamed[node] = value;
       continue;
     }
-    const GiNaC::symbol t("t" + std::to_string(next++));
+    const GiNaC::symbol t("t" + std::to_string(next), "t_{" + std::to_string(next) + "}");
+    ++next;
     renamed[node] = t;
     routine.assignments.push_back({t, value});
   }

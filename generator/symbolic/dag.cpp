@@ -115,6 +115,9 @@ ex Dag::node(const ex& definition) {
   // Keyed by a text independent of GiNaC's hash order, so the DAG is the same on every run.
   std::string key = canonical_text(d);
   if (const auto it = by_definition_.find(key); it != by_definition_.end()) return nodes_[it->second].symbol;
+  // The negation of a node is that node, negated (an atom): -m2 L2 reuses m2 L2.
+  if (const auto it = by_definition_.find(canonical_text(-d)); it != by_definition_.end())
+    return -nodes_[it->second].symbol;
   const std::size_t i = nodes_.size();
   Node n{GiNaC::symbol("t" + std::to_string(i)), d, dependencies(d), symbols_of(d)};
   by_symbol_[n.symbol] = i;

@@ -15,9 +15,11 @@
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "support/robot_files.hpp"
+#include "support/symbolic_checks.hpp"
 #include "emit/grouping.hpp"
 #include "emit/print.hpp"
 #include "symbolic/closed_form.hpp"
+#include "symbolic/trig.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
@@ -263,10 +265,11 @@ TEST_CASE("print: the command line prints the golden text, and rejects bad flags
     CHECK(read_text(out).empty());
   }
   const std::string ur5 = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "ur5.yaml").string();
-  CHECK(run(cli + " print '" + ur5 + "'" + redirect()) == 2);
+  CHECK(run(cli + " print '" + ur5 + "' --structured --closed-form" + redirect()) == 2);
   const std::string message = read_text(err);
   CHECK(lines(message) == 1);
-  CHECK(message.find("structured form is not implemented yet") != std::string::npos);
+  CHECK(message.find("exclude each other") != std::string::npos);
+  CHECK(read_text(out).empty());
   fs::remove_all(dir);
 }
 
@@ -367,3 +370,83 @@ joints:
   CHECK(latex.find("\\begin{bmatrix}\n  2.527 \\times 10^{-5} L^{2}\n\\end{bmatrix}") != std::string::npos);
   CHECK(latex.find("e-05") == std::string::npos);
 }
+
+TEST_CASE("print --structured: the JSON's intermediates, substituted back, give the closed form") {
+  for (const std::string name : {"planar_2r", "planar_rp", "example1_1dof", "scara"}) {
+    CAPTURE(name);
+    const model::Model m = load_robot(name);
+    const auto eq = symbolic::derive_closed_form(m);
+    emit::PrintOptions o = options("json");
+    o.structured = true;
+    const std::string text = emit::print_structured(m, o);
+    JsonReader reader{text};
+    const Json json = reader.value();
+    CHECK(json["form"].text == "structured");
+    GiNaC::symtab table;
+    for (const auto& p : m.parameters) table[p.name] = p.symbol;
+    GiNaC::exmap trig;
+    for (int i = 0; i < m.dof(); ++i) {
+      table[eq.q[i].get_name()] = eq.q[i];
+      table[eq.qd[i].get_name()] = eq.qd[i];
+      table[eq.qdd[i].get_name()] = eq.qdd[i];
+    }
+    // The intermediates in order: each defined over earlier ones; s_i and c_i are sin and cos.
+    GiNaC::exmap values;
+    for (const Json& item : json["intermediates"].items) {
+      GiNaC::parser parse(table, true);
+      const ex value = parse(item.items[1].text).subs(values);
+      const GiNaC::symbol s(item.items[0].text);
+      table[item.items[0].text] = s;
+      values[s] = value;
+    }
+    GiNaC::parser parse(table, true);
+    const auto closed = [&](const std::string& text_value, const ex& expected) {
+      return eomgen::testing::zero_up_to_round_off(
+          symbolic::linearize_trig(parse(text_value).subs(values) - expected, eq.angles), 1e-12);
+    };
+    const int n = m.dof();
+    for (int r = 0; r < n; ++r) {
+      for (int k = 0; k < n; ++k) {
+        CHECK(closed(json["M"].items[r].items[k].text, eq.M(r, k)));
+        CHECK(closed(json["C"].items[r].items[k].text, eq.C(r, k)));
+      }
+      CHECK(closed(json["c"].items[r].text, eq.c(r, 0)));
+      CHECK(closed(json["g"].items[r].text, eq.g(r, 0)));
+      CHECK(closed(json["tau"].items[r].text, eq.tau(r, 0)));
+    }
+    CHECK(closed(json["K"].text, eq.K));
+    CHECK(closed(json["P"].text, eq.P));
+  }
+}
+
+TEST_CASE("print: the structured form is the default above four joints; its text is a golden file for the 2R") {
+  const model::Model puma = load_robot("puma560");
+  const std::string text = emit::print(puma, options("text"));
+  CHECK(text.find("The structured form:") != std::string::npos);
+  CHECK(text.find("M₁₁ = ") != std::string::npos);
+  CHECK(text.find("τ₆ = ") != std::string::npos);
+  emit::PrintOptions closed = options("text", "g");
+  closed.closed_form = true;
+  CHECK(emit::print(puma, closed).find("The structured form:") == std::string::npos);
+  const model::Model m = load_robot("planar_2r");
+  emit::PrintOptions structured = options("text");
+  structured.structured = true;
+  CHECK(emit::print(m, options("text")).find("The structured form:") == std::string::npos);
+  check_data_golden("planar_2r_structured.txt", emit::print(m, structured));
+}
+
+#ifdef EOMGEN_CLI
+TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles with pdflatex") {
+  REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
+  const fs::path dir = fs::temp_directory_path() / "eomgen_print_latex_panda";
+  fs::create_directories(dir);
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "panda.yaml").string();
+  REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --format latex --standalone > '" +
+              (dir / "panda.tex").string() + "'") == 0);
+  CHECK(read_text(dir / "panda.tex").find("structured form") != std::string::npos);
+  CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error panda.tex > /dev/null 2>&1") == 0);
+  CHECK(fs::exists(dir / "panda.pdf"));
+  CHECK(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --structured --closed-form > /dev/null 2>&1") == 2);
+  fs::remove_all(dir);
+}
+#endif

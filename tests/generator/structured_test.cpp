@@ -10,6 +10,7 @@
 #include "description/synthetic.hpp"
 #include "description/yaml_description.hpp"
 #include "support/robot_files.hpp"
+#include "support/symbolic_checks.hpp"
 #include "symbolic/closed_form.hpp"
 #include "symbolic/structured.hpp"
 #include "symbolic/trig.hpp"
@@ -64,19 +65,9 @@ TEST_CASE("the structured form equals the closed form symbolically for the notes
     const model::Model m = load_robot(name);
     const symbolic::Equations closed = symbolic::derive_closed_form(m);
     const symbolic::StructuredEquations s = symbolic::derive_structured(m);
-    // Equal: the difference in trig normal form is zero over the rationals, or, for decimal
-    // models, every term left is round-off (a float coefficient below 1e-14).
     const auto equal = [&](const ex& structured, const ex& expected) {
-      const ex d = symbolic::linearize_trig(s.dag.inline_all(structured) - expected, closed.angles).normal().expand();
-      if (d.is_zero()) return true;
-      const GiNaC::exvector terms = GiNaC::is_a<GiNaC::add>(d) ? GiNaC::exvector(d.begin(), d.end()) : GiNaC::exvector{d};
-      for (const ex& t : terms) {
-        const ex c = GiNaC::is_a<GiNaC::mul>(t) ? t.op(t.nops() - 1) : t;
-        if (!GiNaC::is_a<GiNaC::numeric>(c) || GiNaC::ex_to<GiNaC::numeric>(c).is_rational() ||
-            std::abs(GiNaC::ex_to<GiNaC::numeric>(c).to_double()) > 1e-14)
-          return false;
-      }
-      return true;
+      return eomgen::testing::zero_up_to_round_off(
+          symbolic::linearize_trig(s.dag.inline_all(structured) - expected, closed.angles));
     };
     CHECK(equal(s.K, closed.K));
     CHECK(equal(s.P, closed.P));
