@@ -20,7 +20,7 @@
 //   coriolis_vector    0 add, 0 mul
 //   coriolis_matrix    0 add, 0 mul
 //   gravity_vector     0 add, 0 mul
-//   inverse_dynamics   11 add, 35 mul, 2 div
+//   inverse_dynamics   10 add, 32 mul, 2 div
 //   forward_dynamics   11 add, 33 mul, 3 div
 //   kinetic_energy     11 add, 35 mul, 2 div
 //   potential_energy   0 add, 0 mul
@@ -75,7 +75,7 @@ template <class S>
 Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction, from Lagrange's equations.
-/// 11 add, 35 mul, 2 div.
+/// 10 add, 32 mul, 2 div.
 template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
@@ -143,9 +143,9 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 
 template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
-  const S t0 = 0.5 * (2.0 * p.r + p.lx) * p.m_prism * qdd[0] / (p.m_cyl + p.m_prism);
+  const S t0 = 0.08333333333333333 * (12.0 * p.lx * p.m_cyl * p.m_prism * p.r + 18.0 * p.m_cyl * p.m_prism * p.r * p.r + 4.0 * p.lx * p.lx * p.m_cyl * p.m_prism + 6.0 * p.m_cyl * p.m_cyl * p.r * p.r + p.lx * p.lx * p.m_prism * p.m_prism + p.ly * p.ly * p.m_cyl * p.m_prism + p.ly * p.ly * p.m_prism * p.m_prism) / (p.m_cyl + p.m_prism) + 0.25 * (2.0 * p.r + p.lx) * (2.0 * p.r + p.lx) * p.m_prism * p.m_prism / (p.m_cyl + p.m_prism);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = 0.08333333333333333 * (12.0 * p.lx * p.m_cyl * p.m_prism * p.r + 18.0 * p.m_cyl * p.m_prism * p.r * p.r + 4.0 * p.lx * p.lx * p.m_cyl * p.m_prism + 6.0 * p.m_cyl * p.m_cyl * p.r * p.r + p.lx * p.lx * p.m_prism * p.m_prism + p.ly * p.ly * p.m_cyl * p.m_prism + p.ly * p.ly * p.m_prism * p.m_prism) * qdd[0] / (p.m_cyl + p.m_prism) + 0.5 * (2.0 * p.r + p.lx) * p.m_prism * t0;
+  tau(0) = qdd[0] * t0;
   return tau;
 }
 

@@ -20,7 +20,7 @@
 //   coriolis_vector    0 add, 0 mul
 //   coriolis_matrix    0 add, 0 mul
 //   gravity_vector     0 add, 0 mul
-//   inverse_dynamics   7 add, 16 mul, 2 div, 3 sin/cos
+//   inverse_dynamics   5 add, 11 mul, 2 div, 2 sin/cos
 //   forward_dynamics   7 add, 14 mul, 3 div, 3 sin/cos
 //   kinetic_energy     6 add, 16 mul, 2 div, 2 sin/cos
 //   potential_energy   0 add, 3 mul, 1 sin/cos
@@ -73,7 +73,7 @@ template <class S>
 Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction, from Lagrange's equations.
-/// 7 add, 16 mul, 2 div, 3 sin/cos.
+/// 5 add, 11 mul, 2 div, 2 sin/cos.
 template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
@@ -141,9 +141,9 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 
 template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
-  const S t0 = (cos(p.phi) * p.l2 * p.m2 + p.l1 * p.m1 + p.l1 * p.m2) * qdd[0] / (p.m1 + p.m2);
+  const S t0 = (cos(p.phi) * p.l2 * p.m2 + p.l1 * p.m1 + p.l1 * p.m2) * (cos(p.phi) * p.l2 * p.m2 + p.l1 * p.m1 + p.l1 * p.m2) / (p.m1 + p.m2) + cos(p.phi) * cos(p.phi) * p.l2 * p.l2 * p.m1 * p.m2 / (p.m1 + p.m2);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = (cos(p.phi) * p.l2 * p.m2 + p.l1 * p.m1 + p.l1 * p.m2) * t0 + cos(p.phi) * cos(p.phi) * p.l2 * p.l2 * p.m1 * p.m2 * qdd[0] / (p.m1 + p.m2);
+  tau(0) = qdd[0] * t0;
   return tau;
 }
 

@@ -18,11 +18,11 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        5 add, 15 mul, 2 sin/cos
-//   coriolis_vector    8 add, 32 mul, 2 sin/cos
+//   coriolis_vector    8 add, 20 mul, 2 sin/cos
 //   coriolis_matrix    15 add, 55 mul, 2 sin/cos
 //   gravity_vector     4 add, 15 mul, 4 sin/cos
-//   inverse_dynamics   19 add, 55 mul, 4 sin/cos
-//   forward_dynamics   24 add, 67 mul, 2 div, 4 sin/cos
+//   inverse_dynamics   19 add, 37 mul, 4 sin/cos
+//   forward_dynamics   23 add, 47 mul, 2 div, 4 sin/cos
 //   kinetic_energy     4 add, 13 mul, 2 sin/cos
 //   potential_energy   3 add, 9 mul, 4 sin/cos
 //   friction_torque    0 add, 0 mul
@@ -58,7 +58,7 @@ template <class S>
 Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.
-/// 8 add, 32 mul, 2 sin/cos.
+/// 8 add, 20 mul, 2 sin/cos.
 template <class S>
 Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
@@ -73,12 +73,12 @@ template <class S>
 Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction, from Lagrange's equations.
-/// 19 add, 55 mul, 4 sin/cos.
+/// 19 add, 37 mul, 4 sin/cos.
 template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.
-/// 24 add, 67 mul, 2 div, 4 sin/cos.
+/// 23 add, 47 mul, 2 div, 4 sin/cos.
 template <class S>
 Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
@@ -136,15 +136,18 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   using std::sin;
   const S s2 = sin(q[1]);
   const S c2 = cos(q[1]);
-  const S t0 = (qd[0] + qd[1]) * p.L2 + c2 * p.L1 * qd[0];
-  const S t1 = p.m2 * t0;
-  const S t2 = p.L1 * p.m2 * qd[0] * s2;
-  const S t3 = -p.L1 * p.m2 * qd[0] * qd[1] * s2;
-  const S t4 = p.L2 * t3;
-  const S t5 = c2 * p.L1 * qd[0] * t2 - p.L1 * qd[0] * s2 * t1;
+  const S t0 = p.L1 * qd[0] * s2;
+  const S t1 = c2 * p.L1 * qd[0];
+  const S t2 = p.m2 * t0;
+  const S t3 = -p.L2 * p.m2;
+  const S t4 = qd[0] + qd[1];
+  const S t5 = p.m2 * t1 - t3 * t4;
+  const S t6 = -qd[1] * t0;
+  const S t7 = t0 * t5 - t1 * t2 - t3 * t6;
+  const S t8 = (p.m2 * qd[1] * t1 - t4 * t5) * s2 + (p.m2 * t6 + t2 * t4) * c2;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = c2 * p.L1 * p.L1 * p.m2 * qd[0] * qd[1] * s2 + c2 * p.L1 * qd[1] * t2 + c2 * p.L1 * t3 + t4 - p.L1 * qd[1] * s2 * t1;
-  c(1) = t4 - t5;
+  c(0) = p.L1 * t8 + t7;
+  c(1) = t7;
   return c;
 }
 
@@ -198,22 +201,25 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c1 = cos(q[0]);
   const S s2 = sin(q[1]);
   const S c2 = cos(q[1]);
-  const S t0 = -p.L2 * p.m2;
-  const S t1 = c2 * t0 - p.L1 * p.m1 - p.L1 * p.m2;
-  const S t2 = p.g * s1 * s2 * t0 - c1 * p.g * t1;
-  const S t3 = (qd[0] + qd[1]) * p.L2 + c2 * p.L1 * qd[0];
-  const S t4 = p.m2 * t3;
-  const S t5 = p.L1 * p.m2 * qd[0] * s2;
-  const S t6 = c2 * p.L1 * qdd[0] - p.L1 * qd[0] * qd[1] * s2;
-  const S t7 = ((qdd[0] + qdd[1]) * p.L2 + t6) * p.m2;
-  const S t8 = p.L2 * t7;
-  const S t9 = c2 * p.L1 * qd[0] * qd[1] + p.L1 * qdd[0] * s2;
-  const S t10 = c2 * p.L1 * qd[1] * t5 + c2 * p.L1 * t7 + p.L1 * p.L1 * p.m1 * qdd[0] + p.L1 * p.m2 * s2 * t9 + t8 - p.L1 * qd[1] * s2 * t4;
-  const S t11 = p.g * s1 * s2 * t0 - c1 * c2 * p.g * t0;
-  const S t12 = c2 * p.L1 * qd[0] * t5 - p.L1 * qd[0] * s2 * t4;
+  const S t0 = -c1 * p.g;
+  const S t1 = p.L1 * p.L1 * p.m1 * qdd[0] - p.L1 * p.m1 * t0;
+  const S t2 = p.L1 * qd[0] * s2;
+  const S t3 = c2 * p.L1 * qd[0];
+  const S t4 = p.m2 * t2;
+  const S t5 = -p.L2 * p.m2;
+  const S t6 = qdd[0] + qdd[1];
+  const S t7 = -p.g * s1;
+  const S t8 = (p.L1 * qdd[0] - t0) * c2 + s2 * t7;
+  const S t9 = t8 - qd[1] * t2;
+  const S t10 = qd[0] + qd[1];
+  const S t11 = p.m2 * t3 - t10 * t5;
+  const S t12 = p.L2 * p.L2 * p.m2 * t6 + t11 * t2 - t3 * t4 - t5 * t9;
+  const S t13 = (p.L1 * qdd[0] - t0) * s2 - c2 * t7;
+  const S t14 = (qd[1] * t3 + t13) * p.m2 - t10 * t11;
+  const S t15 = p.m2 * t9 + t10 * t4 - t5 * t6;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = t10 + t2;
-  tau(1) = t11 + t8 - t12;
+  tau(0) = (c2 * t15 + s2 * t14) * p.L1 + t1 + t12;
+  tau(1) = t12;
   return tau;
 }
 
@@ -225,28 +231,29 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c1 = cos(q[0]);
   const S s2 = sin(q[1]);
   const S c2 = cos(q[1]);
-  const S t0 = -p.L2 * p.m2;
-  const S t1 = c2 * t0 - p.L1 * p.m1 - p.L1 * p.m2;
-  const S t2 = p.g * s1 * s2 * t0 - c1 * p.g * t1;
-  const S t3 = (qd[0] + qd[1]) * p.L2 + c2 * p.L1 * qd[0];
-  const S t4 = p.m2 * t3;
-  const S t5 = p.L1 * p.m2 * qd[0] * s2;
-  const S t6 = -p.L1 * p.m2 * qd[0] * qd[1] * s2;
-  const S t7 = p.L2 * t6;
-  const S t8 = c2 * p.L1 * p.L1 * p.m2 * qd[0] * qd[1] * s2 + c2 * p.L1 * qd[1] * t5 + c2 * p.L1 * t6 + t7 - p.L1 * qd[1] * s2 * t4;
-  const S t9 = tau[0] - t2 - t8;
-  const S t10 = (c2 * p.L1 + p.L2) * p.m2;
-  const S t11 = c2 * p.L1 * t10 + p.L1 * p.L1 * p.m1 + p.L1 * p.L1 * p.m2 * s2 * s2 + p.L2 * t10;
-  const S t12 = 1.0 / t11;
-  const S t13 = -p.L2 * t0;
-  const S t14 = -(c2 * p.L1 * t0 - t13) * t12;
-  const S t15 = p.g * s1 * s2 * t0 - c1 * c2 * p.g * t0;
-  const S t16 = c2 * p.L1 * qd[0] * t5 - p.L1 * qd[0] * s2 * t4;
-  const S t17 = t16 + tau[1] - t14 * t9 - t15 - t7;
-  const S t18 = -t17 / (t11 * t14 * t14 - t13);
+  const S t0 = p.L1 * p.m1;
+  const S t1 = (c2 * p.L1 + p.L2) * p.m2;
+  const S t2 = c2 * p.L1 * t1 + p.L1 * p.L1 * p.m2 * s2 * s2 + p.L1 * t0 + p.L2 * t1;
+  const S t3 = 1.0 / t2;
+  const S t4 = -p.L2 * p.m2;
+  const S t5 = -p.L2 * t4;
+  const S t6 = -(c2 * p.L1 * t4 - t5) * t3;
+  const S t7 = -c1 * p.g;
+  const S t8 = p.L1 * qd[0] * s2;
+  const S t9 = c2 * p.L1 * qd[0];
+  const S t10 = p.m2 * t8;
+  const S t11 = qd[0] + qd[1];
+  const S t12 = p.m2 * t9 - t11 * t4;
+  const S t13 = -p.g * s1;
+  const S t14 = s2 * t13 - c2 * t7 - qd[1] * t8;
+  const S t15 = t12 * t8 - t10 * t9 - t14 * t4;
+  const S t16 = qd[1] * t9 - c2 * t13 - s2 * t7;
+  const S t17 = (p.m2 * t14 + t10 * t11) * c2 + (p.m2 * t16 - t11 * t12) * s2;
+  const S t18 = t0 * t7 + tau[0] - p.L1 * t17 - t15;
+  const S t19 = (t15 + t18 * t6 - tau[1]) / (t2 * t6 * t6 - t5);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t12 * t9 - t14 * t18;
-  qdd(1) = t18;
+  qdd(0) = t18 * t3 - t19 * t6;
+  qdd(1) = t19;
   return qdd;
 }
 

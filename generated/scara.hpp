@@ -20,11 +20,11 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        35 add, 59 mul, 4 sin/cos
-//   coriolis_vector    51 add, 111 mul, 4 sin/cos
+//   coriolis_vector    39 add, 70 mul, 4 sin/cos
 //   coriolis_matrix    116 add, 239 mul, 4 sin/cos
 //   gravity_vector     1 add, 2 mul
-//   inverse_dynamics   68 add, 133 mul, 4 sin/cos
-//   forward_dynamics   100 add, 190 mul, 4 div, 4 sin/cos
+//   inverse_dynamics   55 add, 99 mul, 4 sin/cos
+//   forward_dynamics   89 add, 150 mul, 4 div, 4 sin/cos
 //   kinetic_energy     20 add, 45 mul, 4 sin/cos
 //   potential_energy   5 add, 6 mul
 //   friction_torque    0 add, 0 mul
@@ -62,7 +62,7 @@ template <class S>
 Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.
-/// 51 add, 111 mul, 4 sin/cos.
+/// 39 add, 70 mul, 4 sin/cos.
 template <class S>
 Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
@@ -77,12 +77,12 @@ template <class S>
 Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction, from Lagrange's equations.
-/// 68 add, 133 mul, 4 sin/cos.
+/// 55 add, 99 mul, 4 sin/cos.
 template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.
-/// 100 add, 190 mul, 4 div, 4 sin/cos.
+/// 89 add, 150 mul, 4 div, 4 sin/cos.
 template <class S>
 Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
@@ -125,7 +125,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
   const S c2 = cos(q[1]);
   const S s4 = sin(q[3]);
   const S c4 = cos(q[3]);
-  const S t0 = -0.5 * p.m4 * p.r4 * p.r4;
+  const S t0 = 0.5 * p.m4 * p.r4 * p.r4;
   const S t1 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
   const S t2 = (0.1375 + t1) * p.m2;
   const S t3 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
@@ -133,18 +133,18 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
   const S t5 = (c4 * t3 + s4 * t1) * p.m4;
   const S t6 = c4 * t4 + p.m3 * t1 + s4 * t5 + t2;
   const S t7 = (p.m2 + p.m3) * t3 + c4 * t5 - s4 * t4;
-  const S t8 = 0.012604166666666666 * p.m2 + t0;
+  const S t8 = 0.012604166666666666 * p.m2 - t0;
   const S t9 = -0.275 * c4 * p.m4;
   const S t10 = -0.275 * p.m4 * s4;
   const S t11 = c4 * t9 + s4 * t10 - 0.1375 * p.m2 - 0.275 * p.m3;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t7 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t2 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t6 - t0;
+  M(0, 0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t7 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t2 + t0 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t6;
   M(0, 1) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t10 - s4 * t9) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t11 - t8;
-  M(0, 3) = t0;
+  M(0, 3) = -t0;
   M(1, 1) = -0.275 * t11 - t8;
-  M(1, 3) = t0;
+  M(1, 3) = -t0;
   M(2, 2) = p.m3 + p.m4;
-  M(3, 3) = -t0;
+  M(3, 3) = t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
@@ -159,29 +159,38 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S c2 = cos(q[1]);
   const S s4 = sin(q[3]);
   const S c4 = cos(q[3]);
-  const S t0 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
-  const S t1 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
-  const S t2 = (c4 * t0 - s4 * t1) * p.m4;
-  const S t3 = (c4 * t1 + s4 * t0) * p.m4;
-  const S t4 = (0.1375 * qd[0] + 0.1375 * qd[1] + t0) * p.m2;
-  const S t5 = c4 * t2 + p.m3 * t0 + s4 * t3 + t4;
-  const S t6 = c4 * t3 + p.m2 * t1 + p.m3 * t1 - s4 * t2;
-  const S t7 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.55 * c2 * qd[0] * qd[1] * s2;
-  const S t8 = p.m2 * t7;
-  const S t9 = 0.325 * c2 * qd[0] * qd[1];
-  const S t10 = c4 * t7 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t9;
-  const S t11 = p.m4 * t10;
-  const S t12 = c4 * qd[3] * t0 + c4 * t9 + s4 * t7 - qd[3] * s4 * t1;
-  const S t13 = p.m4 * t12;
-  const S t14 = c4 * qd[3] * t3 + c4 * t11 + p.m3 * t7 + s4 * t13 + t8 - qd[3] * s4 * t2;
-  const S t15 = (p.m2 + p.m3) * t9 + c4 * t13 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t11;
-  const S t16 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
-  const S t17 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
-  const S t18 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
+  const S t0 = -qd[0] - qd[1];
+  const S t1 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
+  const S t2 = t1 - 0.275 * qd[1];
+  const S t3 = p.m2 * t2 - 0.1375 * p.m2 * t0;
+  const S t4 = (0.275 * t0 - t2) * qd[1];
+  const S t5 = p.m3 * t2;
+  const S t6 = qd[3] + t0;
+  const S t7 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t8 = c4 * t2 - s4 * t7;
+  const S t9 = p.m4 * t8;
+  const S t10 = qd[1] * t7;
+  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
+  const S t12 = p.m4 * t11 - t6 * t9;
+  const S t13 = c4 * t7 + s4 * t2;
+  const S t14 = p.m4 * t13;
+  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
+  const S t16 = p.m4 * t15 + t14 * t6;
+  const S t17 = c4 * t12 + p.m3 * t4 - s4 * t16 - t0 * t5;
+  const S t18 = p.m2 * t4 + t17 - t0 * t3;
+  const S t19 = p.m2 * t7;
+  const S t20 = p.m3 * t7;
+  const S t21 = c4 * t16 + p.m3 * t10 + s4 * t12 + t0 * t20;
+  const S t22 = p.m2 * t10 + t0 * t19 + t21;
+  const S t23 = s2 * t18 - c2 * t22;
+  const S t24 = t3 * t7 - 0.1375 * p.m2 * t10 - t19 * t2;
+  const S t25 = t13 * t9 - t14 * t8;
+  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
+  const S t27 = 0.275 * c2 * t23 - 0.275 * (c2 * t18 + s2 * t22) * s2 - t26;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t15 + (0.325 * t6 - 0.55 * s2 * t5) * c2 * qd[1] + (0.325 + 0.55 * c2) * qd[1] * s2 * t5 + 0.1375 * t8 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t14;
-  c(1) = 0.1375 * t8 + s2 * t16 - 0.275 * t14 - c2 * t17;
-  c(3) = -t18;
+  c(0) = 0.325 * t23 + t27;
+  c(1) = -0.275 * t22 - t26;
+  c(3) = t25;
   return c;
 }
 
@@ -265,33 +274,44 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c2 = cos(q[1]);
   const S s4 = sin(q[3]);
   const S c4 = cos(q[3]);
-  const S t0 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
-  const S t1 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
-  const S t2 = (c4 * t0 - s4 * t1) * p.m4;
-  const S t3 = (c4 * t1 + s4 * t0) * p.m4;
-  const S t4 = (0.1375 * qd[0] + 0.1375 * qd[1] + t0) * p.m2;
-  const S t5 = c4 * t2 + p.m3 * t0 + s4 * t3 + t4;
-  const S t6 = c4 * t3 + p.m2 * t1 + p.m3 * t1 - s4 * t2;
-  const S t7 = -qdd[0] - qdd[1];
-  const S t8 = 0.5 * (qdd[3] + t7) * p.m4 * p.r4 * p.r4;
-  const S t9 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * qd[1] * s2 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * qdd[0] - 0.275 * qdd[1] - 0.55 * c2 * qd[0] * qd[1] * s2;
-  const S t10 = -(0.1375 * t7 - t9) * p.m2;
-  const S t11 = 0.006302083333333333 * p.m2 * t7 + t8 - 0.1375 * t10;
-  const S t12 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * qdd[0] + 0.325 * c2 * qd[0] * qd[1];
-  const S t13 = c4 * t9 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t12;
-  const S t14 = p.m4 * t13;
-  const S t15 = c4 * qd[3] * t0 + c4 * t12 + s4 * t9 - qd[3] * s4 * t1;
-  const S t16 = p.m4 * t15;
-  const S t17 = c4 * qd[3] * t3 + c4 * t14 + p.m3 * t9 + s4 * t16 + t10 - qd[3] * s4 * t2;
-  const S t18 = (p.m2 + p.m3) * t12 + c4 * t16 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t14;
-  const S t19 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
-  const S t20 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
-  const S t21 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
+  const S t0 = -qd[0] - qd[1];
+  const S t1 = (0.275 * c2 * qdd[0] + 0.325 * qdd[0]) * s2 - 0.275 * c2 * qdd[0] * s2;
+  const S t2 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
+  const S t3 = t2 - 0.275 * qd[1];
+  const S t4 = (0.275 * t0 - t3) * qd[1] + t1;
+  const S t5 = p.m2 * t3 - 0.1375 * p.m2 * t0;
+  const S t6 = p.m3 * t3;
+  const S t7 = qd[3] + t0;
+  const S t8 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t9 = c4 * t3 - s4 * t8;
+  const S t10 = -(0.275 * c2 * qdd[0] + 0.325 * qdd[0]) * c2 - 0.275 * qdd[0] * s2 * s2;
+  const S t11 = qd[1] * t8 + t10 - 0.275 * qdd[1];
+  const S t12 = c4 * t4 + qd[3] * t9 + s4 * t11;
+  const S t13 = p.m4 * t9;
+  const S t14 = p.m4 * t12 - t13 * t7;
+  const S t15 = c4 * t8 + s4 * t3;
+  const S t16 = c4 * t11 - qd[3] * t15 - s4 * t4;
+  const S t17 = p.m4 * t15;
+  const S t18 = p.m4 * t16 + t17 * t7;
+  const S t19 = c4 * t14 + p.m3 * t4 - s4 * t18 - t0 * t6;
+  const S t20 = p.m2 * t4 + t19 - t0 * t5;
+  const S t21 = -qdd[0] - qdd[1];
+  const S t22 = p.m2 * t8;
+  const S t23 = p.m2 * t11 + t0 * t22 - 0.1375 * p.m2 * t21;
+  const S t24 = p.m3 * t8;
+  const S t25 = c4 * t18 + p.m3 * t11 + s4 * t14 + t0 * t24;
+  const S t26 = t23 + t25;
+  const S t27 = s2 * t20 - c2 * t26;
+  const S t28 = 0.025208333333333333 * p.m2 * t21 + t5 * t8 - 0.1375 * p.m2 * t11 - t22 * t3;
+  const S t29 = 0.5 * (qdd[3] + t21) * p.m4 * p.r4 * p.r4 + t13 * t15 - t17 * t9;
+  const S t30 = t28 + t29 + t6 * t8 - t24 * t3;
+  const S t31 = 0.275 * c2 * t27 - 0.017604166666666667 * p.m1 * qdd[0] - 0.275 * (c2 * t20 + s2 * t26) * s2 - t30;
+  const S t32 = qdd[2] - 9.81;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t18 + (0.325 * t6 - 0.55 * s2 * t5) * c2 * qd[1] + (0.325 + 0.55 * c2) * qd[1] * s2 * t5 + 0.035208333333333335 * p.m1 * qdd[0] - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t17 - t11;
-  tau(1) = s2 * t19 - 0.275 * t17 - c2 * t20 - t11;
-  tau(2) = (p.m3 + p.m4) * qdd[2] - 9.81 * p.m3 - 9.81 * p.m4;
-  tau(3) = t8 - t21;
+  tau(0) = 0.0528125 * p.m1 * qdd[0] + 0.325 * t27 + t31;
+  tau(1) = -0.275 * t26 - t30;
+  tau(2) = p.m3 * t32 + p.m4 * t32;
+  tau(3) = t29;
   return tau;
 }
 
@@ -303,59 +323,65 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c2 = cos(q[1]);
   const S s4 = sin(q[3]);
   const S c4 = cos(q[3]);
-  const S t0 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
-  const S t1 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
-  const S t2 = (c4 * t0 - s4 * t1) * p.m4;
-  const S t3 = (c4 * t1 + s4 * t0) * p.m4;
-  const S t4 = (0.1375 * qd[0] + 0.1375 * qd[1] + t0) * p.m2;
-  const S t5 = c4 * t2 + p.m3 * t0 + s4 * t3 + t4;
-  const S t6 = c4 * t3 + p.m2 * t1 + p.m3 * t1 - s4 * t2;
-  const S t7 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * qd[1] * s2 - 0.55 * c2 * qd[0] * qd[1] * s2;
-  const S t8 = p.m2 * t7;
-  const S t9 = 0.325 * c2 * qd[0] * qd[1];
-  const S t10 = c4 * t7 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t9;
-  const S t11 = p.m4 * t10;
-  const S t12 = c4 * qd[3] * t0 + c4 * t9 + s4 * t7 - qd[3] * s4 * t1;
-  const S t13 = p.m4 * t12;
-  const S t14 = c4 * qd[3] * t3 + c4 * t11 + p.m3 * t7 + s4 * t13 + t8 - qd[3] * s4 * t2;
-  const S t15 = (p.m2 + p.m3) * t9 + c4 * t13 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t11;
-  const S t16 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t15 + (0.325 * t6 - 0.55 * s2 * t5) * c2 * qd[1] + (0.325 + 0.55 * c2) * qd[1] * s2 * t5 + 0.1375 * t8 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t14;
-  const S t17 = tau[0] - t16;
-  const S t18 = -0.5 * p.m4 * p.r4 * p.r4;
-  const S t19 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
-  const S t20 = (0.1375 + t19) * p.m2;
-  const S t21 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
-  const S t22 = (c4 * t19 - s4 * t21) * p.m4;
-  const S t23 = (c4 * t21 + s4 * t19) * p.m4;
-  const S t24 = c4 * t22 + p.m3 * t19 + s4 * t23 + t20;
-  const S t25 = (p.m2 + p.m3) * t21 + c4 * t23 - s4 * t22;
-  const S t26 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t25 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t20 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t24 - t18;
-  const S t27 = 1.0 / t26;
-  const S t28 = 0.012604166666666666 * p.m2 + t18;
-  const S t29 = -0.275 * c4 * p.m4;
-  const S t30 = -0.275 * p.m4 * s4;
-  const S t31 = c4 * t29 + s4 * t30 - 0.1375 * p.m2 - 0.275 * p.m3;
-  const S t32 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t30 - s4 * t29) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t31 - t28;
-  const S t33 = t27 * t32;
-  const S t34 = t18 * t27;
-  const S t35 = -0.275 * t31 - t26 * t33 * t33 - t28;
-  const S t36 = 1.0 / t35;
-  const S t37 = (t18 - t26 * t33 * t34) * t36;
-  const S t38 = -t18 - t26 * t34 * t34 - t35 * t37 * t37;
-  const S t39 = (t0 * t3 - t1 * t2) * c4 - (t0 * t2 + t1 * t3) * s4;
-  const S t40 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t5;
-  const S t41 = 0.325 * qd[0] * t6 - 0.55 * qd[0] * s2 * t5;
-  const S t42 = 0.1375 * t8 + s2 * t40 - 0.275 * t14 - c2 * t41;
-  const S t43 = tau[1] - t17 * t33 - t42;
-  const S t44 = t39 + tau[3] - t17 * t34 - t37 * t43;
-  const S t45 = t44 / t38;
-  const S t46 = t36 * t43 - t37 * t45;
-  const S t47 = -p.m3 - p.m4;
+  const S t0 = 0.5 * p.m4 * p.r4 * p.r4;
+  const S t1 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
+  const S t2 = (0.1375 + t1) * p.m2;
+  const S t3 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
+  const S t4 = (c4 * t1 - s4 * t3) * p.m4;
+  const S t5 = (c4 * t3 + s4 * t1) * p.m4;
+  const S t6 = c4 * t4 + p.m3 * t1 + s4 * t5 + t2;
+  const S t7 = (p.m2 + p.m3) * t3 + c4 * t5 - s4 * t4;
+  const S t8 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t7 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t2 + t0 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t6;
+  const S t9 = 1.0 / t8;
+  const S t10 = 0.012604166666666666 * p.m2 - t0;
+  const S t11 = -0.275 * c4 * p.m4;
+  const S t12 = -0.275 * p.m4 * s4;
+  const S t13 = c4 * t11 + s4 * t12 - 0.1375 * p.m2 - 0.275 * p.m3;
+  const S t14 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t12 - s4 * t11) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t13 - t10;
+  const S t15 = t14 * t9;
+  const S t16 = -t0 * t9;
+  const S t17 = -qd[0] - qd[1];
+  const S t18 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
+  const S t19 = t18 - 0.275 * qd[1];
+  const S t20 = p.m2 * t19 - 0.1375 * p.m2 * t17;
+  const S t21 = (0.275 * t17 - t19) * qd[1];
+  const S t22 = p.m3 * t19;
+  const S t23 = qd[3] + t17;
+  const S t24 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t25 = c4 * t19 - s4 * t24;
+  const S t26 = p.m4 * t25;
+  const S t27 = qd[1] * t24;
+  const S t28 = c4 * t21 + qd[3] * t25 + s4 * t27;
+  const S t29 = p.m4 * t28 - t23 * t26;
+  const S t30 = c4 * t24 + s4 * t19;
+  const S t31 = p.m4 * t30;
+  const S t32 = c4 * t27 - qd[3] * t30 - s4 * t21;
+  const S t33 = p.m4 * t32 + t23 * t31;
+  const S t34 = c4 * t29 + p.m3 * t21 - s4 * t33 - t17 * t22;
+  const S t35 = p.m2 * t21 + t34 - t17 * t20;
+  const S t36 = p.m2 * t24;
+  const S t37 = p.m3 * t24;
+  const S t38 = c4 * t33 + p.m3 * t27 + s4 * t29 + t17 * t37;
+  const S t39 = p.m2 * t27 + t17 * t36 + t38;
+  const S t40 = s2 * t35 - c2 * t39;
+  const S t41 = t20 * t24 - 0.1375 * p.m2 * t27 - t19 * t36;
+  const S t42 = t26 * t30 - t25 * t31;
+  const S t43 = t22 * t24 + t41 + t42 - t19 * t37;
+  const S t44 = 0.275 * c2 * t40 - 0.275 * (c2 * t35 + s2 * t39) * s2 - t43;
+  const S t45 = tau[0] - 0.325 * t40 - t44;
+  const S t46 = -0.275 * t13 - t10 - t15 * t15 * t8;
+  const S t47 = 1.0 / t46;
+  const S t48 = -(t0 + t15 * t16 * t8) * t47;
+  const S t49 = t0 - t16 * t16 * t8 - t46 * t48 * t48;
+  const S t50 = 0.275 * t39 + t43 + tau[1] - t15 * t45;
+  const S t51 = tau[3] - t16 * t45 - t42 - t48 * t50;
+  const S t52 = t51 / t49;
+  const S t53 = t47 * t50 - t48 * t52;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t17 * t27 - t33 * t46 - t34 * t45;
-  qdd(1) = t46;
-  qdd(2) = (9.81 * t47 - tau[2]) / t47;
-  qdd(3) = t45;
+  qdd(0) = t45 * t9 - t15 * t53 - t16 * t52;
+  qdd(1) = t53;
+  qdd(2) = (9.81 * p.m3 + 9.81 * p.m4 + tau[2]) / (p.m3 + p.m4);
+  qdd(3) = t52;
   return qdd;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "description/error.hpp"
@@ -129,27 +130,41 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const auto n = static_cast<unsigned>(model.dof());
   symbolic::Dag& dag = eq.dag;
   const bool friction = has_friction(model);
-  matrix tau(n, 1), h(n, 1), b(n, 1);
+  matrix tau(n, 1), tau_ne(n, 1), h(n, 1), h_ne(n, 1), b(n, 1);
   tau_in.clear();
   for (unsigned k = 0; k < n; ++k) {
     tau_in.emplace_back("tau_in" + std::to_string(k + 1));
-    tau(k, 0) = friction ? dag.node(eq.tau(k, 0) + eq.friction(k, 0)) : eq.tau(k, 0);
-    h(k, 0) = dag.node(eq.c(k, 0) + eq.g(k, 0) + (friction ? eq.friction(k, 0) : ex(0)));
-    b(k, 0) = dag.node(tau_in[k] - h(k, 0));
+    const ex f = friction ? eq.friction(k, 0) : ex(0);
+    tau(k, 0) = dag.node(eq.tau(k, 0) + f);
+    tau_ne(k, 0) = dag.node(eq.tau_newton_euler(k, 0) + f);
+    h(k, 0) = dag.node(eq.c(k, 0) + eq.g(k, 0) + f);
+    h_ne(k, 0) = dag.node(eq.h_newton_euler(k, 0) + f);
   }
-  const matrix qdd = solve_ldlt(dag, eq.M, b);
+  // Two schedules of the same equations (Lagrange's on the DAG, and Newton-Euler): each function
+  // takes the one with fewer operations.
   std::vector<ir::Routine> out;
-  const auto add = [&](const std::string& name, ir::Output o) { out.push_back(ir::make_routine(dag, name, {std::move(o)})); };
-  add("mass_matrix", ir::matrix_output("M", eq.M, true));
-  add("coriolis_vector", ir::matrix_output("c", eq.c));
-  add("coriolis_matrix", ir::matrix_output("C", eq.C));
-  add("gravity_vector", ir::matrix_output("g", eq.g));
-  add("inverse_dynamics", ir::matrix_output("tau", tau));
-  add("forward_dynamics", ir::matrix_output("qdd", qdd));
-  add("kinetic_energy", ir::scalar_output("K", eq.K));
-  add("potential_energy", ir::scalar_output("P", eq.P));
-  add("friction_torque", ir::matrix_output("tau_f", eq.friction));
-  add("tip_wrench_torque", ir::matrix_output("tau_tip", eq.tip));
+  const auto add = [&](const std::string& name, std::vector<ir::Output> candidates) {
+    std::optional<ir::Routine> best;
+    for (auto& c : candidates) {
+      ir::Routine r = ir::make_routine(dag, name, {std::move(c)});
+      if (!best || r.ops().total() < best->ops().total()) best = std::move(r);
+    }
+    out.push_back(std::move(*best));
+  };
+  const auto solved = [&](const matrix& bias) {
+    for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
+    return ir::matrix_output("qdd", solve_ldlt(dag, eq.M, b));
+  };
+  add("mass_matrix", {ir::matrix_output("M", eq.M, true)});
+  add("coriolis_vector", {ir::matrix_output("c", eq.c), ir::matrix_output("c", eq.c_newton_euler)});
+  add("coriolis_matrix", {ir::matrix_output("C", eq.C)});
+  add("gravity_vector", {ir::matrix_output("g", eq.g), ir::matrix_output("g", eq.g_newton_euler)});
+  add("inverse_dynamics", {ir::matrix_output("tau", tau), ir::matrix_output("tau", tau_ne)});
+  add("forward_dynamics", {solved(h), solved(h_ne)});
+  add("kinetic_energy", {ir::scalar_output("K", eq.K)});
+  add("potential_energy", {ir::scalar_output("P", eq.P)});
+  add("friction_torque", {ir::matrix_output("tau_f", eq.friction)});
+  add("tip_wrench_torque", {ir::matrix_output("tau_tip", eq.tip)});
   return out;
 }
 

@@ -36,7 +36,17 @@ Pose Pose::inverse() const {
   return {Rt, simplified(Rt.mul(p).mul_scalar(-1))};
 }
 
-Mat3 rotation_about(int axis, const ex& angle) {
+ex snap_right_angle(const ex& angle) {
+  if (!GiNaC::is_a<GiNaC::numeric>(angle) || !GiNaC::ex_to<GiNaC::numeric>(angle).is_real()) return angle;
+  const double x = GiNaC::ex_to<GiNaC::numeric>(angle).to_double();
+  const double quarter = std::acos(-1.0) / 2;
+  const double k = std::round(x / quarter);
+  if (std::abs(x - k * quarter) >= right_angle_tolerance || std::abs(k) > 8) return angle;
+  return GiNaC::numeric(static_cast<long>(k), 2) * GiNaC::Pi;
+}
+
+Mat3 rotation_about(int axis, const ex& angle_written) {
+  const ex angle = snap_right_angle(angle_written);
   const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
   switch (axis) {
     case 0: return GiNaC::matrix(3, 3, GiNaC::lst{1, 0, 0, 0, c, -s, 0, s, c});

@@ -46,9 +46,15 @@ struct Pose {
   Pose operator*(const Pose& o) const;
   Pose inverse() const;
 };
-/// R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's convention), exact for exact angles.
+/// A decimal angle within right_angle_tolerance of a multiple of pi/2, as exactly that multiple
+/// (descriptions write pi/2 as 1.57079632679): its rotation then has exact zeros and ones, which
+/// the symbolic engine folds away. Other angles are returned as they are.
+constexpr double right_angle_tolerance = 1e-8;
+ex snap_right_angle(const ex& angle);
+/// R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's convention), exact for exact angles (and for decimal
+/// right angles, see snap_right_angle).
 Mat3 rotation_rpy(const ex& roll, const ex& pitch, const ex& yaw);
-Mat3 rotation_about(int axis /* 0 = x, 1 = y, 2 = z */, const ex& angle);
+Mat3 rotation_about(int axis /* 0 = x, 1 = y, 2 = z */, const ex& angle);  // snaps right angles too
 
 /// exp([S] theta) for a unit screw S (6x1, angular part first), exactly: a pure translation when
 /// its angular part is zero.

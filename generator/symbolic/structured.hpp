@@ -10,7 +10,8 @@
 //               dK/dqd adds d/dt: tau = d/dt(dK/dqd) - dK/dq + dP/dq (Lagrange's equations, O(n)
 //               in operations); g = dP/dq; c = tau(q, qd, 0) - g; M_rk = d(dK/dqd_r)/dqd_k;
 //               C_rk = 1/2 dc_r/dqd_k (c = C qd with the Christoffel symbols, Mdot - 2C skew);
-//               the tip wrench's torques J_b^T F_tip = d(F_tip . V_tip)/dqd.
+//               the tip wrench's torques J_b^T F_tip = d(F_tip . V_tip)/dqd;
+//   and tau once more by the notes' recursive Newton-Euler on the same DAG.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -31,6 +32,11 @@ struct StructuredEquations {
   GiNaC::matrix c, g, tau;                // n x 1; tau = M qdd + c + g (no friction, no tip wrench)
   GiNaC::matrix friction;                 // n x 1: viscous qd + Coulomb sign(qd), outside the DAG
   GiNaC::matrix tip;                      // n x 1: J_b^T F_tip
+  /// tau again, by the notes' recursive Newton-Euler on the same DAG (Khalil's customized
+  /// Newton-Euler): a second schedule; the emitter takes the one with fewer operations.
+  GiNaC::matrix tau_newton_euler;
+  GiNaC::matrix c_newton_euler, g_newton_euler;  // its passes with qdd = 0 and no gravity; qd = qdd = 0
+  GiNaC::matrix h_newton_euler;                  // c + g: its pass with qdd = 0
 };
 
 /// Derives the structured form of `model`. Polynomial in the number of joints.

@@ -12,6 +12,7 @@
 #include "emit/sha256.hpp"
 #include "ir/routine.hpp"
 #include "support/robot_files.hpp"
+#include "support/symbolic_checks.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
@@ -144,22 +145,26 @@ TEST_CASE("a routine computes what it was made from (CSE round trip), for every 
     const auto n = static_cast<unsigned>(m.dof());
     const std::vector<ir::Routine> routines = emit::header_routines(m, eq, tau_in);
     REQUIRE(routines.size() == 10);
-    std::vector<ex> M_dag, tau_dag;
+    std::vector<ex> M_dag, tau_dag, tau_ne_dag;
     for (unsigned r = 0; r < n; ++r) {
       tau_dag.push_back(eq.tau(r, 0) + eq.friction(r, 0));
+      tau_ne_dag.push_back(eq.tau_newton_euler(r, 0) + eq.friction(r, 0));
       for (unsigned k = 0; k < n; ++k) M_dag.push_back(eq.M(r, k));
     }
-    const auto check = [&](const ir::Routine& routine, const std::vector<ex>& dag_outputs, bool symmetric) {
-      CAPTURE(routine.name);
+    // True if the routine computes the DAG's outputs (the same expressions, expanded).
+    const auto computes = [&](const ir::Routine& routine, const std::vector<ex>& dag_outputs, bool symmetric) {
       const std::vector<ex> inlined = ir::inline_routine(routine);
       REQUIRE(inlined.size() == dag_outputs.size());
       for (unsigned i = 0; i < inlined.size(); ++i) {
         if (symmetric && i % n < i / n) continue;  // the lower triangle is mirrored
-        CHECK((inlined[i] - eq.dag.inline_all(dag_outputs[i])).expand().is_zero());
+        // Exact, but for round-off where a model has decimals (GiNaC may sum floats in any order).
+        if (!eomgen::testing::zero_up_to_round_off(inlined[i] - eq.dag.inline_all(dag_outputs[i]), 1e-13)) return false;
       }
+      return true;
     };
-    check(routines[0], M_dag, true);
-    check(routines[4], tau_dag, false);
+    CHECK(computes(routines[0], M_dag, true));
+    // inverse_dynamics is the cheaper of Lagrange's equations and Newton-Euler.
+    CHECK((computes(routines[4], tau_dag, false) || computes(routines[4], tau_ne_dag, false)));
     // Every temporary is assigned once and used.
     for (const ir::Routine& r : routines) {
       std::set<std::string> targets;

@@ -117,6 +117,38 @@ TEST_CASE("structured form on every robot: M = d2K/dqd2 and Mdot - 2C skew, at r
   }
 }
 
+TEST_CASE("the Newton-Euler schedule on the DAG equals Lagrange's equations on every robot") {
+  std::vector<model::Model> models;
+  for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
+    models.push_back(description::load(e.path().string()));
+  models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
+  for (const model::Model& m : models) {
+    CAPTURE(m.name);
+    const symbolic::StructuredEquations s = symbolic::derive_structured(m);
+    const auto n = static_cast<unsigned>(m.dof());
+    std::vector<ex> outputs;
+    for (unsigned r = 0; r < n; ++r) {
+      outputs.push_back(s.tau_newton_euler(r, 0) - s.tau(r, 0));
+      outputs.push_back(s.c_newton_euler(r, 0) - s.c(r, 0));
+      outputs.push_back(s.g_newton_euler(r, 0) - s.g(r, 0));
+      outputs.push_back(s.h_newton_euler(r, 0) - s.c(r, 0) - s.g(r, 0));
+      outputs.push_back(s.tau(r, 0));
+    }
+    const symbolic::Dag::Evaluator evaluate(s.dag, outputs);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int sample = 0; sample < 5; ++sample) {
+      GiNaC::exmap at = m.defaults();
+      for (unsigned k = 0; k < n; ++k) at[s.q[k]] = u(rng), at[s.qd[k]] = u(rng), at[s.qdd[k]] = u(rng);
+      const std::vector<double> v = evaluate(at);
+      for (unsigned r = 0; r < n; ++r) {
+        const double scale = std::max(1.0, std::abs(v[5 * r + 4]));
+        for (unsigned k = 0; k < 4; ++k) CHECK(std::abs(v[5 * r + k]) < 1e-10 * scale);
+      }
+    }
+  }
+}
+
 TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly with the chain") {
   const auto tau_nodes = [](int n) {
     const model::Model m = description::parse_yaml(description::synthetic_chain_yaml(n), "chain.yaml");

@@ -189,7 +189,9 @@ TEST_CASE("urdf: the UR5 has the dynamics and tip of the hand-written model") {
   REQUIRE(m.dof() == 6);
   CHECK(m.joints[0].name == "shoulder_pan_joint");
   CHECK(m.joints[0].link_name == "shoulder_link");
-  eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::ur5(), 1e-12, 1);
+  // The importer takes the URDF\'s 1.57079632679 as pi/2 (model::snap_right_angle); the hand-written
+  // model keeps the decimal, 5e-12 rad away.
+  eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::ur5(), 1e-10, 1);
   // Without a tip the chain ends at the last moving link (wrist_3_link has two fixed children).
   CHECK(load_urdf(shared_urdf + "ur5.urdf", std::nullopt).tip_name == "wrist_3_link");
 }
@@ -198,7 +200,8 @@ TEST_CASE("urdf: the Panda has the dynamics and tip of the hand-written model") 
   const auto m = load_urdf(shared_urdf + "panda_arm.urdf", std::nullopt);
   CHECK(m.name == "panda");
   CHECK(m.tip_name == "panda_link8");
-  eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::panda(), 1e-12, 2);
+  // As for the UR5: pi/2 exact here, 1.57079632679 in the hand-written model.
+  eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::panda(), 1e-10, 2);
 }
 
 TEST_CASE("urdf: the frames form written for a URDF reads back to the same model") {
