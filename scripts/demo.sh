@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds eomgen and runs its main job on the default robot, the notes' planar 2R arm
-# (robots/planar_2r.yaml): derives and prints its equations of motion, then verifies them against
-# the numeric Newton-Euler reference at random states.
+# (robots/planar_2r.yaml): derives and prints its equations of motion, verifies them against the
+# numeric Newton-Euler reference at random states, and emits its C++ header into
+# build/release/demo/ (with the operation count of every function).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh build
@@ -11,3 +12,6 @@ robot=${1:-robots/planar_2r.yaml}
 build/release/generator/eomgen print "$robot"
 echo
 build/release/generator/eomgen verify "$robot"
+echo
+build/release/generator/eomgen generate "$robot" -o build/release/demo --stats
+echo "header: $(ls build/release/demo/*.hpp | head -1)"
