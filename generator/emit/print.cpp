@@ -46,6 +46,25 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+/// The JSON's opening members: name, (form,) coordinates, velocities, accelerations, parameters.
+std::string json_opening(const model::Model& model, const std::string& form) {
+  const auto names = [&](int dots) {
+    std::string s = "[";
+    for (int i = 0; i < model.dof(); ++i) {
+      const auto& j = model.joints[static_cast<std::size_t>(i)];
+      s += (i ? ", " : "") + json_string((dots == 0 ? j.q : dots == 1 ? j.qd : j.qdd).get_name());
+    }
+    return s + "]";
+  };
+  std::string out = "{\n  \"name\": " + json_string(model.name) + ",\n";
+  if (!form.empty()) out += "  \"form\": " + json_string(form) + ",\n";
+  out += "  \"coordinates\": " + names(0) + ",\n  \"velocities\": " + names(1) + ",\n  \"accelerations\": " + names(2) +
+         ",\n  \"parameters\": {";
+  for (size_t i = 0; i < model.parameters.size(); ++i)
+    out += (i ? ", " : "") + json_string(model.parameters[i].name) + ": " + model::shortest_decimal(model.parameters[i].value);
+  return out + "}";
+}
+
 
 /// Unicode subscript of a 1-based index (joint numbers stay below 10 in the closed form).
 std::string index_text(Style style, std::initializer_list<int> indices) {
@@ -402,11 +421,6 @@ std::string print_json(const model::Model& model, const symbolic::Equations& eq,
   const ExpressionPrinter p(model, Style::ginac);
   const int n = model.dof();
   std::ostringstream out;
-  auto names = [&](const std::vector<GiNaC::symbol>& syms) {
-    std::string s = "[";
-    for (size_t i = 0; i < syms.size(); ++i) s += (i ? ", " : "") + json_string(syms[i].get_name());
-    return s + "]";
-  };
   auto column = [&](const GiNaC::matrix& m) {
     std::string s = "[";
     for (unsigned r = 0; r < m.rows(); ++r) s += std::string(r ? ",\n    " : "\n    ") + json_string(p.print(m(r, 0)));
@@ -421,14 +435,7 @@ std::string print_json(const model::Model& model, const symbolic::Equations& eq,
     }
     return s + "\n  ]";
   };
-  out << "{\n  \"name\": " << json_string(model.name) << ",\n";
-  out << "  \"coordinates\": " << names(eq.q) << ",\n";
-  out << "  \"velocities\": " << names(eq.qd) << ",\n";
-  out << "  \"accelerations\": " << names(eq.qdd) << ",\n";
-  out << "  \"parameters\": {";
-  for (size_t i = 0; i < model.parameters.size(); ++i)
-    out << (i ? ", " : "") << json_string(model.parameters[i].name) << ": " << model::shortest_decimal(model.parameters[i].value);
-  out << "}";
+  out << json_opening(model, "");
   for (Quantity q : options.only) {
     out << ",\n  " << json_string(quantity_name(q)) << ": ";
     switch (q) {
@@ -615,23 +622,10 @@ std::string structured_latex_body(const model::Model& model, const ir::Routine& 
   return out.str();
 }
 
-std::string structured_json(const model::Model& model, const symbolic::StructuredEquations& eq, const ir::Routine& r,
-                            const std::vector<StructuredQuantity>& qs) {
+std::string structured_json(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs) {
   const ExpressionPrinter p(model, Style::ginac);
   std::ostringstream out;
-  const auto names = [&](const std::vector<GiNaC::symbol>& syms) {
-    std::string s = "[";
-    for (size_t i = 0; i < syms.size(); ++i) s += (i ? ", " : "") + json_string(syms[i].get_name());
-    return s + "]";
-  };
-  out << "{\n  \"name\": " << json_string(model.name) << ",\n  \"form\": \"structured\",\n";
-  out << "  \"coordinates\": " << names(eq.q) << ",\n";
-  out << "  \"velocities\": " << names(eq.qd) << ",\n";
-  out << "  \"accelerations\": " << names(eq.qdd) << ",\n";
-  out << "  \"parameters\": {";
-  for (size_t i = 0; i < model.parameters.size(); ++i)
-    out << (i ? ", " : "") << json_string(model.parameters[i].name) << ": " << model::shortest_decimal(model.parameters[i].value);
-  out << "},\n  \"intermediates\": [";
+  out << json_opening(model, "structured") << ",\n  \"intermediates\": [";
   for (std::size_t k = 0; k < r.assignments.size(); ++k)
     out << (k ? ",\n    [" : "\n    [") << json_string(r.assignments[k].target.get_name()) << ", "
         << json_string(p.print(r.assignments[k].value)) << "]";
@@ -686,7 +680,7 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
   for (const auto& j : model.joints) friction = friction || !j.viscous.is_zero() || !j.coulomb.is_zero();
   switch (options.format) {
     case Format::text: return structured_text(model, r, qs, options, friction);
-    case Format::json: return structured_json(model, eq, r, qs);
+    case Format::json: return structured_json(model, r, qs);
     case Format::markdown: {
       std::ostringstream out;
       out << "# " << model.name << ": the structured form\n";

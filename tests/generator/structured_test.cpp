@@ -20,6 +20,17 @@ using eomgen::testing::load_robot;
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
+namespace {
+/// Every robot of robots/, and a 9-joint chain with prismatic joints.
+std::vector<model::Model> every_robot() {
+  std::vector<model::Model> models;
+  for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
+    models.push_back(description::load(e.path().string()));
+  models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
+  return models;
+}
+}  // namespace
+
 TEST_CASE("DAG: hash-consing, folding, derivatives, gradients, time derivatives, substitution") {
   symbolic::Dag dag;
   const GiNaC::symbol q("q"), qd("qd"), qdd("qdd"), x("x"), y("y"), yd("yd"), ydd("ydd"), a("a");
@@ -85,11 +96,7 @@ TEST_CASE("the structured form equals the closed form symbolically for the notes
 }
 
 TEST_CASE("structured form on every robot: M = d2K/dqd2 and Mdot - 2C skew, at random states") {
-  std::vector<model::Model> models;
-  for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
-    models.push_back(description::load(e.path().string()));
-  models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
-  for (const model::Model& m : models) {
+  for (const model::Model& m : every_robot()) {
     CAPTURE(m.name);
     symbolic::StructuredEquations s = symbolic::derive_structured(m);
     const auto n = static_cast<unsigned>(m.dof());
@@ -118,11 +125,7 @@ TEST_CASE("structured form on every robot: M = d2K/dqd2 and Mdot - 2C skew, at r
 }
 
 TEST_CASE("the Newton-Euler schedule on the DAG equals Lagrange's equations on every robot") {
-  std::vector<model::Model> models;
-  for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
-    models.push_back(description::load(e.path().string()));
-  models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
-  for (const model::Model& m : models) {
+  for (const model::Model& m : every_robot()) {
     CAPTURE(m.name);
     const symbolic::StructuredEquations s = symbolic::derive_structured(m);
     const auto n = static_cast<unsigned>(m.dof());
