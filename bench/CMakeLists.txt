@@ -4,3 +4,21 @@ target_link_libraries(runtime_bench PRIVATE eomgen::runtime benchmark::benchmark
 target_include_directories(runtime_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # g++ 12 warns inside its own AVX-512 intrinsics at -march=native (a known false positive).
 target_compile_options(runtime_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
+# The emitted headers of generated/ against the runtime, in one binary. UR5 and Panda need only the
+# runtime; PUMA 560 and chain12 build their runtime models from robots/*.yaml with eomgen_core.
+add_executable(emitted_bench emitted_bench.cpp)
+target_link_libraries(emitted_bench PRIVATE eomgen::runtime benchmark::benchmark eomgen_warnings)
+target_include_directories(emitted_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
+target_compile_options(emitted_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+if(TARGET eomgen::core)
+  target_link_libraries(emitted_bench PRIVATE eomgen::core)
+  target_compile_definitions(emitted_bench PRIVATE EOMGEN_BENCH_HAVE_CORE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# eomgen generate's time, memory and op counts over robots/ and synthetic chains.
+if(TARGET eomgen::core)
+  add_executable(generation_bench generation_bench.cpp)
+  target_link_libraries(generation_bench PRIVATE eomgen::core eomgen_warnings)
+  target_compile_definitions(generation_bench PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

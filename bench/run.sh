@@ -1,19 +1,28 @@
 #!/usr/bin/env bash
 # Builds the benchmarks with g++ and clang++ (Release, -O3 -march=native) and prints a Markdown
-# table of ns per call. Extra arguments go to the benchmark binary (e.g. --benchmark_min_time=1).
+# report: the runtime's ns per call, the emitted headers of generated/ against the runtime (with
+# the issue's target ratios), and eomgen generate's time, memory and op counts (g++ build).
+# Extra arguments go to the benchmark binaries (e.g. --benchmark_min_time=1).
+# EOMGEN_BENCH_GENERATION=0 skips the generation table; EOMGEN_BENCH_JOBS sets the build's -j (2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh build bench
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+generation=${EOMGEN_BENCH_GENERATION:-1}
 for cxx in g++ clang++; do
   dir=build/bench-${cxx%++}
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DEOMGEN_BUILD_BENCH=ON \
     -DEOMGEN_BUILD_TESTS=OFF -DEOMGEN_BUILD_EXAMPLES=OFF >/dev/null
-  cmake --build "$dir" --target runtime_bench >/dev/null
-  "$dir/bench/runtime_bench" --benchmark_format=csv --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-    "$@" 2>/dev/null | grep '_median"' >"$out/${cxx%++}.csv"
+  targets=(runtime_bench emitted_bench)
+  if [ "$cxx" = g++ ] && [ "$generation" != 0 ]; then targets+=(generation_bench); fi
+  cmake --build "$dir" --parallel "${EOMGEN_BENCH_JOBS:-2}" --target "${targets[@]}" >/dev/null
+  for b in runtime_bench emitted_bench; do
+    "$dir/bench/$b" --benchmark_format=csv --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+      "$@" 2>/dev/null | grep '_median"' >"$out/$b-${cxx%++}.csv"
+  done
 done
+if [ "$generation" != 0 ]; then build/bench-g/bench/generation_bench >"$out/generation.md"; fi
 
 # Pinocchio 3.7 on this 2-core machine, clang 14, -O3 -march=native (ns per call).
 reference='ur5/rnea 430
@@ -25,6 +34,8 @@ panda/aba 1030'
 
 echo "Machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores;" \
   "$(g++ --version | head -1); $(clang++ --version | head -1)"
+echo
+echo "### Runtime"
 echo
 echo "| benchmark | g++ (ns) | clang++ (ns) | Pinocchio, clang (ns) | clang++ / Pinocchio |"
 echo "|---|---:|---:|---:|---:|"
@@ -41,4 +52,47 @@ awk -F, -v ref="$reference" '
       r = (p != "") ? sprintf("%.2f", clang[b] / p) : "";
       printf "| %s | %.0f | %.0f | %s | %s |\n", b, gcc[b], clang[b], p, r
     }
-  }' "$out/g.csv" "$out/clang.csv"
+  }' "$out/runtime_bench-g.csv" "$out/runtime_bench-clang.csv"
+
+echo
+echo "### Emitted code against the runtime"
+echo
+echo "generated/ROBOT.hpp against the runtime on the same model and the same pool of random states;"
+echo "coriolis_vector + gravity_vector is one call of each, summed. The issue sets no target for it."
+echo
+echo "| robot | function | compiler | emitted (ns) | runtime (ns) | emitted / runtime | target |"
+echo "|---|---|---|---:|---:|---:|---|"
+# emitted function : runtime algorithm : target ratio (empty: none)
+pairs='inverse_dynamics:rnea:0.5 mass_matrix:crba:0.7 forward_dynamics:aba:0.7 coriolis_plus_gravity:nle:'
+awk -F, -v pairs="$pairs" '
+  BEGIN { np = split(pairs, p, " "); for (i = 1; i <= np; i++) { split(p[i], f, ":"); em[i] = f[1]; rt[i] = f[2]; tg[i] = f[3] } }
+  FNR == 1 { file++ }
+  {
+    name = $1; gsub(/"/, "", name); sub(/_median$/, "", name)
+    split(name, part, "/"); robot = part[1]
+    if (!(robot in seen)) { seen[robot] = 1; robots[++nr] = robot }
+    t[file, name] = $4
+  }
+  END {
+    split("g++ clang++", cc, " ")
+    for (r = 1; r <= nr; r++)
+      for (i = 1; i <= np; i++)
+        for (c = 1; c <= 2; c++) {
+          e = t[c, robots[r] "/emitted/" em[i]]; x = t[c, robots[r] "/runtime/" rt[i]]
+          if (e == "" || x == "") continue
+          ratio = e / x
+          target = (tg[i] != "") ? sprintf("<= %s: %s", tg[i], (ratio <= tg[i] + 0) ? "met" : "missed") : ""
+          fn = (em[i] == "coriolis_plus_gravity") ? "coriolis_vector + gravity_vector" : em[i]
+          printf "| %s | %s vs %s | %s | %.0f | %.0f | %.2f | %s |\n", robots[r], fn, rt[i], cc[c], e, x, ratio, target
+        }
+  }' "$out/emitted_bench-g.csv" "$out/emitted_bench-clang.csv"
+
+if [ "$generation" != 0 ]; then
+  echo
+  echo "### Generation"
+  echo
+  echo "emit::generate_header (every function of the header) per description, g++ build; each case in its"
+  echo "own process. Time is the best of 3 runs (one from 15 joints on)."
+  echo
+  cat "$out/generation.md"
+fi
