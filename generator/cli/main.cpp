@@ -2,6 +2,9 @@
 // exit status 2; output files are written atomically.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +89,8 @@ int main(int argc, char** argv) {
   generate->add_option("-o,--output", output, "the directory to write NAME.hpp into (created if missing)")->required();
   generate->add_option("--name", name, "the header's namespace and file name (default: the robot's name)");
   generate->add_flag("--stats", stats, "print the operation counts of each function");
+  bool quiet = false;
+  generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   generate->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
   try {
@@ -118,7 +123,18 @@ int main(int argc, char** argv) {
         throw eomgen::EmitError("--name: '" + name + "' is a C++ keyword");
       std::ifstream in(robot, std::ios::binary);
       const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      const eomgen::emit::Header header = eomgen::emit::generate_header(model, {name, robot, source_text});
+      // Progress on a terminal, once a run has taken a second: the stage, on one line.
+      const auto start = std::chrono::steady_clock::now();
+      bool shown = false;
+      eomgen::emit::HeaderOptions header_options{name, robot, source_text, {}};
+      if (!quiet && isatty(STDERR_FILENO))
+        header_options.progress = [&](const std::string& stage) {
+          if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
+          std::cerr << "\r\033[Keomgen generate: " << stage << std::flush;
+          shown = true;
+        };
+      const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);
+      if (shown) std::cerr << "\r\033[K" << std::flush;
       std::filesystem::create_directories(output);
       write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
       if (stats) std::cout << eomgen::emit::stats_text(header);

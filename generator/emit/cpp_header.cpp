@@ -126,7 +126,8 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 }  // namespace
 
 std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
-                                        std::vector<GiNaC::symbol>& tau_in) {
+                                        std::vector<GiNaC::symbol>& tau_in,
+                                        const std::function<void(const std::string&)>& progress) {
   const auto n = static_cast<unsigned>(model.dof());
   symbolic::Dag& dag = eq.dag;
   const bool friction = has_friction(model);
@@ -144,6 +145,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   // takes the one with fewer operations.
   std::vector<ir::Routine> out;
   const auto add = [&](const std::string& name, std::vector<ir::Output> candidates) {
+    if (progress) progress(fmt::format("routine {} ({} DAG nodes)", name, dag.size()));
     std::optional<ir::Routine> best;
     for (auto& c : candidates) {
       ir::Routine r = ir::make_routine(dag, name, {std::move(c)});
@@ -171,9 +173,11 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
 Header generate_header(const model::Model& model, const HeaderOptions& options) {
   Header header;
   header.name = options.name.empty() ? model.name : options.name;
+  if (options.progress) options.progress(fmt::format("deriving the structured form ({} joints)", model.dof()));
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
   std::vector<GiNaC::symbol> tau_in;
-  const std::vector<ir::Routine> routines = header_routines(model, eq, tau_in);
+  const std::vector<ir::Routine> routines = header_routines(model, eq, tau_in, options.progress);
+  if (options.progress) options.progress("printing the header");
   const auto n = static_cast<unsigned>(model.dof());
 
   std::map<ex, std::string, GiNaC::ex_is_less> spellings;

@@ -4,6 +4,7 @@
 // templated on the scalar.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct HeaderOptions {
   std::string name;         // the namespace and file name; empty: the model's name
   std::string source;       // the description's path as the banner shows it
   std::string source_text;  // its bytes, for the banner's sha256
+  /// Called at each stage with its name and counts ("routine mass_matrix (1203 nodes)").
+  std::function<void(const std::string&)> progress;
 };
 
 struct RoutineStats {
@@ -35,7 +38,8 @@ struct Header {
 /// potential_energy, friction_torque (zero when the model has no friction), tip_wrench_torque.
 /// forward_dynamics's input torques are the symbols `tau_in` it makes.
 std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
-                                        std::vector<GiNaC::symbol>& tau_in);
+                                        std::vector<GiNaC::symbol>& tau_in,
+                                        const std::function<void(const std::string&)>& progress = {});
 
 Header generate_header(const model::Model& model, const HeaderOptions& options);
 
