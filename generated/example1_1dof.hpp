@@ -57,7 +57,7 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 template <class S>
 Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
 
-/// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.
+/// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Lagrange's equations on the DAG).
 /// 0 add, 0 mul.
 template <class S>
 Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
@@ -67,17 +67,17 @@ Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params&
 template <class S>
 Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
 
-/// g(q) = dP/dq: the torques that hold the robot against gravity.
+/// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 0 add, 0 mul.
 template <class S>
 Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
 
-/// tau = M qdd + c + g + friction, from Lagrange's equations.
+/// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 5 add, 11 mul, 2 div, 2 sin/cos.
 template <class S>
 Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Lagrange's equations on the DAG).
 /// 7 add, 14 mul, 3 div, 3 sin/cos.
 template <class S>
 Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});

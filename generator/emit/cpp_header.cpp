@@ -72,7 +72,7 @@ const std::map<std::string, RoutineSpec>& specs() {
       {"coriolis_vector", {"c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.", "Vector<S>", {"q", "qd"}}},
       {"coriolis_matrix", {"C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).", "Matrix<S>", {"q", "qd"}}},
       {"gravity_vector", {"g(q) = dP/dq: the torques that hold the robot against gravity.", "Vector<S>", {"q"}}},
-      {"inverse_dynamics", {"tau = M qdd + c + g + friction, from Lagrange's equations.", "Vector<S>", {"q", "qd", "qdd"}}},
+      {"inverse_dynamics", {"tau = M qdd + c + g + friction.", "Vector<S>", {"q", "qd", "qdd"}}},
       {"forward_dynamics", {"qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.", "Vector<S>", {"q", "qd", "tau"}}},
       {"kinetic_energy", {"K(q, qd) = 1/2 qd^T M qd.", "S", {"q", "qd"}}},
       {"potential_energy", {"P(q): gravity's potential energy, zero at the base origin.", "S", {"q"}}},
@@ -144,29 +144,35 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   // Two schedules of the same equations (Lagrange's on the DAG, and Newton-Euler): each function
   // takes the one with fewer operations.
   std::vector<ir::Routine> out;
-  const auto add = [&](const std::string& name, std::vector<ir::Output> candidates) {
+  struct Candidate {
+    ir::Output output;
+    std::string schedule;
+  };
+  const auto add = [&](const std::string& name, std::vector<Candidate> candidates) {
     if (progress) progress(fmt::format("routine {} ({} DAG nodes)", name, dag.size()));
     std::optional<ir::Routine> best;
     for (auto& c : candidates) {
-      ir::Routine r = ir::make_routine(dag, name, {std::move(c)});
+      ir::Routine r = ir::make_routine(dag, name, {std::move(c.output)});
+      r.schedule = candidates.size() > 1 ? c.schedule : "";
       if (!best || r.ops().total() < best->ops().total()) best = std::move(r);
     }
     out.push_back(std::move(*best));
   };
-  const auto solved = [&](const matrix& bias) {
+  const std::string lagrange = "Lagrange's equations", newton_euler = "Newton-Euler";
+  const auto solved = [&](const matrix& bias, const std::string& schedule) {
     for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
-    return ir::matrix_output("qdd", solve_ldlt(dag, eq.M, b));
+    return Candidate{ir::matrix_output("qdd", solve_ldlt(dag, eq.M, b)), "c + g: " + schedule};
   };
-  add("mass_matrix", {ir::matrix_output("M", eq.M, true)});
-  add("coriolis_vector", {ir::matrix_output("c", eq.c), ir::matrix_output("c", eq.c_newton_euler)});
-  add("coriolis_matrix", {ir::matrix_output("C", eq.C)});
-  add("gravity_vector", {ir::matrix_output("g", eq.g), ir::matrix_output("g", eq.g_newton_euler)});
-  add("inverse_dynamics", {ir::matrix_output("tau", tau), ir::matrix_output("tau", tau_ne)});
-  add("forward_dynamics", {solved(h), solved(h_ne)});
-  add("kinetic_energy", {ir::scalar_output("K", eq.K)});
-  add("potential_energy", {ir::scalar_output("P", eq.P)});
-  add("friction_torque", {ir::matrix_output("tau_f", eq.friction)});
-  add("tip_wrench_torque", {ir::matrix_output("tau_tip", eq.tip)});
+  add("mass_matrix", {{ir::matrix_output("M", eq.M, true), ""}});
+  add("coriolis_vector", {{ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}});
+  add("coriolis_matrix", {{ir::matrix_output("C", eq.C), ""}});
+  add("gravity_vector", {{ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}});
+  add("inverse_dynamics", {{ir::matrix_output("tau", tau), lagrange}, {ir::matrix_output("tau", tau_ne), newton_euler}});
+  add("forward_dynamics", {solved(h, lagrange), solved(h_ne, newton_euler)});
+  add("kinetic_energy", {{ir::scalar_output("K", eq.K), ""}});
+  add("potential_energy", {{ir::scalar_output("P", eq.P), ""}});
+  add("friction_torque", {{ir::matrix_output("tau_f", eq.friction), ""}});
+  add("tip_wrench_torque", {{ir::matrix_output("tau_tip", eq.tip), ""}});
   return out;
 }
 
@@ -197,7 +203,10 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     const RoutineSpec& spec = specs().at(r.name);
     const ir::OpCount ops = r.ops();
     header.stats.push_back({r.name, ops});
-    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, ops.text(), signature(r.name, spec, false));
+    // "tau = M qdd + c + g + friction (Newton-Euler on the DAG)."
+    std::string doc = spec.doc;
+    if (!r.schedule.empty()) doc = doc.substr(0, doc.size() - 1) + " (" + r.schedule + " on the DAG).";
+    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
     definitions += fmt::format("{} {{\n{}}}\n\n", signature(r.name, spec, true), body(r, spec, printer));
     op_table += fmt::format("//   {:<18} {}\n", r.name, ops.text());
   }

@@ -47,6 +47,7 @@ Output scalar_output(const std::string& name, const GiNaC::ex& e);
 
 struct Routine {
   std::string name;
+  std::string schedule;  // how its outputs were derived, when there were alternatives ("Newton-Euler")
   std::vector<Assignment> assignments;
   std::vector<Output> outputs;  // over the inputs and the targets
   /// The operations of the assignments and of every output entry computed (a symmetric
