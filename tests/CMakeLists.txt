@@ -74,6 +74,11 @@ if(EOMGEN_BUILD_GENERATOR)
     endif()
   endforeach()
   target_link_libraries(generated_test PRIVATE eomgen_test_main eomgen_core eomgen_warnings)
+  # The autodiff instantiation doubles each file's compile time; the g++ build runs it (the
+  # clang++ build compiles and checks every header in double).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_definitions(generated_test PRIVATE EOMGEN_TEST_AUTODIFF)
+  endif()
   target_include_directories(generated_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME generated COMMAND generated_test)
 
