@@ -1,8 +1,14 @@
 // Uses the installed runtime: the Modern Robotics facade on a one-link pendulum, checked against
 // its closed form tau = (I + m l^2) qdd + m g l sin(q) for a point mass m at l below the joint.
+// With CONSUMER_GENERATED, also the header planar_2r.hpp that the installed eomgen generated at
+// build time: the notes' 2R arm, M11 and g1 against the notes' formulas at the defaults
+// m1 = m2 = 1 kg, L1 = L2 = 1 m, g = 9.81 m/s^2.
 #include <cmath>
 #include <cstdio>
 #include <eomgen/modern_robotics.hpp>
+#ifdef CONSUMER_GENERATED
+#include "planar_2r.hpp"
+#endif
 
 int main() {
   const double m = 2.0, l = 0.5, g = 9.81, q = 0.4, qdd = 1.5;
@@ -17,5 +23,20 @@ int main() {
       Eigen::Vector3d(0, 0, -g), Eigen::VectorXd::Zero(6), {M01, M12}, {G}, S);
   const double expected = m * l * l * qdd + m * g * l * std::sin(q);
   std::printf("tau = %.12f, expected %.12f\n", tau[0], expected);
-  return std::abs(tau[0] - expected) < 1e-12 ? 0 : 1;
+  bool ok = std::abs(tau[0] - expected) < 1e-12;
+
+#ifdef CONSUMER_GENERATED
+  {
+    const double m1 = 1.0, m2 = 1.0, L1 = 1.0, L2 = 1.0, g0 = 9.81;  // the description's defaults
+    const planar_2r::Vector<double> q2(0.3, -0.7);
+    const double M11 = planar_2r::mass_matrix(q2)(0, 0);
+    const double g1 = planar_2r::gravity_vector(q2)[0];
+    const double M11_notes = m1 * L1 * L1 + m2 * (L1 * L1 + 2 * L1 * L2 * std::cos(q2[1]) + L2 * L2);
+    const double g1_notes = (m1 + m2) * L1 * g0 * std::cos(q2[0]) + m2 * L2 * g0 * std::cos(q2[0] + q2[1]);
+    std::printf("planar_2r.hpp: M11 = %.12f, notes %.12f; g1 = %.12f, notes %.12f\n", M11, M11_notes, g1,
+                g1_notes);
+    ok = ok && std::abs(M11 - M11_notes) < 1e-12 && std::abs(g1 - g1_notes) < 1e-12;
+  }
+#endif
+  return ok ? 0 : 1;
 }
