@@ -101,10 +101,11 @@ TEST_CASE("template: the embedded templates are the files of templates/, byte fo
     if (entry.is_regular_file() && name[0] != '.' && name.back() != '~') files.insert(name);
   }
   std::set<std::string> embedded;
-  for (const auto& [name, text] : embedded_templates()) {
+  for (const auto& entry : embedded_templates()) {
+    const std::string name(entry.first);  // a plain variable: clang 14 cannot capture a structured binding
     CAPTURE(name);
-    embedded.insert(std::string(name));
-    CHECK(std::string(text) == read_text(dir / std::string(name)));
+    embedded.insert(name);
+    CHECK(std::string(entry.second) == read_text(dir / name));
   }
   CHECK(embedded == files);
 }
