@@ -239,23 +239,23 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
   const S t34 = c4 * qd[3] * t24 + c4 * t31 + p.m3 * t27 + s4 * t33 + t28 - qd[3] * s4 * t23;
   const S t35 = (p.m2 + p.m3) * t29 + c4 * t33 - c4 * qd[3] * t23 - qd[3] * s4 * t24 - s4 * t31;
   const S t36 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t35 + ((0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2) * t25 + (0.325 * t22 - 0.55 * s2 * t21) * c2 + (0.325 + 0.55 * c2) * s2 * t21 + 0.1375 * t28 + 0.325 * c2 * qd[1] * t26 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t34;
-  const S t37 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t4 - (0.325 + 0.55 * c2) * t21;
-  const S t38 = 0.325 * qd[0] * t5 + 0.325 * t22 - 0.55 * qd[0] * s2 * t4 - 0.55 * s2 * t21;
-  const S t39 = 0.1375 * t7 + s2 * t37 - 0.275 * t13 - c2 * t38;
-  const S t40 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t25;
-  const S t41 = 0.325 * qd[0] * t26 - 0.55 * qd[0] * s2 * t25;
-  const S t42 = 0.1375 * t28 + s2 * t40 - 0.275 * t34 - c2 * t41;
-  const S t43 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
-  const S t44 = t0 * t19 + t16 * t3 - t1 * t18 - t17 * t2;
-  const S t45 = t16 * t23 + t17 * t24 - 0.275 * t18;
-  const S t46 = t16 * t24 - 0.275 * t19 - t17 * t23;
+  const S t37 = 0.325 * qd[0] * t5 + 0.325 * t22 - 0.55 * qd[0] * s2 * t4 - 0.55 * s2 * t21;
+  const S t38 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t4 - (0.325 + 0.55 * c2) * t21;
+  const S t39 = 0.1375 * t7 + s2 * t38 - 0.275 * t13 - c2 * t37;
+  const S t40 = 0.325 * qd[0] * t26 - 0.55 * qd[0] * s2 * t25;
+  const S t41 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t25;
+  const S t42 = 0.1375 * t28 + s2 * t41 - 0.275 * t34 - c2 * t40;
+  const S t43 = t0 * t19 + t16 * t3 - t1 * t18 - t17 * t2;
+  const S t44 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
+  const S t45 = t16 * t24 - 0.275 * t19 - t17 * t23;
+  const S t46 = t16 * t23 + t17 * t24 - 0.275 * t18;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = 0.5 * t15;
   C(0, 1) = 0.5 * t36;
   C(1, 0) = 0.5 * t39;
   C(1, 1) = 0.5 * t42;
-  C(3, 0) = 0.5 * s4 * t43 - 0.5 * c4 * t44;
-  C(3, 1) = 0.5 * s4 * t45 - 0.5 * c4 * t46;
+  C(3, 0) = 0.5 * s4 * t44 - 0.5 * c4 * t43;
+  C(3, 1) = 0.5 * s4 * t46 - 0.5 * c4 * t45;
   return C;
 }
 

@@ -246,7 +246,12 @@ std::vector<ex> Dag::gradient(const ex& y, const std::vector<GiNaC::symbol>& xs)
     ex g = total(x);
     const Leaf* l = leaf(x);
     const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
-    if (l->kind == 0 && j.s) g = node(g + total(*j.s) * *j.c - total(*j.c) * *j.s);
+    if (l->kind == 0 && j.s) {
+      // In sequence: two node-making calls in one expression would run in a compiler's order.
+      const ex through_sin = total(*j.s);
+      const ex through_cos = total(*j.c);
+      g = node(g + through_sin * *j.c - through_cos * *j.s);
+    }
     out.push_back(g);
   }
   return out;
