@@ -23,19 +23,12 @@ using GiNaC::matrix;
 
 namespace {
 
-bool has_friction(const model::Model& model) {
-  for (const auto& j : model.joints)
-    if (!j.viscous.is_zero() || !j.coulomb.is_zero()) return true;
-  return false;
-}
-
 /// qdd = M^-1 b by a straight-line LDL^T of M on the DAG: the structural zeros of M fold away.
 matrix solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
   const unsigned n = M.rows();
   matrix L(n, n), D_inv(n, 1);
   std::vector<ex> D(n);
   for (unsigned j = 0; j < n; ++j) {
-    // W_jk = L_jk D_k, kept to share the products.
     ex d = M(j, j);
     for (unsigned k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
     D[j] = dag.node(d);
@@ -130,7 +123,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
                                         const std::function<void(const std::string&)>& progress) {
   const auto n = static_cast<unsigned>(model.dof());
   symbolic::Dag& dag = eq.dag;
-  const bool friction = has_friction(model);
+  const bool friction = model.has_friction();
   matrix tau(n, 1), tau_ne(n, 1), h(n, 1), h_ne(n, 1), b(n, 1);
   tau_in.clear();
   for (unsigned k = 0; k < n; ++k) {
@@ -234,13 +227,13 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"source", options.source},
       {"sha256", sha256_hex(options.source_text)},
       {"command", fmt::format("eomgen generate {} --name {} -o DIR", options.source, header.name)},
-      {"friction_term", has_friction(model) ? " + friction(qd)" : ""},
+      {"friction_term", model.has_friction() ? " + friction(qd)" : ""},
       {"gravity", vector3_text(model, model.gravity)},
       {"tip_frame", model.tip_name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip_name)},
       {"joint_list", joint_list},
       {"op_table", op_table},
       {"dof", std::to_string(n)},
-      {"has_friction", has_friction(model) ? "true" : "false"},
+      {"has_friction", model.has_friction() ? "true" : "false"},
       {"joint_names", joint_names},
       {"params", params},
       {"declarations", declarations},

@@ -676,8 +676,7 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
   const ir::Routine r = ir::make_routine(eq.dag, "equations", std::move(outputs), {6});
   std::vector<StructuredQuantity> qs;
   for (std::size_t k = 0; k < options.only.size(); ++k) qs.push_back({options.only[k], &r.outputs[k]});
-  bool friction = false;
-  for (const auto& j : model.joints) friction = friction || !j.viscous.is_zero() || !j.coulomb.is_zero();
+  const bool friction = model.has_friction();
   switch (options.format) {
     case Format::text: return structured_text(model, r, qs, options, friction);
     case Format::json: return structured_json(model, r, qs);

@@ -71,6 +71,12 @@ Pose screw_motion(const GiNaC::matrix& S, const ex& theta) {
   return Pose{simplified(R), simplified(G.mul(v))};
 }
 
+bool Model::has_friction() const {
+  for (const auto& j : joints)
+    if (!j.viscous.is_zero() || !j.coulomb.is_zero()) return true;
+  return false;
+}
+
 GiNaC::exmap Model::defaults() const {
   GiNaC::exmap values;
   for (const auto& p : parameters) values[p.symbol] = GiNaC::numeric(p.value);

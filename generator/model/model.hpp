@@ -105,6 +105,8 @@ struct Model {
   Vec3 gravity = vec3(0, 0, GiNaC::numeric(-981, 100));
 
   int dof() const { return static_cast<int>(joints.size()); }
+  /// True if some joint has viscous or Coulomb friction.
+  bool has_friction() const;
   /// parameter symbol -> default value, for evaluate().
   GiNaC::exmap defaults() const;
   const Parameter* parameter(const std::string& parameter_name) const;

@@ -163,13 +163,13 @@ StructuredEquations derive_structured(const model::Model& model) {
     eq.friction(u, 0) = j.viscous * j.qd + j.coulomb * GiNaC::csgn(j.qd);
   }
   eq.tau_newton_euler = newton_euler(model, dag, frames, model.gravity);
+  GiNaC::exmap at_rest, still;  // qdd = 0; qd = qdd = 0
+  for (int k = 0; k < n; ++k) {
+    at_rest[eq.qdd[static_cast<unsigned>(k)]] = 0;
+    still[eq.qdd[static_cast<unsigned>(k)]] = 0;
+    still[eq.qd[static_cast<unsigned>(k)]] = 0;
+  }
   {
-    GiNaC::exmap at_rest, still;
-    for (int k = 0; k < n; ++k) {
-      at_rest[eq.qdd[static_cast<unsigned>(k)]] = 0;
-      still[eq.qdd[static_cast<unsigned>(k)]] = 0;
-      still[eq.qd[static_cast<unsigned>(k)]] = 0;
-    }
     const matrix no_gravity = newton_euler(model, dag, frames, model::vec3(0, 0, 0));
     std::vector<ex> tau_ne, c_ne;
     for (int k = 0; k < n; ++k) {
@@ -186,8 +186,6 @@ StructuredEquations derive_structured(const model::Model& model) {
       eq.c_newton_euler(u, 0) = c[u], eq.g_newton_euler(u, 0) = g[u], eq.h_newton_euler(u, 0) = h[u];
     }
   }
-  GiNaC::exmap at_rest;
-  for (const auto& a : eq.qdd) at_rest[a] = 0;
   const std::vector<ex> c = dag.substitute(inertial, at_rest);
   eq.c = matrix(n, 1);
   eq.M = matrix(n, n);

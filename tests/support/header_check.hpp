@@ -12,6 +12,7 @@
 #include "description/load.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/model.hpp"
+#include "support/checks.hpp"
 
 namespace eomgen::testing {
 
@@ -25,7 +26,7 @@ struct HeaderValues {
 /// ||a - b|| / ||b||, floored at 1e-9 so that an exact zero compares absolutely.
 template <class A, class B>
 double relative(const A& a, const B& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-9);
+  return rel_error(a, b, 1e-9);
 }
 
 /// Compares `evaluate` (the header's functions at one state) with the runtime on 1,000 seeded
