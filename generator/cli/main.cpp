@@ -4,14 +4,17 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <new>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
@@ -31,15 +34,15 @@ void write_atomically(const std::string& path, const std::string& text) {
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    if (!out) throw eomgen::IoError(path, std::string("cannot write: ") + std::strerror(errno));
     out << text;
-    if (!out.flush()) throw std::runtime_error(path + ": cannot write");
+    if (!out.flush()) throw eomgen::IoError(path, std::string("cannot write: ") + std::strerror(errno));
   }
   std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp);
-    throw std::runtime_error(path + ": cannot write (" + ec.message() + ")");
+    throw eomgen::IoError(path, "cannot write: " + ec.message());
   }
 }
 
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
     if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
     print_options.closed_form = closed_form;
     print_options.structured = structured;
-    if (closed_form && structured) throw eomgen::EmitError("print: --closed-form and --structured exclude each other");
+    if (closed_form && structured) throw eomgen::UsageError("print", "--closed-form and --structured exclude each other");
     eomgen::description::LoadOptions options;
     if (!tip.empty()) options.tip = tip;
     const eomgen::model::Model model = eomgen::description::load(robot, options);
@@ -118,9 +121,9 @@ int main(int argc, char** argv) {
                                : eomgen::emit::print(model, print_options));
     } else if (*generate) {
       if (!name.empty() && !eomgen::description::is_identifier(name))
-        throw eomgen::EmitError("--name: expected a C++ identifier, found '" + name + "'");
+        throw eomgen::UsageError("--name", "expected a C++ identifier, found '" + name + "'");
       if (!name.empty() && eomgen::description::is_cpp_keyword(name))
-        throw eomgen::EmitError("--name: '" + name + "' is a C++ keyword");
+        throw eomgen::UsageError("--name", "'" + name + "' is a C++ keyword");
       std::ifstream in(robot, std::ios::binary);
       const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       // Progress on a terminal, once a run has taken a second: the stage, on one line.
@@ -144,11 +147,18 @@ int main(int argc, char** argv) {
       return result.passed() ? 0 : 1;
     }
     return 0;
-  } catch (const eomgen::DescriptionError& e) {
+  } catch (const eomgen::DescriptionError& e) {  // starts with file:line:column
     std::cerr << e.what() << "\n";
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const eomgen::Error& e) {
     std::cerr << "eomgen: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "eomgen: out of memory\n";
+    return 71;
+  } catch (const std::exception& e) {
+    // Not an eomgen::Error: a failed internal check or an error of a library no stage caught.
+    std::cerr << "eomgen: internal error, please report: " << e.what() << "\n";
+    return 70;
   }
 }

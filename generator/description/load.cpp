@@ -1,6 +1,6 @@
 #include "description/load.hpp"
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
 

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <vector>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/inertia.hpp"
 #include "description/yaml_description.hpp"
 #include "eomgen/frames.hpp"

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/inertia.hpp"
 
 namespace eomgen::description {

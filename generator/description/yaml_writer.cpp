@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "error.hpp"
+
 namespace eomgen::description {
 
 namespace {
@@ -239,8 +241,8 @@ std::vector<ex> rpy_text(const model::Mat3& R, const std::string& what) {
     for (const ex& pitch : candidates)
       for (const ex& yaw : candidates)
         if (same_rotation(model::rotation_rpy(roll, pitch, yaw), R)) return {roll, pitch, yaw};
-  throw std::invalid_argument("write_yaml: the rotation of " + what +
-                              " is symbolic and not a roll-pitch-yaw of the model's angles");
+  throw EmitError("convert", "the rotation of " + what +
+                                     " is symbolic and not a roll-pitch-yaw of the model's angles");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -288,7 +290,7 @@ std::string write_yaml(const model::Model& m) {
     const model::Vec3 w = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
     const model::Vec3 v = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
     if (j.type == model::JointType::prismatic) {
-      if (!zero_vec(w)) throw std::invalid_argument("write_yaml: joint " + j.name + " is prismatic with a rotation");
+      if (!zero_vec(w)) throw EmitError("convert", "joint " + j.name + " is prismatic with a rotation");
       axes.push_back(v);
       continue;
     }
@@ -296,7 +298,7 @@ std::string write_yaml(const model::Model& m) {
     if (zero_vec(v)) continue;
     const ex pitch = (w(0, 0) * v(0, 0) + w(1, 0) * v(1, 0) + w(2, 0) * v(2, 0)).expand().normal();
     if (!pitch.is_zero())
-      throw std::invalid_argument("write_yaml: joint " + j.name + " has a screw with a pitch; the frames form has none");
+      throw EmitError("convert", "joint " + j.name + " has a screw with a pitch; the frames form has none");
     const model::Vec3 r = model::vec3((w(1, 0) * v(2, 0) - w(2, 0) * v(1, 0)).expand(),
                                       (w(2, 0) * v(0, 0) - w(0, 0) * v(2, 0)).expand(),
                                       (w(0, 0) * v(1, 0) - w(1, 0) * v(0, 0)).expand());

@@ -10,7 +10,7 @@ namespace eomgen::description {
 
 /// The frames-form YAML of a model. Expressions keep their parameters; float numbers are written
 /// with the fewest digits that read back to the same double. The same model always gives the
-/// same text. Throws std::invalid_argument for what the frames form cannot state (a screw with a
+/// same text. Throws EmitError for what the frames form cannot state (a screw with a
 /// pitch, a symbolic rotation that is not a roll-pitch-yaw of the model's angles).
 std::string write_yaml(const model::Model& m);
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "emit/cpp_printer.hpp"
 #include "emit/sha256.hpp"
 #include "emit/template.hpp"

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "model/model.hpp"
 #include "symbolic/canonical.hpp"
 
@@ -103,7 +103,7 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
   precedence = atom;
   if (is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric& n = ex_to<GiNaC::numeric>(e);
-    if (!n.is_real()) throw EmitError("a complex number cannot be emitted as C++");
+    if (!n.is_real()) throw EmitError("generate", "a complex number cannot be emitted as C++");
     const std::string text = cpp_double(n.to_double());
     if (text[0] == '-') precedence = sum;
     return text;
@@ -144,12 +144,12 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
     std::string name = ex_to<GiNaC::function>(e).get_name();
     if (name == "csgn") name = "detail::sign";
     else if (name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
-      throw EmitError("the function " + name + " cannot be emitted as C++");
+      throw EmitError("generate", "the function " + name + " cannot be emitted as C++");
     std::string args;
     for (std::size_t k = 0; k < e.nops(); ++k) args += (k ? ", " : "") + print(e.op(k));
     return name + "(" + args + ")";
   }
-  throw EmitError("an expression of this kind cannot be emitted as C++");
+  throw EmitError("generate", "an expression of this kind cannot be emitted as C++");
 }
 
 }  // namespace eomgen::emit

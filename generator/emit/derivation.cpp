@@ -341,7 +341,7 @@ DerivationSteps derivation_steps(const model::Model& model, const symbolic::Equa
 
 std::string print_derivation(const model::Model& model, const symbolic::Equations& eq, const PrintOptions& options) {
   if (options.format != Format::text && options.format != Format::latex)
-    throw EmitError("print: --derivation is printed as text or latex, not " +
+    throw EmitError("print", "--derivation is printed as text or latex, not " +
                     std::string(options.format == Format::json ? "json" : "markdown"));
   const DerivationSteps d = derivation_steps(model, eq);
   return options.format == Format::text ? print_text(model, eq, d, options) : print_latex(model, eq, d, options);
@@ -349,7 +349,7 @@ std::string print_derivation(const model::Model& model, const symbolic::Equation
 
 std::string print_closed_form_derivation(const model::Model& model, const PrintOptions& options) {
   if (model.dof() > symbolic::closed_form_max_dof)
-    throw EmitError("print: " + model.name + " has " + std::to_string(model.dof()) +
+    throw EmitError("print", model.name + " has " + std::to_string(model.dof()) +
                     " joints; the derivation is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
                     " joints");
   return print_derivation(model, symbolic::derive_closed_form(model), options);

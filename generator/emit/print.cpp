@@ -471,7 +471,7 @@ PrintOptions parse_print_options(const std::string& format, const std::string& o
   else if (format == "json")
     options.format = Format::json;
   else
-    throw EmitError("print: unknown --format '" + format + "' (expected text, latex, markdown or json)");
+    throw EmitError("print", "unknown --format '" + format + "' (expected text, latex, markdown or json)");
   if (!only.empty()) {
     const std::vector<Quantity> all = options.only;
     std::vector<bool> chosen(all.size(), false);
@@ -482,9 +482,9 @@ PrintOptions parse_print_options(const std::string& format, const std::string& o
       for (size_t i = 0; i < all.size(); ++i)
         if (item == quantity_name(all[i])) chosen[i] = found = true;
       if (!found)
-        throw EmitError("print: unknown --only item '" + item + "' (expected a comma-separated list of M, c, C, g, tau, K, P)");
+        throw EmitError("print", "unknown --only item '" + item + "' (expected a comma-separated list of M, c, C, g, tau, K, P)");
     }
-    if (only.back() == ',') throw EmitError("print: unknown --only item '' (expected a comma-separated list of M, c, C, g, tau, K, P)");
+    if (only.back() == ',') throw EmitError("print", "unknown --only item '' (expected a comma-separated list of M, c, C, g, tau, K, P)");
     options.only.clear();
     for (size_t i = 0; i < all.size(); ++i)
       if (chosen[i]) options.only.push_back(all[i]);
@@ -531,7 +531,7 @@ std::string print_equations(const model::Model& model, const symbolic::Equations
 
 std::string print_closed_form(const model::Model& model, const PrintOptions& options) {
   if (model.dof() > symbolic::closed_form_max_dof && !options.closed_form)
-    throw EmitError("print: " + model.name + " has " + std::to_string(model.dof()) +
+    throw EmitError("print", model.name + " has " + std::to_string(model.dof()) +
                     " joints; the closed form is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
                     " joints (--closed-form prints it anyway; --structured prints the structured form)");
   return print_equations(model, symbolic::derive_closed_form(model, options.closed_form), options);

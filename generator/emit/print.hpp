@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "model/model.hpp"
 #include "symbolic/closed_form.hpp"
 

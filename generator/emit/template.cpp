@@ -35,7 +35,7 @@ class Renderer {
     for (const auto& [variable, value] : variables_)
       if (!used_.count(variable)) unused += std::string(count++ ? ", " : "") + "\"" + variable + "\"";
     if (count > 0)
-      throw EmitError("template " + std::string(name_) + ": " + (count == 1 ? "variable " : "variables ") + unused +
+      throw EmitError("template " + std::string(name_), std::string(count == 1 ? "variable " : "variables ") + unused +
                       (count == 1 ? " is" : " are") + " given but never used");
     return out;
   }
@@ -95,7 +95,7 @@ class Renderer {
     int column = 1;  // in UTF-8 characters: continuation bytes do not count
     for (size_t i = 0; i < at; ++i)
       if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
-    throw EmitError("template " + std::string(name_) + ":" + std::to_string(line_number_) + ":" + std::to_string(column) + ": " + message);
+    throw EmitError("template " + std::string(name_) + ":" + std::to_string(line_number_) + ":" + std::to_string(column), message);
   }
 
   std::string_view name_;
@@ -116,7 +116,7 @@ std::string_view embedded_template(std::string_view name) {
   if (found != all.end()) return found->second;
   std::string known;
   for (const auto& [file, text] : all) known += (known.empty() ? "" : ", ") + std::string(file);
-  throw EmitError("template " + std::string(name) + ": no such embedded template (" +
+  throw EmitError("template " + std::string(name), "no such embedded template (" +
                   (known.empty() ? "none are embedded" : "known: " + known) + ")");
 }
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <string_view>
 
-#include "description/error.hpp"
+#include "error.hpp"
 
 namespace eomgen::emit {
 

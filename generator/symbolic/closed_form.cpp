@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "error.hpp"
 #include "symbolic/trig.hpp"
 
 namespace eomgen::symbolic {
@@ -33,8 +34,8 @@ ex dot(const GiNaC::matrix& a, const GiNaC::matrix& b) {
 Equations derive_closed_form(const model::Model& model, bool force) {
   const int n = model.dof();
   if (n > closed_form_max_dof && !force)
-    throw std::invalid_argument("the closed form is derived for up to " + std::to_string(closed_form_max_dof) +
-                                " joints; " + model.name + " has " + std::to_string(n));
+    throw ModelError(model.name, "has " + std::to_string(n) + " joints; the closed form is derived for up to " +
+                                         std::to_string(closed_form_max_dof) + " joints");
   Equations eq;
   Context ctx;
   for (const auto& j : model.joints) {

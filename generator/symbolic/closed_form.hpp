@@ -49,7 +49,7 @@ struct Equations {
 constexpr int closed_form_max_dof = 4;
 
 /// Derives K, P, M = d2K/dqd2, g = dP/dq, C and c from the Christoffel symbols of M, and
-/// tau_i = d/dt dL/dqd_i - dL/dq_i, all in trigonometric normal form. Throws std::invalid_argument
+/// tau_i = d/dt dL/dqd_i - dL/dq_i, all in trigonometric normal form. Throws ModelError
 /// above closed_form_max_dof joints unless `force`.
 Equations derive_closed_form(const model::Model& model, bool force = false);
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "error.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/trig.hpp"
 
@@ -40,7 +41,7 @@ bool is_atom(const ex& e) {
 void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC::symbol& qdd, bool revolute,
                     const std::string& index) {
   const int k = joints();
-  if (k >= max_joints) throw std::invalid_argument("the structured form takes at most 64 joints");
+  if (k >= max_joints) throw ModelError("the structured form", "takes at most " + std::to_string(max_joints) + " joints");
   Joint j{q, qd, qdd, std::nullopt, std::nullopt};
   leaves_[q] = {k, 0};
   leaves_[qd] = {k, 1};

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/yaml_description.hpp"
 
 using eomgen::DescriptionError;

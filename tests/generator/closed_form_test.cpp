@@ -8,6 +8,7 @@
 #include "description/load.hpp"
 #include "support/robot_files.hpp"
 #include "support/properties.hpp"
+#include "error.hpp"
 #include "symbolic/closed_form.hpp"
 #include "symbolic/trig.hpp"
 
@@ -137,7 +138,7 @@ TEST_CASE("a six-joint closed form on request: the PUMA 560's M11 does not depen
   // Terms that cancel in real arithmetic leave floating-point residues (1e-22 cos(2 q1)); the
   // engine drops them, and only them.
   const model::Model m = load_robot("puma560");
-  CHECK_THROWS_AS(symbolic::derive_closed_form(m), std::invalid_argument);
+  CHECK_THROWS_AS(symbolic::derive_closed_form(m), ModelError);
   const auto eq = symbolic::derive_closed_form(m, true);
   for (int k = 0; k < 6; ++k) CHECK(!eq.M(0, k).has(eq.q[0]));
   CHECK(!eq.g(0, 0).has(eq.q[0]));

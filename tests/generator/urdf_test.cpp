@@ -9,7 +9,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
@@ -442,5 +442,5 @@ TEST_CASE("urdf: the YAML writer keeps expressions and exact angles, and moves o
   // A screw with a pitch has no frames form.
   Model pitched = m;
   pitched.joints[2].screw(3, 0) = GiNaC::numeric(1, 10);
-  CHECK_THROWS_AS(write_yaml(pitched), std::invalid_argument);
+  CHECK_THROWS_AS(write_yaml(pitched), eomgen::EmitError);
 }

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/inertia.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"

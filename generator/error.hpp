@@ -1,0 +1,61 @@
+// The generator's errors: bad input, never a bug. Each is one line that starts with its subject
+// (the file and field, the option, the path written, the robot), then says what was expected and
+// what was found. main() prints it and exits with status 2; anything else that escapes a stage
+// (std::logic_error, a GiNaC error) is a bug in eomgen and exits with status 70.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "model/model.hpp"
+
+namespace eomgen {
+
+/// The base of every error that input (a description, an option, an output path) can cause.
+class Error : public std::runtime_error {
+ public:
+  Error(const std::string& subject, const std::string& message)
+      : std::runtime_error(subject.empty() ? message : subject + ": " + message), subject_(subject) {}
+  /// What the message is about: "file:line:column: field", "--name", a path, a robot's name.
+  const std::string& subject() const { return subject_; }
+
+ private:
+  std::string subject_;
+};
+
+/// A description (YAML or URDF) that is wrong: "file:line:column: field.path: message".
+class DescriptionError : public Error {
+ public:
+  DescriptionError(const model::Location& where, const std::string& field, const std::string& message)
+      : Error(where.str() + (field.empty() ? "" : ": " + field), message), where_(where), field_(field) {}
+  const model::Location& where() const { return where_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  model::Location where_;
+  std::string field_;
+};
+
+/// A valid description of a robot the derivation cannot take (too many joints for a form); the
+/// subject is the robot's name or the part concerned.
+class ModelError : public Error {
+  using Error::Error;
+};
+
+/// What an emitter cannot do (bad options, a robot too large for a form, a template that does
+/// not match its variables); the subject names the command, the option or the template.
+class EmitError : public Error {
+  using Error::Error;
+};
+
+/// A command-line option that is wrong; the subject is the option.
+class UsageError : public Error {
+  using Error::Error;
+};
+
+/// A file that cannot be read or written; the subject is its path, the message says why.
+class IoError : public Error {
+  using Error::Error;
+};
+
+}  // namespace eomgen
