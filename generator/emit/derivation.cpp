@@ -352,7 +352,7 @@ std::string print_closed_form_derivation(const model::Model& model, const PrintO
     throw EmitError("print", model.name + " has " + std::to_string(model.dof()) +
                     " joints; the derivation is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
                     " joints");
-  return print_derivation(model, symbolic::derive_closed_form(model), options);
+  return print_derivation(model, symbolic::derive_closed_form(model, false, options.progress), options);
 }
 
 }  // namespace eomgen::emit

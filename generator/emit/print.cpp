@@ -534,7 +534,9 @@ std::string print_closed_form(const model::Model& model, const PrintOptions& opt
     throw EmitError("print", model.name + " has " + std::to_string(model.dof()) +
                     " joints; the closed form is printed for up to " + std::to_string(symbolic::closed_form_max_dof) +
                     " joints (--closed-form prints it anyway; --structured prints the structured form)");
-  return print_equations(model, symbolic::derive_closed_form(model, options.closed_form), options);
+  const symbolic::Equations eq = symbolic::derive_closed_form(model, options.closed_form, options.progress);
+  if (options.progress) options.progress("grouping the closed form for reading");
+  return print_equations(model, eq, options);
 }
 
 // ---- The structured form --------------------------------------------------------------------

@@ -25,6 +25,7 @@ struct PrintOptions {
   bool standalone = false;  // latex: a complete document
   bool closed_form = false; // print the closed form also above symbolic::closed_form_max_dof joints
   bool structured = false;  // print the structured form whatever the number of joints
+  symbolic::Progress progress;  // told each stage of the closed form's derivation
 };
 
 /// The options from the command line's strings: format "text|latex|markdown|json", only a

@@ -31,7 +31,10 @@ ex dot(const GiNaC::matrix& a, const GiNaC::matrix& b) {
 
 }  // namespace
 
-Equations derive_closed_form(const model::Model& model, bool force) {
+Equations derive_closed_form(const model::Model& model, bool force, const Progress& progress) {
+  const auto stage = [&](const std::string& what, int i, int n) {
+    if (progress) progress(what + " " + std::to_string(i + 1) + "/" + std::to_string(n));
+  };
   const int n = model.dof();
   if (n > closed_form_max_dof && !force)
     throw ModelError(model.name, "has " + std::to_string(n) + " joints; the closed form is derived for up to " +
@@ -54,6 +57,7 @@ Equations derive_closed_form(const model::Model& model, bool force) {
   GiNaC::matrix omega = model::vec3(0, 0, 0);
   ex K = 0, P = 0;
   for (int i = 0; i < n; ++i) {
+    stage("closed form: kinematics and energy of link", i, n);
     const model::Joint& j = model.joints[i];
     const model::Pose T_rel = j.origin * model::screw_motion(j.screw, j.q);
     T_0i = T_0i * T_rel;
@@ -80,6 +84,7 @@ Equations derive_closed_form(const model::Model& model, bool force) {
   eq.g = GiNaC::matrix(n, 1);
   eq.friction = GiNaC::matrix(n, 1);
   for (int r = 0; r < n; ++r) {
+    stage("closed form: M and g, row", r, n);
     const ex dK = eq.K.diff(eq.qd[r]);
     for (int k = 0; k < n; ++k) eq.M(r, k) = ctx.normal(dK.diff(eq.qd[k]));
     eq.g(r, 0) = ctx.normal(eq.P.diff(eq.q[r]));
@@ -90,6 +95,7 @@ Equations derive_closed_form(const model::Model& model, bool force) {
   eq.C = GiNaC::matrix(n, n);
   eq.c = GiNaC::matrix(n, 1);
   for (int r = 0; r < n; ++r) {
+    stage("closed form: C and c, row", r, n);
     ex c_r = 0;
     for (int k = 0; k < n; ++k) {
       ex C_rk = 0;
@@ -106,6 +112,7 @@ Equations derive_closed_form(const model::Model& model, bool force) {
   eq.L = L;
   eq.tau = GiNaC::matrix(n, 1);
   for (int r = 0; r < n; ++r) {
+    stage("closed form: Lagrange's equation", r, n);
     const ex p_r = L.diff(eq.qd[r]);
     ex dt = 0;
     for (int k = 0; k < n; ++k) dt += p_r.diff(eq.q[k]) * eq.qd[k] + p_r.diff(eq.qd[k]) * eq.qdd[k];

@@ -7,11 +7,16 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "model/model.hpp"
 
 namespace eomgen::symbolic {
+
+/// Told the name of each stage of a long derivation, for progress on a terminal.
+using Progress = std::function<void(const std::string&)>;
 
 /// One link's intermediate results, for the step-by-step derivation (emit/derivation.hpp). p and
 /// omega are in trigonometric normal form; v, K, P are as computed (pass them through
@@ -50,7 +55,8 @@ constexpr int closed_form_max_dof = 4;
 
 /// Derives K, P, M = d2K/dqd2, g = dP/dq, C and c from the Christoffel symbols of M, and
 /// tau_i = d/dt dL/dqd_i - dL/dq_i, all in trigonometric normal form. Throws ModelError
-/// above closed_form_max_dof joints unless `force`.
-Equations derive_closed_form(const model::Model& model, bool force = false);
+/// above closed_form_max_dof joints unless `force`. `progress` is told each stage ("closed form: M
+/// and g, row 3/6"): the derivation grows fast with the joints.
+Equations derive_closed_form(const model::Model& model, bool force = false, const Progress& progress = {});
 
 }  // namespace eomgen::symbolic

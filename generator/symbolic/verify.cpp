@@ -112,10 +112,20 @@ GiNaC::exmap symbol_values(const model::Model& model, const std::vector<GiNaC::s
 
 }  // namespace
 
-VerifyResult verify(const model::Model& model, int samples, unsigned seed) {
-  VerifyResult result = verify(model, derive_structured(model), samples, seed);
-  if (model.dof() <= verify_closed_form_max_dof) {
-    VerifyResult closed = verify(model, derive_closed_form(model, true), samples, seed);
+VerifyResult verify(const model::Model& model, int samples, const VerifyOptions& options, unsigned seed) {
+  const auto stage = [&](const std::string& what) {
+    if (options.progress) options.progress(what);
+  };
+  stage("deriving the structured form (" + std::to_string(model.dof()) + " joints)");
+  const StructuredEquations structured = derive_structured(model);
+  stage("comparing the structured form at " + std::to_string(samples) + " states");
+  VerifyResult result = verify(model, structured, samples, seed);
+  using ClosedForm = VerifyOptions::ClosedForm;
+  if (options.closed_form == ClosedForm::always ||
+      (options.closed_form == ClosedForm::up_to_max_dof && model.dof() <= verify_closed_form_max_dof)) {
+    const Equations eq = derive_closed_form(model, true, options.progress);
+    stage("comparing the closed form at " + std::to_string(samples) + " states");
+    VerifyResult closed = verify(model, eq, samples, seed);
     closed.rows.insert(closed.rows.end(), result.rows.begin(), result.rows.end());
     return closed;
   }

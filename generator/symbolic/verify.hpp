@@ -26,12 +26,22 @@ struct VerifyResult {
   std::string text(const std::string& robot) const;
 };
 
-/// The most joints verify() also derives the closed form for (about a second at six joints).
-constexpr int verify_closed_form_max_dof = 6;
+/// The most joints verify() also derives the closed form for unless asked: 0.3 s at four joints,
+/// up to half a minute at six.
+constexpr int verify_closed_form_max_dof = closed_form_max_dof;
 
-/// Derives the structured form of `model` (and its closed form up to verify_closed_form_max_dof
-/// joints) and compares them with the runtime at `samples` random states.
-VerifyResult verify(const model::Model& model, int samples, unsigned seed = 1);
+struct VerifyOptions {
+  enum class ClosedForm { up_to_max_dof, always, never };
+  ClosedForm closed_form = ClosedForm::up_to_max_dof;
+  Progress progress;  // told each stage
+};
+
+/// Derives the structured form of `model` (and its closed form as options say) and compares them
+/// with the runtime at `samples` random states.
+VerifyResult verify(const model::Model& model, int samples, const VerifyOptions& options, unsigned seed = 1);
+inline VerifyResult verify(const model::Model& model, int samples, unsigned seed = 1) {
+  return verify(model, samples, VerifyOptions{}, seed);
+}
 /// The same for equations already derived (for instance, to show that a wrong one fails).
 VerifyResult verify(const model::Model& model, const Equations& eq, int samples, unsigned seed = 1);
 VerifyResult verify(const model::Model& model, const StructuredEquations& eq, int samples, unsigned seed = 1);

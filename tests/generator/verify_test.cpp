@@ -13,7 +13,7 @@ using eomgen::testing::load_robot;
 namespace fs = std::filesystem;
 
 
-TEST_CASE("verify passes on every robot: the structured form always, the closed form up to six joints") {
+TEST_CASE("verify passes on every robot: the structured form always, the closed form up to four joints") {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
     const model::Model m = description::load(e.path().string());
     CAPTURE(m.name);
