@@ -1,58 +1,126 @@
-// The eomgen command line: a thin layer over eomgen_core. Every error is one line on stderr and
-// exit status 2; output files are written atomically.
+// The eomgen command line: a thin layer over eomgen_core. Bad input (an eomgen::Error, a usage
+// error) is one line on stderr and exit status 2; anything else that escapes is a bug in eomgen,
+// reported as such with status 70. Output files are written atomically (output.hpp), and
+// stdout is checked.
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
-#include <new>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <new>
 
-#include "error.hpp"
+#include "cli/output.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/derivation.hpp"
 #include "emit/print.hpp"
+#include "error.hpp"
 #include "info.hpp"
 #include "symbolic/verify.hpp"
 
+#ifndef EOMGEN_VERSION
+#define EOMGEN_VERSION "unknown"
+#endif
+
 namespace {
 
-/// Writes `text` to `path` through a temporary file in the same directory and a rename, so a
-/// failed run leaves no partial file.
-void write_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw eomgen::IoError(path, std::string("cannot write: ") + std::strerror(errno));
-    out << text;
-    if (!out.flush()) throw eomgen::IoError(path, std::string("cannot write: ") + std::strerror(errno));
+/// The stage of a long run on one line of stderr, once the run has taken a second; nothing when
+/// stderr is not a terminal or with --quiet.
+class Progress {
+ public:
+  Progress(std::string command, bool quiet) : command_(std::move(command)), enabled_(!quiet && isatty(STDERR_FILENO)) {}
+  ~Progress() { clear(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  /// The callback for a stage; empty when progress is not shown.
+  std::function<void(const std::string&)> callback() {
+    if (!enabled_) return {};
+    return [this](const std::string& stage) {
+      if (std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;
+      std::cerr << "\r\033[K" << command_ << ": " << stage << std::flush;
+      shown_ = true;
+    };
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw eomgen::IoError(path, "cannot write: " + ec.message());
+  void clear() {
+    if (shown_) std::cerr << "\r\033[K" << std::flush;
+    shown_ = false;
   }
+
+ private:
+  std::string command_;
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+/// How long the closed form takes, as measured (print --closed-form, one core) on the robots of
+/// robots/ and on the first n joints of robots/chain12.yaml. The time depends on the geometry as
+/// much as on the joints: at six, 0.4 s for the UR5, 0.9 s for the PUMA 560, 28 s for chain12's
+/// first six; the first eight had not finished after 400 s and 2.9 GB.
+std::string closed_form_expected_time(int dof) {
+  if (dof <= 5) return "";
+  if (dof == 6) return "from a second to about half a minute";
+  if (dof == 7) return "about a minute or more";
+  return "many minutes to hours, and gigabytes of memory";
 }
 
-}  // namespace
+/// Above this many joints the closed form is refused unless --force.
+constexpr int closed_form_refused_dof = 7;
 
-int main(int argc, char** argv) {
+/// Says how long the closed form will take when that is more than a few seconds, and refuses
+/// it above closed_form_refused_dof joints unless `force`.
+void announce_closed_form(const eomgen::model::Model& model, const std::string& command, bool force, bool quiet) {
+  const int n = model.dof();
+  const std::string expected = closed_form_expected_time(n);
+  if (n > closed_form_refused_dof && !force)
+    throw eomgen::UsageError(command + " --closed-form", model.name + " has " + std::to_string(n) +
+                                                             " joints; its closed form is expected to take " + expected +
+                                                             " (--force derives it anyway)");
+  if (!expected.empty() && !quiet)
+    std::cerr << "eomgen " << command << ": the closed form of " << n << " joints is expected to take " << expected
+              << "\n";
+}
+
+/// The options of a load that change the model, as command-line words (for the banner).
+std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& options) {
+  std::vector<std::string> out;
+  if (options.tip) out.insert(out.end(), {"--tip", *options.tip});
+  return out;
+}
+
+/// A usage error of CLI11 as one line on stderr (status 2); --help and --version print to stdout
+/// (status 0).
+int usage(const CLI::App& app, const CLI::ParseError& e) {
+  if (e.get_exit_code() == 0) {
+    app.exit(e);
+    eomgen::cli::flush_stdout();
+    return 0;
+  }
+  std::string message = e.what();
+  for (char& ch : message)
+    if (ch == '\n') ch = ' ';
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  std::string help = "eomgen";
+  for (const CLI::App* sub : app.get_subcommands()) help += " " + sub->get_name();
+  std::cerr << "eomgen: " << message << " (" << help << " --help for usage)\n";
+  return 2;
+}
+
+int run(int argc, char** argv) {
   CLI::App app{"eomgen: equations of motion of robot manipulators, derived from the Lagrangian"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "eomgen " EOMGEN_VERSION);
   std::string robot, output;
   std::string tip;
+  bool quiet = false, force = false;
 
   auto* info = app.add_subcommand("info", "print the model: joints, parameters, masses, inertias, and M_{i,i-1}, A_i, G_i");
   info->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
@@ -77,12 +145,20 @@ int main(int argc, char** argv) {
                   "print the structured form (intermediate quantities, each once; the default above 4 joints)");
   print->add_flag("--derivation", derivation,
                   "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
+  print->add_flag("--force", force, "--closed-form: derive it even above 7 joints (hours)");
+  print->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
   int samples = 100;
+  bool structured_only = false;
   auto* verify = app.add_subcommand("verify", "compare the symbolic equations with the numeric Newton-Euler reference at random states");
   verify->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
   verify->add_option("--samples", samples, "how many random states (default 100)")->check(CLI::Range(1, 100000));
+  auto* verify_closed = verify->add_flag("--closed-form", closed_form, "also the closed form above 4 joints (it grows fast)");
+  verify->add_flag("--structured-only", structured_only, "only the structured form, whatever the number of joints")
+      ->excludes(verify_closed);
+  verify->add_flag("--force", force, "--closed-form: derive it even above 7 joints (hours)");
+  verify->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   verify->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
   std::string name;
@@ -92,61 +168,76 @@ int main(int argc, char** argv) {
   generate->add_option("-o,--output", output, "the directory to write NAME.hpp into (created if missing)")->required();
   generate->add_option("--name", name, "the header's namespace and file name (default: the robot's name)");
   generate->add_flag("--stats", stats, "print the operation counts of each function");
-  bool quiet = false;
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   generate->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return usage(app, e);
   }
 
+  eomgen::emit::PrintOptions print_options;
+  if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
+  print_options.closed_form = closed_form;
+  print_options.structured = structured;
+  if (*print && closed_form && structured)
+    throw eomgen::UsageError("print", "--closed-form and --structured exclude each other");
+  if (*generate) {
+    if (!name.empty() && !eomgen::description::is_identifier(name))
+      throw eomgen::UsageError("--name", "expected a C++ identifier, found '" + name + "'");
+    if (!name.empty() && eomgen::description::is_cpp_keyword(name))
+      throw eomgen::UsageError("--name", "'" + name + "' is a C++ keyword");
+    eomgen::cli::check_output_directory(output);
+  }
+  eomgen::description::LoadOptions options;
+  if (!tip.empty()) options.tip = tip;
+  const eomgen::model::Model model = eomgen::description::load(robot, options);
+
+  if (*info) {
+    eomgen::cli::write_stdout(eomgen::cli::info_text(model));
+  } else if (*convert) {
+    eomgen::cli::write_atomically(output, eomgen::description::write_yaml(model));
+  } else if (*print) {
+    const bool closed = !structured && (closed_form || model.dof() <= eomgen::symbolic::closed_form_max_dof);
+    if (closed) announce_closed_form(model, "print", force, quiet);
+    Progress progress("eomgen print", quiet);
+    print_options.progress = progress.callback();
+    const std::string text = derivation ? eomgen::emit::print_closed_form_derivation(model, print_options)
+                                        : eomgen::emit::print(model, print_options);
+    progress.clear();
+    eomgen::cli::write_stdout(text);
+  } else if (*generate) {
+    std::ifstream in(robot, std::ios::binary);
+    const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    eomgen::emit::HeaderOptions header_options{name, robot, source_text, load_arguments(options), {}};
+    Progress progress("eomgen generate", quiet);
+    header_options.progress = progress.callback();
+    const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);
+    progress.clear();
+    eomgen::cli::create_output_directory(output);
+    eomgen::cli::write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
+    if (stats) eomgen::cli::write_stdout(eomgen::emit::stats_text(header));
+  } else if (*verify) {
+    using ClosedForm = eomgen::symbolic::VerifyOptions::ClosedForm;
+    eomgen::symbolic::VerifyOptions verify_options;
+    verify_options.closed_form = structured_only ? ClosedForm::never : closed_form ? ClosedForm::always : ClosedForm::up_to_max_dof;
+    if (closed_form) announce_closed_form(model, "verify", force, quiet);
+    Progress progress("eomgen verify", quiet);
+    verify_options.progress = progress.callback();
+    const eomgen::symbolic::VerifyResult result = eomgen::symbolic::verify(model, samples, verify_options);
+    progress.clear();
+    eomgen::cli::write_stdout(result.text(model.name));
+    return result.passed() ? 0 : 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   try {
-    eomgen::emit::PrintOptions print_options;
-    if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
-    print_options.closed_form = closed_form;
-    print_options.structured = structured;
-    if (closed_form && structured) throw eomgen::UsageError("print", "--closed-form and --structured exclude each other");
-    eomgen::description::LoadOptions options;
-    if (!tip.empty()) options.tip = tip;
-    const eomgen::model::Model model = eomgen::description::load(robot, options);
-    if (*info) {
-      std::cout << eomgen::cli::info_text(model);
-    } else if (*convert) {
-      write_atomically(output, eomgen::description::write_yaml(model));
-    } else if (*print) {
-      std::cout << (derivation ? eomgen::emit::print_closed_form_derivation(model, print_options)
-                               : eomgen::emit::print(model, print_options));
-    } else if (*generate) {
-      if (!name.empty() && !eomgen::description::is_identifier(name))
-        throw eomgen::UsageError("--name", "expected a C++ identifier, found '" + name + "'");
-      if (!name.empty() && eomgen::description::is_cpp_keyword(name))
-        throw eomgen::UsageError("--name", "'" + name + "' is a C++ keyword");
-      std::ifstream in(robot, std::ios::binary);
-      const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      // Progress on a terminal, once a run has taken a second: the stage, on one line.
-      const auto start = std::chrono::steady_clock::now();
-      bool shown = false;
-      eomgen::emit::HeaderOptions header_options{name, robot, source_text, {}};
-      if (!quiet && isatty(STDERR_FILENO))
-        header_options.progress = [&](const std::string& stage) {
-          if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
-          std::cerr << "\r\033[Keomgen generate: " << stage << std::flush;
-          shown = true;
-        };
-      const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);
-      if (shown) std::cerr << "\r\033[K" << std::flush;
-      std::filesystem::create_directories(output);
-      write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
-      if (stats) std::cout << eomgen::emit::stats_text(header);
-    } else if (*verify) {
-      const eomgen::symbolic::VerifyResult result = eomgen::symbolic::verify(model, samples);
-      std::cout << result.text(model.name);
-      return result.passed() ? 0 : 1;
-    }
-    return 0;
+    return run(argc, argv);
   } catch (const eomgen::DescriptionError& e) {  // starts with file:line:column
     std::cerr << e.what() << "\n";
     return 2;

@@ -169,6 +169,43 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   return out;
 }
 
+namespace {
+
+/// `s` with control characters as \xHH, so that it stays on its comment line.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(ch));
+    else out += ch;
+  }
+  return out;
+}
+
+/// `s` as one word of a POSIX shell command: as is when it holds nothing the shell interprets,
+/// else in single quotes ($'...' with \xHH escapes when it holds control characters).
+std::string shell_word(const std::string& s) {
+  const bool plain = !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                       "0123456789_./:=+-,@%") == std::string::npos;
+  if (plain) return s;
+  if (printable(s) != s) {
+    std::string out = "$'";
+    for (const char ch : s) out += (ch == '\'' || ch == '\\') ? std::string("\\") + ch : printable(std::string(1, ch));
+    return out + "'";
+  }
+  std::string out = "'";
+  for (const char ch : s) out += (ch == '\'' ? std::string("'\\''") : std::string(1, ch));
+  return out + "'";
+}
+
+/// The banner's "regenerate with" command: every option that changes the header, -o left as DIR.
+std::string regenerate_command(const HeaderOptions& options, const std::string& name) {
+  std::string command = "eomgen generate " + shell_word(options.source);
+  for (const std::string& a : options.arguments) command += " " + shell_word(a);
+  return command + " --name " + name + " -o DIR";
+}
+
+}  // namespace
+
 Header generate_header(const model::Model& model, const HeaderOptions& options) {
   Header header;
   header.name = options.name.empty() ? model.name : options.name;
@@ -224,9 +261,9 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"name", header.name},
       {"title", model.description.empty() ? model.name : model.name + " (" + model.description + ")"},
       {"version", EOMGEN_VERSION},
-      {"source", options.source},
+      {"source", printable(options.source)},
       {"sha256", sha256_hex(options.source_text)},
-      {"command", fmt::format("eomgen generate {} --name {} -o DIR", options.source, header.name)},
+      {"command", regenerate_command(options, header.name)},
       {"friction_term", model.has_friction() ? " + friction(qd)" : ""},
       {"gravity", vector3_text(model, model.gravity)},
       {"tip_frame", model.tip_name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip_name)},

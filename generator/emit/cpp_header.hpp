@@ -18,6 +18,9 @@ struct HeaderOptions {
   std::string name;         // the namespace and file name; empty: the model's name
   std::string source;       // the description's path as the banner shows it
   std::string source_text;  // its bytes, for the banner's sha256
+  /// The command-line options besides --name that change the header ({"--tip", "tool0"}), so
+  /// the banner's "regenerate with" command gives the same header.
+  std::vector<std::string> arguments;
   /// Called at each stage with its name and counts ("routine mass_matrix (1203 nodes)").
   std::function<void(const std::string&)> progress;
 };
