@@ -63,17 +63,17 @@ class Progress {
 
 /// How long the closed form takes, as measured (print --closed-form, one core) on the robots of
 /// robots/ and on the first n joints of robots/chain12.yaml. The time depends on the geometry as
-/// much as on the joints: at six, 0.4 s for the UR5, 0.9 s for the PUMA 560, 28 s for chain12's
-/// first six; the first eight had not finished after 400 s and 2.9 GB.
+/// much as on the joints: at five, 0.4 s for chain12's first five; at six, 0.4 s for the UR5,
+/// 0.9 s for the PUMA 560, 26-28 s for chain12's first six; at seven, 36 s for chain12's first
+/// seven, while the Panda's and the iiwa's had not finished after 50 s of CPU and 1-3 GB.
 std::string closed_form_expected_time(int dof) {
   if (dof <= 5) return "";
   if (dof == 6) return "from a second to about half a minute";
-  if (dof == 7) return "about a minute or more";
-  return "many minutes to hours, and gigabytes of memory";
+  return "minutes to hours, and gigabytes of memory";
 }
 
 /// Above this many joints the closed form is refused unless --force.
-constexpr int closed_form_refused_dof = 7;
+constexpr int closed_form_refused_dof = 6;
 
 /// Says how long the closed form will take when that is more than a few seconds, and refuses
 /// it above closed_form_refused_dof joints unless `force`.
@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
                   "print the structured form (intermediate quantities, each once; the default above 4 joints)");
   print->add_flag("--derivation", derivation,
                   "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
-  print->add_flag("--force", force, "--closed-form: derive it even above 7 joints (hours)");
+  print->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   print->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
@@ -157,7 +157,7 @@ int run(int argc, char** argv) {
   auto* verify_closed = verify->add_flag("--closed-form", closed_form, "also the closed form above 4 joints (it grows fast)");
   verify->add_flag("--structured-only", structured_only, "only the structured form, whatever the number of joints")
       ->excludes(verify_closed);
-  verify->add_flag("--force", force, "--closed-form: derive it even above 7 joints (hours)");
+  verify->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   verify->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   verify->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 

@@ -307,7 +307,7 @@ TEST_CASE("cli: the banner's command carries --tip and a quoted path, and gives 
   CHECK(read_text(tmp / "b/pendulum.hpp") == header);
 }
 
-TEST_CASE("cli: verify derives the closed form up to four joints unless asked, and print refuses it above seven") {
+TEST_CASE("cli: verify derives the closed form up to four joints unless asked, print and verify refuse it above six joints") {
   const TempDir tmp;
   Result r = run_cli(tmp, "verify robots/scara.yaml --samples 3");
   CHECK(r.status == 0);
@@ -327,7 +327,7 @@ TEST_CASE("cli: verify derives the closed form up to four joints unless asked, a
     CHECK(r.status == 2);
     CHECK(r.out.empty());
     CHECK(r.err == "eomgen: " + command +
-                       " --closed-form: chain12 has 12 joints; its closed form is expected to take many minutes to hours, "
+                       " --closed-form: chain12 has 12 joints; its closed form is expected to take minutes to hours, "
                        "and gigabytes of memory (--force derives it anyway)\n");
   }
 }
