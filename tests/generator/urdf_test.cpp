@@ -7,7 +7,6 @@
 #include <fstream>
 #include <random>
 #include <string>
-#include <unistd.h>
 
 #include "error.hpp"
 #include "description/urdf.hpp"
@@ -15,6 +14,7 @@
 #include "description/yaml_writer.hpp"
 #include "eomgen/runtime.hpp"
 #include "support/properties.hpp"
+#include "support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using eomgen::DescriptionError;
@@ -25,25 +25,7 @@ namespace {
 
 const std::string shared_urdf = std::string(EOMGEN_SHARED_DIR) + "/robots/urdf/";
 
-/// A scratch directory for the bad URDFs, removed at the end.
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    dir = fs::temp_directory_path() / ("eomgen_urdf_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-};
+using eomgen::testing::Scratch;
 
 /// "line:column" of the first occurrence of `needle` in `text` (1-based, column of its first char).
 std::string position_of(const std::string& text, const std::string& needle) {
