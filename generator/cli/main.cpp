@@ -93,6 +93,9 @@ void announce_closed_form(const eomgen::model::Model& model, const std::string& 
 std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& options) {
   std::vector<std::string> out;
   if (options.tip) out.insert(out.end(), {"--tip", *options.tip});
+  if (options.strict) out.push_back("--strict");
+  if (options.repair_inertia) out.push_back("--repair-inertia");
+  if (options.snap_angles) out.insert(out.end(), {"--snap-angles", eomgen::model::shortest_decimal(*options.snap_angles)});
   return out;
 }
 
@@ -171,6 +174,17 @@ int run(int argc, char** argv) {
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   generate->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
 
+  // How descriptions are loaded, on every subcommand.
+  eomgen::description::LoadOptions load_options;
+  double snap_angles = 0;
+  for (CLI::App* command : {info, convert, print, verify, generate}) {
+    command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
+    command->add_flag("--repair-inertia", load_options.repair_inertia,
+                      "move inertias slightly off physical to the nearest physical ones (says how far)");
+    command->add_option("--snap-angles", snap_angles, "make angles within TOL rad of a multiple of pi/2 exact (e.g. 1e-4)")
+        ->check(CLI::Range(0.0, 0.1));
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -190,9 +204,11 @@ int run(int argc, char** argv) {
       throw eomgen::UsageError("--name", "'" + name + "' is a C++ keyword");
     eomgen::cli::check_output_directory(output);
   }
-  eomgen::description::LoadOptions options;
+  eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
+  if (snap_angles > 0) options.snap_angles = snap_angles;
   const eomgen::model::Model model = eomgen::description::load(robot, options);
+  for (const std::string& warning : model.warnings) std::cerr << warning << "\n";
 
   if (*info) {
     eomgen::cli::write_stdout(eomgen::cli::info_text(model));

@@ -1,6 +1,6 @@
 #include "description/inertia.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 #include <cstdio>
 
 namespace eomgen::description {
@@ -78,27 +78,80 @@ model::Body combine(const std::vector<model::Body>& bodies, const GiNaC::exmap& 
   return out;
 }
 
-std::optional<std::string> inertia_problem(const Eigen::Matrix3d& I) {
-  char buf[200];
+namespace {
+/// The principal moments l (sorted ascending) projected onto {x : x_i >= 0, x_i <= x_j + x_k}.
+/// The projection onto a polyhedral cone lies on the face spanned by some set of its active
+/// constraints: try every set (2^6), keep the nearest feasible point.
+Eigen::Vector3d project_moments(const Eigen::Vector3d& l) {
+  Eigen::Matrix<double, 6, 3> A;  // A x >= 0
+  A << 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 1, 1, 1, -1, 1, 1, 1, -1;
+  const double scale = std::max(1e-300, l.cwiseAbs().maxCoeff());
+  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  double best_distance = l.norm();  // the origin is always feasible
+  for (unsigned set = 1; set < 64; ++set) {
+    Eigen::MatrixXd active(0, 3);
+    for (int k = 0; k < 6; ++k)
+      if (set & (1u << k)) {
+        active.conservativeResize(active.rows() + 1, 3);
+        active.row(active.rows() - 1) = A.row(k);
+      }
+    // The projection onto the null space of the active rows.
+    const Eigen::MatrixXd pinv = active.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::Vector3d x = l - pinv * (active * l);
+    if ((A * x).minCoeff() < -1e-12 * scale) continue;
+    if (const double d = (x - l).norm(); d < best_distance) best_distance = d, best = x;
+  }
+  if ((A * l).minCoeff() >= 0) return l;
+  return best;
+}
+}  // namespace
+
+Eigen::Matrix3d nearest_physical_inertia(const Eigen::Matrix3d& I) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (I + I.transpose()));
+  const Eigen::Matrix3d V = eigen.eigenvectors();
+  const Eigen::Matrix3d out = V * project_moments(eigen.eigenvalues()).asDiagonal() * V.transpose();
+  return 0.5 * (out + out.transpose());
+}
+
+InertiaCheck check_inertia(const Eigen::Matrix3d& I) {
+  InertiaCheck check;
+  char buf[300];
+  if (!I.allFinite()) {
+    check.verdict = InertiaCheck::Verdict::invalid;
+    check.problem = "is not finite";
+    return check;
+  }
   const double scale = std::max(1e-12, I.cwiseAbs().maxCoeff());
   if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
-    std::snprintf(buf, sizeof buf, "not symmetric (I_xy = %g but I_yx = %g, I_xz = %g but I_zx = %g, I_yz = %g but I_zy = %g)",
+    std::snprintf(buf, sizeof buf, "is not symmetric (I_xy = %g but I_yx = %g, I_xz = %g but I_zx = %g, I_yz = %g but I_zy = %g)",
                   I(0, 1), I(1, 0), I(0, 2), I(2, 0), I(1, 2), I(2, 1));
-    return std::string(buf);
+    check.verdict = InertiaCheck::Verdict::invalid;
+    check.problem = buf;
+    return check;
   }
-  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();  // ascending
   const double tol = 1e-9 * scale;
-  if (l.minCoeff() < -tol) {
-    std::snprintf(buf, sizeof buf, "not positive semi-definite (principal moments %g, %g, %g)", l[0], l[1], l[2]);
-    return std::string(buf);
+  const double negative = -l[0], triangle = l[2] - l[0] - l[1];
+  if (negative <= tol && triangle <= tol) return check;
+  const double largest = std::abs(l[2]);
+  check.margin = std::max(negative, triangle);
+  if (negative > tol)
+    std::snprintf(buf, sizeof buf, "is not positive semi-definite: principal moments %g, %g, %g", l[0], l[1], l[2]);
+  else
+    std::snprintf(buf, sizeof buf, "violates the triangle inequality: principal moments %g + %g < %g", l[0], l[1], l[2]);
+  check.problem = buf;
+  if (l[2] > 0) {
+    std::snprintf(buf, sizeof buf, ", missed by %.3g (%.3g%% of the largest principal moment)", check.margin,
+                  100 * check.margin / largest);
+    check.problem += buf;
   }
-  if (l[0] + l[1] < l[2] - tol) {
-    std::snprintf(buf, sizeof buf,
-                  "violates the triangle inequality: principal moments %g + %g < %g (no rigid body has them)", l[0], l[1],
-                  l[2]);
-    return std::string(buf);
+  if (l[2] > 0 && check.margin <= inertia_tolerance * largest) {
+    check.verdict = InertiaCheck::Verdict::slightly_off;
+    check.nearest = nearest_physical_inertia(I);
+  } else {
+    check.verdict = InertiaCheck::Verdict::invalid;
   }
-  return std::nullopt;
+  return check;
 }
 
 }  // namespace eomgen::description

@@ -2,7 +2,7 @@
 // composition of bodies (Steiner's theorem), and the numeric checks every inertia must pass.
 #pragma once
 
-#include <optional>
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -28,8 +28,26 @@ model::Body transform_body(const model::Body& body, const model::Pose& pose);
 /// that centre by Steiner's theorem. A massless sum has its centre at the origin.
 model::Body combine(const std::vector<model::Body>& bodies, const GiNaC::exmap& defaults);
 
-/// Why a numeric inertia tensor is not physical, or nothing: not symmetric, not positive
-/// semi-definite, or its principal moments violate the triangle inequality.
-std::optional<std::string> inertia_problem(const Eigen::Matrix3d& I);
+/// How far a numeric inertia tensor (about the centre of mass) is from a physical one.
+struct InertiaCheck {
+  enum class Verdict {
+    physical,
+    slightly_off,  // positive semi-definiteness or the triangle inequality missed by <= 10% of the largest moment
+    invalid,       // not symmetric, not finite, or off by more
+  };
+  Verdict verdict = Verdict::physical;
+  std::string problem;      // what is wrong, with the principal moments and the margin ("" when physical)
+  double margin = 0;        // by how much the worst inequality is missed
+  Eigen::Matrix3d nearest;  // slightly_off: the nearest physical inertia (Frobenius norm)
+};
+/// Up to this fraction of the largest principal moment, a missed inequality is rounding in the
+/// source (CAD exports, hand-edited URDFs) rather than a typo: it loads with a warning.
+constexpr double inertia_tolerance = 0.1;
+InertiaCheck check_inertia(const Eigen::Matrix3d& I);
+
+/// The physical inertia nearest to a symmetric I in the Frobenius norm: the same principal axes,
+/// the principal moments projected onto the cone of moments a rigid body can have (>= 0, each at
+/// most the sum of the other two).
+Eigen::Matrix3d nearest_physical_inertia(const Eigen::Matrix3d& I);
 
 }  // namespace eomgen::description

@@ -13,10 +13,10 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 model::Model load(const std::string& path, const LoadOptions& options) {
-  if (ends_with(path, ".urdf") || ends_with(path, ".xml")) return load_urdf(path, options.tip);
+  if (ends_with(path, ".urdf") || ends_with(path, ".xml")) return load_urdf(path, options);
   if (ends_with(path, ".yaml") || ends_with(path, ".yml")) {
     if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF files only");
-    return load_yaml(path);
+    return load_yaml(path, options);
   }
   throw DescriptionError({path}, "", "unknown description format: expected a .yaml, .yml or .urdf file");
 }

@@ -1,17 +1,14 @@
 // One entry point for every description format: .yaml/.yml or .urdf, chosen by extension.
 #pragma once
 
-#include <optional>
 #include <string>
 
+#include "description/options.hpp"
 #include "model/model.hpp"
 
 namespace eomgen::description {
 
-struct LoadOptions {
-  std::optional<std::string> tip;  // URDF: the tip link where the tree branches
-};
-
+/// Warnings (an inertia slightly off, snapped angles) are in the model's `warnings`.
 model::Model load(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace eomgen::description

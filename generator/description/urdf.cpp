@@ -16,6 +16,7 @@
 #include <sstream>
 #include <vector>
 
+#include "description/checks.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 #include "description/yaml_description.hpp"
@@ -50,9 +51,19 @@ std::vector<std::string> split_ws(const std::string& text) {
   return out;
 }
 
+struct NumericBody {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+
 /// Every error of the importer goes through here.
 struct Document {
   std::string path;
+  LoadOptions options;
+  std::vector<std::string> warnings;
+  std::map<const TiXmlElement*, Eigen::Vector3d> rpy;        // every origin's angles, snapped under --snap-angles
+  std::map<std::string, std::optional<NumericBody>> bodies;  // every link's <inertial>, checked
   TiXmlDocument xml;
   TiXmlElement* robot = nullptr;
   std::map<std::string, TiXmlElement*> links, joints;
@@ -66,14 +77,18 @@ struct Document {
     throw DescriptionError(at(node), field, message);
   }
 
-  /// A number attribute: nullopt when absent; an error when it is not a finite number.
-  std::optional<double> number(const TiXmlElement* e, const char* attribute, const std::string& field) const {
+  /// A number attribute: nullopt when absent; an error when it is not a finite number (or, when
+  /// `bounded`, beyond max_magnitude: every number the dynamics use).
+  std::optional<double> number(const TiXmlElement* e, const char* attribute, const std::string& field,
+                               bool bounded = true) const {
     if (e == nullptr) return std::nullopt;
     const char* text = e->Attribute(attribute);
     if (text == nullptr) return std::nullopt;
     const std::vector<std::string> words = split_ws(text);
-    if (words.size() != 1) fail(e, field, "expected a number, found '" + std::string(text) + "'");
+    if (words.size() != 1) fail(e, field, "expected a number, found " + quote(text));
     const double x = parse(e, words[0], field, text);
+    if (bounded)
+      if (const auto problem = magnitude_problem(x)) fail(e, field, *problem);
     return x;
   }
 
@@ -84,10 +99,18 @@ struct Document {
     const char* text = e->Attribute(attribute);
     if (text == nullptr) return fallback;
     const std::vector<std::string> words = split_ws(text);
-    if (words.size() != 3) fail(e, field, "expected 3 numbers, found '" + std::string(text) + "'");
+    if (words.size() != 3) fail(e, field, "expected 3 numbers, found " + quote(text));
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k) v[k] = parse(e, words[static_cast<std::size_t>(k)], field, text);
+    for (int k = 0; k < 3; ++k)
+      if (const auto problem = magnitude_problem(v[k])) fail(e, field, *problem);
     return v;
+  }
+
+  /// An origin's roll-pitch-yaw, as index_document() read (and snapped) it.
+  Eigen::Vector3d angles(const TiXmlElement* origin, const std::string& field) const {
+    if (const auto it = rpy.find(origin); it != rpy.end()) return it->second;
+    return vector3(origin, "rpy", field, Eigen::Vector3d::Zero());
   }
 
  private:
@@ -95,9 +118,8 @@ struct Document {
     char* end = nullptr;
     const double x = std::strtod(word.c_str(), &end);
     if (end == word.c_str() || *end != '\0')
-      fail(e, field, "expected a number, found '" + std::string(text) + "'");
-    if (!std::isfinite(x))
-      fail(e, field, "expected a finite number, found '" + std::string(text) + "'");
+      fail(e, field, "expected a number, found " + quote(text));
+    if (!std::isfinite(x)) fail(e, field, "expected a finite number, found " + quote(text));
     return x;
   }
 };
@@ -129,9 +151,51 @@ class LogCapture : public console_bridge::OutputHandler {
   std::vector<std::string> errors;
 };
 
+/// TinyXML reads nested elements recursively: a file nested deeper than any URDF (a few levels)
+/// is refused before it is parsed, at the element that goes too deep.
+constexpr int max_xml_depth = 100;
+void check_depth(const std::string& path, const std::string& text) {
+  int depth = 0, line = 1;
+  std::size_t line_start = 0;
+  const auto skip_to = [&](std::size_t& i, const char* end) {
+    const std::size_t at = text.find(end, i);
+    const std::size_t stop = at == std::string::npos ? text.size() : at + std::char_traits<char>::length(end);
+    for (; i < stop; ++i)
+      if (text[i] == '\n') ++line, line_start = i + 1;
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    if (text[i] == '\n') ++line, line_start = i + 1;
+    if (text[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (text.compare(i, 4, "<!--") == 0) { skip_to(i, "-->"); continue; }
+    if (text.compare(i, 9, "<![CDATA[") == 0) { skip_to(i, "]]>"); continue; }
+    if (text.compare(i, 2, "<?") == 0) { skip_to(i, "?>"); continue; }
+    if (text.compare(i, 2, "<!") == 0 || text.compare(i, 2, "</") == 0) {
+      if (text[i + 1] == '/') --depth;
+      skip_to(i, ">");
+      continue;
+    }
+    const int column = static_cast<int>(i - line_start) + 1, start_line = line;
+    char quote_char = 0;
+    std::size_t k = i + 1;
+    for (; k < text.size() && (quote_char || text[k] != '>'); ++k) {
+      if (text[k] == '\n') ++line, line_start = k + 1;
+      if (quote_char && text[k] == quote_char) quote_char = 0;
+      else if (!quote_char && (text[k] == '"' || text[k] == '\'')) quote_char = text[k];
+    }
+    if (k < text.size() && text[k - 1] != '/' && ++depth > max_xml_depth)
+      throw DescriptionError({path, start_line, column}, "",
+                             "expected elements nested at most " + std::to_string(max_xml_depth) + " deep (a URDF has a few levels)");
+    i = k + 1;
+  }
+}
+
 /// TinyXML pass: well-formedness, the element index, numbers, and the tree structure (urdfdom
 /// silently accepts a link that is the child of two joints).
 void index_document(Document& doc, const std::string& text) {
+  check_depth(doc.path, text);
   doc.xml.SetTabSize(1);
   doc.xml.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.xml.Error()) {
@@ -171,7 +235,8 @@ void index_document(Document& doc, const std::string& text) {
     doc.vector3(origin, "rpy", joint_field(name, "origin.rpy"), Eigen::Vector3d::Zero());
     doc.vector3(e->FirstChildElement("axis"), "xyz", joint_field(name, "axis"), Eigen::Vector3d::UnitX());
     const TiXmlElement* limit = e->FirstChildElement("limit");
-    for (const char* a : {"lower", "upper", "velocity", "effort"}) doc.number(limit, a, joint_field(name, std::string("limit.") + a));
+    for (const char* a : {"lower", "upper", "velocity", "effort"})
+      doc.number(limit, a, joint_field(name, std::string("limit.") + a), false);
     const TiXmlElement* dynamics = e->FirstChildElement("dynamics");
     for (const char* a : {"damping", "friction"}) doc.number(dynamics, a, joint_field(name, std::string("dynamics.") + a));
   }
@@ -207,19 +272,79 @@ void index_document(Document& doc, const std::string& text) {
     parent_joint[child_name] = name;
     parent_link[child_name] = parent_name;
   }
+  // Each link's walk towards the root stops at a link an earlier walk cleared: linear in all.
+  std::set<std::string> cleared;
   for (const auto& entry : parent_link) {
-    std::set<std::string> seen{entry.first};
-    std::string link = entry.first;
-    while (parent_link.count(link)) {
-      link = parent_link[link];
-      if (link == entry.first) {
-        const std::string joint = parent_joint[entry.first];
+    std::vector<std::string> walk{entry.first};
+    std::set<std::string> on_walk{entry.first};
+    for (auto up = parent_link.find(entry.first); up != parent_link.end() && !cleared.count(up->second);
+         up = parent_link.find(up->second)) {
+      if (!on_walk.insert(up->second).second) {
+        const std::string& link = up->second;
+        const std::string joint = parent_joint[link];
         doc.fail(doc.joints.count(joint) ? doc.joints[joint] : doc.robot, joint_field(joint, "child"),
-                 "expected a tree, found a loop of joints through link '" + entry.first + "'");
+                 "expected a tree, found a loop of joints through link '" + link + "'");
       }
-      if (!seen.insert(link).second) break;  // a cycle further up; reported from one of its links
+      walk.push_back(up->second);
     }
+    cleared.insert(walk.begin(), walk.end());
   }
+}
+
+std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::vector<std::string>& warnings);
+
+/// In document order, what is checked on every joint and link of the file, on the chain or off
+/// it: origins' angles (snapped under --snap-angles), limits and friction, masses and inertias.
+void check_elements(Document& doc) {
+  AngleSnapper snapper(doc.options);
+  const auto snap_origin = [&](const TiXmlElement* origin, const std::string& field) {
+    if (origin == nullptr) return;
+    Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field, Eigen::Vector3d::Zero());
+    for (int k = 0; k < 3; ++k) rpy[k] = snapper.snap(rpy[k], doc.at(origin), field + "[" + std::to_string(k) + "]", doc.warnings);
+    doc.rpy[origin] = rpy;
+  };
+  for (const TiXmlElement* e = doc.robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string kind = e->Value();
+    const char* name_attribute = e->Attribute("name");
+    if (name_attribute == nullptr) continue;
+    const std::string name = name_attribute;
+    if (kind == "link" && doc.links.count(name) && doc.links.at(name) == e) {
+      if (const TiXmlElement* inertial = e->FirstChildElement("inertial"))
+        snap_origin(inertial->FirstChildElement("origin"), link_field(name, "inertial.origin.rpy"));
+      doc.bodies[name] = inertial_of(doc, name, doc.warnings);
+    }
+    if (kind != "joint" || !doc.joints.count(name) || doc.joints.at(name) != e) continue;
+    snap_origin(e->FirstChildElement("origin"), joint_field(name, "origin.rpy"));
+    const char* type = e->Attribute("type");
+    const bool continuous = type && std::string(type) == "continuous";
+    JointValues v;
+    const TiXmlElement* limit = e->FirstChildElement("limit");
+    if (!continuous) {
+      v.lower = doc.number(limit, "lower", joint_field(name, "limit.lower"), false);
+      v.upper = doc.number(limit, "upper", joint_field(name, "limit.upper"), false);
+    }
+    v.velocity = doc.number(limit, "velocity", joint_field(name, "limit.velocity"), false);
+    v.effort = doc.number(limit, "effort", joint_field(name, "limit.effort"), false);
+    const TiXmlElement* dynamics = e->FirstChildElement("dynamics");
+    v.viscous = doc.number(dynamics, "damping", joint_field(name, "dynamics.damping")).value_or(0.0);
+    v.coulomb = doc.number(dynamics, "friction", joint_field(name, "dynamics.friction")).value_or(0.0);
+    if (const auto problem = joint_values_problem(v)) {
+      // The YAML reader's field names, in URDF's terms.
+      const std::map<std::string, std::pair<const TiXmlElement*, std::string>> urdf_name = {
+          {"limits", {limit, "limit"}},
+          {"limits.velocity", {limit, "limit.velocity"}},
+          {"limits.effort", {limit, "limit.effort"}},
+          {"friction.viscous", {dynamics, "dynamics.damping"}},
+          {"friction.coulomb", {dynamics, "dynamics.friction"}}};
+      const auto& [element, field] = urdf_name.at(problem->field);
+      doc.fail(element, joint_field(name, field), problem->message);
+    }
+    if (type && std::string(type) != "fixed")
+      if (const auto problem = axis_problem(doc.vector3(e->FirstChildElement("axis"), "xyz", joint_field(name, "axis"),
+                                                        Eigen::Vector3d::UnitX())))
+        doc.fail(e, joint_field(name, "axis"), *problem);
+  }
+  snapper.finish(doc.warnings);
 }
 
 /// urdfdom's reading of the text; its error messages become one DescriptionError, placed at the
@@ -259,33 +384,23 @@ using Transform = eomgen::Transform<double>;
 Transform origin_of(const Document& doc, const TiXmlElement* element, const std::string& field) {
   const TiXmlElement* origin = element ? element->FirstChildElement("origin") : nullptr;
   const Eigen::Vector3d xyz = doc.vector3(origin, "xyz", field + ".xyz", Eigen::Vector3d::Zero());
-  const Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field + ".rpy", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = doc.angles(origin, field + ".rpy");
   return transform_xyz_rpy<double>(xyz, rpy);
 }
 
 model::Pose pose_of(const Document& doc, const TiXmlElement* element, const std::string& field) {
   const TiXmlElement* origin = element ? element->FirstChildElement("origin") : nullptr;
   const Eigen::Vector3d xyz = doc.vector3(origin, "xyz", field + ".xyz", Eigen::Vector3d::Zero());
-  const Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field + ".rpy", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = doc.angles(origin, field + ".rpy");
   model::Pose pose;
   pose.R = model::rotation_rpy(num(rpy[0]), num(rpy[1]), num(rpy[2]));
   pose.p = model::vec3(num(xyz[0]), num(xyz[1]), num(xyz[2]));
   return pose;
 }
 
-struct NumericBody {
-  double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-};
-
-std::string inertia_text(const Eigen::Matrix3d& I) {
-  return "ixx=" + format_double(I(0, 0)) + " iyy=" + format_double(I(1, 1)) + " izz=" + format_double(I(2, 2)) +
-         " ixy=" + format_double(I(0, 1)) + " ixz=" + format_double(I(0, 2)) + " iyz=" + format_double(I(1, 2));
-}
-
-/// A link's <inertial>, checked, in the link frame; nullopt when the link has none.
-std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link) {
+/// A link's <inertial>, checked (repaired under --repair-inertia), in the link frame; nullopt when
+/// the link has none.
+std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::vector<std::string>& warnings) {
   const TiXmlElement* element = doc.links.at(link);
   const TiXmlElement* inertial = element->FirstChildElement("inertial");
   if (inertial == nullptr) return std::nullopt;
@@ -301,10 +416,12 @@ std::optional<NumericBody> inertial_of(const Document& doc, const std::string& l
   Eigen::Matrix3d I;
   I << moment("ixx"), moment("ixy"), moment("ixz"), moment("ixy"), moment("iyy"), moment("iyz"), moment("ixz"),
       moment("iyz"), moment("izz");
-  if (const auto problem = inertia_problem(I))
-    doc.fail(element, link_field(link, "inertial.inertia"),
-             "expected a physical inertia (positive semi-definite, principal moments satisfying the triangle "
-             "inequality), found " + inertia_text(I) + ": " + *problem);
+  const std::string written = "ixx=" + format_double(I(0, 0)) + " iyy=" + format_double(I(1, 1)) + " izz=" +
+                              format_double(I(2, 2)) + " ixy=" + format_double(I(0, 1)) + " ixz=" +
+                              format_double(I(0, 2)) + " iyz=" + format_double(I(1, 2));
+  if (const auto repaired = settle_inertia(I, doc.at(element), link_field(link, "inertial.inertia"), written,
+                                           doc.options, warnings))
+    I = *repaired;
   const Transform T = origin_of(doc, inertial, link_field(link, "inertial.origin"));
   body.com = T.p;
   body.inertia = T.R.isIdentity(0) ? I : Eigen::Matrix3d(T.R * I * T.R.transpose());
@@ -377,29 +494,44 @@ std::string few(const std::vector<std::string>& names, std::size_t count) {
 }  // namespace
 
 model::Model load_urdf(const std::string& path, const std::optional<std::string>& tip_link) {
+  LoadOptions options;
+  options.tip = tip_link;
+  return load_urdf(path, options);
+}
+
+model::Model load_urdf(const std::string& path, const LoadOptions& options) {
+  const std::optional<std::string>& tip_link = options.tip;
   const std::string text = read_file(path);
   if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     throw DescriptionError({path}, "", "empty file: expected a URDF <robot> element");
 
   Document doc;
   doc.path = path;
+  doc.options = options;
   index_document(doc, text);
+  check_elements(doc);
   const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc, text);
-
-  // Does a link's subtree hold a moving joint?
-  std::map<std::string, bool> moving_below;
-  std::function<bool(const urdf::Link&)> has_moving = [&](const urdf::Link& link) {
-    if (auto it = moving_below.find(link.name); it != moving_below.end()) return it->second;
-    bool any = false;
-    for (const auto& j : link.child_joints) {
-      if (j->type != urdf::Joint::FIXED) any = true;
-      const urdf::LinkConstSharedPtr child = robot->getLink(j->child_link_name);
-      if (child && has_moving(*child)) any = true;
-    }
-    moving_below[link.name] = any;
-    return any;
-  };
   const auto child_link = [&](const urdf::JointSharedPtr& j) { return robot->getLink(j->child_link_name); };
+
+  // Does a link's subtree hold a moving joint? Computed for every link at once, children before
+  // parents (an explicit stack: a chain of 10,000 fixed joints is as deep).
+  std::set<std::string> moving_below;
+  {
+    std::vector<std::pair<urdf::LinkConstSharedPtr, bool>> stack{{robot->getRoot(), false}};
+    while (!stack.empty()) {
+      auto [link, children_done] = stack.back();
+      stack.pop_back();
+      if (!children_done) {
+        stack.push_back({link, true});
+        for (const auto& j : link->child_joints)
+          if (const auto child = child_link(j)) stack.push_back({child, false});
+        continue;
+      }
+      for (const auto& j : link->child_joints)
+        if (j->type != urdf::Joint::FIXED || moving_below.count(j->child_link_name)) moving_below.insert(link->name);
+    }
+  }
+  const auto has_moving = [&](const urdf::Link& link) { return moving_below.count(link.name) > 0; };
 
   const urdf::LinkConstSharedPtr root = robot->getRoot();
   urdf::LinkConstSharedPtr tip;
@@ -460,27 +592,35 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 
   model::Model m;
   m.name = identifier_for(robot->getName());
+  if (m.name != robot->getName())
+    doc.warnings.push_back(warning_line(doc.at(doc.robot), "robot.name",
+                                        "the robot's name " + quote(robot->getName()) +
+                                            " is not a C++ identifier (it names the generated namespace); using " +
+                                            quote(m.name) + " (generate --name chooses another)"));
   m.source = path;
   m.tip_name = tip->name;
 
   // Links rigidly attached to a link (itself and everything below it through fixed joints), with
-  // their poses in its frame.
-  std::function<void(const urdf::Link&, const Transform&, std::vector<NumericBody>&)> collect =
-      [&](const urdf::Link& link, const Transform& T, std::vector<NumericBody>& bodies) {
-        if (auto b = inertial_of(doc, link.name)) {
-          NumericBody placed = *b;
-          placed.com = T.R * b->com + T.p;
-          placed.inertia = T.R * b->inertia * T.R.transpose();
-          if (T.R.isIdentity(0)) placed.inertia = b->inertia;
-          bodies.push_back(placed);
-        }
-        for (const auto& j : link.child_joints) {
-          if (j->type != urdf::Joint::FIXED) continue;
-          const auto child = child_link(j);
-          if (!child) continue;
-          collect(*child, T * origin_of(doc, doc.joints.at(j->name), joint_field(j->name, "origin")), bodies);
-        }
-      };
+  // their poses in its frame; in depth-first order, with an explicit stack.
+  const auto collect = [&](const urdf::LinkConstSharedPtr& top, std::vector<NumericBody>& bodies) {
+    std::vector<std::pair<urdf::LinkConstSharedPtr, Transform>> stack{{top, Transform::identity()}};
+    while (!stack.empty()) {
+      const auto [link, T] = stack.back();
+      stack.pop_back();
+      if (const auto& b = doc.bodies.at(link->name)) {
+        NumericBody placed = *b;
+        placed.com = T.R * b->com + T.p;
+        placed.inertia = T.R.isIdentity(0) ? b->inertia : Eigen::Matrix3d(T.R * b->inertia * T.R.transpose());
+        bodies.push_back(placed);
+      }
+      const auto& joints = link->child_joints;
+      for (auto j = joints.rbegin(); j != joints.rend(); ++j) {
+        if ((*j)->type != urdf::Joint::FIXED) continue;
+        if (const auto child = child_link(*j))
+          stack.push_back({child, T * origin_of(doc, doc.joints.at((*j)->name), joint_field((*j)->name, "origin"))});
+      }
+    }
+  };
 
   model::Pose pending;  // fixed joints since the last moving one
   std::vector<std::string> skipped;
@@ -501,11 +641,7 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 
     const Eigen::Vector3d axis =
         doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j->name, "axis"), Eigen::Vector3d::UnitX());
-    const double norm = axis.norm();
-    if (!(norm > 0))
-      doc.fail(element, joint_field(j->name, "axis"),
-               "expected an axis of non-zero length, found " + format_double(axis[0]) + " " + format_double(axis[1]) +
-                   " " + format_double(axis[2]));
+    const double norm = axis.stableNorm();  // checked non-zero by check_elements()
     const Eigen::Vector3d u = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
     joint.screw = GiNaC::matrix(6, 1);
     for (unsigned k = 0; k < 3; ++k) {
@@ -532,7 +668,7 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 
     std::vector<NumericBody> bodies;
     const auto child = child_link(j);
-    if (child) collect(*child, Transform::identity(), bodies);
+    if (child) collect(child, bodies);
     joint.link = to_body(sum_bodies(bodies));
 
     model::make_joint_symbols(joint, "q" + std::to_string(m.joints.size() + 1));
@@ -543,6 +679,10 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
              "expected at least one moving joint between the root link " + root->name + " and the tip link " +
                  tip->name + ", found none");
   m.tip = pending;
+  std::vector<Place> places;
+  for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name)), link_field(joint.link_name, "inertial")});
+  check_model_values(m, places);
+  m.warnings = doc.warnings;
 
   // What the chain leaves out: moving joints hanging off it.
   std::set<std::string> on_chain;

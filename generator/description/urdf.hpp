@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "description/options.hpp"
 #include "model/model.hpp"
 
 namespace eomgen::description {
@@ -19,6 +20,9 @@ namespace eomgen::description {
 /// moving link before them, their origins compose into the next joint's origin or the tip).
 /// Throws DescriptionError on anything it cannot model: malformed XML, floating, planar or mimic
 /// joints on the chain, loops, unphysical inertias, zero axes, numbers that are not finite.
+/// Every joint and link of the file is checked, on the chain or off it; what is only slightly off
+/// (an inertia, see LoadOptions) is a warning in the model's `warnings`.
+model::Model load_urdf(const std::string& path, const LoadOptions& options);
 model::Model load_urdf(const std::string& path, const std::optional<std::string>& tip_link);
 
 }  // namespace eomgen::description

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "description/checks.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 
@@ -77,7 +78,7 @@ std::string join(const std::vector<std::string>& words) {
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Scalar: return quote(n.Scalar());
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a map";
     case YAML::NodeType::Null: return "nothing";
@@ -87,7 +88,9 @@ std::string describe(const YAML::Node& n) {
 
 class Reader {
  public:
-  Reader(std::string file) : file_(std::move(file)) { symbols_["pi"] = GiNaC::Pi; }
+  Reader(std::string file, const LoadOptions& options) : file_(std::move(file)), options_(options), angles_(options) {
+    symbols_["pi"] = GiNaC::Pi;
+  }
 
   model::Model read(const YAML::Node& root) {
     if (root.IsNull()) throw DescriptionError({file_, 1, 1}, "", "empty file: expected a robot description (a map with name, kinematics, joints)");
@@ -98,7 +101,7 @@ class Reader {
     m.name = scalar(require(root, "name", ""), "name");
     if (!is_identifier(m.name))
       fail(root["name"], "name",
-           "expected a C++ identifier that is not a keyword (it names the generated namespace), found '" + m.name + "'");
+           "expected a C++ identifier that is not a keyword (it names the generated namespace), found " + quote(m.name));
     if (root["description"]) m.description = scalar(root["description"], "description");
     if (root["parameters"]) read_parameters(root["parameters"], m);
     defaults_ = m.defaults();
@@ -107,13 +110,13 @@ class Reader {
     const YAML::Node kin = require(root, "kinematics", "");
     const std::string form = scalar(kin, "kinematics");
     if (form != "frames" && form != "dh" && form != "poe")
-      fail(kin, "kinematics", "expected frames, dh or poe, found '" + form + "'" + did_you_mean(form, {"frames", "dh", "poe"}));
+      fail(kin, "kinematics", "expected frames, dh or poe, found " + quote(form) + did_you_mean(form, {"frames", "dh", "poe"}));
     form_ = form;
     if (form == "dh") {
       const YAML::Node conv = require(root, "convention", "");
       const std::string c = scalar(conv, "convention");
       if (c != "standard" && c != "modified")
-        fail(conv, "convention", "expected standard or modified, found '" + c + "'" + did_you_mean(c, {"standard", "modified"}));
+        fail(conv, "convention", "expected standard or modified, found " + quote(c) + did_you_mean(c, {"standard", "modified"}));
       modified_dh_ = c == "modified";
     } else if (root["convention"]) {
       fail(root["convention"], "convention", "applies to kinematics: dh only (this file is " + form + ")");
@@ -124,6 +127,9 @@ class Reader {
     read_joints(joints, m);
     if (root["tip"]) read_tip(root["tip"], m);
     m.tip = pending_ * m.tip;
+    check_model_values(m, link_places_);
+    angles_.finish(warnings_);
+    m.warnings = warnings_;
     return m;
   }
 
@@ -160,7 +166,8 @@ class Reader {
   }
 
   /// A number or an expression over the parameters; it must evaluate to a finite real number.
-  ex expression(const YAML::Node& n, const std::string& field) const {
+  /// `bounded`: within max_magnitude (every number the dynamics use; limits need only be finite).
+  ex expression(const YAML::Node& n, const std::string& field, bool bounded = true) const {
     const std::string text = scalar(n, field);
     static const std::regex word("[A-Za-z_][A-Za-z0-9_]*");
     for (auto it = std::sregex_iterator(text.begin(), text.end(), word); it != std::sregex_iterator(); ++it) {
@@ -174,22 +181,36 @@ class Reader {
       fail(n, field, "undefined parameter '" + w + "'" + did_you_mean(w, names) +
                          (names.size() > 1 ? "; parameters are " + join(names) : "; no parameters are defined"));
     }
+    if (const auto problem = expression_problem(text)) fail(n, field, *problem);
     ex e;
     try {
       GiNaC::parser reader(symbols_, true);
       e = reader(text);
     } catch (const std::exception&) {
-      fail(n, field, "expected a number or an expression over the parameters, found '" + text + "'");
+      fail(n, field, "expected a number or an expression over the parameters, found " + quote(text));
     }
+    double value = 0;
     try {
-      model::evaluate(e, defaults_);
-    } catch (const std::domain_error& err) {
-      fail(n, field, "expected a finite real number, found '" + text + "' (which " + err.what() + ")");
+      value = model::evaluate(e, defaults_);
+    } catch (const std::exception& err) {  // a domain_error, or GiNaC's pole_error for 1/0
+      fail(n, field, "expected a finite real number, found " + quote(text) + " (which " + err.what() + ")");
     }
+    if (bounded)
+      if (const auto problem = magnitude_problem(value)) fail(n, field, *problem + " (" + quote(text) + ")");
     return e;
   }
   double number(const YAML::Node& n, const std::string& field) const {
     return model::evaluate(expression(n, field), defaults_);
+  }
+  /// An angle: snapped to a multiple of pi/2 under --snap-angles, counted for the hint otherwise.
+  ex angle(const YAML::Node& n, const std::string& field) {
+    return angles_.snap(expression(n, field), where(n), field, warnings_);
+  }
+  std::vector<ex> angles(const YAML::Node& n, const std::string& field) {
+    std::vector<ex> out = list(n, field, 3);
+    for (std::size_t k = 0; k < out.size(); ++k)
+      out[k] = angles_.snap(out[k], where(n[k]), field + "[" + std::to_string(k) + "]", warnings_);
+    return out;
   }
   std::vector<ex> list(const YAML::Node& n, const std::string& field, std::size_t size) const {
     if (!n.IsSequence() || n.size() != size)
@@ -205,7 +226,7 @@ class Reader {
   }
   model::Vec3 nonzero_vector3(const YAML::Node& n, const std::string& field) const {
     const model::Vec3 v = vector3(n, field);
-    if (model::evaluate_vec3(v, defaults_).norm() < 1e-12) fail(n, field, "expected a direction, found a vector of zero length");
+    if (const auto problem = axis_problem(model::evaluate_vec3(v, defaults_))) fail(n, field, *problem);
     return v;
   }
   /// A 3x3 rotation matrix, checked orthonormal with determinant +1.
@@ -227,18 +248,18 @@ class Reader {
     return R;
   }
   /// {rpy: [...]} or {matrix: [[...] x3]}.
-  model::Mat3 rotation(const YAML::Node& n, const std::string& field) const {
+  model::Mat3 rotation(const YAML::Node& n, const std::string& field) {
     keys(n, field, {"rpy", "matrix"});
     if (n["rpy"] && n["matrix"]) fail(n, field, "give either rpy or matrix, not both");
     if (n["matrix"]) return rotation_matrix(n["matrix"], field + ".matrix");
     if (n["rpy"]) {
-      const auto rpy = list(n["rpy"], field + ".rpy", 3);
+      const auto rpy = angles(n["rpy"], field + ".rpy");
       return model::rotation_rpy(rpy[0], rpy[1], rpy[2]);
     }
     return model::identity3();
   }
   /// {xyz, rpy} or {matrix: 4x4 or 3x4}.
-  model::Pose pose(const YAML::Node& n, const std::string& field, const std::vector<std::string>& extra = {}) const {
+  model::Pose pose(const YAML::Node& n, const std::string& field, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> allowed = {"xyz", "rpy", "matrix"};
     allowed.insert(allowed.end(), extra.begin(), extra.end());
     keys(n, field, allowed);
@@ -267,7 +288,7 @@ class Reader {
     }
     if (n["xyz"]) p.p = vector3(n["xyz"], field + ".xyz");
     if (n["rpy"]) {
-      const auto rpy = list(n["rpy"], field + ".rpy", 3);
+      const auto rpy = angles(n["rpy"], field + ".rpy");
       p.R = model::rotation_rpy(rpy[0], rpy[1], rpy[2]);
     }
     return p;
@@ -282,8 +303,11 @@ class Reader {
       if (!seen.insert(name).second) fail(kv.first, field, "duplicate parameter");
       if (is_cpp_keyword(name))
         fail(kv.first, field, "a parameter may not be named like a C++ keyword (it becomes a field of Params): '" + name + "'");
-      if (!is_identifier(name)) fail(kv.first, field, "expected a C identifier as the parameter name, found '" + name + "'");
+      if (!is_identifier(name)) fail(kv.first, field, "expected a C identifier as the parameter name, found " + quote(name));
       if (name == "pi") fail(kv.first, field, "'pi' is predefined");
+      if (is_reserved_name(name))
+        fail(kv.first, field, "'" + name + "' is reserved: the structured form names its own symbols s1, c1 (sin and cos "
+                              "of a joint's coordinate) and t0, t1, ... (intermediate quantities); choose another name");
       model::Parameter p;
       p.name = name;
       p.symbol = model::make_symbol(name);
@@ -304,10 +328,10 @@ class Reader {
     }
   }
 
-  model::Mat3 inertia(const YAML::Node& n, const std::string& field, const ex& mass) const {
+  model::Mat3 inertia(const YAML::Node& n, const std::string& field, const ex& mass) {
     if (n.IsScalar()) {
       if (n.Scalar() == "point") return model::zero3();
-      fail(n, field, "expected point or a map (a tensor or a primitive), found '" + n.Scalar() + "'");
+      fail(n, field, "expected point or a map (a tensor or a primitive), found " + quote(n.Scalar()));
     }
     static const std::vector<std::string> allowed = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz", "matrix", "rod",
                                                      "box", "cylinder", "sphere", "ellipsoid", "rotation"};
@@ -346,7 +370,7 @@ class Reader {
         if (a == "x") return 0;
         if (a == "y") return 1;
         if (a == "z") return 2;
-        fail(s["axis"], sf + ".axis", "expected x, y or z, found '" + a + "'");
+        fail(s["axis"], sf + ".axis", "expected x, y or z, found " + quote(a));
       };
       if (shape == "rod") {
         keys(s, sf, {"length", "axis"});
@@ -367,7 +391,9 @@ class Reader {
       }
     }
     if (n["rotation"]) I = rotate_inertia(rotation(n["rotation"], field + ".rotation"), I);
-    if (const auto problem = inertia_problem(model::evaluate_mat3(I, defaults_))) fail(n, field, *problem);
+    if (const auto repaired = settle_inertia(model::evaluate_mat3(I, defaults_), where(n), field, "", options_, warnings_))
+      for (unsigned r = 0; r < 3; ++r)
+        for (unsigned c = 0; c < 3; ++c) I(r, c) = model::decimal((*repaired)(r, c));
     return I;
   }
 
@@ -382,7 +408,7 @@ class Reader {
     return m;
   }
 
-  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name) const {
+  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name) {
     keys(n, field, {"name", "mass", "com", "inertia", "bodies"});
     if (n["name"]) name = scalar(n["name"], field + ".name");
     if (n["bodies"]) {
@@ -433,8 +459,8 @@ class Reader {
         joint.type = model::JointType::prismatic;
       else if (type != "revolute" && !(fixed && form_ == "frames"))
         fail(j["type"], field + ".type",
-             std::string("expected revolute or prismatic") + (form_ == "frames" ? " or fixed" : "") + ", found '" + type +
-                 "'" + did_you_mean(type, {"revolute", "prismatic", "fixed"}));
+             std::string("expected revolute or prismatic") + (form_ == "frames" ? " or fixed" : "") + ", found " + quote(type) +
+                 did_you_mean(type, {"revolute", "prismatic", "fixed"}));
 
       std::string link_name = joint.name + "_link";
       model::Body body;
@@ -458,7 +484,11 @@ class Reader {
       const std::string coordinate =
           j["coordinate"] ? scalar(j["coordinate"], field + ".coordinate") : "q" + std::to_string(m.joints.size() + 1);
       if (!is_identifier(coordinate))
-        fail(j["coordinate"], field + ".coordinate", "expected a C identifier, found '" + coordinate + "'");
+        fail(j["coordinate"], field + ".coordinate", "expected a C identifier, found " + quote(coordinate));
+      if (is_reserved_name(coordinate))
+        fail(j["coordinate"], field + ".coordinate",
+             "'" + coordinate + "' is reserved: the structured form names its own symbols s1, c1 (sin and cos of a "
+             "joint's coordinate) and t0, t1, ... (intermediate quantities); choose another name");
       if (!coordinates.insert(coordinate).second)
         fail(j["coordinate"] ? j["coordinate"] : j, field + ".coordinate",
              "'" + coordinate + "' is already a parameter or another joint's coordinate");
@@ -466,7 +496,9 @@ class Reader {
       for (const GiNaC::symbol& s : {joint.qd, joint.qdd})
         if (!coordinates.insert(s.get_name()).second)
           fail(j, field + ".coordinate", "the velocity or acceleration name '" + s.get_name() + "' is already taken");
-      const ex offset = j["offset"] ? expression(j["offset"], field + ".offset") : ex(0);
+      const ex offset = !j["offset"] ? ex(0)
+                        : joint.type == model::JointType::revolute ? angle(j["offset"], field + ".offset")
+                                                                   : expression(j["offset"], field + ".offset");
 
       if (form_ == "frames") {
         joint.origin = pending_ * (j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{});
@@ -475,7 +507,8 @@ class Reader {
         pending_ = model::Pose{};
       } else if (form_ == "dh") {
         const auto get = [&](const char* k) { return j[k] ? expression(j[k], field + "." + k) : ex(0); };
-        const ex a = get("a"), alpha = get("alpha"), d = get("d"), theta = get("theta");
+        const auto get_angle = [&](const char* k) { return j[k] ? angle(j[k], field + "." + k) : ex(0); };
+        const ex a = get("a"), alpha = get_angle("alpha"), d = get("d"), theta = get_angle("theta");
         const model::Pose Rz{model::rotation_about(2, theta), model::vec3(0, 0, 0)};
         const model::Pose Tz{model::identity3(), model::vec3(0, 0, d)};
         const model::Pose Tx{model::identity3(), model::vec3(a, 0, 0)};
@@ -519,13 +552,15 @@ class Reader {
       if (j["friction"]) {
         const YAML::Node f = j["friction"];
         keys(f, field + ".friction", {"viscous", "coulomb"});
-        if (f["viscous"]) joint.viscous = non_negative(f["viscous"], field + ".friction.viscous");
-        if (f["coulomb"]) joint.coulomb = non_negative(f["coulomb"], field + ".friction.coulomb");
+        if (f["viscous"]) joint.viscous = expression(f["viscous"], field + ".friction.viscous");
+        if (f["coulomb"]) joint.coulomb = expression(f["coulomb"], field + ".friction.coulomb");
       }
       if (j["armature"]) joint.armature = non_negative(j["armature"], field + ".armature");
       if (j["limits"]) read_limits(j["limits"], field + ".limits", joint);
+      check_joint_values(j, field, joint);
       joint.link_name = link_name;
       joint.link = body;
+      link_places_.push_back({j["link"] ? where(j["link"]) : where(j), field + ".link"});
       m.joints.push_back(joint);
     }
     if (m.joints.empty()) fail(joints, "joints", "expected at least one moving joint");
@@ -533,22 +568,44 @@ class Reader {
 
   ex non_negative(const YAML::Node& n, const std::string& field) const {
     const ex e = expression(n, field);
-    if (model::evaluate(e, defaults_) < 0) fail(n, field, "expected a value >= 0, found '" + n.Scalar() + "'");
+    if (model::evaluate(e, defaults_) < 0) fail(n, field, "expected a value >= 0, found " + quote(n.Scalar()));
     return e;
   }
 
   void read_limits(const YAML::Node& n, const std::string& field, model::Joint& joint) const {
     keys(n, field, {"lower", "upper", "velocity", "effort"});
-    if (n["lower"]) joint.limits.lower = expression(n["lower"], field + ".lower");
-    if (n["upper"]) joint.limits.upper = expression(n["upper"], field + ".upper");
-    if (n["velocity"]) joint.limits.velocity = non_negative(n["velocity"], field + ".velocity");
-    if (n["effort"]) joint.limits.effort = non_negative(n["effort"], field + ".effort");
-    if (joint.limits.lower && joint.limits.upper &&
-        model::evaluate(*joint.limits.lower, defaults_) > model::evaluate(*joint.limits.upper, defaults_))
-      fail(n, field, "expected lower <= upper, found lower " + n["lower"].Scalar() + " > upper " + n["upper"].Scalar());
+    for (const auto& [key, limit] : {std::pair{"lower", &joint.limits.lower}, std::pair{"upper", &joint.limits.upper},
+                                     std::pair{"velocity", &joint.limits.velocity}, std::pair{"effort", &joint.limits.effort}})
+      if (n[key]) *limit = expression(n[key], field + "." + key, false);
   }
 
-  void read_tip(const YAML::Node& n, model::Model& m) const {
+  /// Limits and friction, by the checks the URDF reader applies too.
+  void check_joint_values(const YAML::Node& j, const std::string& field, const model::Joint& joint) const {
+    JointValues v;
+    const auto value = [&](const std::optional<ex>& e) -> std::optional<double> {
+      if (e) return model::evaluate(*e, defaults_);
+      return std::nullopt;
+    };
+    v.lower = value(joint.limits.lower), v.upper = value(joint.limits.upper);
+    v.velocity = value(joint.limits.velocity), v.effort = value(joint.limits.effort);
+    v.viscous = model::evaluate(joint.viscous, defaults_), v.coulomb = model::evaluate(joint.coulomb, defaults_);
+    const auto problem = joint_values_problem(v);
+    if (!problem) return;
+    // The node the field names: "limits.velocity" is j["limits"]["velocity"] (read through a
+    // const node, which does not insert).
+    std::vector<YAML::Node> path{j};
+    for (std::size_t start = 0; start <= problem->field.size();) {
+      const std::size_t dot = std::min(problem->field.find('.', start), problem->field.size());
+      const YAML::Node& here = path.back();
+      const YAML::Node next = here[problem->field.substr(start, dot - start)];
+      if (!next) break;
+      path.push_back(next);
+      start = dot + 1;
+    }
+    fail(path.back(), field + "." + problem->field, problem->message);
+  }
+
+  void read_tip(const YAML::Node& n, model::Model& m) {
     model::Pose tip = pose(n, "tip", {"name"});
     if (n["name"]) m.tip_name = scalar(n["name"], "tip.name");
     // poe: the tip's home pose is given in {0}; the others give it in the last joint's frame.
@@ -597,6 +654,10 @@ class Reader {
     return out;
   }
   std::string file_;
+  LoadOptions options_;
+  AngleSnapper angles_;
+  std::vector<std::string> warnings_;
+  std::vector<Place> link_places_;  // where each moving joint's link was written
   GiNaC::symtab symbols_;
   GiNaC::exmap defaults_;
   std::string form_;
@@ -606,7 +667,7 @@ class Reader {
 
 }  // namespace
 
-model::Model parse_yaml(const std::string& text, const std::string& path) {
+model::Model parse_yaml(const std::string& text, const std::string& path, const LoadOptions& options) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
@@ -618,15 +679,15 @@ model::Model parse_yaml(const std::string& text, const std::string& path) {
     throw DescriptionError(mark.line < 0 ? Location{path} : Location{path, mark.line + 1, mark.column + 1}, "",
                            "expected one YAML document, found a second one");
   }
-  return Reader(path).read(documents.empty() ? YAML::Node() : documents.front());
+  return Reader(path, options).read(documents.empty() ? YAML::Node() : documents.front());
 }
 
-model::Model load_yaml(const std::string& path) {
+model::Model load_yaml(const std::string& path, const LoadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DescriptionError({path}, "", "cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_yaml(text.str(), path);
+  return parse_yaml(text.str(), path, options);
 }
 
 }  // namespace eomgen::description

@@ -4,13 +4,14 @@
 
 #include <string>
 
+#include "description/options.hpp"
 #include "model/model.hpp"
 
 namespace eomgen::description {
 
-model::Model load_yaml(const std::string& path);
+model::Model load_yaml(const std::string& path, const LoadOptions& options = {});
 /// The same from text already read; `path` is used in messages only.
-model::Model parse_yaml(const std::string& text, const std::string& path);
+model::Model parse_yaml(const std::string& text, const std::string& path, const LoadOptions& options = {});
 
 /// True for a C identifier that is not a C++ keyword (nor one of the names eomgen reserves).
 bool is_identifier(const std::string& name);

@@ -142,6 +142,7 @@ std::string shortest_decimal(double x) {
 }
 
 GiNaC::numeric decimal(double x) {
+  if (!std::isfinite(x)) throw std::logic_error("decimal(): not finite; the readers refuse such values");
   if (x == std::floor(x) && std::abs(x) < 1e15) return GiNaC::numeric(static_cast<long>(x));
   return GiNaC::numeric(shortest_decimal(x).c_str());
 }

@@ -103,6 +103,8 @@ struct Model {
   Pose tip;                         // the tip frame {n+1} in {j_n}
   std::string tip_name;
   Vec3 gravity = vec3(0, 0, GiNaC::numeric(-981, 100));
+  /// What the reader accepted with a doubt, one line each: "file:line:column: warning: field: ...".
+  std::vector<std::string> warnings;
 
   int dof() const { return static_cast<int>(joints.size()); }
   /// True if some joint has viscous or Coulomb friction.

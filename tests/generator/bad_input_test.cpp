@@ -622,7 +622,7 @@ joints:
     type: revolute
     axis: [0, 0, 0]
 )",
-       "6:11", "joints[0].axis", "expected a direction, found a vector of zero length"},
+       "6:11", "joints[0].axis", "expected an axis of non-zero length (a direction), found 0 0 0"},
       {"zero-length poe axis from a parameter", R"(name: r
 parameters: {k: 0}
 kinematics: poe
@@ -948,7 +948,7 @@ joints:
     axis: [0, 0, 1]
     friction: {viscous: -0.1}
 )",
-       "7:25", "joints[0].friction.viscous", "expected a value >= 0, found '-0.1'"},
+       "7:25", "joints[0].friction.viscous", "expected a value >= 0, found -0.1"},
       {"negative Coulomb friction", R"(name: r
 kinematics: frames
 joints:
@@ -957,7 +957,7 @@ joints:
     axis: [0, 0, 1]
     friction: {viscous: 0.1, coulomb: -0.2}
 )",
-       "7:39", "joints[0].friction.coulomb", "expected a value >= 0, found '-0.2'"},
+       "7:39", "joints[0].friction.coulomb", "expected a value >= 0, found -0.2"},
       {"negative armature", R"(name: r
 kinematics: frames
 joints:
@@ -975,7 +975,7 @@ joints:
     axis: [0, 0, 1]
     limits: {velocity: -1}
 )",
-       "7:24", "joints[0].limits.velocity", "expected a value >= 0, found '-1'"},
+       "7:24", "joints[0].limits.velocity", "expected a value >= 0, found -1"},
       {"negative effort limit", R"(name: r
 kinematics: frames
 joints:
@@ -984,7 +984,7 @@ joints:
     axis: [0, 0, 1]
     limits: {effort: -5}
 )",
-       "7:22", "joints[0].limits.effort", "expected a value >= 0, found '-5'"},
+       "7:22", "joints[0].limits.effort", "expected a value >= 0, found -5"},
   });
 }
 

@@ -58,7 +58,9 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
 
 namespace {
 Model<double> runtime_of(const std::string& path, std::optional<std::string> tip = std::nullopt) {
-  return model::to_runtime(description::load(path, {tip}));
+  description::LoadOptions options;
+  options.tip = tip;
+  return model::to_runtime(description::load(path, options));
 }
 }  // namespace
 

@@ -1,0 +1,101 @@
+// The checks both readers (YAML and URDF) apply to what they read, so that a file one of them
+// refuses is refused by the other too, and `convert` never writes a YAML eomgen refuses. Each
+// check says what is wrong, or throws a DescriptionError at the place given.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "description/options.hpp"
+#include "model/model.hpp"
+
+namespace eomgen::description {
+
+/// "file:line:column: warning: field: message", one line.
+std::string warning_line(const model::Location& where, const std::string& field, const std::string& message);
+
+/// Text found in a file, for a message: in single quotes, bytes that are not printable escaped
+/// (\n, \x00), cut after 60 characters, so a message stays one readable line.
+std::string quote(const std::string& text);
+
+/// The largest magnitude a number that enters the dynamics may have. Products of a few such
+/// numbers (m L^2 qd^2) stay far from overflow; no robot has a mass or a length near it.
+constexpr double max_magnitude = 1e30;
+/// Why x cannot be a value the dynamics use (not finite, or beyond max_magnitude), or nothing.
+std::optional<std::string> magnitude_problem(double x);
+
+/// The policy for an inertia tensor read at `where`: physical, it is kept; slightly off, a warning
+/// (an error under options.strict), or the nearest physical inertia under options.repair_inertia
+/// (returned, with a warning saying how far it moved); anything else an error.
+/// `written`: the values as the file has them, for the message ("" when the place says enough).
+std::optional<Eigen::Matrix3d> settle_inertia(const Eigen::Matrix3d& I, const model::Location& where,
+                                              const std::string& field, const std::string& written,
+                                              const LoadOptions& options, std::vector<std::string>& warnings);
+
+/// A direction read as three numbers: finite, not zero; its norm computed without overflow.
+std::optional<std::string> axis_problem(const Eigen::Vector3d& axis);
+
+/// Joint limits (velocity and effort >= 0, lower <= upper) and friction (>= 0).
+struct JointValues {
+  std::optional<double> lower, upper, velocity, effort;
+  double viscous = 0, coulomb = 0;
+};
+struct ValueProblem {
+  std::string field;  // relative to the joint: "limits.lower", "friction.viscous"
+  std::string message;
+};
+std::optional<ValueProblem> joint_values_problem(const JointValues& values);
+
+/// Names the structured form gives its own symbols (s1, c2: sin and cos of a joint's coordinate;
+/// t0, t1, ...: intermediate quantities). A parameter or coordinate so named would print as one
+/// of them.
+bool is_reserved_name(const std::string& name);
+
+/// Bounds on an expression's text before any parser sees it (GiNaC's parser recurses once per
+/// nesting level; its arithmetic is exact): at most max_expression_length characters, nesting
+/// at most max_expression_depth deep, no exact intermediate result beyond max_exact_bits bits
+/// (2^(2^40) would take forever), no constant part that overflows a double, and a power of an
+/// expression over the parameters at most max_symbolic_exponent (it may be expanded). The
+/// message (expected, found) when the text is refused, or nothing.
+constexpr std::size_t max_expression_length = 1000;
+constexpr int max_expression_depth = 50;
+constexpr double max_exact_bits = 1e5;
+constexpr double max_symbolic_exponent = 16;
+std::optional<std::string> expression_problem(const std::string& text);
+
+/// The hint or the snap for an angle read at `where`: with options.snap_angles, a value within
+/// that many radians of a multiple of pi/2 (and not already within model::right_angle_tolerance,
+/// which model::snap_right_angle snaps silently) becomes that multiple, with a warning; without it,
+/// such values (within 1e-3) are counted for one hint at the end.
+class AngleSnapper {
+ public:
+  explicit AngleSnapper(const LoadOptions& options) : tolerance_(options.snap_angles) {}
+  /// The angle, snapped or as it was.
+  double snap(double angle, const model::Location& where, const std::string& field, std::vector<std::string>& warnings);
+  model::ex snap(const model::ex& angle, const model::Location& where, const std::string& field,
+                 std::vector<std::string>& warnings);
+  /// The hint, once, when near-multiples were seen and not snapped.
+  void finish(std::vector<std::string>& warnings) const;
+
+ private:
+  std::optional<double> tolerance_;
+  int near_ = 0;
+  model::Location first_where_;
+  std::string first_field_;
+  double first_value_ = 0;
+};
+constexpr double angle_hint_tolerance = 1e-3;
+
+/// After reading: every number of every link the dynamics use (mass, mass times centre of mass,
+/// the inertia about the joint frame, the joint's origin) is finite and within bounds, derived
+/// ones included (a centre of mass of 1e20 m squares past max_magnitude). `links[i]` places the
+/// i-th joint's link in the reader's terms (where, and the field of its body).
+struct Place {
+  model::Location where;
+  std::string field;
+};
+void check_model_values(const model::Model& model, const std::vector<Place>& links);
+
+}  // namespace eomgen::description

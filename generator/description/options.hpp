@@ -1,0 +1,21 @@
+// How a description is loaded: the choices a user makes on the command line (--tip, --strict,
+// --repair-inertia, --snap-angles), shared by every reader.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace eomgen::description {
+
+struct LoadOptions {
+  std::optional<std::string> tip;  // URDF: the tip link where the tree branches
+  /// Refuse what is otherwise loaded with a warning (an inertia slightly off physical).
+  bool strict = false;
+  /// Move an inertia that is slightly off physical to the nearest physical one (and say how far).
+  bool repair_inertia = false;
+  /// Angles within this many radians of a multiple of pi/2 become that multiple exactly (each
+  /// snap reported as a warning); unset, only a hint is given when such angles are seen.
+  std::optional<double> snap_angles;
+};
+
+}  // namespace eomgen::description
