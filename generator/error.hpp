@@ -4,6 +4,7 @@
 // (std::logic_error, a GiNaC error) is a bug in eomgen and exits with status 70.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -11,11 +12,32 @@
 
 namespace eomgen {
 
-/// The base of every error that input (a description, an option, an output path) can cause.
+/// `text` with the bytes that would break a one-line message escaped: \n, \t, \r, \x00 ... (a
+/// name or a value in a file may hold any of them; UTF-8 is kept).
+inline std::string one_line(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '\n') out += "\\n";
+    else if (ch == '\t') out += "\\t";
+    else if (ch == '\r') out += "\\r";
+    else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+/// The base of every error that input (a description, an option, an output path) can cause. Its
+/// text is one line whatever the subject and the message hold.
 class Error : public std::runtime_error {
  public:
   Error(const std::string& subject, const std::string& message)
-      : std::runtime_error(subject.empty() ? message : subject + ": " + message), subject_(subject) {}
+      : std::runtime_error(one_line(subject.empty() ? message : subject + ": " + message)), subject_(subject) {}
   /// What the message is about: "file:line:column: field", "--name", a path, a robot's name.
   const std::string& subject() const { return subject_; }
 

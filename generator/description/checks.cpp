@@ -20,30 +20,12 @@ std::string g(double x) {
 }  // namespace
 
 std::string warning_line(const model::Location& where, const std::string& field, const std::string& message) {
-  return where.str() + ": warning: " + (field.empty() ? "" : field + ": ") + message;
+  return one_line(where.str() + ": warning: " + (field.empty() ? "" : field + ": ") + message);
 }
 
 std::string quote(const std::string& text) {
-  std::string out = "'";
-  std::size_t shown = 0;
-  for (const char ch : text) {
-    if (++shown > 60) {
-      out += "...";
-      break;
-    }
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '\n') out += "\\n";
-    else if (ch == '\t') out += "\\t";
-    else if (ch == '\r') out += "\\r";
-    else if (u < 0x20 || u == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "'";
+  if (text.size() > 60) return "'" + one_line(text.substr(0, 60)) + "...'";
+  return "'" + one_line(text) + "'";
 }
 
 std::optional<std::string> magnitude_problem(double x) {
