@@ -18,6 +18,8 @@ option(EOMGEN_BUILD_EXAMPLES "Build the examples" ${eomgen_top_level})
 option(EOMGEN_BUILD_GENERATOR "Build the generator (needs GiNaC, yaml-cpp, urdfdom, CLI11, fmt)" ON)
 option(EOMGEN_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(EOMGEN_WERROR "Treat warnings as errors" ${eomgen_top_level})
+option(EOMGEN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EOMGEN_FUZZ "Build the libFuzzer targets of fuzz/ (clang++; sanitized like EOMGEN_SANITIZE)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -36,6 +38,15 @@ target_link_libraries(eomgen_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(eomgen_runtime INTERFACE cxx_std_17)
 set_target_properties(eomgen_runtime PROPERTIES EXPORT_NAME runtime)
 
+if(EOMGEN_SANITIZE OR EOMGEN_FUZZ)
+  include(cmake/sanitizers/sanitize.cmake)  # for every target from here on
+endif()
+if(EOMGEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EOMGEN_FUZZ needs clang++ (libFuzzer)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer in every target
+endif()
 include(cmake/eomgenGenerate.cmake)  # eomgen_generate(), also installed with the package
 if(EOMGEN_BUILD_GENERATOR)
   add_subdirectory(generator)
@@ -49,6 +60,9 @@ if(EOMGEN_BUILD_TESTS)
 endif()
 if(EOMGEN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(EOMGEN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(GNUInstallDirs)

@@ -8,7 +8,8 @@ packages=(cmake ninja-build g++ pkg-config libeigen3-dev libginac-dev libcln-dev
 for purpose in "$@"; do
   case "$purpose" in
     build) ;;
-    test) packages+=(doctest-dev clang texlive-latex-base) ;;
+    # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes (the sanitized test build, fuzz.sh)
+    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base) ;;
     bench) packages+=(libbenchmark-dev clang) ;;
     *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
   esac
