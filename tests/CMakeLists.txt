@@ -24,7 +24,9 @@ add_test(NAME installed_package
 # The generator's suites: descriptions (YAML, URDF), the Model, and the command line.
 if(EOMGEN_BUILD_GENERATOR)
   file(GLOB generator_tests CONFIGURE_DEPENDS generator/*_test.cpp)
-  add_executable(generator_test ${generator_tests})
+  # With the inputs the fuzz targets found (fuzz/regressions/), replayed through the same readers.
+  add_executable(generator_test ${generator_tests} ${PROJECT_SOURCE_DIR}/fuzz/regression_test.cpp
+                                ${PROJECT_SOURCE_DIR}/fuzz/readers.cpp)
   target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_warnings)
   target_include_directories(generator_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(generator_test PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

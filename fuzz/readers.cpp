@@ -1,0 +1,56 @@
+#include "readers.hpp"
+
+#include <cstdio>
+
+#include "description/urdf.hpp"
+#include "description/yaml_description.hpp"
+#include "model/model.hpp"
+
+namespace eomgen::fuzz {
+
+namespace {
+
+/// An accepted description must also give finite numbers to the runtime.
+void convert(const model::Model& m) { (void)model::to_runtime(m); }
+
+/// `text` as a YAML double-quoted scalar that reads back as exactly `text` (NUL bytes included).
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20 || c >= 0x7f) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+void read_yaml(const std::string& text, const std::string& path) { convert(description::parse_yaml(text, path)); }
+
+void read_urdf(const std::string& path) { convert(description::load_urdf(path, std::nullopt)); }
+
+void read_expression(const std::string& text) {
+  const std::string yaml =
+      "name: fuzz\n"
+      "parameters:\n"
+      "  a: {value: 1.5}\n"
+      "  b: {value: -0.25}\n"
+      "kinematics: frames\n"
+      "joints:\n"
+      "  - name: j1\n"
+      "    type: revolute\n"
+      "    axis: [0, 0, 1]\n"
+      "    link: {name: l1, mass: " + quoted(text) + ", com: [0.1, 0, 0], inertia: point}\n";
+  read_yaml(yaml, "expression.yaml");
+}
+
+}  // namespace eomgen::fuzz

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of fuzz/ (clang++, ASan + UBSan) and runs each for SECONDS
+# (default 600), one after the other, on one core:
+#   scripts/fuzz.sh [SECONDS] [yaml|urdf|expression ...]
+# Seeds: robots/*.yaml, ../shared/robots/urdf/*.urdf and fuzz/seeds/expression/, with what
+# earlier runs added (build/fuzz/corpus/). An input that crashes, leaks, times out or runs out
+# of memory is written to build/fuzz/findings/<target>/ and the run goes on; keep each one, once
+# fixed, in fuzz/regressions/<target>/ (the test suite replays them).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(yaml urdf expression)
+scripts/install-deps.sh build test
+
+build=build/fuzz
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" \
+  -DCMAKE_CXX_COMPILER=clang++ -DEOMGEN_FUZZ=ON -DEOMGEN_BUILD_TESTS=OFF -DEOMGEN_BUILD_EXAMPLES=OFF \
+  "${launcher[@]}" >/dev/null
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
+
+for target in "${targets[@]}"; do
+  seeds=$build/seeds/$target corpus=$build/corpus/$target findings=$build/findings/$target
+  rm -rf "$seeds"
+  mkdir -p "$seeds" "$corpus" "$findings" "$build/logs"
+  case "$target" in
+    yaml) cp robots/*.yaml "$seeds"/; max_len=8192 ;;
+    urdf) cp ../shared/robots/urdf/*.urdf "$seeds"/ 2>/dev/null || true; max_len=24576 ;;
+    expression) cp fuzz/seeds/expression/* "$seeds"/; max_len=2048 ;;
+    *) echo "fuzz.sh: unknown target '$target' (expected yaml, urdf or expression)" >&2; exit 2 ;;
+  esac
+  log=$build/logs/$target.log
+  echo "fuzz_$target: $seconds s, log $log, findings $findings/"
+  # One worker in a child process (-fork=1), so a finding is kept and the run goes on; bounded
+  # time and memory per input so that a hang or a blow-up is a finding, not a stuck run.
+  "$build/fuzz/fuzz_$target" "$corpus" "$seeds" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
+    -dict="fuzz/$target.dict" -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 || true
+  grep -E '^#[0-9]+: cov' "$log" | tail -1 || tail -3 "$log"
+  echo "findings: $(find "$findings" -type f | wc -l)"
+done
