@@ -240,12 +240,12 @@ class Bounds {
         else e.symbolic = true;
         return e;
       }
+      // GiNaC's parser dereferences a null pointer on a function called without an argument.
+      if (eat(')')) throw Refused{"expected an argument in " + name + "()", false, ""};
       std::vector<Estimate> args;
-      if (!eat(')')) {
-        do args.push_back(expression(depth + 1));
-        while (eat(','));
-        if (!eat(')')) throw Refused{"", true, ""};
-      }
+      do args.push_back(expression(depth + 1));
+      while (eat(','));
+      if (!eat(')')) throw Refused{"", true, ""};
       Estimate e;
       for (const auto& a : args) e.symbolic |= a.symbolic;
       if (args.size() == 1 && args[0].value) e.value = apply(name, *args[0].value);

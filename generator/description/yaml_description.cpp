@@ -1,5 +1,6 @@
 #include "description/yaml_description.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -665,21 +666,57 @@ class Reader {
   model::Pose pending_;  // frames: fixed joints' origins since the last moving joint
 };
 
+
+/// Counts the documents yaml-cpp's parser reports and notes where the second one starts: at its
+/// first node (as YAML::LoadAll's node would say), else at its start.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  YAML::Mark second = YAML::Mark::null_mark();
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (documents == 2 && !seen_node_) second = mark, seen_node_ = true;
+  }
+  bool seen_node_ = false;
+};
+
 }  // namespace
 
 model::Model parse_yaml(const std::string& text, const std::string& path, const LoadOptions& options) {
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    document = YAML::Load(text);
+    // A second document (YAML::Load would silently drop it). Not YAML::LoadAll: on some
+    // malformed text (a stray ',') yaml-cpp 0.7's parser reports empty documents forever without
+    // reading on, and LoadAll collects them until memory runs out. Two steps are enough here.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    if (parser.HandleNextDocument(counter) && parser.HandleNextDocument(counter)) {
+      const YAML::Mark& mark = counter.second;
+      throw DescriptionError(mark.is_null() ? Location{path} : Location{path, mark.line + 1, mark.column + 1}, "",
+                             "expected one YAML document, found a second one (or text that is not YAML)");
+    }
   } catch (const YAML::Exception& e) {
     throw DescriptionError({path, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
   }
-  if (documents.size() > 1) {  // YAML::Load would silently drop the rest
-    const YAML::Mark mark = documents[1].Mark();
-    throw DescriptionError(mark.line < 0 ? Location{path} : Location{path, mark.line + 1, mark.column + 1}, "",
-                           "expected one YAML document, found a second one");
-  }
-  return Reader(path, options).read(documents.empty() ? YAML::Node() : documents.front());
+  return Reader(path, options).read(document);
 }
 
 model::Model load_yaml(const std::string& path, const LoadOptions& options) {
