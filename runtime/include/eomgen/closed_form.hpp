@@ -4,8 +4,10 @@
 //   Vd  = L (A qdd - [ad_{A qd}] (W V + V_base) + Vd_base)
 //   F   = L^T (G Vd - [ad_V]^T G V + Ftip_bar)
 //   tau = A^T F,    M = A^T L^T G L A
-// with W(q) the 6n x 6n matrix of [Ad_{T_{i,i-1}}] below the diagonal, L = (I - W)^-1 (block
-// (i, j) = [Ad_{T_ij}] for i >= j), and the stacked, block-diagonal A and G.
+// with W(q) the 6n x 6n matrix of [Ad_{T_{i,lambda(i)}}] at block (i, lambda(i)), L = (I - W)^-1
+// (block (i, j) = [Ad_{T_ij}] for j = i or an ancestor of i, zero otherwise), and the stacked,
+// block-diagonal A and G. V_base and Vd_base carry the base's motion into the root joints' rows.
+// For fixed bases (chains and trees); a floating base is left to the recursive algorithms.
 #pragma once
 
 #include "eomgen/model.hpp"
@@ -19,6 +21,7 @@ template <class S> struct ClosedForm {
   MatrixX<S> M;
 
   explicit ClosedForm(const Model<S>& model) : n(model.dof()) {
+    assert(!model.floating);
     const Eigen::Index N = 6 * n;
     W = L = G = ad_Aqd = ad_V = MatrixX<S>::Zero(N, N);
     A = LA = MatrixX<S>::Zero(N, n);
@@ -37,17 +40,19 @@ template <class S> struct ClosedForm {
     W.setZero();
     L.setIdentity();
     for (int i = 1; i < n; ++i) {
+      const int p = model.parent[i];
+      if (p < 0) continue;
       const Mat6<S> Ad = T[i].adjoint();
-      W.template block<6, 6>(6 * i, 6 * (i - 1)) = Ad;
-      for (int j = 0; j < i; ++j)
-        L.template block<6, 6>(6 * i, 6 * j).noalias() = Ad * L.template block<6, 6>(6 * (i - 1), 6 * j);
+      W.template block<6, 6>(6 * i, 6 * p) = Ad;
+      for (int j = 0; j <= p; ++j)
+        L.template block<6, 6>(6 * i, 6 * j).noalias() = Ad * L.template block<6, 6>(6 * p, 6 * j);
     }
   }
 
   /// tau by the matrix equations above.
   const VectorX<S>& inverse_dynamics(const Model<S>& model, const VecRef<S>& q, const VecRef<S>& qd,
                                      const VecRef<S>& qdd, std::vector<Transform<S>>& T,
-                                     const WrenchArg<S>& F_tip = Vec6<S>::Zero()) {
+                                     const WrenchArg<S>& F_tip = Vec6<S>::Zero(), int tip = 0) {
     update(model, q, T);
     const Vec6<S> V0 = Vec6<S>::Zero();
     Vec6<S> Vd0;
@@ -56,9 +61,13 @@ template <class S> struct ClosedForm {
     Vd_base.setZero();
     Ftip_bar.setZero();
     if (n == 0) return tau;
-    V_base.template head<6>() = T[0].act(V0);
-    Vd_base.template head<6>() = T[0].act(Vd0);
-    Ftip_bar.template tail<6>() = model.M_tip.act_transpose(F_tip);
+    for (int i = 0; i < n; ++i) {
+      if (model.parent[i] >= 0) continue;
+      V_base.template segment<6>(6 * i) = T[i].act(V0);
+      Vd_base.template segment<6>(6 * i) = T[i].act(Vd0);
+    }
+    const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
+    if (t.body >= 0) Ftip_bar.template segment<6>(6 * t.body) = t.M.act_transpose(F_tip);
     ad_Aqd.setZero();
     for (int i = 0; i < n; ++i) ad_Aqd.template block<6, 6>(6 * i, 6 * i) = ad_matrix<S>(Vec6<S>(model.A[i] * qd[i]));
     x.noalias() = A * qd;

@@ -1,5 +1,7 @@
 // The mass matrix M(q) by the composite-rigid-body algorithm: one backward pass accumulates the
-// composite inertia Ic_i of links i..n in {i}; column i of M is Ic_i A_i carried down the chain.
+// composite inertia Ic_i of joint i's subtree in {i}; column i of M is Ic_i A_i carried down the
+// tree towards the base. With a floating base, the base's 6x6 block is Ic_b, the composite inertia
+// of the whole robot in {b}, and its rows against joint k are Ic_k A_k carried to {b}.
 #pragma once
 
 #include "eomgen/model.hpp"
@@ -7,20 +9,29 @@
 namespace eomgen {
 
 /// M(q), symmetric, both triangles filled, armature on the diagonal. Returns data.Mq.
-/// Column k's wrench Ic_k A_k is carried from {k} down to {1}; all columns that have reached {i}
-/// move to {i-1} together, so the transforms of one step are independent of each other.
+/// Column k's wrench Ic_k A_k is carried from {k} towards the base; all columns of joint i's
+/// subtree (joints i .. subtree_end[i] - 1, contiguous in depth-first order) have reached {i}
+/// when joint i is done, and move to its parent together, so the transforms of one step are
+/// independent of each other. Entries between joints on different branches are never written.
 template <class S> const MatrixX<S>& crba(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
-  const int n = model.dof();
+  const int n = model.joints(), o = model.v_offset();
   update_transforms(model, data, q);
   for (int i = 0; i < n; ++i) data.Ic[i] = model.G[i];
+  data.Ic_b = model.G_base;
   for (int i = n - 1; i >= 0; --i) {
-    data.Fc.col(i) = data.Ic[i] * model.A[i];
-    for (int k = i; k < n; ++k) data.Mq(i, k) = data.Mq(k, i) = model.A[i].dot(data.Fc.col(k));
-    data.Mq(i, i) += model.armature[i];
-    if (i > 0) {
-      for (int k = i; k < n; ++k) data.Fc.col(k) = data.T[i].act_transpose(data.Fc.col(k));
-      data.Ic[i - 1] += data.Ic[i].transformed_by(data.T[i]);
+    const int end = model.subtree_end[i], p = model.parent[i];
+    data.Fc.col(o + i) = data.Ic[i] * model.A[i];
+    for (int k = i; k < end; ++k) data.Mq(o + i, o + k) = data.Mq(o + k, o + i) = model.A[i].dot(data.Fc.col(o + k));
+    data.Mq(o + i, o + i) += model.armature[i];
+    if (p >= 0 || model.floating) {
+      for (int k = i; k < end; ++k) data.Fc.col(o + k) = data.T[i].act_transpose(data.Fc.col(o + k));
+      (p >= 0 ? data.Ic[p] : data.Ic_b) += data.Ic[i].transformed_by(data.T[i]);
     }
+  }
+  if (model.floating) {
+    data.Mq.template topLeftCorner<6, 6>() = data.Ic_b.matrix();
+    data.Mq.topRightCorner(6, n) = data.Fc.rightCols(n);
+    data.Mq.bottomLeftCorner(n, 6) = data.Fc.rightCols(n).transpose();
   }
   return data.Mq;
 }

@@ -1,4 +1,4 @@
-// Forward kinematics of the links and the tip, the tip Jacobians, and the energies.
+// Forward kinematics of the links and the tips, the tip Jacobians, and the energies.
 #pragma once
 
 #include "eomgen/model.hpp"
@@ -6,61 +6,78 @@
 namespace eomgen {
 
 namespace detail {
-/// T_{0,n+1} from the link transforms already in data.T.
-template <class S> Transform<S> tip_pose_of(const Model<S>& model, const Data<S>& data) {
-  Transform<S> T_0i;
-  for (int i = 0; i < model.dof(); ++i) T_0i = T_0i * data.T[i].inverse();
-  return T_0i * model.M_tip.inverse();
+/// T_{tip,0}^-1 = T_{0,tip} from the link transforms already in data.T (and data.T_0b).
+template <class S> Transform<S> tip_pose_of(const Model<S>& model, const Data<S>& data, int tip) {
+  const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
+  Transform<S> T_tip_j = t.M;  // T_{tip,j}, walking j from the tip's link to the base
+  for (int j = t.body; j >= 0; j = model.parent[j]) T_tip_j = T_tip_j * data.T[j];
+  if (model.floating) T_tip_j = T_tip_j * data.T_0b.inverse();
+  return T_tip_j.inverse();
 }
 }  // namespace detail
 
-/// T_{0,n+1}(q): the pose of the tip frame in the base.
-template <class S> Transform<S> tip_pose(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
+/// T_{0,tip}(q): the pose of tips[tip] in {0} (tip 0 is a chain's {n+1}).
+template <class S> Transform<S> tip_pose(const Model<S>& model, Data<S>& data, const VecRef<S>& q, int tip = 0) {
   update_transforms(model, data, q);
-  return detail::tip_pose_of(model, data);
+  return detail::tip_pose_of(model, data, tip);
 }
 
-/// The body Jacobian of the tip, in {n+1}: column i is [Ad_{T_{n+1,i}}] A_i.
+/// The body Jacobian of tips[tip], in the tip's frame (6 x nv): column i is [Ad_{T_{tip,i}}] A_i
+/// for joint i between the tip and the base, zero for the joints on other branches; a floating
+/// base's six columns are [Ad_{T_{tip,b}}].
 template <class S>
-void body_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_b) {
+void body_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_b, int tip = 0) {
   update_transforms(model, data, q);
-  Transform<S> T_tip_i = model.M_tip;  // T_{n+1,i}, starting at i = n
-  for (int i = model.dof() - 1; i >= 0; --i) {
-    J_b.col(i) = T_tip_i.act(model.A[i]);
+  const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
+  const int ov = model.v_offset();
+  J_b.setZero();
+  Transform<S> T_tip_i = t.M;  // T_{tip,i}, starting at the tip's link
+  for (int i = t.body; i >= 0; i = model.parent[i]) {
+    J_b.col(ov + i) = T_tip_i.act(model.A[i]);
     T_tip_i = T_tip_i * data.T[i];
   }
+  if (model.floating) J_b.template leftCols<6>() = T_tip_i.adjoint();
 }
 
-/// The space Jacobian of the tip, in {0}: [Ad_{T_{0,n+1}}] J_b.
+/// The space Jacobian of tips[tip], in {0}: [Ad_{T_{0,tip}}] J_b.
 template <class S>
-void space_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_s) {
-  body_jacobian(model, data, q, J_s);
-  const Transform<S> T_0tip = detail::tip_pose_of(model, data);
-  for (int i = 0; i < model.dof(); ++i) J_s.col(i) = T_0tip.act(Vec6<S>(J_s.col(i)));
+void space_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_s, int tip = 0) {
+  body_jacobian(model, data, q, J_s, tip);
+  const Transform<S> T_0tip = detail::tip_pose_of(model, data, tip);
+  for (int i = 0; i < model.nv(); ++i) J_s.col(i) = T_0tip.act(Vec6<S>(J_s.col(i)));
 }
 
-/// K = 1/2 sum_i V_i^T G_i V_i + 1/2 sum_i armature_i qd_i^2.
+/// K = 1/2 sum_i V_i^T G_i V_i + 1/2 sum_i armature_i qd_i^2 (+ 1/2 V_b^T G_base V_b).
 template <class S>
 S kinetic_energy(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
   update_transforms(model, data, q);
-  Vec6<S> V = Vec6<S>::Zero();
+  const int ov = model.v_offset();
+  data.V_b.setZero();
   S K = S(0);
-  for (int i = 0; i < model.dof(); ++i) {
-    V = data.T[i].act(V) + model.A[i] * qd[i];
-    K += S(0.5) * (V.dot(model.G[i] * V) + model.armature[i] * qd[i] * qd[i]);
+  if (model.floating) {
+    data.V_b = qd.template head<6>();
+    K += S(0.5) * data.V_b.dot(model.G_base * data.V_b);
+  }
+  for (int i = 0; i < model.joints(); ++i) {
+    const int p = model.parent[i];
+    const Vec6<S> V = data.T[i].act(p >= 0 ? data.V[p] : data.V_b) + model.A[i] * qd[ov + i];
+    data.V[i] = V;
+    K += S(0.5) * (V.dot(model.G[i] * V) + model.armature[i] * qd[ov + i] * qd[ov + i]);
   }
   return K;
 }
 
-/// P = -sum_i m_i g^T p_i, p_i the centre of mass of link i in {0}.
+/// P = -sum_i m_i g^T p_i, p_i the centre of mass of link i (and of a floating base) in {0}.
 template <class S> S potential_energy(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
   update_transforms(model, data, q);
-  Transform<S> T_0i;
+  const Transform<S>& T_0b = data.T_0b;  // the identity for a fixed base
   S P = S(0);
-  for (int i = 0; i < model.dof(); ++i) {
-    T_0i = T_0i * data.T[i].inverse();
+  if (model.floating) P -= model.gravity.dot(T_0b.R * model.G_base.h + model.G_base.m * T_0b.p);
+  for (int i = 0; i < model.joints(); ++i) {
+    const int p = model.parent[i];
+    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : T_0b) * data.T[i].inverse();
     const SpatialInertia<S>& G = model.G[i];
-    P -= model.gravity.dot(T_0i.R * G.h + G.m * T_0i.p);
+    P -= model.gravity.dot(data.T_0i[i].R * G.h + G.m * data.T_0i[i].p);
   }
   return P;
 }

@@ -1,18 +1,33 @@
-// The chain model in the notes' terms, and the workspace the algorithms write into.
+// The robot model in the notes' terms, and the workspace the algorithms write into.
 //
-// Frames: {0} is the base, {i} (i = 1..n) is attached to link i (the notes put it at the link's
-// centre of mass, but any frame fixed in the link works), {n+1} is the tip, fixed in {n}.
-//   M[i-1]  = M_{i,i-1}: the pose of {i-1} in {i} at the home configuration (theta = 0);
+// Frames: {0} is the world, {b} the base ({b} = {0} for a fixed base), {i} (i = 1..n) is attached
+// to the link that joint i moves (the notes put it at the link's centre of mass, but any frame
+// fixed in the link works). The links form a tree: joint i's parent lambda(i) is the joint whose
+// link carries it, or the base. Joints are numbered depth first, so lambda(i) < i and every
+// subtree is a contiguous range of joints; a serial chain is the tree with lambda(i) = i - 1.
+//   parent[i-1] = lambda(i) - 1, -1 for the base;
+//   M[i-1]  = M_{i,lambda(i)}: the pose of {lambda(i)} in {i} at the home configuration;
 //   A[i-1]  = A_i: the screw axis of joint i in {i};
 //   G[i-1]  = G_i: the spatial inertia of link i in {i};
-//   M_tip   = M_{n+1,n}; gravity: the vector g in {0} (Vdot_0 = (0, -g)).
-// A Model is constant once made by make_model(); all algorithms write into a Data made from it,
-// which holds every buffer they need, so no algorithm call allocates. An algorithm returns a const
-// reference into its Data (data.tau, data.Mq, ...): copy it before the next call on the same Data.
+//   tips[k] = a frame fixed in a link (or the base), with M_{tip,link}; tips[0] is the tip {n+1}
+//             of a chain, the frame F_tip acts at;
+//   gravity: the vector g in {0} (Vdot_0 = (0, -g)).
+// A floating base is a free rigid body {b} with inertia G_base in {b}, and coordinates
+//   q = (p_x, p_y, p_z, quat_x, quat_y, quat_z, quat_w, theta_1..theta_n): T_0b = (R(quat), p),
+//   v = (omega_b, v_b, thetad_1..thetad_n): the base twist in {b}, angular first,
+//   tau = (m_b, f_b, tau_1..tau_n): the wrench applied to the base, in {b},
+// so nq = nv + 1 = n + 7. A fixed base has nq = nv = n. The functions below name joint space
+// (q, qd, qdd) as for chains: qd and qdd have nv entries, q has nq.
+// A Model is constant once made by make_model() or make_tree_model(); all algorithms write into a
+// Data made from it, which holds every buffer they need, so no algorithm call allocates. An
+// algorithm returns a const reference into its Data (data.tau, data.Mq, ...): copy it before the
+// next call on the same Data.
 #pragma once
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -87,43 +102,127 @@ template <class S> struct JointMotion {
   }
 };
 
+/// A frame fixed in a link: M = M_{tip,body}, the pose of the link frame {body} in the tip frame
+/// (body = -1: the base).
+template <class S> struct Tip {
+  std::string name;
+  int body = -1;
+  Transform<S> M;
+};
+
 template <class S> struct Model {
   std::string name;
   std::vector<std::string> joint_names;
-  std::vector<Transform<S>> M;  // M_{i,i-1}
+  std::vector<int> parent;      // lambda(i) - 1, -1 for the base
+  std::vector<Transform<S>> M;  // M_{i,lambda(i)}
   std::vector<Vec6<S>> A;       // A_i in {i}
   std::vector<SpatialInertia<S>> G;
-  Transform<S> M_tip;           // M_{n+1,n}
+  std::vector<Tip<S>> tips;     // tips[0] is the model's tip {n+1}
+  Transform<S> M_tip;           // tips[0].M, kept for the chain's readers
   Vec3<S> gravity = Vec3<S>(S(0), S(0), S(-9.81));
   VectorX<S> armature;          // rotor inertia reflected to each joint, added to M_ii
-  std::vector<JointMotion<S>> motion;  // derived from M and A by make_model
+  bool floating = false;        // a free base {b} with inertia G_base, see above
+  SpatialInertia<S> G_base;
+  // Derived by make_tree_model:
+  std::vector<JointMotion<S>> motion;
+  std::vector<int> subtree_end;  // joints i .. subtree_end[i] - 1 are the subtree of joint i
+  std::vector<int> v_parent;     // lambda over the nv velocity entries (the base's six form a chain)
 
-  int dof() const { return static_cast<int>(A.size()); }
+  /// The number of joints n; dof() = nv() counts the base's six velocities too.
+  int joints() const { return static_cast<int>(A.size()); }
+  int nv() const { return joints() + (floating ? 6 : 0); }
+  int nq() const { return joints() + (floating ? 7 : 0); }
+  int dof() const { return nv(); }
+  /// Where joint i's entries start in q and in v (0 for a fixed base).
+  int q_offset() const { return floating ? 7 : 0; }
+  int v_offset() const { return floating ? 6 : 0; }
+  bool is_chain() const {
+    for (int i = 0; i < joints(); ++i)
+      if (parent[static_cast<std::size_t>(i)] != i - 1) return false;
+    return true;
+  }
 };
 
-/// Makes a Model from the notes' quantities. Throws std::invalid_argument on sizes that do not
-/// match or a zero screw axis (descriptions are validated before they get here).
+/// v_parent: the base's six velocities in a chain (entry k hangs from k - 1), then each joint's
+/// entry from its parent's (the base's last entry for a root joint).
+template <class S> void detail_set_v_parent(Model<S>& model) {
+  const int o = model.v_offset();
+  model.v_parent.assign(static_cast<std::size_t>(model.nv()), -1);
+  for (int k = 1; k < o; ++k) model.v_parent[static_cast<std::size_t>(k)] = k - 1;
+  for (int i = 0; i < model.joints(); ++i) {
+    const int p = model.parent[static_cast<std::size_t>(i)];
+    model.v_parent[static_cast<std::size_t>(o + i)] = p >= 0 ? o + p : o - 1;
+  }
+}
+
+/// Makes a tree Model from the notes' quantities, with parent[i] the index of joint i's parent
+/// (-1: the base) in depth-first order. Throws std::invalid_argument on sizes that do not match,
+/// a parent out of depth-first order, a tip on no link, or a zero screw axis (descriptions are
+/// validated before they get here).
 template <class S>
-Model<S> make_model(std::vector<Transform<S>> M_i_im1, std::vector<Vec6<S>> A, std::vector<SpatialInertia<S>> G,
-                    const Transform<S>& M_tip, const Vec3<S>& gravity, VectorX<S> armature = VectorX<S>()) {
+Model<S> make_tree_model(std::vector<int> parent, std::vector<Transform<S>> M, std::vector<Vec6<S>> A,
+                         std::vector<SpatialInertia<S>> G, std::vector<Tip<S>> tips, const Vec3<S>& gravity,
+                         VectorX<S> armature = VectorX<S>()) {
   const std::size_t n = A.size();
-  if (M_i_im1.size() != n || G.size() != n)
-    throw std::invalid_argument("make_model: M, A and G must have one entry per joint");
+  const int ni = static_cast<int>(n);
+  if (M.size() != n || G.size() != n || parent.size() != n)
+    throw std::invalid_argument("make_tree_model: parent, M, A and G must have one entry per joint");
   if (armature.size() == 0) armature = VectorX<S>::Zero(static_cast<Eigen::Index>(n));
   if (static_cast<std::size_t>(armature.size()) != n)
-    throw std::invalid_argument("make_model: armature must have one entry per joint");
+    throw std::invalid_argument("make_tree_model: armature must have one entry per joint");
+  if (tips.empty()) throw std::invalid_argument("make_tree_model: a model needs at least one tip");
+  for (const Tip<S>& tip : tips)
+    if (tip.body < -1 || tip.body >= ni) throw std::invalid_argument("make_tree_model: tip on no link");
+  // Depth first: joint i hangs from i - 1 or from one of its ancestors (or the base).
+  for (int i = 0; i < ni; ++i) {
+    int a = i - 1;
+    while (a >= 0 && a != parent[static_cast<std::size_t>(i)]) a = parent[static_cast<std::size_t>(a)];
+    if (parent[static_cast<std::size_t>(i)] < -1 || a != parent[static_cast<std::size_t>(i)])
+      throw std::invalid_argument("make_tree_model: joints are not in depth-first order (joint " +
+                                  std::to_string(i + 1) + ")");
+  }
   Model<S> model;
-  model.M = std::move(M_i_im1);
+  model.parent = std::move(parent);
+  model.M = std::move(M);
   model.A = std::move(A);
   model.G = std::move(G);
-  model.M_tip = M_tip;
+  model.tips = std::move(tips);
+  model.M_tip = model.tips[0].M;
   model.gravity = gravity;
   model.armature = std::move(armature);
   for (std::size_t i = 0; i < n; ++i) {
-    if (model.A[i].norm() == S(0)) throw std::invalid_argument("make_model: screw axis of zero length");
+    if (model.A[i].norm() == S(0)) throw std::invalid_argument("make_tree_model: screw axis of zero length");
     model.motion.push_back(JointMotion<S>::make(model.A[i], model.M[i]));
     model.joint_names.push_back("joint" + std::to_string(i + 1));
   }
+  model.subtree_end.assign(n, 0);
+  for (int i = ni - 1; i >= 0; --i) {
+    int& end = model.subtree_end[static_cast<std::size_t>(i)];
+    end = std::max(end, i + 1);
+    const int p = model.parent[static_cast<std::size_t>(i)];
+    if (p >= 0) model.subtree_end[static_cast<std::size_t>(p)] = std::max(model.subtree_end[static_cast<std::size_t>(p)], end);
+  }
+  detail_set_v_parent(model);
+  return model;
+}
+
+/// Makes a serial-chain Model: the tree with lambda(i) = i - 1 and one tip {n+1} on the last link.
+template <class S>
+Model<S> make_model(std::vector<Transform<S>> M_i_im1, std::vector<Vec6<S>> A, std::vector<SpatialInertia<S>> G,
+                    const Transform<S>& M_tip, const Vec3<S>& gravity, VectorX<S> armature = VectorX<S>()) {
+  const int n = static_cast<int>(A.size());
+  std::vector<int> parent(A.size());
+  for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i - 1;
+  return make_tree_model<S>(std::move(parent), std::move(M_i_im1), std::move(A), std::move(G),
+                            {Tip<S>{"tip", n - 1, M_tip}}, gravity, std::move(armature));
+}
+
+/// The same robot on a free base: the base {0} of `model` becomes the floating body {b}, with
+/// spatial inertia G_base in {b}; q and v gain the base's 7 and 6 leading entries.
+template <class S> Model<S> with_floating_base(Model<S> model, const SpatialInertia<S>& G_base) {
+  model.floating = true;
+  model.G_base = G_base;
+  detail_set_v_parent(model);
   return model;
 }
 
@@ -151,29 +250,41 @@ Model<S> make_model_from_mr(const std::vector<Mat4<S>>& Mlist, const std::vector
   return make_model<S>(std::move(M_i_im1), std::move(A), std::move(G), M_tip, gravity);
 }
 
-/// Every buffer the algorithms use, sized once for a model.
+/// Every buffer the algorithms use, sized once for a model. Per joint i: T[i] = T_{i,lambda(i)},
+/// the link's twist V, acceleration Vd and wrench F in {i}; the base's in {b}. With a fixed base,
+/// V_b = 0, Vd_b = (0, -g), and after an RNEA F_b is the wrench the robot puts on its base, in {0}.
 template <class S> struct Data {
-  std::vector<Transform<S>> T;  // T_{i,i-1} at the last q
+  std::vector<Transform<S>> T;  // T_{i,lambda(i)} at the last q
+  std::vector<Transform<S>> T_0i;  // the pose of {i} in {0} (energies)
+  Transform<S> T_0b;               // the base pose (identity for a fixed base)
   std::vector<Vec6<S>> V, Vd, F;
+  Vec6<S> V_b, Vd_b, F_b;
   std::vector<SpatialInertia<S>> Ic;  // composite inertias (CRBA)
+  SpatialInertia<S> Ic_b;
   std::vector<Mat6<S>> Ia;            // articulated-body inertias (ABA)
+  Mat6<S> Ia_b;
   std::vector<Vec6<S>> pa, c_bias, U;
+  Vec6<S> pa_b;
   std::vector<S> D, u;
   std::vector<Matrix6X<S>> J, Jd;  // body Jacobians of each link and their time derivatives
-  Matrix6X<S> Fc;                  // CRBA: the column wrenches Ic_k A_k, carried down the chain
+  Matrix6X<S> J_b, Jd_b;           // the base's: [I6 0] for a floating base, 0 for a fixed one
+  Matrix6X<S> Fc;                  // CRBA: the column wrenches Ic_k A_k, carried towards the base
   VectorX<S> tau, qdd, h, g, c, rhs, zero;
-  MatrixX<S> Mq, C;
+  MatrixX<S> Mq, C, L;             // L: the LTL factors of Mq
   Eigen::LDLT<MatrixX<S>> ldlt;
 
-  explicit Data(const Model<S>& model) : ldlt(model.dof()) {
-    const int n = model.dof();
-    const auto un = static_cast<std::size_t>(n);
+  explicit Data(const Model<S>& model) : ldlt(model.nv()) {
+    const int n = model.nv();
+    const auto un = static_cast<std::size_t>(model.joints());
     T.resize(un);
+    T_0i.resize(un);
     V.assign(un, Vec6<S>::Zero());
     Vd.assign(un, Vec6<S>::Zero());
     F.assign(un, Vec6<S>::Zero());
+    V_b = Vd_b = F_b = pa_b = Vec6<S>::Zero();
     Ic.resize(un);
     Ia.assign(un, Mat6<S>::Zero());
+    Ia_b = Mat6<S>::Zero();
     pa.assign(un, Vec6<S>::Zero());
     c_bias.assign(un, Vec6<S>::Zero());
     U.assign(un, Vec6<S>::Zero());
@@ -181,9 +292,12 @@ template <class S> struct Data {
     u.assign(un, S(0));
     J.assign(un, Matrix6X<S>::Zero(6, n));
     Jd.assign(un, Matrix6X<S>::Zero(6, n));
+    J_b = Jd_b = Matrix6X<S>::Zero(6, n);
+    if (model.floating) J_b.template leftCols<6>().setIdentity();
     Fc = Matrix6X<S>::Zero(6, n);
     tau = qdd = h = g = c = rhs = zero = VectorX<S>::Zero(n);
-    Mq = C = MatrixX<S>::Zero(n, n);
+    // Entries of M between joints on different branches are zero, and no algorithm writes them.
+    Mq = C = L = MatrixX<S>::Zero(n, n);
   }
 };
 
@@ -193,10 +307,53 @@ template <class S> using VecRef = typename non_deduced<Eigen::Ref<const VectorX<
 /// A wrench argument; not deduced either, so expressions convert.
 template <class S> using WrenchArg = typename non_deduced<Vec6<S>>::type;
 
-/// data.T[i] = T_{i+1,i}(q): the link transforms at q.
+/// T_0b from a floating base's q = (p, quat_x, quat_y, quat_z, quat_w, ...); the quaternion is
+/// taken as unit (see normalize).
+template <class S> Transform<S> base_pose(const VecRef<S>& q) {
+  const Eigen::Quaternion<S> quat(q[6], q[3], q[4], q[5]);
+  return {quat.toRotationMatrix(), q.template head<3>()};
+}
+
+/// data.T[i] = T_{i,lambda(i)}(q): the link transforms at q; data.T_0b the base pose.
 template <class S> void update_transforms(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
-  assert(q.size() == model.dof());
-  for (int i = 0; i < model.dof(); ++i) model.motion[i].transform(q[i], data.T[i]);
+  assert(q.size() == model.nq());
+  const int o = model.q_offset();
+  if (model.floating) data.T_0b = base_pose<S>(q);
+  for (int i = 0; i < model.joints(); ++i) model.motion[i].transform(q[o + i], data.T[i]);
+}
+
+/// q_next = q (+) v dt: the base moves along the exponential of its body twist, T_0b exp([V_b] dt),
+/// the joints by v dt. q_next has nq entries; its quaternion is unit if q's was.
+template <class S>
+void integrate(const Model<S>& model, const VecRef<S>& q, const VecRef<S>& v, const S& dt, VectorX<S>& q_next) {
+  using std::cos;
+  using std::sin;
+  assert(q.size() == model.nq() && v.size() == model.nv() && q_next.size() == model.nq());
+  const int oq = model.q_offset(), ov = model.v_offset();
+  for (int i = 0; i < model.joints(); ++i) q_next[oq + i] = q[oq + i] + v[ov + i] * dt;
+  if (!model.floating) return;
+  const Vec6<S> V_b = v.template head<6>();
+  const Transform<S> T = base_pose<S>(q);
+  const Transform<S> step = exp_se3<S>(V_b, dt);
+  q_next.template head<3>() = T.p + T.R * step.p;
+  // The rotation's half of the step as a quaternion, so that q's quaternion is carried exactly.
+  const Vec3<S> w = V_b.template head<3>();
+  const S half = S(0.5) * w.norm() * dt;
+  Eigen::Quaternion<S> dquat(S(1), S(0), S(0), S(0));
+  if (w.norm() != S(0)) {
+    const Vec3<S> axis = w / w.norm();
+    dquat = Eigen::Quaternion<S>(cos(half), sin(half) * axis.x(), sin(half) * axis.y(), sin(half) * axis.z());
+  }
+  const Eigen::Quaternion<S> quat = Eigen::Quaternion<S>(q[6], q[3], q[4], q[5]) * dquat;
+  q_next[3] = quat.x();
+  q_next[4] = quat.y();
+  q_next[5] = quat.z();
+  q_next[6] = quat.w();
+}
+
+/// Scales a floating base's quaternion in q to unit length (after integration in coordinates).
+template <class S> void normalize(const Model<S>& model, VectorX<S>& q) {
+  if (model.floating) q.template segment<4>(3).normalize();
 }
 
 }  // namespace eomgen

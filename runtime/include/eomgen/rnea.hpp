@@ -1,10 +1,12 @@
-// Recursive Newton-Euler inverse dynamics, exactly as the notes state it:
-//   T_{i,i-1} = exp(-[A_i] theta_i) M_{i,i-1}
-//   V_i    = [Ad_{T_{i,i-1}}] V_{i-1} + A_i thetad_i
-//   Vd_i   = [Ad_{T_{i,i-1}}] Vd_{i-1} + [ad_{V_i}] A_i thetad_i + A_i thetadd_i,  Vd_0 = (0, -g)
-//   F_i    = [Ad_{T_{i+1,i}}]^T F_{i+1} + G_i Vd_i - [ad_{V_i}]^T G_i V_i,    F_{n+1} = F_tip
+// Recursive Newton-Euler inverse dynamics, exactly as the notes state it, on a tree:
+//   T_{i,p}  = exp(-[A_i] theta_i) M_{i,p},  p = lambda(i) (the base b for a root joint)
+//   V_i    = [Ad_{T_{i,p}}] V_p + A_i thetad_i
+//   Vd_i   = [Ad_{T_{i,p}}] Vd_p + [ad_{V_i}] A_i thetad_i + A_i thetadd_i
+//   F_i    = G_i Vd_i - [ad_{V_i}]^T G_i V_i + sum over children c: [Ad_{T_{c,i}}]^T F_c (+ the tip's)
 //   tau_i  = F_i^T A_i
-// F_tip is the wrench the end-effector applies to the environment, in {n+1}.
+// A fixed base has V_b = 0 and Vd_b = (0, -g); a floating base has V_b = v_b, Vd_b = vd_b +
+// (0, -R_0b^T g), both in {b}, and its own row of tau is F_b (the base's A is the identity).
+// F_tip is the wrench a tip applies to the environment, in the tip's frame (tips[0] unless told).
 #pragma once
 
 #include "eomgen/model.hpp"
@@ -12,66 +14,90 @@
 namespace eomgen {
 
 namespace detail {
+/// V_b and Vd_b (gravity included) of the base; with a floating base also T_0b and F_b's own part.
+template <class S>
+void base_motion(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd, const VecRef<S>& qdd,
+                 const Vec3<S>& gravity) {
+  if (!model.floating) {
+    data.V_b.setZero();
+    data.Vd_b << S(0), S(0), S(0), -gravity;
+    data.F_b.setZero();
+    return;
+  }
+  data.T_0b = base_pose<S>(q);
+  data.V_b = qd.template head<6>();
+  data.Vd_b = qdd.template head<6>();
+  data.Vd_b.template tail<3>().noalias() -= data.T_0b.R.transpose() * gravity;
+  const SpatialInertia<S>& G = model.G_base;
+  data.F_b = G * data.Vd_b - ad_transpose<S>(data.V_b, G * data.V_b);
+}
+
+/// The wrench F_tip (in tips[tip]) applied by the link it is on: added to that link's F.
+template <class S> void add_tip_wrench(const Model<S>& model, Data<S>& data, const Vec6<S>& F_tip, int tip) {
+  const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
+  (t.body >= 0 ? data.F[t.body] : data.F_b) += t.M.act_transpose(F_tip);
+}
+
 /// One RNEA pass with the given gravity; writes data.T, V, Vd, F and returns tau in out.
 template <class S>
 void rnea_pass(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd, const VecRef<S>& qdd,
-               const typename non_deduced<Vec3<S>>::type& gravity, const WrenchArg<S>& F_tip,
+               const typename non_deduced<Vec3<S>>::type& gravity, const WrenchArg<S>& F_tip, int tip,
                VectorX<S>& out) {
-  const int n = model.dof();
-  Vec6<S> V_prev = Vec6<S>::Zero();
-  Vec6<S> Vd_prev;
-  Vd_prev << S(0), S(0), S(0), -gravity;
+  const int n = model.joints(), oq = model.q_offset(), ov = model.v_offset();
+  base_motion(model, data, q, qd, qdd, gravity);
   for (int i = 0; i < n; ++i) {
-    model.motion[i].transform(q[i], data.T[i]);
+    const int p = model.parent[i];
+    model.motion[i].transform(q[oq + i], data.T[i]);
     const Vec6<S>& A = model.A[i];
-    data.V[i] = data.T[i].act(V_prev) + A * qd[i];
-    data.Vd[i] = data.T[i].act(Vd_prev) + ad<S>(data.V[i], A) * qd[i] + A * qdd[i];
-    V_prev = data.V[i];
-    Vd_prev = data.Vd[i];
-  }
-  Vec6<S> F_next = model.M_tip.act_transpose(F_tip);
-  for (int i = n - 1; i >= 0; --i) {
     const SpatialInertia<S>& G = model.G[i];
-    data.F[i] = F_next + G * data.Vd[i] - ad_transpose<S>(data.V[i], G * data.V[i]);
-    out[i] = data.F[i].dot(model.A[i]) + model.armature[i] * qdd[i];
-    if (i > 0) F_next = data.T[i].act_transpose(data.F[i]);
+    data.V[i] = data.T[i].act(p >= 0 ? data.V[p] : data.V_b) + A * qd[ov + i];
+    data.Vd[i] = data.T[i].act(p >= 0 ? data.Vd[p] : data.Vd_b) + ad<S>(data.V[i], A) * qd[ov + i] + A * qdd[ov + i];
+    data.F[i] = G * data.Vd[i] - ad_transpose<S>(data.V[i], G * data.V[i]);
   }
+  add_tip_wrench(model, data, F_tip, tip);
+  for (int i = n - 1; i >= 0; --i) {
+    out[ov + i] = data.F[i].dot(model.A[i]) + model.armature[i] * qdd[ov + i];
+    const int p = model.parent[i];
+    (p >= 0 ? data.F[p] : data.F_b) += data.T[i].act_transpose(data.F[i]);
+  }
+  if (model.floating) out.template head<6>() = data.F_b;
 }
 }  // namespace detail
 
-/// tau = M(q) qdd + c(q, qd) + g(q) + J_b(q)^T F_tip. Returns data.tau.
+/// tau = M(q) qdd + c(q, qd) + g(q) + J_b(q)^T F_tip, F_tip at tips[tip]. Returns data.tau.
 template <class S>
 const VectorX<S>& rnea(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
-                       const VecRef<S>& qdd, const WrenchArg<S>& F_tip = Vec6<S>::Zero()) {
-  detail::rnea_pass(model, data, q, qd, qdd, model.gravity, F_tip, data.tau);
+                       const VecRef<S>& qdd, const WrenchArg<S>& F_tip = Vec6<S>::Zero(), int tip = 0) {
+  detail::rnea_pass(model, data, q, qd, qdd, model.gravity, F_tip, tip, data.tau);
   return data.tau;
 }
 
 /// h(q, qd) = c(q, qd) + g(q): RNEA with qdd = 0. Returns data.h.
 template <class S>
 const VectorX<S>& nonlinear_effects(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
-  detail::rnea_pass(model, data, q, qd, data.zero, model.gravity, Vec6<S>::Zero(), data.h);
+  detail::rnea_pass(model, data, q, qd, data.zero, model.gravity, Vec6<S>::Zero(), 0, data.h);
   return data.h;
 }
 
 /// g(q): RNEA with qd = qdd = 0. Returns data.g.
 template <class S> const VectorX<S>& gravity_vector(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
-  detail::rnea_pass(model, data, q, data.zero, data.zero, model.gravity, Vec6<S>::Zero(), data.g);
+  detail::rnea_pass(model, data, q, data.zero, data.zero, model.gravity, Vec6<S>::Zero(), 0, data.g);
   return data.g;
 }
 
 /// c(q, qd): RNEA with qdd = 0 and no gravity. Returns data.c.
 template <class S>
 const VectorX<S>& coriolis_vector(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
-  detail::rnea_pass(model, data, q, qd, data.zero, Vec3<S>::Zero(), Vec6<S>::Zero(), data.c);
+  detail::rnea_pass(model, data, q, qd, data.zero, Vec3<S>::Zero(), Vec6<S>::Zero(), 0, data.c);
   return data.c;
 }
 
-/// J_b(q)^T F_tip: the joint torques that hold the tip wrench F_tip (in {n+1}) against the
-/// environment. Returns data.rhs.
+/// J_b(q)^T F_tip: the joint torques that hold the tip wrench F_tip (in the tip's frame) against
+/// the environment. Returns data.rhs.
 template <class S>
-const VectorX<S>& tip_wrench_torque(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const WrenchArg<S>& F_tip) {
-  detail::rnea_pass(model, data, q, data.zero, data.zero, Vec3<S>::Zero(), F_tip, data.rhs);
+const VectorX<S>& tip_wrench_torque(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const WrenchArg<S>& F_tip,
+                                    int tip = 0) {
+  detail::rnea_pass(model, data, q, data.zero, data.zero, Vec3<S>::Zero(), F_tip, tip, data.rhs);
   return data.rhs;
 }
 
