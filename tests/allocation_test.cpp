@@ -41,15 +41,15 @@ template <class F> long allocations_in(F&& call) {
 }  // namespace
 
 TEST_CASE("the runtime's algorithms do not allocate") {
-  for (const auto& model : {ur5(), panda(), random_chain(12, 7)}) {
+  for (const auto& model : {ur5(), panda(), random_chain(12, 7), two_arm(), quadruped(true), floating_ur5()}) {
     CAPTURE(model.name);
     const int n = model.dof();
     Data<double> data(model);
-    ClosedForm<double> cf(model);
-    std::vector<Transform<double>> T(static_cast<std::size_t>(n));
     Matrix6X<double> J(6, n);
     std::mt19937 rng(1);
-    const VectorX<double> q = random_state(rng, n), qd = random_state(rng, n), qdd = random_state(rng, n);
+    const VectorX<double> q = random_configuration(rng, model), qd = random_state(rng, n), qdd = random_state(rng, n);
+    VectorX<double> q_next(model.nq());
+    const int last_tip = static_cast<int>(model.tips.size()) - 1;
     Vec6<double> F = Vec6<double>::Ones();
     double sink = 0;
     CHECK(allocations_in([&] { sink += rnea(model, data, q, qd, qdd, F)[0]; }) == 0);
@@ -60,12 +60,20 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CHECK(allocations_in([&] { sink += coriolis_matrix(model, data, q, qd)(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += aba(model, data, q, qd, qdd, F)[0]; }) == 0);
     CHECK(allocations_in([&] { sink += forward_dynamics(model, data, q, qd, qdd, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += forward_dynamics_ltl(model, data, q, qd, qdd, F, last_tip)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += aba(model, data, q, qd, qdd, F, last_tip)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += tip_pose(model, data, q, last_tip).p[0]; }) == 0);
+    CHECK(allocations_in([&] { integrate(model, q, qd, 1e-3, q_next); sink += q_next[0]; }) == 0);
     CHECK(allocations_in([&] { sink += tip_wrench_torque(model, data, q, F)[0]; }) == 0);
     CHECK(allocations_in([&] { body_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { space_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += kinetic_energy(model, data, q, qd) + potential_energy(model, data, q); }) == 0);
-    CHECK(allocations_in([&] { sink += cf.inverse_dynamics(model, q, qd, qdd, T, F)[0]; }) == 0);
-    CHECK(allocations_in([&] { sink += cf.mass_matrix(model, q, T)(0, 0); }) == 0);
+    if (!model.floating) {
+      ClosedForm<double> cf(model);
+      std::vector<Transform<double>> T(static_cast<std::size_t>(n));
+      CHECK(allocations_in([&] { sink += cf.inverse_dynamics(model, q, qd, qdd, T, F)[0]; }) == 0);
+      CHECK(allocations_in([&] { sink += cf.mass_matrix(model, q, T)(0, 0); }) == 0);
+    }
     CHECK(sink == sink);  // keeps the calls observable
   }
 }

@@ -1,6 +1,6 @@
 // The runtime is templated on the scalar: instantiated with Eigen's forward-mode AutoDiffScalar,
 // its derivatives must match central differences of the double version. The derivative vector
-// has a fixed size (7, the most joints used here): with dynamic-size derivatives, Eigen's
+// has a fixed size (7, the most coordinates used here): with dynamic-size derivatives, Eigen's
 // AutoDiffScalar cannot mix constants and variables inside one nested scalar expression.
 #include <doctest/doctest.h>
 
@@ -23,34 +23,47 @@ Model<AD> cast(const Model<double>& m) {
   std::vector<Transform<AD>> M;
   std::vector<Vec6<AD>> A;
   std::vector<SpatialInertia<AD>> G;
-  for (int i = 0; i < m.dof(); ++i) {
+  std::vector<Tip<AD>> tips;
+  for (int i = 0; i < m.joints(); ++i) {
     M.push_back(cast(m.M[i]));
     A.push_back(m.A[i].cast<AD>());
     G.push_back(cast(m.G[i]));
   }
-  return make_model<AD>(M, A, G, cast(m.M_tip), m.gravity.cast<AD>(), m.armature.cast<AD>());
+  for (const Tip<double>& t : m.tips) tips.push_back({t.name, t.body, cast(t.M)});
+  Model<AD> out = make_tree_model<AD>(m.parent, M, A, G, tips, m.gravity.cast<AD>(), m.armature.cast<AD>());
+  return m.floating ? with_floating_base(out, cast(m.G_base)) : out;
+}
+
+/// A free rigid body: nq = 7, nv = 6.
+Model<double> free_body() {
+  std::mt19937 rng(3);
+  auto body = with_floating_base(make_tree_model<double>({}, {}, {}, {}, {{"body", -1, {}}}, Vec3<double>(0, 0, -9.81)),
+                                 random_inertia(rng));
+  body.name = "free_body";
+  return body;
 }
 }  // namespace
 
 TEST_CASE("d tau / d q and d M / d q by autodiff equal central differences") {
-  for (const auto& model : {ur5(), random_chain(7, 5)}) {
+  for (const auto& model : {ur5(), random_chain(7, 5), two_arm(), free_body()}) {
     CAPTURE(model.name);
-    const int n = model.dof();
+    const int n = model.nv(), nq = model.nq();
     const Model<AD> model_ad = cast(model);
     Data<AD> data_ad(model_ad);
     Data<double> data(model);
     std::mt19937 rng(9);
-    const VectorX<double> q = random_state(rng, n, M_PI), qd = random_state(rng, n, 2), qdd = random_state(rng, n, 5);
-    VectorX<AD> q_ad(n);
-    REQUIRE(n <= max_dof);
-    for (int j = 0; j < n; ++j) q_ad[j] = AD(q[j], max_dof, j);
+    const VectorX<double> q = random_configuration(rng, model, M_PI), qd = random_state(rng, n, 2),
+                          qdd = random_state(rng, n, 5);
+    VectorX<AD> q_ad(nq);
+    REQUIRE(nq <= max_dof);
+    for (int j = 0; j < nq; ++j) q_ad[j] = AD(q[j], max_dof, j);
     const VectorX<AD> tau_ad = rnea(model_ad, data_ad, q_ad, qd.cast<AD>(), qdd.cast<AD>());
     const MatrixX<AD> M_ad = crba(model_ad, data_ad, q_ad);
     const VectorX<AD> qdd_ad = aba(model_ad, data_ad, q_ad, qd.cast<AD>(), qdd.cast<AD>());
     const double h = 1e-6;
-    for (int j = 0; j < n; ++j) {
+    for (int j = 0; j < nq; ++j) {
       CAPTURE(j);
-      const VectorX<double> qp = q + h * VectorX<double>::Unit(n, j), qm = q - h * VectorX<double>::Unit(n, j);
+      const VectorX<double> qp = q + h * VectorX<double>::Unit(nq, j), qm = q - h * VectorX<double>::Unit(nq, j);
       // Each call returns a reference into data: copy the first result before the second call.
       const VectorX<double> tau_p = rnea(model, data, qp, qd, qdd), tau_m = rnea(model, data, qm, qd, qdd);
       const MatrixX<double> M_p = crba(model, data, qp), M_m = crba(model, data, qm);

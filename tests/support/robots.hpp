@@ -144,9 +144,11 @@ inline SpatialInertia<double> random_inertia(std::mt19937& rng) {
   return SpatialInertia<double>::from_com(m, random_vector(rng, 0.1), R * principal.asDiagonal() * R.transpose());
 }
 
-/// A random n-joint chain: random home transforms, random screw axes (mostly revolute, some
-/// prismatic, some with pitch), random inertias, random gravity direction, random tip frame.
-inline Model<double> random_chain(int n, unsigned seed) {
+/// A random tree: parent[i] as make_tree_model takes it; random home transforms, screw axes
+/// (mostly revolute, some prismatic, some with pitch), inertias, gravity direction, and a random
+/// tip frame on every leaf link.
+inline Model<double> random_tree(const std::vector<int>& parent, unsigned seed) {
+  const int n = static_cast<int>(parent.size());
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> kind(0, 5);
   std::vector<Transform<double>> M;
@@ -165,10 +167,98 @@ inline Model<double> random_chain(int n, unsigned seed) {
     A.push_back(S);
     G.push_back(random_inertia(rng));
   }
-  auto model = make_model<double>(M, A, G, {random_rotation(rng), random_vector(rng, 0.2)},
-                                  9.81 * random_vector(rng, 1).normalized());
+  std::vector<Tip<double>> tips;
+  for (int i = 0; i < n; ++i)
+    if (i + 1 == n || parent[static_cast<std::size_t>(i + 1)] != i)
+      tips.push_back({"tip" + std::to_string(tips.size()), i, {random_rotation(rng), random_vector(rng, 0.2)}});
+  if (tips.empty()) tips.push_back({"base", -1, {}});
+  auto model = make_tree_model<double>(parent, M, A, G, tips, 9.81 * random_vector(rng, 1).normalized());
+  model.name = "tree" + std::to_string(n);
+  return model;
+}
+
+/// A random n-joint chain: random_tree with lambda(i) = i - 1 (one tip, on the last link).
+inline Model<double> random_chain(int n, unsigned seed) {
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i - 1;
+  auto model = random_tree(parent, seed);
   model.name = "chain" + std::to_string(n);
   return model;
+}
+
+/// A box of mass m and sides a, b, c, its centre of mass at c_m.
+inline SpatialInertia<double> box(double m, double a, double b, double c, Vec3d c_m = Vec3d::Zero()) {
+  return SpatialInertia<double>::from_com(
+      m, c_m, inertia_tensor(m * (b * b + c * c) / 12, 0, 0, m * (a * a + c * c) / 12, 0, m * (a * a + b * b) / 12));
+}
+
+/// A quadruped-like tree: a trunk and four legs of three joints each (hip abduction about x, hip
+/// and knee flexion about y), legs in the order front left, front right, hind left, hind right;
+/// one tip per foot. On a fixed trunk unless floating, then with the trunk's inertia.
+inline Model<double> quadruped(bool floating) {
+  std::vector<JointFrame<double>> j;
+  std::vector<int> parent;
+  std::vector<TipFrame<double>> feet;
+  const char* legs[4] = {"fl", "fr", "hl", "hr"};
+  for (int leg = 0; leg < 4; ++leg) {
+    const double x = leg < 2 ? 0.2 : -0.2, y = leg % 2 == 0 ? 0.1 : -0.1;
+    const std::string l = legs[leg];
+    const auto add = [&](const std::string& name, Vec3d xyz, Vec3d axis, double m, Vec3d com, int p) {
+      JointFrame<double> f = joint("", xyz, {0, 0, 0}, axis, m, com, inertia_tensor(2e-3 * m, 0, 0, 2e-3 * m, 0, 1e-3 * m));
+      f.name = l + "_" + name;
+      j.push_back(f);
+      parent.push_back(p);
+    };
+    const int first = 3 * leg;
+    add("haa", {x, y, 0}, {1, 0, 0}, 0.6, {0, y / 3, 0}, -1);
+    add("hfe", {0, y / 2, 0}, {0, 1, 0}, 0.9, {0, 0, -0.1}, first);
+    add("kfe", {0, 0, -0.2}, {0, 1, 0}, 0.3, {0, 0, -0.1}, first + 1);
+    feet.push_back({l + "_foot", first + 2, transform_xyz_rpy<double>({0, 0, -0.2}, {0, 0, 0})});
+  }
+  auto model = make_tree_from_frames<double>(j, parent, feet, {0, 0, -9.81});
+  model.name = floating ? "quadruped_floating" : "quadruped";
+  return floating ? with_floating_base(model, box(6.0, 0.5, 0.25, 0.1, {0.01, 0, 0.02})) : model;
+}
+
+/// Two arms on a turning torso: joint 1 turns the torso about z; each arm has a shoulder about y,
+/// an elbow about y and a wrist about x (7 joints); one tip per hand, the left one first.
+inline Model<double> two_arm() {
+  const auto I = [](double m) { return inertia_tensor(0.01 * m, 0.001 * m, 0, 0.012 * m, 0, 0.005 * m); };
+  std::vector<JointFrame<double>> j = {
+      joint("torso", {0, 0, 0.5}, {0, 0, 0}, {0, 0, 1}, 8, {0, 0, 0.2}, I(8)),
+      joint("l_shoulder", {0, 0.2, 0.3}, {0.3, 0, 0}, {0, 1, 0}, 2, {0, 0.02, 0.15}, I(2)),
+      joint("l_elbow", {0, 0, 0.3}, {0, 0, 0}, {0, 1, 0}, 1.2, {0.01, 0, 0.12}, I(1.2)),
+      joint("l_wrist", {0, 0, 0.25}, {0, 0, 0}, {1, 0, 0}, 0.4, {0, 0, 0.04}, I(0.4)),
+      joint("r_shoulder", {0, -0.2, 0.3}, {-0.3, 0, 0}, {0, 1, 0}, 2, {0, -0.02, 0.15}, I(2)),
+      joint("r_elbow", {0, 0, 0.3}, {0, 0, 0}, {0, 1, 0}, 1.2, {0.01, 0, 0.12}, I(1.2)),
+      joint("r_wrist", {0, 0, 0.25}, {0, 0, 0}, {1, 0, 0}, 0.4, {0, 0, 0.04}, I(0.4)),
+  };
+  const Transform<double> hand = transform_xyz_rpy<double>({0, 0, 0.08}, {0, 0, 0});
+  auto model = make_tree_from_frames<double>(j, {-1, 0, 1, 2, 0, 4, 5}, {{"l_hand", 3, hand}, {"r_hand", 6, hand}},
+                                             {0, 0, -9.81});
+  model.name = "two_arm";
+  return model;
+}
+
+/// The UR5 on a free base (a 4 kg plate under its shoulder).
+inline Model<double> floating_ur5() {
+  auto model = with_floating_base(ur5(), box(4.0, 0.3, 0.3, 0.05, {0, 0, -0.03}));
+  model.name = "ur5_floating";
+  return model;
+}
+
+/// A random configuration: joints uniform in [-scale, scale]; a floating base anywhere within
+/// `scale` of the origin with a uniformly random orientation.
+inline VectorX<double> random_configuration(std::mt19937& rng, const Model<double>& model, double scale = 1.0) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  VectorX<double> q(model.nq());
+  for (int i = 0; i < model.nq(); ++i) q[i] = u(rng);
+  if (model.floating) {
+    std::normal_distribution<double> n(0, 1);
+    q.segment<4>(3) << n(rng), n(rng), n(rng), n(rng);
+    q.segment<4>(3).normalize();
+  }
+  return q;
 }
 
 /// A random state with entries uniform in [-scale, scale].

@@ -252,7 +252,8 @@ Model<S> make_model_from_mr(const std::vector<Mat4<S>>& Mlist, const std::vector
 
 /// Every buffer the algorithms use, sized once for a model. Per joint i: T[i] = T_{i,lambda(i)},
 /// the link's twist V, acceleration Vd and wrench F in {i}; the base's in {b}. With a fixed base,
-/// V_b = 0, Vd_b = (0, -g), and after an RNEA F_b is the wrench the robot puts on its base, in {0}.
+/// V_b = 0, Vd_b = (0, -g), and after an RNEA F_b is the wrench the base applies to the robot
+/// through its root joints, in {0}.
 template <class S> struct Data {
   std::vector<Transform<S>> T;  // T_{i,lambda(i)} at the last q
   std::vector<Transform<S>> T_0i;  // the pose of {i} in {0} (energies)
