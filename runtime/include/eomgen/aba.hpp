@@ -32,10 +32,7 @@ const VectorX<S>& aba(const Model<S>& model, Data<S>& data, const VecRef<S>& q, 
     data.Ia[i] = model.G[i].matrix();
     data.pa[i] = -ad_transpose<S>(V, model.G[i] * V);
   }
-  {
-    const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
-    (t.body >= 0 ? data.pa[t.body] : data.pa_b) += t.M.act_transpose(F_tip);
-  }
+  detail::add_tip_wrench(model, F_tip, tip, data.pa, data.pa_b);
   for (int i = n - 1; i >= 0; --i) {
     const Vec6<S>& A = model.A[i];
     const int p = model.parent[i];

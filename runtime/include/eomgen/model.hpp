@@ -143,9 +143,10 @@ template <class S> struct Model {
   }
 };
 
+namespace detail {
 /// v_parent: the base's six velocities in a chain (entry k hangs from k - 1), then each joint's
 /// entry from its parent's (the base's last entry for a root joint).
-template <class S> void detail_set_v_parent(Model<S>& model) {
+template <class S> void set_v_parent(Model<S>& model) {
   const int o = model.v_offset();
   model.v_parent.assign(static_cast<std::size_t>(model.nv()), -1);
   for (int k = 1; k < o; ++k) model.v_parent[static_cast<std::size_t>(k)] = k - 1;
@@ -154,6 +155,7 @@ template <class S> void detail_set_v_parent(Model<S>& model) {
     model.v_parent[static_cast<std::size_t>(o + i)] = p >= 0 ? o + p : o - 1;
   }
 }
+}  // namespace detail
 
 /// Makes a tree Model from the notes' quantities, with parent[i] the index of joint i's parent
 /// (-1: the base) in depth-first order. Throws std::invalid_argument on sizes that do not match,
@@ -202,7 +204,7 @@ Model<S> make_tree_model(std::vector<int> parent, std::vector<Transform<S>> M, s
     const int p = model.parent[static_cast<std::size_t>(i)];
     if (p >= 0) model.subtree_end[static_cast<std::size_t>(p)] = std::max(model.subtree_end[static_cast<std::size_t>(p)], end);
   }
-  detail_set_v_parent(model);
+  detail::set_v_parent(model);
   return model;
 }
 
@@ -222,7 +224,7 @@ Model<S> make_model(std::vector<Transform<S>> M_i_im1, std::vector<Vec6<S>> A, s
 template <class S> Model<S> with_floating_base(Model<S> model, const SpatialInertia<S>& G_base) {
   model.floating = true;
   model.G_base = G_base;
-  detail_set_v_parent(model);
+  detail::set_v_parent(model);
   return model;
 }
 
@@ -339,10 +341,11 @@ void integrate(const Model<S>& model, const VecRef<S>& q, const VecRef<S>& v, co
   q_next.template head<3>() = T.p + T.R * step.p;
   // The rotation's half of the step as a quaternion, so that q's quaternion is carried exactly.
   const Vec3<S> w = V_b.template head<3>();
-  const S half = S(0.5) * w.norm() * dt;
+  const S wn = w.norm();
+  const S half = S(0.5) * wn * dt;
   Eigen::Quaternion<S> dquat(S(1), S(0), S(0), S(0));
-  if (w.norm() != S(0)) {
-    const Vec3<S> axis = w / w.norm();
+  if (wn != S(0)) {
+    const Vec3<S> axis = w / wn;
     dquat = Eigen::Quaternion<S>(cos(half), sin(half) * axis.x(), sin(half) * axis.y(), sin(half) * axis.z());
   }
   const Eigen::Quaternion<S> quat = Eigen::Quaternion<S>(q[6], q[3], q[4], q[5]) * dquat;

@@ -32,10 +32,12 @@ void base_motion(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const
   data.F_b = G * data.Vd_b - ad_transpose<S>(data.V_b, G * data.V_b);
 }
 
-/// The wrench F_tip (in tips[tip]) applied by the link it is on: added to that link's F.
-template <class S> void add_tip_wrench(const Model<S>& model, Data<S>& data, const Vec6<S>& F_tip, int tip) {
+/// The wrench F_tip (in tips[tip]) that the tip's link applies: added to that link's entry of
+/// per_link (or to base), in the link's frame.
+template <class S>
+void add_tip_wrench(const Model<S>& model, const Vec6<S>& F_tip, int tip, std::vector<Vec6<S>>& per_link, Vec6<S>& base) {
   const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
-  (t.body >= 0 ? data.F[t.body] : data.F_b) += t.M.act_transpose(F_tip);
+  (t.body >= 0 ? per_link[static_cast<std::size_t>(t.body)] : base) += t.M.act_transpose(F_tip);
 }
 
 /// One RNEA pass with the given gravity; writes data.T, V, Vd, F and returns tau in out.
@@ -54,7 +56,7 @@ void rnea_pass(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const V
     data.Vd[i] = data.T[i].act(p >= 0 ? data.Vd[p] : data.Vd_b) + ad<S>(data.V[i], A) * qd[ov + i] + A * qdd[ov + i];
     data.F[i] = G * data.Vd[i] - ad_transpose<S>(data.V[i], G * data.V[i]);
   }
-  add_tip_wrench(model, data, F_tip, tip);
+  add_tip_wrench(model, F_tip, tip, data.F, data.F_b);
   for (int i = n - 1; i >= 0; --i) {
     out[ov + i] = data.F[i].dot(model.A[i]) + model.armature[i] * qdd[ov + i];
     const int p = model.parent[i];
