@@ -48,6 +48,8 @@ namespace chain12 {
 constexpr int dof = 12;
 inline constexpr const char* joint_names[dof] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6", "joint7", "joint8", "joint9", "joint10", "joint11", "joint12"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
+constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
+constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
 /// The model's parameters, with the description's defaults.
 struct Params {

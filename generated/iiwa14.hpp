@@ -43,6 +43,8 @@ namespace iiwa14 {
 constexpr int dof = 7;
 inline constexpr const char* joint_names[dof] = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4", "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
 constexpr bool has_friction = true;  // friction_torque is zero when false
+constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
+constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
 /// The model's parameters, with the description's defaults.
 struct Params {

@@ -43,6 +43,8 @@ namespace panda {
 constexpr int dof = 7;
 inline constexpr const char* joint_names[dof] = {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
+constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
+constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
 /// The model's parameters, with the description's defaults.
 struct Params {

@@ -38,6 +38,8 @@ namespace planar_rp {
 constexpr int dof = 2;
 inline constexpr const char* joint_names[dof] = {"joint1", "joint2"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
+constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
+constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
 /// The model's parameters, with the description's defaults.
 struct Params {

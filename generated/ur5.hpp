@@ -42,6 +42,8 @@ namespace ur5 {
 constexpr int dof = 6;
 inline constexpr const char* joint_names[dof] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
+constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
+constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
 /// The model's parameters, with the description's defaults.
 struct Params {

@@ -6,7 +6,7 @@
 //
 // Conventions (as in eomgen's notes):
 //   tau = M(q) qdd + c(q, qd) + g(q)$friction_term$ + J_b(q)^T F_tip
-//   M(q) is the mass matrix (symmetric positive definite); c(q, qd) = C(q, qd) qd holds the
+//   M(q) is the mass matrix ($mass_matrix_property$); c(q, qd) = C(q, qd) qd holds the
 //   Coriolis and centripetal terms, with C from the Christoffel symbols of M, so that Mdot - 2C is
 //   skew-symmetric; g(q) = dP/dq for gravity $gravity$ m/s^2 in the base frame {0}.
 //   F_tip = (moment, force) is the wrench the tip applies to the environment, in the tip frame
@@ -28,6 +28,8 @@ namespace $name$ {
 constexpr int dof = $dof$;
 inline constexpr const char* joint_names[dof] = {$joint_names$};
 constexpr bool has_friction = $has_friction$;  // friction_torque is zero when false
+constexpr bool mass_matrix_singular = $mass_matrix_singular$;  // at the default Params: see mass_matrix
+constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params
 
 /// The model's parameters, with the description's defaults.
 struct Params {

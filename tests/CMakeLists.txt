@@ -75,6 +75,19 @@ if(EOMGEN_BUILD_GENERATOR)
       eomgen_generate(TARGET generated_test ROBOT ${urdf} NAME ${NAME} OUTPUT_DIR ${header_test_dir}/urdf)
     endif()
   endforeach()
+  # Models whose M is singular (massless distal links): the header holds what is defined, and the
+  # proof compares that.
+  file(GLOB singular_robots ${CMAKE_CURRENT_SOURCE_DIR}/data/singular/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/singular/*.urdf)
+  foreach(robot ${singular_robots})
+    get_filename_component(stem ${robot} NAME_WE)
+    string(MAKE_C_IDENTIFIER "singular_${stem}" NAME)
+    set(TIP "")
+    set(HEADER ${NAME}.hpp)
+    set(ROBOT ${robot})
+    configure_file(generated/header_test.cpp.in ${header_test_dir}/${NAME}_test.cpp @ONLY)
+    target_sources(generated_test PRIVATE ${header_test_dir}/${NAME}_test.cpp)
+    eomgen_generate(TARGET generated_test ROBOT ${robot} NAME ${NAME} OUTPUT_DIR ${header_test_dir}/singular)
+  endforeach()
   target_link_libraries(generated_test PRIVATE eomgen_test_main eomgen_core eomgen_warnings)
   # The autodiff instantiation doubles each file's compile time; the g++ build runs it (the
   # clang++ build compiles and checks every header in double).

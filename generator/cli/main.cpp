@@ -231,6 +231,7 @@ int run(int argc, char** argv) {
     header_options.progress = progress.callback();
     const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);
     progress.clear();
+    for (const std::string& warning : header.warnings) std::cerr << "eomgen: warning: " << robot << ": " << warning << "\n";
     eomgen::cli::create_output_directory(output);
     eomgen::cli::write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
     if (stats) eomgen::cli::write_stdout(eomgen::emit::stats_text(header));

@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <optional>
+#include <random>
 #include <sstream>
 
 #include "error.hpp"
@@ -24,7 +27,8 @@ using GiNaC::matrix;
 namespace {
 
 /// qdd = M^-1 b by a straight-line LDL^T of M on the DAG: the structural zeros of M fold away.
-matrix solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
+/// Nothing when a pivot folds to zero (M is singular for every value of the parameters).
+std::optional<matrix> solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
   const unsigned n = M.rows();
   matrix L(n, n), D_inv(n, 1);
   std::vector<ex> D(n);
@@ -32,6 +36,7 @@ matrix solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
     ex d = M(j, j);
     for (unsigned k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
     D[j] = dag.node(d);
+    if (D[j].is_zero()) return std::nullopt;
     D_inv(j, 0) = dag.node(1 / D[j]);
     for (unsigned i = j + 1; i < n; ++i) {
       ex a = M(i, j);
@@ -51,6 +56,57 @@ matrix solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
     x(ii, 0) = dag.node(s);
   }
   return x;
+}
+
+/// The joints whose pivot in the LDL^T of M(q) vanishes (below 1e-12 of M's largest diagonal
+/// entry) at every one of a few seeded random configurations, for the parameters `values`.
+std::vector<int> singular_pivots(const symbolic::Dag& dag, const std::vector<ex>& M_entries, unsigned n,
+                                 const model::Model& model, const GiNaC::exmap& values) {
+  const symbolic::Dag::Evaluator evaluate(dag, M_entries);
+  std::mt19937 rng(1913);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::vector<int> count(n, 0);
+  const int samples = 3;
+  for (int s = 0; s < samples; ++s) {
+    GiNaC::exmap at = values;
+    for (const auto& j : model.joints) at[j.q] = angle(rng);
+    const std::vector<double> m = evaluate(at);
+    std::vector<double> A(m), D(n, 0.0);
+    double scale = 0;
+    for (unsigned j = 0; j < n; ++j) scale = std::max(scale, std::abs(m[j * n + j]));
+    // A semi-definite LDL^T: a vanishing pivot's column is dropped (M is positive semi-definite,
+    // so that column of the Schur complement vanishes with it).
+    for (unsigned j = 0; j < n; ++j) {
+      D[j] = A[j * n + j];
+      if (!(std::abs(D[j]) > 1e-12 * scale)) {
+        ++count[j];
+        continue;
+      }
+      for (unsigned i = j + 1; i < n; ++i)
+        for (unsigned k = j + 1; k <= i; ++k) A[i * n + k] -= A[i * n + j] * A[k * n + j] / D[j];
+    }
+  }
+  std::vector<int> out;
+  for (unsigned j = 0; j < n; ++j)
+    if (count[j] == samples) out.push_back(static_cast<int>(j));
+  return out;
+}
+
+/// "joint joint2 (link2 has no mass)", "joints j5, j6 (wrist_3, tool have no mass)", or, where the
+/// links have mass, "joint j3 (the links it moves have no inertia about its axis)".
+std::string singular_text(const model::Model& model, const std::vector<int>& joints) {
+  std::string massless;
+  int n_massless = 0;
+  std::string names = joints.size() > 1 ? "joints " : "joint ";
+  for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name;
+  // In a chain, joint j moves links j..n-1.
+  for (int j = joints.front(); j < model.dof(); ++j)
+    if (model::evaluate(model.joints[j].link.mass, model.defaults()) == 0)
+      massless += (n_massless++ ? ", " : "") + model.joints[j].link_name;
+  if (n_massless == 0)
+    return fmt::format("{} (the links {} moves have no inertia about {} axis)", names, joints.size() > 1 ? "they" : "it",
+                       joints.size() > 1 ? "their" : "its");
+  return fmt::format("{} ({} {} no mass)", names, massless, n_massless > 1 ? "have" : "has");
 }
 
 struct RoutineSpec {
@@ -90,17 +146,22 @@ std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter
   for (const auto& a : r.assignments)
     if (GiNaC::is_a<GiNaC::function>(a.value)) trig = true;
   if (trig) out += "  using std::cos;\n  using std::sin;\n";
+  // No inf or nan in a header: each entry is checked, named by function and entry.
+  const auto print = [&](const ex& e, const std::string& entry) {
+    require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
+    return printer.print(e);
+  };
   for (const auto& a : r.assignments)
-    out += fmt::format("  const S {} = {};\n", a.target.get_name(), printer.print(a.value));
+    out += fmt::format("  const S {} = {};\n", a.target.get_name(), print(a.value, a.target.get_name()));
   const ir::Output& o = r.outputs.at(0);
-  if (spec.result == "S") return out + fmt::format("  return S({});\n", printer.print(o.at(0, 0)));
+  if (spec.result == "S") return out + fmt::format("  return S({});\n", print(o.at(0, 0), o.name));
   const std::string v = o.name;
   out += fmt::format("  {} {} = {}::Zero();\n", spec.result, v, spec.result);
   for (unsigned i = 0; i < o.rows; ++i)
     for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
       if (o.at(i, k).is_zero()) continue;
       const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
-      out += fmt::format("  {}({}) = {};\n", v, index, printer.print(o.at(i, k)));
+      out += fmt::format("  {}({}) = {};\n", v, index, print(o.at(i, k), fmt::format("{}({})", v, index)));
     }
   if (o.symmetric)
     for (unsigned i = 0; i < o.rows; ++i)
@@ -109,18 +170,53 @@ std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter
   return out + fmt::format("  return {};\n", v);
 }
 
+/// s as the inside of a C++ string literal.
+std::string escape_cpp_string(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
 std::string vector3_text(const model::Model& model, const model::Vec3& v) {
   std::string out = "(";
-  for (unsigned k = 0; k < 3; ++k)
-    out += (k ? ", " : "") + model::shortest_decimal(model::evaluate(v(k, 0), model.defaults()));
+  for (unsigned k = 0; k < 3; ++k) {
+    double x = 0;
+    try {
+      x = model::evaluate(v(k, 0), model.defaults());
+    } catch (const std::domain_error& e) {
+      throw EmitError(fmt::format("generate: gravity[{}]: {}", k, e.what()));
+    }
+    out += (k ? ", " : "") + model::shortest_decimal(x);
+  }
   return out + ")";
 }
 
 }  // namespace
 
+std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
+  const auto n = static_cast<unsigned>(model.dof());
+  if (n == 0) return std::nullopt;
+  std::vector<ex> M_entries;
+  for (unsigned r = 0; r < n; ++r)
+    for (unsigned k = 0; k < n; ++k) M_entries.push_back(eq.M(r, k));
+  Singularity s;
+  s.joints = singular_pivots(eq.dag, M_entries, n, model, model.defaults());
+  if (s.joints.empty()) return std::nullopt;
+  // Singular at other parameter values too (each moved off its default)? Then it is structural.
+  GiNaC::exmap moved;
+  for (const auto& p : model.parameters) moved[p.symbol] = p.value == 0 ? 0.71 : 1.37 * p.value;
+  s.every_parameter = model.parameters.empty() || !singular_pivots(eq.dag, M_entries, n, model, moved).empty();
+  s.text = singular_text(model, s.joints);
+  return s;
+}
+
 std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
                                         std::vector<GiNaC::symbol>& tau_in,
-                                        const std::function<void(const std::string&)>& progress) {
+                                        const std::function<void(const std::string&)>& progress,
+                                        bool forward_dynamics) {
   const auto n = static_cast<unsigned>(model.dof());
   symbolic::Dag& dag = eq.dag;
   const bool friction = model.has_friction();
@@ -154,14 +250,18 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const std::string lagrange = "Lagrange's equations", newton_euler = "Newton-Euler";
   const auto solved = [&](const matrix& bias, const std::string& schedule) {
     for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
-    return Candidate{ir::matrix_output("qdd", solve_ldlt(dag, eq.M, b)), "c + g: " + schedule};
+    std::optional<matrix> qdd = solve_ldlt(dag, eq.M, b);
+    return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), "c + g: " + schedule}) : std::nullopt;
   };
   add("mass_matrix", {{ir::matrix_output("M", eq.M, true), ""}});
   add("coriolis_vector", {{ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}});
   add("coriolis_matrix", {{ir::matrix_output("C", eq.C), ""}});
   add("gravity_vector", {{ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}});
   add("inverse_dynamics", {{ir::matrix_output("tau", tau), lagrange}, {ir::matrix_output("tau", tau_ne), newton_euler}});
-  add("forward_dynamics", {solved(h, lagrange), solved(h_ne, newton_euler)});
+  if (forward_dynamics) {
+    std::optional<Candidate> by_lagrange = solved(h, lagrange), by_newton_euler = solved(h_ne, newton_euler);
+    if (by_lagrange && by_newton_euler) add("forward_dynamics", {std::move(*by_lagrange), std::move(*by_newton_euler)});
+  }
   add("kinetic_energy", {{ir::scalar_output("K", eq.K), ""}});
   add("potential_energy", {{ir::scalar_output("P", eq.P), ""}});
   add("friction_torque", {{ir::matrix_output("tau_f", eq.friction), ""}});
@@ -211,8 +311,27 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   header.name = options.name.empty() ? model.name : options.name;
   if (options.progress) options.progress(fmt::format("deriving the structured form ({} joints)", model.dof()));
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
+  // A singular M (massless distal links) is no error: everything but forward dynamics is defined.
+  // Where M is singular for any Params, forward_dynamics is a function whose call fails to compile
+  // with the reason, rather than one that returns inf or nan in a controller at run time.
+  if (options.progress) options.progress("checking M for singular joints");
+  header.singular = find_singularity(model, eq);
   std::vector<GiNaC::symbol> tau_in;
-  const std::vector<ir::Routine> routines = header_routines(model, eq, tau_in, options.progress);
+  const std::vector<ir::Routine> routines =
+      header_routines(model, eq, tau_in, options.progress, !(header.singular && header.singular->every_parameter));
+  const bool has_forward_dynamics =
+      std::any_of(routines.begin(), routines.end(), [](const ir::Routine& r) { return r.name == "forward_dynamics"; });
+  if (!has_forward_dynamics && !(header.singular && header.singular->every_parameter))
+    header.singular = Singularity{{}, true, "a joint whose pivot in its LDL^T is zero"};
+  const std::optional<Singularity>& singular = header.singular;
+  if (singular && singular->every_parameter)
+    header.warnings.push_back(fmt::format(
+        "M is singular in {} for any parameter values: forward_dynamics is not emitted (a call to it fails to "
+        "compile and says why); give those links mass and inertia, or the joints an armature", singular->text));
+  else if (singular)
+    header.warnings.push_back(fmt::format(
+        "M is singular at the default parameters in {}: forward_dynamics gives inf or nan there (it is right "
+        "for parameters where M is regular)", singular->text));
   if (options.progress) options.progress("printing the header");
   const auto n = static_cast<unsigned>(model.dof());
 
@@ -236,9 +355,29 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     // "tau = M qdd + c + g + friction (Newton-Euler on the DAG)."
     std::string doc = spec.doc;
     if (!r.schedule.empty()) doc = doc.substr(0, doc.size() - 1) + " (" + r.schedule + " on the DAG).";
+    if (r.name == "mass_matrix" && singular)
+      doc = singular->every_parameter
+                ? fmt::format("M(q): the mass matrix, symmetric positive semi-definite: singular in {}.", singular->text)
+                : fmt::format("M(q): the mass matrix, symmetric positive definite, but singular at the default Params in {}.",
+                              singular->text);
+    if (r.name == "forward_dynamics" && singular)
+      doc += fmt::format("\n/// M is singular at the default Params in {}: set them first (the result is inf or nan there).",
+                         singular->text);
     declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
     definitions += fmt::format("{} {{\n{}}}\n\n", signature(r.name, spec, true), body(r, spec, printer));
     op_table += fmt::format("//   {:<18} {}\n", r.name, ops.text());
+    if (r.name == "inverse_dynamics" && !has_forward_dynamics) {
+      // In forward_dynamics' place: a declaration whose use fails to compile, saying why.
+      const RoutineSpec& fd = specs().at("forward_dynamics");
+      const std::string reason =
+          fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
+                      singular->text);
+      declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
+                                  signature("forward_dynamics", fd, false));
+      definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"forward_dynamics: {}\");\n  return Vector<S>::Zero();\n}}\n\n",
+                                 signature("forward_dynamics", fd, true), escape_cpp_string(reason));
+      op_table += fmt::format("//   {:<18} not defined: M is singular\n", "forward_dynamics");
+    }
   }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
@@ -252,6 +391,8 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   for (const auto& p : model.parameters) {
     std::string comment = p.unit;
     if (!p.description.empty()) comment += (comment.empty() ? "" : ": ") + p.description;
+    if (!std::isfinite(p.value))
+      throw EmitError(fmt::format("generate: Params.{}: the default {} is not finite", p.name, model::shortest_decimal(p.value)));
     params += fmt::format("  double {} = {};{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + comment);
   }
   if (!params.empty()) params.pop_back();
@@ -271,6 +412,9 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"op_table", op_table},
       {"dof", std::to_string(n)},
       {"has_friction", model.has_friction() ? "true" : "false"},
+      {"has_forward_dynamics", has_forward_dynamics ? "true" : "false"},
+      {"mass_matrix_singular", singular ? "true" : "false"},
+      {"mass_matrix_property", singular ? "symmetric, singular here: see mass_matrix" : "symmetric positive definite"},
       {"joint_names", joint_names},
       {"params", params},
       {"declarations", declarations},

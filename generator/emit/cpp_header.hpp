@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,14 @@ struct HeaderOptions {
   std::function<void(const std::string&)> progress;
 };
 
+/// Where M(q) is singular at the parameters' defaults: a massless distal link, a massless subtree,
+/// a joint that moves no inertia about its axis. forward_dynamics is undefined there.
+struct Singularity {
+  std::vector<int> joints;       // 0-based: the joints whose pivot in M's LDL^T vanishes
+  bool every_parameter = false;  // singular for any Params too (structural), not only at the defaults
+  std::string text;              // "joint joint2 (link2 has no mass)"
+};
+
 struct RoutineStats {
   std::string name;
   ir::OpCount ops;
@@ -34,15 +43,24 @@ struct Header {
   std::string name;  // NAME of NAME.hpp
   std::string text;
   std::vector<RoutineStats> stats;  // in the header's order
+  std::optional<Singularity> singular;
+  /// What the user should know (a singular M), one line each, for the command line to print.
+  std::vector<std::string> warnings;
 };
+
+/// Checked numerically: M(q) at a few seeded random q, a pivot below 1e-12 of M's largest
+/// diagonal entry at every one of them.
+std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq);
 
 /// The routines of the header, in the header's order: mass_matrix, coriolis_vector,
 /// coriolis_matrix, gravity_vector, inverse_dynamics, forward_dynamics, kinetic_energy,
 /// potential_energy, friction_torque (zero when the model has no friction), tip_wrench_torque.
-/// forward_dynamics's input torques are the symbols `tau_in` it makes.
+/// forward_dynamics's input torques are the symbols `tau_in` it makes. forward_dynamics is left
+/// out when `forward_dynamics` is false or a pivot of M's LDL^T is zero for every parameter value.
 std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
                                         std::vector<GiNaC::symbol>& tau_in,
-                                        const std::function<void(const std::string&)>& progress = {});
+                                        const std::function<void(const std::string&)>& progress = {},
+                                        bool forward_dynamics = true);
 
 Header generate_header(const model::Model& model, const HeaderOptions& options);
 

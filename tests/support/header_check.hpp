@@ -29,10 +29,32 @@ double relative(const A& a, const B& b) {
   return rel_error(a, b, 1e-9);
 }
 
+/// True if M is singular: a pivot of its LDL^T below 1e-12 of its largest diagonal entry (as the
+/// generator decides it; M is positive semi-definite, so a vanishing pivot's column is dropped).
+template <int N>
+bool is_singular(Eigen::Matrix<double, N, N> A) {
+  const double scale = A.diagonal().cwiseAbs().maxCoeff();
+  bool singular = false;
+  for (int j = 0; j < N; ++j) {
+    const double d = A(j, j);
+    if (!(std::abs(d) > 1e-12 * scale)) {
+      singular = true;
+      continue;
+    }
+    for (int i = j + 1; i < N; ++i)
+      for (int k = j + 1; k <= i; ++k) A(i, k) -= A(i, j) * A(k, j) / d;
+  }
+  return singular;
+}
+
 /// Compares `evaluate` (the header's functions at one state) with the runtime on 1,000 seeded
 /// random states; `robot` is the description the header came from, `tip` its URDF tip link.
+/// Where M is singular, forward dynamics is not defined: a header without forward_dynamics
+/// (`has_forward_dynamics` false) must have M singular at every state, and qdd is compared only
+/// where M is regular -- at every state when the header says nothing about a singular M.
 template <int N, class F>
-void check_header_against_runtime(const std::string& robot, const std::string& tip, bool has_friction, F evaluate) {
+void check_header_against_runtime(const std::string& robot, const std::string& tip, bool has_friction,
+                                  bool has_forward_dynamics, bool says_singular, F evaluate) {
   description::LoadOptions options;
   if (!tip.empty()) options.tip = tip;
   const model::Model m = description::load(robot, options);
@@ -48,6 +70,7 @@ void check_header_against_runtime(const std::string& robot, const std::string& t
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
   double worst[10] = {};
+  int singular_states = 0;
   const char* names[10] = {"M", "c", "C", "g", "tau", "qdd", "K", "P", "friction", "J^T F_tip"};
   for (int s = 0; s < 1000; ++s) {
     Eigen::Matrix<double, N, 1> q, qd, qdd, tau;
@@ -58,19 +81,27 @@ void check_header_against_runtime(const std::string& robot, const std::string& t
     Eigen::Matrix<double, N, 1> friction;
     for (int k = 0; k < N; ++k) friction[k] = viscous[k] * qd[k] + coulomb[k] * (qd[k] > 0 ? 1.0 : (qd[k] < 0 ? -1.0 : 0.0));
     const auto at = [&](int i, double e) { worst[i] = std::max(worst[i], e); };
-    at(0, relative(v.M, crba(rt, data, q)));
+    const Eigen::Matrix<double, N, N> M = crba(rt, data, q);
+    at(0, relative(v.M, M));
     at(1, relative(v.c, coriolis_vector(rt, data, q, qd)));
     at(2, relative(v.C, coriolis_matrix(rt, data, q, qd)));
     at(3, relative(v.g, gravity_vector(rt, data, q)));
     at(4, relative(v.tau, rnea(rt, data, q, qd, qdd) + friction));
-    const Eigen::Matrix<double, N, 1> driving = tau - friction;
-    at(5, relative(v.qdd, aba(rt, data, q, qd, driving)));
+    const bool singular = is_singular<N>(M);
+    singular_states += singular ? 1 : 0;
+    if (has_forward_dynamics && !singular) {
+      const Eigen::Matrix<double, N, 1> driving = tau - friction;
+      at(5, relative(v.qdd, aba(rt, data, q, qd, driving)));
+    }
     const double K = kinetic_energy(rt, data, q, qd), P = potential_energy(rt, data, q);
     at(6, std::abs(v.K - K) / std::max(std::abs(K), 1e-9));
     at(7, std::abs(v.P - P) / std::max(std::abs(P), 1e-9));
     at(8, relative(v.friction, friction));
     at(9, relative(v.tip, tip_wrench_torque(rt, data, q, F_tip)));
   }
+  // The header's word on M against the runtime's M: regular everywhere, or singular everywhere.
+  CHECK(singular_states == (says_singular ? 1000 : 0));
+  if (!has_forward_dynamics) CHECK(says_singular);
   for (int i = 0; i < 10; ++i) {
     const std::string quantity = names[i];
     CAPTURE(quantity);
