@@ -1,6 +1,7 @@
 #include "emit/cpp_printer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -15,9 +16,27 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 
 std::string cpp_double(double x) {
+  if (!std::isfinite(x)) throw EmitError("a number that is not finite (" + model::shortest_decimal(x) + ") cannot be emitted as C++");
   std::string s = model::shortest_decimal(x);
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
   return s;
+}
+
+void require_finite(const ex& e, const std::string& what) {
+  std::vector<ex> stack{e};
+  while (!stack.empty()) {
+    const ex f = stack.back();
+    stack.pop_back();
+    double x = 0;
+    if (is_a<GiNaC::numeric>(f))
+      x = GiNaC::real(ex_to<GiNaC::numeric>(f)).to_double() + GiNaC::imag(ex_to<GiNaC::numeric>(f)).to_double();
+    else if (is_a<GiNaC::constant>(f))
+      x = ex_to<GiNaC::numeric>(f.evalf()).to_double();
+    if (!std::isfinite(x))
+      throw EmitError(what + ": holds a number that is not finite as a double (" + model::shortest_decimal(x) +
+                      "); the description's numbers are too large");
+    for (std::size_t k = 0; k < f.nops(); ++k) stack.push_back(f.op(k));
+  }
 }
 
 namespace {

@@ -33,6 +33,11 @@ class CppPrinter {
 };
 
 /// A double as a C++ literal that reads back to the same value: "0.5", "2.0", "1.0000000000000001e-05".
+/// Throws EmitError for inf or nan, which no header may hold.
 std::string cpp_double(double x);
+
+/// Throws EmitError "`what`: ..." if e holds a number that is not finite as a double (an exact
+/// 1e400 that overflows, a nan): the emitters' last guard, with the function and entry as `what`.
+void require_finite(const GiNaC::ex& e, const std::string& what);
 
 }  // namespace eomgen::emit

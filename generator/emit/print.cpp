@@ -1,12 +1,14 @@
 #include "emit/print.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <set>
 #include <sstream>
 
+#include "emit/cpp_printer.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
 #include "emit/template.hpp"
@@ -33,20 +35,34 @@ const char* quantity_name(Quantity q) {
 }
 
 
+/// s as a JSON string (RFC 8259): quote and backslash escaped, every control character as \n,
+/// \t, ... or \u00XX; other bytes (UTF-8) as they are.
 std::string json_string(const std::string& s) {
   std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (ch == '\n') {
-      out += "\\n";
-      continue;
+  for (const char ch : s) {
+    const auto byte = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      default:
+        if (byte < 0x20 || byte == 0x7f) {
+          char code[8];
+          std::snprintf(code, sizeof code, "\\u%04x", byte);
+          out += code;
+        } else {
+          out += ch;
+        }
     }
-    out += ch;
   }
   return out + "\"";
 }
 
-/// The JSON's opening members: name, (form,) coordinates, velocities, accelerations, parameters.
+/// The JSON's opening members: name, (description,) (form,) coordinates, velocities, accelerations, parameters.
 std::string json_opening(const model::Model& model, const std::string& form) {
   const auto names = [&](int dots) {
     std::string s = "[";
@@ -57,11 +73,16 @@ std::string json_opening(const model::Model& model, const std::string& form) {
     return s + "]";
   };
   std::string out = "{\n  \"name\": " + json_string(model.name) + ",\n";
+  if (!model.description.empty()) out += "  \"description\": " + json_string(model.description) + ",\n";
   if (!form.empty()) out += "  \"form\": " + json_string(form) + ",\n";
   out += "  \"coordinates\": " + names(0) + ",\n  \"velocities\": " + names(1) + ",\n  \"accelerations\": " + names(2) +
          ",\n  \"parameters\": {";
-  for (size_t i = 0; i < model.parameters.size(); ++i)
-    out += (i ? ", " : "") + json_string(model.parameters[i].name) + ": " + model::shortest_decimal(model.parameters[i].value);
+  for (size_t i = 0; i < model.parameters.size(); ++i) {
+    const model::Parameter& p = model.parameters[i];
+    if (!std::isfinite(p.value))
+      throw EmitError("print: parameters." + p.name + ": the default " + model::shortest_decimal(p.value) + " is not finite");
+    out += (i ? ", " : "") + json_string(p.name) + ": " + model::shortest_decimal(p.value);
+  }
   return out + "}";
 }
 
@@ -421,16 +442,23 @@ std::string print_json(const model::Model& model, const symbolic::Equations& eq,
   const ExpressionPrinter p(model, Style::ginac);
   const int n = model.dof();
   std::ostringstream out;
-  auto column = [&](const GiNaC::matrix& m) {
+  // An entry's text; an EmitError naming it ("print: M[0][1]") if it holds inf or nan.
+  const auto entry = [&](const ex& e, const std::string& what) {
+    require_finite(e, "print: " + what);
+    return json_string(p.print(e));
+  };
+  auto column = [&](const GiNaC::matrix& m, const std::string& name) {
     std::string s = "[";
-    for (unsigned r = 0; r < m.rows(); ++r) s += std::string(r ? ",\n    " : "\n    ") + json_string(p.print(m(r, 0)));
+    for (unsigned r = 0; r < m.rows(); ++r)
+      s += std::string(r ? ",\n    " : "\n    ") + entry(m(r, 0), name + "[" + std::to_string(r) + "]");
     return s + "\n  ]";
   };
-  auto rows = [&](const GiNaC::matrix& m) {
+  auto rows = [&](const GiNaC::matrix& m, const std::string& name) {
     std::string s = "[";
     for (unsigned r = 0; r < m.rows(); ++r) {
       s += r ? ",\n    [" : "\n    [";
-      for (unsigned k = 0; k < m.cols(); ++k) s += (k ? ", " : "") + json_string(p.print(m(r, k)));
+      for (unsigned k = 0; k < m.cols(); ++k)
+        s += (k ? ", " : "") + entry(m(r, k), name + "[" + std::to_string(r) + "][" + std::to_string(k) + "]");
       s += "]";
     }
     return s + "\n  ]";
@@ -439,19 +467,21 @@ std::string print_json(const model::Model& model, const symbolic::Equations& eq,
   for (Quantity q : options.only) {
     out << ",\n  " << json_string(quantity_name(q)) << ": ";
     switch (q) {
-      case Quantity::M: out << rows(ge.M); break;
-      case Quantity::c: out << column(ge.c); break;
-      case Quantity::C: out << rows(ge.C); break;
-      case Quantity::g: out << column(ge.g); break;
+      case Quantity::M: out << rows(ge.M, "M"); break;
+      case Quantity::c: out << column(ge.c, "c"); break;
+      case Quantity::C: out << rows(ge.C, "C"); break;
+      case Quantity::g: out << column(ge.g, "g"); break;
       case Quantity::tau: {
         out << "[";
-        for (int r = 0; r < n; ++r)
+        for (int r = 0; r < n; ++r) {
+          require_finite(eq.tau(static_cast<unsigned>(r), 0), "print: tau[" + std::to_string(r) + "]");
           out << (r ? ",\n    " : "\n    ") << json_string(ExpressionPrinter::join(tau_terms(ge, eq, r, p)));
-        out << "\n  ],\n  \"friction\": " << column(ge.friction);
+        }
+        out << "\n  ],\n  \"friction\": " << column(ge.friction, "friction");
         break;
       }
-      case Quantity::K: out << json_string(p.print(ge.K)); break;
-      case Quantity::P: out << json_string(p.print(ge.P)); break;
+      case Quantity::K: out << entry(ge.K, "K"); break;
+      case Quantity::P: out << entry(ge.P, "P"); break;
     }
   }
   out << "\n}\n";
@@ -627,28 +657,36 @@ std::string structured_latex_body(const model::Model& model, const ir::Routine& 
 std::string structured_json(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs) {
   const ExpressionPrinter p(model, Style::ginac);
   std::ostringstream out;
+  // An entry's text; an EmitError naming it ("print: M[0][1]") if it holds inf or nan.
+  const auto entry = [&](const ex& e, const std::string& what) {
+    require_finite(e, "print: " + what);
+    return json_string(p.print(e));
+  };
   out << json_opening(model, "structured") << ",\n  \"intermediates\": [";
-  for (std::size_t k = 0; k < r.assignments.size(); ++k)
-    out << (k ? ",\n    [" : "\n    [") << json_string(r.assignments[k].target.get_name()) << ", "
-        << json_string(p.print(r.assignments[k].value)) << "]";
+  for (std::size_t k = 0; k < r.assignments.size(); ++k) {
+    const std::string target = r.assignments[k].target.get_name();
+    out << (k ? ",\n    [" : "\n    [") << json_string(target) << ", " << entry(r.assignments[k].value, target) << "]";
+  }
   out << "\n  ]";
   for (const StructuredQuantity& sq : qs) {
     const ir::Output& o = *sq.output;
-    out << ",\n  " << json_string(quantity_name(sq.quantity)) << ": ";
+    const std::string name = quantity_name(sq.quantity);
+    out << ",\n  " << json_string(name) << ": ";
     if (sq.scalar()) {
-      out << json_string(p.print(o.at(0, 0)));
+      out << entry(o.at(0, 0), name);
       continue;
     }
     out << "[";
     for (unsigned i = 0; i < o.rows; ++i) {
       out << (i ? ",\n    " : "\n    ");
+      const std::string row = name + "[" + std::to_string(i) + "]";
       if (!sq.matrix()) {
-        out << json_string(p.print(o.at(i, 0)));
+        out << entry(o.at(i, 0), row);
         continue;
       }
       out << "[";
       for (unsigned k = 0; k < o.cols; ++k)
-        out << (k ? ", " : "") << json_string(p.print(o.symmetric && k < i ? o.at(k, i) : o.at(i, k)));
+        out << (k ? ", " : "") << entry(o.symmetric && k < i ? o.at(k, i) : o.at(i, k), row + "[" + std::to_string(k) + "]");
       out << "]";
     }
     out << "\n  ]";

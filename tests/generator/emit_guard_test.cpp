@@ -1,0 +1,96 @@
+// What the emitters refuse to write and how they escape: a number that is not finite as a double
+// never reaches a header or a JSON (an EmitError names the function and entry), and JSON strings
+// are escaped completely (a real parser, jq, reads them back).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "description/error.hpp"
+#include "description/load.hpp"
+#include "emit/cpp_header.hpp"
+#include "emit/cpp_printer.hpp"
+#include "emit/print.hpp"
+#include "support/robot_files.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace eomgen;
+using eomgen::testing::load_robot;
+using eomgen::testing::read_text;
+using eomgen::testing::run;
+
+namespace {
+
+/// The message of the EmitError that f throws ("" if it throws none, which fails the caller).
+template <class F>
+std::string emit_error(F f) {
+  try {
+    f();
+  } catch (const EmitError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("a number that overflows a double is refused by the header and the JSON, naming function and entry") {
+  // Through the Model API (the loaders refuse such numbers): link 2's centre of mass at 1e200 m,
+  // exact, so that M holds 1e400, which is inf as a double.
+  model::Model m = load_robot("planar_2r");
+  const GiNaC::ex huge = GiNaC::pow(GiNaC::numeric(10), 200);
+  m.joints[1].link.com = model::vec3(huge, 0, 0);
+  const std::string header_error = emit_error([&] { emit::generate_header(m, {"", "planar_2r.yaml", "", {}}); });
+  CAPTURE(header_error);
+  CHECK(has(header_error, "generate: mass_matrix: "));
+  CHECK(has(header_error, "holds a number that is not finite as a double (inf)"));
+
+  emit::PrintOptions json = emit::parse_print_options("json", "", false, false);
+  const std::string json_error = emit_error([&] { emit::print(m, json); });
+  CAPTURE(json_error);
+  CHECK(has(json_error, "print: M[0][0]: holds a number that is not finite as a double (inf)"));
+  json.structured = true;
+  const std::string structured_error = emit_error([&] { emit::print(m, json); });
+  CAPTURE(structured_error);
+  CHECK(has(structured_error, "print: "));
+  CHECK(has(structured_error, "not finite"));
+
+  // The same model with finite numbers emits both.
+  CHECK_NOTHROW(emit::print(load_robot("planar_2r"), json));
+}
+
+TEST_CASE("cpp_double and require_finite refuse inf and nan, and pass every finite double") {
+  CHECK(emit_error([] { emit::cpp_double(std::numeric_limits<double>::infinity()); }) ==
+        "a number that is not finite (inf) cannot be emitted as C++");
+  CHECK(has(emit_error([] { emit::cpp_double(std::nan("")); }), "not finite"));
+  CHECK(emit::cpp_double(std::numeric_limits<double>::max()) == "1.7976931348623157e+308");
+  CHECK(emit::cpp_double(-std::numeric_limits<double>::denorm_min()) == "-5e-324");
+  const GiNaC::symbol x("x");
+  CHECK(emit_error([&] { emit::require_finite(x * GiNaC::pow(GiNaC::numeric(10), 309), "here"); }) ==
+        "here: holds a number that is not finite as a double (inf); the description's numbers are too large");
+  CHECK(emit_error([&] { emit::require_finite(x * GiNaC::pow(GiNaC::numeric(10), 308), "here"); }).empty());
+}
+
+TEST_CASE("JSON: a description with a tab, quotes, a backslash, a control character and UTF-8 reads back through jq") {
+  REQUIRE(run("command -v jq > /dev/null 2>&1") == 0);
+  const eomgen::testing::TempDir dir("eomgen-json");
+  std::string yaml = read_text(std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml");
+  const std::string line = "description: The notes' Example 2, a planar 2R chain with point masses at the link ends.\n";
+  REQUIRE(has(yaml, line));
+  yaml.replace(yaml.find(line), line.size(),
+               "description: \"tab\\there, \\\"quoted\\\", back\\\\slash, bell\\x07, \\u03b8\\u2081 \\u00e9l\\u00e8ve\"\n");
+  std::ofstream(dir / "robot.yaml") << yaml;
+  const std::string expected = "tab\there, \"quoted\", back\\slash, bell\x07, \u03b8\u2081 \u00e9l\u00e8ve";
+  for (const std::string form : {"--closed-form", "--structured"}) {
+    CAPTURE(form);
+    const std::string json = (dir / "out.json").string(), parsed = (dir / "description.txt").string();
+    REQUIRE(run("'" + std::string(EOMGEN_CLI) + "' print '" + (dir / "robot.yaml").string() + "' --format json " + form +
+                " > '" + json + "'") == 0);
+    // jq parses the whole document (exit 0) and gives the string back, unescaped.
+    CHECK(run("jq -e -j .description '" + json + "' > '" + parsed + "'") == 0);
+    CHECK(read_text(parsed) == expected);
+    CHECK(run("jq -e '.M | length == 2' '" + json + "' > /dev/null") == 0);
+  }
+}
