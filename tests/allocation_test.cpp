@@ -3,8 +3,10 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "support/robots.hpp"
 
@@ -74,6 +76,16 @@ TEST_CASE("the runtime's algorithms do not allocate") {
       CHECK(allocations_in([&] { sink += cf.inverse_dynamics(model, q, qd, qdd, T, F)[0]; }) == 0);
       CHECK(allocations_in([&] { sink += cf.mass_matrix(model, q, T)(0, 0); }) == 0);
     }
-    CHECK(sink == sink);  // keeps the calls observable
+    // The calls are observable (not optimized away) and returned numbers.
+    CHECK(std::isfinite(sink));
   }
+}
+
+TEST_CASE("the allocation counter sees an allocation") {
+  static std::vector<double>* volatile kept = nullptr;  // observable, so the allocation stays
+  CHECK(allocations_in([] {
+          delete kept;
+          kept = new std::vector<double>(100, 1.0);
+        }) >= 3);
+  delete kept;
 }

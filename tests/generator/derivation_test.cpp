@@ -14,6 +14,7 @@
 
 #include "description/load.hpp"
 #include "support/robot_files.hpp"
+#include "support/temp_dir.hpp"
 #include "emit/derivation.hpp"
 #include "emit/print.hpp"
 #include "symbolic/closed_form.hpp"
@@ -38,9 +39,9 @@ emit::PrintOptions options(const std::string& format, bool ascii = false, bool s
 
 TEST_CASE("derivation: every printed step of the 2R, 1-DOF, RP and PPP examples is consistent with the others") {
   for (const char* name : {"planar_2r", "example1_1dof", "planar_rp", "cartesian_ppp", "compound_body"}) {
-    if (!fs::exists(fs::path(EOMGEN_SOURCE_DIR) / "robots" / (std::string(name) + ".yaml"))) continue;
     const std::string robot = name;
     CAPTURE(robot);
+    REQUIRE_MESSAGE(fs::exists(fs::path(EOMGEN_SOURCE_DIR) / "robots" / (robot + ".yaml")), "robots/" << robot << ".yaml is missing");
     const model::Model m = load_robot(name);
     const auto eq = symbolic::derive_closed_form(m);
     const auto d = emit::derivation_steps(m, eq);
@@ -63,8 +64,21 @@ TEST_CASE("derivation: every printed step of the 2R, 1-DOF, RP and PPP examples 
       return true;
     };
     const int n = m.dof();
-    for (const char* format : {"text", "latex"})
-      for (bool ascii : {false, true}) CHECK_NOTHROW(emit::print_derivation(m, eq, options(format, ascii)));
+    // Every printed form has the five steps, and d/dt dL/dqd once in general and once per joint.
+    for (const std::string format : {"text", "latex"})
+      for (bool ascii : {false, true}) {
+        CAPTURE(format);
+        CAPTURE(ascii);
+        const std::string text = emit::print_derivation(m, eq, options(format, ascii));
+        for (const char* step : {"1. Kinematics", "2. Each link's kinetic and potential energy", "3. The Lagrangian",
+                                 "4. Lagrange's equations", "5. Gathered into the textbook form"})
+          CHECK_MESSAGE(text.find(step) != std::string::npos, step);
+        const std::string time_derivative =
+            format == "latex" ? "\\frac{d}{dt}\\frac{\\partial \\mathcal{L}}" : ascii ? "d/dt dL/d" : "d/dt \u2202L/\u2202";
+        std::size_t count = 0;
+        for (auto at = text.find(time_derivative); at != std::string::npos; at = text.find(time_derivative, at + 1)) ++count;
+        CHECK(count == static_cast<std::size_t>(m.dof()) + 1);
+      }
     REQUIRE(d.links.size() == size_t(n));
     REQUIRE(d.joints.size() == size_t(n));
     ex K = 0, P = 0;
@@ -144,8 +158,8 @@ TEST_CASE("derivation: deterministic, and the golden files of the 2R (text, LaTe
 #ifdef EOMGEN_CLI
 TEST_CASE("derivation: the command line prints it, and its standalone LaTeX compiles with pdflatex") {
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const fs::path dir = fs::temp_directory_path() / "eomgen_derivation_test";
-  fs::create_directories(dir);
+  const eomgen::testing::TempDir temp("eomgen_derivation_test");
+  const fs::path dir = temp.path();
   const std::string cli = EOMGEN_CLI;
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
   REQUIRE(run(cli + " print '" + robot + "' --derivation > '" + (dir / "out.txt").string() + "'") == 0);
@@ -156,6 +170,5 @@ TEST_CASE("derivation: the command line prints it, and its standalone LaTeX comp
             "' && pdflatex -interaction=nonstopmode -halt-on-error planar_2r_derivation.tex > /dev/null 2>&1") == 0);
   CHECK(fs::exists(dir / "planar_2r_derivation.pdf"));
   CHECK(run(cli + " print '" + robot + "' --derivation --format json > /dev/null 2>&1") == 2);
-  fs::remove_all(dir);
 }
 #endif

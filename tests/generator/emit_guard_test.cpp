@@ -16,6 +16,7 @@
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
+using eomgen::testing::contains;
 using eomgen::testing::read_text;
 using eomgen::testing::run;
 
@@ -32,8 +33,6 @@ std::string emit_error(F f) {
   return "";
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 }  // namespace
 
 TEST_CASE("a number that overflows a double is refused by the header and the JSON, naming function and entry") {
@@ -44,27 +43,27 @@ TEST_CASE("a number that overflows a double is refused by the header and the JSO
   m.joints[1].link.com = model::vec3(huge, 0, 0);
   const std::string header_error = emit_error([&] { emit::generate_header(m, {"", "planar_2r.yaml", "", {}}); });
   CAPTURE(header_error);
-  CHECK(has(header_error, "generate: mass_matrix: "));
-  CHECK(has(header_error, "holds a number that is not finite as a double (inf)"));
+  CHECK(contains(header_error, "generate: mass_matrix: "));
+  CHECK(contains(header_error, "holds a number that is not finite as a double (inf)"));
 
   emit::PrintOptions json = emit::parse_print_options("json", "", false, false);
   const std::string json_error = emit_error([&] { emit::print(m, json); });
   CAPTURE(json_error);
-  CHECK(has(json_error, "print: M[0][0]: holds a number that is not finite as a double (inf)"));
+  CHECK(contains(json_error, "print: M[0][0]: holds a number that is not finite as a double (inf)"));
   json.structured = true;
   const std::string structured_error = emit_error([&] { emit::print(m, json); });
   CAPTURE(structured_error);
-  CHECK(has(structured_error, "print: "));
-  CHECK(has(structured_error, "not finite"));
+  CHECK(contains(structured_error, "print: "));
+  CHECK(contains(structured_error, "not finite"));
 
-  // The same model with finite numbers emits both.
-  CHECK_NOTHROW(emit::print(load_robot("planar_2r"), json));
+  // The same model with finite numbers emits the JSON.
+  CHECK(contains(emit::print(load_robot("planar_2r"), json), "\"form\": \"structured\""));
 }
 
 TEST_CASE("cpp_double and require_finite refuse inf and nan, and pass every finite double") {
   CHECK(emit_error([] { emit::cpp_double(std::numeric_limits<double>::infinity()); }) ==
         "a number that is not finite (inf) cannot be emitted as C++");
-  CHECK(has(emit_error([] { emit::cpp_double(std::nan("")); }), "not finite"));
+  CHECK(contains(emit_error([] { emit::cpp_double(std::nan("")); }), "not finite"));
   CHECK(emit::cpp_double(std::numeric_limits<double>::max()) == "1.7976931348623157e+308");
   CHECK(emit::cpp_double(-std::numeric_limits<double>::denorm_min()) == "-5e-324");
   const GiNaC::symbol x("x");
@@ -78,7 +77,7 @@ TEST_CASE("JSON: a description with a tab, quotes, a backslash, a control charac
   const eomgen::testing::TempDir dir("eomgen-json");
   std::string yaml = read_text(std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml");
   const std::string line = "description: The notes' Example 2, a planar 2R chain with point masses at the link ends.\n";
-  REQUIRE(has(yaml, line));
+  REQUIRE(contains(yaml, line));
   yaml.replace(yaml.find(line), line.size(),
                "description: \"tab\\there, \\\"quoted\\\", back\\\\slash, bell\\x07, \\u03b8\\u2081 \\u00e9l\\u00e8ve\"\n");
   std::ofstream(dir / "robot.yaml") << yaml;

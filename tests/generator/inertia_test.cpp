@@ -67,7 +67,7 @@ joints:
 )";
   const model::Model m = description::parse_yaml(yaml, "compound.yaml");
   const model::Body& body = m.joints[0].link;
-  CHECK(model::evaluate(body.mass, {}) == doctest::Approx(3.0));
+  CHECK(model::evaluate(body.mass, {}) == 3.0);  // 2 + 1, exactly
   const Eigen::Vector3d com = model::evaluate_vec3(body.com, {});
   CHECK_CLOSE(com, Eigen::Vector3d(0.25 / 3, 0, 0), 1e-15);
 

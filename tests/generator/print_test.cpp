@@ -15,6 +15,7 @@
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "support/robot_files.hpp"
+#include "support/temp_dir.hpp"
 #include "support/symbolic_checks.hpp"
 #include "emit/grouping.hpp"
 #include "emit/print.hpp"
@@ -205,7 +206,7 @@ TEST_CASE("print: the JSON reads back through GiNaC's parser to the engine's exp
     GiNaC::symtab table;
     for (const auto& p : m.parameters) {
       table[p.name] = p.symbol;
-      CHECK(json["parameters"][p.name].value == doctest::Approx(p.value));
+      CHECK(json["parameters"][p.name].value == p.value);  // the shortest decimal reads back exactly
     }
     for (int i = 0; i < m.dof(); ++i) {
       table[eq.q[i].get_name()] = eq.q[i];
@@ -246,8 +247,8 @@ TEST_CASE("print: options") {
 #ifdef EOMGEN_CLI
 TEST_CASE("print: the command line prints the golden text, and rejects bad flags with one line and status 2") {
   const std::string cli = EOMGEN_CLI;
-  const fs::path dir = fs::temp_directory_path() / "eomgen_print_test";
-  fs::create_directories(dir);
+  const eomgen::testing::TempDir temp("eomgen_print_test");
+  const fs::path dir = temp.path();
   const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
   auto redirect = [&] { return " > '" + out + "' 2> '" + err + "'"; };
@@ -270,27 +271,25 @@ TEST_CASE("print: the command line prints the golden text, and rejects bad flags
   CHECK(lines(message) == 1);
   CHECK(message.find("exclude each other") != std::string::npos);
   CHECK(read_text(out).empty());
-  fs::remove_all(dir);
 }
 
 TEST_CASE("print: the standalone LaTeX of the 2R compiles with pdflatex") {
   // scripts/test.sh installs texlive-latex-base; without pdflatex this test fails, it does not skip.
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const fs::path dir = fs::temp_directory_path() / "eomgen_print_latex";
-  fs::create_directories(dir);
+  const eomgen::testing::TempDir temp("eomgen_print_latex");
+  const fs::path dir = temp.path();
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
   REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --format latex --standalone > '" +
               (dir / "planar_2r.tex").string() + "'") == 0);
   CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error planar_2r.tex > /dev/null 2>&1") == 0);
   CHECK(fs::exists(dir / "planar_2r.pdf"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("print: the standalone LaTeX of the PUMA 560's closed form compiles with pdflatex, within the page") {
   // Entries of a few hundred terms: printed one equation per entry, broken over lines.
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const fs::path dir = fs::temp_directory_path() / "eomgen_print_latex_puma";
-  fs::create_directories(dir);
+  const eomgen::testing::TempDir temp("eomgen_print_latex_puma");
+  const fs::path dir = temp.path();
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string();
   REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --closed-form --format latex --standalone > '" +
               (dir / "puma560.tex").string() + "'") == 0);
@@ -305,7 +304,6 @@ TEST_CASE("print: the standalone LaTeX of the PUMA 560's closed form compiles wi
     if (line.rfind(mark, 0) == 0) widest = std::max(widest, std::atof(line.c_str() + mark.size()));
   }
   CHECK(widest <= 50);
-  fs::remove_all(dir);
 }
 #endif
 
@@ -340,7 +338,8 @@ TEST_CASE("print: a float with an exponent reads 2.527 \\times 10^{-5} in LaTeX 
   const ex parsed = GiNaC::parser(table, true)(in(Style::ginac, e));
   const GiNaC::exmap at{{theta2, 0.3}};
   const double want = GiNaC::ex_to<GiNaC::numeric>(e.subs(at).evalf()).to_double();
-  CHECK(GiNaC::ex_to<GiNaC::numeric>(parsed.subs(at).evalf()).to_double() == doctest::Approx(want));
+  // The same numbers evaluated in another order: equal to round-off.
+  CHECK(GiNaC::ex_to<GiNaC::numeric>(parsed.subs(at).evalf()).to_double() == doctest::Approx(want).epsilon(1e-14));
   const ex parsed_small = GiNaC::parser(table, true)(in(Style::ginac, small * GiNaC::cos(theta2)));
   CHECK(GiNaC::ex_to<GiNaC::numeric>(parsed_small.subs(at).evalf()).to_double() ==
         doctest::Approx(2.527e-05 * std::cos(0.3)).epsilon(1e-12));
@@ -438,8 +437,8 @@ TEST_CASE("print: the structured form is the default above four joints; its text
 #ifdef EOMGEN_CLI
 TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles with pdflatex") {
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const fs::path dir = fs::temp_directory_path() / "eomgen_print_latex_panda";
-  fs::create_directories(dir);
+  const eomgen::testing::TempDir temp("eomgen_print_latex_panda");
+  const fs::path dir = temp.path();
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "panda.yaml").string();
   REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --format latex --standalone > '" +
               (dir / "panda.tex").string() + "'") == 0);
@@ -447,6 +446,5 @@ TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles w
   CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error panda.tex > /dev/null 2>&1") == 0);
   CHECK(fs::exists(dir / "panda.pdf"));
   CHECK(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --structured --closed-form > /dev/null 2>&1") == 2);
-  fs::remove_all(dir);
 }
 #endif

@@ -2,11 +2,15 @@
 // gives has the properties of a rigid-body model. `eomgen info` prints each of them.
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <filesystem>
 
 #include "description/load.hpp"
 #include "support/properties.hpp"
+#include "support/robot_files.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace eomgen;
 namespace fs = std::filesystem;
@@ -43,17 +47,26 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
   std::vector<std::pair<std::string, std::optional<std::string>>> inputs;
   for (const auto& p : files(fs::path(EOMGEN_SOURCE_DIR) / "robots", ".yaml")) inputs.push_back({p, std::nullopt});
   for (const auto& p : files(fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf", ".urdf")) inputs.push_back({p, tip_for(p)});
-  const fs::path out = fs::temp_directory_path() / "eomgen_info_test.txt";
+  const testing::TempDir dir("eomgen-info");
+  const fs::path out = dir / "info.txt";
   for (const auto& input : inputs) {
     const std::string& path = input.first;
     const std::optional<std::string>& tip = input.second;
     CAPTURE(path);
     const std::string cmd = std::string(EOMGEN_CLI) + " info '" + path + "'" + (tip ? " --tip " + *tip : "") + " > '" +
-                            out.string() + "' 2>&1";
+                            out.string() + "' 2>/dev/null";
     CHECK(std::system(cmd.c_str()) == 0);
-    CHECK(fs::file_size(out) > 200);
+    // The model the library loads, as info prints it: its name and size, every joint and link.
+    const model::Model m = description::load(path, {tip});
+    const std::string text = testing::read_text(out);
+    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints\n", m.name, path, m.dof()), 0) == 0);
+    for (int k = 0; k < m.dof(); ++k) {
+      const model::Joint& j = m.joints[static_cast<std::size_t>(k)];
+      const std::string line = fmt::format("  {} {}: {}", k + 1, j.name, j.type == model::JointType::revolute ? "revolute" : "prismatic");
+      CHECK_MESSAGE(text.find(line) != std::string::npos, line);
+      CHECK_MESSAGE(text.find("moves link " + j.link_name + "\n") != std::string::npos, j.link_name);
+    }
   }
-  fs::remove(out);
 }
 
 namespace {
@@ -85,7 +98,8 @@ TEST_CASE("the UR5 as DH gives the UR5 of the URDF") {
 
 TEST_CASE("eomgen convert writes a YAML description that loads back to the same robot") {
   const fs::path urdf = fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf";
-  const fs::path out = fs::temp_directory_path() / "eomgen_convert_test.yaml";
+  const testing::TempDir dir("eomgen-convert");
+  const fs::path out = dir / "converted.yaml";
   for (const std::string name : {"ur5", "panda_arm", "kinova_j2s6s200", "finger_edu"}) {
     CAPTURE(name);
     const std::string source = (urdf / (name + ".urdf")).string();
@@ -94,5 +108,4 @@ TEST_CASE("eomgen convert writes a YAML description that loads back to the same 
     REQUIRE(std::system(cmd.c_str()) == 0);
     testing::check_same_dynamics(runtime_of(out.string()), runtime_of(source), 1e-12);
   }
-  fs::remove(out);
 }

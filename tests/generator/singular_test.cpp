@@ -13,6 +13,7 @@
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
+using eomgen::testing::contains;
 using eomgen::testing::read_text;
 using eomgen::testing::run;
 namespace fs = std::filesystem;
@@ -22,8 +23,6 @@ namespace {
 const fs::path singular_dir = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / "singular";
 
 emit::Header generate(const model::Model& m) { return emit::generate_header(m, {"", m.source, "", {}}); }
-
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace
 
@@ -35,11 +34,11 @@ TEST_CASE("a massless last link: M_22 = 0 for any parameters, forward_dynamics l
   CHECK(h.singular->every_parameter);
   CHECK(h.singular->text == "joint joint2 (link2 has no mass)");
   REQUIRE(h.warnings.size() == 1);
-  CHECK(has(h.warnings[0], "joint joint2 (link2 has no mass) for any parameter values: forward_dynamics is not emitted"));
-  CHECK(has(h.text, "constexpr bool has_forward_dynamics = false;"));
-  CHECK(has(h.text, "constexpr bool mass_matrix_singular = true;"));
-  CHECK(has(h.text, "static_assert(sizeof(S) == 0, \"forward_dynamics: M is singular in joint joint2 (link2 has no mass)"));
-  CHECK(has(h.text, "//   forward_dynamics   not defined: M is singular\n"));
+  CHECK(contains(h.warnings[0], "joint joint2 (link2 has no mass) for any parameter values: forward_dynamics is not emitted"));
+  CHECK(contains(h.text, "constexpr bool has_forward_dynamics = false;"));
+  CHECK(contains(h.text, "constexpr bool mass_matrix_singular = true;"));
+  CHECK(contains(h.text, "static_assert(sizeof(S) == 0, \"forward_dynamics: M is singular in joint joint2 (link2 has no mass)"));
+  CHECK(contains(h.text, "//   forward_dynamics   not defined: M is singular\n"));
   // Everything else is there, with its code.
   for (const char* f : {"mass_matrix", "coriolis_vector", "coriolis_matrix", "gravity_vector", "inverse_dynamics",
                         "kinetic_energy", "potential_energy", "friction_torque", "tip_wrench_torque"}) {
@@ -56,11 +55,11 @@ TEST_CASE("a mass parameter whose default is 0: singular at the defaults only, f
   CHECK(h.singular->joints == std::vector<int>{1});
   CHECK_FALSE(h.singular->every_parameter);
   REQUIRE(h.warnings.size() == 1);
-  CHECK(has(h.warnings[0], "M is singular at the default parameters in joint joint2 (link2 has no mass)"));
-  CHECK(has(h.text, "constexpr bool has_forward_dynamics = true;"));
-  CHECK(has(h.text, "constexpr bool mass_matrix_singular = true;"));
-  CHECK(has(h.text, "/// M is singular at the default Params in joint joint2 (link2 has no mass): set them first"));
-  CHECK(!has(h.text, "static_assert"));
+  CHECK(contains(h.warnings[0], "M is singular at the default parameters in joint joint2 (link2 has no mass)"));
+  CHECK(contains(h.text, "constexpr bool has_forward_dynamics = true;"));
+  CHECK(contains(h.text, "constexpr bool mass_matrix_singular = true;"));
+  CHECK(contains(h.text, "/// M is singular at the default Params in joint joint2 (link2 has no mass): set them first"));
+  CHECK(!contains(h.text, "static_assert"));
   // With m2 = 1 it is the notes' 2R, whose header has forward dynamics and no word of a singular M.
   model::Model regular = m;
   for (auto& p : regular.parameters)
@@ -68,7 +67,7 @@ TEST_CASE("a mass parameter whose default is 0: singular at the defaults only, f
   const emit::Header r = generate(regular);
   CHECK(!r.singular);
   CHECK(r.warnings.empty());
-  CHECK(has(r.text, "constexpr bool mass_matrix_singular = false;"));
+  CHECK(contains(r.text, "constexpr bool mass_matrix_singular = false;"));
 }
 
 TEST_CASE("URDFs: a last link without <inertial>, and a massless subtree (the Model's links cleared)") {
@@ -118,7 +117,7 @@ TEST_CASE("generate on the command line: a singular M exits 0 with one warning n
             dir.str() + "' 2>'" + err + "'") == 0);
   const std::string message = read_text(err);
   CHECK(std::count(message.begin(), message.end(), '\n') == 1);
-  CHECK(has(message, "eomgen: warning: "));
-  CHECK(has(message, "M is singular in joint joint2 (link2 has no mass)"));
-  CHECK(has(read_text(dir / "planar_2r_massless_link2.hpp"), "constexpr bool has_forward_dynamics = false;"));
+  CHECK(contains(message, "eomgen: warning: "));
+  CHECK(contains(message, "M is singular in joint joint2 (link2 has no mass)"));
+  CHECK(contains(read_text(dir / "planar_2r_massless_link2.hpp"), "constexpr bool has_forward_dynamics = false;"));
 }

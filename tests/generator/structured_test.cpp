@@ -66,8 +66,9 @@ TEST_CASE("DAG: hash-consing, folding, derivatives, gradients, time derivatives,
   // Numeric evaluation.
   const symbolic::Dag::Evaluator evaluate(dag, {t3, grad[0]});
   const std::vector<double> v = evaluate({{q, 0.3}, {qd, 2.0}, {y, 1.5}, {a, 0.5}});
-  CHECK(v[0] == doctest::Approx(0.5 * std::sin(0.3) * 1.5 * std::cos(0.3) + 4.0));
-  CHECK(v[1] == doctest::Approx(0.5 * 1.5 * std::cos(0.6)));
+  // Double arithmetic in the DAG's order against the same in C++'s: equal to round-off.
+  CHECK(v[0] == doctest::Approx(0.5 * std::sin(0.3) * 1.5 * std::cos(0.3) + 4.0).epsilon(1e-14));
+  CHECK(v[1] == doctest::Approx(0.5 * 1.5 * std::cos(0.6)).epsilon(1e-14));
 }
 
 TEST_CASE("the structured form equals the closed form symbolically for the notes' examples and small robots") {

@@ -46,6 +46,9 @@ inline void check_data_golden(const std::string& file, const std::string& text) 
   check_golden(std::filesystem::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / file, text);
 }
 
+/// True if `part` occurs in `text`.
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
 /// Runs a shell command; its exit status, or -1 when it did not exit normally.
 inline int run(const std::string& command) {
   const int status = std::system(command.c_str());
