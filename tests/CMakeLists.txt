@@ -33,7 +33,11 @@ if(EOMGEN_BUILD_GENERATOR)
                              EOMGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" EOMGEN_CLI="$<TARGET_FILE:eomgen>"
                              EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(generator_test eomgen)
-  add_test(NAME generator COMMAND generator_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The long cases (a 40-joint chain), in their own process so that ctest -j runs them beside the
+  # rest; `ctest -L slow` runs them alone, `ctest -LE slow` skips them.
+  add_test(NAME generator_slow COMMAND generator_test --test-suite=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(generator_slow PROPERTIES LABELS slow)
 endif()
 
 # The generated headers, proved against the runtime: every header in generated/ (committed, kept
@@ -75,18 +79,21 @@ if(EOMGEN_BUILD_GENERATOR)
       eomgen_generate(TARGET generated_test ROBOT ${urdf} NAME ${NAME} OUTPUT_DIR ${header_test_dir}/urdf)
     endif()
   endforeach()
-  # Models whose M is singular (massless distal links): the header holds what is defined, and the
-  # proof compares that.
-  file(GLOB singular_robots ${CMAKE_CURRENT_SOURCE_DIR}/data/singular/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/singular/*.urdf)
-  foreach(robot ${singular_robots})
-    get_filename_component(stem ${robot} NAME_WE)
-    string(MAKE_C_IDENTIFIER "singular_${stem}" NAME)
-    set(TIP "")
-    set(HEADER ${NAME}.hpp)
-    set(ROBOT ${robot})
-    configure_file(generated/header_test.cpp.in ${header_test_dir}/${NAME}_test.cpp @ONLY)
-    target_sources(generated_test PRIVATE ${header_test_dir}/${NAME}_test.cpp)
-    eomgen_generate(TARGET generated_test ROBOT ${robot} NAME ${NAME} OUTPUT_DIR ${header_test_dir}/singular)
+  # Models at the edges, each header generated at build time and proved the same way: data/singular
+  # (M singular: massless distal links; the header holds what is defined, and the proof compares
+  # that) and data/extreme (a chain of prismatic joints only).
+  foreach(kind singular extreme)
+    file(GLOB edge_robots ${CMAKE_CURRENT_SOURCE_DIR}/data/${kind}/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/${kind}/*.urdf)
+    foreach(robot ${edge_robots})
+      get_filename_component(stem ${robot} NAME_WE)
+      string(MAKE_C_IDENTIFIER "${kind}_${stem}" NAME)
+      set(TIP "")
+      set(HEADER ${NAME}.hpp)
+      set(ROBOT ${robot})
+      configure_file(generated/header_test.cpp.in ${header_test_dir}/${NAME}_test.cpp @ONLY)
+      target_sources(generated_test PRIVATE ${header_test_dir}/${NAME}_test.cpp)
+      eomgen_generate(TARGET generated_test ROBOT ${robot} NAME ${NAME} OUTPUT_DIR ${header_test_dir}/${kind})
+    endforeach()
   endforeach()
   target_link_libraries(generated_test PRIVATE eomgen_test_main eomgen_core eomgen_warnings)
   # The autodiff instantiation doubles each file's compile time; the g++ build runs it (the

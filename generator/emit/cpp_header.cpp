@@ -309,6 +309,9 @@ std::string regenerate_command(const HeaderOptions& options, const std::string& 
 Header generate_header(const model::Model& model, const HeaderOptions& options) {
   Header header;
   header.name = options.name.empty() ? model.name : options.name;
+  // The loaders refuse a robot without a moving joint; a Model made otherwise is refused here (a
+  // header of zero-size Eigen types and an empty joint_names[] would not compile).
+  if (model.dof() == 0) throw EmitError("generate: " + model.name + ": expected at least one moving joint, found none");
   if (options.progress) options.progress(fmt::format("deriving the structured form ({} joints)", model.dof()));
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
   // A singular M (massless distal links) is no error: everything but forward dynamics is defined.

@@ -1,0 +1,103 @@
+// Input at the edges: no moving joint (refused with one line), a chain of prismatic joints only
+// (its header is also proved against the runtime in generated_test), and a 40-joint chain, whose
+// generation must complete in bounded memory (in the `slow` suite, run by its own ctest entry in
+// parallel with the rest).
+#include <doctest/doctest.h>
+#include <sys/resource.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "description/error.hpp"
+#include "description/load.hpp"
+#include "description/synthetic.hpp"
+#include "description/yaml_description.hpp"
+#include "emit/cpp_header.hpp"
+#include "ir/routine.hpp"
+#include "symbolic/structured.hpp"
+#include "support/robot_files.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace eomgen;
+using eomgen::testing::load_robot;
+using eomgen::testing::contains;
+using eomgen::testing::read_text;
+using eomgen::testing::run;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST_CASE("no moving joint: YAML without joints and a URDF of fixed joints are refused, one line, no file") {
+  const eomgen::testing::TempDir dir("eomgen-extreme");
+  std::ofstream(dir / "none.yaml") << "name: nothing\nkinematics: frames\njoints: []\n";
+  std::ofstream(dir / "welded.urdf")
+      << "<robot name=\"welded\">\n  <link name=\"base\"/>\n"
+         "  <link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" "
+         "iyz=\"0\"/></inertial></link>\n"
+         "  <joint name=\"j\" type=\"fixed\"><parent link=\"base\"/><child link=\"a\"/></joint>\n</robot>\n";
+  for (const std::string file : {"none.yaml", "welded.urdf"}) {
+    CAPTURE(file);
+    const std::string err = (dir / "err.txt").string(), out = (dir / "out").string();
+    CHECK(run("'" + std::string(EOMGEN_CLI) + "' generate '" + (dir / file).string() + "' -o '" + out + "' 2>'" + err + "'") == 2);
+    const std::string message = read_text(err);
+    CHECK(lines(message) == 1);
+    CHECK(message.rfind((dir / file).string() + ":", 0) == 0);
+    CHECK(contains(message, "at least one moving joint"));
+    CHECK(!fs::exists(out));
+  }
+  // A Model made through the API with no joint: the emitter refuses it too.
+  model::Model m = load_robot("planar_2r");
+  m.joints.clear();
+  CHECK_THROWS_WITH_AS(emit::generate_header(m, {}), "generate: planar_2r: expected at least one moving joint, found none",
+                       EmitError);
+}
+
+TEST_CASE("a chain of prismatic joints only: M constant, c and C zero, every joint in metres") {
+  const model::Model m = description::load(EOMGEN_SOURCE_DIR "/tests/data/extreme/prismatic_chain4.yaml");
+  REQUIRE(m.dof() == 4);
+  const emit::Header h = emit::generate_header(m, {"", m.source, "", {}});
+  CHECK(!h.singular);
+  for (int k = 0; k < 4; ++k) CHECK(contains(h.text, fmt::format("//   q[{}] slide{} (prismatic, m)", k, k + 1)));
+  symbolic::StructuredEquations eq = symbolic::derive_structured(m);
+  std::vector<GiNaC::symbol> tau_in;
+  for (const ir::Routine& r : emit::header_routines(m, eq, tau_in)) {
+    CAPTURE(r.name);
+    CHECK(r.ops().trig == 0);  // no angle anywhere
+    const std::vector<GiNaC::ex> entries = ir::inline_routine(r);
+    if (r.name == "mass_matrix")  // constant in q
+      for (const GiNaC::ex& e : entries)
+        for (const auto& j : m.joints) CHECK(!e.contains(j.q));
+    if (r.name == "potential_energy")  // linear in q
+      for (const auto& j : m.joints) CHECK(entries.at(0).diff(j.q).expand().contains(j.q) == false);
+    if (r.name == "coriolis_vector" || r.name == "coriolis_matrix")
+      for (const GiNaC::ex& e : entries) CHECK(e.is_zero());
+  }
+}
+
+TEST_CASE("a 40-joint chain: generate completes, in bounded memory" * doctest::test_suite("slow")) {
+  const eomgen::testing::TempDir dir("eomgen-chain40");
+  std::ofstream(dir / "chain40.yaml") << description::synthetic_chain_yaml(40);
+  REQUIRE(run("'" + std::string(EOMGEN_CLI) + "' generate '" + (dir / "chain40.yaml").string() + "' -o '" + dir.str() +
+              "' --quiet") == 0);
+  // The largest resident set of any child this process has waited for (the slow suite runs alone
+  // in its process, so that is eomgen's), in kilobytes.
+  rusage usage{};
+  REQUIRE(getrusage(RUSAGE_CHILDREN, &usage) == 0);
+  MESSAGE("eomgen generate chain40: peak resident memory " << usage.ru_maxrss / 1024 << " MB");
+  CHECK(usage.ru_maxrss < 2L * 1024 * 1024);
+  const std::string header = read_text(dir / "chain40.hpp");
+  CHECK(contains(header, "constexpr int dof = 40;"));
+  CHECK(contains(header, "constexpr bool has_forward_dynamics = true;"));
+  CHECK(contains(header, "constexpr bool mass_matrix_singular = false;"));
+  for (const char* f : {"mass_matrix", "inverse_dynamics", "forward_dynamics", "tip_wrench_torque"}) {
+    CAPTURE(f);
+    CHECK(contains(header, std::string(" ") + f + "(const Vector<S>& q, "));
+  }
+}
