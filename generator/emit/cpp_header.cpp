@@ -187,7 +187,7 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
     try {
       x = model::evaluate(v(k, 0), model.defaults());
     } catch (const std::domain_error& e) {
-      throw EmitError(fmt::format("generate: gravity[{}]: {}", k, e.what()));
+      throw EmitError(fmt::format("generate: gravity[{}]", k), e.what());
     }
     out += (k ? ", " : "") + model::shortest_decimal(x);
   }
@@ -311,7 +311,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   header.name = options.name.empty() ? model.name : options.name;
   // The loaders refuse a robot without a moving joint; a Model made otherwise is refused here (a
   // header of zero-size Eigen types and an empty joint_names[] would not compile).
-  if (model.dof() == 0) throw EmitError("generate: " + model.name + ": expected at least one moving joint, found none");
+  if (model.dof() == 0) throw EmitError("generate: " + model.name, "expected at least one moving joint, found none");
   if (options.progress) options.progress(fmt::format("deriving the structured form ({} joints)", model.dof()));
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
   // A singular M (massless distal links) is no error: everything but forward dynamics is defined.
@@ -395,7 +395,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     std::string comment = p.unit;
     if (!p.description.empty()) comment += (comment.empty() ? "" : ": ") + p.description;
     if (!std::isfinite(p.value))
-      throw EmitError(fmt::format("generate: Params.{}: the default {} is not finite", p.name, model::shortest_decimal(p.value)));
+      throw EmitError("generate: Params." + p.name, fmt::format("the default {} is not finite", model::shortest_decimal(p.value)));
     params += fmt::format("  double {} = {};{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + comment);
   }
   if (!params.empty()) params.pop_back();

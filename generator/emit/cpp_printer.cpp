@@ -16,7 +16,7 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 
 std::string cpp_double(double x) {
-  if (!std::isfinite(x)) throw EmitError("a number that is not finite (" + model::shortest_decimal(x) + ") cannot be emitted as C++");
+  if (!std::isfinite(x)) throw EmitError("generate", "a number that is not finite (" + model::shortest_decimal(x) + ") cannot be emitted as C++");
   std::string s = model::shortest_decimal(x);
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
   return s;
@@ -33,7 +33,7 @@ void require_finite(const ex& e, const std::string& what) {
     else if (is_a<GiNaC::constant>(f))
       x = ex_to<GiNaC::numeric>(f.evalf()).to_double();
     if (!std::isfinite(x))
-      throw EmitError(what + ": holds a number that is not finite as a double (" + model::shortest_decimal(x) +
+      throw EmitError(what, "holds a number that is not finite as a double (" + model::shortest_decimal(x) +
                       "); the description's numbers are too large");
     for (std::size_t k = 0; k < f.nops(); ++k) stack.push_back(f.op(k));
   }

@@ -80,7 +80,7 @@ std::string json_opening(const model::Model& model, const std::string& form) {
   for (size_t i = 0; i < model.parameters.size(); ++i) {
     const model::Parameter& p = model.parameters[i];
     if (!std::isfinite(p.value))
-      throw EmitError("print: parameters." + p.name + ": the default " + model::shortest_decimal(p.value) + " is not finite");
+      throw EmitError("print: parameters." + p.name, "the default " + model::shortest_decimal(p.value) + " is not finite");
     out += (i ? ", " : "") + json_string(p.name) + ": " + model::shortest_decimal(p.value);
   }
   return out + "}";

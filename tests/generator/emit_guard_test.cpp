@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/load.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/cpp_printer.hpp"
@@ -41,7 +41,7 @@ TEST_CASE("a number that overflows a double is refused by the header and the JSO
   model::Model m = load_robot("planar_2r");
   const GiNaC::ex huge = GiNaC::pow(GiNaC::numeric(10), 200);
   m.joints[1].link.com = model::vec3(huge, 0, 0);
-  const std::string header_error = emit_error([&] { emit::generate_header(m, {"", "planar_2r.yaml", "", {}}); });
+  const std::string header_error = emit_error([&] { emit::generate_header(m, {"", "planar_2r.yaml", "", {}, {}}); });
   CAPTURE(header_error);
   CHECK(contains(header_error, "generate: mass_matrix: "));
   CHECK(contains(header_error, "holds a number that is not finite as a double (inf)"));
@@ -62,7 +62,7 @@ TEST_CASE("a number that overflows a double is refused by the header and the JSO
 
 TEST_CASE("cpp_double and require_finite refuse inf and nan, and pass every finite double") {
   CHECK(emit_error([] { emit::cpp_double(std::numeric_limits<double>::infinity()); }) ==
-        "a number that is not finite (inf) cannot be emitted as C++");
+        "generate: a number that is not finite (inf) cannot be emitted as C++");
   CHECK(contains(emit_error([] { emit::cpp_double(std::nan("")); }), "not finite"));
   CHECK(emit::cpp_double(std::numeric_limits<double>::max()) == "1.7976931348623157e+308");
   CHECK(emit::cpp_double(-std::numeric_limits<double>::denorm_min()) == "-5e-324");

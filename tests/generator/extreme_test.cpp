@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "description/error.hpp"
+#include "error.hpp"
 #include "description/load.hpp"
 #include "description/synthetic.hpp"
 #include "description/yaml_description.hpp"
@@ -62,7 +62,7 @@ TEST_CASE("no moving joint: YAML without joints and a URDF of fixed joints are r
 TEST_CASE("a chain of prismatic joints only: M constant, c and C zero, every joint in metres") {
   const model::Model m = description::load(EOMGEN_SOURCE_DIR "/tests/data/extreme/prismatic_chain4.yaml");
   REQUIRE(m.dof() == 4);
-  const emit::Header h = emit::generate_header(m, {"", m.source, "", {}});
+  const emit::Header h = emit::generate_header(m, {"", m.source, "", {}, {}});
   CHECK(!h.singular);
   for (int k = 0; k < 4; ++k) CHECK(contains(h.text, fmt::format("//   q[{}] slide{} (prismatic, m)", k, k + 1)));
   symbolic::StructuredEquations eq = symbolic::derive_structured(m);
@@ -73,9 +73,9 @@ TEST_CASE("a chain of prismatic joints only: M constant, c and C zero, every joi
     const std::vector<GiNaC::ex> entries = ir::inline_routine(r);
     if (r.name == "mass_matrix")  // constant in q
       for (const GiNaC::ex& e : entries)
-        for (const auto& j : m.joints) CHECK(!e.contains(j.q));
+        for (const auto& j : m.joints) CHECK(!e.has(j.q));
     if (r.name == "potential_energy")  // linear in q
-      for (const auto& j : m.joints) CHECK(entries.at(0).diff(j.q).expand().contains(j.q) == false);
+      for (const auto& j : m.joints) CHECK(entries.at(0).diff(j.q).expand().has(j.q) == false);
     if (r.name == "coriolis_vector" || r.name == "coriolis_matrix")
       for (const GiNaC::ex& e : entries) CHECK(e.is_zero());
   }
