@@ -34,10 +34,13 @@ if(EOMGEN_BUILD_GENERATOR)
                              EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(generator_test eomgen)
   add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # The long cases (a 40-joint chain), in their own process so that ctest -j runs them beside the
-  # rest; `ctest -L slow` runs them alone, `ctest -LE slow` skips them.
-  add_test(NAME generator_slow COMMAND generator_test --test-suite=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(generator_slow PROPERTIES LABELS slow)
+  # The long cases (a 40-joint chain: over ten minutes of CPU, more than the whole CI's budget), in
+  # their own process with the label slow, registered with -DEOMGEN_SLOW_TESTS=ON (`ctest -L slow`).
+  option(EOMGEN_SLOW_TESTS "register the slow generator tests (a 40-joint chain)" OFF)
+  if(EOMGEN_SLOW_TESTS)
+    add_test(NAME generator_slow COMMAND generator_test --test-suite=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(generator_slow PROPERTIES LABELS slow)
+  endif()
 endif()
 
 # The generated headers, proved against the runtime: every header in generated/ (committed, kept

@@ -14,7 +14,7 @@
 
 #include "description/load.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 #include "emit/derivation.hpp"
 #include "emit/print.hpp"
 #include "symbolic/closed_form.hpp"
@@ -158,8 +158,8 @@ TEST_CASE("derivation: deterministic, and the golden files of the 2R (text, LaTe
 #ifdef EOMGEN_CLI
 TEST_CASE("derivation: the command line prints it, and its standalone LaTeX compiles with pdflatex") {
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const eomgen::testing::TempDir temp("eomgen_derivation_test");
-  const fs::path dir = temp.path();
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const std::string cli = EOMGEN_CLI;
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
   REQUIRE(run(cli + " print '" + robot + "' --derivation > '" + (dir / "out.txt").string() + "'") == 0);

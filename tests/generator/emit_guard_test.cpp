@@ -12,13 +12,14 @@
 #include "emit/cpp_printer.hpp"
 #include "emit/print.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
 using eomgen::testing::contains;
 using eomgen::testing::read_text;
 using eomgen::testing::run;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -74,7 +75,8 @@ TEST_CASE("cpp_double and require_finite refuse inf and nan, and pass every fini
 
 TEST_CASE("JSON: a description with a tab, quotes, a backslash, a control character and UTF-8 reads back through jq") {
   REQUIRE(run("command -v jq > /dev/null 2>&1") == 0);
-  const eomgen::testing::TempDir dir("eomgen-json");
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   std::string yaml = read_text(std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml");
   const std::string line = "description: The notes' Example 2, a planar 2R chain with point masses at the link ends.\n";
   REQUIRE(contains(yaml, line));

@@ -1,7 +1,7 @@
 // Input at the edges: no moving joint (refused with one line), a chain of prismatic joints only
 // (its header is also proved against the runtime in generated_test), and a 40-joint chain, whose
-// generation must complete in bounded memory (in the `slow` suite, run by its own ctest entry in
-// parallel with the rest).
+// generation must complete in bounded memory (in the `slow` suite: over ten minutes of CPU, so
+// its ctest entry is registered only with -DEOMGEN_SLOW_TESTS=ON).
 #include <doctest/doctest.h>
 #include <sys/resource.h>
 
@@ -19,7 +19,7 @@
 #include "ir/routine.hpp"
 #include "symbolic/structured.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
@@ -35,7 +35,8 @@ std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::c
 }  // namespace
 
 TEST_CASE("no moving joint: YAML without joints and a URDF of fixed joints are refused, one line, no file") {
-  const eomgen::testing::TempDir dir("eomgen-extreme");
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   std::ofstream(dir / "none.yaml") << "name: nothing\nkinematics: frames\njoints: []\n";
   std::ofstream(dir / "welded.urdf")
       << "<robot name=\"welded\">\n  <link name=\"base\"/>\n"
@@ -82,9 +83,10 @@ TEST_CASE("a chain of prismatic joints only: M constant, c and C zero, every joi
 }
 
 TEST_CASE("a 40-joint chain: generate completes, in bounded memory" * doctest::test_suite("slow")) {
-  const eomgen::testing::TempDir dir("eomgen-chain40");
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   std::ofstream(dir / "chain40.yaml") << description::synthetic_chain_yaml(40);
-  REQUIRE(run("'" + std::string(EOMGEN_CLI) + "' generate '" + (dir / "chain40.yaml").string() + "' -o '" + dir.str() +
+  REQUIRE(run("'" + std::string(EOMGEN_CLI) + "' generate '" + (dir / "chain40.yaml").string() + "' -o '" + dir.string() +
               "' --quiet") == 0);
   // The largest resident set of any child this process has waited for (the slow suite runs alone
   // in its process, so that is eomgen's), in kilobytes.

@@ -12,7 +12,7 @@
 #include "emit/sha256.hpp"
 #include "ir/routine.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 #include "support/symbolic_checks.hpp"
 
 using namespace eomgen;
@@ -62,8 +62,8 @@ TEST_CASE("generated/ holds the current header of every robot in robots/ and not
 }
 
 TEST_CASE("generate is deterministic across processes, and the YAML's key order does not matter") {
-  const eomgen::testing::TempDir temp("eomgen-determinism");
-  const fs::path dir = temp.path();
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   for (const char* robot : {"panda", "puma560"}) {
     CAPTURE(robot);
     for (const char* run_dir : {"a", "b"}) {
@@ -175,8 +175,8 @@ TEST_CASE("a routine computes what it was made from (CSE round trip), for every 
 }
 
 TEST_CASE("generate on the command line: bad --name, a description error, and no partial output") {
-  const eomgen::testing::TempDir temp("eomgen-generate");
-  const fs::path dir = temp / "out";
+  const eomgen::testing::Scratch scratch;
+  const fs::path dir = scratch.dir / "out";
   const std::string cli = EOMGEN_CLI;
   CHECK(run(cli + " generate robots/planar_2r.yaml -o " + dir.string() + " --name 2r 2>/dev/null") == 2);
   CHECK(run(cli + " generate robots/planar_2r.yaml -o " + dir.string() + " --name class 2>/dev/null") == 2);

@@ -15,7 +15,7 @@
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 #include "support/symbolic_checks.hpp"
 #include "emit/grouping.hpp"
 #include "emit/print.hpp"
@@ -247,8 +247,8 @@ TEST_CASE("print: options") {
 #ifdef EOMGEN_CLI
 TEST_CASE("print: the command line prints the golden text, and rejects bad flags with one line and status 2") {
   const std::string cli = EOMGEN_CLI;
-  const eomgen::testing::TempDir temp("eomgen_print_test");
-  const fs::path dir = temp.path();
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
   auto redirect = [&] { return " > '" + out + "' 2> '" + err + "'"; };
@@ -276,8 +276,8 @@ TEST_CASE("print: the command line prints the golden text, and rejects bad flags
 TEST_CASE("print: the standalone LaTeX of the 2R compiles with pdflatex") {
   // scripts/test.sh installs texlive-latex-base; without pdflatex this test fails, it does not skip.
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const eomgen::testing::TempDir temp("eomgen_print_latex");
-  const fs::path dir = temp.path();
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
   REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --format latex --standalone > '" +
               (dir / "planar_2r.tex").string() + "'") == 0);
@@ -288,8 +288,8 @@ TEST_CASE("print: the standalone LaTeX of the 2R compiles with pdflatex") {
 TEST_CASE("print: the standalone LaTeX of the PUMA 560's closed form compiles with pdflatex, within the page") {
   // Entries of a few hundred terms: printed one equation per entry, broken over lines.
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const eomgen::testing::TempDir temp("eomgen_print_latex_puma");
-  const fs::path dir = temp.path();
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string();
   REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --closed-form --format latex --standalone > '" +
               (dir / "puma560.tex").string() + "'") == 0);
@@ -437,8 +437,8 @@ TEST_CASE("print: the structured form is the default above four joints; its text
 #ifdef EOMGEN_CLI
 TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles with pdflatex") {
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const eomgen::testing::TempDir temp("eomgen_print_latex_panda");
-  const fs::path dir = temp.path();
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "panda.yaml").string();
   REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --format latex --standalone > '" +
               (dir / "panda.tex").string() + "'") == 0);

@@ -10,7 +10,7 @@
 #include "description/load.hpp"
 #include "support/properties.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 
 using namespace eomgen;
 namespace fs = std::filesystem;
@@ -47,7 +47,8 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
   std::vector<std::pair<std::string, std::optional<std::string>>> inputs;
   for (const auto& p : files(fs::path(EOMGEN_SOURCE_DIR) / "robots", ".yaml")) inputs.push_back({p, std::nullopt});
   for (const auto& p : files(fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf", ".urdf")) inputs.push_back({p, tip_for(p)});
-  const testing::TempDir dir("eomgen-info");
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const fs::path out = dir / "info.txt";
   for (const auto& input : inputs) {
     const std::string& path = input.first;
@@ -57,7 +58,9 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
                             out.string() + "' 2>/dev/null";
     CHECK(std::system(cmd.c_str()) == 0);
     // The model the library loads, as info prints it: its name and size, every joint and link.
-    const model::Model m = description::load(path, {tip});
+    description::LoadOptions load_options;
+    load_options.tip = tip;
+    const model::Model m = description::load(path, load_options);
     const std::string text = testing::read_text(out);
     CHECK(text.rfind(fmt::format("robot {} ({}): {} joints\n", m.name, path, m.dof()), 0) == 0);
     for (int k = 0; k < m.dof(); ++k) {
@@ -98,7 +101,8 @@ TEST_CASE("the UR5 as DH gives the UR5 of the URDF") {
 
 TEST_CASE("eomgen convert writes a YAML description that loads back to the same robot") {
   const fs::path urdf = fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf";
-  const testing::TempDir dir("eomgen-convert");
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const fs::path out = dir / "converted.yaml";
   for (const std::string name : {"ur5", "panda_arm", "kinova_j2s6s200", "finger_edu"}) {
     CAPTURE(name);

@@ -9,7 +9,7 @@
 #include "description/load.hpp"
 #include "emit/cpp_header.hpp"
 #include "support/robot_files.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scratch.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
@@ -111,10 +111,11 @@ TEST_CASE("no robot of robots/ has a singular M") {
 }
 
 TEST_CASE("generate on the command line: a singular M exits 0 with one warning naming the joint and link") {
-  const eomgen::testing::TempDir dir("eomgen-singular");
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const std::string err = (dir / "stderr").string();
   CHECK(run(std::string(EOMGEN_CLI) + " generate '" + (singular_dir / "planar_2r_massless_link2.yaml").string() + "' -o '" +
-            dir.str() + "' 2>'" + err + "'") == 0);
+            dir.string() + "' 2>'" + err + "'") == 0);
   const std::string message = read_text(err);
   CHECK(std::count(message.begin(), message.end(), '\n') == 1);
   CHECK(contains(message, "eomgen: warning: "));
