@@ -48,8 +48,14 @@ std::string VerifyResult::text(const std::string& robot) const {
 
 namespace {
 
-/// ||a - b|| / ||b||, with ||b|| floored so that an exact zero compares absolutely.
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(b.norm(), 1e-9); }
+/// ||a - b|| / max(||b||, scale): relative to the reference, or to `scale` where the reference is
+/// small beside the terms it is the sum of. c vanishes for a link turning about a vertical axis
+/// through its own symmetry, and its computed value is then rounding noise of the size of
+/// eps ||M|| ||qd||^2, which no relative test can pass; measured against that scale, an error in
+/// c is still caught as soon as it matters. The floor 1e-9 compares an exact zero absolutely.
+double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double scale = 0) {
+  return (a - b).norm() / std::max({b.norm(), scale, 1e-9});
+}
 
 /// One random state: the joint values, a tip wrench, and the symbol values for GiNaC.
 struct State {
@@ -83,9 +89,12 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     for (int k = 0; k < n; ++k) x.q[k] = angle(rng), x.qd[k] = rate(rng), x.qdd[k] = accel(rng);
     for (int k = 0; k < 6; ++k) x.F_tip[k] = wrench(rng);
     const Quantities v = evaluate(x);
-    worst(0, relative(v.M, crba(rt, data, x.q)));
-    worst(1, relative(v.c, coriolis_vector(rt, data, x.q, x.qd)));
-    worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd)));
+    const Eigen::MatrixXd M = crba(rt, data, x.q);
+    // The size of the terms that c (= C qd) sums: the kinetic energy's scale over the rates.
+    const double M_qd = M.norm() * x.qd.norm();
+    worst(0, relative(v.M, M));
+    worst(1, relative(v.c, coriolis_vector(rt, data, x.q, x.qd), M_qd * x.qd.norm()));
+    worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
     worst(3, relative(v.g, gravity_vector(rt, data, x.q)));
     worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd)));
     if (v.tip) {

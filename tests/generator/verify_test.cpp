@@ -7,6 +7,7 @@
 #include "symbolic/verify.hpp"
 #include "description/load.hpp"
 #include "support/robot_files.hpp"
+#include "support/scratch.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;
@@ -25,6 +26,28 @@ TEST_CASE("verify passes on every robot: the structured form always, the closed 
     CHECK((r.find("closed form", "M") != nullptr) == (m.dof() <= symbolic::verify_closed_form_max_dof));
     for (const auto& row : r.rows) CHECK(row.worst < 1e-12);
   }
+}
+
+TEST_CASE("verify passes a link turning about a vertical axis, whose c is zero and the runtime's rounding noise") {
+  // One link of TIAGo's arm (pal-robotics/tiago_robot, arm_1_link's inertial) about z: c = 0
+  // exactly, and the runtime's c is ~1e-18, the rounding of terms of size ||M|| ||qd||^2.
+  const eomgen::testing::Scratch scratch;
+  const std::string urdf = scratch.write("one_link.urdf", R"(<robot name="one_link">
+  <link name="base"/>
+  <link name="arm_1_link"><inertial><mass value="1.563428"/><origin xyz="0.061191 -0.022397 -0.012835"/>
+    <inertia ixx="0.002471" ixy="0" ixz="0" iyy="0.006132" iyz="0" izz="0.0067"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm_1_link"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+</robot>)");
+  const model::Model m = description::load(urdf);
+  const symbolic::VerifyResult r = symbolic::verify(m, 100);
+  CHECK(r.passed());
+  REQUIRE(r.find("structured", "c") != nullptr);
+  CHECK(r.find("structured", "c")->worst < 1e-14);
+  // A c that is wrong by a tenth of its terms' size is still caught.
+  symbolic::Equations eq = symbolic::derive_closed_form(m);
+  eq.c(0, 0) = eq.c(0, 0) + eq.qd[0] * eq.qd[0] / 1000;
+  CHECK(!symbolic::verify(m, eq, 10).passed());
 }
 
 TEST_CASE("verify fails when one term of the equations is wrong") {
