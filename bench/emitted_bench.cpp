@@ -26,7 +26,7 @@
 #include "description/load.hpp"
 #include "generated/chain12.hpp"
 #include "generated/puma560.hpp"
-#include "model/model.hpp"
+#include "model/to_runtime.hpp"
 #endif
 
 using namespace eomgen;

@@ -4,7 +4,7 @@
 
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
-#include "model/model.hpp"
+#include "model/to_runtime.hpp"
 
 namespace eomgen::fuzz {
 

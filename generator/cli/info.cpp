@@ -1,4 +1,5 @@
 #include "info.hpp"
+#include "model/to_runtime.hpp"
 
 #include <sstream>
 

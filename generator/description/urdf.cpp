@@ -598,7 +598,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
                                             " is not a C++ identifier (it names the generated namespace); using " +
                                             quote(m.name) + " (generate --name chooses another)"));
   m.source = path;
-  m.tip_name = tip->name;
+  m.tip().name = tip->name;
 
   // Links rigidly attached to a link (itself and everything below it through fixed joints), with
   // their poses in its frame; in depth-first order, with an explicit stack.
@@ -632,6 +632,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
       continue;
     }
     model::Joint joint;
+    joint.parent = static_cast<int>(m.joints.size()) - 1;
     joint.name = j->name;
     joint.where = doc.at(element);
     joint.link_name = j->child_link_name;
@@ -678,7 +679,8 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
     doc.fail(doc.robot, tip_link ? "--tip" : "",
              "expected at least one moving joint between the root link " + root->name + " and the tip link " +
                  tip->name + ", found none");
-  m.tip = pending;
+  m.tip().link = m.dof() - 1;
+  m.tip().pose = pending;
   std::vector<Place> places;
   for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name)), link_field(joint.link_name, "inertial")});
   check_model_values(m, places);

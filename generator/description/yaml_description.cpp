@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <fstream>
@@ -127,7 +128,8 @@ class Reader {
     if (!joints.IsSequence()) fail(joints, "joints", "expected a list of joints, found " + describe(joints));
     read_joints(joints, m);
     if (root["tip"]) read_tip(root["tip"], m);
-    m.tip = pending_ * m.tip;
+    m.tip().link = m.dof() - 1;
+    m.tip().pose = pending_ * m.tip().pose;
     check_model_values(m, link_places_);
     angles_.finish(warnings_);
     m.warnings = warnings_;
@@ -452,6 +454,7 @@ class Reader {
       keys(j, field, allowed);
       model::Joint joint;
       joint.where = where(j);
+      joint.parent = static_cast<int>(m.joints.size()) - 1;
       joint.name = scalar(require(j, "name", field), field + ".name");
       if (!names.insert(joint.name).second) fail(j["name"], field + ".name", "duplicate joint name '" + joint.name + "'");
       const std::string type = scalar(require(j, "type", field), field + ".type");
@@ -608,14 +611,14 @@ class Reader {
 
   void read_tip(const YAML::Node& n, model::Model& m) {
     model::Pose tip = pose(n, "tip", {"name"});
-    if (n["name"]) m.tip_name = scalar(n["name"], "tip.name");
+    if (n["name"]) m.tip().name = scalar(n["name"], "tip.name");
     // poe: the tip's home pose is given in {0}; the others give it in the last joint's frame.
     if (form_ == "poe") {
       model::Pose M_0n;
       for (const auto& joint : m.joints) M_0n = M_0n * joint.origin;
       tip = M_0n.inverse() * tip;
     }
-    m.tip = tip;
+    m.tip().pose = tip;
   }
 
   void check_screw(const YAML::Node& n, const std::string& field, const GiNaC::matrix& S, model::JointType type) const {

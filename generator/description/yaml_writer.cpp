@@ -280,7 +280,7 @@ std::string write_yaml(const model::Model& m) {
   // centre of mass, the next origin and the tip by -r. A screw with a pitch has no frames form.
   std::vector<model::Pose> origins;
   std::vector<model::Vec3> axes, coms;
-  model::Pose tip = m.tip;
+  model::Pose tip = m.tip().pose;
   for (const model::Joint& j : m.joints) {
     origins.push_back(j.origin);
     coms.push_back(j.link.com);
@@ -375,9 +375,9 @@ std::string write_yaml(const model::Model& m) {
   }
   out << YAML::EndSeq;
   const bool identity_tip = zero_vec(tip.p) && same_rotation(tip.R, model::identity3());
-  if (!m.tip_name.empty() || !identity_tip) {
+  if (!m.tip().name.empty() || !identity_tip) {
     out << YAML::Key << "tip" << YAML::Value << YAML::BeginMap;
-    if (!m.tip_name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip_name;
+    if (!m.tip().name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip().name;
     pose(out, tip, "the tip");
     out << YAML::EndMap;
   }

@@ -410,7 +410,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"command", regenerate_command(options, header.name)},
       {"friction_term", model.has_friction() ? " + friction(qd)" : ""},
       {"gravity", vector3_text(model, model.gravity)},
-      {"tip_frame", model.tip_name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip_name)},
+      {"tip_frame", model.tip().name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip().name)},
       {"joint_list", joint_list},
       {"op_table", op_table},
       {"dof", std::to_string(n)},

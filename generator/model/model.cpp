@@ -7,7 +7,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "eomgen/frames.hpp"
 
 namespace eomgen::model {
 
@@ -69,6 +68,18 @@ Pose screw_motion(const GiNaC::matrix& S, const ex& theta) {
   const GiNaC::matrix R = identity3().add(W.mul_scalar(s)).add(W2.mul_scalar(1 - c));
   const GiNaC::matrix G = identity3().mul_scalar(theta).add(W.mul_scalar(1 - c)).add(W2.mul_scalar(theta - s));
   return Pose{simplified(R), simplified(G.mul(v))};
+}
+
+bool Model::is_chain() const {
+  for (int i = 0; i < dof(); ++i)
+    if (joints[static_cast<std::size_t>(i)].parent != i - 1) return false;
+  return true;
+}
+
+std::vector<int> Model::path_to(int i) const {
+  std::vector<int> path;
+  for (int k = i; k >= 0; k = joints[static_cast<std::size_t>(k)].parent) path.insert(path.begin(), k);
+  return path;
 }
 
 bool Model::has_friction() const {
@@ -165,33 +176,6 @@ Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values) {
   for (unsigned r = 0; r < 3; ++r)
     for (unsigned c = 0; c < 3; ++c) out(r, c) = evaluate(m(r, c), values);
   return out;
-}
-
-namespace {
-Transform<double> evaluate_pose(const Pose& pose, const GiNaC::exmap& values) {
-  return {evaluate_mat3(pose.R, values), evaluate_vec3(pose.p, values)};
-}
-}  // namespace
-
-eomgen::Model<double> to_runtime(const Model& model) { return to_runtime(model, model.defaults()); }
-
-eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values) {
-  std::vector<JointFrame<double>> frames;
-  for (const Joint& j : model.joints) {
-    JointFrame<double> f;
-    f.name = j.name;
-    f.origin = evaluate_pose(j.origin, values);
-    for (unsigned k = 0; k < 6; ++k) f.screw[k] = evaluate(j.screw(k, 0), values);
-    f.mass = evaluate(j.link.mass, values);
-    f.com = evaluate_vec3(j.link.com, values);
-    f.inertia = evaluate_mat3(j.link.inertia, values);
-    f.armature = evaluate(j.armature, values);
-    frames.push_back(f);
-  }
-  auto runtime = make_model_from_frames<double>(frames, evaluate_pose(model.tip, values),
-                                                evaluate_vec3(model.gravity, values));
-  runtime.name = model.name;
-  return runtime;
 }
 
 }  // namespace eomgen::model

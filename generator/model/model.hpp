@@ -1,14 +1,20 @@
 // The Model: the one meeting point of eomgen. Parsers (YAML, URDF) produce it; the symbolic
-// engine and, through to_runtime(), the numeric runtime consume it. Nothing downstream of it reads
-// a description file.
+// engine and, through to_runtime() (model/to_runtime.hpp), the numeric runtime consume it.
+// Nothing downstream of it reads a description file.
 //
 // Every number is a GiNaC expression over the named parameters, so a description may keep masses
 // and lengths symbolic; evaluate() folds them at their default values.
 //
-// Frames: joint i has a frame {j_i}, fixed in link i; `origin` is {j_i} in {j_{i-1}} at q = 0
-// ({j_0} is the base {0}), `screw` the joint's screw axis in {j_i} (unit: |omega| = 1, or
-// omega = 0 and |v| = 1). The link's body (mass, centre of mass, inertia about the centre of
-// mass) is stated in {j_i}. A joint offset is folded into `origin` by the parsers.
+// The links form a tree (a serial chain is the tree whose joint i hangs from joint i - 1): joint
+// i's `parent` is the joint whose link carries it (Featherstone's lambda(i), 0-based; -1 for the
+// base), and the joints are in depth-first order, so a parent comes before its children and a
+// subtree's joints are consecutive.
+//
+// Frames: joint i has a frame {j_i}, fixed in link i; `origin` is {j_i} in its parent's frame
+// {j_parent} at q = 0 (the base {0} for a root joint), `screw` the joint's screw axis in {j_i}
+// (unit: |omega| = 1, or omega = 0 and |v| = 1). The link's body (mass, centre of mass, inertia
+// about the centre of mass) is stated in {j_i}. A joint offset is folded into `origin` by the
+// parsers. Tip frames are fixed in links: the end effector of a chain, the feet of a quadruped.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -18,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "eomgen/model.hpp"
+#include <Eigen/Core>
 
 namespace eomgen::model {
 
@@ -83,8 +89,16 @@ struct Joint {
   ex viscous = 0, coulomb = 0;      // friction: tau_f = viscous qd + coulomb sign(qd)
   ex armature = 0;                  // rotor inertia reflected to the joint
   Limits limits;
+  int parent = -1;                  // lambda(i) - 1: the joint whose link carries this one, -1 the base
   std::string link_name;
   Body link;                        // everything the joint moves up to the next joint (fixed links merged)
+};
+
+/// A frame fixed in a link: `pose` is the frame in {j_link} (link -1: in the base {0}).
+struct Frame {
+  std::string name;
+  int link = -1;
+  Pose pose;
 };
 
 struct Parameter {
@@ -100,13 +114,28 @@ struct Model {
   std::string source;               // the file it was read from
   std::vector<Parameter> parameters;  // in description order
   std::vector<Joint> joints;
-  Pose tip;                         // the tip frame {n+1} in {j_n}
-  std::string tip_name;
+  /// The tip frames, at least one. tips[0] is the tip {n+1} whose wrench the header's
+  /// tip_wrench_torque takes: a chain's end effector, on its last link.
+  std::vector<Frame> tips = {Frame{}};
   Vec3 gravity = vec3(0, 0, GiNaC::numeric(-981, 100));
+  /// A floating base: the base {b} (where the root joints hang) is a free rigid body `base`
+  /// (stated in {b}); q gains its position in {0} and unit quaternion (x, y, z, w), 7 entries
+  /// first, and v its twist in {b}, (omega, v), 6 entries first. Fixed base otherwise: {b} = {0}.
+  bool floating_base = false;
+  Body base;
   /// What the reader accepted with a doubt, one line each: "file:line:column: warning: field: ...".
   std::vector<std::string> warnings;
 
   int dof() const { return static_cast<int>(joints.size()); }
+  /// The sizes of v and q: dof() and dof() + 6, dof() + 7 with a floating base.
+  int nv() const { return dof() + (floating_base ? 6 : 0); }
+  int nq() const { return dof() + (floating_base ? 7 : 0); }
+  const Frame& tip() const { return tips.front(); }
+  Frame& tip() { return tips.front(); }
+  /// True if every joint hangs from the one before it.
+  bool is_chain() const;
+  /// The joints from the base to joint i, in order (i included).
+  std::vector<int> path_to(int i) const;
   /// True if some joint has viscous or Coulomb friction.
   bool has_friction() const;
   /// parameter symbol -> default value, for evaluate().
@@ -132,11 +161,6 @@ std::string shortest_decimal(double x);
 /// The value of e with every parameter at its default (or at `values`), as a double. Throws
 /// std::domain_error if e does not evaluate to a finite real number.
 double evaluate(const ex& e, const GiNaC::exmap& values);
-
-/// The numeric runtime model at the parameters' defaults (or at `values`): link frames {i} at the
-/// links' centres of mass, as in the notes.
-eomgen::Model<double> to_runtime(const Model& model);
-eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values);
 
 /// Numeric views used by validation and by `eomgen info`.
 Eigen::Vector3d evaluate_vec3(const Vec3& v, const GiNaC::exmap& values);

@@ -135,9 +135,9 @@ StructuredEquations derive_structured(const model::Model& model) {
   eq.P = dag.node(P);
 
   // The tip twist in {n+1} and the virtual power of the tip wrench.
-  const matrix Rt_tip = model.tip.R.transpose();
+  const matrix Rt_tip = model.tip().pose.R.transpose();
   const matrix omega_tip = dag.node(Rt_tip.mul(omega));
-  const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, model.tip.p))));
+  const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, model.tip().pose.p))));
   ex power = 0;
   for (unsigned k = 0; k < 3; ++k) power += eq.F_tip[k] * omega_tip(k, 0) + eq.F_tip[k + 3] * v_tip(k, 0);
   power = dag.node(power);

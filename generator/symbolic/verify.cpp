@@ -8,6 +8,7 @@
 #include <random>
 
 #include "eomgen/runtime.hpp"
+#include "model/to_runtime.hpp"
 
 namespace eomgen::symbolic {
 

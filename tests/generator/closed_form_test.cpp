@@ -11,6 +11,7 @@
 #include "error.hpp"
 #include "symbolic/closed_form.hpp"
 #include "symbolic/trig.hpp"
+#include "model/to_runtime.hpp"
 
 using namespace eomgen;
 using eomgen::testing::load_robot;

@@ -11,6 +11,7 @@
 #include "support/properties.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
+#include "model/to_runtime.hpp"
 
 using namespace eomgen;
 namespace fs = std::filesystem;

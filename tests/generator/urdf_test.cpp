@@ -15,6 +15,7 @@
 #include "eomgen/runtime.hpp"
 #include "support/properties.hpp"
 #include "support/scratch.hpp"
+#include "model/to_runtime.hpp"
 
 namespace fs = std::filesystem;
 using eomgen::DescriptionError;
@@ -161,13 +162,13 @@ TEST_CASE("urdf: every shared URDF loads with the DOF of SOURCES.md") {
   const auto panda = load_urdf(shared_urdf + "panda_with_fingers.urdf", std::string("panda_leftfinger"));
   CHECK(panda.joints.back().name == "panda_finger_joint1");
   CHECK(panda.joints.back().type == eomgen::model::JointType::prismatic);
-  CHECK(panda.tip_name == "panda_leftfinger");
+  CHECK(panda.tip().name == "panda_leftfinger");
 }
 
 TEST_CASE("urdf: the UR5 has the dynamics and tip of the hand-written model") {
   const auto m = load_urdf(shared_urdf + "ur5.urdf", std::string("ee_link"));
   CHECK(m.name == "ur5");
-  CHECK(m.tip_name == "ee_link");
+  CHECK(m.tip().name == "ee_link");
   REQUIRE(m.dof() == 6);
   CHECK(m.joints[0].name == "shoulder_pan_joint");
   CHECK(m.joints[0].link_name == "shoulder_link");
@@ -175,13 +176,13 @@ TEST_CASE("urdf: the UR5 has the dynamics and tip of the hand-written model") {
   // model keeps the decimal, 5e-12 rad away.
   eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::ur5(), 1e-10, 1);
   // Without a tip the chain ends at the last moving link (wrist_3_link has two fixed children).
-  CHECK(load_urdf(shared_urdf + "ur5.urdf", std::nullopt).tip_name == "wrist_3_link");
+  CHECK(load_urdf(shared_urdf + "ur5.urdf", std::nullopt).tip().name == "wrist_3_link");
 }
 
 TEST_CASE("urdf: the Panda has the dynamics and tip of the hand-written model") {
   const auto m = load_urdf(shared_urdf + "panda_arm.urdf", std::nullopt);
   CHECK(m.name == "panda");
-  CHECK(m.tip_name == "panda_link8");
+  CHECK(m.tip().name == "panda_link8");
   // As for the UR5: pi/2 exact here, 1.57079632679 in the hand-written model.
   eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::panda(), 1e-10, 2);
 }
@@ -196,7 +197,7 @@ TEST_CASE("urdf: the frames form written for a URDF reads back to the same model
     eomgen::model::Model back;
     REQUIRE_NOTHROW(back = eomgen::description::parse_yaml(yaml, std::string(file) + ".yaml"));
     CHECK(back.dof() == m.dof());
-    CHECK(back.tip_name == m.tip_name);
+    CHECK(back.tip().name == m.tip().name);
     eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(back), eomgen::model::to_runtime(m), 1e-12, 3);
   }
 }
@@ -245,8 +246,8 @@ TEST_CASE("urdf: fixed joints merge their links and compose their origins") {
   CHECK((evaluate_vec3(j2.origin.p, none) - Eigen::Vector3d(-0.5, 0, 1)).norm() < 1e-15);
   CHECK(evaluate(j2.link.mass, none) == 0.0);
   CHECK(eomgen::model::evaluate(*j2.limits.upper, {}) == 0.3);
-  CHECK(m.tip_name == "tool");
-  CHECK((evaluate_vec3(m.tip.p, none) - Eigen::Vector3d(0, 0, 0.1)).norm() < 1e-15);
+  CHECK(m.tip().name == "tool");
+  CHECK((evaluate_vec3(m.tip().pose.p, none) - Eigen::Vector3d(0, 0, 0.1)).norm() < 1e-15);
   // A keyword as a robot name becomes an identifier.
   CHECK(load_urdf(scratch.write("kw.urdf", std::string(text).replace(text.find("2-link arm"), 10, "class")),
                   std::nullopt)
@@ -400,9 +401,11 @@ TEST_CASE("urdf: the YAML writer keeps expressions and exact angles, and moves o
   c.link.com = vec3(0, GiNaC::numeric(0.2), 0);
   c.link.inertia = identity3().mul_scalar(GiNaC::numeric(1, 100));
   make_joint_symbols(c, "q3");
+  b.parent = 0, c.parent = 1;
   m.joints = {a, b, c};
-  m.tip_name = "tool";
-  m.tip.p = vec3(0, 0, L.symbol);
+  m.tip().name = "tool";
+  m.tip().link = 2;
+  m.tip().pose.p = vec3(0, 0, L.symbol);
 
   const std::string yaml = write_yaml(m);
   CAPTURE(yaml);

@@ -10,6 +10,7 @@
 #include "description/yaml_description.hpp"
 #include "support/checks.hpp"
 #include "support/properties.hpp"
+#include "model/to_runtime.hpp"
 
 using namespace eomgen;
 using namespace eomgen::testing;

@@ -11,7 +11,7 @@
 
 #include "description/load.hpp"
 #include "eomgen/runtime.hpp"
-#include "model/model.hpp"
+#include "model/to_runtime.hpp"
 #include "support/checks.hpp"
 
 namespace eomgen::testing {

@@ -1,0 +1,43 @@
+#include "model/to_runtime.hpp"
+
+#include "eomgen/frames.hpp"
+
+namespace eomgen::model {
+
+namespace {
+Transform<double> evaluate_pose(const Pose& pose, const GiNaC::exmap& values) {
+  return {evaluate_mat3(pose.R, values), evaluate_vec3(pose.p, values)};
+}
+}  // namespace
+
+eomgen::Model<double> to_runtime(const Model& model) { return to_runtime(model, model.defaults()); }
+
+eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values) {
+  std::vector<JointFrame<double>> frames;
+  std::vector<int> parent;
+  for (const Joint& j : model.joints) {
+    JointFrame<double> f;
+    f.name = j.name;
+    f.origin = evaluate_pose(j.origin, values);
+    for (unsigned k = 0; k < 6; ++k) f.screw[k] = evaluate(j.screw(k, 0), values);
+    f.mass = evaluate(j.link.mass, values);
+    f.com = evaluate_vec3(j.link.com, values);
+    f.inertia = evaluate_mat3(j.link.inertia, values);
+    f.armature = evaluate(j.armature, values);
+    frames.push_back(f);
+    parent.push_back(j.parent);
+  }
+  std::vector<TipFrame<double>> tips;
+  for (const Frame& t : model.tips) tips.push_back({t.name.empty() ? "tip" : t.name, t.link, evaluate_pose(t.pose, values)});
+  auto runtime = make_tree_from_frames<double>(frames, std::move(parent), tips, evaluate_vec3(model.gravity, values));
+  if (model.floating_base) {
+    const double m = evaluate(model.base.mass, values);
+    const Eigen::Vector3d c = evaluate_vec3(model.base.com, values);
+    runtime = with_floating_base(std::move(runtime),
+                                 SpatialInertia<double>::from_com(m, c, evaluate_mat3(model.base.inertia, values)));
+  }
+  runtime.name = model.name;
+  return runtime;
+}
+
+}  // namespace eomgen::model
