@@ -15,6 +15,9 @@
 // Joint order (q[0] first):
 $joint_list$
 //
+// Tip frames (frame_names):
+$frame_list$
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 $op_table$
 #pragma once
@@ -25,8 +28,14 @@ $op_table$
 
 namespace $name$ {
 
-constexpr int dof = $dof$;
-inline constexpr const char* joint_names[dof] = {$joint_names$};
+constexpr int nq = $nq$;    // entries of a configuration q
+constexpr int nv = $nv$;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = $floating_base$;  // q, qd and tau start with the base's entries (see above)
+constexpr int num_joints = $num_joints$;  // the joints' entries come last in q and in qd (nq - nv = 1 with a floating base)
+inline constexpr const char* joint_names[num_joints] = {$joint_names$};
+constexpr int num_frames = $num_frames$;
+inline constexpr const char* frame_names[num_frames] = {$frame_names$};
 constexpr bool has_friction = $has_friction$;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = $mass_matrix_singular$;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params
@@ -36,6 +45,7 @@ struct Params {
 $params$
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)

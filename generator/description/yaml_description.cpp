@@ -97,7 +97,7 @@ class Reader {
   model::Model read(const YAML::Node& root) {
     if (root.IsNull()) throw DescriptionError({file_, 1, 1}, "", "empty file: expected a robot description (a map with name, kinematics, joints)");
     if (!root.IsMap()) fail(root, "", "expected a map with name, kinematics and joints, found " + describe(root));
-    keys(root, "", {"name", "description", "parameters", "gravity", "kinematics", "convention", "joints", "tip"});
+    keys(root, "", {"name", "description", "parameters", "gravity", "kinematics", "convention", "base", "joints", "tip", "tips"});
     model::Model m;
     m.source = file_;
     m.name = scalar(require(root, "name", ""), "name");
@@ -124,12 +124,15 @@ class Reader {
       fail(root["convention"], "convention", "applies to kinematics: dh only (this file is " + form + ")");
     }
 
+    if (root["base"]) read_base(root["base"], m);
     const YAML::Node joints = require(root, "joints", "");
     if (!joints.IsSequence()) fail(joints, "joints", "expected a list of joints, found " + describe(joints));
     read_joints(joints, m);
-    if (root["tip"]) read_tip(root["tip"], m);
-    m.tip().link = m.dof() - 1;
-    m.tip().pose = pending_ * m.tip().pose;
+    if (root["tip"] && root["tips"]) fail(root["tips"], "tips", "give either tip (one) or tips (a list), not both");
+    if (root["tips"])
+      read_tips(root["tips"], m);
+    else
+      default_tips(root["tip"], m);
     check_model_values(m, link_places_);
     angles_.finish(warnings_);
     m.warnings = warnings_;
@@ -443,11 +446,10 @@ class Reader {
   void read_joints(const YAML::Node& joints, model::Model& m) {
     std::set<std::string> names, links, coordinates;
     for (const auto& p : m.parameters) coordinates.insert(p.name);
-    model::Pose M_0prev;  // poe: the previous link frame's home pose in {0}
     for (std::size_t i = 0; i < joints.size(); ++i) {
       const YAML::Node j = joints[i];
       const std::string field = "joints[" + std::to_string(i) + "]";
-      std::vector<std::string> allowed = {"name", "type", "coordinate", "offset", "friction", "armature", "limits", "link"};
+      std::vector<std::string> allowed = {"name", "type", "coordinate", "offset", "friction", "armature", "limits", "link", "parent"};
       if (form_ == "frames") allowed.insert(allowed.end(), {"origin", "axis"});
       if (form_ == "dh") allowed.insert(allowed.end(), {"a", "alpha", "d", "theta"});
       if (form_ == "poe") allowed.insert(allowed.end(), {"screw", "axis", "point", "pitch", "home"});
@@ -456,7 +458,9 @@ class Reader {
       joint.where = where(j);
       joint.parent = static_cast<int>(m.joints.size()) - 1;
       joint.name = scalar(require(j, "name", field), field + ".name");
+      if (joint.name == "base") fail(j["name"], field + ".name", "'base' names the base in parent: choose another joint name");
       if (!names.insert(joint.name).second) fail(j["name"], field + ".name", "duplicate joint name '" + joint.name + "'");
+      const Attachment at = parent_of(j, field, m);
       const std::string type = scalar(require(j, "type", field), field + ".type");
       const bool fixed = type == "fixed";
       if (type == "prismatic")
@@ -477,11 +481,12 @@ class Reader {
         for (const char* k : {"axis", "coordinate", "offset", "friction", "armature", "limits"})
           if (j[k]) fail(j[k], field + "." + k, "a fixed joint has no " + std::string(k));
         const model::Pose origin = j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{};
-        pending_ = pending_ * origin;
-        if (!m.joints.empty()) {
-          model::Body& prev = m.joints.back().link;
-          prev = combine({prev, transform_body(body, pending_)}, defaults_);
+        const Attachment fixed_at{at.joint, at.offset * origin};
+        if (fixed_at.joint >= 0) {  // on the base, welded to the world: it does not move
+          model::Body& carrier = m.joints[static_cast<std::size_t>(fixed_at.joint)].link;
+          carrier = combine({carrier, transform_body(body, fixed_at.offset)}, defaults_);
         }
+        attach(joint.name, link_name, fixed_at);
         continue;
       }
 
@@ -504,11 +509,11 @@ class Reader {
                         : joint.type == model::JointType::revolute ? angle(j["offset"], field + ".offset")
                                                                    : expression(j["offset"], field + ".offset");
 
+      joint.parent = at.joint;
       if (form_ == "frames") {
-        joint.origin = pending_ * (j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{});
+        joint.origin = at.offset * (j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{});
         const model::Vec3 axis = unit(nonzero_vector3(require(j, "axis", field), field + ".axis"));
         set_screw(joint, axis);
-        pending_ = model::Pose{};
       } else if (form_ == "dh") {
         const auto get = [&](const char* k) { return j[k] ? expression(j[k], field + "." + k) : ex(0); };
         const auto get_angle = [&](const char* k) { return j[k] ? angle(j[k], field + "." + k) : ex(0); };
@@ -547,9 +552,9 @@ class Reader {
           }
         }
         const model::Pose M_0i = pose(require(j, "home", field), field + ".home");
-        joint.origin = M_0prev.inverse() * M_0i;
+        joint.origin = home(at.joint).inverse() * M_0i;
         joint.screw = adjoint(M_0i.inverse(), S);
-        M_0prev = M_0i;
+        homes_.push_back(M_0i);
       }
       if (offset != 0) joint.origin = joint.origin * model::screw_motion(joint.screw, offset);
 
@@ -565,6 +570,7 @@ class Reader {
       joint.link_name = link_name;
       joint.link = body;
       link_places_.push_back({j["link"] ? where(j["link"]) : where(j), field + ".link"});
+      attach(joint.name, link_name, {m.dof(), model::Pose{}});
       m.joints.push_back(joint);
     }
     if (m.joints.empty()) fail(joints, "joints", "expected at least one moving joint");
@@ -609,16 +615,120 @@ class Reader {
     fail(path.back(), field + "." + problem->field, problem->message);
   }
 
-  void read_tip(const YAML::Node& n, model::Model& m) {
-    model::Pose tip = pose(n, "tip", {"name"});
-    if (n["name"]) m.tip().name = scalar(n["name"], "tip.name");
-    // poe: the tip's home pose is given in {0}; the others give it in the last joint's frame.
-    if (form_ == "poe") {
-      model::Pose M_0n;
-      for (const auto& joint : m.joints) M_0n = M_0n * joint.origin;
-      tip = M_0n.inverse() * tip;
+  /// Where a joint listed in the file sits: on the link of moving joint `joint` (-1: the base),
+  /// its frame at `offset` in that joint's frame (the identity for a moving joint itself).
+  struct Attachment {
+    int joint = -1;
+    model::Pose offset;
+  };
+
+  void attach(const std::string& joint_name, const std::string& link_name, const Attachment& at) {
+    by_joint_[joint_name] = at;
+    by_link_[link_name] = at;
+    link_order_.emplace_back(link_name, at);
+    last_ = at;
+  }
+
+  /// The joint's parent: `parent:` (a joint listed above, or base), else the joint listed just
+  /// above. The parent must keep the joints in depth-first order: on the path from the base to
+  /// the moving joint listed last.
+  Attachment parent_of(const YAML::Node& j, const std::string& field, const model::Model& m) const {
+    if (!j["parent"]) return last_;
+    const YAML::Node n = j["parent"];
+    if (form_ == "dh") fail(n, field + ".parent", "kinematics: dh describes a chain; a tree is written in the frames or poe form");
+    const std::string name = scalar(n, field + ".parent");
+    if (name == "base") return Attachment{};
+    const auto found = by_joint_.find(name);
+    if (found == by_joint_.end()) {
+      std::vector<std::string> known;
+      for (const auto& [k, v] : by_joint_) known.push_back(k);
+      fail(n, field + ".parent", "expected base or the name of a joint listed above, found " + quote(name) + did_you_mean(name, known));
     }
-    m.tip().pose = tip;
+    const Attachment at = found->second;
+    const std::vector<int> path = m.dof() > 0 ? m.path_to(m.dof() - 1) : std::vector<int>{};
+    if (at.joint >= 0 && std::find(path.begin(), path.end(), at.joint) == path.end())
+      fail(n, field + ".parent",
+           "joints are listed depth first (each subtree's joints together, right after its root): '" + name +
+               "' is on a branch closed by joint '" + m.joints.back().name + "'; list this joint right after " + quote(name) +
+               "'s subtree");
+    return at;
+  }
+
+  /// poe: the home pose in {0} of a moving joint's frame (-1: the base).
+  model::Pose home(int joint) const { return joint < 0 ? model::Pose{} : homes_.at(static_cast<std::size_t>(joint)); }
+
+  /// A tip frame given in the file at `at` (poe: its pose in {0}; the others: in the frame the
+  /// attachment names).
+  model::Frame tip_at(const Attachment& at, const model::Pose& given, const std::string& name) const {
+    const model::Pose pose = form_ == "poe" ? home(at.joint).inverse() * given : at.offset * given;
+    return model::Frame{name, at.joint, pose};
+  }
+
+  void read_base(const YAML::Node& n, model::Model& m) {
+    keys(n, "base", {"type", "link"});
+    const std::string type = scalar(require(n, "type", "base"), "base.type");
+    if (type != "fixed" && type != "floating")
+      fail(n["type"], "base.type", "expected fixed or floating, found " + quote(type) + did_you_mean(type, {"fixed", "floating"}));
+    if (type == "fixed") {
+      if (n["link"]) fail(n["link"], "base.link", "a fixed base is welded to the world: its link does not move");
+      return;
+    }
+    m.floating_base = true;
+    std::string name = "base_link";
+    m.base = link_body(require(n, "link", "base"), "base.link", name);
+  }
+
+  /// `tip:` (one frame, in the frame of the joint listed last) or, without it, the default: a
+  /// chain's tip {n+1} at the joint listed last; a tree's tips at each leaf, in the frame of the
+  /// last joint listed on its link, named after that joint's link.
+  void default_tips(const YAML::Node& n, model::Model& m) {
+    if (n || m.is_chain()) {
+      model::Pose given;
+      std::string name;
+      if (n) {
+        given = pose(n, "tip", {"name"});
+        if (n["name"]) name = scalar(n["name"], "tip.name");
+      }
+      // poe: `tip:` is a home pose in {0}; without it, the tip is the last link's frame.
+      m.tips = {n ? tip_at(last_, given, name) : model::Frame{name, last_.joint, last_.offset}};
+      return;
+    }
+    std::vector<bool> leaf(static_cast<std::size_t>(m.dof()), true);
+    for (const auto& j : m.joints)
+      if (j.parent >= 0) leaf[static_cast<std::size_t>(j.parent)] = false;
+    m.tips.clear();
+    for (int i = 0; i < m.dof(); ++i) {
+      if (!leaf[static_cast<std::size_t>(i)]) continue;
+      model::Frame tip{m.joints[static_cast<std::size_t>(i)].link_name, i, model::Pose{}};
+      for (const auto& [link, at] : link_order_)
+        if (at.joint == i) tip = {link, i, at.offset};
+      m.tips.push_back(tip);
+    }
+  }
+
+  void read_tips(const YAML::Node& n, model::Model& m) {
+    if (!n.IsSequence() || n.size() == 0) fail(n, "tips", "expected a non-empty list of tip frames, found " + describe(n));
+    m.tips.clear();
+    std::set<std::string> names;
+    for (std::size_t k = 0; k < n.size(); ++k) {
+      const std::string field = "tips[" + std::to_string(k) + "]";
+      const YAML::Node t = n[k];
+      const model::Pose given = pose(t, field, {"name", "link"});
+      const std::string link = scalar(require(t, "link", field), field + ".link");
+      Attachment at;
+      if (link != "base") {
+        const auto found = by_link_.find(link);
+        if (found == by_link_.end()) {
+          std::vector<std::string> known;
+          for (const auto& [l, a] : by_link_) known.push_back(l);
+          fail(t["link"], field + ".link", "expected base or the name of a link, found " + quote(link) + did_you_mean(link, known));
+        }
+        at = found->second;
+      }
+      const std::string name = t["name"] ? scalar(t["name"], field + ".name") : link;
+      if (!names.insert(name).second) fail(t["name"] ? t["name"] : t, field + ".name", "duplicate tip name '" + name + "'");
+      m.tips.push_back(tip_at(at, given, name));
+    }
   }
 
   void check_screw(const YAML::Node& n, const std::string& field, const GiNaC::matrix& S, model::JointType type) const {
@@ -666,7 +776,10 @@ class Reader {
   GiNaC::exmap defaults_;
   std::string form_;
   bool modified_dh_ = false;
-  model::Pose pending_;  // frames: fixed joints' origins since the last moving joint
+  std::map<std::string, Attachment> by_joint_, by_link_;  // every joint and link listed so far
+  std::vector<std::pair<std::string, Attachment>> link_order_;  // the links in the order listed
+  Attachment last_;                                      // the joint listed last
+  std::vector<model::Pose> homes_;                       // poe: each moving joint's home pose in {0}
 };
 
 

@@ -58,6 +58,24 @@ std::optional<matrix> solve_ldlt(symbolic::Dag& dag, const matrix& M, const matr
   return x;
 }
 
+/// qdd = M^-1 b for a tree: the LDL^T of M with the joints in reverse order, which is
+/// Featherstone's LTL factorization M = L^T D L. In depth-first order every joint comes after its
+/// ancestors, so eliminating from the last joint up has no fill-in: M_ij is zero for joints on
+/// different branches, and so is every factor entry between them.
+std::optional<matrix> solve_tree(symbolic::Dag& dag, const matrix& M, const matrix& b) {
+  const unsigned n = M.rows();
+  matrix M_rev(n, n), b_rev(n, 1);
+  for (unsigned r = 0; r < n; ++r) {
+    b_rev(r, 0) = b(n - 1 - r, 0);
+    for (unsigned k = 0; k < n; ++k) M_rev(r, k) = M(n - 1 - r, n - 1 - k);
+  }
+  const std::optional<matrix> x_rev = solve_ldlt(dag, M_rev, b_rev);
+  if (!x_rev) return std::nullopt;
+  matrix x(n, 1);
+  for (unsigned r = 0; r < n; ++r) x(r, 0) = (*x_rev)(n - 1 - r, 0);
+  return x;
+}
+
 /// The joints whose pivot in the LDL^T of M(q) vanishes (below 1e-12 of M's largest diagonal
 /// entry) at every one of a few seeded random configurations, for the parameters `values`.
 std::vector<int> singular_pivots(const symbolic::Dag& dag, const std::vector<ex>& M_entries, unsigned n,
@@ -99,8 +117,7 @@ std::string singular_text(const model::Model& model, const std::vector<int>& joi
   int n_massless = 0;
   std::string names = joints.size() > 1 ? "joints " : "joint ";
   for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name;
-  // In a chain, joint j moves links j..n-1.
-  for (int j = joints.front(); j < model.dof(); ++j)
+  for (const int j : model.subtree(joints.front()))
     if (model::evaluate(model.joints[j].link.mass, model.defaults()) == 0)
       massless += (n_massless++ ? ", " : "") + model.joints[j].link_name;
   if (n_massless == 0)
@@ -122,7 +139,7 @@ const std::map<std::string, RoutineSpec>& specs() {
       {"coriolis_matrix", {"C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).", "Matrix<S>", {"q", "qd"}}},
       {"gravity_vector", {"g(q) = dP/dq: the torques that hold the robot against gravity.", "Vector<S>", {"q"}}},
       {"inverse_dynamics", {"tau = M qdd + c + g + friction.", "Vector<S>", {"q", "qd", "qdd"}}},
-      {"forward_dynamics", {"qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M.", "Vector<S>", {"q", "qd", "tau"}}},
+      {"forward_dynamics", {"qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in).", "Vector<S>", {"q", "qd", "tau"}}},
       {"kinetic_energy", {"K(q, qd) = 1/2 qd^T M qd.", "S", {"q", "qd"}}},
       {"potential_energy", {"P(q): gravity's potential energy, zero at the base origin.", "S", {"q"}}},
       {"friction_torque", {"Viscous and Coulomb friction: viscous qd + coulomb sign(qd).", "Vector<S>", {"qd"}}},
@@ -135,7 +152,7 @@ std::string signature(const std::string& name, const RoutineSpec& spec, bool def
   std::string args;
   const std::string unused = definition ? "[[maybe_unused]] " : "";
   for (const std::string& in : spec.inputs)
-    args += unused + (in == "F_tip" ? "const Wrench<S>& " : "const Vector<S>& ") + in + ", ";
+    args += unused + (in == "F_tip" ? "const Wrench<S>& " : in == "q" ? "const Configuration<S>& " : "const Vector<S>& ") + in + ", ";
   args += unused + "const Params& p" + (definition ? "" : " = {}");
   return fmt::format("template <class S>\n{} {}({})", spec.result, name, args);
 }
@@ -197,13 +214,17 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 }  // namespace
 
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
-  const auto n = static_cast<unsigned>(model.dof());
-  if (n == 0) return std::nullopt;
+  const auto n = static_cast<unsigned>(model.nv());
+  const int ov = model.nv() - model.dof();
+  if (model.dof() == 0) return std::nullopt;
   std::vector<ex> M_entries;
   for (unsigned r = 0; r < n; ++r)
     for (unsigned k = 0; k < n; ++k) M_entries.push_back(eq.M(r, k));
   Singularity s;
-  s.joints = singular_pivots(eq.dag, M_entries, n, model, model.defaults());
+  // The pivots' velocity entries as joints: a floating base's six pivots vanish only for a robot
+  // without mass, which the joints' entries then show too.
+  for (const int k : singular_pivots(eq.dag, M_entries, n, model, model.defaults()))
+    if (k >= ov) s.joints.push_back(k - ov);
   if (s.joints.empty()) return std::nullopt;
   // Singular at other parameter values too (each moved off its default)? Then it is structural.
   GiNaC::exmap moved;
@@ -217,7 +238,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
                                         std::vector<GiNaC::symbol>& tau_in,
                                         const std::function<void(const std::string&)>& progress,
                                         bool forward_dynamics) {
-  const auto n = static_cast<unsigned>(model.dof());
+  const auto n = static_cast<unsigned>(model.nv());
   symbolic::Dag& dag = eq.dag;
   const bool friction = model.has_friction();
   matrix tau(n, 1), tau_ne(n, 1), h(n, 1), h_ne(n, 1), b(n, 1);
@@ -248,19 +269,25 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     out.push_back(std::move(*best));
   };
   const std::string lagrange = "Lagrange's equations", newton_euler = "Newton-Euler";
+  // A floating base: Newton-Euler alone (see StructuredEquations).
+  const auto schedules = [&](Candidate by_lagrange, Candidate by_newton_euler) {
+    if (model.floating_base) return std::vector<Candidate>{std::move(by_newton_euler)};
+    return std::vector<Candidate>{std::move(by_lagrange), std::move(by_newton_euler)};
+  };
   const auto solved = [&](const matrix& bias, const std::string& schedule) {
     for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
-    std::optional<matrix> qdd = solve_ldlt(dag, eq.M, b);
+    std::optional<matrix> qdd = model.is_chain() ? solve_ldlt(dag, eq.M, b) : solve_tree(dag, eq.M, b);
     return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), "c + g: " + schedule}) : std::nullopt;
   };
   add("mass_matrix", {{ir::matrix_output("M", eq.M, true), ""}});
-  add("coriolis_vector", {{ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}});
-  add("coriolis_matrix", {{ir::matrix_output("C", eq.C), ""}});
-  add("gravity_vector", {{ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}});
-  add("inverse_dynamics", {{ir::matrix_output("tau", tau), lagrange}, {ir::matrix_output("tau", tau_ne), newton_euler}});
+  add("coriolis_vector", schedules({ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}));
+  if (eq.has_coriolis_matrix) add("coriolis_matrix", {{ir::matrix_output("C", eq.C), ""}});
+  add("gravity_vector", schedules({ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}));
+  add("inverse_dynamics", schedules({ir::matrix_output("tau", tau), lagrange}, {ir::matrix_output("tau", tau_ne), newton_euler}));
   if (forward_dynamics) {
-    std::optional<Candidate> by_lagrange = solved(h, lagrange), by_newton_euler = solved(h_ne, newton_euler);
-    if (by_lagrange && by_newton_euler) add("forward_dynamics", {std::move(*by_lagrange), std::move(*by_newton_euler)});
+    std::optional<Candidate> by_newton_euler = solved(h_ne, newton_euler);
+    std::optional<Candidate> by_lagrange = model.floating_base ? by_newton_euler : solved(h, lagrange);
+    if (by_lagrange && by_newton_euler) add("forward_dynamics", schedules(std::move(*by_lagrange), std::move(*by_newton_euler)));
   }
   add("kinetic_energy", {{ir::scalar_output("K", eq.K), ""}});
   add("potential_energy", {{ir::scalar_output("P", eq.P), ""}});
@@ -337,17 +364,18 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
         "for parameters where M is regular)", singular->text));
   if (options.progress) options.progress("printing the header");
   const auto n = static_cast<unsigned>(model.dof());
+  const auto nv = static_cast<unsigned>(model.nv());
+  const unsigned oq = model.nq() - n, ov = nv - n;  // a floating base's entries come first
 
   std::map<ex, std::string, GiNaC::ex_is_less> spellings;
-  for (unsigned k = 0; k < n; ++k) {
-    const auto& j = model.joints[k];
-    spellings[j.q] = fmt::format("q[{}]", k);
-    spellings[j.qd] = fmt::format("qd[{}]", k);
-    spellings[j.qdd] = fmt::format("qdd[{}]", k);
+  for (std::size_t k = 0; k < eq.q.size(); ++k) spellings[eq.q[k]] = fmt::format("q[{}]", k);
+  for (std::size_t k = 0; k < eq.qd.size(); ++k) {
+    spellings[eq.qd[k]] = fmt::format("qd[{}]", k);
+    spellings[eq.qdd[k]] = fmt::format("qdd[{}]", k);
   }
   for (const auto& p : model.parameters) spellings[p.symbol] = "p." + p.name;
   for (unsigned k = 0; k < 6; ++k) spellings[eq.F_tip[k]] = fmt::format("F_tip[{}]", k);
-  for (unsigned k = 0; k < n; ++k) spellings[tau_in[k]] = fmt::format("tau[{}]", k);
+  for (unsigned k = 0; k < nv; ++k) spellings[tau_in[k]] = fmt::format("tau[{}]", k);
   const CppPrinter printer(spellings);
 
   std::string declarations, definitions, op_table;
@@ -384,12 +412,28 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
-  std::string joint_list, joint_names, params;
+  std::string joint_list, joint_names, frame_list, frame_names, params;
+  const bool chain = model.is_chain() && !model.floating_base;
+  if (model.floating_base)
+    joint_list += "//   q[0..2] the floating base's position in {0}, q[3..6] its unit quaternion (x, y, z, w);\n"
+                  "//   qd[0..5] its twist (omega, v) in the base frame {b}, qdd[0..5] that twist's rate,\n"
+                  "//   tau[0..5] the wrench (moment, force) applied to the base, in {b}. No coriolis_matrix: the\n"
+                  "//   base's velocities are quasi-velocities, which Christoffel symbols do not take.\n";
   for (unsigned k = 0; k < n; ++k) {
     const auto& j = model.joints[k];
-    joint_list += fmt::format("//   q[{}] {} ({}){}", k, j.name, j.type == model::JointType::revolute ? "revolute, rad" : "prismatic, m",
-                              k + 1 < n ? "\n" : "");
+    const std::string on = chain ? "" : j.parent < 0 ? ", on the base" : ", on " + model.joints[static_cast<unsigned>(j.parent)].name;
+    const std::string index = ov ? fmt::format("q[{}], qd[{}]", oq + k, ov + k) : fmt::format("q[{}]", k);
+    joint_list += fmt::format("//   {} {} ({}{}){}", index, j.name, j.type == model::JointType::revolute ? "revolute, rad" : "prismatic, m",
+                              on, k + 1 < n ? "\n" : "");
     joint_names += fmt::format("{}\"{}\"", k ? ", " : "", j.name);
+  }
+  for (std::size_t k = 0; k < model.tips.size(); ++k) {
+    const model::Frame& t = model.tips[k];
+    const std::string name = t.name.empty() ? std::to_string(n + 1) : t.name;
+    const std::string link = t.link < 0 ? "the base" : model.joints[static_cast<unsigned>(t.link)].link_name;
+    frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, name, link, k == 0 ? " (F_tip's frame)" : "",
+                              k + 1 < model.tips.size() ? "\n" : "");
+    frame_names += fmt::format("{}\"{}\"", k ? ", " : "", name);
   }
   for (const auto& p : model.parameters) {
     std::string comment = p.unit;
@@ -412,8 +456,14 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"gravity", vector3_text(model, model.gravity)},
       {"tip_frame", model.tip().name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip().name)},
       {"joint_list", joint_list},
+      {"frame_list", frame_list},
+      {"frame_names", frame_names},
+      {"num_frames", std::to_string(model.tips.size())},
+      {"nq", std::to_string(model.nq())},
+      {"nv", std::to_string(model.nv())},
       {"op_table", op_table},
-      {"dof", std::to_string(n)},
+      {"num_joints", std::to_string(n)},
+      {"floating_base", model.floating_base ? "true" : "false"},
       {"has_friction", model.has_friction() ? "true" : "false"},
       {"has_forward_dynamics", has_forward_dynamics ? "true" : "false"},
       {"mass_matrix_singular", singular ? "true" : "false"},

@@ -1,5 +1,6 @@
 #include "model/model.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +75,29 @@ bool Model::is_chain() const {
   for (int i = 0; i < dof(); ++i)
     if (joints[static_cast<std::size_t>(i)].parent != i - 1) return false;
   return true;
+}
+
+bool Model::depth_first() const {
+  for (int i = 0; i < dof(); ++i) {
+    const int p = joints[static_cast<std::size_t>(i)].parent;
+    int a = i - 1;
+    while (a >= 0 && a != p) a = joints[static_cast<std::size_t>(a)].parent;
+    if (p < -1 || a != p) return false;
+  }
+  if (tips.empty()) return false;
+  for (const Frame& t : tips)
+    if (t.link < -1 || t.link >= dof()) return false;
+  return true;
+}
+
+std::vector<int> Model::subtree(int i) const {
+  std::vector<int> below{i};
+  for (int k = i + 1; k < dof(); ++k) {
+    const std::vector<int> path = path_to(k);
+    if (std::find(path.begin(), path.end(), i) == path.end()) break;
+    below.push_back(k);
+  }
+  return below;
 }
 
 std::vector<int> Model::path_to(int i) const {

@@ -134,6 +134,11 @@ struct Model {
   Frame& tip() { return tips.front(); }
   /// True if every joint hangs from the one before it.
   bool is_chain() const;
+  /// True if the joints are in depth-first order: every parent is on the path from the base to
+  /// the joint just before (a subtree's joints consecutive), and every tip on a link or the base.
+  bool depth_first() const;
+  /// Joint i and the joints below it: i, i + 1, ... up to the end of its subtree (depth-first).
+  std::vector<int> subtree(int i) const;
   /// The joints from the base to joint i, in order (i included).
   std::vector<int> path_to(int i) const;
   /// True if some joint has viscous or Coulomb friction.

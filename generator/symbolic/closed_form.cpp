@@ -4,6 +4,7 @@
 #include <string>
 
 #include "error.hpp"
+#include "symbolic/structured.hpp"
 #include "symbolic/trig.hpp"
 
 namespace eomgen::symbolic {
@@ -39,6 +40,9 @@ Equations derive_closed_form(const model::Model& model, bool force, const Progre
   if (n > closed_form_max_dof && !force)
     throw ModelError(model.name, "has " + std::to_string(n) + " joints; the closed form is derived for up to " +
                                          std::to_string(closed_form_max_dof) + " joints");
+  check_derivable(model);
+  if (model.floating_base)
+    throw ModelError(model.name, "has a floating base; the closed form is derived for fixed bases (the structured form takes both)");
   Equations eq;
   Context ctx;
   for (const auto& j : model.joints) {
@@ -53,17 +57,20 @@ Equations derive_closed_form(const model::Model& model, bool force, const Progre
 
   // Kinematics, base to tip: the pose of {j_i} in {0}, the centre of mass p_i in {0}, and the
   // angular velocity omega_i in {j_i}.
-  model::Pose T_0i;
-  GiNaC::matrix omega = model::vec3(0, 0, 0);
+  // On a tree each link's pose and angular velocity come from its parent's.
+  std::vector<model::Pose> T_0;
+  std::vector<GiNaC::matrix> omegas;
   ex K = 0, P = 0;
   for (int i = 0; i < n; ++i) {
     stage("closed form: kinematics and energy of link", i, n);
     const model::Joint& j = model.joints[i];
+    const auto up = static_cast<std::size_t>(j.parent);
     const model::Pose T_rel = j.origin * model::screw_motion(j.screw, j.q);
-    T_0i = T_0i * T_rel;
-    T_0i = {ctx.normal(T_0i.R), ctx.normal(T_0i.p)};
+    const model::Pose T_0i_raw = (j.parent >= 0 ? T_0[up] : model::Pose{}) * T_rel;
+    const model::Pose& T_0i = T_0.emplace_back(model::Pose{ctx.normal(T_0i_raw.R), ctx.normal(T_0i_raw.p)});
     const GiNaC::matrix w_axis = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
-    omega = ctx.normal(T_rel.R.transpose().mul(omega).add(w_axis.mul_scalar(j.qd)));
+    const GiNaC::matrix omega_p = j.parent >= 0 ? omegas[up] : model::vec3(0, 0, 0);
+    const GiNaC::matrix& omega = omegas.emplace_back(ctx.normal(T_rel.R.transpose().mul(omega_p).add(w_axis.mul_scalar(j.qd))));
     const GiNaC::matrix p = ctx.normal(T_0i.R.mul(j.link.com).add(T_0i.p));
     GiNaC::matrix v(3, 1);
     for (unsigned r = 0; r < 3; ++r) {

@@ -1,6 +1,9 @@
 #include "symbolic/structured.hpp"
 
 #include <string>
+#include <tuple>
+
+#include "error.hpp"
 
 namespace eomgen::symbolic {
 
@@ -20,23 +23,73 @@ matrix cross(const matrix& a, const matrix& b) {
                      a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0));
 }
 
-/// A joint frame {j_i} in {j_{i-1}} on the DAG.
+/// A joint frame {j_i} in its parent's frame on the DAG.
 struct Frame {
   matrix R, p;
 };
 
+/// The base {b} on the DAG: its twist and, for Newton-Euler, its acceleration without gravity
+/// (all zero for a fixed base), and R_0b^T, which takes gravity into {b}.
+struct BaseMotion {
+  bool floating = false;
+  matrix w, v, wd, vd;  // in {b}
+  matrix Rt;            // R_0b^T
+};
+
+/// G about the frame origin: I_o = I_c + m (|c|^2 1 - c c^T), h = m c.
+struct Inertia {
+  matrix I_o, h;
+  ex mass;
+};
+
+Inertia inertia_about_origin(Dag& dag, const model::Body& body) {
+  const matrix& c = body.com;
+  Inertia G{matrix(3, 3), matrix(3, 1), body.mass};
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned k = 0; k < 3; ++k)
+      G.I_o(r, k) = dag.node(body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0)));
+  G.h = dag.node(c.mul_scalar(body.mass));
+  return G;
+}
+
+/// G Vd - ad_V^T G V as (moment, force): with G V = (I_o w + h x v, m v - h x w),
+/// (I_o wd + h x vd + w x P_w + v x P_v, m vd - h x wd + w x P_v).
+std::pair<matrix, matrix> body_wrench(Dag& dag, const Inertia& G, const matrix& w, const matrix& v, const matrix& wd,
+                                      const matrix& vd) {
+  const matrix P_w = dag.node(G.I_o.mul(w).add(cross(G.h, v)));
+  const matrix P_v = dag.node(v.mul_scalar(G.mass).sub(cross(G.h, w)));
+  matrix m = dag.node(G.I_o.mul(wd).add(cross(G.h, vd)).add(cross(w, P_w)).add(cross(v, P_v)));
+  matrix f = dag.node(vd.mul_scalar(G.mass).sub(cross(G.h, wd)).add(cross(w, P_v)));
+  return {m, f};
+}
+
 /// The notes' recursive Newton-Euler on the DAG, in the joint frames {j_i} (twists V = (omega, v)
-/// of the frame origin, spatial inertias about it):
-///   V_i = Ad_{T_{i,i-1}} V_{i-1} + S_i qd_i,  Vd_i = Ad_{T_{i,i-1}} Vd_{i-1} + ad_{V_i} S_i qd_i + S_i qdd_i,
-///   Vd_0 = (0, -gravity);  F_i = Ad_{T_{i+1,i}}^T F_{i+1} + G_i Vd_i - ad_{V_i}^T G_i V_i;
-///   tau_i = S_i^T F_i + armature_i qdd_i.
-matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const matrix& gravity) {
+/// of the frame origin, spatial inertias about it), over the tree (p = lambda(i), the parent):
+///   V_i = Ad_{T_{i,p}} V_p + S_i qd_i,  Vd_i = Ad_{T_{i,p}} Vd_p + ad_{V_i} S_i qd_i + S_i qdd_i,
+///   Vd_b = (wd_b, vd_b - R_0b^T gravity);  F_i = sum over children c of Ad_{T_{c,i}}^T F_c + G_i Vd_i - ad_{V_i}^T G_i V_i;
+///   tau_i = S_i^T F_i + armature_i qdd_i; a floating base's rows are its own F_b (moment, force).
+/// Returns tau, nv x 1.
+matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
+                    const matrix& gravity) {
   const auto n = static_cast<unsigned>(model.dof());
+  const unsigned ov = base.floating ? 6 : 0;
   const matrix zero = model::vec3(0, 0, 0);
-  matrix w = zero, v = zero, wd = zero, vd = dag.node(gravity.mul_scalar(-1));
+  const matrix& w_base = base.w;
+  const matrix& v_base = base.v;
+  const matrix& wd_base = base.wd;
+  const matrix vd_base = dag.node(base.vd.sub(base.Rt.mul(gravity)));
+  std::vector<matrix> ws(n), vs(n), wds(n), vds(n);
   std::vector<matrix> f(n), m(n);
+  std::vector<std::vector<unsigned>> children(n);
   for (unsigned i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[i];
+    const int parent = j.parent;
+    if (parent >= 0) children[static_cast<unsigned>(parent)].push_back(i);
+    const auto up = static_cast<unsigned>(parent);
+    const matrix& w = parent >= 0 ? ws[up] : w_base;
+    const matrix& v = parent >= 0 ? vs[up] : v_base;
+    const matrix& wd = parent >= 0 ? wds[up] : wd_base;
+    const matrix& vd = parent >= 0 ? vds[up] : vd_base;
     const matrix Rt = frames[i].R.transpose();
     const matrix& p = frames[i].p;
     const matrix sw = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
@@ -46,50 +99,100 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
     const matrix v_in = dag.node(Rt.mul(v.add(cross(w, p))));
     const matrix wd_in = dag.node(Rt.mul(wd));
     const matrix vd_in = dag.node(Rt.mul(vd.add(cross(wd, p))));
-    w = dag.node(w_in.add(sw.mul_scalar(j.qd)));
-    v = dag.node(v_in.add(sv.mul_scalar(j.qd)));
+    ws[i] = dag.node(w_in.add(sw.mul_scalar(j.qd)));
+    vs[i] = dag.node(v_in.add(sv.mul_scalar(j.qd)));
+    const matrix& w_i = ws[i];
+    const matrix& v_i = vs[i];
     // ad_{V_i} S qd = (w x sw, w x sv + v x sw) qd.
-    wd = dag.node(wd_in.add(cross(w, sw).mul_scalar(j.qd)).add(sw.mul_scalar(j.qdd)));
-    vd = dag.node(vd_in.add(cross(w, sv).add(cross(v, sw)).mul_scalar(j.qd)).add(sv.mul_scalar(j.qdd)));
-    // G about the frame origin: I_o = I_c + m (|c|^2 1 - c c^T), h = m c; G V = (I_o w + h x v, m v - h x w).
-    const matrix& c = j.link.com;
-    const ex mass = j.link.mass;
-    matrix I_o(3, 3);
-    for (unsigned r = 0; r < 3; ++r)
-      for (unsigned k = 0; k < 3; ++k)
-        I_o(r, k) = dag.node(j.link.inertia(r, k) + mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0)));
-    const matrix h = dag.node(c.mul_scalar(mass));
-    const matrix P_w = dag.node(I_o.mul(w).add(cross(h, v)));
-    const matrix P_v = dag.node(v.mul_scalar(mass).sub(cross(h, w)));
-    // G Vd - ad_V^T G V = (I_o wd + h x vd + w x P_w + v x P_v, m vd - h x wd + w x P_v).
-    m[i] = dag.node(I_o.mul(wd).add(cross(h, vd)).add(cross(w, P_w)).add(cross(v, P_v)));
-    f[i] = dag.node(vd.mul_scalar(mass).sub(cross(h, wd)).add(cross(w, P_v)));
+    wds[i] = dag.node(wd_in.add(cross(w_i, sw).mul_scalar(j.qd)).add(sw.mul_scalar(j.qdd)));
+    vds[i] = dag.node(vd_in.add(cross(w_i, sv).add(cross(v_i, sw)).mul_scalar(j.qd)).add(sv.mul_scalar(j.qdd)));
+    const matrix& wd_i = wds[i];
+    const matrix& vd_i = vds[i];
+    std::tie(m[i], f[i]) = body_wrench(dag, inertia_about_origin(dag, j.link), w_i, v_i, wd_i, vd_i);
   }
-  matrix tau(n, 1);
-  matrix f_next = zero, m_next = zero;
+  matrix tau(n + ov, 1);
   for (unsigned ii = n; ii-- > 0;) {
     const model::Joint& j = model.joints[ii];
-    // The wrench of link i+1 in {j_i}: f = R f', m = R m' + p x (R f').
-    matrix f_i = f[ii], m_i = m[ii];
-    if (ii + 1 < n) {
-      const matrix Rf = dag.node(frames[ii + 1].R.mul(f_next));
-      f_i = dag.node(f_i.add(Rf));
-      m_i = dag.node(m_i.add(frames[ii + 1].R.mul(m_next)).add(cross(frames[ii + 1].p, Rf)));
+    // The wrench of each child link c in {j_i}: f = R f_c, m = R m_c + p x (R f_c). Children come
+    // after their parent, so theirs are complete here.
+    if (!children[ii].empty()) {
+      matrix f_sum = f[ii], m_sum = m[ii];
+      std::vector<matrix> Rfs;
+      for (const unsigned c : children[ii]) Rfs.push_back(dag.node(frames[c].R.mul(f[c])));
+      for (const matrix& Rf : Rfs) f_sum = f_sum.add(Rf);
+      for (std::size_t k = 0; k < Rfs.size(); ++k) {
+        const unsigned c = children[ii][k];
+        m_sum = m_sum.add(frames[c].R.mul(m[c])).add(cross(frames[c].p, Rfs[k]));
+      }
+      f[ii] = dag.node(f_sum);
+      m[ii] = dag.node(m_sum);
     }
-    tau(ii, 0) = dag.node(j.screw(0, 0) * m_i(0, 0) + j.screw(1, 0) * m_i(1, 0) + j.screw(2, 0) * m_i(2, 0) +
+    const matrix& f_i = f[ii];
+    const matrix& m_i = m[ii];
+    tau(ov + ii, 0) = dag.node(j.screw(0, 0) * m_i(0, 0) + j.screw(1, 0) * m_i(1, 0) + j.screw(2, 0) * m_i(2, 0) +
                           j.screw(3, 0) * f_i(0, 0) + j.screw(4, 0) * f_i(1, 0) + j.screw(5, 0) * f_i(2, 0) +
                           j.armature * j.qdd);
-    f_next = f_i, m_next = m_i;
+  }
+  if (base.floating) {
+    // The base's own wrench and its root joints' links', in {b}.
+    auto [m_b, f_b] = body_wrench(dag, inertia_about_origin(dag, model.base), w_base, v_base, wd_base, vd_base);
+    for (unsigned c = 0; c < n; ++c) {
+      if (model.joints[c].parent != -1) continue;
+      const matrix Rf = dag.node(frames[c].R.mul(f[c]));
+      f_b = f_b.add(Rf);
+      m_b = m_b.add(frames[c].R.mul(m[c])).add(cross(frames[c].p, Rf));
+    }
+    for (unsigned k = 0; k < 3; ++k) tau(k, 0) = dag.node(m_b(k, 0)), tau(k + 3, 0) = dag.node(f_b(k, 0));
   }
   return tau;
 }
 
+/// R(quat) for a unit quaternion (x, y, z, w): the base's orientation R_0b.
+matrix rotation_of(const std::vector<GiNaC::symbol>& pose) {
+  const ex x = pose[3], y = pose[4], z = pose[5], w = pose[6];
+  return matrix(3, 3, GiNaC::lst{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),  //
+                                 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),  //
+                                 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)});
+}
+
 }  // namespace
 
+void check_derivable(const model::Model& model) {
+  if (!model.depth_first())
+    throw ModelError(model.name, "the joints are not in depth-first order (a parent before its children, each subtree's joints together)");
+}
+
 StructuredEquations derive_structured(const model::Model& model) {
+  check_derivable(model);
   const int n = model.dof();
+  const bool floating = model.floating_base;
+  const int ov = floating ? 6 : 0, nv = model.nv();
   StructuredEquations eq;
   Dag& dag = eq.dag;
+  BaseMotion base{floating, model::vec3(0, 0, 0), model::vec3(0, 0, 0), model::vec3(0, 0, 0), model::vec3(0, 0, 0),
+                  model::identity3()};
+  if (floating) {
+    // The base's configuration (position in {0}, unit quaternion) is a constant to the DAG, as
+    // nothing is differentiated by it; its twist and acceleration are variables, each the slot
+    // of a joint without sines.
+    const char* pose_names[] = {"base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw"};
+    const char* pose_latex[] = {"x_{b}", "y_{b}", "z_{b}", "\\epsilon_{x}", "\\epsilon_{y}", "\\epsilon_{z}", "\\eta"};
+    for (int k = 0; k < 7; ++k) eq.q.emplace_back(pose_names[k], pose_latex[k]);
+    const char* twist[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+    const char* twist_latex[] = {"\\omega_{x}", "\\omega_{y}", "\\omega_{z}", "v_{x}", "v_{y}", "v_{z}"};
+    matrix V(6, 1), A(6, 1);
+    for (int k = 0; k < 6; ++k) {
+      const GiNaC::symbol qd(std::string("base_") + twist[k], std::string(twist_latex[k]) + "^{b}");
+      const GiNaC::symbol qdd(std::string("base_") + twist[k] + "d", std::string("\\dot{") + twist_latex[k] + "}^{b}");
+      eq.qd.push_back(qd);
+      eq.qdd.push_back(qdd);
+      dag.add_joint(GiNaC::symbol(std::string("base_slot_") + twist[k]), qd, qdd, false, std::string("b") + twist[k]);
+      V(static_cast<unsigned>(k), 0) = qd, A(static_cast<unsigned>(k), 0) = qdd;
+    }
+    base.w = model::vec3(V(0, 0), V(1, 0), V(2, 0)), base.v = model::vec3(V(3, 0), V(4, 0), V(5, 0));
+    base.wd = model::vec3(A(0, 0), A(1, 0), A(2, 0)), base.vd = model::vec3(A(3, 0), A(4, 0), A(5, 0));
+    base.Rt = dag.node(rotation_of(eq.q).transpose());
+  }
   for (int i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
     eq.q.push_back(j.q);
@@ -102,15 +205,33 @@ StructuredEquations derive_structured(const model::Model& model) {
   for (int k = 0; k < 6; ++k)
     eq.F_tip.emplace_back(wrench_names[k], std::string("F^{\\mathrm{tip}}_{") + wrench_latex[k] + "}");
 
-  // Kinematics, base to tip, in each joint frame {j_i}; the base is at rest.
-  matrix omega = model::vec3(0, 0, 0), v = model::vec3(0, 0, 0);
-  matrix gravity = dag.node(model.gravity);  // the gravity vector in {j_i}
-  ex height = 0;                             // g . p_{0,i}: the origin of {j_i} against gravity
+  // Kinematics, base to tips, in each joint frame {j_i}, from the parent's: a root joint's from
+  // the base {b}, at rest on a fixed base.
+  const matrix zero = model::vec3(0, 0, 0);
+  const matrix gravity_0 = dag.node(model.gravity);
+  const matrix gravity_b = floating ? dag.node(base.Rt.mul(gravity_0)) : gravity_0;  // gravity in {b}
+  const ex height_b = floating ? dag.node(dot(gravity_0, model::vec3(eq.q[0], eq.q[1], eq.q[2]))) : ex(0);
+  std::vector<matrix> omegas, vs, gravities;  // per joint, in {j_i}; gravity: the gravity vector
+  std::vector<ex> heights;                    // g . p_{0,i}: the origin of {j_i} against gravity
+  // Reserved, so that the references into them below stay valid as they grow.
+  for (auto* per_joint : {&omegas, &vs, &gravities}) per_joint->reserve(static_cast<std::size_t>(n));
+  heights.reserve(static_cast<std::size_t>(n));
   ex K = 0, P = 0;
+  if (floating) {
+    const model::Body& b = model.base;
+    const matrix v_com = dag.node(base.v.add(cross(base.w, b.com)));
+    K += dag.node(b.mass * dot(v_com, v_com) / 2 + dot(base.w, b.inertia.mul(base.w)) / 2);
+    P += dag.node(-b.mass * (height_b + dot(gravity_b, b.com)));
+  }
   std::vector<Frame> frames;
   for (int i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
-    const model::Pose T = j.origin * model::screw_motion(j.screw, j.q);  // {j_i} in {j_{i-1}}
+    const auto up = static_cast<std::size_t>(j.parent);
+    const matrix& omega_p = j.parent >= 0 ? omegas[up] : base.w;
+    const matrix& v_p = j.parent >= 0 ? vs[up] : base.v;
+    const matrix& gravity_p = j.parent >= 0 ? gravities[up] : gravity_b;
+    const ex height_p = j.parent >= 0 ? heights[up] : height_b;
+    const model::Pose T = j.origin * model::screw_motion(j.screw, j.q);  // {j_i} in {j_parent}
     matrix R_leaves(3, 3), p(3, 1);
     for (unsigned r = 0; r < 3; ++r) {
       for (unsigned k = 0; k < 3; ++k) R_leaves(r, k) = dag.node(dag.to_leaves(T.R(r, k).expand()));
@@ -118,12 +239,12 @@ StructuredEquations derive_structured(const model::Model& model) {
     }
     frames.push_back({R_leaves, p});
     const matrix Rt = R_leaves.transpose();
-    height = dag.node(height + dot(gravity, p));
-    gravity = dag.node(Rt.mul(gravity));
+    const ex height = heights.emplace_back(dag.node(height_p + dot(gravity_p, p)));
+    const matrix& gravity = gravities.emplace_back(dag.node(Rt.mul(gravity_p)));
     const matrix w_axis = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
     const matrix v_axis = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
-    v = dag.node(Rt.mul(v.add(cross(omega, p))).add(v_axis.mul_scalar(j.qd)));
-    omega = dag.node(Rt.mul(omega).add(w_axis.mul_scalar(j.qd)));
+    const matrix& v = vs.emplace_back(dag.node(Rt.mul(v_p.add(cross(omega_p, p))).add(v_axis.mul_scalar(j.qd))));
+    const matrix& omega = omegas.emplace_back(dag.node(Rt.mul(omega_p).add(w_axis.mul_scalar(j.qd))));
     const matrix v_com = dag.node(v.add(cross(omega, j.link.com)));
     const ex K_i = dag.node(j.link.mass * dot(v_com, v_com) / 2 + dot(omega, j.link.inertia.mul(omega)) / 2 +
                             j.armature * j.qd * j.qd / 2);
@@ -135,6 +256,9 @@ StructuredEquations derive_structured(const model::Model& model) {
   eq.P = dag.node(P);
 
   // The tip twist in {n+1} and the virtual power of the tip wrench.
+  const int tip_link = model.tip().link;
+  const matrix& omega = tip_link >= 0 ? omegas[static_cast<std::size_t>(tip_link)] : base.w;
+  const matrix& v = tip_link >= 0 ? vs[static_cast<std::size_t>(tip_link)] : base.v;
   const matrix Rt_tip = model.tip().pose.R.transpose();
   const matrix omega_tip = dag.node(Rt_tip.mul(omega));
   const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, model.tip().pose.p))));
@@ -142,62 +266,74 @@ StructuredEquations derive_structured(const model::Model& model) {
   for (unsigned k = 0; k < 3; ++k) power += eq.F_tip[k] * omega_tip(k, 0) + eq.F_tip[k + 3] * v_tip(k, 0);
   power = dag.node(power);
 
-  // Lagrange's equations by one reverse sweep of K and one forward time derivative.
-  std::vector<GiNaC::symbol> q_and_qd = eq.q;
-  q_and_qd.insert(q_and_qd.end(), eq.qd.begin(), eq.qd.end());
-  const std::vector<ex> dK = dag.gradient(eq.K, q_and_qd);
-  const std::vector<ex> dP = dag.gradient(eq.P, eq.q);
-  const std::vector<ex> dW = dag.gradient(power, eq.qd);
-  std::vector<ex> inertial;  // d/dt dK/dqd - dK/dq = M qdd + c
-  eq.g = matrix(n, 1);
-  eq.tau = matrix(n, 1);
-  eq.tip = matrix(n, 1);
-  eq.friction = matrix(n, 1);
+  const auto unv = static_cast<unsigned>(nv);
+  eq.g = matrix(unv, 1);
+  eq.tau = matrix(unv, 1);
+  eq.tip = matrix(unv, 1);
+  eq.friction = matrix(unv, 1);
   for (int i = 0; i < n; ++i) {
-    const auto u = static_cast<unsigned>(i);
-    inertial.push_back(dag.node(dag.time_derivative(dK[u + static_cast<unsigned>(n)]) - dK[u]));
-    eq.g(u, 0) = dP[u];
-    eq.tau(u, 0) = dag.node(inertial.back() + dP[u]);
-    eq.tip(u, 0) = dW[u];
-    const model::Joint& j = model.joints[u];
-    eq.friction(u, 0) = j.viscous * j.qd + j.coulomb * GiNaC::csgn(j.qd);
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    eq.friction(static_cast<unsigned>(ov + i), 0) = j.viscous * j.qd + j.coulomb * GiNaC::csgn(j.qd);
   }
-  eq.tau_newton_euler = newton_euler(model, dag, frames, model.gravity);
+  // Lagrange's equations by one reverse sweep of K and one forward time derivative. A floating
+  // base's velocities are quasi-velocities (the twist in {b}, not the rates of its coordinates),
+  // for which Lagrange's equations take other terms: there Newton-Euler alone gives tau, c and g.
+  std::vector<ex> dK, dK_all, dP, inertial;  // inertial: d/dt dK/dqd - dK/dq = M qdd + c
+  if (!floating) {
+    std::vector<GiNaC::symbol> q_and_qd = eq.q;
+    q_and_qd.insert(q_and_qd.end(), eq.qd.begin(), eq.qd.end());
+    dK_all = dag.gradient(eq.K, q_and_qd);
+    dP = dag.gradient(eq.P, eq.q);
+  } else {
+    dK = dag.gradient(eq.K, eq.qd);
+  }
+  const std::vector<ex> dW = dag.gradient(power, eq.qd);
+  for (unsigned u = 0; u < unv; ++u) eq.tip(u, 0) = dW[u];
+  if (!floating) {
+    for (int i = 0; i < n; ++i) {
+      const auto u = static_cast<unsigned>(i);
+      inertial.push_back(dag.node(dag.time_derivative(dK_all[u + static_cast<unsigned>(n)]) - dK_all[u]));
+      eq.g(u, 0) = dP[u];
+      eq.tau(u, 0) = dag.node(inertial.back() + dP[u]);
+    }
+    dK.assign(dK_all.begin() + n, dK_all.end());
+  }
+  eq.tau_newton_euler = newton_euler(model, dag, frames, base, model.gravity);
   GiNaC::exmap at_rest, still;  // qdd = 0; qd = qdd = 0
-  for (int k = 0; k < n; ++k) {
-    at_rest[eq.qdd[static_cast<unsigned>(k)]] = 0;
-    still[eq.qdd[static_cast<unsigned>(k)]] = 0;
-    still[eq.qd[static_cast<unsigned>(k)]] = 0;
+  for (unsigned k = 0; k < unv; ++k) {
+    at_rest[eq.qdd[k]] = 0;
+    still[eq.qdd[k]] = 0;
+    still[eq.qd[k]] = 0;
   }
   {
-    const matrix no_gravity = newton_euler(model, dag, frames, model::vec3(0, 0, 0));
+    const matrix no_gravity = newton_euler(model, dag, frames, base, model::vec3(0, 0, 0));
     std::vector<ex> tau_ne, c_ne;
-    for (int k = 0; k < n; ++k) {
-      tau_ne.push_back(eq.tau_newton_euler(static_cast<unsigned>(k), 0));
-      c_ne.push_back(no_gravity(static_cast<unsigned>(k), 0));
+    for (unsigned k = 0; k < unv; ++k) {
+      tau_ne.push_back(eq.tau_newton_euler(k, 0));
+      c_ne.push_back(no_gravity(k, 0));
     }
     const std::vector<ex> c = dag.substitute(c_ne, at_rest), g = dag.substitute(tau_ne, still),
                           h = dag.substitute(tau_ne, at_rest);
-    eq.c_newton_euler = matrix(static_cast<unsigned>(n), 1);
-    eq.g_newton_euler = matrix(static_cast<unsigned>(n), 1);
-    eq.h_newton_euler = matrix(static_cast<unsigned>(n), 1);
-    for (int k = 0; k < n; ++k) {
-      const auto u = static_cast<unsigned>(k);
+    eq.c_newton_euler = matrix(unv, 1);
+    eq.g_newton_euler = matrix(unv, 1);
+    eq.h_newton_euler = matrix(unv, 1);
+    for (unsigned u = 0; u < unv; ++u)
       eq.c_newton_euler(u, 0) = c[u], eq.g_newton_euler(u, 0) = g[u], eq.h_newton_euler(u, 0) = h[u];
-    }
   }
-  const std::vector<ex> c = dag.substitute(inertial, at_rest);
-  eq.c = matrix(n, 1);
-  eq.M = matrix(n, n);
-  eq.C = matrix(n, n);
-  for (int r = 0; r < n; ++r) {
-    const auto ur = static_cast<unsigned>(r);
-    eq.c(ur, 0) = c[ur];
-    for (int k = r; k < n; ++k) {
-      const auto uk = static_cast<unsigned>(k);
-      eq.M(ur, uk) = eq.M(uk, ur) = dag.diff(dK[ur + static_cast<unsigned>(n)], eq.qd[uk]);
-    }
-    for (int k = 0; k < n; ++k) eq.C(ur, static_cast<unsigned>(k)) = dag.node(dag.diff(c[ur], eq.qd[static_cast<unsigned>(k)]) / 2);
+  if (floating) {
+    eq.tau = eq.tau_newton_euler;
+    eq.g = eq.g_newton_euler;
+  }
+  const std::vector<ex> c = floating ? std::vector<ex>() : dag.substitute(inertial, at_rest);
+  eq.c = floating ? eq.c_newton_euler : matrix(unv, 1);
+  eq.M = matrix(unv, unv);
+  eq.has_coriolis_matrix = !floating;
+  eq.C = matrix(unv, unv);
+  for (unsigned r = 0; r < unv; ++r) {
+    if (!floating) eq.c(r, 0) = c[r];
+    for (unsigned k = r; k < unv; ++k) eq.M(r, k) = eq.M(k, r) = dag.diff(dK[r], eq.qd[k]);
+    if (!floating)
+      for (unsigned k = 0; k < unv; ++k) eq.C(r, k) = dag.node(dag.diff(c[r], eq.qd[k]) / 2);
   }
   return eq;
 }

@@ -25,19 +25,28 @@ namespace eomgen::symbolic {
 
 struct StructuredEquations {
   Dag dag;                                // owns every node below
-  std::vector<GiNaC::symbol> q, qd, qdd;  // the joints' symbols, in joint order
+  /// q: the configuration (nq); qd, qdd: velocity and acceleration (nv). The joints' symbols in
+  /// joint order, after a floating base's: its position in {0} and unit quaternion (x, y, z, w),
+  /// its twist (omega, v) in {b} and that twist's rate.
+  std::vector<GiNaC::symbol> q, qd, qdd;
   std::vector<GiNaC::symbol> F_tip;       // the tip wrench (m, f) in the tip frame {n+1}
   GiNaC::ex K, P;                         // kinetic and potential energy
-  GiNaC::matrix M, C;                     // n x n
-  GiNaC::matrix c, g, tau;                // n x 1; tau = M qdd + c + g (no friction, no tip wrench)
-  GiNaC::matrix friction;                 // n x 1: viscous qd + Coulomb sign(qd), outside the DAG
-  GiNaC::matrix tip;                      // n x 1: J_b^T F_tip
+  GiNaC::matrix M, C;                     // nv x nv
+  /// False for a floating base: C is not derived there (zero), as Christoffel symbols need true
+  /// velocities and the base's are quasi-velocities.
+  bool has_coriolis_matrix = true;
+  GiNaC::matrix c, g, tau;                // nv x 1; tau = M qdd + c + g (no friction, no tip wrench)
+  GiNaC::matrix friction;                 // nv x 1: viscous qd + Coulomb sign(qd), outside the DAG
+  GiNaC::matrix tip;                      // nv x 1: J_b^T F_tip
   /// tau again, by the notes' recursive Newton-Euler on the same DAG (Khalil's customized
   /// Newton-Euler): a second schedule; the emitter takes the one with fewer operations.
   GiNaC::matrix tau_newton_euler;
   GiNaC::matrix c_newton_euler, g_newton_euler;  // its passes with qdd = 0 and no gravity; qd = qdd = 0
   GiNaC::matrix h_newton_euler;                  // c + g: its pass with qdd = 0
 };
+
+/// Throws a ModelError if `model` is not one the derivations take: joints out of depth-first order.
+void check_derivable(const model::Model& model);
 
 /// Derives the structured form of `model`. Polynomial in the number of joints.
 StructuredEquations derive_structured(const model::Model& model);

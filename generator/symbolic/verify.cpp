@@ -70,13 +70,14 @@ struct Quantities {
   Eigen::VectorXd c, g, tau;
   std::optional<Eigen::VectorXd> tip;  // J_b^T F_tip, where the form has it
   double K = 0, P = 0;
+  bool has_C = true;                   // false where the form has no Coriolis matrix
 };
 
 void compare(const model::Model& model, const std::string& form, int samples, unsigned seed,
              const std::function<Quantities(const State&)>& evaluate, VerifyResult& result) {
   const Model<double> rt = model::to_runtime(model);
   Data<double> data(rt);
-  const int n = model.dof();
+  const int nq = model.nq(), nv = model.nv();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
   const std::size_t first = result.rows.size();
@@ -86,8 +87,10 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     result.rows[first + row].worst = std::max(result.rows[first + row].worst, e);
   };
   for (int s = 0; s < samples; ++s) {
-    State x{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Vec6<double>()};
-    for (int k = 0; k < n; ++k) x.q[k] = angle(rng), x.qd[k] = rate(rng), x.qdd[k] = accel(rng);
+    State x{Eigen::VectorXd(nq), Eigen::VectorXd(nv), Eigen::VectorXd(nv), Vec6<double>()};
+    for (int k = 0; k < nq; ++k) x.q[k] = angle(rng);
+    if (model.floating_base) x.q.segment<4>(3).normalize();  // the base's unit quaternion
+    for (int k = 0; k < nv; ++k) x.qd[k] = rate(rng), x.qdd[k] = accel(rng);
     for (int k = 0; k < 6; ++k) x.F_tip[k] = wrench(rng);
     const Quantities v = evaluate(x);
     const Eigen::MatrixXd M = crba(rt, data, x.q);
@@ -95,7 +98,7 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     const double M_qd = M.norm() * x.qd.norm();
     worst(0, relative(v.M, M));
     worst(1, relative(v.c, coriolis_vector(rt, data, x.q, x.qd), M_qd * x.qd.norm()));
-    worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
+    if (v.has_C) worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
     worst(3, relative(v.g, gravity_vector(rt, data, x.q)));
     worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd)));
     if (v.tip) {
@@ -108,14 +111,18 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     worst(7, std::abs(v.P - P) / std::max(std::abs(P), 1e-9));
   }
   if (!has_tip) result.rows.erase(result.rows.begin() + static_cast<std::ptrdiff_t>(first + 5));
+  if (!model.floating_base) return;
+  // No Coriolis matrix where the base's velocities are quasi-velocities (see StructuredEquations).
+  result.rows.erase(result.rows.begin() + static_cast<std::ptrdiff_t>(first + 2));
 }
 
 GiNaC::exmap symbol_values(const model::Model& model, const std::vector<GiNaC::symbol>& q,
                            const std::vector<GiNaC::symbol>& qd, const std::vector<GiNaC::symbol>& qdd, const State& x) {
   GiNaC::exmap at = model.defaults();
-  for (std::size_t k = 0; k < q.size(); ++k) {
+  for (std::size_t k = 0; k < q.size(); ++k) at[q[k]] = x.q[static_cast<Eigen::Index>(k)];
+  for (std::size_t k = 0; k < qd.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    at[q[k]] = x.q[i], at[qd[k]] = x.qd[i], at[qdd[k]] = x.qdd[i];
+    at[qd[k]] = x.qd[i], at[qdd[k]] = x.qdd[i];
   }
   return at;
 }
@@ -132,7 +139,7 @@ VerifyResult verify(const model::Model& model, int samples, const VerifyOptions&
   VerifyResult result = verify(model, structured, samples, seed);
   using ClosedForm = VerifyOptions::ClosedForm;
   if (options.closed_form == ClosedForm::always ||
-      (options.closed_form == ClosedForm::up_to_max_dof && model.dof() <= verify_closed_form_max_dof)) {
+      (options.closed_form == ClosedForm::up_to_max_dof && model.dof() <= verify_closed_form_max_dof && !model.floating_base)) {
     const Equations eq = derive_closed_form(model, true, options.progress);
     stage("comparing the closed form at " + std::to_string(samples) + " states");
     VerifyResult closed = verify(model, eq, samples, seed);
@@ -165,7 +172,7 @@ VerifyResult verify(const model::Model& model, const Equations& eq, int samples,
 }
 
 VerifyResult verify(const model::Model& model, const StructuredEquations& eq, int samples, unsigned seed) {
-  const auto n = static_cast<unsigned>(model.dof());
+  const auto n = static_cast<unsigned>(model.nv());
   // Every output in one evaluator, so the shared nodes are computed once per state.
   std::vector<GiNaC::ex> outputs{eq.K, eq.P};
   for (unsigned r = 0; r < n; ++r) {
@@ -180,7 +187,7 @@ VerifyResult verify(const model::Model& model, const StructuredEquations& eq, in
     for (int k = 0; k < 6; ++k) at[eq.F_tip[static_cast<std::size_t>(k)]] = x.F_tip[k];
     const std::vector<double> values = evaluate(at);
     Quantities v{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
-                 Eigen::VectorXd(n), values[0], values[1]};
+                 Eigen::VectorXd(n), values[0], values[1], eq.has_coriolis_matrix};
     std::size_t o = 2;
     for (unsigned r = 0; r < n; ++r) {
       for (unsigned k = 0; k < n; ++k) v.M(r, k) = values[o++], v.C(r, k) = values[o++];

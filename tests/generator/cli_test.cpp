@@ -295,7 +295,7 @@ TEST_CASE("cli: the banner's command carries --tip and a quoted path, and gives 
   fs::copy_file(urdf, source);
   REQUIRE(run_cli(tmp, "generate \"" + source + "\" --tip link1 --name pendulum -o '" + tmp / "a" + "'").status == 0);
   const std::string header = read_text(tmp / "a/pendulum.hpp");
-  CHECK(header.find("constexpr int dof = 1;") != std::string::npos);
+  CHECK(header.find("constexpr int nv = 1;") != std::string::npos);
   std::smatch m;
   REQUIRE(std::regex_search(header, m, std::regex("regenerate with\n//   (eomgen generate [^\n]*)\n")));
   std::string command = m[1].str();

@@ -47,35 +47,52 @@ bool is_singular(Eigen::Matrix<double, N, N> A) {
   return singular;
 }
 
+/// A random configuration: angles for every entry, a floating base's quaternion made unit.
+template <int NQ, class Rng>
+Eigen::Matrix<double, NQ, 1> random_configuration(Rng& rng, bool floating) {
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  Eigen::Matrix<double, NQ, 1> q;
+  for (int k = 0; k < NQ; ++k) q[k] = angle(rng);
+  if (floating) q.template segment<4>(3).normalize();
+  return q;
+}
+
 /// Compares `evaluate` (the header's functions at one state) with the runtime on 1,000 seeded
 /// random states; `robot` is the description the header came from, `tip` its URDF tip link.
+/// NQ and N: the sizes of q and of qd (N = NQ but with a floating base, which has no C).
 /// Where M is singular, forward dynamics is not defined: a header without forward_dynamics
 /// (`has_forward_dynamics` false) must have M singular at every state, and qdd is compared only
 /// where M is regular -- at every state when the header says nothing about a singular M.
-template <int N, class F>
-void check_header_against_runtime(const std::string& robot, const std::string& tip, bool has_friction,
+template <int NQ, int N, class F>
+void check_header_against_runtime(const std::string& robot, const std::string& tip, bool floating_base, bool has_friction,
                                   bool has_forward_dynamics, bool says_singular, F evaluate) {
   description::LoadOptions options;
   if (!tip.empty()) options.tip = tip;
+  options.floating_base = floating_base && robot.size() > 5 && robot.substr(robot.size() - 5) == ".urdf";
   const model::Model m = description::load(robot, options);
-  REQUIRE(m.dof() == N);
+  REQUIRE(m.nq() == NQ);
+  REQUIRE(m.nv() == N);
+  REQUIRE(m.floating_base == floating_base);
+  const int ov = N - m.dof();
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
   Eigen::Matrix<double, N, 1> viscous, coulomb;
-  for (int k = 0; k < N; ++k) {
-    viscous[k] = model::evaluate(m.joints[k].viscous, m.defaults());
-    coulomb[k] = model::evaluate(m.joints[k].coulomb, m.defaults());
+  viscous.setZero(), coulomb.setZero();
+  for (int k = 0; k < m.dof(); ++k) {
+    viscous[ov + k] = model::evaluate(m.joints[k].viscous, m.defaults());
+    coulomb[ov + k] = model::evaluate(m.joints[k].coulomb, m.defaults());
   }
   CHECK(has_friction == (viscous.norm() + coulomb.norm() > 0));
   std::mt19937 rng(2026);
-  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
+  std::uniform_real_distribution<double> rate(-2, 2), accel(-5, 5), wrench(-10, 10);
   double worst[10] = {};
   int singular_states = 0;
   const char* names[10] = {"M", "c", "C", "g", "tau", "qdd", "K", "P", "friction", "J^T F_tip"};
   for (int s = 0; s < 1000; ++s) {
-    Eigen::Matrix<double, N, 1> q, qd, qdd, tau;
+    const Eigen::Matrix<double, NQ, 1> q = random_configuration<NQ>(rng, floating_base);
+    Eigen::Matrix<double, N, 1> qd, qdd, tau;
     Eigen::Matrix<double, 6, 1> F_tip;
-    for (int k = 0; k < N; ++k) q[k] = angle(rng), qd[k] = rate(rng), qdd[k] = accel(rng), tau[k] = 10 * accel(rng);
+    for (int k = 0; k < N; ++k) qd[k] = rate(rng), qdd[k] = accel(rng), tau[k] = 10 * accel(rng);
     for (int k = 0; k < 6; ++k) F_tip[k] = wrench(rng);
     const HeaderValues<N> v = evaluate(q, qd, qdd, tau, F_tip);
     Eigen::Matrix<double, N, 1> friction;
@@ -84,7 +101,7 @@ void check_header_against_runtime(const std::string& robot, const std::string& t
     const Eigen::Matrix<double, N, N> M = crba(rt, data, q);
     at(0, relative(v.M, M));
     at(1, relative(v.c, coriolis_vector(rt, data, q, qd)));
-    at(2, relative(v.C, coriolis_matrix(rt, data, q, qd)));
+    if (!floating_base) at(2, relative(v.C, coriolis_matrix(rt, data, q, qd)));
     at(3, relative(v.g, gravity_vector(rt, data, q)));
     at(4, relative(v.tau, rnea(rt, data, q, qd, qdd) + friction));
     const bool singular = is_singular<N>(M);
@@ -109,27 +126,31 @@ void check_header_against_runtime(const std::string& robot, const std::string& t
   }
 }
 
-/// d tau/d q by the autodiff instantiation against central differences of the double one.
-template <int N, class FAD, class F>
+/// d tau/d q by the autodiff instantiation against central differences of the double one (q has
+/// NQ entries, tau N; a floating base's quaternion is differentiated as four free numbers).
+template <int NQ, int N, class FAD, class F>
 void check_header_autodiff(FAD tau_ad, F tau) {
-  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, NQ, 1>>;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int s = 0; s < 5; ++s) {
-    Eigen::Matrix<double, N, 1> q, qd, qdd;
-    for (int k = 0; k < N; ++k) q[k] = u(rng), qd[k] = u(rng), qdd[k] = u(rng);
-    Eigen::Matrix<AD, N, 1> q_ad, qd_ad, qdd_ad;
+    Eigen::Matrix<double, NQ, 1> q;
+    Eigen::Matrix<double, N, 1> qd, qdd;
+    for (int k = 0; k < NQ; ++k) q[k] = u(rng);
+    for (int k = 0; k < N; ++k) qd[k] = u(rng), qdd[k] = u(rng);
+    Eigen::Matrix<AD, NQ, 1> q_ad;
+    Eigen::Matrix<AD, N, 1> qd_ad, qdd_ad;
+    for (int k = 0; k < NQ; ++k) q_ad[k] = AD(q[k], NQ, k);
     for (int k = 0; k < N; ++k) {
-      q_ad[k] = AD(q[k], N, k);
-      qd_ad[k] = AD(qd[k], Eigen::Matrix<double, N, 1>::Zero());
-      qdd_ad[k] = AD(qdd[k], Eigen::Matrix<double, N, 1>::Zero());
+      qd_ad[k] = AD(qd[k], Eigen::Matrix<double, NQ, 1>::Zero());
+      qdd_ad[k] = AD(qdd[k], Eigen::Matrix<double, NQ, 1>::Zero());
     }
     const Eigen::Matrix<AD, N, 1> t = tau_ad(q_ad, qd_ad, qdd_ad);
-    Eigen::Matrix<double, N, N> J, J_fd;
+    Eigen::Matrix<double, N, NQ> J, J_fd;
     const double h = 1e-6;
-    for (int k = 0; k < N; ++k) {
+    for (int k = 0; k < NQ; ++k) {
       for (int r = 0; r < N; ++r) J(r, k) = t[r].derivatives()[k];
-      Eigen::Matrix<double, N, 1> qp = q, qm = q;
+      Eigen::Matrix<double, NQ, 1> qp = q, qm = q;
       qp[k] += h, qm[k] -= h;
       J_fd.col(k) = (tau(qp, qd, qdd) - tau(qm, qd, qdd)) / (2 * h);
     }
