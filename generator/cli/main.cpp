@@ -93,6 +93,7 @@ void announce_closed_form(const eomgen::model::Model& model, const std::string& 
 std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& options) {
   std::vector<std::string> out;
   if (options.tip) out.insert(out.end(), {"--tip", *options.tip});
+  if (options.floating_base) out.push_back("--floating-base");
   if (options.strict) out.push_back("--strict");
   if (options.repair_inertia) out.push_back("--repair-inertia");
   if (options.snap_angles) out.insert(out.end(), {"--snap-angles", eomgen::model::shortest_decimal(*options.snap_angles)});
@@ -117,6 +118,9 @@ int usage(const CLI::App& app, const CLI::ParseError& e) {
   return 2;
 }
 
+constexpr const char* tip_help =
+    "URDF: the tip links, comma-separated (A or A,B): model the paths from the root to them (default the whole tree)";
+
 int run(int argc, char** argv) {
   CLI::App app{"eomgen: equations of motion of robot manipulators, derived from the Lagrangian"};
   app.require_subcommand(1);
@@ -127,12 +131,12 @@ int run(int argc, char** argv) {
 
   auto* info = app.add_subcommand("info", "print the model: joints, parameters, masses, inertias, and M_{i,i-1}, A_i, G_i");
   info->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
-  info->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+  info->add_option("--tip", tip, tip_help);
 
   auto* convert = app.add_subcommand("convert", "convert a description (e.g. a URDF) to eomgen's YAML (frames form)");
   convert->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
   convert->add_option("-o,--output", output, "the YAML file to write")->required();
-  convert->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+  convert->add_option("--tip", tip, tip_help);
 
   std::string format = "text", only;
   bool ascii = false, standalone = false, derivation = false;
@@ -150,7 +154,7 @@ int run(int argc, char** argv) {
                   "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
   print->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   print->add_flag("--quiet", quiet, "no expected time or progress on stderr");
-  print->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+  print->add_option("--tip", tip, tip_help);
 
   int samples = 100;
   bool structured_only = false;
@@ -162,7 +166,7 @@ int run(int argc, char** argv) {
       ->excludes(verify_closed);
   verify->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   verify->add_flag("--quiet", quiet, "no expected time or progress on stderr");
-  verify->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+  verify->add_option("--tip", tip, tip_help);
 
   std::string name;
   bool stats = false;
@@ -172,12 +176,13 @@ int run(int argc, char** argv) {
   generate->add_option("--name", name, "the header's namespace and file name (default: the robot's name)");
   generate->add_flag("--stats", stats, "print the operation counts of each function");
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
-  generate->add_option("--tip", tip, "URDF: the tip link of the chain where the tree branches");
+  generate->add_option("--tip", tip, tip_help);
 
   // How descriptions are loaded, on every subcommand.
   eomgen::description::LoadOptions load_options;
   double snap_angles = 0;
   for (CLI::App* command : {info, convert, print, verify, generate}) {
+    command->add_flag("--floating-base", load_options.floating_base, "URDF: the root link is a free-floating base");
     command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
     command->add_flag("--repair-inertia", load_options.repair_inertia,
                       "move inertias slightly off physical to the nearest physical ones (says how far)");

@@ -325,35 +325,41 @@ void AngleSnapper::finish(std::vector<std::string>& warnings) const {
 
 // ---------------------------------------------------------------------------------------------
 
-void check_model_values(const model::Model& model, const std::vector<Place>& links) {
-  const GiNaC::exmap values = model.defaults();
-  for (std::size_t i = 0; i < model.joints.size(); ++i) {
-    const model::Joint& j = model.joints[i];
-    const Place& place = links[i];
-    const auto at = [&](double x, const std::string& what) {
-      if (auto p = magnitude_problem(x)) throw DescriptionError(place.where, place.field, what + ": " + *p);
-    };
-    double mass = 0;
-    Eigen::Vector3d com, p;
-    Eigen::Matrix3d inertia;
-    try {
-      mass = model::evaluate(j.link.mass, values);
-      com = model::evaluate_vec3(j.link.com, values);
-      inertia = model::evaluate_mat3(j.link.inertia, values);
-      p = model::evaluate_vec3(j.origin.p, values);
-    } catch (const std::domain_error& e) {
-      throw DescriptionError(place.where, place.field, std::string("a value of the link ") + e.what());
-    }
-    at(mass, "the mass");
-    for (int k = 0; k < 3; ++k) {
-      at(com[k], "the centre of mass");
-      at(mass * com[k], "the mass times the centre of mass");
-      at(p[k], "the joint's origin");
-    }
-    // The rotational inertia about the joint frame, as the spatial inertia holds it.
-    const Eigen::Matrix3d about_frame = inertia + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
-    for (int k = 0; k < 9; ++k) at(about_frame.data()[k], "the inertia about the joint frame");
+namespace {
+/// A body's numbers (and its frame's origin `p`, stated in the same frame as the body's parent).
+void check_body_values(const model::Body& body, const model::Vec3* origin, const GiNaC::exmap& values,
+                       const Place& place) {
+  const auto at = [&](double x, const std::string& what) {
+    if (auto p = magnitude_problem(x)) throw DescriptionError(place.where, place.field, what + ": " + *p);
+  };
+  double mass = 0;
+  Eigen::Vector3d com, p = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia;
+  try {
+    mass = model::evaluate(body.mass, values);
+    com = model::evaluate_vec3(body.com, values);
+    inertia = model::evaluate_mat3(body.inertia, values);
+    if (origin) p = model::evaluate_vec3(*origin, values);
+  } catch (const std::domain_error& e) {
+    throw DescriptionError(place.where, place.field, std::string("a value of the link ") + e.what());
   }
+  at(mass, "the mass");
+  for (int k = 0; k < 3; ++k) {
+    at(com[k], "the centre of mass");
+    at(mass * com[k], "the mass times the centre of mass");
+    at(p[k], "the joint's origin");
+  }
+  // The rotational inertia about the joint frame, as the spatial inertia holds it.
+  const Eigen::Matrix3d about_frame = inertia + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+  for (int k = 0; k < 9; ++k) at(about_frame.data()[k], "the inertia about the joint frame");
+}
+}  // namespace
+
+void check_model_values(const model::Model& model, const std::vector<Place>& links, const std::optional<Place>& base) {
+  const GiNaC::exmap values = model.defaults();
+  for (std::size_t i = 0; i < model.joints.size(); ++i)
+    check_body_values(model.joints[i].link, &model.joints[i].origin.p, values, links[i]);
+  if (model.floating_base && base) check_body_values(model.base, nullptr, values, *base);
 }
 
 }  // namespace eomgen::description

@@ -91,11 +91,13 @@ constexpr double angle_hint_tolerance = 1e-3;
 /// After reading: every number of every link the dynamics use (mass, mass times centre of mass,
 /// the inertia about the joint frame, the joint's origin) is finite and within bounds, derived
 /// ones included (a centre of mass of 1e20 m squares past max_magnitude). `links[i]` places the
-/// i-th joint's link in the reader's terms (where, and the field of its body).
+/// i-th joint's link in the reader's terms (where, and the field of its body); `base` the
+/// floating base's body (checked when given and the model has a floating base).
 struct Place {
   model::Location where;
   std::string field;
 };
-void check_model_values(const model::Model& model, const std::vector<Place>& links);
+void check_model_values(const model::Model& model, const std::vector<Place>& links,
+                        const std::optional<Place>& base = std::nullopt);
 
 }  // namespace eomgen::description

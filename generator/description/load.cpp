@@ -16,6 +16,10 @@ model::Model load(const std::string& path, const LoadOptions& options) {
   if (ends_with(path, ".urdf") || ends_with(path, ".xml")) return load_urdf(path, options);
   if (ends_with(path, ".yaml") || ends_with(path, ".yml")) {
     if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF files only");
+    if (options.floating_base)
+      throw DescriptionError({path}, "--floating-base",
+                             "applies to URDF files only; a YAML description states a floating base itself, with "
+                             "`base: {type: floating, link: {...}}`");
     return load_yaml(path, options);
   }
   throw DescriptionError({path}, "", "unknown description format: expected a .yaml, .yml or .urdf file");

@@ -1,5 +1,5 @@
-// How a description is loaded: the choices a user makes on the command line (--tip, --strict,
-// --repair-inertia, --snap-angles), shared by every reader.
+// How a description is loaded: the choices a user makes on the command line (--tip, --floating-base,
+// --strict, --repair-inertia, --snap-angles), shared by every reader.
 #pragma once
 
 #include <optional>
@@ -8,7 +8,11 @@
 namespace eomgen::description {
 
 struct LoadOptions {
-  std::optional<std::string> tip;  // URDF: the tip link where the tree branches
+  /// URDF: the tip links, comma-separated ("A" or "A,B"): the sub-tree of the paths from the root
+  /// to them, tips in that order; unset, the whole tree.
+  std::optional<std::string> tip;
+  /// URDF: the root link is a free-floating base body (a YAML states it with `base:`).
+  bool floating_base = false;
   /// Refuse what is otherwise loaded with a warning (an inertia slightly off physical).
   bool strict = false;
   /// Move an inertia that is slightly off physical to the nearest physical one (and say how far).

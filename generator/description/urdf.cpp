@@ -255,13 +255,17 @@ void index_document(Document& doc, const std::string& text) {
   // A tree: every link the child of at most one joint, and no cycle.
   std::map<std::string, std::string> parent_joint;  // child link -> joint
   std::map<std::string, std::string> parent_link;   // child link -> parent link
+  bool complete = true;                             // every joint names its parent and child
   for (TiXmlElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const std::string name = e->Attribute("name");
     const TiXmlElement* child = e->FirstChildElement("child");
     const TiXmlElement* parent = e->FirstChildElement("parent");
     const char* child_name = child ? child->Attribute("link") : nullptr;
     const char* parent_name = parent ? parent->Attribute("link") : nullptr;
-    if (child_name == nullptr || parent_name == nullptr) continue;  // urdfdom says so below
+    if (child_name == nullptr || parent_name == nullptr) {  // urdfdom says so below
+      complete = false;
+      continue;
+    }
     if (std::string(child_name) == parent_name)
       doc.fail(e, joint_field(name, "child"),
                "expected a tree, found a loop: link '" + std::string(child_name) + "' is its own parent");
@@ -289,12 +293,22 @@ void index_document(Document& doc, const std::string& text) {
     }
     cleared.insert(walk.begin(), walk.end());
   }
+  // One root: every link but one is some joint's child (urdfdom says "two root links" without a
+  // place).
+  std::vector<std::string> roots;
+  for (const std::string& name : doc.link_order)
+    if (!parent_link.count(name)) roots.push_back(name);
+  if (complete && roots.size() > 1)
+    doc.fail(doc.links.at(roots[1]), "link[" + roots[1] + "]",
+             "expected one root link (a link that is no joint's child), found a second: '" + roots[1] +
+                 "' besides '" + roots[0] + "' (line " + std::to_string(doc.links.at(roots[0])->Row()) +
+                 "); attach it with a joint");
 }
 
 std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::vector<std::string>& warnings);
 
-/// In document order, what is checked on every joint and link of the file, on the chain or off
-/// it: origins' angles (snapped under --snap-angles), limits and friction, masses and inertias.
+/// In document order, what is checked on every joint and link of the file, in the modelled tree
+/// or off it: origins' angles (snapped under --snap-angles), limits and friction, masses and inertias.
 void check_elements(Document& doc) {
   AngleSnapper snapper(doc.options);
   const auto snap_origin = [&](const TiXmlElement* origin, const std::string& field) {
@@ -377,7 +391,7 @@ urdf::ModelInterfaceSharedPtr parse_urdfdom(const Document& doc, const std::stri
 }
 
 // ---------------------------------------------------------------------------------------------
-// Building the chain
+// Building the tree
 
 using Transform = eomgen::Transform<double>;
 
@@ -491,6 +505,30 @@ std::string few(const std::vector<std::string>& names, std::size_t count) {
   return out;
 }
 
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
+/// The --tip list: link names separated by commas (blanks around a name ignored), each once.
+std::vector<std::string> tip_names(const Document& doc, const std::string& list) {
+  std::vector<std::string> names;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = list.find(',', start);
+    std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+    while (!name.empty() && blank(name.back())) name.pop_back();
+    name.erase(name.begin(), std::find_if_not(name.begin(), name.end(), blank));
+    if (name.empty()) doc.fail(doc.robot, "--tip", "expected link names separated by commas, found " + quote(list));
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      doc.fail(doc.robot, "--tip", "expected each link once, found '" + name + "' twice");
+    names.push_back(name);
+    if (comma == std::string::npos) return names;
+    start = comma + 1;
+  }
+}
+
 }  // namespace
 
 model::Model load_urdf(const std::string& path, const std::optional<std::string>& tip_link) {
@@ -500,7 +538,6 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 }
 
 model::Model load_urdf(const std::string& path, const LoadOptions& options) {
-  const std::optional<std::string>& tip_link = options.tip;
   const std::string text = read_file(path);
   if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     throw DescriptionError({path}, "", "empty file: expected a URDF <robot> element");
@@ -512,83 +549,23 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   check_elements(doc);
   const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc, text);
   const auto child_link = [&](const urdf::JointSharedPtr& j) { return robot->getLink(j->child_link_name); };
-
-  // Does a link's subtree hold a moving joint? Computed for every link at once, children before
-  // parents (an explicit stack: a chain of 10,000 fixed joints is as deep).
-  std::set<std::string> moving_below;
-  {
-    std::vector<std::pair<urdf::LinkConstSharedPtr, bool>> stack{{robot->getRoot(), false}};
-    while (!stack.empty()) {
-      auto [link, children_done] = stack.back();
-      stack.pop_back();
-      if (!children_done) {
-        stack.push_back({link, true});
-        for (const auto& j : link->child_joints)
-          if (const auto child = child_link(j)) stack.push_back({child, false});
-        continue;
-      }
-      for (const auto& j : link->child_joints)
-        if (j->type != urdf::Joint::FIXED || moving_below.count(j->child_link_name)) moving_below.insert(link->name);
-    }
-  }
-  const auto has_moving = [&](const urdf::Link& link) { return moving_below.count(link.name) > 0; };
-
   const urdf::LinkConstSharedPtr root = robot->getRoot();
-  urdf::LinkConstSharedPtr tip;
-  if (tip_link) {
-    tip = robot->getLink(*tip_link);
-    if (!tip)
-      throw DescriptionError(doc.at(doc.robot), "--tip",
-                             "expected the name of a link, found '" + *tip_link + "'; the links are " +
-                                 few(doc.link_order, 8));
-  } else {
-    // Follow the only branch with moving joints; past the last one, follow fixed joints while
-    // there is just one way to go.
-    tip = root;
-    for (;;) {
-      std::vector<urdf::LinkConstSharedPtr> moving;
-      for (const auto& j : tip->child_joints) {
-        const auto child = child_link(j);
-        if (child && (j->type != urdf::Joint::FIXED || has_moving(*child))) moving.push_back(child);
-      }
-      if (moving.size() > 1) {
-        std::vector<std::string> names;
-        for (const auto& c : moving) names.push_back(c->name);
-        std::string list;
-        for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + names[i];
-        doc.fail(doc.links.at(tip->name), "",
-                 "the tree branches at link " + tip->name + " (children " + list + "); choose a chain with --tip LINK");
-      }
-      if (moving.size() == 1) {
-        tip = moving.front();
-        continue;
-      }
-      if (tip->child_joints.size() == 1 && child_link(tip->child_joints.front())) {
-        tip = child_link(tip->child_joints.front());
-        continue;
-      }
-      break;
+
+  // What is modelled: the whole tree, or the union of the paths from the root to the --tip links.
+  std::vector<urdf::LinkConstSharedPtr> tip_links;
+  if (options.tip)
+    for (const std::string& name : tip_names(doc, *options.tip)) {
+      const urdf::LinkConstSharedPtr link = robot->getLink(name);
+      if (!link)
+        doc.fail(doc.robot, "--tip",
+                 "expected the name of a link, found '" + name + "'; the links are " + few(doc.link_order, 8));
+      tip_links.push_back(link);
     }
-  }
-
-  // The joints from the root to the tip.
-  std::vector<urdf::JointSharedPtr> path_joints;
-  for (urdf::LinkConstSharedPtr link = tip; link && link->parent_joint; link = link->getParent())
-    path_joints.push_back(link->parent_joint);
-  std::reverse(path_joints.begin(), path_joints.end());
-
-  for (const auto& j : path_joints) {
-    const TiXmlElement* element = doc.joints.at(j->name);
-    const char* written = element->Attribute("type");
-    const std::string type = written ? written : "";
-    if (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR || j->type == urdf::Joint::UNKNOWN)
-      doc.fail(element, joint_field(j->name, "type"),
-               "expected revolute, continuous, prismatic or fixed on a fixed-base chain, found " + type);
-    if (j->mimic)
-      doc.fail(element, joint_field(j->name, "mimic"),
-               "mimic joints are not supported (joint " + j->name + " mimics " + j->mimic->joint_name +
-                   "); choose a chain without it with --tip LINK");
-  }
+  std::set<std::string> selected;
+  for (const auto& tip : tip_links)
+    for (urdf::LinkConstSharedPtr link = tip; link && selected.insert(link->name).second; link = link->getParent()) {
+    }
+  const auto in_tree = [&](const urdf::Link& link) { return tip_links.empty() || selected.count(link.name) > 0; };
 
   model::Model m;
   m.name = identifier_for(robot->getName());
@@ -598,20 +575,21 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
                                             " is not a C++ identifier (it names the generated namespace); using " +
                                             quote(m.name) + " (generate --name chooses another)"));
   m.source = path;
-  m.tip().name = tip->name;
 
-  // Links rigidly attached to a link (itself and everything below it through fixed joints), with
-  // their poses in its frame; in depth-first order, with an explicit stack.
-  const auto collect = [&](const urdf::LinkConstSharedPtr& top, std::vector<NumericBody>& bodies) {
+  // Links rigidly attached to a link (itself and everything below it through fixed joints, in the
+  // modelled tree or off it), with their poses in its frame; in depth-first order, with an
+  // explicit stack (a chain of 10,000 fixed joints is as deep).
+  const auto collect = [&](const urdf::LinkConstSharedPtr& top) {
+    std::vector<NumericBody> bodies;
     std::vector<std::pair<urdf::LinkConstSharedPtr, Transform>> stack{{top, Transform::identity()}};
     while (!stack.empty()) {
       const auto [link, T] = stack.back();
       stack.pop_back();
       if (const auto& b = doc.bodies.at(link->name)) {
-        NumericBody placed = *b;
-        placed.com = T.R * b->com + T.p;
-        placed.inertia = T.R.isIdentity(0) ? b->inertia : Eigen::Matrix3d(T.R * b->inertia * T.R.transpose());
-        bodies.push_back(placed);
+        NumericBody moved = *b;
+        moved.com = T.R * b->com + T.p;
+        moved.inertia = T.R.isIdentity(0) ? b->inertia : Eigen::Matrix3d(T.R * b->inertia * T.R.transpose());
+        bodies.push_back(moved);
       }
       const auto& joints = link->child_joints;
       for (auto j = joints.rbegin(); j != joints.rend(); ++j) {
@@ -620,28 +598,35 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
           stack.push_back({child, T * origin_of(doc, doc.joints.at((*j)->name), joint_field((*j)->name, "origin"))});
       }
     }
+    return to_body(sum_bodies(bodies));
   };
 
-  model::Pose pending;  // fixed joints since the last moving one
-  std::vector<std::string> skipped;
-  for (const auto& j : path_joints) {
-    const TiXmlElement* element = doc.joints.at(j->name);
-    const model::Pose origin = pose_of(doc, element, joint_field(j->name, "origin"));
-    if (j->type == urdf::Joint::FIXED) {
-      pending = pending * origin;
-      continue;
+  std::vector<std::string> mimics;  // "name (mimics other)"
+  const TiXmlElement* first_mimic = nullptr;
+  std::string first_mimic_joint;
+  /// The Model joint of a moving URDF joint hanging from Model joint `parent` at `origin`.
+  const auto moving_joint = [&](const urdf::Joint& j, int parent, const model::Pose& origin) {
+    const TiXmlElement* element = doc.joints.at(j.name);
+    const char* written = element->Attribute("type");
+    const std::string type = written ? written : "";
+    if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR || j.type == urdf::Joint::UNKNOWN)
+      doc.fail(element, joint_field(j.name, "type"),
+               "expected revolute, continuous, prismatic or fixed inside the tree, found " + type +
+                   (j.type == urdf::Joint::FLOATING ? " (a floating base is the root link's, with --floating-base)" : ""));
+    if (j.mimic) {
+      mimics.push_back(j.name + " (mimics " + j.mimic->joint_name + ")");
+      if (first_mimic == nullptr) first_mimic = element->FirstChildElement("mimic"), first_mimic_joint = j.name;
     }
     model::Joint joint;
-    joint.parent = static_cast<int>(m.joints.size()) - 1;
-    joint.name = j->name;
+    joint.parent = parent;
+    joint.name = j.name;
     joint.where = doc.at(element);
-    joint.link_name = j->child_link_name;
-    joint.origin = pending * origin;
-    pending = model::Pose{};
-    joint.type = j->type == urdf::Joint::PRISMATIC ? model::JointType::prismatic : model::JointType::revolute;
+    joint.link_name = j.child_link_name;
+    joint.origin = origin;
+    joint.type = j.type == urdf::Joint::PRISMATIC ? model::JointType::prismatic : model::JointType::revolute;
 
     const Eigen::Vector3d axis =
-        doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j->name, "axis"), Eigen::Vector3d::UnitX());
+        doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j.name, "axis"), Eigen::Vector3d::UnitX());
     const double norm = axis.stableNorm();  // checked non-zero by check_elements()
     const Eigen::Vector3d u = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
     joint.screw = GiNaC::matrix(6, 1);
@@ -651,53 +636,114 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
     }
 
     if (const TiXmlElement* dynamics = element->FirstChildElement("dynamics")) {
-      joint.viscous = num(doc.number(dynamics, "damping", joint_field(j->name, "dynamics.damping")).value_or(0.0));
-      joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j->name, "dynamics.friction")).value_or(0.0));
+      joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
+      joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
     }
     if (const TiXmlElement* limit = element->FirstChildElement("limit")) {
       const auto value = [&](const char* a) -> std::optional<ex> {
-        if (auto x = doc.number(limit, a, joint_field(j->name, std::string("limit.") + a))) return num(*x);
+        if (auto x = doc.number(limit, a, joint_field(j.name, std::string("limit.") + a))) return num(*x);
         return std::nullopt;
       };
-      if (j->type != urdf::Joint::CONTINUOUS) {
+      if (j.type != urdf::Joint::CONTINUOUS) {
         joint.limits.lower = value("lower");
         joint.limits.upper = value("upper");
       }
       joint.limits.velocity = value("velocity");
       joint.limits.effort = value("effort");
     }
-
-    std::vector<NumericBody> bodies;
-    const auto child = child_link(j);
-    if (child) collect(child, bodies);
-    joint.link = to_body(sum_bodies(bodies));
-
+    if (const auto child = robot->getLink(j.child_link_name)) joint.link = collect(child);
     model::make_joint_symbols(joint, "q" + std::to_string(m.joints.size() + 1));
-    m.joints.push_back(std::move(joint));
+    return joint;
+  };
+
+  // Depth-first from the root, children in document order (urdfdom's child_joints): each moving
+  // joint becomes the Model's next joint, so a parent comes before its children and a subtree's
+  // joints are consecutive; a fixed joint places its child link on the link it hangs from.
+  struct Placed {
+    int carrier = -1;   // the Model joint whose link carries the link (-1: the base)
+    model::Pose pose;   // the link's frame in {j_carrier} (in the root link's frame for -1)
+  };
+  struct Visit {
+    urdf::LinkConstSharedPtr link;
+    urdf::JointConstSharedPtr joint;  // the joint that reaches it; null for the root
+    Placed from;                      // where its parent link is
+  };
+  std::map<std::string, Placed> placed;
+  std::vector<Visit> stack{{root, nullptr, {}}};
+  while (!stack.empty()) {
+    const Visit visit = stack.back();
+    stack.pop_back();
+    Placed here = visit.from;
+    if (visit.joint) {
+      const urdf::Joint& j = *visit.joint;
+      const model::Pose origin = visit.from.pose * pose_of(doc, doc.joints.at(j.name), joint_field(j.name, "origin"));
+      if (j.type == urdf::Joint::FIXED) {
+        here.pose = origin;
+      } else {
+        m.joints.push_back(moving_joint(j, visit.from.carrier, origin));
+        here = {m.dof() - 1, model::Pose{}};
+      }
+    }
+    placed[visit.link->name] = here;
+    const auto& joints = visit.link->child_joints;
+    for (auto j = joints.rbegin(); j != joints.rend(); ++j)
+      if (const auto child = child_link(*j); child && in_tree(*child)) stack.push_back({child, *j, here});
   }
+
+  std::vector<std::string> tip_list;
+  for (const auto& tip : tip_links) tip_list.push_back(tip->name);
   if (m.joints.empty())
-    doc.fail(doc.robot, tip_link ? "--tip" : "",
-             "expected at least one moving joint between the root link " + root->name + " and the tip link " +
-                 tip->name + ", found none");
-  m.tip().link = m.dof() - 1;
-  m.tip().pose = pending;
+    doc.fail(doc.robot, options.tip ? "--tip" : "",
+             "expected at least one moving joint between the root link " + root->name +
+                 (tip_links.empty() ? " and the ends of its tree"
+                                    : (tip_links.size() == 1 ? " and the tip link " : " and the tip links ") +
+                                          listed(tip_list)) +
+                 ", found none");
+
+  // The tips: the --tip links in their order; by default, past each moving joint that carries no
+  // other, the link reached by fixed joints while there is just one way to go.
+  m.tips.clear();
+  if (!tip_links.empty()) {
+    for (const auto& tip : tip_links) m.tips.push_back({tip->name, placed.at(tip->name).carrier, placed.at(tip->name).pose});
+  } else {
+    std::vector<bool> carries(m.joints.size(), false);
+    for (const model::Joint& joint : m.joints)
+      if (joint.parent >= 0) carries[static_cast<std::size_t>(joint.parent)] = true;
+    for (std::size_t i = 0; i < m.joints.size(); ++i) {
+      if (carries[i]) continue;
+      urdf::LinkConstSharedPtr link = robot->getLink(m.joints[i].link_name);
+      while (link->child_joints.size() == 1 && child_link(link->child_joints.front()))
+        link = child_link(link->child_joints.front());
+      m.tips.push_back({link->name, static_cast<int>(i), placed.at(link->name).pose});
+    }
+  }
+
+  if (options.floating_base) {
+    m.floating_base = true;
+    m.base = collect(root);
+  }
   std::vector<Place> places;
   for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name)), link_field(joint.link_name, "inertial")});
-  check_model_values(m, places);
+  check_model_values(m, places, Place{doc.at(doc.links.at(root->name)), link_field(root->name, "inertial")});
+  if (!mimics.empty())
+    doc.warnings.push_back(warning_line(doc.at(first_mimic), joint_field(first_mimic_joint, "mimic"),
+                                        "modelled as independent joints, each with its own coordinate: " + listed(mimics)));
   m.warnings = doc.warnings;
 
-  // What the chain leaves out: moving joints hanging off it.
-  std::set<std::string> on_chain;
-  for (const auto& j : path_joints) on_chain.insert(j->name);
+  // What the model leaves out: moving joints hanging off it.
+  std::set<std::string> modelled;
+  for (const model::Joint& joint : m.joints) modelled.insert(joint.name);
+  std::vector<std::string> skipped;
   for (const auto& [name, joint] : robot->joints_)
-    if (joint->type != urdf::Joint::FIXED && !on_chain.count(name)) skipped.push_back(name);
-  m.description = "Imported from the URDF robot " + robot->getName() + ": the chain from link " + root->name +
-                  " to link " + tip->name + ".";
-  if (!skipped.empty()) {
-    m.description += " Not modelled (off the chain):";
-    for (std::size_t i = 0; i < skipped.size(); ++i) m.description += (i ? ", " : " ") + skipped[i];
-    m.description += ".";
-  }
+    if (joint->type != urdf::Joint::FIXED && !modelled.count(name)) skipped.push_back(name);
+  std::vector<std::string> ends;
+  for (const model::Frame& tip : m.tips) ends.push_back(tip.name);
+  const bool chain = m.is_chain() && m.tips.size() == 1;
+  m.description = "Imported from the URDF robot " + robot->getName() + ": the " + (chain ? "chain" : "tree") +
+                  " from link " + root->name + (ends.size() == 1 ? " to link " : " to links ") + listed(ends) +
+                  (m.floating_base ? ", on link " + root->name + " as a floating base" : "") + ".";
+  if (!skipped.empty())
+    m.description += std::string(" Not modelled (off the ") + (chain ? "chain" : "tree") + "): " + listed(skipped) + ".";
   return m;
 }
 

@@ -1,4 +1,5 @@
-// The URDF importer: a fixed-base serial chain of a URDF file as a Model in the frames form.
+// The URDF importer: the kinematic tree of a URDF file (or the sub-tree to chosen tip links) as a
+// Model in the frames form, on a fixed base or, with --floating-base, on its root link set free.
 //
 // urdfdom reads the file (it is the reference reader of the format and rejects what ROS rejects);
 // TinyXML reads it a second time for what urdfdom does not keep: the line and column of every
@@ -14,14 +15,19 @@
 
 namespace eomgen::description {
 
-/// The chain from the root link to `tip_link` (default: the end of the only chain of moving
-/// joints; a tree that branches needs a tip). revolute and continuous joints are revolute,
-/// prismatic joints prismatic; fixed joints are merged (the links they carry become part of the
-/// moving link before them, their origins compose into the next joint's origin or the tip).
-/// Throws DescriptionError on anything it cannot model: malformed XML, floating, planar or mimic
-/// joints on the chain, loops, unphysical inertias, zero axes, numbers that are not finite.
-/// Every joint and link of the file is checked, on the chain or off it; what is only slightly off
-/// (an inertia, see LoadOptions) is a warning in the model's `warnings`.
+/// The tree from the root link, depth-first in document order: every moving joint (revolute and
+/// continuous joints are revolute, prismatic joints prismatic) becomes a joint; fixed joints are
+/// merged (the links they carry become part of the moving link above them, their origins compose
+/// into the next joint's origin or a tip). Tips: one per moving joint that carries no other, the
+/// link reached from its child link by fixed joints while there is just one way to go; with
+/// options.tip ("A,B"), only the paths from the root to those links, and they are the tips, in
+/// that order (a single link gives the chain to it). Without options.floating_base the root
+/// link's body is welded to the world and dropped; with it, it is the Model's free base. Mimic
+/// joints are independent joints (one warning names them).
+/// Throws DescriptionError on anything it cannot model: malformed XML, floating or planar joints
+/// in the tree, two root links, loops, unphysical inertias, zero axes, numbers that are not
+/// finite. Every joint and link of the file is checked, in the tree or off it; what is only
+/// slightly off (an inertia, see LoadOptions) is a warning in the model's `warnings`.
 model::Model load_urdf(const std::string& path, const LoadOptions& options);
 model::Model load_urdf(const std::string& path, const std::optional<std::string>& tip_link);
 

@@ -25,7 +25,7 @@ namespace {
 std::vector<model::Model> every_robot() {
   std::vector<model::Model> models;
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
-    models.push_back(description::load(e.path().string()));
+    if (e.path().extension() == ".yaml") models.push_back(description::load(e.path().string()));  // not robots/urdf/
   models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
   return models;
 }

@@ -116,12 +116,12 @@ TEST_CASE("urdf: every shared URDF loads with the DOF of SOURCES.md") {
     std::optional<std::string> tip;
     int dof;
   };
-  // panda_with_fingers branches at the hand: the chain to one finger has the 7 arm joints and
-  // that finger's joint (SOURCES.md counts 9 for the whole tree, both fingers).
+  // panda_with_fingers branches at the hand: the whole tree has the 7 arm joints and both
+  // fingers' (as SOURCES.md counts), the chain to one finger the 7 arm joints and that finger's.
   const Case cases[] = {
       {"ur3.urdf", std::nullopt, 6},           {"ur5.urdf", std::nullopt, 6},
       {"ur10.urdf", std::nullopt, 6},          {"panda_arm.urdf", std::nullopt, 7},
-      {"panda_with_fingers.urdf", "panda_leftfinger", 8},
+      {"panda_with_fingers.urdf", "panda_leftfinger", 8}, {"panda_with_fingers.urdf", std::nullopt, 9},
       {"iiwa14.urdf", std::nullopt, 7},        {"kinova_j2s6s200.urdf", std::nullopt, 6},
       {"jaco_j2s7s300_arm.urdf", std::nullopt, 7}, {"z1.urdf", std::nullopt, 7},
       {"bravo7_no_ee.urdf", std::nullopt, 6},  {"double_pendulum.urdf", std::nullopt, 2},
@@ -285,29 +285,36 @@ TEST_CASE("urdf: bad input is one error at the element it is about") {
     check_error(scratch, "planar", two_link("planar"), "<joint name=\"j1\"", "joint[j1].type",
                 {"expected revolute", "found planar"});
   }
-  SUBCASE("mimic joint on the chain") {
-    check_error(scratch, "mimic", two_link("revolute", "", "", "<mimic joint=\"j1\" multiplier=\"2\"/>"),
-                "<joint name=\"j2\"", "joint[j2].mimic", {"mimic joints are not supported", "j1"});
+  SUBCASE("a mimic joint is an independent joint, with one warning") {
+    const std::string text = two_link("revolute", "", "", "<mimic joint=\"j1\" multiplier=\"2\"/>");
+    const std::string path = scratch.write("mimic.urdf", text);
+    const auto m = load_urdf(path, std::nullopt);
+    CHECK(m.dof() == 2);
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0] == path + ":" + position_of(text, "<mimic") +
+                               ": warning: joint[j2].mimic: modelled as independent joints, each with its own "
+                               "coordinate: j2 (mimics j1)");
+    // The chain to the mimic finger.
+    const auto panda = load_urdf(shared_urdf + "panda_with_fingers.urdf", std::string("panda_rightfinger"));
+    CHECK(panda.dof() == 8);
+    CHECK(panda.joints.back().name == "panda_finger_joint2");
   }
-  SUBCASE("the chain to the mimic finger") {
-    const std::string message = error_of(shared_urdf + "panda_with_fingers.urdf", std::string("panda_rightfinger"));
-    CHECK(message.find("joint[panda_finger_joint2].mimic: mimic joints are not supported") != std::string::npos);
-  }
-  SUBCASE("a tree that branches, without a tip") {
+  SUBCASE("a tree that branches loads whole, and a tip chooses a chain") {
     std::string text = two_link();
     text.insert(text.find("</robot>"), R"(  <joint name="j3" type="revolute"><parent link="base"/><child link="other"/>
     <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
   <link name="other"/>
 )");
-    check_error(scratch, "branch", text, "<link name=\"base\"", "",
-                {"the tree branches at link base (children l1, other); choose a chain with --tip LINK"});
-    // With a tip it loads.
+    const auto tree = load_urdf(scratch.write("branch.urdf", text), std::nullopt);
+    CHECK(tree.dof() == 3);
+    CHECK(tree.joints[2].name == "j3");
+    CHECK(tree.joints[2].parent == -1);
+    REQUIRE(tree.tips.size() == 2);
+    CHECK(tree.tips[0].name == "l2");
+    CHECK(tree.tips[1].name == "other");
+    // With a tip it is the chain to it.
     CHECK(load_urdf(scratch.write("branch2.urdf", text), std::string("l2")).dof() == 2);
     CHECK(load_urdf(scratch.write("branch3.urdf", text), std::string("other")).dof() == 1);
-    // And the real one.
-    const std::string panda = error_of(shared_urdf + "panda_with_fingers.urdf");
-    CHECK(panda.find("the tree branches at link panda_hand (children panda_leftfinger, panda_rightfinger)") !=
-          std::string::npos);
   }
   SUBCASE("unknown tip link") {
     check_error(scratch, "tip", two_link(), "<robot", "--tip", {"found 'l3'", "base, l1, l2"}, std::string("l3"));
