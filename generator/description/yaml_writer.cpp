@@ -270,6 +270,22 @@ void pose(YAML::Emitter& out, const model::Pose& p, const std::string& what) {
   vector3(out, rpy_text(p.R, what));
 }
 
+/// A link: name, mass, centre of mass (`com`, in the frame it is stated in) and inertia.
+void link(YAML::Emitter& out, const std::string& name, const model::Body& body, const model::Vec3& com) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << name;
+  out << YAML::Key << "mass" << YAML::Value << body.mass;
+  out << YAML::Key << "com" << YAML::Value;
+  vector3(out, com);
+  const model::Mat3& I = body.inertia;
+  out << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "ixx" << YAML::Value << I(0, 0) << YAML::Key << "iyy" << YAML::Value << I(1, 1);
+  out << YAML::Key << "izz" << YAML::Value << I(2, 2) << YAML::Key << "ixy" << YAML::Value << I(0, 1);
+  out << YAML::Key << "ixz" << YAML::Value << I(0, 2) << YAML::Key << "iyz" << YAML::Value << I(1, 2);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string expression_text(const ex& e) { return print(e).text; }
@@ -277,10 +293,12 @@ std::string expression_text(const ex& e) { return print(e).text; }
 std::string write_yaml(const model::Model& m) {
   // The frames form puts a revolute axis through the joint frame's origin: a screw whose line
   // misses it moves the frame onto the line (the closest point r = w x v), which shifts the
-  // centre of mass, the next origin and the tip by -r. A screw with a pitch has no frames form.
+  // centre of mass, the origins of the joints it carries and the tips on its link by -r. A screw
+  // with a pitch has no frames form.
   std::vector<model::Pose> origins;
   std::vector<model::Vec3> axes, coms;
-  model::Pose tip = m.tip().pose;
+  std::vector<model::Pose> tips;
+  for (const model::Frame& t : m.tips) tips.push_back(t.pose);
   for (const model::Joint& j : m.joints) {
     origins.push_back(j.origin);
     coms.push_back(j.link.com);
@@ -305,9 +323,16 @@ std::string write_yaml(const model::Model& m) {
     const model::Pose back{model::identity3(), r.mul_scalar(-1)};
     origins[i] = origins[i] * model::Pose{model::identity3(), r};
     coms[i] = coms[i].sub(r);
-    if (i + 1 < m.joints.size()) origins[i + 1] = back * origins[i + 1];
-    else tip = back * tip;
+    for (std::size_t k = i + 1; k < m.joints.size(); ++k)
+      if (m.joints[k].parent == static_cast<int>(i)) origins[k] = back * origins[k];
+    for (std::size_t t = 0; t < m.tips.size(); ++t)
+      if (m.tips[t].link == static_cast<int>(i)) tips[t] = back * tips[t];
   }
+  const auto link_name = [&](int i) {
+    if (i < 0) return std::string("base");
+    const model::Joint& j = m.joints[static_cast<std::size_t>(i)];
+    return j.link_name.empty() ? j.name + "_link" : j.link_name;
+  };
 
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -331,11 +356,22 @@ std::string write_yaml(const model::Model& m) {
   out << YAML::Key << "gravity" << YAML::Value;
   vector3(out, m.gravity);
   out << YAML::Key << "kinematics" << YAML::Value << "frames";
+  if (m.floating_base) {
+    // The base body has no name in the Model: its link is `base`, the name tips use for it.
+    out << YAML::Key << "base" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "type" << YAML::Value << "floating";
+    out << YAML::Key << "link" << YAML::Value;
+    link(out, "base", m.base, m.base.com);
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
     const model::Joint& j = m.joints[i];
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << j.name;
+    if (j.parent != static_cast<int>(i) - 1)  // a tree: not the joint listed just above
+      out << YAML::Key << "parent" << YAML::Value
+          << (j.parent < 0 ? std::string("base") : m.joints[static_cast<std::size_t>(j.parent)].name);
     out << YAML::Key << "type" << YAML::Value << (j.type == model::JointType::revolute ? "revolute" : "prismatic");
     if (j.q.get_name() != "q" + std::to_string(i + 1)) out << YAML::Key << "coordinate" << YAML::Value << j.q.get_name();
     out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginMap;
@@ -359,27 +395,33 @@ std::string write_yaml(const model::Model& m) {
       if (l.effort) out << YAML::Key << "effort" << YAML::Value << *l.effort;
       out << YAML::EndMap;
     }
-    out << YAML::Key << "link" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << (j.link_name.empty() ? j.name + "_link" : j.link_name);
-    out << YAML::Key << "mass" << YAML::Value << j.link.mass;
-    out << YAML::Key << "com" << YAML::Value;
-    vector3(out, coms[i]);
-    const model::Mat3& I = j.link.inertia;
-    out << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "ixx" << YAML::Value << I(0, 0) << YAML::Key << "iyy" << YAML::Value << I(1, 1);
-    out << YAML::Key << "izz" << YAML::Value << I(2, 2) << YAML::Key << "ixy" << YAML::Value << I(0, 1);
-    out << YAML::Key << "ixz" << YAML::Value << I(0, 2) << YAML::Key << "iyz" << YAML::Value << I(1, 2);
-    out << YAML::EndMap;
-    out << YAML::EndMap;  // link
+    out << YAML::Key << "link" << YAML::Value;
+    link(out, link_name(static_cast<int>(i)), j.link, coms[i]);
     out << YAML::EndMap;  // joint
   }
   out << YAML::EndSeq;
-  const bool identity_tip = zero_vec(tip.p) && same_rotation(tip.R, model::identity3());
-  if (!m.tip().name.empty() || !identity_tip) {
-    out << YAML::Key << "tip" << YAML::Value << YAML::BeginMap;
-    if (!m.tip().name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip().name;
-    pose(out, tip, "the tip");
-    out << YAML::EndMap;
+  // One tip on the last link is `tip:`; several, or one elsewhere, a list of frames in links.
+  if (m.tips.size() == 1 && m.tip().link == m.dof() - 1) {
+    const model::Pose& tip = tips.front();
+    const bool identity_tip = zero_vec(tip.p) && same_rotation(tip.R, model::identity3());
+    if (!m.tip().name.empty() || !identity_tip) {
+      out << YAML::Key << "tip" << YAML::Value << YAML::BeginMap;
+      if (!m.tip().name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip().name;
+      pose(out, tip, "the tip");
+      out << YAML::EndMap;
+    }
+  } else {
+    out << YAML::Key << "tips" << YAML::Value << YAML::BeginSeq;
+    for (std::size_t t = 0; t < m.tips.size(); ++t) {
+      const model::Frame& tip = m.tips[t];
+      const std::string name = !tip.name.empty() ? tip.name : "tip" + std::to_string(t + 1);
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "name" << YAML::Value << name;
+      out << YAML::Key << "link" << YAML::Value << link_name(tip.link);
+      pose(out, tips[t], "tip " + name);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
   }
   out << YAML::EndMap;
   if (!out.good()) throw std::logic_error("write_yaml: " + out.GetLastError());

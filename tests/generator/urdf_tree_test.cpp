@@ -379,3 +379,57 @@ TEST_CASE("urdf trees: the CLI refuses what a tree cannot hold with one line at 
       CHECK(!fs::exists(out));
     }
 }
+
+TEST_CASE("urdf trees: convert writes parent where a joint does not hang from the one above, tips and a floating base") {
+  const std::string panda = eomgen::description::write_yaml(load(shared_urdf + "panda_with_fingers.urdf"));
+  CAPTURE(panda);
+  CHECK(panda.find("  - name: panda_finger_joint2\n    parent: panda_joint7\n    type: prismatic\n") != std::string::npos);
+  CHECK(panda.find("parent:") == panda.rfind("parent:"));  // finger 1 hangs from the joint above it
+  CHECK(panda.find("\ntip:") == std::string::npos);
+  CHECK(panda.find("tips:\n  - {name: panda_leftfinger, link: panda_leftfinger, xyz: [0, 0, 0], rpy: [0, 0, 0]}\n"
+                   "  - {name: panda_rightfinger, link: panda_rightfinger, xyz: [0, 0, 0], rpy: [0, 0, 0]}\n") !=
+        std::string::npos);
+  CHECK(panda.find("base:") == std::string::npos);
+
+  const std::string solo = eomgen::description::write_yaml(load(solo12, std::nullopt, true));
+  CAPTURE(solo);
+  CHECK(solo.find("kinematics: frames\nbase:\n  type: floating\n  link:\n    name: base\n    mass: 1.16115091\n") !=
+        std::string::npos);
+  std::size_t roots = 0;
+  for (std::size_t at = solo.find("parent: base"); at != std::string::npos; at = solo.find("parent: base", at + 1)) ++roots;
+  CHECK(roots == 3);  // FR_HAA, HL_HAA, HR_HAA; FL_HAA is first
+  CHECK(solo.find("  - {name: HR_FOOT, link: HR_LOWER_LEG, xyz: [0, -0.008, -0.16], rpy: [0, 0, 0]}\n") != std::string::npos);
+
+  // A revolute axis off its frame's origin: the frame moves onto the axis, and every joint and tip
+  // on its link moves back, not only the joint listed next.
+  using namespace eomgen::model;
+  Model m;
+  m.name = "offset_tree";
+  const GiNaC::symbol L = make_symbol("L");
+  m.parameters.push_back(Parameter{"L", L, 0.5, "m", "", {}});
+  Joint a;
+  a.name = "a";
+  a.screw = GiNaC::matrix(6, 1);
+  a.screw(2, 0) = 1;
+  a.screw(4, 0) = -L;  // about z through (L, 0, 0)
+  a.link.mass = 1;
+  make_joint_symbols(a, "q1");
+  Joint b = a, c = a;
+  b.name = "b", c.name = "c";
+  b.parent = c.parent = 0;
+  b.screw(4, 0) = c.screw(4, 0) = 0;
+  b.origin.p = vec3(0, 0, 1);
+  c.origin.p = vec3(0, 1, 0);
+  make_joint_symbols(b, "q2");
+  make_joint_symbols(c, "q3");
+  m.joints = {a, b, c};
+  m.tips = {Frame{"on_a", 0, Pose{}}, Frame{"on_b", 1, Pose{}}};
+  const std::string yaml = eomgen::description::write_yaml(m);
+  CAPTURE(yaml);
+  CHECK(yaml.find("  - name: a\n    type: revolute\n    origin: {xyz: [L, 0, 0], rpy: [0, 0, 0]}") != std::string::npos);
+  CHECK(yaml.find("  - name: b\n    type: revolute\n    origin: {xyz: [-L, 0, 1], rpy: [0, 0, 0]}") != std::string::npos);
+  CHECK(yaml.find("  - name: c\n    parent: a\n    type: revolute\n    origin: {xyz: [-L, 1, 0], rpy: [0, 0, 0]}") !=
+        std::string::npos);
+  CHECK(yaml.find("  - {name: on_a, link: a_link, xyz: [-L, 0, 0], rpy: [0, 0, 0]}") != std::string::npos);
+  CHECK(yaml.find("  - {name: on_b, link: b_link, xyz: [0, 0, 0], rpy: [0, 0, 0]}") != std::string::npos);
+}
