@@ -1,12 +1,14 @@
-# eomgen_generate(TARGET <target> ROBOT <description> [NAME <name>] [TIP <link>] [OUTPUT_DIR <dir>])
+# eomgen_generate(TARGET <target> ROBOT <description> [NAME <name>] [TIP <link>[,<link>...]] [FLOATING_BASE]
+#                 [OUTPUT_DIR <dir>])
 #
 # Generates <name>.hpp from a robot description (.yaml or .urdf) at build time and adds it to
 # <target>, with its directory on the target's include path. The header is regenerated when the
 # description or the eomgen executable changes. NAME defaults to the description's file name
 # without extension; OUTPUT_DIR to ${CMAKE_CURRENT_BINARY_DIR}/eomgen. The generated header's
-# banner names the description by its path relative to ${CMAKE_CURRENT_SOURCE_DIR}.
+# banner names the description by its path relative to ${CMAKE_CURRENT_SOURCE_DIR}. TIP and
+# FLOATING_BASE are eomgen's --tip and --floating-base (URDF only).
 function(eomgen_generate)
-  cmake_parse_arguments(arg "" "TARGET;ROBOT;NAME;TIP;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(arg "FLOATING_BASE" "TARGET;ROBOT;NAME;TIP;OUTPUT_DIR" "" ${ARGN})
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "eomgen_generate: unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -32,13 +34,16 @@ function(eomgen_generate)
     set(arg_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/eomgen")
   endif()
   file(RELATIVE_PATH shown "${CMAKE_CURRENT_SOURCE_DIR}" "${robot}")
-  set(tip_args)
+  set(load_args)
   if(arg_TIP)
-    set(tip_args --tip ${arg_TIP})
+    set(load_args --tip ${arg_TIP})
+  endif()
+  if(arg_FLOATING_BASE)
+    list(APPEND load_args --floating-base)
   endif()
   set(header "${arg_OUTPUT_DIR}/${arg_NAME}.hpp")
   add_custom_command(OUTPUT "${header}"
-    COMMAND eomgen::eomgen generate "${shown}" -o "${arg_OUTPUT_DIR}" --name ${arg_NAME} ${tip_args}
+    COMMAND eomgen::eomgen generate "${shown}" -o "${arg_OUTPUT_DIR}" --name ${arg_NAME} ${load_args}
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
     DEPENDS "${robot}" eomgen::eomgen "$<TARGET_FILE:eomgen::eomgen>"
     COMMENT "eomgen: generating ${arg_NAME}.hpp from ${shown}"
