@@ -433,3 +433,40 @@ TEST_CASE("urdf trees: convert writes parent where a joint does not hang from th
   CHECK(yaml.find("  - {name: on_a, link: a_link, xyz: [-L, 0, 0], rpy: [0, 0, 0]}") != std::string::npos);
   CHECK(yaml.find("  - {name: on_b, link: b_link, xyz: [0, 0, 0], rpy: [0, 0, 0]}") != std::string::npos);
 }
+
+TEST_CASE("urdf trees: convert writes trees and floating bases that read back to the same dynamics") {
+  for (const bool floating_base : {false, true})
+    for (const std::string& path : {shared_urdf + "panda_with_fingers.urdf", solo12}) {
+      CAPTURE(path);
+      CAPTURE(floating_base);
+      const auto m = load(path, std::nullopt, floating_base);
+      const std::string yaml = eomgen::description::write_yaml(m);
+      CAPTURE(yaml);
+      CHECK(yaml == eomgen::description::write_yaml(load(path, std::nullopt, floating_base)));
+      CHECK(yaml.find("tips:") != std::string::npos);
+      CHECK((yaml.find("base:\n  type: floating") != std::string::npos) == floating_base);
+      eomgen::model::Model back;
+      REQUIRE_NOTHROW(back = eomgen::description::parse_yaml(yaml, "tree.yaml"));
+      REQUIRE(back.dof() == m.dof());
+      CHECK(parents(back) == parents(m));
+      CHECK(tip_names(back) == tip_names(m));
+      CHECK(tip_links(back) == tip_links(m));
+      CHECK(back.floating_base == m.floating_base);
+      const auto a = eomgen::model::to_runtime(back), b = eomgen::model::to_runtime(m);
+      REQUIRE(a.nq() == b.nq());
+      eomgen::Data<double> da(a), db(b);
+      std::mt19937 rng(4);
+      for (int k = 0; k < 10; ++k) {
+        Eigen::VectorXd q = eomgen::testing::random_state(rng, b.nq(), M_PI);
+        if (floating_base) q.segment(3, 4).normalize();
+        const Eigen::VectorXd v = eomgen::testing::random_state(rng, b.nv(), 2.0),
+                              vd = eomgen::testing::random_state(rng, b.nv(), 3.0);
+        const Eigen::MatrixXd Ma = eomgen::crba(a, da, q), Mb = eomgen::crba(b, db, q);
+        CHECK((Ma - Mb).norm() <= 1e-12 * Mb.norm());
+        const Eigen::VectorXd ta = eomgen::rnea(a, da, q, v, vd), tb = eomgen::rnea(b, db, q, v, vd);
+        CHECK((ta - tb).norm() <= 1e-12 * (1 + tb.norm()));
+        for (int t = 0; t < static_cast<int>(m.tips.size()); ++t)
+          CHECK((eomgen::tip_pose(a, da, q, t).matrix() - eomgen::tip_pose(b, db, q, t).matrix()).norm() < 1e-12);
+      }
+    }
+}
