@@ -21,6 +21,9 @@
 //   q[5] iiwa_joint_6 (revolute, rad)
 //   q[6] iiwa_joint_7 (revolute, rad)
 //
+// Tip frames (frame_names):
+//   0 iiwa_link_ee, fixed in iiwa_link_7 (F_tip's frame)
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        485 add, 832 mul, 12 sin/cos
 //   coriolis_vector    342 add, 455 mul, 12 sin/cos
@@ -40,8 +43,14 @@
 
 namespace iiwa14 {
 
-constexpr int dof = 7;
-inline constexpr const char* joint_names[dof] = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4", "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
+constexpr int nq = 7;    // entries of a configuration q
+constexpr int nv = 7;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = 7;  // the joints' entries are the last num_joints of q and of qd
+inline constexpr const char* joint_names[num_joints] = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4", "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
+constexpr int num_frames = 1;
+inline constexpr const char* frame_names[num_frames] = {"iiwa_link_ee"};
 constexpr bool has_friction = true;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
@@ -50,6 +59,7 @@ constexpr bool has_forward_dynamics = true;  // false: M is singular for any Par
 struct Params {
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
@@ -57,42 +67,42 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 /// M(q): the mass matrix, symmetric positive definite.
 /// 485 add, 832 mul, 12 sin/cos.
 template <class S>
-Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
+Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 342 add, 455 mul, 12 sin/cos.
 template <class S>
-Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 2179 add, 3870 mul, 12 sin/cos.
 template <class S>
-Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 22 add, 54 mul, 10 sin/cos.
 template <class S>
-Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
+Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 373 add, 486 mul, 12 sin/cos.
 template <class S>
-Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Newton-Euler on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 947 add, 1488 mul, 7 div, 12 sin/cos.
 template <class S>
-Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 94 add, 155 mul, 12 sin/cos.
 template <class S>
-S kinetic_energy(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 26 add, 37 mul, 10 sin/cos.
 template <class S>
-S potential_energy(const Vector<S>& q, const Params& p = {});
+S potential_energy(const Configuration<S>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 7 mul.
@@ -102,7 +112,7 @@ Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 /// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
 /// 38 add, 72 mul, 12 sin/cos.
 template <class S>
-Vector<S> tip_wrench_torque(const Vector<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -116,7 +126,7 @@ S sign(const S& x) {
 }  // namespace detail
 
 template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -422,7 +432,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
 }
 
 template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -598,7 +608,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1371,7 +1381,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1404,7 +1414,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 }
 
 template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1590,7 +1600,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1605,458 +1615,458 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c6 = cos(q[5]);
   const S s7 = sin(q[6]);
   const S c7 = cos(q[6]);
-  const S t0 = 0.059 * s2 - 0.0003 * c2;
-  const S t1 = 0.2045 * s2 * s3;
-  const S t2 = s2 * s3;
-  const S t3 = 0.13 * t2 + t1 - 0.03 * c2;
-  const S t4 = -c3 * s2;
-  const S t5 = c2 * c4 - s4 * t4;
-  const S t6 = 0.2155 * c4 * t2 + c4 * t1;
-  const S t7 = 0.034 * t5 + 0.067 * t2 + t6;
-  const S t8 = 0.2045 * c3 * s2;
-  const S t9 = 0.2155 * t4 - t8;
-  const S t10 = c2 * s4 + c4 * t4;
-  const S t11 = 0.1845 * s5 * t10 + s5 * t9 - 0.1845 * c5 * t2 - c5 * t6;
-  const S t12 = s5 * t10 - c5 * t2;
-  const S t13 = 0.076 * t12 + t11 - 0.021 * t5;
-  const S t14 = 0.1845 * c5 * t10 + 0.1845 * s5 * t2 + c5 * t9 + s5 * t6;
-  const S t15 = -c5 * t10 - s5 * t2;
-  const S t16 = 0.0001 * t5 + t14 - 0.076 * t15;
-  const S t17 = c6 * t5 - s6 * t15;
-  const S t18 = -0.2155 * s4 * t2 - s4 * t1;
-  const S t19 = 0.2155 * c6 * t12 + c6 * t11 + s6 * t18;
-  const S t20 = 0.0004 * t17 + 0.0006 * t12 + t19;
-  const S t21 = 0.00072 * t20 + 0.0057 * t17;
-  const S t22 = c6 * t15 + s6 * t5;
-  const S t23 = c6 * t18 - 0.2155 * s6 * t12 - s6 * t11;
-  const S t24 = t23 - 0.0004 * t22;
-  const S t25 = 0.2155 * t15 - t14;
-  const S t26 = 0.0006 * t22 + t25;
-  const S t27 = 0.081 * s7 * t22 + s7 * t25 - 0.081 * c7 * t12 - c7 * t19;
-  const S t28 = s7 * t22 - c7 * t12;
-  const S t29 = 0.02 * t28 + t27;
-  const S t30 = 0.081 * c7 * t22 + 0.081 * s7 * t12 + c7 * t25 + s7 * t19;
-  const S t31 = -c7 * t22 - s7 * t12;
-  const S t32 = t30 - 0.02 * t31;
-  const S t33 = 0.001 * t28 + 0.024 * t29;
-  const S t34 = 0.001 * t31 - 0.024 * t32;
-  const S t35 = 0.00108 * t26 + 0.0049 * t22 + 0.0972 * c7 * t32 + 0.0972 * s7 * t29 + s7 * t33 - 0.00072 * t24 - c7 * t34;
-  const S t36 = 0.00035 * t16 + 0.00449 * t5 + c6 * t21 + s6 * t35 - 0.0735 * t13;
-  const S t37 = 0.006 * t5 + 0.119 * t7 + t36;
-  const S t38 = t18 - 0.034 * t10;
-  const S t39 = 0.067 * t10 + t9;
-  const S t40 = 0.021 * t15 + t18 - 0.0001 * t12;
-  const S t41 = 0.0972 * c7 * t29 + c7 * t33 + s7 * t34 - 0.00108 * t20 - 0.0036 * t12 - 0.0972 * s7 * t32;
-  const S t42 = 1.2 * t23 + 1.8 * t24;
-  const S t43 = 1.2 * s7 * t32 + 1.8 * t20 - 1.2 * c7 * t29;
-  const S t44 = 0.0087 * t12 + 0.2155 * c6 * t43 + 0.266 * t13 - 0.00035 * t40 - 0.2155 * s6 * t42 - t41;
-  const S t45 = 1.2 * c7 * t32 + 1.2 * s7 * t29 + 1.8 * t26;
-  const S t46 = 0.01 * t15 + 0.0735 * t40 + 0.2155 * t45 + c6 * t35 - 0.266 * t16 - s6 * t21;
-  const S t47 = 3.5 * t16 - t45;
-  const S t48 = 3.5 * t13 + c6 * t43 - s6 * t42;
-  const S t49 = 0.017 * t10 + 0.1845 * c5 * t47 + 0.1845 * s5 * t48 + 0.2345 * t39 + s5 * t44 - 0.119 * t38 - c5 * t46;
-  const S t50 = 0.0076 * c2 + c4 * t37 + s4 * t49 - 0.105 * t3;
-  const S t51 = 0.1845 * c5 * t48 + c5 * t44 + s5 * t46 - 0.0164 * t2 - 0.1845 * s5 * t47 - 0.2345 * t7;
-  const S t52 = 3.5 * t38 + 3.5 * t40 + c6 * t42 + s6 * t43;
-  const S t53 = 3.5 * t7 + s5 * t47 - c5 * t48;
-  const S t54 = 0.0238 * t2 + 0.2155 * c4 * t53 + 0.455 * t3 - 0.2155 * s4 * t52 - t51;
-  const S t55 = t8 - 0.13 * t4;
-  const S t56 = 3.5 * t39 + c5 * t47 + s5 * t48;
-  const S t57 = 0.02815 * t4 + 0.2155 * t56 + c4 * t49 - 0.455 * t55 - s4 * t37;
-  const S t58 = 3.5 * t3 + c4 * t53 - s4 * t52;
-  const S t59 = 0.0417014 * s2 + 0.2045 * (3.5 * t55 - t56) * c3 + 0.2045 * s3 * t58 + 0.37465 * t0 + s3 * t54 - c3 * t57;
-  const S t60 = 0.017484 + s2 * t59 - (0.001905 * t0 - 0.0222014 * c2 - t50) * c2;
-  const S t61 = 1.0 / t60;
-  const S t62 = -s3 * s4;
-  const S t63 = 0.42 * c3 * c4;
-  const S t64 = 0.034 * t62 + 0.067 * c3 + t63;
-  const S t65 = c4 * s3;
-  const S t66 = 0.1845 * s5 * t65 + 0.42 * s3 * s5 - 0.1845 * c3 * c5 - c5 * t63;
-  const S t67 = s5 * t65 - c3 * c5;
-  const S t68 = 0.076 * t67 + t66 - 0.021 * t62;
-  const S t69 = 0.1845 * c3 * s5 + 0.1845 * c5 * t65 + 0.42 * c5 * s3 + s5 * t63;
-  const S t70 = -c3 * s5 - c5 * t65;
-  const S t71 = 0.0001 * t62 + t69 - 0.076 * t70;
-  const S t72 = c6 * t62 - s6 * t70;
-  const S t73 = -0.42 * c3 * s4;
-  const S t74 = 0.2155 * c6 * t67 + c6 * t66 + s6 * t73;
-  const S t75 = 0.0004 * t72 + 0.0006 * t67 + t74;
-  const S t76 = 0.00072 * t75 + 0.0057 * t72;
-  const S t77 = c6 * t70 + s6 * t62;
-  const S t78 = c6 * t73 - 0.2155 * s6 * t67 - s6 * t66;
-  const S t79 = t78 - 0.0004 * t77;
-  const S t80 = 0.2155 * t70 - t69;
-  const S t81 = 0.0006 * t77 + t80;
-  const S t82 = 0.081 * s7 * t77 + s7 * t80 - 0.081 * c7 * t67 - c7 * t74;
-  const S t83 = s7 * t77 - c7 * t67;
-  const S t84 = 0.02 * t83 + t82;
-  const S t85 = 0.081 * c7 * t77 + 0.081 * s7 * t67 + c7 * t80 + s7 * t74;
-  const S t86 = -c7 * t77 - s7 * t67;
-  const S t87 = t85 - 0.02 * t86;
-  const S t88 = 0.001 * t83 + 0.024 * t84;
-  const S t89 = 0.001 * t86 - 0.024 * t87;
-  const S t90 = 0.00108 * t81 + 0.0049 * t77 + 0.0972 * c7 * t87 + 0.0972 * s7 * t84 + s7 * t88 - 0.00072 * t79 - c7 * t89;
-  const S t91 = 0.00035 * t71 + 0.00449 * t62 + c6 * t76 + s6 * t90 - 0.0735 * t68;
-  const S t92 = 0.006 * t62 + 0.119 * t64 + t91;
-  const S t93 = t73 - 0.034 * t65;
-  const S t94 = 0.067 * t65 + 0.42 * s3;
-  const S t95 = 0.021 * t70 + t73 - 0.0001 * t67;
-  const S t96 = 0.0972 * c7 * t84 + c7 * t88 + s7 * t89 - 0.00108 * t75 - 0.0036 * t67 - 0.0972 * s7 * t87;
-  const S t97 = 1.2 * t78 + 1.8 * t79;
-  const S t98 = 1.2 * s7 * t87 + 1.8 * t75 - 1.2 * c7 * t84;
-  const S t99 = 0.0087 * t67 + 0.2155 * c6 * t98 + 0.266 * t68 - 0.00035 * t95 - 0.2155 * s6 * t97 - t96;
-  const S t100 = 1.2 * c7 * t87 + 1.2 * s7 * t84 + 1.8 * t81;
-  const S t101 = 0.01 * t70 + 0.0735 * t95 + 0.2155 * t100 + c6 * t90 - 0.266 * t71 - s6 * t76;
-  const S t102 = 3.5 * t71 - t100;
-  const S t103 = 3.5 * t68 + c6 * t98 - s6 * t97;
-  const S t104 = 0.017 * t65 + 0.1845 * c5 * t102 + 0.1845 * s5 * t103 + 0.2345 * t94 + s5 * t99 - 0.119 * t93 - c5 * t101;
-  const S t105 = c4 * t92 + s4 * t104 - 0.0351225 * c3;
-  const S t106 = 0.1845 * c5 * t103 + c5 * t99 + s5 * t101 - 0.0164 * c3 - 0.1845 * s5 * t102 - 0.2345 * t64;
-  const S t107 = 3.5 * t93 + 3.5 * t95 + c6 * t97 + s6 * t98;
-  const S t108 = 3.5 * t64 + s5 * t102 - c5 * t103;
-  const S t109 = 0.1759975 * c3 + 0.2155 * c4 * t108 - 0.2155 * s4 * t107 - t106;
-  const S t110 = 3.5 * t94 + c5 * t102 + s5 * t103;
-  const S t111 = 0.1803475 * s3 + 0.2155 * t110 + c4 * t104 - s4 * t92;
-  const S t112 = -1.17075 * s3 - t110;
-  const S t113 = 1.17075 * c3 + c4 * t108 - s4 * t107;
-  const S t114 = 0.2045 * c3 * t112 + 0.2045 * s3 * t113 + s3 * t109 - 8.001e-05 - c3 * t111;
-  const S t115 = -((0.0157353 - t105) * c2 - s2 * t114) * t61;
-  const S t116 = 0.1845 * s4 * s5;
-  const S t117 = s4 * s5;
-  const S t118 = 0.076 * t117 + t116 - 0.021 * c4;
-  const S t119 = 0.1845 * c5 * s4;
-  const S t120 = -c5 * s4;
-  const S t121 = 0.0001 * c4 + t119 - 0.076 * t120;
-  const S t122 = c4 * c6 - s6 * t120;
-  const S t123 = 0.2155 * c6 * t117 + c6 * t116;
-  const S t124 = 0.0004 * t122 + 0.0006 * t117 + t123;
-  const S t125 = 0.00072 * t124 + 0.0057 * t122;
-  const S t126 = c4 * s6 + c6 * t120;
-  const S t127 = -0.2155 * s6 * t117 - s6 * t116;
-  const S t128 = t127 - 0.0004 * t126;
-  const S t129 = 0.2155 * t120 - t119;
-  const S t130 = 0.0006 * t126 + t129;
-  const S t131 = 0.081 * s7 * t126 + s7 * t129 - 0.081 * c7 * t117 - c7 * t123;
-  const S t132 = s7 * t126 - c7 * t117;
-  const S t133 = 0.02 * t132 + t131;
-  const S t134 = 0.081 * c7 * t126 + 0.081 * s7 * t117 + c7 * t129 + s7 * t123;
-  const S t135 = -c7 * t126 - s7 * t117;
-  const S t136 = t134 - 0.02 * t135;
-  const S t137 = 0.001 * t132 + 0.024 * t133;
-  const S t138 = 0.001 * t135 - 0.024 * t136;
-  const S t139 = 0.00108 * t130 + 0.0049 * t126 + 0.0972 * c7 * t136 + 0.0972 * s7 * t133 + s7 * t137 - 0.00072 * t128 - c7 * t138;
-  const S t140 = 0.00035 * t121 + 0.00449 * c4 + c6 * t125 + s6 * t139 - 0.0735 * t118;
-  const S t141 = 0.010046 * c4 + t140;
-  const S t142 = 0.021 * t120 - 0.0001 * t117;
-  const S t143 = 0.0972 * c7 * t133 + c7 * t137 + s7 * t138 - 0.00108 * t124 - 0.0036 * t117 - 0.0972 * s7 * t136;
-  const S t144 = 1.2 * t127 + 1.8 * t128;
-  const S t145 = 1.2 * s7 * t136 + 1.8 * t124 - 1.2 * c7 * t133;
-  const S t146 = 0.0087 * t117 + 0.2155 * c6 * t145 + 0.266 * t118 - 0.00035 * t142 - 0.2155 * s6 * t144 - t143;
-  const S t147 = 1.2 * c7 * t136 + 1.2 * s7 * t133 + 1.8 * t130;
-  const S t148 = 0.01 * t120 + 0.0735 * t142 + 0.2155 * t147 + c6 * t139 - 0.266 * t121 - s6 * t125;
-  const S t149 = 3.5 * t121 - t147;
-  const S t150 = 3.5 * t118 + c6 * t145 - s6 * t144;
-  const S t151 = 0.0367575 * s4 + 0.1845 * c5 * t149 + 0.1845 * s5 * t150 + s5 * t146 - c5 * t148;
-  const S t152 = 0.01075 + c4 * t141 + s4 * t151;
-  const S t153 = 0.1845 * c5 * t150 + c5 * t146 + s5 * t148 - 0.007973 * c4 - 0.1845 * s5 * t149;
-  const S t154 = 3.5 * t142 + c6 * t144 + s6 * t145 - 0.119 * s4;
-  const S t155 = 0.119 * c4 + s5 * t149 - c5 * t150;
-  const S t156 = 0.2155 * c4 * t155 - 0.01365 - 0.2155 * s4 * t154 - t153;
-  const S t157 = 0.2345 * s4 + c5 * t149 + s5 * t150;
-  const S t158 = 0.2155 * t157 + c4 * t151 - s4 * t141;
-  const S t159 = c4 * t155 - 0.105 - s4 * t154;
-  const S t160 = 0.2045 * s3 * t159 + s3 * t156 - 0.2045 * c3 * t157 - c3 * t158;
-  const S t161 = (c2 * t152 + s2 * t160) * t61;
-  const S t162 = -s5 * s6;
-  const S t163 = 0.4 * c5 * c6;
-  const S t164 = 0.0004 * t162 + 0.0006 * c5 + t163;
-  const S t165 = 0.00072 * t164 + 0.0057 * t162;
-  const S t166 = c6 * s5;
-  const S t167 = -0.4 * c5 * s6;
-  const S t168 = t167 - 0.0004 * t166;
-  const S t169 = 0.0006 * t166 + 0.4 * s5;
-  const S t170 = 0.081 * s7 * t166 + 0.4 * s5 * s7 - 0.081 * c5 * c7 - c7 * t163;
-  const S t171 = s7 * t166 - c5 * c7;
-  const S t172 = 0.02 * t171 + t170;
-  const S t173 = 0.081 * c5 * s7 + 0.081 * c7 * t166 + 0.4 * c7 * s5 + s7 * t163;
-  const S t174 = -c5 * s7 - c7 * t166;
-  const S t175 = t173 - 0.02 * t174;
-  const S t176 = 0.001 * t171 + 0.024 * t172;
-  const S t177 = 0.001 * t174 - 0.024 * t175;
-  const S t178 = 0.00108 * t169 + 0.0049 * t166 + 0.0972 * c7 * t175 + 0.0972 * s7 * t172 + s7 * t176 - 0.00072 * t168 - c7 * t177;
-  const S t179 = c6 * t165 + s6 * t178 - 0.01914675 * c5 - 9.1175e-05 * s5;
-  const S t180 = t179 - 0.007973;
-  const S t181 = 0.021 * s5 - 0.0001 * c5;
-  const S t182 = 0.0972 * c7 * t172 + c7 * t176 + s7 * t177 - 0.00108 * t164 - 0.0036 * c5 - 0.0972 * s7 * t175;
-  const S t183 = 1.2 * t167 + 1.8 * t168;
-  const S t184 = 1.2 * s7 * t175 + 1.8 * t164 - 1.2 * c7 * t172;
-  const S t185 = 0.077993 * c5 + 0.2155 * c6 * t184 - 0.00035 * t181 - 0.2155 * s6 * t183 - t182;
-  const S t186 = 1.2 * c7 * t175 + 1.2 * s7 * t172 + 1.8 * t169;
-  const S t187 = 0.0735 * t181 + 0.079293 * s5 + 0.2155 * t186 + c6 * t178 - s6 * t165;
-  const S t188 = -0.91175 * s5 - t186;
-  const S t189 = 0.91175 * c5 + c6 * t184 - s6 * t183;
-  const S t190 = 0.1845 * c5 * t188 + 0.1845 * s5 * t189 + s5 * t185 - c5 * t187;
-  const S t191 = c4 * t180 + s4 * t190;
-  const S t192 = 0.0321115 + 0.1845 * c5 * t189 + c5 * t185 + s5 * t187 - 0.1845 * s5 * t188;
-  const S t193 = 3.5 * t181 + c6 * t183 + s6 * t184;
-  const S t194 = s5 * t188 - 0.2345 - c5 * t189;
-  const S t195 = 0.2155 * c4 * t194 - 0.2155 * s4 * t193 - t192;
-  const S t196 = c5 * t188 + s5 * t189;
-  const S t197 = 0.2155 * t196 + c4 * t190 - s4 * t180;
-  const S t198 = c4 * t194 - s4 * t193;
-  const S t199 = 0.2045 * s3 * t198 + s3 * t195 - 0.2045 * c3 * t196 - c3 * t197;
-  const S t200 = (c2 * t191 + s2 * t199) * t61;
-  const S t201 = s6 * s7;
-  const S t202 = 0.02 * t201 + 0.081 * s6 * s7;
-  const S t203 = -c7 * s6;
-  const S t204 = 0.081 * c7 * s6 - 0.02 * t203;
-  const S t205 = 0.001 * t201 + 0.024 * t202;
-  const S t206 = 0.001 * t203 - 0.024 * t204;
-  const S t207 = 0.004900936 * s6 + 0.0972 * c7 * t204 + 0.0972 * s7 * t202 + s7 * t205 - c7 * t206;
-  const S t208 = 0.005700288 * c6 * c6 + 0.006033535 + s6 * t207;
-  const S t209 = 0.0972 * c7 * t202 + c7 * t205 + s7 * t206 - 0.0972 * s7 * t204 - 4.32e-07 * c6;
-  const S t210 = 0.00072 * c6 + 1.2 * s7 * t204 - 1.2 * c7 * t202;
-  const S t211 = 0.00015516 * s6 * s6 + 0.2155 * c6 * t210 - 0.005586 - t209;
-  const S t212 = 0.00108 * s6 + 1.2 * c7 * t204 + 1.2 * s7 * t202;
-  const S t213 = 0.2155 * t212 + c6 * t207 - 0.005700288 * c6 * s6 - 2.66e-05;
-  const S t214 = 0.00035 - t212;
-  const S t215 = 0.00072 * s6 * s6 + c6 * t210 - 0.0735;
-  const S t216 = 0.1845 * c5 * t214 + 0.1845 * s5 * t215 + s5 * t211 - c5 * t213;
-  const S t217 = c4 * t208 + s4 * t216;
-  const S t218 = 0.1845 * c5 * t215 + c5 * t211 + s5 * t213 - 0.1845 * s5 * t214;
-  const S t219 = s6 * t210 - 0.00072 * c6 * s6;
-  const S t220 = s5 * t214 - c5 * t215;
-  const S t221 = 0.2155 * c4 * t220 - 0.2155 * s4 * t219 - t218;
-  const S t222 = c5 * t214 + s5 * t215;
-  const S t223 = 0.2155 * t222 + c4 * t216 - s4 * t208;
-  const S t224 = c4 * t220 - s4 * t219;
-  const S t225 = 0.2045 * s3 * t224 + s3 * t221 - 0.2045 * c3 * t222 - c3 * t223;
-  const S t226 = (c2 * t217 + s2 * t225) * t61;
-  const S t227 = 0.003600648 + 0.0132412 * c7 * c7 + 0.0132412 * s7 * s7;
-  const S t228 = -0.00108 - 0.1212 * c7 * c7 - 0.1212 * s7 * s7;
-  const S t229 = 0.2155 * c6 * t228 - t227;
-  const S t230 = c6 * t228;
-  const S t231 = 0.1845 * s5 * t230 + s5 * t229 - 4.32e-07 * c5 * s6;
-  const S t232 = s4 * t231 - 4.32e-07 * c4 * c6;
-  const S t233 = 0.1845 * c5 * t230 + 4.32e-07 * s5 * s6 + c5 * t229;
-  const S t234 = s6 * t228;
-  const S t235 = -c5 * t230;
-  const S t236 = 0.2155 * c4 * t235 - 0.2155 * s4 * t234 - t233;
-  const S t237 = s5 * t230;
-  const S t238 = 0.2155 * t237 + 4.32e-07 * c6 * s4 + c4 * t231;
-  const S t239 = c4 * t235 - s4 * t234;
-  const S t240 = 0.2045 * s3 * t239 + s3 * t236 - 0.2045 * c3 * t237 - c3 * t238;
-  const S t241 = (c2 * t232 + s2 * t240) * t61;
-  const S t242 = 0.001 * c5 * s6;
-  const S t243 = 0.001 * c4 * c6 + s4 * t242;
-  const S t244 = -0.001 * s5 * s6;
-  const S t245 = c4 * t242 - 0.001 * c6 * s4;
-  const S t246 = c2 * t243 - (c3 * t245 + s3 * t244) * s2;
-  const S t247 = t246 * t61;
-  const S t248 = c2 * qd[0];
-  const S t249 = qd[0] * s2;
-  const S t250 = 0.0222019715 * t248 - 0.000112395 * t249 - 0.0157353 * qd[1];
-  const S t251 = 0.0525049215 * qd[1] - 0.0157353 * t248 - 8.001e-05 * t249;
-  const S t252 = qd[1] * t248;
-  const S t253 = -qd[1] * t249;
-  const S t254 = 0.06380575 * t252 + t248 * t251 - 0.000112395 * t253 - 2.616327 * c2 - qd[1] * t250;
-  const S t255 = 0.2045 * c3 * t249 - 0.2045 * qd[1] * s3;
-  const S t256 = qd[1] * s3 - c3 * t249;
-  const S t257 = c3 * qd[1] + s3 * t249;
-  const S t258 = qd[2] + t248;
-  const S t259 = 0.2045 * c3 * qd[1] + 0.2045 * s3 * t249;
-  const S t260 = 0.08295 * t257 + 0.455 * t259 - 0.01365 * t258;
-  const S t261 = 0.01075 * t258 - 0.01365 * t257 - 0.105 * t259;
-  const S t262 = qd[2] * t257 - c3 * t252;
-  const S t263 = 0.2045 * c3 * t252 + 9.81 * s2 * s3;
-  const S t264 = t263 - qd[2] * t259;
-  const S t265 = 0.0873 * t262 + 0.105 * t255 * t256 + 1.03005 * c2 + t257 * t261 - 0.455 * t264 - t258 * t260;
-  const S t266 = c4 * t256 + s4 * t258;
-  const S t267 = c4 * t258 - s4 * t256;
-  const S t268 = (0.2155 * t257 + t259) * c4;
-  const S t269 = qd[3] - t257;
-  const S t270 = 0.119 * t267 + 3.5 * t268 - 0.2345 * t269;
-  const S t271 = -(0.2155 * t257 + t259) * s4;
-  const S t272 = 3.5 * t271 - 0.119 * t266;
-  const S t273 = c4 * t262 + qd[3] * t267 + s4 * t253;
-  const S t274 = 0.2155 * t262 - t264;
-  const S t275 = 0.2345 * t273 + 3.5 * t274 + t266 * t272 - t267 * t270;
-  const S t276 = c5 * t269 + s5 * t266;
-  const S t277 = qd[4] + t267;
-  const S t278 = 0.2155 * t256 - t255;
-  const S t279 = (0.1845 * t266 + t278) * c5 - (0.1845 * t269 - t268) * s5;
-  const S t280 = s5 * t269 - c5 * t266;
-  const S t281 = 0.00035 * t277 + 3.5 * t279 - 0.266 * t280;
-  const S t282 = 0.0735 * t280 + 3.5 * t271 - 0.00035 * t276;
-  const S t283 = s3 * t252 - qd[2] * t256;
-  const S t284 = s5 * t273 - c5 * t283 - qd[4] * t280;
-  const S t285 = c4 * t253 - qd[3] * t266 - s4 * t262;
-  const S t286 = 0.2045 * s3 * t252 - 9.81 * c3 * s2;
-  const S t287 = qd[2] * t255 + t286;
-  const S t288 = (0.2155 * t283 + t287) * c4 + 9.81 * c2 * s4;
-  const S t289 = qd[3] * t271 + t288;
-  const S t290 = (0.1845 * t273 + t274) * s5 - (0.1845 * t283 + t289) * c5;
-  const S t291 = qd[4] * t279 + t290;
-  const S t292 = 0.266 * t284 + 3.5 * t291 + t276 * t282 - 0.0735 * t285 - t277 * t281;
-  const S t293 = c6 * t277 - s6 * t280;
-  const S t294 = qd[5] - t276;
-  const S t295 = (0.1845 * t266 + t278) * s5 + (0.1845 * t269 - t268) * c5;
-  const S t296 = c6 * t271 - (0.2155 * t276 + t295) * s6;
-  const S t297 = c6 * t280 + s6 * t277;
-  const S t298 = 1.8 * t296 - 0.00072 * t297;
-  const S t299 = 0.2155 * t280 - t279;
-  const S t300 = 0.00108 * t297 + 1.8 * t299;
-  const S t301 = qd[4] * t276 - c5 * t273 - s5 * t283;
-  const S t302 = c6 * t285 - qd[5] * t297 - s6 * t301;
-  const S t303 = 9.81 * c2 * c4 - (0.2155 * t283 + t287) * s4;
-  const S t304 = t303 - qd[3] * t268;
-  const S t305 = (0.2155 * t284 + t291) * c6 + s6 * t304;
-  const S t306 = qd[5] * t296 + t305;
-  const S t307 = 0.00072 * t302 + 0.00108 * t284 + 1.8 * t306 + t293 * t300 - t294 * t298;
-  const S t308 = c7 * t294 + s7 * t297;
-  const S t309 = qd[6] + t293;
-  const S t310 = (0.2155 * t276 + t295) * c6 + s6 * t271;
-  const S t311 = (0.081 * t297 + t299) * c7 - (0.081 * t294 - t310) * s7;
-  const S t312 = s7 * t294 - c7 * t297;
-  const S t313 = 1.2 * t311 - 0.024 * t312;
-  const S t314 = c6 * t301 + qd[5] * t293 + s6 * t285;
-  const S t315 = s7 * t314 - c7 * t284 - qd[6] * t312;
-  const S t316 = (0.1845 * t273 + t274) * c5 + (0.1845 * t283 + t289) * s5;
-  const S t317 = t316 - qd[4] * t295;
-  const S t318 = 0.2155 * t301 - t317;
-  const S t319 = (0.081 * t314 + t318) * s7 - (0.081 * t284 + t306) * c7;
-  const S t320 = qd[6] * t311 + t319;
-  const S t321 = 0.024 * t315 + 1.2 * t296 * t308 + 1.2 * t320 - t309 * t313;
-  const S t322 = (0.081 * t294 - t310) * c7 + (0.081 * t297 + t299) * s7;
-  const S t323 = 0.024 * t308 + 1.2 * t322;
-  const S t324 = qd[6] * t308 - c7 * t314 - s7 * t284;
-  const S t325 = (0.081 * t284 + t306) * s7 + (0.081 * t314 + t318) * c7;
-  const S t326 = t325 - qd[6] * t322;
-  const S t327 = 1.2 * t326 + t309 * t323 - 0.024 * t324 - 1.2 * t296 * t312;
-  const S t328 = s7 * t327 - c7 * t321;
-  const S t329 = t307 + t328;
-  const S t330 = 0.00072 * t293 + 1.8 * t310 - 0.00108 * t294;
-  const S t331 = c6 * t304 - (0.2155 * t284 + t291) * s6;
-  const S t332 = t331 - qd[5] * t310;
-  const S t333 = 1.8 * t332 + t294 * t330 - 0.00072 * t314 - t297 * t300;
-  const S t334 = 1.2 * t332 + t312 * t313 - t308 * t323;
-  const S t335 = t333 + t334;
-  const S t336 = c6 * t329 - s6 * t335;
-  const S t337 = t292 + t336;
-  const S t338 = 0.266 * t276 + 3.5 * t295 - 0.0735 * t277;
-  const S t339 = 0.00035 * t285 + 3.5 * t317 + t277 * t338 - 0.266 * t301 - t280 * t282;
-  const S t340 = 0.00108 * t314 + 1.8 * t318 + t297 * t298 - t293 * t330;
-  const S t341 = c7 * t327 + s7 * t321;
-  const S t342 = t340 + t341;
-  const S t343 = t339 - t342;
-  const S t344 = c5 * t343 + s5 * t337;
-  const S t345 = t275 + t344;
-  const S t346 = 0.010046 * t267 + 0.119 * t268 - 0.007973 * t269;
-  const S t347 = 0.0321115 * t269 - 0.007973 * t267 - 0.2345 * t268;
-  const S t348 = 0.2345 * t266 + 3.5 * t278;
-  const S t349 = 0.0367575 * t273 + 0.2345 * t274 + t267 * t347 + t271 * t348 - 0.119 * t304 - t269 * t346 - t272 * t278;
-  const S t350 = 0.028916035 * t276 + 0.266 * t295 - 0.00035 * t271 - 0.005586 * t277 - 7.35e-06 * t280;
-  const S t351 = 0.00035 * t279 + 0.006033535 * t277 - 0.005586 * t276 - 0.0735 * t295 - 2.66e-05 * t280;
-  const S t352 = 0.0317595 * t301 + 0.0735 * t304 + t276 * t351 + t279 * t282 - 0.266 * t317 - 2.66e-05 * t285 - 7.35e-06 * t284 - t271 * t281 - t277 * t350;
-  const S t353 = 0.00072 * t310 + 0.004700288 * t293 - 4.32e-07 * t294;
-  const S t354 = 0.003600648 * t294 - 0.00108 * t310 - 4.32e-07 * t293;
-  const S t355 = 0.00108 * t318 + 0.004900936 * t314 + t293 * t354 + t296 * t300 - 0.00072 * t332 - t294 * t353 - t298 * t299;
-  const S t356 = 0.00148 * t308 + 0.024 * t322;
-  const S t357 = 0.001 * t308 * t309 + 0.00148 * t324 + 1.2 * t296 * t311 - 0.024 * t326 - t296 * t313 - t309 * t356;
-  const S t358 = 0.00148 * t312 - 0.024 * t311;
-  const S t359 = 0.00148 * t315 + 0.024 * t320 + t296 * t323 + t309 * t358 - 0.001 * t309 * t312 - 1.2 * t296 * t322;
-  const S t360 = 0.081 * t341 + s7 * t359 + t355 - c7 * t357;
-  const S t361 = 0.001 * t302 + t312 * t356 + t313 * t322 - t308 * t358 - t311 * t323;
-  const S t362 = 0.00108 * t299 + 0.004900936 * t297 - 0.00072 * t296;
-  const S t363 = 0.00072 * t306 + 0.004700288 * t302 + 4.32e-07 * t284 + t294 * t362 + t299 * t330 - t297 * t354 - t300 * t310;
-  const S t364 = t361 + t363;
-  const S t365 = 0.2155 * t342 + c6 * t360 + t352 - s6 * t364;
-  const S t366 = 0.0317595 * t280 + 0.0735 * t271 - 0.266 * t279 - 2.66e-05 * t277 - 7.35e-06 * t276;
-  const S t367 = 0.028916035 * t284 + 0.266 * t291 + t271 * t338 + t277 * t366 - 0.00035 * t304 - 0.005586 * t285 - 7.35e-06 * t301 - t280 * t351 - t282 * t295;
-  const S t368 = t297 * t353 + t298 * t310 - 0.00108 * t306 - 0.003600648 * t284 - 4.32e-07 * t302 - t293 * t362 - t296 * t330;
-  const S t369 = c7 * t359 + s7 * t357 + t368 - 0.081 * t328;
-  const S t370 = 0.2155 * t336 + t367 - t369;
-  const S t371 = 0.1845 * t344 + s5 * t370 + t349 - c5 * t365;
-  const S t372 = 0.0367575 * t266 + 0.2345 * t278 - 0.119 * t271;
-  const S t373 = 0.007973 * t283 + 0.010046 * t285 + 0.119 * t289 + t269 * t372 + t270 * t278 - t266 * t347 - t268 * t348;
-  const S t374 = 0.00035 * t317 + 0.006033535 * t285 + t280 * t350 + t281 * t295 - 0.005586 * t284 - 0.0735 * t291 - 2.66e-05 * t301 - t276 * t366 - t279 * t338;
-  const S t375 = c6 * t364 + s6 * t360 + t374;
-  const S t376 = t373 + t375;
-  const S t377 = 0.2155 * t345 + c4 * t371 + t265 - s4 * t376;
-  const S t378 = 0.0873 * t256 - 0.455 * t255;
-  const S t379 = 0.08295 * t283 + 0.455 * t287 + t258 * t378 - 0.01365 * t253 - 0.105 * t256 * t259 - t256 * t261;
-  const S t380 = t266 * t346 + t268 * t272 - 0.007973 * t285 - 0.0321115 * t283 - 0.2345 * t289 - t267 * t372 - t270 * t271;
-  const S t381 = s5 * t343 - c5 * t337;
-  const S t382 = c5 * t370 + s5 * t365 + t380 - 0.1845 * t381;
-  const S t383 = 0.119 * t285 + 0.2345 * t283 + 3.5 * t289 + t267 * t348 - t269 * t272;
-  const S t384 = 3.5 * t304 + t269 * t270 - 0.119 * t273 - t266 * t348;
-  const S t385 = 0.0735 * t301 + 3.5 * t304 + t280 * t281 - 0.00035 * t284 - t276 * t338;
-  const S t386 = c6 * t335 + s6 * t329 + t384 + t385;
-  const S t387 = (t381 + t383) * c4 - s4 * t386;
-  const S t388 = 0.2155 * t387 + t379 - t382;
-  const S t389 = 3.5 * t255 - 0.455 * t256;
-  const S t390 = 0.105 * t256 * t257 + 0.455 * t283 + 3.5 * t287 - 0.105 * t253 - t258 * t389;
-  const S t391 = t387 + t390;
-  const S t392 = 0.455 * t257 + 3.5 * t259 - 0.105 * t258;
-  const S t393 = 3.5 * t264 + t258 * t392 - 0.105 * t256 * t256 - 0.455 * t262;
-  const S t394 = t393 - t345;
-  const S t395 = 0.2045 * c3 * t394 + 0.2045 * s3 * t391 + s3 * t388 + t254 - c3 * t377;
-  const S t396 = 0.06380575 * t249 - 0.000112395 * t248 - 8.001e-05 * qd[1];
-  const S t397 = 0.0222019715 * t253 + 2.616327 * s2 + qd[1] * t396 - 0.000112395 * t252 - t249 * t251;
-  const S t398 = 0.01075 * t253 + t256 * t260 + t259 * t389 - 0.01365 * t283 - 0.105 * t287 - t255 * t392 - t257 * t378;
-  const S t399 = c4 * t376 + s4 * t371 + t398;
-  const S t400 = (t397 + t399) * c2 + 0.5 * qd[0] + s2 * t395;
-  const S t401 = tau[0] - t400;
-  const S t402 = 0.0525049215 + 0.2045 * c3 * t113 + c3 * t109 + s3 * t111 - 0.2045 * s3 * t112;
-  const S t403 = t402 - t115 * t115 * t60;
+  const S t0 = c2 * qd[0];
+  const S t1 = qd[0] * s2;
+  const S t2 = 0.0222019715 * t0 - 0.000112395 * t1 - 0.0157353 * qd[1];
+  const S t3 = 0.0525049215 * qd[1] - 0.0157353 * t0 - 8.001e-05 * t1;
+  const S t4 = qd[1] * t0;
+  const S t5 = -qd[1] * t1;
+  const S t6 = 0.06380575 * t4 + t0 * t3 - 0.000112395 * t5 - 2.616327 * c2 - qd[1] * t2;
+  const S t7 = 0.2045 * c3 * t1 - 0.2045 * qd[1] * s3;
+  const S t8 = qd[1] * s3 - c3 * t1;
+  const S t9 = c3 * qd[1] + s3 * t1;
+  const S t10 = qd[2] + t0;
+  const S t11 = 0.2045 * c3 * qd[1] + 0.2045 * s3 * t1;
+  const S t12 = 0.08295 * t9 + 0.455 * t11 - 0.01365 * t10;
+  const S t13 = 0.01075 * t10 - 0.01365 * t9 - 0.105 * t11;
+  const S t14 = qd[2] * t9 - c3 * t4;
+  const S t15 = 0.2045 * c3 * t4 + 9.81 * s2 * s3;
+  const S t16 = t15 - qd[2] * t11;
+  const S t17 = 0.0873 * t14 + 0.105 * t7 * t8 + 1.03005 * c2 + t13 * t9 - 0.455 * t16 - t10 * t12;
+  const S t18 = c4 * t8 + s4 * t10;
+  const S t19 = c4 * t10 - s4 * t8;
+  const S t20 = (0.2155 * t9 + t11) * c4;
+  const S t21 = qd[3] - t9;
+  const S t22 = 0.119 * t19 + 3.5 * t20 - 0.2345 * t21;
+  const S t23 = -(0.2155 * t9 + t11) * s4;
+  const S t24 = 3.5 * t23 - 0.119 * t18;
+  const S t25 = c4 * t14 + qd[3] * t19 + s4 * t5;
+  const S t26 = 0.2155 * t14 - t16;
+  const S t27 = 0.2345 * t25 + 3.5 * t26 + t18 * t24 - t19 * t22;
+  const S t28 = c5 * t21 + s5 * t18;
+  const S t29 = qd[4] + t19;
+  const S t30 = 0.2155 * t8 - t7;
+  const S t31 = (0.1845 * t18 + t30) * c5 - (0.1845 * t21 - t20) * s5;
+  const S t32 = s5 * t21 - c5 * t18;
+  const S t33 = 0.00035 * t29 + 3.5 * t31 - 0.266 * t32;
+  const S t34 = 0.0735 * t32 + 3.5 * t23 - 0.00035 * t28;
+  const S t35 = s3 * t4 - qd[2] * t8;
+  const S t36 = s5 * t25 - c5 * t35 - qd[4] * t32;
+  const S t37 = c4 * t5 - qd[3] * t18 - s4 * t14;
+  const S t38 = 0.2045 * s3 * t4 - 9.81 * c3 * s2;
+  const S t39 = qd[2] * t7 + t38;
+  const S t40 = (0.2155 * t35 + t39) * c4 + 9.81 * c2 * s4;
+  const S t41 = qd[3] * t23 + t40;
+  const S t42 = (0.1845 * t25 + t26) * s5 - (0.1845 * t35 + t41) * c5;
+  const S t43 = qd[4] * t31 + t42;
+  const S t44 = 0.266 * t36 + 3.5 * t43 + t28 * t34 - 0.0735 * t37 - t29 * t33;
+  const S t45 = c6 * t29 - s6 * t32;
+  const S t46 = qd[5] - t28;
+  const S t47 = (0.1845 * t18 + t30) * s5 + (0.1845 * t21 - t20) * c5;
+  const S t48 = c6 * t23 - (0.2155 * t28 + t47) * s6;
+  const S t49 = c6 * t32 + s6 * t29;
+  const S t50 = 1.8 * t48 - 0.00072 * t49;
+  const S t51 = 0.2155 * t32 - t31;
+  const S t52 = 0.00108 * t49 + 1.8 * t51;
+  const S t53 = qd[4] * t28 - c5 * t25 - s5 * t35;
+  const S t54 = c6 * t37 - qd[5] * t49 - s6 * t53;
+  const S t55 = 9.81 * c2 * c4 - (0.2155 * t35 + t39) * s4;
+  const S t56 = t55 - qd[3] * t20;
+  const S t57 = (0.2155 * t36 + t43) * c6 + s6 * t56;
+  const S t58 = qd[5] * t48 + t57;
+  const S t59 = 0.00072 * t54 + 0.00108 * t36 + 1.8 * t58 + t45 * t52 - t46 * t50;
+  const S t60 = c7 * t46 + s7 * t49;
+  const S t61 = qd[6] + t45;
+  const S t62 = (0.2155 * t28 + t47) * c6 + s6 * t23;
+  const S t63 = (0.081 * t49 + t51) * c7 - (0.081 * t46 - t62) * s7;
+  const S t64 = s7 * t46 - c7 * t49;
+  const S t65 = 1.2 * t63 - 0.024 * t64;
+  const S t66 = c6 * t53 + qd[5] * t45 + s6 * t37;
+  const S t67 = s7 * t66 - c7 * t36 - qd[6] * t64;
+  const S t68 = (0.1845 * t25 + t26) * c5 + (0.1845 * t35 + t41) * s5;
+  const S t69 = t68 - qd[4] * t47;
+  const S t70 = 0.2155 * t53 - t69;
+  const S t71 = (0.081 * t66 + t70) * s7 - (0.081 * t36 + t58) * c7;
+  const S t72 = qd[6] * t63 + t71;
+  const S t73 = 0.024 * t67 + 1.2 * t48 * t60 + 1.2 * t72 - t61 * t65;
+  const S t74 = (0.081 * t46 - t62) * c7 + (0.081 * t49 + t51) * s7;
+  const S t75 = 0.024 * t60 + 1.2 * t74;
+  const S t76 = qd[6] * t60 - c7 * t66 - s7 * t36;
+  const S t77 = (0.081 * t36 + t58) * s7 + (0.081 * t66 + t70) * c7;
+  const S t78 = t77 - qd[6] * t74;
+  const S t79 = 1.2 * t78 + t61 * t75 - 0.024 * t76 - 1.2 * t48 * t64;
+  const S t80 = s7 * t79 - c7 * t73;
+  const S t81 = t59 + t80;
+  const S t82 = 0.00072 * t45 + 1.8 * t62 - 0.00108 * t46;
+  const S t83 = c6 * t56 - (0.2155 * t36 + t43) * s6;
+  const S t84 = t83 - qd[5] * t62;
+  const S t85 = 1.8 * t84 + t46 * t82 - 0.00072 * t66 - t49 * t52;
+  const S t86 = 1.2 * t84 + t64 * t65 - t60 * t75;
+  const S t87 = t85 + t86;
+  const S t88 = c6 * t81 - s6 * t87;
+  const S t89 = t44 + t88;
+  const S t90 = 0.266 * t28 + 3.5 * t47 - 0.0735 * t29;
+  const S t91 = 0.00035 * t37 + 3.5 * t69 + t29 * t90 - 0.266 * t53 - t32 * t34;
+  const S t92 = 0.00108 * t66 + 1.8 * t70 + t49 * t50 - t45 * t82;
+  const S t93 = c7 * t79 + s7 * t73;
+  const S t94 = t92 + t93;
+  const S t95 = t91 - t94;
+  const S t96 = c5 * t95 + s5 * t89;
+  const S t97 = t27 + t96;
+  const S t98 = 0.010046 * t19 + 0.119 * t20 - 0.007973 * t21;
+  const S t99 = 0.0321115 * t21 - 0.007973 * t19 - 0.2345 * t20;
+  const S t100 = 0.2345 * t18 + 3.5 * t30;
+  const S t101 = 0.0367575 * t25 + 0.2345 * t26 + t100 * t23 + t19 * t99 - 0.119 * t56 - t21 * t98 - t24 * t30;
+  const S t102 = 0.028916035 * t28 + 0.266 * t47 - 0.00035 * t23 - 0.005586 * t29 - 7.35e-06 * t32;
+  const S t103 = 0.00035 * t31 + 0.006033535 * t29 - 0.005586 * t28 - 0.0735 * t47 - 2.66e-05 * t32;
+  const S t104 = 0.0317595 * t53 + 0.0735 * t56 + t103 * t28 + t31 * t34 - 0.266 * t69 - 2.66e-05 * t37 - 7.35e-06 * t36 - t102 * t29 - t23 * t33;
+  const S t105 = 0.00072 * t62 + 0.004700288 * t45 - 4.32e-07 * t46;
+  const S t106 = 0.003600648 * t46 - 0.00108 * t62 - 4.32e-07 * t45;
+  const S t107 = 0.00108 * t70 + 0.004900936 * t66 + t106 * t45 + t48 * t52 - 0.00072 * t84 - t105 * t46 - t50 * t51;
+  const S t108 = 0.00148 * t60 + 0.024 * t74;
+  const S t109 = 0.001 * t60 * t61 + 0.00148 * t76 + 1.2 * t48 * t63 - 0.024 * t78 - t108 * t61 - t48 * t65;
+  const S t110 = 0.00148 * t64 - 0.024 * t63;
+  const S t111 = 0.00148 * t67 + 0.024 * t72 + t110 * t61 + t48 * t75 - 0.001 * t61 * t64 - 1.2 * t48 * t74;
+  const S t112 = 0.081 * t93 + s7 * t111 + t107 - c7 * t109;
+  const S t113 = 0.001 * t54 + t108 * t64 + t65 * t74 - t110 * t60 - t63 * t75;
+  const S t114 = 0.00108 * t51 + 0.004900936 * t49 - 0.00072 * t48;
+  const S t115 = 0.00072 * t58 + 0.004700288 * t54 + 4.32e-07 * t36 + t114 * t46 + t51 * t82 - t106 * t49 - t52 * t62;
+  const S t116 = t113 + t115;
+  const S t117 = 0.2155 * t94 + c6 * t112 + t104 - s6 * t116;
+  const S t118 = 0.0317595 * t32 + 0.0735 * t23 - 0.266 * t31 - 2.66e-05 * t29 - 7.35e-06 * t28;
+  const S t119 = 0.028916035 * t36 + 0.266 * t43 + t118 * t29 + t23 * t90 - 0.00035 * t56 - 0.005586 * t37 - 7.35e-06 * t53 - t103 * t32 - t34 * t47;
+  const S t120 = t105 * t49 + t50 * t62 - 0.00108 * t58 - 0.003600648 * t36 - 4.32e-07 * t54 - t114 * t45 - t48 * t82;
+  const S t121 = c7 * t111 + s7 * t109 + t120 - 0.081 * t80;
+  const S t122 = 0.2155 * t88 + t119 - t121;
+  const S t123 = 0.1845 * t96 + s5 * t122 + t101 - c5 * t117;
+  const S t124 = 0.0367575 * t18 + 0.2345 * t30 - 0.119 * t23;
+  const S t125 = 0.007973 * t35 + 0.010046 * t37 + 0.119 * t41 + t124 * t21 + t22 * t30 - t100 * t20 - t18 * t99;
+  const S t126 = 0.00035 * t69 + 0.006033535 * t37 + t102 * t32 + t33 * t47 - 0.005586 * t36 - 0.0735 * t43 - 2.66e-05 * t53 - t118 * t28 - t31 * t90;
+  const S t127 = c6 * t116 + s6 * t112 + t126;
+  const S t128 = t125 + t127;
+  const S t129 = 0.2155 * t97 + c4 * t123 + t17 - s4 * t128;
+  const S t130 = 0.0873 * t8 - 0.455 * t7;
+  const S t131 = 0.08295 * t35 + 0.455 * t39 + t10 * t130 - 0.01365 * t5 - 0.105 * t11 * t8 - t13 * t8;
+  const S t132 = t18 * t98 + t20 * t24 - 0.007973 * t37 - 0.0321115 * t35 - 0.2345 * t41 - t124 * t19 - t22 * t23;
+  const S t133 = s5 * t95 - c5 * t89;
+  const S t134 = c5 * t122 + s5 * t117 + t132 - 0.1845 * t133;
+  const S t135 = 0.119 * t37 + 0.2345 * t35 + 3.5 * t41 + t100 * t19 - t21 * t24;
+  const S t136 = 3.5 * t56 + t21 * t22 - 0.119 * t25 - t100 * t18;
+  const S t137 = 0.0735 * t53 + 3.5 * t56 + t32 * t33 - 0.00035 * t36 - t28 * t90;
+  const S t138 = c6 * t87 + s6 * t81 + t136 + t137;
+  const S t139 = (t133 + t135) * c4 - s4 * t138;
+  const S t140 = 0.2155 * t139 + t131 - t134;
+  const S t141 = 3.5 * t7 - 0.455 * t8;
+  const S t142 = 0.105 * t8 * t9 + 0.455 * t35 + 3.5 * t39 - 0.105 * t5 - t10 * t141;
+  const S t143 = t139 + t142;
+  const S t144 = 0.455 * t9 + 3.5 * t11 - 0.105 * t10;
+  const S t145 = 3.5 * t16 + t10 * t144 - 0.105 * t8 * t8 - 0.455 * t14;
+  const S t146 = t145 - t97;
+  const S t147 = 0.2045 * c3 * t146 + 0.2045 * s3 * t143 + s3 * t140 + t6 - c3 * t129;
+  const S t148 = 0.06380575 * t1 - 0.000112395 * t0 - 8.001e-05 * qd[1];
+  const S t149 = 0.0222019715 * t5 + 2.616327 * s2 + qd[1] * t148 - 0.000112395 * t4 - t1 * t3;
+  const S t150 = 0.01075 * t5 + t11 * t141 + t12 * t8 - 0.01365 * t35 - 0.105 * t39 - t130 * t9 - t144 * t7;
+  const S t151 = c4 * t128 + s4 * t123 + t150;
+  const S t152 = (t149 + t151) * c2 + 0.5 * qd[0] + s2 * t147;
+  const S t153 = tau[0] - t152;
+  const S t154 = 0.059 * s2 - 0.0003 * c2;
+  const S t155 = 0.2045 * s2 * s3;
+  const S t156 = s2 * s3;
+  const S t157 = 0.13 * t156 + t155 - 0.03 * c2;
+  const S t158 = -c3 * s2;
+  const S t159 = c2 * c4 - s4 * t158;
+  const S t160 = 0.2155 * c4 * t156 + c4 * t155;
+  const S t161 = 0.034 * t159 + 0.067 * t156 + t160;
+  const S t162 = 0.2045 * c3 * s2;
+  const S t163 = 0.2155 * t158 - t162;
+  const S t164 = c2 * s4 + c4 * t158;
+  const S t165 = 0.1845 * s5 * t164 + s5 * t163 - 0.1845 * c5 * t156 - c5 * t160;
+  const S t166 = s5 * t164 - c5 * t156;
+  const S t167 = 0.076 * t166 + t165 - 0.021 * t159;
+  const S t168 = 0.1845 * c5 * t164 + 0.1845 * s5 * t156 + c5 * t163 + s5 * t160;
+  const S t169 = -c5 * t164 - s5 * t156;
+  const S t170 = 0.0001 * t159 + t168 - 0.076 * t169;
+  const S t171 = c6 * t159 - s6 * t169;
+  const S t172 = -0.2155 * s4 * t156 - s4 * t155;
+  const S t173 = 0.2155 * c6 * t166 + c6 * t165 + s6 * t172;
+  const S t174 = 0.0004 * t171 + 0.0006 * t166 + t173;
+  const S t175 = 0.00072 * t174 + 0.0057 * t171;
+  const S t176 = c6 * t169 + s6 * t159;
+  const S t177 = c6 * t172 - 0.2155 * s6 * t166 - s6 * t165;
+  const S t178 = t177 - 0.0004 * t176;
+  const S t179 = 0.2155 * t169 - t168;
+  const S t180 = 0.0006 * t176 + t179;
+  const S t181 = 0.081 * s7 * t176 + s7 * t179 - 0.081 * c7 * t166 - c7 * t173;
+  const S t182 = s7 * t176 - c7 * t166;
+  const S t183 = 0.02 * t182 + t181;
+  const S t184 = 0.081 * c7 * t176 + 0.081 * s7 * t166 + c7 * t179 + s7 * t173;
+  const S t185 = -c7 * t176 - s7 * t166;
+  const S t186 = t184 - 0.02 * t185;
+  const S t187 = 0.001 * t182 + 0.024 * t183;
+  const S t188 = 0.001 * t185 - 0.024 * t186;
+  const S t189 = 0.00108 * t180 + 0.0049 * t176 + 0.0972 * c7 * t186 + 0.0972 * s7 * t183 + s7 * t187 - 0.00072 * t178 - c7 * t188;
+  const S t190 = 0.00035 * t170 + 0.00449 * t159 + c6 * t175 + s6 * t189 - 0.0735 * t167;
+  const S t191 = 0.006 * t159 + 0.119 * t161 + t190;
+  const S t192 = t172 - 0.034 * t164;
+  const S t193 = 0.067 * t164 + t163;
+  const S t194 = 0.021 * t169 + t172 - 0.0001 * t166;
+  const S t195 = 0.0972 * c7 * t183 + c7 * t187 + s7 * t188 - 0.00108 * t174 - 0.0036 * t166 - 0.0972 * s7 * t186;
+  const S t196 = 1.2 * t177 + 1.8 * t178;
+  const S t197 = 1.2 * s7 * t186 + 1.8 * t174 - 1.2 * c7 * t183;
+  const S t198 = 0.0087 * t166 + 0.2155 * c6 * t197 + 0.266 * t167 - 0.00035 * t194 - 0.2155 * s6 * t196 - t195;
+  const S t199 = 1.2 * c7 * t186 + 1.2 * s7 * t183 + 1.8 * t180;
+  const S t200 = 0.01 * t169 + 0.0735 * t194 + 0.2155 * t199 + c6 * t189 - 0.266 * t170 - s6 * t175;
+  const S t201 = 3.5 * t170 - t199;
+  const S t202 = 3.5 * t167 + c6 * t197 - s6 * t196;
+  const S t203 = 0.017 * t164 + 0.1845 * c5 * t201 + 0.1845 * s5 * t202 + 0.2345 * t193 + s5 * t198 - 0.119 * t192 - c5 * t200;
+  const S t204 = 0.0076 * c2 + c4 * t191 + s4 * t203 - 0.105 * t157;
+  const S t205 = 0.1845 * c5 * t202 + c5 * t198 + s5 * t200 - 0.0164 * t156 - 0.1845 * s5 * t201 - 0.2345 * t161;
+  const S t206 = 3.5 * t192 + 3.5 * t194 + c6 * t196 + s6 * t197;
+  const S t207 = 3.5 * t161 + s5 * t201 - c5 * t202;
+  const S t208 = 0.0238 * t156 + 0.2155 * c4 * t207 + 0.455 * t157 - 0.2155 * s4 * t206 - t205;
+  const S t209 = t162 - 0.13 * t158;
+  const S t210 = 3.5 * t193 + c5 * t201 + s5 * t202;
+  const S t211 = 0.02815 * t158 + 0.2155 * t210 + c4 * t203 - 0.455 * t209 - s4 * t191;
+  const S t212 = 3.5 * t157 + c4 * t207 - s4 * t206;
+  const S t213 = 0.0417014 * s2 + 0.2045 * (3.5 * t209 - t210) * c3 + 0.2045 * s3 * t212 + 0.37465 * t154 + s3 * t208 - c3 * t211;
+  const S t214 = 0.017484 + s2 * t213 - (0.001905 * t154 - 0.0222014 * c2 - t204) * c2;
+  const S t215 = 1.0 / t214;
+  const S t216 = -s3 * s4;
+  const S t217 = 0.42 * c3 * c4;
+  const S t218 = 0.034 * t216 + 0.067 * c3 + t217;
+  const S t219 = c4 * s3;
+  const S t220 = 0.1845 * s5 * t219 + 0.42 * s3 * s5 - 0.1845 * c3 * c5 - c5 * t217;
+  const S t221 = s5 * t219 - c3 * c5;
+  const S t222 = 0.076 * t221 + t220 - 0.021 * t216;
+  const S t223 = 0.1845 * c3 * s5 + 0.1845 * c5 * t219 + 0.42 * c5 * s3 + s5 * t217;
+  const S t224 = -c3 * s5 - c5 * t219;
+  const S t225 = 0.0001 * t216 + t223 - 0.076 * t224;
+  const S t226 = c6 * t216 - s6 * t224;
+  const S t227 = -0.42 * c3 * s4;
+  const S t228 = 0.2155 * c6 * t221 + c6 * t220 + s6 * t227;
+  const S t229 = 0.0004 * t226 + 0.0006 * t221 + t228;
+  const S t230 = 0.00072 * t229 + 0.0057 * t226;
+  const S t231 = c6 * t224 + s6 * t216;
+  const S t232 = c6 * t227 - 0.2155 * s6 * t221 - s6 * t220;
+  const S t233 = t232 - 0.0004 * t231;
+  const S t234 = 0.2155 * t224 - t223;
+  const S t235 = 0.0006 * t231 + t234;
+  const S t236 = 0.081 * s7 * t231 + s7 * t234 - 0.081 * c7 * t221 - c7 * t228;
+  const S t237 = s7 * t231 - c7 * t221;
+  const S t238 = 0.02 * t237 + t236;
+  const S t239 = 0.081 * c7 * t231 + 0.081 * s7 * t221 + c7 * t234 + s7 * t228;
+  const S t240 = -c7 * t231 - s7 * t221;
+  const S t241 = t239 - 0.02 * t240;
+  const S t242 = 0.001 * t237 + 0.024 * t238;
+  const S t243 = 0.001 * t240 - 0.024 * t241;
+  const S t244 = 0.00108 * t235 + 0.0049 * t231 + 0.0972 * c7 * t241 + 0.0972 * s7 * t238 + s7 * t242 - 0.00072 * t233 - c7 * t243;
+  const S t245 = 0.00035 * t225 + 0.00449 * t216 + c6 * t230 + s6 * t244 - 0.0735 * t222;
+  const S t246 = 0.006 * t216 + 0.119 * t218 + t245;
+  const S t247 = t227 - 0.034 * t219;
+  const S t248 = 0.067 * t219 + 0.42 * s3;
+  const S t249 = 0.021 * t224 + t227 - 0.0001 * t221;
+  const S t250 = 0.0972 * c7 * t238 + c7 * t242 + s7 * t243 - 0.00108 * t229 - 0.0036 * t221 - 0.0972 * s7 * t241;
+  const S t251 = 1.2 * t232 + 1.8 * t233;
+  const S t252 = 1.2 * s7 * t241 + 1.8 * t229 - 1.2 * c7 * t238;
+  const S t253 = 0.0087 * t221 + 0.2155 * c6 * t252 + 0.266 * t222 - 0.00035 * t249 - 0.2155 * s6 * t251 - t250;
+  const S t254 = 1.2 * c7 * t241 + 1.2 * s7 * t238 + 1.8 * t235;
+  const S t255 = 0.01 * t224 + 0.0735 * t249 + 0.2155 * t254 + c6 * t244 - 0.266 * t225 - s6 * t230;
+  const S t256 = 3.5 * t225 - t254;
+  const S t257 = 3.5 * t222 + c6 * t252 - s6 * t251;
+  const S t258 = 0.017 * t219 + 0.1845 * c5 * t256 + 0.1845 * s5 * t257 + 0.2345 * t248 + s5 * t253 - 0.119 * t247 - c5 * t255;
+  const S t259 = c4 * t246 + s4 * t258 - 0.0351225 * c3;
+  const S t260 = 0.1845 * c5 * t257 + c5 * t253 + s5 * t255 - 0.0164 * c3 - 0.1845 * s5 * t256 - 0.2345 * t218;
+  const S t261 = 3.5 * t247 + 3.5 * t249 + c6 * t251 + s6 * t252;
+  const S t262 = 3.5 * t218 + s5 * t256 - c5 * t257;
+  const S t263 = 0.1759975 * c3 + 0.2155 * c4 * t262 - 0.2155 * s4 * t261 - t260;
+  const S t264 = 3.5 * t248 + c5 * t256 + s5 * t257;
+  const S t265 = 0.1803475 * s3 + 0.2155 * t264 + c4 * t258 - s4 * t246;
+  const S t266 = -1.17075 * s3 - t264;
+  const S t267 = 1.17075 * c3 + c4 * t262 - s4 * t261;
+  const S t268 = 0.2045 * c3 * t266 + 0.2045 * s3 * t267 + s3 * t263 - 8.001e-05 - c3 * t265;
+  const S t269 = -((0.0157353 - t259) * c2 - s2 * t268) * t215;
+  const S t270 = 0.1845 * s4 * s5;
+  const S t271 = s4 * s5;
+  const S t272 = 0.076 * t271 + t270 - 0.021 * c4;
+  const S t273 = 0.1845 * c5 * s4;
+  const S t274 = -c5 * s4;
+  const S t275 = 0.0001 * c4 + t273 - 0.076 * t274;
+  const S t276 = c4 * c6 - s6 * t274;
+  const S t277 = 0.2155 * c6 * t271 + c6 * t270;
+  const S t278 = 0.0004 * t276 + 0.0006 * t271 + t277;
+  const S t279 = 0.00072 * t278 + 0.0057 * t276;
+  const S t280 = c4 * s6 + c6 * t274;
+  const S t281 = -0.2155 * s6 * t271 - s6 * t270;
+  const S t282 = t281 - 0.0004 * t280;
+  const S t283 = 0.2155 * t274 - t273;
+  const S t284 = 0.0006 * t280 + t283;
+  const S t285 = 0.081 * s7 * t280 + s7 * t283 - 0.081 * c7 * t271 - c7 * t277;
+  const S t286 = s7 * t280 - c7 * t271;
+  const S t287 = 0.02 * t286 + t285;
+  const S t288 = 0.081 * c7 * t280 + 0.081 * s7 * t271 + c7 * t283 + s7 * t277;
+  const S t289 = -c7 * t280 - s7 * t271;
+  const S t290 = t288 - 0.02 * t289;
+  const S t291 = 0.001 * t286 + 0.024 * t287;
+  const S t292 = 0.001 * t289 - 0.024 * t290;
+  const S t293 = 0.00108 * t284 + 0.0049 * t280 + 0.0972 * c7 * t290 + 0.0972 * s7 * t287 + s7 * t291 - 0.00072 * t282 - c7 * t292;
+  const S t294 = 0.00035 * t275 + 0.00449 * c4 + c6 * t279 + s6 * t293 - 0.0735 * t272;
+  const S t295 = 0.010046 * c4 + t294;
+  const S t296 = 0.021 * t274 - 0.0001 * t271;
+  const S t297 = 0.0972 * c7 * t287 + c7 * t291 + s7 * t292 - 0.00108 * t278 - 0.0036 * t271 - 0.0972 * s7 * t290;
+  const S t298 = 1.2 * t281 + 1.8 * t282;
+  const S t299 = 1.2 * s7 * t290 + 1.8 * t278 - 1.2 * c7 * t287;
+  const S t300 = 0.0087 * t271 + 0.2155 * c6 * t299 + 0.266 * t272 - 0.00035 * t296 - 0.2155 * s6 * t298 - t297;
+  const S t301 = 1.2 * c7 * t290 + 1.2 * s7 * t287 + 1.8 * t284;
+  const S t302 = 0.01 * t274 + 0.0735 * t296 + 0.2155 * t301 + c6 * t293 - 0.266 * t275 - s6 * t279;
+  const S t303 = 3.5 * t275 - t301;
+  const S t304 = 3.5 * t272 + c6 * t299 - s6 * t298;
+  const S t305 = 0.0367575 * s4 + 0.1845 * c5 * t303 + 0.1845 * s5 * t304 + s5 * t300 - c5 * t302;
+  const S t306 = 0.01075 + c4 * t295 + s4 * t305;
+  const S t307 = 0.1845 * c5 * t304 + c5 * t300 + s5 * t302 - 0.007973 * c4 - 0.1845 * s5 * t303;
+  const S t308 = 3.5 * t296 + c6 * t298 + s6 * t299 - 0.119 * s4;
+  const S t309 = 0.119 * c4 + s5 * t303 - c5 * t304;
+  const S t310 = 0.2155 * c4 * t309 - 0.01365 - 0.2155 * s4 * t308 - t307;
+  const S t311 = 0.2345 * s4 + c5 * t303 + s5 * t304;
+  const S t312 = 0.2155 * t311 + c4 * t305 - s4 * t295;
+  const S t313 = c4 * t309 - 0.105 - s4 * t308;
+  const S t314 = 0.2045 * s3 * t313 + s3 * t310 - 0.2045 * c3 * t311 - c3 * t312;
+  const S t315 = (c2 * t306 + s2 * t314) * t215;
+  const S t316 = -s5 * s6;
+  const S t317 = 0.4 * c5 * c6;
+  const S t318 = 0.0004 * t316 + 0.0006 * c5 + t317;
+  const S t319 = 0.00072 * t318 + 0.0057 * t316;
+  const S t320 = c6 * s5;
+  const S t321 = -0.4 * c5 * s6;
+  const S t322 = t321 - 0.0004 * t320;
+  const S t323 = 0.0006 * t320 + 0.4 * s5;
+  const S t324 = 0.081 * s7 * t320 + 0.4 * s5 * s7 - 0.081 * c5 * c7 - c7 * t317;
+  const S t325 = s7 * t320 - c5 * c7;
+  const S t326 = 0.02 * t325 + t324;
+  const S t327 = 0.081 * c5 * s7 + 0.081 * c7 * t320 + 0.4 * c7 * s5 + s7 * t317;
+  const S t328 = -c5 * s7 - c7 * t320;
+  const S t329 = t327 - 0.02 * t328;
+  const S t330 = 0.001 * t325 + 0.024 * t326;
+  const S t331 = 0.001 * t328 - 0.024 * t329;
+  const S t332 = 0.00108 * t323 + 0.0049 * t320 + 0.0972 * c7 * t329 + 0.0972 * s7 * t326 + s7 * t330 - 0.00072 * t322 - c7 * t331;
+  const S t333 = c6 * t319 + s6 * t332 - 0.01914675 * c5 - 9.1175e-05 * s5;
+  const S t334 = t333 - 0.007973;
+  const S t335 = 0.021 * s5 - 0.0001 * c5;
+  const S t336 = 0.0972 * c7 * t326 + c7 * t330 + s7 * t331 - 0.00108 * t318 - 0.0036 * c5 - 0.0972 * s7 * t329;
+  const S t337 = 1.2 * t321 + 1.8 * t322;
+  const S t338 = 1.2 * s7 * t329 + 1.8 * t318 - 1.2 * c7 * t326;
+  const S t339 = 0.077993 * c5 + 0.2155 * c6 * t338 - 0.00035 * t335 - 0.2155 * s6 * t337 - t336;
+  const S t340 = 1.2 * c7 * t329 + 1.2 * s7 * t326 + 1.8 * t323;
+  const S t341 = 0.0735 * t335 + 0.079293 * s5 + 0.2155 * t340 + c6 * t332 - s6 * t319;
+  const S t342 = -0.91175 * s5 - t340;
+  const S t343 = 0.91175 * c5 + c6 * t338 - s6 * t337;
+  const S t344 = 0.1845 * c5 * t342 + 0.1845 * s5 * t343 + s5 * t339 - c5 * t341;
+  const S t345 = c4 * t334 + s4 * t344;
+  const S t346 = 0.0321115 + 0.1845 * c5 * t343 + c5 * t339 + s5 * t341 - 0.1845 * s5 * t342;
+  const S t347 = 3.5 * t335 + c6 * t337 + s6 * t338;
+  const S t348 = s5 * t342 - 0.2345 - c5 * t343;
+  const S t349 = 0.2155 * c4 * t348 - 0.2155 * s4 * t347 - t346;
+  const S t350 = c5 * t342 + s5 * t343;
+  const S t351 = 0.2155 * t350 + c4 * t344 - s4 * t334;
+  const S t352 = c4 * t348 - s4 * t347;
+  const S t353 = 0.2045 * s3 * t352 + s3 * t349 - 0.2045 * c3 * t350 - c3 * t351;
+  const S t354 = (c2 * t345 + s2 * t353) * t215;
+  const S t355 = s6 * s7;
+  const S t356 = 0.02 * t355 + 0.081 * s6 * s7;
+  const S t357 = -c7 * s6;
+  const S t358 = 0.081 * c7 * s6 - 0.02 * t357;
+  const S t359 = 0.001 * t355 + 0.024 * t356;
+  const S t360 = 0.001 * t357 - 0.024 * t358;
+  const S t361 = 0.004900936 * s6 + 0.0972 * c7 * t358 + 0.0972 * s7 * t356 + s7 * t359 - c7 * t360;
+  const S t362 = 0.005700288 * c6 * c6 + 0.006033535 + s6 * t361;
+  const S t363 = 0.0972 * c7 * t356 + c7 * t359 + s7 * t360 - 0.0972 * s7 * t358 - 4.32e-07 * c6;
+  const S t364 = 0.00072 * c6 + 1.2 * s7 * t358 - 1.2 * c7 * t356;
+  const S t365 = 0.00015516 * s6 * s6 + 0.2155 * c6 * t364 - 0.005586 - t363;
+  const S t366 = 0.00108 * s6 + 1.2 * c7 * t358 + 1.2 * s7 * t356;
+  const S t367 = 0.2155 * t366 + c6 * t361 - 0.005700288 * c6 * s6 - 2.66e-05;
+  const S t368 = 0.00035 - t366;
+  const S t369 = 0.00072 * s6 * s6 + c6 * t364 - 0.0735;
+  const S t370 = 0.1845 * c5 * t368 + 0.1845 * s5 * t369 + s5 * t365 - c5 * t367;
+  const S t371 = c4 * t362 + s4 * t370;
+  const S t372 = 0.1845 * c5 * t369 + c5 * t365 + s5 * t367 - 0.1845 * s5 * t368;
+  const S t373 = s6 * t364 - 0.00072 * c6 * s6;
+  const S t374 = s5 * t368 - c5 * t369;
+  const S t375 = 0.2155 * c4 * t374 - 0.2155 * s4 * t373 - t372;
+  const S t376 = c5 * t368 + s5 * t369;
+  const S t377 = 0.2155 * t376 + c4 * t370 - s4 * t362;
+  const S t378 = c4 * t374 - s4 * t373;
+  const S t379 = 0.2045 * s3 * t378 + s3 * t375 - 0.2045 * c3 * t376 - c3 * t377;
+  const S t380 = (c2 * t371 + s2 * t379) * t215;
+  const S t381 = 0.003600648 + 0.0132412 * c7 * c7 + 0.0132412 * s7 * s7;
+  const S t382 = -0.00108 - 0.1212 * c7 * c7 - 0.1212 * s7 * s7;
+  const S t383 = 0.2155 * c6 * t382 - t381;
+  const S t384 = c6 * t382;
+  const S t385 = 0.1845 * s5 * t384 + s5 * t383 - 4.32e-07 * c5 * s6;
+  const S t386 = s4 * t385 - 4.32e-07 * c4 * c6;
+  const S t387 = 0.1845 * c5 * t384 + 4.32e-07 * s5 * s6 + c5 * t383;
+  const S t388 = s6 * t382;
+  const S t389 = -c5 * t384;
+  const S t390 = 0.2155 * c4 * t389 - 0.2155 * s4 * t388 - t387;
+  const S t391 = s5 * t384;
+  const S t392 = 0.2155 * t391 + 4.32e-07 * c6 * s4 + c4 * t385;
+  const S t393 = c4 * t389 - s4 * t388;
+  const S t394 = 0.2045 * s3 * t393 + s3 * t390 - 0.2045 * c3 * t391 - c3 * t392;
+  const S t395 = (c2 * t386 + s2 * t394) * t215;
+  const S t396 = 0.001 * c5 * s6;
+  const S t397 = 0.001 * c4 * c6 + s4 * t396;
+  const S t398 = -0.001 * s5 * s6;
+  const S t399 = c4 * t396 - 0.001 * c6 * s4;
+  const S t400 = c2 * t397 - (c3 * t399 + s3 * t398) * s2;
+  const S t401 = t215 * t400;
+  const S t402 = 0.0525049215 + 0.2045 * c3 * t267 + c3 * t263 + s3 * t265 - 0.2045 * s3 * t266;
+  const S t403 = t402 - t214 * t269 * t269;
   const S t404 = 1.0 / t403;
-  const S t405 = s3 * t245 - c3 * t244 - t115 * t247 * t60;
+  const S t405 = s3 * t399 - c3 * t398 - t214 * t269 * t401;
   const S t406 = t404 * t405;
-  const S t407 = 0.2045 * c3 * t159 + 0.2045 * s3 * t157 + c3 * t156 + s3 * t158;
-  const S t408 = -(t115 * t161 * t60 - t407) * t404;
-  const S t409 = t152 - t161 * t161 * t60 - t403 * t408 * t408;
+  const S t407 = 0.2045 * c3 * t313 + 0.2045 * s3 * t311 + c3 * t310 + s3 * t312;
+  const S t408 = -(t214 * t269 * t315 - t407) * t404;
+  const S t409 = t306 - t214 * t315 * t315 - t403 * t408 * t408;
   const S t410 = 1.0 / t409;
-  const S t411 = t243 - t161 * t247 * t60 - t403 * t406 * t408;
+  const S t411 = t397 - t214 * t315 * t401 - t403 * t406 * t408;
   const S t412 = t410 * t411;
-  const S t413 = 0.2045 * c3 * t198 + 0.2045 * s3 * t196 + c3 * t195 + s3 * t197;
-  const S t414 = -(t115 * t200 * t60 - t413) * t404;
-  const S t415 = t191 - t161 * t200 * t60 - t403 * t408 * t414;
+  const S t413 = 0.2045 * c3 * t352 + 0.2045 * s3 * t350 + c3 * t349 + s3 * t351;
+  const S t414 = -(t214 * t269 * t354 - t413) * t404;
+  const S t415 = t345 - t214 * t315 * t354 - t403 * t408 * t414;
   const S t416 = t410 * t415;
-  const S t417 = t192 - t200 * t200 * t60 - t403 * t414 * t414 - t409 * t416 * t416;
+  const S t417 = t346 - t214 * t354 * t354 - t403 * t414 * t414 - t409 * t416 * t416;
   const S t418 = 1.0 / t417;
-  const S t419 = t244 - t200 * t247 * t60 - t403 * t406 * t414 - t409 * t412 * t416;
+  const S t419 = t398 - t214 * t354 * t401 - t403 * t406 * t414 - t409 * t412 * t416;
   const S t420 = t418 * t419;
-  const S t421 = 0.2045 * c3 * t224 + 0.2045 * s3 * t222 + c3 * t221 + s3 * t223;
-  const S t422 = -(t115 * t226 * t60 - t421) * t404;
-  const S t423 = t217 - t161 * t226 * t60 - t403 * t408 * t422;
+  const S t421 = 0.2045 * c3 * t378 + 0.2045 * s3 * t376 + c3 * t375 + s3 * t377;
+  const S t422 = -(t214 * t269 * t380 - t421) * t404;
+  const S t423 = t371 - t214 * t315 * t380 - t403 * t408 * t422;
   const S t424 = t410 * t423;
-  const S t425 = t218 - t200 * t226 * t60 - t403 * t414 * t422 - t409 * t416 * t424;
+  const S t425 = t372 - t214 * t354 * t380 - t403 * t414 * t422 - t409 * t416 * t424;
   const S t426 = t418 * t425;
-  const S t427 = t208 - t226 * t226 * t60 - t403 * t422 * t422 - t409 * t424 * t424 - t417 * t426 * t426;
+  const S t427 = t362 - t214 * t380 * t380 - t403 * t422 * t422 - t409 * t424 * t424 - t417 * t426 * t426;
   const S t428 = 1.0 / t427;
-  const S t429 = 0.001 * c6 - t226 * t247 * t60 - t403 * t406 * t422 - t409 * t412 * t424 - t417 * t420 * t426;
+  const S t429 = 0.001 * c6 - t214 * t380 * t401 - t403 * t406 * t422 - t409 * t412 * t424 - t417 * t420 * t426;
   const S t430 = t428 * t429;
-  const S t431 = 0.2045 * c3 * t239 + 0.2045 * s3 * t237 + c3 * t236 + s3 * t238;
-  const S t432 = -(t115 * t241 * t60 - t431) * t404;
-  const S t433 = t232 - t161 * t241 * t60 - t403 * t408 * t432;
+  const S t431 = 0.2045 * c3 * t393 + 0.2045 * s3 * t391 + c3 * t390 + s3 * t392;
+  const S t432 = -(t214 * t269 * t395 - t431) * t404;
+  const S t433 = t386 - t214 * t315 * t395 - t403 * t408 * t432;
   const S t434 = t410 * t433;
-  const S t435 = t233 - t200 * t241 * t60 - t403 * t414 * t432 - t409 * t416 * t434;
+  const S t435 = t387 - t214 * t354 * t395 - t403 * t414 * t432 - t409 * t416 * t434;
   const S t436 = t418 * t435;
-  const S t437 = -4.32e-07 * c6 - t226 * t241 * t60 - t403 * t422 * t432 - t409 * t424 * t434 - t417 * t426 * t436;
+  const S t437 = -4.32e-07 * c6 - t214 * t380 * t395 - t403 * t422 * t432 - t409 * t424 * t434 - t417 * t426 * t436;
   const S t438 = t428 * t437;
-  const S t439 = t227 - t241 * t241 * t60 - t403 * t432 * t432 - t409 * t434 * t434 - t417 * t436 * t436 - t427 * t438 * t438;
+  const S t439 = t381 - t214 * t395 * t395 - t403 * t432 * t432 - t409 * t434 * t434 - t417 * t436 * t436 - t427 * t438 * t438;
   const S t440 = 1.0 / t439;
-  const S t441 = -t241 * t247 * t60 - t403 * t406 * t432 - t409 * t412 * t434 - t417 * t420 * t436 - t427 * t430 * t438;
+  const S t441 = -t214 * t395 * t401 - t403 * t406 * t432 - t409 * t412 * t434 - t417 * t420 * t436 - t427 * t430 * t438;
   const S t442 = t440 * t441;
-  const S t443 = 0.001 - t247 * t247 * t60 - t403 * t406 * t406 - t409 * t412 * t412 - t417 * t420 * t420 - t427 * t430 * t430 - t439 * t442 * t442;
-  const S t444 = 0.01868805 * c2 + t249 * t250 - 0.0157353 * t253 - 3.6753165 * s2 - 8.001e-05 * t252 - t248 * t396;
-  const S t445 = 0.2045 * c3 * t391 + c3 * t388 + s3 * t377 + t444 - 0.2045 * s3 * t394;
-  const S t446 = tau[1] - 0.5 * qd[1] - t115 * t401 - t445;
-  const S t447 = tau[2] - 0.5 * qd[2] - t161 * t401 - t399 - t408 * t446;
-  const S t448 = tau[3] - 0.5 * qd[3] - t200 * t401 - t382 - t414 * t446 - t416 * t447;
-  const S t449 = tau[4] - 0.5 * qd[4] - t226 * t401 - t375 - t422 * t446 - t424 * t447 - t426 * t448;
-  const S t450 = tau[5] - 0.5 * qd[5] - t241 * t401 - t369 - t432 * t446 - t434 * t447 - t436 * t448 - t438 * t449;
-  const S t451 = tau[6] - 0.5 * qd[6] - t247 * t401 - t361 - t406 * t446 - t412 * t447 - t420 * t448 - t430 * t449 - t442 * t450;
+  const S t443 = 0.001 - t214 * t401 * t401 - t403 * t406 * t406 - t409 * t412 * t412 - t417 * t420 * t420 - t427 * t430 * t430 - t439 * t442 * t442;
+  const S t444 = 0.01868805 * c2 + t1 * t2 - 0.0157353 * t5 - 3.6753165 * s2 - 8.001e-05 * t4 - t0 * t148;
+  const S t445 = 0.2045 * c3 * t143 + c3 * t140 + s3 * t129 + t444 - 0.2045 * s3 * t146;
+  const S t446 = tau[1] - 0.5 * qd[1] - t153 * t269 - t445;
+  const S t447 = tau[2] - 0.5 * qd[2] - t151 - t153 * t315 - t408 * t446;
+  const S t448 = tau[3] - 0.5 * qd[3] - t134 - t153 * t354 - t414 * t446 - t416 * t447;
+  const S t449 = tau[4] - 0.5 * qd[4] - t127 - t153 * t380 - t422 * t446 - t424 * t447 - t426 * t448;
+  const S t450 = tau[5] - 0.5 * qd[5] - t121 - t153 * t395 - t432 * t446 - t434 * t447 - t436 * t448 - t438 * t449;
+  const S t451 = tau[6] - 0.5 * qd[6] - t113 - t153 * t401 - t406 * t446 - t412 * t447 - t420 * t448 - t430 * t449 - t442 * t450;
   const S t452 = t451 / t443;
   const S t453 = t440 * t450 - t442 * t452;
   const S t454 = t428 * t449 - t430 * t452 - t438 * t453;
@@ -2064,7 +2074,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t456 = t410 * t447 - t412 * t452 - t416 * t455 - t424 * t454 - t434 * t453;
   const S t457 = t404 * t446 - t406 * t452 - t408 * t456 - t414 * t455 - t422 * t454 - t432 * t453;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t401 * t61 - t115 * t457 - t161 * t456 - t200 * t455 - t226 * t454 - t241 * t453 - t247 * t452;
+  qdd(0) = t153 * t215 - t269 * t457 - t315 * t456 - t354 * t455 - t380 * t454 - t395 * t453 - t401 * t452;
   qdd(1) = t457;
   qdd(2) = t456;
   qdd(3) = t455;
@@ -2075,7 +2085,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -2145,7 +2155,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 }
 
 template <class S>
-S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -2190,7 +2200,7 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

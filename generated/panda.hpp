@@ -21,6 +21,9 @@
 //   q[5] panda_joint6 (revolute, rad)
 //   q[6] panda_joint7 (revolute, rad)
 //
+// Tip frames (frame_names):
+//   0 panda_link8, fixed in panda_link7 (F_tip's frame)
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        695 add, 1038 mul, 12 sin/cos
 //   coriolis_vector    399 add, 512 mul, 12 sin/cos
@@ -40,8 +43,14 @@
 
 namespace panda {
 
-constexpr int dof = 7;
-inline constexpr const char* joint_names[dof] = {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
+constexpr int nq = 7;    // entries of a configuration q
+constexpr int nv = 7;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = 7;  // the joints' entries are the last num_joints of q and of qd
+inline constexpr const char* joint_names[num_joints] = {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
+constexpr int num_frames = 1;
+inline constexpr const char* frame_names[num_frames] = {"panda_link8"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
@@ -50,6 +59,7 @@ constexpr bool has_forward_dynamics = true;  // false: M is singular for any Par
 struct Params {
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
@@ -57,42 +67,42 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 /// M(q): the mass matrix, symmetric positive definite.
 /// 695 add, 1038 mul, 12 sin/cos.
 template <class S>
-Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
+Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 399 add, 512 mul, 12 sin/cos.
 template <class S>
-Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 2717 add, 4454 mul, 12 sin/cos.
 template <class S>
-Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 35 add, 72 mul, 12 sin/cos.
 template <class S>
-Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
+Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 422 add, 532 mul, 12 sin/cos.
 template <class S>
-Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Newton-Euler on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 1208 add, 1742 mul, 7 div, 12 sin/cos.
 template <class S>
-Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 130 add, 208 mul, 12 sin/cos.
 template <class S>
-S kinetic_energy(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 33 add, 49 mul, 12 sin/cos.
 template <class S>
-S potential_energy(const Vector<S>& q, const Params& p = {});
+S potential_energy(const Configuration<S>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
@@ -102,7 +112,7 @@ Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 /// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
 /// 37 add, 69 mul, 12 sin/cos.
 template <class S>
-Vector<S> tip_wrench_torque(const Vector<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -116,7 +126,7 @@ S sign(const S& x) {
 }  // namespace detail
 
 template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -461,7 +471,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
 }
 
 template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -637,7 +647,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1474,7 +1484,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1516,7 +1526,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 }
 
 template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1701,7 +1711,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1716,493 +1726,493 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c6 = cos(q[5]);
   const S s7 = sin(q[6]);
   const S c7 = cos(q[6]);
-  const S t0 = -c3 * s2;
-  const S t1 = s2 * s3;
-  const S t2 = 0.316 * s2 * s3;
-  const S t3 = t2 - 0.0316374 * c2 - 0.031704 * t1;
-  const S t4 = 0.316 * c3 * s2;
-  const S t5 = 0.031704 * t0 + 0.0469893 * c2 + t4;
-  const S t6 = c2 * s4 + c4 * t0;
-  const S t7 = c2 * c4 - s4 * t0;
-  const S t8 = c4 * t2 - 0.0825 * s4 * t1;
-  const S t9 = 0.031882 * t7 + 0.0336853 * t1 + t8;
-  const S t10 = -0.0825 * c2 - t4;
-  const S t11 = 0.0336853 * t6 + 0.0360446 * t7 + t10;
-  const S t12 = c5 * t6 + s5 * t1;
-  const S t13 = c5 * t1 - s5 * t6;
-  const S t14 = 0.384 * c5 * t1 + c5 * t8 - 0.0825 * s5 * t7 - 0.384 * s5 * t6 - s5 * t10;
-  const S t15 = t14 - 0.0610427 * t7 - 0.104176 * t13;
-  const S t16 = c6 * t12 + s6 * t7;
-  const S t17 = c6 * t7 - s6 * t12;
-  const S t18 = -0.0825 * c4 * t1 - s4 * t2;
-  const S t19 = 0.0825 * t1 + t18;
-  const S t20 = c6 * t14 + s6 * t19;
-  const S t21 = 0.009108 * t13 + 0.0106343 * t17 + t20;
-  const S t22 = -0.0825 * c5 * t7 - 0.384 * c5 * t6 - 0.384 * s5 * t1 - c5 * t10 - s5 * t8;
-  const S t23 = 0.009108 * t16 - 0.0510509 * t17 - t22;
-  const S t24 = c7 * t20 - 0.088 * s7 * t17 - s7 * t22;
-  const S t25 = -c7 * t13 - s7 * t16;
-  const S t26 = 0.0107965 * t17 + 0.0650411 * t25 + t24;
-  const S t27 = -0.088 * c7 * t17 - c7 * t22 - s7 * t20;
-  const S t28 = c7 * t16 - s7 * t13;
-  const S t29 = t27 - 0.0109695 * t17 - 0.0650411 * t28;
-  const S t30 = 0.00592353 * t29 + 3.98699829666e-05 * t28 - 0.0007176834609 * t17 - 0.00583011 * t26 - 9.33825115206e-05 * t25;
-  const S t31 = 0.00404479911567 * t17 + 0.016483165 * t21 - 0.000130472021025 * t13 - 0.000437276865508 * t16 - 0.04752 * c7 * t29 - 0.04752 * s7 * t26 - 0.079128895 * t23 - t30;
-  const S t32 = c6 * t19 - s6 * t14;
-  const S t33 = t32 - 0.0106343 * t16 - 0.0510509 * t13;
-  const S t34 = 0.0107965 * t28 + 0.088 * t13 - 0.0109695 * t25 - t32;
-  const S t35 = 0.000888001373233 * t25 + 0.035122194 * t26 + 9.33825115206e-05 * t17 - 0.00012239074652 * t28 - 0.00592353 * t34;
-  const S t36 = 0.000888868887021 * t28 + 0.00583011 * t34 - 0.00012239074652 * t25 - 0.035122194 * t29 - 3.98699829666e-05 * t17;
-  const S t37 = 0.00303336450376 * t16 + 0.0141174 * t23 + c7 * t36 - 0.000437276865508 * t17 - 0.000629257294877 * t13 - 0.016483165 * t33 - s7 * t35;
-  const S t38 = 0.00444134056164 * t7 + c6 * t31 + s6 * t37 - 0.00775653445787 * t13 - 0.167256998 * t15 - 1.05129179916e-05 * t12;
-  const S t39 = 0.104176 * t12 + t22;
-  const S t40 = 2.74 * t39 - 0.54 * c7 * t29 - 0.54 * s7 * t26 - 1.55 * t23;
-  const S t41 = 1.55 * t33 - 0.54 * t34;
-  const S t42 = 0.54 * c7 * t26 + 1.55 * t21 - 0.54 * s7 * t29;
-  const S t43 = 2.74 * t15 + c6 * t42 - s6 * t41;
-  const S t44 = 0.00347095570217 * t6 + 0.00825390705278 * t7 + 0.07587916 * t9 + 0.085786148 * t11 + t38 - 0.00235774044121 * t1 - 0.0825 * c5 * t40 - 0.0825 * s5 * t43;
-  const S t45 = 0.0360446 * t1 + t18 - 0.031882 * t6;
-  const S t46 = 0.000130472021025 * t17 + 0.000629257294877 * t16 + 0.079128895 * t33 + c7 * t35 + s7 * t36 - 0.00558234286039 * t13 - 0.0141174 * t21 - 0.04752 * t34;
-  const S t47 = 0.0288752887402 * t13 + 6.50283587108e-07 * t12 - 0.00775653445787 * t7 - 0.28544224 * t15 - t46;
-  const S t48 = 0.0610427 * t12 + t19;
-  const S t49 = 0.030371374513 * t12 + 0.167256998 * t48 + 0.28544224 * t39 + 6.50283587108e-07 * t13 + c6 * t37 - 1.05129179916e-05 * t7 - s6 * t31;
-  const S t50 = 0.00241222942995 * t1 + 0.00347095570217 * t7 + 0.00799663881132 * t6 + 0.080171014 * t11 + c5 * t49 - 0.07587916 * t45 - 0.384 * c5 * t40 - 0.384 * s5 * t43 - s5 * t47;
-  const S t51 = 2.38 * t11 - c5 * t40 - s5 * t43;
-  const S t52 = 0.00811723558464 * c2 + 0.111834534 * t5 + c4 * t44 + s4 * t50 - 0.00217796151484 * t1 - 0.00332147581033 * t0 - 0.075297012 * t3 - 0.0825 * t51;
-  const S t53 = 0.0316374 * t0 - 0.0469893 * t1;
-  const S t54 = 2.74 * t48 + c6 * t41 + s6 * t42;
-  const S t55 = 0.00235774044121 * t7 + 0.384 * s5 * t40 - 0.00241222942995 * t6 - 0.0102515004345 * t1 - 0.080171014 * t9 - 0.0825 * t54 - 0.085786148 * t45 - 0.384 * c5 * t43 - c5 * t47 - s5 * t49;
-  const S t56 = 2.38 * t45 + t54;
-  const S t57 = 2.38 * t9 + c5 * t43 - s5 * t40;
-  const S t58 = 0.00989108008727 * t1 - 0.00217796151484 * c2 - 0.00248490625138 * t0 - 0.07545552 * t3 - 0.0825 * c4 * t56 - 0.0825 * s4 * t57 - 0.111834534 * t53 - t55;
-  const S t59 = 0.00771376630908 * t0 + 0.075297012 * t53 + 0.07545552 * t5 + c4 * t50 - 0.00248490625138 * t1 - 0.00332147581033 * c2 - s4 * t44;
-  const S t60 = 2.38 * t3 + c4 * t57 - s4 * t56;
-  const S t61 = c3 * t59 - 0.034029681003665 * s2 - 0.316 * (2.38 * t5 - t51) * c3 - 0.316 * s3 * t60 - s3 * t58;
-  const S t62 = (0.009059557033315 * c2 + t52) * c2 + 0.0091002852996036 - s2 * t61;
-  const S t63 = 1.0 / t62;
-  const S t64 = c4 * s3;
-  const S t65 = -s3 * s4;
-  const S t66 = 0.316 * c3 * c4 - 0.0825 * c3 * s4;
-  const S t67 = 0.031882 * t65 + 0.0336853 * c3 + t66;
-  const S t68 = 0.0336853 * t64 + 0.0360446 * t65 + 0.316 * s3;
-  const S t69 = c3 * s5 + c5 * t64;
-  const S t70 = c3 * c5 - s5 * t64;
-  const S t71 = 0.384 * c3 * c5 + c5 * t66 - 0.0825 * s5 * t65 - 0.316 * s3 * s5 - 0.384 * s5 * t64;
-  const S t72 = t71 - 0.0610427 * t65 - 0.104176 * t70;
-  const S t73 = c6 * t69 + s6 * t65;
-  const S t74 = c6 * t65 - s6 * t69;
-  const S t75 = -0.0825 * c3 * c4 - 0.316 * c3 * s4;
-  const S t76 = 0.0825 * c3 + t75;
-  const S t77 = c6 * t71 + s6 * t76;
-  const S t78 = 0.009108 * t70 + 0.0106343 * t74 + t77;
-  const S t79 = -0.0825 * c5 * t65 - 0.316 * c5 * s3 - 0.384 * c3 * s5 - 0.384 * c5 * t64 - s5 * t66;
-  const S t80 = 0.009108 * t73 - 0.0510509 * t74 - t79;
-  const S t81 = c7 * t77 - 0.088 * s7 * t74 - s7 * t79;
-  const S t82 = -c7 * t70 - s7 * t73;
-  const S t83 = 0.0107965 * t74 + 0.0650411 * t82 + t81;
-  const S t84 = -0.088 * c7 * t74 - c7 * t79 - s7 * t77;
-  const S t85 = c7 * t73 - s7 * t70;
-  const S t86 = t84 - 0.0109695 * t74 - 0.0650411 * t85;
-  const S t87 = 0.00592353 * t86 + 3.98699829666e-05 * t85 - 0.0007176834609 * t74 - 0.00583011 * t83 - 9.33825115206e-05 * t82;
-  const S t88 = 0.00404479911567 * t74 + 0.016483165 * t78 - 0.000130472021025 * t70 - 0.000437276865508 * t73 - 0.04752 * c7 * t86 - 0.04752 * s7 * t83 - 0.079128895 * t80 - t87;
-  const S t89 = c6 * t76 - s6 * t71;
-  const S t90 = t89 - 0.0106343 * t73 - 0.0510509 * t70;
-  const S t91 = 0.0107965 * t85 + 0.088 * t70 - 0.0109695 * t82 - t89;
-  const S t92 = 0.000888001373233 * t82 + 0.035122194 * t83 + 9.33825115206e-05 * t74 - 0.00012239074652 * t85 - 0.00592353 * t91;
-  const S t93 = 0.000888868887021 * t85 + 0.00583011 * t91 - 0.00012239074652 * t82 - 0.035122194 * t86 - 3.98699829666e-05 * t74;
-  const S t94 = 0.00303336450376 * t73 + 0.0141174 * t80 + c7 * t93 - 0.000437276865508 * t74 - 0.000629257294877 * t70 - 0.016483165 * t90 - s7 * t92;
-  const S t95 = 0.00444134056164 * t65 + c6 * t88 + s6 * t94 - 0.00775653445787 * t70 - 0.167256998 * t72 - 1.05129179916e-05 * t69;
-  const S t96 = 0.104176 * t69 + t79;
-  const S t97 = 2.74 * t96 - 0.54 * c7 * t86 - 0.54 * s7 * t83 - 1.55 * t80;
-  const S t98 = 1.55 * t90 - 0.54 * t91;
-  const S t99 = 0.54 * c7 * t83 + 1.55 * t78 - 0.54 * s7 * t86;
-  const S t100 = 2.74 * t72 + c6 * t99 - s6 * t98;
-  const S t101 = 0.00347095570217 * t64 + 0.00825390705278 * t65 + 0.07587916 * t67 + 0.085786148 * t68 + t95 - 0.00235774044121 * c3 - 0.0825 * c5 * t97 - 0.0825 * s5 * t100;
-  const S t102 = 0.0360446 * c3 + t75 - 0.031882 * t64;
-  const S t103 = 0.000130472021025 * t74 + 0.000629257294877 * t73 + 0.079128895 * t90 + c7 * t92 + s7 * t93 - 0.00558234286039 * t70 - 0.0141174 * t78 - 0.04752 * t91;
-  const S t104 = 0.0288752887402 * t70 + 6.50283587108e-07 * t69 - 0.00775653445787 * t65 - 0.28544224 * t72 - t103;
-  const S t105 = 0.0610427 * t69 + t76;
-  const S t106 = 0.030371374513 * t69 + 0.167256998 * t105 + 0.28544224 * t96 + 6.50283587108e-07 * t70 + c6 * t94 - 1.05129179916e-05 * t65 - s6 * t88;
-  const S t107 = 0.00241222942995 * c3 + 0.00347095570217 * t65 + 0.00799663881132 * t64 + 0.080171014 * t68 + c5 * t106 - 0.07587916 * t102 - 0.384 * c5 * t97 - 0.384 * s5 * t100 - s5 * t104;
-  const S t108 = 2.38 * t68 - c5 * t97 - s5 * t100;
-  const S t109 = c4 * t101 + s4 * t107 - 0.023584600838392 * c3 - 0.035115586488394 * s3 - 0.0825 * t108;
-  const S t110 = 0.0316374 * s3 - 0.0469893 * c3;
-  const S t111 = 2.74 * t105 + c6 * t98 + s6 * t99;
-  const S t112 = 0.00235774044121 * t65 + 0.384 * s5 * t97 - 0.00241222942995 * t64 - 0.0102515004345 * c3 - 0.080171014 * t67 - 0.0825 * t111 - 0.085786148 * t102 - 0.384 * c5 * t100 - c5 * t104 - s5 * t106;
-  const S t113 = 2.38 * t102 + t111;
-  const S t114 = 2.38 * t67 + c5 * t100 - s5 * t97;
-  const S t115 = -0.00248490625138 * s3 - 0.01156062242665 * c3 - 0.0825 * c4 * t113 - 0.0825 * s4 * t114 - 0.111834534 * t110 - t112;
-  const S t116 = 0.075297012 * t110 + c4 * t107 - 0.00248490625138 * c3 - 0.01373793620484 * s3 - s4 * t101;
-  const S t117 = -0.67662448 * s3 - t108;
-  const S t118 = 0.67662448 * c3 + c4 * t114 - s4 * t113;
-  const S t119 = c3 * t116 - 0.316 * c3 * t117 - 0.316 * s3 * t118 - s3 * t115;
-  const S t120 = -((0.00133023861585 - t109) * c2 + s2 * t119) * t63;
-  const S t121 = 0.0336853 * s4 + 0.0360446 * c4 - 0.0825;
-  const S t122 = c5 * s4;
-  const S t123 = -s4 * s5;
-  const S t124 = 0.0825 * s5 - 0.0825 * c4 * s5 - 0.384 * s4 * s5;
-  const S t125 = t124 - 0.0610427 * c4 - 0.104176 * t123;
-  const S t126 = c4 * s6 + c6 * t122;
-  const S t127 = c4 * c6 - s6 * t122;
-  const S t128 = c6 * t124;
-  const S t129 = 0.009108 * t123 + 0.0106343 * t127 + t128;
-  const S t130 = 0.0825 * c5 - 0.0825 * c4 * c5 - 0.384 * c5 * s4;
-  const S t131 = 0.009108 * t126 - 0.0510509 * t127 - t130;
-  const S t132 = c7 * t128 - 0.088 * s7 * t127 - s7 * t130;
-  const S t133 = -c7 * t123 - s7 * t126;
-  const S t134 = 0.0107965 * t127 + 0.0650411 * t133 + t132;
-  const S t135 = -0.088 * c7 * t127 - c7 * t130 - s7 * t128;
-  const S t136 = c7 * t126 - s7 * t123;
-  const S t137 = t135 - 0.0109695 * t127 - 0.0650411 * t136;
-  const S t138 = 0.00592353 * t137 + 3.98699829666e-05 * t136 - 0.0007176834609 * t127 - 0.00583011 * t134 - 9.33825115206e-05 * t133;
-  const S t139 = 0.00404479911567 * t127 + 0.016483165 * t129 - 0.000130472021025 * t123 - 0.000437276865508 * t126 - 0.04752 * c7 * t137 - 0.04752 * s7 * t134 - 0.079128895 * t131 - t138;
-  const S t140 = -s6 * t124;
-  const S t141 = t140 - 0.0106343 * t126 - 0.0510509 * t123;
-  const S t142 = 0.0107965 * t136 + 0.088 * t123 - 0.0109695 * t133 - t140;
-  const S t143 = 0.000888001373233 * t133 + 0.035122194 * t134 + 9.33825115206e-05 * t127 - 0.00012239074652 * t136 - 0.00592353 * t142;
-  const S t144 = 0.000888868887021 * t136 + 0.00583011 * t142 - 0.00012239074652 * t133 - 0.035122194 * t137 - 3.98699829666e-05 * t127;
-  const S t145 = 0.00303336450376 * t126 + 0.0141174 * t131 + c7 * t144 - 0.000437276865508 * t127 - 0.000629257294877 * t123 - 0.016483165 * t141 - s7 * t143;
-  const S t146 = 0.00444134056164 * c4 + c6 * t139 + s6 * t145 - 0.00775653445787 * t123 - 0.167256998 * t125 - 1.05129179916e-05 * t122;
-  const S t147 = 0.104176 * t122 + t130;
-  const S t148 = 2.74 * t147 - 0.54 * c7 * t137 - 0.54 * s7 * t134 - 1.55 * t131;
-  const S t149 = 1.55 * t141 - 0.54 * t142;
-  const S t150 = 0.54 * c7 * t134 + 1.55 * t129 - 0.54 * s7 * t137;
-  const S t151 = 2.74 * t125 + c6 * t150 - s6 * t149;
-  const S t152 = 0.00347095570217 * s4 + 0.0106730864319 * c4 + 0.085786148 * t121 + t146 - 0.0825 * c5 * t148 - 0.0825 * s5 * t151;
-  const S t153 = 0.000130472021025 * t127 + 0.000629257294877 * t126 + 0.079128895 * t141 + c7 * t143 + s7 * t144 - 0.00558234286039 * t123 - 0.0141174 * t129 - 0.04752 * t142;
-  const S t154 = 0.0288752887402 * t123 + 6.50283587108e-07 * t122 - 0.00775653445787 * c4 - 0.28544224 * t125 - t153;
-  const S t155 = 0.0405811932648146 * t122 + 0.28544224 * t147 + 6.50283587108e-07 * t123 + c6 * t145 - 1.05129179916e-05 * c4 - s6 * t139;
-  const S t156 = 0.00347095570217 * c4 + 0.01041581819044 * s4 + 0.080171014 * t121 + c5 * t155 - 0.384 * c5 * t148 - 0.384 * s5 * t151 - s5 * t154;
-  const S t157 = 2.38 * t121 - c5 * t148 - s5 * t151;
-  const S t158 = 0.015754463740575 + c4 * t152 + s4 * t156 - 0.0825 * t157;
-  const S t159 = 0.167256998 * t122 + c6 * t149 + s6 * t150;
-  const S t160 = 0.000322804540586 * s4 + 0.384 * s5 * t148 - 0.000198271827138 * c4 - 0.0825 * t159 - 0.384 * c5 * t151 - c5 * t154 - s5 * t155;
-  const S t161 = t159 - 0.07587916 * s4;
-  const S t162 = 0.07587916 * c4 + c5 * t151 - s5 * t148;
-  const S t163 = 0.000209254953608 - 0.0825 * c4 * t161 - 0.0825 * s4 * t162 - t160;
-  const S t164 = 0.000224126255606 + c4 * t156 - s4 * t152;
-  const S t165 = 0.111834534 - t157;
-  const S t166 = c4 * t162 - 0.075297012 - s4 * t161;
-  const S t167 = c3 * t164 - 0.316 * c3 * t165 - 0.316 * s3 * t166 - s3 * t163;
-  const S t168 = (c2 * t158 - s2 * t167) * t63;
-  const S t169 = -c6 * s5;
-  const S t170 = s5 * s6;
-  const S t171 = -0.0825 * s6 - 0.384 * c5 * c6;
-  const S t172 = 0.0106343 * t170 + t171 - 0.009108 * c5;
-  const S t173 = 0.009108 * t169 - 0.0510509 * t170 - 0.384 * s5;
-  const S t174 = c7 * t171 - 0.088 * s7 * t170 - 0.384 * s5 * s7;
-  const S t175 = c5 * c7 - s7 * t169;
-  const S t176 = 0.0107965 * t170 + 0.0650411 * t175 + t174;
-  const S t177 = -0.088 * c7 * t170 - 0.384 * c7 * s5 - s7 * t171;
-  const S t178 = c5 * s7 + c7 * t169;
-  const S t179 = t177 - 0.0109695 * t170 - 0.0650411 * t178;
-  const S t180 = 0.00592353 * t179 + 3.98699829666e-05 * t178 - 0.0007176834609 * t170 - 0.00583011 * t176 - 9.33825115206e-05 * t175;
-  const S t181 = 0.000130472021025 * c5 + 0.00404479911567 * t170 + 0.016483165 * t172 - 0.000437276865508 * t169 - 0.04752 * c7 * t179 - 0.04752 * s7 * t176 - 0.079128895 * t173 - t180;
-  const S t182 = 0.384 * c5 * s6 - 0.0825 * c6;
-  const S t183 = 0.0510509 * c5 + t182 - 0.0106343 * t169;
-  const S t184 = 0.0107965 * t178 - 0.0109695 * t175 - 0.088 * c5 - t182;
-  const S t185 = 0.000888001373233 * t175 + 0.035122194 * t176 + 9.33825115206e-05 * t170 - 0.00012239074652 * t178 - 0.00592353 * t184;
-  const S t186 = 0.000888868887021 * t178 + 0.00583011 * t184 - 0.00012239074652 * t175 - 0.035122194 * t179 - 3.98699829666e-05 * t170;
-  const S t187 = 0.000629257294877 * c5 + 0.00303336450376 * t169 + 0.0141174 * t173 + c7 * t186 - 0.000437276865508 * t170 - 0.016483165 * t183 - s7 * t185;
-  const S t188 = 0.054559056666222 * c5 + 1.05129179916e-05 * s5 + c6 * t181 + s6 * t187;
-  const S t189 = 0.76671776 * s5 - 0.54 * c7 * t179 - 0.54 * s7 * t176 - 1.55 * t173;
-  const S t190 = 1.55 * t183 - 0.54 * t184;
-  const S t191 = 0.54 * c7 * t176 + 1.55 * t172 - 0.54 * s7 * t179;
-  const S t192 = c6 * t191 - 0.76671776 * c5 - s6 * t190;
-  const S t193 = t188 - 0.000198271827138 - 0.0825 * c5 * t189 - 0.0825 * s5 * t192;
-  const S t194 = 0.000130472021025 * t170 + 0.000629257294877 * t169 + 0.00558234286039 * c5 + 0.079128895 * t183 + c7 * t185 + s7 * t186 - 0.0141174 * t172 - 0.04752 * t184;
-  const S t195 = 0.05099830062556 * c5 - 6.50283587108e-07 * s5 - t194;
-  const S t196 = -0.0610427 * s5 - 0.0825;
-  const S t197 = 0.04950221485276 * s5 + 0.167256998 * t196 + c6 * t187 - 6.50283587108e-07 * c5 - s6 * t181;
-  const S t198 = 0.000322804540586 + c5 * t197 - 0.384 * c5 * t189 - 0.384 * s5 * t192 - s5 * t195;
-  const S t199 = -c5 * t189 - s5 * t192;
-  const S t200 = c4 * t193 + s4 * t198 - 0.0825 * t199;
-  const S t201 = 2.74 * t196 + c6 * t190 + s6 * t191;
-  const S t202 = 0.016044212482595 + 0.384 * s5 * t189 - 0.0825 * t201 - 0.384 * c5 * t192 - c5 * t195 - s5 * t197;
-  const S t203 = t201 - 0.085786148;
-  const S t204 = c5 * t192 - 0.080171014 - s5 * t189;
-  const S t205 = -0.0825 * c4 * t203 - 0.0825 * s4 * t204 - t202;
-  const S t206 = c4 * t198 - s4 * t193;
-  const S t207 = c4 * t204 - s4 * t203;
-  const S t208 = 0.316 * c3 * t199 + c3 * t206 - 0.316 * s3 * t207 - s3 * t205;
-  const S t209 = (c2 * t200 - s2 * t208) * t63;
-  const S t210 = 0.009108 * s6 - 0.0510509 * c6;
-  const S t211 = -s6 * s7;
-  const S t212 = 0.0107965 * c6 + 0.0650411 * t211 - 0.088 * c6 * s7;
-  const S t213 = c7 * s6;
-  const S t214 = -0.0109695 * c6 - 0.0650411 * t213 - 0.088 * c6 * c7;
-  const S t215 = 0.00592353 * t214 + 3.98699829666e-05 * t213 - 0.0007176834609 * c6 - 0.00583011 * t212 - 9.33825115206e-05 * t211;
-  const S t216 = 0.0042200860372295 * c6 - 0.000437276865508 * s6 - 0.04752 * c7 * t214 - 0.04752 * s7 * t212 - 0.079128895 * t210 - t215;
-  const S t217 = 0.0107965 * t213 - 0.0109695 * t211;
-  const S t218 = 0.000888001373233 * t211 + 0.035122194 * t212 + 9.33825115206e-05 * c6 - 0.00012239074652 * t213 - 0.00592353 * t217;
-  const S t219 = 0.000888868887021 * t213 + 0.00583011 * t217 - 0.00012239074652 * t211 - 0.035122194 * t214 - 3.98699829666e-05 * c6;
-  const S t220 = 0.0032086514253195 * s6 + 0.0141174 * t210 + c7 * t219 - 0.000437276865508 * c6 - s7 * t218;
-  const S t221 = 0.0146511593134546 + c6 * t216 + s6 * t220;
-  const S t222 = -0.54 * c7 * t214 - 0.54 * s7 * t212 - 1.55 * t210;
-  const S t223 = -0.016483165 * s6 - 0.54 * t217;
-  const S t224 = 0.016483165 * c6 + 0.54 * c7 * t212 - 0.54 * s7 * t214;
-  const S t225 = c6 * t224 - 0.167256998 - s6 * t223;
-  const S t226 = t221 - 0.0825 * c5 * t222 - 0.0825 * s5 * t225;
-  const S t227 = c7 * t218 + s7 * t219 - 0.0002122231132215 * s6 - 0.04752 * t217 - 1.9656645795e-05 * c6;
-  const S t228 = 0.009667630565778 - t227;
-  const S t229 = c6 * t220 - 1.05129179916e-05 - s6 * t216;
-  const S t230 = c5 * t229 - 0.384 * c5 * t222 - 0.384 * s5 * t225 - s5 * t228;
-  const S t231 = -c5 * t222 - s5 * t225;
-  const S t232 = c4 * t226 + s4 * t230 - 0.0825 * t231;
-  const S t233 = c6 * t223 + s6 * t224;
-  const S t234 = 0.384 * s5 * t222 - 0.0825 * t233 - 0.384 * c5 * t225 - c5 * t228 - s5 * t229;
-  const S t235 = c5 * t225 - s5 * t222;
-  const S t236 = -0.0825 * c4 * t233 - 0.0825 * s4 * t235 - t234;
-  const S t237 = c4 * t230 - s4 * t226;
-  const S t238 = c4 * t235 - s4 * t233;
-  const S t239 = 0.316 * c3 * t231 + c3 * t237 - 0.316 * s3 * t238 - s3 * t236;
-  const S t240 = (c2 * t232 - s2 * t239) * t63;
-  const S t241 = 0.0003454029241164 * s7 + 0.0004725792790416 * c7 - 1.9656645795e-05;
-  const S t242 = 0.0107965 * s7 - 0.0109695 * c7 - 0.088;
-  const S t243 = 0.0031723875054064 * c7 - 0.00012239074652 * s7 - 0.00592353 * t242;
-  const S t244 = 0.0031732550191944 * s7 + 0.00583011 * t242 - 0.00012239074652 * c7;
-  const S t245 = c7 * t244 - 0.0002122231132215 - s7 * t243;
-  const S t246 = c6 * t241 + s6 * t245;
-  const S t247 = 0.079128895 - 0.54 * t242;
-  const S t248 = 0.035122194 * c7 * c7 + 0.035122194 * s7 * s7 - 0.0141174;
-  const S t249 = c6 * t248 - s6 * t247;
-  const S t250 = t246 - 0.0825 * s5 * t249;
-  const S t251 = 0.0097505254453455 + c7 * t243 + s7 * t244 - 0.04752 * t242;
-  const S t252 = c6 * t245 - s6 * t241;
-  const S t253 = c5 * t252 + s5 * t251 - 0.384 * s5 * t249;
-  const S t254 = -s5 * t249;
-  const S t255 = c4 * t250 + s4 * t253 - 0.0825 * t254;
-  const S t256 = c6 * t247 + s6 * t248;
-  const S t257 = c5 * t251 - 0.0825 * t256 - 0.384 * c5 * t249 - s5 * t252;
-  const S t258 = c5 * t249;
-  const S t259 = -0.0825 * c4 * t256 - 0.0825 * s4 * t258 - t257;
-  const S t260 = c4 * t253 - s4 * t250;
-  const S t261 = c4 * t258 - s4 * t256;
-  const S t262 = 0.316 * c3 * t254 + c3 * t260 - 0.316 * s3 * t261 - s3 * t259;
-  const S t263 = (c2 * t255 - s2 * t262) * t63;
-  const S t264 = 0.00051304968 * s7 - 0.00052127064 * c7 - 0.00084560640585;
-  const S t265 = 0.0004725792790416 * s7 - 0.0003454029241164 * c7;
-  const S t266 = c6 * t264 + s6 * t265;
-  const S t267 = 0.00583011 * s7 - 0.00592353 * c7;
-  const S t268 = -0.00583011 * c7 - 0.00592353 * s7;
-  const S t269 = c6 * t268;
-  const S t270 = t266 - 0.0825 * c5 * t267 - 0.0825 * s5 * t269;
-  const S t271 = -0.0003454029241164 * s7 - 0.0004725792790416 * c7;
-  const S t272 = c6 * t265 - s6 * t264;
-  const S t273 = c5 * t272 + s5 * t271 - 0.384 * c5 * t267 - 0.384 * s5 * t269;
-  const S t274 = -c5 * t267 - s5 * t269;
-  const S t275 = c4 * t270 + s4 * t273 - 0.0825 * t274;
-  const S t276 = s6 * t268;
-  const S t277 = 0.384 * s5 * t267 + c5 * t271 - 0.0825 * t276 - 0.384 * c5 * t269 - s5 * t272;
-  const S t278 = c5 * t269 - s5 * t267;
-  const S t279 = -0.0825 * c4 * t276 - 0.0825 * s4 * t278 - t277;
-  const S t280 = c4 * t273 - s4 * t270;
-  const S t281 = c4 * t278 - s4 * t276;
-  const S t282 = 0.316 * c3 * t274 + c3 * t280 - 0.316 * s3 * t281 - s3 * t279;
-  const S t283 = (c2 * t275 - s2 * t282) * t63;
-  const S t284 = -c2 * qd[0];
-  const S t285 = 0.00133023861585 * qd[1] + 0.009059557033315 * t284;
-  const S t286 = 0.00133023861585 * t284 + 0.0290495245849 * qd[1];
-  const S t287 = qd[1] * t284;
-  const S t288 = 0.034029681003665 * t287 + 0.8662827429 * c2 + t284 * t286 - qd[1] * t285;
-  const S t289 = -qd[0] * s2;
-  const S t290 = -0.316 * c3 * t289 - 0.316 * qd[1] * s3;
-  const S t291 = c3 * qd[1] - s3 * t289;
-  const S t292 = qd[2] - t284;
-  const S t293 = 0.316 * c3 * qd[1] - 0.316 * s3 * t289;
-  const S t294 = c3 * t289 + qd[1] * s3;
-  const S t295 = 0.000209254953608 * t292 + 0.0175383483618362 * t291 - 0.0060230601373516 * t294 - 0.07545552 * t293;
-  const S t296 = 0.000209254953608 * t291 + 0.000224126255606 * t294 + 0.015754463740575 * t292 + 0.111834534 * t290 - 0.075297012 * t293;
-  const S t297 = 0.075297012 * t294 - 0.111834534 * t291;
-  const S t298 = c3 * t287 + qd[2] * t291;
-  const S t299 = -qd[2] * t294 - s3 * t287;
-  const S t300 = -qd[1] * t289;
-  const S t301 = 9.81 * s2 * s3 - 0.316 * c3 * t287;
-  const S t302 = t301 - qd[2] * t293;
-  const S t303 = 0.0124882098026088 * t298 + 0.07545552 * t302 + 0.73866368772 * c2 + t290 * t297 + t291 * t296 - 0.000224126255606 * t300 - 0.0060230601373516 * t299 - t292 * t295;
-  const S t304 = -0.0825 * c4 * t291 - s4 * t293;
-  const S t305 = -0.0825 * t292 - t290;
-  const S t306 = c4 * t292 - s4 * t294;
-  const S t307 = qd[3] - t291;
-  const S t308 = c4 * t293 - 0.0825 * s4 * t291;
-  const S t309 = c4 * t294 + s4 * t292;
-  const S t310 = 0.0063606878333944 * t309 + 0.0137652138221008 * t306 + 0.07587916 * t308 + 0.085786148 * t305 - 0.000198271827138 * t307;
-  const S t311 = 0.000322804540586 * t309 + 0.016044212482595 * t307 - 0.000198271827138 * t306 - 0.080171014 * t308 - 0.085786148 * t304;
-  const S t312 = 2.38 * t304 - 0.07587916 * t309 - 0.085786148 * t307;
-  const S t313 = 0.080171014 * t309 + 0.085786148 * t306 + 2.38 * t305;
-  const S t314 = c4 * t298 + qd[3] * t306 - s4 * t300;
-  const S t315 = -c4 * t300 - qd[3] * t309 - s4 * t298;
-  const S t316 = 0.0825 * t300 - t302;
-  const S t317 = -0.316 * s3 * t287 - 9.81 * c3 * s2;
-  const S t318 = qd[2] * t290 + t317;
-  const S t319 = -(0.0825 * t299 - 9.81 * c2) * c4 - s4 * t318;
-  const S t320 = t319 - qd[3] * t308;
-  const S t321 = 0.0063606878333944 * t315 + 0.0131164028483342 * t314 + 0.080171014 * t316 + t304 * t313 + t306 * t311 - 0.000322804540586 * t299 - 0.07587916 * t320 - t305 * t312 - t307 * t310;
-  const S t322 = (0.384 * t307 - t308) * s5 - (0.0825 * t306 + 0.384 * t309 + t305) * c5;
-  const S t323 = t304 - 0.0825 * t307;
-  const S t324 = -c5 * t307 - s5 * t309;
-  const S t325 = qd[4] + t306;
-  const S t326 = -(0.0825 * t306 + 0.384 * t309 + t305) * s5 - (0.384 * t307 - t308) * c5;
-  const S t327 = c5 * t309 - s5 * t307;
-  const S t328 = 0.009667630565778 * t325 + 0.05861151953444 * t324 + 6.50283587108e-07 * t327 - 0.28544224 * t326;
-  const S t329 = 0.009667630565778 * t324 + 0.0146511593134546 * t325 - 0.167256998 * t326 - 1.05129179916e-05 * t327;
-  const S t330 = 0.28544224 * t327 + 2.74 * t322;
-  const S t331 = 0.167256998 * t327 + 2.74 * t323;
-  const S t332 = c5 * t314 + qd[4] * t324 + s5 * t299;
-  const S t333 = c5 * t299 - qd[4] * t327 - s5 * t314;
-  const S t334 = 0.0825 * t299 + t320;
-  const S t335 = c4 * t318 - (0.0825 * t299 - 9.81 * c2) * s4;
-  const S t336 = qd[3] * t304 + t335;
-  const S t337 = -(0.0825 * t315 + 0.384 * t314 + t316) * c5 - (0.384 * t299 + t336) * s5;
-  const S t338 = t337 - qd[4] * t326;
-  const S t339 = 0.0703174240590546 * t332 + 0.167256998 * t334 + 0.28544224 * t338 + 6.50283587108e-07 * t333 + t322 * t331 + t324 * t329 - 1.05129179916e-05 * t315 - t323 * t330 - t325 * t328;
-  const S t340 = c6 * t323 - s6 * t326;
-  const S t341 = c6 * t325 - s6 * t327;
-  const S t342 = qd[5] - t324;
-  const S t343 = c6 * t326 + s6 * t323;
-  const S t344 = c6 * t327 + s6 * t325;
-  const S t345 = 0.008259687342985 * t341 + 0.016483165 * t343 + 0.079128895 * t322 - 0.001157982841168 * t344 - 1.9656645795e-05 * t342;
-  const S t346 = 0.0097505254453455 * t342 + 0.079128895 * t340 - 0.0002122231132215 * t344 - 0.0141174 * t343 - 1.9656645795e-05 * t341;
-  const S t347 = 0.079128895 * t342 + 1.55 * t340 - 0.016483165 * t344;
-  const S t348 = 0.0141174 * t344 - 0.079128895 * t341 - 1.55 * t322;
-  const S t349 = c6 * t332 + qd[5] * t341 + s6 * t315;
-  const S t350 = c6 * t315 - qd[5] * t344 - s6 * t332;
-  const S t351 = (0.384 * t299 + t336) * c5 - (0.0825 * t315 + 0.384 * t314 + t316) * s5;
-  const S t352 = qd[4] * t322 + t351;
-  const S t353 = c6 * t334 - qd[5] * t343 - s6 * t352;
-  const S t354 = 0.0002122231132215 * t333 + 0.0033372327045195 * t349 + t322 * t347 + t340 * t348 + t341 * t346 - 0.001157982841168 * t350 - 0.0141174 * t338 - 0.016483165 * t353 - t342 * t345;
-  const S t355 = -(0.088 * t341 + t322) * c7 - s7 * t343;
-  const S t356 = -0.088 * t342 - t340;
-  const S t357 = c7 * t342 - s7 * t344;
-  const S t358 = qd[6] - t341;
-  const S t359 = c7 * t343 - (0.088 * t341 + t322) * s7;
-  const S t360 = c7 * t344 + s7 * t342;
-  const S t361 = 0.0032373656677414 * t357 + 0.035122194 * t359 - 0.000186344138165 * t360 - 0.0004725792790416 * t358 - 0.00592353 * t356;
-  const S t362 = 0.00084560640585 * t358 + 0.00592353 * t355 - 0.0003454029241164 * t360 - 0.0004725792790416 * t357 - 0.00583011 * t359;
-  const S t363 = 0.00592353 * t358 + 0.54 * t355 - 0.035122194 * t360;
-  const S t364 = 0.00583011 * t360 + 0.54 * t356 - 0.00592353 * t357;
-  const S t365 = c7 * t349 + qd[6] * t357 - s7 * t333;
-  const S t366 = -c7 * t333 - qd[6] * t360 - s7 * t349;
-  const S t367 = 0.088 * t333 - t353;
-  const S t368 = c6 * t352 + qd[5] * t340 + s6 * t334;
-  const S t369 = -(0.088 * t350 + t338) * c7 - s7 * t368;
-  const S t370 = t369 - qd[6] * t359;
-  const S t371 = 0.0003454029241164 * t350 + 0.0032361998018094 * t365 + 0.00583011 * t367 + t355 * t364 + t357 * t362 - 0.000186344138165 * t366 - 0.035122194 * t370 - t356 * t363 - t358 * t361;
-  const S t372 = 0.0032361998018094 * t360 + 0.00583011 * t356 - 0.000186344138165 * t357 - 0.0003454029241164 * t358 - 0.035122194 * t355;
-  const S t373 = 0.035122194 * t357 + 0.54 * t359 - 0.00583011 * t358;
-  const S t374 = c7 * t368 - (0.088 * t350 + t338) * s7;
-  const S t375 = qd[6] * t355 + t374;
-  const S t376 = 0.0004725792790416 * t350 + 0.0032373656677414 * t366 + 0.035122194 * t375 + t356 * t373 + t358 * t372 - 0.000186344138165 * t365 - 0.00592353 * t367 - t359 * t364 - t360 * t362;
-  const S t377 = c7 * t371 + t354 - s7 * t376;
-  const S t378 = 0.0033372327045195 * t344 - 0.0002122231132215 * t342 - 0.001157982841168 * t341 - 0.0141174 * t322 - 0.016483165 * t340;
-  const S t379 = 0.016483165 * t341 + 1.55 * t343 - 0.0141174 * t342;
-  const S t380 = 0.008259687342985 * t350 + 0.016483165 * t368 + 0.079128895 * t338 + 1.9656645795e-05 * t333 + t342 * t378 - 0.001157982841168 * t349 - t322 * t379 - t343 * t348 - t344 * t346;
-  const S t381 = 0.00592353 * t370 + t359 * t363 + t360 * t361 - 0.0003454029241164 * t365 - 0.0004725792790416 * t366 - 0.00084560640585 * t350 - 0.00583011 * t375 - t355 * t373 - t357 * t372;
-  const S t382 = 0.00583011 * t350 + 0.035122194 * t366 + 0.54 * t375 + t357 * t364 - t358 * t363;
-  const S t383 = 0.54 * t370 + t358 * t373 - 0.00592353 * t350 - 0.035122194 * t365 - t360 * t364;
-  const S t384 = c7 * t383 + s7 * t382;
-  const S t385 = t380 - 0.088 * t384 - t381;
-  const S t386 = c6 * t377 + t339 - s6 * t385;
-  const S t387 = 0.0703174240590546 * t327 + 0.167256998 * t323 + 0.28544224 * t322 + 6.50283587108e-07 * t324 - 1.05129179916e-05 * t325;
-  const S t388 = 2.74 * t326 - 0.167256998 * t325 - 0.28544224 * t324;
-  const S t389 = 0.009667630565778 * t315 + 0.05861151953444 * t333 + 6.50283587108e-07 * t332 + t323 * t388 + t325 * t387 - 0.28544224 * t352 - t326 * t331 - t327 * t329;
-  const S t390 = 0.079128895 * t353 + t343 * t347 + t344 * t345 - 0.0002122231132215 * t349 - 0.0097505254453455 * t333 - 0.0141174 * t368 - 1.9656645795e-05 * t350 - t340 * t379 - t341 * t378;
-  const S t391 = 0.00583011 * t365 + 0.54 * t367 + t360 * t363 - 0.00592353 * t366 - t357 * t373;
-  const S t392 = c7 * t376 + s7 * t371 + t390 - 0.088 * t391;
-  const S t393 = t389 - t392;
-  const S t394 = 2.74 * t352 + t324 * t331 - 0.167256998 * t315 - 0.28544224 * t333 - t325 * t330;
-  const S t395 = 0.0141174 * t333 + 0.016483165 * t350 + 1.55 * t368 + t341 * t348 - t342 * t347;
-  const S t396 = c7 * t382 + t395 - s7 * t383;
-  const S t397 = 1.55 * t353 + t342 * t379 - 0.016483165 * t349 - 0.079128895 * t333 - t344 * t348;
-  const S t398 = t397 - t391;
-  const S t399 = c6 * t396 + t394 - s6 * t398;
-  const S t400 = 0.28544224 * t332 + 2.74 * t338 + t325 * t388 - t327 * t331;
-  const S t401 = 0.0141174 * t349 + t344 * t347 - 0.079128895 * t350 - 1.55 * t338 - t341 * t379;
-  const S t402 = t400 - t384 - t401;
-  const S t403 = -c5 * t402 - s5 * t399;
-  const S t404 = 0.384 * t403 + c5 * t386 + t321 - s5 * t393;
-  const S t405 = 0.000322804540586 * t307 + 0.0063606878333944 * t306 + 0.0131164028483342 * t309 + 0.080171014 * t305 - 0.07587916 * t304;
-  const S t406 = 0.07587916 * t306 + 2.38 * t308 - 0.080171014 * t307;
-  const S t407 = 0.000198271827138 * t299 + 0.0063606878333944 * t314 + 0.0137652138221008 * t315 + 0.07587916 * t336 + 0.085786148 * t316 + t305 * t406 + t307 * t405 - t308 * t313 - t309 * t311;
-  const S t408 = 0.009667630565778 * t333 + 0.0146511593134546 * t315 + t326 * t330 + t327 * t328 - 0.167256998 * t352 - 1.05129179916e-05 * t332 - t322 * t388 - t324 * t387;
-  const S t409 = c6 * t385 + s6 * t377 + t408;
-  const S t410 = 0.0825 * t403 + t407 + t409;
-  const S t411 = c4 * t404 + t303 - s4 * t410;
-  const S t412 = 0.000224126255606 * t292 + 0.0124882098026088 * t294 + 0.07545552 * t290 - 0.0060230601373516 * t291;
-  const S t413 = 0.0175383483618362 * t299 + t292 * t412 - 0.000209254953608 * t300 - 0.0060230601373516 * t298 - 0.07545552 * t318 - 1.09709677854 * c2 - t293 * t297 - t294 * t296;
-  const S t414 = 0.000322804540586 * t314 + t308 * t312 + t309 * t310 - 0.000198271827138 * t315 - 0.016044212482595 * t299 - 0.080171014 * t336 - 0.085786148 * t320 - t304 * t406 - t306 * t405;
-  const S t415 = 0.167256998 * t332 + 2.74 * t334 + t327 * t330 - t324 * t388;
-  const S t416 = c6 * t398 + s6 * t396 + t415;
-  const S t417 = c5 * t399 - s5 * t402;
-  const S t418 = t414 - 0.0825 * t416 - 0.384 * t417 - c5 * t393 - s5 * t386;
-  const S t419 = 0.07587916 * t315 + 0.080171014 * t299 + 2.38 * t336 + t306 * t313 - t307 * t312;
-  const S t420 = t417 + t419;
-  const S t421 = 0.085786148 * t299 + 2.38 * t320 + t307 * t406 - 0.07587916 * t314 - t309 * t313;
-  const S t422 = t416 + t421;
-  const S t423 = t413 - 0.0825 * c4 * t422 - 0.0825 * s4 * t420 - t418;
-  const S t424 = 0.07545552 * t294 + 0.111834534 * t292 + 2.38 * t290;
-  const S t425 = 0.075297012 * t300 + 2.38 * t318 + t291 * t297 - 0.07545552 * t299 - t292 * t424;
-  const S t426 = c4 * t420 + t425 - s4 * t422;
-  const S t427 = 2.38 * t293 - 0.075297012 * t292 - 0.07545552 * t291;
-  const S t428 = 0.07545552 * t298 + 2.38 * t302 + t292 * t427 - 0.111834534 * t300 - t294 * t297;
-  const S t429 = 0.080171014 * t314 + 0.085786148 * t315 + 2.38 * t316 + t309 * t312 - t306 * t406;
-  const S t430 = t403 + t429;
-  const S t431 = t428 - t430;
-  const S t432 = c3 * t411 + t288 - 0.316 * c3 * t431 - 0.316 * s3 * t426 - s3 * t423;
-  const S t433 = 0.009059557033315 * t300 + 0.034029681003665 * qd[1] * t289 - 0.8662827429 * s2 - t286 * t289;
-  const S t434 = 0.000209254953608 * t299 + 0.000224126255606 * t298 + 0.111834534 * t302 + t293 * t424 + t294 * t295 - 0.015754463740575 * t300 - 0.075297012 * t318 - t290 * t427 - t291 * t412;
-  const S t435 = c4 * t410 + s4 * t404 + t434 - 0.0825 * t430;
-  const S t436 = (t433 - t435) * c2 + s2 * t432 + tau[0];
-  const S t437 = 0.0290495245849 + 0.316 * c3 * t118 + c3 * t115 + s3 * t116 - 0.316 * s3 * t117;
-  const S t438 = t437 - t120 * t120 * t62;
+  const S t0 = -c2 * qd[0];
+  const S t1 = 0.00133023861585 * qd[1] + 0.009059557033315 * t0;
+  const S t2 = 0.00133023861585 * t0 + 0.0290495245849 * qd[1];
+  const S t3 = qd[1] * t0;
+  const S t4 = 0.034029681003665 * t3 + 0.8662827429 * c2 + t0 * t2 - qd[1] * t1;
+  const S t5 = -qd[0] * s2;
+  const S t6 = -0.316 * c3 * t5 - 0.316 * qd[1] * s3;
+  const S t7 = c3 * qd[1] - s3 * t5;
+  const S t8 = qd[2] - t0;
+  const S t9 = 0.316 * c3 * qd[1] - 0.316 * s3 * t5;
+  const S t10 = c3 * t5 + qd[1] * s3;
+  const S t11 = 0.000209254953608 * t8 + 0.0175383483618362 * t7 - 0.0060230601373516 * t10 - 0.07545552 * t9;
+  const S t12 = 0.000209254953608 * t7 + 0.000224126255606 * t10 + 0.015754463740575 * t8 + 0.111834534 * t6 - 0.075297012 * t9;
+  const S t13 = 0.075297012 * t10 - 0.111834534 * t7;
+  const S t14 = c3 * t3 + qd[2] * t7;
+  const S t15 = -qd[2] * t10 - s3 * t3;
+  const S t16 = -qd[1] * t5;
+  const S t17 = 9.81 * s2 * s3 - 0.316 * c3 * t3;
+  const S t18 = t17 - qd[2] * t9;
+  const S t19 = 0.0124882098026088 * t14 + 0.07545552 * t18 + 0.73866368772 * c2 + t12 * t7 + t13 * t6 - 0.000224126255606 * t16 - 0.0060230601373516 * t15 - t11 * t8;
+  const S t20 = -0.0825 * c4 * t7 - s4 * t9;
+  const S t21 = -0.0825 * t8 - t6;
+  const S t22 = c4 * t8 - s4 * t10;
+  const S t23 = qd[3] - t7;
+  const S t24 = c4 * t9 - 0.0825 * s4 * t7;
+  const S t25 = c4 * t10 + s4 * t8;
+  const S t26 = 0.0063606878333944 * t25 + 0.0137652138221008 * t22 + 0.07587916 * t24 + 0.085786148 * t21 - 0.000198271827138 * t23;
+  const S t27 = 0.000322804540586 * t25 + 0.016044212482595 * t23 - 0.000198271827138 * t22 - 0.080171014 * t24 - 0.085786148 * t20;
+  const S t28 = 2.38 * t20 - 0.07587916 * t25 - 0.085786148 * t23;
+  const S t29 = 0.080171014 * t25 + 0.085786148 * t22 + 2.38 * t21;
+  const S t30 = c4 * t14 + qd[3] * t22 - s4 * t16;
+  const S t31 = -c4 * t16 - qd[3] * t25 - s4 * t14;
+  const S t32 = 0.0825 * t16 - t18;
+  const S t33 = -0.316 * s3 * t3 - 9.81 * c3 * s2;
+  const S t34 = qd[2] * t6 + t33;
+  const S t35 = -(0.0825 * t15 - 9.81 * c2) * c4 - s4 * t34;
+  const S t36 = t35 - qd[3] * t24;
+  const S t37 = 0.0063606878333944 * t31 + 0.0131164028483342 * t30 + 0.080171014 * t32 + t20 * t29 + t22 * t27 - 0.000322804540586 * t15 - 0.07587916 * t36 - t21 * t28 - t23 * t26;
+  const S t38 = (0.384 * t23 - t24) * s5 - (0.0825 * t22 + 0.384 * t25 + t21) * c5;
+  const S t39 = t20 - 0.0825 * t23;
+  const S t40 = -c5 * t23 - s5 * t25;
+  const S t41 = qd[4] + t22;
+  const S t42 = -(0.0825 * t22 + 0.384 * t25 + t21) * s5 - (0.384 * t23 - t24) * c5;
+  const S t43 = c5 * t25 - s5 * t23;
+  const S t44 = 0.009667630565778 * t41 + 0.05861151953444 * t40 + 6.50283587108e-07 * t43 - 0.28544224 * t42;
+  const S t45 = 0.009667630565778 * t40 + 0.0146511593134546 * t41 - 0.167256998 * t42 - 1.05129179916e-05 * t43;
+  const S t46 = 0.28544224 * t43 + 2.74 * t38;
+  const S t47 = 0.167256998 * t43 + 2.74 * t39;
+  const S t48 = c5 * t30 + qd[4] * t40 + s5 * t15;
+  const S t49 = c5 * t15 - qd[4] * t43 - s5 * t30;
+  const S t50 = 0.0825 * t15 + t36;
+  const S t51 = c4 * t34 - (0.0825 * t15 - 9.81 * c2) * s4;
+  const S t52 = qd[3] * t20 + t51;
+  const S t53 = -(0.0825 * t31 + 0.384 * t30 + t32) * c5 - (0.384 * t15 + t52) * s5;
+  const S t54 = t53 - qd[4] * t42;
+  const S t55 = 0.0703174240590546 * t48 + 0.167256998 * t50 + 0.28544224 * t54 + 6.50283587108e-07 * t49 + t38 * t47 + t40 * t45 - 1.05129179916e-05 * t31 - t39 * t46 - t41 * t44;
+  const S t56 = c6 * t39 - s6 * t42;
+  const S t57 = c6 * t41 - s6 * t43;
+  const S t58 = qd[5] - t40;
+  const S t59 = c6 * t42 + s6 * t39;
+  const S t60 = c6 * t43 + s6 * t41;
+  const S t61 = 0.008259687342985 * t57 + 0.016483165 * t59 + 0.079128895 * t38 - 0.001157982841168 * t60 - 1.9656645795e-05 * t58;
+  const S t62 = 0.0097505254453455 * t58 + 0.079128895 * t56 - 0.0002122231132215 * t60 - 0.0141174 * t59 - 1.9656645795e-05 * t57;
+  const S t63 = 0.079128895 * t58 + 1.55 * t56 - 0.016483165 * t60;
+  const S t64 = 0.0141174 * t60 - 0.079128895 * t57 - 1.55 * t38;
+  const S t65 = c6 * t48 + qd[5] * t57 + s6 * t31;
+  const S t66 = c6 * t31 - qd[5] * t60 - s6 * t48;
+  const S t67 = (0.384 * t15 + t52) * c5 - (0.0825 * t31 + 0.384 * t30 + t32) * s5;
+  const S t68 = qd[4] * t38 + t67;
+  const S t69 = c6 * t50 - qd[5] * t59 - s6 * t68;
+  const S t70 = 0.0002122231132215 * t49 + 0.0033372327045195 * t65 + t38 * t63 + t56 * t64 + t57 * t62 - 0.001157982841168 * t66 - 0.0141174 * t54 - 0.016483165 * t69 - t58 * t61;
+  const S t71 = -(0.088 * t57 + t38) * c7 - s7 * t59;
+  const S t72 = -0.088 * t58 - t56;
+  const S t73 = c7 * t58 - s7 * t60;
+  const S t74 = qd[6] - t57;
+  const S t75 = c7 * t59 - (0.088 * t57 + t38) * s7;
+  const S t76 = c7 * t60 + s7 * t58;
+  const S t77 = 0.0032373656677414 * t73 + 0.035122194 * t75 - 0.000186344138165 * t76 - 0.0004725792790416 * t74 - 0.00592353 * t72;
+  const S t78 = 0.00084560640585 * t74 + 0.00592353 * t71 - 0.0003454029241164 * t76 - 0.0004725792790416 * t73 - 0.00583011 * t75;
+  const S t79 = 0.00592353 * t74 + 0.54 * t71 - 0.035122194 * t76;
+  const S t80 = 0.00583011 * t76 + 0.54 * t72 - 0.00592353 * t73;
+  const S t81 = c7 * t65 + qd[6] * t73 - s7 * t49;
+  const S t82 = -c7 * t49 - qd[6] * t76 - s7 * t65;
+  const S t83 = 0.088 * t49 - t69;
+  const S t84 = c6 * t68 + qd[5] * t56 + s6 * t50;
+  const S t85 = -(0.088 * t66 + t54) * c7 - s7 * t84;
+  const S t86 = t85 - qd[6] * t75;
+  const S t87 = 0.0003454029241164 * t66 + 0.0032361998018094 * t81 + 0.00583011 * t83 + t71 * t80 + t73 * t78 - 0.000186344138165 * t82 - 0.035122194 * t86 - t72 * t79 - t74 * t77;
+  const S t88 = 0.0032361998018094 * t76 + 0.00583011 * t72 - 0.000186344138165 * t73 - 0.0003454029241164 * t74 - 0.035122194 * t71;
+  const S t89 = 0.035122194 * t73 + 0.54 * t75 - 0.00583011 * t74;
+  const S t90 = c7 * t84 - (0.088 * t66 + t54) * s7;
+  const S t91 = qd[6] * t71 + t90;
+  const S t92 = 0.0004725792790416 * t66 + 0.0032373656677414 * t82 + 0.035122194 * t91 + t72 * t89 + t74 * t88 - 0.000186344138165 * t81 - 0.00592353 * t83 - t75 * t80 - t76 * t78;
+  const S t93 = c7 * t87 + t70 - s7 * t92;
+  const S t94 = 0.0033372327045195 * t60 - 0.0002122231132215 * t58 - 0.001157982841168 * t57 - 0.0141174 * t38 - 0.016483165 * t56;
+  const S t95 = 0.016483165 * t57 + 1.55 * t59 - 0.0141174 * t58;
+  const S t96 = 0.008259687342985 * t66 + 0.016483165 * t84 + 0.079128895 * t54 + 1.9656645795e-05 * t49 + t58 * t94 - 0.001157982841168 * t65 - t38 * t95 - t59 * t64 - t60 * t62;
+  const S t97 = 0.00592353 * t86 + t75 * t79 + t76 * t77 - 0.0003454029241164 * t81 - 0.0004725792790416 * t82 - 0.00084560640585 * t66 - 0.00583011 * t91 - t71 * t89 - t73 * t88;
+  const S t98 = 0.00583011 * t66 + 0.035122194 * t82 + 0.54 * t91 + t73 * t80 - t74 * t79;
+  const S t99 = 0.54 * t86 + t74 * t89 - 0.00592353 * t66 - 0.035122194 * t81 - t76 * t80;
+  const S t100 = c7 * t99 + s7 * t98;
+  const S t101 = t96 - 0.088 * t100 - t97;
+  const S t102 = c6 * t93 + t55 - s6 * t101;
+  const S t103 = 0.0703174240590546 * t43 + 0.167256998 * t39 + 0.28544224 * t38 + 6.50283587108e-07 * t40 - 1.05129179916e-05 * t41;
+  const S t104 = 2.74 * t42 - 0.167256998 * t41 - 0.28544224 * t40;
+  const S t105 = 0.009667630565778 * t31 + 0.05861151953444 * t49 + 6.50283587108e-07 * t48 + t103 * t41 + t104 * t39 - 0.28544224 * t68 - t42 * t47 - t43 * t45;
+  const S t106 = 0.079128895 * t69 + t59 * t63 + t60 * t61 - 0.0002122231132215 * t65 - 0.0097505254453455 * t49 - 0.0141174 * t84 - 1.9656645795e-05 * t66 - t56 * t95 - t57 * t94;
+  const S t107 = 0.00583011 * t81 + 0.54 * t83 + t76 * t79 - 0.00592353 * t82 - t73 * t89;
+  const S t108 = c7 * t92 + s7 * t87 + t106 - 0.088 * t107;
+  const S t109 = t105 - t108;
+  const S t110 = 2.74 * t68 + t40 * t47 - 0.167256998 * t31 - 0.28544224 * t49 - t41 * t46;
+  const S t111 = 0.0141174 * t49 + 0.016483165 * t66 + 1.55 * t84 + t57 * t64 - t58 * t63;
+  const S t112 = c7 * t98 + t111 - s7 * t99;
+  const S t113 = 1.55 * t69 + t58 * t95 - 0.016483165 * t65 - 0.079128895 * t49 - t60 * t64;
+  const S t114 = t113 - t107;
+  const S t115 = c6 * t112 + t110 - s6 * t114;
+  const S t116 = 0.28544224 * t48 + 2.74 * t54 + t104 * t41 - t43 * t47;
+  const S t117 = 0.0141174 * t65 + t60 * t63 - 0.079128895 * t66 - 1.55 * t54 - t57 * t95;
+  const S t118 = t116 - t100 - t117;
+  const S t119 = -c5 * t118 - s5 * t115;
+  const S t120 = 0.384 * t119 + c5 * t102 + t37 - s5 * t109;
+  const S t121 = 0.000322804540586 * t23 + 0.0063606878333944 * t22 + 0.0131164028483342 * t25 + 0.080171014 * t21 - 0.07587916 * t20;
+  const S t122 = 0.07587916 * t22 + 2.38 * t24 - 0.080171014 * t23;
+  const S t123 = 0.000198271827138 * t15 + 0.0063606878333944 * t30 + 0.0137652138221008 * t31 + 0.07587916 * t52 + 0.085786148 * t32 + t121 * t23 + t122 * t21 - t24 * t29 - t25 * t27;
+  const S t124 = 0.009667630565778 * t49 + 0.0146511593134546 * t31 + t42 * t46 + t43 * t44 - 0.167256998 * t68 - 1.05129179916e-05 * t48 - t103 * t40 - t104 * t38;
+  const S t125 = c6 * t101 + s6 * t93 + t124;
+  const S t126 = 0.0825 * t119 + t123 + t125;
+  const S t127 = c4 * t120 + t19 - s4 * t126;
+  const S t128 = 0.000224126255606 * t8 + 0.0124882098026088 * t10 + 0.07545552 * t6 - 0.0060230601373516 * t7;
+  const S t129 = 0.0175383483618362 * t15 + t128 * t8 - 0.000209254953608 * t16 - 0.0060230601373516 * t14 - 0.07545552 * t34 - 1.09709677854 * c2 - t10 * t12 - t13 * t9;
+  const S t130 = 0.000322804540586 * t30 + t24 * t28 + t25 * t26 - 0.000198271827138 * t31 - 0.016044212482595 * t15 - 0.080171014 * t52 - 0.085786148 * t36 - t121 * t22 - t122 * t20;
+  const S t131 = 0.167256998 * t48 + 2.74 * t50 + t43 * t46 - t104 * t40;
+  const S t132 = c6 * t114 + s6 * t112 + t131;
+  const S t133 = c5 * t115 - s5 * t118;
+  const S t134 = t130 - 0.0825 * t132 - 0.384 * t133 - c5 * t109 - s5 * t102;
+  const S t135 = 0.07587916 * t31 + 0.080171014 * t15 + 2.38 * t52 + t22 * t29 - t23 * t28;
+  const S t136 = t133 + t135;
+  const S t137 = 0.085786148 * t15 + 2.38 * t36 + t122 * t23 - 0.07587916 * t30 - t25 * t29;
+  const S t138 = t132 + t137;
+  const S t139 = t129 - 0.0825 * c4 * t138 - 0.0825 * s4 * t136 - t134;
+  const S t140 = 0.07545552 * t10 + 0.111834534 * t8 + 2.38 * t6;
+  const S t141 = 0.075297012 * t16 + 2.38 * t34 + t13 * t7 - 0.07545552 * t15 - t140 * t8;
+  const S t142 = c4 * t136 + t141 - s4 * t138;
+  const S t143 = 2.38 * t9 - 0.075297012 * t8 - 0.07545552 * t7;
+  const S t144 = 0.07545552 * t14 + 2.38 * t18 + t143 * t8 - 0.111834534 * t16 - t10 * t13;
+  const S t145 = 0.080171014 * t30 + 0.085786148 * t31 + 2.38 * t32 + t25 * t28 - t122 * t22;
+  const S t146 = t119 + t145;
+  const S t147 = t144 - t146;
+  const S t148 = c3 * t127 + t4 - 0.316 * c3 * t147 - 0.316 * s3 * t142 - s3 * t139;
+  const S t149 = 0.009059557033315 * t16 + 0.034029681003665 * qd[1] * t5 - 0.8662827429 * s2 - t2 * t5;
+  const S t150 = 0.000209254953608 * t15 + 0.000224126255606 * t14 + 0.111834534 * t18 + t10 * t11 + t140 * t9 - 0.015754463740575 * t16 - 0.075297012 * t34 - t128 * t7 - t143 * t6;
+  const S t151 = c4 * t126 + s4 * t120 + t150 - 0.0825 * t146;
+  const S t152 = (t149 - t151) * c2 + s2 * t148 + tau[0];
+  const S t153 = -c3 * s2;
+  const S t154 = s2 * s3;
+  const S t155 = 0.316 * s2 * s3;
+  const S t156 = t155 - 0.0316374 * c2 - 0.031704 * t154;
+  const S t157 = 0.316 * c3 * s2;
+  const S t158 = 0.031704 * t153 + 0.0469893 * c2 + t157;
+  const S t159 = c2 * s4 + c4 * t153;
+  const S t160 = c2 * c4 - s4 * t153;
+  const S t161 = c4 * t155 - 0.0825 * s4 * t154;
+  const S t162 = 0.031882 * t160 + 0.0336853 * t154 + t161;
+  const S t163 = -0.0825 * c2 - t157;
+  const S t164 = 0.0336853 * t159 + 0.0360446 * t160 + t163;
+  const S t165 = c5 * t159 + s5 * t154;
+  const S t166 = c5 * t154 - s5 * t159;
+  const S t167 = 0.384 * c5 * t154 + c5 * t161 - 0.0825 * s5 * t160 - 0.384 * s5 * t159 - s5 * t163;
+  const S t168 = t167 - 0.0610427 * t160 - 0.104176 * t166;
+  const S t169 = c6 * t165 + s6 * t160;
+  const S t170 = c6 * t160 - s6 * t165;
+  const S t171 = -0.0825 * c4 * t154 - s4 * t155;
+  const S t172 = 0.0825 * t154 + t171;
+  const S t173 = c6 * t167 + s6 * t172;
+  const S t174 = 0.009108 * t166 + 0.0106343 * t170 + t173;
+  const S t175 = -0.0825 * c5 * t160 - 0.384 * c5 * t159 - 0.384 * s5 * t154 - c5 * t163 - s5 * t161;
+  const S t176 = 0.009108 * t169 - 0.0510509 * t170 - t175;
+  const S t177 = c7 * t173 - 0.088 * s7 * t170 - s7 * t175;
+  const S t178 = -c7 * t166 - s7 * t169;
+  const S t179 = 0.0107965 * t170 + 0.0650411 * t178 + t177;
+  const S t180 = -0.088 * c7 * t170 - c7 * t175 - s7 * t173;
+  const S t181 = c7 * t169 - s7 * t166;
+  const S t182 = t180 - 0.0109695 * t170 - 0.0650411 * t181;
+  const S t183 = 0.00592353 * t182 + 3.98699829666e-05 * t181 - 0.0007176834609 * t170 - 0.00583011 * t179 - 9.33825115206e-05 * t178;
+  const S t184 = 0.00404479911567 * t170 + 0.016483165 * t174 - 0.000130472021025 * t166 - 0.000437276865508 * t169 - 0.04752 * c7 * t182 - 0.04752 * s7 * t179 - 0.079128895 * t176 - t183;
+  const S t185 = c6 * t172 - s6 * t167;
+  const S t186 = t185 - 0.0106343 * t169 - 0.0510509 * t166;
+  const S t187 = 0.0107965 * t181 + 0.088 * t166 - 0.0109695 * t178 - t185;
+  const S t188 = 0.000888001373233 * t178 + 0.035122194 * t179 + 9.33825115206e-05 * t170 - 0.00012239074652 * t181 - 0.00592353 * t187;
+  const S t189 = 0.000888868887021 * t181 + 0.00583011 * t187 - 0.00012239074652 * t178 - 0.035122194 * t182 - 3.98699829666e-05 * t170;
+  const S t190 = 0.00303336450376 * t169 + 0.0141174 * t176 + c7 * t189 - 0.000437276865508 * t170 - 0.000629257294877 * t166 - 0.016483165 * t186 - s7 * t188;
+  const S t191 = 0.00444134056164 * t160 + c6 * t184 + s6 * t190 - 0.00775653445787 * t166 - 0.167256998 * t168 - 1.05129179916e-05 * t165;
+  const S t192 = 0.104176 * t165 + t175;
+  const S t193 = 2.74 * t192 - 0.54 * c7 * t182 - 0.54 * s7 * t179 - 1.55 * t176;
+  const S t194 = 1.55 * t186 - 0.54 * t187;
+  const S t195 = 0.54 * c7 * t179 + 1.55 * t174 - 0.54 * s7 * t182;
+  const S t196 = 2.74 * t168 + c6 * t195 - s6 * t194;
+  const S t197 = 0.00347095570217 * t159 + 0.00825390705278 * t160 + 0.07587916 * t162 + 0.085786148 * t164 + t191 - 0.00235774044121 * t154 - 0.0825 * c5 * t193 - 0.0825 * s5 * t196;
+  const S t198 = 0.0360446 * t154 + t171 - 0.031882 * t159;
+  const S t199 = 0.000130472021025 * t170 + 0.000629257294877 * t169 + 0.079128895 * t186 + c7 * t188 + s7 * t189 - 0.00558234286039 * t166 - 0.0141174 * t174 - 0.04752 * t187;
+  const S t200 = 0.0288752887402 * t166 + 6.50283587108e-07 * t165 - 0.00775653445787 * t160 - 0.28544224 * t168 - t199;
+  const S t201 = 0.0610427 * t165 + t172;
+  const S t202 = 0.030371374513 * t165 + 0.167256998 * t201 + 0.28544224 * t192 + 6.50283587108e-07 * t166 + c6 * t190 - 1.05129179916e-05 * t160 - s6 * t184;
+  const S t203 = 0.00241222942995 * t154 + 0.00347095570217 * t160 + 0.00799663881132 * t159 + 0.080171014 * t164 + c5 * t202 - 0.07587916 * t198 - 0.384 * c5 * t193 - 0.384 * s5 * t196 - s5 * t200;
+  const S t204 = 2.38 * t164 - c5 * t193 - s5 * t196;
+  const S t205 = 0.00811723558464 * c2 + 0.111834534 * t158 + c4 * t197 + s4 * t203 - 0.00217796151484 * t154 - 0.00332147581033 * t153 - 0.075297012 * t156 - 0.0825 * t204;
+  const S t206 = 0.0316374 * t153 - 0.0469893 * t154;
+  const S t207 = 2.74 * t201 + c6 * t194 + s6 * t195;
+  const S t208 = 0.00235774044121 * t160 + 0.384 * s5 * t193 - 0.00241222942995 * t159 - 0.0102515004345 * t154 - 0.080171014 * t162 - 0.0825 * t207 - 0.085786148 * t198 - 0.384 * c5 * t196 - c5 * t200 - s5 * t202;
+  const S t209 = 2.38 * t198 + t207;
+  const S t210 = 2.38 * t162 + c5 * t196 - s5 * t193;
+  const S t211 = 0.00989108008727 * t154 - 0.00217796151484 * c2 - 0.00248490625138 * t153 - 0.07545552 * t156 - 0.0825 * c4 * t209 - 0.0825 * s4 * t210 - 0.111834534 * t206 - t208;
+  const S t212 = 0.00771376630908 * t153 + 0.075297012 * t206 + 0.07545552 * t158 + c4 * t203 - 0.00248490625138 * t154 - 0.00332147581033 * c2 - s4 * t197;
+  const S t213 = 2.38 * t156 + c4 * t210 - s4 * t209;
+  const S t214 = c3 * t212 - 0.034029681003665 * s2 - 0.316 * (2.38 * t158 - t204) * c3 - 0.316 * s3 * t213 - s3 * t211;
+  const S t215 = (0.009059557033315 * c2 + t205) * c2 + 0.0091002852996036 - s2 * t214;
+  const S t216 = 1.0 / t215;
+  const S t217 = c4 * s3;
+  const S t218 = -s3 * s4;
+  const S t219 = 0.316 * c3 * c4 - 0.0825 * c3 * s4;
+  const S t220 = 0.031882 * t218 + 0.0336853 * c3 + t219;
+  const S t221 = 0.0336853 * t217 + 0.0360446 * t218 + 0.316 * s3;
+  const S t222 = c3 * s5 + c5 * t217;
+  const S t223 = c3 * c5 - s5 * t217;
+  const S t224 = 0.384 * c3 * c5 + c5 * t219 - 0.0825 * s5 * t218 - 0.316 * s3 * s5 - 0.384 * s5 * t217;
+  const S t225 = t224 - 0.0610427 * t218 - 0.104176 * t223;
+  const S t226 = c6 * t222 + s6 * t218;
+  const S t227 = c6 * t218 - s6 * t222;
+  const S t228 = -0.0825 * c3 * c4 - 0.316 * c3 * s4;
+  const S t229 = 0.0825 * c3 + t228;
+  const S t230 = c6 * t224 + s6 * t229;
+  const S t231 = 0.009108 * t223 + 0.0106343 * t227 + t230;
+  const S t232 = -0.0825 * c5 * t218 - 0.316 * c5 * s3 - 0.384 * c3 * s5 - 0.384 * c5 * t217 - s5 * t219;
+  const S t233 = 0.009108 * t226 - 0.0510509 * t227 - t232;
+  const S t234 = c7 * t230 - 0.088 * s7 * t227 - s7 * t232;
+  const S t235 = -c7 * t223 - s7 * t226;
+  const S t236 = 0.0107965 * t227 + 0.0650411 * t235 + t234;
+  const S t237 = -0.088 * c7 * t227 - c7 * t232 - s7 * t230;
+  const S t238 = c7 * t226 - s7 * t223;
+  const S t239 = t237 - 0.0109695 * t227 - 0.0650411 * t238;
+  const S t240 = 0.00592353 * t239 + 3.98699829666e-05 * t238 - 0.0007176834609 * t227 - 0.00583011 * t236 - 9.33825115206e-05 * t235;
+  const S t241 = 0.00404479911567 * t227 + 0.016483165 * t231 - 0.000130472021025 * t223 - 0.000437276865508 * t226 - 0.04752 * c7 * t239 - 0.04752 * s7 * t236 - 0.079128895 * t233 - t240;
+  const S t242 = c6 * t229 - s6 * t224;
+  const S t243 = t242 - 0.0106343 * t226 - 0.0510509 * t223;
+  const S t244 = 0.0107965 * t238 + 0.088 * t223 - 0.0109695 * t235 - t242;
+  const S t245 = 0.000888001373233 * t235 + 0.035122194 * t236 + 9.33825115206e-05 * t227 - 0.00012239074652 * t238 - 0.00592353 * t244;
+  const S t246 = 0.000888868887021 * t238 + 0.00583011 * t244 - 0.00012239074652 * t235 - 0.035122194 * t239 - 3.98699829666e-05 * t227;
+  const S t247 = 0.00303336450376 * t226 + 0.0141174 * t233 + c7 * t246 - 0.000437276865508 * t227 - 0.000629257294877 * t223 - 0.016483165 * t243 - s7 * t245;
+  const S t248 = 0.00444134056164 * t218 + c6 * t241 + s6 * t247 - 0.00775653445787 * t223 - 0.167256998 * t225 - 1.05129179916e-05 * t222;
+  const S t249 = 0.104176 * t222 + t232;
+  const S t250 = 2.74 * t249 - 0.54 * c7 * t239 - 0.54 * s7 * t236 - 1.55 * t233;
+  const S t251 = 1.55 * t243 - 0.54 * t244;
+  const S t252 = 0.54 * c7 * t236 + 1.55 * t231 - 0.54 * s7 * t239;
+  const S t253 = 2.74 * t225 + c6 * t252 - s6 * t251;
+  const S t254 = 0.00347095570217 * t217 + 0.00825390705278 * t218 + 0.07587916 * t220 + 0.085786148 * t221 + t248 - 0.00235774044121 * c3 - 0.0825 * c5 * t250 - 0.0825 * s5 * t253;
+  const S t255 = 0.0360446 * c3 + t228 - 0.031882 * t217;
+  const S t256 = 0.000130472021025 * t227 + 0.000629257294877 * t226 + 0.079128895 * t243 + c7 * t245 + s7 * t246 - 0.00558234286039 * t223 - 0.0141174 * t231 - 0.04752 * t244;
+  const S t257 = 0.0288752887402 * t223 + 6.50283587108e-07 * t222 - 0.00775653445787 * t218 - 0.28544224 * t225 - t256;
+  const S t258 = 0.0610427 * t222 + t229;
+  const S t259 = 0.030371374513 * t222 + 0.167256998 * t258 + 0.28544224 * t249 + 6.50283587108e-07 * t223 + c6 * t247 - 1.05129179916e-05 * t218 - s6 * t241;
+  const S t260 = 0.00241222942995 * c3 + 0.00347095570217 * t218 + 0.00799663881132 * t217 + 0.080171014 * t221 + c5 * t259 - 0.07587916 * t255 - 0.384 * c5 * t250 - 0.384 * s5 * t253 - s5 * t257;
+  const S t261 = 2.38 * t221 - c5 * t250 - s5 * t253;
+  const S t262 = c4 * t254 + s4 * t260 - 0.023584600838392 * c3 - 0.035115586488394 * s3 - 0.0825 * t261;
+  const S t263 = 0.0316374 * s3 - 0.0469893 * c3;
+  const S t264 = 2.74 * t258 + c6 * t251 + s6 * t252;
+  const S t265 = 0.00235774044121 * t218 + 0.384 * s5 * t250 - 0.00241222942995 * t217 - 0.0102515004345 * c3 - 0.080171014 * t220 - 0.0825 * t264 - 0.085786148 * t255 - 0.384 * c5 * t253 - c5 * t257 - s5 * t259;
+  const S t266 = 2.38 * t255 + t264;
+  const S t267 = 2.38 * t220 + c5 * t253 - s5 * t250;
+  const S t268 = -0.00248490625138 * s3 - 0.01156062242665 * c3 - 0.0825 * c4 * t266 - 0.0825 * s4 * t267 - 0.111834534 * t263 - t265;
+  const S t269 = 0.075297012 * t263 + c4 * t260 - 0.00248490625138 * c3 - 0.01373793620484 * s3 - s4 * t254;
+  const S t270 = -0.67662448 * s3 - t261;
+  const S t271 = 0.67662448 * c3 + c4 * t267 - s4 * t266;
+  const S t272 = c3 * t269 - 0.316 * c3 * t270 - 0.316 * s3 * t271 - s3 * t268;
+  const S t273 = -((0.00133023861585 - t262) * c2 + s2 * t272) * t216;
+  const S t274 = 0.0336853 * s4 + 0.0360446 * c4 - 0.0825;
+  const S t275 = c5 * s4;
+  const S t276 = -s4 * s5;
+  const S t277 = 0.0825 * s5 - 0.0825 * c4 * s5 - 0.384 * s4 * s5;
+  const S t278 = t277 - 0.0610427 * c4 - 0.104176 * t276;
+  const S t279 = c4 * s6 + c6 * t275;
+  const S t280 = c4 * c6 - s6 * t275;
+  const S t281 = c6 * t277;
+  const S t282 = 0.009108 * t276 + 0.0106343 * t280 + t281;
+  const S t283 = 0.0825 * c5 - 0.0825 * c4 * c5 - 0.384 * c5 * s4;
+  const S t284 = 0.009108 * t279 - 0.0510509 * t280 - t283;
+  const S t285 = c7 * t281 - 0.088 * s7 * t280 - s7 * t283;
+  const S t286 = -c7 * t276 - s7 * t279;
+  const S t287 = 0.0107965 * t280 + 0.0650411 * t286 + t285;
+  const S t288 = -0.088 * c7 * t280 - c7 * t283 - s7 * t281;
+  const S t289 = c7 * t279 - s7 * t276;
+  const S t290 = t288 - 0.0109695 * t280 - 0.0650411 * t289;
+  const S t291 = 0.00592353 * t290 + 3.98699829666e-05 * t289 - 0.0007176834609 * t280 - 0.00583011 * t287 - 9.33825115206e-05 * t286;
+  const S t292 = 0.00404479911567 * t280 + 0.016483165 * t282 - 0.000130472021025 * t276 - 0.000437276865508 * t279 - 0.04752 * c7 * t290 - 0.04752 * s7 * t287 - 0.079128895 * t284 - t291;
+  const S t293 = -s6 * t277;
+  const S t294 = t293 - 0.0106343 * t279 - 0.0510509 * t276;
+  const S t295 = 0.0107965 * t289 + 0.088 * t276 - 0.0109695 * t286 - t293;
+  const S t296 = 0.000888001373233 * t286 + 0.035122194 * t287 + 9.33825115206e-05 * t280 - 0.00012239074652 * t289 - 0.00592353 * t295;
+  const S t297 = 0.000888868887021 * t289 + 0.00583011 * t295 - 0.00012239074652 * t286 - 0.035122194 * t290 - 3.98699829666e-05 * t280;
+  const S t298 = 0.00303336450376 * t279 + 0.0141174 * t284 + c7 * t297 - 0.000437276865508 * t280 - 0.000629257294877 * t276 - 0.016483165 * t294 - s7 * t296;
+  const S t299 = 0.00444134056164 * c4 + c6 * t292 + s6 * t298 - 0.00775653445787 * t276 - 0.167256998 * t278 - 1.05129179916e-05 * t275;
+  const S t300 = 0.104176 * t275 + t283;
+  const S t301 = 2.74 * t300 - 0.54 * c7 * t290 - 0.54 * s7 * t287 - 1.55 * t284;
+  const S t302 = 1.55 * t294 - 0.54 * t295;
+  const S t303 = 0.54 * c7 * t287 + 1.55 * t282 - 0.54 * s7 * t290;
+  const S t304 = 2.74 * t278 + c6 * t303 - s6 * t302;
+  const S t305 = 0.00347095570217 * s4 + 0.0106730864319 * c4 + 0.085786148 * t274 + t299 - 0.0825 * c5 * t301 - 0.0825 * s5 * t304;
+  const S t306 = 0.000130472021025 * t280 + 0.000629257294877 * t279 + 0.079128895 * t294 + c7 * t296 + s7 * t297 - 0.00558234286039 * t276 - 0.0141174 * t282 - 0.04752 * t295;
+  const S t307 = 0.0288752887402 * t276 + 6.50283587108e-07 * t275 - 0.00775653445787 * c4 - 0.28544224 * t278 - t306;
+  const S t308 = 0.0405811932648146 * t275 + 0.28544224 * t300 + 6.50283587108e-07 * t276 + c6 * t298 - 1.05129179916e-05 * c4 - s6 * t292;
+  const S t309 = 0.00347095570217 * c4 + 0.01041581819044 * s4 + 0.080171014 * t274 + c5 * t308 - 0.384 * c5 * t301 - 0.384 * s5 * t304 - s5 * t307;
+  const S t310 = 2.38 * t274 - c5 * t301 - s5 * t304;
+  const S t311 = 0.015754463740575 + c4 * t305 + s4 * t309 - 0.0825 * t310;
+  const S t312 = 0.167256998 * t275 + c6 * t302 + s6 * t303;
+  const S t313 = 0.000322804540586 * s4 + 0.384 * s5 * t301 - 0.000198271827138 * c4 - 0.0825 * t312 - 0.384 * c5 * t304 - c5 * t307 - s5 * t308;
+  const S t314 = t312 - 0.07587916 * s4;
+  const S t315 = 0.07587916 * c4 + c5 * t304 - s5 * t301;
+  const S t316 = 0.000209254953608 - 0.0825 * c4 * t314 - 0.0825 * s4 * t315 - t313;
+  const S t317 = 0.000224126255606 + c4 * t309 - s4 * t305;
+  const S t318 = 0.111834534 - t310;
+  const S t319 = c4 * t315 - 0.075297012 - s4 * t314;
+  const S t320 = c3 * t317 - 0.316 * c3 * t318 - 0.316 * s3 * t319 - s3 * t316;
+  const S t321 = (c2 * t311 - s2 * t320) * t216;
+  const S t322 = -c6 * s5;
+  const S t323 = s5 * s6;
+  const S t324 = -0.0825 * s6 - 0.384 * c5 * c6;
+  const S t325 = 0.0106343 * t323 + t324 - 0.009108 * c5;
+  const S t326 = 0.009108 * t322 - 0.0510509 * t323 - 0.384 * s5;
+  const S t327 = c7 * t324 - 0.088 * s7 * t323 - 0.384 * s5 * s7;
+  const S t328 = c5 * c7 - s7 * t322;
+  const S t329 = 0.0107965 * t323 + 0.0650411 * t328 + t327;
+  const S t330 = -0.088 * c7 * t323 - 0.384 * c7 * s5 - s7 * t324;
+  const S t331 = c5 * s7 + c7 * t322;
+  const S t332 = t330 - 0.0109695 * t323 - 0.0650411 * t331;
+  const S t333 = 0.00592353 * t332 + 3.98699829666e-05 * t331 - 0.0007176834609 * t323 - 0.00583011 * t329 - 9.33825115206e-05 * t328;
+  const S t334 = 0.000130472021025 * c5 + 0.00404479911567 * t323 + 0.016483165 * t325 - 0.000437276865508 * t322 - 0.04752 * c7 * t332 - 0.04752 * s7 * t329 - 0.079128895 * t326 - t333;
+  const S t335 = 0.384 * c5 * s6 - 0.0825 * c6;
+  const S t336 = 0.0510509 * c5 + t335 - 0.0106343 * t322;
+  const S t337 = 0.0107965 * t331 - 0.0109695 * t328 - 0.088 * c5 - t335;
+  const S t338 = 0.000888001373233 * t328 + 0.035122194 * t329 + 9.33825115206e-05 * t323 - 0.00012239074652 * t331 - 0.00592353 * t337;
+  const S t339 = 0.000888868887021 * t331 + 0.00583011 * t337 - 0.00012239074652 * t328 - 0.035122194 * t332 - 3.98699829666e-05 * t323;
+  const S t340 = 0.000629257294877 * c5 + 0.00303336450376 * t322 + 0.0141174 * t326 + c7 * t339 - 0.000437276865508 * t323 - 0.016483165 * t336 - s7 * t338;
+  const S t341 = 0.054559056666222 * c5 + 1.05129179916e-05 * s5 + c6 * t334 + s6 * t340;
+  const S t342 = 0.76671776 * s5 - 0.54 * c7 * t332 - 0.54 * s7 * t329 - 1.55 * t326;
+  const S t343 = 1.55 * t336 - 0.54 * t337;
+  const S t344 = 0.54 * c7 * t329 + 1.55 * t325 - 0.54 * s7 * t332;
+  const S t345 = c6 * t344 - 0.76671776 * c5 - s6 * t343;
+  const S t346 = t341 - 0.000198271827138 - 0.0825 * c5 * t342 - 0.0825 * s5 * t345;
+  const S t347 = 0.000130472021025 * t323 + 0.000629257294877 * t322 + 0.00558234286039 * c5 + 0.079128895 * t336 + c7 * t338 + s7 * t339 - 0.0141174 * t325 - 0.04752 * t337;
+  const S t348 = 0.05099830062556 * c5 - 6.50283587108e-07 * s5 - t347;
+  const S t349 = -0.0610427 * s5 - 0.0825;
+  const S t350 = 0.04950221485276 * s5 + 0.167256998 * t349 + c6 * t340 - 6.50283587108e-07 * c5 - s6 * t334;
+  const S t351 = 0.000322804540586 + c5 * t350 - 0.384 * c5 * t342 - 0.384 * s5 * t345 - s5 * t348;
+  const S t352 = -c5 * t342 - s5 * t345;
+  const S t353 = c4 * t346 + s4 * t351 - 0.0825 * t352;
+  const S t354 = 2.74 * t349 + c6 * t343 + s6 * t344;
+  const S t355 = 0.016044212482595 + 0.384 * s5 * t342 - 0.0825 * t354 - 0.384 * c5 * t345 - c5 * t348 - s5 * t350;
+  const S t356 = t354 - 0.085786148;
+  const S t357 = c5 * t345 - 0.080171014 - s5 * t342;
+  const S t358 = -0.0825 * c4 * t356 - 0.0825 * s4 * t357 - t355;
+  const S t359 = c4 * t351 - s4 * t346;
+  const S t360 = c4 * t357 - s4 * t356;
+  const S t361 = 0.316 * c3 * t352 + c3 * t359 - 0.316 * s3 * t360 - s3 * t358;
+  const S t362 = (c2 * t353 - s2 * t361) * t216;
+  const S t363 = 0.009108 * s6 - 0.0510509 * c6;
+  const S t364 = -s6 * s7;
+  const S t365 = 0.0107965 * c6 + 0.0650411 * t364 - 0.088 * c6 * s7;
+  const S t366 = c7 * s6;
+  const S t367 = -0.0109695 * c6 - 0.0650411 * t366 - 0.088 * c6 * c7;
+  const S t368 = 0.00592353 * t367 + 3.98699829666e-05 * t366 - 0.0007176834609 * c6 - 0.00583011 * t365 - 9.33825115206e-05 * t364;
+  const S t369 = 0.0042200860372295 * c6 - 0.000437276865508 * s6 - 0.04752 * c7 * t367 - 0.04752 * s7 * t365 - 0.079128895 * t363 - t368;
+  const S t370 = 0.0107965 * t366 - 0.0109695 * t364;
+  const S t371 = 0.000888001373233 * t364 + 0.035122194 * t365 + 9.33825115206e-05 * c6 - 0.00012239074652 * t366 - 0.00592353 * t370;
+  const S t372 = 0.000888868887021 * t366 + 0.00583011 * t370 - 0.00012239074652 * t364 - 0.035122194 * t367 - 3.98699829666e-05 * c6;
+  const S t373 = 0.0032086514253195 * s6 + 0.0141174 * t363 + c7 * t372 - 0.000437276865508 * c6 - s7 * t371;
+  const S t374 = 0.0146511593134546 + c6 * t369 + s6 * t373;
+  const S t375 = -0.54 * c7 * t367 - 0.54 * s7 * t365 - 1.55 * t363;
+  const S t376 = -0.016483165 * s6 - 0.54 * t370;
+  const S t377 = 0.016483165 * c6 + 0.54 * c7 * t365 - 0.54 * s7 * t367;
+  const S t378 = c6 * t377 - 0.167256998 - s6 * t376;
+  const S t379 = t374 - 0.0825 * c5 * t375 - 0.0825 * s5 * t378;
+  const S t380 = c7 * t371 + s7 * t372 - 0.0002122231132215 * s6 - 0.04752 * t370 - 1.9656645795e-05 * c6;
+  const S t381 = 0.009667630565778 - t380;
+  const S t382 = c6 * t373 - 1.05129179916e-05 - s6 * t369;
+  const S t383 = c5 * t382 - 0.384 * c5 * t375 - 0.384 * s5 * t378 - s5 * t381;
+  const S t384 = -c5 * t375 - s5 * t378;
+  const S t385 = c4 * t379 + s4 * t383 - 0.0825 * t384;
+  const S t386 = c6 * t376 + s6 * t377;
+  const S t387 = 0.384 * s5 * t375 - 0.0825 * t386 - 0.384 * c5 * t378 - c5 * t381 - s5 * t382;
+  const S t388 = c5 * t378 - s5 * t375;
+  const S t389 = -0.0825 * c4 * t386 - 0.0825 * s4 * t388 - t387;
+  const S t390 = c4 * t383 - s4 * t379;
+  const S t391 = c4 * t388 - s4 * t386;
+  const S t392 = 0.316 * c3 * t384 + c3 * t390 - 0.316 * s3 * t391 - s3 * t389;
+  const S t393 = (c2 * t385 - s2 * t392) * t216;
+  const S t394 = 0.0003454029241164 * s7 + 0.0004725792790416 * c7 - 1.9656645795e-05;
+  const S t395 = 0.0107965 * s7 - 0.0109695 * c7 - 0.088;
+  const S t396 = 0.0031723875054064 * c7 - 0.00012239074652 * s7 - 0.00592353 * t395;
+  const S t397 = 0.0031732550191944 * s7 + 0.00583011 * t395 - 0.00012239074652 * c7;
+  const S t398 = c7 * t397 - 0.0002122231132215 - s7 * t396;
+  const S t399 = c6 * t394 + s6 * t398;
+  const S t400 = 0.079128895 - 0.54 * t395;
+  const S t401 = 0.035122194 * c7 * c7 + 0.035122194 * s7 * s7 - 0.0141174;
+  const S t402 = c6 * t401 - s6 * t400;
+  const S t403 = t399 - 0.0825 * s5 * t402;
+  const S t404 = 0.0097505254453455 + c7 * t396 + s7 * t397 - 0.04752 * t395;
+  const S t405 = c6 * t398 - s6 * t394;
+  const S t406 = c5 * t405 + s5 * t404 - 0.384 * s5 * t402;
+  const S t407 = -s5 * t402;
+  const S t408 = c4 * t403 + s4 * t406 - 0.0825 * t407;
+  const S t409 = c6 * t400 + s6 * t401;
+  const S t410 = c5 * t404 - 0.0825 * t409 - 0.384 * c5 * t402 - s5 * t405;
+  const S t411 = c5 * t402;
+  const S t412 = -0.0825 * c4 * t409 - 0.0825 * s4 * t411 - t410;
+  const S t413 = c4 * t406 - s4 * t403;
+  const S t414 = c4 * t411 - s4 * t409;
+  const S t415 = 0.316 * c3 * t407 + c3 * t413 - 0.316 * s3 * t414 - s3 * t412;
+  const S t416 = (c2 * t408 - s2 * t415) * t216;
+  const S t417 = 0.00051304968 * s7 - 0.00052127064 * c7 - 0.00084560640585;
+  const S t418 = 0.0004725792790416 * s7 - 0.0003454029241164 * c7;
+  const S t419 = c6 * t417 + s6 * t418;
+  const S t420 = 0.00583011 * s7 - 0.00592353 * c7;
+  const S t421 = -0.00583011 * c7 - 0.00592353 * s7;
+  const S t422 = c6 * t421;
+  const S t423 = t419 - 0.0825 * c5 * t420 - 0.0825 * s5 * t422;
+  const S t424 = -0.0003454029241164 * s7 - 0.0004725792790416 * c7;
+  const S t425 = c6 * t418 - s6 * t417;
+  const S t426 = c5 * t425 + s5 * t424 - 0.384 * c5 * t420 - 0.384 * s5 * t422;
+  const S t427 = -c5 * t420 - s5 * t422;
+  const S t428 = c4 * t423 + s4 * t426 - 0.0825 * t427;
+  const S t429 = s6 * t421;
+  const S t430 = 0.384 * s5 * t420 + c5 * t424 - 0.0825 * t429 - 0.384 * c5 * t422 - s5 * t425;
+  const S t431 = c5 * t422 - s5 * t420;
+  const S t432 = -0.0825 * c4 * t429 - 0.0825 * s4 * t431 - t430;
+  const S t433 = c4 * t426 - s4 * t423;
+  const S t434 = c4 * t431 - s4 * t429;
+  const S t435 = 0.316 * c3 * t427 + c3 * t433 - 0.316 * s3 * t434 - s3 * t432;
+  const S t436 = (c2 * t428 - s2 * t435) * t216;
+  const S t437 = 0.0290495245849 + 0.316 * c3 * t271 + c3 * t268 + s3 * t269 - 0.316 * s3 * t270;
+  const S t438 = t437 - t215 * t273 * t273;
   const S t439 = 1.0 / t438;
-  const S t440 = 0.316 * c3 * t281 + 0.316 * s3 * t274 + c3 * t279 + s3 * t280;
-  const S t441 = -(t120 * t283 * t62 - t440) * t439;
-  const S t442 = 0.316 * c3 * t166 + c3 * t163 + s3 * t164 - 0.316 * s3 * t165;
-  const S t443 = -(t120 * t168 * t62 - t442) * t439;
-  const S t444 = t158 - t168 * t168 * t62 - t438 * t443 * t443;
+  const S t440 = 0.316 * c3 * t434 + 0.316 * s3 * t427 + c3 * t432 + s3 * t433;
+  const S t441 = -(t215 * t273 * t436 - t440) * t439;
+  const S t442 = 0.316 * c3 * t319 + c3 * t316 + s3 * t317 - 0.316 * s3 * t318;
+  const S t443 = -(t215 * t273 * t321 - t442) * t439;
+  const S t444 = t311 - t215 * t321 * t321 - t438 * t443 * t443;
   const S t445 = 1.0 / t444;
-  const S t446 = t275 - t168 * t283 * t62 - t438 * t441 * t443;
+  const S t446 = t428 - t215 * t321 * t436 - t438 * t441 * t443;
   const S t447 = t445 * t446;
-  const S t448 = 0.316 * c3 * t207 + 0.316 * s3 * t199 + c3 * t205 + s3 * t206;
-  const S t449 = -(t120 * t209 * t62 - t448) * t439;
-  const S t450 = t200 - t168 * t209 * t62 - t438 * t443 * t449;
+  const S t448 = 0.316 * c3 * t360 + 0.316 * s3 * t352 + c3 * t358 + s3 * t359;
+  const S t449 = -(t215 * t273 * t362 - t448) * t439;
+  const S t450 = t353 - t215 * t321 * t362 - t438 * t443 * t449;
   const S t451 = t445 * t450;
-  const S t452 = t202 - t209 * t209 * t62 - t438 * t449 * t449 - t444 * t451 * t451;
+  const S t452 = t355 - t215 * t362 * t362 - t438 * t449 * t449 - t444 * t451 * t451;
   const S t453 = 1.0 / t452;
-  const S t454 = t277 - t209 * t283 * t62 - t438 * t441 * t449 - t444 * t447 * t451;
+  const S t454 = t430 - t215 * t362 * t436 - t438 * t441 * t449 - t444 * t447 * t451;
   const S t455 = t453 * t454;
-  const S t456 = 0.316 * c3 * t238 + 0.316 * s3 * t231 + c3 * t236 + s3 * t237;
-  const S t457 = -(t120 * t240 * t62 - t456) * t439;
-  const S t458 = t232 - t168 * t240 * t62 - t438 * t443 * t457;
+  const S t456 = 0.316 * c3 * t391 + 0.316 * s3 * t384 + c3 * t389 + s3 * t390;
+  const S t457 = -(t215 * t273 * t393 - t456) * t439;
+  const S t458 = t385 - t215 * t321 * t393 - t438 * t443 * t457;
   const S t459 = t445 * t458;
-  const S t460 = t234 - t209 * t240 * t62 - t438 * t449 * t457 - t444 * t451 * t459;
+  const S t460 = t387 - t215 * t362 * t393 - t438 * t449 * t457 - t444 * t451 * t459;
   const S t461 = t453 * t460;
-  const S t462 = t221 - t240 * t240 * t62 - t438 * t457 * t457 - t444 * t459 * t459 - t452 * t461 * t461;
+  const S t462 = t374 - t215 * t393 * t393 - t438 * t457 * t457 - t444 * t459 * t459 - t452 * t461 * t461;
   const S t463 = 1.0 / t462;
-  const S t464 = t266 - t240 * t283 * t62 - t438 * t441 * t457 - t444 * t447 * t459 - t452 * t455 * t461;
+  const S t464 = t419 - t215 * t393 * t436 - t438 * t441 * t457 - t444 * t447 * t459 - t452 * t455 * t461;
   const S t465 = t463 * t464;
-  const S t466 = 0.316 * c3 * t261 + 0.316 * s3 * t254 + c3 * t259 + s3 * t260;
-  const S t467 = -(t120 * t263 * t62 - t466) * t439;
-  const S t468 = t255 - t168 * t263 * t62 - t438 * t443 * t467;
+  const S t466 = 0.316 * c3 * t414 + 0.316 * s3 * t407 + c3 * t412 + s3 * t413;
+  const S t467 = -(t215 * t273 * t416 - t466) * t439;
+  const S t468 = t408 - t215 * t321 * t416 - t438 * t443 * t467;
   const S t469 = t445 * t468;
-  const S t470 = t257 - t209 * t263 * t62 - t438 * t449 * t467 - t444 * t451 * t469;
+  const S t470 = t410 - t215 * t362 * t416 - t438 * t449 * t467 - t444 * t451 * t469;
   const S t471 = t453 * t470;
-  const S t472 = t246 - t240 * t263 * t62 - t438 * t457 * t467 - t444 * t459 * t469 - t452 * t461 * t471;
+  const S t472 = t399 - t215 * t393 * t416 - t438 * t457 * t467 - t444 * t459 * t469 - t452 * t461 * t471;
   const S t473 = t463 * t472;
-  const S t474 = t251 - t263 * t263 * t62 - t438 * t467 * t467 - t444 * t469 * t469 - t452 * t471 * t471 - t462 * t473 * t473;
+  const S t474 = t404 - t215 * t416 * t416 - t438 * t467 * t467 - t444 * t469 * t469 - t452 * t471 * t471 - t462 * t473 * t473;
   const S t475 = 1.0 / t474;
-  const S t476 = t271 - t263 * t283 * t62 - t438 * t441 * t467 - t444 * t447 * t469 - t452 * t455 * t471 - t462 * t465 * t473;
+  const S t476 = t424 - t215 * t416 * t436 - t438 * t441 * t467 - t444 * t447 * t469 - t452 * t455 * t471 - t462 * t465 * t473;
   const S t477 = t475 * t476;
-  const S t478 = 0.00084560640585 - t283 * t283 * t62 - t438 * t441 * t441 - t444 * t447 * t447 - t452 * t455 * t455 - t462 * t465 * t465 - t474 * t477 * t477;
-  const S t479 = 0.00133023861585 * t300 + t285 * t289 - 0.034029681003665 * t284 * t289 - 1.844195634 * s2;
-  const S t480 = 0.316 * c3 * t426 + c3 * t423 + s3 * t411 + t479 - 0.316 * s3 * t431;
-  const S t481 = tau[1] - t120 * t436 - t480;
-  const S t482 = tau[2] - t168 * t436 - t435 - t443 * t481;
-  const S t483 = tau[3] - t209 * t436 - t418 - t449 * t481 - t451 * t482;
-  const S t484 = tau[4] - t240 * t436 - t409 - t457 * t481 - t459 * t482 - t461 * t483;
-  const S t485 = tau[5] - t263 * t436 - t392 - t467 * t481 - t469 * t482 - t471 * t483 - t473 * t484;
-  const S t486 = tau[6] - t283 * t436 - t381 - t441 * t481 - t447 * t482 - t455 * t483 - t465 * t484 - t477 * t485;
+  const S t478 = 0.00084560640585 - t215 * t436 * t436 - t438 * t441 * t441 - t444 * t447 * t447 - t452 * t455 * t455 - t462 * t465 * t465 - t474 * t477 * t477;
+  const S t479 = 0.00133023861585 * t16 + t1 * t5 - 0.034029681003665 * t0 * t5 - 1.844195634 * s2;
+  const S t480 = 0.316 * c3 * t142 + c3 * t139 + s3 * t127 + t479 - 0.316 * s3 * t147;
+  const S t481 = tau[1] - t152 * t273 - t480;
+  const S t482 = tau[2] - t151 - t152 * t321 - t443 * t481;
+  const S t483 = tau[3] - t134 - t152 * t362 - t449 * t481 - t451 * t482;
+  const S t484 = tau[4] - t125 - t152 * t393 - t457 * t481 - t459 * t482 - t461 * t483;
+  const S t485 = tau[5] - t108 - t152 * t416 - t467 * t481 - t469 * t482 - t471 * t483 - t473 * t484;
+  const S t486 = tau[6] - t152 * t436 - t441 * t481 - t447 * t482 - t455 * t483 - t465 * t484 - t477 * t485 - t97;
   const S t487 = t486 / t478;
   const S t488 = t475 * t485 - t477 * t487;
   const S t489 = t463 * t484 - t465 * t487 - t473 * t488;
@@ -2210,7 +2220,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S t491 = t445 * t482 - t447 * t487 - t451 * t490 - t459 * t489 - t469 * t488;
   const S t492 = t439 * t481 - t441 * t487 - t443 * t491 - t449 * t490 - t457 * t489 - t467 * t488;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t436 * t63 - t120 * t492 - t168 * t491 - t209 * t490 - t240 * t489 - t263 * t488 - t283 * t487;
+  qdd(0) = t152 * t216 - t273 * t492 - t321 * t491 - t362 * t490 - t393 * t489 - t416 * t488 - t436 * t487;
   qdd(1) = t492;
   qdd(2) = t491;
   qdd(3) = t490;
@@ -2221,7 +2231,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -2291,7 +2301,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 }
 
 template <class S>
-S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -2332,7 +2342,7 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

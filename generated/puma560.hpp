@@ -20,6 +20,9 @@
 //   q[4] joint5 (revolute, rad)
 //   q[5] joint6 (revolute, rad)
 //
+// Tip frames (frame_names):
+//   0 7, fixed in link6 (F_tip's frame)
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        263 add, 488 mul, 10 sin/cos
 //   coriolis_vector    262 add, 386 mul, 10 sin/cos
@@ -39,8 +42,14 @@
 
 namespace puma560 {
 
-constexpr int dof = 6;
-inline constexpr const char* joint_names[dof] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6"};
+constexpr int nq = 6;    // entries of a configuration q
+constexpr int nv = 6;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = 6;  // the joints' entries are the last num_joints of q and of qd
+inline constexpr const char* joint_names[num_joints] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6"};
+constexpr int num_frames = 1;
+inline constexpr const char* frame_names[num_frames] = {"7"};
 constexpr bool has_friction = true;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
@@ -49,6 +58,7 @@ constexpr bool has_forward_dynamics = true;  // false: M is singular for any Par
 struct Params {
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
@@ -56,42 +66,42 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 /// M(q): the mass matrix, symmetric positive definite.
 /// 263 add, 488 mul, 10 sin/cos.
 template <class S>
-Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
+Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 262 add, 386 mul, 10 sin/cos.
 template <class S>
-Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 1287 add, 2456 mul, 10 sin/cos.
 template <class S>
-Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 17 add, 43 mul, 8 sin/cos.
 template <class S>
-Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
+Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 316 add, 441 mul, 10 sin/cos, 6 other.
 template <class S>
-Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Newton-Euler on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 615 add, 1015 mul, 6 div, 10 sin/cos, 6 other.
 template <class S>
-Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 81 add, 145 mul, 10 sin/cos.
 template <class S>
-S kinetic_energy(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 14 add, 27 mul, 7 sin/cos.
 template <class S>
-S potential_energy(const Vector<S>& q, const Params& p = {});
+S potential_energy(const Configuration<S>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 6 add, 12 mul, 6 other.
@@ -101,7 +111,7 @@ Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 /// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
 /// 33 add, 63 mul, 10 sin/cos.
 template <class S>
-Vector<S> tip_wrench_torque(const Vector<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -115,7 +125,7 @@ S sign(const S& x) {
 }  // namespace detail
 
 template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -286,7 +296,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
 }
 
 template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -429,7 +439,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -893,7 +903,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -921,7 +931,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 }
 
 template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1070,7 +1080,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1083,307 +1093,307 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c5 = cos(q[4]);
   const S s6 = sin(q[5]);
   const S c6 = cos(q[5]);
-  const S t0 = 0.006 * s2 - 0.068 * c2;
-  const S t1 = c2 * c3 - s2 * s3;
-  const S t2 = 0.15005 * c2 * c3 - 0.15005 * s2 * s3;
-  const S t3 = 0.0141 * t1 + t2;
-  const S t4 = 0.0203 * c2 * c3 + 0.4318 * c2 - 0.0203 * s2 * s3;
-  const S t5 = c2 * s3 + c3 * s2;
-  const S t6 = t4 - 0.0203 * t1 - 0.07 * t5;
-  const S t7 = c4 * t5;
-  const S t8 = c5 * t1 - s5 * t7;
-  const S t9 = c5 * t7 + s5 * t1;
-  const S t10 = s4 * t5;
-  const S t11 = -c6 * t10 - s6 * t9;
-  const S t12 = 0.4318 * c4 * t5 + s4 * t2 - c4 * t4;
-  const S t13 = -0.15005 * c2 * s3 - 0.15005 * c3 * s2;
-  const S t14 = c4 * t2 + s4 * t4 - 0.4318 * s4 * t5;
-  const S t15 = c5 * t14 + s5 * t13;
-  const S t16 = 0.032 * t11 + c6 * t15 - s6 * t12;
-  const S t17 = 0.00015 * t11 + 0.00288 * t16;
-  const S t18 = c6 * t9 - s6 * t10;
-  const S t19 = -0.032 * t18 - c6 * t12 - s6 * t15;
-  const S t20 = 0.00015 * t18 - 0.00288 * t19;
-  const S t21 = 0.0003 * t9 + c6 * t20 - s6 * t17;
-  const S t22 = 0.00034 * c5 * t8 + 0.0013 * t1 + s5 * t21;
-  const S t23 = 0.0125 * t1 + 0.06768 * t3 + t22 - 0.09744 * t6;
-  const S t24 = t13 - 0.0141 * t5;
-  const S t25 = t14 - 0.019 * t10;
-  const S t26 = c6 * t17 + s6 * t20 - 0.0004 * t10;
-  const S t27 = 0.019 * t7 + t12;
-  const S t28 = 0.0018 * t7 + 0.01558 * t27 + c5 * t21 - 0.00034 * s5 * t8;
-  const S t29 = 0.34 * t12 + 0.82 * t27 - 0.09 * c6 * t19 - 0.09 * s6 * t16;
-  const S t30 = c5 * t13 - s5 * t14;
-  const S t31 = 0.09 * c6 * t16 + 0.34 * t15 - 0.09 * s6 * t19;
-  const S t32 = 0.82 * t25 + c5 * t31 - 0.43 * s5 * t30;
-  const S t33 = (0.0018 * t10 - 0.01558 * t25 - t26) * s4 + 0.066 * t5 + 0.4318 * c4 * t29 + c4 * t28 - 0.06768 * t24 - 0.336 * t6 - 0.4318 * s4 * t32;
-  const S t34 = 0.43 * c5 * t30 + 0.82 * t13 + 4.8 * t24 + s5 * t31;
-  const S t35 = 4.8 * t6 + s4 * t32 - c4 * t29;
-  const S t36 = 4.8 * t3 + c4 * t32 + s4 * t29;
-  const S t37 = 0.0203 * c3 * t35 + 0.15005 * c3 * t36 + 1.42455875 * c2 + 6.33012 * t0 + c3 * t23 + s3 * t33 - 0.15005 * s3 * t34;
-  const S t38 = 0.1044 * t0 + 1.03055875 * s2 + c3 * t33 - 0.0203 * s3 * t35 - 0.15005 * c3 * t34 - 0.15005 * s3 * t36 - s3 * t23;
-  const S t39 = 1.134029968642 + c2 * t37 + s2 * t38 - 0.4318 * (17.4 * t0 - t35) * c2;
-  const S t40 = 1.0 / t39;
-  const S t41 = (0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3;
-  const S t42 = s4 * t41 - 0.4318 * s4;
-  const S t43 = -c5 * s4;
-  const S t44 = -c4 * c6 - s6 * t43;
-  const S t45 = (0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3;
-  const S t46 = c4 * t41 - 0.4318 * c4;
-  const S t47 = c5 * t46 + s5 * t45;
-  const S t48 = 0.032 * t44 + c6 * t47 - s6 * t42;
-  const S t49 = c6 * t43 - c4 * s6;
-  const S t50 = -0.032 * t49 - c6 * t42 - s6 * t47;
-  const S t51 = t42 - 0.019 * s4;
-  const S t52 = 0.34 * t42 + 0.82 * t51 - 0.09 * c6 * t50 - 0.09 * s6 * t48;
-  const S t53 = t46 - 0.019 * c4;
-  const S t54 = c5 * t45 - s5 * t46;
-  const S t55 = 0.09 * c6 * t48 + 0.34 * t47 - 0.09 * s6 * t50;
-  const S t56 = 0.82 * t53 + c5 * t55 - 0.43 * s5 * t54;
-  const S t57 = s4 * t56 - c4 * t52;
-  const S t58 = t41 - 0.07;
-  const S t59 = s4 * s5;
-  const S t60 = 0.00015 * t44 + 0.00288 * t48;
-  const S t61 = 0.00015 * t49 - 0.00288 * t50;
-  const S t62 = 0.0003 * t43 + c6 * t61 - s6 * t60;
-  const S t63 = 0.00034 * c5 * t59 + 0.06768 * t58 + s5 * t62;
-  const S t64 = t45 - 0.0203;
-  const S t65 = c6 * t60 + s6 * t61 - 0.0004 * c4;
-  const S t66 = 0.0018 * c4 - 0.01558 * t53 - t65;
-  const S t67 = 0.01558 * t51 + c5 * t62 - 0.00034 * s5 * t59 - 0.0018 * s4;
-  const S t68 = 0.4318 * c4 * t52 + c4 * t67 + s4 * t66 - 0.06768 * t64 - 0.4318 * s4 * t56;
-  const S t69 = 0.43 * c5 * t54 + 0.82 * t45 + 4.8 * t64 + s5 * t55;
-  const S t70 = 4.8 * t58 + c4 * t56 + s4 * t52;
-  const S t71 = 0.0203 * c3 * t57 + 0.15005 * c3 * t70 + c3 * t63 + s3 * t68 - 0.023751 - 0.15005 * s3 * t69;
-  const S t72 = c3 * t68 - 0.0203 * s3 * t57 - 0.15005 * c3 * t69 - 0.15005 * s3 * t70 - 0.269178 - s3 * t63;
-  const S t73 = 0.4318 * c2 * t57 + c2 * t71 + s2 * t72;
-  const S t74 = t40 * t73;
-  const S t75 = 0.0203 * s5 - 0.4318 * c4 * c5;
-  const S t76 = 0.032 * t44 + 0.4318 * s4 * s6 + c6 * t75;
-  const S t77 = 0.4318 * c6 * s4 - 0.032 * t49 - s6 * t75;
-  const S t78 = -0.09 * c6 * t77 - 0.09 * s6 * t76 - 0.516468 * s4;
-  const S t79 = 0.0203 * c5 + 0.4318 * c4 * s5;
-  const S t80 = 0.09 * c6 * t76 + 0.34 * t75 - 0.09 * s6 * t77;
-  const S t81 = c5 * t80 - 0.369656 * c4 - 0.43 * s5 * t79;
-  const S t82 = s4 * t81 - c4 * t78;
-  const S t83 = 0.00015 * t44 + 0.00288 * t76;
-  const S t84 = 0.00015 * t49 - 0.00288 * t77;
-  const S t85 = 0.0003 * t43 + c6 * t84 - s6 * t83;
-  const S t86 = 0.00034 * c5 * t59 + s5 * t85 - 0.0047376;
-  const S t87 = c6 * t83 + s6 * t84 - 0.0004 * c4;
-  const S t88 = 0.008823464 * c4 - t87;
-  const S t89 = c5 * t85 - 0.00034 * s5 * t59 - 0.008823464 * s4;
-  const S t90 = 0.4318 * c4 * t78 + c4 * t89 + s4 * t88 - 0.4318 * s4 * t81;
-  const S t91 = 0.016646 + 0.43 * c5 * t79 + s5 * t80;
-  const S t92 = c4 * t81 + s4 * t78 - 0.336;
-  const S t93 = 0.0203 * c3 * t82 + 0.15005 * c3 * t92 + c3 * t86 + s3 * t90 - 0.15005 * s3 * t91;
-  const S t94 = c3 * t90 - 0.0203 * s3 * t82 - 0.15005 * c3 * t91 - 0.15005 * s3 * t92 - s3 * t86;
-  const S t95 = 0.4318 * c2 * t82 + c2 * t93 + s2 * t94;
-  const S t96 = t40 * t95;
-  const S t97 = -s5 * s6;
-  const S t98 = c6 * s5;
-  const S t99 = 0.00288 * c6 * t98 - 0.00288 * s6 * t97;
-  const S t100 = 0.00288 * c6 * t97 + 0.00288 * s6 * t98;
-  const S t101 = c5 * t100;
-  const S t102 = s4 * t101 - c4 * t99;
-  const S t103 = 0.00024216 * c6 * t98 + 0.0003 * s5 - 0.00024216 * s6 * t97;
-  const S t104 = 0.00034 * c5 * c5 + 0.0013 + s5 * t103;
-  const S t105 = 0.00024216 * c6 * t97 + 0.00024216 * s6 * t98;
-  const S t106 = c5 * t103 - 0.00034 * c5 * s5;
-  const S t107 = 0.4318 * c4 * t99 + c4 * t106 - 0.4318 * s4 * t101 - s4 * t105;
-  const S t108 = s5 * t100;
-  const S t109 = c4 * t101 + s4 * t99;
-  const S t110 = 0.0203 * c3 * t102 + 0.15005 * c3 * t109 + c3 * t104 + s3 * t107 - 0.15005 * s3 * t108;
-  const S t111 = c3 * t107 - 0.0203 * s3 * t102 - 0.15005 * c3 * t108 - 0.15005 * s3 * t109 - s3 * t104;
-  const S t112 = 0.4318 * c2 * t102 + c2 * t110 + s2 * t111;
-  const S t113 = t112 * t40;
-  const S t114 = -0.00288 * c6 * c6 - 0.00288 * s6 * s6;
-  const S t115 = c5 * t114;
-  const S t116 = s4 * t115;
-  const S t117 = -0.00024216 * c6 * c6 - 0.00024216 * s6 * s6 - 0.0004;
-  const S t118 = -0.4318 * s4 * t115 - s4 * t117;
-  const S t119 = s5 * t114;
-  const S t120 = c4 * t115;
-  const S t121 = 0.0203 * c3 * t116 + 0.15005 * c3 * t120 + s3 * t118 - 0.15005 * s3 * t119;
-  const S t122 = c3 * t118 - 0.0203 * s3 * t116 - 0.15005 * c3 * t119 - 0.15005 * s3 * t120;
-  const S t123 = 0.4318 * c2 * t116 + c2 * t121 + s2 * t122;
-  const S t124 = t123 * t40;
-  const S t125 = -4e-05 * c4 * s5;
-  const S t126 = (4e-05 * c3 * c5 + s3 * t125) * c2 - (4e-05 * c5 * s3 - c3 * t125) * s2;
-  const S t127 = t126 * t40;
-  const S t128 = qd[0] * s2;
-  const S t129 = c2 * qd[0];
-  const S t130 = 3.9585 * t129 - 0.1044 * qd[1];
-  const S t131 = 1.1832 * qd[1] - 3.9585 * t128;
-  const S t132 = qd[1] * t129;
-  const S t133 = -qd[1] * t128;
-  const S t134 = 0.4318 * qd[1] * t128;
-  const S t135 = 0.1044 * t132 + 17.4 * t134 + 6.33012 * t133 + t128 * t131 - t129 * t130;
-  const S t136 = c3 * t128 + s3 * t129;
-  const S t137 = c3 * t129 - s3 * t128;
-  const S t138 = (0.0203 * c3 * qd[1] + 0.4318 * qd[1] - 0.15005 * t128) * s3 - (0.0203 * qd[1] * s3 - 0.15005 * t129) * c3;
-  const S t139 = -qd[1] - qd[2];
-  const S t140 = 0.06768 * t137 + 0.336 * t139 + 4.8 * t138;
-  const S t141 = (0.0203 * c3 * qd[1] + 0.4318 * qd[1] - 0.15005 * t128) * c3 + (0.0203 * qd[1] * s3 - 0.15005 * t129) * s3;
-  const S t142 = 0.0203 * qd[2] + t141;
-  const S t143 = 0.09744 * t139 + 4.8 * t142 - 0.06768 * t136;
-  const S t144 = c3 * t132 + qd[2] * t137 + s3 * t133;
-  const S t145 = c3 * t133 - qd[2] * t136 - s3 * t132;
-  const S t146 = 0.0203 * c3 * t133 - 0.0203 * s3 * t132 - t134;
-  const S t147 = t146 - 0.0203 * qd[2] * t136;
-  const S t148 = 4.8 * t147 + t137 * t140 - 0.09744 * t145 - 0.336 * t144 - t136 * t143;
-  const S t149 = qd[3] + t137;
-  const S t150 = s4 * t136 - c4 * t139;
-  const S t151 = -0.4318 * c2 * qd[0];
-  const S t152 = 0.0203 * c3 * t129 - 0.0203 * s3 * t128 - t151;
-  const S t153 = (0.4318 * t136 - t152) * c4 + (0.4318 * t139 + t138) * s4;
-  const S t154 = c4 * t136 + s4 * t139;
-  const S t155 = 0.01558 * t154 + 0.82 * t153;
-  const S t156 = qd[3] * t154 + s4 * t144;
-  const S t157 = (0.15005 * t133 + 9.81 * s2) * c3 - (0.15005 * t132 - 9.81 * c2) * s3;
-  const S t158 = (0.0203 * t139 + t142) * qd[2] + t157;
-  const S t159 = c4 * t158 - (0.4318 * t144 - t147) * s4;
-  const S t160 = t159 - qd[3] * t153;
-  const S t161 = 0.82 * t160 + t149 * t155 - 0.01558 * t156 - 0.82 * t142 * t150;
-  const S t162 = -qd[4] - t150;
-  const S t163 = c5 * t149 - s5 * t154;
-  const S t164 = (0.4318 * t139 + t138) * c4 - (0.4318 * t136 - t152) * s4;
-  const S t165 = c5 * t142 - s5 * t164;
-  const S t166 = -(0.15005 * t132 - 9.81 * c2) * c3 - (0.15005 * t133 + 9.81 * s2) * s3;
-  const S t167 = t166 - qd[2] * t138;
-  const S t168 = c5 * t160 + qd[4] * t165 + s5 * t167;
-  const S t169 = 0.34 * t153 * t163 + 0.34 * t162 * t165 + 0.34 * t168;
-  const S t170 = c5 * t154 + s5 * t149;
-  const S t171 = c6 * t162 - s6 * t170;
-  const S t172 = qd[5] + t163;
-  const S t173 = c6 * t170 + s6 * t162;
-  const S t174 = c5 * t164 + s5 * t142;
-  const S t175 = -c6 * t153 - s6 * t174;
-  const S t176 = 0.09 * t175 - 0.00288 * t173;
-  const S t177 = c4 * t144 - qd[3] * t150;
-  const S t178 = c5 * t177 + qd[4] * t163 + s5 * t145;
-  const S t179 = -c6 * t156 - qd[5] * t173 - s6 * t178;
-  const S t180 = (0.4318 * t144 - t147) * c4 + s4 * t158;
-  const S t181 = qd[3] * t164 + t180;
-  const S t182 = c6 * t168 + qd[5] * t175 - s6 * t181;
-  const S t183 = 0.00288 * t179 + 0.09 * t165 * t171 + 0.09 * t182 - t172 * t176;
-  const S t184 = c6 * t174 - s6 * t153;
-  const S t185 = 0.00288 * t171 + 0.09 * t184;
-  const S t186 = c6 * t178 + qd[5] * t171 - s6 * t156;
-  const S t187 = -c6 * t181 - qd[5] * t184 - s6 * t168;
-  const S t188 = 0.09 * t187 + t172 * t185 - 0.00288 * t186 - 0.09 * t165 * t173;
-  const S t189 = c6 * t183 + t169 - s6 * t188;
-  const S t190 = c5 * t167 - qd[4] * t174 - s5 * t160;
-  const S t191 = 0.34 * t190 - 0.34 * t153 * t170 - 0.34 * t162 * t174;
-  const S t192 = 0.09 * t190 + t173 * t176 - t171 * t185;
-  const S t193 = t191 + t192;
-  const S t194 = c5 * t189 + t161 - s5 * t193;
-  const S t195 = 0.82 * t164 - 0.01558 * t150;
-  const S t196 = 0.01558 * t177 + 0.82 * t142 * t154 + 0.82 * t181 - t149 * t195;
-  const S t197 = 0.34 * t163 * t174 - 0.34 * t165 * t170 - 0.34 * t181;
-  const S t198 = t196 - c6 * t188 - s6 * t183 - t197;
-  const S t199 = s4 * t194 - c4 * t198;
-  const S t200 = t148 + t199;
-  const S t201 = 0.03798072 * t128 + 3.727456406 * t129 + 6.33012 * t151 - 0.023751 * qd[1];
-  const S t202 = 0.10917824 * qd[1] + 1.4401023 * t128 - 0.023751 * t129;
-  const S t203 = 0.1044 * t128 + 17.4 * t151 + 6.33012 * t129;
-  const S t204 = 0.03798072 * t133 + 0.1044 * t134 + 0.4318 * qd[1] * t203 + 1.03118515 * t132 + t129 * t202 - 38.832885 * c2 - qd[1] * t201 - t131 * t151;
-  const S t205 = 0.0047376 * t137 + 0.091498032 * t139 + 0.09744 * t142 + 0.336 * t138 - 0.001373904 * t136;
-  const S t206 = 0.0047376 * t139 + 0.0068208 * t136 + 0.01543232 * t137 + 0.06768 * t138 - 0.09744 * t152;
-  const S t207 = 4.8 * t152 - 0.09744 * t137 - 0.336 * t136;
-  const S t208 = 0.0068208 * t145 + 0.090474288 * t144 + t139 * t206 + t143 * t152 - 0.06768 * t167 - 0.336 * t147 - t137 * t205 - t142 * t207;
-  const S t209 = c5 * t145 - qd[4] * t170 - s5 * t177;
-  const S t210 = 0.00024216 * t173 - 0.00288 * t175;
-  const S t211 = 0.00024216 * t171 + 0.00288 * t184;
-  const S t212 = 4e-05 * t209 + t173 * t211 + t176 * t184 - t171 * t210 - t175 * t185;
-  const S t213 = 0.0001 * t162 * t170 + 0.0003 * t209 + t212;
-  const S t214 = 0.00209602 * t150 - 0.01558 * t164;
-  const S t215 = 0.00209602 * t177 + 0.01558 * t181 + t142 * t155 + t149 * t214 - 0.0013 * t149 * t150 - 0.82 * t142 * t153;
-  const S t216 = 0.00024216 * t186 + 0.09 * t165 * t175 + 4e-05 * t171 * t172 - 0.00288 * t187 - t165 * t176 - t172 * t211;
-  const S t217 = 0.00024216 * t179 + 0.00288 * t182 + t165 * t185 + t172 * t210 - 0.09 * t165 * t184 - 4e-05 * t172 * t173;
-  const S t218 = 0.0003 * t178 + c6 * t216 - 0.0001 * t162 * t163 - s6 * t217;
-  const S t219 = c5 * t218 + t215 - s5 * t213;
-  const S t220 = 0.00209602 * t154 + 0.01558 * t153;
-  const S t221 = 0.0013 * t149 * t154 + 0.00209602 * t156 + 0.82 * t142 * t164 - 0.01558 * t160 - t142 * t195 - t149 * t220;
-  const S t222 = c6 * t217 + s6 * t216 - 0.0004 * t156;
-  const S t223 = t221 - t222;
-  const S t224 = c4 * t219 + s4 * t223 + t208 - 0.4318 * t199;
-  const S t225 = 0.0068208 * t137 + 0.090474288 * t136 - 0.001373904 * t139 - 0.06768 * t142 - 0.336 * t152;
-  const S t226 = 0.0068208 * t144 + 0.01543232 * t145 + 0.06768 * t158 + t136 * t205 + t138 * t207 - 0.09744 * t147 - t139 * t225 - t140 * t152;
-  const S t227 = 0.0013 * t145 + t150 * t220 + t153 * t195 - t154 * t214 - t155 * t164;
-  const S t228 = c5 * t213 + s5 * t218 + t227;
-  const S t229 = t226 + t228;
-  const S t230 = 0.06768 * t145 + 4.8 * t158 + t139 * t143 - t137 * t207;
-  const S t231 = c4 * t194 + s4 * t198;
-  const S t232 = t230 + t231;
-  const S t233 = 4.8 * t167 + t136 * t207 - 0.06768 * t144 - t139 * t140;
-  const S t234 = 0.82 * t167 + t150 * t195 - t154 * t155;
-  const S t235 = c5 * t193 + s5 * t189 + t233 + t234;
-  const S t236 = c3 * t235 + s3 * t232;
-  const S t237 = c3 * t224 + t204 - 0.0203 * s3 * t200 - 0.15005 * t236 - s3 * t229;
-  const S t238 = 0.03798072 * t129 + 0.1044 * t151 + 1.03118515 * t128 - 0.269178 * qd[1];
-  const S t239 = 0.03798072 * t132 + 3.727456406 * t133 + 38.832885 * s2 + 6.33012 * t134 + qd[1] * t238 + t130 * t151 - t128 * t202;
-  const S t240 = c3 * t232 - s3 * t235;
-  const S t241 = 0.0203 * c3 * t200 + 0.15005 * t240 + c3 * t229 + s3 * t224 + t239;
-  const S t242 = c2 * t241 + s2 * t237 - 0.4318 * (t135 - t200) * c2;
-  const S t243 = 25.9836065 * detail::sign(qd[0]) + 5.8018217679508 * qd[0] + t242;
-  const S t244 = tau[0] - t243;
-  const S t245 = 0.09744 * t64 + 0.336 * t58 + 0.4318 * c4 * t56 + 0.4318 * s4 * t52 + s4 * t67 - 0.066 - c4 * t66;
-  const S t246 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t69 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t70 + 2.944898845 - t245;
-  const S t247 = t246 - t39 * t74 * t74;
+  const S t0 = qd[0] * s2;
+  const S t1 = c2 * qd[0];
+  const S t2 = 3.9585 * t1 - 0.1044 * qd[1];
+  const S t3 = 1.1832 * qd[1] - 3.9585 * t0;
+  const S t4 = qd[1] * t1;
+  const S t5 = -qd[1] * t0;
+  const S t6 = 0.4318 * qd[1] * t0;
+  const S t7 = 0.1044 * t4 + 17.4 * t6 + 6.33012 * t5 + t0 * t3 - t1 * t2;
+  const S t8 = c3 * t0 + s3 * t1;
+  const S t9 = c3 * t1 - s3 * t0;
+  const S t10 = (0.0203 * c3 * qd[1] + 0.4318 * qd[1] - 0.15005 * t0) * s3 - (0.0203 * qd[1] * s3 - 0.15005 * t1) * c3;
+  const S t11 = -qd[1] - qd[2];
+  const S t12 = 0.06768 * t9 + 0.336 * t11 + 4.8 * t10;
+  const S t13 = (0.0203 * c3 * qd[1] + 0.4318 * qd[1] - 0.15005 * t0) * c3 + (0.0203 * qd[1] * s3 - 0.15005 * t1) * s3;
+  const S t14 = 0.0203 * qd[2] + t13;
+  const S t15 = 0.09744 * t11 + 4.8 * t14 - 0.06768 * t8;
+  const S t16 = c3 * t4 + qd[2] * t9 + s3 * t5;
+  const S t17 = c3 * t5 - qd[2] * t8 - s3 * t4;
+  const S t18 = 0.0203 * c3 * t5 - 0.0203 * s3 * t4 - t6;
+  const S t19 = t18 - 0.0203 * qd[2] * t8;
+  const S t20 = 4.8 * t19 + t12 * t9 - 0.09744 * t17 - 0.336 * t16 - t15 * t8;
+  const S t21 = qd[3] + t9;
+  const S t22 = s4 * t8 - c4 * t11;
+  const S t23 = -0.4318 * c2 * qd[0];
+  const S t24 = 0.0203 * c3 * t1 - 0.0203 * s3 * t0 - t23;
+  const S t25 = (0.4318 * t11 + t10) * s4 + (0.4318 * t8 - t24) * c4;
+  const S t26 = c4 * t8 + s4 * t11;
+  const S t27 = 0.01558 * t26 + 0.82 * t25;
+  const S t28 = qd[3] * t26 + s4 * t16;
+  const S t29 = (0.15005 * t5 + 9.81 * s2) * c3 - (0.15005 * t4 - 9.81 * c2) * s3;
+  const S t30 = (0.0203 * t11 + t14) * qd[2] + t29;
+  const S t31 = c4 * t30 - (0.4318 * t16 - t19) * s4;
+  const S t32 = t31 - qd[3] * t25;
+  const S t33 = 0.82 * t32 + t21 * t27 - 0.01558 * t28 - 0.82 * t14 * t22;
+  const S t34 = -qd[4] - t22;
+  const S t35 = c5 * t21 - s5 * t26;
+  const S t36 = (0.4318 * t11 + t10) * c4 - (0.4318 * t8 - t24) * s4;
+  const S t37 = c5 * t14 - s5 * t36;
+  const S t38 = -(0.15005 * t4 - 9.81 * c2) * c3 - (0.15005 * t5 + 9.81 * s2) * s3;
+  const S t39 = t38 - qd[2] * t10;
+  const S t40 = c5 * t32 + qd[4] * t37 + s5 * t39;
+  const S t41 = 0.34 * t25 * t35 + 0.34 * t34 * t37 + 0.34 * t40;
+  const S t42 = c5 * t26 + s5 * t21;
+  const S t43 = c6 * t34 - s6 * t42;
+  const S t44 = qd[5] + t35;
+  const S t45 = c6 * t42 + s6 * t34;
+  const S t46 = c5 * t36 + s5 * t14;
+  const S t47 = -c6 * t25 - s6 * t46;
+  const S t48 = 0.09 * t47 - 0.00288 * t45;
+  const S t49 = c4 * t16 - qd[3] * t22;
+  const S t50 = c5 * t49 + qd[4] * t35 + s5 * t17;
+  const S t51 = -c6 * t28 - qd[5] * t45 - s6 * t50;
+  const S t52 = (0.4318 * t16 - t19) * c4 + s4 * t30;
+  const S t53 = qd[3] * t36 + t52;
+  const S t54 = c6 * t40 + qd[5] * t47 - s6 * t53;
+  const S t55 = 0.00288 * t51 + 0.09 * t37 * t43 + 0.09 * t54 - t44 * t48;
+  const S t56 = c6 * t46 - s6 * t25;
+  const S t57 = 0.00288 * t43 + 0.09 * t56;
+  const S t58 = c6 * t50 + qd[5] * t43 - s6 * t28;
+  const S t59 = -c6 * t53 - qd[5] * t56 - s6 * t40;
+  const S t60 = 0.09 * t59 + t44 * t57 - 0.00288 * t58 - 0.09 * t37 * t45;
+  const S t61 = c6 * t55 + t41 - s6 * t60;
+  const S t62 = c5 * t39 - qd[4] * t46 - s5 * t32;
+  const S t63 = 0.34 * t62 - 0.34 * t25 * t42 - 0.34 * t34 * t46;
+  const S t64 = 0.09 * t62 + t45 * t48 - t43 * t57;
+  const S t65 = t63 + t64;
+  const S t66 = c5 * t61 + t33 - s5 * t65;
+  const S t67 = 0.82 * t36 - 0.01558 * t22;
+  const S t68 = 0.01558 * t49 + 0.82 * t14 * t26 + 0.82 * t53 - t21 * t67;
+  const S t69 = 0.34 * t35 * t46 - 0.34 * t37 * t42 - 0.34 * t53;
+  const S t70 = t68 - c6 * t60 - s6 * t55 - t69;
+  const S t71 = s4 * t66 - c4 * t70;
+  const S t72 = t20 + t71;
+  const S t73 = 0.03798072 * t0 + 3.727456406 * t1 + 6.33012 * t23 - 0.023751 * qd[1];
+  const S t74 = 0.10917824 * qd[1] + 1.4401023 * t0 - 0.023751 * t1;
+  const S t75 = 0.1044 * t0 + 17.4 * t23 + 6.33012 * t1;
+  const S t76 = 0.03798072 * t5 + 0.1044 * t6 + 0.4318 * qd[1] * t75 + 1.03118515 * t4 + t1 * t74 - 38.832885 * c2 - qd[1] * t73 - t23 * t3;
+  const S t77 = 0.0047376 * t9 + 0.091498032 * t11 + 0.09744 * t14 + 0.336 * t10 - 0.001373904 * t8;
+  const S t78 = 0.0047376 * t11 + 0.0068208 * t8 + 0.01543232 * t9 + 0.06768 * t10 - 0.09744 * t24;
+  const S t79 = 4.8 * t24 - 0.09744 * t9 - 0.336 * t8;
+  const S t80 = 0.0068208 * t17 + 0.090474288 * t16 + t11 * t78 + t15 * t24 - 0.06768 * t39 - 0.336 * t19 - t14 * t79 - t77 * t9;
+  const S t81 = c5 * t17 - qd[4] * t42 - s5 * t49;
+  const S t82 = 0.00024216 * t45 - 0.00288 * t47;
+  const S t83 = 0.00024216 * t43 + 0.00288 * t56;
+  const S t84 = 4e-05 * t81 + t45 * t83 + t48 * t56 - t43 * t82 - t47 * t57;
+  const S t85 = 0.0001 * t34 * t42 + 0.0003 * t81 + t84;
+  const S t86 = 0.00209602 * t22 - 0.01558 * t36;
+  const S t87 = 0.00209602 * t49 + 0.01558 * t53 + t14 * t27 + t21 * t86 - 0.0013 * t21 * t22 - 0.82 * t14 * t25;
+  const S t88 = 0.00024216 * t58 + 0.09 * t37 * t47 + 4e-05 * t43 * t44 - 0.00288 * t59 - t37 * t48 - t44 * t83;
+  const S t89 = 0.00024216 * t51 + 0.00288 * t54 + t37 * t57 + t44 * t82 - 0.09 * t37 * t56 - 4e-05 * t44 * t45;
+  const S t90 = 0.0003 * t50 + c6 * t88 - 0.0001 * t34 * t35 - s6 * t89;
+  const S t91 = c5 * t90 + t87 - s5 * t85;
+  const S t92 = 0.00209602 * t26 + 0.01558 * t25;
+  const S t93 = 0.0013 * t21 * t26 + 0.00209602 * t28 + 0.82 * t14 * t36 - 0.01558 * t32 - t14 * t67 - t21 * t92;
+  const S t94 = c6 * t89 + s6 * t88 - 0.0004 * t28;
+  const S t95 = t93 - t94;
+  const S t96 = c4 * t91 + s4 * t95 + t80 - 0.4318 * t71;
+  const S t97 = 0.0068208 * t9 + 0.090474288 * t8 - 0.001373904 * t11 - 0.06768 * t14 - 0.336 * t24;
+  const S t98 = 0.0068208 * t16 + 0.01543232 * t17 + 0.06768 * t30 + t10 * t79 + t77 * t8 - 0.09744 * t19 - t11 * t97 - t12 * t24;
+  const S t99 = 0.0013 * t17 + t22 * t92 + t25 * t67 - t26 * t86 - t27 * t36;
+  const S t100 = c5 * t85 + s5 * t90 + t99;
+  const S t101 = t100 + t98;
+  const S t102 = 0.06768 * t17 + 4.8 * t30 + t11 * t15 - t79 * t9;
+  const S t103 = c4 * t66 + s4 * t70;
+  const S t104 = t102 + t103;
+  const S t105 = 4.8 * t39 + t79 * t8 - 0.06768 * t16 - t11 * t12;
+  const S t106 = 0.82 * t39 + t22 * t67 - t26 * t27;
+  const S t107 = c5 * t65 + s5 * t61 + t105 + t106;
+  const S t108 = c3 * t107 + s3 * t104;
+  const S t109 = c3 * t96 + t76 - 0.0203 * s3 * t72 - 0.15005 * t108 - s3 * t101;
+  const S t110 = 0.03798072 * t1 + 0.1044 * t23 + 1.03118515 * t0 - 0.269178 * qd[1];
+  const S t111 = 0.03798072 * t4 + 3.727456406 * t5 + 38.832885 * s2 + 6.33012 * t6 + qd[1] * t110 + t2 * t23 - t0 * t74;
+  const S t112 = c3 * t104 - s3 * t107;
+  const S t113 = 0.0203 * c3 * t72 + 0.15005 * t112 + c3 * t101 + s3 * t96 + t111;
+  const S t114 = c2 * t113 + s2 * t109 - 0.4318 * (t7 - t72) * c2;
+  const S t115 = 25.9836065 * detail::sign(qd[0]) + 5.8018217679508 * qd[0] + t114;
+  const S t116 = tau[0] - t115;
+  const S t117 = 0.006 * s2 - 0.068 * c2;
+  const S t118 = c2 * c3 - s2 * s3;
+  const S t119 = 0.15005 * c2 * c3 - 0.15005 * s2 * s3;
+  const S t120 = 0.0141 * t118 + t119;
+  const S t121 = 0.0203 * c2 * c3 + 0.4318 * c2 - 0.0203 * s2 * s3;
+  const S t122 = c2 * s3 + c3 * s2;
+  const S t123 = t121 - 0.0203 * t118 - 0.07 * t122;
+  const S t124 = c4 * t122;
+  const S t125 = c5 * t118 - s5 * t124;
+  const S t126 = c5 * t124 + s5 * t118;
+  const S t127 = s4 * t122;
+  const S t128 = -c6 * t127 - s6 * t126;
+  const S t129 = 0.4318 * c4 * t122 + s4 * t119 - c4 * t121;
+  const S t130 = -0.15005 * c2 * s3 - 0.15005 * c3 * s2;
+  const S t131 = c4 * t119 + s4 * t121 - 0.4318 * s4 * t122;
+  const S t132 = c5 * t131 + s5 * t130;
+  const S t133 = 0.032 * t128 + c6 * t132 - s6 * t129;
+  const S t134 = 0.00015 * t128 + 0.00288 * t133;
+  const S t135 = c6 * t126 - s6 * t127;
+  const S t136 = -0.032 * t135 - c6 * t129 - s6 * t132;
+  const S t137 = 0.00015 * t135 - 0.00288 * t136;
+  const S t138 = 0.0003 * t126 + c6 * t137 - s6 * t134;
+  const S t139 = 0.00034 * c5 * t125 + 0.0013 * t118 + s5 * t138;
+  const S t140 = 0.0125 * t118 + 0.06768 * t120 + t139 - 0.09744 * t123;
+  const S t141 = t130 - 0.0141 * t122;
+  const S t142 = t131 - 0.019 * t127;
+  const S t143 = c6 * t134 + s6 * t137 - 0.0004 * t127;
+  const S t144 = 0.019 * t124 + t129;
+  const S t145 = 0.0018 * t124 + 0.01558 * t144 + c5 * t138 - 0.00034 * s5 * t125;
+  const S t146 = 0.34 * t129 + 0.82 * t144 - 0.09 * c6 * t136 - 0.09 * s6 * t133;
+  const S t147 = c5 * t130 - s5 * t131;
+  const S t148 = 0.09 * c6 * t133 + 0.34 * t132 - 0.09 * s6 * t136;
+  const S t149 = 0.82 * t142 + c5 * t148 - 0.43 * s5 * t147;
+  const S t150 = (0.0018 * t127 - 0.01558 * t142 - t143) * s4 + 0.066 * t122 + 0.4318 * c4 * t146 + c4 * t145 - 0.06768 * t141 - 0.336 * t123 - 0.4318 * s4 * t149;
+  const S t151 = 0.43 * c5 * t147 + 0.82 * t130 + 4.8 * t141 + s5 * t148;
+  const S t152 = 4.8 * t123 + s4 * t149 - c4 * t146;
+  const S t153 = 4.8 * t120 + c4 * t149 + s4 * t146;
+  const S t154 = 0.0203 * c3 * t152 + 0.15005 * c3 * t153 + 1.42455875 * c2 + 6.33012 * t117 + c3 * t140 + s3 * t150 - 0.15005 * s3 * t151;
+  const S t155 = 0.1044 * t117 + 1.03055875 * s2 + c3 * t150 - 0.0203 * s3 * t152 - 0.15005 * c3 * t151 - 0.15005 * s3 * t153 - s3 * t140;
+  const S t156 = 1.134029968642 + c2 * t154 + s2 * t155 - 0.4318 * (17.4 * t117 - t152) * c2;
+  const S t157 = 1.0 / t156;
+  const S t158 = (0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3;
+  const S t159 = s4 * t158 - 0.4318 * s4;
+  const S t160 = -c5 * s4;
+  const S t161 = -c4 * c6 - s6 * t160;
+  const S t162 = (0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3;
+  const S t163 = c4 * t158 - 0.4318 * c4;
+  const S t164 = c5 * t163 + s5 * t162;
+  const S t165 = 0.032 * t161 + c6 * t164 - s6 * t159;
+  const S t166 = c6 * t160 - c4 * s6;
+  const S t167 = -0.032 * t166 - c6 * t159 - s6 * t164;
+  const S t168 = t159 - 0.019 * s4;
+  const S t169 = 0.34 * t159 + 0.82 * t168 - 0.09 * c6 * t167 - 0.09 * s6 * t165;
+  const S t170 = t163 - 0.019 * c4;
+  const S t171 = c5 * t162 - s5 * t163;
+  const S t172 = 0.09 * c6 * t165 + 0.34 * t164 - 0.09 * s6 * t167;
+  const S t173 = 0.82 * t170 + c5 * t172 - 0.43 * s5 * t171;
+  const S t174 = s4 * t173 - c4 * t169;
+  const S t175 = t158 - 0.07;
+  const S t176 = s4 * s5;
+  const S t177 = 0.00015 * t161 + 0.00288 * t165;
+  const S t178 = 0.00015 * t166 - 0.00288 * t167;
+  const S t179 = 0.0003 * t160 + c6 * t178 - s6 * t177;
+  const S t180 = 0.00034 * c5 * t176 + 0.06768 * t175 + s5 * t179;
+  const S t181 = t162 - 0.0203;
+  const S t182 = c6 * t177 + s6 * t178 - 0.0004 * c4;
+  const S t183 = 0.0018 * c4 - 0.01558 * t170 - t182;
+  const S t184 = 0.01558 * t168 + c5 * t179 - 0.00034 * s5 * t176 - 0.0018 * s4;
+  const S t185 = 0.4318 * c4 * t169 + c4 * t184 + s4 * t183 - 0.06768 * t181 - 0.4318 * s4 * t173;
+  const S t186 = 0.43 * c5 * t171 + 0.82 * t162 + 4.8 * t181 + s5 * t172;
+  const S t187 = 4.8 * t175 + c4 * t173 + s4 * t169;
+  const S t188 = 0.0203 * c3 * t174 + 0.15005 * c3 * t187 + c3 * t180 + s3 * t185 - 0.023751 - 0.15005 * s3 * t186;
+  const S t189 = c3 * t185 - 0.0203 * s3 * t174 - 0.15005 * c3 * t186 - 0.15005 * s3 * t187 - 0.269178 - s3 * t180;
+  const S t190 = 0.4318 * c2 * t174 + c2 * t188 + s2 * t189;
+  const S t191 = t157 * t190;
+  const S t192 = 0.0203 * s5 - 0.4318 * c4 * c5;
+  const S t193 = 0.032 * t161 + 0.4318 * s4 * s6 + c6 * t192;
+  const S t194 = 0.4318 * c6 * s4 - 0.032 * t166 - s6 * t192;
+  const S t195 = -0.09 * c6 * t194 - 0.09 * s6 * t193 - 0.516468 * s4;
+  const S t196 = 0.0203 * c5 + 0.4318 * c4 * s5;
+  const S t197 = 0.09 * c6 * t193 + 0.34 * t192 - 0.09 * s6 * t194;
+  const S t198 = c5 * t197 - 0.369656 * c4 - 0.43 * s5 * t196;
+  const S t199 = s4 * t198 - c4 * t195;
+  const S t200 = 0.00015 * t161 + 0.00288 * t193;
+  const S t201 = 0.00015 * t166 - 0.00288 * t194;
+  const S t202 = 0.0003 * t160 + c6 * t201 - s6 * t200;
+  const S t203 = 0.00034 * c5 * t176 + s5 * t202 - 0.0047376;
+  const S t204 = c6 * t200 + s6 * t201 - 0.0004 * c4;
+  const S t205 = 0.008823464 * c4 - t204;
+  const S t206 = c5 * t202 - 0.00034 * s5 * t176 - 0.008823464 * s4;
+  const S t207 = 0.4318 * c4 * t195 + c4 * t206 + s4 * t205 - 0.4318 * s4 * t198;
+  const S t208 = 0.016646 + 0.43 * c5 * t196 + s5 * t197;
+  const S t209 = c4 * t198 + s4 * t195 - 0.336;
+  const S t210 = 0.0203 * c3 * t199 + 0.15005 * c3 * t209 + c3 * t203 + s3 * t207 - 0.15005 * s3 * t208;
+  const S t211 = c3 * t207 - 0.0203 * s3 * t199 - 0.15005 * c3 * t208 - 0.15005 * s3 * t209 - s3 * t203;
+  const S t212 = 0.4318 * c2 * t199 + c2 * t210 + s2 * t211;
+  const S t213 = t157 * t212;
+  const S t214 = -s5 * s6;
+  const S t215 = c6 * s5;
+  const S t216 = 0.00288 * c6 * t215 - 0.00288 * s6 * t214;
+  const S t217 = 0.00288 * c6 * t214 + 0.00288 * s6 * t215;
+  const S t218 = c5 * t217;
+  const S t219 = s4 * t218 - c4 * t216;
+  const S t220 = 0.00024216 * c6 * t215 + 0.0003 * s5 - 0.00024216 * s6 * t214;
+  const S t221 = 0.00034 * c5 * c5 + 0.0013 + s5 * t220;
+  const S t222 = 0.00024216 * c6 * t214 + 0.00024216 * s6 * t215;
+  const S t223 = c5 * t220 - 0.00034 * c5 * s5;
+  const S t224 = 0.4318 * c4 * t216 + c4 * t223 - 0.4318 * s4 * t218 - s4 * t222;
+  const S t225 = s5 * t217;
+  const S t226 = c4 * t218 + s4 * t216;
+  const S t227 = 0.0203 * c3 * t219 + 0.15005 * c3 * t226 + c3 * t221 + s3 * t224 - 0.15005 * s3 * t225;
+  const S t228 = c3 * t224 - 0.0203 * s3 * t219 - 0.15005 * c3 * t225 - 0.15005 * s3 * t226 - s3 * t221;
+  const S t229 = 0.4318 * c2 * t219 + c2 * t227 + s2 * t228;
+  const S t230 = t157 * t229;
+  const S t231 = -0.00288 * c6 * c6 - 0.00288 * s6 * s6;
+  const S t232 = c5 * t231;
+  const S t233 = s4 * t232;
+  const S t234 = -0.00024216 * c6 * c6 - 0.00024216 * s6 * s6 - 0.0004;
+  const S t235 = -0.4318 * s4 * t232 - s4 * t234;
+  const S t236 = s5 * t231;
+  const S t237 = c4 * t232;
+  const S t238 = 0.0203 * c3 * t233 + 0.15005 * c3 * t237 + s3 * t235 - 0.15005 * s3 * t236;
+  const S t239 = c3 * t235 - 0.0203 * s3 * t233 - 0.15005 * c3 * t236 - 0.15005 * s3 * t237;
+  const S t240 = 0.4318 * c2 * t233 + c2 * t238 + s2 * t239;
+  const S t241 = t157 * t240;
+  const S t242 = -4e-05 * c4 * s5;
+  const S t243 = (4e-05 * c3 * c5 + s3 * t242) * c2 - (4e-05 * c5 * s3 - c3 * t242) * s2;
+  const S t244 = t157 * t243;
+  const S t245 = 0.09744 * t181 + 0.336 * t175 + 0.4318 * c4 * t173 + 0.4318 * s4 * t169 + s4 * t184 - 0.066 - c4 * t183;
+  const S t246 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t186 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t187 + 2.944898845 - t245;
+  const S t247 = t246 - t156 * t191 * t191;
   const S t248 = 1.0 / t247;
   const S t249 = -4e-05 * s4 * s5;
-  const S t250 = -(t127 * t39 * t74 + t249) * t248;
-  const S t251 = 0.4318 * c4 * t81 + 0.4318 * s4 * t78 + s4 * t89 - 0.08952 - c4 * t88;
-  const S t252 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t91 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t92 - t251;
-  const S t253 = (t252 - t39 * t74 * t96) * t248;
-  const S t254 = 0.0203 * t91 + 0.576873331938 - t247 * t253 * t253 - t251 - t39 * t96 * t96;
+  const S t250 = -(t156 * t191 * t244 + t249) * t248;
+  const S t251 = 0.4318 * c4 * t198 + 0.4318 * s4 * t195 + s4 * t206 - 0.08952 - c4 * t205;
+  const S t252 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t208 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t209 - t251;
+  const S t253 = -(t156 * t191 * t213 - t252) * t248;
+  const S t254 = 0.0203 * t208 + 0.576873331938 - t156 * t213 * t213 - t247 * t253 * t253 - t251;
   const S t255 = 1.0 / t254;
-  const S t256 = -t127 * t39 * t96 - t247 * t250 * t253 - t249;
+  const S t256 = -t156 * t213 * t244 - t247 * t250 * t253 - t249;
   const S t257 = t255 * t256;
-  const S t258 = 0.4318 * c4 * t101 + 0.4318 * s4 * t99 + c4 * t105 + s4 * t106;
-  const S t259 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t108 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t109 - t258;
-  const S t260 = -(t113 * t39 * t74 - t259) * t248;
-  const S t261 = 0.0203 * t108 - t113 * t39 * t96 - t247 * t253 * t260 - t258;
+  const S t258 = 0.4318 * c4 * t218 + 0.4318 * s4 * t216 + c4 * t222 + s4 * t223;
+  const S t259 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t225 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t226 - t258;
+  const S t260 = -(t156 * t191 * t230 - t259) * t248;
+  const S t261 = 0.0203 * t225 - t156 * t213 * t230 - t247 * t253 * t260 - t258;
   const S t262 = t255 * t261;
-  const S t263 = 0.19079062612368 + t104 - t113 * t113 * t39 - t247 * t260 * t260 - t254 * t262 * t262;
+  const S t263 = 0.19079062612368 + t221 - t156 * t230 * t230 - t247 * t260 * t260 - t254 * t262 * t262;
   const S t264 = 1.0 / t263;
-  const S t265 = 4e-05 * c5 - t113 * t127 * t39 - t247 * t250 * t260 - t254 * t257 * t262;
+  const S t265 = 4e-05 * c5 - t156 * t230 * t244 - t247 * t250 * t260 - t254 * t257 * t262;
   const S t266 = t264 * t265;
-  const S t267 = 0.4318 * c4 * t115 + c4 * t117;
-  const S t268 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t119 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t120 - t267;
-  const S t269 = -(t124 * t39 * t74 - t268) * t248;
-  const S t270 = 0.0203 * t119 - t124 * t39 * t96 - t247 * t253 * t269 - t267;
+  const S t267 = 0.4318 * c4 * t232 + c4 * t234;
+  const S t268 = ((0.0203 * c3 + 0.4318) * c3 + 0.0203 * s3 * s3) * t236 + ((0.0203 * c3 + 0.4318) * s3 - 0.0203 * c3 * s3) * t237 - t267;
+  const S t269 = -(t156 * t191 * t241 - t268) * t248;
+  const S t270 = 0.0203 * t236 - t156 * t213 * t241 - t247 * t253 * t269 - t267;
   const S t271 = t255 * t270;
-  const S t272 = -t113 * t124 * t39 - t247 * t260 * t269 - t254 * t262 * t271;
+  const S t272 = -t156 * t230 * t241 - t247 * t260 * t269 - t254 * t262 * t271;
   const S t273 = t264 * t272;
-  const S t274 = 0.170706291657 - t117 - t124 * t124 * t39 - t247 * t269 * t269 - t254 * t271 * t271 - t263 * t273 * t273;
+  const S t274 = 0.170706291657 - t156 * t241 * t241 - t234 - t247 * t269 * t269 - t254 * t271 * t271 - t263 * t273 * t273;
   const S t275 = 1.0 / t274;
-  const S t276 = -t124 * t127 * t39 - t247 * t250 * t269 - t254 * t257 * t271 - t263 * t266 * t273;
+  const S t276 = -t156 * t241 * t244 - t247 * t250 * t269 - t254 * t257 * t271 - t263 * t266 * t273;
   const S t277 = t275 * t276;
-  const S t278 = 0.194104505668 - t127 * t127 * t39 - t247 * t250 * t250 - t254 * t257 * t257 - t263 * t266 * t266 - t274 * t277 * t277;
-  const S t279 = 0.2158232532732 * qd[5] + 0.55443978 * detail::sign(qd[5]) + t212;
-  const S t280 = 170.694 * c2 + qd[1] * t130 - 3.9585 * t132 - t128 * t203;
-  const S t281 = 1.4401023 * t132 + t128 * t201 - 0.023751 * t133 - 0.4318 * qd[1] * t130 - 1.024164 * s2 - 62.0984772 * c2 - t129 * t238;
-  const S t282 = 0.0047376 * t145 + 0.09744 * t167 + 0.336 * t158 + t137 * t225 + t140 * t142 - 0.001373904 * t144 - t136 * t206 - t138 * t143;
-  const S t283 = 0.4318 * t231 + s4 * t219 + t282 - c4 * t223;
-  const S t284 = 0.0203 * c3 * t236 + t281 - 0.0203 * s3 * t240 - t283;
-  const S t285 = 0.4318 * t236 + 0.4318 * t280 + 10.6197775 * detail::sign(qd[1]) + 9.496868641825 * qd[1] + t284;
-  const S t286 = tau[1] - t244 * t74 - t285;
-  const S t287 = 0.0203 * t235 + 3.9804259903722 * qd[2] + 6.36419655 * detail::sign(qd[2]) - t283;
-  const S t288 = tau[2] - t244 * t96 - t253 * t286 - t287;
-  const S t289 = 0.411645229697152 * qd[3] + 1.06831142 * detail::sign(qd[3]) + t228;
-  const S t290 = tau[3] - t113 * t244 - t260 * t286 - t262 * t288 - t289;
-  const S t291 = 0.4272830209354 * qd[4] + 0.85444524 * detail::sign(qd[4]) - t222;
-  const S t292 = tau[4] - t124 * t244 - t269 * t286 - t271 * t288 - t273 * t290 - t291;
-  const S t293 = tau[5] - t127 * t244 - t250 * t286 - t257 * t288 - t266 * t290 - t277 * t292 - t279;
+  const S t278 = 0.194104505668 - t156 * t244 * t244 - t247 * t250 * t250 - t254 * t257 * t257 - t263 * t266 * t266 - t274 * t277 * t277;
+  const S t279 = 0.2158232532732 * qd[5] + 0.55443978 * detail::sign(qd[5]) + t84;
+  const S t280 = 170.694 * c2 + qd[1] * t2 - 3.9585 * t4 - t0 * t75;
+  const S t281 = 1.4401023 * t4 + t0 * t73 - 0.023751 * t5 - 0.4318 * qd[1] * t2 - 1.024164 * s2 - 62.0984772 * c2 - t1 * t110;
+  const S t282 = 0.0047376 * t17 + 0.09744 * t39 + 0.336 * t30 + t12 * t14 + t9 * t97 - 0.001373904 * t16 - t10 * t15 - t78 * t8;
+  const S t283 = 0.4318 * t103 + s4 * t91 + t282 - c4 * t95;
+  const S t284 = 0.0203 * c3 * t108 + t281 - 0.0203 * s3 * t112 - t283;
+  const S t285 = 0.4318 * t108 + 0.4318 * t280 + 10.6197775 * detail::sign(qd[1]) + 9.496868641825 * qd[1] + t284;
+  const S t286 = tau[1] - t116 * t191 - t285;
+  const S t287 = 0.0203 * t107 + 3.9804259903722 * qd[2] + 6.36419655 * detail::sign(qd[2]) - t283;
+  const S t288 = tau[2] - t116 * t213 - t253 * t286 - t287;
+  const S t289 = 0.411645229697152 * qd[3] + 1.06831142 * detail::sign(qd[3]) + t100;
+  const S t290 = tau[3] - t116 * t230 - t260 * t286 - t262 * t288 - t289;
+  const S t291 = 0.4272830209354 * qd[4] + 0.85444524 * detail::sign(qd[4]) - t94;
+  const S t292 = tau[4] - t116 * t241 - t269 * t286 - t271 * t288 - t273 * t290 - t291;
+  const S t293 = tau[5] - t116 * t244 - t250 * t286 - t257 * t288 - t266 * t290 - t277 * t292 - t279;
   const S t294 = t293 / t278;
   const S t295 = t275 * t292 - t277 * t294;
   const S t296 = t264 * t290 - t266 * t294 - t273 * t295;
   const S t297 = t255 * t288 - t257 * t294 - t262 * t296 - t271 * t295;
   const S t298 = t248 * t286 - t250 * t294 - t253 * t297 - t260 * t296 - t269 * t295;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t244 * t40 - t113 * t296 - t124 * t295 - t127 * t294 - t297 * t96 - t298 * t74;
+  qdd(0) = t116 * t157 - t191 * t298 - t213 * t297 - t230 * t296 - t241 * t295 - t244 * t294;
   qdd(1) = t298;
   qdd(2) = t297;
   qdd(3) = t296;
@@ -1393,7 +1403,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1447,7 +1457,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 }
 
 template <class S>
-S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1479,7 +1489,7 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

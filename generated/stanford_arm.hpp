@@ -20,6 +20,9 @@
 //   q[4] joint5 (revolute, rad)
 //   q[5] joint6 (revolute, rad)
 //
+// Tip frames (frame_names):
+//   0 7, fixed in link6 (F_tip's frame)
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        183 add, 343 mul, 8 sin/cos
 //   coriolis_vector    222 add, 316 mul, 8 sin/cos
@@ -39,8 +42,14 @@
 
 namespace stanford_arm {
 
-constexpr int dof = 6;
-inline constexpr const char* joint_names[dof] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6"};
+constexpr int nq = 6;    // entries of a configuration q
+constexpr int nv = 6;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = 6;  // the joints' entries are the last num_joints of q and of qd
+inline constexpr const char* joint_names[num_joints] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6"};
+constexpr int num_frames = 1;
+inline constexpr const char* frame_names[num_frames] = {"7"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
@@ -49,6 +58,7 @@ constexpr bool has_forward_dynamics = true;  // false: M is singular for any Par
 struct Params {
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
@@ -56,42 +66,42 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 /// M(q): the mass matrix, symmetric positive definite.
 /// 183 add, 343 mul, 8 sin/cos.
 template <class S>
-Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
+Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 222 add, 316 mul, 8 sin/cos.
 template <class S>
-Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 960 add, 1797 mul, 8 sin/cos.
 template <class S>
-Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 6 add, 18 mul, 6 sin/cos.
 template <class S>
-Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
+Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 245 add, 338 mul, 8 sin/cos.
 template <class S>
-Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Newton-Euler on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 475 add, 781 mul, 6 div, 8 sin/cos.
 template <class S>
-Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 66 add, 116 mul, 8 sin/cos.
 template <class S>
-S kinetic_energy(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 8 add, 14 mul, 6 sin/cos.
 template <class S>
-S potential_energy(const Vector<S>& q, const Params& p = {});
+S potential_energy(const Configuration<S>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
@@ -101,7 +111,7 @@ Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 /// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
 /// 21 add, 40 mul, 8 sin/cos.
 template <class S>
-Vector<S> tip_wrench_torque(const Vector<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -115,7 +125,7 @@ S sign(const S& x) {
 }  // namespace detail
 
 template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -256,7 +266,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
 }
 
 template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -388,7 +398,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -787,7 +797,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -805,7 +815,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 }
 
 template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -941,7 +951,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -952,267 +962,267 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c5 = cos(q[4]);
   const S s6 = sin(q[5]);
   const S c6 = cos(q[5]);
-  const S t0 = -q[2] * s2;
-  const S t1 = c4 * t0 - 0.154 * c2 * s4;
-  const S t2 = -c4 * s2;
-  const S t3 = 0.054 * c2 + t1 - 0.092 * t2;
-  const S t4 = -s2 * s4;
-  const S t5 = c2 * c5 + s5 * t4;
-  const S t6 = c5 * t4 - c2 * s5;
-  const S t7 = -0.154 * c2 * c4 - s4 * t0;
-  const S t8 = t7 - 0.566 * t6;
-  const S t9 = 0.154 * s2 * s5 + c5 * t1;
-  const S t10 = 0.263 * c6 * t2 + c6 * t9 + s6 * t7 - 0.263 * s6 * t6;
-  const S t11 = c6 * t2 - s6 * t6;
-  const S t12 = 1.554 * t11 + t10;
-  const S t13 = c6 * t7 - 0.263 * c6 * t6 - 0.263 * s6 * t2 - s6 * t9;
-  const S t14 = c6 * t6 + s6 * t2;
-  const S t15 = t13 - 1.554 * t14;
-  const S t16 = 0.013 * t11 + 0.79254 * t12;
-  const S t17 = 0.013 * t14 - 0.79254 * t15;
-  const S t18 = 0.003 * t6 + c6 * t17 - 0.13413 * c6 * t15 - 0.13413 * s6 * t12 - 0.35658 * t8 - s6 * t16;
-  const S t19 = s5 * t18 - 0.0007 * c5 * t5 - 0.001 * c2 - 0.05832 * t3;
-  const S t20 = 6.447 * s2 + t0;
-  const S t21 = 0.566 * t2 + t9;
-  const S t22 = 0.003 * t2 + 0.13413 * c6 * t12 + 0.35658 * t21 + c6 * t16 + s6 * t17 - 0.13413 * s6 * t15;
-  const S t23 = 0.054 * t4 + 0.154 * s2;
-  const S t24 = 0.092 * t4 + t7;
-  const S t25 = 0.0007 * s5 * t5 + 0.002 * t4 + 0.05832 * t23 + 0.09936 * t24 + c5 * t18;
-  const S t26 = 0.51 * c6 * t15 + 0.51 * s6 * t12 + 0.63 * t8 + 1.08 * t24;
-  const S t27 = s5 * t1 - 0.154 * c5 * s2;
-  const S t28 = 0.51 * c6 * t12 + 0.63 * t21 - 0.51 * s6 * t15;
-  const S t29 = 1.08 * t3 + 1.14 * s5 * t27 + c5 * t28;
-  const S t30 = 4.25 * t20 + c4 * t29 - s4 * t26;
-  const S t31 = (0.001 * t2 + t22 - 0.09936 * t3) * c4 + q[2] * t30 + s4 * t25 - 27.39975 * t20 - 7.370486 * s2;
-  const S t32 = 1.14 * c5 * t27 - 0.6545 * s2 - 1.08 * t23 - s5 * t28;
-  const S t33 = c4 * t26 + s4 * t29 - 0.6545 * c2;
-  const S t34 = (4.858486 * c2 - t19) * c2 + 1.3214332225 - 0.154 * (4.509 * c2 + t33) * c2 - 0.154 * (4.509 * s2 + t32) * s2 - s2 * t31;
-  const S t35 = 1.0 / t34;
-  const S t36 = q[2] * s4;
-  const S t37 = t36 - 0.092 * s4;
-  const S t38 = -c4 * s5;
-  const S t39 = -c4 * c5;
-  const S t40 = c4 * q[2];
-  const S t41 = t40 - 0.566 * t39;
-  const S t42 = c5 * t36;
-  const S t43 = 0.263 * c6 * s4 + c6 * t42 + s6 * t40 - 0.263 * s6 * t39;
-  const S t44 = c6 * s4 - s6 * t39;
-  const S t45 = 1.554 * t44 + t43;
-  const S t46 = c6 * t40 - 0.263 * c6 * t39 - 0.263 * s4 * s6 - s6 * t42;
-  const S t47 = c6 * t39 + s4 * s6;
-  const S t48 = t46 - 1.554 * t47;
-  const S t49 = 0.013 * t44 + 0.79254 * t45;
-  const S t50 = 0.013 * t47 - 0.79254 * t48;
-  const S t51 = 0.003 * t39 + c6 * t50 - 0.13413 * c6 * t48 - 0.13413 * s6 * t45 - 0.35658 * t41 - s6 * t49;
-  const S t52 = s5 * t51 - 0.0007 * c5 * t38 - 0.05832 * t37;
-  const S t53 = 0.566 * s4 + t42;
-  const S t54 = 0.003 * s4 + 0.13413 * c6 * t45 + 0.35658 * t53 + c6 * t49 + s6 * t50 - 0.13413 * s6 * t48;
-  const S t55 = 0.001 * s4 + t54 - 0.09936 * t37;
-  const S t56 = t40 - 0.092 * c4;
-  const S t57 = 0.0007 * s5 * t38 + 0.09936 * t56 + c5 * t51 - 0.00514928 * c4;
-  const S t58 = 0.51 * c6 * t48 + 0.51 * s6 * t45 + 0.63 * t41 + 1.08 * t56;
-  const S t59 = s5 * t36;
-  const S t60 = 0.51 * c6 * t45 + 0.63 * t53 - 0.51 * s6 * t48;
-  const S t61 = 1.08 * t37 + 1.14 * s5 * t59 + c5 * t60;
-  const S t62 = (c4 * t61 - s4 * t58) * q[2] + c4 * t55 + s4 * t57;
-  const S t63 = 0.05832 * c4 + 1.14 * c5 * t59 - s5 * t60;
-  const S t64 = q[2] - 6.447;
-  const S t65 = 4.25 * t64 + c4 * t58 + s4 * t61;
-  const S t66 = -0.154 * c2 * t65 - 0.154 * s2 * t63 - c2 * t52 - s2 * t62;
-  const S t67 = t35 * t66;
-  const S t68 = -c6 * s5;
-  const S t69 = s5 * s6;
-  const S t70 = -0.92667 * c6 * t69 - 0.92667 * s6 * t68;
-  const S t71 = 0.92667 * c6 * t68 - 0.35658 * s5 - 0.92667 * s6 * t69;
-  const S t72 = c5 * t70 - 0.05832;
-  const S t73 = 0.51 * c6 * t69 + 0.51 * s6 * t68;
-  const S t74 = 0.51 * c6 * t68 - 0.51 * s6 * t69 - 0.63 * s5;
-  const S t75 = 1.14 * c5 * s5 + c5 * t74;
-  const S t76 = (c4 * t75 - s4 * t73) * q[2] + c4 * t71 + s4 * t72;
-  const S t77 = 1.14 * c5 * c5 + 5.33 - s5 * t74;
-  const S t78 = c4 * t73 + s4 * t75;
-  const S t79 = -0.154 * c2 * t78 - 0.154 * s2 * t77 - c2 * s5 * t70 - s2 * t76;
-  const S t80 = t35 * t79;
-  const S t81 = 0.263 * s5 * s6 + 1.554 * t69;
-  const S t82 = 0.263 * c6 * s5 - 1.554 * t68;
-  const S t83 = 0.013 * t69 + 0.79254 * t81;
-  const S t84 = 0.013 * t68 - 0.79254 * t82;
-  const S t85 = c6 * t84 - 0.13413 * c6 * t82 - 0.13413 * s6 * t81 - 0.20482428 * s5 - s6 * t83;
-  const S t86 = s5 * t85 - 0.0007 * c5 * c5 - 0.00414928;
-  const S t87 = 0.13413 * c6 * t81 + c6 * t83 + s6 * t84 - 0.13413 * s6 * t82;
-  const S t88 = t87 - 0.00536544;
-  const S t89 = 0.0007 * c5 * s5 + c5 * t85;
-  const S t90 = 0.35658 * s5 + 0.51 * c6 * t82 + 0.51 * s6 * t81;
-  const S t91 = 0.51 * c6 * t81 - 0.51 * s6 * t82;
-  const S t92 = 0.05832 + c5 * t91;
-  const S t93 = (c4 * t92 - s4 * t90) * q[2] + c4 * t88 + s4 * t89;
-  const S t94 = -s5 * t91;
-  const S t95 = c4 * t90 + s4 * t92;
-  const S t96 = -0.154 * c2 * t95 - 0.154 * s2 * t94 - c2 * t86 - s2 * t93;
-  const S t97 = t35 * t96;
-  const S t98 = 0.20482428 + 1.69675939 * c6 * c6 + 1.69675939 * s6 * s6;
-  const S t99 = 0.35658 + 0.92667 * c6 * c6 + 0.92667 * s6 * s6;
-  const S t100 = c5 * t99;
-  const S t101 = -s5 * t99;
-  const S t102 = s4 * t100;
-  const S t103 = -(c4 * q[2] * t100 + c4 * t98) * s2 - 0.154 * c2 * t102 - 0.154 * s2 * t101;
-  const S t104 = t103 * t35;
-  const S t105 = 0.0003 * c2 * c5 - 0.0003 * s2 * s4 * s5;
-  const S t106 = t105 * t35;
-  const S t107 = c2 * qd[0];
-  const S t108 = -0.154 * c2 * qd[0];
-  const S t109 = 5.28054 * t108 + 5.66568916 * t107;
-  const S t110 = -qd[1] * t107;
-  const S t111 = 9.81 * c2 + qd[1] * t108;
-  const S t112 = 5.67368916 * t110 + qd[1] * t109 - 0.018 * qd[1] * t107 - 5.28054 * t111;
-  const S t113 = -qd[0] * s2;
-  const S t114 = -0.154 * qd[0] * s2;
-  const S t115 = qd[2] + t114;
-  const S t116 = q[2] * qd[1] + t108;
-  const S t117 = 4.25 * t116 - 27.39975 * qd[1];
-  const S t118 = q[2] * t110 + qd[2] * t113;
-  const S t119 = 4.25 * t113 * t115 + 4.25 * t118 - 27.39975 * t110 - t107 * t117;
-  const S t120 = -qd[3] - t107;
-  const S t121 = c4 * t113 + qd[1] * s4;
-  const S t122 = s4 * t113 - c4 * qd[1];
-  const S t123 = 0.05832 * t122 - 1.08 * t115;
-  const S t124 = q[2] * t113;
-  const S t125 = c4 * t116 - s4 * t124;
-  const S t126 = 0.09936 * t122 + 1.08 * t125;
-  const S t127 = qd[1] * t113;
-  const S t128 = c4 * t110 - qd[3] * t122;
-  const S t129 = -9.81 * s2 - qd[1] * t114;
-  const S t130 = qd[1] * qd[2] + t129;
-  const S t131 = c4 * t118 + qd[3] * t125 + s4 * t130;
-  const S t132 = 0.05832 * t127 + 1.08 * t131 + t120 * t126 - 0.09936 * t128 - t121 * t123;
-  const S t133 = c4 * t124 + s4 * t116;
-  const S t134 = c5 * t115 + s5 * t133;
-  const S t135 = qd[4] + t121;
-  const S t136 = s5 * t122 - c5 * t120;
-  const S t137 = c5 * t122 + s5 * t120;
-  const S t138 = 0.63 * t125 - 0.35658 * t137;
-  const S t139 = c5 * t131 - qd[4] * t134 - s5 * t111;
-  const S t140 = 0.35658 * t128 + 0.63 * t134 * t135 + 0.63 * t139 - t136 * t138;
-  const S t141 = c6 * t135 - s6 * t137;
-  const S t142 = qd[5] + t136;
-  const S t143 = c5 * t133 - s5 * t115;
-  const S t144 = -(0.263 * t135 + t143) * s6 - (0.263 * t137 - t125) * c6;
-  const S t145 = c6 * t137 + s6 * t135;
-  const S t146 = 0.51 * t144 - 0.79254 * t145;
-  const S t147 = qd[3] * t121 + s4 * t110;
-  const S t148 = c5 * t147 - qd[4] * t136 - s5 * t127;
-  const S t149 = c6 * t128 - qd[5] * t145 - s6 * t148;
-  const S t150 = c4 * t130 - qd[3] * t133 - s4 * t118;
-  const S t151 = (0.263 * t128 + t139) * c6 - (0.263 * t148 - t150) * s6;
-  const S t152 = qd[5] * t144 + t151;
-  const S t153 = 0.51 * t134 * t141 + 0.51 * t152 + 0.79254 * t149 - t142 * t146;
-  const S t154 = (0.263 * t135 + t143) * c6 - (0.263 * t137 - t125) * s6;
-  const S t155 = 0.51 * t154 + 0.79254 * t141;
-  const S t156 = c6 * t148 + qd[5] * t141 + s6 * t128;
-  const S t157 = -(0.263 * t128 + t139) * s6 - (0.263 * t148 - t150) * c6;
-  const S t158 = t157 - qd[5] * t154;
-  const S t159 = 0.51 * t158 + t142 * t155 - 0.51 * t134 * t145 - 0.79254 * t156;
-  const S t160 = c6 * t153 - s6 * t159;
-  const S t161 = t140 + t160;
-  const S t162 = 0.35658 * t135 + 0.63 * t143;
-  const S t163 = c5 * t111 + qd[4] * t143 + s5 * t131;
-  const S t164 = 0.63 * t163 + t137 * t138 - t135 * t162;
-  const S t165 = 0.51 * t163 + t145 * t146 - t141 * t155;
-  const S t166 = t164 + t165;
-  const S t167 = c5 * t161 + s5 * t166 + t132;
-  const S t168 = 1.08 * t133 - 0.05832 * t120 - 0.09936 * t121;
-  const S t169 = 0.09936 * t147 + 1.08 * t150 + t122 * t123 - t120 * t168;
-  const S t170 = 0.63 * t150 + t136 * t162 - 0.35658 * t148 - 0.63 * t134 * t137;
-  const S t171 = c6 * t159 + s6 * t153;
-  const S t172 = t169 + t170 + t171;
-  const S t173 = 27.39975 * t116 - 179.15618825 * qd[1];
-  const S t174 = 4.25 * t124 - 27.39975 * t113;
-  const S t175 = 0.006 * qd[1] * t107 + 179.15618825 * t110 + t107 * t173 + t115 * t174 - 27.39975 * t118 - 4.25 * t115 * t124;
-  const S t176 = 0.20482428 * t137 - 0.35658 * t125;
-  const S t177 = 0.20482428 * t135 + 0.35658 * t143;
-  const S t178 = c5 * t127 + qd[4] * t137 + s5 * t147;
-  const S t179 = 0.0004 * t178 + t137 * t177 + t138 * t143 - t125 * t162 - t135 * t176;
-  const S t180 = 1.24460716 * t145 - 0.79254 * t144;
-  const S t181 = 0.79254 * t154 + 1.24460716 * t141;
-  const S t182 = 0.0003 * t178 + t145 * t181 + t146 * t154 - t141 * t180 - t144 * t155;
-  const S t183 = t179 + t182;
-  const S t184 = 0.00414928 * t120 + 0.00536544 * t121 - 0.05832 * t133;
-  const S t185 = 0.00536544 * t120 + 0.01014112 * t121 - 0.09936 * t133;
-  const S t186 = 0.0142904 * t147 + 0.09936 * t150 + t120 * t185 - 0.05832 * t111 - t115 * t126 - t121 * t184 - t123 * t125;
-  const S t187 = 0.0004 * t135 * t136 + 0.20482428 * t148 + 0.63 * t125 * t134 - 0.35658 * t150 - t134 * t138 - t136 * t177;
-  const S t188 = 0.0003 * t141 * t142 + 0.51 * t134 * t144 + 1.24460716 * t156 - 0.79254 * t158 - t134 * t146 - t142 * t181;
-  const S t189 = 0.79254 * t152 + 1.24460716 * t149 + t134 * t155 + t142 * t180 - 0.0003 * t142 * t145 - 0.51 * t134 * t154;
-  const S t190 = c6 * t188 + t187 - 0.263 * t171 - s6 * t189;
-  const S t191 = c5 * t190 + s5 * t183 + t186;
-  const S t192 = 0.0142904 * t122 + 0.09936 * t125 - 0.05832 * t115;
-  const S t193 = 0.01014112 * t128 + t115 * t168 + t122 * t184 + t123 * t133 - 0.00536544 * t127 - 0.09936 * t131 - t120 * t192;
-  const S t194 = 0.20482428 * t128 + 0.35658 * t139 + t134 * t162 + t136 * t176 - 0.0004 * t136 * t137 - 0.63 * t134 * t143;
-  const S t195 = 0.263 * t160 + c6 * t189 + s6 * t188 + t194;
-  const S t196 = t193 + t195;
-  const S t197 = (c4 * t167 + t119 - s4 * t172) * q[2] + c4 * t196 + s4 * t191 + t112 + t175;
-  const S t198 = 5.67368916 * t113 - 5.28054 * t114;
-  const S t199 = 0.018 * qd[1] * t113 + 5.28054 * t129 + 5.66568916 * t127 - qd[1] * t198;
-  const S t200 = 179.15618825 * t113 - 27.39975 * t124;
-  const S t201 = 0.006 * t127 + t117 * t124 - qd[1] * t200 - t113 * t173 - t116 * t174;
-  const S t202 = 0.00536544 * t128 + t121 * t192 + t125 * t168 - 0.00414928 * t127 - 0.05832 * t131 - t122 * t185 - t126 * t133;
-  const S t203 = s5 * t190 + t202 - c5 * t183;
-  const S t204 = 5.01 * t114 - 5.28054 * t113;
-  const S t205 = 5.01 * t129 + 5.28054 * t127 + qd[1] * t204;
-  const S t206 = 4.25 * qd[1] * t115 + 4.25 * t130 + t107 * t174;
-  const S t207 = c4 * t172 + s4 * t167 + t206;
-  const S t208 = 5.01 * t108 + 5.28054 * t107;
-  const S t209 = 5.01 * t111 - 5.28054 * t110 - qd[1] * t208;
-  const S t210 = 4.25 * t111 - qd[1] * t117 - t113 * t174;
-  const S t211 = 0.05832 * t147 + t121 * t168 - 1.08 * t111 - t122 * t126;
-  const S t212 = c5 * t166 + t210 - s5 * t161 - t211;
-  const S t213 = (t205 + t207) * c2 + (t209 + t212) * s2;
-  const S t214 = 0.154 * t213 + s2 * t197 - (t199 + t201 - t203) * c2;
-  const S t215 = t214 + tau[0];
-  const S t216 = 4.721 + q[2] * t65 + s4 * t55 - 27.39975 * t64 - c4 * t57;
-  const S t217 = t216 - t34 * t67 * t67;
+  const S t0 = c2 * qd[0];
+  const S t1 = -0.154 * c2 * qd[0];
+  const S t2 = 5.28054 * t1 + 5.66568916 * t0;
+  const S t3 = -qd[1] * t0;
+  const S t4 = 9.81 * c2 + qd[1] * t1;
+  const S t5 = 5.67368916 * t3 + qd[1] * t2 - 0.018 * qd[1] * t0 - 5.28054 * t4;
+  const S t6 = -qd[0] * s2;
+  const S t7 = -0.154 * qd[0] * s2;
+  const S t8 = qd[2] + t7;
+  const S t9 = q[2] * qd[1] + t1;
+  const S t10 = 4.25 * t9 - 27.39975 * qd[1];
+  const S t11 = q[2] * t3 + qd[2] * t6;
+  const S t12 = 4.25 * t11 + 4.25 * t6 * t8 - 27.39975 * t3 - t0 * t10;
+  const S t13 = -qd[3] - t0;
+  const S t14 = c4 * t6 + qd[1] * s4;
+  const S t15 = s4 * t6 - c4 * qd[1];
+  const S t16 = 0.05832 * t15 - 1.08 * t8;
+  const S t17 = q[2] * t6;
+  const S t18 = c4 * t9 - s4 * t17;
+  const S t19 = 0.09936 * t15 + 1.08 * t18;
+  const S t20 = qd[1] * t6;
+  const S t21 = c4 * t3 - qd[3] * t15;
+  const S t22 = -9.81 * s2 - qd[1] * t7;
+  const S t23 = qd[1] * qd[2] + t22;
+  const S t24 = c4 * t11 + qd[3] * t18 + s4 * t23;
+  const S t25 = 0.05832 * t20 + 1.08 * t24 + t13 * t19 - 0.09936 * t21 - t14 * t16;
+  const S t26 = c4 * t17 + s4 * t9;
+  const S t27 = c5 * t8 + s5 * t26;
+  const S t28 = qd[4] + t14;
+  const S t29 = s5 * t15 - c5 * t13;
+  const S t30 = c5 * t15 + s5 * t13;
+  const S t31 = 0.63 * t18 - 0.35658 * t30;
+  const S t32 = c5 * t24 - qd[4] * t27 - s5 * t4;
+  const S t33 = 0.35658 * t21 + 0.63 * t27 * t28 + 0.63 * t32 - t29 * t31;
+  const S t34 = c6 * t28 - s6 * t30;
+  const S t35 = qd[5] + t29;
+  const S t36 = c5 * t26 - s5 * t8;
+  const S t37 = -(0.263 * t28 + t36) * s6 - (0.263 * t30 - t18) * c6;
+  const S t38 = c6 * t30 + s6 * t28;
+  const S t39 = 0.51 * t37 - 0.79254 * t38;
+  const S t40 = qd[3] * t14 + s4 * t3;
+  const S t41 = c5 * t40 - qd[4] * t29 - s5 * t20;
+  const S t42 = c6 * t21 - qd[5] * t38 - s6 * t41;
+  const S t43 = c4 * t23 - qd[3] * t26 - s4 * t11;
+  const S t44 = (0.263 * t21 + t32) * c6 - (0.263 * t41 - t43) * s6;
+  const S t45 = qd[5] * t37 + t44;
+  const S t46 = 0.51 * t27 * t34 + 0.51 * t45 + 0.79254 * t42 - t35 * t39;
+  const S t47 = (0.263 * t28 + t36) * c6 - (0.263 * t30 - t18) * s6;
+  const S t48 = 0.51 * t47 + 0.79254 * t34;
+  const S t49 = c6 * t41 + qd[5] * t34 + s6 * t21;
+  const S t50 = -(0.263 * t21 + t32) * s6 - (0.263 * t41 - t43) * c6;
+  const S t51 = t50 - qd[5] * t47;
+  const S t52 = 0.51 * t51 + t35 * t48 - 0.51 * t27 * t38 - 0.79254 * t49;
+  const S t53 = c6 * t46 - s6 * t52;
+  const S t54 = t33 + t53;
+  const S t55 = 0.35658 * t28 + 0.63 * t36;
+  const S t56 = c5 * t4 + qd[4] * t36 + s5 * t24;
+  const S t57 = 0.63 * t56 + t30 * t31 - t28 * t55;
+  const S t58 = 0.51 * t56 + t38 * t39 - t34 * t48;
+  const S t59 = t57 + t58;
+  const S t60 = c5 * t54 + s5 * t59 + t25;
+  const S t61 = 1.08 * t26 - 0.05832 * t13 - 0.09936 * t14;
+  const S t62 = 0.09936 * t40 + 1.08 * t43 + t15 * t16 - t13 * t61;
+  const S t63 = 0.63 * t43 + t29 * t55 - 0.35658 * t41 - 0.63 * t27 * t30;
+  const S t64 = c6 * t52 + s6 * t46;
+  const S t65 = t62 + t63 + t64;
+  const S t66 = 27.39975 * t9 - 179.15618825 * qd[1];
+  const S t67 = 4.25 * t17 - 27.39975 * t6;
+  const S t68 = 0.006 * qd[1] * t0 + 179.15618825 * t3 + t0 * t66 + t67 * t8 - 27.39975 * t11 - 4.25 * t17 * t8;
+  const S t69 = 0.20482428 * t30 - 0.35658 * t18;
+  const S t70 = 0.20482428 * t28 + 0.35658 * t36;
+  const S t71 = c5 * t20 + qd[4] * t30 + s5 * t40;
+  const S t72 = 0.0004 * t71 + t30 * t70 + t31 * t36 - t18 * t55 - t28 * t69;
+  const S t73 = 1.24460716 * t38 - 0.79254 * t37;
+  const S t74 = 0.79254 * t47 + 1.24460716 * t34;
+  const S t75 = 0.0003 * t71 + t38 * t74 + t39 * t47 - t34 * t73 - t37 * t48;
+  const S t76 = t72 + t75;
+  const S t77 = 0.00414928 * t13 + 0.00536544 * t14 - 0.05832 * t26;
+  const S t78 = 0.00536544 * t13 + 0.01014112 * t14 - 0.09936 * t26;
+  const S t79 = 0.0142904 * t40 + 0.09936 * t43 + t13 * t78 - 0.05832 * t4 - t14 * t77 - t16 * t18 - t19 * t8;
+  const S t80 = 0.0004 * t28 * t29 + 0.20482428 * t41 + 0.63 * t18 * t27 - 0.35658 * t43 - t27 * t31 - t29 * t70;
+  const S t81 = 0.0003 * t34 * t35 + 0.51 * t27 * t37 + 1.24460716 * t49 - 0.79254 * t51 - t27 * t39 - t35 * t74;
+  const S t82 = 0.79254 * t45 + 1.24460716 * t42 + t27 * t48 + t35 * t73 - 0.0003 * t35 * t38 - 0.51 * t27 * t47;
+  const S t83 = c6 * t81 + t80 - 0.263 * t64 - s6 * t82;
+  const S t84 = c5 * t83 + s5 * t76 + t79;
+  const S t85 = 0.0142904 * t15 + 0.09936 * t18 - 0.05832 * t8;
+  const S t86 = 0.01014112 * t21 + t15 * t77 + t16 * t26 + t61 * t8 - 0.00536544 * t20 - 0.09936 * t24 - t13 * t85;
+  const S t87 = 0.20482428 * t21 + 0.35658 * t32 + t27 * t55 + t29 * t69 - 0.0004 * t29 * t30 - 0.63 * t27 * t36;
+  const S t88 = 0.263 * t53 + c6 * t82 + s6 * t81 + t87;
+  const S t89 = t86 + t88;
+  const S t90 = (c4 * t60 + t12 - s4 * t65) * q[2] + c4 * t89 + s4 * t84 + t5 + t68;
+  const S t91 = 5.67368916 * t6 - 5.28054 * t7;
+  const S t92 = 0.018 * qd[1] * t6 + 5.28054 * t22 + 5.66568916 * t20 - qd[1] * t91;
+  const S t93 = 179.15618825 * t6 - 27.39975 * t17;
+  const S t94 = 0.006 * t20 + t10 * t17 - qd[1] * t93 - t6 * t66 - t67 * t9;
+  const S t95 = 0.00536544 * t21 + t14 * t85 + t18 * t61 - 0.00414928 * t20 - 0.05832 * t24 - t15 * t78 - t19 * t26;
+  const S t96 = s5 * t83 + t95 - c5 * t76;
+  const S t97 = 5.01 * t7 - 5.28054 * t6;
+  const S t98 = 5.01 * t22 + 5.28054 * t20 + qd[1] * t97;
+  const S t99 = 4.25 * qd[1] * t8 + 4.25 * t23 + t0 * t67;
+  const S t100 = c4 * t65 + s4 * t60 + t99;
+  const S t101 = 5.01 * t1 + 5.28054 * t0;
+  const S t102 = 5.01 * t4 - 5.28054 * t3 - qd[1] * t101;
+  const S t103 = 4.25 * t4 - qd[1] * t10 - t6 * t67;
+  const S t104 = 0.05832 * t40 + t14 * t61 - 1.08 * t4 - t15 * t19;
+  const S t105 = c5 * t59 + t103 - s5 * t54 - t104;
+  const S t106 = (t100 + t98) * c2 + (t102 + t105) * s2;
+  const S t107 = 0.154 * t106 + s2 * t90 - (t92 + t94 - t96) * c2;
+  const S t108 = t107 + tau[0];
+  const S t109 = -q[2] * s2;
+  const S t110 = c4 * t109 - 0.154 * c2 * s4;
+  const S t111 = -c4 * s2;
+  const S t112 = 0.054 * c2 + t110 - 0.092 * t111;
+  const S t113 = -s2 * s4;
+  const S t114 = c2 * c5 + s5 * t113;
+  const S t115 = c5 * t113 - c2 * s5;
+  const S t116 = -0.154 * c2 * c4 - s4 * t109;
+  const S t117 = t116 - 0.566 * t115;
+  const S t118 = 0.154 * s2 * s5 + c5 * t110;
+  const S t119 = 0.263 * c6 * t111 + c6 * t118 + s6 * t116 - 0.263 * s6 * t115;
+  const S t120 = c6 * t111 - s6 * t115;
+  const S t121 = 1.554 * t120 + t119;
+  const S t122 = c6 * t116 - 0.263 * c6 * t115 - 0.263 * s6 * t111 - s6 * t118;
+  const S t123 = c6 * t115 + s6 * t111;
+  const S t124 = t122 - 1.554 * t123;
+  const S t125 = 0.013 * t120 + 0.79254 * t121;
+  const S t126 = 0.013 * t123 - 0.79254 * t124;
+  const S t127 = 0.003 * t115 + c6 * t126 - 0.13413 * c6 * t124 - 0.13413 * s6 * t121 - 0.35658 * t117 - s6 * t125;
+  const S t128 = s5 * t127 - 0.0007 * c5 * t114 - 0.001 * c2 - 0.05832 * t112;
+  const S t129 = 6.447 * s2 + t109;
+  const S t130 = 0.566 * t111 + t118;
+  const S t131 = 0.003 * t111 + 0.13413 * c6 * t121 + 0.35658 * t130 + c6 * t125 + s6 * t126 - 0.13413 * s6 * t124;
+  const S t132 = 0.054 * t113 + 0.154 * s2;
+  const S t133 = 0.092 * t113 + t116;
+  const S t134 = 0.0007 * s5 * t114 + 0.002 * t113 + 0.05832 * t132 + 0.09936 * t133 + c5 * t127;
+  const S t135 = 0.51 * c6 * t124 + 0.51 * s6 * t121 + 0.63 * t117 + 1.08 * t133;
+  const S t136 = s5 * t110 - 0.154 * c5 * s2;
+  const S t137 = 0.51 * c6 * t121 + 0.63 * t130 - 0.51 * s6 * t124;
+  const S t138 = 1.08 * t112 + 1.14 * s5 * t136 + c5 * t137;
+  const S t139 = 4.25 * t129 + c4 * t138 - s4 * t135;
+  const S t140 = (0.001 * t111 + t131 - 0.09936 * t112) * c4 + q[2] * t139 + s4 * t134 - 27.39975 * t129 - 7.370486 * s2;
+  const S t141 = 1.14 * c5 * t136 - 0.6545 * s2 - 1.08 * t132 - s5 * t137;
+  const S t142 = c4 * t135 + s4 * t138 - 0.6545 * c2;
+  const S t143 = (4.858486 * c2 - t128) * c2 + 1.3214332225 - 0.154 * (4.509 * c2 + t142) * c2 - 0.154 * (4.509 * s2 + t141) * s2 - s2 * t140;
+  const S t144 = 1.0 / t143;
+  const S t145 = q[2] * s4;
+  const S t146 = t145 - 0.092 * s4;
+  const S t147 = -c4 * s5;
+  const S t148 = -c4 * c5;
+  const S t149 = c4 * q[2];
+  const S t150 = t149 - 0.566 * t148;
+  const S t151 = c5 * t145;
+  const S t152 = 0.263 * c6 * s4 + c6 * t151 + s6 * t149 - 0.263 * s6 * t148;
+  const S t153 = c6 * s4 - s6 * t148;
+  const S t154 = 1.554 * t153 + t152;
+  const S t155 = c6 * t149 - 0.263 * c6 * t148 - 0.263 * s4 * s6 - s6 * t151;
+  const S t156 = c6 * t148 + s4 * s6;
+  const S t157 = t155 - 1.554 * t156;
+  const S t158 = 0.013 * t153 + 0.79254 * t154;
+  const S t159 = 0.013 * t156 - 0.79254 * t157;
+  const S t160 = 0.003 * t148 + c6 * t159 - 0.13413 * c6 * t157 - 0.13413 * s6 * t154 - 0.35658 * t150 - s6 * t158;
+  const S t161 = s5 * t160 - 0.0007 * c5 * t147 - 0.05832 * t146;
+  const S t162 = 0.566 * s4 + t151;
+  const S t163 = 0.003 * s4 + 0.13413 * c6 * t154 + 0.35658 * t162 + c6 * t158 + s6 * t159 - 0.13413 * s6 * t157;
+  const S t164 = 0.001 * s4 + t163 - 0.09936 * t146;
+  const S t165 = t149 - 0.092 * c4;
+  const S t166 = 0.0007 * s5 * t147 + 0.09936 * t165 + c5 * t160 - 0.00514928 * c4;
+  const S t167 = 0.51 * c6 * t157 + 0.51 * s6 * t154 + 0.63 * t150 + 1.08 * t165;
+  const S t168 = s5 * t145;
+  const S t169 = 0.51 * c6 * t154 + 0.63 * t162 - 0.51 * s6 * t157;
+  const S t170 = 1.08 * t146 + 1.14 * s5 * t168 + c5 * t169;
+  const S t171 = (c4 * t170 - s4 * t167) * q[2] + c4 * t164 + s4 * t166;
+  const S t172 = 0.05832 * c4 + 1.14 * c5 * t168 - s5 * t169;
+  const S t173 = q[2] - 6.447;
+  const S t174 = 4.25 * t173 + c4 * t167 + s4 * t170;
+  const S t175 = -0.154 * c2 * t174 - 0.154 * s2 * t172 - c2 * t161 - s2 * t171;
+  const S t176 = t144 * t175;
+  const S t177 = -c6 * s5;
+  const S t178 = s5 * s6;
+  const S t179 = -0.92667 * c6 * t178 - 0.92667 * s6 * t177;
+  const S t180 = 0.92667 * c6 * t177 - 0.35658 * s5 - 0.92667 * s6 * t178;
+  const S t181 = c5 * t179 - 0.05832;
+  const S t182 = 0.51 * c6 * t178 + 0.51 * s6 * t177;
+  const S t183 = 0.51 * c6 * t177 - 0.51 * s6 * t178 - 0.63 * s5;
+  const S t184 = 1.14 * c5 * s5 + c5 * t183;
+  const S t185 = (c4 * t184 - s4 * t182) * q[2] + c4 * t180 + s4 * t181;
+  const S t186 = 1.14 * c5 * c5 + 5.33 - s5 * t183;
+  const S t187 = c4 * t182 + s4 * t184;
+  const S t188 = -0.154 * c2 * t187 - 0.154 * s2 * t186 - c2 * s5 * t179 - s2 * t185;
+  const S t189 = t144 * t188;
+  const S t190 = 0.263 * s5 * s6 + 1.554 * t178;
+  const S t191 = 0.263 * c6 * s5 - 1.554 * t177;
+  const S t192 = 0.013 * t178 + 0.79254 * t190;
+  const S t193 = 0.013 * t177 - 0.79254 * t191;
+  const S t194 = c6 * t193 - 0.13413 * c6 * t191 - 0.13413 * s6 * t190 - 0.20482428 * s5 - s6 * t192;
+  const S t195 = s5 * t194 - 0.0007 * c5 * c5 - 0.00414928;
+  const S t196 = 0.13413 * c6 * t190 + c6 * t192 + s6 * t193 - 0.13413 * s6 * t191;
+  const S t197 = t196 - 0.00536544;
+  const S t198 = 0.0007 * c5 * s5 + c5 * t194;
+  const S t199 = 0.35658 * s5 + 0.51 * c6 * t191 + 0.51 * s6 * t190;
+  const S t200 = 0.51 * c6 * t190 - 0.51 * s6 * t191;
+  const S t201 = 0.05832 + c5 * t200;
+  const S t202 = (c4 * t201 - s4 * t199) * q[2] + c4 * t197 + s4 * t198;
+  const S t203 = -s5 * t200;
+  const S t204 = c4 * t199 + s4 * t201;
+  const S t205 = -0.154 * c2 * t204 - 0.154 * s2 * t203 - c2 * t195 - s2 * t202;
+  const S t206 = t144 * t205;
+  const S t207 = 0.20482428 + 1.69675939 * c6 * c6 + 1.69675939 * s6 * s6;
+  const S t208 = 0.35658 + 0.92667 * c6 * c6 + 0.92667 * s6 * s6;
+  const S t209 = c5 * t208;
+  const S t210 = -s5 * t208;
+  const S t211 = s4 * t209;
+  const S t212 = -(c4 * q[2] * t209 + c4 * t207) * s2 - 0.154 * c2 * t211 - 0.154 * s2 * t210;
+  const S t213 = t144 * t212;
+  const S t214 = 0.0003 * c2 * c5 - 0.0003 * s2 * s4 * s5;
+  const S t215 = t144 * t214;
+  const S t216 = 4.721 + q[2] * t174 + s4 * t164 - 27.39975 * t173 - c4 * t166;
+  const S t217 = t216 - t143 * t176 * t176;
   const S t218 = 1.0 / t217;
-  const S t219 = -0.0003 * c4 * s5 - t106 * t34 * t67;
+  const S t219 = -0.0003 * c4 * s5 - t143 * t176 * t215;
   const S t220 = t218 * t219;
-  const S t221 = q[2] * t78 + s4 * t71 - c4 * t72;
-  const S t222 = (t221 - t34 * t67 * t80) * t218;
-  const S t223 = 0.782 + t77 - t217 * t222 * t222 - t34 * t80 * t80;
+  const S t221 = q[2] * t187 + s4 * t180 - c4 * t181;
+  const S t222 = -(t143 * t176 * t189 - t221) * t218;
+  const S t223 = 0.782 + t186 - t143 * t189 * t189 - t217 * t222 * t222;
   const S t224 = 1.0 / t223;
-  const S t225 = -t106 * t34 * t80 - t217 * t220 * t222;
+  const S t225 = -t143 * t189 * t215 - t217 * t220 * t222;
   const S t226 = t224 * t225;
-  const S t227 = q[2] * t95 + s4 * t88 - c4 * t89;
-  const S t228 = (t227 - t34 * t67 * t97) * t218;
-  const S t229 = t94 - t217 * t222 * t228 - t34 * t80 * t97;
+  const S t227 = q[2] * t204 + s4 * t197 - c4 * t198;
+  const S t228 = -(t143 * t176 * t206 - t227) * t218;
+  const S t229 = t203 - t143 * t189 * t206 - t217 * t222 * t228;
   const S t230 = t224 * t229;
-  const S t231 = 0.106 - t217 * t228 * t228 - t223 * t230 * t230 - t34 * t97 * t97 - t86;
+  const S t231 = 0.106 - t143 * t206 * t206 - t195 - t217 * t228 * t228 - t223 * t230 * t230;
   const S t232 = 1.0 / t231;
-  const S t233 = 0.0003 * c5 - t106 * t34 * t97 - t217 * t220 * t228 - t223 * t226 * t230;
+  const S t233 = 0.0003 * c5 - t143 * t206 * t215 - t217 * t220 * t228 - t223 * t226 * t230;
   const S t234 = t232 * t233;
-  const S t235 = q[2] * t102 + s4 * t98 - t104 * t34 * t67;
+  const S t235 = q[2] * t211 + s4 * t207 - t143 * t176 * t213;
   const S t236 = t218 * t235;
-  const S t237 = t101 - t104 * t34 * t80 - t217 * t222 * t236;
+  const S t237 = t210 - t143 * t189 * t213 - t217 * t222 * t236;
   const S t238 = t224 * t237;
-  const S t239 = -t104 * t34 * t97 - t217 * t228 * t236 - t223 * t230 * t238;
+  const S t239 = -t143 * t206 * t213 - t217 * t228 * t236 - t223 * t230 * t238;
   const S t240 = t232 * t239;
-  const S t241 = 0.097 + t98 - t104 * t104 * t34 - t217 * t236 * t236 - t223 * t238 * t238 - t231 * t240 * t240;
+  const S t241 = 0.097 + t207 - t143 * t213 * t213 - t217 * t236 * t236 - t223 * t238 * t238 - t231 * t240 * t240;
   const S t242 = 1.0 / t241;
-  const S t243 = -t104 * t106 * t34 - t217 * t220 * t236 - t223 * t226 * t238 - t231 * t234 * t240;
+  const S t243 = -t143 * t213 * t215 - t217 * t220 * t236 - t223 * t226 * t238 - t231 * t234 * t240;
   const S t244 = t242 * t243;
-  const S t245 = 0.0203 - t106 * t106 * t34 - t217 * t220 * t220 - t223 * t226 * t226 - t231 * t234 * t234 - t241 * t244 * t244;
-  const S t246 = t107 * t198 + t114 * t208 - t108 * t204 - t109 * t113;
-  const S t247 = 0.006 * t107 * t113 + 27.39975 * t130 + 4.25 * t115 * t116 - t107 * t200 - t115 * t117;
-  const S t248 = q[2] * t207 + s4 * t196 + t246 - c4 * t191 - t247;
-  const S t249 = tau[1] - t215 * t67 - t248;
-  const S t250 = tau[2] - t212 - t215 * t80 - t222 * t249;
-  const S t251 = t203 + tau[3] - t215 * t97 - t228 * t249 - t230 * t250;
-  const S t252 = tau[4] - t104 * t215 - t195 - t236 * t249 - t238 * t250 - t240 * t251;
-  const S t253 = tau[5] - t106 * t215 - t182 - t220 * t249 - t226 * t250 - t234 * t251 - t244 * t252;
+  const S t245 = 0.0203 - t143 * t215 * t215 - t217 * t220 * t220 - t223 * t226 * t226 - t231 * t234 * t234 - t241 * t244 * t244;
+  const S t246 = t0 * t91 + t101 * t7 - t1 * t97 - t2 * t6;
+  const S t247 = 0.006 * t0 * t6 + 27.39975 * t23 + 4.25 * t8 * t9 - t0 * t93 - t10 * t8;
+  const S t248 = q[2] * t100 + s4 * t89 + t246 - c4 * t84 - t247;
+  const S t249 = tau[1] - t108 * t176 - t248;
+  const S t250 = tau[2] - t105 - t108 * t189 - t222 * t249;
+  const S t251 = t96 + tau[3] - t108 * t206 - t228 * t249 - t230 * t250;
+  const S t252 = tau[4] - t108 * t213 - t236 * t249 - t238 * t250 - t240 * t251 - t88;
+  const S t253 = tau[5] - t108 * t215 - t220 * t249 - t226 * t250 - t234 * t251 - t244 * t252 - t75;
   const S t254 = t253 / t245;
   const S t255 = t242 * t252 - t244 * t254;
   const S t256 = t232 * t251 - t234 * t254 - t240 * t255;
   const S t257 = t224 * t250 - t226 * t254 - t230 * t256 - t238 * t255;
   const S t258 = t218 * t249 - t220 * t254 - t222 * t257 - t228 * t256 - t236 * t255;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t215 * t35 - t104 * t255 - t106 * t254 - t256 * t97 - t257 * t80 - t258 * t67;
+  qdd(0) = t108 * t144 - t176 * t258 - t189 * t257 - t206 * t256 - t213 * t255 - t215 * t254;
   qdd(1) = t258;
   qdd(2) = t257;
   qdd(3) = t256;
@@ -1222,7 +1232,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1275,7 +1285,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 }
 
 template <class S>
-S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1297,7 +1307,7 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

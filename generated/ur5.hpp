@@ -20,6 +20,9 @@
 //   q[4] wrist_2_joint (revolute, rad)
 //   q[5] wrist_3_joint (revolute, rad)
 //
+// Tip frames (frame_names):
+//   0 ee_link, fixed in wrist_3_link (F_tip's frame)
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        222 add, 444 mul, 10 sin/cos
 //   coriolis_vector    190 add, 304 mul, 10 sin/cos
@@ -39,8 +42,14 @@
 
 namespace ur5 {
 
-constexpr int dof = 6;
-inline constexpr const char* joint_names[dof] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+constexpr int nq = 6;    // entries of a configuration q
+constexpr int nv = 6;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = 6;  // the joints' entries are the last num_joints of q and of qd
+inline constexpr const char* joint_names[num_joints] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+constexpr int num_frames = 1;
+inline constexpr const char* frame_names[num_frames] = {"ee_link"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
@@ -49,6 +58,7 @@ constexpr bool has_forward_dynamics = true;  // false: M is singular for any Par
 struct Params {
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
@@ -56,42 +66,42 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 /// M(q): the mass matrix, symmetric positive definite.
 /// 222 add, 444 mul, 10 sin/cos.
 template <class S>
-Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
+Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 190 add, 304 mul, 10 sin/cos.
 template <class S>
-Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 1214 add, 2366 mul, 10 sin/cos.
 template <class S>
-Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 11 add, 33 mul, 6 sin/cos.
 template <class S>
-Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
+Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 212 add, 325 mul, 10 sin/cos.
 template <class S>
-Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Newton-Euler on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 484 add, 870 mul, 6 div, 10 sin/cos.
 template <class S>
-Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 67 add, 118 mul, 10 sin/cos.
 template <class S>
-S kinetic_energy(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 11 add, 19 mul, 6 sin/cos.
 template <class S>
-S potential_energy(const Vector<S>& q, const Params& p = {});
+S potential_energy(const Configuration<S>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
@@ -101,7 +111,7 @@ Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 /// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
 /// 37 add, 68 mul, 10 sin/cos.
 template <class S>
-Vector<S> tip_wrench_torque(const Vector<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -115,7 +125,7 @@ S sign(const S& x) {
 }  // namespace detail
 
 template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -282,7 +292,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
 }
 
 template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -412,7 +422,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -860,7 +870,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -884,7 +894,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 }
 
 template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1019,7 +1029,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1032,281 +1042,281 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c5 = cos(q[4]);
   const S s6 = sin(q[5]);
   const S c6 = cos(q[5]);
-  const S t0 = -c2 * s3 - c3 * s2;
-  const S t1 = s2 * s3 - c2 * c3;
-  const S t2 = c4 * t1 - s4 * t0;
-  const S t3 = -c4 * t0 - s4 * t1;
-  const S t4 = c5 * t3;
-  const S t5 = c6 * t4 - s6 * t2;
-  const S t6 = c6 * t2 + s6 * t4;
-  const S t7 = 0.033822 * c6 * t6 + 0.21942 * t2 - 0.0171364731454 * s6 * t5;
-  const S t8 = 0.01615 * c2 * s3 + 0.01615 * c3 * s2;
-  const S t9 = 0.01615 * s2 * s3 - 0.01615 * c2 * c3;
-  const S t10 = -c4 * t9 - s4 * t8;
-  const S t11 = 0.425 * c2 - 0.39225 * t1;
-  const S t12 = 0.093 * s5 * t2 + c5 * t11 - s5 * t10;
-  const S t13 = t12 - 0.09465 * t4;
-  const S t14 = 0.1879 * t13 + 1.219 * t12;
-  const S t15 = c5 * t10 + s5 * t11 - 0.093 * c5 * t2;
-  const S t16 = c4 * t8 - s4 * t9;
-  const S t17 = 0.093 * t3 + t16;
-  const S t18 = -s5 * t3;
-  const S t19 = 0.09465 * c6 * t18 + c6 * t15 - s6 * t17;
-  const S t20 = 0.09465 * s6 * t18 + c6 * t17 + s6 * t15;
-  const S t21 = 0.1879 * c6 * t19 + 0.1879 * s6 * t20 + 1.219 * t15;
-  const S t22 = 0.093 * s5 * t14 + 0.21942 * t2 + t7 - 0.093 * c5 * t21;
-  const S t23 = 0.017784735 * c6 * t19 + 0.017784735 * s6 * t20 + 0.1283092286764 * t18;
-  const S t24 = 0.0171364731454 * c6 * t5 + 0.033822 * s6 * t6 + 0.111172755531 * t4 - 0.017784735 * t13;
-  const S t25 = 0.1879 * c6 * t20 + 1.219 * t17 - 0.1879 * s6 * t19;
-  const S t26 = 0.093 * t25 + 0.111172755531 * t3 + c5 * t24 - s5 * t23;
-  const S t27 = 0.004095 * t0 - c4 * t26 - s4 * t22;
-  const S t28 = 0.425 * c2 - 0.25 * t1;
-  const S t29 = 1.219 * t11 + c5 * t14 + s5 * t21;
-  const S t30 = 0.049443313556 * t1 + c4 * t22 - 0.39225 * t29 - 0.56875 * t28 - s4 * t26;
-  const S t31 = 1.219 * t16 + t25;
-  const S t32 = 1.219 * t10 + c5 * t21 - s5 * t14;
-  const S t33 = 2.275 * t9 - c4 * t32 - s4 * t31;
-  const S t34 = 2.275 * t8 + c4 * t31 - s4 * t32;
-  const S t35 = 0.1197 * c3 * t34 + 0.1197 * s3 * t33 + c3 * t27 - 0.0151074 * s2 - s3 * t30;
-  const S t36 = 0.1197 * s3 * t34 + c3 * t30 + s3 * t27 - 0.1197 * c3 * t33 - 0.425 * t29 - 0.88490187591 * c2 - 0.966875 * t28;
-  const S t37 = c3 * t33 - 1.14018905 * c2 - s3 * t34;
-  const S t38 = 1.14018905 * s2 + c3 * t34 + s3 * t33;
-  const S t39 = 0.00666 + 0.13585 * s2 * t38 - 0.13585 * c2 * t37 - c2 * t36 - s2 * t35;
-  const S t40 = 1.0 / t39;
-  const S t41 = c6 * s5;
-  const S t42 = s5 * s6;
-  const S t43 = 0.033822 * c6 * t42 - 0.0171364731454 * s6 * t41;
-  const S t44 = -0.39225 * s4 - 0.425 * c3 * s4 - 0.425 * c4 * s3;
-  const S t45 = -s5 * t44;
-  const S t46 = t45 - 0.09465 * s5;
-  const S t47 = 0.1879 * t46 + 1.219 * t45;
-  const S t48 = c5 * t44;
-  const S t49 = 0.39225 * c4 + 0.425 * c3 * c4 - 0.425 * s3 * s4;
-  const S t50 = 0.09465 * c5 * c6 + c6 * t48 - s6 * t49;
-  const S t51 = 0.09465 * c5 * s6 + c6 * t49 + s6 * t48;
-  const S t52 = 0.1879 * c6 * t50 + 0.1879 * s6 * t51 + 1.219 * t48;
-  const S t53 = 0.093 * s5 * t47 + t43 - 0.093 * c5 * t52;
-  const S t54 = 0.017784735 * c6 * t50 + 0.017784735 * s6 * t51 + 0.1283092286764 * c5;
-  const S t55 = 0.0171364731454 * c6 * t41 + 0.033822 * s6 * t42 + 0.111172755531 * s5 - 0.017784735 * t46;
-  const S t56 = 0.1879 * c6 * t51 + 1.219 * t49 - 0.1879 * s6 * t50;
-  const S t57 = 0.093 * t56 + c5 * t55 - s5 * t54;
-  const S t58 = -c4 * t57 - s4 * t53;
-  const S t59 = c5 * t47 + s5 * t52;
-  const S t60 = c4 * t53 - 0.39225 * t59 - s4 * t57;
-  const S t61 = 1.219 * t49 + t56;
-  const S t62 = 1.219 * t44 + c5 * t52 - s5 * t47;
-  const S t63 = 0.966875 * s3 - c4 * t62 - s4 * t61;
-  const S t64 = 0.25 + 0.425 * c3;
-  const S t65 = 2.275 * t64 + c4 * t61 - s4 * t62;
-  const S t66 = 0.1197 * c3 * t65 + 0.1197 * s3 * t63 + c3 * t58 - s3 * t60;
-  const S t67 = 0.1197 * s3 * t65 + c3 * t60 + s3 * t58 - 0.1197 * c3 * t63 - 0.425 * t59;
-  const S t68 = 0.13585 * (2.35004 + c3 * t65 + s3 * t63) * s2 - 0.13585 * (c3 * t63 - s3 * t65) * c2 - c2 * t67 - s2 * t66;
-  const S t69 = t40 * t68;
-  const S t70 = 0.39225 * s4 * s5;
-  const S t71 = t70 - 0.09465 * s5;
-  const S t72 = 0.1879 * t71 + 1.219 * t70;
-  const S t73 = -0.39225 * c5 * s4;
-  const S t74 = 0.09465 * c5 * c6 + c6 * t73 - 0.39225 * c4 * s6;
-  const S t75 = 0.09465 * c5 * s6 + 0.39225 * c4 * c6 + s6 * t73;
-  const S t76 = 0.1879 * c6 * t74 + 0.1879 * s6 * t75 + 1.219 * t73;
-  const S t77 = 0.093 * s5 * t72 + t43 - 0.093 * c5 * t76;
-  const S t78 = 0.017784735 * c6 * t74 + 0.017784735 * s6 * t75 + 0.1283092286764 * c5;
-  const S t79 = 0.0171364731454 * c6 * t41 + 0.033822 * s6 * t42 + 0.111172755531 * s5 - 0.017784735 * t71;
-  const S t80 = 0.1879 * c6 * t75 + 0.47815275 * c4 - 0.1879 * s6 * t74;
-  const S t81 = 0.093 * t80 + c5 * t79 - s5 * t78;
-  const S t82 = -c4 * t81 - s4 * t77;
-  const S t83 = c5 * t72 + s5 * t76;
-  const S t84 = c4 * t77 - 0.39225 * t83 - s4 * t81;
-  const S t85 = 0.47815275 * c4 + t80;
-  const S t86 = c5 * t76 - 0.47815275 * s4 - s5 * t72;
-  const S t87 = -c4 * t86 - s4 * t85;
-  const S t88 = 0.56875 + c4 * t85 - s4 * t86;
-  const S t89 = 0.1197 * c3 * t88 + 0.1197 * s3 * t87 + c3 * t82 - s3 * t84;
-  const S t90 = 0.1197 * s3 * t88 + c3 * t84 + s3 * t82 - 0.1197 * c3 * t87 - 0.425 * t83;
-  const S t91 = 0.13585 * (c3 * t88 + s3 * t87) * s2 - 0.13585 * (c3 * t87 - s3 * t88) * c2 - c2 * t90 - s2 * t89;
-  const S t92 = t40 * t91;
-  const S t93 = 0.09465 * c5 * c6;
-  const S t94 = 0.09465 * c5 * s6;
-  const S t95 = 0.1879 * c6 * t93 + 0.1879 * s6 * t94;
-  const S t96 = t43 - 0.001653980355 * s5 * s5 - 0.093 * c5 * t95;
-  const S t97 = 0.017784735 * c6 * t93 + 0.017784735 * s6 * t94 + 0.1283092286764 * c5;
-  const S t98 = 0.0171364731454 * c6 * t41 + 0.033822 * s6 * t42 + 0.11285608069875 * s5;
-  const S t99 = 0.1879 * c6 * t94 - 0.1879 * s6 * t93;
-  const S t100 = 0.093 * t99 + c5 * t98 - s5 * t97;
-  const S t101 = -c4 * t100 - s4 * t96;
-  const S t102 = s5 * t95 - 0.017784735 * c5 * s5;
-  const S t103 = c4 * t96 - 0.39225 * t102 - s4 * t100;
-  const S t104 = 0.017784735 * s5 * s5 + c5 * t95;
-  const S t105 = -c4 * t104 - s4 * t99;
-  const S t106 = c4 * t99 - s4 * t104;
-  const S t107 = 0.1197 * c3 * t106 + 0.1197 * s3 * t105 + c3 * t101 - s3 * t103;
-  const S t108 = 0.1197 * s3 * t106 + c3 * t103 + s3 * t101 - 0.1197 * c3 * t105 - 0.425 * t102;
-  const S t109 = 0.13585 * (c3 * t106 + s3 * t105) * s2 - 0.13585 * (c3 * t105 - s3 * t106) * c2 - c2 * t108 - s2 * t107;
-  const S t110 = t109 * t40;
-  const S t111 = 0.0171364731454 * s6 * s6 + 0.033822 * c6 * c6 + 0.21942;
-  const S t112 = 0.0166855268546 * c6 * s6;
-  const S t113 = c5 * t112;
-  const S t114 = -c4 * t113 - s4 * t111;
-  const S t115 = c4 * t111 - s4 * t113;
-  const S t116 = -(c3 * t114 - s3 * t115) * s2 - (c3 * t115 + s3 * t114) * c2;
-  const S t117 = t116 * t40;
-  const S t118 = 0.0171364731454 * c4 * s5;
-  const S t119 = 0.0171364731454 * s4 * s5;
-  const S t120 = -(c3 * t118 - s3 * t119) * s2 - (c3 * t119 + s3 * t118) * c2;
-  const S t121 = t120 * t40;
-  const S t122 = -0.13585 * c2 * qd[0];
-  const S t123 = -c2 * qd[0];
-  const S t124 = -qd[0] * s2;
-  const S t125 = 0.13585 * qd[0] * s2;
-  const S t126 = 0.88490187591 * qd[1] + 2.35004 * t125;
-  const S t127 = -qd[1] * t124;
-  const S t128 = 0.0151074 * qd[1] * t124 + 0.88490187591 * t127 + 2.35004 * t122 * t123 - t124 * t126;
-  const S t129 = (0.1197 * t124 + 0.425 * qd[1] + t125) * s3 - (0.1197 * t123 - t122) * c3;
-  const S t130 = c3 * t123 - s3 * t124;
-  const S t131 = c3 * t124 + s3 * t123;
-  const S t132 = (0.1197 * t123 - t122) * s3 + (0.1197 * t124 + 0.425 * qd[1] + t125) * c3;
-  const S t133 = qd[1] + qd[2];
-  const S t134 = 0.56875 * t133 + 2.275 * t132;
-  const S t135 = qd[1] * t123;
-  const S t136 = c3 * t127 - qd[2] * t131 - s3 * t135;
-  const S t137 = t131 * t134 - 0.56875 * t136 - 0.966875 * t127 - 2.275 * t129 * t130;
-  const S t138 = -(0.39225 * t133 + t132) * s4 - c4 * t129;
-  const S t139 = (0.39225 * t133 + t132) * c4 - s4 * t129;
-  const S t140 = -c4 * t131 - s4 * t130;
-  const S t141 = c4 * t130 - s4 * t131;
-  const S t142 = -0.39225 * t136 - 0.425 * t127;
-  const S t143 = 1.219 * t138 * t141 + 1.219 * t142 - 1.219 * t139 * t140;
-  const S t144 = -0.39225 * t130 - 0.425 * t123;
-  const S t145 = (0.093 * t141 - t138) * s5 + c5 * t144;
-  const S t146 = 0.093 * t140 + t139;
-  const S t147 = qd[3] + t133;
-  const S t148 = c5 * t147 - s5 * t140;
-  const S t149 = qd[4] + t141;
-  const S t150 = c3 * t135 + qd[2] * t130 + s3 * t127;
-  const S t151 = c4 * t136 + qd[3] * t140 - s4 * t150;
-  const S t152 = -9.81 * c2 - qd[1] * t122;
-  const S t153 = qd[1] * t125 - 9.81 * s2;
-  const S t154 = (0.1197 * t127 - t153) * s3 + (0.1197 * t135 + t152) * c3;
-  const S t155 = t154 - qd[2] * t129;
-  const S t156 = (0.1197 * t135 + t152) * s3 - (0.1197 * t127 - t153) * c3;
-  const S t157 = qd[2] * t132 + t156;
-  const S t158 = -c4 * t157 - qd[3] * t139 - s4 * t155;
-  const S t159 = s5 * t142 - (0.093 * t151 - t158) * c5;
-  const S t160 = qd[4] * t145 + t159;
-  const S t161 = 1.219 * t146 * t148 + 1.219 * t160 - 1.219 * t145 * t149;
-  const S t162 = c5 * t140 + s5 * t147;
-  const S t163 = t145 - 0.09465 * t162;
-  const S t164 = s5 * t144 - (0.093 * t141 - t138) * c5;
-  const S t165 = (0.09465 * t148 + t164) * s6 + c6 * t146;
-  const S t166 = qd[5] + t148;
-  const S t167 = c6 * t149 + s6 * t162;
-  const S t168 = -c4 * t150 - qd[3] * t141 - s4 * t136;
-  const S t169 = -qd[4] * t162 - s5 * t168;
-  const S t170 = c4 * t155 + qd[3] * t138 - s4 * t157;
-  const S t171 = 0.093 * t168 + t170;
-  const S t172 = (0.09465 * t169 + t160) * c6 - s6 * t171;
-  const S t173 = 0.1879 * t165 * t166 + 0.1879 * t172 - 0.1879 * qd[5] * t165 - 0.1879 * t163 * t167;
-  const S t174 = (0.09465 * t148 + t164) * c6 - s6 * t146;
-  const S t175 = c6 * t162 - s6 * t149;
-  const S t176 = (0.09465 * t169 + t160) * s6 + c6 * t171;
-  const S t177 = 0.1879 * qd[5] * t174 + 0.1879 * t163 * t175 + 0.1879 * t176 - 0.1879 * t166 * t174;
-  const S t178 = c6 * t173 + s6 * t177;
-  const S t179 = t161 + t178;
-  const S t180 = (0.093 * t151 - t158) * s5 + c5 * t142;
-  const S t181 = t180 - qd[4] * t164;
-  const S t182 = 1.219 * t149 * t164 + 1.219 * t181 - 1.219 * t146 * t162;
-  const S t183 = c5 * t168 + qd[4] * t148;
-  const S t184 = 0.1879 * t167 * t174 + 0.1879 * t181 - 0.017784735 * t183 - 0.1879 * t165 * t175;
-  const S t185 = t182 + t184;
-  const S t186 = c5 * t185 + s5 * t179 + t143;
-  const S t187 = 0.191630813556 * t133 + 0.56875 * t132;
-  const S t188 = -0.56875 * t130 - 0.966875 * t123;
-  const S t189 = 0.004095 * t131 * t133 + 0.191630813556 * t136 + 0.24171875 * t127 - 0.966875 * t123 * t129 - t129 * t188 - t131 * t187;
-  const S t190 = 1.219 * t145 * t162 + 1.219 * t171 - 1.219 * t148 * t164;
-  const S t191 = c6 * t177 + t190 - s6 * t173;
-  const S t192 = c6 * t151 + qd[5] * t175 + s6 * t183;
-  const S t193 = c6 * t183 - qd[5] * t167 - s6 * t151;
-  const S t194 = 0.0166855268546 * t166 * t167 + 0.0171364731454 * t193;
-  const S t195 = 0.033822 * s6 * t192 + 0.108247244469 * t148 * t149 + 0.111172755531 * t183 + c6 * t194 - 0.09465 * t184;
-  const S t196 = 0.0171364731454 * t169 - 0.0166855268546 * t167 * t175;
-  const S t197 = 0.09465 * t178 + 0.111172755531 * t169 + t196 - 0.108247244469 * t149 * t162;
-  const S t198 = 0.093 * t191 + 0.108247244469 * t141 * t147 + 0.111172755531 * t168 + c5 * t195 - s5 * t197;
-  const S t199 = 0.033822 * c6 * t192 + 0.21942 * t151 - s6 * t194;
-  const S t200 = c5 * t179 - s5 * t185;
-  const S t201 = 0.21942 * t151 + t199 - 0.093 * t200;
-  const S t202 = c4 * t201 + t189 - 0.39225 * t186 - s4 * t198;
-  const S t203 = 0.191630813556 * t130 + 0.24171875 * t123;
-  const S t204 = 0.004095 * t150 + 0.425 * t123 * t134 + t130 * t187 + t132 * t188 - t133 * t203;
-  const S t205 = t204 - c4 * t198 - s4 * t201;
-  const S t206 = 2.275 * t129 * t133 + 2.275 * t155 - t131 * t188;
-  const S t207 = 1.219 * t139 * t147 + 1.219 * t158 - 1.219 * t141 * t144;
-  const S t208 = t200 + t207;
-  const S t209 = 1.219 * t140 * t144 + 1.219 * t170 - 1.219 * t138 * t147;
-  const S t210 = t191 + t209;
-  const S t211 = c4 * t210 - s4 * t208;
-  const S t212 = t206 + t211;
-  const S t213 = 2.275 * t157 + t130 * t188 - t133 * t134;
-  const S t214 = t213 - c4 * t208 - s4 * t210;
-  const S t215 = c3 * t214 - s3 * t212;
-  const S t216 = c3 * t202 + s3 * t205 + t128 - 0.1197 * t215 - 0.425 * t137 - 0.425 * t186;
-  const S t217 = 0.0151074 * t135 + t123 * t126 - 0.88490187591 * qd[1] * t123 - 2.35004 * t123 * t125;
-  const S t218 = c3 * t212 + s3 * t214;
-  const S t219 = 0.1197 * t218 + c3 * t205 + t217 - s3 * t202;
-  const S t220 = 2.35004 * t123 * t124 + 8.393 * qd[1] * t122 + 8.393 * t152;
-  const S t221 = 2.35004 * qd[1] + 8.393 * t125;
-  const S t222 = 8.393 * t153 - 2.35004 * t123 * t123 - qd[1] * t221;
-  const S t223 = (t215 + t222) * c2 - (t218 + t220) * s2;
-  const S t224 = -0.13585 * t223 - c2 * t216 - s2 * t219;
-  const S t225 = tau[0] - t224;
-  const S t226 = 0.160616069087 + 0.39225 * c4 * t61 + 0.56875 * t64 + c5 * t54 + s5 * t55 - 0.39225 * s4 * t62;
-  const S t227 = 0.425 * c3 * t65 + 0.425 * s3 * t63 + 0.88490187591 + t226;
-  const S t228 = t227 - t39 * t69 * t69;
+  const S t0 = -0.13585 * c2 * qd[0];
+  const S t1 = -c2 * qd[0];
+  const S t2 = -qd[0] * s2;
+  const S t3 = 0.13585 * qd[0] * s2;
+  const S t4 = 0.88490187591 * qd[1] + 2.35004 * t3;
+  const S t5 = -qd[1] * t2;
+  const S t6 = 0.0151074 * qd[1] * t2 + 0.88490187591 * t5 + 2.35004 * t0 * t1 - t2 * t4;
+  const S t7 = (0.1197 * t2 + 0.425 * qd[1] + t3) * s3 - (0.1197 * t1 - t0) * c3;
+  const S t8 = c3 * t1 - s3 * t2;
+  const S t9 = c3 * t2 + s3 * t1;
+  const S t10 = (0.1197 * t1 - t0) * s3 + (0.1197 * t2 + 0.425 * qd[1] + t3) * c3;
+  const S t11 = qd[1] + qd[2];
+  const S t12 = 0.56875 * t11 + 2.275 * t10;
+  const S t13 = qd[1] * t1;
+  const S t14 = c3 * t5 - qd[2] * t9 - s3 * t13;
+  const S t15 = t12 * t9 - 0.56875 * t14 - 0.966875 * t5 - 2.275 * t7 * t8;
+  const S t16 = -(0.39225 * t11 + t10) * s4 - c4 * t7;
+  const S t17 = (0.39225 * t11 + t10) * c4 - s4 * t7;
+  const S t18 = -c4 * t9 - s4 * t8;
+  const S t19 = c4 * t8 - s4 * t9;
+  const S t20 = -0.39225 * t14 - 0.425 * t5;
+  const S t21 = 1.219 * t16 * t19 + 1.219 * t20 - 1.219 * t17 * t18;
+  const S t22 = -0.39225 * t8 - 0.425 * t1;
+  const S t23 = (0.093 * t19 - t16) * s5 + c5 * t22;
+  const S t24 = 0.093 * t18 + t17;
+  const S t25 = qd[3] + t11;
+  const S t26 = c5 * t25 - s5 * t18;
+  const S t27 = qd[4] + t19;
+  const S t28 = c3 * t13 + qd[2] * t8 + s3 * t5;
+  const S t29 = c4 * t14 + qd[3] * t18 - s4 * t28;
+  const S t30 = -9.81 * c2 - qd[1] * t0;
+  const S t31 = qd[1] * t3 - 9.81 * s2;
+  const S t32 = (0.1197 * t13 + t30) * c3 + (0.1197 * t5 - t31) * s3;
+  const S t33 = t32 - qd[2] * t7;
+  const S t34 = (0.1197 * t13 + t30) * s3 - (0.1197 * t5 - t31) * c3;
+  const S t35 = qd[2] * t10 + t34;
+  const S t36 = -c4 * t35 - qd[3] * t17 - s4 * t33;
+  const S t37 = s5 * t20 - (0.093 * t29 - t36) * c5;
+  const S t38 = qd[4] * t23 + t37;
+  const S t39 = 1.219 * t24 * t26 + 1.219 * t38 - 1.219 * t23 * t27;
+  const S t40 = c5 * t18 + s5 * t25;
+  const S t41 = t23 - 0.09465 * t40;
+  const S t42 = s5 * t22 - (0.093 * t19 - t16) * c5;
+  const S t43 = (0.09465 * t26 + t42) * s6 + c6 * t24;
+  const S t44 = qd[5] + t26;
+  const S t45 = c6 * t27 + s6 * t40;
+  const S t46 = -c4 * t28 - qd[3] * t19 - s4 * t14;
+  const S t47 = -qd[4] * t40 - s5 * t46;
+  const S t48 = c4 * t33 + qd[3] * t16 - s4 * t35;
+  const S t49 = 0.093 * t46 + t48;
+  const S t50 = (0.09465 * t47 + t38) * c6 - s6 * t49;
+  const S t51 = 0.1879 * t43 * t44 + 0.1879 * t50 - 0.1879 * qd[5] * t43 - 0.1879 * t41 * t45;
+  const S t52 = (0.09465 * t26 + t42) * c6 - s6 * t24;
+  const S t53 = c6 * t40 - s6 * t27;
+  const S t54 = (0.09465 * t47 + t38) * s6 + c6 * t49;
+  const S t55 = 0.1879 * qd[5] * t52 + 0.1879 * t41 * t53 + 0.1879 * t54 - 0.1879 * t44 * t52;
+  const S t56 = c6 * t51 + s6 * t55;
+  const S t57 = t39 + t56;
+  const S t58 = (0.093 * t29 - t36) * s5 + c5 * t20;
+  const S t59 = t58 - qd[4] * t42;
+  const S t60 = 1.219 * t27 * t42 + 1.219 * t59 - 1.219 * t24 * t40;
+  const S t61 = c5 * t46 + qd[4] * t26;
+  const S t62 = 0.1879 * t45 * t52 + 0.1879 * t59 - 0.017784735 * t61 - 0.1879 * t43 * t53;
+  const S t63 = t60 + t62;
+  const S t64 = c5 * t63 + s5 * t57 + t21;
+  const S t65 = 0.191630813556 * t11 + 0.56875 * t10;
+  const S t66 = -0.56875 * t8 - 0.966875 * t1;
+  const S t67 = 0.004095 * t11 * t9 + 0.191630813556 * t14 + 0.24171875 * t5 - 0.966875 * t1 * t7 - t65 * t9 - t66 * t7;
+  const S t68 = 1.219 * t23 * t40 + 1.219 * t49 - 1.219 * t26 * t42;
+  const S t69 = c6 * t55 + t68 - s6 * t51;
+  const S t70 = c6 * t29 + qd[5] * t53 + s6 * t61;
+  const S t71 = c6 * t61 - qd[5] * t45 - s6 * t29;
+  const S t72 = 0.0166855268546 * t44 * t45 + 0.0171364731454 * t71;
+  const S t73 = 0.033822 * s6 * t70 + 0.108247244469 * t26 * t27 + 0.111172755531 * t61 + c6 * t72 - 0.09465 * t62;
+  const S t74 = 0.0171364731454 * t47 - 0.0166855268546 * t45 * t53;
+  const S t75 = 0.09465 * t56 + 0.111172755531 * t47 + t74 - 0.108247244469 * t27 * t40;
+  const S t76 = 0.093 * t69 + 0.108247244469 * t19 * t25 + 0.111172755531 * t46 + c5 * t73 - s5 * t75;
+  const S t77 = 0.033822 * c6 * t70 + 0.21942 * t29 - s6 * t72;
+  const S t78 = c5 * t57 - s5 * t63;
+  const S t79 = 0.21942 * t29 + t77 - 0.093 * t78;
+  const S t80 = c4 * t79 + t67 - 0.39225 * t64 - s4 * t76;
+  const S t81 = 0.191630813556 * t8 + 0.24171875 * t1;
+  const S t82 = 0.004095 * t28 + 0.425 * t1 * t12 + t10 * t66 + t65 * t8 - t11 * t81;
+  const S t83 = t82 - c4 * t76 - s4 * t79;
+  const S t84 = 2.275 * t11 * t7 + 2.275 * t33 - t66 * t9;
+  const S t85 = 1.219 * t17 * t25 + 1.219 * t36 - 1.219 * t19 * t22;
+  const S t86 = t78 + t85;
+  const S t87 = 1.219 * t18 * t22 + 1.219 * t48 - 1.219 * t16 * t25;
+  const S t88 = t69 + t87;
+  const S t89 = c4 * t88 - s4 * t86;
+  const S t90 = t84 + t89;
+  const S t91 = 2.275 * t35 + t66 * t8 - t11 * t12;
+  const S t92 = t91 - c4 * t86 - s4 * t88;
+  const S t93 = c3 * t92 - s3 * t90;
+  const S t94 = c3 * t80 + s3 * t83 + t6 - 0.1197 * t93 - 0.425 * t15 - 0.425 * t64;
+  const S t95 = 0.0151074 * t13 + t1 * t4 - 0.88490187591 * qd[1] * t1 - 2.35004 * t1 * t3;
+  const S t96 = c3 * t90 + s3 * t92;
+  const S t97 = 0.1197 * t96 + c3 * t83 + t95 - s3 * t80;
+  const S t98 = 2.35004 * t1 * t2 + 8.393 * qd[1] * t0 + 8.393 * t30;
+  const S t99 = 2.35004 * qd[1] + 8.393 * t3;
+  const S t100 = 8.393 * t31 - 2.35004 * t1 * t1 - qd[1] * t99;
+  const S t101 = (t100 + t93) * c2 - (t96 + t98) * s2;
+  const S t102 = -0.13585 * t101 - c2 * t94 - s2 * t97;
+  const S t103 = tau[0] - t102;
+  const S t104 = -c2 * s3 - c3 * s2;
+  const S t105 = s2 * s3 - c2 * c3;
+  const S t106 = c4 * t105 - s4 * t104;
+  const S t107 = -c4 * t104 - s4 * t105;
+  const S t108 = c5 * t107;
+  const S t109 = c6 * t108 - s6 * t106;
+  const S t110 = c6 * t106 + s6 * t108;
+  const S t111 = 0.033822 * c6 * t110 + 0.21942 * t106 - 0.0171364731454 * s6 * t109;
+  const S t112 = 0.01615 * c2 * s3 + 0.01615 * c3 * s2;
+  const S t113 = 0.01615 * s2 * s3 - 0.01615 * c2 * c3;
+  const S t114 = -c4 * t113 - s4 * t112;
+  const S t115 = 0.425 * c2 - 0.39225 * t105;
+  const S t116 = 0.093 * s5 * t106 + c5 * t115 - s5 * t114;
+  const S t117 = t116 - 0.09465 * t108;
+  const S t118 = 0.1879 * t117 + 1.219 * t116;
+  const S t119 = c5 * t114 + s5 * t115 - 0.093 * c5 * t106;
+  const S t120 = c4 * t112 - s4 * t113;
+  const S t121 = 0.093 * t107 + t120;
+  const S t122 = -s5 * t107;
+  const S t123 = 0.09465 * c6 * t122 + c6 * t119 - s6 * t121;
+  const S t124 = 0.09465 * s6 * t122 + c6 * t121 + s6 * t119;
+  const S t125 = 0.1879 * c6 * t123 + 0.1879 * s6 * t124 + 1.219 * t119;
+  const S t126 = 0.093 * s5 * t118 + 0.21942 * t106 + t111 - 0.093 * c5 * t125;
+  const S t127 = 0.017784735 * c6 * t123 + 0.017784735 * s6 * t124 + 0.1283092286764 * t122;
+  const S t128 = 0.0171364731454 * c6 * t109 + 0.033822 * s6 * t110 + 0.111172755531 * t108 - 0.017784735 * t117;
+  const S t129 = 0.1879 * c6 * t124 + 1.219 * t121 - 0.1879 * s6 * t123;
+  const S t130 = 0.093 * t129 + 0.111172755531 * t107 + c5 * t128 - s5 * t127;
+  const S t131 = 0.004095 * t104 - c4 * t130 - s4 * t126;
+  const S t132 = 0.425 * c2 - 0.25 * t105;
+  const S t133 = 1.219 * t115 + c5 * t118 + s5 * t125;
+  const S t134 = 0.049443313556 * t105 + c4 * t126 - 0.39225 * t133 - 0.56875 * t132 - s4 * t130;
+  const S t135 = 1.219 * t120 + t129;
+  const S t136 = 1.219 * t114 + c5 * t125 - s5 * t118;
+  const S t137 = 2.275 * t113 - c4 * t136 - s4 * t135;
+  const S t138 = 2.275 * t112 + c4 * t135 - s4 * t136;
+  const S t139 = 0.1197 * c3 * t138 + 0.1197 * s3 * t137 + c3 * t131 - 0.0151074 * s2 - s3 * t134;
+  const S t140 = 0.1197 * s3 * t138 + c3 * t134 + s3 * t131 - 0.1197 * c3 * t137 - 0.425 * t133 - 0.88490187591 * c2 - 0.966875 * t132;
+  const S t141 = c3 * t137 - 1.14018905 * c2 - s3 * t138;
+  const S t142 = 1.14018905 * s2 + c3 * t138 + s3 * t137;
+  const S t143 = 0.00666 + 0.13585 * s2 * t142 - 0.13585 * c2 * t141 - c2 * t140 - s2 * t139;
+  const S t144 = 1.0 / t143;
+  const S t145 = c6 * s5;
+  const S t146 = s5 * s6;
+  const S t147 = 0.033822 * c6 * t146 - 0.0171364731454 * s6 * t145;
+  const S t148 = -0.39225 * s4 - 0.425 * c3 * s4 - 0.425 * c4 * s3;
+  const S t149 = -s5 * t148;
+  const S t150 = t149 - 0.09465 * s5;
+  const S t151 = 0.1879 * t150 + 1.219 * t149;
+  const S t152 = c5 * t148;
+  const S t153 = 0.39225 * c4 + 0.425 * c3 * c4 - 0.425 * s3 * s4;
+  const S t154 = 0.09465 * c5 * c6 + c6 * t152 - s6 * t153;
+  const S t155 = 0.09465 * c5 * s6 + c6 * t153 + s6 * t152;
+  const S t156 = 0.1879 * c6 * t154 + 0.1879 * s6 * t155 + 1.219 * t152;
+  const S t157 = 0.093 * s5 * t151 + t147 - 0.093 * c5 * t156;
+  const S t158 = 0.017784735 * c6 * t154 + 0.017784735 * s6 * t155 + 0.1283092286764 * c5;
+  const S t159 = 0.0171364731454 * c6 * t145 + 0.033822 * s6 * t146 + 0.111172755531 * s5 - 0.017784735 * t150;
+  const S t160 = 0.1879 * c6 * t155 + 1.219 * t153 - 0.1879 * s6 * t154;
+  const S t161 = 0.093 * t160 + c5 * t159 - s5 * t158;
+  const S t162 = -c4 * t161 - s4 * t157;
+  const S t163 = c5 * t151 + s5 * t156;
+  const S t164 = c4 * t157 - 0.39225 * t163 - s4 * t161;
+  const S t165 = 1.219 * t153 + t160;
+  const S t166 = 1.219 * t148 + c5 * t156 - s5 * t151;
+  const S t167 = 0.966875 * s3 - c4 * t166 - s4 * t165;
+  const S t168 = 0.25 + 0.425 * c3;
+  const S t169 = 2.275 * t168 + c4 * t165 - s4 * t166;
+  const S t170 = 0.1197 * c3 * t169 + 0.1197 * s3 * t167 + c3 * t162 - s3 * t164;
+  const S t171 = 0.1197 * s3 * t169 + c3 * t164 + s3 * t162 - 0.1197 * c3 * t167 - 0.425 * t163;
+  const S t172 = 0.13585 * (2.35004 + c3 * t169 + s3 * t167) * s2 - 0.13585 * (c3 * t167 - s3 * t169) * c2 - c2 * t171 - s2 * t170;
+  const S t173 = t144 * t172;
+  const S t174 = 0.39225 * s4 * s5;
+  const S t175 = t174 - 0.09465 * s5;
+  const S t176 = 0.1879 * t175 + 1.219 * t174;
+  const S t177 = -0.39225 * c5 * s4;
+  const S t178 = 0.09465 * c5 * c6 + c6 * t177 - 0.39225 * c4 * s6;
+  const S t179 = 0.09465 * c5 * s6 + 0.39225 * c4 * c6 + s6 * t177;
+  const S t180 = 0.1879 * c6 * t178 + 0.1879 * s6 * t179 + 1.219 * t177;
+  const S t181 = 0.093 * s5 * t176 + t147 - 0.093 * c5 * t180;
+  const S t182 = 0.017784735 * c6 * t178 + 0.017784735 * s6 * t179 + 0.1283092286764 * c5;
+  const S t183 = 0.0171364731454 * c6 * t145 + 0.033822 * s6 * t146 + 0.111172755531 * s5 - 0.017784735 * t175;
+  const S t184 = 0.1879 * c6 * t179 + 0.47815275 * c4 - 0.1879 * s6 * t178;
+  const S t185 = 0.093 * t184 + c5 * t183 - s5 * t182;
+  const S t186 = -c4 * t185 - s4 * t181;
+  const S t187 = c5 * t176 + s5 * t180;
+  const S t188 = c4 * t181 - 0.39225 * t187 - s4 * t185;
+  const S t189 = 0.47815275 * c4 + t184;
+  const S t190 = c5 * t180 - 0.47815275 * s4 - s5 * t176;
+  const S t191 = -c4 * t190 - s4 * t189;
+  const S t192 = 0.56875 + c4 * t189 - s4 * t190;
+  const S t193 = 0.1197 * c3 * t192 + 0.1197 * s3 * t191 + c3 * t186 - s3 * t188;
+  const S t194 = 0.1197 * s3 * t192 + c3 * t188 + s3 * t186 - 0.1197 * c3 * t191 - 0.425 * t187;
+  const S t195 = 0.13585 * (c3 * t192 + s3 * t191) * s2 - 0.13585 * (c3 * t191 - s3 * t192) * c2 - c2 * t194 - s2 * t193;
+  const S t196 = t144 * t195;
+  const S t197 = 0.09465 * c5 * c6;
+  const S t198 = 0.09465 * c5 * s6;
+  const S t199 = 0.1879 * c6 * t197 + 0.1879 * s6 * t198;
+  const S t200 = t147 - 0.001653980355 * s5 * s5 - 0.093 * c5 * t199;
+  const S t201 = 0.017784735 * c6 * t197 + 0.017784735 * s6 * t198 + 0.1283092286764 * c5;
+  const S t202 = 0.0171364731454 * c6 * t145 + 0.033822 * s6 * t146 + 0.11285608069875 * s5;
+  const S t203 = 0.1879 * c6 * t198 - 0.1879 * s6 * t197;
+  const S t204 = 0.093 * t203 + c5 * t202 - s5 * t201;
+  const S t205 = -c4 * t204 - s4 * t200;
+  const S t206 = s5 * t199 - 0.017784735 * c5 * s5;
+  const S t207 = c4 * t200 - 0.39225 * t206 - s4 * t204;
+  const S t208 = 0.017784735 * s5 * s5 + c5 * t199;
+  const S t209 = -c4 * t208 - s4 * t203;
+  const S t210 = c4 * t203 - s4 * t208;
+  const S t211 = 0.1197 * c3 * t210 + 0.1197 * s3 * t209 + c3 * t205 - s3 * t207;
+  const S t212 = 0.1197 * s3 * t210 + c3 * t207 + s3 * t205 - 0.1197 * c3 * t209 - 0.425 * t206;
+  const S t213 = 0.13585 * (c3 * t210 + s3 * t209) * s2 - 0.13585 * (c3 * t209 - s3 * t210) * c2 - c2 * t212 - s2 * t211;
+  const S t214 = t144 * t213;
+  const S t215 = 0.0171364731454 * s6 * s6 + 0.033822 * c6 * c6 + 0.21942;
+  const S t216 = 0.0166855268546 * c6 * s6;
+  const S t217 = c5 * t216;
+  const S t218 = -c4 * t217 - s4 * t215;
+  const S t219 = c4 * t215 - s4 * t217;
+  const S t220 = -(c3 * t218 - s3 * t219) * s2 - (c3 * t219 + s3 * t218) * c2;
+  const S t221 = t144 * t220;
+  const S t222 = 0.0171364731454 * c4 * s5;
+  const S t223 = 0.0171364731454 * s4 * s5;
+  const S t224 = -(c3 * t222 - s3 * t223) * s2 - (c3 * t223 + s3 * t222) * c2;
+  const S t225 = t144 * t224;
+  const S t226 = 0.160616069087 + 0.39225 * c4 * t165 + 0.56875 * t168 + c5 * t158 + s5 * t159 - 0.39225 * s4 * t166;
+  const S t227 = 0.425 * c3 * t169 + 0.425 * s3 * t167 + 0.88490187591 + t226;
+  const S t228 = t227 - t143 * t173 * t173;
   const S t229 = 1.0 / t228;
-  const S t230 = (0.0171364731454 * c5 - t121 * t39 * t69) * t229;
-  const S t231 = 0.302803569087 + 0.39225 * c4 * t85 + c5 * t78 + s5 * t79 - 0.39225 * s4 * t86;
-  const S t232 = 0.425 * c3 * t88 + 0.425 * s3 * t87 + t231;
-  const S t233 = (t232 - t39 * t69 * t92) * t229;
-  const S t234 = t231 - t228 * t233 * t233 - t39 * t92 * t92;
+  const S t230 = (0.0171364731454 * c5 - t143 * t173 * t225) * t229;
+  const S t231 = 0.302803569087 + 0.39225 * c4 * t189 + c5 * t182 + s5 * t183 - 0.39225 * s4 * t190;
+  const S t232 = 0.425 * c3 * t192 + 0.425 * s3 * t191 + t231;
+  const S t233 = -(t143 * t173 * t196 - t232) * t229;
+  const S t234 = t231 - t143 * t196 * t196 - t228 * t233 * t233;
   const S t235 = 1.0 / t234;
-  const S t236 = 0.0171364731454 * c5 - t121 * t39 * t92 - t228 * t230 * t233;
+  const S t236 = 0.0171364731454 * c5 - t143 * t196 * t225 - t228 * t230 * t233;
   const S t237 = t235 * t236;
-  const S t238 = 0.111172755531 + c5 * t97 + s5 * t98;
-  const S t239 = 0.39225 * c4 * t99 + t238 - 0.39225 * s4 * t104;
-  const S t240 = 0.425 * c3 * t106 + 0.425 * s3 * t105 + t239;
-  const S t241 = -(t110 * t39 * t69 - t240) * t229;
-  const S t242 = t239 - t110 * t39 * t92 - t228 * t233 * t241;
+  const S t238 = 0.111172755531 + c5 * t201 + s5 * t202;
+  const S t239 = 0.39225 * c4 * t203 + t238 - 0.39225 * s4 * t208;
+  const S t240 = 0.425 * c3 * t210 + 0.425 * s3 * t209 + t239;
+  const S t241 = -(t143 * t173 * t214 - t240) * t229;
+  const S t242 = t239 - t143 * t196 * t214 - t228 * t233 * t241;
   const S t243 = t235 * t242;
-  const S t244 = t238 - t110 * t110 * t39 - t228 * t241 * t241 - t234 * t243 * t243;
+  const S t244 = t238 - t143 * t214 * t214 - t228 * t241 * t241 - t234 * t243 * t243;
   const S t245 = 1.0 / t244;
-  const S t246 = 0.0171364731454 * c5 - t110 * t121 * t39 - t228 * t230 * t241 - t234 * t237 * t243;
+  const S t246 = 0.0171364731454 * c5 - t143 * t214 * t225 - t228 * t230 * t241 - t234 * t237 * t243;
   const S t247 = t245 * t246;
-  const S t248 = s5 * t112;
-  const S t249 = -(t117 * t39 * t69 - t248) * t229;
-  const S t250 = t248 - t117 * t39 * t92 - t228 * t233 * t249;
+  const S t248 = s5 * t216;
+  const S t249 = -(t143 * t173 * t221 - t248) * t229;
+  const S t250 = t248 - t143 * t196 * t221 - t228 * t233 * t249;
   const S t251 = t235 * t250;
-  const S t252 = t248 - t110 * t117 * t39 - t228 * t241 * t249 - t234 * t243 * t251;
+  const S t252 = t248 - t143 * t214 * t221 - t228 * t241 * t249 - t234 * t243 * t251;
   const S t253 = t245 * t252;
-  const S t254 = t111 - t117 * t117 * t39 - t228 * t249 * t249 - t234 * t251 * t251 - t244 * t253 * t253;
+  const S t254 = t215 - t143 * t221 * t221 - t228 * t249 * t249 - t234 * t251 * t251 - t244 * t253 * t253;
   const S t255 = 1.0 / t254;
-  const S t256 = -t117 * t121 * t39 - t228 * t230 * t249 - t234 * t237 * t251 - t244 * t247 * t253;
+  const S t256 = -t143 * t221 * t225 - t228 * t230 * t249 - t234 * t237 * t251 - t244 * t247 * t253;
   const S t257 = t255 * t256;
-  const S t258 = 0.0171364731454 - t121 * t121 * t39 - t228 * t230 * t230 - t234 * t237 * t237 - t244 * t247 * t247 - t254 * t257 * t257;
-  const S t259 = 0.86979447591 * t123 * t124 + 2.35004 * t152 + t122 * t221 - 8.393 * t122 * t125;
-  const S t260 = 0.56875 * t155 + t129 * t134 + t131 * t203 - 0.004095 * t130 * t131 - 2.275 * t129 * t132;
-  const S t261 = c5 * t197 + s5 * t195 - 0.108247244469 * t140 * t141;
-  const S t262 = 0.39225 * t211 + t260 + t261;
-  const S t263 = tau[1] - 0.425 * t218 - t225 * t69 - t259 - t262;
-  const S t264 = tau[2] - t225 * t92 - t233 * t263 - t262;
-  const S t265 = tau[3] - t110 * t225 - t241 * t263 - t243 * t264 - t261;
-  const S t266 = tau[4] - t117 * t225 - t199 - t249 * t263 - t251 * t264 - t253 * t265;
-  const S t267 = tau[5] - t121 * t225 - t196 - t230 * t263 - t237 * t264 - t247 * t265 - t257 * t266;
+  const S t258 = 0.0171364731454 - t143 * t225 * t225 - t228 * t230 * t230 - t234 * t237 * t237 - t244 * t247 * t247 - t254 * t257 * t257;
+  const S t259 = 0.86979447591 * t1 * t2 + 2.35004 * t30 + t0 * t99 - 8.393 * t0 * t3;
+  const S t260 = 0.56875 * t33 + t12 * t7 + t81 * t9 - 0.004095 * t8 * t9 - 2.275 * t10 * t7;
+  const S t261 = c5 * t75 + s5 * t73 - 0.108247244469 * t18 * t19;
+  const S t262 = 0.39225 * t89 + t260 + t261;
+  const S t263 = tau[1] - 0.425 * t96 - t103 * t173 - t259 - t262;
+  const S t264 = tau[2] - t103 * t196 - t233 * t263 - t262;
+  const S t265 = tau[3] - t103 * t214 - t241 * t263 - t243 * t264 - t261;
+  const S t266 = tau[4] - t103 * t221 - t249 * t263 - t251 * t264 - t253 * t265 - t77;
+  const S t267 = tau[5] - t103 * t225 - t230 * t263 - t237 * t264 - t247 * t265 - t257 * t266 - t74;
   const S t268 = t267 / t258;
   const S t269 = t255 * t266 - t257 * t268;
   const S t270 = t245 * t265 - t247 * t268 - t253 * t269;
   const S t271 = t235 * t264 - t237 * t268 - t243 * t270 - t251 * t269;
   const S t272 = t229 * t263 - t230 * t268 - t233 * t271 - t241 * t270 - t249 * t269;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t225 * t40 - t110 * t270 - t117 * t269 - t121 * t268 - t271 * t92 - t272 * t69;
+  qdd(0) = t103 * t144 - t173 * t272 - t196 * t271 - t214 * t270 - t221 * t269 - t225 * t268;
   qdd(1) = t272;
   qdd(2) = t271;
   qdd(3) = t270;
@@ -1316,7 +1326,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1368,7 +1378,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 }
 
 template <class S>
-S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1392,7 +1402,7 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

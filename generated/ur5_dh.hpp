@@ -20,6 +20,9 @@
 //   q[4] wrist_2_joint (revolute, rad)
 //   q[5] wrist_3_joint (revolute, rad)
 //
+// Tip frames (frame_names):
+//   0 ee_link, fixed in wrist_3_link (F_tip's frame)
+//
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix        264 add, 492 mul, 10 sin/cos
 //   coriolis_vector    263 add, 387 mul, 10 sin/cos
@@ -39,8 +42,14 @@
 
 namespace ur5_dh {
 
-constexpr int dof = 6;
-inline constexpr const char* joint_names[dof] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+constexpr int nq = 6;    // entries of a configuration q
+constexpr int nv = 6;    // entries of a velocity qd, an acceleration qdd and of tau
+constexpr int dof = nv;
+constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = 6;  // the joints' entries are the last num_joints of q and of qd
+inline constexpr const char* joint_names[num_joints] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+constexpr int num_frames = 1;
+inline constexpr const char* frame_names[num_frames] = {"ee_link"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
@@ -49,6 +58,7 @@ constexpr bool has_forward_dynamics = true;  // false: M is singular for any Par
 struct Params {
 };
 
+template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
@@ -56,42 +66,42 @@ template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
 /// M(q): the mass matrix, symmetric positive definite.
 /// 264 add, 492 mul, 10 sin/cos.
 template <class S>
-Matrix<S> mass_matrix(const Vector<S>& q, const Params& p = {});
+Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 263 add, 387 mul, 10 sin/cos.
 template <class S>
-Vector<S> coriolis_vector(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 1381 add, 2568 mul, 10 sin/cos.
 template <class S>
-Matrix<S> coriolis_matrix(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 15 add, 37 mul, 6 sin/cos.
 template <class S>
-Vector<S> gravity_vector(const Vector<S>& q, const Params& p = {});
+Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 296 add, 425 mul, 10 sin/cos.
 template <class S>
-Vector<S> inverse_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (c + g: Newton-Euler on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 605 add, 1011 mul, 6 div, 10 sin/cos.
 template <class S>
-Vector<S> forward_dynamics(const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 78 add, 136 mul, 10 sin/cos.
 template <class S>
-S kinetic_energy(const Vector<S>& q, const Vector<S>& qd, const Params& p = {});
+S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 13 add, 22 mul, 6 sin/cos.
 template <class S>
-S potential_energy(const Vector<S>& q, const Params& p = {});
+S potential_energy(const Configuration<S>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
@@ -101,7 +111,7 @@ Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 /// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
 /// 37 add, 71 mul, 10 sin/cos.
 template <class S>
-Vector<S> tip_wrench_torque(const Vector<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -115,7 +125,7 @@ S sign(const S& x) {
 }  // namespace detail
 
 template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -292,7 +302,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] cons
 }
 
 template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -446,7 +456,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -936,7 +946,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] 
 }
 
 template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -960,7 +970,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] c
 }
 
 template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1120,7 +1130,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1133,318 +1143,318 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
   const S c5 = cos(q[4]);
   const S s6 = sin(q[5]);
   const S c6 = cos(q[5]);
-  const S t0 = c2 * c3 - s2 * s3;
-  const S t1 = 0.39225 * c2 * c3 + 0.425 * c2 - 0.39225 * s2 * s3;
-  const S t2 = t1 - 0.14225 * t0;
-  const S t3 = c2 * s3 + c3 * s2;
-  const S t4 = s4 * t3 - c4 * t0;
-  const S t5 = 0.10915 * c4 * t0 - 0.10915 * s4 * t3;
-  const S t6 = 0.093 * t4 + t5;
-  const S t7 = 0.10915 * c4 * t3 + 0.10915 * s4 * t0;
-  const S t8 = c4 * t3 + s4 * t0;
-  const S t9 = c5 * t5 + s5 * t1 - 0.09465 * s5 * t8;
-  const S t10 = c5 * t8;
-  const S t11 = c6 * t9 - 0.0823 * c6 * t4 - 0.0823 * s6 * t10 - s6 * t7;
-  const S t12 = -c6 * t4 - s6 * t10;
-  const S t13 = t11 - 0.0823 * t12;
-  const S t14 = 0.0823 * s6 * t4 - 0.0823 * c6 * t10 - c6 * t7 - s6 * t9;
-  const S t15 = c6 * t10 - s6 * t4;
-  const S t16 = 0.0823 * t15 + t14;
-  const S t17 = 0.033822 * t12 - 0.01546417 * t13;
-  const S t18 = 0.01546417 * t16 + 0.0171364731454 * t15;
-  const S t19 = 0.01546417 * c6 * t13 + c6 * t17 + s6 * t18 - 0.01546417 * s6 * t16 - 0.21942 * t4;
-  const S t20 = 0.113367 * t6 + 0.21942 * t4 - t19;
-  const S t21 = t7 - 0.093 * t8;
-  const S t22 = -s5 * t8;
-  const S t23 = t9 - 0.09465 * t22;
-  const S t24 = c5 * t1 - 0.09465 * c5 * t8 - s5 * t5;
-  const S t25 = 0.09465 * t10 + t24;
-  const S t26 = 0.111172755531 * t10 + 0.11537835 * t25 + c6 * t18 - 0.01546417 * c6 * t16 - 0.01546417 * s6 * t13 - s6 * t17;
-  const S t27 = 0.1879 * t24 + 1.219 * t25;
-  const S t28 = 0.1879 * c6 * t13 + 1.219 * t23 - 0.1879 * s6 * t16;
-  const S t29 = (0.11537835 * t23 - 0.1283092286764 * t22) * s5 + 0.111172755531 * t8 + c5 * t26 - 0.09465 * c5 * t27 - 0.09465 * s5 * t28 - 0.113367 * t21;
-  const S t30 = 1.219 * t21 + 1.219 * t7 - 0.1879 * c6 * t16 - 0.1879 * s6 * t13;
-  const S t31 = 1.219 * t6 + c5 * t28 - s5 * t27;
-  const S t32 = 0.0500366847435 * t0 + 0.10915 * c4 * t31 + 0.10915 * s4 * t30 + s4 * t29 - 0.32361875 * t2 - c4 * t20;
-  const S t33 = 0.0046883711875 * t3 + 0.10915 * c4 * t30 + c4 * t29 + s4 * t20 - 0.10915 * s4 * t31;
-  const S t34 = 1.219 * t1 + 2.275 * t2 + c5 * t27 + s5 * t28;
-  const S t35 = 0.0410295583525 * c2 + 0.39225 * c3 * t34 + c3 * t32 + s3 * t33;
-  const S t36 = 0.1700020824425 * s2 + c3 * t33 - 0.39225 * s3 * t34 - s3 * t32;
-  const S t37 = 0.00666 + 0.425 * (2.35004 * c2 + t34) * c2 + c2 * t35 + s2 * t36;
-  const S t38 = 1.0 / t37;
-  const S t39 = 0.39225 * c3 * s3 - (0.39225 * c3 + 0.425) * s3;
-  const S t40 = -(0.39225 * c3 + 0.425) * c3 - 0.39225 * s3 * s3;
-  const S t41 = c4 * t39 + s4 * t40;
-  const S t42 = -0.09465 * s5 - s5 * t41;
-  const S t43 = 0.09465 * s5 + t42;
-  const S t44 = 0.1879 * t42 + 1.219 * t43;
-  const S t45 = s4 * t39 - c4 * t40;
-  const S t46 = 0.09465 * c5 + c5 * t41;
-  const S t47 = c6 * t46 - 0.0823 * s5 * s6 - s6 * t45;
-  const S t48 = -s5 * s6;
-  const S t49 = t47 - 0.0823 * t48;
-  const S t50 = -0.0823 * c6 * s5 - c6 * t45 - s6 * t46;
-  const S t51 = c6 * s5;
-  const S t52 = 0.0823 * t51 + t50;
-  const S t53 = t46 - 0.09465 * c5;
-  const S t54 = 0.1879 * c6 * t49 + 1.219 * t53 - 0.1879 * s6 * t52;
-  const S t55 = c5 * t44 + s5 * t54;
-  const S t56 = 0.033822 * t48 - 0.01546417 * t49;
-  const S t57 = 0.01546417 * t52 + 0.0171364731454 * t51;
-  const S t58 = 0.01546417 * c6 * t49 + c6 * t56 + s6 * t57 - 0.01546417 * s6 * t52;
-  const S t59 = 0.113367 * t41 - t58;
-  const S t60 = 0.1283092286764 * c5 - 0.11537835 * t53;
-  const S t61 = 0.111172755531 * s5 + 0.11537835 * t43 + c6 * t57 - 0.01546417 * c6 * t52 - 0.01546417 * s6 * t49 - s6 * t56;
-  const S t62 = c5 * t61 - 0.09465 * c5 * t44 - 0.09465 * s5 * t54 - 0.113367 * t45 - s5 * t60;
-  const S t63 = 2.438 * t45 - 0.1879 * c6 * t52 - 0.1879 * s6 * t49;
-  const S t64 = 1.219 * t41 + c5 * t54 - s5 * t44;
-  const S t65 = 0.03674125 * t39 + 0.10915 * c4 * t64 + 0.10915 * s4 * t63 + s4 * t62 - c4 * t59;
-  const S t66 = 0.14225 + t40;
-  const S t67 = 0.10915 * c4 * t63 + c4 * t62 + s4 * t59 - 0.03674125 * t66 - 0.10915 * s4 * t64;
-  const S t68 = 0.39225 * c3 * t55 + c3 * t65 + s3 * t67;
-  const S t69 = 0.319252934 + c3 * t67 - 0.39225 * s3 * t55 - s3 * t65;
-  const S t70 = 0.425 * c2 * t55 + c2 * t68 + s2 * t69;
-  const S t71 = t38 * t70;
-  const S t72 = 0.39225 * s4 * s5 - 0.09465 * s5;
-  const S t73 = 0.09465 * s5 + t72;
-  const S t74 = 0.1879 * t72 + 1.219 * t73;
-  const S t75 = 0.09465 * c5 - 0.39225 * c5 * s4;
-  const S t76 = c6 * t75 - 0.0823 * s5 * s6 - 0.39225 * c4 * s6;
-  const S t77 = t76 - 0.0823 * t48;
-  const S t78 = -0.0823 * c6 * s5 - 0.39225 * c4 * c6 - s6 * t75;
-  const S t79 = 0.0823 * t51 + t78;
-  const S t80 = t75 - 0.09465 * c5;
-  const S t81 = 0.1879 * c6 * t77 + 1.219 * t80 - 0.1879 * s6 * t79;
-  const S t82 = c5 * t74 + s5 * t81;
-  const S t83 = 0.033822 * t48 - 0.01546417 * t77;
-  const S t84 = 0.01546417 * t79 + 0.0171364731454 * t51;
-  const S t85 = 0.01546417 * c6 * t77 + c6 * t83 + s6 * t84 - 0.01546417 * s6 * t79;
-  const S t86 = -0.04446820575 * s4 - t85;
-  const S t87 = 0.1283092286764 * c5 - 0.11537835 * t80;
-  const S t88 = 0.111172755531 * s5 + 0.11537835 * t73 + c6 * t84 - 0.01546417 * c6 * t79 - 0.01546417 * s6 * t77 - s6 * t83;
-  const S t89 = c5 * t88 - 0.04446820575 * c4 - 0.09465 * c5 * t74 - 0.09465 * s5 * t81 - s5 * t87;
-  const S t90 = 0.9563055 * c4 - 0.1879 * c6 * t79 - 0.1879 * s6 * t77;
-  const S t91 = c5 * t81 - 0.47815275 * s4 - s5 * t74;
-  const S t92 = 0.10915 * c4 * t91 + 0.10915 * s4 * t90 + s4 * t89 - c4 * t86;
-  const S t93 = 0.0091853125 + 0.10915 * c4 * t90 + c4 * t89 + s4 * t86 - 0.10915 * s4 * t91;
-  const S t94 = 0.39225 * c3 * t82 + c3 * t92 + s3 * t93;
-  const S t95 = c3 * t93 - 0.39225 * s3 * t82 - s3 * t92;
-  const S t96 = 0.425 * c2 * t82 + c2 * t94 + s2 * t95;
-  const S t97 = t38 * t96;
-  const S t98 = 0.09465 * c5 * c6 - 0.0823 * s5 * s6;
-  const S t99 = t98 - 0.0823 * t48;
-  const S t100 = -0.0823 * c6 * s5 - 0.09465 * c5 * s6;
-  const S t101 = 0.0823 * t51 + t100;
-  const S t102 = 0.1879 * c6 * t99 - 0.1879 * s6 * t101;
-  const S t103 = s5 * t102 - 0.017784735 * c5 * s5;
-  const S t104 = 0.033822 * t48 - 0.01546417 * t99;
-  const S t105 = 0.01546417 * t101 + 0.0171364731454 * t51;
-  const S t106 = 0.01546417 * c6 * t99 + c6 * t104 + s6 * t105 - 0.01546417 * s6 * t101;
-  const S t107 = 0.111172755531 * s5 + c6 * t105 - 0.01546417 * c6 * t101 - 0.01546417 * s6 * t99 - s6 * t104;
-  const S t108 = c5 * t107 - 0.09465 * s5 * t102 - 0.12662590350865 * c5 * s5;
-  const S t109 = -0.1879 * c6 * t101 - 0.1879 * s6 * t99;
-  const S t110 = 0.017784735 * s5 * s5 + c5 * t102;
-  const S t111 = 0.10915 * c4 * t110 + 0.10915 * s4 * t109 + c4 * t106 + s4 * t108;
-  const S t112 = 0.10915 * c4 * t109 + c4 * t108 - 0.10915 * s4 * t110 - s4 * t106;
-  const S t113 = 0.39225 * c3 * t103 + c3 * t111 + s3 * t112;
-  const S t114 = c3 * t112 - 0.39225 * s3 * t103 - s3 * t111;
-  const S t115 = 0.425 * c2 * t103 + c2 * t113 + s2 * t114;
-  const S t116 = t115 * t38;
-  const S t117 = -0.0171364731454 * s6 * s6 - 0.033822 * c6 * c6 - 0.21942;
-  const S t118 = 0.0166855268546 * c6 * s6;
-  const S t119 = c5 * t118;
-  const S t120 = c4 * t117 + s4 * t119;
-  const S t121 = c4 * t119 - s4 * t117;
-  const S t122 = (c3 * t120 + s3 * t121) * c2 + (c3 * t121 - s3 * t120) * s2;
-  const S t123 = t122 * t38;
-  const S t124 = -0.0171364731454 * s4 * s5;
-  const S t125 = -0.0171364731454 * c4 * s5;
-  const S t126 = (c3 * t124 + s3 * t125) * c2 + (c3 * t125 - s3 * t124) * s2;
-  const S t127 = t126 * t38;
-  const S t128 = qd[0] * s2;
-  const S t129 = c2 * qd[0];
-  const S t130 = -1.14018905 * t128 - 2.35004 * qd[1];
-  const S t131 = -qd[1] * t128;
-  const S t132 = -0.425 * qd[1] * t128;
-  const S t133 = 8.393 * t132 + t128 * t130 - 1.14018905 * t129 * t129 - 1.216985 * t131;
-  const S t134 = c3 * t128 + s3 * t129;
-  const S t135 = c3 * t129 - s3 * t128;
-  const S t136 = 0.39225 * c3 * qd[1] * s3 - (0.39225 * c3 * qd[1] + 0.425 * qd[1]) * s3;
-  const S t137 = 0.03674125 * t135 + 2.275 * t136;
-  const S t138 = qd[1] + qd[2];
-  const S t139 = -(0.39225 * c3 * qd[1] + 0.425 * qd[1]) * c3 - 0.39225 * qd[1] * s3 * s3;
-  const S t140 = t139 - 0.39225 * qd[2];
-  const S t141 = 0.32361875 * t138 + 2.275 * t140 - 0.03674125 * t134;
-  const S t142 = qd[1] * t129;
-  const S t143 = c3 * t131 - qd[2] * t134 - s3 * t142;
-  const S t144 = 0.39225 * c3 * t131 + t132 - 0.39225 * s3 * t142;
-  const S t145 = t144 - 0.39225 * qd[2] * t134;
-  const S t146 = 2.275 * t145 + t134 * t141 - 0.32361875 * t143 - t135 * t137;
-  const S t147 = c4 * t134 + s4 * t135;
-  const S t148 = s4 * t134 - c4 * t135;
-  const S t149 = (0.10915 * t135 + t136) * c4 - (0.10915 * t134 - t140) * s4;
-  const S t150 = 0.113367 * t148 + 1.219 * t149;
-  const S t151 = (0.10915 * t134 - t140) * c4 + (0.10915 * t135 + t136) * s4;
-  const S t152 = 1.219 * t151 - 0.113367 * t147;
-  const S t153 = 1.219 * t145 + t148 * t150 - t147 * t152;
-  const S t154 = -qd[4] - t148;
-  const S t155 = qd[3] + t138;
-  const S t156 = c5 * t155 - s5 * t147;
-  const S t157 = c5 * t147 + s5 * t155;
-  const S t158 = 0.425 * c2 * qd[0];
-  const S t159 = 0.39225 * c3 * t129 + t158 - 0.39225 * s3 * t128;
-  const S t160 = -(0.09465 * t147 - t159) * c5 - (0.09465 * t155 + t149) * s5;
-  const S t161 = 0.11537835 * t157 + 1.219 * t160;
-  const S t162 = c3 * t142 + qd[2] * t135 + s3 * t131;
-  const S t163 = c4 * t162 + s4 * t143 - qd[3] * t148;
-  const S t164 = -qd[4] * t157 - s5 * t163;
-  const S t165 = -9.81 * c2 * s3 - 9.81 * c3 * s2;
-  const S t166 = (0.39225 * t138 + t140) * qd[2] - t165;
-  const S t167 = 9.81 * s2 * s3 - 9.81 * c2 * c3;
-  const S t168 = -qd[2] * t136 - t167;
-  const S t169 = (0.10915 * t143 + t166) * c4 - (0.10915 * t162 - t168) * s4;
-  const S t170 = t169 - qd[3] * t151;
-  const S t171 = c5 * t170 - (0.09465 * t163 - t145) * s5;
-  const S t172 = qd[4] * t160 + t171;
-  const S t173 = 1.219 * t151 * t156 + 1.219 * t172 + t154 * t161 - 0.11537835 * t164;
-  const S t174 = c6 * t154 - s6 * t157;
-  const S t175 = qd[5] + t156;
-  const S t176 = c6 * t157 + s6 * t154;
-  const S t177 = (0.09465 * t155 + t149) * c5 - (0.09465 * t147 - t159) * s5;
-  const S t178 = -(0.0823 * t154 + t177) * s6 - (0.0823 * t157 + t151) * c6;
-  const S t179 = 0.01546417 * t176 + 0.1879 * t178;
-  const S t180 = c5 * t163 + qd[4] * t156;
-  const S t181 = qd[3] * t147 + s4 * t162 - c4 * t143;
-  const S t182 = -c6 * t181 - qd[5] * t176 - s6 * t180;
-  const S t183 = (0.10915 * t143 + t166) * s4 + (0.10915 * t162 - t168) * c4;
-  const S t184 = qd[3] * t149 + t183;
-  const S t185 = -(0.0823 * t180 + t184) * s6 - (0.0823 * t181 - t172) * c6;
-  const S t186 = qd[5] * t178 + t185;
-  const S t187 = 0.1879 * t160 * t174 + 0.1879 * t186 - 0.01546417 * t182 - t175 * t179;
-  const S t188 = (0.0823 * t154 + t177) * c6 - (0.0823 * t157 + t151) * s6;
-  const S t189 = 0.1879 * t188 - 0.01546417 * t174;
-  const S t190 = c6 * t180 + qd[5] * t174 - s6 * t181;
-  const S t191 = (0.0823 * t181 - t172) * s6 - (0.0823 * t180 + t184) * c6;
-  const S t192 = t191 - qd[5] * t188;
-  const S t193 = 0.01546417 * t190 + 0.1879 * t192 + t175 * t189 - 0.1879 * t160 * t176;
-  const S t194 = c6 * t187 - s6 * t193;
-  const S t195 = t173 + t194;
-  const S t196 = 1.219 * t177 - 0.11537835 * t156;
-  const S t197 = -(0.09465 * t163 - t145) * c5 - s5 * t170;
-  const S t198 = t197 - qd[4] * t177;
-  const S t199 = 0.11537835 * t180 + 1.219 * t198 - 1.219 * t151 * t157 - t154 * t196;
-  const S t200 = 0.1879 * t198 + t176 * t179 - t174 * t189;
-  const S t201 = t199 + t200;
-  const S t202 = c5 * t201 + s5 * t195;
-  const S t203 = t146 + t153 + t202;
-  const S t204 = 0.5582481833525 * t129 - 1.216985 * t158;
-  const S t205 = -0.11386512409 * qd[1] - 0.16532741225 * t128;
-  const S t206 = 8.393 * t158 - 1.216985 * t129;
-  const S t207 = 0.1700020824425 * t142 + t129 * t205 - 0.425 * qd[1] * t206 - 11.1852545805 * c2 - qd[1] * t204 - t130 * t158;
-  const S t208 = 0.03674125 * t136 + 0.096071451931 * t135 - 0.32361875 * t159;
-  const S t209 = 0.0954780807435 * t138 + 0.32361875 * t140 - 0.0052264428125 * t134;
-  const S t210 = 2.275 * t159 - 0.32361875 * t135;
-  const S t211 = 0.0046883711875 * t162 + t135 * t209 + t140 * t210 - 0.03674125 * t168 - t138 * t208 - t141 * t159;
-  const S t212 = 0.113367 * t149 + 0.229963131 * t148;
-  const S t213 = 0.121715886531 * t163 + t152 * t159 + t155 * t212 - 0.111172755531 * t148 * t155 - 0.113367 * t184 - 1.219 * t151 * t159;
-  const S t214 = 0.1220933163585 * t156 - 0.11537835 * t177;
-  const S t215 = 0.11537835 * t198 + 0.1220933163585 * t180 + 1.219 * t151 * t160 + t154 * t214 - 0.21942 * t154 * t156 - t151 * t161;
-  const S t216 = 0.035094701191 * t174 - 0.01546417 * t188;
-  const S t217 = 0.01546417 * t192 + 0.0171364731454 * t174 * t175 + 0.0184091743364 * t190 + 0.1879 * t160 * t178 - t160 * t179 - t175 * t216;
-  const S t218 = 0.01546417 * t178 + 0.0184091743364 * t176;
-  const S t219 = 0.035094701191 * t182 + t160 * t189 + t175 * t218 - 0.01546417 * t186 - 0.0171364731454 * t175 * t176 - 0.1879 * t160 * t188;
-  const S t220 = c6 * t193 + s6 * t187;
-  const S t221 = c6 * t217 + t215 - 0.0823 * t220 - s6 * t219;
-  const S t222 = 0.0171364731454 * t164 + t176 * t216 + t179 * t188 - t174 * t218 - t178 * t189;
-  const S t223 = 0.11537835 * t160 + 0.1220933163585 * t157;
-  const S t224 = 0.1220933163585 * t164 + 0.21942 * t154 * t157 + t151 * t196 - 0.11537835 * t172 - 1.219 * t151 * t177 - t154 * t223;
-  const S t225 = t222 + t224;
-  const S t226 = c5 * t221 + t213 - 0.09465 * t202 - s5 * t225;
-  const S t227 = 0.121715886531 * t147 - 0.113367 * t151;
-  const S t228 = 0.111172755531 * t147 * t155 + 0.113367 * t170 + 0.229963131 * t181 + 1.219 * t149 * t159 - t150 * t159 - t155 * t227;
-  const S t229 = t156 * t223 + t160 * t196 - 0.21942 * t181 - t157 * t214 - t161 * t177;
-  const S t230 = 0.0823 * t194 + c6 * t219 + s6 * t217 + t229;
-  const S t231 = t228 - t230;
-  const S t232 = 0.113367 * t181 + 1.219 * t170 + t152 * t155 - 1.219 * t148 * t159;
-  const S t233 = c5 * t195 - s5 * t201;
-  const S t234 = t232 + t233;
-  const S t235 = 1.219 * t147 * t159 + 1.219 * t184 - 0.113367 * t163 - t150 * t155;
-  const S t236 = t156 * t196 - 1.219 * t184 - t157 * t161;
-  const S t237 = t235 - t220 - t236;
-  const S t238 = s4 * t234 - c4 * t237;
-  const S t239 = c4 * t226 + s4 * t231 + t211 - 0.10915 * t238;
-  const S t240 = 0.0046883711875 * t134 - 0.0052264428125 * t138 - 0.03674125 * t140;
-  const S t241 = 0.03674125 * t166 + 0.096071451931 * t143 + t137 * t159 + t138 * t240 - 0.32361875 * t145 - t134 * t209 - t136 * t210;
-  const S t242 = c4 * t234 + s4 * t237;
-  const S t243 = 0.10915 * t242 + s4 * t226 + t241 - c4 * t231;
-  const S t244 = c3 * t239 + t207 - 0.39225 * s3 * t203 - s3 * t243;
-  const S t245 = 0.1700020824425 * t128 + 0.319252934 * qd[1];
-  const S t246 = 0.5582481833525 * t131 + 1.14018905 * t129 * t158 + 11.1852545805 * s2 + qd[1] * t245 - 1.216985 * t132 - t128 * t205;
-  const S t247 = 0.39225 * c3 * t203 + c3 * t243 + s3 * t239 + t246;
-  const S t248 = 0.425 * (t133 + t203) * c2 + c2 * t247 + s2 * t244;
-  const S t249 = tau[0] - t248;
-  const S t250 = 0.09465 * c5 * t54 + 0.111172755531 + c5 * t60 + s5 * t61 - 0.09465 * s5 * t44;
-  const S t251 = 2.275 * t66 + s4 * t64 - c4 * t63;
-  const S t252 = 2.275 * t39 + c4 * t64 + s4 * t63;
-  const S t253 = 0.32361875 * t66 + 0.934345189466 + t250 - ((0.39225 * c3 + 0.425) * c3 + 0.39225 * s3 * s3) * t251 - ((0.39225 * c3 + 0.425) * s3 - 0.39225 * c3 * s3) * t252;
-  const S t254 = t253 - t37 * t71 * t71;
+  const S t0 = qd[0] * s2;
+  const S t1 = c2 * qd[0];
+  const S t2 = -1.14018905 * t0 - 2.35004 * qd[1];
+  const S t3 = -qd[1] * t0;
+  const S t4 = -0.425 * qd[1] * t0;
+  const S t5 = 8.393 * t4 + t0 * t2 - 1.14018905 * t1 * t1 - 1.216985 * t3;
+  const S t6 = c3 * t0 + s3 * t1;
+  const S t7 = c3 * t1 - s3 * t0;
+  const S t8 = 0.39225 * c3 * qd[1] * s3 - (0.39225 * c3 * qd[1] + 0.425 * qd[1]) * s3;
+  const S t9 = 0.03674125 * t7 + 2.275 * t8;
+  const S t10 = qd[1] + qd[2];
+  const S t11 = -(0.39225 * c3 * qd[1] + 0.425 * qd[1]) * c3 - 0.39225 * qd[1] * s3 * s3;
+  const S t12 = t11 - 0.39225 * qd[2];
+  const S t13 = 0.32361875 * t10 + 2.275 * t12 - 0.03674125 * t6;
+  const S t14 = qd[1] * t1;
+  const S t15 = c3 * t3 - qd[2] * t6 - s3 * t14;
+  const S t16 = 0.39225 * c3 * t3 + t4 - 0.39225 * s3 * t14;
+  const S t17 = t16 - 0.39225 * qd[2] * t6;
+  const S t18 = 2.275 * t17 + t13 * t6 - 0.32361875 * t15 - t7 * t9;
+  const S t19 = c4 * t6 + s4 * t7;
+  const S t20 = s4 * t6 - c4 * t7;
+  const S t21 = (0.10915 * t7 + t8) * c4 - (0.10915 * t6 - t12) * s4;
+  const S t22 = 0.113367 * t20 + 1.219 * t21;
+  const S t23 = (0.10915 * t6 - t12) * c4 + (0.10915 * t7 + t8) * s4;
+  const S t24 = 1.219 * t23 - 0.113367 * t19;
+  const S t25 = 1.219 * t17 + t20 * t22 - t19 * t24;
+  const S t26 = -qd[4] - t20;
+  const S t27 = qd[3] + t10;
+  const S t28 = c5 * t27 - s5 * t19;
+  const S t29 = c5 * t19 + s5 * t27;
+  const S t30 = 0.425 * c2 * qd[0];
+  const S t31 = 0.39225 * c3 * t1 + t30 - 0.39225 * s3 * t0;
+  const S t32 = -(0.09465 * t19 - t31) * c5 - (0.09465 * t27 + t21) * s5;
+  const S t33 = 0.11537835 * t29 + 1.219 * t32;
+  const S t34 = c3 * t14 + qd[2] * t7 + s3 * t3;
+  const S t35 = c4 * t34 + s4 * t15 - qd[3] * t20;
+  const S t36 = -qd[4] * t29 - s5 * t35;
+  const S t37 = -9.81 * c2 * s3 - 9.81 * c3 * s2;
+  const S t38 = (0.39225 * t10 + t12) * qd[2] - t37;
+  const S t39 = 9.81 * s2 * s3 - 9.81 * c2 * c3;
+  const S t40 = -qd[2] * t8 - t39;
+  const S t41 = (0.10915 * t15 + t38) * c4 - (0.10915 * t34 - t40) * s4;
+  const S t42 = t41 - qd[3] * t23;
+  const S t43 = c5 * t42 - (0.09465 * t35 - t17) * s5;
+  const S t44 = qd[4] * t32 + t43;
+  const S t45 = 1.219 * t23 * t28 + 1.219 * t44 + t26 * t33 - 0.11537835 * t36;
+  const S t46 = c6 * t26 - s6 * t29;
+  const S t47 = qd[5] + t28;
+  const S t48 = c6 * t29 + s6 * t26;
+  const S t49 = (0.09465 * t27 + t21) * c5 - (0.09465 * t19 - t31) * s5;
+  const S t50 = -(0.0823 * t26 + t49) * s6 - (0.0823 * t29 + t23) * c6;
+  const S t51 = 0.01546417 * t48 + 0.1879 * t50;
+  const S t52 = c5 * t35 + qd[4] * t28;
+  const S t53 = qd[3] * t19 + s4 * t34 - c4 * t15;
+  const S t54 = -c6 * t53 - qd[5] * t48 - s6 * t52;
+  const S t55 = (0.10915 * t15 + t38) * s4 + (0.10915 * t34 - t40) * c4;
+  const S t56 = qd[3] * t21 + t55;
+  const S t57 = -(0.0823 * t52 + t56) * s6 - (0.0823 * t53 - t44) * c6;
+  const S t58 = qd[5] * t50 + t57;
+  const S t59 = 0.1879 * t32 * t46 + 0.1879 * t58 - 0.01546417 * t54 - t47 * t51;
+  const S t60 = (0.0823 * t26 + t49) * c6 - (0.0823 * t29 + t23) * s6;
+  const S t61 = 0.1879 * t60 - 0.01546417 * t46;
+  const S t62 = c6 * t52 + qd[5] * t46 - s6 * t53;
+  const S t63 = (0.0823 * t53 - t44) * s6 - (0.0823 * t52 + t56) * c6;
+  const S t64 = t63 - qd[5] * t60;
+  const S t65 = 0.01546417 * t62 + 0.1879 * t64 + t47 * t61 - 0.1879 * t32 * t48;
+  const S t66 = c6 * t59 - s6 * t65;
+  const S t67 = t45 + t66;
+  const S t68 = 1.219 * t49 - 0.11537835 * t28;
+  const S t69 = -(0.09465 * t35 - t17) * c5 - s5 * t42;
+  const S t70 = t69 - qd[4] * t49;
+  const S t71 = 0.11537835 * t52 + 1.219 * t70 - 1.219 * t23 * t29 - t26 * t68;
+  const S t72 = 0.1879 * t70 + t48 * t51 - t46 * t61;
+  const S t73 = t71 + t72;
+  const S t74 = c5 * t73 + s5 * t67;
+  const S t75 = t18 + t25 + t74;
+  const S t76 = 0.5582481833525 * t1 - 1.216985 * t30;
+  const S t77 = -0.11386512409 * qd[1] - 0.16532741225 * t0;
+  const S t78 = 8.393 * t30 - 1.216985 * t1;
+  const S t79 = 0.1700020824425 * t14 + t1 * t77 - 0.425 * qd[1] * t78 - 11.1852545805 * c2 - qd[1] * t76 - t2 * t30;
+  const S t80 = 0.03674125 * t8 + 0.096071451931 * t7 - 0.32361875 * t31;
+  const S t81 = 0.0954780807435 * t10 + 0.32361875 * t12 - 0.0052264428125 * t6;
+  const S t82 = 2.275 * t31 - 0.32361875 * t7;
+  const S t83 = 0.0046883711875 * t34 + t12 * t82 + t7 * t81 - 0.03674125 * t40 - t10 * t80 - t13 * t31;
+  const S t84 = 0.113367 * t21 + 0.229963131 * t20;
+  const S t85 = 0.121715886531 * t35 + t24 * t31 + t27 * t84 - 0.111172755531 * t20 * t27 - 0.113367 * t56 - 1.219 * t23 * t31;
+  const S t86 = 0.1220933163585 * t28 - 0.11537835 * t49;
+  const S t87 = 0.11537835 * t70 + 0.1220933163585 * t52 + 1.219 * t23 * t32 + t26 * t86 - 0.21942 * t26 * t28 - t23 * t33;
+  const S t88 = 0.035094701191 * t46 - 0.01546417 * t60;
+  const S t89 = 0.01546417 * t64 + 0.0171364731454 * t46 * t47 + 0.0184091743364 * t62 + 0.1879 * t32 * t50 - t32 * t51 - t47 * t88;
+  const S t90 = 0.01546417 * t50 + 0.0184091743364 * t48;
+  const S t91 = 0.035094701191 * t54 + t32 * t61 + t47 * t90 - 0.01546417 * t58 - 0.0171364731454 * t47 * t48 - 0.1879 * t32 * t60;
+  const S t92 = c6 * t65 + s6 * t59;
+  const S t93 = c6 * t89 + t87 - 0.0823 * t92 - s6 * t91;
+  const S t94 = 0.0171364731454 * t36 + t48 * t88 + t51 * t60 - t46 * t90 - t50 * t61;
+  const S t95 = 0.11537835 * t32 + 0.1220933163585 * t29;
+  const S t96 = 0.1220933163585 * t36 + 0.21942 * t26 * t29 + t23 * t68 - 0.11537835 * t44 - 1.219 * t23 * t49 - t26 * t95;
+  const S t97 = t94 + t96;
+  const S t98 = c5 * t93 + t85 - 0.09465 * t74 - s5 * t97;
+  const S t99 = 0.121715886531 * t19 - 0.113367 * t23;
+  const S t100 = 0.111172755531 * t19 * t27 + 0.113367 * t42 + 0.229963131 * t53 + 1.219 * t21 * t31 - t22 * t31 - t27 * t99;
+  const S t101 = t28 * t95 + t32 * t68 - 0.21942 * t53 - t29 * t86 - t33 * t49;
+  const S t102 = 0.0823 * t66 + c6 * t91 + s6 * t89 + t101;
+  const S t103 = t100 - t102;
+  const S t104 = 0.113367 * t53 + 1.219 * t42 + t24 * t27 - 1.219 * t20 * t31;
+  const S t105 = c5 * t67 - s5 * t73;
+  const S t106 = t104 + t105;
+  const S t107 = 1.219 * t19 * t31 + 1.219 * t56 - 0.113367 * t35 - t22 * t27;
+  const S t108 = t28 * t68 - 1.219 * t56 - t29 * t33;
+  const S t109 = t107 - t108 - t92;
+  const S t110 = s4 * t106 - c4 * t109;
+  const S t111 = c4 * t98 + s4 * t103 + t83 - 0.10915 * t110;
+  const S t112 = 0.0046883711875 * t6 - 0.0052264428125 * t10 - 0.03674125 * t12;
+  const S t113 = 0.03674125 * t38 + 0.096071451931 * t15 + t10 * t112 + t31 * t9 - 0.32361875 * t17 - t6 * t81 - t8 * t82;
+  const S t114 = c4 * t106 + s4 * t109;
+  const S t115 = 0.10915 * t114 + s4 * t98 + t113 - c4 * t103;
+  const S t116 = c3 * t111 + t79 - 0.39225 * s3 * t75 - s3 * t115;
+  const S t117 = 0.1700020824425 * t0 + 0.319252934 * qd[1];
+  const S t118 = 0.5582481833525 * t3 + 1.14018905 * t1 * t30 + 11.1852545805 * s2 + qd[1] * t117 - 1.216985 * t4 - t0 * t77;
+  const S t119 = 0.39225 * c3 * t75 + c3 * t115 + s3 * t111 + t118;
+  const S t120 = 0.425 * (t5 + t75) * c2 + c2 * t119 + s2 * t116;
+  const S t121 = tau[0] - t120;
+  const S t122 = c2 * c3 - s2 * s3;
+  const S t123 = 0.39225 * c2 * c3 + 0.425 * c2 - 0.39225 * s2 * s3;
+  const S t124 = t123 - 0.14225 * t122;
+  const S t125 = c2 * s3 + c3 * s2;
+  const S t126 = s4 * t125 - c4 * t122;
+  const S t127 = 0.10915 * c4 * t122 - 0.10915 * s4 * t125;
+  const S t128 = 0.093 * t126 + t127;
+  const S t129 = 0.10915 * c4 * t125 + 0.10915 * s4 * t122;
+  const S t130 = c4 * t125 + s4 * t122;
+  const S t131 = c5 * t127 + s5 * t123 - 0.09465 * s5 * t130;
+  const S t132 = c5 * t130;
+  const S t133 = c6 * t131 - 0.0823 * c6 * t126 - 0.0823 * s6 * t132 - s6 * t129;
+  const S t134 = -c6 * t126 - s6 * t132;
+  const S t135 = t133 - 0.0823 * t134;
+  const S t136 = 0.0823 * s6 * t126 - 0.0823 * c6 * t132 - c6 * t129 - s6 * t131;
+  const S t137 = c6 * t132 - s6 * t126;
+  const S t138 = 0.0823 * t137 + t136;
+  const S t139 = 0.033822 * t134 - 0.01546417 * t135;
+  const S t140 = 0.01546417 * t138 + 0.0171364731454 * t137;
+  const S t141 = 0.01546417 * c6 * t135 + c6 * t139 + s6 * t140 - 0.01546417 * s6 * t138 - 0.21942 * t126;
+  const S t142 = 0.113367 * t128 + 0.21942 * t126 - t141;
+  const S t143 = t129 - 0.093 * t130;
+  const S t144 = -s5 * t130;
+  const S t145 = t131 - 0.09465 * t144;
+  const S t146 = c5 * t123 - 0.09465 * c5 * t130 - s5 * t127;
+  const S t147 = 0.09465 * t132 + t146;
+  const S t148 = 0.111172755531 * t132 + 0.11537835 * t147 + c6 * t140 - 0.01546417 * c6 * t138 - 0.01546417 * s6 * t135 - s6 * t139;
+  const S t149 = 0.1879 * t146 + 1.219 * t147;
+  const S t150 = 0.1879 * c6 * t135 + 1.219 * t145 - 0.1879 * s6 * t138;
+  const S t151 = (0.11537835 * t145 - 0.1283092286764 * t144) * s5 + 0.111172755531 * t130 + c5 * t148 - 0.09465 * c5 * t149 - 0.09465 * s5 * t150 - 0.113367 * t143;
+  const S t152 = 1.219 * t129 + 1.219 * t143 - 0.1879 * c6 * t138 - 0.1879 * s6 * t135;
+  const S t153 = 1.219 * t128 + c5 * t150 - s5 * t149;
+  const S t154 = 0.0500366847435 * t122 + 0.10915 * c4 * t153 + 0.10915 * s4 * t152 + s4 * t151 - 0.32361875 * t124 - c4 * t142;
+  const S t155 = 0.0046883711875 * t125 + 0.10915 * c4 * t152 + c4 * t151 + s4 * t142 - 0.10915 * s4 * t153;
+  const S t156 = 1.219 * t123 + 2.275 * t124 + c5 * t149 + s5 * t150;
+  const S t157 = 0.0410295583525 * c2 + 0.39225 * c3 * t156 + c3 * t154 + s3 * t155;
+  const S t158 = 0.1700020824425 * s2 + c3 * t155 - 0.39225 * s3 * t156 - s3 * t154;
+  const S t159 = 0.00666 + 0.425 * (2.35004 * c2 + t156) * c2 + c2 * t157 + s2 * t158;
+  const S t160 = 1.0 / t159;
+  const S t161 = 0.39225 * c3 * s3 - (0.39225 * c3 + 0.425) * s3;
+  const S t162 = -(0.39225 * c3 + 0.425) * c3 - 0.39225 * s3 * s3;
+  const S t163 = c4 * t161 + s4 * t162;
+  const S t164 = -0.09465 * s5 - s5 * t163;
+  const S t165 = 0.09465 * s5 + t164;
+  const S t166 = 0.1879 * t164 + 1.219 * t165;
+  const S t167 = s4 * t161 - c4 * t162;
+  const S t168 = 0.09465 * c5 + c5 * t163;
+  const S t169 = c6 * t168 - 0.0823 * s5 * s6 - s6 * t167;
+  const S t170 = -s5 * s6;
+  const S t171 = t169 - 0.0823 * t170;
+  const S t172 = -0.0823 * c6 * s5 - c6 * t167 - s6 * t168;
+  const S t173 = c6 * s5;
+  const S t174 = 0.0823 * t173 + t172;
+  const S t175 = t168 - 0.09465 * c5;
+  const S t176 = 0.1879 * c6 * t171 + 1.219 * t175 - 0.1879 * s6 * t174;
+  const S t177 = c5 * t166 + s5 * t176;
+  const S t178 = 0.033822 * t170 - 0.01546417 * t171;
+  const S t179 = 0.01546417 * t174 + 0.0171364731454 * t173;
+  const S t180 = 0.01546417 * c6 * t171 + c6 * t178 + s6 * t179 - 0.01546417 * s6 * t174;
+  const S t181 = 0.113367 * t163 - t180;
+  const S t182 = 0.1283092286764 * c5 - 0.11537835 * t175;
+  const S t183 = 0.111172755531 * s5 + 0.11537835 * t165 + c6 * t179 - 0.01546417 * c6 * t174 - 0.01546417 * s6 * t171 - s6 * t178;
+  const S t184 = c5 * t183 - 0.09465 * c5 * t166 - 0.09465 * s5 * t176 - 0.113367 * t167 - s5 * t182;
+  const S t185 = 2.438 * t167 - 0.1879 * c6 * t174 - 0.1879 * s6 * t171;
+  const S t186 = 1.219 * t163 + c5 * t176 - s5 * t166;
+  const S t187 = 0.03674125 * t161 + 0.10915 * c4 * t186 + 0.10915 * s4 * t185 + s4 * t184 - c4 * t181;
+  const S t188 = 0.14225 + t162;
+  const S t189 = 0.10915 * c4 * t185 + c4 * t184 + s4 * t181 - 0.03674125 * t188 - 0.10915 * s4 * t186;
+  const S t190 = 0.39225 * c3 * t177 + c3 * t187 + s3 * t189;
+  const S t191 = 0.319252934 + c3 * t189 - 0.39225 * s3 * t177 - s3 * t187;
+  const S t192 = 0.425 * c2 * t177 + c2 * t190 + s2 * t191;
+  const S t193 = t160 * t192;
+  const S t194 = 0.39225 * s4 * s5 - 0.09465 * s5;
+  const S t195 = 0.09465 * s5 + t194;
+  const S t196 = 0.1879 * t194 + 1.219 * t195;
+  const S t197 = 0.09465 * c5 - 0.39225 * c5 * s4;
+  const S t198 = c6 * t197 - 0.0823 * s5 * s6 - 0.39225 * c4 * s6;
+  const S t199 = t198 - 0.0823 * t170;
+  const S t200 = -0.0823 * c6 * s5 - 0.39225 * c4 * c6 - s6 * t197;
+  const S t201 = 0.0823 * t173 + t200;
+  const S t202 = t197 - 0.09465 * c5;
+  const S t203 = 0.1879 * c6 * t199 + 1.219 * t202 - 0.1879 * s6 * t201;
+  const S t204 = c5 * t196 + s5 * t203;
+  const S t205 = 0.033822 * t170 - 0.01546417 * t199;
+  const S t206 = 0.01546417 * t201 + 0.0171364731454 * t173;
+  const S t207 = 0.01546417 * c6 * t199 + c6 * t205 + s6 * t206 - 0.01546417 * s6 * t201;
+  const S t208 = -0.04446820575 * s4 - t207;
+  const S t209 = 0.1283092286764 * c5 - 0.11537835 * t202;
+  const S t210 = 0.111172755531 * s5 + 0.11537835 * t195 + c6 * t206 - 0.01546417 * c6 * t201 - 0.01546417 * s6 * t199 - s6 * t205;
+  const S t211 = c5 * t210 - 0.04446820575 * c4 - 0.09465 * c5 * t196 - 0.09465 * s5 * t203 - s5 * t209;
+  const S t212 = 0.9563055 * c4 - 0.1879 * c6 * t201 - 0.1879 * s6 * t199;
+  const S t213 = c5 * t203 - 0.47815275 * s4 - s5 * t196;
+  const S t214 = 0.10915 * c4 * t213 + 0.10915 * s4 * t212 + s4 * t211 - c4 * t208;
+  const S t215 = 0.0091853125 + 0.10915 * c4 * t212 + c4 * t211 + s4 * t208 - 0.10915 * s4 * t213;
+  const S t216 = 0.39225 * c3 * t204 + c3 * t214 + s3 * t215;
+  const S t217 = c3 * t215 - 0.39225 * s3 * t204 - s3 * t214;
+  const S t218 = 0.425 * c2 * t204 + c2 * t216 + s2 * t217;
+  const S t219 = t160 * t218;
+  const S t220 = 0.09465 * c5 * c6 - 0.0823 * s5 * s6;
+  const S t221 = t220 - 0.0823 * t170;
+  const S t222 = -0.0823 * c6 * s5 - 0.09465 * c5 * s6;
+  const S t223 = 0.0823 * t173 + t222;
+  const S t224 = 0.1879 * c6 * t221 - 0.1879 * s6 * t223;
+  const S t225 = s5 * t224 - 0.017784735 * c5 * s5;
+  const S t226 = 0.033822 * t170 - 0.01546417 * t221;
+  const S t227 = 0.01546417 * t223 + 0.0171364731454 * t173;
+  const S t228 = 0.01546417 * c6 * t221 + c6 * t226 + s6 * t227 - 0.01546417 * s6 * t223;
+  const S t229 = 0.111172755531 * s5 + c6 * t227 - 0.01546417 * c6 * t223 - 0.01546417 * s6 * t221 - s6 * t226;
+  const S t230 = c5 * t229 - 0.09465 * s5 * t224 - 0.12662590350865 * c5 * s5;
+  const S t231 = -0.1879 * c6 * t223 - 0.1879 * s6 * t221;
+  const S t232 = 0.017784735 * s5 * s5 + c5 * t224;
+  const S t233 = 0.10915 * c4 * t232 + 0.10915 * s4 * t231 + c4 * t228 + s4 * t230;
+  const S t234 = 0.10915 * c4 * t231 + c4 * t230 - 0.10915 * s4 * t232 - s4 * t228;
+  const S t235 = 0.39225 * c3 * t225 + c3 * t233 + s3 * t234;
+  const S t236 = c3 * t234 - 0.39225 * s3 * t225 - s3 * t233;
+  const S t237 = 0.425 * c2 * t225 + c2 * t235 + s2 * t236;
+  const S t238 = t160 * t237;
+  const S t239 = -0.0171364731454 * s6 * s6 - 0.033822 * c6 * c6 - 0.21942;
+  const S t240 = 0.0166855268546 * c6 * s6;
+  const S t241 = c5 * t240;
+  const S t242 = c4 * t239 + s4 * t241;
+  const S t243 = c4 * t241 - s4 * t239;
+  const S t244 = (c3 * t242 + s3 * t243) * c2 + (c3 * t243 - s3 * t242) * s2;
+  const S t245 = t160 * t244;
+  const S t246 = -0.0171364731454 * s4 * s5;
+  const S t247 = -0.0171364731454 * c4 * s5;
+  const S t248 = (c3 * t246 + s3 * t247) * c2 + (c3 * t247 - s3 * t246) * s2;
+  const S t249 = t160 * t248;
+  const S t250 = 0.09465 * c5 * t176 + 0.111172755531 + c5 * t182 + s5 * t183 - 0.09465 * s5 * t166;
+  const S t251 = 2.275 * t188 + s4 * t186 - c4 * t185;
+  const S t252 = 2.275 * t161 + c4 * t186 + s4 * t185;
+  const S t253 = 0.32361875 * t188 + 0.934345189466 + t250 - ((0.39225 * c3 + 0.425) * c3 + 0.39225 * s3 * s3) * t251 - ((0.39225 * c3 + 0.425) * s3 - 0.39225 * c3 * s3) * t252;
+  const S t254 = t253 - t159 * t193 * t193;
   const S t255 = 1.0 / t254;
-  const S t256 = (0.0171364731454 * c5 - t127 * t37 * t71) * t255;
-  const S t257 = 0.09465 * c5 * t81 + 0.111172755531 + c5 * t87 + s5 * t88 - 0.09465 * s5 * t74;
+  const S t256 = (0.0171364731454 * c5 - t159 * t193 * t249) * t255;
+  const S t257 = 0.09465 * c5 * t203 + 0.111172755531 + c5 * t209 + s5 * t210 - 0.09465 * s5 * t196;
   const S t258 = t257 - 0.031461373944;
-  const S t259 = s4 * t91 - 0.56875 - c4 * t90;
-  const S t260 = t258 - ((0.39225 * c3 + 0.425) * c3 + 0.39225 * s3 * s3) * t259 - ((0.39225 * c3 + 0.425) * s3 - 0.39225 * c3 * s3) * (c4 * t91 + s4 * t90);
-  const S t261 = (t260 - t37 * t71 * t97) * t255;
-  const S t262 = t258 - 0.39225 * t259 - t254 * t261 * t261 - t37 * t97 * t97;
+  const S t259 = s4 * t213 - 0.56875 - c4 * t212;
+  const S t260 = t258 - ((0.39225 * c3 + 0.425) * c3 + 0.39225 * s3 * s3) * t259 - ((0.39225 * c3 + 0.425) * s3 - 0.39225 * c3 * s3) * (c4 * t213 + s4 * t212);
+  const S t261 = -(t159 * t193 * t219 - t260) * t255;
+  const S t262 = t258 - 0.39225 * t259 - t159 * t219 * t219 - t254 * t261 * t261;
   const S t263 = 1.0 / t262;
-  const S t264 = 0.0171364731454 * c5 - t127 * t37 * t97 - t254 * t256 * t261;
+  const S t264 = 0.0171364731454 * c5 - t159 * t219 * t249 - t254 * t256 * t261;
   const S t265 = t263 * t264;
-  const S t266 = 0.00168332516775 * s5 * s5 + 0.09465 * c5 * t102 + 0.111172755531 + 0.1283092286764 * c5 * c5 + s5 * t107;
-  const S t267 = s4 * t110 - c4 * t109;
-  const S t268 = t266 - ((0.39225 * c3 + 0.425) * c3 + 0.39225 * s3 * s3) * t267 - ((0.39225 * c3 + 0.425) * s3 - 0.39225 * c3 * s3) * (c4 * t110 + s4 * t109);
-  const S t269 = -(t116 * t37 * t71 - t268) * t255;
-  const S t270 = t266 - 0.39225 * t267 - t116 * t37 * t97 - t254 * t261 * t269;
+  const S t266 = 0.00168332516775 * s5 * s5 + 0.09465 * c5 * t224 + 0.111172755531 + 0.1283092286764 * c5 * c5 + s5 * t229;
+  const S t267 = s4 * t232 - c4 * t231;
+  const S t268 = t266 - ((0.39225 * c3 + 0.425) * c3 + 0.39225 * s3 * s3) * t267 - ((0.39225 * c3 + 0.425) * s3 - 0.39225 * c3 * s3) * (c4 * t232 + s4 * t231);
+  const S t269 = -(t159 * t193 * t238 - t268) * t255;
+  const S t270 = t266 - 0.39225 * t267 - t159 * t219 * t238 - t254 * t261 * t269;
   const S t271 = t263 * t270;
-  const S t272 = t266 - t116 * t116 * t37 - t254 * t269 * t269 - t262 * t271 * t271;
+  const S t272 = t266 - t159 * t238 * t238 - t254 * t269 * t269 - t262 * t271 * t271;
   const S t273 = 1.0 / t272;
-  const S t274 = 0.0171364731454 * c5 - t116 * t127 * t37 - t254 * t256 * t269 - t262 * t265 * t271;
+  const S t274 = 0.0171364731454 * c5 - t159 * t238 * t249 - t254 * t256 * t269 - t262 * t265 * t271;
   const S t275 = t273 * t274;
-  const S t276 = s5 * t118;
-  const S t277 = -(t123 * t37 * t71 - t276) * t255;
-  const S t278 = t276 - t123 * t37 * t97 - t254 * t261 * t277;
+  const S t276 = s5 * t240;
+  const S t277 = -(t159 * t193 * t245 - t276) * t255;
+  const S t278 = t276 - t159 * t219 * t245 - t254 * t261 * t277;
   const S t279 = t263 * t278;
-  const S t280 = t276 - t116 * t123 * t37 - t254 * t269 * t277 - t262 * t271 * t279;
+  const S t280 = t276 - t159 * t238 * t245 - t254 * t269 * t277 - t262 * t271 * t279;
   const S t281 = t273 * t280;
-  const S t282 = -t117 - t123 * t123 * t37 - t254 * t277 * t277 - t262 * t279 * t279 - t272 * t281 * t281;
+  const S t282 = -t159 * t245 * t245 - t239 - t254 * t277 * t277 - t262 * t279 * t279 - t272 * t281 * t281;
   const S t283 = 1.0 / t282;
-  const S t284 = -t123 * t127 * t37 - t254 * t256 * t277 - t262 * t265 * t279 - t272 * t275 * t281;
+  const S t284 = -t159 * t245 * t249 - t254 * t256 * t277 - t262 * t265 * t279 - t272 * t275 * t281;
   const S t285 = t283 * t284;
-  const S t286 = 0.0171364731454 - t127 * t127 * t37 - t254 * t256 * t256 - t262 * t265 * t265 - t272 * t275 * t275 - t282 * t285 * t285;
-  const S t287 = 1.14018905 * qd[1] * t129 + 82.33533 * c2 - 1.14018905 * t142 - t128 * t206;
-  const S t288 = 0.03674125 * t143 + 2.275 * t166 + t135 * t210 - t138 * t141;
-  const S t289 = t242 + t288;
-  const S t290 = 2.275 * t168 + t137 * t138 - 0.03674125 * t162 - t134 * t210;
-  const S t291 = t238 + t290;
+  const S t286 = 0.0171364731454 - t159 * t249 * t249 - t254 * t256 * t256 - t262 * t265 * t265 - t272 * t275 * t275 - t282 * t285 * t285;
+  const S t287 = 1.14018905 * qd[1] * t1 + 82.33533 * c2 - 1.14018905 * t14 - t0 * t78;
+  const S t288 = 0.03674125 * t15 + 2.275 * t38 + t7 * t82 - t10 * t13;
+  const S t289 = t114 + t288;
+  const S t290 = 2.275 * t40 + t10 * t9 - 0.03674125 * t34 - t6 * t82;
+  const S t291 = t110 + t290;
   const S t292 = c3 * t291 + s3 * t289;
-  const S t293 = 0.48458034625 * qd[1] * t129 + 11.93862285 * c2 + t128 * t204 - 0.16532741225 * t142 - t129 * t245;
-  const S t294 = 0.32361875 * t168 + t134 * t208 + t136 * t141 - 0.0052264428125 * t162 - t135 * t240 - t137 * t140;
-  const S t295 = t148 * t227 + t150 * t151 - t147 * t212 - t149 * t152;
-  const S t296 = 0.09465 * t233 + c5 * t225 + s5 * t221 + t295;
+  const S t293 = 0.48458034625 * qd[1] * t1 + 11.93862285 * c2 + t0 * t76 - 0.16532741225 * t14 - t1 * t117;
+  const S t294 = 0.32361875 * t40 + t13 * t8 + t6 * t80 - 0.0052264428125 * t34 - t112 * t7 - t12 * t9;
+  const S t295 = t20 * t99 + t22 * t23 - t19 * t84 - t21 * t24;
+  const S t296 = 0.09465 * t105 + c5 * t97 + s5 * t93 + t295;
   const S t297 = t294 + t296;
   const S t298 = 0.39225 * (c3 * t289 - s3 * t291) * s3 + t293 + t297 - 0.39225 * c3 * t292;
   const S t299 = 0.425 * t287 + 0.425 * t292 + tau[1] - t298;
-  const S t300 = t299 - t249 * t71;
-  const S t301 = 0.39225 * t291 + tau[2] - t249 * t97 - t261 * t300 - t297;
-  const S t302 = tau[3] - t116 * t249 - t269 * t300 - t271 * t301 - t296;
-  const S t303 = t230 + tau[4] - t123 * t249 - t277 * t300 - t279 * t301 - t281 * t302;
-  const S t304 = tau[5] - t127 * t249 - t222 - t256 * t300 - t265 * t301 - t275 * t302 - t285 * t303;
+  const S t300 = t299 - t121 * t193;
+  const S t301 = 0.39225 * t291 + tau[2] - t121 * t219 - t261 * t300 - t297;
+  const S t302 = tau[3] - t121 * t238 - t269 * t300 - t271 * t301 - t296;
+  const S t303 = t102 + tau[4] - t121 * t245 - t277 * t300 - t279 * t301 - t281 * t302;
+  const S t304 = tau[5] - t121 * t249 - t256 * t300 - t265 * t301 - t275 * t302 - t285 * t303 - t94;
   const S t305 = t304 / t286;
   const S t306 = t283 * t303 - t285 * t305;
   const S t307 = t273 * t302 - t275 * t305 - t281 * t306;
   const S t308 = t263 * t301 - t265 * t305 - t271 * t307 - t279 * t306;
   const S t309 = t255 * t300 - t256 * t305 - t261 * t308 - t269 * t307 - t277 * t306;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t249 * t38 - t116 * t307 - t123 * t306 - t127 * t305 - t308 * t97 - t309 * t71;
+  qdd(0) = t121 * t160 - t193 * t309 - t219 * t308 - t238 * t307 - t245 * t306 - t249 * t305;
   qdd(1) = t309;
   qdd(2) = t308;
   qdd(3) = t307;
@@ -1454,7 +1464,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Vector<S>& q, [[maybe_unused]]
 }
 
 template <class S>
-S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1511,7 +1521,7 @@ S kinetic_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vec
 }
 
 template <class S>
-S potential_energy([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
@@ -1536,7 +1546,7 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
 }
 
 template <class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

@@ -31,8 +31,8 @@ namespace $name$ {
 constexpr int nq = $nq$;    // entries of a configuration q
 constexpr int nv = $nv$;    // entries of a velocity qd, an acceleration qdd and of tau
 constexpr int dof = nv;
-constexpr bool floating_base = $floating_base$;  // q, qd and tau start with the base's entries (see above)
-constexpr int num_joints = $num_joints$;  // the joints' entries come last in q and in qd (nq - nv = 1 with a floating base)
+constexpr bool floating_base = $floating_base$;  // true: q, qd and tau start with a free base's entries
+constexpr int num_joints = $num_joints$;  // the joints' entries are the last num_joints of q and of qd
 inline constexpr const char* joint_names[num_joints] = {$joint_names$};
 constexpr int num_frames = $num_frames$;
 inline constexpr const char* frame_names[num_frames] = {$frame_names$};

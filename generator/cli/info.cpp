@@ -28,7 +28,8 @@ std::string expr(const GiNaC::ex& e) {
 std::string info_text(const model::Model& m) {
   const GiNaC::exmap values = m.defaults();
   std::string out;
-  out += fmt::format("robot {} ({}): {} joints\n", m.name, m.source, m.dof());
+  out += fmt::format("robot {} ({}): {} joints{}{}\n", m.name, m.source, m.dof(), m.is_chain() ? "" : " in a tree",
+                     m.floating_base ? fmt::format(" on a floating base (nq = {}, nv = {})", m.nq(), m.nv()) : "");
   if (!m.description.empty()) out += "  " + m.description + "\n";
   if (!m.parameters.empty()) {
     out += "parameters:\n";
@@ -37,15 +38,22 @@ std::string info_text(const model::Model& m) {
                          p.description.empty() ? "" : "  (" + p.description + ")");
   }
   out += "gravity in {0}: " + vec(model::evaluate_vec3(m.gravity, values)) + "\n";
-  out += "joints (frame {j_i} of joint i, bodies in {j_i}):\n";
   double total = 0;
+  if (m.floating_base) {
+    const double mass = model::evaluate(m.base.mass, values);
+    total += mass;
+    out += fmt::format("floating base {{b}}: mass {:.6g} kg, centre of mass {} m\n", mass, vec(model::evaluate_vec3(m.base.com, values)));
+    out += "  inertia about the centre of mass (kg m^2):\n" + mat(model::evaluate_mat3(m.base.inertia, values), "    ");
+  }
+  out += "joints (frame {j_i} of joint i, bodies in {j_i}):\n";
   for (int i = 0; i < m.dof(); ++i) {
     const model::Joint& j = m.joints[i];
     const double mass = model::evaluate(j.link.mass, values);
     total += mass;
-    out += fmt::format("  {} {}: {} {}, coordinate {}, moves link {}\n", i + 1, j.name,
+    const std::string on = m.is_chain() ? "" : j.parent < 0 ? ", on the base" : ", on joint " + std::to_string(j.parent + 1);
+    out += fmt::format("  {} {}: {} {}, coordinate {}, moves link {}{}\n", i + 1, j.name,
                        j.type == model::JointType::revolute ? "revolute" : "prismatic",
-                       j.type == model::JointType::revolute ? "(rad)" : "(m)", j.q.get_name(), j.link_name);
+                       j.type == model::JointType::revolute ? "(rad)" : "(m)", j.q.get_name(), j.link_name, on);
     const std::string symbolic = GiNaC::is_a<GiNaC::numeric>(j.link.mass) ? "" : " = " + expr(j.link.mass);
     out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
                        vec(model::evaluate_vec3(j.link.com, values)));
@@ -59,15 +67,20 @@ std::string info_text(const model::Model& m) {
                          j.limits.upper ? model::evaluate(*j.limits.upper, values) : INFINITY);
   }
   out += fmt::format("total mass {:.6g} kg\n", total);
+  out += "tip frames:";
+  for (const model::Frame& t : m.tips)
+    out += fmt::format(" {} (on {})", t.name.empty() ? "tip" : t.name, t.link < 0 ? "the base" : m.joints[static_cast<std::size_t>(t.link)].link_name);
+  out += "\n";
 
   const eomgen::Model<double> rt = model::to_runtime(m, values);
   out += "numeric model in the notes' terms (link frames {i} at the centres of mass):\n";
-  for (int i = 0; i < rt.dof(); ++i) {
-    out += fmt::format("  M_{{{},{}}} =\n", i + 1, i) + mat(rt.M[i].matrix(), "    ");
+  for (int i = 0; i < rt.joints(); ++i) {
+    out += fmt::format("  M_{{{},{}}} =\n", i + 1, rt.parent[static_cast<std::size_t>(i)] + 1) + mat(rt.M[i].matrix(), "    ");
     out += fmt::format("  A_{} = {}\n", i + 1, vec(rt.A[i]));
     out += fmt::format("  G_{} =\n", i + 1) + mat(rt.G[i].matrix(), "    ");
   }
-  out += fmt::format("  M_{{{},{}}} =\n", rt.dof() + 1, rt.dof()) + mat(rt.M_tip.matrix(), "    ");
+  for (const Tip<double>& t : rt.tips)
+    out += fmt::format("  M_{{{},{}}} =\n", t.name, t.body + 1) + mat(t.M.matrix(), "    ");
   return out;
 }
 

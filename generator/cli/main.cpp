@@ -220,7 +220,7 @@ int run(int argc, char** argv) {
   } else if (*convert) {
     eomgen::cli::write_atomically(output, eomgen::description::write_yaml(model));
   } else if (*print) {
-    const bool closed = !structured && (closed_form || model.dof() <= eomgen::symbolic::closed_form_max_dof);
+    const bool closed = !structured && (closed_form || (model.dof() <= eomgen::symbolic::closed_form_max_dof && !model.floating_base));
     if (closed) announce_closed_form(model, "print", force, quiet);
     Progress progress("eomgen print", quiet);
     print_options.progress = progress.callback();

@@ -467,6 +467,8 @@ std::string coordinates_and_parameters(const model::Model& model, const Expressi
   std::ostringstream out;
   out << "coordinates:";
   for (int i = 0; i < model.dof(); ++i) out << (i ? ", " : " ") << p.print(model.joints[i].q);
+  if (model.floating_base)
+    out << " after the floating base's position in {0}, unit quaternion, and twist in {b} (see generate's header)";
   out << "\n";
   if (!model.parameters.empty()) {
     out << "parameters:";

@@ -603,7 +603,10 @@ std::string structured_text(const model::Model& model, const ir::Routine& r, con
       case Quantity::c: out << "\nc(" << v.q << ", " << v.qd << "), the Coriolis and centripetal terms:\n"; break;
       case Quantity::C: out << "\nC(" << v.q << ", " << v.qd << "), the Coriolis matrix (c = C " << v.qd << "):\n"; break;
       case Quantity::g: out << "\ng(" << v.q << "), the gravity terms:\n"; break;
-      case Quantity::tau: out << "\n" << tau << " = M " << v.qdd << " + c + g, Lagrange's equations:\n"; break;
+      case Quantity::tau:
+        out << "\n" << tau << " = M " << v.qdd << " + c + g, " << (model.floating_base ? "Newton-Euler" : "Lagrange's equations")
+            << ":\n";
+        break;
       case Quantity::K: out << "\nK, the kinetic energy:\n"; break;
       case Quantity::P: out << "\nP, the potential energy:\n"; break;
     }
@@ -700,7 +703,14 @@ std::string structured_json(const model::Model& model, const ir::Routine& r, con
 std::string print_structured(const model::Model& model, const PrintOptions& options) {
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
   std::vector<ir::Output> outputs;
-  for (Quantity q : options.only) {
+  if (!eq.has_coriolis_matrix && options.only.size() == 1 && options.only[0] == Quantity::C)
+    throw EmitError("print", model.name + " has a floating base, whose velocities are quasi-velocities: there is no Coriolis "
+                             "matrix from Christoffel symbols (c is printed)");
+  PrintOptions shown = options;  // without C where there is none
+  shown.only.clear();
+  for (Quantity q : options.only)
+    if (q != Quantity::C || eq.has_coriolis_matrix) shown.only.push_back(q);
+  for (Quantity q : shown.only) {
     switch (q) {
       case Quantity::M: outputs.push_back(ir::matrix_output("M", eq.M, true)); break;
       case Quantity::c: outputs.push_back(ir::matrix_output("c", eq.c)); break;
@@ -715,7 +725,7 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
   // reader takes in at a glance.
   const ir::Routine r = ir::make_routine(eq.dag, "equations", std::move(outputs), {6});
   std::vector<StructuredQuantity> qs;
-  for (std::size_t k = 0; k < options.only.size(); ++k) qs.push_back({options.only[k], &r.outputs[k]});
+  for (std::size_t k = 0; k < shown.only.size(); ++k) qs.push_back({shown.only[k], &r.outputs[k]});
   const bool friction = model.has_friction();
   switch (options.format) {
     case Format::text: return structured_text(model, r, qs, options, friction);
@@ -743,7 +753,7 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
 }
 
 std::string print(const model::Model& model, const PrintOptions& options) {
-  if (options.structured || (model.dof() > symbolic::closed_form_max_dof && !options.closed_form))
+  if (options.structured || ((model.dof() > symbolic::closed_form_max_dof || model.floating_base) && !options.closed_form))
     return print_structured(model, options);
   return print_closed_form(model, options);
 }

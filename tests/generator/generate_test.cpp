@@ -100,7 +100,7 @@ TEST_CASE("the header's banner and API section") {
   CHECK(h.text.find("sha256 " + emit::sha256_hex(source)) != std::string::npos);
   CHECK(h.text.find("DO NOT EDIT") != std::string::npos);
   CHECK(h.text.find("namespace ur5 {") != std::string::npos);
-  CHECK(h.text.find("constexpr int dof = 6;") != std::string::npos);
+  CHECK(h.text.find("constexpr int nv = 6;") != std::string::npos);
   for (const auto& s : h.stats) {
     CAPTURE(s.name);
     // Each function is declared with its one-line documentation and operation count.

@@ -63,12 +63,14 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
     load_options.tip = tip;
     const model::Model m = description::load(path, load_options);
     const std::string text = testing::read_text(out);
-    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints\n", m.name, path, m.dof()), 0) == 0);
+    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints{}\n", m.name, path, m.dof(), m.is_chain() ? "" : " in a tree"), 0) == 0);
     for (int k = 0; k < m.dof(); ++k) {
       const model::Joint& j = m.joints[static_cast<std::size_t>(k)];
       const std::string line = fmt::format("  {} {}: {}", k + 1, j.name, j.type == model::JointType::revolute ? "revolute" : "prismatic");
       CHECK_MESSAGE(text.find(line) != std::string::npos, line);
-      CHECK_MESSAGE(text.find("moves link " + j.link_name + "\n") != std::string::npos, j.link_name);
+      // A tree's joints say which joint they hang from.
+      const std::string on = m.is_chain() ? "" : j.parent < 0 ? ", on the base" : ", on joint " + std::to_string(j.parent + 1);
+      CHECK_MESSAGE(text.find("moves link " + j.link_name + on + "\n") != std::string::npos, j.link_name);
     }
   }
 }
