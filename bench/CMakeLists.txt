@@ -13,7 +13,11 @@ target_include_directories(emitted_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${P
 target_compile_options(emitted_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(TARGET eomgen::core)
   target_link_libraries(emitted_bench PRIVATE eomgen::core)
-  target_compile_definitions(emitted_bench PRIVATE EOMGEN_BENCH_HAVE_CORE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(emitted_bench PRIVATE EOMGEN_BENCH_HAVE_CORE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   EOMGEN_SHARED_URDF="${PROJECT_SOURCE_DIR}/../shared/robots/urdf")
+  # The trees' headers, generated at build time: a quadruped on a floating base, an arm with two fingers.
+  eomgen_generate(TARGET emitted_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/urdf/solo12.urdf NAME solo12 FLOATING_BASE)
+  eomgen_generate(TARGET emitted_bench ROBOT ${PROJECT_SOURCE_DIR}/../shared/robots/urdf/panda_with_fingers.urdf NAME panda_tree)
 endif()
 
 # eomgen generate's time, memory and op counts over robots/ and synthetic chains.

@@ -5,7 +5,9 @@
 //
 // The runtime model comes from the same description as the header: UR5 and Panda from their C++
 // transcription in tests/support/robots.hpp (no GiNaC), PUMA 560 and chain12 from robots/*.yaml
-// through eomgen_core (only when the generator is built, EOMGEN_BENCH_HAVE_CORE). Before timing,
+// through eomgen_core (only when the generator is built, EOMGEN_BENCH_HAVE_CORE); so do the trees,
+// whose headers are generated at build time: Solo-12 on its floating base (robots/urdf/solo12.urdf,
+// nq = 19, nv = 18) and the Panda with both fingers (panda_with_fingers.urdf, 9 joints). Before timing,
 // every pair is checked to agree on the pool, so the two sides compute the same thing.
 //
 // PUMA 560 has joint friction: the emitted inverse_dynamics adds it and forward_dynamics subtracts
@@ -27,6 +29,8 @@
 #include "generated/chain12.hpp"
 #include "generated/puma560.hpp"
 #include "model/to_runtime.hpp"
+#include "panda_tree.hpp"
+#include "solo12.hpp"
 #endif
 
 using namespace eomgen;
@@ -36,13 +40,14 @@ namespace {
 // One robot's emitted functions behind one name, so the registration below is written once.
 #define EOMGEN_EMITTED(ns)                                                                              \
   struct ns##_emitted {                                                                                 \
-    static constexpr int N = ns::dof;                                                                   \
+    static constexpr int NQ = ns::nq, N = ns::nv;                                                       \
+    using Q = ns::Configuration<double>;                                                                \
     using V = ns::Vector<double>;                                                                       \
-    static V inverse_dynamics(const V& q, const V& qd, const V& qdd) { return ns::inverse_dynamics(q, qd, qdd); } \
-    static ns::Matrix<double> mass_matrix(const V& q) { return ns::mass_matrix(q); }                   \
-    static V forward_dynamics(const V& q, const V& qd, const V& tau) { return ns::forward_dynamics(q, qd, tau); } \
-    static V coriolis_vector(const V& q, const V& qd) { return ns::coriolis_vector(q, qd); }            \
-    static V gravity_vector(const V& q) { return ns::gravity_vector(q); }                              \
+    static V inverse_dynamics(const Q& q, const V& qd, const V& qdd) { return ns::inverse_dynamics(q, qd, qdd); } \
+    static ns::Matrix<double> mass_matrix(const Q& q) { return ns::mass_matrix(q); }                   \
+    static V forward_dynamics(const Q& q, const V& qd, const V& tau) { return ns::forward_dynamics(q, qd, tau); } \
+    static V coriolis_vector(const Q& q, const V& qd) { return ns::coriolis_vector(q, qd); }            \
+    static V gravity_vector(const Q& q) { return ns::gravity_vector(q); }                              \
     static V friction_torque(const V& qd) { return ns::friction_torque(qd); }                          \
   };
 
@@ -51,6 +56,8 @@ EOMGEN_EMITTED(panda)
 #ifdef EOMGEN_BENCH_HAVE_CORE
 EOMGEN_EMITTED(puma560)
 EOMGEN_EMITTED(chain12)
+EOMGEN_EMITTED(solo12)
+EOMGEN_EMITTED(panda_tree)
 #endif
 #undef EOMGEN_EMITTED
 
@@ -58,22 +65,26 @@ constexpr std::size_t pool_size = 256;  // a power of two: the index wraps with 
 
 /// The shared pool: q, qd, qdd and tau, fixed-size so that the emitted functions take them as they
 /// are; the runtime's Eigen::Ref<const VectorXd> arguments bind to the same storage without a copy.
-template <int N> struct Pool {
+/// NQ > N: a floating base, whose quaternion (q[3..6]) is made unit.
+template <int NQ, int N> struct Pool {
+  using Q = Eigen::Matrix<double, NQ, 1>;
   using V = Eigen::Matrix<double, N, 1>;
-  std::vector<V> q, qd, qdd, tau;
+  std::vector<Q> q;
+  std::vector<V> qd, qdd, tau;
   Pool() {
     std::mt19937 rng(2024);
     std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), accel(-5.0, 5.0), torque(-50.0, 50.0);
-    const auto draw = [&](auto& dist) {
-      V x;
-      for (int i = 0; i < N; ++i) x[i] = dist(rng);
+    const auto draw = [&](auto& dist, auto x) {
+      for (int i = 0; i < x.size(); ++i) x[i] = dist(rng);
       return x;
     };
     for (std::size_t k = 0; k < pool_size; ++k) {
-      q.push_back(draw(angle));
-      qd.push_back(draw(rate));
-      qdd.push_back(draw(accel));
-      tau.push_back(draw(torque));
+      Q qk = draw(angle, Q());
+      if (NQ > N) qk.template segment<4>(3).normalize();
+      q.push_back(qk);
+      qd.push_back(draw(rate, V()));
+      qdd.push_back(draw(accel, V()));
+      tau.push_back(draw(torque, V()));
     }
   }
 };
@@ -85,7 +96,7 @@ template <class A, class B> double relative(const A& a, const B& b) {
 /// The emitted functions against the runtime on the whole pool; exits when they disagree (a
 /// header that does not match its runtime model would make the timings meaningless).
 template <class E>
-void check(const std::string& name, const Model<double>& model, const Pool<E::N>& s) {
+void check(const std::string& name, const Model<double>& model, const Pool<E::NQ, E::N>& s) {
   Data<double> data(model);
   double worst[4] = {};
   for (std::size_t k = 0; k < pool_size; ++k) {
@@ -93,7 +104,7 @@ void check(const std::string& name, const Model<double>& model, const Pool<E::N>
     worst[0] = std::max(worst[0], relative(E::inverse_dynamics(s.q[k], s.qd[k], s.qdd[k]) - friction,
                                            rnea(model, data, s.q[k], s.qd[k], s.qdd[k])));
     worst[1] = std::max(worst[1], relative(E::mass_matrix(s.q[k]), crba(model, data, s.q[k])));
-    const typename Pool<E::N>::V driving = s.tau[k] - friction;
+    const typename Pool<E::NQ, E::N>::V driving = s.tau[k] - friction;
     worst[2] = std::max(worst[2], relative(E::forward_dynamics(s.q[k], s.qd[k], s.tau[k]),
                                            aba(model, data, s.q[k], s.qd[k], driving)));
     worst[3] = std::max(worst[3], relative(E::coriolis_vector(s.q[k], s.qd[k]) + E::gravity_vector(s.q[k]),
@@ -122,7 +133,7 @@ template <class Pool, class Call> void bench(const std::string& name, std::share
 }
 
 template <class E> void register_robot(const std::string& name, const Model<double>& model) {
-  using P = Pool<E::N>;
+  using P = Pool<E::NQ, E::N>;
   const auto s = std::make_shared<const P>();
   check<E>(name, model, *s);
   const auto data = std::make_shared<Data<double>>(model);
@@ -166,6 +177,12 @@ template <class E> void register_robot(const std::string& name, const Model<doub
 Model<double> runtime_model(const std::string& robot) {
   return model::to_runtime(description::load(std::string(EOMGEN_SOURCE_DIR) + "/robots/" + robot + ".yaml"));
 }
+
+Model<double> urdf_model(const std::string& path, bool floating_base) {
+  description::LoadOptions options;
+  options.floating_base = floating_base;
+  return model::to_runtime(description::load(path, options));
+}
 #endif
 
 }  // namespace
@@ -176,6 +193,8 @@ int main(int argc, char** argv) {
 #ifdef EOMGEN_BENCH_HAVE_CORE
   register_robot<puma560_emitted>("puma560", runtime_model("puma560"));
   register_robot<chain12_emitted>("chain12", runtime_model("chain12"));
+  register_robot<solo12_emitted>("solo12", urdf_model(std::string(EOMGEN_SOURCE_DIR) + "/robots/urdf/solo12.urdf", true));
+  register_robot<panda_tree_emitted>("panda_tree", urdf_model(EOMGEN_SHARED_URDF "/panda_with_fingers.urdf", false));
 #endif
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -188,7 +188,7 @@ TEST_CASE("a tree built as two chains on one base equals the two chains computed
   M.insert(M.end(), b.M.begin(), b.M.end());
   A.insert(A.end(), b.A.begin(), b.A.end());
   G.insert(G.end(), b.G.begin(), b.G.end());
-  const auto tree = make_tree_model<double>({-1, 0, 1, -1, 3, 4, 5}, M, A, G, {{"a", 2, a.M_tip}, {"b", 6, b.M_tip}},
+  const auto tree = make_tree_model<double>({-1, 0, 1, -1, 3, 4, 5}, M, A, G, {{"a", 2, a.tips[0].M}, {"b", 6, b.tips[0].M}},
                                             a.gravity);
   Data<double> dt(tree), da(a), db(b);
   Matrix6X<double> Jt(6, 7), Ja(6, 3), Jb(6, 4);

@@ -409,6 +409,17 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
                                  signature("forward_dynamics", fd, true), escape_cpp_string(reason));
       op_table += fmt::format("//   {:<18} not defined: M is singular\n", "forward_dynamics");
     }
+    if (r.name == "coriolis_vector" && !eq.has_coriolis_matrix) {
+      // In coriolis_matrix' place on a floating base: a declaration whose use fails to compile.
+      const RoutineSpec& C = specs().at("coriolis_matrix");
+      const std::string reason =
+          "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c";
+      declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
+                                  signature("coriolis_matrix", C, false));
+      definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"coriolis_matrix: {}\");\n  return Matrix<S>::Zero();\n}}\n\n",
+                                 signature("coriolis_matrix", C, true), escape_cpp_string(reason));
+      op_table += fmt::format("//   {:<18} not defined: a floating base\n", "coriolis_matrix");
+    }
   }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
@@ -417,8 +428,8 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   if (model.floating_base)
     joint_list += "//   q[0..2] the floating base's position in {0}, q[3..6] its unit quaternion (x, y, z, w);\n"
                   "//   qd[0..5] its twist (omega, v) in the base frame {b}, qdd[0..5] that twist's rate,\n"
-                  "//   tau[0..5] the wrench (moment, force) applied to the base, in {b}. No coriolis_matrix: the\n"
-                  "//   base's velocities are quasi-velocities, which Christoffel symbols do not take.\n";
+                  "//   tau[0..5] the wrench (moment, force) applied to the base, in {b}. coriolis_matrix is not\n"
+                  "//   defined: the base's velocities are quasi-velocities, which Christoffel symbols do not take.\n";
   for (unsigned k = 0; k < n; ++k) {
     const auto& j = model.joints[k];
     const std::string on = chain ? "" : j.parent < 0 ? ", on the base" : ", on " + model.joints[static_cast<unsigned>(j.parent)].name;

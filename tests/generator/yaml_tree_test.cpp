@@ -12,6 +12,7 @@
 #include "error.hpp"
 #include "model/to_runtime.hpp"
 #include "support/properties.hpp"
+#include "symbolic/closed_form.hpp"
 #include "symbolic/verify.hpp"
 
 using eomgen::DescriptionError;
@@ -23,7 +24,7 @@ const std::string robots = std::string(EOMGEN_SOURCE_DIR) + "/robots/";
 const std::string trees = std::string(EOMGEN_SOURCE_DIR) + "/tests/data/trees/";
 
 void check_verified(const eomgen::model::Model& m) {
-  const eomgen::symbolic::VerifyResult r = eomgen::symbolic::verify(m, 200, {});
+  const eomgen::symbolic::VerifyResult r = eomgen::symbolic::verify(m, 200);
   CAPTURE(r.text(m.name));
   REQUIRE(!r.rows.empty());
   CHECK(r.passed());
@@ -140,4 +141,21 @@ TEST_CASE("yaml trees: errors name the field and where it is") {
     CHECK(e.find(c.field) != std::string::npos);
     CHECK(e.find(c.says) != std::string::npos);
   }
+}
+
+TEST_CASE("yaml trees: the closed form of a planar tree, branches uncoupled in M exactly, equals the runtime") {
+  // Link 1 carries two branches, joint 2 and joint 3.
+  const std::string text =
+      "name: tree3\nparameters: {m1: 1.5, m2: 1, m3: 0.7, L: 0.8, g: 9.81}\ngravity: [0, -g, 0]\nkinematics: frames\njoints:\n"
+      "  - {name: j1, type: revolute, axis: [0, 0, 1], link: {mass: m1, com: [L, 0, 0]}}\n"
+      "  - {name: j2, type: revolute, axis: [0, 0, 1], origin: {xyz: [L, 0, 0]}, link: {mass: m2, com: [L, 0, 0]}}\n"
+      "  - {name: j3, type: revolute, parent: j1, axis: [0, 0, 1], origin: {xyz: [L, 0, 0]}, link: {mass: m3, com: [0, L, 0]}}\n";
+  const auto m = parse_yaml(text, "tree3.yaml");
+  const eomgen::symbolic::Equations eq = eomgen::symbolic::derive_closed_form(m);
+  CHECK(eq.M(1, 2).is_zero());
+  CHECK(eq.M(2, 1).is_zero());
+  CHECK(!eq.M(0, 2).is_zero());
+  const eomgen::symbolic::VerifyResult r = eomgen::symbolic::verify(m, eq, 200);
+  CAPTURE(r.text(m.name));
+  CHECK(r.passed());
 }

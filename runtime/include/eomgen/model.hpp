@@ -118,7 +118,6 @@ template <class S> struct Model {
   std::vector<Vec6<S>> A;       // A_i in {i}
   std::vector<SpatialInertia<S>> G;
   std::vector<Tip<S>> tips;     // tips[0] is the model's tip {n+1}
-  Transform<S> M_tip;           // tips[0].M, kept for the chain's readers
   Vec3<S> gravity = Vec3<S>(S(0), S(0), S(-9.81));
   VectorX<S> armature;          // rotor inertia reflected to each joint, added to M_ii
   bool floating = false;        // a free base {b} with inertia G_base, see above
@@ -189,7 +188,6 @@ Model<S> make_tree_model(std::vector<int> parent, std::vector<Transform<S>> M, s
   model.A = std::move(A);
   model.G = std::move(G);
   model.tips = std::move(tips);
-  model.M_tip = model.tips[0].M;
   model.gravity = gravity;
   model.armature = std::move(armature);
   for (std::size_t i = 0; i < n; ++i) {
