@@ -113,9 +113,9 @@ S potential_energy(const Configuration<S>& q, const Params& p = {});
 template <class S>
 Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 
-/// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
+/// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 9 add, 15 mul, 4 sin/cos.
-template <class S>
+template <int Frame = 0, class S>
 Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
@@ -430,8 +430,9 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
   return tau_f;
 }
 
-template <class S>
+template <int Frame, class S>
 Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);

@@ -36,6 +36,7 @@
 //   potential_energy   15 add, 29 mul, 8 sin/cos
 //   friction_torque    0 add, 0 mul
 //   tip_wrench_torque  13 add, 23 mul, 6 sin/cos
+//   tip_wrench_torque<1> 13 add, 23 mul, 6 sin/cos
 #pragma once
 
 #include <Eigen/Core>
@@ -117,9 +118,9 @@ S potential_energy(const Configuration<S>& q, const Params& p = {});
 template <class S>
 Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
 
-/// J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.
-/// 13 add, 23 mul, 6 sin/cos.
-template <class S>
+/// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
+/// Per frame, 0: 13 add, 23 mul, 6 sin/cos; 1: 13 add, 23 mul, 6 sin/cos.
+template <int Frame = 0, class S>
 Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
@@ -1137,27 +1138,50 @@ Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]]
   return tau_f;
 }
 
-template <class S>
+template <int Frame, class S>
 Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
-  using std::cos;
-  using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S t0 = F_tip[2] + F_tip[4] * p.L2;
-  const S t1 = F_tip[4] * p.L1 + c4 * t0 - F_tip[0] * s4;
-  const S t2 = c3 * t1 - (F_tip[0] * c4 + s4 * t0) * s3;
-  const S t3 = (F_tip[3] * c4 + F_tip[5] * s4) * c3 - (F_tip[3] * s4 - F_tip[5] * c4) * s3;
-  const S t4 = F_tip[1] - F_tip[5] * p.L2;
-  Vector<S> tau_tip = Vector<S>::Zero();
-  tau_tip(0) = F_tip[4] * p.w0 * s2 + t2 - c2 * p.w0 * t3;
-  tau_tip(1) = t2;
-  tau_tip(2) = F_tip[3] * p.L1 * s4 + t4 - F_tip[5] * c4 * p.L1;
-  tau_tip(3) = t4;
-  return tau_tip;
+  static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
+  if constexpr (Frame == 0) {
+    using std::cos;
+    using std::sin;
+    const S s2 = sin(q[1]);
+    const S c2 = cos(q[1]);
+    const S s3 = sin(q[2]);
+    const S c3 = cos(q[2]);
+    const S s4 = sin(q[3]);
+    const S c4 = cos(q[3]);
+    const S t0 = F_tip[2] + F_tip[4] * p.L2;
+    const S t1 = F_tip[4] * p.L1 + c4 * t0 - F_tip[0] * s4;
+    const S t2 = c3 * t1 - (F_tip[0] * c4 + s4 * t0) * s3;
+    const S t3 = (F_tip[3] * c4 + F_tip[5] * s4) * c3 - (F_tip[3] * s4 - F_tip[5] * c4) * s3;
+    const S t4 = F_tip[1] - F_tip[5] * p.L2;
+    Vector<S> tau_tip = Vector<S>::Zero();
+    tau_tip(0) = F_tip[4] * p.w0 * s2 + t2 - c2 * p.w0 * t3;
+    tau_tip(1) = t2;
+    tau_tip(2) = F_tip[3] * p.L1 * s4 + t4 - F_tip[5] * c4 * p.L1;
+    tau_tip(3) = t4;
+    return tau_tip;
+  } else {
+    using std::cos;
+    using std::sin;
+    const S s5 = sin(q[4]);
+    const S c5 = cos(q[4]);
+    const S s6 = sin(q[5]);
+    const S c6 = cos(q[5]);
+    const S s7 = sin(q[6]);
+    const S c7 = cos(q[6]);
+    const S t0 = F_tip[2] + F_tip[4] * p.L2;
+    const S t1 = F_tip[4] * p.L1 + c7 * t0 - F_tip[0] * s7;
+    const S t2 = c6 * t1 - (F_tip[0] * c7 + s7 * t0) * s6;
+    const S t3 = (F_tip[3] * c7 + F_tip[5] * s7) * c6 - (F_tip[3] * s7 - F_tip[5] * c7) * s6;
+    const S t4 = F_tip[1] - F_tip[5] * p.L2;
+    Vector<S> tau_tip = Vector<S>::Zero();
+    tau_tip(0) = c5 * p.w0 * t3 + t2 - F_tip[4] * p.w0 * s5;
+    tau_tip(4) = t2;
+    tau_tip(5) = F_tip[3] * p.L1 * s7 + t4 - F_tip[5] * c7 * p.L1;
+    tau_tip(6) = t4;
+    return tau_tip;
+  }
 }
 
 

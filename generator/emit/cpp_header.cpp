@@ -143,7 +143,9 @@ const std::map<std::string, RoutineSpec>& specs() {
       {"kinetic_energy", {"K(q, qd) = 1/2 qd^T M qd.", "S", {"q", "qd"}}},
       {"potential_energy", {"P(q): gravity's potential energy, zero at the base origin.", "S", {"q"}}},
       {"friction_torque", {"Viscous and Coulomb friction: viscous qd + coulomb sign(qd).", "Vector<S>", {"qd"}}},
-      {"tip_wrench_torque", {"J_b(q)^T F_tip: the torques that hold the tip wrench F_tip.", "Vector<S>", {"q", "F_tip"}}},
+      {"tip_wrench_torque",
+       {"J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.", "Vector<S>",
+        {"q", "F_tip"}}},
   };
   return s;
 }
@@ -154,7 +156,21 @@ std::string signature(const std::string& name, const RoutineSpec& spec, bool def
   for (const std::string& in : spec.inputs)
     args += unused + (in == "F_tip" ? "const Wrench<S>& " : in == "q" ? "const Configuration<S>& " : "const Vector<S>& ") + in + ", ";
   args += unused + "const Params& p" + (definition ? "" : " = {}");
-  return fmt::format("template <class S>\n{} {}({})", spec.result, name, args);
+  // tip_wrench_torque<Frame>(q, F_tip): one function for every tip frame, frame 0 by default.
+  const std::string parameters = name != "tip_wrench_torque" ? "class S" : definition ? "int Frame, class S" : "int Frame = 0, class S";
+  return fmt::format("template <{}>\n{} {}({})", parameters, spec.result, name, args);
+}
+
+/// `text` with every non-empty line indented by two more spaces.
+std::string indented(const std::string& text) {
+  std::string out;
+  bool line_start = true;
+  for (const char ch : text) {
+    if (line_start && ch != '\n') out += "  ";
+    out += ch;
+    line_start = ch == '\n';
+  }
+  return out;
 }
 
 std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer) {
@@ -292,7 +308,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   add("kinetic_energy", {{ir::scalar_output("K", eq.K), ""}});
   add("potential_energy", {{ir::scalar_output("P", eq.P), ""}});
   add("friction_torque", {{ir::matrix_output("tau_f", eq.friction), ""}});
-  add("tip_wrench_torque", {{ir::matrix_output("tau_tip", eq.tip), ""}});
+  for (const matrix& tip : eq.tip) add("tip_wrench_torque", {{ir::matrix_output("tau_tip", tip), ""}});
   return out;
 }
 
@@ -379,9 +395,17 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   const CppPrinter printer(spellings);
 
   std::string declarations, definitions, op_table;
+  std::vector<const ir::Routine*> tips;  // tip_wrench_torque's, one per frame: one function
   for (const auto& r : routines) {
     const RoutineSpec& spec = specs().at(r.name);
     const ir::OpCount ops = r.ops();
+    if (r.name == "tip_wrench_torque") {
+      const std::string name = tips.empty() ? r.name : fmt::format("{}<{}>", r.name, tips.size());
+      header.stats.push_back({name, ops});
+      op_table += fmt::format("//   {:<18} {}\n", name, ops.text());
+      tips.push_back(&r);
+      continue;
+    }
     header.stats.push_back({r.name, ops});
     // "tau = M qdd + c + g + friction (Newton-Euler on the DAG)."
     std::string doc = spec.doc;
@@ -420,6 +444,24 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
                                  signature("coriolis_matrix", C, true), escape_cpp_string(reason));
       op_table += fmt::format("//   {:<18} not defined: a floating base\n", "coriolis_matrix");
     }
+  }
+  if (!tips.empty()) {
+    const RoutineSpec& spec = specs().at("tip_wrench_torque");
+    std::string counts;
+    for (std::size_t k = 0; k < tips.size(); ++k) counts += fmt::format("{}{}: {}", k ? "; " : "", k, tips[k]->ops().text());
+    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, tips.size() == 1 ? tips[0]->ops().text() : "Per frame, " + counts,
+                                signature("tip_wrench_torque", spec, false));
+    std::string code = "  static_assert(Frame >= 0 && Frame < num_frames, \"tip_wrench_torque: Frame indexes frame_names\");\n";
+    if (tips.size() == 1) {
+      code += body(*tips[0], spec, printer);
+    } else {
+      for (std::size_t k = 0; k < tips.size(); ++k) {
+        const std::string branch = k == 0 ? "  if constexpr (Frame == 0) {" : k + 1 < tips.size() ? fmt::format(" else if constexpr (Frame == {}) {{", k) : " else {";
+        code += branch + "\n" + indented(body(*tips[k], spec, printer)) + "  }";
+      }
+      code += "\n";
+    }
+    definitions += fmt::format("{} {{\n{}}}\n\n", signature("tip_wrench_torque", spec, true), code);
   }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 

@@ -255,21 +255,23 @@ StructuredEquations derive_structured(const model::Model& model) {
   eq.K = dag.node(K);
   eq.P = dag.node(P);
 
-  // The tip twist in {n+1} and the virtual power of the tip wrench.
-  const int tip_link = model.tip().link;
-  const matrix& omega = tip_link >= 0 ? omegas[static_cast<std::size_t>(tip_link)] : base.w;
-  const matrix& v = tip_link >= 0 ? vs[static_cast<std::size_t>(tip_link)] : base.v;
-  const matrix Rt_tip = model.tip().pose.R.transpose();
-  const matrix omega_tip = dag.node(Rt_tip.mul(omega));
-  const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, model.tip().pose.p))));
-  ex power = 0;
-  for (unsigned k = 0; k < 3; ++k) power += eq.F_tip[k] * omega_tip(k, 0) + eq.F_tip[k + 3] * v_tip(k, 0);
-  power = dag.node(power);
+  // A tip's twist in its frame and the virtual power of a wrench F_tip there.
+  const auto tip_power = [&](const model::Frame& tip) {
+    const matrix& omega = tip.link >= 0 ? omegas[static_cast<std::size_t>(tip.link)] : base.w;
+    const matrix& v = tip.link >= 0 ? vs[static_cast<std::size_t>(tip.link)] : base.v;
+    const matrix Rt_tip = tip.pose.R.transpose();
+    const matrix omega_tip = dag.node(Rt_tip.mul(omega));
+    const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, tip.pose.p))));
+    ex power = 0;
+    for (unsigned k = 0; k < 3; ++k) power += eq.F_tip[k] * omega_tip(k, 0) + eq.F_tip[k + 3] * v_tip(k, 0);
+    return dag.node(power);
+  };
+  const ex power = tip_power(model.tip());
 
   const auto unv = static_cast<unsigned>(nv);
   eq.g = matrix(unv, 1);
   eq.tau = matrix(unv, 1);
-  eq.tip = matrix(unv, 1);
+  eq.tip.assign(model.tips.size(), matrix(unv, 1));
   eq.friction = matrix(unv, 1);
   for (int i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
@@ -288,7 +290,7 @@ StructuredEquations derive_structured(const model::Model& model) {
     dK = dag.gradient(eq.K, eq.qd);
   }
   const std::vector<ex> dW = dag.gradient(power, eq.qd);
-  for (unsigned u = 0; u < unv; ++u) eq.tip(u, 0) = dW[u];
+  for (unsigned u = 0; u < unv; ++u) eq.tip[0](u, 0) = dW[u];
   if (!floating) {
     for (int i = 0; i < n; ++i) {
       const auto u = static_cast<unsigned>(i);
@@ -334,6 +336,11 @@ StructuredEquations derive_structured(const model::Model& model) {
     for (unsigned k = r; k < unv; ++k) eq.M(r, k) = eq.M(k, r) = dag.diff(dK[r], eq.qd[k]);
     if (!floating)
       for (unsigned k = 0; k < unv; ++k) eq.C(r, k) = dag.node(dag.diff(c[r], eq.qd[k]) / 2);
+  }
+  // The other tips' wrench torques, after everything else (a chain's DAG is as it was with one tip).
+  for (std::size_t t = 1; t < model.tips.size(); ++t) {
+    const std::vector<ex> dW_t = dag.gradient(tip_power(model.tips[t]), eq.qd);
+    for (unsigned u = 0; u < unv; ++u) eq.tip[t](u, 0) = dW_t[u];
   }
   return eq;
 }

@@ -37,7 +37,7 @@ struct StructuredEquations {
   bool has_coriolis_matrix = true;
   GiNaC::matrix c, g, tau;                // nv x 1; tau = M qdd + c + g (no friction, no tip wrench)
   GiNaC::matrix friction;                 // nv x 1: viscous qd + Coulomb sign(qd), outside the DAG
-  GiNaC::matrix tip;                      // nv x 1: J_b^T F_tip
+  std::vector<GiNaC::matrix> tip;         // per tip frame, nv x 1: J_b^T F_tip (F_tip in that frame)
   /// tau again, by the notes' recursive Newton-Euler on the same DAG (Khalil's customized
   /// Newton-Euler): a second schedule; the emitter takes the one with fewer operations.
   GiNaC::matrix tau_newton_euler;

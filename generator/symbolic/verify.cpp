@@ -68,7 +68,7 @@ struct State {
 struct Quantities {
   Eigen::MatrixXd M, C;
   Eigen::VectorXd c, g, tau;
-  std::optional<Eigen::VectorXd> tip;  // J_b^T F_tip, where the form has it
+  std::vector<Eigen::VectorXd> tip;    // J_b^T F_tip per tip frame, where the form has it
   double K = 0, P = 0;
   bool has_C = true;                   // false where the form has no Coriolis matrix
 };
@@ -101,9 +101,9 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     if (v.has_C) worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
     worst(3, relative(v.g, gravity_vector(rt, data, x.q)));
     worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd)));
-    if (v.tip) {
+    for (std::size_t t = 0; t < v.tip.size(); ++t) {
       has_tip = true;
-      worst(5, relative(*v.tip, tip_wrench_torque(rt, data, x.q, x.F_tip)));
+      worst(5, relative(v.tip[t], tip_wrench_torque(rt, data, x.q, x.F_tip, static_cast<int>(t))));
     }
     const double K = kinetic_energy(rt, data, x.q, x.qd), P = potential_energy(rt, data, x.q);
     worst(6, std::abs(v.K - K) / std::max(std::abs(K), 1e-9));
@@ -156,7 +156,7 @@ VerifyResult verify(const model::Model& model, const Equations& eq, int samples,
   compare(model, "closed form", samples, seed, [&](const State& x) {
     const GiNaC::exmap at = symbol_values(model, eq.q, eq.qd, eq.qdd, x);
     Quantities v{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
-                 std::nullopt, model::evaluate(eq.K, at), model::evaluate(eq.P, at)};
+                 {}, model::evaluate(eq.K, at), model::evaluate(eq.P, at)};
     for (unsigned r = 0; r < n; ++r) {
       for (unsigned k = 0; k < n; ++k) {
         v.M(r, k) = model::evaluate(eq.M(r, k), at);
@@ -177,8 +177,10 @@ VerifyResult verify(const model::Model& model, const StructuredEquations& eq, in
   std::vector<GiNaC::ex> outputs{eq.K, eq.P};
   for (unsigned r = 0; r < n; ++r) {
     for (unsigned k = 0; k < n; ++k) outputs.push_back(eq.M(r, k)), outputs.push_back(eq.C(r, k));
-    for (const GiNaC::matrix* m : {&eq.c, &eq.g, &eq.tau, &eq.tip}) outputs.push_back((*m)(r, 0));
+    for (const GiNaC::matrix* m : {&eq.c, &eq.g, &eq.tau}) outputs.push_back((*m)(r, 0));
   }
+  for (const GiNaC::matrix& tip : eq.tip)
+    for (unsigned r = 0; r < n; ++r) outputs.push_back(tip(r, 0));
   const Dag::Evaluator evaluate(eq.dag, outputs);
   VerifyResult result;
   result.samples = samples;
@@ -187,12 +189,14 @@ VerifyResult verify(const model::Model& model, const StructuredEquations& eq, in
     for (int k = 0; k < 6; ++k) at[eq.F_tip[static_cast<std::size_t>(k)]] = x.F_tip[k];
     const std::vector<double> values = evaluate(at);
     Quantities v{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
-                 Eigen::VectorXd(n), values[0], values[1], eq.has_coriolis_matrix};
+                 std::vector<Eigen::VectorXd>(eq.tip.size(), Eigen::VectorXd(n)), values[0], values[1], eq.has_coriolis_matrix};
     std::size_t o = 2;
     for (unsigned r = 0; r < n; ++r) {
       for (unsigned k = 0; k < n; ++k) v.M(r, k) = values[o++], v.C(r, k) = values[o++];
-      v.c[r] = values[o++], v.g[r] = values[o++], v.tau[r] = values[o++], (*v.tip)[r] = values[o++];
+      v.c[r] = values[o++], v.g[r] = values[o++], v.tau[r] = values[o++];
     }
+    for (Eigen::VectorXd& tip : v.tip)
+      for (unsigned r = 0; r < n; ++r) tip[r] = values[o++];
     return v;
   }, result);
   return result;

@@ -104,7 +104,9 @@ TEST_CASE("the header's banner and API section") {
   for (const auto& s : h.stats) {
     CAPTURE(s.name);
     // Each function is declared with its one-line documentation and operation count.
-    CHECK(h.text.find("/// " + s.ops.text() + ".\ntemplate <class S>\n") != std::string::npos);
+    // tip_wrench_torque is templated on the tip frame too (frame 0 by default).
+    const std::string parameters = s.name == "tip_wrench_torque" ? "int Frame = 0, class S" : "class S";
+    CHECK(h.text.find("/// " + s.ops.text() + ".\ntemplate <" + parameters + ">\n") != std::string::npos);
     CHECK(h.text.find(" " + s.name + "(") != std::string::npos);
   }
   // Only Eigen and <cmath>; no loops.

@@ -59,7 +59,7 @@ TEST_CASE("a mass parameter whose default is 0: singular at the defaults only, f
   CHECK(contains(h.text, "constexpr bool has_forward_dynamics = true;"));
   CHECK(contains(h.text, "constexpr bool mass_matrix_singular = true;"));
   CHECK(contains(h.text, "/// M is singular at the default Params in joint joint2 (link2 has no mass): set them first"));
-  CHECK(!contains(h.text, "static_assert"));
+  CHECK(!contains(h.text, "static_assert(sizeof(S) == 0"));  // no function that fails to compile
   // With m2 = 1 it is the notes' 2R, whose header has forward dynamics and no word of a singular M.
   model::Model regular = m;
   for (auto& p : regular.parameters)

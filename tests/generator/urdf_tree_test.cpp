@@ -234,10 +234,13 @@ TEST_CASE("urdf trees: --tip A,B models the paths to A and B, tips in the given 
         std::string::npos);
 
   // A name that is not a link, an empty name, a name twice: one error naming it.
-  for (const auto& [list, words] : std::vector<std::pair<std::string, std::string>>{
+  // (No structured bindings: clang 14 cannot capture one in CAPTURE's lambda.)
+  for (const auto& entry : std::vector<std::pair<std::string, std::string>>{
            {"FL_FOOT,nope", "found 'nope'; the links are base_link"},
            {"FL_FOOT,,HR_FOOT", "expected link names separated by commas, found 'FL_FOOT,,HR_FOOT'"},
            {"FL_FOOT, FL_FOOT", "found 'FL_FOOT' twice"}}) {
+    const std::string& list = entry.first;
+    const std::string& words = entry.second;
     CAPTURE(list);
     const std::string message = error_of(solo12, list);
     CHECK(message.rfind(solo12 + ":6:1: --tip: ", 0) == 0);
@@ -329,9 +332,11 @@ TEST_CASE("urdf trees: a branching tree loads whole; floating and planar joints 
   CHECK(m.dof() == 3);
   CHECK(parents(m) == std::vector<int>{-1, 0, -1});
   CHECK(tip_names(m) == std::vector<std::string>{"l2", "l3"});
-  for (const auto& [type, words] :
+  for (const auto& entry :
        std::vector<std::pair<std::string, std::string>>{{"floating", "found floating (a floating base is the root link's, with --floating-base)"},
                                                         {"planar", "found planar"}}) {
+    const std::string& type = entry.first;
+    const std::string& words = entry.second;
     CAPTURE(type);
     const std::string text = tree(type);
     const std::string path = scratch.write(type + ".urdf", text);

@@ -8,6 +8,9 @@
 #include <Eigen/Core>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "description/load.hpp"
 #include "eomgen/runtime.hpp"
@@ -19,9 +22,22 @@ namespace eomgen::testing {
 template <int N>
 struct HeaderValues {
   Eigen::Matrix<double, N, N> M, C;
-  Eigen::Matrix<double, N, 1> c, g, tau, qdd, friction, tip;
+  Eigen::Matrix<double, N, 1> c, g, tau, qdd, friction;
+  std::vector<Eigen::Matrix<double, N, 1>> tip;  // J_b^T F_tip at each tip frame
   double K = 0, P = 0;
 };
+
+/// {f(0), f(1), ..., f(Frames - 1)}, each k an std::integral_constant, for a header function
+/// templated on the tip frame.
+template <class F, int... K>
+auto each_frame(F f, std::integer_sequence<int, K...>) {
+  using T = decltype(f(std::integral_constant<int, 0>{}));
+  return std::vector<T>{T(f(std::integral_constant<int, K>{}))...};
+}
+template <int Frames, class F>
+auto each_frame(F f) {
+  return each_frame(f, std::make_integer_sequence<int, Frames>{});
+}
 
 /// ||a - b|| / ||b||, floored at 1e-9 so that an exact zero compares absolutely.
 template <class A, class B>
@@ -114,7 +130,9 @@ void check_header_against_runtime(const std::string& robot, const std::string& t
     at(6, std::abs(v.K - K) / std::max(std::abs(K), 1e-9));
     at(7, std::abs(v.P - P) / std::max(std::abs(P), 1e-9));
     at(8, relative(v.friction, friction));
-    at(9, relative(v.tip, tip_wrench_torque(rt, data, q, F_tip)));
+    REQUIRE(v.tip.size() == m.tips.size());
+    for (std::size_t t = 0; t < v.tip.size(); ++t)
+      at(9, relative(v.tip[t], tip_wrench_torque(rt, data, q, F_tip, static_cast<int>(t))));
   }
   // The header's word on M against the runtime's M: regular everywhere, or singular everywhere.
   CHECK(singular_states == (says_singular ? 1000 : 0));
