@@ -6,9 +6,7 @@
 //
 // Conventions (as in eomgen's notes):
 //   tau = M(q) qdd + c(q, qd) + g(q)$friction_term$ + J_b(q)^T F_tip
-//   M(q) is the mass matrix ($mass_matrix_property$); c(q, qd) = C(q, qd) qd holds the
-//   Coriolis and centripetal terms, with C from the Christoffel symbols of M, so that Mdot - 2C is
-//   skew-symmetric; g(q) = dP/dq for gravity $gravity$ m/s^2 in the base frame {0}.
+$terms$
 //   F_tip = (moment, force) is the wrench the tip applies to the environment, in the tip frame
 //   {$tip_frame$}. SI units: m, kg, s, rad, N, N m.
 //

@@ -498,6 +498,15 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   if (!params.empty()) params.pop_back();
   while (!op_table.empty() && op_table.back() == '\n') op_table.pop_back();
 
+  // The banner's M, c, C and g: with a floating base, c and g come from Newton-Euler and there is no C.
+  const char* fixed_terms =
+      "//   M(q) is the mass matrix ({}); c(q, qd) = C(q, qd) qd holds the\n"
+      "//   Coriolis and centripetal terms, with C from the Christoffel symbols of M, so that Mdot - 2C is\n"
+      "//   skew-symmetric; g(q) = dP/dq for gravity {} m/s^2 in the base frame {{0}}.";
+  const char* floating_terms =
+      "//   M(q) is the mass matrix ({}); c(q, qd) holds the Coriolis and\n"
+      "//   centripetal terms and g(q) the gravity terms, for gravity {} m/s^2 in {{0}}\n"
+      "//   (their first six entries: the wrench the base needs); no C (see the joint order below).";
   const std::map<std::string, std::string> variables{
       {"name", header.name},
       {"title", model.description.empty() ? model.name : model.name + " (" + model.description + ")"},
@@ -506,7 +515,6 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"sha256", sha256_hex(options.source_text)},
       {"command", regenerate_command(options, header.name)},
       {"friction_term", model.has_friction() ? " + friction(qd)" : ""},
-      {"gravity", vector3_text(model, model.gravity)},
       {"tip_frame", model.tip().name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip().name)},
       {"joint_list", joint_list},
       {"frame_list", frame_list},
@@ -520,7 +528,9 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"has_friction", model.has_friction() ? "true" : "false"},
       {"has_forward_dynamics", has_forward_dynamics ? "true" : "false"},
       {"mass_matrix_singular", singular ? "true" : "false"},
-      {"mass_matrix_property", singular ? "symmetric, singular here: see mass_matrix" : "symmetric positive definite"},
+      {"terms", fmt::format(model.floating_base ? floating_terms : fixed_terms,
+                            singular ? "symmetric, singular here: see mass_matrix" : "symmetric positive definite",
+                            vector3_text(model, model.gravity))},
       {"joint_names", joint_names},
       {"params", params},
       {"declarations", declarations},
