@@ -69,7 +69,7 @@ std::string info_text(const model::Model& m) {
   out += fmt::format("total mass {:.6g} kg\n", total);
   out += "tip frames:";
   for (const model::Frame& t : m.tips)
-    out += fmt::format(" {} (on {})", t.name.empty() ? "tip" : t.name, t.link < 0 ? "the base" : m.joints[static_cast<std::size_t>(t.link)].link_name);
+    out += fmt::format(" {} (on {})", t.name.empty() ? "tip" : t.name, m.link_name(t.link));
   out += "\n";
 
   const eomgen::Model<double> rt = model::to_runtime(m, values);

@@ -456,7 +456,6 @@ class Reader {
       keys(j, field, allowed);
       model::Joint joint;
       joint.where = where(j);
-      joint.parent = static_cast<int>(m.joints.size()) - 1;
       joint.name = scalar(require(j, "name", field), field + ".name");
       if (joint.name == "base") fail(j["name"], field + ".name", "'base' names the base in parent: choose another joint name");
       if (!names.insert(joint.name).second) fail(j["name"], field + ".name", "duplicate joint name '" + joint.name + "'");

@@ -395,6 +395,16 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   const CppPrinter printer(spellings);
 
   std::string declarations, definitions, op_table;
+  // In the place of a function the model does not define: a declaration whose use fails to
+  // compile, saying why.
+  const auto not_defined = [&](const std::string& name, const std::string& reason, const std::string& in_short) {
+    const RoutineSpec& missing = specs().at(name);
+    declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
+                                signature(name, missing, false));
+    definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"{}: {}\");\n  return {}::Zero();\n}}\n\n",
+                               signature(name, missing, true), name, escape_cpp_string(reason), missing.result);
+    op_table += fmt::format("//   {:<18} not defined: {}\n", name, in_short);
+  };
   std::vector<const ir::Routine*> tips;  // tip_wrench_torque's, one per frame: one function
   for (const auto& r : routines) {
     const RoutineSpec& spec = specs().at(r.name);
@@ -421,29 +431,15 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
     definitions += fmt::format("{} {{\n{}}}\n\n", signature(r.name, spec, true), body(r, spec, printer));
     op_table += fmt::format("//   {:<18} {}\n", r.name, ops.text());
-    if (r.name == "inverse_dynamics" && !has_forward_dynamics) {
-      // In forward_dynamics' place: a declaration whose use fails to compile, saying why.
-      const RoutineSpec& fd = specs().at("forward_dynamics");
-      const std::string reason =
-          fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
-                      singular->text);
-      declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
-                                  signature("forward_dynamics", fd, false));
-      definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"forward_dynamics: {}\");\n  return Vector<S>::Zero();\n}}\n\n",
-                                 signature("forward_dynamics", fd, true), escape_cpp_string(reason));
-      op_table += fmt::format("//   {:<18} not defined: M is singular\n", "forward_dynamics");
-    }
-    if (r.name == "coriolis_vector" && !eq.has_coriolis_matrix) {
-      // In coriolis_matrix' place on a floating base: a declaration whose use fails to compile.
-      const RoutineSpec& C = specs().at("coriolis_matrix");
-      const std::string reason =
-          "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c";
-      declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
-                                  signature("coriolis_matrix", C, false));
-      definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"coriolis_matrix: {}\");\n  return Matrix<S>::Zero();\n}}\n\n",
-                                 signature("coriolis_matrix", C, true), escape_cpp_string(reason));
-      op_table += fmt::format("//   {:<18} not defined: a floating base\n", "coriolis_matrix");
-    }
+    if (r.name == "inverse_dynamics" && !has_forward_dynamics)
+      not_defined("forward_dynamics",
+                  fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
+                              singular->text),
+                  "M is singular");
+    if (r.name == "coriolis_vector" && !eq.has_coriolis_matrix)
+      not_defined("coriolis_matrix",
+                  "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c",
+                  "a floating base");
   }
   if (!tips.empty()) {
     const RoutineSpec& spec = specs().at("tip_wrench_torque");
@@ -483,8 +479,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   for (std::size_t k = 0; k < model.tips.size(); ++k) {
     const model::Frame& t = model.tips[k];
     const std::string name = t.name.empty() ? std::to_string(n + 1) : t.name;
-    const std::string link = t.link < 0 ? "the base" : model.joints[static_cast<unsigned>(t.link)].link_name;
-    frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, name, link, k == 0 ? " (F_tip's frame)" : "",
+    frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, name, model.link_name(t.link), k == 0 ? " (F_tip's frame)" : "",
                               k + 1 < model.tips.size() ? "\n" : "");
     frame_names += fmt::format("{}\"{}\"", k ? ", " : "", name);
   }

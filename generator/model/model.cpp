@@ -90,6 +90,8 @@ bool Model::depth_first() const {
   return true;
 }
 
+std::string Model::link_name(int i) const { return i < 0 ? "the base" : joints[static_cast<std::size_t>(i)].link_name; }
+
 std::vector<int> Model::subtree(int i) const {
   std::vector<int> below{i};
   for (int k = i + 1; k < dof(); ++k) {

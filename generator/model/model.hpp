@@ -137,6 +137,8 @@ struct Model {
   /// True if the joints are in depth-first order: every parent is on the path from the base to
   /// the joint just before (a subtree's joints consecutive), and every tip on a link or the base.
   bool depth_first() const;
+  /// The name of the link of joint i, "the base" for i = -1 (where a tip frame is fixed).
+  std::string link_name(int i) const;
   /// Joint i and the joints below it: i, i + 1, ... up to the end of its subtree (depth-first).
   std::vector<int> subtree(int i) const;
   /// The joints from the base to joint i, in order (i included).

@@ -73,7 +73,6 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
                     const matrix& gravity) {
   const auto n = static_cast<unsigned>(model.dof());
   const unsigned ov = base.floating ? 6 : 0;
-  const matrix zero = model::vec3(0, 0, 0);
   const matrix& w_base = base.w;
   const matrix& v_base = base.v;
   const matrix& wd_base = base.wd;
@@ -207,7 +206,6 @@ StructuredEquations derive_structured(const model::Model& model) {
 
   // Kinematics, base to tips, in each joint frame {j_i}, from the parent's: a root joint's from
   // the base {b}, at rest on a fixed base.
-  const matrix zero = model::vec3(0, 0, 0);
   const matrix gravity_0 = dag.node(model.gravity);
   const matrix gravity_b = floating ? dag.node(base.Rt.mul(gravity_0)) : gravity_0;  // gravity in {b}
   const ex height_b = floating ? dag.node(dot(gravity_0, model::vec3(eq.q[0], eq.q[1], eq.q[2]))) : ex(0);

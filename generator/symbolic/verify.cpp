@@ -70,7 +70,6 @@ struct Quantities {
   Eigen::VectorXd c, g, tau;
   std::vector<Eigen::VectorXd> tip;    // J_b^T F_tip per tip frame, where the form has it
   double K = 0, P = 0;
-  bool has_C = true;                   // false where the form has no Coriolis matrix
 };
 
 void compare(const model::Model& model, const std::string& form, int samples, unsigned seed,
@@ -98,7 +97,7 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     const double M_qd = M.norm() * x.qd.norm();
     worst(0, relative(v.M, M));
     worst(1, relative(v.c, coriolis_vector(rt, data, x.q, x.qd), M_qd * x.qd.norm()));
-    if (v.has_C) worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
+    if (!model.floating_base) worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
     worst(3, relative(v.g, gravity_vector(rt, data, x.q)));
     worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd)));
     for (std::size_t t = 0; t < v.tip.size(); ++t) {
@@ -189,7 +188,7 @@ VerifyResult verify(const model::Model& model, const StructuredEquations& eq, in
     for (int k = 0; k < 6; ++k) at[eq.F_tip[static_cast<std::size_t>(k)]] = x.F_tip[k];
     const std::vector<double> values = evaluate(at);
     Quantities v{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
-                 std::vector<Eigen::VectorXd>(eq.tip.size(), Eigen::VectorXd(n)), values[0], values[1], eq.has_coriolis_matrix};
+                 std::vector<Eigen::VectorXd>(eq.tip.size(), Eigen::VectorXd(n)), values[0], values[1]};
     std::size_t o = 2;
     for (unsigned r = 0; r < n; ++r) {
       for (unsigned k = 0; k < n; ++k) v.M(r, k) = values[o++], v.C(r, k) = values[o++];

@@ -74,17 +74,17 @@ Eigen::Matrix<double, NQ, 1> random_configuration(Rng& rng, bool floating) {
 }
 
 /// Compares `evaluate` (the header's functions at one state) with the runtime on 1,000 seeded
-/// random states; `robot` is the description the header came from, `tip` its URDF tip link.
+/// random states; `robot` is the description the header came from, loaded with --floating-base
+/// when `floating_base_option` (a URDF); `floating_base` is the header's word.
 /// NQ and N: the sizes of q and of qd (N = NQ but with a floating base, which has no C).
 /// Where M is singular, forward dynamics is not defined: a header without forward_dynamics
 /// (`has_forward_dynamics` false) must have M singular at every state, and qdd is compared only
 /// where M is regular -- at every state when the header says nothing about a singular M.
 template <int NQ, int N, class F>
-void check_header_against_runtime(const std::string& robot, const std::string& tip, bool floating_base, bool has_friction,
+void check_header_against_runtime(const std::string& robot, bool floating_base_option, bool floating_base, bool has_friction,
                                   bool has_forward_dynamics, bool says_singular, F evaluate) {
   description::LoadOptions options;
-  if (!tip.empty()) options.tip = tip;
-  options.floating_base = floating_base && robot.size() > 5 && robot.substr(robot.size() - 5) == ".urdf";
+  options.floating_base = floating_base_option;
   const model::Model m = description::load(robot, options);
   REQUIRE(m.nq() == NQ);
   REQUIRE(m.nv() == N);
