@@ -1,5 +1,7 @@
 #include "symbolic/structured.hpp"
 
+#include "symbolic/newton_euler.hpp"
+
 #include <string>
 #include <tuple>
 
@@ -10,7 +12,7 @@ namespace eomgen::symbolic {
 using GiNaC::ex;
 using GiNaC::matrix;
 
-namespace {
+namespace detail {
 
 ex dot(const matrix& a, const matrix& b) {
   ex s = 0;
@@ -23,18 +25,101 @@ matrix cross(const matrix& a, const matrix& b) {
                      a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0));
 }
 
-/// A joint frame {j_i} in its parent's frame on the DAG.
-struct Frame {
-  matrix R, p;
-};
+namespace {
 
-/// The base {b} on the DAG: its twist and, for Newton-Euler, its acceleration without gravity
-/// (all zero for a fixed base), and R_0b^T, which takes gravity into {b}.
-struct BaseMotion {
-  bool floating = false;
-  matrix w, v, wd, vd;  // in {b}
-  matrix Rt;            // R_0b^T
-};
+/// R(quat) for a unit quaternion (x, y, z, w): the base's orientation R_0b.
+matrix rotation_of(const std::vector<GiNaC::symbol>& pose) {
+  const ex x = pose[3], y = pose[4], z = pose[5], w = pose[6];
+  return matrix(3, 3, GiNaC::lst{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),  //
+                                 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),  //
+                                 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)});
+}
+
+}  // namespace
+
+BaseMotion register_variables(const model::Model& model, Dag& dag, std::vector<GiNaC::symbol>& q,
+                              std::vector<GiNaC::symbol>& qd, std::vector<GiNaC::symbol>& qdd) {
+  const bool floating = model.floating_base;
+  BaseMotion base{floating, model::vec3(0, 0, 0), model::vec3(0, 0, 0), model::vec3(0, 0, 0), model::vec3(0, 0, 0),
+                  model::identity3()};
+  if (floating) {
+    // The base's configuration (position in {0}, unit quaternion) is a constant to the DAG, as
+    // nothing is differentiated by it; its twist and acceleration are variables, each the slot
+    // of a joint without sines.
+    const char* pose_names[] = {"base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw"};
+    const char* pose_latex[] = {"x_{b}", "y_{b}", "z_{b}", "\\epsilon_{x}", "\\epsilon_{y}", "\\epsilon_{z}", "\\eta"};
+    for (int k = 0; k < 7; ++k) q.emplace_back(pose_names[k], pose_latex[k]);
+    const char* twist[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+    const char* twist_latex[] = {"\\omega_{x}", "\\omega_{y}", "\\omega_{z}", "v_{x}", "v_{y}", "v_{z}"};
+    matrix V(6, 1), A(6, 1);
+    for (int k = 0; k < 6; ++k) {
+      const GiNaC::symbol rate(std::string("base_") + twist[k], std::string(twist_latex[k]) + "^{b}");
+      const GiNaC::symbol rate_d(std::string("base_") + twist[k] + "d", std::string("\\dot{") + twist_latex[k] + "}^{b}");
+      qd.push_back(rate);
+      qdd.push_back(rate_d);
+      dag.add_joint(GiNaC::symbol(std::string("base_slot_") + twist[k]), rate, rate_d, false, std::string("b") + twist[k]);
+      V(static_cast<unsigned>(k), 0) = rate, A(static_cast<unsigned>(k), 0) = rate_d;
+    }
+    base.w = model::vec3(V(0, 0), V(1, 0), V(2, 0)), base.v = model::vec3(V(3, 0), V(4, 0), V(5, 0));
+    base.wd = model::vec3(A(0, 0), A(1, 0), A(2, 0)), base.vd = model::vec3(A(3, 0), A(4, 0), A(5, 0));
+    base.Rt = dag.node(rotation_of(q).transpose());
+  }
+  for (int i = 0; i < model.dof(); ++i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    q.push_back(j.q);
+    qd.push_back(j.qd);
+    qdd.push_back(j.qdd);
+    dag.add_joint(j.q, j.qd, j.qdd, j.type == model::JointType::revolute, std::to_string(i + 1));
+  }
+  return base;
+}
+
+Frame joint_frame(Dag& dag, const model::Joint& j) {
+  const model::Pose T = j.origin * model::screw_motion(j.screw, j.q);  // {j_i} in {j_parent}
+  Frame frame{matrix(3, 3), matrix(3, 1)};
+  for (unsigned r = 0; r < 3; ++r) {
+    for (unsigned k = 0; k < 3; ++k) frame.R(r, k) = dag.node(dag.to_leaves(T.R(r, k).expand()));
+    frame.p(r, 0) = dag.node(dag.to_leaves(T.p(r, 0).expand()));
+  }
+  return frame;
+}
+
+LinkMotion forward_motion(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
+                          const matrix& gravity, const std::function<void(unsigned, const LinkMotion&)>& on_link) {
+  const auto n = static_cast<unsigned>(model.dof());
+  const LinkMotion B{base.w, base.v, base.wd, dag.node(base.vd.sub(base.Rt.mul(gravity)))};
+  std::vector<LinkMotion> V(n);
+  for (unsigned i = 0; i < n; ++i) {
+    const model::Joint& j = model.joints[i];
+    const LinkMotion& up = j.parent >= 0 ? V[static_cast<unsigned>(j.parent)] : B;
+    const matrix Rt = frames[i].R.transpose();
+    const matrix& p = frames[i].p;
+    const matrix sw = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
+    const matrix sv = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
+    // Ad_{T_{i,p}} (w, v) = (R^T w, R^T (v + w x p)).
+    const matrix w_in = dag.node(Rt.mul(up.w));
+    const matrix v_in = dag.node(Rt.mul(up.v.add(cross(up.w, p))));
+    const matrix wd_in = dag.node(Rt.mul(up.wd));
+    const matrix vd_in = dag.node(Rt.mul(up.vd.add(cross(up.wd, p))));
+    LinkMotion& m = V[i];
+    m.w = dag.node(w_in.add(sw.mul_scalar(j.qd)));
+    m.v = dag.node(v_in.add(sv.mul_scalar(j.qd)));
+    // ad_{V_i} S qd = (w x sw, w x sv + v x sw) qd.
+    m.wd = dag.node(wd_in.add(cross(m.w, sw).mul_scalar(j.qd)).add(sw.mul_scalar(j.qdd)));
+    m.vd = dag.node(vd_in.add(cross(m.w, sv).add(cross(m.v, sw)).mul_scalar(j.qd)).add(sv.mul_scalar(j.qdd)));
+    on_link(i, m);
+  }
+  return B;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::BaseMotion;
+using detail::cross;
+using detail::dot;
+using detail::Frame;
 
 /// G about the frame origin: I_o = I_c + m (|c|^2 1 - c c^T), h = m c.
 struct Inertia {
@@ -73,42 +158,12 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
                     const matrix& gravity) {
   const auto n = static_cast<unsigned>(model.dof());
   const unsigned ov = base.floating ? 6 : 0;
-  const matrix& w_base = base.w;
-  const matrix& v_base = base.v;
-  const matrix& wd_base = base.wd;
-  const matrix vd_base = dag.node(base.vd.sub(base.Rt.mul(gravity)));
-  std::vector<matrix> ws(n), vs(n), wds(n), vds(n);
   std::vector<matrix> f(n), m(n);
   std::vector<std::vector<unsigned>> children(n);
-  for (unsigned i = 0; i < n; ++i) {
-    const model::Joint& j = model.joints[i];
-    const int parent = j.parent;
-    if (parent >= 0) children[static_cast<unsigned>(parent)].push_back(i);
-    const auto up = static_cast<unsigned>(parent);
-    const matrix& w = parent >= 0 ? ws[up] : w_base;
-    const matrix& v = parent >= 0 ? vs[up] : v_base;
-    const matrix& wd = parent >= 0 ? wds[up] : wd_base;
-    const matrix& vd = parent >= 0 ? vds[up] : vd_base;
-    const matrix Rt = frames[i].R.transpose();
-    const matrix& p = frames[i].p;
-    const matrix sw = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
-    const matrix sv = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
-    // Ad_{T_{i,i-1}} (w, v) = (R^T w, R^T (v + w x p)).
-    const matrix w_in = dag.node(Rt.mul(w));
-    const matrix v_in = dag.node(Rt.mul(v.add(cross(w, p))));
-    const matrix wd_in = dag.node(Rt.mul(wd));
-    const matrix vd_in = dag.node(Rt.mul(vd.add(cross(wd, p))));
-    ws[i] = dag.node(w_in.add(sw.mul_scalar(j.qd)));
-    vs[i] = dag.node(v_in.add(sv.mul_scalar(j.qd)));
-    const matrix& w_i = ws[i];
-    const matrix& v_i = vs[i];
-    // ad_{V_i} S qd = (w x sw, w x sv + v x sw) qd.
-    wds[i] = dag.node(wd_in.add(cross(w_i, sw).mul_scalar(j.qd)).add(sw.mul_scalar(j.qdd)));
-    vds[i] = dag.node(vd_in.add(cross(w_i, sv).add(cross(v_i, sw)).mul_scalar(j.qd)).add(sv.mul_scalar(j.qdd)));
-    const matrix& wd_i = wds[i];
-    const matrix& vd_i = vds[i];
-    std::tie(m[i], f[i]) = body_wrench(dag, inertia_about_origin(dag, j.link), w_i, v_i, wd_i, vd_i);
-  }
+  const detail::LinkMotion B = detail::forward_motion(model, dag, frames, base, gravity, [&](unsigned i, const detail::LinkMotion& V) {
+    if (model.joints[i].parent >= 0) children[static_cast<unsigned>(model.joints[i].parent)].push_back(i);
+    std::tie(m[i], f[i]) = body_wrench(dag, inertia_about_origin(dag, model.joints[i].link), V.w, V.v, V.wd, V.vd);
+  });
   matrix tau(n + ov, 1);
   for (unsigned ii = n; ii-- > 0;) {
     const model::Joint& j = model.joints[ii];
@@ -134,7 +189,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   }
   if (base.floating) {
     // The base's own wrench and its root joints' links', in {b}.
-    auto [m_b, f_b] = body_wrench(dag, inertia_about_origin(dag, model.base), w_base, v_base, wd_base, vd_base);
+    auto [m_b, f_b] = body_wrench(dag, inertia_about_origin(dag, model.base), B.w, B.v, B.wd, B.vd);
     for (unsigned c = 0; c < n; ++c) {
       if (model.joints[c].parent != -1) continue;
       const matrix Rf = dag.node(frames[c].R.mul(f[c]));
@@ -144,14 +199,6 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
     for (unsigned k = 0; k < 3; ++k) tau(k, 0) = dag.node(m_b(k, 0)), tau(k + 3, 0) = dag.node(f_b(k, 0));
   }
   return tau;
-}
-
-/// R(quat) for a unit quaternion (x, y, z, w): the base's orientation R_0b.
-matrix rotation_of(const std::vector<GiNaC::symbol>& pose) {
-  const ex x = pose[3], y = pose[4], z = pose[5], w = pose[6];
-  return matrix(3, 3, GiNaC::lst{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),  //
-                                 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),  //
-                                 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)});
 }
 
 }  // namespace
@@ -168,37 +215,7 @@ StructuredEquations derive_structured(const model::Model& model) {
   const int ov = floating ? 6 : 0, nv = model.nv();
   StructuredEquations eq;
   Dag& dag = eq.dag;
-  BaseMotion base{floating, model::vec3(0, 0, 0), model::vec3(0, 0, 0), model::vec3(0, 0, 0), model::vec3(0, 0, 0),
-                  model::identity3()};
-  if (floating) {
-    // The base's configuration (position in {0}, unit quaternion) is a constant to the DAG, as
-    // nothing is differentiated by it; its twist and acceleration are variables, each the slot
-    // of a joint without sines.
-    const char* pose_names[] = {"base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw"};
-    const char* pose_latex[] = {"x_{b}", "y_{b}", "z_{b}", "\\epsilon_{x}", "\\epsilon_{y}", "\\epsilon_{z}", "\\eta"};
-    for (int k = 0; k < 7; ++k) eq.q.emplace_back(pose_names[k], pose_latex[k]);
-    const char* twist[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
-    const char* twist_latex[] = {"\\omega_{x}", "\\omega_{y}", "\\omega_{z}", "v_{x}", "v_{y}", "v_{z}"};
-    matrix V(6, 1), A(6, 1);
-    for (int k = 0; k < 6; ++k) {
-      const GiNaC::symbol qd(std::string("base_") + twist[k], std::string(twist_latex[k]) + "^{b}");
-      const GiNaC::symbol qdd(std::string("base_") + twist[k] + "d", std::string("\\dot{") + twist_latex[k] + "}^{b}");
-      eq.qd.push_back(qd);
-      eq.qdd.push_back(qdd);
-      dag.add_joint(GiNaC::symbol(std::string("base_slot_") + twist[k]), qd, qdd, false, std::string("b") + twist[k]);
-      V(static_cast<unsigned>(k), 0) = qd, A(static_cast<unsigned>(k), 0) = qdd;
-    }
-    base.w = model::vec3(V(0, 0), V(1, 0), V(2, 0)), base.v = model::vec3(V(3, 0), V(4, 0), V(5, 0));
-    base.wd = model::vec3(A(0, 0), A(1, 0), A(2, 0)), base.vd = model::vec3(A(3, 0), A(4, 0), A(5, 0));
-    base.Rt = dag.node(rotation_of(eq.q).transpose());
-  }
-  for (int i = 0; i < n; ++i) {
-    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
-    eq.q.push_back(j.q);
-    eq.qd.push_back(j.qd);
-    eq.qdd.push_back(j.qdd);
-    dag.add_joint(j.q, j.qd, j.qdd, j.type == model::JointType::revolute, std::to_string(i + 1));
-  }
+  const BaseMotion base = detail::register_variables(model, dag, eq.q, eq.qd, eq.qdd);
   const char* wrench_names[] = {"F_tip_mx", "F_tip_my", "F_tip_mz", "F_tip_fx", "F_tip_fy", "F_tip_fz"};
   const char* wrench_latex[] = {"m_{x}", "m_{y}", "m_{z}", "f_{x}", "f_{y}", "f_{z}"};
   for (int k = 0; k < 6; ++k)
@@ -222,6 +239,7 @@ StructuredEquations derive_structured(const model::Model& model) {
     P += dag.node(-b.mass * (height_b + dot(gravity_b, b.com)));
   }
   std::vector<Frame> frames;
+  frames.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
     const auto up = static_cast<std::size_t>(j.parent);
@@ -229,14 +247,9 @@ StructuredEquations derive_structured(const model::Model& model) {
     const matrix& v_p = j.parent >= 0 ? vs[up] : base.v;
     const matrix& gravity_p = j.parent >= 0 ? gravities[up] : gravity_b;
     const ex height_p = j.parent >= 0 ? heights[up] : height_b;
-    const model::Pose T = j.origin * model::screw_motion(j.screw, j.q);  // {j_i} in {j_parent}
-    matrix R_leaves(3, 3), p(3, 1);
-    for (unsigned r = 0; r < 3; ++r) {
-      for (unsigned k = 0; k < 3; ++k) R_leaves(r, k) = dag.node(dag.to_leaves(T.R(r, k).expand()));
-      p(r, 0) = dag.node(dag.to_leaves(T.p(r, 0).expand()));
-    }
-    frames.push_back({R_leaves, p});
-    const matrix Rt = R_leaves.transpose();
+    const Frame& frame = frames.emplace_back(detail::joint_frame(dag, j));
+    const matrix& p = frame.p;
+    const matrix Rt = frame.R.transpose();
     const ex height = heights.emplace_back(dag.node(height_p + dot(gravity_p, p)));
     const matrix& gravity = gravities.emplace_back(dag.node(Rt.mul(gravity_p)));
     const matrix w_axis = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));

@@ -1,0 +1,51 @@
+// The pieces of the Newton-Euler schedule that the structured form and the regressor share: the
+// variables' registration (a floating base's first), each joint frame on the DAG, and the forward
+// pass of twists and accelerations (with gravity folded into the base's acceleration).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <vector>
+
+#include "model/model.hpp"
+#include "symbolic/dag.hpp"
+
+namespace eomgen::symbolic::detail {
+
+GiNaC::ex dot(const GiNaC::matrix& a, const GiNaC::matrix& b);
+GiNaC::matrix cross(const GiNaC::matrix& a, const GiNaC::matrix& b);
+
+/// A joint frame {j_i} in its parent's frame, on the DAG.
+struct Frame {
+  GiNaC::matrix R, p;
+};
+
+/// The base {b} on the DAG: its twist and, for Newton-Euler, its acceleration without gravity
+/// (all zero for a fixed base), and R_0b^T, which takes gravity into {b}.
+struct BaseMotion {
+  bool floating = false;
+  GiNaC::matrix w, v, wd, vd;  // in {b}
+  GiNaC::matrix Rt;            // R_0b^T
+};
+
+/// A link's twist (w, v) and acceleration (wd, vd) in its frame.
+struct LinkMotion {
+  GiNaC::matrix w, v, wd, vd;
+};
+
+/// Registers the variables with `dag` and appends them to q, qd, qdd: a floating base's pose
+/// (constants to the DAG), twist and twist rate first, then each joint's. Returns the base's motion.
+BaseMotion register_variables(const model::Model& model, Dag& dag, std::vector<GiNaC::symbol>& q,
+                              std::vector<GiNaC::symbol>& qd, std::vector<GiNaC::symbol>& qdd);
+
+/// {j_i} in {j_parent} at q_i: origin times the joint's screw motion, sines and cosines as leaves.
+Frame joint_frame(Dag& dag, const model::Joint& joint);
+
+/// The forward pass, base to tips: V_i = Ad V_p + S_i qd_i, Vd_i = Ad Vd_p + ad_{V_i} S_i qd_i +
+/// S_i qdd_i from Vd_b = (wd_b, vd_b - R_0b^T gravity); calls on_link(i, motion) for each joint in
+/// order and returns the base's motion.
+LinkMotion forward_motion(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
+                          const GiNaC::matrix& gravity, const std::function<void(unsigned, const LinkMotion&)>& on_link);
+
+}  // namespace eomgen::symbolic::detail
