@@ -32,6 +32,18 @@ void base_motion(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const
   data.F_b = G * data.Vd_b - ad_transpose<S>(data.V_b, G * data.V_b);
 }
 
+/// The forward pass for link i, its parent's (or the base's) already done: data.T[i] = T_{i,p},
+/// data.V[i] and data.Vd[i].
+template <class S>
+EOMGEN_INLINE void link_motion(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
+                               const VecRef<S>& qdd, int i) {
+  const int p = model.parent[i], oq = model.q_offset(), ov = model.v_offset();
+  model.motion[i].transform(q[oq + i], data.T[i]);
+  const Vec6<S>& A = model.A[i];
+  data.V[i] = data.T[i].act(p >= 0 ? data.V[p] : data.V_b) + A * qd[ov + i];
+  data.Vd[i] = data.T[i].act(p >= 0 ? data.Vd[p] : data.Vd_b) + ad<S>(data.V[i], A) * qd[ov + i] + A * qdd[ov + i];
+}
+
 /// The wrench F_tip (in tips[tip]) that the tip's link applies: added to that link's entry of
 /// per_link (or to base), in the link's frame.
 template <class S>
@@ -45,15 +57,11 @@ template <class S>
 void rnea_pass(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd, const VecRef<S>& qdd,
                const typename non_deduced<Vec3<S>>::type& gravity, const WrenchArg<S>& F_tip, int tip,
                VectorX<S>& out) {
-  const int n = model.joints(), oq = model.q_offset(), ov = model.v_offset();
+  const int n = model.joints(), ov = model.v_offset();
   base_motion(model, data, q, qd, qdd, gravity);
   for (int i = 0; i < n; ++i) {
-    const int p = model.parent[i];
-    model.motion[i].transform(q[oq + i], data.T[i]);
-    const Vec6<S>& A = model.A[i];
+    link_motion(model, data, q, qd, qdd, i);
     const SpatialInertia<S>& G = model.G[i];
-    data.V[i] = data.T[i].act(p >= 0 ? data.V[p] : data.V_b) + A * qd[ov + i];
-    data.Vd[i] = data.T[i].act(p >= 0 ? data.Vd[p] : data.Vd_b) + ad<S>(data.V[i], A) * qd[ov + i] + A * qdd[ov + i];
     data.F[i] = G * data.Vd[i] - ad_transpose<S>(data.V[i], G * data.V[i]);
   }
   add_tip_wrench(model, F_tip, tip, data.F, data.F_b);
