@@ -130,6 +130,8 @@ template <class S> struct Model {
   /// The number of joints n; dof() = nv() counts the base's six velocities too.
   int joints() const { return static_cast<int>(A.size()); }
   int nv() const { return joints() + (floating ? 6 : 0); }
+  /// The rigid bodies that carry inertia: the links, and a floating base.
+  int bodies() const { return joints() + (floating ? 1 : 0); }
   int nq() const { return joints() + (floating ? 7 : 0); }
   int dof() const { return nv(); }
   /// Where joint i's entries start in q and in v (0 for a fixed base).
@@ -272,6 +274,7 @@ template <class S> struct Data {
   Matrix6X<S> Fc;                  // CRBA: the column wrenches Ic_k A_k, carried towards the base
   VectorX<S> tau, qdd, h, g, c, rhs, zero;
   MatrixX<S> Mq, C, L;             // L: the LTL factors of Mq
+  MatrixX<S> Y;                    // the regressor, nv x 10 bodies
   Eigen::LDLT<MatrixX<S>> ldlt;
 
   explicit Data(const Model<S>& model) : ldlt(model.nv()) {
@@ -299,6 +302,8 @@ template <class S> struct Data {
     tau = qdd = h = g = c = rhs = zero = VectorX<S>::Zero(n);
     // Entries of M between joints on different branches are zero, and no algorithm writes them.
     Mq = C = L = MatrixX<S>::Zero(n, n);
+    // Likewise Y's entries of a joint against a body off its subtree.
+    Y = MatrixX<S>::Zero(n, 10 * model.bodies());
   }
 };
 

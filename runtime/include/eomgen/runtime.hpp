@@ -8,5 +8,6 @@
 #include "eomgen/frames.hpp"
 #include "eomgen/kinematics.hpp"
 #include "eomgen/model.hpp"
+#include "eomgen/regressor.hpp"
 #include "eomgen/rnea.hpp"
 #include "eomgen/spatial.hpp"
