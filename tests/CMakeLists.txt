@@ -5,7 +5,8 @@ target_link_libraries(eomgen_test_main PUBLIC doctest::doctest)
 
 # The runtime's suites: the notes' examples, cross-checks between algorithms, properties, and the
 # Modern Robotics facade against the textbook library's documented values.
-add_executable(runtime_test spatial_test.cpp dynamics_test.cpp tree_test.cpp modern_robotics_test.cpp autodiff_test.cpp)
+add_executable(runtime_test spatial_test.cpp dynamics_test.cpp tree_test.cpp modern_robotics_test.cpp autodiff_test.cpp
+                            regressor_test.cpp)
 target_link_libraries(runtime_test PRIVATE eomgen_test_main eomgen::runtime eomgen_warnings)
 target_include_directories(runtime_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME runtime COMMAND runtime_test)

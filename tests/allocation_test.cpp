@@ -67,6 +67,7 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CHECK(allocations_in([&] { sink += tip_pose(model, data, q, last_tip).p[0]; }) == 0);
     CHECK(allocations_in([&] { integrate(model, q, qd, 1e-3, q_next); sink += q_next[0]; }) == 0);
     CHECK(allocations_in([&] { sink += tip_wrench_torque(model, data, q, F)[0]; }) == 0);
+    CHECK(allocations_in([&] { sink += regressor(model, data, q, qd, qdd)(0, 0); }) == 0);
     CHECK(allocations_in([&] { body_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { space_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += kinetic_energy(model, data, q, qd) + potential_energy(model, data, q); }) == 0);
