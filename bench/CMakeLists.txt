@@ -26,3 +26,16 @@ if(TARGET eomgen::core)
   target_link_libraries(generation_bench PRIVATE eomgen::core eomgen_warnings)
   target_compile_definitions(generation_bench PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The emitted regressor against the runtime's, in one binary: UR5, Panda and iiwa14 from the
+# shared URDFs, their headers generated with --regressor at build time.
+if(TARGET eomgen::core)
+  add_executable(regressor_bench regressor_bench.cpp)
+  target_link_libraries(regressor_bench PRIVATE eomgen::core eomgen::runtime benchmark::benchmark eomgen_warnings)
+  target_compile_definitions(regressor_bench PRIVATE EOMGEN_SHARED_URDF="${PROJECT_SOURCE_DIR}/../shared/robots/urdf")
+  target_compile_options(regressor_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  foreach(robot ur5 panda_arm iiwa14)
+    eomgen_generate(TARGET regressor_bench ROBOT ${PROJECT_SOURCE_DIR}/../shared/robots/urdf/${robot}.urdf
+                    NAME regressor_${robot} REGRESSOR)
+  endforeach()
+endif()

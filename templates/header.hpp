@@ -36,7 +36,7 @@ constexpr int num_frames = $num_frames$;
 inline constexpr const char* frame_names[num_frames] = {$frame_names$};
 constexpr bool has_friction = $has_friction$;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = $mass_matrix_singular$;  // at the default Params: see mass_matrix
-constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params
+constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params$regressor_constants$
 
 /// The model's parameters, with the description's defaults.
 struct Params {

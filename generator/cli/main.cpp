@@ -152,6 +152,9 @@ int run(int argc, char** argv) {
                   "print the structured form (intermediate quantities, each once; the default above 4 joints)");
   print->add_flag("--derivation", derivation,
                   "the derivation step by step: positions, velocities, K_i, P_i, L, Lagrange's equations, M, c, g (text or latex)");
+  bool base_parameters = false;
+  print->add_flag("--base-parameters", base_parameters,
+                  "the base parameters: the fewest combinations of the standard inertial parameters that determine tau");
   print->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   print->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   print->add_option("--tip", tip, tip_help);
@@ -175,6 +178,9 @@ int run(int argc, char** argv) {
   generate->add_option("-o,--output", output, "the directory to write NAME.hpp into (created if missing)")->required();
   generate->add_option("--name", name, "the header's namespace and file name (default: the robot's name)");
   generate->add_flag("--stats", stats, "print the operation counts of each function");
+  bool regressor = false;
+  generate->add_flag("--regressor", regressor,
+                     "also the dynamic regressor, the base regressor and the standard and base parameters (identification)");
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   generate->add_option("--tip", tip, tip_help);
 
@@ -222,6 +228,10 @@ int run(int argc, char** argv) {
   } else if (*print) {
     const bool closed = !structured && (closed_form || (model.dof() <= eomgen::symbolic::closed_form_max_dof && !model.floating_base));
     if (closed) announce_closed_form(model, "print", force, quiet);
+    if (base_parameters) {
+      eomgen::cli::write_stdout(eomgen::emit::print_base_parameters(model, print_options.format, ascii));
+      return 0;
+    }
     Progress progress("eomgen print", quiet);
     print_options.progress = progress.callback();
     const std::string text = derivation ? eomgen::emit::print_closed_form_derivation(model, print_options)
@@ -231,7 +241,8 @@ int run(int argc, char** argv) {
   } else if (*generate) {
     std::ifstream in(robot, std::ios::binary);
     const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    eomgen::emit::HeaderOptions header_options{name, robot, source_text, load_arguments(options), {}};
+    eomgen::emit::HeaderOptions header_options{name, robot, source_text, load_arguments(options), regressor, {}};
+    if (regressor) header_options.arguments.push_back("--regressor");
     Progress progress("eomgen generate", quiet);
     header_options.progress = progress.callback();
     const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);

@@ -9,11 +9,13 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "error.hpp"
 #include "emit/cpp_printer.hpp"
 #include "emit/sha256.hpp"
 #include "emit/template.hpp"
+#include "symbolic/regressor.hpp"
 
 #ifndef EOMGEN_VERSION
 #define EOMGEN_VERSION "unknown"
@@ -130,6 +132,7 @@ struct RoutineSpec {
   std::string doc;                  // one line
   std::string result;               // the C++ return type
   std::vector<std::string> inputs;  // "q", "qd", "qdd", "tau", "F_tip"
+  bool params = true;               // takes `const Params& p = {}` last
 };
 
 const std::map<std::string, RoutineSpec>& specs() {
@@ -155,7 +158,8 @@ std::string signature(const std::string& name, const RoutineSpec& spec, bool def
   const std::string unused = definition ? "[[maybe_unused]] " : "";
   for (const std::string& in : spec.inputs)
     args += unused + (in == "F_tip" ? "const Wrench<S>& " : in == "q" ? "const Configuration<S>& " : "const Vector<S>& ") + in + ", ";
-  args += unused + "const Params& p" + (definition ? "" : " = {}");
+  if (spec.params) args += unused + "const Params& p" + (definition ? "" : " = {}");
+  else if (!args.empty()) args.resize(args.size() - 2);
   // tip_wrench_torque<Frame>(q, F_tip): one function for every tip frame, frame 0 by default.
   const std::string parameters = name != "tip_wrench_torque" ? "class S" : definition ? "int Frame, class S" : "int Frame = 0, class S";
   return fmt::format("template <{}>\n{} {}({})", parameters, spec.result, name, args);
@@ -349,6 +353,89 @@ std::string regenerate_command(const HeaderOptions& options, const std::string& 
 
 }  // namespace
 
+namespace {
+
+struct RegressorSection {
+  std::string constants, declarations, definitions, op_table;
+  std::vector<RoutineStats> stats;
+};
+
+/// `eomgen generate --regressor`: the standard and base parameters' names, the regressor and the
+/// base regressor (the description's geometry as numbers: K holds for it), pi of the Params, and
+/// beta = K pi.
+RegressorSection regressor_section(const model::Model& model, const CppPrinter& printer) {
+  RegressorSection out;
+  symbolic::Regressor reg = symbolic::derive_regressor(model);
+  const symbolic::BaseParameters base = symbolic::base_parameters(reg, model);
+  const unsigned nv = reg.Y.rows(), P = reg.Y.cols();
+  const auto B = static_cast<unsigned>(base.independent.size());
+  CppPrinter numbers = printer;
+  for (std::size_t k = 0; k < reg.q.size(); ++k) numbers.spell(reg.q[k], fmt::format("q[{}]", k));
+  for (std::size_t k = 0; k < reg.qd.size(); ++k) {
+    numbers.spell(reg.qd[k], fmt::format("qd[{}]", k));
+    numbers.spell(reg.qdd[k], fmt::format("qdd[{}]", k));
+  }
+  for (const model::Parameter& p : model.parameters) numbers.spell(p.symbol, cpp_double(p.value));
+  matrix Yb(nv, B);
+  for (unsigned k = 0; k < B; ++k)
+    for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(base.independent[k]));
+  const RoutineSpec regressor{"Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.",
+                              "Eigen::Matrix<S, dof, num_parameters>", {"q", "qd", "qdd"}, false};
+  const RoutineSpec base_regressor{"Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.",
+                                   "Eigen::Matrix<S, dof, num_base_parameters>", {"q", "qd", "qdd"}, false};
+  for (const auto& [name, spec, Y] : {std::tuple{"regressor", &regressor, &reg.Y}, std::tuple{"base_regressor", &base_regressor, &Yb}}) {
+    const ir::Routine r = ir::make_routine(reg.dag, name, {ir::matrix_output("Y", *Y)});
+    const ir::OpCount ops = r.ops();
+    out.stats.push_back({name, ops});
+    out.op_table += fmt::format("//   {:<18} {}\n", name, ops.text());
+    out.declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec->doc, ops.text(), signature(name, *spec, false));
+    out.definitions += fmt::format("{} {{\n{}}}\n\n", signature(name, *spec, true), body(r, *spec, numbers));
+  }
+  std::string names, base_names, pi_code, beta_code;
+  for (unsigned c = 0; c < P; ++c) {
+    names += fmt::format("{}\"{}\"", c ? ", " : "", escape_cpp_string(reg.parameters[c].name));
+    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + reg.parameters[c].name);
+    pi_code += fmt::format("  pi[{}] = {};\n", c, printer.print(reg.parameters[c].value));
+  }
+  for (unsigned k = 0; k < B; ++k) {
+    base_names += fmt::format("{}\"{}\"", k ? ", " : "", escape_cpp_string(base.names[k]));
+    ex beta = 0;
+    std::vector<GiNaC::symbol> pi;
+    CppPrinter entries({});
+    for (unsigned c = 0; c < P; ++c) {
+      if (base.K(k, c).is_zero()) continue;
+      const GiNaC::symbol x(fmt::format("pi{}", c));
+      entries.spell(x, fmt::format("pi[{}]", c));
+      beta += base.K(k, c) * x;
+    }
+    require_finite(beta, "generate: base_parameters: " + base.names[k]);
+    beta_code += fmt::format("  beta[{}] = {};\n", k, entries.print(beta));
+  }
+  out.constants = fmt::format(
+      "\n\n// The regressor (eomgen generate --regressor): tau = regressor(q, qd, qdd) pi for the standard\n"
+      "// parameters pi (per body, mass, first moments m c and the inertia about the body frame's origin,\n"
+      "// in that frame, then the joints' friction), and tau = base_regressor(q, qd, qdd) beta for the\n"
+      "// base parameters beta = base_parameters(pi): the fewest combinations of pi that determine tau.\n"
+      "constexpr int num_parameters = {};\n"
+      "inline constexpr const char* parameter_names[num_parameters] = {{{}}};\n"
+      "constexpr int num_base_parameters = {};\n"
+      "inline constexpr const char* base_parameter_names[num_base_parameters] = {{{}}};",
+      P, names, B, base_names);
+  out.declarations += "/// pi of the description at the Params: the bodies' standard parameters, then friction.\n"
+                      "Eigen::Matrix<double, num_parameters, 1> standard_parameters(const Params& p = {});\n\n"
+                      "/// beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n"
+                      "Eigen::Matrix<double, num_base_parameters, 1> base_parameters(const Eigen::Matrix<double, num_parameters, 1>& pi);\n\n";
+  out.definitions += fmt::format("inline Eigen::Matrix<double, num_parameters, 1> standard_parameters([[maybe_unused]] const Params& p) {{\n"
+                                 "  using std::cos;\n  using std::sin;\n  using std::sqrt;\n"
+                                 "  Eigen::Matrix<double, num_parameters, 1> pi;\n{}  return pi;\n}}\n\n"
+                                 "inline Eigen::Matrix<double, num_base_parameters, 1> base_parameters(const Eigen::Matrix<double, num_parameters, 1>& pi) {{\n"
+                                 "  Eigen::Matrix<double, num_base_parameters, 1> beta;\n{}  return beta;\n}}\n\n",
+                                 pi_code, beta_code);
+  return out;
+}
+
+}  // namespace
+
 Header generate_header(const model::Model& model, const HeaderOptions& options) {
   Header header;
   header.name = options.name.empty() ? model.name : options.name;
@@ -459,6 +546,16 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     }
     definitions += fmt::format("{} {{\n{}}}\n\n", signature("tip_wrench_torque", spec, true), code);
   }
+  std::string regressor_constants;
+  if (options.regressor) {
+    if (options.progress) options.progress("deriving the regressor and the base parameters");
+    const RegressorSection section = regressor_section(model, printer);
+    declarations += section.declarations;
+    definitions += section.definitions;
+    op_table += section.op_table;
+    regressor_constants = section.constants;
+    header.stats.insert(header.stats.end(), section.stats.begin(), section.stats.end());
+  }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
   std::string joint_list, joint_names, frame_list, frame_names, params;
@@ -529,6 +626,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"joint_names", joint_names},
       {"params", params},
       {"declarations", declarations},
+      {"regressor_constants", regressor_constants},
       {"definitions", definitions},
   };
   header.text = render("header.hpp", embedded_template("header.hpp"), variables);

@@ -22,6 +22,8 @@ struct HeaderOptions {
   /// The command-line options besides --name that change the header ({"--tip", "tool0"}), so
   /// the banner's "regenerate with" command gives the same header.
   std::vector<std::string> arguments;
+  /// Also the regressor, the base parameters and their names (--regressor).
+  bool regressor = false;
   /// Called at each stage with its name and counts ("routine mass_matrix (1203 nodes)").
   std::function<void(const std::string&)> progress;
 };

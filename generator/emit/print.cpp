@@ -1,5 +1,7 @@
 #include "emit/print.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "emit/grouping.hpp"
 #include "emit/template.hpp"
 #include "ir/routine.hpp"
+#include "symbolic/regressor.hpp"
 #include "symbolic/structured.hpp"
 
 namespace eomgen::emit {
@@ -756,6 +759,82 @@ std::string print(const model::Model& model, const PrintOptions& options) {
   if (options.structured || ((model.dof() > symbolic::closed_form_max_dof || model.floating_base) && !options.closed_form))
     return print_structured(model, options);
   return print_closed_form(model, options);
+}
+
+std::string print_base_parameters(const model::Model& model, Format format, bool ascii) {
+  const symbolic::Regressor reg = symbolic::derive_regressor(model);
+  const symbolic::BaseParameters base = symbolic::base_parameters(reg, model);
+  const std::size_t B = base.names.size(), P = reg.parameters.size();
+  const Style style = format == Format::json ? Style::ginac
+                      : format == Format::latex ? Style::latex
+                      : ascii ? Style::ascii : Style::unicode;
+  const ExpressionPrinter p(model, style);
+  // beta_k's terms: its own standard parameter first, then the regrouped ones in column order.
+  const auto terms = [&](std::size_t k) {
+    std::vector<SignedTerm> out;
+    for (unsigned c = 0; c < P; ++c) {
+      const GiNaC::ex coefficient = base.K(static_cast<unsigned>(k), c);
+      if (coefficient.is_zero()) continue;
+      const std::vector<SignedTerm> t = p.terms(coefficient * reg.parameters[c].symbol);
+      out.insert(c == static_cast<unsigned>(base.independent[k]) ? out.begin() : out.end(), t.begin(), t.end());
+    }
+    if (!out.empty() && out.front().negative) out.front().text = "-" + out.front().text, out.front().negative = false;
+    return out;
+  };
+  std::string unidentifiable;
+  for (std::size_t k = 0; k < base.unidentifiable.size(); ++k)
+    unidentifiable += (k ? ", " : "") + reg.parameters[static_cast<std::size_t>(base.unidentifiable[k])].name;
+  std::ostringstream out;
+  const std::string summary = fmt::format("{}: {} base parameters of {} standard parameters ({}; {} unidentifiable)", model.name, B, P,
+                                          base.exact ? "grouped exactly" : "grouped in 60-digit floating point",
+                                          base.unidentifiable.size());
+  switch (format) {
+    case Format::text: {
+      out << summary << "\n";
+      const std::string beta = ascii ? "beta" : "β";
+      for (std::size_t k = 0; k < B; ++k) {
+        const std::string index = ascii ? std::to_string(k + 1) : unicode_name("", std::to_string(k + 1), 0);
+        out << fmt::format("{}{} {} = {}\n", beta, index, base.names[k], ExpressionPrinter::join(terms(k)));
+      }
+      out << "unidentifiable: " << (unidentifiable.empty() ? "none" : unidentifiable) << "\n";
+      break;
+    }
+    case Format::markdown: {
+      out << "**" << summary << "**\n\n| | name | base parameter |\n|---|---|---|\n";
+      for (std::size_t k = 0; k < B; ++k)
+        out << fmt::format("| β{} | `{}` | {} |\n", unicode_name("", std::to_string(k + 1), 0), base.names[k], ExpressionPrinter::join(terms(k)));
+      out << "\nUnidentifiable: " << (unidentifiable.empty() ? "none" : unidentifiable) << "\n";
+      break;
+    }
+    case Format::latex: {
+      out << "% " << summary << "\n\\begin{align*}\n";
+      for (std::size_t k = 0; k < B; ++k) {
+        const std::vector<SignedTerm> t = terms(k);
+        std::string line = fmt::format("\\beta_{{{}}} &= ", k + 1);
+        // Four terms to a line, continued aligned.
+        for (std::size_t i = 0; i < t.size(); ++i) {
+          if (i && i % 4 == 0) line += " \\\\\n  &\\quad";
+          line += (i ? (t[i].negative ? " - " : " + ") : (t[i].negative ? "-" : "")) + t[i].text;
+        }
+        out << line << (k + 1 < B ? " \\\\\n" : "\n");
+      }
+      out << "\\end{align*}\n% unidentifiable: " << (unidentifiable.empty() ? "none" : unidentifiable) << "\n";
+      break;
+    }
+    case Format::json: {
+      out << "{\n  \"name\": " << json_string(model.name) << ",\n  \"standard_parameters\": " << P
+          << ",\n  \"count\": " << B << ",\n  \"exact\": " << (base.exact ? "true" : "false") << ",\n  \"base_parameters\": [";
+      for (std::size_t k = 0; k < B; ++k)
+        out << (k ? ",\n    " : "\n    ") << "{\"name\": " << json_string(base.names[k])
+            << ", \"expression\": " << json_string(ExpressionPrinter::join(terms(k))) << "}";
+      out << "\n  ],\n  \"unidentifiable\": [";
+      for (std::size_t k = 0; k < base.unidentifiable.size(); ++k)
+        out << (k ? ", " : "") << json_string(reg.parameters[static_cast<std::size_t>(base.unidentifiable[k])].name);
+      out << "]\n}\n";
+      break;
+    }
+  }
+  return out.str();
 }
 
 }  // namespace eomgen::emit

@@ -54,4 +54,8 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
 /// beyond with options.closed_form), the structured form above that or with options.structured.
 std::string print(const model::Model& model, const PrintOptions& options);
 
+/// `eomgen print --base-parameters`: each base parameter as its combination of the standard
+/// parameters (symbolic/regressor.hpp), the count, and the standard parameters in none.
+std::string print_base_parameters(const model::Model& model, Format format, bool ascii = false);
+
 }  // namespace eomgen::emit

@@ -370,6 +370,26 @@ std::vector<numeric> numeric_row(const std::vector<ex>& values, std::size_t firs
   return row;
 }
 
+/// The order in which the columns are offered to the row reduction, which keeps a column where
+/// it is independent of those before it and writes the later ones in terms of it: per body its
+/// inertia, then its first moments, then its mass, so that what a joint's axis cannot see is
+/// grouped into the inertias (Khalil and Gautier's ZZR_1 = ZZ_1 + YY_2 + ..., XXR_j = XX_j - YY_j),
+/// not the inertias into the masses; bodies from the base out, and friction last.
+std::vector<unsigned> reduction_order(const Regressor& r) {
+  std::vector<unsigned> order(r.parameters.size());
+  const auto rank = [&](unsigned c) {
+    const StandardParameter& p = r.parameters[c];
+    const int kind = static_cast<int>(p.kind);
+    if (kind >= static_cast<int>(Kind::armature)) return std::pair{1 << 20, static_cast<int>(c)};
+    const int within = kind >= static_cast<int>(Kind::Ixx) ? kind - static_cast<int>(Kind::Ixx)        // inertia 0..5
+                       : kind == static_cast<int>(Kind::mass) ? 9 : 6 + kind - 1;                       // first moments 6..8, mass 9
+    return std::pair{p.body, within};
+  };
+  for (unsigned c = 0; c < order.size(); ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](unsigned a, unsigned b) { return rank(a) < rank(b); });
+  return order;
+}
+
 /// Restores GiNaC's precision when it goes out of scope.
 struct DigitsScope {
   long saved = GiNaC::Digits;
@@ -395,6 +415,7 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
   BaseParameters out;
   Echelon echelon;
   echelon.tolerance = numeric("1e-30");
+  const std::vector<unsigned> order = reduction_order(r);
   // States until the rank has not grown for four in a row (each gives nv rows).
   std::vector<GiNaC::exmap> states;
   for (int quiet = 0; quiet < 4 && echelon.rows.size() < P;) {
@@ -402,20 +423,31 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
     const std::vector<ex> values = evaluate(entries, states.back());
     echelon.exact = evaluate.exact();
     bool grew = false;
-    for (unsigned i = 0; i < nv; ++i) grew = echelon.add(numeric_row(values, std::size_t{i} * P, P)) || grew;
+    for (unsigned i = 0; i < nv; ++i) {
+      const std::vector<numeric> row = numeric_row(values, std::size_t{i} * P, P);
+      std::vector<numeric> ordered(P);
+      for (unsigned c = 0; c < P; ++c) ordered[c] = row[order[c]];
+      grew = echelon.add(std::move(ordered)) || grew;
+    }
     quiet = grew ? 0 : quiet + 1;
   }
   out.exact = evaluate.exact();
   const auto B = static_cast<unsigned>(echelon.rows.size());
   out.K = matrix(B, P);
   std::vector<bool> used(P, false);
+  // The base parameters in Y's column order: row k of the reduction is beta for its pivot.
+  std::vector<unsigned> rows(B);
+  for (unsigned k = 0; k < B; ++k) rows[k] = k;
+  std::sort(rows.begin(), rows.end(), [&](unsigned a, unsigned b) { return order[echelon.pivots[a]] < order[echelon.pivots[b]]; });
   for (unsigned k = 0; k < B; ++k) {
-    const unsigned pivot = echelon.pivots[k];
+    const std::vector<numeric>& reduced = echelon.rows[rows[k]];
+    const unsigned pivot = order[echelon.pivots[rows[k]]];
     out.independent.push_back(static_cast<int>(pivot));
     bool alone = true;
     ex beta = 0;
-    for (unsigned c = 0; c < P; ++c) {
-      const numeric& x = echelon.rows[k][c];
+    for (unsigned oc = 0; oc < P; ++oc) {
+      const unsigned c = order[oc];
+      const numeric& x = reduced[oc];
       if (x.is_zero()) continue;
       used[c] = true;
       alone = alone && c == pivot;

@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
-#include <chrono>
 #include <filesystem>
 #include <random>
 
 #include "description/load.hpp"
+#include "emit/print.hpp"
 #include "eomgen/rnea.hpp"
 #include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
@@ -172,4 +172,20 @@ TEST_CASE("the PUMA 560 without friction has the published 36 base parameters of
   // Link 1 turns about the fixed vertical axis: only its inertia about that axis (regrouped with
   // the links beyond) is identifiable; its mass and first moments are not.
   CHECK(base.names.front() == "link1.IyyR");
+}
+
+TEST_CASE("eomgen print --base-parameters: the PUMA 560's as printed (a reviewed golden file), and as JSON") {
+  const model::Model puma = testing::load_robot("puma560");
+  testing::check_data_golden("base_parameters/puma560.txt", emit::print_base_parameters(puma, emit::Format::text));
+  testing::check_data_golden("base_parameters/planar_2r.tex", emit::print_base_parameters(testing::load_robot("planar_2r"), emit::Format::latex));
+  // The JSON names are the header's base_parameter_names, in order, with an expression each.
+  const symbolic::Regressor r = symbolic::derive_regressor(puma);
+  const symbolic::BaseParameters base = symbolic::base_parameters(r, puma);
+  const std::string json = emit::print_base_parameters(puma, emit::Format::json);
+  std::size_t at = 0;
+  for (const std::string& name : base.names) {
+    at = json.find("{\"name\": \"" + name + "\", \"expression\": \"", at);
+    CHECK_MESSAGE(at != std::string::npos, name);
+  }
+  CHECK(testing::contains(json, "\"count\": 52"));
 }
