@@ -11,6 +11,7 @@
 #include "emit/cpp_printer.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
+#include "emit/json.hpp"
 #include "emit/template.hpp"
 #include "ir/routine.hpp"
 #include "symbolic/structured.hpp"
@@ -32,34 +33,6 @@ const char* quantity_name(Quantity q) {
     case Quantity::P: return "P";
   }
   return "";
-}
-
-
-/// s as a JSON string (RFC 8259): quote and backslash escaped, every control character as \n,
-/// \t, ... or \u00XX; other bytes (UTF-8) as they are.
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto byte = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      default:
-        if (byte < 0x20 || byte == 0x7f) {
-          char code[8];
-          std::snprintf(code, sizeof code, "\\u%04x", byte);
-          out += code;
-        } else {
-          out += ch;
-        }
-    }
-  }
-  return out + "\"";
 }
 
 /// The JSON's opening members: name, (description,) (form,) coordinates, velocities, accelerations, parameters.
