@@ -7,7 +7,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(fmt REQUIRED)
 
-file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp identify/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

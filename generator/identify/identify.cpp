@@ -1,0 +1,297 @@
+#include "identify/identify.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "description/inertia.hpp"
+#include "emit/json.hpp"
+#include "error.hpp"
+
+namespace eomgen::identify {
+
+BaseRegressor base_regressor_function(const model::Model& model) {
+  throw ModelError(model.name, "identification needs the base regressor, which is not yet wired into this build of eomgen");
+}
+
+std::vector<int> single_standard_parameters(const Eigen::MatrixXd& K) {
+  std::vector<int> single(static_cast<std::size_t>(K.rows()), -1);
+  for (Eigen::Index k = 0; k < K.rows(); ++k) {
+    const double tolerance = 1e-12 * std::max(1.0, K.row(k).lpNorm<Eigen::Infinity>());
+    int nonzero = 0, column = -1;
+    for (Eigen::Index j = 0; j < K.cols(); ++j) {
+      if (std::abs(K(k, j)) <= tolerance) continue;
+      ++nonzero;
+      column = static_cast<int>(j);
+    }
+    if (nonzero == 1 && std::abs(K(k, column) - 1) <= tolerance) single[static_cast<std::size_t>(k)] = column;
+  }
+  return single;
+}
+
+namespace {
+
+/// The names of `names` at `indices`, comma-separated.
+std::string join_names(const std::vector<std::string>& names, const std::vector<Eigen::Index>& indices) {
+  std::string out;
+  for (const Eigen::Index i : indices) out += (out.empty() ? "" : ", ") + names[static_cast<std::size_t>(i)];
+  return out;
+}
+
+}  // namespace
+
+IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor, const std::vector<std::string>& names,
+                        const std::vector<std::string>& expressions) {
+  if (names.size() != expressions.size()) throw std::logic_error("identify: as many expressions as base parameters");
+  const auto B = static_cast<Eigen::Index>(names.size());
+  const Eigen::Index nv = log.qd.cols(), n = log.samples();
+  if (B == 0) throw std::logic_error("identify: no base parameters");
+
+  // Enough samples: at least one per base parameter, and more equations than unknowns (for sigma).
+  const Eigen::Index needed = std::max(B, B / std::max<Eigen::Index>(nv, 1) + 1);
+  if (n < needed)
+    throw DescriptionError(model::Location{log.file, log.end_line, 1}, "",
+                           "expected at least " + std::to_string(needed) + " samples to fit " + std::to_string(B) +
+                               " base parameters, found " + std::to_string(n));
+
+  // W and tau stacked, sample after sample.
+  const Eigen::Index m = n * nv;
+  Eigen::MatrixXd W(m, B);
+  Eigen::VectorXd tau(m);
+  Eigen::MatrixXd Y_b(nv, B);
+  Eigen::VectorXd q, qd, qdd;
+  for (Eigen::Index s = 0; s < n; ++s) {
+    q = log.q.row(s).transpose();
+    qd = log.qd.row(s).transpose();
+    qdd = log.qdd.row(s).transpose();
+    Y_b.setZero();
+    base_regressor(q, qd, qdd, Y_b);
+    if (!Y_b.allFinite())
+      throw DescriptionError(model::Location{log.file, log.lines[static_cast<std::size_t>(s)], 1}, "",
+                             "the base regressor is not finite at this sample's state");
+    W.middleRows(s * nv, nv) = Y_b;
+    tau.segment(s * nv, nv) = log.tau.row(s).transpose();
+  }
+
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  qr.setThreshold(rank_tolerance);
+  const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();  // those of W
+  const double condition = sv(B - 1) > 0 ? sv(0) / sv(B - 1) : std::numeric_limits<double>::infinity();
+  const auto& permutation = qr.colsPermutation().indices();  // W P = Q R: column j of W P is W's permutation(j)
+
+  if (qr.rank() < B) {
+    std::vector<Eigen::Index> unexcited;
+    for (Eigen::Index j = qr.rank(); j < B; ++j) unexcited.push_back(permutation(j));
+    std::sort(unexcited.begin(), unexcited.end());
+    throw DescriptionError(
+        model::Location{log.file}, "",
+        fmt::format("the log does not determine the base parameter{} {}: {} of the others in the stacked "
+                    "regressor (rank {} of {}, condition number {:.3g}); eomgen excite writes a trajectory that excites "
+                    "every one",
+                    unexcited.size() == 1 ? "" : "s", join_names(names, unexcited),
+                    unexcited.size() == 1 ? "its column is a combination" : "their columns are combinations", qr.rank(), B, condition));
+  }
+
+  IdentifyResult result;
+  result.names = names;
+  result.expressions = expressions;
+  result.samples = static_cast<int>(n);
+  result.condition_number = condition;
+  result.value = qr.solve(tau);
+  const Eigen::VectorXd residual = W * result.value - tau;
+  const double sigma = std::sqrt(residual.squaredNorm() / static_cast<double>(m - B));
+  // diag((W^T W)^-1) = diag(P R^-1 R^-T P^T): row j of R^-1 belongs to W's column permutation(j).
+  const Eigen::MatrixXd R_inv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
+  result.std_error.resize(B);
+  for (Eigen::Index j = 0; j < B; ++j) result.std_error(permutation(j)) = sigma * R_inv.row(j).norm();
+  result.residual_rms.resize(nv);
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    double sum = 0;
+    for (Eigen::Index s = 0; s < n; ++s) sum += residual(s * nv + i) * residual(s * nv + i);
+    result.residual_rms(i) = std::sqrt(sum / static_cast<double>(n));
+  }
+  if (condition > condition_warning_threshold)
+    result.warnings.push_back(fmt::format(
+        "{}: the trajectory does not excite the robot enough: condition number {:.3g} of the stacked regressor (above "
+        "{:g}); eomgen excite writes a better one",
+        log.file, condition, condition_warning_threshold));
+  return result;
+}
+
+std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels) {
+  const std::size_t B = result.names.size();
+  std::vector<std::array<std::string, 5>> rows;
+  rows.push_back({"base parameter", "expression", "estimate", "std error", "rel. std error"});
+  for (std::size_t k = 0; k < B; ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    const double value = result.value(i), error = result.std_error(i);
+    rows.push_back({result.names[k], result.expressions[k], fmt::format("{:.6g}", value), fmt::format("{:.3g}", error),
+                    value != 0 ? fmt::format("{:.3g} %", 100 * error / std::abs(value)) : "-"});
+  }
+  std::array<std::size_t, 5> width{};
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < 5; ++c) width[c] = std::max(width[c], row[c].size());
+  std::string out = fmt::format("{} base parameters from {} samples\n\n", B, result.samples);
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < 5; ++c) {
+      // Names and expressions to the left, numbers to the right.
+      if (c < 2) line += fmt::format("{:<{}}", row[c], width[c]);
+      else line += fmt::format("{:>{}}", row[c], width[c]);
+      if (c < 4) line += "  ";
+    }
+    out += line + "\n";
+  }
+  out += "\nresidual RMS:";
+  for (Eigen::Index i = 0; i < result.residual_rms.size(); ++i)
+    out += fmt::format("{} {} {:.3g}", i ? "," : "", joint_labels[static_cast<std::size_t>(i)], result.residual_rms(i));
+  out += fmt::format("\ncondition number: {:.4g}\n", result.condition_number);
+  return out;
+}
+
+std::string identify_json(const IdentifyResult& result) {
+  std::string out = "{\n  \"base_parameters\": [";
+  for (std::size_t k = 0; k < result.names.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    out += (k ? ",\n    " : "\n    ");
+    out += "{\"name\": " + emit::json_string(result.names[k]) + ", \"expression\": " + emit::json_string(result.expressions[k]) +
+           ", \"value\": " + emit::json_number(result.value(i)) + ", \"std_error\": " + emit::json_number(result.std_error(i)) +
+           "}";
+  }
+  out += result.names.empty() ? "],\n" : "\n  ],\n";
+  out += "  \"residual_rms\": [";
+  for (Eigen::Index i = 0; i < result.residual_rms.size(); ++i)
+    out += (i ? ", " : "") + emit::json_number(result.residual_rms(i));
+  out += "],\n  \"condition_number\": " + emit::json_number(result.condition_number) + "\n}\n";
+  return out;
+}
+
+Eigen::Matrix<double, 10, 1> standard_parameters(const model::Body& body, const GiNaC::exmap& values) {
+  const double m = model::evaluate(body.mass, values);
+  const Eigen::Vector3d c = model::evaluate_vec3(body.com, values);
+  const Eigen::Matrix3d I_c = model::evaluate_mat3(body.inertia, values);
+  const Eigen::Matrix3d I_o = I_c + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  Eigen::Matrix<double, 10, 1> pi;
+  pi << m, m * c.x(), m * c.y(), m * c.z(), I_o(0, 0), I_o(0, 1), I_o(1, 1), I_o(0, 2), I_o(1, 2), I_o(2, 2);
+  return pi;
+}
+
+namespace {
+
+/// I_o of standard parameters, symmetric.
+Eigen::Matrix3d inertia_about_origin(const Eigen::Matrix<double, 10, 1>& pi) {
+  Eigen::Matrix3d I;
+  I << pi(4), pi(5), pi(7),  //
+      pi(5), pi(6), pi(8),   //
+      pi(7), pi(8), pi(9);
+  return I;
+}
+
+/// The inertia about the centre of mass of standard parameters with m > 0.
+Eigen::Matrix3d inertia_about_com(const Eigen::Matrix<double, 10, 1>& pi) {
+  const double m = pi(0);
+  const Eigen::Vector3d h = pi.segment<3>(1);
+  return inertia_about_origin(pi) - (h.squaredNorm() * Eigen::Matrix3d::Identity() - h * h.transpose()) / m;
+}
+
+}  // namespace
+
+model::Body body_of(const Eigen::Matrix<double, 10, 1>& pi) {
+  if (!(pi(0) > 0)) throw std::logic_error("body_of: the mass must be positive");
+  const Eigen::Vector3d c = pi.segment<3>(1) / pi(0);
+  const Eigen::Matrix3d I = inertia_about_com(pi);
+  model::Body body;
+  body.mass = model::decimal(pi(0));
+  body.com = model::vec3(model::decimal(c.x()), model::decimal(c.y()), model::decimal(c.z()));
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned col = 0; col < 3; ++col) body.inertia(r, col) = model::decimal(I(r, col));
+  return body;
+}
+
+AppliedParameters apply_identified(model::Model& model, const std::vector<symbolic::StandardParameter>& standard,
+                                   const std::vector<int>& single, const Eigen::VectorXd& beta) {
+  using Kind = symbolic::StandardParameter::Kind;
+  if (single.size() != static_cast<std::size_t>(beta.size())) throw std::logic_error("apply_identified: one index per estimate");
+  std::vector<int> estimate_of(standard.size(), -1);  // standard parameter -> the base parameter it is alone
+  for (std::size_t k = 0; k < single.size(); ++k)
+    if (single[k] >= 0) estimate_of.at(static_cast<std::size_t>(single[k])) = static_cast<int>(k);
+
+  const GiNaC::exmap values = model.defaults();
+  AppliedParameters applied;
+  std::vector<bool> is_applied(standard.size(), false);
+  const auto body_at = [&](int body) -> model::Body& {
+    return body < 0 ? model.base : model.joints.at(static_cast<std::size_t>(body)).link;
+  };
+  const auto body_name = [&](int body) { return body < 0 ? std::string("the base") : model.joints[static_cast<std::size_t>(body)].link_name; };
+
+  // The bodies: their standard parameters with the estimates in, made a body again.
+  for (int body = model.floating_base ? -1 : 0; body < model.dof(); ++body) {
+    model::Body& described = body_at(body);
+    const Eigen::Matrix<double, 10, 1> pi_described = standard_parameters(described, values);
+    Eigen::Matrix<double, 10, 1> pi = pi_described;
+    std::vector<std::size_t> set;
+    for (std::size_t j = 0; j < standard.size(); ++j) {
+      const auto kind = static_cast<int>(standard[j].kind);
+      if (standard[j].body != body || kind >= 10 || estimate_of[j] < 0) continue;
+      pi(kind) = beta(estimate_of[j]);
+      set.push_back(j);
+    }
+    if (set.empty()) continue;
+    if (!(pi(0) > 0)) {
+      applied.warnings.push_back(fmt::format("{}: kept as described: the estimated mass {:.6g} is not positive", body_name(body), pi(0)));
+      continue;
+    }
+    const description::InertiaCheck check = description::check_inertia(inertia_about_com(pi));
+    if (check.verdict != description::InertiaCheck::Verdict::physical) {
+      applied.warnings.push_back(fmt::format("{}: kept as described: with the estimates its inertia is not physical ({})",
+                                             body_name(body), check.problem));
+      continue;
+    }
+    // Each number that changed becomes the estimate's; the others stay the description's expressions.
+    const model::Body estimated = body_of(pi);
+    const double inertia_scale = inertia_about_origin(pi).cwiseAbs().maxCoeff();
+    const auto changed = [](double a, double b, double scale) { return std::abs(a - b) > 1e-12 * scale; };
+    if (changed(pi(0), pi_described(0), std::abs(pi(0)))) described.mass = estimated.mass;
+    const Eigen::Vector3d c_new = pi.segment<3>(1) / pi(0);
+    const Eigen::Vector3d c_old = model::evaluate_vec3(described.com, values);
+    for (unsigned r = 0; r < 3; ++r)
+      if (changed(c_new(r), c_old(r), std::max(c_new.cwiseAbs().maxCoeff(), c_old.cwiseAbs().maxCoeff())))
+        described.com(r, 0) = estimated.com(r, 0);
+    const Eigen::Matrix3d I_new = inertia_about_com(pi);
+    const Eigen::Matrix3d I_old = model::evaluate_mat3(described.inertia, values);
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned col = 0; col < 3; ++col)
+        if (changed(I_new(r, col), I_old(r, col), inertia_scale)) described.inertia(r, col) = estimated.inertia(r, col);
+    for (const std::size_t j : set) is_applied[j] = true;
+  }
+
+  // Armature and friction, joint by joint.
+  for (std::size_t j = 0; j < standard.size(); ++j) {
+    const auto kind = standard[j].kind;
+    if (static_cast<int>(kind) < 10 || estimate_of[j] < 0) continue;
+    const double value = beta(estimate_of[j]);
+    model::Joint& joint = model.joints.at(static_cast<std::size_t>(standard[j].body));
+    if (value < 0) {
+      applied.warnings.push_back(fmt::format("{}: kept as described: the estimate {:.6g} is negative", standard[j].name, value));
+      continue;
+    }
+    (kind == Kind::armature ? joint.armature : kind == Kind::viscous ? joint.viscous : joint.coulomb) = model::decimal(value);
+    is_applied[j] = true;
+  }
+
+  for (std::size_t j = 0; j < standard.size(); ++j) {
+    if (is_applied[j]) applied.determined.push_back(standard[j].name);
+    else if (estimate_of[j] < 0) applied.undetermined.push_back(standard[j].name);
+  }
+  return applied;
+}
+
+}  // namespace eomgen::identify

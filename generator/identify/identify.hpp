@@ -1,0 +1,101 @@
+// Parameter identification: the base parameters beta that best explain a log's torques,
+// tau = Y_b(q, qd, qdd) beta, by linear least squares over the stacked base regressor
+//   W = [Y_b(state_1); ...; Y_b(state_n)],  min_beta ||W beta - tau||,
+// solved by Householder QR with column pivoting (never the normal equations, which square the
+// condition number). With r the residual, m = n nv the rows and B the base parameters,
+//   sigma^2 = ||r||^2 / (m - B),  cov(beta) = sigma^2 (W^T W)^-1 = sigma^2 P R^-1 R^-T P^T,
+// the standard errors the square roots of its diagonal.
+//
+// The regressor is a callback (numeric, one state at a time), so that this file depends neither
+// on how Y_b is derived nor on how it is evaluated.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "identify/log.hpp"
+#include "model/model.hpp"
+#include "symbolic/regressor.hpp"
+
+namespace eomgen::identify {
+
+/// Y_b at one state: fills Y_b (nv x B, sized by the caller) for q (nq), qd and qdd (nv).
+using BaseRegressorFunction = std::function<void(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                 const Eigen::VectorXd& qdd, Eigen::MatrixXd& Y_b)>;
+
+/// What identification needs to know of a robot's base parameters.
+struct BaseRegressor {
+  std::vector<std::string> names;        // B, as the header's base_parameter_names
+  std::vector<std::string> expressions;  // B, each beta_k as a combination of standard parameters
+  std::vector<symbolic::StandardParameter> standard;  // P, in the regressor's order
+  /// B: the standard parameter that beta_k is alone (single_standard_parameters), or -1.
+  std::vector<int> single;
+  BaseRegressorFunction evaluate;
+};
+
+/// The base regressor of `model`, from the symbolic regressor and base parameters. Throws a
+/// ModelError until they are built into eomgen.
+BaseRegressor base_regressor_function(const model::Model& model);
+
+/// Per row of K (beta = K pi, B x P): the column j where beta_k = pi_j alone (one nonzero entry,
+/// equal to 1), or -1 where beta_k combines several standard parameters.
+std::vector<int> single_standard_parameters(const Eigen::MatrixXd& K);
+
+/// Above this condition number of W, identify() warns that the log does not excite the robot.
+constexpr double condition_warning_threshold = 1e4;
+/// A column of W whose pivot in the QR is below this fraction of the largest pivot is taken as
+/// a combination of the others: the log does not determine that base parameter.
+constexpr double rank_tolerance = 1e-10;
+
+struct IdentifyResult {
+  std::vector<std::string> names, expressions;  // B
+  Eigen::VectorXd value;         // B: the estimates of beta
+  Eigen::VectorXd std_error;     // B
+  Eigen::VectorXd residual_rms;  // nv: the RMS of tau's residual, joint by joint
+  double condition_number = 0;   // of W, the ratio of its largest to its smallest singular value
+  int samples = 0;
+  std::vector<std::string> warnings;  // one line each, the log's file first
+};
+
+/// The least-squares fit of `log` (names, expressions: B each). Throws a DescriptionError when the
+/// log cannot determine beta: fewer samples than base parameters (at the end of the file), or a
+/// W of rank below B (naming the base parameters the log does not excite).
+IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor,
+                        const std::vector<std::string>& names, const std::vector<std::string>& expressions);
+
+/// The fit as a table for people (name, expression, estimate, std error, relative std error),
+/// then the residual RMS per joint (labelled with `joint_labels`, nv of them) and the condition number.
+std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels);
+
+/// The fit as JSON: {"base_parameters": [{"name", "expression", "value", "std_error"}, ...],
+/// "residual_rms": [...], "condition_number": x}.
+std::string identify_json(const IdentifyResult& result);
+
+/// A body's standard parameters, Pinocchio's order: (m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy,
+/// I_xz, I_yz, I_zz) with I about the origin of the body's frame, at `values`.
+Eigen::Matrix<double, 10, 1> standard_parameters(const model::Body& body, const GiNaC::exmap& values);
+
+/// The body of standard parameters pi (mass m = pi_0 > 0): c = h / m and the inertia about c,
+/// I_c = I_o - m (|c|^2 1 - c c^T).
+model::Body body_of(const Eigen::Matrix<double, 10, 1>& pi);
+
+/// What apply_identified() did.
+struct AppliedParameters {
+  std::vector<std::string> determined;    // standard parameters set from the log
+  std::vector<std::string> undetermined;  // kept at the description's values
+  std::vector<std::string> warnings;      // bodies or joints left as described, and why
+};
+
+/// Sets in `model` each standard parameter that a base parameter is alone (single[k] >= 0) to
+/// its estimate beta[k], the others keeping the description's values: per body, its standard
+/// parameters with those replaced, made a body again (body_of), each number that changed written
+/// as a decimal and the rest kept as the description's expressions. A body that would not be
+/// physical (mass <= 0, an inertia not positive semi-definite or against the triangle inequality)
+/// or a negative armature or friction coefficient is left as described, with a warning.
+AppliedParameters apply_identified(model::Model& model, const std::vector<symbolic::StandardParameter>& standard,
+                                   const std::vector<int>& single, const Eigen::VectorXd& beta);
+
+}  // namespace eomgen::identify

@@ -1,0 +1,552 @@
+// Identification on its own, against a hand-derived base regressor: the planar 2R (joints about
+// z, gravity along -y, link frames at the joints), whose six base parameters are
+//   beta = (I_zz1 + m2 L1^2, I_zz2, mc_x2, mc_y2, mc_x1 + m2 L1, mc_y1)
+// with I_zz about each link frame's origin. The regressor is first checked against the runtime's
+// RNEA on robots/planar_2r.yaml; then the fit (noise-free and noisy logs), its warnings and
+// errors, the log reader's every refusal with its place in the file, the JSON through jq, the
+// identified values written back into a description, and the exciting trajectories.
+#include <doctest/doctest.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "description/yaml_description.hpp"
+#include "description/yaml_writer.hpp"
+#include "eomgen/rnea.hpp"
+#include "error.hpp"
+#include "identify/excite.hpp"
+#include "identify/identify.hpp"
+#include "identify/log.hpp"
+#include "model/to_runtime.hpp"
+#include "support/robot_files.hpp"
+#include "support/scratch.hpp"
+
+using namespace eomgen;
+using eomgen::testing::contains;
+using Eigen::VectorXd;
+
+namespace {
+
+constexpr double L1 = 1.0, gravity = 9.81;  // robots/planar_2r.yaml's L1 and g
+
+/// Y_b of the planar 2R, from Lagrange's equations with
+///   L = 1/2 b1 qd1^2 + 1/2 b2 w^2 + L1 qd1 w (b3 c2 - b4 s2) - g (b5 s1 + b6 c1 + b3 s12 + b4 c12),
+/// w = qd1 + qd2 (the potential energy is g times the height y).
+void planar_2r_regressor(const VectorXd& q, const VectorXd& qd, const VectorXd& qdd, Eigen::MatrixXd& Y) {
+  const double s1 = std::sin(q(0)), c1 = std::cos(q(0)), s2 = std::sin(q(1)), c2 = std::cos(q(1));
+  const double s12 = std::sin(q(0) + q(1)), c12 = std::cos(q(0) + q(1));
+  const double w = qd(0) + qd(1), wd = qdd(0) + qdd(1), g = gravity;
+  Y(0, 0) = qdd(0);
+  Y(1, 0) = 0;
+  Y(0, 1) = wd;
+  Y(1, 1) = wd;
+  Y(0, 2) = L1 * c2 * (wd + qdd(0)) - L1 * s2 * qd(1) * (w + qd(0)) + g * c12;
+  Y(1, 2) = L1 * c2 * qdd(0) + L1 * s2 * qd(0) * qd(0) + g * c12;
+  Y(0, 3) = -L1 * s2 * (wd + qdd(0)) - L1 * c2 * qd(1) * (w + qd(0)) - g * s12;
+  Y(1, 3) = -L1 * s2 * qdd(0) + L1 * c2 * qd(0) * qd(0) - g * s12;
+  Y(0, 4) = g * c1;
+  Y(1, 4) = 0;
+  Y(0, 5) = -g * s1;
+  Y(1, 5) = 0;
+}
+
+const std::vector<std::string> names = {"link1.IzzR", "link2.Izz", "link2.mcx", "link2.mcy", "link1.mcxR", "link1.mcy"};
+const std::vector<std::string> expressions = {"I_zz1 + L1^2*m2", "I_zz2", "mc_x2", "mc_y2", "mc_x1 + L1*m2", "mc_y1"};
+const identify::LogColumns columns{{"joint1", "joint2"}, {"joint1", "joint2"}};
+
+/// beta of a physical 2R (and one the fit has to find).
+VectorXd true_beta() {
+  VectorXd beta(6);
+  beta << 2.3, 0.7, 0.9, -0.12, 1.6, 0.05;
+  return beta;
+}
+
+struct State {
+  VectorXd q, qd, qdd;
+};
+
+/// Random states: q in [-pi, pi], qd in [-2, 2], qdd in [-5, 5].
+std::vector<State> random_states(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<State> states;
+  for (int k = 0; k < n; ++k) {
+    State s{VectorXd(2), VectorXd(2), VectorXd(2)};
+    for (int i = 0; i < 2; ++i) {
+      s.q(i) = M_PI * u(rng);
+      s.qd(i) = 2 * u(rng);
+      s.qdd(i) = 5 * u(rng);
+    }
+    states.push_back(s);
+  }
+  return states;
+}
+
+VectorXd torque(const State& s, const VectorXd& beta) {
+  Eigen::MatrixXd Y(2, 6);
+  planar_2r_regressor(s.q, s.qd, s.qdd, Y);
+  return Y * beta;
+}
+
+/// A log's CSV text: t, q, qd, qdd, tau (tau = Y_b beta + Gaussian noise of `sigma`).
+std::string log_text(const std::vector<State>& states, const VectorXd& beta, double sigma = 0, unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, sigma > 0 ? sigma : 1);
+  std::ostringstream out;
+  out.precision(17);
+  out << "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n";
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const State& s = states[k];
+    VectorXd tau = torque(s, beta);
+    if (sigma > 0)
+      for (int i = 0; i < 2; ++i) tau(i) += noise(rng);
+    out << 0.01 * static_cast<double>(k) << "," << s.q(0) << "," << s.q(1) << "," << s.qd(0) << "," << s.qd(1) << ","
+        << s.qdd(0) << "," << s.qdd(1) << "," << tau(0) << "," << tau(1) << "\n";
+  }
+  return out.str();
+}
+
+identify::IdentifyResult fit(const std::string& csv) {
+  return identify::identify(identify::parse_log(csv, "log.csv", columns), planar_2r_regressor, names, expressions);
+}
+
+/// The message of the DescriptionError that `f` throws ("" if none).
+template <class F>
+std::string description_error(const F& f) {
+  try {
+    f();
+  } catch (const DescriptionError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("identify: the hand-derived planar 2R base regressor times its base parameters is the runtime's RNEA") {
+  const model::Model model = eomgen::testing::load_robot("planar_2r");
+  const eomgen::Model<double> runtime = model::to_runtime(model);
+  eomgen::Data<double> data(runtime);
+  // m1 = m2 = L1 = L2 = 1, point masses at the link ends: mc_x1 = m1 L1, I_zz1 = m1 L1^2, ...
+  VectorXd beta(6);
+  beta << 1 + 1, 1, 1, 0, 1 + 1, 0;
+  for (const State& s : random_states(50, 3)) {
+    const VectorXd tau = eomgen::rnea(runtime, data, s.q, s.qd, s.qdd);
+    CHECK((torque(s, beta) - tau).norm() <= 1e-12 * (1 + tau.norm()));
+  }
+}
+
+TEST_CASE("identify: noise-free data recovers beta to 1e-8") {
+  const VectorXd beta = true_beta();
+  const identify::IdentifyResult result = fit(log_text(random_states(200, 1), beta));
+  REQUIRE(result.value.size() == 6);
+  CHECK((result.value - beta).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK(result.samples == 200);
+  CHECK(result.residual_rms.size() == 2);
+  CHECK(result.residual_rms.maxCoeff() < 1e-9);
+  CHECK(result.std_error.maxCoeff() < 1e-9);
+  CHECK(result.condition_number > 1);
+  CHECK(result.condition_number < identify::condition_warning_threshold);
+  CHECK(result.warnings.empty());
+}
+
+TEST_CASE("identify: with Gaussian noise, the fitted model predicts torques on fresh states better than the noise level") {
+  const double sigma = 0.05;  // N m
+  const VectorXd beta = true_beta();
+  const std::vector<State> states = random_states(2000, 11);
+  const identify::IdentifyResult result = fit(log_text(states, beta, sigma));
+
+  // Fresh states: the prediction's error against the true torques is well under the noise.
+  double sum = 0;
+  const std::vector<State> fresh = random_states(500, 99);
+  for (const State& s : fresh) sum += (torque(s, result.value) - torque(s, beta)).squaredNorm();
+  const double prediction_rms = std::sqrt(sum / (2.0 * static_cast<double>(fresh.size())));
+  CAPTURE(prediction_rms);
+  CHECK(prediction_rms < sigma / 5);
+  // The residual is the noise: its RMS per joint near sigma.
+  for (int i = 0; i < 2; ++i) CHECK(std::abs(result.residual_rms(i) - sigma) < 0.1 * sigma);
+  // The standard errors are the covariance sigma^2 (W^T W)^-1 of the normal equations (computed
+  // here independently, to check the QR's permutation), and the estimates within 5 of them.
+  Eigen::MatrixXd W(2 * static_cast<Eigen::Index>(states.size()), 6), Y(2, 6);
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    planar_2r_regressor(states[k].q, states[k].qd, states[k].qdd, Y);
+    W.middleRows(2 * static_cast<Eigen::Index>(k), 2) = Y;
+  }
+  const Eigen::MatrixXd info_inverse = (W.transpose() * W).inverse();
+  const double sigma_hat = std::sqrt((result.residual_rms.squaredNorm() * static_cast<double>(states.size())) /
+                                     static_cast<double>(W.rows() - 6));
+  for (Eigen::Index k = 0; k < 6; ++k) {
+    CAPTURE(k);
+    CHECK(result.std_error(k) == doctest::Approx(sigma_hat * std::sqrt(info_inverse(k, k))).epsilon(1e-6));
+    CHECK(std::abs(result.value(k) - beta(k)) < 5 * result.std_error(k));
+  }
+}
+
+TEST_CASE("identify: a log that hardly moves gives the condition number warning; one that does not move, an error naming the unexcited") {
+  const VectorXd beta = true_beta();
+  // Small motions about one pose: every column excited, but barely.
+  std::vector<State> states;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 0.01 * k, e = 0.05;
+    State s{VectorXd(2), VectorXd(2), VectorXd(2)};
+    s.q << 0.3 + e * std::sin(t), -0.7 + e * std::cos(2 * t);
+    s.qd << e * std::cos(t), -2 * e * std::sin(2 * t);
+    s.qdd << -e * std::sin(t), -4 * e * std::cos(2 * t);
+    states.push_back(s);
+  }
+  const identify::IdentifyResult result = fit(log_text(states, beta));
+  CAPTURE(result.condition_number);
+  CHECK(result.condition_number > identify::condition_warning_threshold);
+  REQUIRE(result.warnings.size() == 1);
+  CHECK(contains(result.warnings[0], "log.csv: the trajectory does not excite the robot enough: condition number "));
+  CHECK(contains(result.warnings[0], "eomgen excite writes a better one"));
+
+  // Standing still: the inertial columns are zero, the gravity columns two by two proportional.
+  for (State& s : states) {
+    s.q << 0.3, -0.7;
+    s.qd.setZero();
+    s.qdd.setZero();
+  }
+  const std::string message = description_error([&] { fit(log_text(states, beta)); });
+  CHECK(contains(message, "log.csv: the log does not determine the base parameters "));
+  CHECK(contains(message, "link1.IzzR"));
+  CHECK(contains(message, "link2.Izz,"));
+  CHECK(contains(message, "(rank 2 of 6, condition number "));
+  CHECK(contains(message, "eomgen excite writes a trajectory that excites every one"));
+  CHECK(!contains(message, "nan"));
+}
+
+TEST_CASE("identify: the log's columns by joint name, in any order, with spaces, CRLF, a byte order mark and no final newline") {
+  const VectorXd beta = true_beta();
+  const std::vector<State> states = random_states(20, 5);
+  std::string text = "\xEF\xBB\xBF" "tau_joint2 , qdd2,qd_joint1, q_joint1,note, q2,qd2 ,qdd_joint1,tau1,t\r\n";
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const State& s = states[k];
+    const VectorXd tau = torque(s, beta);
+    std::ostringstream row;
+    row.precision(17);
+    row << tau(1) << " , " << s.qdd(1) << "," << s.qd(0) << ",  " << s.q(0) << ",text here," << s.q(1) << "," << s.qd(1)
+        << " ," << s.qdd(0) << ",+" << tau(0) << "," << k;
+    text += row.str() + (k + 1 < states.size() ? "\r\n" : "");
+    if (k == 3) text += "\r\n  \r\n";  // blank lines are skipped
+  }
+  const identify::Log log = identify::parse_log(text, "log.csv", columns);
+  REQUIRE(log.samples() == 20);
+  CHECK(log.lines[4] == 8);  // after the header, four rows and two blank lines
+  CHECK(log.q(2, 0) == states[2].q(0));
+  CHECK(log.tau(19, 0) == torque(states[19], beta)(0));
+  CHECK((identify::identify(log, planar_2r_regressor, names, expressions).value - beta).cwiseAbs().maxCoeff() < 1e-8);
+}
+
+namespace {
+
+struct BadLog {
+  const char* what;
+  std::string csv;
+  const char* message;  // the whole message
+};
+
+}  // namespace
+
+TEST_CASE("identify: every bad log is one line at its place in the file, with what was expected and what was found") {
+  const std::string header = "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n";
+  const std::string row = "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8\n";
+  const std::vector<BadLog> cases = {
+      {"empty file", "", "log.csv:1:1: expected a header row (q1, ..., qd1, ..., qdd1, ..., tau1, ...), found an empty file"},
+      {"only blank lines", "\n  \r\n", "log.csv:1:1: expected a header row (q1, ..., qd1, ..., qdd1, ..., tau1, ...), found an empty file"},
+      {"missing columns", "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1\n0,1,2,3,4,5,6,7\n",
+       "log.csv:1:1: header: expected the columns tau2 (or tau_joint2), found none of that name"},
+      {"two missing columns", "q1,q2,qd2,qdd1,qdd2,tau1\n",
+       "log.csv:1:1: header: expected the columns qd1 (or qd_joint1), tau2 (or tau_joint2), found none of that name"},
+      {"duplicate column", "t,q1,q2,q1,qd1,qd2,qdd1,qdd2,tau1,tau2\n",
+       "log.csv:1:9: q1: expected each column once, found it again (first at column 3)"},
+      {"duplicate ignored column", "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2, t\n",
+       "log.csv:1:38: t: expected each column once, found it again (first at column 1)"},
+      {"an entry by index and by name", "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2,q_joint1\n",
+       "log.csv:1:37: q_joint1: expected each entry once, found it again (as q1 at column 3)"},
+      {"empty column name", "t,q1,q2,,qd1,qd2,qdd1,qdd2,tau1,tau2\n",
+       "log.csv:1:9: header: expected a column name, found an empty cell"},
+      {"no samples", header, "log.csv:2:1: expected samples after the header, found none"},
+      {"a non-number", header + row + "0.01,0.1,0.2,abc,0.4,0.5,0.6,0.7,0.8\n",
+       "log.csv:3:14: qd1: expected a number, found 'abc'"},
+      {"a number with trailing text", header + "0,0.1,0.2,0.3,0.4,0.5kg,0.6,0.7,0.8\n",
+       "log.csv:2:19: qdd1: expected a number, found '0.5kg'"},
+      {"an empty cell", header + "0,0.1,0.2,0.3,0.4,0.5,,0.7,0.8\n", "log.csv:2:23: qdd2: expected a number, found an empty cell"},
+      {"a blank cell", header + "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,  \n", "log.csv:2:31: tau2: expected a number, found an empty cell"},
+      {"NaN", header + "0,nan,0.2,0.3,0.4,0.5,0.6,0.7,0.8\n", "log.csv:2:3: q1: expected a finite number, found 'nan'"},
+      {"infinity", header + row + row + "0,0.1,0.2,0.3,0.4,0.5,0.6,-inf,0.8\n",
+       "log.csv:4:27: tau1: expected a finite number, found '-inf'"},
+      {"overflow", header + "0,0.1,1e999,0.3,0.4,0.5,0.6,0.7,0.8\n",
+       "log.csv:2:7: q2: expected a finite number, found '1e999' (beyond the range of a double)"},
+      {"a short row", header + row + "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7\r\n",
+       "log.csv:3:30: expected 9 cells as in the header, found 8"},
+      {"a long row", header + "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9\n",
+       "log.csv:2:35: expected 9 cells as in the header, found 10"},
+  };
+  for (const BadLog& c : cases) {
+    CAPTURE(std::string(c.what));
+    CHECK(description_error([&] { identify::parse_log(c.csv, "log.csv", columns); }) == c.message);
+  }
+  // Underflow is a number (zero or subnormal), not an error.
+  CHECK(identify::parse_log(header + "0,1e-400,0.2,0.3,0.4,0.5,0.6,0.7,0.8\n", "log.csv", columns).q(0, 0) == doctest::Approx(0));
+  // Fewer samples than base parameters: at the end of the file.
+  CHECK(description_error([&] { fit(header + row + row + row); }) ==
+        "log.csv:5:1: expected at least 6 samples to fit 6 base parameters, found 3");
+  // A file that cannot be read.
+  CHECK_THROWS_AS(identify::read_log("/nonexistent/log.csv", columns), IoError);
+}
+
+TEST_CASE("identify: the JSON reads back through jq, names and expressions escaped; the text is a table") {
+  REQUIRE(eomgen::testing::run("command -v jq > /dev/null 2>&1") == 0);
+  identify::IdentifyResult result = fit(log_text(random_states(100, 2), true_beta(), 0.01));
+  result.expressions[1] = "a \"quoted\" \\ back\tslash";
+  const std::string json = identify::identify_json(result);
+  const eomgen::testing::Scratch scratch;
+  const std::string path = scratch.write("fit.json", json);
+  const auto jq = [&](const std::string& filter) {
+    return eomgen::testing::run("jq -e '" + filter + "' '" + path + "' > /dev/null") == 0;
+  };
+  CHECK(jq(".base_parameters | length == 6"));
+  CHECK(jq(".base_parameters[0] | keys == [\"expression\", \"name\", \"std_error\", \"value\"]"));
+  CHECK(jq(".base_parameters[0].name == \"link1.IzzR\""));
+  CHECK(jq(".base_parameters[1].expression == \"a \\\"quoted\\\" \\\\ back\\tslash\""));
+  CHECK(jq(".base_parameters | map(.value | type == \"number\") | all"));
+  CHECK(jq(".residual_rms | length == 2"));
+  CHECK(jq(".condition_number > 1"));
+  CHECK(jq("keys == [\"base_parameters\", \"condition_number\", \"residual_rms\"]"));
+  // The values in the JSON are the estimates, to the last digit.
+  const std::string value_path = scratch.write("value.txt", "");
+  REQUIRE(eomgen::testing::run("jq -j '.base_parameters[2].value' '" + path + "' > '" + value_path + "'") == 0);
+  CHECK(std::stod(eomgen::testing::read_text(value_path)) == result.value(2));
+
+  const std::string text = identify::identify_text(result, {"joint1", "joint2"});
+  CHECK(contains(text, "6 base parameters from 100 samples\n"));
+  CHECK(contains(text, "base parameter  expression"));
+  CHECK(contains(text, "rel. std error\n"));
+  CHECK(contains(text, "link1.mcxR      mc_x1 + L1*m2"));
+  CHECK(contains(text, "\nresidual RMS: joint1 "));
+  CHECK(contains(text, ", joint2 "));
+  CHECK(contains(text, "\ncondition number: "));
+}
+
+namespace {
+
+/// A 2R with boxes for links (inertias with room for estimates), friction on joint 2.
+const char* const boxes_2r = R"(name: boxes_2r
+parameters:
+  m1: {value: 2.0}
+kinematics: frames
+gravity: [0, -9.81, 0]
+joints:
+  - name: shoulder
+    type: revolute
+    origin: {xyz: [0, 0, 0]}
+    axis: [0, 0, 1]
+    link: {name: upper, mass: m1, com: [0.5, 0, 0], inertia: {box: {size: [1, 0.1, 0.1]}}}
+  - name: elbow
+    type: revolute
+    origin: {xyz: [1, 0, 0]}
+    axis: [0, 0, 1]
+    friction: {viscous: 0.1}
+    link: {name: fore, mass: 1.5, com: [0.4, 0.02, 0], inertia: {ixx: 0.03, iyy: 0.09, izz: 0.1}}
+)";
+
+/// The standard parameters of boxes_2r as the regressor lists them (and elbow's viscous).
+std::vector<symbolic::StandardParameter> boxes_2r_parameters() {
+  using Kind = symbolic::StandardParameter::Kind;
+  const char* suffix[10] = {"m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"};
+  std::vector<symbolic::StandardParameter> out;
+  for (int body = 0; body < 2; ++body)
+    for (int k = 0; k < 10; ++k) {
+      symbolic::StandardParameter p;
+      p.kind = static_cast<Kind>(k);
+      p.body = body;
+      p.name = std::string(body == 0 ? "upper." : "fore.") + suffix[k];
+      out.push_back(p);
+    }
+  symbolic::StandardParameter viscous;
+  viscous.kind = Kind::viscous;
+  viscous.body = 1;
+  viscous.name = "elbow.viscous";
+  out.push_back(viscous);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("identify: standard parameters and bodies convert both ways") {
+  const model::Model model = description::parse_yaml(boxes_2r, "boxes_2r.yaml");
+  const GiNaC::exmap values = model.defaults();
+  for (const model::Joint& joint : model.joints) {
+    const Eigen::Matrix<double, 10, 1> pi = identify::standard_parameters(joint.link, values);
+    CHECK((identify::standard_parameters(identify::body_of(pi), values) - pi).norm() < 1e-14);
+  }
+  // The upper link: a 2 kg box 1 x 0.1 x 0.1 centred at x = 0.5; I_zz about the joint = m (1 + 0.01) / 12 + m 0.25.
+  const Eigen::Matrix<double, 10, 1> pi = identify::standard_parameters(model.joints[0].link, values);
+  CHECK(pi(0) == doctest::Approx(2));
+  CHECK(pi(1) == doctest::Approx(1));
+  CHECK(pi(9) == doctest::Approx(2 * 1.01 / 12 + 0.5));
+  CHECK(pi(4) == doctest::Approx(2 * 0.02 / 12));
+}
+
+TEST_CASE("identify: single_standard_parameters finds the base parameters that are one standard parameter alone") {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(4, 5);
+  K(0, 2) = 1;             // beta_0 = pi_2
+  K(1, 0) = 1;             // beta_1 = pi_0 + 0.5 pi_4
+  K(1, 4) = 0.5;
+  K(2, 3) = 2;             // beta_2 = 2 pi_3: not pi_3 alone with coefficient 1
+  K(3, 1) = 1 + 1e-15;     // rounding of an exact 1
+  CHECK(identify::single_standard_parameters(K) == std::vector<int>{2, -1, -1, 1});
+}
+
+TEST_CASE("identify: -o's description holds the estimates of the standard parameters a base parameter is alone, the rest as described") {
+  const model::Model described = description::parse_yaml(boxes_2r, "boxes_2r.yaml");
+  const GiNaC::exmap values = described.defaults();
+  const std::vector<symbolic::StandardParameter> standard = boxes_2r_parameters();
+  const Eigen::Matrix<double, 10, 1> pi_upper = identify::standard_parameters(described.joints[0].link, values);
+  const Eigen::Matrix<double, 10, 1> pi_fore = identify::standard_parameters(described.joints[1].link, values);
+  // beta as the planar 2R's, plus elbow.viscous alone: fore.Izz (19), fore.mcy (12), upper.mcy (2)
+  // and elbow.viscous (20) are determined; the others are combinations.
+  const std::vector<int> single = {-1, 19, -1, 12, -1, 2, 20};
+  VectorXd beta(7);
+  beta << 3.1, pi_fore(9) * 1.05, 0.6, 0.04, 2.0, -0.01, 0.25;
+
+  model::Model model = described;
+  const identify::AppliedParameters applied = identify::apply_identified(model, standard, single, beta);
+  CHECK_MESSAGE(applied.warnings.empty(), (applied.warnings.empty() ? "" : applied.warnings[0]));
+  CHECK(applied.determined == std::vector<std::string>{"upper.mcy", "fore.mcy", "fore.Izz", "elbow.viscous"});
+  CHECK(applied.undetermined.size() == 17);
+  CHECK(applied.undetermined.front() == "upper.m");
+
+  // Written and read back: the estimates where determined, the description's standard parameters elsewhere.
+  const model::Model back = description::parse_yaml(description::write_yaml(model), "identified.yaml");
+  Eigen::Matrix<double, 10, 1> expected_upper = pi_upper, expected_fore = pi_fore;
+  expected_upper(2) = -0.01;
+  expected_fore(2) = 0.04;
+  expected_fore(9) = beta(1);
+  CHECK((identify::standard_parameters(back.joints[0].link, back.defaults()) - expected_upper).norm() < 1e-12);
+  CHECK((identify::standard_parameters(back.joints[1].link, back.defaults()) - expected_fore).norm() < 1e-12);
+  CHECK(model::evaluate(back.joints[1].viscous, {}) == 0.25);
+  // What did not change keeps its expression: upper's mass is still the parameter m1.
+  CHECK(GiNaC::is_a<GiNaC::symbol>(model.joints[0].link.mass));
+  CHECK(model.joints[0].link.com(0, 0) == described.joints[0].link.com(0, 0));
+
+  // An estimate that would make a body unphysical leaves it as described, with a warning.
+  model::Model unphysical = described;
+  VectorXd bad = beta;
+  bad(1) = -1;  // fore's I_zz about the joint below m c^2
+  bad(6) = -0.5;
+  const identify::AppliedParameters refused = identify::apply_identified(unphysical, standard, single, bad);
+  REQUIRE(refused.warnings.size() == 2);
+  CHECK(contains(refused.warnings[0], "fore: kept as described: with the estimates its inertia is not physical"));
+  CHECK(refused.warnings[1] == "elbow.viscous: kept as described: the estimate -0.5 is negative");
+  CHECK(refused.determined == std::vector<std::string>{"upper.mcy"});
+  CHECK((identify::standard_parameters(unphysical.joints[1].link, values) - pi_fore).norm() == 0);
+}
+
+namespace {
+
+/// The ranges of the excitation tests: joint 1 within [-1, 2] rad and 1.5 rad/s, joint 2 within
+/// +-0.5 rad.
+std::vector<identify::JointRange> test_ranges() { return {{-1, 2, 1.5}, {-0.5, 0.5, std::nullopt}}; }
+
+identify::ExciteOptions quick_options() {
+  identify::ExciteOptions options;
+  options.evaluations = 600;
+  options.restarts = 2;
+  options.optimization_samples = 100;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("excite: the optimized trajectory has a lower condition number than the first random one, within the limits") {
+  const identify::ExciteResult result = identify::excite(test_ranges(), planar_2r_regressor, 6, quick_options());
+  CAPTURE(result.initial_condition_number);
+  CAPTURE(result.condition_number);
+  CHECK(result.condition_number < result.initial_condition_number);
+  CHECK(result.condition_number < 100);
+  CHECK(result.evaluations <= 600 + 2 * 20);
+  REQUIRE(result.q.rows() == 1000);  // 10 s at 100 Hz
+  CHECK(result.t(999) == doctest::Approx(9.99));
+  const std::vector<identify::JointRange> ranges = test_ranges();
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    CHECK(result.q.col(i).minCoeff() >= ranges[static_cast<std::size_t>(i)].lower);
+    CHECK(result.q.col(i).maxCoeff() <= ranges[static_cast<std::size_t>(i)].upper);
+    // The joints move over a good part of their range (the limits scale, not the optimizer's whim).
+    CHECK(result.q.col(i).maxCoeff() - result.q.col(i).minCoeff() > 0.2 * (ranges[static_cast<std::size_t>(i)].upper -
+                                                                           ranges[static_cast<std::size_t>(i)].lower));
+  }
+  CHECK(result.qd.col(0).cwiseAbs().maxCoeff() <= 1.5);
+
+  // qd and qdd are q's derivatives (central differences), and the trajectory is periodic.
+  const identify::FourierTrajectory& traj = result.trajectory;
+  VectorXd q0, qd0, qdd0, qa, qda, qdda, qb, qdb, qddb;
+  const double h = 1e-5;
+  for (const double t : {0.0, 1.234, 7.5}) {
+    traj.evaluate(t, q0, qd0, qdd0);
+    traj.evaluate(t + h, qa, qda, qdda);
+    traj.evaluate(t - h, qb, qdb, qddb);
+    CHECK(((qa - qb) / (2 * h) - qd0).norm() < 1e-7);
+    CHECK(((qda - qdb) / (2 * h) - qdd0).norm() < 1e-7);
+    traj.evaluate(t + traj.period, qa, qda, qdda);
+    CHECK((qa - q0).norm() < 1e-12);
+  }
+
+  // The same seed gives the same trajectory, another seed another one.
+  const std::string csv = identify::excite_csv(result);
+  CHECK(identify::excite_csv(identify::excite(test_ranges(), planar_2r_regressor, 6, quick_options())) == csv);
+  identify::ExciteOptions other = quick_options();
+  other.seed = 2;
+  CHECK(identify::excite_csv(identify::excite(test_ranges(), planar_2r_regressor, 6, other)) != csv);
+  CHECK(csv.substr(0, csv.find('\n')) == "t,q1,q2,qd1,qd2,qdd1,qdd2");
+  CHECK(contains(csv, "\n0.01,"));
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1001);
+
+  // Identification on it: well conditioned, beta recovered.
+  std::vector<State> states;
+  for (Eigen::Index k = 0; k < result.q.rows(); ++k)
+    states.push_back({result.q.row(k).transpose(), result.qd.row(k).transpose(), result.qdd.row(k).transpose()});
+  const identify::IdentifyResult fitted = fit(log_text(states, true_beta()));
+  CHECK(fitted.warnings.empty());
+  CHECK(fitted.condition_number == doctest::Approx(result.condition_number).epsilon(1e-6));
+  CHECK((fitted.value - true_beta()).cwiseAbs().maxCoeff() < 1e-8);
+}
+
+TEST_CASE("excite: the options, harmonics and rate, and the ranges of a model's joints") {
+  identify::ExciteOptions options = quick_options();
+  options.harmonics = 2;
+  options.period = 4;
+  options.rate = 50;
+  const identify::ExciteResult result = identify::excite(test_ranges(), planar_2r_regressor, 6, options);
+  CHECK(result.q.rows() == 200);
+  CHECK(result.trajectory.a.cols() == 2);
+  CHECK(result.trajectory.period == 4);
+  CHECK(result.condition_number < result.initial_condition_number);
+
+  options.rate = 0.5;  // two samples of two joints: fewer equations than base parameters
+  CHECK_THROWS_WITH_AS(identify::excite(test_ranges(), planar_2r_regressor, 6, options),
+                       "--rate: 2 samples of 2 joints give fewer equations than the 6 base parameters", UsageError);
+  options.rate = 50;
+  options.harmonics = 0;
+  CHECK_THROWS_AS(identify::excite(test_ranges(), planar_2r_regressor, 6, options), UsageError);
+
+  // planar_2r has no limits: +-pi about 0. A joint with limits keeps them.
+  const std::vector<identify::JointRange> ranges = identify::joint_ranges(eomgen::testing::load_robot("planar_2r"));
+  REQUIRE(ranges.size() == 2);
+  CHECK(ranges[0].lower == doctest::Approx(-M_PI));
+  CHECK(ranges[0].upper == doctest::Approx(M_PI));
+  CHECK(!ranges[0].velocity);
+  const model::Model ur5 = eomgen::testing::load_robot("ur5");
+  const std::vector<identify::JointRange> ur5_ranges = identify::joint_ranges(ur5);
+  REQUIRE(ur5_ranges.size() == 6);
+  REQUIRE(ur5.joints[0].limits.lower);
+  CHECK(ur5_ranges[0].lower == doctest::Approx(model::evaluate(*ur5.joints[0].limits.lower, ur5.defaults())));
+}
