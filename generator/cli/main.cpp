@@ -14,6 +14,7 @@
 #include <iterator>
 #include <new>
 
+#include "cli/identify.hpp"
 #include "cli/output.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
@@ -178,10 +179,35 @@ int run(int argc, char** argv) {
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   generate->add_option("--tip", tip, tip_help);
 
+  eomgen::cli::IdentifyArguments identify_arguments;
+  auto* identify = app.add_subcommand("identify", "fit the base parameters to a log of joint states and torques (least squares)");
+  identify->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  identify->add_option("data", identify_arguments.data,
+                       "the log: CSV with a header row, columns q1.., qd1.., qdd1.., tau1.. or q_JOINT, qd_JOINT, ...")
+      ->required();
+  identify->add_option("--format", identify_arguments.format, "text or json (default text)")
+      ->check(CLI::IsMember({"text", "json"}));
+  identify->add_option("-o,--output", identify_arguments.output,
+                       "write a copy of the description (YAML) with the values the log determines");
+  identify->add_option("--tip", tip, tip_help);
+
+  eomgen::cli::ExciteArguments excite_arguments;
+  auto* excite = app.add_subcommand(
+      "excite", "write a trajectory for identification: Fourier series within the joint limits, optimised for the condition number");
+  excite->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  excite->add_option("-o,--output", excite_arguments.output, "the CSV file to write: t, q1.., qd1.., qdd1..")->required();
+  excite->add_option("--harmonics", excite_arguments.options.harmonics, "harmonics per joint (default 5)")
+      ->check(CLI::Range(1, 50));
+  excite->add_option("--period", excite_arguments.options.period, "the period in seconds, its inverse the base frequency (default 10)")
+      ->check(CLI::Range(1e-3, 1e6));
+  excite->add_option("--rate", excite_arguments.options.rate, "samples per second (default 100)")->check(CLI::Range(1e-3, 1e6));
+  excite->add_option("--seed", excite_arguments.options.seed, "of the random starts: the same seed, the same trajectory (default 1)");
+  excite->add_option("--tip", tip, tip_help);
+
   // How descriptions are loaded, on every subcommand.
   eomgen::description::LoadOptions load_options;
   double snap_angles = 0;
-  for (CLI::App* command : {info, convert, print, verify, generate}) {
+  for (CLI::App* command : {info, convert, print, verify, generate, identify, excite}) {
     command->add_flag("--floating-base", load_options.floating_base, "URDF: the root link is a free-floating base");
     command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
     command->add_flag("--repair-inertia", load_options.repair_inertia,
@@ -240,6 +266,10 @@ int run(int argc, char** argv) {
     eomgen::cli::create_output_directory(output);
     eomgen::cli::write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
     if (stats) eomgen::cli::write_stdout(eomgen::emit::stats_text(header));
+  } else if (*identify) {
+    eomgen::cli::run_identify(model, identify_arguments);
+  } else if (*excite) {
+    eomgen::cli::run_excite(model, excite_arguments);
   } else if (*verify) {
     using ClosedForm = eomgen::symbolic::VerifyOptions::ClosedForm;
     eomgen::symbolic::VerifyOptions verify_options;

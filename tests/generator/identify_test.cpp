@@ -550,3 +550,38 @@ TEST_CASE("excite: the options, harmonics and rate, and the ranges of a model's 
   REQUIRE(ur5.joints[0].limits.lower);
   CHECK(ur5_ranges[0].lower == doctest::Approx(model::evaluate(*ur5.joints[0].limits.lower, ur5.defaults())));
 }
+
+#ifdef EOMGEN_CLI
+TEST_CASE("identify and excite on the command line: a bad log or option is one line on stderr, exit 2, nothing written") {
+  const eomgen::testing::Scratch scratch;
+  const std::string robot = std::string(EOMGEN_SOURCE_DIR) + "/robots/planar_2r.yaml";
+  const std::string out = (scratch.dir / "out").string(), err = (scratch.dir / "err").string();
+  const auto eomgen_cli = [&](const std::string& args) {
+    return eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' " + args + " > '" + out + "' 2> '" + err + "'");
+  };
+  const auto stderr_text = [&] { return eomgen::testing::read_text(err); };
+  const std::string written = (scratch.dir / "written").string();
+
+  const std::string bad = scratch.write("bad.csv", "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n0,1,2,abc,4,5,6,7,8\n");
+  CHECK(eomgen_cli("identify '" + robot + "' '" + bad + "' -o '" + written + "'") == 2);
+  CHECK(stderr_text() == bad + ":2:7: qd1: expected a number, found 'abc'\n");
+  CHECK(eomgen::testing::read_text(out).empty());
+  CHECK(!std::filesystem::exists(written));
+
+  CHECK(eomgen_cli("identify '" + robot + "' '" + (scratch.dir / "missing.csv").string() + "'") == 2);
+  CHECK(stderr_text() == "eomgen: " + (scratch.dir / "missing.csv").string() + ": cannot read: No such file or directory\n");
+
+  CHECK(eomgen_cli("identify '" + robot + "' '" + bad + "' --format xml") == 2);
+  const std::string usage = stderr_text();
+  CHECK(contains(usage, "eomgen: --format: xml not in {text,json}"));
+  CHECK(std::count(usage.begin(), usage.end(), '\n') == 1);
+
+  CHECK(eomgen_cli("excite '" + robot + "' -o '" + written + "' --harmonics 0") == 2);
+  CHECK(contains(stderr_text(), "--harmonics"));
+  CHECK(eomgen_cli("excite '" + robot + "'") == 2);
+  CHECK(contains(stderr_text(), "--output is required"));
+  CHECK(eomgen_cli("excite '" + std::string(EOMGEN_SHARED_DIR) + "/robots/urdf/ur5.urdf' --floating-base -o '" + written + "'") == 2);
+  CHECK(contains(stderr_text(), "eomgen: excite: a floating base's motion cannot be commanded"));
+  CHECK(!std::filesystem::exists(written));
+}
+#endif

@@ -1,0 +1,72 @@
+#include "cli/identify.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/output.hpp"
+#include "description/yaml_writer.hpp"
+#include "error.hpp"
+#include "identify/identify.hpp"
+#include "identify/log.hpp"
+
+namespace eomgen::cli {
+
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+}  // namespace
+
+void run_identify(const model::Model& model, const IdentifyArguments& arguments) {
+  // The log first: its errors need nothing of the regressor, which takes longer to derive.
+  const identify::LogColumns columns = identify::log_columns(model);
+  const identify::Log log = identify::read_log(arguments.data, columns);
+  const identify::BaseRegressor base = identify::base_regressor_function(model);
+  const identify::IdentifyResult result = identify::identify(log, base.evaluate, base.names, base.expressions);
+
+  std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
+  for (std::size_t k = 0; k < columns.v_names.size(); ++k)
+    labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : columns.v_names[k]);
+  const std::string text = arguments.format == "json" ? identify::identify_json(result) : identify::identify_text(result, labels);
+
+  identify::AppliedParameters applied;
+  std::string yaml;
+  if (!arguments.output.empty()) {
+    model::Model identified = model;
+    applied = identify::apply_identified(identified, base.standard, base.single, result.value);
+    yaml = description::write_yaml(identified);
+  }
+
+  for (const std::string& warning : result.warnings) std::cerr << "eomgen: warning: " << warning << "\n";
+  if (!arguments.output.empty()) {
+    write_atomically(arguments.output, yaml);
+    for (const std::string& warning : applied.warnings)
+      std::cerr << "eomgen: warning: " << arguments.output << ": " << warning << "\n";
+    if (!applied.undetermined.empty())
+      std::cerr << "eomgen identify: " << arguments.output
+                << ": the description's values kept where the log determines no standard parameter alone: "
+                << join(applied.undetermined) << "\n";
+  }
+  write_stdout(text);
+}
+
+void run_excite(const model::Model& model, const ExciteArguments& arguments) {
+  if (model.floating_base)
+    throw UsageError("excite", "a floating base's motion cannot be commanded; excite the joints of the robot on a fixed base "
+                               "(without --floating-base)");
+  const std::vector<identify::JointRange> ranges = identify::joint_ranges(model);
+  const identify::BaseRegressor base = identify::base_regressor_function(model);
+  const identify::ExciteResult result =
+      identify::excite(ranges, base.evaluate, static_cast<int>(base.names.size()), arguments.options);
+  write_atomically(arguments.output, identify::excite_csv(result));
+  write_stdout(fmt::format("{}: {} samples over {} s; condition number {:.4g} (the first random trajectory's {:.4g})\n",
+                           arguments.output, result.t.size(), model::shortest_decimal(arguments.options.period),
+                           result.condition_number, result.initial_condition_number));
+}
+
+}  // namespace eomgen::cli

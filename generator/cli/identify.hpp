@@ -1,0 +1,31 @@
+// `eomgen identify` and `eomgen excite`: the base parameters fitted to a log, and a trajectory
+// worth logging. Everything is computed before anything is written: a bad log or option leaves
+// no file behind.
+#pragma once
+
+#include <string>
+
+#include "identify/excite.hpp"
+#include "model/model.hpp"
+
+namespace eomgen::cli {
+
+struct IdentifyArguments {
+  std::string data;           // the log (CSV)
+  std::string format = "text";  // text or json
+  std::string output;         // -o: the description with the identified values ("" none)
+};
+
+/// Fits the base parameters of `model` to the log and prints the fit on stdout; with an output,
+/// writes the description with the values the log determines and says on stderr which it does not.
+void run_identify(const model::Model& model, const IdentifyArguments& arguments);
+
+struct ExciteArguments {
+  std::string output;  // -o: the CSV to write
+  identify::ExciteOptions options;
+};
+
+/// Writes the exciting trajectory of `model`'s joints and prints the condition number reached.
+void run_excite(const model::Model& model, const ExciteArguments& arguments);
+
+}  // namespace eomgen::cli
