@@ -7,7 +7,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(fmt REQUIRED)
 
-file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp identify/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -28,7 +28,7 @@ add_custom_command(OUTPUT ${embedded_templates_cpp}
   VERBATIM)
 target_sources(eomgen_core PRIVATE ${embedded_templates_cpp})
 
-add_executable(eomgen cli/main.cpp cli/info.cpp cli/output.cpp)
+add_executable(eomgen cli/main.cpp cli/info.cpp cli/identify.cpp cli/output.cpp)
 target_compile_definitions(eomgen PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 add_executable(eomgen::eomgen ALIAS eomgen)
 target_link_libraries(eomgen PRIVATE eomgen_core fmt::fmt eomgen_warnings)
