@@ -59,7 +59,7 @@ struct Result {
     eomgen::emit::Header header;
     for (int r = 0; r < c.runs; ++r) {
       const auto start = std::chrono::steady_clock::now();
-      header = eomgen::emit::generate_header(model, {"", c.path, c.text, {}, {}});
+      header = eomgen::emit::generate_header(model, {"", c.path, c.text, {}, false, {}});
       const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
       best = std::min(best, took.count());
     }

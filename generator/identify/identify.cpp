@@ -9,16 +9,47 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "description/inertia.hpp"
+#include "emit/expression_printer.hpp"
 #include "emit/json.hpp"
 #include "error.hpp"
 
 namespace eomgen::identify {
 
 BaseRegressor base_regressor_function(const model::Model& model) {
-  throw ModelError(model.name, "identification needs the base regressor, which is not yet wired into this build of eomgen");
+  const auto reg = std::make_shared<const symbolic::Regressor>(symbolic::derive_regressor(model));
+  const symbolic::BaseParameters base = symbolic::base_parameters(*reg, model);
+  BaseRegressor out;
+  out.names = base.names;
+  const emit::ExpressionPrinter printer(model, emit::Style::ascii);
+  for (const GiNaC::ex& beta : base.expressions) out.expressions.push_back(printer.print(beta));
+  out.standard = reg->parameters;
+  out.single = single_standard_parameters(symbolic::numeric_K(base, model));
+  // Y_b's entries, evaluated numerically on the regressor's DAG (its needed nodes once per state).
+  std::vector<GiNaC::ex> entries;
+  const unsigned nv = reg->Y.rows();
+  for (unsigned i = 0; i < nv; ++i)
+    for (const int c : base.independent) entries.push_back(reg->Y(i, static_cast<unsigned>(c)));
+  const auto evaluator = std::make_shared<const symbolic::Dag::Evaluator>(reg->dag, entries);
+  const GiNaC::exmap defaults = model.defaults();
+  const auto B = static_cast<Eigen::Index>(base.independent.size());
+  out.evaluate = [reg, evaluator, defaults, nv, B](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                                   Eigen::MatrixXd& Y_b) {
+    GiNaC::exmap values = defaults;
+    for (std::size_t k = 0; k < reg->q.size(); ++k) values[reg->q[k]] = q[static_cast<Eigen::Index>(k)];
+    for (std::size_t k = 0; k < reg->qd.size(); ++k) {
+      values[reg->qd[k]] = qd[static_cast<Eigen::Index>(k)];
+      values[reg->qdd[k]] = qdd[static_cast<Eigen::Index>(k)];
+    }
+    const std::vector<double> y = (*evaluator)(values);
+    Y_b.resize(nv, B);
+    for (unsigned i = 0; i < nv; ++i)
+      for (Eigen::Index k = 0; k < B; ++k) Y_b(i, k) = y[static_cast<std::size_t>(i * B + k)];
+  };
+  return out;
 }
 
 std::vector<int> single_standard_parameters(const Eigen::MatrixXd& K) {

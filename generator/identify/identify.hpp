@@ -36,8 +36,8 @@ struct BaseRegressor {
   BaseRegressorFunction evaluate;
 };
 
-/// The base regressor of `model`, from the symbolic regressor and base parameters. Throws a
-/// ModelError until they are built into eomgen.
+/// The base regressor of `model`, from the symbolic regressor and base parameters
+/// (symbolic/regressor.hpp), Y_b evaluated numerically on the regressor's DAG.
 BaseRegressor base_regressor_function(const model::Model& model);
 
 /// Per row of K (beta = K pi, B x P): the column j where beta_k = pi_j alone (one nonzero entry,

@@ -42,7 +42,7 @@ TEST_CASE("a number that overflows a double is refused by the header and the JSO
   model::Model m = load_robot("planar_2r");
   const GiNaC::ex huge = GiNaC::pow(GiNaC::numeric(10), 200);
   m.joints[1].link.com = model::vec3(huge, 0, 0);
-  const std::string header_error = emit_error([&] { emit::generate_header(m, {"", "planar_2r.yaml", "", {}, {}}); });
+  const std::string header_error = emit_error([&] { emit::generate_header(m, {"", "planar_2r.yaml", "", {}, false, {}}); });
   CAPTURE(header_error);
   CHECK(contains(header_error, "generate: mass_matrix: "));
   CHECK(contains(header_error, "holds a number that is not finite as a double (inf)"));

@@ -26,7 +26,7 @@ namespace {
 
 emit::Header generate(const std::string& relative_path) {
   const std::string text = read_text(fs::path(EOMGEN_SOURCE_DIR) / relative_path);
-  return emit::generate_header(description::parse_yaml(text, relative_path), {"", relative_path, text, {}, {}});
+  return emit::generate_header(description::parse_yaml(text, relative_path), {"", relative_path, text, {}, false, {}});
 }
 
 /// The header without its banner lines that name the input file or its hash.
@@ -87,8 +87,8 @@ TEST_CASE("generate is deterministic across processes, and the YAML's key order 
   std::string reversed;
   for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) reversed += *it;
   REQUIRE(reversed != text);
-  const emit::Header h1 = emit::generate_header(description::parse_yaml(text, "a.yaml"), {"", "a.yaml", text, {}, {}});
-  const emit::Header h2 = emit::generate_header(description::parse_yaml(reversed, "b.yaml"), {"", "b.yaml", reversed, {}, {}});
+  const emit::Header h1 = emit::generate_header(description::parse_yaml(text, "a.yaml"), {"", "a.yaml", text, {}, false, {}});
+  const emit::Header h2 = emit::generate_header(description::parse_yaml(reversed, "b.yaml"), {"", "b.yaml", reversed, {}, false, {}});
   CHECK(without_source_lines(h1.text) == without_source_lines(h2.text));
   CHECK(h1.text != h2.text);  // the banner names the input and its hash
 }
