@@ -27,7 +27,10 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   const identify::LogColumns columns = identify::log_columns(model);
   const identify::Log log = identify::read_log(arguments.data, columns);
   const identify::BaseRegressor base = identify::base_regressor_function(model);
-  const identify::IdentifyResult result = identify::identify(log, base.evaluate, base.names, base.expressions);
+  identify::PhysicalConstraint constraint;
+  if (arguments.physical) constraint = {base.K, base.standard, identify::standard_parameter_values(model, base.standard)};
+  const identify::IdentifyResult result =
+      identify::identify(log, base.evaluate, base.names, base.expressions, arguments.physical ? &constraint : nullptr);
 
   std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
   for (std::size_t k = 0; k < columns.v_names.size(); ++k)
@@ -38,7 +41,15 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   std::string yaml;
   if (!arguments.output.empty()) {
     model::Model identified = model;
-    applied = identify::apply_identified(identified, base.standard, base.single, result.value);
+    if (arguments.physical) {
+      // Every standard parameter of the consistent fit: the log's combinations, split as near the
+      // description as physical consistency allows.
+      std::vector<int> every(base.standard.size());
+      for (std::size_t j = 0; j < every.size(); ++j) every[j] = static_cast<int>(j);
+      applied = identify::apply_identified(identified, base.standard, every, result.standard_value);
+    } else {
+      applied = identify::apply_identified(identified, base.standard, base.single, result.value);
+    }
     yaml = description::write_yaml(identified);
   }
 

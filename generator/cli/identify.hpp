@@ -14,10 +14,12 @@ struct IdentifyArguments {
   std::string data;           // the log (CSV)
   std::string format = "text";  // text or json
   std::string output;         // -o: the description with the identified values ("" none)
+  bool physical = false;      // fit physically consistent standard parameters only
 };
 
 /// Fits the base parameters of `model` to the log and prints the fit on stdout; with an output,
-/// writes the description with the values the log determines and says on stderr which it does not.
+/// writes the description with the values the log determines and says on stderr which it does not
+/// (with `physical`, every body of the physically consistent fit).
 void run_identify(const model::Model& model, const IdentifyArguments& arguments);
 
 struct ExciteArguments {

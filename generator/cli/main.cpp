@@ -189,6 +189,8 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "json"}));
   identify->add_option("-o,--output", identify_arguments.output,
                        "write a copy of the description (YAML) with the values the log determines");
+  identify->add_flag("--physical", identify_arguments.physical,
+                     "fit physically consistent parameters only (positive masses, inertias that satisfy the triangle inequality)");
   identify->add_option("--tip", tip, tip_help);
 
   eomgen::cli::ExciteArguments excite_arguments;

@@ -14,6 +14,7 @@
 #include "description/inertia.hpp"
 #include "emit/json.hpp"
 #include "error.hpp"
+#include "identify/physical.hpp"
 
 namespace eomgen::identify {
 
@@ -48,7 +49,7 @@ std::string join_names(const std::vector<std::string>& names, const std::vector<
 }  // namespace
 
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor, const std::vector<std::string>& names,
-                        const std::vector<std::string>& expressions) {
+                        const std::vector<std::string>& expressions, const PhysicalConstraint* physical) {
   if (names.size() != expressions.size()) throw std::logic_error("identify: as many expressions as base parameters");
   const auto B = static_cast<Eigen::Index>(names.size());
   const Eigen::Index nv = log.qd.cols(), n = log.samples();
@@ -105,13 +106,24 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   result.expressions = expressions;
   result.samples = static_cast<int>(n);
   result.condition_number = condition;
-  result.value = qr.solve(tau);
+  if (physical == nullptr) {
+    result.value = qr.solve(tau);
+  } else {
+    // ||W beta - tau||^2 = ||R P^T beta - (Q^T tau)_B||^2 + a constant: the fit needs only R and Q^T tau.
+    const Eigen::MatrixXd A = R * qr.colsPermutation().transpose();
+    const Eigen::VectorXd z = (qr.householderQ().transpose() * tau).head(B);
+    if (physical->K.rows() != B) throw std::logic_error("identify: K must have a row per base parameter");
+    result.standard_value = physical_fit(A, z, physical->K, physical->standard, physical->prior);
+    result.value = physical->K * result.standard_value;
+  }
   const Eigen::VectorXd residual = W * result.value - tau;
-  const double sigma = std::sqrt(residual.squaredNorm() / static_cast<double>(m - B));
-  // diag((W^T W)^-1) = diag(P R^-1 R^-T P^T): row j of R^-1 belongs to W's column permutation(j).
-  const Eigen::MatrixXd R_inv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
-  result.std_error.resize(B);
-  for (Eigen::Index j = 0; j < B; ++j) result.std_error(permutation(j)) = sigma * R_inv.row(j).norm();
+  result.std_error.setConstant(B, std::numeric_limits<double>::quiet_NaN());
+  if (physical == nullptr) {
+    const double sigma = std::sqrt(residual.squaredNorm() / static_cast<double>(m - B));
+    // diag((W^T W)^-1) = diag(P R^-1 R^-T P^T): row j of R^-1 belongs to W's column permutation(j).
+    const Eigen::MatrixXd R_inv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
+    for (Eigen::Index j = 0; j < B; ++j) result.std_error(permutation(j)) = sigma * R_inv.row(j).norm();
+  }
   result.residual_rms.resize(nv);
   for (Eigen::Index i = 0; i < nv; ++i) {
     double sum = 0;
@@ -133,8 +145,9 @@ std::string identify_text(const IdentifyResult& result, const std::vector<std::s
   for (std::size_t k = 0; k < B; ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     const double value = result.value(i), error = result.std_error(i);
-    rows.push_back({result.names[k], result.expressions[k], fmt::format("{:.6g}", value), fmt::format("{:.3g}", error),
-                    value != 0 ? fmt::format("{:.3g} %", 100 * error / std::abs(value)) : "-"});
+    const bool known = std::isfinite(error);
+    rows.push_back({result.names[k], result.expressions[k], fmt::format("{:.6g}", value), known ? fmt::format("{:.3g}", error) : "-",
+                    known && value != 0 ? fmt::format("{:.3g} %", 100 * error / std::abs(value)) : "-"});
   }
   std::array<std::size_t, 5> width{};
   for (const auto& row : rows)
@@ -181,6 +194,25 @@ Eigen::Matrix<double, 10, 1> standard_parameters(const model::Body& body, const 
   const Eigen::Matrix3d I_o = I_c + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   Eigen::Matrix<double, 10, 1> pi;
   pi << m, m * c.x(), m * c.y(), m * c.z(), I_o(0, 0), I_o(0, 1), I_o(1, 1), I_o(0, 2), I_o(1, 2), I_o(2, 2);
+  return pi;
+}
+
+Eigen::VectorXd standard_parameter_values(const model::Model& model, const std::vector<symbolic::StandardParameter>& standard) {
+  using Kind = symbolic::StandardParameter::Kind;
+  const GiNaC::exmap values = model.defaults();
+  Eigen::VectorXd pi(static_cast<Eigen::Index>(standard.size()));
+  for (std::size_t j = 0; j < standard.size(); ++j) {
+    const symbolic::StandardParameter& p = standard[j];
+    const auto kind = static_cast<int>(p.kind);
+    const auto at = static_cast<Eigen::Index>(j);
+    if (kind < 10) {
+      const model::Body& body = p.body < 0 ? model.base : model.joints.at(static_cast<std::size_t>(p.body)).link;
+      pi(at) = standard_parameters(body, values)(kind);
+    } else {
+      const model::Joint& joint = model.joints.at(static_cast<std::size_t>(p.body));
+      pi(at) = model::evaluate(p.kind == Kind::armature ? joint.armature : p.kind == Kind::viscous ? joint.viscous : joint.coulomb, values);
+    }
+  }
   return pi;
 }
 

@@ -31,6 +31,7 @@ struct BaseRegressor {
   std::vector<std::string> names;        // B, as the header's base_parameter_names
   std::vector<std::string> expressions;  // B, each beta_k as a combination of standard parameters
   std::vector<symbolic::StandardParameter> standard;  // P, in the regressor's order
+  Eigen::MatrixXd K;  // B x P: beta = K pi at the description's parameters (symbolic::numeric_K)
   /// B: the standard parameter that beta_k is alone (single_standard_parameters), or -1.
   std::vector<int> single;
   BaseRegressorFunction evaluate;
@@ -50,21 +51,32 @@ constexpr double condition_warning_threshold = 1e4;
 /// a combination of the others: the log does not determine that base parameter.
 constexpr double rank_tolerance = 1e-10;
 
+/// For identify --physical: the base parameters' definition and the description's standard
+/// parameters, which settle what the log leaves open (physical.hpp).
+struct PhysicalConstraint {
+  Eigen::MatrixXd K;                                   // B x P: beta = K pi
+  std::vector<symbolic::StandardParameter> standard;  // P
+  Eigen::VectorXd prior;                               // P: the description's pi
+};
+
 struct IdentifyResult {
   std::vector<std::string> names, expressions;  // B
   Eigen::VectorXd value;         // B: the estimates of beta
-  Eigen::VectorXd std_error;     // B
+  Eigen::VectorXd std_error;     // B; NaN for a physical fit (its constraints make them meaningless)
+  Eigen::VectorXd standard_value;  // P: a physical fit's pi, empty otherwise
   Eigen::VectorXd residual_rms;  // nv: the RMS of tau's residual, joint by joint
   double condition_number = 0;   // of W, the ratio of its largest to its smallest singular value
   int samples = 0;
   std::vector<std::string> warnings;  // one line each, the log's file first
 };
 
-/// The least-squares fit of `log` (names, expressions: B each). Throws a DescriptionError when the
-/// log cannot determine beta: fewer samples than base parameters (at the end of the file), or a
-/// W of rank below B (naming the base parameters the log does not excite).
+/// The least-squares fit of `log` (names, expressions: B each); with `physical`, over physically
+/// consistent standard parameters only (physical_fit), beta = K pi. Throws a DescriptionError when
+/// the log cannot determine beta: fewer samples than base parameters (at the end of the file), or
+/// a W of rank below B (naming the base parameters the log does not excite).
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor,
-                        const std::vector<std::string>& names, const std::vector<std::string>& expressions);
+                        const std::vector<std::string>& names, const std::vector<std::string>& expressions,
+                        const PhysicalConstraint* physical = nullptr);
 
 /// The fit as a table for people (name, expression, estimate, std error, relative std error),
 /// then the residual RMS per joint (labelled with `joint_labels`, nv of them) and the condition number.
@@ -81,6 +93,10 @@ Eigen::Matrix<double, 10, 1> standard_parameters(const model::Body& body, const 
 /// The body of standard parameters pi (mass m = pi_0 > 0): c = h / m and the inertia about c,
 /// I_c = I_o - m (|c|^2 1 - c c^T).
 model::Body body_of(const Eigen::Matrix<double, 10, 1>& pi);
+
+/// The values of `standard` in `model` (at its parameters' defaults): each body's ten standard
+/// parameters, each joint's armature and friction coefficients.
+Eigen::VectorXd standard_parameter_values(const model::Model& model, const std::vector<symbolic::StandardParameter>& standard);
 
 /// What apply_identified() did.
 struct AppliedParameters {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "description/inertia.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
 #include "eomgen/rnea.hpp"
@@ -23,6 +24,7 @@
 #include "identify/excite.hpp"
 #include "identify/identify.hpp"
 #include "identify/log.hpp"
+#include "identify/physical.hpp"
 #include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
@@ -448,6 +450,121 @@ TEST_CASE("identify: -o's description holds the estimates of the standard parame
   CHECK(refused.warnings[1] == "elbow.viscous: kept as described: the estimate -0.5 is negative");
   CHECK(refused.determined == std::vector<std::string>{"upper.mcy"});
   CHECK((identify::standard_parameters(unphysical.joints[1].link, values) - pi_fore).norm() == 0);
+}
+
+TEST_CASE("identify --physical: pseudo-inertias, both ways, and the consistent set") {
+  const model::Model model = description::parse_yaml(boxes_2r, "boxes_2r.yaml");
+  for (const model::Joint& joint : model.joints) {
+    const identify::StandardVector pi = identify::standard_parameters(joint.link, model.defaults());
+    CHECK((identify::standard_of_pseudo_inertia(identify::pseudo_inertia(pi)) - pi).norm() < 1e-15);
+    CHECK(identify::physically_consistent(pi));
+    CHECK((identify::nearest_consistent(pi) - pi).norm() < 1e-14);
+    identify::StandardVector negative_mass = pi;
+    negative_mass(0) = -pi(0);
+    CHECK(!identify::physically_consistent(negative_mass));
+    identify::StandardVector against_triangle = pi;
+    against_triangle(9) += 1;  // I_zz above I_xx + I_yy
+    CHECK(!identify::physically_consistent(against_triangle));
+    CHECK(identify::physically_consistent(identify::nearest_consistent(against_triangle)));
+  }
+  // J's definition: for a point mass m at p, J = m [p; 1] [p; 1]^T.
+  identify::StandardVector point;
+  point << 2, 2, 0, 0, 0, 0, 2, 0, 0, 2;  // 2 kg at (1, 0, 0)
+  Eigen::Vector4d p(1, 0, 0, 1);
+  CHECK((identify::pseudo_inertia(point) - 2 * p * p.transpose()).norm() < 1e-15);
+  CHECK(identify::physically_consistent(point));
+  // Consistency is the triangle inequality of the inertia about the centre of mass (and m > 0).
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 200; ++k) {
+    identify::StandardVector pi;
+    for (int i = 0; i < 10; ++i) pi(i) = u(rng);
+    pi(0) = 1 + 0.5 * u(rng);
+    pi(4) += 1;
+    pi(6) += 1;
+    pi(9) += 1;
+    const description::InertiaCheck check = description::check_inertia(model::evaluate_mat3(identify::body_of(pi).inertia, {}));
+    CHECK(identify::physically_consistent(pi) == (check.verdict == description::InertiaCheck::Verdict::physical));
+  }
+}
+
+namespace {
+
+/// K of the planar 2R's base parameters over boxes_2r's standard parameters (upper 0..9, fore
+/// 10..19, elbow.viscous 20), L1 = 1.
+Eigen::MatrixXd planar_2r_K() {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6, 21);
+  K(0, 9) = 1;  // I_zz1 + L1^2 m2
+  K(0, 10) = L1 * L1;
+  K(1, 19) = 1;  // I_zz2
+  K(2, 11) = 1;  // mc_x2
+  K(3, 12) = 1;  // mc_y2
+  K(4, 1) = 1;   // mc_x1 + L1 m2
+  K(4, 10) = L1;
+  K(5, 2) = 1;   // mc_y1
+  return K;
+}
+
+}  // namespace
+
+TEST_CASE("identify --physical: a consistent fit; where the unconstrained one is not physical, the nearest that is") {
+  const model::Model model = description::parse_yaml(boxes_2r, "boxes_2r.yaml");
+  const std::vector<symbolic::StandardParameter> standard = boxes_2r_parameters();
+  const identify::PhysicalConstraint constraint{planar_2r_K(), standard, identify::standard_parameter_values(model, standard)};
+  CHECK(constraint.prior(0) == doctest::Approx(2));     // upper's mass, m1 = 2
+  CHECK(constraint.prior(20) == doctest::Approx(0.1));  // elbow's viscous friction
+  const auto consistent = [&](const VectorXd& pi) {
+    return identify::physically_consistent(pi.segment<10>(0)) && identify::physically_consistent(pi.segment<10>(10));
+  };
+
+  // Data of a physical robot: the description with its second link 20% denser, and 0.01 more I_zz.
+  VectorXd pi_true = constraint.prior;
+  pi_true.segment<10>(10) *= 1.2;
+  pi_true(19) += 0.01;
+  REQUIRE(consistent(pi_true));
+  const VectorXd beta_true = planar_2r_K() * pi_true;
+  const std::string csv = log_text(random_states(300, 21), beta_true, 0.01);
+  const identify::Log log = identify::parse_log(csv, "log.csv", columns);
+  const identify::IdentifyResult free_fit = identify::identify(log, planar_2r_regressor, names, expressions);
+  const identify::IdentifyResult fit = identify::identify(log, planar_2r_regressor, names, expressions, &constraint);
+  REQUIRE(fit.standard_value.size() == 21);
+  CHECK(consistent(fit.standard_value));
+  CHECK((fit.value - planar_2r_K() * fit.standard_value).norm() < 1e-12);
+  // The constraint is inactive: the same fit as without it, up to the prior's small pull.
+  CHECK((fit.value - free_fit.value).cwiseAbs().maxCoeff() < 1e-4);
+  CHECK((fit.residual_rms - free_fit.residual_rms).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(std::isnan(fit.std_error(0)));
+  CHECK(contains(identify::identify_json(fit), "\"std_error\": null"));
+  CHECK(contains(identify::identify_text(fit, {"shoulder", "elbow"}), "  -  "));
+
+  // Data whose best base parameters no robot has: I_zz2 < 0 about the elbow.
+  VectorXd beta_bad = beta_true;
+  beta_bad(1) = -0.05;
+  const identify::Log bad_log = identify::parse_log(log_text(random_states(300, 22), beta_bad), "log.csv", columns);
+  const identify::IdentifyResult free_bad = identify::identify(bad_log, planar_2r_regressor, names, expressions);
+  CHECK(free_bad.value(1) == doctest::Approx(-0.05));
+  const identify::IdentifyResult physical_bad = identify::identify(bad_log, planar_2r_regressor, names, expressions, &constraint);
+  CHECK(consistent(physical_bad.standard_value));
+  CHECK(physical_bad.value(1) > 0);
+  CHECK(physical_bad.residual_rms.norm() > free_bad.residual_rms.norm());
+  // It explains the log better than the robot that made beta_true, and than every consistent
+  // robot near it: a minimum over the consistent set.
+  const std::vector<State> bad_states = random_states(300, 22);
+  const auto data_cost = [&](const VectorXd& pi) {
+    double sum = 0;
+    for (const State& state : bad_states) sum += (torque(state, planar_2r_K() * pi) - torque(state, beta_bad)).squaredNorm();
+    return sum;
+  };
+  const double best = data_cost(physical_bad.standard_value);
+  CHECK(best < data_cost(pi_true));
+  std::mt19937 rng(8);
+  std::normal_distribution<double> step(0, 1e-3);
+  for (int k = 0; k < 200; ++k) {
+    VectorXd pi = physical_bad.standard_value;
+    for (int i = 0; i < 20; ++i) pi(i) += step(rng);
+    for (int b = 0; b < 2; ++b) pi.segment<10>(10 * b) = identify::nearest_consistent(pi.segment<10>(10 * b));
+    CHECK(data_cost(pi) >= best * (1 - 1e-9));
+  }
 }
 
 namespace {
