@@ -16,20 +16,35 @@
 #include "emit/expression_printer.hpp"
 #include "emit/json.hpp"
 #include "error.hpp"
+#include "eomgen/regressor.hpp"
+#include "model/to_runtime.hpp"
 #include "identify/physical.hpp"
 
 namespace eomgen::identify {
 
-BaseRegressor base_regressor_function(const model::Model& model) {
-  const auto reg = std::make_shared<const symbolic::Regressor>(symbolic::derive_regressor(model));
-  const symbolic::BaseParameters base = symbolic::base_parameters(*reg, model);
-  BaseRegressor out;
-  out.names = base.names;
-  const emit::ExpressionPrinter printer(model, emit::Style::ascii);
-  for (const GiNaC::ex& beta : base.expressions) out.expressions.push_back(printer.print(beta));
-  out.standard = reg->parameters;
-  out.single = single_standard_parameters(symbolic::numeric_K(base, model));
-  // Y_b's entries, evaluated numerically on the regressor's DAG (its needed nodes once per state).
+namespace {
+
+/// pi of a body about {j_i}'s origin -> pi about the runtime's link frame, {j_i} moved to the
+/// description's centre of mass d: h' = h - m d, I' = I + [h][d] + [d][h] - m [d][d] (linear in pi).
+Eigen::Matrix<double, 10, 10> to_runtime_frame(const Eigen::Vector3d& d) {
+  Eigen::Matrix<double, 10, 10> T;
+  for (int k = 0; k < 10; ++k) {
+    Eigen::Matrix<double, 10, 1> e = Eigen::Matrix<double, 10, 1>::Zero();
+    e[k] = 1;
+    SpatialInertia<double> G = spatial_inertia_from_parameters<double>(e);
+    const Eigen::Matrix3d D = skew<double>(d), H = skew<double>(G.h);
+    G.I = G.I + H * D + D * H - G.m * D * D;
+    G.h = G.h - G.m * d;
+    T.col(k) = inertial_parameters<double>(G);
+  }
+  return T;
+}
+
+}  // namespace
+
+BaseRegressorFunction dag_base_regressor(const symbolic::Regressor& regressor, const symbolic::BaseParameters& base,
+                                         const model::Model& model) {
+  const auto reg = std::make_shared<const symbolic::Regressor>(regressor);
   std::vector<GiNaC::ex> entries;
   const unsigned nv = reg->Y.rows();
   for (unsigned i = 0; i < nv; ++i)
@@ -37,8 +52,8 @@ BaseRegressor base_regressor_function(const model::Model& model) {
   const auto evaluator = std::make_shared<const symbolic::Dag::Evaluator>(reg->dag, entries);
   const GiNaC::exmap defaults = model.defaults();
   const auto B = static_cast<Eigen::Index>(base.independent.size());
-  out.evaluate = [reg, evaluator, defaults, nv, B](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                                   Eigen::MatrixXd& Y_b) {
+  return [reg, evaluator, defaults, nv, B](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                           Eigen::MatrixXd& Y_b) {
     GiNaC::exmap values = defaults;
     for (std::size_t k = 0; k < reg->q.size(); ++k) values[reg->q[k]] = q[static_cast<Eigen::Index>(k)];
     for (std::size_t k = 0; k < reg->qd.size(); ++k) {
@@ -49,6 +64,65 @@ BaseRegressor base_regressor_function(const model::Model& model) {
     Y_b.resize(nv, B);
     for (unsigned i = 0; i < nv; ++i)
       for (Eigen::Index k = 0; k < B; ++k) Y_b(i, k) = y[static_cast<std::size_t>(i * B + k)];
+  };
+}
+
+BaseRegressor base_regressor_function(const model::Model& model) {
+  const symbolic::Regressor reg = symbolic::derive_regressor(model);
+  const symbolic::BaseParameters base = symbolic::base_parameters(reg, model);
+  BaseRegressor out;
+  out.names = base.names;
+  const emit::ExpressionPrinter printer(model, emit::Style::ascii);
+  for (const GiNaC::ex& beta : base.expressions) out.expressions.push_back(printer.print(beta));
+  out.standard = reg.parameters;
+  out.K = symbolic::numeric_K(base, model);
+  out.single = single_standard_parameters(out.K);
+  // Y_b from the runtime's numeric regressor (a microsecond a state, where the DAG's evaluator
+  // takes a hundred): its body columns mapped from the runtime's link frames to the
+  // description's, and the friction columns (qdd, qd, sign qd) of their joints.
+  struct Column {
+    int body = -1;                             // the body block of Y_rt, or -1: friction
+    Eigen::Matrix<double, 10, 1> map;          // Y_j column = Y_rt block * map
+    int joint = 0;                             // friction: the joint
+    symbolic::StandardParameter::Kind kind{};  // friction: armature, viscous or coulomb
+  };
+  const int first_link = model.floating_base ? 1 : 0, bodies = model.dof() + first_link;
+  std::vector<Eigen::Matrix<double, 10, 10>> T;
+  for (int b = 0; b < bodies; ++b)
+    T.push_back(to_runtime_frame(b < first_link ? Eigen::Vector3d::Zero()
+                                                : model::evaluate_vec3(model.joints[static_cast<std::size_t>(b - first_link)].link.com, model.defaults())));
+  std::vector<Column> columns;
+  for (const int c : base.independent) {
+    const symbolic::StandardParameter& p = reg.parameters[static_cast<std::size_t>(c)];
+    Column column;
+    if (c < 10 * bodies) {
+      column.body = c / 10;
+      column.map = T[static_cast<std::size_t>(column.body)].col(c % 10);
+    } else {
+      column.joint = p.body;
+      column.kind = p.kind;
+    }
+    columns.push_back(column);
+  }
+  const auto rt = std::make_shared<const Model<double>>(model::to_runtime(model));
+  const auto data = std::make_shared<Data<double>>(*rt);
+  const int ov = model.nv() - model.dof();
+  out.evaluate = [rt, data, columns, ov](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                         Eigen::MatrixXd& Y_b) {
+    const MatrixX<double>& Y = regressor(*rt, *data, q, qd, qdd);
+    Y_b.setZero(Y.rows(), static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const Column& c = columns[k];
+      const auto col = static_cast<Eigen::Index>(k);
+      if (c.body >= 0) {
+        Y_b.col(col) = Y.middleCols<10>(10 * c.body) * c.map;
+        continue;
+      }
+      const Eigen::Index row = ov + c.joint;
+      using Kind = symbolic::StandardParameter::Kind;
+      const double v = qd[row];
+      Y_b(row, col) = c.kind == Kind::armature ? qdd[row] : c.kind == Kind::viscous ? v : (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+    }
   };
   return out;
 }

@@ -37,9 +37,14 @@ struct BaseRegressor {
   BaseRegressorFunction evaluate;
 };
 
-/// The base regressor of `model`, from the symbolic regressor and base parameters
-/// (symbolic/regressor.hpp), Y_b evaluated numerically on the regressor's DAG.
+/// The base regressor of `model`: names and grouping from the symbolic base parameters
+/// (symbolic/regressor.hpp), Y_b evaluated by the runtime's numeric regressor.
 BaseRegressor base_regressor_function(const model::Model& model);
+
+/// Y_b evaluated on the symbolic regressor's DAG instead: slower, the independent check of the
+/// runtime path above.
+BaseRegressorFunction dag_base_regressor(const symbolic::Regressor& regressor, const symbolic::BaseParameters& base,
+                                         const model::Model& model);
 
 /// Per row of K (beta = K pi, B x P): the column j where beta_k = pi_j alone (one nonzero entry,
 /// equal to 1), or -1 where beta_k combines several standard parameters.

@@ -9,14 +9,19 @@
 
 #include <Eigen/Dense>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "description/inertia.hpp"
+#include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
 #include "eomgen/rnea.hpp"
@@ -28,10 +33,12 @@
 #include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
+#include "symbolic/regressor.hpp"
 
 using namespace eomgen;
 using eomgen::testing::contains;
 using Eigen::VectorXd;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -702,3 +709,111 @@ TEST_CASE("identify and excite on the command line: a bad log or option is one l
   CHECK(!std::filesystem::exists(written));
 }
 #endif
+
+namespace {
+
+/// A log of `rows` random states of `m` with the runtime's torques (RNEA plus friction), as CSV.
+std::string synthetic_log(const eomgen::model::Model& m, int rows, unsigned seed) {
+  const eomgen::Model<double> rt = eomgen::model::to_runtime(m);
+  eomgen::Data<double> data(rt);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-2, 2);
+  const int nq = m.nq(), nv = m.nv(), ov = nv - m.dof();
+  std::string csv = "t";
+  for (const char* kind : {"q", "qd", "qdd", "tau"})
+    for (int k = 1; k <= (std::string(kind) == "q" ? nq : nv); ++k) csv += fmt::format(",{}{}", kind, k);
+  csv += "\n";
+  for (int r = 0; r < rows; ++r) {
+    Eigen::VectorXd q(nq), qd(nv), qdd(nv);
+    for (int k = 0; k < nq; ++k) q[k] = u(rng);
+    for (int k = 0; k < nv; ++k) qd[k] = u(rng), qdd[k] = u(rng);
+    if (m.floating_base) q.segment<4>(3).normalize();
+    Eigen::VectorXd tau = eomgen::rnea(rt, data, q, qd, qdd);
+    for (int i = 0; i < m.dof(); ++i) {
+      const auto& j = m.joints[static_cast<std::size_t>(i)];
+      const double v = qd[ov + i];
+      tau[ov + i] += eomgen::model::evaluate(j.viscous, m.defaults()) * v +
+                     eomgen::model::evaluate(j.coulomb, m.defaults()) * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+    }
+    csv += fmt::format("{}", 0.01 * r);
+    for (const Eigen::VectorXd* x : {&q, &qd, &qdd, &tau})
+      for (Eigen::Index k = 0; k < x->size(); ++k) csv += "," + eomgen::model::shortest_decimal((*x)[k]);
+    csv += "\n";
+  }
+  return csv;
+}
+
+}  // namespace
+
+TEST_CASE("identify's base regressor: the runtime's numeric path equals Y_b on the symbolic regressor's DAG") {
+  std::vector<eomgen::model::Model> models{eomgen::testing::load_robot("ur5"), eomgen::testing::load_robot("puma560"),
+                                           eomgen::testing::load_robot("torso_two_arms")};
+  eomgen::description::LoadOptions floating;
+  floating.floating_base = true;
+  models.push_back(eomgen::description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / "urdf" / "solo12.urdf").string(), floating));
+  for (const eomgen::model::Model& m : models) {
+    CAPTURE(m.name);
+    const eomgen::identify::BaseRegressor fast = eomgen::identify::base_regressor_function(m);
+    const eomgen::symbolic::Regressor reg = eomgen::symbolic::derive_regressor(m);
+    const eomgen::identify::BaseRegressorFunction on_dag =
+        eomgen::identify::dag_base_regressor(reg, eomgen::symbolic::base_parameters(reg, m), m);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-2, 2);
+    double worst = 0;
+    for (int s = 0; s < 20; ++s) {
+      Eigen::VectorXd q(m.nq()), qd(m.nv()), qdd(m.nv());
+      for (int k = 0; k < m.nq(); ++k) q[k] = u(rng);
+      for (int k = 0; k < m.nv(); ++k) qd[k] = u(rng), qdd[k] = u(rng);
+      if (m.floating_base) q.segment<4>(3).normalize();
+      Eigen::MatrixXd a, b;
+      fast.evaluate(q, qd, qdd, a);
+      on_dag(q, qd, qdd, b);
+      REQUIRE(a.rows() == b.rows());
+      REQUIRE(a.cols() == b.cols());
+      worst = std::max(worst, (a - b).cwiseAbs().maxCoeff() / (1 + b.cwiseAbs().maxCoeff()));
+    }
+    CHECK(worst < 1e-12);
+  }
+}
+
+TEST_CASE("eomgen identify on a noise-free log of the PUMA 560 (friction, armature) recovers K pi of its description; -o writes it back") {
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model m = eomgen::testing::load_robot("puma560");
+  const fs::path log = scratch.dir / "puma.csv", json = scratch.dir / "fit.json", out = scratch.dir / "identified.yaml";
+  std::ofstream(log) << synthetic_log(m, 400, 11);
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string();
+  REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "' --format json -o '" +
+                               out.string() + "' > '" + json.string() + "' 2>/dev/null") == 0);
+  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(m);
+  const Eigen::VectorXd beta = base.K * eomgen::identify::standard_parameter_values(m, base.standard);
+  const std::string text = eomgen::testing::read_text(json);
+  // Each base parameter's value, in order, read back by jq.
+  for (std::size_t k = 0; k < base.names.size(); ++k) {
+    const fs::path value = scratch.dir / "value.txt";
+    REQUIRE(eomgen::testing::run(fmt::format("jq -j '.base_parameters[{}] | .name, \" \", .value' '{}' > '{}'", k, json.string(),
+                                             value.string())) == 0);
+    std::istringstream in(eomgen::testing::read_text(value));
+    std::string name;
+    double x = 0;
+    in >> name >> x;
+    CHECK(name == base.names[k]);
+    CHECK(std::abs(x - beta[static_cast<Eigen::Index>(k)]) <= 1e-8 * std::max(1.0, std::abs(beta[static_cast<Eigen::Index>(k)])));
+  }
+  // The description written back (the frames form: a DH robot's link frames move onto its joint
+  // axes, so its base parameters are other combinations) loads and has the same torques.
+  const eomgen::model::Model back = eomgen::description::load(out.string());
+  const eomgen::identify::BaseRegressor again = eomgen::identify::base_regressor_function(back);
+  const Eigen::VectorXd beta_back = again.K * eomgen::identify::standard_parameter_values(back, again.standard);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int s = 0; s < 20; ++s) {
+    Eigen::VectorXd q(m.nq()), qd(m.nv()), qdd(m.nv());
+    for (int k = 0; k < m.nq(); ++k) q[k] = u(rng);
+    for (int k = 0; k < m.nv(); ++k) qd[k] = u(rng), qdd[k] = u(rng);
+    Eigen::MatrixXd Y, Y_back;
+    base.evaluate(q, qd, qdd, Y);
+    again.evaluate(q, qd, qdd, Y_back);
+    const Eigen::VectorXd tau = Y * beta, tau_back = Y_back * beta_back;
+    CHECK((tau_back - tau).cwiseAbs().maxCoeff() <= 1e-6 * (1 + tau.cwiseAbs().maxCoeff()));
+  }
+}
