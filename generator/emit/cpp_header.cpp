@@ -403,10 +403,10 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
     std::vector<GiNaC::symbol> pi;
     CppPrinter entries({});
     for (unsigned c = 0; c < P; ++c) {
-      if (base.K(k, c).is_zero()) continue;
+      if (base.K_numbers(k, c).is_zero()) continue;
       const GiNaC::symbol x(fmt::format("pi{}", c));
       entries.spell(x, fmt::format("pi[{}]", c));
-      beta += base.K(k, c) * x;
+      beta += base.K_numbers(k, c) * x;
     }
     require_finite(beta, "generate: base_parameters: " + base.names[k]);
     beta_code += fmt::format("  beta[{}] = {};\n", k, entries.print(beta));

@@ -401,6 +401,99 @@ struct DigitsScope {
 
 }  // namespace
 
+namespace {
+
+/// Y = Y_b K at one state, exactly, for the values of Y there.
+bool groups_exactly(const std::vector<ex>& values, const BaseParameters& base, const matrix& K, unsigned nv, unsigned P) {
+  for (unsigned i = 0; i < nv; ++i)
+    for (unsigned c = 0; c < P; ++c) {
+      ex grouped = 0;
+      for (unsigned k = 0; k < K.rows(); ++k) grouped += values[std::size_t{i} * P + static_cast<unsigned>(base.independent[k])] * K(k, c);
+      if (!(values[std::size_t{i} * P + c] - grouped).expand().is_zero()) return false;
+    }
+  return true;
+}
+
+/// K over the description's parameters where Y depends on them (a symbolic description's
+/// lengths: beta = I_zz1 + L_1^2 m_2, not + m_2 at L_1 = 1). Each regrouped column's coefficients
+/// are solved for on their support with the parameters kept as symbols, at states where that
+/// small system is regular; K is kept only if it equals the numeric K at the defaults and groups Y
+/// exactly at random parameter values too. Small robots only (the symbolic values grow).
+void with_geometry_symbols(BaseParameters& out, const Regressor& r, const model::Model& model, const std::vector<ex>& entries,
+                           const std::vector<GiNaC::exmap>& states, std::mt19937& rng) {
+  if (model.dof() > 4 || model.parameters.empty()) return;
+  std::vector<std::size_t> nodes = r.dag.reachable(entries);
+  GiNaC::exmap symbols, defaults, moved;
+  std::uniform_int_distribution<int> numerator(11, 29);
+  for (const model::Parameter& p : model.parameters) {
+    bool used = false;
+    for (const std::size_t i : nodes) used = used || r.dag.definition(i).has(p.symbol);
+    for (const ex& e : entries) used = used || e.has(p.symbol);
+    defaults[p.symbol] = rational_of(p.value);
+    moved[p.symbol] = used ? ex(numeric(numerator(rng), 10)) : defaults[p.symbol];
+    if (used) symbols[p.symbol] = p.symbol;
+    else symbols[p.symbol] = defaults[p.symbol];
+  }
+  bool any = false;
+  for (const auto& [symbol, value] : symbols) any = any || value.is_equal(symbol);
+  if (!any) return;
+  const unsigned nv = r.Y.rows(), P = r.Y.cols();
+  ExactEvaluator numeric_values(r.dag, defaults), symbolic_values(r.dag, symbols);
+  symbolic_values.symbolic_ = true;
+  std::vector<std::vector<ex>> at_state(states.size()), symbolic_at_state(states.size());
+  for (std::size_t s = 0; s < states.size(); ++s) at_state[s] = numeric_values(entries, states[s]);
+  matrix K = out.K;
+  std::vector<bool> pivot(P, false);
+  for (const int c : out.independent) pivot[static_cast<unsigned>(c)] = true;
+  for (unsigned c = 0; c < P; ++c) {
+    if (pivot[c]) continue;
+    std::vector<unsigned> support;
+    for (unsigned k = 0; k < K.rows(); ++k)
+      if (!K(k, c).is_zero()) support.push_back(k);
+    if (support.empty()) continue;
+    // Rows (state, joint) where the support's columns are independent, found on the numbers.
+    Echelon chosen;
+    std::vector<std::pair<std::size_t, unsigned>> rows;
+    for (std::size_t s = 0; s < states.size() && rows.size() < support.size(); ++s)
+      for (unsigned i = 0; i < nv && rows.size() < support.size(); ++i) {
+        std::vector<numeric> row;
+        for (const unsigned k : support)
+          row.push_back(GiNaC::ex_to<numeric>(at_state[s][std::size_t{i} * P + static_cast<unsigned>(out.independent[k])]));
+        if (chosen.add(row)) rows.emplace_back(s, i);
+      }
+    if (rows.size() < support.size()) return;
+    const auto m = static_cast<unsigned>(support.size());
+    matrix A(m, m), b(m, 1), x(m, 1);
+    std::vector<GiNaC::symbol> unknowns(m);
+    for (unsigned j = 0; j < m; ++j) {
+      const auto [s, i] = rows[j];
+      if (symbolic_at_state[s].empty()) symbolic_at_state[s] = symbolic_values(entries, states[s]);
+      for (unsigned k = 0; k < m; ++k) A(j, k) = symbolic_at_state[s][std::size_t{i} * P + static_cast<unsigned>(out.independent[support[k]])];
+      b(j, 0) = symbolic_at_state[s][std::size_t{i} * P + c];
+      x(j, 0) = unknowns[j];
+    }
+    const matrix solution = A.solve(x, b);
+    for (unsigned j = 0; j < m; ++j) K(support[j], c) = solution(j, 0).normal();
+  }
+  // Kept only if it is the numeric K at the defaults and groups Y at other parameter values.
+  for (unsigned k = 0; k < K.rows(); ++k)
+    for (unsigned c = 0; c < P; ++c)
+      if (!(K(k, c).subs(defaults) - out.K(k, c)).normal().is_zero()) return;
+  ExactEvaluator elsewhere(r.dag, moved);
+  const matrix K_moved = GiNaC::ex_to<matrix>(K.subs(moved));
+  for (int s = 0; s < 2; ++s)
+    if (!groups_exactly(elsewhere(entries, random_state(r, rng)), out, K_moved, nv, P)) return;
+  out.K = K;
+  for (unsigned k = 0; k < K.rows(); ++k) {
+    ex beta = 0;
+    for (unsigned c = 0; c < P; ++c) beta += K(k, c) * r.parameters[c].symbol;
+    out.expressions[k] = beta;
+  }
+  out.geometry_symbols = true;
+}
+
+}  // namespace
+
 BaseParameters base_parameters(const Regressor& regressor, const model::Model& model) {
   const DigitsScope digits(60);
   const Regressor& r = regressor;
@@ -473,14 +566,16 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
                                                    r.parameters[c].name, GiNaC::ex_to<numeric>(difference).to_double()));
       }
   }
+  out.K_numbers = out.K;
+  if (out.exact) with_geometry_symbols(out, r, model, entries, states, rng);
   return out;
 }
 
 Eigen::MatrixXd numeric_K(const BaseParameters& base, const model::Model& model) {
   const GiNaC::exmap values = model.defaults();
-  Eigen::MatrixXd K(base.K.rows(), base.K.cols());
-  for (unsigned k = 0; k < base.K.rows(); ++k)
-    for (unsigned c = 0; c < base.K.cols(); ++c) K(k, c) = model::evaluate(base.K(k, c), values);
+  Eigen::MatrixXd K(base.K_numbers.rows(), base.K_numbers.cols());
+  for (unsigned k = 0; k < base.K_numbers.rows(); ++k)
+    for (unsigned c = 0; c < base.K_numbers.cols(); ++c) K(k, c) = model::evaluate(base.K_numbers(k, c), values);
   return K;
 }
 

@@ -59,22 +59,27 @@ struct BaseParameters {
   /// coefficient 1.
   std::vector<int> independent;
   std::vector<std::string> names;  // "link1.Izz" where beta_k is that parameter alone, "link1.IzzR" where regrouped
-  /// B x P over the model's geometric parameters (numbers for a numeric description):
-  /// beta = K pi. Exact where the description's numbers are.
+  /// B x P, beta = K pi: numbers (exact where the description's are), or expressions over the
+  /// description's parameters where it has them (see geometry_symbols).
   GiNaC::matrix K;
+  /// K at the description's defaults: numbers, exact where the description's are (the header's).
+  GiNaC::matrix K_numbers;
   /// beta_k = sum_j K(k, j) pi_j over the standard parameters' symbols (for printing).
   std::vector<GiNaC::ex> expressions;
   /// The standard parameters in no base parameter (their columns of Y are zero).
   std::vector<int> unidentifiable;
   /// True if every value of Y was an exact rational; else high-precision floats with a tolerance.
   bool exact = true;
+  /// True if K holds the description's parameters (a symbolic description's lengths) as symbols,
+  /// checked at other values of them too; else K's numbers are at the defaults.
+  bool geometry_symbols = false;
 };
 
 /// The base parameters of `regressor`, checked: Y pi = Y_b K pi for symbolic pi, exactly at fresh
 /// random states (rational ones when `exact`). Throws a ModelError if the check fails.
 BaseParameters base_parameters(const Regressor& regressor, const model::Model& model);
 
-/// K at the model's default parameters, as doubles (B x P).
+/// K_numbers as doubles (B x P).
 Eigen::MatrixXd numeric_K(const BaseParameters& base, const model::Model& model);
 
 }  // namespace eomgen::symbolic

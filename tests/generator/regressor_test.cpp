@@ -188,4 +188,10 @@ TEST_CASE("eomgen print --base-parameters: the PUMA 560's as printed (a reviewed
     CHECK_MESSAGE(at != std::string::npos, name);
   }
   CHECK(testing::contains(json, "\"count\": 52"));
+  // A symbolic description's lengths stay symbols in K (checked at other values of them too).
+  const model::Model two_r = testing::load_robot("planar_2r");
+  const symbolic::Regressor r2 = symbolic::derive_regressor(two_r);
+  const symbolic::BaseParameters b2 = symbolic::base_parameters(r2, two_r);
+  CHECK(b2.geometry_symbols);
+  CHECK_FALSE(base.geometry_symbols);
 }
