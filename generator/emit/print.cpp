@@ -780,7 +780,8 @@ std::string print_base_parameters(const model::Model& model, Format format, bool
       break;
     }
     case Format::latex: {
-      out << "% " << summary << "\n\\begin{align*}\n";
+      // A group that lets the list break across pages.
+      out << "% " << summary << "\n{\\allowdisplaybreaks\n\\begin{align*}\n";
       for (std::size_t k = 0; k < B; ++k) {
         const std::vector<SignedTerm> t = terms(k);
         std::string line = fmt::format("\\beta_{{{}}} &= ", k + 1);
@@ -791,7 +792,7 @@ std::string print_base_parameters(const model::Model& model, Format format, bool
         }
         out << line << (k + 1 < B ? " \\\\\n" : "\n");
       }
-      out << "\\end{align*}\n% unidentifiable: " << (unidentifiable.empty() ? "none" : unidentifiable) << "\n";
+      out << "\\end{align*}}\n% unidentifiable: " << (unidentifiable.empty() ? "none" : unidentifiable) << "\n";
       break;
     }
     case Format::json: {
