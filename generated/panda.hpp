@@ -123,24 +123,36 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -c3 * s2;
   const S t1 = s2 * s3;
   const S t2 = 0.316 * s2 * s3;
@@ -474,18 +486,18 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -c2 * qd[0];
   const S t1 = 0.00133023861585 * qd[1] + 0.009059557033315 * t0;
   const S t2 = 0.00133023861585 * t0 + 0.0290495245849 * qd[1];
@@ -650,18 +662,18 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -c3 * s2;
   const S t1 = s2 * s3;
   const S t2 = 0.316 * s2 * s3;
@@ -1487,18 +1499,18 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = 0.00583011 * c7 + 0.00592353 * s7 - 0.150773833;
   const S t1 = 0.00583011 * s7 - 0.00592353 * c7 - 0.126648895;
   const S t2 = c6 * t1 - 0.021004794 * s6;
@@ -1529,18 +1541,18 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -c2 * qd[0];
   const S t1 = qd[1] * t0 - qdd[0] * s2;
   const S t2 = 0.00133023861585 * qd[1] + 0.009059557033315 * t0;
@@ -1714,18 +1726,18 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -c2 * qd[0];
   const S t1 = 0.00133023861585 * qd[1] + 0.009059557033315 * t0;
   const S t2 = 0.00133023861585 * t0 + 0.0290495245849 * qd[1];
@@ -2234,18 +2246,18 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -qd[0] * s2;
   const S t1 = -c2 * qd[0];
   const S t2 = 0.0322285 * t1 + 0.06861 * qd[1];
@@ -2304,18 +2316,18 @@ template <class S>
 S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -3.09996 * c2 - 3.26673;
   const S t1 = 9.81 * c3 * s2;
   const S t2 = -9.81 * s2 * s3;
@@ -2346,18 +2358,18 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -0.088 * F_tip[3] * s7 - 0.088 * F_tip[4] * c7 - F_tip[2];
   const S t1 = 0.107 * F_tip[3] + F_tip[1];
   const S t2 = F_tip[0] - 0.107 * F_tip[4];

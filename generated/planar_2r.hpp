@@ -123,14 +123,26 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = (c2 * p.L1 + p.L2) * p.m2;
   const S t1 = -p.L2 * p.m2;
   const S t2 = -p.L2 * t1;
@@ -146,8 +158,8 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = p.L1 * qd[0] * s2;
   const S t1 = c2 * p.L1 * qd[0];
   const S t2 = p.m2 * t0;
@@ -167,8 +179,8 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = (c2 * p.L1 + p.L2) * p.m2;
   const S t1 = p.L1 * p.m2 * s2;
   const S t2 = -p.L1 * p.m2 * qd[1] * s2;
@@ -193,10 +205,10 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -p.L2 * p.m2;
   const S t1 = c2 * t0 - p.L1 * p.m1 - p.L1 * p.m2;
   Vector<S> g = Vector<S>::Zero();
@@ -209,10 +221,10 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -c1 * p.g;
   const S t1 = p.L1 * p.L1 * p.m1 * qdd[0] - p.L1 * p.m1 * t0;
   const S t2 = p.L1 * qd[0] * s2;
@@ -239,10 +251,10 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -c1 * p.g;
   const S t1 = p.L1 * p.m1;
   const S t2 = p.L1 * qd[0] * s2;
@@ -273,8 +285,8 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = p.L1 * qd[0];
   const S t1 = p.L1 * qd[0] * s2;
   const S t2 = (qd[0] + qd[1]) * p.L2 + c2 * p.L1 * qd[0];
@@ -286,10 +298,10 @@ template <class S>
 S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -p.g * s1;
   const S t1 = ((c1 * p.g * s2 - c2 * t0) * p.L2 - p.L1 * t0) * p.m2;
   return S(t1 - p.L1 * p.m1 * t0);
@@ -306,8 +318,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = F_tip[2] + F_tip[4] * p.L2;
   Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = F_tip[3] * p.L1 * s2 + F_tip[4] * c2 * p.L1 + t0;

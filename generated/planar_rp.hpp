@@ -122,6 +122,18 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
@@ -156,8 +168,8 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
   Vector<S> g = Vector<S>::Zero();
   g(0) = (p.L1 * p.m1 + p.m2 * q[1]) * c1 * p.g;
   g(1) = p.g * p.m2 * s1;
@@ -168,8 +180,8 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
   const S t0 = (p.L1 * p.m1 + p.m2 * q[1]) * c1 * p.g;
   const S t1 = p.m2 * q[1] * qd[0];
   const S t2 = (q[1] * qdd[0] + qd[0] * qd[1]) * p.m2 * q[1] + p.L1 * p.L1 * p.m1 * qdd[0] + qd[1] * t1;
@@ -183,8 +195,8 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s1 = sin(q[0]);
-  const S c1 = cos(q[0]);
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
   const S t0 = p.L1 * p.L1 * p.m1 + p.m2 * q[1] * q[1];
   const S t1 = (p.L1 * p.m1 + p.m2 * q[1]) * c1 * p.g;
   const S t2 = p.m2 * q[1] * qd[0];

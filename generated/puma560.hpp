@@ -122,22 +122,34 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = 0.006 * s2 - 0.068 * c2;
   const S t1 = c2 * c3 - s2 * s3;
   const S t2 = 0.15005 * c2 * c3 - 0.15005 * s2 * s3;
@@ -299,16 +311,16 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = 3.9585 * t1 - 0.1044 * qd[1];
@@ -442,16 +454,16 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = 0.006 * s2 - 0.068 * c2;
   const S t1 = c2 * c3 - s2 * s3;
   const S t2 = 0.15005 * c2 * c3 - 0.15005 * s2 * s3;
@@ -906,14 +918,14 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
   const S t0 = -0.00288 * c5 - 0.89133;
   const S t1 = 0.00288 * c4 * s5 + 0.09744;
   const S t2 = 1.20481515 * c3 + 37.2347379 + 9.81 * s3 * t0 - 9.81 * c3 * t1;
@@ -934,16 +946,16 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = qd[1] * t1 + qdd[0] * s2;
@@ -1083,16 +1095,16 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = 3.9585 * t1 - 0.1044 * qd[1];
@@ -1406,16 +1418,16 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = 0.2275 * t1 - 0.006 * qd[1];
@@ -1460,13 +1472,13 @@ template <class S>
 S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
   const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
   const S t0 = -0.199143 * c2 * s3 - 0.199143 * c3 * s2 - 4.235958 * s2;
   const S t1 = -9.81 * c2 * s3 - 9.81 * c3 * s2;
   const S t2 = 9.81 * s2 * s3 - 9.81 * c2 * c3;
@@ -1493,16 +1505,16 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -F_tip[3] * s6 - F_tip[4] * c6;
   const S t1 = F_tip[3] * c6 - F_tip[4] * s6;
   const S t2 = c5 * t1 - F_tip[5] * s5;

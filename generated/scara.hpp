@@ -127,16 +127,28 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = 0.5 * p.m4 * p.r4 * p.r4;
   const S t1 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
   const S t2 = (0.1375 + t1) * p.m2;
@@ -167,10 +179,10 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
   const S t2 = t1 - 0.275 * qd[1];
@@ -210,10 +222,10 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
   const S t1 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
   const S t2 = (c4 * t0 - s4 * t1) * p.m4;
@@ -282,10 +294,10 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = (0.275 * c2 * qdd[0] + 0.325 * qdd[0]) * s2 - 0.275 * c2 * qdd[0] * s2;
   const S t2 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
@@ -331,10 +343,10 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
   const S t2 = t1 - 0.275 * qd[1];
@@ -401,10 +413,10 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
   const S t1 = -qd[0] - qd[1];
   const S t2 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
@@ -435,10 +447,10 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = F_tip[3] * s4 + F_tip[4] * c4;
   Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (F_tip[3] * c4 - F_tip[4] * s4) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t0 - F_tip[2];

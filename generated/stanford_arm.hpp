@@ -122,20 +122,32 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -q[2] * s2;
   const S t1 = c4 * t0 - 0.154 * c2 * s4;
   const S t2 = -c4 * s2;
@@ -269,14 +281,14 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = c2 * qd[0];
   const S t1 = -0.154 * c2 * qd[0];
   const S t2 = 5.28054 * t1 + 5.66568916 * t0;
@@ -401,14 +413,14 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -q[2] * s2;
   const S t1 = c4 * t0 - 0.154 * c2 * s4;
   const S t2 = -c4 * s2;
@@ -800,12 +812,12 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
   Vector<S> g = Vector<S>::Zero();
   g(1) = (0.5721192 * c4 - 12.5886825 * s4 * s5) * c2 - (12.5886825 * c5 + 63.4707 * q[2] - 269.7662691) * s2;
   g(2) = 63.4707 * c2;
@@ -818,14 +830,14 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = c2 * qd[0];
   const S t1 = -qd[1] * t0 - qdd[0] * s2;
   const S t2 = -0.154 * c2 * qd[0];
@@ -954,14 +966,14 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = c2 * qd[0];
   const S t1 = -0.154 * c2 * qd[0];
   const S t2 = 5.28054 * t1 + 5.66568916 * t0;
@@ -1235,14 +1247,14 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = -0.154 * c2 * qd[0];
@@ -1288,12 +1300,12 @@ template <class S>
 S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
   const S t0 = -4.04172 - 9.81 * c2 * q[2];
   const S t1 = 0.5721192 * c4 * s2 - 0.9747216 * c2 - 1.08 * t0;
   const S t2 = 9.81 * s2 * s4 * s5 - 9.81 * c2 * c5;
@@ -1311,14 +1323,14 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = F_tip[0] * c6 - 0.263 * F_tip[3] * s6 - 0.263 * F_tip[4] * c6 - F_tip[1] * s6;
   const S t1 = s5 * t0 - F_tip[2] * c5;
   const S t2 = F_tip[3] * c6 - F_tip[4] * s6;

@@ -132,24 +132,36 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -p.w0 * s5;
   const S t1 = c6 * c7 - s6 * s7;
   const S t2 = 0.5 * p.L2 * t1 + c6 * p.L1 + t0;
@@ -236,18 +248,18 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -p.w0 * qd[0] * s5;
   const S t1 = c5 * p.w0 * qd[0];
   const S t2 = s6 * t1;
@@ -367,18 +379,18 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -p.w0 * s5;
   const S t1 = c6 * c7 - s6 * s7;
   const S t2 = 0.5 * p.L2 * t1 + c6 * p.L1 + t0;
@@ -685,14 +697,14 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -0.5 * p.L2 * p.m2;
   const S t1 = 9.81 * c4 * t0 - 4.905 * p.L1 * p.m1 - 9.81 * p.L1 * p.m2;
   const S t2 = 9.81 * c7 * t0 - 4.905 * p.L1 * p.m1 - 9.81 * p.L1 * p.m2;
@@ -708,18 +720,18 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = qdd[0] + qdd[4];
   const S t1 = -p.w0 * qd[0] * s5;
   const S t2 = c5 * p.w0 * qd[0];
@@ -847,18 +859,18 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -p.w0 * s5;
   const S t1 = c6 * c7 - s6 * s7;
   const S t2 = 0.5 * p.L2 * t1 + c6 * p.L1 + t0;
@@ -1063,18 +1075,18 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -c2 * p.w0 * qd[0];
   const S t1 = p.w0 * qd[0] * s2;
   const S t2 = qd[0] + qd[1];
@@ -1116,14 +1128,14 @@ template <class S>
 S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
-  const S s7 = sin(q[6]);
-  const S c7 = cos(q[6]);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
+  S s7, c7;
+  detail::sin_cos(S(q[6]), s7, c7);
   const S t0 = -7.848 - 9.81 * p.h0;
   const S t1 = 9.81 * c3 * s4 + 9.81 * c4 * s3;
   const S t2 = -0.5 * (19.62 * p.L1 * s3 + 2.0 * t0 + p.L2 * t1) * p.m2;
@@ -1144,12 +1156,12 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   if constexpr (Frame == 0) {
     using std::cos;
     using std::sin;
-    const S s2 = sin(q[1]);
-    const S c2 = cos(q[1]);
-    const S s3 = sin(q[2]);
-    const S c3 = cos(q[2]);
-    const S s4 = sin(q[3]);
-    const S c4 = cos(q[3]);
+    S s2, c2;
+    detail::sin_cos(S(q[1]), s2, c2);
+    S s3, c3;
+    detail::sin_cos(S(q[2]), s3, c3);
+    S s4, c4;
+    detail::sin_cos(S(q[3]), s4, c4);
     const S t0 = F_tip[2] + F_tip[4] * p.L2;
     const S t1 = F_tip[4] * p.L1 + c4 * t0 - F_tip[0] * s4;
     const S t2 = c3 * t1 - (F_tip[0] * c4 + s4 * t0) * s3;
@@ -1164,12 +1176,12 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   } else {
     using std::cos;
     using std::sin;
-    const S s5 = sin(q[4]);
-    const S c5 = cos(q[4]);
-    const S s6 = sin(q[5]);
-    const S c6 = cos(q[5]);
-    const S s7 = sin(q[6]);
-    const S c7 = cos(q[6]);
+    S s5, c5;
+    detail::sin_cos(S(q[4]), s5, c5);
+    S s6, c6;
+    detail::sin_cos(S(q[5]), s6, c6);
+    S s7, c7;
+    detail::sin_cos(S(q[6]), s7, c7);
     const S t0 = F_tip[2] + F_tip[4] * p.L2;
     const S t1 = F_tip[4] * p.L1 + c7 * t0 - F_tip[0] * s7;
     const S t2 = c6 * t1 - (F_tip[0] * c7 + s7 * t0) * s6;

@@ -122,22 +122,34 @@ template <class S>
 S sign(const S& x) {
   return S(x > S(0) ? 1.0 : (x < S(0) ? -1.0 : 0.0));
 }
+/// s = sin(x), c = cos(x); for double one call to the C library's sincos where it has one
+/// (clang++ does not fuse the two calls itself; g++ does).
+template <class S>
+void sin_cos(const S& x, S& s, S& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+#if defined(__GLIBC__)
+inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
 }  // namespace detail
 
 template <class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -c2 * s3 - c3 * s2;
   const S t1 = s2 * s3 - c2 * c3;
   const S t2 = c4 * t1 - s4 * t0;
@@ -295,16 +307,16 @@ template <class S>
 Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -0.13585 * c2 * qd[0];
   const S t1 = -c2 * qd[0];
   const S t2 = -qd[0] * s2;
@@ -425,16 +437,16 @@ template <class S>
 Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -c2 * s3 - c3 * s2;
   const S t1 = s2 * s3 - c2 * c3;
   const S t2 = c4 * t1 - s4 * t0;
@@ -873,12 +885,12 @@ template <class S>
 Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = 0.017784735 * s4 - 1.598759275;
   const S t1 = 0.17446825035 * c4 * s3 + 9.81 * c3 * t0 - 43.486969725;
   const S t2 = 9.81 * s3 * t0 - 0.17446825035 * c3 * c4;
@@ -897,16 +909,16 @@ template <class S>
 Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -0.13585 * c2 * qd[0];
   const S t1 = -c2 * qd[0];
   const S t2 = -qd[0] * s2;
@@ -1032,16 +1044,16 @@ template <class S>
 Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -0.13585 * c2 * qd[0];
   const S t1 = -c2 * qd[0];
   const S t2 = -qd[0] * s2;
@@ -1329,16 +1341,16 @@ template <class S>
 S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = -0.13585 * c2 * qd[0];
   const S t1 = -c2 * qd[0];
   const S t2 = -qd[0] * s2;
@@ -1381,12 +1393,12 @@ template <class S>
 S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = 4.16925 * s2 - 0.87464979;
   const S t1 = 9.81 * c2 * s3 + 9.81 * c3 * s2;
   const S t2 = 0.39225 * t1 + t0;
@@ -1406,16 +1418,16 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   using std::cos;
   using std::sin;
-  const S s2 = sin(q[1]);
-  const S c2 = cos(q[1]);
-  const S s3 = sin(q[2]);
-  const S c3 = cos(q[2]);
-  const S s4 = sin(q[3]);
-  const S c4 = cos(q[3]);
-  const S s5 = sin(q[4]);
-  const S c5 = cos(q[4]);
-  const S s6 = sin(q[5]);
-  const S c6 = cos(q[5]);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s3, c3;
+  detail::sin_cos(S(q[2]), s3, c3);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  S s5, c5;
+  detail::sin_cos(S(q[4]), s5, c5);
+  S s6, c6;
+  detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = 0.0823 * F_tip[4] + F_tip[2];
   const S t1 = 0.0823 * F_tip[5] - F_tip[1];
   const S t2 = c6 * t0 - s6 * t1;

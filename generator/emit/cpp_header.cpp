@@ -188,8 +188,23 @@ std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter
     require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
     return printer.print(e);
   };
-  for (const auto& a : r.assignments)
+  // sin and cos of one angle, one after the other, in one call (clang++ does not fuse the two).
+  const auto trig_of = [](const ex& e, const char* name) {
+    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
+  };
+  for (std::size_t k = 0; k < r.assignments.size(); ++k) {
+    const auto& a = r.assignments[k];
+    if (k + 1 < r.assignments.size() && trig_of(a.value, "sin") && trig_of(r.assignments[k + 1].value, "cos") &&
+        a.value.op(0).is_equal(r.assignments[k + 1].value.op(0))) {
+      const auto& b = r.assignments[k + 1];
+      require_finite(a.value, fmt::format("generate: {}: {}", r.name, a.target.get_name()));
+      out += fmt::format("  S {}, {};\n  detail::sin_cos(S({}), {}, {});\n", a.target.get_name(), b.target.get_name(),
+                         printer.print(a.value.op(0)), a.target.get_name(), b.target.get_name());
+      ++k;
+      continue;
+    }
     out += fmt::format("  const S {} = {};\n", a.target.get_name(), print(a.value, a.target.get_name()));
+  }
   const ir::Output& o = r.outputs.at(0);
   if (spec.result == "S") return out + fmt::format("  return S({});\n", print(o.at(0, 0), o.name));
   const std::string v = o.name;
