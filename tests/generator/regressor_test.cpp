@@ -11,7 +11,7 @@
 
 #include "description/load.hpp"
 #include "emit/print.hpp"
-#include "eomgen/rnea.hpp"
+#include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
 #include "symbolic/regressor.hpp"
@@ -44,23 +44,43 @@ GiNaC::exmap values_at(const symbolic::Regressor& r, const model::Model& m, cons
   return v;
 }
 
-/// Y at s, from the DAG's numeric evaluator.
-Eigen::MatrixXd evaluate_Y(const symbolic::Regressor& r, const model::Model& m, const State& s) {
-  std::vector<GiNaC::ex> entries;
-  for (unsigned i = 0; i < r.Y.rows(); ++i)
-    for (unsigned c = 0; c < r.Y.cols(); ++c) entries.push_back(r.Y(i, c));
-  const std::vector<double> y = symbolic::Dag::Evaluator(r.dag, entries)(values_at(r, m, s));
+/// Y at s, from the DAG's numeric evaluator over all of Y's entries.
+Eigen::MatrixXd evaluate_Y(const symbolic::Regressor& r, const symbolic::Dag::Evaluator& evaluator, const model::Model& m,
+                           const State& s) {
+  const std::vector<double> y = evaluator(values_at(r, m, s));
   Eigen::MatrixXd Y(r.Y.rows(), r.Y.cols());
   for (unsigned i = 0; i < r.Y.rows(); ++i)
     for (unsigned c = 0; c < r.Y.cols(); ++c) Y(i, c) = y[std::size_t{i} * r.Y.cols() + c];
   return Y;
 }
 
-/// The runtime's tau with the bodies' standard parameters replaced by pi (and friction added).
-Eigen::VectorXd runtime_tau(const model::Model& m, const symbolic::Regressor& r, const Eigen::VectorXd& pi, const State& s) {
-  Model<double> rt = model::to_runtime(m);
+std::vector<GiNaC::ex> entries_of(const symbolic::Regressor& r) {
+  std::vector<GiNaC::ex> entries;
+  for (unsigned i = 0; i < r.Y.rows(); ++i)
+    for (unsigned c = 0; c < r.Y.cols(); ++c) entries.push_back(r.Y(i, c));
+  return entries;
+}
+
+/// The runtime model of m with the standard parameters pi (and the friction they give).
+struct RuntimeWithPi {
+  Model<double> rt;
+  Eigen::VectorXd viscous, coulomb;
+};
+
+/// A pi in the description's link frames, mapped to the runtime's: its link frame {i} is {j_i}
+/// moved to the description's centre of mass d, where h' = h - m d and
+/// I' = I + [h][d] + [d][h] - m [d][d] (for any pi, physical or not).
+SpatialInertia<double> in_runtime_frame(SpatialInertia<double> G, const Eigen::Vector3d& d) {
+  const Eigen::Matrix3d D = skew<double>(d), H = skew<double>(G.h);
+  G.I = G.I + H * D + D * H - G.m * D * D;
+  G.h = G.h - G.m * d;
+  return G;
+}
+
+RuntimeWithPi runtime_with(const model::Model& m, const symbolic::Regressor& r, const Eigen::VectorXd& pi) {
+  RuntimeWithPi out{model::to_runtime(m), Eigen::VectorXd::Zero(m.dof()), Eigen::VectorXd::Zero(m.dof())};
+  Model<double>& rt = out.rt;
   const auto body = [&](int b) -> SpatialInertia<double>& { return b < 0 ? rt.G_base : rt.G[static_cast<std::size_t>(b)]; };
-  Eigen::VectorXd viscous = Eigen::VectorXd::Zero(m.dof()), coulomb = Eigen::VectorXd::Zero(m.dof());
   rt.armature.setZero();
   for (std::size_t c = 0; c < r.parameters.size(); ++c) {
     const symbolic::StandardParameter& p = r.parameters[c];
@@ -78,25 +98,22 @@ Eigen::VectorXd runtime_tau(const model::Model& m, const symbolic::Regressor& r,
       case K::Iyz: body(p.body).I(1, 2) = body(p.body).I(2, 1) = x; break;
       case K::Izz: body(p.body).I(2, 2) = x; break;
       case K::armature: rt.armature[p.body] = x; break;
-      case K::viscous: viscous[p.body] = x; break;
-      case K::coulomb: coulomb[p.body] = x; break;
+      case K::viscous: out.viscous[p.body] = x; break;
+      case K::coulomb: out.coulomb[p.body] = x; break;
     }
   }
-  // The runtime's link frame {i} is {j_i} moved to the description's centre of mass d: there
-  // h' = h - m d and I' = I + [h][d] + [d][h] - m [d][d] (for any pi, physical or not).
-  for (int i = 0; i < m.dof(); ++i) {
-    SpatialInertia<double>& G = rt.G[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d d = model::evaluate_vec3(m.joints[static_cast<std::size_t>(i)].link.com, m.defaults());
-    const Eigen::Matrix3d D = skew<double>(d), H = skew<double>(G.h);
-    G.I = G.I + H * D + D * H - G.m * D * D;
-    G.h = G.h - G.m * d;
-  }
-  Data<double> data(rt);
-  Eigen::VectorXd tau = rnea(rt, data, s.q, s.qd, s.qdd);
-  const int ov = m.nv() - m.dof();
-  for (int i = 0; i < m.dof(); ++i) {
+  for (int i = 0; i < m.dof(); ++i)
+    rt.G[static_cast<std::size_t>(i)] = in_runtime_frame(rt.G[static_cast<std::size_t>(i)],
+                                                          model::evaluate_vec3(m.joints[static_cast<std::size_t>(i)].link.com, m.defaults()));
+  return out;
+}
+
+Eigen::VectorXd runtime_tau(const RuntimeWithPi& r, Data<double>& data, const State& s) {
+  Eigen::VectorXd tau = rnea(r.rt, data, s.q, s.qd, s.qdd);
+  const auto ov = tau.size() - r.viscous.size();
+  for (Eigen::Index i = 0; i < r.viscous.size(); ++i) {
     const double v = s.qd[ov + i];
-    tau[ov + i] += viscous[i] * v + coulomb[i] * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+    tau[ov + i] += r.viscous[i] * v + r.coulomb[i] * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
   }
   return tau;
 }
@@ -110,6 +127,7 @@ Eigen::VectorXd description_pi(const symbolic::Regressor& r, const model::Model&
 void check_regressor(const model::Model& m, int states) {
   const symbolic::Regressor r = symbolic::derive_regressor(m);
   REQUIRE(r.Y.rows() == static_cast<unsigned>(m.nv()));
+  const symbolic::Dag::Evaluator evaluator(r.dag, entries_of(r));
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
   const Eigen::VectorXd pi0 = description_pi(r, m);
@@ -117,36 +135,37 @@ void check_regressor(const model::Model& m, int states) {
   for (Eigen::Index k = 0; k < pi_random.size(); ++k) pi_random[k] = normal(rng);
   const symbolic::BaseParameters base = symbolic::base_parameters(r, m);
   const Eigen::MatrixXd K = symbolic::numeric_K(base, m);
+  const RuntimeWithPi with_pi0 = runtime_with(m, r, pi0), with_random = runtime_with(m, r, pi_random);
+  Data<double> data0(with_pi0.rt), data_random(with_random.rt);
   double worst = 0;
   for (int t = 0; t < states; ++t) {
     const State s = random_state(m, rng);
-    const Eigen::MatrixXd Y = evaluate_Y(r, m, s);
+    const Eigen::MatrixXd Y = evaluate_Y(r, evaluator, m, s);
     Eigen::MatrixXd Yb(Y.rows(), static_cast<Eigen::Index>(base.independent.size()));
     for (std::size_t k = 0; k < base.independent.size(); ++k) Yb.col(static_cast<Eigen::Index>(k)) = Y.col(base.independent[k]);
-    for (const Eigen::VectorXd& pi : {pi0, pi_random}) {
-      const Eigen::VectorXd expected = runtime_tau(m, r, pi, s);
+    for (const auto& [pi, expected] : {std::pair{pi0, runtime_tau(with_pi0, data0, s)}, std::pair{pi_random, runtime_tau(with_random, data_random, s)}}) {
       const double scale = 1 + expected.cwiseAbs().maxCoeff();
       worst = std::max(worst, (Y * pi - expected).cwiseAbs().maxCoeff() / scale);
       worst = std::max(worst, (Yb * (K * pi) - expected).cwiseAbs().maxCoeff() / scale);
     }
   }
   MESSAGE(m.name << ": P = " << r.parameters.size() << ", B = " << base.independent.size() << ", worst relative error "
-                 << worst << (base.exact ? " (exact grouping)" : " (float grouping)"));
+                 << worst << " over " << states << " states" << (base.exact ? " (exact grouping)" : " (float grouping)"));
   CHECK(worst < 1e-11);
 }
 
 }  // namespace
 
-TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, for every robot in robots/") {
+TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states for every robot in robots/") {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
     if (e.path().extension() != ".yaml") continue;
     CAPTURE(e.path().string());
     const model::Model m = description::load(e.path().string());
-    check_regressor(m, 20);
+    check_regressor(m, 1000);
   }
 }
 
-TEST_CASE("Y pi is the runtime's torque for every shared URDF as a whole tree, and for Solo-12 on its floating base") {
+TEST_CASE("Y pi is the runtime's torque at 1,000 states for every shared URDF as a whole tree, and for Solo-12 and the UR5 on floating bases") {
   std::vector<std::pair<std::string, bool>> inputs;
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf"))
     if (e.path().extension() == ".urdf") inputs.emplace_back(e.path().string(), false);
@@ -157,7 +176,7 @@ TEST_CASE("Y pi is the runtime's torque for every shared URDF as a whole tree, a
     description::LoadOptions options;
     options.floating_base = floating;
     const model::Model m = description::load(path, options);
-    check_regressor(m, 10);
+    check_regressor(m, 1000);
   }
 }
 
@@ -194,4 +213,59 @@ TEST_CASE("eomgen print --base-parameters: the PUMA 560's as printed (a reviewed
   const symbolic::BaseParameters b2 = symbolic::base_parameters(r2, two_r);
   CHECK(b2.geometry_symbols);
   CHECK_FALSE(base.geometry_symbols);
+}
+
+TEST_CASE("the base parameters against an independent computation: the runtime's numeric regressor, stacked, by SVD") {
+  // The runtime's Y (in its link frames, mapped to the description's column by column, friction
+  // columns added) over 60 random states: its numeric rank is the count of base parameters, and
+  // its columns are the kept ones times K, so Y_b spans Y's column space.
+  std::vector<model::Model> models{testing::load_robot("puma560"), testing::load_robot("ur5"), testing::load_robot("torso_two_arms"),
+                                   testing::load_robot("scara")};
+  description::LoadOptions floating;
+  floating.floating_base = true;
+  models.push_back(description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / "urdf" / "solo12.urdf").string(), floating));
+  for (const model::Model& m : models) {
+    CAPTURE(m.name);
+    const symbolic::Regressor r = symbolic::derive_regressor(m);
+    const symbolic::BaseParameters base = symbolic::base_parameters(r, m);
+    const Eigen::MatrixXd K = symbolic::numeric_K(base, m);
+    const Model<double> rt = model::to_runtime(m);
+    Data<double> data(rt);
+    const int first_link = m.floating_base ? 1 : 0, bodies = m.dof() + first_link, ov = m.nv() - m.dof();
+    const auto P = static_cast<Eigen::Index>(r.parameters.size());
+    std::vector<Eigen::Matrix<double, 10, 10>> T;  // description-frame pi -> runtime-frame pi
+    for (int b = 0; b < bodies; ++b) {
+      const Eigen::Vector3d d = b < first_link ? Eigen::Vector3d::Zero()
+                                               : model::evaluate_vec3(m.joints[static_cast<std::size_t>(b - first_link)].link.com, m.defaults());
+      Eigen::Matrix<double, 10, 10> Tb;
+      for (int k = 0; k < 10; ++k)
+        Tb.col(k) = inertial_parameters<double>(in_runtime_frame(spatial_inertia_from_parameters<double>(Eigen::Matrix<double, 10, 1>::Unit(k)), d));
+      T.push_back(Tb);
+    }
+    std::mt19937 rng(31);
+    const int states = 60;
+    Eigen::MatrixXd W(states * m.nv(), P);
+    for (int t = 0; t < states; ++t) {
+      const State s = random_state(m, rng);
+      const MatrixX<double>& Y_rt = regressor(rt, data, s.q, s.qd, s.qdd);
+      Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(m.nv(), P);
+      for (int b = 0; b < bodies; ++b) Y.middleCols<10>(10 * b) = Y_rt.middleCols<10>(10 * b) * T[static_cast<std::size_t>(b)];
+      for (Eigen::Index c = 10 * bodies; c < P; ++c) {
+        const symbolic::StandardParameter& p = r.parameters[static_cast<std::size_t>(c)];
+        const double v = s.qd[ov + p.body];
+        using Kind = symbolic::StandardParameter::Kind;
+        Y(ov + p.body, c) = p.kind == Kind::armature ? s.qdd[ov + p.body] : p.kind == Kind::viscous ? v : (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+      }
+      W.middleRows(t * m.nv(), m.nv()) = Y;
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(W);
+    const Eigen::VectorXd sigma = svd.singularValues();
+    const auto rank = (sigma.array() > 1e-9 * sigma[0]).count();
+    CHECK(rank == static_cast<Eigen::Index>(base.independent.size()));
+    Eigen::MatrixXd W_b(W.rows(), static_cast<Eigen::Index>(base.independent.size()));
+    for (std::size_t k = 0; k < base.independent.size(); ++k) W_b.col(static_cast<Eigen::Index>(k)) = W.col(base.independent[k]);
+    CHECK((W - W_b * K).cwiseAbs().maxCoeff() <= 1e-9 * W.cwiseAbs().maxCoeff());
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(W_b);
+    CHECK(svd_b.singularValues().tail<1>()[0] > 1e-9 * svd_b.singularValues()[0]);  // the kept columns are independent
+  }
 }
