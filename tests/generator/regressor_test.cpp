@@ -171,10 +171,12 @@ TEST_CASE("Y pi is the runtime's torque at 1,000 states for every shared URDF as
     if (e.path().extension() == ".urdf") inputs.emplace_back(e.path().string(), false);
   inputs.emplace_back((fs::path(EOMGEN_SOURCE_DIR) / "robots" / "urdf" / "solo12.urdf").string(), true);
   inputs.emplace_back((fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf" / "ur5.urdf").string(), true);
-  for (const auto& [path, floating] : inputs) {
+  // Not a structured binding: clang 14 cannot capture one (CAPTURE).
+  for (const auto& input : inputs) {
+    const std::string& path = input.first;
     CAPTURE(path);
     description::LoadOptions options;
-    options.floating_base = floating;
+    options.floating_base = input.second;
     const model::Model m = description::load(path, options);
     check_regressor(m, 1000);
   }
