@@ -34,7 +34,11 @@ if(EOMGEN_BUILD_GENERATOR)
                              EOMGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" EOMGEN_CLI="$<TARGET_FILE:eomgen>"
                              EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(generator_test eomgen)
-  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The regressor's 1,000-state proofs over every robot and URDF (the longest part under the
+  # sanitizers), in their own process so that ctest -j runs them beside the rest.
+  add_test(NAME generator_regressor COMMAND generator_test --test-suite=regressor WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(generator_regressor PROPERTIES LABELS exhaustive)
   # The long cases (a 40-joint chain: over ten minutes of CPU, more than the whole CI's budget), in
   # their own process with the label slow, registered with -DEOMGEN_SLOW_TESTS=ON (`ctest -L slow`).
   option(EOMGEN_SLOW_TESTS "register the slow generator tests (a 40-joint chain)" OFF)

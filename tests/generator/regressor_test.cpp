@@ -156,7 +156,7 @@ void check_regressor(const model::Model& m, int states) {
 
 }  // namespace
 
-TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states for every robot in robots/") {
+TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states for every robot in robots/" * doctest::test_suite("regressor")) {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
     if (e.path().extension() != ".yaml") continue;
     CAPTURE(e.path().string());
@@ -165,7 +165,7 @@ TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000
   }
 }
 
-TEST_CASE("Y pi is the runtime's torque at 1,000 states for every shared URDF as a whole tree, and for Solo-12 and the UR5 on floating bases") {
+TEST_CASE("Y pi is the runtime's torque at 1,000 states for every shared URDF as a whole tree, and for Solo-12 and the UR5 on floating bases" * doctest::test_suite("regressor")) {
   std::vector<std::pair<std::string, bool>> inputs;
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf"))
     if (e.path().extension() == ".urdf") inputs.emplace_back(e.path().string(), false);
