@@ -415,7 +415,6 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   for (unsigned k = 0; k < B; ++k) {
     base_names += fmt::format("{}\"{}\"", k ? ", " : "", escape_cpp_string(base.names[k]));
     ex beta = 0;
-    std::vector<GiNaC::symbol> pi;
     CppPrinter entries({});
     for (unsigned c = 0; c < P; ++c) {
       if (base.K_numbers(k, c).is_zero()) continue;

@@ -25,18 +25,12 @@ namespace eomgen::identify {
 namespace {
 
 /// pi of a body about {j_i}'s origin -> pi about the runtime's link frame, {j_i} moved to the
-/// description's centre of mass d: h' = h - m d, I' = I + [h][d] + [d][h] - m [d][d] (linear in pi).
+/// description's centre of mass d (linear in pi, any pi).
 Eigen::Matrix<double, 10, 10> to_runtime_frame(const Eigen::Vector3d& d) {
+  const Transform<double> moved{Eigen::Matrix3d::Identity(), d};
   Eigen::Matrix<double, 10, 10> T;
-  for (int k = 0; k < 10; ++k) {
-    Eigen::Matrix<double, 10, 1> e = Eigen::Matrix<double, 10, 1>::Zero();
-    e[k] = 1;
-    SpatialInertia<double> G = spatial_inertia_from_parameters<double>(e);
-    const Eigen::Matrix3d D = skew<double>(d), H = skew<double>(G.h);
-    G.I = G.I + H * D + D * H - G.m * D * D;
-    G.h = G.h - G.m * d;
-    T.col(k) = inertial_parameters<double>(G);
-  }
+  for (int k = 0; k < 10; ++k)
+    T.col(k) = inertial_parameters<double>(spatial_inertia_from_parameters<double>(Vec10<double>::Unit(k)).transformed_by(moved));
   return T;
 }
 
@@ -73,7 +67,11 @@ BaseRegressor base_regressor_function(const model::Model& model) {
   BaseRegressor out;
   out.names = base.names;
   const emit::ExpressionPrinter printer(model, emit::Style::ascii);
-  for (const GiNaC::ex& beta : base.expressions) out.expressions.push_back(printer.print(beta));
+  for (unsigned k = 0; k < base.K.rows(); ++k) {
+    GiNaC::ex beta = 0;
+    for (unsigned c = 0; c < base.K.cols(); ++c) beta += base.K(k, c) * reg.parameters[c].symbol;
+    out.expressions.push_back(printer.print(beta));
+  }
   out.standard = reg.parameters;
   out.K = symbolic::numeric_K(base, model);
   out.single = single_standard_parameters(out.K);

@@ -204,7 +204,9 @@ numeric rational_of(double x) {
 /// constant angle that is not a right angle makes the values floats of `digits` digits instead.
 class ExactEvaluator {
  public:
-  ExactEvaluator(const Dag& dag, GiNaC::exmap parameters) : dag_(dag), parameters_(std::move(parameters)) {}
+  /// `symbolic`: the parameters' values hold symbols, so values are polynomials in them, expanded.
+  ExactEvaluator(const Dag& dag, GiNaC::exmap parameters, bool symbolic = false)
+      : symbolic_(symbolic), dag_(dag), parameters_(std::move(parameters)) {}
 
   /// Values at the state `variables` (q, qd, qdd symbols -> rationals; trig leaves set from t).
   std::vector<ex> operator()(const std::vector<ex>& entries, const GiNaC::exmap& leaves) {
@@ -269,10 +271,7 @@ class ExactEvaluator {
     return v.evalf();
   }
 
- public:
-  bool symbolic_ = false;  // values hold the model's parameters as symbols (polynomials in them)
-
- private:
+  bool symbolic_;
   const Dag& dag_;
   GiNaC::exmap parameters_, leaves_;
   std::map<std::size_t, ex> nodes_;
@@ -337,11 +336,9 @@ struct Echelon {
       row[pivots[k]] = 0;
     }
     unsigned pivot = 0;
-    numeric largest = 0;
-    for (unsigned c = 0; c < row.size(); ++c) {
-      if (!exact && GiNaC::abs(row[c]) <= tolerance) row[c] = 0;
-      largest = std::max(largest, GiNaC::abs(row[c]));
-    }
+    if (!exact)
+      for (numeric& x : row)
+        if (GiNaC::abs(x) <= tolerance) x = 0;
     while (pivot < row.size() && row[pivot].is_zero()) ++pivot;
     if (pivot == row.size()) return false;
     const numeric inverse = numeric(1) / row[pivot];
@@ -438,8 +435,7 @@ void with_geometry_symbols(BaseParameters& out, const Regressor& r, const model:
   for (const auto& [symbol, value] : symbols) any = any || value.is_equal(symbol);
   if (!any) return;
   const unsigned nv = r.Y.rows(), P = r.Y.cols();
-  ExactEvaluator numeric_values(r.dag, defaults), symbolic_values(r.dag, symbols);
-  symbolic_values.symbolic_ = true;
+  ExactEvaluator numeric_values(r.dag, defaults), symbolic_values(r.dag, symbols, true);
   std::vector<std::vector<ex>> at_state(states.size()), symbolic_at_state(states.size());
   for (std::size_t s = 0; s < states.size(); ++s) at_state[s] = numeric_values(entries, states[s]);
   matrix K = out.K;
@@ -484,11 +480,6 @@ void with_geometry_symbols(BaseParameters& out, const Regressor& r, const model:
   for (int s = 0; s < 2; ++s)
     if (!groups_exactly(elsewhere(entries, random_state(r, rng)), out, K_moved, nv, P)) return;
   out.K = K;
-  for (unsigned k = 0; k < K.rows(); ++k) {
-    ex beta = 0;
-    for (unsigned c = 0; c < P; ++c) beta += K(k, c) * r.parameters[c].symbol;
-    out.expressions[k] = beta;
-  }
   out.geometry_symbols = true;
 }
 
@@ -537,7 +528,6 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
     const unsigned pivot = order[echelon.pivots[rows[k]]];
     out.independent.push_back(static_cast<int>(pivot));
     bool alone = true;
-    ex beta = 0;
     for (unsigned oc = 0; oc < P; ++oc) {
       const unsigned c = order[oc];
       const numeric& x = reduced[oc];
@@ -545,9 +535,7 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
       used[c] = true;
       alone = alone && c == pivot;
       out.K(k, c) = x;
-      beta += x * r.parameters[c].symbol;
     }
-    out.expressions.push_back(beta);
     out.names.push_back(r.parameters[pivot].name + (alone ? "" : "R"));
   }
   for (unsigned c = 0; c < P; ++c)

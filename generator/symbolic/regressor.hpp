@@ -64,8 +64,6 @@ struct BaseParameters {
   GiNaC::matrix K;
   /// K at the description's defaults: numbers, exact where the description's are (the header's).
   GiNaC::matrix K_numbers;
-  /// beta_k = sum_j K(k, j) pi_j over the standard parameters' symbols (for printing).
-  std::vector<GiNaC::ex> expressions;
   /// The standard parameters in no base parameter (their columns of Y are zero).
   std::vector<int> unidentifiable;
   /// True if every value of Y was an exact rational; else high-precision floats with a tolerance.

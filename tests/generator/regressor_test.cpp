@@ -13,6 +13,7 @@
 #include "emit/print.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
+#include "support/regressor_check.hpp"
 #include "support/robot_files.hpp"
 #include "symbolic/regressor.hpp"
 
@@ -61,61 +62,11 @@ std::vector<GiNaC::ex> entries_of(const symbolic::Regressor& r) {
   return entries;
 }
 
-/// The runtime model of m with the standard parameters pi (and the friction they give).
-struct RuntimeWithPi {
-  Model<double> rt;
-  Eigen::VectorXd viscous, coulomb;
-};
-
-/// A pi in the description's link frames, mapped to the runtime's: its link frame {i} is {j_i}
-/// moved to the description's centre of mass d, where h' = h - m d and
-/// I' = I + [h][d] + [d][h] - m [d][d] (for any pi, physical or not).
-SpatialInertia<double> in_runtime_frame(SpatialInertia<double> G, const Eigen::Vector3d& d) {
-  const Eigen::Matrix3d D = skew<double>(d), H = skew<double>(G.h);
-  G.I = G.I + H * D + D * H - G.m * D * D;
-  G.h = G.h - G.m * d;
-  return G;
-}
-
-RuntimeWithPi runtime_with(const model::Model& m, const symbolic::Regressor& r, const Eigen::VectorXd& pi) {
-  RuntimeWithPi out{model::to_runtime(m), Eigen::VectorXd::Zero(m.dof()), Eigen::VectorXd::Zero(m.dof())};
-  Model<double>& rt = out.rt;
-  const auto body = [&](int b) -> SpatialInertia<double>& { return b < 0 ? rt.G_base : rt.G[static_cast<std::size_t>(b)]; };
-  rt.armature.setZero();
-  for (std::size_t c = 0; c < r.parameters.size(); ++c) {
-    const symbolic::StandardParameter& p = r.parameters[c];
-    const double x = pi[static_cast<Eigen::Index>(c)];
-    using K = symbolic::StandardParameter::Kind;
-    switch (p.kind) {
-      case K::mass: body(p.body).m = x; break;
-      case K::first_moment_x: body(p.body).h[0] = x; break;
-      case K::first_moment_y: body(p.body).h[1] = x; break;
-      case K::first_moment_z: body(p.body).h[2] = x; break;
-      case K::Ixx: body(p.body).I(0, 0) = x; break;
-      case K::Ixy: body(p.body).I(0, 1) = body(p.body).I(1, 0) = x; break;
-      case K::Iyy: body(p.body).I(1, 1) = x; break;
-      case K::Ixz: body(p.body).I(0, 2) = body(p.body).I(2, 0) = x; break;
-      case K::Iyz: body(p.body).I(1, 2) = body(p.body).I(2, 1) = x; break;
-      case K::Izz: body(p.body).I(2, 2) = x; break;
-      case K::armature: rt.armature[p.body] = x; break;
-      case K::viscous: out.viscous[p.body] = x; break;
-      case K::coulomb: out.coulomb[p.body] = x; break;
-    }
-  }
-  for (int i = 0; i < m.dof(); ++i)
-    rt.G[static_cast<std::size_t>(i)] = in_runtime_frame(rt.G[static_cast<std::size_t>(i)],
-                                                          model::evaluate_vec3(m.joints[static_cast<std::size_t>(i)].link.com, m.defaults()));
-  return out;
-}
-
-Eigen::VectorXd runtime_tau(const RuntimeWithPi& r, Data<double>& data, const State& s) {
-  Eigen::VectorXd tau = rnea(r.rt, data, s.q, s.qd, s.qdd);
-  const auto ov = tau.size() - r.viscous.size();
-  for (Eigen::Index i = 0; i < r.viscous.size(); ++i) {
-    const double v = s.qd[ov + i];
-    tau[ov + i] += r.viscous[i] * v + r.coulomb[i] * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
-  }
-  return tau;
+/// The runtime model of m with the standard parameters pi (support/regressor_check.hpp), by name.
+testing::RuntimeWithPi runtime_with(const model::Model& m, const symbolic::Regressor& r, const Eigen::VectorXd& pi) {
+  std::vector<const char*> names;
+  for (const symbolic::StandardParameter& p : r.parameters) names.push_back(p.name.c_str());
+  return testing::runtime_with(m, names.data(), static_cast<int>(names.size()), pi);
 }
 
 Eigen::VectorXd description_pi(const symbolic::Regressor& r, const model::Model& m) {
@@ -135,8 +86,11 @@ void check_regressor(const model::Model& m, int states) {
   for (Eigen::Index k = 0; k < pi_random.size(); ++k) pi_random[k] = normal(rng);
   const symbolic::BaseParameters base = symbolic::base_parameters(r, m);
   const Eigen::MatrixXd K = symbolic::numeric_K(base, m);
-  const RuntimeWithPi with_pi0 = runtime_with(m, r, pi0), with_random = runtime_with(m, r, pi_random);
+  testing::RuntimeWithPi with_pi0 = runtime_with(m, r, pi0), with_random = runtime_with(m, r, pi_random);
   Data<double> data0(with_pi0.rt), data_random(with_random.rt);
+  const auto runtime_tau = [](testing::RuntimeWithPi& w, Data<double>& data, const State& s) {
+    return testing::runtime_torque(w, data, s.q, s.qd, s.qdd);
+  };
   double worst = 0;
   for (int t = 0; t < states; ++t) {
     const State s = random_state(m, rng);
@@ -241,7 +195,8 @@ TEST_CASE("the base parameters against an independent computation: the runtime's
                                                : model::evaluate_vec3(m.joints[static_cast<std::size_t>(b - first_link)].link.com, m.defaults());
       Eigen::Matrix<double, 10, 10> Tb;
       for (int k = 0; k < 10; ++k)
-        Tb.col(k) = inertial_parameters<double>(in_runtime_frame(spatial_inertia_from_parameters<double>(Eigen::Matrix<double, 10, 1>::Unit(k)), d));
+        Tb.col(k) = inertial_parameters<double>(
+            spatial_inertia_from_parameters<double>(Vec10<double>::Unit(k)).transformed_by({Eigen::Matrix3d::Identity(), d}));
       T.push_back(Tb);
     }
     std::mt19937 rng(31);

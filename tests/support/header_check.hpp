@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
 #include <random>
 #include <string>
 #include <type_traits>

@@ -21,8 +21,7 @@ namespace eomgen::testing {
 /// The runtime model of `m` with the standard parameters pi in the header's order: ten per body
 /// (a floating base's first) about the origin of the description's link frame {j_i}, then the
 /// joints' friction, named "joint.armature", "joint.viscous", "joint.coulomb". The runtime's link
-/// frame is {j_i} moved to the description's centre of mass d: h' = h - m d,
-/// I' = I + [h][d] + [d][h] - m [d][d], for any pi.
+/// frame is {j_i} moved to the description's centre of mass (SpatialInertia::transformed_by).
 struct RuntimeWithPi {
   Model<double> rt;
   Eigen::VectorXd viscous, coulomb;  // per joint
@@ -35,13 +34,10 @@ inline RuntimeWithPi runtime_with(const model::Model& m, const char* const* name
   REQUIRE(P >= 10 * bodies);
   for (int b = 0; b < bodies; ++b) {
     const int joint = m.floating_base ? b - 1 : b;
-    SpatialInertia<double> G = spatial_inertia_from_parameters<double>(pi.segment<10>(10 * b));
+    const SpatialInertia<double> G = spatial_inertia_from_parameters<double>(pi.segment<10>(10 * b));
     if (joint >= 0) {
       const Eigen::Vector3d d = model::evaluate_vec3(m.joints[static_cast<std::size_t>(joint)].link.com, m.defaults());
-      const Eigen::Matrix3d D = skew<double>(d), H = skew<double>(G.h);
-      G.I = G.I + H * D + D * H - G.m * D * D;
-      G.h = G.h - G.m * d;
-      out.rt.G[static_cast<std::size_t>(joint)] = G;
+      out.rt.G[static_cast<std::size_t>(joint)] = G.transformed_by({Eigen::Matrix3d::Identity(), d});
     } else {
       out.rt.G_base = G;
     }
