@@ -19,21 +19,30 @@
 //   0 2, fixed in compound (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix        11 add, 33 mul, 2 div
-//   coriolis_vector    0 add, 0 mul
-//   coriolis_matrix    0 add, 0 mul
-//   gravity_vector     0 add, 0 mul
-//   inverse_dynamics   10 add, 32 mul, 2 div
-//   forward_dynamics   11 add, 33 mul, 3 div
-//   kinetic_energy     11 add, 35 mul, 2 div
-//   potential_energy   0 add, 0 mul
-//   friction_torque    0 add, 0 mul
-//   tip_wrench_torque  0 add, 0 mul
+//   mass_matrix                  11 add, 33 mul, 2 div
+//   coriolis_vector              0 add, 0 mul
+//   coriolis_matrix              0 add, 0 mul
+//   gravity_vector               0 add, 0 mul
+//   inverse_dynamics             10 add, 32 mul, 2 div
+//   forward_dynamics             11 add, 33 mul, 3 div
+//   kinetic_energy               11 add, 35 mul, 2 div
+//   potential_energy             0 add, 0 mul
+//   friction_torque              0 add, 0 mul
+//   nonlinear_effects            0 add, 0 mul
+//   dynamics_terms               11 add, 33 mul, 2 div
+//   inverse_dynamics_derivatives 0 add, 0 mul
+//   forward_dynamics_derivatives 11 add, 33 mul, 3 div
+//   tip_wrench_torque            0 add, 0 mul
+//   tip_pose                     0 add, 0 mul, 2 sin/cos
+//   body_jacobian                0 add, 0 mul
+//   space_jacobian               0 add, 0 mul
+//   body_jacobian_dot_times_qd   0 add, 0 mul
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 
 namespace compound_body {
 
@@ -43,6 +52,13 @@ constexpr int dof = nv;
 constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
 constexpr int num_joints = 1;  // the joints' entries are the last num_joints of q and of qd
 inline constexpr const char* joint_names[num_joints] = {"joint1"};
+// The joints' limits from the description, in joint_names' order (rad or m, rad/s or m/s, N m or
+// N); infinity where it gives none.
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+inline constexpr double lower_limits[num_joints] = {-infinity};
+inline constexpr double upper_limits[num_joints] = {infinity};
+inline constexpr double velocity_limits[num_joints] = {infinity};
+inline constexpr double effort_limits[num_joints] = {infinity};
 constexpr int num_frames = 1;
 inline constexpr const char* frame_names[num_frames] = {"2"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
@@ -65,56 +81,113 @@ template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
+template <class S> using Twist = Eigen::Matrix<S, 6, 1>;   // (omega, v)
+template <class S> using Pose = Eigen::Matrix<S, 4, 4>;    // [R p; 0 1]
+template <class S> using Jacobian = Eigen::Matrix<S, 6, dof>;
+
+/// mass_matrix and nonlinear_effects together (dynamics_terms).
+template <class S> struct DynamicsTerms {
+  Matrix<S> M;
+  Vector<S> h;
+};
+/// The derivatives of inverse_dynamics (d tau/d qdd is M).
+template <class S> struct InverseDynamicsDerivatives {
+  Matrix<S> dtau_dq, dtau_dqd;
+};
+/// The derivatives of forward_dynamics.
+template <class S> struct ForwardDynamicsDerivatives {
+  Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
+};
 
 /// M(q): the mass matrix, symmetric positive definite.
 /// 11 add, 33 mul, 2 div.
-template <class S>
-Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Lagrange's equations on the DAG).
 /// 0 add, 0 mul.
-template <class S>
-Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 0 add, 0 mul.
-template <class S>
-Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 0 add, 0 mul.
-template <class S>
-Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 10 add, 32 mul, 2 div.
-template <class S>
-Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Lagrange's equations on the DAG).
 /// 11 add, 33 mul, 3 div.
-template <class S>
-Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 11 add, 35 mul, 2 div.
-template <class S>
-S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 0 add, 0 mul.
-template <class S>
-S potential_energy(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class S>
-Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
+template <class Qd, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// h(q, qd) = c + g + friction, so that tau = M qdd + h (Lagrange's equations on the DAG).
+/// 0 add, 0 mul.
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Lagrange's equations on the DAG).
+/// 11 add, 33 mul, 2 div.
+template <class Q, class Qd, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Lagrange's equations on the DAG).
+/// 0 add, 0 mul.
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Lagrange's equations on the DAG).
+/// 11 add, 33 mul, 3 div.
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 0 add, 0 mul.
-template <int Frame = 0, class S>
-Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+
+/// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
+/// 0 add, 0 mul, 2 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
+/// 0 add, 0 mul.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
+/// 0 add, 0 mul.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
+/// 0 add, 0 mul.
+template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -139,72 +212,244 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
-  const S t0 = 0.5 * (2.0 * p.r + p.lx) * p.m_prism / (p.m_cyl + p.m_prism);
+template <class Q, class S>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "mass_matrix: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Matrix<S> M = Matrix<S>::Zero();
-  M(0) = 0.08333333333333333 * (12.0 * p.lx * p.m_cyl * p.m_prism * p.r + 18.0 * p.m_cyl * p.m_prism * p.r * p.r + 4.0 * p.lx * p.lx * p.m_cyl * p.m_prism + 6.0 * p.m_cyl * p.m_cyl * p.r * p.r + p.lx * p.lx * p.m_prism * p.m_prism + p.ly * p.ly * p.m_cyl * p.m_prism + p.ly * p.ly * p.m_prism * p.m_prism) / (p.m_cyl + p.m_prism) + 0.5 * (2.0 * p.r + p.lx) * p.m_prism * t0;
+  M(0) = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
   return M;
 }
 
-template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   Vector<S> c = Vector<S>::Zero();
   return c;
 }
 
-template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   Matrix<S> C = Matrix<S>::Zero();
   return C;
 }
 
-template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "gravity_vector: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   Vector<S> g = Vector<S>::Zero();
   return g;
 }
 
-template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
-  const S t0 = 0.08333333333333333 * (12.0 * p.lx * p.m_cyl * p.m_prism * p.r + 18.0 * p.m_cyl * p.m_prism * p.r * p.r + 4.0 * p.lx * p.lx * p.m_cyl * p.m_prism + 6.0 * p.m_cyl * p.m_cyl * p.r * p.r + p.lx * p.lx * p.m_prism * p.m_prism + p.ly * p.ly * p.m_cyl * p.m_prism + p.ly * p.ly * p.m_prism * p.m_prism) / (p.m_cyl + p.m_prism) + 0.25 * (2.0 * p.r + p.lx) * (2.0 * p.r + p.lx) * p.m_prism * p.m_prism / (p.m_cyl + p.m_prism);
+template <class Q, class Qd, class Qdd, class S>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  const S t0 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.25) * (S(2.0) * S(p.r) + S(p.lx)) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Vector<S> tau = Vector<S>::Zero();
   tau(0) = qdd[0] * t0;
   return tau;
 }
 
-template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
-  const S t0 = 0.5 * (2.0 * p.r + p.lx) * p.m_prism / (p.m_cyl + p.m_prism);
-  const S t1 = 0.08333333333333333 * (12.0 * p.lx * p.m_cyl * p.m_prism * p.r + 18.0 * p.m_cyl * p.m_prism * p.r * p.r + 4.0 * p.lx * p.lx * p.m_cyl * p.m_prism + 6.0 * p.m_cyl * p.m_cyl * p.r * p.r + p.lx * p.lx * p.m_prism * p.m_prism + p.ly * p.ly * p.m_cyl * p.m_prism + p.ly * p.ly * p.m_prism * p.m_prism) / (p.m_cyl + p.m_prism) + 0.5 * (2.0 * p.r + p.lx) * p.m_prism * t0;
+template <class Q, class Qd, class Tau, class S>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
+  const S t1 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
   Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = tau[0] / t1;
   return qdd;
 }
 
-template <class S>
-S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
-  const S t0 = 0.5 * (2.0 * p.r + p.lx) * p.m_prism * qd[0] / (p.m_cyl + p.m_prism);
-  return S(0.041666666666666664 * (12.0 * p.lx * p.m_cyl * p.m_prism * p.r + 18.0 * p.m_cyl * p.m_prism * p.r * p.r + 4.0 * p.lx * p.lx * p.m_cyl * p.m_prism + 6.0 * p.m_cyl * p.m_cyl * p.r * p.r + p.lx * p.lx * p.m_prism * p.m_prism + p.ly * p.ly * p.m_cyl * p.m_prism + p.ly * p.ly * p.m_prism * p.m_prism) * qd[0] * qd[0] / (p.m_cyl + p.m_prism) + 0.5 * (p.m_cyl + p.m_prism) * t0 * t0);
+template <class Q, class Qd, class S>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * qd[0] / (S(p.m_cyl) + S(p.m_prism));
+  return S(S(0.041666666666666664) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) * qd[0] * qd[0] / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(p.m_cyl) + S(p.m_prism)) * t0 * t0);
 }
 
-template <class S>
-S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
-  return S(0.0);
+template <class Q, class S>
+S potential_energy(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "potential_energy: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  return S(S(0.0));
 }
 
-template <class S>
-Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Qd, class S>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "friction_torque: qd is a vector of nv entries");
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   Vector<S> tau_f = Vector<S>::Zero();
   return tau_f;
 }
 
-template <int Frame, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  Vector<S> h = Vector<S>::Zero();
+  return h;
+}
+
+template <class Q, class Qd, class S>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
+  Vector<S> M = Vector<S>::Zero();
+  M(0) = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
+  Vector<S> h = Vector<S>::Zero();
+  return {M, h};
+}
+
+template <class Q, class Qd, class Qdd, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  Vector<S> dtau_dq = Vector<S>::Zero();
+  Vector<S> dtau_dqd = Vector<S>::Zero();
+  return {dtau_dq, dtau_dqd};
+}
+
+template <class Q, class Qd, class Tau, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
+  const S t1 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
+  Vector<S> dqdd_dq = Vector<S>::Zero();
+  Vector<S> dqdd_dqd = Vector<S>::Zero();
+  Vector<S> dqdd_dtau = Vector<S>::Zero();
+  dqdd_dtau(0) = S(1.0) / t1;
+  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+}
+
+template <int Frame, class Q, class W, class S>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: q is a vector of nq entries");
+  static_assert(W::ColsAtCompileTime == 1 && (W::RowsAtCompileTime == 6 || W::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: F_tip is a vector of 6 entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
   Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = F_tip[2];
   return tau_tip;
+}
+
+template <int Frame, class Q, class S>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_pose: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  Pose<S> T = Pose<S>::Zero();
+  T(0, 0) = c1;
+  T(0, 1) = -s1;
+  T(1, 0) = s1;
+  T(1, 1) = c1;
+  T(2, 2) = S(1.0);
+  T(3, 3) = S(1.0);
+  return T;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  Jacobian<S> J_b = Jacobian<S>::Zero();
+  J_b(2) = S(1.0);
+  return J_b;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "space_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  Jacobian<S> J_s = Jacobian<S>::Zero();
+  J_s(2) = S(1.0);
+  return J_s;
+}
+
+template <int Frame, class Q, class Qd, class S>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  Twist<S> Jdot_qd = Twist<S>::Zero();
+  return Jdot_qd;
 }
 
 

@@ -20,21 +20,30 @@
 //   0 end_effector, fixed in link2 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix        5 add, 15 mul, 2 sin/cos
-//   coriolis_vector    8 add, 20 mul, 2 sin/cos
-//   coriolis_matrix    15 add, 55 mul, 2 sin/cos
-//   gravity_vector     4 add, 15 mul, 4 sin/cos
-//   inverse_dynamics   19 add, 37 mul, 4 sin/cos
-//   forward_dynamics   23 add, 47 mul, 2 div, 4 sin/cos
-//   kinetic_energy     4 add, 13 mul, 2 sin/cos
-//   potential_energy   3 add, 9 mul, 4 sin/cos
-//   friction_torque    0 add, 0 mul
-//   tip_wrench_torque  3 add, 5 mul, 2 sin/cos
+//   mass_matrix                  5 add, 15 mul, 2 sin/cos
+//   coriolis_vector              8 add, 20 mul, 2 sin/cos
+//   coriolis_matrix              15 add, 55 mul, 2 sin/cos
+//   gravity_vector               4 add, 15 mul, 4 sin/cos
+//   inverse_dynamics             19 add, 37 mul, 4 sin/cos
+//   forward_dynamics             23 add, 47 mul, 2 div, 4 sin/cos
+//   kinetic_energy               4 add, 13 mul, 2 sin/cos
+//   potential_energy             3 add, 9 mul, 4 sin/cos
+//   friction_torque              0 add, 0 mul
+//   nonlinear_effects            13 add, 28 mul, 4 sin/cos
+//   dynamics_terms               18 add, 41 mul, 4 sin/cos
+//   inverse_dynamics_derivatives 40 add, 72 mul, 4 sin/cos
+//   forward_dynamics_derivatives 67 add, 120 mul, 2 div, 4 sin/cos
+//   tip_wrench_torque            3 add, 5 mul, 2 sin/cos
+//   tip_pose                     4 add, 8 mul, 4 sin/cos
+//   body_jacobian                1 add, 2 mul, 2 sin/cos
+//   space_jacobian               11 add, 16 mul, 4 sin/cos
+//   body_jacobian_dot_times_qd   0 add, 6 mul, 2 sin/cos
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 
 namespace planar_2r {
 
@@ -44,6 +53,13 @@ constexpr int dof = nv;
 constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
 constexpr int num_joints = 2;  // the joints' entries are the last num_joints of q and of qd
 inline constexpr const char* joint_names[num_joints] = {"joint1", "joint2"};
+// The joints' limits from the description, in joint_names' order (rad or m, rad/s or m/s, N m or
+// N); infinity where it gives none.
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+inline constexpr double lower_limits[num_joints] = {-infinity, -infinity};
+inline constexpr double upper_limits[num_joints] = {infinity, infinity};
+inline constexpr double velocity_limits[num_joints] = {infinity, infinity};
+inline constexpr double effort_limits[num_joints] = {infinity, infinity};
 constexpr int num_frames = 1;
 inline constexpr const char* frame_names[num_frames] = {"end_effector"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
@@ -63,56 +79,113 @@ template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
+template <class S> using Twist = Eigen::Matrix<S, 6, 1>;   // (omega, v)
+template <class S> using Pose = Eigen::Matrix<S, 4, 4>;    // [R p; 0 1]
+template <class S> using Jacobian = Eigen::Matrix<S, 6, dof>;
+
+/// mass_matrix and nonlinear_effects together (dynamics_terms).
+template <class S> struct DynamicsTerms {
+  Matrix<S> M;
+  Vector<S> h;
+};
+/// The derivatives of inverse_dynamics (d tau/d qdd is M).
+template <class S> struct InverseDynamicsDerivatives {
+  Matrix<S> dtau_dq, dtau_dqd;
+};
+/// The derivatives of forward_dynamics.
+template <class S> struct ForwardDynamicsDerivatives {
+  Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
+};
 
 /// M(q): the mass matrix, symmetric positive definite.
 /// 5 add, 15 mul, 2 sin/cos.
-template <class S>
-Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 8 add, 20 mul, 2 sin/cos.
-template <class S>
-Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 15 add, 55 mul, 2 sin/cos.
-template <class S>
-Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 4 add, 15 mul, 4 sin/cos.
-template <class S>
-Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 19 add, 37 mul, 4 sin/cos.
-template <class S>
-Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 23 add, 47 mul, 2 div, 4 sin/cos.
-template <class S>
-Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 4 add, 13 mul, 2 sin/cos.
-template <class S>
-S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 3 add, 9 mul, 4 sin/cos.
-template <class S>
-S potential_energy(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class S>
-Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
+template <class Qd, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
+/// 13 add, 28 mul, 4 sin/cos.
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Newton-Euler on the DAG).
+/// 18 add, 41 mul, 4 sin/cos.
+template <class Q, class Qd, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
+/// 40 add, 72 mul, 4 sin/cos.
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Newton-Euler on the DAG).
+/// 67 add, 120 mul, 2 div, 4 sin/cos.
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 3 add, 5 mul, 2 sin/cos.
-template <int Frame = 0, class S>
-Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+
+/// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
+/// 4 add, 8 mul, 4 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
+/// 1 add, 2 mul, 2 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
+/// 11 add, 16 mul, 4 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
+/// 0 add, 6 mul, 2 sin/cos.
+template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -137,143 +210,179 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "mass_matrix: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = (c2 * p.L1 + p.L2) * p.m2;
-  const S t1 = -p.L2 * p.m2;
-  const S t2 = -p.L2 * t1;
+  const S t0 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -S(p.L2) * t1;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = c2 * p.L1 * t0 + p.L1 * p.L1 * p.m1 + p.L1 * p.L1 * p.m2 * s2 * s2 + p.L2 * t0;
-  M(0, 1) = t2 - c2 * p.L1 * t1;
+  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) * s2 * s2 + S(p.L1) * c2 * t0 + S(p.L2) * t0;
+  M(0, 1) = t2 - S(p.L1) * c2 * t1;
   M(1, 1) = t2;
   M(1, 0) = M(0, 1);
   return M;
 }
 
-template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = p.L1 * qd[0] * s2;
-  const S t1 = c2 * p.L1 * qd[0];
-  const S t2 = p.m2 * t0;
-  const S t3 = -p.L2 * p.m2;
+  const S t0 = S(p.L1) * qd[0] * s2;
+  const S t1 = S(p.L1) * c2 * qd[0];
+  const S t2 = S(p.m2) * t0;
+  const S t3 = -S(p.L2) * S(p.m2);
   const S t4 = qd[0] + qd[1];
-  const S t5 = p.m2 * t1 - t3 * t4;
+  const S t5 = S(p.m2) * t1 - t3 * t4;
   const S t6 = -qd[1] * t0;
   const S t7 = t0 * t5 - t1 * t2 - t3 * t6;
-  const S t8 = (p.m2 * qd[1] * t1 - t4 * t5) * s2 + (p.m2 * t6 + t2 * t4) * c2;
+  const S t8 = (S(p.m2) * qd[1] * t1 - t4 * t5) * s2 + (S(p.m2) * t6 + t2 * t4) * c2;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = p.L1 * t8 + t7;
+  c(0) = S(p.L1) * t8 + t7;
   c(1) = t7;
   return c;
 }
 
-template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = (c2 * p.L1 + p.L2) * p.m2;
-  const S t1 = p.L1 * p.m2 * s2;
-  const S t2 = -p.L1 * p.m2 * qd[1] * s2;
-  const S t3 = p.L2 * t2;
-  const S t4 = c2 * p.L1 * p.L1 * p.m2 * qd[1] * s2 + c2 * p.L1 * qd[1] * t1 + c2 * p.L1 * t2 + t3 - p.L1 * qd[1] * s2 * t0;
-  const S t5 = c2 * p.L1 * qd[0];
-  const S t6 = ((qd[0] + qd[1]) * p.L2 + t5) * p.m2;
-  const S t7 = -p.L2 * p.m2;
-  const S t8 = p.L1 * p.m2 * qd[0] * s2;
-  const S t9 = -p.L2 * t8;
-  const S t10 = p.L1 * p.m2 * s2 * t5 + p.L1 * qd[1] * s2 * t7 + t9 - p.L1 * s2 * t6;
-  const S t11 = (p.L1 * qd[0] * t1 + p.L1 * t8) * c2 - (p.L1 * qd[0] * t0 + p.L1 * t6) * s2;
+  const S t0 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
+  const S t1 = S(p.L1) * S(p.m2) * s2;
+  const S t2 = -S(p.L1) * S(p.m2) * qd[1] * s2;
+  const S t3 = S(p.L2) * t2;
+  const S t4 = S(p.L1) * S(p.L1) * S(p.m2) * c2 * qd[1] * s2 + S(p.L1) * c2 * qd[1] * t1 + S(p.L1) * c2 * t2 + t3 - S(p.L1) * qd[1] * s2 * t0;
+  const S t5 = S(p.L1) * c2 * qd[0];
+  const S t6 = ((qd[0] + qd[1]) * S(p.L2) + t5) * S(p.m2);
+  const S t7 = -S(p.L2) * S(p.m2);
+  const S t8 = S(p.L1) * S(p.m2) * qd[0] * s2;
+  const S t9 = -S(p.L2) * t8;
+  const S t10 = S(p.L1) * S(p.m2) * s2 * t5 + S(p.L1) * qd[1] * s2 * t7 + t9 - S(p.L1) * s2 * t6;
+  const S t11 = (S(p.L1) * qd[0] * t1 + S(p.L1) * t8) * c2 - (S(p.L1) * qd[0] * t0 + S(p.L1) * t6) * s2;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = 0.5 * t4;
-  C(0, 1) = 0.5 * t10;
-  C(1, 0) = 0.5 * t3 - 0.5 * t11;
-  C(1, 1) = 0.5 * t9 - 0.5 * p.L1 * qd[0] * s2 * t7;
+  C(0, 0) = S(0.5) * t4;
+  C(0, 1) = S(0.5) * t10;
+  C(1, 0) = S(0.5) * t3 - S(0.5) * t11;
+  C(1, 1) = S(0.5) * t9 - S(0.5) * S(p.L1) * qd[0] * s2 * t7;
   return C;
 }
 
-template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "gravity_vector: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -p.L2 * p.m2;
-  const S t1 = c2 * t0 - p.L1 * p.m1 - p.L1 * p.m2;
+  const S t0 = -S(p.L2) * S(p.m2);
+  const S t1 = c2 * t0 - S(p.L1) * S(p.m1) - S(p.L1) * S(p.m2);
   Vector<S> g = Vector<S>::Zero();
-  g(0) = p.g * s1 * s2 * t0 - c1 * p.g * t1;
-  g(1) = p.g * s1 * s2 * t0 - c1 * c2 * p.g * t0;
+  g(0) = S(p.g) * s1 * s2 * t0 - S(p.g) * c1 * t1;
+  g(1) = S(p.g) * s1 * s2 * t0 - S(p.g) * c1 * c2 * t0;
   return g;
 }
 
-template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class S>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -c1 * p.g;
-  const S t1 = p.L1 * p.L1 * p.m1 * qdd[0] - p.L1 * p.m1 * t0;
-  const S t2 = p.L1 * qd[0] * s2;
-  const S t3 = c2 * p.L1 * qd[0];
-  const S t4 = p.m2 * t2;
-  const S t5 = -p.L2 * p.m2;
+  const S t0 = -S(p.g) * c1;
+  const S t1 = S(p.L1) * S(p.L1) * S(p.m1) * qdd[0] - S(p.L1) * S(p.m1) * t0;
+  const S t2 = S(p.L1) * qd[0] * s2;
+  const S t3 = S(p.L1) * c2 * qd[0];
+  const S t4 = S(p.m2) * t2;
+  const S t5 = -S(p.L2) * S(p.m2);
   const S t6 = qdd[0] + qdd[1];
-  const S t7 = -p.g * s1;
-  const S t8 = (p.L1 * qdd[0] - t0) * c2 + s2 * t7;
+  const S t7 = -S(p.g) * s1;
+  const S t8 = (S(p.L1) * qdd[0] - t0) * c2 + s2 * t7;
   const S t9 = t8 - qd[1] * t2;
   const S t10 = qd[0] + qd[1];
-  const S t11 = p.m2 * t3 - t10 * t5;
-  const S t12 = p.L2 * p.L2 * p.m2 * t6 + t11 * t2 - t3 * t4 - t5 * t9;
-  const S t13 = (p.L1 * qdd[0] - t0) * s2 - c2 * t7;
-  const S t14 = (qd[1] * t3 + t13) * p.m2 - t10 * t11;
-  const S t15 = p.m2 * t9 + t10 * t4 - t5 * t6;
+  const S t11 = S(p.m2) * t3 - t10 * t5;
+  const S t12 = S(p.L2) * S(p.L2) * S(p.m2) * t6 + t11 * t2 - t3 * t4 - t5 * t9;
+  const S t13 = (S(p.L1) * qdd[0] - t0) * s2 - c2 * t7;
+  const S t14 = (qd[1] * t3 + t13) * S(p.m2) - t10 * t11;
+  const S t15 = S(p.m2) * t9 + t10 * t4 - t5 * t6;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = (c2 * t15 + s2 * t14) * p.L1 + t1 + t12;
+  tau(0) = (c2 * t15 + s2 * t14) * S(p.L1) + t1 + t12;
   tau(1) = t12;
   return tau;
 }
 
-template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class S>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -c1 * p.g;
-  const S t1 = p.L1 * p.m1;
-  const S t2 = p.L1 * qd[0] * s2;
-  const S t3 = c2 * p.L1 * qd[0];
-  const S t4 = p.m2 * t2;
-  const S t5 = -p.L2 * p.m2;
+  const S t0 = -S(p.g) * c1;
+  const S t1 = S(p.L1) * S(p.m1);
+  const S t2 = S(p.L1) * qd[0] * s2;
+  const S t3 = S(p.L1) * c2 * qd[0];
+  const S t4 = S(p.m2) * t2;
+  const S t5 = -S(p.L2) * S(p.m2);
   const S t6 = qd[0] + qd[1];
-  const S t7 = p.m2 * t3 - t5 * t6;
-  const S t8 = -p.g * s1;
+  const S t7 = S(p.m2) * t3 - t5 * t6;
+  const S t8 = -S(p.g) * s1;
   const S t9 = s2 * t8 - c2 * t0 - qd[1] * t2;
   const S t10 = t2 * t7 - t3 * t4 - t5 * t9;
   const S t11 = qd[1] * t3 - c2 * t8 - s2 * t0;
-  const S t12 = (p.m2 * t11 - t6 * t7) * s2 + (p.m2 * t9 + t4 * t6) * c2;
-  const S t13 = t0 * t1 + tau[0] - p.L1 * t12 - t10;
-  const S t14 = (c2 * p.L1 + p.L2) * p.m2;
-  const S t15 = c2 * p.L1 * t14 + p.L1 * p.L1 * p.m2 * s2 * s2 + p.L1 * t1 + p.L2 * t14;
-  const S t16 = 1.0 / t15;
-  const S t17 = -p.L2 * t5;
-  const S t18 = -(c2 * p.L1 * t5 - t17) * t16;
+  const S t12 = (S(p.m2) * t11 - t6 * t7) * s2 + (S(p.m2) * t9 + t4 * t6) * c2;
+  const S t13 = t0 * t1 + tau[0] - S(p.L1) * t12 - t10;
+  const S t14 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
+  const S t15 = S(p.L1) * S(p.L1) * S(p.m2) * s2 * s2 + S(p.L1) * c2 * t14 + S(p.L1) * t1 + S(p.L2) * t14;
+  const S t16 = S(1.0) / t15;
+  const S t17 = -S(p.L2) * t5;
+  const S t18 = -(S(p.L1) * c2 * t5 - t17) * t16;
   const S t19 = (t10 + t13 * t18 - tau[1]) / (t15 * t18 * t18 - t17);
   Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = t13 * t16 - t18 * t19;
@@ -281,50 +390,376 @@ Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_u
   return qdd;
 }
 
-template <class S>
-S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = p.L1 * qd[0];
-  const S t1 = p.L1 * qd[0] * s2;
-  const S t2 = (qd[0] + qd[1]) * p.L2 + c2 * p.L1 * qd[0];
-  const S t3 = 0.5 * (t1 * t1 + t2 * t2) * p.m2;
-  return S(0.5 * p.m1 * t0 * t0 + t3);
+  const S t0 = S(p.L1) * qd[0];
+  const S t1 = S(p.L1) * qd[0] * s2;
+  const S t2 = (qd[0] + qd[1]) * S(p.L2) + S(p.L1) * c2 * qd[0];
+  const S t3 = S(0.5) * (t1 * t1 + t2 * t2) * S(p.m2);
+  return S(S(0.5) * S(p.m1) * t0 * t0 + t3);
 }
 
-template <class S>
-S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+S potential_energy(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "potential_energy: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -p.g * s1;
-  const S t1 = ((c1 * p.g * s2 - c2 * t0) * p.L2 - p.L1 * t0) * p.m2;
-  return S(t1 - p.L1 * p.m1 * t0);
+  const S t0 = -S(p.g) * s1;
+  const S t1 = ((S(p.g) * c1 * s2 - c2 * t0) * S(p.L2) - S(p.L1) * t0) * S(p.m2);
+  return S(t1 - S(p.L1) * S(p.m1) * t0);
 }
 
-template <class S>
-Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Qd, class S>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "friction_torque: qd is a vector of nv entries");
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   Vector<S> tau_f = Vector<S>::Zero();
   return tau_f;
 }
 
-template <int Frame, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  const S t0 = -S(p.g) * c1;
+  const S t1 = S(p.L1) * qd[0] * s2;
+  const S t2 = S(p.L1) * c2 * qd[0];
+  const S t3 = S(p.m2) * t1;
+  const S t4 = -S(p.L2) * S(p.m2);
+  const S t5 = qd[0] + qd[1];
+  const S t6 = S(p.m2) * t2 - t4 * t5;
+  const S t7 = -S(p.g) * s1;
+  const S t8 = s2 * t7 - c2 * t0 - qd[1] * t1;
+  const S t9 = t1 * t6 - t2 * t3 - t4 * t8;
+  const S t10 = qd[1] * t2 - c2 * t7 - s2 * t0;
+  const S t11 = (S(p.m2) * t10 - t5 * t6) * s2 + (S(p.m2) * t8 + t3 * t5) * c2;
+  Vector<S> h = Vector<S>::Zero();
+  h(0) = S(p.L1) * t11 + t9 - S(p.L1) * S(p.m1) * t0;
+  h(1) = t9;
+  return h;
+}
+
+template <class Q, class Qd, class S>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  const S t0 = S(p.L1) * S(p.m1);
+  const S t1 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
+  const S t2 = -S(p.L2) * S(p.m2);
+  const S t3 = -S(p.L2) * t2;
+  const S t4 = -S(p.g) * c1;
+  const S t5 = S(p.L1) * qd[0] * s2;
+  const S t6 = S(p.L1) * c2 * qd[0];
+  const S t7 = S(p.m2) * t5;
+  const S t8 = qd[0] + qd[1];
+  const S t9 = S(p.m2) * t6 - t2 * t8;
+  const S t10 = -S(p.g) * s1;
+  const S t11 = s2 * t10 - c2 * t4 - qd[1] * t5;
+  const S t12 = t5 * t9 - t11 * t2 - t6 * t7;
+  const S t13 = qd[1] * t6 - c2 * t10 - s2 * t4;
+  const S t14 = (S(p.m2) * t11 + t7 * t8) * c2 + (S(p.m2) * t13 - t8 * t9) * s2;
+  Matrix<S> M = Matrix<S>::Zero();
+  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m2) * s2 * s2 + S(p.L1) * c2 * t1 + S(p.L1) * t0 + S(p.L2) * t1;
+  M(0, 1) = t3 - S(p.L1) * c2 * t2;
+  M(1, 1) = t3;
+  M(1, 0) = M(0, 1);
+  Vector<S> h = Vector<S>::Zero();
+  h(0) = S(p.L1) * t14 + t12 - t0 * t4;
+  h(1) = t12;
+  return {M, h};
+}
+
+template <class Q, class Qd, class Qdd, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  const S t0 = -S(p.g) * s1;
+  const S t1 = -S(p.g) * c1;
+  const S t2 = c2 * t0 + s2 * t1;
+  const S t3 = -S(p.L2) * S(p.m2);
+  const S t4 = -t2 * t3;
+  const S t5 = S(p.m2) * c2 * t2 - (c2 * t1 - s2 * t0) * S(p.m2) * s2;
+  const S t6 = S(p.L1) * c2 * qd[0];
+  const S t7 = (S(p.L1) * qdd[0] - t1) * s2 - c2 * t0;
+  const S t8 = qd[1] * t6 + t7;
+  const S t9 = qd[0] + qd[1];
+  const S t10 = S(p.m2) * t6 - t3 * t9;
+  const S t11 = S(p.m2) * t6;
+  const S t12 = t10 * t6 + t3 * t8 - t11 * t6;
+  const S t13 = S(p.L1) * qd[0] * s2;
+  const S t14 = S(p.m2) * t13;
+  const S t15 = (S(p.L1) * qdd[0] - t1) * c2 + s2 * t0;
+  const S t16 = t15 - qd[1] * t13;
+  const S t17 = S(p.m2) * t16 + t14 * t9 - (qdd[0] + qdd[1]) * t3;
+  const S t18 = (S(p.m2) * t16 + t14 * t9) * s2 + (S(p.m2) * t8 - t10 * t9) * c2 - (S(p.m2) * t8 - t11 * t9) * c2 - s2 * t17;
+  const S t19 = S(p.L1) * c2;
+  const S t20 = S(p.L1) * s2;
+  const S t21 = S(p.m2) * t20;
+  const S t22 = -qd[1] * t20;
+  const S t23 = S(p.m2) * t19 - t3;
+  const S t24 = t10 * t20 + t13 * t23 - t14 * t19 - t21 * t6 - t22 * t3;
+  const S t25 = S(p.m2) * qd[1] * t19 - t10 - t23 * t9;
+  const S t26 = (S(p.m2) * t22 + t14 + t21 * t9) * c2 + s2 * t25;
+  const S t27 = (S(p.m2) * t6 + t3 * t9 - t10) * s2 - (S(p.m2) * t13 - t14) * c2;
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  dtau_dq(0, 0) = S(p.L1) * S(p.m1) * t0 + S(p.L1) * t5 + t4;
+  dtau_dq(0, 1) = S(p.L1) * t18 + t12;
+  dtau_dq(1, 0) = t4;
+  dtau_dq(1, 1) = t12;
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  dtau_dqd(0, 0) = S(p.L1) * t26 + t24;
+  dtau_dqd(0, 1) = S(p.L1) * t27;
+  dtau_dqd(1, 0) = t24;
+  return {dtau_dq, dtau_dqd};
+}
+
+template <class Q, class Qd, class Tau, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  const S t0 = S(p.L1) * S(p.m1);
+  const S t1 = S(p.L1) * c2;
+  const S t2 = (S(p.L2) + t1) * S(p.m2);
+  const S t3 = S(p.L1) * s2;
+  const S t4 = S(p.m2) * t3;
+  const S t5 = S(p.L1) * c2 * t2 + S(p.L1) * s2 * t4 + S(p.L1) * t0 + S(p.L2) * t2;
+  const S t6 = S(1.0) / t5;
+  const S t7 = -S(p.L2) * S(p.m2);
+  const S t8 = -S(p.L2) * t7;
+  const S t9 = -(S(p.L1) * c2 * t7 - t8) * t6;
+  const S t10 = -S(p.g) * s1;
+  const S t11 = -S(p.g) * c1;
+  const S t12 = c2 * t10 + s2 * t11;
+  const S t13 = -t12 * t7;
+  const S t14 = c2 * t11 - s2 * t10;
+  const S t15 = S(p.m2) * c2 * t12 - S(p.m2) * s2 * t14;
+  const S t16 = S(p.L1) * t15 + t0 * t10 + t13;
+  const S t17 = -S(1.0) / (t5 * t9 * t9 - t8);
+  const S t18 = -(t13 - t16 * t9) * t17;
+  const S t19 = S(p.L1) * c2 * qd[0];
+  const S t20 = qd[0] + qd[1];
+  const S t21 = S(p.m2) * t19 - t20 * t7;
+  const S t22 = S(p.m2) * t19;
+  const S t23 = S(p.L1) * qd[0] * s2;
+  const S t24 = S(p.m2) * t23;
+  const S t25 = -qd[1] * t23 - t14;
+  const S t26 = t21 * t23 - t19 * t24 - t25 * t7;
+  const S t27 = (qd[1] * t19 - t12) * S(p.m2) - t20 * t21;
+  const S t28 = (S(p.m2) * t25 + t20 * t24) * c2 + s2 * t27;
+  const S t29 = t0 * t11 + tau[0] - S(p.L1) * t28 - t26;
+  const S t30 = -(t26 + t29 * t9 - tau[1]) * t17;
+  const S t31 = t29 * t6 - t30 * t9;
+  const S t32 = (S(p.L1) * t31 - t11) * s2 - c2 * t10;
+  const S t33 = qd[1] * t19 + t32;
+  const S t34 = t19 * t21 + t33 * t7 - t19 * t22;
+  const S t35 = (S(p.L1) * t31 - t11) * c2 + s2 * t10;
+  const S t36 = t35 - qd[1] * t23;
+  const S t37 = S(p.m2) * t36 + t20 * t24 - (t30 + t31) * t7;
+  const S t38 = (S(p.m2) * t33 - t20 * t21) * c2 + (S(p.m2) * t36 + t20 * t24) * s2 - (S(p.m2) * t33 - t20 * t22) * c2 - s2 * t37;
+  const S t39 = S(p.L1) * t38 + t34;
+  const S t40 = -(t34 - t39 * t9) * t17;
+  const S t41 = -qd[1] * t3;
+  const S t42 = S(p.m2) * t1 - t7;
+  const S t43 = t21 * t3 + t23 * t42 - t1 * t24 - t19 * t4 - t41 * t7;
+  const S t44 = S(p.m2) * qd[1] * t1 - t20 * t42 - t21;
+  const S t45 = (S(p.m2) * t41 + t20 * t4 + t24) * c2 + s2 * t44;
+  const S t46 = S(p.L1) * t45 + t43;
+  const S t47 = -(t43 - t46 * t9) * t17;
+  const S t48 = (S(p.m2) * t19 + t20 * t7 - t21) * s2 - (S(p.m2) * t23 - t24) * c2;
+  const S t49 = S(p.L1) * t48;
+  const S t50 = t17 * t49 * t9;
+  const S t51 = -t17 * t9;
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  dqdd_dq(0, 0) = -t16 * t6 - t18 * t9;
+  dqdd_dq(0, 1) = -t39 * t6 - t40 * t9;
+  dqdd_dq(1, 0) = t18;
+  dqdd_dq(1, 1) = t40;
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  dqdd_dqd(0, 0) = -t46 * t6 - t47 * t9;
+  dqdd_dqd(0, 1) = -t49 * t6 - t50 * t9;
+  dqdd_dqd(1, 0) = t47;
+  dqdd_dqd(1, 1) = t50;
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  dqdd_dtau(0, 0) = t6 - t51 * t9;
+  dqdd_dtau(0, 1) = t51;
+  dqdd_dtau(1, 0) = t51;
+  dqdd_dtau(1, 1) = t17;
+  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+}
+
+template <int Frame, class Q, class W, class S>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: q is a vector of nq entries");
+  static_assert(W::ColsAtCompileTime == 1 && (W::RowsAtCompileTime == 6 || W::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: F_tip is a vector of 6 entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = F_tip[2] + F_tip[4] * p.L2;
+  const S t0 = F_tip[2] + F_tip[4] * S(p.L2);
   Vector<S> tau_tip = Vector<S>::Zero();
-  tau_tip(0) = F_tip[3] * p.L1 * s2 + F_tip[4] * c2 * p.L1 + t0;
+  tau_tip(0) = F_tip[3] * S(p.L1) * s2 + F_tip[4] * S(p.L1) * c2 + t0;
   tau_tip(1) = t0;
   return tau_tip;
+}
+
+template <int Frame, class Q, class S>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_pose: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  const S t0 = c1 * c2 - s1 * s2;
+  const S t1 = -c1 * s2 - c2 * s1;
+  Pose<S> T = Pose<S>::Zero();
+  T(0, 0) = t0;
+  T(0, 1) = t1;
+  T(0, 3) = S(p.L1) * c1 + S(p.L2) * t0;
+  T(1, 0) = -t1;
+  T(1, 1) = t0;
+  T(1, 3) = S(p.L1) * s1 - S(p.L2) * t1;
+  T(2, 2) = S(1.0);
+  T(3, 3) = S(1.0);
+  return T;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  Jacobian<S> J_b = Jacobian<S>::Zero();
+  J_b(2, 0) = S(1.0);
+  J_b(2, 1) = S(1.0);
+  J_b(3, 0) = S(p.L1) * s2;
+  J_b(4, 0) = S(p.L1) * c2 + S(p.L2);
+  J_b(4, 1) = S(p.L2);
+  return J_b;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "space_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  const S t0 = S(p.L1) * c2 + S(p.L2);
+  const S t1 = S(p.L1) * s2;
+  const S t2 = c1 * c2 - s1 * s2;
+  const S t3 = -c1 * s2 - c2 * s1;
+  const S t4 = S(p.L1) * s1 - S(p.L2) * t3;
+  const S t5 = S(p.L1) * c1 + S(p.L2) * t2;
+  Jacobian<S> J_s = Jacobian<S>::Zero();
+  J_s(2, 0) = S(1.0);
+  J_s(2, 1) = S(1.0);
+  J_s(3, 0) = t0 * t3 + t1 * t2 + t4;
+  J_s(3, 1) = S(p.L2) * t3 + t4;
+  J_s(4, 0) = t0 * t2 - t1 * t3 - t5;
+  J_s(4, 1) = S(p.L2) * t2 - t5;
+  return J_s;
+}
+
+template <int Frame, class Q, class Qd, class S>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  Twist<S> Jdot_qd = Twist<S>::Zero();
+  Jdot_qd(3) = S(p.L1) * c2 * qd[0] * qd[1];
+  Jdot_qd(4) = -S(p.L1) * qd[0] * qd[1] * s2;
+  return Jdot_qd;
 }
 
 

@@ -20,21 +20,30 @@
 //   0 slider_end, fixed in slider (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix        1 add, 4 mul
-//   coriolis_vector    1 add, 7 mul
-//   coriolis_matrix    3 add, 15 mul
-//   gravity_vector     1 add, 6 mul, 2 sin/cos
-//   inverse_dynamics   7 add, 18 mul, 2 sin/cos
-//   forward_dynamics   7 add, 17 mul, 2 div, 2 sin/cos
-//   kinetic_energy     2 add, 9 mul
-//   potential_energy   1 add, 5 mul, 1 sin/cos
-//   friction_torque    0 add, 0 mul
-//   tip_wrench_torque  1 add, 1 mul
+//   mass_matrix                  1 add, 4 mul
+//   coriolis_vector              1 add, 7 mul
+//   coriolis_matrix              3 add, 15 mul
+//   gravity_vector               1 add, 6 mul, 2 sin/cos
+//   inverse_dynamics             7 add, 18 mul, 2 sin/cos
+//   forward_dynamics             7 add, 17 mul, 2 div, 2 sin/cos
+//   kinetic_energy               2 add, 9 mul
+//   potential_energy             1 add, 5 mul, 1 sin/cos
+//   friction_torque              0 add, 0 mul
+//   nonlinear_effects            4 add, 13 mul, 2 sin/cos
+//   dynamics_terms               5 add, 17 mul, 2 sin/cos
+//   inverse_dynamics_derivatives 8 add, 24 mul, 2 sin/cos
+//   forward_dynamics_derivatives 12 add, 40 mul, 2 div, 2 sin/cos
+//   tip_wrench_torque            1 add, 1 mul
+//   tip_pose                     0 add, 2 mul, 2 sin/cos
+//   body_jacobian                0 add, 0 mul
+//   space_jacobian               0 add, 0 mul, 2 sin/cos
+//   body_jacobian_dot_times_qd   0 add, 1 mul
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 
 namespace planar_rp {
 
@@ -44,6 +53,13 @@ constexpr int dof = nv;
 constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
 constexpr int num_joints = 2;  // the joints' entries are the last num_joints of q and of qd
 inline constexpr const char* joint_names[num_joints] = {"joint1", "joint2"};
+// The joints' limits from the description, in joint_names' order (rad or m, rad/s or m/s, N m or
+// N); infinity where it gives none.
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+inline constexpr double lower_limits[num_joints] = {-infinity, -infinity};
+inline constexpr double upper_limits[num_joints] = {infinity, infinity};
+inline constexpr double velocity_limits[num_joints] = {infinity, infinity};
+inline constexpr double effort_limits[num_joints] = {infinity, infinity};
 constexpr int num_frames = 1;
 inline constexpr const char* frame_names[num_frames] = {"slider_end"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
@@ -62,56 +78,113 @@ template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
+template <class S> using Twist = Eigen::Matrix<S, 6, 1>;   // (omega, v)
+template <class S> using Pose = Eigen::Matrix<S, 4, 4>;    // [R p; 0 1]
+template <class S> using Jacobian = Eigen::Matrix<S, 6, dof>;
+
+/// mass_matrix and nonlinear_effects together (dynamics_terms).
+template <class S> struct DynamicsTerms {
+  Matrix<S> M;
+  Vector<S> h;
+};
+/// The derivatives of inverse_dynamics (d tau/d qdd is M).
+template <class S> struct InverseDynamicsDerivatives {
+  Matrix<S> dtau_dq, dtau_dqd;
+};
+/// The derivatives of forward_dynamics.
+template <class S> struct ForwardDynamicsDerivatives {
+  Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
+};
 
 /// M(q): the mass matrix, symmetric positive definite.
 /// 1 add, 4 mul.
-template <class S>
-Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Lagrange's equations on the DAG).
 /// 1 add, 7 mul.
-template <class S>
-Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 3 add, 15 mul.
-template <class S>
-Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 1 add, 6 mul, 2 sin/cos.
-template <class S>
-Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Lagrange's equations on the DAG).
 /// 7 add, 18 mul, 2 sin/cos.
-template <class S>
-Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Lagrange's equations on the DAG).
 /// 7 add, 17 mul, 2 div, 2 sin/cos.
-template <class S>
-Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 2 add, 9 mul.
-template <class S>
-S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 1 add, 5 mul, 1 sin/cos.
-template <class S>
-S potential_energy(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class S>
-Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
+template <class Qd, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// h(q, qd) = c + g + friction, so that tau = M qdd + h (Lagrange's equations on the DAG).
+/// 4 add, 13 mul, 2 sin/cos.
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Lagrange's equations on the DAG).
+/// 5 add, 17 mul, 2 sin/cos.
+template <class Q, class Qd, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Lagrange's equations on the DAG).
+/// 8 add, 24 mul, 2 sin/cos.
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Lagrange's equations on the DAG).
+/// 12 add, 40 mul, 2 div, 2 sin/cos.
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 1 add, 1 mul.
-template <int Frame = 0, class S>
-Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+
+/// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
+/// 0 add, 2 mul, 2 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
+/// 0 add, 0 mul.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
+/// 0 add, 0 mul, 2 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
+/// 0 add, 1 mul.
+template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -136,108 +209,343 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "mass_matrix: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = p.L1 * p.L1 * p.m1 + p.m2 * q[1] * q[1];
-  M(1, 1) = p.m2;
+  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  M(1, 1) = S(p.m2);
   return M;
 }
 
-template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
-  const S t0 = p.m2 * q[1] * qd[0];
+template <class Q, class Qd, class S>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  const S t0 = S(p.m2) * q[1] * qd[0];
   Vector<S> c = Vector<S>::Zero();
-  c(0) = p.m2 * q[1] * qd[0] * qd[1] + qd[1] * t0;
+  c(0) = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t0;
   c(1) = -qd[0] * t0;
   return c;
 }
 
-template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
-  const S t0 = p.m2 * q[1];
-  const S t1 = p.m2 * q[1] * qd[0];
+template <class Q, class Qd, class S>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  const S t0 = S(p.m2) * q[1];
+  const S t1 = S(p.m2) * q[1] * qd[0];
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = 0.5 * p.m2 * q[1] * qd[1] + 0.5 * qd[1] * t0;
-  C(0, 1) = 0.5 * p.m2 * q[1] * qd[0] + 0.5 * t1;
-  C(1, 0) = -0.5 * qd[0] * t0 - 0.5 * t1;
+  C(0, 0) = S(0.5) * S(p.m2) * q[1] * qd[1] + S(0.5) * qd[1] * t0;
+  C(0, 1) = S(0.5) * S(p.m2) * q[1] * qd[0] + S(0.5) * t1;
+  C(1, 0) = -S(0.5) * qd[0] * t0 - S(0.5) * t1;
   return C;
 }
 
-template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "gravity_vector: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
   Vector<S> g = Vector<S>::Zero();
-  g(0) = (p.L1 * p.m1 + p.m2 * q[1]) * c1 * p.g;
-  g(1) = p.g * p.m2 * s1;
+  g(0) = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
+  g(1) = S(p.g) * S(p.m2) * s1;
   return g;
 }
 
-template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class S>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = (p.L1 * p.m1 + p.m2 * q[1]) * c1 * p.g;
-  const S t1 = p.m2 * q[1] * qd[0];
-  const S t2 = (q[1] * qdd[0] + qd[0] * qd[1]) * p.m2 * q[1] + p.L1 * p.L1 * p.m1 * qdd[0] + qd[1] * t1;
+  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
+  const S t1 = S(p.m2) * q[1] * qd[0];
+  const S t2 = (q[1] * qdd[0] + qd[0] * qd[1]) * S(p.m2) * q[1] + S(p.L1) * S(p.L1) * S(p.m1) * qdd[0] + qd[1] * t1;
   Vector<S> tau = Vector<S>::Zero();
   tau(0) = t0 + t2;
-  tau(1) = p.g * p.m2 * s1 + p.m2 * qdd[1] - qd[0] * t1;
+  tau(1) = S(p.g) * S(p.m2) * s1 + S(p.m2) * qdd[1] - qd[0] * t1;
   return tau;
 }
 
-template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class S>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = p.L1 * p.L1 * p.m1 + p.m2 * q[1] * q[1];
-  const S t1 = (p.L1 * p.m1 + p.m2 * q[1]) * c1 * p.g;
-  const S t2 = p.m2 * q[1] * qd[0];
-  const S t3 = p.m2 * q[1] * qd[0] * qd[1] + qd[1] * t2;
-  const S t4 = qd[0] * t2 + tau[1] - p.g * p.m2 * s1;
+  const S t0 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t1 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
+  const S t2 = S(p.m2) * q[1] * qd[0];
+  const S t3 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t2;
+  const S t4 = qd[0] * t2 + tau[1] - S(p.g) * S(p.m2) * s1;
   Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = -(t1 + t3 - tau[0]) / t0;
-  qdd(1) = t4 / p.m2;
+  qdd(1) = t4 / S(p.m2);
   return qdd;
 }
 
-template <class S>
-S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
-  const S t0 = p.L1 * qd[0];
+template <class Q, class Qd, class S>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  const S t0 = S(p.L1) * qd[0];
   const S t1 = q[1] * qd[0];
-  const S t2 = 0.5 * (qd[1] * qd[1] + t1 * t1) * p.m2;
-  return S(0.5 * p.m1 * t0 * t0 + t2);
+  const S t2 = S(0.5) * (qd[1] * qd[1] + t1 * t1) * S(p.m2);
+  return S(S(0.5) * S(p.m1) * t0 * t0 + t2);
 }
 
-template <class S>
-S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+S potential_energy(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "potential_energy: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
   const S s1 = sin(q[0]);
-  const S t0 = -p.g * s1;
-  return S(-p.L1 * p.m1 * t0 - p.m2 * q[1] * t0);
+  const S t0 = -S(p.g) * s1;
+  return S(-S(p.L1) * S(p.m1) * t0 - S(p.m2) * q[1] * t0);
 }
 
-template <class S>
-Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Qd, class S>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "friction_torque: qd is a vector of nv entries");
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   Vector<S> tau_f = Vector<S>::Zero();
   return tau_f;
 }
 
-template <int Frame, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
+  const S t1 = S(p.m2) * q[1] * qd[0];
+  const S t2 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t1;
+  Vector<S> h = Vector<S>::Zero();
+  h(0) = t0 + t2;
+  h(1) = S(p.g) * S(p.m2) * s1 - qd[0] * t1;
+  return h;
+}
+
+template <class Q, class Qd, class S>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
+  const S t1 = S(p.m2) * q[1] * qd[0];
+  const S t2 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t1;
+  Matrix<S> M = Matrix<S>::Zero();
+  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  M(1, 1) = S(p.m2);
+  Vector<S> h = Vector<S>::Zero();
+  h(0) = t0 + t2;
+  h(1) = S(p.g) * S(p.m2) * s1 - qd[0] * t1;
+  return {M, h};
+}
+
+template <class Q, class Qd, class Qdd, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  const S t0 = S(p.m2) * qd[0];
+  const S t1 = (q[1] * qdd[0] + qd[0] * qd[1]) * S(p.m2) + S(p.m2) * q[1] * qdd[0] + qd[1] * t0;
+  const S t2 = S(p.m2) * q[1];
+  const S t3 = S(p.m2) * q[1] * qd[0];
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  dtau_dq(0, 0) = -(S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * s1;
+  dtau_dq(0, 1) = S(p.g) * S(p.m2) * c1 + t1;
+  dtau_dq(1, 0) = S(p.g) * S(p.m2) * c1;
+  dtau_dq(1, 1) = -qd[0] * t0;
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  dtau_dqd(0, 0) = S(p.m2) * q[1] * qd[1] + qd[1] * t2;
+  dtau_dqd(0, 1) = q[1] * t0 + t3;
+  dtau_dqd(1, 0) = -qd[0] * t2 - t3;
+  return {dtau_dq, dtau_dqd};
+}
+
+template <class Q, class Qd, class Tau, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  const S t0 = S(p.m2) * q[1];
+  const S t1 = S(1.0) / (S(p.L1) * S(p.L1) * S(p.m1) + q[1] * t0);
+  const S t2 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g);
+  const S t3 = S(p.m2) * qd[0];
+  const S t4 = S(p.m2) * q[1] * qd[0];
+  const S t5 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t4;
+  const S t6 = -(c1 * t2 + t5 - tau[0]) * t1;
+  const S t7 = (q[1] * t6 + qd[0] * qd[1]) * S(p.m2) + S(p.m2) * q[1] * t6 + qd[1] * t3;
+  const S t8 = S(1.0) / S(p.m2);
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  dqdd_dq(0, 0) = s1 * t1 * t2;
+  dqdd_dq(0, 1) = -(S(p.g) * S(p.m2) * c1 + t7) * t1;
+  dqdd_dq(1, 0) = -S(p.g) * S(p.m2) * c1 * t8;
+  dqdd_dq(1, 1) = qd[0] * t3 * t8;
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  dqdd_dqd(0, 0) = -(S(p.m2) * q[1] * qd[1] + qd[1] * t0) * t1;
+  dqdd_dqd(0, 1) = -(q[1] * t3 + t4) * t1;
+  dqdd_dqd(1, 0) = (qd[0] * t0 + t4) * t8;
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  dqdd_dtau(0, 0) = t1;
+  dqdd_dtau(1, 1) = t8;
+  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+}
+
+template <int Frame, class Q, class W, class S>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: q is a vector of nq entries");
+  static_assert(W::ColsAtCompileTime == 1 && (W::RowsAtCompileTime == 6 || W::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: F_tip is a vector of 6 entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
   Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = F_tip[2] + F_tip[4] * q[1];
   tau_tip(1) = F_tip[3];
   return tau_tip;
+}
+
+template <int Frame, class Q, class S>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_pose: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  Pose<S> T = Pose<S>::Zero();
+  T(0, 0) = c1;
+  T(0, 1) = -s1;
+  T(0, 3) = c1 * q[1];
+  T(1, 0) = s1;
+  T(1, 1) = c1;
+  T(1, 3) = q[1] * s1;
+  T(2, 2) = S(1.0);
+  T(3, 3) = S(1.0);
+  return T;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  Jacobian<S> J_b = Jacobian<S>::Zero();
+  J_b(2, 0) = S(1.0);
+  J_b(3, 1) = S(1.0);
+  J_b(4, 0) = q[1];
+  return J_b;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "space_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  Jacobian<S> J_s = Jacobian<S>::Zero();
+  J_s(2, 0) = S(1.0);
+  J_s(3, 1) = c1;
+  J_s(4, 1) = s1;
+  return J_s;
+}
+
+template <int Frame, class Q, class Qd, class S>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  Twist<S> Jdot_qd = Twist<S>::Zero();
+  Jdot_qd(4) = qd[0] * qd[1];
+  return Jdot_qd;
 }
 
 

@@ -22,21 +22,30 @@
 //   0 5, fixed in tool_flange (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix        35 add, 59 mul, 4 sin/cos
-//   coriolis_vector    39 add, 70 mul, 4 sin/cos
-//   coriolis_matrix    116 add, 239 mul, 4 sin/cos
-//   gravity_vector     1 add, 2 mul
-//   inverse_dynamics   55 add, 99 mul, 4 sin/cos
-//   forward_dynamics   89 add, 150 mul, 4 div, 4 sin/cos
-//   kinetic_energy     20 add, 45 mul, 4 sin/cos
-//   potential_energy   5 add, 6 mul
-//   friction_torque    0 add, 0 mul
-//   tip_wrench_torque  9 add, 15 mul, 4 sin/cos
+//   mass_matrix                  35 add, 59 mul, 4 sin/cos
+//   coriolis_vector              39 add, 70 mul, 4 sin/cos
+//   coriolis_matrix              116 add, 239 mul, 4 sin/cos
+//   gravity_vector               1 add, 2 mul
+//   inverse_dynamics             55 add, 99 mul, 4 sin/cos
+//   forward_dynamics             89 add, 150 mul, 4 div, 4 sin/cos
+//   kinetic_energy               20 add, 45 mul, 4 sin/cos
+//   potential_energy             5 add, 6 mul
+//   friction_torque              0 add, 0 mul
+//   nonlinear_effects            40 add, 72 mul, 4 sin/cos
+//   dynamics_terms               75 add, 131 mul, 4 sin/cos
+//   inverse_dynamics_derivatives 176 add, 292 mul, 4 sin/cos
+//   forward_dynamics_derivatives 277 add, 444 mul, 4 div, 4 sin/cos
+//   tip_wrench_torque            9 add, 15 mul, 4 sin/cos
+//   tip_pose                     9 add, 18 mul, 6 sin/cos
+//   body_jacobian                6 add, 14 mul, 4 sin/cos
+//   space_jacobian               22 add, 42 mul, 6 sin/cos
+//   body_jacobian_dot_times_qd   13 add, 36 mul, 4 sin/cos
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 
 namespace scara {
 
@@ -46,6 +55,13 @@ constexpr int dof = nv;
 constexpr bool floating_base = false;  // true: q, qd and tau start with a free base's entries
 constexpr int num_joints = 4;  // the joints' entries are the last num_joints of q and of qd
 inline constexpr const char* joint_names[num_joints] = {"joint1", "joint2", "joint3", "joint4"};
+// The joints' limits from the description, in joint_names' order (rad or m, rad/s or m/s, N m or
+// N); infinity where it gives none.
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+inline constexpr double lower_limits[num_joints] = {-0.8726646259971648, -1.53588974175501, 0.0, -infinity};
+inline constexpr double upper_limits[num_joints] = {0.8726646259971648, 1.53588974175501, 0.21, infinity};
+inline constexpr double velocity_limits[num_joints] = {infinity, infinity, infinity, infinity};
+inline constexpr double effort_limits[num_joints] = {infinity, infinity, infinity, infinity};
 constexpr int num_frames = 1;
 inline constexpr const char* frame_names[num_frames] = {"5"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
@@ -67,56 +83,113 @@ template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
+template <class S> using Twist = Eigen::Matrix<S, 6, 1>;   // (omega, v)
+template <class S> using Pose = Eigen::Matrix<S, 4, 4>;    // [R p; 0 1]
+template <class S> using Jacobian = Eigen::Matrix<S, 6, dof>;
+
+/// mass_matrix and nonlinear_effects together (dynamics_terms).
+template <class S> struct DynamicsTerms {
+  Matrix<S> M;
+  Vector<S> h;
+};
+/// The derivatives of inverse_dynamics (d tau/d qdd is M).
+template <class S> struct InverseDynamicsDerivatives {
+  Matrix<S> dtau_dq, dtau_dqd;
+};
+/// The derivatives of forward_dynamics.
+template <class S> struct ForwardDynamicsDerivatives {
+  Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
+};
 
 /// M(q): the mass matrix, symmetric positive definite.
 /// 35 add, 59 mul, 4 sin/cos.
-template <class S>
-Matrix<S> mass_matrix(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 39 add, 70 mul, 4 sin/cos.
-template <class S>
-Vector<S> coriolis_vector(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
 /// 116 add, 239 mul, 4 sin/cos.
-template <class S>
-Matrix<S> coriolis_matrix(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 1 add, 2 mul.
-template <class S>
-Vector<S> gravity_vector(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 55 add, 99 mul, 4 sin/cos.
-template <class S>
-Vector<S> inverse_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
 /// 89 add, 150 mul, 4 div, 4 sin/cos.
-template <class S>
-Vector<S> forward_dynamics(const Configuration<S>& q, const Vector<S>& qd, const Vector<S>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 20 add, 45 mul, 4 sin/cos.
-template <class S>
-S kinetic_energy(const Configuration<S>& q, const Vector<S>& qd, const Params& p = {});
+template <class Q, class Qd, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 5 add, 6 mul.
-template <class S>
-S potential_energy(const Configuration<S>& q, const Params& p = {});
+template <class Q, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class S>
-Vector<S> friction_torque(const Vector<S>& qd, const Params& p = {});
+template <class Qd, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
+/// 40 add, 72 mul, 4 sin/cos.
+template <class Q, class Qd, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Newton-Euler on the DAG).
+/// 75 add, 131 mul, 4 sin/cos.
+template <class Q, class Qd, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
+/// 176 add, 292 mul, 4 sin/cos.
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Newton-Euler on the DAG).
+/// 277 add, 444 mul, 4 div, 4 sin/cos.
+template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 9 add, 15 mul, 4 sin/cos.
-template <int Frame = 0, class S>
-Vector<S> tip_wrench_torque(const Configuration<S>& q, const Wrench<S>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+
+/// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
+/// 9 add, 18 mul, 6 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
+/// 6 add, 14 mul, 4 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
+/// 22 add, 42 mul, 6 sin/cos.
+template <int Frame = 0, class Q, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+
+/// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
+/// 13 add, 36 mul, 4 sin/cos.
+template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -141,33 +214,36 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "mass_matrix: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = 0.5 * p.m4 * p.r4 * p.r4;
-  const S t1 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
-  const S t2 = (0.1375 + t1) * p.m2;
-  const S t3 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
-  const S t4 = (c4 * t1 - s4 * t3) * p.m4;
-  const S t5 = (c4 * t3 + s4 * t1) * p.m4;
-  const S t6 = c4 * t4 + p.m3 * t1 + s4 * t5 + t2;
-  const S t7 = (p.m2 + p.m3) * t3 + c4 * t5 - s4 * t4;
-  const S t8 = 0.012604166666666666 * p.m2 - t0;
-  const S t9 = -0.275 * c4 * p.m4;
-  const S t10 = -0.275 * p.m4 * s4;
-  const S t11 = c4 * t9 + s4 * t10 - 0.1375 * p.m2 - 0.275 * p.m3;
+  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t2 = (S(0.1375) + t1) * S(p.m2);
+  const S t3 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t4 = (c4 * t1 - s4 * t3) * S(p.m4);
+  const S t5 = (c4 * t3 + s4 * t1) * S(p.m4);
+  const S t6 = S(p.m3) * t1 + c4 * t4 + s4 * t5 + t2;
+  const S t7 = (S(p.m2) + S(p.m3)) * t3 + c4 * t5 - s4 * t4;
+  const S t8 = S(0.012604166666666666) * S(p.m2) - t0;
+  const S t9 = -S(0.275) * S(p.m4) * c4;
+  const S t10 = -S(0.275) * S(p.m4) * s4;
+  const S t11 = c4 * t9 + s4 * t10 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t7 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t2 + t0 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t6;
-  M(0, 1) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t10 - s4 * t9) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t11 - t8;
+  M(0, 0) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t7 + S(0.006302083333333333) * S(p.m2) + S(0.035208333333333335) * S(p.m1) + S(0.1375) * t2 + t0 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t6;
+  M(0, 1) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (c4 * t10 - s4 * t9) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t11 - t8;
   M(0, 3) = -t0;
-  M(1, 1) = -0.275 * t11 - t8;
+  M(1, 1) = -S(0.275) * t11 - t8;
   M(1, 3) = -t0;
-  M(2, 2) = p.m3 + p.m4;
+  M(2, 2) = S(p.m3) + S(p.m4);
   M(3, 3) = t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
@@ -175,8 +251,14 @@ Matrix<S> mass_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused
   return M;
 }
 
-template <class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_vector: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
@@ -184,114 +266,132 @@ Vector<S> coriolis_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_un
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
-  const S t2 = t1 - 0.275 * qd[1];
-  const S t3 = p.m2 * t2 - 0.1375 * p.m2 * t0;
-  const S t4 = (0.275 * t0 - t2) * qd[1];
-  const S t5 = p.m3 * t2;
+  const S t1 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = S(p.m2) * t2 - S(0.1375) * S(p.m2) * t0;
+  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t5 = S(p.m3) * t2;
   const S t6 = qd[3] + t0;
-  const S t7 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t7 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
   const S t8 = c4 * t2 - s4 * t7;
-  const S t9 = p.m4 * t8;
+  const S t9 = S(p.m4) * t8;
   const S t10 = qd[1] * t7;
   const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
-  const S t12 = p.m4 * t11 - t6 * t9;
+  const S t12 = S(p.m4) * t11 - t6 * t9;
   const S t13 = c4 * t7 + s4 * t2;
-  const S t14 = p.m4 * t13;
+  const S t14 = S(p.m4) * t13;
   const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
-  const S t16 = p.m4 * t15 + t14 * t6;
-  const S t17 = c4 * t12 + p.m3 * t4 - s4 * t16 - t0 * t5;
-  const S t18 = p.m2 * t4 + t17 - t0 * t3;
-  const S t19 = p.m2 * t7;
-  const S t20 = p.m3 * t7;
-  const S t21 = c4 * t16 + p.m3 * t10 + s4 * t12 + t0 * t20;
-  const S t22 = p.m2 * t10 + t0 * t19 + t21;
+  const S t16 = S(p.m4) * t15 + t14 * t6;
+  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
+  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
+  const S t19 = S(p.m2) * t7;
+  const S t20 = S(p.m3) * t7;
+  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
+  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
   const S t23 = s2 * t18 - c2 * t22;
-  const S t24 = t3 * t7 - 0.1375 * p.m2 * t10 - t19 * t2;
+  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
   const S t25 = t13 * t9 - t14 * t8;
   const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
-  const S t27 = 0.275 * c2 * t23 - 0.275 * (c2 * t18 + s2 * t22) * s2 - t26;
+  const S t27 = S(0.275) * c2 * t23 - S(0.275) * (c2 * t18 + s2 * t22) * s2 - t26;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = 0.325 * t23 + t27;
-  c(1) = -0.275 * t22 - t26;
+  c(0) = S(0.325) * t23 + t27;
+  c(1) = -S(0.275) * t22 - t26;
   c(3) = t25;
   return c;
 }
 
-template <class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "coriolis_matrix: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
-  const S t1 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
-  const S t2 = (c4 * t0 - s4 * t1) * p.m4;
-  const S t3 = (c4 * t1 + s4 * t0) * p.m4;
-  const S t4 = (0.1375 + t0) * p.m2 + c4 * t2 + p.m3 * t0 + s4 * t3;
-  const S t5 = (p.m2 + p.m3) * t1 + c4 * t3 - s4 * t2;
-  const S t6 = (0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2;
-  const S t7 = p.m2 * t6;
-  const S t8 = 0.325 * c2 * qd[1];
+  const S t0 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t1 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t2 = (c4 * t0 - s4 * t1) * S(p.m4);
+  const S t3 = (c4 * t1 + s4 * t0) * S(p.m4);
+  const S t4 = (S(0.1375) + t0) * S(p.m2) + S(p.m3) * t0 + c4 * t2 + s4 * t3;
+  const S t5 = (S(p.m2) + S(p.m3)) * t1 + c4 * t3 - s4 * t2;
+  const S t6 = (S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2;
+  const S t7 = S(p.m2) * t6;
+  const S t8 = S(0.325) * c2 * qd[1];
   const S t9 = c4 * t6 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t8;
-  const S t10 = p.m4 * t9;
+  const S t10 = S(p.m4) * t9;
   const S t11 = c4 * qd[3] * t0 + c4 * t8 + s4 * t6 - qd[3] * s4 * t1;
-  const S t12 = p.m4 * t11;
-  const S t13 = c4 * qd[3] * t3 + c4 * t10 + p.m3 * t6 + s4 * t12 + t7 - qd[3] * s4 * t2;
-  const S t14 = (p.m2 + p.m3) * t8 + c4 * t12 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t10;
-  const S t15 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t14 + ((0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2) * t4 + 0.1375 * t7 + 0.325 * c2 * qd[1] * t5 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t13;
-  const S t16 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
-  const S t17 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
-  const S t18 = (c4 * t16 - s4 * t17) * p.m4;
-  const S t19 = (c4 * t17 + s4 * t16) * p.m4;
-  const S t20 = (0.1375 * qd[0] + 0.1375 * qd[1] + t16) * p.m2;
-  const S t21 = c4 * t18 + p.m3 * t16 + s4 * t19 + t20;
-  const S t22 = c4 * t19 + p.m2 * t17 + p.m3 * t17 - s4 * t18;
-  const S t23 = -0.275 * c4 * p.m4;
-  const S t24 = -0.275 * p.m4 * s4;
-  const S t25 = c4 * t23 + s4 * t24 - 0.1375 * p.m2 - 0.275 * p.m3;
+  const S t12 = S(p.m4) * t11;
+  const S t13 = S(p.m3) * t6 + c4 * qd[3] * t3 + c4 * t10 + s4 * t12 + t7 - qd[3] * s4 * t2;
+  const S t14 = (S(p.m2) + S(p.m3)) * t8 + c4 * t12 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t10;
+  const S t15 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t14 + ((S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2) * t4 + S(0.1375) * t7 + S(0.325) * c2 * qd[1] * t5 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t13;
+  const S t16 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2 - S(0.275) * qd[1];
+  const S t17 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t18 = (c4 * t16 - s4 * t17) * S(p.m4);
+  const S t19 = (c4 * t17 + s4 * t16) * S(p.m4);
+  const S t20 = (S(0.1375) * qd[0] + S(0.1375) * qd[1] + t16) * S(p.m2);
+  const S t21 = S(p.m3) * t16 + c4 * t18 + s4 * t19 + t20;
+  const S t22 = S(p.m2) * t17 + S(p.m3) * t17 + c4 * t19 - s4 * t18;
+  const S t23 = -S(0.275) * S(p.m4) * c4;
+  const S t24 = -S(0.275) * S(p.m4) * s4;
+  const S t25 = c4 * t23 + s4 * t24 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
   const S t26 = c4 * t24 - s4 * t23;
-  const S t27 = (0.325 * qd[0] + 0.55 * c2 * qd[0]) * s2 - 0.55 * c2 * qd[0] * s2;
-  const S t28 = p.m2 * t27;
-  const S t29 = 0.325 * c2 * qd[0];
-  const S t30 = 0.275 * qd[3] * s4 + c4 * t27 - s4 * t29;
-  const S t31 = p.m4 * t30;
-  const S t32 = c4 * t29 + s4 * t27 - 0.275 * c4 * qd[3];
-  const S t33 = p.m4 * t32;
-  const S t34 = c4 * qd[3] * t24 + c4 * t31 + p.m3 * t27 + s4 * t33 + t28 - qd[3] * s4 * t23;
-  const S t35 = (p.m2 + p.m3) * t29 + c4 * t33 - c4 * qd[3] * t23 - qd[3] * s4 * t24 - s4 * t31;
-  const S t36 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t35 + ((0.325 + 0.55 * c2) * qd[1] * s2 - 0.55 * c2 * qd[1] * s2) * t25 + (0.325 * t22 - 0.55 * s2 * t21) * c2 + (0.325 + 0.55 * c2) * s2 * t21 + 0.1375 * t28 + 0.325 * c2 * qd[1] * t26 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t34;
-  const S t37 = 0.325 * qd[0] * t5 + 0.325 * t22 - 0.55 * qd[0] * s2 * t4 - 0.55 * s2 * t21;
-  const S t38 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t4 - (0.325 + 0.55 * c2) * t21;
-  const S t39 = 0.1375 * t7 + s2 * t38 - 0.275 * t13 - c2 * t37;
-  const S t40 = 0.325 * qd[0] * t26 - 0.55 * qd[0] * s2 * t25;
-  const S t41 = -(0.325 * qd[0] + 0.55 * c2 * qd[0]) * t25;
-  const S t42 = 0.1375 * t28 + s2 * t41 - 0.275 * t34 - c2 * t40;
+  const S t27 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t28 = S(p.m2) * t27;
+  const S t29 = S(0.325) * c2 * qd[0];
+  const S t30 = S(0.275) * qd[3] * s4 + c4 * t27 - s4 * t29;
+  const S t31 = S(p.m4) * t30;
+  const S t32 = c4 * t29 + s4 * t27 - S(0.275) * c4 * qd[3];
+  const S t33 = S(p.m4) * t32;
+  const S t34 = S(p.m3) * t27 + c4 * qd[3] * t24 + c4 * t31 + s4 * t33 + t28 - qd[3] * s4 * t23;
+  const S t35 = (S(p.m2) + S(p.m3)) * t29 + c4 * t33 - c4 * qd[3] * t23 - qd[3] * s4 * t24 - s4 * t31;
+  const S t36 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t35 + ((S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2) * t25 + (S(0.325) * t22 - S(0.55) * s2 * t21) * c2 + (S(0.325) + S(0.55) * c2) * s2 * t21 + S(0.1375) * t28 + S(0.325) * c2 * qd[1] * t26 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t34;
+  const S t37 = S(0.325) * qd[0] * t5 + S(0.325) * t22 - S(0.55) * qd[0] * s2 * t4 - S(0.55) * s2 * t21;
+  const S t38 = -(S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * t4 - (S(0.325) + S(0.55) * c2) * t21;
+  const S t39 = S(0.1375) * t7 + s2 * t38 - S(0.275) * t13 - c2 * t37;
+  const S t40 = S(0.325) * qd[0] * t26 - S(0.55) * qd[0] * s2 * t25;
+  const S t41 = -(S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * t25;
+  const S t42 = S(0.1375) * t28 + s2 * t41 - S(0.275) * t34 - c2 * t40;
   const S t43 = t0 * t19 + t16 * t3 - t1 * t18 - t17 * t2;
   const S t44 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
-  const S t45 = t16 * t24 - 0.275 * t19 - t17 * t23;
-  const S t46 = t16 * t23 + t17 * t24 - 0.275 * t18;
+  const S t45 = t16 * t24 - S(0.275) * t19 - t17 * t23;
+  const S t46 = t16 * t23 + t17 * t24 - S(0.275) * t18;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = 0.5 * t15;
-  C(0, 1) = 0.5 * t36;
-  C(1, 0) = 0.5 * t39;
-  C(1, 1) = 0.5 * t42;
-  C(3, 0) = 0.5 * s4 * t44 - 0.5 * c4 * t43;
-  C(3, 1) = 0.5 * s4 * t46 - 0.5 * c4 * t45;
+  C(0, 0) = S(0.5) * t15;
+  C(0, 1) = S(0.5) * t36;
+  C(1, 0) = S(0.5) * t39;
+  C(1, 1) = S(0.5) * t42;
+  C(3, 0) = S(0.5) * s4 * t44 - S(0.5) * c4 * t43;
+  C(3, 1) = S(0.5) * s4 * t46 - S(0.5) * c4 * t45;
   return C;
 }
 
-template <class S>
-Vector<S> gravity_vector([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
+template <class Q, class S>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "gravity_vector: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
   Vector<S> g = Vector<S>::Zero();
-  g(2) = -9.81 * p.m3 - 9.81 * p.m4;
+  g(2) = -S(9.81) * S(p.m3) - S(9.81) * S(p.m4);
   return g;
 }
 
-template <class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class S>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
@@ -299,48 +399,57 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_u
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = (0.275 * c2 * qdd[0] + 0.325 * qdd[0]) * s2 - 0.275 * c2 * qdd[0] * s2;
-  const S t2 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
-  const S t3 = t2 - 0.275 * qd[1];
-  const S t4 = (0.275 * t0 - t3) * qd[1] + t1;
-  const S t5 = p.m2 * t3 - 0.1375 * p.m2 * t0;
-  const S t6 = p.m3 * t3;
+  const S t1 = (S(0.275) * c2 * qdd[0] + S(0.325) * qdd[0]) * s2 - S(0.275) * c2 * qdd[0] * s2;
+  const S t2 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t3 = t2 - S(0.275) * qd[1];
+  const S t4 = (S(0.275) * t0 - t3) * qd[1] + t1;
+  const S t5 = S(p.m2) * t3 - S(0.1375) * S(p.m2) * t0;
+  const S t6 = S(p.m3) * t3;
   const S t7 = qd[3] + t0;
-  const S t8 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t8 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
   const S t9 = c4 * t3 - s4 * t8;
-  const S t10 = -(0.275 * c2 * qdd[0] + 0.325 * qdd[0]) * c2 - 0.275 * qdd[0] * s2 * s2;
-  const S t11 = qd[1] * t8 + t10 - 0.275 * qdd[1];
+  const S t10 = -(S(0.275) * c2 * qdd[0] + S(0.325) * qdd[0]) * c2 - S(0.275) * qdd[0] * s2 * s2;
+  const S t11 = qd[1] * t8 + t10 - S(0.275) * qdd[1];
   const S t12 = c4 * t4 + qd[3] * t9 + s4 * t11;
-  const S t13 = p.m4 * t9;
-  const S t14 = p.m4 * t12 - t13 * t7;
+  const S t13 = S(p.m4) * t9;
+  const S t14 = S(p.m4) * t12 - t13 * t7;
   const S t15 = c4 * t8 + s4 * t3;
   const S t16 = c4 * t11 - qd[3] * t15 - s4 * t4;
-  const S t17 = p.m4 * t15;
-  const S t18 = p.m4 * t16 + t17 * t7;
-  const S t19 = c4 * t14 + p.m3 * t4 - s4 * t18 - t0 * t6;
-  const S t20 = p.m2 * t4 + t19 - t0 * t5;
+  const S t17 = S(p.m4) * t15;
+  const S t18 = S(p.m4) * t16 + t17 * t7;
+  const S t19 = S(p.m3) * t4 + c4 * t14 - s4 * t18 - t0 * t6;
+  const S t20 = S(p.m2) * t4 + t19 - t0 * t5;
   const S t21 = -qdd[0] - qdd[1];
-  const S t22 = p.m2 * t8;
-  const S t23 = p.m2 * t11 + t0 * t22 - 0.1375 * p.m2 * t21;
-  const S t24 = p.m3 * t8;
-  const S t25 = c4 * t18 + p.m3 * t11 + s4 * t14 + t0 * t24;
+  const S t22 = S(p.m2) * t8;
+  const S t23 = S(p.m2) * t11 + t0 * t22 - S(0.1375) * S(p.m2) * t21;
+  const S t24 = S(p.m3) * t8;
+  const S t25 = S(p.m3) * t11 + c4 * t18 + s4 * t14 + t0 * t24;
   const S t26 = t23 + t25;
   const S t27 = s2 * t20 - c2 * t26;
-  const S t28 = 0.025208333333333333 * p.m2 * t21 + t5 * t8 - 0.1375 * p.m2 * t11 - t22 * t3;
-  const S t29 = 0.5 * (qdd[3] + t21) * p.m4 * p.r4 * p.r4 + t13 * t15 - t17 * t9;
+  const S t28 = S(0.025208333333333333) * S(p.m2) * t21 + t5 * t8 - S(0.1375) * S(p.m2) * t11 - t22 * t3;
+  const S t29 = S(0.5) * (qdd[3] + t21) * S(p.m4) * S(p.r4) * S(p.r4) + t13 * t15 - t17 * t9;
   const S t30 = t28 + t29 + t6 * t8 - t24 * t3;
-  const S t31 = 0.275 * c2 * t27 - 0.017604166666666667 * p.m1 * qdd[0] - 0.275 * (c2 * t20 + s2 * t26) * s2 - t30;
-  const S t32 = qdd[2] - 9.81;
+  const S t31 = S(0.275) * c2 * t27 - S(0.017604166666666667) * S(p.m1) * qdd[0] - S(0.275) * (c2 * t20 + s2 * t26) * s2 - t30;
+  const S t32 = qdd[2] - S(9.81);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = 0.0528125 * p.m1 * qdd[0] + 0.325 * t27 + t31;
-  tau(1) = -0.275 * t26 - t30;
-  tau(2) = p.m3 * t32 + p.m4 * t32;
+  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t27 + t31;
+  tau(1) = -S(0.275) * t26 - t30;
+  tau(2) = S(p.m3) * t32 + S(p.m4) * t32;
   tau(3) = t29;
   return tau;
 }
 
-template <class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& tau, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class S>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
@@ -348,103 +457,585 @@ Vector<S> forward_dynamics([[maybe_unused]] const Configuration<S>& q, [[maybe_u
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2;
-  const S t2 = t1 - 0.275 * qd[1];
-  const S t3 = p.m2 * t2 - 0.1375 * p.m2 * t0;
-  const S t4 = (0.275 * t0 - t2) * qd[1];
-  const S t5 = p.m3 * t2;
+  const S t1 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = S(p.m2) * t2 - S(0.1375) * S(p.m2) * t0;
+  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t5 = S(p.m3) * t2;
   const S t6 = qd[3] + t0;
-  const S t7 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t7 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
   const S t8 = c4 * t2 - s4 * t7;
-  const S t9 = p.m4 * t8;
+  const S t9 = S(p.m4) * t8;
   const S t10 = qd[1] * t7;
   const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
-  const S t12 = p.m4 * t11 - t6 * t9;
+  const S t12 = S(p.m4) * t11 - t6 * t9;
   const S t13 = c4 * t7 + s4 * t2;
-  const S t14 = p.m4 * t13;
+  const S t14 = S(p.m4) * t13;
   const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
-  const S t16 = p.m4 * t15 + t14 * t6;
-  const S t17 = c4 * t12 + p.m3 * t4 - s4 * t16 - t0 * t5;
-  const S t18 = p.m2 * t4 + t17 - t0 * t3;
-  const S t19 = p.m2 * t7;
-  const S t20 = p.m3 * t7;
-  const S t21 = c4 * t16 + p.m3 * t10 + s4 * t12 + t0 * t20;
-  const S t22 = p.m2 * t10 + t0 * t19 + t21;
+  const S t16 = S(p.m4) * t15 + t14 * t6;
+  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
+  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
+  const S t19 = S(p.m2) * t7;
+  const S t20 = S(p.m3) * t7;
+  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
+  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
   const S t23 = s2 * t18 - c2 * t22;
-  const S t24 = t3 * t7 - 0.1375 * p.m2 * t10 - t19 * t2;
+  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
   const S t25 = t13 * t9 - t14 * t8;
   const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
-  const S t27 = 0.275 * c2 * t23 - 0.275 * (c2 * t18 + s2 * t22) * s2 - t26;
-  const S t28 = tau[0] - 0.325 * t23 - t27;
-  const S t29 = 0.5 * p.m4 * p.r4 * p.r4;
-  const S t30 = -(0.275 * c2 + 0.325) * c2 - 0.275 * s2 * s2;
-  const S t31 = (0.1375 + t30) * p.m2;
-  const S t32 = (0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2;
-  const S t33 = (c4 * t30 - s4 * t32) * p.m4;
-  const S t34 = (c4 * t32 + s4 * t30) * p.m4;
-  const S t35 = c4 * t33 + p.m3 * t30 + s4 * t34 + t31;
-  const S t36 = (p.m2 + p.m3) * t32 + c4 * t34 - s4 * t33;
-  const S t37 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * t36 + 0.006302083333333333 * p.m2 + 0.035208333333333335 * p.m1 + 0.1375 * t31 + t29 - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t35;
-  const S t38 = 1.0 / t37;
-  const S t39 = 0.012604166666666666 * p.m2 - t29;
-  const S t40 = -0.275 * c4 * p.m4;
-  const S t41 = -0.275 * p.m4 * s4;
-  const S t42 = c4 * t40 + s4 * t41 - 0.1375 * p.m2 - 0.275 * p.m3;
-  const S t43 = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (c4 * t41 - s4 * t40) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t42 - t39;
+  const S t27 = S(0.275) * c2 * t23 - S(0.275) * (c2 * t18 + s2 * t22) * s2 - t26;
+  const S t28 = tau[0] - S(0.325) * t23 - t27;
+  const S t29 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t30 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t31 = (S(0.1375) + t30) * S(p.m2);
+  const S t32 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t33 = (c4 * t30 - s4 * t32) * S(p.m4);
+  const S t34 = (c4 * t32 + s4 * t30) * S(p.m4);
+  const S t35 = S(p.m3) * t30 + c4 * t33 + s4 * t34 + t31;
+  const S t36 = (S(p.m2) + S(p.m3)) * t32 + c4 * t34 - s4 * t33;
+  const S t37 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t36 + S(0.006302083333333333) * S(p.m2) + S(0.035208333333333335) * S(p.m1) + S(0.1375) * t31 + t29 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t35;
+  const S t38 = S(1.0) / t37;
+  const S t39 = S(0.012604166666666666) * S(p.m2) - t29;
+  const S t40 = -S(0.275) * S(p.m4) * c4;
+  const S t41 = -S(0.275) * S(p.m4) * s4;
+  const S t42 = c4 * t40 + s4 * t41 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
+  const S t43 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (c4 * t41 - s4 * t40) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t42 - t39;
   const S t44 = t38 * t43;
   const S t45 = -t29 * t38;
-  const S t46 = -0.275 * t42 - t37 * t44 * t44 - t39;
-  const S t47 = 1.0 / t46;
+  const S t46 = -S(0.275) * t42 - t37 * t44 * t44 - t39;
+  const S t47 = S(1.0) / t46;
   const S t48 = -(t29 + t37 * t44 * t45) * t47;
   const S t49 = t29 - t37 * t45 * t45 - t46 * t48 * t48;
-  const S t50 = 0.275 * t22 + t26 + tau[1] - t28 * t44;
+  const S t50 = S(0.275) * t22 + t26 + tau[1] - t28 * t44;
   const S t51 = tau[3] - t25 - t28 * t45 - t48 * t50;
   const S t52 = t51 / t49;
   const S t53 = t47 * t50 - t48 * t52;
   Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = t28 * t38 - t44 * t53 - t45 * t52;
   qdd(1) = t53;
-  qdd(2) = (9.81 * p.m3 + 9.81 * p.m4 + tau[2]) / (p.m3 + p.m4);
+  qdd(2) = (S(9.81) * S(p.m3) + S(9.81) * S(p.m4) + tau[2]) / (S(p.m3) + S(p.m4));
   qdd(3) = t52;
   return qdd;
 }
 
-template <class S>
-S kinetic_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "kinetic_energy: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = (0.275 * c2 * qd[0] + 0.325 * qd[0]) * s2 - 0.275 * c2 * qd[0] * s2;
+  const S t0 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
   const S t1 = -qd[0] - qd[1];
-  const S t2 = -(0.275 * c2 * qd[0] + 0.325 * qd[0]) * c2 - 0.275 * qd[0] * s2 * s2 - 0.275 * qd[1];
-  const S t3 = t2 - 0.1375 * t1;
-  const S t4 = 0.0031510416666666666 * p.m2 * t1 * t1 + 0.5 * (t0 * t0 + t3 * t3) * p.m2;
-  const S t5 = 0.5 * (qd[2] * qd[2] + t0 * t0 + t2 * t2) * p.m3;
+  const S t2 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2 - S(0.275) * qd[1];
+  const S t3 = t2 - S(0.1375) * t1;
+  const S t4 = S(0.0031510416666666666) * S(p.m2) * t1 * t1 + S(0.5) * (t0 * t0 + t3 * t3) * S(p.m2);
+  const S t5 = S(0.5) * (qd[2] * qd[2] + t0 * t0 + t2 * t2) * S(p.m3);
   const S t6 = c4 * t0 + s4 * t2;
   const S t7 = c4 * t2 - s4 * t0;
   const S t8 = qd[3] + t1;
-  const S t9 = 0.25 * p.m4 * p.r4 * p.r4 * t8 * t8 + 0.5 * (qd[2] * qd[2] + t6 * t6 + t7 * t7) * p.m4;
-  return S(0.017604166666666667 * p.m1 * qd[0] * qd[0] + t4 + t5 + t9);
+  const S t9 = S(0.25) * S(p.m4) * S(p.r4) * S(p.r4) * t8 * t8 + S(0.5) * (qd[2] * qd[2] + t6 * t6 + t7 * t7) * S(p.m4);
+  return S(S(0.017604166666666667) * S(p.m1) * qd[0] * qd[0] + t4 + t5 + t9);
 }
 
-template <class S>
-S potential_energy([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Params& p) {
-  const S t0 = 9.81 * q[2] - 3.79647;
-  return S((4.905 * p.l3 - t0) * p.m3 + 3.79647 * p.m1 + 3.79647 * p.m2 - p.m4 * t0);
+template <class Q, class S>
+S potential_energy(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "potential_energy: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  const S t0 = S(9.81) * q[2] - S(3.79647);
+  return S((S(4.905) * S(p.l3) - t0) * S(p.m3) + S(3.79647) * S(p.m1) + S(3.79647) * S(p.m2) - S(p.m4) * t0);
 }
 
-template <class S>
-Vector<S> friction_torque([[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Params& p) {
+template <class Qd, class S>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "friction_torque: qd is a vector of nv entries");
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
   Vector<S> tau_f = Vector<S>::Zero();
   return tau_f;
 }
 
-template <int Frame, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_unused]] const Wrench<S>& F_tip, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class S>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "nonlinear_effects: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = -qd[0] - qd[1];
+  const S t1 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = S(p.m2) * t2 - S(0.1375) * S(p.m2) * t0;
+  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t5 = S(p.m3) * t2;
+  const S t6 = qd[3] + t0;
+  const S t7 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t8 = c4 * t2 - s4 * t7;
+  const S t9 = S(p.m4) * t8;
+  const S t10 = qd[1] * t7;
+  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
+  const S t12 = S(p.m4) * t11 - t6 * t9;
+  const S t13 = c4 * t7 + s4 * t2;
+  const S t14 = S(p.m4) * t13;
+  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
+  const S t16 = S(p.m4) * t15 + t14 * t6;
+  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
+  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
+  const S t19 = S(p.m2) * t7;
+  const S t20 = S(p.m3) * t7;
+  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
+  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
+  const S t23 = s2 * t18 - c2 * t22;
+  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
+  const S t25 = t13 * t9 - t14 * t8;
+  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
+  const S t27 = S(0.275) * c2 * t23 - S(0.275) * (c2 * t18 + s2 * t22) * s2 - t26;
+  Vector<S> h = Vector<S>::Zero();
+  h(0) = S(0.325) * t23 + t27;
+  h(1) = -S(0.275) * t22 - t26;
+  h(2) = -S(9.81) * S(p.m3) - S(9.81) * S(p.m4);
+  h(3) = t25;
+  return h;
+}
+
+template <class Q, class Qd, class S>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "dynamics_terms: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t2 = (S(0.1375) + t1) * S(p.m2);
+  const S t3 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t4 = (c4 * t1 - s4 * t3) * S(p.m4);
+  const S t5 = (c4 * t3 + s4 * t1) * S(p.m4);
+  const S t6 = S(p.m3) * t1 + c4 * t4 + s4 * t5 + t2;
+  const S t7 = (S(p.m2) + S(p.m3)) * t3 + c4 * t5 - s4 * t4;
+  const S t8 = S(0.012604166666666666) * S(p.m2) - t0;
+  const S t9 = -S(0.275) * S(p.m4) * c4;
+  const S t10 = -S(0.275) * S(p.m4) * s4;
+  const S t11 = c4 * t9 + s4 * t10 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
+  const S t12 = -qd[0] - qd[1];
+  const S t13 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t14 = t13 - S(0.275) * qd[1];
+  const S t15 = S(p.m2) * t14 - S(0.1375) * S(p.m2) * t12;
+  const S t16 = (S(0.275) * t12 - t14) * qd[1];
+  const S t17 = S(p.m3) * t14;
+  const S t18 = qd[3] + t12;
+  const S t19 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t20 = c4 * t14 - s4 * t19;
+  const S t21 = S(p.m4) * t20;
+  const S t22 = qd[1] * t19;
+  const S t23 = c4 * t16 + qd[3] * t20 + s4 * t22;
+  const S t24 = S(p.m4) * t23 - t18 * t21;
+  const S t25 = c4 * t19 + s4 * t14;
+  const S t26 = S(p.m4) * t25;
+  const S t27 = c4 * t22 - qd[3] * t25 - s4 * t16;
+  const S t28 = S(p.m4) * t27 + t18 * t26;
+  const S t29 = S(p.m3) * t16 + c4 * t24 - s4 * t28 - t12 * t17;
+  const S t30 = S(p.m2) * t16 + t29 - t12 * t15;
+  const S t31 = S(p.m2) * t19;
+  const S t32 = S(p.m3) * t19;
+  const S t33 = S(p.m3) * t22 + c4 * t28 + s4 * t24 + t12 * t32;
+  const S t34 = S(p.m2) * t22 + t12 * t31 + t33;
+  const S t35 = s2 * t30 - c2 * t34;
+  const S t36 = t15 * t19 - S(0.1375) * S(p.m2) * t22 - t14 * t31;
+  const S t37 = t21 * t25 - t20 * t26;
+  const S t38 = t17 * t19 + t36 + t37 - t14 * t32;
+  const S t39 = S(0.275) * c2 * t35 - S(0.275) * (c2 * t30 + s2 * t34) * s2 - t38;
+  Matrix<S> M = Matrix<S>::Zero();
+  M(0, 0) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t7 + S(0.006302083333333333) * S(p.m2) + S(0.035208333333333335) * S(p.m1) + S(0.1375) * t2 + t0 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t6;
+  M(0, 1) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (c4 * t10 - s4 * t9) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t11 - t8;
+  M(0, 3) = -t0;
+  M(1, 1) = -S(0.275) * t11 - t8;
+  M(1, 3) = -t0;
+  M(2, 2) = S(p.m3) + S(p.m4);
+  M(3, 3) = t0;
+  M(1, 0) = M(0, 1);
+  M(3, 0) = M(0, 3);
+  M(3, 1) = M(1, 3);
+  Vector<S> h = Vector<S>::Zero();
+  h(0) = S(0.325) * t35 + t39;
+  h(1) = -S(0.275) * t34 - t38;
+  h(2) = -S(9.81) * S(p.m3) - S(9.81) * S(p.m4);
+  h(3) = t37;
+  return {M, h};
+}
+
+template <class Q, class Qd, class Qdd, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_derivatives: qdd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = -qd[0] - qd[1];
+  const S t1 = (S(0.275) * c2 * qdd[0] + S(0.325) * qdd[0]) * s2 - S(0.275) * c2 * qdd[0] * s2;
+  const S t2 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t3 = t2 - S(0.275) * qd[1];
+  const S t4 = (S(0.275) * t0 - t3) * qd[1] + t1;
+  const S t5 = S(p.m2) * t3 - S(0.1375) * S(p.m2) * t0;
+  const S t6 = S(p.m3) * t3;
+  const S t7 = qd[3] + t0;
+  const S t8 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t9 = c4 * t3 - s4 * t8;
+  const S t10 = -(S(0.275) * c2 * qdd[0] + S(0.325) * qdd[0]) * c2 - S(0.275) * qdd[0] * s2 * s2;
+  const S t11 = qd[1] * t8 + t10 - S(0.275) * qdd[1];
+  const S t12 = c4 * t4 + qd[3] * t9 + s4 * t11;
+  const S t13 = S(p.m4) * t9;
+  const S t14 = S(p.m4) * t12 - t13 * t7;
+  const S t15 = c4 * t8 + s4 * t3;
+  const S t16 = c4 * t11 - qd[3] * t15 - s4 * t4;
+  const S t17 = S(p.m4) * t15;
+  const S t18 = S(p.m4) * t16 + t17 * t7;
+  const S t19 = S(p.m3) * t4 + c4 * t14 - s4 * t18 - t0 * t6;
+  const S t20 = S(p.m2) * t4 + t19 - t0 * t5;
+  const S t21 = S(p.m2) * t8;
+  const S t22 = S(0.1375) * (qdd[0] + qdd[1]) * S(p.m2) + S(p.m2) * t11 + t0 * t21;
+  const S t23 = S(p.m3) * t8;
+  const S t24 = S(p.m3) * t11 + c4 * t18 + s4 * t14 + t0 * t23;
+  const S t25 = t22 + t24;
+  const S t26 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t27 = S(p.m2) * t26;
+  const S t28 = S(0.325) * c2 * qdd[0] - qd[1] * t26;
+  const S t29 = S(p.m3) * t26;
+  const S t30 = S(0.325) * c2 * qd[0];
+  const S t31 = c4 * t26 - s4 * t30;
+  const S t32 = S(p.m4) * t31;
+  const S t33 = (S(0.325) * qdd[0] + S(0.55) * c2 * qdd[0]) * s2 - S(0.55) * c2 * qdd[0] * s2;
+  const S t34 = qd[1] * t30 + t33;
+  const S t35 = c4 * t28 + qd[3] * t31 + s4 * t34;
+  const S t36 = S(p.m4) * t35 - t32 * t7;
+  const S t37 = c4 * t30 + s4 * t26;
+  const S t38 = S(p.m4) * t37;
+  const S t39 = c4 * t34 - qd[3] * t37 - s4 * t28;
+  const S t40 = S(p.m4) * t39 + t38 * t7;
+  const S t41 = S(p.m3) * t28 + c4 * t36 - s4 * t40 - t0 * t29;
+  const S t42 = S(p.m2) * t28 + t41 - t0 * t27;
+  const S t43 = S(p.m2) * t30;
+  const S t44 = S(p.m3) * t30;
+  const S t45 = S(p.m3) * t34 + c4 * t40 + s4 * t36 + t0 * t44;
+  const S t46 = S(p.m2) * t34 + t0 * t43 + t45;
+  const S t47 = c2 * t20 + s2 * t25 + s2 * t42 - c2 * t46;
+  const S t48 = t27 * t8 + t30 * t5 - S(0.1375) * S(p.m2) * t34 - t21 * t26 - t3 * t43;
+  const S t49 = t29 * t8 + t30 * t6 - t23 * t26 - t3 * t44;
+  const S t50 = t13 * t37 + t15 * t32 - t17 * t31 - t38 * t9;
+  const S t51 = t48 + t49 + t50;
+  const S t52 = c2 * t25 + c2 * t42 + s2 * t46 - s2 * t20;
+  const S t53 = S(0.275) * (c2 * t25 - s2 * t20) * s2 + S(0.275) * c2 * t47 - S(0.275) * (c2 * t20 + s2 * t25) * c2 - S(0.275) * s2 * t52 - t51;
+  const S t54 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t55 = -S(0.275) * qd[1] - qd[1] * t54;
+  const S t56 = S(0.1375) * S(p.m2) + S(p.m2) * t54;
+  const S t57 = S(p.m3) * t54;
+  const S t58 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t59 = c4 * t54 - s4 * t58;
+  const S t60 = S(p.m4) * t59;
+  const S t61 = qd[1] * t58;
+  const S t62 = c4 * t55 + qd[3] * t59 + s4 * t61;
+  const S t63 = S(p.m4) * t62 + t13 - t60 * t7;
+  const S t64 = c4 * t58 + s4 * t54;
+  const S t65 = S(p.m4) * t64;
+  const S t66 = c4 * t61 - qd[3] * t64 - s4 * t55;
+  const S t67 = S(p.m4) * t66 + t65 * t7 - t17;
+  const S t68 = S(p.m3) * t55 + c4 * t63 + t6 - s4 * t67 - t0 * t57;
+  const S t69 = S(p.m2) * t55 + t5 + t68 - t0 * t56;
+  const S t70 = S(p.m2) * t58;
+  const S t71 = S(p.m3) * t58;
+  const S t72 = S(p.m3) * t61 + c4 * t67 + s4 * t63 + t0 * t71 - t23;
+  const S t73 = S(p.m2) * t61 + t0 * t70 + t72 - t21;
+  const S t74 = s2 * t69 - c2 * t73;
+  const S t75 = t5 * t58 + t56 * t8 - S(0.1375) * S(p.m2) * t61 - t21 * t54 - t3 * t70;
+  const S t76 = t57 * t8 + t58 * t6 - t23 * t54 - t3 * t71;
+  const S t77 = t13 * t64 + t15 * t60 - t17 * t59 - t65 * t9;
+  const S t78 = t75 + t76 + t77;
+  const S t79 = S(0.275) * c2 * t74 - S(0.275) * (c2 * t69 + s2 * t73) * s2 - t78;
+  const S t80 = S(0.275) * t0 - t3;
+  const S t81 = S(0.1375) * S(p.m2) * t0 + S(p.m2) * t80 + t5;
+  const S t82 = S(0.275) * S(p.m3) * t0 + S(p.m3) * t80 + t6;
+  const S t83 = -S(0.275) * S(p.m4) * c4;
+  const S t84 = c4 * t80 + s4 * t8 - S(0.275) * c4 * qd[3];
+  const S t85 = S(p.m4) * t84 + t13 - t7 * t83;
+  const S t86 = -S(0.275) * S(p.m4) * s4;
+  const S t87 = S(0.275) * qd[3] * s4 + c4 * t8 - s4 * t80;
+  const S t88 = S(p.m4) * t87 + t7 * t86 - t17;
+  const S t89 = c4 * t85 + t81 + t82 - s4 * t88;
+  const S t90 = S(p.m3) * t8 + c4 * t88 + s4 * t85 - t23;
+  const S t91 = S(p.m2) * t8 + t90 - t21;
+  const S t92 = s2 * t89 - c2 * t91;
+  const S t93 = S(0.275) * c4 * t17 + t15 * t83 - S(0.275) * s4 * t13 - t86 * t9;
+  const S t94 = S(0.275) * t23 + t93 - S(0.275) * S(p.m3) * t8;
+  const S t95 = S(0.275) * t21 + t94 - S(0.275) * S(p.m2) * t8;
+  const S t96 = S(0.275) * c2 * t92 - S(0.275) * (c2 * t89 + s2 * t91) * s2 - t95;
+  const S t97 = S(p.m4) * t9 - t13;
+  const S t98 = t17 - S(p.m4) * t15;
+  const S t99 = c4 * t97 - s4 * t98;
+  const S t100 = c4 * t98 + s4 * t97;
+  const S t101 = s2 * t99 - c2 * t100;
+  const S t102 = S(0.275) * c2 * t101 - S(0.275) * (c2 * t99 + s2 * t100) * s2;
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  dtau_dq(0, 1) = S(0.325) * t47 + t53;
+  dtau_dq(1, 1) = -S(0.275) * t46 - t51;
+  dtau_dq(3, 1) = t50;
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  dtau_dqd(0, 0) = S(0.325) * t74 + t79;
+  dtau_dqd(0, 1) = S(0.325) * t92 + t96;
+  dtau_dqd(0, 3) = S(0.325) * t101 + t102;
+  dtau_dqd(1, 0) = -S(0.275) * t73 - t78;
+  dtau_dqd(1, 1) = -S(0.275) * t91 - t95;
+  dtau_dqd(1, 3) = -S(0.275) * t100;
+  dtau_dqd(3, 0) = t77;
+  dtau_dqd(3, 1) = t93;
+  return {dtau_dq, dtau_dqd};
+}
+
+template <class Q, class Qd, class Tau, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: qd is a vector of nv entries");
+  static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
+                "forward_dynamics_derivatives: tau is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t2 = (S(0.1375) + t1) * S(p.m2);
+  const S t3 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t4 = c4 * t1 - s4 * t3;
+  const S t5 = S(p.m4) * t4;
+  const S t6 = c4 * t3 + s4 * t1;
+  const S t7 = S(p.m4) * t6;
+  const S t8 = S(p.m3) * t1 + c4 * t5 + s4 * t7 + t2;
+  const S t9 = (S(p.m2) + S(p.m3)) * t3 + c4 * t7 - s4 * t5;
+  const S t10 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t9 + S(0.006302083333333333) * S(p.m2) + S(0.035208333333333335) * S(p.m1) + S(0.1375) * t2 + t0 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t8;
+  const S t11 = S(1.0) / t10;
+  const S t12 = S(0.012604166666666666) * S(p.m2) - t0;
+  const S t13 = -S(0.275) * S(p.m4) * c4;
+  const S t14 = -S(0.275) * S(p.m4) * s4;
+  const S t15 = c4 * t13 + s4 * t14 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
+  const S t16 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (c4 * t14 - s4 * t13) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t15 - t12;
+  const S t17 = t11 * t16;
+  const S t18 = -t0 * t11;
+  const S t19 = -qd[0] - qd[1];
+  const S t20 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t21 = t20 - S(0.275) * qd[1];
+  const S t22 = S(p.m2) * t21 - S(0.1375) * S(p.m2) * t19;
+  const S t23 = (S(0.275) * t19 - t21) * qd[1];
+  const S t24 = S(p.m3) * t21;
+  const S t25 = qd[3] + t19;
+  const S t26 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t27 = c4 * t21 - s4 * t26;
+  const S t28 = S(p.m4) * t27;
+  const S t29 = qd[1] * t26;
+  const S t30 = c4 * t23 + qd[3] * t27 + s4 * t29;
+  const S t31 = S(p.m4) * t30 - t25 * t28;
+  const S t32 = c4 * t26 + s4 * t21;
+  const S t33 = S(p.m4) * t32;
+  const S t34 = c4 * t29 - qd[3] * t32 - s4 * t23;
+  const S t35 = S(p.m4) * t34 + t25 * t33;
+  const S t36 = S(p.m3) * t23 + c4 * t31 - s4 * t35 - t19 * t24;
+  const S t37 = S(p.m2) * t23 + t36 - t19 * t22;
+  const S t38 = S(p.m2) * t26;
+  const S t39 = S(p.m3) * t26;
+  const S t40 = S(p.m3) * t29 + c4 * t35 + s4 * t31 + t19 * t39;
+  const S t41 = S(p.m2) * t29 + t19 * t38 + t40;
+  const S t42 = s2 * t37 - c2 * t41;
+  const S t43 = t22 * t26 - S(0.1375) * S(p.m2) * t29 - t21 * t38;
+  const S t44 = t28 * t32 - t27 * t33;
+  const S t45 = t24 * t26 + t43 + t44 - t21 * t39;
+  const S t46 = S(0.275) * c2 * t42 - S(0.275) * (c2 * t37 + s2 * t41) * s2 - t45;
+  const S t47 = tau[0] - S(0.325) * t42 - t46;
+  const S t48 = -S(0.275) * t15 - t10 * t17 * t17 - t12;
+  const S t49 = S(1.0) / t48;
+  const S t50 = -(t0 + t10 * t17 * t18) * t49;
+  const S t51 = t0 - t10 * t18 * t18 - t48 * t50 * t50;
+  const S t52 = S(1.0) / t51;
+  const S t53 = S(0.275) * t41 + t45 + tau[1] - t17 * t47;
+  const S t54 = tau[3] - t18 * t47 - t44 - t50 * t53;
+  const S t55 = t52 * t54;
+  const S t56 = t49 * t53 - t50 * t55;
+  const S t57 = t11 * t47 - t17 * t56 - t18 * t55;
+  const S t58 = (S(0.275) * c2 * t57 + S(0.325) * t57) * s2 - S(0.275) * c2 * s2 * t57;
+  const S t59 = (S(0.275) * t19 - t21) * qd[1] + t58;
+  const S t60 = -(S(0.275) * c2 * t57 + S(0.325) * t57) * c2 - S(0.275) * s2 * s2 * t57;
+  const S t61 = qd[1] * t26 + t60 - S(0.275) * t56;
+  const S t62 = c4 * t59 + qd[3] * t27 + s4 * t61;
+  const S t63 = S(p.m4) * t62 - t25 * t28;
+  const S t64 = c4 * t61 - qd[3] * t32 - s4 * t59;
+  const S t65 = S(p.m4) * t64 + t25 * t33;
+  const S t66 = S(p.m3) * t59 + c4 * t63 - s4 * t65 - t19 * t24;
+  const S t67 = S(p.m2) * t59 + t66 - t19 * t22;
+  const S t68 = S(0.1375) * (t56 + t57) * S(p.m2) + S(p.m2) * t61 + t19 * t38;
+  const S t69 = S(p.m3) * t61 + c4 * t65 + s4 * t63 + t19 * t39;
+  const S t70 = t68 + t69;
+  const S t71 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t72 = S(p.m2) * t71;
+  const S t73 = S(0.325) * c2 * t57 - qd[1] * t71;
+  const S t74 = S(p.m3) * t71;
+  const S t75 = S(0.325) * c2 * qd[0];
+  const S t76 = c4 * t71 - s4 * t75;
+  const S t77 = S(p.m4) * t76;
+  const S t78 = (S(0.325) * t57 + S(0.55) * c2 * t57) * s2 - S(0.55) * c2 * s2 * t57;
+  const S t79 = qd[1] * t75 + t78;
+  const S t80 = c4 * t73 + qd[3] * t76 + s4 * t79;
+  const S t81 = S(p.m4) * t80 - t25 * t77;
+  const S t82 = c4 * t75 + s4 * t71;
+  const S t83 = S(p.m4) * t82;
+  const S t84 = c4 * t79 - qd[3] * t82 - s4 * t73;
+  const S t85 = S(p.m4) * t84 + t25 * t83;
+  const S t86 = S(p.m3) * t73 + c4 * t81 - s4 * t85 - t19 * t74;
+  const S t87 = S(p.m2) * t73 + t86 - t19 * t72;
+  const S t88 = S(p.m2) * t75;
+  const S t89 = S(p.m3) * t75;
+  const S t90 = S(p.m3) * t79 + c4 * t85 + s4 * t81 + t19 * t89;
+  const S t91 = S(p.m2) * t79 + t19 * t88 + t90;
+  const S t92 = c2 * t67 + s2 * t70 + s2 * t87 - c2 * t91;
+  const S t93 = t24 * t75 + t26 * t74 - t21 * t89 - t39 * t71;
+  const S t94 = t28 * t82 + t32 * t77 - t27 * t83 - t33 * t76;
+  const S t95 = t22 * t75 + t26 * t72 - S(0.1375) * S(p.m2) * t79 - t21 * t88 - t38 * t71;
+  const S t96 = t93 + t94 + t95;
+  const S t97 = c2 * t70 + c2 * t87 + s2 * t91 - s2 * t67;
+  const S t98 = S(0.275) * (c2 * t70 - s2 * t67) * s2 + S(0.275) * c2 * t92 - S(0.275) * (c2 * t67 + s2 * t70) * c2 - S(0.275) * s2 * t97 - t96;
+  const S t99 = S(0.325) * t92 + t98;
+  const S t100 = S(0.275) * t91 + t17 * t99 + t96;
+  const S t101 = -(t100 * t50 + t94 - t18 * t99) * t52;
+  const S t102 = t100 * t49 - t101 * t50;
+  const S t103 = -S(0.275) * qd[1] - qd[1] * t1;
+  const S t104 = S(0.1375) * S(p.m2) + S(p.m2) * t1;
+  const S t105 = S(p.m3) * t1;
+  const S t106 = qd[1] * t3;
+  const S t107 = c4 * t103 + qd[3] * t4 + s4 * t106;
+  const S t108 = S(p.m4) * t107 + t28 - t25 * t5;
+  const S t109 = c4 * t106 - qd[3] * t6 - s4 * t103;
+  const S t110 = S(p.m4) * t109 + t25 * t7 - t33;
+  const S t111 = S(p.m3) * t103 + c4 * t108 + t24 - s4 * t110 - t105 * t19;
+  const S t112 = S(p.m2) * t103 + t111 + t22 - t104 * t19;
+  const S t113 = S(p.m2) * t3;
+  const S t114 = S(p.m3) * t3;
+  const S t115 = S(p.m3) * t106 + c4 * t110 + s4 * t108 + t114 * t19 - t39;
+  const S t116 = S(p.m2) * t106 + t113 * t19 + t115 - t38;
+  const S t117 = s2 * t112 - c2 * t116;
+  const S t118 = t104 * t26 + t22 * t3 - S(0.1375) * S(p.m2) * t106 - t1 * t38 - t113 * t21;
+  const S t119 = t105 * t26 + t24 * t3 - t1 * t39 - t114 * t21;
+  const S t120 = t28 * t6 + t32 * t5 - t27 * t7 - t33 * t4;
+  const S t121 = t118 + t119 + t120;
+  const S t122 = S(0.275) * c2 * t117 - S(0.275) * (c2 * t112 + s2 * t116) * s2 - t121;
+  const S t123 = S(0.325) * t117 + t122;
+  const S t124 = S(0.275) * t116 + t121 + t123 * t17;
+  const S t125 = -(t120 + t124 * t50 - t123 * t18) * t52;
+  const S t126 = t124 * t49 - t125 * t50;
+  const S t127 = S(0.275) * t19 - t21;
+  const S t128 = S(0.1375) * S(p.m2) * t19 + S(p.m2) * t127 + t22;
+  const S t129 = S(0.275) * S(p.m3) * t19 + S(p.m3) * t127 + t24;
+  const S t130 = c4 * t127 + s4 * t26 - S(0.275) * c4 * qd[3];
+  const S t131 = S(p.m4) * t130 + t28 - t13 * t25;
+  const S t132 = S(0.275) * qd[3] * s4 + c4 * t26 - s4 * t127;
+  const S t133 = S(p.m4) * t132 + t14 * t25 - t33;
+  const S t134 = c4 * t131 + t128 + t129 - s4 * t133;
+  const S t135 = S(p.m3) * t26 + c4 * t133 + s4 * t131 - t39;
+  const S t136 = S(p.m2) * t26 + t135 - t38;
+  const S t137 = s2 * t134 - c2 * t136;
+  const S t138 = S(0.275) * c4 * t33 + t13 * t32 - S(0.275) * s4 * t28 - t14 * t27;
+  const S t139 = S(0.275) * t39 + t138 - S(0.275) * S(p.m3) * t26;
+  const S t140 = S(0.275) * t38 + t139 - S(0.275) * S(p.m2) * t26;
+  const S t141 = S(0.275) * c2 * t137 - S(0.275) * (c2 * t134 + s2 * t136) * s2 - t140;
+  const S t142 = S(0.325) * t137 + t141;
+  const S t143 = S(0.275) * t136 + t140 + t142 * t17;
+  const S t144 = -(t138 + t143 * t50 - t142 * t18) * t52;
+  const S t145 = t143 * t49 - t144 * t50;
+  const S t146 = S(p.m4) * t27 - t28;
+  const S t147 = t33 - S(p.m4) * t32;
+  const S t148 = c4 * t146 - s4 * t147;
+  const S t149 = c4 * t147 + s4 * t146;
+  const S t150 = s2 * t148 - c2 * t149;
+  const S t151 = S(0.275) * c2 * t150 - S(0.275) * (c2 * t148 + s2 * t149) * s2;
+  const S t152 = S(0.325) * t150 + t151;
+  const S t153 = S(0.275) * t149 + t152 * t17;
+  const S t154 = (t152 * t18 - t153 * t50) * t52;
+  const S t155 = t153 * t49 - t154 * t50;
+  const S t156 = (t17 * t50 - t18) * t52;
+  const S t157 = -t156 * t50 - t17 * t49;
+  const S t158 = -t50 * t52;
+  const S t159 = t49 - t158 * t50;
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  dqdd_dq(0, 1) = -t101 * t18 - t102 * t17 - t11 * t99;
+  dqdd_dq(1, 1) = t102;
+  dqdd_dq(3, 1) = t101;
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  dqdd_dqd(0, 0) = -t11 * t123 - t125 * t18 - t126 * t17;
+  dqdd_dqd(0, 1) = -t11 * t142 - t144 * t18 - t145 * t17;
+  dqdd_dqd(0, 3) = -t11 * t152 - t154 * t18 - t155 * t17;
+  dqdd_dqd(1, 0) = t126;
+  dqdd_dqd(1, 1) = t145;
+  dqdd_dqd(1, 3) = t155;
+  dqdd_dqd(3, 0) = t125;
+  dqdd_dqd(3, 1) = t144;
+  dqdd_dqd(3, 3) = t154;
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  dqdd_dtau(0, 0) = t11 - t156 * t18 - t157 * t17;
+  dqdd_dtau(0, 1) = -t158 * t18 - t159 * t17;
+  dqdd_dtau(0, 3) = -t158 * t17 - t18 * t52;
+  dqdd_dtau(1, 0) = t157;
+  dqdd_dtau(1, 1) = t159;
+  dqdd_dtau(1, 3) = t158;
+  dqdd_dtau(2, 2) = S(1.0) / (S(p.m3) + S(p.m4));
+  dqdd_dtau(3, 0) = t156;
+  dqdd_dtau(3, 1) = t158;
+  dqdd_dtau(3, 3) = t52;
+  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+}
+
+template <int Frame, class Q, class W, class S>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: q is a vector of nq entries");
+  static_assert(W::ColsAtCompileTime == 1 && (W::RowsAtCompileTime == 6 || W::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_wrench_torque: F_tip is a vector of 6 entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
   using std::cos;
   using std::sin;
   S s2, c2;
@@ -453,11 +1044,131 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Configuration<S>& q, [[maybe_
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = F_tip[3] * s4 + F_tip[4] * c4;
   Vector<S> tau_tip = Vector<S>::Zero();
-  tau_tip(0) = ((0.275 * c2 + 0.325) * s2 - 0.275 * c2 * s2) * (F_tip[3] * c4 - F_tip[4] * s4) - ((0.275 * c2 + 0.325) * c2 + 0.275 * s2 * s2) * t0 - F_tip[2];
-  tau_tip(1) = -0.275 * t0 - F_tip[2];
+  tau_tip(0) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (F_tip[3] * c4 - F_tip[4] * s4) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t0 - F_tip[2];
+  tau_tip(1) = -F_tip[2] - S(0.275) * t0;
   tau_tip(2) = F_tip[5];
   tau_tip(3) = F_tip[2];
   return tau_tip;
+}
+
+template <int Frame, class Q, class S>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "tip_pose: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = c1 * c2 - s1 * s2;
+  const S t1 = c1 * s2 + c2 * s1;
+  const S t2 = c4 * t0 + s4 * t1;
+  const S t3 = c4 * t1 - s4 * t0;
+  Pose<S> T = Pose<S>::Zero();
+  T(0, 0) = t2;
+  T(0, 1) = t3;
+  T(0, 3) = S(0.275) * c1 * c2 + S(0.325) * c1 - S(0.275) * s1 * s2;
+  T(1, 0) = t3;
+  T(1, 1) = -t2;
+  T(1, 3) = S(0.275) * c1 * s2 + S(0.275) * c2 * s1 + S(0.325) * s1;
+  T(2, 2) = -S(1.0);
+  T(2, 3) = S(0.387) - q[2];
+  T(3, 3) = S(1.0);
+  return T;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t1 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  Jacobian<S> J_b = Jacobian<S>::Zero();
+  J_b(2, 0) = -S(1.0);
+  J_b(2, 1) = -S(1.0);
+  J_b(2, 3) = S(1.0);
+  J_b(3, 0) = c4 * t1 + s4 * t0;
+  J_b(3, 1) = -S(0.275) * s4;
+  J_b(4, 0) = c4 * t0 - s4 * t1;
+  J_b(4, 1) = -S(0.275) * c4;
+  J_b(5, 2) = S(1.0);
+  return J_b;
+}
+
+template <int Frame, class Q, class S>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "space_jacobian: q is a vector of nq entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  using std::cos;
+  using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t1 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t2 = c4 * t0 - s4 * t1;
+  const S t3 = c4 * t1 + s4 * t0;
+  const S t4 = S(0.275) * c1 * s2 + S(0.275) * c2 * s1 + S(0.325) * s1;
+  const S t5 = c1 * c2 - s1 * s2;
+  const S t6 = c1 * s2 + c2 * s1;
+  const S t7 = c4 * t5 + s4 * t6;
+  const S t8 = c4 * t6 - s4 * t5;
+  const S t9 = S(0.275) * c1 * c2 + S(0.325) * c1 - S(0.275) * s1 * s2;
+  Jacobian<S> J_s = Jacobian<S>::Zero();
+  J_s(2, 0) = S(1.0);
+  J_s(2, 1) = S(1.0);
+  J_s(2, 3) = -S(1.0);
+  J_s(3, 0) = t2 * t8 + t3 * t7 + t4;
+  J_s(3, 1) = t4 - S(0.275) * c4 * t8 - S(0.275) * s4 * t7;
+  J_s(3, 3) = -t4;
+  J_s(4, 0) = t3 * t8 - t2 * t7 - t9;
+  J_s(4, 1) = S(0.275) * c4 * t7 - S(0.275) * s4 * t8 - t9;
+  J_s(4, 3) = t9;
+  J_s(5, 2) = -S(1.0);
+  return J_s;
+}
+
+template <int Frame, class Q, class Qd, class S>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+  static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "body_jacobian_dot_times_qd: qd is a vector of nv entries");
+  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  using std::cos;
+  using std::sin;
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
+  S s4, c4;
+  detail::sin_cos(S(q[3]), s4, c4);
+  const S t0 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t1 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2 - S(0.275) * qd[1];
+  const S t2 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t3 = S(0.325) * c2 * qd[0];
+  Twist<S> Jdot_qd = Twist<S>::Zero();
+  Jdot_qd(3) = (c4 * t1 - s4 * t0) * qd[3] + (c4 * t3 + s4 * t2) * qd[1];
+  Jdot_qd(4) = (c4 * t2 - s4 * t3) * qd[1] - (c4 * t0 + s4 * t1) * qd[3];
+  return Jdot_qd;
 }
 
 

@@ -23,6 +23,7 @@ $op_table$
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 
 namespace $name$ {
 
@@ -32,6 +33,13 @@ constexpr int dof = nv;
 constexpr bool floating_base = $floating_base$;  // true: q, qd and tau start with a free base's entries
 constexpr int num_joints = $num_joints$;  // the joints' entries are the last num_joints of q and of qd
 inline constexpr const char* joint_names[num_joints] = {$joint_names$};
+// The joints' limits from the description, in joint_names' order (rad or m, rad/s or m/s, N m or
+// N); infinity where it gives none.
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+inline constexpr double lower_limits[num_joints] = {$lower_limits$};
+inline constexpr double upper_limits[num_joints] = {$upper_limits$};
+inline constexpr double velocity_limits[num_joints] = {$velocity_limits$};
+inline constexpr double effort_limits[num_joints] = {$effort_limits$};
 constexpr int num_frames = $num_frames$;
 inline constexpr const char* frame_names[num_frames] = {$frame_names$};
 constexpr bool has_friction = $has_friction$;  // friction_torque is zero when false
@@ -47,6 +55,23 @@ template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, dof, dof>;
 template <class S> using Wrench = Eigen::Matrix<S, 6, 1>;  // (moment, force)
+template <class S> using Twist = Eigen::Matrix<S, 6, 1>;   // (omega, v)
+template <class S> using Pose = Eigen::Matrix<S, 4, 4>;    // [R p; 0 1]
+template <class S> using Jacobian = Eigen::Matrix<S, 6, dof>;
+
+/// mass_matrix and nonlinear_effects together (dynamics_terms).
+template <class S> struct DynamicsTerms {
+  Matrix<S> M;
+  Vector<S> h;
+};
+/// The derivatives of inverse_dynamics (d tau/d qdd is M).
+template <class S> struct InverseDynamicsDerivatives {
+  Matrix<S> dtau_dq, dtau_dqd;
+};
+/// The derivatives of forward_dynamics.
+template <class S> struct ForwardDynamicsDerivatives {
+  Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
+};
 
 $declarations$
 

@@ -15,6 +15,7 @@
 #include "emit/cpp_printer.hpp"
 #include "emit/sha256.hpp"
 #include "emit/template.hpp"
+#include "symbolic/newton_euler.hpp"
 #include "symbolic/regressor.hpp"
 
 #ifndef EOMGEN_VERSION
@@ -133,6 +134,7 @@ struct RoutineSpec {
   std::string result;               // the C++ return type
   std::vector<std::string> inputs;  // "q", "qd", "qdd", "tau", "F_tip"
   bool params = true;               // takes `const Params& p = {}` last
+  bool per_frame = false;           // templated on the tip frame: name<Frame>(...), one function for all
 };
 
 const std::map<std::string, RoutineSpec>& specs() {
@@ -148,21 +150,72 @@ const std::map<std::string, RoutineSpec>& specs() {
       {"friction_torque", {"Viscous and Coulomb friction: viscous qd + coulomb sign(qd).", "Vector<S>", {"qd"}}},
       {"tip_wrench_torque",
        {"J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.", "Vector<S>",
-        {"q", "F_tip"}}},
+        {"q", "F_tip"}, true, true}},
+      {"nonlinear_effects", {"h(q, qd) = c + g + friction, so that tau = M qdd + h.", "Vector<S>", {"q", "qd"}}},
+      {"dynamics_terms", {"{M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once).",
+                          "DynamicsTerms<S>", {"q", "qd"}}},
+      {"inverse_dynamics_derivatives",
+       {"{d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).",
+        "InverseDynamicsDerivatives<S>", {"q", "qd", "qdd"}}},
+      {"forward_dynamics_derivatives",
+       {"{d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd.",
+        "ForwardDynamicsDerivatives<S>", {"q", "qd", "tau"}}},
+      {"tip_pose", {"T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.", "Pose<S>", {"q"}, true, true}},
+      {"body_jacobian",
+       {"J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.",
+        "Jacobian<S>", {"q"}, true, true}},
+      {"space_jacobian", {"J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.",
+                          "Jacobian<S>", {"q"}, true, true}},
+      {"body_jacobian_dot_times_qd",
+       {"Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.", "Twist<S>", {"q", "qd"}, true, true}},
   };
   return s;
 }
 
+/// An input's template parameter, its fixed-size type and its number of entries.
+struct Input {
+  const char* parameter;
+  const char* type;
+  const char* size;
+};
+Input input_kind(const std::string& in) {
+  if (in == "q") return {"Q", "Configuration<S>", "nq"};
+  if (in == "F_tip") return {"W", "Wrench<S>", "6"};
+  if (in == "qd") return {"Qd", "Vector<S>", "nv"};
+  if (in == "qdd") return {"Qdd", "Vector<S>", "nv"};
+  return {"Tau", "Vector<S>", "nv"};
+}
+
+/// template <class Q, class Qd, class S = typename Q::Scalar> Vector<S> name(const
+/// Eigen::MatrixBase<Q>& q, ...): any Eigen expression of the right size (a VectorXd, a Map, a
+/// segment), S its scalar; `definition`'s parameters are the arguments the prologue copies.
 std::string signature(const std::string& name, const RoutineSpec& spec, bool definition) {
+  std::string parameters = spec.per_frame ? (definition ? "int Frame, " : "int Frame = 0, ") : "";
   std::string args;
-  const std::string unused = definition ? "[[maybe_unused]] " : "";
-  for (const std::string& in : spec.inputs)
-    args += unused + (in == "F_tip" ? "const Wrench<S>& " : in == "q" ? "const Configuration<S>& " : "const Vector<S>& ") + in + ", ";
-  if (spec.params) args += unused + "const Params& p" + (definition ? "" : " = {}");
+  for (const std::string& in : spec.inputs) {
+    const Input kind = input_kind(in);
+    parameters += fmt::format("class {}, ", kind.parameter);
+    args += fmt::format("const Eigen::MatrixBase<{}>& {}{}, ", kind.parameter, in, definition ? "_arg" : "");
+  }
+  parameters += definition ? "class S" : fmt::format("class S = typename {}::Scalar", input_kind(spec.inputs.at(0)).parameter);
+  if (spec.params) args += std::string(definition ? "[[maybe_unused]] " : "") + "const Params& p" + (definition ? "" : " = {}");
   else if (!args.empty()) args.resize(args.size() - 2);
-  // tip_wrench_torque<Frame>(q, F_tip): one function for every tip frame, frame 0 by default.
-  const std::string parameters = name != "tip_wrench_torque" ? "class S" : definition ? "int Frame, class S" : "int Frame = 0, class S";
   return fmt::format("template <{}>\n{} {}({})", parameters, spec.result, name, args);
+}
+
+/// A definition's first lines: each input's size checked where it is known at compile time, and
+/// the input evaluated once into the fixed-size vector that the code indexes.
+std::string prologue(const std::string& name, const RoutineSpec& spec) {
+  std::string out;
+  for (const std::string& in : spec.inputs) {
+    const Input kind = input_kind(in);
+    out += fmt::format("  static_assert({0}::ColsAtCompileTime == 1 && ({0}::RowsAtCompileTime == {1} || {0}::RowsAtCompileTime == Eigen::Dynamic),\n"
+                       "                \"{2}: {3} is a vector of {1} entries\");\n",
+                       kind.parameter, kind.size, name, in);
+  }
+  for (const std::string& in : spec.inputs)
+    out += fmt::format("  [[maybe_unused]] const {} {} = {}_arg;\n", input_kind(in).type, in, in);
+  return out;
 }
 
 /// `text` with every non-empty line indented by two more spaces.
@@ -205,21 +258,30 @@ std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter
     }
     out += fmt::format("  const S {} = {};\n", a.target.get_name(), print(a.value, a.target.get_name()));
   }
-  const ir::Output& o = r.outputs.at(0);
-  if (spec.result == "S") return out + fmt::format("  return S({});\n", print(o.at(0, 0), o.name));
-  const std::string v = o.name;
-  out += fmt::format("  {} {} = {}::Zero();\n", spec.result, v, spec.result);
-  for (unsigned i = 0; i < o.rows; ++i)
-    for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
-      if (o.at(i, k).is_zero()) continue;
-      const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
-      out += fmt::format("  {}({}) = {};\n", v, index, print(o.at(i, k), fmt::format("{}({})", v, index)));
-    }
-  if (o.symmetric)
+  if (spec.result == "S") return out + fmt::format("  return S({});\n", print(r.outputs.at(0).at(0, 0), r.outputs.at(0).name));
+  const unsigned nv = r.outputs.at(0).rows;  // every routine's first output has nv rows (a tip pose's 4: unused)
+  std::string names;
+  for (const ir::Output& o : r.outputs) {
+    const std::string& v = o.name;
+    // A single output is the result type; a struct's members are nv x nv, nv x 1, or spelled out.
+    const std::string type = r.outputs.size() == 1 ? spec.result
+                             : o.cols == 1                ? "Vector<S>"
+                             : o.rows == nv && o.cols == nv ? "Matrix<S>"
+                                                            : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
+    out += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
     for (unsigned i = 0; i < o.rows; ++i)
-      for (unsigned k = i + 1; k < o.cols; ++k)
-        if (!o.at(i, k).is_zero()) out += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
-  return out + fmt::format("  return {};\n", v);
+      for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
+        if (o.at(i, k).is_zero()) continue;
+        const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
+        out += fmt::format("  {}({}) = {};\n", v, index, print(o.at(i, k), fmt::format("{}({})", v, index)));
+      }
+    if (o.symmetric)
+      for (unsigned i = 0; i < o.rows; ++i)
+        for (unsigned k = i + 1; k < o.cols; ++k)
+          if (!o.at(i, k).is_zero()) out += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
+    names += (names.empty() ? "" : ", ") + v;
+  }
+  return out + (r.outputs.size() == 1 ? fmt::format("  return {};\n", names) : fmt::format("  return {{{}}};\n", names));
 }
 
 /// s as the inside of a C++ string literal.
@@ -274,6 +336,8 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
                                         const std::function<void(const std::string&)>& progress,
                                         bool forward_dynamics) {
   const auto n = static_cast<unsigned>(model.nv());
+  const unsigned ov = n - static_cast<unsigned>(model.dof());                         // a floating base's velocity entries
+  const unsigned oq = static_cast<unsigned>(model.nq()) - static_cast<unsigned>(model.dof());  // and configuration entries
   symbolic::Dag& dag = eq.dag;
   const bool friction = model.has_friction();
   matrix tau(n, 1), tau_ne(n, 1), h(n, 1), h_ne(n, 1), b(n, 1);
@@ -290,14 +354,16 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   // takes the one with fewer operations.
   std::vector<ir::Routine> out;
   struct Candidate {
-    ir::Output output;
+    std::vector<ir::Output> outputs;
     std::string schedule;
+    Candidate(ir::Output o, std::string s) : outputs{std::move(o)}, schedule(std::move(s)) {}
+    Candidate(std::vector<ir::Output> o, std::string s) : outputs(std::move(o)), schedule(std::move(s)) {}
   };
   const auto add = [&](const std::string& name, std::vector<Candidate> candidates) {
     if (progress) progress(fmt::format("routine {} ({} DAG nodes)", name, dag.size()));
     std::optional<ir::Routine> best;
     for (auto& c : candidates) {
-      ir::Routine r = ir::make_routine(dag, name, {std::move(c.output)});
+      ir::Routine r = ir::make_routine(dag, name, std::move(c.outputs));
       r.schedule = candidates.size() > 1 ? c.schedule : "";
       if (!best || r.ops().total() < best->ops().total()) best = std::move(r);
     }
@@ -328,6 +394,109 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   add("potential_energy", {{ir::scalar_output("P", eq.P), ""}});
   add("friction_torque", {{ir::matrix_output("tau_f", eq.friction), ""}});
   for (const matrix& tip : eq.tip) add("tip_wrench_torque", {{ir::matrix_output("tau_tip", tip), ""}});
+
+  // h = c + g (+ friction) alone, and with M from one routine (the kinematics shared).
+  add("nonlinear_effects", schedules({ir::matrix_output("h", h), lagrange}, {ir::matrix_output("h", h_ne), newton_euler}));
+  add("dynamics_terms",
+      schedules({{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h)}, "h: " + lagrange},
+                {{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h_ne)}, "h: " + newton_euler}));
+
+  // The derivatives of tau (without friction's sign term, whose derivative is zero where it is
+  // defined) on the DAG, forward mode: d tau/d q_k, d tau/d qd_k. A floating base's columns are
+  // in its tangent space, (dtheta, dp) in {b} as its twist: tau depends on its pose only through
+  // gravity in {b}, g_b = R_0b^T g, whose rate for a rotation dtheta is g_b x dtheta, and enters
+  // tau as -g_b next to the base's linear acceleration, so d tau/d theta = -dtau/dvd_b [g_b]_x.
+  const auto tau_derivatives = [&](const matrix& t) {
+    matrix dq(n, n), dqd(n, n);
+    for (unsigned r = 0; r < n; ++r) {
+      for (unsigned k = 0; k < n; ++k) dqd(r, k) = dag.diff(t(r, 0), eq.qd[k]);
+      for (unsigned k = ov; k < n; ++k) dq(r, k) = dag.diff(t(r, 0), eq.q[k - ov + oq]);
+      if (model.floating_base) {
+        const matrix& gb = eq.gravity_base;
+        const matrix dvd = model::vec3(dag.diff(t(r, 0), eq.qdd[3]), dag.diff(t(r, 0), eq.qdd[4]), dag.diff(t(r, 0), eq.qdd[5]));
+        // [g_b]_x e_k for k = x, y, z.
+        const matrix columns[3] = {model::vec3(0, gb(2, 0), -gb(1, 0)), model::vec3(-gb(2, 0), 0, gb(0, 0)),
+                                   model::vec3(gb(1, 0), -gb(0, 0), 0)};
+        for (unsigned k = 0; k < 3; ++k) dq(r, k) = dag.node(-symbolic::detail::dot(dvd, columns[k]));
+      }
+    }
+    for (int j = 0; j < model.dof(); ++j) {
+      const auto u = static_cast<unsigned>(j) + ov;
+      dqd(u, u) = dag.node(dqd(u, u) + model.joints[static_cast<unsigned>(j)].viscous);
+    }
+    return std::pair{dq, dqd};
+  };
+  const auto [dq_lagrange, dqd_lagrange] = model.floating_base ? std::pair{matrix(n, n), matrix(n, n)} : tau_derivatives(eq.tau);
+  const auto [dq_ne, dqd_ne] = tau_derivatives(eq.tau_newton_euler);
+  add("inverse_dynamics_derivatives",
+      schedules({{ir::matrix_output("dtau_dq", dq_lagrange), ir::matrix_output("dtau_dqd", dqd_lagrange)}, lagrange},
+                {{ir::matrix_output("dtau_dq", dq_ne), ir::matrix_output("dtau_dqd", dqd_ne)}, newton_euler}));
+  if (forward_dynamics) {
+    // d qdd/d x = -M^-1 d tau/d x at qdd = forward_dynamics(q, qd, tau), and d qdd/d tau = M^-1:
+    // the derivatives of tau with its qdd replaced by forward dynamics' nodes, through the same
+    // LDL^T of M.
+    const auto solve = [&](const matrix& rhs) {
+      return model.is_chain() ? solve_ldlt(dag, eq.M, rhs) : solve_tree(dag, eq.M, rhs);
+    };
+    std::vector<Candidate> candidates;
+    for (const auto& [bias, dq, dqd, schedule] : {std::tuple{&h, &dq_lagrange, &dqd_lagrange, lagrange},
+                                                  std::tuple{&h_ne, &dq_ne, &dqd_ne, newton_euler}}) {
+      if (model.floating_base && schedule == lagrange) continue;
+      for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - (*bias)(k, 0));
+      const std::optional<matrix> qdd = solve(b);
+      if (!qdd) continue;
+      GiNaC::exmap at_qdd;
+      for (unsigned k = 0; k < n; ++k) at_qdd[eq.qdd[k]] = (*qdd)(k, 0);
+      matrix out_q(n, n), out_qd(n, n), out_tau(n, n);
+      bool regular = true;
+      for (unsigned c = 0; c < n && regular; ++c) {
+        std::vector<ex> column;
+        for (unsigned r = 0; r < n; ++r) column.push_back((*dq)(r, c));
+        for (unsigned r = 0; r < n; ++r) column.push_back((*dqd)(r, c));
+        const std::vector<ex> at = dag.substitute(column, at_qdd);
+        matrix rhs_q(n, 1), rhs_qd(n, 1), unit(n, 1);
+        for (unsigned r = 0; r < n; ++r) rhs_q(r, 0) = -at[r], rhs_qd(r, 0) = -at[n + r];
+        unit(c, 0) = 1;
+        const std::optional<matrix> x_q = solve(rhs_q), x_qd = solve(rhs_qd), x_tau = solve(unit);
+        regular = x_q && x_qd && x_tau;
+        if (!regular) break;
+        for (unsigned r = 0; r < n; ++r)
+          out_q(r, c) = (*x_q)(r, 0), out_qd(r, c) = (*x_qd)(r, 0), out_tau(r, c) = (*x_tau)(r, 0);
+      }
+      if (!regular) continue;
+      candidates.emplace_back(std::vector<ir::Output>{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
+                                                      ir::matrix_output("dqdd_dtau", out_tau)},
+                              "c + g: " + schedule);
+    }
+    if (!candidates.empty()) add("forward_dynamics_derivatives", std::move(candidates));
+  }
+
+  // Per tip frame: T_{0,tip}; J_b = dV_tip/dqd (V_tip linear in qd); J_s = Ad_{T_{0,tip}} J_b;
+  // Jdot_b qd = sum_k dV_tip/dq_k qd_k over the joints (J_b does not depend on a base's pose).
+  for (const symbolic::StructuredEquations::TipKinematics& tip : eq.tip_kinematics) {
+    matrix T(4, 4), J_b(6, n), J_s(6, n), bias(6, 1);
+    for (unsigned r = 0; r < 3; ++r) {
+      for (unsigned k = 0; k < 3; ++k) T(r, k) = tip.R(r, k);
+      T(r, 3) = tip.p(r, 0);
+    }
+    T(3, 3) = 1;
+    for (unsigned r = 0; r < 6; ++r) {
+      for (unsigned k = 0; k < n; ++k) J_b(r, k) = dag.diff(tip.V(r, 0), eq.qd[k]);
+      ex rate = 0;
+      for (unsigned k = ov; k < n; ++k) rate += dag.diff(tip.V(r, 0), eq.q[k - ov + oq]) * eq.qd[k];
+      bias(r, 0) = dag.node(rate);
+    }
+    for (unsigned k = 0; k < n; ++k) {
+      const matrix w = model::vec3(J_b(0, k), J_b(1, k), J_b(2, k)), v = model::vec3(J_b(3, k), J_b(4, k), J_b(5, k));
+      const matrix w_s = dag.node(tip.R.mul(w));
+      const matrix v_s = dag.node(tip.R.mul(v).add(symbolic::detail::cross(tip.p, w_s)));
+      for (unsigned r = 0; r < 3; ++r) J_s(r, k) = w_s(r, 0), J_s(r + 3, k) = v_s(r, 0);
+    }
+    add("tip_pose", {{ir::matrix_output("T", T), ""}});
+    add("body_jacobian", {{ir::matrix_output("J_b", J_b), ""}});
+    add("space_jacobian", {{ir::matrix_output("J_s", J_s), ""}});
+    add("body_jacobian_dot_times_qd", {{ir::matrix_output("Jdot_qd", bias), ""}});
+  }
   return out;
 }
 
@@ -390,7 +559,9 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
     numbers.spell(reg.qd[k], fmt::format("qd[{}]", k));
     numbers.spell(reg.qdd[k], fmt::format("qdd[{}]", k));
   }
-  for (const model::Parameter& p : model.parameters) numbers.spell(p.symbol, cpp_double(p.value));
+  for (const model::Parameter& p : model.parameters) numbers.spell(p.symbol, "S(" + cpp_double(p.value) + ")");
+  CppPrinter plain = printer;  // for standard_parameters, a function of doubles
+  plain.set_scalar("");
   matrix Yb(nv, B);
   for (unsigned k = 0; k < B; ++k)
     for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(base.independent[k]));
@@ -402,15 +573,15 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
     const ir::Routine r = ir::make_routine(reg.dag, name, {ir::matrix_output("Y", *Y)});
     const ir::OpCount ops = r.ops();
     out.stats.push_back({name, ops});
-    out.op_table += fmt::format("//   {:<18} {}\n", name, ops.text());
+    out.op_table += fmt::format("//   {:<28} {}\n", name, ops.text());
     out.declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec->doc, ops.text(), signature(name, *spec, false));
-    out.definitions += fmt::format("{} {{\n{}}}\n\n", signature(name, *spec, true), body(r, *spec, numbers));
+    out.definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(name, *spec, true), prologue(name, *spec), body(r, *spec, numbers));
   }
   std::string names, base_names, pi_code, beta_code;
   for (unsigned c = 0; c < P; ++c) {
     names += fmt::format("{}\"{}\"", c ? ", " : "", escape_cpp_string(reg.parameters[c].name));
     require_finite(reg.parameters[c].value, "generate: standard_parameters: " + reg.parameters[c].name);
-    pi_code += fmt::format("  pi[{}] = {};\n", c, printer.print(reg.parameters[c].value));
+    pi_code += fmt::format("  pi[{}] = {};\n", c, plain.print(reg.parameters[c].value));
   }
   for (unsigned k = 0; k < B; ++k) {
     base_names += fmt::format("{}\"{}\"", k ? ", " : "", escape_cpp_string(base.names[k]));
@@ -490,10 +661,10 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     spellings[eq.qd[k]] = fmt::format("qd[{}]", k);
     spellings[eq.qdd[k]] = fmt::format("qdd[{}]", k);
   }
-  for (const auto& p : model.parameters) spellings[p.symbol] = "p." + p.name;
+  for (const auto& p : model.parameters) spellings[p.symbol] = "S(p." + p.name + ")";
   for (unsigned k = 0; k < 6; ++k) spellings[eq.F_tip[k]] = fmt::format("F_tip[{}]", k);
   for (unsigned k = 0; k < nv; ++k) spellings[tau_in[k]] = fmt::format("tau[{}]", k);
-  const CppPrinter printer(spellings);
+  const CppPrinter printer(spellings, "S");
 
   std::string declarations, definitions, op_table;
   // In the place of a function the model does not define: a declaration whose use fails to
@@ -502,19 +673,19 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     const RoutineSpec& missing = specs().at(name);
     declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
                                 signature(name, missing, false));
-    definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"{}: {}\");\n  return {}::Zero();\n}}\n\n",
-                               signature(name, missing, true), name, escape_cpp_string(reason), missing.result);
-    op_table += fmt::format("//   {:<18} not defined: {}\n", name, in_short);
+    definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"{}: {}\");\n  return {{}};\n}}\n\n",
+                               signature(name, missing, true), name, escape_cpp_string(reason));
+    op_table += fmt::format("//   {:<28} not defined: {}\n", name, in_short);
   };
-  std::vector<const ir::Routine*> tips;  // tip_wrench_torque's, one per frame: one function
+  // The functions templated on the tip frame (one routine per frame each), after the others.
+  std::vector<std::string> per_frame_order;
+  std::map<std::string, std::vector<const ir::Routine*>> per_frame;
   for (const auto& r : routines) {
     const RoutineSpec& spec = specs().at(r.name);
     const ir::OpCount ops = r.ops();
-    if (r.name == "tip_wrench_torque") {
-      const std::string name = tips.empty() ? r.name : fmt::format("{}<{}>", r.name, tips.size());
-      header.stats.push_back({name, ops});
-      op_table += fmt::format("//   {:<18} {}\n", name, ops.text());
-      tips.push_back(&r);
+    if (spec.per_frame) {
+      if (per_frame[r.name].empty()) per_frame_order.push_back(r.name);
+      per_frame[r.name].push_back(&r);
       continue;
     }
     header.stats.push_back({r.name, ops});
@@ -526,39 +697,48 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
                 ? fmt::format("M(q): the mass matrix, symmetric positive semi-definite: singular in {}.", singular->text)
                 : fmt::format("M(q): the mass matrix, symmetric positive definite, but singular at the default Params in {}.",
                               singular->text);
-    if (r.name == "forward_dynamics" && singular)
+    if ((r.name == "forward_dynamics" || r.name == "forward_dynamics_derivatives") && singular)
       doc += fmt::format("\n/// M is singular at the default Params in {}: set them first (the result is inf or nan there).",
                          singular->text);
     declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
-    definitions += fmt::format("{} {{\n{}}}\n\n", signature(r.name, spec, true), body(r, spec, printer));
-    op_table += fmt::format("//   {:<18} {}\n", r.name, ops.text());
-    if (r.name == "inverse_dynamics" && !has_forward_dynamics)
-      not_defined("forward_dynamics",
-                  fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
-                              singular->text),
-                  "M is singular");
+    definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, printer));
+    op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
+    const std::string singular_reason =
+        has_forward_dynamics ? ""
+                             : fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
+                                           singular->text);
+    if (r.name == "inverse_dynamics" && !has_forward_dynamics) not_defined("forward_dynamics", singular_reason, "M is singular");
+    if (r.name == "inverse_dynamics_derivatives" && !has_forward_dynamics)
+      not_defined("forward_dynamics_derivatives", singular_reason, "M is singular");
     if (r.name == "coriolis_vector" && !eq.has_coriolis_matrix)
       not_defined("coriolis_matrix",
                   "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c",
                   "a floating base");
   }
-  if (!tips.empty()) {
-    const RoutineSpec& spec = specs().at("tip_wrench_torque");
+  for (const std::string& name : per_frame_order) {
+    const std::vector<const ir::Routine*>& frames = per_frame.at(name);
+    const RoutineSpec& spec = specs().at(name);
     std::string counts;
-    for (std::size_t k = 0; k < tips.size(); ++k) counts += fmt::format("{}{}: {}", k ? "; " : "", k, tips[k]->ops().text());
-    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, tips.size() == 1 ? tips[0]->ops().text() : "Per frame, " + counts,
-                                signature("tip_wrench_torque", spec, false));
-    std::string code = "  static_assert(Frame >= 0 && Frame < num_frames, \"tip_wrench_torque: Frame indexes frame_names\");\n";
-    if (tips.size() == 1) {
-      code += body(*tips[0], spec, printer);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const std::string entry = k == 0 ? name : fmt::format("{}<{}>", name, k);
+      header.stats.push_back({entry, frames[k]->ops()});
+      op_table += fmt::format("//   {:<28} {}\n", entry, frames[k]->ops().text());
+      counts += fmt::format("{}{}: {}", k ? "; " : "", k, frames[k]->ops().text());
+    }
+    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, frames.size() == 1 ? frames[0]->ops().text() : "Per frame, " + counts,
+                                signature(name, spec, false));
+    std::string code = fmt::format("  static_assert(Frame >= 0 && Frame < num_frames, \"{}: Frame indexes frame_names\");\n", name) +
+                       prologue(name, spec);
+    if (frames.size() == 1) {
+      code += body(*frames[0], spec, printer);
     } else {
-      for (std::size_t k = 0; k < tips.size(); ++k) {
-        const std::string branch = k == 0 ? "  if constexpr (Frame == 0) {" : k + 1 < tips.size() ? fmt::format(" else if constexpr (Frame == {}) {{", k) : " else {";
-        code += branch + "\n" + indented(body(*tips[k], spec, printer)) + "  }";
+      for (std::size_t k = 0; k < frames.size(); ++k) {
+        const std::string branch = k == 0 ? "  if constexpr (Frame == 0) {" : k + 1 < frames.size() ? fmt::format(" else if constexpr (Frame == {}) {{", k) : " else {";
+        code += branch + "\n" + indented(body(*frames[k], spec, printer)) + "  }";
       }
       code += "\n";
     }
-    definitions += fmt::format("{} {{\n{}}}\n\n", signature("tip_wrench_torque", spec, true), code);
+    definitions += fmt::format("{} {{\n{}}}\n\n", signature(name, spec, true), code);
   }
   std::string regressor_constants;
   if (options.regressor) {
@@ -578,7 +758,9 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     joint_list += "//   q[0..2] the floating base's position in {0}, q[3..6] its unit quaternion (x, y, z, w);\n"
                   "//   qd[0..5] its twist (omega, v) in the base frame {b}, qdd[0..5] that twist's rate,\n"
                   "//   tau[0..5] the wrench (moment, force) applied to the base, in {b}. coriolis_matrix is not\n"
-                  "//   defined: the base's velocities are quasi-velocities, which Christoffel symbols do not take.\n";
+                  "//   defined: the base's velocities are quasi-velocities, which Christoffel symbols do not take.\n"
+                  "//   Derivatives by q are in its tangent space (nv columns): the base's first, a rotation then a\n"
+                  "//   translation in {b}, as its twist (q moved along integrate's exponential).\n";
   for (unsigned k = 0; k < n; ++k) {
     const auto& j = model.joints[k];
     const std::string on = chain ? "" : j.parent < 0 ? ", on the base" : ", on " + model.joints[static_cast<unsigned>(j.parent)].name;
@@ -593,6 +775,27 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, name, model.link_name(t.link), k == 0 ? " (F_tip's frame)" : "",
                               k + 1 < model.tips.size() ? "\n" : "");
     frame_names += fmt::format("{}\"{}\"", k ? ", " : "", name);
+  }
+  // The joints' limits as the description gives them (at the default Params), the missing as
+  // infinities: -inf and inf for a position, inf for a velocity or an effort.
+  std::string limits[4];
+  for (unsigned k = 0; k < n; ++k) {
+    const model::Limits& l = model.joints[k].limits;
+    const std::optional<ex>* given[4] = {&l.lower, &l.upper, &l.velocity, &l.effort};
+    for (int i = 0; i < 4; ++i) {
+      std::string text = i == 0 ? "-infinity" : "infinity";
+      if (*given[i]) {
+        double x = 0;
+        try {
+          x = model::evaluate(**given[i], model.defaults());
+        } catch (const std::domain_error& e) {
+          throw EmitError(fmt::format("generate: {} limit of joint {}", i == 0 ? "lower" : i == 1 ? "upper" : i == 2 ? "velocity" : "effort",
+                                      model.joints[k].name), e.what());
+        }
+        if (std::isfinite(x)) text = cpp_double(x);
+      }
+      limits[i] += (k ? ", " : "") + text;
+    }
   }
   for (const auto& p : model.parameters) {
     std::string comment = p.unit;
@@ -638,6 +841,10 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
                             singular ? "symmetric, singular here: see mass_matrix" : "symmetric positive definite",
                             vector3_text(model, model.gravity))},
       {"joint_names", joint_names},
+      {"lower_limits", limits[0]},
+      {"upper_limits", limits[1]},
+      {"velocity_limits", limits[2]},
+      {"effort_limits", limits[3]},
       {"params", params},
       {"declarations", declarations},
       {"regressor_constants", regressor_constants},
@@ -649,7 +856,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
 
 std::string stats_text(const Header& header) {
   std::string out = header.name + ": operations per call\n";
-  for (const auto& s : header.stats) out += fmt::format("  {:<18} {:>6} ops  ({})\n", s.name, s.ops.total(), s.ops.text());
+  for (const auto& s : header.stats) out += fmt::format("  {:<28} {:>6} ops  ({})\n", s.name, s.ops.total(), s.ops.text());
   return out;
 }
 

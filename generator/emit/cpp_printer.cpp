@@ -45,10 +45,14 @@ using symbolic::split_coefficient;
 
 }  // namespace
 
+std::string CppPrinter::number(double x) const {
+  return scalar_.empty() ? cpp_double(x) : scalar_ + "(" + cpp_double(x) + ")";
+}
+
 std::pair<std::string, bool> CppPrinter::product_parts(const ex& e) const {
   if (!is_a<GiNaC::mul>(e)) {
     if (is_a<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_negative())
-      return {cpp_double(-ex_to<GiNaC::numeric>(e).to_double()), true};
+      return {number(-ex_to<GiNaC::numeric>(e).to_double()), true};
     return {operand(e, product), false};
   }
   const auto [c, rest] = split_coefficient(e);
@@ -85,7 +89,7 @@ std::pair<std::string, bool> CppPrinter::product_parts(const ex& e) const {
   std::sort(denominator.begin(), denominator.end());
   const GiNaC::numeric magnitude = GiNaC::abs(c);
   std::string out;
-  if (magnitude != 1 || numerator.empty()) out = cpp_double(magnitude.to_double());
+  if (magnitude != 1 || numerator.empty()) out = number(magnitude.to_double());
   for (const std::string& f : numerator) out += (out.empty() ? "" : " * ") + f;
   for (const std::string& f : denominator) out += " / " + f;
   return {out, negative};
@@ -123,15 +127,15 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
   if (is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric& n = ex_to<GiNaC::numeric>(e);
     if (!n.is_real()) throw EmitError("generate", "a complex number cannot be emitted as C++");
-    const std::string text = cpp_double(n.to_double());
-    if (text[0] == '-') precedence = sum;
-    return text;
+    const double x = n.to_double();
+    if (x < 0) precedence = sum;
+    return x < 0 ? "-" + number(-x) : number(x);
   }
   if (is_a<GiNaC::symbol>(e)) {
     const auto it = spellings_.find(e);
     return it == spellings_.end() ? ex_to<GiNaC::symbol>(e).get_name() : it->second;
   }
-  if (is_a<GiNaC::constant>(e)) return cpp_double(ex_to<GiNaC::numeric>(e.evalf()).to_double());
+  if (is_a<GiNaC::constant>(e)) return number(ex_to<GiNaC::numeric>(e.evalf()).to_double());
   if (is_a<GiNaC::add>(e)) {
     precedence = sum;
     return join(sum_terms(e));
@@ -146,15 +150,25 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
     const ex& exponent = e.op(1);
     if (is_a<GiNaC::numeric>(exponent) && ex_to<GiNaC::numeric>(exponent).is_integer()) {
       const long k = ex_to<GiNaC::numeric>(exponent).to_long();
-      const std::string b = operand(base, atom);
+      // A sum in the canonical sign of symbolic::flip_sum, whatever sign GiNaC gave it (which
+      // can differ between runs): an odd power takes the flip out as a minus.
+      bool negative = false;
+      std::string b;
+      if (is_a<GiNaC::add>(base)) {
+        auto terms = sum_terms(base);
+        if (symbolic::flip_sum(terms)) {
+          for (auto& t : terms) t.second = !t.second;
+          negative = k % 2 != 0;
+        }
+        b = "(" + join(terms) + ")";
+      } else {
+        b = operand(base, atom);
+      }
       std::string out = b;
       for (long i = 1; i < std::labs(k); ++i) out += " * " + b;
-      if (k < 0) {
-        precedence = product;
-        return "1.0 / " + (std::labs(k) > 1 ? "(" + out + ")" : out);
-      }
-      precedence = std::labs(k) > 1 ? product : atom;
-      return out;
+      if (k < 0) out = number(1) + " / " + (std::labs(k) > 1 ? "(" + out + ")" : out);
+      precedence = negative ? sum : (k < 0 || std::labs(k) > 1) ? product : atom;
+      return negative ? "-" + out : out;
     }
     if (exponent.is_equal(GiNaC::numeric(1, 2))) return "sqrt(" + print(base) + ")";
     return "pow(" + print(base) + ", " + print(exponent) + ")";

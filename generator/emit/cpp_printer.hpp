@@ -16,9 +16,13 @@ class CppPrinter {
  public:
   /// `spellings`: the C++ text of each symbol an expression may hold; a symbol missing from it
   /// prints as its name.
-  explicit CppPrinter(std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings) : spellings_(std::move(spellings)) {}
+  /// `scalar`: the type that numbers are written as ("S": S(0.5) * x, so that a float or autodiff
+  /// scalar takes no double); empty, plain double literals.
+  explicit CppPrinter(std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings, std::string scalar = "")
+      : spellings_(std::move(spellings)), scalar_(std::move(scalar)) {}
   std::string print(const GiNaC::ex& e) const;
   void spell(const GiNaC::ex& symbol, std::string text) { spellings_[symbol] = std::move(text); }
+  void set_scalar(std::string scalar) { scalar_ = std::move(scalar); }
 
  private:
   enum Precedence { sum = 1, product = 2, atom = 3 };
@@ -29,7 +33,10 @@ class CppPrinter {
   /// A sum's terms: (text without the sign, negative).
   std::vector<std::pair<std::string, bool>> sum_terms(const GiNaC::ex& e) const;
   static std::string join(std::vector<std::pair<std::string, bool>> terms);
+  /// A number's literal, as scalar_(literal) when scalar_ is set.
+  std::string number(double x) const;
   std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings_;
+  std::string scalar_;
 };
 
 /// A double as a C++ literal that reads back to the same value: "0.5", "2.0", "1.0000000000000001e-05".

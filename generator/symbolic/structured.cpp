@@ -353,6 +353,29 @@ StructuredEquations derive_structured(const model::Model& model) {
     const std::vector<ex> dW_t = dag.gradient(tip_power(model.tips[t]), eq.qd);
     for (unsigned u = 0; u < unv; ++u) eq.tip[t](u, 0) = dW_t[u];
   }
+  if (floating) eq.gravity_base = gravity_b;
+  // The tips' poses in {0}, T_{0,i} = T_{0,p} T_{p,i} from the base (T_{0,b} from q for a floating
+  // base), and their twists in their own frames.
+  std::vector<Frame> in_base(static_cast<std::size_t>(n));
+  const Frame base_pose{floating ? dag.node(base.Rt.transpose()) : model::identity3(),
+                        floating ? model::vec3(eq.q[0], eq.q[1], eq.q[2]) : model::vec3(0, 0, 0)};
+  for (int i = 0; i < n; ++i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    const Frame& up = j.parent >= 0 ? in_base[static_cast<std::size_t>(j.parent)] : base_pose;
+    const Frame& local = frames[static_cast<std::size_t>(i)];
+    in_base[static_cast<std::size_t>(i)] = Frame{dag.node(up.R.mul(local.R)), dag.node(up.p.add(up.R.mul(local.p)))};
+  }
+  for (const model::Frame& tip : model.tips) {
+    const Frame& link = tip.link >= 0 ? in_base[static_cast<std::size_t>(tip.link)] : base_pose;
+    const matrix& omega = tip.link >= 0 ? omegas[static_cast<std::size_t>(tip.link)] : base.w;
+    const matrix& v = tip.link >= 0 ? vs[static_cast<std::size_t>(tip.link)] : base.v;
+    const matrix Rt_tip = tip.pose.R.transpose();
+    const matrix omega_tip = dag.node(Rt_tip.mul(omega));
+    const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, tip.pose.p))));
+    matrix V(6, 1);
+    for (unsigned k = 0; k < 3; ++k) V(k, 0) = omega_tip(k, 0), V(k + 3, 0) = v_tip(k, 0);
+    eq.tip_kinematics.push_back({dag.node(link.R.mul(tip.pose.R)), dag.node(link.p.add(link.R.mul(tip.pose.p))), V});
+  }
   return eq;
 }
 

@@ -43,6 +43,15 @@ struct StructuredEquations {
   GiNaC::matrix tau_newton_euler;
   GiNaC::matrix c_newton_euler, g_newton_euler;  // its passes with qdd = 0 and no gravity; qd = qdd = 0
   GiNaC::matrix h_newton_euler;                  // c + g: its pass with qdd = 0
+  /// Per tip frame: its pose T_{0,tip} = (R, p) in {0} and its twist V_tip = (omega, v) in
+  /// itself, 6 x 1, linear in qd (so J_b = dV_tip/dqd).
+  struct TipKinematics {
+    GiNaC::matrix R, p, V;
+  };
+  std::vector<TipKinematics> tip_kinematics;
+  /// A floating base's gravity in {b}, R_0b^T gravity (3 x 1; zero for a fixed base): the only way
+  /// tau depends on the base's orientation.
+  GiNaC::matrix gravity_base{3, 1};
 };
 
 /// Throws a ModelError if `model` is not one the derivations take: joints out of depth-first order.

@@ -1,21 +1,27 @@
-// Explicit instantiation of every function of a generated header with S = double, so that the
-// compiler checks (and warns about) every body (tip_wrench_torque at frame 0; the header tests
-// call it at every frame).
+// Every function of a generated header instantiated with S = double and S = float, so that the
+// compiler checks (and warns about) every body, and that the constants, written S(...), take
+// no double into a float computation (-Wconversion). Frame 0 for the functions of a tip frame
+// (the header tests call them at every frame).
 #pragma once
 
-#define EOMGEN_INSTANTIATE_HEADER(ns)                                                                          \
-  namespace ns {                                                                                               \
-  template Matrix<double> mass_matrix<double>(const Configuration<double>&, const Params&);                    \
-  template Vector<double> coriolis_vector<double>(const Configuration<double>&, const Vector<double>&, const Params&); \
-  template Matrix<double> coriolis_matrix<double>(const Configuration<double>&, const Vector<double>&, const Params&); \
-  template Vector<double> gravity_vector<double>(const Configuration<double>&, const Params&);                 \
-  template Vector<double> inverse_dynamics<double>(const Configuration<double>&, const Vector<double>&,        \
-                                                   const Vector<double>&, const Params&);                      \
-  template Vector<double> forward_dynamics<double>(const Configuration<double>&, const Vector<double>&,        \
-                                                   const Vector<double>&, const Params&);                      \
-  template double kinetic_energy<double>(const Configuration<double>&, const Vector<double>&, const Params&);  \
-  template double potential_energy<double>(const Configuration<double>&, const Params&);                       \
-  template Vector<double> friction_torque<double>(const Vector<double>&, const Params&);                       \
-  template Vector<double> tip_wrench_torque<0, double>(const Configuration<double>&, const Wrench<double>&,    \
-                                                       const Params&);                                         \
+#define EOMGEN_INSTANTIATE_HEADER(ns)                                                 \
+  namespace ns {                                                                      \
+  template <class S>                                                                  \
+  S instantiate_every_function() {                                                    \
+    const Configuration<S> q = Configuration<S>::Zero();                              \
+    const Vector<S> v = Vector<S>::Zero();                                            \
+    const Wrench<S> F = Wrench<S>::Zero();                                            \
+    S sum = mass_matrix(q).sum() + coriolis_vector(q, v).sum() + gravity_vector(q).sum() + \
+            inverse_dynamics(q, v, v).sum() + kinetic_energy(q, v) + potential_energy(q) + \
+            friction_torque(v).sum() + tip_wrench_torque(q, F).sum() + nonlinear_effects(q, v).sum() + \
+            dynamics_terms(q, v).h.sum() + inverse_dynamics_derivatives(q, v, v).dtau_dq.sum() + \
+            tip_pose(q).sum() + body_jacobian(q).sum() + space_jacobian(q).sum() +     \
+            body_jacobian_dot_times_qd(q, v).sum();                                   \
+    if constexpr (!floating_base) sum += coriolis_matrix(q, v).sum();                 \
+    if constexpr (has_forward_dynamics)                                               \
+      sum += forward_dynamics(q, v, v).sum() + forward_dynamics_derivatives(q, v, v).dqdd_dtau.sum(); \
+    return sum;                                                                       \
+  }                                                                                   \
+  template double instantiate_every_function<double>();                               \
+  template float instantiate_every_function<float>();                                 \
   }

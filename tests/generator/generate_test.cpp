@@ -103,12 +103,23 @@ TEST_CASE("the header's banner and API section") {
   CHECK(h.text.find("constexpr int nv = 6;") != std::string::npos);
   for (const auto& s : h.stats) {
     CAPTURE(s.name);
-    // Each function is declared with its one-line documentation and operation count.
-    // tip_wrench_torque is templated on the tip frame too (frame 0 by default).
-    const std::string parameters = s.name == "tip_wrench_torque" ? "int Frame = 0, class S" : "class S";
-    CHECK(h.text.find("/// " + s.ops.text() + ".\ntemplate <" + parameters + ">\n") != std::string::npos);
-    CHECK(h.text.find(" " + s.name + "(") != std::string::npos);
+    // Each function is declared with its one-line documentation and operation count, templated
+    // on its inputs' Eigen types (S their scalar), the tip frame's functions on the frame first
+    // (frame 0 by default).
+    const bool per_frame = s.name == "tip_wrench_torque" || s.name == "tip_pose" || s.name == "body_jacobian" ||
+                           s.name == "space_jacobian" || s.name == "body_jacobian_dot_times_qd";
+    const std::size_t declaration = h.text.find("/// " + s.ops.text() + ".\ntemplate <" + (per_frame ? "int Frame = 0, " : "") + "class Q");
+    REQUIRE(declaration != std::string::npos);
+    const std::size_t line = h.text.find('\n', declaration + 4 + s.ops.text().size());
+    const std::string parameters = h.text.substr(line + 1, h.text.find('\n', line + 1) - line - 1);
+    CHECK(eomgen::testing::contains(parameters, ", class S = typename Q"));
+    const std::size_t next = h.text.find('\n', line + 1) + 1;
+    const std::string declared = h.text.substr(next, h.text.find('\n', next) - next);
+    CHECK(eomgen::testing::contains(declared, " " + s.name + "(const Eigen::MatrixBase<Q"));
   }
+  // The joints' limits, as the description gives them (ur5.yaml: position and effort limits).
+  CHECK(eomgen::testing::contains(h.text, "inline constexpr double lower_limits[num_joints] = {"));
+  CHECK(eomgen::testing::contains(h.text, "inline constexpr double effort_limits[num_joints] = {"));
   // Only Eigen and <cmath>; no loops.
   CHECK(h.text.find("#include <Eigen/Core>") != std::string::npos);
   CHECK(h.text.find("#include <vector>") == std::string::npos);
@@ -147,7 +158,10 @@ TEST_CASE("a routine computes what it was made from (CSE round trip), for every 
     // The outputs as the DAG has them, before the routines rename and inline.
     const auto n = static_cast<unsigned>(m.dof());
     const std::vector<ir::Routine> routines = emit::header_routines(m, eq, tau_in);
-    REQUIRE(routines.size() == 10);
+    // Ten functions of the dynamics, nonlinear_effects, dynamics_terms, the two derivatives and
+    // four of the tip's kinematics.
+    REQUIRE(routines.size() == 18);
+    CHECK(routines[11].name == "dynamics_terms");
     std::vector<ex> M_dag, tau_dag, tau_ne_dag;
     for (unsigned r = 0; r < n; ++r) {
       tau_dag.push_back(eq.tau(r, 0) + eq.friction(r, 0));

@@ -38,7 +38,8 @@ TEST_CASE("a massless last link: M_22 = 0 for any parameters, forward_dynamics l
   CHECK(contains(h.text, "constexpr bool has_forward_dynamics = false;"));
   CHECK(contains(h.text, "constexpr bool mass_matrix_singular = true;"));
   CHECK(contains(h.text, "static_assert(sizeof(S) == 0, \"forward_dynamics: M is singular in joint joint2 (link2 has no mass)"));
-  CHECK(contains(h.text, "//   forward_dynamics   not defined: M is singular\n"));
+  CHECK(contains(h.text, "//   forward_dynamics             not defined: M is singular\n"));
+  CHECK(contains(h.text, "//   forward_dynamics_derivatives not defined: M is singular\n"));
   // Everything else is there, with its code.
   for (const char* f : {"mass_matrix", "coriolis_vector", "coriolis_matrix", "gravity_vector", "inverse_dynamics",
                         "kinetic_energy", "potential_energy", "friction_torque", "tip_wrench_torque"}) {
