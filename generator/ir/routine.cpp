@@ -179,10 +179,18 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     if (trig_used[2 * uk + 1]) routine.assignments.push_back({dag.cos_leaf(k), GiNaC::cos(dag.q(k))});
   }
   GiNaC::exmap renamed;
+  // e with its nodes renamed: a substitution of only the symbols e holds (one of the whole map per
+  // node made the routine quadratic in the DAG's size).
+  const auto rename = [&](const ex& e) {
+    GiNaC::exmap local;
+    for (const ex& s : dag.symbols_of(e))
+      if (const auto it = renamed.find(s); it != renamed.end()) local.insert(*it);
+    return local.empty() ? e : e.subs(local, GiNaC::subs_options::no_pattern);
+  };
   int next = 0;
   for (const std::size_t i : order) {
     const ex node = dag.symbol(i);
-    const ex value = dag.definition(i).subs(renamed);
+    const ex value = rename(dag.definition(i));
     const int n_uses = uses[node];
     if (n_uses == 1 && (count_ops(value).total() <= options.inline_max_ops || is_whole_entry.count(node))) {
       renamed[node] = value;
@@ -193,7 +201,7 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     renamed[node] = t;
     routine.assignments.push_back({t, value});
   }
-  for_each_computed(outputs, [&](ex& e) { e = e.subs(renamed); });
+  for_each_computed(outputs, [&](ex& e) { e = rename(e); });
   // Inlining can cancel a symbol (t1 = a + b, t2 = t1 - a is b): drop what is no longer used,
   // from the last assignment back.
   std::map<ex, int, GiNaC::ex_is_less> live;
