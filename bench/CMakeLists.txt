@@ -39,3 +39,16 @@ if(TARGET eomgen::core)
                     NAME regressor_${robot} REGRESSOR)
   endforeach()
 endif()
+
+# What a controller calls besides inverse dynamics (derivatives, {M, h}, tip kinematics) against
+# the runtime, in one binary: UR5, Panda and iiwa14 from the shared URDFs, generated at build time.
+if(TARGET eomgen::core)
+  add_executable(controller_bench controller_bench.cpp)
+  target_link_libraries(controller_bench PRIVATE eomgen::core eomgen::runtime benchmark::benchmark eomgen_warnings)
+  target_compile_definitions(controller_bench PRIVATE EOMGEN_SHARED_URDF="${PROJECT_SOURCE_DIR}/../shared/robots/urdf")
+  target_compile_options(controller_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  foreach(robot ur5 panda_arm iiwa14)
+    eomgen_generate(TARGET controller_bench ROBOT ${PROJECT_SOURCE_DIR}/../shared/robots/urdf/${robot}.urdf
+                    NAME controller_${robot})
+  endforeach()
+endif()
