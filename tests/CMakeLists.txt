@@ -65,6 +65,12 @@ if(EOMGEN_BUILD_GENERATOR)
     list(APPEND header_tests ${header_test_dir}/${NAME}_test.cpp)
   endforeach()
   add_executable(generated_test ${header_tests})
+  # The checks every header's test runs (support/header_check.hpp), compiled once rather than in
+  # each header's file: loading the description and the runtime's algorithms are most of a small
+  # header's compile time.
+  add_library(eomgen_header_check OBJECT support/header_check.cpp)
+  target_link_libraries(eomgen_header_check PUBLIC eomgen_core doctest::doctest PRIVATE eomgen_warnings)
+  target_include_directories(eomgen_header_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
   # Every URDF as a whole tree (panda_with_fingers: the arm and both fingers); and on a floating
   # base, robots/urdf's quadruped and the UR5 (the arm on a free base).
@@ -118,7 +124,7 @@ if(EOMGEN_BUILD_GENERATOR)
       eomgen_generate(TARGET generated_test ROBOT ${robot} NAME ${NAME} OUTPUT_DIR ${header_test_dir}/${kind})
     endforeach()
   endforeach()
-  target_link_libraries(generated_test PRIVATE eomgen_test_main eomgen_core eomgen_warnings)
+  target_link_libraries(generated_test PRIVATE eomgen_test_main eomgen_header_check eomgen_core eomgen_warnings)
   # The autodiff instantiation doubles each file's compile time; the g++ build runs it (the
   # clang++ build compiles and checks every header in double).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
