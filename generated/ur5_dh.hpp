@@ -210,7 +210,7 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 }  // namespace detail
 
 template <class Q, class S>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -390,7 +390,7 @@ Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const 
 }
 
 template <class Q, class Qd, class S>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -550,7 +550,7 @@ Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q_arg, const Eigen::Matrix
 }
 
 template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1046,7 +1046,7 @@ Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q_arg, const Eigen::Matrix
 }
 
 template <class Q, class S>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1073,7 +1073,7 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] con
 }
 
 template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1242,7 +1242,7 @@ Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::Matri
 }
 
 template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1585,7 +1585,7 @@ Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q_arg, const Eigen::Matri
 }
 
 template <class Q, class Qd, class S>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1648,7 +1648,7 @@ S kinetic_energy(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>&
 }
 
 template <class Q, class S>
-S potential_energy(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1670,7 +1670,7 @@ S potential_energy(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Par
 }
 
 template <class Qd, class S>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -1679,7 +1679,7 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] 
 }
 
 template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1841,7 +1841,7 @@ Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q_arg, const Eigen::Matr
 }
 
 template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2163,7 +2163,7 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q_arg, const Eigen::
 }
 
 template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3055,7 +3055,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBa
 }
 
 template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -4373,7 +4373,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBa
 }
 
 template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -4417,7 +4417,7 @@ Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q_arg, const Eigen::Matr
 }
 
 template <int Frame, class Q, class S>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -4479,7 +4479,7 @@ Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Param
 }
 
 template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -4555,7 +4555,7 @@ Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] co
 }
 
 template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -4681,7 +4681,7 @@ Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] c
 }
 
 template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q_arg, const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

@@ -68,7 +68,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # The checks every header's test runs (support/header_check.hpp), compiled once rather than in
   # each header's file: loading the description and the runtime's algorithms are most of a small
   # header's compile time.
-  add_library(eomgen_header_check OBJECT support/header_check.cpp)
+  add_library(eomgen_header_check OBJECT support/header_check.cpp support/controller_check.cpp)
   target_link_libraries(eomgen_header_check PUBLIC eomgen_core doctest::doctest PRIVATE eomgen_warnings)
   target_include_directories(eomgen_header_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -125,6 +125,10 @@ if(EOMGEN_BUILD_GENERATOR)
     endforeach()
   endforeach()
   target_link_libraries(generated_test PRIVATE eomgen_test_main eomgen_header_check eomgen_core eomgen_warnings)
+  # The headers' tests without optimization: they prove the code right, the benchmarks time it, and
+  # the optimizer takes most of a large header's compile time (chain12's derivatives: 48 s at -O2,
+  # 5 s at -O0 with g++). The checks they call (eomgen_header_check) keep the build's level.
+  target_compile_options(generated_test PRIVATE -O0)
   # The autodiff instantiation doubles each file's compile time; the g++ build runs it (the
   # clang++ build compiles and checks every header in double).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -145,4 +149,6 @@ if(EOMGEN_BUILD_GENERATOR)
   target_include_directories(generated_cxx20 PRIVATE ${PROJECT_SOURCE_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(generated_cxx20 PRIVATE Eigen3::Eigen eomgen_warnings)
   set_target_properties(generated_cxx20 PROPERTIES CXX_STANDARD 20)
+  # Compiled only (every function, double and float), never run: no optimization needed.
+  target_compile_options(generated_cxx20 PRIVATE -O0)
 endif()

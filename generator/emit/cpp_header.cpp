@@ -195,7 +195,9 @@ std::string signature(const std::string& name, const RoutineSpec& spec, bool def
   for (const std::string& in : spec.inputs) {
     const Input kind = input_kind(in);
     parameters += fmt::format("class {}, ", kind.parameter);
-    args += fmt::format("const Eigen::MatrixBase<{}>& {}{}, ", kind.parameter, in, definition ? "_arg" : "");
+    // [[maybe_unused]]: a function the model does not define has a body that only fails to compile.
+    args += fmt::format("{}const Eigen::MatrixBase<{}>& {}{}, ", definition ? "[[maybe_unused]] " : "", kind.parameter, in,
+                        definition ? "_arg" : "");
   }
   parameters += definition ? "class S" : fmt::format("class S = typename {}::Scalar", input_kind(spec.inputs.at(0)).parameter);
   if (spec.params) args += std::string(definition ? "[[maybe_unused]] " : "") + "const Params& p" + (definition ? "" : " = {}");
@@ -230,12 +232,26 @@ std::string indented(const std::string& text) {
   return out;
 }
 
+std::string statements(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer);
+
+/// The routine's code, after `using std::cos;` (and sin, sqrt, abs) where it calls them, so that a
+/// float or autodiff argument finds its overload and not the C library's double one.
 std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer) {
+  const std::string code = statements(r, spec, printer);
+  const auto calls = [&](const char* f) {
+    for (std::size_t at = code.find(f); at != std::string::npos; at = code.find(f, at + 1))
+      if (at == 0 || !(std::isalnum(static_cast<unsigned char>(code[at - 1])) || code[at - 1] == '_' || code[at - 1] == ':')) return true;
+    return false;
+  };
   std::string out;
-  bool trig = false;
-  for (const auto& a : r.assignments)
-    if (GiNaC::is_a<GiNaC::function>(a.value)) trig = true;
-  if (trig) out += "  using std::cos;\n  using std::sin;\n";
+  if (calls("sin(") || calls("cos(") || code.find("detail::sin_cos(") != std::string::npos) out += "  using std::cos;\n  using std::sin;\n";
+  if (calls("sqrt(")) out += "  using std::sqrt;\n";
+  if (calls("abs(")) out += "  using std::abs;\n";
+  return out + code;
+}
+
+std::string statements(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer) {
+  std::string out;
   // No inf or nan in a header: each entry is checked, named by function and entry.
   const auto print = [&](const ex& e, const std::string& entry) {
     require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
@@ -562,6 +578,7 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   for (const model::Parameter& p : model.parameters) numbers.spell(p.symbol, "S(" + cpp_double(p.value) + ")");
   CppPrinter plain = printer;  // for standard_parameters, a function of doubles
   plain.set_scalar("");
+  for (const model::Parameter& p : model.parameters) plain.spell(p.symbol, "p." + p.name);
   matrix Yb(nv, B);
   for (unsigned k = 0; k < B; ++k)
     for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(base.independent[k]));
