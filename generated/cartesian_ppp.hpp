@@ -21,7 +21,7 @@
 //   0 4, fixed in link3 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  3 add, 0 mul
+//   mass_matrix                  2 add, 0 mul
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               2 add, 1 mul
@@ -33,7 +33,7 @@
 //   nonlinear_effects            2 add, 1 mul
 //   dynamics_terms               3 add, 1 mul
 //   inverse_dynamics_derivatives 0 add, 0 mul
-//   forward_dynamics_derivatives 3 add, 0 mul, 3 div
+//   forward_dynamics_derivatives 2 add, 0 mul, 3 div
 //   tip_wrench_torque            0 add, 0 mul
 //   tip_pose                     0 add, 0 mul
 //   body_jacobian                0 add, 0 mul
@@ -97,8 +97,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite.
-/// 3 add, 0 mul.
+/// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
+/// 2 add, 0 mul.
 template <class Q, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
@@ -122,7 +122,7 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Lagrange's equations on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Lagrange's equations on the DAG).
 /// 4 add, 1 mul, 3 div.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
@@ -147,7 +147,7 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {})
 template <class Q, class Qd, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Lagrange's equations on the DAG).
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Lagrange's equations on the DAG).
 /// 3 add, 1 mul.
 template <class Q, class Qd, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
@@ -157,8 +157,8 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Lagrange's equations on the DAG).
-/// 3 add, 0 mul, 3 div.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// 2 add, 0 mul, 3 div.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
@@ -215,9 +215,10 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
+  const S t0 = S(p.m2) + S(p.m3);
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(p.m1) + S(p.m2) + S(p.m3);
-  M(1, 1) = S(p.m2) + S(p.m3);
+  M(0, 0) = S(p.m1) + t0;
+  M(1, 1) = t0;
   M(2, 2) = S(p.m3);
   return M;
 }
@@ -382,11 +383,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   [[maybe_unused]] const Vector<S> tau = tau_arg;
+  const S t0 = S(p.m2) + S(p.m3);
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = S(1.0) / (S(p.m1) + S(p.m2) + S(p.m3));
-  dqdd_dtau(1, 1) = S(1.0) / (S(p.m2) + S(p.m3));
+  dqdd_dtau(0, 0) = S(1.0) / (S(p.m1) + t0);
+  dqdd_dtau(1, 1) = S(1.0) / t0;
   dqdd_dtau(2, 2) = S(1.0) / S(p.m3);
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }

@@ -19,19 +19,19 @@
 //   0 2, fixed in compound (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  11 add, 33 mul, 2 div
+//   mass_matrix                  10 add, 31 mul, 2 div
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
 //   inverse_dynamics             10 add, 32 mul, 2 div
-//   forward_dynamics             11 add, 33 mul, 3 div
+//   forward_dynamics             10 add, 31 mul, 3 div
 //   kinetic_energy               11 add, 35 mul, 2 div
 //   potential_energy             0 add, 0 mul
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            0 add, 0 mul
-//   dynamics_terms               11 add, 33 mul, 2 div
+//   dynamics_terms               10 add, 31 mul, 2 div
 //   inverse_dynamics_derivatives 0 add, 0 mul
-//   forward_dynamics_derivatives 11 add, 33 mul, 3 div
+//   forward_dynamics_derivatives 10 add, 31 mul, 3 div
 //   tip_wrench_torque            0 add, 0 mul
 //   tip_pose                     0 add, 0 mul, 2 sin/cos
 //   body_jacobian                0 add, 0 mul
@@ -99,8 +99,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite.
-/// 11 add, 33 mul, 2 div.
+/// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
+/// 10 add, 31 mul, 2 div.
 template <class Q, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
@@ -124,8 +124,8 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Lagrange's equations on the DAG).
-/// 11 add, 33 mul, 3 div.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
+/// 10 add, 31 mul, 3 div.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
@@ -149,8 +149,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {})
 template <class Q, class Qd, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Lagrange's equations on the DAG).
-/// 11 add, 33 mul, 2 div.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
+/// 10 add, 31 mul, 2 div.
 template <class Q, class Qd, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
@@ -159,8 +159,8 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Lagrange's equations on the DAG).
-/// 11 add, 33 mul, 3 div.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// 10 add, 31 mul, 3 div.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
@@ -217,9 +217,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
-  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Matrix<S> M = Matrix<S>::Zero();
-  M(0) = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
+  M(0) = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.25) * (S(2.0) * S(p.r) + S(p.lx)) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   return M;
 }
 
@@ -284,10 +283,9 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   [[maybe_unused]] const Vector<S> tau = tau_arg;
-  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
-  const S t1 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
+  const S t0 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.25) * (S(2.0) * S(p.r) + S(p.lx)) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = tau[0] / t1;
+  qdd(0) = tau[0] / t0;
   return qdd;
 }
 
@@ -340,9 +338,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
                 "dynamics_terms: qd is a vector of nv entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
-  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Vector<S> M = Vector<S>::Zero();
-  M(0) = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
+  M(0) = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.25) * (S(2.0) * S(p.r) + S(p.lx)) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Vector<S> h = Vector<S>::Zero();
   return {M, h};
 }
@@ -374,12 +371,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   [[maybe_unused]] const Vector<S> tau = tau_arg;
-  const S t0 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
-  const S t1 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * t0;
+  const S t0 = S(0.08333333333333333) * (S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism)) / (S(p.m_cyl) + S(p.m_prism)) + S(0.25) * (S(2.0) * S(p.r) + S(p.lx)) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * S(p.m_prism) / (S(p.m_cyl) + S(p.m_prism));
   Vector<S> dqdd_dq = Vector<S>::Zero();
   Vector<S> dqdd_dqd = Vector<S>::Zero();
   Vector<S> dqdd_dtau = Vector<S>::Zero();
-  dqdd_dtau(0) = S(1.0) / t1;
+  dqdd_dtau(0) = S(1.0) / t0;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

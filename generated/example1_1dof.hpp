@@ -19,19 +19,19 @@
 //   0 2, fixed in bent_link (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  7 add, 14 mul, 2 div, 3 sin/cos
+//   mass_matrix                  5 add, 10 mul, 2 div, 2 sin/cos
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
 //   inverse_dynamics             5 add, 11 mul, 2 div, 2 sin/cos
-//   forward_dynamics             7 add, 14 mul, 3 div, 3 sin/cos
+//   forward_dynamics             5 add, 10 mul, 3 div, 2 sin/cos
 //   kinetic_energy               6 add, 16 mul, 2 div, 2 sin/cos
 //   potential_energy             0 add, 3 mul, 1 sin/cos
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            0 add, 0 mul
-//   dynamics_terms               7 add, 14 mul, 2 div, 3 sin/cos
+//   dynamics_terms               5 add, 10 mul, 2 div, 2 sin/cos
 //   inverse_dynamics_derivatives 0 add, 0 mul
-//   forward_dynamics_derivatives 7 add, 14 mul, 3 div, 3 sin/cos
+//   forward_dynamics_derivatives 5 add, 10 mul, 3 div, 2 sin/cos
 //   tip_wrench_torque            0 add, 0 mul
 //   tip_pose                     0 add, 0 mul, 2 sin/cos
 //   body_jacobian                0 add, 0 mul
@@ -97,8 +97,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite.
-/// 7 add, 14 mul, 2 div, 3 sin/cos.
+/// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
+/// 5 add, 10 mul, 2 div, 2 sin/cos.
 template <class Q, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 
@@ -122,8 +122,8 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Lagrange's equations on the DAG).
-/// 7 add, 14 mul, 3 div, 3 sin/cos.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
+/// 5 add, 10 mul, 3 div, 2 sin/cos.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
@@ -147,8 +147,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {})
 template <class Q, class Qd, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Lagrange's equations on the DAG).
-/// 7 add, 14 mul, 2 div, 3 sin/cos.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
+/// 5 add, 10 mul, 2 div, 2 sin/cos.
 template <class Q, class Qd, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
@@ -157,8 +157,8 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Lagrange's equations on the DAG).
-/// 7 add, 14 mul, 3 div, 3 sin/cos.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// 5 add, 10 mul, 3 div, 2 sin/cos.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
@@ -217,9 +217,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  const S t0 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2));
   Matrix<S> M = Matrix<S>::Zero();
-  M(0) = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * t0 + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
+  M(0) = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2)) + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
   return M;
 }
 
@@ -288,10 +287,9 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  const S t0 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2));
-  const S t1 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * t0 + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
+  const S t0 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2)) + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = tau[0] / t1;
+  qdd(0) = tau[0] / t0;
   return qdd;
 }
 
@@ -350,9 +348,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  const S t0 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2));
   Vector<S> M = Vector<S>::Zero();
-  M(0) = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * t0 + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
+  M(0) = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2)) + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
   Vector<S> h = Vector<S>::Zero();
   return {M, h};
 }
@@ -386,12 +383,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  const S t0 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2));
-  const S t1 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * t0 + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
+  const S t0 = (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) * (S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi))) / (S(p.m1) + S(p.m2)) + S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / (S(p.m1) + S(p.m2));
   Vector<S> dqdd_dq = Vector<S>::Zero();
   Vector<S> dqdd_dqd = Vector<S>::Zero();
   Vector<S> dqdd_dtau = Vector<S>::Zero();
-  dqdd_dtau(0) = S(1.0) / t1;
+  dqdd_dtau(0) = S(1.0) / t0;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

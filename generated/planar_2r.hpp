@@ -25,7 +25,7 @@
 //   coriolis_matrix              15 add, 55 mul, 2 sin/cos
 //   gravity_vector               4 add, 15 mul, 4 sin/cos
 //   inverse_dynamics             19 add, 37 mul, 4 sin/cos
-//   forward_dynamics             23 add, 47 mul, 2 div, 4 sin/cos
+//   forward_dynamics             24 add, 48 mul, 2 div, 4 sin/cos
 //   kinetic_energy               4 add, 13 mul, 2 sin/cos
 //   potential_energy             3 add, 9 mul, 4 sin/cos
 //   friction_torque              0 add, 0 mul
@@ -97,7 +97,7 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite.
+/// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
 /// 5 add, 15 mul, 2 sin/cos.
 template <class Q, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
@@ -122,8 +122,8 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Newton-Euler on the DAG).
-/// 23 add, 47 mul, 2 div, 4 sin/cos.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
+/// 24 add, 48 mul, 2 div, 4 sin/cos.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
 
@@ -147,7 +147,7 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {})
 template <class Q, class Qd, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Newton-Euler on the DAG).
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: Lagrange's equations, h: Newton-Euler on the DAG).
 /// 18 add, 41 mul, 4 sin/cos.
 template <class Q, class Qd, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
@@ -157,7 +157,7 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Newton-Euler on the DAG).
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 67 add, 120 mul, 2 div, 4 sin/cos.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
@@ -365,28 +365,29 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.g) * c1;
-  const S t1 = S(p.L1) * S(p.m1);
-  const S t2 = S(p.L1) * qd[0] * s2;
-  const S t3 = S(p.L1) * c2 * qd[0];
-  const S t4 = S(p.m2) * t2;
-  const S t5 = -S(p.L2) * S(p.m2);
-  const S t6 = qd[0] + qd[1];
-  const S t7 = S(p.m2) * t3 - t5 * t6;
-  const S t8 = -S(p.g) * s1;
-  const S t9 = s2 * t8 - c2 * t0 - qd[1] * t2;
-  const S t10 = t2 * t7 - t3 * t4 - t5 * t9;
-  const S t11 = qd[1] * t3 - c2 * t8 - s2 * t0;
-  const S t12 = (S(p.m2) * t11 - t6 * t7) * s2 + (S(p.m2) * t9 + t4 * t6) * c2;
-  const S t13 = t0 * t1 + tau[0] - S(p.L1) * t12 - t10;
-  const S t14 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
-  const S t15 = S(p.L1) * S(p.L1) * S(p.m2) * s2 * s2 + S(p.L1) * c2 * t14 + S(p.L1) * t1 + S(p.L2) * t14;
-  const S t16 = S(1.0) / t15;
-  const S t17 = -S(p.L2) * t5;
-  const S t18 = -(S(p.L1) * c2 * t5 - t17) * t16;
-  const S t19 = (t10 + t13 * t18 - tau[1]) / (t15 * t18 * t18 - t17);
+  const S t1 = S(p.L1) * qd[0] * s2;
+  const S t2 = S(p.L1) * c2 * qd[0];
+  const S t3 = S(p.m2) * t1;
+  const S t4 = -S(p.L2) * S(p.m2);
+  const S t5 = qd[0] + qd[1];
+  const S t6 = S(p.m2) * t2 - t4 * t5;
+  const S t7 = -S(p.g) * s1;
+  const S t8 = s2 * t7 - c2 * t0 - qd[1] * t1;
+  const S t9 = t1 * t6 - t2 * t3 - t4 * t8;
+  const S t10 = qd[1] * t2 - c2 * t7 - s2 * t0;
+  const S t11 = (S(p.m2) * t10 - t5 * t6) * s2 + (S(p.m2) * t8 + t3 * t5) * c2;
+  const S t12 = S(p.L1) * t11 + t9 - S(p.L1) * S(p.m1) * t0;
+  const S t13 = tau[0] - t12;
+  const S t14 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t15 = S(p.L1) * c2;
+  const S t16 = (S(p.m2) * t15 - t4) * c2 + S(p.L1) * S(p.m2) * s2 * s2;
+  const S t17 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * t16 + t14 - t15 * t4;
+  const S t18 = S(1.0) / t17;
+  const S t19 = -(S(p.L1) * c2 * t4 - t14) * t18;
+  const S t20 = -(t13 * t19 + t9 - tau[1]) / (t14 - t17 * t19 * t19);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t13 * t16 - t18 * t19;
-  qdd(1) = t19;
+  qdd(0) = t13 * t18 - t19 * t20;
+  qdd(1) = t20;
   return qdd;
 }
 
@@ -545,11 +546,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t19 = S(p.L1) * c2;
   const S t20 = S(p.L1) * s2;
   const S t21 = S(p.m2) * t20;
-  const S t22 = -qd[1] * t20;
-  const S t23 = S(p.m2) * t19 - t3;
-  const S t24 = t10 * t20 + t13 * t23 - t14 * t19 - t21 * t6 - t22 * t3;
-  const S t25 = S(p.m2) * qd[1] * t19 - t10 - t23 * t9;
-  const S t26 = (S(p.m2) * t22 + t14 + t21 * t9) * c2 + s2 * t25;
+  const S t22 = S(p.m2) * t19 - t3;
+  const S t23 = -qd[1] * t20;
+  const S t24 = t10 * t20 + t13 * t22 - t14 * t19 - t21 * t6 - t23 * t3;
+  const S t25 = S(p.m2) * qd[1] * t19 - t10 - t22 * t9;
+  const S t26 = (S(p.m2) * t23 + t14 + t21 * t9) * c2 + s2 * t25;
   const S t27 = (S(p.m2) * t6 + t3 * t9 - t10) * s2 - (S(p.m2) * t13 - t14) * c2;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 0) = S(p.L1) * S(p.m1) * t0 + S(p.L1) * t5 + t4;
@@ -580,72 +581,71 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(p.L1) * S(p.m1);
-  const S t1 = S(p.L1) * c2;
-  const S t2 = (S(p.L2) + t1) * S(p.m2);
+  const S t0 = -S(p.L2) * S(p.m2);
+  const S t1 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t2 = S(p.L1) * c2;
   const S t3 = S(p.L1) * s2;
   const S t4 = S(p.m2) * t3;
-  const S t5 = S(p.L1) * c2 * t2 + S(p.L1) * s2 * t4 + S(p.L1) * t0 + S(p.L2) * t2;
-  const S t6 = S(1.0) / t5;
-  const S t7 = -S(p.L2) * S(p.m2);
-  const S t8 = -S(p.L2) * t7;
-  const S t9 = -(S(p.L1) * c2 * t7 - t8) * t6;
-  const S t10 = -S(p.g) * s1;
+  const S t5 = S(p.m2) * t2 - t0;
+  const S t6 = (c2 * t5 + s2 * t4) * S(p.L1) + S(p.L1) * S(p.L1) * S(p.m1) + t1 - t0 * t2;
+  const S t7 = S(1.0) / t6;
+  const S t8 = -(S(p.L1) * c2 * t0 - t1) * t7;
+  const S t9 = -S(p.g) * s1;
+  const S t10 = S(p.L1) * S(p.m1);
   const S t11 = -S(p.g) * c1;
-  const S t12 = c2 * t10 + s2 * t11;
-  const S t13 = -t12 * t7;
-  const S t14 = c2 * t11 - s2 * t10;
+  const S t12 = c2 * t9 + s2 * t11;
+  const S t13 = -t0 * t12;
+  const S t14 = c2 * t11 - s2 * t9;
   const S t15 = S(p.m2) * c2 * t12 - S(p.m2) * s2 * t14;
-  const S t16 = S(p.L1) * t15 + t0 * t10 + t13;
-  const S t17 = -S(1.0) / (t5 * t9 * t9 - t8);
-  const S t18 = -(t13 - t16 * t9) * t17;
+  const S t16 = S(p.L1) * t15 + t10 * t9 + t13;
+  const S t17 = S(1.0) / (t1 - t6 * t8 * t8);
+  const S t18 = -(t13 - t16 * t8) * t17;
   const S t19 = S(p.L1) * c2 * qd[0];
   const S t20 = qd[0] + qd[1];
-  const S t21 = S(p.m2) * t19 - t20 * t7;
+  const S t21 = S(p.m2) * t19 - t0 * t20;
   const S t22 = S(p.m2) * t19;
   const S t23 = S(p.L1) * qd[0] * s2;
   const S t24 = S(p.m2) * t23;
   const S t25 = -qd[1] * t23 - t14;
-  const S t26 = t21 * t23 - t19 * t24 - t25 * t7;
+  const S t26 = t21 * t23 - t0 * t25 - t19 * t24;
   const S t27 = (qd[1] * t19 - t12) * S(p.m2) - t20 * t21;
   const S t28 = (S(p.m2) * t25 + t20 * t24) * c2 + s2 * t27;
-  const S t29 = t0 * t11 + tau[0] - S(p.L1) * t28 - t26;
-  const S t30 = -(t26 + t29 * t9 - tau[1]) * t17;
-  const S t31 = t29 * t6 - t30 * t9;
-  const S t32 = (S(p.L1) * t31 - t11) * s2 - c2 * t10;
+  const S t29 = t10 * t11 + tau[0] - S(p.L1) * t28 - t26;
+  const S t30 = -(t26 + t29 * t8 - tau[1]) * t17;
+  const S t31 = t29 * t7 - t30 * t8;
+  const S t32 = (S(p.L1) * t31 - t11) * s2 - c2 * t9;
   const S t33 = qd[1] * t19 + t32;
-  const S t34 = t19 * t21 + t33 * t7 - t19 * t22;
-  const S t35 = (S(p.L1) * t31 - t11) * c2 + s2 * t10;
+  const S t34 = t0 * t33 + t19 * t21 - t19 * t22;
+  const S t35 = (S(p.L1) * t31 - t11) * c2 + s2 * t9;
   const S t36 = t35 - qd[1] * t23;
-  const S t37 = S(p.m2) * t36 + t20 * t24 - (t30 + t31) * t7;
+  const S t37 = S(p.m2) * t36 + t20 * t24 - (t30 + t31) * t0;
   const S t38 = (S(p.m2) * t33 - t20 * t21) * c2 + (S(p.m2) * t36 + t20 * t24) * s2 - (S(p.m2) * t33 - t20 * t22) * c2 - s2 * t37;
   const S t39 = S(p.L1) * t38 + t34;
-  const S t40 = -(t34 - t39 * t9) * t17;
+  const S t40 = -(t34 - t39 * t8) * t17;
   const S t41 = -qd[1] * t3;
-  const S t42 = S(p.m2) * t1 - t7;
-  const S t43 = t21 * t3 + t23 * t42 - t1 * t24 - t19 * t4 - t41 * t7;
-  const S t44 = S(p.m2) * qd[1] * t1 - t20 * t42 - t21;
-  const S t45 = (S(p.m2) * t41 + t20 * t4 + t24) * c2 + s2 * t44;
-  const S t46 = S(p.L1) * t45 + t43;
-  const S t47 = -(t43 - t46 * t9) * t17;
-  const S t48 = (S(p.m2) * t19 + t20 * t7 - t21) * s2 - (S(p.m2) * t23 - t24) * c2;
-  const S t49 = S(p.L1) * t48;
-  const S t50 = t17 * t49 * t9;
-  const S t51 = -t17 * t9;
+  const S t42 = t21 * t3 + t23 * t5 - t0 * t41 - t19 * t4 - t2 * t24;
+  const S t43 = S(p.m2) * qd[1] * t2 - t20 * t5 - t21;
+  const S t44 = (S(p.m2) * t41 + t20 * t4 + t24) * c2 + s2 * t43;
+  const S t45 = S(p.L1) * t44 + t42;
+  const S t46 = -(t42 - t45 * t8) * t17;
+  const S t47 = (S(p.m2) * t19 + t0 * t20 - t21) * s2 - (S(p.m2) * t23 - t24) * c2;
+  const S t48 = S(p.L1) * t47;
+  const S t49 = t17 * t48 * t8;
+  const S t50 = -t17 * t8;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 0) = -t16 * t6 - t18 * t9;
-  dqdd_dq(0, 1) = -t39 * t6 - t40 * t9;
+  dqdd_dq(0, 0) = -t16 * t7 - t18 * t8;
+  dqdd_dq(0, 1) = -t39 * t7 - t40 * t8;
   dqdd_dq(1, 0) = t18;
   dqdd_dq(1, 1) = t40;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t46 * t6 - t47 * t9;
-  dqdd_dqd(0, 1) = -t49 * t6 - t50 * t9;
-  dqdd_dqd(1, 0) = t47;
-  dqdd_dqd(1, 1) = t50;
+  dqdd_dqd(0, 0) = -t45 * t7 - t46 * t8;
+  dqdd_dqd(0, 1) = -t48 * t7 - t49 * t8;
+  dqdd_dqd(1, 0) = t46;
+  dqdd_dqd(1, 1) = t49;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t6 - t51 * t9;
-  dqdd_dtau(0, 1) = t51;
-  dqdd_dtau(1, 0) = t51;
+  dqdd_dtau(0, 0) = t7 - t50 * t8;
+  dqdd_dtau(0, 1) = t50;
+  dqdd_dtau(1, 0) = t50;
   dqdd_dtau(1, 1) = t17;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }

@@ -96,7 +96,7 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite.
+/// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
 /// 1 add, 4 mul.
 template <class Q, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
@@ -121,7 +121,7 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (c + g: Lagrange's equations on the DAG).
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Lagrange's equations on the DAG).
 /// 7 add, 17 mul, 2 div, 2 sin/cos.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
@@ -146,7 +146,7 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {})
 template <class Q, class Qd, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (h: Lagrange's equations on the DAG).
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Lagrange's equations on the DAG).
 /// 5 add, 17 mul, 2 sin/cos.
 template <class Q, class Qd, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
@@ -156,7 +156,7 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (c + g: Lagrange's equations on the DAG).
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Lagrange's equations on the DAG).
 /// 12 add, 40 mul, 2 div, 2 sin/cos.
 template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
@@ -306,13 +306,13 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
-  const S t1 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
-  const S t2 = S(p.m2) * q[1] * qd[0];
-  const S t3 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t2;
-  const S t4 = qd[0] * t2 + tau[1] - S(p.g) * S(p.m2) * s1;
+  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
+  const S t1 = S(p.m2) * q[1] * qd[0];
+  const S t2 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t1;
+  const S t3 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t4 = qd[0] * t1 + tau[1] - S(p.g) * S(p.m2) * s1;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(t1 + t3 - tau[0]) / t0;
+  qdd(0) = -(t0 + t2 - tau[0]) / t3;
   qdd(1) = t4 / S(p.m2);
   return qdd;
 }

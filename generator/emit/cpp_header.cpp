@@ -391,12 +391,18 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     if (model.floating_base) return std::vector<Candidate>{std::move(by_newton_euler)};
     return std::vector<Candidate>{std::move(by_lagrange), std::move(by_newton_euler)};
   };
+  // M twice: the Hessian of K in qd (Lagrange's), and d tau/d qdd of Newton-Euler's tau, which
+  // shares the transforms with Newton-Euler's h (dynamics_terms, forward dynamics).
+  matrix M_ne(n, n);
+  for (unsigned r = 0; r < n; ++r)
+    for (unsigned k = r; k < n; ++k) M_ne(r, k) = M_ne(k, r) = dag.diff(eq.tau_newton_euler(r, 0), eq.qdd[k]);
   const auto solved = [&](const matrix& bias, const std::string& schedule) {
     for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
-    std::optional<matrix> qdd = model.is_chain() ? solve_ldlt(dag, eq.M, b) : solve_tree(dag, eq.M, b);
-    return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), "c + g: " + schedule}) : std::nullopt;
+    const matrix& M = schedule == newton_euler ? M_ne : eq.M;
+    std::optional<matrix> qdd = model.is_chain() ? solve_ldlt(dag, M, b) : solve_tree(dag, M, b);
+    return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), "M, c + g: " + schedule}) : std::nullopt;
   };
-  add("mass_matrix", {{ir::matrix_output("M", eq.M, true), ""}});
+  add("mass_matrix", {{ir::matrix_output("M", eq.M, true), lagrange}, {ir::matrix_output("M", M_ne, true), newton_euler}});
   add("coriolis_vector", schedules({ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}));
   if (eq.has_coriolis_matrix) add("coriolis_matrix", {{ir::matrix_output("C", eq.C), ""}});
   add("gravity_vector", schedules({ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}));
@@ -413,9 +419,9 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
 
   // h = c + g (+ friction) alone, and with M from one routine (the kinematics shared).
   add("nonlinear_effects", schedules({ir::matrix_output("h", h), lagrange}, {ir::matrix_output("h", h_ne), newton_euler}));
-  add("dynamics_terms",
-      schedules({{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h)}, "h: " + lagrange},
-                {{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h_ne)}, "h: " + newton_euler}));
+  add("dynamics_terms", {{{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h)}, lagrange},
+                         {{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h_ne)}, "M: " + lagrange + ", h: " + newton_euler},
+                         {{ir::matrix_output("M", M_ne, true), ir::matrix_output("h", h_ne)}, newton_euler}});
 
   // The derivatives of tau (without friction's sign term, whose derivative is zero where it is
   // defined) on the DAG, forward mode: d tau/d q_k, d tau/d qd_k. A floating base's columns are
@@ -451,13 +457,15 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     // d qdd/d x = -M^-1 d tau/d x at qdd = forward_dynamics(q, qd, tau), and d qdd/d tau = M^-1:
     // the derivatives of tau with its qdd replaced by forward dynamics' nodes, through the same
     // LDL^T of M.
+    const matrix* M = &eq.M;
     const auto solve = [&](const matrix& rhs) {
-      return model.is_chain() ? solve_ldlt(dag, eq.M, rhs) : solve_tree(dag, eq.M, rhs);
+      return model.is_chain() ? solve_ldlt(dag, *M, rhs) : solve_tree(dag, *M, rhs);
     };
     std::vector<Candidate> candidates;
     for (const auto& [bias, dq, dqd, schedule] : {std::tuple{&h, &dq_lagrange, &dqd_lagrange, lagrange},
                                                   std::tuple{&h_ne, &dq_ne, &dqd_ne, newton_euler}}) {
       if (model.floating_base && schedule == lagrange) continue;
+      M = schedule == newton_euler ? &M_ne : &eq.M;
       for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - (*bias)(k, 0));
       const std::optional<matrix> qdd = solve(b);
       if (!qdd) continue;
@@ -482,7 +490,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       if (!regular) continue;
       candidates.emplace_back(std::vector<ir::Output>{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
                                                       ir::matrix_output("dqdd_dtau", out_tau)},
-                              "c + g: " + schedule);
+                              "M, c + g: " + schedule);
     }
     if (!candidates.empty()) add("forward_dynamics_derivatives", std::move(candidates));
   }
