@@ -34,7 +34,15 @@ if(EOMGEN_BUILD_GENERATOR)
                              EOMGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" EOMGEN_CLI="$<TARGET_FILE:eomgen>"
                              EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(generator_test eomgen)
-  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # In two processes, so that ctest -j runs them side by side (under the sanitizers the suite
+  # took 290 s in one): identification, printing, verification and the command line in one, the
+  # rest in the other, about half the time each.
+  set(generator_second_half "*identify_test.cpp,*print_test.cpp,*verify_test.cpp,*cli_test.cpp,*singular_test.cpp")
+  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor --source-file-exclude=${generator_second_half}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME generator_cli_print_identify
+           COMMAND generator_test --test-suite-exclude=slow,regressor --source-file=${generator_second_half}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The regressor's 1,000-state proofs over every robot and URDF (the longest part under the
   # sanitizers), in their own process so that ctest -j runs them beside the rest.
   add_test(NAME generator_regressor COMMAND generator_test --test-suite=regressor WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
