@@ -46,7 +46,9 @@ if(TARGET eomgen::core)
   add_executable(controller_bench controller_bench.cpp)
   target_link_libraries(controller_bench PRIVATE eomgen::core eomgen::runtime benchmark::benchmark eomgen_warnings)
   target_compile_definitions(controller_bench PRIVATE EOMGEN_SHARED_URDF="${PROJECT_SOURCE_DIR}/../shared/robots/urdf")
-  target_compile_options(controller_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  # g++ 12's false positive in its AVX-512 intrinsics is also -Wuninitialized here.
+  target_compile_options(controller_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
+                                                  $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>)
   foreach(robot ur5 panda_arm iiwa14)
     eomgen_generate(TARGET controller_bench ROBOT ${PROJECT_SOURCE_DIR}/../shared/robots/urdf/${robot}.urdf
                     NAME controller_${robot})
