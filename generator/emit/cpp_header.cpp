@@ -396,10 +396,14 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   matrix M_ne(n, n);
   for (unsigned r = 0; r < n; ++r)
     for (unsigned k = r; k < n; ++k) M_ne(r, k) = M_ne(k, r) = dag.diff(eq.tau_newton_euler(r, 0), eq.qdd[k]);
+  // x = M^-1 rhs by the straight-line factorization (a tree's without fill-in); nothing when a
+  // pivot folds to zero, which depends on M alone.
+  const auto solve = [&](const matrix& M, const matrix& rhs) {
+    return model.is_chain() ? solve_ldlt(dag, M, rhs) : solve_tree(dag, M, rhs);
+  };
   const auto solved = [&](const matrix& bias, const std::string& schedule) {
     for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
-    const matrix& M = schedule == newton_euler ? M_ne : eq.M;
-    std::optional<matrix> qdd = model.is_chain() ? solve_ldlt(dag, M, b) : solve_tree(dag, M, b);
+    std::optional<matrix> qdd = solve(schedule == newton_euler ? M_ne : eq.M, b);
     return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), "M, c + g: " + schedule}) : std::nullopt;
   };
   add("mass_matrix", {{ir::matrix_output("M", eq.M, true), lagrange}, {ir::matrix_output("M", M_ne, true), newton_euler}});
@@ -457,23 +461,18 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     // d qdd/d x = -M^-1 d tau/d x at qdd = forward_dynamics(q, qd, tau), and d qdd/d tau = M^-1:
     // the derivatives of tau with its qdd replaced by forward dynamics' nodes, through the same
     // LDL^T of M.
-    const matrix* M = &eq.M;
-    const auto solve = [&](const matrix& rhs) {
-      return model.is_chain() ? solve_ldlt(dag, *M, rhs) : solve_tree(dag, *M, rhs);
-    };
     std::vector<Candidate> candidates;
     for (const auto& [bias, dq, dqd, schedule] : {std::tuple{&h, &dq_lagrange, &dqd_lagrange, lagrange},
                                                   std::tuple{&h_ne, &dq_ne, &dqd_ne, newton_euler}}) {
       if (model.floating_base && schedule == lagrange) continue;
-      M = schedule == newton_euler ? &M_ne : &eq.M;
+      const matrix& M = schedule == newton_euler ? M_ne : eq.M;
       for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - (*bias)(k, 0));
-      const std::optional<matrix> qdd = solve(b);
-      if (!qdd) continue;
+      const std::optional<matrix> qdd = solve(M, b);
+      if (!qdd) continue;  // a zero pivot; with M's pivots nonzero, every solve below succeeds
       GiNaC::exmap at_qdd;
       for (unsigned k = 0; k < n; ++k) at_qdd[eq.qdd[k]] = (*qdd)(k, 0);
       matrix out_q(n, n), out_qd(n, n), out_tau(n, n);
-      bool regular = true;
-      for (unsigned c = 0; c < n && regular; ++c) {
+      for (unsigned c = 0; c < n; ++c) {
         std::vector<ex> column;
         for (unsigned r = 0; r < n; ++r) column.push_back((*dq)(r, c));
         for (unsigned r = 0; r < n; ++r) column.push_back((*dqd)(r, c));
@@ -481,13 +480,9 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
         matrix rhs_q(n, 1), rhs_qd(n, 1), unit(n, 1);
         for (unsigned r = 0; r < n; ++r) rhs_q(r, 0) = -at[r], rhs_qd(r, 0) = -at[n + r];
         unit(c, 0) = 1;
-        const std::optional<matrix> x_q = solve(rhs_q), x_qd = solve(rhs_qd), x_tau = solve(unit);
-        regular = x_q && x_qd && x_tau;
-        if (!regular) break;
-        for (unsigned r = 0; r < n; ++r)
-          out_q(r, c) = (*x_q)(r, 0), out_qd(r, c) = (*x_qd)(r, 0), out_tau(r, c) = (*x_tau)(r, 0);
+        const matrix x_q = *solve(M, rhs_q), x_qd = *solve(M, rhs_qd), x_tau = *solve(M, unit);
+        for (unsigned r = 0; r < n; ++r) out_q(r, c) = x_q(r, 0), out_qd(r, c) = x_qd(r, 0), out_tau(r, c) = x_tau(r, 0);
       }
-      if (!regular) continue;
       candidates.emplace_back(std::vector<ir::Output>{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
                                                       ir::matrix_output("dqdd_dtau", out_tau)},
                               "M, c + g: " + schedule);

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "error.hpp"
 
@@ -266,13 +267,15 @@ StructuredEquations derive_structured(const model::Model& model) {
   eq.K = dag.node(K);
   eq.P = dag.node(P);
 
-  // A tip's twist in its frame and the virtual power of a wrench F_tip there.
-  const auto tip_power = [&](const model::Frame& tip) {
+  // A tip's twist (omega, v) in its frame, and the virtual power of a wrench F_tip there.
+  const auto tip_twist = [&](const model::Frame& tip) {
     const matrix& omega = tip.link >= 0 ? omegas[static_cast<std::size_t>(tip.link)] : base.w;
     const matrix& v = tip.link >= 0 ? vs[static_cast<std::size_t>(tip.link)] : base.v;
     const matrix Rt_tip = tip.pose.R.transpose();
-    const matrix omega_tip = dag.node(Rt_tip.mul(omega));
-    const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, tip.pose.p))));
+    return std::pair{dag.node(Rt_tip.mul(omega)), dag.node(Rt_tip.mul(v.add(cross(omega, tip.pose.p))))};
+  };
+  const auto tip_power = [&](const model::Frame& tip) {
+    const auto [omega_tip, v_tip] = tip_twist(tip);
     ex power = 0;
     for (unsigned k = 0; k < 3; ++k) power += eq.F_tip[k] * omega_tip(k, 0) + eq.F_tip[k + 3] * v_tip(k, 0);
     return dag.node(power);
@@ -367,11 +370,7 @@ StructuredEquations derive_structured(const model::Model& model) {
   }
   for (const model::Frame& tip : model.tips) {
     const Frame& link = tip.link >= 0 ? in_base[static_cast<std::size_t>(tip.link)] : base_pose;
-    const matrix& omega = tip.link >= 0 ? omegas[static_cast<std::size_t>(tip.link)] : base.w;
-    const matrix& v = tip.link >= 0 ? vs[static_cast<std::size_t>(tip.link)] : base.v;
-    const matrix Rt_tip = tip.pose.R.transpose();
-    const matrix omega_tip = dag.node(Rt_tip.mul(omega));
-    const matrix v_tip = dag.node(Rt_tip.mul(v.add(cross(omega, tip.pose.p))));
+    const auto [omega_tip, v_tip] = tip_twist(tip);
     matrix V(6, 1);
     for (unsigned k = 0; k < 3; ++k) V(k, 0) = omega_tip(k, 0), V(k + 3, 0) = v_tip(k, 0);
     eq.tip_kinematics.push_back({dag.node(link.R.mul(tip.pose.R)), dag.node(link.p.add(link.R.mul(tip.pose.p))), V});

@@ -15,12 +15,13 @@
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
 #include "support/checks.hpp"
+#include "support/header_check_detail.hpp"
 
 namespace eomgen::testing {
 
 namespace {
 
-double relative(const Mat& a, const Mat& b) { return rel_error(a, b, 1e-9); }
+using detail::relative;
 
 constexpr double step = 1e-6;  // central differences
 
@@ -35,9 +36,7 @@ Vec twist_of(const Mat& X) {
 
 void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions& header, const ControllerFunctions& h) {
   const int N = facts.nv;
-  description::LoadOptions options;
-  options.floating_base = facts.floating_base_option;
-  const model::Model m = description::load(facts.robot, options);
+  const model::Model m = detail::load(facts);
   REQUIRE(m.nv() == N);
   REQUIRE(h.nonlinear_effects);
   REQUIRE(h.dynamics_terms);
@@ -45,19 +44,10 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
   REQUIRE(static_cast<bool>(h.forward_dynamics_derivatives) == facts.has_forward_dynamics);
   REQUIRE(h.tips.size() == m.tips.size());
   REQUIRE(h.inverse_dynamics_float);
-  const int ov = N - m.dof();
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
-  Vec viscous = Vec::Zero(N), coulomb = Vec::Zero(N);
-  for (int k = 0; k < m.dof(); ++k) {
-    viscous[ov + k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].viscous, m.defaults());
-    coulomb[ov + k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].coulomb, m.defaults());
-  }
-  const auto friction = [&](const Vec& qd) {
-    Vec f(N);
-    for (int k = 0; k < N; ++k) f[k] = viscous[k] * qd[k] + coulomb[k] * (qd[k] > 0 ? 1.0 : (qd[k] < 0 ? -1.0 : 0.0));
-    return f;
-  };
+  const detail::Friction friction = detail::friction_of(m);
+  const Vec& viscous = friction.viscous;
   // q moved by dv in the tangent space: q + dv for a fixed base, along the exponential for a floating one.
   const auto moved = [&](const Vec& q, const Vec& dv) {
     Vec out(q.size());

@@ -14,14 +14,15 @@
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
 #include "support/checks.hpp"
+#include "support/header_check_detail.hpp"
 #include "support/regressor_check.hpp"
 
 namespace eomgen::testing {
 
 namespace {
 
-/// ||a - b|| / ||b||, floored at 1e-9 so that an exact zero compares absolutely.
-double relative(const Mat& a, const Mat& b) { return rel_error(a, b, 1e-9); }
+using detail::load;
+using detail::relative;
 
 /// True if M is singular: a pivot of its LDL^T below 1e-12 of its largest diagonal entry (as the
 /// generator decides it; M is positive semi-definite, so a vanishing pivot's column is dropped).
@@ -51,12 +52,6 @@ Vec random_configuration(std::mt19937& rng, int nq, bool floating) {
   return q;
 }
 
-model::Model load(const HeaderFacts& facts) {
-  description::LoadOptions options;
-  options.floating_base = facts.floating_base_option;
-  return description::load(facts.robot, options);
-}
-
 }  // namespace
 
 void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunctions& h) {
@@ -77,15 +72,10 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
   REQUIRE(h.kinetic_energy);
   REQUIRE(h.potential_energy);
   REQUIRE(h.friction_torque);
-  const int ov = N - m.dof();
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
-  Vec viscous = Vec::Zero(N), coulomb = Vec::Zero(N);
-  for (int k = 0; k < m.dof(); ++k) {
-    viscous[ov + k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].viscous, m.defaults());
-    coulomb[ov + k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].coulomb, m.defaults());
-  }
-  CHECK(facts.has_friction == (viscous.norm() + coulomb.norm() > 0));
+  const detail::Friction friction_at = detail::friction_of(m);
+  CHECK(facts.has_friction == (friction_at.viscous.norm() + friction_at.coulomb.norm() > 0));
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> rate(-2, 2), accel(-5, 5), wrench(-10, 10);
   double worst[10] = {};
@@ -97,8 +87,7 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
     Vec F_tip(6);
     for (int k = 0; k < N; ++k) qd[k] = rate(rng), qdd[k] = accel(rng), tau[k] = 10 * accel(rng);
     for (int k = 0; k < 6; ++k) F_tip[k] = wrench(rng);
-    Vec friction(N);
-    for (int k = 0; k < N; ++k) friction[k] = viscous[k] * qd[k] + coulomb[k] * (qd[k] > 0 ? 1.0 : (qd[k] < 0 ? -1.0 : 0.0));
+    const Vec friction = friction_at(qd);
     const auto at = [&](int i, double e) { worst[i] = std::max(worst[i], e); };
     const Mat M = crba(rt, data, q);
     at(0, relative(h.mass_matrix(q), M));
