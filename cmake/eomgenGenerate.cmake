@@ -1,14 +1,15 @@
 # eomgen_generate(TARGET <target> ROBOT <description> [NAME <name>] [TIP <link>[,<link>...]] [FLOATING_BASE] [REGRESSOR]
-#                 [OUTPUT_DIR <dir>])
+#                 [PARAM <name>[,<name>...]] [OUTPUT_DIR <dir>])
 #
 # Generates <name>.hpp from a robot description (.yaml or .urdf) at build time and adds it to
 # <target>, with its directory on the target's include path. The header is regenerated when the
 # description or the eomgen executable changes. NAME defaults to the description's file name
 # without extension; OUTPUT_DIR to ${CMAKE_CURRENT_BINARY_DIR}/eomgen. The generated header's
 # banner names the description by its path relative to ${CMAKE_CURRENT_SOURCE_DIR}. TIP and
-# FLOATING_BASE are eomgen's --tip and --floating-base (URDF only); REGRESSOR is --regressor.
+# FLOATING_BASE are eomgen's --tip and --floating-base (URDF only); REGRESSOR is --regressor; PARAM
+# is --param, the quantities kept in the header's Params (payload.mass,payload.com, gravity, ...).
 function(eomgen_generate)
-  cmake_parse_arguments(arg "FLOATING_BASE;REGRESSOR" "TARGET;ROBOT;NAME;TIP;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(arg "FLOATING_BASE;REGRESSOR" "TARGET;ROBOT;NAME;TIP;PARAM;OUTPUT_DIR" "" ${ARGN})
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "eomgen_generate: unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -43,6 +44,9 @@ function(eomgen_generate)
   endif()
   if(arg_REGRESSOR)
     list(APPEND load_args --regressor)
+  endif()
+  if(arg_PARAM)
+    list(APPEND load_args --param ${arg_PARAM})
   endif()
   set(header "${arg_OUTPUT_DIR}/${arg_NAME}.hpp")
   add_custom_command(OUTPUT "${header}"

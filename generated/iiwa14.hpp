@@ -71,9 +71,11 @@ constexpr bool has_friction = true;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -99,93 +101,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 484 add, 750 mul, 12 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 342 add, 455 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd on the DAG).
 /// 2179 add, 3870 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 22 add, 54 mul, 10 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 373 add, 486 mul, 12 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 946 add, 1406 mul, 7 div, 12 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 94 add, 155 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 26 add, 37 mul, 10 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 7 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 358 add, 475 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 842 add, 1225 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 3468 add, 4684 mul, 12 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 4773 add, 6333 mul, 7 div, 12 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 38 add, 72 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 38 add, 74 mul, 14 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 82 add, 190 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 214 add, 391 mul, 14 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 160 add, 290 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -210,8 +212,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -550,8 +552,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -732,8 +734,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1511,8 +1513,8 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1547,8 +1549,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1742,8 +1744,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2267,8 +2269,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2343,8 +2345,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.008742) * qd[0] * qd[0] + t13 + t23 + t32 + t42 + t5 + t50);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -2378,8 +2380,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(S(0.01868805) * s2 + S(3.6753165) * c2 + S(38.105964) + t11 + t14 + t2 + t6 - S(0.1212) * t13 - S(1.2) * t12);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -2394,8 +2396,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2581,8 +2583,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3086,8 +3088,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3270,46 +3272,46 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t156 = -S(0.000112395) * t0 - S(0.0222019715) * t2;
   const S t157 = S(0.0157353) * t2 - S(8.001e-05) * t0;
   const S t158 = S(0.000112395) * t1 + S(0.06380575) * t3 + S(2.616327) * s2 + t0 * t157 - qd[1] * t156 - t2 * t5;
-  const S t159 = s3 * t0;
-  const S t160 = -c3 * t0;
+  const S t159 = -c3 * t0;
+  const S t160 = s3 * t0;
   const S t161 = S(0.2045) * c3 * t0;
-  const S t162 = qd[2] * t159 - c3 * t3;
+  const S t162 = qd[2] * t160 - c3 * t3;
   const S t163 = S(0.2045) * s3 * t0;
   const S t164 = S(0.2045) * c3 * t3 + S(9.81) * c2 * s3;
   const S t165 = t164 - qd[2] * t163;
-  const S t166 = S(0.01365) * t2 + S(0.08295) * t159 + S(0.455) * t163;
-  const S t167 = -S(0.01075) * t2 - S(0.01365) * t159 - S(0.105) * t163;
-  const S t168 = S(0.0873) * t162 + S(0.105) * t160 * t7 + S(0.105) * t161 * t8 + t15 * t2 + t159 * t16 + t167 * t9 - S(0.455) * t165 - S(1.03005) * s2 - t10 * t166;
-  const S t169 = -c4 * t2 - s4 * t160;
-  const S t170 = c4 * t160 - s4 * t2;
+  const S t166 = S(0.01365) * t2 + S(0.08295) * t160 + S(0.455) * t163;
+  const S t167 = -S(0.01075) * t2 - S(0.01365) * t160 - S(0.105) * t163;
+  const S t168 = S(0.0873) * t162 + S(0.105) * t159 * t7 + S(0.105) * t161 * t8 + t15 * t2 + t16 * t160 + t167 * t9 - S(0.455) * t165 - S(1.03005) * s2 - t10 * t166;
+  const S t169 = c4 * t159 - s4 * t2;
+  const S t170 = -c4 * t2 - s4 * t159;
   const S t171 = S(0.2155) * t162 - t165;
-  const S t172 = c4 * t162 + qd[3] * t169 - s4 * t1;
-  const S t173 = S(0.2155) * c4 * t159 + c4 * t163;
-  const S t174 = S(0.119) * t169 + S(0.2345) * t159 + S(3.5) * t173;
-  const S t175 = -S(0.2155) * s4 * t159 - s4 * t163;
-  const S t176 = S(3.5) * t175 - S(0.119) * t170;
-  const S t177 = S(0.2345) * t172 + S(3.5) * t171 + t170 * t27 + t176 * t18 - t169 * t25 - t174 * t19;
-  const S t178 = s5 * t170 - c5 * t159;
-  const S t179 = -c5 * t170 - s5 * t159;
-  const S t180 = s3 * t3 - qd[2] * t160;
+  const S t172 = c4 * t162 + qd[3] * t170 - s4 * t1;
+  const S t173 = S(0.2155) * c4 * t160 + c4 * t163;
+  const S t174 = S(0.119) * t170 + S(0.2345) * t160 + S(3.5) * t173;
+  const S t175 = -S(0.2155) * s4 * t160 - s4 * t163;
+  const S t176 = S(3.5) * t175 - S(0.119) * t169;
+  const S t177 = S(0.2345) * t172 + S(3.5) * t171 + t169 * t27 + t176 * t18 - t170 * t25 - t174 * t19;
+  const S t178 = s5 * t169 - c5 * t160;
+  const S t179 = -c5 * t169 - s5 * t160;
+  const S t180 = s3 * t3 - qd[2] * t159;
   const S t181 = s5 * t172 - c5 * t180 - qd[4] * t179;
-  const S t182 = -c4 * t1 - qd[3] * t170 - s4 * t162;
-  const S t183 = S(0.2155) * t160 - t161;
-  const S t184 = S(0.1845) * c5 * t170 + S(0.1845) * s5 * t159 + c5 * t183 + s5 * t173;
+  const S t182 = -c4 * t1 - qd[3] * t169 - s4 * t162;
+  const S t183 = S(0.2155) * t159 - t161;
+  const S t184 = S(0.1845) * c5 * t169 + S(0.1845) * s5 * t160 + c5 * t183 + s5 * t173;
   const S t185 = S(0.2045) * s3 * t3 - S(9.81) * c2 * c3;
   const S t186 = qd[2] * t161 + t185;
   const S t187 = S(0.2155) * c4 * t180 + c4 * t186 - S(9.81) * s2 * s4;
   const S t188 = qd[3] * t175 + t187;
   const S t189 = S(0.1845) * s5 * t172 + s5 * t171 - S(0.1845) * c5 * t180 - c5 * t188;
   const S t190 = qd[4] * t184 + t189;
-  const S t191 = S(0.00035) * t169 + S(3.5) * t184 - S(0.266) * t179;
+  const S t191 = S(0.00035) * t170 + S(3.5) * t184 - S(0.266) * t179;
   const S t192 = S(0.0735) * t179 + S(3.5) * t175 - S(0.00035) * t178;
-  const S t193 = S(0.266) * t181 + S(3.5) * t190 + t178 * t46 + t192 * t29 - S(0.0735) * t182 - t169 * t45 - t191 * t30;
-  const S t194 = c6 * t169 - s6 * t179;
-  const S t195 = c6 * t179 + s6 * t169;
+  const S t193 = S(0.266) * t181 + S(3.5) * t190 + t178 * t46 + t192 * t29 - S(0.0735) * t182 - t170 * t45 - t191 * t30;
+  const S t194 = c6 * t170 - s6 * t179;
+  const S t195 = c6 * t179 + s6 * t170;
   const S t196 = qd[4] * t178 - c5 * t172 - s5 * t180;
   const S t197 = c6 * t182 - qd[5] * t195 - s6 * t196;
-  const S t198 = S(0.1845) * s5 * t170 + s5 * t183 - S(0.1845) * c5 * t159 - c5 * t173;
+  const S t198 = S(0.1845) * s5 * t169 + s5 * t183 - S(0.1845) * c5 * t160 - c5 * t173;
   const S t199 = c6 * t175 - S(0.2155) * s6 * t178 - s6 * t198;
   const S t200 = -S(0.2155) * s4 * t180 - S(9.81) * c4 * s2 - s4 * t186;
   const S t201 = t200 - qd[3] * t173;
@@ -3348,21 +3350,21 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t234 = t232 + t233;
   const S t235 = c6 * t228 - s6 * t234;
   const S t236 = t193 + t235;
-  const S t237 = S(0.266) * t178 + S(3.5) * t198 - S(0.0735) * t169;
-  const S t238 = S(0.00035) * t182 + S(3.5) * t215 + t169 * t94 + t237 * t30 - S(0.266) * t196 - t179 * t46 - t192 * t31;
+  const S t237 = S(0.266) * t178 + S(3.5) * t198 - S(0.0735) * t170;
+  const S t238 = S(0.00035) * t182 + S(3.5) * t215 + t170 * t94 + t237 * t30 - S(0.266) * t196 - t179 * t46 - t192 * t31;
   const S t239 = S(0.00108) * t210 + S(1.8) * t216 + t195 * t60 + t204 * t50 - t194 * t88 - t231 * t48;
   const S t240 = c7 * t226 + s7 * t220;
   const S t241 = t239 + t240;
   const S t242 = t238 - t241;
   const S t243 = c5 * t242 + s5 * t236;
   const S t244 = t177 + t243;
-  const S t245 = S(0.007973) * t159 + S(0.010046) * t169 + S(0.119) * t173;
-  const S t246 = -S(0.007973) * t169 - S(0.0321115) * t159 - S(0.2345) * t173;
-  const S t247 = S(0.2345) * t170 + S(3.5) * t183;
-  const S t248 = S(0.0367575) * t172 + S(0.2345) * t171 + t102 * t159 + t103 * t169 + t104 * t175 + t19 * t246 + t247 * t26 - S(0.119) * t201 - t176 * t37 - t183 * t27 - t24 * t245;
-  const S t249 = S(0.028916035) * t178 + S(0.266) * t198 - S(0.00035) * t175 - S(0.005586) * t169 - S(7.35e-06) * t179;
-  const S t250 = S(0.00035) * t184 + S(0.006033535) * t169 - S(0.005586) * t178 - S(0.0735) * t198 - S(2.66e-05) * t179;
-  const S t251 = S(0.0317595) * t196 + S(0.0735) * t201 + t107 * t178 + t184 * t46 + t192 * t38 + t250 * t29 - S(0.266) * t215 - S(2.66e-05) * t182 - S(7.35e-06) * t181 - t106 * t169 - t175 * t45 - t191 * t26 - t249 * t30;
+  const S t245 = S(0.007973) * t160 + S(0.010046) * t170 + S(0.119) * t173;
+  const S t246 = -S(0.007973) * t170 - S(0.0321115) * t160 - S(0.2345) * t173;
+  const S t247 = S(0.2345) * t169 + S(3.5) * t183;
+  const S t248 = S(0.0367575) * t172 + S(0.2345) * t171 + t102 * t160 + t103 * t170 + t104 * t175 + t19 * t246 + t247 * t26 - S(0.119) * t201 - t176 * t37 - t183 * t27 - t24 * t245;
+  const S t249 = S(0.028916035) * t178 + S(0.266) * t198 - S(0.00035) * t175 - S(0.005586) * t170 - S(7.35e-06) * t179;
+  const S t250 = S(0.00035) * t184 + S(0.006033535) * t170 - S(0.005586) * t178 - S(0.0735) * t198 - S(2.66e-05) * t179;
+  const S t251 = S(0.0317595) * t196 + S(0.0735) * t201 + t107 * t178 + t184 * t46 + t192 * t38 + t250 * t29 - S(0.266) * t215 - S(2.66e-05) * t182 - S(7.35e-06) * t181 - t106 * t170 - t175 * t45 - t191 * t26 - t249 * t30;
   const S t252 = S(0.00072) * t212 + S(0.004700288) * t194 + S(4.32e-07) * t178;
   const S t253 = -S(0.00108) * t212 - S(0.003600648) * t178 - S(4.32e-07) * t194;
   const S t254 = S(0.00108) * t216 + S(0.004900936) * t210 + t109 * t178 + t110 * t194 + t199 * t62 + t206 * t55 + t253 * t48 - S(0.00072) * t230 - t204 * t61 - t205 * t60 - t252 * t49;
@@ -3376,69 +3378,69 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t262 = S(0.001) * t197 + t112 * t209 + t219 * t79 + t222 * t76 + t255 * t66 - t114 * t208 - t213 * t82 - t225 * t70 - t257 * t64;
   const S t263 = t261 + t262;
   const S t264 = S(0.2155) * t241 + c6 * t259 + t251 - s6 * t263;
-  const S t265 = S(0.0317595) * t179 + S(0.0735) * t175 - S(0.266) * t184 - S(2.66e-05) * t169 - S(7.35e-06) * t178;
-  const S t266 = S(0.028916035) * t181 + S(0.266) * t190 + t122 * t169 + t175 * t94 + t237 * t26 + t265 * t30 - S(0.00035) * t201 - S(0.005586) * t182 - S(7.35e-06) * t196 - t107 * t179 - t192 * t54 - t198 * t46 - t250 * t31;
+  const S t265 = S(0.0317595) * t179 + S(0.0735) * t175 - S(0.266) * t184 - S(2.66e-05) * t170 - S(7.35e-06) * t178;
+  const S t266 = S(0.028916035) * t181 + S(0.266) * t190 + t122 * t170 + t175 * t94 + t237 * t26 + t265 * t30 - S(0.00035) * t201 - S(0.005586) * t182 - S(7.35e-06) * t196 - t107 * t179 - t192 * t54 - t198 * t46 - t250 * t31;
   const S t267 = t109 * t195 + t204 * t69 + t212 * t60 + t252 * t50 - S(0.00108) * t203 - S(0.003600648) * t181 - S(4.32e-07) * t197 - t117 * t194 - t199 * t88 - t231 * t55 - t260 * t48;
   const S t268 = c7 * t258 + s7 * t256 + t267 - S(0.081) * t227;
   const S t269 = S(0.2155) * t235 + t266 - t268;
   const S t270 = S(0.1845) * t243 + s5 * t269 + t248 - c5 * t264;
-  const S t271 = S(0.0367575) * t170 + S(0.2345) * t183 - S(0.119) * t175;
-  const S t272 = S(0.007973) * t180 + S(0.010046) * t182 + S(0.119) * t188 + t174 * t37 + t183 * t25 + t24 * t271 - t103 * t170 - t104 * t173 - t128 * t159 - t18 * t246 - t23 * t247;
+  const S t271 = S(0.0367575) * t169 + S(0.2345) * t183 - S(0.119) * t175;
+  const S t272 = S(0.007973) * t180 + S(0.010046) * t182 + S(0.119) * t188 + t174 * t37 + t183 * t25 + t24 * t271 - t103 * t169 - t104 * t173 - t128 * t160 - t18 * t246 - t23 * t247;
   const S t273 = S(0.00035) * t215 + S(0.006033535) * t182 + t106 * t179 + t191 * t54 + t198 * t45 + t249 * t31 - S(0.005586) * t181 - S(0.0735) * t190 - S(2.66e-05) * t196 - t122 * t178 - t184 * t94 - t237 * t38 - t265 * t29;
   const S t274 = c6 * t263 + s6 * t259 + t273;
   const S t275 = t272 + t274;
   const S t276 = S(0.2155) * t244 + c4 * t270 + t168 - s4 * t275;
-  const S t277 = S(0.0873) * t160 - S(0.455) * t161;
-  const S t278 = S(0.01365) * t1 + S(0.08295) * t180 + S(0.455) * t186 + t10 * t277 - (S(0.105) * t12 + t16) * t160 - S(0.105) * t163 * t8 - t133 * t2 - t167 * t8;
-  const S t279 = t102 * t170 + t173 * t27 + t176 * t23 + t18 * t245 - S(0.007973) * t182 - S(0.0321115) * t180 - S(0.2345) * t188 - t128 * t169 - t174 * t26 - t175 * t25 - t19 * t271;
+  const S t277 = S(0.0873) * t159 - S(0.455) * t161;
+  const S t278 = S(0.01365) * t1 + S(0.08295) * t180 + S(0.455) * t186 + t10 * t277 - (S(0.105) * t12 + t16) * t159 - S(0.105) * t163 * t8 - t133 * t2 - t167 * t8;
+  const S t279 = t102 * t169 + t173 * t27 + t176 * t23 + t18 * t245 - S(0.007973) * t182 - S(0.0321115) * t180 - S(0.2345) * t188 - t128 * t170 - t174 * t26 - t175 * t25 - t19 * t271;
   const S t280 = s5 * t242 - c5 * t236;
   const S t281 = c5 * t269 + s5 * t264 + t279 - S(0.1845) * t280;
-  const S t282 = S(0.119) * t182 + S(0.2345) * t180 + S(3.5) * t188 + t104 * t169 + t159 * t27 + t19 * t247 - t176 * t24;
-  const S t283 = S(3.5) * t201 + t174 * t24 - S(0.119) * t172 - t104 * t170 - t159 * t25 - t18 * t247;
+  const S t282 = S(0.119) * t182 + S(0.2345) * t180 + S(3.5) * t188 + t104 * t170 + t160 * t27 + t19 * t247 - t176 * t24;
+  const S t283 = S(3.5) * t201 + t174 * t24 - S(0.119) * t172 - t104 * t169 - t160 * t25 - t18 * t247;
   const S t284 = S(0.0735) * t196 + S(3.5) * t201 + t179 * t45 + t191 * t31 - S(0.00035) * t181 - t178 * t94 - t237 * t29;
   const S t285 = c6 * t234 + s6 * t228 + t283 + t284;
   const S t286 = (t280 + t282) * c4 - s4 * t285;
   const S t287 = S(0.2155) * t286 + t278 - t281;
-  const S t288 = S(3.5) * t161 - S(0.455) * t160;
-  const S t289 = S(0.105) * t1 + S(0.105) * t159 * t8 + S(0.105) * t160 * t9 + S(0.455) * t180 + S(3.5) * t186 + t145 * t2 - t10 * t288;
+  const S t288 = S(3.5) * t161 - S(0.455) * t159;
+  const S t289 = S(0.105) * t1 + S(0.105) * t159 * t9 + S(0.105) * t160 * t8 + S(0.455) * t180 + S(3.5) * t186 + t145 * t2 - t10 * t288;
   const S t290 = t286 + t289;
-  const S t291 = S(0.105) * t2 + S(0.455) * t159 + S(3.5) * t163;
-  const S t292 = S(3.5) * t165 + t10 * t291 - S(0.21) * t160 * t8 - S(0.455) * t162 - t148 * t2;
+  const S t291 = S(0.105) * t2 + S(0.455) * t160 + S(3.5) * t163;
+  const S t292 = S(3.5) * t165 + t10 * t291 - S(0.21) * t159 * t8 - S(0.455) * t162 - t148 * t2;
   const S t293 = t292 - t244;
   const S t294 = S(0.2045) * c3 * t293 + S(0.2045) * s3 * t290 + s3 * t287 + t158 - c3 * t276;
   const S t295 = S(0.000112395) * t2 + S(0.06380575) * t0;
   const S t296 = S(2.616327) * c2 + qd[1] * t295 - S(0.000112395) * t3 - S(0.0222019715) * t1 - t0 * t5 - t157 * t2;
-  const S t297 = t12 * t288 + t145 * t163 + t15 * t160 + t166 * t8 - S(0.01075) * t1 - S(0.01365) * t180 - S(0.105) * t186 - t133 * t159 - t148 * t161 - t277 * t9 - t291 * t7;
+  const S t297 = t12 * t288 + t145 * t163 + t15 * t159 + t166 * t8 - S(0.01075) * t1 - S(0.01365) * t180 - S(0.105) * t186 - t133 * t160 - t148 * t161 - t277 * t9 - t291 * t7;
   const S t298 = c4 * t275 + s4 * t270 + t297;
   const S t299 = S(0.455) * t7 - S(0.08295) * t8;
   const S t300 = S(0.01365) * t8 - S(0.105) * t7;
   const S t301 = S(0.0873) * t32 + S(0.105) * t7 * t9 + S(0.455) * t40 + t300 * t9 - S(0.105) * t12 * t8 - t10 * t299 - t16 * t8;
-  const S t302 = -s4 * t9;
-  const S t303 = c4 * t9;
+  const S t302 = c4 * t9;
+  const S t303 = -s4 * t9;
   const S t304 = S(0.2155) * t32 + t40;
-  const S t305 = c4 * t32 + qd[3] * t302;
+  const S t305 = c4 * t32 + qd[3] * t303;
   const S t306 = c4 * t7 - S(0.2155) * c4 * t8;
-  const S t307 = S(0.119) * t302 + S(3.5) * t306 - S(0.2345) * t8;
+  const S t307 = S(0.119) * t303 + S(3.5) * t306 - S(0.2345) * t8;
   const S t308 = S(0.2155) * s4 * t8 - s4 * t7;
-  const S t309 = S(3.5) * t308 - S(0.119) * t303;
-  const S t310 = S(0.2345) * t305 + S(3.5) * t304 + t18 * t309 + t27 * t303 - t19 * t307 - t25 * t302;
-  const S t311 = c5 * t8 + s5 * t303;
-  const S t312 = s5 * t8 - c5 * t303;
+  const S t309 = S(3.5) * t308 - S(0.119) * t302;
+  const S t310 = S(0.2345) * t305 + S(3.5) * t304 + t18 * t309 + t27 * t302 - t19 * t307 - t25 * t303;
+  const S t311 = c5 * t8 + s5 * t302;
+  const S t312 = s5 * t8 - c5 * t302;
   const S t313 = c5 * t11 + s5 * t305 - qd[4] * t312;
-  const S t314 = -qd[3] * t303 - s4 * t32;
+  const S t314 = -qd[3] * t302 - s4 * t32;
   const S t315 = S(0.2155) * t9 + t12;
-  const S t316 = S(0.1845) * c5 * t303 + c5 * t315 + s5 * t306 - S(0.1845) * s5 * t8;
+  const S t316 = S(0.1845) * c5 * t302 + c5 * t315 + s5 * t306 - S(0.1845) * s5 * t8;
   const S t317 = c4 * t14 + qd[3] * t308 - S(0.2155) * c4 * t11;
   const S t318 = S(0.1845) * c5 * t11 + S(0.1845) * s5 * t305 + s5 * t304 - c5 * t317;
   const S t319 = qd[4] * t316 + t318;
-  const S t320 = S(0.00035) * t302 + S(3.5) * t316 - S(0.266) * t312;
+  const S t320 = S(0.00035) * t303 + S(3.5) * t316 - S(0.266) * t312;
   const S t321 = S(0.0735) * t312 + S(3.5) * t308 - S(0.00035) * t311;
-  const S t322 = S(0.266) * t313 + S(3.5) * t319 + t29 * t321 + t311 * t46 - S(0.0735) * t314 - t30 * t320 - t302 * t45;
-  const S t323 = c6 * t302 - s6 * t312;
-  const S t324 = c6 * t312 + s6 * t302;
+  const S t322 = S(0.266) * t313 + S(3.5) * t319 + t29 * t321 + t311 * t46 - S(0.0735) * t314 - t30 * t320 - t303 * t45;
+  const S t323 = c6 * t303 - s6 * t312;
+  const S t324 = c6 * t312 + s6 * t303;
   const S t325 = qd[4] * t311 + s5 * t11 - c5 * t305;
   const S t326 = c6 * t314 - qd[5] * t324 - s6 * t325;
-  const S t327 = S(0.1845) * c5 * t8 + S(0.1845) * s5 * t303 + s5 * t315 - c5 * t306;
+  const S t327 = S(0.1845) * c5 * t8 + S(0.1845) * s5 * t302 + s5 * t315 - c5 * t306;
   const S t328 = c6 * t308 - S(0.2155) * s6 * t311 - s6 * t327;
   const S t329 = S(0.2155) * s4 * t11 - qd[3] * t306 - s4 * t14;
   const S t330 = S(0.2155) * c6 * t313 + c6 * t319 + s6 * t329;
@@ -3476,21 +3478,21 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t362 = t360 + t361;
   const S t363 = c6 * t356 - s6 * t362;
   const S t364 = t322 + t363;
-  const S t365 = S(0.266) * t311 + S(3.5) * t327 - S(0.0735) * t302;
-  const S t366 = S(0.00035) * t314 + S(3.5) * t343 + t30 * t365 + t302 * t94 - S(0.266) * t325 - t31 * t321 - t312 * t46;
+  const S t365 = S(0.266) * t311 + S(3.5) * t327 - S(0.0735) * t303;
+  const S t366 = S(0.00035) * t314 + S(3.5) * t343 + t30 * t365 + t303 * t94 - S(0.266) * t325 - t31 * t321 - t312 * t46;
   const S t367 = S(0.00108) * t338 + S(1.8) * t344 + t324 * t60 + t332 * t50 - t323 * t88 - t359 * t48;
   const S t368 = c7 * t354 + s7 * t348;
   const S t369 = t367 + t368;
   const S t370 = t366 - t369;
   const S t371 = c5 * t370 + s5 * t364;
   const S t372 = t310 + t371;
-  const S t373 = S(0.010046) * t302 + S(0.119) * t306 - S(0.007973) * t8;
-  const S t374 = S(0.0321115) * t8 - S(0.007973) * t302 - S(0.2345) * t306;
-  const S t375 = S(0.2345) * t303 + S(3.5) * t315;
-  const S t376 = S(0.0367575) * t305 + S(0.2345) * t304 + t103 * t302 + t104 * t308 + t19 * t374 + t26 * t375 - S(0.119) * t329 - t102 * t8 - t24 * t373 - t27 * t315 - t309 * t37;
-  const S t377 = S(0.028916035) * t311 + S(0.266) * t327 - S(0.00035) * t308 - S(0.005586) * t302 - S(7.35e-06) * t312;
-  const S t378 = S(0.00035) * t316 + S(0.006033535) * t302 - S(0.005586) * t311 - S(0.0735) * t327 - S(2.66e-05) * t312;
-  const S t379 = S(0.0317595) * t325 + S(0.0735) * t329 + t107 * t311 + t29 * t378 + t316 * t46 + t321 * t38 - S(0.266) * t343 - S(2.66e-05) * t314 - S(7.35e-06) * t313 - t106 * t302 - t26 * t320 - t30 * t377 - t308 * t45;
+  const S t373 = S(0.010046) * t303 + S(0.119) * t306 - S(0.007973) * t8;
+  const S t374 = S(0.0321115) * t8 - S(0.007973) * t303 - S(0.2345) * t306;
+  const S t375 = S(0.2345) * t302 + S(3.5) * t315;
+  const S t376 = S(0.0367575) * t305 + S(0.2345) * t304 + t103 * t303 + t104 * t308 + t19 * t374 + t26 * t375 - S(0.119) * t329 - t102 * t8 - t24 * t373 - t27 * t315 - t309 * t37;
+  const S t377 = S(0.028916035) * t311 + S(0.266) * t327 - S(0.00035) * t308 - S(0.005586) * t303 - S(7.35e-06) * t312;
+  const S t378 = S(0.00035) * t316 + S(0.006033535) * t303 - S(0.005586) * t311 - S(0.0735) * t327 - S(2.66e-05) * t312;
+  const S t379 = S(0.0317595) * t325 + S(0.0735) * t329 + t107 * t311 + t29 * t378 + t316 * t46 + t321 * t38 - S(0.266) * t343 - S(2.66e-05) * t314 - S(7.35e-06) * t313 - t106 * t303 - t26 * t320 - t30 * t377 - t308 * t45;
   const S t380 = S(0.00072) * t340 + S(0.004700288) * t323 + S(4.32e-07) * t311;
   const S t381 = -S(0.00108) * t340 - S(0.003600648) * t311 - S(4.32e-07) * t323;
   const S t382 = S(0.00108) * t344 + S(0.004900936) * t338 + t109 * t311 + t110 * t323 + t328 * t62 + t334 * t55 + t381 * t48 - S(0.00072) * t358 - t332 * t61 - t333 * t60 - t380 * t49;
@@ -3504,25 +3506,25 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t390 = S(0.001) * t326 + t112 * t337 + t347 * t79 + t350 * t76 + t383 * t66 - t114 * t336 - t341 * t82 - t353 * t70 - t385 * t64;
   const S t391 = t389 + t390;
   const S t392 = S(0.2155) * t369 + c6 * t387 + t379 - s6 * t391;
-  const S t393 = S(0.0317595) * t312 + S(0.0735) * t308 - S(0.266) * t316 - S(2.66e-05) * t302 - S(7.35e-06) * t311;
-  const S t394 = S(0.028916035) * t313 + S(0.266) * t319 + t122 * t302 + t26 * t365 + t30 * t393 + t308 * t94 - S(0.00035) * t329 - S(0.005586) * t314 - S(7.35e-06) * t325 - t107 * t312 - t31 * t378 - t321 * t54 - t327 * t46;
+  const S t393 = S(0.0317595) * t312 + S(0.0735) * t308 - S(0.266) * t316 - S(2.66e-05) * t303 - S(7.35e-06) * t311;
+  const S t394 = S(0.028916035) * t313 + S(0.266) * t319 + t122 * t303 + t26 * t365 + t30 * t393 + t308 * t94 - S(0.00035) * t329 - S(0.005586) * t314 - S(7.35e-06) * t325 - t107 * t312 - t31 * t378 - t321 * t54 - t327 * t46;
   const S t395 = t109 * t324 + t332 * t69 + t340 * t60 + t380 * t50 - S(0.00108) * t331 - S(0.003600648) * t313 - S(4.32e-07) * t326 - t117 * t323 - t328 * t88 - t359 * t55 - t388 * t48;
   const S t396 = c7 * t386 + s7 * t384 + t395 - S(0.081) * t355;
   const S t397 = S(0.2155) * t363 + t394 - t396;
   const S t398 = S(0.1845) * t371 + s5 * t397 + t376 - c5 * t392;
-  const S t399 = S(0.0367575) * t303 + S(0.2345) * t315 - S(0.119) * t308;
-  const S t400 = S(0.010046) * t314 + S(0.119) * t317 + t128 * t8 + t24 * t399 + t25 * t315 + t307 * t37 - S(0.007973) * t11 - t103 * t303 - t104 * t306 - t18 * t374 - t23 * t375;
+  const S t399 = S(0.0367575) * t302 + S(0.2345) * t315 - S(0.119) * t308;
+  const S t400 = S(0.010046) * t314 + S(0.119) * t317 + t128 * t8 + t24 * t399 + t25 * t315 + t307 * t37 - S(0.007973) * t11 - t103 * t302 - t104 * t306 - t18 * t374 - t23 * t375;
   const S t401 = S(0.00035) * t343 + S(0.006033535) * t314 + t106 * t312 + t31 * t377 + t320 * t54 + t327 * t45 - S(0.005586) * t313 - S(0.0735) * t319 - S(2.66e-05) * t325 - t122 * t311 - t29 * t393 - t316 * t94 - t365 * t38;
   const S t402 = c6 * t391 + s6 * t387 + t401;
   const S t403 = t400 + t402;
   const S t404 = S(0.2155) * t372 + c4 * t398 + t301 - s4 * t403;
   const S t405 = S(0.0873) * t9 + S(0.455) * t12;
   const S t406 = S(0.455) * t14 + t10 * t405 - (S(0.105) * t12 + t16) * t9 - S(0.08295) * t11 - S(0.105) * t7 * t8 - t300 * t8;
-  const S t407 = S(0.0321115) * t11 + t102 * t303 + t18 * t373 + t23 * t309 + t27 * t306 - S(0.007973) * t314 - S(0.2345) * t317 - t128 * t302 - t19 * t399 - t25 * t308 - t26 * t307;
+  const S t407 = S(0.0321115) * t11 + t102 * t302 + t18 * t373 + t23 * t309 + t27 * t306 - S(0.007973) * t314 - S(0.2345) * t317 - t128 * t303 - t19 * t399 - t25 * t308 - t26 * t307;
   const S t408 = s5 * t370 - c5 * t364;
   const S t409 = c5 * t397 + s5 * t392 + t407 - S(0.1845) * t408;
-  const S t410 = S(0.119) * t314 + S(3.5) * t317 + t104 * t302 + t19 * t375 - S(0.2345) * t11 - t24 * t309 - t27 * t8;
-  const S t411 = S(3.5) * t329 + t24 * t307 + t25 * t8 - S(0.119) * t305 - t104 * t303 - t18 * t375;
+  const S t410 = S(0.119) * t314 + S(3.5) * t317 + t104 * t303 + t19 * t375 - S(0.2345) * t11 - t24 * t309 - t27 * t8;
+  const S t411 = S(3.5) * t329 + t24 * t307 + t25 * t8 - S(0.119) * t305 - t104 * t302 - t18 * t375;
   const S t412 = S(0.0735) * t325 + S(3.5) * t329 + t31 * t320 + t312 * t45 - S(0.00035) * t313 - t29 * t365 - t311 * t94;
   const S t413 = c6 * t362 + s6 * t356 + t411 + t412;
   const S t414 = (t408 + t410) * c4 - s4 * t413;
@@ -3636,9 +3638,9 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t522 = S(0.2155) * t521 - t516;
   const S t523 = S(0.2045) * s3 * t521 + s3 * t522 - S(0.2045) * c3 * t482 - c3 * t513;
   const S t524 = c4 * t127 + c4 * t512 + s4 * t507 - s4 * t131;
-  const S t525 = -S(0.266) * t29 - S(3.5) * t54;
-  const S t526 = S(0.00035) * t31 + S(0.0735) * t29;
-  const S t527 = S(3.5) * t72 + t29 * t526 - S(0.266) * t51 - t30 * t525 - t31 * t46;
+  const S t525 = S(0.00035) * t31 + S(0.0735) * t29;
+  const S t526 = -S(0.266) * t29 - S(3.5) * t54;
+  const S t527 = S(3.5) * t72 + t29 * t525 - S(0.266) * t51 - t30 * t526 - t31 * t46;
   const S t528 = -s6 * t29;
   const S t529 = c6 * t29;
   const S t530 = -qd[5] * t529 - s6 * t34;
@@ -3675,7 +3677,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t561 = c6 * t555 - s6 * t560;
   const S t562 = t527 + t561;
   const S t563 = S(3.5) * t38 - S(0.266) * t31;
-  const S t564 = t30 * t563 - S(0.266) * t34 - S(3.5) * t44 - t29 * t46 - t31 * t526;
+  const S t564 = t30 * t563 - S(0.266) * t34 - S(3.5) * t44 - t29 * t46 - t31 * t525;
   const S t565 = S(0.00108) * t539 + S(1.8) * t543 + t50 * t533 + t529 * t60 - t48 * t557 - t528 * t88;
   const S t566 = c7 * t553 + s7 * t547;
   const S t567 = t565 + t566;
@@ -3683,7 +3685,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t569 = c5 * t568 + c5 * t93 + s5 * t562 - s5 * t99;
   const S t570 = S(0.266) * t38 - S(0.028916035) * t31 - S(7.35e-06) * t29;
   const S t571 = S(0.005586) * t31 - S(0.00035) * t54 - S(0.0735) * t38 - S(2.66e-05) * t29;
-  const S t572 = S(0.0317595) * t34 + S(0.266) * t44 + S(7.35e-06) * t51 + t29 * t571 + t38 * t526 - t107 * t31 - t26 * t525 - t30 * t570 - t46 * t54;
+  const S t572 = S(0.0317595) * t34 + S(0.266) * t44 + S(7.35e-06) * t51 + t29 * t571 + t38 * t525 - t107 * t31 - t26 * t526 - t30 * t570 - t46 * t54;
   const S t573 = S(0.00072) * t541 + S(0.004700288) * t528 - S(4.32e-07) * t31;
   const S t574 = S(0.003600648) * t31 - S(0.00108) * t541 - S(4.32e-07) * t528;
   const S t575 = S(0.00108) * t543 + S(0.004900936) * t539 + t110 * t528 + t48 * t574 + t531 * t62 + t535 * t55 - S(0.00072) * t556 - t109 * t31 - t49 * t573 - t533 * t61 - t534 * t60;
@@ -3698,17 +3700,17 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t584 = t582 + t583;
   const S t585 = S(0.2155) * t567 + c6 * t580 + t572 - s6 * t584;
   const S t586 = S(0.0317595) * t29 + S(0.266) * t54 + S(7.35e-06) * t31;
-  const S t587 = S(0.266) * t72 + t26 * t563 + t30 * t586 - S(0.028916035) * t51 - S(7.35e-06) * t34 - t107 * t29 - t31 * t571 - t38 * t46 - t526 * t54;
+  const S t587 = S(0.266) * t72 + t26 * t563 + t30 * t586 - S(0.028916035) * t51 - S(7.35e-06) * t34 - t107 * t29 - t31 * t571 - t38 * t46 - t525 * t54;
   const S t588 = S(0.003600648) * t51 + t109 * t529 + t50 * t573 + t533 * t69 + t541 * t60 - S(0.00108) * t532 - S(4.32e-07) * t530 - t117 * t528 - t48 * t581 - t531 * t88 - t55 * t557;
   const S t589 = c7 * t579 + s7 * t577 + t588 - S(0.081) * t554;
   const S t590 = S(0.2155) * t561 + t587 - t589;
   const S t591 = S(0.1845) * t569 + c5 * t126 + s5 * t121 + s5 * t590 - c5 * t585;
-  const S t592 = S(0.005586) * t51 + t106 * t29 + t122 * t31 + t31 * t570 + t38 * t45 + t525 * t54 + t54 * t94 - S(0.00035) * t44 - S(0.0735) * t72 - S(2.66e-05) * t34 - t29 * t586 - t38 * t563;
+  const S t592 = S(0.005586) * t51 + t106 * t29 + t122 * t31 + t31 * t570 + t38 * t45 + t526 * t54 + t54 * t94 - S(0.00035) * t44 - S(0.0735) * t72 - S(2.66e-05) * t34 - t29 * t586 - t38 * t563;
   const S t593 = c6 * t584 + s6 * t580 + t592;
   const S t594 = S(0.2155) * t569 + c4 * t591 - s4 * t593;
   const S t595 = c5 * t99 + s5 * t568 + s5 * t93 - c5 * t562;
   const S t596 = c5 * t121 + c5 * t590 + s5 * t585 - S(0.1845) * t595 - s5 * t126;
-  const S t597 = S(0.00035) * t51 + S(0.0735) * t34 + t29 * t45 + t31 * t525 + t31 * t94 - t29 * t563;
+  const S t597 = S(0.00035) * t51 + S(0.0735) * t34 + t29 * t45 + t31 * t526 + t31 * t94 - t29 * t563;
   const S t598 = c4 * t595 - (c6 * t560 + s6 * t555 + t597) * s4;
   const S t599 = S(0.2155) * t598 - t596;
   const S t600 = S(0.2045) * s3 * t598 + s3 * t599 - S(0.2045) * c3 * t569 - c3 * t594;
@@ -3907,7 +3909,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t793 = S(0.01075) * t654 + t12 * t784 + t145 * t662 + t15 * t660 + t663 * t8 - S(0.01365) * t683 - S(0.105) * t686 - t133 * t659 - t148 * t661 - t7 * t787 - t773 * t9;
   const S t794 = c4 * t771 + s4 * t766 + t793;
   const S t795 = S(0.000112395) * t2 + S(0.0157353) * qd[1] + S(0.1163106715) * t0 - t4;
-  const S t796 = c3 * qd[2] + t160;
+  const S t796 = c3 * qd[2] + t159;
   const S t797 = t161 - S(0.2045) * c3 * qd[2];
   const S t798 = S(0.0873) * t796 + S(0.105) * s3 * t7 + c3 * t16 - S(0.0214725) * s3 * t8 - S(0.0351225) * c3 * t9 - S(0.1759975) * c3 * t10 - S(0.455) * t797;
   const S t799 = -s3 * s4;
@@ -3924,7 +3926,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t810 = -c3 * s5 - c5 * t800;
   const S t811 = S(0.00035) * t799 + S(3.5) * t809 - S(0.266) * t810;
   const S t812 = S(0.0735) * t810 + S(3.5) * t803 - S(0.00035) * t808;
-  const S t813 = t159 - qd[2] * s3;
+  const S t813 = t160 - qd[2] * s3;
   const S t814 = s5 * t806 - c5 * t813 - qd[4] * t810;
   const S t815 = -c4 * t2 - qd[3] * t800 - s4 * t796;
   const S t816 = t163 - S(0.2045) * qd[2] * s3;
@@ -4033,7 +4035,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t919 = S(0.1759975) * c3 * t8 + S(0.2045) * c3 * t145 + S(0.2045) * s3 * t148 + s3 * t15 - S(0.01075) * t2 - S(0.01365) * t813 - S(0.105) * t816 - S(0.1803475) * s3 * t9 - S(1.17075) * c3 * t7 - S(1.17075) * s3 * t12 - c3 * t133;
   const S t920 = c4 * t901 + s4 * t896 + t919;
   const S t921 = S(0.01365) * t10 + S(0.09805) * t9 + S(0.455) * t12 - t15;
-  const S t922 = c4 * qd[3] + t303;
+  const S t922 = c4 * qd[3] + t302;
   const S t923 = S(0.2345) * t922 + S(3.5) * t315 + s4 * t27 - S(0.119) * c4 * t19 - S(0.119) * s4 * t18 - c4 * t25;
   const S t924 = s4 * s5;
   const S t925 = S(0.1845) * c5 * s4;
@@ -4041,7 +4043,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t927 = S(0.00035) * c4 + S(3.5) * t925 - S(0.266) * t926;
   const S t928 = S(0.0735) * t926 - S(0.00035) * t924;
   const S t929 = c5 * t8 + s5 * t922 - qd[4] * t926;
-  const S t930 = t302 - qd[3] * s4;
+  const S t930 = t303 - qd[3] * s4;
   const S t931 = S(0.1845) * c5 * t8 + S(0.1845) * s5 * t922 + s5 * t315 - c5 * t306;
   const S t932 = qd[4] * t925 + t931;
   const S t933 = S(0.266) * t929 + S(3.5) * t932 + t29 * t928 + t46 * t924 - S(0.0735) * t930 - c4 * t45 - t30 * t927;
@@ -4425,8 +4427,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -5060,47 +5062,47 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t607 = -S(0.000112395) * t298 - S(0.0222019715) * t299;
   const S t608 = S(0.0157353) * t299 - S(8.001e-05) * t298;
   const S t609 = S(0.000112395) * t510 + S(0.06380575) * t511 + S(2.616327) * s2 + t298 * t608 - qd[1] * t607 - t299 * t301;
-  const S t610 = s3 * t298;
-  const S t611 = -c3 * t298;
+  const S t610 = -c3 * t298;
+  const S t611 = s3 * t298;
   const S t612 = S(0.2045) * c3 * t298;
   const S t613 = S(0.2045) * s3 * t298;
-  const S t614 = S(0.01365) * t299 + S(0.08295) * t610 + S(0.455) * t613;
-  const S t615 = -S(0.01075) * t299 - S(0.01365) * t610 - S(0.105) * t613;
-  const S t616 = qd[2] * t610 - c3 * t511;
+  const S t614 = S(0.01365) * t299 + S(0.08295) * t611 + S(0.455) * t613;
+  const S t615 = -S(0.01075) * t299 - S(0.01365) * t611 - S(0.105) * t613;
+  const S t616 = qd[2] * t611 - c3 * t511;
   const S t617 = S(0.2045) * c3 * t511 + S(9.81) * c2 * s3;
   const S t618 = t617 - qd[2] * t613;
-  const S t619 = S(0.0873) * t616 + S(0.105) * t318 * t611 + S(0.105) * t319 * t612 + t299 * t323 + t320 * t615 + t324 * t610 - S(0.455) * t618 - S(1.03005) * s2 - t321 * t614;
-  const S t620 = -c4 * t299 - s4 * t611;
-  const S t621 = c4 * t611 - s4 * t299;
-  const S t622 = S(0.2155) * c4 * t610 + c4 * t613;
-  const S t623 = S(0.119) * t620 + S(0.2345) * t610 + S(3.5) * t622;
-  const S t624 = -S(0.2155) * s4 * t610 - s4 * t613;
-  const S t625 = S(3.5) * t624 - S(0.119) * t621;
+  const S t619 = S(0.0873) * t616 + S(0.105) * t318 * t610 + S(0.105) * t319 * t612 + t299 * t323 + t320 * t615 + t324 * t611 - S(0.455) * t618 - S(1.03005) * s2 - t321 * t614;
+  const S t620 = c4 * t610 - s4 * t299;
+  const S t621 = -c4 * t299 - s4 * t610;
+  const S t622 = S(0.2155) * c4 * t611 + c4 * t613;
+  const S t623 = S(0.119) * t621 + S(0.2345) * t611 + S(3.5) * t622;
+  const S t624 = -S(0.2155) * s4 * t611 - s4 * t613;
+  const S t625 = S(3.5) * t624 - S(0.119) * t620;
   const S t626 = S(0.2155) * t616 - t618;
-  const S t627 = c4 * t616 + qd[3] * t620 - s4 * t510;
-  const S t628 = S(0.2345) * t627 + S(3.5) * t626 + t329 * t625 + t335 * t621 - t330 * t623 - t333 * t620;
-  const S t629 = s5 * t621 - c5 * t610;
-  const S t630 = S(0.2155) * t611 - t612;
-  const S t631 = S(0.1845) * c5 * t621 + S(0.1845) * s5 * t610 + c5 * t630 + s5 * t622;
-  const S t632 = -c5 * t621 - s5 * t610;
-  const S t633 = S(0.00035) * t620 + S(3.5) * t631 - S(0.266) * t632;
-  const S t634 = S(0.0735) * t632 + S(3.5) * t624 - S(0.00035) * t629;
-  const S t635 = s3 * t511 - qd[2] * t611;
-  const S t636 = s5 * t627 - c5 * t635 - qd[4] * t632;
-  const S t637 = -c4 * t510 - qd[3] * t621 - s4 * t616;
+  const S t627 = c4 * t616 + qd[3] * t621 - s4 * t510;
+  const S t628 = S(0.2345) * t627 + S(3.5) * t626 + t329 * t625 + t335 * t620 - t330 * t623 - t333 * t621;
+  const S t629 = s5 * t620 - c5 * t611;
+  const S t630 = -c5 * t620 - s5 * t611;
+  const S t631 = S(0.2155) * t610 - t612;
+  const S t632 = S(0.1845) * c5 * t620 + S(0.1845) * s5 * t611 + c5 * t631 + s5 * t622;
+  const S t633 = S(0.00035) * t621 + S(3.5) * t632 - S(0.266) * t630;
+  const S t634 = S(0.0735) * t630 + S(3.5) * t624 - S(0.00035) * t629;
+  const S t635 = s3 * t511 - qd[2] * t610;
+  const S t636 = s5 * t627 - c5 * t635 - qd[4] * t630;
+  const S t637 = -c4 * t510 - qd[3] * t620 - s4 * t616;
   const S t638 = S(0.2045) * s3 * t511 - S(9.81) * c2 * c3;
   const S t639 = qd[2] * t612 + t638;
   const S t640 = S(0.2155) * c4 * t635 + c4 * t639 - S(9.81) * s2 * s4;
   const S t641 = qd[3] * t624 + t640;
   const S t642 = S(0.1845) * s5 * t627 + s5 * t626 - S(0.1845) * c5 * t635 - c5 * t641;
-  const S t643 = qd[4] * t631 + t642;
-  const S t644 = S(0.266) * t636 + S(3.5) * t643 + t339 * t634 + t345 * t629 - S(0.0735) * t637 - t340 * t633 - t344 * t620;
-  const S t645 = c6 * t620 - s6 * t632;
-  const S t646 = c6 * t632 + s6 * t620;
-  const S t647 = S(0.1845) * s5 * t621 + s5 * t630 - S(0.1845) * c5 * t610 - c5 * t622;
+  const S t643 = qd[4] * t632 + t642;
+  const S t644 = S(0.266) * t636 + S(3.5) * t643 + t339 * t634 + t345 * t629 - S(0.0735) * t637 - t340 * t633 - t344 * t621;
+  const S t645 = c6 * t621 - s6 * t630;
+  const S t646 = c6 * t630 + s6 * t621;
+  const S t647 = S(0.1845) * s5 * t620 + s5 * t631 - S(0.1845) * c5 * t611 - c5 * t622;
   const S t648 = c6 * t624 - S(0.2155) * s6 * t629 - s6 * t647;
   const S t649 = S(1.8) * t648 - S(0.00072) * t646;
-  const S t650 = S(0.2155) * t632 - t631;
+  const S t650 = S(0.2155) * t630 - t632;
   const S t651 = S(0.00108) * t646 + S(1.8) * t650;
   const S t652 = qd[4] * t629 - c5 * t627 - s5 * t635;
   const S t653 = c6 * t637 - qd[5] * t646 - s6 * t652;
@@ -5110,95 +5112,95 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t657 = qd[5] * t648 + t656;
   const S t658 = S(0.00072) * t653 + S(0.00108) * t636 + S(1.8) * t657 + t356 * t651 + t361 * t629 + t363 * t645 - t357 * t649;
   const S t659 = s7 * t646 - c7 * t629;
-  const S t660 = S(0.2155) * c6 * t629 + c6 * t647 + s6 * t624;
-  const S t661 = S(0.081) * c7 * t646 + S(0.081) * s7 * t629 + c7 * t650 + s7 * t660;
-  const S t662 = -c7 * t646 - s7 * t629;
-  const S t663 = S(1.2) * t661 - S(0.024) * t662;
+  const S t660 = -c7 * t646 - s7 * t629;
+  const S t661 = S(0.2155) * c6 * t629 + c6 * t647 + s6 * t624;
+  const S t662 = S(0.081) * c7 * t646 + S(0.081) * s7 * t629 + c7 * t650 + s7 * t661;
+  const S t663 = S(1.2) * t662 - S(0.024) * t660;
   const S t664 = c6 * t652 + qd[5] * t645 + s6 * t637;
-  const S t665 = s7 * t664 - c7 * t636 - qd[6] * t662;
+  const S t665 = s7 * t664 - c7 * t636 - qd[6] * t660;
   const S t666 = S(0.1845) * c5 * t627 + S(0.1845) * s5 * t635 + c5 * t626 + s5 * t641;
   const S t667 = t666 - qd[4] * t647;
   const S t668 = S(0.2155) * t652 - t667;
   const S t669 = S(0.081) * s7 * t664 + s7 * t668 - S(0.081) * c7 * t636 - c7 * t657;
-  const S t670 = qd[6] * t661 + t669;
+  const S t670 = qd[6] * t662 + t669;
   const S t671 = S(0.024) * t665 + S(1.2) * t359 * t659 + S(1.2) * t371 * t648 + S(1.2) * t670 - t372 * t663 - t376 * t645;
-  const S t672 = S(0.081) * s7 * t646 + s7 * t650 - S(0.081) * c7 * t629 - c7 * t660;
+  const S t672 = S(0.081) * s7 * t646 + s7 * t650 - S(0.081) * c7 * t629 - c7 * t661;
   const S t673 = S(0.024) * t659 + S(1.2) * t672;
   const S t674 = qd[6] * t659 - c7 * t664 - s7 * t636;
   const S t675 = S(0.081) * c7 * t664 + S(0.081) * s7 * t636 + c7 * t668 + s7 * t657;
   const S t676 = t675 - qd[6] * t672;
-  const S t677 = S(1.2) * t676 + t372 * t673 + t386 * t645 - S(0.024) * t674 - S(1.2) * t359 * t662 - S(1.2) * t375 * t648;
+  const S t677 = S(1.2) * t676 + t372 * t673 + t386 * t645 - S(0.024) * t674 - S(1.2) * t359 * t660 - S(1.2) * t375 * t648;
   const S t678 = s7 * t677 - c7 * t671;
   const S t679 = t658 + t678;
-  const S t680 = S(0.00072) * t645 + S(0.00108) * t629 + S(1.8) * t660;
+  const S t680 = S(0.00072) * t645 + S(0.00108) * t629 + S(1.8) * t661;
   const S t681 = c6 * t655 - S(0.2155) * s6 * t636 - s6 * t643;
-  const S t682 = t681 - qd[5] * t660;
+  const S t682 = t681 - qd[5] * t661;
   const S t683 = S(1.8) * t682 + t357 * t680 - S(0.00072) * t664 - t360 * t651 - t363 * t646 - t393 * t629;
-  const S t684 = S(1.2) * t682 + t375 * t663 + t376 * t662 - t371 * t673 - t386 * t659;
+  const S t684 = S(1.2) * t682 + t375 * t663 + t376 * t660 - t371 * t673 - t386 * t659;
   const S t685 = t683 + t684;
   const S t686 = c6 * t679 - s6 * t685;
   const S t687 = t644 + t686;
-  const S t688 = S(0.266) * t629 + S(3.5) * t647 - S(0.0735) * t620;
-  const S t689 = S(0.00035) * t637 + S(3.5) * t667 + t340 * t688 + t401 * t620 - S(0.266) * t652 - t343 * t634 - t345 * t632;
+  const S t688 = S(0.266) * t629 + S(3.5) * t647 - S(0.0735) * t621;
+  const S t689 = S(0.00035) * t637 + S(3.5) * t667 + t340 * t688 + t401 * t621 - S(0.266) * t652 - t343 * t634 - t345 * t630;
   const S t690 = S(0.00108) * t664 + S(1.8) * t668 + t360 * t649 + t361 * t646 - t356 * t680 - t393 * t645;
   const S t691 = c7 * t677 + s7 * t671;
   const S t692 = t690 + t691;
   const S t693 = t689 - t692;
   const S t694 = c5 * t693 + s5 * t687;
   const S t695 = t628 + t694;
-  const S t696 = S(0.007973) * t610 + S(0.010046) * t620 + S(0.119) * t622;
-  const S t697 = -S(0.007973) * t620 - S(0.0321115) * t610 - S(0.2345) * t622;
-  const S t698 = S(0.2345) * t621 + S(3.5) * t630;
-  const S t699 = S(0.0367575) * t627 + S(0.2345) * t626 + t330 * t697 + t334 * t698 + t409 * t610 + t410 * t620 + t411 * t624 - S(0.119) * t655 - t332 * t696 - t335 * t630 - t341 * t625;
-  const S t700 = S(0.028916035) * t629 + S(0.266) * t647 - S(0.00035) * t624 - S(0.005586) * t620 - S(7.35e-06) * t632;
-  const S t701 = S(0.00035) * t631 + S(0.006033535) * t620 - S(0.005586) * t629 - S(0.0735) * t647 - S(2.66e-05) * t632;
-  const S t702 = S(0.0317595) * t652 + S(0.0735) * t655 + t339 * t701 + t342 * t634 + t345 * t631 + t414 * t629 - S(0.266) * t667 - S(2.66e-05) * t637 - S(7.35e-06) * t636 - t334 * t633 - t340 * t700 - t344 * t624 - t413 * t620;
-  const S t703 = S(0.00072) * t660 + S(0.004700288) * t645 + S(4.32e-07) * t629;
-  const S t704 = -S(0.00108) * t660 - S(0.003600648) * t629 - S(4.32e-07) * t645;
+  const S t696 = S(0.007973) * t611 + S(0.010046) * t621 + S(0.119) * t622;
+  const S t697 = -S(0.007973) * t621 - S(0.0321115) * t611 - S(0.2345) * t622;
+  const S t698 = S(0.2345) * t620 + S(3.5) * t631;
+  const S t699 = S(0.0367575) * t627 + S(0.2345) * t626 + t330 * t697 + t334 * t698 + t409 * t611 + t410 * t621 + t411 * t624 - S(0.119) * t655 - t332 * t696 - t335 * t631 - t341 * t625;
+  const S t700 = S(0.028916035) * t629 + S(0.266) * t647 - S(0.00035) * t624 - S(0.005586) * t621 - S(7.35e-06) * t630;
+  const S t701 = S(0.00035) * t632 + S(0.006033535) * t621 - S(0.005586) * t629 - S(0.0735) * t647 - S(2.66e-05) * t630;
+  const S t702 = S(0.0317595) * t652 + S(0.0735) * t655 + t339 * t701 + t342 * t634 + t345 * t632 + t414 * t629 - S(0.266) * t667 - S(2.66e-05) * t637 - S(7.35e-06) * t636 - t334 * t633 - t340 * t700 - t344 * t624 - t413 * t621;
+  const S t703 = S(0.00072) * t661 + S(0.004700288) * t645 + S(4.32e-07) * t629;
+  const S t704 = -S(0.00108) * t661 - S(0.003600648) * t629 - S(4.32e-07) * t645;
   const S t705 = S(0.00108) * t668 + S(0.004900936) * t664 + t356 * t704 + t359 * t651 + t363 * t648 + t416 * t629 + t417 * t645 - S(0.00072) * t682 - t357 * t703 - t361 * t650 - t362 * t649;
   const S t706 = S(0.00148) * t659 + S(0.024) * t672;
-  const S t707 = (S(0.001) * t371 - t419) * t645 + (S(1.2) * t374 - t376) * t648 + S(0.001) * t372 * t659 + S(0.00148) * t674 + S(1.2) * t359 * t661 - S(0.024) * t676 - t359 * t663 - t372 * t706;
-  const S t708 = S(0.00148) * t662 - S(0.024) * t661;
-  const S t709 = S(0.00148) * t665 + S(0.024) * t670 + t359 * t673 + t372 * t708 - (S(0.001) * t375 - t421) * t645 - (S(1.2) * t385 - t386) * t648 - S(0.001) * t372 * t662 - S(1.2) * t359 * t672;
+  const S t707 = (S(0.001) * t371 - t419) * t645 + (S(1.2) * t374 - t376) * t648 + S(0.001) * t372 * t659 + S(0.00148) * t674 + S(1.2) * t359 * t662 - S(0.024) * t676 - t359 * t663 - t372 * t706;
+  const S t708 = S(0.00148) * t660 - S(0.024) * t662;
+  const S t709 = S(0.00148) * t665 + S(0.024) * t670 + t359 * t673 + t372 * t708 - (S(0.001) * t375 - t421) * t645 - (S(1.2) * t385 - t386) * t648 - S(0.001) * t372 * t660 - S(1.2) * t359 * t672;
   const S t710 = S(0.081) * t691 + s7 * t709 + t705 - c7 * t707;
   const S t711 = S(0.00108) * t650 + S(0.004900936) * t646 - S(0.00072) * t648;
-  const S t712 = S(0.00072) * t657 + S(0.004700288) * t653 + S(4.32e-07) * t636 + t357 * t711 + t362 * t680 + t393 * t650 - t360 * t704 - t363 * t660 - t373 * t651 - t417 * t646 - t425 * t629;
-  const S t713 = S(0.001) * t653 + t375 * t706 + t376 * t672 + t385 * t663 + t419 * t662 - t371 * t708 - t374 * t673 - t386 * t661 - t421 * t659;
+  const S t712 = S(0.00072) * t657 + S(0.004700288) * t653 + S(4.32e-07) * t636 + t357 * t711 + t362 * t680 + t393 * t650 - t360 * t704 - t363 * t661 - t373 * t651 - t417 * t646 - t425 * t629;
+  const S t713 = S(0.001) * t653 + t375 * t706 + t376 * t672 + t385 * t663 + t419 * t660 - t371 * t708 - t374 * t673 - t386 * t662 - t421 * t659;
   const S t714 = t712 + t713;
   const S t715 = S(0.2155) * t692 + c6 * t710 + t702 - s6 * t714;
-  const S t716 = S(0.0317595) * t632 + S(0.0735) * t624 - S(0.266) * t631 - S(2.66e-05) * t620 - S(7.35e-06) * t629;
-  const S t717 = S(0.028916035) * t636 + S(0.266) * t643 + t334 * t688 + t340 * t716 + t401 * t624 + t429 * t620 - S(0.00035) * t655 - S(0.005586) * t637 - S(7.35e-06) * t652 - t343 * t701 - t345 * t647 - t358 * t634 - t414 * t632;
-  const S t718 = t360 * t703 + t361 * t660 + t373 * t649 + t416 * t646 - S(0.00108) * t657 - S(0.003600648) * t636 - S(4.32e-07) * t653 - t356 * t711 - t359 * t680 - t393 * t648 - t425 * t645;
+  const S t716 = S(0.0317595) * t630 + S(0.0735) * t624 - S(0.266) * t632 - S(2.66e-05) * t621 - S(7.35e-06) * t629;
+  const S t717 = S(0.028916035) * t636 + S(0.266) * t643 + t334 * t688 + t340 * t716 + t401 * t624 + t429 * t621 - S(0.00035) * t655 - S(0.005586) * t637 - S(7.35e-06) * t652 - t343 * t701 - t345 * t647 - t358 * t634 - t414 * t630;
+  const S t718 = t360 * t703 + t361 * t661 + t373 * t649 + t416 * t646 - S(0.00108) * t657 - S(0.003600648) * t636 - S(4.32e-07) * t653 - t356 * t711 - t359 * t680 - t393 * t648 - t425 * t645;
   const S t719 = c7 * t709 + s7 * t707 + t718 - S(0.081) * t678;
   const S t720 = S(0.2155) * t686 + t717 - t719;
   const S t721 = S(0.1845) * t694 + s5 * t720 + t699 - c5 * t715;
-  const S t722 = S(0.0367575) * t621 + S(0.2345) * t630 - S(0.119) * t624;
-  const S t723 = S(0.007973) * t635 + S(0.010046) * t637 + S(0.119) * t641 + t332 * t722 + t333 * t630 + t341 * t623 - t329 * t697 - t331 * t698 - t410 * t621 - t411 * t622 - t435 * t610;
-  const S t724 = S(0.00035) * t667 + S(0.006033535) * t637 + t343 * t700 + t344 * t647 + t358 * t633 + t413 * t632 - S(0.005586) * t636 - S(0.0735) * t643 - S(2.66e-05) * t652 - t339 * t716 - t342 * t688 - t401 * t631 - t429 * t629;
+  const S t722 = S(0.0367575) * t620 + S(0.2345) * t631 - S(0.119) * t624;
+  const S t723 = S(0.007973) * t635 + S(0.010046) * t637 + S(0.119) * t641 + t332 * t722 + t333 * t631 + t341 * t623 - t329 * t697 - t331 * t698 - t410 * t620 - t411 * t622 - t435 * t611;
+  const S t724 = S(0.00035) * t667 + S(0.006033535) * t637 + t343 * t700 + t344 * t647 + t358 * t633 + t413 * t630 - S(0.005586) * t636 - S(0.0735) * t643 - S(2.66e-05) * t652 - t339 * t716 - t342 * t688 - t401 * t632 - t429 * t629;
   const S t725 = c6 * t714 + s6 * t710 + t724;
   const S t726 = t723 + t725;
   const S t727 = S(0.2155) * t695 + c4 * t721 + t619 - s4 * t726;
-  const S t728 = S(0.0873) * t611 - S(0.455) * t612;
-  const S t729 = S(0.01365) * t510 + S(0.08295) * t635 + S(0.455) * t639 + t321 * t728 - (S(0.105) * t322 + t324) * t611 - S(0.105) * t319 * t613 - t299 * t441 - t319 * t615;
-  const S t730 = t329 * t696 + t331 * t625 + t335 * t622 + t409 * t621 - S(0.007973) * t637 - S(0.0321115) * t635 - S(0.2345) * t641 - t330 * t722 - t333 * t624 - t334 * t623 - t435 * t620;
+  const S t728 = S(0.0873) * t610 - S(0.455) * t612;
+  const S t729 = S(0.01365) * t510 + S(0.08295) * t635 + S(0.455) * t639 + t321 * t728 - (S(0.105) * t322 + t324) * t610 - S(0.105) * t319 * t613 - t299 * t441 - t319 * t615;
+  const S t730 = t329 * t696 + t331 * t625 + t335 * t622 + t409 * t620 - S(0.007973) * t637 - S(0.0321115) * t635 - S(0.2345) * t641 - t330 * t722 - t333 * t624 - t334 * t623 - t435 * t621;
   const S t731 = s5 * t693 - c5 * t687;
   const S t732 = c5 * t720 + s5 * t715 + t730 - S(0.1845) * t731;
-  const S t733 = S(0.119) * t637 + S(0.2345) * t635 + S(3.5) * t641 + t330 * t698 + t335 * t610 + t411 * t620 - t332 * t625;
-  const S t734 = S(3.5) * t655 + t332 * t623 - S(0.119) * t627 - t329 * t698 - t333 * t610 - t411 * t621;
-  const S t735 = S(0.0735) * t652 + S(3.5) * t655 + t343 * t633 + t344 * t632 - S(0.00035) * t636 - t339 * t688 - t401 * t629;
+  const S t733 = S(0.119) * t637 + S(0.2345) * t635 + S(3.5) * t641 + t330 * t698 + t335 * t611 + t411 * t621 - t332 * t625;
+  const S t734 = S(3.5) * t655 + t332 * t623 - S(0.119) * t627 - t329 * t698 - t333 * t611 - t411 * t620;
+  const S t735 = S(0.0735) * t652 + S(3.5) * t655 + t343 * t633 + t344 * t630 - S(0.00035) * t636 - t339 * t688 - t401 * t629;
   const S t736 = c6 * t685 + s6 * t679 + t734 + t735;
   const S t737 = (t731 + t733) * c4 - s4 * t736;
   const S t738 = S(0.2155) * t737 + t729 - t732;
-  const S t739 = S(3.5) * t612 - S(0.455) * t611;
-  const S t740 = S(0.105) * t319 * t610 + S(0.105) * t320 * t611 + S(0.105) * t510 + S(0.455) * t635 + S(3.5) * t639 + t299 * t452 - t321 * t739;
+  const S t739 = S(3.5) * t612 - S(0.455) * t610;
+  const S t740 = S(0.105) * t319 * t611 + S(0.105) * t320 * t610 + S(0.105) * t510 + S(0.455) * t635 + S(3.5) * t639 + t299 * t452 - t321 * t739;
   const S t741 = t737 + t740;
-  const S t742 = S(0.105) * t299 + S(0.455) * t610 + S(3.5) * t613;
-  const S t743 = S(3.5) * t618 + t321 * t742 - S(0.21) * t319 * t611 - S(0.455) * t616 - t299 * t455;
+  const S t742 = S(0.105) * t299 + S(0.455) * t611 + S(3.5) * t613;
+  const S t743 = S(3.5) * t618 + t321 * t742 - S(0.21) * t319 * t610 - S(0.455) * t616 - t299 * t455;
   const S t744 = t743 - t695;
   const S t745 = S(0.2045) * c3 * t744 + S(0.2045) * s3 * t741 + s3 * t738 + t609 - c3 * t727;
   const S t746 = S(0.000112395) * t299 + S(0.06380575) * t298;
   const S t747 = S(2.616327) * c2 + qd[1] * t746 - S(0.000112395) * t511 - S(0.0222019715) * t510 - t298 * t301 - t299 * t608;
-  const S t748 = t319 * t614 + t322 * t739 + t323 * t611 + t452 * t613 - S(0.01075) * t510 - S(0.01365) * t635 - S(0.105) * t639 - t318 * t742 - t320 * t728 - t441 * t610 - t455 * t612;
+  const S t748 = t319 * t614 + t322 * t739 + t323 * t610 + t452 * t613 - S(0.01075) * t510 - S(0.01365) * t635 - S(0.105) * t639 - t318 * t742 - t320 * t728 - t441 * t611 - t455 * t612;
   const S t749 = c4 * t726 + s4 * t721 + t748;
   const S t750 = (t747 + t749) * c2 + c2 * t603 + s2 * t745 - s2 * t606;
   const S t751 = S(0.0157353) * t510 + t298 * t300 + t299 * t459 + t299 * t607 - S(0.01868805) * s2 - S(3.6753165) * c2 - S(8.001e-05) * t511 - t298 * t746;
@@ -5218,33 +5220,33 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t765 = S(0.455) * t318 - S(0.08295) * t319;
   const S t766 = S(0.01365) * t319 - S(0.105) * t318;
   const S t767 = S(0.0873) * t521 + S(0.105) * t318 * t320 + S(0.455) * t527 + t320 * t766 - S(0.105) * t319 * t322 - t319 * t324 - t321 * t765;
-  const S t768 = -s4 * t320;
-  const S t769 = c4 * t320;
+  const S t768 = c4 * t320;
+  const S t769 = -s4 * t320;
   const S t770 = c4 * t318 - S(0.2155) * c4 * t319;
-  const S t771 = S(0.119) * t768 + S(3.5) * t770 - S(0.2345) * t319;
+  const S t771 = S(0.119) * t769 + S(3.5) * t770 - S(0.2345) * t319;
   const S t772 = S(0.2155) * s4 * t319 - s4 * t318;
-  const S t773 = S(3.5) * t772 - S(0.119) * t769;
+  const S t773 = S(3.5) * t772 - S(0.119) * t768;
   const S t774 = S(0.2155) * t521 + t527;
-  const S t775 = c4 * t521 + qd[3] * t768;
-  const S t776 = S(0.2345) * t775 + S(3.5) * t774 + t329 * t773 + t335 * t769 - t330 * t771 - t333 * t768;
-  const S t777 = c5 * t319 + s5 * t769;
-  const S t778 = S(0.2155) * t320 + t322;
-  const S t779 = S(0.1845) * c5 * t769 + c5 * t778 + s5 * t770 - S(0.1845) * s5 * t319;
-  const S t780 = s5 * t319 - c5 * t769;
-  const S t781 = S(0.00035) * t768 + S(3.5) * t779 - S(0.266) * t780;
-  const S t782 = S(0.0735) * t780 + S(3.5) * t772 - S(0.00035) * t777;
-  const S t783 = c5 * t513 + s5 * t775 - qd[4] * t780;
-  const S t784 = -qd[3] * t769 - s4 * t521;
+  const S t775 = c4 * t521 + qd[3] * t769;
+  const S t776 = S(0.2345) * t775 + S(3.5) * t774 + t329 * t773 + t335 * t768 - t330 * t771 - t333 * t769;
+  const S t777 = c5 * t319 + s5 * t768;
+  const S t778 = s5 * t319 - c5 * t768;
+  const S t779 = S(0.2155) * t320 + t322;
+  const S t780 = S(0.1845) * c5 * t768 + c5 * t779 + s5 * t770 - S(0.1845) * s5 * t319;
+  const S t781 = S(0.00035) * t769 + S(3.5) * t780 - S(0.266) * t778;
+  const S t782 = S(0.0735) * t778 + S(3.5) * t772 - S(0.00035) * t777;
+  const S t783 = c5 * t513 + s5 * t775 - qd[4] * t778;
+  const S t784 = -qd[3] * t768 - s4 * t521;
   const S t785 = c4 * t515 + qd[3] * t772 - S(0.2155) * c4 * t513;
   const S t786 = S(0.1845) * c5 * t513 + S(0.1845) * s5 * t775 + s5 * t774 - c5 * t785;
-  const S t787 = qd[4] * t779 + t786;
-  const S t788 = S(0.266) * t783 + S(3.5) * t787 + t339 * t782 + t345 * t777 - S(0.0735) * t784 - t340 * t781 - t344 * t768;
-  const S t789 = c6 * t768 - s6 * t780;
-  const S t790 = c6 * t780 + s6 * t768;
-  const S t791 = S(0.1845) * c5 * t319 + S(0.1845) * s5 * t769 + s5 * t778 - c5 * t770;
+  const S t787 = qd[4] * t780 + t786;
+  const S t788 = S(0.266) * t783 + S(3.5) * t787 + t339 * t782 + t345 * t777 - S(0.0735) * t784 - t340 * t781 - t344 * t769;
+  const S t789 = c6 * t769 - s6 * t778;
+  const S t790 = c6 * t778 + s6 * t769;
+  const S t791 = S(0.1845) * c5 * t319 + S(0.1845) * s5 * t768 + s5 * t779 - c5 * t770;
   const S t792 = c6 * t772 - S(0.2155) * s6 * t777 - s6 * t791;
   const S t793 = S(1.8) * t792 - S(0.00072) * t790;
-  const S t794 = S(0.2155) * t780 - t779;
+  const S t794 = S(0.2155) * t778 - t780;
   const S t795 = S(0.00108) * t790 + S(1.8) * t794;
   const S t796 = qd[4] * t777 + s5 * t513 - c5 * t775;
   const S t797 = c6 * t784 - qd[5] * t790 - s6 * t796;
@@ -5253,82 +5255,82 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t800 = qd[5] * t792 + t799;
   const S t801 = S(0.00072) * t797 + S(0.00108) * t783 + S(1.8) * t800 + t356 * t795 + t361 * t777 + t363 * t789 - t357 * t793;
   const S t802 = s7 * t790 - c7 * t777;
-  const S t803 = S(0.2155) * c6 * t777 + c6 * t791 + s6 * t772;
-  const S t804 = S(0.081) * c7 * t790 + S(0.081) * s7 * t777 + c7 * t794 + s7 * t803;
-  const S t805 = -c7 * t790 - s7 * t777;
-  const S t806 = S(1.2) * t804 - S(0.024) * t805;
+  const S t803 = -c7 * t790 - s7 * t777;
+  const S t804 = S(0.2155) * c6 * t777 + c6 * t791 + s6 * t772;
+  const S t805 = S(0.081) * c7 * t790 + S(0.081) * s7 * t777 + c7 * t794 + s7 * t804;
+  const S t806 = S(1.2) * t805 - S(0.024) * t803;
   const S t807 = c6 * t796 + qd[5] * t789 + s6 * t784;
-  const S t808 = s7 * t807 - c7 * t783 - qd[6] * t805;
+  const S t808 = s7 * t807 - c7 * t783 - qd[6] * t803;
   const S t809 = S(0.1845) * c5 * t775 + c5 * t774 + s5 * t785 - S(0.1845) * s5 * t513;
   const S t810 = t809 - qd[4] * t791;
   const S t811 = S(0.2155) * t796 - t810;
   const S t812 = S(0.081) * s7 * t807 + s7 * t811 - S(0.081) * c7 * t783 - c7 * t800;
-  const S t813 = qd[6] * t804 + t812;
+  const S t813 = qd[6] * t805 + t812;
   const S t814 = S(0.024) * t808 + S(1.2) * t359 * t802 + S(1.2) * t371 * t792 + S(1.2) * t813 - t372 * t806 - t376 * t789;
-  const S t815 = S(0.081) * s7 * t790 + s7 * t794 - S(0.081) * c7 * t777 - c7 * t803;
+  const S t815 = S(0.081) * s7 * t790 + s7 * t794 - S(0.081) * c7 * t777 - c7 * t804;
   const S t816 = S(0.024) * t802 + S(1.2) * t815;
   const S t817 = qd[6] * t802 - c7 * t807 - s7 * t783;
   const S t818 = S(0.081) * c7 * t807 + S(0.081) * s7 * t783 + c7 * t811 + s7 * t800;
   const S t819 = t818 - qd[6] * t815;
-  const S t820 = S(1.2) * t819 + t372 * t816 + t386 * t789 - S(0.024) * t817 - S(1.2) * t359 * t805 - S(1.2) * t375 * t792;
+  const S t820 = S(1.2) * t819 + t372 * t816 + t386 * t789 - S(0.024) * t817 - S(1.2) * t359 * t803 - S(1.2) * t375 * t792;
   const S t821 = s7 * t820 - c7 * t814;
   const S t822 = t801 + t821;
-  const S t823 = S(0.00072) * t789 + S(0.00108) * t777 + S(1.8) * t803;
+  const S t823 = S(0.00072) * t789 + S(0.00108) * t777 + S(1.8) * t804;
   const S t824 = c6 * t798 - S(0.2155) * s6 * t783 - s6 * t787;
-  const S t825 = t824 - qd[5] * t803;
+  const S t825 = t824 - qd[5] * t804;
   const S t826 = S(1.8) * t825 + t357 * t823 - S(0.00072) * t807 - t360 * t795 - t363 * t790 - t393 * t777;
-  const S t827 = S(1.2) * t825 + t375 * t806 + t376 * t805 - t371 * t816 - t386 * t802;
+  const S t827 = S(1.2) * t825 + t375 * t806 + t376 * t803 - t371 * t816 - t386 * t802;
   const S t828 = t826 + t827;
   const S t829 = c6 * t822 - s6 * t828;
   const S t830 = t788 + t829;
-  const S t831 = S(0.266) * t777 + S(3.5) * t791 - S(0.0735) * t768;
-  const S t832 = S(0.00035) * t784 + S(3.5) * t810 + t340 * t831 + t401 * t768 - S(0.266) * t796 - t343 * t782 - t345 * t780;
+  const S t831 = S(0.266) * t777 + S(3.5) * t791 - S(0.0735) * t769;
+  const S t832 = S(0.00035) * t784 + S(3.5) * t810 + t340 * t831 + t401 * t769 - S(0.266) * t796 - t343 * t782 - t345 * t778;
   const S t833 = S(0.00108) * t807 + S(1.8) * t811 + t360 * t793 + t361 * t790 - t356 * t823 - t393 * t789;
   const S t834 = c7 * t820 + s7 * t814;
   const S t835 = t833 + t834;
   const S t836 = t832 - t835;
   const S t837 = c5 * t836 + s5 * t830;
   const S t838 = t776 + t837;
-  const S t839 = S(0.010046) * t768 + S(0.119) * t770 - S(0.007973) * t319;
-  const S t840 = S(0.0321115) * t319 - S(0.007973) * t768 - S(0.2345) * t770;
-  const S t841 = S(0.2345) * t769 + S(3.5) * t778;
-  const S t842 = S(0.0367575) * t775 + S(0.2345) * t774 + t330 * t840 + t334 * t841 + t410 * t768 + t411 * t772 - S(0.119) * t798 - t319 * t409 - t332 * t839 - t335 * t778 - t341 * t773;
-  const S t843 = S(0.028916035) * t777 + S(0.266) * t791 - S(0.00035) * t772 - S(0.005586) * t768 - S(7.35e-06) * t780;
-  const S t844 = S(0.00035) * t779 + S(0.006033535) * t768 - S(0.005586) * t777 - S(0.0735) * t791 - S(2.66e-05) * t780;
-  const S t845 = S(0.0317595) * t796 + S(0.0735) * t798 + t339 * t844 + t342 * t782 + t345 * t779 + t414 * t777 - S(0.266) * t810 - S(2.66e-05) * t784 - S(7.35e-06) * t783 - t334 * t781 - t340 * t843 - t344 * t772 - t413 * t768;
-  const S t846 = S(0.00072) * t803 + S(0.004700288) * t789 + S(4.32e-07) * t777;
-  const S t847 = -S(0.00108) * t803 - S(0.003600648) * t777 - S(4.32e-07) * t789;
+  const S t839 = S(0.010046) * t769 + S(0.119) * t770 - S(0.007973) * t319;
+  const S t840 = S(0.0321115) * t319 - S(0.007973) * t769 - S(0.2345) * t770;
+  const S t841 = S(0.2345) * t768 + S(3.5) * t779;
+  const S t842 = S(0.0367575) * t775 + S(0.2345) * t774 + t330 * t840 + t334 * t841 + t410 * t769 + t411 * t772 - S(0.119) * t798 - t319 * t409 - t332 * t839 - t335 * t779 - t341 * t773;
+  const S t843 = S(0.028916035) * t777 + S(0.266) * t791 - S(0.00035) * t772 - S(0.005586) * t769 - S(7.35e-06) * t778;
+  const S t844 = S(0.00035) * t780 + S(0.006033535) * t769 - S(0.005586) * t777 - S(0.0735) * t791 - S(2.66e-05) * t778;
+  const S t845 = S(0.0317595) * t796 + S(0.0735) * t798 + t339 * t844 + t342 * t782 + t345 * t780 + t414 * t777 - S(0.266) * t810 - S(2.66e-05) * t784 - S(7.35e-06) * t783 - t334 * t781 - t340 * t843 - t344 * t772 - t413 * t769;
+  const S t846 = S(0.00072) * t804 + S(0.004700288) * t789 + S(4.32e-07) * t777;
+  const S t847 = -S(0.00108) * t804 - S(0.003600648) * t777 - S(4.32e-07) * t789;
   const S t848 = S(0.00108) * t811 + S(0.004900936) * t807 + t356 * t847 + t359 * t795 + t363 * t792 + t416 * t777 + t417 * t789 - S(0.00072) * t825 - t357 * t846 - t361 * t794 - t362 * t793;
   const S t849 = S(0.00148) * t802 + S(0.024) * t815;
-  const S t850 = (S(0.001) * t371 - t419) * t789 + (S(1.2) * t374 - t376) * t792 + S(0.001) * t372 * t802 + S(0.00148) * t817 + S(1.2) * t359 * t804 - S(0.024) * t819 - t359 * t806 - t372 * t849;
-  const S t851 = S(0.00148) * t805 - S(0.024) * t804;
-  const S t852 = S(0.00148) * t808 + S(0.024) * t813 + t359 * t816 + t372 * t851 - (S(0.001) * t375 - t421) * t789 - (S(1.2) * t385 - t386) * t792 - S(0.001) * t372 * t805 - S(1.2) * t359 * t815;
+  const S t850 = (S(0.001) * t371 - t419) * t789 + (S(1.2) * t374 - t376) * t792 + S(0.001) * t372 * t802 + S(0.00148) * t817 + S(1.2) * t359 * t805 - S(0.024) * t819 - t359 * t806 - t372 * t849;
+  const S t851 = S(0.00148) * t803 - S(0.024) * t805;
+  const S t852 = S(0.00148) * t808 + S(0.024) * t813 + t359 * t816 + t372 * t851 - (S(0.001) * t375 - t421) * t789 - (S(1.2) * t385 - t386) * t792 - S(0.001) * t372 * t803 - S(1.2) * t359 * t815;
   const S t853 = S(0.081) * t834 + s7 * t852 + t848 - c7 * t850;
   const S t854 = S(0.00108) * t794 + S(0.004900936) * t790 - S(0.00072) * t792;
-  const S t855 = S(0.00072) * t800 + S(0.004700288) * t797 + S(4.32e-07) * t783 + t357 * t854 + t362 * t823 + t393 * t794 - t360 * t847 - t363 * t803 - t373 * t795 - t417 * t790 - t425 * t777;
-  const S t856 = S(0.001) * t797 + t375 * t849 + t376 * t815 + t385 * t806 + t419 * t805 - t371 * t851 - t374 * t816 - t386 * t804 - t421 * t802;
+  const S t855 = S(0.00072) * t800 + S(0.004700288) * t797 + S(4.32e-07) * t783 + t357 * t854 + t362 * t823 + t393 * t794 - t360 * t847 - t363 * t804 - t373 * t795 - t417 * t790 - t425 * t777;
+  const S t856 = S(0.001) * t797 + t375 * t849 + t376 * t815 + t385 * t806 + t419 * t803 - t371 * t851 - t374 * t816 - t386 * t805 - t421 * t802;
   const S t857 = t855 + t856;
   const S t858 = S(0.2155) * t835 + c6 * t853 + t845 - s6 * t857;
-  const S t859 = S(0.0317595) * t780 + S(0.0735) * t772 - S(0.266) * t779 - S(2.66e-05) * t768 - S(7.35e-06) * t777;
-  const S t860 = S(0.028916035) * t783 + S(0.266) * t787 + t334 * t831 + t340 * t859 + t401 * t772 + t429 * t768 - S(0.00035) * t798 - S(0.005586) * t784 - S(7.35e-06) * t796 - t343 * t844 - t345 * t791 - t358 * t782 - t414 * t780;
-  const S t861 = t360 * t846 + t361 * t803 + t373 * t793 + t416 * t790 - S(0.00108) * t800 - S(0.003600648) * t783 - S(4.32e-07) * t797 - t356 * t854 - t359 * t823 - t393 * t792 - t425 * t789;
+  const S t859 = S(0.0317595) * t778 + S(0.0735) * t772 - S(0.266) * t780 - S(2.66e-05) * t769 - S(7.35e-06) * t777;
+  const S t860 = S(0.028916035) * t783 + S(0.266) * t787 + t334 * t831 + t340 * t859 + t401 * t772 + t429 * t769 - S(0.00035) * t798 - S(0.005586) * t784 - S(7.35e-06) * t796 - t343 * t844 - t345 * t791 - t358 * t782 - t414 * t778;
+  const S t861 = t360 * t846 + t361 * t804 + t373 * t793 + t416 * t790 - S(0.00108) * t800 - S(0.003600648) * t783 - S(4.32e-07) * t797 - t356 * t854 - t359 * t823 - t393 * t792 - t425 * t789;
   const S t862 = c7 * t852 + s7 * t850 + t861 - S(0.081) * t821;
   const S t863 = S(0.2155) * t829 + t860 - t862;
   const S t864 = S(0.1845) * t837 + s5 * t863 + t842 - c5 * t858;
-  const S t865 = S(0.0367575) * t769 + S(0.2345) * t778 - S(0.119) * t772;
-  const S t866 = S(0.010046) * t784 + S(0.119) * t785 + t319 * t435 + t332 * t865 + t333 * t778 + t341 * t771 - S(0.007973) * t513 - t329 * t840 - t331 * t841 - t410 * t769 - t411 * t770;
-  const S t867 = S(0.00035) * t810 + S(0.006033535) * t784 + t343 * t843 + t344 * t791 + t358 * t781 + t413 * t780 - S(0.005586) * t783 - S(0.0735) * t787 - S(2.66e-05) * t796 - t339 * t859 - t342 * t831 - t401 * t779 - t429 * t777;
+  const S t865 = S(0.0367575) * t768 + S(0.2345) * t779 - S(0.119) * t772;
+  const S t866 = S(0.010046) * t784 + S(0.119) * t785 + t319 * t435 + t332 * t865 + t333 * t779 + t341 * t771 - S(0.007973) * t513 - t329 * t840 - t331 * t841 - t410 * t768 - t411 * t770;
+  const S t867 = S(0.00035) * t810 + S(0.006033535) * t784 + t343 * t843 + t344 * t791 + t358 * t781 + t413 * t778 - S(0.005586) * t783 - S(0.0735) * t787 - S(2.66e-05) * t796 - t339 * t859 - t342 * t831 - t401 * t780 - t429 * t777;
   const S t868 = c6 * t857 + s6 * t853 + t867;
   const S t869 = t866 + t868;
   const S t870 = S(0.2155) * t838 + c4 * t864 + t767 - s4 * t869;
   const S t871 = S(0.0873) * t320 + S(0.455) * t322;
   const S t872 = S(0.455) * t515 + t321 * t871 - (S(0.105) * t322 + t324) * t320 - S(0.08295) * t513 - S(0.105) * t318 * t319 - t319 * t766;
-  const S t873 = S(0.0321115) * t513 + t329 * t839 + t331 * t773 + t335 * t770 + t409 * t769 - S(0.007973) * t784 - S(0.2345) * t785 - t330 * t865 - t333 * t772 - t334 * t771 - t435 * t768;
+  const S t873 = S(0.0321115) * t513 + t329 * t839 + t331 * t773 + t335 * t770 + t409 * t768 - S(0.007973) * t784 - S(0.2345) * t785 - t330 * t865 - t333 * t772 - t334 * t771 - t435 * t769;
   const S t874 = s5 * t836 - c5 * t830;
   const S t875 = c5 * t863 + s5 * t858 + t873 - S(0.1845) * t874;
-  const S t876 = S(0.119) * t784 + S(3.5) * t785 + t330 * t841 + t411 * t768 - S(0.2345) * t513 - t319 * t335 - t332 * t773;
-  const S t877 = S(3.5) * t798 + t319 * t333 + t332 * t771 - S(0.119) * t775 - t329 * t841 - t411 * t769;
-  const S t878 = S(0.0735) * t796 + S(3.5) * t798 + t343 * t781 + t344 * t780 - S(0.00035) * t783 - t339 * t831 - t401 * t777;
+  const S t876 = S(0.119) * t784 + S(3.5) * t785 + t330 * t841 + t411 * t769 - S(0.2345) * t513 - t319 * t335 - t332 * t773;
+  const S t877 = S(3.5) * t798 + t319 * t333 + t332 * t771 - S(0.119) * t775 - t329 * t841 - t411 * t768;
+  const S t878 = S(0.0735) * t796 + S(3.5) * t798 + t343 * t781 + t344 * t778 - S(0.00035) * t783 - t339 * t831 - t401 * t777;
   const S t879 = c6 * t828 + s6 * t822 + t877 + t878;
   const S t880 = (t874 + t876) * c4 - s4 * t879;
   const S t881 = S(0.2155) * t880 + t872 - t875;
@@ -5359,19 +5361,19 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t906 = -S(0.119) * t330 - S(3.5) * t331;
   const S t907 = S(0.2345) * t524 + t329 * t333 + t329 * t906;
   const S t908 = s5 * t330;
-  const S t909 = S(0.1845) * c5 * t330 + s5 * t334;
-  const S t910 = -c5 * t330;
-  const S t911 = S(3.5) * t909 - S(0.00035) * t329 - S(0.266) * t910;
-  const S t912 = S(0.0735) * t910 - S(0.00035) * t908 - S(3.5) * t331;
-  const S t913 = s5 * t524 - qd[4] * t910;
-  const S t914 = S(0.1845) * s5 * t524 + qd[4] * t909 - c5 * t537;
+  const S t909 = -c5 * t330;
+  const S t910 = S(0.1845) * c5 * t330 + s5 * t334;
+  const S t911 = S(3.5) * t910 - S(0.00035) * t329 - S(0.266) * t909;
+  const S t912 = S(0.0735) * t909 - S(0.00035) * t908 - S(3.5) * t331;
+  const S t913 = s5 * t524 - qd[4] * t909;
+  const S t914 = S(0.1845) * s5 * t524 + qd[4] * t910 - c5 * t537;
   const S t915 = S(0.0735) * t519 + S(0.266) * t913 + S(3.5) * t914 + t329 * t344 + t339 * t912 + t345 * t908 - t340 * t911;
-  const S t916 = -c6 * t329 - s6 * t910;
-  const S t917 = c6 * t910 - s6 * t329;
+  const S t916 = -c6 * t329 - s6 * t909;
+  const S t917 = c6 * t909 - s6 * t329;
   const S t918 = S(0.1845) * s5 * t330 - c5 * t334;
   const S t919 = -S(0.2155) * s6 * t908 - c6 * t331 - s6 * t918;
   const S t920 = S(1.8) * t919 - S(0.00072) * t917;
-  const S t921 = S(0.2155) * t910 - t909;
+  const S t921 = S(0.2155) * t909 - t910;
   const S t922 = S(0.00108) * t917 + S(1.8) * t921;
   const S t923 = qd[4] * t908 - c5 * t524;
   const S t924 = -c6 * t519 - qd[5] * t917 - s6 * t923;
@@ -5379,35 +5381,35 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t926 = qd[5] * t919 + t925;
   const S t927 = S(0.00072) * t924 + S(0.00108) * t913 + S(1.8) * t926 + t356 * t922 + t361 * t908 + t363 * t916 - t357 * t920;
   const S t928 = s7 * t917 - c7 * t908;
-  const S t929 = S(0.2155) * c6 * t908 + c6 * t918 - s6 * t331;
-  const S t930 = S(0.081) * c7 * t917 + S(0.081) * s7 * t908 + c7 * t921 + s7 * t929;
-  const S t931 = -c7 * t917 - s7 * t908;
-  const S t932 = S(1.2) * t930 - S(0.024) * t931;
+  const S t929 = -c7 * t917 - s7 * t908;
+  const S t930 = S(0.2155) * c6 * t908 + c6 * t918 - s6 * t331;
+  const S t931 = S(0.081) * c7 * t917 + S(0.081) * s7 * t908 + c7 * t921 + s7 * t930;
+  const S t932 = S(1.2) * t931 - S(0.024) * t929;
   const S t933 = c6 * t923 + qd[5] * t916 - s6 * t519;
-  const S t934 = s7 * t933 - c7 * t913 - qd[6] * t931;
+  const S t934 = s7 * t933 - c7 * t913 - qd[6] * t929;
   const S t935 = S(0.1845) * c5 * t524 + s5 * t537 - qd[4] * t918;
   const S t936 = S(0.2155) * t923 - t935;
   const S t937 = S(0.081) * s7 * t933 + s7 * t936 - S(0.081) * c7 * t913 - c7 * t926;
-  const S t938 = qd[6] * t930 + t937;
+  const S t938 = qd[6] * t931 + t937;
   const S t939 = S(0.024) * t934 + S(1.2) * t359 * t928 + S(1.2) * t371 * t919 + S(1.2) * t938 - t372 * t932 - t376 * t916;
-  const S t940 = S(0.081) * s7 * t917 + s7 * t921 - S(0.081) * c7 * t908 - c7 * t929;
+  const S t940 = S(0.081) * s7 * t917 + s7 * t921 - S(0.081) * c7 * t908 - c7 * t930;
   const S t941 = S(0.024) * t928 + S(1.2) * t940;
   const S t942 = qd[6] * t928 - c7 * t933 - s7 * t913;
   const S t943 = S(0.081) * c7 * t933 + S(0.081) * s7 * t913 + c7 * t936 + s7 * t926;
   const S t944 = t943 - qd[6] * t940;
-  const S t945 = S(1.2) * t944 + t372 * t941 + t386 * t916 - S(0.024) * t942 - S(1.2) * t359 * t931 - S(1.2) * t375 * t919;
+  const S t945 = S(1.2) * t944 + t372 * t941 + t386 * t916 - S(0.024) * t942 - S(1.2) * t359 * t929 - S(1.2) * t375 * t919;
   const S t946 = s7 * t945 - c7 * t939;
   const S t947 = t927 + t946;
-  const S t948 = S(0.00072) * t916 + S(0.00108) * t908 + S(1.8) * t929;
+  const S t948 = S(0.00072) * t916 + S(0.00108) * t908 + S(1.8) * t930;
   const S t949 = -S(0.2155) * s6 * t913 - c6 * t529 - s6 * t914;
-  const S t950 = t949 - qd[5] * t929;
+  const S t950 = t949 - qd[5] * t930;
   const S t951 = S(1.8) * t950 + t357 * t948 - S(0.00072) * t933 - t360 * t922 - t363 * t917 - t393 * t908;
-  const S t952 = S(1.2) * t950 + t375 * t932 + t376 * t931 - t371 * t941 - t386 * t928;
+  const S t952 = S(1.2) * t950 + t375 * t932 + t376 * t929 - t371 * t941 - t386 * t928;
   const S t953 = t951 + t952;
   const S t954 = c6 * t947 - s6 * t953;
   const S t955 = t915 + t954;
   const S t956 = S(0.0735) * t329 + S(0.266) * t908 + S(3.5) * t918;
-  const S t957 = S(3.5) * t935 + t340 * t956 - S(0.00035) * t519 - S(0.266) * t923 - t329 * t401 - t343 * t912 - t345 * t910;
+  const S t957 = S(3.5) * t935 + t340 * t956 - S(0.00035) * t519 - S(0.266) * t923 - t329 * t401 - t343 * t912 - t345 * t909;
   const S t958 = S(0.00108) * t933 + S(1.8) * t936 + t360 * t920 + t361 * t917 - t356 * t948 - t393 * t916;
   const S t959 = c7 * t945 + s7 * t939;
   const S t960 = t958 + t959;
@@ -5417,31 +5419,31 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t964 = S(0.119) * t334 - S(0.010046) * t329;
   const S t965 = S(0.007973) * t329 - S(0.2345) * t334;
   const S t966 = S(0.0367575) * t524 + S(0.119) * t529 + S(0.2345) * t330 * t334 + t330 * t965 - t329 * t410 - t331 * t411 - t332 * t964 - t341 * t906;
-  const S t967 = S(0.00035) * t331 + S(0.005586) * t329 + S(0.028916035) * t908 + S(0.266) * t918 - S(7.35e-06) * t910;
-  const S t968 = S(0.00035) * t909 - S(0.005586) * t908 - S(0.006033535) * t329 - S(0.0735) * t918 - S(2.66e-05) * t910;
-  const S t969 = S(0.0317595) * t923 + S(2.66e-05) * t519 + t329 * t413 + t331 * t344 + t339 * t968 + t342 * t912 + t345 * t909 + t414 * t908 - S(0.0735) * t529 - S(0.266) * t935 - S(7.35e-06) * t913 - t334 * t911 - t340 * t967;
-  const S t970 = S(0.00072) * t929 + S(0.004700288) * t916 + S(4.32e-07) * t908;
-  const S t971 = -S(0.00108) * t929 - S(0.003600648) * t908 - S(4.32e-07) * t916;
+  const S t967 = S(0.00035) * t331 + S(0.005586) * t329 + S(0.028916035) * t908 + S(0.266) * t918 - S(7.35e-06) * t909;
+  const S t968 = S(0.00035) * t910 - S(0.005586) * t908 - S(0.006033535) * t329 - S(0.0735) * t918 - S(2.66e-05) * t909;
+  const S t969 = S(0.0317595) * t923 + S(2.66e-05) * t519 + t329 * t413 + t331 * t344 + t339 * t968 + t342 * t912 + t345 * t910 + t414 * t908 - S(0.0735) * t529 - S(0.266) * t935 - S(7.35e-06) * t913 - t334 * t911 - t340 * t967;
+  const S t970 = S(0.00072) * t930 + S(0.004700288) * t916 + S(4.32e-07) * t908;
+  const S t971 = -S(0.00108) * t930 - S(0.003600648) * t908 - S(4.32e-07) * t916;
   const S t972 = S(0.00108) * t936 + S(0.004900936) * t933 + t356 * t971 + t359 * t922 + t363 * t919 + t416 * t908 + t417 * t916 - S(0.00072) * t950 - t357 * t970 - t361 * t921 - t362 * t920;
   const S t973 = S(0.00148) * t928 + S(0.024) * t940;
-  const S t974 = (S(0.001) * t371 - t419) * t916 + (S(1.2) * t374 - t376) * t919 + S(0.001) * t372 * t928 + S(0.00148) * t942 + S(1.2) * t359 * t930 - S(0.024) * t944 - t359 * t932 - t372 * t973;
-  const S t975 = S(0.00148) * t931 - S(0.024) * t930;
-  const S t976 = S(0.00148) * t934 + S(0.024) * t938 + t359 * t941 + t372 * t975 - (S(0.001) * t375 - t421) * t916 - (S(1.2) * t385 - t386) * t919 - S(0.001) * t372 * t931 - S(1.2) * t359 * t940;
+  const S t974 = (S(0.001) * t371 - t419) * t916 + (S(1.2) * t374 - t376) * t919 + S(0.001) * t372 * t928 + S(0.00148) * t942 + S(1.2) * t359 * t931 - S(0.024) * t944 - t359 * t932 - t372 * t973;
+  const S t975 = S(0.00148) * t929 - S(0.024) * t931;
+  const S t976 = S(0.00148) * t934 + S(0.024) * t938 + t359 * t941 + t372 * t975 - (S(0.001) * t375 - t421) * t916 - (S(1.2) * t385 - t386) * t919 - S(0.001) * t372 * t929 - S(1.2) * t359 * t940;
   const S t977 = S(0.081) * t959 + s7 * t976 + t972 - c7 * t974;
   const S t978 = S(0.00108) * t921 + S(0.004900936) * t917 - S(0.00072) * t919;
-  const S t979 = S(0.00072) * t926 + S(0.004700288) * t924 + S(4.32e-07) * t913 + t357 * t978 + t362 * t948 + t393 * t921 - t360 * t971 - t363 * t929 - t373 * t922 - t417 * t917 - t425 * t908;
-  const S t980 = S(0.001) * t924 + t375 * t973 + t376 * t940 + t385 * t932 + t419 * t931 - t371 * t975 - t374 * t941 - t386 * t930 - t421 * t928;
+  const S t979 = S(0.00072) * t926 + S(0.004700288) * t924 + S(4.32e-07) * t913 + t357 * t978 + t362 * t948 + t393 * t921 - t360 * t971 - t363 * t930 - t373 * t922 - t417 * t917 - t425 * t908;
+  const S t980 = S(0.001) * t924 + t375 * t973 + t376 * t940 + t385 * t932 + t419 * t929 - t371 * t975 - t374 * t941 - t386 * t931 - t421 * t928;
   const S t981 = t979 + t980;
   const S t982 = S(0.2155) * t960 + c6 * t977 + t969 - s6 * t981;
-  const S t983 = S(0.0317595) * t910 + S(2.66e-05) * t329 - S(0.0735) * t331 - S(0.266) * t909 - S(7.35e-06) * t908;
-  const S t984 = S(0.00035) * t529 + S(0.005586) * t519 + S(0.028916035) * t913 + S(0.266) * t914 + t334 * t956 + t340 * t983 - S(7.35e-06) * t923 - t329 * t429 - t331 * t401 - t343 * t968 - t345 * t918 - t358 * t912 - t414 * t910;
-  const S t985 = t360 * t970 + t361 * t929 + t373 * t920 + t416 * t917 - S(0.00108) * t926 - S(0.003600648) * t913 - S(4.32e-07) * t924 - t356 * t978 - t359 * t948 - t393 * t919 - t425 * t916;
+  const S t983 = S(0.0317595) * t909 + S(2.66e-05) * t329 - S(0.0735) * t331 - S(0.266) * t910 - S(7.35e-06) * t908;
+  const S t984 = S(0.00035) * t529 + S(0.005586) * t519 + S(0.028916035) * t913 + S(0.266) * t914 + t334 * t956 + t340 * t983 - S(7.35e-06) * t923 - t329 * t429 - t331 * t401 - t343 * t968 - t345 * t918 - t358 * t912 - t414 * t909;
+  const S t985 = t360 * t970 + t361 * t930 + t373 * t920 + t416 * t917 - S(0.00108) * t926 - S(0.003600648) * t913 - S(4.32e-07) * t924 - t356 * t978 - t359 * t948 - t393 * t919 - t425 * t916;
   const S t986 = c7 * t976 + s7 * t974 + t985 - S(0.081) * t946;
   const S t987 = S(0.2155) * t954 + t984 - t986;
   const S t988 = S(0.1845) * t962 + s5 * t987 + t966 - c5 * t982;
   const S t989 = S(0.0367575) * t330 + S(0.119) * t331;
   const S t990 = S(0.119) * t537 + t332 * t989 + t335 * t341 - S(0.010046) * t519 - S(0.2345) * t330 * t331 - t329 * t965 - t330 * t410 - t334 * t411;
-  const S t991 = S(0.00035) * t935 + t343 * t967 + t344 * t918 + t358 * t911 + t413 * t910 - S(0.005586) * t913 - S(0.006033535) * t519 - S(0.0735) * t914 - S(2.66e-05) * t923 - t339 * t983 - t342 * t956 - t401 * t909 - t429 * t908;
+  const S t991 = S(0.00035) * t935 + t343 * t967 + t344 * t918 + t358 * t911 + t413 * t909 - S(0.005586) * t913 - S(0.006033535) * t519 - S(0.0735) * t914 - S(2.66e-05) * t923 - t339 * t983 - t342 * t956 - t401 * t910 - t429 * t908;
   const S t992 = c6 * t981 + s6 * t977 + t991;
   const S t993 = t990 + t992;
   const S t994 = S(0.2155) * t963 + c4 * t988 - c4 * t586 - s4 * t583 - s4 * t993;
@@ -5450,7 +5452,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t997 = c5 * t987 + s5 * t982 + t995 - S(0.1845) * t996;
   const S t998 = S(0.2345) * t330 * t330 + S(3.5) * t537 - S(0.119) * t519 - t329 * t411 - t332 * t906;
   const S t999 = t332 * t335 - S(0.119) * t524 - S(0.2345) * t329 * t330 - S(3.5) * t529 - t330 * t411;
-  const S t1000 = S(0.0735) * t923 + t343 * t911 + t344 * t910 - S(0.00035) * t913 - S(3.5) * t529 - t339 * t956 - t401 * t908;
+  const S t1000 = S(0.0735) * t923 + t343 * t911 + t344 * t909 - S(0.00035) * t913 - S(3.5) * t529 - t339 * t956 - t401 * t908;
   const S t1001 = c6 * t953 + s6 * t947 + t1000 + t999;
   const S t1002 = (t996 + t998) * c4 - c4 * t596 - s4 * t1001 - s4 * t593;
   const S t1003 = S(0.2155) * t1002 - t997;
@@ -5470,9 +5472,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1017 = t1010 * t475 - t1014 * t477 - t1015 * t489 - t1016 * t481;
   const S t1018 = t1009 * t469 - t1014 * t471 - t1015 * t487 - t1016 * t479 - t1017 * t473;
   const S t1019 = t1008 * t304 - t1014 * t314 - t1015 * t312 - t1016 * t310 - t1017 * t308 - t1018 * t306;
-  const S t1020 = -S(0.266) * t339 - S(3.5) * t358;
-  const S t1021 = S(0.00035) * t343 + S(0.0735) * t339;
-  const S t1022 = S(3.5) * t544 + t1021 * t339 - S(0.266) * t533 - t1020 * t340 - t343 * t345;
+  const S t1020 = S(0.00035) * t343 + S(0.0735) * t339;
+  const S t1021 = -S(0.266) * t339 - S(3.5) * t358;
+  const S t1022 = S(3.5) * t544 + t1020 * t339 - S(0.266) * t533 - t1021 * t340 - t343 * t345;
   const S t1023 = -s6 * t339;
   const S t1024 = S(0.2155) * s6 * t343 - s6 * t342;
   const S t1025 = c6 * t339;
@@ -5483,33 +5485,33 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1030 = c6 * t544 + qd[5] * t1024 - S(0.2155) * c6 * t533;
   const S t1031 = S(0.00072) * t1029 + S(1.8) * t1030 + t1023 * t363 + t1028 * t356 - S(0.00108) * t533 - t1026 * t357 - t343 * t361;
   const S t1032 = c7 * t343 + s7 * t1025;
-  const S t1033 = c6 * t342 - S(0.2155) * c6 * t343;
-  const S t1034 = S(0.081) * c7 * t1025 + c7 * t1027 + s7 * t1033 - S(0.081) * s7 * t343;
-  const S t1035 = s7 * t343 - c7 * t1025;
-  const S t1036 = S(1.2) * t1034 - S(0.024) * t1035;
+  const S t1033 = s7 * t343 - c7 * t1025;
+  const S t1034 = c6 * t342 - S(0.2155) * c6 * t343;
+  const S t1035 = S(0.081) * c7 * t1025 + c7 * t1027 + s7 * t1034 - S(0.081) * s7 * t343;
+  const S t1036 = S(1.2) * t1035 - S(0.024) * t1033;
   const S t1037 = c6 * t523 + qd[5] * t1023;
-  const S t1038 = c7 * t533 + s7 * t1037 - qd[6] * t1035;
+  const S t1038 = c7 * t533 + s7 * t1037 - qd[6] * t1033;
   const S t1039 = S(0.2155) * t523 + t531;
   const S t1040 = S(0.081) * c7 * t533 + S(0.081) * s7 * t1037 + s7 * t1039 - c7 * t1030;
-  const S t1041 = qd[6] * t1034 + t1040;
+  const S t1041 = qd[6] * t1035 + t1040;
   const S t1042 = S(0.024) * t1038 + S(1.2) * t1024 * t371 + S(1.2) * t1032 * t359 + S(1.2) * t1041 - t1023 * t376 - t1036 * t372;
-  const S t1043 = S(0.081) * c7 * t343 + S(0.081) * s7 * t1025 + s7 * t1027 - c7 * t1033;
+  const S t1043 = S(0.081) * c7 * t343 + S(0.081) * s7 * t1025 + s7 * t1027 - c7 * t1034;
   const S t1044 = S(0.024) * t1032 + S(1.2) * t1043;
   const S t1045 = qd[6] * t1032 + s7 * t533 - c7 * t1037;
   const S t1046 = S(0.081) * c7 * t1037 + c7 * t1039 + s7 * t1030 - S(0.081) * s7 * t533;
   const S t1047 = t1046 - qd[6] * t1043;
-  const S t1048 = S(1.2) * t1047 + t1023 * t386 + t1044 * t372 - S(0.024) * t1045 - S(1.2) * t1024 * t375 - S(1.2) * t1035 * t359;
+  const S t1048 = S(1.2) * t1047 + t1023 * t386 + t1044 * t372 - S(0.024) * t1045 - S(1.2) * t1024 * t375 - S(1.2) * t1033 * t359;
   const S t1049 = s7 * t1048 - c7 * t1042;
   const S t1050 = t1031 + t1049;
-  const S t1051 = S(0.00072) * t1023 + S(1.8) * t1033 - S(0.00108) * t343;
-  const S t1052 = S(0.2155) * s6 * t533 - qd[5] * t1033 - s6 * t544;
+  const S t1051 = S(0.00072) * t1023 + S(1.8) * t1034 - S(0.00108) * t343;
+  const S t1052 = S(0.2155) * s6 * t533 - qd[5] * t1034 - s6 * t544;
   const S t1053 = S(1.8) * t1052 + t1051 * t357 + t343 * t393 - S(0.00072) * t1037 - t1025 * t363 - t1028 * t360;
-  const S t1054 = S(1.2) * t1052 + t1035 * t376 + t1036 * t375 - t1032 * t386 - t1044 * t371;
+  const S t1054 = S(1.2) * t1052 + t1033 * t376 + t1036 * t375 - t1032 * t386 - t1044 * t371;
   const S t1055 = t1053 + t1054;
   const S t1056 = c6 * t1050 - s6 * t1055;
   const S t1057 = t1022 + t1056;
   const S t1058 = S(3.5) * t342 - S(0.266) * t343;
-  const S t1059 = t1058 * t340 - S(0.266) * t523 - S(3.5) * t531 - t1021 * t343 - t339 * t345;
+  const S t1059 = t1058 * t340 - S(0.266) * t523 - S(3.5) * t531 - t1020 * t343 - t339 * t345;
   const S t1060 = S(0.00108) * t1037 + S(1.8) * t1039 + t1025 * t361 + t1026 * t360 - t1023 * t393 - t1051 * t356;
   const S t1061 = c7 * t1048 + s7 * t1042;
   const S t1062 = t1060 + t1061;
@@ -5517,32 +5519,32 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1064 = c5 * t1063 + c5 * t561 + s5 * t1057 - s5 * t566;
   const S t1065 = S(0.266) * t342 - S(0.028916035) * t343 - S(7.35e-06) * t339;
   const S t1066 = S(0.005586) * t343 - S(0.00035) * t358 - S(0.0735) * t342 - S(2.66e-05) * t339;
-  const S t1067 = S(0.0317595) * t523 + S(0.266) * t531 + S(7.35e-06) * t533 + t1021 * t342 + t1066 * t339 - t1020 * t334 - t1065 * t340 - t343 * t414 - t345 * t358;
-  const S t1068 = S(0.00072) * t1033 + S(0.004700288) * t1023 - S(4.32e-07) * t343;
-  const S t1069 = S(0.003600648) * t343 - S(0.00108) * t1033 - S(4.32e-07) * t1023;
+  const S t1067 = S(0.0317595) * t523 + S(0.266) * t531 + S(7.35e-06) * t533 + t1020 * t342 + t1066 * t339 - t1021 * t334 - t1065 * t340 - t343 * t414 - t345 * t358;
+  const S t1068 = S(0.00072) * t1034 + S(0.004700288) * t1023 - S(4.32e-07) * t343;
+  const S t1069 = S(0.003600648) * t343 - S(0.00108) * t1034 - S(4.32e-07) * t1023;
   const S t1070 = S(0.00108) * t1039 + S(0.004900936) * t1037 + t1023 * t417 + t1024 * t363 + t1028 * t359 + t1069 * t356 - S(0.00072) * t1052 - t1026 * t362 - t1027 * t361 - t1068 * t357 - t343 * t416;
   const S t1071 = S(0.00148) * t1032 + S(0.024) * t1043;
-  const S t1072 = (S(0.001) * t371 - t419) * t1023 + (S(1.2) * t374 - t376) * t1024 + S(0.001) * t1032 * t372 + S(0.00148) * t1045 + S(1.2) * t1034 * t359 - S(0.024) * t1047 - t1036 * t359 - t1071 * t372;
-  const S t1073 = S(0.00148) * t1035 - S(0.024) * t1034;
-  const S t1074 = S(0.00148) * t1038 + S(0.024) * t1041 + t1044 * t359 + t1073 * t372 - (S(0.001) * t375 - t421) * t1023 - (S(1.2) * t385 - t386) * t1024 - S(0.001) * t1035 * t372 - S(1.2) * t1043 * t359;
+  const S t1072 = (S(0.001) * t371 - t419) * t1023 + (S(1.2) * t374 - t376) * t1024 + S(0.001) * t1032 * t372 + S(0.00148) * t1045 + S(1.2) * t1035 * t359 - S(0.024) * t1047 - t1036 * t359 - t1071 * t372;
+  const S t1073 = S(0.00148) * t1033 - S(0.024) * t1035;
+  const S t1074 = S(0.00148) * t1038 + S(0.024) * t1041 + t1044 * t359 + t1073 * t372 - (S(0.001) * t375 - t421) * t1023 - (S(1.2) * t385 - t386) * t1024 - S(0.001) * t1033 * t372 - S(1.2) * t1043 * t359;
   const S t1075 = S(0.081) * t1061 + s7 * t1074 + t1070 - c7 * t1072;
   const S t1076 = S(0.00108) * t1027 + S(0.004900936) * t1025 - S(0.00072) * t1024;
-  const S t1077 = S(0.00072) * t1030 + S(0.004700288) * t1029 + t1027 * t393 + t1051 * t362 + t1076 * t357 + t343 * t425 - S(4.32e-07) * t533 - t1025 * t417 - t1028 * t373 - t1033 * t363 - t1069 * t360;
-  const S t1078 = S(0.001) * t1029 + t1035 * t419 + t1036 * t385 + t1043 * t376 + t1071 * t375 - t1032 * t421 - t1034 * t386 - t1044 * t374 - t1073 * t371;
+  const S t1077 = S(0.00072) * t1030 + S(0.004700288) * t1029 + t1027 * t393 + t1051 * t362 + t1076 * t357 + t343 * t425 - S(4.32e-07) * t533 - t1025 * t417 - t1028 * t373 - t1034 * t363 - t1069 * t360;
+  const S t1078 = S(0.001) * t1029 + t1033 * t419 + t1036 * t385 + t1043 * t376 + t1071 * t375 - t1032 * t421 - t1035 * t386 - t1044 * t374 - t1073 * t371;
   const S t1079 = t1077 + t1078;
   const S t1080 = S(0.2155) * t1062 + c6 * t1075 + t1067 - s6 * t1079;
   const S t1081 = S(0.0317595) * t339 + S(0.266) * t358 + S(7.35e-06) * t343;
-  const S t1082 = S(0.266) * t544 + t1058 * t334 + t1081 * t340 - S(0.028916035) * t533 - S(7.35e-06) * t523 - t1021 * t358 - t1066 * t343 - t339 * t414 - t342 * t345;
-  const S t1083 = S(0.003600648) * t533 + t1025 * t416 + t1026 * t373 + t1033 * t361 + t1068 * t360 - S(0.00108) * t1030 - S(4.32e-07) * t1029 - t1023 * t425 - t1024 * t393 - t1051 * t359 - t1076 * t356;
+  const S t1082 = S(0.266) * t544 + t1058 * t334 + t1081 * t340 - S(0.028916035) * t533 - S(7.35e-06) * t523 - t1020 * t358 - t1066 * t343 - t339 * t414 - t342 * t345;
+  const S t1083 = S(0.003600648) * t533 + t1025 * t416 + t1026 * t373 + t1034 * t361 + t1068 * t360 - S(0.00108) * t1030 - S(4.32e-07) * t1029 - t1023 * t425 - t1024 * t393 - t1051 * t359 - t1076 * t356;
   const S t1084 = c7 * t1074 + s7 * t1072 + t1083 - S(0.081) * t1049;
   const S t1085 = S(0.2155) * t1056 + t1082 - t1084;
   const S t1086 = S(0.1845) * t1064 + c5 * t582 + s5 * t1085 + s5 * t578 - c5 * t1080;
-  const S t1087 = S(0.005586) * t533 + t1020 * t358 + t1065 * t343 + t339 * t413 + t342 * t344 + t343 * t429 + t358 * t401 - S(0.00035) * t531 - S(0.0735) * t544 - S(2.66e-05) * t523 - t1058 * t342 - t1081 * t339;
+  const S t1087 = S(0.005586) * t533 + t1021 * t358 + t1065 * t343 + t339 * t413 + t342 * t344 + t343 * t429 + t358 * t401 - S(0.00035) * t531 - S(0.0735) * t544 - S(2.66e-05) * t523 - t1058 * t342 - t1081 * t339;
   const S t1088 = c6 * t1079 + s6 * t1075 + t1087;
   const S t1089 = S(0.2155) * t1064 + c4 * t1086 - s4 * t1088;
   const S t1090 = c5 * t566 + s5 * t1063 + s5 * t561 - c5 * t1057;
   const S t1091 = c5 * t1085 + c5 * t578 + s5 * t1080 - S(0.1845) * t1090 - s5 * t582;
-  const S t1092 = S(0.00035) * t533 + S(0.0735) * t523 + t1020 * t343 + t339 * t344 + t343 * t401 - t1058 * t339;
+  const S t1092 = S(0.00035) * t533 + S(0.0735) * t523 + t1021 * t343 + t339 * t344 + t343 * t401 - t1058 * t339;
   const S t1093 = c4 * t1090 - (c6 * t1055 + s6 * t1050 + t1092) * s4;
   const S t1094 = S(0.2155) * t1093 - t1091;
   const S t1095 = S(0.2045) * s3 * t1093 + s3 * t1094 - S(0.2045) * c3 * t1064 - c3 * t1089;
@@ -5564,21 +5566,21 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1111 = -S(0.00072) * t356 - S(1.8) * t373;
   const S t1112 = S(0.00108) * t356 * t356 + S(1.8) * t556 - S(0.00072) * t541 - t1111 * t357 - t360 * t363;
   const S t1113 = s7 * t356;
-  const S t1114 = S(0.081) * c7 * t356 + s7 * t359;
-  const S t1115 = -c7 * t356;
-  const S t1116 = S(1.2) * t1114 - S(0.024) * t1115;
-  const S t1117 = s7 * t534 - qd[6] * t1115;
-  const S t1118 = S(0.081) * s7 * t534 + qd[6] * t1114 - c7 * t556;
+  const S t1114 = -c7 * t356;
+  const S t1115 = S(0.081) * c7 * t356 + s7 * t359;
+  const S t1116 = S(1.2) * t1115 - S(0.024) * t1114;
+  const S t1117 = s7 * t534 - qd[6] * t1114;
+  const S t1118 = S(0.081) * s7 * t534 + qd[6] * t1115 - c7 * t556;
   const S t1119 = S(0.024) * t1117 + S(1.2) * t1113 * t359 + S(1.2) * t1118 + t360 * t376 - S(1.2) * t371 * t373 - t1116 * t372;
   const S t1120 = S(0.081) * s7 * t356 - c7 * t359;
   const S t1121 = S(0.024) * t1113 + S(1.2) * t1120;
   const S t1122 = qd[6] * t1113 - c7 * t534;
   const S t1123 = S(0.081) * c7 * t534 + s7 * t556 - qd[6] * t1120;
-  const S t1124 = S(1.2) * t1123 + S(1.2) * t373 * t375 + t1121 * t372 - S(0.024) * t1122 - S(1.2) * t1115 * t359 - t360 * t386;
+  const S t1124 = S(1.2) * t1123 + S(1.2) * t373 * t375 + t1121 * t372 - S(0.024) * t1122 - S(1.2) * t1114 * t359 - t360 * t386;
   const S t1125 = s7 * t1124 - c7 * t1119;
   const S t1126 = t1112 + t1125;
   const S t1127 = t357 * t361 - S(0.00072) * t534 - S(0.00108) * t356 * t360 - S(1.8) * t539 - t356 * t363;
-  const S t1128 = t1115 * t376 + t1116 * t375 - S(1.2) * t539 - t1113 * t386 - t1121 * t371;
+  const S t1128 = t1114 * t376 + t1116 * t375 - S(1.2) * t539 - t1113 * t386 - t1121 * t371;
   const S t1129 = t1127 + t1128;
   const S t1130 = c6 * t1126 - c6 * t559 - s6 * t1129 - s6 * t554;
   const S t1131 = S(0.00108) * t534 + t1111 * t360 + t360 * t393;
@@ -5589,13 +5591,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1136 = S(4.32e-07) * t360 - S(0.00108) * t359;
   const S t1137 = S(0.00072) * t539 + S(0.00108) * t356 * t359 + S(0.004900936) * t534 + t1136 * t356 - t1111 * t362 - t1135 * t357 - t360 * t417 - t363 * t373;
   const S t1138 = S(0.00148) * t1113 + S(0.024) * t1120;
-  const S t1139 = S(0.001) * t1113 * t372 + S(0.00148) * t1122 + S(1.2) * t1114 * t359 - (S(0.001) * t371 - t419) * t360 - (S(1.2) * t374 - t376) * t373 - S(0.024) * t1123 - t1116 * t359 - t1138 * t372;
-  const S t1140 = S(0.00148) * t1115 - S(0.024) * t1114;
-  const S t1141 = (S(0.001) * t375 - t421) * t360 + (S(1.2) * t385 - t386) * t373 + S(0.00148) * t1117 + S(0.024) * t1118 + t1121 * t359 + t1140 * t372 - S(0.001) * t1115 * t372 - S(1.2) * t1120 * t359;
+  const S t1139 = S(0.001) * t1113 * t372 + S(0.00148) * t1122 + S(1.2) * t1115 * t359 - (S(0.001) * t371 - t419) * t360 - (S(1.2) * t374 - t376) * t373 - S(0.024) * t1123 - t1116 * t359 - t1138 * t372;
+  const S t1140 = S(0.00148) * t1114 - S(0.024) * t1115;
+  const S t1141 = (S(0.001) * t375 - t421) * t360 + (S(1.2) * t385 - t386) * t373 + S(0.00148) * t1117 + S(0.024) * t1118 + t1121 * t359 + t1140 * t372 - S(0.001) * t1114 * t372 - S(1.2) * t1120 * t359;
   const S t1142 = S(0.081) * t1132 + s7 * t1141 + t1137 - c7 * t1139;
   const S t1143 = S(0.00072) * t373 + S(0.004900936) * t356;
   const S t1144 = S(0.00072) * t556 + t1143 * t357 + t361 * t362 - S(0.00108) * t356 * t373 - S(0.004700288) * t541 - t1136 * t360 - t356 * t417 - t359 * t363;
-  const S t1145 = t1115 * t419 + t1116 * t385 + t1120 * t376 + t1138 * t375 - S(0.001) * t541 - t1113 * t421 - t1114 * t386 - t1121 * t374 - t1140 * t371;
+  const S t1145 = t1114 * t419 + t1116 * t385 + t1120 * t376 + t1138 * t375 - S(0.001) * t541 - t1113 * t421 - t1115 * t386 - t1121 * t374 - t1140 * t371;
   const S t1146 = t1144 + t1145;
   const S t1147 = S(0.2155) * t1133 + c6 * t1142 - c6 * t577 - s6 * t1146 - s6 * t574;
   const S t1148 = S(4.32e-07) * t541 + t1111 * t373 + t1135 * t360 + t356 * t416 + t360 * t425 + t373 * t393 - S(0.00108) * t556 - t1143 * t356;
@@ -5731,13 +5733,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1278 = t1269 * t469 - t1274 * t471 - t1275 * t487 - t1276 * t479 - t1277 * t473;
   const S t1279 = t1268 * t304 - t1274 * t314 - t1275 * t312 - t1276 * t310 - t1277 * t308 - t1278 * t306;
   const S t1280 = S(0.000112395) * t299 + S(0.0157353) * qd[1] + S(0.1163106715) * t298 - t300;
-  const S t1281 = c3 * qd[2] + t611;
+  const S t1281 = c3 * qd[2] + t610;
   const S t1282 = t612 - S(0.2045) * c3 * qd[2];
   const S t1283 = S(0.0873) * t1281 + S(0.105) * s3 * t318 + c3 * t324 - S(0.0214725) * s3 * t319 - S(0.0351225) * c3 * t320 - S(0.1759975) * c3 * t321 - S(0.455) * t1282;
   const S t1284 = S(0.2155) * t1281 - t1282;
   const S t1285 = c4 * t1281 + qd[3] * t80 - s4 * t299;
   const S t1286 = S(0.2345) * t1285 + S(3.5) * t1284 + t135 * t329 + t335 * t78 - t134 * t330 - t333 * t80;
-  const S t1287 = t610 - qd[2] * s3;
+  const S t1287 = t611 - qd[2] * s3;
   const S t1288 = s5 * t1285 - c5 * t1287 - qd[4] * t85;
   const S t1289 = -c4 * t299 - qd[3] * t78 - s4 * t1281;
   const S t1290 = t613 - S(0.2045) * qd[2] * s3;
@@ -5832,11 +5834,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1379 = t1370 * t469 - t1375 * t471 - t1376 * t487 - t1377 * t479 - t1378 * t473;
   const S t1380 = t1369 * t304 - t1375 * t314 - t1376 * t312 - t1377 * t310 - t1378 * t308 - t1379 * t306;
   const S t1381 = S(0.01365) * t321 + S(0.09805) * t320 + S(0.455) * t322 - t323;
-  const S t1382 = c4 * qd[3] + t769;
-  const S t1383 = S(0.2345) * t1382 + S(3.5) * t778 + s4 * t335 - S(0.119) * c4 * t330 - S(0.119) * s4 * t329 - c4 * t333;
+  const S t1382 = c4 * qd[3] + t768;
+  const S t1383 = S(0.2345) * t1382 + S(3.5) * t779 + s4 * t335 - S(0.119) * c4 * t330 - S(0.119) * s4 * t329 - c4 * t333;
   const S t1384 = c5 * t319 + s5 * t1382 - qd[4] * t148;
-  const S t1385 = t768 - qd[3] * s4;
-  const S t1386 = S(0.1845) * c5 * t319 + S(0.1845) * s5 * t1382 + s5 * t778 - c5 * t770;
+  const S t1385 = t769 - qd[3] * s4;
+  const S t1386 = S(0.1845) * c5 * t319 + S(0.1845) * s5 * t1382 + s5 * t779 - c5 * t770;
   const S t1387 = qd[4] * t153 + t1386;
   const S t1388 = S(0.266) * t1384 + S(3.5) * t1387 + t146 * t345 + t193 * t339 - S(0.0735) * t1385 - c4 * t344 - t168 * t340;
   const S t1389 = qd[4] * t146 + s5 * t319 - c5 * t1382;
@@ -5846,7 +5848,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1393 = S(0.00072) * t1390 + S(0.00108) * t1384 + S(1.8) * t1392 + t146 * t361 + t149 * t363 + t169 * t356 - t164 * t357;
   const S t1394 = c6 * t1389 + qd[5] * t149 + s6 * t1385;
   const S t1395 = s7 * t1394 - c7 * t1384 - qd[6] * t159;
-  const S t1396 = S(0.1845) * c5 * t1382 + c5 * t778 + s5 * t770 - S(0.1845) * s5 * t319;
+  const S t1396 = S(0.1845) * c5 * t1382 + c5 * t779 + s5 * t770 - S(0.1845) * s5 * t319;
   const S t1397 = t1396 - qd[4] * t145;
   const S t1398 = S(0.2155) * t1389 - t1397;
   const S t1399 = S(0.081) * s7 * t1394 + s7 * t1398 - S(0.081) * c7 * t1384 - c7 * t1392;
@@ -5872,7 +5874,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1419 = t1415 - t1418;
   const S t1420 = c5 * t1419 + s5 * t1414;
   const S t1421 = t1383 + t1420;
-  const S t1422 = S(0.0367575) * t1382 + S(0.119) * s4 * t341 + S(0.2345) * s4 * t334 + S(0.2345) * t778 + c4 * t410 - S(0.007973) * c4 * t330 - S(0.010046) * c4 * t332 - S(0.119) * t772;
+  const S t1422 = S(0.0367575) * t1382 + S(0.119) * s4 * t341 + S(0.2345) * s4 * t334 + S(0.2345) * t779 + c4 * t410 - S(0.007973) * c4 * t330 - S(0.010046) * c4 * t332 - S(0.119) * t772;
   const S t1423 = S(0.0317595) * t1389 + S(0.0735) * t772 + t146 * t414 + t153 * t345 + t188 * t339 + t193 * t342 - S(0.266) * t1397 - S(2.66e-05) * t1385 - S(7.35e-06) * t1384 - c4 * t413 - t168 * t334 - t183 * t340;
   const S t1424 = S(0.00108) * t1398 + S(0.004900936) * t1394 + t146 * t416 + t149 * t417 + t163 * t363 + t169 * t359 + t184 * t356 - S(0.00072) * t1409 - t154 * t361 - t164 * t362 - t180 * t357;
   const S t1425 = (S(0.001) * t371 - t419) * t149 + (S(1.2) * t374 - t376) * t163 + S(0.001) * t156 * t372 + S(0.00148) * t1402 + S(1.2) * t158 * t359 - S(0.024) * t1404 - t160 * t359 - t178 * t372;
@@ -5923,14 +5925,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1470 = t908 - qd[4] * s5;
   const S t1471 = t918 - S(0.1845) * qd[4] * s5;
   const S t1472 = S(0.0735) * t329 + S(0.266) * t1470 + S(0.91175) * s5 * t340 + S(3.5) * t1471 + c5 * t345 + t241 * t339;
-  const S t1473 = c5 * qd[4] + t910;
+  const S t1473 = c5 * qd[4] + t909;
   const S t1474 = -c6 * t329 - qd[5] * t204 - s6 * t1473;
   const S t1475 = S(0.2155) * c6 * t1470 + c6 * t1471 - s6 * t331;
   const S t1476 = qd[5] * t213 + t1475;
   const S t1477 = S(0.00072) * t1474 + S(0.00108) * t1470 + S(1.8) * t1476 + c5 * t361 + t201 * t363 + t218 * t356 - t214 * t357;
   const S t1478 = c6 * t1473 + qd[5] * t201 - s6 * t329;
   const S t1479 = s7 * t1478 - c7 * t1470 - qd[6] * t209;
-  const S t1480 = t909 - S(0.1845) * c5 * qd[4];
+  const S t1480 = t910 - S(0.1845) * c5 * qd[4];
   const S t1481 = S(0.2155) * t1473 - t1480;
   const S t1482 = S(0.081) * s7 * t1478 + s7 * t1481 - S(0.081) * c7 * t1470 - c7 * t1476;
   const S t1483 = qd[6] * t208 + t1482;
@@ -6001,14 +6003,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1548 = t1537 * t304 - t1543 * t314 - t1544 * t312 - t1545 * t310 - t1546 * t308 - t1547 * t306;
   const S t1549 = S(3.5) * t342 - S(0.00035) * t340 - S(0.266) * t343 - t344;
   const S t1550 = t1023 - qd[5] * s6;
-  const S t1551 = S(0.00072) * s6 * t357 + S(0.00072) * t1550 + S(0.00108) * s6 * t356 + S(1.8) * t1033 + c6 * t363 - S(0.00108) * t343;
+  const S t1551 = S(0.00072) * s6 * t357 + S(0.00072) * t1550 + S(0.00108) * s6 * t356 + S(1.8) * t1034 + c6 * t363 - S(0.00108) * t343;
   const S t1552 = c6 * qd[5] + t1025;
   const S t1553 = c7 * t343 + s7 * t1552 - qd[6] * t251;
-  const S t1554 = S(0.081) * c7 * t343 + S(0.081) * s7 * t1552 + s7 * t1027 - c7 * t1033;
+  const S t1554 = S(0.081) * c7 * t343 + S(0.081) * s7 * t1552 + s7 * t1027 - c7 * t1034;
   const S t1555 = qd[6] * t250 + t1554;
   const S t1556 = S(0.024) * t1553 + S(1.2) * t1555 + S(1.2) * t248 * t359 - c6 * t376 - t252 * t372;
   const S t1557 = qd[6] * t248 + s7 * t343 - c7 * t1552;
-  const S t1558 = S(0.081) * c7 * t1552 + c7 * t1027 + s7 * t1033 - S(0.081) * s7 * t343;
+  const S t1558 = S(0.081) * c7 * t1552 + c7 * t1027 + s7 * t1034 - S(0.081) * s7 * t343;
   const S t1559 = t1558 - qd[6] * t247;
   const S t1560 = S(1.2) * t1559 + c6 * t386 + t249 * t372 - S(0.024) * t1557 - S(1.2) * t251 * t359;
   const S t1561 = s7 * t1560 - c7 * t1556;
@@ -6029,12 +6031,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1576 = (S(0.001) * t371 - t419) * c6 + S(0.001) * t248 * t372 + S(0.00148) * t1557 + S(1.2) * t250 * t359 - S(0.024) * t1559 - t252 * t359 - t262 * t372;
   const S t1577 = S(0.00148) * t1553 + S(0.024) * t1555 + t249 * t359 + t261 * t372 - (S(0.001) * t375 - t421) * c6 - S(0.001) * t251 * t372 - S(1.2) * t247 * t359;
   const S t1578 = S(0.081) * t1570 + s7 * t1577 + t1575 - c7 * t1576;
-  const S t1579 = S(0.00072) * c6 * t362 + S(0.00072) * t1033 + S(0.004700288) * t1550 + S(0.004900936) * s6 * t357 + S(4.32e-07) * c6 * t360 - S(0.00108) * s6 * t373 - S(4.32e-07) * t343 - s6 * t417;
+  const S t1579 = S(0.00072) * c6 * t362 + S(0.00072) * t1034 + S(0.004700288) * t1550 + S(0.004900936) * s6 * t357 + S(4.32e-07) * c6 * t360 - S(0.00108) * s6 * t373 - S(4.32e-07) * t343 - s6 * t417;
   const S t1580 = S(0.001) * t1550 + t247 * t376 + t251 * t419 + t252 * t385 + t262 * t375 - t248 * t421 - t249 * t374 - t250 * t386 - t261 * t371;
   const S t1581 = t1579 + t1580;
   const S t1582 = S(0.2155) * t1571 + c6 * t1578 + t1574 - s6 * t1581;
   const S t1583 = S(0.266) * t342 + t429 - S(0.03494957) * t343 - S(0.0735) * t334 - S(2.66e-05) * t340 - S(7.35e-06) * t339;
-  const S t1584 = S(0.003600648) * t343 + S(0.004700288) * c6 * t360 + s6 * t416 - S(0.00072) * c6 * t359 - S(0.00072) * s6 * t373 - S(0.00108) * t1033 - S(0.004900936) * s6 * t356 - S(4.32e-07) * t1550 - c6 * t425;
+  const S t1584 = S(0.003600648) * t343 + S(0.004700288) * c6 * t360 + s6 * t416 - S(0.00072) * c6 * t359 - S(0.00072) * s6 * t373 - S(0.00108) * t1034 - S(0.004900936) * s6 * t356 - S(4.32e-07) * t1550 - c6 * t425;
   const S t1585 = c7 * t1577 + s7 * t1576 + t1584 - S(0.081) * t1561;
   const S t1586 = S(0.2155) * t1566 + t1583 - t1585;
   const S t1587 = S(0.1845) * t1573 + s5 * t1586 - c5 * t1582;
@@ -6064,8 +6066,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1611 = t1113 - qd[6] * s7;
   const S t1612 = t1120 - S(0.081) * qd[6] * s7;
   const S t1613 = S(0.024) * t1611 + S(0.1212) * s7 * t372 + S(1.2) * c7 * t359 + S(1.2) * t1612;
-  const S t1614 = c7 * qd[6] + t1115;
-  const S t1615 = t1114 - S(0.081) * c7 * qd[6];
+  const S t1614 = c7 * qd[6] + t1114;
+  const S t1615 = t1115 - S(0.081) * c7 * qd[6];
   const S t1616 = S(0.1212) * c7 * t372 + S(1.2) * t1615 - S(0.024) * t1614 - S(1.2) * s7 * t359;
   const S t1617 = s7 * t1616 - c7 * t1613;
   const S t1618 = S(1.8) * t359 + t1617 - S(0.00072) * t360 - t361;
@@ -6336,8 +6338,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -6390,8 +6392,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -6460,8 +6462,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -6570,8 +6572,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -6756,8 +6758,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");
@@ -6792,9 +6794,9 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t10 = c6 * t7 + s6 * t9;
   const S t11 = -c3 * t2;
   const S t12 = -c4 * t0 - s4 * t11;
-  const S t13 = s3 * t2;
-  const S t14 = c4 * t11 - s4 * t0;
-  const S t15 = -c5 * t14 - s5 * t13;
+  const S t13 = c4 * t11 - s4 * t0;
+  const S t14 = s3 * t2;
+  const S t15 = -c5 * t13 - s5 * t14;
   const S t16 = -s4 * t5;
   const S t17 = c4 * t5;
   const S t18 = s5 * t1 - c5 * t17;
@@ -6802,7 +6804,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t20 = c5 * t6 + s5 * t4;
   const S t21 = qd[5] - t20;
   const S t22 = s7 * t21 - c7 * t10;
-  const S t23 = s5 * t14 - c5 * t13;
+  const S t23 = s5 * t13 - c5 * t14;
   const S t24 = c6 * t15 + s6 * t12;
   const S t25 = s7 * t24 - c7 * t23;
   const S t26 = c5 * t1 + s5 * t17;
@@ -6830,10 +6832,10 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t48 = (S(0.2155) * t20 + t47) * c6 + s6 * t43;
   const S t49 = (S(0.1845) * t4 + t46) * c5 - (S(0.1845) * t6 - t44) * s5;
   const S t50 = S(0.2045) * s3 * t2;
-  const S t51 = S(0.2155) * c4 * t13 + c4 * t50;
+  const S t51 = S(0.2155) * c4 * t14 + c4 * t50;
   const S t52 = S(0.2155) * t11 - S(0.2045) * c3 * t2;
-  const S t53 = S(0.1845) * s5 * t14 + s5 * t52 - S(0.1845) * c5 * t13 - c5 * t51;
-  const S t54 = -S(0.2155) * s4 * t13 - s4 * t50;
+  const S t53 = S(0.1845) * s5 * t13 + s5 * t52 - S(0.1845) * c5 * t14 - c5 * t51;
+  const S t54 = -S(0.2155) * s4 * t14 - s4 * t50;
   const S t55 = c6 * t54 - S(0.2155) * s6 * t23 - s6 * t53;
   const S t56 = S(0.2155) * s4 * t1 - s4 * t45;
   const S t57 = c4 * t45 - S(0.2155) * c4 * t1;
@@ -6845,7 +6847,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t63 = S(0.2155) * t7 - t49;
   const S t64 = (S(0.081) * t10 + t63) * s7 + (S(0.081) * t21 - t48) * c7;
   const S t65 = S(0.2155) * c6 * t23 + c6 * t53 + s6 * t54;
-  const S t66 = S(0.1845) * c5 * t14 + S(0.1845) * s5 * t13 + c5 * t52 + s5 * t51;
+  const S t66 = S(0.1845) * c5 * t13 + S(0.1845) * s5 * t14 + c5 * t52 + s5 * t51;
   const S t67 = S(0.2155) * t15 - t66;
   const S t68 = S(0.081) * c7 * t24 + S(0.081) * s7 * t23 + c7 * t67 + s7 * t65;
   const S t69 = S(0.2155) * c6 * t26 + c6 * t59 + s6 * t56;

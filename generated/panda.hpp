@@ -71,9 +71,11 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -99,93 +101,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 660 add, 928 mul, 12 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 399 add, 512 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd on the DAG).
 /// 2717 add, 4454 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 35 add, 72 mul, 12 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 422 add, 532 mul, 12 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 1173 add, 1632 mul, 7 div, 12 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 130 add, 208 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 33 add, 49 mul, 12 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 408 add, 523 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 1068 add, 1451 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 4158 add, 5301 mul, 12 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 5568 add, 7050 mul, 7 div, 12 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 37 add, 69 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 44 add, 80 mul, 14 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 83 add, 185 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 224 add, 395 mul, 14 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 149 add, 271 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -210,8 +212,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -593,8 +595,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -775,8 +777,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1618,8 +1620,8 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1663,8 +1665,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1857,8 +1859,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2421,8 +2423,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2497,8 +2499,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.0045501426498018) * qd[0] * qd[0] + t12 + t22 + t3 + t32 + t41 + t50);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -2535,8 +2537,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(S(1.844195634) * c2 + S(16.08512216508) + t10 + t14 + t15 + t3 + t7);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -2544,8 +2546,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2730,8 +2732,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3277,8 +3279,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3725,11 +3727,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t420 = c3 * t398 - S(0.316) * t419 - c3 * t143 - s3 * t131 - s3 * t410;
   const S t421 = S(0.000224126255606) * t11 + t10 * t132 + t10 * t297 + t14 * t147 + t14 * t411 + t144 * t6 + t17 * t7 - S(0.000209254953608) * t9 - S(0.075297012) * t16 - S(0.111834534) * t32 - t399 * t7 - t414 * t6;
   const S t422 = c4 * t397 + s4 * t391 + t421 - S(0.0825) * t417;
-  const S t423 = S(0.0063606878333944) * t23 + S(0.07587916) * t21 - S(0.0137652138221008) * t27;
-  const S t424 = S(0.000198271827138) * t27 + S(0.000322804540586) * t23 + S(0.085786148) * t30 - S(0.080171014) * t21;
-  const S t425 = -S(0.07587916) * t23 - S(2.38) * t30;
-  const S t426 = S(0.080171014) * t23 - S(0.085786148) * t27;
-  const S t427 = S(0.0131164028483342) * t28 + S(0.07587916) * t51 + t21 * t426 + t23 * t424 - S(0.0063606878333944) * t26 - t22 * t425 - t24 * t423 - t27 * t36 - t30 * t38;
+  const S t423 = S(0.080171014) * t23 - S(0.085786148) * t27;
+  const S t424 = S(0.0063606878333944) * t23 + S(0.07587916) * t21 - S(0.0137652138221008) * t27;
+  const S t425 = S(0.000198271827138) * t27 + S(0.000322804540586) * t23 + S(0.085786148) * t30 - S(0.080171014) * t21;
+  const S t426 = -S(0.07587916) * t23 - S(2.38) * t30;
+  const S t427 = S(0.0131164028483342) * t28 + S(0.07587916) * t51 + t21 * t423 + t23 * t425 - S(0.0063606878333944) * t26 - t22 * t426 - t24 * t424 - t27 * t36 - t30 * t38;
   const S t428 = -s5 * t23;
   const S t429 = S(0.0825) * c5 * t27 - S(0.384) * c5 * t23 - s5 * t21;
   const S t430 = c5 * t28 + qd[4] * t428;
@@ -3808,24 +3810,24 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t503 = S(0.384) * t502 + c5 * t485 + t427 - s5 * t492;
   const S t504 = S(0.0131164028483342) * t23 + S(0.07587916) * t30 - S(0.0063606878333944) * t27;
   const S t505 = S(2.38) * t21 - S(0.07587916) * t27;
-  const S t506 = S(0.0063606878333944) * t28 + S(0.07587916) * t34 + t22 * t505 + t24 * t504 - S(0.0137652138221008) * t26 - t21 * t38 - t23 * t36 - t27 * t424 - t30 * t426;
+  const S t506 = S(0.0063606878333944) * t28 + S(0.07587916) * t34 + t22 * t505 + t24 * t504 - S(0.0137652138221008) * t26 - t21 * t38 - t23 * t36 - t27 * t425 - t30 * t423;
   const S t507 = S(0.009667630565778) * t432 + t431 * t54 + t433 * t56 + t436 * t46 + t438 * t49 - S(0.0146511593134546) * t26 - S(0.167256998) * t448 - S(1.05129179916e-05) * t430 - t108 * t428 - t109 * t429 - t40 * t487 - t42 * t486;
   const S t508 = c6 * t484 + s6 * t476 + t507;
   const S t509 = S(0.0825) * t502 + t506 + t508;
   const S t510 = c4 * t503 - c4 * t130 - s4 * t125 - s4 * t509;
-  const S t511 = S(0.000198271827138) * t26 + S(0.000322804540586) * t28 + S(0.085786148) * t51 + t126 * t27 + t127 * t30 + t21 * t37 + t23 * t35 + t27 * t423 + t30 * t425 - S(0.080171014) * t34 - t21 * t505 - t23 * t504;
+  const S t511 = S(0.000198271827138) * t26 + S(0.000322804540586) * t28 + S(0.085786148) * t51 + t126 * t27 + t127 * t30 + t21 * t37 + t23 * t35 + t27 * t424 + t30 * t426 - S(0.080171014) * t34 - t21 * t505 - t23 * t504;
   const S t512 = S(0.167256998) * t430 + t431 * t56 + t438 * t46 - S(2.74) * t51 - t109 * t428 - t42 * t487;
   const S t513 = c6 * t497 + s6 * t495 + t512;
   const S t514 = c5 * t498 - s5 * t501;
   const S t515 = t511 - S(0.0825) * t513 - S(0.384) * t514 - c5 * t492 - s5 * t485;
-  const S t516 = S(2.38) * t34 + t23 * t426 - S(0.07587916) * t26 - t24 * t425 - t27 * t38;
+  const S t516 = S(2.38) * t34 + t23 * t423 - S(0.07587916) * t26 - t24 * t426 - t27 * t38;
   const S t517 = t514 + t516;
-  const S t518 = t24 * t505 - S(0.07587916) * t28 - S(2.38) * t51 - t23 * t38 - t27 * t426;
+  const S t518 = t24 * t505 - S(0.07587916) * t28 - S(2.38) * t51 - t23 * t38 - t27 * t423;
   const S t519 = t513 + t518;
   const S t520 = c4 * t140 + c4 * t519 + s4 * t517 - s4 * t142;
   const S t521 = -S(0.0825) * t520 - t515;
   const S t522 = c4 * t517 - c4 * t142 - s4 * t140 - s4 * t519;
-  const S t523 = S(0.080171014) * t28 + t127 * t27 + t23 * t37 + t27 * t425 - S(0.085786148) * t26 - t23 * t505;
+  const S t523 = S(0.080171014) * t28 + t127 * t27 + t23 * t37 + t27 * t426 - S(0.085786148) * t26 - t23 * t505;
   const S t524 = t502 + t523;
   const S t525 = S(0.316) * c3 * t524 + c3 * t510 - S(0.316) * s3 * t522 - s3 * t521;
   const S t526 = c4 * t125 + c4 * t509 + s4 * t503 - S(0.0825) * t524 - s4 * t130;
@@ -3905,11 +3907,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t600 = c4 * t597 - s4 * t596;
   const S t601 = S(0.316) * c3 * t589 + c3 * t594 - S(0.316) * s3 * t600 - s3 * t599;
   const S t602 = c4 * t593 + s4 * t590 - S(0.0825) * t589;
-  const S t603 = S(0.016483165) * t59 - S(0.001157982841168) * t60 - S(0.008259687342985) * t63;
-  const S t604 = S(1.9656645795e-05) * t63 - S(0.0002122231132215) * t60 - S(0.0141174) * t59 - S(0.079128895) * t66;
-  const S t605 = -S(0.016483165) * t60 - S(1.55) * t66;
-  const S t606 = S(0.0141174) * t60 + S(0.079128895) * t63;
-  const S t607 = S(0.001157982841168) * t62 + S(0.0033372327045195) * t64 + S(0.016483165) * t85 + t40 * t605 + t59 * t606 + t60 * t604 - t603 * t61 - t63 * t71 - t66 * t73;
+  const S t603 = S(0.0141174) * t60 + S(0.079128895) * t63;
+  const S t604 = S(0.016483165) * t59 - S(0.001157982841168) * t60 - S(0.008259687342985) * t63;
+  const S t605 = S(1.9656645795e-05) * t63 - S(0.0002122231132215) * t60 - S(0.0141174) * t59 - S(0.079128895) * t66;
+  const S t606 = -S(0.016483165) * t60 - S(1.55) * t66;
+  const S t607 = S(0.001157982841168) * t62 + S(0.0033372327045195) * t64 + S(0.016483165) * t85 + t40 * t606 + t59 * t603 + t60 * t605 - t604 * t61 - t63 * t71 - t66 * t73;
   const S t608 = S(0.088) * c7 * t63 - s7 * t59;
   const S t609 = -s7 * t60;
   const S t610 = c7 * t64 + qd[6] * t609;
@@ -3929,22 +3931,22 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t624 = c7 * t619 + t607 - s7 * t623;
   const S t625 = S(0.001157982841168) * t63 + S(0.0033372327045195) * t60 + S(0.016483165) * t66;
   const S t626 = S(1.55) * t59 - S(0.016483165) * t63;
-  const S t627 = S(0.016483165) * t69 + t61 * t625 - S(0.001157982841168) * t64 - S(0.008259687342985) * t62 - t40 * t626 - t59 * t73 - t60 * t71 - t604 * t63 - t606 * t66;
+  const S t627 = S(0.016483165) * t69 + t61 * t625 - S(0.001157982841168) * t64 - S(0.008259687342985) * t62 - t40 * t626 - t59 * t73 - t60 * t71 - t603 * t66 - t605 * t63;
   const S t628 = S(0.00084560640585) * t62 + S(0.00592353) * t614 + t611 * t88 + t613 * t90 + t615 * t81 + t617 * t84 - S(0.0003454029241164) * t610 - S(0.0004725792790416) * t612 - S(0.00583011) * t620 - t608 * t96 - t609 * t95 - t621 * t77 - t622 * t75;
   const S t629 = S(0.035122194) * t612 + S(0.54) * t620 + t609 * t91 + t618 * t77 - S(0.00583011) * t62 - t617 * t78 - t63 * t90;
   const S t630 = S(0.00592353) * t62 + S(0.54) * t614 + t622 * t78 + t63 * t96 - S(0.035122194) * t610 - t611 * t91 - t618 * t81;
   const S t631 = c7 * t630 + s7 * t629;
   const S t632 = t627 - S(0.088) * t631 - t628;
   const S t633 = c6 * t624 - c6 * t106 - s6 * t632 - s6 * t98;
-  const S t634 = S(1.9656645795e-05) * t62 + t100 * t66 + t59 * t72 + t60 * t70 + t603 * t63 + t605 * t66 + t63 * t99 - S(0.0002122231132215) * t64 - S(0.0141174) * t69 - S(0.079128895) * t85 - t59 * t626 - t60 * t625;
+  const S t634 = S(1.9656645795e-05) * t62 + t100 * t66 + t59 * t72 + t60 * t70 + t604 * t63 + t606 * t66 + t63 * t99 - S(0.0002122231132215) * t64 - S(0.0141174) * t69 - S(0.079128895) * t85 - t59 * t626 - t60 * t625;
   const S t635 = S(0.00583011) * t610 + S(0.54) * t85 + t611 * t90 + t617 * t81 - S(0.00592353) * t612 - t609 * t96 - t622 * t77;
   const S t636 = c7 * t623 + s7 * t619 + t634 - S(0.088) * t635;
-  const S t637 = S(1.55) * t69 + t60 * t606 - S(0.016483165) * t62 - t605 * t61 - t63 * t73;
+  const S t637 = S(1.55) * t69 + t60 * t603 - S(0.016483165) * t62 - t606 * t61 - t63 * t73;
   const S t638 = c7 * t629 + t637 - s7 * t630;
-  const S t639 = t61 * t626 - S(0.016483165) * t64 - S(1.55) * t85 - t60 * t73 - t606 * t63;
+  const S t639 = t61 * t626 - S(0.016483165) * t64 - S(1.55) * t85 - t60 * t73 - t603 * t63;
   const S t640 = t639 - t635;
   const S t641 = c6 * t638 - c6 * t119 - s6 * t117 - s6 * t640;
-  const S t642 = S(0.0141174) * t64 + S(0.079128895) * t62 + t100 * t63 + t60 * t72 + t605 * t63 - t60 * t626;
+  const S t642 = S(0.0141174) * t64 + S(0.079128895) * t62 + t100 * t63 + t60 * t72 + t606 * t63 - t60 * t626;
   const S t643 = t631 + t642;
   const S t644 = c5 * t643 - s5 * t641;
   const S t645 = S(0.384) * t644 + c5 * t633 + s5 * t636;
@@ -3958,22 +3960,22 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t653 = c4 * t650 - s4 * t649;
   const S t654 = S(0.316) * c3 * t644 + c3 * t648 - S(0.316) * s3 * t653 - s3 * t652;
   const S t655 = c4 * t647 + s4 * t645 - S(0.0825) * t644;
-  const S t656 = S(0.035122194) * t75 - S(0.000186344138165) * t77 - S(0.0032373656677414) * t81;
-  const S t657 = S(0.0004725792790416) * t81 - S(0.0003454029241164) * t77 - S(0.00583011) * t75 - S(0.00592353) * t84;
-  const S t658 = -S(0.035122194) * t77 - S(0.54) * t84;
-  const S t659 = S(0.00583011) * t77 + S(0.00592353) * t81;
-  const S t660 = S(0.000186344138165) * t80 + S(0.0032361998018094) * t82 + S(0.035122194) * t94 + t657 * t77 + t659 * t75 - t656 * t78 - t658 * t76 - t81 * t89 - t84 * t91;
+  const S t656 = S(0.00583011) * t77 + S(0.00592353) * t81;
+  const S t657 = S(0.035122194) * t75 - S(0.000186344138165) * t77 - S(0.0032373656677414) * t81;
+  const S t658 = S(0.0004725792790416) * t81 - S(0.0003454029241164) * t77 - S(0.00583011) * t75 - S(0.00592353) * t84;
+  const S t659 = -S(0.035122194) * t77 - S(0.54) * t84;
+  const S t660 = S(0.000186344138165) * t80 + S(0.0032361998018094) * t82 + S(0.035122194) * t94 + t656 * t75 + t658 * t77 - t657 * t78 - t659 * t76 - t81 * t89 - t84 * t91;
   const S t661 = S(0.000186344138165) * t81 + S(0.0032361998018094) * t77 + S(0.035122194) * t84;
   const S t662 = S(0.54) * t75 - S(0.035122194) * t81;
-  const S t663 = S(0.035122194) * t87 + t661 * t78 + t662 * t76 - S(0.000186344138165) * t82 - S(0.0032373656677414) * t80 - t657 * t81 - t659 * t84 - t75 * t91 - t77 * t89;
+  const S t663 = S(0.035122194) * t87 + t661 * t78 + t662 * t76 - S(0.000186344138165) * t82 - S(0.0032373656677414) * t80 - t656 * t84 - t658 * t81 - t75 * t91 - t77 * t89;
   const S t664 = c7 * t660 - c7 * t97 - s7 * t663 - s7 * t92;
-  const S t665 = S(0.0004725792790416) * t80 + t656 * t81 + t658 * t84 + t75 * t90 + t77 * t88 + t81 * t95 + t84 * t96 - S(0.0003454029241164) * t82 - S(0.00583011) * t87 - S(0.00592353) * t94 - t661 * t77 - t662 * t75;
-  const S t666 = S(0.54) * t87 + t659 * t77 - S(0.035122194) * t80 - t658 * t78 - t81 * t91;
-  const S t667 = t662 * t78 - S(0.035122194) * t82 - S(0.54) * t94 - t659 * t81 - t77 * t91;
+  const S t665 = S(0.0004725792790416) * t80 + t657 * t81 + t659 * t84 + t75 * t90 + t77 * t88 + t81 * t95 + t84 * t96 - S(0.0003454029241164) * t82 - S(0.00583011) * t87 - S(0.00592353) * t94 - t661 * t77 - t662 * t75;
+  const S t666 = S(0.54) * t87 + t656 * t77 - S(0.035122194) * t80 - t659 * t78 - t81 * t91;
+  const S t667 = t662 * t78 - S(0.035122194) * t82 - S(0.54) * t94 - t656 * t81 - t77 * t91;
   const S t668 = c7 * t103 + c7 * t667 + s7 * t666 - s7 * t104;
   const S t669 = -S(0.088) * t668 - t665;
   const S t670 = c6 * t664 - s6 * t669;
-  const S t671 = S(0.00583011) * t82 + S(0.00592353) * t80 + t658 * t81 + t77 * t90 + t81 * t96 - t662 * t77;
+  const S t671 = S(0.00583011) * t82 + S(0.00592353) * t80 + t659 * t81 + t77 * t90 + t81 * t96 - t662 * t77;
   const S t672 = c7 * t663 + c7 * t92 + s7 * t660 - S(0.088) * t671 - s7 * t97;
   const S t673 = c7 * t666 - c7 * t104 - s7 * t103 - s7 * t667;
   const S t674 = c6 * t673 + s6 * t671;
@@ -4667,8 +4669,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -5399,31 +5401,31 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t704 = -c7 * t673 - s7 * t692;
   const S t705 = -S(0.088) * c7 * t690 - c7 * t675 - s7 * t693;
   const S t706 = S(0.088) * t673 - t691;
-  const S t707 = c7 * t693 - S(0.088) * s7 * t690 - s7 * t675;
-  const S t708 = c7 * t692 - s7 * t673;
-  const S t709 = S(0.0004725792790416) * t690 + S(0.0032373656677414) * t704 + S(0.035122194) * t707 - S(0.000186344138165) * t708 - S(0.00592353) * t706;
-  const S t710 = S(0.00592353) * t705 - S(0.0003454029241164) * t708 - S(0.0004725792790416) * t704 - S(0.00084560640585) * t690 - S(0.00583011) * t707;
-  const S t711 = S(0.54) * t705 - S(0.00592353) * t690 - S(0.035122194) * t708;
-  const S t712 = S(0.00583011) * t708 + S(0.54) * t706 - S(0.00592353) * t704;
+  const S t707 = c7 * t692 - s7 * t673;
+  const S t708 = c7 * t693 - S(0.088) * s7 * t690 - s7 * t675;
+  const S t709 = S(0.0004725792790416) * t690 + S(0.0032373656677414) * t704 + S(0.035122194) * t708 - S(0.000186344138165) * t707 - S(0.00592353) * t706;
+  const S t710 = S(0.00592353) * t705 - S(0.0003454029241164) * t707 - S(0.0004725792790416) * t704 - S(0.00084560640585) * t690 - S(0.00583011) * t708;
+  const S t711 = S(0.54) * t705 - S(0.00592353) * t690 - S(0.035122194) * t707;
+  const S t712 = S(0.00583011) * t707 + S(0.54) * t706 - S(0.00592353) * t704;
   const S t713 = S(0.088) * t684 - t702;
   const S t714 = c7 * t698 + qd[6] * t704 - s7 * t684;
-  const S t715 = -c7 * t684 - qd[6] * t708 - s7 * t698;
+  const S t715 = -c7 * t684 - qd[6] * t707 - s7 * t698;
   const S t716 = c6 * t701 + qd[5] * t691 + s6 * t682;
   const S t717 = -S(0.088) * c7 * t699 - c7 * t688 - s7 * t716;
-  const S t718 = t717 - qd[6] * t707;
+  const S t718 = t717 - qd[6] * t708;
   const S t719 = S(0.0003454029241164) * t699 + S(0.0032361998018094) * t714 + S(0.00583011) * t713 + t409 * t712 + t411 * t710 + t415 * t690 + t416 * t704 + t418 * t705 - S(0.000186344138165) * t715 - S(0.035122194) * t718 - t410 * t711 - t412 * t709 - t417 * t706;
-  const S t720 = S(0.0003454029241164) * t690 + S(0.0032361998018094) * t708 + S(0.00583011) * t706 - S(0.000186344138165) * t704 - S(0.035122194) * t705;
-  const S t721 = S(0.00583011) * t690 + S(0.035122194) * t704 + S(0.54) * t707;
+  const S t720 = S(0.0003454029241164) * t690 + S(0.0032361998018094) * t707 + S(0.00583011) * t706 - S(0.000186344138165) * t704 - S(0.035122194) * t705;
+  const S t721 = S(0.00583011) * t690 + S(0.035122194) * t704 + S(0.54) * t708;
   const S t722 = c7 * t716 - S(0.088) * s7 * t699 - s7 * t688;
   const S t723 = qd[6] * t705 + t722;
-  const S t724 = S(0.0004725792790416) * t699 + S(0.0032373656677414) * t715 + S(0.035122194) * t723 + t410 * t721 + t412 * t720 + t427 * t706 - S(0.000186344138165) * t714 - S(0.00592353) * t713 - t413 * t712 - t414 * t710 - t416 * t708 - t418 * t707 - t426 * t690;
+  const S t724 = S(0.0004725792790416) * t699 + S(0.0032373656677414) * t715 + S(0.035122194) * t723 + t410 * t721 + t412 * t720 + t427 * t706 - S(0.000186344138165) * t714 - S(0.00592353) * t713 - t413 * t712 - t414 * t710 - t416 * t707 - t418 * t708 - t426 * t690;
   const S t725 = c7 * t719 + t703 - s7 * t724;
   const S t726 = S(0.0002122231132215) * t673 + S(0.0033372327045195) * t692 - S(0.001157982841168) * t690 - S(0.0141174) * t675 - S(0.016483165) * t691;
   const S t727 = S(0.0141174) * t673 + S(0.016483165) * t690 + S(1.55) * t693;
   const S t728 = S(0.008259687342985) * t699 + S(0.016483165) * t716 + S(0.079128895) * t688 + S(1.9656645795e-05) * t684 + t396 * t726 - S(0.001157982841168) * t698 - t376 * t727 - t397 * t697 - t398 * t695 - t400 * t692 - t402 * t693 - t432 * t673 - t433 * t675;
-  const S t729 = S(0.00592353) * t718 + t413 * t711 + t414 * t709 + t415 * t708 + t417 * t707 - S(0.0003454029241164) * t714 - S(0.0004725792790416) * t715 - S(0.00084560640585) * t699 - S(0.00583011) * t723 - t409 * t721 - t411 * t720 - t426 * t704 - t427 * t705;
+  const S t729 = S(0.00592353) * t718 + t413 * t711 + t414 * t709 + t415 * t707 + t417 * t708 - S(0.0003454029241164) * t714 - S(0.0004725792790416) * t715 - S(0.00084560640585) * t699 - S(0.00583011) * t723 - t409 * t721 - t411 * t720 - t426 * t704 - t427 * t705;
   const S t730 = S(0.00583011) * t699 + S(0.035122194) * t715 + S(0.54) * t723 + t411 * t712 + t417 * t690 + t418 * t704 - t412 * t711;
-  const S t731 = S(0.54) * t718 + t412 * t721 - S(0.00592353) * t699 - S(0.035122194) * t714 - t414 * t712 - t418 * t708 - t427 * t690;
+  const S t731 = S(0.54) * t718 + t412 * t721 - S(0.00592353) * t699 - S(0.035122194) * t714 - t414 * t712 - t418 * t707 - t427 * t690;
   const S t732 = c7 * t731 + s7 * t730;
   const S t733 = t728 - S(0.088) * t732 - t729;
   const S t734 = c6 * t725 + t689 - s6 * t733;
@@ -5431,7 +5433,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t736 = S(2.74) * t677 - S(0.167256998) * t656 - S(0.28544224) * t673;
   const S t737 = S(0.009667630565778) * t667 + S(0.05861151953444) * t684 + S(6.50283587108e-07) * t683 + t377 * t736 + t379 * t735 + t441 * t656 + t442 * t674 - S(0.28544224) * t701 - t380 * t681 - t381 * t679 - t383 * t676 - t385 * t677;
   const S t738 = S(0.079128895) * t702 + t397 * t696 + t398 * t694 + t399 * t692 + t401 * t693 - S(0.0002122231132215) * t698 - S(0.0097505254453455) * t684 - S(0.0141174) * t716 - S(1.9656645795e-05) * t699 - t394 * t727 - t395 * t726 - t432 * t690 - t433 * t691;
-  const S t739 = S(0.00583011) * t714 + S(0.54) * t713 + t414 * t711 + t417 * t708 - S(0.00592353) * t715 - t411 * t721 - t427 * t704;
+  const S t739 = S(0.00583011) * t714 + S(0.54) * t713 + t414 * t711 + t417 * t707 - S(0.00592353) * t715 - t411 * t721 - t427 * t704;
   const S t740 = c7 * t724 + s7 * t719 + t738 - S(0.088) * t739;
   const S t741 = t737 - t740;
   const S t742 = S(2.74) * t701 + t378 * t681 + t385 * t673 - S(0.167256998) * t667 - S(0.28544224) * t684 - t379 * t680 - t384 * t656;
@@ -5540,31 +5542,31 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t845 = -c7 * t816 - s7 * t833;
   const S t846 = -S(0.088) * c7 * t831 - c7 * t817 - s7 * t834;
   const S t847 = S(0.088) * t816 - t832;
-  const S t848 = c7 * t834 - S(0.088) * s7 * t831 - s7 * t817;
-  const S t849 = c7 * t833 - s7 * t816;
-  const S t850 = S(0.0004725792790416) * t831 + S(0.0032373656677414) * t845 + S(0.035122194) * t848 - S(0.000186344138165) * t849 - S(0.00592353) * t847;
-  const S t851 = S(0.00592353) * t846 - S(0.0003454029241164) * t849 - S(0.0004725792790416) * t845 - S(0.00084560640585) * t831 - S(0.00583011) * t848;
-  const S t852 = S(0.54) * t846 - S(0.00592353) * t831 - S(0.035122194) * t849;
-  const S t853 = S(0.00583011) * t849 + S(0.54) * t847 - S(0.00592353) * t845;
+  const S t848 = c7 * t833 - s7 * t816;
+  const S t849 = c7 * t834 - S(0.088) * s7 * t831 - s7 * t817;
+  const S t850 = S(0.0004725792790416) * t831 + S(0.0032373656677414) * t845 + S(0.035122194) * t849 - S(0.000186344138165) * t848 - S(0.00592353) * t847;
+  const S t851 = S(0.00592353) * t846 - S(0.0003454029241164) * t848 - S(0.0004725792790416) * t845 - S(0.00084560640585) * t831 - S(0.00583011) * t849;
+  const S t852 = S(0.54) * t846 - S(0.00592353) * t831 - S(0.035122194) * t848;
+  const S t853 = S(0.00583011) * t848 + S(0.54) * t847 - S(0.00592353) * t845;
   const S t854 = S(0.088) * t826 - t843;
   const S t855 = c7 * t839 + qd[6] * t845 - s7 * t826;
-  const S t856 = -c7 * t826 - qd[6] * t849 - s7 * t839;
+  const S t856 = -c7 * t826 - qd[6] * t848 - s7 * t839;
   const S t857 = c6 * t842 + qd[5] * t832 + s6 * t824;
   const S t858 = -S(0.088) * c7 * t840 - c7 * t829 - s7 * t857;
-  const S t859 = t858 - qd[6] * t848;
+  const S t859 = t858 - qd[6] * t849;
   const S t860 = S(0.0003454029241164) * t840 + S(0.0032361998018094) * t855 + S(0.00583011) * t854 + t409 * t853 + t411 * t851 + t415 * t831 + t416 * t845 + t418 * t846 - S(0.000186344138165) * t856 - S(0.035122194) * t859 - t410 * t852 - t412 * t850 - t417 * t847;
-  const S t861 = S(0.0003454029241164) * t831 + S(0.0032361998018094) * t849 + S(0.00583011) * t847 - S(0.000186344138165) * t845 - S(0.035122194) * t846;
-  const S t862 = S(0.00583011) * t831 + S(0.035122194) * t845 + S(0.54) * t848;
+  const S t861 = S(0.0003454029241164) * t831 + S(0.0032361998018094) * t848 + S(0.00583011) * t847 - S(0.000186344138165) * t845 - S(0.035122194) * t846;
+  const S t862 = S(0.00583011) * t831 + S(0.035122194) * t845 + S(0.54) * t849;
   const S t863 = c7 * t857 - S(0.088) * s7 * t840 - s7 * t829;
   const S t864 = qd[6] * t846 + t863;
-  const S t865 = S(0.0004725792790416) * t840 + S(0.0032373656677414) * t856 + S(0.035122194) * t864 + t410 * t862 + t412 * t861 + t427 * t847 - S(0.000186344138165) * t855 - S(0.00592353) * t854 - t413 * t853 - t414 * t851 - t416 * t849 - t418 * t848 - t426 * t831;
+  const S t865 = S(0.0004725792790416) * t840 + S(0.0032373656677414) * t856 + S(0.035122194) * t864 + t410 * t862 + t412 * t861 + t427 * t847 - S(0.000186344138165) * t855 - S(0.00592353) * t854 - t413 * t853 - t414 * t851 - t416 * t848 - t418 * t849 - t426 * t831;
   const S t866 = c7 * t860 + t844 - s7 * t865;
   const S t867 = S(0.0002122231132215) * t816 + S(0.0033372327045195) * t833 - S(0.001157982841168) * t831 - S(0.0141174) * t817 - S(0.016483165) * t832;
   const S t868 = S(0.0141174) * t816 + S(0.016483165) * t831 + S(1.55) * t834;
   const S t869 = S(0.008259687342985) * t840 + S(0.016483165) * t857 + S(0.079128895) * t829 + S(1.9656645795e-05) * t826 + t396 * t867 - S(0.001157982841168) * t839 - t376 * t868 - t397 * t838 - t398 * t836 - t400 * t833 - t402 * t834 - t432 * t816 - t433 * t817;
-  const S t870 = S(0.00592353) * t859 + t413 * t852 + t414 * t850 + t415 * t849 + t417 * t848 - S(0.0003454029241164) * t855 - S(0.0004725792790416) * t856 - S(0.00084560640585) * t840 - S(0.00583011) * t864 - t409 * t862 - t411 * t861 - t426 * t845 - t427 * t846;
+  const S t870 = S(0.00592353) * t859 + t413 * t852 + t414 * t850 + t415 * t848 + t417 * t849 - S(0.0003454029241164) * t855 - S(0.0004725792790416) * t856 - S(0.00084560640585) * t840 - S(0.00583011) * t864 - t409 * t862 - t411 * t861 - t426 * t845 - t427 * t846;
   const S t871 = S(0.00583011) * t840 + S(0.035122194) * t856 + S(0.54) * t864 + t411 * t853 + t417 * t831 + t418 * t845 - t412 * t852;
-  const S t872 = S(0.54) * t859 + t412 * t862 - S(0.00592353) * t840 - S(0.035122194) * t855 - t414 * t853 - t418 * t849 - t427 * t831;
+  const S t872 = S(0.54) * t859 + t412 * t862 - S(0.00592353) * t840 - S(0.035122194) * t855 - t414 * t853 - t418 * t848 - t427 * t831;
   const S t873 = c7 * t872 + s7 * t871;
   const S t874 = t869 - S(0.088) * t873 - t870;
   const S t875 = c6 * t866 + t830 - s6 * t874;
@@ -5572,7 +5574,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t877 = S(2.74) * t819 - S(0.167256998) * t804 - S(0.28544224) * t816;
   const S t878 = S(0.009667630565778) * t812 + S(0.05861151953444) * t826 + S(6.50283587108e-07) * t825 + t377 * t877 + t379 * t876 + t441 * t804 + t442 * t815 - S(0.28544224) * t842 - t380 * t823 - t381 * t821 - t383 * t818 - t385 * t819;
   const S t879 = S(0.079128895) * t843 + t397 * t837 + t398 * t835 + t399 * t833 + t401 * t834 - S(0.0002122231132215) * t839 - S(0.0097505254453455) * t826 - S(0.0141174) * t857 - S(1.9656645795e-05) * t840 - t394 * t868 - t395 * t867 - t432 * t831 - t433 * t832;
-  const S t880 = S(0.00583011) * t855 + S(0.54) * t854 + t414 * t852 + t417 * t849 - S(0.00592353) * t856 - t411 * t862 - t427 * t845;
+  const S t880 = S(0.00583011) * t855 + S(0.54) * t854 + t414 * t852 + t417 * t848 - S(0.00592353) * t856 - t411 * t862 - t427 * t845;
   const S t881 = c7 * t865 + s7 * t860 + t879 - S(0.088) * t880;
   const S t882 = t878 - t881;
   const S t883 = S(2.74) * t842 + t378 * t823 + t385 * t816 - S(0.167256998) * t812 - S(0.28544224) * t826 - t379 * t822 - t384 * t804;
@@ -5632,11 +5634,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t937 = t507 * t930 - t509 * t934 - t515 * t936 - t525 * t935;
   const S t938 = t499 * t929 - t501 * t934 - t505 * t937 - t513 * t936 - t523 * t935;
   const S t939 = t493 * t928 - t495 * t934 - t497 * t938 - t503 * t937 - t511 * t936 - t521 * t935;
-  const S t940 = S(0.0063606878333944) * t360 + S(0.07587916) * t358 - S(0.0137652138221008) * t363;
-  const S t941 = S(0.000198271827138) * t363 + S(0.000322804540586) * t360 + S(0.085786148) * t362 - S(0.080171014) * t358;
-  const S t942 = -S(0.07587916) * t360 - S(2.38) * t362;
-  const S t943 = S(0.080171014) * t360 - S(0.085786148) * t363;
-  const S t944 = S(0.0131164028483342) * t560 + S(0.07587916) * t572 + t358 * t943 + t360 * t941 - S(0.0063606878333944) * t559 - t359 * t942 - t361 * t940 - t362 * t367 - t363 * t365;
+  const S t940 = S(0.080171014) * t360 - S(0.085786148) * t363;
+  const S t941 = S(0.0063606878333944) * t360 + S(0.07587916) * t358 - S(0.0137652138221008) * t363;
+  const S t942 = S(0.000198271827138) * t363 + S(0.000322804540586) * t360 + S(0.085786148) * t362 - S(0.080171014) * t358;
+  const S t943 = -S(0.07587916) * t360 - S(2.38) * t362;
+  const S t944 = S(0.0131164028483342) * t560 + S(0.07587916) * t572 + t358 * t940 + t360 * t942 - S(0.0063606878333944) * t559 - t359 * t943 - t361 * t941 - t362 * t367 - t363 * t365;
   const S t945 = -s5 * t360;
   const S t946 = S(0.0825) * c5 * t363 - S(0.384) * c5 * t360 - s5 * t358;
   const S t947 = c5 * t360;
@@ -5667,31 +5669,31 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t972 = -c7 * t945 - s7 * t960;
   const S t973 = -S(0.088) * c7 * t958 - c7 * t946 - s7 * t961;
   const S t974 = S(0.088) * t945 - t959;
-  const S t975 = c7 * t961 - S(0.088) * s7 * t958 - s7 * t946;
-  const S t976 = c7 * t960 - s7 * t945;
-  const S t977 = S(0.0004725792790416) * t958 + S(0.0032373656677414) * t972 + S(0.035122194) * t975 - S(0.000186344138165) * t976 - S(0.00592353) * t974;
-  const S t978 = S(0.00592353) * t973 - S(0.0003454029241164) * t976 - S(0.0004725792790416) * t972 - S(0.00084560640585) * t958 - S(0.00583011) * t975;
-  const S t979 = S(0.54) * t973 - S(0.00592353) * t958 - S(0.035122194) * t976;
-  const S t980 = S(0.00583011) * t976 + S(0.54) * t974 - S(0.00592353) * t972;
+  const S t975 = c7 * t960 - s7 * t945;
+  const S t976 = c7 * t961 - S(0.088) * s7 * t958 - s7 * t946;
+  const S t977 = S(0.0004725792790416) * t958 + S(0.0032373656677414) * t972 + S(0.035122194) * t976 - S(0.000186344138165) * t975 - S(0.00592353) * t974;
+  const S t978 = S(0.00592353) * t973 - S(0.0003454029241164) * t975 - S(0.0004725792790416) * t972 - S(0.00084560640585) * t958 - S(0.00583011) * t976;
+  const S t979 = S(0.54) * t973 - S(0.00592353) * t958 - S(0.035122194) * t975;
+  const S t980 = S(0.00583011) * t975 + S(0.54) * t974 - S(0.00592353) * t972;
   const S t981 = S(0.088) * t954 - t970;
   const S t982 = c7 * t966 + qd[6] * t972 - s7 * t954;
-  const S t983 = -c7 * t954 - qd[6] * t976 - s7 * t966;
+  const S t983 = -c7 * t954 - qd[6] * t975 - s7 * t966;
   const S t984 = c6 * t969 + qd[5] * t959 - s6 * t572;
   const S t985 = -S(0.088) * c7 * t967 - c7 * t956 - s7 * t984;
-  const S t986 = t985 - qd[6] * t975;
+  const S t986 = t985 - qd[6] * t976;
   const S t987 = S(0.0003454029241164) * t967 + S(0.0032361998018094) * t982 + S(0.00583011) * t981 + t409 * t980 + t411 * t978 + t415 * t958 + t416 * t972 + t418 * t973 - S(0.000186344138165) * t983 - S(0.035122194) * t986 - t410 * t979 - t412 * t977 - t417 * t974;
-  const S t988 = S(0.0003454029241164) * t958 + S(0.0032361998018094) * t976 + S(0.00583011) * t974 - S(0.000186344138165) * t972 - S(0.035122194) * t973;
-  const S t989 = S(0.00583011) * t958 + S(0.035122194) * t972 + S(0.54) * t975;
+  const S t988 = S(0.0003454029241164) * t958 + S(0.0032361998018094) * t975 + S(0.00583011) * t974 - S(0.000186344138165) * t972 - S(0.035122194) * t973;
+  const S t989 = S(0.00583011) * t958 + S(0.035122194) * t972 + S(0.54) * t976;
   const S t990 = c7 * t984 - S(0.088) * s7 * t967 - s7 * t956;
   const S t991 = qd[6] * t973 + t990;
-  const S t992 = S(0.0004725792790416) * t967 + S(0.0032373656677414) * t983 + S(0.035122194) * t991 + t410 * t989 + t412 * t988 + t427 * t974 - S(0.000186344138165) * t982 - S(0.00592353) * t981 - t413 * t980 - t414 * t978 - t416 * t976 - t418 * t975 - t426 * t958;
+  const S t992 = S(0.0004725792790416) * t967 + S(0.0032373656677414) * t983 + S(0.035122194) * t991 + t410 * t989 + t412 * t988 + t427 * t974 - S(0.000186344138165) * t982 - S(0.00592353) * t981 - t413 * t980 - t414 * t978 - t416 * t975 - t418 * t976 - t426 * t958;
   const S t993 = c7 * t987 + t971 - s7 * t992;
   const S t994 = S(0.0002122231132215) * t945 + S(0.0033372327045195) * t960 - S(0.001157982841168) * t958 - S(0.0141174) * t946 - S(0.016483165) * t959;
   const S t995 = S(0.0141174) * t945 + S(0.016483165) * t958 + S(1.55) * t961;
   const S t996 = S(0.008259687342985) * t967 + S(0.016483165) * t984 + S(0.079128895) * t956 + S(1.9656645795e-05) * t954 + t396 * t994 - S(0.001157982841168) * t966 - t376 * t995 - t397 * t965 - t398 * t963 - t400 * t960 - t402 * t961 - t432 * t945 - t433 * t946;
-  const S t997 = S(0.00592353) * t986 + t413 * t979 + t414 * t977 + t415 * t976 + t417 * t975 - S(0.0003454029241164) * t982 - S(0.0004725792790416) * t983 - S(0.00084560640585) * t967 - S(0.00583011) * t991 - t409 * t989 - t411 * t988 - t426 * t972 - t427 * t973;
+  const S t997 = S(0.00592353) * t986 + t413 * t979 + t414 * t977 + t415 * t975 + t417 * t976 - S(0.0003454029241164) * t982 - S(0.0004725792790416) * t983 - S(0.00084560640585) * t967 - S(0.00583011) * t991 - t409 * t989 - t411 * t988 - t426 * t972 - t427 * t973;
   const S t998 = S(0.00583011) * t967 + S(0.035122194) * t983 + S(0.54) * t991 + t411 * t980 + t417 * t958 + t418 * t972 - t412 * t979;
-  const S t999 = S(0.54) * t986 + t412 * t989 - S(0.00592353) * t967 - S(0.035122194) * t982 - t414 * t980 - t418 * t976 - t427 * t958;
+  const S t999 = S(0.54) * t986 + t412 * t989 - S(0.00592353) * t967 - S(0.035122194) * t982 - t414 * t980 - t418 * t975 - t427 * t958;
   const S t1000 = c7 * t999 + s7 * t998;
   const S t1001 = t996 - S(0.088) * t1000 - t997;
   const S t1002 = c6 * t993 + t957 - s6 * t1001;
@@ -5699,7 +5701,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1004 = S(0.167256998) * t363 + S(2.74) * t948 - S(0.28544224) * t945;
   const S t1005 = S(0.05861151953444) * t954 + S(6.50283587108e-07) * t953 + t1003 * t379 + t1004 * t377 - S(0.009667630565778) * t559 - S(0.28544224) * t969 - t362 * t442 - t363 * t441 - t380 * t952 - t381 * t950 - t383 * t947 - t385 * t948;
   const S t1006 = S(0.079128895) * t970 + t397 * t964 + t398 * t962 + t399 * t960 + t401 * t961 - S(0.0002122231132215) * t966 - S(0.0097505254453455) * t954 - S(0.0141174) * t984 - S(1.9656645795e-05) * t967 - t394 * t995 - t395 * t994 - t432 * t958 - t433 * t959;
-  const S t1007 = S(0.00583011) * t982 + S(0.54) * t981 + t414 * t979 + t417 * t976 - S(0.00592353) * t983 - t411 * t989 - t427 * t972;
+  const S t1007 = S(0.00583011) * t982 + S(0.54) * t981 + t414 * t979 + t417 * t975 - S(0.00592353) * t983 - t411 * t989 - t427 * t972;
   const S t1008 = c7 * t992 + s7 * t987 + t1006 - S(0.088) * t1007;
   const S t1009 = t1005 - t1008;
   const S t1010 = S(0.167256998) * t559 + S(2.74) * t969 + t363 * t384 + t378 * t952 + t385 * t945 - S(0.28544224) * t954 - t379 * t951;
@@ -5715,24 +5717,24 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1020 = S(0.384) * t1019 + c5 * t1002 + t944 - s5 * t1009;
   const S t1021 = S(0.0131164028483342) * t360 + S(0.07587916) * t362 - S(0.0063606878333944) * t363;
   const S t1022 = S(2.38) * t358 - S(0.07587916) * t363;
-  const S t1023 = S(0.0063606878333944) * t560 + S(0.07587916) * t565 + t1021 * t361 + t1022 * t359 - S(0.0137652138221008) * t559 - t358 * t367 - t360 * t365 - t362 * t943 - t363 * t941;
+  const S t1023 = S(0.0063606878333944) * t560 + S(0.07587916) * t565 + t1021 * t361 + t1022 * t359 - S(0.0137652138221008) * t559 - t358 * t367 - t360 * t365 - t362 * t940 - t363 * t942;
   const S t1024 = S(0.009667630565778) * t954 + t380 * t951 + t381 * t949 + t382 * t947 + t384 * t948 - S(0.0146511593134546) * t559 - S(0.167256998) * t969 - S(1.05129179916e-05) * t953 - t1003 * t378 - t1004 * t376 - t441 * t945 - t442 * t946;
   const S t1025 = c6 * t1001 + s6 * t993 + t1024;
   const S t1026 = S(0.0825) * t1019 + t1023 + t1025;
   const S t1027 = c4 * t1020 - c4 * t620 - s4 * t1026 - s4 * t617;
-  const S t1028 = S(0.000198271827138) * t559 + S(0.000322804540586) * t560 + S(0.085786148) * t572 + t358 * t366 + t360 * t364 + t362 * t460 + t362 * t942 + t363 * t459 + t363 * t940 - S(0.080171014) * t565 - t1021 * t360 - t1022 * t358;
+  const S t1028 = S(0.000198271827138) * t559 + S(0.000322804540586) * t560 + S(0.085786148) * t572 + t358 * t366 + t360 * t364 + t362 * t460 + t362 * t943 + t363 * t459 + t363 * t941 - S(0.080171014) * t565 - t1021 * t360 - t1022 * t358;
   const S t1029 = S(0.167256998) * t953 + t381 * t951 + t384 * t947 - S(2.74) * t572 - t1004 * t378 - t442 * t945;
   const S t1030 = c6 * t1014 + s6 * t1012 + t1029;
   const S t1031 = c5 * t1015 - s5 * t1018;
   const S t1032 = t1028 - S(0.0825) * t1030 - S(0.384) * t1031 - c5 * t1009 - s5 * t1002;
-  const S t1033 = S(2.38) * t565 + t360 * t943 - S(0.07587916) * t559 - t361 * t942 - t363 * t367;
+  const S t1033 = S(2.38) * t565 + t360 * t940 - S(0.07587916) * t559 - t361 * t943 - t363 * t367;
   const S t1034 = t1031 + t1033;
-  const S t1035 = t1022 * t361 - S(0.07587916) * t560 - S(2.38) * t572 - t360 * t367 - t363 * t943;
+  const S t1035 = t1022 * t361 - S(0.07587916) * t560 - S(2.38) * t572 - t360 * t367 - t363 * t940;
   const S t1036 = t1030 + t1035;
   const S t1037 = c4 * t1036 + c4 * t629 + s4 * t1034 - s4 * t631;
   const S t1038 = -S(0.0825) * t1037 - t1032;
   const S t1039 = c4 * t1034 - c4 * t631 - s4 * t1036 - s4 * t629;
-  const S t1040 = S(0.080171014) * t560 + t360 * t366 + t363 * t460 + t363 * t942 - S(0.085786148) * t559 - t1022 * t360;
+  const S t1040 = S(0.080171014) * t560 + t360 * t366 + t363 * t460 + t363 * t943 - S(0.085786148) * t559 - t1022 * t360;
   const S t1041 = t1019 + t1040;
   const S t1042 = S(0.316) * c3 * t1041 + c3 * t1027 - S(0.316) * s3 * t1039 - s3 * t1038;
   const S t1043 = c4 * t1026 + c4 * t617 + s4 * t1020 - S(0.0825) * t1041 - s4 * t620;
@@ -5769,38 +5771,38 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1074 = -S(0.088) * t381 - t1062;
   const S t1075 = c7 * t381 - s7 * t1065;
   const S t1076 = c7 * t380 - S(0.088) * c7 * t1063 - s7 * t1064;
-  const S t1077 = c7 * t1064 + s7 * t380 - S(0.088) * s7 * t1063;
-  const S t1078 = c7 * t1065 + s7 * t381;
-  const S t1079 = S(0.0004725792790416) * t1063 + S(0.0032373656677414) * t1075 + S(0.035122194) * t1077 - S(0.000186344138165) * t1078 - S(0.00592353) * t1074;
-  const S t1080 = S(0.00592353) * t1076 - S(0.0003454029241164) * t1078 - S(0.0004725792790416) * t1075 - S(0.00084560640585) * t1063 - S(0.00583011) * t1077;
-  const S t1081 = S(0.54) * t1076 - S(0.00592353) * t1063 - S(0.035122194) * t1078;
-  const S t1082 = S(0.00583011) * t1078 + S(0.54) * t1074 - S(0.00592353) * t1075;
+  const S t1077 = c7 * t1065 + s7 * t381;
+  const S t1078 = c7 * t1064 + s7 * t380 - S(0.088) * s7 * t1063;
+  const S t1079 = S(0.0004725792790416) * t1063 + S(0.0032373656677414) * t1075 + S(0.035122194) * t1078 - S(0.000186344138165) * t1077 - S(0.00592353) * t1074;
+  const S t1080 = S(0.00592353) * t1076 - S(0.0003454029241164) * t1077 - S(0.0004725792790416) * t1075 - S(0.00084560640585) * t1063 - S(0.00583011) * t1078;
+  const S t1081 = S(0.54) * t1076 - S(0.00592353) * t1063 - S(0.035122194) * t1077;
+  const S t1082 = S(0.00583011) * t1077 + S(0.54) * t1074 - S(0.00592353) * t1075;
   const S t1083 = -S(0.088) * t568 - t1072;
   const S t1084 = c7 * t1070 + qd[6] * t1075 + s7 * t568;
-  const S t1085 = c7 * t568 - qd[6] * t1078 - s7 * t1070;
+  const S t1085 = c7 * t568 - qd[6] * t1077 - s7 * t1070;
   const S t1086 = c6 * t574 + qd[5] * t1062;
   const S t1087 = c7 * t580 - S(0.088) * c7 * t1071 - s7 * t1086;
-  const S t1088 = t1087 - qd[6] * t1077;
+  const S t1088 = t1087 - qd[6] * t1078;
   const S t1089 = S(0.0003454029241164) * t1071 + S(0.0032361998018094) * t1084 + S(0.00583011) * t1083 + t1063 * t415 + t1075 * t416 + t1076 * t418 + t1080 * t411 + t1082 * t409 - S(0.000186344138165) * t1085 - S(0.035122194) * t1088 - t1074 * t417 - t1079 * t412 - t1081 * t410;
-  const S t1090 = S(0.0003454029241164) * t1063 + S(0.0032361998018094) * t1078 + S(0.00583011) * t1074 - S(0.000186344138165) * t1075 - S(0.035122194) * t1076;
-  const S t1091 = S(0.00583011) * t1063 + S(0.035122194) * t1075 + S(0.54) * t1077;
+  const S t1090 = S(0.0003454029241164) * t1063 + S(0.0032361998018094) * t1077 + S(0.00583011) * t1074 - S(0.000186344138165) * t1075 - S(0.035122194) * t1076;
+  const S t1091 = S(0.00583011) * t1063 + S(0.035122194) * t1075 + S(0.54) * t1078;
   const S t1092 = c7 * t1086 + s7 * t580 - S(0.088) * s7 * t1071;
   const S t1093 = qd[6] * t1076 + t1092;
-  const S t1094 = S(0.0004725792790416) * t1071 + S(0.0032373656677414) * t1085 + S(0.035122194) * t1093 + t1074 * t427 + t1090 * t412 + t1091 * t410 - S(0.000186344138165) * t1084 - S(0.00592353) * t1083 - t1063 * t426 - t1077 * t418 - t1078 * t416 - t1080 * t414 - t1082 * t413;
+  const S t1094 = S(0.0004725792790416) * t1071 + S(0.0032373656677414) * t1085 + S(0.035122194) * t1093 + t1074 * t427 + t1090 * t412 + t1091 * t410 - S(0.000186344138165) * t1084 - S(0.00592353) * t1083 - t1063 * t426 - t1077 * t416 - t1078 * t418 - t1080 * t414 - t1082 * t413;
   const S t1095 = c7 * t1089 + t1073 - s7 * t1094;
   const S t1096 = S(0.0033372327045195) * t1065 + S(0.0141174) * t380 - S(0.0002122231132215) * t381 - S(0.001157982841168) * t1063 - S(0.016483165) * t1062;
   const S t1097 = S(0.016483165) * t1063 + S(1.55) * t1064 - S(0.0141174) * t381;
   const S t1098 = S(0.008259687342985) * t1071 + S(0.016483165) * t1086 + t1096 * t396 + t380 * t433 + t381 * t432 - S(0.001157982841168) * t1070 - S(0.079128895) * t580 - S(1.9656645795e-05) * t568 - t1064 * t402 - t1065 * t400 - t1067 * t398 - t1069 * t397 - t1097 * t376;
-  const S t1099 = S(0.00592353) * t1088 + t1077 * t417 + t1078 * t415 + t1079 * t414 + t1081 * t413 - S(0.0003454029241164) * t1084 - S(0.0004725792790416) * t1085 - S(0.00084560640585) * t1071 - S(0.00583011) * t1093 - t1075 * t426 - t1076 * t427 - t1090 * t411 - t1091 * t409;
+  const S t1099 = S(0.00592353) * t1088 + t1077 * t415 + t1078 * t417 + t1079 * t414 + t1081 * t413 - S(0.0003454029241164) * t1084 - S(0.0004725792790416) * t1085 - S(0.00084560640585) * t1071 - S(0.00583011) * t1093 - t1075 * t426 - t1076 * t427 - t1090 * t411 - t1091 * t409;
   const S t1100 = S(0.00583011) * t1071 + S(0.035122194) * t1085 + S(0.54) * t1093 + t1063 * t417 + t1075 * t418 + t1082 * t411 - t1081 * t412;
-  const S t1101 = S(0.54) * t1088 + t1091 * t412 - S(0.00592353) * t1071 - S(0.035122194) * t1084 - t1063 * t427 - t1078 * t418 - t1082 * t414;
+  const S t1101 = S(0.54) * t1088 + t1091 * t412 - S(0.00592353) * t1071 - S(0.035122194) * t1084 - t1063 * t427 - t1077 * t418 - t1082 * t414;
   const S t1102 = c7 * t1101 + s7 * t1100;
   const S t1103 = t1098 - S(0.088) * t1102 - t1099;
   const S t1104 = c6 * t1095 + t1061 - s6 * t1103;
   const S t1105 = S(0.0703174240590546) * t378 - S(0.28544224) * t380 - S(6.50283587108e-07) * t381;
   const S t1106 = S(6.50283587108e-07) * t569 + t1105 * t379 + t377 * t384 - S(0.05861151953444) * t568 - S(0.167256998) * t378 * t380 - S(0.28544224) * t574 - t1059 * t381 - t376 * t385 - t378 * t383;
   const S t1107 = S(0.0097505254453455) * t568 + S(0.079128895) * t1072 + t1064 * t401 + t1065 * t399 + t1066 * t398 + t1068 * t397 - S(0.0002122231132215) * t1070 - S(0.0141174) * t1086 - S(1.9656645795e-05) * t1071 - t1062 * t433 - t1063 * t432 - t1096 * t395 - t1097 * t394;
-  const S t1108 = S(0.00583011) * t1084 + S(0.54) * t1083 + t1078 * t417 + t1081 * t414 - S(0.00592353) * t1085 - t1075 * t427 - t1091 * t411;
+  const S t1108 = S(0.00583011) * t1084 + S(0.54) * t1083 + t1077 * t417 + t1081 * t414 - S(0.00592353) * t1085 - t1075 * t427 - t1091 * t411;
   const S t1109 = c7 * t1094 + s7 * t1089 + t1107 - S(0.088) * t1108;
   const S t1110 = t1106 - t1109;
   const S t1111 = S(0.167256998) * t378 * t378 + S(0.28544224) * t568 + S(2.74) * t574 - t1060 * t379 - t381 * t385;
@@ -5840,11 +5842,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1145 = t1138 * t507 - t1142 * t509 - t1143 * t525 - t1144 * t515;
   const S t1146 = t1137 * t499 - t1142 * t501 - t1143 * t523 - t1144 * t513 - t1145 * t505;
   const S t1147 = t1136 * t493 - t1142 * t495 - t1143 * t521 - t1144 * t511 - t1145 * t503 - t1146 * t497;
-  const S t1148 = S(0.016483165) * t394 - S(0.001157982841168) * t395 - S(0.008259687342985) * t398;
-  const S t1149 = S(1.9656645795e-05) * t398 - S(0.0002122231132215) * t395 - S(0.0141174) * t394 - S(0.079128895) * t397;
-  const S t1150 = -S(0.016483165) * t395 - S(1.55) * t397;
-  const S t1151 = S(0.0141174) * t395 + S(0.079128895) * t398;
-  const S t1152 = S(0.001157982841168) * t576 + S(0.0033372327045195) * t577 + S(0.016483165) * t587 + t1149 * t395 + t1150 * t376 + t1151 * t394 - t1148 * t396 - t397 * t402 - t398 * t400;
+  const S t1148 = S(0.0141174) * t395 + S(0.079128895) * t398;
+  const S t1149 = S(0.016483165) * t394 - S(0.001157982841168) * t395 - S(0.008259687342985) * t398;
+  const S t1150 = S(1.9656645795e-05) * t398 - S(0.0002122231132215) * t395 - S(0.0141174) * t394 - S(0.079128895) * t397;
+  const S t1151 = -S(0.016483165) * t395 - S(1.55) * t397;
+  const S t1152 = S(0.001157982841168) * t576 + S(0.0033372327045195) * t577 + S(0.016483165) * t587 + t1148 * t394 + t1150 * t395 + t1151 * t376 - t1149 * t396 - t397 * t402 - t398 * t400;
   const S t1153 = S(0.088) * c7 * t398 - s7 * t394;
   const S t1154 = -s7 * t395;
   const S t1155 = S(0.088) * s7 * t398 + c7 * t394;
@@ -5864,22 +5866,22 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1169 = c7 * t1164 + t1152 - s7 * t1168;
   const S t1170 = S(0.001157982841168) * t398 + S(0.0033372327045195) * t395 + S(0.016483165) * t397;
   const S t1171 = S(1.55) * t394 - S(0.016483165) * t398;
-  const S t1172 = S(0.016483165) * t581 + t1170 * t396 - S(0.001157982841168) * t577 - S(0.008259687342985) * t576 - t1149 * t398 - t1151 * t397 - t1171 * t376 - t394 * t402 - t395 * t400;
+  const S t1172 = S(0.016483165) * t581 + t1170 * t396 - S(0.001157982841168) * t577 - S(0.008259687342985) * t576 - t1148 * t397 - t1150 * t398 - t1171 * t376 - t394 * t402 - t395 * t400;
   const S t1173 = S(0.00084560640585) * t576 + S(0.00592353) * t1163 + t1155 * t417 + t1156 * t415 + t1157 * t414 + t1159 * t413 - S(0.0003454029241164) * t1161 - S(0.0004725792790416) * t1162 - S(0.00583011) * t1167 - t1153 * t427 - t1154 * t426 - t1165 * t411 - t1166 * t409;
   const S t1174 = S(0.035122194) * t1162 + S(0.54) * t1167 + t1154 * t418 + t1160 * t411 - S(0.00583011) * t576 - t1159 * t412 - t398 * t417;
   const S t1175 = S(0.00592353) * t576 + S(0.54) * t1163 + t1166 * t412 + t398 * t427 - S(0.035122194) * t1161 - t1156 * t418 - t1160 * t414;
   const S t1176 = c7 * t1175 + s7 * t1174;
   const S t1177 = t1172 - S(0.088) * t1176 - t1173;
   const S t1178 = c6 * t1169 - c6 * t600 - s6 * t1177 - s6 * t594;
-  const S t1179 = S(1.9656645795e-05) * t576 + t1148 * t398 + t1150 * t397 + t394 * t401 + t395 * t399 + t397 * t433 + t398 * t432 - S(0.0002122231132215) * t577 - S(0.0141174) * t581 - S(0.079128895) * t587 - t1170 * t395 - t1171 * t394;
+  const S t1179 = S(1.9656645795e-05) * t576 + t1149 * t398 + t1151 * t397 + t394 * t401 + t395 * t399 + t397 * t433 + t398 * t432 - S(0.0002122231132215) * t577 - S(0.0141174) * t581 - S(0.079128895) * t587 - t1170 * t395 - t1171 * t394;
   const S t1180 = S(0.00583011) * t1161 + S(0.54) * t587 + t1156 * t417 + t1159 * t414 - S(0.00592353) * t1162 - t1154 * t427 - t1166 * t411;
   const S t1181 = c7 * t1168 + s7 * t1164 + t1179 - S(0.088) * t1180;
-  const S t1182 = S(1.55) * t581 + t1151 * t395 - S(0.016483165) * t576 - t1150 * t396 - t398 * t402;
+  const S t1182 = S(1.55) * t581 + t1148 * t395 - S(0.016483165) * t576 - t1151 * t396 - t398 * t402;
   const S t1183 = c7 * t1174 + t1182 - s7 * t1175;
-  const S t1184 = t1171 * t396 - S(0.016483165) * t577 - S(1.55) * t587 - t1151 * t398 - t395 * t402;
+  const S t1184 = t1171 * t396 - S(0.016483165) * t577 - S(1.55) * t587 - t1148 * t398 - t395 * t402;
   const S t1185 = t1184 - t1180;
   const S t1186 = c6 * t1183 - c6 * t611 - s6 * t1185 - s6 * t609;
-  const S t1187 = S(0.0141174) * t577 + S(0.079128895) * t576 + t1150 * t398 + t395 * t401 + t398 * t433 - t1171 * t395;
+  const S t1187 = S(0.0141174) * t577 + S(0.079128895) * t576 + t1151 * t398 + t395 * t401 + t398 * t433 - t1171 * t395;
   const S t1188 = t1176 + t1187;
   const S t1189 = c5 * t1188 - s5 * t1186;
   const S t1190 = S(0.384) * t1189 + c5 * t1178 + s5 * t1181;
@@ -5907,22 +5909,22 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1212 = t1205 * t507 - t1209 * t509 - t1210 * t525 - t1211 * t515;
   const S t1213 = t1204 * t499 - t1209 * t501 - t1210 * t523 - t1211 * t513 - t1212 * t505;
   const S t1214 = t1203 * t493 - t1209 * t495 - t1210 * t521 - t1211 * t511 - t1212 * t503 - t1213 * t497;
-  const S t1215 = S(0.035122194) * t409 - S(0.000186344138165) * t411 - S(0.0032373656677414) * t414;
-  const S t1216 = S(0.0004725792790416) * t414 - S(0.0003454029241164) * t411 - S(0.00583011) * t409 - S(0.00592353) * t413;
-  const S t1217 = -S(0.035122194) * t411 - S(0.54) * t413;
-  const S t1218 = S(0.00583011) * t411 + S(0.00592353) * t414;
-  const S t1219 = S(0.000186344138165) * t584 + S(0.0032361998018094) * t585 + S(0.035122194) * t592 + t1216 * t411 + t1218 * t409 - t1215 * t412 - t1217 * t410 - t413 * t418 - t414 * t416;
+  const S t1215 = S(0.00583011) * t411 + S(0.00592353) * t414;
+  const S t1216 = S(0.035122194) * t409 - S(0.000186344138165) * t411 - S(0.0032373656677414) * t414;
+  const S t1217 = S(0.0004725792790416) * t414 - S(0.0003454029241164) * t411 - S(0.00583011) * t409 - S(0.00592353) * t413;
+  const S t1218 = -S(0.035122194) * t411 - S(0.54) * t413;
+  const S t1219 = S(0.000186344138165) * t584 + S(0.0032361998018094) * t585 + S(0.035122194) * t592 + t1215 * t409 + t1217 * t411 - t1216 * t412 - t1218 * t410 - t413 * t418 - t414 * t416;
   const S t1220 = S(0.000186344138165) * t414 + S(0.0032361998018094) * t411 + S(0.035122194) * t413;
   const S t1221 = S(0.54) * t409 - S(0.035122194) * t414;
-  const S t1222 = S(0.035122194) * t589 + t1220 * t412 + t1221 * t410 - S(0.000186344138165) * t585 - S(0.0032373656677414) * t584 - t1216 * t414 - t1218 * t413 - t409 * t418 - t411 * t416;
+  const S t1222 = S(0.035122194) * t589 + t1220 * t412 + t1221 * t410 - S(0.000186344138165) * t585 - S(0.0032373656677414) * t584 - t1215 * t413 - t1217 * t414 - t409 * t418 - t411 * t416;
   const S t1223 = c7 * t1219 - c7 * t593 - s7 * t1222 - s7 * t590;
-  const S t1224 = S(0.0004725792790416) * t584 + t1215 * t414 + t1217 * t413 + t409 * t417 + t411 * t415 + t413 * t427 + t414 * t426 - S(0.0003454029241164) * t585 - S(0.00583011) * t589 - S(0.00592353) * t592 - t1220 * t411 - t1221 * t409;
-  const S t1225 = S(0.54) * t589 + t1218 * t411 - S(0.035122194) * t584 - t1217 * t412 - t414 * t418;
-  const S t1226 = t1221 * t412 - S(0.035122194) * t585 - S(0.54) * t592 - t1218 * t414 - t411 * t418;
+  const S t1224 = S(0.0004725792790416) * t584 + t1216 * t414 + t1218 * t413 + t409 * t417 + t411 * t415 + t413 * t427 + t414 * t426 - S(0.0003454029241164) * t585 - S(0.00583011) * t589 - S(0.00592353) * t592 - t1220 * t411 - t1221 * t409;
+  const S t1225 = S(0.54) * t589 + t1215 * t411 - S(0.035122194) * t584 - t1218 * t412 - t414 * t418;
+  const S t1226 = t1221 * t412 - S(0.035122194) * t585 - S(0.54) * t592 - t1215 * t414 - t411 * t418;
   const S t1227 = c7 * t1226 + c7 * t597 + s7 * t1225 - s7 * t598;
   const S t1228 = -S(0.088) * t1227 - t1224;
   const S t1229 = c6 * t1223 - s6 * t1228;
-  const S t1230 = S(0.00583011) * t585 + S(0.00592353) * t584 + t1217 * t414 + t411 * t417 + t414 * t427 - t1221 * t411;
+  const S t1230 = S(0.00583011) * t585 + S(0.00592353) * t584 + t1218 * t414 + t411 * t417 + t414 * t427 - t1221 * t411;
   const S t1231 = c7 * t1222 + c7 * t590 + s7 * t1219 - S(0.088) * t1230 - s7 * t593;
   const S t1232 = c7 * t1225 - c7 * t598 - s7 * t1226 - s7 * t597;
   const S t1233 = c6 * t1232 + s6 * t1230;
@@ -6656,8 +6658,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -6711,8 +6713,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -6781,8 +6783,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -6895,8 +6897,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -7080,8 +7082,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

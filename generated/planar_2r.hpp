@@ -8,7 +8,7 @@
 //   tau = M(q) qdd + c(q, qd) + g(q) + J_b(q)^T F_tip
 //   M(q) is the mass matrix (symmetric positive definite); c(q, qd) = C(q, qd) qd holds the
 //   Coriolis and centripetal terms, with C from the Christoffel symbols of M, so that Mdot - 2C is
-//   skew-symmetric; g(q) = dP/dq for gravity (0, -9.81, 0) m/s^2 in the base frame {0}.
+//   skew-symmetric; g(q) = dP/dq for gravity (0, -9.81, 0) at the default Params m/s^2 in the base frame {0}.
 //   F_tip = (moment, force) is the wrench the tip applies to the environment, in the tip frame
 //   {3: end_effector}. SI units: m, kg, s, rad, N, N m.
 //
@@ -22,7 +22,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  5 add, 15 mul, 2 sin/cos
 //   coriolis_vector              8 add, 20 mul, 2 sin/cos
-//   coriolis_matrix              15 add, 55 mul, 2 sin/cos
+//   coriolis_matrix              16 add, 43 mul, 4 sin/cos
 //   gravity_vector               4 add, 15 mul, 4 sin/cos
 //   inverse_dynamics             19 add, 37 mul, 4 sin/cos
 //   forward_dynamics             24 add, 48 mul, 2 div, 4 sin/cos
@@ -66,14 +66,16 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
-  double m1 = 1.0;  // kg: point mass at the end of link 1
-  double m2 = 1.0;  // kg: point mass at the end of link 2
-  double L1 = 1.0;  // m: length of link 1
-  double L2 = 1.0;  // m: length of link 2
-  double g = 9.81;  // m/s^2: gravitational acceleration
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
+  S m1 = S(1.0);  // kg: point mass at the end of link 1
+  S m2 = S(1.0);  // kg: point mass at the end of link 2
+  S L1 = S(1.0);  // m: length of link 1
+  S L2 = S(1.0);  // m: length of link 2
+  S g = S(9.81);  // m/s^2: gravitational acceleration
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -99,93 +101,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
 /// 5 add, 15 mul, 2 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 8 add, 20 mul, 2 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 15 add, 55 mul, 2 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 16 add, 43 mul, 4 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 4 add, 15 mul, 4 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 19 add, 37 mul, 4 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 24 add, 48 mul, 2 div, 4 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 4 add, 13 mul, 2 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 3 add, 9 mul, 4 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 13 add, 28 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: Lagrange's equations, h: Newton-Euler on the DAG).
 /// 18 add, 41 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 40 add, 72 mul, 4 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 67 add, 120 mul, 2 div, 4 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 3 add, 5 mul, 2 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 4 add, 8 mul, 4 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 1 add, 2 mul, 2 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 11 add, 16 mul, 4 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 0 add, 6 mul, 2 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -210,8 +212,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -230,8 +232,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -257,8 +259,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -267,30 +269,29 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
+  S s1, c1;
+  detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
-  const S t1 = S(p.L1) * S(p.m2) * s2;
-  const S t2 = -S(p.L1) * S(p.m2) * qd[1] * s2;
-  const S t3 = S(p.L2) * t2;
-  const S t4 = S(p.L1) * S(p.L1) * S(p.m2) * c2 * qd[1] * s2 + S(p.L1) * c2 * qd[1] * t1 + S(p.L1) * c2 * t2 + t3 - S(p.L1) * qd[1] * s2 * t0;
-  const S t5 = S(p.L1) * c2 * qd[0];
-  const S t6 = ((qd[0] + qd[1]) * S(p.L2) + t5) * S(p.m2);
-  const S t7 = -S(p.L2) * S(p.m2);
-  const S t8 = S(p.L1) * S(p.m2) * qd[0] * s2;
-  const S t9 = -S(p.L2) * t8;
-  const S t10 = S(p.L1) * S(p.m2) * s2 * t5 + S(p.L1) * qd[1] * s2 * t7 + t9 - S(p.L1) * s2 * t6;
-  const S t11 = (S(p.L1) * qd[0] * t1 + S(p.L1) * t8) * c2 - (S(p.L1) * qd[0] * t0 + S(p.L1) * t6) * s2;
+  const S t0 = -S(p.L2) * S(p.m2);
+  const S t1 = -S(p.L1) * qd[1] * s2;
+  const S t2 = S(2.0) * S(p.L1) * S(p.m2) * c2 * qd[1] * s2 + S(p.m2) * c2 * t1 - (S(p.L1) * S(p.m2) * c2 - t0) * qd[1] * s2;
+  const S t3 = -S(p.g) * s1;
+  const S t4 = -S(p.g) * c1;
+  const S t5 = (S(p.L1) * qd[0] - t4) * s2 - c2 * t3;
+  const S t6 = (S(p.L1) * qd[0] - t4) * c2 + s2 * t3;
+  const S t7 = ((qd[0] + qd[1]) * t0 - S(p.m2) * t6) * s2 + S(p.m2) * s2 * t6;
+  const S t8 = (c2 * t3 + s2 * t4) * t0 + S(p.L1) * t7 + t0 * t5;
+  const S t9 = S(p.L1) * qd[1] * s2 * t0;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t4;
-  C(0, 1) = S(0.5) * t10;
-  C(1, 0) = S(0.5) * t3 - S(0.5) * t11;
-  C(1, 1) = S(0.5) * t9 - S(0.5) * S(p.L1) * qd[0] * s2 * t7;
+  C(0, 0) = S(0.5) * S(p.L1) * t2 - S(0.5) * t0 * t1;
+  C(0, 1) = S(0.5) * t8 + S(0.5) * t9;
+  C(1, 0) = S(0.5) * t9 - S(0.5) * t8;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -308,8 +309,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -347,8 +348,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -391,8 +392,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -410,8 +411,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.5) * S(p.m1) * t0 * t0 + t3);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -426,8 +427,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(t1 - S(p.L1) * S(p.m1) * t0);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -435,8 +436,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -467,8 +468,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -507,8 +508,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -564,8 +565,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -581,77 +582,77 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -S(p.L2) * S(p.m2);
-  const S t1 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t2 = S(p.L1) * c2;
-  const S t3 = S(p.L1) * s2;
-  const S t4 = S(p.m2) * t3;
-  const S t5 = S(p.m2) * t2 - t0;
-  const S t6 = (c2 * t5 + s2 * t4) * S(p.L1) + S(p.L1) * S(p.L1) * S(p.m1) + t1 - t0 * t2;
-  const S t7 = S(1.0) / t6;
-  const S t8 = -(S(p.L1) * c2 * t0 - t1) * t7;
-  const S t9 = -S(p.g) * s1;
-  const S t10 = S(p.L1) * S(p.m1);
-  const S t11 = -S(p.g) * c1;
-  const S t12 = c2 * t9 + s2 * t11;
-  const S t13 = -t0 * t12;
-  const S t14 = c2 * t11 - s2 * t9;
-  const S t15 = S(p.m2) * c2 * t12 - S(p.m2) * s2 * t14;
-  const S t16 = S(p.L1) * t15 + t10 * t9 + t13;
-  const S t17 = S(1.0) / (t1 - t6 * t8 * t8);
-  const S t18 = -(t13 - t16 * t8) * t17;
+  const S t0 = -S(p.g) * s1;
+  const S t1 = S(p.L1) * S(p.m1);
+  const S t2 = -S(p.g) * c1;
+  const S t3 = c2 * t0 + s2 * t2;
+  const S t4 = -S(p.L2) * S(p.m2);
+  const S t5 = -t3 * t4;
+  const S t6 = c2 * t2 - s2 * t0;
+  const S t7 = S(p.m2) * c2 * t3 - S(p.m2) * s2 * t6;
+  const S t8 = S(p.L1) * t7 + t0 * t1 + t5;
+  const S t9 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t10 = S(p.L1) * c2;
+  const S t11 = S(p.L1) * s2;
+  const S t12 = S(p.m2) * t11;
+  const S t13 = S(p.m2) * t10 - t4;
+  const S t14 = (c2 * t13 + s2 * t12) * S(p.L1) + S(p.L1) * S(p.L1) * S(p.m1) + t9 - t10 * t4;
+  const S t15 = S(1.0) / t14;
+  const S t16 = -(S(p.L1) * c2 * t4 - t9) * t15;
+  const S t17 = -S(1.0) / (t14 * t16 * t16 - t9);
+  const S t18 = (t16 * t8 - t5) * t17;
   const S t19 = S(p.L1) * c2 * qd[0];
   const S t20 = qd[0] + qd[1];
-  const S t21 = S(p.m2) * t19 - t0 * t20;
+  const S t21 = S(p.m2) * t19 - t20 * t4;
   const S t22 = S(p.m2) * t19;
   const S t23 = S(p.L1) * qd[0] * s2;
   const S t24 = S(p.m2) * t23;
-  const S t25 = -qd[1] * t23 - t14;
-  const S t26 = t21 * t23 - t0 * t25 - t19 * t24;
-  const S t27 = (qd[1] * t19 - t12) * S(p.m2) - t20 * t21;
+  const S t25 = -qd[1] * t23 - t6;
+  const S t26 = t21 * t23 - t19 * t24 - t25 * t4;
+  const S t27 = (qd[1] * t19 - t3) * S(p.m2) - t20 * t21;
   const S t28 = (S(p.m2) * t25 + t20 * t24) * c2 + s2 * t27;
-  const S t29 = t10 * t11 + tau[0] - S(p.L1) * t28 - t26;
-  const S t30 = -(t26 + t29 * t8 - tau[1]) * t17;
-  const S t31 = t29 * t7 - t30 * t8;
-  const S t32 = (S(p.L1) * t31 - t11) * s2 - c2 * t9;
+  const S t29 = t1 * t2 + tau[0] - S(p.L1) * t28 - t26;
+  const S t30 = -(t16 * t29 + t26 - tau[1]) * t17;
+  const S t31 = t15 * t29 - t16 * t30;
+  const S t32 = (S(p.L1) * t31 - t2) * s2 - c2 * t0;
   const S t33 = qd[1] * t19 + t32;
-  const S t34 = t0 * t33 + t19 * t21 - t19 * t22;
-  const S t35 = (S(p.L1) * t31 - t11) * c2 + s2 * t9;
+  const S t34 = t19 * t21 + t33 * t4 - t19 * t22;
+  const S t35 = (S(p.L1) * t31 - t2) * c2 + s2 * t0;
   const S t36 = t35 - qd[1] * t23;
-  const S t37 = S(p.m2) * t36 + t20 * t24 - (t30 + t31) * t0;
+  const S t37 = S(p.m2) * t36 + t20 * t24 - (t30 + t31) * t4;
   const S t38 = (S(p.m2) * t33 - t20 * t21) * c2 + (S(p.m2) * t36 + t20 * t24) * s2 - (S(p.m2) * t33 - t20 * t22) * c2 - s2 * t37;
   const S t39 = S(p.L1) * t38 + t34;
-  const S t40 = -(t34 - t39 * t8) * t17;
-  const S t41 = -qd[1] * t3;
-  const S t42 = t21 * t3 + t23 * t5 - t0 * t41 - t19 * t4 - t2 * t24;
-  const S t43 = S(p.m2) * qd[1] * t2 - t20 * t5 - t21;
-  const S t44 = (S(p.m2) * t41 + t20 * t4 + t24) * c2 + s2 * t43;
+  const S t40 = (t16 * t39 - t34) * t17;
+  const S t41 = -qd[1] * t11;
+  const S t42 = t11 * t21 + t13 * t23 - t10 * t24 - t12 * t19 - t4 * t41;
+  const S t43 = S(p.m2) * qd[1] * t10 - t13 * t20 - t21;
+  const S t44 = (S(p.m2) * t41 + t12 * t20 + t24) * c2 + s2 * t43;
   const S t45 = S(p.L1) * t44 + t42;
-  const S t46 = -(t42 - t45 * t8) * t17;
-  const S t47 = (S(p.m2) * t19 + t0 * t20 - t21) * s2 - (S(p.m2) * t23 - t24) * c2;
+  const S t46 = (t16 * t45 - t42) * t17;
+  const S t47 = (S(p.m2) * t19 + t20 * t4 - t21) * s2 - (S(p.m2) * t23 - t24) * c2;
   const S t48 = S(p.L1) * t47;
-  const S t49 = t17 * t48 * t8;
-  const S t50 = -t17 * t8;
+  const S t49 = t16 * t17 * t48;
+  const S t50 = -t16 * t17;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 0) = -t16 * t7 - t18 * t8;
-  dqdd_dq(0, 1) = -t39 * t7 - t40 * t8;
+  dqdd_dq(0, 0) = -t15 * t8 - t16 * t18;
+  dqdd_dq(0, 1) = -t15 * t39 - t16 * t40;
   dqdd_dq(1, 0) = t18;
   dqdd_dq(1, 1) = t40;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t45 * t7 - t46 * t8;
-  dqdd_dqd(0, 1) = -t48 * t7 - t49 * t8;
+  dqdd_dqd(0, 0) = -t15 * t45 - t16 * t46;
+  dqdd_dqd(0, 1) = -t15 * t48 - t16 * t49;
   dqdd_dqd(1, 0) = t46;
   dqdd_dqd(1, 1) = t49;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t7 - t50 * t8;
+  dqdd_dtau(0, 0) = t15 - t16 * t50;
   dqdd_dtau(0, 1) = t50;
   dqdd_dtau(1, 0) = t50;
   dqdd_dtau(1, 1) = t17;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -670,8 +671,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -696,8 +697,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -715,8 +716,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -743,8 +744,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

@@ -26,7 +26,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  249 add, 432 mul, 10 sin/cos
 //   coriolis_vector              262 add, 386 mul, 10 sin/cos
-//   coriolis_matrix              1287 add, 2456 mul, 10 sin/cos
+//   coriolis_matrix              1274 add, 2354 mul, 10 sin/cos
 //   gravity_vector               17 add, 43 mul, 8 sin/cos
 //   inverse_dynamics             316 add, 441 mul, 10 sin/cos, 6 other
 //   forward_dynamics             601 add, 959 mul, 6 div, 10 sin/cos, 6 other
@@ -70,9 +70,11 @@ constexpr bool has_friction = true;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -98,93 +100,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 249 add, 432 mul, 10 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 262 add, 386 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 1287 add, 2456 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 1274 add, 2354 mul, 10 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 17 add, 43 mul, 8 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 316 add, 441 mul, 10 sin/cos, 6 other.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 601 add, 959 mul, 6 div, 10 sin/cos, 6 other.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 81 add, 145 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 14 add, 27 mul, 7 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 6 add, 12 mul, 6 other.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 283 add, 407 mul, 10 sin/cos, 6 other.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 532 add, 839 mul, 10 sin/cos, 6 other.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 1932 add, 2829 mul, 10 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 2808 add, 4048 mul, 6 div, 10 sin/cos, 6 other.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 33 add, 63 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 33 add, 72 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 34 add, 83 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 127 add, 237 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 89 add, 177 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -209,8 +211,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -402,8 +404,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -551,8 +553,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -571,458 +573,670 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[4]), s5, c5);
   S s6, c6;
   detail::sin_cos(S(q[5]), s6, c6);
-  const S t0 = S(0.006) * s2 - S(0.068) * c2;
-  const S t1 = c2 * c3 - s2 * s3;
-  const S t2 = S(0.15005) * c2 * c3 - S(0.15005) * s2 * s3;
-  const S t3 = S(0.0141) * t1 + t2;
-  const S t4 = S(0.0203) * c2 * c3 + S(0.4318) * c2 - S(0.0203) * s2 * s3;
-  const S t5 = c2 * s3 + c3 * s2;
-  const S t6 = t4 - S(0.0203) * t1 - S(0.07) * t5;
-  const S t7 = c4 * t5;
-  const S t8 = c5 * t1 - s5 * t7;
-  const S t9 = c5 * t7 + s5 * t1;
-  const S t10 = s4 * t5;
-  const S t11 = -c6 * t10 - s6 * t9;
-  const S t12 = S(0.4318) * c4 * t5 + s4 * t2 - c4 * t4;
-  const S t13 = -S(0.15005) * c2 * s3 - S(0.15005) * c3 * s2;
-  const S t14 = c4 * t2 + s4 * t4 - S(0.4318) * s4 * t5;
-  const S t15 = c5 * t14 + s5 * t13;
-  const S t16 = S(0.032) * t11 + c6 * t15 - s6 * t12;
-  const S t17 = S(0.00015) * t11 + S(0.00288) * t16;
-  const S t18 = c6 * t9 - s6 * t10;
-  const S t19 = -S(0.032) * t18 - c6 * t12 - s6 * t15;
-  const S t20 = S(0.00015) * t18 - S(0.00288) * t19;
-  const S t21 = S(0.0003) * t9 + c6 * t20 - s6 * t17;
-  const S t22 = S(0.00034) * c5 * t8 + S(0.0013) * t1 + s5 * t21;
-  const S t23 = S(0.0125) * t1 + S(0.06768) * t3 + t22 - S(0.09744) * t6;
-  const S t24 = t13 - S(0.0141) * t5;
-  const S t25 = t14 - S(0.019) * t10;
-  const S t26 = c6 * t17 + s6 * t20 - S(0.0004) * t10;
-  const S t27 = S(0.0018) * t10 - S(0.01558) * t25 - t26;
-  const S t28 = S(0.019) * t7 + t12;
-  const S t29 = S(0.0018) * t7 + S(0.01558) * t28 + c5 * t21 - S(0.00034) * s5 * t8;
-  const S t30 = S(0.34) * t12 + S(0.82) * t28 - S(0.09) * c6 * t19 - S(0.09) * s6 * t16;
-  const S t31 = c5 * t13 - s5 * t14;
-  const S t32 = S(0.09) * c6 * t16 + S(0.34) * t15 - S(0.09) * s6 * t19;
-  const S t33 = S(0.82) * t25 + c5 * t32 - S(0.43) * s5 * t31;
-  const S t34 = S(0.066) * t5 + S(0.4318) * c4 * t30 + c4 * t29 + s4 * t27 - S(0.06768) * t24 - S(0.336) * t6 - S(0.4318) * s4 * t33;
-  const S t35 = S(0.43) * c5 * t31 + S(0.82) * t13 + S(4.8) * t24 + s5 * t32;
-  const S t36 = S(4.8) * t6 + s4 * t33 - c4 * t30;
-  const S t37 = S(4.8) * t3 + c4 * t33 + s4 * t30;
-  const S t38 = S(0.0203) * c3 * t36 + S(0.15005) * c3 * t37 + S(1.42455875) * c2 + S(6.33012) * t0 + c3 * t23 + s3 * t34 - S(0.15005) * s3 * t35;
-  const S t39 = S(0.1044) * t0 + S(1.03055875) * s2 + c3 * t34 - S(0.0203) * s3 * t36 - S(0.15005) * c3 * t35 - S(0.15005) * s3 * t37 - s3 * t23;
-  const S t40 = S(17.4) * t0 - t36;
-  const S t41 = -qd[1] * s2;
-  const S t42 = S(0.4318) * qd[1] * s2;
-  const S t43 = c2 * qd[1];
-  const S t44 = S(0.006) * t43 + S(0.3638) * t41 + t42;
-  const S t45 = c3 * t41 - c2 * qd[2] * s3 - c3 * qd[2] * s2 - s3 * t43;
-  const S t46 = S(0.15005) * c3 * t41 - S(0.15005) * c2 * qd[2] * s3 - S(0.15005) * c3 * qd[2] * s2 - S(0.15005) * s3 * t43;
-  const S t47 = S(0.0141) * t45 + t46;
-  const S t48 = S(0.0203) * c3 * t41 - S(0.0203) * c2 * qd[2] * s3 - S(0.0203) * c3 * qd[2] * s2 - S(0.0203) * s3 * t43 - t42;
-  const S t49 = c2 * c3 * qd[2] + c3 * t43 + s3 * t41 - qd[2] * s2 * s3;
-  const S t50 = t48 - S(0.0203) * t45 - S(0.07) * t49;
-  const S t51 = c4 * t49 - qd[3] * s4 * t5;
-  const S t52 = c5 * t45 - c5 * qd[4] * t7 - qd[4] * s5 * t1 - s5 * t51;
-  const S t53 = c5 * qd[4] * t1 + c5 * t51 + s5 * t45 - qd[4] * s5 * t7;
-  const S t54 = c4 * qd[3] * t5 + s4 * t49;
-  const S t55 = qd[5] * s6 * t10 - c6 * qd[5] * t9 - c6 * t54 - s6 * t53;
-  const S t56 = S(0.4318) * c4 * t49 + c4 * qd[3] * t2 + qd[3] * s4 * t4 + s4 * t46 - S(0.4318) * qd[3] * s4 * t5 - c4 * t48;
-  const S t57 = S(0.15005) * qd[2] * s2 * s3 - S(0.15005) * c2 * c3 * qd[2] - S(0.15005) * c3 * t43 - S(0.15005) * s3 * t41;
-  const S t58 = c4 * qd[3] * t4 + c4 * t46 + s4 * t48 - S(0.4318) * c4 * qd[3] * t5 - S(0.4318) * s4 * t49 - qd[3] * s4 * t2;
-  const S t59 = c5 * qd[4] * t13 + c5 * t58 + s5 * t57 - qd[4] * s5 * t14;
-  const S t60 = c6 * t59 - c6 * qd[5] * t12 - qd[5] * s6 * t15 - s6 * t56;
-  const S t61 = S(0.032) * t55 + t60;
-  const S t62 = S(0.00015) * t55 + S(0.00288) * t61;
-  const S t63 = c6 * t53 - c6 * qd[5] * t10 - qd[5] * s6 * t9 - s6 * t54;
-  const S t64 = qd[5] * s6 * t12 - c6 * qd[5] * t15 - c6 * t56 - s6 * t59;
-  const S t65 = t64 - S(0.032) * t63;
-  const S t66 = S(0.00015) * t63 - S(0.00288) * t65;
-  const S t67 = S(0.0003) * t53 + c6 * t66 - c6 * qd[5] * t17 - qd[5] * s6 * t20 - s6 * t62;
-  const S t68 = S(0.00034) * c5 * t52 + S(0.0013) * t45 + c5 * qd[4] * t21 + s5 * t67 - S(0.00034) * qd[4] * s5 * t8;
-  const S t69 = S(0.0125) * t45 + S(0.06768) * t47 + t68 - S(0.09744) * t50;
-  const S t70 = t57 - S(0.0141) * t49;
-  const S t71 = t58 - S(0.019) * t54;
-  const S t72 = c6 * qd[5] * t20 + c6 * t62 + s6 * t66 - S(0.0004) * t54 - qd[5] * s6 * t17;
-  const S t73 = S(0.0018) * t54 - S(0.01558) * t71 - t72;
-  const S t74 = S(0.019) * t51 + t56;
-  const S t75 = S(0.0018) * t51 + S(0.01558) * t74 + c5 * t67 - S(0.00034) * c5 * qd[4] * t8 - S(0.00034) * s5 * t52 - qd[4] * s5 * t21;
-  const S t76 = S(0.09) * qd[5] * s6 * t19 + S(0.34) * t56 + S(0.82) * t74 - S(0.09) * c6 * qd[5] * t16 - S(0.09) * c6 * t65 - S(0.09) * s6 * t61;
-  const S t77 = c5 * t57 - c5 * qd[4] * t14 - qd[4] * s5 * t13 - s5 * t58;
-  const S t78 = S(0.09) * c6 * t61 + S(0.34) * t59 - S(0.09) * c6 * qd[5] * t19 - S(0.09) * qd[5] * s6 * t16 - S(0.09) * s6 * t65;
-  const S t79 = S(0.82) * t71 + c5 * t78 - S(0.43) * c5 * qd[4] * t31 - S(0.43) * s5 * t77 - qd[4] * s5 * t32;
-  const S t80 = S(0.066) * t49 + S(0.4318) * c4 * t76 + c4 * qd[3] * t27 + c4 * t75 + s4 * t73 - S(0.06768) * t70 - S(0.336) * t50 - S(0.4318) * c4 * qd[3] * t33 - S(0.4318) * qd[3] * s4 * t30 - S(0.4318) * s4 * t79 - qd[3] * s4 * t29;
-  const S t81 = S(0.43) * c5 * t77 + S(0.82) * t57 + S(4.8) * t70 + c5 * qd[4] * t32 + s5 * t78 - S(0.43) * qd[4] * s5 * t31;
-  const S t82 = S(4.8) * t50 + c4 * qd[3] * t33 + qd[3] * s4 * t30 + s4 * t79 - c4 * t76;
-  const S t83 = S(4.8) * t47 + c4 * qd[3] * t30 + c4 * t79 + s4 * t76 - qd[3] * s4 * t33;
-  const S t84 = S(0.0203) * c3 * t82 + S(0.15005) * c3 * t83 + S(1.42455875) * t41 + S(6.33012) * t44 + c3 * qd[2] * t34 + c3 * t69 + s3 * t80 - S(0.0203) * qd[2] * s3 * t36 - S(0.15005) * c3 * qd[2] * t35 - S(0.15005) * qd[2] * s3 * t37 - S(0.15005) * s3 * t81 - qd[2] * s3 * t23;
-  const S t85 = S(0.1044) * t44 + S(0.15005) * qd[2] * s3 * t35 + S(1.03055875) * t43 + c3 * t80 - S(0.0203) * c3 * qd[2] * t36 - S(0.0203) * s3 * t82 - S(0.15005) * c3 * qd[2] * t37 - S(0.15005) * c3 * t81 - S(0.15005) * s3 * t83 - c3 * qd[2] * t23 - qd[2] * s3 * t34 - s3 * t69;
-  const S t86 = S(0.4318) * qd[1] * s2 * t40 + c2 * qd[1] * t39 + c2 * t84 + s2 * t85 - S(0.4318) * (S(17.4) * t44 - t82) * c2 - qd[1] * s2 * t38;
-  const S t87 = c2 * qd[0];
-  const S t88 = -S(0.4318) * c2 * qd[0];
-  const S t89 = qd[0] * s2;
-  const S t90 = S(0.006) * t89 + S(0.3638) * t87 + t88;
-  const S t91 = c3 * t87 - s3 * t89;
-  const S t92 = (S(0.0203) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * s3 - (S(0.0203) * qd[1] * s3 - S(0.15005) * t87) * c3;
-  const S t93 = -qd[1] - qd[2];
-  const S t94 = S(0.0141) * t91 + S(0.07) * t93 + t92;
-  const S t95 = S(0.0203) * c3 * t87 - S(0.0203) * s3 * t89 - t88;
-  const S t96 = c3 * t89 + s3 * t87;
-  const S t97 = t95 - S(0.0203) * t91 - S(0.07) * t96;
-  const S t98 = qd[3] + t91;
-  const S t99 = c4 * t96 + s4 * t93;
-  const S t100 = c5 * t98 - s5 * t99;
-  const S t101 = S(0.00034) * t100 + S(4e-05) * qd[5];
-  const S t102 = c5 * t99 + s5 * t98;
-  const S t103 = s4 * t96 - c4 * t93;
-  const S t104 = -qd[4] - t103;
-  const S t105 = c6 * t104 - s6 * t102;
-  const S t106 = (S(0.4318) * t93 + t92) * s4 + (S(0.4318) * t96 - t95) * c4;
-  const S t107 = (S(0.0203) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * c3 + (S(0.0203) * qd[1] * s3 - S(0.15005) * t87) * s3 + S(0.0203) * qd[2];
-  const S t108 = (S(0.4318) * t93 + t92) * c4 - (S(0.4318) * t96 - t95) * s4;
-  const S t109 = c5 * t108 + s5 * t107;
-  const S t110 = S(0.032) * t105 + c6 * t109 - s6 * t106;
-  const S t111 = S(0.00015) * t105 + S(0.00288) * t110;
-  const S t112 = c6 * t102 + s6 * t104;
-  const S t113 = -S(0.032) * t112 - c6 * t106 - s6 * t109;
-  const S t114 = S(0.00015) * t112 - S(0.00288) * t113;
-  const S t115 = S(0.0003) * t102 + c6 * t114 - s6 * t111;
-  const S t116 = S(0.0013) * t98 + c5 * t101 + s5 * t115;
-  const S t117 = S(0.0125) * t91 + S(0.06768) * t94 + t116 - S(0.09744) * t97;
-  const S t118 = S(0.0203) * t93 + t107 - S(0.0141) * t96;
-  const S t119 = t108 - S(0.019) * t103;
-  const S t120 = S(0.0004) * t104 + c6 * t111 + s6 * t114;
-  const S t121 = S(0.0018) * t103 - S(0.01558) * t119 - t120;
-  const S t122 = S(0.019) * t99 + t106;
-  const S t123 = S(0.0018) * t99 + S(0.01558) * t122 + c5 * t115 - s5 * t101;
-  const S t124 = S(0.34) * t106 + S(0.82) * t122 - S(0.09) * c6 * t113 - S(0.09) * s6 * t110;
-  const S t125 = c5 * t107 - s5 * t108;
-  const S t126 = S(0.09) * c6 * t110 + S(0.34) * t109 - S(0.09) * s6 * t113;
-  const S t127 = S(0.82) * t119 + c5 * t126 - S(0.43) * s5 * t125;
-  const S t128 = S(0.066) * t96 + S(0.4318) * c4 * t124 + c4 * t123 + s4 * t121 - S(0.06768) * t118 - S(0.336) * t97 - S(0.4318) * s4 * t127;
-  const S t129 = S(0.43) * c5 * t125 + S(0.82) * t107 + S(4.8) * t118 + s5 * t126;
-  const S t130 = S(4.8) * t97 + s4 * t127 - c4 * t124;
-  const S t131 = S(4.8) * t94 + c4 * t127 + s4 * t124;
-  const S t132 = S(0.0203) * c3 * t130 + S(0.15005) * c3 * t131 + S(1.42455875) * t87 + S(6.33012) * t90 + c3 * t117 + s3 * t128 - S(0.023751) * qd[1] - S(0.15005) * s3 * t129;
-  const S t133 = S(0.1044) * t90 + S(1.03055875) * t89 + c3 * t128 - S(0.0203) * s3 * t130 - S(0.15005) * c3 * t129 - S(0.15005) * s3 * t131 - S(0.269178) * qd[1] - s3 * t117;
-  const S t134 = S(17.4) * t90 - t130;
-  const S t135 = (S(0.0203) * c3 + S(0.4318)) * s3 - S(0.0203) * c3 * s3;
-  const S t136 = s4 * t135 - S(0.4318) * s4;
-  const S t137 = -c5 * s4;
-  const S t138 = -c4 * c6 - s6 * t137;
-  const S t139 = (S(0.0203) * c3 + S(0.4318)) * c3 + S(0.0203) * s3 * s3;
-  const S t140 = c4 * t135 - S(0.4318) * c4;
-  const S t141 = c5 * t140 + s5 * t139;
-  const S t142 = S(0.032) * t138 + c6 * t141 - s6 * t136;
-  const S t143 = c6 * t137 - c4 * s6;
-  const S t144 = -S(0.032) * t143 - c6 * t136 - s6 * t141;
-  const S t145 = t136 - S(0.019) * s4;
-  const S t146 = S(0.34) * t136 + S(0.82) * t145 - S(0.09) * c6 * t144 - S(0.09) * s6 * t142;
-  const S t147 = t140 - S(0.019) * c4;
-  const S t148 = c5 * t139 - s5 * t140;
-  const S t149 = S(0.09) * c6 * t142 + S(0.34) * t141 - S(0.09) * s6 * t144;
-  const S t150 = S(0.82) * t147 + c5 * t149 - S(0.43) * s5 * t148;
-  const S t151 = s4 * t150 - c4 * t146;
-  const S t152 = t135 - S(0.07);
-  const S t153 = s4 * s5;
-  const S t154 = S(0.00015) * t138 + S(0.00288) * t142;
-  const S t155 = S(0.00015) * t143 - S(0.00288) * t144;
-  const S t156 = S(0.0003) * t137 + c6 * t155 - s6 * t154;
-  const S t157 = S(0.00034) * c5 * t153 + S(0.06768) * t152 + s5 * t156;
-  const S t158 = t139 - S(0.0203);
-  const S t159 = c6 * t154 + s6 * t155 - S(0.0004) * c4;
-  const S t160 = S(0.0018) * c4 - S(0.01558) * t147 - t159;
-  const S t161 = S(0.01558) * t145 + c5 * t156 - S(0.00034) * s5 * t153 - S(0.0018) * s4;
-  const S t162 = S(0.4318) * c4 * t146 + c4 * t161 + s4 * t160 - S(0.06768) * t158 - S(0.4318) * s4 * t150;
-  const S t163 = S(0.43) * c5 * t148 + S(0.82) * t139 + S(4.8) * t158 + s5 * t149;
-  const S t164 = S(4.8) * t152 + c4 * t150 + s4 * t146;
-  const S t165 = S(0.0203) * c3 * t151 + S(0.15005) * c3 * t164 + c3 * t157 + s3 * t162 - S(0.023751) - S(0.15005) * s3 * t163;
-  const S t166 = c3 * t162 - S(0.0203) * s3 * t151 - S(0.15005) * c3 * t163 - S(0.15005) * s3 * t164 - S(0.269178) - s3 * t157;
-  const S t167 = S(0.4318) * qd[0] * s2;
-  const S t168 = S(0.006) * t87 + t167 - S(0.3638) * t89;
-  const S t169 = S(0.4318) * c3 * qd[2] - S(0.15005) * c3 * t89 - S(0.15005) * s3 * t87;
-  const S t170 = t169 - S(0.0141) * t96;
-  const S t171 = -S(0.0203) * c3 * t89 - S(0.0203) * s3 * t87 - t167;
-  const S t172 = S(0.0203) * t96 + t171 - S(0.07) * t91;
-  const S t173 = c4 * t91 - c4 * qd[3];
-  const S t174 = c5 * qd[4] * s4 - c5 * t96 - s5 * t173;
-  const S t175 = c5 * t173 + qd[4] * s4 * s5 - s5 * t96;
-  const S t176 = s4 * t91 - qd[3] * s4;
-  const S t177 = c4 * qd[5] * s6 - c6 * qd[5] * t137 - c6 * t176 - s6 * t175;
-  const S t178 = S(0.4318) * c4 * t91 + c4 * qd[3] * t135 + s4 * t169 - S(0.4318) * c4 * qd[3] - c4 * t171;
-  const S t179 = S(0.0406) * c3 * qd[2] * s3 + S(0.15005) * s3 * t89 - (S(0.0406) * c3 + S(0.4318)) * qd[2] * s3 - S(0.15005) * c3 * t87;
-  const S t180 = S(0.4318) * qd[3] * s4 + c4 * t169 + s4 * t171 - S(0.4318) * s4 * t91 - qd[3] * s4 * t135;
-  const S t181 = c5 * qd[4] * t139 + c5 * t180 + s5 * t179 - qd[4] * s5 * t140;
-  const S t182 = c6 * t181 - c6 * qd[5] * t136 - qd[5] * s6 * t141 - s6 * t178;
-  const S t183 = S(0.032) * t177 + t182;
-  const S t184 = S(0.00015) * t177 + S(0.00288) * t183;
-  const S t185 = c6 * t175 - c4 * c6 * qd[5] - qd[5] * s6 * t137 - s6 * t176;
-  const S t186 = qd[5] * s6 * t136 - c6 * qd[5] * t141 - c6 * t178 - s6 * t181;
-  const S t187 = t186 - S(0.032) * t185;
-  const S t188 = S(0.00015) * t185 - S(0.00288) * t187;
-  const S t189 = S(0.0003) * t175 + c6 * t188 - c6 * qd[5] * t154 - qd[5] * s6 * t155 - s6 * t184;
-  const S t190 = S(0.00034) * c5 * t174 + c5 * qd[4] * t156 + s5 * t189 - S(0.00034) * qd[4] * s5 * t153 - S(0.0013) * t96;
-  const S t191 = S(0.06768) * t170 + t190 - S(0.0125) * t96 - S(0.09744) * t172;
-  const S t192 = t179 - S(0.0141) * t91;
-  const S t193 = t180 - S(0.019) * t176;
-  const S t194 = c6 * qd[5] * t155 + c6 * t184 + s6 * t188 - S(0.0004) * t176 - qd[5] * s6 * t154;
-  const S t195 = S(0.0018) * t176 - S(0.01558) * t193 - t194;
-  const S t196 = S(0.019) * t173 + t178;
-  const S t197 = S(0.0018) * t173 + S(0.01558) * t196 + c5 * t189 - S(0.00034) * c5 * qd[4] * t153 - S(0.00034) * s5 * t174 - qd[4] * s5 * t156;
-  const S t198 = S(0.09) * qd[5] * s6 * t144 + S(0.34) * t178 + S(0.82) * t196 - S(0.09) * c6 * qd[5] * t142 - S(0.09) * c6 * t187 - S(0.09) * s6 * t183;
-  const S t199 = c5 * t179 - c5 * qd[4] * t140 - qd[4] * s5 * t139 - s5 * t180;
-  const S t200 = S(0.09) * c6 * t183 + S(0.34) * t181 - S(0.09) * c6 * qd[5] * t144 - S(0.09) * qd[5] * s6 * t142 - S(0.09) * s6 * t187;
-  const S t201 = S(0.82) * t193 + c5 * t200 - S(0.43) * c5 * qd[4] * t148 - S(0.43) * s5 * t199 - qd[4] * s5 * t149;
-  const S t202 = S(0.066) * t91 + S(0.4318) * c4 * t198 + c4 * qd[3] * t160 + c4 * t197 + s4 * t195 - S(0.06768) * t192 - S(0.336) * t172 - S(0.4318) * c4 * qd[3] * t150 - S(0.4318) * qd[3] * s4 * t146 - S(0.4318) * s4 * t201 - qd[3] * s4 * t161;
-  const S t203 = S(0.43) * c5 * t199 + S(0.82) * t179 + S(4.8) * t192 + c5 * qd[4] * t149 + s5 * t200 - S(0.43) * qd[4] * s5 * t148;
-  const S t204 = S(4.8) * t172 + c4 * qd[3] * t150 + qd[3] * s4 * t146 + s4 * t201 - c4 * t198;
-  const S t205 = S(4.8) * t170 + c4 * qd[3] * t146 + c4 * t201 + s4 * t198 - qd[3] * s4 * t150;
-  const S t206 = S(0.0203) * c3 * t204 + S(0.15005) * c3 * t205 + S(6.33012) * t168 + c3 * qd[2] * t162 + c3 * t191 + s3 * t202 - S(0.0203) * qd[2] * s3 * t151 - S(0.15005) * c3 * qd[2] * t163 - S(0.15005) * qd[2] * s3 * t164 - S(0.15005) * s3 * t203 - S(1.42455875) * t89 - qd[2] * s3 * t157;
-  const S t207 = S(0.1044) * t168 + S(0.15005) * qd[2] * s3 * t163 + S(1.03055875) * t87 + c3 * t202 - S(0.0203) * c3 * qd[2] * t151 - S(0.0203) * s3 * t204 - S(0.15005) * c3 * qd[2] * t164 - S(0.15005) * c3 * t203 - S(0.15005) * s3 * t205 - c3 * qd[2] * t157 - qd[2] * s3 * t162 - s3 * t191;
-  const S t208 = (S(0.4318) * t134 - t132) * s2 + c2 * qd[1] * t166 + c2 * t133 + c2 * t206 + s2 * t207 - S(0.4318) * (S(17.4) * t168 - t204) * c2 - S(0.4318) * qd[1] * s2 * t151 - qd[1] * s2 * t165;
-  const S t209 = S(0.0203) * s5 - S(0.4318) * c4 * c5;
-  const S t210 = S(0.032) * t138 + S(0.4318) * s4 * s6 + c6 * t209;
-  const S t211 = S(0.4318) * c6 * s4 - S(0.032) * t143 - s6 * t209;
-  const S t212 = -S(0.09) * c6 * t211 - S(0.09) * s6 * t210 - S(0.516468) * s4;
-  const S t213 = S(0.0203) * c5 + S(0.4318) * c4 * s5;
-  const S t214 = S(0.09) * c6 * t210 + S(0.34) * t209 - S(0.09) * s6 * t211;
-  const S t215 = c5 * t214 - S(0.369656) * c4 - S(0.43) * s5 * t213;
-  const S t216 = s4 * t215 - c4 * t212;
-  const S t217 = S(0.00015) * t138 + S(0.00288) * t210;
-  const S t218 = S(0.00015) * t143 - S(0.00288) * t211;
-  const S t219 = S(0.0003) * t137 + c6 * t218 - s6 * t217;
-  const S t220 = S(0.00034) * c5 * t153 + s5 * t219 - S(0.0047376);
-  const S t221 = c6 * t217 + s6 * t218 - S(0.0004) * c4;
-  const S t222 = S(0.008823464) * c4 - t221;
-  const S t223 = c5 * t219 - S(0.00034) * s5 * t153 - S(0.008823464) * s4;
-  const S t224 = S(0.4318) * c4 * t212 + c4 * t223 + s4 * t222 - S(0.4318) * s4 * t215;
-  const S t225 = S(0.016646) + S(0.43) * c5 * t213 + s5 * t214;
-  const S t226 = c4 * t215 + s4 * t212 - S(0.336);
-  const S t227 = S(0.0203) * c3 * t216 + S(0.15005) * c3 * t226 + c3 * t220 + s3 * t224 - S(0.15005) * s3 * t225;
-  const S t228 = c3 * t224 - S(0.0203) * s3 * t216 - S(0.15005) * c3 * t225 - S(0.15005) * s3 * t226 - s3 * t220;
-  const S t229 = -S(0.0203) * c3 * t89 - S(0.0203) * s3 * t87;
-  const S t230 = S(0.0203) * t96 + t229 - S(0.07) * t91;
-  const S t231 = -(S(0.15005) * t89 - S(0.4318) * qd[1]) * c3 - S(0.15005) * s3 * t87;
-  const S t232 = S(0.4318) * c4 * t91 + s4 * t231 - S(0.4318) * c4 * qd[3] - c4 * t229;
-  const S t233 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t87) * c3 - (S(0.0406) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * s3;
-  const S t234 = S(0.4318) * qd[3] * s4 + c4 * t231 + s4 * t229 - S(0.4318) * s4 * t91;
-  const S t235 = S(0.0203) * c5 * qd[4] + S(0.4318) * c4 * qd[4] * s5 + c5 * t234 + s5 * t233;
-  const S t236 = S(0.4318) * c6 * qd[5] * s4 + c6 * t235 - qd[5] * s6 * t209 - s6 * t232;
-  const S t237 = S(0.032) * t177 + t236;
-  const S t238 = -S(0.4318) * qd[5] * s4 * s6 - c6 * qd[5] * t209 - c6 * t232 - s6 * t235;
-  const S t239 = t238 - S(0.032) * t185;
-  const S t240 = S(0.019) * t173 + t232;
-  const S t241 = S(0.09) * qd[5] * s6 * t211 + S(0.34) * t232 + S(0.82) * t240 - S(0.09) * c6 * qd[5] * t210 - S(0.09) * c6 * t239 - S(0.09) * s6 * t237;
-  const S t242 = t234 - S(0.019) * t176;
-  const S t243 = S(0.4318) * c4 * c5 * qd[4] + c5 * t233 - S(0.0203) * qd[4] * s5 - s5 * t234;
-  const S t244 = S(0.09) * c6 * t237 + S(0.34) * t235 - S(0.09) * c6 * qd[5] * t211 - S(0.09) * qd[5] * s6 * t210 - S(0.09) * s6 * t239;
-  const S t245 = S(0.82) * t242 + c5 * t244 - S(0.43) * c5 * qd[4] * t213 - S(0.43) * s5 * t243 - qd[4] * s5 * t214;
-  const S t246 = S(4.8) * t230 + c4 * qd[3] * t215 + qd[3] * s4 * t212 + s4 * t245 - c4 * t241;
-  const S t247 = t231 - S(0.0141) * t96;
-  const S t248 = S(0.00015) * t177 + S(0.00288) * t237;
-  const S t249 = S(0.00015) * t185 - S(0.00288) * t239;
-  const S t250 = S(0.0003) * t175 + c6 * t249 - c6 * qd[5] * t217 - qd[5] * s6 * t218 - s6 * t248;
-  const S t251 = S(0.00034) * c5 * t174 + c5 * qd[4] * t219 + s5 * t250 - S(0.00034) * qd[4] * s5 * t153 - S(0.0013) * t96;
-  const S t252 = S(0.06768) * t247 + t251 - S(0.0125) * t96 - S(0.09744) * t230;
-  const S t253 = t233 - S(0.0141) * t91;
-  const S t254 = c6 * qd[5] * t218 + c6 * t248 + s6 * t249 - S(0.0004) * t176 - qd[5] * s6 * t217;
-  const S t255 = S(0.0018) * t176 - S(0.01558) * t242 - t254;
-  const S t256 = S(0.0018) * t173 + S(0.01558) * t240 + c5 * t250 - S(0.00034) * c5 * qd[4] * t153 - S(0.00034) * s5 * t174 - qd[4] * s5 * t219;
-  const S t257 = S(0.066) * t91 + S(0.4318) * c4 * t241 + c4 * qd[3] * t222 + c4 * t256 + s4 * t255 - S(0.06768) * t253 - S(0.336) * t230 - S(0.4318) * c4 * qd[3] * t215 - S(0.4318) * qd[3] * s4 * t212 - S(0.4318) * s4 * t245 - qd[3] * s4 * t223;
-  const S t258 = S(0.43) * c5 * t243 + S(0.82) * t233 + S(4.8) * t253 + c5 * qd[4] * t214 + s5 * t244 - S(0.43) * qd[4] * s5 * t213;
-  const S t259 = S(4.8) * t247 + c4 * qd[3] * t212 + c4 * t245 + s4 * t241 - qd[3] * s4 * t215;
-  const S t260 = S(0.0203) * c3 * t246 + S(0.15005) * c3 * t259 + c3 * qd[2] * t224 + c3 * t252 + s3 * t257 - (S(0.0203) * t130 + S(0.15005) * t131 + t117) * s3 - (S(0.15005) * t129 - t128) * c3 - S(0.0203) * qd[2] * s3 * t216 - S(0.15005) * c3 * qd[2] * t225 - S(0.15005) * qd[2] * s3 * t226 - S(0.15005) * s3 * t258 - qd[2] * s3 * t220;
-  const S t261 = (S(0.15005) * t129 - t128) * s3 + S(0.15005) * qd[2] * s3 * t225 + c3 * t257 - (S(0.0203) * t130 + S(0.15005) * t131 + t117) * c3 - S(0.0203) * c3 * qd[2] * t216 - S(0.0203) * s3 * t246 - S(0.15005) * c3 * qd[2] * t226 - S(0.15005) * c3 * t258 - S(0.15005) * s3 * t259 - c3 * qd[2] * t220 - qd[2] * s3 * t224 - s3 * t252;
-  const S t262 = S(0.4318) * c2 * t246 + c2 * qd[1] * t228 + c2 * t260 + s2 * t261 - S(0.4318) * qd[1] * s2 * t216 - qd[1] * s2 * t227;
-  const S t263 = -s5 * s6;
-  const S t264 = c6 * s5;
-  const S t265 = S(0.00288) * c6 * t264 - S(0.00288) * s6 * t263;
-  const S t266 = S(0.00288) * c6 * t263 + S(0.00288) * s6 * t264;
-  const S t267 = c5 * t266;
-  const S t268 = s4 * t267 - c4 * t265;
-  const S t269 = S(0.00024216) * c6 * t264 + S(0.0003) * s5 - S(0.00024216) * s6 * t263;
-  const S t270 = S(0.00034) * c5 * c5 + S(0.0013) + s5 * t269;
-  const S t271 = S(0.00024216) * c6 * t263 + S(0.00024216) * s6 * t264;
-  const S t272 = c5 * t269 - S(0.00034) * c5 * s5;
-  const S t273 = S(0.4318) * c4 * t265 + c4 * t272 - S(0.4318) * s4 * t267 - s4 * t271;
-  const S t274 = s5 * t266;
-  const S t275 = c4 * t267 + s4 * t265;
-  const S t276 = S(0.0203) * c3 * t268 + S(0.15005) * c3 * t275 + c3 * t270 + s3 * t273 - S(0.15005) * s3 * t274;
-  const S t277 = c3 * t273 - S(0.0203) * s3 * t268 - S(0.15005) * c3 * t274 - S(0.15005) * s3 * t275 - s3 * t270;
-  const S t278 = c5 * qd[4] - c5 * t103;
-  const S t279 = -c6 * qd[5] * s5 - c6 * t99 - s6 * t278;
-  const S t280 = -c5 * t106;
-  const S t281 = S(0.032) * t279 + c6 * t280 - s6 * t108;
-  const S t282 = c6 * t278 - qd[5] * s5 * s6 - s6 * t99;
-  const S t283 = -S(0.032) * t282 - c6 * t108 - s6 * t280;
-  const S t284 = S(0.34) * t108 + S(0.82) * t119 - S(0.00288) * c6 * qd[5] * t263 - S(0.00288) * qd[5] * s6 * t264 - S(0.09) * c6 * t283 - S(0.09) * s6 * t281;
-  const S t285 = s5 * t106;
-  const S t286 = S(0.00288) * c6 * qd[5] * t264 + S(0.09) * c6 * t281 + S(0.34) * t280 - S(0.00288) * qd[5] * s6 * t263 - S(0.09) * s6 * t283;
-  const S t287 = c5 * t286 - S(0.43) * s5 * t285 - S(0.82) * t122 - qd[4] * s5 * t266;
-  const S t288 = c4 * qd[3] * t267 + c4 * t127 + qd[3] * s4 * t265 + s4 * t124 + s4 * t287 - c4 * t284;
-  const S t289 = s5 * t103 - qd[4] * s5;
-  const S t290 = S(0.00015) * t279 + S(0.00288) * t281;
-  const S t291 = S(0.00015) * t282 - S(0.00288) * t283;
-  const S t292 = S(0.0003) * t278 + c6 * t291 - S(0.00024216) * c6 * qd[5] * t263 - S(0.00024216) * qd[5] * s6 * t264 - s6 * t290;
-  const S t293 = S(0.00034) * c5 * t289 + c5 * qd[4] * t269 + s5 * t292 - S(0.00034) * c5 * qd[4] * s5;
-  const S t294 = S(0.00024216) * c6 * qd[5] * t264 + c6 * t290 + s6 * t291 - S(0.00024216) * qd[5] * s6 * t263 - S(0.0004) * t99;
-  const S t295 = S(0.0018) * t99 + S(0.01558) * t122 - t294;
-  const S t296 = S(0.01558) * t119 + c5 * t292 - S(0.00034) * c5 * c5 * qd[4] - S(0.00034) * s5 * t289 - S(0.0018) * t103 - qd[4] * s5 * t269;
-  const S t297 = S(0.4318) * c4 * t284 + c4 * t296 + s4 * t295 - (S(0.4318) * t124 + t123) * s4 - (S(0.4318) * t127 - t121) * c4 - S(0.4318) * c4 * qd[3] * t267 - S(0.4318) * qd[3] * s4 * t265 - S(0.4318) * s4 * t287 - c4 * qd[3] * t271 - qd[3] * s4 * t272;
-  const S t298 = S(0.43) * c5 * t285 + c5 * qd[4] * t266 + s5 * t286;
-  const S t299 = c4 * qd[3] * t265 + c4 * t124 + c4 * t287 + s4 * t284 - qd[3] * s4 * t267 - s4 * t127;
-  const S t300 = S(0.0203) * c3 * t288 + S(0.15005) * c3 * t299 + c3 * qd[2] * t273 + c3 * t293 + s3 * t297 - S(0.0203) * qd[2] * s3 * t268 - S(0.15005) * c3 * qd[2] * t274 - S(0.15005) * qd[2] * s3 * t275 - S(0.15005) * s3 * t298 - qd[2] * s3 * t270;
-  const S t301 = S(0.15005) * qd[2] * s3 * t274 + c3 * t297 - S(0.0203) * c3 * qd[2] * t268 - S(0.0203) * s3 * t288 - S(0.15005) * c3 * qd[2] * t275 - S(0.15005) * c3 * t298 - S(0.15005) * s3 * t299 - c3 * qd[2] * t270 - qd[2] * s3 * t273 - s3 * t293;
-  const S t302 = S(0.4318) * c2 * t288 + c2 * qd[1] * t277 + c2 * t300 + s2 * t301 - S(0.4318) * qd[1] * s2 * t268 - qd[1] * s2 * t276;
-  const S t303 = -S(0.00288) * c6 * c6 - S(0.00288) * s6 * s6;
-  const S t304 = c5 * t303;
-  const S t305 = s4 * t304;
-  const S t306 = -S(0.00024216) * c6 * c6 - S(0.00024216) * s6 * s6 - S(0.0004);
-  const S t307 = -S(0.4318) * s4 * t304 - s4 * t306;
-  const S t308 = s5 * t303;
-  const S t309 = c4 * t304;
-  const S t310 = S(0.0203) * c3 * t305 + S(0.15005) * c3 * t309 + s3 * t307 - S(0.15005) * s3 * t308;
-  const S t311 = c3 * t307 - S(0.0203) * s3 * t305 - S(0.15005) * c3 * t308 - S(0.15005) * s3 * t309;
-  const S t312 = qd[5] * s6 - s6 * t100;
-  const S t313 = S(0.032) * t312 + c6 * t125;
-  const S t314 = c6 * t100 - c6 * qd[5];
-  const S t315 = -S(0.032) * t314 - s6 * t125;
-  const S t316 = S(0.00288) * c6 * c6 * qd[5] + S(0.00288) * qd[5] * s6 * s6 - S(0.09) * c6 * t315 - S(0.09) * s6 * t313;
-  const S t317 = S(0.09) * c6 * t313 + S(0.34) * t125 - S(0.09) * s6 * t315;
-  const S t318 = S(0.43) * s5 * t109 + c5 * t317 - S(0.43) * c5 * t125 - qd[4] * s5 * t303 - s5 * t126;
-  const S t319 = c4 * qd[3] * t304 + s4 * t318 - c4 * t316;
-  const S t320 = S(0.00015) * t312 + S(0.00288) * t313;
-  const S t321 = S(0.00015) * t314 - S(0.00288) * t315;
-  const S t322 = S(0.00024216) * c6 * c6 * qd[5] + S(0.00024216) * qd[5] * s6 * s6 + S(0.0003) * t100 + c6 * t321 - s6 * t320;
-  const S t323 = c5 * t115 + s5 * t322 - S(0.00034) * c5 * t102 - s5 * t101;
-  const S t324 = c6 * t320 + s6 * t321;
-  const S t325 = S(0.00034) * s5 * t102 + c5 * t322 - c5 * t101 - s5 * t115;
-  const S t326 = S(0.4318) * c4 * t316 + c4 * t325 - S(0.4318) * c4 * qd[3] * t304 - S(0.4318) * s4 * t318 - c4 * qd[3] * t306 - s4 * t324;
-  const S t327 = c5 * qd[4] * t303 + c5 * t126 + s5 * t317 - S(0.43) * c5 * t109 - S(0.43) * s5 * t125;
-  const S t328 = c4 * t318 + s4 * t316 - qd[3] * s4 * t304;
-  const S t329 = S(0.0203) * c3 * t319 + S(0.15005) * c3 * t328 + c3 * qd[2] * t307 + c3 * t323 + s3 * t326 - S(0.0203) * qd[2] * s3 * t305 - S(0.15005) * c3 * qd[2] * t308 - S(0.15005) * qd[2] * s3 * t309 - S(0.15005) * s3 * t327;
-  const S t330 = S(0.15005) * qd[2] * s3 * t308 + c3 * t326 - S(0.0203) * c3 * qd[2] * t305 - S(0.0203) * s3 * t319 - S(0.15005) * c3 * qd[2] * t309 - S(0.15005) * c3 * t327 - S(0.15005) * s3 * t328 - qd[2] * s3 * t307 - s3 * t323;
-  const S t331 = S(0.4318) * c2 * t319 + c2 * qd[1] * t311 + c2 * t329 + s2 * t330 - S(0.4318) * qd[1] * s2 * t305 - qd[1] * s2 * t310;
-  const S t332 = -S(4e-05) * c4 * s5;
-  const S t333 = S(4e-05) * c3 * c5 + s3 * t332;
-  const S t334 = c3 * t332 - S(4e-05) * c5 * s3;
-  const S t335 = -S(4e-05) * qd[4] * s5;
-  const S t336 = -S(4e-05) * c5 * qd[4];
-  const S t337 = S(4e-05) * qd[3] * s4 * s5 + c4 * t336;
-  const S t338 = c3 * qd[2] * t332 + c3 * t335 + s3 * t337 - S(4e-05) * c5 * qd[2] * s3;
-  const S t339 = c3 * t337 - S(4e-05) * c3 * c5 * qd[2] - qd[2] * s3 * t332 - s3 * t335;
-  const S t340 = c2 * qd[1] * t334 + c2 * t338 + s2 * t339 - qd[1] * s2 * t333;
-  const S t341 = qd[0] * t38 + t132 - S(0.4318) * qd[0] * t40 - S(0.4318) * t134;
-  const S t342 = (qd[0] * t39 + t133) * c2 - s2 * t341;
-  const S t343 = S(0.09744) * t70 + S(0.336) * t47 + S(0.4318) * c4 * qd[3] * t30 + S(0.4318) * c4 * t79 + S(0.4318) * s4 * t76 + c4 * qd[3] * t29 + qd[3] * s4 * t27 + s4 * t75 - S(0.4318) * qd[3] * s4 * t33 - c4 * t73;
-  const S t344 = ((S(0.0203) * c3 + S(0.4318)) * c3 + S(0.0203) * s3 * s3) * t81 + ((S(0.0203) * c3 + S(0.4318)) * s3 - S(0.0203) * c3 * s3) * t83 + S(0.4318) * c3 * qd[2] * t37 - ((S(0.0406) * c3 + S(0.4318)) * qd[2] * s3 - S(0.0406) * c3 * qd[2] * s3) * t35 - S(0.023751) * t41 - S(0.269178) * t43 - t343;
-  const S t345 = c2 * qd[0] * t166 - (S(0.4318) * qd[0] * t151 + qd[0] * t165) * s2;
-  const S t346 = S(0.09744) * t192 + S(0.336) * t170 + S(0.4318) * c4 * qd[3] * t146 + S(0.4318) * c4 * t201 + S(0.4318) * s4 * t198 + c4 * qd[3] * t161 + qd[3] * s4 * t160 + s4 * t197 - S(0.4318) * qd[3] * s4 * t150 - c4 * t195;
-  const S t347 = ((S(0.0203) * c3 + S(0.4318)) * c3 + S(0.0203) * s3 * s3) * t203 + ((S(0.0203) * c3 + S(0.4318)) * s3 - S(0.0203) * c3 * s3) * t205 + S(0.023751) * t89 + S(0.4318) * c3 * qd[2] * t164 - ((S(0.0406) * c3 + S(0.4318)) * qd[2] * s3 - S(0.0406) * c3 * qd[2] * s3) * t163 - S(0.269178) * t87 - t346;
-  const S t348 = c2 * qd[0] * t228 - (S(0.4318) * qd[0] * t216 + qd[0] * t227) * s2;
-  const S t349 = S(0.09744) * t253 + S(0.336) * t247 + S(0.4318) * c4 * qd[3] * t212 + S(0.4318) * c4 * t245 + S(0.4318) * s4 * t241 + c4 * qd[3] * t223 + qd[3] * s4 * t222 + s4 * t256 - S(0.4318) * qd[3] * s4 * t215 - c4 * t255;
-  const S t350 = ((S(0.0203) * c3 + S(0.4318)) * c3 + S(0.0203) * s3 * s3) * t258 + ((S(0.0203) * c3 + S(0.4318)) * s3 - S(0.0203) * c3 * s3) * t259 + (S(0.0406) * s3 * t129 + S(0.4318) * t131) * c3 + S(0.4318) * c3 * qd[2] * t226 - ((S(0.0406) * c3 + S(0.4318)) * qd[2] * s3 - S(0.0406) * c3 * qd[2] * s3) * t225 - (S(0.0406) * c3 + S(0.4318)) * s3 * t129 - t349;
-  const S t351 = c2 * qd[0] * t277 - (S(0.4318) * qd[0] * t268 + qd[0] * t276) * s2;
-  const S t352 = (S(0.4318) * t124 + t123) * c4 + S(0.4318) * c4 * qd[3] * t265 + S(0.4318) * c4 * t287 + S(0.4318) * s4 * t284 + c4 * qd[3] * t272 + s4 * t296 - (S(0.4318) * t127 - t121) * s4 - S(0.4318) * qd[3] * s4 * t267 - c4 * t295 - qd[3] * s4 * t271;
-  const S t353 = ((S(0.0203) * c3 + S(0.4318)) * c3 + S(0.0203) * s3 * s3) * t298 + ((S(0.0203) * c3 + S(0.4318)) * s3 - S(0.0203) * c3 * s3) * t299 + S(0.4318) * c3 * qd[2] * t275 - ((S(0.0406) * c3 + S(0.4318)) * qd[2] * s3 - S(0.0406) * c3 * qd[2] * s3) * t274 - t352;
-  const S t354 = c2 * qd[0] * t311 - (S(0.4318) * qd[0] * t305 + qd[0] * t310) * s2;
-  const S t355 = S(0.4318) * c4 * t318 + S(0.4318) * s4 * t316 + c4 * t324 + s4 * t325 - S(0.4318) * qd[3] * s4 * t304 - qd[3] * s4 * t306;
-  const S t356 = ((S(0.0203) * c3 + S(0.4318)) * c3 + S(0.0203) * s3 * s3) * t327 + ((S(0.0203) * c3 + S(0.4318)) * s3 - S(0.0203) * c3 * s3) * t328 + S(0.4318) * c3 * qd[2] * t309 - ((S(0.0406) * c3 + S(0.4318)) * qd[2] * s3 - S(0.0406) * c3 * qd[2] * s3) * t308 - t355;
-  const S t357 = c2 * qd[0] * t334 - qd[0] * s2 * t333;
-  const S t358 = s4 * t336 - S(4e-05) * c4 * qd[3] * s5;
-  const S t359 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t87) * t35 + t34 * t87 - (S(0.0203) * t130 + S(0.15005) * t131 + t117) * s2 - (S(0.15005) * t129 - t128) * c2 - (S(0.15005) * t89 - S(0.4318) * qd[1]) * t37 - S(0.0203) * t36 * t89 - t23 * t89;
-  const S t360 = (S(0.0203) * t130 + S(0.15005) * t131 + t117) * c2 + (S(0.0406) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * t35 + S(0.0203) * t36 * t87 + S(0.15005) * t37 * t87 + t23 * t87 + t34 * t89 - (S(0.15005) * t129 - t128) * s2;
-  const S t361 = S(0.0203) * t81 + s3 * t360 - c3 * t359 - t343;
-  const S t362 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t87) * t163 + S(0.0406) * s3 * t129 + S(0.4318) * t131 + t162 * t87 - (S(0.15005) * t89 - S(0.4318) * qd[1]) * t164 - S(0.0203) * t151 * t89 - t157 * t89;
-  const S t363 = (S(0.0406) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * t163 + (S(0.0406) * c3 + S(0.4318)) * t129 + S(0.0203) * t151 * t87 + S(0.15005) * t164 * t87 + t157 * t87 + t162 * t89;
-  const S t364 = S(0.0203) * t203 + s3 * t363 - c3 * t362 - t346;
-  const S t365 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t87) * t225 + t224 * t87 - (S(0.15005) * t89 - S(0.4318) * qd[1]) * t226 - S(0.0203) * t216 * t89 - t220 * t89;
-  const S t366 = (S(0.0406) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * t225 + S(0.0203) * t216 * t87 + S(0.15005) * t226 * t87 + t220 * t87 + t224 * t89;
-  const S t367 = S(0.0203) * t258 + s3 * t366 - c3 * t365 - t349;
-  const S t368 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t87) * t274 + t273 * t87 - (S(0.15005) * t89 - S(0.4318) * qd[1]) * t275 - S(0.0203) * t268 * t89 - t270 * t89;
-  const S t369 = (S(0.0406) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * t274 + S(0.0203) * t268 * t87 + S(0.15005) * t275 * t87 + t270 * t87 + t273 * t89;
-  const S t370 = S(0.0203) * t298 + s3 * t369 - c3 * t368 - t352;
-  const S t371 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t87) * t308 + t307 * t87 - (S(0.15005) * t89 - S(0.4318) * qd[1]) * t309 - S(0.0203) * t305 * t89;
-  const S t372 = (S(0.0406) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t89) * t308 + S(0.0203) * t305 * t87 + S(0.15005) * t309 * t87 + t307 * t89;
-  const S t373 = S(0.0203) * t327 + s3 * t372 - c3 * t371 - t355;
-  const S t374 = -(S(4e-05) * c5 * t87 + t332 * t89) * s3 - (S(4e-05) * c5 * t89 - t332 * t87) * c3;
-  const S t375 = (S(0.4318) * t93 + t92) * t30 + t124 * t2 + t127 * t4 + t27 * t96 + t29 * t93 - (S(0.4318) * t127 - t121) * t5 - (S(0.4318) * t96 - t95) * t33;
-  const S t376 = (S(0.4318) * t124 + t123) * t5 + (S(0.4318) * t93 + t92) * t33 + (S(0.4318) * t96 - t95) * t30 + t127 * t2 + t29 * t96 - t124 * t4 - t27 * t93;
-  const S t377 = (S(0.4318) * t93 + t92) * t146 + t124 * t135 + t160 * t96 + t161 * t93 - (S(0.4318) * t96 - t95) * t150 - S(0.4318) * t124 - t123;
-  const S t378 = (S(0.4318) * t93 + t92) * t150 + (S(0.4318) * t96 - t95) * t146 + t121 + t127 * t135 + t161 * t96 - S(0.4318) * t127 - t160 * t93;
-  const S t379 = (S(0.4318) * t93 + t92) * t212 + t222 * t96 + t223 * t93 - (S(0.4318) * t96 - t95) * t215 - S(0.4318) * t124 - t123;
-  const S t380 = (S(0.4318) * t93 + t92) * t215 + (S(0.4318) * t96 - t95) * t212 + t121 + t223 * t96 - S(0.4318) * t127 - t222 * t93;
-  const S t381 = (S(0.4318) * t93 + t92) * t265 + t272 * t93 - (S(0.4318) * t96 - t95) * t267 - t271 * t96;
-  const S t382 = (S(0.4318) * t93 + t92) * t267 + (S(0.4318) * t96 - t95) * t265 + t271 * t93 + t272 * t96;
-  const S t383 = -(S(0.4318) * t96 - t95) * t304 - t306 * t96;
-  const S t384 = (S(0.4318) * t93 + t92) * t304 + t306 * t93;
-  const S t385 = S(4e-05) * s4 * s5 * t96 - S(4e-05) * c4 * s5 * t93;
-  const S t386 = t1 * t115 + t107 * t32 + t126 * t13 + t21 * t98 - S(0.00034) * t8 * t99 - S(0.43) * t108 * t31 - S(0.43) * t125 * t14 - t101 * t7;
-  const S t387 = S(0.00034) * t8 * t98 + S(0.43) * t107 * t31 + S(0.43) * t125 * t13 + t1 * t101 + t108 * t32 + t115 * t7 + t126 * t14 + t21 * t99;
-  const S t388 = s4 * t101 + t107 * t149 + t126 * t139 + t156 * t98 - S(0.00034) * t153 * t99 - S(0.43) * t108 * t148 - S(0.43) * t125 * t140;
-  const S t389 = S(0.00034) * t153 * t98 + S(0.43) * t107 * t148 + S(0.43) * t125 * t139 + t108 * t149 + t126 * t140 + t156 * t99 - s4 * t115;
-  const S t390 = S(0.0203) * t126 + S(0.185674) * c4 * t125 + s4 * t101 + t107 * t214 + t219 * t98 - S(0.00034) * t153 * t99 - S(0.43) * t108 * t213;
-  const S t391 = S(0.00034) * t153 * t98 + S(0.008729) * t125 + S(0.43) * t107 * t213 + t108 * t214 + t219 * t99 - S(0.4318) * c4 * t126 - s4 * t115;
-  const S t392 = t107 * t266 + t115 + t269 * t98 - S(0.00034) * c5 * t99;
-  const S t393 = S(0.00034) * c5 * t98 + t101 + t108 * t266 + t269 * t99;
-  const S t394 = c5 * t107 * t303 - s5 * t108 * t303;
-  const S t395 = -S(4e-05) * c5 * t99 - S(4e-05) * s5 * t98;
-  const S t396 = t104 * t20 - S(0.09) * t106 * t16 - S(0.09) * t109 * t19 - S(0.09) * t110 * t12 - S(0.09) * t113 * t15 - t10 * t114 - t102 * t17 - t111 * t9;
-  const S t397 = S(0.09) * t109 * t16 + S(0.09) * t110 * t15 + t102 * t20 + t104 * t17 + t114 * t9 - S(0.09) * t106 * t19 - S(0.09) * t113 * t12 - t10 * t111;
-  const S t398 = S(4e-05) * t52 + s6 * t397 - c6 * t396;
-  const S t399 = t104 * t155 - S(0.09) * t106 * t142 - S(0.09) * t109 * t144 - S(0.09) * t110 * t136 - S(0.09) * t113 * t141 - c4 * t114 - t102 * t154 - t111 * t137;
-  const S t400 = S(0.09) * t109 * t142 + S(0.09) * t110 * t141 + t102 * t155 + t104 * t154 + t114 * t137 - S(0.09) * t106 * t144 - S(0.09) * t113 * t136 - c4 * t111;
-  const S t401 = S(4e-05) * t174 + s6 * t400 - c6 * t399;
-  const S t402 = S(0.038862) * s4 * t110 + t104 * t218 - S(0.09) * t106 * t210 - S(0.09) * t109 * t211 - S(0.09) * t113 * t209 - c4 * t114 - t102 * t217 - t111 * t137;
-  const S t403 = S(0.038862) * s4 * t113 + S(0.09) * t109 * t210 + S(0.09) * t110 * t209 + t102 * t218 + t104 * t217 + t114 * t137 - S(0.09) * t106 * t211 - c4 * t111;
-  const S t404 = S(4e-05) * t174 + s6 * t403 - c6 * t402;
-  const S t405 = S(0.00024216) * t104 * t264 + S(0.00288) * t109 * t264 - S(0.00024216) * t102 * t263 - S(0.00288) * t106 * t263 - s5 * t111;
-  const S t406 = S(0.00024216) * t102 * t264 + S(0.00024216) * t104 * t263 + S(0.00288) * t106 * t264 + S(0.00288) * t109 * t263 + s5 * t114;
-  const S t407 = S(4e-05) * t289 + s6 * t406 - c6 * t405;
-  const S t408 = S(0.00024216) * c6 * t102 + S(0.00288) * c6 * t106 - S(0.00024216) * s6 * t104 - S(0.00288) * s6 * t109 - t114;
-  const S t409 = -S(0.00024216) * c6 * t104 - S(0.00024216) * s6 * t102 - S(0.00288) * c6 * t109 - S(0.00288) * s6 * t106 - t111;
-  const S t410 = s6 * t409 - S(4e-05) * t102 - c6 * t408;
+  const S t0 = c2 * c3 - s2 * s3;
+  const S t1 = S(0.0203) * c2 * c3 + S(0.4318) * c2 - S(0.0203) * s2 * s3;
+  const S t2 = c2 * s3 + c3 * s2;
+  const S t3 = S(4.8) * t1 - S(0.09744) * t0 - S(0.336) * t2;
+  const S t4 = s4 * t2;
+  const S t5 = S(0.15005) * c2 * c3 - S(0.15005) * s2 * s3;
+  const S t6 = c4 * t5 + s4 * t1 - S(0.4318) * s4 * t2;
+  const S t7 = -S(0.15005) * c2 * s3 - S(0.15005) * c3 * s2;
+  const S t8 = c5 * t7 - s5 * t6;
+  const S t9 = c5 * t6 + s5 * t7;
+  const S t10 = c4 * t2;
+  const S t11 = c5 * t10 + s5 * t0;
+  const S t12 = -c6 * t4 - s6 * t11;
+  const S t13 = S(0.4318) * c4 * t2 + s4 * t5 - c4 * t1;
+  const S t14 = c6 * t9 - s6 * t13;
+  const S t15 = S(0.00288) * t12 + S(0.09) * t14;
+  const S t16 = c6 * t11 - s6 * t4;
+  const S t17 = -c6 * t13 - s6 * t9;
+  const S t18 = S(0.09) * t17 - S(0.00288) * t16;
+  const S t19 = S(0.34) * t9 + c6 * t15 - s6 * t18;
+  const S t20 = S(0.82) * t6 + c5 * t19 - S(0.01558) * t4 - S(0.43) * s5 * t8;
+  const S t21 = c6 * t18 + s6 * t15 - S(0.34) * t13;
+  const S t22 = S(0.01558) * t10 + S(0.82) * t13 - t21;
+  const S t23 = s4 * t20 - c4 * t22;
+  const S t24 = t23 + t3;
+  const S t25 = S(0.0068208) * t0 + S(0.090474288) * t2 - S(0.06768) * t7 - S(0.336) * t1;
+  const S t26 = c5 * t0 - s5 * t10;
+  const S t27 = S(0.00024216) * t16 - S(0.00288) * t17;
+  const S t28 = S(0.00024216) * t12 + S(0.00288) * t14;
+  const S t29 = S(0.0003) * t11 + c6 * t27 - s6 * t28;
+  const S t30 = S(0.00209602) * t10 + S(0.01558) * t13 + c5 * t29 - S(0.00034) * s5 * t26;
+  const S t31 = c6 * t28 + s6 * t27 - S(0.0004) * t4;
+  const S t32 = S(0.00209602) * t4 - S(0.01558) * t6 - t31;
+  const S t33 = c4 * t30 + s4 * t32 + t25 - S(0.4318) * t23;
+  const S t34 = S(0.0068208) * t2 + S(0.01543232) * t0 + S(0.06768) * t5 - S(0.09744) * t1;
+  const S t35 = S(0.00034) * c5 * t26 + S(0.0013) * t0 + s5 * t29;
+  const S t36 = t34 + t35;
+  const S t37 = S(0.06768) * t0 + S(4.8) * t5 + c4 * t20 + s4 * t22;
+  const S t38 = S(0.43) * c5 * t8 + S(0.82) * t7 + s5 * t19;
+  const S t39 = S(4.8) * t7 + t38 - S(0.06768) * t2;
+  const S t40 = S(1.03118515) * s2 + c3 * t33 - S(0.0070992) * c2 - S(0.0203) * s3 * t24 - S(0.15005) * c3 * t39 - S(0.15005) * s3 * t37 - s3 * t36;
+  const S t41 = S(0.0203) * c3 * t24 + S(0.03798072) * s2 + S(0.15005) * c3 * t37 + S(0.99411059) * c2 + c3 * t36 + s3 * t33 - S(0.15005) * s3 * t39;
+  const S t42 = S(0.1044) * c2 * qd[1] + S(1.1832) * qd[1] * s2;
+  const S t43 = -c2 * qd[1] * s3 - c2 * qd[2] * s3 - c3 * qd[1] * s2 - c3 * qd[2] * s2;
+  const S t44 = -(S(0.0203) * c3 + S(0.4318)) * qd[1] * s2 - S(0.0203) * c2 * qd[1] * s3 - S(0.0203) * c2 * qd[2] * s3 - S(0.0203) * c3 * qd[2] * s2;
+  const S t45 = c2 * c3 * qd[1] + c2 * c3 * qd[2] - qd[1] * s2 * s3 - qd[2] * s2 * s3;
+  const S t46 = S(4.8) * t44 - S(0.09744) * t43 - S(0.336) * t45;
+  const S t47 = c4 * qd[3] * t2 + s4 * t45;
+  const S t48 = -S(0.15005) * c2 * qd[1] * s3 - S(0.15005) * c2 * qd[2] * s3 - S(0.15005) * c3 * qd[1] * s2 - S(0.15005) * c3 * qd[2] * s2;
+  const S t49 = c4 * t48 + s4 * t44 - (S(0.4318) * t2 - t1) * c4 * qd[3] - S(0.4318) * s4 * t45 - qd[3] * s4 * t5;
+  const S t50 = S(0.15005) * qd[1] * s2 * s3 + S(0.15005) * qd[2] * s2 * s3 - S(0.15005) * c2 * c3 * qd[1] - S(0.15005) * c2 * c3 * qd[2];
+  const S t51 = c5 * t50 - c5 * qd[4] * t6 - qd[4] * s5 * t7 - s5 * t49;
+  const S t52 = c5 * qd[4] * t7 + c5 * t49 + s5 * t50 - qd[4] * s5 * t6;
+  const S t53 = c4 * t45 - qd[3] * s4 * t2;
+  const S t54 = c5 * qd[4] * t0 + c5 * t53 + s5 * t43 - qd[4] * s5 * t10;
+  const S t55 = qd[5] * s6 * t4 - c6 * qd[5] * t11 - c6 * t47 - s6 * t54;
+  const S t56 = S(0.4318) * c4 * t45 + c4 * qd[3] * t5 + s4 * t48 - (S(0.4318) * t2 - t1) * qd[3] * s4 - c4 * t44;
+  const S t57 = c6 * t52 - c6 * qd[5] * t13 - qd[5] * s6 * t9 - s6 * t56;
+  const S t58 = S(0.00288) * t55 + S(0.09) * t57;
+  const S t59 = c6 * t54 - c6 * qd[5] * t4 - qd[5] * s6 * t11 - s6 * t47;
+  const S t60 = qd[5] * s6 * t13 - c6 * qd[5] * t9 - c6 * t56 - s6 * t52;
+  const S t61 = S(0.09) * t60 - S(0.00288) * t59;
+  const S t62 = c6 * t58 - c6 * qd[5] * t18 - qd[5] * s6 * t15 - s6 * t61;
+  const S t63 = S(0.34) * t52 + t62;
+  const S t64 = c5 * t63 - S(0.43) * c5 * qd[4] * t8 - S(0.43) * s5 * t51 - qd[4] * s5 * t19;
+  const S t65 = S(0.82) * t49 + t64 - S(0.01558) * t47;
+  const S t66 = c6 * qd[5] * t15 + c6 * t61 + s6 * t58 - qd[5] * s6 * t18;
+  const S t67 = S(0.01558) * t53 + S(1.16) * t56 - t66;
+  const S t68 = c4 * qd[3] * t20 + qd[3] * s4 * t22 + s4 * t65 - c4 * t67;
+  const S t69 = t46 + t68;
+  const S t70 = S(0.0070992) * qd[1] * s2 + S(1.03118515) * c2 * qd[1];
+  const S t71 = S(0.0068208) * t43 + S(0.090474288) * t45 - S(0.06768) * t50 - S(0.336) * t44;
+  const S t72 = c5 * t43 - c5 * qd[4] * t10 - qd[4] * s5 * t0 - s5 * t53;
+  const S t73 = S(0.00024216) * t59 - S(0.00288) * t60;
+  const S t74 = S(0.00024216) * t55 + S(0.00288) * t57;
+  const S t75 = S(0.0003) * t54 + c6 * t73 - c6 * qd[5] * t28 - qd[5] * s6 * t27 - s6 * t74;
+  const S t76 = S(0.00209602) * t53 + S(0.01558) * t56 + c5 * t75 - S(0.00034) * c5 * qd[4] * t26 - S(0.00034) * s5 * t72 - qd[4] * s5 * t29;
+  const S t77 = c6 * qd[5] * t27 + c6 * t74 + s6 * t73 - S(0.0004) * t47 - qd[5] * s6 * t28;
+  const S t78 = (S(0.00209602) * t47 - S(0.01558) * t49 - t77) * s4 + c4 * qd[3] * t32 + c4 * t76 + t71 - S(0.4318) * t68 - qd[3] * s4 * t30;
+  const S t79 = S(0.0068208) * t45 + S(0.01543232) * t43 + S(0.06768) * t48 - S(0.09744) * t44;
+  const S t80 = S(0.00034) * c5 * t72 + S(0.0013) * t43 + c5 * qd[4] * t29 + s5 * t75 - S(0.00034) * qd[4] * s5 * t26;
+  const S t81 = t79 + t80;
+  const S t82 = c4 * qd[3] * t22 + c4 * t65 + s4 * t67 - qd[3] * s4 * t20;
+  const S t83 = S(0.06768) * t43 + S(4.8) * t48 + t82;
+  const S t84 = S(0.43) * c5 * t51 + c5 * qd[4] * t19 + s5 * t63 - S(0.43) * qd[4] * s5 * t8;
+  const S t85 = S(5.62) * t50 + t84 - S(0.06768) * t45;
+  const S t86 = c3 * qd[2] * t37 + c3 * t85 + s3 * t83 - qd[2] * s3 * t39;
+  const S t87 = c3 * t78 + t70 - (S(0.0203) * t24 + t36) * c3 * qd[2] - S(0.0203) * s3 * t69 - S(0.15005) * t86 - qd[2] * s3 * t33 - s3 * t81;
+  const S t88 = S(0.03798072) * c2 * qd[1] - S(0.99411059) * qd[1] * s2;
+  const S t89 = c3 * t83 - c3 * qd[2] * t39 - qd[2] * s3 * t37 - s3 * t85;
+  const S t90 = S(0.0203) * c3 * t69 + S(0.15005) * t89 + c3 * qd[2] * t33 + c3 * t81 + s3 * t78 + t88 - (S(0.0203) * t24 + t36) * qd[2] * s3;
+  const S t91 = (S(0.04507992) * s2 - S(0.4318) * t24 - S(0.51090576) * c2 - t41) * qd[1] * s2 + c2 * qd[1] * t40 + c2 * t90 + s2 * t87 - S(0.4318) * (t42 - t69) * c2;
+  const S t92 = -S(9.81) * c2 * s3 - S(9.81) * c3 * s2;
+  const S t93 = c4 * t92;
+  const S t94 = S(9.81) * s2 * s3 - S(9.81) * c2 * c3;
+  const S t95 = c5 * t94 - s5 * t93;
+  const S t96 = c5 * t93 + s5 * t94;
+  const S t97 = s4 * t92;
+  const S t98 = c6 * t96 - s6 * t97;
+  const S t99 = -c6 * t97 - s6 * t96;
+  const S t100 = S(0.09) * s6 * t99 - S(0.09) * c6 * t98;
+  const S t101 = t100 - S(0.34) * t96;
+  const S t102 = S(0.43) * s5 * t95 + c5 * t101 - S(0.82) * t93;
+  const S t103 = -S(0.09) * c6 * t99 - S(0.09) * s6 * t98;
+  const S t104 = -S(1.16) * t97 - t103;
+  const S t105 = s4 * t102 - c4 * t104;
+  const S t106 = S(0.00288) * c6 * t99 + S(0.00288) * s6 * t98;
+  const S t107 = c5 * t106 - S(0.01558) * t97;
+  const S t108 = S(0.00288) * s6 * t99 - S(0.00288) * c6 * t98;
+  const S t109 = S(0.01558) * t93 - t108;
+  const S t110 = S(0.06768) * t94 + c4 * t107 + s4 * t109 - S(0.4318) * t105;
+  const S t111 = s5 * t106 - S(0.06768) * t92;
+  const S t112 = c4 * t102 + s4 * t104 - S(4.8) * t92;
+  const S t113 = s5 * t101 - S(0.43) * c5 * t95 - S(0.82) * t94;
+  const S t114 = t113 - S(4.8) * t94;
+  const S t115 = c3 * t114 + s3 * t112;
+  const S t116 = c3 * t110 - S(0.0203) * s3 * t105 - S(0.15005) * t115 - S(38.832885) * c2 - s3 * t111;
+  const S t117 = c3 * t112 - s3 * t114;
+  const S t118 = S(0.0203) * c3 * t105 + S(0.15005) * t117 + S(38.832885) * s2 + c3 * t111 + s3 * t110;
+  const S t119 = c4 * t94;
+  const S t120 = -c5 * t92 - s5 * t119;
+  const S t121 = c5 * t119 - s5 * t92;
+  const S t122 = s4 * t94;
+  const S t123 = c6 * t121 - s6 * t122;
+  const S t124 = -c6 * t122 - s6 * t121;
+  const S t125 = S(0.09) * s6 * t124 - S(0.09) * c6 * t123;
+  const S t126 = t125 - S(0.34) * t121;
+  const S t127 = S(0.43) * s5 * t120 + c5 * t126 - S(0.82) * t119;
+  const S t128 = -S(0.09) * c6 * t124 - S(0.09) * s6 * t123;
+  const S t129 = -S(1.16) * t122 - t128;
+  const S t130 = s4 * t127 - c4 * t129;
+  const S t131 = S(0.00288) * c6 * t124 + S(0.00288) * s6 * t123;
+  const S t132 = c5 * t131 - S(0.01558) * t122;
+  const S t133 = S(0.00288) * s6 * t124 - S(0.00288) * c6 * t123;
+  const S t134 = S(0.01558) * t119 - t133;
+  const S t135 = c4 * t132 + s4 * t134 - S(0.06768) * t92 - S(0.4318) * t130;
+  const S t136 = s5 * t131;
+  const S t137 = t136 - S(0.06768) * t94;
+  const S t138 = c4 * t127 + s4 * t129;
+  const S t139 = t138 - S(4.8) * t94;
+  const S t140 = S(0.82) * t92 + s5 * t126 - S(0.43) * c5 * t120;
+  const S t141 = S(4.8) * t92 + t140;
+  const S t142 = S(38.832885) * s2 + c3 * t135 - S(0.0203) * s3 * t130 - S(0.15005) * c3 * t141 - S(0.15005) * s3 * t139 - s3 * t137;
+  const S t143 = S(0.0203) * c3 * t130 + S(0.15005) * c3 * t139 + S(38.832885) * c2 + c3 * t137 + s3 * t135 - S(0.15005) * s3 * t141;
+  const S t144 = S(0.4318) * c2 * t130 + c2 * t116 + c2 * t143 + s2 * t142 - (S(0.4318) * t105 + t118) * s2;
+  const S t145 = -S(0.4318) * c2 * qd[0];
+  const S t146 = qd[0] * s2;
+  const S t147 = c2 * qd[0];
+  const S t148 = S(0.1044) * t146 + S(17.4) * t145 + S(6.33012) * t147;
+  const S t149 = S(0.0203) * c3 * t147 - S(0.0203) * s3 * t146 - t145;
+  const S t150 = c3 * t146 + s3 * t147;
+  const S t151 = c3 * t147 - s3 * t146;
+  const S t152 = S(4.8) * t149 - S(0.09744) * t151 - S(0.336) * t150;
+  const S t153 = -qd[1] - qd[2];
+  const S t154 = s4 * t150 - c4 * t153;
+  const S t155 = S(0.4318) * qd[1] + S(9.81) * c2;
+  const S t156 = (S(0.0203) * c3 * qd[1] + t155 - S(0.15005) * t146) * s3 - (S(0.0203) * qd[1] * s3 - S(0.15005) * t147 - S(9.81) * s2) * c3;
+  const S t157 = (S(0.4318) * t153 + t156) * c4 - (S(0.4318) * t150 - t149) * s4;
+  const S t158 = S(0.82) * t157 - S(0.01558) * t154;
+  const S t159 = (S(0.0203) * c3 * qd[1] + t155 - S(0.15005) * t146) * c3 + (S(0.0203) * qd[1] * s3 - S(0.15005) * t147 - S(9.81) * s2) * s3;
+  const S t160 = S(0.0203) * qd[2] + t159;
+  const S t161 = c5 * t157 + s5 * t160;
+  const S t162 = c4 * t150 + s4 * t153;
+  const S t163 = qd[3] + t151;
+  const S t164 = c5 * t162 + s5 * t163;
+  const S t165 = -qd[4] - t154;
+  const S t166 = c6 * t165 - s6 * t164;
+  const S t167 = (S(0.4318) * t150 - t149) * c4 + (S(0.4318) * t153 + t156) * s4;
+  const S t168 = c6 * t161 - s6 * t167;
+  const S t169 = S(0.00288) * t166 + S(0.09) * t168;
+  const S t170 = c6 * t164 + s6 * t165;
+  const S t171 = -c6 * t167 - s6 * t161;
+  const S t172 = S(0.09) * t171 - S(0.00288) * t170;
+  const S t173 = S(0.34) * t161 + c6 * t169 - s6 * t172;
+  const S t174 = c5 * t160 - s5 * t157;
+  const S t175 = c5 * t173 + t158 - S(0.43) * s5 * t174;
+  const S t176 = S(0.01558) * t162 + S(0.82) * t167;
+  const S t177 = c6 * t172 + s6 * t169 - S(0.34) * t167;
+  const S t178 = t176 - t177;
+  const S t179 = s4 * t175 - c4 * t178;
+  const S t180 = t152 + t179;
+  const S t181 = S(0.03798072) * t147 + S(0.1044) * t145 + S(1.03118515) * t146 + S(1.4401023) * qd[1] - S(3.9585) * t155;
+  const S t182 = S(0.0068208) * t151 + S(0.090474288) * t150 - S(0.001373904) * t153 - S(0.06768) * t160 - S(0.336) * t149;
+  const S t183 = c5 * t163 - s5 * t162;
+  const S t184 = S(0.00034) * t183 + S(4e-05) * qd[5];
+  const S t185 = S(0.00209602) * t162 + S(0.01558) * t167;
+  const S t186 = S(0.00024216) * t170 - S(0.00288) * t171;
+  const S t187 = S(0.00024216) * t166 + S(0.00288) * t168;
+  const S t188 = S(0.0003) * t164 + c6 * t186 - s6 * t187;
+  const S t189 = c5 * t188 + t185 - s5 * t184;
+  const S t190 = S(0.00209602) * t154 - S(0.01558) * t157;
+  const S t191 = S(0.0004) * t165 + c6 * t187 + s6 * t186;
+  const S t192 = t190 - t191;
+  const S t193 = c4 * t189 + s4 * t192 + t182 - S(0.4318) * t179;
+  const S t194 = S(0.0047376) * t153 + S(0.0068208) * t150 + S(0.01543232) * t151 + S(0.06768) * t156 - S(0.09744) * t149;
+  const S t195 = S(0.0013) * t163 + c5 * t184 + s5 * t188;
+  const S t196 = t194 + t195;
+  const S t197 = S(0.06768) * t151 + S(0.336) * t153 + S(4.8) * t156;
+  const S t198 = c4 * t175 + s4 * t178 + t197;
+  const S t199 = S(0.09744) * t153 + S(4.8) * t160 - S(0.06768) * t150;
+  const S t200 = S(0.43) * c5 * t174 + S(0.82) * t160 + s5 * t173;
+  const S t201 = t199 + t200;
+  const S t202 = c3 * t201 + s3 * t198;
+  const S t203 = c3 * t193 + t181 - S(0.0203) * s3 * t180 - S(0.15005) * t202 - s3 * t196;
+  const S t204 = S(0.03798072) * t146 + S(3.727456406) * t147 + S(38.832885) * s2 + S(6.33012) * t145 - S(0.023751) * qd[1];
+  const S t205 = c3 * t198 - s3 * t201;
+  const S t206 = S(0.0203) * c3 * t180 + S(0.15005) * t205 + c3 * t196 + s3 * t193 + t204;
+  const S t207 = S(0.4318) * qd[0] * s2;
+  const S t208 = S(0.1044) * t147 + S(17.4) * t207 - S(6.33012) * t146;
+  const S t209 = -S(0.0203) * c3 * t146 - S(0.0203) * s3 * t147 - t207;
+  const S t210 = S(0.09744) * t150 + S(4.8) * t209 - S(0.336) * t151;
+  const S t211 = s4 * t151;
+  const S t212 = S(9.81) * c2 * c3 - S(0.15005) * c3 * t146 - S(0.15005) * s3 * t147 - S(9.81) * s2 * s3;
+  const S t213 = c4 * t212 + s4 * t209 - S(0.4318) * s4 * t151;
+  const S t214 = S(0.15005) * s3 * t146 - S(0.15005) * c3 * t147 - S(9.81) * c2 * s3 - S(9.81) * c3 * s2;
+  const S t215 = c5 * t213 + s5 * t214;
+  const S t216 = c4 * t151;
+  const S t217 = c5 * t216 - s5 * t150;
+  const S t218 = -c6 * t211 - s6 * t217;
+  const S t219 = S(0.4318) * c4 * t151 + s4 * t212 - c4 * t209;
+  const S t220 = c6 * t215 - s6 * t219;
+  const S t221 = S(0.00288) * t218 + S(0.09) * t220;
+  const S t222 = c6 * t217 - s6 * t211;
+  const S t223 = -c6 * t219 - s6 * t215;
+  const S t224 = S(0.09) * t223 - S(0.00288) * t222;
+  const S t225 = S(0.34) * t215 + c6 * t221 - s6 * t224;
+  const S t226 = c5 * t214 - s5 * t213;
+  const S t227 = S(0.82) * t213 + c5 * t225 - S(0.01558) * t211 - S(0.43) * s5 * t226;
+  const S t228 = c6 * t224 + s6 * t221 - S(0.34) * t219;
+  const S t229 = S(0.01558) * t216 + S(0.82) * t219 - t228;
+  const S t230 = s4 * t227 - c4 * t229;
+  const S t231 = t210 + t230;
+  const S t232 = S(0.1044) * t207 + S(1.03118515) * t147 + S(38.832885) * s2 - S(0.03798072) * t146;
+  const S t233 = S(0.090474288) * t151 - S(0.0068208) * t150 - S(0.06768) * t214 - S(0.336) * t209;
+  const S t234 = -c5 * t150 - s5 * t216;
+  const S t235 = S(0.00024216) * t222 - S(0.00288) * t223;
+  const S t236 = S(0.00024216) * t218 + S(0.00288) * t220;
+  const S t237 = S(0.0003) * t217 + c6 * t235 - s6 * t236;
+  const S t238 = S(0.00209602) * t216 + S(0.01558) * t219 + c5 * t237 - S(0.00034) * s5 * t234;
+  const S t239 = c6 * t236 + s6 * t235 - S(0.0004) * t211;
+  const S t240 = S(0.00209602) * t211 - S(0.01558) * t213 - t239;
+  const S t241 = c4 * t238 + s4 * t240 + t233 - S(0.4318) * t230;
+  const S t242 = S(0.0068208) * t151 + S(0.06768) * t212 - S(0.01543232) * t150 - S(0.09744) * t209;
+  const S t243 = S(0.00034) * c5 * t234 + s5 * t237 - S(0.0013) * t150;
+  const S t244 = t242 + t243;
+  const S t245 = c4 * t227 + s4 * t229;
+  const S t246 = S(4.8) * t212 + t245 - S(0.06768) * t150;
+  const S t247 = S(0.43) * c5 * t226 + S(0.82) * t214 + s5 * t225;
+  const S t248 = S(4.8) * t214 + t247 - S(0.06768) * t151;
+  const S t249 = c3 * t241 + t232 - S(0.0203) * s3 * t231 - S(0.15005) * c3 * t248 - S(0.15005) * s3 * t246 - s3 * t244;
+  const S t250 = S(0.03798072) * t147 + S(38.832885) * c2 + S(6.33012) * t207 - S(3.727456406) * t146;
+  const S t251 = S(0.0203) * c3 * t231 + S(0.15005) * c3 * t246 + c3 * t244 + s3 * t241 + t250 - S(0.15005) * s3 * t248;
+  const S t252 = (S(0.4318) * t148 - S(0.4318) * t180 - t206) * s2 + c2 * t203 + c2 * t251 + s2 * t249 - S(0.4318) * (t208 - t231) * c2;
+  const S t253 = t252 - t144;
+  const S t254 = S(0.4318) * c4 * s3 - S(0.4318) * c4;
+  const S t255 = S(0.0203) * c3 * c3 + S(0.0203) * s3 * s3 + S(0.4318) * c3;
+  const S t256 = c5 * t254 + s5 * t255;
+  const S t257 = -c5 * s4;
+  const S t258 = -c4 * c6 - s6 * t257;
+  const S t259 = S(0.4318) * s3 * s4 - S(0.4318) * s4;
+  const S t260 = c6 * t256 - s6 * t259;
+  const S t261 = S(0.00288) * t258 + S(0.09) * t260;
+  const S t262 = c6 * t257 - c4 * s6;
+  const S t263 = -c6 * t259 - s6 * t256;
+  const S t264 = S(0.09) * t263 - S(0.00288) * t262;
+  const S t265 = S(0.34) * t256 + c6 * t261 - s6 * t264;
+  const S t266 = c5 * t255 - s5 * t254;
+  const S t267 = S(0.82) * t254 + c5 * t265 - S(0.01558) * c4 - S(0.43) * s5 * t266;
+  const S t268 = c6 * t264 + s6 * t261 - S(0.34) * t259;
+  const S t269 = S(0.82) * t259 - S(0.01558) * s4 - t268;
+  const S t270 = s4 * t267 - c4 * t269;
+  const S t271 = s4 * s5;
+  const S t272 = S(0.00024216) * t262 - S(0.00288) * t263;
+  const S t273 = S(0.00024216) * t258 + S(0.00288) * t260;
+  const S t274 = S(0.0003) * t257 + c6 * t272 - s6 * t273;
+  const S t275 = S(0.01558) * t259 + c5 * t274 - S(0.00034) * s5 * t271 - S(0.00209602) * s4;
+  const S t276 = c6 * t273 + s6 * t272 - S(0.0004) * c4;
+  const S t277 = S(0.00209602) * c4 - S(0.01558) * t254 - t276;
+  const S t278 = S(0.001373904) + c4 * t275 + s4 * t277 - S(0.06768) * t255 - S(0.4318) * t270;
+  const S t279 = S(0.00034) * c5 * t271 + S(0.029224224) * s3 + s5 * t274 - S(0.0047376);
+  const S t280 = S(2.07264) * s3 + c4 * t267 + s4 * t269 - S(0.336);
+  const S t281 = S(0.43) * c5 * t266 + S(0.82) * t255 + s5 * t265;
+  const S t282 = S(4.8) * t255 + t281 - S(0.09744);
+  const S t283 = c3 * t282 + s3 * t280;
+  const S t284 = c3 * t278 - S(0.0203) * s3 * t270 - S(0.15005) * t283 - S(0.269178) - s3 * t279;
+  const S t285 = c3 * t280 - s3 * t282;
+  const S t286 = S(0.0203) * c3 * t270 + S(0.15005) * t285 + c3 * t279 + s3 * t278 - S(0.023751);
+  const S t287 = (S(0.4318) - S(0.4318) * s3) * qd[3] * s4 + S(0.4318) * c3 * c4 * qd[2];
+  const S t288 = S(0.0406) * c3 * qd[2] * s3 - (S(0.0406) * c3 + S(0.4318)) * qd[2] * s3;
+  const S t289 = c5 * qd[4] * t255 + c5 * t287 + s5 * t288 - qd[4] * s5 * t254;
+  const S t290 = qd[4] * s4 * s5 - c4 * c5 * qd[3];
+  const S t291 = c4 * qd[5] * s6 + c6 * qd[3] * s4 - c6 * qd[5] * t257 - s6 * t290;
+  const S t292 = S(0.4318) * c3 * qd[2] * s4 - (S(0.4318) - S(0.4318) * s3) * c4 * qd[3];
+  const S t293 = c6 * t289 - c6 * qd[5] * t259 - qd[5] * s6 * t256 - s6 * t292;
+  const S t294 = S(0.00288) * t291 + S(0.09) * t293;
+  const S t295 = c6 * t290 + qd[3] * s4 * s6 - c4 * c6 * qd[5] - qd[5] * s6 * t257;
+  const S t296 = qd[5] * s6 * t259 - c6 * qd[5] * t256 - c6 * t292 - s6 * t289;
+  const S t297 = S(0.09) * t296 - S(0.00288) * t295;
+  const S t298 = c6 * t294 - c6 * qd[5] * t264 - qd[5] * s6 * t261 - s6 * t297;
+  const S t299 = S(0.34) * t289 + t298;
+  const S t300 = c5 * t288 - c5 * qd[4] * t254 - qd[4] * s5 * t255 - s5 * t287;
+  const S t301 = c5 * t299 - S(0.43) * c5 * qd[4] * t266 - S(0.43) * s5 * t300 - qd[4] * s5 * t265;
+  const S t302 = S(0.01558) * qd[3] * s4 + S(0.82) * t287 + t301;
+  const S t303 = c6 * qd[5] * t261 + c6 * t297 + s6 * t294 - qd[5] * s6 * t264;
+  const S t304 = S(1.16) * t292 - S(0.01558) * c4 * qd[3] - t303;
+  const S t305 = c4 * qd[3] * t267 + qd[3] * s4 * t269 + s4 * t302 - c4 * t304;
+  const S t306 = c4 * qd[3] * s5 + c5 * qd[4] * s4;
+  const S t307 = S(0.00024216) * t295 - S(0.00288) * t296;
+  const S t308 = S(0.00024216) * t291 + S(0.00288) * t293;
+  const S t309 = S(0.0003) * t290 + c6 * t307 - c6 * qd[5] * t273 - qd[5] * s6 * t272 - s6 * t308;
+  const S t310 = S(0.01558) * t292 + c5 * t309 - S(0.00034) * c5 * qd[4] * t271 - S(0.00034) * s5 * t306 - S(0.00209602) * c4 * qd[3] - qd[4] * s5 * t274;
+  const S t311 = S(0.0004) * qd[3] * s4 + c6 * qd[5] * t272 + c6 * t308 + s6 * t307 - qd[5] * s6 * t273;
+  const S t312 = -S(0.00209602) * qd[3] * s4 - S(0.01558) * t287 - t311;
+  const S t313 = c4 * qd[3] * t277 + c4 * t310 + s4 * t312 - S(0.06768) * t288 - S(0.4318) * t305 - qd[3] * s4 * t275;
+  const S t314 = S(0.00034) * c5 * t306 + c5 * qd[4] * t274 + s5 * t309 - S(0.00034) * qd[4] * s5 * t271;
+  const S t315 = S(0.029224224) * c3 * qd[2] + t314;
+  const S t316 = c4 * qd[3] * t269 + c4 * t302 + s4 * t304 - qd[3] * s4 * t267;
+  const S t317 = S(2.07264) * c3 * qd[2] + t316;
+  const S t318 = S(0.43) * c5 * t300 + c5 * qd[4] * t265 + s5 * t299 - S(0.43) * qd[4] * s5 * t266;
+  const S t319 = S(5.62) * t288 + t318;
+  const S t320 = c3 * qd[2] * t280 + c3 * t319 + s3 * t317 - qd[2] * s3 * t282;
+  const S t321 = c3 * t313 - (S(0.0203) * t270 + t279) * c3 * qd[2] - S(0.0203) * s3 * t305 - S(0.15005) * t320 - qd[2] * s3 * t278 - s3 * t315;
+  const S t322 = c3 * t317 - c3 * qd[2] * t282 - qd[2] * s3 * t280 - s3 * t319;
+  const S t323 = S(0.0203) * c3 * t305 + S(0.15005) * t322 + c3 * qd[2] * t278 + c3 * t315 + s3 * t313 - (S(0.0203) * t270 + t279) * qd[2] * s3;
+  const S t324 = S(0.4318) * c2 * t305 + c2 * qd[1] * t284 + c2 * t323 + s2 * t321 - (S(0.4318) * t270 + t286) * qd[1] * s2;
+  const S t325 = c3 * t112 + c3 * t141 + s3 * t139 - s3 * t114;
+  const S t326 = c3 * t135 - (S(0.0203) * t105 + t111) * c3 - S(0.0203) * s3 * t130 - S(0.15005) * t325 - s3 * t110 - s3 * t137;
+  const S t327 = c3 * t139 - c3 * t114 - s3 * t112 - s3 * t141;
+  const S t328 = S(0.0203) * c3 * t130 + S(0.15005) * t327 + c3 * t110 + c3 * t137 + s3 * t135 - (S(0.0203) * t105 + t111) * s3;
+  const S t329 = S(0.4318) * c2 * t130 + c2 * t328 + s2 * t326;
+  const S t330 = -S(0.0203) * c3 * t146 - S(0.0203) * s3 * t147;
+  const S t331 = S(0.09744) * t150 + S(4.8) * t330 - S(0.336) * t151;
+  const S t332 = -(S(0.15005) * t146 - t155) * c3 - (S(0.15005) * t147 + S(9.81) * s2) * s3;
+  const S t333 = c4 * t332 + s4 * t330 - S(0.4318) * s4 * t151;
+  const S t334 = (S(0.0406) * qd[1] * s3 - S(0.15005) * t147 - S(9.81) * s2) * c3 - (S(0.0406) * c3 * qd[1] + t155 - S(0.15005) * t146) * s3;
+  const S t335 = c5 * t333 + s5 * t334;
+  const S t336 = S(0.4318) * c4 * t151 + s4 * t332 - c4 * t330;
+  const S t337 = c6 * t335 - s6 * t336;
+  const S t338 = S(0.00288) * t218 + S(0.09) * t337;
+  const S t339 = -c6 * t336 - s6 * t335;
+  const S t340 = S(0.09) * t339 - S(0.00288) * t222;
+  const S t341 = S(0.34) * t335 + c6 * t338 - s6 * t340;
+  const S t342 = c5 * t334 - s5 * t333;
+  const S t343 = S(0.82) * t333 + c5 * t341 - S(0.01558) * t211 - S(0.43) * s5 * t342;
+  const S t344 = c6 * t340 + s6 * t338 - S(0.34) * t336;
+  const S t345 = S(0.01558) * t216 + S(0.82) * t336 - t344;
+  const S t346 = s4 * t343 - c4 * t345;
+  const S t347 = t331 + t346;
+  const S t348 = S(0.090474288) * t151 - S(0.0068208) * t150 - S(0.06768) * t334 - S(0.336) * t330;
+  const S t349 = S(0.00024216) * t222 - S(0.00288) * t339;
+  const S t350 = S(0.00024216) * t218 + S(0.00288) * t337;
+  const S t351 = S(0.0003) * t217 + c6 * t349 - s6 * t350;
+  const S t352 = S(0.00209602) * t216 + S(0.01558) * t336 + c5 * t351 - S(0.00034) * s5 * t234;
+  const S t353 = c6 * t350 + s6 * t349 - S(0.0004) * t211;
+  const S t354 = S(0.00209602) * t211 - S(0.01558) * t333 - t353;
+  const S t355 = c4 * t352 + s4 * t354 + t348 - S(0.4318) * t346;
+  const S t356 = S(0.0068208) * t151 + S(0.06768) * t332 - S(0.01543232) * t150 - S(0.09744) * t330;
+  const S t357 = S(0.00034) * c5 * t234 + s5 * t351 - S(0.0013) * t150;
+  const S t358 = t356 + t357;
+  const S t359 = c4 * t343 + s4 * t345;
+  const S t360 = S(4.8) * t332 + t359 - S(0.06768) * t150;
+  const S t361 = S(0.43) * c5 * t342 + S(0.82) * t334 + s5 * t341;
+  const S t362 = S(4.8) * t334 + t361 - S(0.06768) * t151;
+  const S t363 = c3 * t198 + c3 * t362 + s3 * t360 - s3 * t201;
+  const S t364 = c3 * t355 - (S(0.0203) * t180 + t196) * c3 - S(0.0203) * s3 * t347 - S(0.15005) * t363 - s3 * t193 - s3 * t358;
+  const S t365 = c3 * t360 - c3 * t201 - s3 * t198 - s3 * t362;
+  const S t366 = S(0.0203) * c3 * t347 + S(0.15005) * t365 + c3 * t193 + c3 * t358 + s3 * t355 - (S(0.0203) * t180 + t196) * s3;
+  const S t367 = S(0.4318) * c2 * t347 + c2 * t366 + s2 * t364;
+  const S t368 = t367 - t329;
+  const S t369 = S(0.0203) * c5 + S(0.4318) * c4 * s5;
+  const S t370 = S(0.0203) * s5 - S(0.4318) * c4 * c5;
+  const S t371 = S(0.4318) * s4 * s6 + c6 * t370;
+  const S t372 = S(0.00288) * t258 + S(0.09) * t371;
+  const S t373 = S(0.4318) * c6 * s4 - s6 * t370;
+  const S t374 = S(0.09) * t373 - S(0.00288) * t262;
+  const S t375 = S(0.34) * t370 + c6 * t372 - s6 * t374;
+  const S t376 = c5 * t375 - S(0.369656) * c4 - S(0.43) * s5 * t369;
+  const S t377 = S(0.146812) * s4 + c6 * t374 + s6 * t372;
+  const S t378 = -S(0.369656) * s4 - t377;
+  const S t379 = s4 * t376 - c4 * t378;
+  const S t380 = S(0.00024216) * t262 - S(0.00288) * t373;
+  const S t381 = S(0.00024216) * t258 + S(0.00288) * t371;
+  const S t382 = S(0.0003) * t257 + c6 * t380 - s6 * t381;
+  const S t383 = c5 * t382 - S(0.00034) * s5 * t271 - S(0.008823464) * s4;
+  const S t384 = c6 * t381 + s6 * t380 - S(0.0004) * c4;
+  const S t385 = S(0.008823464) * c4 - t384;
+  const S t386 = c4 * t383 + s4 * t385 - S(0.4318) * t379;
+  const S t387 = S(0.00034) * c5 * t271 + s5 * t382 - S(0.0047376);
+  const S t388 = c4 * t376 + s4 * t378 - S(0.336);
+  const S t389 = S(0.016646) + S(0.43) * c5 * t369 + s5 * t375;
+  const S t390 = c3 * t389 + s3 * t388;
+  const S t391 = c3 * t386 - S(0.0203) * s3 * t379 - S(0.15005) * t390 - s3 * t387;
+  const S t392 = c3 * t388 - s3 * t389;
+  const S t393 = S(0.0203) * c3 * t379 + S(0.15005) * t392 + c3 * t387 + s3 * t386;
+  const S t394 = S(0.4318) * c4 * c5 * qd[4] - S(0.0203) * qd[4] * s5 - S(0.4318) * qd[3] * s4 * s5;
+  const S t395 = S(0.0203) * c5 * qd[4] + S(0.4318) * c4 * qd[4] * s5 + S(0.4318) * c5 * qd[3] * s4;
+  const S t396 = S(0.4318) * c4 * qd[3] * s6 + S(0.4318) * c6 * qd[5] * s4 + c6 * t395 - qd[5] * s6 * t370;
+  const S t397 = S(0.00288) * t291 + S(0.09) * t396;
+  const S t398 = S(0.4318) * c4 * c6 * qd[3] - S(0.4318) * qd[5] * s4 * s6 - c6 * qd[5] * t370 - s6 * t395;
+  const S t399 = S(0.09) * t398 - S(0.00288) * t295;
+  const S t400 = c6 * t397 - c6 * qd[5] * t374 - qd[5] * s6 * t372 - s6 * t399;
+  const S t401 = S(0.34) * t395 + t400;
+  const S t402 = c5 * t401 - S(0.43) * c5 * qd[4] * t369 - S(0.43) * s5 * t394 - qd[4] * s5 * t375;
+  const S t403 = S(0.369656) * qd[3] * s4 + t402;
+  const S t404 = c6 * qd[5] * t372 + c6 * t399 + s6 * t397 - qd[5] * s6 * t374;
+  const S t405 = -S(0.516468) * c4 * qd[3] - t404;
+  const S t406 = c4 * qd[3] * t376 + qd[3] * s4 * t378 + s4 * t403 - c4 * t405;
+  const S t407 = S(0.00024216) * t295 - S(0.00288) * t398;
+  const S t408 = S(0.00024216) * t291 + S(0.00288) * t396;
+  const S t409 = S(0.0003) * t290 + c6 * t407 - c6 * qd[5] * t381 - qd[5] * s6 * t380 - s6 * t408;
+  const S t410 = c5 * t409 - S(0.00034) * c5 * qd[4] * t271 - S(0.00034) * s5 * t306 - S(0.008823464) * c4 * qd[3] - qd[4] * s5 * t382;
+  const S t411 = S(0.0004) * qd[3] * s4 + c6 * qd[5] * t380 + c6 * t408 + s6 * t407 - qd[5] * s6 * t381;
+  const S t412 = -S(0.008823464) * qd[3] * s4 - t411;
+  const S t413 = c4 * qd[3] * t385 + c4 * t410 + s4 * t412 - S(0.4318) * t406 - qd[3] * s4 * t383;
+  const S t414 = S(0.00034) * c5 * t306 + c5 * qd[4] * t382 + s5 * t409 - S(0.00034) * qd[4] * s5 * t271;
+  const S t415 = c4 * qd[3] * t378 + c4 * t403 + s4 * t405 - qd[3] * s4 * t376;
+  const S t416 = S(0.43) * c5 * t394 + c5 * qd[4] * t375 + s5 * t401 - S(0.43) * qd[4] * s5 * t369;
+  const S t417 = c3 * qd[2] * t388 + c3 * t416 + s3 * t415 - qd[2] * s3 * t389;
+  const S t418 = c3 * t413 - (S(0.0203) * t379 + t387) * c3 * qd[2] - S(0.0203) * s3 * t406 - S(0.15005) * t417 - qd[2] * s3 * t386 - s3 * t414;
+  const S t419 = c3 * t415 - c3 * qd[2] * t389 - qd[2] * s3 * t388 - s3 * t416;
+  const S t420 = S(0.0203) * c3 * t406 + S(0.15005) * t419 + c3 * qd[2] * t386 + c3 * t414 + s3 * t413 - (S(0.0203) * t379 + t387) * qd[2] * s3;
+  const S t421 = S(0.4318) * c2 * t406 + c2 * qd[1] * t391 + c2 * t420 + s2 * t418 - (S(0.4318) * t379 + t393) * qd[1] * s2;
+  const S t422 = s5 * t97;
+  const S t423 = -c5 * t97;
+  const S t424 = c6 * t423 - s6 * t93;
+  const S t425 = -c6 * t93 - s6 * t423;
+  const S t426 = S(0.09) * s6 * t425 - S(0.09) * c6 * t424;
+  const S t427 = t426 - S(0.34) * t423;
+  const S t428 = S(0.43) * s5 * t422 + S(0.82) * t97 + c5 * t427;
+  const S t429 = -S(0.09) * c6 * t425 - S(0.09) * s6 * t424;
+  const S t430 = -S(1.16) * t93 - t429;
+  const S t431 = c4 * t102 + s4 * t104 + s4 * t428 - c4 * t430;
+  const S t432 = S(0.00288) * c6 * t425 + S(0.00288) * s6 * t424;
+  const S t433 = c5 * t432 - S(0.01558) * t93;
+  const S t434 = S(0.00288) * s6 * t425 - S(0.00288) * c6 * t424;
+  const S t435 = -S(0.01558) * t97 - t434;
+  const S t436 = c4 * t109 + c4 * t433 + s4 * t435 - S(0.4318) * t431 - s4 * t107;
+  const S t437 = s5 * t432;
+  const S t438 = c4 * t104 + c4 * t428 + s4 * t430 - s4 * t102;
+  const S t439 = s5 * t427 - S(0.43) * c5 * t422;
+  const S t440 = c3 * t439 + s3 * t438;
+  const S t441 = c3 * t436 - S(0.0203) * s3 * t431 - S(0.15005) * t440 - s3 * t437;
+  const S t442 = c3 * t438 - s3 * t439;
+  const S t443 = S(0.0203) * c3 * t431 + S(0.15005) * t442 + c3 * t437 + s3 * t436;
+  const S t444 = S(0.4318) * c2 * t431 + c2 * t443 + s2 * t441;
+  const S t445 = -c5 * t167;
+  const S t446 = -c5 * t154;
+  const S t447 = -c6 * t162 - s6 * t446;
+  const S t448 = c6 * t445 - s6 * t157;
+  const S t449 = S(0.00288) * t447 + S(0.09) * t448;
+  const S t450 = c6 * t446 - s6 * t162;
+  const S t451 = -c6 * t157 - s6 * t445;
+  const S t452 = S(0.09) * t451 - S(0.00288) * t450;
+  const S t453 = S(0.34) * t445 + c6 * t449 - s6 * t452;
+  const S t454 = s5 * t167;
+  const S t455 = c5 * t453 - S(0.43) * s5 * t454 - t176;
+  const S t456 = c6 * t452 + s6 * t449 - S(0.34) * t157;
+  const S t457 = t158 - t456;
+  const S t458 = c4 * t175 + s4 * t178 + s4 * t455 - c4 * t457;
+  const S t459 = s5 * t154;
+  const S t460 = S(0.00024216) * t450 - S(0.00288) * t451;
+  const S t461 = S(0.00024216) * t447 + S(0.00288) * t448;
+  const S t462 = S(0.0003) * t446 + c6 * t460 - s6 * t461;
+  const S t463 = c5 * t462 - S(0.00034) * s5 * t459 - t190;
+  const S t464 = c6 * t461 + s6 * t460 - S(0.0004) * t162;
+  const S t465 = t185 - t464;
+  const S t466 = c4 * t192 + c4 * t463 + s4 * t465 - S(0.4318) * t458 - s4 * t189;
+  const S t467 = S(0.00034) * c5 * t459 + s5 * t462;
+  const S t468 = c4 * t178 + c4 * t455 + s4 * t457 - s4 * t175;
+  const S t469 = S(0.43) * c5 * t454 + s5 * t453;
+  const S t470 = c3 * t469 + s3 * t468;
+  const S t471 = c3 * t466 - S(0.0203) * s3 * t458 - S(0.15005) * t470 - s3 * t467;
+  const S t472 = c3 * t468 - s3 * t469;
+  const S t473 = S(0.0203) * c3 * t458 + S(0.15005) * t472 + c3 * t467 + s3 * t466;
+  const S t474 = S(0.4318) * c2 * t458 + c2 * t473 + s2 * t471;
+  const S t475 = t474 - t444;
+  const S t476 = -s5 * s6;
+  const S t477 = c6 * s5;
+  const S t478 = S(0.00288) * c6 * t477 - S(0.00288) * s6 * t476;
+  const S t479 = S(0.00288) * c6 * t476 + S(0.00288) * s6 * t477;
+  const S t480 = c5 * t479;
+  const S t481 = s4 * t480 - c4 * t478;
+  const S t482 = S(0.00024216) * c6 * t477 + S(0.0003) * s5 - S(0.00024216) * s6 * t476;
+  const S t483 = S(0.00034) * c5 * c5 + S(0.0013) + s5 * t482;
+  const S t484 = S(0.00024216) * c6 * t476 + S(0.00024216) * s6 * t477;
+  const S t485 = c5 * t482 - S(0.00034) * c5 * s5;
+  const S t486 = c4 * t485 - S(0.4318) * t481 - s4 * t484;
+  const S t487 = s5 * t479;
+  const S t488 = c4 * t480 + s4 * t478;
+  const S t489 = c3 * t487 + s3 * t488;
+  const S t490 = c3 * t486 - S(0.0203) * s3 * t481 - S(0.15005) * t489 - s3 * t483;
+  const S t491 = c3 * t488 - s3 * t487;
+  const S t492 = S(0.0203) * c3 * t481 + S(0.15005) * t491 + c3 * t483 + s3 * t486;
+  const S t493 = -c5 * qd[4] * s6 - c6 * qd[5] * s5;
+  const S t494 = c5 * c6 * qd[4] - qd[5] * s5 * s6;
+  const S t495 = S(0.00288) * c6 * t494 - S(0.00288) * c6 * qd[5] * t476 - S(0.00288) * qd[5] * s6 * t477 - S(0.00288) * s6 * t493;
+  const S t496 = S(0.00288) * c6 * qd[5] * t477 + S(0.00288) * c6 * t493 + S(0.00288) * s6 * t494 - S(0.00288) * qd[5] * s6 * t476;
+  const S t497 = c5 * t496 - qd[4] * s5 * t479;
+  const S t498 = c4 * qd[3] * t480 + qd[3] * s4 * t478 + s4 * t497 - c4 * t495;
+  const S t499 = S(0.00024216) * c6 * t494 + S(0.0003) * c5 * qd[4] - S(0.00024216) * c6 * qd[5] * t476 - S(0.00024216) * qd[5] * s6 * t477 - S(0.00024216) * s6 * t493;
+  const S t500 = c5 * qd[4] * t482 + s5 * t499 - S(0.00068) * c5 * qd[4] * s5;
+  const S t501 = S(0.00024216) * c6 * qd[5] * t477 + S(0.00024216) * c6 * t493 + S(0.00024216) * s6 * t494 - S(0.00024216) * qd[5] * s6 * t476;
+  const S t502 = (S(0.00034) * s5 - t482) * qd[4] * s5 + c5 * t499 - S(0.00034) * c5 * c5 * qd[4];
+  const S t503 = c4 * t502 - S(0.4318) * t498 - c4 * qd[3] * t484 - qd[3] * s4 * t485 - s4 * t501;
+  const S t504 = c5 * qd[4] * t479 + s5 * t496;
+  const S t505 = c4 * qd[3] * t478 + c4 * t497 + s4 * t495 - qd[3] * s4 * t480;
+  const S t506 = c3 * qd[2] * t488 + c3 * t504 + s3 * t505 - qd[2] * s3 * t487;
+  const S t507 = c3 * t503 - (S(0.0203) * t481 + t483) * c3 * qd[2] - S(0.0203) * s3 * t498 - S(0.15005) * t506 - qd[2] * s3 * t486 - s3 * t500;
+  const S t508 = c3 * t505 - c3 * qd[2] * t487 - qd[2] * s3 * t488 - s3 * t504;
+  const S t509 = S(0.0203) * c3 * t498 + S(0.15005) * t508 + c3 * qd[2] * t486 + c3 * t500 + s3 * t503 - (S(0.0203) * t481 + t483) * qd[2] * s3;
+  const S t510 = S(0.4318) * c2 * t498 + c2 * qd[1] * t490 + c2 * t509 + s2 * t507 - (S(0.4318) * t481 + t492) * qd[1] * s2;
+  const S t511 = c6 * t95;
+  const S t512 = -s6 * t95;
+  const S t513 = S(0.09) * s6 * t512 - S(0.09) * c6 * t511;
+  const S t514 = t513 - S(0.34) * t95;
+  const S t515 = S(0.43) * c5 * t95 + c5 * t514 - S(0.43) * s5 * t96 - s5 * t101;
+  const S t516 = -S(0.09) * c6 * t512 - S(0.09) * s6 * t511;
+  const S t517 = c4 * t516 + s4 * t515;
+  const S t518 = S(0.00288) * c6 * t512 + S(0.00288) * s6 * t511;
+  const S t519 = c5 * t518 - s5 * t106;
+  const S t520 = S(0.00288) * s6 * t512 - S(0.00288) * c6 * t511;
+  const S t521 = c4 * t519 - S(0.4318) * t517 - s4 * t520;
+  const S t522 = c5 * t106 + s5 * t518;
+  const S t523 = c4 * t515 - s4 * t516;
+  const S t524 = S(0.43) * c5 * t96 + S(0.43) * s5 * t95 + c5 * t101 + s5 * t514;
+  const S t525 = c3 * t524 + s3 * t523;
+  const S t526 = c3 * t521 - S(0.0203) * s3 * t517 - S(0.15005) * t525 - s3 * t522;
+  const S t527 = c3 * t523 - s3 * t524;
+  const S t528 = S(0.0203) * c3 * t517 + S(0.15005) * t527 + c3 * t522 + s3 * t521;
+  const S t529 = S(0.4318) * c2 * t517 + c2 * t528 + s2 * t526;
+  const S t530 = -s6 * t183;
+  const S t531 = c6 * t174;
+  const S t532 = S(0.00288) * t530 + S(0.09) * t531;
+  const S t533 = c6 * t183;
+  const S t534 = -s6 * t174;
+  const S t535 = S(0.09) * t534 - S(0.00288) * t533;
+  const S t536 = S(0.34) * t174 + c6 * t532 - s6 * t535;
+  const S t537 = S(0.43) * s5 * t161 + c5 * t536 - S(0.43) * c5 * t174 - s5 * t173;
+  const S t538 = c6 * t535 + s6 * t532;
+  const S t539 = c4 * t538 + s4 * t537;
+  const S t540 = S(0.00024216) * t533 - S(0.00288) * t534;
+  const S t541 = S(0.00024216) * t530 + S(0.00288) * t531;
+  const S t542 = S(0.0003) * t183 + c6 * t540 - s6 * t541;
+  const S t543 = S(0.00034) * s5 * t164 + c5 * t542 - c5 * t184 - s5 * t188;
+  const S t544 = c6 * t541 + s6 * t540;
+  const S t545 = c4 * t543 - S(0.4318) * t539 - s4 * t544;
+  const S t546 = c5 * t188 + s5 * t542 - S(0.00034) * c5 * t164 - s5 * t184;
+  const S t547 = c4 * t537 - s4 * t538;
+  const S t548 = c5 * t173 + s5 * t536 - S(0.43) * c5 * t161 - S(0.43) * s5 * t174;
+  const S t549 = c3 * t548 + s3 * t547;
+  const S t550 = c3 * t545 - S(0.0203) * s3 * t539 - S(0.15005) * t549 - s3 * t546;
+  const S t551 = c3 * t547 - s3 * t548;
+  const S t552 = S(0.0203) * c3 * t539 + S(0.15005) * t551 + c3 * t546 + s3 * t545;
+  const S t553 = S(0.4318) * c2 * t539 + c2 * t552 + s2 * t550;
+  const S t554 = t553 - t529;
+  const S t555 = -S(0.00288) * c6 * c6 - S(0.00288) * s6 * s6;
+  const S t556 = c5 * t555;
+  const S t557 = s4 * t556;
+  const S t558 = -S(0.00024216) * c6 * c6 - S(0.00024216) * s6 * s6 - S(0.0004);
+  const S t559 = -S(0.4318) * t557 - s4 * t558;
+  const S t560 = s5 * t555;
+  const S t561 = c4 * t556;
+  const S t562 = c3 * t560 + s3 * t561;
+  const S t563 = c3 * t559 - S(0.0203) * s3 * t557 - S(0.15005) * t562;
+  const S t564 = c3 * t561 - s3 * t560;
+  const S t565 = S(0.0203) * c3 * t557 + S(0.15005) * t564 + s3 * t559;
+  const S t566 = -qd[4] * s5 * t555;
+  const S t567 = c4 * qd[3] * t556 + s4 * t566;
+  const S t568 = -S(0.4318) * t567 - c4 * qd[3] * t558;
+  const S t569 = c5 * qd[4] * t555;
+  const S t570 = c4 * t566 - qd[3] * s4 * t556;
+  const S t571 = c3 * qd[2] * t561 + c3 * t569 + s3 * t570 - qd[2] * s3 * t560;
+  const S t572 = c3 * t568 - S(0.0203) * c3 * qd[2] * t557 - S(0.0203) * s3 * t567 - S(0.15005) * t571 - qd[2] * s3 * t559;
+  const S t573 = c3 * t570 - c3 * qd[2] * t560 - qd[2] * s3 * t561 - s3 * t569;
+  const S t574 = S(0.0203) * c3 * t567 + S(0.15005) * t573 + c3 * qd[2] * t559 + s3 * t568 - S(0.0203) * qd[2] * s3 * t557;
+  const S t575 = S(0.4318) * c2 * t567 + c2 * qd[1] * t563 + c2 * t574 + s2 * t572 - (S(0.4318) * t557 + t565) * qd[1] * s2;
+  const S t576 = -S(4e-05) * c4 * s5;
+  const S t577 = S(4e-05) * qd[3] * s4 * s5 - S(4e-05) * c4 * c5 * qd[4];
+  const S t578 = c3 * qd[2] * t576 + s3 * t577 - S(4e-05) * c3 * qd[4] * s5 - S(4e-05) * c5 * qd[2] * s3;
+  const S t579 = S(4e-05) * qd[4] * s3 * s5 + c3 * t577 - S(4e-05) * c3 * c5 * qd[2] - qd[2] * s3 * t576;
+  const S t580 = c2 * t578 + s2 * t579 - (S(4e-05) * c3 * c5 + s3 * t576) * qd[1] * s2 - (S(4e-05) * c5 * s3 - c3 * t576) * c2 * qd[1];
+  const S t581 = S(0.09744) * t288 + S(0.1450848) * c3 * qd[2] + S(0.4318) * t316 + c4 * qd[3] * t275 + qd[3] * s4 * t277 + s4 * t310 - c4 * t312;
+  const S t582 = S(0.0203) * c3 * t320 - S(0.0203) * c3 * qd[2] * t285 - S(0.0203) * qd[2] * s3 * t283 - S(0.0203) * s3 * t322 - t581;
+  const S t583 = S(0.09744) * t92 + S(0.4318) * t138 + s4 * t132 - S(0.336) * t94 - c4 * t134;
+  const S t584 = S(0.0203) * c3 * t325 - S(0.0203) * c3 * t117 - S(0.0203) * s3 * t115 - S(0.0203) * s3 * t327 - t583;
+  const S t585 = S(0.09744) * t334 + S(0.336) * t332 - S(0.001373904) * t151 - S(0.0047376) * t150;
+  const S t586 = S(0.4318) * t359 + s4 * t352 + t585 - c4 * t354;
+  const S t587 = S(0.0203) * c3 * t363 - S(0.0203) * c3 * t205 - S(0.0203) * s3 * t202 - S(0.0203) * s3 * t365 - t586;
+  const S t588 = S(0.4318) * t363 + t587 - S(0.4318) * t325 - t584;
+  const S t589 = S(0.09744) * t214 + S(0.336) * t212 - S(0.001373904) * t151 - S(0.0047376) * t150;
+  const S t590 = S(0.4318) * t245 + s4 * t238 + t589 - c4 * t240;
+  const S t591 = S(0.0203) * t248 + t583 - S(0.0203) * t141 - t590;
+  const S t592 = S(0.4318) * t415 + c4 * qd[3] * t383 + qd[3] * s4 * t385 + s4 * t410 - c4 * t412;
+  const S t593 = S(0.0203) * c3 * t417 - S(0.0203) * c3 * qd[2] * t392 - S(0.0203) * qd[2] * s3 * t390 - S(0.0203) * s3 * t419 - t592;
+  const S t594 = S(0.4318) * t417 + t593;
+  const S t595 = S(0.4318) * t438 + c4 * t107 + s4 * t109 + s4 * t433 - c4 * t435;
+  const S t596 = S(0.0203) * c3 * t440 - S(0.0203) * s3 * t442 - t595;
+  const S t597 = S(0.4318) * t468 + c4 * t189 + s4 * t192 + s4 * t463 - c4 * t465;
+  const S t598 = S(0.0203) * c3 * t470 - S(0.0203) * s3 * t472 - t597;
+  const S t599 = S(0.4318) * t470 + t598 - S(0.4318) * t440 - t596;
+  const S t600 = t243 - t136;
+  const S t601 = S(0.4318) * t505 + c4 * qd[3] * t485 + c4 * t501 + s4 * t502 - qd[3] * s4 * t484;
+  const S t602 = S(0.0203) * c3 * t506 - S(0.0203) * c3 * qd[2] * t491 - S(0.0203) * qd[2] * s3 * t489 - S(0.0203) * s3 * t508 - t601;
+  const S t603 = S(0.4318) * t506 + t602;
+  const S t604 = S(0.4318) * t523 + c4 * t520 + s4 * t519;
+  const S t605 = S(0.0203) * c3 * t525 - S(0.0203) * s3 * t527 - t604;
+  const S t606 = S(0.4318) * t547 + c4 * t544 + s4 * t543;
+  const S t607 = S(0.0203) * c3 * t549 - S(0.0203) * s3 * t551 - t606;
+  const S t608 = S(0.4318) * t549 + t607 - S(0.4318) * t525 - t605;
+  const S t609 = t133 - t239;
+  const S t610 = S(0.4318) * t570 - qd[3] * s4 * t558;
+  const S t611 = S(0.0203) * c3 * t571 - S(0.0203) * c3 * qd[2] * t564 - S(0.0203) * qd[2] * s3 * t562 - S(0.0203) * s3 * t573 - t610;
+  const S t612 = S(0.4318) * t571 + t611;
+  const S t613 = -S(4e-05) * c4 * qd[3] * s5 - S(4e-05) * c5 * qd[4] * s4;
+  const S t614 = -S(0.5) * t613 - S(2e-05) * t234;
+  const S t615 = S(0.0203) * t469 + t595 - S(0.0203) * t439 - t597;
+  const S t616 = t357 - t136;
+  const S t617 = S(0.0203) * t504 - t601;
+  const S t618 = S(0.0203) * t548 + t604 - S(0.0203) * t524 - t606;
+  const S t619 = t133 - t353;
+  const S t620 = S(0.0203) * t569 - t610;
+  const S t621 = S(0.5) * t464 + S(0.5) * t546 - S(0.5) * t434 - S(0.5) * t522;
+  const S t622 = -S(4e-05) * qd[4] * s5;
+  const S t623 = S(2e-05) * t234 - S(0.5) * t613;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t86;
-  C(0, 1) = S(0.5) * t208;
-  C(0, 2) = S(0.5) * t262;
-  C(0, 3) = S(0.5) * t302;
-  C(0, 4) = S(0.5) * t331;
-  C(0, 5) = S(0.5) * t340;
-  C(1, 0) = S(0.5) * t344 - S(0.5) * t342;
-  C(1, 1) = S(0.5) * t347 - S(0.5) * t345;
-  C(1, 2) = S(0.5) * t350 - S(0.5) * t348;
-  C(1, 3) = S(0.5) * t353 - S(0.5) * t351;
-  C(1, 4) = S(0.5) * t356 - S(0.5) * t354;
-  C(1, 5) = -S(0.5) * t357 - S(0.5) * t358;
-  C(2, 0) = S(0.5) * t361;
-  C(2, 1) = S(0.5) * t364;
-  C(2, 2) = S(0.5) * t367;
-  C(2, 3) = S(0.5) * t370;
-  C(2, 4) = S(0.5) * t373;
-  C(2, 5) = -S(0.5) * t358 - S(0.5) * t374;
-  C(3, 0) = S(0.5) * s4 * t376 + S(0.5) * t68 - S(0.5) * c4 * t375;
-  C(3, 1) = S(0.5) * s4 * t378 + S(0.5) * t190 - S(0.5) * c4 * t377;
-  C(3, 2) = S(0.5) * s4 * t380 + S(0.5) * t251 - S(0.5) * c4 * t379;
-  C(3, 3) = S(0.5) * s4 * t382 + S(0.5) * t293 - S(0.5) * c4 * t381;
-  C(3, 4) = S(0.5) * s4 * t384 + S(0.5) * t323 - S(0.5) * c4 * t383;
-  C(3, 5) = S(0.5) * t335 - S(0.5) * t385;
-  C(4, 0) = S(0.5) * s5 * t387 - S(0.5) * c5 * t386 - S(0.5) * t72;
-  C(4, 1) = S(0.5) * s5 * t389 - S(0.5) * c5 * t388 - S(0.5) * t194;
-  C(4, 2) = S(0.5) * s5 * t391 - S(0.5) * c5 * t390 - S(0.5) * t254;
-  C(4, 3) = S(0.5) * s5 * t393 - S(0.5) * c5 * t392 - S(0.5) * t294;
-  C(4, 4) = -S(0.5) * t324 - S(0.5) * t394;
-  C(4, 5) = -S(0.5) * t395;
-  C(5, 0) = S(0.5) * t398;
-  C(5, 1) = S(0.5) * t401;
-  C(5, 2) = S(0.5) * t404;
-  C(5, 3) = S(0.5) * t407;
-  C(5, 4) = S(0.5) * t410;
+  C(0, 0) = S(0.5) * t91;
+  C(0, 1) = S(0.5) * t253 + S(0.5) * t324;
+  C(0, 2) = S(0.5) * t368 + S(0.5) * t421;
+  C(0, 3) = S(0.5) * t475 + S(0.5) * t510;
+  C(0, 4) = S(0.5) * t554 + S(0.5) * t575;
+  C(0, 5) = S(0.5) * t580;
+  C(1, 0) = S(0.5) * t324 - S(0.5) * t253;
+  C(1, 1) = S(0.2159) * t320 + S(0.5) * t582;
+  C(1, 2) = S(0.5) * t588 + S(0.5) * t594 - S(0.5) * t591;
+  C(1, 3) = S(0.5) * t599 + S(0.5) * t603 - S(0.5) * t600;
+  C(1, 4) = S(0.5) * t608 + S(0.5) * t612 - S(0.5) * t609;
+  C(1, 5) = t614;
+  C(2, 0) = S(0.5) * t421 - S(0.5) * t368;
+  C(2, 1) = S(0.5) * t591 + S(0.5) * t594 - S(0.5) * t588;
+  C(2, 2) = S(0.01015) * t416 - S(0.5) * t592;
+  C(2, 3) = S(0.5) * t615 + S(0.5) * t617 - S(0.5) * t616;
+  C(2, 4) = S(0.5) * t618 + S(0.5) * t620 - S(0.5) * t619;
+  C(2, 5) = t614;
+  C(3, 0) = S(0.5) * t510 - S(0.5) * t475;
+  C(3, 1) = S(0.5) * t600 + S(0.5) * t603 - S(0.5) * t599;
+  C(3, 2) = S(0.5) * t616 + S(0.5) * t617 - S(0.5) * t615;
+  C(3, 3) = S(0.5) * t500;
+  C(3, 4) = t621;
+  C(3, 5) = S(0.5) * t622 - S(2e-05) * t459;
+  C(4, 0) = S(0.5) * t575 - S(0.5) * t554;
+  C(4, 1) = S(0.5) * t609 + S(0.5) * t612 - S(0.5) * t608;
+  C(4, 2) = S(0.5) * t619 + S(0.5) * t620 - S(0.5) * t618;
+  C(4, 3) = -t621;
+  C(4, 5) = S(2e-05) * t164;
+  C(5, 0) = S(0.5) * t580;
+  C(5, 1) = t623;
+  C(5, 2) = t623;
+  C(5, 3) = S(0.5) * t622 + S(2e-05) * t459;
+  C(5, 4) = -S(2e-05) * t164;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1052,8 +1266,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1210,8 +1424,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1560,8 +1774,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1620,8 +1834,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.567014984321) * qd[0] * qd[0] + t16 + t24 + t30 + t36 + t6);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1643,8 +1857,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(S(1.024164) * c2 + S(11.607192) * s2 + t3 + t5 - S(0.01558) * t2 - S(1.16) * t4);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -1658,8 +1872,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1808,8 +2022,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2131,8 +2345,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2330,14 +2544,14 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t173 = t171 - c6 * t163 - s6 * t158 - t172;
   const S t174 = s4 * t169 - c4 * t173;
   const S t175 = t126 + t174;
-  const S t176 = S(0.03798072) * t1 + S(6.33012) * t130 - S(3.727456406) * t0;
-  const S t177 = S(0.023751) * t0 + S(1.4401023) * t1;
-  const S t178 = S(0.1044) * t1 + S(17.4) * t130 - S(6.33012) * t0;
-  const S t179 = S(0.1044) * t118 + S(0.4318) * qd[1] * t178 + S(1.03118515) * t3 + S(3.9585) * t1 * t26 + S(38.832885) * s2 + t1 * t177 - S(0.03798072) * t2 - qd[1] * t176 - t0 * t78 - t130 * t6;
-  const S t180 = S(0.09744) * t124 + S(0.336) * t122 - S(0.001373904) * t9 - S(0.0047376) * t8;
-  const S t181 = S(0.0068208) * t9 + S(0.06768) * t122 - S(0.01543232) * t8 - S(0.09744) * t131;
-  const S t182 = S(0.09744) * t8 + S(4.8) * t131 - S(0.336) * t9;
-  const S t183 = S(0.090474288) * t11 + t125 * t27 + t131 * t19 + t15 * t181 + t8 * t81 - S(0.0068208) * t10 - S(0.06768) * t143 - S(0.336) * t121 - t124 * t83 - t18 * t182 - t180 * t9;
+  const S t176 = S(0.1044) * t1 + S(17.4) * t130 - S(6.33012) * t0;
+  const S t177 = S(0.03798072) * t1 + S(6.33012) * t130 - S(3.727456406) * t0;
+  const S t178 = S(0.023751) * t0 + S(1.4401023) * t1;
+  const S t179 = S(0.1044) * t118 + S(0.4318) * qd[1] * t176 + S(1.03118515) * t3 + S(3.9585) * t1 * t26 + S(38.832885) * s2 + t1 * t178 - S(0.03798072) * t2 - qd[1] * t177 - t0 * t78 - t130 * t6;
+  const S t180 = S(0.09744) * t8 + S(4.8) * t131 - S(0.336) * t9;
+  const S t181 = S(0.09744) * t124 + S(0.336) * t122 - S(0.001373904) * t9 - S(0.0047376) * t8;
+  const S t182 = S(0.0068208) * t9 + S(0.06768) * t122 - S(0.01543232) * t8 - S(0.09744) * t131;
+  const S t183 = S(0.090474288) * t11 + t125 * t27 + t131 * t19 + t15 * t182 + t8 * t81 - S(0.0068208) * t10 - S(0.06768) * t143 - S(0.336) * t121 - t124 * t83 - t18 * t180 - t181 * t9;
   const S t184 = S(0.00209602) * t127 - S(0.01558) * t140;
   const S t185 = (S(0.0013) * t22 - t85) * t8 + S(0.00209602) * t149 + S(0.01558) * t155 + t137 * t18 + t184 * t21 - (S(0.82) * t28 - t34) * t124 - S(0.0013) * t127 * t21 - S(0.82) * t132 * t18;
   const S t186 = S(0.0001) * t127 * t37 + S(0.0003) * t150 - S(0.0001) * t139 * t36;
@@ -2357,20 +2571,20 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t200 = t198 - t199;
   const S t201 = c4 * t196 + s4 * t200 + t183 - S(0.4318) * t174;
   const S t202 = S(0.090474288) * t9 - S(0.0068208) * t8 - S(0.06768) * t124 - S(0.336) * t131;
-  const S t203 = S(0.0068208) * t11 + S(0.06768) * t134 + t122 * t83 + t14 * t182 + t180 * t8 + t81 * t9 - S(0.01543232) * t10 - S(0.09744) * t121 - t123 * t27 - t131 * t16 - t15 * t202;
+  const S t203 = S(0.0068208) * t11 + S(0.06768) * t134 + t122 * t83 + t14 * t180 + t181 * t8 + t81 * t9 - S(0.01543232) * t10 - S(0.09744) * t121 - t123 * t27 - t131 * t16 - t15 * t202;
   const S t204 = t127 * t98 + t132 * t71 + t170 * t28 + t197 * t22 - S(0.0013) * t10 - t128 * t85 - t137 * t38 - t140 * t34 - t184 * t23;
   const S t205 = c5 * t195 + s5 * t191 + t204;
   const S t206 = t203 + t205;
-  const S t207 = S(4.8) * t134 + t125 * t15 + t8 * t83 - S(0.06768) * t10 - t182 * t9;
+  const S t207 = S(4.8) * t134 + t125 * t15 + t8 * t83 - S(0.06768) * t10 - t180 * t9;
   const S t208 = c4 * t169 + s4 * t173;
   const S t209 = t207 + t208;
-  const S t210 = S(4.8) * t143 + t182 * t8 + t83 * t9 - S(0.06768) * t11 - t123 * t15;
+  const S t210 = S(4.8) * t143 + t180 * t8 + t83 * t9 - S(0.06768) * t11 - t123 * t15;
   const S t211 = S(0.82) * t143 + t127 * t71 + t170 * t22 - t128 * t34 - t137 * t23;
   const S t212 = c5 * t168 + s5 * t164 + t210 + t211;
   const S t213 = c3 * t212 + s3 * t209;
   const S t214 = c3 * t201 + t179 - S(0.0203) * s3 * t175 - S(0.15005) * t213 - s3 * t206;
   const S t215 = S(0.1044) * t130 + S(1.03118515) * t1 - S(0.03798072) * t0;
-  const S t216 = S(0.03798072) * t3 + S(38.832885) * c2 + S(6.33012) * t118 + qd[1] * t215 + t130 * t5 - S(3.727456406) * t2 - S(3.9585) * t0 * t26 - t0 * t177 - t1 * t78;
+  const S t216 = S(0.03798072) * t3 + S(38.832885) * c2 + S(6.33012) * t118 + qd[1] * t215 + t130 * t5 - S(3.727456406) * t2 - S(3.9585) * t0 * t26 - t0 * t178 - t1 * t78;
   const S t217 = c3 * t209 - s3 * t212;
   const S t218 = S(0.0203) * c3 * t175 + S(0.15005) * t217 + c3 * t206 + s3 * t201 + t216;
   const S t219 = -S(0.0203) * c3 * t2 - S(0.0203) * s3 * t3;
@@ -2417,10 +2631,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t260 = t258 - c6 * t250 - s6 * t246 - t259;
   const S t261 = s4 * t256 - c4 * t260;
   const S t262 = t225 + t261;
-  const S t263 = S(0.09744) * t223 + S(0.336) * t221 - S(0.001373904) * t9 - S(0.0047376) * t8;
-  const S t264 = S(0.0068208) * t9 + S(0.06768) * t221 - S(0.01543232) * t8 - S(0.09744) * t226;
-  const S t265 = S(0.09744) * t8 + S(4.8) * t226 - S(0.336) * t9;
-  const S t266 = S(0.090474288) * t11 + t15 * t264 + t19 * t226 + t224 * t27 + t8 * t81 - S(0.0068208) * t10 - S(0.06768) * t237 - S(0.336) * t220 - t18 * t265 - t223 * t83 - t263 * t9;
+  const S t263 = S(0.09744) * t8 + S(4.8) * t226 - S(0.336) * t9;
+  const S t264 = S(0.09744) * t223 + S(0.336) * t221 - S(0.001373904) * t9 - S(0.0047376) * t8;
+  const S t265 = S(0.0068208) * t9 + S(0.06768) * t221 - S(0.01543232) * t8 - S(0.09744) * t226;
+  const S t266 = S(0.090474288) * t11 + t15 * t265 + t19 * t226 + t224 * t27 + t8 * t81 - S(0.0068208) * t10 - S(0.06768) * t237 - S(0.336) * t220 - t18 * t263 - t223 * t83 - t264 * t9;
   const S t267 = S(0.00209602) * t127 - S(0.01558) * t234;
   const S t268 = (S(0.0013) * t22 - t85) * t8 + S(0.00209602) * t149 + S(0.01558) * t243 + t18 * t232 + t21 * t267 - (S(0.82) * t28 - t34) * t223 - S(0.0013) * t127 * t21 - S(0.82) * t18 * t227;
   const S t269 = S(0.00024216) * t147 + S(0.00288) * t247;
@@ -2437,14 +2651,14 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t280 = t278 - t279;
   const S t281 = c4 * t276 + s4 * t280 + t266 - S(0.4318) * t261;
   const S t282 = S(0.090474288) * t9 - S(0.0068208) * t8 - S(0.06768) * t223 - S(0.336) * t226;
-  const S t283 = S(0.0068208) * t11 + S(0.06768) * t229 + t14 * t265 + t221 * t83 + t263 * t8 + t81 * t9 - S(0.01543232) * t10 - S(0.09744) * t220 - t15 * t282 - t16 * t226 - t222 * t27;
+  const S t283 = S(0.0068208) * t11 + S(0.06768) * t229 + t14 * t263 + t221 * t83 + t264 * t8 + t81 * t9 - S(0.01543232) * t10 - S(0.09744) * t220 - t15 * t282 - t16 * t226 - t222 * t27;
   const S t284 = t127 * t98 + t22 * t277 + t227 * t71 + t257 * t28 - S(0.0013) * t10 - t128 * t85 - t23 * t267 - t232 * t38 - t234 * t34;
   const S t285 = c5 * t275 + s5 * t273 + t284;
   const S t286 = t283 + t285;
-  const S t287 = S(4.8) * t229 + t15 * t224 + t8 * t83 - S(0.06768) * t10 - t265 * t9;
+  const S t287 = S(4.8) * t229 + t15 * t224 + t8 * t83 - S(0.06768) * t10 - t263 * t9;
   const S t288 = c4 * t256 + s4 * t260;
   const S t289 = t287 + t288;
-  const S t290 = S(4.8) * t237 + t265 * t8 + t83 * t9 - S(0.06768) * t11 - t15 * t222;
+  const S t290 = S(4.8) * t237 + t263 * t8 + t83 * t9 - S(0.06768) * t11 - t15 * t222;
   const S t291 = S(0.82) * t237 + t127 * t71 + t22 * t257 - t128 * t34 - t23 * t232;
   const S t292 = c5 * t255 + s5 * t251 + t290 + t291;
   const S t293 = c3 * t108 + c3 * t292 + s3 * t289 - s3 * t111;
@@ -2535,12 +2749,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t378 = c3 * t373 - S(0.0203) * s3 * t363 - S(0.15005) * t377 - s3 * t374;
   const S t379 = c3 * t375 - s3 * t376;
   const S t380 = S(0.0203) * c3 * t363 + S(0.15005) * t379 + c3 * t374 + s3 * t373;
-  const S t381 = -S(170.694) * s2 - S(3.9585) * qd[1] * t0 - S(3.9585) * t3 - t0 * t178 - t1 * t79;
-  const S t382 = S(0.023751) * t2 + S(1.4401023) * t3 + S(1.7092803) * qd[1] * t0 + S(62.0984772) * s2 + t0 * t114 + t0 * t176 + t1 * t77 - S(1.024164) * c2 - t1 * t215;
-  const S t383 = S(0.09744) * t143 + S(0.336) * t134 + t123 * t18 + t124 * t16 + t202 * t9 - S(0.001373904) * t11 - S(0.0047376) * t10 - t103 * t8 - t122 * t19 - t125 * t14 - t181 * t8 - t82 * t9;
+  const S t381 = -S(170.694) * s2 - S(3.9585) * qd[1] * t0 - S(3.9585) * t3 - t0 * t176 - t1 * t79;
+  const S t382 = S(0.023751) * t2 + S(1.4401023) * t3 + S(1.7092803) * qd[1] * t0 + S(62.0984772) * s2 + t0 * t114 + t0 * t177 + t1 * t77 - S(1.024164) * c2 - t1 * t215;
+  const S t383 = S(0.09744) * t143 + S(0.336) * t134 + t123 * t18 + t124 * t16 + t202 * t9 - S(0.001373904) * t11 - S(0.0047376) * t10 - t103 * t8 - t122 * t19 - t125 * t14 - t182 * t8 - t82 * t9;
   const S t384 = S(0.4318) * t208 + s4 * t196 + t383 - c4 * t200;
   const S t385 = S(0.0203) * c3 * t213 + t382 - S(0.0203) * s3 * t217 - t384;
-  const S t386 = S(0.09744) * t237 + S(0.336) * t229 + t16 * t223 + t18 * t222 + t282 * t9 - S(0.001373904) * t11 - S(0.0047376) * t10 - t103 * t8 - t14 * t224 - t19 * t221 - t264 * t8 - t82 * t9;
+  const S t386 = S(0.09744) * t237 + S(0.336) * t229 + t16 * t223 + t18 * t222 + t282 * t9 - S(0.001373904) * t11 - S(0.0047376) * t10 - t103 * t8 - t14 * t224 - t19 * t221 - t265 * t8 - t82 * t9;
   const S t387 = S(0.4318) * t288 + s4 * t276 + t386 - c4 * t280;
   const S t388 = S(0.0203) * c3 * t293 - S(0.0203) * c3 * t116 - S(0.0203) * s3 * t112 - S(0.0203) * s3 * t295 - t387;
   const S t389 = S(0.4318) * t340 + c4 * t97 + s4 * t101 + s4 * t335 - c4 * t337;
@@ -2955,8 +3169,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3437,14 +3651,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t456 = t454 - c6 * t446 - s6 * t441 - t455;
   const S t457 = s4 * t452 - c4 * t456;
   const S t458 = t409 + t457;
-  const S t459 = S(0.03798072) * t153 + S(6.33012) * t412 - S(3.727456406) * t152;
-  const S t460 = S(0.023751) * t152 + S(1.4401023) * t153;
-  const S t461 = S(0.1044) * t153 + S(17.4) * t412 - S(6.33012) * t152;
-  const S t462 = S(0.1044) * t401 + S(0.4318) * qd[1] * t461 + S(1.03118515) * t329 + S(3.9585) * t153 * t175 + S(38.832885) * s2 + t153 * t460 - S(0.03798072) * t328 - qd[1] * t459 - t152 * t226 - t155 * t412;
-  const S t463 = S(0.09744) * t405 + S(0.336) * t403 - S(0.001373904) * t161 - S(0.0047376) * t160;
-  const S t464 = S(0.0068208) * t161 + S(0.06768) * t403 - S(0.01543232) * t160 - S(0.09744) * t413;
-  const S t465 = S(0.09744) * t160 + S(4.8) * t413 - S(0.336) * t161;
-  const S t466 = S(0.090474288) * t333 + t160 * t229 + t163 * t464 + t167 * t413 + t176 * t406 - S(0.0068208) * t332 - S(0.06768) * t426 - S(0.336) * t408 - t161 * t463 - t166 * t465 - t231 * t405;
+  const S t459 = S(0.1044) * t153 + S(17.4) * t412 - S(6.33012) * t152;
+  const S t460 = S(0.03798072) * t153 + S(6.33012) * t412 - S(3.727456406) * t152;
+  const S t461 = S(0.023751) * t152 + S(1.4401023) * t153;
+  const S t462 = S(0.1044) * t401 + S(0.4318) * qd[1] * t459 + S(1.03118515) * t329 + S(3.9585) * t153 * t175 + S(38.832885) * s2 + t153 * t461 - S(0.03798072) * t328 - qd[1] * t460 - t152 * t226 - t155 * t412;
+  const S t463 = S(0.09744) * t160 + S(4.8) * t413 - S(0.336) * t161;
+  const S t464 = S(0.09744) * t405 + S(0.336) * t403 - S(0.001373904) * t161 - S(0.0047376) * t160;
+  const S t465 = S(0.0068208) * t161 + S(0.06768) * t403 - S(0.01543232) * t160 - S(0.09744) * t413;
+  const S t466 = S(0.090474288) * t333 + t160 * t229 + t163 * t465 + t167 * t413 + t176 * t406 - S(0.0068208) * t332 - S(0.06768) * t426 - S(0.336) * t408 - t161 * t464 - t166 * t463 - t231 * t405;
   const S t467 = S(0.00209602) * t410 - S(0.01558) * t423;
   const S t468 = (S(0.0013) * t174 - t238) * t160 + S(0.00209602) * t435 + S(0.01558) * t439 + t166 * t415 + t173 * t467 - (S(0.82) * t177 - t179) * t405 - S(0.0013) * t173 * t410 - S(0.82) * t166 * t414;
   const S t469 = S(0.0001) * t187 * t410 + S(0.0003) * t436 - S(0.0001) * t186 * t422;
@@ -3464,26 +3678,26 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t483 = t481 - t482;
   const S t484 = c4 * t479 + s4 * t483 + t466 - S(0.4318) * t457;
   const S t485 = S(0.090474288) * t161 - S(0.0068208) * t160 - S(0.06768) * t405 - S(0.336) * t413;
-  const S t486 = S(0.0068208) * t333 + S(0.06768) * t418 + t160 * t463 + t161 * t229 + t162 * t465 + t231 * t403 - S(0.01543232) * t332 - S(0.09744) * t408 - t163 * t485 - t164 * t413 - t176 * t404;
+  const S t486 = S(0.0068208) * t333 + S(0.06768) * t418 + t160 * t464 + t161 * t229 + t162 * t463 + t231 * t403 - S(0.01543232) * t332 - S(0.09744) * t408 - t163 * t485 - t164 * t413 - t176 * t404;
   const S t487 = t174 * t480 + t177 * t453 + t219 * t414 + t244 * t410 - S(0.0013) * t332 - t178 * t467 - t179 * t423 - t188 * t415 - t238 * t411;
   const S t488 = c5 * t478 + s5 * t474 + t487;
   const S t489 = t486 + t488;
-  const S t490 = S(4.8) * t418 + t160 * t231 + t163 * t406 - S(0.06768) * t332 - t161 * t465;
+  const S t490 = S(4.8) * t418 + t160 * t231 + t163 * t406 - S(0.06768) * t332 - t161 * t463;
   const S t491 = c4 * t452 + s4 * t456;
   const S t492 = t490 + t491;
-  const S t493 = S(4.8) * t426 + t160 * t465 + t161 * t231 - S(0.06768) * t333 - t163 * t404;
+  const S t493 = S(4.8) * t426 + t160 * t463 + t161 * t231 - S(0.06768) * t333 - t163 * t404;
   const S t494 = S(0.82) * t426 + t174 * t453 + t219 * t410 - t178 * t415 - t179 * t411;
   const S t495 = c5 * t451 + s5 * t447 + t493 + t494;
   const S t496 = c3 * t495 + s3 * t492;
   const S t497 = c3 * t484 + t462 - S(0.0203) * s3 * t458 - S(0.15005) * t496 - s3 * t489;
   const S t498 = S(0.1044) * t412 + S(1.03118515) * t153 - S(0.03798072) * t152;
-  const S t499 = S(0.03798072) * t329 + S(38.832885) * c2 + S(6.33012) * t401 + qd[1] * t498 + t154 * t412 - S(3.727456406) * t328 - S(3.9585) * t152 * t175 - t152 * t460 - t153 * t226;
+  const S t499 = S(0.03798072) * t329 + S(38.832885) * c2 + S(6.33012) * t401 + qd[1] * t498 + t154 * t412 - S(3.727456406) * t328 - S(3.9585) * t152 * t175 - t152 * t461 - t153 * t226;
   const S t500 = c3 * t492 - s3 * t495;
   const S t501 = S(0.0203) * c3 * t458 + S(0.15005) * t500 + c3 * t489 + s3 * t484 + t499;
   const S t502 = (S(0.4318) * t331 - S(0.4318) * t371 - t400) * s2 + c2 * t397 + c2 * t501 + s2 * t497 - S(0.4318) * (t402 - t458) * c2;
-  const S t503 = -S(170.694) * s2 - S(3.9585) * qd[1] * t152 - S(3.9585) * t329 - t152 * t461 - t153 * t227;
-  const S t504 = S(0.023751) * t328 + S(1.4401023) * t329 + S(1.7092803) * qd[1] * t152 + S(62.0984772) * s2 + t152 * t262 + t152 * t459 + t153 * t225 - S(1.024164) * c2 - t153 * t498;
-  const S t505 = S(0.09744) * t426 + S(0.336) * t418 + t161 * t485 + t164 * t405 + t166 * t404 - S(0.001373904) * t333 - S(0.0047376) * t332 - t160 * t249 - t160 * t464 - t161 * t230 - t162 * t406 - t167 * t403;
+  const S t503 = -S(170.694) * s2 - S(3.9585) * qd[1] * t152 - S(3.9585) * t329 - t152 * t459 - t153 * t227;
+  const S t504 = S(0.023751) * t328 + S(1.4401023) * t329 + S(1.7092803) * qd[1] * t152 + S(62.0984772) * s2 + t152 * t262 + t152 * t460 + t153 * t225 - S(1.024164) * c2 - t153 * t498;
+  const S t505 = S(0.09744) * t426 + S(0.336) * t418 + t161 * t485 + t164 * t405 + t166 * t404 - S(0.001373904) * t333 - S(0.0047376) * t332 - t160 * t249 - t160 * t465 - t161 * t230 - t162 * t406 - t167 * t403;
   const S t506 = S(0.4318) * t491 + s4 * t479 + t505 - c4 * t483;
   const S t507 = S(0.0203) * c3 * t496 + t504 - S(0.0203) * s3 * t500 - t506;
   const S t508 = t502 * t88 - S(0.4318) * t496 - S(0.4318) * t503 - t507;
@@ -3540,10 +3754,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t559 = t557 - c6 * t549 - s6 * t545 - t558;
   const S t560 = s4 * t555 - c4 * t559;
   const S t561 = t524 + t560;
-  const S t562 = S(0.09744) * t520 + S(0.336) * t518 - S(0.001373904) * t161 - S(0.0047376) * t160;
-  const S t563 = S(0.0068208) * t161 + S(0.06768) * t518 - S(0.01543232) * t160 - S(0.09744) * t525;
-  const S t564 = S(0.09744) * t160 + S(4.8) * t525 - S(0.336) * t161;
-  const S t565 = S(0.090474288) * t333 + t160 * t229 + t163 * t563 + t167 * t525 + t176 * t521 - S(0.0068208) * t332 - S(0.06768) * t536 - S(0.336) * t523 - t161 * t562 - t166 * t564 - t231 * t520;
+  const S t562 = S(0.09744) * t160 + S(4.8) * t525 - S(0.336) * t161;
+  const S t563 = S(0.09744) * t520 + S(0.336) * t518 - S(0.001373904) * t161 - S(0.0047376) * t160;
+  const S t564 = S(0.0068208) * t161 + S(0.06768) * t518 - S(0.01543232) * t160 - S(0.09744) * t525;
+  const S t565 = S(0.090474288) * t333 + t160 * t229 + t163 * t564 + t167 * t525 + t176 * t521 - S(0.0068208) * t332 - S(0.06768) * t536 - S(0.336) * t523 - t161 * t563 - t166 * t562 - t231 * t520;
   const S t566 = S(0.00209602) * t410 - S(0.01558) * t533;
   const S t567 = (S(0.0013) * t174 - t238) * t160 + S(0.00209602) * t435 + S(0.01558) * t543 + t166 * t527 + t173 * t566 - (S(0.82) * t177 - t179) * t520 - S(0.0013) * t173 * t410 - S(0.82) * t166 * t526;
   const S t568 = S(0.00024216) * t430 + S(0.00288) * t546;
@@ -3560,14 +3774,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t579 = t577 - t578;
   const S t580 = c4 * t575 + s4 * t579 + t565 - S(0.4318) * t560;
   const S t581 = S(0.090474288) * t161 - S(0.0068208) * t160 - S(0.06768) * t520 - S(0.336) * t525;
-  const S t582 = S(0.0068208) * t333 + S(0.06768) * t529 + t160 * t562 + t161 * t229 + t162 * t564 + t231 * t518 - S(0.01543232) * t332 - S(0.09744) * t523 - t163 * t581 - t164 * t525 - t176 * t519;
+  const S t582 = S(0.0068208) * t333 + S(0.06768) * t529 + t160 * t563 + t161 * t229 + t162 * t562 + t231 * t518 - S(0.01543232) * t332 - S(0.09744) * t523 - t163 * t581 - t164 * t525 - t176 * t519;
   const S t583 = t174 * t576 + t177 * t556 + t219 * t526 + t244 * t410 - S(0.0013) * t332 - t178 * t566 - t179 * t533 - t188 * t527 - t238 * t411;
   const S t584 = c5 * t574 + s5 * t572 + t583;
   const S t585 = t582 + t584;
-  const S t586 = S(4.8) * t529 + t160 * t231 + t163 * t521 - S(0.06768) * t332 - t161 * t564;
+  const S t586 = S(4.8) * t529 + t160 * t231 + t163 * t521 - S(0.06768) * t332 - t161 * t562;
   const S t587 = c4 * t555 + s4 * t559;
   const S t588 = t586 + t587;
-  const S t589 = S(4.8) * t536 + t160 * t564 + t161 * t231 - S(0.06768) * t333 - t163 * t519;
+  const S t589 = S(4.8) * t536 + t160 * t562 + t161 * t231 - S(0.06768) * t333 - t163 * t519;
   const S t590 = S(0.82) * t536 + t174 * t556 + t219 * t410 - t178 * t527 - t179 * t411;
   const S t591 = c5 * t554 + s5 * t550 + t589 + t590;
   const S t592 = c3 * t392 + c3 * t591 + s3 * t588 - s3 * t395;
@@ -3575,7 +3789,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t594 = c3 * t588 - c3 * t395 - s3 * t392 - s3 * t591;
   const S t595 = S(0.0203) * c3 * t561 + S(0.15005) * t594 + c3 * t387 + c3 * t585 + s3 * t580 - (S(0.0203) * t371 + t390) * s3;
   const S t596 = S(0.4318) * c2 * t561 + c2 * t595 + s2 * t593;
-  const S t597 = S(0.09744) * t536 + S(0.336) * t529 + t161 * t581 + t164 * t520 + t166 * t519 - S(0.001373904) * t333 - S(0.0047376) * t332 - t160 * t249 - t160 * t563 - t161 * t230 - t162 * t521 - t167 * t518;
+  const S t597 = S(0.09744) * t536 + S(0.336) * t529 + t161 * t581 + t164 * t520 + t166 * t519 - S(0.001373904) * t333 - S(0.0047376) * t332 - t160 * t249 - t160 * t564 - t161 * t230 - t162 * t521 - t167 * t518;
   const S t598 = S(0.4318) * t587 + s4 * t575 + t597 - c4 * t579;
   const S t599 = S(0.0203) * c3 * t592 - S(0.0203) * c3 * t399 - S(0.0203) * s3 * t396 - S(0.0203) * s3 * t594 - t598;
   const S t600 = t596 * t88 - S(0.4318) * t592 - t599;
@@ -4198,8 +4412,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -4243,8 +4457,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -4302,8 +4516,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -4369,8 +4583,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -4502,8 +4716,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");
@@ -4533,14 +4747,14 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t7 = c5 * t4 + s5 * t6;
   const S t8 = s4 * t2 - c4 * t3;
   const S t9 = -qd[4] - t8;
-  const S t10 = c4 * t5;
-  const S t11 = c5 * t10 - s5 * t2;
-  const S t12 = s4 * t5;
-  const S t13 = c6 * t11 - s6 * t12;
+  const S t10 = s4 * t5;
+  const S t11 = c4 * t5;
+  const S t12 = c5 * t11 - s5 * t2;
+  const S t13 = c6 * t12 - s6 * t10;
   const S t14 = -c5 * t8;
   const S t15 = c5 * t6 - s5 * t4;
-  const S t16 = -c6 * t12 - s6 * t11;
-  const S t17 = -c5 * t2 - s5 * t10;
+  const S t16 = -c6 * t10 - s6 * t12;
+  const S t17 = -c5 * t2 - s5 * t11;
   const S t18 = (S(0.0203) * c3 * qd[1] + S(0.4318) * qd[1] - S(0.15005) * t0) * s3 - (S(0.0203) * qd[1] * s3 - S(0.15005) * t1) * c3;
   const S t19 = S(0.0203) * c3 * t1 + S(0.4318) * c2 * qd[0] - S(0.0203) * s3 * t0;
   const S t20 = (S(0.4318) * t2 - t19) * c4 + (S(0.4318) * t3 + t18) * s4;

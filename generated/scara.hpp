@@ -24,7 +24,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  35 add, 59 mul, 4 sin/cos
 //   coriolis_vector              39 add, 70 mul, 4 sin/cos
-//   coriolis_matrix              116 add, 239 mul, 4 sin/cos
+//   coriolis_matrix              106 add, 228 mul, 4 sin/cos
 //   gravity_vector               1 add, 2 mul
 //   inverse_dynamics             55 add, 99 mul, 4 sin/cos
 //   forward_dynamics             88 add, 152 mul, 4 div, 4 sin/cos
@@ -68,16 +68,18 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
-  double m1 = 8.0;  // kg: ASSUMED mass of link 1 (inner arm)
-  double m2 = 5.0;  // kg: ASSUMED mass of link 2 (outer arm)
-  double m3 = 1.0;  // kg: ASSUMED mass of link 3 (quill)
-  double m4 = 0.5;  // kg: ASSUMED mass of link 4 (tool flange)
-  double l3 = 0.4;  // m: ASSUMED length of the quill
-  double r4 = 0.04;  // m: ASSUMED radius of the tool flange
-  double h4 = 0.03;  // m: ASSUMED length of the tool flange
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
+  S m1 = S(8.0);  // kg: ASSUMED mass of link 1 (inner arm)
+  S m2 = S(5.0);  // kg: ASSUMED mass of link 2 (outer arm)
+  S m3 = S(1.0);  // kg: ASSUMED mass of link 3 (quill)
+  S m4 = S(0.5);  // kg: ASSUMED mass of link 4 (tool flange)
+  S l3 = S(0.4);  // m: ASSUMED length of the quill
+  S r4 = S(0.04);  // m: ASSUMED radius of the tool flange
+  S h4 = S(0.03);  // m: ASSUMED length of the tool flange
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -103,93 +105,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
 /// 35 add, 59 mul, 4 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 39 add, 70 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 116 add, 239 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 106 add, 228 mul, 4 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 1 add, 2 mul.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 55 add, 99 mul, 4 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 88 add, 152 mul, 4 div, 4 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 20 add, 45 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 5 add, 6 mul.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 40 add, 72 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: Lagrange's equations, h: Newton-Euler on the DAG).
 /// 75 add, 131 mul, 4 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 176 add, 292 mul, 4 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 275 add, 441 mul, 4 div, 4 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 9 add, 15 mul, 4 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 9 add, 18 mul, 6 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 6 add, 14 mul, 4 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 22 add, 42 mul, 6 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 13 add, 36 mul, 4 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -214,8 +216,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -251,8 +253,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -300,8 +302,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -314,65 +316,72 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
-  const S t1 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
-  const S t2 = (c4 * t0 - s4 * t1) * S(p.m4);
-  const S t3 = (c4 * t1 + s4 * t0) * S(p.m4);
-  const S t4 = (S(0.1375) + t0) * S(p.m2) + S(p.m3) * t0 + c4 * t2 + s4 * t3;
-  const S t5 = (S(p.m2) + S(p.m3)) * t1 + c4 * t3 - s4 * t2;
-  const S t6 = (S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2;
-  const S t7 = S(p.m2) * t6;
+  const S t0 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t2 = (c4 * t1 - s4 * t0) * S(p.m4);
+  const S t3 = (c4 * t0 + s4 * t1) * S(p.m4);
+  const S t4 = S(p.m3) * t0 + c4 * t3 - s4 * t2;
+  const S t5 = S(p.m2) * t0 + t4;
+  const S t6 = S(p.m3) * t1 + c4 * t2 + s4 * t3;
+  const S t7 = S(0.1375) * S(p.m2) + S(p.m2) * t1 + t6;
   const S t8 = S(0.325) * c2 * qd[1];
-  const S t9 = c4 * t6 - c4 * qd[3] * t1 - qd[3] * s4 * t0 - s4 * t8;
-  const S t10 = S(p.m4) * t9;
-  const S t11 = c4 * qd[3] * t0 + c4 * t8 + s4 * t6 - qd[3] * s4 * t1;
-  const S t12 = S(p.m4) * t11;
-  const S t13 = S(p.m3) * t6 + c4 * qd[3] * t3 + c4 * t10 + s4 * t12 + t7 - qd[3] * s4 * t2;
-  const S t14 = (S(p.m2) + S(p.m3)) * t8 + c4 * t12 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t10;
-  const S t15 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t14 + ((S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2) * t4 + S(0.1375) * t7 + S(0.325) * c2 * qd[1] * t5 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t13;
-  const S t16 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2 - S(0.275) * qd[1];
-  const S t17 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
-  const S t18 = (c4 * t16 - s4 * t17) * S(p.m4);
-  const S t19 = (c4 * t17 + s4 * t16) * S(p.m4);
-  const S t20 = (S(0.1375) * qd[0] + S(0.1375) * qd[1] + t16) * S(p.m2);
-  const S t21 = S(p.m3) * t16 + c4 * t18 + s4 * t19 + t20;
-  const S t22 = S(p.m2) * t17 + S(p.m3) * t17 + c4 * t19 - s4 * t18;
-  const S t23 = -S(0.275) * S(p.m4) * c4;
-  const S t24 = -S(0.275) * S(p.m4) * s4;
-  const S t25 = c4 * t23 + s4 * t24 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
-  const S t26 = c4 * t24 - s4 * t23;
-  const S t27 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
-  const S t28 = S(p.m2) * t27;
-  const S t29 = S(0.325) * c2 * qd[0];
-  const S t30 = S(0.275) * qd[3] * s4 + c4 * t27 - s4 * t29;
-  const S t31 = S(p.m4) * t30;
-  const S t32 = c4 * t29 + s4 * t27 - S(0.275) * c4 * qd[3];
-  const S t33 = S(p.m4) * t32;
-  const S t34 = S(p.m3) * t27 + c4 * qd[3] * t24 + c4 * t31 + s4 * t33 + t28 - qd[3] * s4 * t23;
-  const S t35 = (S(p.m2) + S(p.m3)) * t29 + c4 * t33 - c4 * qd[3] * t23 - qd[3] * s4 * t24 - s4 * t31;
-  const S t36 = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t35 + ((S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2) * t25 + (S(0.325) * t22 - S(0.55) * s2 * t21) * c2 + (S(0.325) + S(0.55) * c2) * s2 * t21 + S(0.1375) * t28 + S(0.325) * c2 * qd[1] * t26 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t34;
-  const S t37 = S(0.325) * qd[0] * t5 + S(0.325) * t22 - S(0.55) * qd[0] * s2 * t4 - S(0.55) * s2 * t21;
-  const S t38 = -(S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * t4 - (S(0.325) + S(0.55) * c2) * t21;
-  const S t39 = S(0.1375) * t7 + s2 * t38 - S(0.275) * t13 - c2 * t37;
-  const S t40 = S(0.325) * qd[0] * t26 - S(0.55) * qd[0] * s2 * t25;
-  const S t41 = -(S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * t25;
-  const S t42 = S(0.1375) * t28 + s2 * t41 - S(0.275) * t34 - c2 * t40;
-  const S t43 = t0 * t19 + t16 * t3 - t1 * t18 - t17 * t2;
-  const S t44 = t0 * t18 + t1 * t19 + t16 * t2 + t17 * t3;
-  const S t45 = t16 * t24 - S(0.275) * t19 - t17 * t23;
-  const S t46 = t16 * t23 + t17 * t24 - S(0.275) * t18;
+  const S t9 = (S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2;
+  const S t10 = c4 * t9 - c4 * qd[3] * t0 - qd[3] * s4 * t1 - s4 * t8;
+  const S t11 = S(p.m4) * t10;
+  const S t12 = c4 * qd[3] * t1 + c4 * t8 + s4 * t9 - qd[3] * s4 * t0;
+  const S t13 = S(p.m4) * t12;
+  const S t14 = c4 * t13 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t11;
+  const S t15 = S(p.m2) * t8 + S(p.m3) * t8 + t14;
+  const S t16 = c4 * qd[3] * t3 + c4 * t11 + s4 * t13 - qd[3] * s4 * t2;
+  const S t17 = S(p.m2) * t9 + S(p.m3) * t9 + t16;
+  const S t18 = c2 * qd[1] * t5 + qd[1] * s2 * t7 + s2 * t15 - c2 * t17;
+  const S t19 = c2 * qd[1] * t7 + c2 * t15 + s2 * t17 - qd[1] * s2 * t5;
+  const S t20 = S(0.1375) * S(p.m2) * t9 + S(0.275) * (c2 * t7 - s2 * t5) * qd[1] * s2 + S(0.275) * c2 * t18 - S(0.275) * (c2 * t5 + s2 * t7) * c2 * qd[1] - S(0.275) * s2 * t19;
+  const S t21 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t22 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t23 = t22 - S(0.275) * qd[1];
+  const S t24 = (c4 * t21 + s4 * t23) * S(p.m4);
+  const S t25 = (c4 * t23 - s4 * t21) * S(p.m4);
+  const S t26 = S(p.m3) * t21 + c4 * t24 - s4 * t25;
+  const S t27 = S(p.m2) * t21 + t26;
+  const S t28 = S(0.1375) * (qd[0] + qd[1]) * S(p.m2) + S(p.m2) * t23;
+  const S t29 = S(p.m3) * t23 + c4 * t25 + s4 * t24;
+  const S t30 = t28 + t29;
+  const S t31 = S(0.325) * c2 * qd[0];
+  const S t32 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t33 = (c4 * t31 + s4 * t32) * S(p.m4);
+  const S t34 = (c4 * t32 - s4 * t31) * S(p.m4);
+  const S t35 = S(p.m3) * t31 + c4 * t33 - s4 * t34;
+  const S t36 = S(p.m2) * t31 + t35;
+  const S t37 = S(p.m3) * t32 + c4 * t34 + s4 * t33;
+  const S t38 = S(p.m2) * t32 + t37;
+  const S t39 = c2 * t27 + s2 * t30 + s2 * t36 - c2 * t38;
+  const S t40 = c2 * t30 + c2 * t36 + s2 * t38 - s2 * t27;
+  const S t41 = S(0.1375) * S(p.m2) * t32 + S(0.275) * (c2 * t30 - s2 * t27) * s2 + S(0.275) * c2 * t39 - S(0.275) * (c2 * t27 + s2 * t30) * c2 - S(0.275) * s2 * t40;
+  const S t42 = S(0.325) * t39 + t41;
+  const S t43 = -S(0.275) * S(p.m4) * c4;
+  const S t44 = -S(0.275) * S(p.m4) * s4;
+  const S t45 = c4 * t44 - s4 * t43;
+  const S t46 = c4 * t43 + s4 * t44 - S(0.275) * S(p.m3);
+  const S t47 = t46 - S(0.1375) * S(p.m2);
+  const S t48 = S(0.275) * S(p.m4) * qd[3] * s4;
+  const S t49 = -S(0.275) * S(p.m4) * c4 * qd[3];
+  const S t50 = c4 * t49 - c4 * qd[3] * t43 - qd[3] * s4 * t44 - s4 * t48;
+  const S t51 = c4 * qd[3] * t44 + c4 * t48 + s4 * t49 - qd[3] * s4 * t43;
+  const S t52 = c2 * qd[1] * t45 + qd[1] * s2 * t47 + s2 * t50 - c2 * t51;
+  const S t53 = c2 * qd[1] * t47 + c2 * t50 + s2 * t51 - qd[1] * s2 * t45;
+  const S t54 = S(0.275) * (c2 * t47 - s2 * t45) * qd[1] * s2 + S(0.275) * c2 * t52 - S(0.275) * (c2 * t45 + s2 * t47) * c2 * qd[1] - S(0.275) * s2 * t53;
+  const S t55 = S(0.325) * t52 + t54;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t15;
-  C(0, 1) = S(0.5) * t36;
-  C(1, 0) = S(0.5) * t39;
-  C(1, 1) = S(0.5) * t42;
-  C(3, 0) = S(0.5) * s4 * t44 - S(0.5) * c4 * t43;
-  C(3, 1) = S(0.5) * s4 * t46 - S(0.5) * c4 * t45;
+  C(0, 0) = S(0.1625) * t18 + S(0.5) * t20;
+  C(0, 1) = S(0.5) * t42 + S(0.5) * t55;
+  C(1, 0) = S(0.5) * t55 - S(0.5) * t42;
+  C(1, 1) = -S(0.1375) * t51;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -381,8 +390,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -439,8 +448,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -525,8 +534,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -552,8 +561,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.017604166666666667) * S(p.m1) * qd[0] * qd[0] + t4 + t5 + t9);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -561,8 +570,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S((S(4.905) * S(p.l3) - t0) * S(p.m3) + S(3.79647) * S(p.m1) + S(3.79647) * S(p.m2) - S(p.m4) * t0);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -570,8 +579,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -620,8 +629,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -693,8 +702,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -829,8 +838,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1039,8 +1048,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -1063,8 +1072,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -1094,8 +1103,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -1120,8 +1129,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -1158,8 +1167,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

@@ -26,7 +26,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  184 add, 321 mul, 8 sin/cos
 //   coriolis_vector              222 add, 316 mul, 8 sin/cos
-//   coriolis_matrix              960 add, 1797 mul, 8 sin/cos
+//   coriolis_matrix              945 add, 1740 mul, 8 sin/cos
 //   gravity_vector               6 add, 18 mul, 6 sin/cos
 //   inverse_dynamics             245 add, 338 mul, 8 sin/cos
 //   forward_dynamics             476 add, 759 mul, 6 div, 8 sin/cos
@@ -70,9 +70,11 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -98,93 +100,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 184 add, 321 mul, 8 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 222 add, 316 mul, 8 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 960 add, 1797 mul, 8 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 945 add, 1740 mul, 8 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 6 add, 18 mul, 6 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 245 add, 338 mul, 8 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 476 add, 759 mul, 6 div, 8 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 66 add, 116 mul, 8 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 8 add, 14 mul, 6 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 224 add, 318 mul, 8 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 408 add, 639 mul, 8 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 1657 add, 2371 mul, 8 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 2422 add, 3398 mul, 6 div, 8 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 21 add, 40 mul, 8 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 22 add, 46 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 22 add, 65 mul, 8 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 106 add, 198 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 63 add, 120 mul, 8 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -209,8 +211,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -363,8 +365,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -501,8 +503,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -522,392 +524,505 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t0 = -q[2] * s2;
   const S t1 = c4 * t0 - S(0.154) * c2 * s4;
   const S t2 = -c4 * s2;
-  const S t3 = S(0.054) * c2 + t1 - S(0.092) * t2;
-  const S t4 = -s2 * s4;
-  const S t5 = c2 * c5 + s5 * t4;
-  const S t6 = c5 * t4 - c2 * s5;
-  const S t7 = -S(0.154) * c2 * c4 - s4 * t0;
-  const S t8 = t7 - S(0.566) * t6;
-  const S t9 = S(0.154) * s2 * s5 + c5 * t1;
-  const S t10 = S(0.263) * c6 * t2 + c6 * t9 + s6 * t7 - S(0.263) * s6 * t6;
-  const S t11 = c6 * t2 - s6 * t6;
-  const S t12 = S(1.554) * t11 + t10;
-  const S t13 = c6 * t7 - S(0.263) * c6 * t6 - S(0.263) * s6 * t2 - s6 * t9;
-  const S t14 = c6 * t6 + s6 * t2;
-  const S t15 = t13 - S(1.554) * t14;
-  const S t16 = S(0.013) * t11 + S(0.79254) * t12;
-  const S t17 = S(0.013) * t14 - S(0.79254) * t15;
-  const S t18 = S(0.003) * t6 + c6 * t17 - S(0.13413) * c6 * t15 - S(0.13413) * s6 * t12 - S(0.35658) * t8 - s6 * t16;
-  const S t19 = s5 * t18 - S(0.0007) * c5 * t5 - S(0.001) * c2 - S(0.05832) * t3;
-  const S t20 = S(4.858486) * c2 - t19;
-  const S t21 = S(6.447) * s2 + t0;
-  const S t22 = S(0.566) * t2 + t9;
-  const S t23 = S(0.003) * t2 + S(0.13413) * c6 * t12 + S(0.35658) * t22 + c6 * t16 + s6 * t17 - S(0.13413) * s6 * t15;
-  const S t24 = S(0.001) * t2 + t23 - S(0.09936) * t3;
-  const S t25 = S(0.054) * t4 + S(0.154) * s2;
-  const S t26 = S(0.092) * t4 + t7;
-  const S t27 = S(0.0007) * s5 * t5 + S(0.002) * t4 + S(0.05832) * t25 + S(0.09936) * t26 + c5 * t18;
-  const S t28 = S(0.51) * c6 * t15 + S(0.51) * s6 * t12 + S(0.63) * t8 + S(1.08) * t26;
-  const S t29 = s5 * t1 - S(0.154) * c5 * s2;
-  const S t30 = S(0.51) * c6 * t12 + S(0.63) * t22 - S(0.51) * s6 * t15;
-  const S t31 = S(1.08) * t3 + S(1.14) * s5 * t29 + c5 * t30;
-  const S t32 = S(4.25) * t21 + c4 * t31 - s4 * t28;
-  const S t33 = c4 * t24 + q[2] * t32 + s4 * t27 - S(27.39975) * t21 - S(7.370486) * s2;
-  const S t34 = S(1.14) * c5 * t29 - S(0.6545) * s2 - S(1.08) * t25 - s5 * t30;
-  const S t35 = S(4.509) * s2 + t34;
-  const S t36 = c4 * t28 + s4 * t31 - S(0.6545) * c2;
-  const S t37 = S(4.509) * c2 + t36;
-  const S t38 = -qd[1] * s2;
-  const S t39 = S(0.154) * qd[1] * s2;
-  const S t40 = S(1.054) * t38 + t39;
-  const S t41 = -c2 * qd[1];
-  const S t42 = q[2] * t41 - qd[2] * s2;
-  const S t43 = c4 * t42 + s4 * t39 - S(0.154) * c2 * c4 * qd[3] - qd[3] * s4 * t0;
-  const S t44 = c4 * t41 + qd[3] * s2 * s4;
-  const S t45 = S(0.054) * t38 + t43 - S(0.092) * t44;
-  const S t46 = s4 * t41 - c4 * qd[3] * s2;
-  const S t47 = c5 * qd[4] * t4 + c5 * t38 + s5 * t46 - c2 * qd[4] * s5;
-  const S t48 = c5 * t46 - c2 * c5 * qd[4] - qd[4] * s5 * t4 - s5 * t38;
-  const S t49 = S(0.154) * c2 * qd[3] * s4 + c4 * t39 - c4 * qd[3] * t0 - s4 * t42;
-  const S t50 = t49 - S(0.566) * t48;
-  const S t51 = -S(0.154) * c2 * qd[1];
-  const S t52 = S(0.154) * c5 * qd[4] * s2 + c5 * t43 - qd[4] * s5 * t1 - s5 * t51;
-  const S t53 = S(0.263) * c6 * t44 + c6 * qd[5] * t7 + c6 * t52 + s6 * t49 - S(0.263) * c6 * qd[5] * t6 - S(0.263) * qd[5] * s6 * t2 - S(0.263) * s6 * t48 - qd[5] * s6 * t9;
-  const S t54 = c6 * t44 - c6 * qd[5] * t6 - qd[5] * s6 * t2 - s6 * t48;
-  const S t55 = S(1.554) * t54 + t53;
-  const S t56 = S(0.263) * qd[5] * s6 * t6 + c6 * t49 - S(0.263) * c6 * qd[5] * t2 - S(0.263) * c6 * t48 - S(0.263) * s6 * t44 - c6 * qd[5] * t9 - qd[5] * s6 * t7 - s6 * t52;
-  const S t57 = c6 * qd[5] * t2 + c6 * t48 + s6 * t44 - qd[5] * s6 * t6;
-  const S t58 = t56 - S(1.554) * t57;
-  const S t59 = S(0.013) * t54 + S(0.79254) * t55;
-  const S t60 = S(0.013) * t57 - S(0.79254) * t58;
-  const S t61 = S(0.003) * t48 + S(0.13413) * qd[5] * s6 * t15 + c6 * t60 - S(0.13413) * c6 * qd[5] * t12 - S(0.13413) * c6 * t58 - S(0.13413) * s6 * t55 - S(0.35658) * t50 - c6 * qd[5] * t16 - qd[5] * s6 * t17 - s6 * t59;
-  const S t62 = S(0.0007) * qd[4] * s5 * t5 + c5 * qd[4] * t18 + s5 * t61 - S(0.0007) * c5 * t47 - S(0.001) * t38 - S(0.05832) * t45;
-  const S t63 = t51 - S(1.054) * t41;
-  const S t64 = t42 - S(6.447) * t41;
-  const S t65 = S(0.566) * t44 + t52;
-  const S t66 = S(0.003) * t44 + S(0.13413) * c6 * t55 + S(0.35658) * t65 + c6 * qd[5] * t17 + c6 * t59 + s6 * t60 - S(0.13413) * c6 * qd[5] * t15 - S(0.13413) * qd[5] * s6 * t12 - S(0.13413) * s6 * t58 - qd[5] * s6 * t16;
-  const S t67 = S(0.001) * t44 + t66 - S(0.09936) * t45;
-  const S t68 = S(0.054) * t46 - t51;
-  const S t69 = S(0.092) * t46 + t49;
-  const S t70 = S(0.0007) * c5 * qd[4] * t5 + S(0.0007) * s5 * t47 + S(0.002) * t46 + S(0.05832) * t68 + S(0.09936) * t69 + c5 * t61 - qd[4] * s5 * t18;
-  const S t71 = S(0.51) * c6 * qd[5] * t12 + S(0.51) * c6 * t58 + S(0.51) * s6 * t55 + S(0.63) * t50 + S(1.08) * t69 - S(0.51) * qd[5] * s6 * t15;
-  const S t72 = S(0.154) * qd[4] * s2 * s5 + c5 * qd[4] * t1 + c5 * t51 + s5 * t43;
-  const S t73 = S(0.51) * c6 * t55 + S(0.63) * t65 - S(0.51) * c6 * qd[5] * t15 - S(0.51) * qd[5] * s6 * t12 - S(0.51) * s6 * t58;
-  const S t74 = S(1.08) * t45 + S(1.14) * c5 * qd[4] * t29 + S(1.14) * s5 * t72 + c5 * t73 - qd[4] * s5 * t30;
-  const S t75 = S(4.25) * t64 + c4 * t74 - c4 * qd[3] * t28 - qd[3] * s4 * t31 - s4 * t71;
-  const S t76 = S(2.618) * t41 + c4 * qd[3] * t27 + c4 * t67 + q[2] * t75 + qd[2] * t32 + s4 * t70 - S(27.39975) * t64 - S(5.28054) * t63 - qd[3] * s4 * t24;
-  const S t77 = S(1.14) * c5 * t72 + S(4.25) * t51 - S(1.08) * t68 - S(1.14) * qd[4] * s5 * t29 - c5 * qd[4] * t30 - s5 * t73;
-  const S t78 = S(4.25) * t39 + c4 * qd[3] * t31 + c4 * t71 + s4 * t74 - qd[3] * s4 * t28;
-  const S t79 = (S(0.106) * t38 + S(5.28054) * t40 - t62) * c2 + S(0.154) * qd[1] * s2 * t37 - S(0.154) * (S(5.01) * t40 + t78) * c2 - S(0.154) * (S(5.01) * t63 + t77) * s2 - S(0.154) * c2 * qd[1] * t35 - c2 * qd[1] * t33 - qd[1] * s2 * t20 - s2 * t76;
-  const S t80 = c2 * qd[0];
-  const S t81 = -S(0.154) * c2 * qd[0];
-  const S t82 = S(1.054) * t80 + t81;
-  const S t83 = -qd[3] - t80;
-  const S t84 = -qd[0] * s2;
-  const S t85 = q[2] * t84;
-  const S t86 = q[2] * qd[1] + t81;
-  const S t87 = c4 * t85 + s4 * t86;
-  const S t88 = c4 * t84 + qd[1] * s4;
-  const S t89 = t87 - S(0.054) * t83 - S(0.092) * t88;
-  const S t90 = s4 * t84 - c4 * qd[1];
-  const S t91 = s5 * t90 - c5 * t83;
-  const S t92 = S(0.0003) * qd[5] + S(0.0007) * t91;
-  const S t93 = c5 * t90 + s5 * t83;
-  const S t94 = c4 * t86 - s4 * t85;
-  const S t95 = t94 - S(0.566) * t93;
-  const S t96 = -S(0.154) * qd[0] * s2;
-  const S t97 = qd[2] + t96;
-  const S t98 = c5 * t87 - s5 * t97;
-  const S t99 = qd[4] + t88;
-  const S t100 = (S(0.263) * t99 + t98) * c6 - (S(0.263) * t93 - t94) * s6;
-  const S t101 = c6 * t99 - s6 * t93;
-  const S t102 = S(1.554) * t101 + t100;
-  const S t103 = -(S(0.263) * t93 - t94) * c6 - (S(0.263) * t99 + t98) * s6;
-  const S t104 = c6 * t93 + s6 * t99;
-  const S t105 = t103 - S(1.554) * t104;
-  const S t106 = S(0.013) * t101 + S(0.79254) * t102;
-  const S t107 = S(0.013) * t104 - S(0.79254) * t105;
-  const S t108 = S(0.003) * t93 + c6 * t107 - S(0.13413) * c6 * t105 - S(0.13413) * s6 * t102 - S(0.35658) * t95 - s6 * t106;
-  const S t109 = S(0.001) * t83 + s5 * t108 - S(0.05832) * t89 - c5 * t92;
-  const S t110 = S(0.106) * t80 + S(5.28054) * t82 - t109;
-  const S t111 = t96 - S(1.054) * t84;
-  const S t112 = t85 - S(6.447) * t84;
-  const S t113 = S(0.566) * t99 + t98;
-  const S t114 = S(0.003) * t99 + S(0.13413) * c6 * t102 + S(0.35658) * t113 + c6 * t106 + s6 * t107 - S(0.13413) * s6 * t105;
-  const S t115 = S(0.001) * t88 + t114 - S(0.09936) * t89;
-  const S t116 = S(0.054) * t90 - t97;
-  const S t117 = S(0.092) * t90 + t94;
-  const S t118 = S(0.002) * t90 + S(0.05832) * t116 + S(0.09936) * t117 + c5 * t108 + s5 * t92;
-  const S t119 = S(0.51) * c6 * t105 + S(0.51) * s6 * t102 + S(0.63) * t95 + S(1.08) * t117;
-  const S t120 = c5 * t97 + s5 * t87;
-  const S t121 = S(0.51) * c6 * t102 + S(0.63) * t113 - S(0.51) * s6 * t105;
-  const S t122 = S(1.08) * t89 + S(1.14) * s5 * t120 + c5 * t121;
-  const S t123 = S(4.25) * t112 + c4 * t122 - s4 * t119;
-  const S t124 = S(2.618) * t84 + c4 * t115 + q[2] * t123 + s4 * t118 - S(27.39975) * t112 - S(5.28054) * t111;
-  const S t125 = S(1.14) * c5 * t120 + S(4.25) * t97 - S(1.08) * t116 - s5 * t121;
-  const S t126 = S(5.01) * t111 + t125;
-  const S t127 = S(4.25) * t86 + c4 * t119 + s4 * t122 - S(27.39975) * qd[1];
-  const S t128 = S(5.01) * t82 + t127;
-  const S t129 = q[2] * s4;
-  const S t130 = t129 - S(0.092) * s4;
-  const S t131 = -c4 * s5;
-  const S t132 = -c4 * c5;
-  const S t133 = c4 * q[2];
-  const S t134 = t133 - S(0.566) * t132;
-  const S t135 = c5 * t129;
-  const S t136 = S(0.263) * c6 * s4 + c6 * t135 + s6 * t133 - S(0.263) * s6 * t132;
-  const S t137 = c6 * s4 - s6 * t132;
-  const S t138 = S(1.554) * t137 + t136;
-  const S t139 = c6 * t133 - S(0.263) * c6 * t132 - S(0.263) * s4 * s6 - s6 * t135;
-  const S t140 = c6 * t132 + s4 * s6;
-  const S t141 = t139 - S(1.554) * t140;
-  const S t142 = S(0.013) * t137 + S(0.79254) * t138;
-  const S t143 = S(0.013) * t140 - S(0.79254) * t141;
-  const S t144 = S(0.003) * t132 + c6 * t143 - S(0.13413) * c6 * t141 - S(0.13413) * s6 * t138 - S(0.35658) * t134 - s6 * t142;
-  const S t145 = s5 * t144 - S(0.0007) * c5 * t131 - S(0.05832) * t130;
-  const S t146 = S(0.566) * s4 + t135;
-  const S t147 = S(0.003) * s4 + S(0.13413) * c6 * t138 + S(0.35658) * t146 + c6 * t142 + s6 * t143 - S(0.13413) * s6 * t141;
-  const S t148 = S(0.001) * s4 + t147 - S(0.09936) * t130;
-  const S t149 = t133 - S(0.092) * c4;
-  const S t150 = S(0.0007) * s5 * t131 + S(0.09936) * t149 + c5 * t144 - S(0.00514928) * c4;
-  const S t151 = S(0.51) * c6 * t141 + S(0.51) * s6 * t138 + S(0.63) * t134 + S(1.08) * t149;
-  const S t152 = s5 * t129;
-  const S t153 = S(0.51) * c6 * t138 + S(0.63) * t146 - S(0.51) * s6 * t141;
-  const S t154 = S(1.08) * t130 + S(1.14) * s5 * t152 + c5 * t153;
-  const S t155 = c4 * t154 - s4 * t151;
-  const S t156 = c4 * t148 + q[2] * t155 + s4 * t150;
-  const S t157 = S(0.05832) * c4 + S(1.14) * c5 * t152 - s5 * t153;
-  const S t158 = S(4.25) * q[2] + c4 * t151 + s4 * t154 - S(27.39975);
-  const S t159 = -q[2] * t80;
-  const S t160 = qd[2] - t96;
-  const S t161 = c4 * q[2] * qd[3] + c4 * t159 + s4 * t160;
-  const S t162 = c4 * qd[3] - c4 * t80;
-  const S t163 = S(0.054) * t84 + t161 - S(0.092) * t162;
-  const S t164 = qd[3] * s4 - s4 * t80;
-  const S t165 = c5 * t84 + s5 * t164 - c4 * c5 * qd[4];
-  const S t166 = c4 * qd[4] * s5 + c5 * t164 - s5 * t84;
-  const S t167 = c4 * t160 - q[2] * qd[3] * s4 - s4 * t159;
-  const S t168 = t167 - S(0.566) * t166;
-  const S t169 = c5 * t161 - qd[4] * s5 * t129 - s5 * t81;
-  const S t170 = S(0.263) * c6 * t162 + c6 * qd[5] * t133 + c6 * t169 + s6 * t167 - S(0.263) * c6 * qd[5] * t132 - S(0.263) * qd[5] * s4 * s6 - S(0.263) * s6 * t166 - qd[5] * s6 * t135;
-  const S t171 = c6 * t162 - c6 * qd[5] * t132 - qd[5] * s4 * s6 - s6 * t166;
-  const S t172 = S(1.554) * t171 + t170;
-  const S t173 = S(0.263) * qd[5] * s6 * t132 + c6 * t167 - S(0.263) * c6 * qd[5] * s4 - S(0.263) * c6 * t166 - S(0.263) * s6 * t162 - c6 * qd[5] * t135 - qd[5] * s6 * t133 - s6 * t169;
-  const S t174 = c6 * qd[5] * s4 + c6 * t166 + s6 * t162 - qd[5] * s6 * t132;
-  const S t175 = t173 - S(1.554) * t174;
-  const S t176 = S(0.013) * t171 + S(0.79254) * t172;
-  const S t177 = S(0.013) * t174 - S(0.79254) * t175;
-  const S t178 = S(0.003) * t166 + S(0.13413) * qd[5] * s6 * t141 + c6 * t177 - S(0.13413) * c6 * qd[5] * t138 - S(0.13413) * c6 * t175 - S(0.13413) * s6 * t172 - S(0.35658) * t168 - c6 * qd[5] * t142 - qd[5] * s6 * t143 - s6 * t176;
-  const S t179 = S(0.0007) * qd[4] * s5 * t131 + c5 * qd[4] * t144 + s5 * t178 - S(0.0007) * c5 * t165 - S(0.001) * t84 - S(0.05832) * t163;
-  const S t180 = S(6.447) * t80 + t159;
-  const S t181 = S(0.566) * t162 + t169;
-  const S t182 = S(0.003) * t162 + S(0.13413) * c6 * t172 + S(0.35658) * t181 + c6 * qd[5] * t143 + c6 * t176 + s6 * t177 - S(0.13413) * c6 * qd[5] * t141 - S(0.13413) * qd[5] * s6 * t138 - S(0.13413) * s6 * t175 - qd[5] * s6 * t142;
-  const S t183 = S(0.001) * t162 + t182 - S(0.09936) * t163;
-  const S t184 = S(0.054) * t164 - t81;
-  const S t185 = S(0.092) * t164 + t167;
-  const S t186 = S(0.0007) * c5 * qd[4] * t131 + S(0.0007) * s5 * t165 + S(0.002) * t164 + S(0.05832) * t184 + S(0.09936) * t185 + c5 * t178 - qd[4] * s5 * t144;
-  const S t187 = S(0.51) * c6 * qd[5] * t138 + S(0.51) * c6 * t175 + S(0.51) * s6 * t172 + S(0.63) * t168 + S(1.08) * t185 - S(0.51) * qd[5] * s6 * t141;
-  const S t188 = c5 * qd[4] * t129 + c5 * t81 + s5 * t161;
-  const S t189 = S(0.51) * c6 * t172 + S(0.63) * t181 - S(0.51) * c6 * qd[5] * t141 - S(0.51) * qd[5] * s6 * t138 - S(0.51) * s6 * t175;
-  const S t190 = S(1.08) * t163 + S(1.14) * c5 * qd[4] * t152 + S(1.14) * s5 * t188 + c5 * t189 - qd[4] * s5 * t153;
-  const S t191 = S(4.25) * t180 + c4 * t190 - c4 * qd[3] * t151 - qd[3] * s4 * t154 - s4 * t187;
-  const S t192 = c4 * qd[3] * t150 + c4 * t183 + q[2] * t191 + qd[2] * t155 + s4 * t186 - S(2.618) * t80 - S(27.39975) * t180 - S(5.28054) * t82 - qd[3] * s4 * t148;
-  const S t193 = S(1.14) * c5 * t188 + S(4.25) * t81 - S(1.08) * t184 - S(1.14) * qd[4] * s5 * t152 - c5 * qd[4] * t153 - s5 * t189;
-  const S t194 = S(4.25) * t160 + c4 * qd[3] * t154 + c4 * t187 + s4 * t190 - qd[3] * s4 * t151;
-  const S t195 = (S(0.106) * t84 - S(5.28054) * t111 - t179) * c2 + (S(0.154) * t128 - t110) * s2 + S(0.154) * (S(5.01) * t111 - t194) * c2 + S(0.154) * qd[1] * s2 * t158 + qd[1] * s2 * t145 - (S(0.154) * t126 + t124) * c2 - S(0.154) * (S(5.01) * t82 + t193) * s2 - S(0.154) * c2 * qd[1] * t157 - c2 * qd[1] * t156 - s2 * t192;
-  const S t196 = -c6 * s5;
-  const S t197 = s5 * s6;
-  const S t198 = -S(0.92667) * c6 * t197 - S(0.92667) * s6 * t196;
-  const S t199 = s5 * t198;
-  const S t200 = S(0.92667) * c6 * t196 - S(0.35658) * s5 - S(0.92667) * s6 * t197;
-  const S t201 = c5 * t198 - S(0.05832);
-  const S t202 = S(0.51) * c6 * t197 + S(0.51) * s6 * t196;
-  const S t203 = S(0.51) * c6 * t196 - S(0.51) * s6 * t197 - S(0.63) * s5;
-  const S t204 = S(1.14) * c5 * s5 + c5 * t203;
-  const S t205 = c4 * t204 - s4 * t202;
-  const S t206 = c4 * t200 + q[2] * t205 + s4 * t201;
-  const S t207 = S(1.14) * c5 * c5 + S(5.33) - s5 * t203;
-  const S t208 = c4 * t202 + s4 * t204;
-  const S t209 = c5 * t88 - c5 * qd[4];
-  const S t210 = c6 * t209 + qd[5] * s5 * s6 - s6 * t90;
-  const S t211 = c6 * qd[5] * s5 - c6 * t90 - s6 * t209;
-  const S t212 = S(0.35658) * t90 + S(0.92667) * qd[5] * s6 * t197 - S(0.92667) * c6 * qd[5] * t196 - S(0.92667) * c6 * t211 - S(0.92667) * s6 * t210;
-  const S t213 = c5 * qd[4] * t198 + s5 * t212 - S(0.05832) * t88;
-  const S t214 = S(0.35658) * t209 + S(0.92667) * c6 * t210 - S(0.92667) * c6 * qd[5] * t197 - S(0.92667) * qd[5] * s6 * t196 - S(0.92667) * s6 * t211;
-  const S t215 = t214 - S(0.09936) * t88;
-  const S t216 = c5 * t212 - S(0.09936) * t90 - qd[4] * s5 * t198;
-  const S t217 = S(0.51) * c6 * qd[5] * t196 + S(0.51) * c6 * t211 + S(0.51) * s6 * t210 - S(0.51) * qd[5] * s6 * t197 - S(1.71) * t90;
-  const S t218 = s5 * t88 - qd[4] * s5;
-  const S t219 = S(0.51) * c6 * t210 + S(0.63) * t209 - S(0.51) * c6 * qd[5] * t197 - S(0.51) * qd[5] * s6 * t196 - S(0.51) * s6 * t211;
-  const S t220 = S(1.08) * t88 + S(1.14) * c5 * c5 * qd[4] + S(1.14) * s5 * t218 + c5 * t219 - qd[4] * s5 * t203;
-  const S t221 = S(4.25) * t84 + c4 * t220 - c4 * qd[3] * t202 - qd[3] * s4 * t204 - s4 * t217;
-  const S t222 = c4 * qd[3] * t201 + c4 * t215 + q[2] * t221 + qd[2] * t205 + s4 * t216 + t123 - S(27.39975) * t84 - qd[3] * s4 * t200;
-  const S t223 = S(1.14) * c5 * t218 - S(1.14) * c5 * qd[4] * s5 - c5 * qd[4] * t203 - s5 * t219;
-  const S t224 = S(4.25) * qd[1] + c4 * qd[3] * t204 + c4 * t217 + s4 * t220 - qd[3] * s4 * t202;
-  const S t225 = S(0.154) * qd[1] * s2 * t208 + qd[1] * s2 * t199 - S(0.154) * c2 * qd[1] * t207 - S(0.154) * c2 * t224 - S(0.154) * s2 * t223 - c2 * qd[1] * t206 - c2 * t213 - s2 * t222;
-  const S t226 = S(0.263) * s5 * s6 + S(1.554) * t197;
-  const S t227 = S(0.263) * c6 * s5 - S(1.554) * t196;
-  const S t228 = S(0.013) * t197 + S(0.79254) * t226;
-  const S t229 = S(0.013) * t196 - S(0.79254) * t227;
-  const S t230 = c6 * t229 - S(0.13413) * c6 * t227 - S(0.13413) * s6 * t226 - S(0.20482428) * s5 - s6 * t228;
-  const S t231 = s5 * t230 - S(0.0007) * c5 * c5 - S(0.00414928);
-  const S t232 = S(0.13413) * c6 * t226 + c6 * t228 + s6 * t229 - S(0.13413) * s6 * t227;
-  const S t233 = t232 - S(0.00536544);
-  const S t234 = S(0.0007) * c5 * s5 + c5 * t230;
-  const S t235 = S(0.35658) * s5 + S(0.51) * c6 * t227 + S(0.51) * s6 * t226;
-  const S t236 = S(0.51) * c6 * t226 - S(0.51) * s6 * t227;
-  const S t237 = S(0.05832) + c5 * t236;
-  const S t238 = c4 * t237 - s4 * t235;
-  const S t239 = c4 * t233 + q[2] * t238 + s4 * t234;
-  const S t240 = -s5 * t236;
-  const S t241 = c4 * t235 + s4 * t237;
-  const S t242 = -S(0.566) * t209 - t87;
-  const S t243 = c5 * t94;
-  const S t244 = S(0.263) * c6 * qd[5] * s5 + c6 * t243 - S(0.263) * c6 * t90 - S(0.263) * s6 * t209 - s6 * t87;
-  const S t245 = S(1.554) * t211 + t244;
-  const S t246 = S(0.263) * s6 * t90 - S(0.263) * c6 * t209 - S(0.263) * qd[5] * s5 * s6 - c6 * t87 - s6 * t243;
-  const S t247 = t246 - S(1.554) * t210;
-  const S t248 = S(0.013) * t211 + S(0.79254) * t245;
-  const S t249 = S(0.013) * t210 - S(0.79254) * t247;
-  const S t250 = S(0.003) * t209 + S(0.13413) * qd[5] * s6 * t227 + c6 * t249 - S(0.13413) * c6 * qd[5] * t226 - S(0.13413) * c6 * t247 - S(0.13413) * s6 * t245 - S(0.35658) * t242 - c6 * qd[5] * t228 - qd[5] * s6 * t229 - s6 * t248;
-  const S t251 = S(0.0007) * c5 * qd[4] * s5 + c5 * qd[4] * t230 + s5 * t250 - S(0.0007) * c5 * t218 - S(0.05832) * t117;
-  const S t252 = t243 - S(0.566) * t90;
-  const S t253 = S(0.13413) * c6 * t245 + S(0.35658) * t252 + c6 * qd[5] * t229 + c6 * t248 + s6 * t249 - S(0.003) * t90 - S(0.13413) * c6 * qd[5] * t227 - S(0.13413) * qd[5] * s6 * t226 - S(0.13413) * s6 * t247 - qd[5] * s6 * t228;
-  const S t254 = t253 - S(0.001) * t90 - S(0.09936) * t117;
-  const S t255 = S(0.092) * t88 - t87;
-  const S t256 = S(0.0007) * c5 * c5 * qd[4] + S(0.0007) * s5 * t218 + S(0.00514928) * t88 + S(0.09936) * t255 + c5 * t250 - qd[4] * s5 * t230;
-  const S t257 = S(0.51) * c6 * qd[5] * t226 + S(0.51) * c6 * t247 + S(0.51) * s6 * t245 + S(0.63) * t242 + S(1.08) * t255 - S(0.51) * qd[5] * s6 * t227;
-  const S t258 = s5 * t94;
-  const S t259 = S(0.51) * c6 * t245 + S(0.63) * t252 - S(0.51) * c6 * qd[5] * t227 - S(0.51) * qd[5] * s6 * t226 - S(0.51) * s6 * t247;
-  const S t260 = S(1.08) * t117 + S(1.14) * s5 * t258 + c5 * t259 - qd[4] * s5 * t236;
-  const S t261 = c4 * t260 - c4 * qd[3] * t235 - c4 * t119 - qd[3] * s4 * t237 - s4 * t122 - s4 * t257;
-  const S t262 = c4 * qd[3] * t234 + c4 * t118 + c4 * t254 + q[2] * t261 + qd[2] * t238 + s4 * t256 - qd[3] * s4 * t233 - s4 * t115;
-  const S t263 = S(1.14) * c5 * t258 - S(0.05832) * t88 - c5 * qd[4] * t236 - s5 * t259;
-  const S t264 = c4 * qd[3] * t237 + c4 * t122 + c4 * t257 + s4 * t260 - qd[3] * s4 * t235 - s4 * t119;
-  const S t265 = S(0.154) * qd[1] * s2 * t241 + qd[1] * s2 * t231 - S(0.154) * c2 * qd[1] * t240 - S(0.154) * c2 * t264 - S(0.154) * s2 * t263 - c2 * qd[1] * t239 - c2 * t251 - s2 * t262;
-  const S t266 = S(0.20482428) + S(1.69675939) * c6 * c6 + S(1.69675939) * s6 * s6;
-  const S t267 = S(0.35658) + S(0.92667) * c6 * c6 + S(0.92667) * s6 * s6;
-  const S t268 = c5 * t267;
-  const S t269 = c4 * t268;
-  const S t270 = c4 * t266 + q[2] * t269;
-  const S t271 = -s5 * t267;
-  const S t272 = s4 * t268;
-  const S t273 = S(0.263) * s6 * t91 - S(0.263) * qd[5] * s6 - c6 * t120;
-  const S t274 = s6 * t91 - qd[5] * s6;
-  const S t275 = S(1.554) * t274 + t273;
-  const S t276 = S(0.263) * c6 * t91 + s6 * t120 - S(0.263) * c6 * qd[5];
-  const S t277 = c6 * qd[5] - c6 * t91;
-  const S t278 = t276 - S(1.554) * t277;
-  const S t279 = S(0.013) * t274 + S(0.79254) * t275;
-  const S t280 = S(0.013) * t277 - S(0.79254) * t278;
-  const S t281 = c6 * t280 - S(0.13413) * c6 * t278 - S(0.13413) * s6 * t275 - S(0.20482428) * t91 - S(1.69675939) * c6 * c6 * qd[5] - S(1.69675939) * qd[5] * s6 * s6 - s6 * t279;
-  const S t282 = c5 * t108 + s5 * t281 + s5 * t92 - S(0.0007) * c5 * t93;
-  const S t283 = S(0.13413) * c6 * t275 + c6 * t279 + s6 * t280 - S(0.13413) * s6 * t278 - S(0.35658) * t120;
-  const S t284 = S(0.0007) * s5 * t93 + c5 * t281 + c5 * t92 - s5 * t108;
-  const S t285 = S(0.35658) * t91 + S(0.51) * c6 * t278 + S(0.51) * s6 * t275 + S(0.92667) * c6 * c6 * qd[5] + S(0.92667) * qd[5] * s6 * s6;
-  const S t286 = S(0.51) * c6 * t275 - S(0.51) * s6 * t278 - S(0.63) * t120;
-  const S t287 = S(1.14) * c5 * t120 + S(1.14) * s5 * t98 + c5 * t286 - qd[4] * s5 * t267 - s5 * t121;
-  const S t288 = c4 * t287 - qd[3] * s4 * t268 - s4 * t285;
-  const S t289 = c4 * t283 + q[2] * t288 + qd[2] * t269 + s4 * t284 - qd[3] * s4 * t266;
-  const S t290 = S(1.14) * c5 * t98 - S(1.14) * s5 * t120 - c5 * qd[4] * t267 - c5 * t121 - s5 * t286;
-  const S t291 = c4 * qd[3] * t268 + c4 * t285 + s4 * t287;
-  const S t292 = S(0.154) * qd[1] * s2 * t272 - S(0.154) * c2 * qd[1] * t271 - S(0.154) * c2 * t291 - S(0.154) * s2 * t290 - c2 * qd[1] * t270 - c2 * t282 - s2 * t289;
-  const S t293 = S(0.0003) * s4 * s5;
-  const S t294 = (S(0.13413) * t105 - t107) * s6 + S(0.13413) * c6 * t102 + c6 * t106 + s6 * t107 - (S(0.13413) * t102 + t106) * c6 - S(0.13413) * s6 * t105;
-  const S t295 = S(0.0003) * qd[4] * s5 + s5 * t294;
-  const S t296 = S(0.13413) * c6 * t105 + S(0.13413) * s6 * t102 + s6 * t106 - (S(0.13413) * t102 + t106) * s6 - (S(0.13413) * t105 - t107) * c6 - c6 * t107;
-  const S t297 = S(0.0003) * c5 * qd[4] + c5 * t294;
-  const S t298 = S(0.0003) * c4 * qd[3] * s5 + c4 * t296 + s4 * t297;
-  const S t299 = -S(0.0003) * c5 * qd[1] * s2 - c2 * qd[1] * t293 - c2 * t295 - s2 * t298;
-  const S t300 = -S(0.154) * qd[0] * t35 - S(0.154) * t126 - qd[0] * t33 - t124;
-  const S t301 = qd[0] * t20 + t110 - S(0.154) * qd[0] * t37 - S(0.154) * t128;
-  const S t302 = c4 * qd[3] * t24 + q[2] * t78 + qd[2] * t36 + qd[3] * s4 * t27 + s4 * t67 - S(27.39975) * t39 - c4 * t70;
-  const S t303 = (S(0.154) * qd[0] * t158 + qd[0] * t145) * s2 - (S(0.154) * qd[0] * t157 + qd[0] * t156) * c2;
-  const S t304 = c4 * qd[3] * t148 + q[2] * t194 + qd[2] * t158 + qd[3] * s4 * t150 + s4 * t183 - S(27.39975) * t160 - c4 * t186;
-  const S t305 = (S(0.154) * qd[0] * t208 + qd[0] * t199) * s2 - (S(0.154) * qd[0] * t207 + qd[0] * t206) * c2;
-  const S t306 = c4 * qd[3] * t200 + q[2] * t224 + qd[2] * t208 + qd[3] * s4 * t201 + s4 * t215 + t127 - S(27.39975) * qd[1] - c4 * t216;
-  const S t307 = (S(0.154) * qd[0] * t241 + qd[0] * t231) * s2 - (S(0.154) * qd[0] * t240 + qd[0] * t239) * c2;
-  const S t308 = c4 * qd[3] * t233 + c4 * t115 + q[2] * t264 + qd[2] * t241 + qd[3] * s4 * t234 + s4 * t118 + s4 * t254 - c4 * t256;
-  const S t309 = S(0.154) * qd[0] * s2 * t272 - (S(0.154) * qd[0] * t271 + qd[0] * t270) * c2;
-  const S t310 = c4 * qd[3] * t266 + q[2] * t291 + qd[2] * t272 + s4 * t283 - c4 * t284;
-  const S t311 = -S(0.0003) * c5 * qd[0] * s2 - c2 * qd[0] * t293;
-  const S t312 = S(0.0003) * qd[3] * s4 * s5 + s4 * t296 - c4 * t297;
-  const S t313 = qd[1] * t36 + t32 * t84 - s2 * t123;
-  const S t314 = t193 - qd[1] * t158 - t127 - t155 * t84;
-  const S t315 = qd[1] * t24 + t27 * t84 + t31 * t86 - S(0.154) * c2 * t122 - s2 * t118 - t0 * t119 - t28 * t85;
-  const S t316 = t0 * t122 + t24 * t84 + t28 * t86 + t31 * t85 - S(0.154) * c2 * t119 - qd[1] * t27 - s2 * t115;
-  const S t317 = q[2] * t122 + qd[1] * t148 + t115 + t150 * t84 + t154 * t86 - t151 * t85;
-  const S t318 = q[2] * t119 + t148 * t84 + t151 * t86 + t154 * t85 - qd[1] * t150 - t118;
-  const S t319 = qd[1] * t200 + t201 * t84 + t204 * t86 - t202 * t85;
-  const S t320 = t200 * t84 + t202 * t86 + t204 * t85 - qd[1] * t201;
-  const S t321 = qd[1] * t233 + t234 * t84 + t237 * t86 - t235 * t85;
-  const S t322 = t233 * t84 + t235 * t86 + t237 * t85 - qd[1] * t234;
-  const S t323 = (qd[1] * t266 + t268 * t86) * c4 - (t266 * t84 + t268 * t85) * s4;
-  const S t324 = S(0.0003) * c4 * s5 * t84 + S(0.0003) * qd[1] * s4 * s5;
-  const S t325 = S(0.0007) * t5 * t90 + S(0.154) * s2 * t121 + S(1.14) * t1 * t120 + S(1.14) * t29 * t87 + t18 * t83 + t4 * t92 - c2 * t108 - t30 * t97;
-  const S t326 = S(1.14) * t29 * t97 + c2 * t92 + t1 * t121 + t108 * t4 + t18 * t90 + t30 * t87 - S(0.0007) * t5 * t83 - S(0.17556) * s2 * t120;
-  const S t327 = S(0.0007) * t131 * t90 + S(1.14) * t120 * t129 + S(1.14) * t152 * t87 + t144 * t83 - c4 * t92 - t153 * t97;
-  const S t328 = S(1.14) * t152 * t97 + t121 * t129 + t144 * t90 + t153 * t87 - S(0.0007) * t131 * t83 - c4 * t108;
-  const S t329 = S(1.14) * c5 * t87 + t198 * t83 - t121 - t203 * t97;
-  const S t330 = S(1.14) * c5 * t97 + S(1.14) * t120 + t198 * t90 + t203 * t87;
-  const S t331 = S(0.0007) * c5 * t90 + t230 * t83 - t108 - t236 * t97;
-  const S t332 = t230 * t90 + t236 * t87 + t92 - S(0.0007) * c5 * t83;
-  const S t333 = -c5 * t267 * t97 - s5 * t267 * t87;
-  const S t334 = S(0.0003) * c5 * t90 + S(0.0003) * s5 * t83;
-  const S t335 = S(0.51) * t102 * t7 + t17 * t99 - (S(0.13413) * t102 + t106) * t6 - (S(0.13413) * t105 - t107) * t2 - (S(0.13413) * t93 - S(0.51) * t94) * t12 - (S(0.13413) * t99 + S(0.51) * t98) * t15 - S(0.51) * t105 * t9 - t16 * t93;
-  const S t336 = (S(0.13413) * t102 + t106) * t2 + (S(0.13413) * t99 + S(0.51) * t98) * t12 + S(0.51) * t102 * t9 + S(0.51) * t105 * t7 + t16 * t99 + t17 * t93 - (S(0.13413) * t105 - t107) * t6 - (S(0.13413) * t93 - S(0.51) * t94) * t15;
-  const S t337 = S(0.0003) * t47 + s6 * t336 - c6 * t335;
-  const S t338 = S(0.51) * t102 * t133 + t143 * t99 - (S(0.13413) * t102 + t106) * t132 - (S(0.13413) * t105 - t107) * s4 - (S(0.13413) * t93 - S(0.51) * t94) * t138 - (S(0.13413) * t99 + S(0.51) * t98) * t141 - S(0.51) * t105 * t135 - t142 * t93;
-  const S t339 = (S(0.13413) * t102 + t106) * s4 + (S(0.13413) * t99 + S(0.51) * t98) * t138 + S(0.51) * t102 * t135 + S(0.51) * t105 * t133 + t142 * t99 + t143 * t93 - (S(0.13413) * t105 - t107) * t132 - (S(0.13413) * t93 - S(0.51) * t94) * t141;
-  const S t340 = S(0.0003) * t165 + s6 * t339 - c6 * t338;
-  const S t341 = S(0.51) * s5 * t105 - (S(0.13413) * t93 - S(0.51) * t94) * t196 - (S(0.13413) * t99 + S(0.51) * t98) * t197 - S(0.79254) * t196 * t93 - S(0.79254) * t197 * t99;
-  const S t342 = (S(0.13413) * t99 + S(0.51) * t98) * t196 + S(0.79254) * t196 * t99 - (S(0.13413) * t93 - S(0.51) * t94) * t197 - S(0.51) * s5 * t102 - S(0.79254) * t197 * t93;
-  const S t343 = (S(0.13413) * t102 + t106) * s5 + t229 * t99 - (S(0.13413) * t93 - S(0.51) * t94) * t226 - (S(0.13413) * t99 + S(0.51) * t98) * t227 - t228 * t93;
-  const S t344 = (S(0.13413) * t105 - t107) * s5 + (S(0.13413) * t99 + S(0.51) * t98) * t226 + t228 * t99 + t229 * t93 - (S(0.13413) * t93 - S(0.51) * t94) * t227;
-  const S t345 = S(0.0003) * t218 + s6 * t344 - c6 * t343;
-  const S t346 = S(1.45304518) * s6 * t99 + S(1.817) * (S(0.13413) * t99 + S(0.51) * t98) * s6 + t107 - S(0.13413) * t105 - S(1.45304518) * c6 * t93 - S(1.817) * (S(0.13413) * t93 - S(0.51) * t94) * c6;
-  const S t347 = S(0.13413) * t102 + S(1.45304518) * c6 * t99 + S(1.45304518) * s6 * t93 + S(1.817) * (S(0.13413) * t93 - S(0.51) * t94) * s6 + S(1.817) * (S(0.13413) * t99 + S(0.51) * t98) * c6 + t106;
-  const S t348 = S(0.0003) * t93 + s6 * t347 - c6 * t346;
+  const S t3 = S(0.05832) * c2 + S(1.08) * t1 - S(0.09936) * t2;
+  const S t4 = s5 * t1 - S(0.154) * c5 * s2;
+  const S t5 = S(0.154) * s2 * s5 + c5 * t1;
+  const S t6 = -s2 * s4;
+  const S t7 = c5 * t6 - c2 * s5;
+  const S t8 = -S(0.154) * c2 * c4 - s4 * t0;
+  const S t9 = S(0.263) * c6 * t2 + c6 * t5 + s6 * t8 - S(0.263) * s6 * t7;
+  const S t10 = c6 * t2 - s6 * t7;
+  const S t11 = S(0.51) * t9 + S(0.79254) * t10;
+  const S t12 = c6 * t8 - S(0.263) * c6 * t7 - S(0.263) * s6 * t2 - s6 * t5;
+  const S t13 = c6 * t7 + s6 * t2;
+  const S t14 = S(0.51) * t12 - S(0.79254) * t13;
+  const S t15 = c6 * t11 - s6 * t14;
+  const S t16 = S(0.35658) * t2 + S(0.63) * t5 + t15;
+  const S t17 = S(1.14) * s5 * t4 + c5 * t16 + t3;
+  const S t18 = c6 * t14 + s6 * t11;
+  const S t19 = S(0.09936) * t6 + S(1.71) * t8 + t18 - S(0.35658) * t7;
+  const S t20 = S(27.39975) * s2 + S(4.25) * t0 + c4 * t17 - s4 * t19;
+  const S t21 = c2 * c5 + s5 * t6;
+  const S t22 = S(0.00898128) * s2 + S(0.0142904) * t6 + S(0.09936) * t8;
+  const S t23 = S(1.24460716) * t13 - S(0.79254) * t12;
+  const S t24 = S(0.79254) * t9 + S(1.24460716) * t10;
+  const S t25 = S(0.20482428) * t7 + c6 * t23 - S(0.263) * t18 - S(0.35658) * t8 - s6 * t24;
+  const S t26 = S(0.0007) * s5 * t21 + c5 * t25 + t22;
+  const S t27 = S(0.01014112) * t2 - S(0.00536544) * c2 - S(0.09936) * t1;
+  const S t28 = S(0.20482428) * t2 + S(0.263) * t15 + S(0.35658) * t5 + c6 * t24 + s6 * t23;
+  const S t29 = t27 + t28;
+  const S t30 = c4 * t29 + s4 * t26 - S(179.15618825) * s2 - S(27.39975) * t0;
+  const S t31 = S(0.00536544) * t2 - S(0.00414928) * c2 - S(0.05832) * t1;
+  const S t32 = s5 * t25 + t31 - S(0.0007) * c5 * t21;
+  const S t33 = -c2 * q[2] * qd[1] - qd[2] * s2;
+  const S t34 = S(0.154) * qd[1] * s2 * s4 + c4 * t33 - S(0.154) * c2 * c4 * qd[3] - qd[3] * s4 * t0;
+  const S t35 = qd[3] * s2 * s4 - c2 * c4 * qd[1];
+  const S t36 = S(1.08) * t34 - S(0.05832) * qd[1] * s2 - S(0.09936) * t35;
+  const S t37 = S(0.154) * qd[4] * s2 * s5 + c5 * qd[4] * t1 + s5 * t34 - S(0.154) * c2 * c5 * qd[1];
+  const S t38 = S(0.154) * c2 * qd[1] * s5 + S(0.154) * c5 * qd[4] * s2 + c5 * t34 - qd[4] * s5 * t1;
+  const S t39 = -c2 * qd[1] * s4 - c4 * qd[3] * s2;
+  const S t40 = c5 * t39 + qd[1] * s2 * s5 - c2 * c5 * qd[4] - qd[4] * s5 * t6;
+  const S t41 = S(0.154) * c2 * qd[3] * s4 + S(0.154) * c4 * qd[1] * s2 - c4 * qd[3] * t0 - s4 * t33;
+  const S t42 = S(0.263) * c6 * t35 + c6 * t38 + s6 * t41 - (S(0.263) * t2 + t5) * qd[5] * s6 - (S(0.263) * t7 - t8) * c6 * qd[5] - S(0.263) * s6 * t40;
+  const S t43 = c6 * t35 - c6 * qd[5] * t7 - qd[5] * s6 * t2 - s6 * t40;
+  const S t44 = S(0.51) * t42 + S(0.79254) * t43;
+  const S t45 = (S(0.263) * t7 - t8) * qd[5] * s6 + c6 * t41 - (S(0.263) * t2 + t5) * c6 * qd[5] - S(0.263) * c6 * t40 - S(0.263) * s6 * t35 - s6 * t38;
+  const S t46 = c6 * qd[5] * t2 + c6 * t40 + s6 * t35 - qd[5] * s6 * t7;
+  const S t47 = S(0.51) * t45 - S(0.79254) * t46;
+  const S t48 = c6 * t44 - c6 * qd[5] * t14 - qd[5] * s6 * t11 - s6 * t47;
+  const S t49 = S(0.35658) * t35 + S(0.63) * t38 + t48;
+  const S t50 = S(1.14) * c5 * qd[4] * t4 + S(1.14) * s5 * t37 + c5 * t49 - qd[4] * s5 * t16;
+  const S t51 = t36 + t50;
+  const S t52 = c6 * qd[5] * t11 + c6 * t47 + s6 * t44 - qd[5] * s6 * t14;
+  const S t53 = S(0.09936) * t39 + S(1.71) * t41 + t52 - S(0.35658) * t40;
+  const S t54 = c4 * t51 - c4 * qd[3] * t19 - qd[3] * s4 * t17 - s4 * t53;
+  const S t55 = S(27.39975) * c2 * qd[1] + S(4.25) * t33 + t54;
+  const S t56 = c5 * qd[4] * t6 + s5 * t39 - c2 * qd[4] * s5 - c5 * qd[1] * s2;
+  const S t57 = S(0.00898128) * c2 * qd[1] + S(0.0142904) * t39 + S(0.09936) * t41;
+  const S t58 = S(1.24460716) * t46 - S(0.79254) * t45;
+  const S t59 = S(0.79254) * t42 + S(1.24460716) * t43;
+  const S t60 = S(0.20482428) * t40 + c6 * t58 - S(0.263) * t52 - S(0.35658) * t41 - c6 * qd[5] * t24 - qd[5] * s6 * t23 - s6 * t59;
+  const S t61 = S(0.0007) * c5 * qd[4] * t21 + S(0.0007) * s5 * t56 + c5 * t60 + t57 - qd[4] * s5 * t25;
+  const S t62 = S(0.00536544) * qd[1] * s2 + S(0.01014112) * t35 - S(0.09936) * t34;
+  const S t63 = S(0.20482428) * t35 + S(0.263) * t48 + S(0.35658) * t38 + c6 * qd[5] * t23 + c6 * t59 + s6 * t58 - qd[5] * s6 * t24;
+  const S t64 = (t62 + t63) * c4 + c4 * qd[3] * t26 + s4 * t61 - S(179.15618825) * c2 * qd[1] - S(27.39975) * t33 - qd[3] * s4 * t29;
+  const S t65 = q[2] * t55 + qd[2] * t20 + t64 - S(4.860486) * c2 * qd[1];
+  const S t66 = S(0.00414928) * qd[1] * s2 + S(0.00536544) * t35 - S(0.05832) * t34;
+  const S t67 = S(0.0007) * qd[4] * s5 * t21 + c5 * qd[4] * t25 + s5 * t60 + t66 - S(0.0007) * c5 * t56;
+  const S t68 = c4 * t19 + s4 * t17 - S(0.6545) * c2;
+  const S t69 = S(0.05832) * t6 + S(0.16632) * s2 + s5 * t16 - S(1.14) * c5 * t4;
+  const S t70 = c4 * qd[3] * t17 + c4 * t53 + s4 * t51 - qd[3] * s4 * t19;
+  const S t71 = S(1.14) * qd[4] * s5 * t4 + c5 * qd[4] * t16 + s5 * t49 - S(1.14) * c5 * t37;
+  const S t72 = S(0.05832) * t39 + S(0.16632) * c2 * qd[1] + t71;
+  const S t73 = (S(3.8545) * c2 * qd[1] - t72) * s2 + (S(3.8545) * s2 - t69) * c2 * qd[1] - (S(3.8545) * qd[1] * s2 - t70) * c2 - (S(4.509) * c2 + t68) * qd[1] * s2;
+  const S t74 = (S(4.858486) * c2 - t32) * qd[1] * s2 + (S(4.858486) * qd[1] * s2 + t67) * c2 + S(0.154) * t73 + s2 * t65 - (S(4.860486) * s2 - q[2] * t20 - t30) * c2 * qd[1];
+  const S t75 = S(9.81) * s2 * s4;
+  const S t76 = s5 * t75 - S(9.81) * c2 * c5;
+  const S t77 = S(9.81) * c2 * s5 + c5 * t75;
+  const S t78 = S(9.81) * c4 * s2;
+  const S t79 = c6 * t77 + s6 * t78;
+  const S t80 = c6 * t78 - s6 * t77;
+  const S t81 = S(0.51) * s6 * t80 - S(0.51) * c6 * t79;
+  const S t82 = t81 - S(0.63) * t77;
+  const S t83 = c5 * t82 - S(1.08) * t75 - S(1.14) * s5 * t76;
+  const S t84 = -S(0.51) * c6 * t80 - S(0.51) * s6 * t79;
+  const S t85 = t84 - S(1.71) * t78;
+  const S t86 = c4 * t83 - s4 * t85;
+  const S t87 = S(0.35658) * t78 + S(0.79254) * c6 * t80 + S(0.79254) * s6 * t79 - S(0.263) * t84;
+  const S t88 = c5 * t87 - S(0.09936) * t78 - S(0.5721192) * c2;
+  const S t89 = S(0.263) * t81 + S(0.79254) * s6 * t80 - S(0.35658) * t77 - S(0.79254) * c6 * t79;
+  const S t90 = S(0.09936) * t75 + t89;
+  const S t91 = c4 * t90 + q[2] * t86 + s4 * t88 - S(51.8020974) * c2;
+  const S t92 = -S(0.05832) * t75 - S(51.8020974) * s2 - s5 * t87;
+  const S t93 = S(9.81) * c2 * s4;
+  const S t94 = S(9.81) * c5 * s2 + s5 * t93;
+  const S t95 = c5 * t93 - S(9.81) * s2 * s5;
+  const S t96 = S(9.81) * c2 * c4;
+  const S t97 = c6 * t95 + s6 * t96;
+  const S t98 = c6 * t96 - s6 * t95;
+  const S t99 = S(0.51) * s6 * t98 - S(0.51) * c6 * t97;
+  const S t100 = t99 - S(0.63) * t95;
+  const S t101 = c5 * t100 - S(1.08) * t93 - S(1.14) * s5 * t94;
+  const S t102 = -S(0.51) * c6 * t98 - S(0.51) * s6 * t97;
+  const S t103 = t102 - S(1.71) * t96;
+  const S t104 = S(0.35658) * t96 + S(0.79254) * c6 * t98 + S(0.79254) * s6 * t97 - S(0.263) * t102;
+  const S t105 = S(0.5721192) * s2 + c5 * t104 - S(0.09936) * t96;
+  const S t106 = S(0.263) * t99 + S(0.79254) * s6 * t98 - S(0.35658) * t95 - S(0.79254) * c6 * t97;
+  const S t107 = (S(0.09936) * t93 + t106) * c4 + s4 * t105;
+  const S t108 = (c4 * t101 - s4 * t103) * q[2] + S(51.8020974) * s2 + t107;
+  const S t109 = S(0.05832) * t93 + s5 * t104;
+  const S t110 = c4 * t85 + s4 * t83 - S(41.6925) * s2;
+  const S t111 = S(1.14) * c5 * t76 + s5 * t82 - S(10.5948) * c2;
+  const S t112 = c4 * t103 + s4 * t101 - S(41.6925) * c2;
+  const S t113 = S(1.14) * c5 * t94 + S(10.5948) * s2 + s5 * t100;
+  const S t114 = -S(41.6925) * s2 - t113;
+  const S t115 = (S(49.1481) * s2 - t110) * s2 + (S(90.8406) * c2 - t111) * c2 - (S(49.1481) * c2 - t112) * c2 - (S(49.1481) * s2 - t114) * s2;
+  const S t116 = (S(51.8020974) * c2 + t109) * c2 + S(0.154) * t115 + c2 * t91 + s2 * t108 + s2 * t92;
+  const S t117 = -qd[0] * s2;
+  const S t118 = S(9.81) * c2 - S(0.154) * qd[0] * s2;
+  const S t119 = q[2] * t117;
+  const S t120 = c2 * qd[0];
+  const S t121 = -qd[3] - t120;
+  const S t122 = c4 * t117 + qd[1] * s4;
+  const S t123 = -S(0.154) * c2 * qd[0] - S(9.81) * s2;
+  const S t124 = q[2] * qd[1] + t123;
+  const S t125 = c4 * t119 + s4 * t124;
+  const S t126 = S(1.08) * t125 - S(0.05832) * t121 - S(0.09936) * t122;
+  const S t127 = qd[4] + t122;
+  const S t128 = qd[2] + t118;
+  const S t129 = c5 * t125 - s5 * t128;
+  const S t130 = s4 * t117 - c4 * qd[1];
+  const S t131 = c5 * t130 + s5 * t121;
+  const S t132 = c6 * t127 - s6 * t131;
+  const S t133 = c4 * t124 - s4 * t119;
+  const S t134 = (S(0.263) * t127 + t129) * c6 - (S(0.263) * t131 - t133) * s6;
+  const S t135 = S(0.51) * t134 + S(0.79254) * t132;
+  const S t136 = c6 * t131 + s6 * t127;
+  const S t137 = -(S(0.263) * t127 + t129) * s6 - (S(0.263) * t131 - t133) * c6;
+  const S t138 = S(0.51) * t137 - S(0.79254) * t136;
+  const S t139 = c6 * t135 - s6 * t138;
+  const S t140 = S(0.35658) * t127 + S(0.63) * t129 + t139;
+  const S t141 = c5 * t128 + s5 * t125;
+  const S t142 = S(1.14) * s5 * t141 + c5 * t140 + t126;
+  const S t143 = S(0.09936) * t130 + S(1.08) * t133;
+  const S t144 = c6 * t138 + s6 * t135;
+  const S t145 = S(0.63) * t133 + t143 + t144 - S(0.35658) * t131;
+  const S t146 = S(4.25) * t119 + c4 * t142 - S(27.39975) * t117 - s4 * t145;
+  const S t147 = s5 * t130 - c5 * t121;
+  const S t148 = S(0.0003) * qd[5] + S(0.0007) * t147;
+  const S t149 = S(0.0142904) * t130 + S(0.09936) * t133 - S(0.05832) * t128;
+  const S t150 = S(1.24460716) * t136 - S(0.79254) * t137;
+  const S t151 = S(0.79254) * t134 + S(1.24460716) * t132;
+  const S t152 = S(0.20482428) * t131 + c6 * t150 - S(0.263) * t144 - S(0.35658) * t133 - s6 * t151;
+  const S t153 = c5 * t152 + s5 * t148 + t149;
+  const S t154 = S(0.00536544) * t121 + S(0.01014112) * t122 - S(0.09936) * t125;
+  const S t155 = S(0.20482428) * t127 + S(0.263) * t139 + S(0.35658) * t129 + c6 * t151 + s6 * t150;
+  const S t156 = t154 + t155;
+  const S t157 = S(179.15618825) * t117 + c4 * t156 + s4 * t153 - S(27.39975) * t119;
+  const S t158 = S(5.67368916) * t117 + q[2] * t146 + t157 - S(5.28054) * t118;
+  const S t159 = S(0.00414928) * t121 + S(0.00536544) * t122 - S(0.05832) * t125;
+  const S t160 = S(0.006) * t120 + c5 * t148 - s5 * t152 - t159;
+  const S t161 = -q[2] * t120;
+  const S t162 = -c4 * t120;
+  const S t163 = c4 * t161 - s4 * t118;
+  const S t164 = S(0.05832) * t117 + S(1.08) * t163 - S(0.09936) * t162;
+  const S t165 = c5 * t163 - s5 * t123;
+  const S t166 = -s4 * t120;
+  const S t167 = c5 * t166 - s5 * t117;
+  const S t168 = c6 * t162 - s6 * t167;
+  const S t169 = -c4 * t118 - s4 * t161;
+  const S t170 = S(0.263) * c6 * t162 + c6 * t165 + s6 * t169 - S(0.263) * s6 * t167;
+  const S t171 = S(0.51) * t170 + S(0.79254) * t168;
+  const S t172 = c6 * t167 + s6 * t162;
+  const S t173 = c6 * t169 - S(0.263) * c6 * t167 - S(0.263) * s6 * t162 - s6 * t165;
+  const S t174 = S(0.51) * t173 - S(0.79254) * t172;
+  const S t175 = c6 * t171 - s6 * t174;
+  const S t176 = S(0.35658) * t162 + S(0.63) * t165 + t175;
+  const S t177 = c5 * t123 + s5 * t163;
+  const S t178 = S(1.14) * s5 * t177 + c5 * t176 + t164;
+  const S t179 = c6 * t174 + s6 * t171;
+  const S t180 = S(0.09936) * t166 + S(1.71) * t169 + t179 - S(0.35658) * t167;
+  const S t181 = S(27.39975) * t120 + S(4.25) * t161 + c4 * t178 - s4 * t180;
+  const S t182 = c5 * t117 + s5 * t166;
+  const S t183 = S(0.0142904) * t166 + S(0.09936) * t169 - S(0.05832) * t123;
+  const S t184 = S(1.24460716) * t172 - S(0.79254) * t173;
+  const S t185 = S(0.79254) * t170 + S(1.24460716) * t168;
+  const S t186 = S(0.20482428) * t167 + c6 * t184 - S(0.263) * t179 - S(0.35658) * t169 - s6 * t185;
+  const S t187 = S(0.0007) * s5 * t182 + c5 * t186 + t183;
+  const S t188 = S(0.01014112) * t162 - S(0.00536544) * t117 - S(0.09936) * t163;
+  const S t189 = S(0.20482428) * t162 + S(0.263) * t175 + S(0.35658) * t165 + c6 * t185 + s6 * t184;
+  const S t190 = (t188 + t189) * c4 + s4 * t187 - S(179.15618825) * t120 - S(27.39975) * t161;
+  const S t191 = q[2] * t181 + t190 - S(5.28054) * t123 - S(5.67368916) * t120;
+  const S t192 = S(0.00536544) * t162 - S(0.00414928) * t117 - S(0.05832) * t163;
+  const S t193 = s5 * t186 + t192 - S(0.0007) * c5 * t182;
+  const S t194 = S(5.01) * t123 + S(5.28054) * t120;
+  const S t195 = S(4.25) * t124 + c4 * t145 + s4 * t142 - S(27.39975) * qd[1];
+  const S t196 = S(5.01) * t118 - S(5.28054) * t117;
+  const S t197 = S(0.05832) * t130 + s5 * t140 - S(1.08) * t128 - S(1.14) * c5 * t141;
+  const S t198 = c4 * t180 + s4 * t178 - S(4.25) * t118;
+  const S t199 = S(0.05832) * t166 + s5 * t176 - S(1.08) * t123 - S(1.14) * c5 * t177;
+  const S t200 = S(4.25) * t123 - t199;
+  const S t201 = (S(4.25) * t128 + t196 - t197) * c2 + (t194 + t200) * s2 - (t194 + t195) * s2 - (t196 - t198) * c2;
+  const S t202 = (S(5.28054) * t118 + t193 - S(5.67168916) * t117) * c2 + (S(5.28054) * t123 + S(5.66568916) * t120 + t160) * s2 + S(0.154) * t201 + c2 * t158 + s2 * t191;
+  const S t203 = t116 - t202;
+  const S t204 = q[2] * s4;
+  const S t205 = s5 * t204;
+  const S t206 = c5 * t204;
+  const S t207 = -c4 * c5;
+  const S t208 = c4 * q[2];
+  const S t209 = S(0.263) * c6 * s4 + c6 * t206 + s6 * t208 - S(0.263) * s6 * t207;
+  const S t210 = c6 * s4 - s6 * t207;
+  const S t211 = S(0.51) * t209 + S(0.79254) * t210;
+  const S t212 = c6 * t208 - S(0.263) * c6 * t207 - S(0.263) * s4 * s6 - s6 * t206;
+  const S t213 = c6 * t207 + s4 * s6;
+  const S t214 = S(0.51) * t212 - S(0.79254) * t213;
+  const S t215 = c6 * t211 - s6 * t214;
+  const S t216 = S(0.35658) * s4 + S(0.63) * t206 + t215;
+  const S t217 = S(1.08) * t204 + S(1.14) * s5 * t205 + c5 * t216 - S(0.09936) * s4;
+  const S t218 = c6 * t214 + s6 * t211;
+  const S t219 = S(1.71) * t208 + t218 - S(0.09936) * c4 - S(0.35658) * t207;
+  const S t220 = c4 * t217 - s4 * t219;
+  const S t221 = -c4 * s5;
+  const S t222 = S(1.24460716) * t213 - S(0.79254) * t212;
+  const S t223 = S(0.79254) * t209 + S(1.24460716) * t210;
+  const S t224 = S(0.20482428) * t207 + c6 * t222 - S(0.263) * t218 - S(0.35658) * t208 - s6 * t223;
+  const S t225 = S(0.0007) * s5 * t221 + S(0.09936) * t208 + c5 * t224 - S(0.0142904) * c4;
+  const S t226 = S(0.20482428) * s4 + S(0.263) * t215 + S(0.35658) * t206 + c6 * t223 + s6 * t222;
+  const S t227 = S(0.01014112) * s4 + t226 - S(0.09936) * t204;
+  const S t228 = c4 * t227 + q[2] * t220 + s4 * t225;
+  const S t229 = S(0.00536544) * s4 + s5 * t224 - S(0.0007) * c5 * t221 - S(0.05832) * t204;
+  const S t230 = c4 * q[2] * qd[3] + qd[2] * s4;
+  const S t231 = c5 * qd[4] * t204 + s5 * t230;
+  const S t232 = c5 * t230 - qd[4] * s5 * t204;
+  const S t233 = c4 * qd[4] * s5 + c5 * qd[3] * s4;
+  const S t234 = c4 * qd[2] - q[2] * qd[3] * s4;
+  const S t235 = S(0.263) * c4 * c6 * qd[3] + c6 * t232 + s6 * t234 - (S(0.263) * s4 + t206) * qd[5] * s6 - (S(0.263) * t207 - t208) * c6 * qd[5] - S(0.263) * s6 * t233;
+  const S t236 = c4 * c6 * qd[3] - c6 * qd[5] * t207 - qd[5] * s4 * s6 - s6 * t233;
+  const S t237 = S(0.51) * t235 + S(0.79254) * t236;
+  const S t238 = (S(0.263) * t207 - t208) * qd[5] * s6 + c6 * t234 - (S(0.263) * s4 + t206) * c6 * qd[5] - S(0.263) * c4 * qd[3] * s6 - S(0.263) * c6 * t233 - s6 * t232;
+  const S t239 = c4 * qd[3] * s6 + c6 * qd[5] * s4 + c6 * t233 - qd[5] * s6 * t207;
+  const S t240 = S(0.51) * t238 - S(0.79254) * t239;
+  const S t241 = c6 * t237 - c6 * qd[5] * t214 - qd[5] * s6 * t211 - s6 * t240;
+  const S t242 = S(0.35658) * c4 * qd[3] + S(0.63) * t232 + t241;
+  const S t243 = S(1.14) * c5 * qd[4] * t205 + S(1.14) * s5 * t231 + c5 * t242 - qd[4] * s5 * t216;
+  const S t244 = S(1.08) * t230 + t243 - S(0.09936) * c4 * qd[3];
+  const S t245 = c6 * qd[5] * t211 + c6 * t240 + s6 * t237 - qd[5] * s6 * t214;
+  const S t246 = S(0.09936) * qd[3] * s4 + S(1.71) * t234 + t245 - S(0.35658) * t233;
+  const S t247 = c4 * t244 - c4 * qd[3] * t219 - qd[3] * s4 * t217 - s4 * t246;
+  const S t248 = qd[3] * s4 * s5 - c4 * c5 * qd[4];
+  const S t249 = S(1.24460716) * t239 - S(0.79254) * t238;
+  const S t250 = S(0.79254) * t235 + S(1.24460716) * t236;
+  const S t251 = S(0.20482428) * t233 + c6 * t249 - S(0.263) * t245 - S(0.35658) * t234 - c6 * qd[5] * t223 - qd[5] * s6 * t222 - s6 * t250;
+  const S t252 = S(0.0007) * c5 * qd[4] * t221 + S(0.0007) * s5 * t248 + S(0.0142904) * qd[3] * s4 + S(0.09936) * t234 + c5 * t251 - qd[4] * s5 * t224;
+  const S t253 = S(0.20482428) * c4 * qd[3] + S(0.263) * t241 + S(0.35658) * t232 + c6 * qd[5] * t222 + c6 * t250 + s6 * t249 - qd[5] * s6 * t223;
+  const S t254 = S(0.01014112) * c4 * qd[3] + t253 - S(0.09936) * t230;
+  const S t255 = c4 * qd[3] * t225 + c4 * t254 + s4 * t252 - qd[3] * s4 * t227;
+  const S t256 = S(0.0007) * qd[4] * s5 * t221 + S(0.00536544) * c4 * qd[3] + c5 * qd[4] * t224 + s5 * t251 - S(0.0007) * c5 * t248 - S(0.05832) * t230;
+  const S t257 = S(4.25) * q[2] + c4 * t219 + s4 * t217 - S(27.39975);
+  const S t258 = s5 * t216 - S(0.05832) * c4 - S(1.14) * c5 * t205;
+  const S t259 = c4 * qd[3] * t217 + c4 * t246 + s4 * t244 - qd[3] * s4 * t219;
+  const S t260 = S(4.25) * qd[2] + t259;
+  const S t261 = S(1.14) * qd[4] * s5 * t205 + c5 * qd[4] * t216 + s5 * t242 - S(1.14) * c5 * t231;
+  const S t262 = c2 * t260 - (S(0.05832) * qd[3] * s4 + t261) * s2 - c2 * qd[1] * t258 - qd[1] * s2 * t257;
+  const S t263 = (q[2] * t247 + qd[2] * t220 + t255) * s2 + S(0.154) * t262 + c2 * qd[1] * t228 + c2 * t256 - qd[1] * s2 * t229;
+  const S t264 = c5 * t122;
+  const S t265 = c6 * t264 - s6 * t130;
+  const S t266 = -c6 * t130 - s6 * t264;
+  const S t267 = S(0.51) * c6 * t265 - S(0.51) * s6 * t266;
+  const S t268 = S(0.63) * t264 + t267;
+  const S t269 = s5 * t122;
+  const S t270 = S(1.08) * t122 + S(1.14) * s5 * t269 + c5 * t268;
+  const S t271 = S(0.51) * c6 * t266 + S(0.51) * s6 * t265;
+  const S t272 = t271 - S(1.71) * t130;
+  const S t273 = S(4.25) * t117 + c4 * t270 - s4 * t272;
+  const S t274 = S(0.35658) * t130 - S(0.263) * t271 - S(0.79254) * c6 * t266 - S(0.79254) * s6 * t265;
+  const S t275 = c5 * t274 - S(0.09936) * t130;
+  const S t276 = S(0.263) * t267 + S(0.35658) * t264 + S(0.79254) * c6 * t265 - S(0.79254) * s6 * t266;
+  const S t277 = t276 - S(0.09936) * t122;
+  const S t278 = c4 * t277 + s4 * t275 - S(27.39975) * t117;
+  const S t279 = s5 * t274 - S(0.05832) * t122;
+  const S t280 = S(4.25) * qd[1] + c4 * t272 + s4 * t270;
+  const S t281 = (S(1.14) * c5 * t269 - s5 * t268) * s2 + c2 * t280;
+  const S t282 = (q[2] * t273 + t146 + t278) * s2 + S(0.154) * t281 + c2 * t279;
+  const S t283 = s2 * t86 - t282;
+  const S t284 = -c6 * s5;
+  const S t285 = s5 * s6;
+  const S t286 = S(0.51) * c6 * t285 + S(0.51) * s6 * t284;
+  const S t287 = S(0.51) * c6 * t284 - S(0.51) * s6 * t285;
+  const S t288 = t287 - S(0.63) * s5;
+  const S t289 = S(1.14) * c5 * s5 + c5 * t288;
+  const S t290 = c4 * t289 - s4 * t286;
+  const S t291 = -S(0.263) * t286 - S(0.79254) * c6 * t285 - S(0.79254) * s6 * t284;
+  const S t292 = c5 * t291 - S(0.05832);
+  const S t293 = S(0.263) * t287 + S(0.79254) * c6 * t284 - S(0.35658) * s5 - S(0.79254) * s6 * t285;
+  const S t294 = c4 * t293 + q[2] * t290 + s4 * t292;
+  const S t295 = qd[5] * s5 * s6 - c5 * c6 * qd[4];
+  const S t296 = c5 * qd[4] * s6 + c6 * qd[5] * s5;
+  const S t297 = S(0.51) * c6 * qd[5] * t284 + S(0.51) * c6 * t296 + S(0.51) * s6 * t295 - S(0.51) * qd[5] * s6 * t285;
+  const S t298 = S(0.51) * c6 * t295 - S(0.51) * c6 * qd[5] * t285 - S(0.51) * qd[5] * s6 * t284 - S(0.51) * s6 * t296;
+  const S t299 = t298 - S(0.63) * c5 * qd[4];
+  const S t300 = S(1.14) * c5 * c5 * qd[4] + c5 * t299 - (S(1.14) * s5 + t288) * qd[4] * s5;
+  const S t301 = c4 * t300 - c4 * qd[3] * t286 - qd[3] * s4 * t289 - s4 * t297;
+  const S t302 = S(0.79254) * qd[5] * s6 * t285 - S(0.263) * t297 - S(0.79254) * c6 * qd[5] * t284 - S(0.79254) * c6 * t296 - S(0.79254) * s6 * t295;
+  const S t303 = c5 * t302 - qd[4] * s5 * t291;
+  const S t304 = S(0.263) * t298 + S(0.79254) * c6 * t295 - S(0.35658) * c5 * qd[4] - S(0.79254) * c6 * qd[5] * t285 - S(0.79254) * qd[5] * s6 * t284 - S(0.79254) * s6 * t296;
+  const S t305 = c4 * qd[3] * t292 + c4 * t304 + s4 * t303 - qd[3] * s4 * t293;
+  const S t306 = c4 * t286 + s4 * t289;
+  const S t307 = s5 * t288 - S(1.08) - S(1.14) * c5 * c5;
+  const S t308 = c4 * qd[3] * t289 + c4 * t297 + s4 * t300 - qd[3] * s4 * t286;
+  const S t309 = S(2.28) * c5 * qd[4] * s5 + c5 * qd[4] * t288 + s5 * t299;
+  const S t310 = (S(4.25) - t307) * c2 * qd[1] + c2 * t308 - qd[1] * s2 * t306 - s2 * t309;
+  const S t311 = (c5 * qd[4] * t291 + s5 * t302) * c2 + (q[2] * t301 + qd[2] * t290 + t305) * s2 + S(0.154) * t310 + c2 * qd[1] * t294 - qd[1] * s2 * s5 * t291;
+  const S t312 = s5 * t78;
+  const S t313 = c5 * t78;
+  const S t314 = c6 * t313 - s6 * t75;
+  const S t315 = -c6 * t75 - s6 * t313;
+  const S t316 = S(0.51) * s6 * t315 - S(0.51) * c6 * t314;
+  const S t317 = t316 - S(0.63) * t313;
+  const S t318 = c5 * t317 - S(1.08) * t78 - S(1.14) * s5 * t312;
+  const S t319 = -S(0.51) * c6 * t315 - S(0.51) * s6 * t314;
+  const S t320 = S(1.71) * t75 + t319;
+  const S t321 = c4 * t318 - c4 * t85 - s4 * t320 - s4 * t83;
+  const S t322 = S(0.79254) * c6 * t315 + S(0.79254) * s6 * t314 - S(0.263) * t319 - S(0.35658) * t75;
+  const S t323 = S(0.09936) * t75 + c5 * t322;
+  const S t324 = S(0.263) * t316 + S(0.79254) * s6 * t315 - S(0.35658) * t313 - S(0.79254) * c6 * t314;
+  const S t325 = S(0.09936) * t78 + t324;
+  const S t326 = c4 * t325 + c4 * t88 + s4 * t323 - s4 * t90;
+  const S t327 = c4 * t320 + c4 * t83 + s4 * t318 - s4 * t85;
+  const S t328 = S(1.14) * c5 * t312 + s5 * t317;
+  const S t329 = (S(0.05832) * t78 + s5 * t322) * c2 + (q[2] * t321 + t326) * s2 + S(0.154) * c2 * t327 - S(0.154) * s2 * t328;
+  const S t330 = c5 * t133;
+  const S t331 = c6 * t330 - S(0.263) * c6 * t130 - S(0.263) * s6 * t264 - s6 * t125;
+  const S t332 = S(0.51) * t331 + S(0.79254) * t266;
+  const S t333 = S(0.263) * s6 * t130 - S(0.263) * c6 * t264 - c6 * t125 - s6 * t330;
+  const S t334 = S(0.51) * t333 - S(0.79254) * t265;
+  const S t335 = c6 * t332 - s6 * t334;
+  const S t336 = S(0.63) * t330 + t335 - S(0.35658) * t130;
+  const S t337 = s5 * t133;
+  const S t338 = S(1.14) * s5 * t337 + c5 * t336 + t143;
+  const S t339 = c6 * t334 + s6 * t332;
+  const S t340 = S(0.09936) * t122 + t339 - S(0.35658) * t264 - S(1.71) * t125;
+  const S t341 = c4 * t338 - c4 * t145 - s4 * t142 - s4 * t340;
+  const S t342 = S(1.24460716) * t265 - S(0.79254) * t333;
+  const S t343 = S(0.79254) * t331 + S(1.24460716) * t266;
+  const S t344 = S(0.20482428) * t264 + S(0.35658) * t125 + c6 * t342 - S(0.263) * t339 - s6 * t343;
+  const S t345 = S(0.0007) * s5 * t269 + S(0.0142904) * t122 + c5 * t344 - S(0.09936) * t125;
+  const S t346 = S(0.263) * t335 + S(0.35658) * t330 + c6 * t343 + s6 * t342 - S(0.20482428) * t130;
+  const S t347 = t346 - S(0.01014112) * t130 - S(0.09936) * t133;
+  const S t348 = c4 * t153 + c4 * t347 + s4 * t345 - s4 * t156;
+  const S t349 = s5 * t344 - S(0.0007) * c5 * t269 - S(0.00536544) * t130 - S(0.05832) * t133;
+  const S t350 = c4 * t142 + c4 * t340 + s4 * t338 - s4 * t145;
+  const S t351 = S(0.05832) * t122 + s5 * t336 - S(1.14) * c5 * t337;
+  const S t352 = (q[2] * t341 + t348) * s2 + S(0.154) * c2 * t350 + c2 * t349 - S(0.154) * s2 * t351;
+  const S t353 = t329 - t352;
+  const S t354 = S(0.263) * s5 * s6;
+  const S t355 = S(0.51) * t354 + S(0.79254) * t285;
+  const S t356 = S(0.263) * c6 * s5;
+  const S t357 = S(0.51) * t356 - S(0.79254) * t284;
+  const S t358 = c6 * t355 - s6 * t357;
+  const S t359 = S(0.05832) + c5 * t358;
+  const S t360 = c6 * t357 + s6 * t355;
+  const S t361 = S(0.35658) * s5 + t360;
+  const S t362 = c4 * t359 - s4 * t361;
+  const S t363 = S(1.24460716) * t284 - S(0.79254) * t356;
+  const S t364 = S(0.79254) * t354 + S(1.24460716) * t285;
+  const S t365 = c6 * t363 - S(0.20482428) * s5 - S(0.263) * t360 - s6 * t364;
+  const S t366 = S(0.0007) * c5 * s5 + c5 * t365;
+  const S t367 = S(0.263) * t358 + c6 * t364 + s6 * t363;
+  const S t368 = t367 - S(0.00536544);
+  const S t369 = c4 * t368 + q[2] * t362 + s4 * t366;
+  const S t370 = s5 * t365 - S(0.0007) * c5 * c5 - S(0.00414928);
+  const S t371 = S(0.263) * c5 * qd[4] * s6 + S(0.263) * c6 * qd[5] * s5;
+  const S t372 = S(0.51) * t371 + S(0.79254) * t296;
+  const S t373 = S(0.263) * c5 * c6 * qd[4] - S(0.263) * qd[5] * s5 * s6;
+  const S t374 = S(0.51) * t373 - S(0.79254) * t295;
+  const S t375 = c6 * t372 - c6 * qd[5] * t357 - qd[5] * s6 * t355 - s6 * t374;
+  const S t376 = c5 * t375 - qd[4] * s5 * t358;
+  const S t377 = c6 * qd[5] * t355 + c6 * t374 + s6 * t372 - qd[5] * s6 * t357;
+  const S t378 = S(0.35658) * c5 * qd[4] + t377;
+  const S t379 = c4 * t376 - c4 * qd[3] * t361 - qd[3] * s4 * t359 - s4 * t378;
+  const S t380 = S(1.24460716) * t295 - S(0.79254) * t373;
+  const S t381 = S(0.79254) * t371 + S(1.24460716) * t296;
+  const S t382 = c6 * t380 - S(0.20482428) * c5 * qd[4] - S(0.263) * t377 - c6 * qd[5] * t364 - qd[5] * s6 * t363 - s6 * t381;
+  const S t383 = S(0.0007) * c5 * c5 * qd[4] + c5 * t382 - (S(0.0007) * s5 + t365) * qd[4] * s5;
+  const S t384 = S(0.263) * t375 + c6 * qd[5] * t363 + c6 * t381 + s6 * t380 - qd[5] * s6 * t364;
+  const S t385 = c4 * qd[3] * t366 + c4 * t384 + s4 * t383 - qd[3] * s4 * t368;
+  const S t386 = S(0.0014) * c5 * qd[4] * s5 + c5 * qd[4] * t365 + s5 * t382;
+  const S t387 = c4 * t361 + s4 * t359;
+  const S t388 = c4 * qd[3] * t359 + c4 * t378 + s4 * t376 - qd[3] * s4 * t361;
+  const S t389 = c5 * qd[4] * t358 + s5 * t375;
+  const S t390 = c2 * t388 - c2 * qd[1] * s5 * t358 - qd[1] * s2 * t387 - s2 * t389;
+  const S t391 = (q[2] * t379 + qd[2] * t362 + t385) * s2 + S(0.154) * t390 + c2 * qd[1] * t369 + c2 * t386 - qd[1] * s2 * t370;
+  const S t392 = -c6 * t76;
+  const S t393 = s6 * t76;
+  const S t394 = S(0.51) * s6 * t393 - S(0.51) * c6 * t392;
+  const S t395 = S(0.63) * t76 + t394;
+  const S t396 = c5 * t395 - S(1.14) * c5 * t76 - S(1.14) * s5 * t77 - s5 * t82;
+  const S t397 = -S(0.51) * c6 * t393 - S(0.51) * s6 * t392;
+  const S t398 = S(0.79254) * c6 * t393 + S(0.79254) * s6 * t392 - S(0.263) * t397;
+  const S t399 = c5 * t398 - s5 * t87;
+  const S t400 = S(0.263) * t394 + S(0.35658) * t76 + S(0.79254) * s6 * t393 - S(0.79254) * c6 * t392;
+  const S t401 = (c4 * t396 - s4 * t397) * q[2] + c4 * t400 + s4 * t399;
+  const S t402 = c5 * t87 + s5 * t398;
+  const S t403 = c4 * t397 + s4 * t396;
+  const S t404 = S(1.14) * c5 * t77 + c5 * t82 + s5 * t395 - S(1.14) * s5 * t76;
+  const S t405 = S(0.154) * c2 * t403 + c2 * t402 + s2 * t401 - S(0.154) * s2 * t404;
+  const S t406 = s6 * t147;
+  const S t407 = S(0.263) * s6 * t147 - c6 * t141;
+  const S t408 = S(0.51) * t407 + S(0.79254) * t406;
+  const S t409 = -c6 * t147;
+  const S t410 = S(0.263) * c6 * t147 + s6 * t141;
+  const S t411 = S(0.51) * t410 - S(0.79254) * t409;
+  const S t412 = c6 * t408 - s6 * t411;
+  const S t413 = t412 - S(0.63) * t141;
+  const S t414 = S(1.14) * c5 * t141 + S(1.14) * s5 * t129 + c5 * t413 - s5 * t140;
+  const S t415 = c6 * t411 + s6 * t408;
+  const S t416 = S(0.35658) * t147 + t415;
+  const S t417 = S(1.24460716) * t409 - S(0.79254) * t410;
+  const S t418 = S(0.79254) * t407 + S(1.24460716) * t406;
+  const S t419 = c6 * t417 - S(0.20482428) * t147 - S(0.263) * t415 - s6 * t418;
+  const S t420 = S(0.0007) * s5 * t131 + c5 * t148 + c5 * t419 - s5 * t152;
+  const S t421 = S(0.263) * t412 + c6 * t418 + s6 * t417 - S(0.35658) * t141;
+  const S t422 = (c4 * t414 - s4 * t416) * q[2] + c4 * t421 + s4 * t420;
+  const S t423 = c5 * t152 + s5 * t148 + s5 * t419 - S(0.0007) * c5 * t131;
+  const S t424 = c4 * t416 + s4 * t414;
+  const S t425 = S(1.14) * s5 * t141 + c5 * t140 + s5 * t413 - S(1.14) * c5 * t129;
+  const S t426 = S(0.154) * c2 * t424 + c2 * t423 + s2 * t422 - S(0.154) * s2 * t425;
+  const S t427 = t405 - t426;
+  const S t428 = S(0.92667) * c6 * c6 + S(0.92667) * s6 * s6;
+  const S t429 = S(0.35658) + t428;
+  const S t430 = c5 * t429;
+  const S t431 = c4 * t430;
+  const S t432 = S(0.20482428) + S(0.263) * t428 + S(1.45304518) * c6 * c6 + S(1.45304518) * s6 * s6;
+  const S t433 = -qd[4] * s5 * t429;
+  const S t434 = (c4 * t433 - qd[3] * s4 * t430) * q[2] + qd[2] * t431 - qd[3] * s4 * t432;
+  const S t435 = s4 * t430;
+  const S t436 = c4 * qd[3] * t430 + s4 * t433;
+  const S t437 = c5 * qd[4] * t429;
+  const S t438 = c2 * t436 - c2 * qd[1] * s5 * t429 - qd[1] * s2 * t435 - s2 * t437;
+  const S t439 = (c4 * t432 + q[2] * t431) * c2 * qd[1] + S(0.154) * t438 + s2 * t434;
+  const S t440 = S(0.0003) * c4 * qd[3] * s5 + S(0.0003) * c5 * qd[4] * s4;
+  const S t441 = -S(0.0003) * c2 * qd[1] * s4 * s5 - S(0.0003) * c2 * qd[4] * s5 - S(0.0003) * c5 * qd[1] * s2 - s2 * t440;
+  const S t442 = S(27.39975) * qd[2] + c4 * t252 - c4 * qd[3] * t227 - qd[3] * s4 * t225 - s4 * t254;
+  const S t443 = S(27.39975) * qd[1] + c4 * t275 - s4 * t277;
+  const S t444 = q[2] * t280 + t195 - t110 - t443;
+  const S t445 = t200 - t114;
+  const S t446 = c4 * t303 - c4 * qd[3] * t293 - qd[3] * s4 * t292 - s4 * t304;
+  const S t447 = q[2] * t308 + qd[2] * t306 - t446;
+  const S t448 = c4 * t323 - c4 * t90 - s4 * t325 - s4 * t88;
+  const S t449 = c4 * t345 - c4 * t156 - s4 * t153 - s4 * t347;
+  const S t450 = q[2] * t350 + t448 - q[2] * t327 - t449;
+  const S t451 = t109 - t193;
+  const S t452 = c4 * t383 - c4 * qd[3] * t368 - qd[3] * s4 * t366 - s4 * t384;
+  const S t453 = q[2] * t388 + qd[2] * t387 - t452;
+  const S t454 = q[2] * t403 + s4 * t400 - c4 * t399;
+  const S t455 = q[2] * t424 + s4 * t421 - c4 * t420;
+  const S t456 = t455 - t454;
+  const S t457 = t189 - t106;
+  const S t458 = c4 * qd[3] * t432 + q[2] * t436 + qd[2] * t435;
+  const S t459 = S(0.0003) * qd[3] * s4 * s5 - S(0.0003) * c4 * c5 * qd[4];
+  const S t460 = t328 - t351;
+  const S t461 = t404 - t425;
+  const S t462 = S(0.5) * t324 + S(0.5) * t402 - S(0.5) * t346 - S(0.5) * t423;
+  const S t463 = -S(0.0003) * qd[4] * s5;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t79;
-  C(0, 1) = S(0.5) * t195;
-  C(0, 2) = S(0.5) * t225;
-  C(0, 3) = S(0.5) * t265;
-  C(0, 4) = S(0.5) * t292;
-  C(0, 5) = S(0.5) * t299;
-  C(1, 0) = S(0.5) * s2 * t301 + S(0.5) * t302 - S(0.5) * c2 * t300;
-  C(1, 1) = S(0.5) * t304 - S(0.5) * t303;
-  C(1, 2) = S(0.5) * t306 - S(0.5) * t305;
-  C(1, 3) = S(0.5) * t308 - S(0.5) * t307;
-  C(1, 4) = S(0.5) * t310 - S(0.5) * t309;
-  C(1, 5) = S(0.5) * t312 - S(0.5) * t311;
-  C(2, 0) = S(0.5) * t77 - S(0.5) * t313;
-  C(2, 1) = S(0.5) * t314;
-  C(2, 2) = S(0.5) * t223 - S(0.5) * qd[1] * t208 - S(0.5) * t205 * t84;
-  C(2, 3) = S(0.5) * t263 - S(0.5) * qd[1] * t241 - S(0.5) * t238 * t84;
-  C(2, 4) = S(0.5) * t290 - S(0.5) * qd[1] * t272 - S(0.5) * t269 * t84;
-  C(3, 0) = S(0.5) * s4 * t316 - S(0.5) * c4 * t315 - S(0.5) * t62;
-  C(3, 1) = S(0.5) * s4 * t318 - S(0.5) * c4 * t317 - S(0.5) * t179;
-  C(3, 2) = S(0.5) * s4 * t320 - S(0.5) * c4 * t319 - S(0.5) * t213;
-  C(3, 3) = S(0.5) * s4 * t322 - S(0.5) * c4 * t321 - S(0.5) * t251;
-  C(3, 4) = -S(0.5) * t282 - S(0.5) * t323;
-  C(3, 5) = -S(0.5) * t295 - S(0.5) * t324;
-  C(4, 0) = S(0.5) * s5 * t326 + S(0.5) * t66 - S(0.5) * c5 * t325;
-  C(4, 1) = S(0.5) * s5 * t328 + S(0.5) * t182 - S(0.5) * c5 * t327;
-  C(4, 2) = S(0.5) * s5 * t330 + S(0.5) * t214 - S(0.5) * c5 * t329;
-  C(4, 3) = S(0.5) * s5 * t332 + S(0.5) * t253 - S(0.5) * c5 * t331;
-  C(4, 4) = S(0.5) * t283 - S(0.5) * t333;
-  C(4, 5) = S(0.5) * t296 - S(0.5) * t334;
-  C(5, 0) = S(0.5) * t337;
-  C(5, 1) = S(0.5) * t340;
-  C(5, 2) = S(0.5) * s6 * t342 - S(0.5) * c6 * t341;
-  C(5, 3) = S(0.5) * t345;
-  C(5, 4) = S(0.5) * t348;
+  C(0, 0) = -S(0.5) * t74;
+  C(0, 1) = S(0.5) * t203 - S(0.5) * t263;
+  C(0, 2) = S(0.5) * t283 - S(0.5) * t311;
+  C(0, 3) = S(0.5) * t353 - S(0.5) * t391;
+  C(0, 4) = S(0.5) * t427 - S(0.5) * t439;
+  C(0, 5) = S(0.5) * t441;
+  C(1, 0) = -S(0.5) * t203 - S(0.5) * t263;
+  C(1, 1) = S(0.5) * q[2] * t260 + S(0.5) * qd[2] * t257 - S(0.5) * t442;
+  C(1, 2) = S(0.5) * t444 + S(0.5) * t447 - S(0.5) * t445;
+  C(1, 3) = S(0.5) * t450 + S(0.5) * t453 - S(0.5) * t451;
+  C(1, 4) = S(0.5) * t456 + S(0.5) * t458 - S(0.5) * t457;
+  C(1, 5) = S(0.5) * t459 - S(0.00015) * t182;
+  C(2, 0) = -S(0.5) * t283 - S(0.5) * t311;
+  C(2, 1) = S(0.5) * t445 + S(0.5) * t447 - S(0.5) * t444;
+  C(2, 2) = -S(0.5) * t309;
+  C(2, 3) = S(0.5) * t279 + S(0.5) * t460 - S(0.5) * t389;
+  C(2, 4) = S(0.5) * t461 - S(0.5) * t276 - S(0.5) * t437;
+  C(3, 0) = -S(0.5) * t353 - S(0.5) * t391;
+  C(3, 1) = S(0.5) * t451 + S(0.5) * t453 - S(0.5) * t450;
+  C(3, 2) = -S(0.5) * t279 - S(0.5) * t389 - S(0.5) * t460;
+  C(3, 3) = -S(0.5) * t386;
+  C(3, 4) = t462;
+  C(3, 5) = S(0.5) * t463 - S(0.00015) * t269;
+  C(4, 0) = -S(0.5) * t427 - S(0.5) * t439;
+  C(4, 1) = S(0.5) * t457 + S(0.5) * t458 - S(0.5) * t456;
+  C(4, 2) = S(0.5) * t276 - S(0.5) * t437 - S(0.5) * t461;
+  C(4, 3) = -t462;
+  C(4, 5) = -S(0.00015) * t131;
+  C(5, 0) = S(0.5) * t441;
+  C(5, 1) = S(0.00015) * t182 + S(0.5) * t459;
+  C(5, 3) = S(0.00015) * t269 + S(0.5) * t463;
+  C(5, 4) = S(0.00015) * t131;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -927,8 +1042,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1072,8 +1187,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1367,8 +1482,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1426,8 +1541,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.66071661125) * qd[0] * qd[0] + t12 + t21 + t29 + t37 + t6);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1445,8 +1560,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(S(56.20173525) + t1 - S(1.28325) * t2 - S(268.7915475) * c2 - S(5.39) * t0);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -1454,8 +1569,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1592,8 +1707,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1866,8 +1981,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2582,8 +2697,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2968,29 +3083,29 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t362 = c5 * t355 - qd[4] * t359 - s5 * t293;
   const S t363 = S(0.35658) * t354 + S(0.63) * t157 * t348 + S(0.63) * t158 * t359 + S(0.63) * t362 - t159 * t361 - t161 * t357;
   const S t364 = c6 * t348 - s6 * t360;
-  const S t365 = c5 * t358 - s5 * t131;
-  const S t366 = c6 * t352 - S(0.263) * c6 * t360 - S(0.263) * s6 * t348 - s6 * t365;
-  const S t367 = c6 * t360 + s6 * t348;
-  const S t368 = S(0.51) * t366 - S(0.79254) * t367;
+  const S t365 = c6 * t360 + s6 * t348;
+  const S t366 = c5 * t358 - s5 * t131;
+  const S t367 = c6 * t352 - S(0.263) * c6 * t360 - S(0.263) * s6 * t348 - s6 * t366;
+  const S t368 = S(0.51) * t367 - S(0.79254) * t365;
   const S t369 = qd[3] * t348 - s4 * t290;
   const S t370 = c5 * t369 - qd[4] * t357 - s5 * t285;
-  const S t371 = c6 * t354 - qd[5] * t367 - s6 * t370;
+  const S t371 = c6 * t354 - qd[5] * t365 - s6 * t370;
   const S t372 = -c4 * t286 - qd[3] * t358 - s4 * t346;
   const S t373 = S(0.263) * c6 * t354 + c6 * t362 + s6 * t372 - S(0.263) * s6 * t370;
-  const S t374 = qd[5] * t366 + t373;
+  const S t374 = qd[5] * t367 + t373;
   const S t375 = S(0.51) * t157 * t364 + S(0.51) * t164 * t359 + S(0.51) * t374 + S(0.79254) * t371 - t165 * t368 - t169 * t357;
-  const S t376 = S(0.263) * c6 * t348 + c6 * t365 + s6 * t352 - S(0.263) * s6 * t360;
+  const S t376 = S(0.263) * c6 * t348 + c6 * t366 + s6 * t352 - S(0.263) * s6 * t360;
   const S t377 = S(0.51) * t376 + S(0.79254) * t364;
   const S t378 = c6 * t370 + qd[5] * t364 + s6 * t354;
   const S t379 = c6 * t372 - S(0.263) * c6 * t370 - S(0.263) * s6 * t354 - s6 * t362;
   const S t380 = t379 - qd[5] * t376;
-  const S t381 = S(0.51) * t380 + t165 * t377 + t178 * t357 - S(0.51) * t157 * t367 - S(0.51) * t168 * t359 - S(0.79254) * t378;
+  const S t381 = S(0.51) * t380 + t165 * t377 + t178 * t357 - S(0.51) * t157 * t365 - S(0.51) * t168 * t359 - S(0.79254) * t378;
   const S t382 = c6 * t375 - s6 * t381;
   const S t383 = t363 + t382;
-  const S t384 = S(0.35658) * t348 + S(0.63) * t365;
-  const S t385 = c5 * t293 + qd[4] * t365 + s5 * t355;
+  const S t384 = S(0.35658) * t348 + S(0.63) * t366;
+  const S t385 = c5 * t293 + qd[4] * t366 + s5 * t355;
   const S t386 = S(0.63) * t385 + t160 * t361 + t161 * t360 - t158 * t384 - t185 * t348;
-  const S t387 = S(0.51) * t385 + t168 * t368 + t169 * t367 - t164 * t377 - t178 * t364;
+  const S t387 = S(0.51) * t385 + t168 * t368 + t169 * t365 - t164 * t377 - t178 * t364;
   const S t388 = t386 + t387;
   const S t389 = c5 * t383 + s5 * t388 + t356;
   const S t390 = S(0.05832) * t136 + S(1.08) * t358 - S(0.09936) * t348;
@@ -3003,22 +3118,22 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t397 = S(0.00536544) * t348 - S(0.00414928) * t136 - S(0.05832) * t358;
   const S t398 = S(0.01014112) * t348 - S(0.00536544) * t136 - S(0.09936) * t358;
   const S t399 = S(0.0142904) * t369 + S(0.09936) * t372 + t143 * t398 - S(0.05832) * t293 - t131 * t149 - t136 * t208 - t138 * t353 - t144 * t397 - t146 * t352 - t148 * t350 - t207 * t348;
-  const S t400 = S(0.20482428) * t348 + S(0.35658) * t365;
+  const S t400 = S(0.20482428) * t348 + S(0.35658) * t366;
   const S t401 = (S(0.0004) * t158 - t200) * t357 + (S(0.63) * t148 - t161) * t359 + S(0.0004) * t159 * t348 + S(0.20482428) * t370 + S(0.63) * t157 * t352 - S(0.35658) * t372 - t157 * t361 - t159 * t400;
   const S t402 = S(0.79254) * t376 + S(1.24460716) * t364;
-  const S t403 = (S(0.0003) * t164 - t204) * t357 + (S(0.51) * t167 - t169) * t359 + S(0.0003) * t165 * t364 + S(0.51) * t157 * t366 + S(1.24460716) * t378 - S(0.79254) * t380 - t157 * t368 - t165 * t402;
-  const S t404 = S(1.24460716) * t367 - S(0.79254) * t366;
-  const S t405 = S(0.79254) * t374 + S(1.24460716) * t371 + t157 * t377 + t165 * t404 - (S(0.0003) * t168 - t203) * t357 - (S(0.51) * t177 - t178) * t359 - S(0.0003) * t165 * t367 - S(0.51) * t157 * t376;
+  const S t403 = (S(0.0003) * t164 - t204) * t357 + (S(0.51) * t167 - t169) * t359 + S(0.0003) * t165 * t364 + S(0.51) * t157 * t367 + S(1.24460716) * t378 - S(0.79254) * t380 - t157 * t368 - t165 * t402;
+  const S t404 = S(1.24460716) * t365 - S(0.79254) * t367;
+  const S t405 = S(0.79254) * t374 + S(1.24460716) * t371 + t157 * t377 + t165 * t404 - (S(0.0003) * t168 - t203) * t357 - (S(0.51) * t177 - t178) * t359 - S(0.0003) * t165 * t365 - S(0.51) * t157 * t376;
   const S t406 = c6 * t403 + t401 - S(0.263) * t393 - s6 * t405;
   const S t407 = S(0.20482428) * t360 - S(0.35658) * t352;
   const S t408 = c5 * t285 + qd[4] * t360 + s5 * t369;
-  const S t409 = S(0.0004) * t408 + t160 * t400 + t161 * t365 + t166 * t361 + t200 * t360 - t148 * t384 - t158 * t407 - t185 * t352 - t199 * t348;
-  const S t410 = S(0.0003) * t408 + t168 * t402 + t169 * t376 + t177 * t368 + t204 * t367 - t164 * t404 - t167 * t377 - t178 * t366 - t203 * t364;
+  const S t409 = S(0.0004) * t408 + t160 * t400 + t161 * t366 + t166 * t361 + t200 * t360 - t148 * t384 - t158 * t407 - t185 * t352 - t199 * t348;
+  const S t410 = S(0.0003) * t408 + t168 * t402 + t169 * t376 + t177 * t368 + t204 * t365 - t164 * t404 - t167 * t377 - t178 * t367 - t203 * t364;
   const S t411 = t409 + t410;
   const S t412 = c5 * t406 + s5 * t411 + t399;
   const S t413 = S(0.0142904) * t349 + S(0.09936) * t352 - S(0.05832) * t131;
   const S t414 = S(0.01014112) * t354 + t131 * t191 + t136 * t215 + t138 * t390 + t145 * t397 + t146 * t358 + t156 * t350 + t207 * t349 - S(0.00536544) * t285 - S(0.09936) * t355 - t143 * t413;
-  const S t415 = S(0.20482428) * t354 + S(0.35658) * t362 + t157 * t384 + t159 * t407 - (S(0.0004) * t160 - t199) * t357 - (S(0.63) * t166 - t185) * t359 - S(0.0004) * t159 * t360 - S(0.63) * t157 * t365;
+  const S t415 = S(0.20482428) * t354 + S(0.35658) * t362 + t157 * t384 + t159 * t407 - (S(0.0004) * t160 - t199) * t357 - (S(0.63) * t166 - t185) * t359 - S(0.0004) * t159 * t360 - S(0.63) * t157 * t366;
   const S t416 = S(0.263) * t382 + c6 * t405 + s6 * t403 + t415;
   const S t417 = t414 + t416;
   const S t418 = (c4 * t389 + t347 - s4 * t394) * q[2] + c4 * t417 + s4 * t412 + t345 + t396;
@@ -3179,21 +3294,21 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t573 = t242 * t564 - t244 * t569 - t246 * t572 - t252 * t571 - t260 * t570;
   const S t574 = S(0.63) * t158 * t166 - S(0.35658) * t159 * t159 - S(0.63) * t314 - t160 * t161;
   const S t575 = s6 * t159;
-  const S t576 = S(0.263) * c6 * t159 + s6 * t157;
-  const S t577 = -c6 * t159;
-  const S t578 = S(0.51) * t576 - S(0.79254) * t577;
-  const S t579 = s6 * t330 - qd[5] * t577;
-  const S t580 = S(0.263) * s6 * t330 + qd[5] * t576 - c6 * t314;
+  const S t576 = -c6 * t159;
+  const S t577 = S(0.263) * c6 * t159 + s6 * t157;
+  const S t578 = S(0.51) * t577 - S(0.79254) * t576;
+  const S t579 = s6 * t330 - qd[5] * t576;
+  const S t580 = S(0.263) * s6 * t330 + qd[5] * t577 - c6 * t314;
   const S t581 = S(0.51) * t157 * t575 + S(0.51) * t164 * t166 + S(0.51) * t580 + S(0.79254) * t579 - t160 * t169 - t165 * t578;
   const S t582 = S(0.263) * s6 * t159 - c6 * t157;
   const S t583 = S(0.51) * t582 + S(0.79254) * t575;
   const S t584 = qd[5] * t575 - c6 * t330;
   const S t585 = S(0.263) * c6 * t330 + s6 * t314 - qd[5] * t582;
-  const S t586 = S(0.51) * t585 + t160 * t178 + t165 * t583 - S(0.51) * t157 * t577 - S(0.51) * t166 * t168 - S(0.79254) * t584;
+  const S t586 = S(0.51) * t585 + t160 * t178 + t165 * t583 - S(0.51) * t157 * t576 - S(0.51) * t166 * t168 - S(0.79254) * t584;
   const S t587 = c6 * t581 - s6 * t586;
   const S t588 = t574 + t587;
   const S t589 = S(0.35658) * t159 * t160 + S(0.63) * t157 * t158 + S(0.63) * t299 - t159 * t161;
-  const S t590 = S(0.51) * t299 + t168 * t578 + t169 * t577 - t164 * t583 - t178 * t575;
+  const S t590 = S(0.51) * t299 + t168 * t578 + t169 * t576 - t164 * t583 - t178 * t575;
   const S t591 = t589 + t590;
   const S t592 = c5 * t317 + c5 * t588 + s5 * t591 - s5 * t313;
   const S t593 = S(0.35658) * t330 + t160 * t185 - S(0.63) * t160 * t166;
@@ -3201,12 +3316,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t595 = t593 + t594;
   const S t596 = (S(0.0004) * t158 - t200) * t160 + (S(0.63) * t148 - t161) * t166 - S(0.20482428) * t330;
   const S t597 = S(0.79254) * t582 + S(1.24460716) * t575;
-  const S t598 = (S(0.0003) * t164 - t204) * t160 + (S(0.51) * t167 - t169) * t166 + S(0.0003) * t165 * t575 + S(0.51) * t157 * t576 + S(1.24460716) * t584 - S(0.79254) * t585 - t157 * t578 - t165 * t597;
-  const S t599 = S(1.24460716) * t577 - S(0.79254) * t576;
-  const S t600 = S(0.79254) * t580 + S(1.24460716) * t579 + t157 * t583 + t165 * t599 - (S(0.0003) * t168 - t203) * t160 - (S(0.51) * t177 - t178) * t166 - S(0.0003) * t165 * t577 - S(0.51) * t157 * t582;
+  const S t598 = (S(0.0003) * t164 - t204) * t160 + (S(0.51) * t167 - t169) * t166 + S(0.0003) * t165 * t575 + S(0.51) * t157 * t577 + S(1.24460716) * t584 - S(0.79254) * t585 - t157 * t578 - t165 * t597;
+  const S t599 = S(1.24460716) * t576 - S(0.79254) * t577;
+  const S t600 = S(0.79254) * t580 + S(1.24460716) * t579 + t157 * t583 + t165 * t599 - (S(0.0003) * t168 - t203) * t160 - (S(0.51) * t177 - t178) * t166 - S(0.0003) * t165 * t576 - S(0.51) * t157 * t582;
   const S t601 = c6 * t598 + t596 - S(0.263) * t594 - s6 * t600;
   const S t602 = S(0.0004) * t302 + S(0.20482428) * t158 * t159 + S(0.35658) * t159 * t166 + S(0.63) * t148 * t157 - S(0.35658) * t157 * t160 - t157 * t161 - t159 * t200;
-  const S t603 = S(0.0003) * t302 + t168 * t597 + t169 * t582 + t177 * t578 + t204 * t577 - t164 * t599 - t167 * t583 - t178 * t576 - t203 * t575;
+  const S t603 = S(0.0003) * t302 + t168 * t597 + t169 * t582 + t177 * t578 + t204 * t576 - t164 * t599 - t167 * t583 - t178 * t577 - t203 * t575;
   const S t604 = t602 + t603;
   const S t605 = c5 * t333 + c5 * t601 + s5 * t604 - s5 * t329;
   const S t606 = -(S(0.0004) * t160 - t199) * t160 - (S(0.63) * t166 - t185) * t166 - S(0.20442428) * t159 * t159 - S(0.35658) * t314;
@@ -3462,8 +3577,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t856 = t575 - qd[5] * s6;
   const S t857 = t582 - S(0.263) * qd[5] * s6;
   const S t858 = S(0.51) * c6 * t157 + S(0.51) * t857 + S(0.79254) * t856 + S(0.92667) * s6 * t165;
-  const S t859 = c6 * qd[5] + t577;
-  const S t860 = t576 - S(0.263) * c6 * qd[5];
+  const S t859 = c6 * qd[5] + t576;
+  const S t860 = t577 - S(0.263) * c6 * qd[5];
   const S t861 = S(0.51) * t860 + S(0.92667) * c6 * t165 - S(0.51) * s6 * t157 - S(0.79254) * t859;
   const S t862 = c6 * t858 - s6 * t861;
   const S t863 = S(0.51) * t166 + s6 * t169 - S(0.92667) * c6 * t164 - S(0.92667) * s6 * t168 - c6 * t178;
@@ -3658,8 +3773,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -3697,8 +3812,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -3748,8 +3863,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -3806,8 +3921,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -3919,8 +4034,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

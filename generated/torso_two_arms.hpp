@@ -28,7 +28,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  81 add, 158 mul, 12 sin/cos
 //   coriolis_vector              161 add, 258 mul, 12 sin/cos
-//   coriolis_matrix              471 add, 1115 mul, 12 sin/cos
+//   coriolis_matrix              389 add, 813 mul, 12 sin/cos
 //   gravity_vector               8 add, 34 mul, 8 sin/cos
 //   inverse_dynamics             191 add, 288 mul, 12 sin/cos
 //   forward_dynamics             279 add, 460 mul, 6 div, 12 sin/cos
@@ -77,16 +77,18 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
-  double m0 = 8.0;  // kg: ASSUMED mass of the torso
-  double m1 = 2.0;  // kg: ASSUMED mass of each upper arm
-  double m2 = 1.2;  // kg: ASSUMED mass of each forearm
-  double h0 = 0.5;  // m: height of the shoulders above the torso joint
-  double w0 = 0.2;  // m: half the shoulder width
-  double L1 = 0.3;  // m: upper arm length
-  double L2 = 0.25;  // m: forearm length
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
+  S m0 = S(8.0);  // kg: ASSUMED mass of the torso
+  S m1 = S(2.0);  // kg: ASSUMED mass of each upper arm
+  S m2 = S(1.2);  // kg: ASSUMED mass of each forearm
+  S h0 = S(0.5);  // m: height of the shoulders above the torso joint
+  S w0 = S(0.2);  // m: half the shoulder width
+  S L1 = S(0.3);  // m: upper arm length
+  S L2 = S(0.25);  // m: forearm length
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -112,93 +114,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 81 add, 158 mul, 12 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 161 add, 258 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 471 add, 1115 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 389 add, 813 mul, 12 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 8 add, 34 mul, 8 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 191 add, 288 mul, 12 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 279 add, 460 mul, 6 div, 12 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 49 add, 122 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 15 add, 29 mul, 8 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 165 add, 262 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 246 add, 410 mul, 12 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 957 add, 1366 mul, 12 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 1308 add, 1928 mul, 6 div, 12 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// Per frame, 0: 13 add, 23 mul, 6 sin/cos; 1: 13 add, 23 mul, 6 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// Per frame, 0: 15 add, 28 mul, 8 sin/cos; 1: 15 add, 28 mul, 8 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// Per frame, 0: 8 add, 18 mul, 6 sin/cos; 1: 8 add, 18 mul, 6 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// Per frame, 0: 51 add, 87 mul, 8 sin/cos; 1: 51 add, 87 mul, 8 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// Per frame, 0: 20 add, 44 mul, 6 sin/cos; 1: 20 add, 44 mul, 6 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -223,8 +225,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -329,8 +331,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -466,8 +468,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -488,310 +490,312 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[5]), s6, c6);
   S s7, c7;
   detail::sin_cos(S(q[6]), s7, c7);
-  const S t0 = -S(p.w0) * s5;
-  const S t1 = c6 * c7 - s6 * s7;
-  const S t2 = S(0.5) * S(p.L2) * t1 + S(p.L1) * c6 + t0;
-  const S t3 = S(p.m2) * t2;
-  const S t4 = S(0.5) * (S(2.0) * t0 + S(p.L1) * c6) * S(p.m1);
-  const S t5 = S(0.5) * t0 + t3 + t4;
-  const S t6 = S(p.w0) * c5;
-  const S t7 = c6 * t6;
-  const S t8 = s6 * t6;
-  const S t9 = (c7 * t8 + s7 * t7) * S(p.m2);
-  const S t10 = (c7 * t7 - s7 * t8) * S(p.m2);
-  const S t11 = S(p.m1) * t8 + c7 * t9 - s7 * t10;
-  const S t12 = S(p.m1) * t7 + c7 * t10 + s7 * t9;
-  const S t13 = S(0.5) * t6 + c6 * t12 + s6 * t11;
-  const S t14 = S(p.w0) * s2;
-  const S t15 = c3 * c4 - s3 * s4;
-  const S t16 = S(0.5) * S(p.L2) * t15 + S(p.L1) * c3 + t14;
-  const S t17 = S(p.m2) * t16;
-  const S t18 = S(0.5) * (S(2.0) * t14 + S(p.L1) * c3) * S(p.m1);
-  const S t19 = S(0.5) * t14 + t17 + t18;
-  const S t20 = -S(p.w0) * c2;
-  const S t21 = c3 * t20;
-  const S t22 = s3 * t20;
-  const S t23 = (c4 * t22 + s4 * t21) * S(p.m2);
-  const S t24 = (c4 * t21 - s4 * t22) * S(p.m2);
-  const S t25 = S(p.m1) * t22 + c4 * t23 - s4 * t24;
-  const S t26 = S(p.m1) * t21 + c4 * t24 + s4 * t23;
-  const S t27 = S(0.5) * t20 + c3 * t26 + s3 * t25;
-  const S t28 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t1 + S(0.5) * S(p.L2) * t3;
-  const S t29 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * c6 + S(0.5) * S(p.L1) * t4 + S(p.L1) * t3 + c7 * t28;
-  const S t30 = s7 * t28;
-  const S t31 = -qd[5] * s6;
-  const S t32 = -S(p.w0) * c5 * qd[4];
-  const S t33 = c7 * t31 - c6 * qd[5] * s7 - c6 * qd[6] * s7 - c7 * qd[6] * s6;
-  const S t34 = S(0.5) * S(p.L2) * t33 + S(p.L1) * t31 + t32;
-  const S t35 = S(p.m2) * t34;
-  const S t36 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t33 + S(0.5) * S(p.L2) * t35;
-  const S t37 = S(0.5) * (S(2.0) * t32 + S(p.L1) * t31) * S(p.m1);
-  const S t38 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t31 + S(0.5) * S(p.L1) * t37 + S(p.L1) * t35 + c7 * t36 - qd[6] * s7 * t28;
-  const S t39 = c6 * t38 - (c7 * qd[6] * t28 + s7 * t36) * s6 - c6 * qd[5] * t30 - qd[5] * s6 * t29;
-  const S t40 = -S(p.w0) * qd[4] * s5;
-  const S t41 = c6 * t40 - qd[5] * s6 * t6;
-  const S t42 = c6 * qd[5] * t6 + s6 * t40;
-  const S t43 = c7 * qd[6] * t7 + c7 * t42 + s7 * t41 - qd[6] * s7 * t8;
-  const S t44 = S(p.m2) * t43;
-  const S t45 = c7 * t41 - c7 * qd[6] * t8 - qd[6] * s7 * t7 - s7 * t42;
-  const S t46 = S(p.m2) * t45;
-  const S t47 = S(p.m1) * t42;
-  const S t48 = c7 * t44 + t47 - c7 * qd[6] * t10 - qd[6] * s7 * t9 - s7 * t46;
-  const S t49 = S(p.m1) * t41 + c7 * qd[6] * t9 + c7 * t46 + s7 * t44 - qd[6] * s7 * t10;
-  const S t50 = S(0.5) * t40 + c6 * qd[5] * t11 + c6 * t49 + s6 * t48 - qd[5] * s6 * t12;
-  const S t51 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t15 + S(0.5) * S(p.L2) * t17;
-  const S t52 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * c3 + S(0.5) * S(p.L1) * t18 + S(p.L1) * t17 + c4 * t51;
-  const S t53 = s4 * t51;
-  const S t54 = -qd[2] * s3;
-  const S t55 = S(p.w0) * c2 * qd[1];
-  const S t56 = c4 * t54 - c3 * qd[2] * s4 - c3 * qd[3] * s4 - c4 * qd[3] * s3;
-  const S t57 = S(0.5) * S(p.L2) * t56 + S(p.L1) * t54 + t55;
-  const S t58 = S(p.m2) * t57;
-  const S t59 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t56 + S(0.5) * S(p.L2) * t58;
-  const S t60 = S(0.5) * (S(2.0) * t55 + S(p.L1) * t54) * S(p.m1);
-  const S t61 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t54 + S(0.5) * S(p.L1) * t60 + S(p.L1) * t58 + c4 * t59 - qd[3] * s4 * t51;
-  const S t62 = c3 * t61 - (c4 * qd[3] * t51 + s4 * t59) * s3 - c3 * qd[2] * t53 - qd[2] * s3 * t52;
-  const S t63 = S(p.w0) * qd[1] * s2;
-  const S t64 = c3 * t63 - qd[2] * s3 * t20;
-  const S t65 = c3 * qd[2] * t20 + s3 * t63;
-  const S t66 = c4 * qd[3] * t21 + c4 * t65 + s4 * t64 - qd[3] * s4 * t22;
-  const S t67 = S(p.m2) * t66;
-  const S t68 = c4 * t64 - c4 * qd[3] * t22 - qd[3] * s4 * t21 - s4 * t65;
-  const S t69 = S(p.m2) * t68;
-  const S t70 = S(p.m1) * t65;
-  const S t71 = c4 * t67 + t70 - c4 * qd[3] * t24 - qd[3] * s4 * t23 - s4 * t69;
-  const S t72 = S(p.m1) * t64 + c4 * qd[3] * t23 + c4 * t69 + s4 * t67 - qd[3] * s4 * t24;
-  const S t73 = S(0.5) * t63 + c3 * qd[2] * t25 + c3 * t72 + s3 * t71 - qd[2] * s3 * t26;
-  const S t74 = (S(0.5) * t55 + t58 + t60) * S(p.w0) * s2 + S(p.w0) * c2 * qd[1] * t19 + S(p.w0) * c5 * t50 + S(p.w0) * qd[1] * s2 * t27 + t39 + t62 - (S(0.5) * t32 + t35 + t37) * S(p.w0) * s5 - S(p.w0) * c2 * t73 - S(p.w0) * c5 * qd[4] * t5 - S(p.w0) * qd[4] * s5 * t13;
-  const S t75 = S(p.w0) * qd[0] * s2;
-  const S t76 = qd[0] + qd[1];
-  const S t77 = c3 * t76;
-  const S t78 = -s3 * t76;
-  const S t79 = c4 * t77 + s4 * t78;
-  const S t80 = S(0.5) * S(p.L2) * t79 + S(p.L1) * t77 + t75;
-  const S t81 = S(p.m2) * t80;
-  const S t82 = S(0.5) * (S(2.0) * t75 + S(p.L1) * t77) * S(p.m1);
-  const S t83 = S(0.5) * t75 + t81 + t82;
-  const S t84 = -S(p.w0) * c2 * qd[0];
-  const S t85 = c3 * t84;
-  const S t86 = s3 * t84;
-  const S t87 = s4 * t85 - (S(p.L1) * qd[2] - t86) * c4;
-  const S t88 = -S(0.5) * ((qd[2] + qd[3]) * S(p.L2) - S(2.0) * t87) * S(p.m2);
-  const S t89 = (S(p.L1) * qd[2] - t86) * s4 + c4 * t85;
-  const S t90 = S(p.m2) * t89;
-  const S t91 = S(0.5) * (S(2.0) * t86 - S(p.L1) * qd[2]) * S(p.m1);
-  const S t92 = c4 * t88 + t91 - s4 * t90;
-  const S t93 = S(p.m1) * t85 + c4 * t90 + s4 * t88;
-  const S t94 = S(0.5) * t84 + c3 * t93 + s3 * t92;
-  const S t95 = S(0.5) * (S(2.0) * S(p.L1) * c3 + S(p.L2) * t15) * S(p.m2);
-  const S t96 = S(0.5) * S(p.L1) * S(p.m1) * c3;
-  const S t97 = t95 + t96;
-  const S t98 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t15 + S(0.5) * S(p.L2) * t95;
-  const S t99 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * c3 + S(0.5) * S(p.L1) * t96 + S(p.L1) * t95 + c4 * t98;
-  const S t100 = s4 * t98;
-  const S t101 = S(0.5) * S(p.L2) * t56 + S(p.L1) * t54 - t84;
-  const S t102 = S(p.m2) * t101;
-  const S t103 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t56 + S(0.5) * S(p.L2) * t102;
-  const S t104 = -S(0.5) * (S(2.0) * t84 - S(p.L1) * t54) * S(p.m1);
-  const S t105 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t54 + S(0.5) * S(p.L1) * t104 + S(p.L1) * t102 + c4 * t103 - qd[3] * s4 * t98;
-  const S t106 = c3 * t105 - (c4 * qd[3] * t98 + s4 * t103) * s3 - c3 * qd[2] * t100 - qd[2] * s3 * t99;
-  const S t107 = c3 * t75;
-  const S t108 = s3 * t75;
-  const S t109 = (c4 * t108 + s4 * t107) * S(p.m2);
-  const S t110 = (c4 * t107 - s4 * t108) * S(p.m2);
-  const S t111 = S(p.m1) * t108;
-  const S t112 = S(p.m1) * t107 + c4 * t110 + s4 * t109;
-  const S t113 = (c4 * t109 + t111 - s4 * t110) * s3 + S(0.5) * t75 + c3 * t112;
-  const S t114 = S(p.w0) * c2 * qd[1] * t97 + S(p.w0) * c2 * t83 + S(p.w0) * s2 * t94 + t106 - (S(0.5) * t84 - t102 - t104) * S(p.w0) * s2 - S(p.w0) * c2 * t113;
-  const S t115 = S(0.5) * S(p.L1) * S(p.m1);
-  const S t116 = -S(0.5) * (S(2.0) * S(p.L1) * c4 + S(p.L2)) * S(p.m2);
-  const S t117 = S(p.L1) * S(p.m2) * s4;
-  const S t118 = c4 * t116 - s4 * t117 - t115;
-  const S t119 = c4 * t117 + s4 * t116;
-  const S t120 = c3 * t119 + s3 * t118;
-  const S t121 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t79 + S(0.5) * S(p.L2) * t81;
-  const S t122 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t77 + S(0.5) * S(p.L1) * t82 + S(p.L1) * t81 + c4 * t121;
-  const S t123 = s4 * t121;
-  const S t124 = c4 * t78 - s4 * t77;
-  const S t125 = S(0.5) * (S(2.0) * S(p.L1) * t78 + S(p.L2) * t124) * S(p.m2);
-  const S t126 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t124 + S(0.5) * S(p.L2) * t125;
-  const S t127 = S(0.5) * S(p.L1) * S(p.m1) * t78;
-  const S t128 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t78 + S(0.5) * S(p.L1) * t127 + S(p.L1) * t125 + c4 * t126;
-  const S t129 = c3 * t128 - c3 * t123 - s3 * s4 * t126 - s3 * t122;
-  const S t130 = S(p.m1) * t85;
-  const S t131 = S(p.L1) * qd[3] * s4 + c4 * t85 - s4 * t86;
-  const S t132 = S(p.m2) * t131;
-  const S t133 = S(p.L1) * c4 * qd[3] - c4 * t86 - s4 * t85;
+  const S t0 = -S(0.5) * S(p.L2) * S(p.m2);
+  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t2 = -S(p.w0) * s5;
+  const S t3 = S(p.L1) * c6 + t2;
+  const S t4 = c6 * c7 - s6 * s7;
+  const S t5 = t1 * t4 - t0 * t3;
+  const S t6 = S(0.3333333333333333) * S(p.L1) * S(p.L1) * S(p.m1);
+  const S t7 = S(0.5) * S(p.L1) * S(p.m1);
+  const S t8 = S(p.m2) * t3 - t0 * t4;
+  const S t9 = S(p.L1) * t8 + c6 * t6 + c7 * t5 + t2 * t7;
+  const S t10 = -S(p.w0) * c5 * qd[4];
+  const S t11 = t10 - S(p.L1) * qd[5] * s6;
+  const S t12 = -c6 * qd[5] * s7 - c6 * qd[6] * s7 - c7 * qd[5] * s6 - c7 * qd[6] * s6;
+  const S t13 = t1 * t12 - t0 * t11;
+  const S t14 = S(p.m2) * t11 - t0 * t12;
+  const S t15 = S(p.L1) * t14 + c7 * t13 + t10 * t7 - qd[5] * s6 * t6 - qd[6] * s7 * t5;
+  const S t16 = c6 * t15 - (c7 * qd[6] * t5 + s7 * t13) * s6 - c6 * qd[5] * s7 * t5 - qd[5] * s6 * t9;
+  const S t17 = S(p.w0) * s2;
+  const S t18 = S(p.L1) * c3 + t17;
+  const S t19 = c3 * c4 - s3 * s4;
+  const S t20 = t1 * t19 - t0 * t18;
+  const S t21 = S(p.m2) * t18 - t0 * t19;
+  const S t22 = S(p.L1) * t21 + c3 * t6 + c4 * t20 + t17 * t7;
+  const S t23 = S(p.w0) * c2 * qd[1];
+  const S t24 = t23 - S(p.L1) * qd[2] * s3;
+  const S t25 = -c3 * qd[2] * s4 - c3 * qd[3] * s4 - c4 * qd[2] * s3 - c4 * qd[3] * s3;
+  const S t26 = t1 * t25 - t0 * t24;
+  const S t27 = S(p.m2) * t24 - t0 * t25;
+  const S t28 = S(p.L1) * t27 + c4 * t26 + t23 * t7 - qd[2] * s3 * t6 - qd[3] * s4 * t20;
+  const S t29 = c3 * t28 - (c4 * qd[3] * t20 + s4 * t26) * s3 - c3 * qd[2] * s4 * t20 - qd[2] * s3 * t22;
+  const S t30 = -S(p.w0) * c2;
+  const S t31 = c3 * t30;
+  const S t32 = s3 * t30;
+  const S t33 = (c4 * t32 + s4 * t31) * S(p.m2);
+  const S t34 = (c4 * t31 - s4 * t32) * S(p.m2);
+  const S t35 = S(p.m1) * t31 + c4 * t34 + s4 * t33;
+  const S t36 = S(p.m1) * t32 + c4 * t33 - s4 * t34;
+  const S t37 = S(0.5) * t30 + c3 * t35 + s3 * t36;
+  const S t38 = S(0.5) * t17 + S(p.m1) * t17 + c3 * t7 + t21;
+  const S t39 = S(p.w0) * qd[1] * s2;
+  const S t40 = c3 * t39 - qd[2] * s3 * t30;
+  const S t41 = c3 * qd[2] * t30 + s3 * t39;
+  const S t42 = c4 * qd[3] * t31 + c4 * t41 + s4 * t40 - qd[3] * s4 * t32;
+  const S t43 = S(p.m2) * t42;
+  const S t44 = c4 * t40 - c4 * qd[3] * t32 - qd[3] * s4 * t31 - s4 * t41;
+  const S t45 = S(p.m2) * t44;
+  const S t46 = c4 * qd[3] * t33 + c4 * t45 + s4 * t43 - qd[3] * s4 * t34;
+  const S t47 = c4 * t43 - c4 * qd[3] * t34 - qd[3] * s4 * t33 - s4 * t45;
+  const S t48 = (S(p.m1) * t40 + t46) * c3 + (S(p.m1) * t41 + t47) * s3 + c3 * qd[2] * t36 - qd[2] * s3 * t35;
+  const S t49 = S(p.m1) * t23 + t27 - qd[2] * s3 * t7;
+  const S t50 = (S(0.5) * t39 + t48) * c2 - (S(0.5) * t23 + t49) * s2 - c2 * qd[1] * t38 - qd[1] * s2 * t37;
+  const S t51 = S(p.w0) * c5;
+  const S t52 = c6 * t51;
+  const S t53 = s6 * t51;
+  const S t54 = (c7 * t53 + s7 * t52) * S(p.m2);
+  const S t55 = (c7 * t52 - s7 * t53) * S(p.m2);
+  const S t56 = S(p.m1) * t52 + c7 * t55 + s7 * t54;
+  const S t57 = S(p.m1) * t53 + c7 * t54 - s7 * t55;
+  const S t58 = S(0.5) * t51 + c6 * t56 + s6 * t57;
+  const S t59 = S(0.5) * t2 + S(p.m1) * t2 + c6 * t7 + t8;
+  const S t60 = -S(p.w0) * qd[4] * s5;
+  const S t61 = c6 * t60 - qd[5] * s6 * t51;
+  const S t62 = c6 * qd[5] * t51 + s6 * t60;
+  const S t63 = c7 * qd[6] * t52 + c7 * t62 + s7 * t61 - qd[6] * s7 * t53;
+  const S t64 = S(p.m2) * t63;
+  const S t65 = c7 * t61 - c7 * qd[6] * t53 - qd[6] * s7 * t52 - s7 * t62;
+  const S t66 = S(p.m2) * t65;
+  const S t67 = c7 * qd[6] * t54 + c7 * t66 + s7 * t64 - qd[6] * s7 * t55;
+  const S t68 = c7 * t64 - c7 * qd[6] * t55 - qd[6] * s7 * t54 - s7 * t66;
+  const S t69 = (S(p.m1) * t61 + t67) * c6 + (S(p.m1) * t62 + t68) * s6 + c6 * qd[5] * t57 - qd[5] * s6 * t56;
+  const S t70 = S(p.m1) * t10 + t14 - qd[5] * s6 * t7;
+  const S t71 = (S(0.5) * t60 + t69) * c5 - (S(0.5) * t10 + t70) * s5 - c5 * qd[4] * t59 - qd[4] * s5 * t58;
+  const S t72 = S(p.w0) * t71 + t16 + t29 - S(p.w0) * t50;
+  const S t73 = S(9.81) * c3 * s4 + S(9.81) * c4 * s3;
+  const S t74 = -S(p.m2) * t73;
+  const S t75 = S(9.81) * s3 * s4 - S(9.81) * c3 * c4;
+  const S t76 = -S(p.m2) * t75;
+  const S t77 = c4 * t74 + s4 * t76 - S(9.81) * S(p.m1) * s3;
+  const S t78 = S(9.81) * S(p.m1) * c3 + c4 * t76 - s4 * t74;
+  const S t79 = (c3 * t77 + s3 * t78) * S(p.w0) * s2;
+  const S t80 = -S(p.w0) * c2 * qd[0];
+  const S t81 = t0 * t80;
+  const S t82 = -S(p.m2) * t80;
+  const S t83 = S(p.L1) * t82 + c4 * t81 - t7 * t80;
+  const S t84 = c3 * t80 - S(9.81) * s3;
+  const S t85 = S(p.m1) * t84;
+  const S t86 = S(9.81) * c3 + s3 * t80;
+  const S t87 = (S(p.L1) * qd[2] - t86) * s4 + c4 * t84;
+  const S t88 = S(p.m2) * t87;
+  const S t89 = s4 * t84 - (S(p.L1) * qd[2] - t86) * c4;
+  const S t90 = (qd[2] + qd[3]) * t0 + S(p.m2) * t89;
+  const S t91 = c4 * t88 + s4 * t90 + t85;
+  const S t92 = S(p.m1) * t86 + c4 * t90 - qd[2] * t7 - s4 * t88;
+  const S t93 = S(0.5) * t80 + c3 * t91 + s3 * t92;
+  const S t94 = S(p.w0) * qd[0] * s2;
+  const S t95 = qd[0] + qd[1];
+  const S t96 = c3 * t95;
+  const S t97 = S(p.L1) * t96 + t94;
+  const S t98 = -s3 * t95;
+  const S t99 = c4 * t96 + s4 * t98;
+  const S t100 = S(p.m2) * t97 - t0 * t99;
+  const S t101 = S(0.5) * t94 + S(p.m1) * t94 + t100 + t7 * t96;
+  const S t102 = c3 * t94;
+  const S t103 = s3 * t94;
+  const S t104 = c4 * t103 + s4 * t102;
+  const S t105 = S(p.m2) * t104;
+  const S t106 = (c4 * t102 - s4 * t103) * S(p.m2);
+  const S t107 = S(p.m1) * t102 + c4 * t106 + s4 * t105;
+  const S t108 = c4 * t105 - s4 * t106;
+  const S t109 = (S(p.m1) * t103 + t108) * s3 + c3 * t107;
+  const S t110 = (S(0.5) * t80 + S(p.m1) * t80 - t82) * s2 + (S(0.5) * t94 + t109) * c2 - c2 * t101 - s2 * t93;
+  const S t111 = c3 * t83 - S(p.w0) * t110 - s3 * s4 * t81;
+  const S t112 = t111 - t79;
+  const S t113 = S(p.L1) * c3;
+  const S t114 = t1 * t19 - t0 * t113;
+  const S t115 = S(p.m2) * t113 - t0 * t19;
+  const S t116 = S(p.L1) * t115 + c3 * t6 + c4 * t114;
+  const S t117 = -S(p.L1) * qd[2] * s3;
+  const S t118 = t1 * t25 - t0 * t117;
+  const S t119 = S(p.m2) * t117 - t0 * t25;
+  const S t120 = S(p.L1) * t119 + c4 * t118 - qd[2] * s3 * t6 - qd[3] * s4 * t114;
+  const S t121 = c3 * t120 - (c4 * qd[3] * t114 + s4 * t118) * s3 - c3 * qd[2] * s4 * t114 - qd[2] * s3 * t116;
+  const S t122 = (qd[2] * s3 * t7 - t119) * s2 - (c3 * t7 + t115) * c2 * qd[1];
+  const S t123 = t121 - S(p.w0) * t122;
+  const S t124 = t1 * t99 - t0 * t97;
+  const S t125 = S(p.L1) * t100 + c4 * t124 + t6 * t96 + t7 * t94;
+  const S t126 = c4 * t98 - s4 * t96;
+  const S t127 = S(p.L1) * t98;
+  const S t128 = t1 * t126 - t0 * t127;
+  const S t129 = S(p.m2) * t127 - t0 * t126;
+  const S t130 = S(p.L1) * t129 + c4 * t128 + t6 * t98;
+  const S t131 = c3 * t130 - c3 * s4 * t124 - s3 * s4 * t128 - s3 * t125;
+  const S t132 = -(c4 * t86 + s4 * t84) * S(p.m2);
+  const S t133 = c4 * t84 - s4 * t86;
   const S t134 = S(p.m2) * t133;
-  const S t135 = c4 * t132 + t130 - c4 * qd[3] * t117 - qd[3] * s4 * t116 - s4 * t134;
-  const S t136 = c4 * qd[3] * t116 + c4 * t134 + s4 * t132 - S(p.m1) * t86 - qd[3] * s4 * t117;
-  const S t137 = c3 * qd[2] * t118 + c3 * t136 + c3 * t92 + s3 * t135 - qd[2] * s3 * t119 - s3 * t93;
-  const S t138 = (t125 + t127) * S(p.w0) * s2 + S(p.w0) * qd[1] * s2 * t120 + t129 - S(p.w0) * c2 * t137;
-  const S t139 = -S(0.5) * S(p.L2) * S(p.m2);
-  const S t140 = c4 * t139;
-  const S t141 = s4 * t139;
-  const S t142 = c3 * t141 + s3 * t140;
-  const S t143 = S(0.5) * S(p.L2) * S(p.m2) * t124;
-  const S t144 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t124 + S(0.5) * S(p.L2) * t143;
-  const S t145 = S(p.L1) * t143 + c4 * t144 - s4 * t121;
-  const S t146 = c3 * t145 - (c4 * t121 + s4 * t144) * s3;
-  const S t147 = -S(p.m2) * t87;
-  const S t148 = -qd[3] * s4 * t139 - s4 * t147 - s4 * t88;
-  const S t149 = c4 * qd[3] * t139 + c4 * t147 + c4 * t88;
-  const S t150 = c3 * qd[2] * t140 + c3 * t149 + s3 * t148 - qd[2] * s3 * t141;
-  const S t151 = S(p.w0) * qd[1] * s2 * t142 + S(p.w0) * s2 * t143 + t146 - S(p.w0) * c2 * t150;
-  const S t152 = -S(p.w0) * qd[0] * s5;
-  const S t153 = qd[0] + qd[4];
-  const S t154 = c6 * t153;
-  const S t155 = -s6 * t153;
-  const S t156 = c7 * t154 + s7 * t155;
-  const S t157 = S(0.5) * S(p.L2) * t156 + S(p.L1) * t154 + t152;
-  const S t158 = S(p.m2) * t157;
-  const S t159 = S(0.5) * (S(2.0) * t152 + S(p.L1) * t154) * S(p.m1);
-  const S t160 = S(0.5) * t152 + t158 + t159;
-  const S t161 = S(p.w0) * c5 * qd[0];
-  const S t162 = c6 * t161;
-  const S t163 = s6 * t161;
-  const S t164 = s7 * t162 - (S(p.L1) * qd[5] - t163) * c7;
-  const S t165 = -S(0.5) * ((qd[5] + qd[6]) * S(p.L2) - S(2.0) * t164) * S(p.m2);
-  const S t166 = (S(p.L1) * qd[5] - t163) * s7 + c7 * t162;
-  const S t167 = S(p.m2) * t166;
-  const S t168 = S(0.5) * (S(2.0) * t163 - S(p.L1) * qd[5]) * S(p.m1);
-  const S t169 = c7 * t165 + t168 - s7 * t167;
-  const S t170 = S(p.m1) * t162 + c7 * t167 + s7 * t165;
-  const S t171 = S(0.5) * t161 + c6 * t170 + s6 * t169;
-  const S t172 = S(0.5) * (S(2.0) * S(p.L1) * c6 + S(p.L2) * t1) * S(p.m2);
-  const S t173 = S(0.5) * S(p.L1) * S(p.m1) * c6;
-  const S t174 = t172 + t173;
-  const S t175 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t1 + S(0.5) * S(p.L2) * t172;
-  const S t176 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * c6 + S(0.5) * S(p.L1) * t173 + S(p.L1) * t172 + c7 * t175;
-  const S t177 = s7 * t175;
-  const S t178 = S(0.5) * S(p.L2) * t33 + S(p.L1) * t31 - t161;
-  const S t179 = S(p.m2) * t178;
-  const S t180 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t33 + S(0.5) * S(p.L2) * t179;
-  const S t181 = -S(0.5) * (S(2.0) * t161 - S(p.L1) * t31) * S(p.m1);
-  const S t182 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t31 + S(0.5) * S(p.L1) * t181 + S(p.L1) * t179 + c7 * t180 - qd[6] * s7 * t175;
-  const S t183 = c6 * t182 - (c7 * qd[6] * t175 + s7 * t180) * s6 - c6 * qd[5] * t177 - qd[5] * s6 * t176;
-  const S t184 = c6 * t152;
-  const S t185 = s6 * t152;
-  const S t186 = (c7 * t185 + s7 * t184) * S(p.m2);
-  const S t187 = (c7 * t184 - s7 * t185) * S(p.m2);
-  const S t188 = S(p.m1) * t185;
-  const S t189 = S(p.m1) * t184 + c7 * t187 + s7 * t186;
-  const S t190 = (c7 * t186 + t188 - s7 * t187) * s6 + S(0.5) * t152 + c6 * t189;
-  const S t191 = (S(0.5) * t161 - t179 - t181) * S(p.w0) * s5 + S(p.w0) * c5 * t190 + t183 - S(p.w0) * c5 * qd[4] * t174 - S(p.w0) * c5 * t160 - S(p.w0) * s5 * t171;
-  const S t192 = -S(0.5) * (S(2.0) * S(p.L1) * c7 + S(p.L2)) * S(p.m2);
-  const S t193 = S(p.L1) * S(p.m2) * s7;
-  const S t194 = c7 * t192 - s7 * t193 - t115;
-  const S t195 = c7 * t193 + s7 * t192;
-  const S t196 = c6 * t195 + s6 * t194;
-  const S t197 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t156 + S(0.5) * S(p.L2) * t158;
-  const S t198 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t154 + S(0.5) * S(p.L1) * t159 + S(p.L1) * t158 + c7 * t197;
-  const S t199 = s7 * t197;
-  const S t200 = c7 * t155 - s7 * t154;
-  const S t201 = S(0.5) * (S(2.0) * S(p.L1) * t155 + S(p.L2) * t200) * S(p.m2);
-  const S t202 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t200 + S(0.5) * S(p.L2) * t201;
-  const S t203 = S(0.5) * S(p.L1) * S(p.m1) * t155;
-  const S t204 = S(0.08333333333333333) * S(p.L1) * S(p.L1) * S(p.m1) * t155 + S(0.5) * S(p.L1) * t203 + S(p.L1) * t201 + c7 * t202;
-  const S t205 = c6 * t204 - c6 * t199 - s6 * s7 * t202 - s6 * t198;
-  const S t206 = S(p.m1) * t162;
-  const S t207 = S(p.L1) * qd[6] * s7 + c7 * t162 - s7 * t163;
-  const S t208 = S(p.m2) * t207;
-  const S t209 = S(p.L1) * c7 * qd[6] - c7 * t163 - s7 * t162;
-  const S t210 = S(p.m2) * t209;
-  const S t211 = c7 * t208 + t206 - c7 * qd[6] * t193 - qd[6] * s7 * t192 - s7 * t210;
-  const S t212 = c7 * qd[6] * t192 + c7 * t210 + s7 * t208 - S(p.m1) * t163 - qd[6] * s7 * t193;
-  const S t213 = c6 * qd[5] * t194 + c6 * t169 + c6 * t212 + s6 * t211 - qd[5] * s6 * t195 - s6 * t170;
-  const S t214 = S(p.w0) * c5 * t213 + t205 - (t201 + t203) * S(p.w0) * s5 - S(p.w0) * qd[4] * s5 * t196;
-  const S t215 = c7 * t139;
-  const S t216 = s7 * t139;
-  const S t217 = c6 * t216 + s6 * t215;
-  const S t218 = S(0.5) * S(p.L2) * S(p.m2) * t200;
-  const S t219 = S(0.08333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) * t200 + S(0.5) * S(p.L2) * t218;
-  const S t220 = S(p.L1) * t218 + c7 * t219 - s7 * t197;
-  const S t221 = c6 * t220 - (c7 * t197 + s7 * t219) * s6;
-  const S t222 = -S(p.m2) * t164;
-  const S t223 = -qd[6] * s7 * t139 - s7 * t165 - s7 * t222;
-  const S t224 = c7 * qd[6] * t139 + c7 * t165 + c7 * t222;
-  const S t225 = c6 * qd[5] * t215 + c6 * t224 + s6 * t223 - qd[5] * s6 * t216;
-  const S t226 = S(p.w0) * c5 * t225 + t221 - S(p.w0) * qd[4] * s5 * t217 - S(p.w0) * s5 * t218;
-  const S t227 = (S(p.w0) * qd[0] * t19 + S(p.w0) * t83) * c2 + (S(p.w0) * qd[0] * t27 + S(p.w0) * t94) * s2;
-  const S t228 = t20 * t92 + t25 * t84 - t123 - t53 * t76;
-  const S t229 = t122 + t20 * t93 + t26 * t84 + t52 * t76;
-  const S t230 = -S(0.5) * S(p.L2) * t67;
-  const S t231 = S(p.L1) * c4 * qd[3] * t24 + S(p.L1) * qd[3] * s4 * t23 + S(p.L1) * s4 * t69 + t230 - S(0.5) * S(p.L1) * t70 - S(p.L1) * c4 * t67;
-  const S t232 = -(t100 * t76 + t123) * c3 - (t122 + t76 * t99) * s3;
-  const S t233 = -S(0.5) * S(p.L2) * t109;
-  const S t234 = S(p.L1) * s4 * t110 + t233 - S(0.5) * S(p.L1) * t111 - S(p.L1) * c4 * t109;
-  const S t235 = c3 * t118 * t84 - s3 * t119 * t84;
-  const S t236 = -S(0.5) * S(p.L2) * t132;
-  const S t237 = S(p.L1) * c4 * qd[3] * t117 + S(p.L1) * qd[3] * s4 * t116 + S(p.L1) * s4 * t134 + t236 - S(0.5) * S(p.L1) * t130 - S(p.L1) * c4 * t132;
-  const S t238 = c3 * t140 * t84 - s3 * t141 * t84;
-  const S t239 = -S(0.5) * S(p.L2) * t90;
-  const S t240 = S(p.L1) * qd[3] * s4 * t139 + S(p.L1) * s4 * t147 + S(p.L1) * s4 * t88 + t239;
-  const S t241 = (S(p.L1) * qd[2] - t86) * t24 + t21 * t88 + t23 * t85 + t51 * t78 - s3 * t121 - t22 * t90;
-  const S t242 = c3 * t121 + t21 * t90 + t22 * t88 + t24 * t85 + t51 * t77 - (S(p.L1) * qd[2] - t86) * t23;
-  const S t243 = -(c3 * t121 + t77 * t98) * s4 - (s3 * t121 - t78 * t98) * c4;
-  const S t244 = (S(p.L1) * qd[2] - t86) * t117 + S(p.L1) * t90 + t116 * t85;
-  const S t245 = t117 * t85 - (S(p.L1) * qd[2] - t86) * t116 - S(p.L1) * t88;
-  const S t246 = (S(p.L1) * qd[2] - t86) * s4 * t139 + c4 * t139 * t85;
-  const S t247 = -(S(p.w0) * qd[0] * t13 + S(p.w0) * t171) * s5 - (S(p.w0) * qd[0] * t5 + S(p.w0) * t160) * c5;
-  const S t248 = t11 * t161 + t169 * t6 - t153 * t30 - t199;
-  const S t249 = t12 * t161 + t153 * t29 + t170 * t6 + t198;
-  const S t250 = -S(0.5) * S(p.L2) * t44;
-  const S t251 = S(p.L1) * c7 * qd[6] * t10 + S(p.L1) * qd[6] * s7 * t9 + S(p.L1) * s7 * t46 + t250 - S(0.5) * S(p.L1) * t47 - S(p.L1) * c7 * t44;
-  const S t252 = -(t153 * t176 + t198) * s6 - (t153 * t177 + t199) * c6;
-  const S t253 = -S(0.5) * S(p.L2) * t186;
-  const S t254 = S(p.L1) * s7 * t187 + t253 - S(0.5) * S(p.L1) * t188 - S(p.L1) * c7 * t186;
-  const S t255 = c6 * t161 * t194 - s6 * t161 * t195;
-  const S t256 = -S(0.5) * S(p.L2) * t208;
-  const S t257 = S(p.L1) * c7 * qd[6] * t193 + S(p.L1) * qd[6] * s7 * t192 + S(p.L1) * s7 * t210 + t256 - S(0.5) * S(p.L1) * t206 - S(p.L1) * c7 * t208;
-  const S t258 = c6 * t161 * t215 - s6 * t161 * t216;
-  const S t259 = -S(0.5) * S(p.L2) * t167;
-  const S t260 = S(p.L1) * qd[6] * s7 * t139 + S(p.L1) * s7 * t165 + S(p.L1) * s7 * t222 + t259;
-  const S t261 = (S(p.L1) * qd[5] - t163) * t10 + t155 * t28 + t162 * t9 + t165 * t7 - s6 * t197 - t167 * t8;
-  const S t262 = c6 * t197 + t10 * t162 + t154 * t28 + t165 * t8 + t167 * t7 - (S(p.L1) * qd[5] - t163) * t9;
-  const S t263 = -(c6 * t197 + t154 * t175) * s7 - (s6 * t197 - t155 * t175) * c7;
-  const S t264 = (S(p.L1) * qd[5] - t163) * t193 + S(p.L1) * t167 + t162 * t192;
-  const S t265 = t162 * t193 - (S(p.L1) * qd[5] - t163) * t192 - S(p.L1) * t165;
-  const S t266 = (S(p.L1) * qd[5] - t163) * s7 * t139 + c7 * t139 * t162;
+  const S t135 = c4 * t132 + s4 * t134 - S(p.m1) * t86;
+  const S t136 = (c4 * t134 + t85 - s4 * t132) * s3 + c3 * t135 + c3 * t92 - s3 * t91;
+  const S t137 = c2 * t136 - (t129 + t7 * t98) * s2;
+  const S t138 = t131 - S(p.w0) * t137;
+  const S t139 = S(p.L1) * S(p.m2) * s4;
+  const S t140 = t0 - S(p.L1) * S(p.m2) * c4;
+  const S t141 = c4 * t139 + s4 * t140;
+  const S t142 = c4 * t140 - s4 * t139 - t7;
+  const S t143 = S(p.L1) * S(p.m2) * c4 * qd[3];
+  const S t144 = S(p.L1) * qd[3] * s4;
+  const S t145 = S(p.m2) * t144;
+  const S t146 = c4 * qd[3] * t140 + c4 * t143 + s4 * t145 - qd[3] * s4 * t139;
+  const S t147 = c4 * t145 - c4 * qd[3] * t139 - qd[3] * s4 * t140 - s4 * t143;
+  const S t148 = c3 * qd[2] * t142 + c3 * t146 + s3 * t147 - qd[2] * s3 * t141;
+  const S t149 = c2 * t148 - (c3 * t141 + s3 * t142) * qd[1] * s2;
+  const S t150 = -S(p.w0) * t149;
+  const S t151 = t1 * t126;
+  const S t152 = -t0 * t126;
+  const S t153 = S(p.L1) * t152 + c4 * t151 - s4 * t124;
+  const S t154 = c3 * t153 - (c4 * t124 + s4 * t151) * s3;
+  const S t155 = -S(p.m2) * t89;
+  const S t156 = -s4 * t155 - s4 * t90;
+  const S t157 = (c4 * t155 + c4 * t90) * c3 + s3 * t156;
+  const S t158 = t154 - (c2 * t157 - s2 * t152) * S(p.w0);
+  const S t159 = c4 * t0;
+  const S t160 = s4 * t0;
+  const S t161 = -qd[3] * s4 * t0;
+  const S t162 = c3 * c4 * qd[3] * t0 + c3 * qd[2] * t159 + s3 * t161 - qd[2] * s3 * t160;
+  const S t163 = c2 * t162 - (c3 * t160 + s3 * t159) * qd[1] * s2;
+  const S t164 = -S(p.w0) * t163;
+  const S t165 = S(9.81) * c6 * s7 + S(9.81) * c7 * s6;
+  const S t166 = -S(p.m2) * t165;
+  const S t167 = S(9.81) * s6 * s7 - S(9.81) * c6 * c7;
+  const S t168 = -S(p.m2) * t167;
+  const S t169 = c7 * t166 + s7 * t168 - S(9.81) * S(p.m1) * s6;
+  const S t170 = S(9.81) * S(p.m1) * c6 + c7 * t168 - s7 * t166;
+  const S t171 = -(c6 * t169 + s6 * t170) * S(p.w0) * s5;
+  const S t172 = S(p.w0) * c5 * qd[0];
+  const S t173 = t0 * t172;
+  const S t174 = -S(p.m2) * t172;
+  const S t175 = S(p.L1) * t174 + c7 * t173 - t172 * t7;
+  const S t176 = c6 * t172 - S(9.81) * s6;
+  const S t177 = S(p.m1) * t176;
+  const S t178 = S(9.81) * c6 + s6 * t172;
+  const S t179 = (S(p.L1) * qd[5] - t178) * s7 + c7 * t176;
+  const S t180 = S(p.m2) * t179;
+  const S t181 = s7 * t176 - (S(p.L1) * qd[5] - t178) * c7;
+  const S t182 = (qd[5] + qd[6]) * t0 + S(p.m2) * t181;
+  const S t183 = c7 * t180 + s7 * t182 + t177;
+  const S t184 = S(p.m1) * t178 + c7 * t182 - qd[5] * t7 - s7 * t180;
+  const S t185 = S(0.5) * t172 + c6 * t183 + s6 * t184;
+  const S t186 = -S(p.w0) * qd[0] * s5;
+  const S t187 = qd[0] + qd[4];
+  const S t188 = c6 * t187;
+  const S t189 = S(p.L1) * t188 + t186;
+  const S t190 = -s6 * t187;
+  const S t191 = c7 * t188 + s7 * t190;
+  const S t192 = S(p.m2) * t189 - t0 * t191;
+  const S t193 = S(0.5) * t186 + S(p.m1) * t186 + t188 * t7 + t192;
+  const S t194 = c6 * t186;
+  const S t195 = s6 * t186;
+  const S t196 = c7 * t195 + s7 * t194;
+  const S t197 = S(p.m2) * t196;
+  const S t198 = (c7 * t194 - s7 * t195) * S(p.m2);
+  const S t199 = S(p.m1) * t194 + c7 * t198 + s7 * t197;
+  const S t200 = c7 * t197 - s7 * t198;
+  const S t201 = (S(p.m1) * t195 + t200) * s6 + c6 * t199;
+  const S t202 = (S(0.5) * t172 + S(p.m1) * t172 - t174) * s5 + (S(0.5) * t186 + t201) * c5 - c5 * t193 - s5 * t185;
+  const S t203 = S(p.w0) * t202 + c6 * t175 - s6 * s7 * t173;
+  const S t204 = t203 - t171;
+  const S t205 = S(p.L1) * c6;
+  const S t206 = t1 * t4 - t0 * t205;
+  const S t207 = S(p.m2) * t205 - t0 * t4;
+  const S t208 = S(p.L1) * t207 + c6 * t6 + c7 * t206;
+  const S t209 = -S(p.L1) * qd[5] * s6;
+  const S t210 = t1 * t12 - t0 * t209;
+  const S t211 = S(p.m2) * t209 - t0 * t12;
+  const S t212 = S(p.L1) * t211 + c7 * t210 - qd[5] * s6 * t6 - qd[6] * s7 * t206;
+  const S t213 = c6 * t212 - (c7 * qd[6] * t206 + s7 * t210) * s6 - c6 * qd[5] * s7 * t206 - qd[5] * s6 * t208;
+  const S t214 = (qd[5] * s6 * t7 - t211) * s5 - (c6 * t7 + t207) * c5 * qd[4];
+  const S t215 = S(p.w0) * t214 + t213;
+  const S t216 = t1 * t191 - t0 * t189;
+  const S t217 = S(p.L1) * t192 + c7 * t216 + t186 * t7 + t188 * t6;
+  const S t218 = c7 * t190 - s7 * t188;
+  const S t219 = S(p.L1) * t190;
+  const S t220 = t1 * t218 - t0 * t219;
+  const S t221 = S(p.m2) * t219 - t0 * t218;
+  const S t222 = S(p.L1) * t221 + c7 * t220 + t190 * t6;
+  const S t223 = c6 * t222 - c6 * s7 * t216 - s6 * s7 * t220 - s6 * t217;
+  const S t224 = -(c7 * t178 + s7 * t176) * S(p.m2);
+  const S t225 = c7 * t176 - s7 * t178;
+  const S t226 = S(p.m2) * t225;
+  const S t227 = c7 * t224 + s7 * t226 - S(p.m1) * t178;
+  const S t228 = (c7 * t226 + t177 - s7 * t224) * s6 + c6 * t184 + c6 * t227 - s6 * t183;
+  const S t229 = c5 * t228 - (t190 * t7 + t221) * s5;
+  const S t230 = S(p.w0) * t229 + t223;
+  const S t231 = S(p.L1) * S(p.m2) * s7;
+  const S t232 = t0 - S(p.L1) * S(p.m2) * c7;
+  const S t233 = c7 * t231 + s7 * t232;
+  const S t234 = c7 * t232 - s7 * t231 - t7;
+  const S t235 = S(p.L1) * S(p.m2) * c7 * qd[6];
+  const S t236 = S(p.L1) * qd[6] * s7;
+  const S t237 = S(p.m2) * t236;
+  const S t238 = c7 * qd[6] * t232 + c7 * t235 + s7 * t237 - qd[6] * s7 * t231;
+  const S t239 = c7 * t237 - c7 * qd[6] * t231 - qd[6] * s7 * t232 - s7 * t235;
+  const S t240 = c6 * qd[5] * t234 + c6 * t238 + s6 * t239 - qd[5] * s6 * t233;
+  const S t241 = c5 * t240 - (c6 * t233 + s6 * t234) * qd[4] * s5;
+  const S t242 = S(p.w0) * t241;
+  const S t243 = t1 * t218;
+  const S t244 = -t0 * t218;
+  const S t245 = S(p.L1) * t244 + c7 * t243 - s7 * t216;
+  const S t246 = c6 * t245 - (c7 * t216 + s7 * t243) * s6;
+  const S t247 = -S(p.m2) * t181;
+  const S t248 = -s7 * t182 - s7 * t247;
+  const S t249 = (c7 * t182 + c7 * t247) * c6 + s6 * t248;
+  const S t250 = (c5 * t249 - s5 * t244) * S(p.w0) + t246;
+  const S t251 = c7 * t0;
+  const S t252 = s7 * t0;
+  const S t253 = -qd[6] * s7 * t0;
+  const S t254 = c6 * c7 * qd[6] * t0 + c6 * qd[5] * t251 + s6 * t253 - qd[5] * s6 * t252;
+  const S t255 = c5 * t254 - (c6 * t252 + s6 * t251) * qd[4] * s5;
+  const S t256 = S(p.w0) * t255;
+  const S t257 = t0 * t104;
+  const S t258 = S(0.5) * S(p.L1) * t108 + S(0.5) * t103 * t7 + S(0.5) * t131 - S(0.5) * t257;
+  const S t259 = S(0.5) * t154 - S(0.5) * t257;
+  const S t260 = -t0 * t73;
+  const S t261 = t0 * t87 - S(p.L1) * t156 - t260;
+  const S t262 = t0 * t133 - t260;
+  const S t263 = -S(p.L1) * t161;
+  const S t264 = t0 * t196;
+  const S t265 = S(0.5) * S(p.L1) * t200 + S(0.5) * t195 * t7 + S(0.5) * t223 - S(0.5) * t264;
+  const S t266 = S(0.5) * t246 - S(0.5) * t264;
+  const S t267 = -t0 * t165;
+  const S t268 = t0 * t179 - S(p.L1) * t248 - t267;
+  const S t269 = t0 * t225 - t267;
+  const S t270 = -S(p.L1) * t253;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t74;
-  C(0, 1) = S(0.5) * t114;
-  C(0, 2) = S(0.5) * t138;
-  C(0, 3) = S(0.5) * t151;
-  C(0, 4) = S(0.5) * t191;
-  C(0, 5) = S(0.5) * t214;
-  C(0, 6) = S(0.5) * t226;
-  C(1, 0) = S(0.5) * t62 - S(0.5) * t227;
-  C(1, 1) = S(0.5) * t106 - S(0.5) * S(p.w0) * c2 * qd[0] * t97;
-  C(1, 2) = S(0.5) * t129 - S(0.5) * S(p.w0) * qd[0] * s2 * t120;
-  C(1, 3) = S(0.5) * t146 - S(0.5) * S(p.w0) * qd[0] * s2 * t142;
-  C(2, 0) = S(0.5) * s3 * t229 + S(0.5) * t231 - S(0.5) * c3 * t228;
-  C(2, 1) = S(0.5) * t234 - S(0.5) * t232;
-  C(2, 2) = S(0.5) * t237 - S(0.5) * t235;
-  C(2, 3) = S(0.5) * t240 - S(0.5) * t238;
-  C(3, 0) = S(0.5) * s4 * t242 + S(0.5) * t230 - S(0.5) * c4 * t241;
-  C(3, 1) = S(0.5) * t233 - S(0.5) * t243;
-  C(3, 2) = S(0.5) * s4 * t245 + S(0.5) * t236 - S(0.5) * c4 * t244;
-  C(3, 3) = S(0.5) * t239 - S(0.5) * t246;
-  C(4, 0) = S(0.5) * t39 - S(0.5) * t247;
-  C(4, 4) = S(0.5) * S(p.w0) * c5 * qd[0] * t174 + S(0.5) * t183;
-  C(4, 5) = S(0.5) * S(p.w0) * qd[0] * s5 * t196 + S(0.5) * t205;
-  C(4, 6) = S(0.5) * S(p.w0) * qd[0] * s5 * t217 + S(0.5) * t221;
-  C(5, 0) = S(0.5) * s6 * t249 + S(0.5) * t251 - S(0.5) * c6 * t248;
-  C(5, 4) = S(0.5) * t254 - S(0.5) * t252;
-  C(5, 5) = S(0.5) * t257 - S(0.5) * t255;
-  C(5, 6) = S(0.5) * t260 - S(0.5) * t258;
-  C(6, 0) = S(0.5) * s7 * t262 + S(0.5) * t250 - S(0.5) * c7 * t261;
-  C(6, 4) = S(0.5) * t253 - S(0.5) * t263;
-  C(6, 5) = S(0.5) * s7 * t265 + S(0.5) * t256 - S(0.5) * c7 * t264;
-  C(6, 6) = S(0.5) * t259 - S(0.5) * t266;
+  C(0, 0) = S(0.5) * t72;
+  C(0, 1) = S(0.5) * t112 + S(0.5) * t123;
+  C(0, 2) = S(0.5) * t138 + S(0.5) * t150;
+  C(0, 3) = S(0.5) * t158 + S(0.5) * t164;
+  C(0, 4) = S(0.5) * t204 + S(0.5) * t215;
+  C(0, 5) = S(0.5) * t230 + S(0.5) * t242;
+  C(0, 6) = S(0.5) * t250 + S(0.5) * t256;
+  C(1, 0) = S(0.5) * t123 - S(0.5) * t112;
+  C(1, 1) = S(0.5) * t121;
+  C(1, 2) = t258;
+  C(1, 3) = t259;
+  C(2, 0) = S(0.5) * t150 - S(0.5) * t138;
+  C(2, 1) = -t258;
+  C(2, 2) = S(0.5) * t0 * t144 - S(0.5) * S(p.L1) * t147;
+  C(2, 3) = S(0.5) * t261 + S(0.5) * t263 - S(0.5) * t262;
+  C(3, 0) = S(0.5) * t164 - S(0.5) * t158;
+  C(3, 1) = -t259;
+  C(3, 2) = S(0.5) * t262 + S(0.5) * t263 - S(0.5) * t261;
+  C(4, 0) = S(0.5) * t215 - S(0.5) * t204;
+  C(4, 4) = S(0.5) * t213;
+  C(4, 5) = t265;
+  C(4, 6) = t266;
+  C(5, 0) = S(0.5) * t242 - S(0.5) * t230;
+  C(5, 4) = -t265;
+  C(5, 5) = S(0.5) * t0 * t236 - S(0.5) * S(p.L1) * t239;
+  C(5, 6) = S(0.5) * t268 + S(0.5) * t270 - S(0.5) * t269;
+  C(6, 0) = S(0.5) * t256 - S(0.5) * t250;
+  C(6, 4) = -t266;
+  C(6, 5) = S(0.5) * t269 + S(0.5) * t270 - S(0.5) * t268;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -816,8 +820,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -964,8 +968,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1194,8 +1198,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1253,8 +1257,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(t16 + t20 + t26 + t3 + t33 + t9);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1276,8 +1280,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S((S(4.905) * S(p.h0) + S(7.848)) * S(p.m0) + t2 + t4 - (S(4.905) * S(p.L1) * s3 + t0) * S(p.m1) - (S(4.905) * S(p.L1) * s6 + t0) * S(p.m1) - t0);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -1285,8 +1289,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1422,8 +1426,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1639,8 +1643,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1674,10 +1678,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t7 = S(p.m1) * t2 - qd[2] * t5;
   const S t8 = s3 * t1;
   const S t9 = S(p.m1) * t8;
-  const S t10 = -S(p.m1) * t0;
-  const S t11 = -t5 * t8;
-  const S t12 = -t0 * t5;
-  const S t13 = qd[2] * t12 + t1 * t9 - t0 * t7 - t10 * t2 - t11 * t4 - t6 * t8;
+  const S t10 = -t0 * t5;
+  const S t11 = -S(p.m1) * t0;
+  const S t12 = -t5 * t8;
+  const S t13 = qd[2] * t10 + t1 * t9 - t0 * t7 - t11 * t2 - t12 * t4 - t6 * t8;
   const S t14 = S(p.L1) * t4 + t1;
   const S t15 = c3 * t0;
   const S t16 = s4 * t15 - (S(p.L1) * qd[2] - t2) * c4;
@@ -1690,20 +1694,20 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t23 = c3 * t1;
   const S t24 = c4 * t8 + s4 * t23;
   const S t25 = S(p.m2) * t24;
-  const S t26 = -S(p.m2) * t0;
-  const S t27 = t20 * t24;
-  const S t28 = t0 * t20;
-  const S t29 = t14 * t25 + t17 * t28 - t0 * t22 - t16 * t26 - t19 * t27 - t21 * t24;
+  const S t26 = t0 * t20;
+  const S t27 = -S(p.m2) * t0;
+  const S t28 = t20 * t24;
+  const S t29 = t14 * t25 + t17 * t26 - t0 * t22 - t16 * t27 - t19 * t28 - t21 * t24;
   const S t30 = (S(p.L1) * qd[2] - t2) * s4 + c4 * t15;
   const S t31 = c4 * t18 - s4 * t4;
   const S t32 = S(p.m2) * t30;
   const S t33 = qd[1] * t1 - S(p.w0) * c2 * qdd[0];
   const S t34 = c4 * t23 - s4 * t8;
   const S t35 = S(p.m2) * t34;
-  const S t36 = t0 * t32 + t20 * t33 + t21 * t34 + t26 * t30 + t27 * t31 - t14 * t35;
+  const S t36 = t0 * t32 + t20 * t33 + t21 * t34 + t27 * t30 + t28 * t31 - t14 * t35;
   const S t37 = S(p.m1) * t15;
   const S t38 = S(p.m1) * t23;
-  const S t39 = t0 * t37 + t10 * t15 + t11 * t18 + t23 * t6 - t1 * t38 - t33 * t5;
+  const S t39 = t0 * t37 + t11 * t15 + t12 * t18 + t23 * t6 - t1 * t38 - t33 * t5;
   const S t40 = t19 * t35 - S(p.m2) * t33 - t25 * t31;
   const S t41 = S(p.L1) * t40 + c4 * t36 + t39 - s4 * t29;
   const S t42 = c3 * t41 - (c4 * t29 + s4 * t36 + t13) * s3;
@@ -1730,13 +1734,13 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t63 = c4 * t59 + qd[3] * t31 + s4 * t62;
   const S t64 = S(p.m2) * t61 + t19 * t32 - t20 * t63 - t22 * t31;
   const S t65 = c3 * t56 - qd[2] * t8;
-  const S t66 = S(p.m1) * t65 + qd[2] * t9 - t10 * t4;
+  const S t66 = S(p.m1) * t65 + qd[2] * t9 - t11 * t4;
   const S t67 = qd[2] * t23 + s3 * t56;
   const S t68 = c4 * t65 - qd[3] * t24 - s4 * t67;
-  const S t69 = S(p.m2) * t68 + t17 * t25 - t19 * t26;
+  const S t69 = S(p.m2) * t68 + t17 * t25 - t19 * t27;
   const S t70 = c4 * t67 + qd[3] * t34 + s4 * t65;
-  const S t71 = S(p.m2) * t70 + t26 * t31 - t17 * t35;
-  const S t72 = S(p.m1) * t67 + t10 * t18 - qd[2] * t38;
+  const S t71 = S(p.m2) * t70 + t27 * t31 - t17 * t35;
+  const S t72 = S(p.m1) * t67 + t11 * t18 - qd[2] * t38;
   const S t73 = c4 * t71 - s4 * t69;
   const S t74 = (c4 * t69 + s4 * t71 + t66) * c3 + (t72 + t73) * s3;
   const S t75 = t38 * t4 - S(p.m1) * t33 - t18 * t9;
@@ -1752,48 +1756,48 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t85 = t21 * t30 + t31 * t82 + t63 * t81 - t14 * t32 - t20 * t61;
   const S t86 = t15 * t6 + t18 * t78 + t5 * t56 + t59 * t77 - t1 * t37;
   const S t87 = S(p.L1) * t64 + c4 * t85 + t86 - s4 * t84;
-  const S t88 = -t15 * t5;
-  const S t89 = t18 * t77;
-  const S t90 = t18 * t5;
-  const S t91 = qd[2] * t89 + t1 * t37 - t15 * t6 - t18 * t78 - t2 * t90 - t4 * t88;
+  const S t88 = t18 * t77;
+  const S t89 = t18 * t5;
+  const S t90 = -t15 * t5;
+  const S t91 = qd[2] * t88 + t1 * t37 - t15 * t6 - t18 * t78 - t2 * t89 - t4 * t90;
   const S t92 = S(p.L1) * t18;
-  const S t93 = c4 * t15 - s4 * t2;
-  const S t94 = S(p.m2) * t93;
-  const S t95 = t20 * t93;
-  const S t96 = t31 * t81 - t20 * t92;
-  const S t97 = S(p.m2) * t92 - t20 * t31;
-  const S t98 = t14 * t94 + t17 * t96 + t22 * t92 - t16 * t97 - t19 * t95 - t21 * t93 - t31 * t82;
+  const S t93 = t31 * t81 - t20 * t92;
+  const S t94 = S(p.m2) * t92 - t20 * t31;
+  const S t95 = c4 * t15 - s4 * t2;
+  const S t96 = S(p.m2) * t95;
+  const S t97 = t20 * t95;
+  const S t98 = t14 * t96 + t17 * t93 + t22 * t92 - t16 * t94 - t19 * t97 - t21 * t95 - t31 * t82;
   const S t99 = c4 * t62 - qd[3] * t19 - s4 * t59;
   const S t100 = -c4 * t2 - s4 * t15;
   const S t101 = S(p.m2) * t100;
   const S t102 = S(p.L1) * t62;
-  const S t103 = t100 * t21 + t30 * t97 + t31 * t95 + t81 * t99 - t101 * t14 - t102 * t20 - t19 * t82 - t32 * t92;
+  const S t103 = t100 * t21 + t30 * t94 + t31 * t97 + t81 * t99 - t101 * t14 - t102 * t20 - t19 * t82 - t32 * t92;
   const S t104 = -S(p.m1) * t2;
-  const S t105 = t15 * t90 + t18 * t88 + t62 * t77 - t1 * t104 - t2 * t6 - t4 * t78;
-  const S t106 = S(p.m2) * t102 + t101 * t19 + t19 * t22 + t31 * t32 - t20 * t99 - t31 * t94;
+  const S t105 = t15 * t89 + t18 * t90 + t62 * t77 - t1 * t104 - t2 * t6 - t4 * t78;
+  const S t106 = S(p.m2) * t102 + t101 * t19 + t19 * t22 + t31 * t32 - t20 * t99 - t31 * t96;
   const S t107 = S(p.L1) * t106 + c4 * t103 + t105 - s4 * t98;
   const S t108 = c3 * t107 - (c4 * t84 + s4 * t85 + t80) * c3 - (c4 * t98 + s4 * t103 + t91) * s3 - s3 * t87;
-  const S t109 = qd[2] * t37 - S(p.m1) * t46 - t18 * t6 - t4 * t90;
-  const S t110 = -c4 * t46 - qd[3] * t93 - s4 * t44;
-  const S t111 = S(p.m2) * t110 + t17 * t94 - t19 * t97 - t21 * t31;
+  const S t109 = qd[2] * t37 - S(p.m1) * t46 - t18 * t6 - t4 * t89;
+  const S t110 = -c4 * t46 - qd[3] * t95 - s4 * t44;
+  const S t111 = S(p.m2) * t110 + t17 * t96 - t19 * t94 - t21 * t31;
   const S t112 = c4 * t44 + qd[3] * t100 - s4 * t46;
-  const S t113 = S(p.m2) * t112 + t31 * t97 - t101 * t17 - t19 * t21;
-  const S t114 = S(p.m1) * t44 + t18 * t90 - qd[2] * t104 - t4 * t6;
+  const S t113 = S(p.m2) * t112 + t31 * t94 - t101 * t17 - t19 * t21;
+  const S t114 = S(p.m1) * t44 + t18 * t89 - qd[2] * t104 - t4 * t6;
   const S t115 = c4 * t113 - s4 * t111;
   const S t116 = (c4 * t111 + s4 * t113 + t109) * c3 + (t114 + t115) * s3 + c3 * t55 - s3 * t53;
   const S t117 = t104 * t4 + t4 * t7 + t5 * t62;
-  const S t118 = t20 * t30;
-  const S t119 = t31 * t81;
-  const S t120 = -t20 * t31;
-  const S t121 = t119 * t17 + t14 * t32 - t118 * t19 - t120 * t16 - t21 * t30 - t31 * t82;
+  const S t118 = t31 * t81;
+  const S t119 = -t20 * t31;
+  const S t120 = t20 * t30;
+  const S t121 = t118 * t17 + t14 * t32 - t119 * t16 - t120 * t19 - t21 * t30 - t31 * t82;
   const S t122 = -S(p.m2) * t16;
-  const S t123 = t118 * t31 + t120 * t30 + t81 * t99 - t122 * t14 - t16 * t21 - t19 * t82;
+  const S t123 = t119 * t30 + t120 * t31 + t81 * t99 - t122 * t14 - t16 * t21 - t19 * t82;
   const S t124 = c4 * t121 + c4 * t85 + s4 * t123 - s4 * t84;
   const S t125 = t122 * t19 + t19 * t22 - t20 * t99;
   const S t126 = S(p.L1) * t125 + c4 * t123 - c4 * t84 - s4 * t121 - s4 * t85;
   const S t127 = c3 * t126 - s3 * t124;
-  const S t128 = t17 * t32 - S(p.m2) * t51 - t120 * t19 - t21 * t31;
-  const S t129 = S(p.m2) * t48 + t120 * t31 - t122 * t17 - t19 * t21;
+  const S t128 = t17 * t32 - S(p.m2) * t51 - t119 * t19 - t21 * t31;
+  const S t129 = S(p.m2) * t48 + t119 * t31 - t122 * t17 - t19 * t21;
   const S t130 = c4 * t128 + c4 * t52 + s4 * t129 - s4 * t49;
   const S t131 = c4 * t129 - c4 * t49 - s4 * t128 - s4 * t52;
   const S t132 = (c3 * t130 + s3 * t131) * c2 - s2 * t125;
@@ -1806,10 +1810,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t139 = S(p.m1) * t135 - qd[5] * t5;
   const S t140 = s6 * t134;
   const S t141 = S(p.m1) * t140;
-  const S t142 = -S(p.m1) * t133;
-  const S t143 = -t140 * t5;
-  const S t144 = -t133 * t5;
-  const S t145 = qd[5] * t144 + t134 * t141 - t133 * t139 - t135 * t142 - t137 * t143 - t138 * t140;
+  const S t142 = -t133 * t5;
+  const S t143 = -S(p.m1) * t133;
+  const S t144 = -t140 * t5;
+  const S t145 = qd[5] * t142 + t134 * t141 - t133 * t139 - t135 * t143 - t137 * t144 - t138 * t140;
   const S t146 = S(p.L1) * t137 + t134;
   const S t147 = c6 * t133;
   const S t148 = s7 * t147 - (S(p.L1) * qd[5] - t135) * c7;
@@ -1821,20 +1825,20 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t154 = c6 * t134;
   const S t155 = c7 * t140 + s7 * t154;
   const S t156 = S(p.m2) * t155;
-  const S t157 = -S(p.m2) * t133;
-  const S t158 = t155 * t20;
-  const S t159 = t133 * t20;
-  const S t160 = t146 * t156 + t149 * t159 - t133 * t153 - t148 * t157 - t151 * t158 - t152 * t155;
+  const S t157 = t133 * t20;
+  const S t158 = -S(p.m2) * t133;
+  const S t159 = t155 * t20;
+  const S t160 = t146 * t156 + t149 * t157 - t133 * t153 - t148 * t158 - t151 * t159 - t152 * t155;
   const S t161 = (S(p.L1) * qd[5] - t135) * s7 + c7 * t147;
   const S t162 = c7 * t150 - s7 * t137;
   const S t163 = S(p.m2) * t161;
   const S t164 = S(p.w0) * c5 * qdd[0] + qd[4] * t134;
   const S t165 = c7 * t154 - s7 * t140;
   const S t166 = S(p.m2) * t165;
-  const S t167 = t133 * t163 + t152 * t165 + t157 * t161 + t158 * t162 + t164 * t20 - t146 * t166;
+  const S t167 = t133 * t163 + t152 * t165 + t158 * t161 + t159 * t162 + t164 * t20 - t146 * t166;
   const S t168 = S(p.m1) * t147;
   const S t169 = S(p.m1) * t154;
-  const S t170 = t133 * t168 + t138 * t154 + t142 * t147 + t143 * t150 - t134 * t169 - t164 * t5;
+  const S t170 = t133 * t168 + t138 * t154 + t143 * t147 + t144 * t150 - t134 * t169 - t164 * t5;
   const S t171 = t151 * t166 - S(p.m2) * t164 - t156 * t162;
   const S t172 = S(p.L1) * t171 + c7 * t167 + t170 - s7 * t160;
   const S t173 = c6 * t172 - (c7 * t160 + s7 * t167 + t145) * s6;
@@ -1861,13 +1865,13 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t194 = c7 * t190 + qd[6] * t162 + s7 * t193;
   const S t195 = S(p.m2) * t192 + t151 * t163 - t153 * t162 - t194 * t20;
   const S t196 = c6 * t187 - qd[5] * t140;
-  const S t197 = S(p.m1) * t196 + qd[5] * t141 - t137 * t142;
+  const S t197 = S(p.m1) * t196 + qd[5] * t141 - t137 * t143;
   const S t198 = qd[5] * t154 + s6 * t187;
   const S t199 = c7 * t196 - qd[6] * t155 - s7 * t198;
-  const S t200 = S(p.m2) * t199 + t149 * t156 - t151 * t157;
+  const S t200 = S(p.m2) * t199 + t149 * t156 - t151 * t158;
   const S t201 = c7 * t198 + qd[6] * t165 + s7 * t196;
-  const S t202 = S(p.m2) * t201 + t157 * t162 - t149 * t166;
-  const S t203 = S(p.m1) * t198 + t142 * t150 - qd[5] * t169;
+  const S t202 = S(p.m2) * t201 + t158 * t162 - t149 * t166;
+  const S t203 = S(p.m1) * t198 + t143 * t150 - qd[5] * t169;
   const S t204 = c7 * t202 - s7 * t200;
   const S t205 = (c7 * t200 + s7 * t202 + t197) * c6 + (t203 + t204) * s6;
   const S t206 = t137 * t169 - S(p.m1) * t164 - t141 * t150;
@@ -1881,61 +1885,61 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t214 = t152 * t161 + t162 * t211 + t194 * t81 - t146 * t163 - t192 * t20;
   const S t215 = t138 * t147 + t150 * t208 + t187 * t5 + t190 * t77 - t134 * t168;
   const S t216 = S(p.L1) * t195 + c7 * t214 + t215 - s7 * t213;
-  const S t217 = -t147 * t5;
-  const S t218 = t150 * t77;
-  const S t219 = t150 * t5;
-  const S t220 = qd[5] * t218 + t134 * t168 - t135 * t219 - t137 * t217 - t138 * t147 - t150 * t208;
+  const S t217 = t150 * t77;
+  const S t218 = t150 * t5;
+  const S t219 = -t147 * t5;
+  const S t220 = qd[5] * t217 + t134 * t168 - t135 * t218 - t137 * t219 - t138 * t147 - t150 * t208;
   const S t221 = S(p.L1) * t150;
-  const S t222 = c7 * t147 - s7 * t135;
-  const S t223 = S(p.m2) * t222;
-  const S t224 = t20 * t222;
-  const S t225 = t162 * t81 - t20 * t221;
-  const S t226 = S(p.m2) * t221 - t162 * t20;
-  const S t227 = t146 * t223 + t149 * t225 + t153 * t221 - t148 * t226 - t151 * t224 - t152 * t222 - t162 * t211;
+  const S t222 = t162 * t81 - t20 * t221;
+  const S t223 = S(p.m2) * t221 - t162 * t20;
+  const S t224 = c7 * t147 - s7 * t135;
+  const S t225 = S(p.m2) * t224;
+  const S t226 = t20 * t224;
+  const S t227 = t146 * t225 + t149 * t222 + t153 * t221 - t148 * t223 - t151 * t226 - t152 * t224 - t162 * t211;
   const S t228 = c7 * t193 - qd[6] * t151 - s7 * t190;
   const S t229 = -c7 * t135 - s7 * t147;
   const S t230 = S(p.m2) * t229;
   const S t231 = S(p.L1) * t193;
-  const S t232 = t152 * t229 + t161 * t226 + t162 * t224 + t228 * t81 - t146 * t230 - t151 * t211 - t163 * t221 - t20 * t231;
+  const S t232 = t152 * t229 + t161 * t223 + t162 * t226 + t228 * t81 - t146 * t230 - t151 * t211 - t163 * t221 - t20 * t231;
   const S t233 = -S(p.m1) * t135;
-  const S t234 = t147 * t219 + t150 * t217 + t193 * t77 - t134 * t233 - t135 * t138 - t137 * t208;
-  const S t235 = S(p.m2) * t231 + t151 * t153 + t151 * t230 + t162 * t163 - t162 * t223 - t20 * t228;
+  const S t234 = t147 * t218 + t150 * t219 + t193 * t77 - t134 * t233 - t135 * t138 - t137 * t208;
+  const S t235 = S(p.m2) * t231 + t151 * t153 + t151 * t230 + t162 * t163 - t162 * t225 - t20 * t228;
   const S t236 = S(p.L1) * t235 + c7 * t232 + t234 - s7 * t227;
   const S t237 = c6 * t236 - (c7 * t213 + s7 * t214 + t210) * c6 - (c7 * t227 + s7 * t232 + t220) * s6 - s6 * t216;
-  const S t238 = qd[5] * t168 - S(p.m1) * t177 - t137 * t219 - t138 * t150;
-  const S t239 = -c7 * t177 - qd[6] * t222 - s7 * t175;
-  const S t240 = S(p.m2) * t239 + t149 * t223 - t151 * t226 - t152 * t162;
+  const S t238 = qd[5] * t168 - S(p.m1) * t177 - t137 * t218 - t138 * t150;
+  const S t239 = -c7 * t177 - qd[6] * t224 - s7 * t175;
+  const S t240 = S(p.m2) * t239 + t149 * t225 - t151 * t223 - t152 * t162;
   const S t241 = c7 * t175 + qd[6] * t229 - s7 * t177;
-  const S t242 = S(p.m2) * t241 + t162 * t226 - t149 * t230 - t151 * t152;
-  const S t243 = S(p.m1) * t175 + t150 * t219 - qd[5] * t233 - t137 * t138;
+  const S t242 = S(p.m2) * t241 + t162 * t223 - t149 * t230 - t151 * t152;
+  const S t243 = S(p.m1) * t175 + t150 * t218 - qd[5] * t233 - t137 * t138;
   const S t244 = c7 * t242 - s7 * t240;
   const S t245 = (c7 * t240 + s7 * t242 + t238) * c6 + (t243 + t244) * s6 + c6 * t186 - s6 * t184;
   const S t246 = t137 * t139 + t137 * t233 + t193 * t5;
-  const S t247 = t161 * t20;
-  const S t248 = t162 * t81;
-  const S t249 = -t162 * t20;
-  const S t250 = t146 * t163 + t149 * t248 - t148 * t249 - t151 * t247 - t152 * t161 - t162 * t211;
+  const S t247 = t162 * t81;
+  const S t248 = -t162 * t20;
+  const S t249 = t161 * t20;
+  const S t250 = t146 * t163 + t149 * t247 - t148 * t248 - t151 * t249 - t152 * t161 - t162 * t211;
   const S t251 = -S(p.m2) * t148;
-  const S t252 = t161 * t249 + t162 * t247 + t228 * t81 - t146 * t251 - t148 * t152 - t151 * t211;
+  const S t252 = t161 * t248 + t162 * t249 + t228 * t81 - t146 * t251 - t148 * t152 - t151 * t211;
   const S t253 = c7 * t214 + c7 * t250 + s7 * t252 - s7 * t213;
   const S t254 = t151 * t153 + t151 * t251 - t20 * t228;
   const S t255 = S(p.L1) * t254 + c7 * t252 - c7 * t213 - s7 * t214 - s7 * t250;
   const S t256 = c6 * t255 - s6 * t253;
-  const S t257 = t149 * t163 - S(p.m2) * t182 - t151 * t249 - t152 * t162;
-  const S t258 = S(p.m2) * t179 + t162 * t249 - t149 * t251 - t151 * t152;
+  const S t257 = t149 * t163 - S(p.m2) * t182 - t151 * t248 - t152 * t162;
+  const S t258 = S(p.m2) * t179 + t162 * t248 - t149 * t251 - t151 * t152;
   const S t259 = c7 * t183 + c7 * t257 + s7 * t258 - s7 * t180;
   const S t260 = c7 * t258 - c7 * t180 - s7 * t183 - s7 * t257;
   const S t261 = (c6 * t259 + s6 * t260) * c5 - s5 * t254;
-  const S t262 = t2 * t38 + t37 * t8 - t12 * t18 - t15 * t9 - t23 * t7 - t5 * t67;
-  const S t263 = t16 * t35 + t20 * t70 + t24 * t32 - t22 * t34 - t25 * t30 - t28 * t31;
-  const S t264 = t104 * t2 + t2 * t7 + t4 * t79 - t18 * t89 - t44 * t5;
-  const S t265 = t101 * t16 + t112 * t20 + t19 * t83 + t32 * t93 - t100 * t22 - t30 * t94 - t31 * t96;
-  const S t266 = t122 * t16 + t16 * t22 + t19 * t83 + t20 * t48 - t119 * t31;
-  const S t267 = t135 * t169 + t140 * t168 - t139 * t154 - t141 * t147 - t144 * t150 - t198 * t5;
-  const S t268 = t148 * t166 + t155 * t163 + t20 * t201 - t153 * t165 - t156 * t161 - t159 * t162;
-  const S t269 = t135 * t139 + t135 * t233 + t137 * t209 - t150 * t218 - t175 * t5;
-  const S t270 = t148 * t230 + t151 * t212 + t163 * t222 + t20 * t241 - t153 * t229 - t161 * t223 - t162 * t225;
-  const S t271 = t148 * t153 + t148 * t251 + t151 * t212 + t179 * t20 - t162 * t248;
+  const S t262 = t2 * t38 + t37 * t8 - t10 * t18 - t15 * t9 - t23 * t7 - t5 * t67;
+  const S t263 = t16 * t35 + t20 * t70 + t24 * t32 - t22 * t34 - t25 * t30 - t26 * t31;
+  const S t264 = t104 * t2 + t2 * t7 + t4 * t79 - t18 * t88 - t44 * t5;
+  const S t265 = t101 * t16 + t112 * t20 + t19 * t83 + t32 * t95 - t100 * t22 - t30 * t96 - t31 * t93;
+  const S t266 = t122 * t16 + t16 * t22 + t19 * t83 + t20 * t48 - t118 * t31;
+  const S t267 = t135 * t169 + t140 * t168 - t139 * t154 - t141 * t147 - t142 * t150 - t198 * t5;
+  const S t268 = t148 * t166 + t155 * t163 + t20 * t201 - t153 * t165 - t156 * t161 - t157 * t162;
+  const S t269 = t135 * t139 + t135 * t233 + t137 * t209 - t150 * t217 - t175 * t5;
+  const S t270 = t148 * t230 + t151 * t212 + t163 * t224 + t20 * t241 - t153 * t229 - t161 * t225 - t162 * t222;
+  const S t271 = t148 * t153 + t148 * t251 + t151 * t212 + t179 * t20 - t162 * t247;
   const S t272 = -S(p.w0) * s5;
   const S t273 = S(p.w0) * c5;
   const S t274 = s6 * t273;
@@ -2058,7 +2062,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t391 = S(2.0) * t18 * t77 + S(p.L1) * t390 + c4 * t388 - s4 * t385;
   const S t392 = c3 * t391 - s3 * t389;
   const S t393 = t17 * t383 + t22 - (qd[3] * t382 - t100) * S(p.m2);
-  const S t394 = qd[3] * t386 + t93;
+  const S t394 = qd[3] * t386 + t95;
   const S t395 = S(p.m2) * t394 - t17 * t387 - t32;
   const S t396 = c4 * t393 + s4 * t395 + t7 - S(p.m1) * t2 - qd[2] * t5;
   const S t397 = c4 * t395 - s4 * t393;
@@ -2105,7 +2109,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t438 = S(2.0) * t150 * t77 + S(p.L1) * t437 + c7 * t435 - s7 * t432;
   const S t439 = c6 * t438 - s6 * t436;
   const S t440 = t149 * t430 + t153 - (qd[6] * t429 - t229) * S(p.m2);
-  const S t441 = qd[6] * t433 + t222;
+  const S t441 = qd[6] * t433 + t224;
   const S t442 = S(p.m2) * t441 - t149 * t434 - t163;
   const S t443 = c7 * t440 + s7 * t442 + t139 - S(p.m1) * t135 - qd[5] * t5;
   const S t444 = c7 * t442 - s7 * t440;
@@ -2188,8 +2192,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2314,10 +2318,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t98 = S(p.m1) * t94 - qd[2] * t7;
   const S t99 = s3 * t93;
   const S t100 = S(p.m1) * t99;
-  const S t101 = -S(p.m1) * t92;
-  const S t102 = -t7 * t99;
-  const S t103 = -t7 * t92;
-  const S t104 = qd[2] * t103 + t100 * t93 - t101 * t94 - t102 * t96 - t92 * t98 - t97 * t99;
+  const S t101 = -t7 * t92;
+  const S t102 = -S(p.m1) * t92;
+  const S t103 = -t7 * t99;
+  const S t104 = qd[2] * t101 + t100 * t93 - t102 * t94 - t103 * t96 - t92 * t98 - t97 * t99;
   const S t105 = S(p.L1) * t96 + t93;
   const S t106 = c3 * t92;
   const S t107 = s4 * t106 - (S(p.L1) * qd[2] - t94) * c4;
@@ -2329,10 +2333,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t113 = c3 * t93;
   const S t114 = c4 * t99 + s4 * t113;
   const S t115 = S(p.m2) * t114;
-  const S t116 = -S(p.m2) * t92;
-  const S t117 = t1 * t114;
-  const S t118 = t1 * t92;
-  const S t119 = t105 * t115 + t108 * t118 - t107 * t116 - t110 * t117 - t111 * t114 - t112 * t92;
+  const S t116 = t1 * t92;
+  const S t117 = -S(p.m2) * t92;
+  const S t118 = t1 * t114;
+  const S t119 = t105 * t115 + t108 * t116 - t107 * t117 - t110 * t118 - t111 * t114 - t112 * t92;
   const S t120 = (S(p.L1) * qd[2] - t94) * s4 + c4 * t106;
   const S t121 = c4 * t109 - s4 * t96;
   const S t122 = S(p.m2) * t120;
@@ -2430,9 +2434,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t214 = tau[0] - t203 - t204 * t89 - t206 * t74 - t207 * t71 - t209 * t56 - t211 * t68 - t213 * t86;
   const S t215 = t214 * t91;
   const S t216 = qd[1] * t93 - S(p.w0) * c2 * t215;
-  const S t217 = t1 * t216 + t111 * t123 + t116 * t120 + t117 * t121 + t122 * t92 - t105 * t124;
+  const S t217 = t1 * t216 + t111 * t123 + t117 * t120 + t118 * t121 + t122 * t92 - t105 * t124;
   const S t218 = S(p.m1) * t113;
-  const S t219 = t101 * t106 + t102 * t109 + t113 * t97 + t170 * t92 - t216 * t7 - t218 * t93;
+  const S t219 = t102 * t106 + t103 * t109 + t113 * t97 + t170 * t92 - t216 * t7 - t218 * t93;
   const S t220 = t110 * t124 - S(p.m2) * t216 - t115 * t121;
   const S t221 = S(p.L1) * t220 + c4 * t217 + t219 - s4 * t119;
   const S t222 = c3 * t221 - (c4 * t119 + s4 * t217 + t104) * s3;
@@ -2461,99 +2465,99 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t245 = c4 * t241 + qd[3] * t121 + s4 * t244;
   const S t246 = S(p.m2) * t243 + t110 * t122 - t1 * t245 - t112 * t121;
   const S t247 = c3 * t238 - qd[2] * t99;
-  const S t248 = S(p.m1) * t247 + qd[2] * t100 - t101 * t96;
+  const S t248 = S(p.m1) * t247 + qd[2] * t100 - t102 * t96;
   const S t249 = qd[2] * t113 + s3 * t238;
   const S t250 = c4 * t247 - qd[3] * t114 - s4 * t249;
-  const S t251 = S(p.m2) * t250 + t108 * t115 - t110 * t116;
+  const S t251 = S(p.m2) * t250 + t108 * t115 - t110 * t117;
   const S t252 = c4 * t249 + qd[3] * t123 + s4 * t247;
-  const S t253 = S(p.m2) * t252 + t116 * t121 - t108 * t124;
-  const S t254 = S(p.m1) * t249 + t101 * t109 - qd[2] * t218;
+  const S t253 = S(p.m2) * t252 + t117 * t121 - t108 * t124;
+  const S t254 = S(p.m1) * t249 + t102 * t109 - qd[2] * t218;
   const S t255 = c4 * t253 - s4 * t251;
   const S t256 = (c4 * t251 + s4 * t253 + t248) * c3 + (t254 + t255) * s3;
   const S t257 = t218 * t96 - S(p.m1) * t216 - t100 * t109;
   const S t258 = (t239 + t256) * c2 - (c3 * t235 + s3 * t237 + t223) * s2 - (t220 + t257 - t223) * s2 - (t239 + t242 + t246) * c2;
-  const S t259 = t1 * t252 + t107 * t124 + t114 * t122 - t112 * t123 - t115 * t120 - t118 * t121;
-  const S t260 = t170 * t99 + t218 * t94 - t100 * t106 - t103 * t109 - t113 * t98 - t249 * t7;
+  const S t259 = t1 * t252 + t107 * t124 + t114 * t122 - t112 * t123 - t115 * t120 - t116 * t121;
+  const S t260 = t170 * t99 + t218 * t94 - t100 * t106 - t101 * t109 - t113 * t98 - t249 * t7;
   const S t261 = S(p.L1) * t255 + t259 * t81 - t259 - t260;
   const S t262 = S(p.w0) * t258 + t222 * t89 + t259 * t74 - t222 - t261 * t86;
   const S t263 = t262 * t91;
   const S t264 = t0 * t245 + t111 * t120 + t121 * t162 - t1 * t243 - t105 * t122;
   const S t265 = t106 * t97 + t109 * t159 + t238 * t7 + t241 * t6 - t170 * t93;
   const S t266 = S(p.L1) * t246 + c4 * t264 + t265 - s4 * t164;
-  const S t267 = -t106 * t7;
-  const S t268 = t109 * t6;
-  const S t269 = t109 * t7;
-  const S t270 = qd[2] * t268 + t170 * t93 - t106 * t97 - t109 * t159 - t267 * t96 - t269 * t94;
+  const S t267 = t109 * t6;
+  const S t268 = t109 * t7;
+  const S t269 = -t106 * t7;
+  const S t270 = qd[2] * t267 + t170 * t93 - t106 * t97 - t109 * t159 - t268 * t94 - t269 * t96;
   const S t271 = S(p.L1) * t109;
-  const S t272 = c4 * t106 - s4 * t94;
-  const S t273 = S(p.m2) * t272;
-  const S t274 = t1 * t272;
-  const S t275 = t0 * t121 - t1 * t271;
-  const S t276 = S(p.m2) * t271 - t1 * t121;
-  const S t277 = t105 * t273 + t108 * t275 + t112 * t271 - t107 * t276 - t110 * t274 - t111 * t272 - t121 * t162;
+  const S t272 = t0 * t121 - t1 * t271;
+  const S t273 = S(p.m2) * t271 - t1 * t121;
+  const S t274 = c4 * t106 - s4 * t94;
+  const S t275 = S(p.m2) * t274;
+  const S t276 = t1 * t274;
+  const S t277 = t105 * t275 + t108 * t272 + t112 * t271 - t107 * t273 - t110 * t276 - t111 * t274 - t121 * t162;
   const S t278 = -c4 * t94 - s4 * t106;
   const S t279 = S(p.m2) * t278;
   const S t280 = c4 * t244 - qd[3] * t110 - s4 * t241;
   const S t281 = S(p.L1) * t244;
-  const S t282 = t0 * t280 + t111 * t278 + t120 * t276 + t121 * t274 - t1 * t281 - t105 * t279 - t110 * t162 - t122 * t271;
+  const S t282 = t0 * t280 + t111 * t278 + t120 * t273 + t121 * t276 - t1 * t281 - t105 * t279 - t110 * t162 - t122 * t271;
   const S t283 = -S(p.m1) * t94;
-  const S t284 = t106 * t269 + t109 * t267 + t244 * t6 - t159 * t96 - t283 * t93 - t94 * t97;
-  const S t285 = S(p.m2) * t281 + t110 * t112 + t110 * t279 + t121 * t122 - t1 * t280 - t121 * t273;
+  const S t284 = t106 * t268 + t109 * t269 + t244 * t6 - t159 * t96 - t283 * t93 - t94 * t97;
+  const S t285 = S(p.m2) * t281 + t110 * t112 + t110 * t279 + t121 * t122 - t1 * t280 - t121 * t275;
   const S t286 = S(p.L1) * t285 + c4 * t282 + t284 - s4 * t277;
   const S t287 = c3 * t286 - (c4 * t164 + s4 * t264 + t161) * c3 - (c4 * t277 + s4 * t282 + t270) * s3 - s3 * t266;
-  const S t288 = qd[2] * t170 - S(p.m1) * t227 - t109 * t97 - t269 * t96;
-  const S t289 = -c4 * t227 - qd[3] * t272 - s4 * t224;
-  const S t290 = S(p.m2) * t289 + t108 * t273 - t110 * t276 - t111 * t121;
+  const S t288 = qd[2] * t170 - S(p.m1) * t227 - t109 * t97 - t268 * t96;
+  const S t289 = -c4 * t227 - qd[3] * t274 - s4 * t224;
+  const S t290 = S(p.m2) * t289 + t108 * t275 - t110 * t273 - t111 * t121;
   const S t291 = c4 * t224 + qd[3] * t278 - s4 * t227;
-  const S t292 = S(p.m2) * t291 + t121 * t276 - t108 * t279 - t110 * t111;
-  const S t293 = S(p.m1) * t224 + t109 * t269 - qd[2] * t283 - t96 * t97;
+  const S t292 = S(p.m2) * t291 + t121 * t273 - t108 * t279 - t110 * t111;
+  const S t293 = S(p.m1) * t224 + t109 * t268 - qd[2] * t283 - t96 * t97;
   const S t294 = c4 * t292 - s4 * t290;
   const S t295 = (c4 * t290 + s4 * t292 + t288) * c3 + (t293 + t294) * s3 + c3 * t237 - s3 * t235;
   const S t296 = t244 * t7 + t283 * t96 + t96 * t98;
   const S t297 = ((t285 + t296) * s2 - c2 * t295) * S(p.w0) + t287;
-  const S t298 = t1 * t291 + t107 * t279 + t110 * t163 + t122 * t272 - t112 * t278 - t120 * t273 - t121 * t275;
-  const S t299 = t160 * t96 + t283 * t94 + t94 * t98 - t109 * t268 - t224 * t7;
+  const S t298 = t1 * t291 + t107 * t279 + t110 * t163 + t122 * t274 - t112 * t278 - t120 * t275 - t121 * t272;
+  const S t299 = t160 * t96 + t283 * t94 + t94 * t98 - t109 * t267 - t224 * t7;
   const S t300 = S(p.L1) * t294 + t298 * t81 - t298 - t299;
   const S t301 = t287 * t89 + t298 * t74 - t297 - t300 * t86;
   const S t302 = t301 * t91;
-  const S t303 = t1 * t120;
-  const S t304 = t0 * t121;
-  const S t305 = -t1 * t121;
-  const S t306 = t105 * t122 + t108 * t304 - t107 * t305 - t110 * t303 - t111 * t120 - t121 * t162;
+  const S t303 = t0 * t121;
+  const S t304 = -t1 * t121;
+  const S t305 = t1 * t120;
+  const S t306 = t105 * t122 + t108 * t303 - t107 * t304 - t110 * t305 - t111 * t120 - t121 * t162;
   const S t307 = -S(p.m2) * t107;
-  const S t308 = t0 * t280 + t120 * t305 + t121 * t303 - t105 * t307 - t107 * t111 - t110 * t162;
+  const S t308 = t0 * t280 + t120 * t304 + t121 * t305 - t105 * t307 - t107 * t111 - t110 * t162;
   const S t309 = c4 * t264 + c4 * t306 + s4 * t308 - s4 * t164;
   const S t310 = t110 * t112 + t110 * t307 - t1 * t280;
   const S t311 = S(p.L1) * t310 + c4 * t308 - c4 * t164 - s4 * t264 - s4 * t306;
   const S t312 = c3 * t311 - s3 * t309;
-  const S t313 = t108 * t122 - S(p.m2) * t233 - t110 * t305 - t111 * t121;
-  const S t314 = S(p.m2) * t229 + t121 * t305 - t108 * t307 - t110 * t111;
+  const S t313 = t108 * t122 - S(p.m2) * t233 - t110 * t304 - t111 * t121;
+  const S t314 = S(p.m2) * t229 + t121 * t304 - t108 * t307 - t110 * t111;
   const S t315 = c4 * t234 + c4 * t313 + s4 * t314 - s4 * t230;
   const S t316 = c4 * t314 - c4 * t230 - s4 * t234 - s4 * t313;
   const S t317 = (c3 * t315 + s3 * t316) * c2 - s2 * t310;
-  const S t318 = t1 * t229 + t107 * t112 + t107 * t307 + t110 * t163 - t121 * t304;
+  const S t318 = t1 * t229 + t107 * t112 + t107 * t307 + t110 * t163 - t121 * t303;
   const S t319 = S(p.L1) * t316 + t318 * t81 - t318;
   const S t320 = S(p.w0) * t317 + t312 * t89 + t318 * t74 - t312 - t319 * t86;
   const S t321 = t320 * t91;
   const S t322 = s6 * t125;
   const S t323 = S(p.m1) * t322;
-  const S t324 = -S(p.m1) * t126;
-  const S t325 = -t322 * t7;
-  const S t326 = -t126 * t7;
-  const S t327 = qd[5] * t326 + t125 * t323 - t126 * t133 - t127 * t324 - t129 * t325 - t132 * t322;
+  const S t324 = -t126 * t7;
+  const S t325 = -S(p.m1) * t126;
+  const S t326 = -t322 * t7;
+  const S t327 = qd[5] * t324 + t125 * t323 - t126 * t133 - t127 * t325 - t129 * t326 - t132 * t322;
   const S t328 = c6 * t125;
   const S t329 = c7 * t322 + s7 * t328;
   const S t330 = S(p.m2) * t329;
-  const S t331 = -S(p.m2) * t126;
-  const S t332 = t1 * t329;
-  const S t333 = t1 * t126;
-  const S t334 = t135 * t330 + t138 * t333 - t126 * t144 - t137 * t331 - t140 * t332 - t143 * t329;
+  const S t331 = t1 * t126;
+  const S t332 = -S(p.m2) * t126;
+  const S t333 = t1 * t329;
+  const S t334 = t135 * t330 + t138 * t331 - t126 * t144 - t137 * t332 - t140 * t333 - t143 * t329;
   const S t335 = c7 * t328 - s7 * t322;
   const S t336 = S(p.m2) * t335;
   const S t337 = S(p.w0) * c5 * t215 + qd[4] * t125;
-  const S t338 = t1 * t337 + t126 * t148 + t143 * t335 + t146 * t331 + t147 * t332 - t135 * t336;
+  const S t338 = t1 * t337 + t126 * t148 + t143 * t335 + t146 * t332 + t147 * t333 - t135 * t336;
   const S t339 = S(p.m1) * t328;
-  const S t340 = t126 * t154 + t132 * t328 + t136 * t324 + t139 * t325 - t125 * t339 - t337 * t7;
+  const S t340 = t126 * t154 + t132 * t328 + t136 * t325 + t139 * t326 - t125 * t339 - t337 * t7;
   const S t341 = t140 * t336 - S(p.m2) * t337 - t147 * t330;
   const S t342 = S(p.L1) * t341 + c7 * t338 + t340 - s7 * t334;
   const S t343 = c6 * t342 - (c7 * t334 + s7 * t338 + t327) * s6;
@@ -2582,77 +2586,77 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t366 = c7 * t362 + qd[6] * t147 + s7 * t365;
   const S t367 = S(p.m2) * t364 + t140 * t148 - t1 * t366 - t144 * t147;
   const S t368 = c6 * t359 - qd[5] * t322;
-  const S t369 = S(p.m1) * t368 + qd[5] * t323 - t129 * t324;
+  const S t369 = S(p.m1) * t368 + qd[5] * t323 - t129 * t325;
   const S t370 = qd[5] * t328 + s6 * t359;
   const S t371 = c7 * t368 - qd[6] * t329 - s7 * t370;
-  const S t372 = S(p.m2) * t371 + t138 * t330 - t140 * t331;
+  const S t372 = S(p.m2) * t371 + t138 * t330 - t140 * t332;
   const S t373 = c7 * t370 + qd[6] * t335 + s7 * t368;
-  const S t374 = S(p.m2) * t373 + t147 * t331 - t138 * t336;
-  const S t375 = S(p.m1) * t370 + t139 * t324 - qd[5] * t339;
+  const S t374 = S(p.m2) * t373 + t147 * t332 - t138 * t336;
+  const S t375 = S(p.m1) * t370 + t139 * t325 - qd[5] * t339;
   const S t376 = c7 * t374 - s7 * t372;
   const S t377 = (c7 * t372 + s7 * t374 + t369) * c6 + (t375 + t376) * s6;
   const S t378 = t129 * t339 - S(p.m1) * t337 - t139 * t323;
   const S t379 = (t360 + t377) * c5 - (c6 * t356 + s6 * t358 + t344) * s5 - (t341 + t378 - t344) * s5 - (t360 + t363 + t367) * c5;
-  const S t380 = t1 * t373 + t137 * t336 + t148 * t329 - t144 * t335 - t146 * t330 - t147 * t333;
-  const S t381 = t127 * t339 + t154 * t322 - t133 * t328 - t136 * t323 - t139 * t326 - t370 * t7;
+  const S t380 = t1 * t373 + t137 * t336 + t148 * t329 - t144 * t335 - t146 * t330 - t147 * t331;
+  const S t381 = t127 * t339 + t154 * t322 - t133 * t328 - t136 * t323 - t139 * t324 - t370 * t7;
   const S t382 = S(p.L1) * t376 + t380 * t63 - t380 - t381;
   const S t383 = t343 * t71 + t380 * t56 - S(p.w0) * t379 - t343 - t382 * t68;
   const S t384 = t383 * t91;
   const S t385 = t0 * t366 + t141 * t147 + t143 * t146 - t1 * t364 - t135 * t148;
   const S t386 = t130 * t139 + t132 * t136 + t359 * t7 + t362 * t6 - t125 * t154;
   const S t387 = S(p.L1) * t367 + c7 * t385 + t386 - s7 * t145;
-  const S t388 = -t136 * t7;
-  const S t389 = t139 * t6;
-  const S t390 = t139 * t7;
-  const S t391 = qd[5] * t389 + t125 * t154 - t127 * t390 - t129 * t388 - t130 * t139 - t132 * t136;
+  const S t388 = t139 * t6;
+  const S t389 = t139 * t7;
+  const S t390 = -t136 * t7;
+  const S t391 = qd[5] * t388 + t125 * t154 - t127 * t389 - t129 * t390 - t130 * t139 - t132 * t136;
   const S t392 = S(p.L1) * t139;
-  const S t393 = c7 * t136 - s7 * t127;
-  const S t394 = S(p.m2) * t393;
-  const S t395 = t1 * t393;
-  const S t396 = t0 * t147 - t1 * t392;
-  const S t397 = S(p.m2) * t392 - t1 * t147;
-  const S t398 = t135 * t394 + t138 * t396 + t144 * t392 - t137 * t397 - t140 * t395 - t141 * t147 - t143 * t393;
+  const S t393 = t0 * t147 - t1 * t392;
+  const S t394 = S(p.m2) * t392 - t1 * t147;
+  const S t395 = c7 * t136 - s7 * t127;
+  const S t396 = S(p.m2) * t395;
+  const S t397 = t1 * t395;
+  const S t398 = t135 * t396 + t138 * t393 + t144 * t392 - t137 * t394 - t140 * t397 - t141 * t147 - t143 * t395;
   const S t399 = -c7 * t127 - s7 * t136;
   const S t400 = S(p.m2) * t399;
   const S t401 = c7 * t365 - qd[6] * t140 - s7 * t362;
   const S t402 = S(p.L1) * t365;
-  const S t403 = t0 * t401 + t143 * t399 + t146 * t397 + t147 * t395 - t1 * t402 - t135 * t400 - t140 * t141 - t148 * t392;
+  const S t403 = t0 * t401 + t143 * t399 + t146 * t394 + t147 * t397 - t1 * t402 - t135 * t400 - t140 * t141 - t148 * t392;
   const S t404 = -S(p.m1) * t127;
-  const S t405 = t136 * t390 + t139 * t388 + t365 * t6 - t125 * t404 - t127 * t132 - t129 * t130;
-  const S t406 = S(p.m2) * t402 + t140 * t144 + t140 * t400 + t147 * t148 - t1 * t401 - t147 * t394;
+  const S t405 = t136 * t389 + t139 * t390 + t365 * t6 - t125 * t404 - t127 * t132 - t129 * t130;
+  const S t406 = S(p.m2) * t402 + t140 * t144 + t140 * t400 + t147 * t148 - t1 * t401 - t147 * t396;
   const S t407 = S(p.L1) * t406 + c7 * t403 + t405 - s7 * t398;
   const S t408 = c6 * t407 - (c7 * t145 + s7 * t385 + t134) * c6 - (c7 * t398 + s7 * t403 + t391) * s6 - s6 * t387;
-  const S t409 = qd[5] * t154 - S(p.m1) * t348 - t129 * t390 - t132 * t139;
-  const S t410 = -c7 * t348 - qd[6] * t393 - s7 * t345;
-  const S t411 = S(p.m2) * t410 + t138 * t394 - t140 * t397 - t143 * t147;
+  const S t409 = qd[5] * t154 - S(p.m1) * t348 - t129 * t389 - t132 * t139;
+  const S t410 = -c7 * t348 - qd[6] * t395 - s7 * t345;
+  const S t411 = S(p.m2) * t410 + t138 * t396 - t140 * t394 - t143 * t147;
   const S t412 = c7 * t345 + qd[6] * t399 - s7 * t348;
-  const S t413 = S(p.m2) * t412 + t147 * t397 - t138 * t400 - t140 * t143;
-  const S t414 = S(p.m1) * t345 + t139 * t390 - qd[5] * t404 - t129 * t132;
+  const S t413 = S(p.m2) * t412 + t147 * t394 - t138 * t400 - t140 * t143;
+  const S t414 = S(p.m1) * t345 + t139 * t389 - qd[5] * t404 - t129 * t132;
   const S t415 = c7 * t413 - s7 * t411;
   const S t416 = (c7 * t411 + s7 * t413 + t409) * c6 + (t414 + t415) * s6 + c6 * t358 - s6 * t356;
   const S t417 = t129 * t133 + t129 * t404 + t365 * t7;
   const S t418 = t408 - ((t406 + t417) * s5 - c5 * t416) * S(p.w0);
-  const S t419 = t1 * t412 + t137 * t400 + t140 * t142 + t148 * t393 - t144 * t399 - t146 * t394 - t147 * t396;
-  const S t420 = t127 * t133 + t127 * t404 + t129 * t131 - t139 * t389 - t345 * t7;
+  const S t419 = t1 * t412 + t137 * t400 + t140 * t142 + t148 * t395 - t144 * t399 - t146 * t396 - t147 * t393;
+  const S t420 = t127 * t133 + t127 * t404 + t129 * t131 - t139 * t388 - t345 * t7;
   const S t421 = S(p.L1) * t415 + t419 * t63 - t419 - t420;
   const S t422 = t408 * t71 + t419 * t56 - t418 - t421 * t68;
   const S t423 = t422 * t91;
-  const S t424 = t1 * t146;
-  const S t425 = t0 * t147;
-  const S t426 = -t1 * t147;
-  const S t427 = t135 * t148 + t138 * t425 - t137 * t426 - t140 * t424 - t141 * t147 - t143 * t146;
+  const S t424 = t0 * t147;
+  const S t425 = -t1 * t147;
+  const S t426 = t1 * t146;
+  const S t427 = t135 * t148 + t138 * t424 - t137 * t425 - t140 * t426 - t141 * t147 - t143 * t146;
   const S t428 = -S(p.m2) * t137;
-  const S t429 = t0 * t401 + t146 * t426 + t147 * t424 - t135 * t428 - t137 * t143 - t140 * t141;
+  const S t429 = t0 * t401 + t146 * t425 + t147 * t426 - t135 * t428 - t137 * t143 - t140 * t141;
   const S t430 = c7 * t385 + c7 * t427 + s7 * t429 - s7 * t145;
   const S t431 = t140 * t144 + t140 * t428 - t1 * t401;
   const S t432 = S(p.L1) * t431 + c7 * t429 - c7 * t145 - s7 * t385 - s7 * t427;
   const S t433 = c6 * t432 - s6 * t430;
-  const S t434 = t138 * t148 - S(p.m2) * t354 - t140 * t426 - t143 * t147;
-  const S t435 = S(p.m2) * t350 + t147 * t426 - t138 * t428 - t140 * t143;
+  const S t434 = t138 * t148 - S(p.m2) * t354 - t140 * t425 - t143 * t147;
+  const S t435 = S(p.m2) * t350 + t147 * t425 - t138 * t428 - t140 * t143;
   const S t436 = c7 * t355 + c7 * t434 + s7 * t435 - s7 * t351;
   const S t437 = c7 * t435 - c7 * t351 - s7 * t355 - s7 * t434;
   const S t438 = (c6 * t436 + s6 * t437) * c5 - s5 * t431;
-  const S t439 = t1 * t350 + t137 * t144 + t137 * t428 + t140 * t142 - t147 * t425;
+  const S t439 = t1 * t350 + t137 * t144 + t137 * t428 + t140 * t142 - t147 * t424;
   const S t440 = S(p.L1) * t437 + t439 * t63 - t439;
   const S t441 = t433 * t71 + t439 * t56 - S(p.w0) * t438 - t433 - t440 * t68;
   const S t442 = t441 * t91;
@@ -2763,7 +2767,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t547 = S(2.0) * t109 * t6 + S(p.L1) * t546 + c4 * t544 - s4 * t543;
   const S t548 = c3 * t547 - s3 * t545;
   const S t549 = t108 * t78 + t112 - (qd[3] * t77 - t278) * S(p.m2);
-  const S t550 = qd[3] * t75 + t272;
+  const S t550 = qd[3] * t75 + t274;
   const S t551 = S(p.m2) * t550 - t108 * t76 - t122;
   const S t552 = c4 * t549 + s4 * t551 + t98 - S(p.m1) * t94 - qd[2] * t7;
   const S t553 = c4 * t551 - s4 * t549;
@@ -2813,7 +2817,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t597 = S(2.0) * t139 * t6 + S(p.L1) * t596 + c7 * t594 - s7 * t593;
   const S t598 = c6 * t597 - s6 * t595;
   const S t599 = t138 * t60 + t144 - (qd[6] * t59 - t399) * S(p.m2);
-  const S t600 = qd[6] * t57 + t393;
+  const S t600 = qd[6] * t57 + t395;
   const S t601 = S(p.m2) * t600 - t138 * t58 - t148;
   const S t602 = c7 * t599 + s7 * t601 + t133 - S(p.m1) * t127 - qd[5] * t7;
   const S t603 = c7 * t601 - s7 * t599;
@@ -3013,8 +3017,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -3065,8 +3069,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   }
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -3142,8 +3146,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   }
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -3209,8 +3213,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   }
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -3342,8 +3346,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   }
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

@@ -26,7 +26,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  199 add, 374 mul, 10 sin/cos
 //   coriolis_vector              190 add, 304 mul, 10 sin/cos
-//   coriolis_matrix              1214 add, 2366 mul, 10 sin/cos
+//   coriolis_matrix              1096 add, 2093 mul, 10 sin/cos
 //   gravity_vector               11 add, 33 mul, 6 sin/cos
 //   inverse_dynamics             212 add, 325 mul, 10 sin/cos
 //   forward_dynamics             461 add, 800 mul, 6 div, 10 sin/cos
@@ -70,9 +70,11 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -98,93 +100,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 199 add, 374 mul, 10 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 190 add, 304 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 1214 add, 2366 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 1096 add, 2093 mul, 10 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 11 add, 33 mul, 6 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 212 add, 325 mul, 10 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 461 add, 800 mul, 6 div, 10 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 67 add, 118 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 11 add, 19 mul, 6 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 192 add, 306 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 391 add, 680 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 1257 add, 2121 mul, 10 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 2064 add, 3284 mul, 6 div, 10 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 37 add, 68 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 36 add, 66 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 43 add, 99 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 148 add, 259 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 109 add, 182 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -209,8 +211,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -394,8 +396,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -530,8 +532,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -550,442 +552,608 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[4]), s5, c5);
   S s6, c6;
   detail::sin_cos(S(q[5]), s6, c6);
-  const S t0 = -c2 * s3 - c3 * s2;
-  const S t1 = s2 * s3 - c2 * c3;
-  const S t2 = c4 * t1 - s4 * t0;
-  const S t3 = -c4 * t0 - s4 * t1;
-  const S t4 = c5 * t3;
-  const S t5 = c6 * t4 - s6 * t2;
-  const S t6 = c6 * t2 + s6 * t4;
-  const S t7 = S(0.033822) * c6 * t6 + S(0.21942) * t2 - S(0.0171364731454) * s6 * t5;
-  const S t8 = S(0.01615) * c2 * s3 + S(0.01615) * c3 * s2;
-  const S t9 = S(0.01615) * s2 * s3 - S(0.01615) * c2 * c3;
-  const S t10 = -c4 * t9 - s4 * t8;
-  const S t11 = S(0.425) * c2 - S(0.39225) * t1;
-  const S t12 = S(0.093) * s5 * t2 + c5 * t11 - s5 * t10;
-  const S t13 = t12 - S(0.09465) * t4;
-  const S t14 = S(0.1879) * t13 + S(1.219) * t12;
-  const S t15 = c5 * t10 + s5 * t11 - S(0.093) * c5 * t2;
-  const S t16 = c4 * t8 - s4 * t9;
-  const S t17 = S(0.093) * t3 + t16;
-  const S t18 = -s5 * t3;
-  const S t19 = S(0.09465) * c6 * t18 + c6 * t15 - s6 * t17;
-  const S t20 = S(0.09465) * s6 * t18 + c6 * t17 + s6 * t15;
-  const S t21 = S(0.1879) * c6 * t19 + S(0.1879) * s6 * t20 + S(1.219) * t15;
-  const S t22 = S(0.093) * s5 * t14 + S(0.21942) * t2 + t7 - S(0.093) * c5 * t21;
-  const S t23 = S(0.017784735) * c6 * t19 + S(0.017784735) * s6 * t20 + S(0.1283092286764) * t18;
-  const S t24 = S(0.0171364731454) * c6 * t5 + S(0.033822) * s6 * t6 + S(0.111172755531) * t4 - S(0.017784735) * t13;
-  const S t25 = S(0.1879) * c6 * t20 + S(1.219) * t17 - S(0.1879) * s6 * t19;
-  const S t26 = S(0.093) * t25 + S(0.111172755531) * t3 + c5 * t24 - s5 * t23;
-  const S t27 = S(0.004095) * t0 - c4 * t26 - s4 * t22;
-  const S t28 = S(0.425) * c2 - S(0.25) * t1;
-  const S t29 = S(1.219) * t11 + c5 * t14 + s5 * t21;
-  const S t30 = S(0.049443313556) * t1 + c4 * t22 - S(0.39225) * t29 - S(0.56875) * t28 - s4 * t26;
-  const S t31 = S(1.219) * t16 + t25;
-  const S t32 = S(1.219) * t10 + c5 * t21 - s5 * t14;
-  const S t33 = S(2.275) * t9 - c4 * t32 - s4 * t31;
-  const S t34 = S(2.275) * t8 + c4 * t31 - s4 * t32;
-  const S t35 = S(0.1197) * c3 * t34 + S(0.1197) * s3 * t33 + c3 * t27 - S(0.0151074) * s2 - s3 * t30;
-  const S t36 = S(0.1197) * s3 * t34 + c3 * t30 + s3 * t27 - S(0.1197) * c3 * t33 - S(0.425) * t29 - S(0.88490187591) * c2 - S(0.966875) * t28;
-  const S t37 = c3 * t33 - S(1.14018905) * c2 - s3 * t34;
-  const S t38 = S(1.14018905) * s2 + c3 * t34 + s3 * t33;
-  const S t39 = -c2 * qd[1];
-  const S t40 = qd[1] * s2;
-  const S t41 = c3 * t39 + qd[2] * s2 * s3 + s3 * t40 - c2 * c3 * qd[2];
-  const S t42 = c2 * qd[2] * s3 + c3 * qd[2] * s2 + c3 * t40 - s3 * t39;
-  const S t43 = c4 * t42 - c4 * qd[3] * t0 - qd[3] * s4 * t1 - s4 * t41;
-  const S t44 = qd[3] * s4 * t0 - c4 * qd[3] * t1 - c4 * t41 - s4 * t42;
-  const S t45 = c5 * t44 - qd[4] * s5 * t3;
-  const S t46 = c6 * t45 - c6 * qd[5] * t2 - qd[5] * s6 * t4 - s6 * t43;
-  const S t47 = c6 * qd[5] * t4 + c6 * t43 + s6 * t45 - qd[5] * s6 * t2;
-  const S t48 = S(0.033822) * c6 * t47 + S(0.21942) * t43 - S(0.0171364731454) * c6 * qd[5] * t5 - S(0.0171364731454) * s6 * t46 - S(0.033822) * qd[5] * s6 * t6;
-  const S t49 = S(0.13585) * c2 * qd[1];
-  const S t50 = S(0.13585) * qd[1] * s2;
-  const S t51 = S(0.01615) * c2 * c3 * qd[2] + S(0.1197) * c3 * t39 + S(0.1197) * s3 * t40 + c3 * t49 - S(0.01615) * qd[2] * s2 * s3 - s3 * t50;
-  const S t52 = S(0.01615) * c2 * qd[2] * s3 + S(0.01615) * c3 * qd[2] * s2 + S(0.1197) * s3 * t39 + c3 * t50 + s3 * t49 - S(0.1197) * c3 * t40;
-  const S t53 = qd[3] * s4 * t9 - c4 * qd[3] * t8 - c4 * t52 - s4 * t51;
-  const S t54 = -S(0.39225) * t42 - S(0.425) * t40;
-  const S t55 = S(0.093) * c5 * qd[4] * t2 + S(0.093) * s5 * t43 + c5 * t54 - c5 * qd[4] * t10 - qd[4] * s5 * t11 - s5 * t53;
-  const S t56 = t55 - S(0.09465) * t45;
-  const S t57 = S(0.1879) * t56 + S(1.219) * t55;
-  const S t58 = S(0.093) * qd[4] * s5 * t2 + c5 * qd[4] * t11 + c5 * t53 + s5 * t54 - S(0.093) * c5 * t43 - qd[4] * s5 * t10;
-  const S t59 = c4 * t51 - c4 * qd[3] * t9 - qd[3] * s4 * t8 - s4 * t52;
-  const S t60 = S(0.093) * t44 + t59;
-  const S t61 = -c5 * qd[4] * t3 - s5 * t44;
-  const S t62 = S(0.09465) * c6 * t61 + c6 * t58 - S(0.09465) * qd[5] * s6 * t18 - c6 * qd[5] * t17 - qd[5] * s6 * t15 - s6 * t60;
-  const S t63 = S(0.09465) * c6 * qd[5] * t18 + S(0.09465) * s6 * t61 + c6 * qd[5] * t15 + c6 * t60 + s6 * t58 - qd[5] * s6 * t17;
-  const S t64 = S(0.1879) * c6 * qd[5] * t20 + S(0.1879) * c6 * t62 + S(0.1879) * s6 * t63 + S(1.219) * t58 - S(0.1879) * qd[5] * s6 * t19;
-  const S t65 = S(0.093) * c5 * qd[4] * t14 + S(0.093) * qd[4] * s5 * t21 + S(0.093) * s5 * t57 + S(0.21942) * t43 + t48 - S(0.093) * c5 * t64;
-  const S t66 = S(0.017784735) * c6 * qd[5] * t20 + S(0.017784735) * c6 * t62 + S(0.017784735) * s6 * t63 + S(0.1283092286764) * t61 - S(0.017784735) * qd[5] * s6 * t19;
-  const S t67 = S(0.0171364731454) * c6 * t46 + S(0.033822) * c6 * qd[5] * t6 + S(0.033822) * s6 * t47 + S(0.111172755531) * t45 - S(0.0171364731454) * qd[5] * s6 * t5 - S(0.017784735) * t56;
-  const S t68 = S(0.1879) * c6 * t63 + S(1.219) * t60 - S(0.1879) * c6 * qd[5] * t19 - S(0.1879) * qd[5] * s6 * t20 - S(0.1879) * s6 * t62;
-  const S t69 = S(0.093) * t68 + S(0.111172755531) * t44 + c5 * t67 - c5 * qd[4] * t23 - qd[4] * s5 * t24 - s5 * t66;
-  const S t70 = S(0.004095) * t41 + qd[3] * s4 * t26 - c4 * qd[3] * t22 - c4 * t69 - s4 * t65;
-  const S t71 = -S(0.25) * t42 - S(0.425) * t40;
-  const S t72 = S(1.219) * t54 + c5 * qd[4] * t21 + c5 * t57 + s5 * t64 - qd[4] * s5 * t14;
-  const S t73 = S(0.049443313556) * t42 + c4 * t65 - S(0.39225) * t72 - S(0.56875) * t71 - c4 * qd[3] * t26 - qd[3] * s4 * t22 - s4 * t69;
-  const S t74 = S(1.219) * t59 + t68;
-  const S t75 = S(1.219) * t53 + c5 * t64 - c5 * qd[4] * t14 - qd[4] * s5 * t21 - s5 * t57;
-  const S t76 = S(2.275) * t52 + qd[3] * s4 * t32 - c4 * qd[3] * t31 - c4 * t75 - s4 * t74;
-  const S t77 = S(2.275) * t51 + c4 * t74 - c4 * qd[3] * t32 - qd[3] * s4 * t31 - s4 * t75;
-  const S t78 = S(0.0151074) * t39 + S(0.1197) * c3 * qd[2] * t33 + S(0.1197) * c3 * t77 + S(0.1197) * s3 * t76 + c3 * t70 - S(0.1197) * qd[2] * s3 * t34 - c3 * qd[2] * t30 - qd[2] * s3 * t27 - s3 * t73;
-  const S t79 = S(0.1197) * c3 * qd[2] * t34 + S(0.1197) * qd[2] * s3 * t33 + S(0.1197) * s3 * t77 + S(0.88490187591) * t40 + c3 * qd[2] * t27 + c3 * t73 + s3 * t70 - S(0.1197) * c3 * t76 - S(0.425) * t72 - S(0.966875) * t71 - qd[2] * s3 * t30;
-  const S t80 = S(8.393) * t50 + c3 * t76 - c3 * qd[2] * t34 - qd[2] * s3 * t33 - s3 * t77;
-  const S t81 = S(8.393) * t49 + c3 * qd[2] * t33 + c3 * t77 + s3 * t76 - qd[2] * s3 * t34;
-  const S t82 = S(0.13585) * c2 * qd[1] * t38 + S(0.13585) * qd[1] * s2 * t37 + S(0.13585) * s2 * t81 + qd[1] * s2 * t36 - S(0.13585) * c2 * t80 - c2 * qd[1] * t35 - c2 * t79 - s2 * t78;
-  const S t83 = -qd[0] * s2;
-  const S t84 = -c2 * qd[0];
-  const S t85 = c3 * t83 + s3 * t84;
-  const S t86 = c3 * t84 - s3 * t83;
-  const S t87 = c4 * t86 - s4 * t85;
-  const S t88 = qd[4] + t87;
-  const S t89 = -c4 * t85 - s4 * t86;
-  const S t90 = qd[1] + qd[2];
-  const S t91 = qd[3] + t90;
-  const S t92 = c5 * t89 + s5 * t91;
-  const S t93 = c6 * t92 - s6 * t88;
-  const S t94 = c6 * t88 + s6 * t92;
-  const S t95 = S(0.033822) * c6 * t94 + S(0.21942) * t88 - S(0.0171364731454) * s6 * t93;
-  const S t96 = S(0.13585) * qd[0] * s2;
-  const S t97 = -S(0.13585) * c2 * qd[0];
-  const S t98 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * c3 + (S(0.1197) * t84 - t97) * s3;
-  const S t99 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * s3 - (S(0.1197) * t84 - t97) * c3;
-  const S t100 = -(S(0.39225) * t90 + t98) * s4 - c4 * t99;
-  const S t101 = -S(0.39225) * t86 - S(0.425) * t84;
-  const S t102 = (S(0.093) * t87 - t100) * s5 + c5 * t101;
-  const S t103 = t102 - S(0.09465) * t92;
-  const S t104 = S(0.1879) * t103 + S(1.219) * t102;
-  const S t105 = s5 * t101 - (S(0.093) * t87 - t100) * c5;
-  const S t106 = (S(0.39225) * t90 + t98) * c4 - s4 * t99;
-  const S t107 = S(0.093) * t89 + t106;
-  const S t108 = c5 * t91 - s5 * t89;
-  const S t109 = (S(0.09465) * t108 + t105) * c6 - s6 * t107;
-  const S t110 = (S(0.09465) * t108 + t105) * s6 + c6 * t107;
-  const S t111 = S(0.1879) * c6 * t109 + S(0.1879) * s6 * t110 + S(1.219) * t105;
-  const S t112 = S(0.093) * s5 * t104 + S(0.21942) * t87 + t95 - S(0.093) * c5 * t111;
-  const S t113 = S(0.0171364731454) * qd[5] + S(0.017784735) * c6 * t109 + S(0.017784735) * s6 * t110 + S(0.1283092286764) * t108;
-  const S t114 = S(0.0171364731454) * c6 * t93 + S(0.033822) * s6 * t94 + S(0.111172755531) * t92 - S(0.017784735) * t103;
-  const S t115 = S(0.1879) * c6 * t110 + S(1.219) * t107 - S(0.1879) * s6 * t109;
-  const S t116 = S(0.093) * t115 + S(0.111172755531) * t89 + c5 * t114 - s5 * t113;
-  const S t117 = S(0.004095) * t85 - c4 * t116 - s4 * t112;
-  const S t118 = -S(0.25) * t86 - S(0.425) * t84;
-  const S t119 = S(1.219) * t101 + c5 * t104 + s5 * t111;
-  const S t120 = S(0.049443313556) * t86 + c4 * t112 - S(0.39225) * t119 - S(0.56875) * t118 - s4 * t116;
-  const S t121 = S(1.219) * t106 + t115;
-  const S t122 = S(1.219) * t100 + c5 * t111 - s5 * t104;
-  const S t123 = S(2.275) * t99 - c4 * t122 - s4 * t121;
-  const S t124 = S(0.56875) * t90 + S(2.275) * t98 + c4 * t121 - s4 * t122;
-  const S t125 = S(0.0151074) * t83 + S(0.1197) * c3 * t124 + S(0.1197) * s3 * t123 + c3 * t117 - s3 * t120;
-  const S t126 = S(0.1197) * s3 * t124 + S(0.88490187591) * t84 + c3 * t120 + s3 * t117 - S(0.1197) * c3 * t123 - S(0.425) * t119 - S(0.966875) * t118;
-  const S t127 = S(8.393) * t97 + c3 * t123 - s3 * t124;
-  const S t128 = S(2.35004) * qd[1] + S(8.393) * t96 + c3 * t124 + s3 * t123;
-  const S t129 = c6 * s5;
-  const S t130 = s5 * s6;
-  const S t131 = S(0.033822) * c6 * t130 - S(0.0171364731454) * s6 * t129;
-  const S t132 = -S(0.39225) * s4 - S(0.425) * c3 * s4 - S(0.425) * c4 * s3;
-  const S t133 = -s5 * t132;
-  const S t134 = t133 - S(0.09465) * s5;
-  const S t135 = S(0.1879) * t134 + S(1.219) * t133;
-  const S t136 = c5 * t132;
-  const S t137 = S(0.39225) * c4 + S(0.425) * c3 * c4 - S(0.425) * s3 * s4;
-  const S t138 = S(0.09465) * c5 * c6 + c6 * t136 - s6 * t137;
-  const S t139 = S(0.09465) * c5 * s6 + c6 * t137 + s6 * t136;
-  const S t140 = S(0.1879) * c6 * t138 + S(0.1879) * s6 * t139 + S(1.219) * t136;
-  const S t141 = S(0.093) * s5 * t135 + t131 - S(0.093) * c5 * t140;
-  const S t142 = S(0.017784735) * c6 * t138 + S(0.017784735) * s6 * t139 + S(0.1283092286764) * c5;
-  const S t143 = S(0.0171364731454) * c6 * t129 + S(0.033822) * s6 * t130 + S(0.111172755531) * s5 - S(0.017784735) * t134;
-  const S t144 = S(0.1879) * c6 * t139 + S(1.219) * t137 - S(0.1879) * s6 * t138;
-  const S t145 = S(0.093) * t144 + c5 * t143 - s5 * t142;
-  const S t146 = -c4 * t145 - s4 * t141;
-  const S t147 = c5 * t135 + s5 * t140;
-  const S t148 = c4 * t141 - S(0.39225) * t147 - s4 * t145;
-  const S t149 = S(1.219) * t137 + t144;
-  const S t150 = S(1.219) * t132 + c5 * t140 - s5 * t135;
-  const S t151 = S(0.966875) * s3 - c4 * t150 - s4 * t149;
-  const S t152 = S(0.56875) + S(0.966875) * c3 + c4 * t149 - s4 * t150;
-  const S t153 = S(0.1197) * c3 * t152 + S(0.1197) * s3 * t151 + c3 * t146 - s3 * t148;
-  const S t154 = S(0.1197) * s3 * t152 + c3 * t148 + s3 * t146 - S(0.1197) * c3 * t151 - S(0.425) * t147;
-  const S t155 = c3 * t151 - s3 * t152;
-  const S t156 = S(2.35004) + c3 * t152 + s3 * t151;
-  const S t157 = c5 * qd[4] - c5 * t87;
-  const S t158 = c6 * t157 - qd[5] * s5 * s6 - s6 * t89;
-  const S t159 = c6 * qd[5] * s5 + c6 * t89 + s6 * t157;
-  const S t160 = S(0.033822) * c6 * t159 + S(0.21942) * t89 - S(0.0171364731454) * c6 * qd[5] * t129 - S(0.0171364731454) * s6 * t158 - S(0.033822) * qd[5] * s6 * t130;
-  const S t161 = S(0.1197) * c3 * t84 - S(0.1197) * s3 * t83 - S(0.425) * qd[2] * s3 - c3 * t97 - s3 * t96;
-  const S t162 = S(0.1197) * c3 * t83 + S(0.1197) * s3 * t84 + S(0.425) * c3 * qd[2] + c3 * t96 - s3 * t97;
-  const S t163 = S(0.425) * qd[3] * s3 * s4 - S(0.39225) * c4 * qd[3] - S(0.425) * c3 * c4 * qd[3] - c4 * t162 - s4 * t161;
-  const S t164 = S(0.39225) * t85 + S(0.425) * t83;
-  const S t165 = S(0.093) * s5 * t89 + c5 * t164 - c5 * qd[4] * t132 - s5 * t163;
-  const S t166 = t165 - S(0.09465) * t157;
-  const S t167 = S(0.1879) * t166 + S(1.219) * t165;
-  const S t168 = c5 * t163 + s5 * t164 - S(0.093) * c5 * t89 - qd[4] * s5 * t132;
-  const S t169 = c4 * t161 - S(0.39225) * qd[3] * s4 - S(0.425) * c3 * qd[3] * s4 - S(0.425) * c4 * qd[3] * s3 - s4 * t162;
-  const S t170 = t169 - S(0.093) * t87;
-  const S t171 = s5 * t87 - qd[4] * s5;
-  const S t172 = S(0.09465) * c6 * t171 + c6 * t168 - S(0.09465) * c5 * qd[5] * s6 - c6 * qd[5] * t137 - qd[5] * s6 * t136 - s6 * t170;
-  const S t173 = S(0.09465) * c5 * c6 * qd[5] + S(0.09465) * s6 * t171 + c6 * qd[5] * t136 + c6 * t170 + s6 * t168 - qd[5] * s6 * t137;
-  const S t174 = S(0.1879) * c6 * qd[5] * t139 + S(0.1879) * c6 * t172 + S(0.1879) * s6 * t173 + S(1.219) * t168 - S(0.1879) * qd[5] * s6 * t138;
-  const S t175 = S(0.093) * c5 * qd[4] * t135 + S(0.093) * qd[4] * s5 * t140 + S(0.093) * s5 * t167 + S(0.21942) * t89 + t160 - S(0.093) * c5 * t174;
-  const S t176 = S(0.017784735) * c6 * qd[5] * t139 + S(0.017784735) * c6 * t172 + S(0.017784735) * s6 * t173 + S(0.1283092286764) * t171 - S(0.017784735) * qd[5] * s6 * t138;
-  const S t177 = S(0.0171364731454) * c6 * t158 + S(0.033822) * c6 * qd[5] * t130 + S(0.033822) * s6 * t159 + S(0.111172755531) * t157 - S(0.0171364731454) * qd[5] * s6 * t129 - S(0.017784735) * t166;
-  const S t178 = S(0.1879) * c6 * t173 + S(1.219) * t170 - S(0.1879) * c6 * qd[5] * t138 - S(0.1879) * qd[5] * s6 * t139 - S(0.1879) * s6 * t172;
-  const S t179 = S(0.093) * t178 + c5 * t177 - S(0.111172755531) * t87 - c5 * qd[4] * t142 - qd[4] * s5 * t143 - s5 * t176;
-  const S t180 = S(0.004095) * t86 + qd[3] * s4 * t145 - c4 * qd[3] * t141 - c4 * t179 - s4 * t175;
-  const S t181 = S(0.25) * t85 + S(0.425) * t83;
-  const S t182 = S(1.219) * t164 + c5 * qd[4] * t140 + c5 * t167 + s5 * t174 - qd[4] * s5 * t135;
-  const S t183 = c4 * t175 - S(0.049443313556) * t85 - S(0.39225) * t182 - S(0.56875) * t181 - c4 * qd[3] * t145 - qd[3] * s4 * t141 - s4 * t179;
-  const S t184 = S(1.219) * t169 + t178;
-  const S t185 = S(1.219) * t163 + c5 * t174 - c5 * qd[4] * t135 - qd[4] * s5 * t140 - s5 * t167;
-  const S t186 = S(2.275) * t162 + qd[3] * s4 * t150 - c4 * qd[3] * t149 - c4 * t185 - s4 * t184;
-  const S t187 = S(2.275) * t161 + c4 * t184 - c4 * qd[3] * t150 - qd[3] * s4 * t149 - s4 * t185;
-  const S t188 = S(0.0151074) * t84 + S(0.1197) * c3 * qd[2] * t151 + S(0.1197) * c3 * t187 + S(0.1197) * s3 * t186 + c3 * t180 - S(0.1197) * qd[2] * s3 * t152 - c3 * qd[2] * t148 - qd[2] * s3 * t146 - s3 * t183;
-  const S t189 = S(0.1197) * c3 * qd[2] * t152 + S(0.1197) * qd[2] * s3 * t151 + S(0.1197) * s3 * t187 + c3 * qd[2] * t146 + c3 * t183 + s3 * t180 - S(0.1197) * c3 * t186 - S(0.425) * t182 - S(0.88490187591) * t83 - S(0.966875) * t181 - qd[2] * s3 * t148;
-  const S t190 = S(8.393) * t96 + c3 * t186 - c3 * qd[2] * t152 - qd[2] * s3 * t151 - s3 * t187;
-  const S t191 = c3 * qd[2] * t151 + c3 * t187 + s3 * t186 - S(8.393) * t97 - qd[2] * s3 * t152;
-  const S t192 = (S(0.13585) * t127 + t126) * s2 + (S(0.13585) * t128 - t125) * c2 + S(0.13585) * c2 * qd[1] * t156 + S(0.13585) * qd[1] * s2 * t155 + S(0.13585) * s2 * t191 + qd[1] * s2 * t154 - S(0.13585) * c2 * t190 - c2 * qd[1] * t153 - c2 * t189 - s2 * t188;
-  const S t193 = S(0.39225) * s4 * s5;
-  const S t194 = t193 - S(0.09465) * s5;
-  const S t195 = S(0.1879) * t194 + S(1.219) * t193;
-  const S t196 = -S(0.39225) * c5 * s4;
-  const S t197 = S(0.09465) * c5 * c6 + c6 * t196 - S(0.39225) * c4 * s6;
-  const S t198 = S(0.09465) * c5 * s6 + S(0.39225) * c4 * c6 + s6 * t196;
-  const S t199 = S(0.1879) * c6 * t197 + S(0.1879) * s6 * t198 + S(1.219) * t196;
-  const S t200 = S(0.093) * s5 * t195 + t131 - S(0.093) * c5 * t199;
-  const S t201 = S(0.017784735) * c6 * t197 + S(0.017784735) * s6 * t198 + S(0.1283092286764) * c5;
-  const S t202 = S(0.0171364731454) * c6 * t129 + S(0.033822) * s6 * t130 + S(0.111172755531) * s5 - S(0.017784735) * t194;
-  const S t203 = S(0.1879) * c6 * t198 + S(0.47815275) * c4 - S(0.1879) * s6 * t197;
-  const S t204 = S(0.093) * t203 + c5 * t202 - s5 * t201;
-  const S t205 = -c4 * t204 - s4 * t200;
-  const S t206 = c5 * t195 + s5 * t199;
-  const S t207 = c4 * t200 - S(0.39225) * t206 - s4 * t204;
-  const S t208 = S(0.47815275) * c4 + t203;
-  const S t209 = c5 * t199 - S(0.47815275) * s4 - s5 * t195;
-  const S t210 = -c4 * t209 - s4 * t208;
-  const S t211 = S(0.56875) + c4 * t208 - s4 * t209;
-  const S t212 = S(0.1197) * c3 * t211 + S(0.1197) * s3 * t210 + c3 * t205 - s3 * t207;
-  const S t213 = S(0.1197) * s3 * t211 + c3 * t207 + s3 * t205 - S(0.1197) * c3 * t210 - S(0.425) * t206;
-  const S t214 = c3 * t210 - s3 * t211;
-  const S t215 = c3 * t211 + s3 * t210;
-  const S t216 = s4 * t99 - S(0.39225) * c4 * qd[3] - c4 * t98;
-  const S t217 = S(0.093) * s5 * t89 + S(0.39225) * c5 * qd[4] * s4 + S(0.39225) * c5 * t85 - s5 * t216;
-  const S t218 = t217 - S(0.09465) * t157;
-  const S t219 = S(0.1879) * t218 + S(1.219) * t217;
-  const S t220 = S(0.39225) * qd[4] * s4 * s5 + S(0.39225) * s5 * t85 + c5 * t216 - S(0.093) * c5 * t89;
-  const S t221 = -S(0.39225) * qd[3] * s4 - c4 * t99 - s4 * t98;
-  const S t222 = t221 - S(0.093) * t87;
-  const S t223 = S(0.09465) * c6 * t171 + c6 * t220 - S(0.09465) * c5 * qd[5] * s6 - S(0.39225) * c4 * c6 * qd[5] - qd[5] * s6 * t196 - s6 * t222;
-  const S t224 = S(0.09465) * c5 * c6 * qd[5] + S(0.09465) * s6 * t171 + c6 * qd[5] * t196 + c6 * t222 + s6 * t220 - S(0.39225) * c4 * qd[5] * s6;
-  const S t225 = S(0.1879) * c6 * qd[5] * t198 + S(0.1879) * c6 * t223 + S(0.1879) * s6 * t224 + S(1.219) * t220 - S(0.1879) * qd[5] * s6 * t197;
-  const S t226 = S(0.093) * c5 * qd[4] * t195 + S(0.093) * qd[4] * s5 * t199 + S(0.093) * s5 * t219 + S(0.21942) * t89 + t160 - S(0.093) * c5 * t225;
-  const S t227 = S(0.017784735) * c6 * qd[5] * t198 + S(0.017784735) * c6 * t223 + S(0.017784735) * s6 * t224 + S(0.1283092286764) * t171 - S(0.017784735) * qd[5] * s6 * t197;
-  const S t228 = S(0.0171364731454) * c6 * t158 + S(0.033822) * c6 * qd[5] * t130 + S(0.033822) * s6 * t159 + S(0.111172755531) * t157 - S(0.0171364731454) * qd[5] * s6 * t129 - S(0.017784735) * t218;
-  const S t229 = S(0.1879) * c6 * t224 + S(1.219) * t222 - S(0.1879) * c6 * qd[5] * t197 - S(0.1879) * qd[5] * s6 * t198 - S(0.1879) * s6 * t223;
-  const S t230 = S(0.093) * t229 + c5 * t228 - S(0.111172755531) * t87 - c5 * qd[4] * t201 - qd[4] * s5 * t202 - s5 * t227;
-  const S t231 = S(0.004095) * t86 + qd[3] * s4 * t204 - c4 * qd[3] * t200 - c4 * t230 - s4 * t226;
-  const S t232 = S(0.47815275) * t85 + c5 * qd[4] * t199 + c5 * t219 + s5 * t225 - qd[4] * s5 * t195;
-  const S t233 = c4 * t226 - S(0.191630813556) * t85 - S(0.39225) * t232 - c4 * qd[3] * t204 - qd[3] * s4 * t200 - s4 * t230;
-  const S t234 = S(1.219) * t221 + t229;
-  const S t235 = S(1.219) * t216 + c5 * t225 - c5 * qd[4] * t195 - qd[4] * s5 * t199 - s5 * t219;
-  const S t236 = S(2.275) * t98 + qd[3] * s4 * t209 - c4 * qd[3] * t208 - c4 * t235 - s4 * t234;
-  const S t237 = c4 * t234 - S(2.275) * t99 - c4 * qd[3] * t209 - qd[3] * s4 * t208 - s4 * t235;
-  const S t238 = (S(0.1197) * t123 - t120) * c3 + S(0.1197) * c3 * qd[2] * t210 + S(0.1197) * c3 * t237 + S(0.1197) * s3 * t236 + c3 * t231 - (S(0.1197) * t124 + t117) * s3 - S(0.1197) * qd[2] * s3 * t211 - c3 * qd[2] * t207 - qd[2] * s3 * t205 - s3 * t233;
-  const S t239 = (S(0.1197) * t123 - t120) * s3 + (S(0.1197) * t124 + t117) * c3 + S(0.1197) * c3 * qd[2] * t211 + S(0.1197) * qd[2] * s3 * t210 + S(0.1197) * s3 * t237 + c3 * qd[2] * t205 + c3 * t233 + s3 * t231 - S(0.1197) * c3 * t236 - S(0.24171875) * t85 - S(0.425) * t232 - qd[2] * s3 * t207;
-  const S t240 = c3 * t236 - c3 * qd[2] * t211 - c3 * t124 - qd[2] * s3 * t210 - s3 * t123 - s3 * t237;
-  const S t241 = c3 * qd[2] * t210 + c3 * t123 + c3 * t237 + s3 * t236 - qd[2] * s3 * t211 - s3 * t124;
-  const S t242 = S(0.13585) * c2 * qd[1] * t215 + S(0.13585) * qd[1] * s2 * t214 + S(0.13585) * s2 * t241 + qd[1] * s2 * t213 - S(0.13585) * c2 * t240 - c2 * qd[1] * t212 - c2 * t239 - s2 * t238;
-  const S t243 = S(0.09465) * c5 * c6;
-  const S t244 = S(0.09465) * c5 * s6;
-  const S t245 = S(0.1879) * c6 * t243 + S(0.1879) * s6 * t244;
-  const S t246 = t131 - S(0.001653980355) * s5 * s5 - S(0.093) * c5 * t245;
-  const S t247 = S(0.017784735) * c6 * t243 + S(0.017784735) * s6 * t244 + S(0.1283092286764) * c5;
-  const S t248 = S(0.0171364731454) * c6 * t129 + S(0.033822) * s6 * t130 + S(0.11285608069875) * s5;
-  const S t249 = S(0.1879) * c6 * t244 - S(0.1879) * s6 * t243;
-  const S t250 = S(0.093) * t249 + c5 * t248 - s5 * t247;
-  const S t251 = -c4 * t250 - s4 * t246;
-  const S t252 = s5 * t245 - S(0.017784735) * c5 * s5;
-  const S t253 = c4 * t246 - S(0.39225) * t252 - s4 * t250;
-  const S t254 = S(0.017784735) * s5 * s5 + c5 * t245;
-  const S t255 = -c4 * t254 - s4 * t249;
-  const S t256 = c4 * t249 - s4 * t254;
-  const S t257 = S(0.1197) * c3 * t256 + S(0.1197) * s3 * t255 + c3 * t251 - s3 * t253;
-  const S t258 = S(0.1197) * s3 * t256 + c3 * t253 + s3 * t251 - S(0.1197) * c3 * t255 - S(0.425) * t252;
-  const S t259 = c3 * t255 - s3 * t256;
-  const S t260 = c3 * t256 + s3 * t255;
-  const S t261 = S(0.093) * s5 * t89 + s5 * t106;
-  const S t262 = t261 - S(0.09465) * t157;
-  const S t263 = S(0.1879) * t262 + S(1.219) * t261;
-  const S t264 = -S(0.093) * c5 * t89 - c5 * t106;
-  const S t265 = t100 - S(0.093) * t87;
-  const S t266 = S(0.09465) * c6 * t171 + c6 * t264 - S(0.09465) * c5 * qd[5] * s6 - s6 * t265;
-  const S t267 = S(0.09465) * c5 * c6 * qd[5] + S(0.09465) * s6 * t171 + c6 * t265 + s6 * t264;
-  const S t268 = S(0.1879) * c6 * qd[5] * t244 + S(0.1879) * c6 * t266 + S(0.1879) * s6 * t267 + S(1.219) * t264 - S(0.1879) * qd[5] * s6 * t243;
-  const S t269 = S(0.093) * qd[4] * s5 * t245 + S(0.093) * s5 * t263 + S(0.21942) * t89 + t160 - S(0.001653980355) * c5 * qd[4] * s5 - S(0.093) * c5 * t268;
-  const S t270 = S(0.017784735) * c6 * qd[5] * t244 + S(0.017784735) * c6 * t266 + S(0.017784735) * s6 * t267 + S(0.1283092286764) * t171 - S(0.017784735) * qd[5] * s6 * t243;
-  const S t271 = S(0.0171364731454) * c6 * t158 + S(0.033822) * c6 * qd[5] * t130 + S(0.033822) * s6 * t159 + S(0.111172755531) * t157 - S(0.0171364731454) * qd[5] * s6 * t129 - S(0.017784735) * t262;
-  const S t272 = S(0.1879) * c6 * t267 + S(1.219) * t265 - S(0.1879) * c6 * qd[5] * t243 - S(0.1879) * qd[5] * s6 * t244 - S(0.1879) * s6 * t266;
-  const S t273 = S(0.093) * t272 + c5 * t271 - S(0.111172755531) * t87 - c5 * qd[4] * t247 - qd[4] * s5 * t248 - s5 * t270;
-  const S t274 = qd[3] * s4 * t250 + s4 * t116 - c4 * qd[3] * t246 - c4 * t112 - c4 * t273 - s4 * t269;
-  const S t275 = S(0.017784735) * qd[4] * s5 * s5 + c5 * qd[4] * t245 + c5 * t263 + s5 * t268;
-  const S t276 = c4 * t269 - S(0.39225) * t275 - c4 * qd[3] * t250 - c4 * t116 - qd[3] * s4 * t246 - s4 * t112 - s4 * t273;
-  const S t277 = S(1.219) * t100 + t272;
-  const S t278 = S(0.017784735) * c5 * qd[4] * s5 + c5 * t268 - S(1.219) * t106 - qd[4] * s5 * t245 - s5 * t263;
-  const S t279 = qd[3] * s4 * t254 + s4 * t122 - c4 * qd[3] * t249 - c4 * t121 - c4 * t278 - s4 * t277;
-  const S t280 = c4 * t277 - c4 * qd[3] * t254 - c4 * t122 - qd[3] * s4 * t249 - s4 * t121 - s4 * t278;
-  const S t281 = S(0.1197) * c3 * qd[2] * t255 + S(0.1197) * c3 * t280 + S(0.1197) * s3 * t279 + c3 * t274 - S(0.1197) * qd[2] * s3 * t256 - c3 * qd[2] * t253 - qd[2] * s3 * t251 - s3 * t276;
-  const S t282 = S(0.1197) * c3 * qd[2] * t256 + S(0.1197) * qd[2] * s3 * t255 + S(0.1197) * s3 * t280 + c3 * qd[2] * t251 + c3 * t276 + s3 * t274 - S(0.1197) * c3 * t279 - S(0.425) * t275 - qd[2] * s3 * t253;
-  const S t283 = c3 * t279 - c3 * qd[2] * t256 - qd[2] * s3 * t255 - s3 * t280;
-  const S t284 = c3 * qd[2] * t255 + c3 * t280 + s3 * t279 - qd[2] * s3 * t256;
-  const S t285 = S(0.13585) * c2 * qd[1] * t260 + S(0.13585) * qd[1] * s2 * t259 + S(0.13585) * s2 * t284 + qd[1] * s2 * t258 - S(0.13585) * c2 * t283 - c2 * qd[1] * t257 - c2 * t282 - s2 * t281;
-  const S t286 = S(0.0171364731454) * s6 * s6 + S(0.033822) * c6 * c6 + S(0.21942);
-  const S t287 = S(0.0166855268546) * c6 * s6;
-  const S t288 = c5 * t287;
-  const S t289 = -c4 * t288 - s4 * t286;
-  const S t290 = c4 * t286 - s4 * t288;
-  const S t291 = c3 * t289 - s3 * t290;
-  const S t292 = c3 * t290 + s3 * t289;
-  const S t293 = c6 * t108 - c6 * qd[5];
-  const S t294 = s6 * t108 - qd[5] * s6;
-  const S t295 = S(0.033822) * c6 * t294 - S(0.0166855268546) * c6 * qd[5] * s6 - S(0.0171364731454) * s6 * t293;
-  const S t296 = -S(0.09465) * t108 - t105;
-  const S t297 = S(0.1879) * t296 - S(1.219) * t105;
-  const S t298 = c6 * t102 - S(0.09465) * c6 * t92;
-  const S t299 = s6 * t102 - S(0.09465) * s6 * t92;
-  const S t300 = S(0.1879) * c6 * t298 + S(0.1879) * s6 * t299 + S(1.219) * t102;
-  const S t301 = S(0.093) * c5 * t104 + S(0.093) * s5 * t111 + S(0.093) * s5 * t297 + t295 - S(0.093) * c5 * t300;
-  const S t302 = S(0.017784735) * c6 * t298 + S(0.017784735) * s6 * t299 - S(0.1283092286764) * t92;
-  const S t303 = S(0.0171364731454) * c6 * t293 + S(0.0171364731454) * qd[5] * s6 * s6 + S(0.033822) * c6 * c6 * qd[5] + S(0.033822) * s6 * t294 + S(0.111172755531) * t108 - S(0.017784735) * t296;
-  const S t304 = S(0.1879) * c6 * t299 - S(0.1879) * s6 * t298;
-  const S t305 = S(0.093) * t304 + c5 * t303 - c5 * t113 - qd[4] * s5 * t287 - s5 * t114 - s5 * t302;
-  const S t306 = qd[3] * s4 * t288 - c4 * qd[3] * t286 - c4 * t305 - s4 * t301;
-  const S t307 = c5 * t111 + c5 * t297 + s5 * t300 - s5 * t104;
-  const S t308 = c4 * t301 - S(0.39225) * t307 - c4 * qd[3] * t288 - qd[3] * s4 * t286 - s4 * t305;
-  const S t309 = c5 * t300 - c5 * t104 - s5 * t111 - s5 * t297;
-  const S t310 = -c4 * t309 - s4 * t304;
-  const S t311 = c4 * t304 - s4 * t309;
-  const S t312 = S(0.1197) * c3 * t311 + S(0.1197) * s3 * t310 + c3 * t306 - c3 * qd[2] * t290 - qd[2] * s3 * t289 - s3 * t308;
-  const S t313 = S(0.1197) * s3 * t311 + c3 * qd[2] * t289 + c3 * t308 + s3 * t306 - S(0.1197) * c3 * t310 - S(0.425) * t307 - qd[2] * s3 * t290;
-  const S t314 = S(0.13585) * (c3 * t311 + s3 * t310) * s2 + qd[1] * s2 * t292 - S(0.13585) * (c3 * t310 - s3 * t311) * c2 - c2 * qd[1] * t291 - c2 * t313 - s2 * t312;
-  const S t315 = S(0.0171364731454) * c4 * s5;
-  const S t316 = S(0.0171364731454) * s4 * s5;
-  const S t317 = c3 * t315 - s3 * t316;
-  const S t318 = c3 * t316 + s3 * t315;
-  const S t319 = S(0.0166855268546) * c6 * t93 - S(0.0166855268546) * s6 * t94;
-  const S t320 = S(0.0166855268546) * c6 * t94 + S(0.0166855268546) * s6 * t93;
-  const S t321 = c5 * t320 - S(0.0171364731454) * c5 * qd[4];
-  const S t322 = -S(0.0171364731454) * qd[3] * s4 * s5 - c4 * t321 - s4 * t319;
-  const S t323 = S(0.0171364731454) * c4 * qd[3] * s5 + c4 * t319 - s4 * t321;
-  const S t324 = c3 * t322 - c3 * qd[2] * t316 - qd[2] * s3 * t315 - s3 * t323;
-  const S t325 = c3 * qd[2] * t315 + c3 * t323 + s3 * t322 - qd[2] * s3 * t316;
-  const S t326 = qd[1] * s2 * t318 - c2 * qd[1] * t317 - c2 * t325 - s2 * t324;
-  const S t327 = S(0.13585) * qd[0] * t38 + S(0.13585) * t128 - qd[0] * t35 - t125;
-  const S t328 = -S(0.13585) * qd[0] * t37 - S(0.13585) * t127 - qd[0] * t36 - t126;
-  const S t329 = c5 * qd[4] * t24 + c5 * t66 + s5 * t67 - qd[4] * s5 * t23;
-  const S t330 = S(0.39225) * c4 * t74 + S(0.56875) * t51 + t329 - S(0.39225) * c4 * qd[3] * t32 - S(0.39225) * qd[3] * s4 * t31 - S(0.39225) * s4 * t75;
-  const S t331 = S(0.425) * c3 * qd[2] * t33 + S(0.425) * c3 * t77 + S(0.425) * s3 * t76 + S(2.35004) * t49 + t330 - S(0.425) * qd[2] * s3 * t34;
-  const S t332 = (S(0.13585) * qd[0] * t155 + qd[0] * t154) * s2 + (S(0.13585) * qd[0] * t156 - qd[0] * t153) * c2;
-  const S t333 = c5 * qd[4] * t143 + c5 * t176 + s5 * t177 - qd[4] * s5 * t142;
-  const S t334 = S(0.39225) * c4 * t184 + S(0.56875) * t161 + t333 - S(0.39225) * c4 * qd[3] * t150 - S(0.39225) * qd[3] * s4 * t149 - S(0.39225) * s4 * t185;
-  const S t335 = S(0.425) * c3 * qd[2] * t151 + S(0.425) * c3 * t187 + S(0.425) * s3 * t186 + t334 - S(0.425) * qd[2] * s3 * t152 - S(2.35004) * t97;
-  const S t336 = (S(0.13585) * qd[0] * t214 + qd[0] * t213) * s2 + (S(0.13585) * qd[0] * t215 - qd[0] * t212) * c2;
-  const S t337 = c5 * qd[4] * t202 + c5 * t227 + s5 * t228 - qd[4] * s5 * t201;
-  const S t338 = S(0.39225) * c4 * t234 + t337 - S(0.39225) * c4 * qd[3] * t209 - S(0.39225) * qd[3] * s4 * t208 - S(0.39225) * s4 * t235 - S(0.56875) * t99;
-  const S t339 = S(0.425) * c3 * qd[2] * t210 + S(0.425) * c3 * t123 + S(0.425) * c3 * t237 + S(0.425) * s3 * t236 + t338 - S(0.425) * qd[2] * s3 * t211 - S(0.425) * s3 * t124;
-  const S t340 = (S(0.13585) * qd[0] * t259 + qd[0] * t258) * s2 + (S(0.13585) * qd[0] * t260 - qd[0] * t257) * c2;
-  const S t341 = c5 * qd[4] * t248 + c5 * t270 + s5 * t271 - qd[4] * s5 * t247;
-  const S t342 = S(0.39225) * c4 * t277 + t341 - S(0.39225) * c4 * qd[3] * t254 - S(0.39225) * c4 * t122 - S(0.39225) * qd[3] * s4 * t249 - S(0.39225) * s4 * t121 - S(0.39225) * s4 * t278;
-  const S t343 = S(0.425) * c3 * qd[2] * t255 + S(0.425) * c3 * t280 + S(0.425) * s3 * t279 + t342 - S(0.425) * qd[2] * s3 * t256;
-  const S t344 = qd[0] * s2 * t292 - c2 * qd[0] * t291;
-  const S t345 = c5 * qd[4] * t287 + c5 * t114 + c5 * t302 + s5 * t303 - s5 * t113;
-  const S t346 = S(0.39225) * c4 * t304 + t345 - S(0.39225) * s4 * t309;
-  const S t347 = S(0.425) * c3 * t311 + S(0.425) * s3 * t310 + t346;
-  const S t348 = qd[0] * s2 * t318 - c2 * qd[0] * t317;
-  const S t349 = s5 * t320 - S(0.0171364731454) * qd[4] * s5;
-  const S t350 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t33 + (S(0.1197) * t84 - t97) * t34 + S(0.13585) * c2 * t124 + S(0.13585) * s2 * t123 + t27 * t84 - (S(0.1197) * t123 - t120) * s2 - (S(0.1197) * t124 + t117) * c2 - t30 * t83;
-  const S t351 = (S(0.1197) * t123 - t120) * c2 + (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t34 + S(0.13585) * s2 * t124 + t27 * t83 + t30 * t84 - (S(0.1197) * t124 + t117) * s2 - (S(0.1197) * t84 - t97) * t33 - S(0.13585) * c2 * t123;
-  const S t352 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t151 + (S(0.1197) * t84 - t97) * t152 + S(0.425) * t123 + t146 * t84 - t148 * t83;
-  const S t353 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t152 + S(0.425) * t124 + t146 * t83 + t148 * t84 - (S(0.1197) * t84 - t97) * t151;
-  const S t354 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t210 + (S(0.1197) * t84 - t97) * t211 + t205 * t84 - t207 * t83;
-  const S t355 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t211 + t205 * t83 + t207 * t84 - (S(0.1197) * t84 - t97) * t210;
-  const S t356 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t255 + (S(0.1197) * t84 - t97) * t256 + t251 * t84 - t253 * t83;
-  const S t357 = (S(0.1197) * t83 + S(0.425) * qd[1] + t96) * t256 + t251 * t83 + t253 * t84 - (S(0.1197) * t84 - t97) * t255;
-  const S t358 = (t289 * t84 - t290 * t83) * c3 - (t289 * t83 + t290 * t84) * s3;
-  const S t359 = (t315 * t84 - t316 * t83) * c3 - (t315 * t83 + t316 * t84) * s3;
-  const S t360 = -(S(0.39225) * t90 + t98) * t32 - t0 * t112 - t1 * t116 - t121 * t9 - t122 * t8 - t22 * t85 - t26 * t86 - t31 * t99;
-  const S t361 = (S(0.39225) * t90 + t98) * t31 + t1 * t112 + t121 * t8 + t22 * t86 - t0 * t116 - t122 * t9 - t26 * t85 - t32 * t99;
-  const S t362 = -(S(0.39225) * t90 + t98) * t150 - S(0.39225) * t122 - S(0.425) * c3 * t122 - S(0.425) * s3 * t121 - t141 * t85 - t145 * t86 - t149 * t99;
-  const S t363 = (S(0.39225) * t90 + t98) * t149 + S(0.39225) * t121 + S(0.425) * c3 * t121 + t141 * t86 - S(0.425) * s3 * t122 - t145 * t85 - t150 * t99;
-  const S t364 = -(S(0.39225) * t90 + t98) * t209 - S(0.39225) * t122 - t200 * t85 - t204 * t86 - t208 * t99;
-  const S t365 = (S(0.39225) * t90 + t98) * t208 + S(0.39225) * t121 + t200 * t86 - t204 * t85 - t209 * t99;
-  const S t366 = -(S(0.39225) * t90 + t98) * t254 - t246 * t85 - t249 * t99 - t250 * t86;
-  const S t367 = (S(0.39225) * t90 + t98) * t249 + t246 * t86 - t250 * t85 - t254 * t99;
-  const S t368 = -(t286 * t85 + t288 * t86) * c4 - (t286 * t86 - t288 * t85) * s4;
-  const S t369 = S(0.0171364731454) * c4 * s5 * t86 - S(0.0171364731454) * s4 * s5 * t85;
-  const S t370 = (S(0.093) * t87 - t100) * t14 + S(0.093) * t104 * t2 + t101 * t21 + t11 * t111 + t24 * t91 - t10 * t104 - t113 * t3 - t23 * t89;
-  const S t371 = t10 * t111 + t101 * t14 + t104 * t11 + t114 * t3 + t23 * t91 + t24 * t89 - (S(0.093) * t87 - t100) * t21 - S(0.093) * t111 * t2;
-  const S t372 = (S(0.093) * t87 - t100) * t135 + t101 * t140 + t114 + t143 * t91 - t104 * t132 - t142 * t89;
-  const S t373 = t101 * t135 + t111 * t132 + t113 + t142 * t91 + t143 * t89 - (S(0.093) * t87 - t100) * t140;
-  const S t374 = (S(0.093) * t87 - t100) * t195 + S(0.39225) * s4 * t104 + t101 * t199 + t114 + t202 * t91 - t201 * t89;
-  const S t375 = t101 * t195 + t113 + t201 * t91 + t202 * t89 - (S(0.093) * t87 - t100) * t199 - S(0.39225) * s4 * t111;
-  const S t376 = t101 * t245 + t114 + t248 * t91 - S(0.017784735) * (S(0.093) * t87 - t100) * s5 - t247 * t89;
-  const S t377 = t113 + t247 * t91 + t248 * t89 - (S(0.093) * t87 - t100) * t245 - S(0.017784735) * s5 * t101;
-  const S t378 = c5 * t287 * t91 - s5 * t287 * t89;
-  const S t379 = -S(0.0171364731454) * c5 * t89 - S(0.0171364731454) * s5 * t91;
-  const S t380 = (S(0.017784735) * t108 + S(0.1879) * t105) * t20 + S(0.017784735) * t110 * t18 + S(0.033822) * t4 * t94 + S(0.033822) * t6 * t92 + S(0.1879) * t110 * t15 - S(0.0171364731454) * t2 * t93 - S(0.0171364731454) * t5 * t88 - S(0.1879) * t107 * t19 - S(0.1879) * t109 * t17;
-  const S t381 = (S(0.017784735) * t108 + S(0.1879) * t105) * t19 + S(0.0171364731454) * t4 * t93 + S(0.0171364731454) * t5 * t92 + S(0.017784735) * t109 * t18 + S(0.033822) * t2 * t94 + S(0.033822) * t6 * t88 + S(0.1879) * t107 * t20 + S(0.1879) * t109 * t15 + S(0.1879) * t110 * t17;
-  const S t382 = S(0.0171364731454) * t61 + s6 * t381 - c6 * t380;
-  const S t383 = (S(0.017784735) * t108 + S(0.1879) * t105) * t139 + S(0.017784735) * c5 * t110 + S(0.033822) * s5 * t94 + S(0.033822) * t130 * t92 + S(0.1879) * t110 * t136 - S(0.0171364731454) * t129 * t88 - S(0.1879) * t107 * t138 - S(0.1879) * t109 * t137;
-  const S t384 = (S(0.017784735) * t108 + S(0.1879) * t105) * t138 + S(0.0171364731454) * s5 * t93 + S(0.0171364731454) * t129 * t92 + S(0.017784735) * c5 * t109 + S(0.033822) * t130 * t88 + S(0.1879) * t107 * t139 + S(0.1879) * t109 * t136 + S(0.1879) * t110 * t137;
-  const S t385 = S(0.0171364731454) * t171 + s6 * t384 - c6 * t383;
-  const S t386 = (S(0.017784735) * t108 + S(0.1879) * t105) * t198 + S(0.017784735) * c5 * t110 + S(0.033822) * s5 * t94 + S(0.033822) * t130 * t92 + S(0.1879) * t110 * t196 - S(0.0171364731454) * t129 * t88 - S(0.073703775) * c4 * t109 - S(0.1879) * t107 * t197;
-  const S t387 = (S(0.017784735) * t108 + S(0.1879) * t105) * t197 + S(0.0171364731454) * s5 * t93 + S(0.0171364731454) * t129 * t92 + S(0.017784735) * c5 * t109 + S(0.033822) * t130 * t88 + S(0.073703775) * c4 * t110 + S(0.1879) * t107 * t198 + S(0.1879) * t109 * t196;
-  const S t388 = S(0.0171364731454) * t171 + s6 * t387 - c6 * t386;
-  const S t389 = (S(0.017784735) * t108 + S(0.1879) * t105) * t244 + S(0.017784735) * c5 * t110 + S(0.033822) * s5 * t94 + S(0.033822) * t130 * t92 - S(0.0171364731454) * t129 * t88 - S(0.1879) * t107 * t243;
-  const S t390 = (S(0.017784735) * t108 + S(0.1879) * t105) * t243 + S(0.0171364731454) * s5 * t93 + S(0.0171364731454) * t129 * t92 + S(0.017784735) * c5 * t109 + S(0.033822) * t130 * t88 + S(0.1879) * t107 * t244;
-  const S t391 = S(0.0171364731454) * t171 + s6 * t390 - c6 * t389;
-  const S t392 = S(0.0171364731454) * s6 * t88 + S(0.033822) * c6 * t92 - S(0.0171364731454) * t93;
-  const S t393 = S(0.033822) * c6 * t88 + S(0.033822) * t94 - S(0.0171364731454) * s6 * t92;
-  const S t394 = s6 * t393 - S(0.0171364731454) * t92 - c6 * t392;
+  const S t0 = s2 * s3 - c2 * c3;
+  const S t1 = S(0.425) * c2 - S(0.39225) * t0;
+  const S t2 = -c2 * s3 - c3 * s2;
+  const S t3 = c4 * t0 - s4 * t2;
+  const S t4 = S(0.01615) * c2 * s3 + S(0.01615) * c3 * s2;
+  const S t5 = S(0.01615) * s2 * s3 - S(0.01615) * c2 * c3;
+  const S t6 = -c4 * t5 - s4 * t4;
+  const S t7 = S(0.093) * s5 * t3 + c5 * t1 - s5 * t6;
+  const S t8 = -c4 * t2 - s4 * t0;
+  const S t9 = c5 * t8;
+  const S t10 = t7 - S(0.09465) * t9;
+  const S t11 = S(0.1879) * t10 + S(1.219) * t7;
+  const S t12 = c5 * t6 + s5 * t1 - S(0.093) * c5 * t3;
+  const S t13 = c4 * t4 - s4 * t5;
+  const S t14 = S(0.093) * t8 + t13;
+  const S t15 = -s5 * t8;
+  const S t16 = S(0.09465) * c6 * t15 + c6 * t12 - s6 * t14;
+  const S t17 = S(0.09465) * s6 * t15 + c6 * t14 + s6 * t12;
+  const S t18 = S(0.1879) * c6 * t16 + S(0.1879) * s6 * t17;
+  const S t19 = S(1.219) * t12 + t18;
+  const S t20 = S(1.219) * t1 + c5 * t11 + s5 * t19;
+  const S t21 = c6 * t9 - s6 * t3;
+  const S t22 = c6 * t3 + s6 * t9;
+  const S t23 = S(0.0171364731454) * c6 * t21 + S(0.033822) * s6 * t22 + S(0.111172755531) * t9 - S(0.017784735) * t10;
+  const S t24 = S(0.1879) * c6 * t17 - S(0.1879) * s6 * t16;
+  const S t25 = S(1.219) * t14 + t24;
+  const S t26 = S(0.09465) * t18 + S(0.1283092286764) * t15;
+  const S t27 = S(0.093) * t25 + S(0.111172755531) * t8 + c5 * t23 - s5 * t26;
+  const S t28 = S(0.033822) * c6 * t22 + S(0.21942) * t3 - S(0.0171364731454) * s6 * t21;
+  const S t29 = c5 * t19 - s5 * t11;
+  const S t30 = S(0.21942) * t3 + t28 - S(0.093) * t29;
+  const S t31 = S(0.191630813556) * t0 + c4 * t30 - S(0.24171875) * c2 - S(0.39225) * t20 - s4 * t27;
+  const S t32 = S(0.004095) * t2 - c4 * t27 - s4 * t30;
+  const S t33 = S(1.219) * t6 + t29;
+  const S t34 = S(1.219) * t13 + t25;
+  const S t35 = S(2.275) * t4 + c4 * t34 - s4 * t33;
+  const S t36 = S(2.275) * t5 - c4 * t33 - s4 * t34;
+  const S t37 = c3 * t36 - s3 * t35;
+  const S t38 = S(0.24171875) * t0 + c3 * t31 + s3 * t32 - S(0.1197) * t37 - S(0.425) * t20 - S(1.29582375091) * c2;
+  const S t39 = c3 * t35 + s3 * t36;
+  const S t40 = S(0.1197) * t39 + c3 * t32 - S(0.0151074) * s2 - s3 * t31;
+  const S t41 = c2 * qd[1] * s3 + c2 * qd[2] * s3 + c3 * qd[1] * s2 + c3 * qd[2] * s2;
+  const S t42 = -S(0.39225) * t41 - S(0.425) * qd[1] * s2;
+  const S t43 = qd[1] * s2 * s3 + qd[2] * s2 * s3 - c2 * c3 * qd[1] - c2 * c3 * qd[2];
+  const S t44 = c4 * t41 - c4 * qd[3] * t2 - qd[3] * s4 * t0 - s4 * t43;
+  const S t45 = S(0.01615) * c2 * c3 * qd[1] + S(0.01615) * c2 * c3 * qd[2] - S(0.01615) * qd[1] * s2 * s3 - S(0.01615) * qd[2] * s2 * s3;
+  const S t46 = S(0.01615) * c2 * qd[1] * s3 + S(0.01615) * c2 * qd[2] * s3 + S(0.01615) * c3 * qd[1] * s2 + S(0.01615) * c3 * qd[2] * s2;
+  const S t47 = qd[3] * s4 * t5 - c4 * qd[3] * t4 - c4 * t46 - s4 * t45;
+  const S t48 = (S(0.093) * t3 - t6) * c5 * qd[4] + S(0.093) * s5 * t44 + c5 * t42 - qd[4] * s5 * t1 - s5 * t47;
+  const S t49 = qd[3] * s4 * t2 - c4 * qd[3] * t0 - c4 * t43 - s4 * t41;
+  const S t50 = c5 * t49 - qd[4] * s5 * t8;
+  const S t51 = t48 - S(0.09465) * t50;
+  const S t52 = S(0.1879) * t51 + S(1.219) * t48;
+  const S t53 = (S(0.093) * t3 - t6) * qd[4] * s5 + c5 * qd[4] * t1 + c5 * t47 + s5 * t42 - S(0.093) * c5 * t44;
+  const S t54 = c4 * t45 - c4 * qd[3] * t5 - qd[3] * s4 * t4 - s4 * t46;
+  const S t55 = S(0.093) * t49 + t54;
+  const S t56 = -c5 * qd[4] * t8 - s5 * t49;
+  const S t57 = S(0.09465) * c6 * t56 + c6 * t53 - (S(0.09465) * t15 + t12) * qd[5] * s6 - c6 * qd[5] * t14 - s6 * t55;
+  const S t58 = (S(0.09465) * t15 + t12) * c6 * qd[5] + S(0.09465) * s6 * t56 + c6 * t55 + s6 * t53 - qd[5] * s6 * t14;
+  const S t59 = S(0.1879) * c6 * qd[5] * t17 + S(0.1879) * c6 * t57 + S(0.1879) * s6 * t58 - S(0.1879) * qd[5] * s6 * t16;
+  const S t60 = S(1.219) * t53 + t59;
+  const S t61 = c5 * qd[4] * t19 + c5 * t52 + s5 * t60 - qd[4] * s5 * t11;
+  const S t62 = S(1.219) * t42 + t61;
+  const S t63 = t62 - S(0.56875) * t41 - S(0.966875) * qd[1] * s2;
+  const S t64 = c6 * t50 - c6 * qd[5] * t3 - qd[5] * s6 * t9 - s6 * t44;
+  const S t65 = c6 * qd[5] * t9 + c6 * t44 + s6 * t50 - qd[5] * s6 * t3;
+  const S t66 = S(0.0171364731454) * c6 * t64 + S(0.033822) * c6 * qd[5] * t22 + S(0.033822) * s6 * t65 + S(0.111172755531) * t50 - S(0.0171364731454) * qd[5] * s6 * t21 - S(0.017784735) * t51;
+  const S t67 = S(0.1879) * c6 * t58 - S(0.1879) * c6 * qd[5] * t16 - S(0.1879) * qd[5] * s6 * t17 - S(0.1879) * s6 * t57;
+  const S t68 = S(1.219) * t55 + t67;
+  const S t69 = S(0.093) * t68 + S(0.111172755531) * t49 + c5 * t66 - (S(0.09465) * t59 + S(0.1283092286764) * t56) * s5 - c5 * qd[4] * t26 - qd[4] * s5 * t23;
+  const S t70 = S(0.033822) * c6 * t65 + S(0.21942) * t44 - S(0.0171364731454) * c6 * qd[5] * t21 - S(0.0171364731454) * s6 * t64 - S(0.033822) * qd[5] * s6 * t22;
+  const S t71 = c5 * t60 - c5 * qd[4] * t11 - qd[4] * s5 * t19 - s5 * t52;
+  const S t72 = S(0.21942) * t44 + t70 - S(0.093) * t71;
+  const S t73 = S(0.191630813556) * t41 + S(0.24171875) * qd[1] * s2 + c4 * t72 - S(0.39225) * t62 - c4 * qd[3] * t27 - qd[3] * s4 * t30 - s4 * t69;
+  const S t74 = S(0.004095) * t43 + qd[3] * s4 * t27 - c4 * qd[3] * t30 - c4 * t69 - s4 * t72;
+  const S t75 = S(1.219) * t47 + t71;
+  const S t76 = S(1.219) * t54 + t68;
+  const S t77 = c4 * t76 - c4 * qd[3] * t33 - qd[3] * s4 * t34 - s4 * t75;
+  const S t78 = S(2.275) * t45 + t77;
+  const S t79 = qd[3] * s4 * t33 - c4 * qd[3] * t34 - c4 * t75 - s4 * t76;
+  const S t80 = S(2.275) * t46 + t79;
+  const S t81 = c3 * t80 - c3 * qd[2] * t35 - qd[2] * s3 * t36 - s3 * t78;
+  const S t82 = S(0.88490187591) * qd[1] * s2 + c3 * qd[2] * t32 + c3 * t73 + s3 * t74 - S(0.1197) * t81 - S(0.425) * t63 - qd[2] * s3 * t31;
+  const S t83 = c3 * qd[2] * t36 + c3 * t78 + s3 * t80 - qd[2] * s3 * t35;
+  const S t84 = S(0.1197) * t83 + c3 * t74 - S(0.0151074) * c2 * qd[1] - c3 * qd[2] * t31 - qd[2] * s3 * t32 - s3 * t73;
+  const S t85 = (S(1.14018905) * c2 - t37) * qd[1] * s2 + (S(1.14018905) * qd[1] * s2 + t81) * c2 - (S(1.14018905) * c2 * qd[1] + t83) * s2 - (S(1.14018905) * s2 + t39) * c2 * qd[1];
+  const S t86 = qd[1] * s2 * t38 - S(0.13585) * t85 - c2 * qd[1] * t40 - c2 * t82 - s2 * t84;
+  const S t87 = S(9.81) * c2 * c3 - S(9.81) * s2 * s3;
+  const S t88 = S(9.81) * c2 * s3 + S(9.81) * c3 * s2;
+  const S t89 = -c4 * t88 - s4 * t87;
+  const S t90 = -s5 * t89;
+  const S t91 = c5 * t89;
+  const S t92 = c4 * t87 - s4 * t88;
+  const S t93 = c6 * t91 - s6 * t92;
+  const S t94 = c6 * t92 + s6 * t91;
+  const S t95 = -S(0.1879) * c6 * t93 - S(0.1879) * s6 * t94;
+  const S t96 = t95 - S(1.219) * t91;
+  const S t97 = s5 * t96 - S(1.4069) * c5 * t90;
+  const S t98 = S(0.1879) * s6 * t93 - S(0.1879) * c6 * t94;
+  const S t99 = t98 - S(1.219) * t92;
+  const S t100 = S(0.017784735) * c5 * t90 + S(0.093) * t99 - S(0.09465) * s5 * t95;
+  const S t101 = S(1.4069) * s5 * t90 + c5 * t96;
+  const S t102 = -S(0.093) * c4 * t101 - S(0.39225) * t97 - s4 * t100;
+  const S t103 = S(0.093) * s4 * t101 - c4 * t100;
+  const S t104 = t101 - S(1.219) * t89;
+  const S t105 = t99 - S(1.219) * t92;
+  const S t106 = c4 * t105 - S(2.275) * t87 - s4 * t104;
+  const S t107 = -S(2.275) * t88 - c4 * t104 - s4 * t105;
+  const S t108 = c3 * t107 - s3 * t106;
+  const S t109 = c3 * t102 + s3 * t103 - S(0.1197) * t108 - S(0.425) * t97;
+  const S t110 = c3 * t106 + s3 * t107;
+  const S t111 = S(0.1197) * t110 + c3 * t103 - s3 * t102;
+  const S t112 = s5 * t92;
+  const S t113 = -c5 * t92;
+  const S t114 = c6 * t113 - s6 * t89;
+  const S t115 = c6 * t89 + s6 * t113;
+  const S t116 = -S(0.1879) * c6 * t114 - S(0.1879) * s6 * t115;
+  const S t117 = t116 - S(1.219) * t113;
+  const S t118 = s5 * t117 - S(1.4069) * c5 * t112;
+  const S t119 = S(0.1879) * s6 * t114 - S(0.1879) * c6 * t115;
+  const S t120 = t119 - S(1.219) * t89;
+  const S t121 = S(0.017784735) * c5 * t112 + S(0.093) * t120 - S(0.09465) * s5 * t116;
+  const S t122 = S(1.4069) * s5 * t112 + c5 * t117;
+  const S t123 = -S(0.093) * c4 * t122 - S(0.39225) * t118 - s4 * t121;
+  const S t124 = S(0.093) * s4 * t122 - c4 * t121;
+  const S t125 = S(1.219) * t92 + t122;
+  const S t126 = t120 - S(1.219) * t89;
+  const S t127 = c4 * t126 - s4 * t125;
+  const S t128 = S(2.275) * t88 + t127;
+  const S t129 = -S(2.275) * t87 - c4 * t125 - s4 * t126;
+  const S t130 = c3 * t129 - s3 * t128;
+  const S t131 = c3 * t123 + s3 * t124 - S(0.1197) * t130 - S(0.425) * t118;
+  const S t132 = c3 * t128 + s3 * t129;
+  const S t133 = S(0.1197) * t132 + c3 * t124 - s3 * t123;
+  const S t134 = (S(82.33533) * c2 - t110) * c2 + (S(82.33533) * s2 - t108) * s2 - (S(82.33533) * c2 - t130) * c2 - (S(82.33533) * s2 + t132) * s2;
+  const S t135 = s2 * t109 - S(0.13585) * t134 - c2 * t111 - c2 * t131 - s2 * t133;
+  const S t136 = -c2 * qd[0];
+  const S t137 = -qd[0] * s2;
+  const S t138 = c3 * t136 - s3 * t137;
+  const S t139 = -S(0.39225) * t138 - S(0.425) * t136;
+  const S t140 = c3 * t137 + s3 * t136;
+  const S t141 = c4 * t138 - s4 * t140;
+  const S t142 = qd[1] + qd[2];
+  const S t143 = S(0.13585) * qd[0] * s2 - S(9.81) * c2;
+  const S t144 = -S(0.13585) * c2 * qd[0] - S(9.81) * s2;
+  const S t145 = (S(0.1197) * t136 - t144) * s3 + (S(0.1197) * t137 + S(0.425) * qd[1] + t143) * c3;
+  const S t146 = (S(0.1197) * t137 + S(0.425) * qd[1] + t143) * s3 - (S(0.1197) * t136 - t144) * c3;
+  const S t147 = -(S(0.39225) * t142 + t145) * s4 - c4 * t146;
+  const S t148 = s5 * t139 - (S(0.093) * t141 - t147) * c5;
+  const S t149 = -c4 * t140 - s4 * t138;
+  const S t150 = qd[3] + t142;
+  const S t151 = c5 * t150 - s5 * t149;
+  const S t152 = (S(0.39225) * t142 + t145) * c4 - s4 * t146;
+  const S t153 = S(0.093) * t149 + t152;
+  const S t154 = (S(0.09465) * t151 + t148) * c6 - s6 * t153;
+  const S t155 = (S(0.09465) * t151 + t148) * s6 + c6 * t153;
+  const S t156 = S(0.1879) * c6 * t154 + S(0.1879) * s6 * t155;
+  const S t157 = S(1.219) * t148 + t156;
+  const S t158 = (S(0.093) * t141 - t147) * s5 + c5 * t139;
+  const S t159 = c5 * t149 + s5 * t150;
+  const S t160 = t158 - S(0.09465) * t159;
+  const S t161 = S(0.1879) * t160 + S(1.219) * t158;
+  const S t162 = S(1.219) * t139 + c5 * t161 + s5 * t157;
+  const S t163 = S(0.1879) * c6 * t155 - S(0.1879) * s6 * t154;
+  const S t164 = S(1.219) * t153 + t163;
+  const S t165 = qd[4] + t141;
+  const S t166 = c6 * t159 - s6 * t165;
+  const S t167 = c6 * t165 + s6 * t159;
+  const S t168 = S(0.0171364731454) * c6 * t166 + S(0.033822) * s6 * t167 + S(0.111172755531) * t159 - S(0.017784735) * t160;
+  const S t169 = S(0.0171364731454) * qd[5] + S(0.09465) * t156 + S(0.1283092286764) * t151;
+  const S t170 = S(0.093) * t164 + S(0.111172755531) * t149 + c5 * t168 - s5 * t169;
+  const S t171 = S(0.033822) * c6 * t167 + S(0.21942) * t165 - S(0.0171364731454) * s6 * t166;
+  const S t172 = c5 * t157 - s5 * t161;
+  const S t173 = S(0.21942) * t141 + t171 - S(0.093) * t172;
+  const S t174 = S(0.191630813556) * t138 + S(0.24171875) * t136 + c4 * t173 - S(0.39225) * t162 - s4 * t170;
+  const S t175 = S(0.004095) * t140 - c4 * t170 - s4 * t173;
+  const S t176 = S(1.219) * t147 + t172;
+  const S t177 = S(1.219) * t152 + t164;
+  const S t178 = S(0.56875) * t142 + S(2.275) * t145 + c4 * t177 - s4 * t176;
+  const S t179 = S(2.275) * t146 - c4 * t176 - s4 * t177;
+  const S t180 = c3 * t179 - s3 * t178;
+  const S t181 = S(0.24171875) * t138 + S(1.29582375091) * t136 + c3 * t174 + s3 * t175 - S(0.1197) * t180 - S(0.425) * t162;
+  const S t182 = c3 * t178 + s3 * t179;
+  const S t183 = S(0.0151074) * t137 + S(0.1197) * t182 + c3 * t175 - s3 * t174;
+  const S t184 = S(0.39225) * t140 + S(0.425) * t137;
+  const S t185 = S(0.1197) * c3 * t136 - S(0.1197) * s3 * t137 - c3 * t144 - s3 * t143;
+  const S t186 = S(0.1197) * c3 * t137 + S(0.1197) * s3 * t136 + c3 * t143 - s3 * t144;
+  const S t187 = -c4 * t186 - s4 * t185;
+  const S t188 = c5 * t187 + s5 * t184 - S(0.093) * c5 * t149;
+  const S t189 = s5 * t141;
+  const S t190 = c4 * t185 - s4 * t186;
+  const S t191 = t190 - S(0.093) * t141;
+  const S t192 = S(0.09465) * c6 * t189 + c6 * t188 - s6 * t191;
+  const S t193 = S(0.09465) * s6 * t189 + c6 * t191 + s6 * t188;
+  const S t194 = S(0.1879) * c6 * t192 + S(0.1879) * s6 * t193;
+  const S t195 = S(1.219) * t188 + t194;
+  const S t196 = S(0.093) * s5 * t149 + c5 * t184 - s5 * t187;
+  const S t197 = -c5 * t141;
+  const S t198 = t196 - S(0.09465) * t197;
+  const S t199 = S(0.1879) * t198 + S(1.219) * t196;
+  const S t200 = S(1.219) * t184 + c5 * t199 + s5 * t195;
+  const S t201 = S(0.1879) * c6 * t193 - S(0.1879) * s6 * t192;
+  const S t202 = S(1.219) * t191 + t201;
+  const S t203 = c6 * t197 - s6 * t149;
+  const S t204 = c6 * t149 + s6 * t197;
+  const S t205 = S(0.0171364731454) * c6 * t203 + S(0.033822) * s6 * t204 + S(0.111172755531) * t197 - S(0.017784735) * t198;
+  const S t206 = S(0.09465) * t194 + S(0.1283092286764) * t189;
+  const S t207 = S(0.093) * t202 + c5 * t205 - S(0.111172755531) * t141 - s5 * t206;
+  const S t208 = S(0.033822) * c6 * t204 + S(0.21942) * t149 - S(0.0171364731454) * s6 * t203;
+  const S t209 = c5 * t195 - s5 * t199;
+  const S t210 = S(0.21942) * t149 + t208 - S(0.093) * t209;
+  const S t211 = c4 * t210 - S(0.191630813556) * t140 - S(0.24171875) * t137 - S(0.39225) * t200 - s4 * t207;
+  const S t212 = S(0.004095) * t138 - c4 * t207 - s4 * t210;
+  const S t213 = S(1.219) * t187 + t209;
+  const S t214 = S(1.219) * t190 + t202;
+  const S t215 = c4 * t214 - s4 * t213;
+  const S t216 = S(2.275) * t185 + t215;
+  const S t217 = S(2.275) * t186 - c4 * t213 - s4 * t214;
+  const S t218 = c3 * t217 - s3 * t216;
+  const S t219 = c3 * t211 + s3 * t212 - S(0.1197) * t218 - S(0.24171875) * t140 - S(0.425) * t200 - S(1.29582375091) * t137;
+  const S t220 = c3 * t216 + s3 * t217;
+  const S t221 = S(0.0151074) * t136 + S(0.1197) * t220 + c3 * t212 - s3 * t211;
+  const S t222 = (S(8.393) * t143 + t218) * c2 + (S(8.393) * t144 - t220) * s2 - (S(2.35004) * qd[1] + S(8.393) * t143 + t182) * c2 - (S(8.393) * t144 + t180) * s2;
+  const S t223 = s2 * t181 - S(0.13585) * t222 - c2 * t183 - c2 * t219 - s2 * t221;
+  const S t224 = t223 - t135;
+  const S t225 = -S(0.39225) * s4 - S(0.425) * c3 * s4 - S(0.425) * c4 * s3;
+  const S t226 = -s5 * t225;
+  const S t227 = t226 - S(0.09465) * s5;
+  const S t228 = S(0.1879) * t227 + S(1.219) * t226;
+  const S t229 = c5 * t225;
+  const S t230 = S(0.39225) * c4 + S(0.425) * c3 * c4 - S(0.425) * s3 * s4;
+  const S t231 = S(0.09465) * c5 * c6 + c6 * t229 - s6 * t230;
+  const S t232 = S(0.09465) * c5 * s6 + c6 * t230 + s6 * t229;
+  const S t233 = S(0.1879) * c6 * t231 + S(0.1879) * s6 * t232;
+  const S t234 = S(1.219) * t229 + t233;
+  const S t235 = c5 * t228 + s5 * t234;
+  const S t236 = c6 * s5;
+  const S t237 = s5 * s6;
+  const S t238 = S(0.0171364731454) * c6 * t236 + S(0.033822) * s6 * t237 + S(0.111172755531) * s5 - S(0.017784735) * t227;
+  const S t239 = S(0.1879) * c6 * t232 - S(0.1879) * s6 * t231;
+  const S t240 = S(1.219) * t230 + t239;
+  const S t241 = S(0.09465) * t233 + S(0.1283092286764) * c5;
+  const S t242 = S(0.093) * t240 + c5 * t238 - s5 * t241;
+  const S t243 = S(0.033822) * c6 * t237 - S(0.0171364731454) * s6 * t236;
+  const S t244 = c5 * t234 - s5 * t228;
+  const S t245 = t243 - S(0.093) * t244;
+  const S t246 = c4 * t245 - S(0.39225) * t235 - s4 * t242;
+  const S t247 = -c4 * t242 - s4 * t245;
+  const S t248 = S(1.219) * t225 + t244;
+  const S t249 = S(1.219) * t230 + t240;
+  const S t250 = S(0.56875) + S(0.966875) * c3 + c4 * t249 - s4 * t248;
+  const S t251 = S(0.966875) * s3 - c4 * t248 - s4 * t249;
+  const S t252 = c3 * t251 - s3 * t250;
+  const S t253 = c3 * t246 + s3 * t247 - S(0.1197) * t252 - S(0.425) * t235;
+  const S t254 = c3 * t250 + s3 * t251;
+  const S t255 = S(0.1197) * t254 + c3 * t247 - s3 * t246;
+  const S t256 = S(0.425) * qd[2] * s3 * s4 + S(0.425) * qd[3] * s3 * s4 - (S(0.39225) + S(0.425) * c3) * c4 * qd[3] - S(0.425) * c3 * c4 * qd[2];
+  const S t257 = -c5 * qd[4] * t225 - s5 * t256;
+  const S t258 = t257 - S(0.09465) * c5 * qd[4];
+  const S t259 = S(0.1879) * t258 + S(1.219) * t257;
+  const S t260 = c5 * t256 - qd[4] * s5 * t225;
+  const S t261 = -(S(0.39225) + S(0.425) * c3) * qd[3] * s4 - S(0.425) * c3 * qd[2] * s4 - S(0.425) * c4 * qd[2] * s3 - S(0.425) * c4 * qd[3] * s3;
+  const S t262 = c6 * t260 - (S(0.09465) * c5 + t229) * qd[5] * s6 - S(0.09465) * c6 * qd[4] * s5 - c6 * qd[5] * t230 - s6 * t261;
+  const S t263 = (S(0.09465) * c5 + t229) * c6 * qd[5] + c6 * t261 + s6 * t260 - S(0.09465) * qd[4] * s5 * s6 - qd[5] * s6 * t230;
+  const S t264 = S(0.1879) * c6 * qd[5] * t232 + S(0.1879) * c6 * t262 + S(0.1879) * s6 * t263 - S(0.1879) * qd[5] * s6 * t231;
+  const S t265 = S(1.219) * t260 + t264;
+  const S t266 = c5 * qd[4] * t234 + c5 * t259 + s5 * t265 - qd[4] * s5 * t228;
+  const S t267 = c5 * c6 * qd[4] - qd[5] * s5 * s6;
+  const S t268 = c5 * qd[4] * s6 + c6 * qd[5] * s5;
+  const S t269 = S(0.0171364731454) * c6 * t267 + S(0.033822) * c6 * qd[5] * t237 + S(0.033822) * s6 * t268 + S(0.111172755531) * c5 * qd[4] - S(0.0171364731454) * qd[5] * s6 * t236 - S(0.017784735) * t258;
+  const S t270 = S(0.1879) * c6 * t263 - S(0.1879) * c6 * qd[5] * t231 - S(0.1879) * qd[5] * s6 * t232 - S(0.1879) * s6 * t262;
+  const S t271 = S(1.219) * t261 + t270;
+  const S t272 = S(0.09465) * t264 - S(0.1283092286764) * qd[4] * s5;
+  const S t273 = S(0.093) * t271 + c5 * t269 - c5 * qd[4] * t241 - qd[4] * s5 * t238 - s5 * t272;
+  const S t274 = S(0.033822) * c6 * t268 - S(0.0171364731454) * c6 * qd[5] * t236 - S(0.0171364731454) * s6 * t267 - S(0.033822) * qd[5] * s6 * t237;
+  const S t275 = c5 * t265 - c5 * qd[4] * t228 - qd[4] * s5 * t234 - s5 * t259;
+  const S t276 = t274 - S(0.093) * t275;
+  const S t277 = c4 * t276 - S(0.39225) * t266 - c4 * qd[3] * t242 - qd[3] * s4 * t245 - s4 * t273;
+  const S t278 = qd[3] * s4 * t242 - c4 * qd[3] * t245 - c4 * t273 - s4 * t276;
+  const S t279 = S(1.219) * t256 + t275;
+  const S t280 = S(1.219) * t261 + t271;
+  const S t281 = c4 * t280 - c4 * qd[3] * t248 - qd[3] * s4 * t249 - s4 * t279;
+  const S t282 = t281 - S(0.966875) * qd[2] * s3;
+  const S t283 = qd[3] * s4 * t248 - c4 * qd[3] * t249 - c4 * t279 - s4 * t280;
+  const S t284 = S(0.966875) * c3 * qd[2] + t283;
+  const S t285 = c3 * t284 - c3 * qd[2] * t250 - qd[2] * s3 * t251 - s3 * t282;
+  const S t286 = c3 * qd[2] * t247 + c3 * t277 + s3 * t278 - S(0.1197) * t285 - S(0.425) * t266 - qd[2] * s3 * t246;
+  const S t287 = c3 * qd[2] * t251 + c3 * t282 + s3 * t284 - qd[2] * s3 * t250;
+  const S t288 = S(0.1197) * t287 + c3 * t278 - c3 * qd[2] * t246 - qd[2] * s3 * t247 - s3 * t277;
+  const S t289 = c2 * t285 - (S(2.35004) + t254) * c2 * qd[1] - qd[1] * s2 * t252 - s2 * t287;
+  const S t290 = qd[1] * s2 * t253 - S(0.13585) * t289 - c2 * qd[1] * t255 - c2 * t286 - s2 * t288;
+  const S t291 = c3 * t129 - c3 * t106 - s3 * t107 - s3 * t128;
+  const S t292 = c3 * t103 + c3 * t123 + s3 * t124 - S(0.1197) * t291 - S(0.425) * t118 - s3 * t102;
+  const S t293 = c3 * t107 + c3 * t128 + s3 * t129 - s3 * t106;
+  const S t294 = S(0.1197) * t293 + c3 * t124 - c3 * t102 - s3 * t103 - s3 * t123;
+  const S t295 = S(0.13585) * s2 * t293 - S(0.13585) * c2 * t291 - c2 * t292 - s2 * t294;
+  const S t296 = s4 * t146 - c4 * t145;
+  const S t297 = S(0.39225) * s5 * t140 + c5 * t296 - S(0.093) * c5 * t149;
+  const S t298 = -c4 * t146 - s4 * t145;
+  const S t299 = t298 - S(0.093) * t141;
+  const S t300 = S(0.09465) * c6 * t189 + c6 * t297 - s6 * t299;
+  const S t301 = S(0.09465) * s6 * t189 + c6 * t299 + s6 * t297;
+  const S t302 = S(0.1879) * c6 * t300 + S(0.1879) * s6 * t301;
+  const S t303 = S(1.219) * t297 + t302;
+  const S t304 = S(0.093) * s5 * t149 + S(0.39225) * c5 * t140 - s5 * t296;
+  const S t305 = t304 - S(0.09465) * t197;
+  const S t306 = S(0.1879) * t305 + S(1.219) * t304;
+  const S t307 = S(0.47815275) * t140 + c5 * t306 + s5 * t303;
+  const S t308 = S(0.1879) * c6 * t301 - S(0.1879) * s6 * t300;
+  const S t309 = S(1.219) * t299 + t308;
+  const S t310 = S(0.0171364731454) * c6 * t203 + S(0.033822) * s6 * t204 + S(0.111172755531) * t197 - S(0.017784735) * t305;
+  const S t311 = S(0.09465) * t302 + S(0.1283092286764) * t189;
+  const S t312 = S(0.093) * t309 + c5 * t310 - S(0.111172755531) * t141 - s5 * t311;
+  const S t313 = c5 * t303 - s5 * t306;
+  const S t314 = S(0.21942) * t149 + t208 - S(0.093) * t313;
+  const S t315 = c4 * t314 - S(0.191630813556) * t140 - S(0.39225) * t307 - s4 * t312;
+  const S t316 = S(0.004095) * t138 - c4 * t312 - s4 * t314;
+  const S t317 = S(1.219) * t296 + t313;
+  const S t318 = S(1.219) * t298 + t309;
+  const S t319 = c4 * t318 - s4 * t317;
+  const S t320 = t319 - S(2.275) * t146;
+  const S t321 = S(2.275) * t145 - c4 * t317 - s4 * t318;
+  const S t322 = c3 * t321 - c3 * t178 - s3 * t179 - s3 * t320;
+  const S t323 = c3 * t175 + c3 * t315 + s3 * t316 - S(0.1197) * t322 - S(0.24171875) * t140 - S(0.425) * t307 - s3 * t174;
+  const S t324 = c3 * t179 + c3 * t320 + s3 * t321 - s3 * t178;
+  const S t325 = S(0.1197) * t324 + c3 * t316 - c3 * t174 - s3 * t175 - s3 * t315;
+  const S t326 = S(0.13585) * s2 * t324 - S(0.13585) * c2 * t322 - c2 * t323 - s2 * t325;
+  const S t327 = t326 - t295;
+  const S t328 = S(0.39225) * s4 * s5;
+  const S t329 = t328 - S(0.09465) * s5;
+  const S t330 = S(0.1879) * t329 + S(1.219) * t328;
+  const S t331 = -S(0.39225) * c5 * s4;
+  const S t332 = S(0.09465) * c5 * c6 + c6 * t331 - S(0.39225) * c4 * s6;
+  const S t333 = S(0.09465) * c5 * s6 + S(0.39225) * c4 * c6 + s6 * t331;
+  const S t334 = S(0.1879) * c6 * t332 + S(0.1879) * s6 * t333;
+  const S t335 = S(1.219) * t331 + t334;
+  const S t336 = c5 * t330 + s5 * t335;
+  const S t337 = S(0.0171364731454) * c6 * t236 + S(0.033822) * s6 * t237 + S(0.111172755531) * s5 - S(0.017784735) * t329;
+  const S t338 = S(0.1879) * c6 * t333 - S(0.1879) * s6 * t332;
+  const S t339 = S(0.47815275) * c4 + t338;
+  const S t340 = S(0.09465) * t334 + S(0.1283092286764) * c5;
+  const S t341 = S(0.093) * t339 + c5 * t337 - s5 * t340;
+  const S t342 = c5 * t335 - s5 * t330;
+  const S t343 = t243 - S(0.093) * t342;
+  const S t344 = c4 * t343 - S(0.39225) * t336 - s4 * t341;
+  const S t345 = -c4 * t341 - s4 * t343;
+  const S t346 = t342 - S(0.47815275) * s4;
+  const S t347 = S(0.47815275) * c4 + t339;
+  const S t348 = S(0.56875) + c4 * t347 - s4 * t346;
+  const S t349 = -c4 * t346 - s4 * t347;
+  const S t350 = c3 * t349 - s3 * t348;
+  const S t351 = c3 * t344 + s3 * t345 - S(0.1197) * t350 - S(0.425) * t336;
+  const S t352 = c3 * t348 + s3 * t349;
+  const S t353 = S(0.1197) * t352 + c3 * t345 - s3 * t344;
+  const S t354 = S(0.39225) * c4 * qd[3] * s5 + S(0.39225) * c5 * qd[4] * s4;
+  const S t355 = t354 - S(0.09465) * c5 * qd[4];
+  const S t356 = S(0.1879) * t355 + S(1.219) * t354;
+  const S t357 = S(0.39225) * qd[4] * s4 * s5 - S(0.39225) * c4 * c5 * qd[3];
+  const S t358 = S(0.39225) * qd[3] * s4 * s6 + c6 * t357 - (S(0.09465) * c5 + t331) * qd[5] * s6 - S(0.09465) * c6 * qd[4] * s5 - S(0.39225) * c4 * c6 * qd[5];
+  const S t359 = (S(0.09465) * c5 + t331) * c6 * qd[5] + s6 * t357 - S(0.09465) * qd[4] * s5 * s6 - S(0.39225) * c4 * qd[5] * s6 - S(0.39225) * c6 * qd[3] * s4;
+  const S t360 = S(0.1879) * c6 * qd[5] * t333 + S(0.1879) * c6 * t358 + S(0.1879) * s6 * t359 - S(0.1879) * qd[5] * s6 * t332;
+  const S t361 = S(1.219) * t357 + t360;
+  const S t362 = c5 * qd[4] * t335 + c5 * t356 + s5 * t361 - qd[4] * s5 * t330;
+  const S t363 = S(0.0171364731454) * c6 * t267 + S(0.033822) * c6 * qd[5] * t237 + S(0.033822) * s6 * t268 + S(0.111172755531) * c5 * qd[4] - S(0.0171364731454) * qd[5] * s6 * t236 - S(0.017784735) * t355;
+  const S t364 = S(0.1879) * c6 * t359 - S(0.1879) * c6 * qd[5] * t332 - S(0.1879) * qd[5] * s6 * t333 - S(0.1879) * s6 * t358;
+  const S t365 = t364 - S(0.47815275) * qd[3] * s4;
+  const S t366 = S(0.09465) * t360 - S(0.1283092286764) * qd[4] * s5;
+  const S t367 = S(0.093) * t365 + c5 * t363 - c5 * qd[4] * t340 - qd[4] * s5 * t337 - s5 * t366;
+  const S t368 = c5 * t361 - c5 * qd[4] * t330 - qd[4] * s5 * t335 - s5 * t356;
+  const S t369 = t274 - S(0.093) * t368;
+  const S t370 = c4 * t369 - S(0.39225) * t362 - c4 * qd[3] * t341 - qd[3] * s4 * t343 - s4 * t367;
+  const S t371 = qd[3] * s4 * t341 - c4 * qd[3] * t343 - c4 * t367 - s4 * t369;
+  const S t372 = t368 - S(0.47815275) * c4 * qd[3];
+  const S t373 = t365 - S(0.47815275) * qd[3] * s4;
+  const S t374 = c4 * t373 - c4 * qd[3] * t346 - qd[3] * s4 * t347 - s4 * t372;
+  const S t375 = qd[3] * s4 * t346 - c4 * qd[3] * t347 - c4 * t372 - s4 * t373;
+  const S t376 = c3 * t375 - c3 * qd[2] * t348 - qd[2] * s3 * t349 - s3 * t374;
+  const S t377 = c3 * qd[2] * t345 + c3 * t370 + s3 * t371 - S(0.1197) * t376 - S(0.425) * t362 - qd[2] * s3 * t344;
+  const S t378 = c3 * qd[2] * t349 + c3 * t374 + s3 * t375 - qd[2] * s3 * t348;
+  const S t379 = S(0.1197) * t378 + c3 * t371 - c3 * qd[2] * t344 - qd[2] * s3 * t345 - s3 * t370;
+  const S t380 = c2 * t376 - c2 * qd[1] * t352 - qd[1] * s2 * t350 - s2 * t378;
+  const S t381 = qd[1] * s2 * t351 - S(0.13585) * t380 - c2 * qd[1] * t353 - c2 * t377 - s2 * t379;
+  const S t382 = S(0.093) * s4 * t101 - S(0.093) * c4 * t122 - S(0.39225) * t118 - c4 * t100 - s4 * t121;
+  const S t383 = S(0.093) * c4 * t101 + S(0.093) * s4 * t122 + s4 * t100 - c4 * t121;
+  const S t384 = c4 * t126 - c4 * t104 - s4 * t105 - s4 * t125;
+  const S t385 = s4 * t104 - c4 * t105 - c4 * t125 - s4 * t126;
+  const S t386 = c3 * t385 - s3 * t384;
+  const S t387 = c3 * t382 + s3 * t383 - S(0.1197) * t386 - S(0.425) * t118;
+  const S t388 = c3 * t384 + s3 * t385;
+  const S t389 = S(0.1197) * t388 + c3 * t383 - s3 * t382;
+  const S t390 = S(0.13585) * s2 * t388 - S(0.13585) * c2 * t386 - c2 * t387 - s2 * t389;
+  const S t391 = -S(0.093) * c5 * t149 - c5 * t152;
+  const S t392 = t147 - S(0.093) * t141;
+  const S t393 = S(0.09465) * c6 * t189 + c6 * t391 - s6 * t392;
+  const S t394 = S(0.09465) * s6 * t189 + c6 * t392 + s6 * t391;
+  const S t395 = S(0.1879) * c6 * t393 + S(0.1879) * s6 * t394;
+  const S t396 = S(1.219) * t391 + t395;
+  const S t397 = S(0.093) * s5 * t149 + s5 * t152;
+  const S t398 = t397 - S(0.09465) * t197;
+  const S t399 = S(0.1879) * t398 + S(1.219) * t397;
+  const S t400 = c5 * t399 + s5 * t396;
+  const S t401 = S(0.1879) * c6 * t394 - S(0.1879) * s6 * t393;
+  const S t402 = S(1.219) * t392 + t401;
+  const S t403 = S(0.0171364731454) * c6 * t203 + S(0.033822) * s6 * t204 + S(0.111172755531) * t197 - S(0.017784735) * t398;
+  const S t404 = S(0.09465) * t395 + S(0.1283092286764) * t189;
+  const S t405 = S(0.093) * t402 + c5 * t403 - S(0.111172755531) * t141 - s5 * t404;
+  const S t406 = c5 * t396 - s5 * t399;
+  const S t407 = S(0.21942) * t149 + t208 - S(0.093) * t406;
+  const S t408 = c4 * t407 - S(0.39225) * t400 - c4 * t170 - s4 * t173 - s4 * t405;
+  const S t409 = s4 * t170 - c4 * t173 - c4 * t405 - s4 * t407;
+  const S t410 = t406 - S(1.219) * t152;
+  const S t411 = S(1.219) * t147 + t402;
+  const S t412 = c4 * t411 - c4 * t176 - s4 * t177 - s4 * t410;
+  const S t413 = s4 * t176 - c4 * t177 - c4 * t410 - s4 * t411;
+  const S t414 = c3 * t413 - s3 * t412;
+  const S t415 = c3 * t408 + s3 * t409 - S(0.1197) * t414 - S(0.425) * t400;
+  const S t416 = c3 * t412 + s3 * t413;
+  const S t417 = S(0.1197) * t416 + c3 * t409 - s3 * t408;
+  const S t418 = S(0.13585) * s2 * t416 - S(0.13585) * c2 * t414 - c2 * t415 - s2 * t417;
+  const S t419 = t418 - t390;
+  const S t420 = S(0.09465) * c5 * c6;
+  const S t421 = S(0.09465) * c5 * s6;
+  const S t422 = S(0.1879) * c6 * t420 + S(0.1879) * s6 * t421;
+  const S t423 = s5 * t422 - S(0.017784735) * c5 * s5;
+  const S t424 = S(0.1879) * c6 * t421 - S(0.1879) * s6 * t420;
+  const S t425 = S(0.017784735) * s5 * s5 + c5 * t422;
+  const S t426 = -c4 * t425 - s4 * t424;
+  const S t427 = c4 * t424 - s4 * t425;
+  const S t428 = c3 * t426 - s3 * t427;
+  const S t429 = S(0.0171364731454) * c6 * t236 + S(0.033822) * s6 * t237 + S(0.11285608069875) * s5;
+  const S t430 = S(0.09465) * t422 + S(0.1283092286764) * c5;
+  const S t431 = S(0.093) * t424 + c5 * t429 - s5 * t430;
+  const S t432 = t243 - S(0.093) * t425;
+  const S t433 = c4 * t432 - S(0.39225) * t423 - s4 * t431;
+  const S t434 = -c4 * t431 - s4 * t432;
+  const S t435 = c3 * t433 + s3 * t434 - S(0.1197) * t428 - S(0.425) * t423;
+  const S t436 = c3 * t427 + s3 * t426;
+  const S t437 = S(0.1197) * t436 + c3 * t434 - s3 * t433;
+  const S t438 = -S(0.09465) * c5 * qd[5] * s6 - S(0.09465) * c6 * qd[4] * s5;
+  const S t439 = S(0.09465) * c5 * c6 * qd[5] - S(0.09465) * qd[4] * s5 * s6;
+  const S t440 = S(0.1879) * c6 * qd[5] * t421 + S(0.1879) * c6 * t438 + S(0.1879) * s6 * t439 - S(0.1879) * qd[5] * s6 * t420;
+  const S t441 = S(0.017784735) * qd[4] * s5 * s5 + s5 * t440 - (S(0.017784735) * c5 - t422) * c5 * qd[4];
+  const S t442 = S(0.1879) * c6 * t439 - S(0.1879) * c6 * qd[5] * t420 - S(0.1879) * qd[5] * s6 * t421 - S(0.1879) * s6 * t438;
+  const S t443 = S(0.03556947) * c5 * qd[4] * s5 + c5 * t440 - qd[4] * s5 * t422;
+  const S t444 = qd[3] * s4 * t425 - c4 * qd[3] * t424 - c4 * t443 - s4 * t442;
+  const S t445 = c4 * t442 - c4 * qd[3] * t425 - qd[3] * s4 * t424 - s4 * t443;
+  const S t446 = c3 * t444 - c3 * qd[2] * t427 - qd[2] * s3 * t426 - s3 * t445;
+  const S t447 = S(0.0171364731454) * c6 * t267 + S(0.033822) * c6 * qd[5] * t237 + S(0.033822) * s6 * t268 + S(0.11285608069875) * c5 * qd[4] - S(0.0171364731454) * qd[5] * s6 * t236;
+  const S t448 = S(0.09465) * t440 - S(0.1283092286764) * qd[4] * s5;
+  const S t449 = S(0.093) * t442 + c5 * t447 - c5 * qd[4] * t430 - qd[4] * s5 * t429 - s5 * t448;
+  const S t450 = t274 - S(0.093) * t443;
+  const S t451 = c4 * t450 - S(0.39225) * t441 - c4 * qd[3] * t431 - qd[3] * s4 * t432 - s4 * t449;
+  const S t452 = qd[3] * s4 * t431 - c4 * qd[3] * t432 - c4 * t449 - s4 * t450;
+  const S t453 = c3 * qd[2] * t434 + c3 * t451 + s3 * t452 - S(0.1197) * t446 - S(0.425) * t441 - qd[2] * s3 * t433;
+  const S t454 = c3 * qd[2] * t426 + c3 * t445 + s3 * t444 - qd[2] * s3 * t427;
+  const S t455 = S(0.1197) * t454 + c3 * t452 - c3 * qd[2] * t433 - qd[2] * s3 * t434 - s3 * t451;
+  const S t456 = c2 * t446 - c2 * qd[1] * t436 - qd[1] * s2 * t428 - s2 * t454;
+  const S t457 = qd[1] * s2 * t435 - S(0.13585) * t456 - c2 * qd[1] * t437 - c2 * t453 - s2 * t455;
+  const S t458 = c6 * t90;
+  const S t459 = s6 * t90;
+  const S t460 = -S(0.1879) * c6 * t458 - S(0.1879) * s6 * t459;
+  const S t461 = t460 - S(1.219) * t90;
+  const S t462 = S(1.4069) * c5 * t91 + S(1.4069) * s5 * t90 + c5 * t96 + s5 * t461;
+  const S t463 = S(0.1879) * s6 * t458 - S(0.1879) * c6 * t459;
+  const S t464 = S(0.093) * t463 - S(0.017784735) * c5 * t91 - S(0.017784735) * s5 * t90 - S(0.09465) * c5 * t95 - S(0.09465) * s5 * t460;
+  const S t465 = S(1.4069) * c5 * t90 + c5 * t461 - S(1.4069) * s5 * t91 - s5 * t96;
+  const S t466 = -S(0.093) * c4 * t465 - S(0.39225) * t462 - s4 * t464;
+  const S t467 = S(0.093) * s4 * t465 - c4 * t464;
+  const S t468 = c4 * t463 - s4 * t465;
+  const S t469 = -c4 * t465 - s4 * t463;
+  const S t470 = c3 * t469 - s3 * t468;
+  const S t471 = c3 * t466 + s3 * t467 - S(0.1197) * t470 - S(0.425) * t462;
+  const S t472 = c3 * t468 + s3 * t469;
+  const S t473 = S(0.1197) * t472 + c3 * t467 - s3 * t466;
+  const S t474 = S(0.13585) * s2 * t472 - S(0.13585) * c2 * t470 - c2 * t471 - s2 * t473;
+  const S t475 = c6 * t158 - S(0.09465) * c6 * t159;
+  const S t476 = s6 * t158 - S(0.09465) * s6 * t159;
+  const S t477 = S(0.1879) * c6 * t475 + S(0.1879) * s6 * t476;
+  const S t478 = S(1.219) * t158 + t477;
+  const S t479 = -S(0.09465) * t151 - t148;
+  const S t480 = S(0.1879) * t479 - S(1.219) * t148;
+  const S t481 = c5 * t157 + c5 * t480 + s5 * t478 - s5 * t161;
+  const S t482 = S(0.1879) * c6 * t476 - S(0.1879) * s6 * t475;
+  const S t483 = c6 * t151;
+  const S t484 = s6 * t151;
+  const S t485 = S(0.0171364731454) * c6 * t483 + S(0.033822) * s6 * t484 + S(0.111172755531) * t151 - S(0.017784735) * t479;
+  const S t486 = S(0.09465) * t477 - S(0.1283092286764) * t159;
+  const S t487 = S(0.093) * t482 + c5 * t485 - c5 * t169 - s5 * t168 - s5 * t486;
+  const S t488 = S(0.033822) * c6 * t484 - S(0.0171364731454) * s6 * t483;
+  const S t489 = c5 * t478 - c5 * t161 - s5 * t157 - s5 * t480;
+  const S t490 = t488 - S(0.093) * t489;
+  const S t491 = c4 * t490 - S(0.39225) * t481 - s4 * t487;
+  const S t492 = -c4 * t487 - s4 * t490;
+  const S t493 = c4 * t482 - s4 * t489;
+  const S t494 = -c4 * t489 - s4 * t482;
+  const S t495 = c3 * t494 - s3 * t493;
+  const S t496 = c3 * t491 + s3 * t492 - S(0.1197) * t495 - S(0.425) * t481;
+  const S t497 = c3 * t493 + s3 * t494;
+  const S t498 = S(0.1197) * t497 + c3 * t492 - s3 * t491;
+  const S t499 = S(0.13585) * s2 * t497 - S(0.13585) * c2 * t495 - c2 * t496 - s2 * t498;
+  const S t500 = t499 - t474;
+  const S t501 = S(0.0171364731454) * s6 * s6 + S(0.033822) * c6 * c6 + S(0.21942);
+  const S t502 = S(0.0166855268546) * c6 * s6;
+  const S t503 = c5 * t502;
+  const S t504 = -c4 * t503 - s4 * t501;
+  const S t505 = c4 * t501 - s4 * t503;
+  const S t506 = -S(0.0333710537092) * c6 * qd[5] * s6;
+  const S t507 = S(0.0166855268546) * c6 * c6 * qd[5] - S(0.0166855268546) * qd[5] * s6 * s6;
+  const S t508 = c5 * t507 - qd[4] * s5 * t502;
+  const S t509 = qd[3] * s4 * t503 - c4 * qd[3] * t501 - c4 * t508 - s4 * t506;
+  const S t510 = c4 * t506 - c4 * qd[3] * t503 - qd[3] * s4 * t501 - s4 * t508;
+  const S t511 = c3 * t509 - c3 * qd[2] * t505 - qd[2] * s3 * t504 - s3 * t510;
+  const S t512 = c3 * qd[2] * t504 + c3 * t510 + s3 * t509 - qd[2] * s3 * t505;
+  const S t513 = (c3 * t505 + s3 * t504) * qd[1] * s2 - (c3 * t504 - s3 * t505) * c2 * qd[1] - c2 * t512 - s2 * t511;
+  const S t514 = S(0.0166855268546) * c6 * t166 - S(0.0166855268546) * s6 * t167;
+  const S t515 = S(0.0166855268546) * c6 * t167 + S(0.0166855268546) * s6 * t166;
+  const S t516 = c5 * t515;
+  const S t517 = c4 * t514 - s4 * t516;
+  const S t518 = -c4 * t516 - s4 * t514;
+  const S t519 = -(c3 * t517 + s3 * t518) * c2 - (c3 * t518 - s3 * t517) * s2;
+  const S t520 = S(0.0171364731454) * c4 * s5;
+  const S t521 = S(0.0171364731454) * s4 * s5;
+  const S t522 = S(0.0171364731454) * c4 * c5 * qd[4] - S(0.0171364731454) * qd[3] * s4 * s5;
+  const S t523 = S(0.0171364731454) * c4 * qd[3] * s5 + S(0.0171364731454) * c5 * qd[4] * s4;
+  const S t524 = c3 * t522 - c3 * qd[2] * t521 - qd[2] * s3 * t520 - s3 * t523;
+  const S t525 = c3 * qd[2] * t520 + c3 * t523 + s3 * t522 - qd[2] * s3 * t521;
+  const S t526 = (c3 * t521 + s3 * t520) * qd[1] * s2 - (c3 * t520 - s3 * t521) * c2 * qd[1] - c2 * t525 - s2 * t524;
+  const S t527 = c5 * qd[4] * t238 + c5 * t272 + s5 * t269 - qd[4] * s5 * t241;
+  const S t528 = S(0.39225) * t281 + t527 - S(0.24171875) * qd[2] * s3;
+  const S t529 = S(0.017784735) * s5 * t112 + S(0.09465) * c5 * t116;
+  const S t530 = S(0.39225) * t127 + S(0.56875) * t88 + t529;
+  const S t531 = c5 * t311 + s5 * t310;
+  const S t532 = S(0.39225) * t319 + S(0.425) * t324 + t531 - S(0.56875) * t146;
+  const S t533 = t532 - S(0.425) * t293 - t530;
+  const S t534 = c5 * t206 + s5 * t205;
+  const S t535 = S(0.39225) * t215 + S(0.56875) * t185 + t534 - t530;
+  const S t536 = c5 * qd[4] * t337 + c5 * t366 + s5 * t363 - qd[4] * s5 * t340;
+  const S t537 = S(0.39225) * t374 + t536;
+  const S t538 = S(0.425) * t378 + t537;
+  const S t539 = S(0.39225) * t384 + t529;
+  const S t540 = S(0.39225) * t412 + c5 * t404 + s5 * t403;
+  const S t541 = S(0.425) * t416 + t540 - S(0.425) * t388 - t539;
+  const S t542 = t534 - t529;
+  const S t543 = c5 * qd[4] * t429 + c5 * t448 + s5 * t447 - qd[4] * s5 * t430;
+  const S t544 = S(0.39225) * t445 + t543;
+  const S t545 = S(0.425) * t454 + t544;
+  const S t546 = S(0.017784735) * c5 * t90 + S(0.09465) * c5 * t460 - S(0.017784735) * s5 * t91 - S(0.09465) * s5 * t95;
+  const S t547 = S(0.39225) * t468 + t546;
+  const S t548 = c5 * t168 + c5 * t486 + s5 * t485 - s5 * t169;
+  const S t549 = S(0.39225) * t493 + t548;
+  const S t550 = S(0.425) * t497 + t549 - S(0.425) * t472 - t547;
+  const S t551 = c5 * qd[4] * t502 + s5 * t507;
+  const S t552 = s5 * t515;
+  const S t553 = -S(0.0171364731454) * qd[4] * s5;
+  const S t554 = S(0.5) * t552 + S(0.5) * t553 - S(0.0085682365727) * t189;
+  const S t555 = t540 - t539;
+  const S t556 = t531 - t529;
+  const S t557 = t549 - t547;
+  const S t558 = t548 - t546;
+  const S t559 = S(0.0085682365727) * t159 + S(0.5) * t514;
+  const S t560 = S(0.0085682365727) * t189 + S(0.5) * t553 - S(0.5) * t552;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t82;
-  C(0, 1) = S(0.5) * t192;
-  C(0, 2) = S(0.5) * t242;
-  C(0, 3) = S(0.5) * t285;
-  C(0, 4) = S(0.5) * t314;
-  C(0, 5) = S(0.5) * t326;
-  C(1, 0) = S(0.5) * s2 * t328 + S(0.5) * t331 - S(0.5) * c2 * t327;
-  C(1, 1) = S(0.5) * t335 - S(0.5) * t332;
-  C(1, 2) = S(0.5) * t339 - S(0.5) * t336;
-  C(1, 3) = S(0.5) * t343 - S(0.5) * t340;
-  C(1, 4) = S(0.5) * t347 - S(0.5) * t344;
-  C(1, 5) = S(0.5) * t349 - S(0.5) * t348;
-  C(2, 0) = S(0.5) * s3 * t351 + S(0.5) * t330 - S(0.5) * c3 * t350;
-  C(2, 1) = S(0.5) * s3 * t353 + S(0.5) * t334 - S(0.5) * c3 * t352;
-  C(2, 2) = S(0.5) * s3 * t355 + S(0.5) * t338 - S(0.5) * c3 * t354;
-  C(2, 3) = S(0.5) * s3 * t357 + S(0.5) * t342 - S(0.5) * c3 * t356;
-  C(2, 4) = S(0.5) * t346 - S(0.5) * t358;
-  C(2, 5) = S(0.5) * t349 - S(0.5) * t359;
-  C(3, 0) = S(0.5) * s4 * t361 + S(0.5) * t329 - S(0.5) * c4 * t360;
-  C(3, 1) = S(0.5) * s4 * t363 + S(0.5) * t333 - S(0.5) * c4 * t362;
-  C(3, 2) = S(0.5) * s4 * t365 + S(0.5) * t337 - S(0.5) * c4 * t364;
-  C(3, 3) = S(0.5) * s4 * t367 + S(0.5) * t341 - S(0.5) * c4 * t366;
-  C(3, 4) = S(0.5) * t345 - S(0.5) * t368;
-  C(3, 5) = S(0.5) * t349 - S(0.5) * t369;
-  C(4, 0) = S(0.5) * s5 * t371 + S(0.5) * t48 - S(0.5) * c5 * t370;
-  C(4, 1) = S(0.5) * s5 * t373 + S(0.5) * t160 - S(0.5) * c5 * t372;
-  C(4, 2) = S(0.5) * s5 * t375 + S(0.5) * t160 - S(0.5) * c5 * t374;
-  C(4, 3) = S(0.5) * s5 * t377 + S(0.5) * t160 - S(0.5) * c5 * t376;
-  C(4, 4) = S(0.5) * t295 - S(0.5) * t378;
-  C(4, 5) = S(0.5) * t319 - S(0.5) * t379;
-  C(5, 0) = S(0.5) * t382;
-  C(5, 1) = S(0.5) * t385;
-  C(5, 2) = S(0.5) * t388;
-  C(5, 3) = S(0.5) * t391;
-  C(5, 4) = S(0.5) * t394;
+  C(0, 0) = S(0.5) * t86;
+  C(0, 1) = S(0.5) * t224 + S(0.5) * t290;
+  C(0, 2) = S(0.5) * t327 + S(0.5) * t381;
+  C(0, 3) = S(0.5) * t419 + S(0.5) * t457;
+  C(0, 4) = S(0.5) * t500 + S(0.5) * t513;
+  C(0, 5) = S(0.5) * t519 + S(0.5) * t526;
+  C(1, 0) = S(0.5) * t290 - S(0.5) * t224;
+  C(1, 1) = S(0.2125) * t287 + S(0.5) * t528;
+  C(1, 2) = S(0.5) * t533 + S(0.5) * t538 - S(0.5) * t535;
+  C(1, 3) = S(0.5) * t541 + S(0.5) * t545 - S(0.5) * t542;
+  C(1, 4) = S(0.5) * t550 + S(0.5) * t551 - S(0.5) * t208;
+  C(1, 5) = t554;
+  C(2, 0) = S(0.5) * t381 - S(0.5) * t327;
+  C(2, 1) = S(0.5) * t535 + S(0.5) * t538 - S(0.5) * t533;
+  C(2, 2) = S(0.5) * t537;
+  C(2, 3) = S(0.5) * t544 + S(0.5) * t555 - S(0.5) * t556;
+  C(2, 4) = S(0.5) * t551 + S(0.5) * t557 - S(0.5) * t208;
+  C(2, 5) = t554;
+  C(3, 0) = S(0.5) * t457 - S(0.5) * t419;
+  C(3, 1) = S(0.5) * t542 + S(0.5) * t545 - S(0.5) * t541;
+  C(3, 2) = S(0.5) * t544 + S(0.5) * t556 - S(0.5) * t555;
+  C(3, 3) = S(0.5) * t543;
+  C(3, 4) = S(0.5) * t551 + S(0.5) * t558 - S(0.5) * t208;
+  C(3, 5) = t554;
+  C(4, 0) = S(0.5) * t513 - S(0.5) * t500;
+  C(4, 1) = S(0.5) * t208 + S(0.5) * t551 - S(0.5) * t550;
+  C(4, 2) = S(0.5) * t208 + S(0.5) * t551 - S(0.5) * t557;
+  C(4, 3) = S(0.5) * t208 + S(0.5) * t551 - S(0.5) * t558;
+  C(4, 4) = S(0.5) * t506;
+  C(4, 5) = t559;
+  C(5, 0) = S(0.5) * t526 - S(0.5) * t519;
+  C(5, 1) = t560;
+  C(5, 2) = t560;
+  C(5, 3) = t560;
+  C(5, 4) = -t559;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1011,8 +1179,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1155,8 +1323,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1475,8 +1643,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1533,8 +1701,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.00333) * qd[0] * qd[0] + t13 + t20 + t27 + t34 + t5);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1554,8 +1722,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(S(10.57713991047) - S(0.1879) * t4 - S(0.56875) * t1 - S(2.275) * t0 - S(2.438) * t2 - S(23.0538924) * s2);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -1563,8 +1731,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1699,8 +1867,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2000,8 +2168,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2135,50 +2303,50 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t109 = c4 * t105 - s4 * t106;
   const S t110 = S(0.39225) * t28 + S(0.425) * t10;
   const S t111 = S(1.219) * t108 * t19 + S(1.219) * t110 + S(1.219) * t16 * t18 + S(1.219) * t17 * t19 - S(1.219) * t109 * t18;
-  const S t112 = S(0.39225) * t9 + S(0.425) * t2;
-  const S t113 = S(0.093) * s5 * t18 + c5 * t112 - s5 * t108;
-  const S t114 = t109 - S(0.093) * t19;
-  const S t115 = s5 * t19;
+  const S t112 = s5 * t19;
+  const S t113 = S(0.39225) * t9 + S(0.425) * t2;
+  const S t114 = S(0.093) * s5 * t18 + c5 * t113 - s5 * t108;
+  const S t115 = t109 - S(0.093) * t19;
   const S t116 = S(0.1197) * c3 * t3 - S(0.1197) * s3 * t10 - c3 * t32 - s3 * t31;
   const S t117 = t116 - qd[2] * t106;
   const S t118 = S(0.1197) * c3 * t10 + S(0.1197) * s3 * t3 + c3 * t31 - s3 * t32;
   const S t119 = qd[2] * t105 + t118;
   const S t120 = -c4 * t119 - qd[3] * t109 - s4 * t117;
   const S t121 = c5 * t120 + s5 * t110 - S(0.093) * c5 * t48;
-  const S t122 = qd[4] * t113 + t121;
-  const S t123 = S(1.219) * t114 * t26 + S(1.219) * t115 * t24 + S(1.219) * t122 - S(1.219) * t113 * t27 - S(1.219) * t18 * t23;
+  const S t122 = qd[4] * t114 + t121;
+  const S t123 = S(1.219) * t112 * t24 + S(1.219) * t115 * t26 + S(1.219) * t122 - S(1.219) * t114 * t27 - S(1.219) * t18 * t23;
   const S t124 = -c5 * t19;
   const S t125 = c6 * t18 + s6 * t124;
-  const S t126 = t113 - S(0.09465) * t124;
-  const S t127 = c5 * t108 + s5 * t112 - S(0.093) * c5 * t18;
-  const S t128 = S(0.09465) * s6 * t115 + c6 * t114 + s6 * t127;
+  const S t126 = t114 - S(0.09465) * t124;
+  const S t127 = c5 * t108 + s5 * t113 - S(0.093) * c5 * t18;
+  const S t128 = S(0.09465) * s6 * t112 + c6 * t115 + s6 * t127;
   const S t129 = c4 * t117 + qd[3] * t108 - s4 * t119;
   const S t130 = t129 - S(0.093) * t29;
   const S t131 = s5 * t29 - qd[4] * t124;
   const S t132 = S(0.09465) * c6 * t131 + c6 * t122 - s6 * t130;
-  const S t133 = S(0.1879) * t115 * t45 + S(0.1879) * t128 * t46 + S(0.1879) * t132 - S(0.1879) * qd[5] * t128 - S(0.1879) * t125 * t43 - S(0.1879) * t126 * t47;
+  const S t133 = S(0.1879) * t112 * t45 + S(0.1879) * t128 * t46 + S(0.1879) * t132 - S(0.1879) * qd[5] * t128 - S(0.1879) * t125 * t43 - S(0.1879) * t126 * t47;
   const S t134 = c6 * t124 - s6 * t18;
-  const S t135 = S(0.09465) * c6 * t115 + c6 * t127 - s6 * t114;
+  const S t135 = S(0.09465) * c6 * t112 + c6 * t127 - s6 * t115;
   const S t136 = S(0.09465) * s6 * t131 + c6 * t130 + s6 * t122;
-  const S t137 = S(0.1879) * qd[5] * t135 + S(0.1879) * t126 * t57 + S(0.1879) * t134 * t43 + S(0.1879) * t136 - S(0.1879) * t115 * t56 - S(0.1879) * t135 * t46;
+  const S t137 = S(0.1879) * qd[5] * t135 + S(0.1879) * t126 * t57 + S(0.1879) * t134 * t43 + S(0.1879) * t136 - S(0.1879) * t112 * t56 - S(0.1879) * t135 * t46;
   const S t138 = c6 * t133 + s6 * t137;
   const S t139 = t123 + t138;
   const S t140 = S(0.093) * s5 * t48 + c5 * t110 - s5 * t120;
   const S t141 = t140 - qd[4] * t127;
-  const S t142 = S(1.219) * t127 * t27 + S(1.219) * t141 + S(1.219) * t18 * t44 - S(1.219) * t114 * t42 - S(1.219) * t124 * t24;
-  const S t143 = qd[4] * t115 - c5 * t29;
+  const S t142 = S(1.219) * t127 * t27 + S(1.219) * t141 + S(1.219) * t18 * t44 - S(1.219) * t115 * t42 - S(1.219) * t124 * t24;
+  const S t143 = qd[4] * t112 - c5 * t29;
   const S t144 = S(0.1879) * t125 * t56 + S(0.1879) * t135 * t47 + S(0.1879) * t141 - S(0.017784735) * t143 - S(0.1879) * t128 * t57 - S(0.1879) * t134 * t45;
   const S t145 = t142 + t144;
   const S t146 = c5 * t145 + s5 * t139 + t111;
   const S t147 = S(0.56875) * t9 + S(0.966875) * t2;
   const S t148 = (S(0.004095) * t13 - t69) * t8 + S(0.966875) * t2 * t7 - (S(0.966875) * t1 + t70) * t106 - S(0.191630813556) * t28 - S(0.24171875) * t10 - S(0.56875) * t105 * t9 - t147 * t7;
   const S t149 = S(0.108247244469) * t18 * t25 - S(0.111172755531) * t29;
-  const S t150 = S(1.219) * t113 * t42 + S(1.219) * t124 * t23 + S(1.219) * t130 - S(1.219) * t115 * t44 - S(1.219) * t127 * t26;
+  const S t150 = S(1.219) * t114 * t42 + S(1.219) * t124 * t23 + S(1.219) * t130 - S(1.219) * t112 * t44 - S(1.219) * t127 * t26;
   const S t151 = c6 * t137 + t150 - s6 * t133;
-  const S t152 = S(0.108247244469) * t115 * t27 + S(0.108247244469) * t18 * t26 + S(0.111172755531) * t143;
+  const S t152 = S(0.108247244469) * t112 * t27 + S(0.108247244469) * t18 * t26 + S(0.111172755531) * t143;
   const S t153 = c6 * t48 + qd[5] * t134 + s6 * t143;
   const S t154 = c6 * t143 - qd[5] * t125 - s6 * t48;
-  const S t155 = S(0.0166855268546) * t115 * t47 + S(0.0166855268546) * t125 * t46 + S(0.0171364731454) * t154;
+  const S t155 = S(0.0166855268546) * t112 * t47 + S(0.0166855268546) * t125 * t46 + S(0.0171364731454) * t154;
   const S t156 = S(0.033822) * s6 * t153 + c6 * t155 + t152 - S(0.09465) * t144;
   const S t157 = S(0.111172755531) * t131 - S(0.108247244469) * t124 * t27 - S(0.108247244469) * t18 * t42;
   const S t158 = S(0.0171364731454) * t131 - S(0.0166855268546) * t125 * t57 - S(0.0166855268546) * t134 * t47;
@@ -2192,9 +2360,9 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t166 = S(0.004095) * t11 + S(0.56875) * t105 * t8 + S(0.966875) * t1 * t105 + t105 * t70 + t12 * t147 - S(0.425) * t14 * t2 - t13 * t165 - t69 * t9;
   const S t167 = t166 - c4 * t160 - s4 * t163;
   const S t168 = S(2.275) * t106 * t13 + S(2.275) * t117 - t147 * t9 - t70 * t8;
-  const S t169 = S(1.219) * t109 * t25 + S(1.219) * t120 - S(1.219) * t112 * t19 - S(1.219) * t18 * t22;
+  const S t169 = S(1.219) * t109 * t25 + S(1.219) * t120 - S(1.219) * t113 * t19 - S(1.219) * t18 * t22;
   const S t170 = t162 + t169;
-  const S t171 = S(1.219) * t112 * t18 + S(1.219) * t129 - S(1.219) * t108 * t25 - S(1.219) * t19 * t22;
+  const S t171 = S(1.219) * t113 * t18 + S(1.219) * t129 - S(1.219) * t108 * t25 - S(1.219) * t19 * t22;
   const S t172 = t151 + t171;
   const S t173 = c4 * t172 - s4 * t170;
   const S t174 = t168 + t173;
@@ -2220,17 +2388,17 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t194 = s4 * t36 - c4 * t34 - qd[3] * t190;
   const S t195 = S(0.39225) * s5 * t28 + c5 * t194 - S(0.093) * c5 * t48;
   const S t196 = qd[4] * t192 + t195;
-  const S t197 = S(1.219) * t115 * t24 + S(1.219) * t193 * t26 + S(1.219) * t196 - S(1.219) * t18 * t23 - S(1.219) * t192 * t27;
+  const S t197 = S(1.219) * t112 * t24 + S(1.219) * t193 * t26 + S(1.219) * t196 - S(1.219) * t18 * t23 - S(1.219) * t192 * t27;
   const S t198 = t192 - S(0.09465) * t124;
   const S t199 = S(0.39225) * s5 * t9 + c5 * t189 - S(0.093) * c5 * t18;
-  const S t200 = S(0.09465) * s6 * t115 + c6 * t193 + s6 * t199;
+  const S t200 = S(0.09465) * s6 * t112 + c6 * t193 + s6 * t199;
   const S t201 = qd[3] * t189 - c4 * t36 - s4 * t34;
   const S t202 = t201 - S(0.093) * t29;
   const S t203 = S(0.09465) * c6 * t131 + c6 * t196 - s6 * t202;
-  const S t204 = S(0.1879) * t115 * t45 + S(0.1879) * t200 * t46 + S(0.1879) * t203 - S(0.1879) * qd[5] * t200 - S(0.1879) * t125 * t43 - S(0.1879) * t198 * t47;
-  const S t205 = S(0.09465) * c6 * t115 + c6 * t199 - s6 * t193;
+  const S t204 = S(0.1879) * t112 * t45 + S(0.1879) * t200 * t46 + S(0.1879) * t203 - S(0.1879) * qd[5] * t200 - S(0.1879) * t125 * t43 - S(0.1879) * t198 * t47;
+  const S t205 = S(0.09465) * c6 * t112 + c6 * t199 - s6 * t193;
   const S t206 = S(0.09465) * s6 * t131 + c6 * t202 + s6 * t196;
-  const S t207 = S(0.1879) * qd[5] * t205 + S(0.1879) * t134 * t43 + S(0.1879) * t198 * t57 + S(0.1879) * t206 - S(0.1879) * t115 * t56 - S(0.1879) * t205 * t46;
+  const S t207 = S(0.1879) * qd[5] * t205 + S(0.1879) * t134 * t43 + S(0.1879) * t198 * t57 + S(0.1879) * t206 - S(0.1879) * t112 * t56 - S(0.1879) * t205 * t46;
   const S t208 = c6 * t204 + s6 * t207;
   const S t209 = t197 + t208;
   const S t210 = S(0.093) * s5 * t48 + S(0.39225) * c5 * t28 - s5 * t194;
@@ -2240,7 +2408,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t214 = t212 + t213;
   const S t215 = c5 * t214 + s5 * t209 + t191;
   const S t216 = (S(0.004095) * t13 - t69) * t8 - (S(0.966875) * t1 + t70) * t12 - S(0.191630813556) * t28;
-  const S t217 = S(1.219) * t124 * t23 + S(1.219) * t192 * t42 + S(1.219) * t202 - S(1.219) * t115 * t44 - S(1.219) * t199 * t26;
+  const S t217 = S(1.219) * t124 * t23 + S(1.219) * t192 * t42 + S(1.219) * t202 - S(1.219) * t112 * t44 - S(1.219) * t199 * t26;
   const S t218 = c6 * t207 + t217 - s6 * t204;
   const S t219 = S(0.033822) * s6 * t153 + c6 * t155 + t152 - S(0.09465) * t213;
   const S t220 = S(0.09465) * t208 + t157 + t158;
@@ -2266,16 +2434,16 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t240 = S(0.093) * s5 * t18 + s5 * t17;
   const S t241 = t16 - S(0.093) * t19;
   const S t242 = qd[4] * t240 - S(0.093) * c5 * t48 - c5 * t50;
-  const S t243 = S(1.219) * t115 * t24 + S(1.219) * t241 * t26 + S(1.219) * t242 - S(1.219) * t18 * t23 - S(1.219) * t240 * t27;
+  const S t243 = S(1.219) * t112 * t24 + S(1.219) * t241 * t26 + S(1.219) * t242 - S(1.219) * t18 * t23 - S(1.219) * t240 * t27;
   const S t244 = t240 - S(0.09465) * t124;
   const S t245 = -S(0.093) * c5 * t18 - c5 * t17;
-  const S t246 = S(0.09465) * s6 * t115 + c6 * t241 + s6 * t245;
+  const S t246 = S(0.09465) * s6 * t112 + c6 * t241 + s6 * t245;
   const S t247 = t38 - S(0.093) * t29;
   const S t248 = S(0.09465) * c6 * t131 + c6 * t242 - s6 * t247;
-  const S t249 = S(0.1879) * t115 * t45 + S(0.1879) * t246 * t46 + S(0.1879) * t248 - S(0.1879) * qd[5] * t246 - S(0.1879) * t125 * t43 - S(0.1879) * t244 * t47;
-  const S t250 = S(0.09465) * c6 * t115 + c6 * t245 - s6 * t241;
+  const S t249 = S(0.1879) * t112 * t45 + S(0.1879) * t246 * t46 + S(0.1879) * t248 - S(0.1879) * qd[5] * t246 - S(0.1879) * t125 * t43 - S(0.1879) * t244 * t47;
+  const S t250 = S(0.09465) * c6 * t112 + c6 * t245 - s6 * t241;
   const S t251 = S(0.09465) * s6 * t131 + c6 * t247 + s6 * t242;
-  const S t252 = S(0.1879) * qd[5] * t250 + S(0.1879) * t134 * t43 + S(0.1879) * t244 * t57 + S(0.1879) * t251 - S(0.1879) * t115 * t56 - S(0.1879) * t250 * t46;
+  const S t252 = S(0.1879) * qd[5] * t250 + S(0.1879) * t134 * t43 + S(0.1879) * t244 * t57 + S(0.1879) * t251 - S(0.1879) * t112 * t56 - S(0.1879) * t250 * t46;
   const S t253 = c6 * t249 + s6 * t252;
   const S t254 = t243 + t253;
   const S t255 = S(0.093) * s5 * t48 + s5 * t50 - qd[4] * t245;
@@ -2283,7 +2451,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t257 = S(0.1879) * t125 * t56 + S(0.1879) * t250 * t47 + S(0.1879) * t255 - S(0.017784735) * t143 - S(0.1879) * t134 * t45 - S(0.1879) * t246 * t57;
   const S t258 = t256 + t257;
   const S t259 = c5 * t258 + s5 * t254;
-  const S t260 = S(1.219) * t124 * t23 + S(1.219) * t240 * t42 + S(1.219) * t247 - S(1.219) * t115 * t44 - S(1.219) * t245 * t26;
+  const S t260 = S(1.219) * t124 * t23 + S(1.219) * t240 * t42 + S(1.219) * t247 - S(1.219) * t112 * t44 - S(1.219) * t245 * t26;
   const S t261 = c6 * t252 + t260 - s6 * t249;
   const S t262 = S(0.033822) * s6 * t153 + c6 * t155 + t152 - S(0.09465) * t257;
   const S t263 = S(0.09465) * t253 + t157 + t158;
@@ -2448,12 +2616,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t422 = S(0.56875) * t9 + S(0.966875) * t2 + t421 * t9 - S(0.966875) * s3 * t8;
   const S t423 = -S(0.39225) * s4 - S(0.425) * c3 * s4 - S(0.425) * c4 * s3;
   const S t424 = S(0.39225) * c4 + S(0.425) * c3 * c4 - S(0.425) * s3 * s4;
-  const S t425 = S(1.219) * t112 + S(1.219) * t19 * t423 - S(1.219) * t18 * t424;
+  const S t425 = S(1.219) * t113 + S(1.219) * t19 * t423 - S(1.219) * t18 * t424;
   const S t426 = -s5 * t423;
   const S t427 = t105 - S(0.425) * qd[2] * s3;
   const S t428 = S(0.425) * c3 * qd[2] + t106;
   const S t429 = -c4 * t428 - qd[3] * t424 - s4 * t427;
-  const S t430 = c5 * t429 + s5 * t112 - S(0.093) * c5 * t18;
+  const S t430 = c5 * t429 + s5 * t113 - S(0.093) * c5 * t18;
   const S t431 = qd[4] * t426 + t430;
   const S t432 = S(1.219) * c5 * t24 + S(1.219) * t26 * t424 + S(1.219) * t431 - S(1.219) * t27 * t426;
   const S t433 = s5 * s6;
@@ -2462,7 +2630,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t436 = S(0.09465) * c5 * s6 + c6 * t424 + s6 * t435;
   const S t437 = c4 * t427 + qd[3] * t423 - s4 * t428;
   const S t438 = t437 - S(0.093) * t19;
-  const S t439 = t115 - qd[4] * s5;
+  const S t439 = t112 - qd[4] * s5;
   const S t440 = S(0.09465) * c6 * t439 + c6 * t431 - s6 * t438;
   const S t441 = S(0.1879) * c5 * t45 + S(0.1879) * t436 * t46 + S(0.1879) * t440 - S(0.1879) * qd[5] * t436 - S(0.1879) * t43 * t433 - S(0.1879) * t434 * t47;
   const S t442 = c6 * s5;
@@ -2471,7 +2639,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t445 = S(0.1879) * qd[5] * t443 + S(0.1879) * t43 * t442 + S(0.1879) * t434 * t57 + S(0.1879) * t444 - S(0.1879) * c5 * t56 - S(0.1879) * t443 * t46;
   const S t446 = c6 * t441 + s6 * t445;
   const S t447 = t432 + t446;
-  const S t448 = S(0.093) * s5 * t18 + c5 * t112 - s5 * t429;
+  const S t448 = S(0.093) * s5 * t18 + c5 * t113 - s5 * t429;
   const S t449 = t448 - qd[4] * t435;
   const S t450 = S(1.219) * t27 * t435 + S(1.219) * t449 - S(1.219) * s5 * t24 - S(1.219) * t42 * t424;
   const S t451 = c5 * qd[4] + t124;
@@ -2692,8 +2860,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3088,50 +3256,50 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t370 = c4 * t366 - s4 * t367;
   const S t371 = S(0.39225) * t300 + S(0.425) * t295;
   const S t372 = S(1.219) * t156 * t158 + S(1.219) * t157 * t159 + S(1.219) * t159 * t369 + S(1.219) * t371 - S(1.219) * t158 * t370;
-  const S t373 = S(0.39225) * t149 + S(0.425) * t142;
-  const S t374 = S(0.093) * s5 * t158 + c5 * t373 - s5 * t369;
-  const S t375 = t370 - S(0.093) * t159;
-  const S t376 = s5 * t159;
+  const S t373 = s5 * t159;
+  const S t374 = S(0.39225) * t149 + S(0.425) * t142;
+  const S t375 = S(0.093) * s5 * t158 + c5 * t374 - s5 * t369;
+  const S t376 = t370 - S(0.093) * t159;
   const S t377 = S(0.1197) * c3 * t293 - S(0.1197) * s3 * t295 - c3 * t304 - s3 * t303;
   const S t378 = t377 - qd[2] * t367;
   const S t379 = S(0.1197) * c3 * t295 + S(0.1197) * s3 * t293 + c3 * t303 - s3 * t304;
   const S t380 = qd[2] * t366 + t379;
   const S t381 = -c4 * t380 - qd[3] * t370 - s4 * t378;
   const S t382 = c5 * t381 + s5 * t371 - S(0.093) * c5 * t314;
-  const S t383 = qd[4] * t374 + t382;
-  const S t384 = S(1.219) * t164 * t376 + S(1.219) * t166 * t375 + S(1.219) * t383 - S(1.219) * t158 * t163 - S(1.219) * t167 * t374;
+  const S t383 = qd[4] * t375 + t382;
+  const S t384 = S(1.219) * t164 * t373 + S(1.219) * t166 * t376 + S(1.219) * t383 - S(1.219) * t158 * t163 - S(1.219) * t167 * t375;
   const S t385 = -c5 * t159;
   const S t386 = c6 * t158 + s6 * t385;
-  const S t387 = t374 - S(0.09465) * t385;
-  const S t388 = c5 * t369 + s5 * t373 - S(0.093) * c5 * t158;
-  const S t389 = S(0.09465) * s6 * t376 + c6 * t375 + s6 * t388;
+  const S t387 = t375 - S(0.09465) * t385;
+  const S t388 = c5 * t369 + s5 * t374 - S(0.093) * c5 * t158;
+  const S t389 = S(0.09465) * s6 * t373 + c6 * t376 + s6 * t388;
   const S t390 = c4 * t378 + qd[3] * t369 - s4 * t380;
   const S t391 = t390 - S(0.093) * t301;
   const S t392 = s5 * t301 - qd[4] * t385;
   const S t393 = S(0.09465) * c6 * t392 + c6 * t383 - s6 * t391;
-  const S t394 = S(0.1879) * t183 * t376 + S(0.1879) * t184 * t389 + S(0.1879) * t393 - S(0.1879) * qd[5] * t389 - S(0.1879) * t181 * t386 - S(0.1879) * t185 * t387;
+  const S t394 = S(0.1879) * t183 * t373 + S(0.1879) * t184 * t389 + S(0.1879) * t393 - S(0.1879) * qd[5] * t389 - S(0.1879) * t181 * t386 - S(0.1879) * t185 * t387;
   const S t395 = c6 * t385 - s6 * t158;
-  const S t396 = S(0.09465) * c6 * t376 + c6 * t388 - s6 * t375;
+  const S t396 = S(0.09465) * c6 * t373 + c6 * t388 - s6 * t376;
   const S t397 = S(0.09465) * s6 * t392 + c6 * t391 + s6 * t383;
-  const S t398 = S(0.1879) * qd[5] * t396 + S(0.1879) * t181 * t395 + S(0.1879) * t193 * t387 + S(0.1879) * t397 - S(0.1879) * t184 * t396 - S(0.1879) * t192 * t376;
+  const S t398 = S(0.1879) * qd[5] * t396 + S(0.1879) * t181 * t395 + S(0.1879) * t193 * t387 + S(0.1879) * t397 - S(0.1879) * t184 * t396 - S(0.1879) * t192 * t373;
   const S t399 = c6 * t394 + s6 * t398;
   const S t400 = t384 + t399;
   const S t401 = S(0.093) * s5 * t314 + c5 * t371 - s5 * t381;
   const S t402 = t401 - qd[4] * t388;
-  const S t403 = S(1.219) * t158 * t182 + S(1.219) * t167 * t388 + S(1.219) * t402 - S(1.219) * t164 * t385 - S(1.219) * t180 * t375;
-  const S t404 = qd[4] * t376 - c5 * t301;
+  const S t403 = S(1.219) * t158 * t182 + S(1.219) * t167 * t388 + S(1.219) * t402 - S(1.219) * t164 * t385 - S(1.219) * t180 * t376;
+  const S t404 = qd[4] * t373 - c5 * t301;
   const S t405 = S(0.1879) * t185 * t396 + S(0.1879) * t192 * t386 + S(0.1879) * t402 - S(0.017784735) * t404 - S(0.1879) * t183 * t395 - S(0.1879) * t193 * t389;
   const S t406 = t403 + t405;
   const S t407 = c5 * t406 + s5 * t400 + t372;
   const S t408 = S(0.56875) * t149 + S(0.966875) * t142;
   const S t409 = (S(0.004095) * t151 - t205) * t148 + S(0.966875) * t142 * t147 - (S(0.966875) * t141 + t206) * t367 - S(0.191630813556) * t300 - S(0.24171875) * t295 - S(0.56875) * t149 * t366 - t147 * t408;
   const S t410 = S(0.108247244469) * t158 * t165 - S(0.111172755531) * t301;
-  const S t411 = S(1.219) * t163 * t385 + S(1.219) * t180 * t374 + S(1.219) * t391 - S(1.219) * t166 * t388 - S(1.219) * t182 * t376;
+  const S t411 = S(1.219) * t163 * t385 + S(1.219) * t180 * t375 + S(1.219) * t391 - S(1.219) * t166 * t388 - S(1.219) * t182 * t373;
   const S t412 = c6 * t398 + t411 - s6 * t394;
-  const S t413 = S(0.108247244469) * t158 * t166 + S(0.108247244469) * t167 * t376 + S(0.111172755531) * t404;
+  const S t413 = S(0.108247244469) * t158 * t166 + S(0.108247244469) * t167 * t373 + S(0.111172755531) * t404;
   const S t414 = c6 * t314 + qd[5] * t395 + s6 * t404;
   const S t415 = c6 * t404 - qd[5] * t386 - s6 * t314;
-  const S t416 = S(0.0166855268546) * t184 * t386 + S(0.0166855268546) * t185 * t376 + S(0.0171364731454) * t415;
+  const S t416 = S(0.0166855268546) * t184 * t386 + S(0.0166855268546) * t185 * t373 + S(0.0171364731454) * t415;
   const S t417 = S(0.033822) * s6 * t414 + c6 * t416 + t413 - S(0.09465) * t405;
   const S t418 = S(0.111172755531) * t392 - S(0.108247244469) * t158 * t180 - S(0.108247244469) * t167 * t385;
   const S t419 = S(0.0171364731454) * t392 - S(0.0166855268546) * t185 * t395 - S(0.0166855268546) * t193 * t386;
@@ -3145,9 +3313,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t427 = S(0.004095) * t296 + S(0.56875) * t148 * t366 + S(0.966875) * t141 * t366 + t150 * t408 + t206 * t366 - S(0.425) * t142 * t152 - t149 * t205 - t151 * t426;
   const S t428 = t427 - c4 * t421 - s4 * t424;
   const S t429 = S(2.275) * t151 * t367 + S(2.275) * t378 - t148 * t206 - t149 * t408;
-  const S t430 = S(1.219) * t165 * t370 + S(1.219) * t381 - S(1.219) * t158 * t162 - S(1.219) * t159 * t373;
+  const S t430 = S(1.219) * t165 * t370 + S(1.219) * t381 - S(1.219) * t158 * t162 - S(1.219) * t159 * t374;
   const S t431 = t423 + t430;
-  const S t432 = S(1.219) * t158 * t373 + S(1.219) * t390 - S(1.219) * t159 * t162 - S(1.219) * t165 * t369;
+  const S t432 = S(1.219) * t158 * t374 + S(1.219) * t390 - S(1.219) * t159 * t162 - S(1.219) * t165 * t369;
   const S t433 = t412 + t432;
   const S t434 = c4 * t433 - s4 * t431;
   const S t435 = t429 + t434;
@@ -3188,17 +3356,17 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t470 = s4 * t308 - c4 * t306 - qd[3] * t466;
   const S t471 = S(0.39225) * s5 * t300 + c5 * t470 - S(0.093) * c5 * t314;
   const S t472 = qd[4] * t468 + t471;
-  const S t473 = S(1.219) * t164 * t376 + S(1.219) * t166 * t469 + S(1.219) * t472 - S(1.219) * t158 * t163 - S(1.219) * t167 * t468;
+  const S t473 = S(1.219) * t164 * t373 + S(1.219) * t166 * t469 + S(1.219) * t472 - S(1.219) * t158 * t163 - S(1.219) * t167 * t468;
   const S t474 = t468 - S(0.09465) * t385;
   const S t475 = S(0.39225) * s5 * t149 + c5 * t465 - S(0.093) * c5 * t158;
-  const S t476 = S(0.09465) * s6 * t376 + c6 * t469 + s6 * t475;
+  const S t476 = S(0.09465) * s6 * t373 + c6 * t469 + s6 * t475;
   const S t477 = qd[3] * t465 - c4 * t308 - s4 * t306;
   const S t478 = t477 - S(0.093) * t301;
   const S t479 = S(0.09465) * c6 * t392 + c6 * t472 - s6 * t478;
-  const S t480 = S(0.1879) * t183 * t376 + S(0.1879) * t184 * t476 + S(0.1879) * t479 - S(0.1879) * qd[5] * t476 - S(0.1879) * t181 * t386 - S(0.1879) * t185 * t474;
-  const S t481 = S(0.09465) * c6 * t376 + c6 * t475 - s6 * t469;
+  const S t480 = S(0.1879) * t183 * t373 + S(0.1879) * t184 * t476 + S(0.1879) * t479 - S(0.1879) * qd[5] * t476 - S(0.1879) * t181 * t386 - S(0.1879) * t185 * t474;
+  const S t481 = S(0.09465) * c6 * t373 + c6 * t475 - s6 * t469;
   const S t482 = S(0.09465) * s6 * t392 + c6 * t478 + s6 * t472;
-  const S t483 = S(0.1879) * qd[5] * t481 + S(0.1879) * t181 * t395 + S(0.1879) * t193 * t474 + S(0.1879) * t482 - S(0.1879) * t184 * t481 - S(0.1879) * t192 * t376;
+  const S t483 = S(0.1879) * qd[5] * t481 + S(0.1879) * t181 * t395 + S(0.1879) * t193 * t474 + S(0.1879) * t482 - S(0.1879) * t184 * t481 - S(0.1879) * t192 * t373;
   const S t484 = c6 * t480 + s6 * t483;
   const S t485 = t473 + t484;
   const S t486 = S(0.093) * s5 * t314 + S(0.39225) * c5 * t300 - s5 * t470;
@@ -3208,7 +3376,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t490 = t488 + t489;
   const S t491 = c5 * t490 + s5 * t485 + t467;
   const S t492 = (S(0.004095) * t151 - t205) * t148 - (S(0.966875) * t141 + t206) * t150 - S(0.191630813556) * t300;
-  const S t493 = S(1.219) * t163 * t385 + S(1.219) * t180 * t468 + S(1.219) * t478 - S(1.219) * t166 * t475 - S(1.219) * t182 * t376;
+  const S t493 = S(1.219) * t163 * t385 + S(1.219) * t180 * t468 + S(1.219) * t478 - S(1.219) * t166 * t475 - S(1.219) * t182 * t373;
   const S t494 = c6 * t483 + t493 - s6 * t480;
   const S t495 = S(0.033822) * s6 * t414 + c6 * t416 + t413 - S(0.09465) * t489;
   const S t496 = S(0.09465) * t484 + t418 + t419;
@@ -3248,16 +3416,16 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t530 = S(0.093) * s5 * t158 + s5 * t157;
   const S t531 = t156 - S(0.093) * t159;
   const S t532 = qd[4] * t530 - S(0.093) * c5 * t314 - c5 * t316;
-  const S t533 = S(1.219) * t164 * t376 + S(1.219) * t166 * t531 + S(1.219) * t532 - S(1.219) * t158 * t163 - S(1.219) * t167 * t530;
+  const S t533 = S(1.219) * t164 * t373 + S(1.219) * t166 * t531 + S(1.219) * t532 - S(1.219) * t158 * t163 - S(1.219) * t167 * t530;
   const S t534 = t530 - S(0.09465) * t385;
   const S t535 = -S(0.093) * c5 * t158 - c5 * t157;
-  const S t536 = S(0.09465) * s6 * t376 + c6 * t531 + s6 * t535;
+  const S t536 = S(0.09465) * s6 * t373 + c6 * t531 + s6 * t535;
   const S t537 = t310 - S(0.093) * t301;
   const S t538 = S(0.09465) * c6 * t392 + c6 * t532 - s6 * t537;
-  const S t539 = S(0.1879) * t183 * t376 + S(0.1879) * t184 * t536 + S(0.1879) * t538 - S(0.1879) * qd[5] * t536 - S(0.1879) * t181 * t386 - S(0.1879) * t185 * t534;
-  const S t540 = S(0.09465) * c6 * t376 + c6 * t535 - s6 * t531;
+  const S t539 = S(0.1879) * t183 * t373 + S(0.1879) * t184 * t536 + S(0.1879) * t538 - S(0.1879) * qd[5] * t536 - S(0.1879) * t181 * t386 - S(0.1879) * t185 * t534;
+  const S t540 = S(0.09465) * c6 * t373 + c6 * t535 - s6 * t531;
   const S t541 = S(0.09465) * s6 * t392 + c6 * t537 + s6 * t532;
-  const S t542 = S(0.1879) * qd[5] * t540 + S(0.1879) * t181 * t395 + S(0.1879) * t193 * t534 + S(0.1879) * t541 - S(0.1879) * t184 * t540 - S(0.1879) * t192 * t376;
+  const S t542 = S(0.1879) * qd[5] * t540 + S(0.1879) * t181 * t395 + S(0.1879) * t193 * t534 + S(0.1879) * t541 - S(0.1879) * t184 * t540 - S(0.1879) * t192 * t373;
   const S t543 = c6 * t539 + s6 * t542;
   const S t544 = t533 + t543;
   const S t545 = S(0.093) * s5 * t314 + s5 * t316 - qd[4] * t535;
@@ -3265,7 +3433,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t547 = S(0.1879) * t185 * t540 + S(0.1879) * t192 * t386 + S(0.1879) * t545 - S(0.017784735) * t404 - S(0.1879) * t183 * t395 - S(0.1879) * t193 * t536;
   const S t548 = t546 + t547;
   const S t549 = c5 * t548 + s5 * t544;
-  const S t550 = S(1.219) * t163 * t385 + S(1.219) * t180 * t530 + S(1.219) * t537 - S(1.219) * t166 * t535 - S(1.219) * t182 * t376;
+  const S t550 = S(1.219) * t163 * t385 + S(1.219) * t180 * t530 + S(1.219) * t537 - S(1.219) * t166 * t535 - S(1.219) * t182 * t373;
   const S t551 = c6 * t542 + t550 - s6 * t539;
   const S t552 = S(0.033822) * s6 * t414 + c6 * t416 + t413 - S(0.09465) * t547;
   const S t553 = S(0.09465) * t543 + t418 + t419;
@@ -3447,23 +3615,23 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t729 = t253 * t722 - t255 * t726 - t261 * t728 - t269 * t727;
   const S t730 = t247 * t721 - t248 * t726 - t251 * t729 - t259 * t728 - t267 * t727;
   const S t731 = S(0.56875) * t149 + S(0.966875) * t142 + t149 * t68 - S(0.966875) * s3 * t148;
-  const S t732 = S(1.219) * t159 * t45 + S(1.219) * t373 - S(1.219) * t158 * t50;
+  const S t732 = S(1.219) * t159 * t45 + S(1.219) * t374 - S(1.219) * t158 * t50;
   const S t733 = t366 - S(0.425) * qd[2] * s3;
   const S t734 = S(0.425) * c3 * qd[2] + t367;
   const S t735 = -c4 * t734 - qd[3] * t50 - s4 * t733;
-  const S t736 = c5 * t735 + s5 * t373 - S(0.093) * c5 * t158;
+  const S t736 = c5 * t735 + s5 * t374 - S(0.093) * c5 * t158;
   const S t737 = qd[4] * t46 + t736;
   const S t738 = S(1.219) * c5 * t164 + S(1.219) * t166 * t50 + S(1.219) * t737 - S(1.219) * t167 * t46;
   const S t739 = c4 * t733 + qd[3] * t45 - s4 * t734;
   const S t740 = t739 - S(0.093) * t159;
-  const S t741 = t376 - qd[4] * s5;
+  const S t741 = t373 - qd[4] * s5;
   const S t742 = S(0.09465) * c6 * t741 + c6 * t737 - s6 * t740;
   const S t743 = S(0.1879) * c5 * t183 + S(0.1879) * t184 * t52 + S(0.1879) * t742 - S(0.1879) * qd[5] * t52 - S(0.1879) * t181 * t57 - S(0.1879) * t185 * t47;
   const S t744 = S(0.09465) * s6 * t741 + c6 * t740 + s6 * t737;
   const S t745 = S(0.1879) * qd[5] * t51 + S(0.1879) * t181 * t56 + S(0.1879) * t193 * t47 + S(0.1879) * t744 - S(0.1879) * c5 * t192 - S(0.1879) * t184 * t51;
   const S t746 = c6 * t743 + s6 * t745;
   const S t747 = t738 + t746;
-  const S t748 = S(0.093) * s5 * t158 + c5 * t373 - s5 * t735;
+  const S t748 = S(0.093) * s5 * t158 + c5 * t374 - s5 * t735;
   const S t749 = t748 - qd[4] * t49;
   const S t750 = S(1.219) * t167 * t49 + S(1.219) * t749 - S(1.219) * s5 * t164 - S(1.219) * t180 * t50;
   const S t751 = c5 * qd[4] + t385;
@@ -3800,8 +3968,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -3850,8 +4018,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -3912,8 +4080,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -3990,8 +4158,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -4123,8 +4291,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

@@ -26,7 +26,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  236 add, 414 mul, 10 sin/cos
 //   coriolis_vector              263 add, 387 mul, 10 sin/cos
-//   coriolis_matrix              1381 add, 2568 mul, 10 sin/cos
+//   coriolis_matrix              1284 add, 2288 mul, 10 sin/cos
 //   gravity_vector               15 add, 37 mul, 6 sin/cos
 //   inverse_dynamics             296 add, 425 mul, 10 sin/cos
 //   forward_dynamics             577 add, 933 mul, 6 div, 10 sin/cos
@@ -70,9 +70,11 @@ constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -98,93 +100,93 @@ template <class S> struct ForwardDynamicsDerivatives {
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
 /// 236 add, 414 mul, 10 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
 /// 263 add, 387 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).
-/// 1381 add, 2568 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
+/// 1284 add, 2288 mul, 10 sin/cos.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
 /// 15 add, 37 mul, 6 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
 /// 296 add, 425 mul, 10 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
 /// 577 add, 933 mul, 6 div, 10 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
 /// 78 add, 136 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
 /// 13 add, 22 mul, 6 sin/cos.
-template <class Q, class S = typename Q::Scalar>
-S potential_energy(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <class Q, class P = Params, class S = typename Q::Scalar>
+S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Viscous and Coulomb friction: viscous qd + coulomb sign(qd).
 /// 0 add, 0 mul.
-template <class Qd, class S = typename Qd::Scalar>
-Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
 /// 271 add, 399 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
 /// 507 add, 813 mul, 10 sin/cos.
-template <class Q, class Qd, class S = typename Q::Scalar>
-DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
 /// 2064 add, 3050 mul, 10 sin/cos.
-template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Params& p = {});
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
 /// 2951 add, 4264 mul, 6 div, 10 sin/cos.
-template <class Q, class Qd, class Tau, class S = typename Q::Scalar>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const Params& p = {});
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 37 add, 71 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class W, class S = typename Q::Scalar>
-Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const Params& p = {});
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
 /// 37 add, 75 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
 /// 40 add, 100 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
 /// 146 add, 269 mul, 12 sin/cos.
-template <int Frame = 0, class Q, class S = typename Q::Scalar>
-Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const Params& p = {});
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
 /// 103 add, 202 mul, 10 sin/cos.
-template <int Frame = 0, class Q, class Qd, class S = typename Q::Scalar>
-Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Params& p = {});
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 // ---------------------------------------------------------------------------------------------
 // Definitions: straight-line code generated by eomgen.
@@ -209,8 +211,8 @@ inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c)
 #endif
 }  // namespace detail
 
-template <class Q, class S>
-Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -398,8 +400,8 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   return M;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -558,8 +560,8 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return c;
 }
 
-template <class Q, class Qd, class S>
-Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -580,482 +582,635 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[5]), s6, c6);
   const S t0 = c2 * c3 - s2 * s3;
   const S t1 = S(0.39225) * c2 * c3 + S(0.425) * c2 - S(0.39225) * s2 * s3;
-  const S t2 = t1 - S(0.14225) * t0;
-  const S t3 = c2 * s3 + c3 * s2;
-  const S t4 = s4 * t3 - c4 * t0;
-  const S t5 = S(0.10915) * c4 * t0 - S(0.10915) * s4 * t3;
-  const S t6 = S(0.093) * t4 + t5;
-  const S t7 = S(0.10915) * c4 * t3 + S(0.10915) * s4 * t0;
-  const S t8 = c4 * t3 + s4 * t0;
-  const S t9 = c5 * t5 + s5 * t1 - S(0.09465) * s5 * t8;
-  const S t10 = c5 * t8;
-  const S t11 = c6 * t9 - S(0.0823) * c6 * t4 - S(0.0823) * s6 * t10 - s6 * t7;
-  const S t12 = -c6 * t4 - s6 * t10;
-  const S t13 = t11 - S(0.0823) * t12;
-  const S t14 = S(0.0823) * s6 * t4 - S(0.0823) * c6 * t10 - c6 * t7 - s6 * t9;
-  const S t15 = c6 * t10 - s6 * t4;
-  const S t16 = S(0.0823) * t15 + t14;
-  const S t17 = S(0.033822) * t12 - S(0.01546417) * t13;
-  const S t18 = S(0.01546417) * t16 + S(0.0171364731454) * t15;
-  const S t19 = S(0.01546417) * c6 * t13 + c6 * t17 + s6 * t18 - S(0.01546417) * s6 * t16 - S(0.21942) * t4;
-  const S t20 = S(0.113367) * t6 + S(0.21942) * t4 - t19;
-  const S t21 = t7 - S(0.093) * t8;
-  const S t22 = -s5 * t8;
-  const S t23 = t9 - S(0.09465) * t22;
-  const S t24 = S(0.1283092286764) * t22 - S(0.11537835) * t23;
-  const S t25 = c5 * t1 - S(0.09465) * c5 * t8 - s5 * t5;
-  const S t26 = S(0.09465) * t10 + t25;
-  const S t27 = S(0.111172755531) * t10 + S(0.11537835) * t26 + c6 * t18 - S(0.01546417) * c6 * t16 - S(0.01546417) * s6 * t13 - s6 * t17;
-  const S t28 = S(0.1879) * t25 + S(1.219) * t26;
-  const S t29 = S(0.1879) * c6 * t13 + S(1.219) * t23 - S(0.1879) * s6 * t16;
-  const S t30 = S(0.111172755531) * t8 + c5 * t27 - S(0.09465) * c5 * t28 - S(0.09465) * s5 * t29 - S(0.113367) * t21 - s5 * t24;
-  const S t31 = S(1.219) * t21 + S(1.219) * t7 - S(0.1879) * c6 * t16 - S(0.1879) * s6 * t13;
-  const S t32 = S(1.219) * t6 + c5 * t29 - s5 * t28;
-  const S t33 = S(0.0500366847435) * t0 + S(0.10915) * c4 * t32 + S(0.10915) * s4 * t31 + s4 * t30 - S(0.32361875) * t2 - c4 * t20;
-  const S t34 = S(0.0046883711875) * t3 + S(0.10915) * c4 * t31 + c4 * t30 + s4 * t20 - S(0.10915) * s4 * t32;
-  const S t35 = S(1.219) * t1 + S(2.275) * t2 + c5 * t28 + s5 * t29;
-  const S t36 = S(0.0410295583525) * c2 + S(0.39225) * c3 * t35 + c3 * t33 + s3 * t34;
-  const S t37 = S(0.1700020824425) * s2 + c3 * t34 - S(0.39225) * s3 * t35 - s3 * t33;
-  const S t38 = S(2.35004) * c2 + t35;
-  const S t39 = -qd[1] * s2;
-  const S t40 = -S(0.425) * qd[1] * s2;
-  const S t41 = t40 - S(0.145) * t39;
-  const S t42 = c2 * qd[1];
-  const S t43 = c3 * t39 - c2 * qd[2] * s3 - c3 * qd[2] * s2 - s3 * t42;
-  const S t44 = S(0.39225) * c3 * t39 + t40 - S(0.39225) * c2 * qd[2] * s3 - S(0.39225) * c3 * qd[2] * s2 - S(0.39225) * s3 * t42;
-  const S t45 = t44 - S(0.14225) * t43;
-  const S t46 = c2 * c3 * qd[2] + c3 * t42 + s3 * t39 - qd[2] * s2 * s3;
-  const S t47 = c4 * qd[3] * t3 + qd[3] * s4 * t0 + s4 * t46 - c4 * t43;
-  const S t48 = S(0.10915) * c4 * t43 - S(0.10915) * c4 * qd[3] * t3 - S(0.10915) * qd[3] * s4 * t0 - S(0.10915) * s4 * t46;
-  const S t49 = S(0.093) * t47 + t48;
-  const S t50 = S(0.10915) * c4 * qd[3] * t0 + S(0.10915) * c4 * t46 + S(0.10915) * s4 * t43 - S(0.10915) * qd[3] * s4 * t3;
-  const S t51 = c4 * qd[3] * t0 + c4 * t46 + s4 * t43 - qd[3] * s4 * t3;
-  const S t52 = c5 * qd[4] * t1 + c5 * t48 + s5 * t44 - S(0.09465) * c5 * qd[4] * t8 - S(0.09465) * s5 * t51 - qd[4] * s5 * t5;
-  const S t53 = c5 * t51 - qd[4] * s5 * t8;
-  const S t54 = S(0.0823) * qd[5] * s6 * t4 + c6 * t52 - S(0.0823) * c6 * qd[5] * t10 - S(0.0823) * c6 * t47 - S(0.0823) * s6 * t53 - c6 * qd[5] * t7 - qd[5] * s6 * t9 - s6 * t50;
-  const S t55 = qd[5] * s6 * t4 - c6 * qd[5] * t10 - c6 * t47 - s6 * t53;
-  const S t56 = t54 - S(0.0823) * t55;
-  const S t57 = S(0.0823) * c6 * qd[5] * t4 + S(0.0823) * qd[5] * s6 * t10 + S(0.0823) * s6 * t47 + qd[5] * s6 * t7 - S(0.0823) * c6 * t53 - c6 * qd[5] * t9 - c6 * t50 - s6 * t52;
-  const S t58 = c6 * t53 - c6 * qd[5] * t4 - qd[5] * s6 * t10 - s6 * t47;
-  const S t59 = S(0.0823) * t58 + t57;
-  const S t60 = S(0.033822) * t55 - S(0.01546417) * t56;
-  const S t61 = S(0.01546417) * t59 + S(0.0171364731454) * t58;
-  const S t62 = S(0.01546417) * c6 * t56 + c6 * qd[5] * t18 + c6 * t60 + s6 * t61 - S(0.01546417) * c6 * qd[5] * t16 - S(0.01546417) * qd[5] * s6 * t13 - S(0.01546417) * s6 * t59 - S(0.21942) * t47 - qd[5] * s6 * t17;
-  const S t63 = S(0.113367) * t49 + S(0.21942) * t47 - t62;
-  const S t64 = t50 - S(0.093) * t51;
-  const S t65 = -c5 * qd[4] * t8 - s5 * t51;
-  const S t66 = t52 - S(0.09465) * t65;
-  const S t67 = S(0.1283092286764) * t65 - S(0.11537835) * t66;
-  const S t68 = S(0.09465) * qd[4] * s5 * t8 + c5 * t44 - S(0.09465) * c5 * t51 - c5 * qd[4] * t5 - qd[4] * s5 * t1 - s5 * t48;
-  const S t69 = S(0.09465) * t53 + t68;
-  const S t70 = S(0.01546417) * qd[5] * s6 * t16 + S(0.111172755531) * t53 + S(0.11537835) * t69 + c6 * t61 - S(0.01546417) * c6 * qd[5] * t13 - S(0.01546417) * c6 * t59 - S(0.01546417) * s6 * t56 - c6 * qd[5] * t17 - qd[5] * s6 * t18 - s6 * t60;
-  const S t71 = S(0.1879) * t68 + S(1.219) * t69;
-  const S t72 = S(0.1879) * c6 * t56 + S(1.219) * t66 - S(0.1879) * c6 * qd[5] * t16 - S(0.1879) * qd[5] * s6 * t13 - S(0.1879) * s6 * t59;
-  const S t73 = S(0.09465) * qd[4] * s5 * t28 + S(0.111172755531) * t51 + c5 * t70 - S(0.09465) * c5 * qd[4] * t29 - S(0.09465) * c5 * t71 - S(0.09465) * s5 * t72 - S(0.113367) * t64 - c5 * qd[4] * t24 - qd[4] * s5 * t27 - s5 * t67;
-  const S t74 = S(0.1879) * qd[5] * s6 * t16 + S(1.219) * t50 + S(1.219) * t64 - S(0.1879) * c6 * qd[5] * t13 - S(0.1879) * c6 * t59 - S(0.1879) * s6 * t56;
-  const S t75 = S(1.219) * t49 + c5 * t72 - c5 * qd[4] * t28 - qd[4] * s5 * t29 - s5 * t71;
-  const S t76 = S(0.0500366847435) * t43 + S(0.10915) * c4 * qd[3] * t31 + S(0.10915) * c4 * t75 + S(0.10915) * s4 * t74 + c4 * qd[3] * t30 + qd[3] * s4 * t20 + s4 * t73 - S(0.10915) * qd[3] * s4 * t32 - S(0.32361875) * t45 - c4 * t63;
-  const S t77 = S(0.0046883711875) * t46 + S(0.10915) * c4 * t74 + c4 * qd[3] * t20 + c4 * t73 + s4 * t63 - S(0.10915) * c4 * qd[3] * t32 - S(0.10915) * qd[3] * s4 * t31 - S(0.10915) * s4 * t75 - qd[3] * s4 * t30;
-  const S t78 = S(1.219) * t44 + S(2.275) * t45 + c5 * qd[4] * t29 + c5 * t71 + s5 * t72 - qd[4] * s5 * t28;
-  const S t79 = S(0.3817853583525) * t39 + S(0.39225) * c3 * t78 + c3 * qd[2] * t34 + c3 * t76 + s3 * t77 - S(0.39225) * qd[2] * s3 * t35 - S(1.216985) * t41 - qd[2] * s3 * t33;
-  const S t80 = S(0.1700020824425) * t42 + c3 * t77 - S(0.39225) * c3 * qd[2] * t35 - S(0.39225) * s3 * t78 - c3 * qd[2] * t33 - qd[2] * s3 * t34 - s3 * t76;
-  const S t81 = S(0.425) * (S(8.393) * t41 + t78) * c2 + c2 * qd[1] * t37 + c2 * t79 + s2 * t80 - S(0.425) * qd[1] * s2 * t38 - qd[1] * s2 * t36;
-  const S t82 = c2 * qd[0];
-  const S t83 = S(0.425) * c2 * qd[0];
-  const S t84 = t83 - S(0.145) * t82;
-  const S t85 = qd[0] * s2;
-  const S t86 = c3 * t82 - s3 * t85;
-  const S t87 = S(0.39225) * c3 * qd[1] * s3 - (S(0.39225) * c3 * qd[1] + S(0.425) * qd[1]) * s3;
-  const S t88 = S(0.01615) * t86 + t87;
-  const S t89 = S(0.39225) * c3 * t82 + t83 - S(0.39225) * s3 * t85;
-  const S t90 = t89 - S(0.14225) * t86;
-  const S t91 = c3 * t85 + s3 * t82;
-  const S t92 = s4 * t91 - c4 * t86;
-  const S t93 = -(S(0.39225) * c3 * qd[1] + S(0.425) * qd[1]) * c3 - S(0.39225) * qd[1] * s3 * s3 - S(0.39225) * qd[2];
-  const S t94 = (S(0.10915) * t86 + t87) * c4 - (S(0.10915) * t91 - t93) * s4;
-  const S t95 = S(0.093) * t92 + t94;
-  const S t96 = -qd[4] - t92;
-  const S t97 = (S(0.10915) * t86 + t87) * s4 + (S(0.10915) * t91 - t93) * c4;
-  const S t98 = c4 * t91 + s4 * t86;
-  const S t99 = qd[1] + qd[2];
-  const S t100 = qd[3] + t99;
-  const S t101 = (S(0.09465) * t100 + t94) * c5 - (S(0.09465) * t98 - t89) * s5;
-  const S t102 = c5 * t98 + s5 * t100;
-  const S t103 = (S(0.0823) * t96 + t101) * c6 - (S(0.0823) * t102 + t97) * s6;
-  const S t104 = c6 * t96 - s6 * t102;
-  const S t105 = t103 - S(0.0823) * t104;
-  const S t106 = -(S(0.0823) * t102 + t97) * c6 - (S(0.0823) * t96 + t101) * s6;
-  const S t107 = c6 * t102 + s6 * t96;
-  const S t108 = S(0.0823) * t107 + t106;
-  const S t109 = S(0.033822) * t104 - S(0.01546417) * t105;
-  const S t110 = S(0.01546417) * t108 + S(0.0171364731454) * t107;
-  const S t111 = S(0.01546417) * c6 * t105 + S(0.21942) * t96 + c6 * t109 + s6 * t110 - S(0.01546417) * s6 * t108;
-  const S t112 = S(0.113367) * t95 + S(0.21942) * t92 - t111;
-  const S t113 = t97 - S(0.093) * t98;
-  const S t114 = c5 * t100 - s5 * t98;
-  const S t115 = t101 - S(0.09465) * t114;
-  const S t116 = S(0.0171364731454) * qd[5] + S(0.1283092286764) * t114 - S(0.11537835) * t115;
-  const S t117 = -(S(0.09465) * t100 + t94) * s5 - (S(0.09465) * t98 - t89) * c5;
-  const S t118 = S(0.09465) * t102 + t117;
-  const S t119 = S(0.111172755531) * t102 + S(0.11537835) * t118 + c6 * t110 - S(0.01546417) * c6 * t108 - S(0.01546417) * s6 * t105 - s6 * t109;
-  const S t120 = S(0.1879) * t117 + S(1.219) * t118;
-  const S t121 = S(0.1879) * c6 * t105 + S(1.219) * t115 - S(0.1879) * s6 * t108;
-  const S t122 = S(0.111172755531) * t98 + c5 * t119 - S(0.09465) * c5 * t120 - S(0.09465) * s5 * t121 - S(0.113367) * t113 - s5 * t116;
-  const S t123 = S(1.219) * t113 + S(1.219) * t97 - S(0.1879) * c6 * t108 - S(0.1879) * s6 * t105;
-  const S t124 = S(1.219) * t95 + c5 * t121 - s5 * t120;
-  const S t125 = S(0.03674125) * t88 + S(0.049443313556) * t86 + S(0.10915) * c4 * t124 + S(0.10915) * s4 * t123 + s4 * t122 - S(0.32361875) * t90 - c4 * t112;
-  const S t126 = S(0.14225) * t99 + t93 - S(0.01615) * t91;
-  const S t127 = S(0.004095) * t91 + S(0.10915) * c4 * t123 + c4 * t122 + s4 * t112 - S(0.03674125) * t126 - S(0.10915) * s4 * t124;
-  const S t128 = S(1.219) * t89 + S(2.275) * t90 + c5 * t120 + s5 * t121;
-  const S t129 = S(0.3817853583525) * t82 + S(0.39225) * c3 * t128 + c3 * t125 + s3 * t127 - S(1.216985) * t84;
-  const S t130 = S(0.1700020824425) * t85 + S(0.319252934) * qd[1] + c3 * t127 - S(0.39225) * s3 * t128 - s3 * t125;
-  const S t131 = S(8.393) * t84 + t128;
-  const S t132 = S(0.39225) * c3 * s3 - (S(0.39225) * c3 + S(0.425)) * s3;
-  const S t133 = -(S(0.39225) * c3 + S(0.425)) * c3 - S(0.39225) * s3 * s3;
-  const S t134 = c4 * t132 + s4 * t133;
-  const S t135 = -S(0.09465) * s5 - s5 * t134;
-  const S t136 = S(0.09465) * s5 + t135;
-  const S t137 = S(0.1879) * t135 + S(1.219) * t136;
-  const S t138 = s4 * t132 - c4 * t133;
-  const S t139 = S(0.09465) * c5 + c5 * t134;
-  const S t140 = c6 * t139 - S(0.0823) * s5 * s6 - s6 * t138;
-  const S t141 = -s5 * s6;
-  const S t142 = t140 - S(0.0823) * t141;
-  const S t143 = -S(0.0823) * c6 * s5 - c6 * t138 - s6 * t139;
-  const S t144 = c6 * s5;
-  const S t145 = S(0.0823) * t144 + t143;
-  const S t146 = t139 - S(0.09465) * c5;
-  const S t147 = S(0.1879) * c6 * t142 + S(1.219) * t146 - S(0.1879) * s6 * t145;
-  const S t148 = c5 * t137 + s5 * t147;
-  const S t149 = S(0.033822) * t141 - S(0.01546417) * t142;
-  const S t150 = S(0.01546417) * t145 + S(0.0171364731454) * t144;
-  const S t151 = S(0.01546417) * c6 * t142 + c6 * t149 + s6 * t150 - S(0.01546417) * s6 * t145;
-  const S t152 = S(0.113367) * t134 - t151;
-  const S t153 = S(0.1283092286764) * c5 - S(0.11537835) * t146;
-  const S t154 = S(0.111172755531) * s5 + S(0.11537835) * t136 + c6 * t150 - S(0.01546417) * c6 * t145 - S(0.01546417) * s6 * t142 - s6 * t149;
-  const S t155 = c5 * t154 - S(0.09465) * c5 * t137 - S(0.09465) * s5 * t147 - S(0.113367) * t138 - s5 * t153;
-  const S t156 = S(2.438) * t138 - S(0.1879) * c6 * t145 - S(0.1879) * s6 * t142;
-  const S t157 = S(1.219) * t134 + c5 * t147 - s5 * t137;
-  const S t158 = S(0.03674125) * t132 + S(0.10915) * c4 * t157 + S(0.10915) * s4 * t156 + s4 * t155 - c4 * t152;
-  const S t159 = S(0.14225) + t133;
-  const S t160 = S(0.10915) * c4 * t156 + c4 * t155 + s4 * t152 - S(0.03674125) * t159 - S(0.10915) * s4 * t157;
-  const S t161 = S(0.39225) * c3 * t148 + c3 * t158 + s3 * t160;
-  const S t162 = S(0.319252934) + c3 * t160 - S(0.39225) * s3 * t148 - s3 * t158;
-  const S t163 = -S(0.425) * qd[0] * s2;
-  const S t164 = S(0.145) * t85 + t163;
-  const S t165 = -S(0.425) * c3 * qd[2];
-  const S t166 = t165 - S(0.01615) * t91;
-  const S t167 = t163 - S(0.39225) * c3 * t85 - S(0.39225) * s3 * t82;
-  const S t168 = S(0.14225) * t91 + t167;
-  const S t169 = (S(0.425) + S(0.7845) * c3) * qd[2] * s3 - S(0.7845) * c3 * qd[2] * s3;
-  const S t170 = c4 * qd[3] * t133 + c4 * t165 + s4 * t169 - S(0.10915) * c4 * t91 - S(0.10915) * s4 * t86 - qd[3] * s4 * t132;
-  const S t171 = S(0.093) * t98 + t170;
-  const S t172 = S(0.10915) * c4 * t86 + c4 * qd[3] * t132 + qd[3] * s4 * t133 + s4 * t165 - S(0.10915) * s4 * t91 - c4 * t169;
-  const S t173 = S(0.09465) * s5 * t92 + c5 * t170 + s5 * t167 - S(0.09465) * qd[4] * s5 - qd[4] * s5 * t134;
-  const S t174 = c5 * qd[4] - c5 * t92;
-  const S t175 = c6 * t173 - S(0.0823) * c6 * qd[5] * s5 - S(0.0823) * c6 * t98 - S(0.0823) * s6 * t174 - c6 * qd[5] * t138 - qd[5] * s6 * t139 - s6 * t172;
-  const S t176 = -c6 * qd[5] * s5 - c6 * t98 - s6 * t174;
-  const S t177 = t175 - S(0.0823) * t176;
-  const S t178 = S(0.0823) * qd[5] * s5 * s6 + S(0.0823) * s6 * t98 + qd[5] * s6 * t138 - S(0.0823) * c6 * t174 - c6 * qd[5] * t139 - c6 * t172 - s6 * t173;
-  const S t179 = c6 * t174 - qd[5] * s5 * s6 - s6 * t98;
-  const S t180 = S(0.0823) * t179 + t178;
-  const S t181 = S(0.033822) * t176 - S(0.01546417) * t177;
-  const S t182 = S(0.01546417) * t180 + S(0.0171364731454) * t179;
-  const S t183 = S(0.01546417) * c6 * t177 + c6 * qd[5] * t150 + c6 * t181 + s6 * t182 - S(0.01546417) * c6 * qd[5] * t145 - S(0.01546417) * qd[5] * s6 * t142 - S(0.01546417) * s6 * t180 - S(0.21942) * t98 - qd[5] * s6 * t149;
-  const S t184 = S(0.113367) * t171 + S(0.21942) * t98 - t183;
-  const S t185 = S(0.093) * t92 + t172;
-  const S t186 = s5 * t92 - qd[4] * s5;
-  const S t187 = t173 - S(0.09465) * t186;
-  const S t188 = S(0.1283092286764) * t186 - S(0.11537835) * t187;
-  const S t189 = S(0.09465) * c5 * t92 + c5 * t167 - S(0.09465) * c5 * qd[4] - c5 * qd[4] * t134 - s5 * t170;
-  const S t190 = S(0.09465) * t174 + t189;
-  const S t191 = S(0.01546417) * qd[5] * s6 * t145 + S(0.111172755531) * t174 + S(0.11537835) * t190 + c6 * t182 - S(0.01546417) * c6 * qd[5] * t142 - S(0.01546417) * c6 * t180 - S(0.01546417) * s6 * t177 - c6 * qd[5] * t149 - qd[5] * s6 * t150 - s6 * t181;
-  const S t192 = S(0.1879) * t189 + S(1.219) * t190;
-  const S t193 = S(0.1879) * c6 * t177 + S(1.219) * t187 - S(0.1879) * c6 * qd[5] * t145 - S(0.1879) * qd[5] * s6 * t142 - S(0.1879) * s6 * t180;
-  const S t194 = S(0.09465) * qd[4] * s5 * t137 + c5 * t191 - S(0.09465) * c5 * qd[4] * t147 - S(0.09465) * c5 * t192 - S(0.09465) * s5 * t193 - S(0.111172755531) * t92 - S(0.113367) * t185 - c5 * qd[4] * t153 - qd[4] * s5 * t154 - s5 * t188;
-  const S t195 = S(0.1879) * qd[5] * s6 * t145 + S(1.219) * t172 + S(1.219) * t185 - S(0.1879) * c6 * qd[5] * t142 - S(0.1879) * c6 * t180 - S(0.1879) * s6 * t177;
-  const S t196 = S(1.219) * t171 + c5 * t193 - c5 * qd[4] * t137 - qd[4] * s5 * t147 - s5 * t192;
-  const S t197 = S(0.03674125) * t166 + S(0.10915) * c4 * qd[3] * t156 + S(0.10915) * c4 * t196 + S(0.10915) * s4 * t195 + c4 * qd[3] * t155 + qd[3] * s4 * t152 + s4 * t194 - S(0.049443313556) * t91 - S(0.10915) * qd[3] * s4 * t157 - S(0.32361875) * t168 - c4 * t184;
-  const S t198 = t169 - S(0.01615) * t86;
-  const S t199 = S(0.004095) * t86 + S(0.10915) * c4 * t195 + c4 * qd[3] * t152 + c4 * t194 + s4 * t184 - S(0.03674125) * t198 - S(0.10915) * c4 * qd[3] * t157 - S(0.10915) * qd[3] * s4 * t156 - S(0.10915) * s4 * t196 - qd[3] * s4 * t155;
-  const S t200 = S(1.219) * t167 + S(2.275) * t168 + c5 * qd[4] * t147 + c5 * t192 + s5 * t193 - qd[4] * s5 * t137;
-  const S t201 = S(0.39225) * c3 * t200 + c3 * qd[2] * t160 + c3 * t197 + s3 * t199 - S(0.3817853583525) * t85 - S(0.39225) * qd[2] * s3 * t148 - S(1.216985) * t164 - qd[2] * s3 * t158;
-  const S t202 = S(0.1700020824425) * t82 + c3 * t199 - S(0.39225) * c3 * qd[2] * t148 - S(0.39225) * s3 * t200 - c3 * qd[2] * t158 - qd[2] * s3 * t160 - s3 * t197;
-  const S t203 = S(0.425) * (S(8.393) * t164 + t200) * c2 + c2 * qd[1] * t162 + c2 * t130 + c2 * t201 + s2 * t202 - (S(0.425) * t131 + t129) * s2 - S(0.425) * qd[1] * s2 * t148 - qd[1] * s2 * t161;
-  const S t204 = S(0.39225) * s4 * s5 - S(0.09465) * s5;
-  const S t205 = S(0.09465) * s5 + t204;
-  const S t206 = S(0.1879) * t204 + S(1.219) * t205;
-  const S t207 = S(0.09465) * c5 - S(0.39225) * c5 * s4;
-  const S t208 = c6 * t207 - S(0.0823) * s5 * s6 - S(0.39225) * c4 * s6;
-  const S t209 = t208 - S(0.0823) * t141;
-  const S t210 = -S(0.0823) * c6 * s5 - S(0.39225) * c4 * c6 - s6 * t207;
-  const S t211 = S(0.0823) * t144 + t210;
-  const S t212 = t207 - S(0.09465) * c5;
-  const S t213 = S(0.1879) * c6 * t209 + S(1.219) * t212 - S(0.1879) * s6 * t211;
-  const S t214 = c5 * t206 + s5 * t213;
-  const S t215 = S(0.033822) * t141 - S(0.01546417) * t209;
-  const S t216 = S(0.01546417) * t211 + S(0.0171364731454) * t144;
-  const S t217 = S(0.01546417) * c6 * t209 + c6 * t215 + s6 * t216 - S(0.01546417) * s6 * t211;
-  const S t218 = -S(0.04446820575) * s4 - t217;
-  const S t219 = S(0.1283092286764) * c5 - S(0.11537835) * t212;
-  const S t220 = S(0.111172755531) * s5 + S(0.11537835) * t205 + c6 * t216 - S(0.01546417) * c6 * t211 - S(0.01546417) * s6 * t209 - s6 * t215;
-  const S t221 = c5 * t220 - S(0.04446820575) * c4 - S(0.09465) * c5 * t206 - S(0.09465) * s5 * t213 - s5 * t219;
-  const S t222 = S(0.9563055) * c4 - S(0.1879) * c6 * t211 - S(0.1879) * s6 * t209;
-  const S t223 = c5 * t213 - S(0.47815275) * s4 - s5 * t206;
-  const S t224 = S(0.10915) * c4 * t223 + S(0.10915) * s4 * t222 + s4 * t221 - c4 * t218;
-  const S t225 = S(0.0091853125) + S(0.10915) * c4 * t222 + c4 * t221 + s4 * t218 - S(0.10915) * s4 * t223;
-  const S t226 = S(0.39225) * c3 * t214 + c3 * t224 + s3 * t225;
-  const S t227 = c3 * t225 - S(0.39225) * s3 * t214 - s3 * t224;
-  const S t228 = -S(0.39225) * c3 * t85 - S(0.39225) * s3 * t82;
-  const S t229 = S(0.14225) * t91 + t228;
-  const S t230 = -S(0.425) * c3 * qd[1];
-  const S t231 = (S(0.425) * qd[1] + S(0.7845) * c3 * qd[1]) * s3 - S(0.7845) * c3 * qd[1] * s3;
-  const S t232 = c4 * t230 + s4 * t231 - S(0.10915) * c4 * t91 - S(0.10915) * s4 * t86 - S(0.39225) * c4 * qd[3];
-  const S t233 = S(0.09465) * c5 * t92 + S(0.39225) * c5 * qd[4] * s4 + c5 * t228 - S(0.09465) * c5 * qd[4] - s5 * t232;
-  const S t234 = S(0.09465) * t174 + t233;
-  const S t235 = S(0.1879) * t233 + S(1.219) * t234;
-  const S t236 = S(0.10915) * c4 * t86 + s4 * t230 - S(0.10915) * s4 * t91 - S(0.39225) * qd[3] * s4 - c4 * t231;
-  const S t237 = S(0.09465) * s5 * t92 + S(0.39225) * qd[4] * s4 * s5 + c5 * t232 + s5 * t228 - S(0.09465) * qd[4] * s5;
-  const S t238 = c6 * t237 - S(0.0823) * c6 * qd[5] * s5 - S(0.0823) * c6 * t98 - S(0.0823) * s6 * t174 - S(0.39225) * c4 * c6 * qd[5] - qd[5] * s6 * t207 - s6 * t236;
-  const S t239 = t238 - S(0.0823) * t176;
-  const S t240 = S(0.0823) * qd[5] * s5 * s6 + S(0.0823) * s6 * t98 + S(0.39225) * c4 * qd[5] * s6 - S(0.0823) * c6 * t174 - c6 * qd[5] * t207 - c6 * t236 - s6 * t237;
-  const S t241 = S(0.0823) * t179 + t240;
-  const S t242 = t237 - S(0.09465) * t186;
-  const S t243 = S(0.1879) * c6 * t239 + S(1.219) * t242 - S(0.1879) * c6 * qd[5] * t211 - S(0.1879) * qd[5] * s6 * t209 - S(0.1879) * s6 * t241;
-  const S t244 = S(1.219) * t228 + S(2.275) * t229 + c5 * qd[4] * t213 + c5 * t235 + s5 * t243 - qd[4] * s5 * t206;
-  const S t245 = t230 - S(0.01615) * t91;
-  const S t246 = S(0.093) * t98 + t232;
-  const S t247 = S(0.033822) * t176 - S(0.01546417) * t239;
-  const S t248 = S(0.01546417) * t241 + S(0.0171364731454) * t179;
-  const S t249 = S(0.01546417) * c6 * t239 + c6 * qd[5] * t216 + c6 * t247 + s6 * t248 - S(0.01546417) * c6 * qd[5] * t211 - S(0.01546417) * qd[5] * s6 * t209 - S(0.01546417) * s6 * t241 - S(0.21942) * t98 - qd[5] * s6 * t215;
-  const S t250 = S(0.113367) * t246 + S(0.21942) * t98 - t249;
-  const S t251 = S(0.093) * t92 + t236;
-  const S t252 = S(0.1283092286764) * t186 - S(0.11537835) * t242;
-  const S t253 = S(0.01546417) * qd[5] * s6 * t211 + S(0.111172755531) * t174 + S(0.11537835) * t234 + c6 * t248 - S(0.01546417) * c6 * qd[5] * t209 - S(0.01546417) * c6 * t241 - S(0.01546417) * s6 * t239 - c6 * qd[5] * t215 - qd[5] * s6 * t216 - s6 * t247;
-  const S t254 = S(0.09465) * qd[4] * s5 * t206 + c5 * t253 - S(0.09465) * c5 * qd[4] * t213 - S(0.09465) * c5 * t235 - S(0.09465) * s5 * t243 - S(0.111172755531) * t92 - S(0.113367) * t251 - c5 * qd[4] * t219 - qd[4] * s5 * t220 - s5 * t252;
-  const S t255 = S(0.1879) * qd[5] * s6 * t211 + S(1.219) * t236 + S(1.219) * t251 - S(0.1879) * c6 * qd[5] * t209 - S(0.1879) * c6 * t241 - S(0.1879) * s6 * t239;
-  const S t256 = S(1.219) * t246 + c5 * t243 - c5 * qd[4] * t206 - qd[4] * s5 * t213 - s5 * t235;
-  const S t257 = S(0.03674125) * t245 + S(0.10915) * c4 * qd[3] * t222 + S(0.10915) * c4 * t256 + S(0.10915) * s4 * t255 + c4 * qd[3] * t221 + qd[3] * s4 * t218 + s4 * t254 - S(0.049443313556) * t91 - S(0.10915) * qd[3] * s4 * t223 - S(0.32361875) * t229 - c4 * t250;
-  const S t258 = t231 - S(0.01615) * t86;
-  const S t259 = S(0.004095) * t86 + S(0.10915) * c4 * t255 + c4 * qd[3] * t218 + c4 * t254 + s4 * t250 - S(0.03674125) * t258 - S(0.10915) * c4 * qd[3] * t223 - S(0.10915) * qd[3] * s4 * t222 - S(0.10915) * s4 * t256 - qd[3] * s4 * t221;
-  const S t260 = S(0.39225) * c3 * t244 + c3 * qd[2] * t225 + c3 * t127 + c3 * t257 + s3 * t259 - (S(0.39225) * t128 + t125) * s3 - S(0.39225) * qd[2] * s3 * t214 - qd[2] * s3 * t224;
-  const S t261 = c3 * t259 - (S(0.39225) * t128 + t125) * c3 - S(0.39225) * c3 * qd[2] * t214 - S(0.39225) * s3 * t244 - c3 * qd[2] * t224 - qd[2] * s3 * t225 - s3 * t127 - s3 * t257;
-  const S t262 = S(0.425) * c2 * t244 + c2 * qd[1] * t227 + c2 * t260 + s2 * t261 - S(0.425) * qd[1] * s2 * t214 - qd[1] * s2 * t226;
-  const S t263 = S(0.09465) * c5 * c6 - S(0.0823) * s5 * s6;
-  const S t264 = t263 - S(0.0823) * t141;
-  const S t265 = -S(0.0823) * c6 * s5 - S(0.09465) * c5 * s6;
-  const S t266 = S(0.0823) * t144 + t265;
-  const S t267 = S(0.1879) * c6 * t264 - S(0.1879) * s6 * t266;
-  const S t268 = s5 * t267 - S(0.017784735) * c5 * s5;
-  const S t269 = S(0.033822) * t141 - S(0.01546417) * t264;
-  const S t270 = S(0.01546417) * t266 + S(0.0171364731454) * t144;
-  const S t271 = S(0.01546417) * c6 * t264 + c6 * t269 + s6 * t270 - S(0.01546417) * s6 * t266;
-  const S t272 = S(0.111172755531) * s5 + c6 * t270 - S(0.01546417) * c6 * t266 - S(0.01546417) * s6 * t264 - s6 * t269;
-  const S t273 = c5 * t272 - S(0.09465) * s5 * t267 - S(0.12662590350865) * c5 * s5;
-  const S t274 = -S(0.1879) * c6 * t266 - S(0.1879) * s6 * t264;
-  const S t275 = S(0.017784735) * s5 * s5 + c5 * t267;
-  const S t276 = S(0.10915) * c4 * t275 + S(0.10915) * s4 * t274 + c4 * t271 + s4 * t273;
-  const S t277 = S(0.10915) * c4 * t274 + c4 * t273 - S(0.10915) * s4 * t275 - s4 * t271;
-  const S t278 = S(0.39225) * c3 * t268 + c3 * t276 + s3 * t277;
-  const S t279 = c3 * t277 - S(0.39225) * s3 * t268 - s3 * t276;
-  const S t280 = S(0.09465) * c5 * t92 + s5 * t97 - S(0.09465) * c5 * qd[4];
-  const S t281 = S(0.09465) * t174 + t280;
-  const S t282 = S(0.1879) * t280 + S(1.219) * t281;
-  const S t283 = S(0.09465) * s5 * t92 - S(0.09465) * qd[4] * s5 - c5 * t97;
-  const S t284 = c6 * t283 - S(0.0823) * c6 * qd[5] * s5 - S(0.0823) * c6 * t98 - S(0.0823) * s6 * t174 - S(0.09465) * c5 * qd[5] * s6 - s6 * t94;
-  const S t285 = t284 - S(0.0823) * t176;
-  const S t286 = S(0.0823) * qd[5] * s5 * s6 + S(0.0823) * s6 * t98 - S(0.0823) * c6 * t174 - S(0.09465) * c5 * c6 * qd[5] - c6 * t94 - s6 * t283;
-  const S t287 = S(0.0823) * t179 + t286;
-  const S t288 = t283 - S(0.09465) * t186;
-  const S t289 = S(0.1879) * c6 * t285 + S(1.219) * t288 - S(0.1879) * c6 * qd[5] * t266 - S(0.1879) * qd[5] * s6 * t264 - S(0.1879) * s6 * t287;
-  const S t290 = S(0.017784735) * qd[4] * s5 * s5 + c5 * qd[4] * t267 + c5 * t282 + s5 * t289;
-  const S t291 = S(0.033822) * t176 - S(0.01546417) * t285;
-  const S t292 = S(0.01546417) * t287 + S(0.0171364731454) * t179;
-  const S t293 = S(0.01546417) * c6 * t285 + c6 * qd[5] * t270 + c6 * t291 + s6 * t292 - S(0.01546417) * c6 * qd[5] * t266 - S(0.01546417) * qd[5] * s6 * t264 - S(0.01546417) * s6 * t287 - S(0.21942) * t98 - qd[5] * s6 * t269;
-  const S t294 = S(0.21942) * t98 - S(0.113367) * t113 - t293;
-  const S t295 = S(0.1283092286764) * t186 - S(0.11537835) * t288;
-  const S t296 = S(0.01546417) * qd[5] * s6 * t266 + S(0.111172755531) * t174 + S(0.11537835) * t281 + c6 * t292 - S(0.01546417) * c6 * qd[5] * t264 - S(0.01546417) * c6 * t287 - S(0.01546417) * s6 * t285 - c6 * qd[5] * t269 - qd[5] * s6 * t270 - s6 * t291;
-  const S t297 = c5 * t296 - S(0.00168332516775) * qd[4] * s5 * s5 - S(0.09465) * c5 * qd[4] * t267 - S(0.09465) * c5 * t282 - S(0.09465) * s5 * t289 - S(0.111172755531) * t92 - S(0.113367) * t95 - S(0.1283092286764) * c5 * c5 * qd[4] - qd[4] * s5 * t272 - s5 * t295;
-  const S t298 = S(0.1879) * qd[5] * s6 * t266 + S(1.219) * t94 + S(1.219) * t95 - S(0.1879) * c6 * qd[5] * t264 - S(0.1879) * c6 * t287 - S(0.1879) * s6 * t285;
-  const S t299 = S(0.017784735) * c5 * qd[4] * s5 + c5 * t289 - S(1.219) * t113 - qd[4] * s5 * t267 - s5 * t282;
-  const S t300 = (S(0.10915) * t123 + t122) * c4 + S(0.10915) * c4 * qd[3] * t274 + S(0.10915) * c4 * t299 + S(0.10915) * s4 * t298 + c4 * qd[3] * t273 + s4 * t297 - (S(0.10915) * t124 - t112) * s4 - S(0.10915) * qd[3] * s4 * t275 - c4 * t294 - qd[3] * s4 * t271;
-  const S t301 = S(0.10915) * c4 * t298 + c4 * t297 + s4 * t294 - (S(0.10915) * t123 + t122) * s4 - (S(0.10915) * t124 - t112) * c4 - S(0.10915) * c4 * qd[3] * t275 - S(0.10915) * qd[3] * s4 * t274 - S(0.10915) * s4 * t299 - c4 * qd[3] * t271 - qd[3] * s4 * t273;
-  const S t302 = S(0.39225) * c3 * t290 + c3 * qd[2] * t277 + c3 * t300 + s3 * t301 - S(0.39225) * qd[2] * s3 * t268 - qd[2] * s3 * t276;
-  const S t303 = c3 * t301 - S(0.39225) * c3 * qd[2] * t268 - S(0.39225) * s3 * t290 - c3 * qd[2] * t276 - qd[2] * s3 * t277 - s3 * t300;
-  const S t304 = S(0.425) * c2 * t290 + c2 * qd[1] * t279 + c2 * t302 + s2 * t303 - S(0.425) * qd[1] * s2 * t268 - qd[1] * s2 * t278;
-  const S t305 = -S(0.0171364731454) * s6 * s6 - S(0.033822) * c6 * c6 - S(0.21942);
-  const S t306 = S(0.0166855268546) * c6 * s6;
-  const S t307 = c5 * t306;
-  const S t308 = c4 * t305 + s4 * t307;
-  const S t309 = c4 * t307 - s4 * t305;
-  const S t310 = c3 * t308 + s3 * t309;
-  const S t311 = c3 * t309 - s3 * t308;
-  const S t312 = -S(0.1879) * t101 - S(1.219) * t115;
-  const S t313 = S(0.0823) * qd[5] * s6 + c6 * t117 - S(0.0823) * s6 * t114;
-  const S t314 = qd[5] * s6 - s6 * t114;
-  const S t315 = t313 - S(0.0823) * t314;
-  const S t316 = S(0.0823) * c6 * qd[5] - S(0.0823) * c6 * t114 - s6 * t117;
-  const S t317 = c6 * t114 - c6 * qd[5];
-  const S t318 = S(0.0823) * t317 + t316;
-  const S t319 = S(0.1879) * c6 * t315 + S(1.219) * t118 - S(0.1879) * s6 * t318;
-  const S t320 = c5 * t121 + c5 * t312 + s5 * t319 - s5 * t120;
-  const S t321 = S(0.033822) * t314 - S(0.01546417) * t315;
-  const S t322 = S(0.01546417) * t318 + S(0.0171364731454) * t317;
-  const S t323 = S(0.01546417) * c6 * t315 + S(0.0166855268546) * c6 * qd[5] * s6 + c6 * t321 + s6 * t322 - S(0.01546417) * s6 * t318;
-  const S t324 = -S(0.11537835) * t118 - S(0.1283092286764) * t102;
-  const S t325 = S(0.0171364731454) * qd[5] * s6 * s6 + S(0.033822) * c6 * c6 * qd[5] + S(0.111172755531) * t114 + c6 * t322 - S(0.01546417) * c6 * t318 - S(0.01546417) * s6 * t315 - S(0.11537835) * t115 - s6 * t321;
-  const S t326 = (S(0.09465) * t120 - t119) * s5 + c5 * t325 - (S(0.09465) * t121 + t116) * c5 - S(0.09465) * c5 * t312 - S(0.09465) * s5 * t319 - qd[4] * s5 * t306 - s5 * t324;
-  const S t327 = -S(0.1879) * c6 * t318 - S(0.1879) * s6 * t315;
-  const S t328 = c5 * t319 - c5 * t120 - s5 * t121 - s5 * t312;
-  const S t329 = S(0.10915) * c4 * t328 + S(0.10915) * s4 * t327 + c4 * qd[3] * t307 + c4 * t323 + s4 * t326 - qd[3] * s4 * t305;
-  const S t330 = S(0.10915) * c4 * t327 + c4 * t326 - S(0.10915) * s4 * t328 - c4 * qd[3] * t305 - qd[3] * s4 * t307 - s4 * t323;
-  const S t331 = S(0.39225) * c3 * t320 + c3 * qd[2] * t309 + c3 * t329 + s3 * t330 - qd[2] * s3 * t308;
-  const S t332 = c3 * t330 - S(0.39225) * s3 * t320 - c3 * qd[2] * t308 - qd[2] * s3 * t309 - s3 * t329;
-  const S t333 = S(0.425) * c2 * t320 + c2 * qd[1] * t311 + c2 * t331 + s2 * t332 - qd[1] * s2 * t310;
-  const S t334 = -S(0.0171364731454) * s4 * s5;
-  const S t335 = -S(0.0171364731454) * c4 * s5;
-  const S t336 = c3 * t334 + s3 * t335;
-  const S t337 = c3 * t335 - s3 * t334;
-  const S t338 = -S(0.01546417) * t108 - S(0.033822) * t107;
-  const S t339 = S(0.0171364731454) * t104 - S(0.01546417) * t105;
-  const S t340 = S(0.01546417) * c6 * t108 + S(0.01546417) * s6 * t105 + c6 * t338 + s6 * t339 - (S(0.01546417) * t105 + t109) * s6 - (S(0.01546417) * t108 - t110) * c6;
-  const S t341 = (S(0.01546417) * t108 - t110) * s6 + S(0.01546417) * c6 * t105 + c6 * t339 - (S(0.01546417) * t105 + t109) * c6 - S(0.01546417) * s6 * t108 - s6 * t338;
-  const S t342 = c5 * t341 - S(0.0171364731454) * c5 * qd[4];
-  const S t343 = c4 * t340 + s4 * t342 - S(0.0171364731454) * c4 * qd[3] * s5;
-  const S t344 = S(0.0171364731454) * qd[3] * s4 * s5 + c4 * t342 - s4 * t340;
-  const S t345 = c3 * qd[2] * t335 + c3 * t343 + s3 * t344 - qd[2] * s3 * t334;
-  const S t346 = c3 * t344 - c3 * qd[2] * t334 - qd[2] * s3 * t335 - s3 * t343;
-  const S t347 = c2 * qd[1] * t337 + c2 * t345 + s2 * t346 - qd[1] * s2 * t336;
-  const S t348 = S(0.425) * qd[0] * t38 + S(0.425) * t131 + qd[0] * t36 + t129;
-  const S t349 = (qd[0] * t37 + t130) * c2 - s2 * t348;
-  const S t350 = s4 * t32 - S(0.03674125) * t3 - c4 * t31;
-  const S t351 = S(0.03674125) * t0 + c4 * t32 + s4 * t31;
-  const S t352 = S(0.09465) * c5 * t72 + c5 * qd[4] * t27 + c5 * t67 + s5 * t70 - S(0.09465) * c5 * qd[4] * t28 - S(0.09465) * qd[4] * s5 * t29 - S(0.09465) * s5 * t71 - qd[4] * s5 * t24;
-  const S t353 = t352 - S(0.0052264428125) * t46;
-  const S t354 = c4 * qd[3] * t32 + qd[3] * s4 * t31 + s4 * t75 - S(0.03674125) * t46 - c4 * t74;
-  const S t355 = S(0.03674125) * t43 + c4 * qd[3] * t31 + c4 * t75 + s4 * t74 - qd[3] * s4 * t32;
-  const S t356 = ((S(0.425) + S(0.7845) * c3) * qd[2] * s3 - S(0.7845) * c3 * qd[2] * s3) * t350 + S(0.319252934) * t42 + t353 - ((S(0.39225) * c3 + S(0.425)) * c3 + S(0.39225) * s3 * s3) * t354 - ((S(0.39225) * c3 + S(0.425)) * s3 - S(0.39225) * c3 * s3) * t355 - S(0.425) * c3 * qd[2] * t351;
-  const S t357 = c2 * qd[0] * t162 - (S(0.425) * qd[0] * t148 + qd[0] * t161) * s2;
-  const S t358 = S(2.275) * t159 + s4 * t157 - c4 * t156;
-  const S t359 = S(2.275) * t132 + c4 * t157 + s4 * t156;
-  const S t360 = S(0.09465) * c5 * t193 + c5 * qd[4] * t154 + c5 * t188 + s5 * t191 - S(0.09465) * c5 * qd[4] * t137 - S(0.09465) * qd[4] * s5 * t147 - S(0.09465) * s5 * t192 - qd[4] * s5 * t153;
-  const S t361 = S(0.32361875) * t198 + t360;
-  const S t362 = S(2.275) * t198 + c4 * qd[3] * t157 + qd[3] * s4 * t156 + s4 * t196 - c4 * t195;
-  const S t363 = S(2.275) * t166 + c4 * qd[3] * t156 + c4 * t196 + s4 * t195 - qd[3] * s4 * t157;
-  const S t364 = ((S(0.425) + S(0.7845) * c3) * qd[2] * s3 - S(0.7845) * c3 * qd[2] * s3) * t358 + S(0.319252934) * t82 + t361 - ((S(0.39225) * c3 + S(0.425)) * c3 + S(0.39225) * s3 * s3) * t362 - ((S(0.39225) * c3 + S(0.425)) * s3 - S(0.39225) * c3 * s3) * t363 - S(0.425) * c3 * qd[2] * t359;
-  const S t365 = c2 * qd[0] * t227 - (S(0.425) * qd[0] * t214 + qd[0] * t226) * s2;
-  const S t366 = S(2.275) * t126 + s4 * t124 - c4 * t123;
-  const S t367 = S(2.275) * t88 + c4 * t124 + s4 * t123;
-  const S t368 = s4 * t223 - S(0.56875) - c4 * t222;
-  const S t369 = c4 * t223 + s4 * t222;
-  const S t370 = S(0.09465) * c5 * t243 + c5 * qd[4] * t220 + c5 * t252 + s5 * t253 - S(0.09465) * c5 * qd[4] * t206 - S(0.09465) * qd[4] * s5 * t213 - S(0.09465) * s5 * t235 - qd[4] * s5 * t219;
-  const S t371 = S(0.32361875) * t258 + t370;
-  const S t372 = S(2.275) * t258 + c4 * qd[3] * t223 + qd[3] * s4 * t222 + s4 * t256 - c4 * t255;
-  const S t373 = S(2.275) * t245 + c4 * qd[3] * t222 + c4 * t256 + s4 * t255 - qd[3] * s4 * t223;
-  const S t374 = ((S(0.425) + S(0.7845) * c3) * qd[2] * s3 - S(0.7845) * c3 * qd[2] * s3) * t368 + (S(0.425) + S(0.7845) * c3) * s3 * t366 + t371 - ((S(0.39225) * c3 + S(0.425)) * c3 + S(0.39225) * s3 * s3) * t372 - ((S(0.39225) * c3 + S(0.425)) * s3 - S(0.39225) * c3 * s3) * t373 - (S(0.425) * t367 + S(0.7845) * s3 * t366) * c3 - S(0.425) * c3 * qd[2] * t369;
-  const S t375 = c2 * qd[0] * t279 - (S(0.425) * qd[0] * t268 + qd[0] * t278) * s2;
-  const S t376 = s4 * t275 - c4 * t274;
-  const S t377 = c4 * t275 + s4 * t274;
-  const S t378 = S(0.09465) * c5 * t289 + c5 * qd[4] * t272 + c5 * t295 + s5 * t296 - S(0.09465) * qd[4] * s5 * t267 - S(0.09465) * s5 * t282 - S(0.12662590350865) * c5 * qd[4] * s5;
-  const S t379 = c4 * qd[3] * t275 + c4 * t124 + qd[3] * s4 * t274 + s4 * t123 + s4 * t299 - c4 * t298;
-  const S t380 = c4 * qd[3] * t274 + c4 * t123 + c4 * t299 + s4 * t298 - qd[3] * s4 * t275 - s4 * t124;
-  const S t381 = ((S(0.425) + S(0.7845) * c3) * qd[2] * s3 - S(0.7845) * c3 * qd[2] * s3) * t376 + t378 - ((S(0.39225) * c3 + S(0.425)) * c3 + S(0.39225) * s3 * s3) * t379 - ((S(0.39225) * c3 + S(0.425)) * s3 - S(0.39225) * c3 * s3) * t380 - S(0.425) * c3 * qd[2] * t377;
-  const S t382 = c2 * qd[0] * t311 - qd[0] * s2 * t310;
-  const S t383 = S(0.09465) * c5 * t319 + c5 * qd[4] * t306 + c5 * t324 + s5 * t325 - (S(0.09465) * t120 - t119) * c5 - (S(0.09465) * t121 + t116) * s5 - S(0.09465) * s5 * t312;
-  const S t384 = s4 * t328 - c4 * t327;
-  const S t385 = t383 - ((S(0.39225) * c3 + S(0.425)) * c3 + S(0.39225) * s3 * s3) * t384 - ((S(0.39225) * c3 + S(0.425)) * s3 - S(0.39225) * c3 * s3) * (c4 * t328 + s4 * t327);
-  const S t386 = c2 * qd[0] * t337 - qd[0] * s2 * t336;
-  const S t387 = s5 * t341 - S(0.0171364731454) * qd[4] * s5;
-  const S t388 = c2 * t127 + t34 * t82 - (S(0.39225) * t128 + t125) * s2 - S(0.39225) * t35 * t85 - S(0.425) * qd[1] * t351 - S(0.7845) * qd[1] * s3 * t350 - t33 * t85;
-  const S t389 = (S(0.39225) * t128 + t125) * c2 + S(0.39225) * t35 * t82 + s2 * t127 + t33 * t82 + t34 * t85 - (S(0.425) * qd[1] + S(0.7845) * c3 * qd[1]) * t350;
-  const S t390 = s3 * t389 + t353 - S(0.39225) * t354 - c3 * t388;
-  const S t391 = t160 * t82 - S(0.39225) * t148 * t85 - S(0.425) * qd[1] * t359 - S(0.425) * t367 - S(0.7845) * qd[1] * s3 * t358 - S(0.7845) * s3 * t366 - t158 * t85;
-  const S t392 = S(0.39225) * t148 * t82 + t158 * t82 + t160 * t85 - (S(0.425) * qd[1] + S(0.7845) * c3 * qd[1]) * t358 - (S(0.425) + S(0.7845) * c3) * t366;
-  const S t393 = s3 * t392 + t361 - S(0.39225) * t362 - c3 * t391;
-  const S t394 = t225 * t82 - S(0.39225) * t214 * t85 - S(0.425) * qd[1] * t369 - S(0.7845) * qd[1] * s3 * t368 - t224 * t85;
-  const S t395 = S(0.39225) * t214 * t82 + t224 * t82 + t225 * t85 - (S(0.425) * qd[1] + S(0.7845) * c3 * qd[1]) * t368;
-  const S t396 = s3 * t395 + t371 - S(0.39225) * t372 - c3 * t394;
-  const S t397 = t277 * t82 - S(0.39225) * t268 * t85 - S(0.425) * qd[1] * t377 - S(0.7845) * qd[1] * s3 * t376 - t276 * t85;
-  const S t398 = S(0.39225) * t268 * t82 + t276 * t82 + t277 * t85 - (S(0.425) * qd[1] + S(0.7845) * c3 * qd[1]) * t376;
-  const S t399 = s3 * t398 + t378 - S(0.39225) * t379 - c3 * t397;
-  const S t400 = -(t308 * t82 + t309 * t85) * s3 - (t308 * t85 - t309 * t82) * c3;
-  const S t401 = -(t334 * t82 + t335 * t85) * s3 - (t334 * t85 - t335 * t82) * c3;
-  const S t402 = (S(0.10915) * t123 + t122) * t0 + (S(0.10915) * t86 + t87) * t31 + t20 * t91 + t30 * t86 - (S(0.10915) * t124 - t112) * t3 - (S(0.10915) * t91 - t93) * t32;
-  const S t403 = (S(0.10915) * t123 + t122) * t3 + (S(0.10915) * t124 - t112) * t0 + (S(0.10915) * t86 + t87) * t32 + (S(0.10915) * t91 - t93) * t31 + t30 * t91 - t20 * t86;
-  const S t404 = (S(0.10915) * t86 + t87) * t156 + t123 * t132 + t124 * t133 + t152 * t91 + t155 * t86 - (S(0.10915) * t91 - t93) * t157;
-  const S t405 = (S(0.10915) * t86 + t87) * t157 + (S(0.10915) * t91 - t93) * t156 + t124 * t132 + t155 * t91 - t123 * t133 - t152 * t86;
-  const S t406 = (S(0.10915) * t86 + t87) * t222 + t218 * t91 + t221 * t86 - (S(0.10915) * t91 - t93) * t223 - S(0.39225) * t124;
-  const S t407 = (S(0.10915) * t86 + t87) * t223 + (S(0.10915) * t91 - t93) * t222 + S(0.39225) * t123 + t221 * t91 - t218 * t86;
-  const S t408 = (S(0.10915) * t86 + t87) * t274 + t273 * t86 - (S(0.10915) * t91 - t93) * t275 - t271 * t91;
-  const S t409 = (S(0.10915) * t86 + t87) * t275 + (S(0.10915) * t91 - t93) * t274 + t271 * t86 + t273 * t91;
-  const S t410 = -(t305 * t86 + t307 * t91) * s4 - (t305 * t91 - t307 * t86) * c4;
-  const S t411 = S(0.0171364731454) * s4 * s5 * t91 - S(0.0171364731454) * c4 * s5 * t86;
-  const S t412 = t1 * t121 + t100 * t27 - (S(0.09465) * t100 + t94) * t28 - (S(0.09465) * t121 + t116) * t8 - (S(0.09465) * t98 - t89) * t29 - t120 * t5 - t24 * t98;
-  const S t413 = (S(0.09465) * t100 + t94) * t29 + t1 * t120 + t100 * t24 + t121 * t5 + t27 * t98 - (S(0.09465) * t120 - t119) * t8 - (S(0.09465) * t98 - t89) * t28;
-  const S t414 = t100 * t154 + t119 - (S(0.09465) * t100 + t94) * t137 - (S(0.09465) * t98 - t89) * t147 - S(0.09465) * t120 - t120 * t134 - t153 * t98;
-  const S t415 = (S(0.09465) * t100 + t94) * t147 + S(0.09465) * t121 + t100 * t153 + t116 + t121 * t134 + t154 * t98 - (S(0.09465) * t98 - t89) * t137;
-  const S t416 = S(0.39225) * s4 * t120 + t100 * t220 + t119 - (S(0.09465) * t100 + t94) * t206 - (S(0.09465) * t98 - t89) * t213 - S(0.09465) * t120 - t219 * t98;
-  const S t417 = (S(0.09465) * t100 + t94) * t213 + S(0.09465) * t121 + t100 * t219 + t116 + t220 * t98 - (S(0.09465) * t98 - t89) * t206 - S(0.39225) * s4 * t121;
-  const S t418 = S(0.017784735) * (S(0.09465) * t100 + t94) * s5 + t100 * t272 + t119 - (S(0.09465) * t98 - t89) * t267 - S(0.09465) * t120 - S(0.1283092286764) * c5 * t98;
-  const S t419 = (S(0.09465) * t100 + t94) * t267 + S(0.017784735) * (S(0.09465) * t98 - t89) * s5 + S(0.09465) * t121 + S(0.1283092286764) * c5 * t100 + t116 + t272 * t98;
-  const S t420 = c5 * t100 * t306 - s5 * t306 * t98;
-  const S t421 = -S(0.0171364731454) * c5 * t98 - S(0.0171364731454) * s5 * t100;
-  const S t422 = (S(0.01546417) * t108 - t110) * t4 + t18 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t13 - (S(0.01546417) * t105 + t109) * t10 - (S(0.01546417) * t96 + S(0.1879) * t101) * t16 - S(0.1879) * t105 * t7 - S(0.1879) * t108 * t9 - t102 * t17;
-  const S t423 = (S(0.01546417) * t96 + S(0.1879) * t101) * t13 + S(0.1879) * t105 * t9 + t102 * t18 + t17 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t16 - (S(0.01546417) * t105 + t109) * t4 - (S(0.01546417) * t108 - t110) * t10 - S(0.1879) * t108 * t7;
-  const S t424 = S(0.0171364731454) * t65 + s6 * t423 - c6 * t422;
-  const S t425 = t150 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t142 - (S(0.01546417) * t105 + t109) * s5 - (S(0.01546417) * t96 + S(0.1879) * t101) * t145 - S(0.1879) * t105 * t138 - S(0.1879) * t108 * t139 - t102 * t149;
-  const S t426 = (S(0.01546417) * t96 + S(0.1879) * t101) * t142 + S(0.1879) * t105 * t139 + t102 * t150 + t149 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t145 - (S(0.01546417) * t108 - t110) * s5 - S(0.1879) * t108 * t138;
-  const S t427 = S(0.0171364731454) * t186 + s6 * t426 - c6 * t425;
-  const S t428 = t216 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t209 - (S(0.01546417) * t105 + t109) * s5 - (S(0.01546417) * t96 + S(0.1879) * t101) * t211 - S(0.073703775) * c4 * t105 - S(0.1879) * t108 * t207 - t102 * t215;
-  const S t429 = (S(0.01546417) * t96 + S(0.1879) * t101) * t209 + S(0.1879) * t105 * t207 + t102 * t216 + t215 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t211 - (S(0.01546417) * t108 - t110) * s5 - S(0.073703775) * c4 * t108;
-  const S t430 = S(0.0171364731454) * t186 + s6 * t429 - c6 * t428;
-  const S t431 = t270 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t264 - (S(0.01546417) * t105 + t109) * s5 - (S(0.01546417) * t96 + S(0.1879) * t101) * t266 - S(0.017784735) * c5 * t108 - t102 * t269;
-  const S t432 = (S(0.01546417) * t96 + S(0.1879) * t101) * t264 + S(0.017784735) * c5 * t105 + t102 * t270 + t269 * t96 - (S(0.01546417) * t102 + S(0.1879) * t97) * t266 - (S(0.01546417) * t108 - t110) * s5;
-  const S t433 = S(0.0171364731454) * t186 + s6 * t432 - c6 * t431;
-  const S t434 = S(0.01546417) * t108 + S(0.033822) * c6 * t102 - S(0.0171364731454) * s6 * t96 - t110;
-  const S t435 = -S(0.01546417) * t105 - S(0.0171364731454) * s6 * t102 - S(0.033822) * c6 * t96 - t109;
-  const S t436 = s6 * t435 - S(0.0171364731454) * t102 - c6 * t434;
+  const S t2 = c2 * s3 + c3 * s2;
+  const S t3 = S(0.10915) * c4 * t0 - S(0.10915) * s4 * t2;
+  const S t4 = c4 * t2 + s4 * t0;
+  const S t5 = c5 * t3 + s5 * t1 - S(0.09465) * s5 * t4;
+  const S t6 = -s5 * t4;
+  const S t7 = s4 * t2 - c4 * t0;
+  const S t8 = S(0.10915) * c4 * t2 + S(0.10915) * s4 * t0;
+  const S t9 = c5 * t4;
+  const S t10 = c6 * t5 - S(0.0823) * c6 * t7 - S(0.0823) * s6 * t9 - s6 * t8;
+  const S t11 = -c6 * t7 - s6 * t9;
+  const S t12 = S(0.1879) * t10 - S(0.01546417) * t11;
+  const S t13 = S(0.0823) * s6 * t7 - S(0.0823) * c6 * t9 - c6 * t8 - s6 * t5;
+  const S t14 = c6 * t9 - s6 * t7;
+  const S t15 = S(0.01546417) * t14 + S(0.1879) * t13;
+  const S t16 = c6 * t12 - s6 * t15;
+  const S t17 = S(1.219) * t5 + t16 - S(0.11537835) * t6;
+  const S t18 = c5 * t1 - S(0.09465) * c5 * t4 - s5 * t3;
+  const S t19 = S(0.11537835) * t9 + S(1.4069) * t18;
+  const S t20 = c5 * t19 + s5 * t17;
+  const S t21 = S(3.494) * t1 + t20 - S(0.32361875) * t0;
+  const S t22 = S(0.01546417) * t13 + S(0.0184091743364) * t14;
+  const S t23 = S(0.035094701191) * t11 - S(0.01546417) * t10;
+  const S t24 = c6 * t15 + s6 * t12;
+  const S t25 = S(0.11537835) * t18 + S(0.1220933163585) * t9 + c6 * t22 - S(0.0823) * t24 - s6 * t23;
+  const S t26 = S(0.1392297895039) * t6 - S(0.11537835) * t5;
+  const S t27 = S(0.121715886531) * t4 + c5 * t25 - S(0.09465) * t20 - S(0.113367) * t8 - s5 * t26;
+  const S t28 = S(0.0823) * t16 + c6 * t23 + s6 * t22 - S(0.21942) * t7;
+  const S t29 = S(0.113367) * t3 + S(0.229963131) * t7 - t28;
+  const S t30 = S(0.113367) * t7 + S(1.219) * t3 + c5 * t17 - s5 * t19;
+  const S t31 = S(2.438) * t8 - S(0.113367) * t4 - t24;
+  const S t32 = S(0.0046883711875) * t2 + S(0.10915) * c4 * t31 + c4 * t27 + s4 * t29 - S(0.10915) * s4 * t30;
+  const S t33 = S(0.096071451931) * t0 + S(0.10915) * c4 * t30 + S(0.10915) * s4 * t31 + s4 * t27 - S(0.32361875) * t1 - c4 * t29;
+  const S t34 = S(0.1700020824425) * s2 + c3 * t32 - S(0.39225) * s3 * t21 - s3 * t33;
+  const S t35 = S(0.0410295583525) * c2 + S(0.39225) * c3 * t21 + c3 * t33 + s3 * t32;
+  const S t36 = -c2 * qd[1] * s3 - c2 * qd[2] * s3 - c3 * qd[1] * s2 - c3 * qd[2] * s2;
+  const S t37 = -(S(0.39225) * c3 + S(0.425)) * qd[1] * s2 - S(0.39225) * c2 * qd[1] * s3 - S(0.39225) * c2 * qd[2] * s3 - S(0.39225) * c3 * qd[2] * s2;
+  const S t38 = c2 * c3 * qd[1] + c2 * c3 * qd[2] - qd[1] * s2 * s3 - qd[2] * s2 * s3;
+  const S t39 = S(0.10915) * c4 * t36 - S(0.10915) * c4 * qd[3] * t2 - S(0.10915) * qd[3] * s4 * t0 - S(0.10915) * s4 * t38;
+  const S t40 = c4 * qd[3] * t0 + c4 * t38 + s4 * t36 - qd[3] * s4 * t2;
+  const S t41 = c5 * t39 + s5 * t37 - (S(0.09465) * t4 - t1) * c5 * qd[4] - S(0.09465) * s5 * t40 - qd[4] * s5 * t3;
+  const S t42 = -c5 * qd[4] * t4 - s5 * t40;
+  const S t43 = c4 * qd[3] * t2 + qd[3] * s4 * t0 + s4 * t38 - c4 * t36;
+  const S t44 = S(0.10915) * c4 * qd[3] * t0 + S(0.10915) * c4 * t38 + S(0.10915) * s4 * t36 - S(0.10915) * qd[3] * s4 * t2;
+  const S t45 = c5 * t40 - qd[4] * s5 * t4;
+  const S t46 = (S(0.0823) * t7 - t5) * qd[5] * s6 + c6 * t41 - (S(0.0823) * t9 + t8) * c6 * qd[5] - S(0.0823) * c6 * t43 - S(0.0823) * s6 * t45 - s6 * t44;
+  const S t47 = qd[5] * s6 * t7 - c6 * qd[5] * t9 - c6 * t43 - s6 * t45;
+  const S t48 = S(0.1879) * t46 - S(0.01546417) * t47;
+  const S t49 = (S(0.0823) * t7 - t5) * c6 * qd[5] + (S(0.0823) * t9 + t8) * qd[5] * s6 + S(0.0823) * s6 * t43 - S(0.0823) * c6 * t45 - c6 * t44 - s6 * t41;
+  const S t50 = c6 * t45 - c6 * qd[5] * t7 - qd[5] * s6 * t9 - s6 * t43;
+  const S t51 = S(0.01546417) * t50 + S(0.1879) * t49;
+  const S t52 = c6 * t48 - c6 * qd[5] * t15 - qd[5] * s6 * t12 - s6 * t51;
+  const S t53 = S(1.219) * t41 + t52 - S(0.11537835) * t42;
+  const S t54 = (S(0.09465) * t4 - t1) * qd[4] * s5 + c5 * t37 - S(0.09465) * c5 * t40 - c5 * qd[4] * t3 - s5 * t39;
+  const S t55 = S(0.11537835) * t45 + S(1.4069) * t54;
+  const S t56 = c5 * qd[4] * t17 + c5 * t55 + s5 * t53 - qd[4] * s5 * t19;
+  const S t57 = S(3.494) * t37 + t56 - S(0.32361875) * t36;
+  const S t58 = S(0.01546417) * t49 + S(0.0184091743364) * t50;
+  const S t59 = S(0.035094701191) * t47 - S(0.01546417) * t46;
+  const S t60 = c6 * qd[5] * t12 + c6 * t51 + s6 * t48 - qd[5] * s6 * t15;
+  const S t61 = S(0.11537835) * t54 + S(0.1220933163585) * t45 + c6 * t58 - S(0.0823) * t60 - c6 * qd[5] * t23 - qd[5] * s6 * t22 - s6 * t59;
+  const S t62 = (S(0.11537835) * t41 - S(0.1392297895039) * t42) * s5 + S(0.121715886531) * t40 + c5 * t61 - S(0.09465) * t56 - S(0.113367) * t44 - c5 * qd[4] * t26 - qd[4] * s5 * t25;
+  const S t63 = S(0.0823) * t52 + c6 * qd[5] * t22 + c6 * t59 + s6 * t58 - S(0.21942) * t43 - qd[5] * s6 * t23;
+  const S t64 = S(0.113367) * t39 + S(0.229963131) * t43 - t63;
+  const S t65 = c5 * t53 - c5 * qd[4] * t19 - qd[4] * s5 * t17 - s5 * t55;
+  const S t66 = S(0.113367) * t43 + S(1.219) * t39 + t65;
+  const S t67 = S(2.438) * t44 - S(0.113367) * t40 - t60;
+  const S t68 = c4 * qd[3] * t30 + qd[3] * s4 * t31 + s4 * t66 - c4 * t67;
+  const S t69 = S(0.0046883711875) * t38 + c4 * qd[3] * t29 + c4 * t62 + s4 * t64 - S(0.10915) * t68 - qd[3] * s4 * t27;
+  const S t70 = c4 * qd[3] * t31 + c4 * t66 + s4 * t67 - qd[3] * s4 * t30;
+  const S t71 = S(0.096071451931) * t36 + S(0.10915) * t70 + c4 * qd[3] * t27 + qd[3] * s4 * t29 + s4 * t62 - S(0.32361875) * t37 - c4 * t64;
+  const S t72 = S(0.1700020824425) * c2 * qd[1] + c3 * t69 - (S(0.39225) * t21 + t33) * c3 * qd[2] - S(0.39225) * s3 * t57 - qd[2] * s3 * t32 - s3 * t71;
+  const S t73 = S(0.39225) * c3 * t57 + c3 * qd[2] * t32 + c3 * t71 + s3 * t69 - (S(0.39225) * t21 + t33) * qd[2] * s3 - S(0.0410295583525) * qd[1] * s2;
+  const S t74 = c2 * qd[1] * t34 + c2 * t73 + s2 * t72 - (S(0.425) * t21 + S(0.998767) * c2 + t35) * qd[1] * s2 - S(0.425) * (S(2.35004) * qd[1] * s2 - t57) * c2;
+  const S t75 = -S(9.81) * c2 * s3 - S(9.81) * c3 * s2;
+  const S t76 = S(9.81) * s2 * s3 - S(9.81) * c2 * c3;
+  const S t77 = c4 * t75 + s4 * t76;
+  const S t78 = -s5 * t77;
+  const S t79 = c5 * t77;
+  const S t80 = s4 * t75 - c4 * t76;
+  const S t81 = c6 * t79 - s6 * t80;
+  const S t82 = -c6 * t80 - s6 * t79;
+  const S t83 = S(0.1879) * s6 * t82 - S(0.1879) * c6 * t81;
+  const S t84 = t83 - S(1.219) * t79;
+  const S t85 = s5 * t84 - S(1.4069) * c5 * t78;
+  const S t86 = -S(0.1879) * c6 * t82 - S(0.1879) * s6 * t81;
+  const S t87 = -S(0.01546417) * c6 * t82 - S(0.01546417) * s6 * t81 - S(0.0823) * t86 - S(0.11537835) * t78;
+  const S t88 = S(0.113367) * t80 + c5 * t87 - S(0.09465) * t85 - S(0.11537835) * s5 * t79;
+  const S t89 = S(0.01546417) * c6 * t81 + S(0.0823) * t83 - S(0.01546417) * s6 * t82;
+  const S t90 = -S(0.113367) * t77 - t89;
+  const S t91 = S(1.4069) * s5 * t78 + c5 * t84 - S(1.219) * t77;
+  const S t92 = -S(2.438) * t80 - t86;
+  const S t93 = s4 * t91 - c4 * t92;
+  const S t94 = S(0.03674125) * t76 + c4 * t88 + s4 * t90 - S(0.10915) * t93;
+  const S t95 = c4 * t91 + s4 * t92;
+  const S t96 = S(0.10915) * t95 + s4 * t88 - S(0.03674125) * t75 - c4 * t90;
+  const S t97 = c3 * t94 - S(0.39225) * s3 * t85 - S(11.1852545805) * c2 - s3 * t96;
+  const S t98 = S(0.39225) * c3 * t85 + S(11.1852545805) * s2 + c3 * t96 + s3 * t94;
+  const S t99 = s5 * t80;
+  const S t100 = -c5 * t80;
+  const S t101 = c6 * t100 - s6 * t77;
+  const S t102 = -c6 * t77 - s6 * t100;
+  const S t103 = S(0.1879) * s6 * t102 - S(0.1879) * c6 * t101;
+  const S t104 = t103 - S(1.219) * t100;
+  const S t105 = s5 * t104 - S(1.4069) * c5 * t99;
+  const S t106 = -S(0.1879) * c6 * t102 - S(0.1879) * s6 * t101;
+  const S t107 = -S(0.01546417) * c6 * t102 - S(0.01546417) * s6 * t101 - S(0.0823) * t106 - S(0.11537835) * t99;
+  const S t108 = S(0.113367) * t77 + c5 * t107 - S(0.09465) * t105 - S(0.11537835) * s5 * t100;
+  const S t109 = S(0.01546417) * c6 * t101 + S(0.0823) * t103 - S(0.01546417) * s6 * t102;
+  const S t110 = S(0.113367) * t80 - t109;
+  const S t111 = S(1.4069) * s5 * t99 + c5 * t104;
+  const S t112 = S(1.219) * t80 + t111;
+  const S t113 = -S(2.438) * t77 - t106;
+  const S t114 = s4 * t112 - c4 * t113;
+  const S t115 = c4 * t108 + s4 * t110 - S(0.03674125) * t75 - S(0.10915) * t114;
+  const S t116 = c4 * t112 + s4 * t113;
+  const S t117 = S(0.10915) * t116 + s4 * t108 - S(0.03674125) * t76 - c4 * t110;
+  const S t118 = S(11.1852545805) * s2 + c3 * t115 - S(0.39225) * s3 * t105 - s3 * t117;
+  const S t119 = S(0.39225) * c3 * t105 + S(11.1852545805) * c2 + c3 * t117 + s3 * t115;
+  const S t120 = S(0.425) * c2 * t105 + c2 * t119 + c2 * t97 + s2 * t118 - (S(0.425) * t85 + t98) * s2;
+  const S t121 = S(0.425) * c2 * qd[0];
+  const S t122 = c2 * qd[0];
+  const S t123 = qd[0] * s2;
+  const S t124 = S(0.39225) * c3 * t122 + t121 - S(0.39225) * s3 * t123;
+  const S t125 = c3 * t122 - s3 * t123;
+  const S t126 = c3 * t123 + s3 * t122;
+  const S t127 = c4 * t126 + s4 * t125;
+  const S t128 = qd[1] + qd[2];
+  const S t129 = qd[3] + t128;
+  const S t130 = c5 * t129 - s5 * t127;
+  const S t131 = S(9.81) * c2 - S(0.425) * qd[1];
+  const S t132 = (S(0.39225) * qd[1] * s3 + S(9.81) * s2) * c3 - (S(0.39225) * c3 * qd[1] - t131) * s3;
+  const S t133 = -(S(0.39225) * c3 * qd[1] - t131) * c3 - (S(0.39225) * qd[1] * s3 + S(9.81) * s2) * s3;
+  const S t134 = t133 - S(0.39225) * qd[2];
+  const S t135 = (S(0.10915) * t125 + t132) * c4 - (S(0.10915) * t126 - t134) * s4;
+  const S t136 = (S(0.09465) * t129 + t135) * c5 - (S(0.09465) * t127 - t124) * s5;
+  const S t137 = S(1.219) * t136 - S(0.11537835) * t130;
+  const S t138 = c5 * t127 + s5 * t129;
+  const S t139 = s4 * t126 - c4 * t125;
+  const S t140 = -qd[4] - t139;
+  const S t141 = c6 * t140 - s6 * t138;
+  const S t142 = (S(0.10915) * t125 + t132) * s4 + (S(0.10915) * t126 - t134) * c4;
+  const S t143 = (S(0.0823) * t140 + t136) * c6 - (S(0.0823) * t138 + t142) * s6;
+  const S t144 = S(0.1879) * t143 - S(0.01546417) * t141;
+  const S t145 = c6 * t138 + s6 * t140;
+  const S t146 = -(S(0.0823) * t138 + t142) * c6 - (S(0.0823) * t140 + t136) * s6;
+  const S t147 = S(0.01546417) * t145 + S(0.1879) * t146;
+  const S t148 = c6 * t144 - s6 * t147;
+  const S t149 = t137 + t148;
+  const S t150 = -(S(0.09465) * t127 - t124) * c5 - (S(0.09465) * t129 + t135) * s5;
+  const S t151 = S(0.11537835) * t138 + S(1.219) * t150;
+  const S t152 = S(0.1879) * t150 + t151;
+  const S t153 = c5 * t152 + s5 * t149;
+  const S t154 = S(3.494) * t124 + t153 - S(0.32361875) * t125;
+  const S t155 = S(0.1700020824425) * t123 - S(0.16532741225) * qd[1] - S(1.14018905) * t131;
+  const S t156 = S(0.0046883711875) * t126 - S(0.0052264428125) * t128 - S(0.03674125) * t134;
+  const S t157 = S(0.11537835) * t150 + S(0.1220933163585) * t138;
+  const S t158 = S(0.01546417) * t146 + S(0.0184091743364) * t145;
+  const S t159 = S(0.035094701191) * t141 - S(0.01546417) * t143;
+  const S t160 = c6 * t147 + s6 * t144;
+  const S t161 = c6 * t158 + t157 - S(0.0823) * t160 - s6 * t159;
+  const S t162 = S(0.1220933163585) * t130 - S(0.11537835) * t136;
+  const S t163 = S(0.0171364731454) * qd[5] + S(0.0171364731454) * t130 + t162;
+  const S t164 = S(0.121715886531) * t127 + c5 * t161 - S(0.09465) * t153 - S(0.113367) * t142 - s5 * t163;
+  const S t165 = S(0.0823) * t148 + S(0.21942) * t140 + c6 * t159 + s6 * t158;
+  const S t166 = S(0.113367) * t135 + S(0.229963131) * t139 - t165;
+  const S t167 = S(0.113367) * t139 + S(1.219) * t135;
+  const S t168 = c5 * t149 + t167 - s5 * t152;
+  const S t169 = S(1.219) * t142 - S(0.113367) * t127;
+  const S t170 = S(1.219) * t142 + t169 - t160;
+  const S t171 = s4 * t168 - c4 * t170;
+  const S t172 = c4 * t164 + s4 * t166 + t156 - S(0.10915) * t171;
+  const S t173 = S(0.03674125) * t132 + S(0.096071451931) * t125 - S(0.32361875) * t124;
+  const S t174 = c4 * t168 + s4 * t170;
+  const S t175 = S(0.10915) * t174 + s4 * t164 + t173 - c4 * t166;
+  const S t176 = c3 * t172 + t155 - S(0.39225) * s3 * t154 - s3 * t175;
+  const S t177 = S(0.5582481833525) * t122 + S(11.1852545805) * s2 - S(1.216985) * t121;
+  const S t178 = S(0.39225) * c3 * t154 + c3 * t175 + s3 * t172 + t177;
+  const S t179 = -S(0.425) * qd[0] * s2;
+  const S t180 = t179 - S(0.39225) * c3 * t123 - S(0.39225) * s3 * t122;
+  const S t181 = s5 * t139;
+  const S t182 = s4 * t75 - S(0.10915) * c4 * t126 - S(0.10915) * s4 * t125 - c4 * t76;
+  const S t183 = S(0.09465) * s5 * t139 + c5 * t182 + s5 * t180;
+  const S t184 = -c5 * t139;
+  const S t185 = -c6 * t127 - s6 * t184;
+  const S t186 = S(0.10915) * c4 * t125 - S(0.10915) * s4 * t126 - c4 * t75 - s4 * t76;
+  const S t187 = c6 * t183 - S(0.0823) * c6 * t127 - S(0.0823) * s6 * t184 - s6 * t186;
+  const S t188 = S(0.1879) * t187 - S(0.01546417) * t185;
+  const S t189 = c6 * t184 - s6 * t127;
+  const S t190 = S(0.0823) * s6 * t127 - S(0.0823) * c6 * t184 - c6 * t186 - s6 * t183;
+  const S t191 = S(0.01546417) * t189 + S(0.1879) * t190;
+  const S t192 = c6 * t188 - s6 * t191;
+  const S t193 = S(1.219) * t183 + t192 - S(0.11537835) * t181;
+  const S t194 = S(0.09465) * c5 * t139 + c5 * t180 - s5 * t182;
+  const S t195 = S(0.11537835) * t184 + S(1.4069) * t194;
+  const S t196 = c5 * t195 + s5 * t193;
+  const S t197 = S(0.32361875) * t126 + S(3.494) * t180 + t196;
+  const S t198 = S(0.01546417) * t190 + S(0.0184091743364) * t189;
+  const S t199 = S(0.035094701191) * t185 - S(0.01546417) * t187;
+  const S t200 = c6 * t191 + s6 * t188;
+  const S t201 = S(0.11537835) * t194 + S(0.1220933163585) * t184 + c6 * t198 - S(0.0823) * t200 - s6 * t199;
+  const S t202 = S(0.1392297895039) * t181 - S(0.11537835) * t183;
+  const S t203 = c5 * t201 - S(0.09465) * t196 - S(0.113367) * t186 - S(0.121715886531) * t139 - s5 * t202;
+  const S t204 = S(0.0823) * t192 + c6 * t199 + s6 * t198 - S(0.21942) * t127;
+  const S t205 = S(0.113367) * t182 + S(0.229963131) * t127 - t204;
+  const S t206 = c5 * t193 - s5 * t195;
+  const S t207 = S(0.113367) * t127 + S(1.219) * t182 + t206;
+  const S t208 = S(0.113367) * t139 + S(2.438) * t186 - t200;
+  const S t209 = s4 * t207 - c4 * t208;
+  const S t210 = S(0.0046883711875) * t125 + c4 * t203 + s4 * t205 - S(0.03674125) * t75 - S(0.10915) * t209;
+  const S t211 = -S(0.03674125) * t76 - S(0.096071451931) * t126 - S(0.32361875) * t180;
+  const S t212 = S(0.10915) * c4 * t207 + S(0.10915) * s4 * t208 + s4 * t203 + t211 - c4 * t205;
+  const S t213 = S(0.1700020824425) * t122 + S(11.1852545805) * s2 + c3 * t210 - S(0.39225) * s3 * t197 - s3 * t212;
+  const S t214 = S(11.1852545805) * c2 - S(0.5582481833525) * t123 - S(1.216985) * t179;
+  const S t215 = S(0.39225) * c3 * t197 + c3 * t212 + s3 * t210 + t214;
+  const S t216 = S(0.425) * (S(1.216985) * t123 + S(8.393) * t179 + t197) * c2 + c2 * t176 + c2 * t215 + s2 * t213 - (S(0.425) * t154 + S(3.567025) * t121 + t178 - S(0.517218625) * t122) * s2;
+  const S t217 = t216 - t120;
+  const S t218 = -S(0.39225) * c3 * c3 - S(0.39225) * s3 * s3 - S(0.425) * c3;
+  const S t219 = s4 * t218 - S(0.425) * c4 * s3;
+  const S t220 = S(0.09465) * c5 + c5 * t219;
+  const S t221 = -s5 * s6;
+  const S t222 = -S(0.425) * s3 * s4 - c4 * t218;
+  const S t223 = c6 * t220 - S(0.0823) * s5 * s6 - s6 * t222;
+  const S t224 = S(0.1879) * t223 - S(0.01546417) * t221;
+  const S t225 = c6 * s5;
+  const S t226 = -S(0.0823) * c6 * s5 - c6 * t222 - s6 * t220;
+  const S t227 = S(0.01546417) * t225 + S(0.1879) * t226;
+  const S t228 = c6 * t224 - s6 * t227;
+  const S t229 = S(1.219) * t220 + t228 - S(0.11537835) * c5;
+  const S t230 = -S(0.09465) * s5 - s5 * t219;
+  const S t231 = S(0.11537835) * s5 + S(1.4069) * t230;
+  const S t232 = c5 * t231 + s5 * t229;
+  const S t233 = S(0.01546417) * t226 + S(0.0184091743364) * t225;
+  const S t234 = S(0.035094701191) * t221 - S(0.01546417) * t223;
+  const S t235 = c6 * t227 + s6 * t224;
+  const S t236 = S(0.11537835) * t230 + S(0.1220933163585) * s5 + c6 * t233 - S(0.0823) * t235 - s6 * t234;
+  const S t237 = S(0.1392297895039) * c5 - S(0.11537835) * t220;
+  const S t238 = c5 * t236 - S(0.09465) * t232 - S(0.113367) * t222 - s5 * t237;
+  const S t239 = S(0.0823) * t228 + c6 * t234 + s6 * t233;
+  const S t240 = S(0.113367) * t219 - t239;
+  const S t241 = S(1.219) * t219 + c5 * t229 - s5 * t231;
+  const S t242 = S(2.438) * t222 - t235;
+  const S t243 = s4 * t241 - c4 * t242;
+  const S t244 = c4 * t238 + s4 * t240 - S(0.0052264428125) - S(0.03674125) * t218 - S(0.10915) * t243;
+  const S t245 = c4 * t241 + s4 * t242;
+  const S t246 = S(0.10915) * t245 + s4 * t238 - S(0.01561503125) * s3 - c4 * t240;
+  const S t247 = S(0.319252934) + c3 * t244 - S(0.39225) * s3 * t232 - s3 * t246;
+  const S t248 = S(0.39225) * c3 * t232 + c3 * t246 + s3 * t244;
+  const S t249 = (S(0.425) + S(0.7845) * c3) * qd[2] * s3 - S(0.7845) * c3 * qd[2] * s3;
+  const S t250 = S(0.425) * qd[3] * s3 * s4 + c4 * qd[3] * t218 + s4 * t249 - S(0.425) * c3 * c4 * qd[2];
+  const S t251 = c5 * t250 - (S(0.09465) + t219) * qd[4] * s5;
+  const S t252 = -c5 * qd[4] * s6 - c6 * qd[5] * s5;
+  const S t253 = qd[3] * s4 * t218 - S(0.425) * c3 * qd[2] * s4 - S(0.425) * c4 * qd[3] * s3 - c4 * t249;
+  const S t254 = c6 * t251 - (S(0.0823) * s5 + t222) * c6 * qd[5] - S(0.0823) * c5 * qd[4] * s6 - qd[5] * s6 * t220 - s6 * t253;
+  const S t255 = S(0.1879) * t254 - S(0.01546417) * t252;
+  const S t256 = c5 * c6 * qd[4] - qd[5] * s5 * s6;
+  const S t257 = (S(0.0823) * s5 + t222) * qd[5] * s6 - S(0.0823) * c5 * c6 * qd[4] - c6 * qd[5] * t220 - c6 * t253 - s6 * t251;
+  const S t258 = S(0.01546417) * t256 + S(0.1879) * t257;
+  const S t259 = c6 * t255 - c6 * qd[5] * t227 - qd[5] * s6 * t224 - s6 * t258;
+  const S t260 = S(0.11537835) * qd[4] * s5 + S(1.219) * t251 + t259;
+  const S t261 = -(S(0.09465) + t219) * c5 * qd[4] - s5 * t250;
+  const S t262 = S(0.11537835) * c5 * qd[4] + S(1.4069) * t261;
+  const S t263 = c5 * qd[4] * t229 + c5 * t262 + s5 * t260 - qd[4] * s5 * t231;
+  const S t264 = S(0.01546417) * t257 + S(0.0184091743364) * t256;
+  const S t265 = S(0.035094701191) * t252 - S(0.01546417) * t254;
+  const S t266 = c6 * qd[5] * t224 + c6 * t258 + s6 * t255 - qd[5] * s6 * t227;
+  const S t267 = S(0.11537835) * t261 + S(0.1220933163585) * c5 * qd[4] + c6 * t264 - S(0.0823) * t266 - c6 * qd[5] * t234 - qd[5] * s6 * t233 - s6 * t265;
+  const S t268 = -S(0.11537835) * t251 - S(0.1392297895039) * qd[4] * s5;
+  const S t269 = c5 * t267 - S(0.09465) * t263 - S(0.113367) * t253 - c5 * qd[4] * t237 - qd[4] * s5 * t236 - s5 * t268;
+  const S t270 = S(0.0823) * t259 + c6 * qd[5] * t233 + c6 * t265 + s6 * t264 - qd[5] * s6 * t234;
+  const S t271 = S(0.113367) * t250 - t270;
+  const S t272 = c5 * t260 - c5 * qd[4] * t231 - qd[4] * s5 * t229 - s5 * t262;
+  const S t273 = S(1.219) * t250 + t272;
+  const S t274 = S(2.438) * t253 - t266;
+  const S t275 = c4 * qd[3] * t241 + qd[3] * s4 * t242 + s4 * t273 - c4 * t274;
+  const S t276 = c4 * qd[3] * t240 + c4 * t269 + s4 * t271 - S(0.03674125) * t249 - S(0.10915) * t275 - qd[3] * s4 * t238;
+  const S t277 = c4 * qd[3] * t242 + c4 * t273 + s4 * t274 - qd[3] * s4 * t241;
+  const S t278 = S(0.10915) * t277 + c4 * qd[3] * t238 + qd[3] * s4 * t240 + s4 * t269 - S(0.01561503125) * c3 * qd[2] - c4 * t271;
+  const S t279 = c3 * t276 - (S(0.39225) * t232 + t246) * c3 * qd[2] - S(0.39225) * s3 * t263 - qd[2] * s3 * t244 - s3 * t278;
+  const S t280 = S(0.39225) * c3 * t263 + c3 * qd[2] * t244 + c3 * t278 + s3 * t276 - (S(0.39225) * t232 + t246) * qd[2] * s3;
+  const S t281 = S(0.425) * c2 * t263 + c2 * qd[1] * t247 + c2 * t280 + s2 * t279 - (S(0.425) * t232 + t248) * qd[1] * s2;
+  const S t282 = c3 * t115 - (S(0.39225) * t85 + t96) * c3 - S(0.39225) * s3 * t105 - s3 * t117 - s3 * t94;
+  const S t283 = S(0.39225) * c3 * t105 + c3 * t117 + c3 * t94 + s3 * t115 - (S(0.39225) * t85 + t96) * s3;
+  const S t284 = S(0.425) * c2 * t105 + c2 * t283 + s2 * t282;
+  const S t285 = -S(0.39225) * c3 * t123 - S(0.39225) * s3 * t122;
+  const S t286 = c3 * t131 - S(9.81) * s2 * s3;
+  const S t287 = (S(0.7845) * c3 * qd[1] - t131) * s3 - (S(0.7845) * qd[1] * s3 + S(9.81) * s2) * c3;
+  const S t288 = c4 * t286 + s4 * t287 - S(0.10915) * c4 * t126 - S(0.10915) * s4 * t125;
+  const S t289 = S(0.09465) * s5 * t139 + c5 * t288 + s5 * t285;
+  const S t290 = S(0.10915) * c4 * t125 + s4 * t286 - S(0.10915) * s4 * t126 - c4 * t287;
+  const S t291 = c6 * t289 - S(0.0823) * c6 * t127 - S(0.0823) * s6 * t184 - s6 * t290;
+  const S t292 = S(0.1879) * t291 - S(0.01546417) * t185;
+  const S t293 = S(0.0823) * s6 * t127 - S(0.0823) * c6 * t184 - c6 * t290 - s6 * t289;
+  const S t294 = S(0.01546417) * t189 + S(0.1879) * t293;
+  const S t295 = c6 * t292 - s6 * t294;
+  const S t296 = S(1.219) * t289 + t295 - S(0.11537835) * t181;
+  const S t297 = S(0.09465) * c5 * t139 + c5 * t285 - s5 * t288;
+  const S t298 = S(0.11537835) * t184 + S(1.4069) * t297;
+  const S t299 = c5 * t298 + s5 * t296;
+  const S t300 = S(0.32361875) * t126 + S(3.494) * t285 + t299;
+  const S t301 = S(0.01546417) * t293 + S(0.0184091743364) * t189;
+  const S t302 = S(0.035094701191) * t185 - S(0.01546417) * t291;
+  const S t303 = c6 * t294 + s6 * t292;
+  const S t304 = S(0.11537835) * t297 + S(0.1220933163585) * t184 + c6 * t301 - S(0.0823) * t303 - s6 * t302;
+  const S t305 = S(0.1392297895039) * t181 - S(0.11537835) * t289;
+  const S t306 = c5 * t304 - S(0.09465) * t299 - S(0.113367) * t290 - S(0.121715886531) * t139 - s5 * t305;
+  const S t307 = S(0.0823) * t295 + c6 * t302 + s6 * t301 - S(0.21942) * t127;
+  const S t308 = S(0.113367) * t288 + S(0.229963131) * t127 - t307;
+  const S t309 = c5 * t296 - s5 * t298;
+  const S t310 = S(0.113367) * t127 + S(1.219) * t288 + t309;
+  const S t311 = S(0.113367) * t139 + S(2.438) * t290 - t303;
+  const S t312 = s4 * t310 - c4 * t311;
+  const S t313 = S(0.0046883711875) * t125 + c4 * t306 + s4 * t308 - S(0.03674125) * t287 - S(0.10915) * t312;
+  const S t314 = S(0.03674125) * t286 - S(0.096071451931) * t126 - S(0.32361875) * t285;
+  const S t315 = c4 * t310 + s4 * t311;
+  const S t316 = S(0.10915) * t315 + s4 * t306 + t314 - c4 * t308;
+  const S t317 = c3 * t313 - (S(0.39225) * t154 + t175) * c3 - S(0.39225) * s3 * t300 - s3 * t172 - s3 * t316;
+  const S t318 = S(0.39225) * c3 * t300 + c3 * t172 + c3 * t316 + s3 * t313 - (S(0.39225) * t154 + t175) * s3;
+  const S t319 = S(0.425) * c2 * t300 + c2 * t318 + s2 * t317;
+  const S t320 = t319 - t284;
+  const S t321 = S(0.09465) * c5 - S(0.39225) * c5 * s4;
+  const S t322 = c6 * t321 - S(0.0823) * s5 * s6 - S(0.39225) * c4 * s6;
+  const S t323 = S(0.1879) * t322 - S(0.01546417) * t221;
+  const S t324 = -S(0.0823) * c6 * s5 - S(0.39225) * c4 * c6 - s6 * t321;
+  const S t325 = S(0.01546417) * t225 + S(0.1879) * t324;
+  const S t326 = c6 * t323 - s6 * t325;
+  const S t327 = S(1.219) * t321 + t326 - S(0.11537835) * c5;
+  const S t328 = S(0.39225) * s4 * s5 - S(0.09465) * s5;
+  const S t329 = S(0.11537835) * s5 + S(1.4069) * t328;
+  const S t330 = c5 * t329 + s5 * t327;
+  const S t331 = S(0.01546417) * t324 + S(0.0184091743364) * t225;
+  const S t332 = S(0.035094701191) * t221 - S(0.01546417) * t322;
+  const S t333 = c6 * t325 + s6 * t323;
+  const S t334 = S(0.11537835) * t328 + S(0.1220933163585) * s5 + c6 * t331 - S(0.0823) * t333 - s6 * t332;
+  const S t335 = S(0.1392297895039) * c5 - S(0.11537835) * t321;
+  const S t336 = c5 * t334 - S(0.04446820575) * c4 - S(0.09465) * t330 - s5 * t335;
+  const S t337 = S(0.0823) * t326 + c6 * t332 + s6 * t331;
+  const S t338 = -S(0.04446820575) * s4 - t337;
+  const S t339 = c5 * t327 - S(0.47815275) * s4 - s5 * t329;
+  const S t340 = S(0.9563055) * c4 - t333;
+  const S t341 = s4 * t339 - c4 * t340;
+  const S t342 = S(0.0091853125) + c4 * t336 + s4 * t338 - S(0.10915) * t341;
+  const S t343 = c4 * t339 + s4 * t340;
+  const S t344 = S(0.10915) * t343 + s4 * t336 - c4 * t338;
+  const S t345 = c3 * t342 - S(0.39225) * s3 * t330 - s3 * t344;
+  const S t346 = S(0.39225) * c3 * t330 + c3 * t344 + s3 * t342;
+  const S t347 = -(S(0.09465) - S(0.39225) * s4) * qd[4] * s5 - S(0.39225) * c4 * c5 * qd[3];
+  const S t348 = S(0.39225) * qd[3] * s4 * s6 + c6 * t347 - (S(0.0823) * s5 + S(0.39225) * c4) * c6 * qd[5] - S(0.0823) * c5 * qd[4] * s6 - qd[5] * s6 * t321;
+  const S t349 = S(0.1879) * t348 - S(0.01546417) * t252;
+  const S t350 = (S(0.0823) * s5 + S(0.39225) * c4) * qd[5] * s6 + S(0.39225) * c6 * qd[3] * s4 - S(0.0823) * c5 * c6 * qd[4] - c6 * qd[5] * t321 - s6 * t347;
+  const S t351 = S(0.01546417) * t256 + S(0.1879) * t350;
+  const S t352 = c6 * t349 - c6 * qd[5] * t325 - qd[5] * s6 * t323 - s6 * t351;
+  const S t353 = S(0.11537835) * qd[4] * s5 + S(1.219) * t347 + t352;
+  const S t354 = S(0.39225) * c4 * qd[3] * s5 - (S(0.09465) - S(0.39225) * s4) * c5 * qd[4];
+  const S t355 = S(0.11537835) * c5 * qd[4] + S(1.4069) * t354;
+  const S t356 = c5 * qd[4] * t327 + c5 * t355 + s5 * t353 - qd[4] * s5 * t329;
+  const S t357 = S(0.01546417) * t350 + S(0.0184091743364) * t256;
+  const S t358 = S(0.035094701191) * t252 - S(0.01546417) * t348;
+  const S t359 = c6 * qd[5] * t323 + c6 * t351 + s6 * t349 - qd[5] * s6 * t325;
+  const S t360 = S(0.11537835) * t354 + S(0.1220933163585) * c5 * qd[4] + c6 * t357 - S(0.0823) * t359 - c6 * qd[5] * t332 - qd[5] * s6 * t331 - s6 * t358;
+  const S t361 = -S(0.11537835) * t347 - S(0.1392297895039) * qd[4] * s5;
+  const S t362 = S(0.04446820575) * qd[3] * s4 + c5 * t360 - S(0.09465) * t356 - c5 * qd[4] * t335 - qd[4] * s5 * t334 - s5 * t361;
+  const S t363 = S(0.0823) * t352 + c6 * qd[5] * t331 + c6 * t358 + s6 * t357 - qd[5] * s6 * t332;
+  const S t364 = -S(0.04446820575) * c4 * qd[3] - t363;
+  const S t365 = c5 * t353 - c5 * qd[4] * t329 - qd[4] * s5 * t327 - s5 * t355;
+  const S t366 = t365 - S(0.47815275) * c4 * qd[3];
+  const S t367 = -S(0.9563055) * qd[3] * s4 - t359;
+  const S t368 = c4 * qd[3] * t339 + qd[3] * s4 * t340 + s4 * t366 - c4 * t367;
+  const S t369 = c4 * qd[3] * t338 + c4 * t362 + s4 * t364 - S(0.10915) * t368 - qd[3] * s4 * t336;
+  const S t370 = c4 * qd[3] * t340 + c4 * t366 + s4 * t367 - qd[3] * s4 * t339;
+  const S t371 = S(0.10915) * t370 + c4 * qd[3] * t336 + qd[3] * s4 * t338 + s4 * t362 - c4 * t364;
+  const S t372 = c3 * t369 - (S(0.39225) * t330 + t344) * c3 * qd[2] - S(0.39225) * s3 * t356 - qd[2] * s3 * t342 - s3 * t371;
+  const S t373 = S(0.39225) * c3 * t356 + c3 * qd[2] * t342 + c3 * t371 + s3 * t369 - (S(0.39225) * t330 + t344) * qd[2] * s3;
+  const S t374 = S(0.425) * c2 * t356 + c2 * qd[1] * t345 + c2 * t373 + s2 * t372 - (S(0.425) * t330 + t346) * qd[1] * s2;
+  const S t375 = c4 * t91 + s4 * t112 + s4 * t92 - c4 * t113;
+  const S t376 = c4 * t108 + c4 * t90 + s4 * t110 - S(0.10915) * t375 - s4 * t88;
+  const S t377 = c4 * t112 + c4 * t92 + s4 * t113 - s4 * t91;
+  const S t378 = S(0.10915) * t377 + c4 * t88 + s4 * t108 + s4 * t90 - c4 * t110;
+  const S t379 = c3 * t376 - S(0.39225) * s3 * t105 - s3 * t378;
+  const S t380 = S(0.39225) * c3 * t105 + c3 * t378 + s3 * t376;
+  const S t381 = S(0.425) * c2 * t105 + c2 * t380 + s2 * t379;
+  const S t382 = S(0.09465) * s5 * t139 - c5 * t142;
+  const S t383 = c6 * t382 - S(0.0823) * c6 * t127 - S(0.0823) * s6 * t184 - s6 * t135;
+  const S t384 = S(0.1879) * t383 - S(0.01546417) * t185;
+  const S t385 = S(0.0823) * s6 * t127 - S(0.0823) * c6 * t184 - c6 * t135 - s6 * t382;
+  const S t386 = S(0.01546417) * t189 + S(0.1879) * t385;
+  const S t387 = c6 * t384 - s6 * t386;
+  const S t388 = S(1.219) * t382 + t387 - S(0.11537835) * t181;
+  const S t389 = S(0.09465) * c5 * t139 + s5 * t142;
+  const S t390 = S(0.11537835) * t184 + S(1.4069) * t389;
+  const S t391 = c5 * t390 + s5 * t388;
+  const S t392 = S(0.01546417) * t385 + S(0.0184091743364) * t189;
+  const S t393 = S(0.035094701191) * t185 - S(0.01546417) * t383;
+  const S t394 = c6 * t386 + s6 * t384;
+  const S t395 = S(0.11537835) * t389 + S(0.1220933163585) * t184 + c6 * t392 - S(0.0823) * t394 - s6 * t393;
+  const S t396 = S(0.1392297895039) * t181 - S(0.11537835) * t382;
+  const S t397 = c5 * t395 - S(0.09465) * t391 - S(0.113367) * t135 - S(0.121715886531) * t139 - s5 * t396;
+  const S t398 = S(0.0823) * t387 + c6 * t393 + s6 * t392 - S(0.21942) * t127;
+  const S t399 = S(0.229963131) * t127 - S(0.113367) * t142 - t398;
+  const S t400 = c5 * t388 - s5 * t390;
+  const S t401 = t400 - t169;
+  const S t402 = S(1.219) * t135 + t167 - t394;
+  const S t403 = c4 * t168 + s4 * t170 + s4 * t401 - c4 * t402;
+  const S t404 = c4 * t166 + c4 * t397 + s4 * t399 - S(0.10915) * t403 - s4 * t164;
+  const S t405 = c4 * t170 + c4 * t401 + s4 * t402 - s4 * t168;
+  const S t406 = S(0.10915) * t405 + c4 * t164 + s4 * t166 + s4 * t397 - c4 * t399;
+  const S t407 = c3 * t404 - S(0.39225) * s3 * t391 - s3 * t406;
+  const S t408 = S(0.39225) * c3 * t391 + c3 * t406 + s3 * t404;
+  const S t409 = S(0.425) * c2 * t391 + c2 * t408 + s2 * t407;
+  const S t410 = t409 - t381;
+  const S t411 = S(0.09465) * c5 * c6 - S(0.0823) * s5 * s6;
+  const S t412 = S(0.1879) * t411 - S(0.01546417) * t221;
+  const S t413 = -S(0.0823) * c6 * s5 - S(0.09465) * c5 * s6;
+  const S t414 = S(0.01546417) * t225 + S(0.1879) * t413;
+  const S t415 = c6 * t412 - s6 * t414;
+  const S t416 = s5 * t415 - S(0.017784735) * c5 * s5;
+  const S t417 = S(0.01546417) * t413 + S(0.0184091743364) * t225;
+  const S t418 = S(0.035094701191) * t221 - S(0.01546417) * t411;
+  const S t419 = c6 * t414 + s6 * t412;
+  const S t420 = S(0.111172755531) * s5 + c6 * t417 - S(0.0823) * t419 - s6 * t418;
+  const S t421 = c5 * t420 - S(0.09465) * t416 - S(0.1283092286764) * c5 * s5;
+  const S t422 = S(0.0823) * t415 + c6 * t418 + s6 * t417;
+  const S t423 = S(0.017784735) * s5 * s5 + c5 * t415;
+  const S t424 = c4 * t419 + s4 * t423;
+  const S t425 = c4 * t421 - S(0.10915) * t424 - s4 * t422;
+  const S t426 = c4 * t423 - s4 * t419;
+  const S t427 = S(0.10915) * t426 + c4 * t422 + s4 * t421;
+  const S t428 = c3 * t425 - S(0.39225) * s3 * t416 - s3 * t427;
+  const S t429 = S(0.39225) * c3 * t416 + c3 * t427 + s3 * t425;
+  const S t430 = -S(0.0823) * c5 * qd[4] * s6 - S(0.0823) * c6 * qd[5] * s5 - S(0.09465) * c5 * qd[5] * s6 - S(0.09465) * c6 * qd[4] * s5;
+  const S t431 = S(0.1879) * t430 - S(0.01546417) * t252;
+  const S t432 = S(0.0823) * qd[5] * s5 * s6 + S(0.09465) * qd[4] * s5 * s6 - S(0.0823) * c5 * c6 * qd[4] - S(0.09465) * c5 * c6 * qd[5];
+  const S t433 = S(0.01546417) * t256 + S(0.1879) * t432;
+  const S t434 = c6 * t431 - c6 * qd[5] * t414 - qd[5] * s6 * t412 - s6 * t433;
+  const S t435 = S(0.017784735) * qd[4] * s5 * s5 + s5 * t434 - (S(0.017784735) * c5 - t415) * c5 * qd[4];
+  const S t436 = S(0.01546417) * t432 + S(0.0184091743364) * t256;
+  const S t437 = S(0.035094701191) * t252 - S(0.01546417) * t430;
+  const S t438 = c6 * qd[5] * t412 + c6 * t433 + s6 * t431 - qd[5] * s6 * t414;
+  const S t439 = S(0.111172755531) * c5 * qd[4] + c6 * t436 - S(0.0823) * t438 - c6 * qd[5] * t418 - qd[5] * s6 * t417 - s6 * t437;
+  const S t440 = (S(0.1283092286764) * s5 - t420) * qd[4] * s5 + c5 * t439 - S(0.09465) * t435 - S(0.1283092286764) * c5 * c5 * qd[4];
+  const S t441 = S(0.0823) * t434 + c6 * qd[5] * t417 + c6 * t437 + s6 * t436 - qd[5] * s6 * t418;
+  const S t442 = S(0.03556947) * c5 * qd[4] * s5 + c5 * t434 - qd[4] * s5 * t415;
+  const S t443 = c4 * qd[3] * t423 + c4 * t438 + s4 * t442 - qd[3] * s4 * t419;
+  const S t444 = c4 * t440 - S(0.10915) * t443 - c4 * qd[3] * t422 - qd[3] * s4 * t421 - s4 * t441;
+  const S t445 = c4 * t442 - c4 * qd[3] * t419 - qd[3] * s4 * t423 - s4 * t438;
+  const S t446 = S(0.10915) * t445 + c4 * qd[3] * t421 + c4 * t441 + s4 * t440 - qd[3] * s4 * t422;
+  const S t447 = c3 * t444 - (S(0.39225) * t416 + t427) * c3 * qd[2] - S(0.39225) * s3 * t435 - qd[2] * s3 * t425 - s3 * t446;
+  const S t448 = S(0.39225) * c3 * t435 + c3 * qd[2] * t425 + c3 * t446 + s3 * t444 - (S(0.39225) * t416 + t427) * qd[2] * s3;
+  const S t449 = S(0.425) * c2 * t435 + c2 * qd[1] * t428 + c2 * t448 + s2 * t447 - (S(0.425) * t416 + t429) * qd[1] * s2;
+  const S t450 = c6 * t78;
+  const S t451 = -s6 * t78;
+  const S t452 = S(0.1879) * s6 * t451 - S(0.1879) * c6 * t450;
+  const S t453 = t452 - S(1.219) * t78;
+  const S t454 = S(1.4069) * c5 * t79 + S(1.4069) * s5 * t78 + c5 * t84 + s5 * t453;
+  const S t455 = -S(0.1879) * c6 * t451 - S(0.1879) * s6 * t450;
+  const S t456 = S(0.11537835) * t79 - S(0.01546417) * c6 * t451 - S(0.01546417) * s6 * t450 - S(0.0823) * t455;
+  const S t457 = c5 * t456 - S(0.09465) * t454 - S(0.11537835) * c5 * t79 - S(0.11537835) * s5 * t78 - s5 * t87;
+  const S t458 = S(0.01546417) * c6 * t450 + S(0.0823) * t452 - S(0.01546417) * s6 * t451;
+  const S t459 = S(1.4069) * c5 * t78 + c5 * t453 - S(1.4069) * s5 * t79 - s5 * t84;
+  const S t460 = c4 * t455 + s4 * t459;
+  const S t461 = c4 * t457 - S(0.10915) * t460 - s4 * t458;
+  const S t462 = c4 * t459 - s4 * t455;
+  const S t463 = S(0.10915) * t462 + c4 * t458 + s4 * t457;
+  const S t464 = c3 * t461 - S(0.39225) * s3 * t454 - s3 * t463;
+  const S t465 = S(0.39225) * c3 * t454 + c3 * t463 + s3 * t461;
+  const S t466 = S(0.425) * c2 * t454 + c2 * t465 + s2 * t464;
+  const S t467 = -s6 * t130;
+  const S t468 = c6 * t150 - S(0.0823) * s6 * t130;
+  const S t469 = S(0.1879) * t468 - S(0.01546417) * t467;
+  const S t470 = c6 * t130;
+  const S t471 = -S(0.0823) * c6 * t130 - s6 * t150;
+  const S t472 = S(0.01546417) * t470 + S(0.1879) * t471;
+  const S t473 = c6 * t469 - s6 * t472;
+  const S t474 = t151 + t473;
+  const S t475 = -S(0.1879) * t136 - t137;
+  const S t476 = c5 * t149 + c5 * t475 + s5 * t474 - s5 * t152;
+  const S t477 = S(0.01546417) * t471 + S(0.0184091743364) * t470;
+  const S t478 = S(0.035094701191) * t467 - S(0.01546417) * t468;
+  const S t479 = c6 * t472 + s6 * t469;
+  const S t480 = c6 * t477 + t162 - S(0.0823) * t479 - s6 * t478;
+  const S t481 = -S(0.0171364731454) * t138 - t157;
+  const S t482 = c5 * t480 - S(0.09465) * t476 - c5 * t163 - s5 * t161 - s5 * t481;
+  const S t483 = S(0.0823) * t473 + c6 * t478 + s6 * t477;
+  const S t484 = c5 * t474 - c5 * t152 - s5 * t149 - s5 * t475;
+  const S t485 = c4 * t479 + s4 * t484;
+  const S t486 = c4 * t482 - S(0.10915) * t485 - s4 * t483;
+  const S t487 = c4 * t484 - s4 * t479;
+  const S t488 = S(0.10915) * t487 + c4 * t483 + s4 * t482;
+  const S t489 = c3 * t486 - S(0.39225) * s3 * t476 - s3 * t488;
+  const S t490 = S(0.39225) * c3 * t476 + c3 * t488 + s3 * t486;
+  const S t491 = S(0.425) * c2 * t476 + c2 * t490 + s2 * t489;
+  const S t492 = t491 - t466;
+  const S t493 = -S(0.0171364731454) * s6 * s6 - S(0.033822) * c6 * c6 - S(0.21942);
+  const S t494 = S(0.0166855268546) * c6 * s6;
+  const S t495 = c5 * t494;
+  const S t496 = c4 * t493 + s4 * t495;
+  const S t497 = c4 * t495 - s4 * t493;
+  const S t498 = S(0.0333710537092) * c6 * qd[5] * s6;
+  const S t499 = S(0.0166855268546) * c6 * c6 * qd[5] - S(0.0166855268546) * qd[5] * s6 * s6;
+  const S t500 = c5 * t499 - qd[4] * s5 * t494;
+  const S t501 = c4 * qd[3] * t495 + c4 * t498 + s4 * t500 - qd[3] * s4 * t493;
+  const S t502 = c4 * t500 - c4 * qd[3] * t493 - qd[3] * s4 * t495 - s4 * t498;
+  const S t503 = c3 * qd[2] * t497 + c3 * t501 + s3 * t502 - qd[2] * s3 * t496;
+  const S t504 = c3 * t502 - c3 * qd[2] * t496 - qd[2] * s3 * t497 - s3 * t501;
+  const S t505 = (c3 * t497 - s3 * t496) * c2 * qd[1] + c2 * t503 + s2 * t504 - (c3 * t496 + s3 * t497) * qd[1] * s2;
+  const S t506 = S(0.0184091743364) * t141 - S(0.01546417) * t143;
+  const S t507 = -S(0.01546417) * t146 - S(0.035094701191) * t145;
+  const S t508 = c6 * t506 - c6 * t159 - s6 * t158 - s6 * t507;
+  const S t509 = c5 * t508;
+  const S t510 = c6 * t158 + c6 * t507 + s6 * t506 - s6 * t159;
+  const S t511 = c4 * t509 - s4 * t510;
+  const S t512 = c4 * t510 + s4 * t509;
+  const S t513 = (c3 * t511 - s3 * t512) * s2 + (c3 * t512 + s3 * t511) * c2;
+  const S t514 = -S(0.0171364731454) * s4 * s5;
+  const S t515 = -S(0.0171364731454) * c4 * s5;
+  const S t516 = -S(0.0171364731454) * c4 * qd[3] * s5 - S(0.0171364731454) * c5 * qd[4] * s4;
+  const S t517 = S(0.0171364731454) * qd[3] * s4 * s5 - S(0.0171364731454) * c4 * c5 * qd[4];
+  const S t518 = c3 * qd[2] * t515 + c3 * t516 + s3 * t517 - qd[2] * s3 * t514;
+  const S t519 = c3 * t517 - c3 * qd[2] * t514 - qd[2] * s3 * t515 - s3 * t516;
+  const S t520 = (c3 * t515 - s3 * t514) * c2 * qd[1] + c2 * t518 + s2 * t519 - (c3 * t514 + s3 * t515) * qd[1] * s2;
+  const S t521 = t245 - S(0.966875) * s3;
+  const S t522 = S(0.32361875) + S(2.275) * t218 + t243;
+  const S t523 = t277 - S(0.966875) * c3 * qd[2];
+  const S t524 = S(2.275) * t249 + t275;
+  const S t525 = c3 * qd[2] * t521 + c3 * t524 + s3 * t523 - qd[2] * s3 * t522;
+  const S t526 = S(0.09465) * t272 + c5 * qd[4] * t236 + c5 * t268 + s5 * t267 - qd[4] * s5 * t237;
+  const S t527 = c3 * t523 - c3 * qd[2] * t522 - qd[2] * s3 * t521 - s3 * t524;
+  const S t528 = S(0.32361875) * t249 + S(0.39225) * (c3 * t521 - s3 * t522) * c3 * qd[2] + S(0.39225) * (c3 * t522 + s3 * t521) * qd[2] * s3 + S(0.39225) * s3 * t527 + t526 - S(0.39225) * c3 * t525;
+  const S t529 = t95 - S(2.275) * t75;
+  const S t530 = t93 - S(2.275) * t76;
+  const S t531 = t116 - S(2.275) * t76;
+  const S t532 = S(2.275) * t75 + t114;
+  const S t533 = c3 * t529 + c3 * t532 + s3 * t531 - s3 * t530;
+  const S t534 = S(0.09465) * t111 + S(0.11537835) * c5 * t100 + s5 * t107;
+  const S t535 = S(0.32361875) * t75 + t534;
+  const S t536 = c3 * t531 - c3 * t530 - s3 * t529 - s3 * t532;
+  const S t537 = S(0.39225) * (c3 * t529 - s3 * t530) * c3 + S(0.39225) * (c3 * t530 + s3 * t529) * s3 + S(0.39225) * s3 * t536 + t535 - S(0.39225) * c3 * t533;
+  const S t538 = S(0.03674125) * t125 + S(2.275) * t132 + t174;
+  const S t539 = S(0.32361875) * t128 + S(2.275) * t134 - S(0.03674125) * t126;
+  const S t540 = t171 + t539;
+  const S t541 = S(2.275) * t286 + t315 - S(0.03674125) * t126;
+  const S t542 = S(2.275) * t287 + t312 - S(0.03674125) * t125;
+  const S t543 = c3 * t538 + c3 * t542 + s3 * t541 - s3 * t540;
+  const S t544 = S(0.09465) * t309 + c5 * t305 + s5 * t304;
+  const S t545 = c3 * t541 - c3 * t540 - s3 * t538 - s3 * t542;
+  const S t546 = S(0.32361875) * t287 + S(0.39225) * (c3 * t538 - s3 * t540) * c3 + S(0.39225) * (c3 * t540 + s3 * t538) * s3 + S(0.39225) * s3 * t545 + t544 - S(0.0052264428125) * t125 - S(0.39225) * c3 * t543;
+  const S t547 = S(0.425) * t533 + t546 - S(0.425) * t543 - t537;
+  const S t548 = S(0.09465) * t206 + c5 * t202 + s5 * t201;
+  const S t549 = S(0.0091853125) * t125 + t548 - S(0.39225) * t209 - S(0.56875) * t75;
+  const S t550 = S(0.39225) * t532 + t549 - t535;
+  const S t551 = t341 - S(0.56875);
+  const S t552 = c3 * qd[2] * t343 + c3 * t368 + s3 * t370 - qd[2] * s3 * t551;
+  const S t553 = S(0.09465) * t365 + c5 * qd[4] * t334 + c5 * t361 + s5 * t360 - qd[4] * s5 * t335;
+  const S t554 = c3 * t370 - c3 * qd[2] * t551 - qd[2] * s3 * t343 - s3 * t368;
+  const S t555 = S(0.39225) * (c3 * t343 - s3 * t551) * c3 * qd[2] + S(0.39225) * (c3 * t551 + s3 * t343) * qd[2] * s3 + S(0.39225) * s3 * t554 + t553 - S(0.39225) * c3 * t552;
+  const S t556 = t555 - S(0.425) * t552;
+  const S t557 = c3 * t375 + s3 * t377;
+  const S t558 = S(0.39225) * (c3 * t377 - s3 * t375) * s3 + t534 - S(0.39225) * c3 * t557;
+  const S t559 = c3 * t403 + s3 * t405;
+  const S t560 = S(0.09465) * t400 + c5 * t396 + s5 * t395;
+  const S t561 = S(0.39225) * (c3 * t405 - s3 * t403) * s3 + t560 - S(0.39225) * c3 * t559;
+  const S t562 = S(0.425) * t557 + t561 - S(0.425) * t559 - t558;
+  const S t563 = t548 - t534;
+  const S t564 = c3 * qd[2] * t426 + c3 * t443 + s3 * t445 - qd[2] * s3 * t424;
+  const S t565 = S(0.09465) * t442 + c5 * qd[4] * t420 + s5 * t439 - S(0.2566184573528) * c5 * qd[4] * s5;
+  const S t566 = c3 * t445 - c3 * qd[2] * t424 - qd[2] * s3 * t426 - s3 * t443;
+  const S t567 = S(0.39225) * (c3 * t424 + s3 * t426) * qd[2] * s3 + S(0.39225) * (c3 * t426 - s3 * t424) * c3 * qd[2] + S(0.39225) * s3 * t566 + t565 - S(0.39225) * c3 * t564;
+  const S t568 = t567 - S(0.425) * t564;
+  const S t569 = c3 * t460 + s3 * t462;
+  const S t570 = S(0.09465) * t459 + S(0.11537835) * c5 * t78 + c5 * t87 + s5 * t456 - S(0.11537835) * s5 * t79;
+  const S t571 = S(0.39225) * (c3 * t462 - s3 * t460) * s3 + t570 - S(0.39225) * c3 * t569;
+  const S t572 = c3 * t485 + s3 * t487;
+  const S t573 = S(0.09465) * t484 + c5 * t161 + c5 * t481 + s5 * t480 - s5 * t163;
+  const S t574 = S(0.39225) * (c3 * t487 - s3 * t485) * s3 + t573 - S(0.39225) * c3 * t572;
+  const S t575 = S(0.425) * t569 + t574 - S(0.425) * t572 - t571;
+  const S t576 = t109 - t204;
+  const S t577 = c5 * qd[4] * t494 + s5 * t499;
+  const S t578 = s5 * t508;
+  const S t579 = -S(0.0171364731454) * qd[4] * s5;
+  const S t580 = S(0.5) * t578 + S(0.5) * t579 - S(0.0085682365727) * t181;
+  const S t581 = S(0.39225) * t375 + t560 - S(0.39225) * t403 - t534;
+  const S t582 = t544 - t534;
+  const S t583 = t565 - S(0.39225) * t443;
+  const S t584 = S(0.39225) * t460 + t573 - S(0.39225) * t485 - t570;
+  const S t585 = t109 - t307;
+  const S t586 = t573 - t570;
+  const S t587 = t109 - t398;
+  const S t588 = S(0.0085682365727) * t138 - S(0.5) * t510;
+  const S t589 = S(0.0085682365727) * t181 + S(0.5) * t579 - S(0.5) * t578;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t81;
-  C(0, 1) = S(0.5) * t203;
-  C(0, 2) = S(0.5) * t262;
-  C(0, 3) = S(0.5) * t304;
-  C(0, 4) = S(0.5) * t333;
-  C(0, 5) = S(0.5) * t347;
-  C(1, 0) = S(0.5) * t356 - S(0.5) * t349;
-  C(1, 1) = S(0.5) * t364 - S(0.5) * t357;
-  C(1, 2) = S(0.5) * t374 - S(0.5) * t365;
-  C(1, 3) = S(0.5) * t381 - S(0.5) * t375;
-  C(1, 4) = S(0.5) * t385 - S(0.5) * t382;
-  C(1, 5) = S(0.5) * t387 - S(0.5) * t386;
-  C(2, 0) = S(0.5) * t390;
-  C(2, 1) = S(0.5) * t393;
-  C(2, 2) = S(0.5) * t396;
-  C(2, 3) = S(0.5) * t399;
-  C(2, 4) = S(0.5) * t383 - S(0.196125) * t384 - S(0.5) * t400;
-  C(2, 5) = S(0.5) * t387 - S(0.5) * t401;
-  C(3, 0) = S(0.5) * s4 * t403 + S(0.5) * t352 - S(0.5) * c4 * t402;
-  C(3, 1) = S(0.5) * s4 * t405 + S(0.5) * t360 - S(0.5) * c4 * t404;
-  C(3, 2) = S(0.5) * s4 * t407 + S(0.5) * t370 - S(0.5) * c4 * t406;
-  C(3, 3) = S(0.5) * s4 * t409 + S(0.5) * t378 - S(0.5) * c4 * t408;
-  C(3, 4) = S(0.5) * t383 - S(0.5) * t410;
-  C(3, 5) = S(0.5) * t387 - S(0.5) * t411;
-  C(4, 0) = S(0.5) * s5 * t413 - S(0.5) * c5 * t412 - S(0.5) * t62;
-  C(4, 1) = S(0.5) * s5 * t415 - S(0.5) * c5 * t414 - S(0.5) * t183;
-  C(4, 2) = S(0.5) * s5 * t417 - S(0.5) * c5 * t416 - S(0.5) * t249;
-  C(4, 3) = S(0.5) * s5 * t419 - S(0.5) * c5 * t418 - S(0.5) * t293;
-  C(4, 4) = -S(0.5) * t323 - S(0.5) * t420;
-  C(4, 5) = -S(0.5) * t340 - S(0.5) * t421;
-  C(5, 0) = S(0.5) * t424;
-  C(5, 1) = S(0.5) * t427;
-  C(5, 2) = S(0.5) * t430;
-  C(5, 3) = S(0.5) * t433;
-  C(5, 4) = S(0.5) * t436;
+  C(0, 0) = S(0.5) * t74;
+  C(0, 1) = S(0.5) * t217 + S(0.5) * t281;
+  C(0, 2) = S(0.5) * t320 + S(0.5) * t374;
+  C(0, 3) = S(0.5) * t410 + S(0.5) * t449;
+  C(0, 4) = S(0.5) * t492 + S(0.5) * t505;
+  C(0, 5) = S(0.5) * t513 + S(0.5) * t520;
+  C(1, 0) = S(0.5) * t281 - S(0.5) * t217;
+  C(1, 1) = S(0.5) * t528 - S(0.2125) * t525;
+  C(1, 2) = S(0.5) * t547 + S(0.5) * t556 - S(0.5) * t550;
+  C(1, 3) = S(0.5) * t562 + S(0.5) * t568 - S(0.5) * t563;
+  C(1, 4) = S(0.5) * t575 + S(0.5) * t577 - S(0.5) * t576;
+  C(1, 5) = t580;
+  C(2, 0) = S(0.5) * t374 - S(0.5) * t320;
+  C(2, 1) = S(0.5) * t550 + S(0.5) * t556 - S(0.5) * t547;
+  C(2, 2) = S(0.5) * t553 - S(0.196125) * t368;
+  C(2, 3) = S(0.5) * t581 + S(0.5) * t583 - S(0.5) * t582;
+  C(2, 4) = S(0.5) * t577 + S(0.5) * t584 - S(0.5) * t585;
+  C(2, 5) = t580;
+  C(3, 0) = S(0.5) * t449 - S(0.5) * t410;
+  C(3, 1) = S(0.5) * t563 + S(0.5) * t568 - S(0.5) * t562;
+  C(3, 2) = S(0.5) * t582 + S(0.5) * t583 - S(0.5) * t581;
+  C(3, 3) = S(0.5) * t565;
+  C(3, 4) = S(0.5) * t577 + S(0.5) * t586 - S(0.5) * t587;
+  C(3, 5) = t580;
+  C(4, 0) = S(0.5) * t505 - S(0.5) * t492;
+  C(4, 1) = S(0.5) * t576 + S(0.5) * t577 - S(0.5) * t575;
+  C(4, 2) = S(0.5) * t577 + S(0.5) * t585 - S(0.5) * t584;
+  C(4, 3) = S(0.5) * t577 + S(0.5) * t587 - S(0.5) * t586;
+  C(4, 4) = -S(0.5) * t498;
+  C(4, 5) = t588;
+  C(5, 0) = S(0.5) * t520 - S(0.5) * t513;
+  C(5, 1) = t589;
+  C(5, 2) = t589;
+  C(5, 3) = t589;
+  C(5, 4) = -t588;
   return C;
 }
 
-template <class Q, class S>
-Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1081,8 +1236,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   return g;
 }
 
-template <class Q, class Qd, class Qdd, class S>
-Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1250,8 +1405,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return tau;
 }
 
-template <class Q, class Qd, class Tau, class S>
-Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1601,8 +1756,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return qdd;
 }
 
-template <class Q, class Qd, class S>
-S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1664,8 +1819,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return S(S(0.00333) * qd[0] * qd[0] + t15 + t23 + t31 + t39 + t5);
 }
 
-template <class Q, class S>
-S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class P, class S>
+S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
@@ -1686,8 +1841,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   return S(S(0.11537835) * t4 + S(11.93862285) * s2 + S(3.236204223) - S(0.32361875) * t2 - S(1.4069) * t5 - S(3.494) * t1 - S(8.393) * t0);
 }
 
-template <class Qd, class S>
-Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Qd, class P, class S>
+Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
   [[maybe_unused]] const Vector<S> qd = qd_arg;
@@ -1695,8 +1850,8 @@ Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, 
   return tau_f;
 }
 
-template <class Q, class Qd, class S>
-Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -1857,8 +2012,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return h;
 }
 
-template <class Q, class Qd, class S>
-DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class P, class S>
+DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2188,8 +2343,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   return {M, h};
 }
 
-template <class Q, class Qd, class Qdd, class S>
-InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Qdd, class P, class S>
+InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -2386,12 +2541,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t172 = t170 + t171;
   const S t173 = c5 * t172 + s5 * t166;
   const S t174 = t127 + t132 + t173;
-  const S t175 = -S(0.5582481833525) * t0 - S(1.216985) * t136;
-  const S t176 = S(1.216985) * t0 + S(8.393) * t136;
-  const S t177 = S(0.1700020824425) * t2 + S(1.14018905) * t1 * t35 + S(11.1852545805) * s2 - S(0.16532741225) * t1 * t1 - S(0.425) * qd[1] * t176 - qd[1] * t175 - t0 * t81 - t136 * t4;
-  const S t178 = -S(0.096071451931) * t6 - S(0.32361875) * t137;
-  const S t179 = S(0.32361875) * t6 + S(2.275) * t137;
-  const S t180 = S(0.0046883711875) * t9 + S(0.03674125) * t36 * t7 + t16 * t179 - S(0.0052264428125) * t7 * t7 - S(0.03674125) * t139 - t137 * t17 - t14 * t178 - t6 * t85;
+  const S t175 = S(1.216985) * t0 + S(8.393) * t136;
+  const S t176 = -S(0.5582481833525) * t0 - S(1.216985) * t136;
+  const S t177 = S(0.1700020824425) * t2 + S(1.14018905) * t1 * t35 + S(11.1852545805) * s2 - S(0.16532741225) * t1 * t1 - S(0.425) * qd[1] * t175 - qd[1] * t176 - t0 * t81 - t136 * t4;
+  const S t178 = S(0.32361875) * t6 + S(2.275) * t137;
+  const S t179 = -S(0.096071451931) * t6 - S(0.32361875) * t137;
+  const S t180 = S(0.0046883711875) * t9 + S(0.03674125) * t36 * t7 + t16 * t178 - S(0.0052264428125) * t7 * t7 - S(0.03674125) * t139 - t137 * t17 - t14 * t179 - t6 * t85;
   const S t181 = S(0.113367) * t128 + S(0.229963131) * t19;
   const S t182 = t131 * t36 + t181 * t27 - (S(1.219) * t23 - t24) * t137 - S(0.111172755531) * t19 * t27 - S(0.113367) * t154 - S(0.121715886531) * t53 - S(1.219) * t130 * t36;
   const S t183 = S(0.1220933163585) * t133 - S(0.11537835) * t151;
@@ -2420,7 +2575,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t206 = t204 - t189 - t205;
   const S t207 = s4 * t203 - c4 * t206;
   const S t208 = c4 * t195 + s4 * t200 + t180 - S(0.10915) * t207;
-  const S t209 = S(0.0046883711875) * t14 * t7 + S(0.0052264428125) * t6 * t7 + t13 * t137 - S(0.03674125) * t140 - S(0.03674125) * t36 * t6 - S(0.096071451931) * t32 - S(0.32361875) * t126 - t12 * t179 - t7 * t85;
+  const S t209 = S(0.0046883711875) * t14 * t7 + S(0.0052264428125) * t6 * t7 + t13 * t137 - S(0.03674125) * t140 - S(0.03674125) * t36 * t6 - S(0.096071451931) * t32 - S(0.32361875) * t126 - t12 * t178 - t7 * t85;
   const S t210 = c4 * t203 + s4 * t206;
   const S t211 = S(0.10915) * t210 + s4 * t195 + t209 - c4 * t200;
   const S t212 = c3 * t208 + t177 - S(0.39225) * s3 * t174 - s3 * t211;
@@ -2472,10 +2627,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t258 = t256 + t257;
   const S t259 = c5 * t258 + s5 * t252;
   const S t260 = t221 + t226 + t259;
-  const S t261 = S(0.03674125) * t217 - S(0.096071451931) * t6 - S(0.32361875) * t227;
-  const S t262 = S(0.32361875) * t219 - S(0.0052264428125) * t7;
-  const S t263 = S(0.32361875) * t6 + S(2.275) * t227;
-  const S t264 = S(0.0046883711875) * t9 + t16 * t263 + t219 * t86 + t262 * t7 - S(0.03674125) * t231 - t14 * t261 - t17 * t227 - t220 * t36 - t6 * t85;
+  const S t261 = S(0.32361875) * t6 + S(2.275) * t227;
+  const S t262 = S(0.03674125) * t217 - S(0.096071451931) * t6 - S(0.32361875) * t227;
+  const S t263 = S(0.32361875) * t219 - S(0.0052264428125) * t7;
+  const S t264 = S(0.0046883711875) * t9 + t16 * t261 + t219 * t86 + t263 * t7 - S(0.03674125) * t231 - t14 * t262 - t17 * t227 - t220 * t36 - t6 * t85;
   const S t265 = S(0.113367) * t222 + S(0.229963131) * t19;
   const S t266 = t225 * t36 + t265 * t27 - (S(1.219) * t23 - t24) * t227 - S(0.111172755531) * t19 * t27 - S(0.113367) * t241 - S(0.121715886531) * t53 - S(1.219) * t224 * t36;
   const S t267 = S(0.1220933163585) * t133 - S(0.11537835) * t238;
@@ -2505,7 +2660,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t291 = s4 * t287 - c4 * t290;
   const S t292 = c4 * t279 + s4 * t284 + t264 - S(0.10915) * t291;
   const S t293 = S(0.0046883711875) * t7 - S(0.03674125) * t219;
-  const S t294 = S(0.03674125) * t229 + t13 * t227 + t14 * t293 + t218 * t36 - S(0.096071451931) * t32 - S(0.32361875) * t216 - t12 * t263 - t217 * t86 - t262 * t6 - t7 * t85;
+  const S t294 = S(0.03674125) * t229 + t13 * t227 + t14 * t293 + t218 * t36 - S(0.096071451931) * t32 - S(0.32361875) * t216 - t12 * t261 - t217 * t86 - t263 * t6 - t7 * t85;
   const S t295 = c4 * t287 + s4 * t290;
   const S t296 = S(0.10915) * t295 + s4 * t279 + t294 - c4 * t284;
   const S t297 = c3 * t292 - (S(0.39225) * t79 + t118) * c3 - S(0.39225) * s3 * t260 - s3 * t114 - s3 * t296;
@@ -2607,14 +2762,14 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t393 = c6 * t389 + c6 * t93 + s6 * t387 - s6 * t95;
   const S t394 = c4 * t392 - s4 * t393;
   const S t395 = c4 * t393 + s4 * t392;
-  const S t396 = -S(1.14018905) * qd[1] * t0 - S(1.14018905) * t2 - S(82.33533) * s2 - t0 * t176 - t1 * t82;
-  const S t397 = S(0.03674125) * t14 * t7 + t179 * t7 - S(0.03674125) * t32 - S(2.275) * t140 - t6 * t86;
+  const S t396 = -S(1.14018905) * qd[1] * t0 - S(1.14018905) * t2 - S(82.33533) * s2 - t0 * t175 - t1 * t82;
+  const S t397 = S(0.03674125) * t14 * t7 + t178 * t7 - S(0.03674125) * t32 - S(2.275) * t140 - t6 * t86;
   const S t398 = t210 + t397;
-  const S t399 = S(2.275) * t139 - S(0.03674125) * t14 * t6 - S(0.03674125) * t9 - t179 * t6 - t7 * t86;
+  const S t399 = S(2.275) * t139 - S(0.03674125) * t14 * t6 - S(0.03674125) * t9 - t178 * t6 - t7 * t86;
   const S t400 = t207 + t399;
   const S t401 = c3 * t400 + s3 * t398;
-  const S t402 = t0 * t175 + t1 * t80 - (S(0.48458034625) * qd[1] - t120) * t0 - S(0.16532741225) * t2 - S(0.1700020824425) * t1 * t1 - S(11.93862285) * s2;
-  const S t403 = S(0.03674125) * t16 * t6 + S(0.32361875) * t139 + t115 * t6 + t178 * t6 + t7 * t84 - S(0.0046883711875) * t7 * t7 - S(0.0052264428125) * t9 - S(0.03674125) * t12 * t7;
+  const S t402 = t0 * t176 + t1 * t80 - (S(0.48458034625) * qd[1] - t120) * t0 - S(0.16532741225) * t2 - S(0.1700020824425) * t1 * t1 - S(11.93862285) * s2;
+  const S t403 = S(0.03674125) * t16 * t6 + S(0.32361875) * t139 + t115 * t6 + t179 * t6 + t7 * t84 - S(0.0046883711875) * t7 * t7 - S(0.0052264428125) * t9 - S(0.03674125) * t12 * t7;
   const S t404 = t103 * t19 + t129 * t23 + t130 * t22 + t196 * t20 + t20 * t88 - t128 * t24 - t131 * t21 - t181 * t19;
   const S t405 = S(0.09465) * t202 + c5 * t194 + s5 * t190 + t404;
   const S t406 = t403 + t405;
@@ -2623,12 +2778,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t409 = t117 + t408;
   const S t410 = S(0.32361875) * t30 + S(2.275) * t42 + t13 * t14 - S(0.03674125) * t32 - t6 * t86;
   const S t411 = t113 + t410;
-  const S t412 = S(2.275) * t229 + t263 * t7 - S(0.03674125) * t32 - t14 * t220 - t6 * t86;
+  const S t412 = S(2.275) * t229 + t261 * t7 - S(0.03674125) * t32 - t14 * t220 - t6 * t86;
   const S t413 = t295 + t412;
-  const S t414 = S(2.275) * t231 + t14 * t218 - S(0.03674125) * t9 - t263 * t6 - t7 * t86;
+  const S t414 = S(2.275) * t231 + t14 * t218 - S(0.03674125) * t9 - t261 * t6 - t7 * t86;
   const S t415 = t291 + t414;
   const S t416 = c3 * t409 + c3 * t415 + s3 * t413 - s3 * t411;
-  const S t417 = S(0.32361875) * t231 + t115 * t6 + t12 * t220 + t17 * t217 + t261 * t6 + t7 * t84 - S(0.0052264428125) * t9 - t13 * t219 - t16 * t218 - t293 * t7;
+  const S t417 = S(0.32361875) * t231 + t115 * t6 + t12 * t220 + t17 * t217 + t262 * t6 + t7 * t84 - S(0.0052264428125) * t9 - t13 * t219 - t16 * t218 - t293 * t7;
   const S t418 = t103 * t19 + t20 * t280 + t20 * t88 + t22 * t224 + t223 * t23 - t19 * t265 - t21 * t225 - t222 * t24;
   const S t419 = S(0.09465) * t286 + c5 * t278 + s5 * t274 + t418;
   const S t420 = t417 + t419;
@@ -3080,8 +3235,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   return {dtau_dq, dtau_dqd};
 }
 
-template <class Q, class Qd, class Tau, class S>
-ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const Params& p) {
+template <class Q, class Qd, class Tau, class P, class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Tau>& tau_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
@@ -3535,57 +3690,57 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t429 = qd[4] * t423 + t428;
   const S t430 = S(1.219) * t169 * t419 + S(1.219) * t174 * t416 + S(1.219) * t429 + t172 * t424 - S(0.11537835) * t425 - t165 * t179;
   const S t431 = -c6 * t165 - s6 * t420;
-  const S t432 = S(0.09465) * s5 * t166 + c5 * t414 + s5 * t422;
-  const S t433 = S(0.0823) * s6 * t165 - S(0.0823) * c6 * t420 - c6 * t416 - s6 * t432;
-  const S t434 = c6 * t420 - s6 * t165;
-  const S t435 = S(0.01546417) * t434 + S(0.1879) * t433;
+  const S t432 = c6 * t420 - s6 * t165;
+  const S t433 = S(0.09465) * s5 * t166 + c5 * t414 + s5 * t422;
+  const S t434 = S(0.0823) * s6 * t165 - S(0.0823) * c6 * t420 - c6 * t416 - s6 * t433;
+  const S t435 = S(0.01546417) * t432 + S(0.1879) * t434;
   const S t436 = qd[4] * t419 - c5 * t359;
-  const S t437 = -c6 * t346 - qd[5] * t434 - s6 * t436;
+  const S t437 = -c6 * t346 - qd[5] * t432 - s6 * t436;
   const S t438 = S(0.10915) * c4 * t338 - S(0.10915) * s4 * t345 - c4 * t183 - s4 * t185;
   const S t439 = qd[3] * t414 + t438;
   const S t440 = c6 * t429 - S(0.0823) * c6 * t346 - S(0.0823) * s6 * t436 - s6 * t439;
-  const S t441 = qd[5] * t433 + t440;
+  const S t441 = qd[5] * t434 + t440;
   const S t442 = S(0.1879) * t178 * t431 + S(0.1879) * t192 * t423 + S(0.1879) * t441 - S(0.01546417) * t437 - t193 * t435 - t197 * t419;
-  const S t443 = c6 * t432 - S(0.0823) * c6 * t165 - S(0.0823) * s6 * t420 - s6 * t416;
+  const S t443 = c6 * t433 - S(0.0823) * c6 * t165 - S(0.0823) * s6 * t420 - s6 * t416;
   const S t444 = S(0.1879) * t443 - S(0.01546417) * t431;
   const S t445 = c6 * t436 + qd[5] * t431 - s6 * t346;
   const S t446 = S(0.0823) * s6 * t346 - S(0.0823) * c6 * t436 - c6 * t439 - s6 * t429;
   const S t447 = t446 - qd[5] * t443;
-  const S t448 = S(0.01546417) * t445 + S(0.1879) * t447 + t193 * t444 + t207 * t419 - S(0.1879) * t178 * t434 - S(0.1879) * t194 * t423;
+  const S t448 = S(0.01546417) * t445 + S(0.1879) * t447 + t193 * t444 + t207 * t419 - S(0.1879) * t178 * t432 - S(0.1879) * t194 * t423;
   const S t449 = c6 * t442 - s6 * t448;
   const S t450 = t430 + t449;
-  const S t451 = S(1.219) * t432 - S(0.11537835) * t419;
+  const S t451 = S(1.219) * t433 - S(0.11537835) * t419;
   const S t452 = S(0.09465) * c5 * t359 + c5 * t412 - s5 * t427;
-  const S t453 = t452 - qd[4] * t432;
+  const S t453 = t452 - qd[4] * t433;
   const S t454 = S(0.11537835) * t436 + S(1.219) * t453 + t165 * t214 - S(1.219) * t169 * t420 - S(1.219) * t175 * t416 - t172 * t451;
-  const S t455 = S(0.1879) * t453 + t194 * t435 + t197 * t434 - t192 * t444 - t207 * t431;
+  const S t455 = S(0.1879) * t453 + t194 * t435 + t197 * t432 - t192 * t444 - t207 * t431;
   const S t456 = t454 + t455;
   const S t457 = c5 * t456 + s5 * t450;
   const S t458 = t413 + t418 + t457;
-  const S t459 = -S(0.5582481833525) * t146 - S(1.216985) * t421;
-  const S t460 = S(1.216985) * t146 + S(8.393) * t421;
-  const S t461 = S(0.1700020824425) * t334 + S(1.14018905) * t147 * t176 + S(11.1852545805) * s2 - S(0.16532741225) * t147 * t147 - S(0.425) * qd[1] * t460 - qd[1] * t459 - t146 * t223 - t148 * t421;
-  const S t462 = -S(0.096071451931) * t152 - S(0.32361875) * t422;
-  const S t463 = S(0.32361875) * t152 + S(2.275) * t422;
-  const S t464 = S(0.0046883711875) * t338 + S(0.03674125) * t153 * t177 + t158 * t463 - S(0.0052264428125) * t153 * t153 - S(0.03674125) * t183 - t152 * t227 - t156 * t462 - t159 * t422;
+  const S t459 = S(1.216985) * t146 + S(8.393) * t421;
+  const S t460 = -S(0.5582481833525) * t146 - S(1.216985) * t421;
+  const S t461 = S(0.1700020824425) * t334 + S(1.14018905) * t147 * t176 + S(11.1852545805) * s2 - S(0.16532741225) * t147 * t147 - S(0.425) * qd[1] * t459 - qd[1] * t460 - t146 * t223 - t148 * t421;
+  const S t462 = S(0.32361875) * t152 + S(2.275) * t422;
+  const S t463 = -S(0.096071451931) * t152 - S(0.32361875) * t422;
+  const S t464 = S(0.0046883711875) * t338 + S(0.03674125) * t153 * t177 + t158 * t462 - S(0.0052264428125) * t153 * t153 - S(0.03674125) * t183 - t152 * t227 - t156 * t463 - t159 * t422;
   const S t465 = S(0.113367) * t414 + S(0.229963131) * t165;
   const S t466 = t173 * t465 + t177 * t417 - (S(1.219) * t169 - t170) * t422 - S(0.111172755531) * t165 * t173 - S(0.113367) * t439 - S(0.121715886531) * t359 - S(1.219) * t177 * t416;
-  const S t467 = S(0.1220933163585) * t419 - S(0.11537835) * t432;
+  const S t467 = S(0.1220933163585) * t419 - S(0.11537835) * t433;
   const S t468 = (S(0.21942) * t174 - t232) * t165 + (S(1.219) * t178 - t179) * t416 + S(0.11537835) * t453 + S(0.1220933163585) * t436 + S(1.219) * t169 * t423 + t172 * t467 - S(0.21942) * t172 * t419 - t169 * t424;
   const S t469 = S(0.035094701191) * t431 - S(0.01546417) * t443;
-  const S t470 = (S(0.0171364731454) * t192 - t234) * t419 + (S(0.1879) * t196 - t197) * t423 + S(0.01546417) * t447 + S(0.0171364731454) * t193 * t431 + S(0.0184091743364) * t445 + S(0.1879) * t178 * t433 - t178 * t435 - t193 * t469;
-  const S t471 = S(0.01546417) * t433 + S(0.0184091743364) * t434;
-  const S t472 = S(0.035094701191) * t437 + t178 * t444 + t193 * t471 - (S(0.0171364731454) * t194 - t236) * t419 - (S(0.1879) * t206 - t207) * t423 - S(0.01546417) * t441 - S(0.0171364731454) * t193 * t434 - S(0.1879) * t178 * t443;
+  const S t470 = (S(0.0171364731454) * t192 - t234) * t419 + (S(0.1879) * t196 - t197) * t423 + S(0.01546417) * t447 + S(0.0171364731454) * t193 * t431 + S(0.0184091743364) * t445 + S(0.1879) * t178 * t434 - t178 * t435 - t193 * t469;
+  const S t471 = S(0.01546417) * t434 + S(0.0184091743364) * t432;
+  const S t472 = S(0.035094701191) * t437 + t178 * t444 + t193 * t471 - (S(0.0171364731454) * t194 - t236) * t419 - (S(0.1879) * t206 - t207) * t423 - S(0.01546417) * t441 - S(0.0171364731454) * t193 * t432 - S(0.1879) * t178 * t443;
   const S t473 = c6 * t448 + s6 * t442;
   const S t474 = c6 * t470 + t468 - S(0.0823) * t473 - s6 * t472;
   const S t475 = S(0.11537835) * t423 + S(0.1220933163585) * t420;
-  const S t476 = S(0.1220933163585) * t425 + S(0.21942) * t172 * t420 + t169 * t451 - (S(0.21942) * t175 - t241) * t165 - (S(1.219) * t195 - t214) * t416 - S(0.11537835) * t429 - S(1.219) * t169 * t432 - t172 * t475;
-  const S t477 = S(0.0171364731454) * t425 + t194 * t469 + t197 * t443 + t206 * t435 + t234 * t434 - t192 * t471 - t196 * t444 - t207 * t433 - t236 * t431;
+  const S t476 = S(0.1220933163585) * t425 + S(0.21942) * t172 * t420 + t169 * t451 - (S(0.21942) * t175 - t241) * t165 - (S(1.219) * t195 - t214) * t416 - S(0.11537835) * t429 - S(1.219) * t169 * t433 - t172 * t475;
+  const S t477 = S(0.0171364731454) * t425 + t194 * t469 + t197 * t443 + t206 * t435 + t234 * t432 - t192 * t471 - t196 * t444 - t207 * t434 - t236 * t431;
   const S t478 = t476 + t477;
   const S t479 = c5 * t474 + t466 - S(0.09465) * t457 - s5 * t478;
   const S t480 = -S(0.113367) * t416 - S(0.121715886531) * t166;
   const S t481 = (S(1.219) * t167 - t168) * t422 + S(0.113367) * t427 + S(0.229963131) * t346 + S(1.219) * t177 * t414 - S(0.111172755531) * t166 * t173 - t173 * t480 - t177 * t415;
-  const S t482 = t174 * t475 + t178 * t451 + t214 * t423 + t241 * t419 - S(0.21942) * t346 - t175 * t467 - t179 * t432 - t195 * t424 - t232 * t420;
+  const S t482 = t174 * t475 + t178 * t451 + t214 * t423 + t241 * t419 - S(0.21942) * t346 - t175 * t467 - t179 * t433 - t195 * t424 - t232 * t420;
   const S t483 = S(0.0823) * t449 + c6 * t472 + s6 * t470 + t482;
   const S t484 = t481 - t483;
   const S t485 = S(0.113367) * t346 + S(1.219) * t427 + t173 * t417 - S(1.219) * t165 * t177 - S(1.219) * t166 * t422;
@@ -3596,21 +3751,21 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t490 = t488 - t473 - t489;
   const S t491 = s4 * t487 - c4 * t490;
   const S t492 = c4 * t479 + s4 * t484 + t464 - S(0.10915) * t491;
-  const S t493 = S(0.0046883711875) * t153 * t156 + S(0.0052264428125) * t152 * t153 + t155 * t422 - S(0.03674125) * t152 * t177 - S(0.03674125) * t185 - S(0.096071451931) * t345 - S(0.32361875) * t412 - t153 * t227 - t154 * t463;
+  const S t493 = S(0.0046883711875) * t153 * t156 + S(0.0052264428125) * t152 * t153 + t155 * t422 - S(0.03674125) * t152 * t177 - S(0.03674125) * t185 - S(0.096071451931) * t345 - S(0.32361875) * t412 - t153 * t227 - t154 * t462;
   const S t494 = c4 * t487 + s4 * t490;
   const S t495 = S(0.10915) * t494 + s4 * t479 + t493 - c4 * t484;
   const S t496 = c3 * t492 + t461 - S(0.39225) * s3 * t458 - s3 * t495;
   const S t497 = S(0.16532741225) * t146 * t147 + S(0.1700020824425) * qd[1] * t147 + S(1.14018905) * t147 * t421 + S(11.1852545805) * c2 - S(0.5582481833525) * t337 - S(1.14018905) * t146 * t176 - S(1.216985) * t409 - t147 * t223;
   const S t498 = S(0.39225) * c3 * t458 + c3 * t495 + s3 * t492 + t497;
   const S t499 = S(0.425) * (t410 + t458) * c2 + c2 * t406 + c2 * t498 + s2 * t496 - (S(0.425) * t336 + S(0.425) * t379 + t408) * s2;
-  const S t500 = -S(1.14018905) * qd[1] * t146 - S(1.14018905) * t334 - S(82.33533) * s2 - t146 * t460 - t147 * t224;
-  const S t501 = S(0.03674125) * t153 * t156 + t153 * t463 - S(0.03674125) * t345 - S(2.275) * t185 - t152 * t228;
+  const S t500 = -S(1.14018905) * qd[1] * t146 - S(1.14018905) * t334 - S(82.33533) * s2 - t146 * t459 - t147 * t224;
+  const S t501 = S(0.03674125) * t153 * t156 + t153 * t462 - S(0.03674125) * t345 - S(2.275) * t185 - t152 * t228;
   const S t502 = t494 + t501;
-  const S t503 = S(2.275) * t183 - S(0.03674125) * t152 * t156 - S(0.03674125) * t338 - t152 * t463 - t153 * t228;
+  const S t503 = S(2.275) * t183 - S(0.03674125) * t152 * t156 - S(0.03674125) * t338 - t152 * t462 - t153 * t228;
   const S t504 = t491 + t503;
   const S t505 = c3 * t504 + s3 * t502;
-  const S t506 = t146 * t459 + t147 * t222 - (S(0.48458034625) * qd[1] - t263) * t146 - S(0.16532741225) * t334 - S(0.1700020824425) * t147 * t147 - S(11.93862285) * s2;
-  const S t507 = S(0.03674125) * t152 * t158 + S(0.32361875) * t183 + t152 * t258 + t152 * t462 + t153 * t226 - S(0.0046883711875) * t153 * t153 - S(0.0052264428125) * t338 - S(0.03674125) * t153 * t154;
+  const S t506 = t146 * t460 + t147 * t222 - (S(0.48458034625) * qd[1] - t263) * t146 - S(0.16532741225) * t334 - S(0.1700020824425) * t147 * t147 - S(11.93862285) * s2;
+  const S t507 = S(0.03674125) * t152 * t158 + S(0.32361875) * t183 + t152 * t258 + t152 * t463 + t153 * t226 - S(0.0046883711875) * t153 * t153 - S(0.0052264428125) * t338 - S(0.03674125) * t153 * t154;
   const S t508 = t165 * t245 + t166 * t230 + t166 * t480 + t168 * t416 + t169 * t415 - t165 * t465 - t167 * t417 - t170 * t414;
   const S t509 = S(0.09465) * t486 + c5 * t478 + s5 * t474 + t508;
   const S t510 = t507 + t509;
@@ -3650,7 +3805,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t544 = S(1.219) * t169 * t419 + S(1.219) * t174 * t531 + S(1.219) * t543 + t172 * t536 - S(0.11537835) * t425 - t165 * t179;
   const S t545 = S(0.09465) * s5 * t166 + c5 * t529 + s5 * t534;
   const S t546 = S(0.0823) * s6 * t165 - S(0.0823) * c6 * t420 - c6 * t531 - s6 * t545;
-  const S t547 = S(0.01546417) * t434 + S(0.1879) * t546;
+  const S t547 = S(0.01546417) * t432 + S(0.1879) * t546;
   const S t548 = S(0.10915) * c4 * t338 + s4 * t537 - S(0.10915) * s4 * t345 - c4 * t539;
   const S t549 = qd[3] * t529 + t548;
   const S t550 = c6 * t543 - S(0.0823) * c6 * t346 - S(0.0823) * s6 * t436 - s6 * t549;
@@ -3660,34 +3815,34 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t554 = S(0.1879) * t553 - S(0.01546417) * t431;
   const S t555 = S(0.0823) * s6 * t346 - S(0.0823) * c6 * t436 - c6 * t549 - s6 * t543;
   const S t556 = t555 - qd[5] * t553;
-  const S t557 = S(0.01546417) * t445 + S(0.1879) * t556 + t193 * t554 + t207 * t419 - S(0.1879) * t178 * t434 - S(0.1879) * t194 * t535;
+  const S t557 = S(0.01546417) * t445 + S(0.1879) * t556 + t193 * t554 + t207 * t419 - S(0.1879) * t178 * t432 - S(0.1879) * t194 * t535;
   const S t558 = c6 * t552 - s6 * t557;
   const S t559 = t544 + t558;
   const S t560 = S(1.219) * t545 - S(0.11537835) * t419;
   const S t561 = S(0.09465) * c5 * t359 + c5 * t527 - s5 * t541;
   const S t562 = t561 - qd[4] * t545;
   const S t563 = S(0.11537835) * t436 + S(1.219) * t562 + t165 * t214 - S(1.219) * t169 * t420 - S(1.219) * t175 * t531 - t172 * t560;
-  const S t564 = S(0.1879) * t562 + t194 * t547 + t197 * t434 - t192 * t554 - t207 * t431;
+  const S t564 = S(0.1879) * t562 + t194 * t547 + t197 * t432 - t192 * t554 - t207 * t431;
   const S t565 = t563 + t564;
   const S t566 = c5 * t565 + s5 * t559;
   const S t567 = t528 + t533 + t566;
-  const S t568 = S(0.03674125) * t522 - S(0.096071451931) * t152 - S(0.32361875) * t534;
-  const S t569 = S(0.32361875) * t524 - S(0.0052264428125) * t153;
-  const S t570 = S(0.32361875) * t152 + S(2.275) * t534;
-  const S t571 = S(0.0046883711875) * t338 + t153 * t569 + t158 * t570 + t228 * t524 - S(0.03674125) * t539 - t152 * t227 - t156 * t568 - t159 * t534 - t177 * t525;
+  const S t568 = S(0.32361875) * t152 + S(2.275) * t534;
+  const S t569 = S(0.03674125) * t522 - S(0.096071451931) * t152 - S(0.32361875) * t534;
+  const S t570 = S(0.32361875) * t524 - S(0.0052264428125) * t153;
+  const S t571 = S(0.0046883711875) * t338 + t153 * t570 + t158 * t568 + t228 * t524 - S(0.03674125) * t539 - t152 * t227 - t156 * t569 - t159 * t534 - t177 * t525;
   const S t572 = S(0.113367) * t529 + S(0.229963131) * t165;
   const S t573 = t173 * t572 + t177 * t532 - (S(1.219) * t169 - t170) * t534 - S(0.111172755531) * t165 * t173 - S(0.113367) * t549 - S(0.121715886531) * t359 - S(1.219) * t177 * t531;
   const S t574 = S(0.1220933163585) * t419 - S(0.11537835) * t545;
   const S t575 = (S(0.21942) * t174 - t232) * t165 + (S(1.219) * t178 - t179) * t531 + S(0.11537835) * t562 + S(0.1220933163585) * t436 + S(1.219) * t169 * t535 + t172 * t574 - S(0.21942) * t172 * t419 - t169 * t536;
   const S t576 = S(0.035094701191) * t431 - S(0.01546417) * t553;
   const S t577 = (S(0.0171364731454) * t192 - t234) * t419 + (S(0.1879) * t196 - t197) * t535 + S(0.01546417) * t556 + S(0.0171364731454) * t193 * t431 + S(0.0184091743364) * t445 + S(0.1879) * t178 * t546 - t178 * t547 - t193 * t576;
-  const S t578 = S(0.01546417) * t546 + S(0.0184091743364) * t434;
-  const S t579 = S(0.035094701191) * t437 + t178 * t554 + t193 * t578 - (S(0.0171364731454) * t194 - t236) * t419 - (S(0.1879) * t206 - t207) * t535 - S(0.01546417) * t551 - S(0.0171364731454) * t193 * t434 - S(0.1879) * t178 * t553;
+  const S t578 = S(0.01546417) * t546 + S(0.0184091743364) * t432;
+  const S t579 = S(0.035094701191) * t437 + t178 * t554 + t193 * t578 - (S(0.0171364731454) * t194 - t236) * t419 - (S(0.1879) * t206 - t207) * t535 - S(0.01546417) * t551 - S(0.0171364731454) * t193 * t432 - S(0.1879) * t178 * t553;
   const S t580 = c6 * t557 + s6 * t552;
   const S t581 = c6 * t577 + t575 - S(0.0823) * t580 - s6 * t579;
   const S t582 = S(0.11537835) * t535 + S(0.1220933163585) * t420;
   const S t583 = S(0.1220933163585) * t425 + S(0.21942) * t172 * t420 + t169 * t560 - (S(0.21942) * t175 - t241) * t165 - (S(1.219) * t195 - t214) * t531 - S(0.11537835) * t543 - S(1.219) * t169 * t545 - t172 * t582;
-  const S t584 = S(0.0171364731454) * t425 + t194 * t576 + t197 * t553 + t206 * t547 + t234 * t434 - t192 * t578 - t196 * t554 - t207 * t546 - t236 * t431;
+  const S t584 = S(0.0171364731454) * t425 + t194 * t576 + t197 * t553 + t206 * t547 + t234 * t432 - t192 * t578 - t196 * t554 - t207 * t546 - t236 * t431;
   const S t585 = t583 + t584;
   const S t586 = c5 * t581 + t573 - S(0.09465) * t566 - s5 * t585;
   const S t587 = -S(0.113367) * t531 - S(0.121715886531) * t166;
@@ -3704,7 +3859,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t598 = s4 * t594 - c4 * t597;
   const S t599 = c4 * t586 + s4 * t591 + t571 - S(0.10915) * t598;
   const S t600 = S(0.0046883711875) * t153 - S(0.03674125) * t524;
-  const S t601 = S(0.03674125) * t537 + t155 * t534 + t156 * t600 + t177 * t523 - S(0.096071451931) * t345 - S(0.32361875) * t527 - t152 * t569 - t153 * t227 - t154 * t570 - t228 * t522;
+  const S t601 = S(0.03674125) * t537 + t155 * t534 + t156 * t600 + t177 * t523 - S(0.096071451931) * t345 - S(0.32361875) * t527 - t152 * t570 - t153 * t227 - t154 * t568 - t228 * t522;
   const S t602 = c4 * t594 + s4 * t597;
   const S t603 = S(0.10915) * t602 + s4 * t586 + t601 - c4 * t591;
   const S t604 = c3 * t599 - (S(0.39225) * t379 + t405) * c3 - S(0.39225) * s3 * t567 - s3 * t402 - s3 * t603;
@@ -3714,12 +3869,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t608 = t404 + t607;
   const S t609 = S(0.32361875) * t343 + S(2.275) * t352 + t155 * t156 - S(0.03674125) * t345 - t152 * t228;
   const S t610 = t401 + t609;
-  const S t611 = S(2.275) * t537 + t153 * t570 - S(0.03674125) * t345 - t152 * t228 - t156 * t525;
+  const S t611 = S(2.275) * t537 + t153 * t568 - S(0.03674125) * t345 - t152 * t228 - t156 * t525;
   const S t612 = t602 + t611;
-  const S t613 = S(2.275) * t539 + t156 * t523 - S(0.03674125) * t338 - t152 * t570 - t153 * t228;
+  const S t613 = S(2.275) * t539 + t156 * t523 - S(0.03674125) * t338 - t152 * t568 - t153 * t228;
   const S t614 = t598 + t613;
   const S t615 = c3 * t608 + c3 * t614 + s3 * t612 - s3 * t610;
-  const S t616 = S(0.32361875) * t539 + t152 * t258 + t152 * t568 + t153 * t226 + t154 * t525 + t159 * t522 - S(0.0052264428125) * t338 - t153 * t600 - t155 * t524 - t158 * t523;
+  const S t616 = S(0.32361875) * t539 + t152 * t258 + t152 * t569 + t153 * t226 + t154 * t525 + t159 * t522 - S(0.0052264428125) * t338 - t153 * t600 - t155 * t524 - t158 * t523;
   const S t617 = t165 * t245 + t166 * t230 + t166 * t587 + t168 * t531 + t169 * t530 - t165 * t572 - t167 * t532 - t170 * t529;
   const S t618 = S(0.09465) * t593 + c5 * t585 + s5 * t581 + t617;
   const S t619 = t616 + t618;
@@ -3741,7 +3896,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t635 = S(1.219) * t167 * t174 + S(1.219) * t169 * t419 + S(1.219) * t634 + t172 * t633 - S(0.11537835) * t425 - t165 * t179;
   const S t636 = S(0.09465) * s5 * t166 - c5 * t169;
   const S t637 = S(0.0823) * s6 * t165 - S(0.0823) * c6 * t420 - c6 * t167 - s6 * t636;
-  const S t638 = S(0.01546417) * t434 + S(0.1879) * t637;
+  const S t638 = S(0.01546417) * t432 + S(0.1879) * t637;
   const S t639 = c6 * t634 - S(0.0823) * c6 * t346 - S(0.0823) * s6 * t436 - s6 * t354;
   const S t640 = qd[5] * t637 + t639;
   const S t641 = S(0.1879) * t178 * t431 + S(0.1879) * t192 * t632 + S(0.1879) * t640 - S(0.01546417) * t437 - t193 * t638 - t197 * t419;
@@ -3749,13 +3904,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t643 = S(0.1879) * t642 - S(0.01546417) * t431;
   const S t644 = S(0.0823) * s6 * t346 - S(0.0823) * c6 * t436 - c6 * t354 - s6 * t634;
   const S t645 = t644 - qd[5] * t642;
-  const S t646 = S(0.01546417) * t445 + S(0.1879) * t645 + t193 * t643 + t207 * t419 - S(0.1879) * t178 * t434 - S(0.1879) * t194 * t632;
+  const S t646 = S(0.01546417) * t445 + S(0.1879) * t645 + t193 * t643 + t207 * t419 - S(0.1879) * t178 * t432 - S(0.1879) * t194 * t632;
   const S t647 = c6 * t641 - s6 * t646;
   const S t648 = t635 + t647;
   const S t649 = S(1.219) * t636 - S(0.11537835) * t419;
   const S t650 = S(0.09465) * c5 * t359 + s5 * t363 - qd[4] * t636;
   const S t651 = S(0.11537835) * t436 + S(1.219) * t650 + t165 * t214 - S(1.219) * t167 * t175 - S(1.219) * t169 * t420 - t172 * t649;
-  const S t652 = S(0.1879) * t650 + t194 * t638 + t197 * t434 - t192 * t643 - t207 * t431;
+  const S t652 = S(0.1879) * t650 + t194 * t638 + t197 * t432 - t192 * t643 - t207 * t431;
   const S t653 = t651 + t652;
   const S t654 = c5 * t653 + s5 * t648;
   const S t655 = S(0.229963131) * t165 - S(0.113367) * t169;
@@ -3764,13 +3919,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t658 = (S(0.21942) * t174 - t232) * t165 + (S(1.219) * t178 - t179) * t167 + S(0.11537835) * t650 + S(0.1220933163585) * t436 + S(1.219) * t169 * t632 + t172 * t657 - S(0.21942) * t172 * t419 - t169 * t633;
   const S t659 = S(0.035094701191) * t431 - S(0.01546417) * t642;
   const S t660 = (S(0.0171364731454) * t192 - t234) * t419 + (S(0.1879) * t196 - t197) * t632 + S(0.01546417) * t645 + S(0.0171364731454) * t193 * t431 + S(0.0184091743364) * t445 + S(0.1879) * t178 * t637 - t178 * t638 - t193 * t659;
-  const S t661 = S(0.01546417) * t637 + S(0.0184091743364) * t434;
-  const S t662 = S(0.035094701191) * t437 + t178 * t643 + t193 * t661 - (S(0.0171364731454) * t194 - t236) * t419 - (S(0.1879) * t206 - t207) * t632 - S(0.01546417) * t640 - S(0.0171364731454) * t193 * t434 - S(0.1879) * t178 * t642;
+  const S t661 = S(0.01546417) * t637 + S(0.0184091743364) * t432;
+  const S t662 = S(0.035094701191) * t437 + t178 * t643 + t193 * t661 - (S(0.0171364731454) * t194 - t236) * t419 - (S(0.1879) * t206 - t207) * t632 - S(0.01546417) * t640 - S(0.0171364731454) * t193 * t432 - S(0.1879) * t178 * t642;
   const S t663 = c6 * t646 + s6 * t641;
   const S t664 = c6 * t660 + t658 - S(0.0823) * t663 - s6 * t662;
   const S t665 = S(0.11537835) * t632 + S(0.1220933163585) * t420;
   const S t666 = S(0.1220933163585) * t425 + S(0.21942) * t172 * t420 + t169 * t649 - (S(0.21942) * t175 - t241) * t165 - (S(1.219) * t195 - t214) * t167 - S(0.11537835) * t634 - S(1.219) * t169 * t636 - t172 * t665;
-  const S t667 = S(0.0171364731454) * t425 + t194 * t659 + t197 * t642 + t206 * t638 + t234 * t434 - t192 * t661 - t196 * t643 - t207 * t637 - t236 * t431;
+  const S t667 = S(0.0171364731454) * t425 + t194 * t659 + t197 * t642 + t206 * t638 + t234 * t432 - t192 * t661 - t196 * t643 - t207 * t637 - t236 * t431;
   const S t668 = t666 + t667;
   const S t669 = c5 * t664 + t656 - S(0.09465) * t654 - s5 * t668;
   const S t670 = -S(0.113367) * t167 - S(0.121715886531) * t166;
@@ -4402,8 +4557,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
-template <int Frame, class Q, class W, class S>
-Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class W, class P, class S>
+Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<W>& F_tip_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_wrench_torque: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: q is a vector of nq entries");
@@ -4446,8 +4601,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   return tau_tip;
 }
 
-template <int Frame, class Q, class S>
-Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
@@ -4508,8 +4663,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   return T;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
@@ -4584,8 +4739,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   return J_b;
 }
 
-template <int Frame, class Q, class S>
-Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class P, class S>
+Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
@@ -4710,8 +4865,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   return J_s;
 }
 
-template <int Frame, class Q, class Qd, class S>
-Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Params& p) {
+template <int Frame, class Q, class Qd, class P, class S>
+Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian_dot_times_qd: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");

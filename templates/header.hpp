@@ -46,10 +46,12 @@ constexpr bool has_friction = $has_friction$;  // friction_torque is zero when f
 constexpr bool mass_matrix_singular = $mass_matrix_singular$;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params$regressor_constants$
 
-/// The model's parameters, with the description's defaults.
-struct Params {
+/// The model's parameters, with the description's defaults, as S: every function takes a
+/// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
+template <class S> struct ParamsOf {
 $params$
 };
+using Params = ParamsOf<double>;
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;

@@ -110,6 +110,14 @@ if(EOMGEN_BUILD_GENERATOR)
     string(MAKE_C_IDENTIFIER "urdf_${stem}_floating" name)
     add_urdf_header_test(${urdf} ${name} FLOATING_BASE REGRESSOR)
   endforeach()
+  # Run-time parameters (--param): the UR5 with its payload and gravity in Params, proved at the
+  # defaults like the others and at random payloads against the URDF with the payload written in
+  # as a fixed link (generated/payload_test.cpp); the notes' 2R with one of its parameters kept
+  # and the others folded, and a payload.
+  add_urdf_header_test(${urdf_dir}/ur5.urdf urdf_ur5_payload PARAM payload.mass,payload.com,payload.inertia,gravity)
+  target_sources(generated_test PRIVATE generated/payload_test.cpp)
+  target_compile_definitions(generated_test PRIVATE EOMGEN_SHARED_URDF_DIR="${urdf_dir}")
+  add_urdf_header_test(${PROJECT_SOURCE_DIR}/robots/planar_2r.yaml planar_2r_param PARAM m1,payload.mass)
   # YAML robots with the regressor too: the PUMA 560 (friction and armature, standard DH), the
   # notes' planar 2R (symbolic), a two-armed torso (a tree).
   foreach(stem puma560 planar_2r torso_two_arms)

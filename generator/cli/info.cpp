@@ -58,6 +58,13 @@ std::string info_text(const model::Model& m) {
     out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
                        vec(model::evaluate_vec3(j.link.com, values)));
     out += "      inertia about the centre of mass (kg m^2):\n" + mat(model::evaluate_mat3(j.link.inertia, values), "        ");
+    for (const model::Body& b : j.attached) {  // a payload (--param payload.*)
+      const double payload = model::evaluate(b.mass, values);
+      total += payload;
+      out += fmt::format("      payload: mass = {} = {:.6g} kg, centre of mass {} m\n", expr(b.mass), payload,
+                         vec(model::evaluate_vec3(b.com, values)));
+      out += "        inertia about its centre of mass (kg m^2):\n" + mat(model::evaluate_mat3(b.inertia, values), "          ");
+    }
     if (!j.viscous.is_zero() || !j.coulomb.is_zero())
       out += fmt::format("      friction: viscous {:.6g}, Coulomb {:.6g}\n", model::evaluate(j.viscous, values),
                          model::evaluate(j.coulomb, values));

@@ -98,6 +98,7 @@ std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& 
   if (options.strict) out.push_back("--strict");
   if (options.repair_inertia) out.push_back("--repair-inertia");
   if (options.snap_angles) out.insert(out.end(), {"--snap-angles", eomgen::model::shortest_decimal(*options.snap_angles)});
+  if (options.params) out.insert(out.end(), {"--param", *options.params});
   return out;
 }
 
@@ -223,6 +224,13 @@ int run(int argc, char** argv) {
     command->add_option("--snap-angles", snap_angles, "make angles within TOL rad of a multiple of pi/2 exact (e.g. 1e-4)")
         ->check(CLI::Range(0.0, 0.1));
   }
+  // Run-time parameters: what the header's Params hold (and print and verify show symbolic).
+  std::string params;
+  for (CLI::App* command : {info, print, verify, generate})
+    command->add_option("--param", params,
+                        "keep these symbolic, comma-separated, defaults the description's values: a YAML's parameters, "
+                        "payload.mass, payload.com, payload.inertia (a body on the tip frame), gravity, LINK.mass, "
+                        "LINK.com, LINK.inertia (Params holds exactly these; a YAML's others are folded)");
 
   try {
     app.parse(argc, argv);
@@ -246,6 +254,7 @@ int run(int argc, char** argv) {
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
   if (snap_angles > 0) options.snap_angles = snap_angles;
+  if (!params.empty()) options.params = params;
   const eomgen::model::Model model = eomgen::description::load(robot, options);
   for (const std::string& warning : model.warnings) std::cerr << warning << "\n";
 

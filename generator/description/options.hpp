@@ -1,5 +1,5 @@
 // How a description is loaded: the choices a user makes on the command line (--tip, --floating-base,
-// --strict, --repair-inertia, --snap-angles), shared by every reader.
+// --strict, --repair-inertia, --snap-angles, --param), shared by every reader.
 #pragma once
 
 #include <optional>
@@ -20,6 +20,10 @@ struct LoadOptions {
   /// Angles within this many radians of a multiple of pi/2 become that multiple exactly (each
   /// snap reported as a warning); unset, only a hint is given when such angles are seen.
   std::optional<double> snap_angles;
+  /// The quantities kept symbolic as parameters, comma-separated (description/params.hpp): the
+  /// description's parameters named, payload.mass/com/inertia, gravity, LINK.mass/com/inertia.
+  /// Unset, the description's own parameters.
+  std::optional<std::string> params;
 };
 
 }  // namespace eomgen::description

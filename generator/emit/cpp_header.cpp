@@ -121,7 +121,9 @@ std::string singular_text(const model::Model& model, const std::vector<int>& joi
   std::string names = joints.size() > 1 ? "joints " : "joint ";
   for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name;
   for (const int j : model.subtree(joints.front()))
-    if (model::evaluate(model.joints[j].link.mass, model.defaults()) == 0)
+    if (model::evaluate(model.joints[j].link.mass, model.defaults()) == 0 &&
+        std::all_of(model.joints[j].attached.begin(), model.joints[j].attached.end(),
+                    [&](const model::Body& b) { return model::evaluate(b.mass, model.defaults()) == 0; }))
       massless += (n_massless++ ? ", " : "") + model.joints[j].link_name;
   if (n_massless == 0)
     return fmt::format("{} (the links {} moves have no inertia about {} axis)", names, joints.size() > 1 ? "they" : "it",
@@ -141,7 +143,7 @@ const std::map<std::string, RoutineSpec>& specs() {
   static const std::map<std::string, RoutineSpec> s{
       {"mass_matrix", {"M(q): the mass matrix, symmetric positive definite.", "Matrix<S>", {"q"}}},
       {"coriolis_vector", {"c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.", "Vector<S>", {"q", "qd"}}},
-      {"coriolis_matrix", {"C(q, qd), from the Christoffel symbols of M (Mdot - 2C skew).", "Matrix<S>", {"q", "qd"}}},
+      {"coriolis_matrix", {"C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd).", "Matrix<S>", {"q", "qd"}}},
       {"gravity_vector", {"g(q) = dP/dq: the torques that hold the robot against gravity.", "Vector<S>", {"q"}}},
       {"inverse_dynamics", {"tau = M qdd + c + g + friction.", "Vector<S>", {"q", "qd", "qdd"}}},
       {"forward_dynamics", {"qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in).", "Vector<S>", {"q", "qd", "tau"}}},
@@ -199,8 +201,10 @@ std::string signature(const std::string& name, const RoutineSpec& spec, bool def
     args += fmt::format("{}const Eigen::MatrixBase<{}>& {}{}, ", definition ? "[[maybe_unused]] " : "", kind.parameter, in,
                         definition ? "_arg" : "");
   }
+  // P: Params, or ParamsOf<T> of another scalar (autodiff, to differentiate by a parameter).
+  if (spec.params) parameters += definition ? "class P, " : "class P = Params, ";
   parameters += definition ? "class S" : fmt::format("class S = typename {}::Scalar", input_kind(spec.inputs.at(0)).parameter);
-  if (spec.params) args += std::string(definition ? "[[maybe_unused]] " : "") + "const Params& p" + (definition ? "" : " = {}");
+  if (spec.params) args += std::string(definition ? "[[maybe_unused]] " : "") + "const P& p" + (definition ? "" : " = P{}");
   else if (!args.empty()) args.resize(args.size() - 2);
   return fmt::format("template <{}>\n{} {}({})", parameters, spec.result, name, args);
 }
@@ -321,7 +325,9 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
     }
     out += (k ? ", " : "") + model::shortest_decimal(x);
   }
-  return out + ")";
+  const bool symbolic = !GiNaC::is_a<GiNaC::numeric>(v(0, 0)) || !GiNaC::is_a<GiNaC::numeric>(v(1, 0)) ||
+                        !GiNaC::is_a<GiNaC::numeric>(v(2, 0));
+  return out + ")" + (symbolic ? " at the default Params" : "");
 }
 
 }  // namespace
@@ -408,7 +414,26 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   };
   add("mass_matrix", {{ir::matrix_output("M", eq.M, true), lagrange}, {ir::matrix_output("M", M_ne, true), newton_euler}});
   add("coriolis_vector", schedules({ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}));
-  if (eq.has_coriolis_matrix) add("coriolis_matrix", {{ir::matrix_output("C", eq.C), ""}});
+  if (eq.has_coriolis_matrix) {
+    // C twice: the Christoffel sum as 1/2 d c/d qd (Lagrange's c), and, the same matrix, from
+    // C + C^T = Mdot and C - C^T = N - N^T with N = d (M qd)/d q: C = (Mdot + N - N^T) / 2, Mdot
+    // one time derivative of Newton-Euler's M and M qd Newton-Euler's tau at qd = 0, qdd = qd
+    // less g (the momentum, O(n)), so O(n^2) operations for both.
+    GiNaC::exmap momentum_at;
+    for (unsigned k = 0; k < n; ++k) momentum_at[eq.qd[k]] = 0, momentum_at[eq.qdd[k]] = eq.qd[k];
+    std::vector<ex> tau_at;
+    for (unsigned k = 0; k < n; ++k) tau_at.push_back(eq.tau_newton_euler(k, 0));
+    const std::vector<ex> tau_momentum = dag.substitute(tau_at, momentum_at);
+    std::vector<ex> momentum(n);
+    for (unsigned k = 0; k < n; ++k) momentum[k] = dag.node(tau_momentum[k] - eq.g_newton_euler(k, 0));
+    matrix N(n, n), C(n, n);
+    for (unsigned r = 0; r < n; ++r)
+      for (unsigned k = 0; k < n; ++k) N(r, k) = dag.diff(momentum[r], eq.q[k]);
+    for (unsigned r = 0; r < n; ++r)
+      for (unsigned k = 0; k < n; ++k)
+        C(r, k) = dag.node((dag.time_derivative(M_ne(r, k)) + N(r, k) - N(k, r)) / 2);
+    add("coriolis_matrix", {{ir::matrix_output("C", eq.C), "1/2 d c/d qd"}, {ir::matrix_output("C", C), "(Mdot + N - N^T)/2, N = d (M qd)/d q"}});
+  }
   add("gravity_vector", schedules({ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}));
   add("inverse_dynamics", schedules({ir::matrix_output("tau", tau), lagrange}, {ir::matrix_output("tau", tau_ne), newton_euler}));
   if (forward_dynamics) {
@@ -822,7 +847,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     if (!p.description.empty()) comment += (comment.empty() ? "" : ": ") + p.description;
     if (!std::isfinite(p.value))
       throw EmitError("generate: Params." + p.name, fmt::format("the default {} is not finite", model::shortest_decimal(p.value)));
-    params += fmt::format("  double {} = {};{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + comment);
+    params += fmt::format("  S {} = S({});{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + comment);
   }
   if (!params.empty()) params.pop_back();
   while (!op_table.empty() && op_table.back() == '\n') op_table.pop_back();

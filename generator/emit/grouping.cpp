@@ -1,5 +1,6 @@
 #include "emit/grouping.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -120,7 +121,8 @@ std::vector<GiNaC::symbol> mass_symbols(const model::Model& model) {
   std::vector<GiNaC::symbol> out;
   for (const auto& p : model.parameters)
     for (const auto& j : model.joints)
-      if (j.link.mass.has(p.symbol)) {
+      if (std::any_of(j.attached.begin(), j.attached.end(), [&](const model::Body& b) { return b.mass.has(p.symbol); }) ||
+          j.link.mass.has(p.symbol)) {
         out.push_back(p.symbol);
         break;
       }

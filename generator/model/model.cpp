@@ -71,6 +71,12 @@ Pose screw_motion(const GiNaC::matrix& S, const ex& theta) {
   return Pose{simplified(R), simplified(G.mul(v))};
 }
 
+std::vector<Body> Joint::bodies() const {
+  std::vector<Body> out{link};
+  out.insert(out.end(), attached.begin(), attached.end());
+  return out;
+}
+
 bool Model::is_chain() const {
   for (int i = 0; i < dof(); ++i)
     if (joints[static_cast<std::size_t>(i)].parent != i - 1) return false;

@@ -92,6 +92,12 @@ struct Joint {
   int parent = -1;                  // lambda(i) - 1: the joint whose link carries this one, -1 the base
   std::string link_name;
   Body link;                        // everything the joint moves up to the next joint (fixed links merged)
+  /// Bodies added to the link after loading (a payload, `--param payload.*`), in {j_i}. Kept
+  /// apart from `link` so that each stays polynomial in its parameters: their sum's centre of
+  /// mass would be a ratio of them. Every consumer sums over bodies().
+  std::vector<Body> attached;
+  /// The link's bodies: `link`, then `attached`.
+  std::vector<Body> bodies() const;
 };
 
 /// A frame fixed in a link: `pose` is the frame in {j_link} (link -1: in the base {0}).

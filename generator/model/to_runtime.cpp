@@ -8,6 +8,25 @@ namespace {
 Transform<double> evaluate_pose(const Pose& pose, const GiNaC::exmap& values) {
   return {evaluate_mat3(pose.R, values), evaluate_vec3(pose.p, values)};
 }
+
+/// A link's bodies as one (its payload merged): the total mass, the mass-weighted centre, and the
+/// inertias moved there (Steiner's theorem).
+void combine_bodies(const Joint& j, const GiNaC::exmap& values, JointFrame<double>& f) {
+  f.mass = 0;
+  f.com.setZero();
+  for (const Body& b : j.bodies()) {
+    const double m = evaluate(b.mass, values);
+    f.mass += m;
+    f.com += m * evaluate_vec3(b.com, values);
+  }
+  f.com = f.mass != 0 ? Eigen::Vector3d(f.com / f.mass) : evaluate_vec3(j.link.com, values);
+  f.inertia.setZero();
+  for (const Body& b : j.bodies()) {
+    const Eigen::Vector3d d = evaluate_vec3(b.com, values) - f.com;
+    f.inertia += evaluate_mat3(b.inertia, values) +
+                 evaluate(b.mass, values) * (d.dot(d) * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+}
 }  // namespace
 
 eomgen::Model<double> to_runtime(const Model& model) { return to_runtime(model, model.defaults()); }
@@ -23,6 +42,7 @@ eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values)
     f.mass = evaluate(j.link.mass, values);
     f.com = evaluate_vec3(j.link.com, values);
     f.inertia = evaluate_mat3(j.link.inertia, values);
+    if (!j.attached.empty()) combine_bodies(j, values, f);
     f.armature = evaluate(j.armature, values);
     frames.push_back(f);
     parent.push_back(j.parent);

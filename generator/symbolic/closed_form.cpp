@@ -71,18 +71,24 @@ Equations derive_closed_form(const model::Model& model, bool force, const Progre
     const GiNaC::matrix w_axis = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
     const GiNaC::matrix omega_p = j.parent >= 0 ? omegas[up] : model::vec3(0, 0, 0);
     const GiNaC::matrix& omega = omegas.emplace_back(ctx.normal(T_rel.R.transpose().mul(omega_p).add(w_axis.mul_scalar(j.qd))));
-    const GiNaC::matrix p = ctx.normal(T_0i.R.mul(j.link.com).add(T_0i.p));
-    GiNaC::matrix v(3, 1);
-    for (unsigned r = 0; r < 3; ++r) {
-      ex vr = 0;
-      for (int k = 0; k <= i; ++k) vr += p(r, 0).diff(eq.q[k]) * eq.qd[k];
-      v(r, 0) = vr;
+    // The centre of mass of each body of the link (the link's own first), its velocity, and
+    // their energies.
+    std::vector<GiNaC::matrix> ps, vs;
+    ex K_i = j.armature * j.qd * j.qd / 2, P_i = 0;
+    for (const model::Body& b : j.bodies()) {
+      const GiNaC::matrix& p = ps.emplace_back(ctx.normal(T_0i.R.mul(b.com).add(T_0i.p)));
+      GiNaC::matrix& v = vs.emplace_back(3, 1);
+      for (unsigned r = 0; r < 3; ++r) {
+        ex vr = 0;
+        for (int k = 0; k <= i; ++k) vr += p(r, 0).diff(eq.q[k]) * eq.qd[k];
+        v(r, 0) = vr;
+      }
+      K_i += b.mass * dot(v, v) / 2 + dot(omega, b.inertia.mul(omega)) / 2;
+      P_i += -b.mass * dot(model.gravity, p);
     }
-    const ex K_i = j.link.mass * dot(v, v) / 2 + dot(omega, j.link.inertia.mul(omega)) / 2 + j.armature * j.qd * j.qd / 2;
-    const ex P_i = -j.link.mass * dot(model.gravity, p);
     K += K_i;
     P += P_i;
-    eq.links.push_back({p, v, omega, K_i, P_i});
+    eq.links.push_back({ps.front(), vs.front(), omega, K_i, P_i});
   }
   eq.K = ctx.normal(K);
   eq.P = ctx.normal(P);

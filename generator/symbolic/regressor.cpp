@@ -100,13 +100,17 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
 
   // The columns: the bodies' ten each (a floating base's first), then the joints' friction.
   std::vector<std::pair<int, unsigned>> blocks;  // body, first column
-  const auto add_body = [&](int body, const std::string& owner, const std::string& index, const model::Body& b) {
+  const auto add_body = [&](int body, const std::string& owner, const std::string& index, const std::vector<model::Body>& bodies) {
     blocks.emplace_back(body, static_cast<unsigned>(r.parameters.size()));
-    const std::vector<ex> values = body_parameters(b);
+    std::vector<ex> values(10, 0);  // a link's bodies' sum: the parameters are linear in them
+    for (const model::Body& b : bodies) {
+      const std::vector<ex> one = body_parameters(b);
+      for (int k = 0; k < 10; ++k) values[k] += one[k];
+    }
     for (int k = 0; k < 10; ++k) r.parameters.push_back(make_parameter(static_cast<Kind>(k), body, owner, index, values[k]));
   };
-  if (model.floating_base) add_body(-1, "base", "b", model.base);
-  for (unsigned i = 0; i < n; ++i) add_body(static_cast<int>(i), model.joints[i].link_name, std::to_string(i + 1), model.joints[i].link);
+  if (model.floating_base) add_body(-1, "base", "b", {model.base});
+  for (unsigned i = 0; i < n; ++i) add_body(static_cast<int>(i), model.joints[i].link_name, std::to_string(i + 1), model.joints[i].bodies());
   struct FrictionColumn {
     unsigned joint;
     ex entry;

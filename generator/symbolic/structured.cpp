@@ -128,13 +128,20 @@ struct Inertia {
   ex mass;
 };
 
-Inertia inertia_about_origin(Dag& dag, const model::Body& body) {
-  const matrix& c = body.com;
-  Inertia G{matrix(3, 3), matrix(3, 1), body.mass};
-  for (unsigned r = 0; r < 3; ++r)
-    for (unsigned k = 0; k < 3; ++k)
-      G.I_o(r, k) = dag.node(body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0)));
-  G.h = dag.node(c.mul_scalar(body.mass));
+/// Of bodies fixed in one frame, their sum (a link and its payload).
+Inertia inertia_about_origin(Dag& dag, const std::vector<model::Body>& bodies) {
+  Inertia G{matrix(3, 3), matrix(3, 1), 0};
+  matrix I_o(3, 3), h(3, 1);
+  for (const model::Body& body : bodies) {
+    const matrix& c = body.com;
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned k = 0; k < 3; ++k)
+        I_o(r, k) += body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0));
+    h = h.add(c.mul_scalar(body.mass));
+    G.mass += body.mass;
+  }
+  G.I_o = dag.node(I_o);
+  G.h = dag.node(h);
   return G;
 }
 
@@ -163,7 +170,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   std::vector<std::vector<unsigned>> children(n);
   const detail::LinkMotion B = detail::forward_motion(model, dag, frames, base, gravity, [&](unsigned i, const detail::LinkMotion& V) {
     if (model.joints[i].parent >= 0) children[static_cast<unsigned>(model.joints[i].parent)].push_back(i);
-    std::tie(m[i], f[i]) = body_wrench(dag, inertia_about_origin(dag, model.joints[i].link), V.w, V.v, V.wd, V.vd);
+    std::tie(m[i], f[i]) = body_wrench(dag, inertia_about_origin(dag, model.joints[i].bodies()), V.w, V.v, V.wd, V.vd);
   });
   matrix tau(n + ov, 1);
   for (unsigned ii = n; ii-- > 0;) {
@@ -190,7 +197,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   }
   if (base.floating) {
     // The base's own wrench and its root joints' links', in {b}.
-    auto [m_b, f_b] = body_wrench(dag, inertia_about_origin(dag, model.base), B.w, B.v, B.wd, B.vd);
+    auto [m_b, f_b] = body_wrench(dag, inertia_about_origin(dag, {model.base}), B.w, B.v, B.wd, B.vd);
     for (unsigned c = 0; c < n; ++c) {
       if (model.joints[c].parent != -1) continue;
       const matrix Rf = dag.node(frames[c].R.mul(f[c]));
@@ -257,10 +264,14 @@ StructuredEquations derive_structured(const model::Model& model) {
     const matrix v_axis = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
     const matrix& v = vs.emplace_back(dag.node(Rt.mul(v_p.add(cross(omega_p, p))).add(v_axis.mul_scalar(j.qd))));
     const matrix& omega = omegas.emplace_back(dag.node(Rt.mul(omega_p).add(w_axis.mul_scalar(j.qd))));
-    const matrix v_com = dag.node(v.add(cross(omega, j.link.com)));
-    const ex K_i = dag.node(j.link.mass * dot(v_com, v_com) / 2 + dot(omega, j.link.inertia.mul(omega)) / 2 +
-                            j.armature * j.qd * j.qd / 2);
-    const ex P_i = dag.node(-j.link.mass * (height + dot(gravity, j.link.com)));
+    ex K_link = j.armature * j.qd * j.qd / 2, P_link = 0;
+    for (const model::Body& b : j.bodies()) {
+      const matrix v_com = dag.node(v.add(cross(omega, b.com)));
+      K_link += b.mass * dot(v_com, v_com) / 2 + dot(omega, b.inertia.mul(omega)) / 2;
+      P_link += -b.mass * (height + dot(gravity, b.com));
+    }
+    const ex K_i = dag.node(K_link);
+    const ex P_i = dag.node(P_link);
     K += K_i;
     P += P_i;
   }
