@@ -20,19 +20,19 @@
 //   0 end_effector, fixed in link2 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  5 add, 15 mul, 2 sin/cos
+//   mass_matrix                  4 add, 11 mul, 1 sin/cos
 //   coriolis_vector              8 add, 20 mul, 2 sin/cos
 //   coriolis_matrix              16 add, 43 mul, 4 sin/cos
 //   gravity_vector               4 add, 15 mul, 4 sin/cos
 //   inverse_dynamics             19 add, 37 mul, 4 sin/cos
-//   forward_dynamics             24 add, 48 mul, 2 div, 4 sin/cos
+//   forward_dynamics             22 add, 44 mul, 2 div, 4 sin/cos
 //   kinetic_energy               4 add, 13 mul, 2 sin/cos
 //   potential_energy             3 add, 9 mul, 4 sin/cos
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            13 add, 28 mul, 4 sin/cos
-//   dynamics_terms               18 add, 41 mul, 4 sin/cos
+//   dynamics_terms               17 add, 38 mul, 4 sin/cos
 //   inverse_dynamics_derivatives 40 add, 72 mul, 4 sin/cos
-//   forward_dynamics_derivatives 67 add, 120 mul, 2 div, 4 sin/cos
+//   forward_dynamics_derivatives 66 add, 120 mul, 2 div, 4 sin/cos
 //   tip_wrench_torque            3 add, 5 mul, 2 sin/cos
 //   tip_pose                     4 add, 8 mul, 4 sin/cos
 //   body_jacobian                1 add, 2 mul, 2 sin/cos
@@ -99,8 +99,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
-/// 5 add, 15 mul, 2 sin/cos.
+/// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
+/// 4 add, 11 mul, 1 sin/cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -124,8 +124,8 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
-/// 24 add, 48 mul, 2 div, 4 sin/cos.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
+/// 22 add, 44 mul, 2 div, 4 sin/cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -149,8 +149,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: Lagrange's equations, h: Newton-Euler on the DAG).
-/// 18 add, 41 mul, 4 sin/cos.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
+/// 17 add, 38 mul, 4 sin/cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -159,8 +159,8 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 67 add, 120 mul, 2 div, 4 sin/cos.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
+/// 66 add, 120 mul, 2 div, 4 sin/cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -219,15 +219,13 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -S(p.L2) * t1;
+  const S c2 = cos(q[1]);
+  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = S(p.L2) * S(p.m2) * c2;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) * s2 * s2 + S(p.L1) * c2 * t0 + S(p.L2) * t0;
-  M(0, 1) = t2 - S(p.L1) * c2 * t1;
-  M(1, 1) = t2;
+  M(0, 0) = S(2.0) * S(p.L1) * t1 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
+  M(0, 1) = S(p.L1) * t1 + t0;
+  M(1, 1) = t0;
   M(1, 0) = M(0, 1);
   return M;
 }
@@ -380,15 +378,14 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t12 = S(p.L1) * t11 + t9 - S(p.L1) * S(p.m1) * t0;
   const S t13 = tau[0] - t12;
   const S t14 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t15 = S(p.L1) * c2;
-  const S t16 = (S(p.m2) * t15 - t4) * c2 + S(p.L1) * S(p.m2) * s2 * s2;
-  const S t17 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * t16 + t14 - t15 * t4;
-  const S t18 = S(1.0) / t17;
-  const S t19 = -(S(p.L1) * c2 * t4 - t14) * t18;
-  const S t20 = -(t13 * t19 + t9 - tau[1]) / (t14 - t17 * t19 * t19);
+  const S t15 = -c2 * t4;
+  const S t16 = S(2.0) * S(p.L1) * t15 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t14;
+  const S t17 = S(1.0) / t16;
+  const S t18 = (S(p.L1) * t15 + t14) * t17;
+  const S t19 = -(t13 * t18 + t9 - tau[1]) / (t14 - t16 * t18 * t18);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t13 * t18 - t19 * t20;
-  qdd(1) = t20;
+  qdd(0) = t13 * t17 - t18 * t19;
+  qdd(1) = t19;
   return qdd;
 }
 
@@ -482,29 +479,28 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(p.L1) * S(p.m1);
-  const S t1 = (S(p.L1) * c2 + S(p.L2)) * S(p.m2);
-  const S t2 = -S(p.L2) * S(p.m2);
-  const S t3 = -S(p.L2) * t2;
-  const S t4 = -S(p.g) * c1;
-  const S t5 = S(p.L1) * qd[0] * s2;
-  const S t6 = S(p.L1) * c2 * qd[0];
-  const S t7 = S(p.m2) * t5;
-  const S t8 = qd[0] + qd[1];
-  const S t9 = S(p.m2) * t6 - t2 * t8;
-  const S t10 = -S(p.g) * s1;
-  const S t11 = s2 * t10 - c2 * t4 - qd[1] * t5;
-  const S t12 = t5 * t9 - t11 * t2 - t6 * t7;
-  const S t13 = qd[1] * t6 - c2 * t10 - s2 * t4;
-  const S t14 = (S(p.m2) * t11 + t7 * t8) * c2 + (S(p.m2) * t13 - t8 * t9) * s2;
+  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -c2 * t1;
+  const S t3 = -S(p.g) * c1;
+  const S t4 = S(p.L1) * qd[0] * s2;
+  const S t5 = S(p.L1) * c2 * qd[0];
+  const S t6 = S(p.m2) * t4;
+  const S t7 = qd[0] + qd[1];
+  const S t8 = S(p.m2) * t5 - t1 * t7;
+  const S t9 = -S(p.g) * s1;
+  const S t10 = s2 * t9 - c2 * t3 - qd[1] * t4;
+  const S t11 = t4 * t8 - t1 * t10 - t5 * t6;
+  const S t12 = qd[1] * t5 - c2 * t9 - s2 * t3;
+  const S t13 = (S(p.m2) * t10 + t6 * t7) * c2 + (S(p.m2) * t12 - t7 * t8) * s2;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m2) * s2 * s2 + S(p.L1) * c2 * t1 + S(p.L1) * t0 + S(p.L2) * t1;
-  M(0, 1) = t3 - S(p.L1) * c2 * t2;
-  M(1, 1) = t3;
+  M(0, 0) = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
+  M(0, 1) = S(p.L1) * t2 + t0;
+  M(1, 1) = t0;
   M(1, 0) = M(0, 1);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(p.L1) * t14 + t12 - t0 * t4;
-  h(1) = t12;
+  h(0) = S(p.L1) * t13 + t11 - S(p.L1) * S(p.m1) * t3;
+  h(1) = t11;
   return {M, h};
 }
 
@@ -592,62 +588,63 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t7 = S(p.m2) * c2 * t3 - S(p.m2) * s2 * t6;
   const S t8 = S(p.L1) * t7 + t0 * t1 + t5;
   const S t9 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t10 = S(p.L1) * c2;
-  const S t11 = S(p.L1) * s2;
-  const S t12 = S(p.m2) * t11;
-  const S t13 = S(p.m2) * t10 - t4;
-  const S t14 = (c2 * t13 + s2 * t12) * S(p.L1) + S(p.L1) * S(p.L1) * S(p.m1) + t9 - t10 * t4;
-  const S t15 = S(1.0) / t14;
-  const S t16 = -(S(p.L1) * c2 * t4 - t9) * t15;
-  const S t17 = -S(1.0) / (t14 * t16 * t16 - t9);
-  const S t18 = (t16 * t8 - t5) * t17;
-  const S t19 = S(p.L1) * c2 * qd[0];
-  const S t20 = qd[0] + qd[1];
-  const S t21 = S(p.m2) * t19 - t20 * t4;
-  const S t22 = S(p.m2) * t19;
-  const S t23 = S(p.L1) * qd[0] * s2;
-  const S t24 = S(p.m2) * t23;
-  const S t25 = -qd[1] * t23 - t6;
-  const S t26 = t21 * t23 - t19 * t24 - t25 * t4;
-  const S t27 = (qd[1] * t19 - t3) * S(p.m2) - t20 * t21;
-  const S t28 = (S(p.m2) * t25 + t20 * t24) * c2 + s2 * t27;
-  const S t29 = t1 * t2 + tau[0] - S(p.L1) * t28 - t26;
-  const S t30 = -(t16 * t29 + t26 - tau[1]) * t17;
-  const S t31 = t15 * t29 - t16 * t30;
-  const S t32 = (S(p.L1) * t31 - t2) * s2 - c2 * t0;
-  const S t33 = qd[1] * t19 + t32;
-  const S t34 = t19 * t21 + t33 * t4 - t19 * t22;
-  const S t35 = (S(p.L1) * t31 - t2) * c2 + s2 * t0;
-  const S t36 = t35 - qd[1] * t23;
-  const S t37 = S(p.m2) * t36 + t20 * t24 - (t30 + t31) * t4;
-  const S t38 = (S(p.m2) * t33 - t20 * t21) * c2 + (S(p.m2) * t36 + t20 * t24) * s2 - (S(p.m2) * t33 - t20 * t22) * c2 - s2 * t37;
-  const S t39 = S(p.L1) * t38 + t34;
-  const S t40 = (t16 * t39 - t34) * t17;
-  const S t41 = -qd[1] * t11;
-  const S t42 = t11 * t21 + t13 * t23 - t10 * t24 - t12 * t19 - t4 * t41;
-  const S t43 = S(p.m2) * qd[1] * t10 - t13 * t20 - t21;
-  const S t44 = (S(p.m2) * t41 + t12 * t20 + t24) * c2 + s2 * t43;
-  const S t45 = S(p.L1) * t44 + t42;
-  const S t46 = (t16 * t45 - t42) * t17;
-  const S t47 = (S(p.m2) * t19 + t20 * t4 - t21) * s2 - (S(p.m2) * t23 - t24) * c2;
-  const S t48 = S(p.L1) * t47;
-  const S t49 = t16 * t17 * t48;
-  const S t50 = -t16 * t17;
+  const S t10 = -c2 * t4;
+  const S t11 = S(2.0) * S(p.L1) * t10 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t9;
+  const S t12 = S(1.0) / t11;
+  const S t13 = (S(p.L1) * t10 + t9) * t12;
+  const S t14 = -S(1.0) / (t11 * t13 * t13 - t9);
+  const S t15 = (t13 * t8 - t5) * t14;
+  const S t16 = S(p.L1) * c2 * qd[0];
+  const S t17 = qd[0] + qd[1];
+  const S t18 = S(p.m2) * t16 - t17 * t4;
+  const S t19 = S(p.m2) * t16;
+  const S t20 = S(p.L1) * qd[0] * s2;
+  const S t21 = S(p.m2) * t20;
+  const S t22 = -qd[1] * t20 - t6;
+  const S t23 = t18 * t20 - t16 * t21 - t22 * t4;
+  const S t24 = (qd[1] * t16 - t3) * S(p.m2) - t17 * t18;
+  const S t25 = (S(p.m2) * t22 + t17 * t21) * c2 + s2 * t24;
+  const S t26 = t1 * t2 + tau[0] - S(p.L1) * t25 - t23;
+  const S t27 = -(t13 * t26 + t23 - tau[1]) * t14;
+  const S t28 = t12 * t26 - t13 * t27;
+  const S t29 = (S(p.L1) * t28 - t2) * s2 - c2 * t0;
+  const S t30 = qd[1] * t16 + t29;
+  const S t31 = t16 * t18 + t30 * t4 - t16 * t19;
+  const S t32 = (S(p.L1) * t28 - t2) * c2 + s2 * t0;
+  const S t33 = t32 - qd[1] * t20;
+  const S t34 = S(p.m2) * t33 + t17 * t21 - (t27 + t28) * t4;
+  const S t35 = (S(p.m2) * t30 - t17 * t18) * c2 + (S(p.m2) * t33 + t17 * t21) * s2 - (S(p.m2) * t30 - t17 * t19) * c2 - s2 * t34;
+  const S t36 = S(p.L1) * t35 + t31;
+  const S t37 = (t13 * t36 - t31) * t14;
+  const S t38 = S(p.L1) * c2;
+  const S t39 = S(p.L1) * s2;
+  const S t40 = S(p.m2) * t39;
+  const S t41 = S(p.m2) * t38 - t4;
+  const S t42 = -qd[1] * t39;
+  const S t43 = t18 * t39 + t20 * t41 - t16 * t40 - t21 * t38 - t4 * t42;
+  const S t44 = S(p.m2) * qd[1] * t38 - t17 * t41 - t18;
+  const S t45 = (S(p.m2) * t42 + t17 * t40 + t21) * c2 + s2 * t44;
+  const S t46 = S(p.L1) * t45 + t43;
+  const S t47 = (t13 * t46 - t43) * t14;
+  const S t48 = (S(p.m2) * t16 + t17 * t4 - t18) * s2 - (S(p.m2) * t20 - t21) * c2;
+  const S t49 = S(p.L1) * t48;
+  const S t50 = t13 * t14 * t49;
+  const S t51 = -t13 * t14;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 0) = -t15 * t8 - t16 * t18;
-  dqdd_dq(0, 1) = -t15 * t39 - t16 * t40;
-  dqdd_dq(1, 0) = t18;
-  dqdd_dq(1, 1) = t40;
+  dqdd_dq(0, 0) = -t12 * t8 - t13 * t15;
+  dqdd_dq(0, 1) = -t12 * t36 - t13 * t37;
+  dqdd_dq(1, 0) = t15;
+  dqdd_dq(1, 1) = t37;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t15 * t45 - t16 * t46;
-  dqdd_dqd(0, 1) = -t15 * t48 - t16 * t49;
-  dqdd_dqd(1, 0) = t46;
-  dqdd_dqd(1, 1) = t49;
+  dqdd_dqd(0, 0) = -t12 * t46 - t13 * t47;
+  dqdd_dqd(0, 1) = -t12 * t49 - t13 * t50;
+  dqdd_dqd(1, 0) = t47;
+  dqdd_dqd(1, 1) = t50;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t15 - t16 * t50;
-  dqdd_dtau(0, 1) = t50;
-  dqdd_dtau(1, 0) = t50;
-  dqdd_dtau(1, 1) = t17;
+  dqdd_dtau(0, 0) = t12 - t13 * t51;
+  dqdd_dtau(0, 1) = t51;
+  dqdd_dtau(1, 0) = t51;
+  dqdd_dtau(1, 1) = t14;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

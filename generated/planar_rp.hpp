@@ -32,7 +32,7 @@
 //   nonlinear_effects            4 add, 13 mul, 2 sin/cos
 //   dynamics_terms               5 add, 17 mul, 2 sin/cos
 //   inverse_dynamics_derivatives 8 add, 24 mul, 2 sin/cos
-//   forward_dynamics_derivatives 12 add, 40 mul, 2 div, 2 sin/cos
+//   forward_dynamics_derivatives 20 add, 48 mul, 2 div, 2 sin/cos
 //   tip_wrench_torque            1 add, 1 mul
 //   tip_pose                     0 add, 2 mul, 2 sin/cos
 //   body_jacobian                0 add, 0 mul
@@ -158,8 +158,8 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Lagrange's equations on the DAG).
-/// 12 add, 40 mul, 2 div, 2 sin/cos.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// 20 add, 48 mul, 2 div, 2 sin/cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -449,27 +449,35 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = S(p.m2) * q[1];
-  const S t1 = S(1.0) / (S(p.L1) * S(p.L1) * S(p.m1) + q[1] * t0);
-  const S t2 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g);
-  const S t3 = S(p.m2) * qd[0];
-  const S t4 = S(p.m2) * q[1] * qd[0];
-  const S t5 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t4;
-  const S t6 = -(c1 * t2 + t5 - tau[0]) * t1;
-  const S t7 = (q[1] * t6 + qd[0] * qd[1]) * S(p.m2) + S(p.m2) * q[1] * t6 + qd[1] * t3;
-  const S t8 = S(1.0) / S(p.m2);
+  const S t0 = -S(p.g) * s1;
+  const S t1 = S(p.L1) * S(p.m1);
+  const S t2 = S(p.m2) * q[1];
+  const S t3 = S(1.0) / (S(p.L1) * S(p.L1) * S(p.m1) + q[1] * t2);
+  const S t4 = S(p.m2) * qd[1];
+  const S t5 = S(p.m2) * qd[0];
+  const S t6 = -S(p.g) * c1;
+  const S t7 = q[1] * qd[0];
+  const S t8 = S(p.m2) * t7;
+  const S t9 = (qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
+  const S t10 = q[1] * t9 + qd[1] * t8 - t1 * t6 - t4 * t7;
+  const S t11 = -(t10 - tau[0]) * t3;
+  const S t12 = (q[1] * t11 + qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
+  const S t13 = S(p.m2) * q[1] * t11 + qd[1] * t5 + t12 - qd[0] * t4;
+  const S t14 = S(1.0) / S(p.m2);
+  const S t15 = (S(p.m2) * qd[1] + t4) * q[1] + qd[1] * t2 - q[1] * t4;
+  const S t16 = S(2.0) * S(p.m2) * q[1] * qd[0] + t8 - S(p.m2) * t7;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 0) = s1 * t1 * t2;
-  dqdd_dq(0, 1) = -(S(p.g) * S(p.m2) * c1 + t7) * t1;
-  dqdd_dq(1, 0) = -S(p.g) * S(p.m2) * c1 * t8;
-  dqdd_dq(1, 1) = qd[0] * t3 * t8;
+  dqdd_dq(0, 0) = -(S(p.m2) * q[1] * t0 + t0 * t1) * t3;
+  dqdd_dq(0, 1) = -t13 * t3;
+  dqdd_dq(1, 0) = S(p.m2) * t14 * t6;
+  dqdd_dq(1, 1) = qd[0] * t14 * t5;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -(S(p.m2) * q[1] * qd[1] + qd[1] * t0) * t1;
-  dqdd_dqd(0, 1) = -(q[1] * t3 + t4) * t1;
-  dqdd_dqd(1, 0) = (qd[0] * t0 + t4) * t8;
+  dqdd_dqd(0, 0) = -t15 * t3;
+  dqdd_dqd(0, 1) = -t16 * t3;
+  dqdd_dqd(1, 0) = (qd[0] * t2 + t8) * t14;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t1;
-  dqdd_dtau(1, 1) = t8;
+  dqdd_dtau(0, 0) = t3;
+  dqdd_dtau(1, 1) = t14;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -22,19 +22,19 @@
 //   0 5, fixed in tool_flange (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  35 add, 59 mul, 4 sin/cos
+//   mass_matrix                  19 add, 35 mul, 2 sin/cos
 //   coriolis_vector              39 add, 70 mul, 4 sin/cos
 //   coriolis_matrix              106 add, 228 mul, 4 sin/cos
 //   gravity_vector               1 add, 2 mul
 //   inverse_dynamics             55 add, 99 mul, 4 sin/cos
-//   forward_dynamics             88 add, 152 mul, 4 div, 4 sin/cos
+//   forward_dynamics             73 add, 126 mul, 4 div, 4 sin/cos
 //   kinetic_energy               20 add, 45 mul, 4 sin/cos
 //   potential_energy             5 add, 6 mul
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            40 add, 72 mul, 4 sin/cos
-//   dynamics_terms               75 add, 131 mul, 4 sin/cos
+//   dynamics_terms               59 add, 107 mul, 4 sin/cos
 //   inverse_dynamics_derivatives 176 add, 292 mul, 4 sin/cos
-//   forward_dynamics_derivatives 275 add, 441 mul, 4 div, 4 sin/cos
+//   forward_dynamics_derivatives 267 add, 438 mul, 4 div, 4 sin/cos
 //   tip_wrench_torque            9 add, 15 mul, 4 sin/cos
 //   tip_pose                     9 add, 18 mul, 6 sin/cos
 //   body_jacobian                6 add, 14 mul, 4 sin/cos
@@ -103,8 +103,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
-/// 35 add, 59 mul, 4 sin/cos.
+/// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
+/// 19 add, 35 mul, 2 sin/cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -128,8 +128,8 @@ Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
-/// 88 add, 152 mul, 4 div, 4 sin/cos.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
+/// 73 add, 126 mul, 4 div, 4 sin/cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -153,8 +153,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: Lagrange's equations, h: Newton-Euler on the DAG).
-/// 75 add, 131 mul, 4 sin/cos.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
+/// 59 add, 107 mul, 4 sin/cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -163,8 +163,8 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 275 add, 441 mul, 4 div, 4 sin/cos.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
+/// 267 add, 438 mul, 4 div, 4 sin/cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -225,27 +225,23 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
-  const S t2 = (S(0.1375) + t1) * S(p.m2);
-  const S t3 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
-  const S t4 = (c4 * t1 - s4 * t3) * S(p.m4);
-  const S t5 = (c4 * t3 + s4 * t1) * S(p.m4);
-  const S t6 = S(p.m3) * t1 + c4 * t4 + s4 * t5 + t2;
-  const S t7 = (S(p.m2) + S(p.m3)) * t3 + c4 * t5 - s4 * t4;
-  const S t8 = S(0.012604166666666666) * S(p.m2) - t0;
-  const S t9 = -S(0.275) * S(p.m4) * c4;
-  const S t10 = -S(0.275) * S(p.m4) * s4;
-  const S t11 = c4 * t9 + s4 * t10 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
+  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
+  const S t2 = -S(p.m3) - S(p.m4);
+  const S t3 = S(p.m2) - t2;
+  const S t4 = (S(0.075625) * c2 * c2 + S(0.075625) * s2 * s2) * t3 + S(0.035208333333333335) * S(p.m1) + t1 - S(0.075625) * S(p.m2) * c2 * c2 - S(0.075625) * S(p.m2) * s2 * s2;
+  const S t5 = S(0.275) * c2 * t3 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
+  const S t6 = S(0.1375) * S(p.m2) - S(0.275) * t3;
+  const S t7 = -c2 * t6;
+  const S t8 = S(0.0378125) * S(p.m2) - t1;
+  const S t9 = S(0.275) * c2 * t7 - S(0.275) * s2 * s2 * t6 - t8;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t7 + S(0.006302083333333333) * S(p.m2) + S(0.035208333333333335) * S(p.m1) + S(0.1375) * t2 + t0 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t6;
-  M(0, 1) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (c4 * t10 - s4 * t9) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t11 - t8;
+  M(0, 0) = S(0.105625) * S(p.m1) + S(0.105625) * t3 + S(0.65) * t5 + t4;
+  M(0, 1) = S(0.325) * t7 + t9;
   M(0, 3) = -t0;
-  M(1, 1) = -S(0.275) * t11 - t8;
+  M(1, 1) = -S(0.275) * t6 - t8;
   M(1, 3) = -t0;
-  M(2, 2) = S(p.m3) + S(p.m4);
+  M(2, 2) = -t2;
   M(3, 3) = t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
@@ -494,43 +490,33 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
   const S t27 = S(0.275) * c2 * t23 - S(0.275) * (c2 * t18 + s2 * t22) * s2 - t26;
   const S t28 = tau[0] - S(0.325) * t23 - t27;
-  const S t29 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
-  const S t30 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
-  const S t31 = (c4 * t30 - s4 * t29) * S(p.m4);
-  const S t32 = (c4 * t29 + s4 * t30) * S(p.m4);
-  const S t33 = S(p.m3) * t29 + c4 * t32 - s4 * t31;
-  const S t34 = S(p.m2) * t29 + t33;
-  const S t35 = S(p.m3) * t30 + c4 * t31 + s4 * t32;
-  const S t36 = S(0.1375) * S(p.m2) + S(p.m2) * t30 + t35;
-  const S t37 = s2 * t34 - c2 * t36;
-  const S t38 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t39 = -S(0.025208333333333333) * S(p.m2) - S(0.1375) * S(p.m2) * t30 - t38;
-  const S t40 = S(0.275) * c2 * t37 - S(0.017604166666666667) * S(p.m1) - S(0.275) * (c2 * t34 + s2 * t36) * s2 - t39;
-  const S t41 = S(0.0528125) * S(p.m1) + S(0.325) * t37 + t40;
-  const S t42 = S(1.0) / t41;
-  const S t43 = -S(0.275) * S(p.m4) * c4;
-  const S t44 = -S(0.275) * S(p.m4) * s4;
-  const S t45 = c4 * t44 - s4 * t43;
-  const S t46 = c4 * t43 + s4 * t44 - S(0.275) * S(p.m3);
-  const S t47 = t46 - S(0.1375) * S(p.m2);
-  const S t48 = s2 * t45 - c2 * t47;
-  const S t49 = S(0.012604166666666666) * S(p.m2) - t38;
-  const S t50 = S(0.275) * c2 * t48 - S(0.275) * (c2 * t45 + s2 * t47) * s2 - t49;
-  const S t51 = (S(0.325) * t48 + t50) * t42;
-  const S t52 = -t38 * t42;
-  const S t53 = -S(0.275) * t47 - t41 * t51 * t51 - t49;
-  const S t54 = S(1.0) / t53;
-  const S t55 = -(t38 + t41 * t51 * t52) * t54;
-  const S t56 = t38 - t41 * t52 * t52 - t53 * t55 * t55;
-  const S t57 = S(0.275) * t22 + t26 + tau[1] - t28 * t51;
-  const S t58 = tau[3] - t25 - t28 * t52 - t55 * t57;
-  const S t59 = t58 / t56;
-  const S t60 = t54 * t57 - t55 * t59;
+  const S t29 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t30 = S(0.025208333333333333) * S(p.m2) + t29;
+  const S t31 = -S(p.m3) - S(p.m4);
+  const S t32 = S(p.m2) - t31;
+  const S t33 = (S(0.075625) * c2 * c2 + S(0.075625) * s2 * s2) * t32 + S(0.035208333333333335) * S(p.m1) + t30 - S(0.075625) * S(p.m2) * c2 * c2 - S(0.075625) * S(p.m2) * s2 * s2;
+  const S t34 = S(0.275) * c2 * t32 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
+  const S t35 = S(0.105625) * S(p.m1) + S(0.105625) * t32 + S(0.65) * t34 + t33;
+  const S t36 = S(1.0) / t35;
+  const S t37 = S(0.1375) * S(p.m2) - S(0.275) * t32;
+  const S t38 = -c2 * t37;
+  const S t39 = S(0.0378125) * S(p.m2) - t30;
+  const S t40 = S(0.275) * c2 * t38 - S(0.275) * s2 * s2 * t37 - t39;
+  const S t41 = (S(0.325) * t38 + t40) * t36;
+  const S t42 = -t29 * t36;
+  const S t43 = -S(0.275) * t37 - t35 * t41 * t41 - t39;
+  const S t44 = S(1.0) / t43;
+  const S t45 = -(t29 + t35 * t41 * t42) * t44;
+  const S t46 = t29 - t35 * t42 * t42 - t43 * t45 * t45;
+  const S t47 = S(0.275) * t22 + t26 + tau[1] - t28 * t41;
+  const S t48 = tau[3] - t25 - t28 * t42 - t45 * t47;
+  const S t49 = t48 / t46;
+  const S t50 = t44 * t47 - t45 * t49;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t28 * t42 - t51 * t60 - t52 * t59;
-  qdd(1) = t60;
-  qdd(2) = (S(9.81) * S(p.m3) + S(9.81) * S(p.m4) + tau[2]) / (S(p.m3) + S(p.m4));
-  qdd(3) = t59;
+  qdd(0) = t28 * t36 - t41 * t50 - t42 * t49;
+  qdd(1) = t50;
+  qdd(2) = -(S(9.81) * S(p.m3) + S(9.81) * S(p.m4) + tau[2]) / t31;
+  qdd(3) = t49;
   return qdd;
 }
 
@@ -644,61 +630,59 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
-  const S t2 = (S(0.1375) + t1) * S(p.m2);
-  const S t3 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
-  const S t4 = (c4 * t1 - s4 * t3) * S(p.m4);
-  const S t5 = (c4 * t3 + s4 * t1) * S(p.m4);
-  const S t6 = S(p.m3) * t1 + c4 * t4 + s4 * t5 + t2;
-  const S t7 = (S(p.m2) + S(p.m3)) * t3 + c4 * t5 - s4 * t4;
-  const S t8 = S(0.012604166666666666) * S(p.m2) - t0;
-  const S t9 = -S(0.275) * S(p.m4) * c4;
-  const S t10 = -S(0.275) * S(p.m4) * s4;
-  const S t11 = c4 * t9 + s4 * t10 - S(0.1375) * S(p.m2) - S(0.275) * S(p.m3);
-  const S t12 = -qd[0] - qd[1];
-  const S t13 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
-  const S t14 = t13 - S(0.275) * qd[1];
-  const S t15 = S(p.m2) * t14 - S(0.1375) * S(p.m2) * t12;
-  const S t16 = (S(0.275) * t12 - t14) * qd[1];
-  const S t17 = S(p.m3) * t14;
-  const S t18 = qd[3] + t12;
-  const S t19 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
-  const S t20 = c4 * t14 - s4 * t19;
-  const S t21 = S(p.m4) * t20;
-  const S t22 = qd[1] * t19;
-  const S t23 = c4 * t16 + qd[3] * t20 + s4 * t22;
-  const S t24 = S(p.m4) * t23 - t18 * t21;
-  const S t25 = c4 * t19 + s4 * t14;
-  const S t26 = S(p.m4) * t25;
-  const S t27 = c4 * t22 - qd[3] * t25 - s4 * t16;
-  const S t28 = S(p.m4) * t27 + t18 * t26;
-  const S t29 = S(p.m3) * t16 + c4 * t24 - s4 * t28 - t12 * t17;
-  const S t30 = S(p.m2) * t16 + t29 - t12 * t15;
-  const S t31 = S(p.m2) * t19;
-  const S t32 = S(p.m3) * t19;
-  const S t33 = S(p.m3) * t22 + c4 * t28 + s4 * t24 + t12 * t32;
-  const S t34 = S(p.m2) * t22 + t12 * t31 + t33;
-  const S t35 = s2 * t30 - c2 * t34;
-  const S t36 = t15 * t19 - S(0.1375) * S(p.m2) * t22 - t14 * t31;
-  const S t37 = t21 * t25 - t20 * t26;
-  const S t38 = t17 * t19 + t36 + t37 - t14 * t32;
-  const S t39 = S(0.275) * c2 * t35 - S(0.275) * (c2 * t30 + s2 * t34) * s2 - t38;
+  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
+  const S t2 = -S(p.m3) - S(p.m4);
+  const S t3 = S(p.m2) - t2;
+  const S t4 = (S(0.075625) * c2 * c2 + S(0.075625) * s2 * s2) * t3 + S(0.035208333333333335) * S(p.m1) + t1 - S(0.075625) * S(p.m2) * c2 * c2 - S(0.075625) * S(p.m2) * s2 * s2;
+  const S t5 = S(0.275) * c2 * t3 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
+  const S t6 = S(0.1375) * S(p.m2) - S(0.275) * t3;
+  const S t7 = -c2 * t6;
+  const S t8 = S(0.0378125) * S(p.m2) - t1;
+  const S t9 = S(0.275) * c2 * t7 - S(0.275) * s2 * s2 * t6 - t8;
+  const S t10 = -qd[0] - qd[1];
+  const S t11 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t12 = t11 - S(0.275) * qd[1];
+  const S t13 = S(p.m2) * t12 - S(0.1375) * S(p.m2) * t10;
+  const S t14 = (S(0.275) * t10 - t12) * qd[1];
+  const S t15 = S(p.m3) * t12;
+  const S t16 = qd[3] + t10;
+  const S t17 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t18 = c4 * t12 - s4 * t17;
+  const S t19 = S(p.m4) * t18;
+  const S t20 = qd[1] * t17;
+  const S t21 = c4 * t14 + qd[3] * t18 + s4 * t20;
+  const S t22 = S(p.m4) * t21 - t16 * t19;
+  const S t23 = c4 * t17 + s4 * t12;
+  const S t24 = S(p.m4) * t23;
+  const S t25 = c4 * t20 - qd[3] * t23 - s4 * t14;
+  const S t26 = S(p.m4) * t25 + t16 * t24;
+  const S t27 = S(p.m3) * t14 + c4 * t22 - s4 * t26 - t10 * t15;
+  const S t28 = S(p.m2) * t14 + t27 - t10 * t13;
+  const S t29 = S(p.m2) * t17;
+  const S t30 = S(p.m3) * t17;
+  const S t31 = S(p.m3) * t20 + c4 * t26 + s4 * t22 + t10 * t30;
+  const S t32 = S(p.m2) * t20 + t10 * t29 + t31;
+  const S t33 = s2 * t28 - c2 * t32;
+  const S t34 = t13 * t17 - S(0.1375) * S(p.m2) * t20 - t12 * t29;
+  const S t35 = t19 * t23 - t18 * t24;
+  const S t36 = t15 * t17 + t34 + t35 - t12 * t30;
+  const S t37 = S(0.275) * c2 * t33 - S(0.275) * (c2 * t28 + s2 * t32) * s2 - t36;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * t7 + S(0.006302083333333333) * S(p.m2) + S(0.035208333333333335) * S(p.m1) + S(0.1375) * t2 + t0 - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t6;
-  M(0, 1) = ((S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2) * (c4 * t10 - s4 * t9) - ((S(0.275) * c2 + S(0.325)) * c2 + S(0.275) * s2 * s2) * t11 - t8;
+  M(0, 0) = S(0.105625) * S(p.m1) + S(0.105625) * t3 + S(0.65) * t5 + t4;
+  M(0, 1) = S(0.325) * t7 + t9;
   M(0, 3) = -t0;
-  M(1, 1) = -S(0.275) * t11 - t8;
+  M(1, 1) = -S(0.275) * t6 - t8;
   M(1, 3) = -t0;
-  M(2, 2) = S(p.m3) + S(p.m4);
+  M(2, 2) = -t2;
   M(3, 3) = t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.325) * t35 + t39;
-  h(1) = -S(0.275) * t34 - t38;
+  h(0) = S(0.325) * t33 + t37;
+  h(1) = -S(0.275) * t32 - t36;
   h(2) = -S(9.81) * S(p.m3) - S(9.81) * S(p.m4);
-  h(3) = t37;
+  h(3) = t35;
   return {M, h};
 }
 
@@ -855,196 +839,194 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
-  const S t1 = S(p.m2) * t0;
-  const S t2 = S(p.m3) * t0;
-  const S t3 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
-  const S t4 = c4 * t3 - s4 * t0;
-  const S t5 = S(p.m4) * t4;
-  const S t6 = c4 * t0 + s4 * t3;
-  const S t7 = S(p.m4) * t6;
-  const S t8 = c4 * t7 + t1 + t2 - s4 * t5;
-  const S t9 = S(0.1375) * S(p.m2) + S(p.m2) * t3;
-  const S t10 = S(p.m3) * t3;
-  const S t11 = c4 * t5 + s4 * t7 + t10 + t9;
-  const S t12 = s2 * t8 - c2 * t11;
-  const S t13 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t14 = -S(0.025208333333333333) * S(p.m2) - S(0.1375) * S(p.m2) * t3 - t13;
-  const S t15 = S(0.275) * c2 * t12 - S(0.017604166666666667) * S(p.m1) - S(0.275) * (c2 * t8 + s2 * t11) * s2 - t14;
-  const S t16 = S(0.0528125) * S(p.m1) + S(0.325) * t12 + t15;
-  const S t17 = S(1.0) / t16;
-  const S t18 = -S(0.275) * S(p.m4) * c4;
-  const S t19 = -S(0.275) * S(p.m4) * s4;
-  const S t20 = c4 * t19 - s4 * t18;
-  const S t21 = c4 * t18 + s4 * t19 - S(0.275) * S(p.m3);
-  const S t22 = t21 - S(0.1375) * S(p.m2);
-  const S t23 = s2 * t20 - c2 * t22;
-  const S t24 = S(0.012604166666666666) * S(p.m2) - t13;
-  const S t25 = S(0.275) * c2 * t23 - S(0.275) * (c2 * t20 + s2 * t22) * s2 - t24;
-  const S t26 = (S(0.325) * t23 + t25) * t17;
-  const S t27 = -t13 * t17;
-  const S t28 = -qd[0] - qd[1];
-  const S t29 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
-  const S t30 = t29 - S(0.275) * qd[1];
-  const S t31 = S(p.m2) * t30 - S(0.1375) * S(p.m2) * t28;
-  const S t32 = (S(0.275) * t28 - t30) * qd[1];
-  const S t33 = S(p.m3) * t30;
-  const S t34 = qd[3] + t28;
-  const S t35 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
-  const S t36 = c4 * t30 - s4 * t35;
-  const S t37 = S(p.m4) * t36;
-  const S t38 = qd[1] * t35;
-  const S t39 = c4 * t32 + qd[3] * t36 + s4 * t38;
-  const S t40 = S(p.m4) * t39 - t34 * t37;
-  const S t41 = c4 * t35 + s4 * t30;
-  const S t42 = S(p.m4) * t41;
-  const S t43 = c4 * t38 - qd[3] * t41 - s4 * t32;
-  const S t44 = S(p.m4) * t43 + t34 * t42;
-  const S t45 = S(p.m3) * t32 + c4 * t40 - s4 * t44 - t28 * t33;
-  const S t46 = S(p.m2) * t32 + t45 - t28 * t31;
-  const S t47 = S(p.m2) * t35;
-  const S t48 = S(p.m3) * t35;
-  const S t49 = S(p.m3) * t38 + c4 * t44 + s4 * t40 + t28 * t48;
-  const S t50 = S(p.m2) * t38 + t28 * t47 + t49;
-  const S t51 = s2 * t46 - c2 * t50;
-  const S t52 = t31 * t35 - S(0.1375) * S(p.m2) * t38 - t30 * t47;
-  const S t53 = t37 * t41 - t36 * t42;
-  const S t54 = t33 * t35 + t52 + t53 - t30 * t48;
-  const S t55 = S(0.275) * c2 * t51 - S(0.275) * (c2 * t46 + s2 * t50) * s2 - t54;
-  const S t56 = tau[0] - S(0.325) * t51 - t55;
-  const S t57 = -S(0.275) * t22 - t16 * t26 * t26 - t24;
-  const S t58 = S(1.0) / t57;
-  const S t59 = -(t13 + t16 * t26 * t27) * t58;
-  const S t60 = t13 - t16 * t27 * t27 - t57 * t59 * t59;
-  const S t61 = S(1.0) / t60;
-  const S t62 = S(0.275) * t50 + t54 + tau[1] - t26 * t56;
-  const S t63 = tau[3] - t27 * t56 - t53 - t59 * t62;
-  const S t64 = t61 * t63;
-  const S t65 = t58 * t62 - t59 * t64;
-  const S t66 = t17 * t56 - t26 * t65 - t27 * t64;
-  const S t67 = (S(0.275) * c2 * t66 + S(0.325) * t66) * s2 - S(0.275) * c2 * s2 * t66;
-  const S t68 = (S(0.275) * t28 - t30) * qd[1] + t67;
-  const S t69 = -(S(0.275) * c2 * t66 + S(0.325) * t66) * c2 - S(0.275) * s2 * s2 * t66;
-  const S t70 = qd[1] * t35 + t69 - S(0.275) * t65;
-  const S t71 = c4 * t68 + qd[3] * t36 + s4 * t70;
-  const S t72 = S(p.m4) * t71 - t34 * t37;
-  const S t73 = c4 * t70 - qd[3] * t41 - s4 * t68;
-  const S t74 = S(p.m4) * t73 + t34 * t42;
-  const S t75 = S(p.m3) * t68 + c4 * t72 - s4 * t74 - t28 * t33;
-  const S t76 = S(p.m2) * t68 + t75 - t28 * t31;
-  const S t77 = S(0.1375) * (t65 + t66) * S(p.m2) + S(p.m2) * t70 + t28 * t47;
-  const S t78 = S(p.m3) * t70 + c4 * t74 + s4 * t72 + t28 * t48;
-  const S t79 = t77 + t78;
-  const S t80 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
-  const S t81 = S(p.m2) * t80;
-  const S t82 = S(0.325) * c2 * t66 - qd[1] * t80;
-  const S t83 = S(p.m3) * t80;
-  const S t84 = S(0.325) * c2 * qd[0];
-  const S t85 = c4 * t80 - s4 * t84;
-  const S t86 = S(p.m4) * t85;
-  const S t87 = (S(0.325) * t66 + S(0.55) * c2 * t66) * s2 - S(0.55) * c2 * s2 * t66;
-  const S t88 = qd[1] * t84 + t87;
-  const S t89 = c4 * t82 + qd[3] * t85 + s4 * t88;
-  const S t90 = S(p.m4) * t89 - t34 * t86;
-  const S t91 = c4 * t84 + s4 * t80;
-  const S t92 = S(p.m4) * t91;
-  const S t93 = c4 * t88 - qd[3] * t91 - s4 * t82;
-  const S t94 = S(p.m4) * t93 + t34 * t92;
-  const S t95 = S(p.m3) * t82 + c4 * t90 - s4 * t94 - t28 * t83;
-  const S t96 = S(p.m2) * t82 + t95 - t28 * t81;
-  const S t97 = S(p.m2) * t84;
-  const S t98 = S(p.m3) * t84;
-  const S t99 = S(p.m3) * t88 + c4 * t94 + s4 * t90 + t28 * t98;
-  const S t100 = S(p.m2) * t88 + t28 * t97 + t99;
-  const S t101 = c2 * t76 + s2 * t79 + s2 * t96 - c2 * t100;
-  const S t102 = t33 * t84 + t35 * t83 - t30 * t98 - t48 * t80;
-  const S t103 = t37 * t91 + t41 * t86 - t36 * t92 - t42 * t85;
-  const S t104 = t31 * t84 + t35 * t81 - S(0.1375) * S(p.m2) * t88 - t30 * t97 - t47 * t80;
-  const S t105 = t102 + t103 + t104;
-  const S t106 = c2 * t79 + c2 * t96 + s2 * t100 - s2 * t76;
-  const S t107 = S(0.275) * (c2 * t79 - s2 * t76) * s2 + S(0.275) * c2 * t101 - S(0.275) * (c2 * t76 + s2 * t79) * c2 - S(0.275) * s2 * t106 - t105;
-  const S t108 = S(0.325) * t101 + t107;
-  const S t109 = S(0.275) * t100 + t105 + t108 * t26;
-  const S t110 = -(t103 + t109 * t59 - t108 * t27) * t61;
-  const S t111 = t109 * t58 - t110 * t59;
-  const S t112 = -S(0.275) * qd[1] - qd[1] * t3;
-  const S t113 = qd[1] * t0;
-  const S t114 = c4 * t112 + qd[3] * t4 + s4 * t113;
-  const S t115 = S(p.m4) * t114 + t37 - t34 * t5;
-  const S t116 = c4 * t113 - qd[3] * t6 - s4 * t112;
-  const S t117 = S(p.m4) * t116 + t34 * t7 - t42;
-  const S t118 = S(p.m3) * t112 + c4 * t115 + t33 - s4 * t117 - t10 * t28;
-  const S t119 = S(p.m2) * t112 + t118 + t31 - t28 * t9;
-  const S t120 = S(p.m3) * t113 + c4 * t117 + s4 * t115 + t2 * t28 - t48;
-  const S t121 = S(p.m2) * t113 + t1 * t28 + t120 - t47;
-  const S t122 = s2 * t119 - c2 * t121;
-  const S t123 = t0 * t31 + t35 * t9 - S(0.1375) * S(p.m2) * t113 - t1 * t30 - t3 * t47;
-  const S t124 = t0 * t33 + t10 * t35 - t2 * t30 - t3 * t48;
-  const S t125 = t37 * t6 + t41 * t5 - t36 * t7 - t4 * t42;
-  const S t126 = t123 + t124 + t125;
-  const S t127 = S(0.275) * c2 * t122 - S(0.275) * (c2 * t119 + s2 * t121) * s2 - t126;
-  const S t128 = S(0.325) * t122 + t127;
-  const S t129 = S(0.275) * t121 + t126 + t128 * t26;
-  const S t130 = -(t125 + t129 * t59 - t128 * t27) * t61;
-  const S t131 = t129 * t58 - t130 * t59;
-  const S t132 = S(0.275) * t28 - t30;
-  const S t133 = S(0.1375) * S(p.m2) * t28 + S(p.m2) * t132 + t31;
-  const S t134 = S(0.275) * S(p.m3) * t28 + S(p.m3) * t132 + t33;
-  const S t135 = c4 * t132 + s4 * t35 - S(0.275) * c4 * qd[3];
-  const S t136 = S(p.m4) * t135 + t37 - t18 * t34;
-  const S t137 = S(0.275) * qd[3] * s4 + c4 * t35 - s4 * t132;
-  const S t138 = S(p.m4) * t137 + t19 * t34 - t42;
-  const S t139 = c4 * t136 + t133 + t134 - s4 * t138;
-  const S t140 = S(p.m3) * t35 + c4 * t138 + s4 * t136 - t48;
-  const S t141 = S(p.m2) * t35 + t140 - t47;
-  const S t142 = s2 * t139 - c2 * t141;
-  const S t143 = S(0.275) * c4 * t42 + t18 * t41 - S(0.275) * s4 * t37 - t19 * t36;
-  const S t144 = S(0.275) * t48 + t143 - S(0.275) * S(p.m3) * t35;
-  const S t145 = S(0.275) * t47 + t144 - S(0.275) * S(p.m2) * t35;
-  const S t146 = S(0.275) * c2 * t142 - S(0.275) * (c2 * t139 + s2 * t141) * s2 - t145;
-  const S t147 = S(0.325) * t142 + t146;
-  const S t148 = S(0.275) * t141 + t145 + t147 * t26;
-  const S t149 = -(t143 + t148 * t59 - t147 * t27) * t61;
-  const S t150 = t148 * t58 - t149 * t59;
-  const S t151 = S(p.m4) * t36 - t37;
-  const S t152 = t42 - S(p.m4) * t41;
-  const S t153 = c4 * t151 - s4 * t152;
-  const S t154 = c4 * t152 + s4 * t151;
-  const S t155 = s2 * t153 - c2 * t154;
-  const S t156 = S(0.275) * c2 * t155 - S(0.275) * (c2 * t153 + s2 * t154) * s2;
-  const S t157 = S(0.325) * t155 + t156;
-  const S t158 = S(0.275) * t154 + t157 * t26;
-  const S t159 = (t157 * t27 - t158 * t59) * t61;
-  const S t160 = t158 * t58 - t159 * t59;
-  const S t161 = (t26 * t59 - t27) * t61;
-  const S t162 = -t161 * t59 - t26 * t58;
-  const S t163 = -t59 * t61;
-  const S t164 = t58 - t163 * t59;
+  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
+  const S t2 = -S(p.m3) - S(p.m4);
+  const S t3 = S(p.m2) - t2;
+  const S t4 = (S(0.075625) * c2 * c2 + S(0.075625) * s2 * s2) * t3 + S(0.035208333333333335) * S(p.m1) + t1 - S(0.075625) * S(p.m2) * c2 * c2 - S(0.075625) * S(p.m2) * s2 * s2;
+  const S t5 = S(0.275) * c2 * t3 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
+  const S t6 = S(0.105625) * S(p.m1) + S(0.105625) * t3 + S(0.65) * t5 + t4;
+  const S t7 = S(1.0) / t6;
+  const S t8 = S(0.1375) * S(p.m2) - S(0.275) * t3;
+  const S t9 = -c2 * t8;
+  const S t10 = S(0.0378125) * S(p.m2) - t1;
+  const S t11 = S(0.275) * c2 * t9 - S(0.275) * s2 * s2 * t8 - t10;
+  const S t12 = (S(0.325) * t9 + t11) * t7;
+  const S t13 = -t0 * t7;
+  const S t14 = -qd[0] - qd[1];
+  const S t15 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t16 = t15 - S(0.275) * qd[1];
+  const S t17 = S(p.m2) * t16 - S(0.1375) * S(p.m2) * t14;
+  const S t18 = (S(0.275) * t14 - t16) * qd[1];
+  const S t19 = S(p.m3) * t16;
+  const S t20 = qd[3] + t14;
+  const S t21 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t22 = c4 * t16 - s4 * t21;
+  const S t23 = S(p.m4) * t22;
+  const S t24 = qd[1] * t21;
+  const S t25 = c4 * t18 + qd[3] * t22 + s4 * t24;
+  const S t26 = S(p.m4) * t25 - t20 * t23;
+  const S t27 = c4 * t21 + s4 * t16;
+  const S t28 = S(p.m4) * t27;
+  const S t29 = c4 * t24 - qd[3] * t27 - s4 * t18;
+  const S t30 = S(p.m4) * t29 + t20 * t28;
+  const S t31 = S(p.m3) * t18 + c4 * t26 - s4 * t30 - t14 * t19;
+  const S t32 = S(p.m2) * t18 + t31 - t14 * t17;
+  const S t33 = S(p.m2) * t21;
+  const S t34 = S(p.m3) * t21;
+  const S t35 = S(p.m3) * t24 + c4 * t30 + s4 * t26 + t14 * t34;
+  const S t36 = S(p.m2) * t24 + t14 * t33 + t35;
+  const S t37 = s2 * t32 - c2 * t36;
+  const S t38 = t17 * t21 - S(0.1375) * S(p.m2) * t24 - t16 * t33;
+  const S t39 = t23 * t27 - t22 * t28;
+  const S t40 = t19 * t21 + t38 + t39 - t16 * t34;
+  const S t41 = S(0.275) * c2 * t37 - S(0.275) * (c2 * t32 + s2 * t36) * s2 - t40;
+  const S t42 = tau[0] - S(0.325) * t37 - t41;
+  const S t43 = -S(0.275) * t8 - t10 - t12 * t12 * t6;
+  const S t44 = S(1.0) / t43;
+  const S t45 = -(t0 + t12 * t13 * t6) * t44;
+  const S t46 = t0 - t13 * t13 * t6 - t43 * t45 * t45;
+  const S t47 = S(1.0) / t46;
+  const S t48 = S(0.275) * t36 + t40 + tau[1] - t12 * t42;
+  const S t49 = tau[3] - t13 * t42 - t39 - t45 * t48;
+  const S t50 = t47 * t49;
+  const S t51 = t44 * t48 - t45 * t50;
+  const S t52 = t42 * t7 - t12 * t51 - t13 * t50;
+  const S t53 = (S(0.275) * c2 * t52 + S(0.325) * t52) * s2 - S(0.275) * c2 * s2 * t52;
+  const S t54 = (S(0.275) * t14 - t16) * qd[1] + t53;
+  const S t55 = -(S(0.275) * c2 * t52 + S(0.325) * t52) * c2 - S(0.275) * s2 * s2 * t52;
+  const S t56 = qd[1] * t21 + t55 - S(0.275) * t51;
+  const S t57 = c4 * t54 + qd[3] * t22 + s4 * t56;
+  const S t58 = S(p.m4) * t57 - t20 * t23;
+  const S t59 = c4 * t56 - qd[3] * t27 - s4 * t54;
+  const S t60 = S(p.m4) * t59 + t20 * t28;
+  const S t61 = S(p.m3) * t54 + c4 * t58 - s4 * t60 - t14 * t19;
+  const S t62 = S(p.m2) * t54 + t61 - t14 * t17;
+  const S t63 = S(0.1375) * (t51 + t52) * S(p.m2) + S(p.m2) * t56 + t14 * t33;
+  const S t64 = S(p.m3) * t56 + c4 * t60 + s4 * t58 + t14 * t34;
+  const S t65 = t63 + t64;
+  const S t66 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t67 = S(p.m2) * t66;
+  const S t68 = S(0.325) * c2 * t52 - qd[1] * t66;
+  const S t69 = S(p.m3) * t66;
+  const S t70 = S(0.325) * c2 * qd[0];
+  const S t71 = c4 * t66 - s4 * t70;
+  const S t72 = S(p.m4) * t71;
+  const S t73 = (S(0.325) * t52 + S(0.55) * c2 * t52) * s2 - S(0.55) * c2 * s2 * t52;
+  const S t74 = qd[1] * t70 + t73;
+  const S t75 = c4 * t68 + qd[3] * t71 + s4 * t74;
+  const S t76 = S(p.m4) * t75 - t20 * t72;
+  const S t77 = c4 * t70 + s4 * t66;
+  const S t78 = S(p.m4) * t77;
+  const S t79 = c4 * t74 - qd[3] * t77 - s4 * t68;
+  const S t80 = S(p.m4) * t79 + t20 * t78;
+  const S t81 = S(p.m3) * t68 + c4 * t76 - s4 * t80 - t14 * t69;
+  const S t82 = S(p.m2) * t68 + t81 - t14 * t67;
+  const S t83 = S(p.m2) * t70;
+  const S t84 = S(p.m3) * t70;
+  const S t85 = S(p.m3) * t74 + c4 * t80 + s4 * t76 + t14 * t84;
+  const S t86 = S(p.m2) * t74 + t14 * t83 + t85;
+  const S t87 = c2 * t62 + s2 * t65 + s2 * t82 - c2 * t86;
+  const S t88 = t19 * t70 + t21 * t69 - t16 * t84 - t34 * t66;
+  const S t89 = t23 * t77 + t27 * t72 - t22 * t78 - t28 * t71;
+  const S t90 = t17 * t70 + t21 * t67 - S(0.1375) * S(p.m2) * t74 - t16 * t83 - t33 * t66;
+  const S t91 = t88 + t89 + t90;
+  const S t92 = c2 * t65 + c2 * t82 + s2 * t86 - s2 * t62;
+  const S t93 = S(0.275) * (c2 * t65 - s2 * t62) * s2 + S(0.275) * c2 * t87 - S(0.275) * (c2 * t62 + s2 * t65) * c2 - S(0.275) * s2 * t92 - t91;
+  const S t94 = S(0.325) * t87 + t93;
+  const S t95 = S(0.275) * t86 + t12 * t94 + t91;
+  const S t96 = (t13 * t94 - t45 * t95 - t89) * t47;
+  const S t97 = t44 * t95 - t45 * t96;
+  const S t98 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
+  const S t99 = S(0.1375) * S(p.m2) + S(p.m2) * t98;
+  const S t100 = -S(0.275) * qd[1] - qd[1] * t98;
+  const S t101 = S(p.m3) * t98;
+  const S t102 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
+  const S t103 = c4 * t98 - s4 * t102;
+  const S t104 = S(p.m4) * t103;
+  const S t105 = qd[1] * t102;
+  const S t106 = c4 * t100 + qd[3] * t103 + s4 * t105;
+  const S t107 = S(p.m4) * t106 + t23 - t104 * t20;
+  const S t108 = c4 * t102 + s4 * t98;
+  const S t109 = S(p.m4) * t108;
+  const S t110 = c4 * t105 - qd[3] * t108 - s4 * t100;
+  const S t111 = S(p.m4) * t110 + t109 * t20 - t28;
+  const S t112 = S(p.m3) * t100 + c4 * t107 + t19 - s4 * t111 - t101 * t14;
+  const S t113 = S(p.m2) * t100 + t112 + t17 - t14 * t99;
+  const S t114 = S(p.m2) * t102;
+  const S t115 = S(p.m3) * t102;
+  const S t116 = S(p.m3) * t105 + c4 * t111 + s4 * t107 + t115 * t14 - t34;
+  const S t117 = S(p.m2) * t105 + t114 * t14 + t116 - t33;
+  const S t118 = s2 * t113 - c2 * t117;
+  const S t119 = t102 * t17 + t21 * t99 - S(0.1375) * S(p.m2) * t105 - t114 * t16 - t33 * t98;
+  const S t120 = t101 * t21 + t102 * t19 - t115 * t16 - t34 * t98;
+  const S t121 = t104 * t27 + t108 * t23 - t103 * t28 - t109 * t22;
+  const S t122 = t119 + t120 + t121;
+  const S t123 = S(0.275) * c2 * t118 - S(0.275) * (c2 * t113 + s2 * t117) * s2 - t122;
+  const S t124 = S(0.325) * t118 + t123;
+  const S t125 = S(0.275) * t117 + t12 * t124 + t122;
+  const S t126 = -(t121 + t125 * t45 - t124 * t13) * t47;
+  const S t127 = t125 * t44 - t126 * t45;
+  const S t128 = S(0.275) * t14 - t16;
+  const S t129 = S(0.1375) * S(p.m2) * t14 + S(p.m2) * t128 + t17;
+  const S t130 = S(0.275) * S(p.m3) * t14 + S(p.m3) * t128 + t19;
+  const S t131 = -S(0.275) * S(p.m4) * c4;
+  const S t132 = c4 * t128 + s4 * t21 - S(0.275) * c4 * qd[3];
+  const S t133 = S(p.m4) * t132 + t23 - t131 * t20;
+  const S t134 = -S(0.275) * S(p.m4) * s4;
+  const S t135 = S(0.275) * qd[3] * s4 + c4 * t21 - s4 * t128;
+  const S t136 = S(p.m4) * t135 + t134 * t20 - t28;
+  const S t137 = c4 * t133 + t129 + t130 - s4 * t136;
+  const S t138 = S(p.m3) * t21 + c4 * t136 + s4 * t133 - t34;
+  const S t139 = S(p.m2) * t21 + t138 - t33;
+  const S t140 = s2 * t137 - c2 * t139;
+  const S t141 = S(0.275) * c4 * t28 + t131 * t27 - S(0.275) * s4 * t23 - t134 * t22;
+  const S t142 = S(0.275) * t34 + t141 - S(0.275) * S(p.m3) * t21;
+  const S t143 = S(0.275) * t33 + t142 - S(0.275) * S(p.m2) * t21;
+  const S t144 = S(0.275) * c2 * t140 - S(0.275) * (c2 * t137 + s2 * t139) * s2 - t143;
+  const S t145 = S(0.325) * t140 + t144;
+  const S t146 = S(0.275) * t139 + t12 * t145 + t143;
+  const S t147 = (t13 * t145 - t141 - t146 * t45) * t47;
+  const S t148 = t146 * t44 - t147 * t45;
+  const S t149 = S(p.m4) * t22 - t23;
+  const S t150 = t28 - S(p.m4) * t27;
+  const S t151 = c4 * t149 - s4 * t150;
+  const S t152 = c4 * t150 + s4 * t149;
+  const S t153 = s2 * t151 - c2 * t152;
+  const S t154 = S(0.275) * c2 * t153 - S(0.275) * (c2 * t151 + s2 * t152) * s2;
+  const S t155 = S(0.325) * t153 + t154;
+  const S t156 = S(0.275) * t152 + t12 * t155;
+  const S t157 = (t13 * t155 - t156 * t45) * t47;
+  const S t158 = t156 * t44 - t157 * t45;
+  const S t159 = (t12 * t45 - t13) * t47;
+  const S t160 = -t12 * t44 - t159 * t45;
+  const S t161 = -t45 * t47;
+  const S t162 = t44 - t161 * t45;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = -t108 * t17 - t110 * t27 - t111 * t26;
-  dqdd_dq(1, 1) = t111;
-  dqdd_dq(3, 1) = t110;
+  dqdd_dq(0, 1) = -t12 * t97 - t13 * t96 - t7 * t94;
+  dqdd_dq(1, 1) = t97;
+  dqdd_dq(3, 1) = t96;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t128 * t17 - t130 * t27 - t131 * t26;
-  dqdd_dqd(0, 1) = -t147 * t17 - t149 * t27 - t150 * t26;
-  dqdd_dqd(0, 3) = -t157 * t17 - t159 * t27 - t160 * t26;
-  dqdd_dqd(1, 0) = t131;
-  dqdd_dqd(1, 1) = t150;
-  dqdd_dqd(1, 3) = t160;
-  dqdd_dqd(3, 0) = t130;
-  dqdd_dqd(3, 1) = t149;
-  dqdd_dqd(3, 3) = t159;
+  dqdd_dqd(0, 0) = -t12 * t127 - t124 * t7 - t126 * t13;
+  dqdd_dqd(0, 1) = -t12 * t148 - t13 * t147 - t145 * t7;
+  dqdd_dqd(0, 3) = -t12 * t158 - t13 * t157 - t155 * t7;
+  dqdd_dqd(1, 0) = t127;
+  dqdd_dqd(1, 1) = t148;
+  dqdd_dqd(1, 3) = t158;
+  dqdd_dqd(3, 0) = t126;
+  dqdd_dqd(3, 1) = t147;
+  dqdd_dqd(3, 3) = t157;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t17 - t161 * t27 - t162 * t26;
-  dqdd_dtau(0, 1) = -t163 * t27 - t164 * t26;
-  dqdd_dtau(0, 3) = -t163 * t26 - t27 * t61;
-  dqdd_dtau(1, 0) = t162;
-  dqdd_dtau(1, 1) = t164;
-  dqdd_dtau(1, 3) = t163;
-  dqdd_dtau(2, 2) = S(1.0) / (S(p.m3) + S(p.m4));
-  dqdd_dtau(3, 0) = t161;
-  dqdd_dtau(3, 1) = t163;
-  dqdd_dtau(3, 3) = t61;
+  dqdd_dtau(0, 0) = t7 - t12 * t160 - t13 * t159;
+  dqdd_dtau(0, 1) = -t12 * t162 - t13 * t161;
+  dqdd_dtau(0, 3) = -t12 * t161 - t13 * t47;
+  dqdd_dtau(1, 0) = t160;
+  dqdd_dtau(1, 1) = t162;
+  dqdd_dtau(1, 3) = t161;
+  dqdd_dtau(2, 2) = -S(1.0) / t2;
+  dqdd_dtau(3, 0) = t159;
+  dqdd_dtau(3, 1) = t161;
+  dqdd_dtau(3, 3) = t47;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -721,6 +721,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   if (options.floating_base) {
     m.floating_base = true;
     m.base = collect(root);
+    m.base_name = root->name;
   }
   std::vector<Place> places;
   for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name)), link_field(joint.link_name, "inertial")});

@@ -675,6 +675,7 @@ class Reader {
     m.floating_base = true;
     std::string name = "base_link";
     m.base = link_body(require(n, "link", "base"), "base.link", name);
+    if (n["link"].IsMap() && n["link"]["name"]) m.base_name = name;
   }
 
   /// `tip:` (one frame, in the frame of the joint listed last) or, without it, the default: a
@@ -715,7 +716,7 @@ class Reader {
       const model::Pose given = pose(t, field, {"name", "link"});
       const std::string link = scalar(require(t, "link", field), field + ".link");
       Attachment at;
-      if (link != "base") {
+      if (link != "base" && !(m.floating_base && link == m.base_name)) {
         const auto found = by_link_.find(link);
         if (found == by_link_.end()) {
           std::vector<std::string> known;

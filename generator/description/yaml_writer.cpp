@@ -357,11 +357,11 @@ std::string write_yaml(const model::Model& m) {
   vector3(out, m.gravity);
   out << YAML::Key << "kinematics" << YAML::Value << "frames";
   if (m.floating_base) {
-    // The base body has no name in the Model: its link is `base`, the name tips use for it.
+    // Its link by the description's name (a URDF's root link); `base` where it gave none.
     out << YAML::Key << "base" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "type" << YAML::Value << "floating";
     out << YAML::Key << "link" << YAML::Value;
-    link(out, "base", m.base, m.base.com);
+    link(out, m.base_name.empty() ? "base" : m.base_name, m.base, m.base.com);
     out << YAML::EndMap;
   }
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;

@@ -407,12 +407,19 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const auto solve = [&](const matrix& M, const matrix& rhs) {
     return model.is_chain() ? solve_ldlt(dag, M, rhs) : solve_tree(dag, M, rhs);
   };
-  const auto solved = [&](const matrix& bias, const std::string& schedule) {
+  const matrix& M_crb = eq.M_composite;
+  const std::string composite = "composite rigid bodies", crb_ne = "M: " + composite + ", c + g: " + newton_euler;
+  const auto solved_by = [&](const matrix& M, const matrix& bias, const std::string& schedule) {
     for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - bias(k, 0));
-    std::optional<matrix> qdd = solve(schedule == newton_euler ? M_ne : eq.M, b);
-    return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), "M, c + g: " + schedule}) : std::nullopt;
+    std::optional<matrix> qdd = solve(M, b);
+    return qdd ? std::optional<Candidate>(Candidate{ir::matrix_output("qdd", *qdd), schedule}) : std::nullopt;
   };
-  add("mass_matrix", {{ir::matrix_output("M", eq.M, true), lagrange}, {ir::matrix_output("M", M_ne, true), newton_euler}});
+  const auto solved = [&](const matrix& bias, const std::string& schedule) {
+    return solved_by(schedule == newton_euler ? M_ne : eq.M, bias, "M, c + g: " + schedule);
+  };
+  add("mass_matrix", {{ir::matrix_output("M", eq.M, true), lagrange},
+                      {ir::matrix_output("M", M_ne, true), newton_euler},
+                      {ir::matrix_output("M", M_crb, true), composite}});
   add("coriolis_vector", schedules({ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}));
   if (eq.has_coriolis_matrix) {
     // C twice: the Christoffel sum as 1/2 d c/d qd (Lagrange's c), and, the same matrix, from
@@ -439,7 +446,12 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   if (forward_dynamics) {
     std::optional<Candidate> by_newton_euler = solved(h_ne, newton_euler);
     std::optional<Candidate> by_lagrange = model.floating_base ? by_newton_euler : solved(h, lagrange);
-    if (by_lagrange && by_newton_euler) add("forward_dynamics", schedules(std::move(*by_lagrange), std::move(*by_newton_euler)));
+    std::optional<Candidate> by_composite = solved_by(M_crb, h_ne, crb_ne);
+    if (by_lagrange && by_newton_euler && by_composite) {
+      std::vector<Candidate> candidates = schedules(std::move(*by_lagrange), std::move(*by_newton_euler));
+      candidates.push_back(std::move(*by_composite));
+      add("forward_dynamics", std::move(candidates));
+    }
   }
   add("kinetic_energy", {{ir::scalar_output("K", eq.K), ""}});
   add("potential_energy", {{ir::scalar_output("P", eq.P), ""}});
@@ -450,7 +462,8 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   add("nonlinear_effects", schedules({ir::matrix_output("h", h), lagrange}, {ir::matrix_output("h", h_ne), newton_euler}));
   add("dynamics_terms", {{{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h)}, lagrange},
                          {{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h_ne)}, "M: " + lagrange + ", h: " + newton_euler},
-                         {{ir::matrix_output("M", M_ne, true), ir::matrix_output("h", h_ne)}, newton_euler}});
+                         {{ir::matrix_output("M", M_ne, true), ir::matrix_output("h", h_ne)}, newton_euler},
+                         {{ir::matrix_output("M", M_crb, true), ir::matrix_output("h", h_ne)}, "M: " + composite + ", h: " + newton_euler}});
 
   // The derivatives of tau (without friction's sign term, whose derivative is zero where it is
   // defined) on the DAG, forward mode: d tau/d q_k, d tau/d qd_k. A floating base's columns are
@@ -487,11 +500,13 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     // the derivatives of tau with its qdd replaced by forward dynamics' nodes, through the same
     // LDL^T of M.
     std::vector<Candidate> candidates;
-    for (const auto& [bias, dq, dqd, schedule] : {std::tuple{&h, &dq_lagrange, &dqd_lagrange, lagrange},
-                                                  std::tuple{&h_ne, &dq_ne, &dqd_ne, newton_euler}}) {
-      if (model.floating_base && schedule == lagrange) continue;
-      const matrix& M = schedule == newton_euler ? M_ne : eq.M;
-      for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - (*bias)(k, 0));
+    // Newton-Euler's tau with its M or with the composite-rigid-body M. Lagrange's M and tau are
+    // not tried: each candidate costs 3n solves of generation time, and theirs was the cheaper
+    // only for robots/planar_rp (54 operations against 72).
+    for (const matrix* M_of : {static_cast<const matrix*>(&M_ne), &M_crb}) {
+      const std::string schedule = M_of == &M_crb ? crb_ne : "M, c + g: " + newton_euler;
+      const matrix& M = *M_of;
+      for (unsigned k = 0; k < n; ++k) b(k, 0) = dag.node(tau_in[k] - h_ne(k, 0));
       const std::optional<matrix> qdd = solve(M, b);
       if (!qdd) continue;  // a zero pivot; with M's pivots nonzero, every solve below succeeds
       GiNaC::exmap at_qdd;
@@ -499,8 +514,8 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       matrix out_q(n, n), out_qd(n, n), out_tau(n, n);
       for (unsigned c = 0; c < n; ++c) {
         std::vector<ex> column;
-        for (unsigned r = 0; r < n; ++r) column.push_back((*dq)(r, c));
-        for (unsigned r = 0; r < n; ++r) column.push_back((*dqd)(r, c));
+        for (unsigned r = 0; r < n; ++r) column.push_back(dq_ne(r, c));
+        for (unsigned r = 0; r < n; ++r) column.push_back(dqd_ne(r, c));
         const std::vector<ex> at = dag.substitute(column, at_qdd);
         matrix rhs_q(n, 1), rhs_qd(n, 1), unit(n, 1);
         for (unsigned r = 0; r < n; ++r) rhs_q(r, 0) = -at[r], rhs_qd(r, 0) = -at[n + r];
@@ -510,7 +525,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       }
       candidates.emplace_back(std::vector<ir::Output>{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
                                                       ir::matrix_output("dqdd_dtau", out_tau)},
-                              "M, c + g: " + schedule);
+                              schedule);
     }
     if (!candidates.empty()) add("forward_dynamics_derivatives", std::move(candidates));
   }

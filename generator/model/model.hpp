@@ -129,6 +129,9 @@ struct Model {
   /// first, and v its twist in {b}, (omega, v), 6 entries first. Fixed base otherwise: {b} = {0}.
   bool floating_base = false;
   Body base;
+  /// The floating base's link as the description names it (a URDF's root link, a YAML's
+  /// base.link.name); empty when it gives none. Tips name it `base` or by this name.
+  std::string base_name;
   /// What the reader accepted with a doubt, one line each: "file:line:column: warning: field: ...".
   std::vector<std::string> warnings;
 

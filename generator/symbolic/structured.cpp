@@ -209,6 +209,94 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   return tau;
 }
 
+/// The composite of a body carried across a joint frame {c} -> {p} (R, p: {c} in {p}): about
+/// {p}'s origin, h' = R h + m p and I' = R I R^T + 2 (R h . p) 1 - R h p^T - p (R h)^T +
+/// m ((p . p) 1 - p p^T).
+Inertia carried(Dag& dag, const Inertia& G, const Frame& frame) {
+  const matrix& R = frame.R;
+  const matrix& p = frame.p;
+  const matrix Rh = dag.node(R.mul(G.h));
+  const matrix RI = dag.node(R.mul(G.I_o));
+  const ex Rh_p = dot(Rh, p), pp = dot(p, p);
+  Inertia out{matrix(3, 3), matrix(3, 1), G.mass};
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned k = r; k < 3; ++k) {
+      ex RIRt = 0;
+      for (unsigned a = 0; a < 3; ++a) RIRt += RI(r, a) * R(k, a);
+      const ex diagonal = r == k ? 2 * Rh_p + G.mass * pp : ex(0);
+      out.I_o(r, k) = out.I_o(k, r) =
+          RIRt + diagonal - Rh(r, 0) * p(k, 0) - p(r, 0) * Rh(k, 0) - G.mass * p(r, 0) * p(k, 0);
+    }
+  out.h = R.mul(G.h).add(p.mul_scalar(G.mass));
+  return out;
+}
+
+/// a + b, each entry a node.
+Inertia sum(Dag& dag, const Inertia& a, const Inertia& b) {
+  return {dag.node(a.I_o.add(b.I_o)), dag.node(a.h.add(b.h)), dag.node(a.mass + b.mass)};
+}
+
+/// M by the composite-rigid-body algorithm on the DAG, in the joint frames: each link's composite
+/// inertia (its subtree's bodies, carried in from the leaves), F_j = Ic_j S_j, and F_j carried
+/// toward the base gives M_ij = S_i . F_j for each ancestor i of j, and a floating base's six rows
+/// (F_j in {b}; its own block the whole robot's composite inertia). One entry per ancestor pair.
+matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vector<Frame>& frames) {
+  const auto n = static_cast<unsigned>(model.dof());
+  const bool floating = model.floating_base;
+  const unsigned ov = floating ? 6 : 0;
+  std::vector<Inertia> Ic;
+  for (unsigned i = 0; i < n; ++i) Ic.push_back(inertia_about_origin(dag, model.joints[i].bodies()));
+  Inertia Ib = floating ? inertia_about_origin(dag, {model.base}) : Inertia{};
+  // Children after their parent: a composite is complete when it is carried.
+  for (unsigned i = n; i-- > 0;) {
+    const int up = model.joints[i].parent;
+    Inertia& into = up >= 0 ? Ic[static_cast<unsigned>(up)] : Ib;
+    if (up >= 0 || floating) into = sum(dag, into, carried(dag, Ic[i], frames[i]));
+  }
+  const auto axes = [&](unsigned i) {
+    const model::Joint& j = model.joints[i];
+    return std::pair{model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0)), model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0))};
+  };
+  matrix M(n + ov, n + ov);
+  for (unsigned j = 0; j < n; ++j) {
+    const auto [w, v] = axes(j);
+    // F = Ic S = (I w + h x v, m v - h x w), the wrench (moment, force) about {j_j}'s origin.
+    matrix moment = dag.node(Ic[j].I_o.mul(w).add(cross(Ic[j].h, v)));
+    matrix force = dag.node(v.mul_scalar(Ic[j].mass).sub(cross(Ic[j].h, w)));
+    M(ov + j, ov + j) = dag.node(dot(w, moment) + dot(v, force) + model.joints[j].armature);
+    for (unsigned i = j;;) {
+      const int up = model.joints[i].parent;
+      if (up < 0 && !floating) break;
+      // Into the parent's frame: f' = R f, m' = R m + p x f'.
+      force = dag.node(frames[i].R.mul(force));
+      moment = dag.node(frames[i].R.mul(moment).add(cross(frames[i].p, force)));
+      if (up < 0) {
+        for (unsigned k = 0; k < 3; ++k) {
+          M(k, ov + j) = M(ov + j, k) = moment(k, 0);
+          M(k + 3, ov + j) = M(ov + j, k + 3) = force(k, 0);
+        }
+        break;
+      }
+      i = static_cast<unsigned>(up);
+      const auto [w_i, v_i] = axes(i);
+      M(ov + i, ov + j) = M(ov + j, ov + i) = dag.node(dot(w_i, moment) + dot(v_i, force));
+    }
+  }
+  if (floating) {
+    // The base's block: [[I, [h]x], [[h]x^T, m 1]] of the whole robot's composite about {b}'s origin.
+    const matrix& h = Ib.h;
+    const matrix hx(3, 3, GiNaC::lst{0, -h(2, 0), h(1, 0), h(2, 0), 0, -h(0, 0), -h(1, 0), h(0, 0), 0});
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned k = 0; k < 3; ++k) {
+        M(r, k) = Ib.I_o(r, k);
+        M(r, k + 3) = hx(r, k);
+        M(k + 3, r) = hx(r, k);
+        M(r + 3, k + 3) = r == k ? Ib.mass : ex(0);
+      }
+  }
+  return M;
+}
+
 }  // namespace
 
 void check_derivable(const model::Model& model) {
@@ -326,6 +414,7 @@ StructuredEquations derive_structured(const model::Model& model) {
     dK.assign(dK_all.begin() + n, dK_all.end());
   }
   eq.tau_newton_euler = newton_euler(model, dag, frames, base, model.gravity);
+  eq.M_composite = composite_rigid_body(model, dag, frames);
   GiNaC::exmap at_rest, still;  // qdd = 0; qd = qdd = 0
   for (unsigned k = 0; k < unv; ++k) {
     at_rest[eq.qdd[k]] = 0;

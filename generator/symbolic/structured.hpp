@@ -43,6 +43,9 @@ struct StructuredEquations {
   GiNaC::matrix tau_newton_euler;
   GiNaC::matrix c_newton_euler, g_newton_euler;  // its passes with qdd = 0 and no gravity; qd = qdd = 0
   GiNaC::matrix h_newton_euler;                  // c + g: its pass with qdd = 0
+  /// M by the composite-rigid-body algorithm on the same DAG (O(n^2): one entry per ancestor pair),
+  /// a third schedule for M.
+  GiNaC::matrix M_composite;
   /// Per tip frame: its pose T_{0,tip} = (R, p) in {0} and its twist V_tip = (omega, v) in
   /// itself, 6 x 1, linear in qd (so J_b = dV_tip/dqd).
   struct TipKinematics {

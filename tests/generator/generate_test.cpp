@@ -162,11 +162,11 @@ TEST_CASE("a routine computes what it was made from (CSE round trip), for every 
     // four of the tip's kinematics.
     REQUIRE(routines.size() == 18);
     CHECK(routines[11].name == "dynamics_terms");
-    std::vector<ex> M_dag, tau_dag, tau_ne_dag;
+    std::vector<ex> M_dag, M_crb_dag, tau_dag, tau_ne_dag;
     for (unsigned r = 0; r < n; ++r) {
       tau_dag.push_back(eq.tau(r, 0) + eq.friction(r, 0));
       tau_ne_dag.push_back(eq.tau_newton_euler(r, 0) + eq.friction(r, 0));
-      for (unsigned k = 0; k < n; ++k) M_dag.push_back(eq.M(r, k));
+      for (unsigned k = 0; k < n; ++k) M_dag.push_back(eq.M(r, k)), M_crb_dag.push_back(eq.M_composite(r, k));
     }
     // True if the routine computes the DAG's outputs (the same expressions, expanded).
     const auto computes = [&](const ir::Routine& routine, const std::vector<ex>& dag_outputs, bool symmetric) {
@@ -179,7 +179,9 @@ TEST_CASE("a routine computes what it was made from (CSE round trip), for every 
       }
       return true;
     };
-    CHECK(computes(routines[0], M_dag, true));
+    // mass_matrix is the cheapest of the Hessian of K and the composite-rigid-body M (for these
+    // robots; Newton-Euler's d tau/d qdd is never the cheapest of the three here).
+    CHECK((computes(routines[0], M_dag, true) || computes(routines[0], M_crb_dag, true)));
     // inverse_dynamics is the cheaper of Lagrange's equations and Newton-Euler.
     CHECK((computes(routines[4], tau_dag, false) || computes(routines[4], tau_ne_dag, false)));
     // Every temporary is assigned once and used.

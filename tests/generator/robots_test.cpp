@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 
 #include "description/load.hpp"
 #include "support/properties.hpp"
@@ -38,7 +39,9 @@ TEST_CASE("every robot description in robots/ loads and its runtime model is a r
     CAPTURE(path);
     const model::Model m = description::load(path);
     const Model<double> rt = model::to_runtime(m);
-    CHECK(rt.dof() == m.dof());
+    CHECK(rt.dof() == m.nv());
+    // (A floating base's identities, nq != nv, are the runtime's tree tests'.)
+    if (m.floating_base) continue;
     testing::check_mass_matrix_and_inverse(rt);
     testing::check_power_balance(rt);
   }
@@ -63,7 +66,8 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
     load_options.tip = tip;
     const model::Model m = description::load(path, load_options);
     const std::string text = testing::read_text(out);
-    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints{}\n", m.name, path, m.dof(), m.is_chain() ? "" : " in a tree"), 0) == 0);
+    const std::string base = m.floating_base ? fmt::format(" on a floating base (nq = {}, nv = {})", m.nq(), m.nv()) : "";
+    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints{}{}\n", m.name, path, m.dof(), m.is_chain() ? "" : " in a tree", base), 0) == 0);
     for (int k = 0; k < m.dof(); ++k) {
       const model::Joint& j = m.joints[static_cast<std::size_t>(k)];
       const std::string line = fmt::format("  {} {}: {}", k + 1, j.name, j.type == model::JointType::revolute ? "revolute" : "prismatic");
@@ -93,6 +97,31 @@ TEST_CASE("the YAML arms agree with the URDFs they were transcribed from") {
                                          {"iiwa14.yaml", "iiwa14.urdf", "iiwa_link_ee"}}) {
     CAPTURE(p.yaml);
     testing::check_same_dynamics(runtime_of((robots / p.yaml).string()), runtime_of((urdf / p.urdf).string(), p.tip), 1e-12);
+  }
+}
+
+TEST_CASE("the floating UR5 (robots/ur5_floating.yaml) is the URDF's UR5 on its base_link, loaded with --floating-base") {
+  description::LoadOptions options;
+  options.tip = "ee_link";
+  options.floating_base = true;
+  const model::Model yaml = description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / "ur5_floating.yaml").string());
+  const model::Model urdf = description::load((fs::path(EOMGEN_SHARED_DIR) / "robots" / "urdf" / "ur5.urdf").string(), options);
+  REQUIRE(yaml.floating_base);
+  CHECK(yaml.base_name == "base_link");
+  CHECK(urdf.base_name == "world");  // the URDF's root link, base_link fixed to it and merged
+  const Model<double> a = model::to_runtime(yaml), b = model::to_runtime(urdf);
+  REQUIRE(a.nq() == 13);
+  REQUIRE(b.nq() == 13);
+  Data<double> da(a), db(b);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int k = 0; k < 20; ++k) {
+    Eigen::VectorXd q(13), qd(12), qdd(12);
+    for (int i = 0; i < 13; ++i) q[i] = u(rng);
+    q.segment<4>(3).normalize();
+    for (int i = 0; i < 12; ++i) qd[i] = u(rng), qdd[i] = u(rng);
+    CHECK(testing::rel_error(crba(a, da, q), crba(b, db, q)) < 1e-12);
+    CHECK(testing::rel_error(rnea(a, da, q, qd, qdd), rnea(b, db, q, qd, qdd)) < 1e-12);
   }
 }
 

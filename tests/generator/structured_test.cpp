@@ -22,10 +22,16 @@ namespace fs = std::filesystem;
 
 namespace {
 /// Every robot of robots/, and a 9-joint chain with prismatic joints.
+/// Every fixed-base robot of robots/ (not robots/urdf/), and a 9-joint chain. The Lagrange
+/// identities below are for true velocities: a floating base's are quasi-velocities
+/// (tree_test.cpp and the generated headers' tests prove those robots).
 std::vector<model::Model> every_robot() {
   std::vector<model::Model> models;
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
-    if (e.path().extension() == ".yaml") models.push_back(description::load(e.path().string()));  // not robots/urdf/
+    if (e.path().extension() == ".yaml") {
+      model::Model m = description::load(e.path().string());
+      if (!m.floating_base) models.push_back(std::move(m));
+    }
   models.push_back(description::parse_yaml(description::synthetic_chain_yaml(9, true), "chain9.yaml"));
   return models;
 }

@@ -398,7 +398,8 @@ TEST_CASE("urdf trees: convert writes parent where a joint does not hang from th
 
   const std::string solo = eomgen::description::write_yaml(load(solo12, std::nullopt, true));
   CAPTURE(solo);
-  CHECK(solo.find("kinematics: frames\nbase:\n  type: floating\n  link:\n    name: base\n    mass: 1.16115091\n") !=
+  // The base's link by the URDF's name for it.
+  CHECK(solo.find("kinematics: frames\nbase:\n  type: floating\n  link:\n    name: base_link\n    mass: 1.16115091\n") !=
         std::string::npos);
   std::size_t roots = 0;
   for (std::size_t at = solo.find("parent: base"); at != std::string::npos; at = solo.find("parent: base", at + 1)) ++roots;

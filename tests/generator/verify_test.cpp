@@ -21,8 +21,9 @@ TEST_CASE("verify passes on every robot: the structured form always, the closed 
     CAPTURE(m.name);
     const symbolic::VerifyResult r = symbolic::verify(m, 20);
     CHECK(r.passed());
-    // closed form: M c C g tau K P; structured: the same and J^T F_tip.
-    CHECK(r.rows.size() == (m.dof() <= symbolic::verify_closed_form_max_dof ? 15u : 8u));
+    // closed form: M c C g tau K P; structured: the same and J^T F_tip (without C on a floating
+    // base, which has no closed form either).
+    CHECK(r.rows.size() == (m.floating_base ? 7u : m.dof() <= symbolic::verify_closed_form_max_dof ? 15u : 8u));
     CHECK(r.find("structured", "J^T F_tip") != nullptr);
     CHECK((r.find("closed form", "M") != nullptr) == (m.dof() <= symbolic::verify_closed_form_max_dof));
     for (const auto& row : r.rows) CHECK(row.worst < 1e-12);
