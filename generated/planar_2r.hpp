@@ -22,7 +22,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  4 add, 11 mul, 1 sin/cos
 //   coriolis_vector              8 add, 20 mul, 2 sin/cos
-//   coriolis_matrix              16 add, 43 mul, 4 sin/cos
+//   coriolis_matrix              12 add, 27 mul, 4 sin/cos
 //   gravity_vector               4 add, 15 mul, 4 sin/cos
 //   inverse_dynamics             19 add, 37 mul, 4 sin/cos
 //   forward_dynamics             22 add, 44 mul, 2 div, 4 sin/cos
@@ -110,7 +110,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 16 add, 43 mul, 4 sin/cos.
+/// 12 add, 27 mul, 4 sin/cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -272,19 +272,18 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.L2) * S(p.m2);
-  const S t1 = -S(p.L1) * qd[1] * s2;
-  const S t2 = S(2.0) * S(p.L1) * S(p.m2) * c2 * qd[1] * s2 + S(p.m2) * c2 * t1 - (S(p.L1) * S(p.m2) * c2 - t0) * qd[1] * s2;
-  const S t3 = -S(p.g) * s1;
-  const S t4 = -S(p.g) * c1;
-  const S t5 = (S(p.L1) * qd[0] - t4) * s2 - c2 * t3;
-  const S t6 = (S(p.L1) * qd[0] - t4) * c2 + s2 * t3;
-  const S t7 = ((qd[0] + qd[1]) * t0 - S(p.m2) * t6) * s2 + S(p.m2) * s2 * t6;
-  const S t8 = (c2 * t3 + s2 * t4) * t0 + S(p.L1) * t7 + t0 * t5;
-  const S t9 = S(p.L1) * qd[1] * s2 * t0;
+  const S t1 = qd[1] * s2 * t0;
+  const S t2 = -S(p.g) * s1;
+  const S t3 = -S(p.g) * c1;
+  const S t4 = (S(p.L1) * qd[0] - t3) * s2 - c2 * t2;
+  const S t5 = (S(p.L1) * qd[0] - t3) * c2 + s2 * t2;
+  const S t6 = ((qd[0] + qd[1]) * t0 - S(p.m2) * t5) * s2 + S(p.m2) * s2 * t5;
+  const S t7 = (c2 * t2 + s2 * t3) * t0 + S(p.L1) * t6 + t0 * t4;
+  const S t8 = S(p.L1) * t1;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * S(p.L1) * t2 - S(0.5) * t0 * t1;
-  C(0, 1) = S(0.5) * t8 + S(0.5) * t9;
-  C(1, 0) = S(0.5) * t9 - S(0.5) * t8;
+  C(0, 0) = S(p.L1) * t1;
+  C(0, 1) = S(0.5) * t7 + S(0.5) * t8;
+  C(1, 0) = S(0.5) * t8 - S(0.5) * t7;
   return C;
 }
 

@@ -24,7 +24,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  19 add, 35 mul, 2 sin/cos
 //   coriolis_vector              39 add, 70 mul, 4 sin/cos
-//   coriolis_matrix              106 add, 228 mul, 4 sin/cos
+//   coriolis_matrix              50 add, 110 mul, 4 sin/cos
 //   gravity_vector               1 add, 2 mul
 //   inverse_dynamics             55 add, 99 mul, 4 sin/cos
 //   forward_dynamics             73 add, 126 mul, 4 div, 4 sin/cos
@@ -114,7 +114,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 106 add, 228 mul, 4 sin/cos.
+/// 50 add, 110 mul, 4 sin/cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -312,67 +312,39 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = (S(0.275) * c2 + S(0.325)) * s2 - S(0.275) * c2 * s2;
-  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 - S(0.275) * s2 * s2;
-  const S t2 = (c4 * t1 - s4 * t0) * S(p.m4);
-  const S t3 = (c4 * t0 + s4 * t1) * S(p.m4);
-  const S t4 = S(p.m3) * t0 + c4 * t3 - s4 * t2;
-  const S t5 = S(p.m2) * t0 + t4;
-  const S t6 = S(p.m3) * t1 + c4 * t2 + s4 * t3;
-  const S t7 = S(0.1375) * S(p.m2) + S(p.m2) * t1 + t6;
-  const S t8 = S(0.325) * c2 * qd[1];
-  const S t9 = (S(0.325) + S(0.55) * c2) * qd[1] * s2 - S(0.55) * c2 * qd[1] * s2;
-  const S t10 = c4 * t9 - c4 * qd[3] * t0 - qd[3] * s4 * t1 - s4 * t8;
-  const S t11 = S(p.m4) * t10;
-  const S t12 = c4 * qd[3] * t1 + c4 * t8 + s4 * t9 - qd[3] * s4 * t0;
-  const S t13 = S(p.m4) * t12;
-  const S t14 = c4 * t13 - c4 * qd[3] * t2 - qd[3] * s4 * t3 - s4 * t11;
-  const S t15 = S(p.m2) * t8 + S(p.m3) * t8 + t14;
-  const S t16 = c4 * qd[3] * t3 + c4 * t11 + s4 * t13 - qd[3] * s4 * t2;
-  const S t17 = S(p.m2) * t9 + S(p.m3) * t9 + t16;
-  const S t18 = c2 * qd[1] * t5 + qd[1] * s2 * t7 + s2 * t15 - c2 * t17;
-  const S t19 = c2 * qd[1] * t7 + c2 * t15 + s2 * t17 - qd[1] * s2 * t5;
-  const S t20 = S(0.1375) * S(p.m2) * t9 + S(0.275) * (c2 * t7 - s2 * t5) * qd[1] * s2 + S(0.275) * c2 * t18 - S(0.275) * (c2 * t5 + s2 * t7) * c2 * qd[1] - S(0.275) * s2 * t19;
-  const S t21 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
-  const S t22 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
-  const S t23 = t22 - S(0.275) * qd[1];
-  const S t24 = (c4 * t21 + s4 * t23) * S(p.m4);
-  const S t25 = (c4 * t23 - s4 * t21) * S(p.m4);
-  const S t26 = S(p.m3) * t21 + c4 * t24 - s4 * t25;
-  const S t27 = S(p.m2) * t21 + t26;
-  const S t28 = S(0.1375) * (qd[0] + qd[1]) * S(p.m2) + S(p.m2) * t23;
-  const S t29 = S(p.m3) * t23 + c4 * t25 + s4 * t24;
-  const S t30 = t28 + t29;
-  const S t31 = S(0.325) * c2 * qd[0];
-  const S t32 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
-  const S t33 = (c4 * t31 + s4 * t32) * S(p.m4);
-  const S t34 = (c4 * t32 - s4 * t31) * S(p.m4);
-  const S t35 = S(p.m3) * t31 + c4 * t33 - s4 * t34;
-  const S t36 = S(p.m2) * t31 + t35;
-  const S t37 = S(p.m3) * t32 + c4 * t34 + s4 * t33;
-  const S t38 = S(p.m2) * t32 + t37;
-  const S t39 = c2 * t27 + s2 * t30 + s2 * t36 - c2 * t38;
-  const S t40 = c2 * t30 + c2 * t36 + s2 * t38 - s2 * t27;
-  const S t41 = S(0.1375) * S(p.m2) * t32 + S(0.275) * (c2 * t30 - s2 * t27) * s2 + S(0.275) * c2 * t39 - S(0.275) * (c2 * t27 + s2 * t30) * c2 - S(0.275) * s2 * t40;
-  const S t42 = S(0.325) * t39 + t41;
-  const S t43 = -S(0.275) * S(p.m4) * c4;
-  const S t44 = -S(0.275) * S(p.m4) * s4;
-  const S t45 = c4 * t44 - s4 * t43;
-  const S t46 = c4 * t43 + s4 * t44 - S(0.275) * S(p.m3);
-  const S t47 = t46 - S(0.1375) * S(p.m2);
-  const S t48 = S(0.275) * S(p.m4) * qd[3] * s4;
-  const S t49 = -S(0.275) * S(p.m4) * c4 * qd[3];
-  const S t50 = c4 * t49 - c4 * qd[3] * t43 - qd[3] * s4 * t44 - s4 * t48;
-  const S t51 = c4 * qd[3] * t44 + c4 * t48 + s4 * t49 - qd[3] * s4 * t43;
-  const S t52 = c2 * qd[1] * t45 + qd[1] * s2 * t47 + s2 * t50 - c2 * t51;
-  const S t53 = c2 * qd[1] * t47 + c2 * t50 + s2 * t51 - qd[1] * s2 * t45;
-  const S t54 = S(0.275) * (c2 * t47 - s2 * t45) * qd[1] * s2 + S(0.275) * c2 * t52 - S(0.275) * (c2 * t45 + s2 * t47) * c2 * qd[1] - S(0.275) * s2 * t53;
-  const S t55 = S(0.325) * t52 + t54;
+  const S t0 = S(p.m2) + S(p.m3) + S(p.m4);
+  const S t1 = (S(0.1375) * S(p.m2) - S(0.275) * t0) * qd[1] * s2;
+  const S t2 = (S(0.075625) * S(p.m2) * c2 - S(0.15125) * c2 * t0) * qd[1] * s2 - (S(0.075625) * S(p.m2) * s2 - S(0.15125) * s2 * t0) * c2 * qd[1];
+  const S t3 = (S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * s2 - S(0.275) * c2 * qd[0] * s2;
+  const S t4 = -(S(0.275) * c2 * qd[0] + S(0.325) * qd[0]) * c2 - S(0.275) * qd[0] * s2 * s2;
+  const S t5 = t4 - S(0.275) * qd[1];
+  const S t6 = (c4 * t3 + s4 * t5) * S(p.m4);
+  const S t7 = (c4 * t5 - s4 * t3) * S(p.m4);
+  const S t8 = S(p.m3) * t3 + c4 * t6 - s4 * t7;
+  const S t9 = S(p.m2) * t3 + t8;
+  const S t10 = S(0.1375) * (qd[0] + qd[1]) * S(p.m2) + S(p.m2) * t5;
+  const S t11 = S(p.m3) * t5 + c4 * t7 + s4 * t6;
+  const S t12 = t10 + t11;
+  const S t13 = S(0.325) * c2 * qd[0];
+  const S t14 = (S(0.325) * qd[0] + S(0.55) * c2 * qd[0]) * s2 - S(0.55) * c2 * qd[0] * s2;
+  const S t15 = (c4 * t13 + s4 * t14) * S(p.m4);
+  const S t16 = (c4 * t14 - s4 * t13) * S(p.m4);
+  const S t17 = S(p.m3) * t13 + c4 * t15 - s4 * t16;
+  const S t18 = S(p.m2) * t13 + t17;
+  const S t19 = S(p.m3) * t14 + c4 * t16 + s4 * t15;
+  const S t20 = S(p.m2) * t14 + t19;
+  const S t21 = c2 * t9 + s2 * t12 + s2 * t18 - c2 * t20;
+  const S t22 = c2 * t12 + c2 * t18 + s2 * t20 - s2 * t9;
+  const S t23 = S(0.1375) * S(p.m2) * t14 + S(0.275) * (c2 * t12 - s2 * t9) * s2 + S(0.275) * c2 * t21 - S(0.275) * (c2 * t9 + s2 * t12) * c2 - S(0.275) * s2 * t22;
+  const S t24 = S(0.325) * t21 + t23;
+  const S t25 = S(0.1375) * S(p.m2) - S(0.275) * t0;
+  const S t26 = qd[1] * s2 * t25;
+  const S t27 = S(0.275) * c2 * t26 - S(0.275) * c2 * qd[1] * s2 * t25;
+  const S t28 = S(0.325) * t26 + t27;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.1625) * t18 + S(0.5) * t20;
-  C(0, 1) = S(0.5) * t42 + S(0.5) * t55;
-  C(1, 0) = S(0.5) * t55 - S(0.5) * t42;
-  C(1, 1) = -S(0.1375) * t51;
+  C(0, 0) = S(0.325) * t1 + S(0.5) * t2;
+  C(0, 1) = S(0.5) * t24 + S(0.5) * t28;
+  C(1, 0) = S(0.5) * t28 - S(0.5) * t24;
   return C;
 }
 

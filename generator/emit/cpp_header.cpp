@@ -131,13 +131,7 @@ std::string singular_text(const model::Model& model, const std::vector<int>& joi
   return fmt::format("{} ({} {} no mass)", names, massless, n_massless > 1 ? "have" : "has");
 }
 
-struct RoutineSpec {
-  std::string doc;                  // one line
-  std::string result;               // the C++ return type
-  std::vector<std::string> inputs;  // "q", "qd", "qdd", "tau", "F_tip"
-  bool params = true;               // takes `const Params& p = {}` last
-  bool per_frame = false;           // templated on the tip frame: name<Frame>(...), one function for all
-};
+using RoutineSpec = RoutineSignature;
 
 const std::map<std::string, RoutineSpec>& specs() {
   static const std::map<std::string, RoutineSpec> s{
@@ -332,6 +326,12 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 
 }  // namespace
 
+const RoutineSignature& routine_signature(const std::string& name) {
+  const auto it = specs().find(name);
+  if (it == specs().end()) throw std::logic_error("routine_signature: no routine " + name);
+  return it->second;
+}
+
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
   const auto n = static_cast<unsigned>(model.nv());
   const int ov = model.nv() - model.dof();
@@ -424,8 +424,9 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   if (eq.has_coriolis_matrix) {
     // C twice: the Christoffel sum as 1/2 d c/d qd (Lagrange's c), and, the same matrix, from
     // C + C^T = Mdot and C - C^T = N - N^T with N = d (M qd)/d q: C = (Mdot + N - N^T) / 2, Mdot
-    // one time derivative of Newton-Euler's M and M qd Newton-Euler's tau at qd = 0, qdd = qd
-    // less g (the momentum, O(n)), so O(n^2) operations for both.
+    // one time derivative of the composite-rigid-body M and M qd Newton-Euler's tau at qd = 0,
+    // qdd = qd less g (the momentum, O(n)), so O(n^2) operations for both (the UR5's 2084
+    // against 3590 for the first, chain12's 12322 against 20869).
     GiNaC::exmap momentum_at;
     for (unsigned k = 0; k < n; ++k) momentum_at[eq.qd[k]] = 0, momentum_at[eq.qdd[k]] = eq.qd[k];
     std::vector<ex> tau_at;
@@ -438,7 +439,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       for (unsigned k = 0; k < n; ++k) N(r, k) = dag.diff(momentum[r], eq.q[k]);
     for (unsigned r = 0; r < n; ++r)
       for (unsigned k = 0; k < n; ++k)
-        C(r, k) = dag.node((dag.time_derivative(M_ne(r, k)) + N(r, k) - N(k, r)) / 2);
+        C(r, k) = dag.node((dag.time_derivative(M_crb(r, k)) + N(r, k) - N(k, r)) / 2);
     add("coriolis_matrix", {{ir::matrix_output("C", eq.C), "1/2 d c/d qd"}, {ir::matrix_output("C", C), "(Mdot + N - N^T)/2, N = d (M qd)/d q"}});
   }
   add("gravity_vector", schedules({ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}));
