@@ -21,6 +21,7 @@
 #include "description/yaml_writer.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/derivation.hpp"
+#include "emit/languages.hpp"
 #include "emit/print.hpp"
 #include "error.hpp"
 #include "info.hpp"
@@ -184,6 +185,9 @@ int run(int argc, char** argv) {
   generate->add_flag("--regressor", regressor,
                      "also the dynamic regressor, the base regressor and the standard and base parameters (identification)");
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
+  std::string lang = "cpp";
+  generate->add_option("--lang", lang,
+                       "cpp (NAME.hpp, default), c (NAME.h: C99, plain arrays) or python (NAME.py: NumPy), from the same routines");
   generate->add_option("--tip", tip, tip_help);
 
   eomgen::cli::IdentifyArguments identify_arguments;
@@ -250,6 +254,8 @@ int run(int argc, char** argv) {
     if (!name.empty() && eomgen::description::is_cpp_keyword(name))
       throw eomgen::UsageError("--name", "'" + name + "' is a C++ keyword");
     eomgen::cli::check_output_directory(output);
+    if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && (regressor || stats))
+      throw eomgen::UsageError(regressor ? "--regressor" : "--stats", "applies to the C++ header only (--lang cpp)");
   }
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
@@ -282,6 +288,14 @@ int run(int argc, char** argv) {
     if (regressor) header_options.arguments.push_back("--regressor");
     Progress progress("eomgen generate", quiet);
     header_options.progress = progress.callback();
+    if (const auto language = eomgen::emit::parse_language(lang); language != eomgen::emit::Language::cpp) {
+      if (lang != "cpp") header_options.arguments.insert(header_options.arguments.end(), {"--lang", lang});
+      const eomgen::emit::LanguageFile file = eomgen::emit::generate_language(model, header_options, language);
+      progress.clear();
+      eomgen::cli::create_output_directory(output);
+      eomgen::cli::write_atomically((std::filesystem::path(output) / file.name).string(), file.text);
+      return 0;
+    }
     const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);
     progress.clear();
     for (const std::string& warning : header.warnings) std::cerr << "eomgen: warning: " << robot << ": " << warning << "\n";

@@ -175,9 +175,9 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
   }
   if (is_a<GiNaC::function>(e)) {
     std::string name = ex_to<GiNaC::function>(e).get_name();
-    if (name == "csgn") name = "detail::sign";
-    else if (name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
+    if (name != "csgn" && name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
       throw EmitError("generate", "the function " + name + " cannot be emitted as C++");
+    if (const auto it = functions_.find(name); it != functions_.end()) name = it->second;
     std::string args;
     for (std::size_t k = 0; k < e.nops(); ++k) args += (k ? ", " : "") + print(e.op(k));
     return name + "(" + args + ")";

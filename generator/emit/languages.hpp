@@ -1,0 +1,29 @@
+// `eomgen generate --lang c|python`: the header's functions in C99 and in Python with NumPy, from
+// the same routines (ir/routine.hpp) as the C++ header, each a thin back-end that spells the
+// inputs, the numbers and the functions its way: straight-line code, the same names, the banner
+// (source, sha256, conventions, operation counts).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "emit/cpp_header.hpp"
+#include "model/model.hpp"
+
+namespace eomgen::emit {
+
+enum class Language { cpp, c, python };
+
+/// "cpp", "c" or "python"; throws UsageError (--lang) for anything else.
+Language parse_language(const std::string& text);
+
+/// The files of a robot in `language` (not cpp: generate_header): NAME.h (C99, plain arrays, one
+/// static inline function per routine, NAME_ prefixed) or NAME.py (a module of functions of NumPy
+/// arrays). `options` as for generate_header; its regressor is not offered here.
+struct LanguageFile {
+  std::string name;  // the file name, NAME.h or NAME.py
+  std::string text;
+};
+LanguageFile generate_language(const model::Model& model, const HeaderOptions& options, Language language);
+
+}  // namespace eomgen::emit
