@@ -292,6 +292,7 @@ int run(int argc, char** argv) {
       if (lang != "cpp") header_options.arguments.insert(header_options.arguments.end(), {"--lang", lang});
       const eomgen::emit::LanguageFile file = eomgen::emit::generate_language(model, header_options, language);
       progress.clear();
+      for (const std::string& warning : file.warnings) std::cerr << "eomgen: warning: " << robot << ": " << warning << "\n";
       eomgen::cli::create_output_directory(output);
       eomgen::cli::write_atomically((std::filesystem::path(output) / file.name).string(), file.text);
       return 0;

@@ -38,13 +38,18 @@ struct Prepared {
   std::vector<GiNaC::symbol> tau_in;
   std::vector<ir::Routine> routines;
   std::vector<Function> functions;
+  std::vector<std::string> warnings;
 };
 
 Prepared prepare(const model::Model& model) {
   if (model.dof() == 0) throw EmitError("generate: " + model.name, "expected at least one moving joint, found none");
-  Prepared out{symbolic::derive_structured(model), {}, {}, {}};
+  Prepared out{symbolic::derive_structured(model), {}, {}, {}, {}};
   const std::optional<Singularity> singular = find_singularity(model, out.eq);
   const bool structural = singular && singular->every_parameter;
+  if (singular)
+    out.warnings.push_back(structural ? fmt::format("M is singular in {} for any parameter values: forward_dynamics is not defined", singular->text)
+                                      : fmt::format("M is singular at the default parameters in {}: forward_dynamics gives inf or nan there",
+                                                    singular->text));
   out.routines = header_routines(model, out.eq, out.tau_in, {}, !structural);
   std::map<std::string, std::size_t> at;
   for (const ir::Routine& r : out.routines) {
@@ -324,8 +329,8 @@ LanguageFile generate_language(const model::Model& model, const HeaderOptions& o
   const std::string name = options.name.empty() ? model.name : options.name;
   if (options.regressor) throw UsageError("--regressor", "applies to the C++ header only (--lang cpp)");
   const Prepared p = prepare(model);
-  if (language == Language::python) return {name + ".py", python_module(model, options, name, p)};
-  if (language == Language::c) return {name + ".h", c_header(model, options, name, p)};
+  if (language == Language::python) return {name + ".py", python_module(model, options, name, p), p.warnings};
+  if (language == Language::c) return {name + ".h", c_header(model, options, name, p), p.warnings};
   throw std::logic_error("generate_language: the C++ header is generate_header's");
 }
 

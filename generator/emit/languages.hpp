@@ -23,6 +23,8 @@ Language parse_language(const std::string& text);
 struct LanguageFile {
   std::string name;  // the file name, NAME.h or NAME.py
   std::string text;
+  /// What the user should know (a singular M), one line each, as Header::warnings.
+  std::vector<std::string> warnings;
 };
 LanguageFile generate_language(const model::Model& model, const HeaderOptions& options, Language language);
 

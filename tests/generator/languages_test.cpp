@@ -203,5 +203,11 @@ TEST_CASE("cli: generate --lang writes NAME.py or NAME.h, and refuses another la
   CHECK(eomgen::testing::read_text(err) == "eomgen: --lang: expected cpp, c or python, found 'matlab'\n");
   CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang c --regressor -o '" + dir + "' 2>'" + err + "'") == 2);
   CHECK(eomgen::testing::read_text(err) == "eomgen: --regressor: applies to the C++ header only (--lang cpp)\n");
+  // A singular M is said, as for the C++ header, and the functions it leaves undefined say why.
+  const std::string singular = std::string(EOMGEN_SOURCE_DIR) + "/tests/data/singular/planar_2r_massless_link2.yaml";
+  REQUIRE(eomgen::testing::run(cli + " generate '" + singular + "' --lang python -o '" + dir + "' 2>'" + err + "'") == 0);
+  CHECK(eomgen::testing::contains(eomgen::testing::read_text(err), "warning: " + singular + ": M is singular in joint joint2"));
+  CHECK(eomgen::testing::contains(eomgen::testing::read_text(dir + "/planar_2r_massless_link2.py"),
+                                  "    raise NotImplementedError(\"forward_dynamics: M is singular in joint joint2"));
 }
 #endif
