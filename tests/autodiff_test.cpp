@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "support/autodiff_model.hpp"
 #include "support/checks.hpp"
 #include "support/robots.hpp"
 
@@ -16,24 +17,6 @@ constexpr int max_dof = 7;
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, max_dof, 1>>;
 
 namespace {
-Transform<AD> cast(const Transform<double>& T) { return {T.R.cast<AD>(), T.p.cast<AD>()}; }
-SpatialInertia<AD> cast(const SpatialInertia<double>& G) { return {AD(G.m), G.h.cast<AD>(), G.I.cast<AD>()}; }
-
-Model<AD> cast(const Model<double>& m) {
-  std::vector<Transform<AD>> M;
-  std::vector<Vec6<AD>> A;
-  std::vector<SpatialInertia<AD>> G;
-  std::vector<Tip<AD>> tips;
-  for (int i = 0; i < m.joints(); ++i) {
-    M.push_back(cast(m.M[i]));
-    A.push_back(m.A[i].cast<AD>());
-    G.push_back(cast(m.G[i]));
-  }
-  for (const Tip<double>& t : m.tips) tips.push_back({t.name, t.body, cast(t.M)});
-  Model<AD> out = make_tree_model<AD>(m.parent, M, A, G, tips, m.gravity.cast<AD>(), m.armature.cast<AD>());
-  return m.floating ? with_floating_base(out, cast(m.G_base)) : out;
-}
-
 /// A free rigid body: nq = 7, nv = 6.
 Model<double> free_body() {
   std::mt19937 rng(3);
@@ -48,7 +31,7 @@ TEST_CASE("d tau / d q and d M / d q by autodiff equal central differences") {
   for (const auto& model : {ur5(), random_chain(7, 5), two_arm(), free_body()}) {
     CAPTURE(model.name);
     const int n = model.nv(), nq = model.nq();
-    const Model<AD> model_ad = cast(model);
+    const Model<AD> model_ad = cast_model<AD>(model);
     Data<AD> data_ad(model_ad);
     Data<double> data(model);
     std::mt19937 rng(9);

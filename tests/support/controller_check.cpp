@@ -5,15 +5,18 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <unsupported/Eigen/AutoDiff>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 
 #include "description/load.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
+#include "support/autodiff_model.hpp"
 #include "support/checks.hpp"
 #include "support/header_check_detail.hpp"
 
@@ -75,12 +78,24 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
     return std::pair{dq, dqd};
   };
 
+  // The runtime at an autodiff scalar, for a fixed base of at most max_ad_joints joints (q and qd
+  // seeded together; a floating base's quaternion is not its tangent space, which the differences
+  // above take).
+  constexpr int max_ad_joints = 16;
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 2 * max_ad_joints, 1>>;
+  std::optional<Model<AD>> model_ad;
+  std::optional<Data<AD>> data_ad;
+  if (!facts.floating_base && N <= max_ad_joints) {
+    model_ad = cast_model<AD>(rt);
+    data_ad.emplace(*model_ad);
+  }
+  int autodiff_states = 0;
   std::mt19937 rng(2028);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
   const char* names[] = {"nonlinear_effects", "dynamics_terms",   "dtau_dq",         "dtau_dqd",      "dqdd_dq",
                          "dqdd_dqd",          "dqdd_dtau",        "tip_pose",        "body_jacobian", "J_b^T F",
                          "space_jacobian",    "J_s = Ad_T J_b",   "J_b qd (d/dt T)", "Jdot_b qd",     "float tau",
-                         "dqdd_dtau (aba)"};
+                         "dqdd_dtau (aba)",   "dtau (autodiff rnea)"};
   constexpr int count = sizeof(names) / sizeof(names[0]);
   double worst[count] = {};
   const auto at = [&](int i, double e) { worst[i] = std::max(worst[i], e); };
@@ -105,6 +120,18 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
     const auto [tq, tqd] = differences(q, qd, qdd);
     at(2, relative(dtau_dq, tq));
     at(3, relative(dtau_dqd, tqd));
+    // And against the runtime's rnea at an autodiff scalar (exact), on every 20th state.
+    if (model_ad && s % 20 == 0) {
+      VectorX<AD> q_ad(N), qd_ad(N);
+      for (int k = 0; k < N; ++k) q_ad[k] = AD(q[k], AD::DerType::Unit(k)), qd_ad[k] = AD(qd[k], AD::DerType::Unit(N + k));
+      const VectorX<AD> tau_ad = rnea(*model_ad, *data_ad, q_ad, qd_ad, qdd.cast<AD>());
+      Mat ad_q(N, N), ad_qd(N, N);
+      for (int r = 0; r < N; ++r)
+        for (int k = 0; k < N; ++k) ad_q(r, k) = tau_ad[r].derivatives()[k], ad_qd(r, k) = tau_ad[r].derivatives()[N + k];
+      ad_qd.diagonal() += viscous;
+      at(16, std::max(relative(dtau_dq, ad_q), relative(dtau_dqd, ad_qd)));
+      ++autodiff_states;
+    }
     if (facts.has_forward_dynamics && !facts.mass_matrix_singular) {
       // d qdd/d x = -M^-1 d tau/d x at qdd = aba(q, qd, tau), with rnea's differences there: aba's
       // own central differences divide the rounding of qdd, large where M is ill-conditioned
@@ -146,14 +173,16 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
       at(13, relative(tip.body_jacobian_dot_times_qd(q, qd), Jdot_qd));
     }
   }
-  const double tolerance[count] = {1e-10, 1e-12, 1e-6, 1e-6, 1e-6, 1e-6, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-6, 1e-6, 1e-3, 1e-6};
+  const double tolerance[count] = {1e-10, 1e-12, 1e-6, 1e-6, 1e-6, 1e-6, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-6, 1e-6, 1e-3, 1e-6, 1e-10};
+  CHECK(autodiff_states == (model_ad ? 50 : 0));
   for (int i = 0; i < count; ++i) {
     const std::string quantity = names[i];
     CAPTURE(quantity);
     CHECK(worst[i] < tolerance[i]);
   }
   MESSAGE("worst relative errors: dtau_dq " << worst[2] << ", dtau_dqd " << worst[3] << ", dqdd_dq " << worst[4] << ", dqdd_dqd "
-                                             << worst[5] << ", dqdd_dtau " << worst[6] << ", Jdot_b qd " << worst[13]);
+                                             << worst[5] << ", dqdd_dtau " << worst[6] << ", Jdot_b qd " << worst[13]
+                                             << ", dtau against autodiff rnea " << worst[16]);
 
   // The limits as the description gives them, infinite where it does not.
   const double infinity = std::numeric_limits<double>::infinity();
