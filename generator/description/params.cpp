@@ -53,14 +53,6 @@ void substitute(model::Model& m, const GiNaC::exmap& values) {
   substitute(m.base, values);
 }
 
-/// A link's name as the start of a C identifier: other characters as '_'.
-std::string identifier_of(const std::string& name) {
-  std::string out;
-  for (const char ch : name) out += std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' ? ch : '_';
-  if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out.insert(out.begin(), '_');
-  return out;
-}
-
 /// `text` for LaTeX's \mathrm: underscores escaped.
 std::string latex_text(const std::string& text) {
   std::string out;
@@ -193,7 +185,7 @@ void apply_params(model::Model& m, const std::string& spec) {
         throw DescriptionError({m.source}, "--param", what);
       }
       model::Body& body = joint->link;
-      const std::string id = identifier_of(owner), latex = latex_text(owner);
+      const std::string id = identifier_from(owner, "link"), latex = latex_text(owner);
       if (field == "mass") body.mass = params.add(name, id + "_mass", "m_{" + latex + "}", body.mass, "kg", "the mass of " + owner);
       if (field == "com")
         body.com = params.add_vec3(name, id + "_com", "c_{" + latex + ",", body.com, "m", "the centre of mass of " + owner + ", in its joint frame");

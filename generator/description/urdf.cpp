@@ -487,13 +487,7 @@ model::Body to_body(const NumericBody& b) {
 
 /// The robot's name as a C++ identifier (the namespace of generated code).
 std::string identifier_for(const std::string& name) {
-  std::string out;
-  for (const char ch : name) {
-    const auto u = static_cast<unsigned char>(ch);
-    out += (std::isalnum(u) || ch == '_') && u < 128 ? ch : '_';
-  }
-  if (out.empty()) out = "robot";
-  if (std::isdigit(static_cast<unsigned char>(out[0]))) out = "robot_" + out;
+  std::string out = identifier_from(name, "robot");
   if (is_cpp_keyword(out)) out += "_robot";
   return out;
 }

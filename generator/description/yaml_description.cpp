@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
+#include <cctype>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -32,6 +33,17 @@ bool is_cpp_keyword(const std::string& name) {
       "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
       "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
   return keywords.count(name) > 0;
+}
+
+std::string identifier_from(const std::string& name, const std::string& prefix) {
+  std::string out;
+  for (const char ch : name) {
+    const auto u = static_cast<unsigned char>(ch);
+    out += (std::isalnum(u) || ch == '_') && u < 128 ? ch : '_';
+  }
+  if (out.empty()) return prefix;
+  if (std::isdigit(static_cast<unsigned char>(out[0]))) out = prefix + "_" + out;
+  return out;
 }
 
 bool is_identifier(const std::string& name) {

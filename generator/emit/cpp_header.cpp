@@ -121,9 +121,8 @@ std::string singular_text(const model::Model& model, const std::vector<int>& joi
   std::string names = joints.size() > 1 ? "joints " : "joint ";
   for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name;
   for (const int j : model.subtree(joints.front()))
-    if (model::evaluate(model.joints[j].link.mass, model.defaults()) == 0 &&
-        std::all_of(model.joints[j].attached.begin(), model.joints[j].attached.end(),
-                    [&](const model::Body& b) { return model::evaluate(b.mass, model.defaults()) == 0; }))
+    if (const auto bodies = model.joints[j].bodies();
+        std::all_of(bodies.begin(), bodies.end(), [&](const model::Body& b) { return model::evaluate(b.mass, model.defaults()) == 0; }))
       massless += (n_massless++ ? ", " : "") + model.joints[j].link_name;
   if (n_massless == 0)
     return fmt::format("{} (the links {} moves have no inertia about {} axis)", names, joints.size() > 1 ? "they" : "it",
@@ -131,10 +130,8 @@ std::string singular_text(const model::Model& model, const std::vector<int>& joi
   return fmt::format("{} ({} {} no mass)", names, massless, n_massless > 1 ? "have" : "has");
 }
 
-using RoutineSpec = RoutineSignature;
-
-const std::map<std::string, RoutineSpec>& specs() {
-  static const std::map<std::string, RoutineSpec> s{
+const std::map<std::string, RoutineSignature>& specs() {
+  static const std::map<std::string, RoutineSignature> s{
       {"mass_matrix", {"M(q): the mass matrix, symmetric positive definite.", "Matrix<S>", {"q"}}},
       {"coriolis_vector", {"c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.", "Vector<S>", {"q", "qd"}}},
       {"coriolis_matrix", {"C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd).", "Matrix<S>", {"q", "qd"}}},
@@ -185,7 +182,7 @@ Input input_kind(const std::string& in) {
 /// template <class Q, class Qd, class S = typename Q::Scalar> Vector<S> name(const
 /// Eigen::MatrixBase<Q>& q, ...): any Eigen expression of the right size (a VectorXd, a Map, a
 /// segment), S its scalar; `definition`'s parameters are the arguments the prologue copies.
-std::string signature(const std::string& name, const RoutineSpec& spec, bool definition) {
+std::string signature(const std::string& name, const RoutineSignature& spec, bool definition) {
   std::string parameters = spec.per_frame ? (definition ? "int Frame, " : "int Frame = 0, ") : "";
   std::string args;
   for (const std::string& in : spec.inputs) {
@@ -205,7 +202,7 @@ std::string signature(const std::string& name, const RoutineSpec& spec, bool def
 
 /// A definition's first lines: each input's size checked where it is known at compile time, and
 /// the input evaluated once into the fixed-size vector that the code indexes.
-std::string prologue(const std::string& name, const RoutineSpec& spec) {
+std::string prologue(const std::string& name, const RoutineSignature& spec) {
   std::string out;
   for (const std::string& in : spec.inputs) {
     const Input kind = input_kind(in);
@@ -230,11 +227,11 @@ std::string indented(const std::string& text) {
   return out;
 }
 
-std::string statements(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer);
+std::string statements(const ir::Routine& r, const RoutineSignature& spec, const CppPrinter& printer);
 
 /// The routine's code, after `using std::cos;` (and sin, sqrt, abs) where it calls them, so that a
 /// float or autodiff argument finds its overload and not the C library's double one.
-std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer) {
+std::string body(const ir::Routine& r, const RoutineSignature& spec, const CppPrinter& printer) {
   const std::string code = statements(r, spec, printer);
   const auto calls = [&](const char* f) {
     for (std::size_t at = code.find(f); at != std::string::npos; at = code.find(f, at + 1))
@@ -248,7 +245,7 @@ std::string body(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter
   return out + code;
 }
 
-std::string statements(const ir::Routine& r, const RoutineSpec& spec, const CppPrinter& printer) {
+std::string statements(const ir::Routine& r, const RoutineSignature& spec, const CppPrinter& printer) {
   std::string out;
   // No inf or nan in a header: each entry is checked, named by function and entry.
   const auto print = [&](const ex& e, const std::string& entry) {
@@ -325,6 +322,13 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 }
 
 }  // namespace
+
+std::string undefined_reason(const std::string& function, const std::optional<Singularity>& singular) {
+  if (function == "coriolis_matrix")
+    return "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c";
+  return fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
+                     singular ? singular->text : "a joint whose pivot in its LDL^T is zero");
+}
 
 const RoutineSignature& routine_signature(const std::string& name) {
   const auto it = specs().find(name);
@@ -588,14 +592,13 @@ std::string shell_word(const std::string& s) {
   return out + "'";
 }
 
-/// The banner's "regenerate with" command: every option that changes the header, -o left as DIR.
+}  // namespace
+
 std::string regenerate_command(const HeaderOptions& options, const std::string& name) {
   std::string command = "eomgen generate " + shell_word(options.source);
   for (const std::string& a : options.arguments) command += " " + shell_word(a);
   return command + " --name " + name + " -o DIR";
 }
-
-}  // namespace
 
 namespace {
 
@@ -626,9 +629,9 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   matrix Yb(nv, B);
   for (unsigned k = 0; k < B; ++k)
     for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(base.independent[k]));
-  const RoutineSpec regressor{"Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.",
+  const RoutineSignature regressor{"Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.",
                               "Eigen::Matrix<S, dof, num_parameters>", {"q", "qd", "qdd"}, false};
-  const RoutineSpec base_regressor{"Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.",
+  const RoutineSignature base_regressor{"Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.",
                                    "Eigen::Matrix<S, dof, num_base_parameters>", {"q", "qd", "qdd"}, false};
   for (const auto& [name, spec, Y] : {std::tuple{"regressor", &regressor, &reg.Y}, std::tuple{"base_regressor", &base_regressor, &Yb}}) {
     const ir::Routine r = ir::make_routine(reg.dag, name, {ir::matrix_output("Y", *Y)});
@@ -731,7 +734,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   // In the place of a function the model does not define: a declaration whose use fails to
   // compile, saying why.
   const auto not_defined = [&](const std::string& name, const std::string& reason, const std::string& in_short) {
-    const RoutineSpec& missing = specs().at(name);
+    const RoutineSignature& missing = specs().at(name);
     declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
                                 signature(name, missing, false));
     definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"{}: {}\");\n  return {{}};\n}}\n\n",
@@ -742,7 +745,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   std::vector<std::string> per_frame_order;
   std::map<std::string, std::vector<const ir::Routine*>> per_frame;
   for (const auto& r : routines) {
-    const RoutineSpec& spec = specs().at(r.name);
+    const RoutineSignature& spec = specs().at(r.name);
     const ir::OpCount ops = r.ops();
     if (spec.per_frame) {
       if (per_frame[r.name].empty()) per_frame_order.push_back(r.name);
@@ -764,21 +767,16 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
     definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, printer));
     op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
-    const std::string singular_reason =
-        has_forward_dynamics ? ""
-                             : fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
-                                           singular->text);
-    if (r.name == "inverse_dynamics" && !has_forward_dynamics) not_defined("forward_dynamics", singular_reason, "M is singular");
+    if (r.name == "inverse_dynamics" && !has_forward_dynamics)
+      not_defined("forward_dynamics", undefined_reason("forward_dynamics", singular), "M is singular");
     if (r.name == "inverse_dynamics_derivatives" && !has_forward_dynamics)
-      not_defined("forward_dynamics_derivatives", singular_reason, "M is singular");
+      not_defined("forward_dynamics_derivatives", undefined_reason("forward_dynamics_derivatives", singular), "M is singular");
     if (r.name == "coriolis_vector" && !eq.has_coriolis_matrix)
-      not_defined("coriolis_matrix",
-                  "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c",
-                  "a floating base");
+      not_defined("coriolis_matrix", undefined_reason("coriolis_matrix", singular), "a floating base");
   }
   for (const std::string& name : per_frame_order) {
     const std::vector<const ir::Routine*>& frames = per_frame.at(name);
-    const RoutineSpec& spec = specs().at(name);
+    const RoutineSignature& spec = specs().at(name);
     std::string counts;
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const std::string entry = k == 0 ? name : fmt::format("{}<{}>", name, k);

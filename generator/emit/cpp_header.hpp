@@ -61,6 +61,14 @@ struct RoutineSignature {
 /// The signature of the header's routine `name` (mass_matrix, ..., body_jacobian_dot_times_qd).
 const RoutineSignature& routine_signature(const std::string& name);
 
+/// Why the header does not define `function` (forward_dynamics and its derivatives where M is
+/// singular for any Params, coriolis_matrix on a floating base), as every emitter says it.
+std::string undefined_reason(const std::string& function, const std::optional<Singularity>& singular);
+
+/// The banner's "regenerate with" command: every option that changes the output (`arguments`),
+/// each quoted for the shell where it must be, -o left as DIR.
+std::string regenerate_command(const HeaderOptions& options, const std::string& name);
+
 /// Checked numerically: M(q) at a few seeded random q, a pivot below 1e-12 of M's largest
 /// diagonal entry at every one of them.
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq);

@@ -121,8 +121,8 @@ std::vector<GiNaC::symbol> mass_symbols(const model::Model& model) {
   std::vector<GiNaC::symbol> out;
   for (const auto& p : model.parameters)
     for (const auto& j : model.joints)
-      if (std::any_of(j.attached.begin(), j.attached.end(), [&](const model::Body& b) { return b.mass.has(p.symbol); }) ||
-          j.link.mass.has(p.symbol)) {
+      if (const auto bodies = j.bodies();
+          std::any_of(bodies.begin(), bodies.end(), [&](const model::Body& b) { return b.mass.has(p.symbol); })) {
         out.push_back(p.symbol);
         break;
       }

@@ -9,23 +9,16 @@ Transform<double> evaluate_pose(const Pose& pose, const GiNaC::exmap& values) {
   return {evaluate_mat3(pose.R, values), evaluate_vec3(pose.p, values)};
 }
 
-/// A link's bodies as one (its payload merged): the total mass, the mass-weighted centre, and the
-/// inertias moved there (Steiner's theorem).
+/// A link's bodies as one (its payload merged): their spatial inertias summed about the frame's
+/// origin, then stated about the total centre of mass.
 void combine_bodies(const Joint& j, const GiNaC::exmap& values, JointFrame<double>& f) {
-  f.mass = 0;
-  f.com.setZero();
-  for (const Body& b : j.bodies()) {
-    const double m = evaluate(b.mass, values);
-    f.mass += m;
-    f.com += m * evaluate_vec3(b.com, values);
-  }
-  f.com = f.mass != 0 ? Eigen::Vector3d(f.com / f.mass) : evaluate_vec3(j.link.com, values);
-  f.inertia.setZero();
-  for (const Body& b : j.bodies()) {
-    const Eigen::Vector3d d = evaluate_vec3(b.com, values) - f.com;
-    f.inertia += evaluate_mat3(b.inertia, values) +
-                 evaluate(b.mass, values) * (d.dot(d) * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
+  SpatialInertia<double> sum;
+  for (const Body& b : j.bodies())
+    sum += SpatialInertia<double>::from_com(evaluate(b.mass, values), evaluate_vec3(b.com, values), evaluate_mat3(b.inertia, values));
+  f.mass = sum.m;
+  f.com = sum.m != 0 ? sum.com() : evaluate_vec3(j.link.com, values);
+  const Eigen::Matrix3d C = eomgen::skew<double>(f.com);
+  f.inertia = sum.I + sum.m * C * C;  // I_c = I_o + m [c]^T [c]
 }
 }  // namespace
 
