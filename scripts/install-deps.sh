@@ -9,8 +9,8 @@ for purpose in "$@"; do
   case "$purpose" in
     build) ;;
     # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes (the sanitized test build, fuzz.sh)
-    # python3-numpy: the tests run the Python that `generate --lang python` writes
-    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base jq python3-numpy) ;;
+    # python3-numpy, octave: the tests run the Python and the MATLAB code that `generate --lang` writes
+    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base jq python3-numpy octave) ;;
     bench) packages+=(libbenchmark-dev clang) ;;
     *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
   esac

@@ -187,7 +187,8 @@ int run(int argc, char** argv) {
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   std::string lang = "cpp";
   generate->add_option("--lang", lang,
-                       "cpp (NAME.hpp, default), c (NAME.h: C99, plain arrays) or python (NAME.py: NumPy), from the same routines");
+                       "cpp (NAME.hpp, default), c (NAME.h: C99, plain arrays), python (NAME.py: NumPy) or matlab (NAME.m: "
+                       "MATLAB / GNU Octave), from the same routines");
   generate->add_option("--tip", tip, tip_help);
 
   eomgen::cli::IdentifyArguments identify_arguments;

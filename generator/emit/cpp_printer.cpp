@@ -171,7 +171,8 @@ std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
       return negative ? "-" + out : out;
     }
     if (exponent.is_equal(GiNaC::numeric(1, 2))) return "sqrt(" + print(base) + ")";
-    return "pow(" + print(base) + ", " + print(exponent) + ")";
+    const auto it = functions_.find("pow");
+    return (it == functions_.end() ? std::string("pow") : it->second) + "(" + print(base) + ", " + print(exponent) + ")";
   }
   if (is_a<GiNaC::function>(e)) {
     std::string name = ex_to<GiNaC::function>(e).get_name();

@@ -1,7 +1,7 @@
 // C++ text of the IR's expressions, for the emitted headers: every symbol spelled as the caller
 // says (q[0], p.m1, t17), numbers as double literals, integer powers as products, sums and
-// products in an order fixed by their text (never by GiNaC's hash order). The same text is C99's
-// and Python's with the functions renamed (emit/languages.hpp).
+// products in an order fixed by their text (never by GiNaC's hash order). The same text is C99's,
+// Python's and MATLAB's with the functions renamed (emit/languages.hpp).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -24,8 +24,9 @@ class CppPrinter {
   std::string print(const GiNaC::ex& e) const;
   void spell(const GiNaC::ex& symbol, std::string text) { spellings_[symbol] = std::move(text); }
   void set_scalar(std::string scalar) { scalar_ = std::move(scalar); }
-  /// `function` (GiNaC's name: csgn, sin, cos, sqrt, abs) written as `text` (C's fabs, NumPy's
-  /// sign); csgn is detail::sign, the header's, unless renamed.
+  /// `function` (GiNaC's name: csgn, sin, cos, sqrt, abs, or pow for a power that is not an
+  /// integer or 1/2) written as `text` (C's fabs, NumPy's sign, MATLAB's power); csgn is
+  /// detail::sign, the header's, unless renamed.
   void rename_function(const std::string& function, std::string text) { functions_[function] = std::move(text); }
 
  private:

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -17,7 +18,8 @@ Language parse_language(const std::string& text) {
   if (text == "cpp") return Language::cpp;
   if (text == "c") return Language::c;
   if (text == "python") return Language::python;
-  throw UsageError("--lang", "expected cpp, c or python, found '" + text + "'");
+  if (text == "matlab") return Language::matlab;
+  throw UsageError("--lang", "expected cpp, c, python or matlab, found '" + text + "'");
 }
 
 namespace {
@@ -97,10 +99,15 @@ std::map<ex, std::string, GiNaC::ex_is_less> spellings(const model::Model& model
   return s;
 }
 
+/// How a language indexes: C's and Python's q[0], MATLAB's q(1).
+enum class Indexing { zero_based, one_based };
+
 /// The banner's lines (without comment markers): what the file is, from where, how to
-/// regenerate it, the conventions, the joints and frames, each function's operations.
+/// regenerate it, the conventions, the joints and frames (as the language indexes them), each
+/// function's operations.
 std::vector<std::string> banner(const model::Model& model, const HeaderOptions& options, const std::string& name,
-                                const std::string& language, const Prepared& p, const std::string& indexing) {
+                                const std::string& language, const Prepared& p, Indexing indexing) {
+  const bool one = indexing == Indexing::one_based;
   std::vector<std::string> out;
   out.push_back(fmt::format("{}: the equations of motion of {}, in {}.", name, model.name, language));
   if (!model.description.empty()) out.push_back(model.description);
@@ -112,16 +119,17 @@ std::vector<std::string> banner(const model::Model& model, const HeaderOptions& 
                             model.has_friction() ? " + friction(qd)" : ""));
   if (model.floating_base)
     out.push_back("q = (base position in {0}, base unit quaternion x y z w, joints), qd = (base twist (omega, v) in {b}, joints).");
-  out.push_back(fmt::format("Joints ({}):", indexing));
-  const unsigned oq = static_cast<unsigned>(model.nq() - model.dof());
+  out.push_back(one ? "Joints (q(k), 1-based):" : "Joints (q[k], 0-based):");
+  const unsigned oq = static_cast<unsigned>(model.nq() - model.dof()) + (one ? 1 : 0);
   for (int k = 0; k < model.dof(); ++k) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(k)];
-    out.push_back(fmt::format("  q[{}] {} ({})", oq + static_cast<unsigned>(k), j.name,
+    out.push_back(fmt::format(one ? "  q({}) {} ({})" : "  q[{}] {} ({})", oq + static_cast<unsigned>(k), j.name,
                               j.type == model::JointType::revolute ? "revolute, rad" : "prismatic, m"));
   }
   out.push_back("Tip frames:");
   for (std::size_t k = 0; k < model.tips.size(); ++k)
-    out.push_back(fmt::format("  {} {}, fixed in {}", k, model.tips[k].name.empty() ? std::to_string(model.dof() + 1) : model.tips[k].name,
+    out.push_back(fmt::format("  {} {}, fixed in {}", k + (one ? 1 : 0),
+                              model.tips[k].name.empty() ? std::to_string(model.dof() + 1) : model.tips[k].name,
                               model.link_name(model.tips[k].link)));
   out.push_back("Operations per call:");
   for (const Function& f : p.functions)
@@ -173,7 +181,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
   CppPrinter printer(spellings(model, p, [](const char* v, std::size_t k) { return fmt::format("{}[{}]", v, k); }, "p."));
   printer.rename_function("csgn", "sign");
   std::string out = "\"\"\"";
-  for (const std::string& line : banner(model, options, name, "Python with NumPy", p, "q[k], 0-based")) out += line + "\n";
+  for (const std::string& line : banner(model, options, name, "Python with NumPy", p, Indexing::zero_based)) out += line + "\n";
   out += "\nEvery function takes NumPy arrays (or sequences) of the sizes nq and nv and returns floats or\n"
          "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n\"\"\"\n\n";
   out += "import numpy as np\nfrom numpy import cos, sign, sin, sqrt\n\n";
@@ -265,7 +273,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
   std::string upper;
   for (const char ch : name) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   std::string out = "/*\n";
-  for (const std::string& line : banner(model, options, name, "C99", p, "q[k], 0-based")) out += (line.empty() ? " *" : " * " + line) + "\n";
+  for (const std::string& line : banner(model, options, name, "C99", p, Indexing::zero_based)) out += (line.empty() ? " *" : " * " + line) + "\n";
   out += " *\n * Every function takes plain arrays (q: NQ entries, qd, qdd and tau: NV), the parameters (NULL: the\n"
          " * defaults) and writes its results to the arrays given last, matrices row-major. No allocation,\n"
          " * no loops; <math.h> only. A per-frame function returns -1 for a frame out of range, else 0.\n */\n";
@@ -318,6 +326,133 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
   return out;
 }
 
+// ---- MATLAB / GNU Octave -----------------------------------------------------------------------
+
+/// MATLAB's reserved words (iskeyword), which no class, field or variable may be named.
+bool is_matlab_keyword(const std::string& word) {
+  static const char* const keywords[] = {"break",    "case",   "catch",  "classdef", "continue", "else",      "elseif",
+                                         "end",      "for",    "function", "global", "if",       "otherwise", "parfor",
+                                         "persistent", "return", "spmd",   "switch",   "try",      "while"};
+  for (const char* k : keywords)
+    if (word == k) return true;
+  return false;
+}
+
+/// A name MATLAB takes for a class or a struct field: a letter first, at most 63 characters.
+void require_matlab_name(const std::string& name, const std::string& what) {
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0])) || name.size() > 63 || is_matlab_keyword(name))
+    throw UsageError(what, fmt::format("'{}' is not a MATLAB name (a letter first, at most 63 characters, not a keyword)", name));
+}
+
+/// A MATLAB character vector's literal: 'text', with its quotes doubled.
+std::string matlab_string(const std::string& text) {
+  std::string out = "'";
+  for (const char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+  return out + "'";
+}
+
+std::string matlab_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent) {
+  std::string out;
+  const auto print = [&](const ex& e, const std::string& what) {
+    require_finite(e, fmt::format("generate: {}: {}", r.name, what));
+    return printer.print(e);
+  };
+  for (const ir::Assignment& a : r.assignments) out += fmt::format("{}{} = {};\n", indent, a.target.get_name(), print(a.value, a.target.get_name()));
+  const RoutineSignature sig = routine_signature(r.name);
+  if (sig.result == "S") return out + fmt::format("{}{} = {};\n", indent, r.outputs[0].name, print(r.outputs[0].at(0, 0), r.outputs[0].name));
+  for (const ir::Output& o : r.outputs) {
+    out += fmt::format("{}{} = zeros({}, {});\n", indent, o.name, o.rows, o.cols);
+    const auto index = [&](unsigned i, unsigned k) { return o.cols == 1 ? std::to_string(i + 1) : fmt::format("{}, {}", i + 1, k + 1); };
+    for (const auto& [i, k] : entries_of(o)) {
+      if (o.at(i, k).is_zero()) continue;
+      out += fmt::format("{}{}({}) = {};\n", indent, o.name, index(i, k), print(o.at(i, k), fmt::format("{}({})", o.name, index(i, k))));
+    }
+    if (o.symmetric)
+      for (unsigned i = 0; i < o.rows; ++i)
+        for (unsigned k = i + 1; k < o.cols; ++k)
+          if (!o.at(i, k).is_zero()) out += fmt::format("{}{}({}) = {}({});\n", indent, o.name, index(k, i), o.name, index(i, k));
+  }
+  return out;
+}
+
+std::string matlab_class(const model::Model& model, const HeaderOptions& options, const std::string& name, const Prepared& p) {
+  require_matlab_name(name, "--name");
+  for (const model::Parameter& par : model.parameters) require_matlab_name(par.name, "Params." + par.name);
+  CppPrinter printer(spellings(model, p, [](const char* v, std::size_t k) { return fmt::format("{}({})", v, k + 1); }, "p."));
+  printer.rename_function("csgn", "sign");
+  printer.rename_function("pow", "power");
+  std::string out = fmt::format("classdef {}\n", name);
+  for (const std::string& line : banner(model, options, name, "MATLAB / GNU Octave", p, Indexing::one_based)) out += (line.empty() ? "  %" : "  % " + line) + "\n";
+  out += "  %\n"
+         "  % Every function is a static method, NAME.function(q, qd, ..., p): vectors (rows or columns) of\n"
+         "  % nq and nv entries in, column vectors and matrices out, several results as several outputs.\n"
+         "  % p is a struct like NAME.default_params(), which it defaults to. A per-frame function takes the\n"
+         "  % frame 1..num_frames after the vectors. Straight-line code, no toolbox.\n\n";
+  std::string joints, frames;
+  for (const model::Joint& j : model.joints) joints += (joints.empty() ? "" : ", ") + matlab_string(j.name);
+  for (const model::Frame& t : model.tips)
+    frames += (frames.empty() ? "" : ", ") + matlab_string(t.name.empty() ? std::to_string(model.dof() + 1) : t.name);
+  out += fmt::format("  properties (Constant)\n    nq = {};\n    nv = {};\n    dof = {};\n    num_joints = {};\n    num_frames = {};\n"
+                     "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n  end\n\n",
+                     model.nq(), model.nv(), model.nv(), model.dof(), model.tips.size(), model.floating_base ? "true" : "false",
+                     model.has_friction() ? "true" : "false", joints, frames);
+  out += "  methods (Static)\n";
+  out += "    function p = default_params()\n      % The model's parameters, with the description's defaults.\n";
+  if (model.parameters.empty()) {
+    out += "      p = struct();\n";
+  } else {
+    for (const model::Parameter& par : model.parameters) {
+      if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
+      std::string comment = par.unit;
+      if (!par.description.empty()) comment += (comment.empty() ? "" : ": ") + par.description;
+      out += fmt::format("      p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + comment);
+    }
+  }
+  out += "    end\n";
+  for (const Function& f : p.functions) {
+    const RoutineSignature& sig = f.signature;
+    std::string args;
+    for (const std::string& in : sig.inputs) args += (args.empty() ? "" : ", ") + in;
+    if (sig.per_frame) args += ", frame";
+    if (sig.params) args += ", p";
+    std::string results;
+    if (f.routines.empty() || sig.result == "S") {
+      results = f.routines.empty() ? "varargout" : f.routines[0]->outputs[0].name;
+    } else {
+      for (const ir::Output& o : f.routines[0]->outputs) results += (results.empty() ? "" : ", ") + o.name;
+      if (f.routines[0]->outputs.size() > 1) results = "[" + results + "]";
+    }
+    out += fmt::format("\n    function {} = {}({})\n      % {}\n", results, f.name, args, sig.doc);
+    if (f.routines.empty()) {
+      out += fmt::format("      % Not defined: {}.\n      error('{}:undefined', '%s', {});\n    end\n", f.reason, name,
+                         matlab_string(f.name + ": " + f.reason));
+      continue;
+    }
+    if (f.routines.size() == 1) out += fmt::format("      % {}.\n", f.routines[0]->ops().text());
+    for (const std::string& in : sig.inputs)
+      out += fmt::format("      {}.check_size('{}', '{}', {}, {});\n", name, f.name, in, in, input_size(in, name + ".nq", name + ".nv"));
+    const std::size_t given = sig.inputs.size() + (sig.per_frame ? 1 : 0);
+    if (sig.per_frame) out += fmt::format("      if nargin < {}, frame = 1; end\n", given);
+    if (sig.params) out += fmt::format("      if nargin < {} || isempty(p), p = {}.default_params(); end\n", given + 1, name);
+    if (!sig.per_frame) {
+      out += matlab_body(*f.routines[0], printer, "      ") + "    end\n";
+      continue;
+    }
+    for (std::size_t k = 0; k < f.routines.size(); ++k) {
+      out += fmt::format("      {} frame == {}\n", k == 0 ? "if" : "elseif", k + 1);
+      out += matlab_body(*f.routines[k], printer, "        ");
+    }
+    out += fmt::format("      else\n        error('{}:frame', '{}: frame %g is not one of 1..%d', frame, {}.num_frames);\n      end\n    end\n",
+                       name, f.name, name);
+  }
+  out += "  end\n\n  methods (Static, Access = private)\n";
+  out += "    function check_size(function_name, input, x, n)\n"
+         "      if numel(x) ~= n\n"
+         "        error('eomgen:size', '%s: %s has %d entries, expected %d', function_name, input, numel(x), n);\n"
+         "      end\n    end\n  end\nend\n";
+  return out;
+}
+
 }  // namespace
 
 LanguageFile generate_language(const model::Model& model, const HeaderOptions& options, Language language) {
@@ -326,6 +461,7 @@ LanguageFile generate_language(const model::Model& model, const HeaderOptions& o
   const Prepared p = prepare(model);
   if (language == Language::python) return {name + ".py", python_module(model, options, name, p), p.warnings};
   if (language == Language::c) return {name + ".h", c_header(model, options, name, p), p.warnings};
+  if (language == Language::matlab) return {name + ".m", matlab_class(model, options, name, p), p.warnings};
   throw std::logic_error("generate_language: the C++ header is generate_header's");
 }
 

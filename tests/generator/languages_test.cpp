@@ -1,5 +1,6 @@
-// eomgen generate --lang c|python: the C99 header compiled with gcc -std=c99 -Wall -Wextra
-// -Wpedantic -Werror and the Python module run by Debian's python3 with NumPy, each on 100 seeded
+// eomgen generate --lang c|python|matlab: the C99 header compiled with gcc -std=c99 -Wall -Wextra
+// -Wpedantic -Werror, the Python module run by Debian's python3 with NumPy and the MATLAB class by
+// GNU Octave (octave-cli), each on 100 seeded
 // random states of a chain with symbolic parameters, one with friction, a tree and a floating base,
 // against the runtime: M, tau, qdd, g, c, K, the tip pose and J_b^T F.
 #include <doctest/doctest.h>
@@ -189,8 +190,55 @@ TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, and
   }
 }
 
+TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal the runtime on 100 states and check their inputs") {
+  const eomgen::testing::Scratch scratch;
+  for (const std::string& name : robots) {
+    CAPTURE(name);
+    const eomgen::model::Model m = load(name);
+    scratch.write(name + ".m", generated(m, name, eomgen::emit::Language::matlab));
+    const std::vector<State> states = random_states(m, 100);
+    const std::string in = scratch.write(name + ".states", states_text(states));
+    const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), r = name + ".";
+    // Row vectors in, as a student would write them; the results are columns.
+    std::string driver = "args = argv();\naddpath(args{1});\nX = load(args{2});\nF = [1 2 3 4 5 6];\n";
+    driver += "for s = 1:size(X, 1)\n  x = X(s, :);\n";
+    driver += "  q = x(1:" + nq + "); qd = x(" + nq + " + (1:" + nv + ")); qdd = x(" + nq + " + " + nv + " + (1:" + nv + ")); tau = x(" + nq +
+              " + 2 * " + nv + " + (1:" + nv + "));\n";
+    driver += "  M = " + r + "mass_matrix(q);\n  T = " + r + "tip_pose(q, 1);\n";
+    driver += "  out = [reshape(M.', 1, []), " + r + "inverse_dynamics(q, qd, qdd).', " + r + "forward_dynamics(q, qd, tau).', " + r +
+              "gravity_vector(q).', " + r + "coriolis_vector(q, qd).', " + r + "kinetic_energy(q, qd), reshape(T.', 1, []), " + r +
+              "tip_wrench_torque(q, F, 1).'];\n";
+    driver += "  printf('%.17g ', out);\n  printf('\\n');\nend\n";
+    driver += "try\n  " + r + "mass_matrix(zeros(1, " + std::to_string(m.nq() + 1) + "));\n  exit(3);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
+    driver += "try\n  " + r + "tip_pose(zeros(1, " + nq + "), " + std::to_string(m.tips.size() + 1) + ");\n  exit(4);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
+    // What a floating base does not define is an error with the reason, quotes and all.
+    if (m.floating_base)
+      driver += "try\n  " + r + "coriolis_matrix(zeros(1, " + nq + "), zeros(1, " + nv + "));\n  exit(5);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
+    const std::string script = scratch.write(name + "_driver.m", driver);
+    const std::string out = (scratch.dir / (name + ".out")).string(), err = (scratch.dir / (name + ".err")).string();
+    REQUIRE(eomgen::testing::run("octave-cli --no-history --quiet '" + script + "' '" + scratch.dir.string() + "' '" + in + "' >'" + out +
+                                 "' 2>'" + err + "'") == 0);
+    compare(m, states, eomgen::testing::read_text(out));
+    std::string want = "mass_matrix: q has " + std::to_string(m.nq() + 1) + " entries, expected " + nq + "\ntip_pose: frame " +
+                       std::to_string(m.tips.size() + 1) + " is not one of 1.." + std::to_string(m.tips.size()) + "\n";
+    if (m.floating_base) want += "coriolis_matrix: " + eomgen::emit::undefined_reason("coriolis_matrix", std::nullopt) + "\n";
+    CHECK(eomgen::testing::read_text(err) == want);
+  }
+}
+
+TEST_CASE("--lang matlab: a name MATLAB cannot take is refused before any output") {
+  const eomgen::model::Model m = load("planar_2r");
+  eomgen::emit::HeaderOptions options;
+  options.name = "end";
+  CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, eomgen::emit::Language::matlab),
+                    "--name: 'end' is not a MATLAB name (a letter first, at most 63 characters, not a keyword)");
+  options.name = std::string(64, 'a');
+  CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, eomgen::emit::Language::matlab),
+                    doctest::Contains("is not a MATLAB name"));
+}
+
 #ifdef EOMGEN_CLI
-TEST_CASE("cli: generate --lang writes NAME.py or NAME.h, and refuses another language or the C++-only options in one line") {
+TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m, and refuses another language or the C++-only options in one line") {
   const eomgen::testing::Scratch scratch;
   const std::string cli = std::string("'") + EOMGEN_CLI + "'", dir = (scratch.dir / "out").string();
   REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang python -o '" + dir + "'") == 0);
@@ -199,8 +247,10 @@ TEST_CASE("cli: generate --lang writes NAME.py or NAME.h, and refuses another la
   CHECK(eomgen::testing::contains(eomgen::testing::read_text(dir + "/arm.h"),
                                   "regenerate with: eomgen generate robots/planar_2r.yaml --lang c --name arm -o DIR"));
   const std::string err = (scratch.dir / "err").string();
-  CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang matlab -o '" + dir + "' 2>'" + err + "'") == 2);
-  CHECK(eomgen::testing::read_text(err) == "eomgen: --lang: expected cpp, c or python, found 'matlab'\n");
+  REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang matlab -o '" + dir + "'") == 0);
+  CHECK(eomgen::testing::contains(eomgen::testing::read_text(dir + "/planar_2r.m"), "    function tau = inverse_dynamics(q, qd, qdd, p)"));
+  CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang fortran -o '" + dir + "' 2>'" + err + "'") == 2);
+  CHECK(eomgen::testing::read_text(err) == "eomgen: --lang: expected cpp, c, python or matlab, found 'fortran'\n");
   CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang c --regressor -o '" + dir + "' 2>'" + err + "'") == 2);
   CHECK(eomgen::testing::read_text(err) == "eomgen: --regressor: applies to the C++ header only (--lang cpp)\n");
   // A singular M is said, as for the C++ header, and the functions it leaves undefined say why.
