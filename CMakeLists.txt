@@ -47,6 +47,12 @@ if(EOMGEN_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer in every target
 endif()
+# The runtime's algorithms at double compiled once (runtime/src/double.cpp) for eomgen's own
+# programs, whose files include the runtime by the dozen: each then declares them only
+# (EOMGEN_EXTERN_DOUBLE, eomgen/runtime.hpp). Not installed; users include the runtime as is.
+add_library(eomgen_runtime_double STATIC runtime/src/double.cpp)
+target_link_libraries(eomgen_runtime_double PUBLIC eomgen_runtime PRIVATE eomgen_warnings)
+target_compile_definitions(eomgen_runtime_double PUBLIC EOMGEN_EXTERN_DOUBLE)
 include(cmake/eomgenGenerate.cmake)  # eomgen_generate(), also installed with the package
 if(EOMGEN_BUILD_GENERATOR)
   add_subdirectory(generator)

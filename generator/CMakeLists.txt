@@ -13,7 +13,7 @@ add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(eomgen_core PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eomgen_core PUBLIC eomgen::runtime PkgConfig::GINAC
-                      PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp fmt::fmt eomgen_warnings)
+                      PRIVATE eomgen_runtime_double PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp fmt::fmt eomgen_warnings)
 
 # The templates of templates/ compiled into eomgen_core at build time (emit/template.hpp), so an
 # installed eomgen needs no templates/; editing or adding one regenerates the source.
