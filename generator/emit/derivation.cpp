@@ -289,8 +289,8 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
   if (!options.standalone)
     out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
   for (const Section& s : sections(model, eq, d, Style::latex)) {
-    if (options.standalone)
-      out << "\n\\subsection*{" << latex_escape(s.heading) << "}\n";
+    if (options.standalone || !options.latex_heading.empty())
+      out << "\n\\" << (options.standalone ? "subsection*" : options.latex_heading) << "{" << latex_escape(s.heading) << "}\n";
     else
       out << "\n% " << s.heading << "\n";
     if (!s.formula.empty()) out << "\\[\n" << s.formula << "\n\\]\n";
@@ -298,7 +298,7 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     for (size_t i = 0; i < s.lines.size(); ++i)
       out << s.lines[i].label << " &= " << latex_broken(s.lines[i]) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
     out << "\\end{align*}\n";
-    if (!s.note.empty()) out << (options.standalone ? "" : "% ") << latex_escape(s.note) << "\n";
+    if (!s.note.empty()) out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << latex_escape(s.note) << "\n";
   }
   if (!options.standalone) return out.str();
   std::string body = out.str();

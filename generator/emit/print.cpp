@@ -243,6 +243,12 @@ std::string latex_tau(const GroupedEquations& ge, const symbolic::Equations& eq,
   return first ? "0" : out;
 }
 
+/// A heading of a LaTeX fragment: a comment, or set by options.latex_heading.
+std::string latex_heading(const PrintOptions& options, const std::string& heading) {
+  if (options.latex_heading.empty()) return "\n% " + heading + "\n";
+  return "\n\\" + options.latex_heading + "{" + latex_escape(heading) + "}\n";
+}
+
 bool has_friction(const GroupedEquations& ge) {
   for (unsigned r = 0; r < ge.friction.rows(); ++r)
     if (!ge.friction(r, 0).is_zero()) return true;
@@ -382,7 +388,7 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
   if (!options.standalone)
     out << "% " << model.name << ": the closed-form equations of motion (eomgen print); needs amsmath\n";
   for (const LatexBlock& b : latex_blocks(model, eq, ge, options, true)) {
-    out << "\n% " << b.heading << "\n";
+    out << latex_heading(options, b.heading);
     if (b.aligned)
       out << "\\begin{align*}\n" << b.body << "\n\\end{align*}\n";
     else
@@ -599,11 +605,11 @@ std::string structured_text(const model::Model& model, const ir::Routine& r, con
 }
 
 std::string structured_latex_body(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs,
-                                  bool markdown, std::ostringstream& out) {
+                                  const PrintOptions& options, bool markdown, std::ostringstream& out) {
   const ExpressionPrinter p(model, Style::latex);
   const auto block = [&](const std::string& heading, const std::vector<std::pair<std::string, std::string>>& lines) {
     if (lines.empty()) return;
-    out << (markdown ? "\n## " + heading + "\n\n$$\n\\begin{aligned}\n" : "\n% " + heading + "\n\\begin{align*}\n");
+    out << (markdown ? "\n## " + heading + "\n\n$$\n\\begin{aligned}\n" : latex_heading(options, heading) + "\\begin{align*}\n");
     for (std::size_t k = 0; k < lines.size(); ++k)
       out << "  " << lines[k].first << " &= " << lines[k].second << (k + 1 < lines.size() ? " \\\\\n" : "\n");
     out << (markdown ? "\\end{aligned}\n$$\n" : "\\end{align*}\n");
@@ -710,13 +716,13 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
       std::ostringstream out;
       out << "# " << model.name << ": the structured form\n";
       if (!model.description.empty()) out << "\n" << model.description << "\n";
-      return structured_latex_body(model, r, qs, true, out);
+      return structured_latex_body(model, r, qs, options, true, out);
     }
     case Format::latex: {
       std::ostringstream out;
       if (!options.standalone)
         out << "% " << model.name << ": the structured form of the equations of motion (eomgen print --structured); needs amsmath\n";
-      std::string body = structured_latex_body(model, r, qs, false, out);
+      std::string body = structured_latex_body(model, r, qs, options, false, out);
       if (!options.standalone) return body;
       if (!body.empty()) body.pop_back();
       return render("latex_document.tex", embedded_template("latex_document.tex"),

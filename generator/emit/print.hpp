@@ -23,6 +23,10 @@ struct PrintOptions {
                              Quantity::tau, Quantity::K, Quantity::P};  // printed in this order
   bool ascii = false;       // text: ASCII instead of Unicode
   bool standalone = false;  // latex: a complete document
+  /// latex, not standalone: the command that sets each heading ("subsubsection*" gives
+  /// \subsubsection*{Mass matrix}) for a document that includes the fragment (eomgen report);
+  /// empty: the headings are comments.
+  std::string latex_heading;
   bool closed_form = false; // print the closed form also above symbolic::closed_form_max_dof joints
   bool structured = false;  // print the structured form whatever the number of joints
   symbolic::Progress progress;  // told each stage of the closed form's derivation
