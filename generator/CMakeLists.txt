@@ -28,7 +28,7 @@ add_custom_command(OUTPUT ${embedded_templates_cpp}
   VERBATIM)
 target_sources(eomgen_core PRIVATE ${embedded_templates_cpp})
 
-add_executable(eomgen cli/main.cpp cli/info.cpp cli/identify.cpp cli/output.cpp)
+add_executable(eomgen cli/main.cpp cli/info.cpp cli/identify.cpp cli/output.cpp cli/pdflatex.cpp)
 target_compile_definitions(eomgen PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 add_executable(eomgen::eomgen ALIAS eomgen)
 target_link_libraries(eomgen PRIVATE eomgen_core fmt::fmt eomgen_warnings)

@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +18,7 @@
 
 #include "cli/identify.hpp"
 #include "cli/output.hpp"
+#include "cli/pdflatex.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
@@ -23,6 +26,7 @@
 #include "emit/derivation.hpp"
 #include "emit/languages.hpp"
 #include "emit/print.hpp"
+#include "emit/report.hpp"
 #include "error.hpp"
 #include "info.hpp"
 #include "symbolic/verify.hpp"
@@ -121,6 +125,27 @@ int usage(const CLI::App& app, const CLI::ParseError& e) {
   return 2;
 }
 
+bool ends_with(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+/// A comma-separated list of numbers (--q0 0.5,-1,2e-1); UsageError(option) for anything else.
+std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(value))
+      throw eomgen::UsageError(option, "expected finite numbers separated by commas, found '" + item + "'");
+    out.push_back(value);
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
 constexpr const char* tip_help =
     "URDF: the tip links, comma-separated (A or A,B): model the paths from the root to them (default the whole tree)";
 
@@ -161,6 +186,21 @@ int run(int argc, char** argv) {
   print->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   print->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   print->add_option("--tip", tip, tip_help);
+
+  std::string q0_text;
+  eomgen::emit::ReportOptions report_options;
+  bool latex_source = false;
+  auto* report = app.add_subcommand(
+      "report", "a PDF to hand in or learn from: the robot, the derivation, M, c, C, g, tau, and a simulated free swing");
+  report->add_option("robot", robot, "robot description (.yaml or .urdf)")->required();
+  report->add_option("-o,--output", output, "the PDF to write (a name ending in .tex: the LaTeX source)")->required();
+  report->add_option("--q0", q0_text,
+                     "the free swing's start, one value per joint, comma-separated (rad, m; default 0.5 rad on each revolute joint)");
+  report->add_option("--duration", report_options.duration, "the free swing's length in seconds (default 3)");
+  report->add_option("--step", report_options.step, "the integrator's fixed step in seconds (default 0.001)");
+  report->add_flag("--latex", latex_source, "write the LaTeX source instead of the PDF (pdflatex then not needed)");
+  report->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
+  report->add_option("--tip", tip, tip_help);
 
   int samples = 100;
   bool structured_only = false;
@@ -220,7 +260,7 @@ int run(int argc, char** argv) {
   // How descriptions are loaded, on every subcommand.
   eomgen::description::LoadOptions load_options;
   double snap_angles = 0;
-  for (CLI::App* command : {info, convert, print, verify, generate, identify, excite}) {
+  for (CLI::App* command : {info, convert, print, report, verify, generate, identify, excite}) {
     command->add_flag("--floating-base", load_options.floating_base, "URDF: the root link is a free-floating base");
     command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
     command->add_flag("--repair-inertia", load_options.repair_inertia,
@@ -230,7 +270,7 @@ int run(int argc, char** argv) {
   }
   // Run-time parameters: what the header's Params hold (and print and verify show symbolic).
   std::string params;
-  for (CLI::App* command : {info, print, verify, generate})
+  for (CLI::App* command : {info, print, report, verify, generate})
     command->add_option("--param", params,
                         "keep these symbolic, comma-separated, defaults the description's values: a YAML's parameters, "
                         "payload.mass, payload.com, payload.inertia (a body on the tip frame), gravity, LINK.mass, "
@@ -257,6 +297,11 @@ int run(int argc, char** argv) {
     if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && (regressor || stats))
       throw eomgen::UsageError(regressor ? "--regressor" : "--stats", "applies to the C++ header only (--lang cpp)");
   }
+  const bool report_pdf = *report && !latex_source && !ends_with(output, ".tex");
+  if (*report) {
+    if (!q0_text.empty()) report_options.q0 = parse_numbers(q0_text, "--q0");
+    if (report_pdf) eomgen::cli::check_latex_tools();
+  }
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
   if (snap_angles > 0) options.snap_angles = snap_angles;
@@ -281,6 +326,21 @@ int run(int argc, char** argv) {
                                         : eomgen::emit::print(model, print_options);
     progress.clear();
     eomgen::cli::write_stdout(text);
+  } else if (*report) {
+    eomgen::emit::check_report_options(model, report_options);
+    report_options.source = robot;
+    report_options.arguments = load_arguments(options);
+    if (!q0_text.empty()) report_options.arguments.insert(report_options.arguments.end(), {"--q0", q0_text});
+    for (const auto& [flag, value] : {std::pair{"--duration", report_options.duration}, std::pair{"--step", report_options.step}})
+      if (value != (flag == std::string("--duration") ? 3.0 : 1e-3))
+        report_options.arguments.insert(report_options.arguments.end(), {flag, eomgen::model::shortest_decimal(value)});
+    Progress progress("eomgen report", quiet);
+    report_options.progress = progress.callback();
+    const std::string tex = eomgen::emit::report_latex(model, report_options);
+    if (report_pdf && report_options.progress) report_options.progress("pdflatex");
+    const std::string text = report_pdf ? eomgen::cli::compile_latex(tex) : tex;
+    progress.clear();
+    eomgen::cli::write_atomically(output, text);
   } else if (*generate) {
     std::ifstream in(robot, std::ios::binary);
     const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,0 +1,203 @@
+#include "cli/pdflatex.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
+
+#include "error.hpp"
+
+namespace eomgen::cli {
+
+namespace {
+
+/// The full path of `name` on PATH, empty if it is not there.
+std::string find_program(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    struct stat st {};
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+/// Runs `argv` in `dir` (stdin, stdout and stderr on /dev/null); its exit status, 128 + the
+/// signal that ended it.
+int run_program(const std::vector<std::string>& argv, const std::string& dir) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw EmitError("report: " + argv[0], std::string("cannot start: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (!dir.empty() && ::chdir(dir.c_str()) != 0) ::_exit(127);
+    const int null = ::open("/dev/null", O_RDWR);
+    if (null >= 0) {
+      ::dup2(null, 0);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+    }
+    ::setenv("SOURCE_DATE_EPOCH", "0", 0);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw EmitError("report: " + argv[0], std::string("cannot wait for it: ") + std::strerror(errno));
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The temporary directory of a compilation, for the signal handler to remove: the files pdflatex
+// writes there, then the directory. Set and cleared only with the signals blocked.
+char temporary_dir[PATH_MAX];
+volatile std::sig_atomic_t has_temporary_dir = 0;
+constexpr int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr const char* written_files[] = {"report.tex", "report.log", "report.aux", "report.pdf", "report.out", "texput.log"};
+
+void remove_files(const char* dir) {
+  for (const char* name : written_files) {
+    char path[PATH_MAX];
+    const std::size_t length = std::strlen(dir);
+    if (length + 1 + std::strlen(name) + 1 > sizeof path) continue;
+    std::memcpy(path, dir, length);
+    path[length] = '/';
+    std::memcpy(path + length + 1, name, std::strlen(name) + 1);
+    ::unlink(path);
+  }
+  ::rmdir(dir);
+}
+
+extern "C" void remove_temporary_dir(int signal) {
+  if (has_temporary_dir) remove_files(temporary_dir);
+  has_temporary_dir = 0;
+  ::raise(signal);  // SA_RESETHAND restored the default: the process ends as the signal says
+}
+
+/// Blocks the cleanup signals for its lifetime.
+class SignalsBlocked {
+ public:
+  SignalsBlocked() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (const int s : cleanup_signals) sigaddset(&set, s);
+    ::sigprocmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalsBlocked() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
+  SignalsBlocked(const SignalsBlocked&) = delete;
+  SignalsBlocked& operator=(const SignalsBlocked&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
+/// A fresh directory under the system's temporary directory, removed with everything in it at
+/// the end of its scope or by a cleanup signal; the previous handlers restored then.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    std::string name = (std::filesystem::temp_directory_path() / "eomgen_report_XXXXXX").string();
+    const SignalsBlocked blocked;
+    if (::mkdtemp(name.data()) == nullptr) throw IoError(name, std::string("cannot create: ") + std::strerror(errno));
+    path_ = name;
+    if (name.size() < sizeof temporary_dir) {
+      std::memcpy(temporary_dir, name.c_str(), name.size() + 1);
+      has_temporary_dir = 1;
+    }
+    for (std::size_t k = 0; k < std::size(cleanup_signals); ++k) {
+      struct sigaction action {};
+      action.sa_handler = remove_temporary_dir;
+      action.sa_flags = SA_RESETHAND;
+      sigemptyset(&action.sa_mask);
+      ::sigaction(cleanup_signals[k], nullptr, &old_[k]);
+      if (old_[k].sa_handler != SIG_IGN) ::sigaction(cleanup_signals[k], &action, nullptr);  // nohup stays nohup
+    }
+  }
+  ~TemporaryDirectory() {
+    const SignalsBlocked blocked;
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+    has_temporary_dir = 0;
+    for (std::size_t k = 0; k < std::size(cleanup_signals); ++k) ::sigaction(cleanup_signals[k], &old_[k], nullptr);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  struct sigaction old_[std::size(cleanup_signals)] {};
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// The log's first error ("! ...") with the source line it names ("l.123"), or empty.
+std::string first_error(const std::string& log) {
+  std::istringstream lines(log);
+  std::string line, error;
+  while (std::getline(lines, line)) {
+    if (error.empty()) {
+      if (line.rfind("! ", 0) == 0) error = line.substr(2);
+      continue;
+    }
+    if (line.rfind("l.", 0) == 0) {
+      const std::size_t end = line.find(' ');
+      return error + " (report.tex line " + line.substr(2, end == std::string::npos ? std::string::npos : end - 2) + ")";
+    }
+  }
+  return error;
+}
+
+}  // namespace
+
+void check_latex_tools() {
+  if (find_program("pdflatex").empty())
+    throw EmitError("report", "pdflatex is not on PATH (on Debian: apt-get install texlive-latex-base texlive-pictures)");
+  const std::string kpsewhich = find_program("kpsewhich");
+  if (kpsewhich.empty()) throw EmitError("report", "kpsewhich is not on PATH (on Debian: apt-get install texlive-binaries)");
+  if (run_program({kpsewhich, "pgfplots.sty"}, "") != 0)
+    throw EmitError("report", "the LaTeX package pgfplots is not installed (on Debian: apt-get install texlive-pictures)");
+}
+
+std::string compile_latex(const std::string& tex) {
+  const std::string pdflatex = find_program("pdflatex");
+  if (pdflatex.empty()) throw EmitError("report", "pdflatex is not on PATH (on Debian: apt-get install texlive-latex-base)");
+  const TemporaryDirectory dir;
+  const std::string source = dir.path() + "/report.tex";
+  {
+    std::ofstream out(source, std::ios::binary);
+    out << tex;
+    out.close();
+    if (!out) throw IoError(source, "cannot write");
+  }
+  for (int run = 0; run < 3; ++run) {
+    const int status = run_program({pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "report.tex"}, dir.path());
+    const std::string log = read_file(dir.path() + "/report.log");
+    if (status != 0 || !std::filesystem::exists(dir.path() + "/report.pdf")) {
+      const std::string error = first_error(log);
+      throw EmitError("report: pdflatex", !error.empty() ? error
+                                          : log.empty()  ? "exited with status " + std::to_string(status) + " and wrote no log"
+                                                         : "exited with status " + std::to_string(status) + " and wrote no PDF");
+    }
+    if (log.find("Rerun to get") == std::string::npos && log.find("Label(s) may have changed") == std::string::npos) break;
+  }
+  return read_file(dir.path() + "/report.pdf");
+}
+
+}  // namespace eomgen::cli

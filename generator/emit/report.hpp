@@ -1,0 +1,95 @@
+// `eomgen report ROBOT -o report.pdf`: one document a student can hand in or learn from, in
+// LaTeX for pdflatex (templates/report.tex; the command line compiles it, cli/pdflatex.hpp):
+//  1. the description: the joints and links as tables, and a sketch of the chain at q0 (and at
+//     q = 0, in grey) drawn with TikZ from the runtime's forward kinematics;
+//  2. the derivation step by step (derivation.hpp) and M, c, C, g and tau (print.hpp) up to
+//     symbolic::closed_form_max_dof joints, the structured form above that, as `eomgen print`;
+//  3. a free swing (pgfplots): from q0 at rest, no torque, under gravity, friction left out,
+//     integrated by fixed-step RK4 over the header's own forward_dynamics routine (evaluated by
+//     emit::Evaluator, checked at every step against the runtime's ABA), the joint angles and the
+//     drift of the total energy K + P (the header's kinetic_energy and potential_energy).
+// docs/report.md describes the document. Deterministic: the same model and options give the
+// same bytes.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "emit/cpp_header.hpp"
+#include "emit/evaluator.hpp"
+#include "model/model.hpp"
+#include "symbolic/closed_form.hpp"
+
+namespace eomgen::emit {
+
+struct ReportOptions {
+  std::vector<double> q0;  // the start of the free swing (one per joint); empty: default_start()
+  double duration = 3;     // s
+  double step = 1e-3;      // s, RK4's fixed step
+  std::string source;      // the description's path as the report names it
+  /// The command-line options besides -o that changed the model or the swing, for the report's
+  /// "made with" line.
+  std::vector<std::string> arguments;
+  symbolic::Progress progress;  // told each stage
+};
+
+/// The free swing's start without --q0: 0.5 rad on every revolute joint and 0 on every prismatic
+/// one, each moved into its joint's limits where it lies outside them.
+std::vector<double> default_start(const model::Model& model);
+
+/// Throws UsageError for options the report cannot use: a q0 of another size than the joints or
+/// not finite, a duration or step not positive and finite, a step longer than the duration, or
+/// more than max_report_steps steps.
+constexpr double max_report_steps = 1e6;
+void check_report_options(const model::Model& model, const ReportOptions& options);
+
+/// The model with every joint's viscous and Coulomb friction removed (a conservative system).
+model::Model without_friction(const model::Model& model);
+
+/// The header's forward_dynamics, kinetic_energy and potential_energy (header_routines) at the
+/// parameters' defaults, evaluated with doubles by emit::Evaluator. Fixed-base models; throws
+/// EmitError for a floating base, and where the header would not define forward_dynamics or M
+/// is singular at the defaults.
+class EmittedDynamics {
+ public:
+  explicit EmittedDynamics(const model::Model& model);
+  Eigen::VectorXd forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau);
+  double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  double potential_energy(const Eigen::VectorXd& q);
+
+ private:
+  double* inputs(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau);
+  int n_ = 0;
+  std::vector<double> inputs_;  // q, qd, tau, then the parameters' defaults
+  std::unique_ptr<Evaluator> forward_, kinetic_, potential_;
+};
+
+/// The free swing, sampled for the plots (about 300 samples).
+struct FreeSwing {
+  std::vector<double> q0;
+  double step = 0;
+  long steps = 0;
+  std::vector<double> t;               // s
+  std::vector<Eigen::VectorXd> q;      // at t
+  std::vector<double> drift;           // E(t) - E(0), J
+  double energy = 0;                   // E(0) = P(q0), J
+  double max_kinetic = 0;              // the largest K on the swing, J
+  double max_drift = 0;                // max |E(t) - E(0)| over every step, J
+  /// max_drift / max_kinetic: the drift against the energy the swing exchanges (0 at rest).
+  double relative_drift = 0;
+  /// The largest |qdd - aba(q, qd, 0)|_inf / max(1, |aba|_inf) at the steps' starts.
+  double aba_difference = 0;
+};
+
+/// The free swing of `model` without friction, from `options` (q0, duration, step). Throws
+/// EmitError as EmittedDynamics, and where the state stops being finite.
+FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& options);
+
+/// The report as a LaTeX document for pdflatex with amsmath, booktabs, geometry, TikZ and pgfplots.
+std::string report_latex(const model::Model& model, const ReportOptions& options);
+
+}  // namespace eomgen::emit

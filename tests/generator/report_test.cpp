@@ -1,0 +1,258 @@
+// `eomgen report`: the evaluator of the emitted routines against the runtime, the free swing's
+// energy, and the PDF through the command line (pages, pdflatex's log, bad input, missing tools).
+#include <doctest/doctest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "emit/evaluator.hpp"
+#include "emit/report.hpp"
+#include "eomgen/runtime.hpp"
+#include "error.hpp"
+#include "model/to_runtime.hpp"
+#include "support/checks.hpp"
+#include "support/robot_files.hpp"
+#include "support/scratch.hpp"
+
+namespace {
+
+using eomgen::testing::contains;
+using eomgen::testing::read_text;
+using eomgen::testing::run;
+
+const std::string cli = EOMGEN_CLI;
+
+/// The number after `label` in `text` (a report's "% eomgen: relative energy drift 3.7e-10"), or nan.
+double number_after(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + label.size(), nullptr);
+}
+
+/// The pages pdfinfo counts in `pdf`, -1 if it cannot.
+int pages(const eomgen::testing::Scratch& scratch, const std::string& pdf) {
+  const std::string info = (scratch.dir / "pdfinfo.txt").string();
+  if (run("pdfinfo '" + pdf + "' >'" + info + "' 2>/dev/null") != 0) return -1;
+  const std::string text = read_text(info);
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex("Pages:\\s+(\\d+)"))) return -1;
+  return std::stoi(m[1]);
+}
+
+/// pdflatex's complaints in its log: errors ("! ...") and overfull boxes above 1 pt.
+std::vector<std::string> log_problems(const std::string& log) {
+  std::vector<std::string> out;
+  std::istringstream lines(log);
+  std::string line;
+  const std::regex overfull("Overfull \\\\hbox \\(([0-9.]+)pt too wide\\)");
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (line.rfind("! ", 0) == 0) out.push_back(line);
+    if (std::regex_search(line, m, overfull) && std::stod(m[1]) > 1.0) out.push_back(line);
+  }
+  return out;
+}
+
+/// Files left in a directory (the temporaries a run must not leave).
+std::vector<std::string> entries(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("report: the evaluator computes a routine's outputs in order, and refuses what it cannot evaluate") {
+  const GiNaC::symbol x("x"), y("y"), t0("t0"), stray("stray");
+  eomgen::ir::Routine r;
+  r.name = "test";
+  r.assignments.push_back({t0, GiNaC::pow(x, 2) + 3 * y});
+  r.outputs.push_back(eomgen::ir::scalar_output("a", GiNaC::sqrt(t0) * GiNaC::csgn(y) + GiNaC::sin(x) / GiNaC::pow(y, 3)));
+  GiNaC::matrix S(2, 2);
+  S = GiNaC::matrix{{t0, GiNaC::abs(y)}, {GiNaC::abs(y), GiNaC::cos(x) * GiNaC::pow(x, GiNaC::numeric(3, 2))}};
+  r.outputs.push_back(eomgen::ir::matrix_output("S", S, true));
+  eomgen::emit::Evaluator e(r, {x, y});
+  REQUIRE(e.size() == 5);
+  const double X = 2.5, Y = -1.5, T = X * X + 3 * Y;
+  const std::vector<double> out = e.evaluate({X, Y});
+  CHECK(out[0] == doctest::Approx(-std::sqrt(T) + std::sin(X) / (Y * Y * Y)).epsilon(1e-15));
+  CHECK(out[1] == T);
+  CHECK(out[2] == 1.5);
+  CHECK(out[3] == 1.5);  // the lower triangle from the upper
+  CHECK(out[4] == doctest::Approx(std::cos(X) * std::pow(X, 1.5)).epsilon(1e-15));
+  eomgen::ir::Routine unknown = r;
+  unknown.outputs.push_back(eomgen::ir::scalar_output("b", stray + x));
+  CHECK_THROWS_AS(eomgen::emit::Evaluator(unknown, {x, y}), std::logic_error);
+  eomgen::ir::Routine exotic = r;
+  exotic.outputs.push_back(eomgen::ir::scalar_output("b", GiNaC::exp(x)));
+  CHECK_THROWS_AS(eomgen::emit::Evaluator(exotic, {x, y}), std::logic_error);
+}
+
+TEST_CASE("report: the emitted forward dynamics and energies, evaluated, equal the runtime's aba and energies") {
+  for (const char* name : {"planar_2r", "puma560", "torso_two_arms"}) {
+    CAPTURE(name);
+    const eomgen::model::Model model = eomgen::emit::without_friction(eomgen::testing::load_robot(name));
+    eomgen::emit::EmittedDynamics emitted(model);
+    const eomgen::Model<double> runtime = eomgen::model::to_runtime(model);
+    eomgen::Data<double> data(runtime);
+    const int n = model.dof();
+    std::mt19937 rng(14);
+    std::uniform_real_distribution<double> angle(-3.1, 3.1), rate(-2, 2), torque(-20, 20);
+    double worst = 0;
+    for (int sample = 0; sample < 40; ++sample) {
+      Eigen::VectorXd q(n), qd(n), tau(n);
+      for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng), tau[i] = torque(rng);
+      const Eigen::VectorXd qdd = emitted.forward_dynamics(q, qd, tau);
+      const Eigen::VectorXd reference = eomgen::aba(runtime, data, q, qd, tau);
+      worst = std::max(worst, eomgen::testing::rel_error(qdd, reference));
+      const double K = eomgen::kinetic_energy(runtime, data, q, qd), P = eomgen::potential_energy(runtime, data, q);
+      CHECK(std::abs(emitted.kinetic_energy(q, qd) - K) <= 1e-10 * std::max(1.0, std::abs(K)));
+      CHECK(std::abs(emitted.potential_energy(q) - P) <= 1e-10 * std::max(1.0, std::abs(P)));
+    }
+    CHECK(worst < 1e-10);
+    MESSAGE(name << ": worst relative difference to aba " << worst);
+  }
+  // The comparison sees a difference: the PUMA 560's friction is in the header's forward
+  // dynamics and not in the runtime's aba.
+  const eomgen::model::Model puma = eomgen::testing::load_robot("puma560");
+  eomgen::emit::EmittedDynamics with_friction(puma);
+  const eomgen::Model<double> runtime = eomgen::model::to_runtime(puma);
+  eomgen::Data<double> data(runtime);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.3), qd = Eigen::VectorXd::Constant(6, 1.0), tau = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd reference = eomgen::aba(runtime, data, q, qd, tau);
+  CHECK(eomgen::testing::rel_error(with_friction.forward_dynamics(q, qd, tau), reference) > 1e-2);
+}
+
+TEST_CASE("report: the free swing conserves the energy and follows aba") {
+  const eomgen::model::Model model = eomgen::testing::load_robot("planar_2r");
+  eomgen::emit::ReportOptions options;
+  options.duration = 1;
+  const eomgen::emit::FreeSwing swing = eomgen::emit::simulate_free_swing(model, options);
+  CHECK(swing.steps == 1000);
+  CHECK(swing.q0 == std::vector<double>{0.5, 0.5});
+  CHECK(swing.max_kinetic > 1);        // it swings
+  CHECK(swing.relative_drift < 1e-8);  // RK4 at 1 ms: about 1e-10
+  CHECK(swing.aba_difference < 1e-12);
+  CHECK(swing.t.back() == doctest::Approx(1.0));
+  // A coarser step drifts more: the drift measures the integration.
+  options.step = 0.02;
+  const eomgen::emit::FreeSwing coarse = eomgen::emit::simulate_free_swing(model, options);
+  CHECK(coarse.relative_drift > 100 * swing.relative_drift);
+}
+
+TEST_CASE("report: the default start is 0.5 rad within the limits, and bad options are refused") {
+  eomgen::model::Model model = eomgen::testing::load_robot("planar_rp");
+  CHECK(eomgen::emit::default_start(model) == std::vector<double>{0.5, 0.0});
+  eomgen::model::Model limited = model;
+  limited.joints[0].limits.upper = GiNaC::numeric(1, 5);
+  limited.joints[1].limits.lower = GiNaC::numeric(3, 10);
+  CHECK(eomgen::emit::default_start(limited) == std::vector<double>{0.2, 0.3});
+  eomgen::emit::ReportOptions options;
+  options.q0 = {0.1};
+  CHECK_THROWS_WITH_AS(eomgen::emit::check_report_options(model, options),
+                       "--q0: expected 2 values (one per joint of planar_rp), found 1", eomgen::UsageError);
+  options.q0.clear();
+  options.duration = -1;
+  CHECK_THROWS_WITH_AS(eomgen::emit::check_report_options(model, options),
+                       "--duration: expected a positive number of seconds, found -1", eomgen::UsageError);
+  options.duration = 1;
+  options.step = 2;
+  CHECK_THROWS_AS(eomgen::emit::check_report_options(model, options), eomgen::UsageError);
+}
+
+namespace {
+
+/// Builds the report of robots/NAME.yaml through the command line (the PDF, and the .tex with
+/// --latex compiled here to read pdflatex's log); checks pages, log and drift.
+void check_report(const std::string& name, int min_pages) {
+  CAPTURE(name);
+  const eomgen::testing::Scratch scratch;
+  const std::filesystem::path tmp = scratch.dir / "tmp", out = scratch.dir / "out";
+  std::filesystem::create_directories(tmp);
+  std::filesystem::create_directories(out);
+  const std::string robot = "robots/" + name + ".yaml", pdf = (out / "report.pdf").string();
+  const std::string tex = (scratch.dir / "source" / "report.tex").string();
+  REQUIRE(run("TMPDIR='" + tmp.string() + "' " + cli + " report " + robot + " -o '" + pdf + "'") == 0);
+  CHECK(pages(scratch, pdf) >= min_pages);
+  CHECK(entries(tmp).empty());                                // pdflatex's directory removed
+  CHECK(entries(out) == std::vector<std::string>{"report.pdf"});  // nothing beside the PDF
+  std::filesystem::create_directories(scratch.dir / "source");
+  REQUIRE(run(cli + " report " + robot + " --latex -o '" + tex + "'") == 0);
+  const std::string source = read_text(tex);
+  REQUIRE(run("cd '" + (scratch.dir / "source").string() +
+              "' && pdflatex -interaction=nonstopmode -halt-on-error report.tex >/dev/null 2>&1") == 0);
+  const std::vector<std::string> problems = log_problems(read_text(scratch.dir / "source" / "report.log"));
+  for (const std::string& p : problems) MESSAGE(p);
+  CHECK(problems.empty());
+  const double drift = number_after(source, "% eomgen: relative energy drift ");
+  const double aba = number_after(source, "ABA difference ");
+  MESSAGE(name << ": " << pages(scratch, pdf) << " pages, relative energy drift " << drift << ", aba difference " << aba);
+  CHECK(drift < 1e-7);
+  CHECK(aba < 1e-10);
+  CHECK(contains(source, "\\section{A free swing}"));
+}
+
+}  // namespace
+
+TEST_CASE("report: the 2R's report builds, fits the page and states a small drift") {
+  check_report("planar_2r", 4);
+}
+
+TEST_CASE("report: the PUMA 560's report builds, fits the page and states a small drift") {
+  check_report("puma560", 15);
+}
+
+TEST_CASE("report: the .tex by its extension, and bad input refused with one line and nothing written") {
+  const eomgen::testing::Scratch scratch;
+  const std::string out = (scratch.dir / "r.pdf").string(), err = (scratch.dir / "err").string();
+  REQUIRE(run(cli + " report robots/planar_2r.yaml -o '" + (scratch.dir / "r.tex").string() + "'") == 0);
+  CHECK(read_text(scratch.dir / "r.tex").rfind("% planar\\_2r: equations of motion", 0) == 0);
+  std::filesystem::remove(scratch.dir / "r.tex");
+  const auto refused = [&](const std::string& arguments, const std::string& message) {
+    CAPTURE(arguments);
+    CHECK(run(cli + " report robots/planar_2r.yaml -o '" + out + "' " + arguments + " 2>'" + err + "'") == 2);
+    CHECK(read_text(err) == message);
+    CHECK(entries(scratch.dir) == std::vector<std::string>{"err"});
+  };
+  refused("--q0 0.1", "eomgen: --q0: expected 2 values (one per joint of planar_2r), found 1\n");
+  refused("--q0 0.1,x", "eomgen: --q0: expected finite numbers separated by commas, found 'x'\n");
+  refused("--duration -1", "eomgen: --duration: expected a positive number of seconds, found -1\n");
+  refused("--duration 0", "eomgen: --duration: expected a positive number of seconds, found 0\n");
+  refused("--step 5", "eomgen: --step: 5 s is longer than the duration, 3 s\n");
+}
+
+TEST_CASE("report: a missing pdflatex or pgfplots, and a pdflatex that fails, are one line each, nothing written") {
+  const eomgen::testing::Scratch scratch;
+  const std::filesystem::path bin = scratch.dir / "bin", tmp = scratch.dir / "tmp";
+  std::filesystem::create_directories(bin);
+  std::filesystem::create_directories(tmp);
+  const std::string out = (scratch.dir / "r.pdf").string(), err = (scratch.dir / "err").string();
+  const auto report = [&](const std::string& path) {
+    return run("PATH='" + path + "' TMPDIR='" + tmp.string() + "' " + cli + " report robots/planar_2r.yaml -o '" + out + "' 2>'" +
+               err + "'");
+  };
+  CHECK(report(bin.string()) == 2);
+  CHECK(read_text(err) == "eomgen: report: pdflatex is not on PATH (on Debian: apt-get install texlive-latex-base texlive-pictures)\n");
+  // A pdflatex, and a kpsewhich that finds no pgfplots.sty.
+  const auto script = [&](const std::string& name, const std::string& body) {
+    const std::string path = scratch.write("bin/" + name, "#!/bin/sh\n" + body);
+    std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+  };
+  script("pdflatex", "exit 0\n");
+  script("kpsewhich", "exit 1\n");
+  CHECK(report(bin.string()) == 2);
+  CHECK(read_text(err) == "eomgen: report: the LaTeX package pgfplots is not installed (on Debian: apt-get install texlive-pictures)\n");
+  // A pdflatex that stops on an error: its first line and the source line, nothing written.
+  script("kpsewhich", "exit 0\n");
+  script("pdflatex", "printf 'This is pdfTeX\\n! Undefined control sequence.\\nl.42 \\\\foo\\n! Emergency stop.\\n' > report.log\nexit 1\n");
+  CHECK(report(bin.string()) == 2);
+  CHECK(read_text(err) == "eomgen: report: pdflatex: Undefined control sequence. (report.tex line 42)\n");
+  CHECK(!std::filesystem::exists(out));
+  CHECK(entries(tmp).empty());
+}
