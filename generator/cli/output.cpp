@@ -25,8 +25,6 @@ namespace {
 // Set and cleared only with the signals blocked, so the handler never sees it half-written.
 char temporary[PATH_MAX];
 volatile std::sig_atomic_t has_temporary = 0;
-constexpr int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
-
 extern "C" void remove_temporary(int signal) {
   if (has_temporary) ::unlink(temporary);
   has_temporary = 0;
@@ -47,23 +45,6 @@ void install_cleanup_handlers() {
     ::sigaction(s, &action, nullptr);
   }
 }
-
-/// Blocks the cleanup signals for its lifetime.
-class SignalsBlocked {
- public:
-  SignalsBlocked() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (const int s : cleanup_signals) sigaddset(&set, s);
-    ::sigprocmask(SIG_BLOCK, &set, &old_);
-  }
-  ~SignalsBlocked() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
-  SignalsBlocked(const SignalsBlocked&) = delete;
-  SignalsBlocked& operator=(const SignalsBlocked&) = delete;
-
- private:
-  sigset_t old_;
-};
 
 std::string reason(int error) { return std::strerror(error); }
 
@@ -86,6 +67,15 @@ void test_delay_before_rename() {
 }
 
 }  // namespace
+
+SignalsBlocked::SignalsBlocked() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (const int s : cleanup_signals) sigaddset(&set, s);
+  ::sigprocmask(SIG_BLOCK, &set, &old_);
+}
+
+SignalsBlocked::~SignalsBlocked() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
 
 void write_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;

@@ -2,9 +2,27 @@
 // eomgen::IoError naming the path and saying why (strerror).
 #pragma once
 
+#include <csignal>
 #include <string>
 
 namespace eomgen::cli {
+
+/// The signals on which the command line removes its temporaries (the signal then ends the
+/// process as it would have).
+inline constexpr int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
+
+/// Blocks the cleanup signals for its lifetime: a temporary's path is set or cleared under it, so
+/// a handler never sees it half-written.
+class SignalsBlocked {
+ public:
+  SignalsBlocked();
+  ~SignalsBlocked();
+  SignalsBlocked(const SignalsBlocked&) = delete;
+  SignalsBlocked& operator=(const SignalsBlocked&) = delete;
+
+ private:
+  sigset_t old_;
+};
 
 /// Writes `text` to `path` so that the path holds either its old content or all of `text`, never
 /// part of it, even with concurrent runs: a unique temporary in the same directory (mkstemp),

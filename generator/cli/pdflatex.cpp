@@ -16,6 +16,7 @@
 #include <sstream>
 #include <vector>
 
+#include "cli/output.hpp"
 #include "error.hpp"
 
 namespace eomgen::cli {
@@ -65,7 +66,6 @@ int run_program(const std::vector<std::string>& argv, const std::string& dir) {
 // writes there, then the directory. Set and cleared only with the signals blocked.
 char temporary_dir[PATH_MAX];
 volatile std::sig_atomic_t has_temporary_dir = 0;
-constexpr int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
 constexpr const char* written_files[] = {"report.tex", "report.log", "report.aux", "report.pdf", "report.out", "texput.log"};
 
 void remove_files(const char* dir) {
@@ -86,23 +86,6 @@ extern "C" void remove_temporary_dir(int signal) {
   has_temporary_dir = 0;
   ::raise(signal);  // SA_RESETHAND restored the default: the process ends as the signal says
 }
-
-/// Blocks the cleanup signals for its lifetime.
-class SignalsBlocked {
- public:
-  SignalsBlocked() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (const int s : cleanup_signals) sigaddset(&set, s);
-    ::sigprocmask(SIG_BLOCK, &set, &old_);
-  }
-  ~SignalsBlocked() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
-  SignalsBlocked(const SignalsBlocked&) = delete;
-  SignalsBlocked& operator=(const SignalsBlocked&) = delete;
-
- private:
-  sigset_t old_;
-};
 
 /// A fresh directory under the system's temporary directory, removed with everything in it at
 /// the end of its scope or by a cleanup signal; the previous handlers restored then.
