@@ -7,10 +7,12 @@ packages=(cmake ninja-build g++ pkg-config libeigen3-dev libginac-dev libcln-dev
   libtinyxml-dev libcli11-dev libfmt-dev)
 for purpose in "$@"; do
   case "$purpose" in
-    build) ;;
+    # texlive-latex-base, texlive-pictures: `eomgen report` runs pdflatex, with TikZ and pgfplots
+    build) packages+=(texlive-latex-base texlive-pictures) ;;
     # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes (the sanitized test build, fuzz.sh)
     # python3-numpy: the tests run the Python that `generate --lang python` writes
-    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base jq python3-numpy) ;;
+    # poppler-utils: the report's test counts the PDF's pages with pdfinfo
+    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base texlive-pictures poppler-utils jq python3-numpy) ;;
     bench) packages+=(libbenchmark-dev clang) ;;
     *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
   esac
