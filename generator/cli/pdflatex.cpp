@@ -36,13 +36,22 @@ std::string find_program(const std::string& name) {
   return "";
 }
 
+// The pid of the program run_program started and has not yet waited for, for the signal
+// handler below to stop.
+volatile std::sig_atomic_t running_child = 0;
+
 /// Runs `argv` in `dir` (stdin, stdout and stderr on /dev/null); its exit status, 128 + the
 /// signal that ended it.
 int run_program(const std::vector<std::string>& argv, const std::string& dir) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const pid_t pid = ::fork();
+  pid_t pid = 0;
+  {
+    const SignalsBlocked blocked;  // restored in the child too, before it runs the program
+    pid = ::fork();
+    if (pid > 0) running_child = pid;
+  }
   if (pid < 0) throw EmitError("report: " + argv[0], std::string("cannot start: ") + std::strerror(errno));
   if (pid == 0) {
     if (!dir.empty() && ::chdir(dir.c_str()) != 0) ::_exit(127);
@@ -57,8 +66,11 @@ int run_program(const std::vector<std::string>& argv, const std::string& dir) {
     ::_exit(127);
   }
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw EmitError("report: " + argv[0], std::string("cannot wait for it: ") + std::strerror(errno));
+  int waited = 0;
+  while ((waited = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+  }
+  running_child = 0;
+  if (waited < 0) throw EmitError("report: " + argv[0], std::string("cannot wait for it: ") + std::strerror(errno));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -82,6 +94,7 @@ void remove_files(const char* dir) {
 }
 
 extern "C" void remove_temporary_dir(int signal) {
+  if (running_child > 0) ::kill(static_cast<pid_t>(running_child), SIGTERM);  // pdflatex stops writing there
   if (has_temporary_dir) remove_files(temporary_dir);
   has_temporary_dir = 0;
   ::raise(signal);  // SA_RESETHAND restored the default: the process ends as the signal says
