@@ -9,8 +9,11 @@ for purpose in "$@"; do
   case "$purpose" in
     build) ;;
     # libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes (the sanitized test build, fuzz.sh)
+    # texlive-latex-base, texlive-pictures: pdflatex with TikZ and pgfplots, which `eomgen report`
+    # runs (it says so when they are missing) and the LaTeX tests compile with
+    # poppler-utils: the report's test counts the PDF's pages with pdfinfo
     # python3-numpy, octave: the tests run the Python and the MATLAB code that `generate --lang` writes
-    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base jq python3-numpy octave) ;;
+    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base texlive-pictures poppler-utils jq python3-numpy octave) ;;
     bench) packages+=(libbenchmark-dev clang) ;;
     *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
   esac
