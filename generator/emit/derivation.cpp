@@ -1,10 +1,12 @@
 #include "emit/derivation.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
+#include "emit/latex_breaking.hpp"
 #include "emit/template.hpp"
 #include "symbolic/trig.hpp"
 
@@ -249,22 +251,10 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
   return out;
 }
 
-/// A line's value in LaTeX, broken before a term when the line grows past what fits on the page
-/// (about 140 characters of LaTeX source per printed line): a \\ and "&\quad + term".
-std::string latex_broken(const Line& l) {
-  constexpr size_t width = 140;
-  if (l.value.size() <= width || l.terms.size() < 2) return l.value;
-  std::string out, current;
-  for (size_t i = 0; i < l.terms.size(); ++i) {
-    const SignedTerm& t = l.terms[i];
-    const std::string piece = i == 0 ? (t.negative ? "-" : "") + t.text : (t.negative ? " - " : " + ") + t.text;
-    if (i > 0 && current.size() + piece.size() > width) {
-      out += current + " \\\\\n  &\\quad";
-      current.clear();
-    }
-    current += piece;
-  }
-  return out + current;
+/// A line's value in LaTeX, over as many lines as the page leaves after labels `label_width` wide
+/// (latex_breaking.hpp); a value without terms to break at (a matrix row) as it is.
+std::string latex_broken(const Line& l, std::size_t label_width) {
+  return l.terms.empty() ? l.value : latex_fitted(l.terms, label_width);
 }
 
 std::string print_text(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
@@ -295,8 +285,11 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
       out << "\n% " << s.heading << "\n";
     if (!s.formula.empty()) out << "\\[\n" << s.formula << "\n\\]\n";
     out << "\\begin{align*}\n";
+    // The label column is as wide as its widest label, on every line.
+    size_t label_width = 0;
+    for (const Line& l : s.lines) label_width = std::max(label_width, latex_width(l.label));
     for (size_t i = 0; i < s.lines.size(); ++i)
-      out << s.lines[i].label << " &= " << latex_broken(s.lines[i]) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
+      out << s.lines[i].label << " &= " << latex_broken(s.lines[i], label_width) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
     out << "\\end{align*}\n";
     if (!s.note.empty()) out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << latex_escape(s.note) << "\n";
   }

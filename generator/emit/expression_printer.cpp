@@ -393,7 +393,12 @@ std::string ExpressionPrinter::print_power(const ex& base, const ex& exponent, S
     const std::string x = print_as(exponent, s);
     exp_text = s == Style::latex ? "^{" + x + "}" : "^(" + x + ")";
   }
-  if (is_a<GiNaC::symbol>(base)) return print_symbol(ex_to<GiNaC::symbol>(base), s) + exp_text;
+  if (is_a<GiNaC::symbol>(base)) {
+    // A symbol with a superscript of its own (a floating base's v_{x}^{b}) is braced: TeX refuses
+    // a double superscript.
+    const std::string name = print_symbol(ex_to<GiNaC::symbol>(base), s);
+    return (s == Style::latex && name.find('^') != std::string::npos ? "{" + name + "}" : name) + exp_text;
+  }
   if (is_a<GiNaC::function>(base)) {
     if (s == Style::latex) return print_function(base, s, exp_text);
     return print_function(base, s, "") + exp_text;
@@ -453,7 +458,10 @@ std::string latex_escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '_': case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
+      // A name (ur5_robot.urdf) or a path may break after _ and /: a line never runs off the page.
+      case '_': out += "\\_\\allowbreak{}"; break;
+      case '/': out += "/\\allowbreak{}"; break;
+      case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
       case '\\': out += "\\textbackslash{}"; break;
       case '^': out += "\\^{}"; break;
       case '~': out += "\\~{}"; break;

@@ -14,6 +14,7 @@
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
 #include "emit/json.hpp"
+#include "emit/latex_breaking.hpp"
 #include "emit/template.hpp"
 #include "ir/routine.hpp"
 #include "symbolic/regressor.hpp"
@@ -131,113 +132,17 @@ std::vector<SignedTerm> tau_terms(const GroupedEquations& ge, const symbolic::Eq
   return out;
 }
 
-// ---- LaTeX line breaking ----------------------------------------------------------------------
-//
-// A display wider than the page stops pdflatex ("Dimension too large") or runs off the page, so a
-// long expression is printed over lines: its terms fill a line up to line_width, and a term wider
-// than a line (a factor times a long sum) is expanded into its own terms first. Widths are
-// estimated from the LaTeX source (latex_width); about 4.5pt a unit, the article's text is some 77
-// units wide. Expressions up to long_width stay on one line as before (the 2R's K is 84).
-
-constexpr size_t line_width = 64;
-constexpr size_t long_width = 88;
-constexpr size_t no_limit = std::numeric_limits<size_t>::max();
-
-/// The width of LaTeX math as typeset, roughly, in characters: braces, spaces and script markers
-/// count nothing, nor do the control words that only decorate (\dot, \mathbf, \left, ...);
-/// function names count their letters, other control words (\theta) one, + - = two.
-size_t latex_width(const std::string& s) {
-  static const std::set<std::string> silent = {"dot", "ddot", "mathbf", "boldsymbol", "frac",
-                                               "left", "right", "operatorname", "mathrm", "quad"};
-  static const std::set<std::string> functions = {"sin", "cos", "tan", "exp", "log", "ln", "sinh", "cosh", "tanh"};
-  size_t width = 0;
-  for (size_t i = 0; i < s.size();) {
-    if (s[i] == '\\') {
-      size_t j = i + 1;
-      while (j < s.size() && std::isalpha(static_cast<unsigned char>(s[j]))) ++j;
-      if (j == i + 1) {  // \\ or an escaped character
-        width += 1;
-        i += 2;
-        continue;
-      }
-      const std::string word = s.substr(i + 1, j - i - 1);
-      width += silent.count(word) ? 0 : functions.count(word) ? word.size() : 1;
-      i = j;
-      continue;
-    }
-    const char ch = s[i++];
-    if (ch == '+' || ch == '-' || ch == '=')
-      width += 2;
-    else if (ch != '{' && ch != '}' && ch != ' ' && ch != '_' && ch != '^' && ch != '&')
-      width += 1;
-  }
-  return width;
-}
-
-/// Appends `term` (whose value is `value`) to `out`, or, if it is wider than a line and expands
-/// into a sum, the terms of its expansion.
-void append_breakable(std::vector<SignedTerm>& out, const SignedTerm& term, const ex& value, const ExpressionPrinter& p) {
-  const ex expanded = latex_width(term.text) > line_width ? value.expand() : value;
-  if (!GiNaC::is_a<GiNaC::add>(expanded)) {
-    out.push_back(term);
-    return;
-  }
-  for (const ex& t : p.ordered_terms(expanded)) append_breakable(out, p.terms(t).front(), t, p);
-}
-
-std::vector<SignedTerm> breakable_terms(const ex& e, const ExpressionPrinter& p) {
-  std::vector<SignedTerm> out;
-  for (const ex& t : p.ordered_terms(e)) append_breakable(out, p.terms(t).front(), t, p);
-  return out;
-}
-
-/// The terms joined with + and -, a new line ("\\ &\quad + ...") before a term that would make the
-/// line wider than `limit`, and before the first term if `new_line`.
-std::string latex_lines(const std::vector<SignedTerm>& terms, bool new_line, size_t limit) {
-  std::string out;
-  size_t width = 0;
-  for (size_t i = 0; i < terms.size(); ++i) {
-    const SignedTerm& t = terms[i];
-    const size_t w = latex_width(t.text) + 2;
-    if (i == 0 ? new_line : width + w > limit) {
-      out += " \\\\\n  &\\quad " + std::string(t.negative ? "- " : "+ ");
-      width = w;
-    } else if (i == 0) {
-      out += t.negative ? "-" : "";
-      width = w;
-    } else {
-      out += t.negative ? " - " : " + ";
-      width += w;
-    }
-    out += t.text;
-  }
-  return terms.empty() && !new_line ? "0" : out;
-}
-
 /// tau_r in LaTeX, a line per group after the first: a &= M qdd \\ &\quad + c \\ ...; with
-/// `break_long`, a group wider than long_width goes on as many lines as it needs.
+/// `break_long`, a group too wide for a line goes on as many lines as it needs, its wide
+/// terms broken inside their parentheses (latex_breaking.hpp).
 std::string latex_tau(const GroupedEquations& ge, const symbolic::Equations& eq, int r, const ExpressionPrinter& p,
                       bool break_long) {
-  std::vector<std::vector<SignedTerm>> groups = tau_groups(ge, eq, r, p);
-  if (break_long) {
-    std::vector<std::vector<ex>> values(1);  // the values of the groups' terms, in the same order
-    for (unsigned k = 0; k < ge.M.cols(); ++k)
-      if (!ge.M(r, k).is_zero()) values[0].push_back(ge.M(r, k) * eq.qdd[k]);
-    for (const ex* part : {&ge.c(r, 0), &ge.g(r, 0), &ge.friction(r, 0)})
-      if (!part->is_zero()) values.push_back(p.ordered_terms(*part));
-    for (size_t i = 0; i < groups.size(); ++i) {
-      if (latex_width(ExpressionPrinter::join(groups[i])) <= long_width) continue;
-      std::vector<SignedTerm> broken;
-      for (size_t j = 0; j < groups[i].size(); ++j) append_breakable(broken, groups[i][j], values[i][j], p);
-      groups[i] = broken;
-    }
-  }
   std::string out;
   bool first = true;
-  for (const auto& group : groups) {
+  for (const auto& group : tau_groups(ge, eq, r, p)) {
     if (group.empty()) continue;
-    const bool long_group = break_long && latex_width(ExpressionPrinter::join(group)) > long_width;
-    out += latex_lines(group, !first, long_group ? line_width : no_limit);
+    const bool long_group = break_long && !latex_fits(latex_width(ExpressionPrinter::join(group)));
+    out += long_group ? latex_lines(split_wide_terms(group), !first) : latex_lines(group, !first, std::string::npos);
     first = false;
   }
   return first ? "0" : out;
@@ -331,9 +236,9 @@ std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::
   auto too_wide = [&](const GiNaC::matrix& m) {
     if (!break_long) return false;
     for (unsigned r = 0; r < m.rows(); ++r) {
-      size_t width = 16;  // \mathbf{C}(q, qd) =
+      size_t width = 0;
       for (unsigned k = 0; k < m.cols(); ++k) width += latex_width(p.print(m(r, k))) + 3;
-      if (width > long_width) return true;
+      if (!latex_fits(width)) return true;  // the estimate counts \mathbf{C}(q, qd) = in its margin
     }
     return false;
   };
@@ -345,13 +250,13 @@ std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::
       for (unsigned k = 0; k < m.cols(); ++k) {
         body += std::string(body.empty() ? "" : " \\\\\n") + name + "_{" + std::to_string(r + 1);
         if (m.cols() > 1) body += separator + std::to_string(k + 1);
-        body += "} &= " + latex_lines(breakable_terms(m(r, k), p), false, line_width);
+        body += "} &= " + latex_fitted(p.terms(m(r, k)));
       }
     return LatexBlock{heading, body, true};
   };
   auto scalar = [&](const std::string& heading, const std::string& name, const ex& e) {
-    if (!break_long || latex_width(p.print(e)) <= long_width) return LatexBlock{heading, name + " = " + p.print(e)};
-    return LatexBlock{heading, name + " &= " + latex_lines(breakable_terms(e, p), false, line_width), true};
+    if (!break_long || latex_fits(latex_width(p.print(e)))) return LatexBlock{heading, name + " = " + p.print(e)};
+    return LatexBlock{heading, name + " &= " + latex_fitted(p.terms(e)), true};
   };
   const std::string of_q = "(" + v.q + ")", of_q_qd = "(" + v.q + ", " + v.qd + ")";
   std::vector<LatexBlock> blocks;
@@ -615,9 +520,10 @@ std::string structured_latex_body(const model::Model& model, const ir::Routine& 
     out << (markdown ? "\\end{aligned}\n$$\n" : "\\end{align*}\n");
   };
   // A right-hand side wider than the page goes on over lines (LaTeX; Markdown viewers scroll).
+  // The labels (t_{946}, M_{12}) are some 6 units wide.
   const auto rhs = [&](const ex& value) {
     std::string text = p.print(value);
-    if (!markdown && latex_width(text) > long_width) text = latex_lines(breakable_terms(value, p), false, line_width);
+    if (!markdown && !latex_fits(latex_width(text), 6)) text = latex_fitted(p.terms(value), 6);
     return text;
   };
   std::vector<std::pair<std::string, std::string>> lines;

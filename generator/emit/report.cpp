@@ -656,7 +656,8 @@ std::string report_latex(const model::Model& model, const ReportOptions& options
   for (std::string* s : {&robot_body, &equations_body, &swing, &introduction})
     while (!s->empty() && s->back() == '\n') s->pop_back();
   return render("report.tex", embedded_template("report.tex"),
-                {{"title", latex_escape(model.name) + ": equations of motion"},
+                {{"name", model.name},
+                 {"title", latex_escape(model.name) + ": equations of motion"},
                  {"subtitle", "Made by eomgen " EOMGEN_VERSION " with \\texttt{" + latex_escape(command_line(options)) + "}"},
                  {"introduction", introduction},
                  {"robot", robot_body},

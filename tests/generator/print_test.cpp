@@ -285,25 +285,48 @@ TEST_CASE("print: the standalone LaTeX of the 2R compiles with pdflatex") {
   CHECK(fs::exists(dir / "planar_2r.pdf"));
 }
 
-TEST_CASE("print: the standalone LaTeX of the PUMA 560's closed form compiles with pdflatex, within the page") {
-  // Entries of a few hundred terms: printed one equation per entry, broken over lines.
-  REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
-  const eomgen::testing::Scratch scratch;
-  const fs::path& dir = scratch.dir;
-  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string();
-  REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --closed-form --format latex --standalone > '" +
-              (dir / "puma560.tex").string() + "'") == 0);
-  CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error puma560.tex > /dev/null 2>&1") == 0);
-  CHECK(fs::exists(dir / "puma560.pdf"));
-  // No line runs off the page by more than 50pt: "Overfull \hbox (12.3pt too wide)".
-  std::istringstream log(read_text(dir / "puma560.log"));
+namespace {
+
+/// The widest overfull \hbox pdflatex's log reports ("Overfull \hbox (12.3pt too wide)"), 0 if none.
+double widest_overfull(const std::string& log_text) {
+  std::istringstream log(log_text);
   std::string line;
   double widest = 0;
   while (std::getline(log, line)) {
     const std::string mark = "Overfull \\hbox (";
     if (line.rfind(mark, 0) == 0) widest = std::max(widest, std::atof(line.c_str() + mark.size()));
   }
-  CHECK(widest <= 50);
+  return widest;
+}
+
+}  // namespace
+
+TEST_CASE("print: LaTeX fits the page, no overfull \\hbox over 1 pt: a 3R, the PUMA 560's closed form, the notes' examples' derivations") {
+  // Entries of a few hundred terms are printed one equation per entry, broken over lines, a term
+  // too wide for a line broken inside its parentheses; the derivation likewise.
+  REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
+  const eomgen::testing::Scratch scratch;
+  const fs::path& dir = scratch.dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"elbow_3r", ""},
+      {"puma560", "--closed-form"},
+      {"elbow_3r", "--derivation"},
+      {"example1_1dof", "--derivation"},
+      {"planar_2r", "--derivation"},
+      {"planar_rp", "--derivation"},
+      {"cartesian_ppp", "--derivation"},
+      {"scara", "--derivation"}};
+  for (const auto& [name, option] : cases) {
+    CAPTURE(name);
+    CAPTURE(option);
+    const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string();
+    const std::string stem = name + (option.empty() ? "" : "_" + option.substr(2));
+    REQUIRE(run(std::string(EOMGEN_CLI) + " print '" + robot + "' " + option + " --format latex --standalone --quiet > '" +
+                (dir / (stem + ".tex")).string() + "'") == 0);
+    CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error " + stem + ".tex > /dev/null 2>&1") == 0);
+    CHECK(fs::exists(dir / (stem + ".pdf")));
+    CHECK(widest_overfull(read_text(dir / (stem + ".log"))) <= 1);
+  }
 }
 #endif
 
@@ -435,7 +458,7 @@ TEST_CASE("print: the structured form is the default above four joints; its text
 }
 
 #ifdef EOMGEN_CLI
-TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles with pdflatex") {
+TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles with pdflatex, within the page") {
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
   const eomgen::testing::Scratch scratch;
   const fs::path& dir = scratch.dir;
@@ -445,6 +468,7 @@ TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles w
   CHECK(read_text(dir / "panda.tex").find("structured form") != std::string::npos);
   CHECK(run("cd '" + dir.string() + "' && pdflatex -interaction=nonstopmode -halt-on-error panda.tex > /dev/null 2>&1") == 0);
   CHECK(fs::exists(dir / "panda.pdf"));
+  CHECK(widest_overfull(read_text(dir / "panda.log")) <= 1);
   CHECK(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --structured --closed-form > /dev/null 2>&1") == 2);
 }
 #endif

@@ -212,7 +212,7 @@ TEST_CASE("report: the .tex by its extension, and bad input refused with one lin
   const eomgen::testing::Scratch scratch;
   const std::string out = (scratch.dir / "r.pdf").string(), err = (scratch.dir / "err").string();
   REQUIRE(run(cli + " report robots/planar_2r.yaml -o '" + (scratch.dir / "r.tex").string() + "'") == 0);
-  CHECK(read_text(scratch.dir / "r.tex").rfind("% planar\\_2r: equations of motion", 0) == 0);
+  CHECK(read_text(scratch.dir / "r.tex").rfind("% planar_2r: equations of motion", 0) == 0);
   std::filesystem::remove(scratch.dir / "r.tex");
   const auto refused = [&](const std::string& arguments, const std::string& message) {
     CAPTURE(arguments);

@@ -126,6 +126,6 @@ TEST_CASE("template: the LaTeX document wraps a body") {
   const std::string doc = render("latex_document.tex", embedded_template("latex_document.tex"),
                                  {{"title", "planar\\_2r"}, {"description", ""}, {"body", "\n% K\n\\[\nK = 0\n\\]"}});
   CHECK(doc ==
-        "\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\begin{document}\n"
+        "\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\setlength{\\emergencystretch}{3em}\n\\begin{document}\n"
         "\\section*{planar\\_2r}\n\n% K\n\\[\nK = 0\n\\]\n\n\\end{document}\n");
 }
