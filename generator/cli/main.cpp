@@ -184,6 +184,10 @@ int run(int argc, char** argv) {
   print->add_flag("--base-parameters", base_parameters,
                   "the base parameters: the fewest combinations of the standard inertial parameters that determine tau");
   print->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
+  int digits = 0;
+  print->add_option("--digits", digits,
+                    "round decimals to N significant digits for reading (text, latex, markdown; a header keeps every digit)")
+      ->check(CLI::Range(1, 17));
   print->add_flag("--quiet", quiet, "no expected time or progress on stderr");
   print->add_option("--tip", tip, tip_help);
 
@@ -287,6 +291,9 @@ int run(int argc, char** argv) {
   if (*print) print_options = eomgen::emit::parse_print_options(format, only, ascii, standalone);
   print_options.closed_form = closed_form;
   print_options.structured = structured;
+  print_options.digits = digits;
+  if (*print && digits > 0 && print_options.format == eomgen::emit::Format::json)
+    throw eomgen::UsageError("--digits", "applies to text, latex and markdown; JSON keeps every digit");
   if (*print && closed_form && structured)
     throw eomgen::UsageError("print", "--closed-form and --structured exclude each other");
   if (*generate) {

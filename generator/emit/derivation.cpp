@@ -89,8 +89,8 @@ struct Section {
 };
 
 std::vector<Section> sections(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
-                              Style style) {
-  const ExpressionPrinter p(model, style);
+                              Style style, int digits) {
+  const ExpressionPrinter p(model, style, digits);
   const Names nm{style, p};
   const int n = model.dof();
   const std::string base = coordinate_base(model);
@@ -260,12 +260,12 @@ std::string latex_broken(const Line& l, std::size_t label_width) {
 std::string print_text(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
                        const PrintOptions& options) {
   const Style style = options.ascii ? Style::ascii : Style::unicode;
-  const ExpressionPrinter p(model, style);
+  const ExpressionPrinter p(model, style, options.digits);
   std::ostringstream out;
   out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
   out << "The equations of motion derived from the Lagrangian, step by step\n";
   out << coordinates_and_parameters(model, p);
-  for (const Section& s : sections(model, eq, d, style)) {
+  for (const Section& s : sections(model, eq, d, style, options.digits)) {
     out << "\n" << s.heading << (s.formula.empty() ? ":" : ":\n  " + s.formula) << "\n";
     for (const Line& l : s.lines) out << "  " << l.label << " = " << l.value << "\n";
     if (!s.note.empty()) out << "  " << s.note << "\n";
@@ -278,7 +278,7 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
   std::ostringstream out;
   if (!options.standalone)
     out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
-  for (const Section& s : sections(model, eq, d, Style::latex)) {
+  for (const Section& s : sections(model, eq, d, Style::latex, options.digits)) {
     if (options.standalone || !options.latex_heading.empty())
       out << "\n\\" << (options.standalone ? "subsection*" : options.latex_heading) << "{" << latex_escape(s.heading) << "}\n";
     else

@@ -1,5 +1,7 @@
 #include "emit/expression_printer.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -96,7 +98,7 @@ struct ExpressionPrinter::FactorKey {
   }
 };
 
-ExpressionPrinter::ExpressionPrinter(const model::Model& model, Style style) : style_(style) {
+ExpressionPrinter::ExpressionPrinter(const model::Model& model, Style style, int digits) : style_(style), digits_(digits) {
   int i = 0;
   for (const auto& p : model.parameters) {
     const auto [base, index] = split_name(p.name);
@@ -334,6 +336,7 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
     int twos = 0, fives = 0;
     while (GiNaC::irem(r, 2).is_zero()) r = r / 2, ++twos;
     while (GiNaC::irem(r, 5).is_zero()) r = r / 5, ++fives;
+    if (r == 1 && q >= 10 && digits_ > 0) return spell_decimal(fmt::format("{:.{}g}", n.to_double(), digits_), s);
     if (r == 1 && q >= 10) {
       const int k = std::max(twos, fives);
       const GiNaC::numeric scaled = GiNaC::abs(p) * GiNaC::numeric(10).power(GiNaC::numeric(k)) / q;
@@ -347,6 +350,7 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
     if (s == Style::latex) return (p.is_negative() ? "-" : "") + std::string("\\frac{") + (ps.str()[0] == '-' ? ps.str().substr(1) : ps.str()) + "}{" + qs.str() + "}";
     return ps.str() + "/" + qs.str();
   }
+  if (n.is_real() && digits_ > 0 && s != Style::ginac) return spell_decimal(fmt::format("{:.{}g}", n.to_double(), digits_), s);
   if (n.is_real()) return spell_decimal(model::shortest_decimal(n.to_double()), s);
   out << n;
   return out.str();

@@ -51,7 +51,9 @@ struct SignedTerm {
 
 class ExpressionPrinter {
  public:
-  ExpressionPrinter(const model::Model& model, Style style);
+  /// `digits` > 0: decimals rounded to that many significant digits for reading (print
+  /// --digits); integers and fractions (1/2, 1/6) stay exact, and Style::ginac never rounds.
+  ExpressionPrinter(const model::Model& model, Style style, int digits = 0);
 
   std::string print(const GiNaC::ex& e) const;
   /// The terms of e in the stable order (one term if e is not a sum).
@@ -95,6 +97,7 @@ class ExpressionPrinter {
   static std::string product_separator(Style s);
 
   Style style_;
+  int digits_ = 0;
   std::map<GiNaC::ex, SymbolInfo, GiNaC::ex_is_less> symbols_;  // lookup only, never iterated for output
   mutable std::map<GiNaC::ex, SymbolInfo, GiNaC::ex_is_less> others_;
 };

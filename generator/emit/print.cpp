@@ -165,7 +165,7 @@ bool has_friction(const GroupedEquations& ge) {
 std::string print_text(const model::Model& model, const symbolic::Equations& eq, const GroupedEquations& ge,
                        const PrintOptions& options) {
   const Style style = options.ascii ? Style::ascii : Style::unicode;
-  const ExpressionPrinter p(model, style);
+  const ExpressionPrinter p(model, style, options.digits);
   const VectorNames v = vector_names(model, style);
   const int n = model.dof();
   const std::string tau = style == Style::unicode ? "τ" : "tau";
@@ -221,7 +221,7 @@ struct LatexBlock {
 
 std::vector<LatexBlock> latex_blocks(const model::Model& model, const symbolic::Equations& eq,
                                      const GroupedEquations& ge, const PrintOptions& options, bool break_long) {
-  const ExpressionPrinter p(model, Style::latex);
+  const ExpressionPrinter p(model, Style::latex, options.digits);
   const VectorNames v = vector_names(model, Style::latex);
   const int n = model.dof();
   auto bmatrix = [&](const GiNaC::matrix& m) {
@@ -471,7 +471,7 @@ struct StructuredQuantity {
 std::string structured_text(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs,
                             const PrintOptions& options, bool friction) {
   const Style style = options.ascii ? Style::ascii : Style::unicode;
-  const ExpressionPrinter p(model, style);
+  const ExpressionPrinter p(model, style, options.digits);
   const VectorNames v = vector_names(model, style);
   const std::string tau = style == Style::unicode ? "τ" : "tau";
   std::ostringstream out;
@@ -511,7 +511,7 @@ std::string structured_text(const model::Model& model, const ir::Routine& r, con
 
 std::string structured_latex_body(const model::Model& model, const ir::Routine& r, const std::vector<StructuredQuantity>& qs,
                                   const PrintOptions& options, bool markdown, std::ostringstream& out) {
-  const ExpressionPrinter p(model, Style::latex);
+  const ExpressionPrinter p(model, Style::latex, options.digits);
   const auto block = [&](const std::string& heading, const std::vector<std::pair<std::string, std::string>>& lines) {
     if (lines.empty()) return;
     out << (markdown ? "\n## " + heading + "\n\n$$\n\\begin{aligned}\n" : latex_heading(options, heading) + "\\begin{align*}\n");

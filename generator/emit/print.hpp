@@ -29,6 +29,7 @@ struct PrintOptions {
   std::string latex_heading;
   bool closed_form = false; // print the closed form also above symbolic::closed_form_max_dof joints
   bool structured = false;  // print the structured form whatever the number of joints
+  int digits = 0;           // > 0: decimals rounded to that many significant digits, for reading
   symbolic::Progress progress;  // told each stage of the closed form's derivation
 };
 

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -470,5 +471,60 @@ TEST_CASE("print: the standalone LaTeX of the Panda's structured form compiles w
   CHECK(fs::exists(dir / "panda.pdf"));
   CHECK(widest_overfull(read_text(dir / "panda.log")) <= 1);
   CHECK(run(std::string(EOMGEN_CLI) + " print '" + robot + "' --structured --closed-form > /dev/null 2>&1") == 2);
+}
+#endif
+
+namespace {
+
+/// The significant digits of each decimal number in `text` (0.0171364731454: 12; 2.527e-05: 4).
+std::vector<std::size_t> significant_digits(const std::string& text) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (!std::isdigit(static_cast<unsigned char>(text[i])) || (i > 0 && (std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_'))) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.')) ++j;
+    const std::string number = text.substr(i, j - i);
+    i = j;
+    if (number.find('.') == std::string::npos) continue;
+    std::string digits;
+    for (const char ch : number)
+      if (ch != '.') digits += ch;
+    digits.erase(0, digits.find_first_not_of('0'));
+    out.push_back(digits.size());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("print --digits N: decimals rounded to N significant digits for reading, in text and LaTeX; the exact digits otherwise") {
+  const model::Model m = eomgen::description::load(std::string(EOMGEN_SHARED_DIR) + "/robots/urdf/ur5.urdf");
+  emit::PrintOptions exact = options("text");
+  const std::string full = emit::print(m, exact);
+  CHECK(full.find("0.0171364731454") != std::string::npos);  // a product of the URDF's decimals, exact
+  for (const char* format : {"text", "latex"}) {
+    CAPTURE(format);
+    emit::PrintOptions rounded = options(format);
+    rounded.digits = 3;
+    const std::string text = emit::print(m, rounded);
+    const std::vector<std::size_t> digits = significant_digits(text);
+    REQUIRE(digits.size() > 100);
+    CHECK(*std::max_element(digits.begin(), digits.end()) <= 3);
+    CHECK(text.find("0.0171 ") != std::string::npos);
+  }
+}
+
+#ifdef EOMGEN_CLI
+TEST_CASE("cli: print --digits takes 1 to 17, and not with JSON, in one line with exit 2") {
+  const eomgen::testing::Scratch scratch;
+  const std::string err = (scratch.dir / "err").string(), cli = std::string("'") + EOMGEN_CLI + "'";
+  CHECK(run(cli + " print robots/planar_2r.yaml --digits 0 > /dev/null 2>'" + err + "'") == 2);
+  CHECK(read_text(err) == "eomgen: --digits: Value 0 not in range 1 to 17 (eomgen print --help for usage)\n");
+  CHECK(run(cli + " print robots/planar_2r.yaml --digits 3 --format json > /dev/null 2>'" + err + "'") == 2);
+  CHECK(read_text(err) == "eomgen: --digits: applies to text, latex and markdown; JSON keeps every digit\n");
+  CHECK(run(cli + " print robots/planar_2r.yaml --digits 3 > /dev/null") == 0);
 }
 #endif
