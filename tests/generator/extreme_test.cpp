@@ -95,7 +95,8 @@ TEST_CASE("a 40-joint chain: generate completes, in bounded memory" * doctest::t
   MESSAGE("eomgen generate chain40: peak resident memory " << usage.ru_maxrss / 1024 << " MB");
   CHECK(usage.ru_maxrss < 2L * 1024 * 1024);
   const std::string header = read_text(dir / "chain40.hpp");
-  CHECK(contains(header, "constexpr int dof = 40;"));
+  CHECK(contains(header, "constexpr int nv = 40;"));
+  CHECK(contains(header, "constexpr int num_joints = 40;"));
   CHECK(contains(header, "constexpr bool has_forward_dynamics = true;"));
   CHECK(contains(header, "constexpr bool mass_matrix_singular = false;"));
   for (const char* f : {"mass_matrix", "inverse_dynamics", "forward_dynamics", "tip_wrench_torque"}) {
