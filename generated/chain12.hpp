@@ -30,24 +30,24 @@
 //   0 tip, fixed in link12 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  457 add, 752 mul, 22 sin/cos
-//   coriolis_vector              553 add, 780 mul, 22 sin/cos
-//   coriolis_matrix              4709 add, 7591 mul, 22 sin/cos
-//   gravity_vector               60 add, 137 mul, 22 sin/cos
-//   inverse_dynamics             576 add, 797 mul, 22 sin/cos
-//   forward_dynamics             1444 add, 2322 mul, 12 div, 22 sin/cos
-//   kinetic_energy               161 add, 261 mul, 22 sin/cos
-//   potential_energy             42 add, 65 mul, 22 sin/cos
+//   mass_matrix                  457 add, 752 mul, 11 sin/cos pairs
+//   coriolis_vector              553 add, 780 mul, 11 sin/cos pairs
+//   coriolis_matrix              4709 add, 7591 mul, 11 sin/cos pairs
+//   gravity_vector               60 add, 137 mul, 11 sin/cos pairs
+//   inverse_dynamics             576 add, 797 mul, 11 sin/cos pairs
+//   forward_dynamics             1444 add, 2322 mul, 12 div, 11 sin/cos pairs
+//   kinetic_energy               161 add, 261 mul, 11 sin/cos pairs
+//   potential_energy             42 add, 65 mul, 11 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            558 add, 789 mul, 22 sin/cos
-//   dynamics_terms               1015 add, 1541 mul, 22 sin/cos
-//   inverse_dynamics_derivatives 9784 add, 14056 mul, 22 sin/cos
-//   forward_dynamics_derivatives 15090 add, 20573 mul, 12 div, 22 sin/cos
-//   tip_wrench_torque            75 add, 143 mul, 22 sin/cos
-//   tip_pose                     80 add, 146 mul, 24 sin/cos
-//   body_jacobian                345 add, 725 mul, 22 sin/cos
-//   space_jacobian               602 add, 1099 mul, 24 sin/cos
-//   body_jacobian_dot_times_qd   512 add, 926 mul, 22 sin/cos
+//   nonlinear_effects            558 add, 789 mul, 11 sin/cos pairs
+//   dynamics_terms               1015 add, 1541 mul, 11 sin/cos pairs
+//   inverse_dynamics_derivatives 9784 add, 14056 mul, 11 sin/cos pairs
+//   forward_dynamics_derivatives 15090 add, 20573 mul, 12 div, 11 sin/cos pairs
+//   tip_wrench_torque            75 add, 143 mul, 11 sin/cos pairs
+//   tip_pose                     80 add, 146 mul, 12 sin/cos pairs
+//   body_jacobian                345 add, 725 mul, 11 sin/cos pairs
+//   space_jacobian               602 add, 1099 mul, 12 sin/cos pairs
+//   body_jacobian_dot_times_qd   512 add, 926 mul, 11 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -105,42 +105,42 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 457 add, 752 mul, 22 sin/cos.
+/// 457 add, 752 mul, 11 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 553 add, 780 mul, 22 sin/cos.
+/// 553 add, 780 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 4709 add, 7591 mul, 22 sin/cos.
+/// 4709 add, 7591 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 60 add, 137 mul, 22 sin/cos.
+/// 60 add, 137 mul, 11 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 576 add, 797 mul, 22 sin/cos.
+/// 576 add, 797 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 1444 add, 2322 mul, 12 div, 22 sin/cos.
+/// 1444 add, 2322 mul, 12 div, 11 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 161 add, 261 mul, 22 sin/cos.
+/// 161 add, 261 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 42 add, 65 mul, 22 sin/cos.
+/// 42 add, 65 mul, 11 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -150,47 +150,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 558 add, 789 mul, 22 sin/cos.
+/// 558 add, 789 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 1015 add, 1541 mul, 22 sin/cos.
+/// 1015 add, 1541 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 9784 add, 14056 mul, 22 sin/cos.
+/// 9784 add, 14056 mul, 11 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 15090 add, 20573 mul, 12 div, 22 sin/cos.
+/// 15090 add, 20573 mul, 12 div, 11 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 75 add, 143 mul, 22 sin/cos.
+/// 75 add, 143 mul, 11 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 80 add, 146 mul, 24 sin/cos.
+/// 80 add, 146 mul, 12 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 345 add, 725 mul, 22 sin/cos.
+/// 345 add, 725 mul, 11 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 602 add, 1099 mul, 24 sin/cos.
+/// 602 add, 1099 mul, 12 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 512 add, 926 mul, 22 sin/cos.
+/// 512 add, 926 mul, 11 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

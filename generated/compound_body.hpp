@@ -33,7 +33,7 @@
 //   inverse_dynamics_derivatives 0 add, 0 mul
 //   forward_dynamics_derivatives 10 add, 31 mul, 3 div
 //   tip_wrench_torque            0 add, 0 mul
-//   tip_pose                     0 add, 0 mul, 2 sin/cos
+//   tip_pose                     0 add, 0 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
 //   space_jacobian               0 add, 0 mul
 //   body_jacobian_dot_times_qd   0 add, 0 mul
@@ -172,7 +172,7 @@ template <int Frame = 0, class Q, class W, class P = Params, class S = typename 
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 0 add, 0 mul, 2 sin/cos.
+/// 0 add, 0 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 

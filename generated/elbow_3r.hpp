@@ -21,24 +21,24 @@
 //   0 hand, fixed in forearm (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  12 add, 34 mul, 4 sin/cos
-//   coriolis_vector              37 add, 76 mul, 4 sin/cos
-//   coriolis_matrix              49 add, 128 mul, 4 sin/cos
-//   gravity_vector               4 add, 17 mul, 4 sin/cos
-//   inverse_dynamics             51 add, 96 mul, 4 sin/cos
-//   forward_dynamics             60 add, 117 mul, 3 div, 4 sin/cos
-//   kinetic_energy               13 add, 51 mul, 4 sin/cos
-//   potential_energy             6 add, 18 mul, 4 sin/cos
+//   mass_matrix                  12 add, 34 mul, 2 sin/cos pairs
+//   coriolis_vector              37 add, 76 mul, 2 sin/cos pairs
+//   coriolis_matrix              49 add, 128 mul, 2 sin/cos pairs
+//   gravity_vector               4 add, 17 mul, 2 sin/cos pairs
+//   inverse_dynamics             51 add, 96 mul, 2 sin/cos pairs
+//   forward_dynamics             60 add, 117 mul, 3 div, 2 sin/cos pairs
+//   kinetic_energy               13 add, 51 mul, 2 sin/cos pairs
+//   potential_energy             6 add, 18 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            42 add, 85 mul, 4 sin/cos
-//   dynamics_terms               54 add, 111 mul, 4 sin/cos
-//   inverse_dynamics_derivatives 181 add, 293 mul, 4 sin/cos
-//   forward_dynamics_derivatives 234 add, 382 mul, 3 div, 4 sin/cos
-//   tip_wrench_torque            8 add, 13 mul, 4 sin/cos
-//   tip_pose                     10 add, 22 mul, 6 sin/cos
-//   body_jacobian                4 add, 8 mul, 4 sin/cos
-//   space_jacobian               31 add, 57 mul, 6 sin/cos
-//   body_jacobian_dot_times_qd   6 add, 21 mul, 4 sin/cos
+//   nonlinear_effects            42 add, 85 mul, 2 sin/cos pairs
+//   dynamics_terms               54 add, 111 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 181 add, 293 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 234 add, 382 mul, 3 div, 2 sin/cos pairs
+//   tip_wrench_torque            8 add, 13 mul, 2 sin/cos pairs
+//   tip_pose                     10 add, 22 mul, 3 sin/cos pairs
+//   body_jacobian                4 add, 8 mul, 2 sin/cos pairs
+//   space_jacobian               31 add, 57 mul, 3 sin/cos pairs
+//   body_jacobian_dot_times_qd   6 add, 21 mul, 2 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -104,42 +104,42 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 12 add, 34 mul, 4 sin/cos.
+/// 12 add, 34 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 37 add, 76 mul, 4 sin/cos.
+/// 37 add, 76 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 49 add, 128 mul, 4 sin/cos.
+/// 49 add, 128 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 4 add, 17 mul, 4 sin/cos.
+/// 4 add, 17 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 51 add, 96 mul, 4 sin/cos.
+/// 51 add, 96 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 60 add, 117 mul, 3 div, 4 sin/cos.
+/// 60 add, 117 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 13 add, 51 mul, 4 sin/cos.
+/// 13 add, 51 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 6 add, 18 mul, 4 sin/cos.
+/// 6 add, 18 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -149,47 +149,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 42 add, 85 mul, 4 sin/cos.
+/// 42 add, 85 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 54 add, 111 mul, 4 sin/cos.
+/// 54 add, 111 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 181 add, 293 mul, 4 sin/cos.
+/// 181 add, 293 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 234 add, 382 mul, 3 div, 4 sin/cos.
+/// 234 add, 382 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 8 add, 13 mul, 4 sin/cos.
+/// 8 add, 13 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 10 add, 22 mul, 6 sin/cos.
+/// 10 add, 22 mul, 3 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 4 add, 8 mul, 4 sin/cos.
+/// 4 add, 8 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 31 add, 57 mul, 6 sin/cos.
+/// 31 add, 57 mul, 3 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 6 add, 21 mul, 4 sin/cos.
+/// 6 add, 21 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

@@ -19,21 +19,21 @@
 //   0 2, fixed in bent_link (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  5 add, 10 mul, 2 div, 2 sin/cos
+//   mass_matrix                  5 add, 10 mul, 2 div, 2 sin or cos
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
-//   inverse_dynamics             5 add, 11 mul, 2 div, 2 sin/cos
-//   forward_dynamics             5 add, 10 mul, 3 div, 2 sin/cos
-//   kinetic_energy               6 add, 16 mul, 2 div, 2 sin/cos
-//   potential_energy             0 add, 3 mul, 1 sin/cos
+//   inverse_dynamics             5 add, 11 mul, 2 div, 2 sin or cos
+//   forward_dynamics             5 add, 10 mul, 3 div, 2 sin or cos
+//   kinetic_energy               6 add, 16 mul, 2 div, 2 sin or cos
+//   potential_energy             0 add, 3 mul, 1 sin or cos
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            0 add, 0 mul
-//   dynamics_terms               5 add, 10 mul, 2 div, 2 sin/cos
+//   dynamics_terms               5 add, 10 mul, 2 div, 2 sin or cos
 //   inverse_dynamics_derivatives 0 add, 0 mul
-//   forward_dynamics_derivatives 5 add, 10 mul, 3 div, 2 sin/cos
+//   forward_dynamics_derivatives 5 add, 10 mul, 3 div, 2 sin or cos
 //   tip_wrench_torque            0 add, 0 mul
-//   tip_pose                     0 add, 0 mul, 2 sin/cos
+//   tip_pose                     0 add, 0 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
 //   space_jacobian               0 add, 0 mul
 //   body_jacobian_dot_times_qd   0 add, 0 mul
@@ -100,7 +100,7 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
-/// 5 add, 10 mul, 2 div, 2 sin/cos.
+/// 5 add, 10 mul, 2 div, 2 sin or cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -120,22 +120,22 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 5 add, 11 mul, 2 div, 2 sin/cos.
+/// 5 add, 11 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
-/// 5 add, 10 mul, 3 div, 2 sin/cos.
+/// 5 add, 10 mul, 3 div, 2 sin or cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 6 add, 16 mul, 2 div, 2 sin/cos.
+/// 6 add, 16 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 0 add, 3 mul, 1 sin/cos.
+/// 0 add, 3 mul, 1 sin or cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -150,7 +150,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
-/// 5 add, 10 mul, 2 div, 2 sin/cos.
+/// 5 add, 10 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -160,7 +160,7 @@ template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 5 add, 10 mul, 3 div, 2 sin/cos.
+/// 5 add, 10 mul, 3 div, 2 sin or cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -170,7 +170,7 @@ template <int Frame = 0, class Q, class W, class P = Params, class S = typename 
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 0 add, 0 mul, 2 sin/cos.
+/// 0 add, 0 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 

@@ -25,24 +25,24 @@
 //   0 panda_link8, fixed in panda_link7 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  195 add, 284 mul, 12 sin/cos
-//   coriolis_vector              399 add, 512 mul, 12 sin/cos
-//   coriolis_matrix              1878 add, 2851 mul, 12 sin/cos
-//   gravity_vector               35 add, 72 mul, 12 sin/cos
-//   inverse_dynamics             422 add, 532 mul, 12 sin/cos
-//   forward_dynamics             708 add, 988 mul, 7 div, 12 sin/cos
-//   kinetic_energy               130 add, 208 mul, 12 sin/cos
-//   potential_energy             33 add, 49 mul, 12 sin/cos
+//   mass_matrix                  195 add, 284 mul, 6 sin/cos pairs
+//   coriolis_vector              399 add, 512 mul, 6 sin/cos pairs
+//   coriolis_matrix              1878 add, 2851 mul, 6 sin/cos pairs
+//   gravity_vector               35 add, 72 mul, 6 sin/cos pairs
+//   inverse_dynamics             422 add, 532 mul, 6 sin/cos pairs
+//   forward_dynamics             708 add, 988 mul, 7 div, 6 sin/cos pairs
+//   kinetic_energy               130 add, 208 mul, 6 sin/cos pairs
+//   potential_energy             33 add, 49 mul, 6 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            408 add, 523 mul, 12 sin/cos
-//   dynamics_terms               603 add, 807 mul, 12 sin/cos
-//   inverse_dynamics_derivatives 4158 add, 5301 mul, 12 sin/cos
-//   forward_dynamics_derivatives 5450 add, 6951 mul, 7 div, 12 sin/cos
-//   tip_wrench_torque            37 add, 69 mul, 12 sin/cos
-//   tip_pose                     44 add, 80 mul, 14 sin/cos
-//   body_jacobian                83 add, 185 mul, 12 sin/cos
-//   space_jacobian               224 add, 395 mul, 14 sin/cos
-//   body_jacobian_dot_times_qd   149 add, 271 mul, 12 sin/cos
+//   nonlinear_effects            408 add, 523 mul, 6 sin/cos pairs
+//   dynamics_terms               603 add, 807 mul, 6 sin/cos pairs
+//   inverse_dynamics_derivatives 4158 add, 5301 mul, 6 sin/cos pairs
+//   forward_dynamics_derivatives 5450 add, 6951 mul, 7 div, 6 sin/cos pairs
+//   tip_wrench_torque            37 add, 69 mul, 6 sin/cos pairs
+//   tip_pose                     44 add, 80 mul, 7 sin/cos pairs
+//   body_jacobian                83 add, 185 mul, 6 sin/cos pairs
+//   space_jacobian               224 add, 395 mul, 7 sin/cos pairs
+//   body_jacobian_dot_times_qd   149 add, 271 mul, 6 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -100,42 +100,42 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 195 add, 284 mul, 12 sin/cos.
+/// 195 add, 284 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 399 add, 512 mul, 12 sin/cos.
+/// 399 add, 512 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 1878 add, 2851 mul, 12 sin/cos.
+/// 1878 add, 2851 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 35 add, 72 mul, 12 sin/cos.
+/// 35 add, 72 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 422 add, 532 mul, 12 sin/cos.
+/// 422 add, 532 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 708 add, 988 mul, 7 div, 12 sin/cos.
+/// 708 add, 988 mul, 7 div, 6 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 130 add, 208 mul, 12 sin/cos.
+/// 130 add, 208 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 33 add, 49 mul, 12 sin/cos.
+/// 33 add, 49 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -145,47 +145,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 408 add, 523 mul, 12 sin/cos.
+/// 408 add, 523 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 603 add, 807 mul, 12 sin/cos.
+/// 603 add, 807 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 4158 add, 5301 mul, 12 sin/cos.
+/// 4158 add, 5301 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 5450 add, 6951 mul, 7 div, 12 sin/cos.
+/// 5450 add, 6951 mul, 7 div, 6 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 37 add, 69 mul, 12 sin/cos.
+/// 37 add, 69 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 44 add, 80 mul, 14 sin/cos.
+/// 44 add, 80 mul, 7 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 83 add, 185 mul, 12 sin/cos.
+/// 83 add, 185 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 224 add, 395 mul, 14 sin/cos.
+/// 224 add, 395 mul, 7 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 149 add, 271 mul, 12 sin/cos.
+/// 149 add, 271 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

@@ -20,24 +20,24 @@
 //   0 end_effector, fixed in link2 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  4 add, 11 mul, 1 sin/cos
-//   coriolis_vector              8 add, 20 mul, 2 sin/cos
-//   coriolis_matrix              12 add, 27 mul, 4 sin/cos
-//   gravity_vector               4 add, 15 mul, 4 sin/cos
-//   inverse_dynamics             19 add, 37 mul, 4 sin/cos
-//   forward_dynamics             22 add, 44 mul, 2 div, 4 sin/cos
-//   kinetic_energy               4 add, 13 mul, 2 sin/cos
-//   potential_energy             3 add, 9 mul, 4 sin/cos
+//   mass_matrix                  4 add, 11 mul, 1 sin or cos
+//   coriolis_vector              8 add, 20 mul, 1 sin/cos pair
+//   coriolis_matrix              12 add, 27 mul, 2 sin/cos pairs
+//   gravity_vector               4 add, 15 mul, 2 sin/cos pairs
+//   inverse_dynamics             19 add, 37 mul, 2 sin/cos pairs
+//   forward_dynamics             22 add, 44 mul, 2 div, 2 sin/cos pairs
+//   kinetic_energy               4 add, 13 mul, 1 sin/cos pair
+//   potential_energy             3 add, 9 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            13 add, 28 mul, 4 sin/cos
-//   dynamics_terms               17 add, 38 mul, 4 sin/cos
-//   inverse_dynamics_derivatives 40 add, 72 mul, 4 sin/cos
-//   forward_dynamics_derivatives 66 add, 120 mul, 2 div, 4 sin/cos
-//   tip_wrench_torque            3 add, 5 mul, 2 sin/cos
-//   tip_pose                     4 add, 8 mul, 4 sin/cos
-//   body_jacobian                1 add, 2 mul, 2 sin/cos
-//   space_jacobian               11 add, 16 mul, 4 sin/cos
-//   body_jacobian_dot_times_qd   0 add, 6 mul, 2 sin/cos
+//   nonlinear_effects            13 add, 28 mul, 2 sin/cos pairs
+//   dynamics_terms               17 add, 38 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 40 add, 72 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 66 add, 120 mul, 2 div, 2 sin/cos pairs
+//   tip_wrench_torque            3 add, 5 mul, 1 sin/cos pair
+//   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
+//   body_jacobian                1 add, 2 mul, 1 sin/cos pair
+//   space_jacobian               11 add, 16 mul, 2 sin/cos pairs
+//   body_jacobian_dot_times_qd   0 add, 6 mul, 1 sin/cos pair
 #pragma once
 
 #include <Eigen/Core>
@@ -100,42 +100,42 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 4 add, 11 mul, 1 sin/cos.
+/// 4 add, 11 mul, 1 sin or cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 8 add, 20 mul, 2 sin/cos.
+/// 8 add, 20 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 12 add, 27 mul, 4 sin/cos.
+/// 12 add, 27 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 4 add, 15 mul, 4 sin/cos.
+/// 4 add, 15 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 19 add, 37 mul, 4 sin/cos.
+/// 19 add, 37 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 22 add, 44 mul, 2 div, 4 sin/cos.
+/// 22 add, 44 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 4 add, 13 mul, 2 sin/cos.
+/// 4 add, 13 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 3 add, 9 mul, 4 sin/cos.
+/// 3 add, 9 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -145,47 +145,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 13 add, 28 mul, 4 sin/cos.
+/// 13 add, 28 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 17 add, 38 mul, 4 sin/cos.
+/// 17 add, 38 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 40 add, 72 mul, 4 sin/cos.
+/// 40 add, 72 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 66 add, 120 mul, 2 div, 4 sin/cos.
+/// 66 add, 120 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 3 add, 5 mul, 2 sin/cos.
+/// 3 add, 5 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 4 add, 8 mul, 4 sin/cos.
+/// 4 add, 8 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 1 add, 2 mul, 2 sin/cos.
+/// 1 add, 2 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 11 add, 16 mul, 4 sin/cos.
+/// 11 add, 16 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 0 add, 6 mul, 2 sin/cos.
+/// 0 add, 6 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

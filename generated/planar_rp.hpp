@@ -22,21 +22,21 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  1 add, 4 mul
 //   coriolis_vector              1 add, 7 mul
-//   coriolis_matrix              3 add, 10 mul, 1 sin/cos
-//   gravity_vector               1 add, 6 mul, 2 sin/cos
-//   inverse_dynamics             7 add, 18 mul, 2 sin/cos
-//   forward_dynamics             7 add, 17 mul, 2 div, 2 sin/cos
+//   coriolis_matrix              3 add, 10 mul, 1 sin or cos
+//   gravity_vector               1 add, 6 mul, 1 sin/cos pair
+//   inverse_dynamics             7 add, 18 mul, 1 sin/cos pair
+//   forward_dynamics             7 add, 17 mul, 2 div, 1 sin/cos pair
 //   kinetic_energy               2 add, 9 mul
-//   potential_energy             1 add, 5 mul, 1 sin/cos
+//   potential_energy             1 add, 5 mul, 1 sin or cos
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            4 add, 13 mul, 2 sin/cos
-//   dynamics_terms               5 add, 17 mul, 2 sin/cos
-//   inverse_dynamics_derivatives 8 add, 24 mul, 2 sin/cos
-//   forward_dynamics_derivatives 20 add, 48 mul, 2 div, 2 sin/cos
+//   nonlinear_effects            4 add, 13 mul, 1 sin/cos pair
+//   dynamics_terms               5 add, 17 mul, 1 sin/cos pair
+//   inverse_dynamics_derivatives 8 add, 24 mul, 1 sin/cos pair
+//   forward_dynamics_derivatives 20 add, 48 mul, 2 div, 1 sin/cos pair
 //   tip_wrench_torque            1 add, 1 mul
-//   tip_pose                     0 add, 2 mul, 2 sin/cos
+//   tip_pose                     0 add, 2 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
-//   space_jacobian               0 add, 0 mul, 2 sin/cos
+//   space_jacobian               0 add, 0 mul, 1 sin/cos pair
 //   body_jacobian_dot_times_qd   0 add, 1 mul
 #pragma once
 
@@ -109,22 +109,22 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 3 add, 10 mul, 1 sin/cos.
+/// 3 add, 10 mul, 1 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 1 add, 6 mul, 2 sin/cos.
+/// 1 add, 6 mul, 1 sin/cos pair.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Lagrange's equations on the DAG).
-/// 7 add, 18 mul, 2 sin/cos.
+/// 7 add, 18 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Lagrange's equations on the DAG).
-/// 7 add, 17 mul, 2 div, 2 sin/cos.
+/// 7 add, 17 mul, 2 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -134,7 +134,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 1 add, 5 mul, 1 sin/cos.
+/// 1 add, 5 mul, 1 sin or cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -144,22 +144,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Lagrange's equations on the DAG).
-/// 4 add, 13 mul, 2 sin/cos.
+/// 4 add, 13 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Lagrange's equations on the DAG).
-/// 5 add, 17 mul, 2 sin/cos.
+/// 5 add, 17 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Lagrange's equations on the DAG).
-/// 8 add, 24 mul, 2 sin/cos.
+/// 8 add, 24 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 20 add, 48 mul, 2 div, 2 sin/cos.
+/// 20 add, 48 mul, 2 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -169,7 +169,7 @@ template <int Frame = 0, class Q, class W, class P = Params, class S = typename 
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 0 add, 2 mul, 2 sin/cos.
+/// 0 add, 2 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -179,7 +179,7 @@ template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 0 add, 0 mul, 2 sin/cos.
+/// 0 add, 0 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 

@@ -22,24 +22,24 @@
 //   0 5, fixed in tool_flange (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  19 add, 35 mul, 2 sin/cos
-//   coriolis_vector              39 add, 70 mul, 4 sin/cos
-//   coriolis_matrix              50 add, 110 mul, 4 sin/cos
+//   mass_matrix                  19 add, 35 mul, 1 sin/cos pair
+//   coriolis_vector              39 add, 70 mul, 2 sin/cos pairs
+//   coriolis_matrix              50 add, 110 mul, 2 sin/cos pairs
 //   gravity_vector               1 add, 2 mul
-//   inverse_dynamics             55 add, 99 mul, 4 sin/cos
-//   forward_dynamics             73 add, 126 mul, 4 div, 4 sin/cos
-//   kinetic_energy               20 add, 45 mul, 4 sin/cos
+//   inverse_dynamics             55 add, 99 mul, 2 sin/cos pairs
+//   forward_dynamics             73 add, 126 mul, 4 div, 2 sin/cos pairs
+//   kinetic_energy               20 add, 45 mul, 2 sin/cos pairs
 //   potential_energy             5 add, 6 mul
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            40 add, 72 mul, 4 sin/cos
-//   dynamics_terms               59 add, 107 mul, 4 sin/cos
-//   inverse_dynamics_derivatives 176 add, 292 mul, 4 sin/cos
-//   forward_dynamics_derivatives 267 add, 438 mul, 4 div, 4 sin/cos
-//   tip_wrench_torque            9 add, 15 mul, 4 sin/cos
-//   tip_pose                     9 add, 18 mul, 6 sin/cos
-//   body_jacobian                6 add, 14 mul, 4 sin/cos
-//   space_jacobian               22 add, 42 mul, 6 sin/cos
-//   body_jacobian_dot_times_qd   13 add, 36 mul, 4 sin/cos
+//   nonlinear_effects            40 add, 72 mul, 2 sin/cos pairs
+//   dynamics_terms               59 add, 107 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 176 add, 292 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 267 add, 438 mul, 4 div, 2 sin/cos pairs
+//   tip_wrench_torque            9 add, 15 mul, 2 sin/cos pairs
+//   tip_pose                     9 add, 18 mul, 3 sin/cos pairs
+//   body_jacobian                6 add, 14 mul, 2 sin/cos pairs
+//   space_jacobian               22 add, 42 mul, 3 sin/cos pairs
+//   body_jacobian_dot_times_qd   13 add, 36 mul, 2 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -104,17 +104,17 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 19 add, 35 mul, 2 sin/cos.
+/// 19 add, 35 mul, 1 sin/cos pair.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 39 add, 70 mul, 4 sin/cos.
+/// 39 add, 70 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 50 add, 110 mul, 4 sin/cos.
+/// 50 add, 110 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -124,17 +124,17 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 55 add, 99 mul, 4 sin/cos.
+/// 55 add, 99 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 73 add, 126 mul, 4 div, 4 sin/cos.
+/// 73 add, 126 mul, 4 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 20 add, 45 mul, 4 sin/cos.
+/// 20 add, 45 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -149,47 +149,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 40 add, 72 mul, 4 sin/cos.
+/// 40 add, 72 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 59 add, 107 mul, 4 sin/cos.
+/// 59 add, 107 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 176 add, 292 mul, 4 sin/cos.
+/// 176 add, 292 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 267 add, 438 mul, 4 div, 4 sin/cos.
+/// 267 add, 438 mul, 4 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 9 add, 15 mul, 4 sin/cos.
+/// 9 add, 15 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 9 add, 18 mul, 6 sin/cos.
+/// 9 add, 18 mul, 3 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 6 add, 14 mul, 4 sin/cos.
+/// 6 add, 14 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 22 add, 42 mul, 6 sin/cos.
+/// 22 add, 42 mul, 3 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 13 add, 36 mul, 4 sin/cos.
+/// 13 add, 36 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

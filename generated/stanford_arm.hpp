@@ -24,24 +24,24 @@
 //   0 7, fixed in link6 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  47 add, 87 mul, 8 sin/cos
-//   coriolis_vector              222 add, 316 mul, 8 sin/cos
-//   coriolis_matrix              555 add, 1002 mul, 8 sin/cos
-//   gravity_vector               6 add, 18 mul, 6 sin/cos
-//   inverse_dynamics             245 add, 338 mul, 8 sin/cos
-//   forward_dynamics             338 add, 525 mul, 6 div, 8 sin/cos
-//   kinetic_energy               66 add, 116 mul, 8 sin/cos
-//   potential_energy             8 add, 14 mul, 6 sin/cos
+//   mass_matrix                  47 add, 87 mul, 4 sin/cos pairs
+//   coriolis_vector              222 add, 316 mul, 4 sin/cos pairs
+//   coriolis_matrix              555 add, 1002 mul, 4 sin/cos pairs
+//   gravity_vector               6 add, 18 mul, 3 sin/cos pairs
+//   inverse_dynamics             245 add, 338 mul, 4 sin/cos pairs
+//   forward_dynamics             338 add, 525 mul, 6 div, 4 sin/cos pairs
+//   kinetic_energy               66 add, 116 mul, 4 sin/cos pairs
+//   potential_energy             8 add, 14 mul, 3 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            224 add, 318 mul, 8 sin/cos
-//   dynamics_terms               271 add, 405 mul, 8 sin/cos
-//   inverse_dynamics_derivatives 1657 add, 2371 mul, 8 sin/cos
-//   forward_dynamics_derivatives 2342 add, 3297 mul, 6 div, 8 sin/cos
-//   tip_wrench_torque            21 add, 40 mul, 8 sin/cos
-//   tip_pose                     22 add, 46 mul, 10 sin/cos
-//   body_jacobian                22 add, 65 mul, 8 sin/cos
-//   space_jacobian               106 add, 198 mul, 10 sin/cos
-//   body_jacobian_dot_times_qd   63 add, 120 mul, 8 sin/cos
+//   nonlinear_effects            224 add, 318 mul, 4 sin/cos pairs
+//   dynamics_terms               271 add, 405 mul, 4 sin/cos pairs
+//   inverse_dynamics_derivatives 1657 add, 2371 mul, 4 sin/cos pairs
+//   forward_dynamics_derivatives 2342 add, 3297 mul, 6 div, 4 sin/cos pairs
+//   tip_wrench_torque            21 add, 40 mul, 4 sin/cos pairs
+//   tip_pose                     22 add, 46 mul, 5 sin/cos pairs
+//   body_jacobian                22 add, 65 mul, 4 sin/cos pairs
+//   space_jacobian               106 add, 198 mul, 5 sin/cos pairs
+//   body_jacobian_dot_times_qd   63 add, 120 mul, 4 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -99,42 +99,42 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 47 add, 87 mul, 8 sin/cos.
+/// 47 add, 87 mul, 4 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 222 add, 316 mul, 8 sin/cos.
+/// 222 add, 316 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 555 add, 1002 mul, 8 sin/cos.
+/// 555 add, 1002 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 6 add, 18 mul, 6 sin/cos.
+/// 6 add, 18 mul, 3 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 245 add, 338 mul, 8 sin/cos.
+/// 245 add, 338 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 338 add, 525 mul, 6 div, 8 sin/cos.
+/// 338 add, 525 mul, 6 div, 4 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 66 add, 116 mul, 8 sin/cos.
+/// 66 add, 116 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 8 add, 14 mul, 6 sin/cos.
+/// 8 add, 14 mul, 3 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -144,47 +144,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 224 add, 318 mul, 8 sin/cos.
+/// 224 add, 318 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 271 add, 405 mul, 8 sin/cos.
+/// 271 add, 405 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 1657 add, 2371 mul, 8 sin/cos.
+/// 1657 add, 2371 mul, 4 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 2342 add, 3297 mul, 6 div, 8 sin/cos.
+/// 2342 add, 3297 mul, 6 div, 4 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 21 add, 40 mul, 8 sin/cos.
+/// 21 add, 40 mul, 4 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 22 add, 46 mul, 10 sin/cos.
+/// 22 add, 46 mul, 5 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 22 add, 65 mul, 8 sin/cos.
+/// 22 add, 65 mul, 4 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 106 add, 198 mul, 10 sin/cos.
+/// 106 add, 198 mul, 5 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 63 add, 120 mul, 8 sin/cos.
+/// 63 add, 120 mul, 4 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

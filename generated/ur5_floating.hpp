@@ -30,24 +30,24 @@
 //   0 ee_link, fixed in wrist_3_link (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  143 add, 242 mul, 12 sin/cos
-//   coriolis_vector              266 add, 403 mul, 12 sin/cos
+//   mass_matrix                  143 add, 242 mul, 6 sin/cos pairs
+//   coriolis_vector              266 add, 403 mul, 6 sin/cos pairs
 //   coriolis_matrix              not defined: a floating base
-//   gravity_vector               68 add, 128 mul, 12 sin/cos
-//   inverse_dynamics             305 add, 443 mul, 12 sin/cos
-//   forward_dynamics             827 add, 1427 mul, 12 div, 12 sin/cos
-//   kinetic_energy               99 add, 160 mul, 12 sin/cos
-//   potential_energy             25 add, 48 mul, 8 sin/cos
+//   gravity_vector               68 add, 128 mul, 6 sin/cos pairs
+//   inverse_dynamics             305 add, 443 mul, 6 sin/cos pairs
+//   forward_dynamics             827 add, 1427 mul, 12 div, 6 sin/cos pairs
+//   kinetic_energy               99 add, 160 mul, 6 sin/cos pairs
+//   potential_energy             25 add, 48 mul, 4 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            280 add, 429 mul, 12 sin/cos
-//   dynamics_terms               423 add, 671 mul, 12 sin/cos
-//   inverse_dynamics_derivatives 3069 add, 5073 mul, 12 sin/cos
-//   forward_dynamics_derivatives 7474 add, 10448 mul, 12 div, 12 sin/cos
-//   tip_wrench_torque            50 add, 94 mul, 12 sin/cos
-//   tip_pose                     69 add, 129 mul, 12 sin/cos
-//   body_jacobian                115 add, 245 mul, 12 sin/cos
-//   space_jacobian               295 add, 530 mul, 12 sin/cos
-//   body_jacobian_dot_times_qd   170 add, 276 mul, 12 sin/cos
+//   nonlinear_effects            280 add, 429 mul, 6 sin/cos pairs
+//   dynamics_terms               423 add, 671 mul, 6 sin/cos pairs
+//   inverse_dynamics_derivatives 3069 add, 5073 mul, 6 sin/cos pairs
+//   forward_dynamics_derivatives 7474 add, 10448 mul, 12 div, 6 sin/cos pairs
+//   tip_wrench_torque            50 add, 94 mul, 6 sin/cos pairs
+//   tip_pose                     69 add, 129 mul, 6 sin/cos pairs
+//   body_jacobian                115 add, 245 mul, 6 sin/cos pairs
+//   space_jacobian               295 add, 530 mul, 6 sin/cos pairs
+//   body_jacobian_dot_times_qd   170 add, 276 mul, 6 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -105,12 +105,12 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 143 add, 242 mul, 12 sin/cos.
+/// 143 add, 242 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.
-/// 266 add, 403 mul, 12 sin/cos.
+/// 266 add, 403 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -120,27 +120,27 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity.
-/// 68 add, 128 mul, 12 sin/cos.
+/// 68 add, 128 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction.
-/// 305 add, 443 mul, 12 sin/cos.
+/// 305 add, 443 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 827 add, 1427 mul, 12 div, 12 sin/cos.
+/// 827 add, 1427 mul, 12 div, 6 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 99 add, 160 mul, 12 sin/cos.
+/// 99 add, 160 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 25 add, 48 mul, 8 sin/cos.
+/// 25 add, 48 mul, 4 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -150,47 +150,47 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h.
-/// 280 add, 429 mul, 12 sin/cos.
+/// 280 add, 429 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 423 add, 671 mul, 12 sin/cos.
+/// 423 add, 671 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
-/// 3069 add, 5073 mul, 12 sin/cos.
+/// 3069 add, 5073 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 7474 add, 10448 mul, 12 div, 12 sin/cos.
+/// 7474 add, 10448 mul, 12 div, 6 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 50 add, 94 mul, 12 sin/cos.
+/// 50 add, 94 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 69 add, 129 mul, 12 sin/cos.
+/// 69 add, 129 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 115 add, 245 mul, 12 sin/cos.
+/// 115 add, 245 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 295 add, 530 mul, 12 sin/cos.
+/// 295 add, 530 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 170 add, 276 mul, 12 sin/cos.
+/// 170 add, 276 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 

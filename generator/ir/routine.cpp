@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <map>
+#include <set>
 
 namespace eomgen::ir {
 
@@ -12,14 +13,15 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 
 OpCount& OpCount::operator+=(const OpCount& o) {
-  add += o.add, mul += o.mul, div += o.div, trig += o.trig, sqrt += o.sqrt, other += o.other;
+  add += o.add, mul += o.mul, div += o.div, trig += o.trig, trig_pairs += o.trig_pairs, sqrt += o.sqrt, other += o.other;
   return *this;
 }
 
 std::string OpCount::text() const {
   std::string out = fmt::format("{} add, {} mul", add, mul);
   if (div) out += fmt::format(", {} div", div);
-  if (trig) out += fmt::format(", {} sin/cos", trig);
+  if (trig_pairs) out += fmt::format(", {} sin/cos pair{}", trig_pairs, trig_pairs == 1 ? "" : "s");
+  if (const int single = trig - 2 * trig_pairs; single > 0) out += fmt::format(", {} sin or cos", single);
   if (sqrt) out += fmt::format(", {} sqrt", sqrt);
   if (other) out += fmt::format(", {} other", other);
   return out;
@@ -220,6 +222,16 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
 OpCount Routine::ops() const {
   OpCount n;
   for (const Assignment& a : assignments) n += count_ops(a.value);
+  // A joint's sin and cos, both assigned, are one pair: the header computes them in one call.
+  std::set<ex, GiNaC::ex_is_less> sines, cosines;
+  for (const Assignment& a : assignments) {
+    if (!is_a<GiNaC::function>(a.value)) continue;
+    const std::string function = ex_to<GiNaC::function>(a.value).get_name();
+    if (function == "sin") sines.insert(a.value.op(0));
+    if (function == "cos") cosines.insert(a.value.op(0));
+  }
+  for (const ex& x : sines)
+    if (cosines.count(x)) ++n.trig_pairs;
   for (const Output& o : outputs)
     for (unsigned r = 0; r < o.rows; ++r)
       for (unsigned k = o.symmetric ? r : 0; k < o.cols; ++k) n += count_ops(o.at(r, k));

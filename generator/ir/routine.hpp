@@ -20,11 +20,12 @@ struct OpCount {
   int mul = 0;   // multiplications (a negation is free: it folds into an addition)
   int div = 0;
   int trig = 0;  // sin and cos (a joint's pair counts two)
+  int trig_pairs = 0;  // of trig: sin and cos of one angle, computed together (one sincos call)
   int sqrt = 0;
   int other = 0; // sign, pow, ...
   int total() const { return add + mul + div + trig + sqrt + other; }
   OpCount& operator+=(const OpCount& o);
-  std::string text() const;  // "123 add, 140 mul, 2 div, 12 sin/cos"
+  std::string text() const;  // "123 add, 140 mul, 2 div, 6 sin/cos pairs, 1 sin or cos"
 };
 OpCount count_ops(const GiNaC::ex& e);
 
