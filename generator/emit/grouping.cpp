@@ -96,6 +96,64 @@ ex sum_groups(const Groups& groups) {
 
 }  // namespace
 
+GiNaC::exmap constant_double_angles(const ex& e, const ExpressionPrinter& order) {
+  GiNaC::exmap rules;
+  std::vector<ex> stack{e};
+  while (!stack.empty()) {
+    const ex x = stack.back();
+    stack.pop_back();
+    for (std::size_t k = 0; k < x.nops(); ++k) stack.push_back(x.op(k));
+    if (!is_a<GiNaC::function>(x)) continue;
+    const std::string name = ex_to<GiNaC::function>(x).get_name();
+    if (name != "sin" && name != "cos") continue;
+    const ex angle = x.op(0);
+    if (!over_parameters_only(angle, order) || angle.is_zero()) continue;
+    const ex content = angle.expand().integer_content();
+    if (!is_a<GiNaC::numeric>(content) || !GiNaC::irem(ex_to<GiNaC::numeric>(content), 2).is_zero()) continue;
+    const ex half = (angle / 2).expand();
+    rules[x] = name == "cos" ? 2 * GiNaC::pow(GiNaC::cos(half), 2) - 1 : 2 * GiNaC::sin(half) * GiNaC::cos(half);
+  }
+  return rules;
+}
+
+namespace {
+
+/// e with the constant angles' double angles written out, grouped by mass, each mass's coefficient
+/// factored (the sin and cos of the constants as variables): m2 (l1 + l2 cos(phi))^2 for
+/// m2 l1^2 + 2 m2 l1 l2 cos(phi) + 1/2 m2 l2^2 + 1/2 m2 l2^2 cos(2 phi).
+ex with_constant_angles(const ex& rewritten, const std::vector<GiNaC::symbol>& masses, const ExpressionPrinter& order) {
+  // The sin and cos of constants as symbols, so that GiNaC::factor sees a polynomial.
+  GiNaC::exmap to_symbols, back;
+  std::vector<ex> stack{rewritten};
+  while (!stack.empty()) {
+    const ex x = stack.back();
+    stack.pop_back();
+    for (std::size_t k = 0; k < x.nops(); ++k) stack.push_back(x.op(k));
+    if (is_a<GiNaC::function>(x) && over_parameters_only(x.op(0), order) && !to_symbols.count(x)) {
+      const GiNaC::symbol atom;
+      to_symbols[x] = atom;
+      back[atom] = x;
+    }
+  }
+  Groups by_mass;
+  for (const ex& t : terms_of(rewritten.subs(to_symbols).expand())) {
+    const auto [key, rest] = split(t, [&](const ex& b) {
+      for (const auto& m : masses)
+        if (b.is_equal(m)) return true;
+      return false;
+    });
+    add_to(by_mass, key, rest);
+  }
+  ex out = 0;
+  for (const auto& [key, coefficient] : by_mass) {
+    const ex c = coefficient.info(GiNaC::info_flags::rational_polynomial) ? GiNaC::factor(coefficient) : coefficient;
+    out += key * c.subs(back);
+  }
+  return out;
+}
+
+}  // namespace
+
 int operation_count(const ex& e) {
   if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e)) return 0;
   int n = 0;
@@ -148,19 +206,29 @@ ex group_for_reading(const ex& e, const std::vector<GiNaC::symbol>& masses, cons
 
   // A rational function (a composite body's centre of mass divides by the total mass) reads best
   // over a common denominator.
-  const ex candidates[] = {sum_groups(by_mass), sum_groups(by_trig), expanded, expanded.normal()};
-  const ex* best = &candidates[0];
-  int best_ops = operation_count(*best);
-  for (const ex& c : candidates) {
-    const int ops = operation_count(c);
-    if (ops < best_ops) best = &c, best_ops = ops;
+  std::vector<ex> candidates = {sum_groups(by_mass), sum_groups(by_trig), expanded, expanded.normal()};
+  // 5. the double angles of constants written as squares and products, each mass's coefficient
+  // factored; it wins only where it is shorter (the notes' Example 1).
+  // A composite body's centre of mass divides by its total mass; over a common denominator the
+  // division cancels for the mass matrix of a rigid body of point masses.
+  const GiNaC::exmap double_angles = constant_double_angles(expanded, order);
+  if (!double_angles.empty()) {
+    const ex common = is_a<GiNaC::numeric>(candidates[3].denom()) ? candidates[3] : expanded;
+    candidates.push_back(with_constant_angles(common.subs(double_angles), masses, order));
   }
-  // Zero after expanding (and, for rational functions, over a common denominator).
-  ex difference = (*best - e).expand();
+  std::size_t best = 0;
+  int best_ops = operation_count(candidates[0]);
+  for (std::size_t k = 1; k < candidates.size(); ++k) {
+    const int ops = operation_count(candidates[k]);
+    if (ops < best_ops) best = k, best_ops = ops;
+  }
+  // Zero after expanding (and, for rational functions, over a common denominator), the double
+  // angles written out on both sides.
+  ex difference = (candidates[best] - e).subs(double_angles).expand();
   if (!difference.is_zero()) difference = difference.normal();
   if (!difference.is_zero())
     throw std::logic_error("grouping changed the value of an expression (a bug in eomgen::emit)");
-  return *best;
+  return candidates[best];
 }
 
 }  // namespace eomgen::emit

@@ -10,7 +10,10 @@
 //     velocities:  -m2 L1 L2 sin(theta2) (2 thetad1 thetad2 + thetad2^2),
 //     (m1 + m2) L1 g cos(theta1) + m2 L2 g cos(theta1 + theta2);
 //  3. the expanded form itself;
-//  4. the expanded form over a common denominator (GiNaC::normal), for rational functions.
+//  4. the expanded form over a common denominator (GiNaC::normal), for rational functions;
+//  5. where e holds double angles of constants (cos(2 phi), phi a fixed angle of the
+//     description): them written as 2 cos(phi)^2 - 1 and 2 sin(phi) cos(phi), collected by mass,
+//     each coefficient factored: m2 (l1 + l2 cos(phi))^2, as the notes write Example 1.
 // The rule: the candidate with the fewest operations (operation_count) wins; a tie goes to the
 // earlier candidate in the order above. Sums are signed so that their first term in the printing
 // order is positive. The result is checked: (grouped - input).expand() must be zero, or
@@ -31,6 +34,12 @@ int operation_count(const GiNaC::ex& e);
 
 /// The symbols of the link masses in parameter order: the parameters that occur in some link's mass.
 std::vector<GiNaC::symbol> mass_symbols(const model::Model& model);
+
+/// The double angles of constants in e (cos(2 phi), sin(2 phi), phi over parameters only, as a
+/// description's fixed angle between two parts) as a textbook writes them: 2 cos(phi)^2 - 1 and
+/// 2 sin(phi) cos(phi). Empty if e has none. A check that a grouped expression equals another
+/// substitutes them on both sides.
+GiNaC::exmap constant_double_angles(const GiNaC::ex& e, const ExpressionPrinter& order);
 
 /// e grouped for reading (see above). `order` gives the stable order used to choose signs and
 /// which symbols are parameters.

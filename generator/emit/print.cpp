@@ -426,7 +426,8 @@ GroupedEquations group_equations(const model::Model& model, const symbolic::Equa
   for (int r = 0; r < model.dof(); ++r) {
     ex printed = ge.c(r, 0) + ge.g(r, 0) + ge.friction(r, 0);
     for (int k = 0; k < model.dof(); ++k) printed += ge.M(r, k) * eq.qdd[k];
-    ex difference = (printed - eq.tau(r, 0) - eq.friction(r, 0)).expand();
+    const ex raw = printed - eq.tau(r, 0) - eq.friction(r, 0);
+    ex difference = raw.subs(constant_double_angles(raw, order)).expand();
     if (!difference.is_zero()) difference = difference.normal();
     if (!difference.is_zero())
       throw std::logic_error("tau != M qdd + c + g + friction for joint " + std::to_string(r + 1) +

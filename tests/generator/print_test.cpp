@@ -35,9 +35,12 @@ using eomgen::testing::run;
 namespace {
 
 
+/// a == b: after expanding, over a common denominator, or in the trigonometric normal form
+/// (products to sums: the printed cos(phi)^2 of Example 1 against the engine's cos(2 phi)).
 bool same_value(const ex& a, const ex& b) {
   ex d = (a - b).expand();
   if (!d.is_zero()) d = d.normal();
+  if (!d.is_zero()) d = eomgen::symbolic::linearize_trig(d, {}).expand().normal();
   return d.is_zero();
 }
 
@@ -528,3 +531,19 @@ TEST_CASE("cli: print --digits takes 1 to 17, and not with JSON, in one line wit
   CHECK(run(cli + " print robots/planar_2r.yaml --digits 3 > /dev/null") == 0);
 }
 #endif
+
+TEST_CASE("print: the notes' Example 1 reads as the notes write it, m2 (l1 + l2 cos phi)^2, not with cos(2 phi)") {
+  // The constant angle's double angle is written as a square where that is shorter (grouping.hpp,
+  // candidate 5); the value is the engine's (checked by group_for_reading and by same_value).
+  const model::Model m = load_robot("example1_1dof");
+  const std::string text = emit::print(m, options("text", "M,K"));
+  CHECK(text.find("M₁₁ = m₁ l₁² + m₂ (l₁ + l₂ cos(φ))²\n") != std::string::npos);
+  CHECK(text.find("K = 1/2 m₁ l₁² θ̇² + 1/2 m₂ (l₁ + l₂ cos(φ))² θ̇²\n") != std::string::npos);
+  CHECK(text.find("cos(2 φ)") == std::string::npos);
+  const symbolic::Equations eq = symbolic::derive_closed_form(m);
+  const emit::GroupedEquations ge = emit::group_equations(m, eq);
+  CHECK(same_value(ge.M(0, 0), eq.M(0, 0)));
+  // A planar 2R has no constant angle: its cos(theta2) terms stay as they are.
+  CHECK(emit::print(load_robot("planar_2r"), options("text", "M")).find("M₁₁ = m₁ L₁² + m₂ (L₁² + 2 L₁ L₂ cos(θ₂) + L₂²)") !=
+        std::string::npos);
+}
