@@ -320,7 +320,8 @@ TEST_CASE("print: LaTeX fits the page, no overfull \\hbox over 1 pt: a 3R, the P
       {"planar_rp", "--derivation"},
       {"cartesian_ppp", "--derivation"},
       {"scara", "--derivation"}};
-  for (const auto& [name, option] : cases) {
+  for (const auto& c : cases) {
+    const std::string &name = c.first, &option = c.second;  // not a structured binding: CAPTURE takes it in a lambda
     CAPTURE(name);
     CAPTURE(option);
     const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string();
