@@ -125,10 +125,6 @@ int usage(const CLI::App& app, const CLI::ParseError& e) {
   return 2;
 }
 
-bool ends_with(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
 /// A comma-separated list of numbers (--q0 0.5,-1,2e-1); UsageError(option) for anything else.
 std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
   std::vector<double> out;
@@ -305,7 +301,7 @@ int run(int argc, char** argv) {
     if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && (regressor || stats))
       throw eomgen::UsageError(regressor ? "--regressor" : "--stats", "applies to the C++ header only (--lang cpp)");
   }
-  const bool report_pdf = *report && !latex_source && !ends_with(output, ".tex");
+  const bool report_pdf = *report && !latex_source && std::filesystem::path(output).extension() != ".tex";
   if (*report) {
     if (!q0_text.empty()) report_options.q0 = parse_numbers(q0_text, "--q0");
     if (report_pdf) eomgen::cli::check_latex_tools();

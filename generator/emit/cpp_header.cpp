@@ -323,6 +323,11 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 
 }  // namespace
 
+std::string parameter_comment(const model::Parameter& p) {
+  if (p.description.empty()) return p.unit;
+  return p.unit.empty() ? p.description : p.unit + ": " + p.description;
+}
+
 std::string undefined_reason(const std::string& function, const std::optional<Singularity>& singular) {
   if (function == "coriolis_matrix")
     return "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c";
@@ -857,8 +862,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     }
   }
   for (const auto& p : model.parameters) {
-    std::string comment = p.unit;
-    if (!p.description.empty()) comment += (comment.empty() ? "" : ": ") + p.description;
+    const std::string comment = parameter_comment(p);
     if (!std::isfinite(p.value))
       throw EmitError("generate: Params." + p.name, fmt::format("the default {} is not finite", model::shortest_decimal(p.value)));
     params += fmt::format("  S {} = S({});{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + comment);

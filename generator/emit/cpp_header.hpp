@@ -61,6 +61,10 @@ struct RoutineSignature {
 /// The signature of the header's routine `name` (mass_matrix, ..., body_jacobian_dot_times_qd).
 const RoutineSignature& routine_signature(const std::string& name);
 
+/// A parameter's comment in every emitted file: its unit and description ("kg: point mass at the
+/// end of link 1"), empty if it has neither.
+std::string parameter_comment(const model::Parameter& p);
+
 /// Why the header does not define `function` (forward_dynamics and its derivatives where M is
 /// singular for any Params, coriolis_matrix on a floating base), as every emitter says it.
 std::string undefined_reason(const std::string& function, const std::optional<Singularity>& singular);

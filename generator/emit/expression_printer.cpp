@@ -320,6 +320,8 @@ std::string ExpressionPrinter::product_separator(Style s) {
 }
 
 std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) const {
+  // A decimal rounded for reading (print --digits); never in Style::ginac.
+  const auto rounded = [&] { return spell_decimal(fmt::format("{:.{}g}", n.to_double(), digits_), s); };
   std::ostringstream out;
   if (n.is_integer()) {
     out << n;
@@ -336,7 +338,7 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
     int twos = 0, fives = 0;
     while (GiNaC::irem(r, 2).is_zero()) r = r / 2, ++twos;
     while (GiNaC::irem(r, 5).is_zero()) r = r / 5, ++fives;
-    if (r == 1 && q >= 10 && digits_ > 0) return spell_decimal(fmt::format("{:.{}g}", n.to_double(), digits_), s);
+    if (r == 1 && q >= 10 && digits_ > 0) return rounded();
     if (r == 1 && q >= 10) {
       const int k = std::max(twos, fives);
       const GiNaC::numeric scaled = GiNaC::abs(p) * GiNaC::numeric(10).power(GiNaC::numeric(k)) / q;
@@ -350,7 +352,7 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
     if (s == Style::latex) return (p.is_negative() ? "-" : "") + std::string("\\frac{") + (ps.str()[0] == '-' ? ps.str().substr(1) : ps.str()) + "}{" + qs.str() + "}";
     return ps.str() + "/" + qs.str();
   }
-  if (n.is_real() && digits_ > 0 && s != Style::ginac) return spell_decimal(fmt::format("{:.{}g}", n.to_double(), digits_), s);
+  if (n.is_real() && digits_ > 0 && s != Style::ginac) return rounded();
   if (n.is_real()) return spell_decimal(model::shortest_decimal(n.to_double()), s);
   out << n;
   return out.str();

@@ -88,6 +88,15 @@ ex factor_content(const ex& p, const ExpressionPrinter& order) {
   return sign * kept * rest;
 }
 
+/// A predicate for split: whether a base is one of the masses.
+auto is_mass_of(const std::vector<GiNaC::symbol>& masses) {
+  return [&masses](const ex& b) {
+    for (const auto& m : masses)
+      if (b.is_equal(m)) return true;
+    return false;
+  };
+}
+
 ex sum_groups(const Groups& groups) {
   ex out = 0;
   for (const auto& [key, coefficient] : groups) out += key * coefficient;
@@ -98,11 +107,8 @@ ex sum_groups(const Groups& groups) {
 
 GiNaC::exmap constant_double_angles(const ex& e, const ExpressionPrinter& order) {
   GiNaC::exmap rules;
-  std::vector<ex> stack{e};
-  while (!stack.empty()) {
-    const ex x = stack.back();
-    stack.pop_back();
-    for (std::size_t k = 0; k < x.nops(); ++k) stack.push_back(x.op(k));
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    const ex& x = *it;
     if (!is_a<GiNaC::function>(x)) continue;
     const std::string name = ex_to<GiNaC::function>(x).get_name();
     if (name != "sin" && name != "cos") continue;
@@ -124,24 +130,15 @@ namespace {
 ex with_constant_angles(const ex& rewritten, const std::vector<GiNaC::symbol>& masses, const ExpressionPrinter& order) {
   // The sin and cos of constants as symbols, so that GiNaC::factor sees a polynomial.
   GiNaC::exmap to_symbols, back;
-  std::vector<ex> stack{rewritten};
-  while (!stack.empty()) {
-    const ex x = stack.back();
-    stack.pop_back();
-    for (std::size_t k = 0; k < x.nops(); ++k) stack.push_back(x.op(k));
-    if (is_a<GiNaC::function>(x) && over_parameters_only(x.op(0), order) && !to_symbols.count(x)) {
+  for (auto it = rewritten.preorder_begin(); it != rewritten.preorder_end(); ++it)
+    if (is_a<GiNaC::function>(*it) && over_parameters_only(it->op(0), order) && !to_symbols.count(*it)) {
       const GiNaC::symbol atom;
-      to_symbols[x] = atom;
-      back[atom] = x;
+      to_symbols[*it] = atom;
+      back[atom] = *it;
     }
-  }
   Groups by_mass;
   for (const ex& t : terms_of(rewritten.subs(to_symbols).expand())) {
-    const auto [key, rest] = split(t, [&](const ex& b) {
-      for (const auto& m : masses)
-        if (b.is_equal(m)) return true;
-      return false;
-    });
+    const auto [key, rest] = split(t, is_mass_of(masses));
     add_to(by_mass, key, rest);
   }
   ex out = 0;
@@ -193,11 +190,7 @@ ex group_for_reading(const ex& e, const std::vector<GiNaC::symbol>& masses, cons
 
   Groups by_mass, by_trig;
   for (const ex& t : terms) {
-    const auto [mass_key, mass_rest] = split(t, [&](const ex& b) {
-      for (const auto& m : masses)
-        if (b.is_equal(m)) return true;
-      return false;
-    });
+    const auto [mass_key, mass_rest] = split(t, is_mass_of(masses));
     add_to(by_mass, mass_key, mass_rest);
     const auto [trig_key, trig_rest] = split(t, [](const ex& b) { return is_a<GiNaC::function>(b); });
     add_to(by_trig, trig_key, trig_rest);
@@ -207,10 +200,8 @@ ex group_for_reading(const ex& e, const std::vector<GiNaC::symbol>& masses, cons
   // A rational function (a composite body's centre of mass divides by the total mass) reads best
   // over a common denominator.
   std::vector<ex> candidates = {sum_groups(by_mass), sum_groups(by_trig), expanded, expanded.normal()};
-  // 5. the double angles of constants written as squares and products, each mass's coefficient
-  // factored; it wins only where it is shorter (the notes' Example 1).
-  // A composite body's centre of mass divides by its total mass; over a common denominator the
-  // division cancels for the mass matrix of a rigid body of point masses.
+  // 5. the double angles of constants written out, from the common-denominator form where the
+  // division by the total mass cancels (Example 1's composite link); it wins where it is shorter.
   const GiNaC::exmap double_angles = constant_double_angles(expanded, order);
   if (!double_angles.empty()) {
     const ex common = is_a<GiNaC::numeric>(candidates[3].denom()) ? candidates[3] : expanded;

@@ -45,6 +45,8 @@ struct Prepared {
 
 Prepared prepare(const model::Model& model) {
   if (model.dof() == 0) throw EmitError("generate: " + model.name, "expected at least one moving joint, found none");
+  for (const model::Parameter& par : model.parameters)
+    if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
   Prepared out{symbolic::derive_structured(model), {}, {}, {}, {}};
   const std::optional<Singularity> singular = find_singularity(model, out.eq);
   const bool structural = singular && singular->every_parameter;
@@ -99,6 +101,20 @@ std::map<ex, std::string, GiNaC::ex_is_less> spellings(const model::Model& model
   return s;
 }
 
+/// Tip frame k's name: its own, or n + 1 for a chain's unnamed tip.
+std::string frame_name(const model::Model& model, std::size_t k) {
+  return model.tips[k].name.empty() ? std::to_string(model.dof() + 1) : model.tips[k].name;
+}
+
+/// The joints' and the frames' names as a language's list items, each quoted by `quote`.
+template <class Quote>
+std::pair<std::string, std::string> name_lists(const model::Model& model, Quote quote) {
+  std::string joints, frames;
+  for (const model::Joint& j : model.joints) joints += (joints.empty() ? "" : ", ") + quote(j.name);
+  for (std::size_t k = 0; k < model.tips.size(); ++k) frames += (frames.empty() ? "" : ", ") + quote(frame_name(model, k));
+  return {joints, frames};
+}
+
 /// How a language indexes: C's and Python's q[0], MATLAB's q(1).
 enum class Indexing { zero_based, one_based };
 
@@ -128,9 +144,7 @@ std::vector<std::string> banner(const model::Model& model, const HeaderOptions& 
   }
   out.push_back("Tip frames:");
   for (std::size_t k = 0; k < model.tips.size(); ++k)
-    out.push_back(fmt::format("  {} {}, fixed in {}", k + (one ? 1 : 0),
-                              model.tips[k].name.empty() ? std::to_string(model.dof() + 1) : model.tips[k].name,
-                              model.link_name(model.tips[k].link)));
+    out.push_back(fmt::format("  {} {}, fixed in {}", k + (one ? 1 : 0), frame_name(model, k), model.link_name(model.tips[k].link)));
   out.push_back("Operations per call:");
   for (const Function& f : p.functions)
     for (std::size_t k = 0; k < f.routines.size(); ++k)
@@ -149,31 +163,53 @@ std::vector<std::pair<unsigned, unsigned>> entries_of(const ir::Output& o) {
 
 // ---- Python ------------------------------------------------------------------------------------
 
-std::string python_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent) {
+/// How Python and MATLAB write arrays: the first index, the brackets, the statement's end, a
+/// zero array, and what gives a scalar result ("return " or "e = ").
+struct ArraySyntax {
+  unsigned base;
+  const char *open, *close, *end;
+  std::string (*zeros)(const ir::Output&);
+  std::string (*scalar)(const ir::Output&);
+};
+
+/// A routine's body in Python or MATLAB: its assignments, then each output as a zero array with
+/// its nonzero entries set (a symmetric one's lower triangle copied), or a scalar result.
+std::string array_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent, const ArraySyntax& syntax) {
   std::string out;
   const auto print = [&](const ex& e, const std::string& what) {
     require_finite(e, fmt::format("generate: {}: {}", r.name, what));
     return printer.print(e);
   };
-  for (const ir::Assignment& a : r.assignments) out += fmt::format("{}{} = {}\n", indent, a.target.get_name(), print(a.value, a.target.get_name()));
-  const RoutineSignature sig = routine_signature(r.name);
-  if (r.outputs.size() == 1 && r.outputs[0].rows == 1 && r.outputs[0].cols == 1 && sig.result == "S")
-    return out + fmt::format("{}return {}\n", indent, print(r.outputs[0].at(0, 0), r.outputs[0].name));
-  std::string names;
+  for (const ir::Assignment& a : r.assignments)
+    out += fmt::format("{}{} = {}{}\n", indent, a.target.get_name(), print(a.value, a.target.get_name()), syntax.end);
+  if (routine_signature(r.name).result == "S")
+    return out + fmt::format("{}{}{}{}\n", indent, syntax.scalar(r.outputs[0]), print(r.outputs[0].at(0, 0), r.outputs[0].name), syntax.end);
   for (const ir::Output& o : r.outputs) {
-    out += o.cols == 1 ? fmt::format("{}{} = np.zeros({})\n", indent, o.name, o.rows)
-                       : fmt::format("{}{} = np.zeros(({}, {}))\n", indent, o.name, o.rows, o.cols);
-    for (const auto& [i, k] : entries_of(o)) {
-      if (o.at(i, k).is_zero()) continue;
-      const std::string index = o.cols == 1 ? std::to_string(i) : fmt::format("{}, {}", i, k);
-      out += fmt::format("{}{}[{}] = {}\n", indent, o.name, index, print(o.at(i, k), fmt::format("{}[{}]", o.name, index)));
-    }
+    out += fmt::format("{}{} = {}{}\n", indent, o.name, syntax.zeros(o), syntax.end);
+    const auto at = [&](unsigned i, unsigned k) {
+      const std::string index = o.cols == 1 ? std::to_string(i + syntax.base) : fmt::format("{}, {}", i + syntax.base, k + syntax.base);
+      return o.name + syntax.open + index + syntax.close;
+    };
+    for (const auto& [i, k] : entries_of(o))
+      if (!o.at(i, k).is_zero()) out += fmt::format("{}{} = {}{}\n", indent, at(i, k), print(o.at(i, k), at(i, k)), syntax.end);
     if (o.symmetric)
       for (unsigned i = 0; i < o.rows; ++i)
         for (unsigned k = i + 1; k < o.cols; ++k)
-          if (!o.at(i, k).is_zero()) out += fmt::format("{}{}[{}, {}] = {}[{}, {}]\n", indent, o.name, k, i, o.name, i, k);
-    names += (names.empty() ? "" : ", ") + o.name;
+          if (!o.at(i, k).is_zero()) out += fmt::format("{}{} = {}{}\n", indent, at(k, i), at(i, k), syntax.end);
   }
+  return out;
+}
+
+const ArraySyntax python_syntax{
+    0, "[", "]", "",
+    [](const ir::Output& o) { return o.cols == 1 ? fmt::format("np.zeros({})", o.rows) : fmt::format("np.zeros(({}, {}))", o.rows, o.cols); },
+    [](const ir::Output&) { return std::string("return "); }};
+
+std::string python_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent) {
+  std::string out = array_body(r, printer, indent, python_syntax);
+  if (routine_signature(r.name).result == "S") return out;
+  std::string names;
+  for (const ir::Output& o : r.outputs) names += (names.empty() ? "" : ", ") + o.name;
   return out + fmt::format("{}return {}\n", indent, names);
 }
 
@@ -187,10 +223,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
   out += "import numpy as np\nfrom numpy import cos, sign, sin, sqrt\n\n";
   out += fmt::format("nq = {}\nnv = {}\ndof = nv\nnum_joints = {}\nfloating_base = {}\nhas_friction = {}\n", model.nq(), model.nv(),
                      model.dof(), model.floating_base ? "True" : "False", model.has_friction() ? "True" : "False");
-  std::string joints, frames;
-  for (const model::Joint& j : model.joints) joints += (joints.empty() ? "" : ", ") + fmt::format("\"{}\"", j.name);
-  for (const model::Frame& t : model.tips)
-    frames += (frames.empty() ? "" : ", ") + fmt::format("\"{}\"", t.name.empty() ? std::to_string(model.dof() + 1) : t.name);
+  const auto [joints, frames] = name_lists(model, [](const std::string& n) { return fmt::format("\"{}\"", n); });
   out += fmt::format("joint_names = [{}]\nframe_names = [{}]\nnum_frames = len(frame_names)\n\n\n", joints, frames);
   out += "class Params:\n    \"\"\"The model's parameters, with the description's defaults.\"\"\"\n\n";
   if (model.parameters.empty()) {
@@ -198,10 +231,8 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
   } else {
     std::string args, body;
     for (const model::Parameter& par : model.parameters) {
-      if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
       args += fmt::format(", {}={}", par.name, cpp_double(par.value));
-      std::string comment = par.unit;
-      if (!par.description.empty()) comment += (comment.empty() ? "" : ": ") + par.description;
+      const std::string comment = parameter_comment(par);
       body += fmt::format("        self.{} = {}{}\n", par.name, par.name, comment.empty() ? "" : "  # " + comment);
     }
     out += fmt::format("    def __init__(self{}):\n{}", args, body);
@@ -283,9 +314,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
                      upper, model.nq(), model.nv(), model.dof(), model.tips.size(), model.floating_base ? 1 : 0, model.has_friction() ? 1 : 0);
   std::string fields, defaults;
   for (const model::Parameter& par : model.parameters) {
-    if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
-    std::string comment = par.unit;
-    if (!par.description.empty()) comment += (comment.empty() ? "" : ": ") + par.description;
+    const std::string comment = parameter_comment(par);
     fields += fmt::format("  double {};{}\n", par.name, comment.empty() ? "" : " /* " + comment + " */");
     defaults += (defaults.empty() ? "" : ", ") + cpp_double(par.value);
   }
@@ -351,29 +380,9 @@ std::string matlab_string(const std::string& text) {
   return out + "'";
 }
 
-std::string matlab_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent) {
-  std::string out;
-  const auto print = [&](const ex& e, const std::string& what) {
-    require_finite(e, fmt::format("generate: {}: {}", r.name, what));
-    return printer.print(e);
-  };
-  for (const ir::Assignment& a : r.assignments) out += fmt::format("{}{} = {};\n", indent, a.target.get_name(), print(a.value, a.target.get_name()));
-  const RoutineSignature sig = routine_signature(r.name);
-  if (sig.result == "S") return out + fmt::format("{}{} = {};\n", indent, r.outputs[0].name, print(r.outputs[0].at(0, 0), r.outputs[0].name));
-  for (const ir::Output& o : r.outputs) {
-    out += fmt::format("{}{} = zeros({}, {});\n", indent, o.name, o.rows, o.cols);
-    const auto index = [&](unsigned i, unsigned k) { return o.cols == 1 ? std::to_string(i + 1) : fmt::format("{}, {}", i + 1, k + 1); };
-    for (const auto& [i, k] : entries_of(o)) {
-      if (o.at(i, k).is_zero()) continue;
-      out += fmt::format("{}{}({}) = {};\n", indent, o.name, index(i, k), print(o.at(i, k), fmt::format("{}({})", o.name, index(i, k))));
-    }
-    if (o.symmetric)
-      for (unsigned i = 0; i < o.rows; ++i)
-        for (unsigned k = i + 1; k < o.cols; ++k)
-          if (!o.at(i, k).is_zero()) out += fmt::format("{}{}({}) = {}({});\n", indent, o.name, index(k, i), o.name, index(i, k));
-  }
-  return out;
-}
+const ArraySyntax matlab_syntax{
+    1, "(", ")", ";", [](const ir::Output& o) { return fmt::format("zeros({}, {})", o.rows, o.cols); },
+    [](const ir::Output& o) { return o.name + " = "; }};
 
 std::string matlab_class(const model::Model& model, const HeaderOptions& options, const std::string& name, const Prepared& p) {
   require_matlab_name(name, "--name");
@@ -388,10 +397,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
          "  % nq and nv entries in, column vectors and matrices out, several results as several outputs.\n"
          "  % p is a struct like NAME.default_params(), which it defaults to. A per-frame function takes the\n"
          "  % frame 1..num_frames after the vectors. Straight-line code, no toolbox.\n\n";
-  std::string joints, frames;
-  for (const model::Joint& j : model.joints) joints += (joints.empty() ? "" : ", ") + matlab_string(j.name);
-  for (const model::Frame& t : model.tips)
-    frames += (frames.empty() ? "" : ", ") + matlab_string(t.name.empty() ? std::to_string(model.dof() + 1) : t.name);
+  const auto [joints, frames] = name_lists(model, matlab_string);
   out += fmt::format("  properties (Constant)\n    nq = {};\n    nv = {};\n    dof = {};\n    num_joints = {};\n    num_frames = {};\n"
                      "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n  end\n\n",
                      model.nq(), model.nv(), model.nv(), model.dof(), model.tips.size(), model.floating_base ? "true" : "false",
@@ -402,9 +408,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     out += "      p = struct();\n";
   } else {
     for (const model::Parameter& par : model.parameters) {
-      if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
-      std::string comment = par.unit;
-      if (!par.description.empty()) comment += (comment.empty() ? "" : ": ") + par.description;
+      const std::string comment = parameter_comment(par);
       out += fmt::format("      p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + comment);
     }
   }
@@ -435,12 +439,12 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     if (sig.per_frame) out += fmt::format("      if nargin < {}, frame = 1; end\n", given);
     if (sig.params) out += fmt::format("      if nargin < {} || isempty(p), p = {}.default_params(); end\n", given + 1, name);
     if (!sig.per_frame) {
-      out += matlab_body(*f.routines[0], printer, "      ") + "    end\n";
+      out += array_body(*f.routines[0], printer, "      ", matlab_syntax) + "    end\n";
       continue;
     }
     for (std::size_t k = 0; k < f.routines.size(); ++k) {
       out += fmt::format("      {} frame == {}\n", k == 0 ? "if" : "elseif", k + 1);
-      out += matlab_body(*f.routines[k], printer, "        ");
+      out += array_body(*f.routines[k], printer, "        ", matlab_syntax);
     }
     out += fmt::format("      else\n        error('{}:frame', '{}: frame %g is not one of 1..%d', frame, {}.num_frames);\n      end\n    end\n",
                        name, f.name, name);
