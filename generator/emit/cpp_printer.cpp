@@ -7,7 +7,6 @@
 
 #include "error.hpp"
 #include "model/model.hpp"
-#include "symbolic/canonical.hpp"
 
 namespace eomgen::emit {
 
@@ -39,151 +38,110 @@ void require_finite(const ex& e, const std::string& what) {
   }
 }
 
-namespace {
+using symbolic::Piece;
+using symbolic::Precedence;
+using symbolic::Written;
 
-using symbolic::split_coefficient;
-
-}  // namespace
-
-std::string CppPrinter::number(double x) const {
+std::string CppPrinter::literal(double x) const {
   return scalar_.empty() ? cpp_double(x) : scalar_ + "(" + cpp_double(x) + ")";
 }
 
-std::pair<std::string, bool> CppPrinter::product_parts(const ex& e) const {
-  if (!is_a<GiNaC::mul>(e)) {
-    if (is_a<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_negative())
-      return {number(-ex_to<GiNaC::numeric>(e).to_double()), true};
-    return {operand(e, product), false};
+std::string CppPrinter::sum_factor(const ex& sum_expr, bool& flipped) const {
+  std::vector<Piece> ts = terms(sum_expr);
+  flipped = symbolic::flip_sum(ts);
+  if (flipped) {
+    for (Piece& t : ts) t.negative = !t.negative;
+    order_terms(ts);
   }
-  const auto [c, rest] = split_coefficient(e);
-  bool negative = c.is_negative();
-  std::vector<std::string> numerator, denominator;
-  GiNaC::exvector factors = is_a<GiNaC::mul>(rest) ? GiNaC::exvector(rest.begin(), rest.end()) : GiNaC::exvector{rest};
-  for (const ex& f : factors) {
-    const bool inverse = is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
-                         ex_to<GiNaC::numeric>(f.op(1)).is_integer() && ex_to<GiNaC::numeric>(f.op(1)).is_negative();
-    const ex g = inverse ? GiNaC::pow(f.op(0), -f.op(1)) : f;
-    if (g.is_equal(1)) continue;
-    // A sum (or an integer power of one) as a factor: in the canonical sign of
-    // symbolic::flip_sum, whatever sign GiNaC gave it.
-    const bool power_of_sum = is_a<GiNaC::power>(g) && is_a<GiNaC::add>(g.op(0)) &&
-                              is_a<GiNaC::numeric>(g.op(1)) && ex_to<GiNaC::numeric>(g.op(1)).is_integer();
-    std::string text;
-    if (is_a<GiNaC::add>(g) || power_of_sum) {
-      auto terms = sum_terms(power_of_sum ? g.op(0) : g);
-      if (symbolic::flip_sum(terms)) {
-        for (auto& t : terms) t.second = !t.second;
-        if (!power_of_sum || ex_to<GiNaC::numeric>(g.op(1)).is_odd()) negative = !negative;
-      }
-      const std::string base = "(" + join(terms) + ")";
-      text = base;
-      const long k = power_of_sum ? ex_to<GiNaC::numeric>(g.op(1)).to_long() : 1;
-      for (long i = 1; i < k; ++i) text += " * " + base;
-      if (k > 1 && inverse) text = "(" + text + ")";
-    } else {
-      text = operand(g, inverse ? atom : product);
-    }
-    (inverse ? denominator : numerator).push_back(text);
-  }
-  std::sort(numerator.begin(), numerator.end());
-  std::sort(denominator.begin(), denominator.end());
-  const GiNaC::numeric magnitude = GiNaC::abs(c);
-  std::string out;
-  if (magnitude != 1 || numerator.empty()) out = number(magnitude.to_double());
-  for (const std::string& f : numerator) out += (out.empty() ? "" : " * ") + f;
-  for (const std::string& f : denominator) out += " / " + f;
-  return {out, negative};
+  return "(" + sum(ts) + ")";
 }
 
-std::vector<std::pair<std::string, bool>> CppPrinter::sum_terms(const ex& e) const {
-  std::vector<std::pair<std::string, bool>> terms;
-  for (std::size_t k = 0; k < e.nops(); ++k) terms.push_back(product_parts(e.op(k)));
-  return terms;
+Piece CppPrinter::factor(const ex& f, bool& negative) const {
+  // A power with a negative integer exponent goes under the line as its reciprocal.
+  const bool inverse = symbolic::integer_exponent(is_a<GiNaC::power>(f) ? f.op(1) : ex(0)) < 0;
+  const ex g = inverse ? GiNaC::pow(f.op(0), -f.op(1)) : f;
+  const bool power_of_sum = is_a<GiNaC::power>(g) && is_a<GiNaC::add>(g.op(0)) && symbolic::integer_exponent(g.op(1)) != 0;
+  if (!is_a<GiNaC::add>(g) && !power_of_sum) return {f, operand(g, inverse ? Precedence::atom : Precedence::product), false, inverse};
+  bool flipped = false;
+  const std::string base = sum_factor(power_of_sum ? g.op(0) : g, flipped);
+  const long k = power_of_sum ? symbolic::integer_exponent(g.op(1)) : 1;
+  if (flipped && k % 2 != 0) negative = !negative;
+  std::string text = base;
+  for (long i = 1; i < k; ++i) text += " * " + base;
+  if (k > 1 && inverse) text = "(" + text + ")";
+  return {f, text, false, inverse};
 }
 
-std::string CppPrinter::join(std::vector<std::pair<std::string, bool>> terms) {
+void CppPrinter::order_terms(std::vector<Piece>& ts) const {
   // Positive terms first, each group in the order of its text.
-  std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
-    return a.second != b.second ? !a.second : a.first < b.first;
+  std::sort(ts.begin(), ts.end(), [](const Piece& a, const Piece& b) {
+    return a.negative != b.negative ? !a.negative : a.text < b.text;
   });
-  std::string out = terms[0].second ? "-" + terms[0].first : terms[0].first;
-  for (std::size_t k = 1; k < terms.size(); ++k) out += (terms[k].second ? " - " : " + ") + terms[k].first;
+}
+
+void CppPrinter::order_factors(std::vector<Piece>& fs) const {
+  std::sort(fs.begin(), fs.end(), [](const Piece& a, const Piece& b) { return a.text < b.text; });
+}
+
+std::string CppPrinter::product(const GiNaC::numeric& magnitude, const std::vector<Piece>& fs) const {
+  const bool numerator = std::any_of(fs.begin(), fs.end(), [](const Piece& f) { return !f.denominator; });
+  std::string out;
+  if (magnitude != 1 || !numerator) out = literal(magnitude.to_double());
+  for (const Piece& f : fs)
+    if (!f.denominator) out += (out.empty() ? "" : " * ") + f.text;
+  for (const Piece& f : fs)
+    if (f.denominator) out += " / " + f.text;
   return out;
 }
 
-std::string CppPrinter::operand(const ex& e, Precedence needed) const {
-  Precedence p = atom;
-  const std::string text = print(e, p);
-  return p < needed ? "(" + text + ")" : text;
+std::string CppPrinter::sum(const std::vector<Piece>& ts) const {
+  std::string out = ts[0].negative ? "-" + ts[0].text : ts[0].text;
+  for (std::size_t k = 1; k < ts.size(); ++k) out += (ts[k].negative ? " - " : " + ") + ts[k].text;
+  return out;
 }
 
-std::string CppPrinter::print(const ex& e) const {
-  Precedence p = atom;
-  return print(e, p);
+Written CppPrinter::number(const GiNaC::numeric& n) const {
+  if (!n.is_real()) throw EmitError("generate", "a complex number cannot be emitted as C++");
+  const double x = n.to_double();
+  return x < 0 ? Written{"-" + literal(-x), Precedence::sum} : Written{literal(x), Precedence::atom};
 }
 
-std::string CppPrinter::print(const ex& e, Precedence& precedence) const {
-  precedence = atom;
-  if (is_a<GiNaC::numeric>(e)) {
-    const GiNaC::numeric& n = ex_to<GiNaC::numeric>(e);
-    if (!n.is_real()) throw EmitError("generate", "a complex number cannot be emitted as C++");
-    const double x = n.to_double();
-    if (x < 0) precedence = sum;
-    return x < 0 ? "-" + number(-x) : number(x);
-  }
-  if (is_a<GiNaC::symbol>(e)) {
-    const auto it = spellings_.find(e);
-    return it == spellings_.end() ? ex_to<GiNaC::symbol>(e).get_name() : it->second;
-  }
-  if (is_a<GiNaC::constant>(e)) return number(ex_to<GiNaC::numeric>(e.evalf()).to_double());
-  if (is_a<GiNaC::add>(e)) {
-    precedence = sum;
-    return join(sum_terms(e));
-  }
-  if (is_a<GiNaC::mul>(e)) {
-    const auto [text, negative] = product_parts(e);
-    precedence = negative ? sum : product;
-    return negative ? "-" + text : text;
-  }
-  if (is_a<GiNaC::power>(e)) {
-    const ex& base = e.op(0);
-    const ex& exponent = e.op(1);
-    if (is_a<GiNaC::numeric>(exponent) && ex_to<GiNaC::numeric>(exponent).is_integer()) {
-      const long k = ex_to<GiNaC::numeric>(exponent).to_long();
-      // A sum in the canonical sign of symbolic::flip_sum, whatever sign GiNaC gave it (which
-      // can differ between runs): an odd power takes the flip out as a minus.
-      bool negative = false;
-      std::string b;
-      if (is_a<GiNaC::add>(base)) {
-        auto terms = sum_terms(base);
-        if (symbolic::flip_sum(terms)) {
-          for (auto& t : terms) t.second = !t.second;
-          negative = k % 2 != 0;
-        }
-        b = "(" + join(terms) + ")";
-      } else {
-        b = operand(base, atom);
-      }
-      std::string out = b;
-      for (long i = 1; i < std::labs(k); ++i) out += " * " + b;
-      if (k < 0) out = number(1) + " / " + (std::labs(k) > 1 ? "(" + out + ")" : out);
-      precedence = negative ? sum : (k < 0 || std::labs(k) > 1) ? product : atom;
-      return negative ? "-" + out : out;
-    }
-    if (exponent.is_equal(GiNaC::numeric(1, 2))) return "sqrt(" + print(base) + ")";
-    const auto it = functions_.find("pow");
-    return (it == functions_.end() ? std::string("pow") : it->second) + "(" + print(base) + ", " + print(exponent) + ")";
-  }
-  if (is_a<GiNaC::function>(e)) {
-    std::string name = ex_to<GiNaC::function>(e).get_name();
-    if (name != "csgn" && name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
-      throw EmitError("generate", "the function " + name + " cannot be emitted as C++");
-    if (const auto it = functions_.find(name); it != functions_.end()) name = it->second;
-    std::string args;
-    for (std::size_t k = 0; k < e.nops(); ++k) args += (k ? ", " : "") + print(e.op(k));
-    return name + "(" + args + ")";
-  }
+std::string CppPrinter::symbol(const GiNaC::symbol& s) const {
+  const auto it = spellings_.find(s);
+  return it == spellings_.end() ? s.get_name() : it->second;
+}
+
+std::string CppPrinter::other(const ex& e) const {
+  if (is_a<GiNaC::constant>(e)) return literal(ex_to<GiNaC::numeric>(e.evalf()).to_double());
   throw EmitError("generate", "an expression of this kind cannot be emitted as C++");
+}
+
+Written CppPrinter::power(const ex& base, const ex& exponent) const {
+  if (const long k = symbolic::integer_exponent(exponent); k != 0) {
+    // A sum in the canonical sign of symbolic::flip_sum, whatever sign GiNaC gave it (which can
+    // differ between runs): an odd power takes the flip out as a minus.
+    bool flipped = false;
+    const std::string b = is_a<GiNaC::add>(base) ? sum_factor(base, flipped) : operand(base, Precedence::atom);
+    const bool negative = flipped && k % 2 != 0;
+    std::string out = b;
+    for (long i = 1; i < std::labs(k); ++i) out += " * " + b;
+    if (k < 0) out = literal(1) + " / " + (std::labs(k) > 1 ? "(" + out + ")" : out);
+    const Precedence p = negative ? Precedence::sum : (k < 0 || std::labs(k) > 1) ? Precedence::product : Precedence::atom;
+    return {negative ? "-" + out : out, p};
+  }
+  if (exponent.is_equal(GiNaC::numeric(1, 2))) return {"sqrt(" + print(base) + ")"};
+  const auto it = functions_.find("pow");
+  return {(it == functions_.end() ? std::string("pow") : it->second) + "(" + print(base) + ", " + print(exponent) + ")"};
+}
+
+std::string CppPrinter::function(const ex& e) const {
+  std::string name = ex_to<GiNaC::function>(e).get_name();
+  if (name != "csgn" && name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
+    throw EmitError("generate", "the function " + name + " cannot be emitted as C++");
+  if (const auto it = functions_.find(name); it != functions_.end()) name = it->second;
+  std::string args;
+  for (std::size_t k = 0; k < e.nops(); ++k) args += (k ? ", " : "") + print(e.op(k));
+  return name + "(" + args + ")";
 }
 
 }  // namespace eomgen::emit

@@ -1,7 +1,8 @@
 // C++ text of the IR's expressions, for the emitted headers: every symbol spelled as the caller
 // says (q[0], p.m1, t17), numbers as double literals, integer powers as products, sums and
 // products in an order fixed by their text (never by GiNaC's hash order). The same text is C99's,
-// Python's and MATLAB's with the functions renamed (emit/languages.hpp).
+// Python's and MATLAB's with the functions renamed (emit/languages.hpp). A back-end of the one walk
+// over sums and products (symbolic/writer.hpp).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -11,9 +12,11 @@
 #include <utility>
 #include <vector>
 
+#include "symbolic/writer.hpp"
+
 namespace eomgen::emit {
 
-class CppPrinter {
+class CppPrinter : public symbolic::Writer {
  public:
   /// `spellings`: the C++ text of each symbol an expression may hold; a symbol missing from it
   /// prints as its name.
@@ -21,7 +24,7 @@ class CppPrinter {
   /// scalar takes no double); empty, plain double literals.
   explicit CppPrinter(std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings, std::string scalar = "")
       : spellings_(std::move(spellings)), scalar_(std::move(scalar)) {}
-  std::string print(const GiNaC::ex& e) const;
+  std::string print(const GiNaC::ex& e) const { return write(e); }
   void spell(const GiNaC::ex& symbol, std::string text) { spellings_[symbol] = std::move(text); }
   void set_scalar(std::string scalar) { scalar_ = std::move(scalar); }
   /// `function` (GiNaC's name: csgn, sin, cos, sqrt, abs, or pow for a power that is not an
@@ -29,17 +32,24 @@ class CppPrinter {
   /// detail::sign, the header's, unless renamed.
   void rename_function(const std::string& function, std::string text) { functions_[function] = std::move(text); }
 
+ protected:
+  symbolic::Piece factor(const GiNaC::ex& f, bool& negative) const override;
+  void order_terms(std::vector<symbolic::Piece>& terms) const override;
+  void order_factors(std::vector<symbolic::Piece>& factors) const override;
+  std::string product(const GiNaC::numeric& magnitude, const std::vector<symbolic::Piece>& factors) const override;
+  std::string sum(const std::vector<symbolic::Piece>& terms) const override;
+  symbolic::Written number(const GiNaC::numeric& n) const override;
+  std::string symbol(const GiNaC::symbol& s) const override;
+  symbolic::Written power(const GiNaC::ex& base, const GiNaC::ex& exponent) const override;
+  std::string function(const GiNaC::ex& f) const override;
+  std::string other(const GiNaC::ex& e) const override;
+
  private:
-  enum Precedence { sum = 1, product = 2, atom = 3 };
-  std::string print(const GiNaC::ex& e, Precedence& precedence) const;
-  std::string operand(const GiNaC::ex& e, Precedence needed) const;
-  /// A term as its text without the sign, and whether it is negative.
-  std::pair<std::string, bool> product_parts(const GiNaC::ex& e) const;
-  /// A sum's terms: (text without the sign, negative).
-  std::vector<std::pair<std::string, bool>> sum_terms(const GiNaC::ex& e) const;
-  static std::string join(std::vector<std::pair<std::string, bool>> terms);
+  /// A sum as a factor, "(a - b)", in its canonical sign (symbolic::flip_sum), whatever sign
+  /// GiNaC gave it; `flipped` says it was negated.
+  std::string sum_factor(const GiNaC::ex& sum, bool& flipped) const;
   /// A number's literal, as scalar_(literal) when scalar_ is set.
-  std::string number(double x) const;
+  std::string literal(double x) const;
   std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings_;
   std::string scalar_;
   std::map<std::string, std::string> functions_{{"csgn", "detail::sign"}};

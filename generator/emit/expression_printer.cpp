@@ -10,11 +10,16 @@
 #include <sstream>
 #include <tuple>
 
+#include "symbolic/writer.hpp"
+
 namespace eomgen::emit {
 
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
+using symbolic::Piece;
+using symbolic::Precedence;
+using symbolic::Written;
 
 namespace {
 
@@ -194,6 +199,189 @@ bool ExpressionPrinter::is_negative(const ex& term) const {
   return c.is_real() && c.is_negative();
 }
 
+std::vector<ExpressionPrinter::FactorKey> ExpressionPrinter::term_key(const ex& term) const {
+  std::vector<FactorKey> keys;
+  for (const ex& f : canonical(term).factors) keys.push_back(factor_key(f));
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<std::size_t> ExpressionPrinter::term_order(const std::vector<ex>& terms) const {
+  struct Entry {
+    std::vector<FactorKey> key;
+    GiNaC::numeric coefficient;
+    std::size_t index;
+  };
+  std::vector<Entry> entries;
+  for (std::size_t i = 0; i < terms.size(); ++i) entries.push_back({term_key(terms[i]), coefficient(terms[i]), i});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.key.empty() != b.key.empty()) return b.key.empty();  // a pure number last
+    if (a.key != b.key) return a.key < b.key;
+    return a.coefficient.to_double() < b.coefficient.to_double();
+  });
+  std::vector<std::size_t> order;
+  for (const Entry& e : entries) order.push_back(e.index);
+  return order;
+}
+
+std::vector<ex> ExpressionPrinter::sorted_terms(const ex& sum) const {
+  const std::vector<ex> terms(sum.begin(), sum.end());
+  std::vector<ex> out;
+  for (const std::size_t i : term_order(terms)) out.push_back(terms[i]);
+  return out;
+}
+
+/// The people's back-end of the walk (symbolic/writer.hpp) in one style: the terms and factors
+/// in the order of the symbols' ranks, sums that are factors normalized by canonical(), powers
+/// with negative exponents under a fraction line (but in GiNaC's syntax).
+class ExpressionPrinter::StyleWriter : public symbolic::Writer {
+ public:
+  StyleWriter(const ExpressionPrinter& printer, Style style) : p_(printer), s_(style) {}
+
+  /// A sum as its terms, anything else as one term (a negative power as a fraction).
+  Written written(const ex& e) const override {
+    if (is_a<GiNaC::add>(e)) return {sum(terms(e)), Precedence::sum};
+    const Piece t = term(e);
+    return {t.negative ? "-" + t.text : t.text, t.negative ? Precedence::sum : Precedence::product};
+  }
+
+  /// A factor of a product: sums and products in parentheses.
+  std::string factor_text(const ex& f) const {
+    if (is_a<GiNaC::add>(f) || is_a<GiNaC::mul>(f)) return "(" + write(f) + ")";
+    if (is_a<GiNaC::power>(f)) return power(f.op(0), f.op(1)).text;
+    if (is_a<GiNaC::symbol>(f)) return symbol(ex_to<GiNaC::symbol>(f));
+    if (is_a<GiNaC::function>(f)) return function(f);
+    if (is_a<GiNaC::numeric>(f)) return number(ex_to<GiNaC::numeric>(f)).text;
+    return other(f);  // never produced by the engine: GiNaC's own spelling
+  }
+
+  /// A function, its power (the latex style's \cos^{2}) between its name and its argument.
+  std::string function_text(const ex& e, const std::string& latex_power) const {
+    const auto& f = ex_to<GiNaC::function>(e);
+    std::string name = f.get_name();
+    std::string joined;
+    for (size_t i = 0; i < e.nops(); ++i) joined += (i ? ", " : "") + write(e.op(i));
+    if (s_ == Style::ginac) return name + "(" + joined + ")";
+    if (name == "csgn") name = "sgn";
+    if (s_ != Style::latex) return name + "(" + joined + ")";
+    static const std::set<std::string> known{"sin", "cos", "tan", "exp", "log", "sinh", "cosh", "tanh"};
+    std::string head = known.count(name) ? "\\" + name : "\\operatorname{" + name + "}";
+    head += latex_power;
+    // \cos\theta_{2} for a single symbol, \cos(\theta_{1} + \theta_{2}) otherwise.
+    if (e.nops() == 1 && is_a<GiNaC::symbol>(e.op(0))) return head + (joined[0] == '\\' ? "" : " ") + joined;
+    return head + "(" + joined + ")";
+  }
+
+  std::string separator() const { return s_ == Style::ascii || s_ == Style::ginac ? "*" : " "; }
+
+ protected:
+  Product split(const ex& term) const override {
+    ExpressionPrinter::Product c = p_.canonical(term);
+    return {c.coefficient, std::move(c.factors)};
+  }
+
+  Piece factor(const ex& f, bool&) const override {
+    if (s_ != Style::ginac && is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+        ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+      return {f, factor_text(GiNaC::pow(f.op(0), -f.op(1))), false, true};
+    return {f, factor_text(f)};
+  }
+
+  void order_terms(std::vector<Piece>& ts) const override {
+    std::vector<ex> es;
+    for (const Piece& t : ts) es.push_back(t.e);
+    std::vector<Piece> out;
+    for (const std::size_t i : p_.term_order(es)) out.push_back(std::move(ts[i]));
+    ts = std::move(out);
+  }
+
+  void order_factors(std::vector<Piece>& fs) const override {
+    std::vector<std::pair<FactorKey, Piece>> entries;
+    for (Piece& f : fs) entries.push_back({p_.factor_key(f.e), std::move(f)});
+    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    fs.clear();
+    for (auto& e : entries) fs.push_back(std::move(e.second));
+  }
+
+  std::string product(const GiNaC::numeric& c, const std::vector<Piece>& fs) const override {
+    if (fs.empty()) return p_.print_number(c, s_);
+    std::vector<std::string> numerator, denominator;
+    for (const Piece& f : fs) (f.denominator ? denominator : numerator).push_back(f.text);
+    std::string coef = c == 1 ? "" : p_.print_number(c, s_);
+    const bool fraction = s_ != Style::ginac && c.is_rational() && !c.is_integer() && coef.find('.') == std::string::npos;
+    if (fraction && !denominator.empty()) {
+      if (!(c.numer() == 1)) numerator.insert(numerator.begin(), p_.print_number(c.numer(), s_));
+      denominator.insert(denominator.begin(), p_.print_number(c.denom(), s_));
+      coef.clear();
+    }
+    const std::string sep = separator();
+    auto joined = [&](const std::vector<std::string>& parts) {
+      std::string out;
+      for (size_t i = 0; i < parts.size(); ++i) out += (i ? sep : "") + parts[i];
+      return out;
+    };
+    if (!coef.empty()) numerator.insert(numerator.begin(), coef);
+    const std::string num = numerator.empty() ? "1" : joined(numerator);
+    if (denominator.empty()) return num;
+    if (s_ == Style::latex) return "\\frac{" + num + "}{" + joined(denominator) + "}";
+    const std::string den = denominator.size() == 1 ? denominator[0] : "(" + joined(denominator) + ")";
+    return (numerator.size() > 1 ? "(" + num + ")" : num) + "/" + den;
+  }
+
+  std::string sum(const std::vector<Piece>& ts) const override {
+    std::vector<SignedTerm> signed_terms;
+    for (const Piece& t : ts) signed_terms.push_back({t.negative, t.text});
+    return ExpressionPrinter::join(signed_terms);
+  }
+
+  Written number(const GiNaC::numeric& n) const override { return {p_.print_number(n, s_)}; }
+
+  std::string symbol(const GiNaC::symbol& sym) const override {
+    const SymbolInfo& i = p_.info(sym);
+    switch (s_) {
+      case Style::unicode: return i.unicode;
+      case Style::latex: return i.latex.empty() ? i.name : i.latex;
+      default: return i.name;
+    }
+  }
+
+  Written power(const ex& base, const ex& exponent) const override {
+    std::string exp_text;
+    if (is_integer_exponent(exponent)) {
+      const long k = ex_to<GiNaC::numeric>(exponent).to_long();
+      if (s_ == Style::unicode)
+        exp_text = superscript(k);
+      else if (s_ == Style::latex)
+        exp_text = "^{" + std::to_string(k) + "}";
+      else
+        exp_text = k < 0 ? "^(" + std::to_string(k) + ")" : "^" + std::to_string(k);
+    } else {
+      const std::string x = write(exponent);
+      exp_text = s_ == Style::latex ? "^{" + x + "}" : "^(" + x + ")";
+    }
+    if (is_a<GiNaC::symbol>(base)) {
+      // A symbol with a superscript of its own (a floating base's v_{x}^{b}) is braced: TeX
+      // refuses a double superscript.
+      const std::string name = symbol(ex_to<GiNaC::symbol>(base));
+      return {(s_ == Style::latex && name.find('^') != std::string::npos ? "{" + name + "}" : name) + exp_text};
+    }
+    if (is_a<GiNaC::function>(base)) {
+      if (s_ == Style::latex) return {function_text(base, exp_text)};
+      return {function_text(base, "") + exp_text};
+    }
+    if (is_a<GiNaC::numeric>(base) && ex_to<GiNaC::numeric>(base).is_integer() && !ex_to<GiNaC::numeric>(base).is_negative())
+      return {p_.print_number(ex_to<GiNaC::numeric>(base), s_) + exp_text};
+    const std::string inner = write(base);
+    return {(s_ == Style::latex ? "\\left(" + inner + "\\right)" : "(" + inner + ")") + exp_text};
+  }
+
+  std::string function(const ex& f) const override { return function_text(f, ""); }
+
+ private:
+  const ExpressionPrinter& p_;
+  Style s_;
+};
+
 ExpressionPrinter::FactorKey ExpressionPrinter::factor_key(const ex& f) const {
   FactorKey key;
   ex base = f;
@@ -225,68 +413,20 @@ ExpressionPrinter::FactorKey ExpressionPrinter::factor_key(const ex& f) const {
   } else {
     key.cls = max_class;
   }
-  key.text = print_factor(f, Style::ginac);
+  key.text = StyleWriter(*this, Style::ginac).factor_text(f);
   return key;
 }
 
-std::vector<ExpressionPrinter::FactorKey> ExpressionPrinter::term_key(const ex& term) const {
-  std::vector<FactorKey> keys;
-  for (const ex& f : canonical(term).factors) keys.push_back(factor_key(f));
-  std::sort(keys.begin(), keys.end());
-  return keys;
-}
+std::string ExpressionPrinter::print(const ex& e) const { return StyleWriter(*this, style_).write(e); }
 
-std::vector<ex> ExpressionPrinter::sorted_terms(const ex& sum) const {
-  struct Entry {
-    std::vector<FactorKey> key;
-    GiNaC::numeric coefficient;
-    ex term;
-  };
-  std::vector<Entry> entries;
-  for (size_t i = 0; i < sum.nops(); ++i) entries.push_back({term_key(sum.op(i)), coefficient(sum.op(i)), sum.op(i)});
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    if (a.key.empty() != b.key.empty()) return b.key.empty();  // a pure number last
-    if (a.key != b.key) return a.key < b.key;
-    return a.coefficient.to_double() < b.coefficient.to_double();
-  });
-  std::vector<ex> out;
-  for (auto& e : entries) out.push_back(e.term);
+std::vector<SignedTerm> ExpressionPrinter::terms(const ex& e) const {
+  std::vector<SignedTerm> out;
+  for (const symbolic::Piece& t : StyleWriter(*this, style_).terms(e)) out.push_back({t.negative, t.text});
   return out;
 }
-
-std::vector<ex> ExpressionPrinter::sorted_factors(const std::vector<ex>& factors) const {
-  std::vector<std::pair<FactorKey, ex>> entries;
-  for (const ex& f : factors) entries.push_back({factor_key(f), f});
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<ex> out;
-  for (auto& e : entries) out.push_back(e.second);
-  return out;
-}
-
-std::string ExpressionPrinter::print(const ex& e) const { return print_as(e, style_); }
-
-std::string ExpressionPrinter::print_as(const ex& e, Style s) const {
-  if (is_a<GiNaC::add>(e)) return join(terms_as(e, s));
-  if (is_negative(e)) return "-" + print_product(e, s, true);
-  return print_product(e, s);
-}
-
-std::vector<SignedTerm> ExpressionPrinter::terms(const ex& e) const { return terms_as(e, style_); }
 
 std::vector<ex> ExpressionPrinter::ordered_terms(const ex& e) const {
   return is_a<GiNaC::add>(e) ? sorted_terms(e) : std::vector<ex>{e};
-}
-
-std::vector<SignedTerm> ExpressionPrinter::terms_as(const ex& e, Style s) const {
-  std::vector<SignedTerm> out;
-  const std::vector<ex> list = is_a<GiNaC::add>(e) ? sorted_terms(e) : std::vector<ex>{e};
-  for (const ex& t : list) {
-    if (is_negative(t))
-      out.push_back({true, print_product(t, s, true)});
-    else
-      out.push_back({false, print_product(t, s)});
-  }
-  return out;
 }
 
 bool ExpressionPrinter::leads_negative(const ex& e) const {
@@ -307,16 +447,13 @@ std::string ExpressionPrinter::join(const std::vector<SignedTerm>& terms) {
 }
 
 SignedTerm ExpressionPrinter::coefficient_times(const ex& coefficient_expr, const ex& symbol) const {
-  const std::string sym = print(symbol);
+  const StyleWriter w(*this, style_);
+  const std::string sym = w.write(symbol);
   if (coefficient_expr.is_equal(1)) return {false, sym};
   if (coefficient_expr.is_equal(-1)) return {true, sym};
-  if (is_a<GiNaC::add>(coefficient_expr)) return {false, "(" + print(coefficient_expr) + ")" + product_separator(style_) + sym};
-  const bool negative = is_negative(coefficient_expr);
-  return {negative, print_product(coefficient_expr, style_, negative) + product_separator(style_) + sym};
-}
-
-std::string ExpressionPrinter::product_separator(Style s) {
-  return s == Style::ascii || s == Style::ginac ? "*" : " ";
+  if (is_a<GiNaC::add>(coefficient_expr)) return {false, "(" + w.write(coefficient_expr) + ")" + w.separator() + sym};
+  const symbolic::Piece t = w.term(coefficient_expr);
+  return {t.negative, t.text + w.separator() + sym};
 }
 
 std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) const {
@@ -356,108 +493,6 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
   if (n.is_real()) return spell_decimal(model::shortest_decimal(n.to_double()), s);
   out << n;
   return out.str();
-}
-
-std::string ExpressionPrinter::print_symbol(const GiNaC::symbol& sym, Style s) const {
-  const SymbolInfo& i = info(sym);
-  switch (s) {
-    case Style::unicode: return i.unicode;
-    case Style::latex: return i.latex.empty() ? i.name : i.latex;
-    default: return i.name;
-  }
-}
-
-std::string ExpressionPrinter::print_function(const ex& e, Style s, const std::string& latex_power) const {
-  const auto& f = ex_to<GiNaC::function>(e);
-  std::string name = f.get_name();
-  std::vector<std::string> args;
-  for (size_t i = 0; i < e.nops(); ++i) args.push_back(print_as(e.op(i), s));
-  std::string joined;
-  for (size_t i = 0; i < args.size(); ++i) joined += (i ? ", " : "") + args[i];
-  if (s == Style::ginac) return name + "(" + joined + ")";
-  if (name == "csgn") name = "sgn";
-  if (s != Style::latex) return name + "(" + joined + ")";
-  static const std::set<std::string> known{"sin", "cos", "tan", "exp", "log", "sinh", "cosh", "tanh"};
-  std::string head = known.count(name) ? "\\" + name : "\\operatorname{" + name + "}";
-  head += latex_power;
-  // \cos\theta_{2} for a single symbol, \cos(\theta_{1} + \theta_{2}) otherwise.
-  if (e.nops() == 1 && is_a<GiNaC::symbol>(e.op(0))) return head + (joined[0] == '\\' ? "" : " ") + joined;
-  return head + "(" + joined + ")";
-}
-
-std::string ExpressionPrinter::print_power(const ex& base, const ex& exponent, Style s) const {
-  std::string exp_text;
-  if (is_integer_exponent(exponent)) {
-    const long k = ex_to<GiNaC::numeric>(exponent).to_long();
-    if (s == Style::unicode)
-      exp_text = superscript(k);
-    else if (s == Style::latex)
-      exp_text = "^{" + std::to_string(k) + "}";
-    else
-      exp_text = k < 0 ? "^(" + std::to_string(k) + ")" : "^" + std::to_string(k);
-  } else {
-    const std::string x = print_as(exponent, s);
-    exp_text = s == Style::latex ? "^{" + x + "}" : "^(" + x + ")";
-  }
-  if (is_a<GiNaC::symbol>(base)) {
-    // A symbol with a superscript of its own (a floating base's v_{x}^{b}) is braced: TeX refuses
-    // a double superscript.
-    const std::string name = print_symbol(ex_to<GiNaC::symbol>(base), s);
-    return (s == Style::latex && name.find('^') != std::string::npos ? "{" + name + "}" : name) + exp_text;
-  }
-  if (is_a<GiNaC::function>(base)) {
-    if (s == Style::latex) return print_function(base, s, exp_text);
-    return print_function(base, s, "") + exp_text;
-  }
-  if (is_a<GiNaC::numeric>(base) && ex_to<GiNaC::numeric>(base).is_integer() && !ex_to<GiNaC::numeric>(base).is_negative())
-    return print_number(ex_to<GiNaC::numeric>(base), s) + exp_text;
-  const std::string inner = print_as(base, s);
-  return (s == Style::latex ? "\\left(" + inner + "\\right)" : "(" + inner + ")") + exp_text;
-}
-
-std::string ExpressionPrinter::print_factor(const ex& f, Style s) const {
-  if (is_a<GiNaC::add>(f)) return "(" + print_as(f, s) + ")";
-  if (is_a<GiNaC::power>(f)) return print_power(f.op(0), f.op(1), s);
-  if (is_a<GiNaC::symbol>(f)) return print_symbol(ex_to<GiNaC::symbol>(f), s);
-  if (is_a<GiNaC::function>(f)) return print_function(f, s, "");
-  if (is_a<GiNaC::numeric>(f)) return print_number(ex_to<GiNaC::numeric>(f), s);
-  if (is_a<GiNaC::mul>(f)) return "(" + print_as(f, s) + ")";
-  std::ostringstream out;  // anything else (never produced by the engine): GiNaC's own spelling
-  out << f;
-  return out.str();
-}
-
-std::string ExpressionPrinter::print_product(const ex& e, Style s, bool negate) const {
-  Product product = canonical(e);
-  const GiNaC::numeric c = negate ? -product.coefficient : product.coefficient;
-  if (product.factors.empty()) return print_number(c, s);
-  const std::string sep = product_separator(s);
-  std::vector<std::string> numerator, denominator;
-  for (const ex& f : sorted_factors(product.factors)) {
-    if (s != Style::ginac && is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
-        ex_to<GiNaC::numeric>(f.op(1)).is_negative())
-      denominator.push_back(print_factor(GiNaC::pow(f.op(0), -f.op(1)), s));
-    else
-      numerator.push_back(print_factor(f, s));
-  }
-  std::string coef = c == 1 ? "" : print_number(c, s);
-  const bool fraction = s != Style::ginac && c.is_rational() && !c.is_integer() && coef.find('.') == std::string::npos;
-  if (fraction && !denominator.empty()) {
-    if (!(c.numer() == 1)) numerator.insert(numerator.begin(), print_number(c.numer(), s));
-    denominator.insert(denominator.begin(), print_number(c.denom(), s));
-    coef.clear();
-  }
-  auto joined = [&](const std::vector<std::string>& parts) {
-    std::string out;
-    for (size_t i = 0; i < parts.size(); ++i) out += (i ? sep : "") + parts[i];
-    return out;
-  };
-  if (!coef.empty()) numerator.insert(numerator.begin(), coef);
-  const std::string num = numerator.empty() ? "1" : joined(numerator);
-  if (denominator.empty()) return num;
-  if (s == Style::latex) return "\\frac{" + num + "}{" + joined(denominator) + "}";
-  const std::string den = denominator.size() == 1 ? denominator[0] : "(" + joined(denominator) + ")";
-  return (numerator.size() > 1 ? "(" + num + ")" : num) + "/" + den;
 }
 
 std::string latex_escape(const std::string& s) {

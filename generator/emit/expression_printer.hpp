@@ -1,6 +1,7 @@
 // A printer of GiNaC expressions for people (Unicode or ASCII text, LaTeX) and for GiNaC's own
 // parser, whose output depends only on the expression's meaning and the Model, never on GiNaC's
-// hash order (which may vary from run to run).
+// hash order (which may vary from run to run). A back-end of the one walk over sums and products
+// (symbolic/writer.hpp), with an order of its own.
 //
 // The stable order, used for every sum and every product:
 //  - the symbols rank as: parameters in description order, then the joint coordinates q, then
@@ -74,10 +75,12 @@ class ExpressionPrinter {
 
  private:
   struct FactorKey;
+  class StyleWriter;  // the walk's back-end in one style (symbolic/writer.hpp)
   FactorKey factor_key(const GiNaC::ex& factor) const;
   std::vector<FactorKey> term_key(const GiNaC::ex& term) const;
+  /// The indices of `terms` in the stable order.
+  std::vector<std::size_t> term_order(const std::vector<GiNaC::ex>& terms) const;
   std::vector<GiNaC::ex> sorted_terms(const GiNaC::ex& sum) const;
-  std::vector<GiNaC::ex> sorted_factors(const std::vector<GiNaC::ex>& factors) const;
   /// A term as its numeric coefficient and its other factors, every sum among them normalized.
   struct Product {
     GiNaC::numeric coefficient = 1;
@@ -86,15 +89,7 @@ class ExpressionPrinter {
   Product canonical(const GiNaC::ex& term) const;
   GiNaC::numeric coefficient(const GiNaC::ex& term) const;
   bool is_negative(const GiNaC::ex& term) const;
-  std::string print_as(const GiNaC::ex& e, Style s) const;
-  std::vector<SignedTerm> terms_as(const GiNaC::ex& e, Style s) const;
   std::string print_number(const GiNaC::numeric& n, Style s) const;
-  std::string print_symbol(const GiNaC::symbol& sym, Style s) const;
-  std::string print_power(const GiNaC::ex& base, const GiNaC::ex& exponent, Style s) const;
-  std::string print_product(const GiNaC::ex& e, Style s, bool negate = false) const;  // the magnitude of a term
-  std::string print_function(const GiNaC::ex& e, Style s, const std::string& latex_power) const;
-  std::string print_factor(const GiNaC::ex& e, Style s) const;   // a factor of a product: sums in parentheses
-  static std::string product_separator(Style s);
 
   Style style_;
   int digits_ = 0;

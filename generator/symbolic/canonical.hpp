@@ -4,22 +4,15 @@
 // run to run. canonical_text() sorts terms and factors by their own text and gives every sum that
 // is a factor the sign under which its term of smallest text (sign aside) is positive, so equal
 // structures give equal texts. The DAG hash-conses on it; the C++ printer follows the same rule.
+// Both are back-ends of one walk (symbolic/writer.hpp).
 #pragma once
 
 #include <ginac/ginac.h>
 
 #include <string>
-#include <vector>
 
 namespace eomgen::symbolic {
 
 std::string canonical_text(const GiNaC::ex& e);
-
-/// The numeric coefficient of a term and the term without it.
-std::pair<GiNaC::numeric, GiNaC::ex> split_coefficient(const GiNaC::ex& term);
-
-/// Given the texts of a sum's terms without their signs and whether each is negative: true if
-/// the sum is to be negated into canonical sign (its term of smallest text would be negative).
-bool flip_sum(const std::vector<std::pair<std::string, bool>>& terms);
 
 }  // namespace eomgen::symbolic
