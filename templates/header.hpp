@@ -61,19 +61,7 @@ template <class S> using Twist = Eigen::Matrix<S, 6, 1>;   // (omega, v)
 template <class S> using Pose = Eigen::Matrix<S, 4, 4>;    // [R p; 0 1]
 template <class S> using Jacobian = Eigen::Matrix<S, 6, dof>;
 
-/// mass_matrix and nonlinear_effects together (dynamics_terms).
-template <class S> struct DynamicsTerms {
-  Matrix<S> M;
-  Vector<S> h;
-};
-/// The derivatives of inverse_dynamics (d tau/d qdd is M).
-template <class S> struct InverseDynamicsDerivatives {
-  Matrix<S> dtau_dq, dtau_dqd;
-};
-/// The derivatives of forward_dynamics.
-template <class S> struct ForwardDynamicsDerivatives {
-  Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
-};
+$result_structs$
 
 $declarations$
 

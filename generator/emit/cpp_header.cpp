@@ -130,41 +130,6 @@ std::string singular_text(const model::Model& model, const std::vector<int>& joi
   return fmt::format("{} ({} {} no mass)", names, massless, n_massless > 1 ? "have" : "has");
 }
 
-const std::map<std::string, RoutineSignature>& specs() {
-  static const std::map<std::string, RoutineSignature> s{
-      {"mass_matrix", {"M(q): the mass matrix, symmetric positive definite.", "Matrix<S>", {"q"}}},
-      {"coriolis_vector", {"c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.", "Vector<S>", {"q", "qd"}}},
-      {"coriolis_matrix", {"C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd).", "Matrix<S>", {"q", "qd"}}},
-      {"gravity_vector", {"g(q) = dP/dq: the torques that hold the robot against gravity.", "Vector<S>", {"q"}}},
-      {"inverse_dynamics", {"tau = M qdd + c + g + friction.", "Vector<S>", {"q", "qd", "qdd"}}},
-      {"forward_dynamics", {"qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in).", "Vector<S>", {"q", "qd", "tau"}}},
-      {"kinetic_energy", {"K(q, qd) = 1/2 qd^T M qd.", "S", {"q", "qd"}}},
-      {"potential_energy", {"P(q): gravity's potential energy, zero at the base origin.", "S", {"q"}}},
-      {"friction_torque", {"Viscous and Coulomb friction: viscous qd + coulomb sign(qd).", "Vector<S>", {"qd"}}},
-      {"tip_wrench_torque",
-       {"J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.", "Vector<S>",
-        {"q", "F_tip"}, true, true}},
-      {"nonlinear_effects", {"h(q, qd) = c + g + friction, so that tau = M qdd + h.", "Vector<S>", {"q", "qd"}}},
-      {"dynamics_terms", {"{M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once).",
-                          "DynamicsTerms<S>", {"q", "qd"}}},
-      {"inverse_dynamics_derivatives",
-       {"{d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).",
-        "InverseDynamicsDerivatives<S>", {"q", "qd", "qdd"}}},
-      {"forward_dynamics_derivatives",
-       {"{d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd.",
-        "ForwardDynamicsDerivatives<S>", {"q", "qd", "tau"}}},
-      {"tip_pose", {"T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.", "Pose<S>", {"q"}, true, true}},
-      {"body_jacobian",
-       {"J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.",
-        "Jacobian<S>", {"q"}, true, true}},
-      {"space_jacobian", {"J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.",
-                          "Jacobian<S>", {"q"}, true, true}},
-      {"body_jacobian_dot_times_qd",
-       {"Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.", "Twist<S>", {"q", "qd"}, true, true}},
-  };
-  return s;
-}
-
 /// An input's template parameter, its fixed-size type and its number of entries.
 struct Input {
   const char* parameter;
@@ -182,7 +147,7 @@ Input input_kind(const std::string& in) {
 /// template <class Q, class Qd, class S = typename Q::Scalar> Vector<S> name(const
 /// Eigen::MatrixBase<Q>& q, ...): any Eigen expression of the right size (a VectorXd, a Map, a
 /// segment), S its scalar; `definition`'s parameters are the arguments the prologue copies.
-std::string signature(const std::string& name, const RoutineSignature& spec, bool definition) {
+std::string signature(const std::string& name, const ir::Signature& spec, bool definition) {
   std::string parameters = spec.per_frame ? (definition ? "int Frame, " : "int Frame = 0, ") : "";
   std::string args;
   for (const std::string& in : spec.inputs) {
@@ -202,7 +167,7 @@ std::string signature(const std::string& name, const RoutineSignature& spec, boo
 
 /// A definition's first lines: each input's size checked where it is known at compile time, and
 /// the input evaluated once into the fixed-size vector that the code indexes.
-std::string prologue(const std::string& name, const RoutineSignature& spec) {
+std::string prologue(const std::string& name, const ir::Signature& spec) {
   std::string out;
   for (const std::string& in : spec.inputs) {
     const Input kind = input_kind(in);
@@ -227,11 +192,11 @@ std::string indented(const std::string& text) {
   return out;
 }
 
-std::string statements(const ir::Routine& r, const RoutineSignature& spec, const CppPrinter& printer);
+std::string statements(const ir::Routine& r, const ir::Signature& spec, const CppPrinter& printer);
 
 /// The routine's code, after `using std::cos;` (and sin, sqrt, abs) where it calls them, so that a
 /// float or autodiff argument finds its overload and not the C library's double one.
-std::string body(const ir::Routine& r, const RoutineSignature& spec, const CppPrinter& printer) {
+std::string body(const ir::Routine& r, const ir::Signature& spec, const CppPrinter& printer) {
   const std::string code = statements(r, spec, printer);
   const auto calls = [&](const char* f) {
     for (std::size_t at = code.find(f); at != std::string::npos; at = code.find(f, at + 1))
@@ -245,7 +210,7 @@ std::string body(const ir::Routine& r, const RoutineSignature& spec, const CppPr
   return out + code;
 }
 
-std::string statements(const ir::Routine& r, const RoutineSignature& spec, const CppPrinter& printer) {
+std::string statements(const ir::Routine& r, const ir::Signature& spec, const CppPrinter& printer) {
   std::string out;
   // No inf or nan in a header: each entry is checked, named by function and entry.
   const auto print = [&](const ex& e, const std::string& entry) {
@@ -335,12 +300,6 @@ std::string undefined_reason(const std::string& function, const std::optional<Si
                      singular ? singular->text : "a joint whose pivot in its LDL^T is zero");
 }
 
-const RoutineSignature& routine_signature(const std::string& name) {
-  const auto it = specs().find(name);
-  if (it == specs().end()) throw std::logic_error("routine_signature: no routine " + name);
-  return it->second;
-}
-
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
   const auto n = static_cast<unsigned>(model.nv());
   const int ov = model.nv() - model.dof();
@@ -398,6 +357,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       r.schedule = candidates.size() > 1 ? c.schedule : "";
       if (!best || r.ops().total() < best->ops().total()) best = std::move(r);
     }
+    best->signature = &ir::signature(name);
     out.push_back(std::move(*best));
   };
   const std::string lagrange = "Lagrange's equations", newton_euler = "Newton-Euler";
@@ -634,10 +594,11 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   matrix Yb(nv, B);
   for (unsigned k = 0; k < B; ++k)
     for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(base.independent[k]));
-  const RoutineSignature regressor{"Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.",
-                              "Eigen::Matrix<S, dof, num_parameters>", {"q", "qd", "qdd"}, false};
-  const RoutineSignature base_regressor{"Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.",
-                                   "Eigen::Matrix<S, dof, num_base_parameters>", {"q", "qd", "qdd"}, false};
+  // Only with --regressor: not in ir::header_signatures().
+  const ir::Signature regressor{"regressor", "Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.",
+                                "", "Eigen::Matrix<S, dof, num_parameters>", {"q", "qd", "qdd"}, false};
+  const ir::Signature base_regressor{"base_regressor", "Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.",
+                                     "", "Eigen::Matrix<S, dof, num_base_parameters>", {"q", "qd", "qdd"}, false};
   for (const auto& [name, spec, Y] : {std::tuple{"regressor", &regressor, &reg.Y}, std::tuple{"base_regressor", &base_regressor, &Yb}}) {
     const ir::Routine r = ir::make_routine(reg.dag, name, {ir::matrix_output("Y", *Y)});
     const ir::OpCount ops = r.ops();
@@ -685,6 +646,23 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
                                  "inline Eigen::Matrix<double, num_base_parameters, 1> base_parameters(const Eigen::Matrix<double, num_parameters, 1>& pi) {{\n"
                                  "  Eigen::Matrix<double, num_base_parameters, 1> beta;\n{}  return beta;\n}}\n\n",
                                  pi_code, beta_code);
+  return out;
+}
+
+/// The structs the functions return (ir::result_structs), for the template's $result_structs$.
+std::string result_structs_text() {
+  std::string out;
+  for (const ir::ResultStruct& r : ir::result_structs()) {
+    // Members of one type share a line: Matrix<S> dtau_dq, dtau_dqd;
+    std::string members, type;
+    for (const auto& [t, name] : r.members) {
+      if (t != type) members += (type.empty() ? "  " : ";\n  ") + t + " ";
+      else members += ", ";
+      members += name;
+      type = t;
+    }
+    out += fmt::format("{}/// {}\ntemplate <class S> struct {} {{\n{};\n}};", out.empty() ? "" : "\n", r.doc, r.name, members);
+  }
   return out;
 }
 
@@ -739,7 +717,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   // In the place of a function the model does not define: a declaration whose use fails to
   // compile, saying why.
   const auto not_defined = [&](const std::string& name, const std::string& reason, const std::string& in_short) {
-    const RoutineSignature& missing = specs().at(name);
+    const ir::Signature& missing = ir::signature(name);
     declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", reason,
                                 signature(name, missing, false));
     definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"{}: {}\");\n  return {{}};\n}}\n\n",
@@ -750,7 +728,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   std::vector<std::string> per_frame_order;
   std::map<std::string, std::vector<const ir::Routine*>> per_frame;
   for (const auto& r : routines) {
-    const RoutineSignature& spec = specs().at(r.name);
+    const ir::Signature& spec = *r.signature;
     const ir::OpCount ops = r.ops();
     if (spec.per_frame) {
       if (per_frame[r.name].empty()) per_frame_order.push_back(r.name);
@@ -781,7 +759,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   }
   for (const std::string& name : per_frame_order) {
     const std::vector<const ir::Routine*>& frames = per_frame.at(name);
-    const RoutineSignature& spec = specs().at(name);
+    const ir::Signature& spec = ir::signature(name);
     std::string counts;
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const std::string entry = k == 0 ? name : fmt::format("{}<{}>", name, k);
@@ -909,6 +887,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"velocity_limits", limits[2]},
       {"effort_limits", limits[3]},
       {"params", params},
+      {"result_structs", result_structs_text()},
       {"declarations", declarations},
       {"regressor_constants", regressor_constants},
       {"definitions", definitions},

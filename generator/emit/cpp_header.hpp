@@ -50,17 +50,6 @@ struct Header {
   std::vector<std::string> warnings;
 };
 
-/// What a routine of the header takes and returns, for every emitter.
-struct RoutineSignature {
-  std::string doc;                  // one line
-  std::string result;               // the C++ return type ("S": a scalar)
-  std::vector<std::string> inputs;  // "q", "qd", "qdd", "tau", "F_tip"
-  bool params = true;               // takes the Params last
-  bool per_frame = false;           // one function for all tip frames, the frame an argument
-};
-/// The signature of the header's routine `name` (mass_matrix, ..., body_jacobian_dot_times_qd).
-const RoutineSignature& routine_signature(const std::string& name);
-
 /// A parameter's comment in every emitted file: its unit and description ("kg: point mass at the
 /// end of link 1"), empty if it has neither.
 std::string parameter_comment(const model::Parameter& p);

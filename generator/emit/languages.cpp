@@ -30,7 +30,7 @@ using GiNaC::ex;
 /// header's order, with its routines (one per tip frame for a per-frame function).
 struct Function {
   std::string name;
-  RoutineSignature signature;
+  ir::Signature signature;
   std::vector<const ir::Routine*> routines;  // empty: not defined, for `reason`
   std::string reason;
 };
@@ -59,7 +59,7 @@ Prepared prepare(const model::Model& model) {
   for (const ir::Routine& r : out.routines) {
     if (!at.count(r.name)) {
       at[r.name] = out.functions.size();
-      out.functions.push_back({r.name, routine_signature(r.name), {}, ""});
+      out.functions.push_back({r.name, *r.signature, {}, ""});
     }
     out.functions[at[r.name]].routines.push_back(&r);
   }
@@ -67,7 +67,7 @@ Prepared prepare(const model::Model& model) {
   const auto missing = [&](const std::string& name, const std::string& after, const std::string& reason) {
     if (at.count(name) || !at.count(after)) return;
     const auto it = out.functions.begin() + static_cast<std::ptrdiff_t>(at[after] + 1);
-    out.functions.insert(it, Function{name, routine_signature(name), {}, reason});
+    out.functions.insert(it, Function{name, ir::signature(name), {}, reason});
     at.clear();
     for (std::size_t k = 0; k < out.functions.size(); ++k) at[out.functions[k].name] = k;
   };
@@ -182,7 +182,7 @@ std::string array_body(const ir::Routine& r, const CppPrinter& printer, const st
   };
   for (const ir::Assignment& a : r.assignments)
     out += fmt::format("{}{} = {}{}\n", indent, a.target.get_name(), print(a.value, a.target.get_name()), syntax.end);
-  if (routine_signature(r.name).result == "S")
+  if (r.signature->result == "S")
     return out + fmt::format("{}{}{}{}\n", indent, syntax.scalar(r.outputs[0]), print(r.outputs[0].at(0, 0), r.outputs[0].name), syntax.end);
   for (const ir::Output& o : r.outputs) {
     out += fmt::format("{}{} = {}{}\n", indent, o.name, syntax.zeros(o), syntax.end);
@@ -207,7 +207,7 @@ const ArraySyntax python_syntax{
 
 std::string python_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent) {
   std::string out = array_body(r, printer, indent, python_syntax);
-  if (routine_signature(r.name).result == "S") return out;
+  if (r.signature->result == "S") return out;
   std::string names;
   for (const ir::Output& o : r.outputs) names += (names.empty() ? "" : ", ") + o.name;
   return out + fmt::format("{}return {}\n", indent, names);
@@ -242,7 +242,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
          "    if len(x) != size:\n"
          "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n";
   for (const Function& f : p.functions) {
-    const RoutineSignature& sig = f.signature;
+    const ir::Signature& sig = f.signature;
     std::string args;
     for (const std::string& in : sig.inputs) args += (args.empty() ? "" : ", ") + in;
     if (sig.per_frame) args += ", frame=0";
@@ -280,7 +280,7 @@ std::string c_body(const ir::Routine& r, const CppPrinter& printer, const std::s
   };
   for (const ir::Assignment& a : r.assignments)
     out += fmt::format("{}const double {} = {};\n", indent, a.target.get_name(), print(a.value, a.target.get_name()));
-  const RoutineSignature sig = routine_signature(r.name);
+  const ir::Signature& sig = *r.signature;
   if (sig.result == "S") return out + fmt::format("{}return {};\n", indent, print(r.outputs[0].at(0, 0), r.outputs[0].name));
   for (const ir::Output& o : r.outputs) {
     for (unsigned i = 0; i < o.rows; ++i)
@@ -327,7 +327,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
       out += fmt::format("\n/* {}: not defined: {}. */\n", f.name, f.reason);
       continue;
     }
-    const RoutineSignature& sig = f.signature;
+    const ir::Signature& sig = f.signature;
     const ir::Routine& first = *f.routines[0];
     std::string args;
     for (const std::string& in : sig.inputs)
@@ -414,7 +414,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
   }
   out += "    end\n";
   for (const Function& f : p.functions) {
-    const RoutineSignature& sig = f.signature;
+    const ir::Signature& sig = f.signature;
     std::string args;
     for (const std::string& in : sig.inputs) args += (args.empty() ? "" : ", ") + in;
     if (sig.per_frame) args += ", frame";

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ir/signature.hpp"
 #include "symbolic/dag.hpp"
 
 namespace eomgen::ir {
@@ -48,6 +49,9 @@ Output scalar_output(const std::string& name, const GiNaC::ex& e);
 
 struct Routine {
   std::string name;
+  /// What it takes and returns, for a function of the generated header (ir/signature.hpp);
+  /// null for the others (the structured form's printout, the regressor's).
+  const Signature* signature = nullptr;
   std::string schedule;  // how its outputs were derived, when there were alternatives ("Newton-Euler")
   std::vector<Assignment> assignments;
   std::vector<Output> outputs;  // over the inputs and the targets

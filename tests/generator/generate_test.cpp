@@ -5,12 +5,15 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
 
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/sha256.hpp"
+#include "emit/signature_text.hpp"
 #include "ir/routine.hpp"
+#include "ir/signature.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
 #include "support/symbolic_checks.hpp"
@@ -59,6 +62,37 @@ TEST_CASE("generated/ holds the current header of every robot in robots/ and not
     CAPTURE(e.path().string());
     CHECK(expected.count(e.path().filename().string()) == 1);
   }
+}
+
+TEST_CASE("the header's functions are the signatures' table, and the docs and the tests' instantiation are written from them") {
+  // A fixed-base arm with forward dynamics defines every function of the table, each routine
+  // carrying its signature; per tip frame, one routine each.
+  model::Model model = load_robot("ur5");
+  symbolic::StructuredEquations eq = symbolic::derive_structured(model);
+  std::vector<GiNaC::symbol> tau_in;
+  std::set<std::string> made;
+  for (const ir::Routine& r : emit::header_routines(model, eq, tau_in)) {
+    CAPTURE(r.name);
+    REQUIRE(r.signature != nullptr);
+    CHECK(r.signature->name == r.name);
+    CHECK(r.outputs.size() == (ir::result_struct(*r.signature) ? ir::result_struct(*r.signature)->members.size() : 1));
+    made.insert(r.name);
+  }
+  std::set<std::string> table;
+  for (const ir::Signature& s : ir::header_signatures()) table.insert(s.name);
+  CHECK(made == table);
+  const std::string header = read_text(fs::path(EOMGEN_SOURCE_DIR) / "generated" / "ur5.hpp");
+  for (const ir::ResultStruct& r : ir::result_structs()) CHECK(header.find("struct " + r.name + " {") != std::string::npos);
+
+  eomgen::testing::check_golden(fs::path(EOMGEN_SOURCE_DIR) / "tests" / "generated" / "instantiate.hpp", emit::instantiation_header());
+  // docs/generated-header.md with its table of functions (up to the first blank line) as written now.
+  const fs::path docs = fs::path(EOMGEN_SOURCE_DIR) / "docs" / "generated-header.md";
+  const std::string text = read_text(docs);
+  const std::size_t start = text.find("| function | returns |\n");
+  REQUIRE(start != std::string::npos);
+  const std::size_t end = text.find("\n\n", start);
+  REQUIRE(end != std::string::npos);
+  eomgen::testing::check_golden(docs, text.substr(0, start) + emit::function_table() + text.substr(end + 1));
 }
 
 TEST_CASE("generate is deterministic across processes, and the YAML's key order does not matter") {

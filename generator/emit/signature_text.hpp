@@ -1,0 +1,18 @@
+// Texts written from the header's signatures alone (ir/signature.hpp): the docs' table of
+// functions (docs/generated-header.md) and the tests' instantiation of every function
+// (tests/generated/instantiate.hpp). Both are golden files that the tests compare with these,
+// so that a new function in ir/signature.cpp reaches the docs and the tests.
+#pragma once
+
+#include <string>
+
+namespace eomgen::emit {
+
+/// The Markdown table "| function | returns |" of every function, a row each.
+std::string function_table();
+
+/// tests/generated/instantiate.hpp: the macro EOMGEN_INSTANTIATE_HEADER(ns) that instantiates
+/// every function of header `ns` with S = double and S = float.
+std::string instantiation_header();
+
+}  // namespace eomgen::emit

@@ -1,0 +1,42 @@
+// What each routine of the generated header takes and returns, in one table: the C++ header
+// (emit/cpp_header.cpp), the C, Python and MATLAB files (emit/languages.cpp), the docs' table of
+// functions and the tests' instantiation of every function (emit/signature_text.hpp) are all
+// written from it, so that a new function is one entry here (and its routine).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace eomgen::ir {
+
+/// A struct that functions return: one member per output of the routine, in its order.
+struct ResultStruct {
+  std::string name;  // DynamicsTerms (templated on S: DynamicsTerms<S>)
+  std::string doc;   // one line
+  std::vector<std::pair<std::string, std::string>> members;  // (C++ type, name): ("Matrix<S>", "M")
+};
+
+struct Signature {
+  std::string name;
+  std::string doc;                  // one line, in the header above the function
+  std::string details;              // more for the docs' table, after the doc line; may be empty
+  std::string result;               // the C++ return type: "S" a scalar, "Vector<S>", "DynamicsTerms<S>"
+  std::vector<std::string> inputs;  // of "q", "qd", "qdd", "tau", "F_tip", in order
+  bool params = true;               // takes the Params last
+  bool per_frame = false;           // one function for all tip frames, the frame a template argument
+  /// The header's constant under which the function is defined ("has_forward_dynamics",
+  /// "!floating_base"); empty: always. Where it is false, a call fails to compile and says why.
+  std::string defined_if = {};
+};
+
+/// The header's functions, in the header's order.
+const std::vector<Signature>& header_signatures();
+/// The signature of the header's function `name`; throws std::logic_error if there is none.
+const Signature& signature(const std::string& name);
+/// The structs the header's functions return, in the header's order.
+const std::vector<ResultStruct>& result_structs();
+/// The struct a signature returns, or nullptr for a matrix, vector or scalar.
+const ResultStruct* result_struct(const Signature& s);
+
+}  // namespace eomgen::ir
