@@ -9,7 +9,11 @@
 // peak comes from wait4's rusage. Time is the best of --repeat runs (default 3) for robots and
 // chains below 15 joints, one run from 15 joints on.
 //
-//   generation_bench [--robots DIR] [--max-n N] [--repeat R]
+// Then chains as a CAD export writes them (description::synthetic_generic_chain_yaml: random
+// axes, origin rotations and inertias), n = 5, 10, ..., up to --generic-max-n.
+//
+//   generation_bench [--robots DIR] [--max-n N] [--generic-max-n N] [--repeat R]
+//   generation_bench --print-generic N     the n-joint generic chain's YAML, for eomgen generate
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -38,6 +42,7 @@ struct Case {
   std::string text;   // the description
   int n = 0;          // synthetic chain length; 0 for robots/
   int runs = 3;
+  bool generic = false;  // a chain of synthetic_generic_chain_yaml
   double target_s = 0;  // the time target, 0 when it sets none
 };
 
@@ -157,7 +162,8 @@ std::pair<double, double> fit(const std::vector<double>& x, const std::vector<do
 }
 
 [[noreturn]] void usage() {
-  std::fprintf(stderr, "usage: generation_bench [--robots DIR] [--max-n N] [--repeat R]\n");
+  std::fprintf(stderr, "usage: generation_bench [--robots DIR] [--max-n N] [--generic-max-n N] [--repeat R]\n"
+                       "       generation_bench --print-generic N\n");
   std::exit(2);
 }
 
@@ -165,7 +171,7 @@ std::pair<double, double> fit(const std::vector<double>& x, const std::vector<do
 
 int main(int argc, char** argv) {
   std::filesystem::path robots = std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots";
-  int max_n = 20, repeat = 3;
+  int max_n = 30, generic_max_n = 30, repeat = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage();
@@ -173,6 +179,11 @@ int main(int argc, char** argv) {
       robots = argv[++i];
     else if (a == "--max-n")
       max_n = std::atoi(argv[++i]);
+    else if (a == "--print-generic") {
+      std::fputs(eomgen::description::synthetic_generic_chain_yaml(std::atoi(argv[++i])).c_str(), stdout);
+      return 0;
+    } else if (a == "--generic-max-n")
+      generic_max_n = std::atoi(argv[++i]);
     else if (a == "--repeat")
       repeat = std::max(1, std::atoi(argv[++i]));
     else
@@ -209,7 +220,20 @@ int main(int argc, char** argv) {
     c.n = n;
     c.runs = n >= 15 ? 1 : repeat;
     if (n == 12) c.target_s = 10;
-    if (n == 20) c.target_s = 60;
+    if (n == 20) c.target_s = 8;
+    if (n == 30) c.target_s = 60;
+    cases.push_back(c);
+  }
+  for (int n = 5; n <= generic_max_n; n += 5) {
+    Case c;
+    c.label = "generic" + std::to_string(n) + " (synthetic)";
+    c.path = "generic" + std::to_string(n) + ".yaml";
+    c.text = eomgen::description::synthetic_generic_chain_yaml(n);
+    c.generic = true;
+    c.runs = n >= 15 ? 1 : repeat;
+    if (n == 15) c.target_s = 5;
+    if (n == 20) c.target_s = 15;
+    if (n == 30) c.target_s = 90;
     cases.push_back(c);
   }
 

@@ -12,4 +12,10 @@ namespace eomgen::description {
 /// made up; the chain exercises general geometry (no two consecutive frames aligned).
 std::string synthetic_chain_yaml(int n, bool with_prismatic = false);
 
+/// An n-joint chain as a CAD export writes one: every joint axis a random unit vector, every
+/// joint origin a random offset and rotation (rpy), every link's centre of mass off its axes
+/// and its inertia a random rotation of a random diagonal (all six entries non-zero). The
+/// numbers come from a fixed pseudo-random sequence (`seed`): the same chain on every run.
+std::string synthetic_generic_chain_yaml(int n, unsigned seed = 1);
+
 }  // namespace eomgen::description

@@ -352,10 +352,12 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const auto add = [&](const std::string& name, std::vector<Candidate> candidates) {
     if (progress) progress(fmt::format("routine {} ({} DAG nodes)", name, dag.size()));
     std::optional<ir::Routine> best;
+    int best_ops = 0;
     for (auto& c : candidates) {
       ir::Routine r = ir::make_routine(dag, name, std::move(c.outputs));
       r.schedule = candidates.size() > 1 ? c.schedule : "";
-      if (!best || r.ops().total() < best->ops().total()) best = std::move(r);
+      const int ops = candidates.size() > 1 ? r.ops().total() : 0;
+      if (!best || ops < best_ops) best = std::move(r), best_ops = ops;
     }
     best->signature = &ir::signature(name);
     out.push_back(std::move(*best));

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace eomgen::ir {
 
@@ -110,7 +111,7 @@ void for_each_computed(std::vector<Output>& outputs, F f) {
 }
 
 /// Adds to `uses` how often each symbol of e is used: a power counts its exponent's magnitude.
-void count_uses(const ex& e, std::map<ex, int, GiNaC::ex_is_less>& uses, int weight = 1) {
+void count_uses(const ex& e, std::unordered_map<ex, int>& uses, int weight = 1) {
   if (is_a<GiNaC::symbol>(e)) {
     uses[e] += weight;
     return;
@@ -155,7 +156,7 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
         }
         stack.back().second = true;
         state[i] = 1;
-        const std::vector<ex> operands = dag.symbols_of(dag.definition(i));
+        const std::vector<ex>& operands = dag.operands(i);
         for (auto it = operands.rbegin(); it != operands.rend(); ++it) {
           note_leaf(*it);
           if (dag.is_node(*it) && state[dag.index(*it)] == 0) stack.push_back({dag.index(*it), false});
@@ -165,9 +166,9 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
   };
   for_each_computed(outputs, [&](ex& e) { visit(e); });
 
-  std::map<ex, int, GiNaC::ex_is_less> uses;
+  std::unordered_map<ex, int> uses;  // looked up only, as the maps below
   for (const std::size_t i : order) count_uses(dag.definition(i), uses);
-  std::map<ex, bool, GiNaC::ex_is_less> is_whole_entry;  // a node that is an output entry by itself
+  std::unordered_map<ex, bool> is_whole_entry;  // a node that is an output entry by itself
   for_each_computed(outputs, [&](ex& e) {
     count_uses(e, uses);
     if (dag.is_node(e)) is_whole_entry[e] = true;
@@ -180,19 +181,20 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     if (trig_used[2 * uk]) routine.assignments.push_back({dag.sin_leaf(k), GiNaC::sin(dag.q(k))});
     if (trig_used[2 * uk + 1]) routine.assignments.push_back({dag.cos_leaf(k), GiNaC::cos(dag.q(k))});
   }
-  GiNaC::exmap renamed;
+  std::unordered_map<ex, ex> renamed;
   // e with its nodes renamed: a substitution of only the symbols e holds (one of the whole map per
   // node made the routine quadratic in the DAG's size).
-  const auto rename = [&](const ex& e) {
+  const auto rename_over = [&](const ex& e, const std::vector<ex>& symbols) {
     GiNaC::exmap local;
-    for (const ex& s : dag.symbols_of(e))
+    for (const ex& s : symbols)
       if (const auto it = renamed.find(s); it != renamed.end()) local.insert(*it);
     return local.empty() ? e : e.subs(local, GiNaC::subs_options::no_pattern);
   };
+  const auto rename = [&](const ex& e) { return rename_over(e, dag.symbols_of(e)); };
   int next = 0;
   for (const std::size_t i : order) {
     const ex node = dag.symbol(i);
-    const ex value = rename(dag.definition(i));
+    const ex value = rename_over(dag.definition(i), dag.operands(i));
     const int n_uses = uses[node];
     if (n_uses == 1 && (count_ops(value).total() <= options.inline_max_ops || is_whole_entry.count(node))) {
       renamed[node] = value;
@@ -206,7 +208,7 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
   for_each_computed(outputs, [&](ex& e) { e = rename(e); });
   // Inlining can cancel a symbol (t1 = a + b, t2 = t1 - a is b): drop what is no longer used,
   // from the last assignment back.
-  std::map<ex, int, GiNaC::ex_is_less> live;
+  std::unordered_map<ex, int> live;
   for_each_computed(outputs, [&](ex& e) { count_uses(e, live); });
   std::vector<Assignment> kept;
   for (auto it = routine.assignments.rbegin(); it != routine.assignments.rend(); ++it) {

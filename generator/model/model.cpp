@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -177,10 +178,25 @@ void make_joint_symbols(Joint& joint, const std::string& coordinate) {
 std::string shortest_decimal(double x) {
   if (x == 0) return "0";  // also -0
   char buf[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-    if (std::strtod(buf, nullptr) == x) break;
+  if (!std::isfinite(x)) {
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
   }
+  // The fewest significant digits that read back to x: those of the shortest round-trip form
+  // (std::to_chars), leading and trailing zeros aside; then printf's %g at that precision, which
+  // rounds x correctly and so reads back too.
+  const std::to_chars_result shortest = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+  int digits = 0, pending_zeros = 0;
+  for (const char* c = buf; c < shortest.ptr && *c != 'e'; ++c) {
+    if (*c < '0' || *c > '9') continue;
+    if (*c == '0') {
+      if (digits > 0) ++pending_zeros;
+    } else {
+      digits += pending_zeros + 1;
+      pending_zeros = 0;
+    }
+  }
+  std::snprintf(buf, sizeof buf, "%.*g", std::max(digits, 1), x);
   return buf;
 }
 

@@ -1,5 +1,7 @@
 #include "symbolic/canonical.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -62,6 +64,9 @@ class CanonicalWriter : public Writer {
 
  private:
   static std::string number_text(const GiNaC::numeric& n) {
+    // A float as the double it is emitted as, in hexadecimal (exact, and far cheaper than CLN's
+    // decimal printing): floats equal as doubles are one node. Exact numbers as GiNaC prints them.
+    if (n.is_real() && !n.is_rational()) return fmt::format("{:a}", n.to_double());
     std::ostringstream s;
     s << n;
     return s.str();

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 #include <tuple>
+#include <unordered_set>
 
 #include "error.hpp"
 #include "symbolic/canonical.hpp"
@@ -20,7 +21,7 @@ using GiNaC::is_a;
 namespace {
 
 /// The symbols of e, each once, in a deterministic order (GiNaC's canonical order of e).
-void collect_symbols(const ex& e, std::vector<ex>& out, std::set<ex, GiNaC::ex_is_less>& seen) {
+void collect_symbols(const ex& e, std::vector<ex>& out, std::unordered_set<ex>& seen) {
   if (is_a<GiNaC::symbol>(e)) {
     if (seen.insert(e).second) out.push_back(e);
     return;
@@ -60,16 +61,32 @@ void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC
 ex Dag::to_leaves(const ex& e) const { return trig_to_leaves_.empty() ? e : e.subs(trig_to_leaves_); }
 
 std::vector<ex> Dag::symbols_of(const ex& e) const {
-  std::vector<ex> out;
-  std::set<ex, GiNaC::ex_is_less> seen;
-  collect_symbols(e, out, seen);
-  const auto key = [&](const ex& s) {
-    if (const auto it = by_symbol_.find(s); it != by_symbol_.end())
-      return std::make_tuple(0, it->second, std::string());
-    if (const Leaf* l = leaf(s)) return std::make_tuple(1, static_cast<std::size_t>(5 * l->joint + l->kind), std::string());
-    return std::make_tuple(2, std::size_t{0}, ex_to<GiNaC::symbol>(s).get_name());
+  std::vector<ex> symbols;
+  std::unordered_set<ex> seen;
+  collect_symbols(e, symbols, seen);
+  // Each symbol's key once, then the sort.
+  struct Keyed {
+    int kind;
+    std::size_t index;
+    std::string name;
+    ex symbol;
   };
-  std::sort(out.begin(), out.end(), [&](const ex& a, const ex& b) { return key(a) < key(b); });
+  std::vector<Keyed> keyed;
+  keyed.reserve(symbols.size());
+  for (ex& s : symbols) {
+    if (const auto it = by_symbol_.find(s); it != by_symbol_.end())
+      keyed.push_back({0, it->second, {}, std::move(s)});
+    else if (const Leaf* l = leaf(s))
+      keyed.push_back({1, static_cast<std::size_t>(5 * l->joint + l->kind), {}, std::move(s)});
+    else
+      keyed.push_back({2, 0, ex_to<GiNaC::symbol>(s).get_name(), std::move(s)});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return std::tie(a.kind, a.index, a.name) < std::tie(b.kind, b.index, b.name);
+  });
+  std::vector<ex> out;
+  out.reserve(keyed.size());
+  for (Keyed& k : keyed) out.push_back(std::move(k.symbol));
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace eomgen::symbolic {
@@ -71,6 +72,8 @@ class Dag {
   std::size_t index(const GiNaC::ex& node_symbol) const;
   const GiNaC::symbol& symbol(std::size_t i) const { return nodes_[i].symbol; }
   const GiNaC::ex& definition(std::size_t i) const { return nodes_[i].definition; }
+  /// symbols_of(definition(i)), kept from when the node was made.
+  const std::vector<GiNaC::ex>& operands(std::size_t i) const { return nodes_[i].operands; }
   /// The trigonometric leaf's joint and whether it is the sine, or nullopt.
   std::optional<std::pair<int, bool>> trig_leaf(const GiNaC::ex& e) const;
   Dependencies dependencies(const GiNaC::ex& e) const;
@@ -117,9 +120,10 @@ class Dag {
   int variable(const GiNaC::symbol& x) const;
 
   std::vector<Joint> joints_;
-  std::map<GiNaC::ex, Leaf, GiNaC::ex_is_less> leaves_;
+  // Looked up only, never iterated: hashed (GiNaC's hash of a symbol is its serial number).
+  std::unordered_map<GiNaC::ex, Leaf> leaves_;
   std::vector<Node> nodes_;
-  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_symbol_;
+  std::unordered_map<GiNaC::ex, std::size_t> by_symbol_;
   std::map<std::string, std::size_t> by_definition_;  // canonical_text() of a definition -> node
   std::map<std::pair<std::size_t, int>, GiNaC::ex> diff_memo_;
   std::map<std::size_t, GiNaC::ex> time_derivative_memo_;

@@ -3,8 +3,14 @@
 // are escaped completely (a real parser, jq, reads them back).
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "error.hpp"
 #include "description/load.hpp"
@@ -71,6 +77,35 @@ TEST_CASE("cpp_double and require_finite refuse inf and nan, and pass every fini
   CHECK(emit_error([&] { emit::require_finite(x * GiNaC::pow(GiNaC::numeric(10), 309), "here"); }) ==
         "here: holds a number that is not finite as a double (inf); the description's numbers are too large");
   CHECK(emit_error([&] { emit::require_finite(x * GiNaC::pow(GiNaC::numeric(10), 308), "here"); }).empty());
+}
+
+TEST_CASE("shortest_decimal is printf's %g at the fewest digits that read back, for doubles of every magnitude") {
+  // The definition, digit count by digit count, against the one the emitters use.
+  const auto by_definition = [](double x) {
+    if (x == 0) return std::string("0");
+    char buf[40];
+    for (int digits = 1; digits <= 17; ++digits) {
+      std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+      if (std::strtod(buf, nullptr) == x) break;
+    }
+    return std::string(buf);
+  };
+  std::mt19937_64 random(7);
+  int checked = 0;
+  for (int k = 0; k < 200000; ++k) {
+    // Random bit patterns (every exponent, subnormals) and short decimals (0.3, 1.5708, 9.81).
+    const std::uint64_t bits = random();
+    double x = 0;
+    std::memcpy(&x, &bits, sizeof x);
+    if (k % 2) x = static_cast<double>(static_cast<std::int64_t>(bits % 2000001) - 1000000) / std::pow(10.0, static_cast<double>(bits % 9));
+    if (!std::isfinite(x)) continue;
+    CAPTURE(x);
+    REQUIRE(model::shortest_decimal(x) == by_definition(x));
+    ++checked;
+  }
+  CHECK(checked > 190000);
+  for (const double x : {1.0, 100.0, 1e21, 1e-7, 0.1, 1.0 / 3.0, 5e-324, 1.7976931348623157e308, -2.5, 123456789012345680.0})
+    CHECK(model::shortest_decimal(x) == by_definition(x));
 }
 
 TEST_CASE("JSON: a description with a tab, quotes, a backslash, a control character and UTF-8 reads back through jq") {
