@@ -25,7 +25,7 @@
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               2 add, 1 mul
-//   inverse_dynamics             6 add, 4 mul
+//   inverse_dynamics             4 add, 4 mul
 //   forward_dynamics             4 add, 1 mul, 3 div
 //   kinetic_energy               5 add, 12 mul
 //   potential_energy             2 add, 4 mul
@@ -120,7 +120,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Lagrange's equations on the DAG).
-/// 6 add, 4 mul.
+/// 4 add, 4 mul.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
@@ -270,8 +270,9 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  const S t0 = -S(p.m1) - S(p.m2) - S(p.m3);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = (S(p.m1) + S(p.m2) + S(p.m3)) * S(p.g) + (S(p.m1) + S(p.m2) + S(p.m3)) * qdd[0];
+  tau(0) = -S(p.g) * t0 - qdd[0] * t0;
   tau(1) = (S(p.m2) + S(p.m3)) * qdd[1];
   tau(2) = S(p.m3) * qdd[2];
   return tau;
@@ -305,8 +306,8 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   const S t0 = S(0.5) * (qd[0] * qd[0] + qd[1] * qd[1]) * S(p.m2);
-  const S t1 = S(0.5) * (qd[0] * qd[0] + qd[1] * qd[1] + qd[2] * qd[2]) * S(p.m3);
-  return S(S(0.5) * S(p.m1) * qd[0] * qd[0] + t0 + t1);
+  const S t1 = qd[0] * qd[0] + qd[1] * qd[1] + qd[2] * qd[2];
+  return S(S(0.5) * S(p.m1) * qd[0] * qd[0] + S(0.5) * S(p.m3) * t1 + t0);
 }
 
 template <class Q, class P, class S>

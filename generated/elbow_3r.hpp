@@ -23,17 +23,17 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  12 add, 34 mul, 2 sin/cos pairs
 //   coriolis_vector              37 add, 76 mul, 2 sin/cos pairs
-//   coriolis_matrix              49 add, 128 mul, 2 sin/cos pairs
+//   coriolis_matrix              48 add, 125 mul, 2 sin/cos pairs
 //   gravity_vector               4 add, 17 mul, 2 sin/cos pairs
-//   inverse_dynamics             51 add, 96 mul, 2 sin/cos pairs
+//   inverse_dynamics             50 add, 95 mul, 2 sin/cos pairs
 //   forward_dynamics             60 add, 117 mul, 3 div, 2 sin/cos pairs
-//   kinetic_energy               13 add, 51 mul, 2 sin/cos pairs
-//   potential_energy             6 add, 18 mul, 2 sin/cos pairs
+//   kinetic_energy               13 add, 49 mul, 2 sin/cos pairs
+//   potential_energy             6 add, 17 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            42 add, 85 mul, 2 sin/cos pairs
 //   dynamics_terms               54 add, 111 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 181 add, 293 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 234 add, 382 mul, 3 div, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 180 add, 292 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 233 add, 381 mul, 3 div, 2 sin/cos pairs
 //   tip_wrench_torque            8 add, 13 mul, 2 sin/cos pairs
 //   tip_pose                     10 add, 22 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 8 mul, 2 sin/cos pairs
@@ -114,7 +114,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 49 add, 128 mul, 2 sin/cos pairs.
+/// 48 add, 125 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -124,7 +124,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 51 add, 96 mul, 2 sin/cos pairs.
+/// 50 add, 95 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
@@ -134,12 +134,12 @@ template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 13 add, 51 mul, 2 sin/cos pairs.
+/// 13 add, 49 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 6 add, 18 mul, 2 sin/cos pairs.
+/// 6 add, 17 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -159,12 +159,12 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 181 add, 293 mul, 2 sin/cos pairs.
+/// 180 add, 292 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 234 add, 382 mul, 3 div, 2 sin/cos pairs.
+/// 233 add, 381 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -234,8 +234,10 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
   const S t5 = -c3 * t2;
   const S t6 = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + c3 * c3 * t0 + t4;
+  const S t7 = c2 * t3 - s2 * s3 * t1;
+  const S t8 = c2 * t6 + s2 * t3;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = (c2 * t3 - s2 * s3 * t1) * s2 + (c2 * t6 + s2 * t3) * c2 + S(0.5) * S(p.m1) * S(p.r1) * S(p.r1);
+  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 + s2 * t7;
   M(1, 1) = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + t0 + t4;
   M(1, 2) = S(p.L2) * t5 + t0;
   M(2, 2) = t0;
@@ -287,10 +289,10 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t27 = t18 * t5 + t26 * t9 - t12 * t17 - t14 * t16;
   const S t28 = S(p.m3) * qd[2] * t5 + t14 * t6 - t13 * t8;
   const S t29 = S(p.m3) * t26 + t13 * t17 - t18 * t6;
-  const S t30 = t27 - (c3 * t29 + s3 * t28) * S(p.L2) - t3 * t7;
+  const S t30 = c3 * t29 + s3 * t28;
   Vector<S> c = Vector<S>::Zero();
   c(0) = c2 * t25 + s2 * t23;
-  c(1) = -t30;
+  c(1) = S(p.L2) * t30 + t3 * t7 - t27;
   c(2) = -t27;
   return c;
 }
@@ -329,31 +331,37 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t17 = qd[0] * s2;
   const S t18 = c3 * t15 - s3 * t17;
   const S t19 = t0 * t18 - t16 * t3;
-  const S t20 = (S(p.m3) * t16 - t18 * t3) * S(p.L2) + c3 * t19 + t15 * t5;
-  const S t21 = c3 * t17 + s3 * t15;
-  const S t22 = -S(p.L2) * t17;
-  const S t23 = -t0 * t21 - t22 * t3;
-  const S t24 = (S(p.m3) * t22 + t21 * t3) * S(p.L2) + c3 * t23 - t17 * t5;
-  const S t25 = c2 * t24 - c2 * s3 * t19 - s2 * s3 * t23 - s2 * t20;
-  const S t26 = -t0 * t21;
-  const S t27 = S(p.L2) * t21 * t3 + c3 * t26 - s3 * t19;
-  const S t28 = c2 * t27 - (c3 * t19 + s3 * t26) * s2;
-  const S t29 = -S(p.g) * s2;
-  const S t30 = -S(p.g) * c2;
-  const S t31 = (S(p.L2) * qd[1] - t30) * s3 - c3 * t29;
-  const S t32 = (S(p.L2) * qd[1] - t30) * c3 + s3 * t29;
-  const S t33 = ((qd[1] + qd[2]) * t3 - S(p.m3) * t32) * s3 + S(p.m3) * s3 * t32;
-  const S t34 = (c3 * t29 + s3 * t30) * t3 + S(p.L2) * t33 + t3 * t31;
-  const S t35 = -S(p.L2) * t11;
+  const S t20 = S(p.m3) * t16 - t18 * t3;
+  const S t21 = S(p.L2) * t20 + c3 * t19 + t15 * t5;
+  const S t22 = c3 * t17 + s3 * t15;
+  const S t23 = -S(p.L2) * t17;
+  const S t24 = -t0 * t22 - t23 * t3;
+  const S t25 = S(p.m3) * t23 + t22 * t3;
+  const S t26 = S(p.L2) * t25 + c3 * t24 - t17 * t5;
+  const S t27 = c2 * t26 - c2 * s3 * t19 - s2 * s3 * t24 - s2 * t21;
+  const S t28 = -t0 * t22;
+  const S t29 = S(p.L2) * t22 * t3 + c3 * t28 - s3 * t19;
+  const S t30 = c2 * t29 - (c3 * t19 + s3 * t28) * s2;
+  const S t31 = -S(p.g) * s2;
+  const S t32 = -S(p.g) * c2;
+  const S t33 = S(p.L2) * qd[1] - t32;
+  const S t34 = c3 * t33 + s3 * t31;
+  const S t35 = S(p.m3) * t34 - (qd[1] + qd[2]) * t3;
+  const S t36 = S(p.m3) * s3 * t34 - s3 * t35;
+  const S t37 = (c3 * t31 - s3 * t33) * t3 - S(p.L2) * t36;
+  const S t38 = (c3 * t31 + s3 * t32) * t3 - t37;
+  const S t39 = -S(p.L2) * t11;
+  const S t40 = t38 - t39;
+  const S t41 = -t38 - t39;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(0.5) * t14;
-  C(0, 1) = S(0.5) * t25;
-  C(0, 2) = S(0.5) * t28;
-  C(1, 0) = -S(0.5) * t25;
+  C(0, 1) = S(0.5) * t27;
+  C(0, 2) = S(0.5) * t30;
+  C(1, 0) = -S(0.5) * t27;
   C(1, 1) = S(p.L2) * t11;
-  C(1, 2) = S(0.5) * t34 - S(0.5) * t35;
-  C(2, 0) = -S(0.5) * t28;
-  C(2, 1) = -S(0.5) * t34 - S(0.5) * t35;
+  C(1, 2) = S(0.5) * t40;
+  C(2, 0) = -S(0.5) * t30;
+  C(2, 1) = S(0.5) * t41;
   return C;
 }
 
@@ -424,11 +432,11 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t28 = S(0.5) * S(p.L2) * S(p.m2) * t27 - qdd[1] * t1 - t3 * t7;
   const S t29 = -qdd[1] - qdd[2];
   const S t30 = -S(p.g) * s2;
-  const S t31 = (S(p.L2) * qdd[1] - t27) * c3 + s3 * t30;
-  const S t32 = t31 - qd[2] * t16;
+  const S t31 = S(p.L2) * qdd[1] - t27;
+  const S t32 = c3 * t31 + s3 * t30 - qd[2] * t16;
   const S t33 = t10 * t29 + t18 * t5 + t32 * t9 - t12 * t17 - t14 * t16;
-  const S t34 = (S(p.L2) * qdd[1] - t27) * s3 - c3 * t30;
-  const S t35 = (qd[2] * t5 + t34) * S(p.m3) + t14 * t6 - t13 * t8;
+  const S t34 = qd[2] * t5 + s3 * t31 - c3 * t30;
+  const S t35 = S(p.m3) * t34 + t14 * t6 - t13 * t8;
   const S t36 = S(p.m3) * t32 + t13 * t17 + t29 * t9 - t18 * t6;
   const S t37 = t28 + t33 - (c3 * t36 + s3 * t35) * S(p.L2);
   Vector<S> tau = Vector<S>::Zero();
@@ -485,25 +493,28 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t27 = S(p.L2) * s3 * t9 + c3 * t26;
   const S t28 = -c3 * t9;
   const S t29 = S(2.0) * S(p.L2) * t28 + S(p.L2) * S(p.L2) * S(p.m3) + c3 * c3 * t10 + t1;
-  const S t30 = (c2 * t27 - s2 * s3 * t26) * s2 + (c2 * t29 + s2 * t27) * c2 + S(0.5) * S(p.m1) * S(p.r1) * S(p.r1);
-  const S t31 = -S(p.g) * c2;
-  const S t32 = S(0.5) * S(p.L2) * S(p.m2) * t31 - t3 * t7;
-  const S t33 = -S(p.g) * s2;
-  const S t34 = s3 * t33 - c3 * t31 - qd[2] * t16;
-  const S t35 = t18 * t5 + t34 * t9 - t12 * t17 - t14 * t16;
-  const S t36 = qd[2] * t5 - c3 * t33 - s3 * t31;
-  const S t37 = S(p.m3) * t36 + t14 * t6 - t13 * t8;
-  const S t38 = S(p.m3) * t34 + t13 * t17 - t18 * t6;
-  const S t39 = t32 + t35 - (c3 * t38 + s3 * t37) * S(p.L2);
-  const S t40 = t39 + tau[1];
-  const S t41 = S(2.0) * S(p.L2) * t28 + S(p.L2) * S(p.L2) * S(p.m3) + t1 + t10;
-  const S t42 = S(1.0) / t41;
-  const S t43 = (S(p.L2) * t28 + t10) * t42;
-  const S t44 = (t35 + tau[2] - t40 * t43) / (t10 - t41 * t43 * t43);
+  const S t30 = c2 * t27 - s2 * s3 * t26;
+  const S t31 = c2 * t29 + s2 * t27;
+  const S t32 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t31 + s2 * t30;
+  const S t33 = -S(p.g) * c2;
+  const S t34 = S(0.5) * S(p.L2) * S(p.m2) * t33 - t3 * t7;
+  const S t35 = -S(p.g) * s2;
+  const S t36 = s3 * t35 - c3 * t33 - qd[2] * t16;
+  const S t37 = t18 * t5 + t36 * t9 - t12 * t17 - t14 * t16;
+  const S t38 = qd[2] * t5 - c3 * t35 - s3 * t33;
+  const S t39 = S(p.m3) * t38 + t14 * t6 - t13 * t8;
+  const S t40 = S(p.m3) * t36 + t13 * t17 - t18 * t6;
+  const S t41 = t34 + t37 - (c3 * t40 + s3 * t39) * S(p.L2);
+  const S t42 = t41 + tau[1];
+  const S t43 = S(2.0) * S(p.L2) * t28 + S(p.L2) * S(p.L2) * S(p.m3) + t1 + t10;
+  const S t44 = S(1.0) / t43;
+  const S t45 = (S(p.L2) * t28 + t10) * t44;
+  const S t46 = t37 + tau[2] - t42 * t45;
+  const S t47 = t46 / (t10 - t43 * t45 * t45);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(c2 * t25 + s2 * t23 - tau[0]) / t30;
-  qdd(1) = t40 * t42 - t43 * t44;
-  qdd(2) = t44;
+  qdd(0) = -(c2 * t25 + s2 * t23 - tau[0]) / t32;
+  qdd(1) = t42 * t44 - t45 * t47;
+  qdd(2) = t47;
   return qdd;
 }
 
@@ -523,16 +534,18 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = S(0.25) * S(p.m1) * S(p.r1) * S(p.r1) * qd[0] * qd[0];
   const S t1 = c2 * qd[0];
-  const S t2 = S(0.5) * S(p.L2) * t1;
-  const S t3 = S(0.5) * S(p.L2) * qd[1];
-  const S t4 = S(0.041666666666666664) * S(p.L2) * S(p.L2) * S(p.m2) * qd[1] * qd[1] + S(0.041666666666666664) * S(p.L2) * S(p.L2) * S(p.m2) * t1 * t1 + S(0.5) * (t2 * t2 + t3 * t3) * S(p.m2);
-  const S t5 = S(p.L2) * qd[1] * s3;
+  const S t2 = S(p.L2) * S(p.L2) * S(p.m2) * qd[1] * qd[1] + S(p.L2) * S(p.L2) * S(p.m2) * t1 * t1;
+  const S t3 = S(0.5) * S(p.L2) * t1;
+  const S t4 = S(0.5) * S(p.L2) * qd[1];
+  const S t5 = S(0.041666666666666664) * t2 + S(0.5) * (t3 * t3 + t4 * t4) * S(p.m2);
   const S t6 = -qd[1] - qd[2];
   const S t7 = c3 * t1 - qd[0] * s2 * s3;
-  const S t8 = S(0.5) * S(p.L3) * t7 + S(p.L2) * t1;
-  const S t9 = S(p.L2) * c3 * qd[1] - S(0.5) * S(p.L3) * t6;
-  const S t10 = S(0.041666666666666664) * S(p.L3) * S(p.L3) * S(p.m3) * t6 * t6 + S(0.041666666666666664) * S(p.L3) * S(p.L3) * S(p.m3) * t7 * t7 + S(0.5) * (t5 * t5 + t8 * t8 + t9 * t9) * S(p.m3);
-  return S(t0 + t10 + t4);
+  const S t8 = S(p.L3) * S(p.L3) * S(p.m3) * t6 * t6 + S(p.L3) * S(p.L3) * S(p.m3) * t7 * t7;
+  const S t9 = S(p.L2) * qd[1] * s3;
+  const S t10 = S(0.5) * S(p.L3) * t7 + S(p.L2) * t1;
+  const S t11 = S(p.L2) * c3 * qd[1] - S(0.5) * S(p.L3) * t6;
+  const S t12 = t10 * t10 + t11 * t11 + t9 * t9;
+  return S(S(0.041666666666666664) * t8 + S(0.5) * S(p.m3) * t12 + t0 + t5);
 }
 
 template <class Q, class P, class S>
@@ -549,8 +562,10 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   const S t0 = -S(p.L1) * S(p.g);
   const S t1 = -S(p.g) * s2;
   const S t2 = -S(0.5) * (S(2.0) * t0 + S(p.L2) * t1) * S(p.m2);
-  const S t3 = S(0.5) * ((S(p.g) * c2 * s3 - c3 * t1) * S(p.L3) - S(2.0) * S(p.L2) * t1 - S(2.0) * t0) * S(p.m3);
-  return S(S(0.5) * S(p.L1) * S(p.g) * S(p.m1) + t2 + t3);
+  const S t3 = S(p.L2) * t1 + t0;
+  const S t4 = c3 * t1 - S(p.g) * c2 * s3;
+  const S t5 = -S(0.5) * (S(2.0) * t3 + S(p.L3) * t4) * S(p.m3);
+  return S(S(0.5) * S(p.L1) * S(p.g) * S(p.m1) + t2 + t5);
 }
 
 template <class Qd, class P, class S>
@@ -639,48 +654,50 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
   const S t5 = -c3 * t2;
   const S t6 = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + c3 * c3 * t0 + t4;
-  const S t7 = c2 * qd[0];
-  const S t8 = -qd[1] * t4;
-  const S t9 = t4 * t7;
-  const S t10 = S(p.L2) * t7;
-  const S t11 = S(p.L2) * c3 * qd[1];
-  const S t12 = -qd[1] - qd[2];
-  const S t13 = qd[0] * s2;
-  const S t14 = c3 * t7 - s3 * t13;
-  const S t15 = t0 * t12 + t11 * t2;
-  const S t16 = t0 * t14 - t10 * t2;
-  const S t17 = S(p.m3) * t10 - t14 * t2;
-  const S t18 = S(p.m3) * t11 + t12 * t2;
-  const S t19 = t10 * t18 + t12 * t16 - t11 * t17 - t14 * t15;
-  const S t20 = S(p.L2) * qd[1] * s3;
-  const S t21 = c3 * t13 + s3 * t7;
-  const S t22 = S(p.m3) * t20;
-  const S t23 = -qd[1] * t13;
-  const S t24 = S(p.L2) * t23;
-  const S t25 = c3 * t23 - qd[1] * s3 * t7 - qd[2] * t21;
-  const S t26 = t0 * t25 + t15 * t21 + t17 * t20 - t10 * t22 - t2 * t24;
-  const S t27 = c3 * t19 - qd[1] * t9 - s3 * t26 - t7 * t8;
-  const S t28 = S(p.m3) * t24 + t14 * t22 - t18 * t21 - t2 * t25;
-  const S t29 = S(p.L2) * t28 + c3 * t26 + s3 * t19 + t13 * t8 + t23 * t4;
-  const S t30 = -S(p.g) * c2;
-  const S t31 = S(0.5) * S(p.L2) * S(p.m2) * t30 - t13 * t9;
-  const S t32 = -S(p.g) * s2;
-  const S t33 = s3 * t32 - c3 * t30 - qd[2] * t20;
-  const S t34 = t11 * t22 + t2 * t33 - t16 * t21 - t18 * t20;
-  const S t35 = qd[2] * t11 - c3 * t32 - s3 * t30;
-  const S t36 = S(p.m3) * t35 + t12 * t18 - t14 * t17;
-  const S t37 = S(p.m3) * t33 + t17 * t21 - t12 * t22;
-  const S t38 = t31 + t34 - (c3 * t37 + s3 * t36) * S(p.L2);
+  const S t7 = c2 * t3 - s2 * s3 * t1;
+  const S t8 = c2 * t6 + s2 * t3;
+  const S t9 = c2 * qd[0];
+  const S t10 = -qd[1] * t4;
+  const S t11 = t4 * t9;
+  const S t12 = S(p.L2) * t9;
+  const S t13 = S(p.L2) * c3 * qd[1];
+  const S t14 = -qd[1] - qd[2];
+  const S t15 = qd[0] * s2;
+  const S t16 = c3 * t9 - s3 * t15;
+  const S t17 = t0 * t14 + t13 * t2;
+  const S t18 = t0 * t16 - t12 * t2;
+  const S t19 = S(p.m3) * t12 - t16 * t2;
+  const S t20 = S(p.m3) * t13 + t14 * t2;
+  const S t21 = t12 * t20 + t14 * t18 - t13 * t19 - t16 * t17;
+  const S t22 = S(p.L2) * qd[1] * s3;
+  const S t23 = c3 * t15 + s3 * t9;
+  const S t24 = S(p.m3) * t22;
+  const S t25 = -qd[1] * t15;
+  const S t26 = S(p.L2) * t25;
+  const S t27 = c3 * t25 - qd[1] * s3 * t9 - qd[2] * t23;
+  const S t28 = t0 * t27 + t17 * t23 + t19 * t22 - t12 * t24 - t2 * t26;
+  const S t29 = c3 * t21 - qd[1] * t11 - s3 * t28 - t10 * t9;
+  const S t30 = S(p.m3) * t26 + t16 * t24 - t2 * t27 - t20 * t23;
+  const S t31 = S(p.L2) * t30 + c3 * t28 + s3 * t21 + t10 * t15 + t25 * t4;
+  const S t32 = -S(p.g) * c2;
+  const S t33 = S(0.5) * S(p.L2) * S(p.m2) * t32 - t11 * t15;
+  const S t34 = -S(p.g) * s2;
+  const S t35 = s3 * t34 - c3 * t32 - qd[2] * t22;
+  const S t36 = t13 * t24 + t2 * t35 - t18 * t23 - t20 * t22;
+  const S t37 = qd[2] * t13 - c3 * t34 - s3 * t32;
+  const S t38 = S(p.m3) * t37 + t14 * t20 - t16 * t19;
+  const S t39 = S(p.m3) * t35 + t19 * t23 - t14 * t24;
+  const S t40 = t33 + t36 - (c3 * t39 + s3 * t38) * S(p.L2);
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = (c2 * t3 - s2 * s3 * t1) * s2 + (c2 * t6 + s2 * t3) * c2 + S(0.5) * S(p.m1) * S(p.r1) * S(p.r1);
+  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 + s2 * t7;
   M(1, 1) = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + t0 + t4;
   M(1, 2) = S(p.L2) * t5 + t0;
   M(2, 2) = t0;
   M(2, 1) = M(1, 2);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = c2 * t29 + s2 * t27;
-  h(1) = -t38;
-  h(2) = -t34;
+  h(0) = c2 * t31 + s2 * t29;
+  h(1) = -t40;
+  h(2) = -t36;
   return {M, h};
 }
 
@@ -756,67 +773,66 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t52 = t13 * t17 - (c3 * t49 - s3 * t47) * S(p.m3) - t30 * t8;
   const S t53 = S(p.m3) * t50 + t13 * t8 + t17 * t30;
   const S t54 = t48 + t51 - (c3 * t53 + s3 * t52) * S(p.L2);
-  const S t55 = (S(p.L2) * qdd[1] - t49) * s3 - c3 * t47;
-  const S t56 = qd[2] * t5 + t55;
+  const S t55 = S(p.L2) * qdd[1] - t49;
+  const S t56 = qd[2] * t5 + s3 * t55 - c3 * t47;
   const S t57 = t42 * t5 - t12 * t8 - t14 * t5 - t17 * t38 - t56 * t9;
   const S t58 = S(p.m3) * t56 + t14 * t6 - t13 * t8;
-  const S t59 = (S(p.L2) * qdd[1] - t49) * c3 + s3 * t47;
-  const S t60 = t59 - qd[2] * t16;
-  const S t61 = S(p.m3) * t60 + t13 * t17 - (qdd[1] + qdd[2]) * t9 - t18 * t6;
-  const S t62 = S(p.m3) * t60 + t13 * t17 - t18 * t6 - t39 * t8;
-  const S t63 = t13 * t8 + t17 * t39 - S(p.m3) * t56 - t42 * t6;
-  const S t64 = c3 * t58 + c3 * t63 + s3 * t62 - s3 * t61;
-  const S t65 = c2 * t1;
-  const S t66 = S(p.L2) * c2;
-  const S t67 = c2 * c3 - s2 * s3;
-  const S t68 = t10 * t67 - t66 * t9;
-  const S t69 = S(p.m3) * t66 - t67 * t9;
-  const S t70 = t14 * t66 + t6 * t68 - t11 * t67 - t5 * t69;
-  const S t71 = -qd[1] * s2;
-  const S t72 = S(p.L2) * t71;
-  const S t73 = c2 * s3 + c3 * s2;
-  const S t74 = c3 * t71 - c2 * qd[1] * s3 - qd[2] * t73;
-  const S t75 = t10 * t74 + t11 * t73 + t16 * t69 - t18 * t66 - t72 * t9;
-  const S t76 = c3 * t70 - c2 * t2 - qd[1] * t65 - s3 * t75;
-  const S t77 = S(p.m3) * t72 + t18 * t67 - t14 * t73 - t74 * t9;
-  const S t78 = S(p.L2) * t77 + c3 * t75 + s2 * t2 + s3 * t70 + t1 * t71;
-  const S t79 = S(p.L2) * c3;
-  const S t80 = t79 * t9 - t10;
-  const S t81 = S(p.m3) * t79 - t9;
-  const S t82 = t4 * t81 - t12 - t13 * t79 - t8 * t80;
-  const S t83 = S(p.L2) * s3;
-  const S t84 = S(p.m3) * t83;
-  const S t85 = t13 * t83 + t17 * t80 - t10 * t17 - t28 * t9 - t4 * t84;
-  const S t86 = c3 * t82 + t0 * t1 - s3 * t85 - t3;
-  const S t87 = S(p.m3) * t28 + t17 * t9 + t8 * t84 - t17 * t81;
-  const S t88 = S(p.L2) * t87 + c3 * t85 + s3 * t82 - S(2.0) * t1 * t7;
-  const S t89 = t10 * t8 - t12 - t4 * t9;
-  const S t90 = -S(2.0) * t10 * t17;
-  const S t91 = S(2.0) * S(p.L2) * t17 * t9 + c3 * t90 + s3 * t89;
-  const S t92 = -t12 * t73 - t17 * t68;
-  const S t93 = (t13 * t73 + t17 * t69) * c3 - (t13 * t67 + t69 * t8) * s3;
-  const S t94 = t92 - S(p.L2) * t93 - s2 * t3 - t65 * t7;
-  const S t95 = -qd[2] * t83;
-  const S t96 = t18 * t79 + t5 * t84 + t9 * t95 - t14 * t83 - t16 * t81;
-  const S t97 = S(p.m3) * qd[2] * t79 + t6 * t81 - t14;
-  const S t98 = (S(p.m3) * t95 + t18 - t6 * t84) * c3 + s3 * t97;
-  const S t99 = (S(p.m3) * t5 - t14 - t6 * t9) * s3 - (S(p.m3) * t16 - t18) * c3;
+  const S t59 = c3 * t55 + s3 * t47 - qd[2] * t16;
+  const S t60 = S(p.m3) * t59 + t13 * t17 - (qdd[1] + qdd[2]) * t9 - t18 * t6;
+  const S t61 = S(p.m3) * t59 + t13 * t17 - t18 * t6 - t39 * t8;
+  const S t62 = t13 * t8 + t17 * t39 - S(p.m3) * t56 - t42 * t6;
+  const S t63 = c3 * t58 + c3 * t62 + s3 * t61 - s3 * t60;
+  const S t64 = c2 * t1;
+  const S t65 = S(p.L2) * c2;
+  const S t66 = c2 * c3 - s2 * s3;
+  const S t67 = t10 * t66 - t65 * t9;
+  const S t68 = S(p.m3) * t65 - t66 * t9;
+  const S t69 = t14 * t65 + t6 * t67 - t11 * t66 - t5 * t68;
+  const S t70 = -qd[1] * s2;
+  const S t71 = S(p.L2) * t70;
+  const S t72 = c2 * s3 + c3 * s2;
+  const S t73 = c3 * t70 - c2 * qd[1] * s3 - qd[2] * t72;
+  const S t74 = t10 * t73 + t11 * t72 + t16 * t68 - t18 * t65 - t71 * t9;
+  const S t75 = c3 * t69 - c2 * t2 - qd[1] * t64 - s3 * t74;
+  const S t76 = S(p.m3) * t71 + t18 * t66 - t14 * t72 - t73 * t9;
+  const S t77 = S(p.L2) * t76 + c3 * t74 + s2 * t2 + s3 * t69 + t1 * t70;
+  const S t78 = S(p.L2) * c3;
+  const S t79 = t78 * t9 - t10;
+  const S t80 = S(p.m3) * t78 - t9;
+  const S t81 = t4 * t80 - t12 - t13 * t78 - t79 * t8;
+  const S t82 = S(p.L2) * s3;
+  const S t83 = S(p.m3) * t82;
+  const S t84 = t13 * t82 + t17 * t79 - t10 * t17 - t28 * t9 - t4 * t83;
+  const S t85 = c3 * t81 + t0 * t1 - s3 * t84 - t3;
+  const S t86 = S(p.m3) * t28 + t17 * t9 + t8 * t83 - t17 * t80;
+  const S t87 = S(p.L2) * t86 + c3 * t84 + s3 * t81 - S(2.0) * t1 * t7;
+  const S t88 = t10 * t8 - t12 - t4 * t9;
+  const S t89 = -S(2.0) * t10 * t17;
+  const S t90 = S(2.0) * S(p.L2) * t17 * t9 + c3 * t89 + s3 * t88;
+  const S t91 = -t12 * t72 - t17 * t67;
+  const S t92 = (t13 * t72 + t17 * t68) * c3 - (t13 * t66 + t68 * t8) * s3;
+  const S t93 = t91 - S(p.L2) * t92 - s2 * t3 - t64 * t7;
+  const S t94 = -qd[2] * t82;
+  const S t95 = t18 * t78 + t5 * t83 + t9 * t94 - t14 * t82 - t16 * t80;
+  const S t96 = S(p.m3) * qd[2] * t78 + t6 * t80 - t14;
+  const S t97 = (S(p.m3) * t94 + t18 - t6 * t83) * c3 + s3 * t96;
+  const S t98 = (S(p.m3) * t5 - t14 - t6 * t9) * s3 - (S(p.m3) * t16 - t18) * c3;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 1) = c2 * t24 + c2 * t37 + s2 * t35 - s2 * t26;
   dtau_dq(0, 2) = c2 * t46 + s2 * t44;
   dtau_dq(1, 1) = -t54;
-  dtau_dq(1, 2) = S(p.L2) * t64 - t57;
+  dtau_dq(1, 2) = S(p.L2) * t63 - t57;
   dtau_dq(2, 1) = -t51;
   dtau_dq(2, 2) = -t57;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = c2 * t78 + s2 * t76;
-  dtau_dqd(0, 1) = c2 * t88 + s2 * t86;
-  dtau_dqd(0, 2) = (c3 * t89 - s3 * t90) * s2 + c2 * t91;
-  dtau_dqd(1, 0) = -t94;
-  dtau_dqd(1, 1) = S(p.L2) * t98 - t96;
-  dtau_dqd(1, 2) = S(p.L2) * t99;
-  dtau_dqd(2, 0) = -t92;
-  dtau_dqd(2, 1) = -t96;
+  dtau_dqd(0, 0) = c2 * t77 + s2 * t75;
+  dtau_dqd(0, 1) = c2 * t87 + s2 * t85;
+  dtau_dqd(0, 2) = (c3 * t88 - s3 * t89) * s2 + c2 * t90;
+  dtau_dqd(1, 0) = -t93;
+  dtau_dqd(1, 1) = S(p.L2) * t97 - t95;
+  dtau_dqd(1, 2) = S(p.L2) * t98;
+  dtau_dqd(2, 0) = -t91;
+  dtau_dqd(2, 1) = -t95;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -845,156 +861,156 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t5 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
   const S t6 = c2 * t5;
   const S t7 = S(p.m3) * t2 - t0 * t3;
-  const S t8 = (S(p.L2) * t7 + c3 * t4 + t6) * c2 + S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) - s2 * s3 * t4;
-  const S t9 = S(1.0) / t8;
-  const S t10 = c2 * qd[0];
-  const S t11 = -qd[1] * t5;
-  const S t12 = t10 * t5;
-  const S t13 = -qd[1] * t12 - t10 * t11;
-  const S t14 = S(p.L2) * t10;
-  const S t15 = S(p.L2) * c3 * qd[1];
-  const S t16 = -qd[1] - qd[2];
-  const S t17 = qd[0] * s2;
-  const S t18 = c3 * t10 - s3 * t17;
-  const S t19 = t0 * t15 + t1 * t16;
-  const S t20 = t1 * t18 - t0 * t14;
-  const S t21 = S(p.m3) * t14 - t0 * t18;
-  const S t22 = S(p.m3) * t15 + t0 * t16;
-  const S t23 = t14 * t22 + t16 * t20 - t15 * t21 - t18 * t19;
-  const S t24 = S(p.L2) * qd[1] * s3;
-  const S t25 = c3 * t17 + s3 * t10;
-  const S t26 = S(p.m3) * t24;
-  const S t27 = -qd[1] * t17;
-  const S t28 = S(p.L2) * t27;
-  const S t29 = c3 * t27 - qd[1] * s3 * t10 - qd[2] * t25;
-  const S t30 = t1 * t29 + t19 * t25 + t21 * t24 - t0 * t28 - t14 * t26;
-  const S t31 = S(p.m3) * t28 + t18 * t26 - t0 * t29 - t22 * t25;
-  const S t32 = S(p.L2) * t31 + c3 * t30 + s3 * t23 + t11 * t17 + t27 * t5;
-  const S t33 = (c3 * t23 + t13 - s3 * t30) * s2 + c2 * t32;
-  const S t34 = -(t33 - tau[0]) * t9;
-  const S t35 = c2 * t34 - qd[1] * t17;
-  const S t36 = S(p.L2) * t35;
-  const S t37 = qd[1] * t10 + s2 * t34;
-  const S t38 = c3 * t35 - qd[2] * t25 - s3 * t37;
-  const S t39 = t1 * t38 + t19 * t25 + t21 * t24 - t0 * t36 - t14 * t26;
-  const S t40 = S(p.m3) * t36 + t18 * t26 - t0 * t38 - t22 * t25;
-  const S t41 = S(p.L2) * t40 + c3 * t39 + s3 * t23 + t11 * t17 + t35 * t5;
-  const S t42 = -t17 * t5;
-  const S t43 = -S(p.L2) * t17;
-  const S t44 = -t0 * t43 - t1 * t25;
-  const S t45 = S(p.m3) * t43 + t0 * t25;
-  const S t46 = t16 * t44 + t19 * t25 + t22 * t43 - t15 * t45;
-  const S t47 = c3 * t37 + qd[2] * t18 + s3 * t35;
-  const S t48 = -S(p.L2) * t37;
-  const S t49 = t18 * t19 + t24 * t45 - t0 * t48 - t1 * t47 - t26 * t43;
-  const S t50 = c3 * t46 + t11 * t17 - qd[1] * t42 - s3 * t49;
-  const S t51 = S(p.m3) * t48 + t0 * t47 - t18 * t22 - t25 * t26;
-  const S t52 = S(p.L2) * t51 + c3 * t49 + s3 * t46 + t10 * t11 - t37 * t5;
-  const S t53 = (c3 * t23 + t13 - s3 * t39) * c2 + c2 * t52 + s2 * t50 - s2 * t41;
-  const S t54 = -t1 * t25;
-  const S t55 = t0 * t25;
-  const S t56 = -t0 * t24;
-  const S t57 = t16 * t54 + t19 * t25 + t21 * t24 - t14 * t26 - t15 * t55 - t18 * t56;
-  const S t58 = S(p.m3) * t15;
-  const S t59 = t15 * t21 + t18 * t19 + t24 * t55 + t25 * t56 - t1 * t47 - t14 * t58;
-  const S t60 = c3 * t57 - c3 * t39 - s3 * t23 - s3 * t59;
-  const S t61 = t0 * t47 + t18 * t58 - t18 * t22;
-  const S t62 = S(p.L2) * t61 + c3 * t23 + c3 * t59 + s3 * t57 - s3 * t39;
-  const S t63 = S(p.L2) * c3;
-  const S t64 = t0 * t63 - t1;
-  const S t65 = S(p.L2) * s3;
-  const S t66 = S(p.m3) * t65;
-  const S t67 = S(p.m3) * t63 - t0;
-  const S t68 = t64 - (c3 * t67 + s3 * t66) * S(p.L2) - t5;
-  const S t69 = -S(1.0) / t68;
-  const S t70 = -(S(p.L2) * c3 * t0 - t1) * t69;
-  const S t71 = -S(p.g) * s2;
-  const S t72 = S(0.5) * S(p.L2) * S(p.m2);
-  const S t73 = -t10 * t12 - t17 * t42 - t71 * t72;
-  const S t74 = -S(p.g) * c2;
-  const S t75 = c3 * t71 + s3 * t74;
-  const S t76 = t0 * t75 - t18 * t20 - t25 * t44;
-  const S t77 = c3 * t74 - s3 * t71;
-  const S t78 = t21 * t25 - S(p.m3) * t77 - t18 * t45;
-  const S t79 = S(p.m3) * t75 + t18 * t21 + t25 * t45;
-  const S t80 = t73 + t76 - (c3 * t79 + s3 * t78) * S(p.L2);
-  const S t81 = S(1.0) / (t1 + t68 * t70 * t70);
-  const S t82 = -(t70 * t80 - t76) * t81;
-  const S t83 = -qd[2] * t24 - t77;
-  const S t84 = t0 * t83 + t15 * t26 - t20 * t25 - t22 * t24;
-  const S t85 = (qd[2] * t15 - t75) * S(p.m3) + t16 * t22 - t18 * t21;
-  const S t86 = S(p.m3) * t83 + t21 * t25 - t16 * t26;
-  const S t87 = t72 * t74 + t84 - (c3 * t86 + s3 * t85) * S(p.L2) - t12 * t17;
-  const S t88 = t87 + tau[1];
-  const S t89 = -(t70 * t88 - t84 - tau[2]) * t81;
-  const S t90 = t69 * t88 - t70 * t89;
-  const S t91 = (S(p.L2) * t90 - t74) * s3 - c3 * t71;
-  const S t92 = qd[2] * t15 + t91;
-  const S t93 = t15 * t58 - t0 * t92 - t15 * t22 - t18 * t20 - t25 * t54;
-  const S t94 = S(p.m3) * t92 + t16 * t22 - t18 * t21;
-  const S t95 = (S(p.L2) * t90 - t74) * c3 + s3 * t71;
-  const S t96 = t95 - qd[2] * t24;
-  const S t97 = S(p.m3) * t96 + t21 * t25 - (t89 + t90) * t0 - t16 * t26;
-  const S t98 = S(p.m3) * t96 + t21 * t25 - t16 * t26 - t18 * t55;
-  const S t99 = t18 * t21 + t25 * t55 - S(p.m3) * t92 - t16 * t58;
-  const S t100 = c3 * t94 + c3 * t99 + s3 * t98 - s3 * t97;
-  const S t101 = t93 - S(p.L2) * t100;
-  const S t102 = -(t101 * t70 - t93) * t81;
-  const S t103 = t16 * t4 + t2 * t22 - t15 * t7 - t19 * t3;
+  const S t8 = S(p.L2) * t7 + c3 * t4 + t6;
+  const S t9 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 - s2 * s3 * t4;
+  const S t10 = S(1.0) / t9;
+  const S t11 = c2 * qd[0];
+  const S t12 = -qd[1] * t5;
+  const S t13 = t11 * t5;
+  const S t14 = -qd[1] * t13 - t11 * t12;
+  const S t15 = S(p.L2) * t11;
+  const S t16 = S(p.L2) * c3 * qd[1];
+  const S t17 = -qd[1] - qd[2];
+  const S t18 = qd[0] * s2;
+  const S t19 = c3 * t11 - s3 * t18;
+  const S t20 = t0 * t16 + t1 * t17;
+  const S t21 = t1 * t19 - t0 * t15;
+  const S t22 = S(p.m3) * t15 - t0 * t19;
+  const S t23 = S(p.m3) * t16 + t0 * t17;
+  const S t24 = t15 * t23 + t17 * t21 - t16 * t22 - t19 * t20;
+  const S t25 = S(p.L2) * qd[1] * s3;
+  const S t26 = c3 * t18 + s3 * t11;
+  const S t27 = S(p.m3) * t25;
+  const S t28 = -qd[1] * t18;
+  const S t29 = S(p.L2) * t28;
+  const S t30 = c3 * t28 - qd[1] * s3 * t11 - qd[2] * t26;
+  const S t31 = t1 * t30 + t20 * t26 + t22 * t25 - t0 * t29 - t15 * t27;
+  const S t32 = S(p.m3) * t29 + t19 * t27 - t0 * t30 - t23 * t26;
+  const S t33 = S(p.L2) * t32 + c3 * t31 + s3 * t24 + t12 * t18 + t28 * t5;
+  const S t34 = (c3 * t24 + t14 - s3 * t31) * s2 + c2 * t33;
+  const S t35 = -(t34 - tau[0]) * t10;
+  const S t36 = c2 * t35 - qd[1] * t18;
+  const S t37 = S(p.L2) * t36;
+  const S t38 = qd[1] * t11 + s2 * t35;
+  const S t39 = c3 * t36 - qd[2] * t26 - s3 * t38;
+  const S t40 = t1 * t39 + t20 * t26 + t22 * t25 - t0 * t37 - t15 * t27;
+  const S t41 = S(p.m3) * t37 + t19 * t27 - t0 * t39 - t23 * t26;
+  const S t42 = S(p.L2) * t41 + c3 * t40 + s3 * t24 + t12 * t18 + t36 * t5;
+  const S t43 = -t18 * t5;
+  const S t44 = -S(p.L2) * t18;
+  const S t45 = -t0 * t44 - t1 * t26;
+  const S t46 = S(p.m3) * t44 + t0 * t26;
+  const S t47 = t17 * t45 + t20 * t26 + t23 * t44 - t16 * t46;
+  const S t48 = c3 * t38 + qd[2] * t19 + s3 * t36;
+  const S t49 = -S(p.L2) * t38;
+  const S t50 = t19 * t20 + t25 * t46 - t0 * t49 - t1 * t48 - t27 * t44;
+  const S t51 = c3 * t47 + t12 * t18 - qd[1] * t43 - s3 * t50;
+  const S t52 = S(p.m3) * t49 + t0 * t48 - t19 * t23 - t26 * t27;
+  const S t53 = S(p.L2) * t52 + c3 * t50 + s3 * t47 + t11 * t12 - t38 * t5;
+  const S t54 = (c3 * t24 + t14 - s3 * t40) * c2 + c2 * t53 + s2 * t51 - s2 * t42;
+  const S t55 = -t1 * t26;
+  const S t56 = t0 * t26;
+  const S t57 = -t0 * t25;
+  const S t58 = t17 * t55 + t20 * t26 + t22 * t25 - t15 * t27 - t16 * t56 - t19 * t57;
+  const S t59 = S(p.m3) * t16;
+  const S t60 = t16 * t22 + t19 * t20 + t25 * t56 + t26 * t57 - t1 * t48 - t15 * t59;
+  const S t61 = c3 * t58 - c3 * t40 - s3 * t24 - s3 * t60;
+  const S t62 = t0 * t48 + t19 * t59 - t19 * t23;
+  const S t63 = S(p.L2) * t62 + c3 * t24 + c3 * t60 + s3 * t58 - s3 * t40;
+  const S t64 = S(p.L2) * c3;
+  const S t65 = t0 * t64 - t1;
+  const S t66 = S(p.L2) * s3;
+  const S t67 = S(p.m3) * t66;
+  const S t68 = S(p.m3) * t64 - t0;
+  const S t69 = t65 - (c3 * t68 + s3 * t67) * S(p.L2) - t5;
+  const S t70 = -S(1.0) / t69;
+  const S t71 = -(S(p.L2) * c3 * t0 - t1) * t70;
+  const S t72 = -S(p.g) * s2;
+  const S t73 = S(0.5) * S(p.L2) * S(p.m2);
+  const S t74 = -t11 * t13 - t18 * t43 - t72 * t73;
+  const S t75 = -S(p.g) * c2;
+  const S t76 = c3 * t72 + s3 * t75;
+  const S t77 = t0 * t76 - t19 * t21 - t26 * t45;
+  const S t78 = c3 * t75 - s3 * t72;
+  const S t79 = t22 * t26 - S(p.m3) * t78 - t19 * t46;
+  const S t80 = S(p.m3) * t76 + t19 * t22 + t26 * t46;
+  const S t81 = t74 + t77 - (c3 * t80 + s3 * t79) * S(p.L2);
+  const S t82 = S(1.0) / (t1 + t69 * t71 * t71);
+  const S t83 = -(t71 * t81 - t77) * t82;
+  const S t84 = -qd[2] * t25 - t78;
+  const S t85 = t0 * t84 + t16 * t27 - t21 * t26 - t23 * t25;
+  const S t86 = (qd[2] * t16 - t76) * S(p.m3) + t17 * t23 - t19 * t22;
+  const S t87 = S(p.m3) * t84 + t22 * t26 - t17 * t27;
+  const S t88 = t73 * t75 + t85 - (c3 * t87 + s3 * t86) * S(p.L2) - t13 * t18;
+  const S t89 = t88 + tau[1];
+  const S t90 = -(t71 * t89 - t85 - tau[2]) * t82;
+  const S t91 = t70 * t89 - t71 * t90;
+  const S t92 = S(p.L2) * t91 - t75;
+  const S t93 = qd[2] * t16 + s3 * t92 - c3 * t72;
+  const S t94 = t16 * t59 - t0 * t93 - t16 * t23 - t19 * t21 - t26 * t55;
+  const S t95 = S(p.m3) * t93 + t17 * t23 - t19 * t22;
+  const S t96 = c3 * t92 + s3 * t72 - qd[2] * t25;
+  const S t97 = S(p.m3) * t96 + t22 * t26 - (t90 + t91) * t0 - t17 * t27;
+  const S t98 = S(p.m3) * t96 + t22 * t26 - t17 * t27 - t19 * t56;
+  const S t99 = t19 * t22 + t26 * t56 - S(p.m3) * t93 - t17 * t59;
+  const S t100 = c3 * t95 + c3 * t99 + s3 * t98 - s3 * t97;
+  const S t101 = t94 - S(p.L2) * t100;
+  const S t102 = -(t101 * t71 - t94) * t82;
+  const S t103 = t17 * t4 + t2 * t23 - t16 * t7 - t20 * t3;
   const S t104 = -qd[1] * s2;
   const S t105 = S(p.L2) * t104;
   const S t106 = c2 * s3 + c3 * s2;
   const S t107 = c3 * t104 - c2 * qd[1] * s3 - qd[2] * t106;
-  const S t108 = t1 * t107 + t106 * t19 + t24 * t7 - t0 * t105 - t2 * t26;
-  const S t109 = c3 * t103 - c2 * t11 - qd[1] * t6 - s3 * t108;
-  const S t110 = S(p.m3) * t105 + t26 * t3 - t0 * t107 - t106 * t22;
-  const S t111 = S(p.L2) * t110 + c3 * t108 + s2 * t11 + s3 * t103 + t104 * t5;
-  const S t112 = t14 * t67 - t18 * t64 - t20 - t21 * t63;
-  const S t113 = t21 * t65 + t25 * t64 - t0 * t43 - t1 * t25 - t14 * t66;
-  const S t114 = c3 * t112 + t10 * t5 - s3 * t113 - t12;
-  const S t115 = S(p.m3) * t43 + t0 * t25 + t18 * t66 - t25 * t67;
-  const S t116 = S(p.L2) * t115 + c3 * t113 + s3 * t112 - S(2.0) * t17 * t5;
-  const S t117 = t1 * t18 - t0 * t14 - t20;
-  const S t118 = -S(2.0) * t1 * t25;
-  const S t119 = S(2.0) * S(p.L2) * t0 * t25 + c3 * t118 + s3 * t117;
+  const S t108 = t1 * t107 + t106 * t20 + t25 * t7 - t0 * t105 - t2 * t27;
+  const S t109 = c3 * t103 - c2 * t12 - qd[1] * t6 - s3 * t108;
+  const S t110 = S(p.m3) * t105 + t27 * t3 - t0 * t107 - t106 * t23;
+  const S t111 = S(p.L2) * t110 + c3 * t108 + s2 * t12 + s3 * t103 + t104 * t5;
+  const S t112 = t15 * t68 - t19 * t65 - t21 - t22 * t64;
+  const S t113 = t22 * t66 + t26 * t65 - t0 * t44 - t1 * t26 - t15 * t67;
+  const S t114 = c3 * t112 + t11 * t5 - s3 * t113 - t13;
+  const S t115 = S(p.m3) * t44 + t0 * t26 + t19 * t67 - t26 * t68;
+  const S t116 = S(p.L2) * t115 + c3 * t113 + s3 * t112 - S(2.0) * t18 * t5;
+  const S t117 = t1 * t19 - t0 * t15 - t21;
+  const S t118 = -S(2.0) * t1 * t26;
+  const S t119 = S(2.0) * S(p.L2) * t0 * t26 + c3 * t118 + s3 * t117;
   const S t120 = (c3 * t117 - s3 * t118) * s2 + c2 * t119;
-  const S t121 = -t106 * t20 - t25 * t4;
-  const S t122 = (t106 * t21 + t25 * t7) * c3 - (t18 * t7 + t21 * t3) * s3;
-  const S t123 = t121 - S(p.L2) * t122 - s2 * t12 - t17 * t6;
-  const S t124 = (t121 - t123 * t70) * t81;
-  const S t125 = -qd[2] * t65;
-  const S t126 = t0 * t125 + t15 * t66 + t26 * t63 - t22 * t65 - t24 * t67;
-  const S t127 = S(p.m3) * qd[2] * t63 + t16 * t67 - t22;
-  const S t128 = (S(p.m3) * t125 + t26 - t16 * t66) * c3 + s3 * t127;
+  const S t121 = -t106 * t21 - t26 * t4;
+  const S t122 = (t106 * t22 + t26 * t7) * c3 - (t19 * t7 + t22 * t3) * s3;
+  const S t123 = t121 - S(p.L2) * t122 - s2 * t13 - t18 * t6;
+  const S t124 = (t121 - t123 * t71) * t82;
+  const S t125 = -qd[2] * t66;
+  const S t126 = t0 * t125 + t16 * t67 + t27 * t64 - t23 * t66 - t25 * t68;
+  const S t127 = S(p.m3) * qd[2] * t64 + t17 * t68 - t23;
+  const S t128 = (S(p.m3) * t125 + t27 - t17 * t67) * c3 + s3 * t127;
   const S t129 = t126 - S(p.L2) * t128;
-  const S t130 = (t126 - t129 * t70) * t81;
-  const S t131 = (S(p.m3) * t15 - t0 * t16 - t22) * s3 - (S(p.m3) * t24 - t26) * c3;
+  const S t130 = (t126 - t129 * t71) * t82;
+  const S t131 = (S(p.m3) * t16 - t0 * t17 - t23) * s3 - (S(p.m3) * t25 - t27) * c3;
   const S t132 = -S(p.L2) * t131;
-  const S t133 = -t132 * t70 * t81;
-  const S t134 = -t70 * t81;
+  const S t133 = -t132 * t71 * t82;
+  const S t134 = -t71 * t82;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = -t53 * t9;
-  dqdd_dq(0, 2) = -(c2 * t62 + s2 * t60) * t9;
-  dqdd_dq(1, 1) = t69 * t80 - t70 * t82;
-  dqdd_dq(1, 2) = t101 * t69 - t102 * t70;
-  dqdd_dq(2, 1) = t82;
+  dqdd_dq(0, 1) = -t10 * t54;
+  dqdd_dq(0, 2) = -(c2 * t63 + s2 * t61) * t10;
+  dqdd_dq(1, 1) = t70 * t81 - t71 * t83;
+  dqdd_dq(1, 2) = t101 * t70 - t102 * t71;
+  dqdd_dq(2, 1) = t83;
   dqdd_dq(2, 2) = t102;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -(c2 * t111 + s2 * t109) * t9;
-  dqdd_dqd(0, 1) = -(c2 * t116 + s2 * t114) * t9;
-  dqdd_dqd(0, 2) = -t120 * t9;
-  dqdd_dqd(1, 0) = t123 * t69 - t124 * t70;
-  dqdd_dqd(1, 1) = t129 * t69 - t130 * t70;
-  dqdd_dqd(1, 2) = t132 * t69 - t133 * t70;
+  dqdd_dqd(0, 0) = -(c2 * t111 + s2 * t109) * t10;
+  dqdd_dqd(0, 1) = -(c2 * t116 + s2 * t114) * t10;
+  dqdd_dqd(0, 2) = -t10 * t120;
+  dqdd_dqd(1, 0) = t123 * t70 - t124 * t71;
+  dqdd_dqd(1, 1) = t129 * t70 - t130 * t71;
+  dqdd_dqd(1, 2) = t132 * t70 - t133 * t71;
   dqdd_dqd(2, 0) = t124;
   dqdd_dqd(2, 1) = t130;
   dqdd_dqd(2, 2) = t133;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t9;
-  dqdd_dtau(1, 1) = t69 - t134 * t70;
+  dqdd_dtau(0, 0) = t10;
+  dqdd_dtau(1, 1) = t70 - t134 * t71;
   dqdd_dtau(1, 2) = t134;
   dqdd_dtau(2, 1) = t134;
-  dqdd_dtau(2, 2) = t81;
+  dqdd_dtau(2, 2) = t82;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
@@ -1157,11 +1173,12 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t1 = c2 * qd[0];
   const S t2 = c3 * t1 - s3 * t0;
   const S t3 = c3 * t0 + s3 * t1;
+  const S t4 = -S(p.L2) * t0 - S(p.L3) * t3;
   Twist<S> Jdot_qd = Twist<S>::Zero();
   Jdot_qd(0) = qd[1] * t2 + qd[2] * t2;
   Jdot_qd(2) = -qd[1] * t3 - qd[2] * t3;
   Jdot_qd(3) = S(p.L2) * c3 * qd[1] * qd[2];
-  Jdot_qd(4) = -(S(p.L2) * t0 + S(p.L3) * t3) * qd[1] - S(p.L3) * qd[2] * t3;
+  Jdot_qd(4) = qd[1] * t4 - S(p.L3) * qd[2] * t3;
   Jdot_qd(5) = -S(p.L2) * qd[1] * qd[2] * s3;
   return Jdot_qd;
 }

@@ -22,17 +22,17 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  4 add, 11 mul, 1 sin or cos
 //   coriolis_vector              8 add, 20 mul, 1 sin/cos pair
-//   coriolis_matrix              12 add, 27 mul, 2 sin/cos pairs
+//   coriolis_matrix              11 add, 24 mul, 2 sin/cos pairs
 //   gravity_vector               4 add, 15 mul, 2 sin/cos pairs
-//   inverse_dynamics             19 add, 37 mul, 2 sin/cos pairs
+//   inverse_dynamics             18 add, 36 mul, 2 sin/cos pairs
 //   forward_dynamics             22 add, 44 mul, 2 div, 2 sin/cos pairs
 //   kinetic_energy               4 add, 13 mul, 1 sin/cos pair
 //   potential_energy             3 add, 9 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            13 add, 28 mul, 2 sin/cos pairs
 //   dynamics_terms               17 add, 38 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 40 add, 72 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 66 add, 120 mul, 2 div, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 39 add, 71 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 65 add, 119 mul, 2 div, 2 sin/cos pairs
 //   tip_wrench_torque            3 add, 5 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -110,7 +110,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 12 add, 27 mul, 2 sin/cos pairs.
+/// 11 add, 24 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -120,7 +120,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 19 add, 37 mul, 2 sin/cos pairs.
+/// 18 add, 36 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
@@ -155,12 +155,12 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 40 add, 72 mul, 2 sin/cos pairs.
+/// 39 add, 71 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 66 add, 120 mul, 2 div, 2 sin/cos pairs.
+/// 65 add, 119 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -275,15 +275,19 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t1 = qd[1] * s2 * t0;
   const S t2 = -S(p.g) * s1;
   const S t3 = -S(p.g) * c1;
-  const S t4 = (S(p.L1) * qd[0] - t3) * s2 - c2 * t2;
-  const S t5 = (S(p.L1) * qd[0] - t3) * c2 + s2 * t2;
-  const S t6 = ((qd[0] + qd[1]) * t0 - S(p.m2) * t5) * s2 + S(p.m2) * s2 * t5;
-  const S t7 = (c2 * t2 + s2 * t3) * t0 + S(p.L1) * t6 + t0 * t4;
-  const S t8 = S(p.L1) * t1;
+  const S t4 = S(p.L1) * qd[0] - t3;
+  const S t5 = c2 * t4 + s2 * t2;
+  const S t6 = S(p.m2) * t5 - (qd[0] + qd[1]) * t0;
+  const S t7 = S(p.m2) * s2 * t5 - s2 * t6;
+  const S t8 = S(p.L1) * t7 - (c2 * t2 - s2 * t4) * t0;
+  const S t9 = (c2 * t2 + s2 * t3) * t0 + t8;
+  const S t10 = S(p.L1) * t1;
+  const S t11 = t10 + t9;
+  const S t12 = t10 - t9;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(p.L1) * t1;
-  C(0, 1) = S(0.5) * t7 + S(0.5) * t8;
-  C(1, 0) = S(0.5) * t8 - S(0.5) * t7;
+  C(0, 1) = S(0.5) * t11;
+  C(1, 0) = S(0.5) * t12;
   return C;
 }
 
@@ -331,16 +335,16 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t5 = -S(p.L2) * S(p.m2);
   const S t6 = qdd[0] + qdd[1];
   const S t7 = -S(p.g) * s1;
-  const S t8 = (S(p.L1) * qdd[0] - t0) * c2 + s2 * t7;
-  const S t9 = t8 - qd[1] * t2;
+  const S t8 = S(p.L1) * qdd[0] - t0;
+  const S t9 = c2 * t8 + s2 * t7 - qd[1] * t2;
   const S t10 = qd[0] + qd[1];
   const S t11 = S(p.m2) * t3 - t10 * t5;
   const S t12 = S(p.L2) * S(p.L2) * S(p.m2) * t6 + t11 * t2 - t3 * t4 - t5 * t9;
-  const S t13 = (S(p.L1) * qdd[0] - t0) * s2 - c2 * t7;
-  const S t14 = (qd[1] * t3 + t13) * S(p.m2) - t10 * t11;
-  const S t15 = S(p.m2) * t9 + t10 * t4 - t5 * t6;
+  const S t13 = qd[1] * t3 + s2 * t8 - c2 * t7;
+  const S t14 = S(p.m2) * t9 + t10 * t4 - t5 * t6;
+  const S t15 = (S(p.m2) * t13 - t10 * t11) * s2 + c2 * t14;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = (c2 * t15 + s2 * t14) * S(p.L1) + t1 + t12;
+  tau(0) = S(p.L1) * t15 + t1 + t12;
   tau(1) = t12;
   return tau;
 }
@@ -381,10 +385,11 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t16 = S(2.0) * S(p.L1) * t15 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t14;
   const S t17 = S(1.0) / t16;
   const S t18 = (S(p.L1) * t15 + t14) * t17;
-  const S t19 = -(t13 * t18 + t9 - tau[1]) / (t14 - t16 * t18 * t18);
+  const S t19 = tau[1] - t13 * t18 - t9;
+  const S t20 = t19 / (t14 - t16 * t18 * t18);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t13 * t17 - t18 * t19;
-  qdd(1) = t19;
+  qdd(0) = t13 * t17 - t18 * t20;
+  qdd(1) = t20;
   return qdd;
 }
 
@@ -402,9 +407,10 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(p.L1) * qd[0];
   const S t1 = S(p.L1) * qd[0] * s2;
-  const S t2 = (qd[0] + qd[1]) * S(p.L2) + S(p.L1) * c2 * qd[0];
-  const S t3 = S(0.5) * (t1 * t1 + t2 * t2) * S(p.m2);
-  return S(S(0.5) * S(p.m1) * t0 * t0 + t3);
+  const S t2 = qd[0] + qd[1];
+  const S t3 = S(p.L1) * c2 * qd[0] + S(p.L2) * t2;
+  const S t4 = S(0.5) * (t1 * t1 + t3 * t3) * S(p.m2);
+  return S(S(0.5) * S(p.m1) * t0 * t0 + t4);
 }
 
 template <class Q, class P, class S>
@@ -419,8 +425,8 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.g) * s1;
-  const S t1 = ((S(p.g) * c1 * s2 - c2 * t0) * S(p.L2) - S(p.L1) * t0) * S(p.m2);
-  return S(t1 - S(p.L1) * S(p.m1) * t0);
+  const S t1 = c2 * t0 - S(p.g) * c1 * s2;
+  return S(-(S(p.L1) * t0 + S(p.L2) * t1) * S(p.m2) - S(p.L1) * S(p.m1) * t0);
 }
 
 template <class Qd, class P, class S>
@@ -527,36 +533,35 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t4 = -t2 * t3;
   const S t5 = S(p.m2) * c2 * t2 - (c2 * t1 - s2 * t0) * S(p.m2) * s2;
   const S t6 = S(p.L1) * c2 * qd[0];
-  const S t7 = (S(p.L1) * qdd[0] - t1) * s2 - c2 * t0;
-  const S t8 = qd[1] * t6 + t7;
+  const S t7 = S(p.L1) * qdd[0] - t1;
+  const S t8 = qd[1] * t6 + s2 * t7 - c2 * t0;
   const S t9 = qd[0] + qd[1];
   const S t10 = S(p.m2) * t6 - t3 * t9;
   const S t11 = S(p.m2) * t6;
   const S t12 = t10 * t6 + t3 * t8 - t11 * t6;
   const S t13 = S(p.L1) * qd[0] * s2;
   const S t14 = S(p.m2) * t13;
-  const S t15 = (S(p.L1) * qdd[0] - t1) * c2 + s2 * t0;
-  const S t16 = t15 - qd[1] * t13;
-  const S t17 = S(p.m2) * t16 + t14 * t9 - (qdd[0] + qdd[1]) * t3;
-  const S t18 = (S(p.m2) * t16 + t14 * t9) * s2 + (S(p.m2) * t8 - t10 * t9) * c2 - (S(p.m2) * t8 - t11 * t9) * c2 - s2 * t17;
-  const S t19 = S(p.L1) * c2;
-  const S t20 = S(p.L1) * s2;
-  const S t21 = S(p.m2) * t20;
-  const S t22 = S(p.m2) * t19 - t3;
-  const S t23 = -qd[1] * t20;
-  const S t24 = t10 * t20 + t13 * t22 - t14 * t19 - t21 * t6 - t23 * t3;
-  const S t25 = S(p.m2) * qd[1] * t19 - t10 - t22 * t9;
-  const S t26 = (S(p.m2) * t23 + t14 + t21 * t9) * c2 + s2 * t25;
-  const S t27 = (S(p.m2) * t6 + t3 * t9 - t10) * s2 - (S(p.m2) * t13 - t14) * c2;
+  const S t15 = c2 * t7 + s2 * t0 - qd[1] * t13;
+  const S t16 = S(p.m2) * t15 + t14 * t9 - (qdd[0] + qdd[1]) * t3;
+  const S t17 = (S(p.m2) * t15 + t14 * t9) * s2 + (S(p.m2) * t8 - t10 * t9) * c2 - (S(p.m2) * t8 - t11 * t9) * c2 - s2 * t16;
+  const S t18 = S(p.L1) * c2;
+  const S t19 = S(p.L1) * s2;
+  const S t20 = S(p.m2) * t19;
+  const S t21 = S(p.m2) * t18 - t3;
+  const S t22 = -qd[1] * t19;
+  const S t23 = t10 * t19 + t13 * t21 - t14 * t18 - t20 * t6 - t22 * t3;
+  const S t24 = S(p.m2) * qd[1] * t18 - t10 - t21 * t9;
+  const S t25 = (S(p.m2) * t22 + t14 + t20 * t9) * c2 + s2 * t24;
+  const S t26 = (S(p.m2) * t6 + t3 * t9 - t10) * s2 - (S(p.m2) * t13 - t14) * c2;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 0) = S(p.L1) * S(p.m1) * t0 + S(p.L1) * t5 + t4;
-  dtau_dq(0, 1) = S(p.L1) * t18 + t12;
+  dtau_dq(0, 1) = S(p.L1) * t17 + t12;
   dtau_dq(1, 0) = t4;
   dtau_dq(1, 1) = t12;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(p.L1) * t26 + t24;
-  dtau_dqd(0, 1) = S(p.L1) * t27;
-  dtau_dqd(1, 0) = t24;
+  dtau_dqd(0, 0) = S(p.L1) * t25 + t23;
+  dtau_dqd(0, 1) = S(p.L1) * t26;
+  dtau_dqd(1, 0) = t23;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -606,43 +611,42 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t26 = t1 * t2 + tau[0] - S(p.L1) * t25 - t23;
   const S t27 = -(t13 * t26 + t23 - tau[1]) * t14;
   const S t28 = t12 * t26 - t13 * t27;
-  const S t29 = (S(p.L1) * t28 - t2) * s2 - c2 * t0;
-  const S t30 = qd[1] * t16 + t29;
+  const S t29 = S(p.L1) * t28 - t2;
+  const S t30 = qd[1] * t16 + s2 * t29 - c2 * t0;
   const S t31 = t16 * t18 + t30 * t4 - t16 * t19;
-  const S t32 = (S(p.L1) * t28 - t2) * c2 + s2 * t0;
-  const S t33 = t32 - qd[1] * t20;
-  const S t34 = S(p.m2) * t33 + t17 * t21 - (t27 + t28) * t4;
-  const S t35 = (S(p.m2) * t30 - t17 * t18) * c2 + (S(p.m2) * t33 + t17 * t21) * s2 - (S(p.m2) * t30 - t17 * t19) * c2 - s2 * t34;
-  const S t36 = S(p.L1) * t35 + t31;
-  const S t37 = (t13 * t36 - t31) * t14;
-  const S t38 = S(p.L1) * c2;
-  const S t39 = S(p.L1) * s2;
-  const S t40 = S(p.m2) * t39;
-  const S t41 = S(p.m2) * t38 - t4;
-  const S t42 = -qd[1] * t39;
-  const S t43 = t18 * t39 + t20 * t41 - t16 * t40 - t21 * t38 - t4 * t42;
-  const S t44 = S(p.m2) * qd[1] * t38 - t17 * t41 - t18;
-  const S t45 = (S(p.m2) * t42 + t17 * t40 + t21) * c2 + s2 * t44;
-  const S t46 = S(p.L1) * t45 + t43;
-  const S t47 = (t13 * t46 - t43) * t14;
-  const S t48 = (S(p.m2) * t16 + t17 * t4 - t18) * s2 - (S(p.m2) * t20 - t21) * c2;
-  const S t49 = S(p.L1) * t48;
-  const S t50 = t13 * t14 * t49;
-  const S t51 = -t13 * t14;
+  const S t32 = c2 * t29 + s2 * t0 - qd[1] * t20;
+  const S t33 = S(p.m2) * t32 + t17 * t21 - (t27 + t28) * t4;
+  const S t34 = (S(p.m2) * t30 - t17 * t18) * c2 + (S(p.m2) * t32 + t17 * t21) * s2 - (S(p.m2) * t30 - t17 * t19) * c2 - s2 * t33;
+  const S t35 = S(p.L1) * t34 + t31;
+  const S t36 = (t13 * t35 - t31) * t14;
+  const S t37 = S(p.L1) * c2;
+  const S t38 = S(p.L1) * s2;
+  const S t39 = S(p.m2) * t38;
+  const S t40 = S(p.m2) * t37 - t4;
+  const S t41 = -qd[1] * t38;
+  const S t42 = t18 * t38 + t20 * t40 - t16 * t39 - t21 * t37 - t4 * t41;
+  const S t43 = S(p.m2) * qd[1] * t37 - t17 * t40 - t18;
+  const S t44 = (S(p.m2) * t41 + t17 * t39 + t21) * c2 + s2 * t43;
+  const S t45 = S(p.L1) * t44 + t42;
+  const S t46 = (t13 * t45 - t42) * t14;
+  const S t47 = (S(p.m2) * t16 + t17 * t4 - t18) * s2 - (S(p.m2) * t20 - t21) * c2;
+  const S t48 = S(p.L1) * t47;
+  const S t49 = t13 * t14 * t48;
+  const S t50 = -t13 * t14;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 0) = -t12 * t8 - t13 * t15;
-  dqdd_dq(0, 1) = -t12 * t36 - t13 * t37;
+  dqdd_dq(0, 1) = -t12 * t35 - t13 * t36;
   dqdd_dq(1, 0) = t15;
-  dqdd_dq(1, 1) = t37;
+  dqdd_dq(1, 1) = t36;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t12 * t46 - t13 * t47;
-  dqdd_dqd(0, 1) = -t12 * t49 - t13 * t50;
-  dqdd_dqd(1, 0) = t47;
-  dqdd_dqd(1, 1) = t50;
+  dqdd_dqd(0, 0) = -t12 * t45 - t13 * t46;
+  dqdd_dqd(0, 1) = -t12 * t48 - t13 * t49;
+  dqdd_dqd(1, 0) = t46;
+  dqdd_dqd(1, 1) = t49;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t12 - t13 * t51;
-  dqdd_dtau(0, 1) = t51;
-  dqdd_dtau(1, 0) = t51;
+  dqdd_dtau(0, 0) = t12 - t13 * t50;
+  dqdd_dtau(0, 1) = t50;
+  dqdd_dtau(1, 0) = t50;
   dqdd_dtau(1, 1) = t14;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }

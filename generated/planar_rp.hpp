@@ -291,9 +291,10 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
   const S t1 = S(p.m2) * q[1] * qd[0];
   const S t2 = (q[1] * qdd[0] + qd[0] * qd[1]) * S(p.m2) * q[1] + S(p.L1) * S(p.L1) * S(p.m1) * qdd[0] + qd[1] * t1;
+  const S t3 = S(p.m2) * qdd[1] - qd[0] * t1;
   Vector<S> tau = Vector<S>::Zero();
   tau(0) = t0 + t2;
-  tau(1) = S(p.g) * S(p.m2) * s1 + S(p.m2) * qdd[1] - qd[0] * t1;
+  tau(1) = S(p.g) * S(p.m2) * s1 + t3;
   return tau;
 }
 
@@ -459,25 +460,26 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t7 = q[1] * qd[0];
   const S t8 = S(p.m2) * t7;
   const S t9 = (qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
-  const S t10 = q[1] * t9 + qd[1] * t8 - t1 * t6 - t4 * t7;
-  const S t11 = -(t10 - tau[0]) * t3;
-  const S t12 = (q[1] * t11 + qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
-  const S t13 = S(p.m2) * q[1] * t11 + qd[1] * t5 + t12 - qd[0] * t4;
-  const S t14 = S(1.0) / S(p.m2);
-  const S t15 = (S(p.m2) * qd[1] + t4) * q[1] + qd[1] * t2 - q[1] * t4;
-  const S t16 = S(2.0) * S(p.m2) * q[1] * qd[0] + t8 - S(p.m2) * t7;
+  const S t10 = qd[1] * t8 - t4 * t7;
+  const S t11 = t1 * t6 + tau[0] - q[1] * t9 - t10;
+  const S t12 = t11 * t3;
+  const S t13 = (q[1] * t12 + qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
+  const S t14 = qd[1] * t5 - qd[0] * t4;
+  const S t15 = S(1.0) / S(p.m2);
+  const S t16 = (S(p.m2) * qd[1] + t4) * q[1] + qd[1] * t2 - q[1] * t4;
+  const S t17 = t8 - S(p.m2) * t7;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 0) = -(S(p.m2) * q[1] * t0 + t0 * t1) * t3;
-  dqdd_dq(0, 1) = -t13 * t3;
-  dqdd_dq(1, 0) = S(p.m2) * t14 * t6;
-  dqdd_dq(1, 1) = qd[0] * t14 * t5;
+  dqdd_dq(0, 1) = -(S(p.m2) * q[1] * t12 + t13 + t14) * t3;
+  dqdd_dq(1, 0) = S(p.m2) * t15 * t6;
+  dqdd_dq(1, 1) = qd[0] * t15 * t5;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t15 * t3;
-  dqdd_dqd(0, 1) = -t16 * t3;
-  dqdd_dqd(1, 0) = (qd[0] * t2 + t8) * t14;
+  dqdd_dqd(0, 0) = -t16 * t3;
+  dqdd_dqd(0, 1) = -(S(2.0) * S(p.m2) * q[1] * qd[0] + t17) * t3;
+  dqdd_dqd(1, 0) = (qd[0] * t2 + t8) * t15;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t3;
-  dqdd_dtau(1, 1) = t14;
+  dqdd_dtau(1, 1) = t15;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

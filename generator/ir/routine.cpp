@@ -190,22 +190,44 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
       if (const auto it = renamed.find(s); it != renamed.end()) local.insert(*it);
     return local.empty() ? e : e.subs(local, GiNaC::subs_options::no_pattern);
   };
-  const auto rename = [&](const ex& e) { return rename_over(e, dag.symbols_of(e)); };
   int next = 0;
+  const auto assign = [&](const ex& value) {
+    const GiNaC::symbol t("t" + std::to_string(next), "t_{" + std::to_string(next) + "}");
+    ++next;
+    routine.assignments.push_back({t, value});
+    return t;
+  };
+  // The sums inlined so far. Inlined into a product, GiNaC multiplies a sum out, 0.43 (a - b)
+  // as 0.43 a - 0.43 b; where that costs more than the sum apart, the sum is a temporary after all.
+  std::unordered_map<ex, ex> inlined_sums;
+  const auto renamed_value = [&](const ex& e, const std::vector<ex>& symbols) {
+    ex value = rename_over(e, symbols);
+    std::vector<ex> sums;
+    int apart = 0;
+    for (const ex& s : symbols)
+      if (const auto it = inlined_sums.find(s); it != inlined_sums.end()) {
+        sums.push_back(s);
+        apart += count_ops(it->second).total();
+      }
+    if (!options.fewest_operations || sums.empty() || count_ops(value).total() <= apart + count_ops(e).total()) return value;
+    for (const ex& s : sums) {
+      renamed[s] = assign(inlined_sums.at(s));
+      inlined_sums.erase(s);
+    }
+    return rename_over(e, symbols);
+  };
   for (const std::size_t i : order) {
     const ex node = dag.symbol(i);
-    const ex value = rename_over(dag.definition(i), dag.operands(i));
+    const ex value = renamed_value(dag.definition(i), dag.operands(i));
     const int n_uses = uses[node];
     if (n_uses == 1 && (count_ops(value).total() <= options.inline_max_ops || is_whole_entry.count(node))) {
       renamed[node] = value;
+      if (is_a<GiNaC::add>(value)) inlined_sums.emplace(node, value);
       continue;
     }
-    const GiNaC::symbol t("t" + std::to_string(next), "t_{" + std::to_string(next) + "}");
-    ++next;
-    renamed[node] = t;
-    routine.assignments.push_back({t, value});
+    renamed[node] = assign(value);
   }
-  for_each_computed(outputs, [&](ex& e) { e = rename(e); });
+  for_each_computed(outputs, [&](ex& e) { e = renamed_value(e, dag.symbols_of(e)); });
   // Inlining can cancel a symbol (t1 = a + b, t2 = t1 - a is b): drop what is no longer used,
   // from the last assignment back.
   std::unordered_map<ex, int> live;

@@ -63,6 +63,10 @@ struct Routine {
 struct RoutineOptions {
   /// Inline a node used once when its definition has at most this many operations.
   int inline_max_ops = 4;
+  /// Keep a sum used once a temporary where inlining it into a product would multiply it out at a
+  /// cost (0.43 (a - b) as 0.43 a - 0.43 b): fewer operations, for code; false for a printout,
+  /// where fewer intermediates read better.
+  bool fewest_operations = true;
 };
 
 /// The routine computing `outputs` (expressions over the DAG's nodes and leaves).

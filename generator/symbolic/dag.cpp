@@ -11,6 +11,7 @@
 #include "error.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/trig.hpp"
+#include "symbolic/writer.hpp"
 
 namespace eomgen::symbolic {
 
@@ -127,8 +128,86 @@ Dag::Dependencies Dag::dependencies(const ex& e) const {
   return d;
 }
 
+ex Dag::common_coefficients(const ex& e) {
+  if (!is_a<GiNaC::add>(e)) return e;
+  // The terms by the magnitude of their numeric coefficient (not 1), in the numbers' order.
+  const auto less = [](const GiNaC::numeric& a, const GiNaC::numeric& b) { return a < b; };
+  std::map<GiNaC::numeric, std::vector<std::size_t>, decltype(less)> by_coefficient(less);
+  std::vector<std::pair<GiNaC::numeric, ex>> split;
+  for (std::size_t k = 0; k < e.nops(); ++k) {
+    split.push_back(split_coefficient(e.op(k)));
+    const GiNaC::numeric& c = split.back().first;
+    if (c.is_real() && GiNaC::abs(c) != 1 && !split.back().second.is_equal(1)) by_coefficient[GiNaC::abs(c)].push_back(k);
+  }
+  GiNaC::exvector terms;
+  std::vector<bool> grouped(e.nops(), false);
+  for (const auto& [magnitude, indices] : by_coefficient) {
+    if (indices.size() < 2) continue;
+    GiNaC::exvector inner;
+    for (const std::size_t k : indices) {
+      inner.push_back(split[k].first.is_negative() ? -split[k].second : split[k].second);
+      grouped[k] = true;
+    }
+    terms.push_back(magnitude * node(GiNaC::add(inner)));
+  }
+  if (terms.empty()) return e;
+  for (std::size_t k = 0; k < e.nops(); ++k)
+    if (!grouped[k]) terms.push_back(e.op(k));
+  return GiNaC::add(terms);
+}
+
+ex Dag::shared_factors(const ex& e) {
+  // The sums to make nodes of: the factors of e's terms that are sums, and the bases of their
+  // powers, each in the one of its two signs whose canonical text is smaller (GiNaC puts a
+  // product's sign into one of its sums by hash order, (a - b) c or -(b - a) c, which can differ
+  // from run to run). Made in the order of that text, not in GiNaC's operand order, so that the
+  // nodes are the same and numbered the same on every run.
+  std::map<std::string, ex> sums;                              // by that text: the sum in that sign
+  std::unordered_map<ex, std::pair<std::string, bool>> found;  // each factor's text, and whether negated
+  const auto collect = [&](const ex& f) {
+    const ex base = is_a<GiNaC::power>(f) ? f.op(0) : f;
+    if (!is_a<GiNaC::add>(base) || found.count(base)) return;
+    std::string text = canonical_text(base), negated_text = canonical_text(-base);
+    const bool negated = negated_text < text;
+    std::string& key = negated ? negated_text : text;
+    sums.emplace(key, negated ? -base : base);
+    found.emplace(base, std::make_pair(std::move(key), negated));
+  };
+  const auto collect_term = [&](const ex& t) {
+    if (is_a<GiNaC::mul>(t))
+      for (std::size_t k = 0; k < t.nops(); ++k) collect(t.op(k));
+    else if (is_a<GiNaC::power>(t))
+      collect(t);
+  };
+  if (is_a<GiNaC::add>(e))
+    for (std::size_t k = 0; k < e.nops(); ++k) collect_term(e.op(k));
+  else
+    collect_term(e);
+  if (sums.empty()) return e;
+  std::map<std::string, ex> made;
+  for (const auto& [text, sum] : sums) made.emplace(text, node(sum));
+  const auto replaced = [&](const ex& f) -> ex {
+    const bool power = is_a<GiNaC::power>(f);
+    const auto it = found.find(power ? f.op(0) : f);
+    if (it == found.end()) return f;
+    const ex& n = made.at(it->second.first);
+    const ex base = it->second.second ? -n : n;
+    return power ? GiNaC::pow(base, f.op(1)) : base;
+  };
+  const auto term = [&](const ex& t) -> ex {
+    if (!is_a<GiNaC::mul>(t)) return replaced(t);
+    GiNaC::exvector factors;
+    for (std::size_t k = 0; k < t.nops(); ++k) factors.push_back(replaced(t.op(k)));
+    return GiNaC::mul(factors);
+  };
+  if (!is_a<GiNaC::add>(e)) return term(e);
+  GiNaC::exvector terms;
+  for (std::size_t k = 0; k < e.nops(); ++k) terms.push_back(term(e.op(k)));
+  return GiNaC::add(terms);
+}
+
 ex Dag::node(const ex& definition) {
-  const ex d = drop_float_noise(definition);
+  const ex d = shared_factors(common_coefficients(drop_float_noise(definition)));
   if (is_atom(d)) return d;
   // Keyed by a text independent of GiNaC's hash order, so the DAG is the same on every run.
   std::string key = canonical_text(d);

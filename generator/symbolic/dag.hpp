@@ -115,6 +115,12 @@ class Dag {
   };
   const Leaf* leaf(const GiNaC::ex& e) const;
 
+  /// A sum with two or more terms of one coefficient's magnitude c (not 1) as c times their
+  /// sum, a node: 0.43 a - 0.43 b + d is 0.43 t + d, t = a - b, one multiplication for several.
+  GiNaC::ex common_coefficients(const GiNaC::ex& e);
+  /// e with every sum that is a factor of a product (or the base of a power) made a node of its
+  /// own, so that the same sum inside two definitions is computed once.
+  GiNaC::ex shared_factors(const GiNaC::ex& e);
   GiNaC::ex diff_symbol(const GiNaC::ex& s, const GiNaC::symbol& x, int variable);
   GiNaC::ex time_derivative_symbol(const GiNaC::ex& s);
   int variable(const GiNaC::symbol& x) const;
