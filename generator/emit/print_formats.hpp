@@ -50,6 +50,12 @@ struct BaseParameterList {
   std::vector<std::string> names;
   std::vector<std::vector<SignedTerm>> terms;  // beta_k's, in the format's style
   std::vector<std::string> unidentifiable;
+  /// The unidentifiable ones as the text formats list them: "m1, fv1", or "none".
+  std::string unidentifiable_text() const {
+    std::string out;
+    for (std::size_t k = 0; k < unidentifiable.size(); ++k) out += (k ? ", " : "") + unidentifiable[k];
+    return out.empty() ? "none" : out;
+  }
 };
 
 // The closed form.

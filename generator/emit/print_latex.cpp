@@ -15,12 +15,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string unidentifiable_text(const BaseParameterList& list) {
-  std::string out;
-  for (std::size_t k = 0; k < list.unidentifiable.size(); ++k) out += (k ? ", " : "") + list.unidentifiable[k];
-  return out.empty() ? "none" : out;
-}
-
 /// tau_r in LaTeX, a line per group after the first: a &= M qdd \\ &\quad + c \\ ...; with
 /// `break_long`, a group too wide for a line goes on as many lines as it needs, its wide
 /// terms broken inside their parentheses (latex_breaking.hpp).
@@ -230,7 +224,7 @@ std::string latex_base_parameters(const BaseParameterList& list) {
     }
     out << line << (k + 1 < B ? " \\\\\n" : "\n");
   }
-  out << "\\end{align*}}\n% unidentifiable: " << unidentifiable_text(list) << "\n";
+  out << "\\end{align*}}\n% unidentifiable: " << list.unidentifiable_text() << "\n";
   return out.str();
 }
 
@@ -240,7 +234,7 @@ std::string markdown_base_parameters(const BaseParameterList& list) {
   for (std::size_t k = 0; k < list.names.size(); ++k)
     out << fmt::format("| β{} | `{}` | {} |\n", unicode_name("", std::to_string(k + 1), 0), list.names[k],
                        ExpressionPrinter::join(list.terms[k]));
-  out << "\nUnidentifiable: " << unidentifiable_text(list) << "\n";
+  out << "\nUnidentifiable: " << list.unidentifiable_text() << "\n";
   return out.str();
 }
 

@@ -10,16 +10,6 @@ namespace eomgen::emit::printing {
 
 using GiNaC::ex;
 
-namespace {
-
-std::string unidentifiable_text(const BaseParameterList& list) {
-  std::string out;
-  for (std::size_t k = 0; k < list.unidentifiable.size(); ++k) out += (k ? ", " : "") + list.unidentifiable[k];
-  return out.empty() ? "none" : out;
-}
-
-}  // namespace
-
 std::string text_equations(const model::Model& model, const symbolic::Equations& eq, const GroupedEquations& ge,
                            const PrintOptions& options) {
   const Style style = options.ascii ? Style::ascii : Style::unicode;
@@ -115,7 +105,7 @@ std::string text_base_parameters(const BaseParameterList& list, bool ascii) {
     const std::string index = ascii ? std::to_string(k + 1) : unicode_name("", std::to_string(k + 1), 0);
     out << fmt::format("{}{} {} = {}\n", beta, index, list.names[k], ExpressionPrinter::join(list.terms[k]));
   }
-  out << "unidentifiable: " << unidentifiable_text(list) << "\n";
+  out << "unidentifiable: " << list.unidentifiable_text() << "\n";
   return out.str();
 }
 
