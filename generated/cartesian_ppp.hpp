@@ -270,9 +270,9 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
-  const S t0 = -S(p.m1) - S(p.m2) - S(p.m3);
+  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = -S(p.g) * t0 - qdd[0] * t0;
+  tau(0) = S(p.g) * t0 + qdd[0] * t0;
   tau(1) = (S(p.m2) + S(p.m3)) * qdd[1];
   tau(2) = S(p.m3) * qdd[2];
   return tau;
@@ -289,9 +289,9 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   [[maybe_unused]] const Vector<S> tau = tau_arg;
-  const S t0 = -S(p.m1) - S(p.m2) - S(p.m3);
+  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(S(p.g) * t0 + tau[0]) / t0;
+  qdd(0) = -(S(p.g) * t0 - tau[0]) / t0;
   qdd(1) = tau[1] / (S(p.m2) + S(p.m3));
   qdd(2) = tau[2] / S(p.m3);
   return qdd;
@@ -349,13 +349,13 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
                 "dynamics_terms: qd is a vector of nv entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
-  const S t0 = -S(p.m1) - S(p.m2) - S(p.m3);
+  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = -t0;
+  M(0, 0) = t0;
   M(1, 1) = S(p.m2) + S(p.m3);
   M(2, 2) = S(p.m3);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = -S(p.g) * t0;
+  h(0) = S(p.g) * t0;
   return {M, h};
 }
 

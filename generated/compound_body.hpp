@@ -19,19 +19,19 @@
 //   0 2, fixed in compound (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  9 add, 31 mul, 2 div
+//   mass_matrix                  9 add, 25 mul, 2 div
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
-//   inverse_dynamics             9 add, 32 mul, 2 div
-//   forward_dynamics             9 add, 31 mul, 3 div
-//   kinetic_energy               9 add, 35 mul, 2 div
+//   inverse_dynamics             9 add, 26 mul, 2 div
+//   forward_dynamics             9 add, 25 mul, 3 div
+//   kinetic_energy               9 add, 29 mul, 2 div
 //   potential_energy             0 add, 0 mul
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            0 add, 0 mul
-//   dynamics_terms               9 add, 31 mul, 2 div
+//   dynamics_terms               9 add, 25 mul, 2 div
 //   inverse_dynamics_derivatives 0 add, 0 mul
-//   forward_dynamics_derivatives 9 add, 31 mul, 3 div
+//   forward_dynamics_derivatives 9 add, 25 mul, 3 div
 //   tip_wrench_torque            0 add, 0 mul
 //   tip_pose                     0 add, 0 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
@@ -102,7 +102,7 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
-/// 9 add, 31 mul, 2 div.
+/// 9 add, 25 mul, 2 div.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -122,17 +122,17 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 9 add, 32 mul, 2 div.
+/// 9 add, 26 mul, 2 div.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Lagrange's equations on the DAG).
-/// 9 add, 31 mul, 3 div.
+/// 9 add, 25 mul, 3 div.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 9 add, 35 mul, 2 div.
+/// 9 add, 29 mul, 2 div.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -152,7 +152,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Lagrange's equations on the DAG).
-/// 9 add, 31 mul, 2 div.
+/// 9 add, 25 mul, 2 div.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -162,7 +162,7 @@ template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 9 add, 31 mul, 3 div.
+/// 9 add, 25 mul, 3 div.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -221,9 +221,10 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   [[maybe_unused]] const Configuration<S> q = q_arg;
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
-  const S t2 = S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism);
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0) = S(0.08333333333333333) * t2 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
+  M(0) = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   return M;
 }
 
@@ -273,10 +274,11 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
-  const S t2 = S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism);
-  const S t3 = S(0.08333333333333333) * t2 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
+  const S t4 = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = qdd[0] * t3;
+  tau(0) = qdd[0] * t4;
   return tau;
 }
 
@@ -293,10 +295,11 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
-  const S t2 = S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism);
-  const S t3 = S(0.08333333333333333) * t2 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
+  const S t4 = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = tau[0] / t3;
+  qdd(0) = tau[0] / t4;
   return qdd;
 }
 
@@ -310,8 +313,9 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   const S t0 = S(p.m_cyl) + S(p.m_prism);
   const S t1 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * qd[0] / t0;
-  const S t2 = S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism);
-  return S(S(0.041666666666666664) * qd[0] * qd[0] * t2 / t0 + S(0.5) * t0 * t1 * t1);
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
+  return S(S(0.041666666666666664) * qd[0] * qd[0] * t3 / t0 + S(0.5) * t0 * t1 * t1);
 }
 
 template <class Q, class P, class S>
@@ -353,9 +357,10 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
-  const S t2 = S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism);
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
   Vector<S> M = Vector<S>::Zero();
-  M(0) = S(0.08333333333333333) * t2 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
+  M(0) = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   Vector<S> h = Vector<S>::Zero();
   return {M, h};
 }
@@ -389,12 +394,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
-  const S t2 = S(12.0) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) * S(p.r) + S(18.0) * S(p.m_cyl) * S(p.m_prism) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) * S(p.m_cyl) * S(p.m_prism) + S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_cyl) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism);
-  const S t3 = S(0.08333333333333333) * t2 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
+  const S t4 = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   Vector<S> dqdd_dq = Vector<S>::Zero();
   Vector<S> dqdd_dqd = Vector<S>::Zero();
   Vector<S> dqdd_dtau = Vector<S>::Zero();
-  dqdd_dtau(0) = S(1.0) / t3;
+  dqdd_dtau(0) = S(1.0) / t4;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -23,22 +23,22 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  12 add, 34 mul, 2 sin/cos pairs
 //   coriolis_vector              37 add, 76 mul, 2 sin/cos pairs
-//   coriolis_matrix              48 add, 125 mul, 2 sin/cos pairs
-//   gravity_vector               4 add, 17 mul, 2 sin/cos pairs
+//   coriolis_matrix              45 add, 112 mul, 2 sin/cos pairs
+//   gravity_vector               4 add, 16 mul, 2 sin/cos pairs
 //   inverse_dynamics             50 add, 95 mul, 2 sin/cos pairs
 //   forward_dynamics             60 add, 117 mul, 3 div, 2 sin/cos pairs
-//   kinetic_energy               13 add, 49 mul, 2 sin/cos pairs
+//   kinetic_energy               13 add, 47 mul, 2 sin/cos pairs
 //   potential_energy             6 add, 17 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            42 add, 85 mul, 2 sin/cos pairs
 //   dynamics_terms               54 add, 111 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 180 add, 292 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 233 add, 381 mul, 3 div, 2 sin/cos pairs
-//   tip_wrench_torque            8 add, 13 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 177 add, 280 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 230 add, 369 mul, 3 div, 2 sin/cos pairs
+//   tip_wrench_torque            8 add, 12 mul, 2 sin/cos pairs
 //   tip_pose                     10 add, 22 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 8 mul, 2 sin/cos pairs
 //   space_jacobian               31 add, 57 mul, 3 sin/cos pairs
-//   body_jacobian_dot_times_qd   6 add, 21 mul, 2 sin/cos pairs
+//   body_jacobian_dot_times_qd   5 add, 19 mul, 2 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -114,12 +114,12 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 48 add, 125 mul, 2 sin/cos pairs.
+/// 45 add, 112 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 4 add, 17 mul, 2 sin/cos pairs.
+/// 4 add, 16 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -134,7 +134,7 @@ template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 13 add, 49 mul, 2 sin/cos pairs.
+/// 13 add, 47 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -159,17 +159,17 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 180 add, 292 mul, 2 sin/cos pairs.
+/// 177 add, 280 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 233 add, 381 mul, 3 div, 2 sin/cos pairs.
+/// 230 add, 369 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 8 add, 13 mul, 2 sin/cos pairs.
+/// 8 add, 12 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
@@ -189,7 +189,7 @@ template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 6 add, 21 mul, 2 sin/cos pairs.
+/// 5 add, 19 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -316,52 +316,52 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t2 = -s3 * t1;
   const S t3 = -S(0.5) * S(p.L3) * S(p.m3);
   const S t4 = S(p.L2) * s3 * t3 + c3 * t1;
-  const S t5 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
-  const S t6 = c3 * t0;
-  const S t7 = S(p.L2) * S(p.L2) * S(p.m3) + c3 * t6 + t5 - S(2.0) * S(p.L2) * c3 * t3;
-  const S t8 = -c3 * qd[2] * t0;
-  const S t9 = S(p.L2) * c3 * qd[2] * t3 + c3 * t8 - qd[2] * s3 * t1;
-  const S t10 = c2 * qd[1] * t2 + c2 * t9 - (c3 * qd[2] * t1 + s3 * t8) * s2 - qd[1] * s2 * t4;
-  const S t11 = qd[2] * s3 * t3;
-  const S t12 = S(2.0) * S(p.L2) * t11 - c3 * qd[2] * s3 * t0 - qd[2] * s3 * t6;
-  const S t13 = c2 * qd[1] * t4 + c2 * t12 + s2 * t9 - qd[1] * s2 * t7;
-  const S t14 = (c2 * t4 + s2 * t2) * c2 * qd[1] + c2 * t13 + s2 * t10 - (c2 * t7 + s2 * t4) * qd[1] * s2;
-  const S t15 = c2 * qd[0];
-  const S t16 = S(p.L2) * t15;
-  const S t17 = qd[0] * s2;
-  const S t18 = c3 * t15 - s3 * t17;
-  const S t19 = t0 * t18 - t16 * t3;
-  const S t20 = S(p.m3) * t16 - t18 * t3;
-  const S t21 = S(p.L2) * t20 + c3 * t19 + t15 * t5;
-  const S t22 = c3 * t17 + s3 * t15;
-  const S t23 = -S(p.L2) * t17;
+  const S t5 = c3 * t0;
+  const S t6 = qd[2] * s3 * t3;
+  const S t7 = S(2.0) * S(p.L2) * t6 - c3 * qd[2] * s3 * t0 - qd[2] * s3 * t5;
+  const S t8 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t9 = S(p.L2) * S(p.L2) * S(p.m3) + c3 * t5 + t8 - S(2.0) * S(p.L2) * c3 * t3;
+  const S t10 = -c3 * qd[2] * t0;
+  const S t11 = S(p.L2) * c3 * qd[2] * t3 + c3 * t10 - qd[2] * s3 * t1;
+  const S t12 = (qd[1] * t4 + t7) * c2 - (qd[1] * t9 - t11) * s2;
+  const S t13 = (c2 * t4 + s2 * t2) * qd[1] + t12;
+  const S t14 = -c3 * qd[2] * t1 - qd[1] * t4 - s3 * t10;
+  const S t15 = (qd[1] * t2 + t11) * c2 + s2 * t14;
+  const S t16 = t15 - (c2 * t9 + s2 * t4) * qd[1];
+  const S t17 = c2 * qd[0];
+  const S t18 = S(p.L2) * t17;
+  const S t19 = qd[0] * s2;
+  const S t20 = c3 * t17 - s3 * t19;
+  const S t21 = t0 * t20 - t18 * t3;
+  const S t22 = c3 * t19 + s3 * t17;
+  const S t23 = -S(p.L2) * t19;
   const S t24 = -t0 * t22 - t23 * t3;
   const S t25 = S(p.m3) * t23 + t22 * t3;
-  const S t26 = S(p.L2) * t25 + c3 * t24 - t17 * t5;
-  const S t27 = c2 * t26 - c2 * s3 * t19 - s2 * s3 * t24 - s2 * t21;
-  const S t28 = -t0 * t22;
-  const S t29 = S(p.L2) * t22 * t3 + c3 * t28 - s3 * t19;
-  const S t30 = c2 * t29 - (c3 * t19 + s3 * t28) * s2;
-  const S t31 = -S(p.g) * s2;
-  const S t32 = -S(p.g) * c2;
-  const S t33 = S(p.L2) * qd[1] - t32;
-  const S t34 = c3 * t33 + s3 * t31;
-  const S t35 = S(p.m3) * t34 - (qd[1] + qd[2]) * t3;
-  const S t36 = S(p.m3) * s3 * t34 - s3 * t35;
-  const S t37 = (c3 * t31 - s3 * t33) * t3 - S(p.L2) * t36;
-  const S t38 = (c3 * t31 + s3 * t32) * t3 - t37;
-  const S t39 = -S(p.L2) * t11;
-  const S t40 = t38 - t39;
-  const S t41 = -t38 - t39;
+  const S t26 = S(p.L2) * t25 + c3 * t24 - t19 * t8;
+  const S t27 = S(p.m3) * t18 - t20 * t3;
+  const S t28 = S(p.L2) * t27 + c3 * t21 + t17 * t8;
+  const S t29 = -(s3 * t21 - t26) * c2 - (s3 * t24 + t28) * s2;
+  const S t30 = -t0 * t22;
+  const S t31 = S(p.L2) * t22 * t3 + c3 * t30 - s3 * t21;
+  const S t32 = c2 * t31 - (c3 * t21 + s3 * t30) * s2;
+  const S t33 = -S(p.g) * s2;
+  const S t34 = -S(p.g) * c2;
+  const S t35 = S(p.L2) * qd[1] - t34;
+  const S t37 = (c3 * t33 - s3 * t35) * t3 - (qd[1] + qd[2]) * S(p.L2) * s3 * t3;
+  const S t38 = (c3 * t33 + s3 * t34) * t3 - t37;
+  const S t39 = -S(p.L2) * t6;
+  const S t40 = c2 * t13 + s2 * t16;
+  const S t41 = t38 - t39;
+  const S t42 = -t38 - t39;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t14;
-  C(0, 1) = S(0.5) * t27;
-  C(0, 2) = S(0.5) * t30;
-  C(1, 0) = -S(0.5) * t27;
-  C(1, 1) = S(p.L2) * t11;
-  C(1, 2) = S(0.5) * t40;
-  C(2, 0) = -S(0.5) * t30;
-  C(2, 1) = S(0.5) * t41;
+  C(0, 0) = S(0.5) * t40;
+  C(0, 1) = S(0.5) * t29;
+  C(0, 2) = S(0.5) * t32;
+  C(1, 0) = -S(0.5) * t29;
+  C(1, 1) = S(p.L2) * t6;
+  C(1, 2) = S(0.5) * t41;
+  C(2, 0) = -S(0.5) * t32;
+  C(2, 1) = S(0.5) * t42;
   return C;
 }
 
@@ -377,9 +377,9 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t1 = c3 * t0 - S(0.5) * S(p.L2) * S(p.m2) - S(p.L2) * S(p.m3);
+  const S t1 = -S(0.5) * S(p.m2) - S(p.m3);
   Vector<S> g = Vector<S>::Zero();
-  g(1) = S(p.g) * s2 * s3 * t0 - S(p.g) * c2 * t1;
+  g(1) = S(p.g) * s2 * s3 * t0 - (S(p.L2) * t1 + c3 * t0) * S(p.g) * c2;
   g(2) = S(p.g) * s2 * s3 * t0 - S(p.g) * c2 * c3 * t0;
   return g;
 }
@@ -534,18 +534,20 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = S(0.25) * S(p.m1) * S(p.r1) * S(p.r1) * qd[0] * qd[0];
   const S t1 = c2 * qd[0];
-  const S t2 = S(p.L2) * S(p.L2) * S(p.m2) * qd[1] * qd[1] + S(p.L2) * S(p.L2) * S(p.m2) * t1 * t1;
+  const S t2 = S(p.L2) * S(p.L2) * qd[1] * qd[1] + S(p.L2) * S(p.L2) * t1 * t1;
   const S t3 = S(0.5) * S(p.L2) * t1;
   const S t4 = S(0.5) * S(p.L2) * qd[1];
-  const S t5 = S(0.041666666666666664) * t2 + S(0.5) * (t3 * t3 + t4 * t4) * S(p.m2);
-  const S t6 = -qd[1] - qd[2];
-  const S t7 = c3 * t1 - qd[0] * s2 * s3;
-  const S t8 = S(p.L3) * S(p.L3) * S(p.m3) * t6 * t6 + S(p.L3) * S(p.L3) * S(p.m3) * t7 * t7;
-  const S t9 = S(p.L2) * qd[1] * s3;
-  const S t10 = S(0.5) * S(p.L3) * t7 + S(p.L2) * t1;
-  const S t11 = S(p.L2) * c3 * qd[1] - S(0.5) * S(p.L3) * t6;
-  const S t12 = t10 * t10 + t11 * t11 + t9 * t9;
-  return S(S(0.041666666666666664) * t8 + S(0.5) * S(p.m3) * t12 + t0 + t5);
+  const S t5 = t3 * t3 + t4 * t4;
+  const S t6 = S(0.041666666666666664) * S(p.m2) * t2 + S(0.5) * S(p.m2) * t5;
+  const S t7 = -qd[1] - qd[2];
+  const S t8 = c3 * t1 - qd[0] * s2 * s3;
+  const S t9 = S(p.L3) * S(p.L3) * t7 * t7 + S(p.L3) * S(p.L3) * t8 * t8;
+  const S t10 = S(p.L2) * qd[1] * s3;
+  const S t11 = S(0.5) * S(p.L3) * t8 + S(p.L2) * t1;
+  const S t12 = S(p.L2) * c3 * qd[1] - S(0.5) * S(p.L3) * t7;
+  const S t13 = t10 * t10 + t11 * t11 + t12 * t12;
+  const S t14 = S(0.041666666666666664) * S(p.m3) * t9 + S(0.5) * S(p.m3) * t13;
+  return S(t0 + t14 + t6);
 }
 
 template <class Q, class P, class S>
@@ -743,96 +745,97 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t22 = c3 * t19 - qd[2] * t17 - s3 * t21;
   const S t23 = t10 * t22 + t11 * t17 + t13 * t16 - t18 * t4 - t20 * t9;
   const S t24 = c3 * t15 - qd[1] * t3 - s3 * t23 - t0 * t2;
-  const S t25 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t22 * t9;
-  const S t26 = S(p.L2) * t25 + c3 * t23 + s3 * t15 + t1 * t19 + t2 * t7;
-  const S t27 = -t1 * t7;
-  const S t28 = -S(p.L2) * t7;
-  const S t29 = -t10 * t17 - t28 * t9;
-  const S t30 = S(p.m3) * t28 + t17 * t9;
-  const S t31 = t11 * t17 + t14 * t28 + t29 * t6 - t30 * t5;
-  const S t32 = c3 * t21 + qd[2] * t8 + s3 * t19;
-  const S t33 = -S(p.L2) * t21;
-  const S t34 = t11 * t8 + t16 * t30 - t10 * t32 - t18 * t28 - t33 * t9;
-  const S t35 = c3 * t31 + t2 * t7 - qd[1] * t27 - s3 * t34;
-  const S t36 = S(p.m3) * t33 + t32 * t9 - t14 * t8 - t17 * t18;
-  const S t37 = S(p.L2) * t36 + c3 * t34 + s3 * t31 + t0 * t2 - t1 * t21;
+  const S t25 = -S(p.L2) * t7;
+  const S t26 = -t10 * t17 - t25 * t9;
+  const S t27 = S(p.m3) * t25 + t17 * t9;
+  const S t28 = t11 * t17 + t14 * t25 + t26 * t6 - t27 * t5;
+  const S t29 = c3 * t21 + qd[2] * t8 + s3 * t19;
+  const S t30 = -S(p.L2) * t21;
+  const S t31 = t11 * t8 + t16 * t27 - t10 * t29 - t18 * t25 - t30 * t9;
+  const S t32 = S(p.m3) * t30 + t29 * t9 - t14 * t8 - t17 * t18;
+  const S t33 = S(p.L2) * t32 + c3 * t31 + s3 * t28 + t0 * t2 - t1 * t21;
+  const S t34 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t22 * t9;
+  const S t35 = S(p.L2) * t34 + c3 * t23 + s3 * t15 + t1 * t19 + t2 * t7;
+  const S t36 = -t1 * t7;
+  const S t37 = c3 * t28 + t2 * t7 - qd[1] * t36 - s3 * t31;
   const S t38 = -t10 * t17;
   const S t39 = t17 * t9;
   const S t40 = -t16 * t9;
   const S t41 = t11 * t17 + t13 * t16 + t38 * t6 - t18 * t4 - t39 * t5 - t40 * t8;
-  const S t42 = S(p.m3) * t5;
-  const S t43 = t11 * t8 + t13 * t5 + t16 * t39 + t17 * t40 - t10 * t32 - t4 * t42;
-  const S t44 = c3 * t41 - c3 * t23 - s3 * t15 - s3 * t43;
-  const S t45 = t32 * t9 + t42 * t8 - t14 * t8;
-  const S t46 = S(p.L2) * t45 + c3 * t15 + c3 * t43 + s3 * t41 - s3 * t23;
-  const S t47 = -S(p.g) * s2;
-  const S t48 = -S(0.5) * S(p.L2) * S(p.m2) * t47 - t0 * t3 - t27 * t7;
-  const S t49 = -S(p.g) * c2;
-  const S t50 = c3 * t47 + s3 * t49;
-  const S t51 = t50 * t9 - t12 * t8 - t17 * t29;
-  const S t52 = t13 * t17 - (c3 * t49 - s3 * t47) * S(p.m3) - t30 * t8;
-  const S t53 = S(p.m3) * t50 + t13 * t8 + t17 * t30;
-  const S t54 = t48 + t51 - (c3 * t53 + s3 * t52) * S(p.L2);
-  const S t55 = S(p.L2) * qdd[1] - t49;
-  const S t56 = qd[2] * t5 + s3 * t55 - c3 * t47;
-  const S t57 = t42 * t5 - t12 * t8 - t14 * t5 - t17 * t38 - t56 * t9;
-  const S t58 = S(p.m3) * t56 + t14 * t6 - t13 * t8;
-  const S t59 = c3 * t55 + s3 * t47 - qd[2] * t16;
-  const S t60 = S(p.m3) * t59 + t13 * t17 - (qdd[1] + qdd[2]) * t9 - t18 * t6;
-  const S t61 = S(p.m3) * t59 + t13 * t17 - t18 * t6 - t39 * t8;
-  const S t62 = t13 * t8 + t17 * t39 - S(p.m3) * t56 - t42 * t6;
-  const S t63 = c3 * t58 + c3 * t62 + s3 * t61 - s3 * t60;
-  const S t64 = c2 * t1;
-  const S t65 = S(p.L2) * c2;
+  const S t42 = t41 - t23;
+  const S t43 = S(p.m3) * t5;
+  const S t44 = t11 * t8 + t13 * t5 + t16 * t39 + t17 * t40 - t10 * t29 - t4 * t43;
+  const S t45 = -t15 - t44;
+  const S t46 = t43 - t14;
+  const S t47 = (t29 * t9 + t46 * t8) * S(p.L2) + s3 * t42 - c3 * t45;
+  const S t48 = -S(p.g) * s2;
+  const S t49 = -S(0.5) * S(p.L2) * S(p.m2) * t48 - t0 * t3 - t36 * t7;
+  const S t50 = -S(p.g) * c2;
+  const S t51 = c3 * t48 + s3 * t50;
+  const S t52 = t51 * t9 - t12 * t8 - t17 * t26;
+  const S t53 = t13 * t17 - (c3 * t50 - s3 * t48) * S(p.m3) - t27 * t8;
+  const S t54 = S(p.m3) * t51 + t13 * t8 + t17 * t27;
+  const S t55 = t49 + t52 - (c3 * t54 + s3 * t53) * S(p.L2);
+  const S t56 = S(p.L2) * qdd[1] - t50;
+  const S t57 = qd[2] * t5 + s3 * t56 - c3 * t48;
+  const S t58 = t46 * t5 - t12 * t8 - t17 * t38 - t57 * t9;
+  const S t59 = S(p.m3) * t57 + t14 * t6 - t13 * t8;
+  const S t60 = t13 * t8 + t17 * t39 - S(p.m3) * t57 - t43 * t6;
+  const S t61 = c3 * t56 + s3 * t48 - qd[2] * t16;
+  const S t62 = S(p.m3) * t61 + t13 * t17 - (qdd[1] + qdd[2]) * t9 - t18 * t6;
+  const S t63 = S(p.m3) * t61 + t13 * t17 - t18 * t6 - t39 * t8;
+  const S t64 = (t59 + t60) * c3 - (t62 - t63) * s3;
+  const S t65 = c2 * t1;
   const S t66 = c2 * c3 - s2 * s3;
-  const S t67 = t10 * t66 - t65 * t9;
-  const S t68 = S(p.m3) * t65 - t66 * t9;
-  const S t69 = t14 * t65 + t6 * t67 - t11 * t66 - t5 * t68;
-  const S t70 = -qd[1] * s2;
-  const S t71 = S(p.L2) * t70;
-  const S t72 = c2 * s3 + c3 * s2;
-  const S t73 = c3 * t70 - c2 * qd[1] * s3 - qd[2] * t72;
-  const S t74 = t10 * t73 + t11 * t72 + t16 * t68 - t18 * t65 - t71 * t9;
-  const S t75 = c3 * t69 - c2 * t2 - qd[1] * t64 - s3 * t74;
-  const S t76 = S(p.m3) * t71 + t18 * t66 - t14 * t72 - t73 * t9;
-  const S t77 = S(p.L2) * t76 + c3 * t74 + s2 * t2 + s3 * t69 + t1 * t70;
-  const S t78 = S(p.L2) * c3;
-  const S t79 = t78 * t9 - t10;
-  const S t80 = S(p.m3) * t78 - t9;
-  const S t81 = t4 * t80 - t12 - t13 * t78 - t79 * t8;
-  const S t82 = S(p.L2) * s3;
-  const S t83 = S(p.m3) * t82;
-  const S t84 = t13 * t82 + t17 * t79 - t10 * t17 - t28 * t9 - t4 * t83;
-  const S t85 = c3 * t81 + t0 * t1 - s3 * t84 - t3;
-  const S t86 = S(p.m3) * t28 + t17 * t9 + t8 * t83 - t17 * t80;
-  const S t87 = S(p.L2) * t86 + c3 * t84 + s3 * t81 - S(2.0) * t1 * t7;
-  const S t88 = t10 * t8 - t12 - t4 * t9;
-  const S t89 = -S(2.0) * t10 * t17;
-  const S t90 = S(2.0) * S(p.L2) * t17 * t9 + c3 * t89 + s3 * t88;
-  const S t91 = -t12 * t72 - t17 * t67;
-  const S t92 = (t13 * t72 + t17 * t68) * c3 - (t13 * t66 + t68 * t8) * s3;
-  const S t93 = t91 - S(p.L2) * t92 - s2 * t3 - t64 * t7;
-  const S t94 = -qd[2] * t82;
-  const S t95 = t18 * t78 + t5 * t83 + t9 * t94 - t14 * t82 - t16 * t80;
-  const S t96 = S(p.m3) * qd[2] * t78 + t6 * t80 - t14;
-  const S t97 = (S(p.m3) * t94 + t18 - t6 * t83) * c3 + s3 * t96;
-  const S t98 = (S(p.m3) * t5 - t14 - t6 * t9) * s3 - (S(p.m3) * t16 - t18) * c3;
+  const S t67 = S(p.L2) * c2;
+  const S t68 = t10 * t66 - t67 * t9;
+  const S t69 = S(p.m3) * t67 - t66 * t9;
+  const S t70 = t14 * t67 + t6 * t68 - t11 * t66 - t5 * t69;
+  const S t71 = -qd[1] * s2;
+  const S t72 = S(p.L2) * t71;
+  const S t73 = c2 * s3 + c3 * s2;
+  const S t74 = c3 * t71 - c2 * qd[1] * s3 - qd[2] * t73;
+  const S t75 = t10 * t74 + t11 * t73 + t16 * t69 - t18 * t67 - t72 * t9;
+  const S t76 = c3 * t70 - c2 * t2 - qd[1] * t65 - s3 * t75;
+  const S t77 = S(p.m3) * t72 + t18 * t66 - t14 * t73 - t74 * t9;
+  const S t78 = S(p.L2) * t77 + c3 * t75 + s2 * t2 + s3 * t70 + t1 * t71;
+  const S t79 = S(p.L2) * c3;
+  const S t80 = t79 * t9 - t10;
+  const S t81 = S(p.m3) * t79 - t9;
+  const S t82 = t4 * t81 - t12 - t13 * t79 - t8 * t80;
+  const S t83 = S(p.L2) * s3;
+  const S t84 = S(p.m3) * t83;
+  const S t85 = t13 * t83 - (t10 - t80) * t17 - t25 * t9 - t4 * t84;
+  const S t86 = c3 * t82 + t0 * t1 - s3 * t85 - t3;
+  const S t87 = S(p.m3) * t25 + t8 * t84 - (t81 - t9) * t17;
+  const S t88 = S(p.L2) * t87 + c3 * t85 + s3 * t82 - S(2.0) * t1 * t7;
+  const S t89 = t10 * t8 - t12 - t4 * t9;
+  const S t90 = -S(2.0) * t10 * t17;
+  const S t91 = S(2.0) * S(p.L2) * t17 * t9 + c3 * t90 + s3 * t89;
+  const S t92 = -t12 * t73 - t17 * t68;
+  const S t93 = (t13 * t73 + t17 * t69) * c3 - (t13 * t66 + t69 * t8) * s3;
+  const S t94 = t92 - S(p.L2) * t93 - s2 * t3 - t65 * t7;
+  const S t95 = -qd[2] * t83;
+  const S t96 = t18 * t79 + t5 * t84 + t9 * t95 - t14 * t83 - t16 * t81;
+  const S t97 = S(p.m3) * qd[2] * t79 + t6 * t81 - t14;
+  const S t98 = (S(p.m3) * t95 + t18 - t6 * t84) * c3 + s3 * t97;
+  const S t99 = (S(p.m3) * t5 - t14 - t6 * t9) * s3 - (S(p.m3) * t16 - t18) * c3;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 1) = c2 * t24 + c2 * t37 + s2 * t35 - s2 * t26;
-  dtau_dq(0, 2) = c2 * t46 + s2 * t44;
-  dtau_dq(1, 1) = -t54;
-  dtau_dq(1, 2) = S(p.L2) * t63 - t57;
-  dtau_dq(2, 1) = -t51;
-  dtau_dq(2, 2) = -t57;
+  dtau_dq(0, 1) = (t24 + t33) * c2 - (t35 - t37) * s2;
+  dtau_dq(0, 2) = (c3 * t42 + s3 * t45) * s2 + c2 * t47;
+  dtau_dq(1, 1) = -t55;
+  dtau_dq(1, 2) = S(p.L2) * t64 - t58;
+  dtau_dq(2, 1) = -t52;
+  dtau_dq(2, 2) = -t58;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = c2 * t77 + s2 * t75;
-  dtau_dqd(0, 1) = c2 * t87 + s2 * t85;
-  dtau_dqd(0, 2) = (c3 * t88 - s3 * t89) * s2 + c2 * t90;
-  dtau_dqd(1, 0) = -t93;
-  dtau_dqd(1, 1) = S(p.L2) * t97 - t95;
-  dtau_dqd(1, 2) = S(p.L2) * t98;
-  dtau_dqd(2, 0) = -t91;
-  dtau_dqd(2, 1) = -t95;
+  dtau_dqd(0, 0) = c2 * t78 + s2 * t76;
+  dtau_dqd(0, 1) = c2 * t88 + s2 * t86;
+  dtau_dqd(0, 2) = (c3 * t89 - s3 * t90) * s2 + c2 * t91;
+  dtau_dqd(1, 0) = -t94;
+  dtau_dqd(1, 1) = S(p.L2) * t98 - t96;
+  dtau_dqd(1, 2) = S(p.L2) * t99;
+  dtau_dqd(2, 0) = -t92;
+  dtau_dqd(2, 1) = -t96;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -855,12 +858,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
   const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t2 = S(p.L2) * c2;
-  const S t3 = c2 * c3 - s2 * s3;
-  const S t4 = t1 * t3 - t0 * t2;
+  const S t2 = c2 * c3 - s2 * s3;
+  const S t3 = S(p.L2) * c2;
+  const S t4 = t1 * t2 - t0 * t3;
   const S t5 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
   const S t6 = c2 * t5;
-  const S t7 = S(p.m3) * t2 - t0 * t3;
+  const S t7 = S(p.m3) * t3 - t0 * t2;
   const S t8 = S(p.L2) * t7 + c3 * t4 + t6;
   const S t9 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 - s2 * s3 * t4;
   const S t10 = S(1.0) / t9;
@@ -894,123 +897,125 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t38 = qd[1] * t11 + s2 * t35;
   const S t39 = c3 * t36 - qd[2] * t26 - s3 * t38;
   const S t40 = t1 * t39 + t20 * t26 + t22 * t25 - t0 * t37 - t15 * t27;
-  const S t41 = S(p.m3) * t37 + t19 * t27 - t0 * t39 - t23 * t26;
-  const S t42 = S(p.L2) * t41 + c3 * t40 + s3 * t24 + t12 * t18 + t36 * t5;
-  const S t43 = -t18 * t5;
-  const S t44 = -S(p.L2) * t18;
-  const S t45 = -t0 * t44 - t1 * t26;
-  const S t46 = S(p.m3) * t44 + t0 * t26;
-  const S t47 = t17 * t45 + t20 * t26 + t23 * t44 - t16 * t46;
-  const S t48 = c3 * t38 + qd[2] * t19 + s3 * t36;
-  const S t49 = -S(p.L2) * t38;
-  const S t50 = t19 * t20 + t25 * t46 - t0 * t49 - t1 * t48 - t27 * t44;
-  const S t51 = c3 * t47 + t12 * t18 - qd[1] * t43 - s3 * t50;
-  const S t52 = S(p.m3) * t49 + t0 * t48 - t19 * t23 - t26 * t27;
-  const S t53 = S(p.L2) * t52 + c3 * t50 + s3 * t47 + t11 * t12 - t38 * t5;
-  const S t54 = (c3 * t24 + t14 - s3 * t40) * c2 + c2 * t53 + s2 * t51 - s2 * t42;
+  const S t41 = -S(p.L2) * t18;
+  const S t42 = -t0 * t41 - t1 * t26;
+  const S t43 = S(p.m3) * t41 + t0 * t26;
+  const S t44 = t17 * t42 + t20 * t26 + t23 * t41 - t16 * t43;
+  const S t45 = c3 * t38 + qd[2] * t19 + s3 * t36;
+  const S t46 = -S(p.L2) * t38;
+  const S t47 = t19 * t20 + t25 * t43 - t0 * t46 - t1 * t45 - t27 * t41;
+  const S t48 = S(p.m3) * t46 + t0 * t45 - t19 * t23 - t26 * t27;
+  const S t49 = S(p.L2) * t48 + c3 * t47 + s3 * t44 + t11 * t12 - t38 * t5;
+  const S t50 = c3 * t24 + t14 + t49 - s3 * t40;
+  const S t51 = S(p.m3) * t37 + t19 * t27 - t0 * t39 - t23 * t26;
+  const S t52 = S(p.L2) * t51 + c3 * t40 + s3 * t24 + t12 * t18 + t36 * t5;
+  const S t53 = -t18 * t5;
+  const S t54 = c3 * t44 + t12 * t18 - qd[1] * t53 - s3 * t47;
   const S t55 = -t1 * t26;
   const S t56 = t0 * t26;
   const S t57 = -t0 * t25;
   const S t58 = t17 * t55 + t20 * t26 + t22 * t25 - t15 * t27 - t16 * t56 - t19 * t57;
-  const S t59 = S(p.m3) * t16;
-  const S t60 = t16 * t22 + t19 * t20 + t25 * t56 + t26 * t57 - t1 * t48 - t15 * t59;
-  const S t61 = c3 * t58 - c3 * t40 - s3 * t24 - s3 * t60;
-  const S t62 = t0 * t48 + t19 * t59 - t19 * t23;
-  const S t63 = S(p.L2) * t62 + c3 * t24 + c3 * t60 + s3 * t58 - s3 * t40;
-  const S t64 = S(p.L2) * c3;
-  const S t65 = t0 * t64 - t1;
-  const S t66 = S(p.L2) * s3;
-  const S t67 = S(p.m3) * t66;
-  const S t68 = S(p.m3) * t64 - t0;
-  const S t69 = t65 - (c3 * t68 + s3 * t67) * S(p.L2) - t5;
-  const S t70 = -S(1.0) / t69;
-  const S t71 = -(S(p.L2) * c3 * t0 - t1) * t70;
-  const S t72 = -S(p.g) * s2;
-  const S t73 = S(0.5) * S(p.L2) * S(p.m2);
-  const S t74 = -t11 * t13 - t18 * t43 - t72 * t73;
-  const S t75 = -S(p.g) * c2;
-  const S t76 = c3 * t72 + s3 * t75;
-  const S t77 = t0 * t76 - t19 * t21 - t26 * t45;
-  const S t78 = c3 * t75 - s3 * t72;
-  const S t79 = t22 * t26 - S(p.m3) * t78 - t19 * t46;
-  const S t80 = S(p.m3) * t76 + t19 * t22 + t26 * t46;
-  const S t81 = t74 + t77 - (c3 * t80 + s3 * t79) * S(p.L2);
-  const S t82 = S(1.0) / (t1 + t69 * t71 * t71);
-  const S t83 = -(t71 * t81 - t77) * t82;
-  const S t84 = -qd[2] * t25 - t78;
-  const S t85 = t0 * t84 + t16 * t27 - t21 * t26 - t23 * t25;
-  const S t86 = (qd[2] * t16 - t76) * S(p.m3) + t17 * t23 - t19 * t22;
-  const S t87 = S(p.m3) * t84 + t22 * t26 - t17 * t27;
-  const S t88 = t73 * t75 + t85 - (c3 * t87 + s3 * t86) * S(p.L2) - t13 * t18;
-  const S t89 = t88 + tau[1];
-  const S t90 = -(t71 * t89 - t85 - tau[2]) * t82;
-  const S t91 = t70 * t89 - t71 * t90;
-  const S t92 = S(p.L2) * t91 - t75;
-  const S t93 = qd[2] * t16 + s3 * t92 - c3 * t72;
-  const S t94 = t16 * t59 - t0 * t93 - t16 * t23 - t19 * t21 - t26 * t55;
-  const S t95 = S(p.m3) * t93 + t17 * t23 - t19 * t22;
-  const S t96 = c3 * t92 + s3 * t72 - qd[2] * t25;
-  const S t97 = S(p.m3) * t96 + t22 * t26 - (t90 + t91) * t0 - t17 * t27;
-  const S t98 = S(p.m3) * t96 + t22 * t26 - t17 * t27 - t19 * t56;
-  const S t99 = t19 * t22 + t26 * t56 - S(p.m3) * t93 - t17 * t59;
-  const S t100 = c3 * t95 + c3 * t99 + s3 * t98 - s3 * t97;
-  const S t101 = t94 - S(p.L2) * t100;
-  const S t102 = -(t101 * t71 - t94) * t82;
-  const S t103 = t17 * t4 + t2 * t23 - t16 * t7 - t20 * t3;
-  const S t104 = -qd[1] * s2;
-  const S t105 = S(p.L2) * t104;
-  const S t106 = c2 * s3 + c3 * s2;
-  const S t107 = c3 * t104 - c2 * qd[1] * s3 - qd[2] * t106;
-  const S t108 = t1 * t107 + t106 * t20 + t25 * t7 - t0 * t105 - t2 * t27;
-  const S t109 = c3 * t103 - c2 * t12 - qd[1] * t6 - s3 * t108;
-  const S t110 = S(p.m3) * t105 + t27 * t3 - t0 * t107 - t106 * t23;
-  const S t111 = S(p.L2) * t110 + c3 * t108 + s2 * t12 + s3 * t103 + t104 * t5;
-  const S t112 = t15 * t68 - t19 * t65 - t21 - t22 * t64;
-  const S t113 = t22 * t66 + t26 * t65 - t0 * t44 - t1 * t26 - t15 * t67;
-  const S t114 = c3 * t112 + t11 * t5 - s3 * t113 - t13;
-  const S t115 = S(p.m3) * t44 + t0 * t26 + t19 * t67 - t26 * t68;
-  const S t116 = S(p.L2) * t115 + c3 * t113 + s3 * t112 - S(2.0) * t18 * t5;
-  const S t117 = t1 * t19 - t0 * t15 - t21;
-  const S t118 = -S(2.0) * t1 * t26;
-  const S t119 = S(2.0) * S(p.L2) * t0 * t26 + c3 * t118 + s3 * t117;
-  const S t120 = (c3 * t117 - s3 * t118) * s2 + c2 * t119;
-  const S t121 = -t106 * t21 - t26 * t4;
-  const S t122 = (t106 * t22 + t26 * t7) * c3 - (t19 * t7 + t22 * t3) * s3;
-  const S t123 = t121 - S(p.L2) * t122 - s2 * t13 - t18 * t6;
-  const S t124 = (t121 - t123 * t71) * t82;
-  const S t125 = -qd[2] * t66;
-  const S t126 = t0 * t125 + t16 * t67 + t27 * t64 - t23 * t66 - t25 * t68;
-  const S t127 = S(p.m3) * qd[2] * t64 + t17 * t68 - t23;
-  const S t128 = (S(p.m3) * t125 + t27 - t17 * t67) * c3 + s3 * t127;
-  const S t129 = t126 - S(p.L2) * t128;
-  const S t130 = (t126 - t129 * t71) * t82;
-  const S t131 = (S(p.m3) * t16 - t0 * t17 - t23) * s3 - (S(p.m3) * t25 - t27) * c3;
-  const S t132 = -S(p.L2) * t131;
-  const S t133 = -t132 * t71 * t82;
-  const S t134 = -t71 * t82;
+  const S t59 = t58 - t40;
+  const S t60 = S(p.m3) * t16;
+  const S t61 = t16 * t22 + t19 * t20 + t25 * t56 + t26 * t57 - t1 * t45 - t15 * t60;
+  const S t62 = -t24 - t61;
+  const S t63 = t60 - t23;
+  const S t64 = (t0 * t45 + t19 * t63) * S(p.L2) + s3 * t59 - c3 * t62;
+  const S t65 = (c3 * t59 + s3 * t62) * s2 + c2 * t64;
+  const S t66 = S(p.L2) * c3;
+  const S t67 = t0 * t66 - t1;
+  const S t68 = S(p.L2) * s3;
+  const S t69 = S(p.m3) * t68;
+  const S t70 = S(p.m3) * t66 - t0;
+  const S t71 = t67 - (c3 * t70 + s3 * t69) * S(p.L2) - t5;
+  const S t72 = -S(1.0) / t71;
+  const S t73 = -(S(p.L2) * c3 * t0 - t1) * t72;
+  const S t74 = -S(p.g) * s2;
+  const S t75 = S(0.5) * S(p.L2) * S(p.m2);
+  const S t76 = -t11 * t13 - t18 * t53 - t74 * t75;
+  const S t77 = -S(p.g) * c2;
+  const S t78 = c3 * t74 + s3 * t77;
+  const S t79 = t0 * t78 - t19 * t21 - t26 * t42;
+  const S t80 = c3 * t77 - s3 * t74;
+  const S t81 = t22 * t26 - S(p.m3) * t80 - t19 * t43;
+  const S t82 = S(p.m3) * t78 + t19 * t22 + t26 * t43;
+  const S t83 = t76 + t79 - (c3 * t82 + s3 * t81) * S(p.L2);
+  const S t84 = S(1.0) / (t1 + t71 * t73 * t73);
+  const S t85 = -(t73 * t83 - t79) * t84;
+  const S t86 = -qd[2] * t25 - t80;
+  const S t87 = t0 * t86 + t16 * t27 - t21 * t26 - t23 * t25;
+  const S t88 = (qd[2] * t16 - t78) * S(p.m3) + t17 * t23 - t19 * t22;
+  const S t89 = S(p.m3) * t86 + t22 * t26 - t17 * t27;
+  const S t90 = t75 * t77 + t87 - (c3 * t89 + s3 * t88) * S(p.L2) - t13 * t18;
+  const S t91 = t90 + tau[1];
+  const S t92 = -(t73 * t91 - t87 - tau[2]) * t84;
+  const S t93 = t72 * t91 - t73 * t92;
+  const S t94 = S(p.L2) * t93 - t77;
+  const S t95 = qd[2] * t16 + s3 * t94 - c3 * t74;
+  const S t96 = t16 * t63 - t0 * t95 - t19 * t21 - t26 * t55;
+  const S t97 = S(p.m3) * t95 + t17 * t23 - t19 * t22;
+  const S t98 = t19 * t22 + t26 * t56 - S(p.m3) * t95 - t17 * t60;
+  const S t99 = c3 * t94 + s3 * t74 - qd[2] * t25;
+  const S t100 = S(p.m3) * t99 + t22 * t26 - (t92 + t93) * t0 - t17 * t27;
+  const S t101 = S(p.m3) * t99 + t22 * t26 - t17 * t27 - t19 * t56;
+  const S t102 = (t97 + t98) * c3 - (t100 - t101) * s3;
+  const S t103 = t96 - S(p.L2) * t102;
+  const S t104 = -(t103 * t73 - t96) * t84;
+  const S t105 = t17 * t4 + t23 * t3 - t16 * t7 - t2 * t20;
+  const S t106 = -qd[1] * s2;
+  const S t107 = S(p.L2) * t106;
+  const S t108 = c2 * s3 + c3 * s2;
+  const S t109 = c3 * t106 - c2 * qd[1] * s3 - qd[2] * t108;
+  const S t110 = t1 * t109 + t108 * t20 + t25 * t7 - t0 * t107 - t27 * t3;
+  const S t111 = c3 * t105 - c2 * t12 - qd[1] * t6 - s3 * t110;
+  const S t112 = S(p.m3) * t107 + t2 * t27 - t0 * t109 - t108 * t23;
+  const S t113 = S(p.L2) * t112 + c3 * t110 + s2 * t12 + s3 * t105 + t106 * t5;
+  const S t114 = t15 * t70 - t19 * t67 - t21 - t22 * t66;
+  const S t115 = t22 * t68 - (t1 - t67) * t26 - t0 * t41 - t15 * t69;
+  const S t116 = c3 * t114 + t11 * t5 - s3 * t115 - t13;
+  const S t117 = (t0 - t70) * t26 + S(p.m3) * t41 + t19 * t69;
+  const S t118 = S(p.L2) * t117 + c3 * t115 + s3 * t114 - S(2.0) * t18 * t5;
+  const S t119 = t1 * t19 - t0 * t15 - t21;
+  const S t120 = -S(2.0) * t1 * t26;
+  const S t121 = S(2.0) * S(p.L2) * t0 * t26 + c3 * t120 + s3 * t119;
+  const S t122 = (c3 * t119 - s3 * t120) * s2 + c2 * t121;
+  const S t123 = -t108 * t21 - t26 * t4;
+  const S t124 = (t108 * t22 + t26 * t7) * c3 - (t19 * t7 + t2 * t22) * s3;
+  const S t125 = t123 - S(p.L2) * t124 - s2 * t13 - t18 * t6;
+  const S t126 = (t123 - t125 * t73) * t84;
+  const S t127 = -qd[2] * t68;
+  const S t128 = t0 * t127 + t16 * t69 + t27 * t66 - t23 * t68 - t25 * t70;
+  const S t129 = S(p.m3) * qd[2] * t66 + t17 * t70 - t23;
+  const S t130 = (S(p.m3) * t127 + t27 - t17 * t69) * c3 + s3 * t129;
+  const S t131 = t128 - S(p.L2) * t130;
+  const S t132 = (t128 - t131 * t73) * t84;
+  const S t133 = (S(p.m3) * t16 - t0 * t17 - t23) * s3 - (S(p.m3) * t25 - t27) * c3;
+  const S t134 = -S(p.L2) * t133;
+  const S t135 = -t134 * t73 * t84;
+  const S t136 = -t73 * t84;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = -t10 * t54;
-  dqdd_dq(0, 2) = -(c2 * t63 + s2 * t61) * t10;
-  dqdd_dq(1, 1) = t70 * t81 - t71 * t83;
-  dqdd_dq(1, 2) = t101 * t70 - t102 * t71;
-  dqdd_dq(2, 1) = t83;
-  dqdd_dq(2, 2) = t102;
+  dqdd_dq(0, 1) = ((t52 - t54) * s2 - c2 * t50) * t10;
+  dqdd_dq(0, 2) = -t10 * t65;
+  dqdd_dq(1, 1) = t72 * t83 - t73 * t85;
+  dqdd_dq(1, 2) = t103 * t72 - t104 * t73;
+  dqdd_dq(2, 1) = t85;
+  dqdd_dq(2, 2) = t104;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -(c2 * t111 + s2 * t109) * t10;
-  dqdd_dqd(0, 1) = -(c2 * t116 + s2 * t114) * t10;
-  dqdd_dqd(0, 2) = -t10 * t120;
-  dqdd_dqd(1, 0) = t123 * t70 - t124 * t71;
-  dqdd_dqd(1, 1) = t129 * t70 - t130 * t71;
-  dqdd_dqd(1, 2) = t132 * t70 - t133 * t71;
-  dqdd_dqd(2, 0) = t124;
-  dqdd_dqd(2, 1) = t130;
-  dqdd_dqd(2, 2) = t133;
+  dqdd_dqd(0, 0) = -(c2 * t113 + s2 * t111) * t10;
+  dqdd_dqd(0, 1) = -(c2 * t118 + s2 * t116) * t10;
+  dqdd_dqd(0, 2) = -t10 * t122;
+  dqdd_dqd(1, 0) = t125 * t72 - t126 * t73;
+  dqdd_dqd(1, 1) = t131 * t72 - t132 * t73;
+  dqdd_dqd(1, 2) = t134 * t72 - t135 * t73;
+  dqdd_dqd(2, 0) = t126;
+  dqdd_dqd(2, 1) = t132;
+  dqdd_dqd(2, 2) = t135;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t10;
-  dqdd_dtau(1, 1) = t70 - t134 * t71;
-  dqdd_dtau(1, 2) = t134;
-  dqdd_dtau(2, 1) = t134;
-  dqdd_dtau(2, 2) = t82;
+  dqdd_dtau(1, 1) = t72 - t136 * t73;
+  dqdd_dtau(1, 2) = t136;
+  dqdd_dtau(2, 1) = t136;
+  dqdd_dtau(2, 2) = t84;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
@@ -1034,7 +1039,7 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t2 = F_tip[1] - F_tip[5] * S(p.L3);
   Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = (F_tip[0] * c3 - s3 * t0) * s2 + c2 * t1;
-  tau_tip(1) = F_tip[3] * S(p.L2) * s3 + F_tip[5] * S(p.L2) * c3 - t2;
+  tau_tip(1) = (F_tip[3] * s3 + F_tip[5] * c3) * S(p.L2) - t2;
   tau_tip(2) = -t2;
   return tau_tip;
 }
@@ -1169,14 +1174,14 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   detail::sin_cos(S(q[1]), s2, c2);
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
-  const S t0 = qd[0] * s2;
-  const S t1 = c2 * qd[0];
-  const S t2 = c3 * t1 - s3 * t0;
-  const S t3 = c3 * t0 + s3 * t1;
-  const S t4 = -S(p.L2) * t0 - S(p.L3) * t3;
+  const S t0 = -qd[1] - qd[2];
+  const S t1 = qd[0] * s2;
+  const S t2 = c2 * qd[0];
+  const S t3 = c3 * t1 + s3 * t2;
+  const S t4 = -S(p.L2) * t1 - S(p.L3) * t3;
   Twist<S> Jdot_qd = Twist<S>::Zero();
-  Jdot_qd(0) = qd[1] * t2 + qd[2] * t2;
-  Jdot_qd(2) = -qd[1] * t3 - qd[2] * t3;
+  Jdot_qd(0) = -(c3 * t2 - s3 * t1) * t0;
+  Jdot_qd(2) = t0 * t3;
   Jdot_qd(3) = S(p.L2) * c3 * qd[1] * qd[2];
   Jdot_qd(4) = qd[1] * t4 - S(p.L3) * qd[2] * t3;
   Jdot_qd(5) = -S(p.L2) * qd[1] * qd[2] * s3;

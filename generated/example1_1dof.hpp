@@ -19,19 +19,19 @@
 //   0 2, fixed in bent_link (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  4 add, 10 mul, 2 div, 2 sin or cos
+//   mass_matrix                  3 add, 9 mul, 2 div, 2 sin or cos
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
-//   inverse_dynamics             4 add, 11 mul, 2 div, 2 sin or cos
-//   forward_dynamics             4 add, 10 mul, 3 div, 2 sin or cos
-//   kinetic_energy               4 add, 15 mul, 2 div, 2 sin or cos
+//   inverse_dynamics             3 add, 10 mul, 2 div, 2 sin or cos
+//   forward_dynamics             3 add, 9 mul, 3 div, 2 sin or cos
+//   kinetic_energy               3 add, 14 mul, 2 div, 2 sin or cos
 //   potential_energy             0 add, 3 mul, 1 sin or cos
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            0 add, 0 mul
-//   dynamics_terms               4 add, 10 mul, 2 div, 2 sin or cos
+//   dynamics_terms               3 add, 9 mul, 2 div, 2 sin or cos
 //   inverse_dynamics_derivatives 0 add, 0 mul
-//   forward_dynamics_derivatives 4 add, 10 mul, 3 div, 2 sin or cos
+//   forward_dynamics_derivatives 3 add, 9 mul, 3 div, 2 sin or cos
 //   tip_wrench_torque            0 add, 0 mul
 //   tip_pose                     0 add, 0 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
@@ -100,7 +100,7 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (Lagrange's equations on the DAG).
-/// 4 add, 10 mul, 2 div, 2 sin or cos.
+/// 3 add, 9 mul, 2 div, 2 sin or cos.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -120,17 +120,17 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 4 add, 11 mul, 2 div, 2 sin or cos.
+/// 3 add, 10 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Lagrange's equations on the DAG).
-/// 4 add, 10 mul, 3 div, 2 sin or cos.
+/// 3 add, 9 mul, 3 div, 2 sin or cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 4 add, 15 mul, 2 div, 2 sin or cos.
+/// 3 add, 14 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -150,7 +150,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Lagrange's equations on the DAG).
-/// 4 add, 10 mul, 2 div, 2 sin or cos.
+/// 3 add, 9 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -160,7 +160,7 @@ template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 4 add, 10 mul, 3 div, 2 sin or cos.
+/// 3 add, 9 mul, 3 div, 2 sin or cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -219,10 +219,10 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  const S t0 = S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t1 = S(p.m1) + S(p.m2);
+  const S t0 = S(p.m1) + S(p.m2);
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
   Matrix<S> M = Matrix<S>::Zero();
-  M(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t1 + t0 * t0 / t1;
+  M(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   return M;
 }
 
@@ -272,9 +272,9 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
-  const S t0 = S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t1 = S(p.m1) + S(p.m2);
-  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t1 + t0 * t0 / t1;
+  const S t0 = S(p.m1) + S(p.m2);
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
+  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   Vector<S> tau = Vector<S>::Zero();
   tau(0) = qdd[0] * t2;
   return tau;
@@ -293,9 +293,9 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  const S t0 = S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t1 = S(p.m1) + S(p.m2);
-  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t1 + t0 * t0 / t1;
+  const S t0 = S(p.m1) + S(p.m2);
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
+  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = tau[0] / t2;
   return qdd;
@@ -312,7 +312,7 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
-  const S t1 = S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi));
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
   const S t2 = qd[0] * t1 / t0;
   const S t3 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) * qd[0] * qd[0] / t0 + t0 * t2 * t2;
   return S(S(0.5) * t3);
@@ -359,10 +359,10 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  const S t0 = S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t1 = S(p.m1) + S(p.m2);
+  const S t0 = S(p.m1) + S(p.m2);
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
   Vector<S> M = Vector<S>::Zero();
-  M(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t1 + t0 * t0 / t1;
+  M(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   Vector<S> h = Vector<S>::Zero();
   return {M, h};
 }
@@ -396,9 +396,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  const S t0 = S(p.l1) * S(p.m1) + S(p.l1) * S(p.m2) + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t1 = S(p.m1) + S(p.m2);
-  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t1 + t0 * t0 / t1;
+  const S t0 = S(p.m1) + S(p.m2);
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
+  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   Vector<S> dqdd_dq = Vector<S>::Zero();
   Vector<S> dqdd_dqd = Vector<S>::Zero();
   Vector<S> dqdd_dtau = Vector<S>::Zero();

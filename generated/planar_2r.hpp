@@ -22,8 +22,8 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  4 add, 11 mul, 1 sin or cos
 //   coriolis_vector              8 add, 20 mul, 1 sin/cos pair
-//   coriolis_matrix              11 add, 24 mul, 2 sin/cos pairs
-//   gravity_vector               4 add, 15 mul, 2 sin/cos pairs
+//   coriolis_matrix              8 add, 19 mul, 2 sin/cos pairs
+//   gravity_vector               4 add, 14 mul, 2 sin/cos pairs
 //   inverse_dynamics             18 add, 36 mul, 2 sin/cos pairs
 //   forward_dynamics             22 add, 44 mul, 2 div, 2 sin/cos pairs
 //   kinetic_energy               4 add, 13 mul, 1 sin/cos pair
@@ -31,9 +31,9 @@
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            13 add, 28 mul, 2 sin/cos pairs
 //   dynamics_terms               17 add, 38 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 39 add, 71 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 65 add, 119 mul, 2 div, 2 sin/cos pairs
-//   tip_wrench_torque            3 add, 5 mul, 1 sin/cos pair
+//   inverse_dynamics_derivatives 37 add, 66 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 63 add, 114 mul, 2 div, 2 sin/cos pairs
+//   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
 //   space_jacobian               11 add, 16 mul, 2 sin/cos pairs
@@ -110,12 +110,12 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 11 add, 24 mul, 2 sin/cos pairs.
+/// 8 add, 19 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 4 add, 15 mul, 2 sin/cos pairs.
+/// 4 add, 14 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -155,17 +155,17 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 39 add, 71 mul, 2 sin/cos pairs.
+/// 37 add, 66 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 65 add, 119 mul, 2 div, 2 sin/cos pairs.
+/// 63 add, 114 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 3 add, 5 mul, 1 sin/cos pair.
+/// 3 add, 4 mul, 1 sin/cos pair.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
@@ -276,18 +276,15 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t2 = -S(p.g) * s1;
   const S t3 = -S(p.g) * c1;
   const S t4 = S(p.L1) * qd[0] - t3;
-  const S t5 = c2 * t4 + s2 * t2;
-  const S t6 = S(p.m2) * t5 - (qd[0] + qd[1]) * t0;
-  const S t7 = S(p.m2) * s2 * t5 - s2 * t6;
-  const S t8 = S(p.L1) * t7 - (c2 * t2 - s2 * t4) * t0;
-  const S t9 = (c2 * t2 + s2 * t3) * t0 + t8;
-  const S t10 = S(p.L1) * t1;
-  const S t11 = t10 + t9;
-  const S t12 = t10 - t9;
+  const S t6 = (qd[0] + qd[1]) * S(p.L1) * s2 * t0 - (c2 * t2 - s2 * t4) * t0;
+  const S t7 = (c2 * t2 + s2 * t3) * t0 + t6;
+  const S t8 = S(p.L1) * t1;
+  const S t9 = t7 + t8;
+  const S t10 = t8 - t7;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(p.L1) * t1;
-  C(0, 1) = S(0.5) * t11;
-  C(1, 0) = S(0.5) * t12;
+  C(0, 1) = S(0.5) * t9;
+  C(1, 0) = S(0.5) * t10;
   return C;
 }
 
@@ -303,9 +300,9 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.L2) * S(p.m2);
-  const S t1 = c2 * t0 - S(p.L1) * S(p.m1) - S(p.L1) * S(p.m2);
+  const S t1 = ((S(p.m1) + S(p.m2)) * S(p.L1) - c2 * t0) * S(p.g);
   Vector<S> g = Vector<S>::Zero();
-  g(0) = S(p.g) * s1 * s2 * t0 - S(p.g) * c1 * t1;
+  g(0) = S(p.g) * s1 * s2 * t0 + c1 * t1;
   g(1) = S(p.g) * s1 * s2 * t0 - S(p.g) * c1 * c2 * t0;
   return g;
 }
@@ -538,12 +535,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t9 = qd[0] + qd[1];
   const S t10 = S(p.m2) * t6 - t3 * t9;
   const S t11 = S(p.m2) * t6;
-  const S t12 = t10 * t6 + t3 * t8 - t11 * t6;
+  const S t12 = (t10 - t11) * t6 + t3 * t8;
   const S t13 = S(p.L1) * qd[0] * s2;
   const S t14 = S(p.m2) * t13;
   const S t15 = c2 * t7 + s2 * t0 - qd[1] * t13;
   const S t16 = S(p.m2) * t15 + t14 * t9 - (qdd[0] + qdd[1]) * t3;
-  const S t17 = (S(p.m2) * t15 + t14 * t9) * s2 + (S(p.m2) * t8 - t10 * t9) * c2 - (S(p.m2) * t8 - t11 * t9) * c2 - s2 * t16;
+  const S t17 = (S(p.m2) * t15 + t14 * t9 - t16) * s2 - (t10 * t9 - t11 * t9) * c2;
   const S t18 = S(p.L1) * c2;
   const S t19 = S(p.L1) * s2;
   const S t20 = S(p.m2) * t19;
@@ -613,10 +610,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t28 = t12 * t26 - t13 * t27;
   const S t29 = S(p.L1) * t28 - t2;
   const S t30 = qd[1] * t16 + s2 * t29 - c2 * t0;
-  const S t31 = t16 * t18 + t30 * t4 - t16 * t19;
+  const S t31 = (t18 - t19) * t16 + t30 * t4;
   const S t32 = c2 * t29 + s2 * t0 - qd[1] * t20;
   const S t33 = S(p.m2) * t32 + t17 * t21 - (t27 + t28) * t4;
-  const S t34 = (S(p.m2) * t30 - t17 * t18) * c2 + (S(p.m2) * t32 + t17 * t21) * s2 - (S(p.m2) * t30 - t17 * t19) * c2 - s2 * t33;
+  const S t34 = (S(p.m2) * t32 + t17 * t21 - t33) * s2 - (t17 * t18 - t17 * t19) * c2;
   const S t35 = S(p.L1) * t34 + t31;
   const S t36 = (t13 * t35 - t31) * t14;
   const S t37 = S(p.L1) * c2;
@@ -666,7 +663,7 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = F_tip[2] + F_tip[4] * S(p.L2);
   Vector<S> tau_tip = Vector<S>::Zero();
-  tau_tip(0) = F_tip[3] * S(p.L1) * s2 + F_tip[4] * S(p.L1) * c2 + t0;
+  tau_tip(0) = (F_tip[3] * s2 + F_tip[4] * c2) * S(p.L1) + t0;
   tau_tip(1) = t0;
   return tau_tip;
 }

@@ -22,24 +22,24 @@
 //   0 5, fixed in tool_flange (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  19 add, 33 mul, 1 sin/cos pair
-//   coriolis_vector              38 add, 66 mul, 2 sin/cos pairs
-//   coriolis_matrix              46 add, 90 mul, 2 sin/cos pairs
+//   mass_matrix                  18 add, 30 mul, 1 sin/cos pair
+//   coriolis_vector              37 add, 62 mul, 2 sin/cos pairs
+//   coriolis_matrix              39 add, 71 mul, 2 sin/cos pairs
 //   gravity_vector               1 add, 1 mul
-//   inverse_dynamics             53 add, 92 mul, 2 sin/cos pairs
-//   forward_dynamics             71 add, 119 mul, 4 div, 2 sin/cos pairs
-//   kinetic_energy               19 add, 41 mul, 2 sin/cos pairs
+//   inverse_dynamics             50 add, 82 mul, 2 sin/cos pairs
+//   forward_dynamics             69 add, 112 mul, 4 div, 2 sin/cos pairs
+//   kinetic_energy               18 add, 36 mul, 2 sin/cos pairs
 //   potential_energy             5 add, 5 mul
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            39 add, 67 mul, 2 sin/cos pairs
-//   dynamics_terms               57 add, 100 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 176 add, 282 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 266 add, 424 mul, 4 div, 2 sin/cos pairs
-//   tip_wrench_torque            8 add, 14 mul, 2 sin/cos pairs
+//   nonlinear_effects            38 add, 63 mul, 2 sin/cos pairs
+//   dynamics_terms               55 add, 93 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 161 add, 251 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 250 add, 390 mul, 4 div, 2 sin/cos pairs
+//   tip_wrench_torque            7 add, 13 mul, 2 sin/cos pairs
 //   tip_pose                     7 add, 12 mul, 3 sin/cos pairs
-//   body_jacobian                5 add, 13 mul, 2 sin/cos pairs
-//   space_jacobian               19 add, 33 mul, 3 sin/cos pairs
-//   body_jacobian_dot_times_qd   15 add, 37 mul, 2 sin/cos pairs
+//   body_jacobian                4 add, 12 mul, 2 sin/cos pairs
+//   space_jacobian               18 add, 32 mul, 3 sin/cos pairs
+//   body_jacobian_dot_times_qd   10 add, 26 mul, 2 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -104,17 +104,17 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 19 add, 33 mul, 1 sin/cos pair.
+/// 18 add, 30 mul, 1 sin/cos pair.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 38 add, 66 mul, 2 sin/cos pairs.
+/// 37 add, 62 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 46 add, 90 mul, 2 sin/cos pairs.
+/// 39 add, 71 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -124,17 +124,17 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 53 add, 92 mul, 2 sin/cos pairs.
+/// 50 add, 82 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 71 add, 119 mul, 4 div, 2 sin/cos pairs.
+/// 69 add, 112 mul, 4 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 19 add, 41 mul, 2 sin/cos pairs.
+/// 18 add, 36 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -149,27 +149,27 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 39 add, 67 mul, 2 sin/cos pairs.
+/// 38 add, 63 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 57 add, 100 mul, 2 sin/cos pairs.
+/// 55 add, 93 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 176 add, 282 mul, 2 sin/cos pairs.
+/// 161 add, 251 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 266 add, 424 mul, 4 div, 2 sin/cos pairs.
+/// 250 add, 390 mul, 4 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
-/// 8 add, 14 mul, 2 sin/cos pairs.
+/// 7 add, 13 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
@@ -179,17 +179,17 @@ template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 5 add, 13 mul, 2 sin/cos pairs.
+/// 4 add, 12 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 19 add, 33 mul, 3 sin/cos pairs.
+/// 18 add, 32 mul, 3 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 15 add, 37 mul, 2 sin/cos pairs.
+/// 10 add, 26 mul, 2 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -227,23 +227,23 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
   const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
-  const S t2 = -S(p.m3) - S(p.m4);
-  const S t3 = S(p.m2) - t2;
+  const S t2 = S(p.m3) + S(p.m4);
+  const S t3 = S(p.m2) + t2;
   const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
   const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
-  const S t6 = S(0.275) * c2 * t3 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
-  const S t7 = S(p.m1) + t3;
-  const S t8 = S(0.1375) * S(p.m2) - S(0.275) * t3;
-  const S t9 = -c2 * t8;
+  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
+  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
+  const S t8 = S(p.m1) + t3;
+  const S t9 = c2 * t6;
   const S t10 = S(0.0378125) * S(p.m2) - t1;
-  const S t11 = c2 * t9 - s2 * s2 * t8;
+  const S t11 = c2 * t9 + s2 * s2 * t6;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(0.105625) * t7 + S(0.65) * t6 + t5;
+  M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
   M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
   M(0, 3) = -t0;
-  M(1, 1) = -S(0.275) * t8 - t10;
+  M(1, 1) = S(0.275) * t6 - t10;
   M(1, 3) = -t0;
-  M(2, 2) = -t2;
+  M(2, 2) = t2;
   M(3, 3) = t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
@@ -266,38 +266,37 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * t1;
-  const S t3 = t2 - S(0.275) * qd[1];
-  const S t4 = S(p.m2) * t3 - S(0.1375) * S(p.m2) * t0;
-  const S t5 = (S(0.275) * t0 - t3) * qd[1];
-  const S t6 = S(p.m3) * t3;
-  const S t7 = qd[3] + t0;
-  const S t8 = s2 * t1 - S(0.275) * c2 * qd[0] * s2;
-  const S t9 = c4 * t3 - s4 * t8;
-  const S t10 = S(p.m4) * t9;
-  const S t11 = qd[1] * t8;
-  const S t12 = c4 * t5 + qd[3] * t9 + s4 * t11;
-  const S t13 = S(p.m4) * t12 - t10 * t7;
-  const S t14 = c4 * t8 + s4 * t3;
-  const S t15 = S(p.m4) * t14;
-  const S t16 = c4 * t11 - qd[3] * t14 - s4 * t5;
-  const S t17 = S(p.m4) * t16 + t15 * t7;
-  const S t18 = S(p.m3) * t5 + c4 * t13 - s4 * t17 - t0 * t6;
-  const S t19 = S(p.m2) * t5 + t18 - t0 * t4;
-  const S t20 = S(p.m2) * t8;
-  const S t21 = S(p.m3) * t8;
-  const S t22 = S(p.m3) * t11 + c4 * t17 + s4 * t13 + t0 * t21;
-  const S t23 = S(p.m2) * t11 + t0 * t20 + t22;
-  const S t24 = s2 * t19 - c2 * t23;
-  const S t25 = t4 * t8 - S(0.1375) * S(p.m2) * t11 - t20 * t3;
-  const S t26 = t10 * t14 - t15 * t9;
-  const S t27 = t25 + t26 + t6 * t8 - t21 * t3;
-  const S t28 = c2 * t24 - (c2 * t19 + s2 * t23) * s2;
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
+  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t5 = S(p.m3) * t2;
+  const S t6 = qd[3] + t0;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = c4 * t2 - s4 * t7;
+  const S t9 = S(p.m4) * t8;
+  const S t10 = qd[1] * t7;
+  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
+  const S t12 = S(p.m4) * t11 - t6 * t9;
+  const S t13 = c4 * t7 + s4 * t2;
+  const S t14 = S(p.m4) * t13;
+  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
+  const S t16 = S(p.m4) * t15 + t14 * t6;
+  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
+  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
+  const S t19 = S(p.m2) * t7;
+  const S t20 = S(p.m3) * t7;
+  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
+  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
+  const S t23 = s2 * t18 - c2 * t22;
+  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
+  const S t25 = t13 * t9 - t14 * t8;
+  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
+  const S t27 = c2 * t23 - (c2 * t18 + s2 * t22) * s2;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = S(0.275) * t28 + S(0.325) * t24 - t27;
-  c(1) = -S(0.275) * t23 - t27;
-  c(3) = t26;
+  c(0) = S(0.275) * t27 + S(0.325) * t23 - t26;
+  c(1) = -S(0.275) * t22 - t26;
+  c(3) = t25;
   return c;
 }
 
@@ -315,43 +314,42 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = -S(0.1375) * S(p.m2) - S(0.275) * S(p.m3) - S(0.275) * S(p.m4);
-  const S t1 = qd[1] * s2 * t0;
-  const S t2 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t3 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
-  const S t4 = -S(0.275) * qd[0] * s2 * s2 - c2 * t2;
+  const S t0 = S(0.1375) * S(p.m2) + S(0.275) * S(p.m3) + S(0.275) * S(p.m4);
+  const S t1 = -qd[1] * s2 * t0;
+  const S t2 = S(0.325) * qd[0] * s2;
+  const S t3 = (S(0.275) * c2 + S(0.325)) * qd[0];
+  const S t4 = -S(0.275) * qd[0] * s2 * s2 - c2 * t3;
   const S t5 = t4 - S(0.275) * qd[1];
-  const S t6 = (c4 * t3 + s4 * t5) * S(p.m4);
-  const S t7 = (c4 * t5 - s4 * t3) * S(p.m4);
+  const S t6 = (c4 * t2 + s4 * t5) * S(p.m4);
+  const S t7 = (c4 * t5 - s4 * t2) * S(p.m4);
   const S t8 = c4 * t6 - s4 * t7;
-  const S t9 = S(p.m3) * t3 + t8;
-  const S t10 = S(p.m2) * t3 + t9;
-  const S t11 = S(0.1375) * (qd[0] + qd[1]) * S(p.m2) + S(p.m2) * t5;
-  const S t12 = c4 * t7 + s4 * t6;
-  const S t13 = S(p.m3) * t5 + t11 + t12;
-  const S t14 = -S(0.275) * qd[0] * s2;
-  const S t15 = S(0.275) * qd[0] * s2 * s2 + s2 * t14 - (S(0.275) * c2 * qd[0] - t2) * c2;
-  const S t16 = s2 * t2 - S(0.55) * c2 * qd[0] * s2 - c2 * t14;
-  const S t17 = (c4 * t15 + s4 * t16) * S(p.m4);
-  const S t18 = (c4 * t16 - s4 * t15) * S(p.m4);
-  const S t19 = c4 * t17 - s4 * t18;
-  const S t20 = S(p.m3) * t15 + t19;
-  const S t21 = S(p.m2) * t15 + t20;
-  const S t22 = c4 * t18 + s4 * t17;
-  const S t23 = S(p.m3) * t16 + t22;
-  const S t24 = S(p.m2) * t16 + t23;
-  const S t25 = c2 * t10 + s2 * t13 + s2 * t21 - c2 * t24;
-  const S t26 = c2 * t13 + c2 * t21 + s2 * t24 - s2 * t10;
-  const S t27 = (c2 * t13 - s2 * t10) * s2 + c2 * t25 - (c2 * t10 + s2 * t13) * c2 - s2 * t26;
-  const S t28 = S(0.1375) * S(p.m2) * t16 + S(0.275) * t27 + S(0.325) * t25;
-  const S t29 = c2 * t1 - c2 * qd[1] * s2 * t0;
-  const S t30 = S(0.275) * t29 + S(0.325) * t1;
-  const S t31 = t28 + t30;
-  const S t32 = t30 - t28;
+  const S t9 = S(p.m3) * t2 + t8;
+  const S t10 = S(p.m2) * t2 + t9;
+  const S t11 = s2 * t3 - S(0.275) * c2 * qd[0] * s2;
+  const S t12 = S(0.325) * c2 * qd[0];
+  const S t13 = (c4 * t12 + s4 * t11) * S(p.m4);
+  const S t14 = (c4 * t11 - s4 * t12) * S(p.m4);
+  const S t15 = c4 * t14 + s4 * t13;
+  const S t16 = S(p.m3) * t11 + t15;
+  const S t17 = t10 - S(p.m2) * t11 - t16;
+  const S t18 = -qd[0] - qd[1];
+  const S t19 = c4 * t7 + s4 * t6;
+  const S t20 = S(p.m3) * t5 + t19;
+  const S t21 = t20 - (S(0.1375) * t18 - t5) * S(p.m2);
+  const S t22 = c4 * t13 - s4 * t14;
+  const S t23 = S(p.m3) * t12 + t22;
+  const S t24 = S(p.m2) * t12 + t21 + t23;
+  const S t25 = c2 * t17 + s2 * t24;
+  const S t26 = c2 * t21 + s2 * t17 - c2 * t24 - s2 * t10;
+  const S t27 = s2 * t26 - (c2 * t10 + s2 * t21 - t25) * c2;
+  const S t28 = S(0.1375) * S(p.m2) * t11 + S(0.275) * t27 + S(0.325) * t25;
+  const S t29 = S(0.275) * (qd[1] * s2 * t0 + t1) * c2 + S(0.325) * t1;
+  const S t30 = t28 + t29;
+  const S t31 = t29 - t28;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(0.325) * t1;
-  C(0, 1) = S(0.5) * t31;
-  C(1, 0) = S(0.5) * t32;
+  C(0, 1) = S(0.5) * t30;
+  C(1, 0) = S(0.5) * t31;
   return C;
 }
 
@@ -360,9 +358,9 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
-  const S t0 = -S(p.m3) - S(p.m4);
+  const S t0 = S(p.m3) + S(p.m4);
   Vector<S> g = Vector<S>::Zero();
-  g(2) = S(9.81) * t0;
+  g(2) = -S(9.81) * t0;
   return g;
 }
 
@@ -384,47 +382,46 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 * qdd[0] + S(0.325) * qdd[0];
-  const S t2 = s2 * t1 - S(0.275) * c2 * qdd[0] * s2;
-  const S t3 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t4 = -S(0.275) * qd[0] * s2 * s2 - c2 * t3;
-  const S t5 = t4 - S(0.275) * qd[1];
-  const S t6 = (S(0.275) * t0 - t5) * qd[1] + t2;
-  const S t7 = S(p.m2) * t5 - S(0.1375) * S(p.m2) * t0;
-  const S t8 = S(p.m3) * t5;
-  const S t9 = qd[3] + t0;
-  const S t10 = s2 * t3 - S(0.275) * c2 * qd[0] * s2;
-  const S t11 = c4 * t5 - s4 * t10;
-  const S t12 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t1;
-  const S t13 = qd[1] * t10 + t12 - S(0.275) * qdd[1];
-  const S t14 = c4 * t6 + qd[3] * t11 + s4 * t13;
-  const S t15 = S(p.m4) * t11;
-  const S t16 = S(p.m4) * t14 - t15 * t9;
-  const S t17 = c4 * t10 + s4 * t5;
-  const S t18 = c4 * t13 - qd[3] * t17 - s4 * t6;
-  const S t19 = S(p.m4) * t17;
-  const S t20 = S(p.m4) * t18 + t19 * t9;
-  const S t21 = S(p.m3) * t6 + c4 * t16 - s4 * t20 - t0 * t8;
-  const S t22 = S(p.m2) * t6 + t21 - t0 * t7;
+  const S t1 = S(0.275) * c2 + S(0.325);
+  const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * qd[0] * t1;
+  const S t3 = t2 - S(0.275) * qd[1];
+  const S t4 = S(0.275) * t0 - t3;
+  const S t5 = S(0.325) * qdd[0] * s2 + qd[1] * t4;
+  const S t6 = -(S(0.1375) * t0 - t3) * S(p.m2);
+  const S t7 = S(p.m3) * t3;
+  const S t8 = qd[3] + t0;
+  const S t9 = S(0.325) * qd[0] * s2;
+  const S t10 = c4 * t3 - s4 * t9;
+  const S t11 = -S(0.275) * qdd[0] * s2 * s2 - c2 * qdd[0] * t1;
+  const S t12 = qd[1] * t9 + t11 - S(0.275) * qdd[1];
+  const S t13 = c4 * t5 + qd[3] * t10 + s4 * t12;
+  const S t14 = S(p.m4) * t10;
+  const S t15 = S(p.m4) * t13 - t14 * t8;
+  const S t16 = c4 * t9 + s4 * t3;
+  const S t17 = c4 * t12 - qd[3] * t16 - s4 * t5;
+  const S t18 = S(p.m4) * t16;
+  const S t19 = S(p.m4) * t17 + t18 * t8;
+  const S t20 = S(p.m3) * t5 + c4 * t15 - s4 * t19 - t0 * t7;
+  const S t21 = S(p.m2) * t5 + t20 - t0 * t6;
+  const S t22 = S(p.m2) * t9;
   const S t23 = -qdd[0] - qdd[1];
-  const S t24 = S(p.m2) * t10;
-  const S t25 = S(p.m2) * t13 + t0 * t24 - S(0.1375) * S(p.m2) * t23;
-  const S t26 = S(p.m3) * t10;
-  const S t27 = S(p.m3) * t13 + c4 * t20 + s4 * t16 + t0 * t26;
-  const S t28 = t25 + t27;
-  const S t29 = s2 * t22 - c2 * t28;
-  const S t30 = S(0.025208333333333333) * S(p.m2) * t23 + t10 * t7 - S(0.1375) * S(p.m2) * t13 - t24 * t5;
-  const S t31 = qdd[3] + t23;
-  const S t32 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4) * t31 + t15 * t17 - t11 * t19;
-  const S t33 = t10 * t8 + t30 + t32 - t26 * t5;
-  const S t34 = c2 * t29 - (c2 * t22 + s2 * t28) * s2;
-  const S t35 = S(0.275) * t34 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t33;
-  const S t36 = qdd[2] - S(9.81);
+  const S t24 = t0 * t22 - (S(0.1375) * t23 - t12) * S(p.m2);
+  const S t25 = S(p.m3) * t9;
+  const S t26 = S(p.m3) * t12 + c4 * t19 + s4 * t15 + t0 * t25;
+  const S t27 = t24 + t26;
+  const S t28 = s2 * t21 - c2 * t27;
+  const S t29 = (S(0.025208333333333333) * t23 - S(0.1375) * t12) * S(p.m2) + t6 * t9 - t22 * t3;
+  const S t30 = qdd[3] + t23;
+  const S t31 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4) * t30 + t14 * t16 - t10 * t18;
+  const S t32 = t29 + t31 + t7 * t9 - t25 * t3;
+  const S t33 = c2 * t28 - (c2 * t21 + s2 * t27) * s2;
+  const S t34 = S(0.275) * t33 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t32;
+  const S t35 = qdd[2] - S(9.81);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t29 + t35;
-  tau(1) = -S(0.275) * t28 - t33;
-  tau(2) = S(p.m3) * t36 + S(p.m4) * t36;
-  tau(3) = t32;
+  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t28 + t34;
+  tau(1) = -S(0.275) * t27 - t32;
+  tau(2) = S(p.m3) * t35 + S(p.m4) * t35;
+  tau(3) = t31;
   return tau;
 }
 
@@ -446,64 +443,63 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * t1;
-  const S t3 = t2 - S(0.275) * qd[1];
-  const S t4 = S(p.m2) * t3 - S(0.1375) * S(p.m2) * t0;
-  const S t5 = (S(0.275) * t0 - t3) * qd[1];
-  const S t6 = S(p.m3) * t3;
-  const S t7 = qd[3] + t0;
-  const S t8 = s2 * t1 - S(0.275) * c2 * qd[0] * s2;
-  const S t9 = c4 * t3 - s4 * t8;
-  const S t10 = S(p.m4) * t9;
-  const S t11 = qd[1] * t8;
-  const S t12 = c4 * t5 + qd[3] * t9 + s4 * t11;
-  const S t13 = S(p.m4) * t12 - t10 * t7;
-  const S t14 = c4 * t8 + s4 * t3;
-  const S t15 = S(p.m4) * t14;
-  const S t16 = c4 * t11 - qd[3] * t14 - s4 * t5;
-  const S t17 = S(p.m4) * t16 + t15 * t7;
-  const S t18 = S(p.m3) * t5 + c4 * t13 - s4 * t17 - t0 * t6;
-  const S t19 = S(p.m2) * t5 + t18 - t0 * t4;
-  const S t20 = S(p.m2) * t8;
-  const S t21 = S(p.m3) * t8;
-  const S t22 = S(p.m3) * t11 + c4 * t17 + s4 * t13 + t0 * t21;
-  const S t23 = S(p.m2) * t11 + t0 * t20 + t22;
-  const S t24 = s2 * t19 - c2 * t23;
-  const S t25 = t4 * t8 - S(0.1375) * S(p.m2) * t11 - t20 * t3;
-  const S t26 = t10 * t14 - t15 * t9;
-  const S t27 = t25 + t26 + t6 * t8 - t21 * t3;
-  const S t28 = c2 * t24 - (c2 * t19 + s2 * t23) * s2;
-  const S t29 = t27 + tau[0] - S(0.275) * t28 - S(0.325) * t24;
-  const S t30 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t31 = S(0.025208333333333333) * S(p.m2) + t30;
-  const S t32 = -S(p.m3) - S(p.m4);
-  const S t33 = S(p.m2) - t32;
-  const S t34 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
-  const S t35 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t33 + S(0.55) * t34 + t31;
-  const S t36 = S(0.275) * c2 * t33 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
-  const S t37 = S(p.m1) + t33;
-  const S t38 = S(0.105625) * t37 + S(0.65) * t36 + t35;
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
+  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t5 = S(p.m3) * t2;
+  const S t6 = qd[3] + t0;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = c4 * t2 - s4 * t7;
+  const S t9 = S(p.m4) * t8;
+  const S t10 = qd[1] * t7;
+  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
+  const S t12 = S(p.m4) * t11 - t6 * t9;
+  const S t13 = c4 * t7 + s4 * t2;
+  const S t14 = S(p.m4) * t13;
+  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
+  const S t16 = S(p.m4) * t15 + t14 * t6;
+  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
+  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
+  const S t19 = S(p.m2) * t7;
+  const S t20 = S(p.m3) * t7;
+  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
+  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
+  const S t23 = s2 * t18 - c2 * t22;
+  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
+  const S t25 = t13 * t9 - t14 * t8;
+  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
+  const S t27 = c2 * t23 - (c2 * t18 + s2 * t22) * s2;
+  const S t28 = t26 + tau[0] - S(0.275) * t27 - S(0.325) * t23;
+  const S t29 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t30 = S(0.025208333333333333) * S(p.m2) + t29;
+  const S t31 = S(p.m3) + S(p.m4);
+  const S t32 = S(p.m2) + t31;
+  const S t33 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
+  const S t34 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t32 + S(0.55) * t33 + t30;
+  const S t35 = S(0.275) * t32 - S(0.1375) * S(p.m2);
+  const S t36 = c2 * t35 - S(0.1625) * S(p.m1);
+  const S t37 = S(p.m1) + t32;
+  const S t38 = S(0.105625) * t37 + S(0.65) * t36 + t34;
   const S t39 = S(1.0) / t38;
-  const S t40 = S(0.1375) * S(p.m2) - S(0.275) * t33;
-  const S t41 = -c2 * t40;
-  const S t42 = S(0.0378125) * S(p.m2) - t31;
-  const S t43 = c2 * t41 - s2 * s2 * t40;
-  const S t44 = (S(0.275) * t43 + S(0.325) * t41 - t42) * t39;
-  const S t45 = -t30 * t39;
-  const S t46 = -S(0.275) * t40 - t38 * t44 * t44 - t42;
-  const S t47 = S(1.0) / t46;
-  const S t48 = -(t30 + t38 * t44 * t45) * t47;
-  const S t49 = t30 - t38 * t45 * t45 - t46 * t48 * t48;
-  const S t50 = S(0.275) * t23 + t27 + tau[1] - t29 * t44;
-  const S t51 = tau[3] - t26 - t29 * t45 - t48 * t50;
-  const S t52 = t51 / t49;
-  const S t53 = t47 * t50 - t48 * t52;
+  const S t40 = c2 * t35;
+  const S t41 = S(0.0378125) * S(p.m2) - t30;
+  const S t42 = c2 * t40 + s2 * s2 * t35;
+  const S t43 = (S(0.275) * t42 + S(0.325) * t40 - t41) * t39;
+  const S t44 = -t29 * t39;
+  const S t45 = S(0.275) * t35 - t38 * t43 * t43 - t41;
+  const S t46 = S(1.0) / t45;
+  const S t47 = -(t29 + t38 * t43 * t44) * t46;
+  const S t48 = t29 - t38 * t44 * t44 - t45 * t47 * t47;
+  const S t49 = S(0.275) * t22 + t26 + tau[1] - t28 * t43;
+  const S t50 = tau[3] - t25 - t28 * t44 - t47 * t49;
+  const S t51 = t50 / t48;
+  const S t52 = t46 * t49 - t47 * t51;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t29 * t39 - t44 * t53 - t45 * t52;
-  qdd(1) = t53;
-  qdd(2) = (S(9.81) * t32 - tau[2]) / t32;
-  qdd(3) = t52;
+  qdd(0) = t28 * t39 - t43 * t52 - t44 * t51;
+  qdd(1) = t52;
+  qdd(2) = (S(9.81) * t31 + tau[2]) / t31;
+  qdd(3) = t51;
   return qdd;
 }
 
@@ -522,19 +518,19 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t2 = s2 * t1 - S(0.275) * c2 * qd[0] * s2;
-  const S t3 = -qd[0] * s2 * s2 - qd[1];
-  const S t4 = S(0.275) * t3 - c2 * t1;
-  const S t5 = t4 - S(0.1375) * t0;
-  const S t6 = S(0.0031510416666666666) * S(p.m2) * t0 * t0 + S(0.5) * (t2 * t2 + t5 * t5) * S(p.m2);
-  const S t7 = qd[2] * qd[2] + t2 * t2 + t4 * t4;
+  const S t1 = S(0.325) * qd[0] * s2;
+  const S t2 = -qd[0] * s2 * s2 - qd[1];
+  const S t3 = S(0.275) * t2 - (S(0.275) * c2 + S(0.325)) * c2 * qd[0];
+  const S t4 = t3 - S(0.1375) * t0;
+  const S t5 = t1 * t1 + t4 * t4;
+  const S t6 = S(0.5) * (S(0.006302083333333333) * t0 * t0 + t5) * S(p.m2);
+  const S t7 = qd[2] * qd[2] + t1 * t1 + t3 * t3;
   const S t8 = qd[3] + t0;
-  const S t9 = c4 * t2 + s4 * t4;
-  const S t10 = c4 * t4 - s4 * t2;
+  const S t9 = c4 * t1 + s4 * t3;
+  const S t10 = c4 * t3 - s4 * t1;
   const S t11 = qd[2] * qd[2] + t10 * t10 + t9 * t9;
-  const S t12 = S(0.25) * S(p.m4) * S(p.r4) * S(p.r4) * t8 * t8 + S(0.5) * S(p.m4) * t11;
-  return S(S(0.017604166666666667) * S(p.m1) * qd[0] * qd[0] + S(0.5) * S(p.m3) * t7 + t12 + t6);
+  const S t12 = S(0.25) * S(p.r4) * S(p.r4) * t8 * t8 + S(0.5) * t11;
+  return S(S(0.017604166666666667) * S(p.m1) * qd[0] * qd[0] + S(0.5) * S(p.m3) * t7 + S(p.m4) * t12 + t6);
 }
 
 template <class Q, class P, class S>
@@ -571,40 +567,39 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * t1;
-  const S t3 = t2 - S(0.275) * qd[1];
-  const S t4 = S(p.m2) * t3 - S(0.1375) * S(p.m2) * t0;
-  const S t5 = (S(0.275) * t0 - t3) * qd[1];
-  const S t6 = S(p.m3) * t3;
-  const S t7 = qd[3] + t0;
-  const S t8 = s2 * t1 - S(0.275) * c2 * qd[0] * s2;
-  const S t9 = c4 * t3 - s4 * t8;
-  const S t10 = S(p.m4) * t9;
-  const S t11 = qd[1] * t8;
-  const S t12 = c4 * t5 + qd[3] * t9 + s4 * t11;
-  const S t13 = S(p.m4) * t12 - t10 * t7;
-  const S t14 = c4 * t8 + s4 * t3;
-  const S t15 = S(p.m4) * t14;
-  const S t16 = c4 * t11 - qd[3] * t14 - s4 * t5;
-  const S t17 = S(p.m4) * t16 + t15 * t7;
-  const S t18 = S(p.m3) * t5 + c4 * t13 - s4 * t17 - t0 * t6;
-  const S t19 = S(p.m2) * t5 + t18 - t0 * t4;
-  const S t20 = S(p.m2) * t8;
-  const S t21 = S(p.m3) * t8;
-  const S t22 = S(p.m3) * t11 + c4 * t17 + s4 * t13 + t0 * t21;
-  const S t23 = S(p.m2) * t11 + t0 * t20 + t22;
-  const S t24 = s2 * t19 - c2 * t23;
-  const S t25 = t4 * t8 - S(0.1375) * S(p.m2) * t11 - t20 * t3;
-  const S t26 = t10 * t14 - t15 * t9;
-  const S t27 = t25 + t26 + t6 * t8 - t21 * t3;
-  const S t28 = c2 * t24 - (c2 * t19 + s2 * t23) * s2;
-  const S t29 = -S(p.m3) - S(p.m4);
+  const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
+  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t5 = S(p.m3) * t2;
+  const S t6 = qd[3] + t0;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = c4 * t2 - s4 * t7;
+  const S t9 = S(p.m4) * t8;
+  const S t10 = qd[1] * t7;
+  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
+  const S t12 = S(p.m4) * t11 - t6 * t9;
+  const S t13 = c4 * t7 + s4 * t2;
+  const S t14 = S(p.m4) * t13;
+  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
+  const S t16 = S(p.m4) * t15 + t14 * t6;
+  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
+  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
+  const S t19 = S(p.m2) * t7;
+  const S t20 = S(p.m3) * t7;
+  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
+  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
+  const S t23 = s2 * t18 - c2 * t22;
+  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
+  const S t25 = t13 * t9 - t14 * t8;
+  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
+  const S t27 = c2 * t23 - (c2 * t18 + s2 * t22) * s2;
+  const S t28 = S(p.m3) + S(p.m4);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.275) * t28 + S(0.325) * t24 - t27;
-  h(1) = -S(0.275) * t23 - t27;
-  h(2) = S(9.81) * t29;
-  h(3) = t26;
+  h(0) = S(0.275) * t27 + S(0.325) * t23 - t26;
+  h(1) = -S(0.275) * t22 - t26;
+  h(2) = -S(9.81) * t28;
+  h(3) = t25;
   return h;
 }
 
@@ -624,61 +619,60 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
   const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
-  const S t2 = -S(p.m3) - S(p.m4);
-  const S t3 = S(p.m2) - t2;
+  const S t2 = S(p.m3) + S(p.m4);
+  const S t3 = S(p.m2) + t2;
   const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
   const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
-  const S t6 = S(0.275) * c2 * t3 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
-  const S t7 = S(p.m1) + t3;
-  const S t8 = S(0.1375) * S(p.m2) - S(0.275) * t3;
-  const S t9 = -c2 * t8;
+  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
+  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
+  const S t8 = S(p.m1) + t3;
+  const S t9 = c2 * t6;
   const S t10 = S(0.0378125) * S(p.m2) - t1;
-  const S t11 = c2 * t9 - s2 * s2 * t8;
+  const S t11 = c2 * t9 + s2 * s2 * t6;
   const S t12 = -qd[0] - qd[1];
-  const S t13 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t14 = -S(0.275) * qd[0] * s2 * s2 - c2 * t13;
-  const S t15 = t14 - S(0.275) * qd[1];
-  const S t16 = S(p.m2) * t15 - S(0.1375) * S(p.m2) * t12;
-  const S t17 = (S(0.275) * t12 - t15) * qd[1];
-  const S t18 = S(p.m3) * t15;
-  const S t19 = qd[3] + t12;
-  const S t20 = s2 * t13 - S(0.275) * c2 * qd[0] * s2;
-  const S t21 = c4 * t15 - s4 * t20;
-  const S t22 = S(p.m4) * t21;
-  const S t23 = qd[1] * t20;
-  const S t24 = c4 * t17 + qd[3] * t21 + s4 * t23;
-  const S t25 = S(p.m4) * t24 - t19 * t22;
-  const S t26 = c4 * t20 + s4 * t15;
-  const S t27 = S(p.m4) * t26;
-  const S t28 = c4 * t23 - qd[3] * t26 - s4 * t17;
-  const S t29 = S(p.m4) * t28 + t19 * t27;
-  const S t30 = S(p.m3) * t17 + c4 * t25 - s4 * t29 - t12 * t18;
-  const S t31 = S(p.m2) * t17 + t30 - t12 * t16;
-  const S t32 = S(p.m2) * t20;
-  const S t33 = S(p.m3) * t20;
-  const S t34 = S(p.m3) * t23 + c4 * t29 + s4 * t25 + t12 * t33;
-  const S t35 = S(p.m2) * t23 + t12 * t32 + t34;
-  const S t36 = s2 * t31 - c2 * t35;
-  const S t37 = t16 * t20 - S(0.1375) * S(p.m2) * t23 - t15 * t32;
-  const S t38 = t22 * t26 - t21 * t27;
-  const S t39 = t18 * t20 + t37 + t38 - t15 * t33;
-  const S t40 = c2 * t36 - (c2 * t31 + s2 * t35) * s2;
+  const S t13 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
+  const S t14 = t13 - S(0.275) * qd[1];
+  const S t15 = -(S(0.1375) * t12 - t14) * S(p.m2);
+  const S t16 = (S(0.275) * t12 - t14) * qd[1];
+  const S t17 = S(p.m3) * t14;
+  const S t18 = qd[3] + t12;
+  const S t19 = S(0.325) * qd[0] * s2;
+  const S t20 = c4 * t14 - s4 * t19;
+  const S t21 = S(p.m4) * t20;
+  const S t22 = qd[1] * t19;
+  const S t23 = c4 * t16 + qd[3] * t20 + s4 * t22;
+  const S t24 = S(p.m4) * t23 - t18 * t21;
+  const S t25 = c4 * t19 + s4 * t14;
+  const S t26 = S(p.m4) * t25;
+  const S t27 = c4 * t22 - qd[3] * t25 - s4 * t16;
+  const S t28 = S(p.m4) * t27 + t18 * t26;
+  const S t29 = S(p.m3) * t16 + c4 * t24 - s4 * t28 - t12 * t17;
+  const S t30 = S(p.m2) * t16 + t29 - t12 * t15;
+  const S t31 = S(p.m2) * t19;
+  const S t32 = S(p.m3) * t19;
+  const S t33 = S(p.m3) * t22 + c4 * t28 + s4 * t24 + t12 * t32;
+  const S t34 = S(p.m2) * t22 + t12 * t31 + t33;
+  const S t35 = s2 * t30 - c2 * t34;
+  const S t36 = t15 * t19 - S(0.1375) * S(p.m2) * t22 - t14 * t31;
+  const S t37 = t21 * t25 - t20 * t26;
+  const S t38 = t17 * t19 + t36 + t37 - t14 * t32;
+  const S t39 = c2 * t35 - (c2 * t30 + s2 * t34) * s2;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(0.105625) * t7 + S(0.65) * t6 + t5;
+  M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
   M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
   M(0, 3) = -t0;
-  M(1, 1) = -S(0.275) * t8 - t10;
+  M(1, 1) = S(0.275) * t6 - t10;
   M(1, 3) = -t0;
-  M(2, 2) = -t2;
+  M(2, 2) = t2;
   M(3, 3) = t0;
   M(1, 0) = M(0, 1);
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.275) * t40 + S(0.325) * t36 - t39;
-  h(1) = -S(0.275) * t35 - t39;
-  h(2) = S(9.81) * t2;
-  h(3) = t38;
+  h(0) = S(0.275) * t39 + S(0.325) * t35 - t38;
+  h(1) = -S(0.275) * t34 - t38;
+  h(2) = -S(9.81) * t2;
+  h(3) = t37;
   return {M, h};
 }
 
@@ -700,128 +694,124 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 * qdd[0] + S(0.325) * qdd[0];
-  const S t2 = s2 * t1 - S(0.275) * c2 * qdd[0] * s2;
-  const S t3 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t4 = -S(0.275) * qd[0] * s2 * s2 - c2 * t3;
-  const S t5 = t4 - S(0.275) * qd[1];
-  const S t6 = S(0.275) * t0 - t5;
-  const S t7 = qd[1] * t6 + t2;
-  const S t8 = S(p.m2) * t5 - S(0.1375) * S(p.m2) * t0;
-  const S t9 = S(p.m3) * t5;
-  const S t10 = qd[3] + t0;
-  const S t11 = s2 * t3 - S(0.275) * c2 * qd[0] * s2;
-  const S t12 = c4 * t5 - s4 * t11;
-  const S t13 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t1;
-  const S t14 = qd[1] * t11 + t13 - S(0.275) * qdd[1];
-  const S t15 = c4 * t7 + qd[3] * t12 + s4 * t14;
-  const S t16 = S(p.m4) * t12;
-  const S t17 = S(p.m4) * t15 - t10 * t16;
-  const S t18 = c4 * t11 + s4 * t5;
-  const S t19 = c4 * t14 - qd[3] * t18 - s4 * t7;
+  const S t1 = S(0.275) * c2 + S(0.325);
+  const S t2 = qd[0] * t1;
+  const S t3 = -S(0.275) * qd[0] * s2 * s2 - c2 * t2;
+  const S t4 = t3 - S(0.275) * qd[1];
+  const S t5 = S(0.275) * t0 - t4;
+  const S t6 = S(0.325) * qdd[0] * s2 + qd[1] * t5;
+  const S t7 = -(S(0.1375) * t0 - t4) * S(p.m2);
+  const S t8 = S(p.m3) * t4;
+  const S t9 = qd[3] + t0;
+  const S t10 = S(0.325) * qd[0] * s2;
+  const S t11 = c4 * t4 - s4 * t10;
+  const S t12 = qdd[0] * t1;
+  const S t13 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t12;
+  const S t14 = qd[1] * t10 + t13 - S(0.275) * qdd[1];
+  const S t15 = c4 * t6 + qd[3] * t11 + s4 * t14;
+  const S t16 = S(p.m4) * t11;
+  const S t17 = S(p.m4) * t15 - t16 * t9;
+  const S t18 = c4 * t10 + s4 * t4;
+  const S t19 = c4 * t14 - qd[3] * t18 - s4 * t6;
   const S t20 = S(p.m4) * t18;
-  const S t21 = S(p.m4) * t19 + t10 * t20;
-  const S t22 = S(p.m3) * t7 + c4 * t17 - s4 * t21 - t0 * t9;
-  const S t23 = S(p.m2) * t7 + t22 - t0 * t8;
-  const S t24 = S(p.m2) * t11;
-  const S t25 = S(0.1375) * (qdd[0] + qdd[1]) * S(p.m2) + S(p.m2) * t14 + t0 * t24;
-  const S t26 = S(p.m3) * t11;
-  const S t27 = S(p.m3) * t14 + c4 * t21 + s4 * t17 + t0 * t26;
-  const S t28 = t25 + t27;
-  const S t29 = -S(0.275) * qd[0] * s2;
-  const S t30 = s2 * t3 - S(0.55) * c2 * qd[0] * s2 - c2 * t29;
-  const S t31 = S(p.m2) * t30;
-  const S t32 = -S(0.275) * qdd[0] * s2;
-  const S t33 = S(0.275) * qdd[0] * s2 * s2 + s2 * t32 - (S(0.275) * c2 * qdd[0] - t1) * c2;
-  const S t34 = t33 - qd[1] * t30;
-  const S t35 = S(p.m3) * t30;
-  const S t36 = S(0.275) * qd[0] * s2 * s2 + s2 * t29 - (S(0.275) * c2 * qd[0] - t3) * c2;
-  const S t37 = c4 * t30 - s4 * t36;
-  const S t38 = S(p.m4) * t37;
-  const S t39 = s2 * t1 - S(0.55) * c2 * qdd[0] * s2 - c2 * t32;
-  const S t40 = qd[1] * t36 + t39;
-  const S t41 = c4 * t34 + qd[3] * t37 + s4 * t40;
-  const S t42 = S(p.m4) * t41 - t10 * t38;
-  const S t43 = c4 * t36 + s4 * t30;
-  const S t44 = S(p.m4) * t43;
-  const S t45 = c4 * t40 - qd[3] * t43 - s4 * t34;
-  const S t46 = S(p.m4) * t45 + t10 * t44;
-  const S t47 = S(p.m3) * t34 + c4 * t42 - s4 * t46 - t0 * t35;
-  const S t48 = S(p.m2) * t34 + t47 - t0 * t31;
-  const S t49 = S(p.m2) * t36;
-  const S t50 = S(p.m3) * t36;
-  const S t51 = S(p.m3) * t40 + c4 * t46 + s4 * t42 + t0 * t50;
-  const S t52 = S(p.m2) * t40 + t0 * t49 + t51;
-  const S t53 = c2 * t23 + s2 * t28 + s2 * t48 - c2 * t52;
-  const S t54 = t11 * t31 + t36 * t8 - S(0.1375) * S(p.m2) * t40 - t24 * t30 - t49 * t5;
-  const S t55 = t11 * t35 + t36 * t9 - t26 * t30 - t5 * t50;
-  const S t56 = t16 * t43 + t18 * t38 - t12 * t44 - t20 * t37;
-  const S t57 = t54 + t55 + t56;
-  const S t58 = c2 * t28 + c2 * t48 + s2 * t52 - s2 * t23;
-  const S t59 = (c2 * t28 - s2 * t23) * s2 + c2 * t53 - (c2 * t23 + s2 * t28) * c2 - s2 * t58;
-  const S t60 = S(0.275) * c2 + S(0.325);
-  const S t61 = -S(0.275) * s2 * s2 - c2 * t60;
-  const S t62 = S(0.1375) * S(p.m2) + S(p.m2) * t61;
-  const S t63 = -(S(0.275) + t61) * qd[1];
-  const S t64 = S(p.m3) * t61;
-  const S t65 = s2 * t60 - S(0.275) * c2 * s2;
-  const S t66 = c4 * t61 - s4 * t65;
-  const S t67 = S(p.m4) * t66;
-  const S t68 = qd[1] * t65;
-  const S t69 = c4 * t63 + qd[3] * t66 + s4 * t68;
-  const S t70 = S(p.m4) * t69 + t16 - t10 * t67;
-  const S t71 = c4 * t65 + s4 * t61;
-  const S t72 = S(p.m4) * t71;
-  const S t73 = c4 * t68 - qd[3] * t71 - s4 * t63;
-  const S t74 = S(p.m4) * t73 + t10 * t72 - t20;
-  const S t75 = S(p.m3) * t63 + c4 * t70 + t9 - s4 * t74 - t0 * t64;
-  const S t76 = S(p.m2) * t63 + t75 + t8 - t0 * t62;
-  const S t77 = S(p.m2) * t65;
-  const S t78 = S(p.m3) * t65;
-  const S t79 = S(p.m3) * t68 + c4 * t74 + s4 * t70 + t0 * t78 - t26;
-  const S t80 = S(p.m2) * t68 + t0 * t77 + t79 - t24;
-  const S t81 = s2 * t76 - c2 * t80;
-  const S t82 = t11 * t62 + t65 * t8 - S(0.1375) * S(p.m2) * t68 - t24 * t61 - t5 * t77;
-  const S t83 = t11 * t64 + t65 * t9 - t26 * t61 - t5 * t78;
-  const S t84 = t16 * t71 + t18 * t67 - t12 * t72 - t20 * t66;
-  const S t85 = t82 + t83 + t84;
-  const S t86 = c2 * t81 - (c2 * t76 + s2 * t80) * s2;
-  const S t87 = S(0.1375) * S(p.m2) * t0 + S(p.m2) * t6 + t8;
-  const S t88 = S(0.275) * S(p.m3) * t0 + S(p.m3) * t6 + t9;
-  const S t89 = -S(0.275) * S(p.m4) * c4;
-  const S t90 = c4 * t6 + s4 * t11 - S(0.275) * c4 * qd[3];
-  const S t91 = S(p.m4) * t90 + t16 - t10 * t89;
-  const S t92 = -S(0.275) * S(p.m4) * s4;
-  const S t93 = S(0.275) * qd[3] * s4 + c4 * t11 - s4 * t6;
-  const S t94 = S(p.m4) * t93 + t10 * t92 - t20;
-  const S t95 = c4 * t91 + t87 + t88 - s4 * t94;
-  const S t96 = S(p.m2) * t11 - t24;
-  const S t97 = S(p.m3) * t11 - t26;
-  const S t98 = c4 * t94 + s4 * t91 + t96 + t97;
-  const S t99 = s2 * t95 - c2 * t98;
-  const S t100 = c4 * t20 - s4 * t16;
-  const S t101 = S(0.275) * t100 + t18 * t89 - t12 * t92;
-  const S t102 = t101 - S(0.275) * t96 - S(0.275) * t97;
-  const S t103 = c2 * t99 - (c2 * t95 + s2 * t98) * s2;
-  const S t104 = S(p.m4) * t12 - t16;
-  const S t105 = t20 - S(p.m4) * t18;
-  const S t106 = c4 * t104 - s4 * t105;
-  const S t107 = c4 * t105 + s4 * t104;
-  const S t108 = s2 * t106 - c2 * t107;
-  const S t109 = c2 * t108 - (c2 * t106 + s2 * t107) * s2;
+  const S t21 = S(p.m4) * t19 + t20 * t9;
+  const S t22 = S(p.m3) * t6 + c4 * t17 - s4 * t21 - t0 * t8;
+  const S t23 = S(p.m2) * t6 + t22 - t0 * t7;
+  const S t24 = S(0.325) * c2 * qd[0];
+  const S t25 = S(p.m2) * t24;
+  const S t26 = s2 * t12 - S(0.275) * c2 * qdd[0] * s2;
+  const S t27 = qd[1] * t24 + t26;
+  const S t28 = S(p.m3) * t24;
+  const S t29 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
+  const S t30 = c4 * t29 - s4 * t24;
+  const S t31 = S(p.m4) * t30;
+  const S t32 = S(0.325) * c2 * qdd[0] - qd[1] * t29;
+  const S t33 = c4 * t32 + qd[3] * t30 + s4 * t27;
+  const S t34 = S(p.m4) * t33 - t31 * t9;
+  const S t35 = c4 * t24 + s4 * t29;
+  const S t36 = S(p.m4) * t35;
+  const S t37 = c4 * t27 - qd[3] * t35 - s4 * t32;
+  const S t38 = S(p.m4) * t37 + t36 * t9;
+  const S t39 = S(p.m3) * t27 + c4 * t38 + s4 * t34 + t0 * t28;
+  const S t40 = S(p.m2) * t27 + t0 * t25 + t39;
+  const S t41 = t23 - t40;
+  const S t42 = S(p.m2) * t10;
+  const S t43 = -qdd[0] - qdd[1];
+  const S t44 = t0 * t42 - (S(0.1375) * t43 - t14) * S(p.m2);
+  const S t45 = S(p.m3) * t10;
+  const S t46 = S(p.m3) * t14 + c4 * t21 + s4 * t17 + t0 * t45;
+  const S t47 = t44 + t46;
+  const S t48 = S(p.m2) * t29;
+  const S t49 = S(p.m3) * t29;
+  const S t50 = S(p.m3) * t32 + c4 * t34 - s4 * t38 - t0 * t49;
+  const S t51 = S(p.m2) * t32 + t47 + t50 - t0 * t48;
+  const S t52 = c2 * t41 + s2 * t51;
+  const S t53 = t10 * t48 + t24 * t7 - S(0.1375) * S(p.m2) * t27 - t25 * t4 - t29 * t42;
+  const S t54 = t10 * t49 + t24 * t8 - t28 * t4 - t29 * t45;
+  const S t55 = t16 * t35 + t18 * t31 - t11 * t36 - t20 * t30;
+  const S t56 = t53 + t54 + t55;
+  const S t57 = c2 * t47 + s2 * t41 - c2 * t51 - s2 * t23;
+  const S t58 = s2 * t57 - (c2 * t23 + s2 * t47 - t52) * c2;
+  const S t59 = -S(0.275) * s2 * s2 - c2 * t1;
+  const S t60 = (S(0.1375) + t59) * S(p.m2);
+  const S t61 = -(S(0.275) + t59) * qd[1];
+  const S t62 = S(p.m3) * t59;
+  const S t63 = c4 * t59 - S(0.325) * s2 * s4;
+  const S t64 = S(p.m4) * t63;
+  const S t65 = S(0.325) * qd[1] * s2;
+  const S t66 = c4 * t61 + qd[3] * t63 + s4 * t65;
+  const S t67 = S(p.m4) * t66 + t16 - t64 * t9;
+  const S t68 = S(0.325) * c4 * s2 + s4 * t59;
+  const S t69 = S(p.m4) * t68;
+  const S t70 = c4 * t65 - qd[3] * t68 - s4 * t61;
+  const S t71 = S(p.m4) * t70 + t69 * t9 - t20;
+  const S t72 = S(p.m3) * t61 + c4 * t67 + t8 - s4 * t71 - t0 * t62;
+  const S t73 = S(p.m2) * t61 + t7 + t72 - t0 * t60;
+  const S t74 = S(0.325) * S(p.m2) * s2;
+  const S t75 = S(0.325) * S(p.m3) * s2;
+  const S t76 = S(p.m3) * t65 + c4 * t71 + s4 * t67 + t0 * t75 - t45;
+  const S t77 = S(p.m2) * t65 + t0 * t74 + t76 - t42;
+  const S t78 = s2 * t73 - c2 * t77;
+  const S t79 = S(0.325) * s2 * t7 + t10 * t60 - S(0.1375) * S(p.m2) * t65 - t4 * t74 - t42 * t59;
+  const S t80 = S(0.325) * s2 * t8 + t10 * t62 - t4 * t75 - t45 * t59;
+  const S t81 = t16 * t68 + t18 * t64 - t11 * t69 - t20 * t63;
+  const S t82 = t79 + t80 + t81;
+  const S t83 = c2 * t78 - (c2 * t73 + s2 * t77) * s2;
+  const S t84 = -S(0.275) * S(p.m4) * c4;
+  const S t85 = c4 * t5 + s4 * t10 - S(0.275) * c4 * qd[3];
+  const S t86 = S(p.m4) * t85 + t16 - t84 * t9;
+  const S t87 = -S(0.275) * S(p.m4) * s4;
+  const S t88 = S(0.275) * qd[3] * s4 + c4 * t10 - s4 * t5;
+  const S t89 = S(p.m4) * t88 + t87 * t9 - t20;
+  const S t90 = (S(0.275) * t0 + t5) * S(p.m3) + c4 * t86 + t8 - s4 * t89;
+  const S t91 = (S(0.1375) * t0 + t5) * S(p.m2) + t7 + t90;
+  const S t92 = S(p.m2) * t10 - t42;
+  const S t93 = S(p.m3) * t10 - t45;
+  const S t94 = c4 * t89 + s4 * t86 + t92 + t93;
+  const S t95 = s2 * t91 - c2 * t94;
+  const S t96 = c4 * t20 - s4 * t16;
+  const S t97 = S(0.275) * t96 + t18 * t84 - t11 * t87;
+  const S t98 = t97 - S(0.275) * t92 - S(0.275) * t93;
+  const S t99 = c2 * t95 - (c2 * t91 + s2 * t94) * s2;
+  const S t100 = S(p.m4) * t11 - t16;
+  const S t101 = t20 - S(p.m4) * t18;
+  const S t102 = c4 * t100 - s4 * t101;
+  const S t103 = c4 * t101 + s4 * t100;
+  const S t104 = s2 * t102 - c2 * t103;
+  const S t105 = c2 * t104 - (c2 * t102 + s2 * t103) * s2;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 1) = S(0.275) * t59 + S(0.325) * t53 - t57;
-  dtau_dq(1, 1) = -S(0.275) * t52 - t57;
-  dtau_dq(3, 1) = t56;
+  dtau_dq(0, 1) = S(0.275) * t58 + S(0.325) * t52 - t56;
+  dtau_dq(1, 1) = -S(0.275) * t40 - t56;
+  dtau_dq(3, 1) = t55;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(0.275) * t86 + S(0.325) * t81 - t85;
-  dtau_dqd(0, 1) = S(0.275) * t103 + S(0.325) * t99 - t102;
-  dtau_dqd(0, 3) = S(0.275) * t109 + S(0.325) * t108;
-  dtau_dqd(1, 0) = -S(0.275) * t80 - t85;
-  dtau_dqd(1, 1) = -S(0.275) * t98 - t102;
-  dtau_dqd(1, 3) = -S(0.275) * t107;
-  dtau_dqd(3, 0) = t84;
-  dtau_dqd(3, 1) = t101;
+  dtau_dqd(0, 0) = S(0.275) * t83 + S(0.325) * t78 - t82;
+  dtau_dqd(0, 1) = S(0.275) * t99 + S(0.325) * t95 - t98;
+  dtau_dqd(0, 3) = S(0.275) * t105 + S(0.325) * t104;
+  dtau_dqd(1, 0) = -S(0.275) * t77 - t82;
+  dtau_dqd(1, 1) = -S(0.275) * t94 - t98;
+  dtau_dqd(1, 3) = -S(0.275) * t103;
+  dtau_dqd(3, 0) = t81;
+  dtau_dqd(3, 1) = t97;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -844,201 +834,197 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
   const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
-  const S t2 = -S(p.m3) - S(p.m4);
-  const S t3 = S(p.m2) - t2;
+  const S t2 = S(p.m3) + S(p.m4);
+  const S t3 = S(p.m2) + t2;
   const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
   const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
-  const S t6 = S(0.275) * c2 * t3 - S(0.1375) * S(p.m2) * c2 - S(0.1625) * S(p.m1);
-  const S t7 = S(p.m1) + t3;
-  const S t8 = S(0.105625) * t7 + S(0.65) * t6 + t5;
-  const S t9 = S(1.0) / t8;
-  const S t10 = S(0.1375) * S(p.m2) - S(0.275) * t3;
-  const S t11 = -c2 * t10;
+  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
+  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
+  const S t8 = S(p.m1) + t3;
+  const S t9 = S(0.105625) * t8 + S(0.65) * t7 + t5;
+  const S t10 = S(1.0) / t9;
+  const S t11 = c2 * t6;
   const S t12 = S(0.0378125) * S(p.m2) - t1;
-  const S t13 = c2 * t11 - s2 * s2 * t10;
-  const S t14 = (S(0.275) * t13 + S(0.325) * t11 - t12) * t9;
-  const S t15 = -t0 * t9;
+  const S t13 = c2 * t11 + s2 * s2 * t6;
+  const S t14 = (S(0.275) * t13 + S(0.325) * t11 - t12) * t10;
+  const S t15 = -t0 * t10;
   const S t16 = -qd[0] - qd[1];
-  const S t17 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t18 = -S(0.275) * qd[0] * s2 * s2 - c2 * t17;
-  const S t19 = t18 - S(0.275) * qd[1];
-  const S t20 = S(p.m2) * t19 - S(0.1375) * S(p.m2) * t16;
-  const S t21 = S(0.275) * t16 - t19;
-  const S t22 = qd[1] * t21;
-  const S t23 = S(p.m3) * t19;
-  const S t24 = qd[3] + t16;
-  const S t25 = s2 * t17 - S(0.275) * c2 * qd[0] * s2;
-  const S t26 = c4 * t19 - s4 * t25;
-  const S t27 = S(p.m4) * t26;
-  const S t28 = qd[1] * t25;
-  const S t29 = c4 * t22 + qd[3] * t26 + s4 * t28;
-  const S t30 = S(p.m4) * t29 - t24 * t27;
-  const S t31 = c4 * t25 + s4 * t19;
-  const S t32 = S(p.m4) * t31;
-  const S t33 = c4 * t28 - qd[3] * t31 - s4 * t22;
-  const S t34 = S(p.m4) * t33 + t24 * t32;
-  const S t35 = S(p.m3) * t22 + c4 * t30 - s4 * t34 - t16 * t23;
-  const S t36 = S(p.m2) * t22 + t35 - t16 * t20;
-  const S t37 = S(p.m2) * t25;
-  const S t38 = S(p.m3) * t25;
-  const S t39 = S(p.m3) * t28 + c4 * t34 + s4 * t30 + t16 * t38;
-  const S t40 = S(p.m2) * t28 + t16 * t37 + t39;
-  const S t41 = s2 * t36 - c2 * t40;
-  const S t42 = t20 * t25 - S(0.1375) * S(p.m2) * t28 - t19 * t37;
-  const S t43 = t27 * t31 - t26 * t32;
-  const S t44 = t23 * t25 + t42 + t43 - t19 * t38;
-  const S t45 = c2 * t41 - (c2 * t36 + s2 * t40) * s2;
-  const S t46 = t44 + tau[0] - S(0.275) * t45 - S(0.325) * t41;
-  const S t47 = -S(0.275) * t10 - t12 - t14 * t14 * t8;
-  const S t48 = S(1.0) / t47;
-  const S t49 = -(t0 + t14 * t15 * t8) * t48;
-  const S t50 = t0 - t15 * t15 * t8 - t47 * t49 * t49;
-  const S t51 = S(1.0) / t50;
-  const S t52 = S(0.275) * t40 + t44 + tau[1] - t14 * t46;
-  const S t53 = tau[3] - t15 * t46 - t43 - t49 * t52;
-  const S t54 = t51 * t53;
-  const S t55 = t48 * t52 - t49 * t54;
-  const S t56 = t46 * t9 - t14 * t55 - t15 * t54;
-  const S t57 = S(0.275) * c2 * t56 + S(0.325) * t56;
-  const S t58 = s2 * t57 - S(0.275) * c2 * s2 * t56;
-  const S t59 = qd[1] * t21 + t58;
-  const S t60 = -S(0.275) * s2 * s2 * t56 - c2 * t57;
-  const S t61 = qd[1] * t25 + t60 - S(0.275) * t55;
-  const S t62 = c4 * t59 + qd[3] * t26 + s4 * t61;
-  const S t63 = S(p.m4) * t62 - t24 * t27;
-  const S t64 = c4 * t61 - qd[3] * t31 - s4 * t59;
-  const S t65 = S(p.m4) * t64 + t24 * t32;
-  const S t66 = S(p.m3) * t59 + c4 * t63 - s4 * t65 - t16 * t23;
-  const S t67 = S(p.m2) * t59 + t66 - t16 * t20;
-  const S t68 = S(0.1375) * (t55 + t56) * S(p.m2) + S(p.m2) * t61 + t16 * t37;
-  const S t69 = S(p.m3) * t61 + c4 * t65 + s4 * t63 + t16 * t38;
-  const S t70 = t68 + t69;
-  const S t71 = -S(0.275) * qd[0] * s2;
-  const S t72 = s2 * t17 - S(0.55) * c2 * qd[0] * s2 - c2 * t71;
-  const S t73 = S(p.m2) * t72;
-  const S t74 = -S(0.275) * s2 * t56;
-  const S t75 = S(0.275) * s2 * s2 * t56 + s2 * t74 - (S(0.275) * c2 * t56 - t57) * c2;
-  const S t76 = t75 - qd[1] * t72;
-  const S t77 = S(p.m3) * t72;
-  const S t78 = S(0.275) * qd[0] * s2 * s2 + s2 * t71 - (S(0.275) * c2 * qd[0] - t17) * c2;
-  const S t79 = c4 * t72 - s4 * t78;
+  const S t17 = S(0.275) * c2 + S(0.325);
+  const S t18 = qd[0] * t17;
+  const S t19 = -S(0.275) * qd[0] * s2 * s2 - c2 * t18;
+  const S t20 = t19 - S(0.275) * qd[1];
+  const S t21 = -(S(0.1375) * t16 - t20) * S(p.m2);
+  const S t22 = S(0.275) * t16 - t20;
+  const S t23 = qd[1] * t22;
+  const S t24 = S(p.m3) * t20;
+  const S t25 = qd[3] + t16;
+  const S t26 = S(0.325) * qd[0] * s2;
+  const S t27 = c4 * t20 - s4 * t26;
+  const S t28 = S(p.m4) * t27;
+  const S t29 = qd[1] * t26;
+  const S t30 = c4 * t23 + qd[3] * t27 + s4 * t29;
+  const S t31 = S(p.m4) * t30 - t25 * t28;
+  const S t32 = c4 * t26 + s4 * t20;
+  const S t33 = S(p.m4) * t32;
+  const S t34 = c4 * t29 - qd[3] * t32 - s4 * t23;
+  const S t35 = S(p.m4) * t34 + t25 * t33;
+  const S t36 = S(p.m3) * t23 + c4 * t31 - s4 * t35 - t16 * t24;
+  const S t37 = S(p.m2) * t23 + t36 - t16 * t21;
+  const S t38 = S(p.m2) * t26;
+  const S t39 = S(p.m3) * t26;
+  const S t40 = S(p.m3) * t29 + c4 * t35 + s4 * t31 + t16 * t39;
+  const S t41 = S(p.m2) * t29 + t16 * t38 + t40;
+  const S t42 = s2 * t37 - c2 * t41;
+  const S t43 = t21 * t26 - S(0.1375) * S(p.m2) * t29 - t20 * t38;
+  const S t44 = t28 * t32 - t27 * t33;
+  const S t45 = t24 * t26 + t43 + t44 - t20 * t39;
+  const S t46 = c2 * t42 - (c2 * t37 + s2 * t41) * s2;
+  const S t47 = t45 + tau[0] - S(0.275) * t46 - S(0.325) * t42;
+  const S t48 = S(0.275) * t6 - t12 - t14 * t14 * t9;
+  const S t49 = S(1.0) / t48;
+  const S t50 = -(t0 + t14 * t15 * t9) * t49;
+  const S t51 = t0 - t15 * t15 * t9 - t48 * t50 * t50;
+  const S t52 = S(1.0) / t51;
+  const S t53 = S(0.275) * t41 + t45 + tau[1] - t14 * t47;
+  const S t54 = tau[3] - t15 * t47 - t44 - t50 * t53;
+  const S t55 = t52 * t54;
+  const S t56 = t49 * t53 - t50 * t55;
+  const S t57 = t10 * t47 - t14 * t56 - t15 * t55;
+  const S t58 = S(0.325) * s2 * t57 + qd[1] * t22;
+  const S t59 = t17 * t57;
+  const S t60 = -S(0.275) * s2 * s2 * t57 - c2 * t59;
+  const S t61 = qd[1] * t26 + t60 - S(0.275) * t56;
+  const S t62 = c4 * t58 + qd[3] * t27 + s4 * t61;
+  const S t63 = S(p.m4) * t62 - t25 * t28;
+  const S t64 = c4 * t61 - qd[3] * t32 - s4 * t58;
+  const S t65 = S(p.m4) * t64 + t25 * t33;
+  const S t66 = S(p.m3) * t58 + c4 * t63 - s4 * t65 - t16 * t24;
+  const S t67 = S(p.m2) * t58 + t66 - t16 * t21;
+  const S t68 = S(0.325) * c2 * qd[0];
+  const S t69 = S(p.m2) * t68;
+  const S t70 = s2 * t59 - S(0.275) * c2 * s2 * t57;
+  const S t71 = qd[1] * t68 + t70;
+  const S t72 = S(p.m3) * t68;
+  const S t73 = s2 * t18 - S(0.275) * c2 * qd[0] * s2;
+  const S t74 = c4 * t73 - s4 * t68;
+  const S t75 = S(p.m4) * t74;
+  const S t76 = S(0.325) * c2 * t57 - qd[1] * t73;
+  const S t77 = c4 * t76 + qd[3] * t74 + s4 * t71;
+  const S t78 = S(p.m4) * t77 - t25 * t75;
+  const S t79 = c4 * t68 + s4 * t73;
   const S t80 = S(p.m4) * t79;
-  const S t81 = s2 * t57 - S(0.55) * c2 * s2 * t56 - c2 * t74;
-  const S t82 = qd[1] * t78 + t81;
-  const S t83 = c4 * t76 + qd[3] * t79 + s4 * t82;
-  const S t84 = S(p.m4) * t83 - t24 * t80;
-  const S t85 = c4 * t78 + s4 * t72;
-  const S t86 = S(p.m4) * t85;
-  const S t87 = c4 * t82 - qd[3] * t85 - s4 * t76;
-  const S t88 = S(p.m4) * t87 + t24 * t86;
-  const S t89 = S(p.m3) * t76 + c4 * t84 - s4 * t88 - t16 * t77;
-  const S t90 = S(p.m2) * t76 + t89 - t16 * t73;
-  const S t91 = S(p.m2) * t78;
-  const S t92 = S(p.m3) * t78;
-  const S t93 = S(p.m3) * t82 + c4 * t88 + s4 * t84 + t16 * t92;
-  const S t94 = S(p.m2) * t82 + t16 * t91 + t93;
-  const S t95 = c2 * t67 + s2 * t70 + s2 * t90 - c2 * t94;
-  const S t96 = t23 * t78 + t25 * t77 - t19 * t92 - t38 * t72;
-  const S t97 = t27 * t85 + t31 * t80 - t26 * t86 - t32 * t79;
-  const S t98 = t20 * t78 + t25 * t73 - S(0.1375) * S(p.m2) * t82 - t19 * t91 - t37 * t72;
-  const S t99 = t96 + t97 + t98;
-  const S t100 = c2 * t70 + c2 * t90 + s2 * t94 - s2 * t67;
-  const S t101 = (c2 * t70 - s2 * t67) * s2 + c2 * t95 - (c2 * t67 + s2 * t70) * c2 - s2 * t100;
-  const S t102 = S(0.275) * t101 + S(0.325) * t95 - t99;
-  const S t103 = S(0.275) * t94 + t102 * t14 + t99;
-  const S t104 = (t102 * t15 - t103 * t49 - t97) * t51;
-  const S t105 = t103 * t48 - t104 * t49;
-  const S t106 = S(0.275) * c2 + S(0.325);
-  const S t107 = -S(0.275) * s2 * s2 - c2 * t106;
-  const S t108 = S(0.1375) * S(p.m2) + S(p.m2) * t107;
-  const S t109 = -(S(0.275) + t107) * qd[1];
-  const S t110 = S(p.m3) * t107;
-  const S t111 = s2 * t106 - S(0.275) * c2 * s2;
-  const S t112 = c4 * t107 - s4 * t111;
-  const S t113 = S(p.m4) * t112;
-  const S t114 = qd[1] * t111;
-  const S t115 = c4 * t109 + qd[3] * t112 + s4 * t114;
-  const S t116 = S(p.m4) * t115 + t27 - t113 * t24;
-  const S t117 = c4 * t111 + s4 * t107;
-  const S t118 = S(p.m4) * t117;
-  const S t119 = c4 * t114 - qd[3] * t117 - s4 * t109;
-  const S t120 = S(p.m4) * t119 + t118 * t24 - t32;
-  const S t121 = S(p.m3) * t109 + c4 * t116 + t23 - s4 * t120 - t110 * t16;
-  const S t122 = S(p.m2) * t109 + t121 + t20 - t108 * t16;
-  const S t123 = S(p.m2) * t111;
-  const S t124 = S(p.m3) * t111;
-  const S t125 = S(p.m3) * t114 + c4 * t120 + s4 * t116 + t124 * t16 - t38;
-  const S t126 = S(p.m2) * t114 + t123 * t16 + t125 - t37;
-  const S t127 = s2 * t122 - c2 * t126;
-  const S t128 = t108 * t25 + t111 * t20 - S(0.1375) * S(p.m2) * t114 - t107 * t37 - t123 * t19;
-  const S t129 = t110 * t25 + t111 * t23 - t107 * t38 - t124 * t19;
-  const S t130 = t113 * t31 + t117 * t27 - t112 * t32 - t118 * t26;
-  const S t131 = t128 + t129 + t130;
-  const S t132 = c2 * t127 - (c2 * t122 + s2 * t126) * s2;
-  const S t133 = S(0.275) * t132 + S(0.325) * t127 - t131;
-  const S t134 = S(0.275) * t126 + t131 + t133 * t14;
-  const S t135 = -(t130 + t134 * t49 - t133 * t15) * t51;
-  const S t136 = t134 * t48 - t135 * t49;
-  const S t137 = S(0.1375) * S(p.m2) * t16 + S(p.m2) * t21 + t20;
-  const S t138 = S(0.275) * S(p.m3) * t16 + S(p.m3) * t21 + t23;
-  const S t139 = -S(0.275) * S(p.m4) * c4;
-  const S t140 = c4 * t21 + s4 * t25 - S(0.275) * c4 * qd[3];
-  const S t141 = S(p.m4) * t140 + t27 - t139 * t24;
-  const S t142 = -S(0.275) * S(p.m4) * s4;
-  const S t143 = S(0.275) * qd[3] * s4 + c4 * t25 - s4 * t21;
-  const S t144 = S(p.m4) * t143 + t142 * t24 - t32;
-  const S t145 = c4 * t141 + t137 + t138 - s4 * t144;
-  const S t146 = S(p.m2) * t25 - t37;
-  const S t147 = S(p.m3) * t25 - t38;
-  const S t148 = c4 * t144 + s4 * t141 + t146 + t147;
-  const S t149 = s2 * t145 - c2 * t148;
-  const S t150 = c4 * t32 - s4 * t27;
-  const S t151 = S(0.275) * t150 + t139 * t31 - t142 * t26;
-  const S t152 = t151 - S(0.275) * t146 - S(0.275) * t147;
-  const S t153 = c2 * t149 - (c2 * t145 + s2 * t148) * s2;
-  const S t154 = S(0.275) * t153 + S(0.325) * t149 - t152;
-  const S t155 = S(0.275) * t148 + t14 * t154 + t152;
-  const S t156 = (t15 * t154 - t151 - t155 * t49) * t51;
-  const S t157 = t155 * t48 - t156 * t49;
-  const S t158 = S(p.m4) * t26 - t27;
-  const S t159 = t32 - S(p.m4) * t31;
-  const S t160 = c4 * t158 - s4 * t159;
-  const S t161 = c4 * t159 + s4 * t158;
-  const S t162 = s2 * t160 - c2 * t161;
-  const S t163 = c2 * t162 - (c2 * t160 + s2 * t161) * s2;
-  const S t164 = S(0.275) * t163 + S(0.325) * t162;
-  const S t165 = S(0.275) * t161 + t14 * t164;
-  const S t166 = (t15 * t164 - t165 * t49) * t51;
-  const S t167 = t165 * t48 - t166 * t49;
-  const S t168 = (t14 * t49 - t15) * t51;
-  const S t169 = -t14 * t48 - t168 * t49;
-  const S t170 = -t49 * t51;
-  const S t171 = t48 - t170 * t49;
+  const S t81 = c4 * t71 - qd[3] * t79 - s4 * t76;
+  const S t82 = S(p.m4) * t81 + t25 * t80;
+  const S t83 = S(p.m3) * t71 + c4 * t82 + s4 * t78 + t16 * t72;
+  const S t84 = S(p.m2) * t71 + t16 * t69 + t83;
+  const S t85 = t67 - t84;
+  const S t86 = -t56 - t57;
+  const S t87 = t16 * t38 - (S(0.1375) * t86 - t61) * S(p.m2);
+  const S t88 = S(p.m3) * t61 + c4 * t65 + s4 * t63 + t16 * t39;
+  const S t89 = t87 + t88;
+  const S t90 = S(p.m2) * t73;
+  const S t91 = S(p.m3) * t73;
+  const S t92 = S(p.m3) * t76 + c4 * t78 - s4 * t82 - t16 * t91;
+  const S t93 = S(p.m2) * t76 + t89 + t92 - t16 * t90;
+  const S t94 = c2 * t85 + s2 * t93;
+  const S t95 = t24 * t68 + t26 * t91 - t20 * t72 - t39 * t73;
+  const S t96 = t28 * t79 + t32 * t75 - t27 * t80 - t33 * t74;
+  const S t97 = t21 * t68 + t26 * t90 - S(0.1375) * S(p.m2) * t71 - t20 * t69 - t38 * t73;
+  const S t98 = t95 + t96 + t97;
+  const S t99 = c2 * t89 + s2 * t85 - c2 * t93 - s2 * t67;
+  const S t100 = s2 * t99 - (c2 * t67 + s2 * t89 - t94) * c2;
+  const S t101 = S(0.275) * t100 + S(0.325) * t94 - t98;
+  const S t102 = S(0.275) * t84 + t101 * t14 + t98;
+  const S t103 = (t101 * t15 - t102 * t50 - t96) * t52;
+  const S t104 = t102 * t49 - t103 * t50;
+  const S t105 = -S(0.275) * s2 * s2 - c2 * t17;
+  const S t106 = (S(0.1375) + t105) * S(p.m2);
+  const S t107 = -(S(0.275) + t105) * qd[1];
+  const S t108 = S(p.m3) * t105;
+  const S t109 = c4 * t105 - S(0.325) * s2 * s4;
+  const S t110 = S(p.m4) * t109;
+  const S t111 = S(0.325) * qd[1] * s2;
+  const S t112 = c4 * t107 + qd[3] * t109 + s4 * t111;
+  const S t113 = S(p.m4) * t112 + t28 - t110 * t25;
+  const S t114 = S(0.325) * c4 * s2 + s4 * t105;
+  const S t115 = S(p.m4) * t114;
+  const S t116 = c4 * t111 - qd[3] * t114 - s4 * t107;
+  const S t117 = S(p.m4) * t116 + t115 * t25 - t33;
+  const S t118 = S(p.m3) * t107 + c4 * t113 + t24 - s4 * t117 - t108 * t16;
+  const S t119 = S(p.m2) * t107 + t118 + t21 - t106 * t16;
+  const S t120 = S(0.325) * S(p.m2) * s2;
+  const S t121 = S(0.325) * S(p.m3) * s2;
+  const S t122 = S(p.m3) * t111 + c4 * t117 + s4 * t113 + t121 * t16 - t39;
+  const S t123 = S(p.m2) * t111 + t120 * t16 + t122 - t38;
+  const S t124 = s2 * t119 - c2 * t123;
+  const S t125 = S(0.325) * s2 * t21 + t106 * t26 - S(0.1375) * S(p.m2) * t111 - t105 * t38 - t120 * t20;
+  const S t126 = S(0.325) * s2 * t24 + t108 * t26 - t105 * t39 - t121 * t20;
+  const S t127 = t110 * t32 + t114 * t28 - t109 * t33 - t115 * t27;
+  const S t128 = t125 + t126 + t127;
+  const S t129 = c2 * t124 - (c2 * t119 + s2 * t123) * s2;
+  const S t130 = S(0.275) * t129 + S(0.325) * t124 - t128;
+  const S t131 = S(0.275) * t123 + t128 + t130 * t14;
+  const S t132 = -(t127 + t131 * t50 - t130 * t15) * t52;
+  const S t133 = t131 * t49 - t132 * t50;
+  const S t134 = -S(0.275) * S(p.m4) * c4;
+  const S t135 = c4 * t22 + s4 * t26 - S(0.275) * c4 * qd[3];
+  const S t136 = S(p.m4) * t135 + t28 - t134 * t25;
+  const S t137 = -S(0.275) * S(p.m4) * s4;
+  const S t138 = S(0.275) * qd[3] * s4 + c4 * t26 - s4 * t22;
+  const S t139 = S(p.m4) * t138 + t137 * t25 - t33;
+  const S t140 = (S(0.275) * t16 + t22) * S(p.m3) + c4 * t136 + t24 - s4 * t139;
+  const S t141 = (S(0.1375) * t16 + t22) * S(p.m2) + t140 + t21;
+  const S t142 = S(p.m2) * t26 - t38;
+  const S t143 = S(p.m3) * t26 - t39;
+  const S t144 = c4 * t139 + s4 * t136 + t142 + t143;
+  const S t145 = s2 * t141 - c2 * t144;
+  const S t146 = c4 * t33 - s4 * t28;
+  const S t147 = S(0.275) * t146 + t134 * t32 - t137 * t27;
+  const S t148 = t147 - S(0.275) * t142 - S(0.275) * t143;
+  const S t149 = c2 * t145 - (c2 * t141 + s2 * t144) * s2;
+  const S t150 = S(0.275) * t149 + S(0.325) * t145 - t148;
+  const S t151 = S(0.275) * t144 + t14 * t150 + t148;
+  const S t152 = -(t147 + t151 * t50 - t15 * t150) * t52;
+  const S t153 = t151 * t49 - t152 * t50;
+  const S t154 = S(p.m4) * t27 - t28;
+  const S t155 = t33 - S(p.m4) * t32;
+  const S t156 = c4 * t154 - s4 * t155;
+  const S t157 = c4 * t155 + s4 * t154;
+  const S t158 = s2 * t156 - c2 * t157;
+  const S t159 = c2 * t158 - (c2 * t156 + s2 * t157) * s2;
+  const S t160 = S(0.275) * t159 + S(0.325) * t158;
+  const S t161 = S(0.275) * t157 + t14 * t160;
+  const S t162 = (t15 * t160 - t161 * t50) * t52;
+  const S t163 = t161 * t49 - t162 * t50;
+  const S t164 = (t14 * t50 - t15) * t52;
+  const S t165 = -t14 * t49 - t164 * t50;
+  const S t166 = -t50 * t52;
+  const S t167 = t49 - t166 * t50;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = -t102 * t9 - t104 * t15 - t105 * t14;
-  dqdd_dq(1, 1) = t105;
-  dqdd_dq(3, 1) = t104;
+  dqdd_dq(0, 1) = -t10 * t101 - t103 * t15 - t104 * t14;
+  dqdd_dq(1, 1) = t104;
+  dqdd_dq(3, 1) = t103;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t133 * t9 - t135 * t15 - t136 * t14;
-  dqdd_dqd(0, 1) = -t14 * t157 - t15 * t156 - t154 * t9;
-  dqdd_dqd(0, 3) = -t14 * t167 - t15 * t166 - t164 * t9;
-  dqdd_dqd(1, 0) = t136;
-  dqdd_dqd(1, 1) = t157;
-  dqdd_dqd(1, 3) = t167;
-  dqdd_dqd(3, 0) = t135;
-  dqdd_dqd(3, 1) = t156;
-  dqdd_dqd(3, 3) = t166;
+  dqdd_dqd(0, 0) = -t10 * t130 - t132 * t15 - t133 * t14;
+  dqdd_dqd(0, 1) = -t10 * t150 - t14 * t153 - t15 * t152;
+  dqdd_dqd(0, 3) = -t10 * t160 - t14 * t163 - t15 * t162;
+  dqdd_dqd(1, 0) = t133;
+  dqdd_dqd(1, 1) = t153;
+  dqdd_dqd(1, 3) = t163;
+  dqdd_dqd(3, 0) = t132;
+  dqdd_dqd(3, 1) = t152;
+  dqdd_dqd(3, 3) = t162;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t9 - t14 * t169 - t15 * t168;
-  dqdd_dtau(0, 1) = -t14 * t171 - t15 * t170;
-  dqdd_dtau(0, 3) = -t14 * t170 - t15 * t51;
-  dqdd_dtau(1, 0) = t169;
-  dqdd_dtau(1, 1) = t171;
-  dqdd_dtau(1, 3) = t170;
-  dqdd_dtau(2, 2) = -S(1.0) / t2;
-  dqdd_dtau(3, 0) = t168;
-  dqdd_dtau(3, 1) = t170;
-  dqdd_dtau(3, 3) = t51;
+  dqdd_dtau(0, 0) = t10 - t14 * t165 - t15 * t164;
+  dqdd_dtau(0, 1) = -t14 * t167 - t15 * t166;
+  dqdd_dtau(0, 3) = -t14 * t166 - t15 * t52;
+  dqdd_dtau(1, 0) = t165;
+  dqdd_dtau(1, 1) = t167;
+  dqdd_dtau(1, 3) = t166;
+  dqdd_dtau(2, 2) = S(1.0) / t2;
+  dqdd_dtau(3, 0) = t164;
+  dqdd_dtau(3, 1) = t166;
+  dqdd_dtau(3, 3) = t52;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
@@ -1058,10 +1044,10 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = F_tip[3] * s4 + F_tip[4] * c4;
-  const S t1 = F_tip[3] * c4 - F_tip[4] * s4;
-  const S t2 = -c2 * s2 * t1 - s2 * s2 * t0;
+  const S t1 = S(0.275) * c2 + S(0.325);
+  const S t2 = F_tip[3] * c4 - F_tip[4] * s4;
   Vector<S> tau_tip = Vector<S>::Zero();
-  tau_tip(0) = S(0.275) * t2 - (S(0.275) * c2 + S(0.325)) * (c2 * t0 - s2 * t1) - F_tip[2];
+  tau_tip(0) = S(0.325) * s2 * t2 - F_tip[2] - S(0.275) * s2 * s2 * t0 - c2 * t0 * t1;
   tau_tip(1) = -F_tip[2] - S(0.275) * t0;
   tau_tip(2) = F_tip[5];
   tau_tip(3) = F_tip[2];
@@ -1113,14 +1099,13 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.275) * c2 + S(0.325);
   const S t1 = -S(0.275) * s2 * s2 - c2 * t0;
-  const S t2 = s2 * t0 - S(0.275) * c2 * s2;
   Jacobian<S> J_b = Jacobian<S>::Zero();
   J_b(2, 0) = -S(1.0);
   J_b(2, 1) = -S(1.0);
   J_b(2, 3) = S(1.0);
-  J_b(3, 0) = c4 * t2 + s4 * t1;
+  J_b(3, 0) = S(0.325) * c4 * s2 + s4 * t1;
   J_b(3, 1) = -S(0.275) * s4;
-  J_b(4, 0) = c4 * t1 - s4 * t2;
+  J_b(4, 0) = c4 * t1 - S(0.325) * s2 * s4;
   J_b(4, 1) = -S(0.275) * c4;
   J_b(5, 2) = S(1.0);
   return J_b;
@@ -1142,27 +1127,26 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.275) * c2 + S(0.325);
   const S t1 = -S(0.275) * s2 * s2 - c2 * t0;
-  const S t2 = s2 * t0 - S(0.275) * c2 * s2;
-  const S t3 = c4 * t1 - s4 * t2;
-  const S t4 = c4 * t2 + s4 * t1;
-  const S t5 = c1 * s2 + c2 * s1;
-  const S t6 = S(0.275) * t5 + S(0.325) * s1;
-  const S t7 = c1 * c2 - s1 * s2;
-  const S t8 = c4 * t7 + s4 * t5;
-  const S t9 = c4 * t5 - s4 * t7;
-  const S t10 = -c4 * t9 - s4 * t8;
-  const S t11 = S(0.275) * t7 + S(0.325) * c1;
-  const S t12 = c4 * t8 - s4 * t9;
+  const S t2 = c4 * t1 - S(0.325) * s2 * s4;
+  const S t3 = S(0.325) * c4 * s2 + s4 * t1;
+  const S t4 = c1 * s2 + c2 * s1;
+  const S t5 = S(0.275) * t4 + S(0.325) * s1;
+  const S t6 = c1 * c2 - s1 * s2;
+  const S t7 = c4 * t6 + s4 * t4;
+  const S t8 = c4 * t4 - s4 * t6;
+  const S t9 = -c4 * t8 - s4 * t7;
+  const S t10 = S(0.275) * t6 + S(0.325) * c1;
+  const S t11 = c4 * t7 - s4 * t8;
   Jacobian<S> J_s = Jacobian<S>::Zero();
   J_s(2, 0) = S(1.0);
   J_s(2, 1) = S(1.0);
   J_s(2, 3) = -S(1.0);
-  J_s(3, 0) = t3 * t9 + t4 * t8 + t6;
-  J_s(3, 1) = S(0.275) * t10 + t6;
-  J_s(3, 3) = -t6;
-  J_s(4, 0) = t4 * t9 - t11 - t3 * t8;
-  J_s(4, 1) = S(0.275) * t12 - t11;
-  J_s(4, 3) = t11;
+  J_s(3, 0) = t2 * t8 + t3 * t7 + t5;
+  J_s(3, 1) = S(0.275) * t9 + t5;
+  J_s(3, 3) = -t5;
+  J_s(4, 0) = t3 * t8 - t10 - t2 * t7;
+  J_s(4, 1) = S(0.275) * t11 - t10;
+  J_s(4, 3) = t10;
   J_s(5, 2) = -S(1.0);
   return J_s;
 }
@@ -1182,16 +1166,15 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   detail::sin_cos(S(q[1]), s2, c2);
   S s4, c4;
   detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = S(0.275) * c2 * qd[0] + S(0.325) * qd[0];
-  const S t1 = s2 * t0 - S(0.275) * c2 * qd[0] * s2;
+  const S t0 = S(0.325) * qd[0] * s2;
+  const S t1 = (S(0.275) * c2 + S(0.325)) * qd[0];
   const S t2 = -qd[0] * s2 * s2 - qd[1];
-  const S t3 = S(0.275) * t2 - c2 * t0;
-  const S t4 = -S(0.275) * qd[0] * s2;
-  const S t5 = s2 * t0 - S(0.55) * c2 * qd[0] * s2 - c2 * t4;
-  const S t6 = S(0.275) * qd[0] * s2 * s2 + s2 * t4 - (S(0.275) * c2 * qd[0] - t0) * c2;
+  const S t3 = S(0.275) * t2 - c2 * t1;
+  const S t4 = s2 * t1 - S(0.275) * c2 * qd[0] * s2;
+  const S t5 = S(0.325) * c2 * qd[0];
   Twist<S> Jdot_qd = Twist<S>::Zero();
-  Jdot_qd(3) = (c4 * t3 - s4 * t1) * qd[3] + (c4 * t6 + s4 * t5) * qd[1];
-  Jdot_qd(4) = (c4 * t5 - s4 * t6) * qd[1] - (c4 * t1 + s4 * t3) * qd[3];
+  Jdot_qd(3) = (c4 * t3 - s4 * t0) * qd[3] + (c4 * t5 + s4 * t4) * qd[1];
+  Jdot_qd(4) = (c4 * t4 - s4 * t5) * qd[1] - (c4 * t0 + s4 * t3) * qd[3];
   return Jdot_qd;
 }
 

@@ -156,6 +156,47 @@ ex Dag::common_coefficients(const ex& e) {
   return GiNaC::add(terms);
 }
 
+ex Dag::common_factors(const ex& e) {
+  if (!is_a<GiNaC::add>(e) || e.nops() < 2) return e;
+  // Each term's factors that are symbols (nodes and leaves), once each.
+  std::vector<ex> terms(e.begin(), e.end());
+  const auto symbol_factors = [](const ex& t) {
+    std::vector<ex> out;
+    if (is_a<GiNaC::symbol>(t)) out.push_back(t);
+    if (is_a<GiNaC::mul>(t))
+      for (const ex& f : t)
+        if (is_a<GiNaC::symbol>(f)) out.push_back(f);
+    return out;
+  };
+  GiNaC::exvector out;
+  while (terms.size() >= 2) {
+    // The symbol that most terms share (two at least), ties to the smaller name: its terms as
+    // that symbol times their sum, a node.
+    std::map<std::string, std::pair<ex, int>> count;
+    for (const ex& t : terms)
+      for (const ex& f : symbol_factors(t)) {
+        auto& c = count.emplace(ex_to<GiNaC::symbol>(f).get_name(), std::make_pair(f, 0)).first->second;
+        ++c.second;
+      }
+    const std::pair<ex, int>* best = nullptr;
+    for (const auto& [name, c] : count)
+      if (c.second >= 2 && (best == nullptr || c.second > best->second)) best = &c;
+    if (best == nullptr) break;
+    const ex s = best->first;
+    GiNaC::exvector inner, rest;
+    for (const ex& t : terms) {
+      const std::vector<ex> fs = symbol_factors(t);
+      const bool has = std::any_of(fs.begin(), fs.end(), [&](const ex& f) { return f.is_equal(s); });
+      (has ? inner : rest).push_back(has ? t / s : t);
+    }
+    out.push_back(s * node(GiNaC::add(inner)));
+    terms.assign(rest.begin(), rest.end());
+  }
+  if (out.empty()) return e;
+  out.insert(out.end(), terms.begin(), terms.end());
+  return GiNaC::add(out);
+}
+
 ex Dag::shared_factors(const ex& e) {
   // The sums to make nodes of: the factors of e's terms that are sums, and the bases of their
   // powers, each in the one of its two signs whose canonical text is smaller (GiNaC puts a
@@ -207,7 +248,7 @@ ex Dag::shared_factors(const ex& e) {
 }
 
 ex Dag::node(const ex& definition) {
-  const ex d = shared_factors(common_coefficients(drop_float_noise(definition)));
+  const ex d = shared_factors(common_factors(common_coefficients(drop_float_noise(definition))));
   if (is_atom(d)) return d;
   // Keyed by a text independent of GiNaC's hash order, so the DAG is the same on every run.
   std::string key = canonical_text(d);

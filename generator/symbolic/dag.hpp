@@ -118,6 +118,9 @@ class Dag {
   /// A sum with two or more terms of one coefficient's magnitude c (not 1) as c times their
   /// sum, a node: 0.43 a - 0.43 b + d is 0.43 t + d, t = a - b, one multiplication for several.
   GiNaC::ex common_coefficients(const GiNaC::ex& e);
+  /// A sum with a symbol common to two or more terms as that symbol times their sum, a node,
+  /// greedily (the symbol most terms share first): c2 a + c2 b + d is c2 t + d, t = a + b.
+  GiNaC::ex common_factors(const GiNaC::ex& e);
   /// e with every sum that is a factor of a product (or the base of a power) made a node of its
   /// own, so that the same sum inside two definitions is computed once.
   GiNaC::ex shared_factors(const GiNaC::ex& e);
