@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const double mib = static_cast<double>(r.peak_kib) / 1024.0;
-    memory_ok = memory_ok && mib < 2048;
+    memory_ok = memory_ok && mib < 1024;
     std::string target;
     if (c.target_s > 0) {
       char b[64];
@@ -272,7 +272,7 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\nPeak memory is each case's own process (forked from a %.0f MiB parent); the issue's bound, "
-              "2 GiB, is %s.\n",
+              "1 GiB, is %s.\n",
               static_cast<double>(self.ru_maxrss) / 1024.0, memory_ok ? "met by every case" : "exceeded by some case");
   // Time against n on log-log axes, from n = 8 on (below, fixed costs dominate).
   std::vector<double> lx, ly;
