@@ -46,16 +46,6 @@ std::string CppPrinter::literal(double x) const {
   return scalar_.empty() ? cpp_double(x) : scalar_ + "(" + cpp_double(x) + ")";
 }
 
-std::string CppPrinter::sum_factor(const ex& sum_expr, bool& flipped) const {
-  std::vector<Piece> ts = terms(sum_expr);
-  flipped = symbolic::flip_sum(ts);
-  if (flipped) {
-    for (Piece& t : ts) t.negative = !t.negative;
-    order_terms(ts);
-  }
-  return "(" + sum(ts) + ")";
-}
-
 Piece CppPrinter::factor(const ex& f, bool& negative) const {
   // A power with a negative integer exponent goes under the line as its reciprocal.
   const bool inverse = symbolic::integer_exponent(is_a<GiNaC::power>(f) ? f.op(1) : ex(0)) < 0;
@@ -118,8 +108,7 @@ std::string CppPrinter::other(const ex& e) const {
 
 Written CppPrinter::power(const ex& base, const ex& exponent) const {
   if (const long k = symbolic::integer_exponent(exponent); k != 0) {
-    // A sum in the canonical sign of symbolic::flip_sum, whatever sign GiNaC gave it (which can
-    // differ between runs): an odd power takes the flip out as a minus.
+    // A sum in its canonical sign (Writer::sum_factor): an odd power takes the flip out as a minus.
     bool flipped = false;
     const std::string b = is_a<GiNaC::add>(base) ? sum_factor(base, flipped) : operand(base, Precedence::atom);
     const bool negative = flipped && k % 2 != 0;

@@ -45,9 +45,6 @@ class CppPrinter : public symbolic::Writer {
   std::string other(const GiNaC::ex& e) const override;
 
  private:
-  /// A sum as a factor, "(a - b)", in its canonical sign (symbolic::flip_sum), whatever sign
-  /// GiNaC gave it; `flipped` says it was negated.
-  std::string sum_factor(const GiNaC::ex& sum, bool& flipped) const;
   /// A number's literal, as scalar_(literal) when scalar_ is set.
   std::string literal(double x) const;
   std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings_;

@@ -22,14 +22,10 @@ class CanonicalWriter : public Writer {
   Piece factor(const ex& f, bool& negative) const override {
     const bool power_of_sum = is_a<GiNaC::power>(f) && is_a<GiNaC::add>(f.op(0));
     if (!is_a<GiNaC::add>(f) && !power_of_sum) return {f, write(f)};
-    std::vector<Piece> ts = terms(power_of_sum ? f.op(0) : f);
-    if (flip_sum(ts)) {
-      for (Piece& t : ts) t.negative = !t.negative;
-      const bool odd = !power_of_sum || (is_a<GiNaC::numeric>(f.op(1)) && ex_to<GiNaC::numeric>(f.op(1)).is_odd());
-      if (odd) negative = !negative;
-      order_terms(ts);
-    }
-    std::string text = "(" + sum(ts) + ")";
+    bool flipped = false;
+    std::string text = sum_factor(power_of_sum ? f.op(0) : f, flipped);
+    const bool odd = !power_of_sum || (is_a<GiNaC::numeric>(f.op(1)) && ex_to<GiNaC::numeric>(f.op(1)).is_odd());
+    if (flipped && odd) negative = !negative;
     if (power_of_sum) text += "^" + write(f.op(1));
     return {f, text};
   }

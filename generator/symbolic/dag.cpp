@@ -158,42 +158,42 @@ ex Dag::common_coefficients(const ex& e) {
 
 ex Dag::common_factors(const ex& e) {
   if (!is_a<GiNaC::add>(e) || e.nops() < 2) return e;
-  // Each term's factors that are symbols (nodes and leaves), once each.
-  std::vector<ex> terms(e.begin(), e.end());
-  const auto symbol_factors = [](const ex& t) {
-    std::vector<ex> out;
-    if (is_a<GiNaC::symbol>(t)) out.push_back(t);
-    if (is_a<GiNaC::mul>(t))
-      for (const ex& f : t)
-        if (is_a<GiNaC::symbol>(f)) out.push_back(f);
-    return out;
+  // Each term with its factors that are symbols (nodes and leaves), by name.
+  struct Term {
+    ex term;
+    std::map<std::string, ex> symbols;
   };
+  std::vector<Term> terms;
+  for (const ex& t : e) {
+    Term entry{t, {}};
+    for (const ex& f : is_a<GiNaC::mul>(t) ? GiNaC::exvector(t.begin(), t.end()) : GiNaC::exvector{t})
+      if (is_a<GiNaC::symbol>(f)) entry.symbols.emplace(ex_to<GiNaC::symbol>(f).get_name(), f);
+    terms.push_back(std::move(entry));
+  }
   GiNaC::exvector out;
   while (terms.size() >= 2) {
     // The symbol that most terms share (two at least), ties to the smaller name: its terms as
     // that symbol times their sum, a node.
     std::map<std::string, std::pair<ex, int>> count;
-    for (const ex& t : terms)
-      for (const ex& f : symbol_factors(t)) {
-        auto& c = count.emplace(ex_to<GiNaC::symbol>(f).get_name(), std::make_pair(f, 0)).first->second;
-        ++c.second;
-      }
-    const std::pair<ex, int>* best = nullptr;
-    for (const auto& [name, c] : count)
-      if (c.second >= 2 && (best == nullptr || c.second > best->second)) best = &c;
+    for (const Term& t : terms)
+      for (const auto& [name, f] : t.symbols) ++count.emplace(name, std::make_pair(f, 0)).first->second.second;
+    const std::pair<const std::string, std::pair<ex, int>>* best = nullptr;
+    for (const auto& c : count)
+      if (c.second.second >= 2 && (best == nullptr || c.second.second > best->second.second)) best = &c;
     if (best == nullptr) break;
-    const ex s = best->first;
-    GiNaC::exvector inner, rest;
-    for (const ex& t : terms) {
-      const std::vector<ex> fs = symbol_factors(t);
-      const bool has = std::any_of(fs.begin(), fs.end(), [&](const ex& f) { return f.is_equal(s); });
-      (has ? inner : rest).push_back(has ? t / s : t);
+    GiNaC::exvector inner;
+    std::vector<Term> rest;
+    for (Term& t : terms) {
+      if (t.symbols.count(best->first))
+        inner.push_back(t.term / best->second.first);
+      else
+        rest.push_back(std::move(t));
     }
-    out.push_back(s * node(GiNaC::add(inner)));
-    terms.assign(rest.begin(), rest.end());
+    out.push_back(best->second.first * node(GiNaC::add(inner)));
+    terms = std::move(rest);
   }
   if (out.empty()) return e;
-  out.insert(out.end(), terms.begin(), terms.end());
+  for (const Term& t : terms) out.push_back(t.term);
   return GiNaC::add(out);
 }
 
@@ -203,7 +203,7 @@ ex Dag::shared_factors(const ex& e) {
   // product's sign into one of its sums by hash order, (a - b) c or -(b - a) c, which can differ
   // from run to run). Made in the order of that text, not in GiNaC's operand order, so that the
   // nodes are the same and numbered the same on every run.
-  std::map<std::string, ex> sums;                              // by that text: the sum in that sign
+  std::map<std::string, ex> sums;                              // by that text: the sum in that sign, then its node
   std::unordered_map<ex, std::pair<std::string, bool>> found;  // each factor's text, and whether negated
   const auto collect = [&](const ex& f) {
     const ex base = is_a<GiNaC::power>(f) ? f.op(0) : f;
@@ -225,13 +225,12 @@ ex Dag::shared_factors(const ex& e) {
   else
     collect_term(e);
   if (sums.empty()) return e;
-  std::map<std::string, ex> made;
-  for (const auto& [text, sum] : sums) made.emplace(text, node(sum));
+  for (auto& [text, sum] : sums) sum = node(sum);  // each sum, now its node
   const auto replaced = [&](const ex& f) -> ex {
     const bool power = is_a<GiNaC::power>(f);
     const auto it = found.find(power ? f.op(0) : f);
     if (it == found.end()) return f;
-    const ex& n = made.at(it->second.first);
+    const ex& n = sums.at(it->second.first);
     const ex base = it->second.second ? -n : n;
     return power ? GiNaC::pow(base, f.op(1)) : base;
   };

@@ -23,12 +23,6 @@ std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term) {
   return {c, GiNaC::mul(rest)};
 }
 
-bool flip_sum(const std::vector<Piece>& terms) {
-  const auto smallest =
-      std::min_element(terms.begin(), terms.end(), [](const Piece& a, const Piece& b) { return a.text < b.text; });
-  return smallest != terms.end() && smallest->negative;
-}
-
 long integer_exponent(const ex& exponent) {
   if (!is_a<GiNaC::numeric>(exponent) || !ex_to<GiNaC::numeric>(exponent).is_integer()) return 0;
   return ex_to<GiNaC::numeric>(exponent).to_long();
@@ -59,12 +53,12 @@ std::vector<Piece> Writer::terms(const ex& e) const {
 
 Piece Writer::term(const ex& t) const {
   const Product p = split(t);
-  bool negative = p.coefficient.is_real() && p.coefficient.is_negative();
+  const bool coefficient_negative = p.coefficient.is_real() && p.coefficient.is_negative();
+  bool negative = coefficient_negative;  // and a factor written negated flips it
   std::vector<Piece> factors;
   for (const ex& f : p.factors)
     if (!f.is_equal(1)) factors.push_back(factor(f, negative));
   order_factors(factors);
-  const bool coefficient_negative = p.coefficient.is_real() && p.coefficient.is_negative();
   return {t, product(coefficient_negative ? -p.coefficient : p.coefficient, factors), negative};
 }
 
@@ -82,6 +76,17 @@ std::string Writer::other(const ex& e) const {
   std::ostringstream s;
   s << e;
   return s.str();
+}
+
+std::string Writer::sum_factor(const ex& sum_expr, bool& flipped) const {
+  std::vector<Piece> ts = terms(sum_expr);
+  const auto smallest = std::min_element(ts.begin(), ts.end(), [](const Piece& a, const Piece& b) { return a.text < b.text; });
+  flipped = smallest != ts.end() && smallest->negative;
+  if (flipped) {
+    for (Piece& t : ts) t.negative = !t.negative;
+    order_terms(ts);
+  }
+  return "(" + sum(ts) + ")";
 }
 
 std::string Writer::operand(const ex& e, Precedence needed) const {

@@ -76,15 +76,14 @@ class Writer {
 
   /// The text of e, in parentheses when it binds less than `needed`.
   std::string operand(const GiNaC::ex& e, Precedence needed) const;
+  /// A sum as a factor, "(a - b)", in its canonical sign: the one in which its term of smallest
+  /// text, sign aside, is positive, whatever sign GiNaC gave it (which can differ from run to
+  /// run); `flipped` says the sum was negated for it.
+  std::string sum_factor(const GiNaC::ex& sum, bool& flipped) const;
 };
 
 /// The numeric coefficient of a term and the term without it.
 std::pair<GiNaC::numeric, GiNaC::ex> split_coefficient(const GiNaC::ex& term);
-
-/// Given a sum's terms, written: true if the sum is to be negated into its canonical sign (its
-/// term of smallest text, sign aside, would be negative). The code and the canonical text
-/// write every sum that is a factor in that sign, whatever sign GiNaC gave it.
-bool flip_sum(const std::vector<Piece>& terms);
 
 /// An integer power's exponent, or 0 if `exponent` is not an integer.
 long integer_exponent(const GiNaC::ex& exponent);
