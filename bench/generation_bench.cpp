@@ -180,7 +180,12 @@ int main(int argc, char** argv) {
     else if (a == "--max-n")
       max_n = std::atoi(argv[++i]);
     else if (a == "--print-generic") {
-      std::fputs(eomgen::description::synthetic_generic_chain_yaml(std::atoi(argv[++i])).c_str(), stdout);
+      const int n = std::atoi(argv[++i]);
+      if (n < 1) {
+        std::fprintf(stderr, "generation_bench: --print-generic: expected a number of joints of at least 1, found '%s'\n", argv[i]);
+        return 2;
+      }
+      std::fputs(eomgen::description::synthetic_generic_chain_yaml(n).c_str(), stdout);
       return 0;
     } else if (a == "--generic-max-n")
       generic_max_n = std::atoi(argv[++i]);
