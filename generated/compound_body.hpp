@@ -23,7 +23,7 @@
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
-//   inverse_dynamics             9 add, 26 mul, 2 div
+//   inverse_dynamics             9 add, 27 mul, 2 div
 //   forward_dynamics             9 add, 25 mul, 3 div
 //   kinetic_energy               9 add, 29 mul, 2 div
 //   potential_energy             0 add, 0 mul
@@ -121,8 +121,8 @@ Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
-/// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 9 add, 26 mul, 2 div.
+/// tau = M qdd + c + g + friction (Lagrange's equations on the DAG).
+/// 9 add, 27 mul, 2 div.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
@@ -161,7 +161,7 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
 /// 9 add, 25 mul, 3 div.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
@@ -276,9 +276,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t1 = S(p.m_cyl) + S(p.m_prism);
   const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
   const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
-  const S t4 = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = qdd[0] * t4;
+  tau(0) = S(0.08333333333333333) * qdd[0] * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * qdd[0] * t0 * t0 / t1;
   return tau;
 }
 

@@ -21,19 +21,19 @@
 //   0 hand, fixed in forearm (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  12 add, 34 mul, 2 sin/cos pairs
-//   coriolis_vector              37 add, 76 mul, 2 sin/cos pairs
-//   coriolis_matrix              45 add, 112 mul, 2 sin/cos pairs
-//   gravity_vector               4 add, 16 mul, 2 sin/cos pairs
-//   inverse_dynamics             50 add, 95 mul, 2 sin/cos pairs
-//   forward_dynamics             60 add, 117 mul, 3 div, 2 sin/cos pairs
+//   mass_matrix                  11 add, 30 mul, 2 sin/cos pairs
+//   coriolis_vector              29 add, 67 mul, 2 sin/cos pairs
+//   coriolis_matrix              44 add, 114 mul, 2 sin/cos pairs
+//   gravity_vector               3 add, 10 mul, 2 sin/cos pairs
+//   inverse_dynamics             41 add, 84 mul, 2 sin/cos pairs
+//   forward_dynamics             49 add, 100 mul, 3 div, 2 sin/cos pairs
 //   kinetic_energy               13 add, 47 mul, 2 sin/cos pairs
 //   potential_energy             6 add, 17 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            42 add, 85 mul, 2 sin/cos pairs
-//   dynamics_terms               54 add, 111 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 177 add, 280 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 230 add, 369 mul, 3 div, 2 sin/cos pairs
+//   nonlinear_effects            33 add, 74 mul, 2 sin/cos pairs
+//   dynamics_terms               43 add, 94 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 133 add, 225 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 177 add, 304 mul, 3 div, 2 sin/cos pairs
 //   tip_wrench_torque            8 add, 12 mul, 2 sin/cos pairs
 //   tip_pose                     10 add, 22 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 8 mul, 2 sin/cos pairs
@@ -103,33 +103,33 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 12 add, 34 mul, 2 sin/cos pairs.
+/// M(q): the mass matrix, symmetric positive definite (Newton-Euler on the DAG).
+/// 11 add, 30 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 37 add, 76 mul, 2 sin/cos pairs.
+/// 29 add, 67 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 45 add, 112 mul, 2 sin/cos pairs.
+/// 44 add, 114 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 4 add, 16 mul, 2 sin/cos pairs.
+/// g(q) = dP/dq: the torques that hold the robot against gravity (Newton-Euler on the DAG).
+/// 3 add, 10 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 50 add, 95 mul, 2 sin/cos pairs.
+/// 41 add, 84 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 60 add, 117 mul, 3 div, 2 sin/cos pairs.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
+/// 49 add, 100 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -149,22 +149,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 42 add, 85 mul, 2 sin/cos pairs.
+/// 33 add, 74 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 54 add, 111 mul, 2 sin/cos pairs.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
+/// 43 add, 94 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 177 add, 280 mul, 2 sin/cos pairs.
+/// 133 add, 225 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 230 add, 369 mul, 3 div, 2 sin/cos pairs.
+/// 177 add, 304 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -227,20 +227,19 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   detail::sin_cos(S(q[1]), s2, c2);
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
-  const S t0 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t1 = -s3 * t0;
-  const S t2 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t3 = S(p.L2) * s3 * t2 + c3 * t1;
-  const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
-  const S t5 = -c3 * t2;
-  const S t6 = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + c3 * c3 * t0 + t4;
-  const S t7 = c2 * t3 - s2 * s3 * t1;
-  const S t8 = c2 * t6 + s2 * t3;
+  const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t2 = c2 * c3 - s2 * s3;
+  const S t3 = t1 * t2 - S(p.L2) * c2 * t0;
+  const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
+  const S t5 = c2 * t4 + c3 * t3 - S(p.L2) * t0 * t2;
+  const S t6 = -c3 * t0;
+  const S t7 = S(p.L2) * c3 * t0 - S(p.L2) * t6 - t1 - t4;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 + s2 * t7;
-  M(1, 1) = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + t0 + t4;
-  M(1, 2) = S(p.L2) * t5 + t0;
-  M(2, 2) = t0;
+  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
+  M(1, 1) = -t7;
+  M(1, 2) = S(p.L2) * t6 + t1;
+  M(2, 2) = t1;
   M(2, 1) = M(1, 2);
   return M;
 }
@@ -260,7 +259,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = c2 * qd[0];
-  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
   const S t4 = S(p.L2) * t0;
@@ -272,28 +271,23 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t11 = t10 * t6 + t5 * t9;
   const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = S(p.m3) * t4 - t8 * t9;
-  const S t14 = S(p.m3) * t5 + t6 * t9;
+  const S t13 = -t8 * t9;
+  const S t14 = t6 * t9;
   const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
   const S t16 = S(p.L2) * qd[1] * s3;
   const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = S(p.m3) * t16;
-  const S t19 = -qd[1] * t7;
-  const S t20 = S(p.L2) * t19;
-  const S t21 = c3 * t19 - qd[1] * s3 * t0 - qd[2] * t17;
-  const S t22 = t10 * t21 + t11 * t17 + t13 * t16 - t18 * t4 - t20 * t9;
-  const S t23 = c3 * t15 - qd[1] * t3 - s3 * t22 - t0 * t2;
-  const S t24 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t21 * t9;
-  const S t25 = S(p.L2) * t24 + c3 * t22 + s3 * t15 + t1 * t19 + t2 * t7;
-  const S t26 = -qd[2] * t16;
-  const S t27 = t18 * t5 + t26 * t9 - t12 * t17 - t14 * t16;
-  const S t28 = S(p.m3) * qd[2] * t5 + t14 * t6 - t13 * t8;
-  const S t29 = S(p.m3) * t26 + t13 * t17 - t18 * t6;
-  const S t30 = c3 * t29 + s3 * t28;
+  const S t18 = -qd[1] * t7;
+  const S t19 = c3 * t18 - qd[1] * s3 * t0 - qd[2] * t17;
+  const S t20 = t10 * t19 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
+  const S t21 = c3 * t15 - qd[1] * t3 - s3 * t20 - t0 * t2;
+  const S t22 = c3 * t20 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t19 * t9) * S(p.L2);
+  const S t23 = t14 * t6 - t13 * t8;
+  const S t24 = -qd[2] * t16 * t9 - t12 * t17 - t14 * t16;
+  const S t25 = c3 * t13 * t17 + s3 * t23;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = c2 * t25 + s2 * t23;
-  c(1) = S(p.L2) * t30 + t3 * t7 - t27;
-  c(2) = -t27;
+  c(0) = c2 * t22 + s2 * t21;
+  c(1) = S(p.L2) * t25 + t3 * t7 - t24;
+  c(2) = -t24;
   return c;
 }
 
@@ -319,49 +313,46 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t5 = c3 * t0;
   const S t6 = qd[2] * s3 * t3;
   const S t7 = S(2.0) * S(p.L2) * t6 - c3 * qd[2] * s3 * t0 - qd[2] * s3 * t5;
-  const S t8 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
-  const S t9 = S(p.L2) * S(p.L2) * S(p.m3) + c3 * t5 + t8 - S(2.0) * S(p.L2) * c3 * t3;
-  const S t10 = -c3 * qd[2] * t0;
-  const S t11 = S(p.L2) * c3 * qd[2] * t3 + c3 * t10 - qd[2] * s3 * t1;
-  const S t12 = (qd[1] * t4 + t7) * c2 - (qd[1] * t9 - t11) * s2;
-  const S t13 = (c2 * t4 + s2 * t2) * qd[1] + t12;
-  const S t14 = -c3 * qd[2] * t1 - qd[1] * t4 - s3 * t10;
-  const S t15 = (qd[1] * t2 + t11) * c2 + s2 * t14;
-  const S t16 = t15 - (c2 * t9 + s2 * t4) * qd[1];
-  const S t17 = c2 * qd[0];
-  const S t18 = S(p.L2) * t17;
-  const S t19 = qd[0] * s2;
-  const S t20 = c3 * t17 - s3 * t19;
-  const S t21 = t0 * t20 - t18 * t3;
-  const S t22 = c3 * t19 + s3 * t17;
-  const S t23 = -S(p.L2) * t19;
-  const S t24 = -t0 * t22 - t23 * t3;
-  const S t25 = S(p.m3) * t23 + t22 * t3;
-  const S t26 = S(p.L2) * t25 + c3 * t24 - t19 * t8;
-  const S t27 = S(p.m3) * t18 - t20 * t3;
-  const S t28 = S(p.L2) * t27 + c3 * t21 + t17 * t8;
-  const S t29 = -(s3 * t21 - t26) * c2 - (s3 * t24 + t28) * s2;
-  const S t30 = -t0 * t22;
-  const S t31 = S(p.L2) * t22 * t3 + c3 * t30 - s3 * t21;
-  const S t32 = c2 * t31 - (c3 * t21 + s3 * t30) * s2;
-  const S t33 = -S(p.g) * s2;
-  const S t34 = -S(p.g) * c2;
-  const S t35 = S(p.L2) * qd[1] - t34;
-  const S t37 = (c3 * t33 - s3 * t35) * t3 - (qd[1] + qd[2]) * S(p.L2) * s3 * t3;
-  const S t38 = (c3 * t33 + s3 * t34) * t3 - t37;
-  const S t39 = -S(p.L2) * t6;
-  const S t40 = c2 * t13 + s2 * t16;
-  const S t41 = t38 - t39;
-  const S t42 = -t38 - t39;
+  const S t8 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3) + c3 * t5 - S(2.0) * S(p.L2) * c3 * t3;
+  const S t9 = -c3 * qd[2] * t0;
+  const S t10 = S(p.L2) * c3 * qd[2] * t3 + c3 * t9 - qd[2] * s3 * t1;
+  const S t11 = (qd[1] * t4 + t7) * c2 - (qd[1] * t8 - t10) * s2;
+  const S t12 = (c2 * t4 + s2 * t2) * qd[1] + t11;
+  const S t13 = -c3 * qd[2] * t1 - qd[1] * t4 - s3 * t9;
+  const S t14 = (qd[1] * t2 + t10) * c2 + s2 * t13;
+  const S t15 = t14 - (c2 * t8 + s2 * t4) * qd[1];
+  const S t16 = c2 * qd[0];
+  const S t17 = qd[0] * s2;
+  const S t18 = c3 * t16 - s3 * t17;
+  const S t19 = t0 * t18 - S(p.L2) * t16 * t3;
+  const S t20 = c3 * t17 + s3 * t16;
+  const S t21 = S(p.L2) * t17 * t3 - t0 * t20;
+  const S t22 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
+  const S t23 = t20 * t3;
+  const S t24 = S(p.L2) * t23 + c3 * t21 - t17 * t22;
+  const S t25 = c3 * t19 + t16 * t22 - S(p.L2) * t18 * t3;
+  const S t26 = -(s3 * t19 - t24) * c2 - (s3 * t21 + t25) * s2;
+  const S t27 = -t0 * t20;
+  const S t28 = S(p.L2) * t23 + c3 * t27 - s3 * t19;
+  const S t29 = c2 * t28 - (c3 * t19 + s3 * t27) * s2;
+  const S t30 = -S(p.g) * s2;
+  const S t31 = -S(p.g) * c2;
+  const S t32 = c3 * t30 - (S(p.L2) * qd[1] - t31) * s3;
+  const S t33 = t3 * t32 - (qd[1] + qd[2]) * S(p.L2) * s3 * t3;
+  const S t34 = (c3 * t30 + s3 * t31) * t3 - t33;
+  const S t35 = -S(p.L2) * t6;
+  const S t36 = c2 * t12 + s2 * t15;
+  const S t37 = t34 - t35;
+  const S t38 = -t34 - t35;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.5) * t40;
-  C(0, 1) = S(0.5) * t29;
-  C(0, 2) = S(0.5) * t32;
-  C(1, 0) = -S(0.5) * t29;
+  C(0, 0) = S(0.5) * t36;
+  C(0, 1) = S(0.5) * t26;
+  C(0, 2) = S(0.5) * t29;
+  C(1, 0) = -S(0.5) * t26;
   C(1, 1) = S(p.L2) * t6;
-  C(1, 2) = S(0.5) * t41;
-  C(2, 0) = -S(0.5) * t32;
-  C(2, 1) = S(0.5) * t42;
+  C(1, 2) = S(0.5) * t37;
+  C(2, 0) = -S(0.5) * t29;
+  C(2, 1) = S(0.5) * t38;
   return C;
 }
 
@@ -376,11 +367,13 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   detail::sin_cos(S(q[1]), s2, c2);
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
-  const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t0 = -S(p.g) * c2;
   const S t1 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t2 = S(p.g) * s2 * s3 + c3 * t0;
+  const S t3 = S(0.5) * S(p.L3) * S(p.m3) * t2;
   Vector<S> g = Vector<S>::Zero();
-  g(1) = S(p.g) * s2 * s3 * t0 - (S(p.L2) * t1 + c3 * t0) * S(p.g) * c2;
-  g(2) = S(p.g) * s2 * s3 * t0 - S(p.g) * c2 * c3 * t0;
+  g(1) = S(p.L2) * t0 * t1 - t3;
+  g(2) = -t3;
   return g;
 }
 
@@ -402,7 +395,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = c2 * qd[0];
-  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
   const S t4 = S(p.L2) * t0;
@@ -414,35 +407,29 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t11 = t10 * t6 + t5 * t9;
   const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = S(p.m3) * t4 - t8 * t9;
-  const S t14 = S(p.m3) * t5 + t6 * t9;
+  const S t13 = -t8 * t9;
+  const S t14 = t6 * t9;
   const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
   const S t16 = S(p.L2) * qd[1] * s3;
   const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = S(p.m3) * t16;
-  const S t19 = c2 * qdd[0] - qd[1] * t7;
-  const S t20 = S(p.L2) * t19;
-  const S t21 = c3 * t19 - (qd[1] * t0 + qdd[0] * s2) * s3;
-  const S t22 = t21 - qd[2] * t17;
-  const S t23 = t10 * t22 + t11 * t17 + t13 * t16 - t18 * t4 - t20 * t9;
-  const S t24 = c3 * t15 - qd[1] * t3 - s3 * t23 - t0 * t2;
-  const S t25 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t22 * t9;
-  const S t26 = S(p.L2) * t25 + c3 * t23 + s3 * t15 + t1 * t19 + t2 * t7;
-  const S t27 = -S(p.g) * c2;
-  const S t28 = S(0.5) * S(p.L2) * S(p.m2) * t27 - qdd[1] * t1 - t3 * t7;
-  const S t29 = -qdd[1] - qdd[2];
-  const S t30 = -S(p.g) * s2;
-  const S t31 = S(p.L2) * qdd[1] - t27;
-  const S t32 = c3 * t31 + s3 * t30 - qd[2] * t16;
-  const S t33 = t10 * t29 + t18 * t5 + t32 * t9 - t12 * t17 - t14 * t16;
-  const S t34 = qd[2] * t5 + s3 * t31 - c3 * t30;
-  const S t35 = S(p.m3) * t34 + t14 * t6 - t13 * t8;
-  const S t36 = S(p.m3) * t32 + t13 * t17 + t29 * t9 - t18 * t6;
-  const S t37 = t28 + t33 - (c3 * t36 + s3 * t35) * S(p.L2);
+  const S t18 = c2 * qdd[0] - qd[1] * t7;
+  const S t19 = c3 * t18 - (qd[1] * t0 + qdd[0] * s2) * s3;
+  const S t20 = t19 - qd[2] * t17;
+  const S t21 = t10 * t20 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
+  const S t22 = c3 * t15 - qd[1] * t3 - s3 * t21 - t0 * t2;
+  const S t23 = c3 * t21 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t20 * t9) * S(p.L2);
+  const S t24 = -S(p.g) * c2;
+  const S t25 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t26 = -S(p.L2) * t24 * t25 - qdd[1] * t1 - t3 * t7;
+  const S t27 = -qdd[1] - qdd[2];
+  const S t28 = S(p.L2) * qdd[1] - t24;
+  const S t29 = c3 * t28 - S(p.g) * s2 * s3 - qd[2] * t16;
+  const S t30 = t10 * t27 + t29 * t9 - t12 * t17 - t14 * t16;
+  const S t31 = (t13 * t17 + t27 * t9) * c3 - (t13 * t8 - t14 * t6) * s3;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) * qdd[0] + c2 * t26 + s2 * t24;
-  tau(1) = -t37;
-  tau(2) = -t33;
+  tau(0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) * qdd[0] + c2 * t23 + s2 * t22;
+  tau(1) = S(p.L2) * t31 - t26 - t30;
+  tau(2) = -t30;
   return tau;
 }
 
@@ -464,7 +451,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = c2 * qd[0];
-  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
   const S t4 = S(p.L2) * t0;
@@ -476,45 +463,37 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t11 = t10 * t6 + t5 * t9;
   const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = S(p.m3) * t4 - t8 * t9;
-  const S t14 = S(p.m3) * t5 + t6 * t9;
+  const S t13 = -t8 * t9;
+  const S t14 = t6 * t9;
   const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
   const S t16 = S(p.L2) * qd[1] * s3;
   const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = S(p.m3) * t16;
-  const S t19 = -qd[1] * t7;
-  const S t20 = S(p.L2) * t19;
-  const S t21 = c3 * t19 - qd[1] * s3 * t0 - qd[2] * t17;
-  const S t22 = t10 * t21 + t11 * t17 + t13 * t16 - t18 * t4 - t20 * t9;
-  const S t23 = c3 * t15 - qd[1] * t3 - s3 * t22 - t0 * t2;
-  const S t24 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t21 * t9;
-  const S t25 = S(p.L2) * t24 + c3 * t22 + s3 * t15 + t1 * t19 + t2 * t7;
-  const S t26 = -s3 * t10;
-  const S t27 = S(p.L2) * s3 * t9 + c3 * t26;
-  const S t28 = -c3 * t9;
-  const S t29 = S(2.0) * S(p.L2) * t28 + S(p.L2) * S(p.L2) * S(p.m3) + c3 * c3 * t10 + t1;
-  const S t30 = c2 * t27 - s2 * s3 * t26;
-  const S t31 = c2 * t29 + s2 * t27;
-  const S t32 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t31 + s2 * t30;
-  const S t33 = -S(p.g) * c2;
-  const S t34 = S(0.5) * S(p.L2) * S(p.m2) * t33 - t3 * t7;
-  const S t35 = -S(p.g) * s2;
-  const S t36 = s3 * t35 - c3 * t33 - qd[2] * t16;
-  const S t37 = t18 * t5 + t36 * t9 - t12 * t17 - t14 * t16;
-  const S t38 = qd[2] * t5 - c3 * t35 - s3 * t33;
-  const S t39 = S(p.m3) * t38 + t14 * t6 - t13 * t8;
-  const S t40 = S(p.m3) * t36 + t13 * t17 - t18 * t6;
-  const S t41 = t34 + t37 - (c3 * t40 + s3 * t39) * S(p.L2);
-  const S t42 = t41 + tau[1];
-  const S t43 = S(2.0) * S(p.L2) * t28 + S(p.L2) * S(p.L2) * S(p.m3) + t1 + t10;
-  const S t44 = S(1.0) / t43;
-  const S t45 = (S(p.L2) * t28 + t10) * t44;
-  const S t46 = t37 + tau[2] - t42 * t45;
-  const S t47 = t46 / (t10 - t43 * t45 * t45);
+  const S t18 = -qd[1] * t7;
+  const S t19 = c3 * t18 - qd[1] * s3 * t0 - qd[2] * t17;
+  const S t20 = t10 * t19 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
+  const S t21 = c3 * t15 - qd[1] * t3 - s3 * t20 - t0 * t2;
+  const S t22 = c3 * t20 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t19 * t9) * S(p.L2);
+  const S t23 = c2 * c3 - s2 * s3;
+  const S t24 = t10 * t23 - S(p.L2) * c2 * t9;
+  const S t25 = c2 * t1 + c3 * t24 - S(p.L2) * t23 * t9;
+  const S t26 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t25 - s2 * s3 * t24;
+  const S t27 = t14 * t6 - t13 * t8;
+  const S t28 = -S(p.g) * c2;
+  const S t29 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t30 = -S(p.g) * s2 * s3 - c3 * t28 - qd[2] * t16;
+  const S t31 = t30 * t9 - t12 * t17 - t14 * t16;
+  const S t32 = t31 - (c3 * t13 * t17 + s3 * t27) * S(p.L2) - S(p.L2) * t28 * t29 - t3 * t7;
+  const S t33 = t32 + tau[1];
+  const S t34 = -c3 * t9;
+  const S t35 = S(p.L2) * c3 * t9 - S(p.L2) * t34 - t1 - t10;
+  const S t36 = -S(1.0) / t35;
+  const S t37 = (S(p.L2) * t34 + t10) * t36;
+  const S t38 = t31 + tau[2] - t33 * t37;
+  const S t39 = t38 / (t10 + t35 * t37 * t37);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(c2 * t25 + s2 * t23 - tau[0]) / t32;
-  qdd(1) = t42 * t44 - t45 * t47;
-  qdd(2) = t47;
+  qdd(0) = -(c2 * t22 + s2 * t21 - tau[0]) / t26;
+  qdd(1) = t33 * t36 - t37 * t39;
+  qdd(2) = t39;
   return qdd;
 }
 
@@ -594,7 +573,7 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = c2 * qd[0];
-  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
   const S t4 = S(p.L2) * t0;
@@ -606,32 +585,26 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t11 = t10 * t6 + t5 * t9;
   const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = S(p.m3) * t4 - t8 * t9;
-  const S t14 = S(p.m3) * t5 + t6 * t9;
+  const S t13 = -t8 * t9;
+  const S t14 = t6 * t9;
   const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
   const S t16 = S(p.L2) * qd[1] * s3;
   const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = S(p.m3) * t16;
-  const S t19 = -qd[1] * t7;
-  const S t20 = S(p.L2) * t19;
-  const S t21 = c3 * t19 - qd[1] * s3 * t0 - qd[2] * t17;
-  const S t22 = t10 * t21 + t11 * t17 + t13 * t16 - t18 * t4 - t20 * t9;
-  const S t23 = c3 * t15 - qd[1] * t3 - s3 * t22 - t0 * t2;
-  const S t24 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t21 * t9;
-  const S t25 = S(p.L2) * t24 + c3 * t22 + s3 * t15 + t1 * t19 + t2 * t7;
-  const S t26 = -S(p.g) * c2;
-  const S t27 = S(0.5) * S(p.L2) * S(p.m2) * t26 - t3 * t7;
-  const S t28 = -S(p.g) * s2;
-  const S t29 = s3 * t28 - c3 * t26 - qd[2] * t16;
-  const S t30 = t18 * t5 + t29 * t9 - t12 * t17 - t14 * t16;
-  const S t31 = qd[2] * t5 - c3 * t28 - s3 * t26;
-  const S t32 = S(p.m3) * t31 + t14 * t6 - t13 * t8;
-  const S t33 = S(p.m3) * t29 + t13 * t17 - t18 * t6;
-  const S t34 = t27 + t30 - (c3 * t33 + s3 * t32) * S(p.L2);
+  const S t18 = -qd[1] * t7;
+  const S t19 = c3 * t18 - qd[1] * s3 * t0 - qd[2] * t17;
+  const S t20 = t10 * t19 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
+  const S t21 = c3 * t15 - qd[1] * t3 - s3 * t20 - t0 * t2;
+  const S t22 = c3 * t20 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t19 * t9) * S(p.L2);
+  const S t23 = t14 * t6 - t13 * t8;
+  const S t24 = -S(p.g) * c2;
+  const S t25 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t26 = -S(p.g) * s2 * s3 - c3 * t24 - qd[2] * t16;
+  const S t27 = t26 * t9 - t12 * t17 - t14 * t16;
+  const S t28 = t27 - (c3 * t13 * t17 + s3 * t23) * S(p.L2) - S(p.L2) * t24 * t25 - t3 * t7;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = c2 * t25 + s2 * t23;
-  h(1) = -t34;
-  h(2) = -t30;
+  h(0) = c2 * t22 + s2 * t21;
+  h(1) = -t28;
+  h(2) = -t27;
   return h;
 }
 
@@ -649,57 +622,50 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::sin_cos(S(q[1]), s2, c2);
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
-  const S t0 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t1 = -s3 * t0;
-  const S t2 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t3 = S(p.L2) * s3 * t2 + c3 * t1;
-  const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
-  const S t5 = -c3 * t2;
-  const S t6 = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + c3 * c3 * t0 + t4;
-  const S t7 = c2 * t3 - s2 * s3 * t1;
-  const S t8 = c2 * t6 + s2 * t3;
-  const S t9 = c2 * qd[0];
-  const S t10 = -qd[1] * t4;
-  const S t11 = t4 * t9;
-  const S t12 = S(p.L2) * t9;
-  const S t13 = S(p.L2) * c3 * qd[1];
-  const S t14 = -qd[1] - qd[2];
-  const S t15 = qd[0] * s2;
-  const S t16 = c3 * t9 - s3 * t15;
-  const S t17 = t0 * t14 + t13 * t2;
-  const S t18 = t0 * t16 - t12 * t2;
-  const S t19 = S(p.m3) * t12 - t16 * t2;
-  const S t20 = S(p.m3) * t13 + t14 * t2;
-  const S t21 = t12 * t20 + t14 * t18 - t13 * t19 - t16 * t17;
-  const S t22 = S(p.L2) * qd[1] * s3;
-  const S t23 = c3 * t15 + s3 * t9;
-  const S t24 = S(p.m3) * t22;
-  const S t25 = -qd[1] * t15;
-  const S t26 = S(p.L2) * t25;
-  const S t27 = c3 * t25 - qd[1] * s3 * t9 - qd[2] * t23;
-  const S t28 = t0 * t27 + t17 * t23 + t19 * t22 - t12 * t24 - t2 * t26;
-  const S t29 = c3 * t21 - qd[1] * t11 - s3 * t28 - t10 * t9;
-  const S t30 = S(p.m3) * t26 + t16 * t24 - t2 * t27 - t20 * t23;
-  const S t31 = S(p.L2) * t30 + c3 * t28 + s3 * t21 + t10 * t15 + t25 * t4;
-  const S t32 = -S(p.g) * c2;
-  const S t33 = S(0.5) * S(p.L2) * S(p.m2) * t32 - t11 * t15;
-  const S t34 = -S(p.g) * s2;
-  const S t35 = s3 * t34 - c3 * t32 - qd[2] * t22;
-  const S t36 = t13 * t24 + t2 * t35 - t18 * t23 - t20 * t22;
-  const S t37 = qd[2] * t13 - c3 * t34 - s3 * t32;
-  const S t38 = S(p.m3) * t37 + t14 * t20 - t16 * t19;
-  const S t39 = S(p.m3) * t35 + t19 * t23 - t14 * t24;
-  const S t40 = t33 + t36 - (c3 * t39 + s3 * t38) * S(p.L2);
+  const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t2 = c2 * c3 - s2 * s3;
+  const S t3 = t1 * t2 - S(p.L2) * c2 * t0;
+  const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
+  const S t5 = c2 * t4 + c3 * t3 - S(p.L2) * t0 * t2;
+  const S t6 = -c3 * t0;
+  const S t7 = S(p.L2) * c3 * t0 - S(p.L2) * t6 - t1 - t4;
+  const S t8 = c2 * qd[0];
+  const S t9 = -qd[1] * t4;
+  const S t10 = t4 * t8;
+  const S t11 = S(p.L2) * t8;
+  const S t12 = S(p.L2) * c3 * qd[1];
+  const S t13 = -qd[1] - qd[2];
+  const S t14 = qd[0] * s2;
+  const S t15 = c3 * t8 - s3 * t14;
+  const S t16 = t0 * t12 + t1 * t13;
+  const S t17 = t1 * t15 - t0 * t11;
+  const S t18 = -t0 * t15;
+  const S t19 = t0 * t13;
+  const S t20 = t11 * t19 + t13 * t17 - t12 * t18 - t15 * t16;
+  const S t21 = S(p.L2) * qd[1] * s3;
+  const S t22 = c3 * t14 + s3 * t8;
+  const S t23 = -qd[1] * t14;
+  const S t24 = c3 * t23 - qd[1] * s3 * t8 - qd[2] * t22;
+  const S t25 = t1 * t24 + t16 * t22 + t18 * t21 - S(p.L2) * t0 * t23;
+  const S t26 = c3 * t20 - qd[1] * t10 - s3 * t25 - t8 * t9;
+  const S t27 = c3 * t25 + s3 * t20 + t14 * t9 + t23 * t4 - (t0 * t24 + t19 * t22) * S(p.L2);
+  const S t28 = t13 * t19 - t15 * t18;
+  const S t29 = -S(p.g) * c2;
+  const S t30 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t31 = -S(p.g) * s2 * s3 - c3 * t29 - qd[2] * t21;
+  const S t32 = t0 * t31 - t17 * t22 - t19 * t21;
+  const S t33 = t32 - (c3 * t18 * t22 + s3 * t28) * S(p.L2) - S(p.L2) * t29 * t30 - t10 * t14;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 + s2 * t7;
-  M(1, 1) = S(2.0) * S(p.L2) * t5 + S(p.L2) * S(p.L2) * S(p.m3) + t0 + t4;
-  M(1, 2) = S(p.L2) * t5 + t0;
-  M(2, 2) = t0;
+  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
+  M(1, 1) = -t7;
+  M(1, 2) = S(p.L2) * t6 + t1;
+  M(2, 2) = t1;
   M(2, 1) = M(1, 2);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = c2 * t31 + s2 * t29;
-  h(1) = -t40;
-  h(2) = -t36;
+  h(0) = c2 * t27 + s2 * t26;
+  h(1) = -t33;
+  h(2) = -t32;
   return {M, h};
 }
 
@@ -721,7 +687,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   S s3, c3;
   detail::sin_cos(S(q[2]), s3, c3);
   const S t0 = c2 * qd[0];
-  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
   const S t4 = S(p.L2) * t0;
@@ -733,109 +699,90 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t11 = t10 * t6 + t5 * t9;
   const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = S(p.m3) * t4 - t8 * t9;
-  const S t14 = S(p.m3) * t5 + t6 * t9;
+  const S t13 = -t8 * t9;
+  const S t14 = t6 * t9;
   const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
   const S t16 = S(p.L2) * qd[1] * s3;
   const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = S(p.m3) * t16;
-  const S t19 = c2 * qdd[0] - qd[1] * t7;
-  const S t20 = S(p.L2) * t19;
-  const S t21 = qd[1] * t0 + qdd[0] * s2;
-  const S t22 = c3 * t19 - qd[2] * t17 - s3 * t21;
-  const S t23 = t10 * t22 + t11 * t17 + t13 * t16 - t18 * t4 - t20 * t9;
-  const S t24 = c3 * t15 - qd[1] * t3 - s3 * t23 - t0 * t2;
-  const S t25 = -S(p.L2) * t7;
-  const S t26 = -t10 * t17 - t25 * t9;
-  const S t27 = S(p.m3) * t25 + t17 * t9;
-  const S t28 = t11 * t17 + t14 * t25 + t26 * t6 - t27 * t5;
-  const S t29 = c3 * t21 + qd[2] * t8 + s3 * t19;
-  const S t30 = -S(p.L2) * t21;
-  const S t31 = t11 * t8 + t16 * t27 - t10 * t29 - t18 * t25 - t30 * t9;
-  const S t32 = S(p.m3) * t30 + t29 * t9 - t14 * t8 - t17 * t18;
-  const S t33 = S(p.L2) * t32 + c3 * t31 + s3 * t28 + t0 * t2 - t1 * t21;
-  const S t34 = S(p.m3) * t20 + t18 * t8 - t14 * t17 - t22 * t9;
-  const S t35 = S(p.L2) * t34 + c3 * t23 + s3 * t15 + t1 * t19 + t2 * t7;
-  const S t36 = -t1 * t7;
-  const S t37 = c3 * t28 + t2 * t7 - qd[1] * t36 - s3 * t31;
-  const S t38 = -t10 * t17;
-  const S t39 = t17 * t9;
-  const S t40 = -t16 * t9;
-  const S t41 = t11 * t17 + t13 * t16 + t38 * t6 - t18 * t4 - t39 * t5 - t40 * t8;
-  const S t42 = t41 - t23;
-  const S t43 = S(p.m3) * t5;
-  const S t44 = t11 * t8 + t13 * t5 + t16 * t39 + t17 * t40 - t10 * t29 - t4 * t43;
-  const S t45 = -t15 - t44;
-  const S t46 = t43 - t14;
-  const S t47 = (t29 * t9 + t46 * t8) * S(p.L2) + s3 * t42 - c3 * t45;
-  const S t48 = -S(p.g) * s2;
-  const S t49 = -S(0.5) * S(p.L2) * S(p.m2) * t48 - t0 * t3 - t36 * t7;
-  const S t50 = -S(p.g) * c2;
-  const S t51 = c3 * t48 + s3 * t50;
-  const S t52 = t51 * t9 - t12 * t8 - t17 * t26;
-  const S t53 = t13 * t17 - (c3 * t50 - s3 * t48) * S(p.m3) - t27 * t8;
-  const S t54 = S(p.m3) * t51 + t13 * t8 + t17 * t27;
-  const S t55 = t49 + t52 - (c3 * t54 + s3 * t53) * S(p.L2);
-  const S t56 = S(p.L2) * qdd[1] - t50;
-  const S t57 = qd[2] * t5 + s3 * t56 - c3 * t48;
-  const S t58 = t46 * t5 - t12 * t8 - t17 * t38 - t57 * t9;
-  const S t59 = S(p.m3) * t57 + t14 * t6 - t13 * t8;
-  const S t60 = t13 * t8 + t17 * t39 - S(p.m3) * t57 - t43 * t6;
-  const S t61 = c3 * t56 + s3 * t48 - qd[2] * t16;
-  const S t62 = S(p.m3) * t61 + t13 * t17 - (qdd[1] + qdd[2]) * t9 - t18 * t6;
-  const S t63 = S(p.m3) * t61 + t13 * t17 - t18 * t6 - t39 * t8;
-  const S t64 = (t59 + t60) * c3 - (t62 - t63) * s3;
-  const S t65 = c2 * t1;
-  const S t66 = c2 * c3 - s2 * s3;
-  const S t67 = S(p.L2) * c2;
-  const S t68 = t10 * t66 - t67 * t9;
-  const S t69 = S(p.m3) * t67 - t66 * t9;
-  const S t70 = t14 * t67 + t6 * t68 - t11 * t66 - t5 * t69;
-  const S t71 = -qd[1] * s2;
-  const S t72 = S(p.L2) * t71;
-  const S t73 = c2 * s3 + c3 * s2;
-  const S t74 = c3 * t71 - c2 * qd[1] * s3 - qd[2] * t73;
-  const S t75 = t10 * t74 + t11 * t73 + t16 * t69 - t18 * t67 - t72 * t9;
-  const S t76 = c3 * t70 - c2 * t2 - qd[1] * t65 - s3 * t75;
-  const S t77 = S(p.m3) * t72 + t18 * t66 - t14 * t73 - t74 * t9;
-  const S t78 = S(p.L2) * t77 + c3 * t75 + s2 * t2 + s3 * t70 + t1 * t71;
-  const S t79 = S(p.L2) * c3;
-  const S t80 = t79 * t9 - t10;
-  const S t81 = S(p.m3) * t79 - t9;
-  const S t82 = t4 * t81 - t12 - t13 * t79 - t8 * t80;
-  const S t83 = S(p.L2) * s3;
-  const S t84 = S(p.m3) * t83;
-  const S t85 = t13 * t83 - (t10 - t80) * t17 - t25 * t9 - t4 * t84;
-  const S t86 = c3 * t82 + t0 * t1 - s3 * t85 - t3;
-  const S t87 = S(p.m3) * t25 + t8 * t84 - (t81 - t9) * t17;
-  const S t88 = S(p.L2) * t87 + c3 * t85 + s3 * t82 - S(2.0) * t1 * t7;
-  const S t89 = t10 * t8 - t12 - t4 * t9;
-  const S t90 = -S(2.0) * t10 * t17;
-  const S t91 = S(2.0) * S(p.L2) * t17 * t9 + c3 * t90 + s3 * t89;
-  const S t92 = -t12 * t73 - t17 * t68;
-  const S t93 = (t13 * t73 + t17 * t69) * c3 - (t13 * t66 + t69 * t8) * s3;
-  const S t94 = t92 - S(p.L2) * t93 - s2 * t3 - t65 * t7;
-  const S t95 = -qd[2] * t83;
-  const S t96 = t18 * t79 + t5 * t84 + t9 * t95 - t14 * t83 - t16 * t81;
-  const S t97 = S(p.m3) * qd[2] * t79 + t6 * t81 - t14;
-  const S t98 = (S(p.m3) * t95 + t18 - t6 * t84) * c3 + s3 * t97;
-  const S t99 = (S(p.m3) * t5 - t14 - t6 * t9) * s3 - (S(p.m3) * t16 - t18) * c3;
+  const S t18 = c2 * qdd[0] - qd[1] * t7;
+  const S t19 = qd[1] * t0 + qdd[0] * s2;
+  const S t20 = c3 * t18 - qd[2] * t17 - s3 * t19;
+  const S t21 = t10 * t20 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
+  const S t22 = c3 * t15 - qd[1] * t3 - s3 * t21 - t0 * t2;
+  const S t23 = -S(p.L2) * t7;
+  const S t24 = -t10 * t17 - t23 * t9;
+  const S t25 = t17 * t9;
+  const S t26 = t11 * t17 + t14 * t23 + t24 * t6 - t25 * t5;
+  const S t27 = c3 * t19 + qd[2] * t8 + s3 * t18;
+  const S t28 = S(p.L2) * t19 * t9 + t11 * t8 + t16 * t25 - t10 * t27;
+  const S t29 = t27 * t9 - t14 * t8;
+  const S t30 = S(p.L2) * t29 + c3 * t28 + s3 * t26 + t0 * t2 - t1 * t19;
+  const S t31 = c3 * t21 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t20 * t9) * S(p.L2);
+  const S t32 = -t1 * t7;
+  const S t33 = c3 * t26 + t2 * t7 - qd[1] * t32 - s3 * t28;
+  const S t34 = -t10 * t17;
+  const S t35 = -t16 * t9;
+  const S t36 = t11 * t17 + t13 * t16 + t34 * t6 - t25 * t5 - t35 * t8;
+  const S t37 = t36 - t21;
+  const S t38 = t11 * t8 + t13 * t5 + t16 * t25 + t17 * t35 - t10 * t27;
+  const S t39 = -t15 - t38;
+  const S t40 = S(p.L2) * t29 + s3 * t37 - c3 * t39;
+  const S t41 = -S(p.g) * s2;
+  const S t42 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t43 = S(p.L2) * t41 * t42 - t0 * t3 - t32 * t7;
+  const S t44 = -S(p.g) * c2;
+  const S t45 = (c3 * t41 + s3 * t44) * t9 - t12 * t8 - t17 * t24;
+  const S t46 = t13 * t17 - t25 * t8;
+  const S t47 = t13 * t8 + t17 * t25;
+  const S t48 = t43 + t45 - (c3 * t47 + s3 * t46) * S(p.L2);
+  const S t49 = (S(p.L2) * qdd[1] - t44) * s3 - c3 * t41;
+  const S t50 = -(qd[2] * t5 + t49) * t9 - t12 * t8 - t14 * t5 - t17 * t34;
+  const S t51 = (qdd[1] + qdd[2]) * t9 + t46 - t13 * t17;
+  const S t52 = s3 * t51 - (t13 * t8 - t14 * t6 - t47) * c3;
+  const S t53 = c2 * t1;
+  const S t54 = c2 * c3 - s2 * s3;
+  const S t55 = S(p.L2) * c2;
+  const S t56 = t10 * t54 - t55 * t9;
+  const S t57 = -t54 * t9;
+  const S t58 = t14 * t55 + t56 * t6 - t11 * t54 - t5 * t57;
+  const S t59 = -qd[1] * s2;
+  const S t60 = c2 * s3 + c3 * s2;
+  const S t61 = c3 * t59 - c2 * qd[1] * s3 - qd[2] * t60;
+  const S t62 = t10 * t61 + t11 * t60 + t16 * t57 - S(p.L2) * t59 * t9;
+  const S t63 = c3 * t58 - c2 * t2 - qd[1] * t53 - s3 * t62;
+  const S t64 = c3 * t62 + s2 * t2 + s3 * t58 + t1 * t59 - (t14 * t60 + t61 * t9) * S(p.L2);
+  const S t65 = S(p.L2) * c3;
+  const S t66 = t65 * t9 - t10;
+  const S t67 = -t12 - t13 * t65 - t4 * t9 - t66 * t8;
+  const S t68 = S(p.L2) * s3;
+  const S t69 = t13 * t68 - (t10 - t66) * t17 - t23 * t9;
+  const S t70 = c3 * t67 + t0 * t1 - s3 * t69 - t3;
+  const S t71 = S(2.0) * t17 * t9;
+  const S t72 = S(p.L2) * t71 + c3 * t69 + s3 * t67 - S(2.0) * t1 * t7;
+  const S t73 = t10 * t8 - t12 - t4 * t9;
+  const S t74 = -S(2.0) * t10 * t17;
+  const S t75 = S(p.L2) * t71 + c3 * t74 + s3 * t73;
+  const S t76 = -t12 * t60 - t17 * t56;
+  const S t77 = (t13 * t60 + t17 * t57) * c3 - (t13 * t54 + t57 * t8) * s3;
+  const S t78 = t76 - S(p.L2) * t77 - s2 * t3 - t53 * t7;
+  const S t79 = -(qd[2] * t68 - t16) * t9 - t14 * t68;
+  const S t80 = -(t14 + t6 * t9) * s3;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 1) = (t24 + t33) * c2 - (t35 - t37) * s2;
-  dtau_dq(0, 2) = (c3 * t42 + s3 * t45) * s2 + c2 * t47;
-  dtau_dq(1, 1) = -t55;
-  dtau_dq(1, 2) = S(p.L2) * t64 - t58;
-  dtau_dq(2, 1) = -t52;
-  dtau_dq(2, 2) = -t58;
+  dtau_dq(0, 1) = (t22 + t30) * c2 - (t31 - t33) * s2;
+  dtau_dq(0, 2) = (c3 * t37 + s3 * t39) * s2 + c2 * t40;
+  dtau_dq(1, 1) = -t48;
+  dtau_dq(1, 2) = S(p.L2) * t52 - t50;
+  dtau_dq(2, 1) = -t45;
+  dtau_dq(2, 2) = -t50;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = c2 * t78 + s2 * t76;
-  dtau_dqd(0, 1) = c2 * t88 + s2 * t86;
-  dtau_dqd(0, 2) = (c3 * t89 - s3 * t90) * s2 + c2 * t91;
-  dtau_dqd(1, 0) = -t94;
-  dtau_dqd(1, 1) = S(p.L2) * t98 - t96;
-  dtau_dqd(1, 2) = S(p.L2) * t99;
-  dtau_dqd(2, 0) = -t92;
-  dtau_dqd(2, 1) = -t96;
+  dtau_dqd(0, 0) = c2 * t64 + s2 * t63;
+  dtau_dqd(0, 1) = c2 * t72 + s2 * t70;
+  dtau_dqd(0, 2) = (c3 * t73 - s3 * t74) * s2 + c2 * t75;
+  dtau_dqd(1, 0) = -t78;
+  dtau_dqd(1, 1) = S(p.L2) * t80 - t79;
+  dtau_dqd(1, 2) = S(p.L2) * t80;
+  dtau_dqd(2, 0) = -t76;
+  dtau_dqd(2, 1) = -t79;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -861,9 +808,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t2 = c2 * c3 - s2 * s3;
   const S t3 = S(p.L2) * c2;
   const S t4 = t1 * t2 - t0 * t3;
-  const S t5 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2);
+  const S t5 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t6 = c2 * t5;
-  const S t7 = S(p.m3) * t3 - t0 * t2;
+  const S t7 = -t0 * t2;
   const S t8 = S(p.L2) * t7 + c3 * t4 + t6;
   const S t9 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 - s2 * s3 * t4;
   const S t10 = S(1.0) / t9;
@@ -878,144 +825,121 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t19 = c3 * t11 - s3 * t18;
   const S t20 = t0 * t16 + t1 * t17;
   const S t21 = t1 * t19 - t0 * t15;
-  const S t22 = S(p.m3) * t15 - t0 * t19;
-  const S t23 = S(p.m3) * t16 + t0 * t17;
+  const S t22 = -t0 * t19;
+  const S t23 = t0 * t17;
   const S t24 = t15 * t23 + t17 * t21 - t16 * t22 - t19 * t20;
   const S t25 = S(p.L2) * qd[1] * s3;
   const S t26 = c3 * t18 + s3 * t11;
-  const S t27 = S(p.m3) * t25;
-  const S t28 = -qd[1] * t18;
-  const S t29 = S(p.L2) * t28;
-  const S t30 = c3 * t28 - qd[1] * s3 * t11 - qd[2] * t26;
-  const S t31 = t1 * t30 + t20 * t26 + t22 * t25 - t0 * t29 - t15 * t27;
-  const S t32 = S(p.m3) * t29 + t19 * t27 - t0 * t30 - t23 * t26;
-  const S t33 = S(p.L2) * t32 + c3 * t31 + s3 * t24 + t12 * t18 + t28 * t5;
-  const S t34 = (c3 * t24 + t14 - s3 * t31) * s2 + c2 * t33;
-  const S t35 = -(t34 - tau[0]) * t10;
-  const S t36 = c2 * t35 - qd[1] * t18;
-  const S t37 = S(p.L2) * t36;
-  const S t38 = qd[1] * t11 + s2 * t35;
-  const S t39 = c3 * t36 - qd[2] * t26 - s3 * t38;
-  const S t40 = t1 * t39 + t20 * t26 + t22 * t25 - t0 * t37 - t15 * t27;
-  const S t41 = -S(p.L2) * t18;
-  const S t42 = -t0 * t41 - t1 * t26;
-  const S t43 = S(p.m3) * t41 + t0 * t26;
-  const S t44 = t17 * t42 + t20 * t26 + t23 * t41 - t16 * t43;
-  const S t45 = c3 * t38 + qd[2] * t19 + s3 * t36;
-  const S t46 = -S(p.L2) * t38;
-  const S t47 = t19 * t20 + t25 * t43 - t0 * t46 - t1 * t45 - t27 * t41;
-  const S t48 = S(p.m3) * t46 + t0 * t45 - t19 * t23 - t26 * t27;
-  const S t49 = S(p.L2) * t48 + c3 * t47 + s3 * t44 + t11 * t12 - t38 * t5;
-  const S t50 = c3 * t24 + t14 + t49 - s3 * t40;
-  const S t51 = S(p.m3) * t37 + t19 * t27 - t0 * t39 - t23 * t26;
-  const S t52 = S(p.L2) * t51 + c3 * t40 + s3 * t24 + t12 * t18 + t36 * t5;
-  const S t53 = -t18 * t5;
-  const S t54 = c3 * t44 + t12 * t18 - qd[1] * t53 - s3 * t47;
-  const S t55 = -t1 * t26;
-  const S t56 = t0 * t26;
-  const S t57 = -t0 * t25;
-  const S t58 = t17 * t55 + t20 * t26 + t22 * t25 - t15 * t27 - t16 * t56 - t19 * t57;
-  const S t59 = t58 - t40;
-  const S t60 = S(p.m3) * t16;
-  const S t61 = t16 * t22 + t19 * t20 + t25 * t56 + t26 * t57 - t1 * t45 - t15 * t60;
-  const S t62 = -t24 - t61;
-  const S t63 = t60 - t23;
-  const S t64 = (t0 * t45 + t19 * t63) * S(p.L2) + s3 * t59 - c3 * t62;
-  const S t65 = (c3 * t59 + s3 * t62) * s2 + c2 * t64;
-  const S t66 = S(p.L2) * c3;
-  const S t67 = t0 * t66 - t1;
-  const S t68 = S(p.L2) * s3;
-  const S t69 = S(p.m3) * t68;
-  const S t70 = S(p.m3) * t66 - t0;
-  const S t71 = t67 - (c3 * t70 + s3 * t69) * S(p.L2) - t5;
-  const S t72 = -S(1.0) / t71;
-  const S t73 = -(S(p.L2) * c3 * t0 - t1) * t72;
-  const S t74 = -S(p.g) * s2;
-  const S t75 = S(0.5) * S(p.L2) * S(p.m2);
-  const S t76 = -t11 * t13 - t18 * t53 - t74 * t75;
-  const S t77 = -S(p.g) * c2;
-  const S t78 = c3 * t74 + s3 * t77;
-  const S t79 = t0 * t78 - t19 * t21 - t26 * t42;
-  const S t80 = c3 * t77 - s3 * t74;
-  const S t81 = t22 * t26 - S(p.m3) * t80 - t19 * t43;
-  const S t82 = S(p.m3) * t78 + t19 * t22 + t26 * t43;
-  const S t83 = t76 + t79 - (c3 * t82 + s3 * t81) * S(p.L2);
-  const S t84 = S(1.0) / (t1 + t71 * t73 * t73);
-  const S t85 = -(t73 * t83 - t79) * t84;
-  const S t86 = -qd[2] * t25 - t80;
-  const S t87 = t0 * t86 + t16 * t27 - t21 * t26 - t23 * t25;
-  const S t88 = (qd[2] * t16 - t78) * S(p.m3) + t17 * t23 - t19 * t22;
-  const S t89 = S(p.m3) * t86 + t22 * t26 - t17 * t27;
-  const S t90 = t75 * t77 + t87 - (c3 * t89 + s3 * t88) * S(p.L2) - t13 * t18;
-  const S t91 = t90 + tau[1];
-  const S t92 = -(t73 * t91 - t87 - tau[2]) * t84;
-  const S t93 = t72 * t91 - t73 * t92;
-  const S t94 = S(p.L2) * t93 - t77;
-  const S t95 = qd[2] * t16 + s3 * t94 - c3 * t74;
-  const S t96 = t16 * t63 - t0 * t95 - t19 * t21 - t26 * t55;
-  const S t97 = S(p.m3) * t95 + t17 * t23 - t19 * t22;
-  const S t98 = t19 * t22 + t26 * t56 - S(p.m3) * t95 - t17 * t60;
-  const S t99 = c3 * t94 + s3 * t74 - qd[2] * t25;
-  const S t100 = S(p.m3) * t99 + t22 * t26 - (t92 + t93) * t0 - t17 * t27;
-  const S t101 = S(p.m3) * t99 + t22 * t26 - t17 * t27 - t19 * t56;
-  const S t102 = (t97 + t98) * c3 - (t100 - t101) * s3;
-  const S t103 = t96 - S(p.L2) * t102;
-  const S t104 = -(t103 * t73 - t96) * t84;
-  const S t105 = t17 * t4 + t23 * t3 - t16 * t7 - t2 * t20;
-  const S t106 = -qd[1] * s2;
-  const S t107 = S(p.L2) * t106;
-  const S t108 = c2 * s3 + c3 * s2;
-  const S t109 = c3 * t106 - c2 * qd[1] * s3 - qd[2] * t108;
-  const S t110 = t1 * t109 + t108 * t20 + t25 * t7 - t0 * t107 - t27 * t3;
-  const S t111 = c3 * t105 - c2 * t12 - qd[1] * t6 - s3 * t110;
-  const S t112 = S(p.m3) * t107 + t2 * t27 - t0 * t109 - t108 * t23;
-  const S t113 = S(p.L2) * t112 + c3 * t110 + s2 * t12 + s3 * t105 + t106 * t5;
-  const S t114 = t15 * t70 - t19 * t67 - t21 - t22 * t66;
-  const S t115 = t22 * t68 - (t1 - t67) * t26 - t0 * t41 - t15 * t69;
-  const S t116 = c3 * t114 + t11 * t5 - s3 * t115 - t13;
-  const S t117 = (t0 - t70) * t26 + S(p.m3) * t41 + t19 * t69;
-  const S t118 = S(p.L2) * t117 + c3 * t115 + s3 * t114 - S(2.0) * t18 * t5;
-  const S t119 = t1 * t19 - t0 * t15 - t21;
-  const S t120 = -S(2.0) * t1 * t26;
-  const S t121 = S(2.0) * S(p.L2) * t0 * t26 + c3 * t120 + s3 * t119;
-  const S t122 = (c3 * t119 - s3 * t120) * s2 + c2 * t121;
-  const S t123 = -t108 * t21 - t26 * t4;
-  const S t124 = (t108 * t22 + t26 * t7) * c3 - (t19 * t7 + t2 * t22) * s3;
-  const S t125 = t123 - S(p.L2) * t124 - s2 * t13 - t18 * t6;
-  const S t126 = (t123 - t125 * t73) * t84;
-  const S t127 = -qd[2] * t68;
-  const S t128 = t0 * t127 + t16 * t69 + t27 * t66 - t23 * t68 - t25 * t70;
-  const S t129 = S(p.m3) * qd[2] * t66 + t17 * t70 - t23;
-  const S t130 = (S(p.m3) * t127 + t27 - t17 * t69) * c3 + s3 * t129;
-  const S t131 = t128 - S(p.L2) * t130;
-  const S t132 = (t128 - t131 * t73) * t84;
-  const S t133 = (S(p.m3) * t16 - t0 * t17 - t23) * s3 - (S(p.m3) * t25 - t27) * c3;
-  const S t134 = -S(p.L2) * t133;
-  const S t135 = -t134 * t73 * t84;
-  const S t136 = -t73 * t84;
+  const S t27 = -qd[1] * t18;
+  const S t28 = c3 * t27 - qd[1] * s3 * t11 - qd[2] * t26;
+  const S t29 = t1 * t28 + t20 * t26 + t22 * t25 - S(p.L2) * t0 * t27;
+  const S t30 = c3 * t29 + s3 * t24 + t12 * t18 + t27 * t5 - (t0 * t28 + t23 * t26) * S(p.L2);
+  const S t31 = (c3 * t24 + t14 - s3 * t29) * s2 + c2 * t30;
+  const S t32 = -(t31 - tau[0]) * t10;
+  const S t33 = c2 * t32 - qd[1] * t18;
+  const S t34 = qd[1] * t11 + s2 * t32;
+  const S t35 = c3 * t33 - qd[2] * t26 - s3 * t34;
+  const S t36 = t1 * t35 + t20 * t26 + t22 * t25 - S(p.L2) * t0 * t33;
+  const S t37 = -S(p.L2) * t18;
+  const S t38 = -t0 * t37 - t1 * t26;
+  const S t39 = t0 * t26;
+  const S t40 = t17 * t38 + t20 * t26 + t23 * t37 - t16 * t39;
+  const S t41 = c3 * t34 + qd[2] * t19 + s3 * t33;
+  const S t42 = S(p.L2) * t0 * t34 + t19 * t20 + t25 * t39 - t1 * t41;
+  const S t43 = t0 * t41 - t19 * t23;
+  const S t44 = S(p.L2) * t43 + c3 * t42 + s3 * t40 + t11 * t12 - t34 * t5;
+  const S t45 = c3 * t24 + t14 + t44 - s3 * t36;
+  const S t46 = c3 * t36 + s3 * t24 + t12 * t18 + t33 * t5 - (t0 * t35 + t23 * t26) * S(p.L2);
+  const S t47 = -t18 * t5;
+  const S t48 = c3 * t40 + t12 * t18 - qd[1] * t47 - s3 * t42;
+  const S t49 = -t1 * t26;
+  const S t50 = -t0 * t25;
+  const S t51 = t17 * t49 + t20 * t26 + t22 * t25 - t16 * t39 - t19 * t50;
+  const S t52 = t51 - t36;
+  const S t53 = t16 * t22 + t19 * t20 + t25 * t39 + t26 * t50 - t1 * t41;
+  const S t54 = -t24 - t53;
+  const S t55 = S(p.L2) * t43 + s3 * t52 - c3 * t54;
+  const S t56 = (c3 * t52 + s3 * t54) * s2 + c2 * t55;
+  const S t57 = -c3 * t0;
+  const S t58 = S(p.L2) * c3;
+  const S t59 = t0 * t58 - t1;
+  const S t60 = t59 - S(p.L2) * t57 - t5;
+  const S t61 = -S(1.0) / t60;
+  const S t62 = (S(p.L2) * t57 + t1) * t61;
+  const S t63 = -S(p.g) * s2;
+  const S t64 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t65 = -S(p.L2) * t64;
+  const S t66 = -t11 * t13 - t18 * t47 - t63 * t65;
+  const S t67 = -S(p.g) * c2;
+  const S t68 = (c3 * t63 + s3 * t67) * t0 - t19 * t21 - t26 * t38;
+  const S t69 = t22 * t26 - t19 * t39;
+  const S t70 = t19 * t22 + t26 * t39;
+  const S t71 = t66 + t68 - (c3 * t70 + s3 * t69) * S(p.L2);
+  const S t72 = S(1.0) / (t1 + t60 * t62 * t62);
+  const S t73 = -(t62 * t71 - t68) * t72;
+  const S t74 = t17 * t23 - t19 * t22;
+  const S t75 = s3 * t63 - c3 * t67 - qd[2] * t25;
+  const S t76 = t0 * t75 - t21 * t26 - t23 * t25;
+  const S t77 = t65 * t67 + t76 - (c3 * t22 * t26 + s3 * t74) * S(p.L2) - t13 * t18;
+  const S t78 = t77 + tau[1];
+  const S t79 = -(t62 * t78 - t76 - tau[2]) * t72;
+  const S t80 = t61 * t78 - t62 * t79;
+  const S t81 = (S(p.L2) * t80 - t67) * s3 - c3 * t63;
+  const S t82 = -(qd[2] * t16 + t81) * t0 - t16 * t23 - t19 * t21 - t26 * t49;
+  const S t83 = (t79 + t80) * t0 + t69 - t22 * t26;
+  const S t84 = t82 - ((t70 + t74) * c3 + s3 * t83) * S(p.L2);
+  const S t85 = -(t62 * t84 - t82) * t72;
+  const S t86 = t17 * t4 + t23 * t3 - t16 * t7 - t2 * t20;
+  const S t87 = -qd[1] * s2;
+  const S t88 = c2 * s3 + c3 * s2;
+  const S t89 = c3 * t87 - c2 * qd[1] * s3 - qd[2] * t88;
+  const S t90 = t1 * t89 + t20 * t88 + t25 * t7 - S(p.L2) * t0 * t87;
+  const S t91 = c3 * t86 - c2 * t12 - qd[1] * t6 - s3 * t90;
+  const S t92 = c3 * t90 + s2 * t12 + s3 * t86 + t5 * t87 - (t0 * t89 + t23 * t88) * S(p.L2);
+  const S t93 = -t0 * t15 - t19 * t59 - t21 - t22 * t58;
+  const S t94 = S(p.L2) * s3;
+  const S t95 = t22 * t94 - (t1 - t59) * t26 - t0 * t37;
+  const S t96 = c3 * t93 + t11 * t5 - s3 * t95 - t13;
+  const S t97 = S(2.0) * t0 * t26;
+  const S t98 = S(p.L2) * t97 + c3 * t95 + s3 * t93 - S(2.0) * t18 * t5;
+  const S t99 = t1 * t19 - t0 * t15 - t21;
+  const S t100 = -S(2.0) * t1 * t26;
+  const S t101 = S(p.L2) * t97 + c3 * t100 + s3 * t99;
+  const S t102 = (c3 * t99 - s3 * t100) * s2 + c2 * t101;
+  const S t103 = -t21 * t88 - t26 * t4;
+  const S t104 = (t22 * t88 + t26 * t7) * c3 - (t19 * t7 + t2 * t22) * s3;
+  const S t105 = t103 - S(p.L2) * t104 - s2 * t13 - t18 * t6;
+  const S t106 = (t103 - t105 * t62) * t72;
+  const S t107 = -(qd[2] * t94 - t25) * t0 - t23 * t94;
+  const S t108 = -(t0 * t17 + t23) * s3;
+  const S t109 = t107 - S(p.L2) * t108;
+  const S t110 = (t107 - t109 * t62) * t72;
+  const S t111 = -S(p.L2) * t108;
+  const S t112 = -t111 * t62 * t72;
+  const S t113 = -t62 * t72;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = ((t52 - t54) * s2 - c2 * t50) * t10;
-  dqdd_dq(0, 2) = -t10 * t65;
-  dqdd_dq(1, 1) = t72 * t83 - t73 * t85;
-  dqdd_dq(1, 2) = t103 * t72 - t104 * t73;
-  dqdd_dq(2, 1) = t85;
-  dqdd_dq(2, 2) = t104;
+  dqdd_dq(0, 1) = ((t46 - t48) * s2 - c2 * t45) * t10;
+  dqdd_dq(0, 2) = -t10 * t56;
+  dqdd_dq(1, 1) = t61 * t71 - t62 * t73;
+  dqdd_dq(1, 2) = t61 * t84 - t62 * t85;
+  dqdd_dq(2, 1) = t73;
+  dqdd_dq(2, 2) = t85;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -(c2 * t113 + s2 * t111) * t10;
-  dqdd_dqd(0, 1) = -(c2 * t118 + s2 * t116) * t10;
-  dqdd_dqd(0, 2) = -t10 * t122;
-  dqdd_dqd(1, 0) = t125 * t72 - t126 * t73;
-  dqdd_dqd(1, 1) = t131 * t72 - t132 * t73;
-  dqdd_dqd(1, 2) = t134 * t72 - t135 * t73;
-  dqdd_dqd(2, 0) = t126;
-  dqdd_dqd(2, 1) = t132;
-  dqdd_dqd(2, 2) = t135;
+  dqdd_dqd(0, 0) = -(c2 * t92 + s2 * t91) * t10;
+  dqdd_dqd(0, 1) = -(c2 * t98 + s2 * t96) * t10;
+  dqdd_dqd(0, 2) = -t10 * t102;
+  dqdd_dqd(1, 0) = t105 * t61 - t106 * t62;
+  dqdd_dqd(1, 1) = t109 * t61 - t110 * t62;
+  dqdd_dqd(1, 2) = t111 * t61 - t112 * t62;
+  dqdd_dqd(2, 0) = t106;
+  dqdd_dqd(2, 1) = t110;
+  dqdd_dqd(2, 2) = t112;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t10;
-  dqdd_dtau(1, 1) = t72 - t136 * t73;
-  dqdd_dtau(1, 2) = t136;
-  dqdd_dtau(2, 1) = t136;
-  dqdd_dtau(2, 2) = t84;
+  dqdd_dtau(1, 1) = t61 - t113 * t62;
+  dqdd_dtau(1, 2) = t113;
+  dqdd_dtau(2, 1) = t113;
+  dqdd_dtau(2, 2) = t72;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -23,7 +23,7 @@
 //   coriolis_vector              0 add, 0 mul
 //   coriolis_matrix              0 add, 0 mul
 //   gravity_vector               0 add, 0 mul
-//   inverse_dynamics             3 add, 10 mul, 2 div, 2 sin or cos
+//   inverse_dynamics             3 add, 11 mul, 2 div, 2 sin or cos
 //   forward_dynamics             3 add, 9 mul, 3 div, 2 sin or cos
 //   kinetic_energy               3 add, 14 mul, 2 div, 2 sin or cos
 //   potential_energy             0 add, 3 mul, 1 sin or cos
@@ -119,8 +119,8 @@ Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
-/// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 3 add, 10 mul, 2 div, 2 sin or cos.
+/// tau = M qdd + c + g + friction (Lagrange's equations on the DAG).
+/// 3 add, 11 mul, 2 div, 2 sin or cos.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
@@ -159,7 +159,7 @@ DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::Matr
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
 /// 3 add, 9 mul, 3 div, 2 sin or cos.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
@@ -274,9 +274,8 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
   const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = qdd[0] * t2;
+  tau(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) * qdd[0] / t0 + qdd[0] * t1 * t1 / t0;
   return tau;
 }
 

@@ -21,18 +21,18 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  4 add, 11 mul, 1 sin or cos
-//   coriolis_vector              8 add, 20 mul, 1 sin/cos pair
+//   coriolis_vector              3 add, 10 mul, 1 sin or cos
 //   coriolis_matrix              8 add, 19 mul, 2 sin/cos pairs
-//   gravity_vector               4 add, 14 mul, 2 sin/cos pairs
-//   inverse_dynamics             18 add, 36 mul, 2 sin/cos pairs
-//   forward_dynamics             22 add, 44 mul, 2 div, 2 sin/cos pairs
+//   gravity_vector               3 add, 8 mul, 2 sin/cos pairs
+//   inverse_dynamics             13 add, 27 mul, 2 sin/cos pairs
+//   forward_dynamics             16 add, 32 mul, 2 div, 2 sin/cos pairs
 //   kinetic_energy               4 add, 13 mul, 1 sin/cos pair
 //   potential_energy             3 add, 9 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            13 add, 28 mul, 2 sin/cos pairs
-//   dynamics_terms               17 add, 38 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 37 add, 66 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 63 add, 114 mul, 2 div, 2 sin/cos pairs
+//   nonlinear_effects            7 add, 16 mul, 2 sin/cos pairs
+//   dynamics_terms               11 add, 26 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 15 add, 32 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 37 add, 75 mul, 2 div, 2 sin/cos pairs
 //   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -105,7 +105,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 8 add, 20 mul, 1 sin/cos pair.
+/// 3 add, 10 mul, 1 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -114,18 +114,18 @@ Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 4 add, 14 mul, 2 sin/cos pairs.
+/// g(q) = dP/dq: the torques that hold the robot against gravity (Newton-Euler on the DAG).
+/// 3 add, 8 mul, 2 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 18 add, 36 mul, 2 sin/cos pairs.
+/// 13 add, 27 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 22 add, 44 mul, 2 div, 2 sin/cos pairs.
+/// 16 add, 32 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -145,22 +145,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 13 add, 28 mul, 2 sin/cos pairs.
+/// 7 add, 16 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 17 add, 38 mul, 2 sin/cos pairs.
+/// 11 add, 26 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 37 add, 66 mul, 2 sin/cos pairs.
+/// 15 add, 32 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 63 add, 114 mul, 2 div, 2 sin/cos pairs.
+/// 37 add, 75 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -240,20 +240,15 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(p.L1) * qd[0] * s2;
-  const S t1 = S(p.L1) * c2 * qd[0];
-  const S t2 = S(p.m2) * t0;
-  const S t3 = -S(p.L2) * S(p.m2);
-  const S t4 = qd[0] + qd[1];
-  const S t5 = S(p.m2) * t1 - t3 * t4;
-  const S t6 = -qd[1] * t0;
-  const S t7 = t0 * t5 - t1 * t2 - t3 * t6;
-  const S t8 = (S(p.m2) * qd[1] * t1 - t4 * t5) * s2 + (S(p.m2) * t6 + t2 * t4) * c2;
+  const S s2 = sin(q[1]);
+  const S t0 = qd[0] + qd[1];
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -t0 * t1;
+  const S t3 = S(p.L1) * qd[0] * s2;
+  const S t4 = qd[1] * t1 * t3 + t2 * t3;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = S(p.L1) * t8 + t7;
-  c(1) = t7;
+  c(0) = t4 - S(p.L1) * s2 * t0 * t2;
+  c(1) = t4;
   return c;
 }
 
@@ -275,16 +270,16 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t1 = qd[1] * s2 * t0;
   const S t2 = -S(p.g) * s1;
   const S t3 = -S(p.g) * c1;
-  const S t4 = S(p.L1) * qd[0] - t3;
-  const S t6 = (qd[0] + qd[1]) * S(p.L1) * s2 * t0 - (c2 * t2 - s2 * t4) * t0;
-  const S t7 = (c2 * t2 + s2 * t3) * t0 + t6;
-  const S t8 = S(p.L1) * t1;
-  const S t9 = t7 + t8;
-  const S t10 = t8 - t7;
+  const S t4 = c2 * t2 - (S(p.L1) * qd[0] - t3) * s2;
+  const S t5 = (qd[0] + qd[1]) * S(p.L1) * s2 * t0 - t0 * t4;
+  const S t6 = (c2 * t2 + s2 * t3) * t0 + t5;
+  const S t7 = S(p.L1) * t1;
+  const S t8 = t6 + t7;
+  const S t9 = t7 - t6;
   Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(p.L1) * t1;
-  C(0, 1) = S(0.5) * t9;
-  C(1, 0) = S(0.5) * t10;
+  C(0, 1) = S(0.5) * t8;
+  C(1, 0) = S(0.5) * t9;
   return C;
 }
 
@@ -299,11 +294,12 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -S(p.L2) * S(p.m2);
-  const S t1 = ((S(p.m1) + S(p.m2)) * S(p.L1) - c2 * t0) * S(p.g);
+  const S t0 = -S(p.g) * c1;
+  const S t1 = S(p.g) * s1 * s2 + c2 * t0;
+  const S t2 = -S(p.L2) * S(p.m2) * t1;
   Vector<S> g = Vector<S>::Zero();
-  g(0) = S(p.g) * s1 * s2 * t0 + c1 * t1;
-  g(1) = S(p.g) * s1 * s2 * t0 - S(p.g) * c1 * c2 * t0;
+  g(0) = t2 - (S(p.m1) + S(p.m2)) * S(p.L1) * t0;
+  g(1) = t2;
   return g;
 }
 
@@ -325,24 +321,20 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.g) * c1;
-  const S t1 = S(p.L1) * S(p.L1) * S(p.m1) * qdd[0] - S(p.L1) * S(p.m1) * t0;
-  const S t2 = S(p.L1) * qd[0] * s2;
-  const S t3 = S(p.L1) * c2 * qd[0];
-  const S t4 = S(p.m2) * t2;
-  const S t5 = -S(p.L2) * S(p.m2);
-  const S t6 = qdd[0] + qdd[1];
-  const S t7 = -S(p.g) * s1;
-  const S t8 = S(p.L1) * qdd[0] - t0;
-  const S t9 = c2 * t8 + s2 * t7 - qd[1] * t2;
-  const S t10 = qd[0] + qd[1];
-  const S t11 = S(p.m2) * t3 - t10 * t5;
-  const S t12 = S(p.L2) * S(p.L2) * S(p.m2) * t6 + t11 * t2 - t3 * t4 - t5 * t9;
-  const S t13 = qd[1] * t3 + s2 * t8 - c2 * t7;
-  const S t14 = S(p.m2) * t9 + t10 * t4 - t5 * t6;
-  const S t15 = (S(p.m2) * t13 - t10 * t11) * s2 + c2 * t14;
+  const S t1 = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
+  const S t2 = -(S(p.m1) + S(p.m2)) * S(p.L1) * t0 - qdd[0] * t1;
+  const S t3 = S(p.L1) * qd[0] * s2;
+  const S t4 = -S(p.L2) * S(p.m2);
+  const S t5 = qdd[0] + qdd[1];
+  const S t6 = S(p.L1) * qdd[0] - t0;
+  const S t7 = c2 * t6 - S(p.g) * s1 * s2 - qd[1] * t3;
+  const S t8 = qd[0] + qd[1];
+  const S t9 = -t4 * t8;
+  const S t10 = S(p.L2) * S(p.L2) * S(p.m2) * t5 + t3 * t9 - t4 * t7;
+  const S t11 = -c2 * t4 * t5 - s2 * t8 * t9;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(p.L1) * t15 + t1 + t12;
-  tau(1) = t12;
+  tau(0) = S(p.L1) * t11 + t10 + t2;
+  tau(1) = t10;
   return tau;
 }
 
@@ -363,30 +355,25 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -S(p.g) * c1;
-  const S t1 = S(p.L1) * qd[0] * s2;
-  const S t2 = S(p.L1) * c2 * qd[0];
-  const S t3 = S(p.m2) * t1;
-  const S t4 = -S(p.L2) * S(p.m2);
-  const S t5 = qd[0] + qd[1];
-  const S t6 = S(p.m2) * t2 - t4 * t5;
-  const S t7 = -S(p.g) * s1;
-  const S t8 = s2 * t7 - c2 * t0 - qd[1] * t1;
-  const S t9 = t1 * t6 - t2 * t3 - t4 * t8;
-  const S t10 = qd[1] * t2 - c2 * t7 - s2 * t0;
-  const S t11 = (S(p.m2) * t10 - t5 * t6) * s2 + (S(p.m2) * t8 + t3 * t5) * c2;
-  const S t12 = S(p.L1) * t11 + t9 - S(p.L1) * S(p.m1) * t0;
-  const S t13 = tau[0] - t12;
-  const S t14 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t15 = -c2 * t4;
-  const S t16 = S(2.0) * S(p.L1) * t15 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t14;
-  const S t17 = S(1.0) / t16;
-  const S t18 = (S(p.L1) * t15 + t14) * t17;
-  const S t19 = tau[1] - t13 * t18 - t9;
-  const S t20 = t19 / (t14 - t16 * t18 * t18);
+  const S t0 = qd[0] + qd[1];
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -t0 * t1;
+  const S t3 = -S(p.g) * c1;
+  const S t4 = S(p.L1) * qd[0] * s2;
+  const S t5 = -S(p.g) * s1 * s2 - c2 * t3 - qd[1] * t4;
+  const S t6 = t2 * t4 - t1 * t5;
+  const S t7 = t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t3 - S(p.L1) * s2 * t0 * t2;
+  const S t8 = tau[0] - t7;
+  const S t9 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t10 = -c2 * t1;
+  const S t11 = S(2.0) * S(p.L1) * t10 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t9;
+  const S t12 = S(1.0) / t11;
+  const S t13 = (S(p.L1) * t10 + t9) * t12;
+  const S t14 = tau[1] - t13 * t8 - t6;
+  const S t15 = -t14 / (t11 * t13 * t13 - t9);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t13 * t17 - t18 * t20;
-  qdd(1) = t20;
+  qdd(0) = t12 * t8 - t13 * t15;
+  qdd(1) = t15;
   return qdd;
 }
 
@@ -449,21 +436,16 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   detail::sin_cos(S(q[0]), s1, c1);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -S(p.g) * c1;
-  const S t1 = S(p.L1) * qd[0] * s2;
-  const S t2 = S(p.L1) * c2 * qd[0];
-  const S t3 = S(p.m2) * t1;
-  const S t4 = -S(p.L2) * S(p.m2);
-  const S t5 = qd[0] + qd[1];
-  const S t6 = S(p.m2) * t2 - t4 * t5;
-  const S t7 = -S(p.g) * s1;
-  const S t8 = s2 * t7 - c2 * t0 - qd[1] * t1;
-  const S t9 = t1 * t6 - t2 * t3 - t4 * t8;
-  const S t10 = qd[1] * t2 - c2 * t7 - s2 * t0;
-  const S t11 = (S(p.m2) * t10 - t5 * t6) * s2 + (S(p.m2) * t8 + t3 * t5) * c2;
+  const S t0 = qd[0] + qd[1];
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -t0 * t1;
+  const S t3 = -S(p.g) * c1;
+  const S t4 = S(p.L1) * qd[0] * s2;
+  const S t5 = -S(p.g) * s1 * s2 - c2 * t3 - qd[1] * t4;
+  const S t6 = t2 * t4 - t1 * t5;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(p.L1) * t11 + t9 - S(p.L1) * S(p.m1) * t0;
-  h(1) = t9;
+  h(0) = t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t3 - S(p.L1) * s2 * t0 * t2;
+  h(1) = t6;
   return h;
 }
 
@@ -484,25 +466,20 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
   const S t1 = -S(p.L2) * S(p.m2);
   const S t2 = -c2 * t1;
-  const S t3 = -S(p.g) * c1;
-  const S t4 = S(p.L1) * qd[0] * s2;
-  const S t5 = S(p.L1) * c2 * qd[0];
-  const S t6 = S(p.m2) * t4;
-  const S t7 = qd[0] + qd[1];
-  const S t8 = S(p.m2) * t5 - t1 * t7;
-  const S t9 = -S(p.g) * s1;
-  const S t10 = s2 * t9 - c2 * t3 - qd[1] * t4;
-  const S t11 = t4 * t8 - t1 * t10 - t5 * t6;
-  const S t12 = qd[1] * t5 - c2 * t9 - s2 * t3;
-  const S t13 = (S(p.m2) * t10 + t6 * t7) * c2 + (S(p.m2) * t12 - t7 * t8) * s2;
+  const S t3 = qd[0] + qd[1];
+  const S t4 = -t1 * t3;
+  const S t5 = -S(p.g) * c1;
+  const S t6 = S(p.L1) * qd[0] * s2;
+  const S t7 = -S(p.g) * s1 * s2 - c2 * t5 - qd[1] * t6;
+  const S t8 = t4 * t6 - t1 * t7;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
   M(0, 1) = S(p.L1) * t2 + t0;
   M(1, 1) = t0;
   M(1, 0) = M(0, 1);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(p.L1) * t13 + t11 - S(p.L1) * S(p.m1) * t3;
-  h(1) = t11;
+  h(0) = t8 - (S(p.m1) + S(p.m2)) * S(p.L1) * t5 - S(p.L1) * s2 * t3 * t4;
+  h(1) = t8;
   return {M, h};
 }
 
@@ -525,40 +502,26 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.g) * s1;
   const S t1 = -S(p.g) * c1;
-  const S t2 = c2 * t0 + s2 * t1;
-  const S t3 = -S(p.L2) * S(p.m2);
-  const S t4 = -t2 * t3;
-  const S t5 = S(p.m2) * c2 * t2 - (c2 * t1 - s2 * t0) * S(p.m2) * s2;
-  const S t6 = S(p.L1) * c2 * qd[0];
-  const S t7 = S(p.L1) * qdd[0] - t1;
-  const S t8 = qd[1] * t6 + s2 * t7 - c2 * t0;
-  const S t9 = qd[0] + qd[1];
-  const S t10 = S(p.m2) * t6 - t3 * t9;
-  const S t11 = S(p.m2) * t6;
-  const S t12 = (t10 - t11) * t6 + t3 * t8;
-  const S t13 = S(p.L1) * qd[0] * s2;
-  const S t14 = S(p.m2) * t13;
-  const S t15 = c2 * t7 + s2 * t0 - qd[1] * t13;
-  const S t16 = S(p.m2) * t15 + t14 * t9 - (qdd[0] + qdd[1]) * t3;
-  const S t17 = (S(p.m2) * t15 + t14 * t9 - t16) * s2 - (t10 * t9 - t11 * t9) * c2;
-  const S t18 = S(p.L1) * c2;
-  const S t19 = S(p.L1) * s2;
-  const S t20 = S(p.m2) * t19;
-  const S t21 = S(p.m2) * t18 - t3;
-  const S t22 = -qd[1] * t19;
-  const S t23 = t10 * t19 + t13 * t21 - t14 * t18 - t20 * t6 - t22 * t3;
-  const S t24 = S(p.m2) * qd[1] * t18 - t10 - t21 * t9;
-  const S t25 = (S(p.m2) * t22 + t14 + t20 * t9) * c2 + s2 * t24;
-  const S t26 = (S(p.m2) * t6 + t3 * t9 - t10) * s2 - (S(p.m2) * t13 - t14) * c2;
+  const S t2 = -S(p.L2) * S(p.m2);
+  const S t3 = -(c2 * t0 + s2 * t1) * t2;
+  const S t4 = qd[0] + qd[1];
+  const S t5 = -t2 * t4;
+  const S t6 = (qdd[0] + qdd[1]) * s2 * t2 - c2 * t4 * t5;
+  const S t7 = S(p.L1) * c2 * qd[0];
+  const S t8 = (S(p.L1) * qdd[0] - t1) * s2 - c2 * t0;
+  const S t9 = (qd[1] * t7 + t8) * t2 + t5 * t7;
+  const S t10 = S(p.L1) * s2;
+  const S t11 = t10 * t5 - (S(p.L1) * qd[0] * s2 - qd[1] * t10) * t2;
+  const S t12 = (t2 * t4 - t5) * s2;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 0) = S(p.L1) * S(p.m1) * t0 + S(p.L1) * t5 + t4;
-  dtau_dq(0, 1) = S(p.L1) * t17 + t12;
-  dtau_dq(1, 0) = t4;
-  dtau_dq(1, 1) = t12;
+  dtau_dq(0, 0) = (S(p.m1) + S(p.m2)) * S(p.L1) * t0 + t3;
+  dtau_dq(0, 1) = S(p.L1) * t6 + t9;
+  dtau_dq(1, 0) = t3;
+  dtau_dq(1, 1) = t9;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(p.L1) * t25 + t23;
-  dtau_dqd(0, 1) = S(p.L1) * t26;
-  dtau_dqd(1, 0) = t23;
+  dtau_dqd(0, 0) = S(p.L1) * t12 + t11;
+  dtau_dqd(0, 1) = S(p.L1) * t12;
+  dtau_dqd(1, 0) = t11;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -580,71 +543,57 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -S(p.g) * s1;
-  const S t1 = S(p.L1) * S(p.m1);
+  const S t1 = (S(p.m1) + S(p.m2)) * S(p.L1);
   const S t2 = -S(p.g) * c1;
-  const S t3 = c2 * t0 + s2 * t2;
-  const S t4 = -S(p.L2) * S(p.m2);
-  const S t5 = -t3 * t4;
-  const S t6 = c2 * t2 - s2 * t0;
-  const S t7 = S(p.m2) * c2 * t3 - S(p.m2) * s2 * t6;
-  const S t8 = S(p.L1) * t7 + t0 * t1 + t5;
-  const S t9 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t10 = -c2 * t4;
-  const S t11 = S(2.0) * S(p.L1) * t10 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t9;
-  const S t12 = S(1.0) / t11;
-  const S t13 = (S(p.L1) * t10 + t9) * t12;
-  const S t14 = -S(1.0) / (t11 * t13 * t13 - t9);
-  const S t15 = (t13 * t8 - t5) * t14;
-  const S t16 = S(p.L1) * c2 * qd[0];
-  const S t17 = qd[0] + qd[1];
-  const S t18 = S(p.m2) * t16 - t17 * t4;
-  const S t19 = S(p.m2) * t16;
-  const S t20 = S(p.L1) * qd[0] * s2;
-  const S t21 = S(p.m2) * t20;
-  const S t22 = -qd[1] * t20 - t6;
-  const S t23 = t18 * t20 - t16 * t21 - t22 * t4;
-  const S t24 = (qd[1] * t16 - t3) * S(p.m2) - t17 * t18;
-  const S t25 = (S(p.m2) * t22 + t17 * t21) * c2 + s2 * t24;
-  const S t26 = t1 * t2 + tau[0] - S(p.L1) * t25 - t23;
-  const S t27 = -(t13 * t26 + t23 - tau[1]) * t14;
-  const S t28 = t12 * t26 - t13 * t27;
-  const S t29 = S(p.L1) * t28 - t2;
-  const S t30 = qd[1] * t16 + s2 * t29 - c2 * t0;
-  const S t31 = (t18 - t19) * t16 + t30 * t4;
-  const S t32 = c2 * t29 + s2 * t0 - qd[1] * t20;
-  const S t33 = S(p.m2) * t32 + t17 * t21 - (t27 + t28) * t4;
-  const S t34 = (S(p.m2) * t32 + t17 * t21 - t33) * s2 - (t17 * t18 - t17 * t19) * c2;
-  const S t35 = S(p.L1) * t34 + t31;
-  const S t36 = (t13 * t35 - t31) * t14;
-  const S t37 = S(p.L1) * c2;
-  const S t38 = S(p.L1) * s2;
-  const S t39 = S(p.m2) * t38;
-  const S t40 = S(p.m2) * t37 - t4;
-  const S t41 = -qd[1] * t38;
-  const S t42 = t18 * t38 + t20 * t40 - t16 * t39 - t21 * t37 - t4 * t41;
-  const S t43 = S(p.m2) * qd[1] * t37 - t17 * t40 - t18;
-  const S t44 = (S(p.m2) * t41 + t17 * t39 + t21) * c2 + s2 * t43;
-  const S t45 = S(p.L1) * t44 + t42;
-  const S t46 = (t13 * t45 - t42) * t14;
-  const S t47 = (S(p.m2) * t16 + t17 * t4 - t18) * s2 - (S(p.m2) * t20 - t21) * c2;
-  const S t48 = S(p.L1) * t47;
-  const S t49 = t13 * t14 * t48;
-  const S t50 = -t13 * t14;
+  const S t3 = -S(p.L2) * S(p.m2);
+  const S t4 = -(c2 * t0 + s2 * t2) * t3;
+  const S t5 = t0 * t1 + t4;
+  const S t6 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t7 = -c2 * t3;
+  const S t8 = S(2.0) * S(p.L1) * t7 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t6;
+  const S t9 = S(1.0) / t8;
+  const S t10 = (S(p.L1) * t7 + t6) * t9;
+  const S t11 = -S(1.0) / (t10 * t10 * t8 - t6);
+  const S t12 = (t10 * t5 - t4) * t11;
+  const S t13 = qd[0] + qd[1];
+  const S t14 = -t13 * t3;
+  const S t15 = -t13 * t14;
+  const S t16 = S(p.L1) * qd[0] * s2;
+  const S t17 = s2 * t0 - c2 * t2 - qd[1] * t16;
+  const S t18 = t14 * t16 - t17 * t3;
+  const S t19 = S(p.L1) * s2 * t15 + t18 - t1 * t2;
+  const S t20 = tau[0] - t19;
+  const S t21 = -(t10 * t20 + t18 - tau[1]) * t11;
+  const S t22 = t20 * t9 - t10 * t21;
+  const S t23 = (t21 + t22) * s2 * t3 + c2 * t15;
+  const S t24 = S(p.L1) * c2 * qd[0];
+  const S t25 = (S(p.L1) * t22 - t2) * s2 - c2 * t0;
+  const S t26 = (qd[1] * t24 + t25) * t3 + t14 * t24;
+  const S t27 = S(p.L1) * t23 + t26;
+  const S t28 = (t10 * t27 - t26) * t11;
+  const S t29 = S(p.L1) * s2;
+  const S t30 = (qd[1] * t29 - t16) * t3 + t14 * t29;
+  const S t31 = (t13 * t3 - t14) * s2;
+  const S t32 = S(p.L1) * t31 + t30;
+  const S t33 = (t10 * t32 - t30) * t11;
+  const S t34 = S(p.L1) * t31;
+  const S t35 = t10 * t11 * t34;
+  const S t36 = -t10 * t11;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 0) = -t12 * t8 - t13 * t15;
-  dqdd_dq(0, 1) = -t12 * t35 - t13 * t36;
-  dqdd_dq(1, 0) = t15;
-  dqdd_dq(1, 1) = t36;
+  dqdd_dq(0, 0) = -t10 * t12 - t5 * t9;
+  dqdd_dq(0, 1) = -t10 * t28 - t27 * t9;
+  dqdd_dq(1, 0) = t12;
+  dqdd_dq(1, 1) = t28;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t12 * t45 - t13 * t46;
-  dqdd_dqd(0, 1) = -t12 * t48 - t13 * t49;
-  dqdd_dqd(1, 0) = t46;
-  dqdd_dqd(1, 1) = t49;
+  dqdd_dqd(0, 0) = -t10 * t33 - t32 * t9;
+  dqdd_dqd(0, 1) = -t10 * t35 - t34 * t9;
+  dqdd_dqd(1, 0) = t33;
+  dqdd_dqd(1, 1) = t35;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t12 - t13 * t50;
-  dqdd_dtau(0, 1) = t50;
-  dqdd_dtau(1, 0) = t50;
-  dqdd_dtau(1, 1) = t14;
+  dqdd_dtau(0, 0) = t9 - t10 * t36;
+  dqdd_dtau(0, 1) = t36;
+  dqdd_dtau(1, 0) = t36;
+  dqdd_dtau(1, 1) = t11;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -23,18 +23,18 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  18 add, 30 mul, 1 sin/cos pair
-//   coriolis_vector              37 add, 62 mul, 2 sin/cos pairs
-//   coriolis_matrix              39 add, 71 mul, 2 sin/cos pairs
+//   coriolis_vector              23 add, 40 mul, 1 sin/cos pair
+//   coriolis_matrix              27 add, 50 mul, 1 sin/cos pair
 //   gravity_vector               1 add, 1 mul
-//   inverse_dynamics             50 add, 82 mul, 2 sin/cos pairs
-//   forward_dynamics             69 add, 112 mul, 4 div, 2 sin/cos pairs
+//   inverse_dynamics             35 add, 59 mul, 1 sin/cos pair
+//   forward_dynamics             53 add, 90 mul, 4 div, 1 sin/cos pair
 //   kinetic_energy               18 add, 36 mul, 2 sin/cos pairs
 //   potential_energy             5 add, 5 mul
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            38 add, 63 mul, 2 sin/cos pairs
-//   dynamics_terms               55 add, 93 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 161 add, 251 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 250 add, 390 mul, 4 div, 2 sin/cos pairs
+//   nonlinear_effects            23 add, 41 mul, 1 sin/cos pair
+//   dynamics_terms               40 add, 71 mul, 1 sin/cos pair
+//   inverse_dynamics_derivatives 89 add, 138 mul, 1 sin/cos pair
+//   forward_dynamics_derivatives 155 add, 247 mul, 4 div, 1 sin/cos pair
 //   tip_wrench_torque            7 add, 13 mul, 2 sin/cos pairs
 //   tip_pose                     7 add, 12 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 12 mul, 2 sin/cos pairs
@@ -109,12 +109,12 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 37 add, 62 mul, 2 sin/cos pairs.
+/// 23 add, 40 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 39 add, 71 mul, 2 sin/cos pairs.
+/// 27 add, 50 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -124,12 +124,12 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 50 add, 82 mul, 2 sin/cos pairs.
+/// 35 add, 59 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 69 add, 112 mul, 4 div, 2 sin/cos pairs.
+/// 53 add, 90 mul, 4 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -149,22 +149,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 38 add, 63 mul, 2 sin/cos pairs.
+/// 23 add, 41 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 55 add, 93 mul, 2 sin/cos pairs.
+/// 40 add, 71 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 161 add, 251 mul, 2 sin/cos pairs.
+/// 89 add, 138 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 250 add, 390 mul, 4 div, 2 sin/cos pairs.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
+/// 155 add, 247 mul, 4 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -263,40 +263,26 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t2 = t1 - S(0.275) * qd[1];
   const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
   const S t4 = (S(0.275) * t0 - t2) * qd[1];
-  const S t5 = S(p.m3) * t2;
-  const S t6 = qd[3] + t0;
-  const S t7 = S(0.325) * qd[0] * s2;
-  const S t8 = c4 * t2 - s4 * t7;
-  const S t9 = S(p.m4) * t8;
-  const S t10 = qd[1] * t7;
-  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
-  const S t12 = S(p.m4) * t11 - t6 * t9;
-  const S t13 = c4 * t7 + s4 * t2;
-  const S t14 = S(p.m4) * t13;
-  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
-  const S t16 = S(p.m4) * t15 + t14 * t6;
-  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
-  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
-  const S t19 = S(p.m2) * t7;
-  const S t20 = S(p.m3) * t7;
-  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
-  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
-  const S t23 = s2 * t18 - c2 * t22;
-  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
-  const S t25 = t13 * t9 - t14 * t8;
-  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
-  const S t27 = c2 * t23 - (c2 * t18 + s2 * t22) * s2;
+  const S t5 = S(p.m3) + S(p.m4);
+  const S t6 = t2 * t5;
+  const S t7 = S(p.m2) * t4 + t4 * t5 - t0 * t3 - t0 * t6;
+  const S t8 = S(0.325) * qd[0] * s2;
+  const S t9 = S(p.m2) * t8;
+  const S t10 = qd[1] * t8;
+  const S t11 = t5 * t8;
+  const S t12 = S(p.m2) * t10 + t0 * t11 + t0 * t9 + t10 * t5;
+  const S t13 = s2 * t7 - c2 * t12;
+  const S t14 = t3 * t8 - S(0.1375) * S(p.m2) * t10 - t2 * t9;
+  const S t15 = t14 + t6 * t8 - t11 * t2;
+  const S t16 = c2 * t13 - (c2 * t7 + s2 * t12) * s2;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = S(0.275) * t27 + S(0.325) * t23 - t26;
-  c(1) = -S(0.275) * t22 - t26;
-  c(3) = t25;
+  c(0) = S(0.275) * t16 + S(0.325) * t13 - t15;
+  c(1) = -S(0.275) * t12 - t15;
   return c;
 }
 
@@ -312,44 +298,31 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = S(0.1375) * S(p.m2) + S(0.275) * S(p.m3) + S(0.275) * S(p.m4);
-  const S t1 = -qd[1] * s2 * t0;
-  const S t2 = S(0.325) * qd[0] * s2;
-  const S t3 = (S(0.275) * c2 + S(0.325)) * qd[0];
-  const S t4 = -S(0.275) * qd[0] * s2 * s2 - c2 * t3;
-  const S t5 = t4 - S(0.275) * qd[1];
-  const S t6 = (c4 * t2 + s4 * t5) * S(p.m4);
-  const S t7 = (c4 * t5 - s4 * t2) * S(p.m4);
-  const S t8 = c4 * t6 - s4 * t7;
-  const S t9 = S(p.m3) * t2 + t8;
-  const S t10 = S(p.m2) * t2 + t9;
-  const S t11 = s2 * t3 - S(0.275) * c2 * qd[0] * s2;
+  const S t0 = S(p.m3) + S(p.m4);
+  const S t1 = S(0.1375) * S(p.m2) + S(0.275) * t0;
+  const S t2 = -qd[1] * s2 * t1;
+  const S t3 = S(0.325) * qd[0] * s2;
+  const S t4 = S(p.m2) * t3 + t0 * t3;
+  const S t5 = (S(0.275) * c2 + S(0.325)) * qd[0];
+  const S t6 = s2 * t5 - S(0.275) * c2 * qd[0] * s2;
+  const S t7 = t4 - S(p.m2) * t6 - t0 * t6;
+  const S t8 = -S(0.275) * qd[0] * s2 * s2 - c2 * t5;
+  const S t9 = t8 - S(0.275) * qd[1];
+  const S t10 = -qd[0] - qd[1];
+  const S t11 = t0 * t9 - (S(0.1375) * t10 - t9) * S(p.m2);
   const S t12 = S(0.325) * c2 * qd[0];
-  const S t13 = (c4 * t12 + s4 * t11) * S(p.m4);
-  const S t14 = (c4 * t11 - s4 * t12) * S(p.m4);
-  const S t15 = c4 * t14 + s4 * t13;
-  const S t16 = S(p.m3) * t11 + t15;
-  const S t17 = t10 - S(p.m2) * t11 - t16;
-  const S t18 = -qd[0] - qd[1];
-  const S t19 = c4 * t7 + s4 * t6;
-  const S t20 = S(p.m3) * t5 + t19;
-  const S t21 = t20 - (S(0.1375) * t18 - t5) * S(p.m2);
-  const S t22 = c4 * t13 - s4 * t14;
-  const S t23 = S(p.m3) * t12 + t22;
-  const S t24 = S(p.m2) * t12 + t21 + t23;
-  const S t25 = c2 * t17 + s2 * t24;
-  const S t26 = c2 * t21 + s2 * t17 - c2 * t24 - s2 * t10;
-  const S t27 = s2 * t26 - (c2 * t10 + s2 * t21 - t25) * c2;
-  const S t28 = S(0.1375) * S(p.m2) * t11 + S(0.275) * t27 + S(0.325) * t25;
-  const S t29 = S(0.275) * (qd[1] * s2 * t0 + t1) * c2 + S(0.325) * t1;
-  const S t30 = t28 + t29;
-  const S t31 = t29 - t28;
+  const S t13 = S(p.m2) * t12 + t0 * t12 + t11;
+  const S t14 = c2 * t7 + s2 * t13;
+  const S t15 = c2 * t11 + s2 * t7 - c2 * t13 - s2 * t4;
+  const S t16 = s2 * t15 - (c2 * t4 + s2 * t11 - t14) * c2;
+  const S t17 = S(0.1375) * S(p.m2) * t6 + S(0.275) * t16 + S(0.325) * t14;
+  const S t18 = S(0.275) * (qd[1] * s2 * t1 + t2) * c2 + S(0.325) * t2;
+  const S t19 = t17 + t18;
+  const S t20 = t18 - t17;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(0.325) * t1;
-  C(0, 1) = S(0.5) * t30;
-  C(1, 0) = S(0.5) * t31;
+  C(0, 0) = S(0.325) * t2;
+  C(0, 1) = S(0.5) * t19;
+  C(1, 0) = S(0.5) * t20;
   return C;
 }
 
@@ -379,8 +352,6 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = S(0.275) * c2 + S(0.325);
   const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * qd[0] * t1;
@@ -388,40 +359,29 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t4 = S(0.275) * t0 - t3;
   const S t5 = S(0.325) * qdd[0] * s2 + qd[1] * t4;
   const S t6 = -(S(0.1375) * t0 - t3) * S(p.m2);
-  const S t7 = S(p.m3) * t3;
-  const S t8 = qd[3] + t0;
-  const S t9 = S(0.325) * qd[0] * s2;
-  const S t10 = c4 * t3 - s4 * t9;
-  const S t11 = -S(0.275) * qdd[0] * s2 * s2 - c2 * qdd[0] * t1;
-  const S t12 = qd[1] * t9 + t11 - S(0.275) * qdd[1];
-  const S t13 = c4 * t5 + qd[3] * t10 + s4 * t12;
-  const S t14 = S(p.m4) * t10;
-  const S t15 = S(p.m4) * t13 - t14 * t8;
-  const S t16 = c4 * t9 + s4 * t3;
-  const S t17 = c4 * t12 - qd[3] * t16 - s4 * t5;
-  const S t18 = S(p.m4) * t16;
-  const S t19 = S(p.m4) * t17 + t18 * t8;
-  const S t20 = S(p.m3) * t5 + c4 * t15 - s4 * t19 - t0 * t7;
-  const S t21 = S(p.m2) * t5 + t20 - t0 * t6;
-  const S t22 = S(p.m2) * t9;
-  const S t23 = -qdd[0] - qdd[1];
-  const S t24 = t0 * t22 - (S(0.1375) * t23 - t12) * S(p.m2);
-  const S t25 = S(p.m3) * t9;
-  const S t26 = S(p.m3) * t12 + c4 * t19 + s4 * t15 + t0 * t25;
-  const S t27 = t24 + t26;
-  const S t28 = s2 * t21 - c2 * t27;
-  const S t29 = (S(0.025208333333333333) * t23 - S(0.1375) * t12) * S(p.m2) + t6 * t9 - t22 * t3;
-  const S t30 = qdd[3] + t23;
-  const S t31 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4) * t30 + t14 * t16 - t10 * t18;
-  const S t32 = t29 + t31 + t7 * t9 - t25 * t3;
-  const S t33 = c2 * t28 - (c2 * t21 + s2 * t27) * s2;
-  const S t34 = S(0.275) * t33 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t32;
-  const S t35 = qdd[2] - S(9.81);
+  const S t7 = S(p.m3) + S(p.m4);
+  const S t8 = t3 * t7;
+  const S t9 = S(p.m2) * t5 + t5 * t7 - t0 * t6 - t0 * t8;
+  const S t10 = S(0.325) * qd[0] * s2;
+  const S t11 = S(p.m2) * t10;
+  const S t12 = -qdd[0] - qdd[1];
+  const S t13 = -S(0.275) * qdd[0] * s2 * s2 - c2 * qdd[0] * t1;
+  const S t14 = qd[1] * t10 + t13 - S(0.275) * qdd[1];
+  const S t15 = t0 * t11 - (S(0.1375) * t12 - t14) * S(p.m2);
+  const S t16 = t10 * t7;
+  const S t17 = t0 * t16 + t14 * t7 + t15;
+  const S t18 = s2 * t9 - c2 * t17;
+  const S t19 = (S(0.025208333333333333) * t12 - S(0.1375) * t14) * S(p.m2) + t10 * t6 - t11 * t3;
+  const S t20 = qdd[3] + t12;
+  const S t21 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4) * t20;
+  const S t22 = t10 * t8 + t19 + t21 - t16 * t3;
+  const S t23 = c2 * t18 - (c2 * t9 + s2 * t17) * s2;
+  const S t24 = S(0.275) * t23 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t22;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t28 + t34;
-  tau(1) = -S(0.275) * t27 - t32;
-  tau(2) = S(p.m3) * t35 + S(p.m4) * t35;
-  tau(3) = t31;
+  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t18 + t24;
+  tau(1) = -S(0.275) * t17 - t22;
+  tau(2) = -(S(9.81) - qdd[2]) * t7;
+  tau(3) = t21;
   return tau;
 }
 
@@ -440,66 +400,51 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t2 = t1 - S(0.275) * qd[1];
   const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
   const S t4 = (S(0.275) * t0 - t2) * qd[1];
-  const S t5 = S(p.m3) * t2;
-  const S t6 = qd[3] + t0;
-  const S t7 = S(0.325) * qd[0] * s2;
-  const S t8 = c4 * t2 - s4 * t7;
-  const S t9 = S(p.m4) * t8;
-  const S t10 = qd[1] * t7;
-  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
-  const S t12 = S(p.m4) * t11 - t6 * t9;
-  const S t13 = c4 * t7 + s4 * t2;
-  const S t14 = S(p.m4) * t13;
-  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
-  const S t16 = S(p.m4) * t15 + t14 * t6;
-  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
-  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
-  const S t19 = S(p.m2) * t7;
-  const S t20 = S(p.m3) * t7;
-  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
-  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
-  const S t23 = s2 * t18 - c2 * t22;
-  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
-  const S t25 = t13 * t9 - t14 * t8;
-  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
-  const S t27 = c2 * t23 - (c2 * t18 + s2 * t22) * s2;
-  const S t28 = t26 + tau[0] - S(0.275) * t27 - S(0.325) * t23;
-  const S t29 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t30 = S(0.025208333333333333) * S(p.m2) + t29;
-  const S t31 = S(p.m3) + S(p.m4);
-  const S t32 = S(p.m2) + t31;
-  const S t33 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
-  const S t34 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t32 + S(0.55) * t33 + t30;
-  const S t35 = S(0.275) * t32 - S(0.1375) * S(p.m2);
-  const S t36 = c2 * t35 - S(0.1625) * S(p.m1);
-  const S t37 = S(p.m1) + t32;
-  const S t38 = S(0.105625) * t37 + S(0.65) * t36 + t34;
-  const S t39 = S(1.0) / t38;
-  const S t40 = c2 * t35;
-  const S t41 = S(0.0378125) * S(p.m2) - t30;
-  const S t42 = c2 * t40 + s2 * s2 * t35;
-  const S t43 = (S(0.275) * t42 + S(0.325) * t40 - t41) * t39;
-  const S t44 = -t29 * t39;
-  const S t45 = S(0.275) * t35 - t38 * t43 * t43 - t41;
-  const S t46 = S(1.0) / t45;
-  const S t47 = -(t29 + t38 * t43 * t44) * t46;
-  const S t48 = t29 - t38 * t44 * t44 - t45 * t47 * t47;
-  const S t49 = S(0.275) * t22 + t26 + tau[1] - t28 * t43;
-  const S t50 = tau[3] - t25 - t28 * t44 - t47 * t49;
-  const S t51 = t50 / t48;
-  const S t52 = t46 * t49 - t47 * t51;
+  const S t5 = S(p.m3) + S(p.m4);
+  const S t6 = t2 * t5;
+  const S t7 = S(p.m2) * t4 + t4 * t5 - t0 * t3 - t0 * t6;
+  const S t8 = S(0.325) * qd[0] * s2;
+  const S t9 = S(p.m2) * t8;
+  const S t10 = qd[1] * t8;
+  const S t11 = t5 * t8;
+  const S t12 = S(p.m2) * t10 + t0 * t11 + t0 * t9 + t10 * t5;
+  const S t13 = s2 * t7 - c2 * t12;
+  const S t14 = t3 * t8 - S(0.1375) * S(p.m2) * t10 - t2 * t9;
+  const S t15 = t14 + t6 * t8 - t11 * t2;
+  const S t16 = c2 * t13 - (c2 * t7 + s2 * t12) * s2;
+  const S t17 = t15 + tau[0] - S(0.275) * t16 - S(0.325) * t13;
+  const S t18 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t19 = S(0.025208333333333333) * S(p.m2) + t18;
+  const S t20 = S(p.m2) + t5;
+  const S t21 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
+  const S t22 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t20 + S(0.55) * t21 + t19;
+  const S t23 = S(0.275) * t20 - S(0.1375) * S(p.m2);
+  const S t24 = c2 * t23 - S(0.1625) * S(p.m1);
+  const S t25 = S(p.m1) + t20;
+  const S t26 = S(0.105625) * t25 + S(0.65) * t24 + t22;
+  const S t27 = S(1.0) / t26;
+  const S t28 = c2 * t23;
+  const S t29 = S(0.0378125) * S(p.m2) - t19;
+  const S t30 = c2 * t28 + s2 * s2 * t23;
+  const S t31 = (S(0.275) * t30 + S(0.325) * t28 - t29) * t27;
+  const S t32 = -t18 * t27;
+  const S t33 = S(0.275) * t23 - t26 * t31 * t31 - t29;
+  const S t34 = S(1.0) / t33;
+  const S t35 = -(t18 + t26 * t31 * t32) * t34;
+  const S t36 = t18 - t26 * t32 * t32 - t33 * t35 * t35;
+  const S t37 = S(0.275) * t12 + t15 + tau[1] - t17 * t31;
+  const S t38 = -(t17 * t32 + t35 * t37 - tau[3]) / t36;
+  const S t39 = t34 * t37 - t35 * t38;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t28 * t39 - t43 * t52 - t44 * t51;
-  qdd(1) = t52;
-  qdd(2) = (S(9.81) * t31 + tau[2]) / t31;
-  qdd(3) = t51;
+  qdd(0) = t17 * t27 - t31 * t39 - t32 * t38;
+  qdd(1) = t39;
+  qdd(2) = (S(9.81) * t5 + tau[2]) / t5;
+  qdd(3) = t38;
   return qdd;
 }
 
@@ -564,42 +509,27 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t2 = t1 - S(0.275) * qd[1];
   const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
   const S t4 = (S(0.275) * t0 - t2) * qd[1];
-  const S t5 = S(p.m3) * t2;
-  const S t6 = qd[3] + t0;
-  const S t7 = S(0.325) * qd[0] * s2;
-  const S t8 = c4 * t2 - s4 * t7;
-  const S t9 = S(p.m4) * t8;
-  const S t10 = qd[1] * t7;
-  const S t11 = c4 * t4 + qd[3] * t8 + s4 * t10;
-  const S t12 = S(p.m4) * t11 - t6 * t9;
-  const S t13 = c4 * t7 + s4 * t2;
-  const S t14 = S(p.m4) * t13;
-  const S t15 = c4 * t10 - qd[3] * t13 - s4 * t4;
-  const S t16 = S(p.m4) * t15 + t14 * t6;
-  const S t17 = S(p.m3) * t4 + c4 * t12 - s4 * t16 - t0 * t5;
-  const S t18 = S(p.m2) * t4 + t17 - t0 * t3;
-  const S t19 = S(p.m2) * t7;
-  const S t20 = S(p.m3) * t7;
-  const S t21 = S(p.m3) * t10 + c4 * t16 + s4 * t12 + t0 * t20;
-  const S t22 = S(p.m2) * t10 + t0 * t19 + t21;
-  const S t23 = s2 * t18 - c2 * t22;
-  const S t24 = t3 * t7 - S(0.1375) * S(p.m2) * t10 - t19 * t2;
-  const S t25 = t13 * t9 - t14 * t8;
-  const S t26 = t24 + t25 + t5 * t7 - t2 * t20;
-  const S t27 = c2 * t23 - (c2 * t18 + s2 * t22) * s2;
-  const S t28 = S(p.m3) + S(p.m4);
+  const S t5 = S(p.m3) + S(p.m4);
+  const S t6 = t2 * t5;
+  const S t7 = S(p.m2) * t4 + t4 * t5 - t0 * t3 - t0 * t6;
+  const S t8 = S(0.325) * qd[0] * s2;
+  const S t9 = S(p.m2) * t8;
+  const S t10 = qd[1] * t8;
+  const S t11 = t5 * t8;
+  const S t12 = S(p.m2) * t10 + t0 * t11 + t0 * t9 + t10 * t5;
+  const S t13 = s2 * t7 - c2 * t12;
+  const S t14 = t3 * t8 - S(0.1375) * S(p.m2) * t10 - t2 * t9;
+  const S t15 = t14 + t6 * t8 - t11 * t2;
+  const S t16 = c2 * t13 - (c2 * t7 + s2 * t12) * s2;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.275) * t27 + S(0.325) * t23 - t26;
-  h(1) = -S(0.275) * t22 - t26;
-  h(2) = -S(9.81) * t28;
-  h(3) = t25;
+  h(0) = S(0.275) * t16 + S(0.325) * t13 - t15;
+  h(1) = -S(0.275) * t12 - t15;
+  h(2) = -S(9.81) * t5;
   return h;
 }
 
@@ -615,8 +545,6 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
   const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
   const S t2 = S(p.m3) + S(p.m4);
@@ -634,29 +562,17 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t14 = t13 - S(0.275) * qd[1];
   const S t15 = -(S(0.1375) * t12 - t14) * S(p.m2);
   const S t16 = (S(0.275) * t12 - t14) * qd[1];
-  const S t17 = S(p.m3) * t14;
-  const S t18 = qd[3] + t12;
+  const S t17 = t14 * t2;
+  const S t18 = S(p.m2) * t16 + t16 * t2 - t12 * t15 - t12 * t17;
   const S t19 = S(0.325) * qd[0] * s2;
-  const S t20 = c4 * t14 - s4 * t19;
-  const S t21 = S(p.m4) * t20;
-  const S t22 = qd[1] * t19;
-  const S t23 = c4 * t16 + qd[3] * t20 + s4 * t22;
-  const S t24 = S(p.m4) * t23 - t18 * t21;
-  const S t25 = c4 * t19 + s4 * t14;
-  const S t26 = S(p.m4) * t25;
-  const S t27 = c4 * t22 - qd[3] * t25 - s4 * t16;
-  const S t28 = S(p.m4) * t27 + t18 * t26;
-  const S t29 = S(p.m3) * t16 + c4 * t24 - s4 * t28 - t12 * t17;
-  const S t30 = S(p.m2) * t16 + t29 - t12 * t15;
-  const S t31 = S(p.m2) * t19;
-  const S t32 = S(p.m3) * t19;
-  const S t33 = S(p.m3) * t22 + c4 * t28 + s4 * t24 + t12 * t32;
-  const S t34 = S(p.m2) * t22 + t12 * t31 + t33;
-  const S t35 = s2 * t30 - c2 * t34;
-  const S t36 = t15 * t19 - S(0.1375) * S(p.m2) * t22 - t14 * t31;
-  const S t37 = t21 * t25 - t20 * t26;
-  const S t38 = t17 * t19 + t36 + t37 - t14 * t32;
-  const S t39 = c2 * t35 - (c2 * t30 + s2 * t34) * s2;
+  const S t20 = S(p.m2) * t19;
+  const S t21 = qd[1] * t19;
+  const S t22 = t19 * t2;
+  const S t23 = S(p.m2) * t21 + t12 * t20 + t12 * t22 + t2 * t21;
+  const S t24 = s2 * t18 - c2 * t23;
+  const S t25 = t15 * t19 - S(0.1375) * S(p.m2) * t21 - t14 * t20;
+  const S t26 = t17 * t19 + t25 - t14 * t22;
+  const S t27 = c2 * t24 - (c2 * t18 + s2 * t23) * s2;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
   M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
@@ -669,10 +585,9 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.275) * t39 + S(0.325) * t35 - t38;
-  h(1) = -S(0.275) * t34 - t38;
+  h(0) = S(0.275) * t27 + S(0.325) * t24 - t26;
+  h(1) = -S(0.275) * t23 - t26;
   h(2) = -S(9.81) * t2;
-  h(3) = t37;
   return {M, h};
 }
 
@@ -691,8 +606,6 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
   const S t0 = -qd[0] - qd[1];
   const S t1 = S(0.275) * c2 + S(0.325);
   const S t2 = qd[0] * t1;
@@ -701,117 +614,63 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t5 = S(0.275) * t0 - t4;
   const S t6 = S(0.325) * qdd[0] * s2 + qd[1] * t5;
   const S t7 = -(S(0.1375) * t0 - t4) * S(p.m2);
-  const S t8 = S(p.m3) * t4;
-  const S t9 = qd[3] + t0;
-  const S t10 = S(0.325) * qd[0] * s2;
-  const S t11 = c4 * t4 - s4 * t10;
-  const S t12 = qdd[0] * t1;
-  const S t13 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t12;
-  const S t14 = qd[1] * t10 + t13 - S(0.275) * qdd[1];
-  const S t15 = c4 * t6 + qd[3] * t11 + s4 * t14;
-  const S t16 = S(p.m4) * t11;
-  const S t17 = S(p.m4) * t15 - t16 * t9;
-  const S t18 = c4 * t10 + s4 * t4;
-  const S t19 = c4 * t14 - qd[3] * t18 - s4 * t6;
-  const S t20 = S(p.m4) * t18;
-  const S t21 = S(p.m4) * t19 + t20 * t9;
-  const S t22 = S(p.m3) * t6 + c4 * t17 - s4 * t21 - t0 * t8;
-  const S t23 = S(p.m2) * t6 + t22 - t0 * t7;
-  const S t24 = S(0.325) * c2 * qd[0];
-  const S t25 = S(p.m2) * t24;
-  const S t26 = s2 * t12 - S(0.275) * c2 * qdd[0] * s2;
-  const S t27 = qd[1] * t24 + t26;
-  const S t28 = S(p.m3) * t24;
-  const S t29 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
-  const S t30 = c4 * t29 - s4 * t24;
-  const S t31 = S(p.m4) * t30;
-  const S t32 = S(0.325) * c2 * qdd[0] - qd[1] * t29;
-  const S t33 = c4 * t32 + qd[3] * t30 + s4 * t27;
-  const S t34 = S(p.m4) * t33 - t31 * t9;
-  const S t35 = c4 * t24 + s4 * t29;
-  const S t36 = S(p.m4) * t35;
-  const S t37 = c4 * t27 - qd[3] * t35 - s4 * t32;
-  const S t38 = S(p.m4) * t37 + t36 * t9;
-  const S t39 = S(p.m3) * t27 + c4 * t38 + s4 * t34 + t0 * t28;
-  const S t40 = S(p.m2) * t27 + t0 * t25 + t39;
-  const S t41 = t23 - t40;
-  const S t42 = S(p.m2) * t10;
-  const S t43 = -qdd[0] - qdd[1];
-  const S t44 = t0 * t42 - (S(0.1375) * t43 - t14) * S(p.m2);
-  const S t45 = S(p.m3) * t10;
-  const S t46 = S(p.m3) * t14 + c4 * t21 + s4 * t17 + t0 * t45;
-  const S t47 = t44 + t46;
-  const S t48 = S(p.m2) * t29;
-  const S t49 = S(p.m3) * t29;
-  const S t50 = S(p.m3) * t32 + c4 * t34 - s4 * t38 - t0 * t49;
-  const S t51 = S(p.m2) * t32 + t47 + t50 - t0 * t48;
-  const S t52 = c2 * t41 + s2 * t51;
-  const S t53 = t10 * t48 + t24 * t7 - S(0.1375) * S(p.m2) * t27 - t25 * t4 - t29 * t42;
-  const S t54 = t10 * t49 + t24 * t8 - t28 * t4 - t29 * t45;
-  const S t55 = t16 * t35 + t18 * t31 - t11 * t36 - t20 * t30;
-  const S t56 = t53 + t54 + t55;
-  const S t57 = c2 * t47 + s2 * t41 - c2 * t51 - s2 * t23;
-  const S t58 = s2 * t57 - (c2 * t23 + s2 * t47 - t52) * c2;
-  const S t59 = -S(0.275) * s2 * s2 - c2 * t1;
-  const S t60 = (S(0.1375) + t59) * S(p.m2);
-  const S t61 = -(S(0.275) + t59) * qd[1];
-  const S t62 = S(p.m3) * t59;
-  const S t63 = c4 * t59 - S(0.325) * s2 * s4;
-  const S t64 = S(p.m4) * t63;
-  const S t65 = S(0.325) * qd[1] * s2;
-  const S t66 = c4 * t61 + qd[3] * t63 + s4 * t65;
-  const S t67 = S(p.m4) * t66 + t16 - t64 * t9;
-  const S t68 = S(0.325) * c4 * s2 + s4 * t59;
-  const S t69 = S(p.m4) * t68;
-  const S t70 = c4 * t65 - qd[3] * t68 - s4 * t61;
-  const S t71 = S(p.m4) * t70 + t69 * t9 - t20;
-  const S t72 = S(p.m3) * t61 + c4 * t67 + t8 - s4 * t71 - t0 * t62;
-  const S t73 = S(p.m2) * t61 + t7 + t72 - t0 * t60;
-  const S t74 = S(0.325) * S(p.m2) * s2;
-  const S t75 = S(0.325) * S(p.m3) * s2;
-  const S t76 = S(p.m3) * t65 + c4 * t71 + s4 * t67 + t0 * t75 - t45;
-  const S t77 = S(p.m2) * t65 + t0 * t74 + t76 - t42;
-  const S t78 = s2 * t73 - c2 * t77;
-  const S t79 = S(0.325) * s2 * t7 + t10 * t60 - S(0.1375) * S(p.m2) * t65 - t4 * t74 - t42 * t59;
-  const S t80 = S(0.325) * s2 * t8 + t10 * t62 - t4 * t75 - t45 * t59;
-  const S t81 = t16 * t68 + t18 * t64 - t11 * t69 - t20 * t63;
-  const S t82 = t79 + t80 + t81;
-  const S t83 = c2 * t78 - (c2 * t73 + s2 * t77) * s2;
-  const S t84 = -S(0.275) * S(p.m4) * c4;
-  const S t85 = c4 * t5 + s4 * t10 - S(0.275) * c4 * qd[3];
-  const S t86 = S(p.m4) * t85 + t16 - t84 * t9;
-  const S t87 = -S(0.275) * S(p.m4) * s4;
-  const S t88 = S(0.275) * qd[3] * s4 + c4 * t10 - s4 * t5;
-  const S t89 = S(p.m4) * t88 + t87 * t9 - t20;
-  const S t90 = (S(0.275) * t0 + t5) * S(p.m3) + c4 * t86 + t8 - s4 * t89;
-  const S t91 = (S(0.1375) * t0 + t5) * S(p.m2) + t7 + t90;
-  const S t92 = S(p.m2) * t10 - t42;
-  const S t93 = S(p.m3) * t10 - t45;
-  const S t94 = c4 * t89 + s4 * t86 + t92 + t93;
-  const S t95 = s2 * t91 - c2 * t94;
-  const S t96 = c4 * t20 - s4 * t16;
-  const S t97 = S(0.275) * t96 + t18 * t84 - t11 * t87;
-  const S t98 = t97 - S(0.275) * t92 - S(0.275) * t93;
-  const S t99 = c2 * t95 - (c2 * t91 + s2 * t94) * s2;
-  const S t100 = S(p.m4) * t11 - t16;
-  const S t101 = t20 - S(p.m4) * t18;
-  const S t102 = c4 * t100 - s4 * t101;
-  const S t103 = c4 * t101 + s4 * t100;
-  const S t104 = s2 * t102 - c2 * t103;
-  const S t105 = c2 * t104 - (c2 * t102 + s2 * t103) * s2;
+  const S t8 = S(p.m3) + S(p.m4);
+  const S t9 = t4 * t8;
+  const S t10 = S(p.m2) * t6 + t6 * t8 - t0 * t7 - t0 * t9;
+  const S t11 = S(0.325) * c2 * qd[0];
+  const S t12 = S(p.m2) * t11;
+  const S t13 = qdd[0] * t1;
+  const S t14 = s2 * t13 - S(0.275) * c2 * qdd[0] * s2;
+  const S t15 = qd[1] * t11 + t14;
+  const S t16 = t11 * t8;
+  const S t17 = S(p.m2) * t15 + t0 * t12 + t0 * t16 + t15 * t8;
+  const S t18 = t10 - t17;
+  const S t19 = S(0.325) * qd[0] * s2;
+  const S t20 = S(p.m2) * t19;
+  const S t21 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t13;
+  const S t22 = qd[1] * t19 + t21 - S(0.275) * qdd[1];
+  const S t23 = -qdd[0] - qdd[1];
+  const S t24 = t0 * t20 - (S(0.1375) * t23 - t22) * S(p.m2);
+  const S t25 = t19 * t8;
+  const S t26 = t0 * t25 + t22 * t8 + t24;
+  const S t27 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
+  const S t28 = S(p.m2) * t27;
+  const S t29 = S(0.325) * c2 * qdd[0] - qd[1] * t27;
+  const S t30 = t27 * t8;
+  const S t31 = S(p.m2) * t29 + t29 * t8 - t0 * t28 - t0 * t30;
+  const S t32 = t26 + t31;
+  const S t33 = c2 * t18 + s2 * t32;
+  const S t34 = t11 * t7 + t19 * t28 - S(0.1375) * S(p.m2) * t15 - t12 * t4 - t20 * t27;
+  const S t35 = t11 * t9 + t19 * t30 - t16 * t4 - t25 * t27;
+  const S t36 = t34 + t35;
+  const S t37 = c2 * t26 + s2 * t18 - c2 * t32 - s2 * t10;
+  const S t38 = s2 * t37 - (c2 * t10 + s2 * t26 - t33) * c2;
+  const S t39 = -S(0.275) * s2 * s2 - c2 * t1;
+  const S t40 = (S(0.1375) + t39) * S(p.m2);
+  const S t41 = -(S(0.275) + t39) * qd[1];
+  const S t42 = t39 * t8;
+  const S t43 = S(p.m2) * t41 + t41 * t8 + t7 + t9 - t0 * t40 - t0 * t42;
+  const S t44 = S(0.325) * S(p.m2) * s2;
+  const S t45 = S(0.325) * qd[1] * s2;
+  const S t46 = S(0.325) * s2 * t8;
+  const S t47 = S(p.m2) * t45 + t0 * t44 + t0 * t46 + t45 * t8 - t20 - t25;
+  const S t48 = s2 * t43 - c2 * t47;
+  const S t49 = S(0.325) * s2 * t7 + t19 * t40 - S(0.1375) * S(p.m2) * t45 - t20 * t39 - t4 * t44;
+  const S t50 = S(0.325) * s2 * t9 + t19 * t42 - t25 * t39 - t4 * t46;
+  const S t51 = t49 + t50;
+  const S t52 = c2 * t48 - (c2 * t43 + s2 * t47) * s2;
+  const S t53 = (S(0.1375) * t0 + t5) * S(p.m2) + (S(0.275) * t0 + t5) * t8 + t7 + t9;
+  const S t54 = S(p.m2) * t19 + t19 * t8 - t20 - t25;
+  const S t55 = s2 * t53 - c2 * t54;
+  const S t56 = c2 * t55 - (c2 * t53 + s2 * t54) * s2;
+  const S t57 = t54 + t56;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 1) = S(0.275) * t58 + S(0.325) * t52 - t56;
-  dtau_dq(1, 1) = -S(0.275) * t40 - t56;
-  dtau_dq(3, 1) = t55;
+  dtau_dq(0, 1) = S(0.275) * t38 + S(0.325) * t33 - t36;
+  dtau_dq(1, 1) = -S(0.275) * t17 - t36;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(0.275) * t83 + S(0.325) * t78 - t82;
-  dtau_dqd(0, 1) = S(0.275) * t99 + S(0.325) * t95 - t98;
-  dtau_dqd(0, 3) = S(0.275) * t105 + S(0.325) * t104;
-  dtau_dqd(1, 0) = -S(0.275) * t77 - t82;
-  dtau_dqd(1, 1) = -S(0.275) * t94 - t98;
-  dtau_dqd(1, 3) = -S(0.275) * t103;
-  dtau_dqd(3, 0) = t81;
-  dtau_dqd(3, 1) = t97;
+  dtau_dqd(0, 0) = S(0.275) * t52 + S(0.325) * t48 - t51;
+  dtau_dqd(0, 1) = S(0.275) * t57 + S(0.325) * t55;
+  dtau_dqd(1, 0) = -S(0.275) * t47 - t51;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -830,201 +689,134 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
-  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
-  const S t2 = S(p.m3) + S(p.m4);
-  const S t3 = S(p.m2) + t2;
-  const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
-  const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
-  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
-  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
-  const S t8 = S(p.m1) + t3;
-  const S t9 = S(0.105625) * t8 + S(0.65) * t7 + t5;
-  const S t10 = S(1.0) / t9;
-  const S t11 = c2 * t6;
-  const S t12 = S(0.0378125) * S(p.m2) - t1;
-  const S t13 = c2 * t11 + s2 * s2 * t6;
-  const S t14 = (S(0.275) * t13 + S(0.325) * t11 - t12) * t10;
-  const S t15 = -t0 * t10;
-  const S t16 = -qd[0] - qd[1];
-  const S t17 = S(0.275) * c2 + S(0.325);
-  const S t18 = qd[0] * t17;
-  const S t19 = -S(0.275) * qd[0] * s2 * s2 - c2 * t18;
-  const S t20 = t19 - S(0.275) * qd[1];
-  const S t21 = -(S(0.1375) * t16 - t20) * S(p.m2);
-  const S t22 = S(0.275) * t16 - t20;
-  const S t23 = qd[1] * t22;
-  const S t24 = S(p.m3) * t20;
-  const S t25 = qd[3] + t16;
-  const S t26 = S(0.325) * qd[0] * s2;
-  const S t27 = c4 * t20 - s4 * t26;
-  const S t28 = S(p.m4) * t27;
-  const S t29 = qd[1] * t26;
-  const S t30 = c4 * t23 + qd[3] * t27 + s4 * t29;
-  const S t31 = S(p.m4) * t30 - t25 * t28;
-  const S t32 = c4 * t26 + s4 * t20;
-  const S t33 = S(p.m4) * t32;
-  const S t34 = c4 * t29 - qd[3] * t32 - s4 * t23;
-  const S t35 = S(p.m4) * t34 + t25 * t33;
-  const S t36 = S(p.m3) * t23 + c4 * t31 - s4 * t35 - t16 * t24;
-  const S t37 = S(p.m2) * t23 + t36 - t16 * t21;
-  const S t38 = S(p.m2) * t26;
-  const S t39 = S(p.m3) * t26;
-  const S t40 = S(p.m3) * t29 + c4 * t35 + s4 * t31 + t16 * t39;
-  const S t41 = S(p.m2) * t29 + t16 * t38 + t40;
-  const S t42 = s2 * t37 - c2 * t41;
-  const S t43 = t21 * t26 - S(0.1375) * S(p.m2) * t29 - t20 * t38;
-  const S t44 = t28 * t32 - t27 * t33;
-  const S t45 = t24 * t26 + t43 + t44 - t20 * t39;
-  const S t46 = c2 * t42 - (c2 * t37 + s2 * t41) * s2;
-  const S t47 = t45 + tau[0] - S(0.275) * t46 - S(0.325) * t42;
-  const S t48 = S(0.275) * t6 - t12 - t14 * t14 * t9;
-  const S t49 = S(1.0) / t48;
-  const S t50 = -(t0 + t14 * t15 * t9) * t49;
-  const S t51 = t0 - t15 * t15 * t9 - t48 * t50 * t50;
-  const S t52 = S(1.0) / t51;
-  const S t53 = S(0.275) * t41 + t45 + tau[1] - t14 * t47;
-  const S t54 = tau[3] - t15 * t47 - t44 - t50 * t53;
-  const S t55 = t52 * t54;
-  const S t56 = t49 * t53 - t50 * t55;
-  const S t57 = t10 * t47 - t14 * t56 - t15 * t55;
-  const S t58 = S(0.325) * s2 * t57 + qd[1] * t22;
-  const S t59 = t17 * t57;
-  const S t60 = -S(0.275) * s2 * s2 * t57 - c2 * t59;
-  const S t61 = qd[1] * t26 + t60 - S(0.275) * t56;
-  const S t62 = c4 * t58 + qd[3] * t27 + s4 * t61;
-  const S t63 = S(p.m4) * t62 - t25 * t28;
-  const S t64 = c4 * t61 - qd[3] * t32 - s4 * t58;
-  const S t65 = S(p.m4) * t64 + t25 * t33;
-  const S t66 = S(p.m3) * t58 + c4 * t63 - s4 * t65 - t16 * t24;
-  const S t67 = S(p.m2) * t58 + t66 - t16 * t21;
-  const S t68 = S(0.325) * c2 * qd[0];
-  const S t69 = S(p.m2) * t68;
-  const S t70 = s2 * t59 - S(0.275) * c2 * s2 * t57;
-  const S t71 = qd[1] * t68 + t70;
-  const S t72 = S(p.m3) * t68;
-  const S t73 = s2 * t18 - S(0.275) * c2 * qd[0] * s2;
-  const S t74 = c4 * t73 - s4 * t68;
-  const S t75 = S(p.m4) * t74;
-  const S t76 = S(0.325) * c2 * t57 - qd[1] * t73;
-  const S t77 = c4 * t76 + qd[3] * t74 + s4 * t71;
-  const S t78 = S(p.m4) * t77 - t25 * t75;
-  const S t79 = c4 * t68 + s4 * t73;
-  const S t80 = S(p.m4) * t79;
-  const S t81 = c4 * t71 - qd[3] * t79 - s4 * t76;
-  const S t82 = S(p.m4) * t81 + t25 * t80;
-  const S t83 = S(p.m3) * t71 + c4 * t82 + s4 * t78 + t16 * t72;
-  const S t84 = S(p.m2) * t71 + t16 * t69 + t83;
-  const S t85 = t67 - t84;
-  const S t86 = -t56 - t57;
-  const S t87 = t16 * t38 - (S(0.1375) * t86 - t61) * S(p.m2);
-  const S t88 = S(p.m3) * t61 + c4 * t65 + s4 * t63 + t16 * t39;
-  const S t89 = t87 + t88;
-  const S t90 = S(p.m2) * t73;
-  const S t91 = S(p.m3) * t73;
-  const S t92 = S(p.m3) * t76 + c4 * t78 - s4 * t82 - t16 * t91;
-  const S t93 = S(p.m2) * t76 + t89 + t92 - t16 * t90;
-  const S t94 = c2 * t85 + s2 * t93;
-  const S t95 = t24 * t68 + t26 * t91 - t20 * t72 - t39 * t73;
-  const S t96 = t28 * t79 + t32 * t75 - t27 * t80 - t33 * t74;
-  const S t97 = t21 * t68 + t26 * t90 - S(0.1375) * S(p.m2) * t71 - t20 * t69 - t38 * t73;
-  const S t98 = t95 + t96 + t97;
-  const S t99 = c2 * t89 + s2 * t85 - c2 * t93 - s2 * t67;
-  const S t100 = s2 * t99 - (c2 * t67 + s2 * t89 - t94) * c2;
-  const S t101 = S(0.275) * t100 + S(0.325) * t94 - t98;
-  const S t102 = S(0.275) * t84 + t101 * t14 + t98;
-  const S t103 = (t101 * t15 - t102 * t50 - t96) * t52;
-  const S t104 = t102 * t49 - t103 * t50;
-  const S t105 = -S(0.275) * s2 * s2 - c2 * t17;
-  const S t106 = (S(0.1375) + t105) * S(p.m2);
-  const S t107 = -(S(0.275) + t105) * qd[1];
-  const S t108 = S(p.m3) * t105;
-  const S t109 = c4 * t105 - S(0.325) * s2 * s4;
-  const S t110 = S(p.m4) * t109;
-  const S t111 = S(0.325) * qd[1] * s2;
-  const S t112 = c4 * t107 + qd[3] * t109 + s4 * t111;
-  const S t113 = S(p.m4) * t112 + t28 - t110 * t25;
-  const S t114 = S(0.325) * c4 * s2 + s4 * t105;
-  const S t115 = S(p.m4) * t114;
-  const S t116 = c4 * t111 - qd[3] * t114 - s4 * t107;
-  const S t117 = S(p.m4) * t116 + t115 * t25 - t33;
-  const S t118 = S(p.m3) * t107 + c4 * t113 + t24 - s4 * t117 - t108 * t16;
-  const S t119 = S(p.m2) * t107 + t118 + t21 - t106 * t16;
-  const S t120 = S(0.325) * S(p.m2) * s2;
-  const S t121 = S(0.325) * S(p.m3) * s2;
-  const S t122 = S(p.m3) * t111 + c4 * t117 + s4 * t113 + t121 * t16 - t39;
-  const S t123 = S(p.m2) * t111 + t120 * t16 + t122 - t38;
-  const S t124 = s2 * t119 - c2 * t123;
-  const S t125 = S(0.325) * s2 * t21 + t106 * t26 - S(0.1375) * S(p.m2) * t111 - t105 * t38 - t120 * t20;
-  const S t126 = S(0.325) * s2 * t24 + t108 * t26 - t105 * t39 - t121 * t20;
-  const S t127 = t110 * t32 + t114 * t28 - t109 * t33 - t115 * t27;
-  const S t128 = t125 + t126 + t127;
-  const S t129 = c2 * t124 - (c2 * t119 + s2 * t123) * s2;
-  const S t130 = S(0.275) * t129 + S(0.325) * t124 - t128;
-  const S t131 = S(0.275) * t123 + t128 + t130 * t14;
-  const S t132 = -(t127 + t131 * t50 - t130 * t15) * t52;
-  const S t133 = t131 * t49 - t132 * t50;
-  const S t134 = -S(0.275) * S(p.m4) * c4;
-  const S t135 = c4 * t22 + s4 * t26 - S(0.275) * c4 * qd[3];
-  const S t136 = S(p.m4) * t135 + t28 - t134 * t25;
-  const S t137 = -S(0.275) * S(p.m4) * s4;
-  const S t138 = S(0.275) * qd[3] * s4 + c4 * t26 - s4 * t22;
-  const S t139 = S(p.m4) * t138 + t137 * t25 - t33;
-  const S t140 = (S(0.275) * t16 + t22) * S(p.m3) + c4 * t136 + t24 - s4 * t139;
-  const S t141 = (S(0.1375) * t16 + t22) * S(p.m2) + t140 + t21;
-  const S t142 = S(p.m2) * t26 - t38;
-  const S t143 = S(p.m3) * t26 - t39;
-  const S t144 = c4 * t139 + s4 * t136 + t142 + t143;
-  const S t145 = s2 * t141 - c2 * t144;
-  const S t146 = c4 * t33 - s4 * t28;
-  const S t147 = S(0.275) * t146 + t134 * t32 - t137 * t27;
-  const S t148 = t147 - S(0.275) * t142 - S(0.275) * t143;
-  const S t149 = c2 * t145 - (c2 * t141 + s2 * t144) * s2;
-  const S t150 = S(0.275) * t149 + S(0.325) * t145 - t148;
-  const S t151 = S(0.275) * t144 + t14 * t150 + t148;
-  const S t152 = -(t147 + t151 * t50 - t15 * t150) * t52;
-  const S t153 = t151 * t49 - t152 * t50;
-  const S t154 = S(p.m4) * t27 - t28;
-  const S t155 = t33 - S(p.m4) * t32;
-  const S t156 = c4 * t154 - s4 * t155;
-  const S t157 = c4 * t155 + s4 * t154;
-  const S t158 = s2 * t156 - c2 * t157;
-  const S t159 = c2 * t158 - (c2 * t156 + s2 * t157) * s2;
-  const S t160 = S(0.275) * t159 + S(0.325) * t158;
-  const S t161 = S(0.275) * t157 + t14 * t160;
-  const S t162 = (t15 * t160 - t161 * t50) * t52;
-  const S t163 = t161 * t49 - t162 * t50;
-  const S t164 = (t14 * t50 - t15) * t52;
-  const S t165 = -t14 * t49 - t164 * t50;
-  const S t166 = -t50 * t52;
-  const S t167 = t49 - t166 * t50;
+  const S t0 = S(0.325) * S(p.m2) * s2;
+  const S t1 = S(p.m3) + S(p.m4);
+  const S t2 = S(0.325) * s2 * t1;
+  const S t3 = t0 + t2;
+  const S t4 = S(0.275) * c2 + S(0.325);
+  const S t5 = -S(0.275) * s2 * s2 - c2 * t4;
+  const S t6 = (S(0.1375) + t5) * S(p.m2);
+  const S t7 = t1 * t5;
+  const S t8 = t6 + t7;
+  const S t9 = s2 * t3 - c2 * t8;
+  const S t10 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t11 = c2 * t9 - (c2 * t3 + s2 * t8) * s2;
+  const S t12 = (S(0.025208333333333333) + S(0.1375) * t5) * S(p.m2) + S(0.275) * t11 + t10 - S(0.017604166666666667) * S(p.m1);
+  const S t13 = S(0.0528125) * S(p.m1) + S(0.325) * t9 + t12;
+  const S t14 = S(1.0) / t13;
+  const S t15 = -S(0.1375) * S(p.m2) - S(0.275) * t1;
+  const S t16 = -c2 * t15;
+  const S t17 = S(0.012604166666666666) * S(p.m2) - t10;
+  const S t18 = c2 * t16 - s2 * s2 * t15;
+  const S t19 = (S(0.275) * t18 + S(0.325) * t16 - t17) * t14;
+  const S t20 = -t10 * t14;
+  const S t21 = -qd[0] - qd[1];
+  const S t22 = qd[0] * t4;
+  const S t23 = -S(0.275) * qd[0] * s2 * s2 - c2 * t22;
+  const S t24 = t23 - S(0.275) * qd[1];
+  const S t25 = -(S(0.1375) * t21 - t24) * S(p.m2);
+  const S t26 = S(0.275) * t21 - t24;
+  const S t27 = qd[1] * t26;
+  const S t28 = t1 * t24;
+  const S t29 = S(p.m2) * t27 + t1 * t27 - t21 * t25 - t21 * t28;
+  const S t30 = S(0.325) * qd[0] * s2;
+  const S t31 = S(p.m2) * t30;
+  const S t32 = qd[1] * t30;
+  const S t33 = t1 * t30;
+  const S t34 = S(p.m2) * t32 + t1 * t32 + t21 * t31 + t21 * t33;
+  const S t35 = s2 * t29 - c2 * t34;
+  const S t36 = t25 * t30 - S(0.1375) * S(p.m2) * t32 - t24 * t31;
+  const S t37 = t28 * t30 + t36 - t24 * t33;
+  const S t38 = c2 * t35 - (c2 * t29 + s2 * t34) * s2;
+  const S t39 = t37 + tau[0] - S(0.275) * t38 - S(0.325) * t35;
+  const S t40 = -S(0.275) * t15 - t13 * t19 * t19 - t17;
+  const S t41 = S(1.0) / t40;
+  const S t42 = -(t10 + t13 * t19 * t20) * t41;
+  const S t43 = t10 - t13 * t20 * t20 - t40 * t42 * t42;
+  const S t44 = S(1.0) / t43;
+  const S t45 = S(0.275) * t34 + t37 + tau[1] - t19 * t39;
+  const S t46 = -(t20 * t39 + t42 * t45 - tau[3]) * t44;
+  const S t47 = t41 * t45 - t42 * t46;
+  const S t48 = t14 * t39 - t19 * t47 - t20 * t46;
+  const S t49 = S(0.325) * s2 * t48 + qd[1] * t26;
+  const S t50 = S(p.m2) * t49 + t1 * t49 - t21 * t25 - t21 * t28;
+  const S t51 = S(0.325) * c2 * qd[0];
+  const S t52 = S(p.m2) * t51;
+  const S t53 = t4 * t48;
+  const S t54 = s2 * t53 - S(0.275) * c2 * s2 * t48;
+  const S t55 = qd[1] * t51 + t54;
+  const S t56 = t1 * t51;
+  const S t57 = S(p.m2) * t55 + t1 * t55 + t21 * t52 + t21 * t56;
+  const S t58 = t50 - t57;
+  const S t59 = -S(0.275) * s2 * s2 * t48 - c2 * t53;
+  const S t60 = qd[1] * t30 + t59 - S(0.275) * t47;
+  const S t61 = -t47 - t48;
+  const S t62 = t21 * t31 - (S(0.1375) * t61 - t60) * S(p.m2);
+  const S t63 = t1 * t60 + t21 * t33 + t62;
+  const S t64 = s2 * t22 - S(0.275) * c2 * qd[0] * s2;
+  const S t65 = S(p.m2) * t64;
+  const S t66 = S(0.325) * c2 * t48 - qd[1] * t64;
+  const S t67 = t1 * t64;
+  const S t68 = S(p.m2) * t66 + t1 * t66 - t21 * t65 - t21 * t67;
+  const S t69 = t63 + t68;
+  const S t70 = c2 * t58 + s2 * t69;
+  const S t71 = t28 * t51 + t30 * t67 - t24 * t56 - t33 * t64;
+  const S t72 = t25 * t51 + t30 * t65 - S(0.1375) * S(p.m2) * t55 - t24 * t52 - t31 * t64;
+  const S t73 = t71 + t72;
+  const S t74 = c2 * t63 + s2 * t58 - c2 * t69 - s2 * t50;
+  const S t75 = s2 * t74 - (c2 * t50 + s2 * t63 - t70) * c2;
+  const S t76 = S(0.275) * t75 + S(0.325) * t70 - t73;
+  const S t77 = S(0.275) * t57 + t19 * t76 + t73;
+  const S t78 = (t20 * t76 - t42 * t77) * t44;
+  const S t79 = t41 * t77 - t42 * t78;
+  const S t80 = -(S(0.275) + t5) * qd[1];
+  const S t81 = S(p.m2) * t80 + t1 * t80 + t25 + t28 - t21 * t6 - t21 * t7;
+  const S t82 = S(0.325) * qd[1] * s2;
+  const S t83 = S(p.m2) * t82 + t0 * t21 + t1 * t82 + t2 * t21 - t31 - t33;
+  const S t84 = s2 * t81 - c2 * t83;
+  const S t85 = S(0.325) * s2 * t25 + t30 * t6 - S(0.1375) * S(p.m2) * t82 - t0 * t24 - t31 * t5;
+  const S t86 = S(0.325) * s2 * t28 + t30 * t7 - t2 * t24 - t33 * t5;
+  const S t87 = t85 + t86;
+  const S t88 = c2 * t84 - (c2 * t81 + s2 * t83) * s2;
+  const S t89 = S(0.275) * t88 + S(0.325) * t84 - t87;
+  const S t90 = S(0.275) * t83 + t19 * t89 + t87;
+  const S t91 = (t20 * t89 - t42 * t90) * t44;
+  const S t92 = t41 * t90 - t42 * t91;
+  const S t93 = (S(0.1375) * t21 + t26) * S(p.m2) + (S(0.275) * t21 + t26) * t1 + t25 + t28;
+  const S t94 = S(p.m2) * t30 + t1 * t30 - t31 - t33;
+  const S t95 = s2 * t93 - c2 * t94;
+  const S t96 = c2 * t95 - (c2 * t93 + s2 * t94) * s2;
+  const S t97 = t94 + t96;
+  const S t98 = S(0.275) * t97 + S(0.325) * t95;
+  const S t99 = t19 * t98;
+  const S t100 = (t20 * t98 - t42 * t99) * t44;
+  const S t101 = t41 * t99 - t100 * t42;
+  const S t102 = (t19 * t42 - t20) * t44;
+  const S t103 = -t102 * t42 - t19 * t41;
+  const S t104 = -t42 * t44;
+  const S t105 = t41 - t104 * t42;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = -t10 * t101 - t103 * t15 - t104 * t14;
-  dqdd_dq(1, 1) = t104;
-  dqdd_dq(3, 1) = t103;
+  dqdd_dq(0, 1) = -t14 * t76 - t19 * t79 - t20 * t78;
+  dqdd_dq(1, 1) = t79;
+  dqdd_dq(3, 1) = t78;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t10 * t130 - t132 * t15 - t133 * t14;
-  dqdd_dqd(0, 1) = -t10 * t150 - t14 * t153 - t15 * t152;
-  dqdd_dqd(0, 3) = -t10 * t160 - t14 * t163 - t15 * t162;
-  dqdd_dqd(1, 0) = t133;
-  dqdd_dqd(1, 1) = t153;
-  dqdd_dqd(1, 3) = t163;
-  dqdd_dqd(3, 0) = t132;
-  dqdd_dqd(3, 1) = t152;
-  dqdd_dqd(3, 3) = t162;
+  dqdd_dqd(0, 0) = -t14 * t89 - t19 * t92 - t20 * t91;
+  dqdd_dqd(0, 1) = -t100 * t20 - t101 * t19 - t14 * t98;
+  dqdd_dqd(1, 0) = t92;
+  dqdd_dqd(1, 1) = t101;
+  dqdd_dqd(3, 0) = t91;
+  dqdd_dqd(3, 1) = t100;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t10 - t14 * t165 - t15 * t164;
-  dqdd_dtau(0, 1) = -t14 * t167 - t15 * t166;
-  dqdd_dtau(0, 3) = -t14 * t166 - t15 * t52;
-  dqdd_dtau(1, 0) = t165;
-  dqdd_dtau(1, 1) = t167;
-  dqdd_dtau(1, 3) = t166;
-  dqdd_dtau(2, 2) = S(1.0) / t2;
-  dqdd_dtau(3, 0) = t164;
-  dqdd_dtau(3, 1) = t166;
-  dqdd_dtau(3, 3) = t52;
+  dqdd_dtau(0, 0) = t14 - t102 * t20 - t103 * t19;
+  dqdd_dtau(0, 1) = -t104 * t20 - t105 * t19;
+  dqdd_dtau(0, 3) = -t104 * t19 - t20 * t44;
+  dqdd_dtau(1, 0) = t103;
+  dqdd_dtau(1, 1) = t105;
+  dqdd_dtau(1, 3) = t104;
+  dqdd_dtau(2, 2) = S(1.0) / t1;
+  dqdd_dtau(3, 0) = t102;
+  dqdd_dtau(3, 1) = t104;
+  dqdd_dtau(3, 3) = t44;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

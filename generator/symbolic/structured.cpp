@@ -145,6 +145,79 @@ Inertia inertia_about_origin(Dag& dag, const std::vector<model::Body>& bodies) {
   return G;
 }
 
+Inertia carried(Dag& dag, const Inertia& G, const Frame& frame);
+
+/// Zero if `e` is a number equal to zero (a float difference such as 0.5 - 0.5), else `e`.
+ex exact_zero(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) && e.is_zero() ? ex(0) : e; }
+
+/// The links' inertias about their frame origins for Newton-Euler, with the grouping of inertial
+/// parameters (Khalil and Dombre's regrouping, applied to the values). The part of a revolute
+/// joint's link that turning about the joint's axis a (through {j_i}'s origin) leaves unchanged
+/// and that has no inertia about a -- all its mass, its first moment along a, and alpha (1 - a a^T)
+/// of its inertia -- moves the same with the parent's link, so it is carried into the parent (into
+/// a floating base; a fixed base takes it). tau is unchanged; the link keeps fewer nonzero
+/// parameters (no mass, no first moment along a and, for a coordinate axis a = e_k, one diagonal
+/// entry zero: I_yy for a = e_z), which removes their products from the schedule. A prismatic
+/// joint's link gives its parent its whole moment of inertia. Tips first, so that each link passes
+/// on what it received. Returns the links' and the base's inertias.
+std::pair<std::vector<Inertia>, Inertia> grouped_inertias(const model::Model& model, Dag& dag) {
+  const auto n = static_cast<unsigned>(model.dof());
+  const auto raw = [](const std::vector<model::Body>& bodies) {
+    Inertia G{matrix(3, 3), matrix(3, 1), 0};
+    for (const model::Body& body : bodies) {
+      const matrix& c = body.com;
+      for (unsigned r = 0; r < 3; ++r)
+        for (unsigned k = 0; k < 3; ++k)
+          G.I_o(r, k) += body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0));
+      G.h = G.h.add(c.mul_scalar(body.mass));
+      G.mass += body.mass;
+    }
+    return G;
+  };
+  std::vector<Inertia> G;
+  for (unsigned i = 0; i < n; ++i) G.push_back(raw(model.joints[i].bodies()));
+  Inertia base = model.floating_base ? raw({model.base}) : Inertia{matrix(3, 3), matrix(3, 1), 0};
+  const auto add_into = [](Inertia& into, const Inertia& part) {
+    into.I_o = into.I_o.add(part.I_o);
+    into.h = into.h.add(part.h);
+    into.mass += part.mass;
+  };
+  const auto give = [&](const model::Joint& j, const Inertia& piece) {
+    if (j.parent >= 0 || model.floating_base)
+      add_into(j.parent >= 0 ? G[static_cast<unsigned>(j.parent)] : base, carried(dag, piece, Frame{j.origin.R, j.origin.p}));
+  };
+  for (unsigned i = n; i-- > 0;) {
+    const model::Joint& j = model.joints[i];
+    if (j.type == model::JointType::prismatic) {
+      // The link turns with its parent: its inertia about the origin, without its mass and first
+      // moment (a pure moment of inertia, the same about every point), is the parent's to carry.
+      give(j, Inertia{G[i].I_o, matrix(3, 1), 0});
+      G[i].I_o = matrix(3, 3);
+      continue;
+    }
+    if (!j.screw(3, 0).is_zero() || !j.screw(4, 0).is_zero() || !j.screw(5, 0).is_zero()) continue;
+    const matrix a = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
+    // alpha: for a = +-e_k, the diagonal entry before k's (cyclically; I_yy for e_z) goes to zero.
+    ex alpha = 0;
+    for (unsigned k = 0; k < 3; ++k)
+      if (a((k + 1) % 3, 0).is_zero() && a((k + 2) % 3, 0).is_zero()) alpha = G[i].I_o((k + 2) % 3, (k + 2) % 3);
+    Inertia piece{matrix(3, 3), a.mul_scalar(dot(G[i].h, a)), G[i].mass};
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned k = 0; k < 3; ++k) piece.I_o(r, k) = alpha * ((r == k ? ex(1) : ex(0)) - a(r, 0) * a(k, 0));
+    Inertia& own = G[i];
+    for (unsigned r = 0; r < 3; ++r) {
+      for (unsigned k = 0; k < 3; ++k) own.I_o(r, k) = exact_zero((own.I_o(r, k) - piece.I_o(r, k)).expand());
+      own.h(r, 0) = exact_zero((own.h(r, 0) - piece.h(r, 0)).expand());
+    }
+    own.mass = 0;
+    give(j, piece);
+  }
+  const auto as_nodes = [&](const Inertia& g) { return Inertia{dag.node(g.I_o), dag.node(g.h), dag.node(g.mass)}; };
+  std::vector<Inertia> nodes;
+  for (const Inertia& g : G) nodes.push_back(as_nodes(g));
+  return {nodes, as_nodes(base)};
+}
+
 /// G Vd - ad_V^T G V as (moment, force): with G V = (I_o w + h x v, m v - h x w),
 /// (I_o wd + h x vd + w x P_w + v x P_v, m vd - h x wd + w x P_v).
 std::pair<matrix, matrix> body_wrench(Dag& dag, const Inertia& G, const matrix& w, const matrix& v, const matrix& wd,
@@ -168,9 +241,10 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   const unsigned ov = base.floating ? 6 : 0;
   std::vector<matrix> f(n), m(n);
   std::vector<std::vector<unsigned>> children(n);
+  const auto [G, G_base] = grouped_inertias(model, dag);
   const detail::LinkMotion B = detail::forward_motion(model, dag, frames, base, gravity, [&](unsigned i, const detail::LinkMotion& V) {
     if (model.joints[i].parent >= 0) children[static_cast<unsigned>(model.joints[i].parent)].push_back(i);
-    std::tie(m[i], f[i]) = body_wrench(dag, inertia_about_origin(dag, model.joints[i].bodies()), V.w, V.v, V.wd, V.vd);
+    std::tie(m[i], f[i]) = body_wrench(dag, G[i], V.w, V.v, V.wd, V.vd);
   });
   matrix tau(n + ov, 1);
   for (unsigned ii = n; ii-- > 0;) {
@@ -197,7 +271,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   }
   if (base.floating) {
     // The base's own wrench and its root joints' links', in {b}.
-    auto [m_b, f_b] = body_wrench(dag, inertia_about_origin(dag, {model.base}), B.w, B.v, B.wd, B.vd);
+    auto [m_b, f_b] = body_wrench(dag, G_base, B.w, B.v, B.wd, B.vd);
     for (unsigned c = 0; c < n; ++c) {
       if (model.joints[c].parent != -1) continue;
       const matrix Rf = dag.node(frames[c].R.mul(f[c]));
