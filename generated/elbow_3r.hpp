@@ -22,18 +22,18 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  11 add, 30 mul, 2 sin/cos pairs
-//   coriolis_vector              29 add, 67 mul, 2 sin/cos pairs
+//   coriolis_vector              26 add, 63 mul, 2 sin/cos pairs
 //   coriolis_matrix              44 add, 114 mul, 2 sin/cos pairs
 //   gravity_vector               3 add, 10 mul, 2 sin/cos pairs
-//   inverse_dynamics             41 add, 84 mul, 2 sin/cos pairs
-//   forward_dynamics             49 add, 100 mul, 3 div, 2 sin/cos pairs
+//   inverse_dynamics             38 add, 78 mul, 2 sin/cos pairs
+//   forward_dynamics             46 add, 94 mul, 3 div, 2 sin/cos pairs
 //   kinetic_energy               13 add, 47 mul, 2 sin/cos pairs
 //   potential_energy             6 add, 17 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            33 add, 74 mul, 2 sin/cos pairs
-//   dynamics_terms               43 add, 94 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 133 add, 225 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 177 add, 304 mul, 3 div, 2 sin/cos pairs
+//   nonlinear_effects            30 add, 68 mul, 2 sin/cos pairs
+//   dynamics_terms               40 add, 88 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 117 add, 209 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 162 add, 291 mul, 3 div, 2 sin/cos pairs
 //   tip_wrench_torque            8 add, 12 mul, 2 sin/cos pairs
 //   tip_pose                     10 add, 22 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 8 mul, 2 sin/cos pairs
@@ -109,7 +109,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 29 add, 67 mul, 2 sin/cos pairs.
+/// 26 add, 63 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -124,12 +124,12 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 41 add, 84 mul, 2 sin/cos pairs.
+/// 38 add, 78 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
-/// 49 add, 100 mul, 3 div, 2 sin/cos pairs.
+/// 46 add, 94 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -149,22 +149,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 33 add, 74 mul, 2 sin/cos pairs.
+/// 30 add, 68 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
-/// 43 add, 94 mul, 2 sin/cos pairs.
+/// 40 add, 88 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 133 add, 225 mul, 2 sin/cos pairs.
+/// 117 add, 209 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 177 add, 304 mul, 3 div, 2 sin/cos pairs.
+/// 162 add, 291 mul, 3 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -214,6 +214,60 @@ void sin_cos(const S& x, S& s, S& c) {
 #if defined(__GLIBC__)
 inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
 #endif
+/// s[k] = sin(x[k]), c[k] = cos(x[k]) for every joint angle a function needs, in one call.
+template <class S, int N>
+void sin_cos(const S (&x)[N], S (&s)[N], S (&c)[N]) {
+  for (int k = 0; k < N; ++k) sin_cos(x[k], s[k], c[k]);
+}
+/// For double with AVX2 (GCC's vector extensions, which clang++ has too), all N at once, four to a
+/// vector: x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts that hold it to 2^-120, the first
+/// two of 33 bits so that their products with k are exact for |x| <= 1e5), then Taylor polynomials
+/// of sin r through r^17 and of cos r through r^16 in Estrin's scheme (the next terms are below
+/// 1e-18) and the quadrant's signs. Angles beyond 1e5 rad, infinities and NaN go to std::sin and
+/// std::cos. Within 4 ulp of the C library's sin and cos (tests/generated/trigonometry_test.cpp);
+/// 6 angles take less than half the time of 6 sincos calls. Not under -ffast-math, whose
+/// reassociation would undo the reduction, nor without AVX2, where the lanes' integer operations
+/// are emulated: there each angle is one sincos call.
+#if defined(__GNUC__) && defined(__AVX2__) && !defined(__FAST_MATH__)
+template <int N>
+__attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  typedef double d4 __attribute__((vector_size(32)));
+  typedef long long i4 __attribute__((vector_size(32)));
+  constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  constexpr double pi_2_a = 0x1.921fb544p+0, pi_2_b = 0x1.0b4611a6p-34, pi_2_c = 0x1.3198a2e037073p-69;
+  constexpr double limit = 1e5;
+  // 1/n!, exact to rounding: n! is an integer below 2^53 for n <= 18.
+  constexpr double f3 = 1.0 / 6, f4 = 1.0 / 24, f5 = 1.0 / 120, f6 = 1.0 / 720, f7 = 1.0 / 5040, f8 = 1.0 / 40320,
+                   f9 = 1.0 / 362880, f10 = 1.0 / 3628800, f11 = 1.0 / 39916800, f12 = 1.0 / 479001600,
+                   f13 = 1.0 / 6227020800, f14 = 1.0 / 87178291200, f15 = 1.0 / 1307674368000,
+                   f16 = 1.0 / 20922789888000, f17 = 1.0 / 355687428096000;
+  const d4 zero = {0, 0, 0, 0};
+  for (int b = 0; b < N; b += 4) {
+    d4 xv = zero;
+    for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
+    const i4 inside = (xv <= limit) & (xv >= -limit);
+    xv = inside ? xv : zero;
+    const d4 t = xv * two_over_pi;
+    // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
+    // are that integer (two's complement).
+    const d4 shifted = t + 0x1.8p52;
+    const d4 kd = shifted - 0x1.8p52;
+    const i4 k = (i4)shifted;
+    const d4 r = ((xv - kd * pi_2_a) - kd * pi_2_b) - kd * pi_2_c;
+    // Estrin's scheme (a shorter chain than Horner's): z = r^2.
+    const d4 z = r * r, z2 = z * z, z4 = z2 * z2;
+    const d4 sin_z = ((f5 * z - f3) + (f9 * z - f7) * z2) + ((f13 * z - f11) + (f17 * z - f15) * z2) * z4;
+    const d4 cos_z = ((1 - 0.5 * z) + (f4 - f6 * z) * z2) + ((f8 - f10 * z) + (f12 - f14 * z) * z2) * z4 + f16 * (z4 * z4);
+    const d4 sin_r = r + r * z * sin_z, cos_r = cos_z;
+    const i4 odd = (k & 1) != 0;
+    const d4 sin_q = odd ? cos_r : sin_r, cos_q = odd ? sin_r : cos_r;
+    const d4 sv = (k & 2) != 0 ? -sin_q : sin_q, cv = ((k + 1) & 2) != 0 ? -cos_q : cos_q;
+    for (int l = 0; l < 4 && b + l < N; ++l) s[b + l] = sv[l], c[b + l] = cv[l];
+  }
+  for (int k = 0; k < N; ++k)
+    if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
 }  // namespace detail
 
 template <class Q, class P, class S>
@@ -223,10 +277,11 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
   const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t2 = c2 * c3 - s2 * s3;
@@ -254,39 +309,40 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * qd[0];
   const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
-  const S t4 = S(p.L2) * t0;
-  const S t5 = S(p.L2) * c3 * qd[1];
-  const S t6 = -qd[1] - qd[2];
-  const S t7 = qd[0] * s2;
-  const S t8 = c3 * t0 - s3 * t7;
-  const S t9 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t11 = t10 * t6 + t5 * t9;
-  const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = -t8 * t9;
-  const S t14 = t6 * t9;
-  const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
-  const S t16 = S(p.L2) * qd[1] * s3;
-  const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = -qd[1] * t7;
-  const S t19 = c3 * t18 - qd[1] * s3 * t0 - qd[2] * t17;
-  const S t20 = t10 * t19 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
-  const S t21 = c3 * t15 - qd[1] * t3 - s3 * t20 - t0 * t2;
-  const S t22 = c3 * t20 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t19 * t9) * S(p.L2);
-  const S t23 = t14 * t6 - t13 * t8;
-  const S t24 = -qd[2] * t16 * t9 - t12 * t17 - t14 * t16;
-  const S t25 = c3 * t13 * t17 + s3 * t23;
+  const S t4 = -qd[1] - qd[2];
+  const S t5 = qd[0] * s2;
+  const S t6 = c3 * t0 - s3 * t5;
+  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t8 = t4 * t7;
+  const S t9 = t6 * t7;
+  const S t10 = t4 * t9 - t6 * t8;
+  const S t11 = c3 * t5 + s3 * t0;
+  const S t12 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t13 = -qd[1] * t5;
+  const S t14 = c3 * t13 - qd[1] * s3 * t0 - qd[2] * t11;
+  const S t15 = S(p.L2) * qd[1];
+  const S t16 = t11 * t8 + t14 * t7 - (S(p.L2) * t13 - t15 * t5) * t12;
+  const S t17 = c3 * t10 - qd[1] * t3 - s3 * t16 - t0 * t2;
+  const S t18 = t12 * t4;
+  const S t19 = c3 * t16 + s3 * t10 + t1 * t13 + t2 * t5 - (t11 * t18 + t12 * t14) * S(p.L2);
+  const S t20 = -t12 * t6;
+  const S t21 = t18 * t4 - t20 * t6;
+  const S t22 = S(p.L2) * t0;
+  const S t23 = qd[1] * t15 + t0 * t22;
+  const S t24 = (c3 * t22 * t5 + s3 * t23) * t12 - t11 * t9;
+  const S t25 = c3 * t11 * t20 + s3 * t21;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = c2 * t22 + s2 * t21;
-  c(1) = S(p.L2) * t25 + t3 * t7 - t24;
+  c(0) = c2 * t19 + s2 * t17;
+  c(1) = S(p.L2) * t25 + t3 * t5 - t24;
   c(2) = -t24;
   return c;
 }
@@ -301,10 +357,11 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t1 = -s3 * t0;
   const S t2 = -s3 * t1;
@@ -363,10 +420,11 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = -S(p.g) * c2;
   const S t1 = -S(0.5) * S(p.m2) - S(p.m3);
   const S t2 = S(p.g) * s2 * s3 + c3 * t0;
@@ -390,46 +448,46 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * qd[0];
   const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
-  const S t4 = S(p.L2) * t0;
-  const S t5 = S(p.L2) * c3 * qd[1];
-  const S t6 = -qd[1] - qd[2];
-  const S t7 = qd[0] * s2;
-  const S t8 = c3 * t0 - s3 * t7;
-  const S t9 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t11 = t10 * t6 + t5 * t9;
-  const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = -t8 * t9;
-  const S t14 = t6 * t9;
-  const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
-  const S t16 = S(p.L2) * qd[1] * s3;
-  const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = c2 * qdd[0] - qd[1] * t7;
-  const S t19 = c3 * t18 - (qd[1] * t0 + qdd[0] * s2) * s3;
-  const S t20 = t19 - qd[2] * t17;
-  const S t21 = t10 * t20 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
-  const S t22 = c3 * t15 - qd[1] * t3 - s3 * t21 - t0 * t2;
-  const S t23 = c3 * t21 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t20 * t9) * S(p.L2);
-  const S t24 = -S(p.g) * c2;
-  const S t25 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t26 = -S(p.L2) * t24 * t25 - qdd[1] * t1 - t3 * t7;
-  const S t27 = -qdd[1] - qdd[2];
-  const S t28 = S(p.L2) * qdd[1] - t24;
-  const S t29 = c3 * t28 - S(p.g) * s2 * s3 - qd[2] * t16;
-  const S t30 = t10 * t27 + t29 * t9 - t12 * t17 - t14 * t16;
-  const S t31 = (t13 * t17 + t27 * t9) * c3 - (t13 * t8 - t14 * t6) * s3;
+  const S t4 = -qd[1] - qd[2];
+  const S t5 = qd[0] * s2;
+  const S t6 = c3 * t0 - s3 * t5;
+  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t8 = t4 * t7;
+  const S t9 = t6 * t7;
+  const S t10 = t4 * t9 - t6 * t8;
+  const S t11 = c3 * t5 + s3 * t0;
+  const S t12 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t13 = c2 * qdd[0] - qd[1] * t5;
+  const S t14 = c3 * t13 - (qd[1] * t0 + qdd[0] * s2) * s3;
+  const S t15 = t14 - qd[2] * t11;
+  const S t16 = S(p.L2) * qd[1];
+  const S t17 = t11 * t8 + t15 * t7 - (S(p.L2) * t13 - t16 * t5) * t12;
+  const S t18 = c3 * t10 - qd[1] * t3 - s3 * t17 - t0 * t2;
+  const S t19 = t12 * t4;
+  const S t20 = c3 * t17 + s3 * t10 + t1 * t13 + t2 * t5 - (t11 * t19 + t12 * t15) * S(p.L2);
+  const S t21 = -S(p.g) * c2;
+  const S t22 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t23 = -S(p.L2) * t21 * t22 - qdd[1] * t1 - t3 * t5;
+  const S t24 = -qdd[1] - qdd[2];
+  const S t25 = S(p.L2) * t0;
+  const S t26 = qd[1] * t16 + t0 * t25 - S(p.g) * s2;
+  const S t27 = (S(p.L2) * qdd[1] + t25 * t5 - t21) * c3 + s3 * t26;
+  const S t28 = t12 * t27 + t24 * t7 - t11 * t9;
+  const S t29 = -t12 * t6;
+  const S t30 = (t11 * t29 + t12 * t24) * c3 + (t19 * t4 - t29 * t6) * s3;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) * qdd[0] + c2 * t23 + s2 * t22;
-  tau(1) = S(p.L2) * t31 - t26 - t30;
-  tau(2) = -t30;
+  tau(0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) * qdd[0] + c2 * t20 + s2 * t18;
+  tau(1) = S(p.L2) * t30 - t23 - t28;
+  tau(2) = -t28;
   return tau;
 }
 
@@ -446,52 +504,53 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * qd[0];
   const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
-  const S t4 = S(p.L2) * t0;
-  const S t5 = S(p.L2) * c3 * qd[1];
-  const S t6 = -qd[1] - qd[2];
-  const S t7 = qd[0] * s2;
-  const S t8 = c3 * t0 - s3 * t7;
-  const S t9 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t11 = t10 * t6 + t5 * t9;
-  const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = -t8 * t9;
-  const S t14 = t6 * t9;
-  const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
-  const S t16 = S(p.L2) * qd[1] * s3;
-  const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = -qd[1] * t7;
-  const S t19 = c3 * t18 - qd[1] * s3 * t0 - qd[2] * t17;
-  const S t20 = t10 * t19 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
-  const S t21 = c3 * t15 - qd[1] * t3 - s3 * t20 - t0 * t2;
-  const S t22 = c3 * t20 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t19 * t9) * S(p.L2);
-  const S t23 = c2 * c3 - s2 * s3;
-  const S t24 = t10 * t23 - S(p.L2) * c2 * t9;
-  const S t25 = c2 * t1 + c3 * t24 - S(p.L2) * t23 * t9;
-  const S t26 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t25 - s2 * s3 * t24;
-  const S t27 = t14 * t6 - t13 * t8;
-  const S t28 = -S(p.g) * c2;
-  const S t29 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t30 = -S(p.g) * s2 * s3 - c3 * t28 - qd[2] * t16;
-  const S t31 = t30 * t9 - t12 * t17 - t14 * t16;
-  const S t32 = t31 - (c3 * t13 * t17 + s3 * t27) * S(p.L2) - S(p.L2) * t28 * t29 - t3 * t7;
+  const S t4 = -qd[1] - qd[2];
+  const S t5 = qd[0] * s2;
+  const S t6 = c3 * t0 - s3 * t5;
+  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t8 = t4 * t7;
+  const S t9 = t6 * t7;
+  const S t10 = t4 * t9 - t6 * t8;
+  const S t11 = c3 * t5 + s3 * t0;
+  const S t12 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t13 = -qd[1] * t5;
+  const S t14 = c3 * t13 - qd[1] * s3 * t0 - qd[2] * t11;
+  const S t15 = S(p.L2) * qd[1];
+  const S t16 = t11 * t8 + t14 * t7 - (S(p.L2) * t13 - t15 * t5) * t12;
+  const S t17 = c3 * t10 - qd[1] * t3 - s3 * t16 - t0 * t2;
+  const S t18 = t12 * t4;
+  const S t19 = c3 * t16 + s3 * t10 + t1 * t13 + t2 * t5 - (t11 * t18 + t12 * t14) * S(p.L2);
+  const S t20 = c2 * c3 - s2 * s3;
+  const S t21 = t20 * t7 - S(p.L2) * c2 * t12;
+  const S t22 = c2 * t1 + c3 * t21 - S(p.L2) * t12 * t20;
+  const S t23 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t22 - s2 * s3 * t21;
+  const S t24 = -t12 * t6;
+  const S t25 = t18 * t4 - t24 * t6;
+  const S t26 = -S(p.g) * c2;
+  const S t27 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t28 = S(p.L2) * t0;
+  const S t29 = qd[1] * t15 + t0 * t28 - S(p.g) * s2;
+  const S t30 = s3 * t29 - (t26 - t28 * t5) * c3;
+  const S t31 = t12 * t30 - t11 * t9;
+  const S t32 = t31 - (c3 * t11 * t24 + s3 * t25) * S(p.L2) - S(p.L2) * t26 * t27 - t3 * t5;
   const S t33 = t32 + tau[1];
-  const S t34 = -c3 * t9;
-  const S t35 = S(p.L2) * c3 * t9 - S(p.L2) * t34 - t1 - t10;
+  const S t34 = -c3 * t12;
+  const S t35 = S(p.L2) * c3 * t12 - S(p.L2) * t34 - t1 - t7;
   const S t36 = -S(1.0) / t35;
-  const S t37 = (S(p.L2) * t34 + t10) * t36;
+  const S t37 = (S(p.L2) * t34 + t7) * t36;
   const S t38 = t31 + tau[2] - t33 * t37;
-  const S t39 = t38 / (t10 + t35 * t37 * t37);
+  const S t39 = t38 / (t35 * t37 * t37 + t7);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(c2 * t22 + s2 * t21 - tau[0]) / t26;
+  qdd(0) = -(c2 * t19 + s2 * t17 - tau[0]) / t23;
   qdd(1) = t33 * t36 - t37 * t39;
   qdd(2) = t39;
   return qdd;
@@ -507,10 +566,11 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = S(0.25) * S(p.m1) * S(p.r1) * S(p.r1) * qd[0] * qd[0];
   const S t1 = c2 * qd[0];
   const S t2 = S(p.L2) * S(p.L2) * qd[1] * qd[1] + S(p.L2) * S(p.L2) * t1 * t1;
@@ -536,10 +596,11 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = -S(p.L1) * S(p.g);
   const S t1 = -S(p.g) * s2;
   const S t2 = -S(0.5) * (S(2.0) * t0 + S(p.L2) * t1) * S(p.m2);
@@ -568,41 +629,42 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * qd[0];
   const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
-  const S t4 = S(p.L2) * t0;
-  const S t5 = S(p.L2) * c3 * qd[1];
-  const S t6 = -qd[1] - qd[2];
-  const S t7 = qd[0] * s2;
-  const S t8 = c3 * t0 - s3 * t7;
-  const S t9 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t11 = t10 * t6 + t5 * t9;
-  const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = -t8 * t9;
-  const S t14 = t6 * t9;
-  const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
-  const S t16 = S(p.L2) * qd[1] * s3;
-  const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = -qd[1] * t7;
-  const S t19 = c3 * t18 - qd[1] * s3 * t0 - qd[2] * t17;
-  const S t20 = t10 * t19 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
-  const S t21 = c3 * t15 - qd[1] * t3 - s3 * t20 - t0 * t2;
-  const S t22 = c3 * t20 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t19 * t9) * S(p.L2);
-  const S t23 = t14 * t6 - t13 * t8;
-  const S t24 = -S(p.g) * c2;
-  const S t25 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t26 = -S(p.g) * s2 * s3 - c3 * t24 - qd[2] * t16;
-  const S t27 = t26 * t9 - t12 * t17 - t14 * t16;
-  const S t28 = t27 - (c3 * t13 * t17 + s3 * t23) * S(p.L2) - S(p.L2) * t24 * t25 - t3 * t7;
+  const S t4 = -qd[1] - qd[2];
+  const S t5 = qd[0] * s2;
+  const S t6 = c3 * t0 - s3 * t5;
+  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t8 = t4 * t7;
+  const S t9 = t6 * t7;
+  const S t10 = t4 * t9 - t6 * t8;
+  const S t11 = c3 * t5 + s3 * t0;
+  const S t12 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t13 = -qd[1] * t5;
+  const S t14 = c3 * t13 - qd[1] * s3 * t0 - qd[2] * t11;
+  const S t15 = S(p.L2) * qd[1];
+  const S t16 = t11 * t8 + t14 * t7 - (S(p.L2) * t13 - t15 * t5) * t12;
+  const S t17 = c3 * t10 - qd[1] * t3 - s3 * t16 - t0 * t2;
+  const S t18 = t12 * t4;
+  const S t19 = c3 * t16 + s3 * t10 + t1 * t13 + t2 * t5 - (t11 * t18 + t12 * t14) * S(p.L2);
+  const S t20 = -t12 * t6;
+  const S t21 = t18 * t4 - t20 * t6;
+  const S t22 = -S(p.g) * c2;
+  const S t23 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t24 = S(p.L2) * t0;
+  const S t25 = qd[1] * t15 + t0 * t24 - S(p.g) * s2;
+  const S t26 = s3 * t25 - (t22 - t24 * t5) * c3;
+  const S t27 = t12 * t26 - t11 * t9;
+  const S t28 = t27 - (c3 * t11 * t20 + s3 * t21) * S(p.L2) - S(p.L2) * t22 * t23 - t3 * t5;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = c2 * t22 + s2 * t21;
+  h(0) = c2 * t19 + s2 * t17;
   h(1) = -t28;
   h(2) = -t27;
   return h;
@@ -618,10 +680,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
   const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t2 = c2 * c3 - s2 * s3;
@@ -633,29 +696,29 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t8 = c2 * qd[0];
   const S t9 = -qd[1] * t4;
   const S t10 = t4 * t8;
-  const S t11 = S(p.L2) * t8;
-  const S t12 = S(p.L2) * c3 * qd[1];
-  const S t13 = -qd[1] - qd[2];
-  const S t14 = qd[0] * s2;
-  const S t15 = c3 * t8 - s3 * t14;
-  const S t16 = t0 * t12 + t1 * t13;
-  const S t17 = t1 * t15 - t0 * t11;
-  const S t18 = -t0 * t15;
-  const S t19 = t0 * t13;
-  const S t20 = t11 * t19 + t13 * t17 - t12 * t18 - t15 * t16;
-  const S t21 = S(p.L2) * qd[1] * s3;
-  const S t22 = c3 * t14 + s3 * t8;
-  const S t23 = -qd[1] * t14;
-  const S t24 = c3 * t23 - qd[1] * s3 * t8 - qd[2] * t22;
-  const S t25 = t1 * t24 + t16 * t22 + t18 * t21 - S(p.L2) * t0 * t23;
-  const S t26 = c3 * t20 - qd[1] * t10 - s3 * t25 - t8 * t9;
-  const S t27 = c3 * t25 + s3 * t20 + t14 * t9 + t23 * t4 - (t0 * t24 + t19 * t22) * S(p.L2);
-  const S t28 = t13 * t19 - t15 * t18;
-  const S t29 = -S(p.g) * c2;
-  const S t30 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t31 = -S(p.g) * s2 * s3 - c3 * t29 - qd[2] * t21;
-  const S t32 = t0 * t31 - t17 * t22 - t19 * t21;
-  const S t33 = t32 - (c3 * t18 * t22 + s3 * t28) * S(p.L2) - S(p.L2) * t29 * t30 - t10 * t14;
+  const S t11 = -qd[1] - qd[2];
+  const S t12 = qd[0] * s2;
+  const S t13 = c3 * t8 - s3 * t12;
+  const S t14 = t1 * t11;
+  const S t15 = t1 * t13;
+  const S t16 = t11 * t15 - t13 * t14;
+  const S t17 = c3 * t12 + s3 * t8;
+  const S t18 = -qd[1] * t12;
+  const S t19 = c3 * t18 - qd[1] * s3 * t8 - qd[2] * t17;
+  const S t20 = S(p.L2) * qd[1];
+  const S t21 = t1 * t19 + t14 * t17 - (S(p.L2) * t18 - t12 * t20) * t0;
+  const S t22 = c3 * t16 - qd[1] * t10 - s3 * t21 - t8 * t9;
+  const S t23 = t0 * t11;
+  const S t24 = c3 * t21 + s3 * t16 + t12 * t9 + t18 * t4 - (t0 * t19 + t17 * t23) * S(p.L2);
+  const S t25 = -t0 * t13;
+  const S t26 = t11 * t23 - t13 * t25;
+  const S t27 = -S(p.g) * c2;
+  const S t28 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t29 = S(p.L2) * t8;
+  const S t30 = qd[1] * t20 + t29 * t8 - S(p.g) * s2;
+  const S t31 = (t12 * t29 - t27) * c3 + s3 * t30;
+  const S t32 = t0 * t31 - t15 * t17;
+  const S t33 = t32 - (c3 * t17 * t25 + s3 * t26) * S(p.L2) - S(p.L2) * t27 * t28 - t10 * t12;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
   M(1, 1) = -t7;
@@ -663,7 +726,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(2, 2) = t1;
   M(2, 1) = M(1, 2);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = c2 * t27 + s2 * t26;
+  h(0) = c2 * t24 + s2 * t22;
   h(1) = -t33;
   h(2) = -t32;
   return {M, h};
@@ -682,107 +745,101 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * qd[0];
   const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
   const S t2 = -qd[1] * t1;
   const S t3 = t0 * t1;
-  const S t4 = S(p.L2) * t0;
-  const S t5 = S(p.L2) * c3 * qd[1];
-  const S t6 = -qd[1] - qd[2];
-  const S t7 = qd[0] * s2;
-  const S t8 = c3 * t0 - s3 * t7;
-  const S t9 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t10 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t11 = t10 * t6 + t5 * t9;
-  const S t12 = t10 * t8 - t4 * t9;
-  const S t13 = -t8 * t9;
-  const S t14 = t6 * t9;
-  const S t15 = t12 * t6 + t14 * t4 - t11 * t8 - t13 * t5;
-  const S t16 = S(p.L2) * qd[1] * s3;
-  const S t17 = c3 * t7 + s3 * t0;
-  const S t18 = c2 * qdd[0] - qd[1] * t7;
-  const S t19 = qd[1] * t0 + qdd[0] * s2;
-  const S t20 = c3 * t18 - qd[2] * t17 - s3 * t19;
-  const S t21 = t10 * t20 + t11 * t17 + t13 * t16 - S(p.L2) * t18 * t9;
-  const S t22 = c3 * t15 - qd[1] * t3 - s3 * t21 - t0 * t2;
-  const S t23 = -S(p.L2) * t7;
-  const S t24 = -t10 * t17 - t23 * t9;
-  const S t25 = t17 * t9;
-  const S t26 = t11 * t17 + t14 * t23 + t24 * t6 - t25 * t5;
-  const S t27 = c3 * t19 + qd[2] * t8 + s3 * t18;
-  const S t28 = S(p.L2) * t19 * t9 + t11 * t8 + t16 * t25 - t10 * t27;
-  const S t29 = t27 * t9 - t14 * t8;
-  const S t30 = S(p.L2) * t29 + c3 * t28 + s3 * t26 + t0 * t2 - t1 * t19;
-  const S t31 = c3 * t21 + s3 * t15 + t1 * t18 + t2 * t7 - (t14 * t17 + t20 * t9) * S(p.L2);
-  const S t32 = -t1 * t7;
-  const S t33 = c3 * t26 + t2 * t7 - qd[1] * t32 - s3 * t28;
-  const S t34 = -t10 * t17;
-  const S t35 = -t16 * t9;
-  const S t36 = t11 * t17 + t13 * t16 + t34 * t6 - t25 * t5 - t35 * t8;
-  const S t37 = t36 - t21;
-  const S t38 = t11 * t8 + t13 * t5 + t16 * t25 + t17 * t35 - t10 * t27;
-  const S t39 = -t15 - t38;
-  const S t40 = S(p.L2) * t29 + s3 * t37 - c3 * t39;
-  const S t41 = -S(p.g) * s2;
-  const S t42 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t43 = S(p.L2) * t41 * t42 - t0 * t3 - t32 * t7;
-  const S t44 = -S(p.g) * c2;
-  const S t45 = (c3 * t41 + s3 * t44) * t9 - t12 * t8 - t17 * t24;
-  const S t46 = t13 * t17 - t25 * t8;
-  const S t47 = t13 * t8 + t17 * t25;
-  const S t48 = t43 + t45 - (c3 * t47 + s3 * t46) * S(p.L2);
-  const S t49 = (S(p.L2) * qdd[1] - t44) * s3 - c3 * t41;
-  const S t50 = -(qd[2] * t5 + t49) * t9 - t12 * t8 - t14 * t5 - t17 * t34;
-  const S t51 = (qdd[1] + qdd[2]) * t9 + t46 - t13 * t17;
-  const S t52 = s3 * t51 - (t13 * t8 - t14 * t6 - t47) * c3;
-  const S t53 = c2 * t1;
-  const S t54 = c2 * c3 - s2 * s3;
-  const S t55 = S(p.L2) * c2;
-  const S t56 = t10 * t54 - t55 * t9;
-  const S t57 = -t54 * t9;
-  const S t58 = t14 * t55 + t56 * t6 - t11 * t54 - t5 * t57;
-  const S t59 = -qd[1] * s2;
-  const S t60 = c2 * s3 + c3 * s2;
-  const S t61 = c3 * t59 - c2 * qd[1] * s3 - qd[2] * t60;
-  const S t62 = t10 * t61 + t11 * t60 + t16 * t57 - S(p.L2) * t59 * t9;
-  const S t63 = c3 * t58 - c2 * t2 - qd[1] * t53 - s3 * t62;
-  const S t64 = c3 * t62 + s2 * t2 + s3 * t58 + t1 * t59 - (t14 * t60 + t61 * t9) * S(p.L2);
-  const S t65 = S(p.L2) * c3;
-  const S t66 = t65 * t9 - t10;
-  const S t67 = -t12 - t13 * t65 - t4 * t9 - t66 * t8;
-  const S t68 = S(p.L2) * s3;
-  const S t69 = t13 * t68 - (t10 - t66) * t17 - t23 * t9;
-  const S t70 = c3 * t67 + t0 * t1 - s3 * t69 - t3;
-  const S t71 = S(2.0) * t17 * t9;
-  const S t72 = S(p.L2) * t71 + c3 * t69 + s3 * t67 - S(2.0) * t1 * t7;
-  const S t73 = t10 * t8 - t12 - t4 * t9;
-  const S t74 = -S(2.0) * t10 * t17;
-  const S t75 = S(p.L2) * t71 + c3 * t74 + s3 * t73;
-  const S t76 = -t12 * t60 - t17 * t56;
-  const S t77 = (t13 * t60 + t17 * t57) * c3 - (t13 * t54 + t57 * t8) * s3;
-  const S t78 = t76 - S(p.L2) * t77 - s2 * t3 - t53 * t7;
-  const S t79 = -(qd[2] * t68 - t16) * t9 - t14 * t68;
-  const S t80 = -(t14 + t6 * t9) * s3;
+  const S t4 = -qd[1] - qd[2];
+  const S t5 = qd[0] * s2;
+  const S t6 = c3 * t0 - s3 * t5;
+  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t8 = t4 * t7;
+  const S t9 = t6 * t7;
+  const S t10 = t4 * t9 - t6 * t8;
+  const S t11 = c3 * t5 + s3 * t0;
+  const S t12 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t13 = qd[1] * t0 + qdd[0] * s2;
+  const S t14 = c2 * qdd[0] - qd[1] * t5;
+  const S t15 = c3 * t14 - qd[2] * t11 - s3 * t13;
+  const S t16 = S(p.L2) * qd[1];
+  const S t17 = t11 * t8 + t15 * t7 - (S(p.L2) * t14 - t16 * t5) * t12;
+  const S t18 = c3 * t10 - qd[1] * t3 - s3 * t17 - t0 * t2;
+  const S t19 = -t11 * t7;
+  const S t20 = t11 * t8 + t19 * t4;
+  const S t21 = c3 * t13 + qd[2] * t6 + s3 * t14;
+  const S t22 = (S(p.L2) * t13 + t0 * t16) * t12 + t6 * t8 - t21 * t7;
+  const S t23 = t12 * t4;
+  const S t24 = t12 * t21 - t23 * t6;
+  const S t25 = S(p.L2) * t24 + c3 * t22 + s3 * t20 + t0 * t2 - t1 * t13;
+  const S t26 = c3 * t17 + s3 * t10 + t1 * t14 + t2 * t5 - (t11 * t23 + t12 * t15) * S(p.L2);
+  const S t27 = -t1 * t5;
+  const S t28 = c3 * t20 + t2 * t5 - qd[1] * t27 - s3 * t22;
+  const S t29 = t20 - t17;
+  const S t30 = t21 * t7 - t10 - t6 * t8;
+  const S t31 = S(p.L2) * t24 + s3 * t29 - c3 * t30;
+  const S t32 = -S(p.g) * s2;
+  const S t33 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t34 = S(p.L2) * t32 * t33 - t0 * t3 - t27 * t5;
+  const S t35 = S(p.L2) * t0;
+  const S t36 = -S(p.L2) * t5;
+  const S t37 = -S(p.g) * c2;
+  const S t38 = (t0 * t35 + t32 + t36 * t5) * c3 + (t0 * t36 + t37 - t35 * t5) * s3;
+  const S t39 = t12 * t38 - t11 * t19 - t6 * t9;
+  const S t40 = -t12 * t6;
+  const S t41 = t11 * t12;
+  const S t42 = t11 * t40 - t41 * t6;
+  const S t43 = t11 * t41 + t40 * t6;
+  const S t44 = t34 + t39 - (c3 * t43 + s3 * t42) * S(p.L2);
+  const S t45 = (S(p.L2) * qdd[1] + t35 * t5 - t37) * s3 - (qd[1] * t16 + t0 * t35 + t32) * c3;
+  const S t46 = -t11 * t19 - t12 * t45 - t6 * t9;
+  const S t47 = (qdd[1] + qdd[2]) * t12 + t42 - t11 * t40;
+  const S t48 = (t23 * t4 + t43 - t40 * t6) * c3 + s3 * t47;
+  const S t49 = c2 * t1;
+  const S t50 = c2 * c3 - s2 * s3;
+  const S t51 = t50 * t7;
+  const S t52 = t4 * t51 - t50 * t8;
+  const S t53 = c2 * s3 + c3 * s2;
+  const S t54 = -qd[1] * s2;
+  const S t55 = c3 * t54 - c2 * qd[1] * s3 - qd[2] * t53;
+  const S t56 = t53 * t8 + t55 * t7 - (S(p.L2) * t54 - s2 * t16) * t12;
+  const S t57 = c3 * t52 - c2 * t2 - qd[1] * t49 - s3 * t56;
+  const S t58 = c3 * t56 + s2 * t2 + s3 * t52 + t1 * t54 - (t12 * t55 + t23 * t53) * S(p.L2);
+  const S t59 = t6 * t7 - t9;
+  const S t60 = S(2.0) * S(p.L2) * t12 * t5 - S(2.0) * t11 * t7;
+  const S t61 = c3 * t59 + t0 * t1 - s3 * t60 - t3;
+  const S t62 = S(2.0) * t11 * t12;
+  const S t63 = S(p.L2) * t62 + c3 * t60 + s3 * t59 - S(2.0) * t1 * t5;
+  const S t64 = -S(2.0) * t11 * t7;
+  const S t65 = S(p.L2) * t62 + c3 * t64 + s3 * t59;
+  const S t66 = S(p.L2) * c2;
+  const S t67 = (c2 * t35 + t0 * t66) * s3 + (s2 * t35 + t5 * t66) * c3;
+  const S t68 = t12 * t67 - t11 * t51 - t53 * t9;
+  const S t69 = -t12 * t50;
+  const S t70 = (t11 * t69 + t40 * t53) * c3 - (t40 * t50 + t6 * t69) * s3;
+  const S t71 = t68 - S(p.L2) * t70 - s2 * t3 - t49 * t5;
+  const S t72 = (S(p.L2) * qd[1] + t16) * s3 * t12;
+  const S t73 = -(t12 * t4 + t23) * s3;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 1) = (t22 + t30) * c2 - (t31 - t33) * s2;
-  dtau_dq(0, 2) = (c3 * t37 + s3 * t39) * s2 + c2 * t40;
-  dtau_dq(1, 1) = -t48;
-  dtau_dq(1, 2) = S(p.L2) * t52 - t50;
-  dtau_dq(2, 1) = -t45;
-  dtau_dq(2, 2) = -t50;
+  dtau_dq(0, 1) = (t18 + t25) * c2 - (t26 - t28) * s2;
+  dtau_dq(0, 2) = (c3 * t29 + s3 * t30) * s2 + c2 * t31;
+  dtau_dq(1, 1) = -t44;
+  dtau_dq(1, 2) = S(p.L2) * t48 - t46;
+  dtau_dq(2, 1) = -t39;
+  dtau_dq(2, 2) = -t46;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = c2 * t64 + s2 * t63;
-  dtau_dqd(0, 1) = c2 * t72 + s2 * t70;
-  dtau_dqd(0, 2) = (c3 * t73 - s3 * t74) * s2 + c2 * t75;
-  dtau_dqd(1, 0) = -t78;
-  dtau_dqd(1, 1) = S(p.L2) * t80 - t79;
-  dtau_dqd(1, 2) = S(p.L2) * t80;
-  dtau_dqd(2, 0) = -t76;
-  dtau_dqd(2, 1) = -t79;
+  dtau_dqd(0, 0) = c2 * t58 + s2 * t57;
+  dtau_dqd(0, 1) = c2 * t63 + s2 * t61;
+  dtau_dqd(0, 2) = (c3 * t59 - s3 * t64) * s2 + c2 * t65;
+  dtau_dqd(1, 0) = -t71;
+  dtau_dqd(1, 1) = S(p.L2) * t73 - t72;
+  dtau_dqd(1, 2) = S(p.L2) * t73;
+  dtau_dqd(2, 0) = -t68;
+  dtau_dqd(2, 1) = -t72;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -799,10 +856,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
   const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t2 = c2 * c3 - s2 * s3;
@@ -818,128 +876,123 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t12 = -qd[1] * t5;
   const S t13 = t11 * t5;
   const S t14 = -qd[1] * t13 - t11 * t12;
-  const S t15 = S(p.L2) * t11;
-  const S t16 = S(p.L2) * c3 * qd[1];
-  const S t17 = -qd[1] - qd[2];
-  const S t18 = qd[0] * s2;
-  const S t19 = c3 * t11 - s3 * t18;
-  const S t20 = t0 * t16 + t1 * t17;
-  const S t21 = t1 * t19 - t0 * t15;
-  const S t22 = -t0 * t19;
-  const S t23 = t0 * t17;
-  const S t24 = t15 * t23 + t17 * t21 - t16 * t22 - t19 * t20;
-  const S t25 = S(p.L2) * qd[1] * s3;
-  const S t26 = c3 * t18 + s3 * t11;
-  const S t27 = -qd[1] * t18;
-  const S t28 = c3 * t27 - qd[1] * s3 * t11 - qd[2] * t26;
-  const S t29 = t1 * t28 + t20 * t26 + t22 * t25 - S(p.L2) * t0 * t27;
-  const S t30 = c3 * t29 + s3 * t24 + t12 * t18 + t27 * t5 - (t0 * t28 + t23 * t26) * S(p.L2);
-  const S t31 = (c3 * t24 + t14 - s3 * t29) * s2 + c2 * t30;
-  const S t32 = -(t31 - tau[0]) * t10;
-  const S t33 = c2 * t32 - qd[1] * t18;
-  const S t34 = qd[1] * t11 + s2 * t32;
-  const S t35 = c3 * t33 - qd[2] * t26 - s3 * t34;
-  const S t36 = t1 * t35 + t20 * t26 + t22 * t25 - S(p.L2) * t0 * t33;
-  const S t37 = -S(p.L2) * t18;
-  const S t38 = -t0 * t37 - t1 * t26;
-  const S t39 = t0 * t26;
-  const S t40 = t17 * t38 + t20 * t26 + t23 * t37 - t16 * t39;
-  const S t41 = c3 * t34 + qd[2] * t19 + s3 * t33;
-  const S t42 = S(p.L2) * t0 * t34 + t19 * t20 + t25 * t39 - t1 * t41;
-  const S t43 = t0 * t41 - t19 * t23;
-  const S t44 = S(p.L2) * t43 + c3 * t42 + s3 * t40 + t11 * t12 - t34 * t5;
-  const S t45 = c3 * t24 + t14 + t44 - s3 * t36;
-  const S t46 = c3 * t36 + s3 * t24 + t12 * t18 + t33 * t5 - (t0 * t35 + t23 * t26) * S(p.L2);
-  const S t47 = -t18 * t5;
-  const S t48 = c3 * t40 + t12 * t18 - qd[1] * t47 - s3 * t42;
-  const S t49 = -t1 * t26;
-  const S t50 = -t0 * t25;
-  const S t51 = t17 * t49 + t20 * t26 + t22 * t25 - t16 * t39 - t19 * t50;
-  const S t52 = t51 - t36;
-  const S t53 = t16 * t22 + t19 * t20 + t25 * t39 + t26 * t50 - t1 * t41;
-  const S t54 = -t24 - t53;
-  const S t55 = S(p.L2) * t43 + s3 * t52 - c3 * t54;
-  const S t56 = (c3 * t52 + s3 * t54) * s2 + c2 * t55;
-  const S t57 = -c3 * t0;
-  const S t58 = S(p.L2) * c3;
-  const S t59 = t0 * t58 - t1;
-  const S t60 = t59 - S(p.L2) * t57 - t5;
-  const S t61 = -S(1.0) / t60;
-  const S t62 = (S(p.L2) * t57 + t1) * t61;
-  const S t63 = -S(p.g) * s2;
-  const S t64 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t65 = -S(p.L2) * t64;
-  const S t66 = -t11 * t13 - t18 * t47 - t63 * t65;
-  const S t67 = -S(p.g) * c2;
-  const S t68 = (c3 * t63 + s3 * t67) * t0 - t19 * t21 - t26 * t38;
-  const S t69 = t22 * t26 - t19 * t39;
-  const S t70 = t19 * t22 + t26 * t39;
-  const S t71 = t66 + t68 - (c3 * t70 + s3 * t69) * S(p.L2);
-  const S t72 = S(1.0) / (t1 + t60 * t62 * t62);
-  const S t73 = -(t62 * t71 - t68) * t72;
-  const S t74 = t17 * t23 - t19 * t22;
-  const S t75 = s3 * t63 - c3 * t67 - qd[2] * t25;
-  const S t76 = t0 * t75 - t21 * t26 - t23 * t25;
-  const S t77 = t65 * t67 + t76 - (c3 * t22 * t26 + s3 * t74) * S(p.L2) - t13 * t18;
-  const S t78 = t77 + tau[1];
-  const S t79 = -(t62 * t78 - t76 - tau[2]) * t72;
-  const S t80 = t61 * t78 - t62 * t79;
-  const S t81 = (S(p.L2) * t80 - t67) * s3 - c3 * t63;
-  const S t82 = -(qd[2] * t16 + t81) * t0 - t16 * t23 - t19 * t21 - t26 * t49;
-  const S t83 = (t79 + t80) * t0 + t69 - t22 * t26;
-  const S t84 = t82 - ((t70 + t74) * c3 + s3 * t83) * S(p.L2);
-  const S t85 = -(t62 * t84 - t82) * t72;
-  const S t86 = t17 * t4 + t23 * t3 - t16 * t7 - t2 * t20;
-  const S t87 = -qd[1] * s2;
-  const S t88 = c2 * s3 + c3 * s2;
-  const S t89 = c3 * t87 - c2 * qd[1] * s3 - qd[2] * t88;
-  const S t90 = t1 * t89 + t20 * t88 + t25 * t7 - S(p.L2) * t0 * t87;
-  const S t91 = c3 * t86 - c2 * t12 - qd[1] * t6 - s3 * t90;
-  const S t92 = c3 * t90 + s2 * t12 + s3 * t86 + t5 * t87 - (t0 * t89 + t23 * t88) * S(p.L2);
-  const S t93 = -t0 * t15 - t19 * t59 - t21 - t22 * t58;
-  const S t94 = S(p.L2) * s3;
-  const S t95 = t22 * t94 - (t1 - t59) * t26 - t0 * t37;
-  const S t96 = c3 * t93 + t11 * t5 - s3 * t95 - t13;
-  const S t97 = S(2.0) * t0 * t26;
-  const S t98 = S(p.L2) * t97 + c3 * t95 + s3 * t93 - S(2.0) * t18 * t5;
-  const S t99 = t1 * t19 - t0 * t15 - t21;
-  const S t100 = -S(2.0) * t1 * t26;
-  const S t101 = S(p.L2) * t97 + c3 * t100 + s3 * t99;
-  const S t102 = (c3 * t99 - s3 * t100) * s2 + c2 * t101;
-  const S t103 = -t21 * t88 - t26 * t4;
-  const S t104 = (t22 * t88 + t26 * t7) * c3 - (t19 * t7 + t2 * t22) * s3;
-  const S t105 = t103 - S(p.L2) * t104 - s2 * t13 - t18 * t6;
-  const S t106 = (t103 - t105 * t62) * t72;
-  const S t107 = -(qd[2] * t94 - t25) * t0 - t23 * t94;
-  const S t108 = -(t0 * t17 + t23) * s3;
-  const S t109 = t107 - S(p.L2) * t108;
-  const S t110 = (t107 - t109 * t62) * t72;
-  const S t111 = -S(p.L2) * t108;
-  const S t112 = -t111 * t62 * t72;
-  const S t113 = -t62 * t72;
+  const S t15 = -qd[1] - qd[2];
+  const S t16 = qd[0] * s2;
+  const S t17 = c3 * t11 - s3 * t16;
+  const S t18 = t1 * t15;
+  const S t19 = t1 * t17;
+  const S t20 = t15 * t19 - t17 * t18;
+  const S t21 = c3 * t16 + s3 * t11;
+  const S t22 = -qd[1] * t16;
+  const S t23 = c3 * t22 - qd[1] * s3 * t11 - qd[2] * t21;
+  const S t24 = S(p.L2) * qd[1];
+  const S t25 = t1 * t23 + t18 * t21 - (S(p.L2) * t22 - t16 * t24) * t0;
+  const S t26 = t0 * t15;
+  const S t27 = c3 * t25 + s3 * t20 + t12 * t16 + t22 * t5 - (t0 * t23 + t21 * t26) * S(p.L2);
+  const S t28 = (c3 * t20 + t14 - s3 * t25) * s2 + c2 * t27;
+  const S t29 = -(t28 - tau[0]) * t10;
+  const S t30 = qd[1] * t11 + s2 * t29;
+  const S t31 = c2 * t29 - qd[1] * t16;
+  const S t32 = c3 * t31 - qd[2] * t21 - s3 * t30;
+  const S t33 = t1 * t32 + t18 * t21 - (S(p.L2) * t31 - t16 * t24) * t0;
+  const S t34 = -t1 * t21;
+  const S t35 = t15 * t34 + t18 * t21;
+  const S t36 = c3 * t30 + qd[2] * t17 + s3 * t31;
+  const S t37 = (S(p.L2) * t30 + t11 * t24) * t0 + t17 * t18 - t1 * t36;
+  const S t38 = t0 * t36 - t17 * t26;
+  const S t39 = S(p.L2) * t38 + c3 * t37 + s3 * t35 + t11 * t12 - t30 * t5;
+  const S t40 = c3 * t20 + t14 + t39 - s3 * t33;
+  const S t41 = c3 * t33 + s3 * t20 + t12 * t16 + t31 * t5 - (t0 * t32 + t21 * t26) * S(p.L2);
+  const S t42 = -t16 * t5;
+  const S t43 = c3 * t35 + t12 * t16 - qd[1] * t42 - s3 * t37;
+  const S t44 = t35 - t33;
+  const S t45 = t1 * t36 - t17 * t18 - t20;
+  const S t46 = S(p.L2) * t38 + s3 * t44 - c3 * t45;
+  const S t47 = (c3 * t44 + s3 * t45) * s2 + c2 * t46;
+  const S t48 = -c3 * t0;
+  const S t49 = S(p.L2) * c3 * t0 - S(p.L2) * t48 - t1 - t5;
+  const S t50 = -S(1.0) / t49;
+  const S t51 = (S(p.L2) * t48 + t1) * t50;
+  const S t52 = -S(p.g) * s2;
+  const S t53 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t54 = -S(p.L2) * t53;
+  const S t55 = -t11 * t13 - t16 * t42 - t52 * t54;
+  const S t56 = S(p.L2) * t11;
+  const S t57 = -S(p.L2) * t16;
+  const S t58 = -S(p.g) * c2;
+  const S t59 = (t11 * t56 + t16 * t57 + t52) * c3 + (t11 * t57 + t58 - t16 * t56) * s3;
+  const S t60 = t0 * t59 - t17 * t19 - t21 * t34;
+  const S t61 = -t0 * t17;
+  const S t62 = t0 * t21;
+  const S t63 = t21 * t61 - t17 * t62;
+  const S t64 = t17 * t61 + t21 * t62;
+  const S t65 = t55 + t60 - (c3 * t64 + s3 * t63) * S(p.L2);
+  const S t66 = S(1.0) / (t1 + t49 * t51 * t51);
+  const S t67 = -(t51 * t65 - t60) * t66;
+  const S t68 = qd[1] * t24 + t11 * t56 + t52;
+  const S t69 = t15 * t26 - t17 * t61;
+  const S t70 = (t16 * t56 - t58) * c3 + s3 * t68;
+  const S t71 = t0 * t70 - t19 * t21;
+  const S t72 = t54 * t58 + t71 - (c3 * t21 * t61 + s3 * t69) * S(p.L2) - t13 * t16;
+  const S t73 = t72 + tau[1];
+  const S t74 = -(t51 * t73 - t71 - tau[2]) * t66;
+  const S t75 = t50 * t73 - t51 * t74;
+  const S t76 = (S(p.L2) * t75 + t16 * t56 - t58) * s3 - c3 * t68;
+  const S t77 = -t0 * t76 - t17 * t19 - t21 * t34;
+  const S t78 = (t74 + t75) * t0 + t63 - t21 * t61;
+  const S t79 = t77 - ((t64 + t69) * c3 + s3 * t78) * S(p.L2);
+  const S t80 = -(t51 * t79 - t77) * t66;
+  const S t81 = t1 * t2;
+  const S t82 = t15 * t81 - t18 * t2;
+  const S t83 = c2 * s3 + c3 * s2;
+  const S t84 = -qd[1] * s2;
+  const S t85 = c3 * t84 - c2 * qd[1] * s3 - qd[2] * t83;
+  const S t86 = t1 * t85 + t18 * t83 - (S(p.L2) * t84 - s2 * t24) * t0;
+  const S t87 = c3 * t82 - c2 * t12 - qd[1] * t6 - s3 * t86;
+  const S t88 = c3 * t86 + s2 * t12 + s3 * t82 + t5 * t84 - (t0 * t85 + t26 * t83) * S(p.L2);
+  const S t89 = t1 * t17 - t19;
+  const S t90 = S(2.0) * S(p.L2) * t0 * t16 - S(2.0) * t1 * t21;
+  const S t91 = c3 * t89 + t11 * t5 - s3 * t90 - t13;
+  const S t92 = S(2.0) * t0 * t21;
+  const S t93 = S(p.L2) * t92 + c3 * t90 + s3 * t89 - S(2.0) * t16 * t5;
+  const S t94 = -S(2.0) * t1 * t21;
+  const S t95 = S(p.L2) * t92 + c3 * t94 + s3 * t89;
+  const S t96 = (c3 * t89 - s3 * t94) * s2 + c2 * t95;
+  const S t97 = (c2 * t56 + t11 * t3) * s3 + (s2 * t56 + t16 * t3) * c3;
+  const S t98 = t0 * t97 - t19 * t83 - t21 * t81;
+  const S t99 = (t21 * t7 + t61 * t83) * c3 - (t17 * t7 + t2 * t61) * s3;
+  const S t100 = t98 - S(p.L2) * t99 - s2 * t13 - t16 * t6;
+  const S t101 = -(t100 * t51 - t98) * t66;
+  const S t102 = (S(p.L2) * qd[1] + t24) * s3 * t0;
+  const S t103 = -(t0 * t15 + t26) * s3;
+  const S t104 = t102 - S(p.L2) * t103;
+  const S t105 = (t102 - t104 * t51) * t66;
+  const S t106 = -S(p.L2) * t103;
+  const S t107 = -t106 * t51 * t66;
+  const S t108 = -t51 * t66;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = ((t46 - t48) * s2 - c2 * t45) * t10;
-  dqdd_dq(0, 2) = -t10 * t56;
-  dqdd_dq(1, 1) = t61 * t71 - t62 * t73;
-  dqdd_dq(1, 2) = t61 * t84 - t62 * t85;
-  dqdd_dq(2, 1) = t73;
-  dqdd_dq(2, 2) = t85;
+  dqdd_dq(0, 1) = ((t41 - t43) * s2 - c2 * t40) * t10;
+  dqdd_dq(0, 2) = -t10 * t47;
+  dqdd_dq(1, 1) = t50 * t65 - t51 * t67;
+  dqdd_dq(1, 2) = t50 * t79 - t51 * t80;
+  dqdd_dq(2, 1) = t67;
+  dqdd_dq(2, 2) = t80;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -(c2 * t92 + s2 * t91) * t10;
-  dqdd_dqd(0, 1) = -(c2 * t98 + s2 * t96) * t10;
-  dqdd_dqd(0, 2) = -t10 * t102;
-  dqdd_dqd(1, 0) = t105 * t61 - t106 * t62;
-  dqdd_dqd(1, 1) = t109 * t61 - t110 * t62;
-  dqdd_dqd(1, 2) = t111 * t61 - t112 * t62;
-  dqdd_dqd(2, 0) = t106;
-  dqdd_dqd(2, 1) = t110;
-  dqdd_dqd(2, 2) = t112;
+  dqdd_dqd(0, 0) = -(c2 * t88 + s2 * t87) * t10;
+  dqdd_dqd(0, 1) = -(c2 * t93 + s2 * t91) * t10;
+  dqdd_dqd(0, 2) = -t10 * t96;
+  dqdd_dqd(1, 0) = t100 * t50 - t101 * t51;
+  dqdd_dqd(1, 1) = t104 * t50 - t105 * t51;
+  dqdd_dqd(1, 2) = t106 * t50 - t107 * t51;
+  dqdd_dqd(2, 0) = t101;
+  dqdd_dqd(2, 1) = t105;
+  dqdd_dqd(2, 2) = t107;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t10;
-  dqdd_dtau(1, 1) = t61 - t113 * t62;
-  dqdd_dtau(1, 2) = t113;
-  dqdd_dtau(2, 1) = t113;
-  dqdd_dtau(2, 2) = t72;
+  dqdd_dtau(1, 1) = t50 - t108 * t51;
+  dqdd_dtau(1, 2) = t108;
+  dqdd_dtau(2, 1) = t108;
+  dqdd_dtau(2, 2) = t66;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
@@ -954,10 +1007,11 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = F_tip[2] + F_tip[4] * S(p.L3);
   const S t1 = F_tip[0] * s3 + F_tip[4] * S(p.L2) + c3 * t0;
   const S t2 = F_tip[1] - F_tip[5] * S(p.L3);
@@ -976,12 +1030,12 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[3] = {S(q[0]), S(q[1]), S(q[2])};
+  S sines[3], cosines[3];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s3 = sines[2], c3 = cosines[2];
   const S t0 = c1 * c2;
   const S t1 = -c1 * s2;
   const S t2 = c3 * t0 + s3 * t1;
@@ -1013,10 +1067,11 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * c3 - s2 * s3;
   Jacobian<S> J_b = Jacobian<S>::Zero();
   J_b(0, 0) = c2 * s3 + c3 * s2;
@@ -1038,12 +1093,12 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[3] = {S(q[0]), S(q[1]), S(q[2])};
+  S sines[3], cosines[3];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s3 = sines[2], c3 = cosines[2];
   const S t0 = c2 * c3 - s2 * s3;
   const S t1 = c1 * c2;
   const S t2 = -c1 * s2;
@@ -1094,10 +1149,11 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s3, c3;
-  detail::sin_cos(S(q[2]), s3, c3);
+  const S angles[2] = {S(q[1]), S(q[2])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s3 = sines[1], c3 = cosines[1];
   const S t0 = -qd[1] - qd[2];
   const S t1 = qd[0] * s2;
   const S t2 = c2 * qd[0];

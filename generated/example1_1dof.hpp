@@ -210,6 +210,60 @@ void sin_cos(const S& x, S& s, S& c) {
 #if defined(__GLIBC__)
 inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
 #endif
+/// s[k] = sin(x[k]), c[k] = cos(x[k]) for every joint angle a function needs, in one call.
+template <class S, int N>
+void sin_cos(const S (&x)[N], S (&s)[N], S (&c)[N]) {
+  for (int k = 0; k < N; ++k) sin_cos(x[k], s[k], c[k]);
+}
+/// For double with AVX2 (GCC's vector extensions, which clang++ has too), all N at once, four to a
+/// vector: x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts that hold it to 2^-120, the first
+/// two of 33 bits so that their products with k are exact for |x| <= 1e5), then Taylor polynomials
+/// of sin r through r^17 and of cos r through r^16 in Estrin's scheme (the next terms are below
+/// 1e-18) and the quadrant's signs. Angles beyond 1e5 rad, infinities and NaN go to std::sin and
+/// std::cos. Within 4 ulp of the C library's sin and cos (tests/generated/trigonometry_test.cpp);
+/// 6 angles take less than half the time of 6 sincos calls. Not under -ffast-math, whose
+/// reassociation would undo the reduction, nor without AVX2, where the lanes' integer operations
+/// are emulated: there each angle is one sincos call.
+#if defined(__GNUC__) && defined(__AVX2__) && !defined(__FAST_MATH__)
+template <int N>
+__attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  typedef double d4 __attribute__((vector_size(32)));
+  typedef long long i4 __attribute__((vector_size(32)));
+  constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  constexpr double pi_2_a = 0x1.921fb544p+0, pi_2_b = 0x1.0b4611a6p-34, pi_2_c = 0x1.3198a2e037073p-69;
+  constexpr double limit = 1e5;
+  // 1/n!, exact to rounding: n! is an integer below 2^53 for n <= 18.
+  constexpr double f3 = 1.0 / 6, f4 = 1.0 / 24, f5 = 1.0 / 120, f6 = 1.0 / 720, f7 = 1.0 / 5040, f8 = 1.0 / 40320,
+                   f9 = 1.0 / 362880, f10 = 1.0 / 3628800, f11 = 1.0 / 39916800, f12 = 1.0 / 479001600,
+                   f13 = 1.0 / 6227020800, f14 = 1.0 / 87178291200, f15 = 1.0 / 1307674368000,
+                   f16 = 1.0 / 20922789888000, f17 = 1.0 / 355687428096000;
+  const d4 zero = {0, 0, 0, 0};
+  for (int b = 0; b < N; b += 4) {
+    d4 xv = zero;
+    for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
+    const i4 inside = (xv <= limit) & (xv >= -limit);
+    xv = inside ? xv : zero;
+    const d4 t = xv * two_over_pi;
+    // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
+    // are that integer (two's complement).
+    const d4 shifted = t + 0x1.8p52;
+    const d4 kd = shifted - 0x1.8p52;
+    const i4 k = (i4)shifted;
+    const d4 r = ((xv - kd * pi_2_a) - kd * pi_2_b) - kd * pi_2_c;
+    // Estrin's scheme (a shorter chain than Horner's): z = r^2.
+    const d4 z = r * r, z2 = z * z, z4 = z2 * z2;
+    const d4 sin_z = ((f5 * z - f3) + (f9 * z - f7) * z2) + ((f13 * z - f11) + (f17 * z - f15) * z2) * z4;
+    const d4 cos_z = ((1 - 0.5 * z) + (f4 - f6 * z) * z2) + ((f8 - f10 * z) + (f12 - f14 * z) * z2) * z4 + f16 * (z4 * z4);
+    const d4 sin_r = r + r * z * sin_z, cos_r = cos_z;
+    const i4 odd = (k & 1) != 0;
+    const d4 sin_q = odd ? cos_r : sin_r, cos_q = odd ? sin_r : cos_r;
+    const d4 sv = (k & 2) != 0 ? -sin_q : sin_q, cv = ((k + 1) & 2) != 0 ? -cos_q : cos_q;
+    for (int l = 0; l < 4 && b + l < N; ++l) s[b + l] = sv[l], c[b + l] = cv[l];
+  }
+  for (int k = 0; k < N; ++k)
+    if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
 }  // namespace detail
 
 template <class Q, class P, class S>

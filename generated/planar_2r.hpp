@@ -21,18 +21,18 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  4 add, 11 mul, 1 sin or cos
-//   coriolis_vector              3 add, 10 mul, 1 sin or cos
+//   coriolis_vector              2 add, 9 mul, 1 sin or cos
 //   coriolis_matrix              8 add, 19 mul, 2 sin/cos pairs
 //   gravity_vector               3 add, 8 mul, 2 sin/cos pairs
-//   inverse_dynamics             13 add, 27 mul, 2 sin/cos pairs
-//   forward_dynamics             16 add, 32 mul, 2 div, 2 sin/cos pairs
+//   inverse_dynamics             12 add, 25 mul, 2 sin/cos pairs
+//   forward_dynamics             15 add, 30 mul, 2 div, 2 sin/cos pairs
 //   kinetic_energy               4 add, 13 mul, 1 sin/cos pair
 //   potential_energy             3 add, 9 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            7 add, 16 mul, 2 sin/cos pairs
-//   dynamics_terms               11 add, 26 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 15 add, 32 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 37 add, 75 mul, 2 div, 2 sin/cos pairs
+//   nonlinear_effects            6 add, 14 mul, 2 sin/cos pairs
+//   dynamics_terms               10 add, 24 mul, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 13 add, 27 mul, 2 sin/cos pairs
+//   forward_dynamics_derivatives 33 add, 68 mul, 2 div, 2 sin/cos pairs
 //   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -105,7 +105,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 3 add, 10 mul, 1 sin or cos.
+/// 2 add, 9 mul, 1 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -120,12 +120,12 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 13 add, 27 mul, 2 sin/cos pairs.
+/// 12 add, 25 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 16 add, 32 mul, 2 div, 2 sin/cos pairs.
+/// 15 add, 30 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -145,22 +145,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 7 add, 16 mul, 2 sin/cos pairs.
+/// 6 add, 14 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 11 add, 26 mul, 2 sin/cos pairs.
+/// 10 add, 24 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 15 add, 32 mul, 2 sin/cos pairs.
+/// 13 add, 27 mul, 2 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 37 add, 75 mul, 2 div, 2 sin/cos pairs.
+/// 33 add, 68 mul, 2 div, 2 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -210,6 +210,60 @@ void sin_cos(const S& x, S& s, S& c) {
 #if defined(__GLIBC__)
 inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
 #endif
+/// s[k] = sin(x[k]), c[k] = cos(x[k]) for every joint angle a function needs, in one call.
+template <class S, int N>
+void sin_cos(const S (&x)[N], S (&s)[N], S (&c)[N]) {
+  for (int k = 0; k < N; ++k) sin_cos(x[k], s[k], c[k]);
+}
+/// For double with AVX2 (GCC's vector extensions, which clang++ has too), all N at once, four to a
+/// vector: x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts that hold it to 2^-120, the first
+/// two of 33 bits so that their products with k are exact for |x| <= 1e5), then Taylor polynomials
+/// of sin r through r^17 and of cos r through r^16 in Estrin's scheme (the next terms are below
+/// 1e-18) and the quadrant's signs. Angles beyond 1e5 rad, infinities and NaN go to std::sin and
+/// std::cos. Within 4 ulp of the C library's sin and cos (tests/generated/trigonometry_test.cpp);
+/// 6 angles take less than half the time of 6 sincos calls. Not under -ffast-math, whose
+/// reassociation would undo the reduction, nor without AVX2, where the lanes' integer operations
+/// are emulated: there each angle is one sincos call.
+#if defined(__GNUC__) && defined(__AVX2__) && !defined(__FAST_MATH__)
+template <int N>
+__attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  typedef double d4 __attribute__((vector_size(32)));
+  typedef long long i4 __attribute__((vector_size(32)));
+  constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  constexpr double pi_2_a = 0x1.921fb544p+0, pi_2_b = 0x1.0b4611a6p-34, pi_2_c = 0x1.3198a2e037073p-69;
+  constexpr double limit = 1e5;
+  // 1/n!, exact to rounding: n! is an integer below 2^53 for n <= 18.
+  constexpr double f3 = 1.0 / 6, f4 = 1.0 / 24, f5 = 1.0 / 120, f6 = 1.0 / 720, f7 = 1.0 / 5040, f8 = 1.0 / 40320,
+                   f9 = 1.0 / 362880, f10 = 1.0 / 3628800, f11 = 1.0 / 39916800, f12 = 1.0 / 479001600,
+                   f13 = 1.0 / 6227020800, f14 = 1.0 / 87178291200, f15 = 1.0 / 1307674368000,
+                   f16 = 1.0 / 20922789888000, f17 = 1.0 / 355687428096000;
+  const d4 zero = {0, 0, 0, 0};
+  for (int b = 0; b < N; b += 4) {
+    d4 xv = zero;
+    for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
+    const i4 inside = (xv <= limit) & (xv >= -limit);
+    xv = inside ? xv : zero;
+    const d4 t = xv * two_over_pi;
+    // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
+    // are that integer (two's complement).
+    const d4 shifted = t + 0x1.8p52;
+    const d4 kd = shifted - 0x1.8p52;
+    const i4 k = (i4)shifted;
+    const d4 r = ((xv - kd * pi_2_a) - kd * pi_2_b) - kd * pi_2_c;
+    // Estrin's scheme (a shorter chain than Horner's): z = r^2.
+    const d4 z = r * r, z2 = z * z, z4 = z2 * z2;
+    const d4 sin_z = ((f5 * z - f3) + (f9 * z - f7) * z2) + ((f13 * z - f11) + (f17 * z - f15) * z2) * z4;
+    const d4 cos_z = ((1 - 0.5 * z) + (f4 - f6 * z) * z2) + ((f8 - f10 * z) + (f12 - f14 * z) * z2) * z4 + f16 * (z4 * z4);
+    const d4 sin_r = r + r * z * sin_z, cos_r = cos_z;
+    const i4 odd = (k & 1) != 0;
+    const d4 sin_q = odd ? cos_r : sin_r, cos_q = odd ? sin_r : cos_r;
+    const d4 sv = (k & 2) != 0 ? -sin_q : sin_q, cv = ((k + 1) & 2) != 0 ? -cos_q : cos_q;
+    for (int l = 0; l < 4 && b + l < N; ++l) s[b + l] = sv[l], c[b + l] = cv[l];
+  }
+  for (int k = 0; k < N; ++k)
+    if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
 }  // namespace detail
 
 template <class Q, class P, class S>
@@ -243,12 +297,10 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S s2 = sin(q[1]);
   const S t0 = qd[0] + qd[1];
   const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -t0 * t1;
-  const S t3 = S(p.L1) * qd[0] * s2;
-  const S t4 = qd[1] * t1 * t3 + t2 * t3;
+  const S t2 = -S(p.L1) * qd[0] * qd[0] * s2 * t1;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = t4 - S(p.L1) * s2 * t0 * t2;
-  c(1) = t4;
+  c(0) = S(p.L1) * s2 * t0 * t0 * t1 + t2;
+  c(1) = t2;
   return c;
 }
 
@@ -262,10 +314,11 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = -S(p.L2) * S(p.m2);
   const S t1 = qd[1] * s2 * t0;
   const S t2 = -S(p.g) * s1;
@@ -290,10 +343,11 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = -S(p.g) * c1;
   const S t1 = S(p.g) * s1 * s2 + c2 * t0;
   const S t2 = -S(p.L2) * S(p.m2) * t1;
@@ -316,25 +370,23 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = -S(p.g) * c1;
   const S t1 = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
   const S t2 = -(S(p.m1) + S(p.m2)) * S(p.L1) * t0 - qdd[0] * t1;
-  const S t3 = S(p.L1) * qd[0] * s2;
-  const S t4 = -S(p.L2) * S(p.m2);
-  const S t5 = qdd[0] + qdd[1];
-  const S t6 = S(p.L1) * qdd[0] - t0;
-  const S t7 = c2 * t6 - S(p.g) * s1 * s2 - qd[1] * t3;
-  const S t8 = qd[0] + qd[1];
-  const S t9 = -t4 * t8;
-  const S t10 = S(p.L2) * S(p.L2) * S(p.m2) * t5 + t3 * t9 - t4 * t7;
-  const S t11 = -c2 * t4 * t5 - s2 * t8 * t9;
+  const S t3 = -S(p.L2) * S(p.m2);
+  const S t4 = qdd[0] + qdd[1];
+  const S t5 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 + (S(p.L1) * qdd[0] - t0) * c2;
+  const S t6 = S(p.L2) * S(p.L2) * S(p.m2) * t4 - t3 * t5;
+  const S t7 = qd[0] + qd[1];
+  const S t8 = s2 * t3 * t7 * t7 - c2 * t3 * t4;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(p.L1) * t11 + t10 + t2;
-  tau(1) = t10;
+  tau(0) = S(p.L1) * t8 + t2 + t6;
+  tau(1) = t6;
   return tau;
 }
 
@@ -351,29 +403,28 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = qd[0] + qd[1];
   const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -t0 * t1;
-  const S t3 = -S(p.g) * c1;
-  const S t4 = S(p.L1) * qd[0] * s2;
-  const S t5 = -S(p.g) * s1 * s2 - c2 * t3 - qd[1] * t4;
-  const S t6 = t2 * t4 - t1 * t5;
-  const S t7 = t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t3 - S(p.L1) * s2 * t0 * t2;
-  const S t8 = tau[0] - t7;
-  const S t9 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t10 = -c2 * t1;
-  const S t11 = S(2.0) * S(p.L1) * t10 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t9;
-  const S t12 = S(1.0) / t11;
-  const S t13 = (S(p.L1) * t10 + t9) * t12;
-  const S t14 = tau[1] - t13 * t8 - t6;
-  const S t15 = -t14 / (t11 * t13 * t13 - t9);
+  const S t2 = -S(p.g) * c1;
+  const S t3 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t2;
+  const S t4 = -t1 * t3;
+  const S t5 = S(p.L1) * s2 * t0 * t0 * t1 + t4 - (S(p.m1) + S(p.m2)) * S(p.L1) * t2;
+  const S t6 = tau[0] - t5;
+  const S t7 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t8 = -c2 * t1;
+  const S t9 = S(2.0) * S(p.L1) * t8 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t7;
+  const S t10 = S(1.0) / t9;
+  const S t11 = (S(p.L1) * t8 + t7) * t10;
+  const S t12 = tau[1] - t11 * t6 - t4;
+  const S t13 = -t12 / (t11 * t11 * t9 - t7);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t12 * t8 - t13 * t15;
-  qdd(1) = t15;
+  qdd(0) = t10 * t6 - t11 * t13;
+  qdd(1) = t13;
   return qdd;
 }
 
@@ -404,10 +455,11 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = -S(p.g) * s1;
   const S t1 = c2 * t0 - S(p.g) * c1 * s2;
   return S(-(S(p.L1) * t0 + S(p.L2) * t1) * S(p.m2) - S(p.L1) * S(p.m1) * t0);
@@ -432,20 +484,19 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = qd[0] + qd[1];
   const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -t0 * t1;
-  const S t3 = -S(p.g) * c1;
-  const S t4 = S(p.L1) * qd[0] * s2;
-  const S t5 = -S(p.g) * s1 * s2 - c2 * t3 - qd[1] * t4;
-  const S t6 = t2 * t4 - t1 * t5;
+  const S t2 = -S(p.g) * c1;
+  const S t3 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t2;
+  const S t4 = -t1 * t3;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t3 - S(p.L1) * s2 * t0 * t2;
-  h(1) = t6;
+  h(0) = S(p.L1) * s2 * t0 * t0 * t1 + t4 - (S(p.m1) + S(p.m2)) * S(p.L1) * t2;
+  h(1) = t4;
   return h;
 }
 
@@ -459,27 +510,26 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
   const S t1 = -S(p.L2) * S(p.m2);
   const S t2 = -c2 * t1;
   const S t3 = qd[0] + qd[1];
-  const S t4 = -t1 * t3;
-  const S t5 = -S(p.g) * c1;
-  const S t6 = S(p.L1) * qd[0] * s2;
-  const S t7 = -S(p.g) * s1 * s2 - c2 * t5 - qd[1] * t6;
-  const S t8 = t4 * t6 - t1 * t7;
+  const S t4 = -S(p.g) * c1;
+  const S t5 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t4;
+  const S t6 = -t1 * t5;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
   M(0, 1) = S(p.L1) * t2 + t0;
   M(1, 1) = t0;
   M(1, 0) = M(0, 1);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = t8 - (S(p.m1) + S(p.m2)) * S(p.L1) * t5 - S(p.L1) * s2 * t3 * t4;
-  h(1) = t8;
+  h(0) = S(p.L1) * s2 * t1 * t3 * t3 + t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t4;
+  h(1) = t6;
   return {M, h};
 }
 
@@ -496,10 +546,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> qdd = qdd_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = -S(p.g) * s1;
   const S t1 = -S(p.g) * c1;
   const S t2 = -S(p.L2) * S(p.m2);
@@ -507,21 +558,20 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t4 = qd[0] + qd[1];
   const S t5 = -t2 * t4;
   const S t6 = (qdd[0] + qdd[1]) * s2 * t2 - c2 * t4 * t5;
-  const S t7 = S(p.L1) * c2 * qd[0];
-  const S t8 = (S(p.L1) * qdd[0] - t1) * s2 - c2 * t0;
-  const S t9 = (qd[1] * t7 + t8) * t2 + t5 * t7;
-  const S t10 = S(p.L1) * s2;
-  const S t11 = t10 * t5 - (S(p.L1) * qd[0] * s2 - qd[1] * t10) * t2;
-  const S t12 = (t2 * t4 - t5) * s2;
+  const S t7 = S(p.L1) * qd[0];
+  const S t8 = (S(p.L1) * qdd[0] - t1) * s2 - (qd[0] * t7 + t0) * c2;
+  const S t9 = t2 * t8;
+  const S t10 = -(S(p.L1) * qd[0] + t7) * s2 * t2;
+  const S t11 = (t2 * t4 - t5) * s2;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 0) = (S(p.m1) + S(p.m2)) * S(p.L1) * t0 + t3;
   dtau_dq(0, 1) = S(p.L1) * t6 + t9;
   dtau_dq(1, 0) = t3;
   dtau_dq(1, 1) = t9;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(p.L1) * t12 + t11;
-  dtau_dqd(0, 1) = S(p.L1) * t12;
-  dtau_dqd(1, 0) = t11;
+  dtau_dqd(0, 0) = S(p.L1) * t11 + t10;
+  dtau_dqd(0, 1) = S(p.L1) * t11;
+  dtau_dqd(1, 0) = t10;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -538,10 +588,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   [[maybe_unused]] const Vector<S> tau = tau_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = -S(p.g) * s1;
   const S t1 = (S(p.m1) + S(p.m2)) * S(p.L1);
   const S t2 = -S(p.g) * c1;
@@ -558,41 +609,39 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t13 = qd[0] + qd[1];
   const S t14 = -t13 * t3;
   const S t15 = -t13 * t14;
-  const S t16 = S(p.L1) * qd[0] * s2;
-  const S t17 = s2 * t0 - c2 * t2 - qd[1] * t16;
-  const S t18 = t14 * t16 - t17 * t3;
+  const S t16 = S(p.L1) * qd[0];
+  const S t17 = qd[0] * t16 + t0;
+  const S t18 = (c2 * t2 - s2 * t17) * t3;
   const S t19 = S(p.L1) * s2 * t15 + t18 - t1 * t2;
   const S t20 = tau[0] - t19;
   const S t21 = -(t10 * t20 + t18 - tau[1]) * t11;
   const S t22 = t20 * t9 - t10 * t21;
   const S t23 = (t21 + t22) * s2 * t3 + c2 * t15;
-  const S t24 = S(p.L1) * c2 * qd[0];
-  const S t25 = (S(p.L1) * t22 - t2) * s2 - c2 * t0;
-  const S t26 = (qd[1] * t24 + t25) * t3 + t14 * t24;
-  const S t27 = S(p.L1) * t23 + t26;
-  const S t28 = (t10 * t27 - t26) * t11;
-  const S t29 = S(p.L1) * s2;
-  const S t30 = (qd[1] * t29 - t16) * t3 + t14 * t29;
-  const S t31 = (t13 * t3 - t14) * s2;
-  const S t32 = S(p.L1) * t31 + t30;
-  const S t33 = (t10 * t32 - t30) * t11;
-  const S t34 = S(p.L1) * t31;
-  const S t35 = t10 * t11 * t34;
-  const S t36 = -t10 * t11;
+  const S t24 = (S(p.L1) * t22 - t2) * s2 - c2 * t17;
+  const S t25 = t24 * t3;
+  const S t26 = S(p.L1) * t23 + t25;
+  const S t27 = (t10 * t26 - t25) * t11;
+  const S t28 = -(S(p.L1) * qd[0] + t16) * s2 * t3;
+  const S t29 = (t13 * t3 - t14) * s2;
+  const S t30 = S(p.L1) * t29 + t28;
+  const S t31 = (t10 * t30 - t28) * t11;
+  const S t32 = S(p.L1) * t29;
+  const S t33 = t10 * t11 * t32;
+  const S t34 = -t10 * t11;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 0) = -t10 * t12 - t5 * t9;
-  dqdd_dq(0, 1) = -t10 * t28 - t27 * t9;
+  dqdd_dq(0, 1) = -t10 * t27 - t26 * t9;
   dqdd_dq(1, 0) = t12;
-  dqdd_dq(1, 1) = t28;
+  dqdd_dq(1, 1) = t27;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t10 * t33 - t32 * t9;
-  dqdd_dqd(0, 1) = -t10 * t35 - t34 * t9;
-  dqdd_dqd(1, 0) = t33;
-  dqdd_dqd(1, 1) = t35;
+  dqdd_dqd(0, 0) = -t10 * t31 - t30 * t9;
+  dqdd_dqd(0, 1) = -t10 * t33 - t32 * t9;
+  dqdd_dqd(1, 0) = t31;
+  dqdd_dqd(1, 1) = t33;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t9 - t10 * t36;
-  dqdd_dtau(0, 1) = t36;
-  dqdd_dtau(1, 0) = t36;
+  dqdd_dtau(0, 0) = t9 - t10 * t34;
+  dqdd_dtau(0, 1) = t34;
+  dqdd_dtau(1, 0) = t34;
   dqdd_dtau(1, 1) = t11;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
@@ -625,10 +674,11 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = c1 * c2 - s1 * s2;
   const S t1 = -c1 * s2 - c2 * s1;
   Pose<S> T = Pose<S>::Zero();
@@ -670,10 +720,11 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
   const S t0 = S(p.L1) * c2 + S(p.L2);
   const S t1 = S(p.L1) * s2;
   const S t2 = c1 * c2 - s1 * s2;

@@ -21,18 +21,18 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  1 add, 4 mul
-//   coriolis_vector              1 add, 7 mul
+//   coriolis_vector              0 add, 7 mul
 //   coriolis_matrix              3 add, 10 mul, 1 sin or cos
 //   gravity_vector               1 add, 6 mul, 1 sin/cos pair
-//   inverse_dynamics             7 add, 18 mul, 1 sin/cos pair
-//   forward_dynamics             7 add, 17 mul, 2 div, 1 sin/cos pair
+//   inverse_dynamics             6 add, 15 mul, 1 sin/cos pair
+//   forward_dynamics             6 add, 15 mul, 2 div, 1 sin/cos pair
 //   kinetic_energy               2 add, 9 mul
 //   potential_energy             1 add, 5 mul, 1 sin or cos
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            4 add, 13 mul, 1 sin/cos pair
-//   dynamics_terms               5 add, 17 mul, 1 sin/cos pair
-//   inverse_dynamics_derivatives 8 add, 24 mul, 1 sin/cos pair
-//   forward_dynamics_derivatives 20 add, 48 mul, 2 div, 1 sin/cos pair
+//   nonlinear_effects            3 add, 11 mul, 1 sin/cos pair
+//   dynamics_terms               4 add, 14 mul, 1 sin/cos pair
+//   inverse_dynamics_derivatives 4 add, 24 mul, 1 sin/cos pair
+//   forward_dynamics_derivatives 8 add, 41 mul, 2 div, 1 sin/cos pair
 //   tip_wrench_torque            1 add, 1 mul
 //   tip_pose                     0 add, 2 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
@@ -103,8 +103,8 @@ template <class S> struct ForwardDynamicsDerivatives {
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
-/// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Lagrange's equations on the DAG).
-/// 1 add, 7 mul.
+/// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
+/// 0 add, 7 mul.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -118,13 +118,13 @@ Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
-/// tau = M qdd + c + g + friction (Lagrange's equations on the DAG).
-/// 7 add, 18 mul, 1 sin/cos pair.
+/// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
+/// 6 add, 15 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Lagrange's equations on the DAG).
-/// 7 add, 17 mul, 2 div, 1 sin/cos pair.
+/// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M, c + g: Newton-Euler on the DAG).
+/// 6 add, 15 mul, 2 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -143,23 +143,23 @@ S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// h(q, qd) = c + g + friction, so that tau = M qdd + h (Lagrange's equations on the DAG).
-/// 4 add, 13 mul, 1 sin/cos pair.
+/// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
+/// 3 add, 11 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Lagrange's equations on the DAG).
-/// 5 add, 17 mul, 1 sin/cos pair.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: Lagrange's equations, h: Newton-Euler on the DAG).
+/// 4 add, 14 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Lagrange's equations on the DAG).
-/// 8 add, 24 mul, 1 sin/cos pair.
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
+/// 4 add, 24 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 20 add, 48 mul, 2 div, 1 sin/cos pair.
+/// 8 add, 41 mul, 2 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -209,6 +209,60 @@ void sin_cos(const S& x, S& s, S& c) {
 #if defined(__GLIBC__)
 inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
 #endif
+/// s[k] = sin(x[k]), c[k] = cos(x[k]) for every joint angle a function needs, in one call.
+template <class S, int N>
+void sin_cos(const S (&x)[N], S (&s)[N], S (&c)[N]) {
+  for (int k = 0; k < N; ++k) sin_cos(x[k], s[k], c[k]);
+}
+/// For double with AVX2 (GCC's vector extensions, which clang++ has too), all N at once, four to a
+/// vector: x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts that hold it to 2^-120, the first
+/// two of 33 bits so that their products with k are exact for |x| <= 1e5), then Taylor polynomials
+/// of sin r through r^17 and of cos r through r^16 in Estrin's scheme (the next terms are below
+/// 1e-18) and the quadrant's signs. Angles beyond 1e5 rad, infinities and NaN go to std::sin and
+/// std::cos. Within 4 ulp of the C library's sin and cos (tests/generated/trigonometry_test.cpp);
+/// 6 angles take less than half the time of 6 sincos calls. Not under -ffast-math, whose
+/// reassociation would undo the reduction, nor without AVX2, where the lanes' integer operations
+/// are emulated: there each angle is one sincos call.
+#if defined(__GNUC__) && defined(__AVX2__) && !defined(__FAST_MATH__)
+template <int N>
+__attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  typedef double d4 __attribute__((vector_size(32)));
+  typedef long long i4 __attribute__((vector_size(32)));
+  constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  constexpr double pi_2_a = 0x1.921fb544p+0, pi_2_b = 0x1.0b4611a6p-34, pi_2_c = 0x1.3198a2e037073p-69;
+  constexpr double limit = 1e5;
+  // 1/n!, exact to rounding: n! is an integer below 2^53 for n <= 18.
+  constexpr double f3 = 1.0 / 6, f4 = 1.0 / 24, f5 = 1.0 / 120, f6 = 1.0 / 720, f7 = 1.0 / 5040, f8 = 1.0 / 40320,
+                   f9 = 1.0 / 362880, f10 = 1.0 / 3628800, f11 = 1.0 / 39916800, f12 = 1.0 / 479001600,
+                   f13 = 1.0 / 6227020800, f14 = 1.0 / 87178291200, f15 = 1.0 / 1307674368000,
+                   f16 = 1.0 / 20922789888000, f17 = 1.0 / 355687428096000;
+  const d4 zero = {0, 0, 0, 0};
+  for (int b = 0; b < N; b += 4) {
+    d4 xv = zero;
+    for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
+    const i4 inside = (xv <= limit) & (xv >= -limit);
+    xv = inside ? xv : zero;
+    const d4 t = xv * two_over_pi;
+    // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
+    // are that integer (two's complement).
+    const d4 shifted = t + 0x1.8p52;
+    const d4 kd = shifted - 0x1.8p52;
+    const i4 k = (i4)shifted;
+    const d4 r = ((xv - kd * pi_2_a) - kd * pi_2_b) - kd * pi_2_c;
+    // Estrin's scheme (a shorter chain than Horner's): z = r^2.
+    const d4 z = r * r, z2 = z * z, z4 = z2 * z2;
+    const d4 sin_z = ((f5 * z - f3) + (f9 * z - f7) * z2) + ((f13 * z - f11) + (f17 * z - f15) * z2) * z4;
+    const d4 cos_z = ((1 - 0.5 * z) + (f4 - f6 * z) * z2) + ((f8 - f10 * z) + (f12 - f14 * z) * z2) * z4 + f16 * (z4 * z4);
+    const d4 sin_r = r + r * z * sin_z, cos_r = cos_z;
+    const i4 odd = (k & 1) != 0;
+    const d4 sin_q = odd ? cos_r : sin_r, cos_q = odd ? sin_r : cos_r;
+    const d4 sv = (k & 2) != 0 ? -sin_q : sin_q, cv = ((k + 1) & 2) != 0 ? -cos_q : cos_q;
+    for (int l = 0; l < 4 && b + l < N; ++l) s[b + l] = sv[l], c[b + l] = cv[l];
+  }
+  for (int k = 0; k < N; ++k)
+    if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
 }  // namespace detail
 
 template <class Q, class P, class S>
@@ -230,10 +284,9 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
                 "coriolis_vector: qd is a vector of nv entries");
   [[maybe_unused]] const Configuration<S> q = q_arg;
   [[maybe_unused]] const Vector<S> qd = qd_arg;
-  const S t0 = S(p.m2) * q[1] * qd[0];
   Vector<S> c = Vector<S>::Zero();
-  c(0) = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t0;
-  c(1) = -qd[0] * t0;
+  c(0) = S(2.0) * S(p.m2) * q[1] * qd[0] * qd[1];
+  c(1) = -S(p.m2) * q[1] * qd[0] * qd[0];
   return c;
 }
 
@@ -288,13 +341,13 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
-  const S t1 = S(p.m2) * q[1] * qd[0];
-  const S t2 = (q[1] * qdd[0] + qd[0] * qd[1]) * S(p.m2) * q[1] + S(p.L1) * S(p.L1) * S(p.m1) * qdd[0] + qd[1] * t1;
-  const S t3 = S(p.m2) * qdd[1] - qd[0] * t1;
+  const S t0 = -S(p.g) * c1;
+  const S t1 = S(p.L1) * S(p.L1) * S(p.m1) * qdd[0] - S(p.L1) * S(p.m1) * t0;
+  const S t2 = S(2.0) * qd[0] * qd[1] + q[1] * qdd[0] - t0;
+  const S t3 = S(p.g) * s1 + qdd[1] - q[1] * qd[0] * qd[0];
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = t0 + t2;
-  tau(1) = S(p.g) * S(p.m2) * s1 + t3;
+  tau(0) = S(p.m2) * q[1] * t2 + t1;
+  tau(1) = S(p.m2) * t3;
   return tau;
 }
 
@@ -313,14 +366,13 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
-  const S t1 = S(p.m2) * q[1] * qd[0];
-  const S t2 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t1;
-  const S t3 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
-  const S t4 = qd[0] * t1 + tau[1] - S(p.g) * S(p.m2) * s1;
+  const S t0 = -S(p.g) * c1;
+  const S t1 = (S(2.0) * qd[0] * qd[1] - t0) * S(p.m2) * q[1] - S(p.L1) * S(p.m1) * t0;
+  const S t2 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t3 = (S(p.g) * s1 - q[1] * qd[0] * qd[0]) * S(p.m2);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(t0 + t2 - tau[0]) / t3;
-  qdd(1) = t4 / S(p.m2);
+  qdd(0) = -(t1 - tau[0]) / t2;
+  qdd(1) = -(t3 - tau[1]) / S(p.m2);
   return qdd;
 }
 
@@ -371,12 +423,10 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
-  const S t1 = S(p.m2) * q[1] * qd[0];
-  const S t2 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t1;
+  const S t0 = -S(p.g) * c1;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = t0 + t2;
-  h(1) = S(p.g) * S(p.m2) * s1 - qd[0] * t1;
+  h(0) = (S(2.0) * qd[0] * qd[1] - t0) * S(p.m2) * q[1] - S(p.L1) * S(p.m1) * t0;
+  h(1) = (S(p.g) * s1 - q[1] * qd[0] * qd[0]) * S(p.m2);
   return h;
 }
 
@@ -392,15 +442,14 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = (S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * c1;
-  const S t1 = S(p.m2) * q[1] * qd[0];
-  const S t2 = S(p.m2) * q[1] * qd[0] * qd[1] + qd[1] * t1;
+  const S t0 = S(p.L1) * S(p.m1);
+  const S t1 = -S(p.g) * c1;
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  M(0, 0) = S(p.L1) * t0 + S(p.m2) * q[1] * q[1];
   M(1, 1) = S(p.m2);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = t0 + t2;
-  h(1) = S(p.g) * S(p.m2) * s1 - qd[0] * t1;
+  h(0) = (S(2.0) * qd[0] * qd[1] - t1) * S(p.m2) * q[1] - t0 * t1;
+  h(1) = (S(p.g) * s1 - q[1] * qd[0] * qd[0]) * S(p.m2);
   return {M, h};
 }
 
@@ -419,19 +468,18 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = S(p.m2) * qd[0];
-  const S t1 = (q[1] * qdd[0] + qd[0] * qd[1]) * S(p.m2) + S(p.m2) * q[1] * qdd[0] + qd[1] * t0;
-  const S t2 = S(p.m2) * q[1];
-  const S t3 = S(p.m2) * q[1] * qd[0];
+  const S t0 = -S(p.g) * s1;
+  const S t1 = -S(p.g) * c1;
+  const S t2 = S(2.0) * qd[0] * qd[1] + q[1] * qdd[0] - t1;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 0) = -(S(p.L1) * S(p.m1) + S(p.m2) * q[1]) * S(p.g) * s1;
-  dtau_dq(0, 1) = S(p.g) * S(p.m2) * c1 + t1;
-  dtau_dq(1, 0) = S(p.g) * S(p.m2) * c1;
-  dtau_dq(1, 1) = -qd[0] * t0;
+  dtau_dq(0, 0) = S(p.L1) * S(p.m1) * t0 + S(p.m2) * q[1] * t0;
+  dtau_dq(0, 1) = S(p.m2) * q[1] * qdd[0] + S(p.m2) * t2;
+  dtau_dq(1, 0) = -S(p.m2) * t1;
+  dtau_dq(1, 1) = -S(p.m2) * qd[0] * qd[0];
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(p.m2) * q[1] * qd[1] + qd[1] * t2;
-  dtau_dqd(0, 1) = q[1] * t0 + t3;
-  dtau_dqd(1, 0) = -qd[0] * t2 - t3;
+  dtau_dqd(0, 0) = S(2.0) * S(p.m2) * q[1] * qd[1];
+  dtau_dqd(0, 1) = S(2.0) * S(p.m2) * q[1] * qd[0];
+  dtau_dqd(1, 0) = -S(2.0) * S(p.m2) * q[1] * qd[0];
   return {dtau_dq, dtau_dqd};
 }
 
@@ -452,34 +500,25 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[0]), s1, c1);
   const S t0 = -S(p.g) * s1;
   const S t1 = S(p.L1) * S(p.m1);
-  const S t2 = S(p.m2) * q[1];
-  const S t3 = S(1.0) / (S(p.L1) * S(p.L1) * S(p.m1) + q[1] * t2);
-  const S t4 = S(p.m2) * qd[1];
-  const S t5 = S(p.m2) * qd[0];
-  const S t6 = -S(p.g) * c1;
-  const S t7 = q[1] * qd[0];
-  const S t8 = S(p.m2) * t7;
-  const S t9 = (qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
-  const S t10 = qd[1] * t8 - t4 * t7;
-  const S t11 = t1 * t6 + tau[0] - q[1] * t9 - t10;
-  const S t12 = t11 * t3;
-  const S t13 = (q[1] * t12 + qd[0] * qd[1] - t6) * S(p.m2) + qd[0] * t4;
-  const S t14 = qd[1] * t5 - qd[0] * t4;
-  const S t15 = S(1.0) / S(p.m2);
-  const S t16 = (S(p.m2) * qd[1] + t4) * q[1] + qd[1] * t2 - q[1] * t4;
-  const S t17 = t8 - S(p.m2) * t7;
+  const S t2 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t3 = S(1.0) / t2;
+  const S t4 = -S(p.g) * c1;
+  const S t5 = (S(2.0) * qd[0] * qd[1] - t4) * S(p.m2) * q[1] - t1 * t4;
+  const S t6 = -(t5 - tau[0]) * t3;
+  const S t7 = S(2.0) * qd[0] * qd[1] + q[1] * t6 - t4;
+  const S t8 = S(1.0) / S(p.m2);
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 0) = -(S(p.m2) * q[1] * t0 + t0 * t1) * t3;
-  dqdd_dq(0, 1) = -(S(p.m2) * q[1] * t12 + t13 + t14) * t3;
-  dqdd_dq(1, 0) = S(p.m2) * t15 * t6;
-  dqdd_dq(1, 1) = qd[0] * t15 * t5;
+  dqdd_dq(0, 1) = -(S(p.m2) * q[1] * t6 + S(p.m2) * t7) * t3;
+  dqdd_dq(1, 0) = S(p.m2) * t4 * t8;
+  dqdd_dq(1, 1) = S(p.m2) * qd[0] * qd[0] * t8;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t16 * t3;
-  dqdd_dqd(0, 1) = -(S(2.0) * S(p.m2) * q[1] * qd[0] + t17) * t3;
-  dqdd_dqd(1, 0) = (qd[0] * t2 + t8) * t15;
+  dqdd_dqd(0, 0) = -S(2.0) * S(p.m2) * q[1] * qd[1] * t3;
+  dqdd_dqd(0, 1) = -S(2.0) * S(p.m2) * q[1] * qd[0] * t3;
+  dqdd_dqd(1, 0) = S(2.0) * S(p.m2) * q[1] * qd[0] * t8;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t3;
-  dqdd_dtau(1, 1) = t15;
+  dqdd_dtau(1, 1) = t8;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

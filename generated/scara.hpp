@@ -23,18 +23,18 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  18 add, 30 mul, 1 sin/cos pair
-//   coriolis_vector              23 add, 40 mul, 1 sin/cos pair
+//   coriolis_vector              17 add, 32 mul, 1 sin/cos pair
 //   coriolis_matrix              27 add, 50 mul, 1 sin/cos pair
 //   gravity_vector               1 add, 1 mul
-//   inverse_dynamics             35 add, 59 mul, 1 sin/cos pair
-//   forward_dynamics             53 add, 90 mul, 4 div, 1 sin/cos pair
+//   inverse_dynamics             29 add, 51 mul, 1 sin/cos pair
+//   forward_dynamics             47 add, 82 mul, 4 div, 1 sin/cos pair
 //   kinetic_energy               18 add, 36 mul, 2 sin/cos pairs
 //   potential_energy             5 add, 5 mul
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            23 add, 41 mul, 1 sin/cos pair
-//   dynamics_terms               40 add, 71 mul, 1 sin/cos pair
-//   inverse_dynamics_derivatives 89 add, 138 mul, 1 sin/cos pair
-//   forward_dynamics_derivatives 155 add, 247 mul, 4 div, 1 sin/cos pair
+//   nonlinear_effects            17 add, 33 mul, 1 sin/cos pair
+//   dynamics_terms               34 add, 63 mul, 1 sin/cos pair
+//   inverse_dynamics_derivatives 60 add, 100 mul, 1 sin/cos pair
+//   forward_dynamics_derivatives 121 add, 209 mul, 4 div, 1 sin/cos pair
 //   tip_wrench_torque            7 add, 13 mul, 2 sin/cos pairs
 //   tip_pose                     7 add, 12 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 12 mul, 2 sin/cos pairs
@@ -109,7 +109,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 23 add, 40 mul, 1 sin/cos pair.
+/// 17 add, 32 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -124,12 +124,12 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 35 add, 59 mul, 1 sin/cos pair.
+/// 29 add, 51 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 53 add, 90 mul, 4 div, 1 sin/cos pair.
+/// 47 add, 82 mul, 4 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -149,22 +149,22 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 23 add, 41 mul, 1 sin/cos pair.
+/// 17 add, 33 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 40 add, 71 mul, 1 sin/cos pair.
+/// 34 add, 63 mul, 1 sin/cos pair.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 89 add, 138 mul, 1 sin/cos pair.
+/// 60 add, 100 mul, 1 sin/cos pair.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
-/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 155 add, 247 mul, 4 div, 1 sin/cos pair.
+/// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
+/// 121 add, 209 mul, 4 div, 1 sin/cos pair.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -213,6 +213,60 @@ void sin_cos(const S& x, S& s, S& c) {
 }
 #if defined(__GLIBC__)
 inline void sin_cos(const double& x, double& s, double& c) { ::sincos(x, &s, &c); }
+#endif
+/// s[k] = sin(x[k]), c[k] = cos(x[k]) for every joint angle a function needs, in one call.
+template <class S, int N>
+void sin_cos(const S (&x)[N], S (&s)[N], S (&c)[N]) {
+  for (int k = 0; k < N; ++k) sin_cos(x[k], s[k], c[k]);
+}
+/// For double with AVX2 (GCC's vector extensions, which clang++ has too), all N at once, four to a
+/// vector: x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts that hold it to 2^-120, the first
+/// two of 33 bits so that their products with k are exact for |x| <= 1e5), then Taylor polynomials
+/// of sin r through r^17 and of cos r through r^16 in Estrin's scheme (the next terms are below
+/// 1e-18) and the quadrant's signs. Angles beyond 1e5 rad, infinities and NaN go to std::sin and
+/// std::cos. Within 4 ulp of the C library's sin and cos (tests/generated/trigonometry_test.cpp);
+/// 6 angles take less than half the time of 6 sincos calls. Not under -ffast-math, whose
+/// reassociation would undo the reduction, nor without AVX2, where the lanes' integer operations
+/// are emulated: there each angle is one sincos call.
+#if defined(__GNUC__) && defined(__AVX2__) && !defined(__FAST_MATH__)
+template <int N>
+__attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  typedef double d4 __attribute__((vector_size(32)));
+  typedef long long i4 __attribute__((vector_size(32)));
+  constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  constexpr double pi_2_a = 0x1.921fb544p+0, pi_2_b = 0x1.0b4611a6p-34, pi_2_c = 0x1.3198a2e037073p-69;
+  constexpr double limit = 1e5;
+  // 1/n!, exact to rounding: n! is an integer below 2^53 for n <= 18.
+  constexpr double f3 = 1.0 / 6, f4 = 1.0 / 24, f5 = 1.0 / 120, f6 = 1.0 / 720, f7 = 1.0 / 5040, f8 = 1.0 / 40320,
+                   f9 = 1.0 / 362880, f10 = 1.0 / 3628800, f11 = 1.0 / 39916800, f12 = 1.0 / 479001600,
+                   f13 = 1.0 / 6227020800, f14 = 1.0 / 87178291200, f15 = 1.0 / 1307674368000,
+                   f16 = 1.0 / 20922789888000, f17 = 1.0 / 355687428096000;
+  const d4 zero = {0, 0, 0, 0};
+  for (int b = 0; b < N; b += 4) {
+    d4 xv = zero;
+    for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
+    const i4 inside = (xv <= limit) & (xv >= -limit);
+    xv = inside ? xv : zero;
+    const d4 t = xv * two_over_pi;
+    // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
+    // are that integer (two's complement).
+    const d4 shifted = t + 0x1.8p52;
+    const d4 kd = shifted - 0x1.8p52;
+    const i4 k = (i4)shifted;
+    const d4 r = ((xv - kd * pi_2_a) - kd * pi_2_b) - kd * pi_2_c;
+    // Estrin's scheme (a shorter chain than Horner's): z = r^2.
+    const d4 z = r * r, z2 = z * z, z4 = z2 * z2;
+    const d4 sin_z = ((f5 * z - f3) + (f9 * z - f7) * z2) + ((f13 * z - f11) + (f17 * z - f15) * z2) * z4;
+    const d4 cos_z = ((1 - 0.5 * z) + (f4 - f6 * z) * z2) + ((f8 - f10 * z) + (f12 - f14 * z) * z2) * z4 + f16 * (z4 * z4);
+    const d4 sin_r = r + r * z * sin_z, cos_r = cos_z;
+    const i4 odd = (k & 1) != 0;
+    const d4 sin_q = odd ? cos_r : sin_r, cos_q = odd ? sin_r : cos_r;
+    const d4 sv = (k & 2) != 0 ? -sin_q : sin_q, cv = ((k + 1) & 2) != 0 ? -cos_q : cos_q;
+    for (int l = 0; l < 4 && b + l < N; ++l) s[b + l] = sv[l], c[b + l] = cv[l];
+  }
+  for (int k = 0; k < N; ++k)
+    if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
 #endif
 }  // namespace detail
 
@@ -266,23 +320,19 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t2 = t1 - S(0.275) * qd[1];
-  const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
-  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t3 = (S(0.275) * t0 - t2) * qd[1] - t0 * t2;
+  const S t4 = S(0.1375) * S(p.m2) * t0 * t0 + S(p.m2) * t3;
   const S t5 = S(p.m3) + S(p.m4);
-  const S t6 = t2 * t5;
-  const S t7 = S(p.m2) * t4 + t4 * t5 - t0 * t3 - t0 * t6;
-  const S t8 = S(0.325) * qd[0] * s2;
-  const S t9 = S(p.m2) * t8;
-  const S t10 = qd[1] * t8;
-  const S t11 = t5 * t8;
-  const S t12 = S(p.m2) * t10 + t0 * t11 + t0 * t9 + t10 * t5;
-  const S t13 = s2 * t7 - c2 * t12;
-  const S t14 = t3 * t8 - S(0.1375) * S(p.m2) * t10 - t2 * t9;
-  const S t15 = t14 + t6 * t8 - t11 * t2;
-  const S t16 = c2 * t13 - (c2 * t7 + s2 * t12) * s2;
+  const S t6 = t3 * t5 + t4;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = qd[1] * t7 + t0 * t7;
+  const S t9 = S(p.m2) * t8 + t5 * t8;
+  const S t10 = s2 * t6 - c2 * t9;
+  const S t11 = -S(0.1375) * S(p.m2) * t8;
+  const S t12 = c2 * t10 - (c2 * t6 + s2 * t9) * s2;
   Vector<S> c = Vector<S>::Zero();
-  c(0) = S(0.275) * t16 + S(0.325) * t13 - t15;
-  c(1) = -S(0.275) * t12 - t15;
+  c(0) = S(0.275) * t12 + S(0.325) * t10 - t11;
+  c(1) = -S(0.275) * t9 - t11;
   return c;
 }
 
@@ -357,31 +407,26 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * qd[0] * t1;
   const S t3 = t2 - S(0.275) * qd[1];
   const S t4 = S(0.275) * t0 - t3;
-  const S t5 = S(0.325) * qdd[0] * s2 + qd[1] * t4;
-  const S t6 = -(S(0.1375) * t0 - t3) * S(p.m2);
+  const S t5 = S(0.325) * qdd[0] * s2 + qd[1] * t4 - t0 * t3;
+  const S t6 = S(0.1375) * S(p.m2) * t0 * t0 + S(p.m2) * t5;
   const S t7 = S(p.m3) + S(p.m4);
-  const S t8 = t3 * t7;
-  const S t9 = S(p.m2) * t5 + t5 * t7 - t0 * t6 - t0 * t8;
+  const S t8 = t5 * t7 + t6;
+  const S t9 = -qdd[0] - qdd[1];
   const S t10 = S(0.325) * qd[0] * s2;
-  const S t11 = S(p.m2) * t10;
-  const S t12 = -qdd[0] - qdd[1];
-  const S t13 = -S(0.275) * qdd[0] * s2 * s2 - c2 * qdd[0] * t1;
-  const S t14 = qd[1] * t10 + t13 - S(0.275) * qdd[1];
-  const S t15 = t0 * t11 - (S(0.1375) * t12 - t14) * S(p.m2);
-  const S t16 = t10 * t7;
-  const S t17 = t0 * t16 + t14 * t7 + t15;
-  const S t18 = s2 * t9 - c2 * t17;
-  const S t19 = (S(0.025208333333333333) * t12 - S(0.1375) * t14) * S(p.m2) + t10 * t6 - t11 * t3;
-  const S t20 = qdd[3] + t12;
-  const S t21 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4) * t20;
-  const S t22 = t10 * t8 + t19 + t21 - t16 * t3;
-  const S t23 = c2 * t18 - (c2 * t9 + s2 * t17) * s2;
-  const S t24 = S(0.275) * t23 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t22;
+  const S t11 = -S(0.275) * qdd[0] * s2 * s2 - c2 * qdd[0] * t1;
+  const S t12 = qd[1] * t10 + t0 * t10 + t11 - S(0.275) * qdd[1];
+  const S t13 = t12 * t7 - (S(0.1375) * t9 - t12) * S(p.m2);
+  const S t14 = s2 * t8 - c2 * t13;
+  const S t15 = qdd[3] + t9;
+  const S t16 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4) * t15;
+  const S t17 = (S(0.025208333333333333) * t9 - S(0.1375) * t12) * S(p.m2) + t16;
+  const S t18 = c2 * t14 - (c2 * t8 + s2 * t13) * s2;
+  const S t19 = S(0.275) * t18 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t17;
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t18 + t24;
-  tau(1) = -S(0.275) * t17 - t22;
+  tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t14 + t19;
+  tau(1) = -S(0.275) * t13 - t17;
   tau(2) = -(S(9.81) - qdd[2]) * t7;
-  tau(3) = t21;
+  tau(3) = t16;
   return tau;
 }
 
@@ -403,48 +448,44 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t2 = t1 - S(0.275) * qd[1];
-  const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
-  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t3 = (S(0.275) * t0 - t2) * qd[1] - t0 * t2;
+  const S t4 = S(0.1375) * S(p.m2) * t0 * t0 + S(p.m2) * t3;
   const S t5 = S(p.m3) + S(p.m4);
-  const S t6 = t2 * t5;
-  const S t7 = S(p.m2) * t4 + t4 * t5 - t0 * t3 - t0 * t6;
-  const S t8 = S(0.325) * qd[0] * s2;
-  const S t9 = S(p.m2) * t8;
-  const S t10 = qd[1] * t8;
-  const S t11 = t5 * t8;
-  const S t12 = S(p.m2) * t10 + t0 * t11 + t0 * t9 + t10 * t5;
-  const S t13 = s2 * t7 - c2 * t12;
-  const S t14 = t3 * t8 - S(0.1375) * S(p.m2) * t10 - t2 * t9;
-  const S t15 = t14 + t6 * t8 - t11 * t2;
-  const S t16 = c2 * t13 - (c2 * t7 + s2 * t12) * s2;
-  const S t17 = t15 + tau[0] - S(0.275) * t16 - S(0.325) * t13;
-  const S t18 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t19 = S(0.025208333333333333) * S(p.m2) + t18;
-  const S t20 = S(p.m2) + t5;
-  const S t21 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
-  const S t22 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t20 + S(0.55) * t21 + t19;
-  const S t23 = S(0.275) * t20 - S(0.1375) * S(p.m2);
-  const S t24 = c2 * t23 - S(0.1625) * S(p.m1);
-  const S t25 = S(p.m1) + t20;
-  const S t26 = S(0.105625) * t25 + S(0.65) * t24 + t22;
-  const S t27 = S(1.0) / t26;
-  const S t28 = c2 * t23;
-  const S t29 = S(0.0378125) * S(p.m2) - t19;
-  const S t30 = c2 * t28 + s2 * s2 * t23;
-  const S t31 = (S(0.275) * t30 + S(0.325) * t28 - t29) * t27;
-  const S t32 = -t18 * t27;
-  const S t33 = S(0.275) * t23 - t26 * t31 * t31 - t29;
-  const S t34 = S(1.0) / t33;
-  const S t35 = -(t18 + t26 * t31 * t32) * t34;
-  const S t36 = t18 - t26 * t32 * t32 - t33 * t35 * t35;
-  const S t37 = S(0.275) * t12 + t15 + tau[1] - t17 * t31;
-  const S t38 = -(t17 * t32 + t35 * t37 - tau[3]) / t36;
-  const S t39 = t34 * t37 - t35 * t38;
+  const S t6 = t3 * t5 + t4;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = qd[1] * t7 + t0 * t7;
+  const S t9 = S(p.m2) * t8 + t5 * t8;
+  const S t10 = s2 * t6 - c2 * t9;
+  const S t11 = -S(0.1375) * S(p.m2) * t8;
+  const S t12 = c2 * t10 - (c2 * t6 + s2 * t9) * s2;
+  const S t13 = t11 + tau[0] - S(0.275) * t12 - S(0.325) * t10;
+  const S t14 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t15 = S(0.025208333333333333) * S(p.m2) + t14;
+  const S t16 = S(p.m2) + t5;
+  const S t17 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
+  const S t18 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t16 + S(0.55) * t17 + t15;
+  const S t19 = S(0.275) * t16 - S(0.1375) * S(p.m2);
+  const S t20 = c2 * t19 - S(0.1625) * S(p.m1);
+  const S t21 = S(p.m1) + t16;
+  const S t22 = S(0.105625) * t21 + S(0.65) * t20 + t18;
+  const S t23 = S(1.0) / t22;
+  const S t24 = c2 * t19;
+  const S t25 = S(0.0378125) * S(p.m2) - t15;
+  const S t26 = c2 * t24 + s2 * s2 * t19;
+  const S t27 = (S(0.275) * t26 + S(0.325) * t24 - t25) * t23;
+  const S t28 = -t14 * t23;
+  const S t29 = S(0.275) * t19 - t22 * t27 * t27 - t25;
+  const S t30 = S(1.0) / t29;
+  const S t31 = -(t14 + t22 * t27 * t28) * t30;
+  const S t32 = t14 - t22 * t28 * t28 - t29 * t31 * t31;
+  const S t33 = S(0.275) * t9 + t11 + tau[1] - t13 * t27;
+  const S t34 = -(t13 * t28 + t31 * t33 - tau[3]) / t32;
+  const S t35 = t30 * t33 - t31 * t34;
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = t17 * t27 - t31 * t39 - t32 * t38;
-  qdd(1) = t39;
+  qdd(0) = t13 * t23 - t27 * t35 - t28 * t34;
+  qdd(1) = t35;
   qdd(2) = (S(9.81) * t5 + tau[2]) / t5;
-  qdd(3) = t38;
+  qdd(3) = t34;
   return qdd;
 }
 
@@ -458,10 +499,11 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
+  const S angles[2] = {S(q[1]), S(q[3])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s4 = sines[1], c4 = cosines[1];
   const S t0 = -qd[0] - qd[1];
   const S t1 = S(0.325) * qd[0] * s2;
   const S t2 = -qd[0] * s2 * s2 - qd[1];
@@ -512,23 +554,19 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t0 = -qd[0] - qd[1];
   const S t1 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t2 = t1 - S(0.275) * qd[1];
-  const S t3 = -(S(0.1375) * t0 - t2) * S(p.m2);
-  const S t4 = (S(0.275) * t0 - t2) * qd[1];
+  const S t3 = (S(0.275) * t0 - t2) * qd[1] - t0 * t2;
+  const S t4 = S(0.1375) * S(p.m2) * t0 * t0 + S(p.m2) * t3;
   const S t5 = S(p.m3) + S(p.m4);
-  const S t6 = t2 * t5;
-  const S t7 = S(p.m2) * t4 + t4 * t5 - t0 * t3 - t0 * t6;
-  const S t8 = S(0.325) * qd[0] * s2;
-  const S t9 = S(p.m2) * t8;
-  const S t10 = qd[1] * t8;
-  const S t11 = t5 * t8;
-  const S t12 = S(p.m2) * t10 + t0 * t11 + t0 * t9 + t10 * t5;
-  const S t13 = s2 * t7 - c2 * t12;
-  const S t14 = t3 * t8 - S(0.1375) * S(p.m2) * t10 - t2 * t9;
-  const S t15 = t14 + t6 * t8 - t11 * t2;
-  const S t16 = c2 * t13 - (c2 * t7 + s2 * t12) * s2;
+  const S t6 = t3 * t5 + t4;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = qd[1] * t7 + t0 * t7;
+  const S t9 = S(p.m2) * t8 + t5 * t8;
+  const S t10 = s2 * t6 - c2 * t9;
+  const S t11 = -S(0.1375) * S(p.m2) * t8;
+  const S t12 = c2 * t10 - (c2 * t6 + s2 * t9) * s2;
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.275) * t16 + S(0.325) * t13 - t15;
-  h(1) = -S(0.275) * t12 - t15;
+  h(0) = S(0.275) * t12 + S(0.325) * t10 - t11;
+  h(1) = -S(0.275) * t9 - t11;
   h(2) = -S(9.81) * t5;
   return h;
 }
@@ -560,19 +598,15 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t12 = -qd[0] - qd[1];
   const S t13 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
   const S t14 = t13 - S(0.275) * qd[1];
-  const S t15 = -(S(0.1375) * t12 - t14) * S(p.m2);
-  const S t16 = (S(0.275) * t12 - t14) * qd[1];
-  const S t17 = t14 * t2;
-  const S t18 = S(p.m2) * t16 + t16 * t2 - t12 * t15 - t12 * t17;
-  const S t19 = S(0.325) * qd[0] * s2;
-  const S t20 = S(p.m2) * t19;
-  const S t21 = qd[1] * t19;
-  const S t22 = t19 * t2;
-  const S t23 = S(p.m2) * t21 + t12 * t20 + t12 * t22 + t2 * t21;
-  const S t24 = s2 * t18 - c2 * t23;
-  const S t25 = t15 * t19 - S(0.1375) * S(p.m2) * t21 - t14 * t20;
-  const S t26 = t17 * t19 + t25 - t14 * t22;
-  const S t27 = c2 * t24 - (c2 * t18 + s2 * t23) * s2;
+  const S t15 = (S(0.275) * t12 - t14) * qd[1] - t12 * t14;
+  const S t16 = S(0.1375) * S(p.m2) * t12 * t12 + S(p.m2) * t15;
+  const S t17 = t15 * t2 + t16;
+  const S t18 = S(0.325) * qd[0] * s2;
+  const S t19 = qd[1] * t18 + t12 * t18;
+  const S t20 = S(p.m2) * t19 + t19 * t2;
+  const S t21 = s2 * t17 - c2 * t20;
+  const S t22 = -S(0.1375) * S(p.m2) * t19;
+  const S t23 = c2 * t21 - (c2 * t17 + s2 * t20) * s2;
   Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
   M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
@@ -585,8 +619,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
   Vector<S> h = Vector<S>::Zero();
-  h(0) = S(0.275) * t27 + S(0.325) * t24 - t26;
-  h(1) = -S(0.275) * t23 - t26;
+  h(0) = S(0.275) * t23 + S(0.325) * t21 - t22;
+  h(1) = -S(0.275) * t20 - t22;
   h(2) = -S(9.81) * t2;
   return {M, h};
 }
@@ -612,65 +646,50 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t3 = -S(0.275) * qd[0] * s2 * s2 - c2 * t2;
   const S t4 = t3 - S(0.275) * qd[1];
   const S t5 = S(0.275) * t0 - t4;
-  const S t6 = S(0.325) * qdd[0] * s2 + qd[1] * t5;
-  const S t7 = -(S(0.1375) * t0 - t4) * S(p.m2);
+  const S t6 = S(0.325) * qdd[0] * s2 + qd[1] * t5 - t0 * t4;
+  const S t7 = -S(0.1375) * S(p.m2) * t0;
   const S t8 = S(p.m3) + S(p.m4);
-  const S t9 = t4 * t8;
-  const S t10 = S(p.m2) * t6 + t6 * t8 - t0 * t7 - t0 * t9;
+  const S t9 = S(p.m2) * t6 - t0 * t7;
+  const S t10 = t6 * t8 + t9;
   const S t11 = S(0.325) * c2 * qd[0];
-  const S t12 = S(p.m2) * t11;
-  const S t13 = qdd[0] * t1;
-  const S t14 = s2 * t13 - S(0.275) * c2 * qdd[0] * s2;
-  const S t15 = qd[1] * t11 + t14;
-  const S t16 = t11 * t8;
-  const S t17 = S(p.m2) * t15 + t0 * t12 + t0 * t16 + t15 * t8;
-  const S t18 = t10 - t17;
-  const S t19 = S(0.325) * qd[0] * s2;
-  const S t20 = S(p.m2) * t19;
-  const S t21 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t13;
-  const S t22 = qd[1] * t19 + t21 - S(0.275) * qdd[1];
-  const S t23 = -qdd[0] - qdd[1];
-  const S t24 = t0 * t20 - (S(0.1375) * t23 - t22) * S(p.m2);
-  const S t25 = t19 * t8;
-  const S t26 = t0 * t25 + t22 * t8 + t24;
-  const S t27 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
-  const S t28 = S(p.m2) * t27;
-  const S t29 = S(0.325) * c2 * qdd[0] - qd[1] * t27;
-  const S t30 = t27 * t8;
-  const S t31 = S(p.m2) * t29 + t29 * t8 - t0 * t28 - t0 * t30;
-  const S t32 = t26 + t31;
-  const S t33 = c2 * t18 + s2 * t32;
-  const S t34 = t11 * t7 + t19 * t28 - S(0.1375) * S(p.m2) * t15 - t12 * t4 - t20 * t27;
-  const S t35 = t11 * t9 + t19 * t30 - t16 * t4 - t25 * t27;
-  const S t36 = t34 + t35;
-  const S t37 = c2 * t26 + s2 * t18 - c2 * t32 - s2 * t10;
-  const S t38 = s2 * t37 - (c2 * t10 + s2 * t26 - t33) * c2;
-  const S t39 = -S(0.275) * s2 * s2 - c2 * t1;
-  const S t40 = (S(0.1375) + t39) * S(p.m2);
-  const S t41 = -(S(0.275) + t39) * qd[1];
-  const S t42 = t39 * t8;
-  const S t43 = S(p.m2) * t41 + t41 * t8 + t7 + t9 - t0 * t40 - t0 * t42;
-  const S t44 = S(0.325) * S(p.m2) * s2;
-  const S t45 = S(0.325) * qd[1] * s2;
-  const S t46 = S(0.325) * s2 * t8;
-  const S t47 = S(p.m2) * t45 + t0 * t44 + t0 * t46 + t45 * t8 - t20 - t25;
-  const S t48 = s2 * t43 - c2 * t47;
-  const S t49 = S(0.325) * s2 * t7 + t19 * t40 - S(0.1375) * S(p.m2) * t45 - t20 * t39 - t4 * t44;
-  const S t50 = S(0.325) * s2 * t9 + t19 * t42 - t25 * t39 - t4 * t46;
-  const S t51 = t49 + t50;
-  const S t52 = c2 * t48 - (c2 * t43 + s2 * t47) * s2;
-  const S t53 = (S(0.1375) * t0 + t5) * S(p.m2) + (S(0.275) * t0 + t5) * t8 + t7 + t9;
-  const S t54 = S(p.m2) * t19 + t19 * t8 - t20 - t25;
-  const S t55 = s2 * t53 - c2 * t54;
-  const S t56 = c2 * t55 - (c2 * t53 + s2 * t54) * s2;
-  const S t57 = t54 + t56;
+  const S t12 = qdd[0] * t1;
+  const S t13 = s2 * t12 - S(0.275) * c2 * qdd[0] * s2;
+  const S t14 = qd[1] * t11 + t0 * t11 + t13;
+  const S t15 = S(p.m2) * t14 + t14 * t8;
+  const S t16 = t10 - t15;
+  const S t17 = S(0.325) * qd[0] * s2;
+  const S t18 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t12;
+  const S t19 = qd[1] * t17 + t0 * t17 + t18 - S(0.275) * qdd[1];
+  const S t20 = -qdd[0] - qdd[1];
+  const S t21 = t19 * t8 - (S(0.1375) * t20 - t19) * S(p.m2);
+  const S t22 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
+  const S t23 = S(0.325) * c2 * qdd[0] - qd[1] * t22 - t0 * t22;
+  const S t24 = S(p.m2) * t23 + t21 + t23 * t8;
+  const S t25 = c2 * t16 + s2 * t24;
+  const S t26 = -S(0.1375) * S(p.m2) * t14;
+  const S t27 = c2 * t21 + s2 * t16 - c2 * t24 - s2 * t10;
+  const S t28 = s2 * t27 - (c2 * t10 + s2 * t21 - t25) * c2;
+  const S t29 = -S(0.275) * s2 * s2 - c2 * t1;
+  const S t30 = t4 - (S(0.275) + t29) * qd[1] - t0 * t29;
+  const S t31 = t7 - (S(0.1375) * t0 - t30) * S(p.m2);
+  const S t32 = t30 * t8 + t31;
+  const S t33 = S(0.325) * qd[1] * s2 + S(0.325) * s2 * t0 - t17;
+  const S t34 = S(p.m2) * t33 + t33 * t8;
+  const S t35 = s2 * t32 - c2 * t34;
+  const S t36 = -S(0.1375) * S(p.m2) * t33;
+  const S t37 = c2 * t35 - (c2 * t32 + s2 * t34) * s2;
+  const S t38 = S(0.275) * t0 + t4 + t5;
+  const S t39 = t7 - (S(0.1375) * t0 - t38) * S(p.m2);
+  const S t40 = t38 * t8 + t39;
+  const S t41 = s2 * t40;
+  const S t42 = c2 * t41 - c2 * s2 * t40;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
-  dtau_dq(0, 1) = S(0.275) * t38 + S(0.325) * t33 - t36;
-  dtau_dq(1, 1) = -S(0.275) * t17 - t36;
+  dtau_dq(0, 1) = S(0.275) * t28 + S(0.325) * t25 - t26;
+  dtau_dq(1, 1) = -S(0.275) * t15 - t26;
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dqd(0, 0) = S(0.275) * t52 + S(0.325) * t48 - t51;
-  dtau_dqd(0, 1) = S(0.275) * t57 + S(0.325) * t55;
-  dtau_dqd(1, 0) = -S(0.275) * t47 - t51;
+  dtau_dqd(0, 0) = S(0.275) * t37 + S(0.325) * t35 - t36;
+  dtau_dqd(0, 1) = S(0.275) * t42 + S(0.325) * t41;
+  dtau_dqd(1, 0) = -S(0.275) * t34 - t36;
   return {dtau_dq, dtau_dqd};
 }
 
@@ -689,134 +708,120 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(0.325) * S(p.m2) * s2;
-  const S t1 = S(p.m3) + S(p.m4);
-  const S t2 = S(0.325) * s2 * t1;
-  const S t3 = t0 + t2;
-  const S t4 = S(0.275) * c2 + S(0.325);
-  const S t5 = -S(0.275) * s2 * s2 - c2 * t4;
-  const S t6 = (S(0.1375) + t5) * S(p.m2);
-  const S t7 = t1 * t5;
-  const S t8 = t6 + t7;
-  const S t9 = s2 * t3 - c2 * t8;
-  const S t10 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t11 = c2 * t9 - (c2 * t3 + s2 * t8) * s2;
-  const S t12 = (S(0.025208333333333333) + S(0.1375) * t5) * S(p.m2) + S(0.275) * t11 + t10 - S(0.017604166666666667) * S(p.m1);
-  const S t13 = S(0.0528125) * S(p.m1) + S(0.325) * t9 + t12;
-  const S t14 = S(1.0) / t13;
-  const S t15 = -S(0.1375) * S(p.m2) - S(0.275) * t1;
-  const S t16 = -c2 * t15;
-  const S t17 = S(0.012604166666666666) * S(p.m2) - t10;
-  const S t18 = c2 * t16 - s2 * s2 * t15;
-  const S t19 = (S(0.275) * t18 + S(0.325) * t16 - t17) * t14;
-  const S t20 = -t10 * t14;
-  const S t21 = -qd[0] - qd[1];
-  const S t22 = qd[0] * t4;
-  const S t23 = -S(0.275) * qd[0] * s2 * s2 - c2 * t22;
-  const S t24 = t23 - S(0.275) * qd[1];
-  const S t25 = -(S(0.1375) * t21 - t24) * S(p.m2);
-  const S t26 = S(0.275) * t21 - t24;
-  const S t27 = qd[1] * t26;
-  const S t28 = t1 * t24;
-  const S t29 = S(p.m2) * t27 + t1 * t27 - t21 * t25 - t21 * t28;
-  const S t30 = S(0.325) * qd[0] * s2;
-  const S t31 = S(p.m2) * t30;
-  const S t32 = qd[1] * t30;
-  const S t33 = t1 * t30;
-  const S t34 = S(p.m2) * t32 + t1 * t32 + t21 * t31 + t21 * t33;
-  const S t35 = s2 * t29 - c2 * t34;
-  const S t36 = t25 * t30 - S(0.1375) * S(p.m2) * t32 - t24 * t31;
-  const S t37 = t28 * t30 + t36 - t24 * t33;
-  const S t38 = c2 * t35 - (c2 * t29 + s2 * t34) * s2;
-  const S t39 = t37 + tau[0] - S(0.275) * t38 - S(0.325) * t35;
-  const S t40 = -S(0.275) * t15 - t13 * t19 * t19 - t17;
-  const S t41 = S(1.0) / t40;
-  const S t42 = -(t10 + t13 * t19 * t20) * t41;
-  const S t43 = t10 - t13 * t20 * t20 - t40 * t42 * t42;
-  const S t44 = S(1.0) / t43;
-  const S t45 = S(0.275) * t34 + t37 + tau[1] - t19 * t39;
-  const S t46 = -(t20 * t39 + t42 * t45 - tau[3]) * t44;
-  const S t47 = t41 * t45 - t42 * t46;
-  const S t48 = t14 * t39 - t19 * t47 - t20 * t46;
-  const S t49 = S(0.325) * s2 * t48 + qd[1] * t26;
-  const S t50 = S(p.m2) * t49 + t1 * t49 - t21 * t25 - t21 * t28;
-  const S t51 = S(0.325) * c2 * qd[0];
-  const S t52 = S(p.m2) * t51;
-  const S t53 = t4 * t48;
-  const S t54 = s2 * t53 - S(0.275) * c2 * s2 * t48;
-  const S t55 = qd[1] * t51 + t54;
-  const S t56 = t1 * t51;
-  const S t57 = S(p.m2) * t55 + t1 * t55 + t21 * t52 + t21 * t56;
-  const S t58 = t50 - t57;
-  const S t59 = -S(0.275) * s2 * s2 * t48 - c2 * t53;
-  const S t60 = qd[1] * t30 + t59 - S(0.275) * t47;
-  const S t61 = -t47 - t48;
-  const S t62 = t21 * t31 - (S(0.1375) * t61 - t60) * S(p.m2);
-  const S t63 = t1 * t60 + t21 * t33 + t62;
-  const S t64 = s2 * t22 - S(0.275) * c2 * qd[0] * s2;
-  const S t65 = S(p.m2) * t64;
-  const S t66 = S(0.325) * c2 * t48 - qd[1] * t64;
-  const S t67 = t1 * t64;
-  const S t68 = S(p.m2) * t66 + t1 * t66 - t21 * t65 - t21 * t67;
-  const S t69 = t63 + t68;
-  const S t70 = c2 * t58 + s2 * t69;
-  const S t71 = t28 * t51 + t30 * t67 - t24 * t56 - t33 * t64;
-  const S t72 = t25 * t51 + t30 * t65 - S(0.1375) * S(p.m2) * t55 - t24 * t52 - t31 * t64;
-  const S t73 = t71 + t72;
-  const S t74 = c2 * t63 + s2 * t58 - c2 * t69 - s2 * t50;
-  const S t75 = s2 * t74 - (c2 * t50 + s2 * t63 - t70) * c2;
-  const S t76 = S(0.275) * t75 + S(0.325) * t70 - t73;
-  const S t77 = S(0.275) * t57 + t19 * t76 + t73;
-  const S t78 = (t20 * t76 - t42 * t77) * t44;
-  const S t79 = t41 * t77 - t42 * t78;
-  const S t80 = -(S(0.275) + t5) * qd[1];
-  const S t81 = S(p.m2) * t80 + t1 * t80 + t25 + t28 - t21 * t6 - t21 * t7;
-  const S t82 = S(0.325) * qd[1] * s2;
-  const S t83 = S(p.m2) * t82 + t0 * t21 + t1 * t82 + t2 * t21 - t31 - t33;
-  const S t84 = s2 * t81 - c2 * t83;
-  const S t85 = S(0.325) * s2 * t25 + t30 * t6 - S(0.1375) * S(p.m2) * t82 - t0 * t24 - t31 * t5;
-  const S t86 = S(0.325) * s2 * t28 + t30 * t7 - t2 * t24 - t33 * t5;
-  const S t87 = t85 + t86;
-  const S t88 = c2 * t84 - (c2 * t81 + s2 * t83) * s2;
-  const S t89 = S(0.275) * t88 + S(0.325) * t84 - t87;
-  const S t90 = S(0.275) * t83 + t19 * t89 + t87;
-  const S t91 = (t20 * t89 - t42 * t90) * t44;
-  const S t92 = t41 * t90 - t42 * t91;
-  const S t93 = (S(0.1375) * t21 + t26) * S(p.m2) + (S(0.275) * t21 + t26) * t1 + t25 + t28;
-  const S t94 = S(p.m2) * t30 + t1 * t30 - t31 - t33;
-  const S t95 = s2 * t93 - c2 * t94;
-  const S t96 = c2 * t95 - (c2 * t93 + s2 * t94) * s2;
-  const S t97 = t94 + t96;
-  const S t98 = S(0.275) * t97 + S(0.325) * t95;
-  const S t99 = t19 * t98;
-  const S t100 = (t20 * t98 - t42 * t99) * t44;
-  const S t101 = t41 * t99 - t100 * t42;
-  const S t102 = (t19 * t42 - t20) * t44;
-  const S t103 = -t102 * t42 - t19 * t41;
-  const S t104 = -t42 * t44;
-  const S t105 = t41 - t104 * t42;
+  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
+  const S t2 = S(p.m3) + S(p.m4);
+  const S t3 = S(p.m2) + t2;
+  const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
+  const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
+  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
+  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
+  const S t8 = S(p.m1) + t3;
+  const S t9 = S(0.105625) * t8 + S(0.65) * t7 + t5;
+  const S t10 = S(1.0) / t9;
+  const S t11 = c2 * t6;
+  const S t12 = S(0.0378125) * S(p.m2) - t1;
+  const S t13 = c2 * t11 + s2 * s2 * t6;
+  const S t14 = (S(0.275) * t13 + S(0.325) * t11 - t12) * t10;
+  const S t15 = -t0 * t10;
+  const S t16 = -qd[0] - qd[1];
+  const S t17 = -S(0.1375) * S(p.m2) * t16;
+  const S t18 = S(0.275) * c2 + S(0.325);
+  const S t19 = qd[0] * t18;
+  const S t20 = -S(0.275) * qd[0] * s2 * s2 - c2 * t19;
+  const S t21 = t20 - S(0.275) * qd[1];
+  const S t22 = S(0.275) * t16 - t21;
+  const S t23 = qd[1] * t22 - t16 * t21;
+  const S t24 = S(p.m2) * t23 - t16 * t17;
+  const S t25 = t2 * t23 + t24;
+  const S t26 = S(0.325) * qd[0] * s2;
+  const S t27 = qd[1] * t26 + t16 * t26;
+  const S t28 = S(p.m2) * t27 + t2 * t27;
+  const S t29 = s2 * t25 - c2 * t28;
+  const S t30 = -S(0.1375) * S(p.m2) * t27;
+  const S t31 = c2 * t29 - (c2 * t25 + s2 * t28) * s2;
+  const S t32 = t30 + tau[0] - S(0.275) * t31 - S(0.325) * t29;
+  const S t33 = S(0.275) * t6 - t12 - t14 * t14 * t9;
+  const S t34 = S(1.0) / t33;
+  const S t35 = -(t0 + t14 * t15 * t9) * t34;
+  const S t36 = t0 - t15 * t15 * t9 - t33 * t35 * t35;
+  const S t37 = S(1.0) / t36;
+  const S t38 = S(0.275) * t28 + t30 + tau[1] - t14 * t32;
+  const S t39 = -(t15 * t32 + t35 * t38 - tau[3]) * t37;
+  const S t40 = t34 * t38 - t35 * t39;
+  const S t41 = t10 * t32 - t14 * t40 - t15 * t39;
+  const S t42 = S(0.325) * s2 * t41 + qd[1] * t22 - t16 * t21;
+  const S t43 = S(p.m2) * t42 - t16 * t17;
+  const S t44 = t2 * t42 + t43;
+  const S t45 = S(0.325) * c2 * qd[0];
+  const S t46 = t18 * t41;
+  const S t47 = s2 * t46 - S(0.275) * c2 * s2 * t41;
+  const S t48 = qd[1] * t45 + t16 * t45 + t47;
+  const S t49 = S(p.m2) * t48 + t2 * t48;
+  const S t50 = t44 - t49;
+  const S t51 = -S(0.275) * s2 * s2 * t41 - c2 * t46;
+  const S t52 = qd[1] * t26 + t16 * t26 + t51 - S(0.275) * t40;
+  const S t53 = -t40 - t41;
+  const S t54 = t2 * t52 - (S(0.1375) * t53 - t52) * S(p.m2);
+  const S t55 = s2 * t19 - S(0.275) * c2 * qd[0] * s2;
+  const S t56 = S(0.325) * c2 * t41 - qd[1] * t55 - t16 * t55;
+  const S t57 = S(p.m2) * t56 + t2 * t56 + t54;
+  const S t58 = c2 * t50 + s2 * t57;
+  const S t59 = -S(0.1375) * S(p.m2) * t48;
+  const S t60 = c2 * t54 + s2 * t50 - c2 * t57 - s2 * t44;
+  const S t61 = s2 * t60 - (c2 * t44 + s2 * t54 - t58) * c2;
+  const S t62 = S(0.275) * t61 + S(0.325) * t58 - t59;
+  const S t63 = S(0.275) * t49 + t14 * t62 + t59;
+  const S t64 = (t15 * t62 - t35 * t63) * t37;
+  const S t65 = t34 * t63 - t35 * t64;
+  const S t66 = -S(0.275) * s2 * s2 - c2 * t18;
+  const S t67 = t21 - (S(0.275) + t66) * qd[1] - t16 * t66;
+  const S t68 = t17 - (S(0.1375) * t16 - t67) * S(p.m2);
+  const S t69 = t2 * t67 + t68;
+  const S t70 = S(0.325) * qd[1] * s2 + S(0.325) * s2 * t16 - t26;
+  const S t71 = S(p.m2) * t70 + t2 * t70;
+  const S t72 = s2 * t69 - c2 * t71;
+  const S t73 = -S(0.1375) * S(p.m2) * t70;
+  const S t74 = c2 * t72 - (c2 * t69 + s2 * t71) * s2;
+  const S t75 = S(0.275) * t74 + S(0.325) * t72 - t73;
+  const S t76 = S(0.275) * t71 + t14 * t75 + t73;
+  const S t77 = (t15 * t75 - t35 * t76) * t37;
+  const S t78 = t34 * t76 - t35 * t77;
+  const S t79 = S(0.275) * t16 + t21 + t22;
+  const S t80 = t17 - (S(0.1375) * t16 - t79) * S(p.m2);
+  const S t81 = t2 * t79 + t80;
+  const S t82 = s2 * t81;
+  const S t83 = c2 * t82 - c2 * s2 * t81;
+  const S t84 = S(0.275) * t83 + S(0.325) * t82;
+  const S t85 = t14 * t84;
+  const S t86 = (t15 * t84 - t35 * t85) * t37;
+  const S t87 = t34 * t85 - t35 * t86;
+  const S t88 = (t14 * t35 - t15) * t37;
+  const S t89 = -t14 * t34 - t35 * t88;
+  const S t90 = -t35 * t37;
+  const S t91 = t34 - t35 * t90;
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  dqdd_dq(0, 1) = -t14 * t76 - t19 * t79 - t20 * t78;
-  dqdd_dq(1, 1) = t79;
-  dqdd_dq(3, 1) = t78;
+  dqdd_dq(0, 1) = -t10 * t62 - t14 * t65 - t15 * t64;
+  dqdd_dq(1, 1) = t65;
+  dqdd_dq(3, 1) = t64;
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  dqdd_dqd(0, 0) = -t14 * t89 - t19 * t92 - t20 * t91;
-  dqdd_dqd(0, 1) = -t100 * t20 - t101 * t19 - t14 * t98;
-  dqdd_dqd(1, 0) = t92;
-  dqdd_dqd(1, 1) = t101;
-  dqdd_dqd(3, 0) = t91;
-  dqdd_dqd(3, 1) = t100;
+  dqdd_dqd(0, 0) = -t10 * t75 - t14 * t78 - t15 * t77;
+  dqdd_dqd(0, 1) = -t10 * t84 - t14 * t87 - t15 * t86;
+  dqdd_dqd(1, 0) = t78;
+  dqdd_dqd(1, 1) = t87;
+  dqdd_dqd(3, 0) = t77;
+  dqdd_dqd(3, 1) = t86;
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  dqdd_dtau(0, 0) = t14 - t102 * t20 - t103 * t19;
-  dqdd_dtau(0, 1) = -t104 * t20 - t105 * t19;
-  dqdd_dtau(0, 3) = -t104 * t19 - t20 * t44;
-  dqdd_dtau(1, 0) = t103;
-  dqdd_dtau(1, 1) = t105;
-  dqdd_dtau(1, 3) = t104;
-  dqdd_dtau(2, 2) = S(1.0) / t1;
-  dqdd_dtau(3, 0) = t102;
-  dqdd_dtau(3, 1) = t104;
-  dqdd_dtau(3, 3) = t44;
+  dqdd_dtau(0, 0) = t10 - t14 * t89 - t15 * t88;
+  dqdd_dtau(0, 1) = -t14 * t91 - t15 * t90;
+  dqdd_dtau(0, 3) = -t14 * t90 - t15 * t37;
+  dqdd_dtau(1, 0) = t89;
+  dqdd_dtau(1, 1) = t91;
+  dqdd_dtau(1, 3) = t90;
+  dqdd_dtau(2, 2) = S(1.0) / t2;
+  dqdd_dtau(3, 0) = t88;
+  dqdd_dtau(3, 1) = t90;
+  dqdd_dtau(3, 3) = t37;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 
@@ -831,10 +836,11 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
+  const S angles[2] = {S(q[1]), S(q[3])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s4 = sines[1], c4 = cosines[1];
   const S t0 = F_tip[3] * s4 + F_tip[4] * c4;
   const S t1 = S(0.275) * c2 + S(0.325);
   const S t2 = F_tip[3] * c4 - F_tip[4] * s4;
@@ -854,12 +860,12 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
+  const S angles[3] = {S(q[0]), S(q[1]), S(q[3])};
+  S sines[3], cosines[3];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s4 = sines[2], c4 = cosines[2];
   const S t0 = c1 * c2 - s1 * s2;
   const S t1 = c1 * s2 + c2 * s1;
   const S t2 = c4 * t0 + s4 * t1;
@@ -885,10 +891,11 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
+  const S angles[2] = {S(q[1]), S(q[3])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s4 = sines[1], c4 = cosines[1];
   const S t0 = S(0.275) * c2 + S(0.325);
   const S t1 = -S(0.275) * s2 * s2 - c2 * t0;
   Jacobian<S> J_b = Jacobian<S>::Zero();
@@ -911,12 +918,12 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] const Configuration<S> q = q_arg;
   using std::cos;
   using std::sin;
-  S s1, c1;
-  detail::sin_cos(S(q[0]), s1, c1);
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
+  const S angles[3] = {S(q[0]), S(q[1]), S(q[3])};
+  S sines[3], cosines[3];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s4 = sines[2], c4 = cosines[2];
   const S t0 = S(0.275) * c2 + S(0.325);
   const S t1 = -S(0.275) * s2 * s2 - c2 * t0;
   const S t2 = c4 * t1 - S(0.325) * s2 * s4;
@@ -954,10 +961,11 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   [[maybe_unused]] const Vector<S> qd = qd_arg;
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
-  S s4, c4;
-  detail::sin_cos(S(q[3]), s4, c4);
+  const S angles[2] = {S(q[1]), S(q[3])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s2 = sines[0], c2 = cosines[0];
+  const S s4 = sines[1], c4 = cosines[1];
   const S t0 = S(0.325) * qd[0] * s2;
   const S t1 = (S(0.275) * c2 + S(0.325)) * qd[0];
   const S t2 = -qd[0] * s2 * s2 - qd[1];

@@ -122,7 +122,10 @@ if(EOMGEN_BUILD_GENERATOR)
   # as a fixed link (generated/payload_test.cpp); the notes' 2R with one of its parameters kept
   # and the others folded, and a payload.
   add_urdf_header_test(${urdf_dir}/ur5.urdf urdf_ur5_payload PARAM payload.mass,payload.com,payload.inertia,gravity)
-  target_sources(generated_test PRIVATE generated/payload_test.cpp)
+  target_sources(generated_test PRIVATE generated/payload_test.cpp generated/trigonometry_test.cpp)
+  # The headers' vectorized sines and cosines exist where the compiler targets AVX2: this machine's
+  # instruction set, and optimized as a user's build would be.
+  set_source_files_properties(generated/trigonometry_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-O2")
   target_compile_definitions(generated_test PRIVATE EOMGEN_SHARED_URDF_DIR="${urdf_dir}")
   add_urdf_header_test(${PROJECT_SOURCE_DIR}/robots/planar_2r.yaml planar_2r_param PARAM m1,payload.mass)
   # YAML robots with the regressor too: the PUMA 560 (friction and armature, standard DH), the

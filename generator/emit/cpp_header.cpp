@@ -221,10 +221,32 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
   const auto trig_of = [](const ex& e, const char* name) {
     return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
   };
-  for (std::size_t k = 0; k < r.assignments.size(); ++k) {
+  const auto pair_at = [&](std::size_t k) {
+    return k + 1 < r.assignments.size() && trig_of(r.assignments[k].value, "sin") &&
+           trig_of(r.assignments[k + 1].value, "cos") &&
+           r.assignments[k].value.op(0).is_equal(r.assignments[k + 1].value.op(0));
+  };
+  // The pairs the routine starts with (its angles), two or more of them: all in one call, which
+  // computes them side by side.
+  std::size_t first = 0;
+  while (pair_at(first)) first += 2;
+  if (first >= 4) {
+    std::string angles, names;
+    for (std::size_t k = 0; k < first; k += 2) {
+      require_finite(r.assignments[k].value, fmt::format("generate: {}: {}", r.name, r.assignments[k].target.get_name()));
+      angles += fmt::format("{}S({})", k == 0 ? "" : ", ", printer.print(r.assignments[k].value.op(0)));
+    }
+    out += fmt::format("  const S angles[{}] = {{{}}};\n  S sines[{}], cosines[{}];\n  detail::sin_cos(angles, sines, cosines);\n",
+                       first / 2, angles, first / 2, first / 2);
+    for (std::size_t k = 0; k < first; k += 2)
+      out += fmt::format("  const S {} = sines[{}], {} = cosines[{}];\n", r.assignments[k].target.get_name(), k / 2,
+                         r.assignments[k + 1].target.get_name(), k / 2);
+  } else {
+    first = 0;
+  }
+  for (std::size_t k = first; k < r.assignments.size(); ++k) {
     const auto& a = r.assignments[k];
-    if (k + 1 < r.assignments.size() && trig_of(a.value, "sin") && trig_of(r.assignments[k + 1].value, "cos") &&
-        a.value.op(0).is_equal(r.assignments[k + 1].value.op(0))) {
+    if (pair_at(k)) {
       const auto& b = r.assignments[k + 1];
       require_finite(a.value, fmt::format("generate: {}: {}", r.name, a.target.get_name()));
       out += fmt::format("  S {}, {};\n  detail::sin_cos(S({}), {}, {});\n", a.target.get_name(), b.target.get_name(),

@@ -218,15 +218,34 @@ std::pair<std::vector<Inertia>, Inertia> grouped_inertias(const model::Model& mo
   return {nodes, as_nodes(base)};
 }
 
-/// G Vd - ad_V^T G V as (moment, force): with G V = (I_o w + h x v, m v - h x w),
-/// (I_o wd + h x vd + w x P_w + v x P_v, m vd - h x wd + w x P_v).
-std::pair<matrix, matrix> body_wrench(Dag& dag, const Inertia& G, const matrix& w, const matrix& v, const matrix& wd,
-                                      const matrix& vd) {
-  const matrix P_w = dag.node(G.I_o.mul(w).add(cross(G.h, v)));
-  const matrix P_v = dag.node(v.mul_scalar(G.mass).sub(cross(G.h, w)));
-  matrix m = dag.node(G.I_o.mul(wd).add(cross(G.h, vd)).add(cross(w, P_w)).add(cross(v, P_v)));
-  matrix f = dag.node(vd.mul_scalar(G.mass).sub(cross(G.h, wd)).add(cross(w, P_v)));
+/// G Vd - ad_V^T G V as (moment, force), written with the origin's classical acceleration
+/// a = vd + w x v (Khalil's form; the Jacobi identity turns w x (h x v) - v x (h x w) into
+/// h x (w x v)): (I_o wd + w x I_o w + h x a, m a + wd x h + w x (w x h)). Fewer products than
+/// G Vd - ad_V^T (G V) spelled out, and no v.
+std::pair<matrix, matrix> body_wrench(Dag& dag, const Inertia& G, const matrix& w, const matrix& wd, const matrix& a) {
+  const matrix Iw = dag.node(G.I_o.mul(w));
+  const matrix wh = dag.node(cross(w, G.h));
+  matrix m = dag.node(G.I_o.mul(wd).add(cross(w, Iw)).add(cross(G.h, a)));
+  matrix f = dag.node(a.mul_scalar(G.mass).add(cross(wd, G.h)).add(cross(w, wh)));
   return {m, f};
+}
+
+/// The classical acceleration a_i = vd_i + w_i x v_i of {j_i}'s origin, from the parent's
+/// (w_p, wd_p, a_p) without the origin's velocity where the joint allows it: across {j_i}'s
+/// offset p and rotation R, a = R^T (a_p + wd_p x p + w_p x (w_p x p)); a revolute joint whose
+/// axis passes through the origin adds nothing to it, a prismatic one 2 w x s qd + s qdd.
+matrix classical_acceleration(Dag& dag, const model::Joint& j, const Frame& frame, const matrix& w_p,
+                              const matrix& wd_p, const matrix& a_p, const detail::LinkMotion& V) {
+  const matrix sw = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
+  const matrix sv = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
+  const bool through_origin = sv(0, 0).is_zero() && sv(1, 0).is_zero() && sv(2, 0).is_zero();
+  const bool sliding = sw(0, 0).is_zero() && sw(1, 0).is_zero() && sw(2, 0).is_zero();
+  if (!through_origin && !sliding) return dag.node(V.vd.add(cross(V.w, V.v)));
+  const matrix& p = frame.p;
+  const matrix wp = dag.node(cross(w_p, p));
+  matrix a = dag.node(frame.R.transpose().mul(a_p.add(cross(wd_p, p)).add(cross(w_p, wp))));
+  if (!through_origin) a = dag.node(a.add(cross(V.w, sv).mul_scalar(2 * j.qd)).add(sv.mul_scalar(j.qdd)));
+  return a;
 }
 
 /// The notes' recursive Newton-Euler on the DAG, in the joint frames {j_i} (twists V = (omega, v)
@@ -241,10 +260,20 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   const unsigned ov = base.floating ? 6 : 0;
   std::vector<matrix> f(n), m(n);
   std::vector<std::vector<unsigned>> children(n);
-  const auto [G, G_base] = grouped_inertias(model, dag);
+  const std::pair<std::vector<Inertia>, Inertia> grouped = grouped_inertias(model, dag);
+  const std::vector<Inertia>& G = grouped.first;
+  // Each link's (w, wd) and classical acceleration a, for its children; the base's first.
+  const matrix a_base = dag.node(base.vd.sub(base.Rt.mul(gravity)).add(cross(base.w, base.v)));
+  std::vector<matrix> w(n), wd(n), a(n);
   const detail::LinkMotion B = detail::forward_motion(model, dag, frames, base, gravity, [&](unsigned i, const detail::LinkMotion& V) {
-    if (model.joints[i].parent >= 0) children[static_cast<unsigned>(model.joints[i].parent)].push_back(i);
-    std::tie(m[i], f[i]) = body_wrench(dag, G[i], V.w, V.v, V.wd, V.vd);
+    const int up = model.joints[i].parent;
+    if (up >= 0) children[static_cast<unsigned>(up)].push_back(i);
+    const auto u = static_cast<unsigned>(up);
+    a[i] = classical_acceleration(dag, model.joints[i], frames[i], up >= 0 ? w[u] : base.w, up >= 0 ? wd[u] : base.wd,
+                                  up >= 0 ? a[u] : a_base, V);
+    w[i] = V.w;
+    wd[i] = V.wd;
+    std::tie(m[i], f[i]) = body_wrench(dag, G[i], V.w, V.wd, a[i]);
   });
   matrix tau(n + ov, 1);
   for (unsigned ii = n; ii-- > 0;) {
@@ -271,7 +300,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   }
   if (base.floating) {
     // The base's own wrench and its root joints' links', in {b}.
-    auto [m_b, f_b] = body_wrench(dag, G_base, B.w, B.v, B.wd, B.vd);
+    auto [m_b, f_b] = body_wrench(dag, grouped.second, B.w, B.wd, a_base);
     for (unsigned c = 0; c < n; ++c) {
       if (model.joints[c].parent != -1) continue;
       const matrix Rf = dag.node(frames[c].R.mul(f[c]));

@@ -154,10 +154,13 @@ TEST_CASE("the header's banner and API section") {
   // The joints' limits, as the description gives them (ur5.yaml: position and effort limits).
   CHECK(eomgen::testing::contains(h.text, "inline constexpr double lower_limits[num_joints] = {"));
   CHECK(eomgen::testing::contains(h.text, "inline constexpr double effort_limits[num_joints] = {"));
-  // Only Eigen and <cmath>; no loops.
+  // Only Eigen and <cmath>; no loops in the functions (only the helpers in detail have them: the
+  // sines and cosines of all angles at once).
   CHECK(h.text.find("#include <Eigen/Core>") != std::string::npos);
   CHECK(h.text.find("#include <vector>") == std::string::npos);
-  CHECK(h.text.find("for (") == std::string::npos);
+  const std::size_t helpers_end = h.text.find("}  // namespace detail");
+  REQUIRE(helpers_end != std::string::npos);
+  CHECK(h.text.find("for (", helpers_end) == std::string::npos);
 }
 
 TEST_CASE("SHA-256 of known messages (FIPS 180-4 examples)") {
