@@ -246,8 +246,7 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   for (int b = 0; b < N; b += 4) {
     d4 xv = zero;
     for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
-    const i4 inside = (xv <= limit) & (xv >= -limit);
-    xv = inside ? xv : zero;
+    // Angles beyond the limit, inf and NaN give garbage here (no traps) and are redone below.
     const d4 t = xv * two_over_pi;
     // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
     // are that integer (two's complement).
@@ -275,7 +274,8 @@ template <class Q, class P, class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -737,8 +737,10 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -966,8 +968,10 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -3466,7 +3470,8 @@ template <class Q, class P, class S>
 Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -3542,9 +3547,12 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
                 "inverse_dynamics: qd is a vector of nv entries");
   static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: qdd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& qdd = qdd_arg.eval();
+  eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -3787,9 +3795,12 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
                 "forward_dynamics: qd is a vector of nv entries");
   static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: tau is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& tau = tau_arg.eval();
+  eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -4482,8 +4493,10 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -4620,7 +4633,8 @@ template <class Q, class P, class S>
 S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -4670,7 +4684,8 @@ template <class Qd, class P, class S>
 Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   Vector<S> tau_f = Vector<S>::Zero();
   return tau_f;
 }
@@ -4681,8 +4696,10 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -4912,8 +4929,10 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -5581,9 +5600,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
                 "inverse_dynamics_derivatives: qd is a vector of nv entries");
   static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: qdd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& qdd = qdd_arg.eval();
+  eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -8952,9 +8974,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
                 "forward_dynamics_derivatives: qd is a vector of nv entries");
   static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: tau is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& tau = tau_arg.eval();
+  eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -13816,8 +13841,10 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
                 "tip_wrench_torque: q is a vector of nq entries");
   static_assert(W::ColsAtCompileTime == 1 && (W::RowsAtCompileTime == 6 || W::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: F_tip is a vector of 6 entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& F_tip = F_tip_arg.eval();
+  eigen_assert(F_tip.size() == 6);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -13896,7 +13923,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S angles[12] = {S(q[0]), S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -14000,7 +14028,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -14295,7 +14324,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S angles[12] = {S(q[0]), S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};
@@ -14726,8 +14756,10 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S angles[11] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6]), S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11])};

@@ -241,8 +241,7 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   for (int b = 0; b < N; b += 4) {
     d4 xv = zero;
     for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
-    const i4 inside = (xv <= limit) & (xv >= -limit);
-    xv = inside ? xv : zero;
+    // Angles beyond the limit, inf and NaN give garbage here (no traps) and are redone below.
     const d4 t = xv * two_over_pi;
     // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
     // are that integer (two's complement).
@@ -270,7 +269,8 @@ template <class Q, class P, class S>
 Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "mass_matrix: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
@@ -286,8 +286,10 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
                 "coriolis_vector: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_vector: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   Vector<S> c = Vector<S>::Zero();
   return c;
 }
@@ -298,8 +300,10 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
                 "coriolis_matrix: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "coriolis_matrix: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   Matrix<S> C = Matrix<S>::Zero();
   return C;
 }
@@ -308,7 +312,8 @@ template <class Q, class P, class S>
 Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "gravity_vector: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   Vector<S> g = Vector<S>::Zero();
   return g;
 }
@@ -321,9 +326,12 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
                 "inverse_dynamics: qd is a vector of nv entries");
   static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics: qdd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& qdd = qdd_arg.eval();
+  eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
@@ -341,9 +349,12 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
                 "forward_dynamics: qd is a vector of nv entries");
   static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics: tau is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& tau = tau_arg.eval();
+  eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
@@ -360,8 +371,10 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
                 "kinetic_energy: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "kinetic_energy: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
@@ -375,7 +388,8 @@ template <class Q, class P, class S>
 S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "potential_energy: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   return S(S(p.g) * S(p.l2) * S(p.m2) * sin(S(p.phi)));
@@ -385,7 +399,8 @@ template <class Qd, class P, class S>
 Vector<S> friction_torque([[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const P& p) {
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "friction_torque: qd is a vector of nv entries");
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   Vector<S> tau_f = Vector<S>::Zero();
   return tau_f;
 }
@@ -396,8 +411,10 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
                 "nonlinear_effects: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "nonlinear_effects: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   Vector<S> h = Vector<S>::Zero();
   return h;
 }
@@ -408,8 +425,10 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
                 "dynamics_terms: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "dynamics_terms: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
@@ -428,9 +447,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
                 "inverse_dynamics_derivatives: qd is a vector of nv entries");
   static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
                 "inverse_dynamics_derivatives: qdd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> qdd = qdd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& qdd = qdd_arg.eval();
+  eigen_assert(qdd.size() == nv);
   Vector<S> dtau_dq = Vector<S>::Zero();
   Vector<S> dtau_dqd = Vector<S>::Zero();
   return {dtau_dq, dtau_dqd};
@@ -444,9 +466,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
                 "forward_dynamics_derivatives: qd is a vector of nv entries");
   static_assert(Tau::ColsAtCompileTime == 1 && (Tau::RowsAtCompileTime == nv || Tau::RowsAtCompileTime == Eigen::Dynamic),
                 "forward_dynamics_derivatives: tau is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
-  [[maybe_unused]] const Vector<S> tau = tau_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& tau = tau_arg.eval();
+  eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
   const S t0 = S(p.m1) + S(p.m2);
@@ -466,8 +491,10 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
                 "tip_wrench_torque: q is a vector of nq entries");
   static_assert(W::ColsAtCompileTime == 1 && (W::RowsAtCompileTime == 6 || W::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_wrench_torque: F_tip is a vector of 6 entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Wrench<S> F_tip = F_tip_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& F_tip = F_tip_arg.eval();
+  eigen_assert(F_tip.size() == 6);
   Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = F_tip[2];
   return tau_tip;
@@ -478,7 +505,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   static_assert(Frame >= 0 && Frame < num_frames, "tip_pose: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "tip_pose: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
   S s1, c1;
@@ -498,7 +526,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   static_assert(Frame >= 0 && Frame < num_frames, "body_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   Jacobian<S> J_b = Jacobian<S>::Zero();
   J_b(2) = S(1.0);
   return J_b;
@@ -509,7 +538,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   static_assert(Frame >= 0 && Frame < num_frames, "space_jacobian: Frame indexes frame_names");
   static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
                 "space_jacobian: q is a vector of nq entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
   Jacobian<S> J_s = Jacobian<S>::Zero();
   J_s(2) = S(1.0);
   return J_s;
@@ -522,8 +552,10 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
                 "body_jacobian_dot_times_qd: q is a vector of nq entries");
   static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
                 "body_jacobian_dot_times_qd: qd is a vector of nv entries");
-  [[maybe_unused]] const Configuration<S> q = q_arg;
-  [[maybe_unused]] const Vector<S> qd = qd_arg;
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
   Twist<S> Jdot_qd = Twist<S>::Zero();
   return Jdot_qd;
 }

@@ -117,8 +117,7 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   for (int b = 0; b < N; b += 4) {
     d4 xv = zero;
     for (int l = 0; l < 4 && b + l < N; ++l) xv[l] = x[b + l];
-    const i4 inside = (xv <= limit) & (xv >= -limit);
-    xv = inside ? xv : zero;
+    // Angles beyond the limit, inf and NaN give garbage here (no traps) and are redone below.
     const d4 t = xv * two_over_pi;
     // t rounded to the nearest integer by adding and subtracting 1.5 2^52; the sum's low bits
     // are that integer (two's complement).

@@ -165,8 +165,10 @@ std::string signature(const std::string& name, const ir::Signature& spec, bool d
   return fmt::format("template <{}>\n{} {}({})", parameters, spec.result, name, args);
 }
 
-/// A definition's first lines: each input's size checked where it is known at compile time, and
-/// the input evaluated once into the fixed-size vector that the code indexes.
+/// A definition's first lines: each input's size checked (at compile time where it is known), and
+/// the input evaluated once: a plain vector is read in place (a copy would be stored and read back
+/// at once, and the loads that straddle its stores stall: g++'s Panda inverse_dynamics took 85 ns
+/// with copies, 68 without), an expression (a Map, a segment, a sum) into a plain vector.
 std::string prologue(const std::string& name, const ir::Signature& spec) {
   std::string out;
   for (const std::string& in : spec.inputs) {
@@ -176,7 +178,8 @@ std::string prologue(const std::string& name, const ir::Signature& spec) {
                        kind.parameter, kind.size, name, in);
   }
   for (const std::string& in : spec.inputs)
-    out += fmt::format("  [[maybe_unused]] const {} {} = {}_arg;\n", input_kind(in).type, in, in);
+    out += fmt::format("  [[maybe_unused]] const auto& {0} = {0}_arg.eval();\n  eigen_assert({0}.size() == {1});\n", in,
+                       input_kind(in).size);
   return out;
 }
 
