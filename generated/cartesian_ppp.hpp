@@ -271,11 +271,11 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const auto& q = q_arg.eval();
   eigen_assert(q.size() == nq);
-  const S t0 = S(p.m2) + S(p.m3);
   Matrix<S> M = Matrix<S>::Zero();
+  M(2, 2) = S(p.m3);
+  const S t0 = S(p.m2) + S(p.m3);
   M(0, 0) = S(p.m1) + t0;
   M(1, 1) = t0;
-  M(2, 2) = S(p.m3);
   return M;
 }
 
@@ -332,11 +332,11 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qd.size() == nv);
   [[maybe_unused]] const auto& qdd = qdd_arg.eval();
   eigen_assert(qdd.size() == nv);
-  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
   Vector<S> tau = Vector<S>::Zero();
-  tau(0) = S(p.g) * t0 + qdd[0] * t0;
   tau(1) = (S(p.m2) + S(p.m3)) * qdd[1];
   tau(2) = S(p.m3) * qdd[2];
+  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
+  tau(0) = S(p.g) * t0 + qdd[0] * t0;
   return tau;
 }
 
@@ -354,11 +354,11 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qd.size() == nv);
   [[maybe_unused]] const auto& tau = tau_arg.eval();
   eigen_assert(tau.size() == nv);
-  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
   Vector<S> qdd = Vector<S>::Zero();
-  qdd(0) = -(S(p.g) * t0 - tau[0]) / t0;
   qdd(1) = tau[1] / (S(p.m2) + S(p.m3));
   qdd(2) = tau[2] / S(p.m3);
+  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
+  qdd(0) = -(S(p.g) * t0 - tau[0]) / t0;
   return qdd;
 }
 
@@ -422,12 +422,12 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(q.size() == nq);
   [[maybe_unused]] const auto& qd = qd_arg.eval();
   eigen_assert(qd.size() == nv);
-  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
   Matrix<S> M = Matrix<S>::Zero();
-  M(0, 0) = t0;
+  Vector<S> h = Vector<S>::Zero();
   M(1, 1) = S(p.m2) + S(p.m3);
   M(2, 2) = S(p.m3);
-  Vector<S> h = Vector<S>::Zero();
+  const S t0 = S(p.m1) + S(p.m2) + S(p.m3);
+  M(0, 0) = t0;
   h(0) = S(p.g) * t0;
   return {M, h};
 }
@@ -465,13 +465,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qd.size() == nv);
   [[maybe_unused]] const auto& tau = tau_arg.eval();
   eigen_assert(tau.size() == nv);
-  const S t0 = S(p.m2) + S(p.m3);
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  dqdd_dtau(2, 2) = S(1.0) / S(p.m3);
+  const S t0 = S(p.m2) + S(p.m3);
   dqdd_dtau(0, 0) = S(1.0) / (S(p.m1) + t0);
   dqdd_dtau(1, 1) = S(1.0) / t0;
-  dqdd_dtau(2, 2) = S(1.0) / S(p.m3);
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -273,11 +273,11 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
                 "mass_matrix: q is a vector of nq entries");
   [[maybe_unused]] const auto& q = q_arg.eval();
   eigen_assert(q.size() == nq);
+  Matrix<S> M = Matrix<S>::Zero();
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
   const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
   const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0) = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
   return M;
 }
@@ -334,11 +334,11 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qd.size() == nv);
   [[maybe_unused]] const auto& qdd = qdd_arg.eval();
   eigen_assert(qdd.size() == nv);
+  Vector<S> tau = Vector<S>::Zero();
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
   const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
   const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
-  Vector<S> tau = Vector<S>::Zero();
   tau(0) = S(0.08333333333333333) * qdd[0] * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * qdd[0] * t0 * t0 / t1;
   return tau;
 }
@@ -357,12 +357,12 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qd.size() == nv);
   [[maybe_unused]] const auto& tau = tau_arg.eval();
   eigen_assert(tau.size() == nv);
+  Vector<S> qdd = Vector<S>::Zero();
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
   const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
   const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
   const S t4 = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
-  Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = tau[0] / t4;
   return qdd;
 }
@@ -427,13 +427,13 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(q.size() == nq);
   [[maybe_unused]] const auto& qd = qd_arg.eval();
   eigen_assert(qd.size() == nv);
+  Vector<S> M = Vector<S>::Zero();
+  Vector<S> h = Vector<S>::Zero();
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
   const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
   const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
-  Vector<S> M = Vector<S>::Zero();
   M(0) = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
-  Vector<S> h = Vector<S>::Zero();
   return {M, h};
 }
 
@@ -470,14 +470,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qd.size() == nv);
   [[maybe_unused]] const auto& tau = tau_arg.eval();
   eigen_assert(tau.size() == nv);
+  Vector<S> dqdd_dq = Vector<S>::Zero();
+  Vector<S> dqdd_dqd = Vector<S>::Zero();
+  Vector<S> dqdd_dtau = Vector<S>::Zero();
   const S t0 = S(2.0) * S(p.r) + S(p.lx);
   const S t1 = S(p.m_cyl) + S(p.m_prism);
   const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
   const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
   const S t4 = S(0.08333333333333333) * t3 / t1 + S(0.25) * S(p.m_prism) * S(p.m_prism) * t0 * t0 / t1;
-  Vector<S> dqdd_dq = Vector<S>::Zero();
-  Vector<S> dqdd_dqd = Vector<S>::Zero();
-  Vector<S> dqdd_dtau = Vector<S>::Zero();
   dqdd_dtau(0) = S(1.0) / t4;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
@@ -507,15 +507,15 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Pose<S> T = Pose<S>::Zero();
+  T(2, 2) = S(1.0);
+  T(3, 3) = S(1.0);
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  Pose<S> T = Pose<S>::Zero();
   T(0, 0) = c1;
   T(0, 1) = -s1;
   T(1, 0) = s1;
   T(1, 1) = c1;
-  T(2, 2) = S(1.0);
-  T(3, 3) = S(1.0);
   return T;
 }
 

@@ -277,6 +277,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -290,7 +291,6 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   const S t5 = c2 * t4 + c3 * t3 - S(p.L2) * t0 * t2;
   const S t6 = -c3 * t0;
   const S t7 = S(p.L2) * c3 * t0 - S(p.L2) * t6 - t1 - t4;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
   M(1, 1) = -t7;
   M(1, 2) = S(p.L2) * t6 + t1;
@@ -311,6 +311,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> c = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -342,7 +343,6 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t23 = qd[1] * t15 + t0 * t22;
   const S t24 = (c3 * t22 * t5 + s3 * t23) * t12 - t11 * t9;
   const S t25 = c3 * t11 * t20 + s3 * t21;
-  Vector<S> c = Vector<S>::Zero();
   c(0) = c2 * t19 + s2 * t17;
   c(1) = S(p.L2) * t25 + t3 * t5 - t24;
   c(2) = -t24;
@@ -361,6 +361,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> C = Matrix<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -405,7 +406,6 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t36 = c2 * t12 + s2 * t15;
   const S t37 = t34 - t35;
   const S t38 = -t34 - t35;
-  Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(0.5) * t36;
   C(0, 1) = S(0.5) * t26;
   C(0, 2) = S(0.5) * t29;
@@ -425,6 +425,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Vector<S> g = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -434,7 +435,6 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   const S t1 = -S(0.5) * S(p.m2) - S(p.m3);
   const S t2 = S(p.g) * s2 * s3 + c3 * t0;
   const S t3 = S(0.5) * S(p.L3) * S(p.m3) * t2;
-  Vector<S> g = Vector<S>::Zero();
   g(1) = S(p.L2) * t0 * t1 - t3;
   g(2) = -t3;
   return g;
@@ -456,6 +456,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> tau = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -492,7 +493,6 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t28 = t12 * t27 + t24 * t7 - t11 * t9;
   const S t29 = -t12 * t6;
   const S t30 = (t11 * t29 + t12 * t24) * c3 + (t19 * t4 - t29 * t6) * s3;
-  Vector<S> tau = Vector<S>::Zero();
   tau(0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) * qdd[0] + c2 * t20 + s2 * t18;
   tau(1) = S(p.L2) * t30 - t23 - t28;
   tau(2) = -t28;
@@ -515,6 +515,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> qdd = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -560,7 +561,6 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t37 = (S(p.L2) * t34 + t7) * t36;
   const S t38 = t31 + tau[2] - t33 * t37;
   const S t39 = t38 / (t35 * t37 * t37 + t7);
-  Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = -(c2 * t19 + s2 * t17 - tau[0]) / t23;
   qdd(1) = t33 * t36 - t37 * t39;
   qdd(2) = t39;
@@ -646,6 +646,7 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> h = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -680,7 +681,6 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t26 = s3 * t25 - (t22 - t24 * t5) * c3;
   const S t27 = t12 * t26 - t11 * t9;
   const S t28 = t27 - (c3 * t11 * t20 + s3 * t21) * S(p.L2) - S(p.L2) * t22 * t23 - t3 * t5;
-  Vector<S> h = Vector<S>::Zero();
   h(0) = c2 * t19 + s2 * t17;
   h(1) = -t28;
   h(2) = -t27;
@@ -699,6 +699,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
+  Vector<S> h = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -738,16 +740,14 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t31 = (t12 * t29 - t27) * c3 + s3 * t30;
   const S t32 = t0 * t31 - t15 * t17;
   const S t33 = t32 - (c3 * t17 * t25 + s3 * t26) * S(p.L2) - S(p.L2) * t27 * t28 - t10 * t12;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
   M(1, 1) = -t7;
   M(1, 2) = S(p.L2) * t6 + t1;
   M(2, 2) = t1;
-  M(2, 1) = M(1, 2);
-  Vector<S> h = Vector<S>::Zero();
   h(0) = c2 * t24 + s2 * t22;
   h(1) = -t33;
   h(2) = -t32;
+  M(2, 1) = M(1, 2);
   return {M, h};
 }
 
@@ -767,6 +767,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -846,14 +848,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t71 = t68 - S(p.L2) * t70 - s2 * t3 - t49 * t5;
   const S t72 = (S(p.L2) * qd[1] + t16) * s3 * t12;
   const S t73 = -(t12 * t4 + t23) * s3;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 1) = (t18 + t25) * c2 - (t26 - t28) * s2;
   dtau_dq(0, 2) = (c3 * t29 + s3 * t30) * s2 + c2 * t31;
   dtau_dq(1, 1) = -t44;
   dtau_dq(1, 2) = S(p.L2) * t48 - t46;
   dtau_dq(2, 1) = -t39;
   dtau_dq(2, 2) = -t46;
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   dtau_dqd(0, 0) = c2 * t58 + s2 * t57;
   dtau_dqd(0, 1) = c2 * t63 + s2 * t61;
   dtau_dqd(0, 2) = (c3 * t59 - s3 * t64) * s2 + c2 * t65;
@@ -881,6 +881,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -995,14 +998,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t106 = -S(p.L2) * t103;
   const S t107 = -t106 * t51 * t66;
   const S t108 = -t51 * t66;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 1) = ((t41 - t43) * s2 - c2 * t40) * t10;
   dqdd_dq(0, 2) = -t10 * t47;
   dqdd_dq(1, 1) = t50 * t65 - t51 * t67;
   dqdd_dq(1, 2) = t50 * t79 - t51 * t80;
   dqdd_dq(2, 1) = t67;
   dqdd_dq(2, 2) = t80;
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   dqdd_dqd(0, 0) = -(c2 * t88 + s2 * t87) * t10;
   dqdd_dqd(0, 1) = -(c2 * t93 + s2 * t91) * t10;
   dqdd_dqd(0, 2) = -t10 * t96;
@@ -1012,7 +1013,6 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dqd(2, 0) = t101;
   dqdd_dqd(2, 1) = t105;
   dqdd_dqd(2, 2) = t107;
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t10;
   dqdd_dtau(1, 1) = t50 - t108 * t51;
   dqdd_dtau(1, 2) = t108;
@@ -1034,6 +1034,7 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(F_tip.size() == 6);
   using std::cos;
   using std::sin;
+  Vector<S> tau_tip = Vector<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -1042,7 +1043,6 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t0 = F_tip[2] + F_tip[4] * S(p.L3);
   const S t1 = F_tip[0] * s3 + F_tip[4] * S(p.L2) + c3 * t0;
   const S t2 = F_tip[1] - F_tip[5] * S(p.L3);
-  Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = (F_tip[0] * c3 - s3 * t0) * s2 + c2 * t1;
   tau_tip(1) = (F_tip[3] * s3 + F_tip[5] * c3) * S(p.L2) - t2;
   tau_tip(2) = -t2;
@@ -1058,6 +1058,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Pose<S> T = Pose<S>::Zero();
+  T(3, 3) = S(1.0);
   const S angles[3] = {S(q[0]), S(q[1]), S(q[2])};
   S sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
@@ -1071,7 +1073,6 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S t4 = -s1 * s2;
   const S t5 = c3 * t3 + s3 * t4;
   const S t6 = c2 * s3 + c3 * s2;
-  Pose<S> T = Pose<S>::Zero();
   T(0, 0) = t2;
   T(0, 1) = -s1;
   T(0, 2) = c3 * t1 - s3 * t0;
@@ -1083,7 +1084,6 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   T(2, 0) = t6;
   T(2, 2) = c2 * c3 - s2 * s3;
   T(2, 3) = S(p.L1) + S(p.L2) * s2 + S(p.L3) * t6;
-  T(3, 3) = S(1.0);
   return T;
 }
 
@@ -1096,21 +1096,21 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Jacobian<S> J_b = Jacobian<S>::Zero();
+  J_b(1, 1) = -S(1.0);
+  J_b(1, 2) = -S(1.0);
+  J_b(5, 2) = S(p.L3);
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s2 = sines[0], c2 = cosines[0];
   const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * c3 - s2 * s3;
-  Jacobian<S> J_b = Jacobian<S>::Zero();
   J_b(0, 0) = c2 * s3 + c3 * s2;
-  J_b(1, 1) = -S(1.0);
-  J_b(1, 2) = -S(1.0);
   J_b(2, 0) = t0;
   J_b(3, 1) = S(p.L2) * s3;
   J_b(4, 0) = S(p.L2) * c2 + S(p.L3) * t0;
   J_b(5, 1) = S(p.L2) * c3 + S(p.L3);
-  J_b(5, 2) = S(p.L3);
   return J_b;
 }
 
@@ -1123,6 +1123,7 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Jacobian<S> J_s = Jacobian<S>::Zero();
   const S angles[3] = {S(q[0]), S(q[1]), S(q[2])};
   S sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
@@ -1148,7 +1149,6 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t16 = S(p.L2) * s3;
   const S t17 = S(p.L2) * c3 + S(p.L3);
   const S t18 = S(p.L2) * t1 + S(p.L3) * t3;
-  Jacobian<S> J_s = Jacobian<S>::Zero();
   J_s(0, 0) = t6;
   J_s(0, 1) = s1;
   J_s(0, 2) = s1;
@@ -1181,6 +1181,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Twist<S> Jdot_qd = Twist<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -1191,7 +1192,6 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t2 = c2 * qd[0];
   const S t3 = c3 * t1 + s3 * t2;
   const S t4 = -S(p.L2) * t1 - S(p.L3) * t3;
-  Twist<S> Jdot_qd = Twist<S>::Zero();
   Jdot_qd(0) = -(c3 * t2 - s3 * t1) * t0;
   Jdot_qd(2) = t0 * t3;
   Jdot_qd(3) = S(p.L2) * c3 * qd[1] * qd[2];

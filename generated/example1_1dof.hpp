@@ -273,9 +273,9 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
   const S t0 = S(p.m1) + S(p.m2);
   const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  Matrix<S> M = Matrix<S>::Zero();
   M(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   return M;
 }
@@ -334,9 +334,9 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> tau = Vector<S>::Zero();
   const S t0 = S(p.m1) + S(p.m2);
   const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  Vector<S> tau = Vector<S>::Zero();
   tau(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) * qdd[0] / t0 + qdd[0] * t1 * t1 / t0;
   return tau;
 }
@@ -357,10 +357,10 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> qdd = Vector<S>::Zero();
   const S t0 = S(p.m1) + S(p.m2);
   const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
   const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
-  Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = tau[0] / t2;
   return qdd;
 }
@@ -431,11 +431,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> M = Vector<S>::Zero();
+  Vector<S> h = Vector<S>::Zero();
   const S t0 = S(p.m1) + S(p.m2);
   const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  Vector<S> M = Vector<S>::Zero();
   M(0) = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
-  Vector<S> h = Vector<S>::Zero();
   return {M, h};
 }
 
@@ -474,12 +474,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
-  const S t0 = S(p.m1) + S(p.m2);
-  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
-  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   Vector<S> dqdd_dq = Vector<S>::Zero();
   Vector<S> dqdd_dqd = Vector<S>::Zero();
   Vector<S> dqdd_dtau = Vector<S>::Zero();
+  const S t0 = S(p.m1) + S(p.m2);
+  const S t1 = S(p.l1) * t0 + S(p.l2) * S(p.m2) * cos(S(p.phi));
+  const S t2 = S(p.l2) * S(p.l2) * S(p.m1) * S(p.m2) * cos(S(p.phi)) * cos(S(p.phi)) / t0 + t1 * t1 / t0;
   dqdd_dtau(0) = S(1.0) / t2;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
@@ -509,15 +509,15 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Pose<S> T = Pose<S>::Zero();
+  T(2, 2) = S(1.0);
+  T(3, 3) = S(1.0);
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  Pose<S> T = Pose<S>::Zero();
   T(0, 0) = c1;
   T(0, 1) = -s1;
   T(1, 0) = s1;
   T(1, 1) = c1;
-  T(2, 2) = S(1.0);
-  T(3, 3) = S(1.0);
   return T;
 }
 

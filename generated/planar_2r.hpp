@@ -273,10 +273,10 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
   const S c2 = cos(q[1]);
   const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
   const S t1 = S(p.L2) * S(p.m2) * c2;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(2.0) * S(p.L1) * t1 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
   M(0, 1) = S(p.L1) * t1 + t0;
   M(1, 1) = t0;
@@ -296,11 +296,11 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> c = Vector<S>::Zero();
   const S s2 = sin(q[1]);
   const S t0 = qd[0] + qd[1];
   const S t1 = -S(p.L2) * S(p.m2);
   const S t2 = -S(p.L1) * qd[0] * qd[0] * s2 * t1;
-  Vector<S> c = Vector<S>::Zero();
   c(0) = S(p.L1) * s2 * t0 * t0 * t1 + t2;
   c(1) = t2;
   return c;
@@ -318,6 +318,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> C = Matrix<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -333,7 +334,6 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t7 = S(p.L1) * t1;
   const S t8 = t6 + t7;
   const S t9 = t7 - t6;
-  Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(p.L1) * t1;
   C(0, 1) = S(0.5) * t8;
   C(1, 0) = S(0.5) * t9;
@@ -348,6 +348,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Vector<S> g = Vector<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -356,7 +357,6 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   const S t0 = -S(p.g) * c1;
   const S t1 = S(p.g) * s1 * s2 + c2 * t0;
   const S t2 = -S(p.L2) * S(p.m2) * t1;
-  Vector<S> g = Vector<S>::Zero();
   g(0) = t2 - (S(p.m1) + S(p.m2)) * S(p.L1) * t0;
   g(1) = t2;
   return g;
@@ -378,6 +378,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> tau = Vector<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -392,7 +393,6 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t6 = S(p.L2) * S(p.L2) * S(p.m2) * t4 - t3 * t5;
   const S t7 = qd[0] + qd[1];
   const S t8 = s2 * t3 * t7 * t7 - c2 * t3 * t4;
-  Vector<S> tau = Vector<S>::Zero();
   tau(0) = S(p.L1) * t8 + t2 + t6;
   tau(1) = t6;
   return tau;
@@ -414,6 +414,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> qdd = Vector<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -433,7 +434,6 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t11 = (S(p.L1) * t8 + t7) * t10;
   const S t12 = tau[1] - t11 * t6 - t4;
   const S t13 = -t12 / (t11 * t11 * t9 - t7);
-  Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = t10 * t6 - t11 * t13;
   qdd(1) = t13;
   return qdd;
@@ -501,6 +501,7 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> h = Vector<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -511,7 +512,6 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t2 = -S(p.g) * c1;
   const S t3 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t2;
   const S t4 = -t1 * t3;
-  Vector<S> h = Vector<S>::Zero();
   h(0) = S(p.L1) * s2 * t0 * t0 * t1 + t4 - (S(p.m1) + S(p.m2)) * S(p.L1) * t2;
   h(1) = t4;
   return h;
@@ -529,6 +529,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
+  Vector<S> h = Vector<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -541,14 +543,12 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t4 = -S(p.g) * c1;
   const S t5 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t4;
   const S t6 = -t1 * t5;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
   M(0, 1) = S(p.L1) * t2 + t0;
   M(1, 1) = t0;
-  M(1, 0) = M(0, 1);
-  Vector<S> h = Vector<S>::Zero();
   h(0) = S(p.L1) * s2 * t1 * t3 * t3 + t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t4;
   h(1) = t6;
+  M(1, 0) = M(0, 1);
   return {M, h};
 }
 
@@ -568,6 +568,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -585,12 +587,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t9 = t2 * t8;
   const S t10 = -(S(p.L1) * qd[0] + t7) * s2 * t2;
   const S t11 = (t2 * t4 - t5) * s2;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 0) = (S(p.m1) + S(p.m2)) * S(p.L1) * t0 + t3;
   dtau_dq(0, 1) = S(p.L1) * t6 + t9;
   dtau_dq(1, 0) = t3;
   dtau_dq(1, 1) = t9;
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   dtau_dqd(0, 0) = S(p.L1) * t11 + t10;
   dtau_dqd(0, 1) = S(p.L1) * t11;
   dtau_dqd(1, 0) = t10;
@@ -613,6 +613,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -653,17 +656,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t32 = S(p.L1) * t29;
   const S t33 = t10 * t11 * t32;
   const S t34 = -t10 * t11;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 0) = -t10 * t12 - t5 * t9;
   dqdd_dq(0, 1) = -t10 * t27 - t26 * t9;
   dqdd_dq(1, 0) = t12;
   dqdd_dq(1, 1) = t27;
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   dqdd_dqd(0, 0) = -t10 * t31 - t30 * t9;
   dqdd_dqd(0, 1) = -t10 * t33 - t32 * t9;
   dqdd_dqd(1, 0) = t31;
   dqdd_dqd(1, 1) = t33;
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t9 - t10 * t34;
   dqdd_dtau(0, 1) = t34;
   dqdd_dtau(1, 0) = t34;
@@ -684,10 +684,10 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(F_tip.size() == 6);
   using std::cos;
   using std::sin;
+  Vector<S> tau_tip = Vector<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = F_tip[2] + F_tip[4] * S(p.L2);
-  Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = (F_tip[3] * s2 + F_tip[4] * c2) * S(p.L1) + t0;
   tau_tip(1) = t0;
   return tau_tip;
@@ -702,6 +702,9 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Pose<S> T = Pose<S>::Zero();
+  T(2, 2) = S(1.0);
+  T(3, 3) = S(1.0);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -709,15 +712,12 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S s2 = sines[1], c2 = cosines[1];
   const S t0 = c1 * c2 - s1 * s2;
   const S t1 = -c1 * s2 - c2 * s1;
-  Pose<S> T = Pose<S>::Zero();
   T(0, 0) = t0;
   T(0, 1) = t1;
   T(0, 3) = S(p.L1) * c1 + S(p.L2) * t0;
   T(1, 0) = -t1;
   T(1, 1) = t0;
   T(1, 3) = S(p.L1) * s1 - S(p.L2) * t1;
-  T(2, 2) = S(1.0);
-  T(3, 3) = S(1.0);
   return T;
 }
 
@@ -730,14 +730,14 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
-  S s2, c2;
-  detail::sin_cos(S(q[1]), s2, c2);
   Jacobian<S> J_b = Jacobian<S>::Zero();
   J_b(2, 0) = S(1.0);
   J_b(2, 1) = S(1.0);
+  J_b(4, 1) = S(p.L2);
+  S s2, c2;
+  detail::sin_cos(S(q[1]), s2, c2);
   J_b(3, 0) = S(p.L1) * s2;
   J_b(4, 0) = S(p.L1) * c2 + S(p.L2);
-  J_b(4, 1) = S(p.L2);
   return J_b;
 }
 
@@ -750,6 +750,9 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Jacobian<S> J_s = Jacobian<S>::Zero();
+  J_s(2, 0) = S(1.0);
+  J_s(2, 1) = S(1.0);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -761,9 +764,6 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t3 = -c1 * s2 - c2 * s1;
   const S t4 = S(p.L1) * s1 - S(p.L2) * t3;
   const S t5 = S(p.L1) * c1 + S(p.L2) * t2;
-  Jacobian<S> J_s = Jacobian<S>::Zero();
-  J_s(2, 0) = S(1.0);
-  J_s(2, 1) = S(1.0);
   J_s(3, 0) = t0 * t3 + t1 * t2 + t4;
   J_s(3, 1) = S(p.L2) * t3 + t4;
   J_s(4, 0) = t0 * t2 - t1 * t3 - t5;
@@ -784,9 +784,9 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Twist<S> Jdot_qd = Twist<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  Twist<S> Jdot_qd = Twist<S>::Zero();
   Jdot_qd(3) = S(p.L1) * c2 * qd[0] * qd[1];
   Jdot_qd(4) = -S(p.L1) * qd[0] * qd[1] * s2;
   return Jdot_qd;

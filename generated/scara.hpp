@@ -277,6 +277,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
@@ -291,7 +292,6 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   const S t9 = c2 * t6;
   const S t10 = S(0.0378125) * S(p.m2) - t1;
   const S t11 = c2 * t9 + s2 * s2 * t6;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
   M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
   M(0, 3) = -t0;
@@ -317,6 +317,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> c = Vector<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -qd[0] - qd[1];
@@ -332,7 +333,6 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t10 = s2 * t6 - c2 * t9;
   const S t11 = -S(0.1375) * S(p.m2) * t8;
   const S t12 = c2 * t10 - (c2 * t6 + s2 * t9) * s2;
-  Vector<S> c = Vector<S>::Zero();
   c(0) = S(0.275) * t12 + S(0.325) * t10 - t11;
   c(1) = -S(0.275) * t9 - t11;
   return c;
@@ -350,6 +350,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> C = Matrix<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(p.m3) + S(p.m4);
@@ -373,7 +374,6 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t18 = S(0.275) * (qd[1] * s2 * t1 + t2) * c2 + S(0.325) * t2;
   const S t19 = t17 + t18;
   const S t20 = t18 - t17;
-  Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(0.325) * t2;
   C(0, 1) = S(0.5) * t19;
   C(1, 0) = S(0.5) * t20;
@@ -386,8 +386,8 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
                 "gravity_vector: q is a vector of nq entries");
   [[maybe_unused]] const auto& q = q_arg.eval();
   eigen_assert(q.size() == nq);
-  const S t0 = S(p.m3) + S(p.m4);
   Vector<S> g = Vector<S>::Zero();
+  const S t0 = S(p.m3) + S(p.m4);
   g(2) = -S(9.81) * t0;
   return g;
 }
@@ -408,6 +408,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> tau = Vector<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -qd[0] - qd[1];
@@ -430,7 +431,6 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t17 = (S(0.025208333333333333) * t9 - S(0.1375) * t12) * S(p.m2) + t16;
   const S t18 = c2 * t14 - (c2 * t8 + s2 * t13) * s2;
   const S t19 = S(0.275) * t18 - S(0.017604166666666667) * S(p.m1) * qdd[0] - t17;
-  Vector<S> tau = Vector<S>::Zero();
   tau(0) = S(0.0528125) * S(p.m1) * qdd[0] + S(0.325) * t14 + t19;
   tau(1) = -S(0.275) * t13 - t17;
   tau(2) = -(S(9.81) - qdd[2]) * t7;
@@ -454,6 +454,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> qdd = Vector<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -qd[0] - qd[1];
@@ -492,7 +493,6 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t33 = S(0.275) * t9 + t11 + tau[1] - t13 * t27;
   const S t34 = -(t13 * t28 + t31 * t33 - tau[3]) / t32;
   const S t35 = t30 * t33 - t31 * t34;
-  Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = t13 * t23 - t27 * t35 - t28 * t34;
   qdd(1) = t35;
   qdd(2) = (S(9.81) * t5 + tau[2]) / t5;
@@ -566,6 +566,7 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> h = Vector<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -qd[0] - qd[1];
@@ -581,7 +582,6 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t10 = s2 * t6 - c2 * t9;
   const S t11 = -S(0.1375) * S(p.m2) * t8;
   const S t12 = c2 * t10 - (c2 * t6 + s2 * t9) * s2;
-  Vector<S> h = Vector<S>::Zero();
   h(0) = S(0.275) * t12 + S(0.325) * t10 - t11;
   h(1) = -S(0.275) * t9 - t11;
   h(2) = -S(9.81) * t5;
@@ -600,6 +600,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
+  Vector<S> h = Vector<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
@@ -626,7 +628,6 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t21 = s2 * t17 - c2 * t20;
   const S t22 = -S(0.1375) * S(p.m2) * t19;
   const S t23 = c2 * t21 - (c2 * t17 + s2 * t20) * s2;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
   M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
   M(0, 3) = -t0;
@@ -634,13 +635,12 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(1, 3) = -t0;
   M(2, 2) = t2;
   M(3, 3) = t0;
-  M(1, 0) = M(0, 1);
-  M(3, 0) = M(0, 3);
-  M(3, 1) = M(1, 3);
-  Vector<S> h = Vector<S>::Zero();
   h(0) = S(0.275) * t23 + S(0.325) * t21 - t22;
   h(1) = -S(0.275) * t20 - t22;
   h(2) = -S(9.81) * t2;
+  M(1, 0) = M(0, 1);
+  M(3, 0) = M(0, 3);
+  M(3, 1) = M(1, 3);
   return {M, h};
 }
 
@@ -660,6 +660,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = -qd[0] - qd[1];
@@ -705,10 +707,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t40 = t38 * t8 + t39;
   const S t41 = s2 * t40;
   const S t42 = c2 * t41 - c2 * s2 * t40;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 1) = S(0.275) * t28 + S(0.325) * t25 - t26;
   dtau_dq(1, 1) = -S(0.275) * t15 - t26;
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   dtau_dqd(0, 0) = S(0.275) * t37 + S(0.325) * t35 - t36;
   dtau_dqd(0, 1) = S(0.275) * t42 + S(0.325) * t41;
   dtau_dqd(1, 0) = -S(0.275) * t34 - t36;
@@ -731,6 +731,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
@@ -825,18 +828,15 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t89 = -t14 * t34 - t35 * t88;
   const S t90 = -t35 * t37;
   const S t91 = t34 - t35 * t90;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 1) = -t10 * t62 - t14 * t65 - t15 * t64;
   dqdd_dq(1, 1) = t65;
   dqdd_dq(3, 1) = t64;
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   dqdd_dqd(0, 0) = -t10 * t75 - t14 * t78 - t15 * t77;
   dqdd_dqd(0, 1) = -t10 * t84 - t14 * t87 - t15 * t86;
   dqdd_dqd(1, 0) = t78;
   dqdd_dqd(1, 1) = t87;
   dqdd_dqd(3, 0) = t77;
   dqdd_dqd(3, 1) = t86;
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t10 - t14 * t89 - t15 * t88;
   dqdd_dtau(0, 1) = -t14 * t91 - t15 * t90;
   dqdd_dtau(0, 3) = -t14 * t90 - t15 * t37;
@@ -863,6 +863,9 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(F_tip.size() == 6);
   using std::cos;
   using std::sin;
+  Vector<S> tau_tip = Vector<S>::Zero();
+  tau_tip(2) = F_tip[5];
+  tau_tip(3) = F_tip[2];
   const S angles[2] = {S(q[1]), S(q[3])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -871,11 +874,8 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t0 = F_tip[3] * s4 + F_tip[4] * c4;
   const S t1 = S(0.275) * c2 + S(0.325);
   const S t2 = F_tip[3] * c4 - F_tip[4] * s4;
-  Vector<S> tau_tip = Vector<S>::Zero();
   tau_tip(0) = S(0.325) * s2 * t2 - F_tip[2] - S(0.275) * s2 * s2 * t0 - c2 * t0 * t1;
   tau_tip(1) = -F_tip[2] - S(0.275) * t0;
-  tau_tip(2) = F_tip[5];
-  tau_tip(3) = F_tip[2];
   return tau_tip;
 }
 
@@ -888,6 +888,10 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Pose<S> T = Pose<S>::Zero();
+  T(2, 2) = -S(1.0);
+  T(2, 3) = S(0.387) - q[2];
+  T(3, 3) = S(1.0);
   const S angles[3] = {S(q[0]), S(q[1]), S(q[3])};
   S sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
@@ -898,16 +902,12 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S t1 = c1 * s2 + c2 * s1;
   const S t2 = c4 * t0 + s4 * t1;
   const S t3 = c4 * t1 - s4 * t0;
-  Pose<S> T = Pose<S>::Zero();
   T(0, 0) = t2;
   T(0, 1) = t3;
   T(0, 3) = S(0.275) * t0 + S(0.325) * c1;
   T(1, 0) = t3;
   T(1, 1) = -t2;
   T(1, 3) = S(0.275) * t1 + S(0.325) * s1;
-  T(2, 2) = -S(1.0);
-  T(2, 3) = S(0.387) - q[2];
-  T(3, 3) = S(1.0);
   return T;
 }
 
@@ -920,6 +920,11 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Jacobian<S> J_b = Jacobian<S>::Zero();
+  J_b(2, 0) = -S(1.0);
+  J_b(2, 1) = -S(1.0);
+  J_b(2, 3) = S(1.0);
+  J_b(5, 2) = S(1.0);
   const S angles[2] = {S(q[1]), S(q[3])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -927,15 +932,10 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S s4 = sines[1], c4 = cosines[1];
   const S t0 = S(0.275) * c2 + S(0.325);
   const S t1 = -S(0.275) * s2 * s2 - c2 * t0;
-  Jacobian<S> J_b = Jacobian<S>::Zero();
-  J_b(2, 0) = -S(1.0);
-  J_b(2, 1) = -S(1.0);
-  J_b(2, 3) = S(1.0);
   J_b(3, 0) = S(0.325) * c4 * s2 + s4 * t1;
   J_b(3, 1) = -S(0.275) * s4;
   J_b(4, 0) = c4 * t1 - S(0.325) * s2 * s4;
   J_b(4, 1) = -S(0.275) * c4;
-  J_b(5, 2) = S(1.0);
   return J_b;
 }
 
@@ -948,6 +948,11 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Jacobian<S> J_s = Jacobian<S>::Zero();
+  J_s(2, 0) = S(1.0);
+  J_s(2, 1) = S(1.0);
+  J_s(2, 3) = -S(1.0);
+  J_s(5, 2) = -S(1.0);
   const S angles[3] = {S(q[0]), S(q[1]), S(q[3])};
   S sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
@@ -966,17 +971,12 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t9 = -c4 * t8 - s4 * t7;
   const S t10 = S(0.275) * t6 + S(0.325) * c1;
   const S t11 = c4 * t7 - s4 * t8;
-  Jacobian<S> J_s = Jacobian<S>::Zero();
-  J_s(2, 0) = S(1.0);
-  J_s(2, 1) = S(1.0);
-  J_s(2, 3) = -S(1.0);
   J_s(3, 0) = t2 * t8 + t3 * t7 + t5;
   J_s(3, 1) = S(0.275) * t9 + t5;
   J_s(3, 3) = -t5;
   J_s(4, 0) = t3 * t8 - t10 - t2 * t7;
   J_s(4, 1) = S(0.275) * t11 - t10;
   J_s(4, 3) = t10;
-  J_s(5, 2) = -S(1.0);
   return J_s;
 }
 
@@ -993,6 +993,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Twist<S> Jdot_qd = Twist<S>::Zero();
   const S angles[2] = {S(q[1]), S(q[3])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -1004,7 +1005,6 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t3 = S(0.275) * t2 - c2 * t1;
   const S t4 = s2 * t1 - S(0.275) * c2 * qd[0] * s2;
   const S t5 = S(0.325) * c2 * qd[0];
-  Twist<S> Jdot_qd = Twist<S>::Zero();
   Jdot_qd(3) = (c4 * t3 - s4 * t0) * qd[3] + (c4 * t5 + s4 * t4) * qd[1];
   Jdot_qd(4) = (c4 * t4 - s4 * t5) * qd[1] - (c4 * t0 + s4 * t3) * qd[3];
   return Jdot_qd;

@@ -286,6 +286,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -318,7 +319,6 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   const S t20 = (c3 * t19 - s3 * t17) * c3 + S(0.001) - (c3 * t17 - s3 * s4 * t15) * s3;
   const S t21 = S(p.L1) * S(p.m2) + c4 * t4 + t11;
   const S t22 = (c3 * t21 + s3 * t16) * s2;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(2.0) * S(p.w0) * t22 + t0 * t1 + t14 + t20;
   M(0, 1) = S(p.w0) * t22 + t20;
   M(0, 2) = -(c3 * t16 - s3 * t21) * S(p.w0) * c2;
@@ -357,6 +357,7 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> c = Vector<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -446,7 +447,6 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t77 = c6 * t74 + qd[5] * t16 - t1 * t76;
   const S t78 = (t6 * t76 + t75) * c7 + s7 * t77;
   const S t79 = -t10 * t12 - t13 * t78;
-  Vector<S> c = Vector<S>::Zero();
   c(0) = t27 + t49 - (t58 - t67) * S(p.w0);
   c(1) = t49;
   c(2) = t73 - S(p.L1) * t56 - t22 * t69 - t31 * t33;
@@ -469,6 +469,7 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> C = Matrix<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -638,7 +639,6 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t157 = t141 + t143 - t142;
   const S t158 = t121 - t118;
   const S t159 = t142 + t143 - t141;
-  Matrix<S> C = Matrix<S>::Zero();
   C(0, 0) = S(0.5) * t48;
   C(0, 1) = S(0.5) * t144;
   C(0, 2) = S(0.5) * t145;
@@ -679,6 +679,7 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  Vector<S> g = Vector<S>::Zero();
   const S angles[4] = {S(q[2]), S(q[3]), S(q[5]), S(q[6])};
   S sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
@@ -691,7 +692,6 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   const S t2 = S(0.5) * S(p.L2) * S(p.m2);
   const S t3 = -S(9.81) * (c3 * c4 - s3 * s4) * t2;
   const S t4 = -S(9.81) * (c6 * c7 - s6 * s7) * t2;
-  Vector<S> g = Vector<S>::Zero();
   g(2) = t3 - S(9.81) * c3 * t1;
   g(3) = t3;
   g(5) = t4 - S(9.81) * c6 * t1;
@@ -715,6 +715,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> tau = Vector<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -814,7 +815,6 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t87 = c6 * t83 + qd[5] * t21 - S(9.81) * s6 - t3 * t86;
   const S t88 = s7 * t87 - (S(p.L1) * qdd[5] - t8 * t86 - t84) * c7;
   const S t89 = t10 * t69 - t12 * t14 - t15 * t88;
-  Vector<S> tau = Vector<S>::Zero();
   tau(0) = (S(2.0) * t0 + S(p.w0) * S(p.w0)) * qdd[0] + S(p.w0) * t75 + t30 + t54;
   tau(1) = t54;
   tau(2) = t78 + t82 - S(p.L1) * t62;
@@ -841,6 +841,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> qdd = Vector<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -987,7 +988,6 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t134 = t133 / t45;
   const S t135 = t132 * t40 - t134 * t42;
   const S t136 = t130 * t32 - t134 * t34;
-  Vector<S> qdd = Vector<S>::Zero();
   qdd(0) = t134;
   qdd(1) = t113 * t43 - t134 * t44;
   qdd(2) = t135;
@@ -1107,6 +1107,7 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Vector<S> h = Vector<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -1196,7 +1197,6 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t77 = c6 * t74 + qd[5] * t16 - S(9.81) * s6 - t1 * t76;
   const S t78 = (t6 * t76 + t75) * c7 + s7 * t77;
   const S t79 = -t10 * t12 - t13 * t78;
-  Vector<S> h = Vector<S>::Zero();
   h(0) = t27 + t49 - (t58 - t67) * S(p.w0);
   h(1) = t49;
   h(2) = t73 - S(p.L1) * t56 - t22 * t69 - t31 * t33;
@@ -1219,6 +1219,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> M = Matrix<S>::Zero();
+  Vector<S> h = Vector<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -1329,7 +1331,6 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t98 = c6 * t95 + qd[5] * t37 - S(9.81) * s6 - t24 * t97;
   const S t99 = (t29 * t97 + t96) * c7 + s7 * t98;
   const S t100 = -t32 * t34 - t4 * t99;
-  Matrix<S> M = Matrix<S>::Zero();
   M(0, 0) = S(2.0) * S(p.w0) * t22 + t0 * t1 + t14 + t20;
   M(0, 1) = S(p.w0) * t22 + t20;
   M(0, 2) = -(c3 * t16 - s3 * t21) * S(p.w0) * c2;
@@ -1345,6 +1346,13 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(5, 5) = S(2.0) * S(p.L1) * t8 + S(p.L1) * S(p.L1) * S(p.m2) + t2 + t7;
   M(5, 6) = S(p.L1) * t8 + t2;
   M(6, 6) = t2;
+  h(0) = t48 + t70 - (t79 - t88) * S(p.w0);
+  h(1) = t70;
+  h(2) = t94 - S(p.L1) * t77 - t43 * t90 - t52 * t54;
+  h(3) = t94;
+  h(4) = t48;
+  h(5) = t100 - S(p.L1) * t86 - t27 * t29 - t43 * t96;
+  h(6) = t100;
   M(1, 0) = M(0, 1);
   M(2, 0) = M(0, 2);
   M(3, 0) = M(0, 3);
@@ -1353,14 +1361,6 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(6, 0) = M(0, 6);
   M(3, 2) = M(2, 3);
   M(6, 5) = M(5, 6);
-  Vector<S> h = Vector<S>::Zero();
-  h(0) = t48 + t70 - (t79 - t88) * S(p.w0);
-  h(1) = t70;
-  h(2) = t94 - S(p.L1) * t77 - t43 * t90 - t52 * t54;
-  h(3) = t94;
-  h(4) = t48;
-  h(5) = t100 - S(p.L1) * t86 - t27 * t29 - t43 * t96;
-  h(6) = t100;
   return {M, h};
 }
 
@@ -1380,6 +1380,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dtau_dq = Matrix<S>::Zero();
+  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -1638,7 +1640,6 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t246 = -(c6 * t141 + t242 * t71) * s7 - (s6 * t141 - t242 * t67) * c7;
   const S t247 = t153 * t93 - t151 * t72 - t246 * t9;
   const S t248 = (S(p.L1) * qd[5] - t96) * s7 * t9;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
   dtau_dq(0, 1) = S(p.w0) * t22 + t27;
   dtau_dq(0, 2) = t49 - S(p.w0) * t57;
   dtau_dq(0, 3) = t61 - (c2 * t65 - s2 * t43) * S(p.w0);
@@ -1663,7 +1664,6 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(6, 4) = t138;
   dtau_dq(6, 5) = t145;
   dtau_dq(6, 6) = t147;
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
   dtau_dqd(0, 0) = t162 + t176 - (t184 - t192) * S(p.w0);
   dtau_dqd(0, 1) = t195 - S(p.w0) * t184;
   dtau_dqd(0, 2) = t201 - S(p.w0) * t206;
@@ -1712,6 +1712,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
+  Matrix<S> dqdd_dq = Matrix<S>::Zero();
+  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
+  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   const S angles[6] = {S(q[1]), S(q[2]), S(q[3]), S(q[4]), S(q[5]), S(q[6])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -2156,7 +2159,6 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t432 = -t420 * t43;
   const S t433 = t38 - t421 * t43;
   const S t434 = -t36 * t38 - t422 * t43;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
   dqdd_dq(0, 1) = t166;
   dqdd_dq(0, 2) = t196;
   dqdd_dq(0, 3) = t210;
@@ -2199,7 +2201,6 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dq(6, 4) = -t228 * t35 - t231 * t42 - t285 * t36;
   dqdd_dq(6, 5) = -t257 * t35 - t261 * t42 - t286 * t36;
   dqdd_dq(6, 6) = -t272 * t35 - t275 * t42 - t287 * t36;
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   dqdd_dqd(0, 0) = t340;
   dqdd_dqd(0, 1) = t349;
   dqdd_dqd(0, 2) = t364;
@@ -2249,7 +2250,6 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dqd(6, 4) = -t35 * t376 - t36 * t414 - t380 * t42;
   dqdd_dqd(6, 5) = -t35 * t392 - t36 * t415 - t395 * t42;
   dqdd_dqd(6, 6) = -t36 * t416 - t402 * t42;
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
   dqdd_dtau(0, 0) = t59;
   dqdd_dtau(0, 1) = t417;
   dqdd_dtau(0, 2) = t418;
@@ -2316,6 +2316,7 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   if constexpr (Frame == 0) {
     using std::cos;
     using std::sin;
+    Vector<S> tau_tip = Vector<S>::Zero();
     const S angles[3] = {S(q[1]), S(q[2]), S(q[3])};
     S sines[3], cosines[3];
     detail::sin_cos(angles, sines, cosines);
@@ -2328,7 +2329,6 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
     const S t3 = F_tip[3] * s4 - F_tip[5] * c4;
     const S t4 = (F_tip[3] * c4 + F_tip[5] * s4) * c3 - s3 * t3;
     const S t5 = F_tip[1] - F_tip[5] * S(p.L2);
-    Vector<S> tau_tip = Vector<S>::Zero();
     tau_tip(0) = (F_tip[4] * s2 - c2 * t4) * S(p.w0) + t2;
     tau_tip(1) = t2;
     tau_tip(2) = S(p.L1) * t3 + t5;
@@ -2337,6 +2337,7 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   } else {
     using std::cos;
     using std::sin;
+    Vector<S> tau_tip = Vector<S>::Zero();
     const S angles[3] = {S(q[4]), S(q[5]), S(q[6])};
     S sines[3], cosines[3];
     detail::sin_cos(angles, sines, cosines);
@@ -2349,7 +2350,6 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
     const S t3 = F_tip[3] * s7 - F_tip[5] * c7;
     const S t4 = (F_tip[3] * c7 + F_tip[5] * s7) * c6 - s6 * t3;
     const S t5 = F_tip[1] - F_tip[5] * S(p.L2);
-    Vector<S> tau_tip = Vector<S>::Zero();
     tau_tip(0) = t2 - (F_tip[4] * s5 - c5 * t4) * S(p.w0);
     tau_tip(4) = t2;
     tau_tip(5) = S(p.L1) * t3 + t5;
@@ -2368,6 +2368,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   if constexpr (Frame == 0) {
     using std::cos;
     using std::sin;
+    Pose<S> T = Pose<S>::Zero();
+    T(3, 3) = S(1.0);
     const S angles[4] = {S(q[0]), S(q[1]), S(q[2]), S(q[3])};
     S sines[4], cosines[4];
     detail::sin_cos(angles, sines, cosines);
@@ -2384,7 +2386,6 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
     const S t6 = -s3 * t4;
     const S t7 = c4 * t5 - s4 * t6;
     const S t8 = c3 * s4 + c4 * s3;
-    Pose<S> T = Pose<S>::Zero();
     T(0, 0) = t3;
     T(0, 1) = t4;
     T(0, 2) = c4 * t2 + s4 * t1;
@@ -2396,11 +2397,12 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
     T(2, 0) = -t8;
     T(2, 2) = c3 * c4 - s3 * s4;
     T(2, 3) = S(0.8) + S(p.h0) - S(p.L1) * s3 - S(p.L2) * t8;
-    T(3, 3) = S(1.0);
     return T;
   } else {
     using std::cos;
     using std::sin;
+    Pose<S> T = Pose<S>::Zero();
+    T(3, 3) = S(1.0);
     const S angles[4] = {S(q[0]), S(q[4]), S(q[5]), S(q[6])};
     S sines[4], cosines[4];
     detail::sin_cos(angles, sines, cosines);
@@ -2417,7 +2419,6 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
     const S t6 = -s6 * t4;
     const S t7 = c7 * t5 - s7 * t6;
     const S t8 = c6 * s7 + c7 * s6;
-    Pose<S> T = Pose<S>::Zero();
     T(0, 0) = t3;
     T(0, 1) = t4;
     T(0, 2) = c7 * t2 + s7 * t1;
@@ -2429,7 +2430,6 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
     T(2, 0) = -t8;
     T(2, 2) = c6 * c7 - s6 * s7;
     T(2, 3) = S(0.8) + S(p.h0) - S(p.L1) * s6 - S(p.L2) * t8;
-    T(3, 3) = S(1.0);
     return T;
   }
 }
@@ -2444,6 +2444,10 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   if constexpr (Frame == 0) {
     using std::cos;
     using std::sin;
+    Jacobian<S> J_b = Jacobian<S>::Zero();
+    J_b(1, 2) = S(1.0);
+    J_b(1, 3) = S(1.0);
+    J_b(5, 3) = -S(p.L2);
     const S angles[3] = {S(q[1]), S(q[2]), S(q[3])};
     S sines[3], cosines[3];
     detail::sin_cos(angles, sines, cosines);
@@ -2455,11 +2459,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
     const S t2 = -S(p.w0) * c2;
     const S t3 = c3 * t2;
     const S t4 = s3 * t2;
-    Jacobian<S> J_b = Jacobian<S>::Zero();
     J_b(0, 0) = -t0;
     J_b(0, 1) = -t0;
-    J_b(1, 2) = S(1.0);
-    J_b(1, 3) = S(1.0);
     J_b(2, 0) = -t1;
     J_b(2, 1) = -t1;
     J_b(3, 0) = c4 * t3 - s4 * t4;
@@ -2468,11 +2469,14 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
     J_b(4, 1) = S(p.L1) * c3 - S(p.L2) * t1;
     J_b(5, 0) = c4 * t4 + s4 * t3;
     J_b(5, 2) = -S(p.L1) * c4 - S(p.L2);
-    J_b(5, 3) = -S(p.L2);
     return J_b;
   } else {
     using std::cos;
     using std::sin;
+    Jacobian<S> J_b = Jacobian<S>::Zero();
+    J_b(1, 5) = S(1.0);
+    J_b(1, 6) = S(1.0);
+    J_b(5, 6) = -S(p.L2);
     const S angles[3] = {S(q[4]), S(q[5]), S(q[6])};
     S sines[3], cosines[3];
     detail::sin_cos(angles, sines, cosines);
@@ -2484,11 +2488,8 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
     const S t2 = S(p.w0) * c5;
     const S t3 = c6 * t2;
     const S t4 = s6 * t2;
-    Jacobian<S> J_b = Jacobian<S>::Zero();
     J_b(0, 0) = -t0;
     J_b(0, 4) = -t0;
-    J_b(1, 5) = S(1.0);
-    J_b(1, 6) = S(1.0);
     J_b(2, 0) = -t1;
     J_b(2, 4) = -t1;
     J_b(3, 0) = c7 * t3 - s7 * t4;
@@ -2497,7 +2498,6 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
     J_b(4, 4) = S(p.L1) * c6 - S(p.L2) * t1;
     J_b(5, 0) = c7 * t4 + s7 * t3;
     J_b(5, 5) = -S(p.L1) * c7 - S(p.L2);
-    J_b(5, 6) = -S(p.L2);
     return J_b;
   }
 }
@@ -2512,6 +2512,7 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   if constexpr (Frame == 0) {
     using std::cos;
     using std::sin;
+    Jacobian<S> J_s = Jacobian<S>::Zero();
     const S angles[4] = {S(q[0]), S(q[1]), S(q[2]), S(q[3])};
     S sines[4], cosines[4];
     detail::sin_cos(angles, sines, cosines);
@@ -2546,7 +2547,6 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
     const S t24 = S(p.L1) * s4;
     const S t25 = -S(p.L1) * c4 - S(p.L2);
     const S t26 = S(p.L1) * t3 + S(p.L2) * t5 - S(p.w0) * s1;
-    Jacobian<S> J_s = Jacobian<S>::Zero();
     J_s(0, 0) = t7;
     J_s(0, 1) = t7;
     J_s(0, 2) = t8;
@@ -2573,6 +2573,7 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   } else {
     using std::cos;
     using std::sin;
+    Jacobian<S> J_s = Jacobian<S>::Zero();
     const S angles[4] = {S(q[0]), S(q[4]), S(q[5]), S(q[6])};
     S sines[4], cosines[4];
     detail::sin_cos(angles, sines, cosines);
@@ -2607,7 +2608,6 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
     const S t24 = S(p.L1) * s7;
     const S t25 = -S(p.L1) * c7 - S(p.L2);
     const S t26 = S(p.L1) * t3 + S(p.L2) * t5 + S(p.w0) * s1;
-    Jacobian<S> J_s = Jacobian<S>::Zero();
     J_s(0, 0) = t7;
     J_s(0, 4) = t7;
     J_s(0, 5) = t8;
@@ -2648,6 +2648,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   if constexpr (Frame == 0) {
     using std::cos;
     using std::sin;
+    Twist<S> Jdot_qd = Twist<S>::Zero();
     const S angles[3] = {S(q[1]), S(q[2]), S(q[3])};
     S sines[3], cosines[3];
     detail::sin_cos(angles, sines, cosines);
@@ -2667,7 +2668,6 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
     const S t10 = s3 * t9;
     const S t11 = c3 * t9;
     const S t12 = S(p.L1) * t2 + S(p.L2) * t4;
-    Twist<S> Jdot_qd = Twist<S>::Zero();
     Jdot_qd(0) = -(c4 * t3 + s4 * t2) * t0;
     Jdot_qd(2) = t0 * t4;
     Jdot_qd(3) = (c4 * t11 - s4 * t10) * qd[1] + (c4 * t8 - s4 * t6) * qd[3] - (c4 * t7 + s4 * t6) * qd[2];
@@ -2677,6 +2677,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   } else {
     using std::cos;
     using std::sin;
+    Twist<S> Jdot_qd = Twist<S>::Zero();
     const S angles[3] = {S(q[4]), S(q[5]), S(q[6])};
     S sines[3], cosines[3];
     detail::sin_cos(angles, sines, cosines);
@@ -2696,7 +2697,6 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
     const S t10 = s6 * t9;
     const S t11 = c6 * t9;
     const S t12 = S(p.L1) * t2 + S(p.L2) * t4;
-    Twist<S> Jdot_qd = Twist<S>::Zero();
     Jdot_qd(0) = -(c7 * t3 + s7 * t2) * t0;
     Jdot_qd(2) = t0 * t4;
     Jdot_qd(3) = (c7 * t11 - s7 * t10) * qd[4] + (c7 * t8 - s7 * t6) * qd[6] - (c7 * t7 + s7 * t6) * qd[5];

@@ -229,12 +229,52 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
            trig_of(r.assignments[k + 1].value, "cos") &&
            r.assignments[k].value.op(0).is_equal(r.assignments[k + 1].value.op(0));
   };
+  const bool scalar = spec.result == "S";
+  const unsigned nv = r.outputs.at(0).rows;  // every routine's first output has nv rows (a tip pose's 4: unused)
+  // In a routine of over 2000 operations, each output entry is written as soon as the last
+  // assignment it reads is made, not all at the end: the temporaries then live no longer than
+  // they are needed (clang++ kept hundreds of them live in the iiwa's derivatives: 770 ns, 322
+  // written as they are ready). A small routine's entries stay at the end, where the stores of
+  // its result are together (its mass_matrix was 2-7% slower interleaved). `after[k]`: the
+  // entries that assignment k completes; those that read none are written first.
+  const bool interleaved = r.ops().total() > 2000;
+  std::unordered_map<ex, std::size_t> position;
+  for (std::size_t k = 0; k < r.assignments.size(); ++k)
+    position.emplace(r.assignments[k].target, interleaved ? k + 1 : r.assignments.size());
+  std::vector<std::string> after(r.assignments.size() + 1);
+  std::string declarations, names, mirrors;
+  for (const ir::Output& o : scalar ? std::vector<ir::Output>{} : r.outputs) {
+    const std::string& v = o.name;
+    // A single output is the result type; a struct's members are nv x nv, nv x 1, or spelled out.
+    const std::string type = r.outputs.size() == 1 ? spec.result
+                             : o.cols == 1                ? "Vector<S>"
+                             : o.rows == nv && o.cols == nv ? "Matrix<S>"
+                                                            : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
+    declarations += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
+    for (unsigned i = 0; i < o.rows; ++i)
+      for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
+        const ex& e = o.at(i, k);
+        if (e.is_zero()) continue;
+        std::size_t ready = 0;
+        for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+          if (GiNaC::is_a<GiNaC::symbol>(*it))
+            if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
+        const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
+        after[ready] += fmt::format("  {}({}) = {};\n", v, index, print(e, fmt::format("{}({})", v, index)));
+      }
+    if (o.symmetric)
+      for (unsigned i = 0; i < o.rows; ++i)
+        for (unsigned k = i + 1; k < o.cols; ++k)
+          if (!o.at(i, k).is_zero()) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
+    names += (names.empty() ? "" : ", ") + v;
+  }
+  out += declarations + after[0];
   // The pairs the routine starts with (its angles), two or more of them: all in one call, which
   // computes them side by side.
   std::size_t first = 0;
   while (pair_at(first)) first += 2;
   if (first >= 4) {
-    std::string angles, names;
+    std::string angles;
     for (std::size_t k = 0; k < first; k += 2) {
       require_finite(r.assignments[k].value, fmt::format("generate: {}: {}", r.name, r.assignments[k].target.get_name()));
       angles += fmt::format("{}S({})", k == 0 ? "" : ", ", printer.print(r.assignments[k].value.op(0)));
@@ -244,6 +284,7 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     for (std::size_t k = 0; k < first; k += 2)
       out += fmt::format("  const S {} = sines[{}], {} = cosines[{}];\n", r.assignments[k].target.get_name(), k / 2,
                          r.assignments[k + 1].target.get_name(), k / 2);
+    for (std::size_t k = 1; k <= first; ++k) out += after[k];
   } else {
     first = 0;
   }
@@ -254,34 +295,14 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
       require_finite(a.value, fmt::format("generate: {}: {}", r.name, a.target.get_name()));
       out += fmt::format("  S {}, {};\n  detail::sin_cos(S({}), {}, {});\n", a.target.get_name(), b.target.get_name(),
                          printer.print(a.value.op(0)), a.target.get_name(), b.target.get_name());
+      out += after[k + 1] + after[k + 2];
       ++k;
       continue;
     }
-    out += fmt::format("  const S {} = {};\n", a.target.get_name(), print(a.value, a.target.get_name()));
+    out += fmt::format("  const S {} = {};\n", a.target.get_name(), print(a.value, a.target.get_name())) + after[k + 1];
   }
-  if (spec.result == "S") return out + fmt::format("  return S({});\n", print(r.outputs.at(0).at(0, 0), r.outputs.at(0).name));
-  const unsigned nv = r.outputs.at(0).rows;  // every routine's first output has nv rows (a tip pose's 4: unused)
-  std::string names;
-  for (const ir::Output& o : r.outputs) {
-    const std::string& v = o.name;
-    // A single output is the result type; a struct's members are nv x nv, nv x 1, or spelled out.
-    const std::string type = r.outputs.size() == 1 ? spec.result
-                             : o.cols == 1                ? "Vector<S>"
-                             : o.rows == nv && o.cols == nv ? "Matrix<S>"
-                                                            : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
-    out += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
-    for (unsigned i = 0; i < o.rows; ++i)
-      for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
-        if (o.at(i, k).is_zero()) continue;
-        const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
-        out += fmt::format("  {}({}) = {};\n", v, index, print(o.at(i, k), fmt::format("{}({})", v, index)));
-      }
-    if (o.symmetric)
-      for (unsigned i = 0; i < o.rows; ++i)
-        for (unsigned k = i + 1; k < o.cols; ++k)
-          if (!o.at(i, k).is_zero()) out += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
-    names += (names.empty() ? "" : ", ") + v;
-  }
+  if (scalar) return out + fmt::format("  return S({});\n", print(r.outputs.at(0).at(0, 0), r.outputs.at(0).name));
+  out += mirrors;
   return out + (r.outputs.size() == 1 ? fmt::format("  return {};\n", names) : fmt::format("  return {{{}}};\n", names));
 }
 
