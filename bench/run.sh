@@ -82,6 +82,9 @@ awk -F, -v pairs="$pairs" '
           if (e == "" || x == "") continue
           ratio = e / x
           target = (tg[i] != "") ? sprintf("<= %s: %s", tg[i], (ratio <= tg[i] + 0) ? "met" : "missed") : ""
+          # Speed round two: the UR5'"'"'s and the Panda'"'"'s inverse dynamics at most 0.15x and 70 ns.
+          if (em[i] == "inverse_dynamics" && (robots[r] == "ur5" || robots[r] == "panda"))
+            target = sprintf("<= 0.15 and <= 70 ns: %s", (ratio <= 0.15 && e <= 70) ? "met" : "missed")
           fn = (em[i] == "coriolis_plus_gravity") ? "coriolis_vector + gravity_vector" : em[i]
           printf "| %s | %s vs %s | %s | %.0f | %.0f | %.2f | %s |\n", robots[r], fn, rt[i], cc[c], e, x, ratio, target
         }

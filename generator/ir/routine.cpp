@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "ir/routine.hpp"
 
 #include <fmt/format.h>
@@ -165,6 +166,20 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     }
   };
   for_each_computed(outputs, [&](ex& e) { visit(e); });
+  if (options.by_depth) {
+    // Then each node at its depth (its operands' deepest plus one), the nodes of one depth together
+    // (stable: in post-order within a depth). Independent chains then sit side by side, within
+    // reach of the processor's reordering: g++'s UR5 mass_matrix took 38.7 ns in post-order, 36.8
+    // so, its Panda forward_dynamics 151 and 139 (clang++: the same).
+    std::unordered_map<std::size_t, int> depth;
+    for (const std::size_t i : order) {
+      int d = 0;
+      for (const ex& o : dag.operands(i))
+        if (dag.is_node(o)) d = std::max(d, depth[dag.index(o)] + 1);
+      depth[i] = d;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+  }
 
   std::unordered_map<ex, int> uses;  // looked up only, as the maps below
   for (const std::size_t i : order) count_uses(dag.definition(i), uses);
