@@ -70,6 +70,8 @@ struct RoutineOptions {
   /// Order the nodes by depth (the independent chains side by side, for the processor to overlap),
   /// for code; false for a printout, where post-order keeps each quantity next to what it uses.
   bool by_depth = true;
+  /// ... where the nodes' definitions hold at most this many operations.
+  int by_depth_max_ops = 2000;
 };
 
 /// The routine computing `outputs` (expressions over the DAG's nodes and leaves).
