@@ -372,9 +372,9 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(q.size() == nq);
   [[maybe_unused]] const auto& qd = qd_arg.eval();
   eigen_assert(qd.size() == nv);
-  const S t0 = qd[0] * qd[0] + qd[1] * qd[1] + qd[2] * qd[2];
-  const S t1 = S(0.5) * (qd[0] * qd[0] + qd[1] * qd[1]) * S(p.m2);
-  return S(S(0.5) * S(p.m1) * qd[0] * qd[0] + S(0.5) * S(p.m3) * t0 + t1);
+  const S t0 = S(0.5) * (qd[0] * qd[0] + qd[1] * qd[1]) * S(p.m2);
+  const S t1 = qd[0] * qd[0] + qd[1] * qd[1] + qd[2] * qd[2];
+  return S(S(0.5) * S(p.m1) * qd[0] * qd[0] + S(0.5) * S(p.m3) * t1 + t0);
 }
 
 template <class Q, class P, class S>

@@ -378,10 +378,10 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] const auto& qd = qd_arg.eval();
   eigen_assert(qd.size() == nv);
   const S t0 = S(p.m_cyl) + S(p.m_prism);
-  const S t1 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
-  const S t2 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * qd[0] / t0;
-  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t1;
-  return S(S(0.041666666666666664) * qd[0] * qd[0] * t3 / t0 + S(0.5) * t0 * t2 * t2);
+  const S t1 = S(0.5) * (S(2.0) * S(p.r) + S(p.lx)) * S(p.m_prism) * qd[0] / t0;
+  const S t2 = S(12.0) * S(p.lx) * S(p.r) + S(18.0) * S(p.r) * S(p.r) + S(4.0) * S(p.lx) * S(p.lx) + S(p.ly) * S(p.ly);
+  const S t3 = S(6.0) * S(p.m_cyl) * S(p.m_cyl) * S(p.r) * S(p.r) + S(p.lx) * S(p.lx) * S(p.m_prism) * S(p.m_prism) + S(p.ly) * S(p.ly) * S(p.m_prism) * S(p.m_prism) + S(p.m_cyl) * S(p.m_prism) * t2;
+  return S(S(0.041666666666666664) * qd[0] * qd[0] * t3 / t0 + S(0.5) * t0 * t1 * t1);
 }
 
 template <class Q, class P, class S>

@@ -379,11 +379,11 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
   const S t0 = -S(p.g) * c1;
-  const S t1 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
-  const S t2 = (S(p.g) * s1 - q[1] * qd[0] * qd[0]) * S(p.m2);
-  const S t3 = (S(2.0) * qd[0] * qd[1] - t0) * S(p.m2) * q[1] - S(p.L1) * S(p.m1) * t0;
-  qdd(0) = -(t3 - tau[0]) / t1;
-  qdd(1) = -(t2 - tau[1]) / S(p.m2);
+  const S t1 = (S(2.0) * qd[0] * qd[1] - t0) * S(p.m2) * q[1] - S(p.L1) * S(p.m1) * t0;
+  const S t2 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t3 = (S(p.g) * s1 - q[1] * qd[0] * qd[0]) * S(p.m2);
+  qdd(0) = -(t1 - tau[0]) / t2;
+  qdd(1) = -(t3 - tau[1]) / S(p.m2);
   return qdd;
 }
 
@@ -528,22 +528,22 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::sin_cos(S(q[0]), s1, c1);
   const S t0 = -S(p.g) * s1;
   const S t1 = S(p.L1) * S(p.m1);
-  const S t2 = -S(p.g) * c1;
-  const S t3 = S(1.0) / S(p.m2);
-  const S t4 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
-  const S t5 = S(1.0) / t4;
-  const S t6 = (S(2.0) * qd[0] * qd[1] - t2) * S(p.m2) * q[1] - t1 * t2;
-  const S t7 = -(t6 - tau[0]) * t5;
-  const S t8 = S(2.0) * qd[0] * qd[1] + q[1] * t7 - t2;
-  dqdd_dq(0, 0) = -(S(p.m2) * q[1] * t0 + t0 * t1) * t5;
-  dqdd_dq(0, 1) = -(S(p.m2) * q[1] * t7 + S(p.m2) * t8) * t5;
-  dqdd_dq(1, 0) = S(p.m2) * t2 * t3;
-  dqdd_dq(1, 1) = S(p.m2) * qd[0] * qd[0] * t3;
-  dqdd_dqd(0, 0) = -S(2.0) * S(p.m2) * q[1] * qd[1] * t5;
-  dqdd_dqd(0, 1) = -S(2.0) * S(p.m2) * q[1] * qd[0] * t5;
-  dqdd_dqd(1, 0) = S(2.0) * S(p.m2) * q[1] * qd[0] * t3;
-  dqdd_dtau(0, 0) = t5;
-  dqdd_dtau(1, 1) = t3;
+  const S t2 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t3 = S(1.0) / t2;
+  const S t4 = -S(p.g) * c1;
+  const S t5 = (S(2.0) * qd[0] * qd[1] - t4) * S(p.m2) * q[1] - t1 * t4;
+  const S t6 = -(t5 - tau[0]) * t3;
+  const S t7 = S(2.0) * qd[0] * qd[1] + q[1] * t6 - t4;
+  const S t8 = S(1.0) / S(p.m2);
+  dqdd_dq(0, 0) = -(S(p.m2) * q[1] * t0 + t0 * t1) * t3;
+  dqdd_dq(0, 1) = -(S(p.m2) * q[1] * t6 + S(p.m2) * t7) * t3;
+  dqdd_dq(1, 0) = S(p.m2) * t4 * t8;
+  dqdd_dq(1, 1) = S(p.m2) * qd[0] * qd[0] * t8;
+  dqdd_dqd(0, 0) = -S(2.0) * S(p.m2) * q[1] * qd[1] * t3;
+  dqdd_dqd(0, 1) = -S(2.0) * S(p.m2) * q[1] * qd[0] * t3;
+  dqdd_dqd(1, 0) = S(2.0) * S(p.m2) * q[1] * qd[0] * t8;
+  dqdd_dtau(0, 0) = t3;
+  dqdd_dtau(1, 1) = t8;
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -210,7 +210,7 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
   }
   // All quantities over one set of intermediates; nodes used once are inlined up to a size a
   // reader takes in at a glance.
-  const ir::Routine r = ir::make_routine(eq.dag, "equations", std::move(outputs), {6, false, false});
+  const ir::Routine r = ir::make_routine(eq.dag, "equations", std::move(outputs), {6, false});
   std::vector<printing::StructuredQuantity> qs;
   for (std::size_t k = 0; k < shown.only.size(); ++k) qs.push_back({shown.only[k], &r.outputs[k]});
   const bool friction = model.has_friction();

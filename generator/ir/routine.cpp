@@ -1,4 +1,3 @@
-#include <algorithm>
 #include "ir/routine.hpp"
 
 #include <fmt/format.h>
@@ -166,24 +165,6 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     }
   };
   for_each_computed(outputs, [&](ex& e) { visit(e); });
-  int node_ops = 0;
-  for (const std::size_t i : order) node_ops += count_ops(dag.definition(i)).total();
-  if (options.by_depth && node_ops <= options.by_depth_max_ops) {
-    // Then each node at its depth (its operands' deepest plus one), the nodes of one depth together
-    // (stable: in post-order within a depth). Independent chains then sit side by side, within
-    // reach of the processor's reordering: g++'s UR5 mass_matrix took 38.7 ns in post-order, 36.8
-    // so, its Panda forward_dynamics 151 and 139 (clang++: the same). Not in a large routine, where
-    // the temporaries would live too long: g++'s Panda derivatives took 784 ns in post-order,
-    // 1054 by depth.
-    std::unordered_map<std::size_t, int> depth;
-    for (const std::size_t i : order) {
-      int d = 0;
-      for (const ex& o : dag.operands(i))
-        if (dag.is_node(o)) d = std::max(d, depth[dag.index(o)] + 1);
-      depth[i] = d;
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
-  }
 
   std::unordered_map<ex, int> uses;  // looked up only, as the maps below
   for (const std::size_t i : order) count_uses(dag.definition(i), uses);

@@ -67,11 +67,6 @@ struct RoutineOptions {
   /// cost (0.43 (a - b) as 0.43 a - 0.43 b): fewer operations, for code; false for a printout,
   /// where fewer intermediates read better.
   bool fewest_operations = true;
-  /// Order the nodes by depth (the independent chains side by side, for the processor to overlap),
-  /// for code; false for a printout, where post-order keeps each quantity next to what it uses.
-  bool by_depth = true;
-  /// ... where the nodes' definitions hold at most this many operations.
-  int by_depth_max_ops = 2000;
 };
 
 /// The routine computing `outputs` (expressions over the DAG's nodes and leaves).
