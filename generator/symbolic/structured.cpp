@@ -128,20 +128,25 @@ struct Inertia {
   ex mass;
 };
 
-/// Of bodies fixed in one frame, their sum (a link and its payload).
-Inertia inertia_about_origin(Dag& dag, const std::vector<model::Body>& bodies) {
+/// Of bodies fixed in one frame, their sum (a link and its payload), as expressions.
+Inertia inertia_sum(const std::vector<model::Body>& bodies) {
   Inertia G{matrix(3, 3), matrix(3, 1), 0};
-  matrix I_o(3, 3), h(3, 1);
   for (const model::Body& body : bodies) {
     const matrix& c = body.com;
     for (unsigned r = 0; r < 3; ++r)
       for (unsigned k = 0; k < 3; ++k)
-        I_o(r, k) += body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0));
-    h = h.add(c.mul_scalar(body.mass));
+        G.I_o(r, k) += body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0));
+    G.h = G.h.add(c.mul_scalar(body.mass));
     G.mass += body.mass;
   }
-  G.I_o = dag.node(I_o);
-  G.h = dag.node(h);
+  return G;
+}
+
+/// The same with I_o and h as nodes.
+Inertia inertia_about_origin(Dag& dag, const std::vector<model::Body>& bodies) {
+  Inertia G = inertia_sum(bodies);
+  G.I_o = dag.node(G.I_o);
+  G.h = dag.node(G.h);
   return G;
 }
 
@@ -162,21 +167,9 @@ ex exact_zero(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) && e.is_zero(
 /// on what it received. Returns the links' and the base's inertias.
 std::pair<std::vector<Inertia>, Inertia> grouped_inertias(const model::Model& model, Dag& dag) {
   const auto n = static_cast<unsigned>(model.dof());
-  const auto raw = [](const std::vector<model::Body>& bodies) {
-    Inertia G{matrix(3, 3), matrix(3, 1), 0};
-    for (const model::Body& body : bodies) {
-      const matrix& c = body.com;
-      for (unsigned r = 0; r < 3; ++r)
-        for (unsigned k = 0; k < 3; ++k)
-          G.I_o(r, k) += body.inertia(r, k) + body.mass * ((r == k ? dot(c, c) : ex(0)) - c(r, 0) * c(k, 0));
-      G.h = G.h.add(c.mul_scalar(body.mass));
-      G.mass += body.mass;
-    }
-    return G;
-  };
   std::vector<Inertia> G;
-  for (unsigned i = 0; i < n; ++i) G.push_back(raw(model.joints[i].bodies()));
-  Inertia base = model.floating_base ? raw({model.base}) : Inertia{matrix(3, 3), matrix(3, 1), 0};
+  for (unsigned i = 0; i < n; ++i) G.push_back(inertia_sum(model.joints[i].bodies()));
+  Inertia base = model.floating_base ? inertia_sum({model.base}) : Inertia{matrix(3, 3), matrix(3, 1), 0};
   const auto add_into = [](Inertia& into, const Inertia& part) {
     into.I_o = into.I_o.add(part.I_o);
     into.h = into.h.add(part.h);
