@@ -1448,14 +1448,13 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
-  const S angles[2] = {S(q[1]), S(q[2])};
-  S sines[2], cosines[2];
+  const S angles[3] = {S(q[1]), S(q[2]), S(q[4])};
+  S sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   const S s2 = sines[0], c2 = cosines[0];
   const S s3 = sines[1], c3 = cosines[1];
+  const S s5 = sines[2], c5 = cosines[2];
   const S c4 = cos(q[3]);
-  S s5, c5;
-  detail::sin_cos(S(q[4]), s5, c5);
   const S t0 = -c2 * s3 - c3 * s2;
   const S t1 = S(0.199143) * t0 - S(4.235958) * s2;
   const S t2 = s2 * s3 - c2 * c3;

@@ -220,14 +220,8 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
     return printer.print(e);
   };
-  // sin and cos of one angle, one after the other, in one call (clang++ does not fuse the two).
   const auto trig_of = [](const ex& e, const char* name) {
     return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-  };
-  const auto pair_at = [&](std::size_t k) {
-    return k + 1 < r.assignments.size() && trig_of(r.assignments[k].value, "sin") &&
-           trig_of(r.assignments[k + 1].value, "cos") &&
-           r.assignments[k].value.op(0).is_equal(r.assignments[k + 1].value.op(0));
   };
   const bool scalar = spec.result == "S";
   const unsigned nv = r.outputs.at(0).rows;  // every routine's first output has nv rows (a tip pose's 4: unused)
@@ -243,62 +237,69 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     position.emplace(r.assignments[k].target, interleaved ? k + 1 : r.assignments.size());
   std::vector<std::string> after(r.assignments.size() + 1);
   std::string declarations, names, mirrors;
-  for (const ir::Output& o : scalar ? std::vector<ir::Output>{} : r.outputs) {
-    const std::string& v = o.name;
-    // A single output is the result type; a struct's members are nv x nv, nv x 1, or spelled out.
-    const std::string type = r.outputs.size() == 1 ? spec.result
-                             : o.cols == 1                ? "Vector<S>"
-                             : o.rows == nv && o.cols == nv ? "Matrix<S>"
-                                                            : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
-    declarations += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
-    for (unsigned i = 0; i < o.rows; ++i)
-      for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
-        const ex& e = o.at(i, k);
-        if (e.is_zero()) continue;
-        std::size_t ready = 0;
-        for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-          if (GiNaC::is_a<GiNaC::symbol>(*it))
-            if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
-        const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
-        after[ready] += fmt::format("  {}({}) = {};\n", v, index, print(e, fmt::format("{}({})", v, index)));
-      }
-    if (o.symmetric)
+  if (!scalar)
+    for (const ir::Output& o : r.outputs) {
+      const std::string& v = o.name;
+      // A single output is the result type; a struct's members are nv x nv, nv x 1, or spelled out.
+      const std::string type = r.outputs.size() == 1 ? spec.result
+                               : o.cols == 1                ? "Vector<S>"
+                               : o.rows == nv && o.cols == nv ? "Matrix<S>"
+                                                              : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
+      declarations += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
       for (unsigned i = 0; i < o.rows; ++i)
-        for (unsigned k = i + 1; k < o.cols; ++k)
-          if (!o.at(i, k).is_zero()) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
-    names += (names.empty() ? "" : ", ") + v;
-  }
-  out += declarations + after[0];
-  // The pairs the routine starts with (its angles), two or more of them: all in one call, which
-  // computes them side by side.
-  std::size_t first = 0;
-  while (pair_at(first)) first += 2;
-  if (first >= 4) {
-    std::string angles;
-    for (std::size_t k = 0; k < first; k += 2) {
-      require_finite(r.assignments[k].value, fmt::format("generate: {}: {}", r.name, r.assignments[k].target.get_name()));
-      angles += fmt::format("{}S({})", k == 0 ? "" : ", ", printer.print(r.assignments[k].value.op(0)));
+        for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
+          const ex& e = o.at(i, k);
+          if (e.is_zero()) continue;
+          std::size_t ready = 0;
+          for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+            if (GiNaC::is_a<GiNaC::symbol>(*it))
+              if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
+          const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
+          after[ready] += fmt::format("  {}({}) = {};\n", v, index, print(e, fmt::format("{}({})", v, index)));
+        }
+      if (o.symmetric)
+        for (unsigned i = 0; i < o.rows; ++i)
+          for (unsigned k = i + 1; k < o.cols; ++k)
+            if (!o.at(i, k).is_zero()) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
+      names += (names.empty() ? "" : ", ") + v;
     }
-    out += fmt::format("  const S angles[{}] = {{{}}};\n  S sines[{}], cosines[{}];\n  detail::sin_cos(angles, sines, cosines);\n",
-                       first / 2, angles, first / 2, first / 2);
-    for (std::size_t k = 0; k < first; k += 2)
-      out += fmt::format("  const S {} = sines[{}], {} = cosines[{}];\n", r.assignments[k].target.get_name(), k / 2,
-                         r.assignments[k + 1].target.get_name(), k / 2);
-    for (std::size_t k = 1; k <= first; ++k) out += after[k];
-  } else {
-    first = 0;
-  }
-  for (std::size_t k = first; k < r.assignments.size(); ++k) {
+  out += declarations + after[0];
+  // The sines and cosines come first (ir::make_routine). A joint's sin and cos, one after the
+  // other, are a pair: two or more pairs are one call that computes them side by side, one pair
+  // one call (clang++ does not fuse sin and cos itself); a lone sin or cos is a statement.
+  std::size_t trig_end = 0;
+  while (trig_end < r.assignments.size() &&
+         (trig_of(r.assignments[trig_end].value, "sin") || trig_of(r.assignments[trig_end].value, "cos")))
+    ++trig_end;
+  std::vector<std::size_t> pairs;
+  std::string lone;
+  for (std::size_t k = 0; k < trig_end; ++k) {
     const auto& a = r.assignments[k];
-    if (pair_at(k)) {
-      const auto& b = r.assignments[k + 1];
-      require_finite(a.value, fmt::format("generate: {}: {}", r.name, a.target.get_name()));
-      out += fmt::format("  S {}, {};\n  detail::sin_cos(S({}), {}, {});\n", a.target.get_name(), b.target.get_name(),
-                         printer.print(a.value.op(0)), a.target.get_name(), b.target.get_name());
-      out += after[k + 1] + after[k + 2];
-      ++k;
+    require_finite(a.value, fmt::format("generate: {}: {}", r.name, a.target.get_name()));
+    if (k + 1 < trig_end && trig_of(a.value, "sin") && trig_of(r.assignments[k + 1].value, "cos") &&
+        a.value.op(0).is_equal(r.assignments[k + 1].value.op(0))) {
+      pairs.push_back(k++);
       continue;
     }
+    lone += fmt::format("  const S {} = {};\n", a.target.get_name(), printer.print(a.value));
+  }
+  const auto sine = [&](std::size_t k) { return r.assignments[k].target.get_name(); };
+  const auto cosine = [&](std::size_t k) { return r.assignments[k + 1].target.get_name(); };
+  const auto angle = [&](std::size_t k) { return printer.print(r.assignments[k].value.op(0)); };
+  if (pairs.size() == 1) {
+    out += fmt::format("  S {0}, {1};\n  detail::sin_cos(S({2}), {0}, {1});\n", sine(pairs[0]), cosine(pairs[0]), angle(pairs[0]));
+  } else if (!pairs.empty()) {
+    std::string angles;
+    for (const std::size_t k : pairs) angles += (angles.empty() ? "S(" : ", S(") + angle(k) + ")";
+    out += fmt::format("  const S angles[{0}] = {{{1}}};\n  S sines[{0}], cosines[{0}];\n  detail::sin_cos(angles, sines, cosines);\n",
+                       pairs.size(), angles);
+    for (std::size_t j = 0; j < pairs.size(); ++j)
+      out += fmt::format("  const S {} = sines[{}], {} = cosines[{}];\n", sine(pairs[j]), j, cosine(pairs[j]), j);
+  }
+  out += lone;
+  for (std::size_t k = 1; k <= trig_end; ++k) out += after[k];
+  for (std::size_t k = trig_end; k < r.assignments.size(); ++k) {
+    const auto& a = r.assignments[k];
     out += fmt::format("  const S {} = {};\n", a.target.get_name(), print(a.value, a.target.get_name())) + after[k + 1];
   }
   if (scalar) return out + fmt::format("  return S({});\n", print(r.outputs.at(0).at(0, 0), r.outputs.at(0).name));

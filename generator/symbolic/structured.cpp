@@ -164,8 +164,12 @@ ex exact_zero(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) && e.is_zero(
 /// parameters (no mass, no first moment along a and, for a coordinate axis a = e_k, one diagonal
 /// entry zero: I_yy for a = e_z), which removes their products from the schedule. A prismatic
 /// joint's link gives its parent its whole moment of inertia. Tips first, so that each link passes
-/// on what it received. Returns the links' and the base's inertias.
-std::pair<std::vector<Inertia>, Inertia> grouped_inertias(const model::Model& model, Dag& dag) {
+/// on what it received.
+struct GroupedInertias {
+  std::vector<Inertia> links;
+  Inertia base;  // a floating base's, with what its root links gave it
+};
+GroupedInertias grouped_inertias(const model::Model& model, Dag& dag) {
   const auto n = static_cast<unsigned>(model.dof());
   std::vector<Inertia> G;
   for (unsigned i = 0; i < n; ++i) G.push_back(inertia_sum(model.joints[i].bodies()));
@@ -246,15 +250,13 @@ matrix classical_acceleration(Dag& dag, const model::Joint& j, const Frame& fram
 ///   V_i = Ad_{T_{i,p}} V_p + S_i qd_i,  Vd_i = Ad_{T_{i,p}} Vd_p + ad_{V_i} S_i qd_i + S_i qdd_i,
 ///   Vd_b = (wd_b, vd_b - R_0b^T gravity);  F_i = sum over children c of Ad_{T_{c,i}}^T F_c + G_i Vd_i - ad_{V_i}^T G_i V_i;
 ///   tau_i = S_i^T F_i + armature_i qdd_i; a floating base's rows are its own F_b (moment, force).
-/// Returns tau, nv x 1.
+/// G: the inertias, grouped (grouped_inertias). Returns tau, nv x 1.
 matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
-                    const matrix& gravity) {
+                    const GroupedInertias& G, const matrix& gravity) {
   const auto n = static_cast<unsigned>(model.dof());
   const unsigned ov = base.floating ? 6 : 0;
   std::vector<matrix> f(n), m(n);
   std::vector<std::vector<unsigned>> children(n);
-  const std::pair<std::vector<Inertia>, Inertia> grouped = grouped_inertias(model, dag);
-  const std::vector<Inertia>& G = grouped.first;
   // Each link's (w, wd) and classical acceleration a, for its children; the base's first.
   const matrix a_base = dag.node(base.vd.sub(base.Rt.mul(gravity)).add(cross(base.w, base.v)));
   std::vector<matrix> w(n), wd(n), a(n);
@@ -266,7 +268,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
                                   up >= 0 ? a[u] : a_base, V);
     w[i] = V.w;
     wd[i] = V.wd;
-    std::tie(m[i], f[i]) = body_wrench(dag, G[i], V.w, V.wd, a[i]);
+    std::tie(m[i], f[i]) = body_wrench(dag, G.links[i], V.w, V.wd, a[i]);
   });
   matrix tau(n + ov, 1);
   for (unsigned ii = n; ii-- > 0;) {
@@ -293,7 +295,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
   }
   if (base.floating) {
     // The base's own wrench and its root joints' links', in {b}.
-    auto [m_b, f_b] = body_wrench(dag, grouped.second, B.w, B.wd, a_base);
+    auto [m_b, f_b] = body_wrench(dag, G.base, B.w, B.wd, a_base);
     for (unsigned c = 0; c < n; ++c) {
       if (model.joints[c].parent != -1) continue;
       const matrix Rf = dag.node(frames[c].R.mul(f[c]));
@@ -509,7 +511,8 @@ StructuredEquations derive_structured(const model::Model& model) {
     }
     dK.assign(dK_all.begin() + n, dK_all.end());
   }
-  eq.tau_newton_euler = newton_euler(model, dag, frames, base, model.gravity);
+  const GroupedInertias grouped = grouped_inertias(model, dag);
+  eq.tau_newton_euler = newton_euler(model, dag, frames, base, grouped, model.gravity);
   eq.M_composite = composite_rigid_body(model, dag, frames);
   GiNaC::exmap at_rest, still;  // qdd = 0; qd = qdd = 0
   for (unsigned k = 0; k < unv; ++k) {
@@ -518,7 +521,7 @@ StructuredEquations derive_structured(const model::Model& model) {
     still[eq.qd[k]] = 0;
   }
   {
-    const matrix no_gravity = newton_euler(model, dag, frames, base, model::vec3(0, 0, 0));
+    const matrix no_gravity = newton_euler(model, dag, frames, base, grouped, model::vec3(0, 0, 0));
     std::vector<ex> tau_ne, c_ne;
     for (unsigned k = 0; k < unv; ++k) {
       tau_ne.push_back(eq.tau_newton_euler(k, 0));
