@@ -42,6 +42,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace compound_body {
@@ -156,7 +157,7 @@ Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBa
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Lagrange's equations on the DAG).
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
 /// 0 add, 0 mul.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
@@ -263,6 +264,120 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   }
   for (int k = 0; k < N; ++k)
     if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
+/// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
+/// positions (each joint's velocity, then its position), the lanes past the last joint the row
+/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
+/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
+/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// out of line in routines of thousands of statements.
+#if defined(__GNUC__)
+#define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
+#else
+#define EOMGEN_ROW_INLINE inline
+#endif
+// g++ -O2 kept each lane loop a loop; clang++ unrolls them itself (and was slower told to).
+#if defined(__GNUC__) && !defined(__clang__)
+#define EOMGEN_ROW_UNROLL _Pragma("GCC unroll 16")
+#else
+#define EOMGEN_ROW_UNROLL
+#endif
+template <class S, int W>
+struct Row {
+  alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
+};
+/// out = c * in, in's lanes and then zeros.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out = in, or -in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out += c * in over in's lanes.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+}
+/// out += in, or out -= in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
+}
+/// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
+/// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
+/// lane loops above into scalar code, twice as slow.
+#if defined(__GNUC__)
+#if defined(__AVX__)
+typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
+#else
+typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
+#endif
+constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
+/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
+#define EOMGEN_ROW_LOAD(x, in, k) \
+  row_lanes x;                    \
+  std::memcpy(&x, (in).v + (k), sizeof x)
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    x *= c;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    if (negated) x = -x;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    if (negated) y -= x; else y += x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
 }
 #endif
 }  // namespace detail

@@ -32,8 +32,8 @@
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            30 add, 68 mul, 2 sin/cos pairs
 //   dynamics_terms               40 add, 88 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 117 add, 209 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 162 add, 291 mul, 3 div, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 47 add, 67 mul, 2 sin/cos pairs, 123 four-lane multiply-adds
+//   forward_dynamics_derivatives 84 add, 129 mul, 3 div, 2 sin/cos pairs, 139 four-lane multiply-adds
 //   tip_wrench_torque            8 add, 12 mul, 2 sin/cos pairs
 //   tip_pose                     10 add, 22 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 8 mul, 2 sin/cos pairs
@@ -44,6 +44,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace elbow_3r {
@@ -158,13 +159,13 @@ Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBa
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 117 add, 209 mul, 2 sin/cos pairs.
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
+/// 47 add, 67 mul, 2 sin/cos pairs, 123 four-lane multiply-adds.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 162 add, 291 mul, 3 div, 2 sin/cos pairs.
+/// 84 add, 129 mul, 3 div, 2 sin/cos pairs, 139 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -265,6 +266,120 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   }
   for (int k = 0; k < N; ++k)
     if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
+/// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
+/// positions (each joint's velocity, then its position), the lanes past the last joint the row
+/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
+/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
+/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// out of line in routines of thousands of statements.
+#if defined(__GNUC__)
+#define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
+#else
+#define EOMGEN_ROW_INLINE inline
+#endif
+// g++ -O2 kept each lane loop a loop; clang++ unrolls them itself (and was slower told to).
+#if defined(__GNUC__) && !defined(__clang__)
+#define EOMGEN_ROW_UNROLL _Pragma("GCC unroll 16")
+#else
+#define EOMGEN_ROW_UNROLL
+#endif
+template <class S, int W>
+struct Row {
+  alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
+};
+/// out = c * in, in's lanes and then zeros.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out = in, or -in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out += c * in over in's lanes.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+}
+/// out += in, or out -= in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
+}
+/// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
+/// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
+/// lane loops above into scalar code, twice as slow.
+#if defined(__GNUC__)
+#if defined(__AVX__)
+typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
+#else
+typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
+#endif
+constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
+/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
+#define EOMGEN_ROW_LOAD(x, in, k) \
+  row_lanes x;                    \
+  std::memcpy(&x, (in).v + (k), sizeof x)
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    x *= c;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    if (negated) x = -x;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    if (negated) y -= x; else y += x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
 }
 #endif
 }  // namespace detail
@@ -769,99 +884,182 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  detail::Row<S, 8> row9{};
+  row9.v[2] += -S(1.0);
+  row9.v[4] += -S(1.0);
+  detail::Row<S, 4> row16{};
+  row16.v[2] += S(p.L2);
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s2 = sines[0], c2 = cosines[0];
   const S s3 = sines[1], c3 = cosines[1];
   const S t0 = c2 * qd[0];
-  const S t1 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
-  const S t2 = -qd[1] * t1;
-  const S t3 = t0 * t1;
-  const S t4 = -qd[1] - qd[2];
-  const S t5 = qd[0] * s2;
-  const S t6 = c3 * t0 - s3 * t5;
-  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t8 = t4 * t7;
-  const S t9 = t6 * t7;
-  const S t10 = t4 * t9 - t6 * t8;
-  const S t11 = c3 * t5 + s3 * t0;
-  const S t12 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t13 = qd[1] * t0 + qdd[0] * s2;
-  const S t14 = c2 * qdd[0] - qd[1] * t5;
-  const S t15 = c3 * t14 - qd[2] * t11 - s3 * t13;
-  const S t16 = S(p.L2) * qd[1];
-  const S t17 = t11 * t8 + t15 * t7 - (S(p.L2) * t14 - t16 * t5) * t12;
-  const S t18 = c3 * t10 - qd[1] * t3 - s3 * t17 - t0 * t2;
-  const S t19 = -t11 * t7;
-  const S t20 = t11 * t8 + t19 * t4;
-  const S t21 = c3 * t13 + qd[2] * t6 + s3 * t14;
-  const S t22 = (S(p.L2) * t13 + t0 * t16) * t12 + t6 * t8 - t21 * t7;
-  const S t23 = t12 * t4;
-  const S t24 = t12 * t21 - t23 * t6;
-  const S t25 = S(p.L2) * t24 + c3 * t22 + s3 * t20 + t0 * t2 - t1 * t13;
-  const S t26 = c3 * t17 + s3 * t10 + t1 * t14 + t2 * t5 - (t11 * t23 + t12 * t15) * S(p.L2);
-  const S t27 = -t1 * t5;
-  const S t28 = c3 * t20 + t2 * t5 - qd[1] * t27 - s3 * t22;
-  const S t29 = t20 - t17;
-  const S t30 = t21 * t7 - t10 - t6 * t8;
-  const S t31 = S(p.L2) * t24 + s3 * t29 - c3 * t30;
-  const S t32 = -S(p.g) * s2;
-  const S t33 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t34 = S(p.L2) * t32 * t33 - t0 * t3 - t27 * t5;
-  const S t35 = S(p.L2) * t0;
-  const S t36 = -S(p.L2) * t5;
-  const S t37 = -S(p.g) * c2;
-  const S t38 = (t0 * t35 + t32 + t36 * t5) * c3 + (t0 * t36 + t37 - t35 * t5) * s3;
-  const S t39 = t12 * t38 - t11 * t19 - t6 * t9;
-  const S t40 = -t12 * t6;
-  const S t41 = t11 * t12;
-  const S t42 = t11 * t40 - t41 * t6;
-  const S t43 = t11 * t41 + t40 * t6;
-  const S t44 = t34 + t39 - (c3 * t43 + s3 * t42) * S(p.L2);
-  const S t45 = (S(p.L2) * qdd[1] + t35 * t5 - t37) * s3 - (qd[1] * t16 + t0 * t35 + t32) * c3;
-  const S t46 = -t11 * t19 - t12 * t45 - t6 * t9;
-  const S t47 = (qdd[1] + qdd[2]) * t12 + t42 - t11 * t40;
-  const S t48 = (t23 * t4 + t43 - t40 * t6) * c3 + s3 * t47;
-  const S t49 = c2 * t1;
-  const S t50 = c2 * c3 - s2 * s3;
-  const S t51 = t50 * t7;
-  const S t52 = t4 * t51 - t50 * t8;
-  const S t53 = c2 * s3 + c3 * s2;
-  const S t54 = -qd[1] * s2;
-  const S t55 = c3 * t54 - c2 * qd[1] * s3 - qd[2] * t53;
-  const S t56 = t53 * t8 + t55 * t7 - (S(p.L2) * t54 - s2 * t16) * t12;
-  const S t57 = c3 * t52 - c2 * t2 - qd[1] * t49 - s3 * t56;
-  const S t58 = c3 * t56 + s2 * t2 + s3 * t52 + t1 * t54 - (t12 * t55 + t23 * t53) * S(p.L2);
-  const S t59 = t6 * t7 - t9;
-  const S t60 = S(2.0) * S(p.L2) * t12 * t5 - S(2.0) * t11 * t7;
-  const S t61 = c3 * t59 + t0 * t1 - s3 * t60 - t3;
-  const S t62 = S(2.0) * t11 * t12;
-  const S t63 = S(p.L2) * t62 + c3 * t60 + s3 * t59 - S(2.0) * t1 * t5;
-  const S t64 = -S(2.0) * t11 * t7;
-  const S t65 = S(p.L2) * t62 + c3 * t64 + s3 * t59;
-  const S t66 = S(p.L2) * c2;
-  const S t67 = (c2 * t35 + t0 * t66) * s3 + (s2 * t35 + t5 * t66) * c3;
-  const S t68 = t12 * t67 - t11 * t51 - t53 * t9;
-  const S t69 = -t12 * t50;
-  const S t70 = (t11 * t69 + t40 * t53) * c3 - (t40 * t50 + t6 * t69) * s3;
-  const S t71 = t68 - S(p.L2) * t70 - s2 * t3 - t49 * t5;
-  const S t72 = (S(p.L2) * qd[1] + t16) * s3 * t12;
-  const S t73 = -(t12 * t4 + t23) * s3;
-  dtau_dq(0, 1) = (t18 + t25) * c2 - (t26 - t28) * s2;
-  dtau_dq(0, 2) = (c3 * t29 + s3 * t30) * s2 + c2 * t31;
-  dtau_dq(1, 1) = -t44;
-  dtau_dq(1, 2) = S(p.L2) * t48 - t46;
-  dtau_dq(2, 1) = -t39;
-  dtau_dq(2, 2) = -t46;
-  dtau_dqd(0, 0) = c2 * t58 + s2 * t57;
-  dtau_dqd(0, 1) = c2 * t63 + s2 * t61;
-  dtau_dqd(0, 2) = (c3 * t59 - s3 * t64) * s2 + c2 * t65;
-  dtau_dqd(1, 0) = -t71;
-  dtau_dqd(1, 1) = S(p.L2) * t73 - t72;
-  dtau_dqd(1, 2) = S(p.L2) * t73;
-  dtau_dqd(2, 0) = -t68;
-  dtau_dqd(2, 1) = -t72;
+  const S t1 = qd[0] * s2;
+  const S t2 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
+  const S t3 = qd[1] * t0 + qdd[0] * s2;
+  const S t4 = c2 * qdd[0] - qd[1] * t1;
+  const S t5 = c3 * t1 + s3 * t0;
+  const S t6 = S(p.L2) * t0;
+  const S t7 = S(p.L2) * qd[1];
+  const S t8 = c3 * t0 - s3 * t1;
+  const S t9 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t10 = t8 * t9;
+  const S t11 = -qd[1] - qd[2];
+  const S t12 = t11 * t9;
+  const S t13 = -t5 * t9;
+  const S t14 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t15 = t11 * t14;
+  const S t16 = -t14 * t8;
+  const S t17 = t14 * t5;
+  const S t18 = c3 * t4 - qd[2] * t5 - s3 * t3;
+  const S t19 = t12 * t5 + t18 * t9 - (S(p.L2) * t4 - t1 * t7) * t14;
+  const S t20 = t10 * t11 - t12 * t8;
+  const S t21 = -qd[1] * t2;
+  const S t22 = t0 * t2;
+  const S t23 = -S(0.5) * S(p.m2) - S(p.m3);
+  detail::Row<S, 4> row0{};
+  row0.v[3] += c2;
+  detail::Row<S, 4> row1{};
+  row1.v[3] += -s2;
+  detail::Row<S, 8> row2{};
+  row2.v[5] += c3;
+  detail::Row<S, 8> row3{};
+  row3.v[5] += -s3;
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(-S(p.g)), row1);
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, S(qd[0]), row0);
+  row5.v[0] += s2;
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(qd[0]), row1);
+  row6.v[0] += c2;
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(S(p.L2)), row6);
+  detail::Row<S, 8> row8;
+  detail::row_set(row8, S(t0), row2);
+  detail::row_add(row8, S(t1), row3);
+  detail::row_add(row8, S(c3), row5);
+  detail::row_add(row8, S(s3), row6);
+  detail::Row<S, 8> row10;
+  detail::row_set(row10, S(-t1), row2);
+  detail::row_add(row10, S(t0), row3);
+  detail::row_add(row10, S(-s3), row5);
+  detail::row_add(row10, S(c3), row6);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(qdd[0]), row0);
+  detail::row_add(row11, S(qd[1]), row6);
+  row11.v[2] += t0;
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(qdd[0]), row1);
+  detail::row_add(row12, S(-qd[1]), row5);
+  row12.v[2] += -t1;
+  detail::Row<S, 4> row13{};
+  row13.v[2] += -t2;
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(t2), row6);
+  detail::Row<S, 8> row15;
+  detail::row_set(row15, S(-t3), row2);
+  detail::row_add(row15, S(t4), row3);
+  detail::row_add(row15, S(-qd[2]), row8);
+  detail::row_add(row15, S(-s3), row11);
+  detail::row_add(row15, S(c3), row12);
+  row15.v[4] += -t5;
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, row4, true);
+  detail::row_add(row17, S(t6), row5);
+  detail::row_add(row17, S(t1), row7);
+  detail::Row<S, 4> row18;
+  detail::row_set(row18, S(-S(p.g)), row0);
+  detail::row_add(row18, S(t6), row6);
+  detail::row_add(row18, S(t0), row7);
+  detail::row_add(row18, S(qd[1]), row16);
+  row18.v[2] += t7;
+  detail::Row<S, 4> row19;
+  detail::row_set(row19, S(-t7), row5);
+  detail::row_add(row19, S(S(p.L2)), row12);
+  detail::row_add(row19, S(-t1), row16);
+  detail::Row<S, 8> row20;
+  detail::row_set(row20, S(qd[1] * t7 + t0 * t6 - S(p.g) * s2), row2);
+  detail::row_add(row20, S(S(p.L2) * qdd[1] + S(p.g) * c2 + t1 * t6), row3);
+  detail::row_add(row20, S(c3), row17);
+  detail::row_add(row20, S(s3), row18);
+  detail::Row<S, 8> row21;
+  detail::row_set(row21, S(t10 - t8 * t9), row9);
+  detail::row_add(row21, S(t11 * t9 - t12), row10);
+  detail::Row<S, 8> row22;
+  detail::row_set(row22, S(-t10), row8);
+  detail::row_add(row22, S(t13), row10);
+  detail::row_add(row22, S(t14), row20);
+  detail::Row<S, 8> row23;
+  detail::row_set(row23, S(t12), row8);
+  detail::row_add(row23, S(-t13), row9);
+  detail::row_add(row23, S(t9), row15);
+  detail::row_add(row23, S(-t14), row19);
+  detail::Row<S, 8> row24;
+  detail::row_set(row24, S(t11 * t14 + t15), row9);
+  detail::row_add(row24, S(t14 * t8 - t16), row10);
+  detail::Row<S, 8> row25;
+  detail::row_set(row25, S(-t15), row8);
+  detail::row_add(row25, S(-t17), row9);
+  detail::row_add(row25, S(-t14), row15);
+  detail::Row<S, 8> row26;
+  detail::row_set(row26, S(t16), row8);
+  detail::row_add(row26, S(-t17), row10);
+  detail::Row<S, 8> row27;
+  detail::row_set(row27, S(t11 * t15 - t16 * t8), row2);
+  detail::row_add(row27, S(t16 * t5 - (qdd[1] + qdd[2]) * t14), row3);
+  detail::row_add(row27, S(s3), row24);
+  detail::row_add(row27, S(c3), row26);
+  detail::Row<S, 8> row28;
+  detail::row_set(row28, S(-t19), row2);
+  detail::row_add(row28, S(t20), row3);
+  detail::row_add(row28, S(-t21), row6);
+  detail::row_add(row28, S(-t0), row13);
+  detail::row_add(row28, S(-qd[1]), row14);
+  detail::row_add(row28, S(c3), row21);
+  detail::row_add(row28, S(-s3), row23);
+  row28.v[2] += -t22;
+  detail::Row<S, 8> row29;
+  detail::row_set(row29, S(t20), row2);
+  detail::row_add(row29, S(t19), row3);
+  detail::row_add(row29, S(t21), row5);
+  detail::row_add(row29, S(t2), row12);
+  detail::row_add(row29, S(t1), row13);
+  detail::row_add(row29, S(s3), row21);
+  detail::row_add(row29, S(c3), row23);
+  detail::row_add(row29, S(S(p.L2)), row25);
+  detail::Row<S, 8> row30;
+  detail::row_set(row30, S(s2), row28);
+  detail::row_add(row30, S(c3 * t20 - qd[1] * t22 - s3 * t19 - t0 * t21), row0);
+  detail::row_add(row30, S(c3 * t19 + s3 * t20 + t1 * t21 + t2 * t4 - (t14 * t18 + t15 * t5) * S(p.L2)), row1);
+  detail::row_add(row30, S(c2), row29);
+  dtau_dqd(0, 0) = row30.v[0];
+  dtau_dqd(0, 1) = row30.v[2];
+  dtau_dqd(0, 2) = row30.v[4];
+  dtau_dq(0, 0) = row30.v[1];
+  dtau_dq(0, 1) = row30.v[3];
+  dtau_dq(0, 2) = row30.v[5];
+  detail::Row<S, 8> row31;
+  detail::row_set(row31, row22, true);
+  detail::row_add(row31, S(S(p.L2) * t23), row4);
+  detail::row_add(row31, S(t22), row5);
+  detail::row_add(row31, S(t1), row14);
+  detail::row_add(row31, S(S(p.L2)), row27);
+  dtau_dqd(1, 0) = row31.v[0];
+  dtau_dqd(1, 1) = row31.v[2];
+  dtau_dqd(1, 2) = row31.v[4];
+  dtau_dq(1, 0) = row31.v[1];
+  dtau_dq(1, 1) = row31.v[3];
+  dtau_dq(1, 2) = row31.v[5];
+  detail::Row<S, 8> row32;
+  detail::row_set(row32, row22, true);
+  dtau_dqd(2, 0) = row32.v[0];
+  dtau_dqd(2, 1) = row32.v[2];
+  dtau_dqd(2, 2) = row32.v[4];
+  dtau_dq(2, 0) = row32.v[1];
+  dtau_dq(2, 1) = row32.v[3];
+  dtau_dq(2, 2) = row32.v[5];
   return {dtau_dq, dtau_dqd};
 }
 
@@ -884,6 +1082,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  detail::Row<S, 8> row9{};
+  row9.v[2] += -S(1.0);
+  row9.v[4] += -S(1.0);
+  detail::Row<S, 4> row16{};
+  row16.v[2] += S(p.L2);
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -892,132 +1095,216 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
   const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
   const S t2 = c2 * c3 - s2 * s3;
-  const S t3 = S(p.L2) * c2;
-  const S t4 = t1 * t2 - t0 * t3;
-  const S t5 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
-  const S t6 = c2 * t5;
-  const S t7 = -t0 * t2;
-  const S t8 = S(p.L2) * t7 + c3 * t4 + t6;
-  const S t9 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t8 - s2 * s3 * t4;
-  const S t10 = S(1.0) / t9;
-  const S t11 = c2 * qd[0];
-  const S t12 = -qd[1] * t5;
-  const S t13 = t11 * t5;
-  const S t14 = -qd[1] * t13 - t11 * t12;
-  const S t15 = -qd[1] - qd[2];
-  const S t16 = qd[0] * s2;
-  const S t17 = c3 * t11 - s3 * t16;
-  const S t18 = t1 * t15;
-  const S t19 = t1 * t17;
-  const S t20 = t15 * t19 - t17 * t18;
-  const S t21 = c3 * t16 + s3 * t11;
-  const S t22 = -qd[1] * t16;
-  const S t23 = c3 * t22 - qd[1] * s3 * t11 - qd[2] * t21;
-  const S t24 = S(p.L2) * qd[1];
-  const S t25 = t1 * t23 + t18 * t21 - (S(p.L2) * t22 - t16 * t24) * t0;
-  const S t26 = t0 * t15;
-  const S t27 = c3 * t25 + s3 * t20 + t12 * t16 + t22 * t5 - (t0 * t23 + t21 * t26) * S(p.L2);
-  const S t28 = (c3 * t20 + t14 - s3 * t25) * s2 + c2 * t27;
-  const S t29 = -(t28 - tau[0]) * t10;
-  const S t30 = qd[1] * t11 + s2 * t29;
-  const S t31 = c2 * t29 - qd[1] * t16;
-  const S t32 = c3 * t31 - qd[2] * t21 - s3 * t30;
-  const S t33 = t1 * t32 + t18 * t21 - (S(p.L2) * t31 - t16 * t24) * t0;
-  const S t34 = -t1 * t21;
-  const S t35 = t15 * t34 + t18 * t21;
-  const S t36 = c3 * t30 + qd[2] * t17 + s3 * t31;
-  const S t37 = (S(p.L2) * t30 + t11 * t24) * t0 + t17 * t18 - t1 * t36;
-  const S t38 = t0 * t36 - t17 * t26;
-  const S t39 = S(p.L2) * t38 + c3 * t37 + s3 * t35 + t11 * t12 - t30 * t5;
-  const S t40 = c3 * t20 + t14 + t39 - s3 * t33;
-  const S t41 = c3 * t33 + s3 * t20 + t12 * t16 + t31 * t5 - (t0 * t32 + t21 * t26) * S(p.L2);
-  const S t42 = -t16 * t5;
-  const S t43 = c3 * t35 + t12 * t16 - qd[1] * t42 - s3 * t37;
-  const S t44 = t35 - t33;
-  const S t45 = t1 * t36 - t17 * t18 - t20;
-  const S t46 = S(p.L2) * t38 + s3 * t44 - c3 * t45;
-  const S t47 = (c3 * t44 + s3 * t45) * s2 + c2 * t46;
-  const S t48 = -c3 * t0;
-  const S t49 = S(p.L2) * c3 * t0 - S(p.L2) * t48 - t1 - t5;
-  const S t50 = -S(1.0) / t49;
-  const S t51 = (S(p.L2) * t48 + t1) * t50;
-  const S t52 = -S(p.g) * s2;
-  const S t53 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t54 = -S(p.L2) * t53;
-  const S t55 = -t11 * t13 - t16 * t42 - t52 * t54;
-  const S t56 = S(p.L2) * t11;
-  const S t57 = -S(p.L2) * t16;
-  const S t58 = -S(p.g) * c2;
-  const S t59 = (t11 * t56 + t16 * t57 + t52) * c3 + (t11 * t57 + t58 - t16 * t56) * s3;
-  const S t60 = t0 * t59 - t17 * t19 - t21 * t34;
-  const S t61 = -t0 * t17;
-  const S t62 = t0 * t21;
-  const S t63 = t21 * t61 - t17 * t62;
-  const S t64 = t17 * t61 + t21 * t62;
-  const S t65 = t55 + t60 - (c3 * t64 + s3 * t63) * S(p.L2);
-  const S t66 = S(1.0) / (t1 + t49 * t51 * t51);
-  const S t67 = -(t51 * t65 - t60) * t66;
-  const S t68 = qd[1] * t24 + t11 * t56 + t52;
-  const S t69 = t15 * t26 - t17 * t61;
-  const S t70 = (t16 * t56 - t58) * c3 + s3 * t68;
-  const S t71 = t0 * t70 - t19 * t21;
-  const S t72 = t54 * t58 + t71 - (c3 * t21 * t61 + s3 * t69) * S(p.L2) - t13 * t16;
-  const S t73 = t72 + tau[1];
-  const S t74 = -(t51 * t73 - t71 - tau[2]) * t66;
-  const S t75 = t50 * t73 - t51 * t74;
-  const S t76 = (S(p.L2) * t75 + t16 * t56 - t58) * s3 - c3 * t68;
-  const S t77 = -t0 * t76 - t17 * t19 - t21 * t34;
-  const S t78 = (t74 + t75) * t0 + t63 - t21 * t61;
-  const S t79 = t77 - ((t64 + t69) * c3 + s3 * t78) * S(p.L2);
-  const S t80 = -(t51 * t79 - t77) * t66;
-  const S t81 = t1 * t2;
-  const S t82 = t15 * t81 - t18 * t2;
-  const S t83 = c2 * s3 + c3 * s2;
-  const S t84 = -qd[1] * s2;
-  const S t85 = c3 * t84 - c2 * qd[1] * s3 - qd[2] * t83;
-  const S t86 = t1 * t85 + t18 * t83 - (S(p.L2) * t84 - s2 * t24) * t0;
-  const S t87 = c3 * t82 - c2 * t12 - qd[1] * t6 - s3 * t86;
-  const S t88 = c3 * t86 + s2 * t12 + s3 * t82 + t5 * t84 - (t0 * t85 + t26 * t83) * S(p.L2);
-  const S t89 = t1 * t17 - t19;
-  const S t90 = S(2.0) * S(p.L2) * t0 * t16 - S(2.0) * t1 * t21;
-  const S t91 = c3 * t89 + t11 * t5 - s3 * t90 - t13;
-  const S t92 = S(2.0) * t0 * t21;
-  const S t93 = S(p.L2) * t92 + c3 * t90 + s3 * t89 - S(2.0) * t16 * t5;
-  const S t94 = -S(2.0) * t1 * t21;
-  const S t95 = S(p.L2) * t92 + c3 * t94 + s3 * t89;
-  const S t96 = (c3 * t89 - s3 * t94) * s2 + c2 * t95;
-  const S t97 = (c2 * t56 + t11 * t3) * s3 + (s2 * t56 + t16 * t3) * c3;
-  const S t98 = t0 * t97 - t19 * t83 - t21 * t81;
-  const S t99 = (t21 * t7 + t61 * t83) * c3 - (t17 * t7 + t2 * t61) * s3;
-  const S t100 = t98 - S(p.L2) * t99 - s2 * t13 - t16 * t6;
-  const S t101 = -(t100 * t51 - t98) * t66;
-  const S t102 = (S(p.L2) * qd[1] + t24) * s3 * t0;
-  const S t103 = -(t0 * t15 + t26) * s3;
-  const S t104 = t102 - S(p.L2) * t103;
-  const S t105 = (t102 - t104 * t51) * t66;
-  const S t106 = -S(p.L2) * t103;
-  const S t107 = -t106 * t51 * t66;
-  const S t108 = -t51 * t66;
-  dqdd_dq(0, 1) = ((t41 - t43) * s2 - c2 * t40) * t10;
-  dqdd_dq(0, 2) = -t10 * t47;
-  dqdd_dq(1, 1) = t50 * t65 - t51 * t67;
-  dqdd_dq(1, 2) = t50 * t79 - t51 * t80;
-  dqdd_dq(2, 1) = t67;
-  dqdd_dq(2, 2) = t80;
-  dqdd_dqd(0, 0) = -(c2 * t88 + s2 * t87) * t10;
-  dqdd_dqd(0, 1) = -(c2 * t93 + s2 * t91) * t10;
-  dqdd_dqd(0, 2) = -t10 * t96;
-  dqdd_dqd(1, 0) = t100 * t50 - t101 * t51;
-  dqdd_dqd(1, 1) = t104 * t50 - t105 * t51;
-  dqdd_dqd(1, 2) = t106 * t50 - t107 * t51;
-  dqdd_dqd(2, 0) = t101;
-  dqdd_dqd(2, 1) = t105;
-  dqdd_dqd(2, 2) = t107;
-  dqdd_dtau(0, 0) = t10;
-  dqdd_dtau(1, 1) = t50 - t108 * t51;
-  dqdd_dtau(1, 2) = t108;
-  dqdd_dtau(2, 1) = t108;
-  dqdd_dtau(2, 2) = t66;
+  const S t3 = t1 * t2 - S(p.L2) * c2 * t0;
+  const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
+  const S t5 = c2 * t4 + c3 * t3 - S(p.L2) * t0 * t2;
+  const S t6 = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
+  const S t7 = S(1.0) / t6;
+  const S t8 = -c3 * t0;
+  const S t9 = S(p.L2) * c3 * t0 - S(p.L2) * t8 - t1 - t4;
+  const S t10 = -S(1.0) / t9;
+  const S t11 = (S(p.L2) * t8 + t1) * t10;
+  const S t12 = S(1.0) / (t1 + t11 * t11 * t9);
+  const S t13 = -t11 * t12;
+  const S t14 = c2 * qd[0];
+  const S t15 = qd[0] * s2;
+  const S t16 = -qd[1] * t4;
+  const S t17 = t14 * t4;
+  const S t18 = -qd[1] * t17 - t14 * t16;
+  const S t19 = -qd[1] - qd[2];
+  const S t20 = c3 * t14 - s3 * t15;
+  const S t21 = t1 * t19;
+  const S t22 = t1 * t20;
+  const S t23 = t19 * t22 - t20 * t21;
+  const S t24 = c3 * t15 + s3 * t14;
+  const S t25 = -qd[1] * t15;
+  const S t26 = c3 * t25 - qd[1] * s3 * t14 - qd[2] * t24;
+  const S t27 = S(p.L2) * qd[1];
+  const S t28 = t1 * t26 + t21 * t24 - (S(p.L2) * t25 - t15 * t27) * t0;
+  const S t29 = t0 * t19;
+  const S t30 = c3 * t28 + s3 * t23 + t15 * t16 + t25 * t4 - (t0 * t26 + t24 * t29) * S(p.L2);
+  const S t31 = (c3 * t23 + t18 - s3 * t28) * s2 + c2 * t30;
+  const S t32 = -(t31 - tau[0]) * t7;
+  const S t33 = qd[1] * t14 + s2 * t32;
+  const S t34 = c2 * t32 - qd[1] * t15;
+  const S t35 = S(p.L2) * t14;
+  const S t36 = qd[1] * t27 + t14 * t35 - S(p.g) * s2;
+  const S t37 = -S(p.g) * c2;
+  const S t38 = -t0 * t20;
+  const S t39 = t19 * t29 - t20 * t38;
+  const S t40 = -S(0.5) * S(p.m2) - S(p.m3);
+  const S t41 = -S(p.L2) * t40;
+  const S t42 = (t15 * t35 - t37) * c3 + s3 * t36;
+  const S t43 = t0 * t42 - t22 * t24;
+  const S t44 = t37 * t41 + t43 - (c3 * t24 * t38 + s3 * t39) * S(p.L2) - t15 * t17;
+  const S t45 = t44 + tau[1];
+  const S t46 = -(t11 * t45 - t43 - tau[2]) * t12;
+  const S t47 = t10 * t45 - t11 * t46;
+  const S t48 = -t1 * t24;
+  const S t49 = t0 * t24;
+  const S t50 = c3 * t34 - qd[2] * t24 - s3 * t33;
+  const S t51 = t1 * t50 + t21 * t24 - (S(p.L2) * t34 - t15 * t27) * t0;
+  dqdd_dtau(0, 0) = t7;
+  dqdd_dtau(1, 1) = t10 - t11 * t13;
+  dqdd_dtau(1, 2) = t13;
+  dqdd_dtau(2, 1) = t13;
+  dqdd_dtau(2, 2) = t12;
+  detail::Row<S, 4> row0{};
+  row0.v[3] += c2;
+  detail::Row<S, 4> row1{};
+  row1.v[3] += -s2;
+  detail::Row<S, 8> row2{};
+  row2.v[5] += c3;
+  detail::Row<S, 8> row3{};
+  row3.v[5] += -s3;
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(-S(p.g)), row1);
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, S(qd[0]), row0);
+  row5.v[0] += s2;
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(qd[0]), row1);
+  row6.v[0] += c2;
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(S(p.L2)), row6);
+  detail::Row<S, 8> row8;
+  detail::row_set(row8, S(t14), row2);
+  detail::row_add(row8, S(t15), row3);
+  detail::row_add(row8, S(c3), row5);
+  detail::row_add(row8, S(s3), row6);
+  detail::Row<S, 8> row10;
+  detail::row_set(row10, S(-t15), row2);
+  detail::row_add(row10, S(t14), row3);
+  detail::row_add(row10, S(-s3), row5);
+  detail::row_add(row10, S(c3), row6);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(t32), row0);
+  detail::row_add(row11, S(qd[1]), row6);
+  row11.v[2] += t14;
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(t32), row1);
+  detail::row_add(row12, S(-qd[1]), row5);
+  row12.v[2] += -t15;
+  detail::Row<S, 4> row13{};
+  row13.v[2] += -t4;
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(t4), row6);
+  detail::Row<S, 8> row15;
+  detail::row_set(row15, S(-t33), row2);
+  detail::row_add(row15, S(t34), row3);
+  detail::row_add(row15, S(-qd[2]), row8);
+  detail::row_add(row15, S(-s3), row11);
+  detail::row_add(row15, S(c3), row12);
+  row15.v[4] += -t24;
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, row4, true);
+  detail::row_add(row17, S(t35), row5);
+  detail::row_add(row17, S(t15), row7);
+  detail::Row<S, 4> row18;
+  detail::row_set(row18, S(-S(p.g)), row0);
+  detail::row_add(row18, S(t35), row6);
+  detail::row_add(row18, S(t14), row7);
+  detail::row_add(row18, S(qd[1]), row16);
+  row18.v[2] += t27;
+  detail::Row<S, 4> row19;
+  detail::row_set(row19, S(-t27), row5);
+  detail::row_add(row19, S(S(p.L2)), row12);
+  detail::row_add(row19, S(-t15), row16);
+  detail::Row<S, 8> row20;
+  detail::row_set(row20, S(t36), row2);
+  detail::row_add(row20, S(S(p.L2) * t47 + t15 * t35 - t37), row3);
+  detail::row_add(row20, S(c3), row17);
+  detail::row_add(row20, S(s3), row18);
+  detail::Row<S, 8> row21;
+  detail::row_set(row21, S(t22 - t1 * t20), row9);
+  detail::row_add(row21, S(t1 * t19 - t21), row10);
+  detail::Row<S, 8> row22;
+  detail::row_set(row22, S(-t22), row8);
+  detail::row_add(row22, S(t48), row10);
+  detail::row_add(row22, S(t0), row20);
+  detail::Row<S, 8> row23;
+  detail::row_set(row23, S(t21), row8);
+  detail::row_add(row23, S(-t48), row9);
+  detail::row_add(row23, S(t1), row15);
+  detail::row_add(row23, S(-t0), row19);
+  detail::Row<S, 8> row24;
+  detail::row_set(row24, S(t0 * t19 + t29), row9);
+  detail::row_add(row24, S(t0 * t20 - t38), row10);
+  detail::Row<S, 8> row25;
+  detail::row_set(row25, S(-t29), row8);
+  detail::row_add(row25, S(-t49), row9);
+  detail::row_add(row25, S(-t0), row15);
+  detail::Row<S, 8> row26;
+  detail::row_set(row26, S(t38), row8);
+  detail::row_add(row26, S(-t49), row10);
+  detail::Row<S, 8> row27;
+  detail::row_set(row27, S(t39), row2);
+  detail::row_add(row27, S(t24 * t38 - (t46 + t47) * t0), row3);
+  detail::row_add(row27, S(s3), row24);
+  detail::row_add(row27, S(c3), row26);
+  detail::Row<S, 8> row28;
+  detail::row_set(row28, S(-t51), row2);
+  detail::row_add(row28, S(t23), row3);
+  detail::row_add(row28, S(-t16), row6);
+  detail::row_add(row28, S(-t14), row13);
+  detail::row_add(row28, S(-qd[1]), row14);
+  detail::row_add(row28, S(c3), row21);
+  detail::row_add(row28, S(-s3), row23);
+  row28.v[2] += -t17;
+  detail::Row<S, 8> row29;
+  detail::row_set(row29, S(t23), row2);
+  detail::row_add(row29, S(t51), row3);
+  detail::row_add(row29, S(t16), row5);
+  detail::row_add(row29, S(t4), row12);
+  detail::row_add(row29, S(t15), row13);
+  detail::row_add(row29, S(s3), row21);
+  detail::row_add(row29, S(c3), row23);
+  detail::row_add(row29, S(S(p.L2)), row25);
+  detail::Row<S, 8> row30;
+  detail::row_set(row30, S(s2), row28);
+  detail::row_add(row30, S(c3 * t23 + t18 - s3 * t51), row0);
+  detail::row_add(row30, S(c3 * t51 + s3 * t23 + t15 * t16 + t34 * t4 - (t0 * t50 + t24 * t29) * S(p.L2)), row1);
+  detail::row_add(row30, S(c2), row29);
+  detail::Row<S, 8> row31;
+  detail::row_set(row31, row22, true);
+  detail::row_add(row31, S(-t41), row4);
+  detail::row_add(row31, S(t17), row5);
+  detail::row_add(row31, S(t15), row14);
+  detail::row_add(row31, S(S(p.L2)), row27);
+  detail::Row<S, 8> row32;
+  detail::row_set(row32, row22, true);
+  detail::Row<S, 8> row33;
+  detail::row_set(row33, row30, true);
+  detail::Row<S, 8> row34;
+  detail::row_set(row34, row31, true);
+  detail::Row<S, 8> row35;
+  detail::row_set(row35, row32, true);
+  detail::row_add(row35, S(-t11), row34);
+  detail::Row<S, 8> row36;
+  detail::row_set(row36, S(t12), row35);
+  dqdd_dqd(2, 0) = row36.v[0];
+  dqdd_dqd(2, 1) = row36.v[2];
+  dqdd_dqd(2, 2) = row36.v[4];
+  dqdd_dq(2, 0) = row36.v[1];
+  dqdd_dq(2, 1) = row36.v[3];
+  dqdd_dq(2, 2) = row36.v[5];
+  detail::Row<S, 8> row37;
+  detail::row_set(row37, S(t10), row34);
+  detail::row_add(row37, S(-t11), row36);
+  dqdd_dqd(1, 0) = row37.v[0];
+  dqdd_dqd(1, 1) = row37.v[2];
+  dqdd_dqd(1, 2) = row37.v[4];
+  dqdd_dq(1, 0) = row37.v[1];
+  dqdd_dq(1, 1) = row37.v[3];
+  dqdd_dq(1, 2) = row37.v[5];
+  detail::Row<S, 8> row38;
+  detail::row_set(row38, S(t7), row33);
+  dqdd_dqd(0, 0) = row38.v[0];
+  dqdd_dqd(0, 1) = row38.v[2];
+  dqdd_dqd(0, 2) = row38.v[4];
+  dqdd_dq(0, 0) = row38.v[1];
+  dqdd_dq(0, 1) = row38.v[3];
+  dqdd_dq(0, 2) = row38.v[5];
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -31,8 +31,8 @@
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            6 add, 14 mul, 2 sin/cos pairs
 //   dynamics_terms               10 add, 24 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 13 add, 27 mul, 2 sin/cos pairs
-//   forward_dynamics_derivatives 33 add, 68 mul, 2 div, 2 sin/cos pairs
+//   inverse_dynamics_derivatives 13 add, 10 mul, 2 sin/cos pairs, 17 four-lane multiply-adds
+//   forward_dynamics_derivatives 26 add, 35 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds
 //   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -43,6 +43,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace planar_2r {
@@ -154,13 +155,13 @@ Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBa
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 13 add, 27 mul, 2 sin/cos pairs.
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
+/// 13 add, 10 mul, 2 sin/cos pairs, 17 four-lane multiply-adds.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 33 add, 68 mul, 2 div, 2 sin/cos pairs.
+/// 26 add, 35 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -261,6 +262,120 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   }
   for (int k = 0; k < N; ++k)
     if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
+/// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
+/// positions (each joint's velocity, then its position), the lanes past the last joint the row
+/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
+/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
+/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// out of line in routines of thousands of statements.
+#if defined(__GNUC__)
+#define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
+#else
+#define EOMGEN_ROW_INLINE inline
+#endif
+// g++ -O2 kept each lane loop a loop; clang++ unrolls them itself (and was slower told to).
+#if defined(__GNUC__) && !defined(__clang__)
+#define EOMGEN_ROW_UNROLL _Pragma("GCC unroll 16")
+#else
+#define EOMGEN_ROW_UNROLL
+#endif
+template <class S, int W>
+struct Row {
+  alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
+};
+/// out = c * in, in's lanes and then zeros.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out = in, or -in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out += c * in over in's lanes.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+}
+/// out += in, or out -= in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
+}
+/// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
+/// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
+/// lane loops above into scalar code, twice as slow.
+#if defined(__GNUC__)
+#if defined(__AVX__)
+typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
+#else
+typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
+#endif
+constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
+/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
+#define EOMGEN_ROW_LOAD(x, in, k) \
+  row_lanes x;                    \
+  std::memcpy(&x, (in).v + (k), sizeof x)
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    x *= c;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    if (negated) x = -x;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    if (negated) y -= x; else y += x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
 }
 #endif
 }  // namespace detail
@@ -570,30 +685,62 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  detail::Row<S, 4> row5{};
+  row5.v[0] += S(p.L1);
+  detail::Row<S, 4> row6{};
+  row6.v[0] += S(1.0);
+  row6.v[2] += S(1.0);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(p.g) * s1;
-  const S t1 = -S(p.g) * c1;
-  const S t2 = -S(p.L2) * S(p.m2);
-  const S t3 = -(c2 * t0 + s2 * t1) * t2;
-  const S t4 = qd[0] + qd[1];
-  const S t5 = -t2 * t4;
-  const S t6 = (qdd[0] + qdd[1]) * s2 * t2 - c2 * t4 * t5;
-  const S t7 = S(p.L1) * qd[0];
-  const S t8 = (S(p.L1) * qdd[0] - t1) * s2 - (qd[0] * t7 + t0) * c2;
-  const S t9 = t2 * t8;
-  const S t10 = -(S(p.L1) * qd[0] + t7) * s2 * t2;
-  const S t11 = (t2 * t4 - t5) * s2;
-  dtau_dq(0, 0) = (S(p.m1) + S(p.m2)) * S(p.L1) * t0 + t3;
-  dtau_dq(0, 1) = S(p.L1) * t6 + t9;
-  dtau_dq(1, 0) = t3;
-  dtau_dq(1, 1) = t9;
-  dtau_dqd(0, 0) = S(p.L1) * t11 + t10;
-  dtau_dqd(0, 1) = S(p.L1) * t11;
-  dtau_dqd(1, 0) = t10;
+  const S t0 = S(p.L1) * qd[0];
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = qd[0] + qd[1];
+  const S t3 = -t1 * t2;
+  detail::Row<S, 4> row0{};
+  row0.v[1] += c1;
+  detail::Row<S, 4> row1{};
+  row1.v[1] += -s1;
+  detail::Row<S, 4> row2{};
+  row2.v[3] += c2;
+  detail::Row<S, 4> row3{};
+  row3.v[3] += -s2;
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(-S(p.g)), row1);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-S(p.g)), row0);
+  detail::row_add(row7, S(qd[0]), row5);
+  row7.v[0] += t0;
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(qd[0] * t0 - S(p.g) * s1), row2);
+  detail::row_add(row8, S(S(p.L1) * qdd[0] + S(p.g) * c1), row3);
+  detail::row_add(row8, S(-c2), row4);
+  detail::row_add(row8, S(s2), row7);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(-t1), row6);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(-t3), row6);
+  detail::row_add(row10, S(-t2), row9);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(-t2 * t3), row2);
+  detail::row_add(row11, S(-(qdd[0] + qdd[1]) * t1), row3);
+  detail::row_add(row11, S(s2), row10);
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(-(S(p.m1) + S(p.m2)) * S(p.L1)), row4);
+  detail::row_add(row12, S(-t1), row8);
+  detail::row_add(row12, S(S(p.L1)), row11);
+  dtau_dqd(0, 0) = row12.v[0];
+  dtau_dqd(0, 1) = row12.v[2];
+  dtau_dq(0, 0) = row12.v[1];
+  dtau_dq(0, 1) = row12.v[3];
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-t1), row8);
+  dtau_dqd(1, 0) = row13.v[0];
+  dtau_dqd(1, 1) = row13.v[2];
+  dtau_dq(1, 0) = row13.v[1];
+  dtau_dq(1, 1) = row13.v[3];
   return {dtau_dq, dtau_dqd};
 }
 
@@ -616,58 +763,92 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  detail::Row<S, 4> row5{};
+  row5.v[0] += S(p.L1);
+  detail::Row<S, 4> row6{};
+  row6.v[0] += S(1.0);
+  row6.v[2] += S(1.0);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(p.g) * s1;
-  const S t1 = (S(p.m1) + S(p.m2)) * S(p.L1);
-  const S t2 = -S(p.g) * c1;
-  const S t3 = -S(p.L2) * S(p.m2);
-  const S t4 = -(c2 * t0 + s2 * t2) * t3;
-  const S t5 = t0 * t1 + t4;
-  const S t6 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t7 = -c2 * t3;
-  const S t8 = S(2.0) * S(p.L1) * t7 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t6;
-  const S t9 = S(1.0) / t8;
-  const S t10 = (S(p.L1) * t7 + t6) * t9;
-  const S t11 = -S(1.0) / (t10 * t10 * t8 - t6);
-  const S t12 = (t10 * t5 - t4) * t11;
-  const S t13 = qd[0] + qd[1];
-  const S t14 = -t13 * t3;
-  const S t15 = -t13 * t14;
-  const S t16 = S(p.L1) * qd[0];
-  const S t17 = qd[0] * t16 + t0;
-  const S t18 = (c2 * t2 - s2 * t17) * t3;
-  const S t19 = S(p.L1) * s2 * t15 + t18 - t1 * t2;
-  const S t20 = tau[0] - t19;
-  const S t21 = -(t10 * t20 + t18 - tau[1]) * t11;
-  const S t22 = t20 * t9 - t10 * t21;
-  const S t23 = (t21 + t22) * s2 * t3 + c2 * t15;
-  const S t24 = (S(p.L1) * t22 - t2) * s2 - c2 * t17;
-  const S t25 = t24 * t3;
-  const S t26 = S(p.L1) * t23 + t25;
-  const S t27 = (t10 * t26 - t25) * t11;
-  const S t28 = -(S(p.L1) * qd[0] + t16) * s2 * t3;
-  const S t29 = (t13 * t3 - t14) * s2;
-  const S t30 = S(p.L1) * t29 + t28;
-  const S t31 = (t10 * t30 - t28) * t11;
-  const S t32 = S(p.L1) * t29;
-  const S t33 = t10 * t11 * t32;
-  const S t34 = -t10 * t11;
-  dqdd_dq(0, 0) = -t10 * t12 - t5 * t9;
-  dqdd_dq(0, 1) = -t10 * t27 - t26 * t9;
-  dqdd_dq(1, 0) = t12;
-  dqdd_dq(1, 1) = t27;
-  dqdd_dqd(0, 0) = -t10 * t31 - t30 * t9;
-  dqdd_dqd(0, 1) = -t10 * t33 - t32 * t9;
-  dqdd_dqd(1, 0) = t31;
-  dqdd_dqd(1, 1) = t33;
-  dqdd_dtau(0, 0) = t9 - t10 * t34;
-  dqdd_dtau(0, 1) = t34;
-  dqdd_dtau(1, 0) = t34;
-  dqdd_dtau(1, 1) = t11;
+  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -c2 * t1;
+  const S t3 = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
+  const S t4 = S(1.0) / t3;
+  const S t5 = (S(p.L1) * t2 + t0) * t4;
+  const S t6 = S(1.0) / (t0 - t3 * t5 * t5);
+  const S t7 = -t5 * t6;
+  const S t8 = S(p.L1) * qd[0];
+  const S t9 = qd[0] * t8 - S(p.g) * s1;
+  const S t10 = -S(p.g) * c1;
+  const S t11 = qd[0] + qd[1];
+  const S t12 = -t1 * t11;
+  const S t13 = -t11 * t12;
+  const S t14 = (S(p.m1) + S(p.m2)) * S(p.L1);
+  const S t15 = (c2 * t10 - s2 * t9) * t1;
+  const S t16 = S(p.L1) * s2 * t13 + t15 - t10 * t14;
+  const S t17 = tau[0] - t16;
+  const S t18 = -(t15 + t17 * t5 - tau[1]) * t6;
+  const S t19 = t17 * t4 - t18 * t5;
+  dqdd_dtau(0, 0) = t4 - t5 * t7;
+  dqdd_dtau(0, 1) = t7;
+  dqdd_dtau(1, 0) = t7;
+  dqdd_dtau(1, 1) = t6;
+  detail::Row<S, 4> row0{};
+  row0.v[1] += c1;
+  detail::Row<S, 4> row1{};
+  row1.v[1] += -s1;
+  detail::Row<S, 4> row2{};
+  row2.v[3] += c2;
+  detail::Row<S, 4> row3{};
+  row3.v[3] += -s2;
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(-S(p.g)), row1);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-S(p.g)), row0);
+  detail::row_add(row7, S(qd[0]), row5);
+  row7.v[0] += t8;
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(t9), row2);
+  detail::row_add(row8, S(S(p.L1) * t19 - t10), row3);
+  detail::row_add(row8, S(-c2), row4);
+  detail::row_add(row8, S(s2), row7);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(-t1), row6);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(-t12), row6);
+  detail::row_add(row10, S(-t11), row9);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(t13), row2);
+  detail::row_add(row11, S(-(t18 + t19) * t1), row3);
+  detail::row_add(row11, S(s2), row10);
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(-t14), row4);
+  detail::row_add(row12, S(-t1), row8);
+  detail::row_add(row12, S(S(p.L1)), row11);
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-t1), row8);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, row12, true);
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, row13, true);
+  detail::row_add(row15, S(-t5), row14);
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(t6), row15);
+  dqdd_dqd(1, 0) = row16.v[0];
+  dqdd_dqd(1, 1) = row16.v[2];
+  dqdd_dq(1, 0) = row16.v[1];
+  dqdd_dq(1, 1) = row16.v[3];
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, S(t4), row14);
+  detail::row_add(row17, S(-t5), row16);
+  dqdd_dqd(0, 0) = row17.v[0];
+  dqdd_dqd(0, 1) = row17.v[2];
+  dqdd_dq(0, 0) = row17.v[1];
+  dqdd_dq(0, 1) = row17.v[3];
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

@@ -31,8 +31,8 @@
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            3 add, 11 mul, 1 sin/cos pair
 //   dynamics_terms               4 add, 14 mul, 1 sin/cos pair
-//   inverse_dynamics_derivatives 4 add, 24 mul, 1 sin/cos pair
-//   forward_dynamics_derivatives 8 add, 41 mul, 2 div, 1 sin/cos pair
+//   inverse_dynamics_derivatives 11 add, 9 mul, 1 sin/cos pair, 8 four-lane multiply-adds
+//   forward_dynamics_derivatives 15 add, 19 mul, 2 div, 1 sin/cos pair, 12 four-lane multiply-adds
 //   tip_wrench_torque            1 add, 1 mul
 //   tip_pose                     0 add, 2 mul, 1 sin/cos pair
 //   body_jacobian                0 add, 0 mul
@@ -43,6 +43,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace planar_rp {
@@ -153,13 +154,13 @@ Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBa
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 4 add, 24 mul, 1 sin/cos pair.
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
+/// 11 add, 9 mul, 1 sin/cos pair, 8 four-lane multiply-adds.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M, c + g: Newton-Euler on the DAG).
-/// 8 add, 41 mul, 2 div, 1 sin/cos pair.
+/// 15 add, 19 mul, 2 div, 1 sin/cos pair, 12 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -260,6 +261,120 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   }
   for (int k = 0; k < N; ++k)
     if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
+/// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
+/// positions (each joint's velocity, then its position), the lanes past the last joint the row
+/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
+/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
+/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// out of line in routines of thousands of statements.
+#if defined(__GNUC__)
+#define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
+#else
+#define EOMGEN_ROW_INLINE inline
+#endif
+// g++ -O2 kept each lane loop a loop; clang++ unrolls them itself (and was slower told to).
+#if defined(__GNUC__) && !defined(__clang__)
+#define EOMGEN_ROW_UNROLL _Pragma("GCC unroll 16")
+#else
+#define EOMGEN_ROW_UNROLL
+#endif
+template <class S, int W>
+struct Row {
+  alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
+};
+/// out = c * in, in's lanes and then zeros.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out = in, or -in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out += c * in over in's lanes.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+}
+/// out += in, or out -= in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
+}
+/// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
+/// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
+/// lane loops above into scalar code, twice as slow.
+#if defined(__GNUC__)
+#if defined(__AVX__)
+typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
+#else
+typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
+#endif
+constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
+/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
+#define EOMGEN_ROW_LOAD(x, in, k) \
+  row_lanes x;                    \
+  std::memcpy(&x, (in).v + (k), sizeof x)
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    x *= c;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    if (negated) x = -x;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    if (negated) y -= x; else y += x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
 }
 #endif
 }  // namespace detail
@@ -490,18 +605,43 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  dtau_dq(1, 1) = -S(p.m2) * qd[0] * qd[0];
-  dtau_dqd(0, 0) = S(2.0) * S(p.m2) * q[1] * qd[1];
-  dtau_dqd(0, 1) = S(2.0) * S(p.m2) * q[1] * qd[0];
-  dtau_dqd(1, 0) = -S(2.0) * S(p.m2) * q[1] * qd[0];
+  detail::Row<S, 4> row3{};
+  row3.v[0] += q[1];
+  row3.v[3] += qd[0];
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = -S(p.g) * s1;
-  const S t1 = -S(p.g) * c1;
-  const S t2 = S(2.0) * qd[0] * qd[1] + q[1] * qdd[0] - t1;
-  dtau_dq(0, 0) = S(p.L1) * S(p.m1) * t0 + S(p.m2) * q[1] * t0;
-  dtau_dq(0, 1) = S(p.m2) * q[1] * qdd[0] + S(p.m2) * t2;
-  dtau_dq(1, 0) = -S(p.m2) * t1;
+  const S t0 = S(2.0) * qd[0] * qd[1] + S(p.g) * c1 + q[1] * qdd[0];
+  detail::Row<S, 4> row0{};
+  row0.v[1] += c1;
+  detail::Row<S, 4> row1{};
+  row1.v[1] += -s1;
+  detail::Row<S, 4> row2;
+  detail::row_set(row2, S(-S(p.g)), row1);
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(S(p.g)), row0);
+  detail::row_add(row4, S(-qd[0]), row3);
+  row4.v[0] += -q[1] * qd[0];
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, row2, true);
+  row5.v[0] += S(2.0) * qd[1];
+  row5.v[2] += S(2.0) * qd[0];
+  row5.v[3] += qdd[0];
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(S(p.m2)), row5);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-S(p.L1) * S(p.m1)), row2);
+  detail::row_add(row7, S(q[1]), row6);
+  row7.v[3] += S(p.m2) * t0;
+  dtau_dqd(0, 0) = row7.v[0];
+  dtau_dqd(0, 1) = row7.v[2];
+  dtau_dq(0, 0) = row7.v[1];
+  dtau_dq(0, 1) = row7.v[3];
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(S(p.m2)), row4);
+  dtau_dqd(1, 0) = row8.v[0];
+  dtau_dqd(1, 1) = row8.v[2];
+  dtau_dq(1, 0) = row8.v[1];
+  dtau_dq(1, 1) = row8.v[3];
   return {dtau_dq, dtau_dqd};
 }
 
@@ -524,26 +664,60 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  detail::Row<S, 4> row3{};
+  row3.v[0] += q[1];
+  row3.v[3] += qd[0];
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
-  const S t0 = -S(p.g) * s1;
-  const S t1 = S(p.L1) * S(p.m1);
-  const S t2 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
-  const S t3 = S(1.0) / t2;
-  const S t4 = -S(p.g) * c1;
-  const S t5 = (S(2.0) * qd[0] * qd[1] - t4) * S(p.m2) * q[1] - t1 * t4;
-  const S t6 = -(t5 - tau[0]) * t3;
-  const S t7 = S(2.0) * qd[0] * qd[1] + q[1] * t6 - t4;
-  const S t8 = S(1.0) / S(p.m2);
-  dqdd_dq(0, 0) = -(S(p.m2) * q[1] * t0 + t0 * t1) * t3;
-  dqdd_dq(0, 1) = -(S(p.m2) * q[1] * t6 + S(p.m2) * t7) * t3;
-  dqdd_dq(1, 0) = S(p.m2) * t4 * t8;
-  dqdd_dq(1, 1) = S(p.m2) * qd[0] * qd[0] * t8;
-  dqdd_dqd(0, 0) = -S(2.0) * S(p.m2) * q[1] * qd[1] * t3;
-  dqdd_dqd(0, 1) = -S(2.0) * S(p.m2) * q[1] * qd[0] * t3;
-  dqdd_dqd(1, 0) = S(2.0) * S(p.m2) * q[1] * qd[0] * t8;
-  dqdd_dtau(0, 0) = t3;
-  dqdd_dtau(1, 1) = t8;
+  const S t0 = S(p.L1) * S(p.L1) * S(p.m1) + S(p.m2) * q[1] * q[1];
+  const S t1 = S(1.0) / t0;
+  const S t2 = S(1.0) / S(p.m2);
+  const S t3 = -S(p.g) * c1;
+  const S t4 = S(p.L1) * S(p.m1);
+  const S t5 = (S(2.0) * qd[0] * qd[1] - t3) * S(p.m2) * q[1] - t3 * t4;
+  const S t6 = -(t5 - tau[0]) * t1;
+  const S t7 = S(2.0) * qd[0] * qd[1] + q[1] * t6 - t3;
+  dqdd_dtau(0, 0) = t1;
+  dqdd_dtau(1, 1) = t2;
+  detail::Row<S, 4> row0{};
+  row0.v[1] += c1;
+  detail::Row<S, 4> row1{};
+  row1.v[1] += -s1;
+  detail::Row<S, 4> row2;
+  detail::row_set(row2, S(-S(p.g)), row1);
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(S(p.g)), row0);
+  detail::row_add(row4, S(-qd[0]), row3);
+  row4.v[0] += -q[1] * qd[0];
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, row2, true);
+  row5.v[0] += S(2.0) * qd[1];
+  row5.v[2] += S(2.0) * qd[0];
+  row5.v[3] += t6;
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(S(p.m2)), row5);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-t4), row2);
+  detail::row_add(row7, S(q[1]), row6);
+  row7.v[3] += S(p.m2) * t7;
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(S(p.m2)), row4);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, row7, true);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, row8, true);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(t2), row10);
+  dqdd_dqd(1, 0) = row11.v[0];
+  dqdd_dqd(1, 1) = row11.v[2];
+  dqdd_dq(1, 0) = row11.v[1];
+  dqdd_dq(1, 1) = row11.v[3];
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(t1), row9);
+  dqdd_dqd(0, 0) = row12.v[0];
+  dqdd_dqd(0, 1) = row12.v[2];
+  dqdd_dq(0, 0) = row12.v[1];
+  dqdd_dq(0, 1) = row12.v[3];
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

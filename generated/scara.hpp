@@ -33,8 +33,8 @@
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            17 add, 33 mul, 1 sin/cos pair
 //   dynamics_terms               34 add, 63 mul, 1 sin/cos pair
-//   inverse_dynamics_derivatives 60 add, 100 mul, 1 sin/cos pair
-//   forward_dynamics_derivatives 121 add, 209 mul, 4 div, 1 sin/cos pair
+//   inverse_dynamics_derivatives 31 add, 44 mul, 1 sin/cos pair, 41 four-lane multiply-adds
+//   forward_dynamics_derivatives 77 add, 126 mul, 4 div, 1 sin/cos pair, 52 four-lane multiply-adds
 //   tip_wrench_torque            7 add, 13 mul, 2 sin/cos pairs
 //   tip_pose                     7 add, 12 mul, 3 sin/cos pairs
 //   body_jacobian                4 add, 12 mul, 2 sin/cos pairs
@@ -45,6 +45,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace scara {
@@ -158,13 +159,13 @@ Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBa
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none) (Newton-Euler on the DAG).
-/// 60 add, 100 mul, 1 sin/cos pair.
+/// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
+/// 31 add, 44 mul, 1 sin/cos pair, 41 four-lane multiply-adds.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 121 add, 209 mul, 4 div, 1 sin/cos pair.
+/// 77 add, 126 mul, 4 div, 1 sin/cos pair, 52 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -265,6 +266,120 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
   }
   for (int k = 0; k < N; ++k)
     if (!(std::abs(x[k]) <= limit)) s[k] = std::sin(x[k]), c[k] = std::cos(x[k]);
+}
+#endif
+/// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
+/// positions (each joint's velocity, then its position), the lanes past the last joint the row
+/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
+/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
+/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// out of line in routines of thousands of statements.
+#if defined(__GNUC__)
+#define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
+#else
+#define EOMGEN_ROW_INLINE inline
+#endif
+// g++ -O2 kept each lane loop a loop; clang++ unrolls them itself (and was slower told to).
+#if defined(__GNUC__) && !defined(__clang__)
+#define EOMGEN_ROW_UNROLL _Pragma("GCC unroll 16")
+#else
+#define EOMGEN_ROW_UNROLL
+#endif
+template <class S, int W>
+struct Row {
+  alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
+};
+/// out = c * in, in's lanes and then zeros.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out = in, or -in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = S(0);
+}
+/// out += c * in over in's lanes.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+}
+/// out += in, or out -= in.
+template <class S, int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
+  static_assert(V <= W, "a row made from a wider one");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
+}
+/// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
+/// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
+/// lane loops above into scalar code, twice as slow.
+#if defined(__GNUC__)
+#if defined(__AVX__)
+typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
+#else
+typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
+#endif
+constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
+/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
+#define EOMGEN_ROW_LOAD(x, in, k) \
+  row_lanes x;                    \
+  std::memcpy(&x, (in).v + (k), sizeof x)
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    x *= c;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    if (negated) x = -x;
+    std::memcpy(out.v + k, &x, sizeof x);
+  }
+EOMGEN_ROW_UNROLL
+  for (int k = V; k < W; ++k) out.v[k] = 0;
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+template <int W, int V>
+EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
+  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < V; k += row_step) {
+    EOMGEN_ROW_LOAD(x, in, k);
+    EOMGEN_ROW_LOAD(y, out, k);
+    if (negated) y -= x; else y += x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
 }
 #endif
 }  // namespace detail
@@ -662,56 +777,105 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  detail::Row<S, 4> row5{};
+  row5.v[0] += -S(1.0);
+  row5.v[2] += -S(1.0);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(-S(0.1375) * S(p.m2)), row5);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = -qd[0] - qd[1];
-  const S t1 = S(0.275) * c2 + S(0.325);
-  const S t2 = qd[0] * t1;
-  const S t3 = -S(0.275) * qd[0] * s2 * s2 - c2 * t2;
-  const S t4 = t3 - S(0.275) * qd[1];
-  const S t5 = S(0.275) * t0 - t4;
-  const S t6 = S(0.325) * qdd[0] * s2 + qd[1] * t5 - t0 * t4;
-  const S t7 = -S(0.1375) * S(p.m2) * t0;
-  const S t8 = S(p.m3) + S(p.m4);
-  const S t9 = S(p.m2) * t6 - t0 * t7;
-  const S t10 = t6 * t8 + t9;
-  const S t11 = S(0.325) * c2 * qd[0];
-  const S t12 = qdd[0] * t1;
-  const S t13 = s2 * t12 - S(0.275) * c2 * qdd[0] * s2;
-  const S t14 = qd[1] * t11 + t0 * t11 + t13;
-  const S t15 = S(p.m2) * t14 + t14 * t8;
-  const S t16 = t10 - t15;
-  const S t17 = S(0.325) * qd[0] * s2;
-  const S t18 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t12;
-  const S t19 = qd[1] * t17 + t0 * t17 + t18 - S(0.275) * qdd[1];
-  const S t20 = -qdd[0] - qdd[1];
-  const S t21 = t19 * t8 - (S(0.1375) * t20 - t19) * S(p.m2);
-  const S t22 = s2 * t2 - S(0.275) * c2 * qd[0] * s2;
-  const S t23 = S(0.325) * c2 * qdd[0] - qd[1] * t22 - t0 * t22;
-  const S t24 = S(p.m2) * t23 + t21 + t23 * t8;
-  const S t25 = c2 * t16 + s2 * t24;
-  const S t26 = -S(0.1375) * S(p.m2) * t14;
-  const S t27 = c2 * t21 + s2 * t16 - c2 * t24 - s2 * t10;
-  const S t28 = s2 * t27 - (c2 * t10 + s2 * t21 - t25) * c2;
-  const S t29 = -S(0.275) * s2 * s2 - c2 * t1;
-  const S t30 = t4 - (S(0.275) + t29) * qd[1] - t0 * t29;
-  const S t31 = t7 - (S(0.1375) * t0 - t30) * S(p.m2);
-  const S t32 = t30 * t8 + t31;
-  const S t33 = S(0.325) * qd[1] * s2 + S(0.325) * s2 * t0 - t17;
-  const S t34 = S(p.m2) * t33 + t33 * t8;
-  const S t35 = s2 * t32 - c2 * t34;
-  const S t36 = -S(0.1375) * S(p.m2) * t33;
-  const S t37 = c2 * t35 - (c2 * t32 + s2 * t34) * s2;
-  const S t38 = S(0.275) * t0 + t4 + t5;
-  const S t39 = t7 - (S(0.1375) * t0 - t38) * S(p.m2);
-  const S t40 = t38 * t8 + t39;
-  const S t41 = s2 * t40;
-  const S t42 = c2 * t41 - c2 * s2 * t40;
-  dtau_dq(0, 1) = S(0.275) * t28 + S(0.325) * t25 - t26;
-  dtau_dq(1, 1) = -S(0.275) * t15 - t26;
-  dtau_dqd(0, 0) = S(0.275) * t37 + S(0.325) * t35 - t36;
-  dtau_dqd(0, 1) = S(0.275) * t42 + S(0.325) * t41;
-  dtau_dqd(1, 0) = -S(0.275) * t34 - t36;
+  const S t0 = S(0.275) * c2 + S(0.325);
+  const S t1 = qd[0] * t0;
+  const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * t1;
+  const S t3 = t2 - S(0.275) * qd[1];
+  const S t4 = -qd[0] - qd[1];
+  const S t5 = S(0.275) * t4 - t3;
+  const S t6 = qdd[0] * t0;
+  const S t7 = S(0.325) * qd[0] * s2;
+  const S t8 = -S(0.1375) * S(p.m2) * t4;
+  const S t9 = S(p.m3) + S(p.m4);
+  const S t10 = S(p.m2) + t9;
+  const S t11 = -S(0.275) * qdd[0] * s2 * s2 - c2 * t6;
+  const S t12 = qd[1] * t7 + t11 + t4 * t7 - S(0.275) * qdd[1];
+  const S t13 = -qdd[0] - qdd[1];
+  const S t14 = t12 * t9 - (S(0.1375) * t13 - t12) * S(p.m2);
+  const S t15 = S(0.325) * qdd[0] * s2 + qd[1] * t5 - t3 * t4;
+  const S t16 = S(p.m2) * t15 - t4 * t8;
+  const S t17 = t15 * t9 + t16;
+  detail::Row<S, 4> row0{};
+  row0.v[3] += c2;
+  detail::Row<S, 4> row1{};
+  row1.v[3] += -s2;
+  detail::Row<S, 4> row2;
+  detail::row_set(row2, S(S(0.325) * qd[0]), row0);
+  row2.v[0] += S(0.325) * s2;
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(S(0.275)), row1);
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(qd[0]), row3);
+  row4.v[0] += t0;
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(qdd[0]), row3);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-S(0.55) * qd[0] * s2), row0);
+  detail::row_add(row7, S(-t1), row1);
+  detail::row_add(row7, S(-c2), row4);
+  row7.v[0] += -S(0.275) * s2 * s2;
+  row7.v[2] += -S(0.275);
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(S(0.275)), row5);
+  detail::row_add(row8, row7, true);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(0.325) * qdd[0]), row0);
+  detail::row_add(row9, S(-t3), row5);
+  detail::row_add(row9, S(-t4), row7);
+  detail::row_add(row9, S(qd[1]), row8);
+  row9.v[2] += t5;
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(-S(0.55) * qdd[0] * s2), row0);
+  detail::row_add(row10, S(-t6), row1);
+  detail::row_add(row10, S(qd[1] + t4), row2);
+  detail::row_add(row10, S(t7), row5);
+  detail::row_add(row10, S(-c2), row6);
+  row10.v[2] += t7;
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(-S(0.1375)), row10);
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-t8), row5);
+  detail::row_add(row13, S(t10), row9);
+  detail::row_add(row13, S(-t4), row11);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(t10), row10);
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(t14), row0);
+  detail::row_add(row15, S(t17), row1);
+  detail::row_add(row15, S(c2), row13);
+  detail::row_add(row15, S(s2), row14);
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(t17), row0);
+  detail::row_add(row16, S(-t14), row1);
+  detail::row_add(row16, S(s2), row13);
+  detail::row_add(row16, S(-c2), row14);
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, S(-c2 * t17 - s2 * t14), row0);
+  detail::row_add(row17, S(s2 * t17 - c2 * t14), row1);
+  detail::row_add(row17, S(-s2), row15);
+  detail::row_add(row17, S(c2), row16);
+  detail::Row<S, 4> row18;
+  detail::row_set(row18, S(-S(p.m2)), row12);
+  detail::row_add(row18, S(S(0.325)), row16);
+  detail::row_add(row18, S(S(0.275)), row17);
+  dtau_dqd(0, 0) = row18.v[0];
+  dtau_dqd(0, 1) = row18.v[2];
+  dtau_dq(0, 0) = row18.v[1];
+  dtau_dq(0, 1) = row18.v[3];
+  detail::Row<S, 4> row19;
+  detail::row_set(row19, S(-S(p.m2)), row12);
+  detail::row_add(row19, S(-S(0.275)), row14);
+  dtau_dqd(1, 0) = row19.v[0];
+  dtau_dqd(1, 1) = row19.v[2];
+  dtau_dq(1, 0) = row19.v[1];
+  dtau_dq(1, 1) = row19.v[3];
   return {dtau_dq, dtau_dqd};
 }
 
@@ -734,6 +898,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  detail::Row<S, 4> row5{};
+  row5.v[0] += -S(1.0);
+  row5.v[2] += -S(1.0);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(-S(0.1375) * S(p.m2)), row5);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
@@ -752,101 +921,149 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t13 = c2 * t11 + s2 * s2 * t6;
   const S t14 = (S(0.275) * t13 + S(0.325) * t11 - t12) * t10;
   const S t15 = -t0 * t10;
-  const S t16 = -qd[0] - qd[1];
-  const S t17 = -S(0.1375) * S(p.m2) * t16;
-  const S t18 = S(0.275) * c2 + S(0.325);
-  const S t19 = qd[0] * t18;
-  const S t20 = -S(0.275) * qd[0] * s2 * s2 - c2 * t19;
-  const S t21 = t20 - S(0.275) * qd[1];
-  const S t22 = S(0.275) * t16 - t21;
-  const S t23 = qd[1] * t22 - t16 * t21;
-  const S t24 = S(p.m2) * t23 - t16 * t17;
-  const S t25 = t2 * t23 + t24;
-  const S t26 = S(0.325) * qd[0] * s2;
-  const S t27 = qd[1] * t26 + t16 * t26;
-  const S t28 = S(p.m2) * t27 + t2 * t27;
-  const S t29 = s2 * t25 - c2 * t28;
-  const S t30 = -S(0.1375) * S(p.m2) * t27;
-  const S t31 = c2 * t29 - (c2 * t25 + s2 * t28) * s2;
-  const S t32 = t30 + tau[0] - S(0.275) * t31 - S(0.325) * t29;
-  const S t33 = S(0.275) * t6 - t12 - t14 * t14 * t9;
-  const S t34 = S(1.0) / t33;
-  const S t35 = -(t0 + t14 * t15 * t9) * t34;
-  const S t36 = t0 - t15 * t15 * t9 - t33 * t35 * t35;
-  const S t37 = S(1.0) / t36;
-  const S t38 = S(0.275) * t28 + t30 + tau[1] - t14 * t32;
-  const S t39 = -(t15 * t32 + t35 * t38 - tau[3]) * t37;
-  const S t40 = t34 * t38 - t35 * t39;
-  const S t41 = t10 * t32 - t14 * t40 - t15 * t39;
-  const S t42 = S(0.325) * s2 * t41 + qd[1] * t22 - t16 * t21;
-  const S t43 = S(p.m2) * t42 - t16 * t17;
-  const S t44 = t2 * t42 + t43;
-  const S t45 = S(0.325) * c2 * qd[0];
-  const S t46 = t18 * t41;
-  const S t47 = s2 * t46 - S(0.275) * c2 * s2 * t41;
-  const S t48 = qd[1] * t45 + t16 * t45 + t47;
-  const S t49 = S(p.m2) * t48 + t2 * t48;
-  const S t50 = t44 - t49;
-  const S t51 = -S(0.275) * s2 * s2 * t41 - c2 * t46;
-  const S t52 = qd[1] * t26 + t16 * t26 + t51 - S(0.275) * t40;
-  const S t53 = -t40 - t41;
-  const S t54 = t2 * t52 - (S(0.1375) * t53 - t52) * S(p.m2);
-  const S t55 = s2 * t19 - S(0.275) * c2 * qd[0] * s2;
-  const S t56 = S(0.325) * c2 * t41 - qd[1] * t55 - t16 * t55;
-  const S t57 = S(p.m2) * t56 + t2 * t56 + t54;
-  const S t58 = c2 * t50 + s2 * t57;
-  const S t59 = -S(0.1375) * S(p.m2) * t48;
-  const S t60 = c2 * t54 + s2 * t50 - c2 * t57 - s2 * t44;
-  const S t61 = s2 * t60 - (c2 * t44 + s2 * t54 - t58) * c2;
-  const S t62 = S(0.275) * t61 + S(0.325) * t58 - t59;
-  const S t63 = S(0.275) * t49 + t14 * t62 + t59;
-  const S t64 = (t15 * t62 - t35 * t63) * t37;
-  const S t65 = t34 * t63 - t35 * t64;
-  const S t66 = -S(0.275) * s2 * s2 - c2 * t18;
-  const S t67 = t21 - (S(0.275) + t66) * qd[1] - t16 * t66;
-  const S t68 = t17 - (S(0.1375) * t16 - t67) * S(p.m2);
-  const S t69 = t2 * t67 + t68;
-  const S t70 = S(0.325) * qd[1] * s2 + S(0.325) * s2 * t16 - t26;
-  const S t71 = S(p.m2) * t70 + t2 * t70;
-  const S t72 = s2 * t69 - c2 * t71;
-  const S t73 = -S(0.1375) * S(p.m2) * t70;
-  const S t74 = c2 * t72 - (c2 * t69 + s2 * t71) * s2;
-  const S t75 = S(0.275) * t74 + S(0.325) * t72 - t73;
-  const S t76 = S(0.275) * t71 + t14 * t75 + t73;
-  const S t77 = (t15 * t75 - t35 * t76) * t37;
-  const S t78 = t34 * t76 - t35 * t77;
-  const S t79 = S(0.275) * t16 + t21 + t22;
-  const S t80 = t17 - (S(0.1375) * t16 - t79) * S(p.m2);
-  const S t81 = t2 * t79 + t80;
-  const S t82 = s2 * t81;
-  const S t83 = c2 * t82 - c2 * s2 * t81;
-  const S t84 = S(0.275) * t83 + S(0.325) * t82;
-  const S t85 = t14 * t84;
-  const S t86 = (t15 * t84 - t35 * t85) * t37;
-  const S t87 = t34 * t85 - t35 * t86;
-  const S t88 = (t14 * t35 - t15) * t37;
-  const S t89 = -t14 * t34 - t35 * t88;
-  const S t90 = -t35 * t37;
-  const S t91 = t34 - t35 * t90;
-  dqdd_dq(0, 1) = -t10 * t62 - t14 * t65 - t15 * t64;
-  dqdd_dq(1, 1) = t65;
-  dqdd_dq(3, 1) = t64;
-  dqdd_dqd(0, 0) = -t10 * t75 - t14 * t78 - t15 * t77;
-  dqdd_dqd(0, 1) = -t10 * t84 - t14 * t87 - t15 * t86;
-  dqdd_dqd(1, 0) = t78;
-  dqdd_dqd(1, 1) = t87;
-  dqdd_dqd(3, 0) = t77;
-  dqdd_dqd(3, 1) = t86;
-  dqdd_dtau(0, 0) = t10 - t14 * t89 - t15 * t88;
-  dqdd_dtau(0, 1) = -t14 * t91 - t15 * t90;
-  dqdd_dtau(0, 3) = -t14 * t90 - t15 * t37;
-  dqdd_dtau(1, 0) = t89;
-  dqdd_dtau(1, 1) = t91;
-  dqdd_dtau(1, 3) = t90;
+  const S t16 = S(0.275) * t6 - t12 - t14 * t14 * t9;
+  const S t17 = S(1.0) / t16;
+  const S t18 = -(t0 + t14 * t15 * t9) * t17;
+  const S t19 = t0 - t15 * t15 * t9 - t16 * t18 * t18;
+  const S t20 = S(1.0) / t19;
+  const S t21 = (t14 * t18 - t15) * t20;
+  const S t22 = -t14 * t17 - t18 * t21;
+  const S t23 = -t18 * t20;
+  const S t24 = t17 - t18 * t23;
+  const S t25 = S(0.275) * c2 + S(0.325);
+  const S t26 = -qd[0] - qd[1];
+  const S t27 = -S(0.1375) * S(p.m2) * t26;
+  const S t28 = qd[0] * t25;
+  const S t29 = -S(0.275) * qd[0] * s2 * s2 - c2 * t28;
+  const S t30 = t29 - S(0.275) * qd[1];
+  const S t31 = S(0.275) * t26 - t30;
+  const S t32 = qd[1] * t31 - t26 * t30;
+  const S t33 = S(p.m2) * t32 - t26 * t27;
+  const S t34 = t2 * t32 + t33;
+  const S t35 = S(0.325) * qd[0] * s2;
+  const S t36 = qd[1] * t35 + t26 * t35;
+  const S t37 = S(p.m2) * t36 + t2 * t36;
+  const S t38 = s2 * t34 - c2 * t37;
+  const S t39 = -S(0.1375) * S(p.m2) * t36;
+  const S t40 = c2 * t38 - (c2 * t34 + s2 * t37) * s2;
+  const S t41 = t39 + tau[0] - S(0.275) * t40 - S(0.325) * t38;
+  const S t42 = S(0.275) * t37 + t39 + tau[1] - t14 * t41;
+  const S t43 = -(t15 * t41 + t18 * t42 - tau[3]) * t20;
+  const S t44 = t17 * t42 - t18 * t43;
+  const S t45 = t10 * t41 - t14 * t44 - t15 * t43;
+  const S t46 = t25 * t45;
+  const S t47 = -S(0.275) * s2 * s2 * t45 - c2 * t46;
+  const S t48 = qd[1] * t35 + t26 * t35 + t47 - S(0.275) * t44;
+  const S t49 = -t44 - t45;
+  const S t50 = t2 * t48 - (S(0.1375) * t49 - t48) * S(p.m2);
+  const S t51 = S(0.325) * s2 * t45 + qd[1] * t31 - t26 * t30;
+  const S t52 = S(p.m2) * t51 - t26 * t27;
+  const S t53 = t2 * t51 + t52;
+  dqdd_dtau(0, 0) = t10 - t14 * t22 - t15 * t21;
+  dqdd_dtau(0, 1) = -t14 * t24 - t15 * t23;
+  dqdd_dtau(0, 3) = -t14 * t23 - t15 * t20;
+  dqdd_dtau(1, 0) = t22;
+  dqdd_dtau(1, 1) = t24;
+  dqdd_dtau(1, 3) = t23;
   dqdd_dtau(2, 2) = S(1.0) / t2;
-  dqdd_dtau(3, 0) = t88;
-  dqdd_dtau(3, 1) = t90;
-  dqdd_dtau(3, 3) = t37;
+  dqdd_dtau(3, 0) = t21;
+  dqdd_dtau(3, 1) = t23;
+  dqdd_dtau(3, 3) = t20;
+  detail::Row<S, 4> row0{};
+  row0.v[3] += c2;
+  detail::Row<S, 4> row1{};
+  row1.v[3] += -s2;
+  detail::Row<S, 4> row2;
+  detail::row_set(row2, S(S(0.325) * qd[0]), row0);
+  row2.v[0] += S(0.325) * s2;
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(S(0.275)), row1);
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(qd[0]), row3);
+  row4.v[0] += t25;
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(t45), row3);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-S(0.55) * qd[0] * s2), row0);
+  detail::row_add(row7, S(-t28), row1);
+  detail::row_add(row7, S(-c2), row4);
+  row7.v[0] += -S(0.275) * s2 * s2;
+  row7.v[2] += -S(0.275);
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(S(0.275)), row5);
+  detail::row_add(row8, row7, true);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(0.325) * t45), row0);
+  detail::row_add(row9, S(-t30), row5);
+  detail::row_add(row9, S(-t26), row7);
+  detail::row_add(row9, S(qd[1]), row8);
+  row9.v[2] += t31;
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(-S(0.55) * s2 * t45), row0);
+  detail::row_add(row10, S(-t46), row1);
+  detail::row_add(row10, S(qd[1] + t26), row2);
+  detail::row_add(row10, S(t35), row5);
+  detail::row_add(row10, S(-c2), row6);
+  row10.v[2] += t35;
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(-S(0.1375)), row10);
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-t27), row5);
+  detail::row_add(row13, S(t3), row9);
+  detail::row_add(row13, S(-t26), row11);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(t3), row10);
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(t50), row0);
+  detail::row_add(row15, S(t53), row1);
+  detail::row_add(row15, S(c2), row13);
+  detail::row_add(row15, S(s2), row14);
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(t53), row0);
+  detail::row_add(row16, S(-t50), row1);
+  detail::row_add(row16, S(s2), row13);
+  detail::row_add(row16, S(-c2), row14);
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, S(-c2 * t53 - s2 * t50), row0);
+  detail::row_add(row17, S(s2 * t53 - c2 * t50), row1);
+  detail::row_add(row17, S(-s2), row15);
+  detail::row_add(row17, S(c2), row16);
+  detail::Row<S, 4> row18;
+  detail::row_set(row18, S(-S(p.m2)), row12);
+  detail::row_add(row18, S(S(0.325)), row16);
+  detail::row_add(row18, S(S(0.275)), row17);
+  detail::Row<S, 4> row19;
+  detail::row_set(row19, S(-S(p.m2)), row12);
+  detail::row_add(row19, S(-S(0.275)), row14);
+  detail::Row<S, 4> row20;
+  detail::row_set(row20, row18, true);
+  detail::Row<S, 4> row21;
+  detail::row_set(row21, row19, true);
+  detail::row_add(row21, S(-t14), row20);
+  detail::Row<S, 4> row22;
+  detail::row_set(row22, S(-t15), row20);
+  detail::row_add(row22, S(-t18), row21);
+  detail::Row<S, 4> row23;
+  detail::row_set(row23, S(t20), row22);
+  dqdd_dqd(3, 0) = row23.v[0];
+  dqdd_dqd(3, 1) = row23.v[2];
+  dqdd_dq(3, 0) = row23.v[1];
+  dqdd_dq(3, 1) = row23.v[3];
+  detail::Row<S, 4> row24;
+  detail::row_set(row24, S(t17), row21);
+  detail::row_add(row24, S(-t18), row23);
+  dqdd_dqd(1, 0) = row24.v[0];
+  dqdd_dqd(1, 1) = row24.v[2];
+  dqdd_dq(1, 0) = row24.v[1];
+  dqdd_dq(1, 1) = row24.v[3];
+  detail::Row<S, 4> row25;
+  detail::row_set(row25, S(t10), row20);
+  detail::row_add(row25, S(-t14), row24);
+  detail::row_add(row25, S(-t15), row23);
+  dqdd_dqd(0, 0) = row25.v[0];
+  dqdd_dqd(0, 1) = row25.v[2];
+  dqdd_dq(0, 0) = row25.v[1];
+  dqdd_dq(0, 1) = row25.v[3];
   return {dqdd_dq, dqdd_dqd, dqdd_dtau};
 }
 

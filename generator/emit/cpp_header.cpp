@@ -1,5 +1,6 @@
 #include "emit/cpp_header.hpp"
 
+#include <cstdlib>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,7 +32,13 @@ namespace {
 
 /// qdd = M^-1 b by a straight-line LDL^T of M on the DAG: the structural zeros of M fold away.
 /// Nothing when a pivot folds to zero (M is singular for every value of the parameters).
-std::optional<matrix> solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
+/// M = L D L^T, L unit lower triangular (below the diagonal here), D diagonal (its inverse).
+struct Ldlt {
+  matrix L, D_inv;
+};
+
+/// The LDL^T of M as nodes; nothing when a pivot folds to zero.
+std::optional<Ldlt> factor_ldlt(symbolic::Dag& dag, const matrix& M) {
   const unsigned n = M.rows();
   matrix L(n, n), D_inv(n, 1);
   std::vector<ex> D(n);
@@ -47,6 +54,14 @@ std::optional<matrix> solve_ldlt(symbolic::Dag& dag, const matrix& M, const matr
       L(i, j) = dag.node(dag.node(a) * D_inv(j, 0));
     }
   }
+  return Ldlt{L, D_inv};
+}
+
+std::optional<matrix> solve_ldlt(symbolic::Dag& dag, const matrix& M, const matrix& b) {
+  const unsigned n = M.rows();
+  const std::optional<Ldlt> f = factor_ldlt(dag, M);
+  if (!f) return std::nullopt;
+  const matrix &L = f->L, &D_inv = f->D_inv;
   matrix z(n, 1), x(n, 1);
   for (unsigned i = 0; i < n; ++i) {
     ex s = b(i, 0);
@@ -59,6 +74,46 @@ std::optional<matrix> solve_ldlt(symbolic::Dag& dag, const matrix& M, const matr
     x(ii, 0) = dag.node(s);
   }
   return x;
+}
+
+/// x = -M^-1 b for tangent rows b (indices into `rows`, -1 for a zero row): the same substitutions
+/// as solve_ldlt on whole rows, appended to `rows`. `reversed`: the joints in reverse order, as
+/// solve_tree. Nothing when a pivot folds to zero.
+std::optional<std::vector<int>> solve_rows(symbolic::Dag& dag, const matrix& M, const std::vector<int>& b,
+                                           std::vector<symbolic::Dag::TangentProgram::Row>& rows, bool reversed) {
+  const unsigned n = M.rows();
+  const auto at = [&](unsigned i) { return reversed ? n - 1 - i : i; };
+  matrix P(n, n);
+  for (unsigned r = 0; r < n; ++r)
+    for (unsigned k = 0; k < n; ++k) P(r, k) = M(at(r), at(k));
+  const std::optional<Ldlt> f = factor_ldlt(dag, P);
+  if (!f) return std::nullopt;
+  // A row sum of terms (coefficient, row), as wide as the widest; -1 if it has none.
+  const auto add_row = [&](const std::vector<std::pair<ex, int>>& terms) {
+    symbolic::Dag::TangentProgram::Row row;
+    for (const auto& [c, source] : terms) {
+      if (source < 0 || c.is_zero()) continue;
+      row.terms.push_back({c, source});
+      row.width = std::max(row.width, rows[static_cast<std::size_t>(source)].width);
+    }
+    if (row.terms.empty()) return -1;
+    rows.push_back(std::move(row));
+    return static_cast<int>(rows.size()) - 1;
+  };
+  std::vector<int> z(n, -1), x(n, -1);
+  for (unsigned i = 0; i < n; ++i) {
+    std::vector<std::pair<ex, int>> terms{{-1, b[at(i)]}};
+    for (unsigned k = 0; k < i; ++k) terms.push_back({-f->L(i, k), z[k]});
+    z[i] = add_row(terms);
+  }
+  for (unsigned ii = n; ii-- > 0;) {
+    std::vector<std::pair<ex, int>> terms{{f->D_inv(ii, 0), z[ii]}};
+    for (unsigned k = ii + 1; k < n; ++k) terms.push_back({-f->L(k, ii), x[k]});
+    x[ii] = add_row(terms);
+  }
+  std::vector<int> out(n);
+  for (unsigned i = 0; i < n; ++i) out[at(i)] = x[i];
+  return out;
 }
 
 /// qdd = M^-1 b for a tree: the LDL^T of M with the joints in reverse order, which is
@@ -263,6 +318,47 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
             if (!o.at(i, k).is_zero()) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
       names += (names.empty() ? "" : ", ") + v;
     }
+  // Tangent rows (ir::Rows): row k is an Eigen array of its width, made where its last
+  // coefficient and source are ready; an entry that is one of its lanes is written after it.
+  std::vector<std::size_t> row_ready(r.rows.rows.size(), 0);
+  std::vector<std::vector<const ir::Rows::Entry*>> row_entries(r.rows.rows.size());
+  for (const ir::Rows::Entry& e : r.rows.entries) row_entries[static_cast<std::size_t>(e.row)].push_back(&e);
+  for (std::size_t k = 0; k < r.rows.rows.size(); ++k) {
+    const auto& row = r.rows.rows[k];
+    std::size_t ready = 0;
+    const auto after_symbols = [&](const ex& e) {
+      for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it))
+          if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
+    };
+    for (const auto& [c, source] : row.terms) {
+      after_symbols(c);
+      ready = std::max(ready, row_ready[static_cast<std::size_t>(source)]);
+    }
+    for (const auto& [c, lane] : row.lanes) after_symbols(c);
+    row_ready[k] = ready;
+    const std::string name = fmt::format("row{}", k);
+    // The first term sets the row (its widest, so that fewer lanes are zeroed), the others add.
+    std::size_t first = 0;
+    for (std::size_t t = 0; t < row.terms.size(); ++t)
+      if (r.rows.rows[static_cast<std::size_t>(row.terms[t].second)].width >
+          r.rows.rows[static_cast<std::size_t>(row.terms[first].second)].width)
+        first = t;
+    std::string code = fmt::format(row.terms.empty() ? "  detail::Row<S, {}> {}{{}};\n" : "  detail::Row<S, {}> {};\n", row.width, name);
+    for (std::size_t t = 0; t < row.terms.size(); ++t) {
+      const std::size_t at = t == 0 ? first : (t <= first ? t - 1 : t);
+      const auto& [c, source] = row.terms[at];
+      const char* f = t == 0 ? "row_set" : "row_add";
+      if (c.is_equal(1) || c.is_equal(-1))
+        code += fmt::format("  detail::{}({}, row{}, {});\n", f, name, source, c.is_equal(-1) ? "true" : "false");
+      else
+        code += fmt::format("  detail::{}({}, S({}), row{});\n", f, name, print(c, name), source);
+    }
+    for (const auto& [c, lane] : row.lanes) code += fmt::format("  {}.v[{}] += {};\n", name, lane, print(c, name));
+    for (const ir::Rows::Entry* e : row_entries[k])
+      code += fmt::format("  {}({}, {}) = {}.v[{}];\n", r.outputs.at(e->output).name, e->r, e->k, name, e->lane);
+    after[ready] += code;
+  }
   out += declarations + after[0];
   // The sines and cosines come first (ir::make_routine). A joint's sin and cos, one after the
   // other, are a pair: two or more pairs are one call that computes them side by side, one pair
@@ -371,7 +467,7 @@ std::optional<Singularity> find_singularity(const model::Model& model, const sym
 std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
                                         std::vector<GiNaC::symbol>& tau_in,
                                         const std::function<void(const std::string&)>& progress,
-                                        bool forward_dynamics) {
+                                        bool forward_dynamics, bool tangent_rows) {
   const auto n = static_cast<unsigned>(model.nv());
   const unsigned ov = n - static_cast<unsigned>(model.dof());                         // a floating base's velocity entries
   const unsigned oq = static_cast<unsigned>(model.nq()) - static_cast<unsigned>(model.dof());  // and configuration entries
@@ -392,16 +488,18 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   std::vector<ir::Routine> out;
   struct Candidate {
     std::vector<ir::Output> outputs;
+    ir::Rows rows;
     std::string schedule;
     Candidate(ir::Output o, std::string s) : outputs{std::move(o)}, schedule(std::move(s)) {}
     Candidate(std::vector<ir::Output> o, std::string s) : outputs(std::move(o)), schedule(std::move(s)) {}
+    Candidate(std::vector<ir::Output> o, ir::Rows r, std::string s) : outputs(std::move(o)), rows(std::move(r)), schedule(std::move(s)) {}
   };
   const auto add = [&](const std::string& name, std::vector<Candidate> candidates) {
     if (progress) progress(fmt::format("routine {} ({} DAG nodes)", name, dag.size()));
     std::optional<ir::Routine> best;
     int best_ops = 0;
     for (auto& c : candidates) {
-      ir::Routine r = ir::make_routine(dag, name, std::move(c.outputs));
+      ir::Routine r = ir::make_routine(dag, name, std::move(c.outputs), std::move(c.rows));
       r.schedule = candidates.size() > 1 ? c.schedule : "";
       const int ops = candidates.size() > 1 ? r.ops().total() : 0;
       if (!best || ops < best_ops) best = std::move(r), best_ops = ops;
@@ -485,15 +583,38 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
                          {{ir::matrix_output("M", M_crb, true), ir::matrix_output("h", h_ne)}, "M: " + composite + ", h: " + newton_euler}});
 
   // The derivatives of tau (without friction's sign term, whose derivative is zero where it is
-  // defined) on the DAG, forward mode: d tau/d q_k, d tau/d qd_k. A floating base's columns are
-  // in its tangent space, (dtheta, dp) in {b} as its twist: tau depends on its pose only through
-  // gravity in {b}, g_b = R_0b^T g, whose rate for a rotation dtheta is g_b x dtheta, and enters
-  // tau as -g_b next to the base's linear acceleration, so d tau/d theta = -dtau/dvd_b [g_b]_x.
+  // defined) on the DAG: d tau/d q_k, d tau/d qd_k. A floating base's columns are in its tangent
+  // space, (dtheta, dp) in {b} as its twist: tau depends on its pose only through gravity in {b},
+  // g_b = R_0b^T g, whose rate for a rotation dtheta is g_b x dtheta, and enters tau as -g_b next
+  // to the base's linear acceleration, so d tau/d theta = -dtau/dvd_b [g_b]_x.
+  //
+  // The joints' columns are the tangents of Dag::tangent_program (forward mode after vertex
+  // elimination), tried with a few slacks and without elimination, the one with the fewest
+  // operations kept. For the C++ header of a fixed base (`tangent_rows`) they stay rows of lanes,
+  // computed four lanes at a time; otherwise the rows are expanded lane by lane into nodes.
+  std::vector<ex> ys_ne;
+  std::vector<GiNaC::symbol> xs;
+  for (unsigned r = 0; r < n; ++r) ys_ne.push_back(eq.tau_newton_euler(r, 0));
+  for (unsigned k = 0; k < n; ++k) xs.push_back(eq.qd[k]);
+  for (unsigned k = ov; k < n; ++k) xs.push_back(eq.q[k - ov + oq]);
+  const std::vector<symbolic::Dag::TangentOptions> tangent_options = {{false, 0, 1}, {true, 0, 1}, {true, 10, 1}, {true, 20, 1}};
   const auto tau_derivatives = [&](const matrix& t) {
-    matrix dq(n, n), dqd(n, n);
+    std::vector<ex> ys;
+    for (unsigned r = 0; r < n; ++r) ys.push_back(t(r, 0));
+    std::optional<std::pair<matrix, matrix>> best;
+    int best_ops = 0;
+    for (const symbolic::Dag::TangentOptions& options : tangent_options) {
+      const std::vector<std::vector<ex>> J = dag.jacobian(ys, xs, options);
+      matrix dq(n, n), dqd(n, n);
+      for (unsigned r = 0; r < n; ++r) {
+        for (unsigned k = 0; k < n; ++k) dqd(r, k) = J[r][k];
+        for (unsigned k = ov; k < n; ++k) dq(r, k) = J[r][n + k - ov];
+      }
+      const int ops = ir::make_routine(dag, "derivatives", {ir::matrix_output("dq", dq), ir::matrix_output("dqd", dqd)}).ops().total();
+      if (!best || ops < best_ops) best = std::pair{dq, dqd}, best_ops = ops;
+    }
+    auto [dq, dqd] = *best;
     for (unsigned r = 0; r < n; ++r) {
-      for (unsigned k = 0; k < n; ++k) dqd(r, k) = dag.diff(t(r, 0), eq.qd[k]);
-      for (unsigned k = ov; k < n; ++k) dq(r, k) = dag.diff(t(r, 0), eq.q[k - ov + oq]);
       if (model.floating_base) {
         const matrix& gb = eq.gravity_base;
         const matrix dvd = model::vec3(dag.diff(t(r, 0), eq.qdd[3]), dag.diff(t(r, 0), eq.qdd[4]), dag.diff(t(r, 0), eq.qdd[5]));
@@ -509,15 +630,80 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     }
     return std::pair{dq, dqd};
   };
-  const auto [dq_lagrange, dqd_lagrange] = model.floating_base ? std::pair{matrix(n, n), matrix(n, n)} : tau_derivatives(eq.tau);
-  const auto [dq_ne, dqd_ne] = tau_derivatives(eq.tau_newton_euler);
-  add("inverse_dynamics_derivatives",
-      schedules({{ir::matrix_output("dtau_dq", dq_lagrange), ir::matrix_output("dtau_dqd", dqd_lagrange)}, lagrange},
-                {{ir::matrix_output("dtau_dq", dq_ne), ir::matrix_output("dtau_dqd", dqd_ne)}, newton_euler}));
+  // Newton-Euler's tau as rows, with the viscous friction's d tau/d qd on the diagonal: the
+  // program with the fewest operations. Each output's row, and the program's rows.
+  struct TauRows {
+    std::vector<symbolic::Dag::TangentProgram::Row> rows;
+    std::vector<int> of_tau;
+    std::vector<unsigned> lane;
+  };
+  std::optional<TauRows> tau_rows;
+  const auto row_entries = [&](const std::vector<int>& of, const std::vector<unsigned>& lane, std::size_t q_output,
+                               std::size_t qd_output) {
+    std::vector<ir::Rows::Entry> entries;
+    for (unsigned r = 0; r < n; ++r) {
+      if (of[r] < 0) continue;
+      for (unsigned k = 0; k < n; ++k) entries.push_back({qd_output, r, k, of[r], lane[k]});
+      for (unsigned k = 0; k < n; ++k) entries.push_back({q_output, r, k, of[r], lane[n + k]});
+    }
+    return entries;
+  };
+  if (tangent_rows && !model.floating_base) {
+    int best_ops = 0;
+    for (symbolic::Dag::TangentOptions options : tangent_options) {
+      options.group = 4;
+      symbolic::Dag::TangentProgram program = dag.tangent_program(ys_ne, xs, options);
+      TauRows candidate{std::move(program.rows), std::move(program.outputs), std::move(program.lane)};
+      for (unsigned j = 0; j < n; ++j) {
+        const ex viscous = model.joints[j].viscous;
+        if (viscous.is_zero()) continue;
+        const unsigned lane = candidate.lane[j];
+        int& r = candidate.of_tau[j];
+        if (r < 0) {
+          candidate.rows.push_back({(lane + 4) / 4 * 4, {}, {}});
+          r = static_cast<int>(candidate.rows.size()) - 1;
+        }
+        // tau_j need not depend on qd_j without it (a last link symmetric about its axis).
+        auto& row = candidate.rows[static_cast<std::size_t>(r)];
+        row.width = std::max(row.width, (lane + 4) / 4 * 4);
+        row.lanes.push_back({viscous, lane});
+      }
+      // Only lanes within a row's width are entries; the others are zero.
+      ir::Rows rows{candidate.rows, {}};
+      for (const ir::Rows::Entry& e : row_entries(candidate.of_tau, candidate.lane, 0, 1))
+        if (e.lane < candidate.rows[static_cast<std::size_t>(e.row)].width) rows.entries.push_back(e);
+      const int ops = ir::make_routine(dag, "derivatives", {ir::matrix_output("dq", matrix(n, n)), ir::matrix_output("dqd", matrix(n, n))},
+                                       std::move(rows))
+                          .ops()
+                          .total();
+      if (!tau_rows || ops < best_ops) tau_rows = std::move(candidate), best_ops = ops;
+    }
+  }
+  const auto rows_of = [&](const TauRows& t, std::vector<ir::Rows::Entry> entries) {
+    ir::Rows rows{t.rows, {}};
+    for (const ir::Rows::Entry& e : entries)
+      if (e.row >= 0 && e.lane < t.rows[static_cast<std::size_t>(e.row)].width) rows.entries.push_back(e);
+    return rows;
+  };
+  // The scalar path's d tau/d q and d tau/d qd, for both schedules' inverse_dynamics_derivatives
+  // and for forward_dynamics_derivatives.
+  std::optional<std::pair<matrix, matrix>> ne_derivatives;
+  if (tau_rows) {
+    add("inverse_dynamics_derivatives", {{{ir::matrix_output("dtau_dq", matrix(n, n)), ir::matrix_output("dtau_dqd", matrix(n, n))},
+                                          rows_of(*tau_rows, row_entries(tau_rows->of_tau, tau_rows->lane, 0, 1)),
+                                          newton_euler}});
+  } else {
+    const auto [dq_lagrange, dqd_lagrange] = model.floating_base ? std::pair{matrix(n, n), matrix(n, n)} : tau_derivatives(eq.tau);
+    ne_derivatives = tau_derivatives(eq.tau_newton_euler);
+    const auto& [dq_ne, dqd_ne] = *ne_derivatives;
+    add("inverse_dynamics_derivatives",
+        schedules({{ir::matrix_output("dtau_dq", dq_lagrange), ir::matrix_output("dtau_dqd", dqd_lagrange)}, lagrange},
+                  {{ir::matrix_output("dtau_dq", dq_ne), ir::matrix_output("dtau_dqd", dqd_ne)}, newton_euler}));
+  }
   if (forward_dynamics) {
     // d qdd/d x = -M^-1 d tau/d x at qdd = forward_dynamics(q, qd, tau), and d qdd/d tau = M^-1:
     // the derivatives of tau with its qdd replaced by forward dynamics' nodes, through the same
-    // LDL^T of M.
+    // LDL^T of M (as rows, -M^-1 of the rows).
     std::vector<Candidate> candidates;
     // Newton-Euler's tau with its M or with the composite-rigid-body M. Lagrange's M and tau are
     // not tried: each candidate costs 3n solves of generation time, and theirs was the cheaper
@@ -532,15 +718,43 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       for (unsigned k = 0; k < n; ++k) at_qdd[eq.qdd[k]] = (*qdd)(k, 0);
       matrix out_q(n, n), out_qd(n, n), out_tau(n, n);
       for (unsigned c = 0; c < n; ++c) {
+        matrix unit(n, 1);
+        unit(c, 0) = 1;
+        const matrix x_tau = *solve(M, unit);
+        for (unsigned r = 0; r < n; ++r) out_tau(r, c) = x_tau(r, 0);
+      }
+      if (tau_rows) {
+        // The rows' coefficients at forward dynamics' qdd, then -M^-1 of the rows.
+        TauRows t = *tau_rows;
+        std::vector<ex> coefficients;
+        for (const auto& row : t.rows) {
+          for (const auto& term : row.terms) coefficients.push_back(term.first);
+          for (const auto& lane : row.lanes) coefficients.push_back(lane.first);
+        }
+        const std::vector<ex> at = dag.substitute(coefficients, at_qdd);
+        std::size_t next = 0;
+        for (auto& row : t.rows) {
+          for (auto& term : row.terms) term.first = at[next++];
+          for (auto& lane : row.lanes) lane.first = at[next++];
+        }
+        const std::optional<std::vector<int>> x = solve_rows(dag, M, t.of_tau, t.rows, !model.is_chain());
+        if (!x) continue;
+        candidates.push_back({{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
+                               ir::matrix_output("dqdd_dtau", out_tau)},
+                              rows_of(t, row_entries(*x, t.lane, 0, 1)),
+                              schedule});
+        continue;
+      }
+      const auto& [dq_ne, dqd_ne] = *ne_derivatives;
+      for (unsigned c = 0; c < n; ++c) {
         std::vector<ex> column;
         for (unsigned r = 0; r < n; ++r) column.push_back(dq_ne(r, c));
         for (unsigned r = 0; r < n; ++r) column.push_back(dqd_ne(r, c));
         const std::vector<ex> at = dag.substitute(column, at_qdd);
-        matrix rhs_q(n, 1), rhs_qd(n, 1), unit(n, 1);
+        matrix rhs_q(n, 1), rhs_qd(n, 1);
         for (unsigned r = 0; r < n; ++r) rhs_q(r, 0) = -at[r], rhs_qd(r, 0) = -at[n + r];
-        unit(c, 0) = 1;
-        const matrix x_q = *solve(M, rhs_q), x_qd = *solve(M, rhs_qd), x_tau = *solve(M, unit);
-        for (unsigned r = 0; r < n; ++r) out_q(r, c) = x_q(r, 0), out_qd(r, c) = x_qd(r, 0), out_tau(r, c) = x_tau(r, 0);
+        const matrix x_q = *solve(M, rhs_q), x_qd = *solve(M, rhs_qd);
+        for (unsigned r = 0; r < n; ++r) out_q(r, c) = x_q(r, 0), out_qd(r, c) = x_qd(r, 0);
       }
       candidates.emplace_back(std::vector<ir::Output>{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
                                                       ir::matrix_output("dqdd_dtau", out_tau)},
@@ -732,7 +946,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   header.singular = find_singularity(model, eq);
   std::vector<GiNaC::symbol> tau_in;
   const std::vector<ir::Routine> routines =
-      header_routines(model, eq, tau_in, options.progress, !(header.singular && header.singular->every_parameter));
+      header_routines(model, eq, tau_in, options.progress, !(header.singular && header.singular->every_parameter), true);
   const bool has_forward_dynamics =
       std::any_of(routines.begin(), routines.end(), [](const ir::Routine& r) { return r.name == "forward_dynamics"; });
   if (!has_forward_dynamics && !(header.singular && header.singular->every_parameter))

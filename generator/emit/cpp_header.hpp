@@ -71,10 +71,12 @@ std::optional<Singularity> find_singularity(const model::Model& model, const sym
 /// potential_energy, friction_torque (zero when the model has no friction), tip_wrench_torque.
 /// forward_dynamics's input torques are the symbols `tau_in` it makes. forward_dynamics is left
 /// out when `forward_dynamics` is false or a pivot of M's LDL^T is zero for every parameter value.
+/// `tangent_rows`: a fixed base's derivatives as rows of lanes (ir::Rows), for the C++ header;
+/// otherwise every entry is an expression.
 std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::StructuredEquations& eq,
                                         std::vector<GiNaC::symbol>& tau_in,
                                         const std::function<void(const std::string&)>& progress = {},
-                                        bool forward_dynamics = true);
+                                        bool forward_dynamics = true, bool tangent_rows = false);
 
 Header generate_header(const model::Model& model, const HeaderOptions& options);
 

@@ -15,6 +15,7 @@ using GiNaC::is_a;
 
 OpCount& OpCount::operator+=(const OpCount& o) {
   add += o.add, mul += o.mul, div += o.div, trig += o.trig, trig_pairs += o.trig_pairs, sqrt += o.sqrt, other += o.other;
+  rows += o.rows;
   return *this;
 }
 
@@ -25,6 +26,7 @@ std::string OpCount::text() const {
   if (const int single = trig - 2 * trig_pairs; single > 0) out += fmt::format(", {} sin or cos", single);
   if (sqrt) out += fmt::format(", {} sqrt", sqrt);
   if (other) out += fmt::format(", {} other", other);
+  if (rows) out += fmt::format(", {} four-lane multiply-add{}", rows, rows == 1 ? "" : "s");
   return out;
 }
 
@@ -102,12 +104,17 @@ Output scalar_output(const std::string& name, const ex& e) { return Output{name,
 
 namespace {
 
-/// The entries a routine computes: all, or a symmetric output's upper triangle.
+/// The expressions a routine computes: the entries (all, or a symmetric output's upper
+/// triangle), then the rows' coefficients.
 template <class F>
-void for_each_computed(std::vector<Output>& outputs, F f) {
+void for_each_computed(std::vector<Output>& outputs, Rows& rows, F f) {
   for (Output& o : outputs)
     for (unsigned r = 0; r < o.rows; ++r)
       for (unsigned k = o.symmetric ? r : 0; k < o.cols; ++k) f(o.at(r, k));
+  for (auto& row : rows.rows) {
+    for (auto& term : row.terms) f(term.first);
+    for (auto& lane : row.lanes) f(lane.first);
+  }
 }
 
 /// Adds to `uses` how often each symbol of e is used: a power counts its exponent's magnitude.
@@ -127,6 +134,11 @@ void count_uses(const ex& e, std::unordered_map<ex, int>& uses, int weight = 1) 
 }  // namespace
 
 Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs,
+                     const RoutineOptions& options) {
+  return make_routine(dag, name, std::move(outputs), Rows{}, options);
+}
+
+Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs, Rows rows,
                      const RoutineOptions& options) {
   // Post-order over the nodes, from the computed entries in order, operands in the DAG's
   // deterministic order.
@@ -164,12 +176,12 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
       }
     }
   };
-  for_each_computed(outputs, [&](ex& e) { visit(e); });
+  for_each_computed(outputs, rows, [&](ex& e) { visit(e); });
 
   std::unordered_map<ex, int> uses;  // looked up only, as the maps below
   for (const std::size_t i : order) count_uses(dag.definition(i), uses);
   std::unordered_map<ex, bool> is_whole_entry;  // a node that is an output entry by itself
-  for_each_computed(outputs, [&](ex& e) {
+  for_each_computed(outputs, rows, [&](ex& e) {
     count_uses(e, uses);
     if (dag.is_node(e)) is_whole_entry[e] = true;
   });
@@ -227,11 +239,11 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     }
     renamed[node] = assign(value);
   }
-  for_each_computed(outputs, [&](ex& e) { e = renamed_value(e, dag.symbols_of(e)); });
+  for_each_computed(outputs, rows, [&](ex& e) { e = renamed_value(e, dag.symbols_of(e)); });
   // Inlining can cancel a symbol (t1 = a + b, t2 = t1 - a is b): drop what is no longer used,
   // from the last assignment back.
   std::unordered_map<ex, int> live;
-  for_each_computed(outputs, [&](ex& e) { count_uses(e, live); });
+  for_each_computed(outputs, rows, [&](ex& e) { count_uses(e, live); });
   std::vector<Assignment> kept;
   for (auto it = routine.assignments.rbegin(); it != routine.assignments.rend(); ++it) {
     if (!live.count(it->target)) continue;
@@ -240,6 +252,7 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
   }
   routine.assignments.assign(kept.rbegin(), kept.rend());
   routine.outputs = std::move(outputs);
+  routine.rows = std::move(rows);
   return routine;
 }
 
@@ -259,6 +272,18 @@ OpCount Routine::ops() const {
   for (const Output& o : outputs)
     for (unsigned r = 0; r < o.rows; ++r)
       for (unsigned k = o.symmetric ? r : 0; k < o.cols; ++k) n += count_ops(o.at(r, k));
+  // A term is one operation per four lanes of the row it reads; a coefficient added to a lane
+  // is an addition.
+  for (const auto& row : rows.rows) {
+    for (const auto& [c, source] : row.terms) {
+      n += count_ops(c);
+      n.rows += static_cast<int>((rows.rows[static_cast<std::size_t>(source)].width + 3) / 4);
+    }
+    for (const auto& [c, lane] : row.lanes) {
+      n += count_ops(c);
+      n.add += 1;
+    }
+  }
   return n;
 }
 

@@ -24,7 +24,8 @@ struct OpCount {
   int trig_pairs = 0;  // of trig: sin and cos of one angle, computed together (one sincos call)
   int sqrt = 0;
   int other = 0; // sign, pow, ...
-  int total() const { return add + mul + div + trig + sqrt + other; }
+  int rows = 0;  // multiply-adds (or additions) of four lanes of a tangent row at once
+  int total() const { return add + mul + div + trig + sqrt + other + rows; }
   OpCount& operator+=(const OpCount& o);
   std::string text() const;  // "123 add, 140 mul, 2 div, 6 sin/cos pairs, 1 sin or cos"
 };
@@ -47,6 +48,20 @@ struct Output {
 Output matrix_output(const std::string& name, const GiNaC::matrix& m, bool symmetric = false);
 Output scalar_output(const std::string& name, const GiNaC::ex& e);
 
+/// A routine's tangent rows (symbolic::Dag::TangentProgram): each a row of lanes, computed whole
+/// from earlier rows and coefficients over the routine's inputs and targets; an output entry can
+/// be one lane of a row.
+struct Rows {
+  std::vector<symbolic::Dag::TangentProgram::Row> rows;
+  struct Entry {
+    std::size_t output;  // index into the routine's outputs
+    unsigned r, k;       // the entry
+    int row;
+    unsigned lane;
+  };
+  std::vector<Entry> entries;  // those output entries are zero in the outputs
+};
+
 struct Routine {
   std::string name;
   /// What it takes and returns, for a function of the generated header (ir/signature.hpp);
@@ -55,6 +70,7 @@ struct Routine {
   std::string schedule;  // how its outputs were derived, when there were alternatives ("Newton-Euler")
   std::vector<Assignment> assignments;
   std::vector<Output> outputs;  // over the inputs and the targets
+  Rows rows;
   /// The operations of the assignments and of every output entry computed (a symmetric
   /// output's upper triangle).
   OpCount ops() const;
@@ -71,6 +87,9 @@ struct RoutineOptions {
 
 /// The routine computing `outputs` (expressions over the DAG's nodes and leaves).
 Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs,
+                     const RoutineOptions& options = {});
+/// The same with tangent rows, whose coefficients are computed as the outputs' entries are.
+Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs, Rows rows,
                      const RoutineOptions& options = {});
 
 /// The outputs with every assignment substituted back: a check that the routine computes what

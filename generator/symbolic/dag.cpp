@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -306,6 +307,225 @@ ex Dag::diff(const ex& e, const GiNaC::symbol& x) {
     if (!d.is_zero()) sum += e.diff(ex_to<GiNaC::symbol>(s)) * d;
   }
   return node(sum);
+}
+
+Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::vector<GiNaC::symbol>& xs,
+                                         const TangentOptions& options) {
+  Dependencies wanted;
+  for (const auto& x : xs) wanted.set(static_cast<std::size_t>(variable(x)));
+  TangentProgram program;
+  // The lanes in joint order, each joint's velocity before its position: a link's quantities
+  // depend on the joints up to it, so their lanes are a prefix.
+  std::vector<std::pair<int, std::size_t>> by_joint;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    const Leaf* l = leaf(xs[k]);
+    by_joint.push_back({3 * l->joint + (l->kind == 1 ? 0 : 1), k});
+  }
+  std::sort(by_joint.begin(), by_joint.end());
+  program.lane.resize(xs.size());
+  for (std::size_t k = 0; k < by_joint.size(); ++k) program.lane[by_joint[k].second] = static_cast<unsigned>(k);
+  std::vector<std::pair<std::size_t, unsigned>> lane_of_variable;  // (variable bit, lane)
+  for (std::size_t k = 0; k < xs.size(); ++k) lane_of_variable.push_back({static_cast<std::size_t>(variable(xs[k])), program.lane[k]});
+  // A row's width: the lanes up to its last variable, in whole groups of `group`.
+  const auto width_of = [&](const Dependencies& d) {
+    unsigned last = 0;
+    for (const auto& [bit, lane] : lane_of_variable)
+      if (d.test(bit)) last = std::max(last, lane + 1);
+    const unsigned g = options.group;
+    return (last + g - 1) / g * g;
+  };
+
+  // The linearized graph. Vertices in a topological order: the variables, the sines and cosines
+  // of the revolute ones, the nodes on a path from a variable to an output, the outputs.
+  struct Vertex {
+    std::map<int, ex> in;  // predecessor -> d this / d predecessor
+    std::set<int> out;
+    long weight = 0;  // the operations of one multiply-add of its tangent row
+    unsigned width = 0;
+    bool fixed = false;  // a variable or an output, never eliminated
+    bool eliminated = false;
+  };
+  std::vector<Vertex> graph;
+  std::unordered_map<ex, int> id;
+  const auto add_vertex = [&](const ex& symbol, const Dependencies& d, bool fixed) {
+    Vertex v;
+    v.width = width_of(d & wanted);
+    v.weight = static_cast<long>((v.width + options.group - 1) / options.group);
+    if (options.group == 1) v.weight = static_cast<long>((d & wanted).count());
+    v.fixed = fixed;
+    graph.push_back(std::move(v));
+    if (!symbol.is_zero()) id[symbol] = static_cast<int>(graph.size()) - 1;
+    return static_cast<int>(graph.size()) - 1;
+  };
+  const auto connect = [&](int from, int to, const ex& label) {
+    if (label.is_zero()) return;
+    graph[static_cast<std::size_t>(to)].in[from] = label;
+    graph[static_cast<std::size_t>(from)].out.insert(to);
+  };
+  const int variables = static_cast<int>(xs.size());
+  for (const auto& x : xs) add_vertex(x, dependencies(x), true);
+  for (const auto& x : xs) {
+    const Leaf* l = leaf(x);
+    const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
+    if (l->kind != 0 || !j.s) continue;
+    connect(id.at(x), add_vertex(*j.s, dependencies(x), false), *j.c);
+    connect(id.at(x), add_vertex(*j.c, dependencies(x), false), -*j.s);
+  }
+  const auto link = [&](int to, const ex& definition, const std::vector<ex>& operands) {
+    for (const ex& o : operands)
+      if (const auto it = id.find(o); it != id.end()) connect(it->second, to, definition.diff(ex_to<GiNaC::symbol>(o)));
+  };
+  for (const std::size_t i : reachable(ys)) {
+    if ((nodes_[i].depends & wanted).none()) continue;
+    const ex definition = nodes_[i].definition;
+    const std::vector<ex> operands = nodes_[i].operands;
+    link(add_vertex(nodes_[i].symbol, nodes_[i].depends, false), definition, operands);
+  }
+  std::vector<int> outputs;
+  for (const ex& y : ys) {
+    const int v = add_vertex(0, dependencies(y), true);
+    if (const auto it = id.find(y); it != id.end())
+      connect(it->second, v, 1);
+    else
+      link(v, y, symbols_of(y));
+    outputs.push_back(v);
+  }
+
+  // Operations per tangent row along an edge: a multiply-add per group of lanes (a multiplication
+  // and an addition per lane when the lanes are one by one, an addition alone for a label of
+  // +-1). A product of two labels costs one multiplication once, none if either is +-1.
+  const auto unit = [](const ex& c) { return c.is_equal(1) || c.is_equal(-1); };
+  const long per_lane = options.group == 1 ? 2 : 1;
+  const auto per_tangent = [&](const ex& c) -> long { return unit(c) ? 1 : per_lane; };
+  const auto vertex = [&](int k) -> Vertex& { return graph[static_cast<std::size_t>(k)]; };
+  // The operations saved if vertex k were eliminated.
+  const auto saving = [&](int k) -> long {
+    const Vertex& v = vertex(k);
+    long before = 0, after = 0;
+    for (const auto& [u, c] : v.in) before += vertex(u).weight * per_tangent(c);
+    for (const int s : v.out) before += v.weight * per_tangent(vertex(s).in.at(k));
+    for (const auto& [u, cu] : v.in) {
+      for (const int s : v.out) {
+        const ex& cs = vertex(s).in.at(k);
+        const bool free = unit(cu) || unit(cs) || (is_a<GiNaC::numeric>(cu) && is_a<GiNaC::numeric>(cs));
+        after += free ? 0 : 1;
+        const auto existing = vertex(s).in.find(u);
+        if (existing == vertex(s).in.end())
+          after += vertex(u).weight * (unit(cu) && unit(cs) ? 1 : per_lane);
+        else
+          after += 1 + (unit(existing->second) ? vertex(u).weight * (per_lane - 1) : 0);
+      }
+    }
+    return before - after;
+  };
+  const auto atomic = [&](const ex& c) { return is_atom(c) ? c : node(c); };
+  const auto eliminate = [&](int k) {
+    Vertex& v = vertex(k);
+    for (auto& [u, c] : v.in) {
+      c = atomic(c);
+      vertex(u).out.erase(k);
+    }
+    for (const int s : v.out) {
+      Vertex& w = vertex(s);
+      const ex cs = atomic(w.in.at(k));
+      w.in.erase(k);
+      for (const auto& [u, cu] : v.in) {
+        const ex product = cu * cs;
+        const auto [it, inserted] = w.in.emplace(u, product);
+        if (!inserted) it->second = it->second + product;
+        if (it->second.is_zero()) {
+          w.in.erase(it);
+          vertex(u).out.erase(s);
+        } else {
+          vertex(u).out.insert(s);
+        }
+      }
+    }
+    v.in.clear();
+    v.out.clear();
+    v.eliminated = true;
+  };
+  // Greedy: the largest saving first, each vertex's saving checked again when its turn comes;
+  // rounds until none saves more than -slack.
+  const long threshold = -options.slack;
+  for (bool changed = options.eliminate; changed;) {
+    changed = false;
+    std::set<std::pair<long, int>> queue;  // (-saving, vertex)
+    std::vector<long> queued(graph.size(), 0);
+    const auto enqueue = [&](int k) {
+      queued[static_cast<std::size_t>(k)] = saving(k);
+      if (queued[static_cast<std::size_t>(k)] > threshold) queue.insert({-queued[static_cast<std::size_t>(k)], k});
+    };
+    for (int k = 0; k < static_cast<int>(graph.size()); ++k)
+      if (!vertex(k).fixed && !vertex(k).eliminated) enqueue(k);
+    while (!queue.empty()) {
+      const auto [negative, k] = *queue.begin();
+      queue.erase(queue.begin());
+      if (saving(k) != -negative) {
+        enqueue(k);
+        continue;
+      }
+      std::set<int> neighbours(vertex(k).out);
+      for (const auto& [u, c] : vertex(k).in) neighbours.insert(u);
+      eliminate(k);
+      changed = true;
+      for (const int m : neighbours) {
+        if (vertex(m).fixed) continue;
+        queue.erase({-queued[static_cast<std::size_t>(m)], m});
+        enqueue(m);
+      }
+    }
+  }
+
+  // What is left, as rows: each vertex's tangent from its predecessors' and the variables' lanes.
+  std::vector<int> row(graph.size(), -1);
+  for (int k = variables; k < static_cast<int>(graph.size()); ++k) {
+    Vertex& v = vertex(k);
+    if (v.eliminated) continue;
+    TangentProgram::Row r;
+    r.width = v.width;
+    for (auto& [u, c] : v.in) {
+      c = atomic(c);
+      if (u < variables)
+        r.lanes.push_back({c, program.lane[static_cast<std::size_t>(u)]});
+      else if (row[static_cast<std::size_t>(u)] >= 0)
+        r.terms.push_back({c, row[static_cast<std::size_t>(u)]});
+    }
+    if (r.terms.empty() && r.lanes.empty()) continue;
+    row[static_cast<std::size_t>(k)] = static_cast<int>(program.rows.size());
+    program.rows.push_back(std::move(r));
+  }
+  for (const int v : outputs) program.outputs.push_back(row[static_cast<std::size_t>(v)]);
+  return program;
+}
+
+std::vector<std::vector<ex>> Dag::jacobian(const std::vector<ex>& ys, const std::vector<GiNaC::symbol>& xs,
+                                           const TangentOptions& options) {
+  const TangentProgram program = tangent_program(ys, xs, options);
+  std::vector<std::vector<ex>> lanes;  // each row's lanes, as nodes
+  for (const TangentProgram::Row& r : program.rows) {
+    std::vector<GiNaC::exvector> sums(r.width);
+    for (const auto& [c, source] : r.terms) {
+      const std::vector<ex>& s = lanes[static_cast<std::size_t>(source)];
+      for (std::size_t l = 0; l < s.size(); ++l)
+        if (!s[l].is_zero()) sums[l].push_back(c * s[l]);
+    }
+    for (const auto& [c, lane] : r.lanes) sums[lane].push_back(c);
+    std::vector<ex> values;
+    for (const GiNaC::exvector& sum : sums) values.push_back(node(GiNaC::add(sum)));
+    lanes.push_back(std::move(values));
+  }
+  std::vector<std::vector<ex>> out;
+  for (const int r : program.outputs) {
+    std::vector<ex> entries(xs.size(), 0);
+    if (r >= 0)
+      for (std::size_t k = 0; k < xs.size(); ++k) {
+        const std::vector<ex>& l = lanes[static_cast<std::size_t>(r)];
+        if (program.lane[k] < l.size()) entries[k] = l[program.lane[k]];
+      }
+    out.push_back(std::move(entries));
+  }
+  return out;
 }
 
 ex Dag::time_derivative_symbol(const ex& s) {

@@ -51,6 +51,39 @@ class Dag {
   /// d e / d x for x a registered variable; memoized per (node, variable), zero at once where a
   /// node does not depend on x.
   GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& x);
+  /// How tangent_program() eliminates and groups lanes.
+  struct TangentOptions {
+    bool eliminate = true;  // false: plain forward mode
+    /// Also eliminate vertices estimated to cost up to this many operations more, which can open
+    /// larger savings beyond (the estimate does not see what node() folds).
+    long slack = 0;
+    /// Lanes computed together (4: one multiply-add of four lanes costs one operation), and the
+    /// multiple a row's width is rounded up to.
+    unsigned group = 1;
+  };
+  /// The forward-mode tangents of ys with respect to xs (registered variables) as rows of lanes,
+  /// one lane per variable: row = sum of coefficient * earlier row + coefficients added to lanes.
+  /// The DAG's linearized graph (an edge per operand, labelled with the partial derivative) has
+  /// its vertices eliminated first wherever that makes the whole cheaper (Griewank and Naumann's
+  /// vertex elimination, greedy, the largest estimated saving first): a vertex eliminated joins
+  /// each predecessor to each successor by the product of the two labels, computed once, instead
+  /// of carrying a tangent row.
+  struct TangentProgram {
+    struct Row {
+      unsigned width = 0;  // lanes 0 .. width-1; the others are zero
+      std::vector<std::pair<GiNaC::ex, int>> terms;  // coefficient times an earlier row
+      std::vector<std::pair<GiNaC::ex, unsigned>> lanes;  // coefficient added to one lane
+    };
+    std::vector<unsigned> lane;  // xs[k]'s lane: joint order, a joint's velocity before its position
+    std::vector<Row> rows;       // in order: a row's terms are earlier rows
+    std::vector<int> outputs;    // ys[r]'s row; -1 where ys[r] depends on none of xs
+  };
+  TangentProgram tangent_program(const std::vector<GiNaC::ex>& ys, const std::vector<GiNaC::symbol>& xs,
+                                 const TangentOptions& options);
+  /// The Jacobian d ys[r] / d xs[k]: tangent_program()'s rows, lane by lane, as nodes. With
+  /// `eliminate` false it is forward mode, the same nodes as diff().
+  std::vector<std::vector<GiNaC::ex>> jacobian(const std::vector<GiNaC::ex>& ys, const std::vector<GiNaC::symbol>& xs,
+                                               const TangentOptions& options);
   /// d e / d t = sum_k (d e / d q_k) qd_k + (d e / d qd_k) qdd_k, forward over the DAG, memoized.
   /// e must not depend on an acceleration.
   GiNaC::ex time_derivative(const GiNaC::ex& e);

@@ -9,6 +9,7 @@
 #include "description/load.hpp"
 #include "description/synthetic.hpp"
 #include "description/yaml_description.hpp"
+#include "ir/routine.hpp"
 #include "support/robot_files.hpp"
 #include "support/symbolic_checks.hpp"
 #include "symbolic/closed_form.hpp"
@@ -156,6 +157,60 @@ TEST_CASE("the Newton-Euler schedule on the DAG equals Lagrange's equations on e
         for (unsigned k = 0; k < 4; ++k) CHECK(std::abs(v[5 * r + k]) < 1e-10 * scale);
       }
     }
+  }
+}
+
+TEST_CASE("DAG: the Jacobian after vertex elimination equals forward mode on every robot, in fewer operations") {
+  // Newton-Euler's tau by (qd, q): forward mode (diff) against tangent_program's rows, lane by
+  // lane, with and without elimination, one lane at a time and in groups of four.
+  const std::vector<symbolic::Dag::TangentOptions> variants = {{false, 0, 1}, {true, 0, 1}, {true, 10, 1}, {true, 0, 4}, {true, 20, 4}};
+  for (model::Model& m : every_robot()) {
+    CAPTURE(m.name);
+    symbolic::StructuredEquations s = symbolic::derive_structured(m);
+    const auto n = static_cast<unsigned>(m.dof());
+    std::vector<ex> ys;
+    std::vector<GiNaC::symbol> xs;
+    for (unsigned r = 0; r < n; ++r) ys.push_back(s.tau_newton_euler(r, 0));
+    for (unsigned k = 0; k < n; ++k) xs.push_back(s.qd[k]);
+    for (unsigned k = 0; k < n; ++k) xs.push_back(s.q[k]);
+    std::vector<ex> outputs;
+    for (const ex& y : ys)
+      for (const auto& x : xs) outputs.push_back(s.dag.diff(y, x));
+    std::vector<ir::OpCount> ops;
+    for (const symbolic::Dag::TangentOptions& options : variants) {
+      const symbolic::Dag::TangentProgram program = s.dag.tangent_program(ys, xs, options);
+      // Lanes in joint order, each joint's velocity first; rows in whole groups, each no narrower
+      // than what it adds in.
+      for (unsigned k = 0; k < n; ++k) CHECK((program.lane[k] == 2 * k && program.lane[n + k] == 2 * k + 1));
+      for (const auto& row : program.rows) {
+        CHECK(row.width % options.group == 0);
+        for (const auto& [c, source] : row.terms) CHECK(program.rows[static_cast<std::size_t>(source)].width <= row.width);
+        for (const auto& [c, lane] : row.lanes) CHECK(lane < row.width);
+      }
+      const std::vector<std::vector<ex>> J = s.dag.jacobian(ys, xs, options);
+      for (const auto& row : J) outputs.insert(outputs.end(), row.begin(), row.end());
+      std::vector<ir::Output> entries;
+      for (unsigned r = 0; r < n; ++r) entries.push_back(ir::matrix_output("J" + std::to_string(r), GiNaC::matrix(1, 2 * n, GiNaC::lst(J[r].begin(), J[r].end()))));
+      ops.push_back(ir::make_routine(s.dag, "jacobian", std::move(entries)).ops());
+    }
+    const std::size_t block = static_cast<std::size_t>(n) * 2 * n;
+    const symbolic::Dag::Evaluator evaluate(s.dag, outputs);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int sample = 0; sample < 3; ++sample) {
+      GiNaC::exmap at = m.defaults();
+      for (unsigned k = 0; k < n; ++k) at[s.q[k]] = u(rng), at[s.qd[k]] = u(rng), at[s.qdd[k]] = u(rng);
+      const std::vector<double> v = evaluate(at);
+      double scale = 1;
+      for (std::size_t i = 0; i < block; ++i) scale = std::max(scale, std::abs(v[i]));
+      for (std::size_t variant = 1; variant <= variants.size(); ++variant)
+        for (std::size_t i = 0; i < block; ++i) CHECK(std::abs(v[variant * block + i] - v[i]) < 1e-12 * scale);
+    }
+    // Elimination pays on the 7-joint arms (the greedy order can cost a few operations on a
+    // small robot: the header takes the cheapest variant).
+    const auto total = [&](std::size_t k) { return ops[k].total(); };
+    MESSAGE(m.name << ": forward mode " << total(0) << ", eliminated " << total(1) << " and " << total(2) << " operations");
+    if (m.name == "panda" || m.name == "iiwa14") CHECK(std::min(total(1), total(2)) < 0.9 * total(0));
   }
 }
 
