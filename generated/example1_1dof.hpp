@@ -341,7 +341,10 @@ EOMGEN_ROW_UNROLL
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = 0;
+  for (int k = V; k < W; k += row_step) {
+    const row_lanes zero = {};
+    std::memcpy(out.v + k, &zero, sizeof zero);
+  }
 }
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
@@ -353,7 +356,10 @@ EOMGEN_ROW_UNROLL
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = 0;
+  for (int k = V; k < W; k += row_step) {
+    const row_lanes zero = {};
+    std::memcpy(out.v + k, &zero, sizeof zero);
+  }
 }
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
