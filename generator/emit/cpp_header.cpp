@@ -638,15 +638,20 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     std::vector<unsigned> lane;
   };
   std::optional<TauRows> tau_rows;
-  const auto row_entries = [&](const std::vector<int>& of, const std::vector<unsigned>& lane, std::size_t q_output,
-                               std::size_t qd_output) {
-    std::vector<ir::Rows::Entry> entries;
+  // The rows with the entries (r, k) of d/d q (output 0) and d/d qd (output 1) as lanes of row
+  // of[r]: those within its width (the others are zero).
+  const auto as_rows = [&](const std::vector<symbolic::Dag::TangentProgram::Row>& rows, const std::vector<int>& of,
+                           const std::vector<unsigned>& lane) {
+    ir::Rows with{rows, {}};
     for (unsigned r = 0; r < n; ++r) {
       if (of[r] < 0) continue;
-      for (unsigned k = 0; k < n; ++k) entries.push_back({qd_output, r, k, of[r], lane[k]});
-      for (unsigned k = 0; k < n; ++k) entries.push_back({q_output, r, k, of[r], lane[n + k]});
+      const unsigned width = rows[static_cast<std::size_t>(of[r])].width;
+      for (unsigned k = 0; k < n; ++k)
+        if (lane[k] < width) with.entries.push_back({1, r, k, of[r], lane[k]});
+      for (unsigned k = 0; k < n; ++k)
+        if (lane[n + k] < width) with.entries.push_back({0, r, k, of[r], lane[n + k]});
     }
-    return entries;
+    return with;
   };
   if (tangent_rows && !model.floating_base) {
     int best_ops = 0;
@@ -668,29 +673,19 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
         row.width = std::max(row.width, (lane + 4) / 4 * 4);
         row.lanes.push_back({viscous, lane});
       }
-      // Only lanes within a row's width are entries; the others are zero.
-      ir::Rows rows{candidate.rows, {}};
-      for (const ir::Rows::Entry& e : row_entries(candidate.of_tau, candidate.lane, 0, 1))
-        if (e.lane < candidate.rows[static_cast<std::size_t>(e.row)].width) rows.entries.push_back(e);
       const int ops = ir::make_routine(dag, "derivatives", {ir::matrix_output("dq", matrix(n, n)), ir::matrix_output("dqd", matrix(n, n))},
-                                       std::move(rows))
+                                       as_rows(candidate.rows, candidate.of_tau, candidate.lane))
                           .ops()
                           .total();
       if (!tau_rows || ops < best_ops) tau_rows = std::move(candidate), best_ops = ops;
     }
   }
-  const auto rows_of = [&](const TauRows& t, std::vector<ir::Rows::Entry> entries) {
-    ir::Rows rows{t.rows, {}};
-    for (const ir::Rows::Entry& e : entries)
-      if (e.row >= 0 && e.lane < t.rows[static_cast<std::size_t>(e.row)].width) rows.entries.push_back(e);
-    return rows;
-  };
   // The scalar path's d tau/d q and d tau/d qd, for both schedules' inverse_dynamics_derivatives
   // and for forward_dynamics_derivatives.
   std::optional<std::pair<matrix, matrix>> ne_derivatives;
   if (tau_rows) {
     add("inverse_dynamics_derivatives", {{{ir::matrix_output("dtau_dq", matrix(n, n)), ir::matrix_output("dtau_dqd", matrix(n, n))},
-                                          rows_of(*tau_rows, row_entries(tau_rows->of_tau, tau_rows->lane, 0, 1)),
+                                          as_rows(tau_rows->rows, tau_rows->of_tau, tau_rows->lane),
                                           newton_euler}});
   } else {
     const auto [dq_lagrange, dqd_lagrange] = model.floating_base ? std::pair{matrix(n, n), matrix(n, n)} : tau_derivatives(eq.tau);
@@ -741,7 +736,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
         if (!x) continue;
         candidates.push_back({{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
                                ir::matrix_output("dqdd_dtau", out_tau)},
-                              rows_of(t, row_entries(*x, t.lane, 0, 1)),
+                              as_rows(t.rows, *x, t.lane),
                               schedule});
         continue;
       }
