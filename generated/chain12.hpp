@@ -290,21 +290,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -315,16 +306,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -332,32 +317,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -371,20 +338,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -5759,7 +5716,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row2.v[2] += c3;
   row2.v[5] += t2;
   detail::Row<S, 8> row5;
-  detail::row_set(row5, row2, false);
+  detail::row_set(row5, S(1), row2);
   row5.v[6] += S(1.0);
   const S t3 = c3 * qd[1] - s3 * t1;
   detail::Row<S, 8> row3;
@@ -5797,7 +5754,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row8, S(c5), row5);
   row8.v[9] += -t9;
   detail::Row<S, 12> row10;
-  detail::row_set(row10, row8, false);
+  detail::row_set(row10, S(1), row8);
   row10.v[10] += S(1.0);
   const S t10 = qd[4] + t5;
   const S t11 = c6 * t10 + s6 * t9;
@@ -5813,7 +5770,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row11.v[8] += c6;
   row11.v[11] += t12;
   detail::Row<S, 16> row14;
-  detail::row_set(row14, row11, false);
+  detail::row_set(row14, S(1), row11);
   row14.v[12] += S(1.0);
   const S t13 = qd[5] + t8;
   const S t14 = c7 * t13 - s7 * t12;
@@ -5827,7 +5784,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row13, S(c7), row10);
   row13.v[13] += -t15;
   detail::Row<S, 16> row16;
-  detail::row_set(row16, row13, false);
+  detail::row_set(row16, S(1), row13);
   row16.v[14] += S(1.0);
   const S t16 = qd[6] + t11;
   const S t17 = c8 * t16 + s8 * t15;
@@ -5841,7 +5798,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row17, S(c8), row14);
   row17.v[15] += t18;
   detail::Row<S, 20> row20;
-  detail::row_set(row20, row17, false);
+  detail::row_set(row20, S(1), row17);
   row20.v[16] += S(1.0);
   const S t19 = qd[7] + t14;
   const S t20 = c9 * t19 - s9 * t18;
@@ -5855,7 +5812,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row19, S(c9), row16);
   row19.v[17] += -t21;
   detail::Row<S, 20> row22;
-  detail::row_set(row22, row19, false);
+  detail::row_set(row22, S(1), row19);
   row22.v[18] += S(1.0);
   const S t22 = qd[8] + t17;
   const S t23 = c10 * t22 + s10 * t21;
@@ -5869,7 +5826,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(c10), row20);
   row23.v[19] += t24;
   detail::Row<S, 24> row26;
-  detail::row_set(row26, row23, false);
+  detail::row_set(row26, S(1), row23);
   row26.v[20] += S(1.0);
   const S t25 = qd[9] + t20;
   const S t26 = c11 * t25 - s11 * t24;
@@ -5929,7 +5886,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row39;
   detail::row_set(row39, S(t5), row5);
   detail::row_add(row39, S(t7), row6);
-  detail::row_add(row39, row33, true);
+  detail::row_add(row39, S(-1), row33);
   const S t40 = c4 * t36 - s4 * t38;
   detail::Row<S, 8> row34;
   detail::row_set(row34, S(qd[3]), row4);
@@ -5995,7 +5952,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row48;
   detail::row_set(row48, S(t11), row9);
   detail::row_add(row48, S(t12), row11);
-  detail::row_add(row48, row41, false);
+  detail::row_add(row48, S(1), row41);
   const S t60 = qd[4] * t8 + t59;
   const S t61 = qd[3] * t6 + t39;
   const S t62 = qdd[4] + t61;
@@ -6009,7 +5966,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row49;
   detail::row_set(row49, S(t11), row10);
   detail::row_add(row49, S(t13), row11);
-  detail::row_add(row49, row42, true);
+  detail::row_add(row49, S(-1), row42);
   const S t64 = c6 * t60 - s6 * t62;
   detail::Row<S, 12> row43;
   detail::row_set(row43, S(qd[5]), row9);
@@ -6087,7 +6044,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 16> row58;
   detail::row_set(row58, S(t17), row15);
   detail::row_add(row58, S(t18), row17);
-  detail::row_add(row58, row51, false);
+  detail::row_add(row58, S(1), row51);
   const S t86 = qd[6] * t14 + t85;
   const S t87 = qd[5] * t12 + t63;
   const S t88 = qdd[6] + t87;
@@ -6101,7 +6058,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 16> row59;
   detail::row_set(row59, S(t17), row16);
   detail::row_add(row59, S(t19), row17);
-  detail::row_add(row59, row52, true);
+  detail::row_add(row59, S(-1), row52);
   const S t90 = c8 * t86 - s8 * t88;
   detail::Row<S, 16> row53;
   detail::row_set(row53, S(qd[7]), row15);
@@ -6175,7 +6132,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 20> row68;
   detail::row_set(row68, S(t23), row21);
   detail::row_add(row68, S(t24), row23);
-  detail::row_add(row68, row61, false);
+  detail::row_add(row68, S(1), row61);
   const S t112 = qd[8] * t20 + t111;
   const S t113 = qd[7] * t18 + t89;
   const S t114 = qdd[8] + t113;
@@ -6189,7 +6146,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 20> row69;
   detail::row_set(row69, S(t23), row22);
   detail::row_add(row69, S(t25), row23);
-  detail::row_add(row69, row62, true);
+  detail::row_add(row69, S(-1), row62);
   const S t116 = c10 * t112 - s10 * t114;
   detail::Row<S, 20> row63;
   detail::row_set(row63, S(qd[9]), row21);
@@ -6341,12 +6298,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row78.v[22] += S(0.0001) * c12 * t30;
   row78.v[23] += c12 * t173 - s12 * t168;
   detail::Row<S, 24> row84;
-  detail::row_set(row84, row78, false);
+  detail::row_set(row84, S(1), row78);
   detail::row_add(row84, S(S(0.068831875) * t25), row21);
   detail::row_add(row84, S(S(0.068831875) * t24), row22);
   detail::row_add(row84, S(-S(0.068426875)), row63);
   detail::Row<S, 24> row125;
-  detail::row_set(row125, row78, false);
+  detail::row_set(row125, S(1), row78);
   dtau_dqd(10, 0) = row125.v[0];
   dtau_dqd(10, 1) = row125.v[2];
   dtau_dqd(10, 2) = row125.v[4];
@@ -6549,7 +6506,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 24> row77;
   detail::row_set(row77, S(-S(0.00021875) * t28), row24);
   detail::row_add(row77, S(-S(0.00021875) * t27), row26);
-  detail::row_add(row77, row73, false);
+  detail::row_add(row77, S(1), row73);
   detail::row_add(row77, S(S(0.003)), row75);
   detail::Row<S, 24> row82;
   detail::row_set(row82, S(-S(0.0035) * c11), row74);
@@ -6578,7 +6535,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row86, S(s10), row84);
   row86.v[19] += c10 * t188 - s10 * t186;
   detail::Row<S, 24> row87;
-  detail::row_set(row87, row83, false);
+  detail::row_set(row87, S(1), row83);
   detail::row_add(row87, S(-S(0.000495) * t22), row18);
   detail::row_add(row87, S(-S(0.000495) * t21), row20);
   detail::row_add(row87, S(S(0.16)), row85);
@@ -6607,7 +6564,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row93, S(S(0.18)), row89);
   row93.v[17] += c9 * t193 - s9 * t196;
   detail::Row<S, 24> row94;
-  detail::row_set(row94, row88, false);
+  detail::row_set(row94, S(1), row88);
   detail::row_add(row94, S(S(0.33415229166666666) * t19), row15);
   detail::row_add(row94, S(S(0.33415229166666666) * t18), row16);
   detail::row_add(row94, S(-S(0.33335604166666666)), row53);
@@ -6621,7 +6578,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row96, S(s8), row94);
   row96.v[15] += c8 * t202 - s8 * t200;
   detail::Row<S, 24> row97;
-  detail::row_set(row97, row93, false);
+  detail::row_set(row97, S(1), row93);
   detail::row_add(row97, S(-S(0.00091875) * t16), row12);
   detail::row_add(row97, S(-S(0.00091875) * t15), row14);
   detail::row_add(row97, S(S(0.2)), row95);
@@ -6663,7 +6620,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row105.v[8] += S(0.933249375) * t8;
   row105.v[11] += c6 * t216 - s6 * t214;
   detail::Row<S, 24> row106;
-  detail::row_set(row106, row103, false);
+  detail::row_set(row106, S(1), row103);
   detail::row_add(row106, S(-S(0.0015199999999999999) * t9), row6);
   detail::row_add(row106, S(-S(0.0015199999999999999) * t10), row7);
   detail::row_add(row106, S(S(0.23)), row104);
@@ -6794,7 +6751,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 10) = row116.v[21];
   dtau_dq(1, 11) = row116.v[23];
   detail::Row<S, 24> row117;
-  detail::row_set(row117, row114, false);
+  detail::row_set(row117, S(1), row114);
   dtau_dqd(2, 0) = row117.v[0];
   dtau_dqd(2, 1) = row117.v[2];
   dtau_dqd(2, 2) = row117.v[4];
@@ -6820,7 +6777,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 10) = row117.v[21];
   dtau_dq(2, 11) = row117.v[23];
   detail::Row<S, 24> row118;
-  detail::row_set(row118, row111, false);
+  detail::row_set(row118, S(1), row111);
   dtau_dqd(3, 0) = row118.v[0];
   dtau_dqd(3, 1) = row118.v[2];
   dtau_dqd(3, 2) = row118.v[4];
@@ -6846,7 +6803,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 10) = row118.v[21];
   dtau_dq(3, 11) = row118.v[23];
   detail::Row<S, 24> row119;
-  detail::row_set(row119, row107, false);
+  detail::row_set(row119, S(1), row107);
   dtau_dqd(4, 0) = row119.v[0];
   dtau_dqd(4, 1) = row119.v[2];
   dtau_dqd(4, 2) = row119.v[4];
@@ -6872,7 +6829,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(4, 10) = row119.v[21];
   dtau_dq(4, 11) = row119.v[23];
   detail::Row<S, 24> row120;
-  detail::row_set(row120, row103, false);
+  detail::row_set(row120, S(1), row103);
   dtau_dqd(5, 0) = row120.v[0];
   dtau_dqd(5, 1) = row120.v[2];
   dtau_dqd(5, 2) = row120.v[4];
@@ -6898,7 +6855,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(5, 10) = row120.v[21];
   dtau_dq(5, 11) = row120.v[23];
   detail::Row<S, 24> row121;
-  detail::row_set(row121, row98, false);
+  detail::row_set(row121, S(1), row98);
   dtau_dqd(6, 0) = row121.v[0];
   dtau_dqd(6, 1) = row121.v[2];
   dtau_dqd(6, 2) = row121.v[4];
@@ -6924,7 +6881,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(6, 10) = row121.v[21];
   dtau_dq(6, 11) = row121.v[23];
   detail::Row<S, 24> row122;
-  detail::row_set(row122, row93, false);
+  detail::row_set(row122, S(1), row93);
   dtau_dqd(7, 0) = row122.v[0];
   dtau_dqd(7, 1) = row122.v[2];
   dtau_dqd(7, 2) = row122.v[4];
@@ -6950,7 +6907,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(7, 10) = row122.v[21];
   dtau_dq(7, 11) = row122.v[23];
   detail::Row<S, 24> row123;
-  detail::row_set(row123, row88, false);
+  detail::row_set(row123, S(1), row88);
   dtau_dqd(8, 0) = row123.v[0];
   dtau_dqd(8, 1) = row123.v[2];
   dtau_dqd(8, 2) = row123.v[4];
@@ -6976,7 +6933,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(8, 10) = row123.v[21];
   dtau_dq(8, 11) = row123.v[23];
   detail::Row<S, 24> row124;
-  detail::row_set(row124, row83, false);
+  detail::row_set(row124, S(1), row83);
   dtau_dqd(9, 0) = row124.v[0];
   dtau_dqd(9, 1) = row124.v[2];
   dtau_dqd(9, 2) = row124.v[4];
@@ -7002,7 +6959,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(9, 10) = row124.v[21];
   dtau_dq(9, 11) = row124.v[23];
   detail::Row<S, 24> row126;
-  detail::row_set(row126, row73, false);
+  detail::row_set(row126, S(1), row73);
   dtau_dqd(11, 0) = row126.v[0];
   dtau_dqd(11, 1) = row126.v[2];
   dtau_dqd(11, 2) = row126.v[4];
@@ -7844,7 +7801,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row2.v[2] += c3;
   row2.v[5] += t625;
   detail::Row<S, 8> row5;
-  detail::row_set(row5, row2, false);
+  detail::row_set(row5, S(1), row2);
   row5.v[6] += S(1.0);
   const S t626 = c3 * qd[1] - s3 * t624;
   detail::Row<S, 8> row3;
@@ -7882,7 +7839,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row8, S(c5), row5);
   row8.v[9] += -t632;
   detail::Row<S, 12> row10;
-  detail::row_set(row10, row8, false);
+  detail::row_set(row10, S(1), row8);
   row10.v[10] += S(1.0);
   const S t633 = qd[4] + t628;
   const S t634 = c6 * t633 + s6 * t632;
@@ -7898,7 +7855,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row11.v[8] += c6;
   row11.v[11] += t635;
   detail::Row<S, 16> row14;
-  detail::row_set(row14, row11, false);
+  detail::row_set(row14, S(1), row11);
   row14.v[12] += S(1.0);
   const S t636 = qd[5] + t631;
   const S t637 = c7 * t636 - s7 * t635;
@@ -7912,7 +7869,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row13, S(c7), row10);
   row13.v[13] += -t638;
   detail::Row<S, 16> row16;
-  detail::row_set(row16, row13, false);
+  detail::row_set(row16, S(1), row13);
   row16.v[14] += S(1.0);
   const S t639 = qd[6] + t634;
   const S t640 = c8 * t639 + s8 * t638;
@@ -7926,7 +7883,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row17, S(c8), row14);
   row17.v[15] += t641;
   detail::Row<S, 20> row20;
-  detail::row_set(row20, row17, false);
+  detail::row_set(row20, S(1), row17);
   row20.v[16] += S(1.0);
   const S t642 = qd[7] + t637;
   const S t643 = c9 * t642 - s9 * t641;
@@ -7940,7 +7897,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row19, S(c9), row16);
   row19.v[17] += -t644;
   detail::Row<S, 20> row22;
-  detail::row_set(row22, row19, false);
+  detail::row_set(row22, S(1), row19);
   row22.v[18] += S(1.0);
   const S t645 = qd[8] + t640;
   const S t646 = c10 * t645 + s10 * t644;
@@ -7954,7 +7911,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(c10), row20);
   row23.v[19] += t647;
   detail::Row<S, 24> row26;
-  detail::row_set(row26, row23, false);
+  detail::row_set(row26, S(1), row23);
   row26.v[20] += S(1.0);
   const S t648 = qd[9] + t643;
   const S t649 = c11 * t648 - s11 * t647;
@@ -8205,7 +8162,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row39;
   detail::row_set(row39, S(t628), row5);
   detail::row_add(row39, S(t630), row6);
-  detail::row_add(row39, row33, true);
+  detail::row_add(row39, S(-1), row33);
   const S t854 = c4 * t850 - s4 * t852;
   detail::Row<S, 8> row34;
   detail::row_set(row34, S(qd[3]), row4);
@@ -8267,7 +8224,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row48;
   detail::row_set(row48, S(t634), row9);
   detail::row_add(row48, S(t635), row11);
-  detail::row_add(row48, row41, false);
+  detail::row_add(row48, S(1), row41);
   const S t870 = qd[4] * t631 + t869;
   const S t871 = qd[3] * t629 + t853;
   const S t872 = t840 + t871;
@@ -8281,7 +8238,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row49;
   detail::row_set(row49, S(t634), row10);
   detail::row_add(row49, S(t636), row11);
-  detail::row_add(row49, row42, true);
+  detail::row_add(row49, S(-1), row42);
   const S t874 = c6 * t870 - s6 * t872;
   detail::Row<S, 12> row43;
   detail::row_set(row43, S(qd[5]), row9);
@@ -8356,7 +8313,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 16> row58;
   detail::row_set(row58, S(t640), row15);
   detail::row_add(row58, S(t641), row17);
-  detail::row_add(row58, row51, false);
+  detail::row_add(row58, S(1), row51);
   const S t893 = qd[6] * t637 + t892;
   const S t894 = qd[5] * t635 + t873;
   const S t895 = t838 + t894;
@@ -8370,7 +8327,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 16> row59;
   detail::row_set(row59, S(t640), row16);
   detail::row_add(row59, S(t642), row17);
-  detail::row_add(row59, row52, true);
+  detail::row_add(row59, S(-1), row52);
   const S t897 = c8 * t893 - s8 * t895;
   detail::Row<S, 16> row53;
   detail::row_set(row53, S(qd[7]), row15);
@@ -8441,7 +8398,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 20> row68;
   detail::row_set(row68, S(t646), row21);
   detail::row_add(row68, S(t647), row23);
-  detail::row_add(row68, row61, false);
+  detail::row_add(row68, S(1), row61);
   const S t916 = qd[8] * t643 + t915;
   const S t917 = qd[7] * t641 + t896;
   const S t918 = t836 + t917;
@@ -8455,7 +8412,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 20> row69;
   detail::row_set(row69, S(t646), row22);
   detail::row_add(row69, S(t648), row23);
-  detail::row_add(row69, row62, true);
+  detail::row_add(row69, S(-1), row62);
   const S t920 = c10 * t916 - s10 * t918;
   detail::Row<S, 20> row63;
   detail::row_set(row63, S(qd[9]), row21);
@@ -8597,12 +8554,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row78.v[22] += S(0.0001) * c12 * t653;
   row78.v[23] += c12 * t967 - s12 * t962;
   detail::Row<S, 24> row84;
-  detail::row_set(row84, row78, false);
+  detail::row_set(row84, S(1), row78);
   detail::row_add(row84, S(S(0.068831875) * t648), row21);
   detail::row_add(row84, S(S(0.068831875) * t647), row22);
   detail::row_add(row84, S(-S(0.068426875)), row63);
   detail::Row<S, 24> row125;
-  detail::row_set(row125, row78, false);
+  detail::row_set(row125, S(1), row78);
   const S t968 = qd[11] * t652 + t652 * t675 - t963;
   const S t969 = c12 * t957 - s12 * t681;
   const S t970 = c11 * t968 + s11 * t969;
@@ -8781,7 +8738,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 24> row77;
   detail::row_set(row77, S(-S(0.00021875) * t651), row24);
   detail::row_add(row77, S(-S(0.00021875) * t650), row26);
-  detail::row_add(row77, row73, false);
+  detail::row_add(row77, S(1), row73);
   detail::row_add(row77, S(S(0.003)), row75);
   detail::Row<S, 24> row82;
   detail::row_set(row82, S(-S(0.0035) * c11), row74);
@@ -8810,7 +8767,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row86, S(s10), row84);
   row86.v[19] += c10 * t982 - s10 * t980;
   detail::Row<S, 24> row87;
-  detail::row_set(row87, row83, false);
+  detail::row_set(row87, S(1), row83);
   detail::row_add(row87, S(-S(0.000495) * t645), row18);
   detail::row_add(row87, S(-S(0.000495) * t644), row20);
   detail::row_add(row87, S(S(0.16)), row85);
@@ -8839,7 +8796,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row93, S(S(0.18)), row89);
   row93.v[17] += c9 * t987 - s9 * t990;
   detail::Row<S, 24> row94;
-  detail::row_set(row94, row88, false);
+  detail::row_set(row94, S(1), row88);
   detail::row_add(row94, S(S(0.33415229166666666) * t642), row15);
   detail::row_add(row94, S(S(0.33415229166666666) * t641), row16);
   detail::row_add(row94, S(-S(0.33335604166666666)), row53);
@@ -8853,7 +8810,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row96, S(s8), row94);
   row96.v[15] += c8 * t996 - s8 * t994;
   detail::Row<S, 24> row97;
-  detail::row_set(row97, row93, false);
+  detail::row_set(row97, S(1), row93);
   detail::row_add(row97, S(-S(0.00091875) * t639), row12);
   detail::row_add(row97, S(-S(0.00091875) * t638), row14);
   detail::row_add(row97, S(S(0.2)), row95);
@@ -8895,7 +8852,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row105.v[8] += S(0.933249375) * t631;
   row105.v[11] += c6 * t1010 - s6 * t1008;
   detail::Row<S, 24> row106;
-  detail::row_set(row106, row103, false);
+  detail::row_set(row106, S(1), row103);
   detail::row_add(row106, S(-S(0.0015199999999999999) * t632), row6);
   detail::row_add(row106, S(-S(0.0015199999999999999) * t633), row7);
   detail::row_add(row106, S(S(0.23)), row104);
@@ -8978,52 +8935,52 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row116.v[3] += -S(75.3408) * c2;
   row116.v[5] += c3 * t1036 + s3 * t1035;
   detail::Row<S, 24> row117;
-  detail::row_set(row117, row114, false);
+  detail::row_set(row117, S(1), row114);
   detail::Row<S, 24> row118;
-  detail::row_set(row118, row111, false);
+  detail::row_set(row118, S(1), row111);
   detail::Row<S, 24> row119;
-  detail::row_set(row119, row107, false);
+  detail::row_set(row119, S(1), row107);
   detail::Row<S, 24> row120;
-  detail::row_set(row120, row103, false);
+  detail::row_set(row120, S(1), row103);
   detail::Row<S, 24> row121;
-  detail::row_set(row121, row98, false);
+  detail::row_set(row121, S(1), row98);
   detail::Row<S, 24> row122;
-  detail::row_set(row122, row93, false);
+  detail::row_set(row122, S(1), row93);
   detail::Row<S, 24> row123;
-  detail::row_set(row123, row88, false);
+  detail::row_set(row123, S(1), row88);
   detail::Row<S, 24> row124;
-  detail::row_set(row124, row83, false);
+  detail::row_set(row124, S(1), row83);
   detail::Row<S, 24> row126;
-  detail::row_set(row126, row73, false);
+  detail::row_set(row126, S(1), row73);
   detail::Row<S, 24> row127;
-  detail::row_set(row127, row115, true);
+  detail::row_set(row127, S(-1), row115);
   detail::Row<S, 24> row128;
-  detail::row_set(row128, row116, true);
+  detail::row_set(row128, S(-1), row116);
   detail::row_add(row128, S(-t103), row127);
   detail::Row<S, 24> row129;
-  detail::row_set(row129, row117, true);
+  detail::row_set(row129, S(-1), row117);
   detail::row_add(row129, S(-t105), row127);
   detail::row_add(row129, S(-t306), row128);
   detail::Row<S, 24> row130;
-  detail::row_set(row130, row118, true);
+  detail::row_set(row130, S(-1), row118);
   detail::row_add(row130, S(-t109), row127);
   detail::row_add(row130, S(-t312), row128);
   detail::row_add(row130, S(-t314), row129);
   detail::Row<S, 24> row131;
-  detail::row_set(row131, row119, true);
+  detail::row_set(row131, S(-1), row119);
   detail::row_add(row131, S(-t118), row127);
   detail::row_add(row131, S(-t321), row128);
   detail::row_add(row131, S(-t323), row129);
   detail::row_add(row131, S(-t325), row130);
   detail::Row<S, 24> row132;
-  detail::row_set(row132, row120, true);
+  detail::row_set(row132, S(-1), row120);
   detail::row_add(row132, S(-t131), row127);
   detail::row_add(row132, S(-t332), row128);
   detail::row_add(row132, S(-t334), row129);
   detail::row_add(row132, S(-t336), row130);
   detail::row_add(row132, S(-t338), row131);
   detail::Row<S, 24> row133;
-  detail::row_set(row133, row121, true);
+  detail::row_set(row133, S(-1), row121);
   detail::row_add(row133, S(-t148), row127);
   detail::row_add(row133, S(-t345), row128);
   detail::row_add(row133, S(-t347), row129);
@@ -9031,7 +8988,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row133, S(-t351), row131);
   detail::row_add(row133, S(-t353), row132);
   detail::Row<S, 24> row134;
-  detail::row_set(row134, row122, true);
+  detail::row_set(row134, S(-1), row122);
   detail::row_add(row134, S(-t169), row127);
   detail::row_add(row134, S(-t360), row128);
   detail::row_add(row134, S(-t362), row129);
@@ -9040,7 +8997,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row134, S(-t368), row132);
   detail::row_add(row134, S(-t370), row133);
   detail::Row<S, 24> row135;
-  detail::row_set(row135, row123, true);
+  detail::row_set(row135, S(-1), row123);
   detail::row_add(row135, S(-t195), row127);
   detail::row_add(row135, S(-t377), row128);
   detail::row_add(row135, S(-t379), row129);
@@ -9050,7 +9007,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row135, S(-t387), row133);
   detail::row_add(row135, S(-t389), row134);
   detail::Row<S, 24> row136;
-  detail::row_set(row136, row124, true);
+  detail::row_set(row136, S(-1), row124);
   detail::row_add(row136, S(-t225), row127);
   detail::row_add(row136, S(-t396), row128);
   detail::row_add(row136, S(-t398), row129);
@@ -9061,7 +9018,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row136, S(-t408), row134);
   detail::row_add(row136, S(-t410), row135);
   detail::Row<S, 24> row137;
-  detail::row_set(row137, row125, true);
+  detail::row_set(row137, S(-1), row125);
   detail::row_add(row137, S(-t260), row127);
   detail::row_add(row137, S(-t417), row128);
   detail::row_add(row137, S(-t419), row129);
@@ -9073,7 +9030,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row137, S(-t431), row135);
   detail::row_add(row137, S(-t433), row136);
   detail::Row<S, 24> row138;
-  detail::row_set(row138, row126, true);
+  detail::row_set(row138, S(-1), row126);
   detail::row_add(row138, S(-t298), row127);
   detail::row_add(row138, S(-t304), row128);
   detail::row_add(row138, S(-t310), row129);

@@ -289,21 +289,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -314,16 +305,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -331,32 +316,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -370,20 +337,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -972,7 +929,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row15, S(c3), row12);
   row15.v[4] += -t5;
   detail::Row<S, 4> row17;
-  detail::row_set(row17, row4, true);
+  detail::row_set(row17, S(-1), row4);
   detail::row_add(row17, S(t6), row5);
   detail::row_add(row17, S(t1), row7);
   detail::Row<S, 4> row18;
@@ -1047,7 +1004,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(0, 1) = row30.v[3];
   dtau_dq(0, 2) = row30.v[5];
   detail::Row<S, 8> row31;
-  detail::row_set(row31, row22, true);
+  detail::row_set(row31, S(-1), row22);
   detail::row_add(row31, S(S(p.L2) * t23), row4);
   detail::row_add(row31, S(t22), row5);
   detail::row_add(row31, S(t1), row14);
@@ -1059,7 +1016,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 1) = row31.v[3];
   dtau_dq(1, 2) = row31.v[5];
   detail::Row<S, 8> row32;
-  detail::row_set(row32, row22, true);
+  detail::row_set(row32, S(-1), row22);
   dtau_dqd(2, 0) = row32.v[0];
   dtau_dqd(2, 1) = row32.v[2];
   dtau_dqd(2, 2) = row32.v[4];
@@ -1203,7 +1160,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row15, S(c3), row12);
   row15.v[4] += -t24;
   detail::Row<S, 4> row17;
-  detail::row_set(row17, row4, true);
+  detail::row_set(row17, S(-1), row4);
   detail::row_add(row17, S(t35), row5);
   detail::row_add(row17, S(t15), row7);
   detail::Row<S, 4> row18;
@@ -1272,19 +1229,19 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row30, S(c3 * t51 + s3 * t23 + t15 * t16 + t34 * t4 - (t0 * t50 + t24 * t29) * S(p.L2)), row1);
   detail::row_add(row30, S(c2), row29);
   detail::Row<S, 8> row31;
-  detail::row_set(row31, row22, true);
+  detail::row_set(row31, S(-1), row22);
   detail::row_add(row31, S(-t41), row4);
   detail::row_add(row31, S(t17), row5);
   detail::row_add(row31, S(t15), row14);
   detail::row_add(row31, S(S(p.L2)), row27);
   detail::Row<S, 8> row32;
-  detail::row_set(row32, row22, true);
+  detail::row_set(row32, S(-1), row22);
   detail::Row<S, 8> row33;
-  detail::row_set(row33, row30, true);
+  detail::row_set(row33, S(-1), row30);
   detail::Row<S, 8> row34;
-  detail::row_set(row34, row31, true);
+  detail::row_set(row34, S(-1), row31);
   detail::Row<S, 8> row35;
-  detail::row_set(row35, row32, true);
+  detail::row_set(row35, S(-1), row32);
   detail::row_add(row35, S(-t11), row34);
   detail::Row<S, 8> row36;
   detail::row_set(row36, S(t12), row35);

@@ -285,21 +285,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -310,16 +301,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -327,32 +312,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -366,20 +333,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -2540,7 +2497,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row5.v[4] += c4;
   row5.v[7] += -t6;
   detail::Row<S, 8> row6;
-  detail::row_set(row6, row2, true);
+  detail::row_set(row6, S(-1), row2);
   row6.v[6] += S(1.0);
   detail::Row<S, 12> row7;
   detail::row_set(row7, S(-c5), row4);
@@ -2551,7 +2508,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row8, S(c5), row6);
   row8.v[9] += -t9;
   detail::Row<S, 12> row9;
-  detail::row_set(row9, row5, false);
+  detail::row_set(row9, S(1), row5);
   row9.v[8] += S(1.0);
   detail::Row<S, 12> row10;
   detail::row_set(row10, S(c6), row7);
@@ -2589,7 +2546,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row17;
   detail::row_set(row17, S(-t4), row3);
   detail::row_add(row17, S(-t2), row1);
-  detail::row_add(row17, row15, false);
+  detail::row_add(row17, S(1), row15);
   row17.v[4] += -t2;
   detail::Row<S, 8> row18;
   detail::row_set(row18, S(qd[3]), row5);
@@ -2627,11 +2584,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row23;
   detail::row_set(row23, S(t5), row4);
   detail::row_add(row23, S(t6), row5);
-  detail::row_add(row23, row15, false);
+  detail::row_add(row23, S(1), row15);
   detail::Row<S, 8> row24;
   detail::row_set(row24, S(t7), row5);
   detail::row_add(row24, S(t5), row6);
-  detail::row_add(row24, row18, false);
+  detail::row_add(row24, S(1), row18);
   detail::Row<S, 12> row25;
   detail::row_set(row25, S(qd[4]), row8);
   detail::row_add(row25, S(-s5), row15);
@@ -2739,7 +2696,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row38, S(-s6), row33);
   row38.v[11] += -c6 * t93 - s6 * t89;
   detail::Row<S, 16> row39;
-  detail::row_set(row39, row34, true);
+  detail::row_set(row39, S(-1), row34);
   detail::row_add(row39, S(S(0.007543753) * t10 + S(2.66e-05) * t9 - t82), row7);
   detail::row_add(row39, S(S(0.00543084) * t9 - S(7.35e-06) * t10), row8);
   detail::row_add(row39, S(t94 - S(0.010733823) * t9 - S(2.66e-05) * t10), row9);
@@ -2773,7 +2730,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row42, S(S(0.1845)), row41);
   row42.v[9] += c5 * t109 + s5 * t104;
   detail::Row<S, 16> row43;
-  detail::row_set(row43, row40, false);
+  detail::row_set(row43, S(1), row40);
   detail::row_add(row43, S(t110), row4);
   detail::row_add(row43, S(S(0.007973) * t6), row5);
   detail::row_add(row43, S(-S(0.0054) * t6), row6);
@@ -2808,7 +2765,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row45.v[9] += c4 * t111;
   row45.v[11] += -S(0.12228) * s4 * t96;
   detail::Row<S, 12> row46;
-  detail::row_set(row46, row41, true);
+  detail::row_set(row46, S(-1), row41);
   detail::row_add(row46, S(S(0.028) * t4), row1);
   detail::row_add(row46, S(S(0.028) * t2), row3);
   detail::row_add(row46, S(-S(2.34625)), row24);
@@ -2827,7 +2784,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row47.v[3] += S(0.13734) * s2;
   row47.v[7] += -c4 * t124 - s4 * t122;
   detail::Row<S, 16> row48;
-  detail::row_set(row48, row44, true);
+  detail::row_set(row48, S(-1), row44);
   detail::row_add(row48, S(S(0.0064) * t2), row1);
   detail::row_add(row48, S(S(0.0119945) * t2), row2);
   detail::row_add(row48, S(t125), row3);
@@ -2855,10 +2812,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row50, S(S(0.2045) * c3 * s2), row46);
   detail::row_add(row50, S(s2 * s3), row48);
   detail::row_add(row50, S(c2), row49);
+  row50.v[0] += S(0.5);
   row50.v[2] += (S(0.0157353) * qd[1] + S(2.2319207965) * t0 - t131) * s2 + S(2.2319207965) * t128 + c2 * t130 - S(8.001e-05) * t127;
   row50.v[3] += c2 * t146 - s2 * t149;
   row50.v[5] += (c3 * t150 - s3 * t151) * s2;
-  row50.v[0] += S(0.5);
   dtau_dqd(0, 0) = row50.v[0];
   dtau_dqd(0, 1) = row50.v[2];
   dtau_dqd(0, 2) = row50.v[4];
@@ -2884,10 +2841,9 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row51, S(S(0.2045) * c3), row45);
   detail::row_add(row51, S(-S(0.2045) * s3), row46);
   detail::row_add(row51, S(c3), row48);
-  row51.v[2] += S(8.001e-05) * t0 - S(0.0157353) * t1;
+  row51.v[2] += S(0.5) + S(8.001e-05) * t0 - S(0.0157353) * t1;
   row51.v[3] += -S(0.01868805) * s2 - S(56.362374) * c2;
   row51.v[5] += -c3 * t151 - s3 * t150;
-  row51.v[2] += S(0.5);
   dtau_dqd(1, 0) = row51.v[0];
   dtau_dqd(1, 1) = row51.v[2];
   dtau_dqd(1, 2) = row51.v[4];
@@ -2903,7 +2859,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 5) = row51.v[11];
   dtau_dq(1, 6) = row51.v[13];
   detail::Row<S, 16> row52;
-  detail::row_set(row52, row49, false);
+  detail::row_set(row52, S(1), row49);
   row52.v[4] += S(0.5);
   dtau_dqd(2, 0) = row52.v[0];
   dtau_dqd(2, 1) = row52.v[2];
@@ -2920,7 +2876,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 5) = row52.v[11];
   dtau_dq(2, 6) = row52.v[13];
   detail::Row<S, 16> row53;
-  detail::row_set(row53, row44, false);
+  detail::row_set(row53, S(1), row44);
   row53.v[6] += S(0.5);
   dtau_dqd(3, 0) = row53.v[0];
   dtau_dqd(3, 1) = row53.v[2];
@@ -2937,7 +2893,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 5) = row53.v[11];
   dtau_dq(3, 6) = row53.v[13];
   detail::Row<S, 16> row54;
-  detail::row_set(row54, row40, false);
+  detail::row_set(row54, S(1), row40);
   row54.v[8] += S(0.5);
   dtau_dqd(4, 0) = row54.v[0];
   dtau_dqd(4, 1) = row54.v[2];
@@ -2954,7 +2910,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(4, 5) = row54.v[11];
   dtau_dq(4, 6) = row54.v[13];
   detail::Row<S, 16> row55;
-  detail::row_set(row55, row34, false);
+  detail::row_set(row55, S(1), row34);
   row55.v[10] += S(0.5);
   dtau_dqd(5, 0) = row55.v[0];
   dtau_dqd(5, 1) = row55.v[2];
@@ -3259,7 +3215,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row2.v[2] += c3;
   row2.v[5] += t180;
   detail::Row<S, 8> row6;
-  detail::row_set(row6, row2, true);
+  detail::row_set(row6, S(-1), row2);
   row6.v[6] += S(1.0);
   const S t181 = c3 * qd[1] + s3 * t179;
   detail::Row<S, 8> row3;
@@ -3286,7 +3242,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row5.v[4] += c4;
   row5.v[7] += -t184;
   detail::Row<S, 12> row9;
-  detail::row_set(row9, row5, false);
+  detail::row_set(row9, S(1), row5);
   row9.v[8] += S(1.0);
   const S t185 = qd[3] - t181;
   const S t186 = c5 * t185 + s5 * t184;
@@ -3455,12 +3411,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row17;
   detail::row_set(row17, S(-t182), row3);
   detail::row_add(row17, S(-t180), row1);
-  detail::row_add(row17, row15, false);
+  detail::row_add(row17, S(1), row15);
   row17.v[4] += -t180;
   detail::Row<S, 8> row23;
   detail::row_set(row23, S(t183), row4);
   detail::row_add(row23, S(t184), row5);
-  detail::row_add(row23, row15, false);
+  detail::row_add(row23, S(1), row15);
   const S t315 = -S(0.2045) * c3 * t178;
   const S t316 = S(0.2045) * s3 * t178;
   const S t317 = qd[1] * t178 + t312;
@@ -3487,7 +3443,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row24;
   detail::row_set(row24, S(t185), row5);
   detail::row_add(row24, S(t183), row6);
-  detail::row_add(row24, row18, false);
+  detail::row_add(row24, S(1), row18);
   const S t325 = c4 * t321 + s4 * t323;
   detail::Row<S, 8> row19;
   detail::row_set(row19, S(-qd[3]), row4);
@@ -3666,13 +3622,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row40, S(c6), row33);
   row40.v[11] += c6 * t368 - s6 * t372;
   detail::Row<S, 16> row43;
-  detail::row_set(row43, row40, false);
+  detail::row_set(row43, S(1), row40);
   detail::row_add(row43, S(t276), row4);
   detail::row_add(row43, S(S(0.007973) * t184), row5);
   detail::row_add(row43, S(-S(0.0054) * t184), row6);
   detail::row_add(row43, S(S(0.007973)), row15);
   detail::Row<S, 16> row54;
-  detail::row_set(row54, row40, false);
+  detail::row_set(row54, S(1), row40);
   row54.v[8] += S(0.5);
   const S t373 = t186 * t198 - S(0.00035) * t188 * t188 - S(0.07278) * t346;
   const S t374 = c6 * t363 - s6 * t203;
@@ -3686,7 +3642,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row41, S(c5), row37);
   row41.v[9] += -t379;
   detail::Row<S, 12> row46;
-  detail::row_set(row46, row41, true);
+  detail::row_set(row46, S(-1), row41);
   detail::row_add(row46, S(S(0.028) * t182), row1);
   detail::row_add(row46, S(S(0.028) * t180), row3);
   detail::row_add(row46, S(-S(2.34625)), row24);
@@ -3765,7 +3721,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row34.v[12] += S(0.001) * t355;
   row34.v[11] += -S(0.12228) * t422;
   detail::Row<S, 16> row39;
-  detail::row_set(row39, row34, true);
+  detail::row_set(row39, S(-1), row34);
   detail::row_add(row39, S(S(0.007543753) * t188 + S(2.66e-05) * t187 - t244), row7);
   detail::row_add(row39, S(S(0.00543084) * t187 - S(7.35e-06) * t188), row8);
   detail::row_add(row39, S(t265 - S(0.010733823) * t187 - S(2.66e-05) * t188), row9);
@@ -3808,7 +3764,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row47.v[3] += S(0.13734) * s2;
   row47.v[7] += -c4 * t399 - s4 * t397;
   detail::Row<S, 16> row48;
-  detail::row_set(row48, row44, true);
+  detail::row_set(row48, S(-1), row44);
   detail::row_add(row48, S(S(0.0064) * t180), row1);
   detail::row_add(row48, S(S(0.0119945) * t180), row2);
   detail::row_add(row48, S(t281), row3);
@@ -3836,10 +3792,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row50, S(S(0.2045) * c3 * s2), row46);
   detail::row_add(row50, S(s2 * s3), row48);
   detail::row_add(row50, S(c2), row49);
+  row50.v[0] += S(0.5);
   row50.v[2] += (S(0.0157353) * qd[1] + S(2.2319207965) * t178 - t191) * s2 + S(2.2319207965) * t401 + c2 * t288 - S(8.001e-05) * t400;
   row50.v[3] += c2 * t416 - s2 * t419;
   row50.v[5] += (c3 * t420 - s3 * t421) * s2;
-  row50.v[0] += S(0.5);
   detail::Row<S, 16> row51;
   detail::row_set(row51, S(s3), row47);
   detail::row_add(row51, S(t191 - S(0.000112395) * t179 - S(2.2210196535) * t178), row0);
@@ -3851,48 +3807,47 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row51, S(S(0.2045) * c3), row45);
   detail::row_add(row51, S(-S(0.2045) * s3), row46);
   detail::row_add(row51, S(c3), row48);
-  row51.v[2] += S(8.001e-05) * t178 - S(0.0157353) * t179;
+  row51.v[2] += S(0.5) + S(8.001e-05) * t178 - S(0.0157353) * t179;
   row51.v[3] += -S(0.01868805) * s2 - S(56.362374) * c2;
   row51.v[5] += -c3 * t421 - s3 * t420;
-  row51.v[2] += S(0.5);
   detail::Row<S, 16> row52;
-  detail::row_set(row52, row49, false);
+  detail::row_set(row52, S(1), row49);
   row52.v[4] += S(0.5);
   detail::Row<S, 16> row53;
-  detail::row_set(row53, row44, false);
+  detail::row_set(row53, S(1), row44);
   row53.v[6] += S(0.5);
   detail::Row<S, 16> row55;
-  detail::row_set(row55, row34, false);
+  detail::row_set(row55, S(1), row34);
   row55.v[10] += S(0.5);
   detail::Row<S, 16> row57;
-  detail::row_set(row57, row50, true);
+  detail::row_set(row57, S(-1), row50);
   detail::Row<S, 16> row58;
-  detail::row_set(row58, row51, true);
+  detail::row_set(row58, S(-1), row51);
   detail::row_add(row58, S(-t46), row57);
   detail::Row<S, 16> row59;
-  detail::row_set(row59, row52, true);
+  detail::row_set(row59, S(-1), row52);
   detail::row_add(row59, S(-t48), row57);
   detail::row_add(row59, S(-t86), row58);
   detail::Row<S, 16> row60;
-  detail::row_set(row60, row53, true);
+  detail::row_set(row60, S(-1), row53);
   detail::row_add(row60, S(-t52), row57);
   detail::row_add(row60, S(-t92), row58);
   detail::row_add(row60, S(-t94), row59);
   detail::Row<S, 16> row61;
-  detail::row_set(row61, row54, true);
+  detail::row_set(row61, S(-1), row54);
   detail::row_add(row61, S(-t61), row57);
   detail::row_add(row61, S(-t101), row58);
   detail::row_add(row61, S(-t103), row59);
   detail::row_add(row61, S(-t105), row60);
   detail::Row<S, 16> row62;
-  detail::row_set(row62, row55, true);
+  detail::row_set(row62, S(-1), row55);
   detail::row_add(row62, S(-t73), row57);
   detail::row_add(row62, S(-t112), row58);
   detail::row_add(row62, S(-t114), row59);
   detail::row_add(row62, S(-t116), row60);
   detail::row_add(row62, S(-t118), row61);
   detail::Row<S, 16> row63;
-  detail::row_set(row63, row56, true);
+  detail::row_set(row63, S(-1), row56);
   detail::row_add(row63, S(-t79), row57);
   detail::row_add(row63, S(-t84), row58);
   detail::row_add(row63, S(-t90), row59);

@@ -285,21 +285,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -310,16 +301,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -327,32 +312,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -366,20 +333,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -3132,7 +3089,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row5.v[4] += c4;
   row5.v[7] += -t6;
   detail::Row<S, 8> row6;
-  detail::row_set(row6, row2, true);
+  detail::row_set(row6, S(-1), row2);
   row6.v[6] += S(1.0);
   detail::Row<S, 12> row7;
   detail::row_set(row7, S(c5), row4);
@@ -3153,7 +3110,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row10.v[8] += c6;
   row10.v[11] += -t12;
   detail::Row<S, 12> row11;
-  detail::row_set(row11, row8, true);
+  detail::row_set(row11, S(-1), row8);
   row11.v[10] += S(1.0);
   detail::Row<S, 16> row12;
   detail::row_set(row12, S(c7), row9);
@@ -3223,11 +3180,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row23;
   detail::row_set(row23, S(-t7), row4);
   detail::row_add(row23, S(-t6), row6);
-  detail::row_add(row23, row19, false);
+  detail::row_add(row23, S(1), row19);
   detail::Row<S, 8> row24;
   detail::row_set(row24, S(t7), row5);
   detail::row_add(row24, S(t5), row6);
-  detail::row_add(row24, row18, false);
+  detail::row_add(row24, S(1), row18);
   detail::Row<S, 12> row25;
   detail::row_set(row25, S(qd[4]), row8);
   detail::row_add(row25, S(s5), row17);
@@ -3359,7 +3316,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row42, S(-s7), row40);
   row42.v[13] += -t89;
   detail::Row<S, 16> row43;
-  detail::row_set(row43, row41, true);
+  detail::row_set(row43, S(-1), row41);
   detail::row_add(row43, S(S(0.021004794) * t12 - t85), row9);
   detail::row_add(row43, S(S(0.126648895) * t12), row10);
   detail::row_add(row43, S(S(0.042009588) * t13), row11);
@@ -3376,7 +3333,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row44, S(-s7), row37);
   row44.v[13] += -c7 * t97 - s7 * t96;
   detail::Row<S, 16> row45;
-  detail::row_set(row45, row38, true);
+  detail::row_set(row45, S(-1), row38);
   detail::row_add(row45, S(S(0.0002122231132215) * t12 - S(0.0058668489707241) * t13 - t90), row9);
   detail::row_add(row45, S(S(0.001932770230832) * t13 + S(1.9656645795e-05) * t12), row10);
   detail::row_add(row45, S(t98 - S(0.0002122231132215) * t13 - S(0.0171696511130869) * t12), row11);
@@ -3440,7 +3397,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row50.v[8] += t110;
   row50.v[11] += -c6 * t118 - s6 * t113;
   detail::Row<S, 16> row51;
-  detail::row_set(row51, row46, true);
+  detail::row_set(row51, S(-1), row46);
   detail::row_add(row51, S(t120), row5);
   detail::row_add(row51, S(S(0.0241473518675996) * t10 + S(1.05129179916e-05) * t9 - t111), row7);
   detail::row_add(row51, S(S(6.50283587108e-07) * t10 - S(0.009667630565778) * t9), row8);
@@ -3472,7 +3429,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row54, S(-s5), row48);
   row54.v[9] += t130;
   detail::Row<S, 16> row55;
-  detail::row_set(row55, row49, false);
+  detail::row_set(row55, S(1), row49);
   detail::row_add(row55, S(-S(1.649448774) * t6 - t129), row4);
   detail::row_add(row55, S(-S(0.484261148) * t6), row5);
   detail::row_add(row55, S(-S(3.298897548) * t7), row6);
@@ -3490,7 +3447,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row56, S(S(0.384)), row53);
   row56.v[9] += -c5 * t138 - s5 * t134;
   detail::Row<S, 16> row57;
-  detail::row_set(row57, row52, false);
+  detail::row_set(row57, S(1), row52);
   detail::row_add(row57, S(S(0.5180813607406733) * t7 - S(0.000322804540586) * t6 - t131), row4);
   detail::row_add(row57, S(S(0.000198271827138) * t6 + S(0.1358261030333944) * t7), row5);
   detail::row_add(row57, S(S(0.000322804540586) * t7 + t139 - S(0.600522759197035) * t6), row6);
@@ -3524,7 +3481,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row59.v[4] += -S(1.413319068) * t4;
   row59.v[7] += -t147;
   detail::Row<S, 16> row60;
-  detail::row_set(row60, row53, true);
+  detail::row_set(row60, S(-1), row53);
   detail::row_add(row60, S(-S(0.001164296) * t4), row1);
   detail::row_add(row60, S(-S(0.706659534) * t2), row2);
   detail::row_add(row60, S(S(0.000582148) * t2 + t140), row3);
@@ -3555,7 +3512,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row62, S(-S(0.000209254953608)), row15);
   detail::row_add(row62, S(S(0.0002369705626484)), row16);
   detail::row_add(row62, S(-S(0.0825) * c4), row55);
-  detail::row_add(row62, row58, true);
+  detail::row_add(row62, S(-1), row58);
   row62.v[2] += S(0.446608825488) * qd[1];
   row62.v[4] += t157;
   row62.v[3] += S(6.93233002854) * s2;
@@ -3631,7 +3588,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 5) = row65.v[11];
   dtau_dq(1, 6) = row65.v[13];
   detail::Row<S, 16> row66;
-  detail::row_set(row66, row63, false);
+  detail::row_set(row66, S(1), row63);
   dtau_dqd(2, 0) = row66.v[0];
   dtau_dqd(2, 1) = row66.v[2];
   dtau_dqd(2, 2) = row66.v[4];
@@ -3647,7 +3604,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 5) = row66.v[11];
   dtau_dq(2, 6) = row66.v[13];
   detail::Row<S, 16> row67;
-  detail::row_set(row67, row58, false);
+  detail::row_set(row67, S(1), row58);
   dtau_dqd(3, 0) = row67.v[0];
   dtau_dqd(3, 1) = row67.v[2];
   dtau_dqd(3, 2) = row67.v[4];
@@ -3663,7 +3620,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 5) = row67.v[11];
   dtau_dq(3, 6) = row67.v[13];
   detail::Row<S, 16> row68;
-  detail::row_set(row68, row52, false);
+  detail::row_set(row68, S(1), row52);
   dtau_dqd(4, 0) = row68.v[0];
   dtau_dqd(4, 1) = row68.v[2];
   dtau_dqd(4, 2) = row68.v[4];
@@ -3679,7 +3636,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(4, 5) = row68.v[11];
   dtau_dq(4, 6) = row68.v[13];
   detail::Row<S, 16> row69;
-  detail::row_set(row69, row46, false);
+  detail::row_set(row69, S(1), row46);
   dtau_dqd(5, 0) = row69.v[0];
   dtau_dqd(5, 1) = row69.v[2];
   dtau_dqd(5, 2) = row69.v[4];
@@ -3695,7 +3652,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(5, 5) = row69.v[11];
   dtau_dq(5, 6) = row69.v[13];
   detail::Row<S, 16> row70;
-  detail::row_set(row70, row38, false);
+  detail::row_set(row70, S(1), row38);
   dtau_dqd(6, 0) = row70.v[0];
   dtau_dqd(6, 1) = row70.v[2];
   dtau_dqd(6, 2) = row70.v[4];
@@ -4015,7 +3972,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row2.v[2] += c3;
   row2.v[5] += t213;
   detail::Row<S, 8> row6;
-  detail::row_set(row6, row2, true);
+  detail::row_set(row6, S(-1), row2);
   row6.v[6] += S(1.0);
   const S t214 = c3 * qd[1] - s3 * t212;
   detail::Row<S, 8> row3;
@@ -4047,7 +4004,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row8, S(-c5), row6);
   row8.v[9] += -t220;
   detail::Row<S, 12> row11;
-  detail::row_set(row11, row8, true);
+  detail::row_set(row11, S(-1), row8);
   row11.v[10] += S(1.0);
   const S t221 = qd[4] + t216;
   const S t222 = c6 * t221 - s6 * t220;
@@ -4262,7 +4219,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row24;
   detail::row_set(row24, S(t218), row5);
   detail::row_add(row24, S(t216), row6);
-  detail::row_add(row24, row18, false);
+  detail::row_add(row24, S(1), row18);
   const S t381 = c4 * t378 + s4 * t379;
   detail::Row<S, 8> row19;
   detail::row_set(row19, S(-qd[3]), row4);
@@ -4273,7 +4230,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row23;
   detail::row_set(row23, S(-t218), row4);
   detail::row_add(row23, S(-t217), row6);
-  detail::row_add(row23, row19, false);
+  detail::row_add(row23, S(1), row19);
   const S t382 = -S(0.316) * c3 * t211;
   const S t383 = -S(0.316) * s3 * t211;
   const S t384 = S(9.81) * c2 * c3;
@@ -4456,7 +4413,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row38.v[11] += -t17 * t424;
   row38.v[13] += (S(0.00583011) * t428 + S(0.00592353) * t425) * c7 - (S(0.00583011) * t425 - S(0.00592353) * t428) * s7;
   detail::Row<S, 16> row70;
-  detail::row_set(row70, row38, false);
+  detail::row_set(row70, S(1), row38);
   const S t429 = S(0.00583011) * t225 + S(0.00592353) * t226;
   detail::Row<S, 16> row41;
   detail::row_set(row41, S(S(0.00592353) * t242), row12);
@@ -4466,7 +4423,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row41, S(-S(0.00592353)), row34);
   row41.v[12] += t429;
   detail::Row<S, 16> row43;
-  detail::row_set(row43, row41, true);
+  detail::row_set(row43, S(-1), row41);
   detail::row_add(row43, S(S(0.021004794) * t223 - t238), row9);
   detail::row_add(row43, S(S(0.126648895) * t223), row10);
   detail::row_add(row43, S(S(0.042009588) * t224), row11);
@@ -4515,10 +4472,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row46.v[11] += S(0.021004794) * t424 - S(0.126648895) * t420;
   row46.v[13] += c7 * t438 - s7 * t439;
   detail::Row<S, 16> row69;
-  detail::row_set(row69, row46, false);
+  detail::row_set(row69, S(1), row46);
   const S t440 = c7 * t431 - s7 * t432;
   detail::Row<S, 16> row45;
-  detail::row_set(row45, row38, true);
+  detail::row_set(row45, S(-1), row38);
   detail::row_add(row45, S(S(0.0002122231132215) * t223 - S(0.0058668489707241) * t224 - t304), row9);
   detail::row_add(row45, S(S(0.001932770230832) * t224 + S(1.9656645795e-05) * t223), row10);
   detail::row_add(row45, S(t320 - S(0.0002122231132215) * t224 - S(0.0171696511130869) * t223), row11);
@@ -4565,7 +4522,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row49.v[8] += S(0.150773833) * t219;
   row49.v[11] += t449;
   detail::Row<S, 16> row55;
-  detail::row_set(row55, row49, false);
+  detail::row_set(row55, S(1), row49);
   detail::row_add(row55, S(-S(1.649448774) * t217 - t233), row4);
   detail::row_add(row55, S(-S(0.484261148) * t217), row5);
   detail::row_add(row55, S(-S(3.298897548) * t218), row6);
@@ -4592,7 +4549,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row50.v[11] += -c6 * t457 - s6 * t452;
   const S t458 = t331 - S(0.0270926066564396) * t220 - S(1.05129179916e-05) * t221;
   detail::Row<S, 16> row51;
-  detail::row_set(row51, row46, true);
+  detail::row_set(row51, S(-1), row46);
   detail::row_add(row51, S(t458), row5);
   detail::row_add(row51, S(S(0.0241473518675996) * t221 + S(1.05129179916e-05) * t220 - t293), row7);
   detail::row_add(row51, S(S(6.50283587108e-07) * t221 - S(0.009667630565778) * t220), row8);
@@ -4613,7 +4570,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row52.v[8] += t459;
   row52.v[11] += c6 * t452 - s6 * t457;
   detail::Row<S, 16> row68;
-  detail::row_set(row68, row52, false);
+  detail::row_set(row68, S(1), row52);
   const S t460 = t219 * t220 - t411;
   const S t461 = S(0.150773833) * t460 + t449;
   const S t462 = -t222 * t224 - t414;
@@ -4624,7 +4581,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row53, S(-c5), row48);
   row53.v[9] += -t464;
   detail::Row<S, 16> row57;
-  detail::row_set(row57, row52, false);
+  detail::row_set(row57, S(1), row52);
   detail::row_add(row57, S(S(0.5180813607406733) * t218 - S(0.000322804540586) * t217 - t285), row4);
   detail::row_add(row57, S(S(0.000198271827138) * t217 + S(0.1358261030333944) * t218), row5);
   detail::row_add(row57, S(S(0.000322804540586) * t218 + t337 - S(0.600522759197035) * t217), row6);
@@ -4633,7 +4590,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row57, S(S(0.484261148)), row22);
   detail::row_add(row57, S(S(0.0825)), row53);
   detail::Row<S, 16> row60;
-  detail::row_set(row60, row53, true);
+  detail::row_set(row60, S(-1), row53);
   detail::row_add(row60, S(-S(0.001164296) * t215), row1);
   detail::row_add(row60, S(-S(0.706659534) * t213), row2);
   detail::row_add(row60, S(S(0.000582148) * t213 + t230), row3);
@@ -4685,7 +4642,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row58.v[7] += S(0.484261148) * t400 - S(1.649448774) * t399;
   row58.v[9] += (S(0.384) * t461 + t471) * s5 + (S(0.384) * t463 - t467) * c5;
   detail::Row<S, 16> row67;
-  detail::row_set(row67, row58, false);
+  detail::row_set(row67, S(1), row58);
   const S t472 = S(0.484261148) * t218 * t218 + t216 * t233 - S(1.649448774) * t393;
   const S t473 = t464 + t472;
   const S t474 = -S(0.484261148) * t393 - S(1.649448774) * t218 * t218 - t217 * t233;
@@ -4733,7 +4690,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row62, S(-S(0.000209254953608)), row15);
   detail::row_add(row62, S(S(0.0002369705626484)), row16);
   detail::row_add(row62, S(-S(0.0825) * c4), row55);
-  detail::row_add(row62, row58, true);
+  detail::row_add(row62, S(-1), row58);
   row62.v[2] += S(0.446608825488) * qd[1];
   row62.v[4] += t485;
   row62.v[3] += S(6.93233002854) * s2;
@@ -4759,7 +4716,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row63.v[5] += S(0.000582148) * t388 - S(0.706659534) * t390;
   row63.v[7] += c4 * t481 - s4 * t484;
   detail::Row<S, 16> row66;
-  detail::row_set(row66, row63, false);
+  detail::row_set(row66, S(1), row63);
   const S t488 = c2 * t212;
   const S t489 = S(1.0015126861921861) * t375 + t211 * t227 - S(0.00133023861585) * qd[1] * qd[1];
   const S t490 = S(0.000224126255606) * t379 + S(0.0002369705626484) * t392 + t214 * t282 - S(0.000582148) * t280 - S(0.0074837997371266) * t378 - t215 * t281;
@@ -4803,34 +4760,34 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row65.v[3] += -S(30.8325933828) * c2;
   row65.v[5] += c3 * t506 + s3 * t505;
   detail::Row<S, 16> row71;
-  detail::row_set(row71, row64, true);
+  detail::row_set(row71, S(-1), row64);
   detail::Row<S, 16> row72;
-  detail::row_set(row72, row65, true);
+  detail::row_set(row72, S(-1), row65);
   detail::row_add(row72, S(-t61), row71);
   detail::Row<S, 16> row73;
-  detail::row_set(row73, row66, true);
+  detail::row_set(row73, S(-1), row66);
   detail::row_add(row73, S(-t63), row71);
   detail::row_add(row73, S(-t119), row72);
   detail::Row<S, 16> row74;
-  detail::row_set(row74, row67, true);
+  detail::row_set(row74, S(-1), row67);
   detail::row_add(row74, S(-t67), row71);
   detail::row_add(row74, S(-t125), row72);
   detail::row_add(row74, S(-t127), row73);
   detail::Row<S, 16> row75;
-  detail::row_set(row75, row68, true);
+  detail::row_set(row75, S(-1), row68);
   detail::row_add(row75, S(-t77), row71);
   detail::row_add(row75, S(-t134), row72);
   detail::row_add(row75, S(-t136), row73);
   detail::row_add(row75, S(-t138), row74);
   detail::Row<S, 16> row76;
-  detail::row_set(row76, row69, true);
+  detail::row_set(row76, S(-1), row69);
   detail::row_add(row76, S(-t92), row71);
   detail::row_add(row76, S(-t145), row72);
   detail::row_add(row76, S(-t147), row73);
   detail::row_add(row76, S(-t149), row74);
   detail::row_add(row76, S(-t151), row75);
   detail::Row<S, 16> row77;
-  detail::row_set(row77, row70, true);
+  detail::row_set(row77, S(-1), row70);
   detail::row_add(row77, S(-t111), row71);
   detail::row_add(row77, S(-t117), row72);
   detail::row_add(row77, S(-t123), row73);

@@ -285,21 +285,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -310,16 +301,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -327,32 +312,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -366,20 +333,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -838,9 +795,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row13;
   detail::row_set(row13, S(-t1), row8);
   detail::Row<S, 4> row14;
-  detail::row_set(row14, row12, true);
+  detail::row_set(row14, S(-1), row12);
   detail::Row<S, 4> row15;
-  detail::row_set(row15, row13, true);
+  detail::row_set(row15, S(-1), row13);
   detail::row_add(row15, S(-t5), row14);
   detail::Row<S, 4> row16;
   detail::row_set(row16, S(t6), row15);

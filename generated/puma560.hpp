@@ -284,21 +284,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -309,16 +300,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -326,32 +311,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -365,20 +332,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -2136,7 +2093,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row16, S(c3), row12);
   detail::Row<S, 8> row17;
   detail::row_set(row17, S(S(0.0203)), row16);
-  detail::row_add(row17, row10, true);
+  detail::row_add(row17, S(-1), row10);
   detail::Row<S, 8> row18;
   detail::row_set(row18, S(t3), row2);
   detail::row_add(row18, S(t1), row3);
@@ -2151,7 +2108,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row21, S(c4), row18);
   detail::row_add(row21, S(s4), row19);
   detail::Row<S, 8> row22;
-  detail::row_set(row22, row16, false);
+  detail::row_set(row22, S(1), row16);
   row22.v[6] += S(1.0);
   detail::Row<S, 8> row23;
   detail::row_set(row23, S(t5), row4);
@@ -2164,7 +2121,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row24, S(c5), row21);
   detail::row_add(row24, S(s5), row22);
   detail::Row<S, 12> row25;
-  detail::row_set(row25, row23, true);
+  detail::row_set(row25, S(-1), row23);
   row25.v[8] += -S(1.0);
   detail::Row<S, 12> row26;
   detail::row_set(row26, S(-t9), row6);
@@ -2182,7 +2139,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row28, S(-s6), row24);
   detail::row_add(row28, S(c6), row25);
   detail::Row<S, 12> row29;
-  detail::row_set(row29, row26, false);
+  detail::row_set(row29, S(1), row26);
   row29.v[10] += S(1.0);
   detail::Row<S, 4> row30;
   detail::row_set(row30, S(qdd[0]), row0);
@@ -2207,7 +2164,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row34, S(-t13), row11);
   detail::Row<S, 4> row35;
   detail::row_set(row35, S(S(0.4318) * qd[1]), row11);
-  detail::row_add(row35, row32, false);
+  detail::row_add(row35, S(1), row32);
   row35.v[2] += S(0.4318) * t1;
   detail::Row<S, 4> row36;
   detail::row_set(row36, S(S(1.03118515)), row11);
@@ -2273,7 +2230,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row48.v[4] += t7;
   detail::Row<S, 8> row49;
   detail::row_set(row49, S(-qd[2]), row18);
-  detail::row_add(row49, row44, false);
+  detail::row_add(row49, S(1), row44);
   row49.v[4] += -t5;
   detail::Row<S, 8> row50;
   detail::row_set(row50, S(-t19), row2);
@@ -2289,7 +2246,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row51, S(t7), row15);
   detail::row_add(row51, S(t26), row16);
   detail::row_add(row51, S(-t23), row18);
-  detail::row_add(row51, row32, true);
+  detail::row_add(row51, S(-1), row32);
   detail::row_add(row51, S(S(0.0203)), row44);
   detail::row_add(row51, S(-t5), row47);
   row51.v[4] += -S(0.0203) * t5;
@@ -2340,14 +2297,14 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row61, S(t5), row16);
   detail::row_add(row61, S(t7), row18);
   detail::Row<S, 8> row62;
-  detail::row_set(row62, row50, false);
+  detail::row_set(row62, S(1), row50);
   detail::row_add(row62, S(S(0.4318)), row61);
   detail::Row<S, 8> row63;
   detail::row_set(row63, S(t6), row16);
   detail::row_add(row63, S(t7), row19);
-  detail::row_add(row63, row48, true);
+  detail::row_add(row63, S(-1), row48);
   detail::Row<S, 8> row64;
-  detail::row_set(row64, row51, false);
+  detail::row_set(row64, S(1), row51);
   detail::row_add(row64, S(S(0.4318)), row63);
   detail::Row<S, 8> row65;
   detail::row_set(row65, S(t34), row4);
@@ -2375,7 +2332,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row69;
   detail::row_set(row69, S(t47), row24);
   detail::row_add(row69, S(t12), row26);
-  detail::row_add(row69, row60, true);
+  detail::row_add(row69, S(-1), row60);
   detail::Row<S, 12> row70;
   detail::row_set(row70, S(-t41), row6);
   detail::row_add(row70, S(-t39), row7);
@@ -2440,7 +2397,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row80, S(s5), row74);
   detail::row_add(row80, S(c5), row76);
   detail::Row<S, 12> row81;
-  detail::row_set(row81, row75, true);
+  detail::row_set(row81, S(-1), row75);
   detail::row_add(row81, S(S(0.00184216) * t8), row21);
   detail::row_add(row81, S(S(0.00184216) * t9), row22);
   detail::row_add(row81, S(-S(0.00054216)), row60);
@@ -2518,7 +2475,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row90, S(t76), row3);
   detail::row_add(row90, S(c3), row86);
   detail::Row<S, 12> row91;
-  detail::row_set(row91, row80, true);
+  detail::row_set(row91, S(-1), row80);
   detail::row_add(row91, S(-t71), row18);
   detail::row_add(row91, S(t73), row19);
   detail::row_add(row91, S(-S(0.0068208)), row48);
@@ -2577,7 +2534,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(0, 4) = row94.v[9];
   dtau_dq(0, 5) = row94.v[11];
   detail::Row<S, 12> row95;
-  detail::row_set(row95, row88, true);
+  detail::row_set(row95, S(-1), row88);
   detail::row_add(row95, S(-S(0.0203) * t98), row2);
   detail::row_add(row95, S(S(0.0203) * t94), row3);
   detail::row_add(row95, S(t89), row11);
@@ -2606,7 +2563,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 5) = row95.v[11];
   detail::Row<S, 12> row96;
   detail::row_set(row96, S(S(0.0203)), row86);
-  detail::row_add(row96, row88, true);
+  detail::row_add(row96, S(-1), row88);
   row96.v[4] += S(3.9804259903722);
   dtau_dqd(2, 0) = row96.v[0];
   dtau_dqd(2, 1) = row96.v[2];
@@ -2621,7 +2578,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 4) = row96.v[9];
   dtau_dq(2, 5) = row96.v[11];
   detail::Row<S, 12> row97;
-  detail::row_set(row97, row80, false);
+  detail::row_set(row97, S(1), row80);
   row97.v[6] += S(0.411645229697152);
   dtau_dqd(3, 0) = row97.v[0];
   dtau_dqd(3, 1) = row97.v[2];
@@ -2636,7 +2593,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 4) = row97.v[9];
   dtau_dq(3, 5) = row97.v[11];
   detail::Row<S, 12> row98;
-  detail::row_set(row98, row75, true);
+  detail::row_set(row98, S(-1), row75);
   row98.v[8] += S(0.4272830209354);
   dtau_dqd(4, 0) = row98.v[0];
   dtau_dqd(4, 1) = row98.v[2];
@@ -2948,14 +2905,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row16, S(c3), row12);
   detail::Row<S, 8> row17;
   detail::row_set(row17, S(S(0.0203)), row16);
-  detail::row_add(row17, row10, true);
+  detail::row_add(row17, S(-1), row10);
   detail::Row<S, 8> row18;
   detail::row_set(row18, S(t148), row2);
   detail::row_add(row18, S(t146), row3);
   detail::row_add(row18, S(c3), row11);
   detail::row_add(row18, S(s3), row12);
   detail::Row<S, 8> row22;
-  detail::row_set(row22, row16, false);
+  detail::row_set(row22, S(1), row16);
   row22.v[6] += S(1.0);
   detail::Row<S, 8> row53;
   detail::row_set(row53, S(S(0.0068208)), row16);
@@ -3006,7 +2963,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(s4), row18);
   detail::row_add(row23, S(-c4), row19);
   detail::Row<S, 12> row25;
-  detail::row_set(row25, row23, true);
+  detail::row_set(row25, S(-1), row23);
   row25.v[8] += -S(1.0);
   const S t152 = c3 * t148 - s3 * t146;
   detail::Row<S, 8> row61;
@@ -3025,7 +2982,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row26, S(-s5), row21);
   detail::row_add(row26, S(c5), row22);
   detail::Row<S, 12> row29;
-  detail::row_set(row29, row26, false);
+  detail::row_set(row29, S(1), row26);
   row29.v[10] += S(1.0);
   const S t155 = s4 * t150 - c4 * t151;
   const S t156 = -qd[4] - t155;
@@ -3181,7 +3138,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row32.v[2] += S(0.4318) * t146;
   detail::Row<S, 4> row35;
   detail::row_set(row35, S(S(0.4318) * qd[1]), row11);
-  detail::row_add(row35, row32, false);
+  detail::row_add(row35, S(1), row32);
   row35.v[2] += S(0.4318) * t146;
   detail::Row<S, 4> row42;
   detail::row_set(row42, S(-t244), row11);
@@ -3222,12 +3179,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row48.v[4] += t152;
   detail::Row<S, 8> row49;
   detail::row_set(row49, S(-qd[2]), row18);
-  detail::row_add(row49, row44, false);
+  detail::row_add(row49, S(1), row44);
   row49.v[4] += -t150;
   detail::Row<S, 8> row63;
   detail::row_set(row63, S(t151), row16);
   detail::row_add(row63, S(t152), row19);
-  detail::row_add(row63, row48, true);
+  detail::row_add(row63, S(-1), row48);
   const S t269 = S(0.4318) * t265 + S(9.81) * c2;
   const S t270 = S(0.15005) * t267 - S(0.0203) * c3 * t265 - t269;
   const S t271 = S(0.15005) * t268 + S(9.81) * s2 - S(0.0203) * s3 * t265;
@@ -3236,12 +3193,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row51, S(t152), row15);
   detail::row_add(row51, S(t181), row16);
   detail::row_add(row51, S(-t272), row18);
-  detail::row_add(row51, row32, true);
+  detail::row_add(row51, S(-1), row32);
   detail::row_add(row51, S(S(0.0203)), row44);
   detail::row_add(row51, S(-t150), row47);
   row51.v[4] += -S(0.0203) * t150;
   detail::Row<S, 8> row64;
-  detail::row_set(row64, row51, false);
+  detail::row_set(row64, S(1), row51);
   detail::row_add(row64, S(S(0.4318)), row63);
   const S t273 = qd[2] + t151;
   detail::Row<S, 8> row50;
@@ -3265,7 +3222,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row52, S(-s3), row46);
   row52.v[4] += -t181;
   detail::Row<S, 8> row62;
-  detail::row_set(row62, row50, false);
+  detail::row_set(row62, S(1), row50);
   detail::row_add(row62, S(S(0.4318)), row61);
   const S t274 = -t264 - t265;
   const S t275 = c3 * t267 + qd[2] * t152 + s3 * t268;
@@ -3284,7 +3241,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row69;
   detail::row_set(row69, S(t167), row24);
   detail::row_add(row69, S(t157), row26);
-  detail::row_add(row69, row60, true);
+  detail::row_add(row69, S(-1), row60);
   const S t276 = S(0.4318) * qd[1] * t146 - S(0.4318) * c2 * t266;
   const S t277 = c3 * t268 - s3 * t267;
   const S t278 = S(0.0203) * t277 - S(0.0203) * qd[2] * t150 - t276;
@@ -3358,12 +3315,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row75, S(s6), row72);
   detail::row_add(row75, S(c6), row73);
   detail::Row<S, 12> row81;
-  detail::row_set(row81, row75, true);
+  detail::row_set(row81, S(-1), row75);
   detail::row_add(row81, S(S(0.00184216) * t153), row21);
   detail::row_add(row81, S(S(0.00184216) * t154), row22);
   detail::row_add(row81, S(-S(0.00054216)), row60);
   detail::Row<S, 12> row98;
-  detail::row_set(row98, row75, true);
+  detail::row_set(row98, S(-1), row75);
   row98.v[8] += S(0.4272830209354);
   const S t293 = qd[3] * t154 + s4 * t275 - c4 * t274;
   const S t294 = -t262 - t293;
@@ -3406,7 +3363,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row80, S(s5), row74);
   detail::row_add(row80, S(c5), row76);
   detail::Row<S, 12> row97;
-  detail::row_set(row97, row80, false);
+  detail::row_set(row97, S(1), row80);
   row97.v[6] += S(0.411645229697152);
   const S t300 = c5 * t286 + qd[4] * t167 + s5 * t288;
   const S t301 = t156 * t167 - t300;
@@ -3439,7 +3396,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row85, S(t152), row56);
   detail::row_add(row85, S(-t150), row58);
   detail::Row<S, 12> row91;
-  detail::row_set(row91, row80, true);
+  detail::row_set(row91, S(-1), row80);
   detail::row_add(row91, S(-t179), row18);
   detail::row_add(row91, S(t226), row19);
   detail::row_add(row91, S(-S(0.0068208)), row48);
@@ -3483,7 +3440,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row88, S(S(0.001243584)), row82);
   detail::Row<S, 12> row96;
   detail::row_set(row96, S(S(0.0203)), row86);
-  detail::row_add(row96, row88, true);
+  detail::row_add(row96, S(-1), row88);
   row96.v[4] += S(3.9804259903722);
   const S t307 = S(0.09744) * t274 + S(6.05) * t290 + t150 * t215 - S(0.06768) * t275 - t151 * t219;
   const S t308 = c5 * t174 + s5 * t295;
@@ -3547,7 +3504,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t326 = S(0.03798072) * t267 + S(3.727456406) * t268 + S(3.9585) * t234 + S(6.33012) * t321 + qd[1] * t235 - S(0.023751) * t265 - t146 * t159;
   const S t327 = c3 * t312 - s3 * t309;
   detail::Row<S, 12> row95;
-  detail::row_set(row95, row88, true);
+  detail::row_set(row95, S(-1), row88);
   detail::row_add(row95, S(-S(0.0203) * t327), row2);
   detail::row_add(row95, S(S(0.0203) * t324), row3);
   detail::row_add(row95, S(t158), row11);
@@ -3571,27 +3528,27 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row94, S(-c2), row93);
   row94.v[0] += S(5.8018217679508);
   detail::Row<S, 12> row100;
-  detail::row_set(row100, row94, true);
+  detail::row_set(row100, S(-1), row94);
   detail::Row<S, 12> row101;
-  detail::row_set(row101, row95, true);
+  detail::row_set(row101, S(-1), row95);
   detail::row_add(row101, S(-t42), row100);
   detail::Row<S, 12> row102;
-  detail::row_set(row102, row96, true);
+  detail::row_set(row102, S(-1), row96);
   detail::row_add(row102, S(-t48), row100);
   detail::row_add(row102, S(-t80), row101);
   detail::Row<S, 12> row103;
-  detail::row_set(row103, row97, true);
+  detail::row_set(row103, S(-1), row97);
   detail::row_add(row103, S(-t56), row100);
   detail::row_add(row103, S(-t88), row101);
   detail::row_add(row103, S(-t90), row102);
   detail::Row<S, 12> row104;
-  detail::row_set(row104, row98, true);
+  detail::row_set(row104, S(-1), row98);
   detail::row_add(row104, S(-t65), row100);
   detail::row_add(row104, S(-t98), row101);
   detail::row_add(row104, S(-t100), row102);
   detail::row_add(row104, S(-t102), row103);
   detail::Row<S, 12> row105;
-  detail::row_set(row105, row99, true);
+  detail::row_set(row105, S(-1), row99);
   detail::row_add(row105, S(-t68), row100);
   detail::row_add(row105, S(-t76), row101);
   detail::row_add(row105, S(-t84), row102);

@@ -284,21 +284,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -309,16 +300,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -326,32 +311,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -365,20 +332,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -1659,7 +1616,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row22.v[7] += -S(0.05832) * t36;
   row22.v[9] += c5 * t48 + s5 * t50;
   detail::Row<S, 12> row23;
-  detail::row_set(row23, row17, false);
+  detail::row_set(row23, S(1), row17);
   detail::row_add(row23, S(-S(1.90573295) * t3), row1);
   detail::row_add(row23, S(t47), row2);
   detail::row_add(row23, S(S(0.00536544) * t3), row3);
@@ -1737,7 +1694,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 4) = row27.v[9];
   dtau_dq(1, 5) = row27.v[11];
   detail::Row<S, 12> row28;
-  detail::row_set(row28, row25, false);
+  detail::row_set(row28, S(1), row25);
   dtau_dqd(2, 0) = row28.v[0];
   dtau_dqd(2, 1) = row28.v[2];
   dtau_dqd(2, 2) = row28.v[4];
@@ -1751,7 +1708,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 4) = row28.v[9];
   dtau_dq(2, 5) = row28.v[11];
   detail::Row<S, 12> row29;
-  detail::row_set(row29, row22, true);
+  detail::row_set(row29, S(-1), row22);
   dtau_dqd(3, 0) = row29.v[0];
   dtau_dqd(3, 1) = row29.v[2];
   dtau_dqd(3, 2) = row29.v[4];
@@ -1765,7 +1722,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 4) = row29.v[9];
   dtau_dq(3, 5) = row29.v[11];
   detail::Row<S, 12> row30;
-  detail::row_set(row30, row17, false);
+  detail::row_set(row30, S(1), row17);
   dtau_dqd(4, 0) = row30.v[0];
   dtau_dqd(4, 1) = row30.v[2];
   dtau_dqd(4, 2) = row30.v[4];
@@ -2234,7 +2191,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row22.v[7] += -S(0.05832) * t190;
   row22.v[9] += c5 * t199 + s5 * t201;
   detail::Row<S, 12> row23;
-  detail::row_set(row23, row17, false);
+  detail::row_set(row23, S(1), row17);
   detail::row_add(row23, S(-S(1.90573295) * t99), row1);
   detail::row_add(row23, S(t125), row2);
   detail::row_add(row23, S(S(0.00536544) * t99), row3);
@@ -2288,35 +2245,35 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row27.v[5] += t221;
   row27.v[7] += c4 * t218 + s4 * t214;
   detail::Row<S, 12> row28;
-  detail::row_set(row28, row25, false);
+  detail::row_set(row28, S(1), row25);
   detail::Row<S, 12> row29;
-  detail::row_set(row29, row22, true);
+  detail::row_set(row29, S(-1), row22);
   detail::Row<S, 12> row30;
-  detail::row_set(row30, row17, false);
+  detail::row_set(row30, S(1), row17);
   detail::Row<S, 12> row31;
   detail::row_set(row31, S(S(0.0003)), row13);
   detail::Row<S, 12> row32;
-  detail::row_set(row32, row26, true);
+  detail::row_set(row32, S(-1), row26);
   detail::Row<S, 12> row33;
-  detail::row_set(row33, row27, true);
+  detail::row_set(row33, S(-1), row27);
   detail::row_add(row33, S(-t21), row32);
   detail::Row<S, 12> row34;
-  detail::row_set(row34, row28, true);
+  detail::row_set(row34, S(-1), row28);
   detail::row_add(row34, S(-t22), row32);
   detail::row_add(row34, S(-t36), row33);
   detail::Row<S, 12> row35;
-  detail::row_set(row35, row29, true);
+  detail::row_set(row35, S(-1), row29);
   detail::row_add(row35, S(-t24), row32);
   detail::row_add(row35, S(-t41), row33);
   detail::row_add(row35, S(-t43), row34);
   detail::Row<S, 12> row36;
-  detail::row_set(row36, row30, true);
+  detail::row_set(row36, S(-1), row30);
   detail::row_add(row36, S(-t28), row32);
   detail::row_add(row36, S(-t49), row33);
   detail::row_add(row36, S(-t51), row34);
   detail::row_add(row36, S(-t53), row35);
   detail::Row<S, 12> row37;
-  detail::row_set(row37, row31, true);
+  detail::row_set(row37, S(-1), row31);
   detail::row_add(row37, S(-t30), row32);
   detail::row_add(row37, S(-t35), row33);
   detail::row_add(row37, S(-t40), row34);

@@ -298,21 +298,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -323,16 +314,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -340,32 +325,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -379,20 +346,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -1768,7 +1725,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row13.v[11] += c5 * c6 * t125 + t101 * t62 + t102 * t73 - c5 * s6 * t124;
   row13.v[13] += (c5 * c6 * t122 + t102 * t64) * c7 + t109 * t50 - (c5 * c6 * t121 + t102 * t65) * s7 - t104 * t123 - t106 * t56;
   detail::Row<S, 16> row14;
-  detail::row_set(row14, row10, false);
+  detail::row_set(row14, S(1), row10);
   detail::row_add(row14, S(-s3), row11);
   detail::row_add(row14, S(c3), row12);
   detail::row_add(row14, S(S(p.w0)), row13);
@@ -1832,7 +1789,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 2) = row17.v[5];
   dtau_dq(3, 3) = row17.v[7];
   detail::Row<S, 16> row18;
-  detail::row_set(row18, row10, false);
+  detail::row_set(row18, S(1), row10);
   dtau_dqd(4, 0) = row18.v[0];
   dtau_dqd(4, 1) = row18.v[2];
   dtau_dqd(4, 2) = row18.v[4];
@@ -2344,7 +2301,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row13.v[11] += c5 * c6 * t244 + t193 * t220 + t202 * t221 - c5 * s6 * t243;
   row13.v[13] += (c5 * c6 * t241 + t194 * t221) * c7 + t227 * t90 - (c5 * c6 * t132 + t195 * t221) * s7 - t222 * t242 - t224 * t86;
   detail::Row<S, 16> row14;
-  detail::row_set(row14, row10, false);
+  detail::row_set(row14, S(1), row10);
   detail::row_add(row14, S(-s3), row11);
   detail::row_add(row14, S(c3), row12);
   detail::row_add(row14, S(S(p.w0)), row13);
@@ -2370,7 +2327,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row17, S(-t176), row3);
   detail::row_add(row17, S(-t3), row8);
   detail::Row<S, 16> row18;
-  detail::row_set(row18, row10, false);
+  detail::row_set(row18, S(1), row10);
   detail::Row<S, 16> row19;
   detail::row_set(row19, S(c7 * t253 + s7 * t255 + t252 - t83), row4);
   detail::row_add(row19, S(c7 * t255 + t257 - s7 * t253 - t186), row5);
@@ -2389,21 +2346,21 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row20.v[11] += t267;
   row20.v[13] += t270 + t86 * t88 - t188 * t90;
   detail::Row<S, 16> row21;
-  detail::row_set(row21, row20, true);
+  detail::row_set(row21, S(-1), row20);
   detail::Row<S, 16> row22;
-  detail::row_set(row22, row19, true);
+  detail::row_set(row22, S(-1), row19);
   detail::row_add(row22, S(-t32), row21);
   detail::Row<S, 16> row23;
-  detail::row_set(row23, row18, true);
+  detail::row_set(row23, S(-1), row18);
   detail::Row<S, 8> row24;
-  detail::row_set(row24, row17, true);
+  detail::row_set(row24, S(-1), row17);
   detail::Row<S, 8> row25;
-  detail::row_set(row25, row16, true);
+  detail::row_set(row25, S(-1), row16);
   detail::row_add(row25, S(-t44), row24);
   detail::Row<S, 8> row26;
-  detail::row_set(row26, row15, true);
+  detail::row_set(row26, S(-1), row15);
   detail::Row<S, 16> row27;
-  detail::row_set(row27, row14, true);
+  detail::row_set(row27, S(-1), row14);
   detail::row_add(row27, S(-t38), row21);
   detail::row_add(row27, S(-t39), row22);
   detail::row_add(row27, S(-t41), row23);

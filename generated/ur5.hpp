@@ -284,21 +284,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -309,16 +300,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -326,32 +311,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -365,20 +332,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -1648,7 +1605,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row13.v[2] += S(1.0);
   row13.v[4] += S(1.0);
   detail::Row<S, 8> row17;
-  detail::row_set(row17, row13, false);
+  detail::row_set(row17, S(1), row13);
   row17.v[6] += S(1.0);
   detail::Row<S, 4> row29{};
   row29.v[0] += -S(0.2717) * qd[0];
@@ -1796,7 +1753,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row21, S(-s5), row16);
   detail::row_add(row21, S(c5), row17);
   detail::Row<S, 12> row22;
-  detail::row_set(row22, row18, false);
+  detail::row_set(row22, S(1), row18);
   row22.v[8] += S(1.0);
   detail::Row<S, 12> row23;
   detail::row_set(row23, S(-t8), row8);
@@ -1804,7 +1761,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(c6), row20);
   detail::row_add(row23, S(-s6), row22);
   detail::Row<S, 12> row24;
-  detail::row_set(row24, row21, false);
+  detail::row_set(row24, S(1), row21);
   row24.v[10] += S(1.0);
   detail::Row<S, 12> row25;
   detail::row_set(row25, S(t9), row8);
@@ -1860,10 +1817,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   row37.v[2] += t12;
   detail::Row<S, 4> row38;
   detail::row_set(row38, S(-qd[1]), row10);
-  detail::row_add(row38, row28, false);
+  detail::row_add(row38, S(1), row28);
   row38.v[2] += -t1;
   detail::Row<S, 4> row39;
-  detail::row_set(row39, row26, false);
+  detail::row_set(row39, S(1), row26);
   detail::row_add(row39, S(S(0.425)), row32);
   detail::row_add(row39, S(S(0.1197)), row38);
   detail::Row<S, 8> row40;
@@ -1875,7 +1832,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row41, S(S(0.2394) * t1), row10);
   detail::row_add(row41, S(t12), row11);
   detail::row_add(row41, S(-S(0.425)), row27);
-  detail::row_add(row41, row29, false);
+  detail::row_add(row41, S(1), row29);
   detail::row_add(row41, S(t0), row36);
   detail::Row<S, 8> row42;
   detail::row_set(row42, S(S(0.59565195167475)), row13);
@@ -1889,7 +1846,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row45;
   detail::row_set(row45, S(t4), row13);
   detail::row_add(row45, S(t3), row14);
-  detail::row_add(row45, row34, true);
+  detail::row_add(row45, S(-1), row34);
   detail::Row<S, 8> row46;
   detail::row_set(row46, S(-t18), row4);
   detail::row_add(row46, S(-t19), row5);
@@ -1928,7 +1885,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row53;
   detail::row_set(row53, S(t7), row17);
   detail::row_add(row53, S(t6), row18);
-  detail::row_add(row53, row46, true);
+  detail::row_add(row53, S(-1), row46);
   detail::Row<S, 12> row54;
   detail::row_set(row54, S(t24), row6);
   detail::row_add(row54, S(t25), row7);
@@ -1970,7 +1927,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row61;
   detail::row_set(row61, S(-S(0.21942) * t8), row20);
   detail::row_add(row61, S(-S(0.21942) * t9), row22);
-  detail::row_add(row61, row58, false);
+  detail::row_add(row61, S(1), row58);
   detail::Row<S, 12> row62;
   detail::row_set(row62, S(-t35), row8);
   detail::row_add(row62, S(t34), row9);
@@ -2000,7 +1957,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row64, S(s5), row60);
   detail::row_add(row64, S(c5), row61);
   detail::Row<S, 12> row65;
-  detail::row_set(row65, row62, false);
+  detail::row_set(row65, S(1), row62);
   detail::row_add(row65, S(t42), row16);
   detail::row_add(row65, S(-S(0.00460883622975)), row47);
   detail::row_add(row65, S(t5), row50);
@@ -2032,7 +1989,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row70, S(-S(0.00697606230375)), row53);
   detail::row_add(row70, S(c4), row65);
   detail::Row<S, 12> row71;
-  detail::row_set(row71, row64, false);
+  detail::row_set(row71, S(1), row64);
   detail::row_add(row71, S(-t53), row12);
   detail::row_add(row71, S(-S(0.051322656825)), row35);
   detail::row_add(row71, S(S(1.598759275)), row40);
@@ -2104,7 +2061,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(0, 4) = row78.v[9];
   dtau_dq(0, 5) = row78.v[11];
   detail::Row<S, 12> row79;
-  detail::row_set(row79, row71, false);
+  detail::row_set(row79, S(1), row71);
   detail::row_add(row79, S(-t65), row10);
   detail::row_add(row79, S(S(4.4329225)), row26);
   detail::row_add(row79, S(S(0.19371331275)), row28);
@@ -2123,7 +2080,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 4) = row79.v[9];
   dtau_dq(1, 5) = row79.v[11];
   detail::Row<S, 12> row80;
-  detail::row_set(row80, row71, false);
+  detail::row_set(row80, S(1), row71);
   dtau_dqd(2, 0) = row80.v[0];
   dtau_dqd(2, 1) = row80.v[2];
   dtau_dqd(2, 2) = row80.v[4];
@@ -2137,7 +2094,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 4) = row80.v[9];
   dtau_dq(2, 5) = row80.v[11];
   detail::Row<S, 12> row81;
-  detail::row_set(row81, row64, false);
+  detail::row_set(row81, S(1), row64);
   dtau_dqd(3, 0) = row81.v[0];
   dtau_dqd(3, 1) = row81.v[2];
   dtau_dqd(3, 2) = row81.v[4];
@@ -2151,7 +2108,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 4) = row81.v[9];
   dtau_dq(3, 5) = row81.v[11];
   detail::Row<S, 12> row82;
-  detail::row_set(row82, row62, false);
+  detail::row_set(row82, S(1), row62);
   dtau_dqd(4, 0) = row82.v[0];
   dtau_dqd(4, 1) = row82.v[2];
   dtau_dqd(4, 2) = row82.v[4];
@@ -2165,7 +2122,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(4, 4) = row82.v[9];
   dtau_dq(4, 5) = row82.v[11];
   detail::Row<S, 12> row83;
-  detail::row_set(row83, row58, false);
+  detail::row_set(row83, S(1), row58);
   dtau_dqd(5, 0) = row83.v[0];
   dtau_dqd(5, 1) = row83.v[2];
   dtau_dqd(5, 2) = row83.v[4];
@@ -2204,7 +2161,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row13.v[2] += S(1.0);
   row13.v[4] += S(1.0);
   detail::Row<S, 8> row17;
-  detail::row_set(row17, row13, false);
+  detail::row_set(row17, S(1), row13);
   row17.v[6] += S(1.0);
   detail::Row<S, 4> row29{};
   row29.v[0] += -S(0.2717) * qd[0];
@@ -2568,7 +2525,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row21, S(-s5), row16);
   detail::row_add(row21, S(c5), row17);
   detail::Row<S, 12> row22;
-  detail::row_set(row22, row18, false);
+  detail::row_set(row22, S(1), row18);
   row22.v[8] += S(1.0);
   detail::Row<S, 12> row23;
   detail::row_set(row23, S(-t129), row8);
@@ -2576,7 +2533,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(c6), row20);
   detail::row_add(row23, S(-s6), row22);
   detail::Row<S, 12> row24;
-  detail::row_set(row24, row21, false);
+  detail::row_set(row24, S(1), row21);
   row24.v[10] += S(1.0);
   detail::Row<S, 12> row25;
   detail::row_set(row25, S(t130), row8);
@@ -2632,10 +2589,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row37.v[2] += t144;
   detail::Row<S, 4> row38;
   detail::row_set(row38, S(-qd[1]), row10);
-  detail::row_add(row38, row28, false);
+  detail::row_add(row38, S(1), row28);
   row38.v[2] += -t122;
   detail::Row<S, 4> row39;
-  detail::row_set(row39, row26, false);
+  detail::row_set(row39, S(1), row26);
   detail::row_add(row39, S(S(0.425)), row32);
   detail::row_add(row39, S(S(0.1197)), row38);
   detail::Row<S, 8> row40;
@@ -2647,7 +2604,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row41, S(S(0.2394) * t122), row10);
   detail::row_add(row41, S(t144), row11);
   detail::row_add(row41, S(-S(0.425)), row27);
-  detail::row_add(row41, row29, false);
+  detail::row_add(row41, S(1), row29);
   detail::row_add(row41, S(t121), row36);
   detail::Row<S, 8> row42;
   detail::row_set(row42, S(S(0.59565195167475)), row13);
@@ -2661,7 +2618,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row45;
   detail::row_set(row45, S(t125), row13);
   detail::row_add(row45, S(t124), row14);
-  detail::row_add(row45, row34, true);
+  detail::row_add(row45, S(-1), row34);
   detail::Row<S, 8> row46;
   detail::row_set(row46, S(-t215), row4);
   detail::row_add(row46, S(-t216), row5);
@@ -2700,7 +2657,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 8> row53;
   detail::row_set(row53, S(t128), row17);
   detail::row_add(row53, S(t127), row18);
-  detail::row_add(row53, row46, true);
+  detail::row_add(row53, S(-1), row46);
   detail::Row<S, 12> row54;
   detail::row_set(row54, S(t220), row6);
   detail::row_add(row54, S(t221), row7);
@@ -2742,7 +2699,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row61;
   detail::row_set(row61, S(-S(0.21942) * t129), row20);
   detail::row_add(row61, S(-S(0.21942) * t130), row22);
-  detail::row_add(row61, row58, false);
+  detail::row_add(row61, S(1), row58);
   detail::Row<S, 12> row62;
   detail::row_set(row62, S(-t153), row8);
   detail::row_add(row62, S(t226), row9);
@@ -2772,7 +2729,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row64, S(s5), row60);
   detail::row_add(row64, S(c5), row61);
   detail::Row<S, 12> row65;
-  detail::row_set(row65, row62, false);
+  detail::row_set(row65, S(1), row62);
   detail::row_add(row65, S(t147), row16);
   detail::row_add(row65, S(-S(0.00460883622975)), row47);
   detail::row_add(row65, S(t126), row50);
@@ -2804,7 +2761,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row70, S(-S(0.00697606230375)), row53);
   detail::row_add(row70, S(c4), row65);
   detail::Row<S, 12> row71;
-  detail::row_set(row71, row64, false);
+  detail::row_set(row71, S(1), row64);
   detail::row_add(row71, S(-t143), row12);
   detail::row_add(row71, S(-S(0.051322656825)), row35);
   detail::row_add(row71, S(S(1.598759275)), row40);
@@ -2864,42 +2821,42 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row78, S(-s2), row76);
   detail::row_add(row78, S(-S(0.13585)), row77);
   detail::Row<S, 12> row79;
-  detail::row_set(row79, row71, false);
+  detail::row_set(row79, S(1), row71);
   detail::row_add(row79, S(-t133), row10);
   detail::row_add(row79, S(S(4.4329225)), row26);
   detail::row_add(row79, S(S(0.19371331275)), row28);
   detail::row_add(row79, S(-t122), row31);
   detail::row_add(row79, S(S(0.425)), row73);
   detail::Row<S, 12> row80;
-  detail::row_set(row80, row71, false);
+  detail::row_set(row80, S(1), row71);
   detail::Row<S, 12> row81;
-  detail::row_set(row81, row64, false);
+  detail::row_set(row81, S(1), row64);
   detail::Row<S, 12> row82;
-  detail::row_set(row82, row62, false);
+  detail::row_set(row82, S(1), row62);
   detail::Row<S, 12> row83;
-  detail::row_set(row83, row58, false);
+  detail::row_set(row83, S(1), row58);
   detail::Row<S, 12> row84;
-  detail::row_set(row84, row78, true);
+  detail::row_set(row84, S(-1), row78);
   detail::Row<S, 12> row85;
-  detail::row_set(row85, row79, true);
+  detail::row_set(row85, S(-1), row79);
   detail::row_add(row85, S(-t32), row84);
   detail::Row<S, 12> row86;
-  detail::row_set(row86, row80, true);
+  detail::row_set(row86, S(-1), row80);
   detail::row_add(row86, S(-t37), row84);
   detail::row_add(row86, S(-t60), row85);
   detail::Row<S, 12> row87;
-  detail::row_set(row87, row81, true);
+  detail::row_set(row87, S(-1), row81);
   detail::row_add(row87, S(-t45), row84);
   detail::row_add(row87, S(-t67), row85);
   detail::row_add(row87, S(-t69), row86);
   detail::Row<S, 12> row88;
-  detail::row_set(row88, row82, true);
+  detail::row_set(row88, S(-1), row82);
   detail::row_add(row88, S(-t49), row84);
   detail::row_add(row88, S(-t74), row85);
   detail::row_add(row88, S(-t76), row86);
   detail::row_add(row88, S(-t78), row87);
   detail::Row<S, 12> row89;
-  detail::row_set(row89, row83, true);
+  detail::row_set(row89, S(-1), row83);
   detail::row_add(row89, S(-t53), row84);
   detail::row_add(row89, S(-t58), row85);
   detail::row_add(row89, S(-t64), row86);

@@ -284,21 +284,12 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros.
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
   static_assert(V <= W, "a row made from a wider one");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
-}
-/// out = in, or -in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = negated ? -in.v[k] : in.v[k];
 EOMGEN_ROW_UNROLL
   for (int k = V; k < W; ++k) out.v[k] = S(0);
 }
@@ -309,16 +300,10 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
 }
-/// out += in, or out -= in.
-template <class S, int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const Row<S, V>& in, bool negated) {
-  static_assert(V <= W, "a row made from a wider one");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += negated ? -in.v[k] : in.v[k];
-}
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
-/// lane loops above into scalar code, twice as slow.
+/// lane loops above into scalar code, twice as slow. No vector crosses a call (without AVX that
+/// would change the ABI): each is copied in and out of the row.
 #if defined(__GNUC__)
 #if defined(__AVX__)
 typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
@@ -326,32 +311,14 @@ typedef double row_lanes __attribute__((vector_size(32)));  // four lanes
 typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has them
 #endif
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
-/// x = lanes k .. k+row_step-1 of row in; no vector crosses a call (without AVX that would change the ABI).
-#define EOMGEN_ROW_LOAD(x, in, k) \
-  row_lanes x;                    \
-  std::memcpy(&x, (in).v + (k), sizeof x)
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
+    row_lanes x;
+    std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
-    std::memcpy(out.v + k, &x, sizeof x);
-  }
-EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
-    const row_lanes zero = {};
-    std::memcpy(out.v + k, &zero, sizeof zero);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    if (negated) x = -x;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
@@ -365,20 +332,10 @@ EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<d
   static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
+    row_lanes x, y;
+    std::memcpy(&x, in.v + k, sizeof x);
+    std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
-    std::memcpy(out.v + k, &y, sizeof y);
-  }
-}
-template <int W, int V>
-EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const Row<double, V>& in, bool negated) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
-EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
-    EOMGEN_ROW_LOAD(x, in, k);
-    EOMGEN_ROW_LOAD(y, out, k);
-    if (negated) y -= x; else y += x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -2105,7 +2062,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(0, 4) = row27.v[9];
   dtau_dq(0, 5) = row27.v[11];
   detail::Row<S, 12> row28;
-  detail::row_set(row28, row23, false);
+  detail::row_set(row28, S(1), row23);
   detail::row_add(row28, S(S(2.35004) * t1), row0);
   detail::row_add(row28, S(S(2.35004) * t19 - S(0.12897252409) * t0), row1);
   detail::row_add(row28, S(S(0.0410295583525) * t1 - S(0.48458034625) * qd[1] - t87), row2);
@@ -2135,7 +2092,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(1, 4) = row28.v[9];
   dtau_dq(1, 5) = row28.v[11];
   detail::Row<S, 12> row29;
-  detail::row_set(row29, row23, false);
+  detail::row_set(row29, S(1), row23);
   detail::row_add(row29, S(t118), row3);
   detail::row_add(row29, S(S(0.0913830807435) * t3), row4);
   detail::row_add(row29, S(-S(0.0052264428125)), row13);
@@ -2156,7 +2113,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 4) = row29.v[9];
   dtau_dq(2, 5) = row29.v[11];
   detail::Row<S, 12> row30;
-  detail::row_set(row30, row23, false);
+  detail::row_set(row30, S(1), row23);
   dtau_dqd(3, 0) = row30.v[0];
   dtau_dqd(3, 1) = row30.v[2];
   dtau_dqd(3, 2) = row30.v[4];
@@ -2170,7 +2127,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(3, 4) = row30.v[9];
   dtau_dq(3, 5) = row30.v[11];
   detail::Row<S, 12> row31;
-  detail::row_set(row31, row21, true);
+  detail::row_set(row31, S(-1), row21);
   dtau_dqd(4, 0) = row31.v[0];
   dtau_dqd(4, 1) = row31.v[2];
   dtau_dqd(4, 2) = row31.v[4];
@@ -2761,7 +2718,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row23.v[7] += -S(0.017784735) * t271;
   row23.v[9] += c5 * t272 - s5 * t275;
   detail::Row<S, 12> row28;
-  detail::row_set(row28, row23, false);
+  detail::row_set(row28, S(1), row23);
   detail::row_add(row28, S(S(2.35004) * t128), row0);
   detail::row_add(row28, S(S(2.35004) * t143 - S(0.12897252409) * t127), row1);
   detail::row_add(row28, S(t212 - S(0.48458034625) * qd[1] - S(0.517218625) * t128), row2);
@@ -2779,7 +2736,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row28.v[3] += S(23.0538924) * s2;
   row28.v[5] += (S(0.39225) * c3 * t319 + t18 * t319) * s3 + c3 * t320;
   detail::Row<S, 12> row29;
-  detail::row_set(row29, row23, false);
+  detail::row_set(row29, S(1), row23);
   detail::row_add(row29, S(t214), row3);
   detail::row_add(row29, S(S(0.0913830807435) * t130), row4);
   detail::row_add(row29, S(-S(0.0052264428125)), row13);
@@ -2788,9 +2745,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row29.v[2] += S(0.0052264428125) * t130;
   row29.v[4] += S(0.0052264428125) * t130;
   detail::Row<S, 12> row30;
-  detail::row_set(row30, row23, false);
+  detail::row_set(row30, S(1), row23);
   detail::Row<S, 12> row31;
-  detail::row_set(row31, row21, true);
+  detail::row_set(row31, S(-1), row21);
   const S t322 = c2 * t127 + s2 * t128;
   detail::Row<S, 12> row27;
   detail::row_set(row27, S(t6), row20);
@@ -2821,27 +2778,27 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   row27.v[7] += (c4 * t300 - s4 * t298) * t0 - (c4 * t298 + s4 * t300) * t1;
   row27.v[9] += (c5 * t275 + s5 * t272) * t3;
   detail::Row<S, 12> row33;
-  detail::row_set(row33, row27, true);
+  detail::row_set(row33, S(-1), row27);
   detail::Row<S, 12> row34;
-  detail::row_set(row34, row28, true);
+  detail::row_set(row34, S(-1), row28);
   detail::row_add(row34, S(-t28), row33);
   detail::Row<S, 12> row35;
-  detail::row_set(row35, row29, true);
+  detail::row_set(row35, S(-1), row29);
   detail::row_add(row35, S(-t32), row33);
   detail::row_add(row35, S(-t63), row34);
   detail::Row<S, 12> row36;
-  detail::row_set(row36, row30, true);
+  detail::row_set(row36, S(-1), row30);
   detail::row_add(row36, S(-t35), row33);
   detail::row_add(row36, S(-t72), row34);
   detail::row_add(row36, S(-t74), row35);
   detail::Row<S, 12> row37;
-  detail::row_set(row37, row31, true);
+  detail::row_set(row37, S(-1), row31);
   detail::row_add(row37, S(-t42), row33);
   detail::row_add(row37, S(-t80), row34);
   detail::row_add(row37, S(-t82), row35);
   detail::row_add(row37, S(-t84), row36);
   detail::Row<S, 12> row38;
-  detail::row_set(row38, row32, true);
+  detail::row_set(row38, S(-1), row32);
   detail::row_add(row38, S(-t46), row33);
   detail::row_add(row38, S(-t56), row34);
   detail::row_add(row38, S(-t67), row35);

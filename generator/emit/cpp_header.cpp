@@ -1,6 +1,5 @@
 #include "emit/cpp_header.hpp"
 
-#include <cstdlib>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -291,6 +290,14 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
   for (std::size_t k = 0; k < r.assignments.size(); ++k)
     position.emplace(r.assignments[k].target, interleaved ? k + 1 : r.assignments.size());
   std::vector<std::string> after(r.assignments.size() + 1);
+  // The position after which everything e reads is assigned.
+  const auto ready_after = [&](const ex& e) {
+    std::size_t ready = 0;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it))
+        if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
+    return ready;
+  };
   std::string declarations, names, mirrors;
   if (!scalar)
     for (const ir::Output& o : r.outputs) {
@@ -305,10 +312,7 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
         for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
           const ex& e = o.at(i, k);
           if (e.is_zero()) continue;
-          std::size_t ready = 0;
-          for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-            if (GiNaC::is_a<GiNaC::symbol>(*it))
-              if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
+          const std::size_t ready = ready_after(e);
           const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
           after[ready] += fmt::format("  {}({}) = {};\n", v, index, print(e, fmt::format("{}({})", v, index)));
         }
@@ -318,7 +322,7 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
             if (!o.at(i, k).is_zero()) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", v, k, i, v, i, k);
       names += (names.empty() ? "" : ", ") + v;
     }
-  // Tangent rows (ir::Rows): row k is an Eigen array of its width, made where its last
+  // Tangent rows (ir::Rows): row k is a detail::Row of its width, made where its last
   // coefficient and source are ready; an entry that is one of its lanes is written after it.
   std::vector<std::size_t> row_ready(r.rows.rows.size(), 0);
   std::vector<std::vector<const ir::Rows::Entry*>> row_entries(r.rows.rows.size());
@@ -326,16 +330,8 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
   for (std::size_t k = 0; k < r.rows.rows.size(); ++k) {
     const auto& row = r.rows.rows[k];
     std::size_t ready = 0;
-    const auto after_symbols = [&](const ex& e) {
-      for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-        if (GiNaC::is_a<GiNaC::symbol>(*it))
-          if (const auto at = position.find(*it); at != position.end()) ready = std::max(ready, at->second);
-    };
-    for (const auto& [c, source] : row.terms) {
-      after_symbols(c);
-      ready = std::max(ready, row_ready[static_cast<std::size_t>(source)]);
-    }
-    for (const auto& [c, lane] : row.lanes) after_symbols(c);
+    for (const auto& [c, source] : row.terms) ready = std::max({ready, ready_after(c), row_ready[static_cast<std::size_t>(source)]});
+    for (const auto& [c, lane] : row.lanes) ready = std::max(ready, ready_after(c));
     row_ready[k] = ready;
     const std::string name = fmt::format("row{}", k);
     // The first term sets the row (its widest, so that fewer lanes are zeroed), the others add.
@@ -349,10 +345,8 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
       const std::size_t at = t == 0 ? first : (t <= first ? t - 1 : t);
       const auto& [c, source] = row.terms[at];
       const char* f = t == 0 ? "row_set" : "row_add";
-      if (c.is_equal(1) || c.is_equal(-1))
-        code += fmt::format("  detail::{}({}, row{}, {});\n", f, name, source, c.is_equal(-1) ? "true" : "false");
-      else
-        code += fmt::format("  detail::{}({}, S({}), row{});\n", f, name, print(c, name), source);
+      const std::string coefficient = c.is_equal(1) ? "S(1)" : c.is_equal(-1) ? "S(-1)" : "S(" + print(c, name) + ")";
+      code += fmt::format("  detail::{}({}, {}, row{});\n", f, name, coefficient, source);
     }
     for (const auto& [c, lane] : row.lanes) code += fmt::format("  {}.v[{}] += {};\n", name, lane, print(c, name));
     for (const ir::Rows::Entry* e : row_entries[k])
@@ -592,15 +586,25 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   // elimination), tried with a few slacks and without elimination, the one with the fewest
   // operations kept. For the C++ header of a fixed base (`tangent_rows`) they stay rows of lanes,
   // computed four lanes at a time; otherwise the rows are expanded lane by lane into nodes.
-  std::vector<ex> ys_ne;
+  //
+  // The viscous friction is differentiated with the rest: tau + viscous qd (its sign term left
+  // out).
+  const auto with_viscous = [&](const matrix& t) {
+    std::vector<ex> ys;
+    for (unsigned r = 0; r < n; ++r) ys.push_back(t(r, 0));
+    for (int j = 0; j < model.dof(); ++j) {
+      const auto u = static_cast<unsigned>(j) + ov;
+      ys[u] = dag.node(ys[u] + model.joints[static_cast<unsigned>(j)].viscous * eq.qd[u]);
+    }
+    return ys;
+  };
+  const std::vector<ex> ys_ne = with_viscous(eq.tau_newton_euler);
   std::vector<GiNaC::symbol> xs;
-  for (unsigned r = 0; r < n; ++r) ys_ne.push_back(eq.tau_newton_euler(r, 0));
   for (unsigned k = 0; k < n; ++k) xs.push_back(eq.qd[k]);
   for (unsigned k = ov; k < n; ++k) xs.push_back(eq.q[k - ov + oq]);
   const std::vector<symbolic::Dag::TangentOptions> tangent_options = {{false, 0, 1}, {true, 0, 1}, {true, 10, 1}, {true, 20, 1}};
   const auto tau_derivatives = [&](const matrix& t) {
-    std::vector<ex> ys;
-    for (unsigned r = 0; r < n; ++r) ys.push_back(t(r, 0));
+    const std::vector<ex> ys = with_viscous(t);
     std::optional<std::pair<matrix, matrix>> best;
     int best_ops = 0;
     for (const symbolic::Dag::TangentOptions& options : tangent_options) {
@@ -624,20 +628,10 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
         for (unsigned k = 0; k < 3; ++k) dq(r, k) = dag.node(-symbolic::detail::dot(dvd, columns[k]));
       }
     }
-    for (int j = 0; j < model.dof(); ++j) {
-      const auto u = static_cast<unsigned>(j) + ov;
-      dqd(u, u) = dag.node(dqd(u, u) + model.joints[static_cast<unsigned>(j)].viscous);
-    }
     return std::pair{dq, dqd};
   };
-  // Newton-Euler's tau as rows, with the viscous friction's d tau/d qd on the diagonal: the
-  // program with the fewest operations. Each output's row, and the program's rows.
-  struct TauRows {
-    std::vector<symbolic::Dag::TangentProgram::Row> rows;
-    std::vector<int> of_tau;
-    std::vector<unsigned> lane;
-  };
-  std::optional<TauRows> tau_rows;
+  // Newton-Euler's tau as rows: the program with the fewest operations.
+  std::optional<symbolic::Dag::TangentProgram> tau_rows;
   // The rows with the entries (r, k) of d/d q (output 0) and d/d qd (output 1) as lanes of row
   // of[r]: those within its width (the others are zero).
   const auto as_rows = [&](const std::vector<symbolic::Dag::TangentProgram::Row>& rows, const std::vector<int>& of,
@@ -657,24 +651,9 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     int best_ops = 0;
     for (symbolic::Dag::TangentOptions options : tangent_options) {
       options.group = 4;
-      symbolic::Dag::TangentProgram program = dag.tangent_program(ys_ne, xs, options);
-      TauRows candidate{std::move(program.rows), std::move(program.outputs), std::move(program.lane)};
-      for (unsigned j = 0; j < n; ++j) {
-        const ex viscous = model.joints[j].viscous;
-        if (viscous.is_zero()) continue;
-        const unsigned lane = candidate.lane[j];
-        int& r = candidate.of_tau[j];
-        if (r < 0) {
-          candidate.rows.push_back({(lane + 4) / 4 * 4, {}, {}});
-          r = static_cast<int>(candidate.rows.size()) - 1;
-        }
-        // tau_j need not depend on qd_j without it (a last link symmetric about its axis).
-        auto& row = candidate.rows[static_cast<std::size_t>(r)];
-        row.width = std::max(row.width, (lane + 4) / 4 * 4);
-        row.lanes.push_back({viscous, lane});
-      }
+      symbolic::Dag::TangentProgram candidate = dag.tangent_program(ys_ne, xs, options);
       const int ops = ir::make_routine(dag, "derivatives", {ir::matrix_output("dq", matrix(n, n)), ir::matrix_output("dqd", matrix(n, n))},
-                                       as_rows(candidate.rows, candidate.of_tau, candidate.lane))
+                                       as_rows(candidate.rows, candidate.outputs, candidate.lane))
                           .ops()
                           .total();
       if (!tau_rows || ops < best_ops) tau_rows = std::move(candidate), best_ops = ops;
@@ -685,7 +664,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   std::optional<std::pair<matrix, matrix>> ne_derivatives;
   if (tau_rows) {
     add("inverse_dynamics_derivatives", {{{ir::matrix_output("dtau_dq", matrix(n, n)), ir::matrix_output("dtau_dqd", matrix(n, n))},
-                                          as_rows(tau_rows->rows, tau_rows->of_tau, tau_rows->lane),
+                                          as_rows(tau_rows->rows, tau_rows->outputs, tau_rows->lane),
                                           newton_euler}});
   } else {
     const auto [dq_lagrange, dqd_lagrange] = model.floating_base ? std::pair{matrix(n, n), matrix(n, n)} : tau_derivatives(eq.tau);
@@ -720,7 +699,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       }
       if (tau_rows) {
         // The rows' coefficients at forward dynamics' qdd, then -M^-1 of the rows.
-        TauRows t = *tau_rows;
+        symbolic::Dag::TangentProgram t = *tau_rows;
         std::vector<ex> coefficients;
         for (const auto& row : t.rows) {
           for (const auto& term : row.terms) coefficients.push_back(term.first);
@@ -732,7 +711,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
           for (auto& term : row.terms) term.first = at[next++];
           for (auto& lane : row.lanes) lane.first = at[next++];
         }
-        const std::optional<std::vector<int>> x = solve_rows(dag, M, t.of_tau, t.rows, !model.is_chain());
+        const std::optional<std::vector<int>> x = solve_rows(dag, M, t.outputs, t.rows, !model.is_chain());
         if (!x) continue;
         candidates.push_back({{ir::matrix_output("dqdd_dq", out_q), ir::matrix_output("dqdd_dqd", out_qd),
                                ir::matrix_output("dqdd_dtau", out_tau)},

@@ -350,8 +350,8 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
   const auto add_vertex = [&](const ex& symbol, const Dependencies& d, bool fixed) {
     Vertex v;
     v.width = width_of(d & wanted);
-    v.weight = static_cast<long>((v.width + options.group - 1) / options.group);
-    if (options.group == 1) v.weight = static_cast<long>((d & wanted).count());
+    // Its lanes one by one (only those it depends on), or its groups of lanes.
+    v.weight = options.group == 1 ? static_cast<long>((d & wanted).count()) : static_cast<long>(v.width / options.group);
     v.fixed = fixed;
     graph.push_back(std::move(v));
     if (!symbol.is_zero()) id[symbol] = static_cast<int>(graph.size()) - 1;
