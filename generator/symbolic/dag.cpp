@@ -322,13 +322,14 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
     by_joint.push_back({3 * l->joint + (l->kind == 1 ? 0 : 1), k});
   }
   std::sort(by_joint.begin(), by_joint.end());
+  const unsigned first_lane = options.affine ? 1 : 0;  // lane 0: the value at xs = 0
   program.lane.resize(xs.size());
-  for (std::size_t k = 0; k < by_joint.size(); ++k) program.lane[by_joint[k].second] = static_cast<unsigned>(k);
+  for (std::size_t k = 0; k < by_joint.size(); ++k) program.lane[by_joint[k].second] = first_lane + static_cast<unsigned>(k);
   std::vector<std::pair<std::size_t, unsigned>> lane_of_variable;  // (variable bit, lane)
   for (std::size_t k = 0; k < xs.size(); ++k) lane_of_variable.push_back({static_cast<std::size_t>(variable(xs[k])), program.lane[k]});
   // A row's width: the lanes up to its last variable, in whole groups of `group`.
   const auto width_of = [&](const Dependencies& d) {
-    unsigned last = 0;
+    unsigned last = first_lane;
     for (const auto& [bit, lane] : lane_of_variable)
       if (d.test(bit)) last = std::max(last, lane + 1);
     const unsigned g = options.group;
@@ -351,7 +352,7 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
     Vertex v;
     v.width = width_of(d & wanted);
     // Its lanes one by one (only those it depends on), or its groups of lanes.
-    v.weight = options.group == 1 ? static_cast<long>((d & wanted).count()) : static_cast<long>(v.width / options.group);
+    v.weight = options.group == 1 ? static_cast<long>((d & wanted).count() + first_lane) : static_cast<long>(v.width / options.group);
     v.fixed = fixed;
     graph.push_back(std::move(v));
     if (!symbol.is_zero()) id[symbol] = static_cast<int>(graph.size()) - 1;
@@ -362,18 +363,34 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
     graph[static_cast<std::size_t>(to)].in[from] = label;
     graph[static_cast<std::size_t>(from)].out.insert(to);
   };
-  const int variables = static_cast<int>(xs.size());
+  // The sources: the variables, then (affine) the constant 1 of lane 0.
+  std::vector<unsigned> source_lane = program.lane;
   for (const auto& x : xs) add_vertex(x, dependencies(x), true);
+  const int one = options.affine ? add_vertex(0, Dependencies(), true) : -1;
+  if (options.affine) source_lane.push_back(0);
+  const int variables = static_cast<int>(source_lane.size());
   for (const auto& x : xs) {
     const Leaf* l = leaf(x);
     const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
     if (l->kind != 0 || !j.s) continue;
+    if (options.affine) throw std::invalid_argument("tangent_program: affine in a revolute joint's angle");
     connect(id.at(x), add_vertex(*j.s, dependencies(x), false), *j.c);
     connect(id.at(x), add_vertex(*j.c, dependencies(x), false), -*j.s);
   }
+  // Affine: what a definition is with its active operands zero enters from lane 0, and a partial
+  // derivative must not depend on xs.
   const auto link = [&](int to, const ex& definition, const std::vector<ex>& operands) {
-    for (const ex& o : operands)
-      if (const auto it = id.find(o); it != id.end()) connect(it->second, to, definition.diff(ex_to<GiNaC::symbol>(o)));
+    GiNaC::exmap at_zero;
+    for (const ex& o : operands) {
+      const auto it = id.find(o);
+      if (it == id.end()) continue;
+      const ex partial = definition.diff(ex_to<GiNaC::symbol>(o));
+      if (options.affine && (dependencies(partial) & wanted).any())
+        throw std::invalid_argument("tangent_program: an output is not affine in the variables: " + canonical_text(definition));
+      connect(it->second, to, partial);
+      at_zero[o] = 0;
+    }
+    if (options.affine) connect(one, to, definition.subs(at_zero, GiNaC::subs_options::no_pattern));
   };
   for (const std::size_t i : reachable(ys)) {
     if ((nodes_[i].depends & wanted).none()) continue;
@@ -386,7 +403,7 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
     const int v = add_vertex(0, dependencies(y), true);
     if (const auto it = id.find(y); it != id.end())
       connect(it->second, v, 1);
-    else
+    else if ((dependencies(y) & wanted).any() || options.affine)
       link(v, y, symbols_of(y));
     outputs.push_back(v);
   }
@@ -487,7 +504,7 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
     for (auto& [u, c] : v.in) {
       c = atomic(c);
       if (u < variables)
-        r.lanes.push_back({c, program.lane[static_cast<std::size_t>(u)]});
+        r.lanes.push_back({c, source_lane[static_cast<std::size_t>(u)]});
       else if (row[static_cast<std::size_t>(u)] >= 0)
         r.terms.push_back({c, row[static_cast<std::size_t>(u)]});
     }
@@ -497,6 +514,38 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
   }
   for (const int v : outputs) program.outputs.push_back(row[static_cast<std::size_t>(v)]);
   return program;
+}
+
+void Dag::TangentProgram::narrow(const std::vector<unsigned>& lanes, unsigned group) {
+  // The lanes each row must have, from the outputs back: a term needs its source's lanes up to
+  // the row's own width.
+  std::vector<unsigned> need(rows.size(), 0);
+  for (std::size_t r = 0; r < outputs.size(); ++r)
+    if (outputs[r] >= 0) need[static_cast<std::size_t>(outputs[r])] = std::max(need[static_cast<std::size_t>(outputs[r])], lanes.at(r));
+  for (std::size_t k = rows.size(); k-- > 0;) {
+    Row& row = rows[k];
+    row.width = std::min(row.width, (need[k] + group - 1) / group * group);
+    for (const auto& term : row.terms) {
+      unsigned& n = need[static_cast<std::size_t>(term.second)];
+      n = std::max(n, row.width);
+    }
+    const auto outside = [&](const auto& added) { return added.second >= row.width; };
+    row.lanes.erase(std::remove_if(row.lanes.begin(), row.lanes.end(), outside), row.lanes.end());
+  }
+  // Rows left without lanes, or without anything to compute, are dropped; the others renumbered.
+  std::vector<int> renumbered(rows.size(), -1);
+  std::vector<Row> kept;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    Row& row = rows[k];
+    const auto dropped = [&](const auto& term) { return renumbered[static_cast<std::size_t>(term.second)] < 0; };
+    row.terms.erase(std::remove_if(row.terms.begin(), row.terms.end(), dropped), row.terms.end());
+    for (auto& term : row.terms) term.second = renumbered[static_cast<std::size_t>(term.second)];
+    if (row.width == 0 || (row.terms.empty() && row.lanes.empty())) continue;
+    renumbered[k] = static_cast<int>(kept.size());
+    kept.push_back(std::move(row));
+  }
+  rows = std::move(kept);
+  for (int& o : outputs) o = o < 0 ? -1 : renumbered[static_cast<std::size_t>(o)];
 }
 
 std::vector<std::vector<ex>> Dag::jacobian(const std::vector<ex>& ys, const std::vector<GiNaC::symbol>& xs,

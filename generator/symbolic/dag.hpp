@@ -60,6 +60,9 @@ class Dag {
     /// Lanes computed together (4: one multiply-add of four lanes costs one operation), and the
     /// multiple a row's width is rounded up to.
     unsigned group = 1;
+    /// Lane 0 is the value at xs = 0, carried with the tangents (ys must be affine in xs: tau in
+    /// qdd is M qdd + h, and lane 0 of tau's rows is h). The variables' lanes start at 1.
+    bool affine = false;
   };
   /// The forward-mode tangents of ys with respect to xs (registered variables) as rows of lanes,
   /// one lane per variable: row = sum of coefficient * earlier row + coefficients added to lanes.
@@ -77,6 +80,10 @@ class Dag {
     std::vector<unsigned> lane;  // xs[k]'s lane: joint order, a joint's velocity before its position
     std::vector<Row> rows;       // in order: a row's terms are earlier rows
     std::vector<int> outputs;    // ys[r]'s row; -1 where ys[r] depends on none of xs
+    /// Only the first lanes[r] lanes of ys[r]'s row kept (rounded up to whole groups): each row
+    /// narrowed to the lanes some output needs through it, and the rows no output needs dropped.
+    /// M from tau's rows needs M(r, k) for r <= k only, a prefix of tau_k's lanes.
+    void narrow(const std::vector<unsigned>& lanes, unsigned group);
   };
   TangentProgram tangent_program(const std::vector<GiNaC::ex>& ys, const std::vector<GiNaC::symbol>& xs,
                                  const TangentOptions& options);

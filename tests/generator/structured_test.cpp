@@ -214,6 +214,92 @@ TEST_CASE("DAG: the Jacobian after vertex elimination equals forward mode on eve
   }
 }
 
+TEST_CASE("DAG: tau's rows in (1, qdd) are h and M's columns, and narrowed, M's upper triangle") {
+  // tangent_program's rows run in doubles (coefficients evaluated on the DAG) against h and
+  // d tau/d qdd by diff, with and without elimination, whole and narrowed to lanes 0 .. k + 1 of
+  // tau_k.
+  for (model::Model& m : every_robot()) {
+    CAPTURE(m.name);
+    symbolic::StructuredEquations s = symbolic::derive_structured(m);
+    const auto n = static_cast<unsigned>(s.qdd.size());
+    std::vector<ex> ys;
+    for (unsigned r = 0; r < n; ++r) ys.push_back(s.tau_newton_euler(r, 0));
+    // tau is quadratic in qd where c is not zero: not affine.
+    bool coriolis = false;
+    for (unsigned r = 0; r < n; ++r) coriolis = coriolis || !s.c_newton_euler(r, 0).is_zero();
+    if (coriolis) CHECK_THROWS_AS(s.dag.tangent_program(ys, s.qd, {true, 0, 4, true}), std::invalid_argument);
+    std::vector<ex> reference;  // h, then M row-major
+    for (unsigned r = 0; r < n; ++r) reference.push_back(s.h_newton_euler(r, 0));
+    for (unsigned r = 0; r < n; ++r)
+      for (unsigned k = 0; k < n; ++k) reference.push_back(s.dag.diff(ys[r], s.qdd[k]));
+    std::vector<symbolic::Dag::TangentProgram> programs;
+    for (const bool eliminate : {false, true}) {
+      for (const bool narrowed : {false, true}) {
+        symbolic::Dag::TangentProgram program = s.dag.tangent_program(ys, s.qdd, {eliminate, 0, 4, true});
+        for (unsigned k = 0; k < n; ++k) CHECK(program.lane[k] == k + 1);
+        if (narrowed) {
+          std::vector<unsigned> lanes;
+          for (unsigned k = 0; k < n; ++k) lanes.push_back(k + 2);
+          program.narrow(lanes, 4);
+        }
+        programs.push_back(std::move(program));
+      }
+    }
+    std::vector<ex> outputs = reference;
+    for (const auto& program : programs)
+      for (const auto& row : program.rows) {
+        for (const auto& term : row.terms) outputs.push_back(term.first);
+        for (const auto& lane : row.lanes) outputs.push_back(lane.first);
+      }
+    const symbolic::Dag::Evaluator evaluate(s.dag, outputs);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int sample = 0; sample < 3; ++sample) {
+      GiNaC::exmap at = m.defaults();
+      for (unsigned k = 0; k < s.q.size(); ++k) at[s.q[k]] = u(rng);
+      for (unsigned k = 0; k < n; ++k) at[s.qd[k]] = u(rng), at[s.qdd[k]] = u(rng);
+      const std::vector<double> v = evaluate(at);
+      double scale = 1;
+      for (std::size_t i = 0; i < reference.size(); ++i) scale = std::max(scale, std::abs(v[i]));
+      std::size_t next = reference.size();
+      for (std::size_t p = 0; p < programs.size(); ++p) {
+        const auto& program = programs[p];
+        const bool narrowed = p % 2 == 1;
+        std::vector<std::vector<double>> lanes;
+        for (const auto& row : program.rows) {
+          std::vector<double> x(row.width, 0.0);
+          for (const auto& [c, source] : row.terms) {
+            const double coefficient = v[next++];
+            const std::vector<double>& from = lanes[static_cast<std::size_t>(source)];
+            for (std::size_t l = 0; l < std::min(x.size(), from.size()); ++l) x[l] += coefficient * from[l];
+          }
+          for (const auto& [c, lane] : row.lanes) x.at(lane) += v[next++];
+          lanes.push_back(std::move(x));
+        }
+        for (unsigned k = 0; k < n; ++k) {
+          CAPTURE(k);
+          const int row = program.outputs[k];
+          const std::vector<double> none;
+          const std::vector<double>& x = row < 0 ? none : lanes[static_cast<std::size_t>(row)];
+          const auto lane = [&](unsigned l) { return l < x.size() ? x[l] : 0.0; };
+          if (narrowed) CHECK(x.size() <= (k + 2 + 3) / 4 * 4);
+          CHECK(std::abs(lane(0) - v[k]) < 1e-12 * scale);
+          for (unsigned r = 0; r < n; ++r)
+            if (!narrowed || r <= k) CHECK(std::abs(lane(r + 1) - v[n + n * k + r]) < 1e-12 * scale);
+        }
+      }
+    }
+    // Narrowing drops lanes on the 7-joint arms.
+    const auto lanes_of = [](const symbolic::Dag::TangentProgram& program) {
+      unsigned total = 0;
+      for (const auto& row : program.rows) total += row.width;
+      return total;
+    };
+    MESSAGE(m.name << ": row lanes " << lanes_of(programs[2]) << ", narrowed " << lanes_of(programs[3]));
+    if (m.name == "panda" || m.name == "iiwa14") CHECK(lanes_of(programs[3]) < 0.9 * lanes_of(programs[2]));
+  }
+}
+
 TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly with the chain") {
   const auto tau_nodes = [](int n) {
     const model::Model m = description::parse_yaml(description::synthetic_chain_yaml(n), "chain.yaml");
