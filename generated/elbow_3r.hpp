@@ -31,7 +31,7 @@
 //   potential_energy             6 add, 17 mul, 2 sin/cos pairs
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            30 add, 68 mul, 2 sin/cos pairs
-//   dynamics_terms               40 add, 88 mul, 2 sin/cos pairs
+//   dynamics_terms               35 add, 55 mul, 2 sin/cos pairs, 20 four-lane multiply-adds
 //   inverse_dynamics_derivatives 47 add, 67 mul, 2 sin/cos pairs, 123 four-lane multiply-adds
 //   forward_dynamics_derivatives 84 add, 129 mul, 3 div, 2 sin/cos pairs, 139 four-lane multiply-adds
 //   tip_wrench_torque            8 add, 12 mul, 2 sin/cos pairs
@@ -154,8 +154,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (Newton-Euler on the DAG).
-/// 40 add, 88 mul, 2 sin/cos pairs.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M, h: Newton-Euler as rows of (1, qdd) on the DAG).
+/// 35 add, 55 mul, 2 sin/cos pairs, 20 four-lane multiply-adds.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -269,10 +269,10 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
 }
 #endif
 /// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
-/// positions (each joint's velocity, then its position), the lanes past the last joint the row
-/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
-/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
-/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// positions (each joint's velocity, then its position), or of mass_matrix and dynamics_terms,
+/// its lanes (h,) qdd_1, ..., qdd_n; the lanes past the last the row depends on zero. The routines
+/// make each row whole from earlier ones, out = c * in, out += c * in, in loops over the lanes that
+/// the compiler unrolls and vectorizes (four doubles at a time with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
 /// out of line in routines of thousands of statements.
 #if defined(__GNUC__)
 #define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
@@ -289,21 +289,34 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined); of a wider in, the
+/// lanes out has (a row narrowed to the lanes its outputs need).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] = c * in.v[k];
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
+  for (int k = shared; k < W; ++k) out.v[k] = S(0);
 }
-/// out += c * in over in's lanes.
+/// out += c * in over the lanes both have.
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
+}
+/// out = 0.
+template <class S, int W>
+EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; ++k) out.v[k] = S(0);
+}
+/// out's lane L += x.
+template <int L, class S, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<S, W>& out, const S& x) {
+  static_assert(L < W, "a lane past the row");
+  out.v[L] += x;
 }
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
@@ -318,31 +331,55 @@ typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has 
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x;
     std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
+  for (int k = shared; k < W; k += row_step) {
     const row_lanes zero = {};
     std::memcpy(out.v + k, &zero, sizeof zero);
   }
 }
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x, y;
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
+}
+// The row's memory is written and read a vector at a time only: a lane stored alone and then read
+// in a vector load stalls the load (no store forwarding), which g++, keeping rows in memory, hit
+// once per row with a lane of its own.
+template <int W>
+EOMGEN_ROW_INLINE void row_zero(Row<double, W>& out) {
+  static_assert(W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    const row_lanes zero = {};
+    std::memcpy(out.v + k, &zero, sizeof zero);
+  }
+}
+template <int L, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<double, W>& out, const double& x) {
+  static_assert(L < W && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int k = L / row_step * row_step;
+  row_lanes y, lane = {};  // a vector add: a lane's own add and insert were slower
+  lane[L % row_step] = x;
+  std::memcpy(&y, out.v + k, sizeof y);
+  y += lane;
+  std::memcpy(out.v + k, &y, sizeof y);
 }
 #endif
 }  // namespace detail
@@ -779,52 +816,104 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   using std::sin;
   Matrix<S> M = Matrix<S>::Zero();
   Vector<S> h = Vector<S>::Zero();
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<2>(row0, S(-S(1.0)));
+  detail::row_lane_add<3>(row0, S(-S(1.0)));
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s2 = sines[0], c2 = cosines[0];
   const S s3 = sines[1], c3 = cosines[1];
-  const S t0 = -S(0.5) * S(p.L3) * S(p.m3);
-  const S t1 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
-  const S t2 = c2 * c3 - s2 * s3;
-  const S t3 = t1 * t2 - S(p.L2) * c2 * t0;
-  const S t4 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
-  const S t5 = c2 * t4 + c3 * t3 - S(p.L2) * t0 * t2;
-  const S t6 = -c3 * t0;
-  const S t7 = S(p.L2) * c3 * t0 - S(p.L2) * t6 - t1 - t4;
-  const S t8 = c2 * qd[0];
-  const S t9 = -qd[1] * t4;
-  const S t10 = t4 * t8;
+  const S t0 = c2 * qd[0];
+  const S t1 = qd[0] * s2;
+  const S t2 = c3 * t1 + s3 * t0;
+  const S t3 = -S(p.g) * c2;
+  const S t4 = S(p.L2) * t0;
+  const S t5 = S(p.L2) * qd[1];
+  const S t6 = qd[1] * t5 + t0 * t4 - S(p.g) * s2;
+  const S t7 = S(0.3333333333333333) * S(p.L3) * S(p.L3) * S(p.m3);
+  const S t8 = -S(0.5) * S(p.L3) * S(p.m3);
+  const S t9 = c3 * t0 - s3 * t1;
+  const S t10 = t7 * t9;
   const S t11 = -qd[1] - qd[2];
-  const S t12 = qd[0] * s2;
-  const S t13 = c3 * t8 - s3 * t12;
-  const S t14 = t1 * t11;
-  const S t15 = t1 * t13;
-  const S t16 = t11 * t15 - t13 * t14;
-  const S t17 = c3 * t12 + s3 * t8;
-  const S t18 = -qd[1] * t12;
-  const S t19 = c3 * t18 - qd[1] * s3 * t8 - qd[2] * t17;
-  const S t20 = S(p.L2) * qd[1];
-  const S t21 = t1 * t19 + t14 * t17 - (S(p.L2) * t18 - t12 * t20) * t0;
-  const S t22 = c3 * t16 - qd[1] * t10 - s3 * t21 - t8 * t9;
-  const S t23 = t0 * t11;
-  const S t24 = c3 * t21 + s3 * t16 + t12 * t9 + t18 * t4 - (t0 * t19 + t17 * t23) * S(p.L2);
-  const S t25 = -t0 * t13;
-  const S t26 = t11 * t23 - t13 * t25;
-  const S t27 = -S(p.g) * c2;
-  const S t28 = -S(0.5) * S(p.m2) - S(p.m3);
-  const S t29 = S(p.L2) * t8;
-  const S t30 = qd[1] * t20 + t29 * t8 - S(p.g) * s2;
-  const S t31 = (t12 * t29 - t27) * c3 + s3 * t30;
-  const S t32 = t0 * t31 - t15 * t17;
-  const S t33 = t32 - (c3 * t17 * t25 + s3 * t26) * S(p.L2) - S(p.L2) * t27 * t28 - t10 * t12;
-  M(0, 0) = S(0.5) * S(p.m1) * S(p.r1) * S(p.r1) + c2 * t5 - s2 * s3 * t3;
-  M(1, 1) = -t7;
-  M(1, 2) = S(p.L2) * t6 + t1;
-  M(2, 2) = t1;
-  h(0) = c2 * t24 + s2 * t22;
-  h(1) = -t33;
-  h(2) = -t32;
+  const S t12 = t11 * t7;
+  const S t13 = t11 * t8;
+  const S t14 = -t8 * t9;
+  const S t15 = S(0.3333333333333333) * S(p.L2) * S(p.L2) * S(p.m2) + S(p.L2) * S(p.L2) * S(p.m3);
+  const S t16 = -qd[1] * t15;
+  const S t17 = t0 * t15;
+  const S t18 = t10 * t11 - t12 * t9;
+  const S t19 = -S(0.5) * S(p.m2) - S(p.m3);
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<1>(row1, S(s2));
+  detail::row_lane_add<0>(row1, S(qd[1] * t0));
+  detail::Row<S, 4> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<1>(row2, S(c2));
+  detail::row_lane_add<0>(row2, S(-qd[1] * t1));
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(-s3), row1);
+  detail::row_add(row3, S(c3), row2);
+  detail::row_lane_add<0>(row3, S(-qd[2] * t2));
+  detail::Row<S, 4> row4;
+  detail::row_zero(row4);
+  detail::row_lane_add<2>(row4, S(S(p.L2)));
+  detail::row_lane_add<0>(row4, S(t1 * t4 - t3));
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, S(S(p.L2)), row2);
+  detail::row_lane_add<0>(row5, S(-t1 * t5));
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(c3), row4);
+  detail::row_lane_add<0>(row6, S(s3 * t6));
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(t7), row0);
+  detail::row_add(row7, S(t8), row6);
+  detail::row_lane_add<0>(row7, S(-t10 * t2));
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(t7), row3);
+  detail::row_add(row8, S(-t8), row5);
+  detail::row_lane_add<0>(row8, S(t12 * t2));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(-t8), row3);
+  detail::row_lane_add<0>(row9, S(-t13 * t2));
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(t8), row0);
+  detail::row_lane_add<0>(row10, S(t14 * t2));
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(c3), row10);
+  detail::row_lane_add<0>(row11, S((t11 * t13 - t14 * t9) * s3));
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(-s3), row8);
+  detail::row_lane_add<0>(row12, S(c3 * t18 - qd[1] * t17 - t0 * t16));
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(t15), row2);
+  detail::row_add(row13, S(c3), row8);
+  detail::row_add(row13, S(S(p.L2)), row9);
+  detail::row_lane_add<0>(row13, S(s3 * t18 + t1 * t16));
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(s2), row12);
+  detail::row_add(row14, S(c2), row13);
+  detail::row_lane_add<1>(row14, S(S(0.5) * S(p.m1) * S(p.r1) * S(p.r1)));
+  h(0, 0) = row14.v[0];
+  M(0, 0) = row14.v[1];
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(-1), row7);
+  detail::row_add(row15, S(S(p.L2)), row11);
+  detail::row_lane_add<2>(row15, S(t15));
+  detail::row_lane_add<0>(row15, S(S(p.L2) * t19 * t3 + t1 * t17));
+  h(1, 0) = row15.v[0];
+  M(0, 1) = row15.v[1];
+  M(1, 1) = row15.v[2];
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(-1), row7);
+  h(2, 0) = row16.v[0];
+  M(0, 2) = row16.v[1];
+  M(1, 2) = row16.v[2];
+  M(2, 2) = row16.v[3];
+  M(1, 0) = M(0, 1);
+  M(2, 0) = M(0, 2);
   M(2, 1) = M(1, 2);
   return {M, h};
 }
@@ -847,11 +936,13 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  detail::Row<S, 8> row9{};
-  row9.v[2] += -S(1.0);
-  row9.v[4] += -S(1.0);
-  detail::Row<S, 4> row16{};
-  row16.v[2] += S(p.L2);
+  detail::Row<S, 8> row9;
+  detail::row_zero(row9);
+  detail::row_lane_add<2>(row9, S(-S(1.0)));
+  detail::row_lane_add<4>(row9, S(-S(1.0)));
+  detail::Row<S, 4> row16;
+  detail::row_zero(row16);
+  detail::row_lane_add<2>(row16, S(S(p.L2)));
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -881,22 +972,26 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t21 = -qd[1] * t2;
   const S t22 = t0 * t2;
   const S t23 = -S(0.5) * S(p.m2) - S(p.m3);
-  detail::Row<S, 4> row0{};
-  row0.v[3] += c2;
-  detail::Row<S, 4> row1{};
-  row1.v[3] += -s2;
-  detail::Row<S, 8> row2{};
-  row2.v[5] += c3;
-  detail::Row<S, 8> row3{};
-  row3.v[5] += -s3;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<3>(row0, S(c2));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<3>(row1, S(-s2));
+  detail::Row<S, 8> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<5>(row2, S(c3));
+  detail::Row<S, 8> row3;
+  detail::row_zero(row3);
+  detail::row_lane_add<5>(row3, S(-s3));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row5;
   detail::row_set(row5, S(qd[0]), row0);
-  row5.v[0] += s2;
+  detail::row_lane_add<0>(row5, S(s2));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(qd[0]), row1);
-  row6.v[0] += c2;
+  detail::row_lane_add<0>(row6, S(c2));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(S(p.L2)), row6);
   detail::Row<S, 8> row8;
@@ -912,13 +1007,14 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row11;
   detail::row_set(row11, S(qdd[0]), row0);
   detail::row_add(row11, S(qd[1]), row6);
-  row11.v[2] += t0;
+  detail::row_lane_add<2>(row11, S(t0));
   detail::Row<S, 4> row12;
   detail::row_set(row12, S(qdd[0]), row1);
   detail::row_add(row12, S(-qd[1]), row5);
-  row12.v[2] += -t1;
-  detail::Row<S, 4> row13{};
-  row13.v[2] += -t2;
+  detail::row_lane_add<2>(row12, S(-t1));
+  detail::Row<S, 4> row13;
+  detail::row_zero(row13);
+  detail::row_lane_add<2>(row13, S(-t2));
   detail::Row<S, 4> row14;
   detail::row_set(row14, S(t2), row6);
   detail::Row<S, 8> row15;
@@ -927,7 +1023,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row15, S(-qd[2]), row8);
   detail::row_add(row15, S(-s3), row11);
   detail::row_add(row15, S(c3), row12);
-  row15.v[4] += -t5;
+  detail::row_lane_add<4>(row15, S(-t5));
   detail::Row<S, 4> row17;
   detail::row_set(row17, S(-1), row4);
   detail::row_add(row17, S(t6), row5);
@@ -937,7 +1033,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row18, S(t6), row6);
   detail::row_add(row18, S(t0), row7);
   detail::row_add(row18, S(qd[1]), row16);
-  row18.v[2] += t7;
+  detail::row_lane_add<2>(row18, S(t7));
   detail::Row<S, 4> row19;
   detail::row_set(row19, S(-t7), row5);
   detail::row_add(row19, S(S(p.L2)), row12);
@@ -982,7 +1078,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row28, S(-qd[1]), row14);
   detail::row_add(row28, S(c3), row21);
   detail::row_add(row28, S(-s3), row23);
-  row28.v[2] += -t22;
+  detail::row_lane_add<2>(row28, S(-t22));
   detail::Row<S, 8> row29;
   detail::row_set(row29, S(t20), row2);
   detail::row_add(row29, S(t19), row3);
@@ -1045,11 +1141,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  detail::Row<S, 8> row9{};
-  row9.v[2] += -S(1.0);
-  row9.v[4] += -S(1.0);
-  detail::Row<S, 4> row16{};
-  row16.v[2] += S(p.L2);
+  detail::Row<S, 8> row9;
+  detail::row_zero(row9);
+  detail::row_lane_add<2>(row9, S(-S(1.0)));
+  detail::row_lane_add<4>(row9, S(-S(1.0)));
+  detail::Row<S, 4> row16;
+  detail::row_zero(row16);
+  detail::row_lane_add<2>(row16, S(S(p.L2)));
   const S angles[2] = {S(q[1]), S(q[2])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -1112,22 +1210,26 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dtau(1, 2) = t13;
   dqdd_dtau(2, 1) = t13;
   dqdd_dtau(2, 2) = t12;
-  detail::Row<S, 4> row0{};
-  row0.v[3] += c2;
-  detail::Row<S, 4> row1{};
-  row1.v[3] += -s2;
-  detail::Row<S, 8> row2{};
-  row2.v[5] += c3;
-  detail::Row<S, 8> row3{};
-  row3.v[5] += -s3;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<3>(row0, S(c2));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<3>(row1, S(-s2));
+  detail::Row<S, 8> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<5>(row2, S(c3));
+  detail::Row<S, 8> row3;
+  detail::row_zero(row3);
+  detail::row_lane_add<5>(row3, S(-s3));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row5;
   detail::row_set(row5, S(qd[0]), row0);
-  row5.v[0] += s2;
+  detail::row_lane_add<0>(row5, S(s2));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(qd[0]), row1);
-  row6.v[0] += c2;
+  detail::row_lane_add<0>(row6, S(c2));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(S(p.L2)), row6);
   detail::Row<S, 8> row8;
@@ -1143,13 +1245,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row11;
   detail::row_set(row11, S(t32), row0);
   detail::row_add(row11, S(qd[1]), row6);
-  row11.v[2] += t14;
+  detail::row_lane_add<2>(row11, S(t14));
   detail::Row<S, 4> row12;
   detail::row_set(row12, S(t32), row1);
   detail::row_add(row12, S(-qd[1]), row5);
-  row12.v[2] += -t15;
-  detail::Row<S, 4> row13{};
-  row13.v[2] += -t4;
+  detail::row_lane_add<2>(row12, S(-t15));
+  detail::Row<S, 4> row13;
+  detail::row_zero(row13);
+  detail::row_lane_add<2>(row13, S(-t4));
   detail::Row<S, 4> row14;
   detail::row_set(row14, S(t4), row6);
   detail::Row<S, 8> row15;
@@ -1158,7 +1261,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row15, S(-qd[2]), row8);
   detail::row_add(row15, S(-s3), row11);
   detail::row_add(row15, S(c3), row12);
-  row15.v[4] += -t24;
+  detail::row_lane_add<4>(row15, S(-t24));
   detail::Row<S, 4> row17;
   detail::row_set(row17, S(-1), row4);
   detail::row_add(row17, S(t35), row5);
@@ -1168,7 +1271,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row18, S(t35), row6);
   detail::row_add(row18, S(t14), row7);
   detail::row_add(row18, S(qd[1]), row16);
-  row18.v[2] += t27;
+  detail::row_lane_add<2>(row18, S(t27));
   detail::Row<S, 4> row19;
   detail::row_set(row19, S(-t27), row5);
   detail::row_add(row19, S(S(p.L2)), row12);
@@ -1213,7 +1316,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row28, S(-qd[1]), row14);
   detail::row_add(row28, S(c3), row21);
   detail::row_add(row28, S(-s3), row23);
-  row28.v[2] += -t17;
+  detail::row_lane_add<2>(row28, S(-t17));
   detail::Row<S, 8> row29;
   detail::row_set(row29, S(t23), row2);
   detail::row_add(row29, S(t51), row3);

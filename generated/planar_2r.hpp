@@ -265,10 +265,10 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
 }
 #endif
 /// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
-/// positions (each joint's velocity, then its position), the lanes past the last joint the row
-/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
-/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
-/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// positions (each joint's velocity, then its position), or of mass_matrix and dynamics_terms,
+/// its lanes (h,) qdd_1, ..., qdd_n; the lanes past the last the row depends on zero. The routines
+/// make each row whole from earlier ones, out = c * in, out += c * in, in loops over the lanes that
+/// the compiler unrolls and vectorizes (four doubles at a time with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
 /// out of line in routines of thousands of statements.
 #if defined(__GNUC__)
 #define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
@@ -285,21 +285,34 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined); of a wider in, the
+/// lanes out has (a row narrowed to the lanes its outputs need).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] = c * in.v[k];
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
+  for (int k = shared; k < W; ++k) out.v[k] = S(0);
 }
-/// out += c * in over in's lanes.
+/// out += c * in over the lanes both have.
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
+}
+/// out = 0.
+template <class S, int W>
+EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; ++k) out.v[k] = S(0);
+}
+/// out's lane L += x.
+template <int L, class S, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<S, W>& out, const S& x) {
+  static_assert(L < W, "a lane past the row");
+  out.v[L] += x;
 }
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
@@ -314,31 +327,55 @@ typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has 
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x;
     std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
+  for (int k = shared; k < W; k += row_step) {
     const row_lanes zero = {};
     std::memcpy(out.v + k, &zero, sizeof zero);
   }
 }
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x, y;
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
+}
+// The row's memory is written and read a vector at a time only: a lane stored alone and then read
+// in a vector load stalls the load (no store forwarding), which g++, keeping rows in memory, hit
+// once per row with a lane of its own.
+template <int W>
+EOMGEN_ROW_INLINE void row_zero(Row<double, W>& out) {
+  static_assert(W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    const row_lanes zero = {};
+    std::memcpy(out.v + k, &zero, sizeof zero);
+  }
+}
+template <int L, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<double, W>& out, const double& x) {
+  static_assert(L < W && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int k = L / row_step * row_step;
+  row_lanes y, lane = {};  // a vector add: a lane's own add and insert were slower
+  lane[L % row_step] = x;
+  std::memcpy(&y, out.v + k, sizeof y);
+  y += lane;
+  std::memcpy(out.v + k, &y, sizeof y);
 }
 #endif
 }  // namespace detail
@@ -648,11 +685,13 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  detail::Row<S, 4> row5{};
-  row5.v[0] += S(p.L1);
-  detail::Row<S, 4> row6{};
-  row6.v[0] += S(1.0);
-  row6.v[2] += S(1.0);
+  detail::Row<S, 4> row5;
+  detail::row_zero(row5);
+  detail::row_lane_add<0>(row5, S(S(p.L1)));
+  detail::Row<S, 4> row6;
+  detail::row_zero(row6);
+  detail::row_lane_add<0>(row6, S(1.0));
+  detail::row_lane_add<2>(row6, S(1.0));
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -662,20 +701,24 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t1 = -S(p.L2) * S(p.m2);
   const S t2 = qd[0] + qd[1];
   const S t3 = -t1 * t2;
-  detail::Row<S, 4> row0{};
-  row0.v[1] += c1;
-  detail::Row<S, 4> row1{};
-  row1.v[1] += -s1;
-  detail::Row<S, 4> row2{};
-  row2.v[3] += c2;
-  detail::Row<S, 4> row3{};
-  row3.v[3] += -s2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<1>(row0, S(c1));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<1>(row1, S(-s1));
+  detail::Row<S, 4> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<3>(row2, S(c2));
+  detail::Row<S, 4> row3;
+  detail::row_zero(row3);
+  detail::row_lane_add<3>(row3, S(-s2));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(-S(p.g)), row0);
   detail::row_add(row7, S(qd[0]), row5);
-  row7.v[0] += t0;
+  detail::row_lane_add<0>(row7, S(t0));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(qd[0] * t0 - S(p.g) * s1), row2);
   detail::row_add(row8, S(S(p.L1) * qdd[0] + S(p.g) * c1), row3);
@@ -726,11 +769,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  detail::Row<S, 4> row5{};
-  row5.v[0] += S(p.L1);
-  detail::Row<S, 4> row6{};
-  row6.v[0] += S(1.0);
-  row6.v[2] += S(1.0);
+  detail::Row<S, 4> row5;
+  detail::row_zero(row5);
+  detail::row_lane_add<0>(row5, S(S(p.L1)));
+  detail::Row<S, 4> row6;
+  detail::row_zero(row6);
+  detail::row_lane_add<0>(row6, S(1.0));
+  detail::row_lane_add<2>(row6, S(1.0));
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -760,20 +805,24 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dtau(0, 1) = t7;
   dqdd_dtau(1, 0) = t7;
   dqdd_dtau(1, 1) = t6;
-  detail::Row<S, 4> row0{};
-  row0.v[1] += c1;
-  detail::Row<S, 4> row1{};
-  row1.v[1] += -s1;
-  detail::Row<S, 4> row2{};
-  row2.v[3] += c2;
-  detail::Row<S, 4> row3{};
-  row3.v[3] += -s2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<1>(row0, S(c1));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<1>(row1, S(-s1));
+  detail::Row<S, 4> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<3>(row2, S(c2));
+  detail::Row<S, 4> row3;
+  detail::row_zero(row3);
+  detail::row_lane_add<3>(row3, S(-s2));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(-S(p.g)), row0);
   detail::row_add(row7, S(qd[0]), row5);
-  row7.v[0] += t8;
+  detail::row_lane_add<0>(row7, S(t8));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(t9), row2);
   detail::row_add(row8, S(S(p.L1) * t19 - t10), row3);

@@ -22,7 +22,7 @@
 //   0 5, fixed in tool_flange (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  18 add, 30 mul, 1 sin/cos pair
+//   mass_matrix                  13 add, 9 mul, 1 sin/cos pair, 24 four-lane multiply-adds
 //   coriolis_vector              17 add, 32 mul, 1 sin/cos pair
 //   coriolis_matrix              27 add, 50 mul, 1 sin/cos pair
 //   gravity_vector               1 add, 1 mul
@@ -32,7 +32,7 @@
 //   potential_energy             5 add, 5 mul
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            17 add, 33 mul, 1 sin/cos pair
-//   dynamics_terms               34 add, 63 mul, 1 sin/cos pair
+//   dynamics_terms               23 add, 25 mul, 1 sin/cos pair, 24 four-lane multiply-adds
 //   inverse_dynamics_derivatives 31 add, 44 mul, 1 sin/cos pair, 41 four-lane multiply-adds
 //   forward_dynamics_derivatives 77 add, 126 mul, 4 div, 1 sin/cos pair, 52 four-lane multiply-adds
 //   tip_wrench_torque            7 add, 13 mul, 2 sin/cos pairs
@@ -104,8 +104,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 18 add, 30 mul, 1 sin/cos pair.
+/// M(q): the mass matrix, symmetric positive definite (M: Newton-Euler as rows of qdd on the DAG).
+/// 13 add, 9 mul, 1 sin/cos pair, 24 four-lane multiply-adds.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -154,8 +154,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 34 add, 63 mul, 1 sin/cos pair.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M, h: Newton-Euler as rows of (1, qdd) on the DAG).
+/// 23 add, 25 mul, 1 sin/cos pair, 24 four-lane multiply-adds.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -269,10 +269,10 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
 }
 #endif
 /// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
-/// positions (each joint's velocity, then its position), the lanes past the last joint the row
-/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
-/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
-/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// positions (each joint's velocity, then its position), or of mass_matrix and dynamics_terms,
+/// its lanes (h,) qdd_1, ..., qdd_n; the lanes past the last the row depends on zero. The routines
+/// make each row whole from earlier ones, out = c * in, out += c * in, in loops over the lanes that
+/// the compiler unrolls and vectorizes (four doubles at a time with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
 /// out of line in routines of thousands of statements.
 #if defined(__GNUC__)
 #define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
@@ -289,21 +289,34 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined); of a wider in, the
+/// lanes out has (a row narrowed to the lanes its outputs need).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] = c * in.v[k];
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
+  for (int k = shared; k < W; ++k) out.v[k] = S(0);
 }
-/// out += c * in over in's lanes.
+/// out += c * in over the lanes both have.
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
+}
+/// out = 0.
+template <class S, int W>
+EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; ++k) out.v[k] = S(0);
+}
+/// out's lane L += x.
+template <int L, class S, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<S, W>& out, const S& x) {
+  static_assert(L < W, "a lane past the row");
+  out.v[L] += x;
 }
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
@@ -318,31 +331,55 @@ typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has 
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x;
     std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
+  for (int k = shared; k < W; k += row_step) {
     const row_lanes zero = {};
     std::memcpy(out.v + k, &zero, sizeof zero);
   }
 }
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x, y;
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
+}
+// The row's memory is written and read a vector at a time only: a lane stored alone and then read
+// in a vector load stalls the load (no store forwarding), which g++, keeping rows in memory, hit
+// once per row with a lane of its own.
+template <int W>
+EOMGEN_ROW_INLINE void row_zero(Row<double, W>& out) {
+  static_assert(W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    const row_lanes zero = {};
+    std::memcpy(out.v + k, &zero, sizeof zero);
+  }
+}
+template <int L, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<double, W>& out, const double& x) {
+  static_assert(L < W && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int k = L / row_step * row_step;
+  row_lanes y, lane = {};  // a vector add: a lane's own add and insert were slower
+  lane[L % row_step] = x;
+  std::memcpy(&y, out.v + k, sizeof y);
+  y += lane;
+  std::memcpy(out.v + k, &y, sizeof y);
 }
 #endif
 }  // namespace detail
@@ -356,30 +393,82 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   using std::cos;
   using std::sin;
   Matrix<S> M = Matrix<S>::Zero();
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(-S(1.0)));
+  detail::row_lane_add<1>(row0, S(-S(1.0)));
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
   const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
-  const S t2 = S(p.m3) + S(p.m4);
-  const S t3 = S(p.m2) + t2;
-  const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
-  const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
-  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
-  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
-  const S t8 = S(p.m1) + t3;
-  const S t9 = c2 * t6;
-  const S t10 = S(0.0378125) * S(p.m2) - t1;
-  const S t11 = c2 * t9 + s2 * s2 * t6;
-  M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
-  M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
-  M(0, 3) = -t0;
-  M(1, 1) = S(0.275) * t6 - t10;
-  M(1, 3) = -t0;
-  M(2, 2) = t2;
-  M(3, 3) = t0;
+  const S t1 = S(p.m3) + S(p.m4);
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(S(0.275) * c2 + S(0.325)));
+  detail::Row<S, 4> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<0>(row2, S(S(0.325) * s2));
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(-c2), row1);
+  detail::row_lane_add<0>(row3, S(-S(0.275) * s2 * s2));
+  detail::row_lane_add<1>(row3, S(-S(0.275)));
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(0.025208333333333333), row0);
+  detail::row_add(row4, S(-S(0.1375)), row3);
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, S(-S(0.1375)), row0);
+  detail::row_add(row5, S(1), row3);
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(t0), row0);
+  detail::row_lane_add<3>(row6, S(t0));
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(S(p.m2) + t1), row2);
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(t1), row3);
+  detail::row_add(row8, S(S(p.m2)), row5);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(p.m2)), row4);
+  detail::row_add(row9, S(1), row6);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(c2), row7);
+  detail::row_add(row10, S(s2), row8);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(s2), row7);
+  detail::row_add(row11, S(-c2), row8);
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(1), row11);
+  detail::row_lane_add<0>(row12, S(S(0.1625) * S(p.m1)));
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-s2), row10);
+  detail::row_add(row13, S(c2), row11);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(-1), row9);
+  detail::row_add(row14, S(0.325), row12);
+  detail::row_add(row14, S(0.275), row13);
+  detail::row_lane_add<0>(row14, S(-S(0.017604166666666667) * S(p.m1)));
+  M(0, 0) = row14.v[0];
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(-S(0.275)), row8);
+  detail::row_add(row15, S(-1), row9);
+  M(0, 1) = row15.v[0];
+  M(1, 1) = row15.v[1];
+  detail::Row<S, 4> row16;
+  detail::row_zero(row16);
+  detail::row_lane_add<2>(row16, S(t1));
+  M(0, 2) = row16.v[0];
+  M(1, 2) = row16.v[1];
+  M(2, 2) = row16.v[2];
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, S(1), row6);
+  M(0, 3) = row17.v[0];
+  M(1, 3) = row17.v[1];
+  M(2, 3) = row17.v[2];
+  M(3, 3) = row17.v[3];
   M(1, 0) = M(0, 1);
+  M(2, 0) = M(0, 2);
+  M(2, 1) = M(1, 2);
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
+  M(3, 2) = M(2, 3);
   return M;
 }
 
@@ -680,45 +769,95 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   using std::sin;
   Matrix<S> M = Matrix<S>::Zero();
   Vector<S> h = Vector<S>::Zero();
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<1>(row0, S(-S(1.0)));
+  detail::row_lane_add<2>(row0, S(-S(1.0)));
+  detail::Row<S, 4> row6;
+  detail::row_zero(row6);
+  detail::row_lane_add<3>(row6, S(1.0));
+  detail::row_lane_add<0>(row6, S(-S(9.81)));
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
-  const S t1 = S(0.025208333333333333) * S(p.m2) + t0;
-  const S t2 = S(p.m3) + S(p.m4);
-  const S t3 = S(p.m2) + t2;
-  const S t4 = -S(0.1375) * S(p.m2) * c2 * c2 - S(0.1375) * S(p.m2) * s2 * s2;
-  const S t5 = S(0.035208333333333335) * S(p.m1) + S(0.075625) * (c2 * c2 + s2 * s2) * t3 + S(0.55) * t4 + t1;
-  const S t6 = S(0.275) * t3 - S(0.1375) * S(p.m2);
-  const S t7 = c2 * t6 - S(0.1625) * S(p.m1);
-  const S t8 = S(p.m1) + t3;
-  const S t9 = c2 * t6;
-  const S t10 = S(0.0378125) * S(p.m2) - t1;
-  const S t11 = c2 * t9 + s2 * s2 * t6;
-  const S t12 = -qd[0] - qd[1];
-  const S t13 = -(S(0.275) * c2 + S(0.325)) * c2 * qd[0] - S(0.275) * qd[0] * s2 * s2;
-  const S t14 = t13 - S(0.275) * qd[1];
-  const S t15 = (S(0.275) * t12 - t14) * qd[1] - t12 * t14;
-  const S t16 = S(0.1375) * S(p.m2) * t12 * t12 + S(p.m2) * t15;
-  const S t17 = t15 * t2 + t16;
-  const S t18 = S(0.325) * qd[0] * s2;
-  const S t19 = qd[1] * t18 + t12 * t18;
-  const S t20 = S(p.m2) * t19 + t19 * t2;
-  const S t21 = s2 * t17 - c2 * t20;
-  const S t22 = -S(0.1375) * S(p.m2) * t19;
-  const S t23 = c2 * t21 - (c2 * t17 + s2 * t20) * s2;
-  M(0, 0) = S(0.105625) * t8 + S(0.65) * t7 + t5;
-  M(0, 1) = S(0.275) * t11 + S(0.325) * t9 - t10;
-  M(0, 3) = -t0;
-  M(1, 1) = S(0.275) * t6 - t10;
-  M(1, 3) = -t0;
-  M(2, 2) = t2;
-  M(3, 3) = t0;
-  h(0) = S(0.275) * t23 + S(0.325) * t21 - t22;
-  h(1) = -S(0.275) * t20 - t22;
-  h(2) = -S(9.81) * t2;
+  const S t0 = S(0.275) * c2 + S(0.325);
+  const S t1 = -qd[0] - qd[1];
+  const S t2 = -S(0.275) * qd[0] * s2 * s2 - c2 * qd[0] * t0;
+  const S t3 = t2 - S(0.275) * qd[1];
+  const S t4 = S(0.325) * qd[0] * s2;
+  const S t5 = S(p.m3) + S(p.m4);
+  const S t6 = S(0.5) * S(p.m4) * S(p.r4) * S(p.r4);
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<1>(row1, S(t0));
+  detail::Row<S, 4> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<1>(row2, S(S(0.325) * s2));
+  detail::row_lane_add<0>(row2, S((S(0.275) * t1 - t3) * qd[1] - t1 * t3));
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(-c2), row1);
+  detail::row_lane_add<1>(row3, S(-S(0.275) * s2 * s2));
+  detail::row_lane_add<2>(row3, S(-S(0.275)));
+  detail::row_lane_add<0>(row3, S(qd[1] * t4 + t1 * t4));
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(0.025208333333333333), row0);
+  detail::row_add(row4, S(-S(0.1375)), row3);
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, S(-S(0.1375)), row0);
+  detail::row_add(row5, S(1), row3);
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(S(p.m2) + t5), row2);
+  detail::row_lane_add<0>(row7, S(S(0.1375) * S(p.m2) * t1 * t1));
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(t5), row3);
+  detail::row_add(row8, S(S(p.m2)), row5);
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(t6), row0);
+  detail::row_add(row9, S(S(p.m2)), row4);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(c2), row7);
+  detail::row_add(row10, S(s2), row8);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(s2), row7);
+  detail::row_add(row11, S(-c2), row8);
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(1), row11);
+  detail::row_lane_add<1>(row12, S(S(0.1625) * S(p.m1)));
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-s2), row10);
+  detail::row_add(row13, S(c2), row11);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(-1), row9);
+  detail::row_add(row14, S(0.325), row12);
+  detail::row_add(row14, S(0.275), row13);
+  detail::row_lane_add<1>(row14, S(-S(0.017604166666666667) * S(p.m1)));
+  h(0, 0) = row14.v[0];
+  M(0, 0) = row14.v[1];
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(-S(0.275)), row8);
+  detail::row_add(row15, S(-1), row9);
+  h(1, 0) = row15.v[0];
+  M(0, 1) = row15.v[1];
+  M(1, 1) = row15.v[2];
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(t5), row6);
+  h(2, 0) = row16.v[0];
+  M(0, 2) = row16.v[1];
+  M(1, 2) = row16.v[2];
+  M(2, 2) = row16.v[3];
+  detail::Row<S, 8> row17;
+  detail::row_set(row17, S(t6), row0);
+  detail::row_lane_add<4>(row17, S(t6));
+  h(3, 0) = row17.v[0];
+  M(0, 3) = row17.v[1];
+  M(1, 3) = row17.v[2];
+  M(2, 3) = row17.v[3];
+  M(3, 3) = row17.v[4];
   M(1, 0) = M(0, 1);
+  M(2, 0) = M(0, 2);
+  M(2, 1) = M(1, 2);
   M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
+  M(3, 2) = M(2, 3);
   return {M, h};
 }
 
@@ -740,9 +879,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   using std::sin;
   Matrix<S> dtau_dq = Matrix<S>::Zero();
   Matrix<S> dtau_dqd = Matrix<S>::Zero();
-  detail::Row<S, 4> row5{};
-  row5.v[0] += -S(1.0);
-  row5.v[2] += -S(1.0);
+  detail::Row<S, 4> row5;
+  detail::row_zero(row5);
+  detail::row_lane_add<0>(row5, S(-S(1.0)));
+  detail::row_lane_add<2>(row5, S(-S(1.0)));
   detail::Row<S, 4> row11;
   detail::row_set(row11, S(-S(0.1375) * S(p.m2)), row5);
   S s2, c2;
@@ -765,42 +905,44 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t15 = S(0.325) * qdd[0] * s2 + qd[1] * t5 - t3 * t4;
   const S t16 = S(p.m2) * t15 - t4 * t8;
   const S t17 = t15 * t9 + t16;
-  detail::Row<S, 4> row0{};
-  row0.v[3] += c2;
-  detail::Row<S, 4> row1{};
-  row1.v[3] += -s2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<3>(row0, S(c2));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<3>(row1, S(-s2));
   detail::Row<S, 4> row2;
   detail::row_set(row2, S(S(0.325) * qd[0]), row0);
-  row2.v[0] += S(0.325) * s2;
+  detail::row_lane_add<0>(row2, S(S(0.325) * s2));
   detail::Row<S, 4> row3;
-  detail::row_set(row3, S(S(0.275)), row1);
+  detail::row_set(row3, S(0.275), row1);
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(qd[0]), row3);
-  row4.v[0] += t0;
+  detail::row_lane_add<0>(row4, S(t0));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(qdd[0]), row3);
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(-S(0.55) * qd[0] * s2), row0);
   detail::row_add(row7, S(-t1), row1);
   detail::row_add(row7, S(-c2), row4);
-  row7.v[0] += -S(0.275) * s2 * s2;
-  row7.v[2] += -S(0.275);
+  detail::row_lane_add<0>(row7, S(-S(0.275) * s2 * s2));
+  detail::row_lane_add<2>(row7, S(-S(0.275)));
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(S(0.275)), row5);
+  detail::row_set(row8, S(0.275), row5);
   detail::row_add(row8, S(-1), row7);
   detail::Row<S, 4> row9;
   detail::row_set(row9, S(S(0.325) * qdd[0]), row0);
   detail::row_add(row9, S(-t3), row5);
   detail::row_add(row9, S(-t4), row7);
   detail::row_add(row9, S(qd[1]), row8);
-  row9.v[2] += t5;
+  detail::row_lane_add<2>(row9, S(t5));
   detail::Row<S, 4> row10;
   detail::row_set(row10, S(-S(0.55) * qdd[0] * s2), row0);
   detail::row_add(row10, S(-t6), row1);
   detail::row_add(row10, S(qd[1] + t4), row2);
   detail::row_add(row10, S(t7), row5);
   detail::row_add(row10, S(-c2), row6);
-  row10.v[2] += t7;
+  detail::row_lane_add<2>(row10, S(t7));
   detail::Row<S, 4> row12;
   detail::row_set(row12, S(-S(0.1375)), row10);
   detail::Row<S, 4> row13;
@@ -826,8 +968,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row17, S(c2), row16);
   detail::Row<S, 4> row18;
   detail::row_set(row18, S(-S(p.m2)), row12);
-  detail::row_add(row18, S(S(0.325)), row16);
-  detail::row_add(row18, S(S(0.275)), row17);
+  detail::row_add(row18, S(0.325), row16);
+  detail::row_add(row18, S(0.275), row17);
   dtau_dqd(0, 0) = row18.v[0];
   dtau_dqd(0, 1) = row18.v[2];
   dtau_dq(0, 0) = row18.v[1];
@@ -861,9 +1003,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   Matrix<S> dqdd_dq = Matrix<S>::Zero();
   Matrix<S> dqdd_dqd = Matrix<S>::Zero();
   Matrix<S> dqdd_dtau = Matrix<S>::Zero();
-  detail::Row<S, 4> row5{};
-  row5.v[0] += -S(1.0);
-  row5.v[2] += -S(1.0);
+  detail::Row<S, 4> row5;
+  detail::row_zero(row5);
+  detail::row_lane_add<0>(row5, S(-S(1.0)));
+  detail::row_lane_add<2>(row5, S(-S(1.0)));
   detail::Row<S, 4> row11;
   detail::row_set(row11, S(-S(0.1375) * S(p.m2)), row5);
   S s2, c2;
@@ -932,42 +1075,44 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dtau(3, 0) = t21;
   dqdd_dtau(3, 1) = t23;
   dqdd_dtau(3, 3) = t20;
-  detail::Row<S, 4> row0{};
-  row0.v[3] += c2;
-  detail::Row<S, 4> row1{};
-  row1.v[3] += -s2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<3>(row0, S(c2));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<3>(row1, S(-s2));
   detail::Row<S, 4> row2;
   detail::row_set(row2, S(S(0.325) * qd[0]), row0);
-  row2.v[0] += S(0.325) * s2;
+  detail::row_lane_add<0>(row2, S(S(0.325) * s2));
   detail::Row<S, 4> row3;
-  detail::row_set(row3, S(S(0.275)), row1);
+  detail::row_set(row3, S(0.275), row1);
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(qd[0]), row3);
-  row4.v[0] += t25;
+  detail::row_lane_add<0>(row4, S(t25));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(t45), row3);
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(-S(0.55) * qd[0] * s2), row0);
   detail::row_add(row7, S(-t28), row1);
   detail::row_add(row7, S(-c2), row4);
-  row7.v[0] += -S(0.275) * s2 * s2;
-  row7.v[2] += -S(0.275);
+  detail::row_lane_add<0>(row7, S(-S(0.275) * s2 * s2));
+  detail::row_lane_add<2>(row7, S(-S(0.275)));
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(S(0.275)), row5);
+  detail::row_set(row8, S(0.275), row5);
   detail::row_add(row8, S(-1), row7);
   detail::Row<S, 4> row9;
   detail::row_set(row9, S(S(0.325) * t45), row0);
   detail::row_add(row9, S(-t30), row5);
   detail::row_add(row9, S(-t26), row7);
   detail::row_add(row9, S(qd[1]), row8);
-  row9.v[2] += t31;
+  detail::row_lane_add<2>(row9, S(t31));
   detail::Row<S, 4> row10;
   detail::row_set(row10, S(-S(0.55) * s2 * t45), row0);
   detail::row_add(row10, S(-t46), row1);
   detail::row_add(row10, S(qd[1] + t26), row2);
   detail::row_add(row10, S(t35), row5);
   detail::row_add(row10, S(-c2), row6);
-  row10.v[2] += t35;
+  detail::row_lane_add<2>(row10, S(t35));
   detail::Row<S, 4> row12;
   detail::row_set(row12, S(-S(0.1375)), row10);
   detail::Row<S, 4> row13;
@@ -993,8 +1138,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row17, S(c2), row16);
   detail::Row<S, 4> row18;
   detail::row_set(row18, S(-S(p.m2)), row12);
-  detail::row_add(row18, S(S(0.325)), row16);
-  detail::row_add(row18, S(S(0.275)), row17);
+  detail::row_add(row18, S(0.325), row16);
+  detail::row_add(row18, S(0.275), row17);
   detail::Row<S, 4> row19;
   detail::row_set(row19, S(-S(p.m2)), row12);
   detail::row_add(row19, S(-S(0.275)), row14);

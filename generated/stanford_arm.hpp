@@ -24,7 +24,7 @@
 //   0 7, fixed in link6 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  47 add, 84 mul, 4 sin/cos pairs
+//   mass_matrix                  17 add, 4 mul, 3 sin/cos pairs, 66 four-lane multiply-adds
 //   coriolis_vector              79 add, 134 mul, 4 sin/cos pairs
 //   coriolis_matrix              271 add, 506 mul, 4 sin/cos pairs
 //   gravity_vector               6 add, 18 mul, 3 sin/cos pairs
@@ -34,7 +34,7 @@
 //   potential_energy             8 add, 14 mul, 3 sin/cos pairs
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            81 add, 136 mul, 4 sin/cos pairs
-//   dynamics_terms               128 add, 220 mul, 4 sin/cos pairs
+//   dynamics_terms               71 add, 80 mul, 4 sin/cos pairs, 80 four-lane multiply-adds
 //   inverse_dynamics_derivatives 180 add, 266 mul, 4 sin/cos pairs, 229 four-lane multiply-adds
 //   forward_dynamics_derivatives 456 add, 693 mul, 6 div, 4 sin/cos pairs, 355 four-lane multiply-adds
 //   tip_wrench_torque            19 add, 33 mul, 4 sin/cos pairs
@@ -99,8 +99,8 @@ template <class S> struct ForwardDynamicsDerivatives {
   Matrix<S> dqdd_dq, dqdd_dqd, dqdd_dtau;
 };
 
-/// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 47 add, 84 mul, 4 sin/cos pairs.
+/// M(q): the mass matrix, symmetric positive definite (M: Newton-Euler as rows of qdd on the DAG).
+/// 17 add, 4 mul, 3 sin/cos pairs, 66 four-lane multiply-adds.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -149,8 +149,8 @@ Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 128 add, 220 mul, 4 sin/cos pairs.
+/// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M, h: Newton-Euler as rows of (1, qdd) on the DAG).
+/// 71 add, 80 mul, 4 sin/cos pairs, 80 four-lane multiply-adds.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -264,10 +264,10 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
 }
 #endif
 /// A row of W lanes: one tangent of the derivative routines, its lanes the joints' velocities and
-/// positions (each joint's velocity, then its position), the lanes past the last joint the row
-/// depends on zero. The routines make each row whole from earlier ones, out = c * in, out += c *
-/// in, in loops over the lanes that the compiler unrolls and vectorizes (four doubles at a time
-/// with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
+/// positions (each joint's velocity, then its position), or of mass_matrix and dynamics_terms,
+/// its lanes (h,) qdd_1, ..., qdd_n; the lanes past the last the row depends on zero. The routines
+/// make each row whole from earlier ones, out = c * in, out += c * in, in loops over the lanes that
+/// the compiler unrolls and vectorizes (four doubles at a time with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
 /// out of line in routines of thousands of statements.
 #if defined(__GNUC__)
 #define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
@@ -284,21 +284,34 @@ template <class S, int W>
 struct Row {
   alignas(alignof(S) > 32 ? alignof(S) : 32) S v[W];
 };
-/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined).
+/// out = c * in, in's lanes and then zeros (c = +-1 folds away once inlined); of a wider in, the
+/// lanes out has (a row narrowed to the lanes its outputs need).
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] = c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] = c * in.v[k];
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; ++k) out.v[k] = S(0);
+  for (int k = shared; k < W; ++k) out.v[k] = S(0);
 }
-/// out += c * in over in's lanes.
+/// out += c * in over the lanes both have.
 template <class S, int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) {
-  static_assert(V <= W, "a row made from a wider one");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; ++k) out.v[k] += c * in.v[k];
+  for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
+}
+/// out = 0.
+template <class S, int W>
+EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; ++k) out.v[k] = S(0);
+}
+/// out's lane L += x.
+template <int L, class S, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<S, W>& out, const S& x) {
+  static_assert(L < W, "a lane past the row");
+  out.v[L] += x;
 }
 /// For double, the same four lanes at a time (two without AVX) in GCC's vector extensions
 /// (clang++ has them too), which both compilers keep as vector operations: clang++ unrolled the
@@ -313,31 +326,55 @@ typedef double row_lanes __attribute__((vector_size(16)));  // two, as SSE2 has 
 constexpr int row_step = static_cast<int>(sizeof(row_lanes) / sizeof(double));
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_set(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x;
     std::memcpy(&x, in.v + k, sizeof x);
     x *= c;
     std::memcpy(out.v + k, &x, sizeof x);
   }
 EOMGEN_ROW_UNROLL
-  for (int k = V; k < W; k += row_step) {
+  for (int k = shared; k < W; k += row_step) {
     const row_lanes zero = {};
     std::memcpy(out.v + k, &zero, sizeof zero);
   }
 }
 template <int W, int V>
 EOMGEN_ROW_INLINE void row_add(Row<double, W>& out, const double& c, const Row<double, V>& in) {
-  static_assert(V <= W && V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  static_assert(V % 4 == 0 && W % 4 == 0, "rows of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W;
 EOMGEN_ROW_UNROLL
-  for (int k = 0; k < V; k += row_step) {
+  for (int k = 0; k < shared; k += row_step) {
     row_lanes x, y;
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
     std::memcpy(out.v + k, &y, sizeof y);
   }
+}
+// The row's memory is written and read a vector at a time only: a lane stored alone and then read
+// in a vector load stalls the load (no store forwarding), which g++, keeping rows in memory, hit
+// once per row with a lane of its own.
+template <int W>
+EOMGEN_ROW_INLINE void row_zero(Row<double, W>& out) {
+  static_assert(W % 4 == 0, "rows of whole groups of four lanes");
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    const row_lanes zero = {};
+    std::memcpy(out.v + k, &zero, sizeof zero);
+  }
+}
+template <int L, int W>
+EOMGEN_ROW_INLINE void row_lane_add(Row<double, W>& out, const double& x) {
+  static_assert(L < W && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int k = L / row_step * row_step;
+  row_lanes y, lane = {};  // a vector add: a lane's own add and insert were slower
+  lane[L % row_step] = x;
+  std::memcpy(&y, out.v + k, sizeof y);
+  y += lane;
+  std::memcpy(out.v + k, &y, sizeof y);
 }
 #endif
 }  // namespace detail
@@ -351,66 +388,164 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   using std::cos;
   using std::sin;
   Matrix<S> M = Matrix<S>::Zero();
-  M(2, 2) = S(7.252);
-  M(5, 5) = S(0.0203);
-  const S angles[4] = {S(q[1]), S(q[3]), S(q[4]), S(q[5])};
-  S sines[4], cosines[4];
+  const S angles[3] = {S(q[1]), S(q[3]), S(q[4])};
+  S sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   const S s2 = sines[0], c2 = cosines[0];
   const S s4 = sines[1], c4 = cosines[1];
   const S s5 = sines[2], c5 = cosines[2];
-  const S s6 = sines[3], c6 = cosines[3];
-  const S t0 = S(0.05832) * s4 + S(1.28325) * c4 * s5;
-  const S t1 = c6 * c6 + s6 * s6;
-  const S t2 = S(0.65697651) + S(1.24460716) * t1;
-  const S t3 = c5 * t2;
-  const S t4 = S(0.0007) * s5 * s5 + S(0.0142904) + c5 * t3;
-  const S t5 = S(0.01014112) + t2;
-  const S t6 = S(179.15618825) + c4 * c4 * t5 + s4 * s4 * t4;
-  const S t7 = S(1.28325) * c5 - S(27.49911);
-  const S t8 = S(2.0) * q[2] * t7 + S(5.67368916) + S(6.47) * q[2] * q[2] + t6;
-  const S t9 = S(1.28325) * s4 * s5 - S(0.05832) * c4;
-  const S t10 = -(S(0.0007) * c5 - t3) * s5;
-  const S t11 = -S(0.00536544) * c4 - q[2] * t9 - s4 * t10;
-  const S t12 = S(0.0007) * c5 * c5 + S(0.00414928) + s5 * s5 * t2;
-  const S t13 = ((S(5.67168916) + t12) * c2 - s2 * t11) * c2 - (c2 * t11 - s2 * t8) * s2 - S(0.308) * t0 - S(0.9857134175);
-  const S t14 = c4 * t4;
-  const S t15 = -s4 * t5;
-  const S t16 = c4 * t10 + q[2] * t0 - S(0.00536544) * s4;
-  const S t17 = s2 * t9 - (S(6.47) * q[2] + t7) * c2;
-  const S t18 = -(c4 * t15 + s4 * t14) * s2 - S(0.154) * t17 - c2 * t16;
-  const S t19 = S(0.154) * c2 * t0 + s2 * t11 - c2 * t12;
-  const S t20 = S(1.28325) * c4 * c5 * q[2] + c4 * t2;
-  const S t21 = S(1.28325) * c5 * s4;
-  const S t22 = S(0.154) * c2 * t21 + s2 * t20 - S(0.1976205) * s2 * s5;
-  const S t23 = S(0.0003) * s2 * s4 * s5 - S(0.0003) * c2 * c5;
-  const S t24 = S(179.17418825) + S(2.0) * q[2] * t7 + S(6.47) * q[2] * q[2] + c4 * t14 - s4 * t15;
-  M(0, 0) = S(0.953) + t13;
-  M(0, 1) = -t18;
-  M(0, 2) = -(S(0.99638) - t0) * s2;
-  M(0, 3) = -t19;
-  M(0, 4) = -t22;
-  M(0, 5) = -t23;
-  M(1, 1) = S(2.193) + t24;
-  M(1, 2) = -t9;
-  M(1, 3) = t16;
-  M(1, 4) = q[2] * t21 + s4 * t2;
-  M(1, 5) = -S(0.0003) * c4 * s5;
-  M(2, 4) = -S(1.28325) * s5;
-  M(3, 3) = S(0.106) + t12;
-  M(3, 5) = S(0.0003) * c5;
-  M(4, 4) = S(0.097) + t2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(-s2));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(c2));
+  detail::Row<S, 4> row2;
+  detail::row_set(row2, S(-S(181.07406232)), row1);
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(q[2]), row0);
+  detail::Row<S, 4> row4;
+  detail::row_zero(row4);
+  detail::row_lane_add<0>(row4, S(-S(0.154) * c2));
+  detail::row_lane_add<1>(row4, S(q[2]));
+  detail::Row<S, 4> row5;
+  detail::row_zero(row5);
+  detail::row_lane_add<0>(row5, S(-S(0.154) * s2));
+  detail::row_lane_add<2>(row5, S(1.0));
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(s4), row0);
+  detail::row_lane_add<1>(row6, S(-c4));
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(-1), row1);
+  detail::row_lane_add<3>(row7, S(-S(1.0)));
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(c4), row0);
+  detail::row_lane_add<1>(row8, S(s4));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(c4), row3);
+  detail::row_add(row9, S(s4), row4);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(-s4), row3);
+  detail::row_add(row10, S(c4), row4);
+  detail::Row<S, 8> row11;
+  detail::row_set(row11, S(1), row8);
+  detail::row_lane_add<4>(row11, S(1.0));
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(s5), row6);
+  detail::row_add(row12, S(-c5), row7);
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(-s5), row5);
+  detail::row_add(row13, S(c5), row9);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(-c5), row6);
+  detail::row_add(row14, S(-s5), row7);
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(-S(1.28325)), row10);
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(-S(1.90088367)), row12);
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, S(S(1.28325) * c5), row11);
+  detail::row_add(row17, S(-S(0.05832)), row7);
+  detail::Row<S, 4> row18;
+  detail::row_set(row18, S(1.28325), row14);
+  detail::Row<S, 4> row19;
+  detail::row_set(row19, S(-S(0.05832)), row5);
+  detail::row_add(row19, S(c5), row15);
+  detail::row_add(row19, S(s5), row16);
+  detail::Row<S, 4> row20;
+  detail::row_set(row20, S(1.90573295), row7);
+  detail::row_add(row20, S(0.00536544), row8);
+  detail::row_add(row20, S(-S(0.05832)), row9);
+  detail::row_add(row20, S(s5), row15);
+  detail::row_add(row20, S(-c5), row16);
+  detail::Row<S, 4> row21;
+  detail::row_set(row21, S(1.90158367), row11);
+  detail::row_add(row21, S(0.00536544), row7);
+  detail::row_add(row21, S(-S(1.90573295)), row8);
+  detail::row_add(row21, S(1.28325), row13);
+  detail::Row<S, 4> row22;
+  detail::row_set(row22, S(-S(27.49911)), row0);
+  detail::row_add(row22, S(6.47), row3);
+  detail::row_add(row22, S(c4), row17);
+  detail::row_add(row22, S(-s4), row18);
+  detail::Row<S, 4> row23;
+  detail::row_set(row23, S(6.47), row4);
+  detail::row_add(row23, S(s4), row17);
+  detail::row_add(row23, S(c4), row18);
+  detail::row_lane_add<1>(row23, S(-S(27.49911)));
+  detail::Row<S, 4> row24;
+  detail::row_set(row24, S(-S(1.28325) * s5), row11);
+  detail::row_add(row24, S(6.47), row5);
+  detail::row_add(row24, S(-S(0.05832)), row6);
+  detail::Row<S, 4> row25;
+  detail::row_set(row25, S(-S(27.49911)), row3);
+  detail::row_add(row25, S(s4), row19);
+  detail::row_add(row25, S(c4), row21);
+  detail::row_add(row25, S(q[2]), row22);
+  detail::Row<S, 4> row26;
+  detail::row_set(row26, S(c2), row23);
+  detail::row_add(row26, S(s2), row24);
+  detail::Row<S, 4> row27;
+  detail::row_set(row27, S(c2), row2);
+  detail::row_add(row27, S(-c2), row20);
+  detail::row_add(row27, S(-s2), row25);
+  detail::row_add(row27, S(-S(0.154)), row26);
+  detail::row_lane_add<0>(row27, S(186.5595955425));
+  M(0, 0) = row27.v[0];
+  detail::Row<S, 4> row28;
+  detail::row_set(row28, S(-S(27.49911)), row4);
+  detail::row_add(row28, S(-c4), row19);
+  detail::row_add(row28, S(s4), row21);
+  detail::row_add(row28, S(q[2]), row23);
+  detail::row_lane_add<1>(row28, S(183.28306232));
+  M(0, 1) = row28.v[0];
+  M(1, 1) = row28.v[1];
+  detail::Row<S, 4> row29;
+  detail::row_set(row29, S(1), row24);
+  detail::row_lane_add<2>(row29, S(0.782));
+  M(0, 2) = row29.v[0];
+  M(1, 2) = row29.v[1];
+  M(2, 2) = row29.v[2];
+  detail::Row<S, 4> row30;
+  detail::row_set(row30, S(-1), row20);
+  detail::row_lane_add<3>(row30, S(0.106));
+  M(0, 3) = row30.v[0];
+  M(1, 3) = row30.v[1];
+  M(2, 3) = row30.v[2];
+  M(3, 3) = row30.v[3];
+  detail::Row<S, 8> row31;
+  detail::row_set(row31, S(1.90158367), row11);
+  detail::row_add(row31, S(1.28325), row13);
+  detail::row_lane_add<4>(row31, S(0.097));
+  M(0, 4) = row31.v[0];
+  M(1, 4) = row31.v[1];
+  M(2, 4) = row31.v[2];
+  M(3, 4) = row31.v[3];
+  M(4, 4) = row31.v[4];
+  detail::Row<S, 8> row32;
+  detail::row_set(row32, S(0.0003), row12);
+  detail::row_lane_add<5>(row32, S(0.0203));
+  M(0, 5) = row32.v[0];
+  M(1, 5) = row32.v[1];
+  M(2, 5) = row32.v[2];
+  M(3, 5) = row32.v[3];
+  M(4, 5) = row32.v[4];
+  M(5, 5) = row32.v[5];
   M(1, 0) = M(0, 1);
   M(2, 0) = M(0, 2);
-  M(3, 0) = M(0, 3);
-  M(4, 0) = M(0, 4);
-  M(5, 0) = M(0, 5);
   M(2, 1) = M(1, 2);
+  M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
+  M(3, 2) = M(2, 3);
+  M(4, 0) = M(0, 4);
   M(4, 1) = M(1, 4);
-  M(5, 1) = M(1, 5);
   M(4, 2) = M(2, 4);
+  M(4, 3) = M(3, 4);
+  M(5, 0) = M(0, 5);
+  M(5, 1) = M(1, 5);
+  M(5, 2) = M(2, 5);
   M(5, 3) = M(3, 5);
+  M(5, 4) = M(4, 5);
   return M;
 }
 
@@ -1236,8 +1371,6 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   using std::sin;
   Matrix<S> M = Matrix<S>::Zero();
   Vector<S> h = Vector<S>::Zero();
-  M(2, 2) = S(7.252);
-  M(5, 5) = S(0.0203);
   const S angles[4] = {S(q[1]), S(q[3]), S(q[4]), S(q[5])};
   S sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
@@ -1245,122 +1378,223 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S s4 = sines[1], c4 = cosines[1];
   const S s5 = sines[2], c5 = cosines[2];
   const S s6 = sines[3], c6 = cosines[3];
-  const S t0 = S(0.05832) * s4 + S(1.28325) * c4 * s5;
-  const S t1 = c6 * c6 + s6 * s6;
-  const S t2 = S(0.65697651) + S(1.24460716) * t1;
-  const S t3 = c5 * t2;
-  const S t4 = S(0.0007) * s5 * s5 + S(0.0142904) + c5 * t3;
-  const S t5 = S(0.01014112) + t2;
-  const S t6 = S(179.15618825) + c4 * c4 * t5 + s4 * s4 * t4;
-  const S t7 = S(1.28325) * c5 - S(27.49911);
-  const S t8 = S(2.0) * q[2] * t7 + S(5.67368916) + S(6.47) * q[2] * q[2] + t6;
-  const S t9 = S(1.28325) * s4 * s5 - S(0.05832) * c4;
-  const S t10 = -(S(0.0007) * c5 - t3) * s5;
-  const S t11 = -S(0.00536544) * c4 - q[2] * t9 - s4 * t10;
-  const S t12 = S(0.0007) * c5 * c5 + S(0.00414928) + s5 * s5 * t2;
-  const S t13 = ((S(5.67168916) + t12) * c2 - s2 * t11) * c2 - (c2 * t11 - s2 * t8) * s2 - S(0.308) * t0 - S(0.9857134175);
-  const S t14 = c4 * t4;
-  const S t15 = -s4 * t5;
-  const S t16 = c4 * t10 + q[2] * t0 - S(0.00536544) * s4;
-  const S t17 = s2 * t9 - (S(6.47) * q[2] + t7) * c2;
-  const S t18 = -(c4 * t15 + s4 * t14) * s2 - S(0.154) * t17 - c2 * t16;
-  const S t19 = S(0.154) * c2 * t0 + s2 * t11 - c2 * t12;
-  const S t20 = S(1.28325) * c4 * c5 * q[2] + c4 * t2;
-  const S t21 = S(1.28325) * c5 * s4;
-  const S t22 = S(0.154) * c2 * t21 + s2 * t20 - S(0.1976205) * s2 * s5;
-  const S t23 = S(0.0003) * s2 * s4 * s5 - S(0.0003) * c2 * c5;
-  const S t24 = S(179.17418825) + S(2.0) * q[2] * t7 + S(6.47) * q[2] * q[2] + c4 * t14 - s4 * t15;
-  const S t25 = c2 * qd[0];
-  const S t26 = -qd[0] * s2;
-  const S t27 = q[2] * qd[1];
-  const S t28 = -qd[1] * t25;
-  const S t29 = S(0.154) * qd[0] * qd[0] + q[2] * t28 - t25 * t27;
-  const S t30 = S(2.0) * qd[2] * t26 + t29;
-  const S t31 = qd[1] * t25 - t28;
-  const S t32 = s4 * t26 - c4 * qd[1];
-  const S t33 = c4 * t26 + qd[1] * s4;
-  const S t34 = qd[1] * t26;
-  const S t35 = -qd[3] - t25;
-  const S t36 = c5 * t32 + s5 * t35;
-  const S t37 = qd[4] + t33;
-  const S t38 = t36 * t36 + t37 * t37;
-  const S t39 = s5 * t32 - c5 * t35;
-  const S t40 = c4 * t28 - qd[3] * t32;
-  const S t41 = t36 * t39 + t40;
-  const S t42 = t34 - t32 * t33;
-  const S t43 = c5 * t41 - s5 * t38;
-  const S t44 = S(0.05832) * t42 + S(1.28325) * t43;
-  const S t45 = qd[3] * t33 + s4 * t28;
-  const S t46 = c5 * t45 - qd[4] * t39 - s5 * t34;
-  const S t47 = t32 * t32 + t35 * t35;
-  const S t48 = t37 * t39 - t46;
-  const S t49 = S(0.05832) * t47 + S(1.28325) * t48;
-  const S t50 = S(27.49911) * t31 + S(6.47) * t30 + c4 * t44 - s4 * t49;
-  const S t51 = c5 * t34 + qd[4] * t36 + s5 * t45;
-  const S t52 = S(1.90158367) * t36 * t37 - S(1.90088367) * t51;
-  const S t53 = S(0.00536544) * t33 + S(1.90573295) * t35;
-  const S t54 = S(0.00536544) * t35 - S(1.90573295) * t33;
-  const S t55 = q[2] * t26;
-  const S t56 = S(9.81) * c2 - qd[1] * t27 - t26 * t55;
-  const S t57 = t35 * t54 - S(0.05832) * t56 - t33 * t53;
-  const S t58 = qd[5] + t39;
-  const S t59 = S(0.0003) * (c6 * t37 - s6 * t36) * t58;
-  const S t60 = -S(0.0003) * (c6 * t36 + s6 * t37) * t58;
-  const S t61 = S(2.0) * qd[1] * qd[2] + t25 * t55 - S(9.81) * s2;
-  const S t62 = c4 * t61 - s4 * t30;
-  const S t63 = c6 * t59 - S(1.28325) * t62 - S(3.80276734) * t37 * t39 - s6 * t60;
-  const S t64 = c5 * t63 + s5 * t52 + t57;
-  const S t65 = t32 * t53 - S(0.00536544) * t34 - S(1.90573295) * t40;
-  const S t66 = c4 * t30 + s4 * t61;
-  const S t67 = c5 * t66 - s5 * t56;
-  const S t68 = S(1.28325) * t67 + S(1.90118367) * t36 * t39 + S(1.90158367) * t40;
-  const S t69 = c6 * t60 + s6 * t59 + t68;
-  const S t70 = t65 + t69;
-  const S t71 = c4 * t70 + s4 * t64 - S(27.49911) * t30;
-  const S t72 = q[2] * t50 + t71 - S(362.16412464) * qd[1] * t25;
-  const S t73 = S(0.00536544) * t40 - S(0.05832) * t66 - S(1.90573295) * t34 - t32 * t54;
-  const S t74 = s5 * t63 + t73 - c5 * t52;
-  const S t75 = S(181.09006232) * qd[1] * t26 - S(181.07406232) * t34 - t74;
-  const S t76 = S(6.47) * t61 + c4 * t49 + s4 * t44 - S(27.49911) * t25 * t26;
-  const S t77 = t45 - t33 * t35;
-  const S t78 = c5 * t38 + s5 * t41;
-  const S t79 = qd[1] * qd[1] + t26 * t26;
-  const S t80 = S(27.49911) * t79 + S(6.47) * t56 - S(0.05832) * t77 - S(1.28325) * t78;
-  const S t81 = c2 * t76 + s2 * t80;
-  const S t82 = S(0.154) * t81 + s2 * t72 - c2 * t75;
-  const S t83 = S(27.49911) * t61 + c4 * t64 - s4 * t70;
-  M(0, 0) = S(0.953) + t13;
-  M(0, 1) = -t18;
-  M(0, 2) = -(S(0.99638) - t0) * s2;
-  M(0, 3) = -t19;
-  M(0, 4) = -t22;
-  M(0, 5) = -t23;
-  M(1, 1) = S(2.193) + t24;
-  M(1, 2) = -t9;
-  M(1, 3) = t16;
-  M(1, 4) = q[2] * t21 + s4 * t2;
-  M(1, 5) = -S(0.0003) * c4 * s5;
-  M(2, 4) = -S(1.28325) * s5;
-  M(3, 3) = S(0.106) + t12;
-  M(3, 5) = S(0.0003) * c5;
-  M(4, 4) = S(0.097) + t2;
-  h(0) = -t82;
-  h(1) = S(181.07406232) * t25 * t26 + q[2] * t76 - t83;
-  h(2) = t80;
-  h(3) = -t74;
-  h(4) = t69;
-  h(5) = S(0.0003) * t51;
+  const S t0 = c2 * qd[0];
+  const S t1 = -qd[1] * t0;
+  const S t2 = -qd[0] * s2;
+  const S t3 = q[2] * qd[1];
+  const S t4 = q[2] * t2;
+  const S t5 = c4 * t2 + qd[1] * s4;
+  const S t6 = s4 * t2 - c4 * qd[1];
+  const S t7 = -qd[3] - t0;
+  const S t8 = c5 * t6 + s5 * t7;
+  const S t9 = s5 * t6 - c5 * t7;
+  const S t10 = qd[4] + t5;
+  const S t11 = qd[5] + t9;
+  const S t12 = S(0.0003) * (c6 * t10 - s6 * t8) * t11;
+  const S t13 = -S(0.0003) * (c6 * t8 + s6 * t10) * t11;
+  const S t14 = t10 * t10 + t8 * t8;
+  const S t15 = S(0.00536544) * t5 + S(1.90573295) * t7;
+  const S t16 = S(0.00536544) * t7 - S(1.90573295) * t5;
+  const S t17 = t6 * t6 + t7 * t7;
+  const S t18 = qd[1] * qd[1] + t2 * t2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<1>(row0, S(-s2));
+  detail::row_lane_add<0>(row0, S(t1));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<1>(row1, S(c2));
+  detail::row_lane_add<0>(row1, S(qd[1] * t2));
+  detail::Row<S, 4> row2;
+  detail::row_set(row2, S(-S(181.07406232)), row1);
+  detail::row_lane_add<0>(row2, S(S(181.09006232) * qd[1] * t2));
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(q[2]), row0);
+  detail::row_lane_add<0>(row3, S(S(0.154) * qd[0] * qd[0] + S(2.0) * qd[2] * t2 - t0 * t3));
+  detail::Row<S, 4> row4;
+  detail::row_zero(row4);
+  detail::row_lane_add<1>(row4, S(-S(0.154) * c2));
+  detail::row_lane_add<2>(row4, S(q[2]));
+  detail::row_lane_add<0>(row4, S(S(2.0) * qd[1] * qd[2] + t0 * t4 - S(9.81) * s2));
+  detail::Row<S, 4> row5;
+  detail::row_zero(row5);
+  detail::row_lane_add<1>(row5, S(-S(0.154) * s2));
+  detail::row_lane_add<3>(row5, S(1.0));
+  detail::row_lane_add<0>(row5, S(S(9.81) * c2 - qd[1] * t3 - t2 * t4));
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(-1), row0);
+  detail::row_lane_add<0>(row6, S(-t1));
+  detail::Row<S, 4> row7;
+  detail::row_zero(row7);
+  detail::row_lane_add<2>(row7, S(-S(1.0)));
+  detail::row_lane_add<0>(row7, S(-t0 * t2));
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(s4), row0);
+  detail::row_lane_add<2>(row8, S(-c4));
+  detail::row_lane_add<0>(row8, S(qd[3] * t5));
+  detail::Row<S, 8> row9;
+  detail::row_set(row9, S(-1), row1);
+  detail::row_lane_add<4>(row9, S(-S(1.0)));
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(c4), row0);
+  detail::row_lane_add<2>(row10, S(s4));
+  detail::row_lane_add<0>(row10, S(-qd[3] * t6));
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(c4), row3);
+  detail::row_add(row11, S(s4), row4);
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(-s4), row3);
+  detail::row_add(row12, S(c4), row4);
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(1), row8);
+  detail::row_lane_add<0>(row13, S(-t5 * t7));
+  detail::Row<S, 8> row14;
+  detail::row_set(row14, S(-c5), row9);
+  detail::row_add(row14, S(s5), row8);
+  detail::row_lane_add<0>(row14, S(qd[4] * t8));
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(-s5), row5);
+  detail::row_add(row15, S(c5), row11);
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(1), row10);
+  detail::row_lane_add<0>(row16, S(t8 * t9));
+  detail::Row<S, 4> row17;
+  detail::row_set(row17, S(-s5), row9);
+  detail::row_add(row17, S(-c5), row8);
+  detail::row_lane_add<0>(row17, S(qd[4] * t9 + t10 * t9));
+  detail::Row<S, 4> row18;
+  detail::row_set(row18, S(-S(1.28325)), row12);
+  detail::row_lane_add<0>(row18, S(c6 * t12 - S(3.80276734) * t10 * t9 - s6 * t13));
+  detail::Row<S, 8> row19;
+  detail::row_set(row19, S(1.90158367), row10);
+  detail::row_add(row19, S(1.28325), row15);
+  detail::row_lane_add<5>(row19, S(1.90158367));
+  detail::row_lane_add<0>(row19, S(S(1.90118367) * t8 * t9 + c6 * t13 + s6 * t12));
+  detail::Row<S, 8> row20;
+  detail::row_set(row20, S(-S(1.90088367)), row14);
+  detail::row_lane_add<6>(row20, S(0.0003));
+  detail::row_lane_add<0>(row20, S(S(1.90158367) * t10 * t8));
+  detail::Row<S, 4> row21;
+  detail::row_set(row21, S(c5), row16);
+  detail::row_lane_add<0>(row21, S(-s5 * t14));
+  detail::Row<S, 4> row22;
+  detail::row_set(row22, S(s5), row16);
+  detail::row_lane_add<0>(row22, S(c5 * t14));
+  detail::Row<S, 4> row23;
+  detail::row_set(row23, S(-S(0.05832)), row9);
+  detail::row_add(row23, S(1.28325), row21);
+  detail::row_lane_add<0>(row23, S(-S(0.05832) * t5 * t6));
+  detail::Row<S, 4> row24;
+  detail::row_set(row24, S(1.28325), row17);
+  detail::row_lane_add<0>(row24, S(S(0.05832) * t17));
+  detail::Row<S, 4> row25;
+  detail::row_set(row25, S(s5), row20);
+  detail::row_add(row25, S(-S(0.05832)), row5);
+  detail::row_add(row25, S(c5), row18);
+  detail::row_lane_add<0>(row25, S(t16 * t7 - t15 * t5));
+  detail::Row<S, 8> row26;
+  detail::row_set(row26, S(1.90573295), row9);
+  detail::row_add(row26, S(0.00536544), row10);
+  detail::row_add(row26, S(-S(0.05832)), row11);
+  detail::row_add(row26, S(s5), row18);
+  detail::row_add(row26, S(-c5), row20);
+  detail::row_lane_add<0>(row26, S(-t16 * t6));
+  detail::Row<S, 4> row27;
+  detail::row_set(row27, S(0.00536544), row9);
+  detail::row_add(row27, S(-S(1.90573295)), row10);
+  detail::row_add(row27, S(1), row19);
+  detail::row_lane_add<0>(row27, S(t15 * t6));
+  detail::Row<S, 4> row28;
+  detail::row_set(row28, S(6.47), row3);
+  detail::row_add(row28, S(27.49911), row6);
+  detail::row_add(row28, S(c4), row23);
+  detail::row_add(row28, S(-s4), row24);
+  detail::Row<S, 4> row29;
+  detail::row_set(row29, S(6.47), row4);
+  detail::row_add(row29, S(27.49911), row7);
+  detail::row_add(row29, S(s4), row23);
+  detail::row_add(row29, S(c4), row24);
+  detail::Row<S, 4> row30;
+  detail::row_set(row30, S(6.47), row5);
+  detail::row_add(row30, S(-S(0.05832)), row13);
+  detail::row_add(row30, S(-S(1.28325)), row22);
+  detail::row_lane_add<0>(row30, S(S(27.49911) * t18));
+  detail::Row<S, 4> row31;
+  detail::row_set(row31, S(-S(27.49911)), row3);
+  detail::row_add(row31, S(s4), row25);
+  detail::row_add(row31, S(c4), row27);
+  detail::row_add(row31, S(q[2]), row28);
+  detail::row_lane_add<0>(row31, S(-S(362.16412464) * qd[1] * t0));
+  detail::Row<S, 4> row32;
+  detail::row_set(row32, S(c2), row29);
+  detail::row_add(row32, S(s2), row30);
+  detail::Row<S, 4> row33;
+  detail::row_set(row33, S(-c2), row26);
+  detail::row_add(row33, S(c2), row2);
+  detail::row_add(row33, S(-s2), row31);
+  detail::row_add(row33, S(-S(0.154)), row32);
+  detail::row_lane_add<1>(row33, S(186.5595955425));
+  h(0, 0) = row33.v[0];
+  M(0, 0) = row33.v[1];
+  detail::Row<S, 4> row34;
+  detail::row_set(row34, S(-S(27.49911)), row4);
+  detail::row_add(row34, S(-c4), row25);
+  detail::row_add(row34, S(s4), row27);
+  detail::row_add(row34, S(q[2]), row29);
+  detail::row_lane_add<2>(row34, S(183.28306232));
+  detail::row_lane_add<0>(row34, S(S(181.07406232) * t0 * t2));
+  h(1, 0) = row34.v[0];
+  M(0, 1) = row34.v[1];
+  M(1, 1) = row34.v[2];
+  detail::Row<S, 4> row35;
+  detail::row_set(row35, S(1), row30);
+  detail::row_lane_add<3>(row35, S(0.782));
+  h(2, 0) = row35.v[0];
+  M(0, 2) = row35.v[1];
+  M(1, 2) = row35.v[2];
+  M(2, 2) = row35.v[3];
+  detail::Row<S, 8> row36;
+  detail::row_set(row36, S(-1), row26);
+  detail::row_lane_add<4>(row36, S(0.106));
+  h(3, 0) = row36.v[0];
+  M(0, 3) = row36.v[1];
+  M(1, 3) = row36.v[2];
+  M(2, 3) = row36.v[3];
+  M(3, 3) = row36.v[4];
+  detail::Row<S, 8> row37;
+  detail::row_set(row37, S(1), row19);
+  detail::row_lane_add<5>(row37, S(0.097));
+  h(4, 0) = row37.v[0];
+  M(0, 4) = row37.v[1];
+  M(1, 4) = row37.v[2];
+  M(2, 4) = row37.v[3];
+  M(3, 4) = row37.v[4];
+  M(4, 4) = row37.v[5];
+  detail::Row<S, 8> row38;
+  detail::row_set(row38, S(0.0003), row14);
+  detail::row_lane_add<6>(row38, S(0.0203));
+  h(5, 0) = row38.v[0];
+  M(0, 5) = row38.v[1];
+  M(1, 5) = row38.v[2];
+  M(2, 5) = row38.v[3];
+  M(3, 5) = row38.v[4];
+  M(4, 5) = row38.v[5];
+  M(5, 5) = row38.v[6];
   M(1, 0) = M(0, 1);
   M(2, 0) = M(0, 2);
-  M(3, 0) = M(0, 3);
-  M(4, 0) = M(0, 4);
-  M(5, 0) = M(0, 5);
   M(2, 1) = M(1, 2);
+  M(3, 0) = M(0, 3);
   M(3, 1) = M(1, 3);
+  M(3, 2) = M(2, 3);
+  M(4, 0) = M(0, 4);
   M(4, 1) = M(1, 4);
-  M(5, 1) = M(1, 5);
   M(4, 2) = M(2, 4);
+  M(4, 3) = M(3, 4);
+  M(5, 0) = M(0, 5);
+  M(5, 1) = M(1, 5);
+  M(5, 2) = M(2, 5);
   M(5, 3) = M(3, 5);
+  M(5, 4) = M(4, 5);
   return {M, h};
 }
 
@@ -1466,88 +1700,90 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t74 = -(q[2] * t53 + t68) * s4 - (q[2] * t56 - t64) * c4;
   const S t75 = c5 * t37 + s5 * t35;
   const S t76 = qd[4] + t27;
-  detail::Row<S, 4> row0{};
-  row0.v[0] += -s2;
-  row0.v[3] += -t0;
-  detail::Row<S, 4> row1{};
-  row1.v[0] += c2;
-  row1.v[3] += t1;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(-s2));
+  detail::row_lane_add<3>(row0, S(-t0));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(c2));
+  detail::row_lane_add<3>(row1, S(t1));
   detail::Row<S, 8> row2;
   detail::row_set(row2, S(s4), row0);
-  row2.v[2] += -c4;
-  row2.v[7] += t2;
+  detail::row_lane_add<2>(row2, S(-c4));
+  detail::row_lane_add<7>(row2, S(t2));
   detail::Row<S, 8> row3;
   detail::row_set(row3, S(c4), row0);
-  row3.v[2] += s4;
-  row3.v[7] += -t3;
+  detail::row_lane_add<2>(row3, S(s4));
+  detail::row_lane_add<7>(row3, S(-t3));
   detail::Row<S, 12> row4;
   detail::row_set(row4, S(c5), row2);
   detail::row_add(row4, S(-s5), row1);
-  row4.v[6] += -s5;
-  row4.v[9] += -t5;
+  detail::row_lane_add<6>(row4, S(-s5));
+  detail::row_lane_add<9>(row4, S(-t5));
   detail::Row<S, 12> row5;
   detail::row_set(row5, S(s5), row2);
   detail::row_add(row5, S(c5), row1);
-  row5.v[6] += c5;
-  row5.v[9] += t6;
+  detail::row_lane_add<6>(row5, S(c5));
+  detail::row_lane_add<9>(row5, S(t6));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(-qd[1]), row1);
-  row6.v[2] += -t0;
-  row6.v[3] += -t7;
+  detail::row_lane_add<2>(row6, S(-t0));
+  detail::row_lane_add<3>(row6, S(-t7));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(qd[1]), row0);
-  row7.v[2] += t1;
-  row7.v[3] += t8;
+  detail::row_lane_add<2>(row7, S(t1));
+  detail::row_lane_add<3>(row7, S(t8));
   detail::Row<S, 8> row8;
   detail::row_set(row8, S(S(2.0) * qd[2]), row0);
   detail::row_add(row8, S(-t9), row1);
   detail::row_add(row8, S(q[2]), row6);
-  row8.v[0] += S(0.308) * qd[0];
-  row8.v[2] += t10;
-  row8.v[4] += S(2.0) * t1;
-  row8.v[5] += -t12;
+  detail::row_lane_add<0>(row8, S(S(0.308) * qd[0]));
+  detail::row_lane_add<2>(row8, S(t10));
+  detail::row_lane_add<4>(row8, S(S(2.0) * t1));
+  detail::row_lane_add<5>(row8, S(-t12));
   detail::Row<S, 8> row9;
   detail::row_set(row9, S(-t10), row0);
   detail::row_add(row9, S(t13), row1);
-  row9.v[2] += S(2.0) * qd[2];
-  row9.v[4] += S(2.0) * qd[1];
-  row9.v[3] += -t14;
-  row9.v[5] += -t15;
+  detail::row_lane_add<2>(row9, S(S(2.0) * qd[2]));
+  detail::row_lane_add<4>(row9, S(S(2.0) * qd[1]));
+  detail::row_lane_add<3>(row9, S(-t14));
+  detail::row_lane_add<5>(row9, S(-t15));
   detail::Row<S, 8> row10;
   detail::row_set(row10, S(-q[2] * t1 - t13), row0);
-  row10.v[2] += -q[2] * qd[1] - t9;
-  row10.v[3] += t16;
-  row10.v[5] += -t17;
+  detail::row_lane_add<2>(row10, S(-q[2] * qd[1] - t9));
+  detail::row_lane_add<3>(row10, S(t16));
+  detail::row_lane_add<5>(row10, S(-t17));
   detail::Row<S, 8> row11;
   detail::row_set(row11, S(qd[3]), row3);
   detail::row_add(row11, S(s4), row6);
-  row11.v[6] += t2;
-  row11.v[7] += t18;
+  detail::row_lane_add<6>(row11, S(t2));
+  detail::row_lane_add<7>(row11, S(t18));
   detail::Row<S, 8> row12;
   detail::row_set(row12, S(-qd[3]), row2);
   detail::row_add(row12, S(c4), row6);
-  row12.v[6] += -t3;
-  row12.v[7] += -t19;
+  detail::row_lane_add<6>(row12, S(-t3));
+  detail::row_lane_add<7>(row12, S(-t19));
   detail::Row<S, 12> row13;
   detail::row_set(row13, S(qd[4]), row4);
   detail::row_add(row13, S(c5), row7);
   detail::row_add(row13, S(s5), row11);
-  row13.v[8] += t6;
-  row13.v[9] += t23;
+  detail::row_lane_add<8>(row13, S(t6));
+  detail::row_lane_add<9>(row13, S(t23));
   detail::Row<S, 12> row14;
   detail::row_set(row14, S(t26), row4);
   detail::row_add(row14, S(t25), row3);
   detail::row_add(row14, S(S(0.0003) * t28), row5);
-  row14.v[8] += t25;
-  row14.v[10] += S(0.0003) * t28;
-  row14.v[11] += t30;
+  detail::row_lane_add<8>(row14, S(t25));
+  detail::row_lane_add<10>(row14, S(S(0.0003) * t28));
+  detail::row_lane_add<11>(row14, S(t30));
   detail::Row<S, 12> row15;
   detail::row_set(row15, S(-t25), row4);
   detail::row_add(row15, S(t26), row3);
   detail::row_add(row15, S(-S(0.0003) * t29), row5);
-  row15.v[8] += t26;
-  row15.v[10] += -S(0.0003) * t29;
-  row15.v[11] += -t31;
+  detail::row_lane_add<8>(row15, S(t26));
+  detail::row_lane_add<10>(row15, S(-S(0.0003) * t29));
+  detail::row_lane_add<11>(row15, S(-t31));
   detail::Row<S, 12> row16;
   detail::row_set(row16, S(-S(3.80276734) * t27), row5);
   detail::row_add(row16, S(-S(3.80276734) * t5), row3);
@@ -1555,35 +1791,35 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row16, S(-S(1.28325) * c4), row9);
   detail::row_add(row16, S(c6), row14);
   detail::row_add(row16, S(-s6), row15);
-  row16.v[8] += -S(3.80276734) * t5;
-  row16.v[7] += S(1.28325) * t35;
-  row16.v[11] += -c6 * t30 - s6 * t31;
+  detail::row_lane_add<8>(row16, S(-S(3.80276734) * t5));
+  detail::row_lane_add<7>(row16, S(S(1.28325) * t35));
+  detail::row_lane_add<11>(row16, S(-c6 * t30 - s6 * t31));
   detail::Row<S, 12> row17;
   detail::row_set(row17, S(S(1.90118367) * t5), row4);
   detail::row_add(row17, S(S(1.90118367) * t6), row5);
   detail::row_add(row17, S(S(1.28325) * c4 * c5), row8);
   detail::row_add(row17, S(S(1.28325) * c5 * s4), row9);
   detail::row_add(row17, S(-S(1.28325) * s5), row10);
-  detail::row_add(row17, S(S(1.90158367)), row12);
+  detail::row_add(row17, S(1.90158367), row12);
   detail::row_add(row17, S(s6), row14);
   detail::row_add(row17, S(c6), row15);
-  row17.v[7] += S(1.28325) * c5 * t36;
-  row17.v[9] += -S(1.28325) * t75;
-  row17.v[11] += c6 * t31 - s6 * t30;
+  detail::row_lane_add<7>(row17, S(S(1.28325) * c5 * t36));
+  detail::row_lane_add<9>(row17, S(-S(1.28325) * t75));
+  detail::row_lane_add<11>(row17, S(c6 * t31 - s6 * t30));
   detail::Row<S, 12> row18;
   detail::row_set(row18, S(S(1.90158367) * t27), row4);
   detail::row_add(row18, S(S(1.90158367) * t6), row3);
   detail::row_add(row18, S(-S(1.90088367)), row13);
-  row18.v[8] += S(1.90158367) * t6;
+  detail::row_lane_add<8>(row18, S(S(1.90158367) * t6));
   detail::Row<S, 12> row19;
   detail::row_set(row19, S(S(1.28325) * c5 * t5 - S(2.5665) * s5 * t6), row4);
   detail::row_add(row19, S(-S(0.05832) * t2), row2);
   detail::row_add(row19, S(t38 - S(0.05832) * t3), row3);
   detail::row_add(row19, S(S(1.28325) * c5 * t6), row5);
-  detail::row_add(row19, S(S(0.05832)), row7);
+  detail::row_add(row19, S(0.05832), row7);
   detail::row_add(row19, S(S(1.28325) * c5), row12);
-  row19.v[8] += t38;
-  row19.v[9] += -S(1.28325) * t43;
+  detail::row_lane_add<8>(row19, S(t38));
+  detail::row_lane_add<9>(row19, S(-S(1.28325) * t43));
   detail::Row<S, 12> row20;
   detail::row_set(row20, S(S(1.28325) * t76), row5);
   detail::row_add(row20, S(-S(0.11664) * t4), row1);
@@ -1591,17 +1827,17 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row20, S(S(1.28325) * t5), row3);
   detail::row_add(row20, S(S(1.28325) * s5), row7);
   detail::row_add(row20, S(-S(1.28325) * c5), row11);
-  row20.v[6] += -S(0.11664) * t4;
-  row20.v[8] += S(2.5665) * t5;
-  row20.v[9] += S(1.28325) * t44;
+  detail::row_lane_add<6>(row20, S(-S(0.11664) * t4));
+  detail::row_lane_add<8>(row20, S(S(2.5665) * t5));
+  detail::row_lane_add<9>(row20, S(S(1.28325) * t44));
   detail::Row<S, 12> row21;
   detail::row_set(row21, S(c5), row16);
   detail::row_add(row21, S(-t46), row1);
   detail::row_add(row21, S(-S(0.00536544) * t2 - S(1.90573295) * t4 - t47), row3);
   detail::row_add(row21, S(-S(0.05832)), row10);
   detail::row_add(row21, S(s5), row18);
-  row21.v[6] += -t46;
-  row21.v[9] += c5 * t50 - s5 * t48;
+  detail::row_lane_add<6>(row21, S(-t46));
+  detail::row_lane_add<9>(row21, S(c5 * t50 - s5 * t48));
   detail::Row<S, 12> row22;
   detail::row_set(row22, S(s5), row16);
   detail::row_add(row22, S(S(0.00536544) * t3), row1);
@@ -1610,11 +1846,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row22, S(-S(1.90573295)), row7);
   detail::row_add(row22, S(-S(0.05832) * c4), row8);
   detail::row_add(row22, S(-S(0.05832) * s4), row9);
-  detail::row_add(row22, S(S(0.00536544)), row12);
+  detail::row_add(row22, S(0.00536544), row12);
   detail::row_add(row22, S(-c5), row18);
-  row22.v[6] += S(0.00536544) * t3;
-  row22.v[7] += -S(0.05832) * t36;
-  row22.v[9] += c5 * t48 + s5 * t50;
+  detail::row_lane_add<6>(row22, S(S(0.00536544) * t3));
+  detail::row_lane_add<7>(row22, S(-S(0.05832) * t36));
+  detail::row_lane_add<9>(row22, S(c5 * t48 + s5 * t50));
   detail::Row<S, 12> row23;
   detail::row_set(row23, S(1), row17);
   detail::row_add(row23, S(-S(1.90573295) * t3), row1);
@@ -1622,27 +1858,27 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(S(0.00536544) * t3), row3);
   detail::row_add(row23, S(-S(0.00536544)), row7);
   detail::row_add(row23, S(-S(1.90573295)), row12);
-  row23.v[6] += -S(1.90573295) * t3;
+  detail::row_lane_add<6>(row23, S(-S(1.90573295) * t3));
   detail::Row<S, 12> row24;
   detail::row_set(row24, S(s4), row19);
   detail::row_add(row24, S(-S(27.49911) * t0), row0);
   detail::row_add(row24, S(-S(27.49911) * t1), row1);
-  detail::row_add(row24, S(S(6.47)), row9);
+  detail::row_add(row24, S(6.47), row9);
   detail::row_add(row24, S(c4), row20);
-  row24.v[7] += t57;
+  detail::row_lane_add<7>(row24, S(t57));
   detail::Row<S, 12> row25;
   detail::row_set(row25, S(-S(1.28325) * s5 * t5 - S(2.5665) * c5 * t6), row4);
   detail::row_add(row25, S(S(54.99822) * t1), row0);
   detail::row_add(row25, S(-S(0.05832) * t2), row1);
   detail::row_add(row25, S(S(0.05832) * t4 + t58), row3);
   detail::row_add(row25, S(-S(1.28325) * s5 * t6), row5);
-  detail::row_add(row25, S(S(6.47)), row10);
+  detail::row_add(row25, S(6.47), row10);
   detail::row_add(row25, S(-S(0.05832)), row11);
   detail::row_add(row25, S(-S(1.28325) * s5), row12);
-  row25.v[2] += S(54.99822) * qd[1];
-  row25.v[6] += -S(0.05832) * t2;
-  row25.v[8] += t58;
-  row25.v[9] += -S(1.28325) * t51;
+  detail::row_lane_add<2>(row25, S(S(54.99822) * qd[1]));
+  detail::row_lane_add<6>(row25, S(-S(0.05832) * t2));
+  detail::row_lane_add<8>(row25, S(t58));
+  detail::row_lane_add<9>(row25, S(-S(1.28325) * t51));
   detail::Row<S, 12> row26;
   detail::row_set(row26, S(-c4 * q[2] * s2), row19);
   detail::row_add(row26, S(S(181.09006232) * c2 * qd[1]), row0);
@@ -1656,10 +1892,10 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row26, S(-c4 * s2), row23);
   detail::row_add(row26, S(-S(0.154) * c2), row24);
   detail::row_add(row26, S(-S(0.154) * s2), row25);
-  row26.v[2] += S(181.09006232) * c2 * t1 - s2 * t0 * t59;
-  row26.v[3] += (S(0.154) * t71 - t73) * s2 - (S(0.154) * t61 + t70) * c2;
-  row26.v[5] += -s2 * t62;
-  row26.v[7] += -s2 * t74;
+  detail::row_lane_add<2>(row26, S(S(181.09006232) * c2 * t1 - s2 * t0 * t59));
+  detail::row_lane_add<3>(row26, S((S(0.154) * t71 - t73) * s2 - (S(0.154) * t61 + t70) * c2));
+  detail::row_lane_add<5>(row26, S(-s2 * t62));
+  detail::row_lane_add<7>(row26, S(-s2 * t74));
   dtau_dqd(0, 0) = row26.v[0];
   dtau_dqd(0, 1) = row26.v[2];
   dtau_dqd(0, 2) = row26.v[4];
@@ -1679,8 +1915,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row27, S(-S(27.49911)), row9);
   detail::row_add(row27, S(s4), row23);
   detail::row_add(row27, S(q[2]), row24);
-  row27.v[5] += t71;
-  row27.v[7] += c4 * t68 + s4 * t64;
+  detail::row_lane_add<5>(row27, S(t71));
+  detail::row_lane_add<7>(row27, S(c4 * t68 + s4 * t64));
   dtau_dqd(1, 0) = row27.v[0];
   dtau_dqd(1, 1) = row27.v[2];
   dtau_dqd(1, 2) = row27.v[4];
@@ -1736,7 +1972,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(4, 4) = row30.v[9];
   dtau_dq(4, 5) = row30.v[11];
   detail::Row<S, 12> row31;
-  detail::row_set(row31, S(S(0.0003)), row13);
+  detail::row_set(row31, S(0.0003), row13);
   dtau_dqd(5, 0) = row31.v[0];
   dtau_dqd(5, 1) = row31.v[2];
   dtau_dqd(5, 2) = row31.v[4];
@@ -2041,88 +2277,90 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dtau(5, 3) = t83;
   dqdd_dtau(5, 4) = t88;
   dqdd_dtau(5, 5) = t59;
-  detail::Row<S, 4> row0{};
-  row0.v[0] += -s2;
-  row0.v[3] += -t96;
-  detail::Row<S, 4> row1{};
-  row1.v[0] += c2;
-  row1.v[3] += t97;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(-s2));
+  detail::row_lane_add<3>(row0, S(-t96));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(c2));
+  detail::row_lane_add<3>(row1, S(t97));
   detail::Row<S, 8> row2;
   detail::row_set(row2, S(s4), row0);
-  row2.v[2] += -c4;
-  row2.v[7] += t98;
+  detail::row_lane_add<2>(row2, S(-c4));
+  detail::row_lane_add<7>(row2, S(t98));
   detail::Row<S, 8> row3;
   detail::row_set(row3, S(c4), row0);
-  row3.v[2] += s4;
-  row3.v[7] += -t99;
+  detail::row_lane_add<2>(row3, S(s4));
+  detail::row_lane_add<7>(row3, S(-t99));
   detail::Row<S, 12> row4;
   detail::row_set(row4, S(c5), row2);
   detail::row_add(row4, S(-s5), row1);
-  row4.v[6] += -s5;
-  row4.v[9] += -t101;
+  detail::row_lane_add<6>(row4, S(-s5));
+  detail::row_lane_add<9>(row4, S(-t101));
   detail::Row<S, 12> row5;
   detail::row_set(row5, S(s5), row2);
   detail::row_add(row5, S(c5), row1);
-  row5.v[6] += c5;
-  row5.v[9] += t102;
+  detail::row_lane_add<6>(row5, S(c5));
+  detail::row_lane_add<9>(row5, S(t102));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(-qd[1]), row1);
-  row6.v[2] += -t96;
-  row6.v[3] += -t171;
+  detail::row_lane_add<2>(row6, S(-t96));
+  detail::row_lane_add<3>(row6, S(-t171));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(qd[1]), row0);
-  row7.v[2] += t97;
-  row7.v[3] += t172;
+  detail::row_lane_add<2>(row7, S(t97));
+  detail::row_lane_add<3>(row7, S(t172));
   detail::Row<S, 8> row8;
   detail::row_set(row8, S(S(2.0) * qd[2]), row0);
   detail::row_add(row8, S(-t105), row1);
   detail::row_add(row8, S(q[2]), row6);
-  row8.v[0] += S(0.308) * qd[0];
-  row8.v[2] += t173;
-  row8.v[4] += S(2.0) * t97;
-  row8.v[5] += -t175;
+  detail::row_lane_add<0>(row8, S(S(0.308) * qd[0]));
+  detail::row_lane_add<2>(row8, S(t173));
+  detail::row_lane_add<4>(row8, S(S(2.0) * t97));
+  detail::row_lane_add<5>(row8, S(-t175));
   detail::Row<S, 8> row9;
   detail::row_set(row9, S(-t173), row0);
   detail::row_add(row9, S(t127), row1);
-  row9.v[2] += S(2.0) * qd[2];
-  row9.v[4] += S(2.0) * qd[1];
-  row9.v[3] += -t176;
-  row9.v[5] += -t177;
+  detail::row_lane_add<2>(row9, S(S(2.0) * qd[2]));
+  detail::row_lane_add<4>(row9, S(S(2.0) * qd[1]));
+  detail::row_lane_add<3>(row9, S(-t176));
+  detail::row_lane_add<5>(row9, S(-t177));
   detail::Row<S, 8> row10;
   detail::row_set(row10, S(-q[2] * t97 - t127), row0);
-  row10.v[2] += -q[2] * qd[1] - t105;
-  row10.v[3] += t178;
-  row10.v[5] += -t152;
+  detail::row_lane_add<2>(row10, S(-q[2] * qd[1] - t105));
+  detail::row_lane_add<3>(row10, S(t178));
+  detail::row_lane_add<5>(row10, S(-t152));
   detail::Row<S, 8> row11;
   detail::row_set(row11, S(qd[3]), row3);
   detail::row_add(row11, S(s4), row6);
-  row11.v[6] += t98;
-  row11.v[7] += t179;
+  detail::row_lane_add<6>(row11, S(t98));
+  detail::row_lane_add<7>(row11, S(t179));
   detail::Row<S, 8> row12;
   detail::row_set(row12, S(-qd[3]), row2);
   detail::row_add(row12, S(c4), row6);
-  row12.v[6] += -t99;
-  row12.v[7] += -t180;
+  detail::row_lane_add<6>(row12, S(-t99));
+  detail::row_lane_add<7>(row12, S(-t180));
   detail::Row<S, 12> row13;
   detail::row_set(row13, S(qd[4]), row4);
   detail::row_add(row13, S(c5), row7);
   detail::row_add(row13, S(s5), row11);
-  row13.v[8] += t102;
-  row13.v[9] += t184;
+  detail::row_lane_add<8>(row13, S(t102));
+  detail::row_lane_add<9>(row13, S(t184));
   detail::Row<S, 12> row14;
   detail::row_set(row14, S(t186), row4);
   detail::row_add(row14, S(t185), row3);
   detail::row_add(row14, S(S(0.0003) * t130), row5);
-  row14.v[8] += t185;
-  row14.v[10] += S(0.0003) * t130;
-  row14.v[11] += t134;
+  detail::row_lane_add<8>(row14, S(t185));
+  detail::row_lane_add<10>(row14, S(S(0.0003) * t130));
+  detail::row_lane_add<11>(row14, S(t134));
   detail::Row<S, 12> row15;
   detail::row_set(row15, S(-t185), row4);
   detail::row_add(row15, S(t186), row3);
   detail::row_add(row15, S(-S(0.0003) * t133), row5);
-  row15.v[8] += t186;
-  row15.v[10] += -S(0.0003) * t133;
-  row15.v[11] += -t132;
+  detail::row_lane_add<8>(row15, S(t186));
+  detail::row_lane_add<10>(row15, S(-S(0.0003) * t133));
+  detail::row_lane_add<11>(row15, S(-t132));
   detail::Row<S, 12> row16;
   detail::row_set(row16, S(-S(3.80276734) * t110), row5);
   detail::row_add(row16, S(-S(3.80276734) * t101), row3);
@@ -2130,35 +2368,35 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row16, S(-S(1.28325) * c4), row9);
   detail::row_add(row16, S(c6), row14);
   detail::row_add(row16, S(-s6), row15);
-  row16.v[8] += -S(3.80276734) * t101;
-  row16.v[7] += S(1.28325) * t189;
-  row16.v[11] += -c6 * t134 - s6 * t132;
+  detail::row_lane_add<8>(row16, S(-S(3.80276734) * t101));
+  detail::row_lane_add<7>(row16, S(S(1.28325) * t189));
+  detail::row_lane_add<11>(row16, S(-c6 * t134 - s6 * t132));
   detail::Row<S, 12> row17;
   detail::row_set(row17, S(S(1.90118367) * t101), row4);
   detail::row_add(row17, S(S(1.90118367) * t102), row5);
   detail::row_add(row17, S(t25), row8);
   detail::row_add(row17, S(t26), row9);
   detail::row_add(row17, S(-S(1.28325) * s5), row10);
-  detail::row_add(row17, S(S(1.90158367)), row12);
+  detail::row_add(row17, S(1.90158367), row12);
   detail::row_add(row17, S(s6), row14);
   detail::row_add(row17, S(c6), row15);
-  row17.v[7] += S(1.28325) * c5 * t190;
-  row17.v[9] += -S(1.28325) * t225;
-  row17.v[11] += c6 * t132 - s6 * t134;
+  detail::row_lane_add<7>(row17, S(S(1.28325) * c5 * t190));
+  detail::row_lane_add<9>(row17, S(-S(1.28325) * t225));
+  detail::row_lane_add<11>(row17, S(c6 * t132 - s6 * t134));
   detail::Row<S, 12> row18;
   detail::row_set(row18, S(S(1.90158367) * t110), row4);
   detail::row_add(row18, S(S(1.90158367) * t102), row3);
   detail::row_add(row18, S(-S(1.90088367)), row13);
-  row18.v[8] += S(1.90158367) * t102;
+  detail::row_lane_add<8>(row18, S(S(1.90158367) * t102));
   detail::Row<S, 12> row19;
   detail::row_set(row19, S(S(1.28325) * c5 * t101 - S(2.5665) * s5 * t102), row4);
   detail::row_add(row19, S(-S(0.05832) * t98), row2);
   detail::row_add(row19, S(t192 - S(0.05832) * t99), row3);
   detail::row_add(row19, S(S(1.28325) * c5 * t102), row5);
-  detail::row_add(row19, S(S(0.05832)), row7);
+  detail::row_add(row19, S(0.05832), row7);
   detail::row_add(row19, S(S(1.28325) * c5), row12);
-  row19.v[8] += t192;
-  row19.v[9] += -S(1.28325) * t196;
+  detail::row_lane_add<8>(row19, S(t192));
+  detail::row_lane_add<9>(row19, S(-S(1.28325) * t196));
   detail::Row<S, 12> row20;
   detail::row_set(row20, S(S(1.28325) * t226), row5);
   detail::row_add(row20, S(-S(0.11664) * t100), row1);
@@ -2166,17 +2404,17 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row20, S(S(1.28325) * t101), row3);
   detail::row_add(row20, S(S(1.28325) * s5), row7);
   detail::row_add(row20, S(-S(1.28325) * c5), row11);
-  row20.v[6] += -S(0.11664) * t100;
-  row20.v[8] += S(2.5665) * t101;
-  row20.v[9] += S(1.28325) * t197;
+  detail::row_lane_add<6>(row20, S(-S(0.11664) * t100));
+  detail::row_lane_add<8>(row20, S(S(2.5665) * t101));
+  detail::row_lane_add<9>(row20, S(S(1.28325) * t197));
   detail::Row<S, 12> row21;
   detail::row_set(row21, S(c5), row16);
   detail::row_add(row21, S(-t198), row1);
   detail::row_add(row21, S(-S(0.00536544) * t98 - S(1.90573295) * t100 - t125), row3);
   detail::row_add(row21, S(-S(0.05832)), row10);
   detail::row_add(row21, S(s5), row18);
-  row21.v[6] += -t198;
-  row21.v[9] += c5 * t201 - s5 * t199;
+  detail::row_lane_add<6>(row21, S(-t198));
+  detail::row_lane_add<9>(row21, S(c5 * t201 - s5 * t199));
   detail::Row<S, 12> row22;
   detail::row_set(row22, S(s5), row16);
   detail::row_add(row22, S(S(0.00536544) * t99), row1);
@@ -2185,11 +2423,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row22, S(-S(1.90573295)), row7);
   detail::row_add(row22, S(-S(0.05832) * c4), row8);
   detail::row_add(row22, S(-S(0.05832) * s4), row9);
-  detail::row_add(row22, S(S(0.00536544)), row12);
+  detail::row_add(row22, S(0.00536544), row12);
   detail::row_add(row22, S(-c5), row18);
-  row22.v[6] += S(0.00536544) * t99;
-  row22.v[7] += -S(0.05832) * t190;
-  row22.v[9] += c5 * t199 + s5 * t201;
+  detail::row_lane_add<6>(row22, S(S(0.00536544) * t99));
+  detail::row_lane_add<7>(row22, S(-S(0.05832) * t190));
+  detail::row_lane_add<9>(row22, S(c5 * t199 + s5 * t201));
   detail::Row<S, 12> row23;
   detail::row_set(row23, S(1), row17);
   detail::row_add(row23, S(-S(1.90573295) * t99), row1);
@@ -2197,27 +2435,27 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row23, S(S(0.00536544) * t99), row3);
   detail::row_add(row23, S(-S(0.00536544)), row7);
   detail::row_add(row23, S(-S(1.90573295)), row12);
-  row23.v[6] += -S(1.90573295) * t99;
+  detail::row_lane_add<6>(row23, S(-S(1.90573295) * t99));
   detail::Row<S, 12> row24;
   detail::row_set(row24, S(s4), row19);
   detail::row_add(row24, S(-S(27.49911) * t96), row0);
   detail::row_add(row24, S(-S(27.49911) * t97), row1);
-  detail::row_add(row24, S(S(6.47)), row9);
+  detail::row_add(row24, S(6.47), row9);
   detail::row_add(row24, S(c4), row20);
-  row24.v[7] += t207;
+  detail::row_lane_add<7>(row24, S(t207));
   detail::Row<S, 12> row25;
   detail::row_set(row25, S(-S(1.28325) * s5 * t101 - S(2.5665) * c5 * t102), row4);
   detail::row_add(row25, S(S(54.99822) * t97), row0);
   detail::row_add(row25, S(-S(0.05832) * t98), row1);
   detail::row_add(row25, S(S(0.05832) * t100 + t208), row3);
   detail::row_add(row25, S(-S(1.28325) * s5 * t102), row5);
-  detail::row_add(row25, S(S(6.47)), row10);
+  detail::row_add(row25, S(6.47), row10);
   detail::row_add(row25, S(-S(0.05832)), row11);
   detail::row_add(row25, S(-S(1.28325) * s5), row12);
-  row25.v[2] += S(54.99822) * qd[1];
-  row25.v[6] += -S(0.05832) * t98;
-  row25.v[8] += t208;
-  row25.v[9] += -S(1.28325) * t202;
+  detail::row_lane_add<2>(row25, S(S(54.99822) * qd[1]));
+  detail::row_lane_add<6>(row25, S(-S(0.05832) * t98));
+  detail::row_lane_add<8>(row25, S(t208));
+  detail::row_lane_add<9>(row25, S(-S(1.28325) * t202));
   detail::Row<S, 12> row26;
   detail::row_set(row26, S(-c4 * q[2] * s2), row19);
   detail::row_add(row26, S(S(181.09006232) * c2 * qd[1]), row0);
@@ -2231,10 +2469,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row26, S(-c4 * s2), row23);
   detail::row_add(row26, S(-S(0.154) * c2), row24);
   detail::row_add(row26, S(-S(0.154) * s2), row25);
-  row26.v[2] += S(181.09006232) * c2 * t97 - s2 * t209 * t96;
-  row26.v[3] += (S(0.154) * t221 - t223) * s2 + c2 * t220;
-  row26.v[5] += -s2 * t212;
-  row26.v[7] += -s2 * t224;
+  detail::row_lane_add<2>(row26, S(S(181.09006232) * c2 * t97 - s2 * t209 * t96));
+  detail::row_lane_add<3>(row26, S((S(0.154) * t221 - t223) * s2 + c2 * t220));
+  detail::row_lane_add<5>(row26, S(-s2 * t212));
+  detail::row_lane_add<7>(row26, S(-s2 * t224));
   detail::Row<S, 12> row27;
   detail::row_set(row27, S(-c4), row21);
   detail::row_add(row27, S(S(181.07406232) * t96), row0);
@@ -2242,8 +2480,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row27, S(-S(27.49911)), row9);
   detail::row_add(row27, S(s4), row23);
   detail::row_add(row27, S(q[2]), row24);
-  row27.v[5] += t221;
-  row27.v[7] += c4 * t218 + s4 * t214;
+  detail::row_lane_add<5>(row27, S(t221));
+  detail::row_lane_add<7>(row27, S(c4 * t218 + s4 * t214));
   detail::Row<S, 12> row28;
   detail::row_set(row28, S(1), row25);
   detail::Row<S, 12> row29;
@@ -2251,7 +2489,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row30;
   detail::row_set(row30, S(1), row17);
   detail::Row<S, 12> row31;
-  detail::row_set(row31, S(S(0.0003)), row13);
+  detail::row_set(row31, S(0.0003), row13);
   detail::Row<S, 12> row32;
   detail::row_set(row32, S(-1), row26);
   detail::Row<S, 12> row33;

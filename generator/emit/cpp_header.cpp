@@ -334,23 +334,32 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     for (const auto& [c, lane] : row.lanes) ready = std::max(ready, ready_after(c));
     row_ready[k] = ready;
     const std::string name = fmt::format("row{}", k);
+    // An S: a positive number prints as one (S(0.5)); anything else is made one.
+    const auto as_scalar = [&](const ex& c) {
+      const std::string text = print(c, name);
+      return GiNaC::is_a<GiNaC::numeric>(c) && c.info(GiNaC::info_flags::positive) ? text : "S(" + text + ")";
+    };
     // The first term sets the row (its widest, so that fewer lanes are zeroed), the others add.
     std::size_t first = 0;
     for (std::size_t t = 0; t < row.terms.size(); ++t)
       if (r.rows.rows[static_cast<std::size_t>(row.terms[t].second)].width >
           r.rows.rows[static_cast<std::size_t>(row.terms[first].second)].width)
         first = t;
-    std::string code = fmt::format(row.terms.empty() ? "  detail::Row<S, {}> {}{{}};\n" : "  detail::Row<S, {}> {};\n", row.width, name);
+    std::string code = fmt::format("  detail::Row<S, {}> {};\n", row.width, name);
+    if (row.terms.empty()) code += fmt::format("  detail::row_zero({});\n", name);
     for (std::size_t t = 0; t < row.terms.size(); ++t) {
       const std::size_t at = t == 0 ? first : (t <= first ? t - 1 : t);
       const auto& [c, source] = row.terms[at];
       const char* f = t == 0 ? "row_set" : "row_add";
-      const std::string coefficient = c.is_equal(1) ? "S(1)" : c.is_equal(-1) ? "S(-1)" : "S(" + print(c, name) + ")";
+      const std::string coefficient = c.is_equal(1) ? "S(1)" : c.is_equal(-1) ? "S(-1)" : as_scalar(c);
       code += fmt::format("  detail::{}({}, {}, row{});\n", f, name, coefficient, source);
     }
-    for (const auto& [c, lane] : row.lanes) code += fmt::format("  {}.v[{}] += {};\n", name, lane, print(c, name));
-    for (const ir::Rows::Entry* e : row_entries[k])
-      code += fmt::format("  {}({}, {}) = {}.v[{}];\n", r.outputs.at(e->output).name, e->r, e->k, name, e->lane);
+    for (const auto& [c, lane] : row.lanes) code += fmt::format("  detail::row_lane_add<{}>({}, {});\n", lane, name, as_scalar(c));
+    for (const ir::Rows::Entry* e : row_entries[k]) {
+      const ir::Output& o = r.outputs.at(e->output);
+      code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, e->r, e->k, name, e->lane);
+      if (o.symmetric && e->r != e->k) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", o.name, e->k, e->r, o.name, e->r, e->k);
+    }
     after[ready] += code;
   }
   out += declarations + after[0];
@@ -527,9 +536,46 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const auto solved = [&](const matrix& bias, const std::string& schedule) {
     return solved_by(schedule == newton_euler ? M_ne : eq.M, bias, "M, c + g: " + schedule);
   };
-  add("mass_matrix", {{ir::matrix_output("M", eq.M, true), lagrange},
-                      {ir::matrix_output("M", M_ne, true), newton_euler},
-                      {ir::matrix_output("M", M_crb, true), composite}});
+  // Tangent programs are tried without elimination and with a few slacks (Dag::TangentOptions).
+  const std::vector<symbolic::Dag::TangentOptions> tangent_options = {{false, 0, 1}, {true, 0, 1}, {true, 10, 1}, {true, 20, 1}};
+  // M (and h) as rows, for the C++ header of a fixed base: Newton-Euler's tau = M qdd + h as rows
+  // of lanes qdd_1, ..., qdd_n, column k of M in qdd_k's lane; with h, lanes (1, qdd_1, ...,
+  // qdd_n), h in lane 0 (TangentOptions::affine). The velocities and the bias terms stay scalars;
+  // the accelerations and forces, linear in qdd, are rows, h riding along in lane 0. Each tau_k's
+  // row keeps only the lanes up to qdd_k's: h_k and M(r, k) for r <= k, the rest being M's
+  // symmetry.
+  const auto by_rows = [&](bool with_h) {
+    std::vector<Candidate> candidates;
+    if (!tangent_rows || model.floating_base) return candidates;
+    std::vector<ex> ys;
+    for (unsigned k = 0; k < n; ++k) ys.push_back(tau_ne(k, 0));
+    for (symbolic::Dag::TangentOptions options : tangent_options) {
+      options.group = 4, options.affine = with_h;
+      symbolic::Dag::TangentProgram program = dag.tangent_program(ys, eq.qdd, options);
+      std::vector<unsigned> lanes;
+      for (unsigned k = 0; k < n; ++k) lanes.push_back(program.lane[k] + 1);
+      program.narrow(lanes, options.group);
+      ir::Rows rows{program.rows, {}};
+      for (unsigned k = 0; k < n; ++k) {
+        const int row = program.outputs[k];
+        if (row < 0) continue;
+        const unsigned width = program.rows[static_cast<std::size_t>(row)].width;
+        if (with_h) rows.entries.push_back({1, k, 0, row, 0});
+        for (unsigned r = 0; r <= k; ++r)
+          if (program.lane[r] < width) rows.entries.push_back({0, r, k, row, program.lane[r]});
+      }
+      std::vector<ir::Output> outputs{ir::matrix_output("M", matrix(n, n), true)};
+      if (with_h) outputs.push_back(ir::matrix_output("h", matrix(n, 1)));
+      const std::string schedule = (with_h ? "M, h: " : "M: ") + newton_euler + (with_h ? " as rows of (1, qdd)" : " as rows of qdd");
+      candidates.emplace_back(std::move(outputs), std::move(rows), options.eliminate ? schedule : schedule + ", forward mode");
+    }
+    return candidates;
+  };
+  std::vector<Candidate> masses = {{ir::matrix_output("M", eq.M, true), lagrange},
+                                   {ir::matrix_output("M", M_ne, true), newton_euler},
+                                   {ir::matrix_output("M", M_crb, true), composite}};
+  for (Candidate& c : by_rows(false)) masses.push_back(std::move(c));
+  add("mass_matrix", std::move(masses));
   add("coriolis_vector", schedules({ir::matrix_output("c", eq.c), lagrange}, {ir::matrix_output("c", eq.c_newton_euler), newton_euler}));
   if (eq.has_coriolis_matrix) {
     // C twice: the Christoffel sum as 1/2 d c/d qd (Lagrange's c), and, the same matrix, from
@@ -571,10 +617,12 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
 
   // h = c + g (+ friction) alone, and with M from one routine (the kinematics shared).
   add("nonlinear_effects", schedules({ir::matrix_output("h", h), lagrange}, {ir::matrix_output("h", h_ne), newton_euler}));
-  add("dynamics_terms", {{{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h)}, lagrange},
-                         {{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h_ne)}, "M: " + lagrange + ", h: " + newton_euler},
-                         {{ir::matrix_output("M", M_ne, true), ir::matrix_output("h", h_ne)}, newton_euler},
-                         {{ir::matrix_output("M", M_crb, true), ir::matrix_output("h", h_ne)}, "M: " + composite + ", h: " + newton_euler}});
+  std::vector<Candidate> terms = {{{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h)}, lagrange},
+                                  {{ir::matrix_output("M", eq.M, true), ir::matrix_output("h", h_ne)}, "M: " + lagrange + ", h: " + newton_euler},
+                                  {{ir::matrix_output("M", M_ne, true), ir::matrix_output("h", h_ne)}, newton_euler},
+                                  {{ir::matrix_output("M", M_crb, true), ir::matrix_output("h", h_ne)}, "M: " + composite + ", h: " + newton_euler}};
+  for (Candidate& c : by_rows(true)) terms.push_back(std::move(c));
+  add("dynamics_terms", std::move(terms));
 
   // The derivatives of tau (without friction's sign term, whose derivative is zero where it is
   // defined) on the DAG: d tau/d q_k, d tau/d qd_k. A floating base's columns are in its tangent
@@ -602,7 +650,6 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   std::vector<GiNaC::symbol> xs;
   for (unsigned k = 0; k < n; ++k) xs.push_back(eq.qd[k]);
   for (unsigned k = ov; k < n; ++k) xs.push_back(eq.q[k - ov + oq]);
-  const std::vector<symbolic::Dag::TangentOptions> tangent_options = {{false, 0, 1}, {true, 0, 1}, {true, 10, 1}, {true, 20, 1}};
   const auto tau_derivatives = [&](const matrix& t) {
     const std::vector<ex> ys = with_viscous(t);
     std::optional<std::pair<matrix, matrix>> best;
