@@ -22,7 +22,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  4 add, 11 mul, 1 sin or cos
 //   coriolis_vector              2 add, 9 mul, 1 sin or cos
-//   coriolis_matrix              8 add, 19 mul, 2 sin/cos pairs
+//   coriolis_matrix              5 add, 13 mul, 1 sin or cos
 //   gravity_vector               3 add, 8 mul, 2 sin/cos pairs
 //   inverse_dynamics             12 add, 25 mul, 2 sin/cos pairs
 //   forward_dynamics             15 add, 30 mul, 2 div, 2 sin/cos pairs
@@ -110,8 +110,8 @@ Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 8 add, 19 mul, 2 sin/cos pairs.
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd of Newton-Euler's c, as rows on the DAG).
+/// 5 add, 13 mul, 1 sin or cos.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -434,24 +434,24 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::cos;
   using std::sin;
   Matrix<S> C = Matrix<S>::Zero();
-  const S angles[2] = {S(q[0]), S(q[1])};
-  S sines[2], cosines[2];
-  detail::sin_cos(angles, sines, cosines);
-  const S s1 = sines[0], c1 = cosines[0];
-  const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(p.L2) * S(p.m2);
-  const S t1 = qd[1] * s2 * t0;
-  const S t2 = -S(p.g) * s1;
-  const S t3 = -S(p.g) * c1;
-  const S t4 = c2 * t2 - (S(p.L1) * qd[0] - t3) * s2;
-  const S t5 = (qd[0] + qd[1]) * S(p.L1) * s2 * t0 - t0 * t4;
-  const S t6 = (c2 * t2 + s2 * t3) * t0 + t5;
-  const S t7 = S(p.L1) * t1;
-  const S t8 = t6 + t7;
-  const S t9 = t7 - t6;
-  C(0, 0) = S(p.L1) * t1;
-  C(0, 1) = S(0.5) * t8;
-  C(1, 0) = S(0.5) * t9;
+  const S s2 = sin(q[1]);
+  const S t0 = S(p.L1) * s2;
+  const S t1 = -S(p.L2) * S(p.m2);
+  const S t2 = -S(2.0) * S(p.L1) * qd[0] * s2 * t1;
+  const S t3 = qd[0] + qd[1];
+  const S t4 = S(2.0) * t1 * t3;
+  const S t5 = t0 * t4 + t2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(S(0.5) * t5));
+  detail::row_lane_add<1>(row0, S(S(0.5) * t0 * t4));
+  C(0, 0) = row0.v[0];
+  C(0, 1) = row0.v[1];
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(S(0.5) * t2));
+  C(1, 0) = row1.v[0];
+  C(1, 1) = row1.v[1];
   return C;
 }
 

@@ -22,7 +22,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  1 add, 4 mul
 //   coriolis_vector              0 add, 7 mul
-//   coriolis_matrix              3 add, 10 mul, 1 sin or cos
+//   coriolis_matrix              3 add, 5 mul
 //   gravity_vector               1 add, 6 mul, 1 sin/cos pair
 //   inverse_dynamics             6 add, 15 mul, 1 sin/cos pair
 //   forward_dynamics             6 add, 15 mul, 2 div, 1 sin/cos pair
@@ -109,8 +109,8 @@ Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 3 add, 10 mul, 1 sin or cos.
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd of Newton-Euler's c, as rows on the DAG).
+/// 3 add, 5 mul.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -417,16 +417,19 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   eigen_assert(q.size() == nq);
   [[maybe_unused]] const auto& qd = qd_arg.eval();
   eigen_assert(qd.size() == nv);
-  using std::cos;
-  using std::sin;
   Matrix<S> C = Matrix<S>::Zero();
-  C(0, 0) = S(p.m2) * q[1] * qd[1];
-  const S c1 = cos(q[0]);
-  const S t0 = -S(p.g) * c1;
-  const S t1 = (q[1] * qd[0] - t0) * S(p.m2) + S(p.m2) * q[1] * qd[0];
-  const S t2 = S(p.m2) * t0 + t1;
-  C(0, 1) = S(0.5) * t2;
-  C(1, 0) = -S(0.5) * t2;
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(-S(p.m2) * q[1] * qd[0]));
+  C(1, 0) = row1.v[0];
+  C(1, 1) = row1.v[1];
+  const S t0 = S(p.m2) * q[1];
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(qd[1] * t0));
+  detail::row_lane_add<1>(row0, S(qd[0] * t0));
+  C(0, 0) = row0.v[0];
+  C(0, 1) = row0.v[1];
   return C;
 }
 

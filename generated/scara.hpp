@@ -24,7 +24,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  13 add, 9 mul, 1 sin/cos pair, 24 four-lane multiply-adds
 //   coriolis_vector              17 add, 32 mul, 1 sin/cos pair
-//   coriolis_matrix              27 add, 50 mul, 1 sin/cos pair
+//   coriolis_matrix              16 add, 18 mul, 1 sin/cos pair, 26 four-lane multiply-adds
 //   gravity_vector               1 add, 1 mul
 //   inverse_dynamics             29 add, 51 mul, 1 sin/cos pair
 //   forward_dynamics             47 add, 82 mul, 4 div, 1 sin/cos pair
@@ -114,8 +114,8 @@ Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
-/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) ((Mdot + N - N^T)/2, N = d (M qd)/d q on the DAG).
-/// 27 add, 50 mul, 1 sin/cos pair.
+/// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd of Newton-Euler's c, as rows on the DAG).
+/// 16 add, 18 mul, 1 sin/cos pair, 26 four-lane multiply-adds.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -518,32 +518,76 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::cos;
   using std::sin;
   Matrix<S> C = Matrix<S>::Zero();
+  detail::Row<S, 4> row2;
+  detail::row_zero(row2);
+  detail::row_lane_add<0>(row2, S(-S(1.0)));
+  detail::row_lane_add<1>(row2, S(-S(1.0)));
+  detail::Row<S, 4> row5;
+  detail::row_set(row5, S(-S(0.1375) * S(p.m2)), row2);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(p.m3) + S(p.m4);
-  const S t1 = S(0.1375) * S(p.m2) + S(0.275) * t0;
-  const S t2 = -qd[1] * s2 * t1;
-  const S t3 = S(0.325) * qd[0] * s2;
-  const S t4 = S(p.m2) * t3 + t0 * t3;
-  const S t5 = (S(0.275) * c2 + S(0.325)) * qd[0];
-  const S t6 = s2 * t5 - S(0.275) * c2 * qd[0] * s2;
-  const S t7 = t4 - S(p.m2) * t6 - t0 * t6;
-  const S t8 = -S(0.275) * qd[0] * s2 * s2 - c2 * t5;
-  const S t9 = t8 - S(0.275) * qd[1];
-  const S t10 = -qd[0] - qd[1];
-  const S t11 = t0 * t9 - (S(0.1375) * t10 - t9) * S(p.m2);
-  const S t12 = S(0.325) * c2 * qd[0];
-  const S t13 = S(p.m2) * t12 + t0 * t12 + t11;
-  const S t14 = c2 * t7 + s2 * t13;
-  const S t15 = c2 * t11 + s2 * t7 - c2 * t13 - s2 * t4;
-  const S t16 = s2 * t15 - (c2 * t4 + s2 * t11 - t14) * c2;
-  const S t17 = S(0.1375) * S(p.m2) * t6 + S(0.275) * t16 + S(0.325) * t14;
-  const S t18 = S(0.275) * (qd[1] * s2 * t1 + t2) * c2 + S(0.325) * t2;
-  const S t19 = t17 + t18;
-  const S t20 = t18 - t17;
-  C(0, 0) = S(0.325) * t2;
-  C(0, 1) = S(0.5) * t19;
-  C(1, 0) = S(0.5) * t20;
+  const S t0 = S(0.275) * c2 + S(0.325);
+  const S t1 = -S(0.275) * qd[0] * s2 * s2 - c2 * qd[0] * t0;
+  const S t2 = t1 - S(0.275) * qd[1];
+  const S t3 = -qd[0] - qd[1];
+  const S t4 = S(p.m2) + S(p.m3) + S(p.m4);
+  const S t5 = S(0.325) * qd[0] * s2;
+  detail::Row<S, 4> row0;
+  detail::row_zero(row0);
+  detail::row_lane_add<0>(row0, S(S(0.325) * s2));
+  detail::Row<S, 4> row1;
+  detail::row_zero(row1);
+  detail::row_lane_add<0>(row1, S(t0));
+  detail::Row<S, 4> row3;
+  detail::row_set(row3, S(-c2), row1);
+  detail::row_lane_add<0>(row3, S(-S(0.275) * s2 * s2));
+  detail::row_lane_add<1>(row3, S(-S(0.275)));
+  detail::Row<S, 4> row4;
+  detail::row_set(row4, S(0.275), row2);
+  detail::row_add(row4, S(-1), row3);
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(-t2), row2);
+  detail::row_add(row6, S(-t3), row3);
+  detail::row_add(row6, S(qd[1]), row4);
+  detail::row_lane_add<1>(row6, S(S(0.275) * t3 - t2));
+  detail::Row<S, 4> row7;
+  detail::row_set(row7, S(S(0.1375) * S(p.m2) * t3), row2);
+  detail::row_add(row7, S(-t3), row5);
+  detail::row_add(row7, S(t4), row6);
+  detail::Row<S, 4> row8;
+  detail::row_set(row8, S(qd[1] + t3), row0);
+  detail::row_add(row8, S(t5), row2);
+  detail::row_lane_add<1>(row8, S(t5));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(t4), row8);
+  detail::Row<S, 4> row10;
+  detail::row_set(row10, S(s2), row7);
+  detail::row_add(row10, S(-c2), row9);
+  detail::Row<S, 4> row11;
+  detail::row_set(row11, S(c2), row7);
+  detail::row_add(row11, S(s2), row9);
+  detail::Row<S, 4> row12;
+  detail::row_set(row12, S(c2), row10);
+  detail::row_add(row12, S(-s2), row11);
+  detail::Row<S, 4> row13;
+  detail::row_set(row13, S(S(0.1375) * S(p.m2)), row8);
+  detail::row_add(row13, S(0.325), row10);
+  detail::row_add(row13, S(0.275), row12);
+  detail::Row<S, 4> row14;
+  detail::row_set(row14, S(S(0.1375) * S(p.m2)), row8);
+  detail::row_add(row14, S(-S(0.275)), row9);
+  detail::Row<S, 4> row15;
+  detail::row_set(row15, S(0.5), row13);
+  C(0, 0) = row15.v[0];
+  C(0, 1) = row15.v[1];
+  C(0, 2) = row15.v[2];
+  C(0, 3) = row15.v[3];
+  detail::Row<S, 4> row16;
+  detail::row_set(row16, S(0.5), row14);
+  C(1, 0) = row16.v[0];
+  C(1, 1) = row16.v[1];
+  C(1, 2) = row16.v[2];
+  C(1, 3) = row16.v[3];
   return C;
 }
 

@@ -596,7 +596,28 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     for (unsigned r = 0; r < n; ++r)
       for (unsigned k = 0; k < n; ++k)
         C(r, k) = dag.node((dag.time_derivative(M_crb(r, k)) + N(r, k) - N(k, r)) / 2);
-    add("coriolis_matrix", {{ir::matrix_output("C", eq.C), "1/2 d c/d qd"}, {ir::matrix_output("C", C), "(Mdot + N - N^T)/2, N = d (M qd)/d q"}});
+    std::vector<Candidate> coriolis = {{ir::matrix_output("C", eq.C), "1/2 d c/d qd"},
+                                       {ir::matrix_output("C", C), "(Mdot + N - N^T)/2, N = d (M qd)/d q"}};
+    if (tangent_rows && !model.floating_base) {
+      // And 1/2 d c/d qd of Newton-Euler's c as rows of lanes qd_1, ..., qd_n (as the derivatives).
+      std::vector<ex> half;
+      for (unsigned k = 0; k < n; ++k) half.push_back(dag.node(eq.c_newton_euler(k, 0) / 2));
+      for (symbolic::Dag::TangentOptions options : tangent_options) {
+        options.group = 4;
+        const symbolic::Dag::TangentProgram program = dag.tangent_program(half, eq.qd, options);
+        ir::Rows rows{program.rows, {}};
+        for (unsigned r = 0; r < n; ++r) {
+          const int row = program.outputs[r];
+          if (row < 0) continue;
+          const unsigned width = program.rows[static_cast<std::size_t>(row)].width;
+          for (unsigned k = 0; k < n; ++k)
+            if (program.lane[k] < width) rows.entries.push_back({0, r, k, row, program.lane[k]});
+        }
+        coriolis.emplace_back(std::vector<ir::Output>{ir::matrix_output("C", matrix(n, n))}, std::move(rows),
+                              "1/2 d c/d qd of Newton-Euler's c, as rows" + std::string(options.eliminate ? "" : ", forward mode"));
+      }
+    }
+    add("coriolis_matrix", std::move(coriolis));
   }
   add("gravity_vector", schedules({ir::matrix_output("g", eq.g), lagrange}, {ir::matrix_output("g", eq.g_newton_euler), newton_euler}));
   add("inverse_dynamics", schedules({ir::matrix_output("tau", tau), lagrange}, {ir::matrix_output("tau", tau_ne), newton_euler}));
