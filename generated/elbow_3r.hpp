@@ -306,6 +306,12 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
 }
+/// out = c * in plus x in lane L: row_set and row_lane_add in one pass.
+template <int L, class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<S, W>& out, const S& c, const Row<S, V>& in, const S& x) {
+  row_set(out, c, in);
+  out.v[L] += x;
+}
 /// out = 0.
 template <class S, int W>
 EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
@@ -356,6 +362,24 @@ EOMGEN_ROW_UNROLL
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+// The lane's vector as one multiply-add, c * in + (x in lane L), instead of a product and an add.
+template <int L, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const Row<double, V>& in, const double& x) {
+  static_assert(L < W && V % 4 == 0 && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    row_lanes y = {}, lane = {};
+    if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
+    if (k == at) {
+      lane[L % row_step] = x;
+      y = c * y + lane;
+    } else {
+      y *= c;
+    }
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -543,21 +567,17 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::row_add(row14, S(-t5), row11);
   detail::row_add(row14, S(t7), row12);
   detail::Row<S, 4> row15;
-  detail::row_set(row15, S(t11), row1);
+  detail::row_set_lane<1>(row15, S(t11), row1, S(t12));
   detail::row_add(row15, S(t4), row2);
   detail::row_add(row15, S(qd[1]), row8);
-  detail::row_lane_add<1>(row15, S(t12));
   detail::Row<S, 4> row16;
-  detail::row_set(row16, S(qd[1]), row1);
-  detail::row_lane_add<1>(row16, S(t4));
+  detail::row_set_lane<1>(row16, S(qd[1]), row1, S(t4));
   detail::Row<S, 4> row17;
-  detail::row_set(row17, S(-qd[1]), row0);
-  detail::row_lane_add<1>(row17, S(-t3));
+  detail::row_set_lane<1>(row17, S(-qd[1]), row0, S(-t3));
   detail::Row<S, 4> row18;
-  detail::row_set(row18, S(-qd[2]), row3);
+  detail::row_set_lane<2>(row18, S(-qd[2]), row3, S(-t13));
   detail::row_add(row18, S(-s3), row16);
   detail::row_add(row18, S(c3), row17);
-  detail::row_lane_add<2>(row18, S(-t13));
   detail::Row<S, 4> row19;
   detail::row_set(row19, S(-t12), row0);
   detail::row_add(row19, S(-t3), row8);
@@ -568,12 +588,11 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::row_add(row20, S(t1), row18);
   detail::row_add(row20, S(-t2), row19);
   detail::Row<S, 4> row21;
-  detail::row_set(row21, S(-t14), row1);
+  detail::row_set_lane<1>(row21, S(-t14), row1, S(-t15));
   detail::row_add(row21, S(-t4), row6);
   detail::row_add(row21, S(-qd[1]), row7);
   detail::row_add(row21, S(c3), row13);
   detail::row_add(row21, S(-s3), row20);
-  detail::row_lane_add<1>(row21, S(-t15));
   detail::Row<S, 4> row22;
   detail::row_set(row22, S(-t9), row3);
   detail::row_add(row22, S(-t13), row12);
@@ -909,8 +928,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> M = Matrix<S>::Zero();
-  Vector<S> h = Vector<S>::Zero();
+  DynamicsTerms<S> result;
+  auto& M = result.M;
+  M.setZero();
+  auto& h = result.h;
+  h.setZero();
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
   detail::row_lane_add<2>(row0, S(-S(1.0)));
@@ -949,68 +971,56 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_lane_add<1>(row2, S(c2));
   detail::row_lane_add<0>(row2, S(-qd[1] * t1));
   detail::Row<S, 4> row3;
-  detail::row_set(row3, S(-s3), row1);
+  detail::row_set_lane<0>(row3, S(-s3), row1, S(-qd[2] * t2));
   detail::row_add(row3, S(c3), row2);
-  detail::row_lane_add<0>(row3, S(-qd[2] * t2));
   detail::Row<S, 4> row4;
   detail::row_zero(row4);
   detail::row_lane_add<2>(row4, S(S(p.L2)));
   detail::row_lane_add<0>(row4, S(t1 * t4 - t3));
   detail::Row<S, 4> row5;
-  detail::row_set(row5, S(S(p.L2)), row2);
-  detail::row_lane_add<0>(row5, S(-t1 * t5));
+  detail::row_set_lane<0>(row5, S(S(p.L2)), row2, S(-t1 * t5));
   detail::Row<S, 4> row6;
-  detail::row_set(row6, S(c3), row4);
-  detail::row_lane_add<0>(row6, S(s3 * t6));
+  detail::row_set_lane<0>(row6, S(c3), row4, S(s3 * t6));
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(t7), row0);
+  detail::row_set_lane<0>(row7, S(t7), row0, S(-t10 * t2));
   detail::row_add(row7, S(t8), row6);
-  detail::row_lane_add<0>(row7, S(-t10 * t2));
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(t7), row3);
+  detail::row_set_lane<0>(row8, S(t7), row3, S(t12 * t2));
   detail::row_add(row8, S(-t8), row5);
-  detail::row_lane_add<0>(row8, S(t12 * t2));
   detail::Row<S, 4> row9;
-  detail::row_set(row9, S(-t8), row3);
-  detail::row_lane_add<0>(row9, S(-t13 * t2));
+  detail::row_set_lane<0>(row9, S(-t8), row3, S(-t13 * t2));
   detail::Row<S, 4> row10;
-  detail::row_set(row10, S(t8), row0);
-  detail::row_lane_add<0>(row10, S(t14 * t2));
+  detail::row_set_lane<0>(row10, S(t8), row0, S(t14 * t2));
   detail::Row<S, 4> row11;
-  detail::row_set(row11, S(c3), row10);
-  detail::row_lane_add<0>(row11, S((t11 * t13 - t14 * t9) * s3));
+  detail::row_set_lane<0>(row11, S(c3), row10, S((t11 * t13 - t14 * t9) * s3));
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(-s3), row8);
-  detail::row_lane_add<0>(row12, S(c3 * t18 - qd[1] * t17 - t0 * t16));
+  detail::row_set_lane<0>(row12, S(-s3), row8, S(c3 * t18 - qd[1] * t17 - t0 * t16));
   detail::Row<S, 4> row13;
-  detail::row_set(row13, S(t15), row2);
+  detail::row_set_lane<0>(row13, S(t15), row2, S(s3 * t18 + t1 * t16));
   detail::row_add(row13, S(c3), row8);
   detail::row_add(row13, S(S(p.L2)), row9);
-  detail::row_lane_add<0>(row13, S(s3 * t18 + t1 * t16));
   detail::Row<S, 4> row14;
-  detail::row_set(row14, S(s2), row12);
+  detail::row_set_lane<1>(row14, S(s2), row12, S(S(0.5) * S(p.m1) * S(p.r1) * S(p.r1)));
   detail::row_add(row14, S(c2), row13);
-  detail::row_lane_add<1>(row14, S(S(0.5) * S(p.m1) * S(p.r1) * S(p.r1)));
   h(0, 0) = row14.v[0];
   M(0, 0) = row14.v[1];
   detail::Row<S, 4> row15;
-  detail::row_set(row15, S(-1), row7);
+  detail::row_set_lane<2>(row15, S(-1), row7, S(t15));
   detail::row_add(row15, S(S(p.L2)), row11);
-  detail::row_lane_add<2>(row15, S(t15));
   detail::row_lane_add<0>(row15, S(S(p.L2) * t19 * t3 + t1 * t17));
   h(1, 0) = row15.v[0];
   M(0, 1) = row15.v[1];
+  M(1, 0) = row15.v[1];
   M(1, 1) = row15.v[2];
   detail::Row<S, 4> row16;
   detail::row_set(row16, S(-1), row7);
   h(2, 0) = row16.v[0];
   M(0, 2) = row16.v[1];
+  M(2, 0) = row16.v[1];
   M(1, 2) = row16.v[2];
+  M(2, 1) = row16.v[2];
   M(2, 2) = row16.v[3];
-  M(1, 0) = M(0, 1);
-  M(2, 0) = M(0, 2);
-  M(2, 1) = M(1, 2);
-  return {M, h};
+  return result;
 }
 
 template <class Q, class Qd, class Qdd, class P, class S>
@@ -1029,8 +1039,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  InverseDynamicsDerivatives<S> result;
+  auto& dtau_dq = result.dtau_dq;
+  dtau_dq.setZero();
+  auto& dtau_dqd = result.dtau_dqd;
+  dtau_dqd.setZero();
   detail::Row<S, 8> row9;
   detail::row_zero(row9);
   detail::row_lane_add<2>(row9, S(-S(1.0)));
@@ -1082,11 +1095,9 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row5;
-  detail::row_set(row5, S(qd[0]), row0);
-  detail::row_lane_add<0>(row5, S(s2));
+  detail::row_set_lane<0>(row5, S(qd[0]), row0, S(s2));
   detail::Row<S, 4> row6;
-  detail::row_set(row6, S(qd[0]), row1);
-  detail::row_lane_add<0>(row6, S(c2));
+  detail::row_set_lane<0>(row6, S(qd[0]), row1, S(c2));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(S(p.L2)), row6);
   detail::Row<S, 8> row8;
@@ -1100,35 +1111,31 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row10, S(-s3), row5);
   detail::row_add(row10, S(c3), row6);
   detail::Row<S, 4> row11;
-  detail::row_set(row11, S(qdd[0]), row0);
+  detail::row_set_lane<2>(row11, S(qdd[0]), row0, S(t0));
   detail::row_add(row11, S(qd[1]), row6);
-  detail::row_lane_add<2>(row11, S(t0));
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(qdd[0]), row1);
+  detail::row_set_lane<2>(row12, S(qdd[0]), row1, S(-t1));
   detail::row_add(row12, S(-qd[1]), row5);
-  detail::row_lane_add<2>(row12, S(-t1));
   detail::Row<S, 4> row13;
   detail::row_zero(row13);
   detail::row_lane_add<2>(row13, S(-t2));
   detail::Row<S, 4> row14;
   detail::row_set(row14, S(t2), row6);
   detail::Row<S, 8> row15;
-  detail::row_set(row15, S(-t3), row2);
+  detail::row_set_lane<4>(row15, S(-t3), row2, S(-t5));
   detail::row_add(row15, S(t4), row3);
   detail::row_add(row15, S(-qd[2]), row8);
   detail::row_add(row15, S(-s3), row11);
   detail::row_add(row15, S(c3), row12);
-  detail::row_lane_add<4>(row15, S(-t5));
   detail::Row<S, 4> row17;
   detail::row_set(row17, S(-1), row4);
   detail::row_add(row17, S(t6), row5);
   detail::row_add(row17, S(t1), row7);
   detail::Row<S, 4> row18;
-  detail::row_set(row18, S(-S(p.g)), row0);
+  detail::row_set_lane<2>(row18, S(-S(p.g)), row0, S(t7));
   detail::row_add(row18, S(t6), row6);
   detail::row_add(row18, S(t0), row7);
   detail::row_add(row18, S(qd[1]), row16);
-  detail::row_lane_add<2>(row18, S(t7));
   detail::Row<S, 4> row19;
   detail::row_set(row19, S(-t7), row5);
   detail::row_add(row19, S(S(p.L2)), row12);
@@ -1166,14 +1173,13 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row27, S(s3), row24);
   detail::row_add(row27, S(c3), row26);
   detail::Row<S, 8> row28;
-  detail::row_set(row28, S(-t19), row2);
+  detail::row_set_lane<2>(row28, S(-t19), row2, S(-t22));
   detail::row_add(row28, S(t20), row3);
   detail::row_add(row28, S(-t21), row6);
   detail::row_add(row28, S(-t0), row13);
   detail::row_add(row28, S(-qd[1]), row14);
   detail::row_add(row28, S(c3), row21);
   detail::row_add(row28, S(-s3), row23);
-  detail::row_lane_add<2>(row28, S(-t22));
   detail::Row<S, 8> row29;
   detail::row_set(row29, S(t20), row2);
   detail::row_add(row29, S(t19), row3);
@@ -1214,7 +1220,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(2, 0) = row32.v[1];
   dtau_dq(2, 1) = row32.v[3];
   dtau_dq(2, 2) = row32.v[5];
-  return {dtau_dq, dtau_dqd};
+  return result;
 }
 
 template <class Q, class Qd, class Tau, class P, class S>
@@ -1233,9 +1239,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  ForwardDynamicsDerivatives<S> result;
+  auto& dqdd_dq = result.dqdd_dq;
+  dqdd_dq.setZero();
+  auto& dqdd_dqd = result.dqdd_dqd;
+  dqdd_dqd.setZero();
+  auto& dqdd_dtau = result.dqdd_dtau;
+  dqdd_dtau.setZero();
   detail::Row<S, 8> row9;
   detail::row_zero(row9);
   detail::row_lane_add<2>(row9, S(-S(1.0)));
@@ -1320,11 +1330,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row5;
-  detail::row_set(row5, S(qd[0]), row0);
-  detail::row_lane_add<0>(row5, S(s2));
+  detail::row_set_lane<0>(row5, S(qd[0]), row0, S(s2));
   detail::Row<S, 4> row6;
-  detail::row_set(row6, S(qd[0]), row1);
-  detail::row_lane_add<0>(row6, S(c2));
+  detail::row_set_lane<0>(row6, S(qd[0]), row1, S(c2));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(S(p.L2)), row6);
   detail::Row<S, 8> row8;
@@ -1338,35 +1346,31 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row10, S(-s3), row5);
   detail::row_add(row10, S(c3), row6);
   detail::Row<S, 4> row11;
-  detail::row_set(row11, S(t32), row0);
+  detail::row_set_lane<2>(row11, S(t32), row0, S(t14));
   detail::row_add(row11, S(qd[1]), row6);
-  detail::row_lane_add<2>(row11, S(t14));
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(t32), row1);
+  detail::row_set_lane<2>(row12, S(t32), row1, S(-t15));
   detail::row_add(row12, S(-qd[1]), row5);
-  detail::row_lane_add<2>(row12, S(-t15));
   detail::Row<S, 4> row13;
   detail::row_zero(row13);
   detail::row_lane_add<2>(row13, S(-t4));
   detail::Row<S, 4> row14;
   detail::row_set(row14, S(t4), row6);
   detail::Row<S, 8> row15;
-  detail::row_set(row15, S(-t33), row2);
+  detail::row_set_lane<4>(row15, S(-t33), row2, S(-t24));
   detail::row_add(row15, S(t34), row3);
   detail::row_add(row15, S(-qd[2]), row8);
   detail::row_add(row15, S(-s3), row11);
   detail::row_add(row15, S(c3), row12);
-  detail::row_lane_add<4>(row15, S(-t24));
   detail::Row<S, 4> row17;
   detail::row_set(row17, S(-1), row4);
   detail::row_add(row17, S(t35), row5);
   detail::row_add(row17, S(t15), row7);
   detail::Row<S, 4> row18;
-  detail::row_set(row18, S(-S(p.g)), row0);
+  detail::row_set_lane<2>(row18, S(-S(p.g)), row0, S(t27));
   detail::row_add(row18, S(t35), row6);
   detail::row_add(row18, S(t14), row7);
   detail::row_add(row18, S(qd[1]), row16);
-  detail::row_lane_add<2>(row18, S(t27));
   detail::Row<S, 4> row19;
   detail::row_set(row19, S(-t27), row5);
   detail::row_add(row19, S(S(p.L2)), row12);
@@ -1404,14 +1408,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row27, S(s3), row24);
   detail::row_add(row27, S(c3), row26);
   detail::Row<S, 8> row28;
-  detail::row_set(row28, S(-t51), row2);
+  detail::row_set_lane<2>(row28, S(-t51), row2, S(-t17));
   detail::row_add(row28, S(t23), row3);
   detail::row_add(row28, S(-t16), row6);
   detail::row_add(row28, S(-t14), row13);
   detail::row_add(row28, S(-qd[1]), row14);
   detail::row_add(row28, S(c3), row21);
   detail::row_add(row28, S(-s3), row23);
-  detail::row_lane_add<2>(row28, S(-t17));
   detail::Row<S, 8> row29;
   detail::row_set(row29, S(t23), row2);
   detail::row_add(row29, S(t51), row3);
@@ -1466,7 +1469,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dq(0, 0) = row38.v[1];
   dqdd_dq(0, 1) = row38.v[3];
   dqdd_dq(0, 2) = row38.v[5];
-  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+  return result;
 }
 
 template <int Frame, class Q, class W, class P, class S>

@@ -302,6 +302,12 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
 }
+/// out = c * in plus x in lane L: row_set and row_lane_add in one pass.
+template <int L, class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<S, W>& out, const S& c, const Row<S, V>& in, const S& x) {
+  row_set(out, c, in);
+  out.v[L] += x;
+}
 /// out = 0.
 template <class S, int W>
 EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
@@ -352,6 +358,24 @@ EOMGEN_ROW_UNROLL
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+// The lane's vector as one multiply-add, c * in + (x in lane L), instead of a product and an add.
+template <int L, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const Row<double, V>& in, const double& x) {
+  static_assert(L < W && V % 4 == 0 && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    row_lanes y = {}, lane = {};
+    if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
+    if (k == at) {
+      lane[L % row_step] = x;
+      y = c * y + lane;
+    } else {
+      y *= c;
+    }
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -644,8 +668,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> M = Matrix<S>::Zero();
-  Vector<S> h = Vector<S>::Zero();
+  DynamicsTerms<S> result;
+  auto& M = result.M;
+  M.setZero();
+  auto& h = result.h;
+  h.setZero();
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -664,7 +691,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   h(0) = S(p.L1) * s2 * t1 * t3 * t3 + t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t4;
   h(1) = t6;
   M(1, 0) = M(0, 1);
-  return {M, h};
+  return result;
 }
 
 template <class Q, class Qd, class Qdd, class P, class S>
@@ -683,8 +710,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  InverseDynamicsDerivatives<S> result;
+  auto& dtau_dq = result.dtau_dq;
+  dtau_dq.setZero();
+  auto& dtau_dqd = result.dtau_dqd;
+  dtau_dqd.setZero();
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
   detail::row_lane_add<0>(row5, S(S(p.L1)));
@@ -716,9 +746,8 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(-S(p.g)), row0);
+  detail::row_set_lane<0>(row7, S(-S(p.g)), row0, S(t0));
   detail::row_add(row7, S(qd[0]), row5);
-  detail::row_lane_add<0>(row7, S(t0));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(qd[0] * t0 - S(p.g) * s1), row2);
   detail::row_add(row8, S(S(p.L1) * qdd[0] + S(p.g) * c1), row3);
@@ -747,7 +776,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dqd(1, 1) = row13.v[2];
   dtau_dq(1, 0) = row13.v[1];
   dtau_dq(1, 1) = row13.v[3];
-  return {dtau_dq, dtau_dqd};
+  return result;
 }
 
 template <class Q, class Qd, class Tau, class P, class S>
@@ -766,9 +795,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  ForwardDynamicsDerivatives<S> result;
+  auto& dqdd_dq = result.dqdd_dq;
+  dqdd_dq.setZero();
+  auto& dqdd_dqd = result.dqdd_dqd;
+  dqdd_dqd.setZero();
+  auto& dqdd_dtau = result.dqdd_dtau;
+  dqdd_dtau.setZero();
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
   detail::row_lane_add<0>(row5, S(S(p.L1)));
@@ -820,9 +853,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(-S(p.g)), row1);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(-S(p.g)), row0);
+  detail::row_set_lane<0>(row7, S(-S(p.g)), row0, S(t8));
   detail::row_add(row7, S(qd[0]), row5);
-  detail::row_lane_add<0>(row7, S(t8));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(t9), row2);
   detail::row_add(row8, S(S(p.L1) * t19 - t10), row3);
@@ -861,7 +893,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dqd(0, 1) = row17.v[2];
   dqdd_dq(0, 0) = row17.v[1];
   dqdd_dq(0, 1) = row17.v[3];
-  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+  return result;
 }
 
 template <int Frame, class Q, class W, class P, class S>

@@ -301,6 +301,12 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
 }
+/// out = c * in plus x in lane L: row_set and row_lane_add in one pass.
+template <int L, class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<S, W>& out, const S& c, const Row<S, V>& in, const S& x) {
+  row_set(out, c, in);
+  out.v[L] += x;
+}
 /// out = 0.
 template <class S, int W>
 EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
@@ -351,6 +357,24 @@ EOMGEN_ROW_UNROLL
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+// The lane's vector as one multiply-add, c * in + (x in lane L), instead of a product and an add.
+template <int L, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const Row<double, V>& in, const double& x) {
+  static_assert(L < W && V % 4 == 0 && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    row_lanes y = {}, lane = {};
+    if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
+    if (k == at) {
+      lane[L % row_step] = x;
+      y = c * y + lane;
+    } else {
+      y *= c;
+    }
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -577,8 +601,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> M = Matrix<S>::Zero();
-  Vector<S> h = Vector<S>::Zero();
+  DynamicsTerms<S> result;
+  auto& M = result.M;
+  M.setZero();
+  auto& h = result.h;
+  h.setZero();
   M(1, 1) = S(p.m2);
   S s1, c1;
   detail::sin_cos(S(q[0]), s1, c1);
@@ -587,7 +614,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(0, 0) = S(p.L1) * t0 + S(p.m2) * q[1] * q[1];
   h(0) = (S(2.0) * qd[0] * qd[1] - t1) * S(p.m2) * q[1] - t0 * t1;
   h(1) = (S(p.g) * s1 - q[1] * qd[0] * qd[0]) * S(p.m2);
-  return {M, h};
+  return result;
 }
 
 template <class Q, class Qd, class Qdd, class P, class S>
@@ -606,8 +633,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  InverseDynamicsDerivatives<S> result;
+  auto& dtau_dq = result.dtau_dq;
+  dtau_dq.setZero();
+  auto& dtau_dqd = result.dtau_dqd;
+  dtau_dqd.setZero();
   detail::Row<S, 4> row3;
   detail::row_zero(row3);
   detail::row_lane_add<0>(row3, S(q[1]));
@@ -624,20 +654,17 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row2;
   detail::row_set(row2, S(-S(p.g)), row1);
   detail::Row<S, 4> row4;
-  detail::row_set(row4, S(S(p.g)), row0);
+  detail::row_set_lane<0>(row4, S(S(p.g)), row0, S(-q[1] * qd[0]));
   detail::row_add(row4, S(-qd[0]), row3);
-  detail::row_lane_add<0>(row4, S(-q[1] * qd[0]));
   detail::Row<S, 4> row5;
-  detail::row_set(row5, S(-1), row2);
-  detail::row_lane_add<0>(row5, S(S(2.0) * qd[1]));
+  detail::row_set_lane<0>(row5, S(-1), row2, S(S(2.0) * qd[1]));
   detail::row_lane_add<2>(row5, S(S(2.0) * qd[0]));
   detail::row_lane_add<3>(row5, S(qdd[0]));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(S(p.m2)), row5);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(-S(p.L1) * S(p.m1)), row2);
+  detail::row_set_lane<3>(row7, S(-S(p.L1) * S(p.m1)), row2, S(S(p.m2) * t0));
   detail::row_add(row7, S(q[1]), row6);
-  detail::row_lane_add<3>(row7, S(S(p.m2) * t0));
   dtau_dqd(0, 0) = row7.v[0];
   dtau_dqd(0, 1) = row7.v[2];
   dtau_dq(0, 0) = row7.v[1];
@@ -648,7 +675,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dqd(1, 1) = row8.v[2];
   dtau_dq(1, 0) = row8.v[1];
   dtau_dq(1, 1) = row8.v[3];
-  return {dtau_dq, dtau_dqd};
+  return result;
 }
 
 template <class Q, class Qd, class Tau, class P, class S>
@@ -667,9 +694,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  ForwardDynamicsDerivatives<S> result;
+  auto& dqdd_dq = result.dqdd_dq;
+  dqdd_dq.setZero();
+  auto& dqdd_dqd = result.dqdd_dqd;
+  dqdd_dqd.setZero();
+  auto& dqdd_dtau = result.dqdd_dtau;
+  dqdd_dtau.setZero();
   detail::Row<S, 4> row3;
   detail::row_zero(row3);
   detail::row_lane_add<0>(row3, S(q[1]));
@@ -695,20 +726,17 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 4> row2;
   detail::row_set(row2, S(-S(p.g)), row1);
   detail::Row<S, 4> row4;
-  detail::row_set(row4, S(S(p.g)), row0);
+  detail::row_set_lane<0>(row4, S(S(p.g)), row0, S(-q[1] * qd[0]));
   detail::row_add(row4, S(-qd[0]), row3);
-  detail::row_lane_add<0>(row4, S(-q[1] * qd[0]));
   detail::Row<S, 4> row5;
-  detail::row_set(row5, S(-1), row2);
-  detail::row_lane_add<0>(row5, S(S(2.0) * qd[1]));
+  detail::row_set_lane<0>(row5, S(-1), row2, S(S(2.0) * qd[1]));
   detail::row_lane_add<2>(row5, S(S(2.0) * qd[0]));
   detail::row_lane_add<3>(row5, S(t6));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(S(p.m2)), row5);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(-t4), row2);
+  detail::row_set_lane<3>(row7, S(-t4), row2, S(S(p.m2) * t7));
   detail::row_add(row7, S(q[1]), row6);
-  detail::row_lane_add<3>(row7, S(S(p.m2) * t7));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(S(p.m2)), row4);
   detail::Row<S, 4> row9;
@@ -727,7 +755,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dqd(0, 1) = row12.v[2];
   dqdd_dq(0, 0) = row12.v[1];
   dqdd_dq(0, 1) = row12.v[3];
-  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+  return result;
 }
 
 template <int Frame, class Q, class W, class P, class S>

@@ -22,7 +22,7 @@
 //   0 5, fixed in tool_flange (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  13 add, 9 mul, 1 sin/cos pair, 24 four-lane multiply-adds
+//   mass_matrix                  13 add, 9 mul, 1 sin/cos pair, 23 four-lane multiply-adds
 //   coriolis_vector              17 add, 32 mul, 1 sin/cos pair
 //   coriolis_matrix              16 add, 18 mul, 1 sin/cos pair, 26 four-lane multiply-adds
 //   gravity_vector               1 add, 1 mul
@@ -105,7 +105,7 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (M: Newton-Euler as rows of qdd on the DAG).
-/// 13 add, 9 mul, 1 sin/cos pair, 24 four-lane multiply-adds.
+/// 13 add, 9 mul, 1 sin/cos pair, 23 four-lane multiply-adds.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -306,6 +306,12 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
 }
+/// out = c * in plus x in lane L: row_set and row_lane_add in one pass.
+template <int L, class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<S, W>& out, const S& c, const Row<S, V>& in, const S& x) {
+  row_set(out, c, in);
+  out.v[L] += x;
+}
 /// out = 0.
 template <class S, int W>
 EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
@@ -359,6 +365,24 @@ EOMGEN_ROW_UNROLL
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
+// The lane's vector as one multiply-add, c * in + (x in lane L), instead of a product and an add.
+template <int L, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const Row<double, V>& in, const double& x) {
+  static_assert(L < W && V % 4 == 0 && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    row_lanes y = {}, lane = {};
+    if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
+    if (k == at) {
+      lane[L % row_step] = x;
+      y = c * y + lane;
+    } else {
+      y *= c;
+    }
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
 // The row's memory is written and read a vector at a time only: a lane stored alone and then read
 // in a vector load stalls the load (no store forwarding), which g++, keeping rows in memory, hit
 // once per row with a lane of its own.
@@ -408,8 +432,7 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   detail::row_zero(row2);
   detail::row_lane_add<0>(row2, S(S(0.325) * s2));
   detail::Row<S, 4> row3;
-  detail::row_set(row3, S(-c2), row1);
-  detail::row_lane_add<0>(row3, S(-S(0.275) * s2 * s2));
+  detail::row_set_lane<0>(row3, S(-c2), row1, S(-S(0.275) * s2 * s2));
   detail::row_lane_add<1>(row3, S(-S(0.275)));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(0.025208333333333333), row0);
@@ -418,8 +441,14 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   detail::row_set(row5, S(-S(0.1375)), row0);
   detail::row_add(row5, S(1), row3);
   detail::Row<S, 4> row6;
-  detail::row_set(row6, S(t0), row0);
-  detail::row_lane_add<3>(row6, S(t0));
+  detail::row_set_lane<3>(row6, S(t0), row0, S(t0));
+  M(0, 3) = row6.v[0];
+  M(3, 0) = row6.v[0];
+  M(1, 3) = row6.v[1];
+  M(3, 1) = row6.v[1];
+  M(2, 3) = row6.v[2];
+  M(3, 2) = row6.v[2];
+  M(3, 3) = row6.v[3];
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(S(p.m2) + t1), row2);
   detail::Row<S, 4> row8;
@@ -435,40 +464,29 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   detail::row_set(row11, S(s2), row7);
   detail::row_add(row11, S(-c2), row8);
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(1), row11);
-  detail::row_lane_add<0>(row12, S(S(0.1625) * S(p.m1)));
+  detail::row_set_lane<0>(row12, S(1), row11, S(S(0.1625) * S(p.m1)));
   detail::Row<S, 4> row13;
   detail::row_set(row13, S(-s2), row10);
   detail::row_add(row13, S(c2), row11);
   detail::Row<S, 4> row14;
-  detail::row_set(row14, S(-1), row9);
+  detail::row_set_lane<0>(row14, S(-1), row9, S(-S(0.017604166666666667) * S(p.m1)));
   detail::row_add(row14, S(0.325), row12);
   detail::row_add(row14, S(0.275), row13);
-  detail::row_lane_add<0>(row14, S(-S(0.017604166666666667) * S(p.m1)));
   M(0, 0) = row14.v[0];
   detail::Row<S, 4> row15;
   detail::row_set(row15, S(-S(0.275)), row8);
   detail::row_add(row15, S(-1), row9);
   M(0, 1) = row15.v[0];
+  M(1, 0) = row15.v[0];
   M(1, 1) = row15.v[1];
   detail::Row<S, 4> row16;
   detail::row_zero(row16);
   detail::row_lane_add<2>(row16, S(t1));
   M(0, 2) = row16.v[0];
+  M(2, 0) = row16.v[0];
   M(1, 2) = row16.v[1];
+  M(2, 1) = row16.v[1];
   M(2, 2) = row16.v[2];
-  detail::Row<S, 4> row17;
-  detail::row_set(row17, S(1), row6);
-  M(0, 3) = row17.v[0];
-  M(1, 3) = row17.v[1];
-  M(2, 3) = row17.v[2];
-  M(3, 3) = row17.v[3];
-  M(1, 0) = M(0, 1);
-  M(2, 0) = M(0, 2);
-  M(2, 1) = M(1, 2);
-  M(3, 0) = M(0, 3);
-  M(3, 1) = M(1, 3);
-  M(3, 2) = M(2, 3);
   return M;
 }
 
@@ -539,25 +557,22 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   detail::row_zero(row1);
   detail::row_lane_add<0>(row1, S(t0));
   detail::Row<S, 4> row3;
-  detail::row_set(row3, S(-c2), row1);
-  detail::row_lane_add<0>(row3, S(-S(0.275) * s2 * s2));
+  detail::row_set_lane<0>(row3, S(-c2), row1, S(-S(0.275) * s2 * s2));
   detail::row_lane_add<1>(row3, S(-S(0.275)));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(0.275), row2);
   detail::row_add(row4, S(-1), row3);
   detail::Row<S, 4> row6;
-  detail::row_set(row6, S(-t2), row2);
+  detail::row_set_lane<1>(row6, S(-t2), row2, S(S(0.275) * t3 - t2));
   detail::row_add(row6, S(-t3), row3);
   detail::row_add(row6, S(qd[1]), row4);
-  detail::row_lane_add<1>(row6, S(S(0.275) * t3 - t2));
   detail::Row<S, 4> row7;
   detail::row_set(row7, S(S(0.1375) * S(p.m2) * t3), row2);
   detail::row_add(row7, S(-t3), row5);
   detail::row_add(row7, S(t4), row6);
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(qd[1] + t3), row0);
+  detail::row_set_lane<1>(row8, S(qd[1] + t3), row0, S(t5));
   detail::row_add(row8, S(t5), row2);
-  detail::row_lane_add<1>(row8, S(t5));
   detail::Row<S, 4> row9;
   detail::row_set(row9, S(t4), row8);
   detail::Row<S, 4> row10;
@@ -811,8 +826,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> M = Matrix<S>::Zero();
-  Vector<S> h = Vector<S>::Zero();
+  DynamicsTerms<S> result;
+  auto& M = result.M;
+  M.setZero();
+  auto& h = result.h;
+  h.setZero();
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
   detail::row_lane_add<1>(row0, S(-S(1.0)));
@@ -838,8 +856,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_lane_add<1>(row2, S(S(0.325) * s2));
   detail::row_lane_add<0>(row2, S((S(0.275) * t1 - t3) * qd[1] - t1 * t3));
   detail::Row<S, 4> row3;
-  detail::row_set(row3, S(-c2), row1);
-  detail::row_lane_add<1>(row3, S(-S(0.275) * s2 * s2));
+  detail::row_set_lane<1>(row3, S(-c2), row1, S(-S(0.275) * s2 * s2));
   detail::row_lane_add<2>(row3, S(-S(0.275)));
   detail::row_lane_add<0>(row3, S(qd[1] * t4 + t1 * t4));
   detail::Row<S, 4> row4;
@@ -849,8 +866,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_set(row5, S(-S(0.1375)), row0);
   detail::row_add(row5, S(1), row3);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(S(p.m2) + t5), row2);
-  detail::row_lane_add<0>(row7, S(S(0.1375) * S(p.m2) * t1 * t1));
+  detail::row_set_lane<0>(row7, S(S(p.m2) + t5), row2, S(S(0.1375) * S(p.m2) * t1 * t1));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(t5), row3);
   detail::row_add(row8, S(S(p.m2)), row5);
@@ -864,16 +880,14 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_set(row11, S(s2), row7);
   detail::row_add(row11, S(-c2), row8);
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(1), row11);
-  detail::row_lane_add<1>(row12, S(S(0.1625) * S(p.m1)));
+  detail::row_set_lane<1>(row12, S(1), row11, S(S(0.1625) * S(p.m1)));
   detail::Row<S, 4> row13;
   detail::row_set(row13, S(-s2), row10);
   detail::row_add(row13, S(c2), row11);
   detail::Row<S, 4> row14;
-  detail::row_set(row14, S(-1), row9);
+  detail::row_set_lane<1>(row14, S(-1), row9, S(-S(0.017604166666666667) * S(p.m1)));
   detail::row_add(row14, S(0.325), row12);
   detail::row_add(row14, S(0.275), row13);
-  detail::row_lane_add<1>(row14, S(-S(0.017604166666666667) * S(p.m1)));
   h(0, 0) = row14.v[0];
   M(0, 0) = row14.v[1];
   detail::Row<S, 4> row15;
@@ -881,28 +895,27 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_add(row15, S(-1), row9);
   h(1, 0) = row15.v[0];
   M(0, 1) = row15.v[1];
+  M(1, 0) = row15.v[1];
   M(1, 1) = row15.v[2];
   detail::Row<S, 4> row16;
   detail::row_set(row16, S(t5), row6);
   h(2, 0) = row16.v[0];
   M(0, 2) = row16.v[1];
+  M(2, 0) = row16.v[1];
   M(1, 2) = row16.v[2];
+  M(2, 1) = row16.v[2];
   M(2, 2) = row16.v[3];
   detail::Row<S, 8> row17;
-  detail::row_set(row17, S(t6), row0);
-  detail::row_lane_add<4>(row17, S(t6));
+  detail::row_set_lane<4>(row17, S(t6), row0, S(t6));
   h(3, 0) = row17.v[0];
   M(0, 3) = row17.v[1];
+  M(3, 0) = row17.v[1];
   M(1, 3) = row17.v[2];
+  M(3, 1) = row17.v[2];
   M(2, 3) = row17.v[3];
+  M(3, 2) = row17.v[3];
   M(3, 3) = row17.v[4];
-  M(1, 0) = M(0, 1);
-  M(2, 0) = M(0, 2);
-  M(2, 1) = M(1, 2);
-  M(3, 0) = M(0, 3);
-  M(3, 1) = M(1, 3);
-  M(3, 2) = M(2, 3);
-  return {M, h};
+  return result;
 }
 
 template <class Q, class Qd, class Qdd, class P, class S>
@@ -921,8 +934,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  InverseDynamicsDerivatives<S> result;
+  auto& dtau_dq = result.dtau_dq;
+  dtau_dq.setZero();
+  auto& dtau_dqd = result.dtau_dqd;
+  dtau_dqd.setZero();
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
   detail::row_lane_add<0>(row5, S(-S(1.0)));
@@ -956,37 +972,32 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_zero(row1);
   detail::row_lane_add<3>(row1, S(-s2));
   detail::Row<S, 4> row2;
-  detail::row_set(row2, S(S(0.325) * qd[0]), row0);
-  detail::row_lane_add<0>(row2, S(S(0.325) * s2));
+  detail::row_set_lane<0>(row2, S(S(0.325) * qd[0]), row0, S(S(0.325) * s2));
   detail::Row<S, 4> row3;
   detail::row_set(row3, S(0.275), row1);
   detail::Row<S, 4> row4;
-  detail::row_set(row4, S(qd[0]), row3);
-  detail::row_lane_add<0>(row4, S(t0));
+  detail::row_set_lane<0>(row4, S(qd[0]), row3, S(t0));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(qdd[0]), row3);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(-S(0.55) * qd[0] * s2), row0);
+  detail::row_set_lane<0>(row7, S(-S(0.55) * qd[0] * s2), row0, S(-S(0.275) * s2 * s2));
   detail::row_add(row7, S(-t1), row1);
   detail::row_add(row7, S(-c2), row4);
-  detail::row_lane_add<0>(row7, S(-S(0.275) * s2 * s2));
   detail::row_lane_add<2>(row7, S(-S(0.275)));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(0.275), row5);
   detail::row_add(row8, S(-1), row7);
   detail::Row<S, 4> row9;
-  detail::row_set(row9, S(S(0.325) * qdd[0]), row0);
+  detail::row_set_lane<2>(row9, S(S(0.325) * qdd[0]), row0, S(t5));
   detail::row_add(row9, S(-t3), row5);
   detail::row_add(row9, S(-t4), row7);
   detail::row_add(row9, S(qd[1]), row8);
-  detail::row_lane_add<2>(row9, S(t5));
   detail::Row<S, 4> row10;
-  detail::row_set(row10, S(-S(0.55) * qdd[0] * s2), row0);
+  detail::row_set_lane<2>(row10, S(-S(0.55) * qdd[0] * s2), row0, S(t7));
   detail::row_add(row10, S(-t6), row1);
   detail::row_add(row10, S(qd[1] + t4), row2);
   detail::row_add(row10, S(t7), row5);
   detail::row_add(row10, S(-c2), row6);
-  detail::row_lane_add<2>(row10, S(t7));
   detail::Row<S, 4> row12;
   detail::row_set(row12, S(-S(0.1375)), row10);
   detail::Row<S, 4> row13;
@@ -1025,7 +1036,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dqd(1, 1) = row19.v[2];
   dtau_dq(1, 0) = row19.v[1];
   dtau_dq(1, 1) = row19.v[3];
-  return {dtau_dq, dtau_dqd};
+  return result;
 }
 
 template <class Q, class Qd, class Tau, class P, class S>
@@ -1044,9 +1055,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  ForwardDynamicsDerivatives<S> result;
+  auto& dqdd_dq = result.dqdd_dq;
+  dqdd_dq.setZero();
+  auto& dqdd_dqd = result.dqdd_dqd;
+  dqdd_dqd.setZero();
+  auto& dqdd_dtau = result.dqdd_dtau;
+  dqdd_dtau.setZero();
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
   detail::row_lane_add<0>(row5, S(-S(1.0)));
@@ -1126,37 +1141,32 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_zero(row1);
   detail::row_lane_add<3>(row1, S(-s2));
   detail::Row<S, 4> row2;
-  detail::row_set(row2, S(S(0.325) * qd[0]), row0);
-  detail::row_lane_add<0>(row2, S(S(0.325) * s2));
+  detail::row_set_lane<0>(row2, S(S(0.325) * qd[0]), row0, S(S(0.325) * s2));
   detail::Row<S, 4> row3;
   detail::row_set(row3, S(0.275), row1);
   detail::Row<S, 4> row4;
-  detail::row_set(row4, S(qd[0]), row3);
-  detail::row_lane_add<0>(row4, S(t25));
+  detail::row_set_lane<0>(row4, S(qd[0]), row3, S(t25));
   detail::Row<S, 4> row6;
   detail::row_set(row6, S(t45), row3);
   detail::Row<S, 4> row7;
-  detail::row_set(row7, S(-S(0.55) * qd[0] * s2), row0);
+  detail::row_set_lane<0>(row7, S(-S(0.55) * qd[0] * s2), row0, S(-S(0.275) * s2 * s2));
   detail::row_add(row7, S(-t28), row1);
   detail::row_add(row7, S(-c2), row4);
-  detail::row_lane_add<0>(row7, S(-S(0.275) * s2 * s2));
   detail::row_lane_add<2>(row7, S(-S(0.275)));
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(0.275), row5);
   detail::row_add(row8, S(-1), row7);
   detail::Row<S, 4> row9;
-  detail::row_set(row9, S(S(0.325) * t45), row0);
+  detail::row_set_lane<2>(row9, S(S(0.325) * t45), row0, S(t31));
   detail::row_add(row9, S(-t30), row5);
   detail::row_add(row9, S(-t26), row7);
   detail::row_add(row9, S(qd[1]), row8);
-  detail::row_lane_add<2>(row9, S(t31));
   detail::Row<S, 4> row10;
-  detail::row_set(row10, S(-S(0.55) * s2 * t45), row0);
+  detail::row_set_lane<2>(row10, S(-S(0.55) * s2 * t45), row0, S(t35));
   detail::row_add(row10, S(-t46), row1);
   detail::row_add(row10, S(qd[1] + t26), row2);
   detail::row_add(row10, S(t35), row5);
   detail::row_add(row10, S(-c2), row6);
-  detail::row_lane_add<2>(row10, S(t35));
   detail::Row<S, 4> row12;
   detail::row_set(row12, S(-S(0.1375)), row10);
   detail::Row<S, 4> row13;
@@ -1216,7 +1226,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dqd(0, 1) = row25.v[2];
   dqdd_dq(0, 0) = row25.v[1];
   dqdd_dq(0, 1) = row25.v[3];
-  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+  return result;
 }
 
 template <int Frame, class Q, class W, class P, class S>

@@ -307,6 +307,12 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
 }
+/// out = c * in plus x in lane L: row_set and row_lane_add in one pass.
+template <int L, class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<S, W>& out, const S& c, const Row<S, V>& in, const S& x) {
+  row_set(out, c, in);
+  out.v[L] += x;
+}
 /// out = 0.
 template <class S, int W>
 EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
@@ -357,6 +363,24 @@ EOMGEN_ROW_UNROLL
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+// The lane's vector as one multiply-add, c * in + (x in lane L), instead of a product and an add.
+template <int L, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const Row<double, V>& in, const double& x) {
+  static_assert(L < W && V % 4 == 0 && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    row_lanes y = {}, lane = {};
+    if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
+    if (k == at) {
+      lane[L % row_step] = x;
+      y = c * y + lane;
+    } else {
+      y *= c;
+    }
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }
@@ -1683,8 +1707,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> M = Matrix<S>::Zero();
-  Vector<S> h = Vector<S>::Zero();
+  DynamicsTerms<S> result;
+  auto& M = result.M;
+  M.setZero();
+  auto& h = result.h;
+  h.setZero();
   M(3, 3) = S(20.9939);
   M(4, 4) = S(20.9939);
   M(5, 5) = S(20.9939);
@@ -2020,7 +2047,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(11, 8) = M(8, 11);
   M(10, 9) = M(9, 10);
   M(11, 9) = M(9, 11);
-  return {M, h};
+  return result;
 }
 
 template <class Q, class Qd, class Qdd, class P, class S>
@@ -2039,8 +2066,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(qdd.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dtau_dq = Matrix<S>::Zero();
-  Matrix<S> dtau_dqd = Matrix<S>::Zero();
+  InverseDynamicsDerivatives<S> result;
+  auto& dtau_dq = result.dtau_dq;
+  dtau_dq.setZero();
+  auto& dtau_dqd = result.dtau_dqd;
+  dtau_dqd.setZero();
   dtau_dqd(3, 4) = -S(20.9939) * qd[2];
   dtau_dqd(3, 5) = S(20.9939) * qd[1];
   dtau_dqd(4, 3) = S(20.9939) * qd[2];
@@ -3024,7 +3054,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq(9, 2) = S(0.3489365007) * t751;
   const S t752 = c6 * t407 - s6 * t410;
   dtau_dq(11, 11) = S(0.0166855268546) * t752;
-  return {dtau_dq, dtau_dqd};
+  return result;
 }
 
 template <class Q, class Qd, class Tau, class P, class S>
@@ -3043,9 +3073,13 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   eigen_assert(tau.size() == nv);
   using std::cos;
   using std::sin;
-  Matrix<S> dqdd_dq = Matrix<S>::Zero();
-  Matrix<S> dqdd_dqd = Matrix<S>::Zero();
-  Matrix<S> dqdd_dtau = Matrix<S>::Zero();
+  ForwardDynamicsDerivatives<S> result;
+  auto& dqdd_dq = result.dqdd_dq;
+  dqdd_dq.setZero();
+  auto& dqdd_dqd = result.dqdd_dqd;
+  dqdd_dqd.setZero();
+  auto& dqdd_dtau = result.dqdd_dtau;
+  dqdd_dtau.setZero();
   const S angles[6] = {S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11]), S(q[12])};
   S sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
@@ -5246,7 +5280,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t1794 = -t118 * t250 - t121 * t1793 - t127 * t1792 - t133 * t1791 - t142 * t1790 - t154 * t1789 - t169 * t1788 - t1775 * t227 - t1786 * t206 - t1787 * t186;
   dqdd_dtau(0, 11) = -t1775 * t85 - t1786 * t79 - t1787 * t66 - t1788 * t57 - t1789 * t53 - t1790 * t51 - t1791 * t49 - t1793 * t47 - t1794 * t42 - t250 * t91;
   dqdd_dtau(1, 11) = t1794;
-  return {dqdd_dq, dqdd_dqd, dqdd_dtau};
+  return result;
 }
 
 template <int Frame, class Q, class W, class P, class S>

@@ -178,6 +178,12 @@ EOMGEN_ROW_INLINE void row_add(Row<S, W>& out, const S& c, const Row<S, V>& in) 
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < shared; ++k) out.v[k] += c * in.v[k];
 }
+/// out = c * in plus x in lane L: row_set and row_lane_add in one pass.
+template <int L, class S, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<S, W>& out, const S& c, const Row<S, V>& in, const S& x) {
+  row_set(out, c, in);
+  out.v[L] += x;
+}
 /// out = 0.
 template <class S, int W>
 EOMGEN_ROW_INLINE void row_zero(Row<S, W>& out) {
@@ -228,6 +234,24 @@ EOMGEN_ROW_UNROLL
     std::memcpy(&x, in.v + k, sizeof x);
     std::memcpy(&y, out.v + k, sizeof y);
     y += c * x;
+    std::memcpy(out.v + k, &y, sizeof y);
+  }
+}
+// The lane's vector as one multiply-add, c * in + (x in lane L), instead of a product and an add.
+template <int L, int W, int V>
+EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const Row<double, V>& in, const double& x) {
+  static_assert(L < W && V % 4 == 0 && W % 4 == 0, "a lane of a row of whole groups of four lanes");
+  constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
+EOMGEN_ROW_UNROLL
+  for (int k = 0; k < W; k += row_step) {
+    row_lanes y = {}, lane = {};
+    if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
+    if (k == at) {
+      lane[L % row_step] = x;
+      y = c * y + lane;
+    } else {
+      y *= c;
+    }
     std::memcpy(out.v + k, &y, sizeof y);
   }
 }

@@ -307,7 +307,11 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
                                : o.cols == 1                ? "Vector<S>"
                                : o.rows == nv && o.cols == nv ? "Matrix<S>"
                                                               : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
-      declarations += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
+      // Several outputs are the result's members, written in place (returning {M, h} copied them).
+      if (r.outputs.size() == 1)
+        declarations += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
+      else
+        declarations += fmt::format("{}  auto& {} = result.{};\n  {}.setZero();\n", declarations.empty() ? "  " + spec.result + " result;\n" : "", v, v, v);
       for (unsigned i = 0; i < o.rows; ++i)
         for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
           const ex& e = o.at(i, k);
@@ -347,18 +351,23 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
         first = t;
     std::string code = fmt::format("  detail::Row<S, {}> {};\n", row.width, name);
     if (row.terms.empty()) code += fmt::format("  detail::row_zero({});\n", name);
+    // The first lane added goes with the first term (row_set_lane), the others on their own.
     for (std::size_t t = 0; t < row.terms.size(); ++t) {
       const std::size_t at = t == 0 ? first : (t <= first ? t - 1 : t);
       const auto& [c, source] = row.terms[at];
-      const char* f = t == 0 ? "row_set" : "row_add";
       const std::string coefficient = c.is_equal(1) ? "S(1)" : c.is_equal(-1) ? "S(-1)" : as_scalar(c);
-      code += fmt::format("  detail::{}({}, {}, row{});\n", f, name, coefficient, source);
+      if (t == 0 && !row.lanes.empty())
+        code += fmt::format("  detail::row_set_lane<{}>({}, {}, row{}, {});\n", row.lanes[0].second, name, coefficient, source,
+                            as_scalar(row.lanes[0].first));
+      else
+        code += fmt::format("  detail::{}({}, {}, row{});\n", t == 0 ? "row_set" : "row_add", name, coefficient, source);
     }
-    for (const auto& [c, lane] : row.lanes) code += fmt::format("  detail::row_lane_add<{}>({}, {});\n", lane, name, as_scalar(c));
+    for (std::size_t l = row.terms.empty() ? 0 : 1; l < row.lanes.size(); ++l)
+      code += fmt::format("  detail::row_lane_add<{}>({}, {});\n", row.lanes[l].second, name, as_scalar(row.lanes[l].first));
     for (const ir::Rows::Entry* e : row_entries[k]) {
       const ir::Output& o = r.outputs.at(e->output);
       code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, e->r, e->k, name, e->lane);
-      if (o.symmetric && e->r != e->k) mirrors += fmt::format("  {}({}, {}) = {}({}, {});\n", o.name, e->k, e->r, o.name, e->r, e->k);
+      if (o.symmetric && e->r != e->k) code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, e->k, e->r, name, e->lane);
     }
     after[ready] += code;
   }
@@ -403,7 +412,7 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
   }
   if (scalar) return out + fmt::format("  return S({});\n", print(r.outputs.at(0).at(0, 0), r.outputs.at(0).name));
   out += mirrors;
-  return out + (r.outputs.size() == 1 ? fmt::format("  return {};\n", names) : fmt::format("  return {{{}}};\n", names));
+  return out + (r.outputs.size() == 1 ? fmt::format("  return {};\n", names) : std::string("  return result;\n"));
 }
 
 /// s as the inside of a C++ string literal.

@@ -509,6 +509,12 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
         r.terms.push_back({c, row[static_cast<std::size_t>(u)]});
     }
     if (r.terms.empty() && r.lanes.empty()) continue;
+    // A copy of one row (an output that is a node, say) is that row.
+    if (r.lanes.empty() && r.terms.size() == 1 && r.terms[0].first.is_equal(1) &&
+        program.rows[static_cast<std::size_t>(r.terms[0].second)].width == r.width) {
+      row[static_cast<std::size_t>(k)] = r.terms[0].second;
+      continue;
+    }
     row[static_cast<std::size_t>(k)] = static_cast<int>(program.rows.size());
     program.rows.push_back(std::move(r));
   }
