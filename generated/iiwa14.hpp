@@ -35,7 +35,7 @@
 //   potential_energy             26 add, 37 mul, 5 sin/cos pairs
 //   friction_torque              0 add, 7 mul
 //   nonlinear_effects            191 add, 271 mul, 6 sin/cos pairs
-//   dynamics_terms               130 add, 157 mul, 6 sin/cos pairs, 216 four-lane multiply-adds
+//   dynamics_terms               130 add, 157 mul, 6 sin/cos pairs, 209 four-lane multiply-adds
 //   inverse_dynamics_derivatives 357 add, 490 mul, 6 sin/cos pairs, 550 four-lane multiply-adds
 //   forward_dynamics_derivatives 908 add, 1285 mul, 7 div, 6 sin/cos pairs, 774 four-lane multiply-adds
 //   tip_wrench_torque            28 add, 46 mul, 6 sin/cos pairs
@@ -151,7 +151,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M, h: Newton-Euler as rows of (1, qdd) on the DAG).
-/// 130 add, 157 mul, 6 sin/cos pairs, 216 four-lane multiply-adds.
+/// 130 add, 157 mul, 6 sin/cos pairs, 209 four-lane multiply-adds.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -2161,9 +2161,8 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t33 = S(0.75832241) * t14 - S(0.007973) * t8;
   const S t34 = S(0.0119945) * t5 + S(0.020796) * t7;
   const S t35 = -S(0.000112395) * t2 - S(0.0157353) * qd[1];
-  const S t36 = S(0.01868805) * c2 + t2 * t35 - S(56.362374) * s2 - t0 * t3;
-  const S t37 = t15 * t15 + t16 * t16;
-  const S t38 = t6 * t6 + t7 * t7;
+  const S t36 = t15 * t15 + t16 * t16;
+  const S t37 = t6 * t6 + t7 * t7;
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
   detail::row_lane_add<1>(row0, S(s2));
@@ -2254,7 +2253,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::Row<S, 8> row32;
   detail::row_set_lane<6>(row32, S(-1), row23, S(1.0));
   detail::Row<S, 4> row33;
-  detail::row_set_lane<0>(row33, S(-1), row29, S(S(0.2155) * t37));
+  detail::row_set_lane<0>(row33, S(-1), row29, S(S(0.2155) * t36));
   detail::Row<S, 8> row34;
   detail::row_set_lane<0>(row34, S(0.2155), row23, S(S(0.2155) * t21));
   detail::row_add(row34, S(1), row27);
@@ -2278,6 +2277,18 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_set_lane<0>(row41, S(-S(4.32e-07)), row31, S(c7 * t25 + s7 * t24 - S(0.013441848) * t19 * t20 - S(4.32e-07) * t20 * t22));
   detail::row_add(row41, S(0.016841848), row32);
   detail::row_add(row41, S(-S(0.12228)), row35);
+  h(5, 0) = row41.v[0] + S(0.5) * qd[5];
+  M(0, 5) = row41.v[1];
+  M(5, 0) = row41.v[1];
+  M(1, 5) = row41.v[2];
+  M(5, 1) = row41.v[2];
+  M(2, 5) = row41.v[3];
+  M(5, 2) = row41.v[3];
+  M(3, 5) = row41.v[4];
+  M(5, 3) = row41.v[4];
+  M(4, 5) = row41.v[5];
+  M(5, 4) = row41.v[5];
+  M(5, 5) = row41.v[6];
   detail::Row<S, 8> row42;
   detail::row_set_lane<0>(row42, S(c6), row36, S(-s6 * t28));
   detail::Row<S, 4> row43;
@@ -2310,6 +2321,16 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_add(row48, S(0.00035), row28);
   detail::row_add(row48, S(s6), row39);
   detail::row_add(row48, S(c6), row40);
+  h(4, 0) = row48.v[0] + S(0.5) * qd[4];
+  M(0, 4) = row48.v[1];
+  M(4, 0) = row48.v[1];
+  M(1, 4) = row48.v[2];
+  M(4, 1) = row48.v[2];
+  M(2, 4) = row48.v[3];
+  M(4, 2) = row48.v[3];
+  M(3, 4) = row48.v[4];
+  M(4, 3) = row48.v[4];
+  M(4, 4) = row48.v[5];
   detail::Row<S, 8> row49;
   detail::row_set(row49, S(-c5), row44);
   detail::row_add(row49, S(s5), row45);
@@ -2336,6 +2357,14 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_add(row54, S(s5), row46);
   detail::row_add(row54, S(c5), row47);
   detail::row_add(row54, S(-S(0.1845)), row49);
+  h(3, 0) = row54.v[0] + S(0.5) * qd[3];
+  M(0, 3) = row54.v[1];
+  M(3, 0) = row54.v[1];
+  M(1, 3) = row54.v[2];
+  M(3, 1) = row54.v[2];
+  M(2, 3) = row54.v[3];
+  M(3, 2) = row54.v[3];
+  M(3, 3) = row54.v[4];
   detail::Row<S, 4> row55;
   detail::row_set(row55, S(S(2.34625) * c4), row20);
   detail::row_add(row55, S(c4), row49);
@@ -2344,7 +2373,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_set(row56, S(0.014), row11);
   detail::row_add(row56, S(1), row55);
   detail::Row<S, 4> row57;
-  detail::row_set_lane<0>(row57, S(-S(2.34625)), row21, S(S(0.014) * t38));
+  detail::row_set_lane<0>(row57, S(-S(2.34625)), row21, S(S(0.014) * t37));
   detail::row_add(row57, S(-1), row50);
   detail::Row<S, 4> row58;
   detail::row_set_lane<0>(row58, S(0.014396), row4, S(t34 * t5 - S(0.0119945) * t7 * t7 - S(0.014) * t11));
@@ -2362,6 +2391,12 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_add(row60, S(0.0119945), row10);
   detail::row_add(row60, S(s4), row52);
   detail::row_add(row60, S(c4), row53);
+  h(2, 0) = row60.v[0] + S(0.5) * qd[2];
+  M(0, 2) = row60.v[1];
+  M(2, 0) = row60.v[1];
+  M(1, 2) = row60.v[2];
+  M(2, 1) = row60.v[2];
+  M(2, 2) = row60.v[3];
   detail::Row<S, 4> row61;
   detail::row_set(row61, S(-c3), row56);
   detail::row_add(row61, S(s3), row57);
@@ -2379,8 +2414,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_set_lane<1>(row64, S(c2), row2, S(0.0396859715));
   detail::row_add(row64, S(c2), row60);
   detail::row_add(row64, S(s2), row63);
-  detail::row_lane_add<0>(row64, S(S(0.5) * qd[0]));
-  h(0, 0) = row64.v[0];
+  h(0, 0) = row64.v[0] + S(0.5) * qd[0];
   M(0, 0) = row64.v[1];
   detail::Row<S, 4> row65;
   detail::row_set_lane<2>(row65, S(-S(8.001e-05)), row0, S(2.2319207965));
@@ -2388,71 +2422,27 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_add(row65, S(s3), row58);
   detail::row_add(row65, S(c3), row59);
   detail::row_add(row65, S(-S(0.2045)), row61);
-  detail::row_lane_add<0>(row65, S(S(0.5) * qd[1] + t36));
-  h(1, 0) = row65.v[0];
+  detail::row_lane_add<0>(row65, S(S(0.01868805) * c2 + t2 * t35 - S(56.362374) * s2 - t0 * t3));
+  h(1, 0) = row65.v[0] + S(0.5) * qd[1];
   M(0, 1) = row65.v[1];
   M(1, 0) = row65.v[1];
   M(1, 1) = row65.v[2];
-  detail::Row<S, 4> row66;
-  detail::row_set_lane<0>(row66, S(1), row60, S(S(0.5) * qd[2]));
-  h(2, 0) = row66.v[0];
-  M(0, 2) = row66.v[1];
-  M(2, 0) = row66.v[1];
-  M(1, 2) = row66.v[2];
-  M(2, 1) = row66.v[2];
-  M(2, 2) = row66.v[3];
-  detail::Row<S, 8> row67;
-  detail::row_set_lane<0>(row67, S(1), row54, S(S(0.5) * qd[3]));
-  h(3, 0) = row67.v[0];
-  M(0, 3) = row67.v[1];
-  M(3, 0) = row67.v[1];
-  M(1, 3) = row67.v[2];
-  M(3, 1) = row67.v[2];
-  M(2, 3) = row67.v[3];
-  M(3, 2) = row67.v[3];
-  M(3, 3) = row67.v[4];
-  detail::Row<S, 8> row68;
-  detail::row_set_lane<0>(row68, S(1), row48, S(S(0.5) * qd[4]));
-  h(4, 0) = row68.v[0];
-  M(0, 4) = row68.v[1];
-  M(4, 0) = row68.v[1];
-  M(1, 4) = row68.v[2];
-  M(4, 1) = row68.v[2];
-  M(2, 4) = row68.v[3];
-  M(4, 2) = row68.v[3];
-  M(3, 4) = row68.v[4];
-  M(4, 3) = row68.v[4];
-  M(4, 4) = row68.v[5];
-  detail::Row<S, 8> row69;
-  detail::row_set_lane<0>(row69, S(1), row41, S(S(0.5) * qd[5]));
-  h(5, 0) = row69.v[0];
-  M(0, 5) = row69.v[1];
-  M(5, 0) = row69.v[1];
-  M(1, 5) = row69.v[2];
-  M(5, 1) = row69.v[2];
-  M(2, 5) = row69.v[3];
-  M(5, 2) = row69.v[3];
-  M(3, 5) = row69.v[4];
-  M(5, 3) = row69.v[4];
-  M(4, 5) = row69.v[5];
-  M(5, 4) = row69.v[5];
-  M(5, 5) = row69.v[6];
-  detail::Row<S, 8> row70;
-  detail::row_set_lane<0>(row70, S(0.001), row38, S(S(0.5) * qd[6]));
-  h(6, 0) = row70.v[0];
-  M(0, 6) = row70.v[1];
-  M(6, 0) = row70.v[1];
-  M(1, 6) = row70.v[2];
-  M(6, 1) = row70.v[2];
-  M(2, 6) = row70.v[3];
-  M(6, 2) = row70.v[3];
-  M(3, 6) = row70.v[4];
-  M(6, 3) = row70.v[4];
-  M(4, 6) = row70.v[5];
-  M(6, 4) = row70.v[5];
-  M(5, 6) = row70.v[6];
-  M(6, 5) = row70.v[6];
-  M(6, 6) = row70.v[7];
+  detail::Row<S, 8> row66;
+  detail::row_set(row66, S(0.001), row38);
+  h(6, 0) = row66.v[0] + S(0.5) * qd[6];
+  M(0, 6) = row66.v[1];
+  M(6, 0) = row66.v[1];
+  M(1, 6) = row66.v[2];
+  M(6, 1) = row66.v[2];
+  M(2, 6) = row66.v[3];
+  M(6, 2) = row66.v[3];
+  M(3, 6) = row66.v[4];
+  M(6, 3) = row66.v[4];
+  M(4, 6) = row66.v[5];
+  M(6, 4) = row66.v[5];
+  M(5, 6) = row66.v[6];
+  M(6, 5) = row66.v[6];
+  M(6, 6) = row66.v[7];
   return result;
 }
 

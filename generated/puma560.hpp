@@ -1939,8 +1939,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t32 = S(9.81) * s2 + t0 * t3 - S(0.4318) * qd[1] * qd[1];
   const S t33 = S(0.03798072) * t0 + S(1.03118515) * t1 + S(1.4401023) * qd[1];
   const S t34 = S(3.9585) * t32 + qd[1] * t33 - t1 * t31;
-  const S t35 = t1 * t30 - S(0.1044) * t32 - t0 * t33;
-  const S t36 = t6 * t6 + t8 * t8;
+  const S t35 = t6 * t6 + t8 * t8;
   detail::Row<S, 4> row1;
   detail::row_zero(row1);
   detail::row_lane_add<1>(row1, S(s2));
@@ -2015,7 +2014,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_set(row24, S(c4), row21);
   detail::row_add(row24, S(s4), row23);
   detail::Row<S, 4> row25;
-  detail::row_set_lane<0>(row25, S(1), row16, S(-S(0.4318) * t36));
+  detail::row_set_lane<0>(row25, S(1), row16, S(-S(0.4318) * t35));
   detail::Row<S, 4> row26;
   detail::row_set(row26, S(s4), row21);
   detail::row_add(row26, S(-c4), row23);
@@ -2128,8 +2127,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::Row<S, 4> row51;
   detail::row_set_lane<1>(row51, S(s2), row49, S(1.134029968642));
   detail::row_add(row51, S(-c2), row50);
-  detail::row_lane_add<0>(row51, S(S(25.9836065) * detail::sign(qd[0]) + S(5.8018217679508) * qd[0]));
-  h(0, 0) = row51.v[0];
+  h(0, 0) = row51.v[0] + S(25.9836065) * detail::sign(qd[0]) + S(5.8018217679508) * qd[0];
   M(0, 0) = row51.v[1];
   detail::Row<S, 4> row52;
   detail::row_set_lane<2>(row52, S(1.4401023), row1, S(5.167338901));
@@ -2139,16 +2137,15 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   detail::row_add(row52, S(-1), row45);
   detail::row_add(row52, S(-S(0.0203) * s3), row46);
   detail::row_add(row52, S(-t9), row47);
-  detail::row_lane_add<0>(row52, S(S(10.6197775) * detail::sign(qd[1]) + S(9.496868641825) * qd[1] + t35));
-  h(1, 0) = row52.v[0];
+  detail::row_lane_add<0>(row52, S(t1 * t30 - S(0.1044) * t32 - t0 * t33));
+  h(1, 0) = row52.v[0] + S(10.6197775) * detail::sign(qd[1]) + S(9.496868641825) * qd[1];
   M(0, 1) = row52.v[1];
   M(1, 0) = row52.v[1];
   M(1, 1) = row52.v[2];
   detail::Row<S, 4> row53;
   detail::row_set_lane<3>(row53, S(0.0203), row43, S(0.576873331938));
   detail::row_add(row53, S(-1), row45);
-  detail::row_lane_add<0>(row53, S(S(3.9804259903722) * qd[2] + S(6.36419655) * detail::sign(qd[2])));
-  h(2, 0) = row53.v[0];
+  h(2, 0) = row53.v[0] + S(3.9804259903722) * qd[2] + S(6.36419655) * detail::sign(qd[2]);
   M(0, 2) = row53.v[1];
   M(2, 0) = row53.v[1];
   M(1, 2) = row53.v[2];
@@ -2156,8 +2153,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(2, 2) = row53.v[3];
   detail::Row<S, 8> row54;
   detail::row_set_lane<4>(row54, S(1), row37, S(0.19079062612368));
-  detail::row_lane_add<0>(row54, S(S(0.411645229697152) * qd[3] + S(1.06831142) * detail::sign(qd[3])));
-  h(3, 0) = row54.v[0];
+  h(3, 0) = row54.v[0] + S(0.411645229697152) * qd[3] + S(1.06831142) * detail::sign(qd[3]);
   M(0, 3) = row54.v[1];
   M(3, 0) = row54.v[1];
   M(1, 3) = row54.v[2];
@@ -2167,8 +2163,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(3, 3) = row54.v[4];
   detail::Row<S, 8> row55;
   detail::row_set_lane<5>(row55, S(-1), row32, S(0.170706291657));
-  detail::row_lane_add<0>(row55, S(S(0.4272830209354) * qd[4] + S(0.85444524) * detail::sign(qd[4])));
-  h(4, 0) = row55.v[0];
+  h(4, 0) = row55.v[0] + S(0.4272830209354) * qd[4] + S(0.85444524) * detail::sign(qd[4]);
   M(0, 4) = row55.v[1];
   M(4, 0) = row55.v[1];
   M(1, 4) = row55.v[2];
@@ -2180,8 +2175,7 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M(4, 4) = row55.v[5];
   detail::Row<S, 8> row56;
   detail::row_set_lane<6>(row56, S(4e-05), row27, S(0.194104505668));
-  detail::row_lane_add<0>(row56, S(S(0.2158232532732) * qd[5] + S(0.55443978) * detail::sign(qd[5])));
-  h(5, 0) = row56.v[0];
+  h(5, 0) = row56.v[0] + S(0.2158232532732) * qd[5] + S(0.55443978) * detail::sign(qd[5]);
   M(0, 5) = row56.v[1];
   M(5, 0) = row56.v[1];
   M(1, 5) = row56.v[2];

@@ -9,6 +9,7 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <set>
 #include <tuple>
 
 #include "error.hpp"
@@ -299,6 +300,9 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     return ready;
   };
   std::string declarations, names, mirrors;
+  // Entries a row's lane gives: that lane plus the entry's own expression, written with the row.
+  std::set<std::tuple<std::size_t, unsigned, unsigned>> from_rows;
+  for (const ir::Rows::Entry& e : r.rows.entries) from_rows.insert({e.output, e.r, e.k});
   if (!scalar)
     for (const ir::Output& o : r.outputs) {
       const std::string& v = o.name;
@@ -315,7 +319,7 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
       for (unsigned i = 0; i < o.rows; ++i)
         for (unsigned k = o.symmetric ? i : 0; k < o.cols; ++k) {
           const ex& e = o.at(i, k);
-          if (e.is_zero()) continue;
+          if (e.is_zero() || from_rows.count({static_cast<std::size_t>(&o - r.outputs.data()), i, k})) continue;
           const std::size_t ready = ready_after(e);
           const std::string index = o.cols == 1 ? fmt::format("{}", i) : fmt::format("{}, {}", i, k);
           after[ready] += fmt::format("  {}({}) = {};\n", v, index, print(e, fmt::format("{}({})", v, index)));
@@ -337,6 +341,7 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     for (const auto& [c, source] : row.terms) ready = std::max({ready, ready_after(c), row_ready[static_cast<std::size_t>(source)]});
     for (const auto& [c, lane] : row.lanes) ready = std::max(ready, ready_after(c));
     row_ready[k] = ready;
+    for (const ir::Rows::Entry* e : row_entries[k]) ready = std::max(ready, ready_after(r.outputs.at(e->output).at(e->r, e->k)));
     const std::string name = fmt::format("row{}", k);
     // An S: a positive number prints as one (S(0.5)); anything else is made one.
     const auto as_scalar = [&](const ex& c) {
@@ -366,7 +371,9 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
       code += fmt::format("  detail::row_lane_add<{}>({}, {});\n", row.lanes[l].second, name, as_scalar(row.lanes[l].first));
     for (const ir::Rows::Entry* e : row_entries[k]) {
       const ir::Output& o = r.outputs.at(e->output);
-      code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, e->r, e->k, name, e->lane);
+      const ex& plus = o.at(e->r, e->k);
+      code += fmt::format("  {}({}, {}) = {}.v[{}]{};\n", o.name, e->r, e->k, name, e->lane,
+                          plus.is_zero() ? "" : " + " + print(plus, fmt::format("{}({}, {})", o.name, e->r, e->k)));
       if (o.symmetric && e->r != e->k) code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, e->k, e->r, name, e->lane);
     }
     after[ready] += code;
@@ -556,8 +563,14 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const auto by_rows = [&](bool with_h) {
     std::vector<Candidate> candidates;
     if (!tangent_rows || model.floating_base) return candidates;
+    // Friction is added to h's entries, not carried in lane 0: tau's rows are then the moments'
+    // own rows, not copies of them with a lane added.
     std::vector<ex> ys;
-    for (unsigned k = 0; k < n; ++k) ys.push_back(tau_ne(k, 0));
+    matrix friction_of(n, 1);
+    for (unsigned k = 0; k < n; ++k) {
+      ys.push_back(eq.tau_newton_euler(k, 0));
+      if (friction) friction_of(k, 0) = eq.friction(k, 0);
+    }
     for (symbolic::Dag::TangentOptions options : tangent_options) {
       options.group = 4, options.affine = with_h;
       symbolic::Dag::TangentProgram program = dag.tangent_program(ys, eq.qdd, options);
@@ -574,7 +587,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
           if (program.lane[r] < width) rows.entries.push_back({0, r, k, row, program.lane[r]});
       }
       std::vector<ir::Output> outputs{ir::matrix_output("M", matrix(n, n), true)};
-      if (with_h) outputs.push_back(ir::matrix_output("h", matrix(n, 1)));
+      if (with_h) outputs.push_back(ir::matrix_output("h", friction_of));
       const std::string schedule = (with_h ? "M, h: " : "M: ") + newton_euler + (with_h ? " as rows of (1, qdd)" : " as rows of qdd");
       candidates.emplace_back(std::move(outputs), std::move(rows), options.eliminate ? schedule : schedule + ", forward mode");
     }

@@ -284,6 +284,8 @@ OpCount Routine::ops() const {
       n.add += 1;
     }
   }
+  for (const Rows::Entry& e : rows.entries)
+    if (!outputs.at(e.output).at(e.r, e.k).is_zero()) n.add += 1;
   return n;
 }
 

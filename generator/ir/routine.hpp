@@ -59,7 +59,9 @@ struct Rows {
     int row;
     unsigned lane;
   };
-  std::vector<Entry> entries;  // those output entries are zero in the outputs
+  /// Each such output entry is its lane plus the entry's expression in the outputs (mostly zero;
+  /// h's friction in dynamics_terms).
+  std::vector<Entry> entries;
 };
 
 struct Routine {
