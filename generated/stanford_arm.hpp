@@ -267,8 +267,9 @@ __attribute__((always_inline)) inline void sin_cos(const double (&x)[N], double 
 /// positions (each joint's velocity, then its position), or of mass_matrix and dynamics_terms,
 /// its lanes (h,) qdd_1, ..., qdd_n; the lanes past the last the row depends on zero. The routines
 /// make each row whole from earlier ones, out = c * in, out += c * in, in loops over the lanes that
-/// the compiler unrolls and vectorizes (four doubles at a time with AVX). Always inlined where the compiler can be told: g++ called Eigen's array assignments
-/// out of line in routines of thousands of statements.
+/// the compiler unrolls and vectorizes (four doubles at a time with AVX). Always inlined where the
+/// compiler can be told: g++ called Eigen's array assignments out of line in routines of thousands
+/// of statements.
 #if defined(__GNUC__)
 #define EOMGEN_ROW_INLINE __attribute__((always_inline)) inline
 #else
@@ -367,12 +368,12 @@ EOMGEN_ROW_INLINE void row_set_lane(Row<double, W>& out, const double& c, const 
   constexpr int shared = V < W ? V : W, at = L / row_step * row_step;
 EOMGEN_ROW_UNROLL
   for (int k = 0; k < W; k += row_step) {
-    row_lanes y = {}, lane = {};
+    row_lanes y = {}, lane = {};  // past in's lanes, zero (or x alone)
     if (k < shared) std::memcpy(&y, in.v + k, sizeof y);
     if (k == at) {
       lane[L % row_step] = x;
       y = c * y + lane;
-    } else {
+    } else if (k < shared) {
       y *= c;
     }
     std::memcpy(out.v + k, &y, sizeof y);

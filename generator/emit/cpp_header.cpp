@@ -116,6 +116,18 @@ std::optional<std::vector<int>> solve_rows(symbolic::Dag& dag, const matrix& M, 
   return out;
 }
 
+/// Adds output `output`'s entries (r, k) as lane lanes[k] of row of[r], where that lane is within
+/// the row (the others are zero); `lower`: only k <= r, a symmetric output's (mirrored as written).
+void add_lane_entries(ir::Rows& rows, std::size_t output, const std::vector<int>& of, const std::vector<unsigned>& lanes,
+                      bool lower = false) {
+  for (unsigned r = 0; r < of.size(); ++r) {
+    if (of[r] < 0) continue;
+    const unsigned width = rows.rows[static_cast<std::size_t>(of[r])].width;
+    for (unsigned k = 0; k < (lower ? r + 1 : lanes.size()); ++k)
+      if (lanes[k] < width) rows.entries.push_back({output, r, k, of[r], lanes[k]});
+  }
+}
+
 /// qdd = M^-1 b for a tree: the LDL^T of M with the joints in reverse order, which is
 /// Featherstone's LTL factorization M = L^T D L. In depth-first order every joint comes after its
 /// ancestors, so eliminating from the last joint up has no fill-in: M_ij is zero for joints on
@@ -302,7 +314,11 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
   std::string declarations, names, mirrors;
   // Entries a row's lane gives: that lane plus the entry's own expression, written with the row.
   std::set<std::tuple<std::size_t, unsigned, unsigned>> from_rows;
-  for (const ir::Rows::Entry& e : r.rows.entries) from_rows.insert({e.output, e.r, e.k});
+  for (const ir::Rows::Entry& e : r.rows.entries)
+    if (r.outputs.at(e.output).symmetric)
+      from_rows.insert({e.output, std::min(e.r, e.k), std::max(e.r, e.k)});
+    else
+      from_rows.insert({e.output, e.r, e.k});
   if (!scalar)
     for (const ir::Output& o : r.outputs) {
       const std::string& v = o.name;
@@ -371,10 +387,12 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
       code += fmt::format("  detail::row_lane_add<{}>({}, {});\n", row.lanes[l].second, name, as_scalar(row.lanes[l].first));
     for (const ir::Rows::Entry* e : row_entries[k]) {
       const ir::Output& o = r.outputs.at(e->output);
-      const ex& plus = o.at(e->r, e->k);
-      code += fmt::format("  {}({}, {}) = {}.v[{}]{};\n", o.name, e->r, e->k, name, e->lane,
-                          plus.is_zero() ? "" : " + " + print(plus, fmt::format("{}({}, {})", o.name, e->r, e->k)));
-      if (o.symmetric && e->r != e->k) code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, e->k, e->r, name, e->lane);
+      // A symmetric output's entry and its mirror, the upper one first.
+      const unsigned i = o.symmetric ? std::min(e->r, e->k) : e->r, j = o.symmetric ? std::max(e->r, e->k) : e->k;
+      const ex& plus = o.at(i, j);
+      code += fmt::format("  {}({}, {}) = {}.v[{}]{};\n", o.name, i, j, name, e->lane,
+                          plus.is_zero() ? "" : " + " + print(plus, fmt::format("{}({}, {})", o.name, i, j)));
+      if (o.symmetric && i != j) code += fmt::format("  {}({}, {}) = {}.v[{}];\n", o.name, j, i, name, e->lane);
     }
     after[ready] += code;
   }
@@ -578,14 +596,8 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
       for (unsigned k = 0; k < n; ++k) lanes.push_back(program.lane[k] + 1);
       program.narrow(lanes, options.group);
       ir::Rows rows{program.rows, {}};
-      for (unsigned k = 0; k < n; ++k) {
-        const int row = program.outputs[k];
-        if (row < 0) continue;
-        const unsigned width = program.rows[static_cast<std::size_t>(row)].width;
-        if (with_h) rows.entries.push_back({1, k, 0, row, 0});
-        for (unsigned r = 0; r <= k; ++r)
-          if (program.lane[r] < width) rows.entries.push_back({0, r, k, row, program.lane[r]});
-      }
+      if (with_h) add_lane_entries(rows, 1, program.outputs, {0});
+      add_lane_entries(rows, 0, program.outputs, program.lane, true);
       std::vector<ir::Output> outputs{ir::matrix_output("M", matrix(n, n), true)};
       if (with_h) outputs.push_back(ir::matrix_output("h", friction_of));
       const std::string schedule = (with_h ? "M, h: " : "M: ") + newton_euler + (with_h ? " as rows of (1, qdd)" : " as rows of qdd");
@@ -628,13 +640,7 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
         options.group = 4;
         const symbolic::Dag::TangentProgram program = dag.tangent_program(half, eq.qd, options);
         ir::Rows rows{program.rows, {}};
-        for (unsigned r = 0; r < n; ++r) {
-          const int row = program.outputs[r];
-          if (row < 0) continue;
-          const unsigned width = program.rows[static_cast<std::size_t>(row)].width;
-          for (unsigned k = 0; k < n; ++k)
-            if (program.lane[k] < width) rows.entries.push_back({0, r, k, row, program.lane[k]});
-        }
+        add_lane_entries(rows, 0, program.outputs, program.lane);
         coriolis.emplace_back(std::vector<ir::Output>{ir::matrix_output("C", matrix(n, n))}, std::move(rows),
                               "1/2 d c/d qd of Newton-Euler's c, as rows" + std::string(options.eliminate ? "" : ", forward mode"));
       }
@@ -727,14 +733,8 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
   const auto as_rows = [&](const std::vector<symbolic::Dag::TangentProgram::Row>& rows, const std::vector<int>& of,
                            const std::vector<unsigned>& lane) {
     ir::Rows with{rows, {}};
-    for (unsigned r = 0; r < n; ++r) {
-      if (of[r] < 0) continue;
-      const unsigned width = rows[static_cast<std::size_t>(of[r])].width;
-      for (unsigned k = 0; k < n; ++k)
-        if (lane[k] < width) with.entries.push_back({1, r, k, of[r], lane[k]});
-      for (unsigned k = 0; k < n; ++k)
-        if (lane[n + k] < width) with.entries.push_back({0, r, k, of[r], lane[n + k]});
-    }
+    add_lane_entries(with, 1, of, {lane.begin(), lane.begin() + n});
+    add_lane_entries(with, 0, of, {lane.begin() + n, lane.end()});
     return with;
   };
   if (tangent_rows && !model.floating_base) {

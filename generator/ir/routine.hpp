@@ -60,7 +60,8 @@ struct Rows {
     unsigned lane;
   };
   /// Each such output entry is its lane plus the entry's expression in the outputs (mostly zero;
-  /// h's friction in dynamics_terms).
+  /// h's friction in dynamics_terms). Of a symmetric output, either triangle's; the emitter
+  /// writes the entry and its mirror.
   std::vector<Entry> entries;
 };
 
