@@ -12,22 +12,22 @@
 
 namespace eomgen {
 
-/// `text` with the bytes that would break a one-line message escaped: \n, \t, \r, \x00 ... (a
-/// name or a value in a file may hold any of them; UTF-8 is kept).
+/// `text` with what would break a one-line message or hide in it escaped: \n, \t, \r, \x00 for
+/// the other controls and for bytes that are not UTF-8, <U+202E> for format and separator
+/// characters (a name or a value in a file may hold any of them; other UTF-8 is kept).
 inline std::string one_line(const std::string& text) {
   std::string out;
-  for (const char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '\n') out += "\\n";
-    else if (ch == '\t') out += "\\t";
-    else if (ch == '\r') out += "\\r";
-    else if (u < 0x20 || u == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += ch;
-    }
+  for (std::size_t at = 0; at < text.size();) {
+    const model::CodePoint c = model::decode_utf8(text, at);
+    const char32_t v = c.value;
+    char buf[16];
+    if (c.valid && !model::is_hidden(v)) out.append(text, at, c.length);
+    else if (v == '\n') out += "\\n";
+    else if (v == '\t') out += "\\t";
+    else if (v == '\r') out += "\\r";
+    else if (!c.valid || v < 0x80) std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(v)), out += buf;
+    else out += "<" + model::code_point_name(v) + ">";
+    at += c.length;
   }
   return out;
 }

@@ -6,6 +6,7 @@
 
 #include "cli/output.hpp"
 #include "description/yaml_writer.hpp"
+#include "emit/escape.hpp"
 #include "error.hpp"
 #include "identify/identify.hpp"
 #include "identify/log.hpp"
@@ -14,9 +15,9 @@ namespace eomgen::cli {
 
 namespace {
 
-std::string join(const std::vector<std::string>& items) {
+std::string join(const std::vector<eomgen::model::Text>& items) {
   std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  for (const eomgen::model::Text& item : items) out += (out.empty() ? "" : ", ") + eomgen::emit::escape::terminal(item);
   return out;
 }
 

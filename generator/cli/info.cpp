@@ -1,4 +1,5 @@
 #include "info.hpp"
+#include "emit/escape.hpp"
 #include "model/to_runtime.hpp"
 
 #include <sstream>
@@ -28,14 +29,14 @@ std::string expr(const GiNaC::ex& e) {
 std::string info_text(const model::Model& m) {
   const GiNaC::exmap values = m.defaults();
   std::string out;
-  out += fmt::format("robot {} ({}): {} joints{}{}\n", m.name, m.source, m.dof(), m.is_chain() ? "" : " in a tree",
+  out += fmt::format("robot {} ({}): {} joints{}{}\n", m.name, emit::escape::terminal(m.source), m.dof(), m.is_chain() ? "" : " in a tree",
                      m.floating_base ? fmt::format(" on a floating base (nq = {}, nv = {})", m.nq(), m.nv()) : "");
-  if (!m.description.empty()) out += "  " + m.description + "\n";
+  if (!m.description.empty()) out += "  " + emit::escape::terminal(m.description) + "\n";
   if (!m.parameters.empty()) {
     out += "parameters:\n";
     for (const auto& p : m.parameters)
-      out += fmt::format("  {} = {:.6g}{}{}\n", p.name, p.value, p.unit.empty() ? "" : " " + p.unit,
-                         p.description.empty() ? "" : "  (" + p.description + ")");
+      out += fmt::format("  {} = {:.6g}{}{}\n", p.name, p.value, p.unit.empty() ? "" : " " + emit::escape::terminal(p.unit),
+                         p.description.empty() ? "" : "  (" + emit::escape::terminal(p.description) + ")");
   }
   out += "gravity in {0}: " + vec(model::evaluate_vec3(m.gravity, values)) + "\n";
   double total = 0;
@@ -51,8 +52,8 @@ std::string info_text(const model::Model& m) {
     const double mass = model::evaluate(j.link.mass, values);
     total += mass;
     const std::string on = m.is_chain() ? "" : j.parent < 0 ? ", on the base" : ", on joint " + std::to_string(j.parent + 1);
-    out += fmt::format("  {} {}: {} ({}), coordinate {}, moves link {}{}\n", i + 1, j.name, model::traits(j.type).name,
-                       model::traits(j.type).unit, j.q.get_name(), j.link_name, on);
+    out += fmt::format("  {} {}: {} ({}), coordinate {}, moves link {}{}\n", i + 1, emit::escape::terminal(j.name), model::traits(j.type).name,
+                       model::traits(j.type).unit, j.q.get_name(), emit::escape::terminal(j.link_name), on);
     const std::string symbolic = GiNaC::is_a<GiNaC::numeric>(j.link.mass) ? "" : " = " + expr(j.link.mass);
     out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
                        vec(model::evaluate_vec3(j.link.com, values)));
@@ -75,7 +76,7 @@ std::string info_text(const model::Model& m) {
   out += fmt::format("total mass {:.6g} kg\n", total);
   out += "tip frames:";
   for (const model::Frame& t : m.tips)
-    out += fmt::format(" {} (on {})", t.name.empty() ? "tip" : t.name, m.link_name(t.link));
+    out += fmt::format(" {} (on {})", t.name.empty() ? std::string("tip") : emit::escape::terminal(t.name), emit::escape::terminal(m.link_name(t.link)));
   out += "\n";
 
   const eomgen::Model<double> rt = model::to_runtime(m, values);

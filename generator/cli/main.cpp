@@ -22,6 +22,7 @@
 #include "cli/output.hpp"
 #include "cli/pdflatex.hpp"
 #include "description/load.hpp"
+#include "description/names.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
 #include "emit/cpp_header.hpp"
@@ -302,10 +303,9 @@ int run(int argc, char** argv) {
     throw eomgen::UsageError("print", "--closed-form and --structured exclude each other");
   std::optional<std::set<std::string>> selected_functions;  // --functions, checked before any work
   if (*generate) {
-    if (!name.empty() && eomgen::description::is_cpp_keyword(name))
-      throw eomgen::UsageError("--name", "'" + name + "' is a C++ keyword");
-    if (!name.empty() && !eomgen::description::is_identifier(name))
-      throw eomgen::UsageError("--name", "expected a C++ identifier, found '" + name + "'");
+    if (!name.empty())
+      if (const auto problem = eomgen::description::identifier_problem(name, eomgen::description::IdentifierUse::robot))
+        throw eomgen::UsageError("--name", *problem);
     if (generate->count("--functions")) selected_functions = eomgen::emit::parse_functions(functions);
     eomgen::cli::check_output_directory(output);
     if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && (regressor || stats))

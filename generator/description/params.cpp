@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "description/inertia.hpp"
+#include "description/names.hpp"
 #include "description/yaml_description.hpp"
 #include "error.hpp"
 
@@ -70,9 +71,9 @@ class Parameterizer {
   ex add(const std::string& what, const std::string& name, const std::string& latex, const ex& value, const std::string& unit,
          const std::string& description) {
     if (taken_.count(name))
-      throw DescriptionError({m_.source}, "--param", fmt::format("{}: its parameter name '{}' is already taken", what, name));
-    if (!is_identifier(name))
-      throw DescriptionError({m_.source}, "--param", fmt::format("{}: '{}' is not a C++ identifier", what, name));
+      throw DescriptionError({m_.source.raw()}, "--param", fmt::format("{}: its parameter name '{}' is already taken", what, name));
+    if (const auto problem = identifier_problem(name, IdentifierUse::member))
+      throw DescriptionError({m_.source.raw()}, "--param", fmt::format("{}: its parameter name: {}", what, *problem));
     taken_.insert(name);
     model::Parameter p;
     p.name = name;
@@ -80,11 +81,11 @@ class Parameterizer {
     try {
       p.value = model::evaluate(value, defaults_);
     } catch (const std::domain_error& e) {
-      throw DescriptionError({m_.source}, "--param", what + ": " + e.what());
+      throw DescriptionError({m_.source.raw()}, "--param", what + ": " + e.what());
     }
     p.unit = unit;
     p.description = description;
-    p.where = {m_.source};
+    p.where = {m_.source.raw()};
     added_.push_back(p);
     return p.symbol;
   }
@@ -135,14 +136,14 @@ void apply_params(model::Model& m, const std::string& spec) {
   const std::vector<std::string> names = split(spec);
   std::set<std::string> seen;
   for (const std::string& name : names) {
-    if (name.empty()) throw DescriptionError({m.source}, "--param", fmt::format("an empty name in '{}'", spec));
-    if (!seen.insert(name).second) throw DescriptionError({m.source}, "--param", "'" + name + "' is named twice");
+    if (name.empty()) throw DescriptionError({m.source.raw()}, "--param", fmt::format("an empty name in '{}'", spec));
+    if (!seen.insert(name).second) throw DescriptionError({m.source.raw()}, "--param", "'" + name + "' is named twice");
   }
   std::set<std::string> yaml_kept;
   Parameterizer params(m);
   std::vector<model::Parameter> order;  // Params' fields, in the order named
   const model::Frame& tip = m.tip();
-  const std::string tip_name = tip.name.empty() ? "the tip frame" : "tip frame " + tip.name;
+  const std::string tip_name = tip.name.empty() ? "the tip frame" : "tip frame " + tip.name.raw();
   model::Body payload;
   bool has_payload = false;
   for (const std::string& name : names) {
@@ -159,10 +160,10 @@ void apply_params(model::Model& m, const std::string& spec) {
       m.gravity = params.add_vec3(name, "gravity", "g_{", m.gravity, "m/s^2", "gravity in {0}");
     } else if (owner == "payload" && (field == "mass" || field == "com" || field == "inertia")) {
       if (tip.link < 0)
-        throw DescriptionError({m.source}, "--param", fmt::format("{}: {} is fixed in the base, where a payload moves nothing", name, tip_name));
+        throw DescriptionError({m.source.raw()}, "--param", fmt::format("{}: {} is fixed in the base, where a payload moves nothing", name, tip_name));
       has_payload = true;
-      const std::string link = m.link_name(tip.link);
-      const std::string on = "the payload's {}, in " + tip_name + (tip.name == link ? "" : " on link " + link);
+      const std::string link = m.link_name(tip.link).raw();
+      const std::string on = "the payload's {}, in " + tip_name + (tip.name.raw() == link ? "" : " on link " + link);
       if (field == "mass") payload.mass = params.add(name, "payload_mass", "m_{\\mathrm{payload}}", 0, "kg", fmt::format(fmt::runtime(on), "mass"));
       if (field == "com")
         payload.com = params.add_vec3(name, "payload_com", "c_{\\mathrm{payload},", model::vec3(0, 0, 0), "m", fmt::format(fmt::runtime(on), "centre of mass"));
@@ -175,14 +176,14 @@ void apply_params(model::Model& m, const std::string& spec) {
         std::string known;
         for (const model::Parameter& p : m.parameters) known += (known.empty() ? "" : ", ") + p.name;
         std::string links;
-        for (const model::Joint& j : m.joints) links += (links.empty() ? "" : ", ") + j.link_name;
+        for (const model::Joint& j : m.joints) links += (links.empty() ? "" : ", ") + j.link_name.raw();
         const std::string what =
             joint != m.joints.end()
                 ? fmt::format("'{}': a link's quantity is mass, com or inertia, found '{}'", name, field)
                 : fmt::format("'{}' is none of {}payload.mass, payload.com, payload.inertia, gravity or LINK.mass, LINK.com, "
                               "LINK.inertia with LINK a moving link ({})",
                               name, known.empty() ? "" : "the description's parameters (" + known + "), ", links);
-        throw DescriptionError({m.source}, "--param", what);
+        throw DescriptionError({m.source.raw()}, "--param", what);
       }
       model::Body& body = joint->link;
       const std::string id = identifier_from(owner, "link"), latex = latex_text(owner);
@@ -196,7 +197,7 @@ void apply_params(model::Model& m, const std::string& spec) {
   }
   if (has_payload) {
     if (payload.mass.is_zero())
-      throw DescriptionError({m.source}, "--param",
+      throw DescriptionError({m.source.raw()}, "--param",
                              "payload.com and payload.inertia need payload.mass too: the payload's mass is otherwise 0");
     m.joints[static_cast<std::size_t>(tip.link)].attached.push_back(transform_body(payload, tip.pose));
   }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "description/checks.hpp"
+#include "description/names.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 #include "description/yaml_description.hpp"
@@ -230,6 +231,7 @@ void index_document(Document& doc, const std::string& text) {
   for (TiXmlElement* e = doc.robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     const char* name = e->Attribute("name");
     if (name == nullptr) doc.fail(e, "link.name", "expected a name attribute, found none");
+    if (const auto problem = name_problem(name)) doc.fail(e, "link.name", *problem);
     if (doc.links.count(name))
       doc.fail(e, link_field(name, "name"),
                "expected unique link names, found a second link '" + std::string(name) + "' (the first is at line " +
@@ -240,6 +242,7 @@ void index_document(Document& doc, const std::string& text) {
   for (TiXmlElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const char* name = e->Attribute("name");
     if (name == nullptr) doc.fail(e, "joint.name", "expected a name attribute, found none");
+    if (const auto problem = name_problem(name)) doc.fail(e, "joint.name", *problem);
     if (doc.joints.count(name))
       doc.fail(e, joint_field(name, "name"),
                "expected unique joint names, found a second joint '" + std::string(name) + "' (the first is at line " +
@@ -503,12 +506,7 @@ model::Body to_body(const NumericBody& b) {
   return body;
 }
 
-/// The robot's name as a C++ identifier (the namespace of generated code).
-std::string identifier_for(const std::string& name) {
-  std::string out = identifier_from(name, "robot");
-  if (is_cpp_keyword(out)) out += "_robot";
-  return out;
-}
+
 
 std::string few(const std::vector<std::string>& names, std::size_t count) {
   std::string out;
@@ -580,12 +578,16 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   const auto in_tree = [&](const urdf::Link& link) { return tip_links.empty() || selected.count(link.name) > 0; };
 
   model::Model m;
-  m.name = identifier_for(robot->getName());
-  if (m.name != robot->getName())
+  // A vendor's name ("kinova-gen3") is made an identifier rather than refused: the file is not
+  // the user's to edit, and --name chooses another.
+  m.name = identifier_from(robot->getName(), "robot", IdentifierUse::robot);
+  if (m.name != robot->getName()) {
+    const auto problem = identifier_problem(robot->getName(), IdentifierUse::robot);
     doc.warnings.push_back(warning_line(doc.at(doc.robot), "robot.name",
-                                        "the robot's name " + quote(robot->getName()) +
-                                            " is not a C++ identifier (it names the generated namespace); using " +
+                                        "the robot's name " + quote(robot->getName()) + ": " + problem.value_or("") +
+                                            " (it names the generated namespace, C prefix and MATLAB class); using " +
                                             quote(m.name) + " (generate --name chooses another)"));
+  }
   m.source = path;
 
   // Links rigidly attached to a link (itself and everything below it through fixed joints, in the
@@ -724,7 +726,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
       if (joint.parent >= 0) carries[static_cast<std::size_t>(joint.parent)] = true;
     for (std::size_t i = 0; i < m.joints.size(); ++i) {
       if (carries[i]) continue;
-      urdf::LinkConstSharedPtr link = robot->getLink(m.joints[i].link_name);
+      urdf::LinkConstSharedPtr link = robot->getLink(m.joints[i].link_name.raw());
       while (link->child_joints.size() == 1 && child_link(link->child_joints.front()))
         link = child_link(link->child_joints.front());
       m.tips.push_back({link->name, static_cast<int>(i), placed.at(link->name).pose});
@@ -737,7 +739,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
     m.base_name = root->name;
   }
   std::vector<Place> places;
-  for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name)), link_field(joint.link_name, "inertial")});
+  for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name.raw())), link_field(joint.link_name.raw(), "inertial")});
   check_model_values(m, places, Place{doc.at(doc.links.at(root->name)), link_field(root->name, "inertial")});
   if (!mimics.empty())
     doc.warnings.push_back(warning_line(doc.at(first_mimic), joint_field(first_mimic_joint, "mimic"),
@@ -746,18 +748,18 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
 
   // What the model leaves out: moving joints hanging off it.
   std::set<std::string> modelled;
-  for (const model::Joint& joint : m.joints) modelled.insert(joint.name);
+  for (const model::Joint& joint : m.joints) modelled.insert(joint.name.raw());
   std::vector<std::string> skipped;
   for (const auto& [name, joint] : robot->joints_)
     if (joint->type != urdf::Joint::FIXED && !modelled.count(name)) skipped.push_back(name);
   std::vector<std::string> ends;
-  for (const model::Frame& tip : m.tips) ends.push_back(tip.name);
+  for (const model::Frame& tip : m.tips) ends.push_back(tip.name.raw());
   const bool chain = m.is_chain() && m.tips.size() == 1;
   m.description = "Imported from the URDF robot " + robot->getName() + ": the " + (chain ? "chain" : "tree") +
                   " from link " + root->name + (ends.size() == 1 ? " to link " : " to links ") + listed(ends) +
                   (m.floating_base ? ", on link " + root->name + " as a floating base" : "") + ".";
   if (!skipped.empty())
-    m.description += std::string(" Not modelled (off the ") + (chain ? "chain" : "tree") + "): " + listed(skipped) + ".";
+    m.description = m.description.raw() + " Not modelled (off the " + (chain ? "chain" : "tree") + "): " + listed(skipped) + ".";
   return m;
 }
 

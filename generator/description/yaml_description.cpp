@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "description/checks.hpp"
+#include "description/names.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 
@@ -20,36 +21,6 @@ namespace eomgen::description {
 
 using model::ex;
 using model::Location;
-
-bool is_cpp_keyword(const std::string& name) {
-  static const std::set<std::string> keywords = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
-      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
-      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
-      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
-      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
-      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
-      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
-  return keywords.count(name) > 0;
-}
-
-std::string identifier_from(const std::string& name, const std::string& prefix) {
-  std::string out;
-  for (const char ch : name) {
-    const auto u = static_cast<unsigned char>(ch);
-    out += (std::isalnum(u) || ch == '_') && u < 128 ? ch : '_';
-  }
-  if (out.empty()) return prefix;
-  if (std::isdigit(static_cast<unsigned char>(out[0]))) out = prefix + "_" + out;
-  return out;
-}
-
-bool is_identifier(const std::string& name) {
-  static const std::regex id("[A-Za-z_][A-Za-z0-9_]*");
-  return std::regex_match(name, id) && !is_cpp_keyword(name);
-}
 
 namespace {
 
@@ -112,10 +83,7 @@ class Reader {
     keys(root, "", {"name", "description", "parameters", "gravity", "kinematics", "convention", "base", "joints", "tip", "tips"});
     model::Model m;
     m.source = file_;
-    m.name = scalar(require(root, "name", ""), "name");
-    if (!is_identifier(m.name))
-      fail(root["name"], "name",
-           "expected a C++ identifier that is not a keyword (it names the generated namespace), found " + quote(m.name));
+    m.name = identifier(root["name"], "name", IdentifierUse::robot, scalar(require(root, "name", ""), "name"));
     if (root["description"]) m.description = scalar(root["description"], "description");
     if (root["parameters"]) read_parameters(root["parameters"], m);
     defaults_ = m.defaults();
@@ -178,9 +146,24 @@ class Reader {
     if (!n) fail(map, field.empty() ? key : field + "." + key, "missing field");
     return n;
   }
+  /// Every text the file gives goes through here: valid UTF-8, or refused where it is.
   std::string scalar(const YAML::Node& n, const std::string& field) const {
     if (!n.IsScalar()) fail(n, field, "expected a single value, found " + describe(n));
+    if (const auto problem = text_problem(n.Scalar())) fail(n, field, *problem);
     return n.Scalar();
+  }
+
+  /// A joint's, a link's or a frame's name (description/names.hpp).
+  std::string name(const YAML::Node& n, const std::string& field) const {
+    std::string text = scalar(n, field);
+    if (const auto problem = name_problem(text)) fail(n, field, *problem);
+    return text;
+  }
+
+  /// A name that becomes an identifier in the outputs.
+  std::string identifier(const YAML::Node& n, const std::string& field, IdentifierUse use, const std::string& text) const {
+    if (const auto problem = identifier_problem(text, use)) fail(n, field, *problem);
+    return text;
   }
 
   /// A number or an expression over the parameters; it must evaluate to a finite real number.
@@ -316,12 +299,10 @@ class Reader {
     if (!n.IsMap()) fail(n, "parameters", "expected a map of name: default value, found " + describe(n));
     std::set<std::string> seen;
     for (const auto& kv : n) {
-      const std::string name = kv.first.Scalar();
-      const std::string field = "parameters." + name;
+      const std::string name = scalar(kv.first, "parameters");
+      const std::string field = "parameters." + one_line(name);
       if (!seen.insert(name).second) fail(kv.first, field, "duplicate parameter");
-      if (is_cpp_keyword(name))
-        fail(kv.first, field, "a parameter may not be named like a C++ keyword (it becomes a field of Params): '" + name + "'");
-      if (!is_identifier(name)) fail(kv.first, field, "expected a C identifier as the parameter name, found " + quote(name));
+      identifier(kv.first, field, IdentifierUse::member, name);
       if (name == "pi") fail(kv.first, field, "'pi' is predefined");
       model::Parameter p;
       p.name = name;
@@ -425,7 +406,7 @@ class Reader {
 
   model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name) {
     keys(n, field, {"name", "mass", "com", "inertia", "bodies"});
-    if (n["name"]) name = scalar(n["name"], field + ".name");
+    if (n["name"]) name = this->name(n["name"], field + ".name");
     if (n["bodies"]) {
       for (const char* k : {"mass", "com", "inertia"})
         if (n[k]) fail(n[k], field + "." + k, "a composite link states each body's mass and inertia under bodies, not here");
@@ -465,9 +446,9 @@ class Reader {
       keys(j, field, allowed);
       model::Joint joint;
       joint.where = where(j);
-      joint.name = scalar(require(j, "name", field), field + ".name");
+      joint.name = name(require(j, "name", field), field + ".name");
       if (joint.name == "base") fail(j["name"], field + ".name", "'base' names the base in parent: choose another joint name");
-      if (!names.insert(joint.name).second) fail(j["name"], field + ".name", "duplicate joint name '" + joint.name + "'");
+      if (!names.insert(joint.name.raw()).second) fail(j["name"], field + ".name", "duplicate joint name " + quote(joint.name.raw()));
       const Attachment at = parent_of(j, field, m);
       const std::string type = scalar(require(j, "type", field), field + ".type");
       const bool fixed = type == "fixed";
@@ -484,7 +465,7 @@ class Reader {
                  did_you_mean(type, types));
       }
 
-      std::string link_name = joint.name + "_link";
+      std::string link_name = joint.name.raw() + "_link";
       model::Body body;
       if (j["link"]) body = link_body(j["link"], field + ".link", link_name);
       if (!links.insert(link_name).second)
@@ -500,14 +481,13 @@ class Reader {
           model::Body& carrier = m.joints[static_cast<std::size_t>(fixed_at.joint)].link;
           carrier = combine({carrier, transform_body(body, fixed_at.offset)}, defaults_);
         }
-        attach(joint.name, link_name, fixed_at);
+        attach(joint.name.raw(), link_name, fixed_at);
         continue;
       }
 
       const std::string coordinate =
           j["coordinate"] ? scalar(j["coordinate"], field + ".coordinate") : "q" + std::to_string(m.joints.size() + 1);
-      if (!is_identifier(coordinate))
-        fail(j["coordinate"], field + ".coordinate", "expected a C identifier, found " + quote(coordinate));
+      if (j["coordinate"]) identifier(j["coordinate"], field + ".coordinate", IdentifierUse::member, coordinate);
       if (!coordinates.insert(coordinate).second)
         fail(j["coordinate"] ? j["coordinate"] : j, field + ".coordinate",
              "'" + coordinate + "' is already a parameter or another joint's coordinate");
@@ -581,7 +561,7 @@ class Reader {
       joint.link_name = link_name;
       joint.link = body;
       link_places_.push_back({j["link"] ? where(j["link"]) : where(j), field + ".link"});
-      attach(joint.name, link_name, {m.dof(), model::Pose{}});
+      attach(joint.name.raw(), link_name, {m.dof(), model::Pose{}});
       m.joints.push_back(joint);
     }
     if (m.joints.empty()) fail(joints, "joints", "expected at least one moving joint");
@@ -660,7 +640,7 @@ class Reader {
     if (at.joint >= 0 && std::find(path.begin(), path.end(), at.joint) == path.end())
       fail(n, field + ".parent",
            "joints are listed depth first (each subtree's joints together, right after its root): '" + name +
-               "' is on a branch closed by joint '" + m.joints.back().name + "'; list this joint right after " + quote(name) +
+               "' is on a branch closed by joint " + quote(m.joints.back().name.raw()) + "; list this joint right after " + quote(name) +
                "'s subtree");
     return at;
   }
@@ -699,7 +679,7 @@ class Reader {
       std::string name;
       if (n) {
         given = pose(n, "tip", {"name"});
-        if (n["name"]) name = scalar(n["name"], "tip.name");
+        if (n["name"]) name = this->name(n["name"], "tip.name");
       }
       // poe: `tip:` is a home pose in {0}; without it, the tip is the last link's frame.
       m.tips = {n ? tip_at(last_, given, name) : model::Frame{name, last_.joint, last_.offset}};
@@ -737,8 +717,8 @@ class Reader {
         }
         at = found->second;
       }
-      const std::string name = t["name"] ? scalar(t["name"], field + ".name") : link;
-      if (!names.insert(name).second) fail(t["name"] ? t["name"] : t, field + ".name", "duplicate tip name '" + name + "'");
+      const std::string name = t["name"] ? this->name(t["name"], field + ".name") : link;
+      if (!names.insert(name).second) fail(t["name"] ? t["name"] : t, field + ".name", "duplicate tip name " + quote(name));
       m.tips.push_back(tip_at(at, given, name));
     }
   }

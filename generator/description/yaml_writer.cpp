@@ -309,7 +309,7 @@ std::string write_yaml(const model::Model& m) {
     const model::Vec3 v = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
     if (!model::traits(j.type).rotation) {  // the frames form's axis is the translation's direction
       if (!zero_vec(w))
-        throw EmitError("convert", "joint " + j.name + " is " + model::traits(j.type).name + " with a rotation");
+        throw EmitError("convert", "joint " + j.name.raw() + " is " + model::traits(j.type).name + " with a rotation");
       axes.push_back(v);
       continue;
     }
@@ -317,7 +317,7 @@ std::string write_yaml(const model::Model& m) {
     if (zero_vec(v)) continue;
     const ex pitch = (w(0, 0) * v(0, 0) + w(1, 0) * v(1, 0) + w(2, 0) * v(2, 0)).expand().normal();
     if (!pitch.is_zero())
-      throw EmitError("convert", "joint " + j.name + " has a screw with a pitch; the frames form has none");
+      throw EmitError("convert", "joint " + j.name.raw() + " has a screw with a pitch; the frames form has none");
     const model::Vec3 r = model::vec3((w(1, 0) * v(2, 0) - w(2, 0) * v(1, 0)).expand(),
                                       (w(2, 0) * v(0, 0) - w(0, 0) * v(2, 0)).expand(),
                                       (w(0, 0) * v(1, 0) - w(1, 0) * v(0, 0)).expand());
@@ -332,13 +332,13 @@ std::string write_yaml(const model::Model& m) {
   const auto link_name = [&](int i) {
     if (i < 0) return std::string("base");
     const model::Joint& j = m.joints[static_cast<std::size_t>(i)];
-    return j.link_name.empty() ? j.name + "_link" : j.link_name;
+    return j.link_name.empty() ? j.name.raw() + "_link" : j.link_name.raw();
   };
 
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << m.name;
-  if (!m.description.empty()) out << YAML::Key << "description" << YAML::Value << m.description;
+  if (!m.description.empty()) out << YAML::Key << "description" << YAML::Value << m.description.raw();
   if (!m.parameters.empty()) {
     out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
     for (const model::Parameter& p : m.parameters) {
@@ -348,8 +348,8 @@ std::string write_yaml(const model::Model& m) {
         continue;
       }
       out << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value << model::shortest_decimal(p.value);
-      if (!p.unit.empty()) out << YAML::Key << "unit" << YAML::Value << p.unit;
-      if (!p.description.empty()) out << YAML::Key << "description" << YAML::Value << p.description;
+      if (!p.unit.empty()) out << YAML::Key << "unit" << YAML::Value << p.unit.raw();
+      if (!p.description.empty()) out << YAML::Key << "description" << YAML::Value << p.description.raw();
       out << YAML::EndMap;
     }
     out << YAML::EndMap;
@@ -362,21 +362,21 @@ std::string write_yaml(const model::Model& m) {
     out << YAML::Key << "base" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "type" << YAML::Value << "floating";
     out << YAML::Key << "link" << YAML::Value;
-    link(out, m.base_name.empty() ? "base" : m.base_name, m.base, m.base.com);
+    link(out, m.base_name.empty() ? std::string("base") : m.base_name.raw(), m.base, m.base.com);
     out << YAML::EndMap;
   }
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
     const model::Joint& j = m.joints[i];
     out << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << j.name;
+    out << YAML::Key << "name" << YAML::Value << j.name.raw();
     if (j.parent != static_cast<int>(i) - 1)  // a tree: not the joint listed just above
       out << YAML::Key << "parent" << YAML::Value
-          << (j.parent < 0 ? std::string("base") : m.joints[static_cast<std::size_t>(j.parent)].name);
+          << (j.parent < 0 ? std::string("base") : m.joints[static_cast<std::size_t>(j.parent)].name.raw());
     out << YAML::Key << "type" << YAML::Value << model::traits(j.type).name;
     if (j.q.get_name() != "q" + std::to_string(i + 1)) out << YAML::Key << "coordinate" << YAML::Value << j.q.get_name();
     out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    pose(out, origins[i], "joint " + j.name + "'s origin");
+    pose(out, origins[i], "joint " + j.name.raw() + "'s origin");
     out << YAML::EndMap;
     out << YAML::Key << "axis" << YAML::Value;
     vector3(out, axes[i]);
@@ -407,7 +407,7 @@ std::string write_yaml(const model::Model& m) {
     const bool identity_tip = zero_vec(tip.p) && same_rotation(tip.R, model::identity3());
     if (!m.tip().name.empty() || !identity_tip) {
       out << YAML::Key << "tip" << YAML::Value << YAML::BeginMap;
-      if (!m.tip().name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip().name;
+      if (!m.tip().name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip().name.raw();
       pose(out, tip, "the tip");
       out << YAML::EndMap;
     }
@@ -415,7 +415,7 @@ std::string write_yaml(const model::Model& m) {
     out << YAML::Key << "tips" << YAML::Value << YAML::BeginSeq;
     for (std::size_t t = 0; t < m.tips.size(); ++t) {
       const model::Frame& tip = m.tips[t];
-      const std::string name = !tip.name.empty() ? tip.name : "tip" + std::to_string(t + 1);
+      const std::string name = !tip.name.empty() ? tip.name.raw() : "tip" + std::to_string(t + 1);
       out << YAML::Flow << YAML::BeginMap;
       out << YAML::Key << "name" << YAML::Value << name;
       out << YAML::Key << "link" << YAML::Value << link_name(tip.link);

@@ -12,7 +12,9 @@
 #include <tuple>
 
 #include "error.hpp"
+#include "description/names.hpp"
 #include "emit/cpp_printer.hpp"
+#include "emit/escape.hpp"
 #include "emit/sha256.hpp"
 #include "emit/template.hpp"
 #include "symbolic/newton_euler.hpp"
@@ -44,15 +46,15 @@ void add_lane_entries(ir::Rows& rows, std::size_t output, const std::vector<int>
 
 /// "joint joint2 (link2 has no mass)", "joints j5, j6 (wrist_3, tool have no mass)", or, where the
 /// links have mass, "joint j3 (the links it moves have no inertia about its axis)".
-std::string singular_text(const model::Model& model, const std::vector<int>& joints) {
+model::Text singular_text(const model::Model& model, const std::vector<int>& joints) {
   std::string massless;
   int n_massless = 0;
   std::string names = joints.size() > 1 ? "joints " : "joint ";
-  for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name;
+  for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name.raw();
   for (const int j : model.subtree(joints.front()))
     if (const auto bodies = model.joints[j].bodies();
         std::all_of(bodies.begin(), bodies.end(), [&](const model::Body& b) { return model::evaluate(b.mass, model.defaults()) == 0; }))
-      massless += (n_massless++ ? ", " : "") + model.joints[j].link_name;
+      massless += (n_massless++ ? ", " : "") + model.joints[j].link_name.raw();
   if (n_massless == 0)
     return fmt::format("{} (the links {} moves have no inertia about {} axis)", names, joints.size() > 1 ? "they" : "it",
                        joints.size() > 1 ? "their" : "its");
@@ -305,16 +307,6 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
   return out + (r.outputs.size() == 1 ? fmt::format("  return {};\n", names) : std::string("  return result;\n"));
 }
 
-/// s as the inside of a C++ string literal.
-std::string escape_cpp_string(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out;
-}
-
 std::string vector3_text(const model::Model& model, const model::Vec3& v) {
   std::string out = "(";
   for (unsigned k = 0; k < 3; ++k) {
@@ -333,16 +325,16 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 
 }  // namespace
 
-std::string parameter_comment(const model::Parameter& p) {
+model::Text parameter_comment(const model::Parameter& p) {
   if (p.description.empty()) return p.unit;
-  return p.unit.empty() ? p.description : p.unit + ": " + p.description;
+  return p.unit.empty() ? p.description : p.unit.raw() + ": " + p.description.raw();
 }
 
-std::string undefined_reason(const std::string& function, const std::optional<Singularity>& singular) {
+model::Text undefined_reason(const std::string& function, const std::optional<Singularity>& singular) {
   if (ir::signature(function).defined_if == ir::Defined::fixed_base)
     return "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c";
   return fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
-                     singular ? singular->text : "a joint whose pivot in its LDL^T is zero");
+                     singular ? singular->text.raw() : "a joint whose pivot in its LDL^T is zero");
 }
 
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
@@ -847,12 +839,12 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   }
   std::string names, base_names, pi_code, beta_code;
   for (unsigned c = 0; c < P; ++c) {
-    names += fmt::format("{}\"{}\"", c ? ", " : "", escape_cpp_string(reg.parameters[c].name));
-    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + reg.parameters[c].name);
+    names += (c ? ", " : "") + escape::c_string(reg.parameters[c].name);
+    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + reg.parameters[c].name.raw());
     pi_code += fmt::format("  pi[{}] = {};\n", c, plain.print(reg.parameters[c].value));
   }
   for (unsigned k = 0; k < B; ++k) {
-    base_names += fmt::format("{}\"{}\"", k ? ", " : "", escape_cpp_string(base.names[k]));
+    base_names += (k ? ", " : "") + escape::c_string(base.names[k]);
     ex beta = 0;
     CppPrinter entries({});
     for (unsigned c = 0; c < P; ++c) {
@@ -861,7 +853,7 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
       entries.spell(x, fmt::format("pi[{}]", c));
       beta += base.K_numbers(k, c) * x;
     }
-    require_finite(beta, "generate: base_parameters: " + base.names[k]);
+    require_finite(beta, "generate: base_parameters: " + base.names[k].raw());
     beta_code += fmt::format("  beta[{}] = {};\n", k, entries.print(beta));
   }
   out.constants = fmt::format(
@@ -920,6 +912,8 @@ std::string result_structs_text() {
 Header generate_header(const model::Model& model, const HeaderOptions& options) {
   Header header;
   header.name = options.name.empty() ? model.name : options.name;
+  if (const auto problem = description::identifier_problem(header.name, description::IdentifierUse::robot))
+    throw UsageError("--name", *problem);
   // The loaders refuse a robot without a moving joint; a Model made otherwise is refused here (a
   // header of zero-size Eigen types and an empty joint_names[] would not compile).
   if (model.dof() == 0) throw EmitError("generate: " + model.name, "expected at least one moving joint, found none");
@@ -942,11 +936,11 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   if (singular && singular->every_parameter)
     header.warnings.push_back(fmt::format(
         "M is singular in {} for any parameter values: forward_dynamics is not emitted (a call to it fails to "
-        "compile and says why); give those links mass and inertia, or the joints an armature", singular->text));
+        "compile and says why); give those links mass and inertia, or the joints an armature", escape::terminal(singular->text)));
   else if (singular)
     header.warnings.push_back(fmt::format(
         "M is singular at the default parameters in {}: forward_dynamics gives inf or nan there (it is right "
-        "for parameters where M is regular)", singular->text));
+        "for parameters where M is regular)", escape::terminal(singular->text)));
   if (options.progress) options.progress("printing the header");
   const auto n = static_cast<unsigned>(model.dof());
   const auto nv = static_cast<unsigned>(model.nv());
@@ -973,10 +967,10 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     if (f.routines.empty()) {
       // In the place of a function the model does not define: a declaration whose use fails to
       // compile, saying why.
-      declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", f.reason,
+      declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", escape::c_comment(f.reason),
                                   signature(name, spec, false));
-      definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, \"{}: {}\");\n  return {{}};\n}}\n\n",
-                                 signature(name, spec, true), name, escape_cpp_string(f.reason));
+      definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, {});\n  return {{}};\n}}\n\n",
+                                 signature(name, spec, true), escape::c_string(name + ": " + f.reason.raw()));
       op_table += fmt::format("//   {:<28} not defined: {}\n", name, spec.defined_if == ir::Defined::fixed_base ? "a floating base" : "M is singular");
       continue;
     }
@@ -988,12 +982,12 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     if (!r.schedule.empty()) doc = doc.substr(0, doc.size() - 1) + " (" + r.schedule + " on the DAG).";
     if (r.name == "mass_matrix" && singular)
       doc = singular->every_parameter
-                ? fmt::format("M(q): the mass matrix, symmetric positive semi-definite: singular in {}.", singular->text)
+                ? fmt::format("M(q): the mass matrix, symmetric positive semi-definite: singular in {}.", escape::c_comment(singular->text))
                 : fmt::format("M(q): the mass matrix, symmetric positive definite, but singular at the default Params in {}.",
-                              singular->text);
+                              escape::c_comment(singular->text));
     if ((r.name == "forward_dynamics" || r.name == "forward_dynamics_derivatives") && singular)
       doc += fmt::format("\n/// M is singular at the default Params in {}: set them first (the result is inf or nan there).",
-                         singular->text);
+                         escape::c_comment(singular->text));
     declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
     definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, printer));
     op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
@@ -1048,18 +1042,18 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
                   "//   translation in {b}, as its twist (q moved along integrate's exponential).\n";
   for (unsigned k = 0; k < n; ++k) {
     const auto& j = model.joints[k];
-    const std::string on = chain ? "" : j.parent < 0 ? ", on the base" : ", on " + model.joints[static_cast<unsigned>(j.parent)].name;
+    const std::string on = chain ? "" : j.parent < 0 ? ", on the base" : ", on " + escape::c_comment(model.joints[static_cast<unsigned>(j.parent)].name);
     const std::string index = ov ? fmt::format("q[{}], qd[{}]", oq + k, ov + k) : fmt::format("q[{}]", k);
     const model::JointTypeTraits& type = model::traits(j.type);
-    joint_list += fmt::format("//   {} {} ({}, {}{}){}", index, j.name, type.name, type.unit, on, k + 1 < n ? "\n" : "");
-    joint_names += fmt::format("{}\"{}\"", k ? ", " : "", j.name);
+    joint_list += fmt::format("//   {} {} ({}, {}{}){}", index, escape::c_comment(j.name), type.name, type.unit, on, k + 1 < n ? "\n" : "");
+    joint_names += (k ? ", " : "") + escape::c_string(j.name);
   }
   for (std::size_t k = 0; k < model.tips.size(); ++k) {
     const model::Frame& t = model.tips[k];
-    const std::string name = t.name.empty() ? std::to_string(n + 1) : t.name;
-    frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, name, model.link_name(t.link), k == 0 ? " (F_tip's frame)" : "",
+    const model::Text name = t.name.empty() ? std::to_string(n + 1) : t.name;
+    frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, escape::c_comment(name), escape::c_comment(model.link_name(t.link)), k == 0 ? " (F_tip's frame)" : "",
                               k + 1 < model.tips.size() ? "\n" : "");
-    frame_names += fmt::format("{}\"{}\"", k ? ", " : "", name);
+    frame_names += (k ? ", " : "") + escape::c_string(name);
   }
   // The joints' limits as the description gives them (at the default Params), the missing as
   // infinities: -inf and inf for a position, inf for a velocity or an effort.
@@ -1075,7 +1069,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
           x = model::evaluate(**given[i], model.defaults());
         } catch (const std::domain_error& e) {
           throw EmitError(fmt::format("generate: {} limit of joint {}", i == 0 ? "lower" : i == 1 ? "upper" : i == 2 ? "velocity" : "effort",
-                                      model.joints[k].name), e.what());
+                                      model.joints[k].name.raw()), e.what());
         }
         if (std::isfinite(x)) text = cpp_double(x);
       }
@@ -1083,10 +1077,10 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     }
   }
   for (const auto& p : model.parameters) {
-    const std::string comment = parameter_comment(p);
+    const model::Text comment = parameter_comment(p);
     if (!std::isfinite(p.value))
       throw EmitError("generate: Params." + p.name, fmt::format("the default {} is not finite", model::shortest_decimal(p.value)));
-    params += fmt::format("  S {} = S({});{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + comment);
+    params += fmt::format("  S {} = S({});{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + escape::c_comment(comment));
   }
   if (!params.empty()) params.pop_back();
   while (!op_table.empty() && op_table.back() == '\n') op_table.pop_back();
@@ -1102,13 +1096,13 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       "//   (their first six entries: the wrench the base needs); no C (see the joint order below).";
   const std::map<std::string, std::string> variables{
       {"name", header.name},
-      {"title", model.description.empty() ? model.name : model.name + " (" + model.description + ")"},
+      {"title", model.description.empty() ? model.name : model.name + " (" + escape::c_comment(model.description) + ")"},
       {"version", EOMGEN_VERSION},
-      {"source", printable(options.source)},
+      {"source", escape::c_comment(options.source)},
       {"sha256", sha256_hex(options.source_text)},
-      {"command", regenerate_command(options, header.name)},
+      {"command", escape::c_comment(regenerate_command(options, header.name))},
       {"friction_term", model.has_friction() ? " + friction(qd)" : ""},
-      {"tip_frame", model.tip().name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, model.tip().name)},
+      {"tip_frame", model.tip().name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, escape::c_comment(model.tip().name))},
       {"joint_list", joint_list},
       {"frame_list", frame_list},
       {"frame_names", frame_names},

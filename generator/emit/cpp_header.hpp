@@ -36,7 +36,7 @@ struct HeaderOptions {
 struct Singularity {
   std::vector<int> joints;       // 0-based: the joints whose pivot in M's LDL^T vanishes
   bool every_parameter = false;  // singular for any Params too (structural), not only at the defaults
-  std::string text;              // "joint joint2 (link2 has no mass)"
+  model::Text text;              // "joint joint2 (link2 has no mass)": names the description's
 };
 
 struct RoutineStats {
@@ -55,11 +55,11 @@ struct Header {
 
 /// A parameter's comment in every emitted file: its unit and description ("kg: point mass at the
 /// end of link 1"), empty if it has neither.
-std::string parameter_comment(const model::Parameter& p);
+model::Text parameter_comment(const model::Parameter& p);
 
 /// Why the header does not define `function` (forward_dynamics and its derivatives where M is
 /// singular for any Params, coriolis_matrix on a floating base), as every emitter says it.
-std::string undefined_reason(const std::string& function, const std::optional<Singularity>& singular);
+model::Text undefined_reason(const std::string& function, const std::optional<Singularity>& singular);
 
 /// The banner's "regenerate with" command: every option that changes the output (`arguments`),
 /// each quoted for the shell where it must be, -o left as DIR.
@@ -75,7 +75,7 @@ std::set<std::string> parse_functions(const std::string& text);
 struct HeaderFunction {
   const ir::Signature* signature;
   std::vector<const ir::Routine*> routines;
-  std::string reason;  // where `routines` is empty
+  model::Text reason;  // where `routines` is empty (it may name joints and links)
 };
 
 /// The functions of the table that `routines` define and, in their places, those the model does

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "emit/escape.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
 #include "emit/latex_breaking.hpp"
@@ -262,7 +263,7 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
   const Style style = options.ascii ? Style::ascii : Style::unicode;
   const ExpressionPrinter p(model, style, options.digits);
   std::ostringstream out;
-  out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
+  out << model.name << (model.description.empty() ? "" : ": " + escape::terminal(model.description)) << "\n";
   out << "The equations of motion derived from the Lagrangian, step by step\n";
   out << coordinates_and_parameters(model, p);
   for (const Section& s : sections(model, eq, d, style, options.digits)) {
@@ -280,7 +281,7 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
   for (const Section& s : sections(model, eq, d, Style::latex, options.digits)) {
     if (options.standalone || !options.latex_heading.empty())
-      out << "\n\\" << (options.standalone ? "subsection*" : options.latex_heading) << "{" << latex_escape(s.heading) << "}\n";
+      out << "\n\\" << (options.standalone ? "subsection*" : options.latex_heading) << "{" << escape::latex_text(s.heading) << "}\n";
     else
       out << "\n% " << s.heading << "\n";
     if (!s.formula.empty()) out << "\\[\n" << s.formula << "\n\\]\n";
@@ -291,14 +292,14 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     for (size_t i = 0; i < s.lines.size(); ++i)
       out << s.lines[i].label << " &= " << latex_broken(s.lines[i], label_width) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
     out << "\\end{align*}\n";
-    if (!s.note.empty()) out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << latex_escape(s.note) << "\n";
+    if (!s.note.empty()) out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << escape::latex_text(s.note) << "\n";
   }
   if (!options.standalone) return out.str();
   std::string body = out.str();
   if (!body.empty()) body.pop_back();  // its final newline: the template's line ends it
   return render("latex_document.tex", embedded_template("latex_document.tex"),
-                {{"title", latex_escape(model.name) + ": the derivation of the equations of motion"},
-                 {"description", latex_escape(model.description)},
+                {{"title", escape::latex_text(model.name) + ": the derivation of the equations of motion"},
+                 {"description", escape::latex_text(model.description)},
                  {"body", body}});
 }
 

@@ -23,7 +23,7 @@ namespace eomgen::emit {
 /// The expressions the derivation prints, each normalized and grouped for reading.
 struct DerivationSteps {
   struct Link {
-    std::string name;
+    model::Text name;
     GiNaC::ex mass;
     GiNaC::matrix p, v, omega;  // 3 x 1
     GiNaC::ex K, P;

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "symbolic/writer.hpp"
+#include "emit/escape.hpp"
 
 namespace eomgen::emit {
 
@@ -495,23 +496,6 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
   return out.str();
 }
 
-std::string latex_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      // A name (ur5_robot.urdf) or a path may break after _ and /: a line never runs off the page.
-      case '_': out += "\\_\\allowbreak{}"; break;
-      case '/': out += "/\\allowbreak{}"; break;
-      case '%': case '&': case '#': case '$': case '{': case '}': out += std::string("\\") + ch; break;
-      case '\\': out += "\\textbackslash{}"; break;
-      case '^': out += "\\^{}"; break;
-      case '~': out += "\\~{}"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
-
 std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p) {
   std::ostringstream out;
   out << "coordinates:";
@@ -524,7 +508,7 @@ std::string coordinates_and_parameters(const model::Model& model, const Expressi
     for (size_t i = 0; i < model.parameters.size(); ++i) {
       const auto& par = model.parameters[i];
       out << (i ? ", " : " ") << p.print(par.symbol) << " = " << spell_decimal(model::shortest_decimal(par.value), p.style())
-          << (par.unit.empty() ? "" : " " + par.unit);
+          << (par.unit.empty() ? "" : " " + escape::terminal(par.unit));
     }
     out << "\n";
   }

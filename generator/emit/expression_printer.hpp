@@ -102,8 +102,6 @@ std::string unicode_name(const std::string& base, const std::string& index, int 
 /// Splits a trailing index off a name: theta12 -> (theta, 12), L_1 -> (L, 1), g -> (g, "").
 std::pair<std::string, std::string> split_name(const std::string& name);
 
-/// Text for LaTeX's text mode: the characters that TeX treats specially, escaped.
-std::string latex_escape(const std::string& s);
 
 /// The lines "coordinates: q1, q2" and "parameters: m1 = 1 kg, ..." of a printout.
 std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p);

@@ -47,13 +47,15 @@ struct BaseParameterList {
   std::string summary;  // "NAME: B base parameters of P standard parameters (...)"
   std::size_t standard = 0;
   bool exact = true;
-  std::vector<std::string> names;
+  std::vector<model::Text> names;                // from the description's link and joint names
   std::vector<std::vector<SignedTerm>> terms;  // beta_k's, in the format's style
-  std::vector<std::string> unidentifiable;
-  /// The unidentifiable ones as the text formats list them: "m1, fv1", or "none".
-  std::string unidentifiable_text() const {
+  std::vector<model::Text> unidentifiable;
+  /// The unidentifiable ones as the text formats list them, each escaped by `escape`: "m1, fv1",
+  /// or "none".
+  template <class Escape>
+  std::string unidentifiable_text(Escape escape) const {
     std::string out;
-    for (std::size_t k = 0; k < unidentifiable.size(); ++k) out += (k ? ", " : "") + unidentifiable[k];
+    for (std::size_t k = 0; k < unidentifiable.size(); ++k) out += (k ? ", " : "") + escape(unidentifiable[k]);
     return out.empty() ? "none" : out;
   }
 };

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "emit/cpp_printer.hpp"
+#include "emit/escape.hpp"
 #include "emit/json.hpp"
 #include "emit/print_formats.hpp"
 
@@ -19,20 +20,20 @@ std::string json_opening(const model::Model& model, const std::string& form) {
     std::string s = "[";
     for (int i = 0; i < model.dof(); ++i) {
       const auto& j = model.joints[static_cast<std::size_t>(i)];
-      s += (i ? ", " : "") + json_string((dots == 0 ? j.q : dots == 1 ? j.qd : j.qdd).get_name());
+      s += (i ? ", " : "") + escape::json_string((dots == 0 ? j.q : dots == 1 ? j.qd : j.qdd).get_name());
     }
     return s + "]";
   };
-  std::string out = "{\n  \"name\": " + json_string(model.name) + ",\n";
-  if (!model.description.empty()) out += "  \"description\": " + json_string(model.description) + ",\n";
-  if (!form.empty()) out += "  \"form\": " + json_string(form) + ",\n";
+  std::string out = "{\n  \"name\": " + escape::json_string(model.name) + ",\n";
+  if (!model.description.empty()) out += "  \"description\": " + escape::json_string(model.description) + ",\n";
+  if (!form.empty()) out += "  \"form\": " + escape::json_string(form) + ",\n";
   out += "  \"coordinates\": " + names(0) + ",\n  \"velocities\": " + names(1) + ",\n  \"accelerations\": " + names(2) +
          ",\n  \"parameters\": {";
   for (size_t i = 0; i < model.parameters.size(); ++i) {
     const model::Parameter& p = model.parameters[i];
     if (!std::isfinite(p.value))
       throw EmitError("print: parameters." + p.name, "the default " + model::shortest_decimal(p.value) + " is not finite");
-    out += (i ? ", " : "") + json_string(p.name) + ": " + model::shortest_decimal(p.value);
+    out += (i ? ", " : "") + escape::json_string(p.name) + ": " + model::shortest_decimal(p.value);
   }
   return out + "}";
 }
@@ -48,7 +49,7 @@ std::string json_equations(const model::Model& model, const symbolic::Equations&
   // An entry's text; an EmitError naming it ("print: M[0][1]") if it holds inf or nan.
   const auto entry = [&](const ex& e, const std::string& what) {
     require_finite(e, "print: " + what);
-    return json_string(p.print(e));
+    return escape::json_string(p.print(e));
   };
   auto column = [&](const GiNaC::matrix& m, const std::string& name) {
     std::string s = "[";
@@ -68,7 +69,7 @@ std::string json_equations(const model::Model& model, const symbolic::Equations&
   };
   out << json_opening(model, "");
   for (Quantity q : options.only) {
-    out << ",\n  " << json_string(quantity_name(q)) << ": ";
+    out << ",\n  " << escape::json_string(quantity_name(q)) << ": ";
     switch (q) {
       case Quantity::M: out << rows(ge.M, "M"); break;
       case Quantity::c: out << column(ge.c, "c"); break;
@@ -78,7 +79,7 @@ std::string json_equations(const model::Model& model, const symbolic::Equations&
         out << "[";
         for (int r = 0; r < n; ++r) {
           require_finite(eq.tau(static_cast<unsigned>(r), 0), "print: tau[" + std::to_string(r) + "]");
-          out << (r ? ",\n    " : "\n    ") << json_string(ExpressionPrinter::join(tau_terms(ge, eq, r, p)));
+          out << (r ? ",\n    " : "\n    ") << escape::json_string(ExpressionPrinter::join(tau_terms(ge, eq, r, p)));
         }
         out << "\n  ],\n  \"friction\": " << column(ge.friction, "friction");
         break;
@@ -97,18 +98,18 @@ std::string json_structured(const model::Model& model, const ir::Routine& r, con
   // An entry's text; an EmitError naming it ("print: M[0][1]") if it holds inf or nan.
   const auto entry = [&](const ex& e, const std::string& what) {
     require_finite(e, "print: " + what);
-    return json_string(p.print(e));
+    return escape::json_string(p.print(e));
   };
   out << json_opening(model, "structured") << ",\n  \"intermediates\": [";
   for (std::size_t k = 0; k < r.assignments.size(); ++k) {
     const std::string target = r.assignments[k].target.get_name();
-    out << (k ? ",\n    [" : "\n    [") << json_string(target) << ", " << entry(r.assignments[k].value, target) << "]";
+    out << (k ? ",\n    [" : "\n    [") << escape::json_string(target) << ", " << entry(r.assignments[k].value, target) << "]";
   }
   out << "\n  ]";
   for (const StructuredQuantity& sq : qs) {
     const ir::Output& o = *sq.output;
     const std::string name = quantity_name(sq.quantity);
-    out << ",\n  " << json_string(name) << ": ";
+    out << ",\n  " << escape::json_string(name) << ": ";
     if (sq.scalar()) {
       out << entry(o.at(0, 0), name);
       continue;
@@ -134,14 +135,14 @@ std::string json_structured(const model::Model& model, const ir::Routine& r, con
 
 std::string json_base_parameters(const BaseParameterList& list) {
   std::ostringstream out;
-  out << "{\n  \"name\": " << json_string(list.model_name) << ",\n  \"standard_parameters\": " << list.standard
+  out << "{\n  \"name\": " << escape::json_string(list.model_name) << ",\n  \"standard_parameters\": " << list.standard
       << ",\n  \"count\": " << list.names.size() << ",\n  \"exact\": " << (list.exact ? "true" : "false")
       << ",\n  \"base_parameters\": [";
   for (std::size_t k = 0; k < list.names.size(); ++k)
-    out << (k ? ",\n    " : "\n    ") << "{\"name\": " << json_string(list.names[k])
-        << ", \"expression\": " << json_string(ExpressionPrinter::join(list.terms[k])) << "}";
+    out << (k ? ",\n    " : "\n    ") << "{\"name\": " << escape::json_string(list.names[k])
+        << ", \"expression\": " << escape::json_string(ExpressionPrinter::join(list.terms[k])) << "}";
   out << "\n  ],\n  \"unidentifiable\": [";
-  for (std::size_t k = 0; k < list.unidentifiable.size(); ++k) out << (k ? ", " : "") << json_string(list.unidentifiable[k]);
+  for (std::size_t k = 0; k < list.unidentifiable.size(); ++k) out << (k ? ", " : "") << escape::json_string(list.unidentifiable[k]);
   out << "]\n}\n";
   return out.str();
 }

@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "emit/escape.hpp"
 #include "emit/latex_breaking.hpp"
 #include "emit/print_formats.hpp"
 #include "emit/template.hpp"
@@ -34,7 +35,7 @@ std::string latex_tau(const GroupedEquations& ge, const symbolic::Equations& eq,
 /// A heading of a LaTeX fragment: a comment, or set by options.latex_heading.
 std::string latex_heading(const PrintOptions& options, const std::string& heading) {
   if (options.latex_heading.empty()) return "\n% " + heading + "\n";
-  return "\n\\" + options.latex_heading + "{" + latex_escape(heading) + "}\n";
+  return "\n\\" + options.latex_heading + "{" + escape::latex_text(heading) + "}\n";
 }
 
 /// The LaTeX of one display: a bmatrix for M and C, a column for c and g, aligned lines for tau.
@@ -168,14 +169,14 @@ std::string latex_equations(const model::Model& model, const symbolic::Equations
   std::string body = out.str();
   if (!body.empty()) body.pop_back();  // its final newline: the template's line ends it
   return render("latex_document.tex", embedded_template("latex_document.tex"),
-                {{"title", latex_escape(model.name)}, {"description", latex_escape(model.description)}, {"body", body}});
+                {{"title", escape::latex_text(model.name)}, {"description", escape::latex_text(model.description)}, {"body", body}});
 }
 
 std::string markdown_equations(const model::Model& model, const symbolic::Equations& eq, const GroupedEquations& ge,
                                    const PrintOptions& options) {
   std::ostringstream out;
   out << "# " << model.name << "\n";
-  if (!model.description.empty()) out << "\n" << model.description << "\n";
+  if (!model.description.empty()) out << "\n" << escape::markdown_text(model.description) << "\n";
   for (const LatexBlock& b : latex_blocks(model, eq, ge, options, false)) {
     out << "\n## " << b.heading << "\n\n$$\n";
     if (b.aligned)
@@ -196,8 +197,8 @@ std::string latex_structured(const model::Model& model, const ir::Routine& r, co
   if (!options.standalone) return body;
   if (!body.empty()) body.pop_back();
   return render("latex_document.tex", embedded_template("latex_document.tex"),
-                {{"title", latex_escape(model.name) + ": the structured form of the equations of motion"},
-                 {"description", latex_escape(model.description)},
+                {{"title", escape::latex_text(model.name) + ": the structured form of the equations of motion"},
+                 {"description", escape::latex_text(model.description)},
                  {"body", body}});
 }
 
@@ -205,7 +206,7 @@ std::string markdown_structured(const model::Model& model, const ir::Routine& r,
                                 const PrintOptions& options) {
   std::ostringstream out;
   out << "# " << model.name << ": the structured form\n";
-  if (!model.description.empty()) out << "\n" << model.description << "\n";
+  if (!model.description.empty()) out << "\n" << escape::markdown_text(model.description) << "\n";
   return structured_body(model, r, qs, options, true, out);
 }
 
@@ -224,7 +225,7 @@ std::string latex_base_parameters(const BaseParameterList& list) {
     }
     out << line << (k + 1 < B ? " \\\\\n" : "\n");
   }
-  out << "\\end{align*}}\n% unidentifiable: " << list.unidentifiable_text() << "\n";
+  out << "\\end{align*}}\n% unidentifiable: " << list.unidentifiable_text(escape::latex_text) << "\n";
   return out.str();
 }
 
@@ -232,9 +233,9 @@ std::string markdown_base_parameters(const BaseParameterList& list) {
   std::ostringstream out;
   out << "**" << list.summary << "**\n\n| | name | base parameter |\n|---|---|---|\n";
   for (std::size_t k = 0; k < list.names.size(); ++k)
-    out << fmt::format("| β{} | `{}` | {} |\n", unicode_name("", std::to_string(k + 1), 0), list.names[k],
+    out << fmt::format("| β{} | `{}` | {} |\n", unicode_name("", std::to_string(k + 1), 0), escape::markdown_text(list.names[k]),
                        ExpressionPrinter::join(list.terms[k]));
-  out << "\nUnidentifiable: " << list.unidentifiable_text() << "\n";
+  out << "\nUnidentifiable: " << list.unidentifiable_text(escape::markdown_text) << "\n";
   return out.str();
 }
 

@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "emit/escape.hpp"
 #include "emit/print_formats.hpp"
 
 namespace eomgen::emit::printing {
@@ -18,7 +19,7 @@ std::string text_equations(const model::Model& model, const symbolic::Equations&
   const int n = model.dof();
   const std::string tau = style == Style::unicode ? "τ" : "tau";
   std::ostringstream out;
-  out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
+  out << model.name << (model.description.empty() ? "" : ": " + escape::terminal(model.description)) << "\n";
   out << tau << " = M(" << v.q << ") " << v.qdd << " + c(" << v.q << ", " << v.qd << ") + g(" << v.q << ")"
       << (has_friction(ge) ? " + friction" : "") << "\n";
   out << coordinates_and_parameters(model, p);
@@ -63,7 +64,7 @@ std::string text_structured(const model::Model& model, const ir::Routine& r, con
   const VectorNames v = vector_names(model, style);
   const std::string tau = style == Style::unicode ? "τ" : "tau";
   std::ostringstream out;
-  out << model.name << (model.description.empty() ? "" : ": " + model.description) << "\n";
+  out << model.name << (model.description.empty() ? "" : ": " + escape::terminal(model.description)) << "\n";
   out << tau << " = M(" << v.q << ") " << v.qdd << " + c(" << v.q << ", " << v.qd << ") + g(" << v.q << ")"
       << (friction ? " + friction" : "") << "\n";
   out << coordinates_and_parameters(model, p);
@@ -103,9 +104,9 @@ std::string text_base_parameters(const BaseParameterList& list, bool ascii) {
   const std::string beta = ascii ? "beta" : "β";
   for (std::size_t k = 0; k < list.names.size(); ++k) {
     const std::string index = ascii ? std::to_string(k + 1) : unicode_name("", std::to_string(k + 1), 0);
-    out << fmt::format("{}{} {} = {}\n", beta, index, list.names[k], ExpressionPrinter::join(list.terms[k]));
+    out << fmt::format("{}{} {} = {}\n", beta, index, escape::terminal(list.names[k]), ExpressionPrinter::join(list.terms[k]));
   }
-  out << "unidentifiable: " << list.unidentifiable_text() << "\n";
+  out << "unidentifiable: " << list.unidentifiable_text(escape::terminal) << "\n";
   return out.str();
 }
 

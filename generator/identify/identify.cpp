@@ -14,6 +14,7 @@
 
 #include "description/inertia.hpp"
 #include "emit/expression_printer.hpp"
+#include "emit/escape.hpp"
 #include "emit/json.hpp"
 #include "error.hpp"
 #include "eomgen/regressor.hpp"
@@ -143,15 +144,15 @@ std::vector<int> single_standard_parameters(const Eigen::MatrixXd& K) {
 namespace {
 
 /// The names of `names` at `indices`, comma-separated.
-std::string join_names(const std::vector<std::string>& names, const std::vector<Eigen::Index>& indices) {
+std::string join_names(const std::vector<model::Text>& names, const std::vector<Eigen::Index>& indices) {
   std::string out;
-  for (const Eigen::Index i : indices) out += (out.empty() ? "" : ", ") + names[static_cast<std::size_t>(i)];
+  for (const Eigen::Index i : indices) out += (out.empty() ? "" : ", ") + names[static_cast<std::size_t>(i)].raw();
   return out;
 }
 
 }  // namespace
 
-IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor, const std::vector<std::string>& names,
+IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor, const std::vector<model::Text>& names,
                         const std::vector<std::string>& expressions, const PhysicalConstraint* physical) {
   if (names.size() != expressions.size()) throw std::logic_error("identify: as many expressions as base parameters");
   const auto B = static_cast<Eigen::Index>(names.size());
@@ -249,7 +250,7 @@ std::string identify_text(const IdentifyResult& result, const std::vector<std::s
     const auto i = static_cast<Eigen::Index>(k);
     const double value = result.value(i), error = result.std_error(i);
     const bool known = std::isfinite(error);
-    rows.push_back({result.names[k], result.expressions[k], fmt::format("{:.6g}", value), known ? fmt::format("{:.3g}", error) : "-",
+    rows.push_back({emit::escape::terminal(result.names[k]), result.expressions[k], fmt::format("{:.6g}", value), known ? fmt::format("{:.3g}", error) : "-",
                     known && value != 0 ? fmt::format("{:.3g} %", 100 * error / std::abs(value)) : "-"});
   }
   std::array<std::size_t, 5> width{};
@@ -278,7 +279,7 @@ std::string identify_json(const IdentifyResult& result) {
   for (std::size_t k = 0; k < result.names.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     out += (k ? ",\n    " : "\n    ");
-    out += "{\"name\": " + emit::json_string(result.names[k]) + ", \"expression\": " + emit::json_string(result.expressions[k]) +
+    out += "{\"name\": " + emit::escape::json_string(result.names[k]) + ", \"expression\": " + emit::escape::json_string(result.expressions[k]) +
            ", \"value\": " + emit::json_number(result.value(i)) + ", \"std_error\": " + emit::json_number(result.std_error(i)) +
            "}";
   }
@@ -365,7 +366,7 @@ AppliedParameters apply_identified(model::Model& model, const std::vector<symbol
   const auto body_at = [&](int body) -> model::Body& {
     return body < 0 ? model.base : model.joints.at(static_cast<std::size_t>(body)).link;
   };
-  const auto body_name = [&](int body) { return body < 0 ? std::string("the base") : model.joints[static_cast<std::size_t>(body)].link_name; };
+  const auto body_name = [&](int body) { return body < 0 ? std::string("the base") : emit::escape::terminal(model.joints[static_cast<std::size_t>(body)].link_name); };
 
   // The bodies: their standard parameters with the estimates in, made a body again.
   for (int body = model.floating_base ? -1 : 0; body < model.dof(); ++body) {
@@ -415,7 +416,7 @@ AppliedParameters apply_identified(model::Model& model, const std::vector<symbol
     const double value = beta(estimate_of[j]);
     model::Joint& joint = model.joints.at(static_cast<std::size_t>(standard[j].body));
     if (value < 0) {
-      applied.warnings.push_back(fmt::format("{}: kept as described: the estimate {:.6g} is negative", standard[j].name, value));
+      applied.warnings.push_back(fmt::format("{}: kept as described: the estimate {:.6g} is negative", emit::escape::terminal(standard[j].name), value));
       continue;
     }
     (kind == Kind::armature ? joint.armature : kind == Kind::viscous ? joint.viscous : joint.coulomb) = model::decimal(value);

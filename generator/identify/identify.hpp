@@ -28,7 +28,7 @@ using BaseRegressorFunction = std::function<void(const Eigen::VectorXd& q, const
 
 /// What identification needs to know of a robot's base parameters.
 struct BaseRegressor {
-  std::vector<std::string> names;        // B, as the header's base_parameter_names
+  std::vector<model::Text> names;        // B, as the header's base_parameter_names
   std::vector<std::string> expressions;  // B, each beta_k as a combination of standard parameters
   std::vector<symbolic::StandardParameter> standard;  // P, in the regressor's order
   Eigen::MatrixXd K;  // B x P: beta = K pi at the description's parameters (symbolic::numeric_K)
@@ -65,7 +65,8 @@ struct PhysicalConstraint {
 };
 
 struct IdentifyResult {
-  std::vector<std::string> names, expressions;  // B
+  std::vector<model::Text> names;  // B
+  std::vector<std::string> expressions;  // B
   Eigen::VectorXd value;         // B: the estimates of beta
   Eigen::VectorXd std_error;     // B; NaN for a physical fit (its constraints make them meaningless)
   Eigen::VectorXd standard_value;  // P: a physical fit's pi, empty otherwise
@@ -80,7 +81,7 @@ struct IdentifyResult {
 /// the log cannot determine beta: fewer samples than base parameters (at the end of the file), or
 /// a W of rank below B (naming the base parameters the log does not excite).
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor,
-                        const std::vector<std::string>& names, const std::vector<std::string>& expressions,
+                        const std::vector<model::Text>& names, const std::vector<std::string>& expressions,
                         const PhysicalConstraint* physical = nullptr);
 
 /// The fit as a table for people (name, expression, estimate, std error, relative std error),
@@ -105,8 +106,8 @@ Eigen::VectorXd standard_parameter_values(const model::Model& model, const std::
 
 /// What apply_identified() did.
 struct AppliedParameters {
-  std::vector<std::string> determined;    // standard parameters set from the log
-  std::vector<std::string> undetermined;  // kept at the description's values
+  std::vector<model::Text> determined;    // standard parameters set from the log
+  std::vector<model::Text> undetermined;  // kept at the description's values
   std::vector<std::string> warnings;      // bodies or joints left as described, and why
 };
 

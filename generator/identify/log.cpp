@@ -94,8 +94,8 @@ LogColumns log_columns(const model::Model& model) {
   columns.q_names.assign(static_cast<std::size_t>(base_q), "");
   columns.v_names.assign(static_cast<std::size_t>(base_v), "");
   for (const model::Joint& joint : model.joints) {
-    columns.q_names.push_back(joint.name);
-    columns.v_names.push_back(joint.name);
+    columns.q_names.push_back(joint.name.raw());
+    columns.v_names.push_back(joint.name.raw());
   }
   return columns;
 }

@@ -109,7 +109,7 @@ bool Model::depth_first() const {
   return true;
 }
 
-std::string Model::link_name(int i) const { return i < 0 ? "the base" : joints[static_cast<std::size_t>(i)].link_name; }
+Text Model::link_name(int i) const { return i < 0 ? "the base" : joints[static_cast<std::size_t>(i)].link_name; }
 
 std::vector<int> Model::subtree(int i) const {
   std::vector<int> below{i};

@@ -29,6 +29,8 @@
 
 #include <Eigen/Core>
 
+#include "model/text.hpp"
+
 namespace eomgen::model {
 
 using GiNaC::ex;
@@ -121,7 +123,7 @@ struct Limits {
 };
 
 struct Joint {
-  std::string name;
+  Text name;
   JointType type = JointType::revolute;
   Location where;
   Pose origin;                      // {j_i} in {j_{i-1}} at q = 0
@@ -131,7 +133,7 @@ struct Joint {
   ex armature = 0;                  // rotor inertia reflected to the joint
   Limits limits;
   int parent = -1;                  // lambda(i) - 1: the joint whose link carries this one, -1 the base
-  std::string link_name;
+  Text link_name;
   Body link;                        // everything the joint moves up to the next joint (fixed links merged)
   /// Bodies added to the link after loading (a payload, `--param payload.*`), in {j_i}. Kept
   /// apart from `link` so that each stays polynomial in its parameters: their sum's centre of
@@ -143,22 +145,23 @@ struct Joint {
 
 /// A frame fixed in a link: `pose` is the frame in {j_link} (link -1: in the base {0}).
 struct Frame {
-  std::string name;
+  Text name;
   int link = -1;
   Pose pose;
 };
 
 struct Parameter {
-  std::string name;
+  std::string name;                 // an identifier of every output (description/names.hpp)
   GiNaC::symbol symbol;
   double value = 0;                 // the default
-  std::string unit, description;
+  Text unit, description;
   Location where;
 };
 
 struct Model {
-  std::string name, description;
-  std::string source;               // the file it was read from
+  std::string name;                 // an identifier of every output (description/names.hpp)
+  Text description;
+  Text source;                      // the file it was read from
   std::vector<Parameter> parameters;  // in description order
   std::vector<Joint> joints;
   /// The tip frames, at least one. tips[0] is the tip {n+1} whose wrench the header's
@@ -172,7 +175,7 @@ struct Model {
   Body base;
   /// The floating base's link as the description names it (a URDF's root link, a YAML's
   /// base.link.name); empty when it gives none. Tips name it `base` or by this name.
-  std::string base_name;
+  Text base_name;
   /// What the reader accepted with a doubt, one line each: "file:line:column: warning: field: ...".
   std::vector<std::string> warnings;
 
@@ -188,7 +191,7 @@ struct Model {
   /// the joint just before (a subtree's joints consecutive), and every tip on a link or the base.
   bool depth_first() const;
   /// The name of the link of joint i, "the base" for i = -1 (where a tip frame is fixed).
-  std::string link_name(int i) const;
+  Text link_name(int i) const;
   /// Joint i and the joints below it: i, i + 1, ... up to the end of its subtree (depth-first).
   std::vector<int> subtree(int i) const;
   /// The joints from the base to joint i, in order (i included).

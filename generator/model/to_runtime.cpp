@@ -29,7 +29,7 @@ eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values)
   std::vector<int> parent;
   for (const Joint& j : model.joints) {
     JointFrame<double> f;
-    f.name = j.name;
+    f.name = j.name.raw();
     f.origin = evaluate_pose(j.origin, values);
     for (unsigned k = 0; k < 6; ++k) f.screw[k] = evaluate(j.screw(k, 0), values);
     f.mass = evaluate(j.link.mass, values);
@@ -41,7 +41,7 @@ eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values)
     parent.push_back(j.parent);
   }
   std::vector<TipFrame<double>> tips;
-  for (const Frame& t : model.tips) tips.push_back({t.name.empty() ? "tip" : t.name, t.link, evaluate_pose(t.pose, values)});
+  for (const Frame& t : model.tips) tips.push_back({t.name.empty() ? std::string("tip") : t.name.raw(), t.link, evaluate_pose(t.pose, values)});
   auto runtime = make_tree_from_frames<double>(frames, std::move(parent), tips, evaluate_vec3(model.gravity, values));
   if (model.floating_base) {
     const double m = evaluate(model.base.mass, values);

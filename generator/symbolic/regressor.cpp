@@ -110,7 +110,7 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
     for (int k = 0; k < 10; ++k) r.parameters.push_back(make_parameter(static_cast<Kind>(k), body, owner, index, values[k]));
   };
   if (model.floating_base) add_body(-1, "base", "b", {model.base});
-  for (unsigned i = 0; i < n; ++i) add_body(static_cast<int>(i), model.joints[i].link_name, std::to_string(i + 1), model.joints[i].bodies());
+  for (unsigned i = 0; i < n; ++i) add_body(static_cast<int>(i), model.joints[i].link_name.raw(), std::to_string(i + 1), model.joints[i].bodies());
   struct FrictionColumn {
     unsigned joint;
     ex entry;
@@ -120,15 +120,15 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
     const model::Joint& j = model.joints[i];
     const std::string index = std::to_string(i + 1);
     if (options.armature || !j.armature.is_zero()) {
-      r.parameters.push_back(make_parameter(Kind::armature, static_cast<int>(i), j.name, index, j.armature));
+      r.parameters.push_back(make_parameter(Kind::armature, static_cast<int>(i), j.name.raw(), index, j.armature));
       friction.push_back({i, j.qdd});
     }
     if (options.friction || !j.viscous.is_zero()) {
-      r.parameters.push_back(make_parameter(Kind::viscous, static_cast<int>(i), j.name, index, j.viscous));
+      r.parameters.push_back(make_parameter(Kind::viscous, static_cast<int>(i), j.name.raw(), index, j.viscous));
       friction.push_back({i, j.qd});
     }
     if (options.friction || !j.coulomb.is_zero()) {
-      r.parameters.push_back(make_parameter(Kind::coulomb, static_cast<int>(i), j.name, index, j.coulomb));
+      r.parameters.push_back(make_parameter(Kind::coulomb, static_cast<int>(i), j.name.raw(), index, j.coulomb));
       friction.push_back({i, GiNaC::csgn(j.qd)});
     }
   }
@@ -540,7 +540,7 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
       alone = alone && c == pivot;
       out.K(k, c) = x;
     }
-    out.names.push_back(r.parameters[pivot].name + (alone ? "" : "R"));
+    out.names.push_back(r.parameters[pivot].name.raw() + (alone ? "" : "R"));
   }
   for (unsigned c = 0; c < P; ++c)
     if (!used[c]) out.unidentifiable.push_back(static_cast<int>(c));
@@ -555,7 +555,7 @@ BaseParameters base_parameters(const Regressor& regressor, const model::Model& m
         const ex difference = values[std::size_t{i} * P + c] - grouped;
         if (!is_zero_value(difference, out.exact, numeric("1e-25")))
           throw ModelError(model.name, fmt::format("base parameters: Y = Y_b K fails at row {}, column {} ({}) by {}", i + 1, c + 1,
-                                                   r.parameters[c].name, GiNaC::ex_to<numeric>(difference).to_double()));
+                                                   r.parameters[c].name.raw(), GiNaC::ex_to<numeric>(difference).to_double()));
       }
   }
   out.K_numbers = out.K;

@@ -32,7 +32,7 @@ struct StandardParameter {
   enum class Kind { mass, first_moment_x, first_moment_y, first_moment_z, Ixx, Ixy, Iyy, Ixz, Iyz, Izz, armature, viscous, coulomb };
   Kind kind = Kind::mass;
   int body = 0;             // -1 the floating base, else the joint whose link (or whose friction) it is
-  std::string name;         // "link2.m", "link2.mcx", "link2.Ixx", "joint3.viscous" (link and joint names)
+  model::Text name;         // "link2.m", "link2.mcx", "link2.Ixx", "joint3.viscous" (link and joint names)
   GiNaC::symbol symbol;     // for printing base parameters: m_2, mc_{x,2}, I_{xx,2}, ...
   GiNaC::ex value;          // its value over the model's parameters (evaluate at model.defaults())
 };
@@ -58,7 +58,7 @@ struct BaseParameters {
   /// The columns of Y kept, ascending: Y_b = Y(:, independent), beta_k has pi(independent[k]) with
   /// coefficient 1.
   std::vector<int> independent;
-  std::vector<std::string> names;  // "link1.Izz" where beta_k is that parameter alone, "link1.IzzR" where regrouped
+  std::vector<model::Text> names;  // "link1.Izz" where beta_k is that parameter alone, "link1.IzzR" where regrouped
   /// B x P, beta = K pi: numbers (exact where the description's are), or expressions over the
   /// description's parameters where it has them (see geometry_symbols).
   GiNaC::matrix K;

@@ -727,12 +727,45 @@ parameters:
 parameters:
   2m: 1
 )",
-       "3:3", "parameters.2m", "expected a C identifier as the parameter name, found '2m'"},
+       "3:3", "parameters.2m", "expected an identifier of every output language (ASCII letters, digits and '_', a letter first, no '__', at most 63 characters), found '2m'"},
       {"parameter named m-1", R"(name: r
 parameters:
   m-1: 1
 )",
-       "3:3", "parameters.m-1", "expected a C identifier as the parameter name, found 'm-1'"},
+       "3:3", "parameters.m-1", "expected an identifier of every output language (ASCII letters, digits and '_', a letter first, no '__', at most 63 characters), found 'm-1'"},
+      // One policy for every output language (description/names.hpp): what any of them takes already.
+      {"parameter named as a Python keyword", "name: r\nparameters:\n  lambda: 1\n", "3:3", "parameters.lambda",
+       "found 'lambda', a Python keyword"},
+      {"parameter named as a MATLAB keyword", "name: r\nparameters:\n  end: 1\n", "3:3", "parameters.end",
+       "found 'end', a MATLAB keyword"},
+      {"parameter named as a C macro", "name: r\nparameters:\n  errno: 1\n", "3:3", "parameters.errno",
+       "found 'errno', a macro of the C and C++ headers that the emitted code includes"},
+      {"parameter named as M_PI", "name: r\nparameters:\n  M_PI: 1\n", "3:3", "parameters.M_PI", "found 'M_PI', a macro"},
+      {"parameter named as ParamsOf's scalar", "name: r\nparameters:\n  S: 1\n", "3:3", "parameters.S",
+       "found 'S', a name the emitted Params already takes"},
+      {"parameter named self", "name: r\nparameters:\n  self: 1\n", "3:3", "parameters.self", "already takes"},
+      {"parameter with a double underscore", "name: r\nparameters:\n  m__1: 1\n", "3:3", "parameters.m__1", "no '__'"},
+      {"parameter with a leading underscore", "name: r\nparameters:\n  _m: 1\n", "3:3", "parameters._m", "a letter first"},
+      {"parameter of 64 characters",
+       "name: r\nparameters:\n  m123456789012345678901234567890123456789012345678901234567890123: 1\n", "3:3",
+       "parameters.m123456789012345678901234567890123456789012345678901234567890123",
+       "(64 characters)"},
+      {"robot named Eigen", "name: Eigen\nkinematics: frames\njoints: []\n", "1:7", "name",
+       "found 'Eigen', a name the emitted code already uses beside the robot's"},
+      {"robot named std", "name: std\nkinematics: frames\njoints: []\n", "1:7", "name", "found 'std', a name the emitted code"},
+      {"robot named as a C function", "name: time\nkinematics: frames\njoints: []\n", "1:7", "name",
+       "found 'time', a name of the global namespace of the C++ header's includes"},
+      {"robot named as a Python keyword", "name: None\nkinematics: frames\njoints: []\n", "1:7", "name", "Python keyword"},
+      {"joint name with a newline", "name: r\nkinematics: frames\njoints:\n  - {name: \"a\\nb\", type: revolute, axis: [0, 0, 1]}\n",
+       "4:12", "joints[0].name", "expected a name without control, format or separator characters (it would print as another), found U+000A at offset 1"},
+      {"joint name with a bidi override", "name: r\nkinematics: frames\njoints:\n  - {name: \"a\u202eb\", type: revolute, axis: [0, 0, 1]}\n",
+       "4:12", "joints[0].name", "found U+202E at offset 1"},
+      {"joint name with NUL", "name: r\nkinematics: frames\njoints:\n  - {name: \"a\\0\", type: revolute, axis: [0, 0, 1]}\n",
+       "4:12", "joints[0].name", "found U+0000 at offset 1"},
+      {"description not UTF-8", "name: r\ndescription: \"caf\xe9\"\nkinematics: frames\njoints: []\n", "2:14", "description",
+       "expected text in UTF-8, found the byte 0xe9 at offset 3, which is not"},
+      {"tip name with a line separator", "name: r\nkinematics: frames\njoints:\n  - {name: a, type: revolute, axis: [0, 0, 1]}\ntip: {name: \"t\u2028\"}\n",
+       "5:13", "tip.name", "found U+2028 at offset 1"},
       {"pi redefined", R"(name: r
 parameters:
   pi: 3.14
@@ -756,7 +789,7 @@ TEST_CASE("bad input: names, forms and joint types") {
 kinematics: frames
 joints: []
 )",
-       "1:7", "name", "expected a C++ identifier that is not a keyword"},
+       "1:7", "name", "expected an identifier of every output language (ASCII letters, digits and '_', a letter first, no '__', at most 63 characters), found '2r'"},
       {"robot name with a dash", R"(name: my-robot
 kinematics: frames
 joints: []
@@ -817,7 +850,7 @@ joints:
     coordinate: 1q
     axis: [0, 0, 1]
 )",
-       "6:17", "joints[0].coordinate", "expected a C identifier, found '1q'"},
+       "6:17", "joints[0].coordinate", "expected an identifier of every output language (ASCII letters, digits and '_', a letter first, no '__', at most 63 characters), found '1q'"},
       {"coordinate a keyword", R"(name: r
 kinematics: frames
 joints:

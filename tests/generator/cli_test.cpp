@@ -314,10 +314,15 @@ TEST_CASE("cli: generate --name says what is wrong: a keyword, or not an identif
   const TempDir tmp;
   const Result keyword = run_cli(tmp, "generate robots/planar_2r.yaml --name class -o '" + tmp / "out" + "'");
   CHECK(keyword.status == 2);
-  CHECK(keyword.err == "eomgen: --name: 'class' is a C++ keyword\n");
+  CHECK(keyword.err == "eomgen: --name: expected a name that no output takes already, found 'class', a C++ keyword\n");
   const Result digit = run_cli(tmp, "generate robots/planar_2r.yaml --name 2r -o '" + tmp / "out" + "'");
   CHECK(digit.status == 2);
-  CHECK(digit.err == "eomgen: --name: expected a C++ identifier, found '2r'\n");
+  CHECK(digit.err ==
+        "eomgen: --name: expected an identifier of every output language (ASCII letters, digits and '_', a letter first, no "
+        "'__', at most 63 characters), found '2r'\n");
+  const Result global = run_cli(tmp, "generate robots/planar_2r.yaml --name sin -o '" + tmp / "out" + "'");
+  CHECK(global.status == 2);
+  CHECK(global.err.find("found 'sin', a name the emitted code already uses beside the robot's") != std::string::npos);
   CHECK(!fs::exists(tmp / "out"));
 }
 

@@ -63,7 +63,7 @@ TEST_CASE("no moving joint: YAML without joints and a URDF of fixed joints are r
 TEST_CASE("a chain of prismatic joints only: M constant, c and C zero, every joint in metres") {
   const model::Model m = description::load(EOMGEN_SOURCE_DIR "/tests/data/extreme/prismatic_chain4.yaml");
   REQUIRE(m.dof() == 4);
-  const emit::Header h = emit::generate_header(m, {"", m.source, "", {}, false, {}});
+  const emit::Header h = emit::generate_header(m, {"", m.source.raw(), "", {}, false, {}});
   CHECK(!h.singular);
   for (int k = 0; k < 4; ++k) CHECK(contains(h.text, fmt::format("//   q[{}] slide{} (prismatic, m)", k, k + 1)));
   symbolic::StructuredEquations eq = symbolic::derive_structured(m);

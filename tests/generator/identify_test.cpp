@@ -65,7 +65,7 @@ void planar_2r_regressor(const VectorXd& q, const VectorXd& qd, const VectorXd& 
   Y(1, 5) = 0;
 }
 
-const std::vector<std::string> names = {"link1.IzzR", "link2.Izz", "link2.mcx", "link2.mcy", "link1.mcxR", "link1.mcy"};
+const std::vector<eomgen::model::Text> names = {"link1.IzzR", "link2.Izz", "link2.mcx", "link2.mcy", "link1.mcxR", "link1.mcy"};
 const std::vector<std::string> expressions = {"I_zz1 + L1^2*m2", "I_zz2", "mc_x2", "mc_y2", "mc_x1 + L1*m2", "mc_y1"};
 const identify::LogColumns columns{{"joint1", "joint2"}, {"joint1", "joint2"}};
 
@@ -429,7 +429,7 @@ TEST_CASE("identify: -o's description holds the estimates of the standard parame
   model::Model model = described;
   const identify::AppliedParameters applied = identify::apply_identified(model, standard, single, beta);
   CHECK_MESSAGE(applied.warnings.empty(), (applied.warnings.empty() ? "" : applied.warnings[0]));
-  CHECK(applied.determined == std::vector<std::string>{"upper.mcy", "fore.mcy", "fore.Izz", "elbow.viscous"});
+  CHECK(applied.determined == std::vector<eomgen::model::Text>{"upper.mcy", "fore.mcy", "fore.Izz", "elbow.viscous"});
   CHECK(applied.undetermined.size() == 17);
   CHECK(applied.undetermined.front() == "upper.m");
 
@@ -455,7 +455,7 @@ TEST_CASE("identify: -o's description holds the estimates of the standard parame
   REQUIRE(refused.warnings.size() == 2);
   CHECK(contains(refused.warnings[0], "fore: kept as described: with the estimates its inertia is not physical"));
   CHECK(refused.warnings[1] == "elbow.viscous: kept as described: the estimate -0.5 is negative");
-  CHECK(refused.determined == std::vector<std::string>{"upper.mcy"});
+  CHECK(refused.determined == std::vector<eomgen::model::Text>{"upper.mcy"});
   CHECK((identify::standard_parameters(unphysical.joints[1].link, values) - pi_fore).norm() == 0);
 }
 

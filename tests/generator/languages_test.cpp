@@ -221,20 +221,25 @@ TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal t
     compare(m, states, eomgen::testing::read_text(out));
     std::string want = "mass_matrix: q has " + std::to_string(m.nq() + 1) + " entries, expected " + nq + "\ntip_pose: frame " +
                        std::to_string(m.tips.size() + 1) + " is not one of 1.." + std::to_string(m.tips.size()) + "\n";
-    if (m.floating_base) want += "coriolis_matrix: " + eomgen::emit::undefined_reason("coriolis_matrix", std::nullopt) + "\n";
+    if (m.floating_base) want += "coriolis_matrix: " + eomgen::emit::undefined_reason("coriolis_matrix", std::nullopt).raw() + "\n";
     CHECK(eomgen::testing::read_text(err) == want);
   }
 }
 
-TEST_CASE("--lang matlab: a name MATLAB cannot take is refused before any output") {
+TEST_CASE("--name: a name one of the languages cannot take is refused by every language, before any output") {
   const eomgen::model::Model m = load("planar_2r");
   eomgen::emit::HeaderOptions options;
-  options.name = "end";
-  CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, eomgen::emit::Language::matlab),
-                    "--name: 'end' is not a MATLAB name (a letter first, at most 63 characters, not a keyword)");
+  for (const char* name : {"end", "lambda", "restrict", "Eigen", "sin"}) {
+    CAPTURE(name);
+    options.name = name;
+    const std::string expected = "--name: expected a name that no output takes already, found '" + std::string(name) + "', ";
+    for (const auto language : {eomgen::emit::Language::python, eomgen::emit::Language::c, eomgen::emit::Language::matlab})
+      CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, language), doctest::Contains(expected.c_str()));
+    CHECK_THROWS_WITH(eomgen::emit::generate_header(m, options), doctest::Contains("--name: expected a name that no output"));
+  }
   options.name = std::string(64, 'a');
   CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, eomgen::emit::Language::matlab),
-                    doctest::Contains("is not a MATLAB name"));
+                    doctest::Contains("at most 63 characters), found 'aaaa"));
 }
 
 #ifdef EOMGEN_CLI

@@ -431,7 +431,7 @@ TEST_CASE("messages quote what they found on one line, non-printable bytes escap
   const std::string urdf_message = error_of([&] { description::load(path); });
   CHECK(urdf_message.find('\n') == std::string::npos);
   CHECK(contains(urdf_message, "found '0 0 1\\x01\\n2'"));
-  // Names are quoted raw into fields: a link named with a newline still gives one line.
+  // A link named with a newline is refused where it is named, on one line.
   std::string named = one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")");
   named.replace(named.find("<link name=\"base\">"), 18, "<link name=\"base\"><inertial><mass value=\"-1\"/></inertial>");
   named.replace(named.find("\"base\""), 6, "\"ba&#10;se\"");
@@ -439,7 +439,8 @@ TEST_CASE("messages quote what they found on one line, non-printable bytes escap
   const std::string named_path = scratch.write("named.urdf", named);
   const std::string named_message = error_of([&] { description::load(named_path); });
   CHECK(named_message.find('\n') == std::string::npos);
-  CHECK(contains(named_message, "link[ba\\nse].inertial.mass"));
+  CHECK(contains(named_message, "link.name: expected a name without control, format or separator characters (it would print "
+                                "as another), found U+000A at offset 2"));
 }
 
 #ifdef EOMGEN_CLI

@@ -65,7 +65,7 @@ std::vector<GiNaC::ex> entries_of(const symbolic::Regressor& r) {
 /// The runtime model of m with the standard parameters pi (support/regressor_check.hpp), by name.
 testing::RuntimeWithPi runtime_with(const model::Model& m, const symbolic::Regressor& r, const Eigen::VectorXd& pi) {
   std::vector<const char*> names;
-  for (const symbolic::StandardParameter& p : r.parameters) names.push_back(p.name.c_str());
+  for (const symbolic::StandardParameter& p : r.parameters) names.push_back(p.name.raw().c_str());
   return testing::runtime_with(m, names.data(), static_cast<int>(names.size()), pi);
 }
 
@@ -157,9 +157,9 @@ TEST_CASE("eomgen print --base-parameters: the PUMA 560's as printed (a reviewed
   const symbolic::BaseParameters base = symbolic::base_parameters(r, puma);
   const std::string json = emit::print_base_parameters(puma, emit::Format::json);
   std::size_t at = 0;
-  for (const std::string& name : base.names) {
-    at = json.find("{\"name\": \"" + name + "\", \"expression\": \"", at);
-    CHECK_MESSAGE(at != std::string::npos, name);
+  for (const eomgen::model::Text& name : base.names) {
+    at = json.find("{\"name\": \"" + name.raw() + "\", \"expression\": \"", at);
+    CHECK_MESSAGE(at != std::string::npos, name.raw());
   }
   CHECK(testing::contains(json, "\"count\": 52"));
   // A symbolic description's lengths stay symbols in K (checked at other values of them too).

@@ -71,11 +71,11 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
     CHECK(text.rfind(fmt::format("robot {} ({}): {} joints{}{}\n", m.name, path, m.dof(), m.is_chain() ? "" : " in a tree", base), 0) == 0);
     for (int k = 0; k < m.dof(); ++k) {
       const model::Joint& j = m.joints[static_cast<std::size_t>(k)];
-      const std::string line = fmt::format("  {} {}: {}", k + 1, j.name, j.type == model::JointType::revolute ? "revolute" : "prismatic");
+      const std::string line = fmt::format("  {} {}: {}", k + 1, j.name.raw(), j.type == model::JointType::revolute ? "revolute" : "prismatic");
       CHECK_MESSAGE(text.find(line) != std::string::npos, line);
       // A tree's joints say which joint they hang from.
       const std::string on = m.is_chain() ? "" : j.parent < 0 ? ", on the base" : ", on joint " + std::to_string(j.parent + 1);
-      CHECK_MESSAGE(text.find("moves link " + j.link_name + on + "\n") != std::string::npos, j.link_name);
+      CHECK_MESSAGE(text.find("moves link " + j.link_name.raw() + on + "\n") != std::string::npos, j.link_name.raw());
     }
   }
 }

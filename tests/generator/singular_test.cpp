@@ -22,7 +22,7 @@ namespace {
 
 const fs::path singular_dir = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / "singular";
 
-emit::Header generate(const model::Model& m) { return emit::generate_header(m, {"", m.source, "", {}, false, {}}); }
+emit::Header generate(const model::Model& m) { return emit::generate_header(m, {"", m.source.raw(), "", {}, false, {}}); }
 
 }  // namespace
 

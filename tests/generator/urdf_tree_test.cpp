@@ -59,7 +59,7 @@ std::vector<int> parents(const eomgen::model::Model& m) {
 }
 std::vector<std::string> tip_names(const eomgen::model::Model& m) {
   std::vector<std::string> out;
-  for (const auto& t : m.tips) out.push_back(t.name);
+  for (const auto& t : m.tips) out.push_back(t.name.raw());
   return out;
 }
 std::vector<int> tip_links(const eomgen::model::Model& m) {
@@ -125,9 +125,9 @@ TEST_CASE("urdf trees: panda_with_fingers is a 9-joint tree whose arm and left f
   CHECK(tip_names(tree) == std::vector<std::string>{"panda_leftfinger", "panda_rightfinger"});
   CHECK(tip_links(tree) == std::vector<int>{7, 8});
   CHECK(!tree.floating_base);
-  CHECK(tree.description.find("the tree from link panda_link0 to links panda_leftfinger, panda_rightfinger") !=
+  CHECK(tree.description.raw().find("the tree from link panda_link0 to links panda_leftfinger, panda_rightfinger") !=
         std::string::npos);
-  CHECK(tree.description.find("Not modelled") == std::string::npos);
+  CHECK(tree.description.raw().find("Not modelled") == std::string::npos);
   // The mimic finger is an independent joint, and one warning says so.
   int mimic_warnings = 0;
   for (const std::string& w : tree.warnings)
@@ -143,7 +143,7 @@ TEST_CASE("urdf trees: panda_with_fingers is a 9-joint tree whose arm and left f
   auto chain = load(urdf_dir + "panda_with_fingers.urdf", std::string("panda_leftfinger"));
   REQUIRE(chain.dof() == 8);
   CHECK(chain.is_chain());
-  CHECK(chain.description.find("the chain from link panda_link0 to link panda_leftfinger. Not modelled (off the chain): "
+  CHECK(chain.description.raw().find("the chain from link panda_link0 to link panda_leftfinger. Not modelled (off the chain): "
                                "panda_finger_joint2.") != std::string::npos);
   const double right_finger = evaluate(tree.joints[8].link.mass, no_values);
   CHECK(right_finger > 0);
@@ -196,12 +196,12 @@ TEST_CASE("urdf trees: --tip A,B models the paths to A and B, tips in the given 
   const auto two = load(solo12, std::string("HR_FOOT,FL_FOOT"));
   REQUIRE(two.dof() == 6);
   std::vector<std::string> names;
-  for (const auto& j : two.joints) names.push_back(j.name);
+  for (const auto& j : two.joints) names.push_back(j.name.raw());
   CHECK(names == std::vector<std::string>{"FL_HAA", "FL_HFE", "FL_KFE", "HR_HAA", "HR_HFE", "HR_KFE"});  // document order
   CHECK(parents(two) == std::vector<int>{-1, 0, 1, -1, 3, 4});
   CHECK(tip_names(two) == std::vector<std::string>{"HR_FOOT", "FL_FOOT"});
   CHECK(tip_links(two) == std::vector<int>{5, 2});
-  CHECK(two.description.find("the tree from link base_link to links HR_FOOT, FL_FOOT. Not modelled (off the tree): "
+  CHECK(two.description.raw().find("the tree from link base_link to links HR_FOOT, FL_FOOT. Not modelled (off the tree): "
                              "FR_HAA, FR_HFE, FR_KFE, HL_HAA, HL_HFE, HL_KFE.") != std::string::npos);
   // Its dynamics are the whole robot's on those joints: the legs are independent on a fixed base.
   const auto all = load(solo12);
@@ -225,12 +225,12 @@ TEST_CASE("urdf trees: --tip A,B models the paths to A and B, tips in the given 
   CHECK(leg.dof() == 3);
   CHECK(leg.is_chain());
   CHECK(tip_links(leg) == std::vector<int>{1, 2});
-  CHECK(leg.description.find("the tree from link base_link to links FL_UPPER_LEG, FL_FOOT.") != std::string::npos);
+  CHECK(leg.description.raw().find("the tree from link base_link to links FL_UPPER_LEG, FL_FOOT.") != std::string::npos);
   // One tip is today's chain.
   const auto one = load(solo12, std::string("FL_FOOT"));
   CHECK(one.dof() == 3);
   CHECK(tip_names(one) == std::vector<std::string>{"FL_FOOT"});
-  CHECK(one.description.find("the chain from link base_link to link FL_FOOT. Not modelled (off the chain): ") !=
+  CHECK(one.description.raw().find("the chain from link base_link to link FL_FOOT. Not modelled (off the chain): ") !=
         std::string::npos);
 
   // A name that is not a link, an empty name, a name twice: one error naming it.
@@ -270,7 +270,7 @@ TEST_CASE("urdf trees: Solo-12 is four root chains, or with --floating-base a 12
   CHECK((evaluate_mat3(floating.base.inertia, no_values) -
          Eigen::Vector3d(0.00578574, 0.01938108, 0.02476124).asDiagonal().toDenseMatrix())
             .norm() == 0.0);
-  CHECK(floating.description.find(", on link base_link as a floating base.") != std::string::npos);
+  CHECK(floating.description.raw().find(", on link base_link as a floating base.") != std::string::npos);
   // The total mass is the file's: the 17 <mass> values of solo12.urdf add up to 2.50000279 kg.
   CHECK(total_mass(floating) == doctest::Approx(2.50000279).epsilon(1e-14));
   CHECK(total_mass(fixed) == doctest::Approx(2.50000279 - 1.16115091).epsilon(1e-14));
@@ -347,7 +347,7 @@ TEST_CASE("urdf trees: a branching tree loads whole; floating and planar joints 
     // Off the modelled sub-tree it is left out, and said so.
     const auto without = load(path, std::string("l2"));
     CHECK(without.dof() == 2);
-    CHECK(without.description.find("Not modelled (off the chain): j3.") != std::string::npos);
+    CHECK(without.description.raw().find("Not modelled (off the chain): j3.") != std::string::npos);
   }
   const std::string two_roots = scratch.write("two_roots.urdf", tree("revolute", "  <link name=\"stray\"/>\n"));
   const std::string message = error_of(two_roots);

@@ -1,0 +1,55 @@
+// The one way a description's text (model::Text: names, descriptions, units, the source path)
+// enters an output: one function per context, each making any text inert there. A name that
+// becomes an identifier is checked when loaded instead (description/names.hpp).
+//
+// What every function guarantees, for any bytes:
+//  - the result is valid UTF-8 (an invalid byte is escaped or written as U+FFFD);
+//  - it holds no control, format or separator character as it is (newlines, NUL, bidirectional
+//    overrides, U+2028: model::is_hidden), so it stays on its line and reads as what it is;
+//  - it cannot end its context (close a comment or a string, start a command) or change its
+//    meaning (trigraphs, line splices, LaTeX commands).
+// A comment shows an escape (\n, \x01, <U+202E>) where a character was; a string literal keeps the
+// text's exact value where the language can say it.
+#pragma once
+
+#include <string>
+
+#include "model/text.hpp"
+
+namespace eomgen::emit::escape {
+
+/// Text inside a C or C++ comment, `// ...` or `/* ... */`, on one line: no "*/" or "/*", no
+/// trigraph, no backslash at its end (a line splice).
+std::string c_comment(const model::Text& text);
+/// A C or C++ string literal with its quotes: "...", its value the text's bytes exactly.
+std::string c_string(const model::Text& text);
+
+/// A Python string literal with its quotes: "...", its value the text as Unicode.
+std::string python_string(const model::Text& text);
+/// Text inside a Python docstring ("""...""", not raw): the same escapes as python_string.
+std::string python_docstring(const model::Text& text);
+/// Text inside a Python `# ...` comment, on one line.
+std::string python_comment(const model::Text& text);
+
+/// A MATLAB character vector with its quotes: 'it''s', with char(10) and the like concatenated
+/// in, ['a' char(10) 'b'], where the text has a control character.
+std::string matlab_string(const model::Text& text);
+/// Text inside a MATLAB `% ...` comment, on one line.
+std::string matlab_comment(const model::Text& text);
+
+/// Text for LaTeX's text mode: its special characters as commands, characters pdflatex's
+/// default fonts lack as <U+XXXX> in typewriter type, and a break allowed at least every 16
+/// characters, so that no name runs off the page.
+std::string latex_text(const model::Text& text);
+
+/// Text for Markdown (CommonMark), on one line: every ASCII punctuation character backslashed, so
+/// that no emphasis, code, link, heading or HTML starts; a newline as a space.
+std::string markdown_text(const model::Text& text);
+
+/// A JSON string with its quotes (RFC 8259).
+std::string json_string(const model::Text& text);
+
+/// Text for a terminal message: one line (error.hpp's one_line).
+std::string terminal(const model::Text& text);
+
+}  // namespace eomgen::emit::escape
