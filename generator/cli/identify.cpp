@@ -35,7 +35,7 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
 
   std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
   for (std::size_t k = 0; k < columns.v_names.size(); ++k)
-    labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : columns.v_names[k]);
+    labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : emit::escape::terminal(columns.v_names[k]));
   const std::string text = arguments.format == "json" ? identify::identify_json(result) : identify::identify_text(result, labels);
 
   identify::AppliedParameters applied;

@@ -45,7 +45,7 @@ constexpr const char* matlab_keywords[] = {"break", "case", "catch", "classdef",
 constexpr const char* member_names[] = {"S", "ParamsOf", "self"};
 // What the emitted code names beside the robot's namespace, module or class: the libraries it
 // uses, and the functions the MATLAB class calls (a class of that name would shadow them).
-constexpr const char* robot_names[] = {"std", "Eigen", "eomgen", "np", "numpy", "math",
+constexpr const char* robot_names[] = {"std", "Eigen", "eomgen", "main", "np", "numpy", "math",
                                        "sin", "cos", "tan", "sqrt", "abs", "sign", "power", "exp", "log", "atan2",
                                        "zeros", "ones", "error", "numel", "isempty", "nargin", "struct", "double"};
 

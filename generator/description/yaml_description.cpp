@@ -299,8 +299,8 @@ class Reader {
     if (!n.IsMap()) fail(n, "parameters", "expected a map of name: default value, found " + describe(n));
     std::set<std::string> seen;
     for (const auto& kv : n) {
-      const std::string name = scalar(kv.first, "parameters");
-      const std::string field = "parameters." + one_line(name);
+      const std::string field = "parameters." + one_line(kv.first.IsScalar() ? kv.first.Scalar() : "");
+      const std::string name = scalar(kv.first, field);
       if (!seen.insert(name).second) fail(kv.first, field, "duplicate parameter");
       identifier(kv.first, field, IdentifierUse::member, name);
       if (name == "pi") fail(kv.first, field, "'pi' is predefined");

@@ -47,18 +47,18 @@ void add_lane_entries(ir::Rows& rows, std::size_t output, const std::vector<int>
 /// "joint joint2 (link2 has no mass)", "joints j5, j6 (wrist_3, tool have no mass)", or, where the
 /// links have mass, "joint j3 (the links it moves have no inertia about its axis)".
 model::Text singular_text(const model::Model& model, const std::vector<int>& joints) {
-  std::string massless;
+  model::Text massless;
   int n_massless = 0;
-  std::string names = joints.size() > 1 ? "joints " : "joint ";
-  for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name.raw();
+  model::Text names = joints.size() > 1 ? "joints " : "joint ";
+  for (std::size_t k = 0; k < joints.size(); ++k) names += (k ? ", " : "") + model.joints[joints[k]].name;
   for (const int j : model.subtree(joints.front()))
     if (const auto bodies = model.joints[j].bodies();
         std::all_of(bodies.begin(), bodies.end(), [&](const model::Body& b) { return model::evaluate(b.mass, model.defaults()) == 0; }))
-      massless += (n_massless++ ? ", " : "") + model.joints[j].link_name.raw();
+      massless += (n_massless++ ? ", " : "") + model.joints[j].link_name;
   if (n_massless == 0)
-    return fmt::format("{} (the links {} moves have no inertia about {} axis)", names, joints.size() > 1 ? "they" : "it",
-                       joints.size() > 1 ? "their" : "its");
-  return fmt::format("{} ({} {} no mass)", names, massless, n_massless > 1 ? "have" : "has");
+    return names + fmt::format(" (the links {} moves have no inertia about {} axis)", joints.size() > 1 ? "they" : "it",
+                               joints.size() > 1 ? "their" : "its");
+  return names + " (" + massless + (n_massless > 1 ? " have" : " has") + " no mass)";
 }
 
 /// An input's template parameter, its fixed-size type and its number of entries.
@@ -327,14 +327,14 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 
 model::Text parameter_comment(const model::Parameter& p) {
   if (p.description.empty()) return p.unit;
-  return p.unit.empty() ? p.description : p.unit.raw() + ": " + p.description.raw();
+  return p.unit.empty() ? p.description : p.unit + ": " + p.description;
 }
 
 model::Text undefined_reason(const std::string& function, const std::optional<Singularity>& singular) {
   if (ir::signature(function).defined_if == ir::Defined::fixed_base)
     return "a floating base's velocities are quasi-velocities, for which M has no Christoffel symbols; coriolis_vector gives c";
-  return fmt::format("M is singular in {} for any Params; give those links mass and inertia, or the joints an armature",
-                     singular ? singular->text.raw() : "a joint whose pivot in its LDL^T is zero");
+  return "M is singular in " + (singular ? singular->text : model::Text("a joint whose pivot in its LDL^T is zero")) +
+         " for any Params; give those links mass and inertia, or the joints an armature";
 }
 
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
@@ -840,7 +840,7 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   std::string names, base_names, pi_code, beta_code;
   for (unsigned c = 0; c < P; ++c) {
     names += (c ? ", " : "") + escape::c_string(reg.parameters[c].name);
-    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + reg.parameters[c].name.raw());
+    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + escape::terminal(reg.parameters[c].name));
     pi_code += fmt::format("  pi[{}] = {};\n", c, plain.print(reg.parameters[c].value));
   }
   for (unsigned k = 0; k < B; ++k) {
@@ -853,7 +853,7 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
       entries.spell(x, fmt::format("pi[{}]", c));
       beta += base.K_numbers(k, c) * x;
     }
-    require_finite(beta, "generate: base_parameters: " + base.names[k].raw());
+    require_finite(beta, "generate: base_parameters: " + escape::terminal(base.names[k]));
     beta_code += fmt::format("  beta[{}] = {};\n", k, entries.print(beta));
   }
   out.constants = fmt::format(
@@ -970,7 +970,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       declarations += fmt::format("/// Not defined: {}.\n/// A call fails to compile.\n{};\n\n", escape::c_comment(f.reason),
                                   signature(name, spec, false));
       definitions += fmt::format("{} {{\n  static_assert(sizeof(S) == 0, {});\n  return {{}};\n}}\n\n",
-                                 signature(name, spec, true), escape::c_string(name + ": " + f.reason.raw()));
+                                 signature(name, spec, true), escape::c_string(name + ": " + f.reason));
       op_table += fmt::format("//   {:<28} not defined: {}\n", name, spec.defined_if == ir::Defined::fixed_base ? "a floating base" : "M is singular");
       continue;
     }
@@ -1069,7 +1069,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
           x = model::evaluate(**given[i], model.defaults());
         } catch (const std::domain_error& e) {
           throw EmitError(fmt::format("generate: {} limit of joint {}", i == 0 ? "lower" : i == 1 ? "upper" : i == 2 ? "velocity" : "effort",
-                                      model.joints[k].name.raw()), e.what());
+                                      escape::terminal(model.joints[k].name)), e.what());
         }
         if (std::isfinite(x)) text = cpp_double(x);
       }

@@ -166,7 +166,7 @@ std::string latex_text(const model::Text& text) {
         case '<': out += "\\textless{}"; break;
         case '>': out += "\\textgreater{}"; break;
         case '|': out += "\\textbar{}"; break;
-        case '"': out += "\\textquotedbl{}"; break;
+        case '"': out += "\\texttt{\\char34}"; break;  // OT1 has no straight quote but in typewriter type
         case '-': out += "-{}"; break;  // no -- or --- ligature
         case ' ': out += ' '; breaks = true; break;
         default: out += bytes;
@@ -176,6 +176,14 @@ std::string latex_text(const model::Text& text) {
     if (run >= 16) out += "\\allowbreak{}", run = 0;
   });
   return out;
+}
+
+std::string latex_text(const model::Text& text, std::size_t max_characters) {
+  std::size_t at = 0, characters = 0;
+  const std::string& s = text.raw();
+  while (at < s.size() && characters < max_characters) at += model::decode_utf8(s, at).length, ++characters;
+  if (at == s.size()) return latex_text(text);
+  return latex_text(s.substr(0, at)) + "\\ldots{}";
 }
 
 std::string markdown_text(const model::Text& text) {

@@ -41,6 +41,9 @@ std::string matlab_comment(const model::Text& text);
 /// default fonts lack as <U+XXXX> in typewriter type, and a break allowed at least every 16
 /// characters, so that no name runs off the page.
 std::string latex_text(const model::Text& text);
+/// The same, cut after `max_characters` characters with an ellipsis: for a table's cell or a
+/// sketch's label, where a box cannot break (the full text is in the description).
+std::string latex_text(const model::Text& text, std::size_t max_characters);
 
 /// Text for Markdown (CommonMark), on one line: every ASCII punctuation character backslashed, so
 /// that no emphasis, code, link, heading or HTML starts; a newline as a space.

@@ -232,7 +232,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
     out += fmt::format("\n\ndef {}({}):\n    \"\"\"{}", f.signature->name, args, sig.doc);
     if (f.routines.empty()) {
       out += fmt::format("\n\n    Not defined: {}.\n    \"\"\"\n    raise NotImplementedError({})\n", escape::python_docstring(f.reason),
-                         escape::python_string(f.signature->name + ": " + f.reason.raw()));
+                         escape::python_string(f.signature->name + ": " + f.reason));
       continue;
     }
     if (f.routines.size() == 1) out += fmt::format("\n\n    {}.", f.routines[0]->ops().text());
@@ -387,7 +387,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     out += fmt::format("\n    function {} = {}({})\n      % {}\n", results, f.signature->name, args, sig.doc);
     if (f.routines.empty()) {
       out += fmt::format("      % Not defined: {}.\n      error('{}:undefined', '%s', {});\n    end\n", escape::matlab_comment(f.reason), name,
-                         escape::matlab_string(f.signature->name + ": " + f.reason.raw()));
+                         escape::matlab_string(f.signature->name + ": " + f.reason));
       continue;
     }
     if (f.routines.size() == 1) out += fmt::format("      % {}.\n", f.routines[0]->ops().text());

@@ -225,7 +225,7 @@ std::string latex_base_parameters(const BaseParameterList& list) {
     }
     out << line << (k + 1 < B ? " \\\\\n" : "\n");
   }
-  out << "\\end{align*}}\n% unidentifiable: " << list.unidentifiable_text(escape::latex_text) << "\n";
+  out << "\\end{align*}}\n% unidentifiable: " << list.unidentifiable_text([](const model::Text& t) { return escape::latex_text(t); }) << "\n";
   return out.str();
 }
 

@@ -23,6 +23,10 @@
 
 namespace eomgen::emit {
 
+/// The most characters of a name or a unit in a table's cell or a sketch's label, which cannot
+/// break across lines.
+constexpr std::size_t cell_characters = 40;
+
 using GiNaC::ex;
 
 // ---- Options -----------------------------------------------------------------------------------
@@ -73,7 +77,7 @@ EmittedDynamics::EmittedDynamics(const model::Model& model) : n_(model.dof()) {
   if (n_ == 0) throw EmitError(subject, "expected at least one moving joint, found none");
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
   if (const std::optional<Singularity> singular = find_singularity(model, eq))
-    throw EmitError(subject, "M is singular at the default parameters in " + singular->text.raw() + ": forward dynamics is not defined there");
+    throw EmitError(subject, "M is singular at the default parameters in " + escape::terminal(singular->text) + ": forward dynamics is not defined there");
   std::vector<GiNaC::symbol> tau_in;
   const std::vector<ir::Routine> routines = header_routines(model, eq, tau_in);
   std::vector<GiNaC::symbol> symbols(eq.q.begin(), eq.q.end());
@@ -241,7 +245,7 @@ std::string parameters_table(const model::Model& model, const ExpressionPrinter&
                     "sketch and the free swing):\n\n\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{lllp{8cm}}\n\\toprule\n"
                     "parameter & value & unit & meaning \\\\\n\\midrule\n";
   for (const model::Parameter& par : model.parameters)
-    out += fmt::format("${}$ & ${}$ & {} & {} \\\\\n", p.print(par.symbol), tex_number(par.value), escape::latex_text(par.unit),
+    out += fmt::format("${}$ & ${}$ & {} & {} \\\\\n", p.print(par.symbol), tex_number(par.value), escape::latex_text(par.unit, cell_characters),
                        escape::latex_text(par.description));
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
 }
@@ -258,8 +262,8 @@ std::string joints_table(const model::Model& model, const ExpressionPrinter& p) 
     if (j.limits.lower || j.limits.upper)
       limits = lower == "-" + upper ? fmt::format("$\\pm {}$ {}", upper, joint_unit(j)) : fmt::format("$[{}, {}]$ {}", lower, upper, joint_unit(j));
     const std::string parent = j.parent < 0 ? (model.floating_base ? "base (floating)" : "base")
-                                            : escape::latex_text(model.joints[static_cast<std::size_t>(j.parent)].name);
-    out += fmt::format("{} (${}$) & {} & ${}$ & {} & ${}$ & {} \\\\\n", escape::latex_text(j.name), p.print(j.q),
+                                            : escape::latex_text(model.joints[static_cast<std::size_t>(j.parent)].name, cell_characters);
+    out += fmt::format("{} (${}$) & {} & ${}$ & {} & ${}$ & {} \\\\\n", escape::latex_text(j.name, cell_characters), p.print(j.q),
                        model::traits(j.type).name, axis, parent, tex_vec3(j.origin.p, p), limits);
   }
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
@@ -275,11 +279,11 @@ std::string links_table(const model::Model& model, const ExpressionPrinter& p) {
                        tex_vector({tex_value(I(0, 0), p), tex_value(I(1, 1), p), tex_value(I(2, 2), p)}),
                        tex_vector({tex_value(I(0, 1), p), tex_value(I(0, 2), p), tex_value(I(1, 2), p)}));
   };
-  if (model.floating_base) row(model.base_name.empty() ? "base" : escape::latex_text(model.base_name), model.base);
+  if (model.floating_base) row(model.base_name.empty() ? "base" : escape::latex_text(model.base_name, cell_characters), model.base);
   for (const model::Joint& j : model.joints) {
-    row(escape::latex_text(j.link_name), j.link);
+    row(escape::latex_text(j.link_name, cell_characters), j.link);
     for (std::size_t k = 0; k < j.attached.size(); ++k)
-      row(fmt::format("{} (attached body {})", escape::latex_text(j.link_name), k + 1), j.attached[k]);
+      row(fmt::format("{} (attached body {})", escape::latex_text(j.link_name, cell_characters), k + 1), j.attached[k]);
   }
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n"
                "The inertia is about the centre of mass, in the axes of the joint frame $\\{j_i\\}$ of the joint that moves "
@@ -465,7 +469,7 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
       const auto uk = static_cast<std::size_t>(k);
       if ((page(at_q0.joints[uk]) - p).norm() > 0.2) continue;
       labelled[uk] = true;
-      names_here += (names_here.empty() ? "" : ", ") + escape::latex_text(model.joints[uk].name);
+      names_here += (names_here.empty() ? "" : ", ") + escape::latex_text(model.joints[uk].name, cell_characters);
       const int parent = model.joints[uk].parent;
       neighbours.push_back(page(parent < 0 ? base : at_q0.joints[static_cast<std::size_t>(parent)]));
       neighbours.push_back(page(at_q0.joints[uk] + 0.6 * arrow * at_q0.axes[uk]));
@@ -480,7 +484,7 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
     const model::Text name = model.tips[k].name.empty() ? "tip" : model.tips[k].name;
     const int link = model.tips[k].link;
     out << fmt::format("  \\fill {} circle (0.6mm);\n", at(at_q0.tips[k]));
-    label(page(at_q0.tips[k]), {page(link < 0 ? base : at_q0.joints[static_cast<std::size_t>(link)])}, escape::latex_text(name));
+    label(page(at_q0.tips[k]), {page(link < 0 ? base : at_q0.joints[static_cast<std::size_t>(link)])}, escape::latex_text(name, cell_characters));
   }
   // Gravity, beside the drawing.
   const Eigen::Vector3d g_unit = gravity.norm() > 0 ? Eigen::Vector3d(gravity.normalized()) : Eigen::Vector3d::Zero();
@@ -510,8 +514,8 @@ std::string robot_section(const model::Model& model, const std::vector<double>& 
   const int n = model.dof();
   std::string tips;
   for (std::size_t k = 0; k < model.tips.size(); ++k)
-    tips += (k ? ", " : "") + escape::latex_text(model.tips[k].name.empty() ? "tip" : model.tips[k].name) + " on " +
-            escape::latex_text(model.link_name(model.tips[k].link));
+    tips += (k ? ", " : "") + escape::latex_text(model.tips[k].name.empty() ? "tip" : model.tips[k].name, cell_characters) + " on " +
+            escape::latex_text(model.link_name(model.tips[k].link), cell_characters);
   out << fmt::format("{} has {} joint{} on a {} base, gravity $\\mathbf{{g}} = {}$ in the base frame $\\{{0\\}}$ (m/s$^2$), and the "
                      "tip frame{} {}. Each joint $i$ has a frame $\\{{j_i\\}}$ fixed in the link it moves; its origin is given in "
                      "the parent joint's frame at $\\mathbf{{q}} = \\mathbf{{0}}$.\n\n",

@@ -146,7 +146,7 @@ namespace {
 /// The names of `names` at `indices`, comma-separated.
 std::string join_names(const std::vector<model::Text>& names, const std::vector<Eigen::Index>& indices) {
   std::string out;
-  for (const Eigen::Index i : indices) out += (out.empty() ? "" : ", ") + names[static_cast<std::size_t>(i)].raw();
+  for (const Eigen::Index i : indices) out += (out.empty() ? "" : ", ") + emit::escape::terminal(names[static_cast<std::size_t>(i)]);
   return out;
 }
 

@@ -29,6 +29,14 @@ class Text {
   friend bool operator!=(const Text& a, const char* b) { return a.text_ != b; }
   friend bool operator<(const Text& a, const Text& b) { return a.text_ < b.text_; }
 
+  /// Text joined to text, or to the program's own words, is still text from the description.
+  friend Text operator+(const Text& a, const Text& b) { return Text(a.text_ + b.text_); }
+  friend Text operator+(const Text& a, const std::string& b) { return Text(a.text_ + b); }
+  friend Text operator+(const std::string& a, const Text& b) { return Text(a + b.text_); }
+  friend Text operator+(const Text& a, const char* b) { return Text(a.text_ + b); }
+  friend Text operator+(const char* a, const Text& b) { return Text(a + b.text_); }
+  Text& operator+=(const Text& b) { return text_ += b.text_, *this; }
+
  private:
   std::string text_;
 };
