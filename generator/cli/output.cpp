@@ -28,22 +28,14 @@ volatile std::sig_atomic_t has_temporary = 0;
 extern "C" void remove_temporary(int signal) {
   if (has_temporary) ::unlink(temporary);
   has_temporary = 0;
-  ::raise(signal);  // SA_RESETHAND restored the default: the process ends as the signal says
+  end_by_signal(signal);
 }
 
 void install_cleanup_handlers() {
   static bool installed = false;
   if (installed) return;
   installed = true;
-  for (const int s : cleanup_signals) {
-    struct sigaction old {};
-    if (::sigaction(s, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup stays nohup
-    struct sigaction action {};
-    action.sa_handler = remove_temporary;
-    action.sa_flags = SA_RESETHAND;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(s, &action, nullptr);
-  }
+  install_cleanup_handler(remove_temporary);
 }
 
 std::string reason(int error) { return std::strerror(error); }
@@ -68,10 +60,67 @@ void test_delay_before_rename() {
 
 }  // namespace
 
+const std::vector<int>& cleanup_signals() {
+  static const std::vector<int> signals = [] {
+    // The signals whose default action is to end the process (signal(7)), less SIGKILL, which
+    // no handler can catch; those that would stop or continue it, or that are ignored by
+    // default (SIGCHLD, SIGURG, SIGWINCH), are not here. The faults (SIGSEGV, SIGBUS, ...) are:
+    // a crash between the write and the rename removes the temporary too.
+    std::vector<int> out{SIGHUP, SIGINT, SIGQUIT, SIGILL, SIGTRAP, SIGABRT, SIGBUS, SIGFPE, SIGUSR1, SIGSEGV,
+                         SIGUSR2, SIGPIPE, SIGALRM, SIGTERM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGSYS};
+#ifdef SIGSTKFLT
+    out.push_back(SIGSTKFLT);
+#endif
+#ifdef SIGPOLL
+    out.push_back(SIGPOLL);
+#endif
+#ifdef SIGPWR
+    out.push_back(SIGPWR);
+#endif
+#ifdef SIGRTMIN
+    for (int s = SIGRTMIN; s <= SIGRTMAX; ++s) out.push_back(s);
+#endif
+    return out;
+  }();
+  return signals;
+}
+
+SavedActions install_cleanup_handler(void (*handler)(int)) {
+  sigset_t mask;
+  sigemptyset(&mask);
+  for (const int s : cleanup_signals()) sigaddset(&mask, s);
+  SavedActions saved;
+  for (const int s : cleanup_signals()) {
+    struct sigaction old {};
+    if (::sigaction(s, nullptr, &old) != 0) continue;
+    if ((old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL) continue;  // nohup stays nohup
+    struct sigaction action {};
+    action.sa_handler = handler;
+    action.sa_flags = SA_RESETHAND;
+    action.sa_mask = mask;  // a second signal waits: the first one's cleanup is not interrupted
+    if (::sigaction(s, &action, nullptr) == 0) saved.emplace_back(s, old);
+  }
+  return saved;
+}
+
+void restore_actions(const SavedActions& saved) {
+  for (const auto& [s, action] : saved) ::sigaction(s, &action, nullptr);
+}
+
+void end_by_signal(int signal) {
+  // Blocked while its handler runs, the signal raised now is pending; unblocked, it is delivered
+  // at once with its default action. (Only async-signal-safe calls.)
+  ::raise(signal);
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, signal);
+  ::sigprocmask(SIG_UNBLOCK, &set, nullptr);
+}
+
 SignalsBlocked::SignalsBlocked() {
   sigset_t set;
   sigemptyset(&set);
-  for (const int s : cleanup_signals) sigaddset(&set, s);
+  for (const int s : cleanup_signals()) sigaddset(&set, s);
   ::sigprocmask(SIG_BLOCK, &set, &old_);
 }
 

@@ -97,7 +97,7 @@ extern "C" void remove_temporary_dir(int signal) {
   if (running_child > 0) ::kill(static_cast<pid_t>(running_child), SIGTERM);  // pdflatex stops writing there
   if (has_temporary_dir) remove_files(temporary_dir);
   has_temporary_dir = 0;
-  ::raise(signal);  // SA_RESETHAND restored the default: the process ends as the signal says
+  end_by_signal(signal);
 }
 
 /// A fresh directory under the system's temporary directory, removed with everything in it at
@@ -113,21 +113,14 @@ class TemporaryDirectory {
       std::memcpy(temporary_dir, name.c_str(), name.size() + 1);
       has_temporary_dir = 1;
     }
-    for (std::size_t k = 0; k < std::size(cleanup_signals); ++k) {
-      struct sigaction action {};
-      action.sa_handler = remove_temporary_dir;
-      action.sa_flags = SA_RESETHAND;
-      sigemptyset(&action.sa_mask);
-      ::sigaction(cleanup_signals[k], nullptr, &old_[k]);
-      if (old_[k].sa_handler != SIG_IGN) ::sigaction(cleanup_signals[k], &action, nullptr);  // nohup stays nohup
-    }
+    old_ = install_cleanup_handler(remove_temporary_dir);
   }
   ~TemporaryDirectory() {
     const SignalsBlocked blocked;
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
     has_temporary_dir = 0;
-    for (std::size_t k = 0; k < std::size(cleanup_signals); ++k) ::sigaction(cleanup_signals[k], &old_[k], nullptr);
+    restore_actions(old_);
   }
   TemporaryDirectory(const TemporaryDirectory&) = delete;
   TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
@@ -135,7 +128,7 @@ class TemporaryDirectory {
 
  private:
   std::string path_;
-  struct sigaction old_[std::size(cleanup_signals)] {};
+  SavedActions old_;
 };
 
 std::string read_file(const std::string& path) {

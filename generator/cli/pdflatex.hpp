@@ -1,5 +1,5 @@
 // pdflatex for `eomgen report`: the tools checked before any work, and a document compiled in a
-// temporary directory that nothing outlives (SIGINT, SIGTERM and SIGHUP remove it too).
+// temporary directory that nothing outlives (any signal that ends the process removes it too).
 #pragma once
 
 #include <string>

@@ -5,6 +5,7 @@
 #include <dirent.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -80,8 +81,15 @@ Result run_cli(const TempDir& tmp, const std::string& args) {
 /// One line on stderr that starts with "eomgen: " or the file's location.
 bool one_line(const std::string& err) { return !err.empty() && err.find('\n') == err.size() - 1; }
 
-/// Starts eomgen with `args` and `env` (NAME=VALUE) added to the environment, with SIGINT and
-/// SIGTERM at their defaults whatever the test runner set; its pid.
+/// The signals that end a process by default and that a handler can catch (less the faults,
+/// which a process raises on itself): each removes eomgen's temporary.
+std::vector<int> ending_signals() {
+  return {SIGHUP, SIGINT,  SIGQUIT, SIGTERM, SIGUSR1,   SIGUSR2, SIGPIPE,     SIGALRM,
+          SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGABRT, SIGRTMIN + 1, SIGRTMAX};
+}
+
+/// Starts eomgen with `args` and `env` (NAME=VALUE) added to the environment, with the signals
+/// of ending_signals() at their defaults whatever the test runner set and no core files; its pid.
 pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env) {
   std::vector<std::string> all{cli};
   all.insert(all.end(), args.begin(), args.end());
@@ -97,18 +105,36 @@ pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>
   posix_spawnattr_init(&attr);
   sigset_t defaults;
   sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
+  for (const int s : ending_signals()) sigaddset(&defaults, s);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   sigset_t none;
   sigemptyset(&none);
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  // SIGQUIT, SIGXCPU, SIGXFSZ and SIGABRT dump core by default: no core file in the source tree.
+  struct rlimit core {};
+  ::getrlimit(RLIMIT_CORE, &core);
+  const struct rlimit none_core{0, core.rlim_max};
+  ::setrlimit(RLIMIT_CORE, &none_core);
   pid_t pid = -1;
   const int error = posix_spawn(&pid, cli.c_str(), nullptr, &attr, argv.data(), envp.data());
+  ::setrlimit(RLIMIT_CORE, &core);
   posix_spawnattr_destroy(&attr);
   REQUIRE(error == 0);
   return pid;
+}
+
+/// True if `name` is one of eomgen's temporaries (a hidden file named after the target).
+bool is_temporary(const std::string& name) { return name.rfind(".planar_2r.hpp.", 0) == 0; }
+
+/// The name of the first temporary seen in `dir` within 20 s, empty if none appeared.
+std::string wait_for_temporary(const std::string& dir) {
+  for (int k = 0; k < 2000; ++k) {
+    for (const std::string& e : entries(dir))
+      if (is_temporary(e)) return e;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return "";
 }
 
 }  // namespace
@@ -239,22 +265,19 @@ TEST_CASE("cli: eight concurrent generate runs into one directory leave one whol
   CHECK(entries(out) == std::vector<std::string>{"scara.hpp"});
 }
 
-TEST_CASE("cli: SIGINT or SIGTERM between the write and the rename leaves no temporary and the old header") {
-  for (const int signal : {SIGINT, SIGTERM}) {
+TEST_CASE("cli: any signal that ends the process between the write and the rename leaves no temporary and the old header") {
+  const TempDir base;
+  REQUIRE(run_cli(base, "generate robots/planar_2r.yaml --name old -o '" + base / "out" + "'").status == 0);
+  const std::string old = read_text(base / "out/old.hpp");
+  for (const int signal : ending_signals()) {
     CAPTURE(signal);
     const TempDir tmp;
     const std::string dir = tmp / "out";
-    REQUIRE(run_cli(tmp, "generate robots/planar_2r.yaml --name old -o '" + dir + "'").status == 0);
-    fs::rename(dir + "/old.hpp", dir + "/planar_2r.hpp");
-    const std::string old = read_text(dir + "/planar_2r.hpp");
+    fs::create_directory(dir);
+    fs::copy_file(base / "out/old.hpp", dir + "/planar_2r.hpp");
     // The test hook holds the written temporary for 20 s before the rename.
     const pid_t pid = spawn({"generate", "robots/planar_2r.yaml", "-o", dir}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
-    bool seen = false;
-    for (int k = 0; k < 2000 && !seen; ++k) {
-      for (const std::string& e : entries(dir)) seen = seen || e.rfind(".planar_2r.hpp.", 0) == 0;
-      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    CHECK_MESSAGE(seen, "the temporary never appeared");
+    CHECK_MESSAGE(!wait_for_temporary(dir).empty(), "the temporary never appeared");
     REQUIRE(::kill(pid, signal) == 0);
     int status = 0;
     REQUIRE(::waitpid(pid, &status, 0) == pid);
