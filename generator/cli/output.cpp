@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -13,6 +14,8 @@
 #include <filesystem>
 #include <iostream>
 #include <chrono>
+#include <random>
+#include <string_view>
 #include <thread>
 
 #include "error.hpp"
@@ -21,14 +24,22 @@ namespace eomgen::cli {
 
 namespace {
 
-// The temporary file a write has made and not yet renamed, for the signal handler to remove.
-// Set and cleared only with the signals blocked, so the handler never sees it half-written.
-char temporary[PATH_MAX];
-volatile std::sig_atomic_t has_temporary = 0;
+// The temporary a write has made and not yet renamed, for the signal handler to remove: the
+// directory it is in (an open descriptor) and its name there. Set and cleared only with the
+// signals blocked, so the handler never sees them half-written.
+char temporary_name[NAME_MAX + 1];
+volatile std::sig_atomic_t temporary_dir = -1;  // >= 0 while there is a temporary
 extern "C" void remove_temporary(int signal) {
-  if (has_temporary) ::unlink(temporary);
-  has_temporary = 0;
+  if (temporary_dir >= 0) ::unlinkat(temporary_dir, temporary_name, 0);
+  temporary_dir = -1;
   end_by_signal(signal);
+}
+
+/// Removes the temporary, if there is one.
+void remove_temporary_now() {
+  const SignalsBlocked blocked;
+  if (temporary_dir >= 0) ::unlinkat(temporary_dir, temporary_name, 0);
+  temporary_dir = -1;
 }
 
 void install_cleanup_handlers() {
@@ -41,14 +52,56 @@ void install_cleanup_handlers() {
 std::string reason(int error) { return std::strerror(error); }
 
 /// Removes the temporary (if any) and throws "PATH: cannot write: WHY".
-[[noreturn]] void fail(const std::string& path, int fd, const std::string& why) {
-  if (fd >= 0) ::close(fd);
-  {
-    const SignalsBlocked blocked;
-    if (has_temporary) ::unlink(temporary);
-    has_temporary = 0;
-  }
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  remove_temporary_now();
   throw IoError(path, "cannot write: " + why);
+}
+
+/// A file descriptor, closed at the end of its scope.
+struct Descriptor {
+  int fd = -1;
+  Descriptor() = default;
+  explicit Descriptor(int f) : fd(f) {}
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
+};
+
+// A temporary's name: ".eomgen-tmp-", the writer's pid, six random characters, "-", then as
+// much of the target's name as fits in the directory's limit on a name (NAME_MAX, 255 bytes on
+// Linux's file systems), so that any name the target may have, its temporary may have too. The
+// target's name is only for a person reading the directory; what makes the name unique is the
+// random part (the file is created with O_EXCL, and another name drawn if it exists).
+constexpr std::string_view temporary_prefix = ".eomgen-tmp-";
+constexpr std::size_t random_length = 6;
+constexpr char random_alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+
+std::string temporary_name_for(const std::string& target, std::size_t limit) {
+  std::random_device random;
+  std::string name = std::string(temporary_prefix) + std::to_string(::getpid()) + "-";
+  for (std::size_t k = 0; k < random_length; ++k) name += random_alphabet[random() % (sizeof random_alphabet - 1)];
+  name += '-';
+  if (name.size() >= limit) return name;
+  std::size_t keep = std::min(limit - name.size(), target.size());
+  // Not in the middle of a UTF-8 character: a continuation byte (10xxxxxx) at the cut goes with
+  // the character it belongs to.
+  while (keep > 0 && keep < target.size() && (static_cast<unsigned char>(target[keep]) & 0xC0) == 0x80) --keep;
+  return name + target.substr(0, keep);
+}
+
+/// True if `name` has the form temporary_name_for gives.
+bool is_temporary_name(std::string_view name) {
+  if (name.substr(0, temporary_prefix.size()) != temporary_prefix) return false;
+  std::size_t i = temporary_prefix.size();
+  const std::size_t digits = i;
+  while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+  if (i == digits || i >= name.size() || name[i] != '-') return false;
+  ++i;
+  for (std::size_t k = 0; k < random_length; ++k, ++i)
+    if (i >= name.size() || std::strchr(random_alphabet, name[i]) == nullptr) return false;
+  return i < name.size() && name[i] == '-';
 }
 
 /// A test hook: EOMGEN_TEST_RENAME_DELAY_MS holds the finished temporary that long before the
@@ -148,47 +201,47 @@ void write_atomically(const std::string& path, const std::string& text) {
   }
 
   const fs::path target(path);
+  const std::string name = target.filename().string();
   const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
-  const std::string pattern = (fs::path(dir) / ("." + target.filename().string() + ".XXXXXX")).string();
-  if (pattern.size() >= sizeof temporary) throw IoError(path, "cannot write: the path is too long");
+  if (is_temporary_name(name))
+    throw IoError(path, "cannot write: the name has the form of eomgen's temporaries (" + std::string(temporary_prefix) +
+                            "PID-XXXXXX-...), which later runs remove");
+  const Descriptor directory(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (directory.fd < 0) throw IoError(path, "cannot create a file in " + dir + ": " + reason(errno));
+  long limit = ::fpathconf(directory.fd, _PC_NAME_MAX);
+  if (limit <= 0 || limit > NAME_MAX) limit = NAME_MAX;
 
   install_cleanup_handlers();
-  int fd = -1;
-  {
+  Descriptor file;
+  for (int attempt = 0; file.fd < 0; ++attempt) {
+    const std::string temporary = temporary_name_for(name, static_cast<std::size_t>(limit));
     const SignalsBlocked blocked;
-    std::memcpy(temporary, pattern.c_str(), pattern.size() + 1);
-    fd = ::mkstemp(temporary);
-    if (fd < 0) throw IoError(path, "cannot create a file in " + dir + ": " + reason(errno));
-    has_temporary = 1;
+    file.fd = ::openat(directory.fd, temporary.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (file.fd < 0 && errno == EEXIST && attempt < 100) continue;
+    if (file.fd < 0) throw IoError(path, "cannot create a file in " + dir + ": " + reason(errno));
+    std::memcpy(temporary_name, temporary.c_str(), temporary.size() + 1);
+    temporary_dir = directory.fd;
   }
-  if (::fchmod(fd, mode) != 0) fail(path, fd, reason(errno));
+  if (::fchmod(file.fd, mode) != 0) fail(path, reason(errno));
   for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    const ssize_t n = ::write(file.fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(path, fd, reason(errno));
+    if (n < 0) fail(path, reason(errno));
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 && errno != EINVAL) fail(path, fd, reason(errno));  // EINVAL: no sync on this file system
-  const int closed = ::close(fd);
-  if (closed != 0) fail(path, -1, reason(errno));
+  if (::fsync(file.fd) != 0 && errno != EINVAL) fail(path, reason(errno));  // EINVAL: no sync on this file system
+  const int closed = ::close(file.fd);
+  file.fd = -1;
+  if (closed != 0) fail(path, reason(errno));
   test_delay_before_rename();
   {
     const SignalsBlocked blocked;
-    if (::rename(temporary, path.c_str()) != 0) {
-      const int error = errno;
-      ::unlink(temporary);
-      has_temporary = 0;
-      throw IoError(path, "cannot write: " + reason(error));
-    }
-    has_temporary = 0;
+    if (::renameat(directory.fd, temporary_name, directory.fd, name.c_str()) != 0) fail(path, reason(errno));
+    temporary_dir = -1;
   }
   // The rename itself survives a crash once the directory is synced; a failure here loses nothing
   // that was not already written.
-  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir_fd >= 0) {
-    ::fsync(dir_fd);
-    ::close(dir_fd);
-  }
+  ::fsync(directory.fd);
 }
 
 void check_output_directory(const std::string& dir) {

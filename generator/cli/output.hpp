@@ -43,10 +43,11 @@ void restore_actions(const SavedActions& saved);
 void end_by_signal(int signal);
 
 /// Writes `text` to `path` so that the path holds either its old content or all of `text`, never
-/// part of it, even with concurrent runs: a unique temporary in the same directory (mkstemp),
-/// every write checked, fsync, rename. Refuses to replace a symbolic link, a directory, a FIFO
-/// or any other non-regular file. Any cleanup signal before the rename removes the temporary (the
-/// signal then ends the process as it would have).
+/// part of it, even with concurrent runs: a unique temporary in the same directory, every write
+/// checked, fsync, rename. Refuses to replace a symbolic link, a directory, a FIFO or any other
+/// non-regular file, and a name of the temporaries' form. Any cleanup signal before the rename
+/// removes the temporary (the signal then ends the process as it would have). The temporary's
+/// name fits wherever the target's does (up to NAME_MAX bytes).
 void write_atomically(const std::string& path, const std::string& text);
 
 /// The directory `-o DIR` names, checked before any work: an existing non-directory, or a path

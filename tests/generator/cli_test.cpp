@@ -124,8 +124,8 @@ pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>
   return pid;
 }
 
-/// True if `name` is one of eomgen's temporaries (a hidden file named after the target).
-bool is_temporary(const std::string& name) { return name.rfind(".planar_2r.hpp.", 0) == 0; }
+/// True if `name` is one of eomgen's temporaries (.eomgen-tmp-PID-XXXXXX-TARGET).
+bool is_temporary(const std::string& name) { return name.rfind(".eomgen-tmp-", 0) == 0; }
 
 /// The name of the first temporary seen in `dir` within 20 s, empty if none appeared.
 std::string wait_for_temporary(const std::string& dir) {
@@ -286,6 +286,48 @@ TEST_CASE("cli: any signal that ends the process between the write and the renam
     CHECK(entries(dir) == std::vector<std::string>{"planar_2r.hpp"});
     CHECK(read_text(dir + "/planar_2r.hpp") == old);
   }
+}
+
+TEST_CASE("cli: an output name as long as the file system allows (255 bytes) is written, its temporary shortened") {
+  const TempDir tmp;
+  REQUIRE(run_cli(tmp, "convert robots/planar_2r.yaml -o '" + tmp / "short.yaml" + "'").status == 0);
+  const std::string expected = read_text(tmp / "short.yaml");
+  REQUIRE(::pathconf(tmp.path.c_str(), _PC_NAME_MAX) == 255);
+  // ASCII, and three-byte characters (the euro sign) that the temporary's cut must not split.
+  std::string euros;
+  for (int k = 0; k < 83; ++k) euros += "\u20ac";
+  for (const std::string& name : {std::string(250, 'a') + ".yaml", "x" + euros + ".yaml"}) {
+    REQUIRE(name.size() == 255);
+    const std::string dir = tmp / ("out" + std::to_string(name.size() + static_cast<std::size_t>(name[0])));
+    fs::create_directory(dir);
+    const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + dir + "/" + name + "'");
+    CAPTURE(r.err);
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(entries(dir) == std::vector<std::string>{name});
+    CHECK(read_text(dir + "/" + name) == expected);
+    // The temporary, seen in the test hook's window: within the limit, the target's name cut at a
+    // character's boundary.
+    const pid_t pid = spawn({"convert", "robots/planar_2r.yaml", "-o", dir + "/" + name}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
+    const std::string temporary = wait_for_temporary(dir);
+    REQUIRE(::kill(pid, SIGTERM) == 0);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(!temporary.empty());
+    CHECK(temporary.size() <= 255);
+    CHECK(temporary.size() >= 253);  // at most a character's other two bytes left out
+    const std::string prefix = ".eomgen-tmp-" + std::to_string(pid) + "-";
+    REQUIRE(temporary.rfind(prefix, 0) == 0);
+    const std::string kept = temporary.substr(prefix.size() + 7);
+    CHECK(name.rfind(kept, 0) == 0);
+    CHECK((static_cast<unsigned char>(name[kept.size()]) & 0xC0) != 0x80);
+    CHECK(entries(dir) == std::vector<std::string>{name});
+  }
+  // One byte more is the file system's refusal, said as such, and nothing is written.
+  const std::string too_long = tmp / std::string(256, 'a');
+  const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + too_long + "'");
+  CHECK(r.status == 2);
+  CHECK(r.err == "eomgen: " + too_long + ": cannot write: " + std::strerror(ENAMETOOLONG) + "\n");
 }
 
 TEST_CASE("cli: a read-only output directory is a clear error and nothing is written") {
