@@ -1,6 +1,8 @@
 #include "cli/output.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -72,8 +74,18 @@ struct Descriptor {
 // A temporary's name: ".eomgen-tmp-", the writer's pid, six random characters, "-", then as
 // much of the target's name as fits in the directory's limit on a name (NAME_MAX, 255 bytes on
 // Linux's file systems), so that any name the target may have, its temporary may have too. The
-// target's name is only for a person reading the directory; what makes the name unique is the
-// random part (the file is created with O_EXCL, and another name drawn if it exists).
+// target's name and the pid are only for a person reading the directory; what makes the name
+// unique is the random part (the file is created with O_EXCL, and another name drawn if it
+// exists).
+//
+// A writer holds an exclusive flock() on its temporary from just after creating it until after
+// the rename. A temporary whose writer could not remove it (SIGKILL, a crash of the machine) is
+// removed by the next write into its directory, which takes it for a leftover only if it can
+// lock it: the kernel drops a lock when the process holding it ends, however it ends. So the
+// liveness test is the lock, not the pid in the name: a dead writer's pid taken by another
+// process does not keep its leftover, a live writer's temporary is never taken for a dead one's
+// (whatever pids it shares with processes of other pid namespaces, containers writing into one
+// directory), and a stopped writer still holds its lock.
 constexpr std::string_view temporary_prefix = ".eomgen-tmp-";
 constexpr std::size_t random_length = 6;
 constexpr char random_alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
@@ -102,6 +114,41 @@ bool is_temporary_name(std::string_view name) {
   for (std::size_t k = 0; k < random_length; ++k, ++i)
     if (i >= name.size() || std::strchr(random_alphabet, name[i]) == nullptr) return false;
   return i < name.size() && name[i] == '-';
+}
+
+/// Takes the lock on a temporary just created: false if a sweep of another run (below) took it
+/// for a leftover in the moment before, and so removes it or has removed it.
+bool lock_temporary(int fd) {
+  // On a file system without locks (ENOLCK, EINVAL, EOPNOTSUPP) a sweep cannot lock either, and
+  // so removes nothing: the write goes on unlocked.
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) return errno != EWOULDBLOCK;
+  struct stat st {};
+  return ::fstat(fd, &st) != 0 || st.st_nlink > 0;
+}
+
+/// Removes the leftovers in `directory`: temporaries (by their name's form) that are regular
+/// files of this user and that no writer holds locked. Best effort: what it cannot open, lock or
+/// remove stays.
+void sweep_leftovers(int directory) {
+  const int scan = ::openat(directory, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (scan < 0) return;
+  DIR* entries = ::fdopendir(scan);
+  if (entries == nullptr) {
+    ::close(scan);
+    return;
+  }
+  const uid_t user = ::geteuid();
+  while (const dirent* e = ::readdir(entries)) {
+    if (!is_temporary_name(e->d_name)) continue;
+    const Descriptor leftover(::openat(directory, e->d_name, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
+    struct stat st {}, now {};
+    if (leftover.fd < 0 || ::fstat(leftover.fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != user) continue;
+    if (::flock(leftover.fd, LOCK_SH | LOCK_NB) != 0) continue;  // its writer is alive
+    // Still the file locked (not renamed away by its writer meanwhile, and nothing else in its place).
+    if (::fstatat(directory, e->d_name, &now, AT_SYMLINK_NOFOLLOW) == 0 && now.st_dev == st.st_dev && now.st_ino == st.st_ino)
+      ::unlinkat(directory, e->d_name, 0);
+  }
+  ::closedir(entries);
 }
 
 /// A test hook: EOMGEN_TEST_RENAME_DELAY_MS holds the finished temporary that long before the
@@ -211,18 +258,33 @@ void write_atomically(const std::string& path, const std::string& text) {
   long limit = ::fpathconf(directory.fd, _PC_NAME_MAX);
   if (limit <= 0 || limit > NAME_MAX) limit = NAME_MAX;
 
+  sweep_leftovers(directory.fd);
+
   install_cleanup_handlers();
   Descriptor file;
-  for (int attempt = 0; file.fd < 0; ++attempt) {
+  for (int attempt = 0;; ++attempt) {
     const std::string temporary = temporary_name_for(name, static_cast<std::size_t>(limit));
-    const SignalsBlocked blocked;
-    file.fd = ::openat(directory.fd, temporary.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
-    if (file.fd < 0 && errno == EEXIST && attempt < 100) continue;
-    if (file.fd < 0) throw IoError(path, "cannot create a file in " + dir + ": " + reason(errno));
-    std::memcpy(temporary_name, temporary.c_str(), temporary.size() + 1);
-    temporary_dir = directory.fd;
+    {
+      const SignalsBlocked blocked;
+      file.fd = ::openat(directory.fd, temporary.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+      if (file.fd < 0 && errno == EEXIST && attempt < 100) continue;
+      if (file.fd < 0) throw IoError(path, "cannot create a file in " + dir + ": " + reason(errno));
+      std::memcpy(temporary_name, temporary.c_str(), temporary.size() + 1);
+      temporary_dir = directory.fd;
+    }
+    if (lock_temporary(file.fd)) break;
+    {
+      const SignalsBlocked blocked;
+      temporary_dir = -1;  // the sweep that took it removes it
+    }
+    ::close(file.fd);
+    file.fd = -1;
+    if (attempt >= 100) throw IoError(path, "cannot create a file in " + dir + ": other runs kept removing it");
   }
-  if (::fchmod(file.fd, mode) != 0) fail(path, reason(errno));
+  // The lock belongs to the open file, which this second descriptor keeps open, and so locked,
+  // until after the rename.
+  const Descriptor lock(::fcntl(file.fd, F_DUPFD_CLOEXEC, 0));
+  if (lock.fd < 0) fail(path, reason(errno));
   for (std::size_t done = 0; done < text.size();) {
     const ssize_t n = ::write(file.fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
@@ -234,6 +296,9 @@ void write_atomically(const std::string& path, const std::string& text) {
   file.fd = -1;
   if (closed != 0) fail(path, reason(errno));
   test_delay_before_rename();
+  // The target's permissions only now: until then the temporary is its owner's to read, so that a
+  // sweep can open it to test its lock if this process is killed.
+  if (::fchmod(lock.fd, mode) != 0) fail(path, reason(errno));
   {
     const SignalsBlocked blocked;
     if (::renameat(directory.fd, temporary_name, directory.fd, name.c_str()) != 0) fail(path, reason(errno));

@@ -46,8 +46,10 @@ void end_by_signal(int signal);
 /// part of it, even with concurrent runs: a unique temporary in the same directory, every write
 /// checked, fsync, rename. Refuses to replace a symbolic link, a directory, a FIFO or any other
 /// non-regular file, and a name of the temporaries' form. Any cleanup signal before the rename
-/// removes the temporary (the signal then ends the process as it would have). The temporary's
-/// name fits wherever the target's does (up to NAME_MAX bytes).
+/// removes the temporary (the signal then ends the process as it would have); a temporary left
+/// by a writer that could not remove it (SIGKILL, a crash of the machine) is removed by the next
+/// write into that directory, a live writer's never. The temporary's name fits wherever the
+/// target's does (up to NAME_MAX bytes).
 void write_atomically(const std::string& path, const std::string& text);
 
 /// The directory `-o DIR` names, checked before any work: an existing non-directory, or a path

@@ -288,6 +288,66 @@ TEST_CASE("cli: any signal that ends the process between the write and the renam
   }
 }
 
+TEST_CASE("cli: a temporary left by SIGKILL is removed by the next write into its directory") {
+  const TempDir tmp;
+  const std::string dir = tmp / "out";
+  fs::create_directory(dir);
+  const pid_t pid = spawn({"generate", "robots/planar_2r.yaml", "-o", dir}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
+  const std::string leftover = wait_for_temporary(dir);
+  REQUIRE(!leftover.empty());
+  REQUIRE(::kill(pid, SIGKILL) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(WTERMSIG(status) == SIGKILL);
+  CHECK(entries(dir) == std::vector<std::string>{leftover});
+  CHECK(leftover.rfind(".eomgen-tmp-" + std::to_string(pid) + "-", 0) == 0);
+  // What has the form but is not a temporary a writer left (a directory), and what has not the
+  // form, stay.
+  const std::string not_a_file = ".eomgen-tmp-1-abcdef-x";
+  fs::create_directory(dir + "/" + not_a_file);
+  std::ofstream(dir + "/.eomgen-tmp-x") << "mine";
+  // Another run into that directory, of another file (convert), removes the leftover.
+  const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + dir + "/r.yaml'");
+  CHECK(r.status == 0);
+  CHECK(entries(dir) == std::vector<std::string>{".eomgen-tmp-1-abcdef-x", ".eomgen-tmp-x", "r.yaml"});
+}
+
+TEST_CASE("cli: a live writer's temporary is not removed by another run writing into its directory") {
+  const TempDir tmp;
+  const std::string dir = tmp / "out";
+  fs::create_directory(dir);
+  const pid_t pid = spawn({"generate", "robots/planar_2r.yaml", "-o", dir}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
+  const std::string live = wait_for_temporary(dir);
+  REQUIRE(!live.empty());
+  const std::string written = read_text(dir + "/" + live);
+  const Result r = run_cli(tmp, "generate robots/planar_2r.yaml --name other -o '" + dir + "'");
+  CHECK(r.status == 0);
+  CHECK(entries(dir) == std::vector<std::string>{live, "other.hpp"});
+  CHECK(read_text(dir + "/" + live) == written);
+  // A stopped writer still holds its temporary.
+  REQUIRE(::kill(pid, SIGSTOP) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, WUNTRACED) == pid);
+  CHECK(run_cli(tmp, "generate robots/planar_2r.yaml --name third -o '" + dir + "'").status == 0);
+  CHECK(entries(dir) == std::vector<std::string>{live, "other.hpp", "third.hpp"});
+  REQUIRE(::kill(pid, SIGTERM) == 0);
+  REQUIRE(::kill(pid, SIGCONT) == 0);
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK(entries(dir) == std::vector<std::string>{"other.hpp", "third.hpp"});
+}
+
+TEST_CASE("cli: an output name of the temporaries' form is refused") {
+  const TempDir tmp;
+  const std::string path = tmp / ".eomgen-tmp-12-abcdef-r.yaml";
+  const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + path + "'");
+  CHECK(r.status == 2);
+  CHECK(r.err == "eomgen: " + path +
+                     ": cannot write: the name has the form of eomgen's temporaries (.eomgen-tmp-PID-XXXXXX-...), which later "
+                     "runs remove\n");
+  CHECK(entries(tmp.path.string()).empty());
+}
+
 TEST_CASE("cli: an output name as long as the file system allows (255 bytes) is written, its temporary shortened") {
   const TempDir tmp;
   REQUIRE(run_cli(tmp, "convert robots/planar_2r.yaml -o '" + tmp / "short.yaml" + "'").status == 0);
