@@ -261,6 +261,11 @@ void write_atomically(const std::string& path, const std::string& text) {
   sweep_leftovers(directory.fd);
 
   install_cleanup_handlers();
+  // Whatever leaves this function before the rename (an exception of any kind) removes the
+  // temporary, while the directory's descriptor is still open.
+  struct RemoveOnExit {
+    ~RemoveOnExit() { remove_temporary_now(); }
+  } const remove_on_exit;
   Descriptor file;
   for (int attempt = 0;; ++attempt) {
     const std::string temporary = temporary_name_for(name, static_cast<std::size_t>(limit));
