@@ -11,9 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <new>
 #include <optional>
 #include <set>
@@ -21,6 +19,7 @@
 #include "cli/identify.hpp"
 #include "cli/output.hpp"
 #include "cli/pdflatex.hpp"
+#include "description/input_file.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "description/yaml_writer.hpp"
@@ -356,8 +355,7 @@ int run(int argc, char** argv) {
     progress.clear();
     eomgen::cli::write_atomically(output, text);
   } else if (*generate) {
-    std::ifstream in(robot, std::ios::binary);
-    const std::string source_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string source_text = eomgen::description::read_description_file(robot);
     eomgen::emit::HeaderOptions header_options{name, robot, source_text, load_arguments(options), regressor, {}};
     if (regressor) header_options.arguments.push_back("--regressor");
     header_options.functions = selected_functions;

@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "description/checks.hpp"
+#include "description/input_file.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 #include "description/yaml_description.hpp"
@@ -148,14 +148,6 @@ std::string link_field(const std::string& name, const std::string& rest) { retur
 
 // ---------------------------------------------------------------------------------------------
 // Reading
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DescriptionError({path}, "", "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Collects urdfdom's messages instead of printing them.
 class LogCapture : public console_bridge::OutputHandler {
@@ -550,7 +542,7 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 }
 
 model::Model load_urdf(const std::string& path, const LoadOptions& options) {
-  const std::string text = read_file(path);
+  const std::string text = read_description_file(path);
   if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     throw DescriptionError({path}, "", "empty file: expected a URDF <robot> element");
 

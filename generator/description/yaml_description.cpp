@@ -5,7 +5,6 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <fstream>
 #include <functional>
 #include <cctype>
 #include <regex>
@@ -13,6 +12,7 @@
 #include <sstream>
 
 #include "description/checks.hpp"
+#include "description/input_file.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 
@@ -849,11 +849,7 @@ model::Model parse_yaml(const std::string& text, const std::string& path, const 
 }
 
 model::Model load_yaml(const std::string& path, const LoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DescriptionError({path}, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_yaml(text.str(), path, options);
+  return parse_yaml(read_description_file(path), path, options);
 }
 
 }  // namespace eomgen::description

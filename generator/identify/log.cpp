@@ -4,13 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <system_error>
 
+#include "description/input_file.hpp"
 #include "error.hpp"
 
 namespace eomgen::identify {
@@ -220,13 +217,10 @@ Log parse_log(const std::string& text, const std::string& file, const LogColumns
 }
 
 Log read_log(const std::string& path, const LogColumns& columns) {
-  if (std::filesystem::is_directory(path)) throw IoError(path, "cannot read: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path, std::string("cannot read: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw IoError(path, "cannot read: an input error");
-  return parse_log(text.str(), path, columns);
+  // A log is read once: a pipe (a FIFO, /dev/stdin) is as good as a file.
+  std::string text;
+  if (const auto problem = description::read_input_file(path, true, text)) throw IoError(path, "cannot read: " + problem->why);
+  return parse_log(text, path, columns);
 }
 
 }  // namespace eomgen::identify

@@ -6,6 +6,8 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -388,6 +390,65 @@ TEST_CASE("cli: an output name as long as the file system allows (255 bytes) is 
   const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + too_long + "'");
   CHECK(r.status == 2);
   CHECK(r.err == "eomgen: " + too_long + ": cannot write: " + std::strerror(ENAMETOOLONG) + "\n");
+}
+
+TEST_CASE("cli: a description or a log that is a directory, a FIFO or a socket is refused as such by every command") {
+  const TempDir tmp;
+  const std::string yaml_dir = tmp / "x.yaml", urdf_dir = tmp / "y.urdf", fifo = tmp / "f.yaml", socket_path = tmp / "s.urdf";
+  fs::create_directory(yaml_dir);
+  fs::create_directory(urdf_dir);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const int sock = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  REQUIRE(sock >= 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  REQUIRE(socket_path.size() < sizeof address.sun_path);
+  std::memcpy(address.sun_path, socket_path.c_str(), socket_path.size() + 1);
+  REQUIRE(::bind(sock, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0);
+  const std::string out = tmp / "out";
+  const std::vector<std::pair<std::string, std::string>> inputs{
+      {yaml_dir, "is a directory"}, {urdf_dir, "is a directory"},
+      {fifo, "is not a regular file: it is a FIFO"},  // a pipe's bytes come only once; generate reads twice
+      {socket_path, "is not a regular file: it is a socket"}};
+  for (const auto& [input, why] : inputs) {
+    // Each command that reads a description, with what else it needs (identify's log is read
+    // after the description).
+    const std::vector<std::pair<std::string, std::string>> commands{
+        {"info", ""},       {"convert", "-o '" + out + "'"},  {"print", ""},
+        {"report", "--latex -o '" + out + ".tex'"},           {"verify", ""},
+        {"generate", "-o '" + out + "'"},                     {"identify", "log.csv"},
+        {"excite", "-o '" + out + "'"}};
+    for (const auto& [command, rest] : commands) {
+      CAPTURE(command);
+      const Result r = run_cli(tmp, command + " '" + input + "' " + rest);
+      CHECK(r.status == 2);
+      CHECK(r.err == input + ": " + why + " (expected a robot description file)\n");
+      CHECK(r.out.empty());
+      CHECK(!fs::exists(out));
+    }
+  }
+  ::close(sock);
+  // A log: a directory or a socket is refused; a pipe is read (once, as a stream). The log: a
+  // trajectory of excite's with torques added.
+  REQUIRE(run_cli(tmp, "excite robots/planar_2r.yaml --harmonics 2 --period 1 --rate 20 -o '" + tmp / "excite.csv" + "'").status == 0);
+  std::istringstream lines(read_text(tmp / "excite.csv"));
+  std::string line, log;
+  for (int k = 0; std::getline(lines, line); ++k) log += line + (k == 0 ? ",tau1,tau2\n" : "," + std::to_string(k % 3) + ",0.25\n");
+  std::ofstream(tmp / "log.csv") << log;
+  const Result file = run_cli(tmp, "identify robots/planar_2r.yaml '" + tmp / "log.csv" + "'");
+  CAPTURE(file.err);
+  REQUIRE(file.status == 0);
+  const std::string log_fifo = tmp / "pipe.csv";
+  REQUIRE(::mkfifo(log_fifo.c_str(), 0600) == 0);
+  const std::string piped = tmp / "piped";
+  CHECK(eomgen::testing::run("cat '" + tmp / "log.csv" + "' > '" + log_fifo + "' & '" + cli + "' identify robots/planar_2r.yaml '" +
+                             log_fifo + "' > '" + piped + "'") == 0);
+  CHECK(read_text(piped) == file.out);
+  for (const auto& [input, why] : {std::pair{yaml_dir, "is a directory"}, std::pair{socket_path, "is not a regular file: it is a socket"}}) {
+    const Result r = run_cli(tmp, "identify robots/planar_2r.yaml '" + input + "'");
+    CHECK(r.status == 2);
+    CHECK(r.err == "eomgen: " + input + ": cannot read: " + why + "\n");
+  }
 }
 
 TEST_CASE("cli: a read-only output directory is a clear error and nothing is written") {
