@@ -130,12 +130,11 @@ InertiaCheck check_inertia(const Eigen::Matrix3d& I) {
     return check;
   }
   const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();  // ascending
-  const double tol = 1e-9 * scale;
   const double negative = -l[0], triangle = l[2] - l[0] - l[1];
-  if (negative <= tol && triangle <= tol) return check;
+  if (negative <= rounding_tolerance * scale && triangle <= triangle_tolerance * scale) return check;
   const double largest = std::abs(l[2]);
   check.margin = std::max(negative, triangle);
-  if (negative > tol)
+  if (negative > rounding_tolerance * scale)
     std::snprintf(buf, sizeof buf, "is not positive semi-definite: principal moments %g, %g, %g", l[0], l[1], l[2]);
   else
     std::snprintf(buf, sizeof buf, "violates the triangle inequality: principal moments %g + %g < %g", l[0], l[1], l[2]);

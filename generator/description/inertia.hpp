@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,14 @@ struct InertiaCheck {
 /// Up to this fraction of the largest principal moment, a missed inequality is rounding in the
 /// source (CAD exports, hand-edited URDFs) rather than a typo: it loads with a warning.
 constexpr double inertia_tolerance = 0.1;
+/// What is physical, relative to the largest entry of the tensor. A principal moment may be
+/// negative only by the rounding of computing it (the eigenvalues of a tensor in doubles are
+/// within a few ulps of its largest entry of the exact ones; 64 ulps here): any more is a moment
+/// no body has, however small (I_zz = -1e-10 beside I_xx = I_yy = 1), and is slightly off or
+/// invalid as above. The triangle inequality may be missed by 1e-9: a thin plate's I_zz = I_xx +
+/// I_yy, each written with nine digits, misses it by that much.
+constexpr double rounding_tolerance = 64 * std::numeric_limits<double>::epsilon();
+constexpr double triangle_tolerance = 1e-9;
 InertiaCheck check_inertia(const Eigen::Matrix3d& I);
 
 /// The physical inertia nearest to a symmetric I in the Frobenius norm: the same principal axes,

@@ -119,6 +119,38 @@ TEST_CASE("inertias slightly off physical: a warning by default, an error under 
   CHECK((I - numeric_inertia(loaded)).norm() < 0.03 * numeric_inertia(loaded).norm());
 }
 
+TEST_CASE("a negative principal moment beyond rounding is not physical, however small: a warning, refused under --strict") {
+  using Verdict = description::InertiaCheck::Verdict;
+  // Beside moments of 1, -1e-10 is no rounding of a double; -1e-17 is (of the order of an ulp of 1).
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-10).asDiagonal()).verdict == Verdict::slightly_off);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-13).asDiagonal()).verdict == Verdict::slightly_off);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-17).asDiagonal()).verdict == Verdict::physical);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -0.5).asDiagonal()).verdict == Verdict::invalid);
+  const std::string yaml = one_joint_yaml("{ixx: 1, iyy: 1, izz: -1e-10}");
+  const model::Model loaded = description::parse_yaml(yaml, "r.yaml");
+  REQUIRE(loaded.warnings.size() == 1);
+  CHECK(loaded.warnings[0] ==
+        "r.yaml:9:16: warning: joints[0].link.inertia: the inertia is not positive semi-definite: principal moments -1e-10, 1, "
+        "1, missed by 1e-10 (1e-08% of the largest principal moment); loaded as written (--repair-inertia moves it to the "
+        "nearest physical inertia, --strict refuses it)");
+  CHECK(error_of([&] { description::parse_yaml(yaml, "r.yaml", strict()); }) ==
+        "r.yaml:9:16: joints[0].link.inertia: expected a physical inertia (--strict), found one that is not positive "
+        "semi-definite: principal moments -1e-10, 1, 1, missed by 1e-10 (1e-08% of the largest principal moment)");
+  const model::Model repaired = description::parse_yaml(yaml, "r.yaml", repair());
+  CHECK(std::abs(numeric_inertia(repaired)(2, 2)) < 1e-15);
+  CHECK(description::check_inertia(numeric_inertia(repaired)).verdict == Verdict::physical);
+  // The same in a URDF.
+  Scratch scratch;
+  const std::string urdf = scratch.write("negative.urdf", one_joint_urdf(R"(ixx="1" iyy="1" izz="-1e-10" ixy="0" ixz="0" iyz="0")"));
+  CHECK(contains(error_of([&] { description::load(urdf, strict()); }),
+                 "link[arm_1_link].inertial.inertia: expected a physical inertia (--strict), found "));
+  REQUIRE(description::load(urdf).warnings.size() == 1);
+  // A rod turned by an rpy has a zero moment computed in floating point: physical, no warning.
+  const model::Model rod = description::parse_yaml(
+      one_joint_yaml("{rod: {length: 0.7, axis: z}, rotation: {rpy: [0.3, -1.2, 2.9]}}", "3.3"), "r.yaml", strict());
+  CHECK(rod.warnings.empty());
+}
+
 TEST_CASE("the nearest physical inertia, by hand: moments (1, 1, 2.1) move to the plane l1 + l2 = l3") {
   // The projection of (1, 1, 2.1) onto x + y - z = 0 moves it by 0.1/3 along (1, 1, -1).
   const Eigen::Matrix3d I = Eigen::Vector3d(1, 1, 2.1).asDiagonal();
