@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <sstream>
 
 #include "error.hpp"
 #include "description/inertia.hpp"
@@ -90,6 +91,8 @@ std::optional<ValueProblem> joint_values_problem(const JointValues& v) {
 
 namespace {
 
+constexpr const char* real_throughout = "every value on the way must be, as the generated code computes in real numbers";
+
 struct Estimate {
   bool exact = false;            // an exact number (integers and fractions of them): it may grow
   bool symbolic = false;         // depends on a parameter
@@ -137,6 +140,11 @@ class Bounds {
       throw Refused{"expected an exact value of at most " + g(max_exact_bits) + " bits", false,
                     " (about " + g(e.bits) + " bits; a decimal number is computed in floating point)"};
     if (e.value && !std::isfinite(*e.value)) throw Refused{"expected a finite real number", false, " (which overflows a double)"};
+  }
+  /// A constant on the way that is not real: refused even where the value comes back real
+  /// (sqrt(-1)^2), as the generated code computes in real numbers throughout.
+  [[noreturn]] static void not_real(const std::string& what) {
+    throw Refused{"expected a finite real number", false, " (" + what + " is not real; " + real_throughout + ")"};
   }
   static Estimate combine(const Estimate& a, const Estimate& b, const std::function<double(double, double)>& op) {
     Estimate r;
@@ -189,7 +197,7 @@ class Bounds {
       r.exact = base.exact && exponent.exact;
       r.bits = r.exact ? base.bits * std::max(1.0, n) : 0;
       if (base.value) r.value = std::pow(*base.value, *exponent.value);
-      if (r.value && std::isnan(*r.value)) r.value.reset();  // (-8)^(1/3): GiNaC keeps it complex
+      if (r.value && std::isnan(*r.value)) not_real("(" + g(*base.value) + ")^" + g(*exponent.value));  // (-8)^(1/3)
     }
     check(r);
     return r;
@@ -242,7 +250,7 @@ class Bounds {
       Estimate e;
       for (const auto& a : args) e.symbolic |= a.symbolic;
       if (args.size() == 1 && args[0].value) e.value = apply(name, *args[0].value);
-      if (e.value && std::isnan(*e.value)) e.value.reset();  // out of the real domain: GiNaC says so
+      if (e.value && std::isnan(*e.value)) not_real(name + "(" + g(*args[0].value) + ")");  // sqrt(-1), asin(2)
       check(e);
       return e;
     }
@@ -267,6 +275,28 @@ class Bounds {
 };
 
 }  // namespace
+
+std::optional<std::string> non_real_problem(const model::ex& e, const GiNaC::exmap& values) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    GiNaC::ex value = *it;
+    if (!GiNaC::is_a<GiNaC::numeric>(value)) {
+      try {
+        value = it->subs(values).evalf();
+      } catch (const std::exception&) {
+        continue;  // a pole: the value of the whole says so
+      }
+    }
+    if (!GiNaC::is_a<GiNaC::numeric>(value) || GiNaC::ex_to<GiNaC::numeric>(value).is_real()) continue;
+    const GiNaC::numeric& z = GiNaC::ex_to<GiNaC::numeric>(value);
+    std::ostringstream part, at;
+    part << *it;
+    // A complex number whose imaginary part is an exact 0 prints as a real one: spelled out.
+    at << z.real() << (z.imag().is_negative() ? "-" : "+") << GiNaC::abs(z.imag()) << "*I";
+    return part.str() + (GiNaC::is_a<GiNaC::numeric>(*it) ? " is the complex number " : " is ") + at.str() +
+           (GiNaC::is_a<GiNaC::numeric>(*it) ? "" : " at the parameters' defaults") + ", not real; " + real_throughout;
+  }
+  return std::nullopt;
+}
 
 std::optional<std::string> expression_problem(const std::string& text) {
   if (text.size() > max_expression_length)

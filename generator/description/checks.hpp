@@ -61,6 +61,12 @@ constexpr double max_exact_bits = 1e5;
 constexpr double max_symbolic_exponent = 16;
 std::optional<std::string> expression_problem(const std::string& text);
 
+/// Why an expression as read (GiNaC's form of it) has a part that is not real at `values` (the
+/// parameters' defaults): "sqrt(L) is 0+1*I at the parameters' defaults, not real; ...", or
+/// nothing. With expression_problem, which refuses constants on the way that are not real
+/// (sqrt(-1)^2, asin(2)), every value the generated code computes is real at the defaults.
+std::optional<std::string> non_real_problem(const model::ex& e, const GiNaC::exmap& values);
+
 /// The hint or the snap for an angle read at `where`: with options.snap_angles, a value within
 /// that many radians of a multiple of pi/2 (and not already within model::right_angle_tolerance,
 /// which model::snap_right_angle snaps silently) becomes that multiple, with a warning; without it,

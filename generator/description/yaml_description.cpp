@@ -213,6 +213,8 @@ class Reader {
     } catch (const std::exception& err) {  // a domain_error, or GiNaC's pole_error for 1/0
       fail(n, field, "expected a finite real number, found " + quote(text) + " (which " + err.what() + ")");
     }
+    if (const auto problem = non_real_problem(e, defaults_))
+      fail(n, field, "expected a finite real number, found " + quote(text) + " (" + *problem + ")");
     if (bounded)
       if (const auto problem = magnitude_problem(value)) fail(n, field, *problem + " (" + quote(text) + ")");
     return e;

@@ -293,6 +293,53 @@ TEST_CASE("a parameter or coordinate may be named like the structured form's own
   CHECK(!contains(printed, "\n  s\u2081 = sin("));
 }
 
+TEST_CASE("a value that is not real on the way is refused at load, with the field, even where it comes back real") {
+  const auto refused = [](const std::string& mass, const std::string& extra = "") {
+    return error_of([&] { description::parse_yaml(one_joint_yaml("point", mass, extra), "r.yaml"); });
+  };
+  const std::string rule = "; every value on the way must be, as the generated code computes in real numbers)";
+  // Constants: i^2 = -1 is real, but the generated code cannot take the square root of -1.
+  CHECK(refused("sqrt(-1)^2 + 2") ==
+        "r.yaml:8:13: joints[0].link.mass: expected a finite real number, found 'sqrt(-1)^2 + 2' (sqrt(-1) is not real" + rule);
+  CHECK(contains(refused("sqrt(-4)*sqrt(-4) + 5"), "(sqrt(-4) is not real" + rule));
+  CHECK(contains(refused("abs(sqrt(-1))"), "(sqrt(-1) is not real" + rule));
+  CHECK(contains(refused("exp(pi*sqrt(-1)) + 2"), "(sqrt(-1) is not real" + rule));
+  CHECK(contains(refused("(-8)^(1/3)"), "((-8)^0.333333 is not real" + rule));
+  CHECK(contains(refused("asin(2)"), "(asin(2) is not real" + rule));
+  CHECK(contains(refused("acos(1 + 1/2)"), "(acos(1.5) is not real" + rule));
+  CHECK(contains(refused("2 + 0*log(-3)"), "(log(-3) is not real" + rule));
+  // Over the parameters: a part that is not real at their defaults, where the whole is.
+  CHECK(refused("cos(sqrt(L))", "parameters: {L: -1}\n") ==
+        "r.yaml:9:13: joints[0].link.mass: expected a finite real number, found 'cos(sqrt(L))' (sqrt(L) is 0+1.0*I at the "
+        "parameters' defaults, not real" + rule);
+  CHECK(contains(refused("sqrt(L)", "parameters: {L: -1}\n"), "found 'sqrt(L)' (which does not evaluate to a real number)"));
+  // A parameter's own default, and any field, the same.
+  CHECK(contains(error_of([] { description::parse_yaml(one_joint_yaml("point", "L", "parameters: {L: sqrt(-1)^2 + 3}\n"), "r.yaml"); }),
+                 "r.yaml:2:17: parameters.L: expected a finite real number, found 'sqrt(-1)^2 + 3' (sqrt(-1) is not real"));
+  const std::string dh = "name: r\nkinematics: dh\nconvention: standard\njoints:\n  - name: a\n    type: revolute\n"
+                         "    a: 1\n    alpha: sqrt(-1)^2\n    link: {mass: 1, com: [0.5, 0, 0]}\n";
+  CHECK(error_of([&] { description::parse_yaml(dh, "r.yaml"); }) ==
+        "r.yaml:8:12: joints[0].alpha: expected a finite real number, found 'sqrt(-1)^2' (sqrt(-1) is not real" + rule);
+  // Real throughout: kept as GiNaC keeps them.
+  CHECK(description::parse_yaml(one_joint_yaml("point", "sqrt(2)^2"), "r.yaml").joints[0].link.mass == 2);
+  CHECK(description::parse_yaml(one_joint_yaml("point", "sqrt(L)", "parameters: {L: 4}\n"), "r.yaml").joints.size() == 1);
+  CHECK(description::parse_yaml(one_joint_yaml("point", "(-2)^3 + 9"), "r.yaml").joints[0].link.mass == 1);
+  // On the command line: every command refuses it, generate as the others (it used to get as far
+  // as the emitter, which said only that a complex number cannot be emitted).
+  Scratch scratch;
+  const std::string path = scratch.write("complex.yaml", dh);
+  const std::string err = scratch.write("err", ""), out = (scratch.dir / "out").string();
+  for (const std::string& command : std::vector<std::string>{"info", "print", "verify", "generate -o '" + out + "'"}) {
+    CAPTURE(command);
+    const std::string verb = command.substr(0, command.find(' '));
+    const std::string rest = command.find(' ') == std::string::npos ? "" : command.substr(command.find(' '));
+    CHECK(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' " + verb + " '" + path + "'" + rest + " > /dev/null 2> '" + err + "'") == 2);
+    CHECK(eomgen::testing::read_text(err) ==
+          path + ":8:12: joints[0].alpha: expected a finite real number, found 'sqrt(-1)^2' (sqrt(-1) is not real" + rule + "\n");
+  }
+  CHECK(!fs::exists(out));
+}
+
 TEST_CASE("hostile expressions are refused before GiNaC's parser sees them, quickly, with the field") {
   const auto refused = [](const std::string& mass) {
     return error_of([&] { description::parse_yaml(one_joint_yaml("point", mass), "r.yaml"); });
