@@ -84,6 +84,23 @@ std::optional<ValueProblem> joint_values_problem(const JointValues& v) {
   return std::nullopt;
 }
 
+namespace {
+bool is_trigonometric(const std::string& f) { return f == "sin" || f == "cos" || f == "tan"; }
+
+/// Why sin, cos or tan of x cannot be evaluated reliably (x beyond max_angle), or nothing.
+std::optional<std::string> trigonometric_argument_problem(const std::string& f, double x) {
+  if (std::abs(x) <= max_angle) return std::nullopt;
+  return "the argument of " + f + " is " + g(x) + "; beyond " + g(max_angle) +
+         ", its rounding to floating point moves it by more than 1e-10, and " + f + " of it is the rounding's";
+}
+}  // namespace
+
+std::optional<std::string> angle_problem(double angle) {
+  if (std::abs(angle) <= max_angle) return std::nullopt;
+  return "expected an angle of at most " + g(max_angle) + " rad in magnitude (beyond, its rounding to floating point moves it by "
+         "more than 1e-10 rad, and its sine and cosine are the rounding's), found " + g(angle);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Expression bounds: a recursive-descent reading of the grammar GiNaC's parser takes (sums,
 // products, quotients, powers, signs, calls, parentheses), depth-bounded, estimating for every
@@ -249,6 +266,10 @@ class Bounds {
       if (!eat(')')) throw Refused{"", true, ""};
       Estimate e;
       for (const auto& a : args) e.symbolic |= a.symbolic;
+      if (args.size() == 1 && args[0].value && is_trigonometric(name))
+        if (const auto problem = trigonometric_argument_problem(name, *args[0].value))
+          throw Refused{"expected the argument of " + name + " to be at most " + g(max_angle) + " in magnitude", false,
+                        " (" + *problem + ")"};
       if (args.size() == 1 && args[0].value) e.value = apply(name, *args[0].value);
       if (e.value && std::isnan(*e.value)) not_real(name + "(" + g(*args[0].value) + ")");  // sqrt(-1), asin(2)
       check(e);
@@ -276,24 +297,39 @@ class Bounds {
 
 }  // namespace
 
-std::optional<std::string> non_real_problem(const model::ex& e, const GiNaC::exmap& values) {
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-    GiNaC::ex value = *it;
-    if (!GiNaC::is_a<GiNaC::numeric>(value)) {
-      try {
-        value = it->subs(values).evalf();
-      } catch (const std::exception&) {
-        continue;  // a pole: the value of the whole says so
-      }
+std::optional<PartProblem> part_problem(const model::ex& e, const GiNaC::exmap& values) {
+  const auto value_of = [&](const model::ex& part) -> std::optional<GiNaC::ex> {
+    if (GiNaC::is_a<GiNaC::numeric>(part)) return part;
+    try {
+      return part.subs(values).evalf();
+    } catch (const std::exception&) {
+      return std::nullopt;  // a pole: the value of the whole says so
     }
-    if (!GiNaC::is_a<GiNaC::numeric>(value) || GiNaC::ex_to<GiNaC::numeric>(value).is_real()) continue;
-    const GiNaC::numeric& z = GiNaC::ex_to<GiNaC::numeric>(value);
-    std::ostringstream part, at;
+  };
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    const std::optional<GiNaC::ex> value = value_of(*it);
+    if (!value || !GiNaC::is_a<GiNaC::numeric>(*value)) continue;
+    const GiNaC::numeric& z = GiNaC::ex_to<GiNaC::numeric>(*value);
+    std::ostringstream part;
     part << *it;
-    // A complex number whose imaginary part is an exact 0 prints as a real one: spelled out.
-    at << z.real() << (z.imag().is_negative() ? "-" : "+") << GiNaC::abs(z.imag()) << "*I";
-    return part.str() + (GiNaC::is_a<GiNaC::numeric>(*it) ? " is the complex number " : " is ") + at.str() +
-           (GiNaC::is_a<GiNaC::numeric>(*it) ? "" : " at the parameters' defaults") + ", not real; " + real_throughout;
+    if (!z.is_real()) {
+      std::ostringstream at;
+      // A complex number whose imaginary part is an exact 0 prints as a real one: spelled out.
+      at << z.real() << (z.imag().is_negative() ? "-" : "+") << GiNaC::abs(z.imag()) << "*I";
+      return PartProblem{"expected a finite real number",
+                         part.str() + (GiNaC::is_a<GiNaC::numeric>(*it) ? " is the complex number " : " is ") + at.str() +
+                             (GiNaC::is_a<GiNaC::numeric>(*it) ? "" : " at the parameters' defaults") + ", not real; " +
+                             real_throughout};
+    }
+    // sin(a) at a = 1e100: GiNaC folds sin of a float it cannot reduce to 0.
+    for (const char* f : {"sin", "cos", "tan"}) {
+      if (!GiNaC::is_a<GiNaC::function>(*it) || GiNaC::ex_to<GiNaC::function>(*it).get_name() != f) continue;
+      const std::optional<GiNaC::ex> argument = value_of(it->op(0));
+      if (!argument || !GiNaC::is_a<GiNaC::numeric>(*argument) || !GiNaC::ex_to<GiNaC::numeric>(*argument).is_real()) continue;
+      if (const auto problem = trigonometric_argument_problem(f, GiNaC::ex_to<GiNaC::numeric>(*argument).to_double()))
+        return PartProblem{std::string("expected the argument of ") + f + " to be at most " + g(max_angle) + " in magnitude",
+                           part.str() + " at the parameters' defaults: " + *problem};
+    }
   }
   return std::nullopt;
 }

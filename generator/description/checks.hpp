@@ -61,11 +61,25 @@ constexpr double max_exact_bits = 1e5;
 constexpr double max_symbolic_exponent = 16;
 std::optional<std::string> expression_problem(const std::string& text);
 
-/// Why an expression as read (GiNaC's form of it) has a part that is not real at `values` (the
-/// parameters' defaults): "sqrt(L) is 0+1*I at the parameters' defaults, not real; ...", or
-/// nothing. With expression_problem, which refuses constants on the way that are not real
-/// (sqrt(-1)^2, asin(2)), every value the generated code computes is real at the defaults.
-std::optional<std::string> non_real_problem(const model::ex& e, const GiNaC::exmap& values);
+/// The largest magnitude of an angle (rpy, DH alpha and theta, an offset) and of the argument of
+/// sin, cos or tan in an expression. Beyond it, the rounding of the value to floating point
+/// moves it by more than 1e-10 (a double's spacing is 1.2e-10 at 1e6; at 1e16 it is 2), and its
+/// sine and cosine would be the rounding's, not the value written: GiNaC made sin(1e100) 0 (it
+/// is -0.37; sin of the double nearest 1e100, -0.38). No robot has an angle near it.
+constexpr double max_angle = 1e6;
+/// "expected an angle of at most 1e+06 rad in magnitude (...), found X", or nothing.
+std::optional<std::string> angle_problem(double angle);
+
+/// What is wrong with a part of an expression as read (GiNaC's form of it) at `values` (the
+/// parameters' defaults): a part that is not real ("sqrt(L) is 0+1*I at the parameters'
+/// defaults, not real; ..."), or sin, cos or tan of an argument beyond max_angle. With
+/// expression_problem, which refuses the same of constants on the way (sqrt(-1)^2, asin(2),
+/// sin(1e100)), every value the generated code computes is real and reliable at the defaults.
+struct PartProblem {
+  std::string expected;  // "expected a finite real number"
+  std::string detail;    // what is wrong, after the text found
+};
+std::optional<PartProblem> part_problem(const model::ex& e, const GiNaC::exmap& values);
 
 /// The hint or the snap for an angle read at `where`: with options.snap_angles, a value within
 /// that many radians of a multiple of pi/2 (and not already within model::right_angle_tolerance,

@@ -325,7 +325,11 @@ void check_elements(Document& doc) {
   const auto snap_origin = [&](const TiXmlElement* origin, const std::string& field) {
     if (origin == nullptr) return;
     Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field, Eigen::Vector3d::Zero());
-    for (int k = 0; k < 3; ++k) rpy[k] = snapper.snap(rpy[k], doc.at(origin), field + "[" + std::to_string(k) + "]", doc.warnings);
+    for (int k = 0; k < 3; ++k) {
+      const std::string at = field + "[" + std::to_string(k) + "]";
+      if (const auto problem = angle_problem(rpy[k])) doc.fail(origin, at, *problem);
+      rpy[k] = snapper.snap(rpy[k], doc.at(origin), at, doc.warnings);
+    }
     doc.rpy[origin] = rpy;
   };
   for (const TiXmlElement* e = doc.robot->FirstChildElement(); e; e = e->NextSiblingElement()) {

@@ -213,8 +213,8 @@ class Reader {
     } catch (const std::exception& err) {  // a domain_error, or GiNaC's pole_error for 1/0
       fail(n, field, "expected a finite real number, found " + quote(text) + " (which " + err.what() + ")");
     }
-    if (const auto problem = non_real_problem(e, defaults_))
-      fail(n, field, "expected a finite real number, found " + quote(text) + " (" + *problem + ")");
+    if (const auto problem = part_problem(e, defaults_))
+      fail(n, field, problem->expected + ", found " + quote(text) + " (" + problem->detail + ")");
     if (bounded)
       if (const auto problem = magnitude_problem(value)) fail(n, field, *problem + " (" + quote(text) + ")");
     return e;
@@ -224,12 +224,17 @@ class Reader {
   }
   /// An angle: snapped to a multiple of pi/2 under --snap-angles, counted for the hint otherwise.
   ex angle(const YAML::Node& n, const std::string& field) {
-    return angles_.snap(expression(n, field), where(n), field, warnings_);
+    const ex e = expression(n, field);
+    if (const auto problem = angle_problem(model::evaluate(e, defaults_))) fail(n, field, *problem + " (" + quote(n.Scalar()) + ")");
+    return angles_.snap(e, where(n), field, warnings_);
   }
   std::vector<ex> angles(const YAML::Node& n, const std::string& field) {
     std::vector<ex> out = list(n, field, 3);
-    for (std::size_t k = 0; k < out.size(); ++k)
-      out[k] = angles_.snap(out[k], where(n[k]), field + "[" + std::to_string(k) + "]", warnings_);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const std::string at = field + "[" + std::to_string(k) + "]";
+      if (const auto problem = angle_problem(model::evaluate(out[k], defaults_))) fail(n[k], at, *problem + " (" + quote(n[k].Scalar()) + ")");
+      out[k] = angles_.snap(out[k], where(n[k]), at, warnings_);
+    }
     return out;
   }
   std::vector<ex> list(const YAML::Node& n, const std::string& field, std::size_t size) const {

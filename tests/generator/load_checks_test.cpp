@@ -340,6 +340,48 @@ TEST_CASE("a value that is not real on the way is refused at load, with the fiel
   CHECK(!fs::exists(out));
 }
 
+TEST_CASE("sin, cos and tan of an argument too large to evaluate reliably are refused, and so are such angles") {
+  const auto refused = [](const std::string& mass, const std::string& extra = "") {
+    return error_of([&] { description::parse_yaml(one_joint_yaml("point", mass, extra), "r.yaml"); });
+  };
+  // GiNaC's floating point made sin(1e100) 0, a mass that loaded (it is -0.37).
+  CHECK(refused("sin(1e100)") ==
+        "r.yaml:8:13: joints[0].link.mass: expected the argument of sin to be at most 1e+06 in magnitude, found 'sin(1e100)' "
+        "(the argument of sin is 1e+100; beyond 1e+06, its rounding to floating point moves it by more than 1e-10, and sin of "
+        "it is the rounding's)");
+  CHECK(contains(refused("1 + cos(10^100)"), "expected the argument of cos to be at most 1e+06 in magnitude"));
+  CHECK(contains(refused("2 + tan(-3e7)"), "(the argument of tan is -3e+07; beyond 1e+06"));
+  // Over a parameter, at its default.
+  CHECK(refused("2 + sin(a)", "parameters: {a: 1e20}\n") ==
+        "r.yaml:9:13: joints[0].link.mass: expected the argument of sin to be at most 1e+06 in magnitude, found '2 + sin(a)' "
+        "(sin(a) at the parameters' defaults: the argument of sin is 1e+20; beyond 1e+06, its rounding to floating point moves "
+        "it by more than 1e-10, and sin of it is the rounding's)");
+  // Within the bound, evaluated as written (sin(1e5) = 0.0357487979720165...).
+  const model::Model fine = description::parse_yaml(one_joint_yaml("point", "1 + sin(1e5)"), "r.yaml");
+  CHECK(model::evaluate(fine.joints[0].link.mass, fine.defaults()) == doctest::Approx(1.0357487979720165).epsilon(1e-15));
+  // Angles become sines and cosines: the same bound, in the YAML (rpy, DH alpha) and the URDF.
+  const std::string angle = "expected an angle of at most 1e+06 rad in magnitude (beyond, its rounding to floating point moves "
+                            "it by more than 1e-10 rad, and its sine and cosine are the rounding's), found ";
+  CHECK(error_of([] {
+          description::parse_yaml("name: r\nparameters: {a: 1e25}\nkinematics: frames\njoints:\n  - {name: j, type: revolute, "
+                                  "axis: [0, 0, 1], origin: {rpy: [0, a, 0]}, link: {mass: 1}}\n",
+                                  "r.yaml");
+        }) == "r.yaml:5:66: joints[0].origin.rpy[1]: " + angle + "1e+25 ('a')");
+  CHECK(error_of([] {
+          description::parse_yaml(
+              "name: r\nkinematics: dh\nconvention: standard\njoints:\n  - {name: j, type: revolute, alpha: 1e7, link: {mass: 1}}\n",
+              "r.yaml");
+        }) == "r.yaml:5:38: joints[0].alpha: " + angle + "1e+07 ('1e7')");
+  Scratch scratch;
+  const std::string urdf = scratch.write(
+      "far.urdf", one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")", "", R"(<origin rpy="0 0 -1e20"/>)"));
+  CHECK(error_of([&] { description::load(urdf); }) == urdf + ":5:81: joint[j1].origin.rpy[2]: " + angle + "-1e+20");
+  CHECK(description::parse_yaml("name: r\nkinematics: frames\njoints:\n  - {name: j, type: revolute, axis: [0, 0, 1], "
+                                "origin: {rpy: [0, 1000, 0]}, link: {mass: 1}}\n",
+                                "r.yaml")
+            .joints.size() == 1);
+}
+
 TEST_CASE("hostile expressions are refused before GiNaC's parser sees them, quickly, with the field") {
   const auto refused = [](const std::string& mass) {
     return error_of([&] { description::parse_yaml(one_joint_yaml("point", mass), "r.yaml"); });
