@@ -306,30 +306,33 @@ std::optional<PartProblem> part_problem(const model::ex& e, const GiNaC::exmap& 
       return std::nullopt;  // a pole: the value of the whole says so
     }
   };
+  const auto text_of = [](const model::ex& part) {
+    std::ostringstream os;
+    os << part;
+    return os.str();
+  };
   for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
     const std::optional<GiNaC::ex> value = value_of(*it);
     if (!value || !GiNaC::is_a<GiNaC::numeric>(*value)) continue;
     const GiNaC::numeric& z = GiNaC::ex_to<GiNaC::numeric>(*value);
-    std::ostringstream part;
-    part << *it;
     if (!z.is_real()) {
       std::ostringstream at;
       // A complex number whose imaginary part is an exact 0 prints as a real one: spelled out.
       at << z.real() << (z.imag().is_negative() ? "-" : "+") << GiNaC::abs(z.imag()) << "*I";
-      return PartProblem{"expected a finite real number",
-                         part.str() + (GiNaC::is_a<GiNaC::numeric>(*it) ? " is the complex number " : " is ") + at.str() +
-                             (GiNaC::is_a<GiNaC::numeric>(*it) ? "" : " at the parameters' defaults") + ", not real; " +
-                             real_throughout};
+      const bool constant = GiNaC::is_a<GiNaC::numeric>(*it);
+      return PartProblem{"expected a finite real number", text_of(*it) + (constant ? " is the complex number " : " is ") + at.str() +
+                                                              (constant ? "" : " at the parameters' defaults") + ", not real; " +
+                                                              real_throughout};
     }
     // sin(a) at a = 1e100: GiNaC folds sin of a float it cannot reduce to 0.
-    for (const char* f : {"sin", "cos", "tan"}) {
-      if (!GiNaC::is_a<GiNaC::function>(*it) || GiNaC::ex_to<GiNaC::function>(*it).get_name() != f) continue;
-      const std::optional<GiNaC::ex> argument = value_of(it->op(0));
-      if (!argument || !GiNaC::is_a<GiNaC::numeric>(*argument) || !GiNaC::ex_to<GiNaC::numeric>(*argument).is_real()) continue;
-      if (const auto problem = trigonometric_argument_problem(f, GiNaC::ex_to<GiNaC::numeric>(*argument).to_double()))
-        return PartProblem{std::string("expected the argument of ") + f + " to be at most " + g(max_angle) + " in magnitude",
-                           part.str() + " at the parameters' defaults: " + *problem};
-    }
+    if (!GiNaC::is_a<GiNaC::function>(*it)) continue;
+    const std::string f = GiNaC::ex_to<GiNaC::function>(*it).get_name();
+    if (!is_trigonometric(f)) continue;
+    const std::optional<GiNaC::ex> argument = value_of(it->op(0));
+    if (!argument || !GiNaC::is_a<GiNaC::numeric>(*argument) || !GiNaC::ex_to<GiNaC::numeric>(*argument).is_real()) continue;
+    if (const auto problem = trigonometric_argument_problem(f, GiNaC::ex_to<GiNaC::numeric>(*argument).to_double()))
+      return PartProblem{"expected the argument of " + f + " to be at most " + g(max_angle) + " in magnitude",
+                         text_of(*it) + " at the parameters' defaults: " + *problem};
   }
   return std::nullopt;
 }
