@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <sstream>
 
 #include "error.hpp"
 #include "description/inertia.hpp"
@@ -83,12 +84,31 @@ std::optional<ValueProblem> joint_values_problem(const JointValues& v) {
   return std::nullopt;
 }
 
+namespace {
+bool is_trigonometric(const std::string& f) { return f == "sin" || f == "cos" || f == "tan"; }
+
+/// Why sin, cos or tan of x cannot be evaluated reliably (x beyond max_angle), or nothing.
+std::optional<std::string> trigonometric_argument_problem(const std::string& f, double x) {
+  if (std::abs(x) <= max_angle) return std::nullopt;
+  return "the argument of " + f + " is " + g(x) + "; beyond " + g(max_angle) +
+         ", its rounding to floating point moves it by more than 1e-10, and " + f + " of it is the rounding's";
+}
+}  // namespace
+
+std::optional<std::string> angle_problem(double angle) {
+  if (std::abs(angle) <= max_angle) return std::nullopt;
+  return "expected an angle of at most " + g(max_angle) + " rad in magnitude (beyond, its rounding to floating point moves it by "
+         "more than 1e-10 rad, and its sine and cosine are the rounding's), found " + g(angle);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Expression bounds: a recursive-descent reading of the grammar GiNaC's parser takes (sums,
 // products, quotients, powers, signs, calls, parentheses), depth-bounded, estimating for every
 // node the size of its exact value and, where it is a constant, its value as a double.
 
 namespace {
+
+constexpr const char* real_throughout = "every value on the way must be, as the generated code computes in real numbers";
 
 struct Estimate {
   bool exact = false;            // an exact number (integers and fractions of them): it may grow
@@ -137,6 +157,11 @@ class Bounds {
       throw Refused{"expected an exact value of at most " + g(max_exact_bits) + " bits", false,
                     " (about " + g(e.bits) + " bits; a decimal number is computed in floating point)"};
     if (e.value && !std::isfinite(*e.value)) throw Refused{"expected a finite real number", false, " (which overflows a double)"};
+  }
+  /// A constant on the way that is not real: refused even where the value comes back real
+  /// (sqrt(-1)^2), as the generated code computes in real numbers throughout.
+  [[noreturn]] static void not_real(const std::string& what) {
+    throw Refused{"expected a finite real number", false, " (" + what + " is not real; " + real_throughout + ")"};
   }
   static Estimate combine(const Estimate& a, const Estimate& b, const std::function<double(double, double)>& op) {
     Estimate r;
@@ -189,7 +214,7 @@ class Bounds {
       r.exact = base.exact && exponent.exact;
       r.bits = r.exact ? base.bits * std::max(1.0, n) : 0;
       if (base.value) r.value = std::pow(*base.value, *exponent.value);
-      if (r.value && std::isnan(*r.value)) r.value.reset();  // (-8)^(1/3): GiNaC keeps it complex
+      if (r.value && std::isnan(*r.value)) not_real("(" + g(*base.value) + ")^" + g(*exponent.value));  // (-8)^(1/3)
     }
     check(r);
     return r;
@@ -241,8 +266,12 @@ class Bounds {
       if (!eat(')')) throw Refused{"", true, ""};
       Estimate e;
       for (const auto& a : args) e.symbolic |= a.symbolic;
+      if (args.size() == 1 && args[0].value && is_trigonometric(name))
+        if (const auto problem = trigonometric_argument_problem(name, *args[0].value))
+          throw Refused{"expected the argument of " + name + " to be at most " + g(max_angle) + " in magnitude", false,
+                        " (" + *problem + ")"};
       if (args.size() == 1 && args[0].value) e.value = apply(name, *args[0].value);
-      if (e.value && std::isnan(*e.value)) e.value.reset();  // out of the real domain: GiNaC says so
+      if (e.value && std::isnan(*e.value)) not_real(name + "(" + g(*args[0].value) + ")");  // sqrt(-1), asin(2)
       check(e);
       return e;
     }
@@ -267,6 +296,46 @@ class Bounds {
 };
 
 }  // namespace
+
+std::optional<PartProblem> part_problem(const model::ex& e, const GiNaC::exmap& values) {
+  const auto value_of = [&](const model::ex& part) -> std::optional<GiNaC::ex> {
+    if (GiNaC::is_a<GiNaC::numeric>(part)) return part;
+    try {
+      return part.subs(values).evalf();
+    } catch (const std::exception&) {
+      return std::nullopt;  // a pole: the value of the whole says so
+    }
+  };
+  const auto text_of = [](const model::ex& part) {
+    std::ostringstream os;
+    os << part;
+    return os.str();
+  };
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    const std::optional<GiNaC::ex> value = value_of(*it);
+    if (!value || !GiNaC::is_a<GiNaC::numeric>(*value)) continue;
+    const GiNaC::numeric& z = GiNaC::ex_to<GiNaC::numeric>(*value);
+    if (!z.is_real()) {
+      std::ostringstream at;
+      // A complex number whose imaginary part is an exact 0 prints as a real one: spelled out.
+      at << z.real() << (z.imag().is_negative() ? "-" : "+") << GiNaC::abs(z.imag()) << "*I";
+      const bool constant = GiNaC::is_a<GiNaC::numeric>(*it);
+      return PartProblem{"expected a finite real number", text_of(*it) + (constant ? " is the complex number " : " is ") + at.str() +
+                                                              (constant ? "" : " at the parameters' defaults") + ", not real; " +
+                                                              real_throughout};
+    }
+    // sin(a) at a = 1e100: GiNaC folds sin of a float it cannot reduce to 0.
+    if (!GiNaC::is_a<GiNaC::function>(*it)) continue;
+    const std::string f = GiNaC::ex_to<GiNaC::function>(*it).get_name();
+    if (!is_trigonometric(f)) continue;
+    const std::optional<GiNaC::ex> argument = value_of(it->op(0));
+    if (!argument || !GiNaC::is_a<GiNaC::numeric>(*argument) || !GiNaC::ex_to<GiNaC::numeric>(*argument).is_real()) continue;
+    if (const auto problem = trigonometric_argument_problem(f, GiNaC::ex_to<GiNaC::numeric>(*argument).to_double()))
+      return PartProblem{"expected the argument of " + f + " to be at most " + g(max_angle) + " in magnitude",
+                         text_of(*it) + " at the parameters' defaults: " + *problem};
+  }
+  return std::nullopt;
+}
 
 std::optional<std::string> expression_problem(const std::string& text) {
   if (text.size() > max_expression_length)

@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "description/checks.hpp"
+#include "description/input_file.hpp"
 #include "description/names.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
@@ -149,14 +149,6 @@ std::string link_field(const std::string& name, const std::string& rest) { retur
 
 // ---------------------------------------------------------------------------------------------
 // Reading
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DescriptionError({path}, "", "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Collects urdfdom's messages instead of printing them.
 class LogCapture : public console_bridge::OutputHandler {
@@ -336,7 +328,11 @@ void check_elements(Document& doc) {
   const auto snap_origin = [&](const TiXmlElement* origin, const std::string& field) {
     if (origin == nullptr) return;
     Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field, Eigen::Vector3d::Zero());
-    for (int k = 0; k < 3; ++k) rpy[k] = snapper.snap(rpy[k], doc.at(origin), field + "[" + std::to_string(k) + "]", doc.warnings);
+    for (int k = 0; k < 3; ++k) {
+      const std::string at = field + "[" + std::to_string(k) + "]";
+      if (const auto problem = angle_problem(rpy[k])) doc.fail(origin, at, *problem);
+      rpy[k] = snapper.snap(rpy[k], doc.at(origin), at, doc.warnings);
+    }
     doc.rpy[origin] = rpy;
   };
   for (const TiXmlElement* e = doc.robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -548,7 +544,7 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 }
 
 model::Model load_urdf(const std::string& path, const LoadOptions& options) {
-  const std::string text = read_file(path);
+  const std::string text = read_description_file(path);
   if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     throw DescriptionError({path}, "", "empty file: expected a URDF <robot> element");
 

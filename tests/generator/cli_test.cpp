@@ -5,6 +5,9 @@
 #include <dirent.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -80,8 +83,15 @@ Result run_cli(const TempDir& tmp, const std::string& args) {
 /// One line on stderr that starts with "eomgen: " or the file's location.
 bool one_line(const std::string& err) { return !err.empty() && err.find('\n') == err.size() - 1; }
 
-/// Starts eomgen with `args` and `env` (NAME=VALUE) added to the environment, with SIGINT and
-/// SIGTERM at their defaults whatever the test runner set; its pid.
+/// The signals that end a process by default and that a handler can catch (less the faults,
+/// which a process raises on itself): each removes eomgen's temporary.
+std::vector<int> ending_signals() {
+  return {SIGHUP, SIGINT,  SIGQUIT, SIGTERM, SIGUSR1,   SIGUSR2, SIGPIPE,     SIGALRM,
+          SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGABRT, SIGRTMIN + 1, SIGRTMAX};
+}
+
+/// Starts eomgen with `args` and `env` (NAME=VALUE) added to the environment, with the signals
+/// of ending_signals() at their defaults whatever the test runner set and no core files; its pid.
 pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env) {
   std::vector<std::string> all{cli};
   all.insert(all.end(), args.begin(), args.end());
@@ -97,18 +107,36 @@ pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>
   posix_spawnattr_init(&attr);
   sigset_t defaults;
   sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
+  for (const int s : ending_signals()) sigaddset(&defaults, s);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   sigset_t none;
   sigemptyset(&none);
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  // SIGQUIT, SIGXCPU, SIGXFSZ and SIGABRT dump core by default: no core file in the source tree.
+  struct rlimit core {};
+  ::getrlimit(RLIMIT_CORE, &core);
+  const struct rlimit none_core{0, core.rlim_max};
+  ::setrlimit(RLIMIT_CORE, &none_core);
   pid_t pid = -1;
   const int error = posix_spawn(&pid, cli.c_str(), nullptr, &attr, argv.data(), envp.data());
+  ::setrlimit(RLIMIT_CORE, &core);
   posix_spawnattr_destroy(&attr);
   REQUIRE(error == 0);
   return pid;
+}
+
+/// True if `name` is one of eomgen's temporaries (.eomgen-tmp-PID-XXXXXX-TARGET).
+bool is_temporary(const std::string& name) { return name.rfind(".eomgen-tmp-", 0) == 0; }
+
+/// The name of the first temporary seen in `dir` within 20 s, empty if none appeared.
+std::string wait_for_temporary(const std::string& dir) {
+  for (int k = 0; k < 2000; ++k) {
+    for (const std::string& e : entries(dir))
+      if (is_temporary(e)) return e;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return "";
 }
 
 }  // namespace
@@ -239,22 +267,19 @@ TEST_CASE("cli: eight concurrent generate runs into one directory leave one whol
   CHECK(entries(out) == std::vector<std::string>{"scara.hpp"});
 }
 
-TEST_CASE("cli: SIGINT or SIGTERM between the write and the rename leaves no temporary and the old header") {
-  for (const int signal : {SIGINT, SIGTERM}) {
+TEST_CASE("cli: any signal that ends the process between the write and the rename leaves no temporary and the old header") {
+  const TempDir base;
+  REQUIRE(run_cli(base, "generate robots/planar_2r.yaml --name old -o '" + base / "out" + "'").status == 0);
+  const std::string old = read_text(base / "out/old.hpp");
+  for (const int signal : ending_signals()) {
     CAPTURE(signal);
     const TempDir tmp;
     const std::string dir = tmp / "out";
-    REQUIRE(run_cli(tmp, "generate robots/planar_2r.yaml --name old -o '" + dir + "'").status == 0);
-    fs::rename(dir + "/old.hpp", dir + "/planar_2r.hpp");
-    const std::string old = read_text(dir + "/planar_2r.hpp");
+    fs::create_directory(dir);
+    fs::copy_file(base / "out/old.hpp", dir + "/planar_2r.hpp");
     // The test hook holds the written temporary for 20 s before the rename.
     const pid_t pid = spawn({"generate", "robots/planar_2r.yaml", "-o", dir}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
-    bool seen = false;
-    for (int k = 0; k < 2000 && !seen; ++k) {
-      for (const std::string& e : entries(dir)) seen = seen || e.rfind(".planar_2r.hpp.", 0) == 0;
-      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    CHECK_MESSAGE(seen, "the temporary never appeared");
+    CHECK_MESSAGE(!wait_for_temporary(dir).empty(), "the temporary never appeared");
     REQUIRE(::kill(pid, signal) == 0);
     int status = 0;
     REQUIRE(::waitpid(pid, &status, 0) == pid);
@@ -262,6 +287,167 @@ TEST_CASE("cli: SIGINT or SIGTERM between the write and the rename leaves no tem
     CHECK(WTERMSIG(status) == signal);
     CHECK(entries(dir) == std::vector<std::string>{"planar_2r.hpp"});
     CHECK(read_text(dir + "/planar_2r.hpp") == old);
+  }
+}
+
+TEST_CASE("cli: a temporary left by SIGKILL is removed by the next write into its directory") {
+  const TempDir tmp;
+  const std::string dir = tmp / "out";
+  fs::create_directory(dir);
+  const pid_t pid = spawn({"generate", "robots/planar_2r.yaml", "-o", dir}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
+  const std::string leftover = wait_for_temporary(dir);
+  REQUIRE(!leftover.empty());
+  REQUIRE(::kill(pid, SIGKILL) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(WTERMSIG(status) == SIGKILL);
+  CHECK(entries(dir) == std::vector<std::string>{leftover});
+  CHECK(leftover.rfind(".eomgen-tmp-" + std::to_string(pid) + "-", 0) == 0);
+  // What has the form but is not a temporary a writer left (a directory), and what has not the
+  // form, stay.
+  const std::string not_a_file = ".eomgen-tmp-1-abcdef-x";
+  fs::create_directory(dir + "/" + not_a_file);
+  std::ofstream(dir + "/.eomgen-tmp-x") << "mine";
+  // Another run into that directory, of another file (convert), removes the leftover.
+  const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + dir + "/r.yaml'");
+  CHECK(r.status == 0);
+  CHECK(entries(dir) == std::vector<std::string>{".eomgen-tmp-1-abcdef-x", ".eomgen-tmp-x", "r.yaml"});
+}
+
+TEST_CASE("cli: a live writer's temporary is not removed by another run writing into its directory") {
+  const TempDir tmp;
+  const std::string dir = tmp / "out";
+  fs::create_directory(dir);
+  const pid_t pid = spawn({"generate", "robots/planar_2r.yaml", "-o", dir}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
+  const std::string live = wait_for_temporary(dir);
+  REQUIRE(!live.empty());
+  const std::string written = read_text(dir + "/" + live);
+  const Result r = run_cli(tmp, "generate robots/planar_2r.yaml --name other -o '" + dir + "'");
+  CHECK(r.status == 0);
+  CHECK(entries(dir) == std::vector<std::string>{live, "other.hpp"});
+  CHECK(read_text(dir + "/" + live) == written);
+  // A stopped writer still holds its temporary.
+  REQUIRE(::kill(pid, SIGSTOP) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, WUNTRACED) == pid);
+  CHECK(run_cli(tmp, "generate robots/planar_2r.yaml --name third -o '" + dir + "'").status == 0);
+  CHECK(entries(dir) == std::vector<std::string>{live, "other.hpp", "third.hpp"});
+  REQUIRE(::kill(pid, SIGTERM) == 0);
+  REQUIRE(::kill(pid, SIGCONT) == 0);
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK(entries(dir) == std::vector<std::string>{"other.hpp", "third.hpp"});
+}
+
+TEST_CASE("cli: an output name of the temporaries' form is refused") {
+  const TempDir tmp;
+  const std::string path = tmp / ".eomgen-tmp-12-abcdef-r.yaml";
+  const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + path + "'");
+  CHECK(r.status == 2);
+  CHECK(r.err == "eomgen: " + path +
+                     ": cannot write: the name has the form of eomgen's temporaries (.eomgen-tmp-PID-XXXXXX-...), which later "
+                     "runs remove\n");
+  CHECK(entries(tmp.path.string()).empty());
+}
+
+TEST_CASE("cli: an output name as long as the file system allows (255 bytes) is written, its temporary shortened") {
+  const TempDir tmp;
+  REQUIRE(run_cli(tmp, "convert robots/planar_2r.yaml -o '" + tmp / "short.yaml" + "'").status == 0);
+  const std::string expected = read_text(tmp / "short.yaml");
+  REQUIRE(::pathconf(tmp.path.c_str(), _PC_NAME_MAX) == 255);
+  // ASCII, and three-byte characters (the euro sign) that the temporary's cut must not split.
+  std::string euros;
+  for (int k = 0; k < 83; ++k) euros += "\u20ac";
+  for (const std::string& name : {std::string(250, 'a') + ".yaml", "x" + euros + ".yaml"}) {
+    REQUIRE(name.size() == 255);
+    const std::string dir = tmp / ("out" + std::to_string(name.size() + static_cast<std::size_t>(name[0])));
+    fs::create_directory(dir);
+    const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + dir + "/" + name + "'");
+    CAPTURE(r.err);
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(entries(dir) == std::vector<std::string>{name});
+    CHECK(read_text(dir + "/" + name) == expected);
+    // The temporary, seen in the test hook's window: within the limit, the target's name cut at a
+    // character's boundary.
+    const pid_t pid = spawn({"convert", "robots/planar_2r.yaml", "-o", dir + "/" + name}, {"EOMGEN_TEST_RENAME_DELAY_MS=20000"});
+    const std::string temporary = wait_for_temporary(dir);
+    REQUIRE(::kill(pid, SIGTERM) == 0);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(!temporary.empty());
+    CHECK(temporary.size() <= 255);
+    CHECK(temporary.size() >= 253);  // at most a character's other two bytes left out
+    const std::string prefix = ".eomgen-tmp-" + std::to_string(pid) + "-";
+    REQUIRE(temporary.rfind(prefix, 0) == 0);
+    const std::string kept = temporary.substr(prefix.size() + 7);
+    CHECK(name.rfind(kept, 0) == 0);
+    CHECK((static_cast<unsigned char>(name[kept.size()]) & 0xC0) != 0x80);
+    CHECK(entries(dir) == std::vector<std::string>{name});
+  }
+  // One byte more is the file system's refusal, said as such, and nothing is written.
+  const std::string too_long = tmp / std::string(256, 'a');
+  const Result r = run_cli(tmp, "convert robots/planar_2r.yaml -o '" + too_long + "'");
+  CHECK(r.status == 2);
+  CHECK(r.err == "eomgen: " + too_long + ": cannot write: " + std::strerror(ENAMETOOLONG) + "\n");
+}
+
+TEST_CASE("cli: a description or a log that is a directory, a FIFO or a socket is refused as such by every command") {
+  const TempDir tmp;
+  const std::string yaml_dir = tmp / "x.yaml", urdf_dir = tmp / "y.urdf", fifo = tmp / "f.yaml", socket_path = tmp / "s.urdf";
+  fs::create_directory(yaml_dir);
+  fs::create_directory(urdf_dir);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const int sock = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  REQUIRE(sock >= 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  REQUIRE(socket_path.size() < sizeof address.sun_path);
+  std::memcpy(address.sun_path, socket_path.c_str(), socket_path.size() + 1);
+  REQUIRE(::bind(sock, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0);
+  const std::string out = tmp / "out";
+  const std::vector<std::pair<std::string, std::string>> inputs{
+      {yaml_dir, "is a directory"}, {urdf_dir, "is a directory"},
+      {fifo, "is not a regular file: it is a FIFO"},  // a pipe's bytes come only once; generate reads twice
+      {socket_path, "is not a regular file: it is a socket"}};
+  for (const auto& [input, why] : inputs) {
+    // Each command that reads a description, with what else it needs (identify's log is read
+    // after the description).
+    const std::vector<std::pair<std::string, std::string>> commands{
+        {"info", ""},       {"convert", "-o '" + out + "'"},  {"print", ""},
+        {"report", "--latex -o '" + out + ".tex'"},           {"verify", ""},
+        {"generate", "-o '" + out + "'"},                     {"identify", "log.csv"},
+        {"excite", "-o '" + out + "'"}};
+    for (const auto& [command, rest] : commands) {
+      CAPTURE(command);
+      const Result r = run_cli(tmp, command + " '" + input + "' " + rest);
+      CHECK(r.status == 2);
+      CHECK(r.err == input + ": " + why + " (expected a robot description file)\n");
+      CHECK(r.out.empty());
+      CHECK(!fs::exists(out));
+    }
+  }
+  ::close(sock);
+  // A log: a directory or a socket is refused; a pipe is read (once, as a stream). The log: a
+  // trajectory of excite's with torques added.
+  REQUIRE(run_cli(tmp, "excite robots/planar_2r.yaml --harmonics 2 --period 1 --rate 20 -o '" + tmp / "excite.csv" + "'").status == 0);
+  std::istringstream lines(read_text(tmp / "excite.csv"));
+  std::string line, log;
+  for (int k = 0; std::getline(lines, line); ++k) log += line + (k == 0 ? ",tau1,tau2\n" : "," + std::to_string(k % 3) + ",0.25\n");
+  std::ofstream(tmp / "log.csv") << log;
+  const Result file = run_cli(tmp, "identify robots/planar_2r.yaml '" + tmp / "log.csv" + "'");
+  CAPTURE(file.err);
+  REQUIRE(file.status == 0);
+  const std::string log_fifo = tmp / "pipe.csv";
+  REQUIRE(::mkfifo(log_fifo.c_str(), 0600) == 0);
+  const std::string piped = tmp / "piped";
+  CHECK(eomgen::testing::run("cat '" + tmp / "log.csv" + "' > '" + log_fifo + "' & '" + cli + "' identify robots/planar_2r.yaml '" +
+                             log_fifo + "' > '" + piped + "'") == 0);
+  CHECK(read_text(piped) == file.out);
+  for (const auto& [input, why] : {std::pair{yaml_dir, "is a directory"}, std::pair{socket_path, "is not a regular file: it is a socket"}}) {
+    const Result r = run_cli(tmp, "identify robots/planar_2r.yaml '" + input + "'");
+    CHECK(r.status == 2);
+    CHECK(r.err == "eomgen: " + input + ": cannot read: " + why + "\n");
   }
 }
 

@@ -119,6 +119,38 @@ TEST_CASE("inertias slightly off physical: a warning by default, an error under 
   CHECK((I - numeric_inertia(loaded)).norm() < 0.03 * numeric_inertia(loaded).norm());
 }
 
+TEST_CASE("a negative principal moment beyond rounding is not physical, however small: a warning, refused under --strict") {
+  using Verdict = description::InertiaCheck::Verdict;
+  // Beside moments of 1, -1e-10 is no rounding of a double; -1e-17 is (of the order of an ulp of 1).
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-10).asDiagonal()).verdict == Verdict::slightly_off);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-13).asDiagonal()).verdict == Verdict::slightly_off);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-17).asDiagonal()).verdict == Verdict::physical);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -0.5).asDiagonal()).verdict == Verdict::invalid);
+  const std::string yaml = one_joint_yaml("{ixx: 1, iyy: 1, izz: -1e-10}");
+  const model::Model loaded = description::parse_yaml(yaml, "r.yaml");
+  REQUIRE(loaded.warnings.size() == 1);
+  CHECK(loaded.warnings[0] ==
+        "r.yaml:9:16: warning: joints[0].link.inertia: the inertia is not positive semi-definite: principal moments -1e-10, 1, "
+        "1, missed by 1e-10 (1e-08% of the largest principal moment); loaded as written (--repair-inertia moves it to the "
+        "nearest physical inertia, --strict refuses it)");
+  CHECK(error_of([&] { description::parse_yaml(yaml, "r.yaml", strict()); }) ==
+        "r.yaml:9:16: joints[0].link.inertia: expected a physical inertia (--strict), found one that is not positive "
+        "semi-definite: principal moments -1e-10, 1, 1, missed by 1e-10 (1e-08% of the largest principal moment)");
+  const model::Model repaired = description::parse_yaml(yaml, "r.yaml", repair());
+  CHECK(std::abs(numeric_inertia(repaired)(2, 2)) < 1e-15);
+  CHECK(description::check_inertia(numeric_inertia(repaired)).verdict == Verdict::physical);
+  // The same in a URDF.
+  Scratch scratch;
+  const std::string urdf = scratch.write("negative.urdf", one_joint_urdf(R"(ixx="1" iyy="1" izz="-1e-10" ixy="0" ixz="0" iyz="0")"));
+  CHECK(contains(error_of([&] { description::load(urdf, strict()); }),
+                 "link[arm_1_link].inertial.inertia: expected a physical inertia (--strict), found "));
+  REQUIRE(description::load(urdf).warnings.size() == 1);
+  // A rod turned by an rpy has a zero moment computed in floating point: physical, no warning.
+  const model::Model rod = description::parse_yaml(
+      one_joint_yaml("{rod: {length: 0.7, axis: z}, rotation: {rpy: [0.3, -1.2, 2.9]}}", "3.3"), "r.yaml", strict());
+  CHECK(rod.warnings.empty());
+}
+
 TEST_CASE("the nearest physical inertia, by hand: moments (1, 1, 2.1) move to the plane l1 + l2 = l3") {
   // The projection of (1, 1, 2.1) onto x + y - z = 0 moves it by 0.1/3 along (1, 1, -1).
   const Eigen::Matrix3d I = Eigen::Vector3d(1, 1, 2.1).asDiagonal();
@@ -259,6 +291,95 @@ TEST_CASE("a parameter or coordinate may be named like the structured form's own
   CHECK(!contains(printed, "\n  t\u2080 = "));
   CHECK(!contains(printed, "\n  c\u2081 = cos("));
   CHECK(!contains(printed, "\n  s\u2081 = sin("));
+}
+
+TEST_CASE("a value that is not real on the way is refused at load, with the field, even where it comes back real") {
+  const auto refused = [](const std::string& mass, const std::string& extra = "") {
+    return error_of([&] { description::parse_yaml(one_joint_yaml("point", mass, extra), "r.yaml"); });
+  };
+  const std::string rule = "; every value on the way must be, as the generated code computes in real numbers)";
+  // Constants: i^2 = -1 is real, but the generated code cannot take the square root of -1.
+  CHECK(refused("sqrt(-1)^2 + 2") ==
+        "r.yaml:8:13: joints[0].link.mass: expected a finite real number, found 'sqrt(-1)^2 + 2' (sqrt(-1) is not real" + rule);
+  CHECK(contains(refused("sqrt(-4)*sqrt(-4) + 5"), "(sqrt(-4) is not real" + rule));
+  CHECK(contains(refused("abs(sqrt(-1))"), "(sqrt(-1) is not real" + rule));
+  CHECK(contains(refused("exp(pi*sqrt(-1)) + 2"), "(sqrt(-1) is not real" + rule));
+  CHECK(contains(refused("(-8)^(1/3)"), "((-8)^0.333333 is not real" + rule));
+  CHECK(contains(refused("asin(2)"), "(asin(2) is not real" + rule));
+  CHECK(contains(refused("acos(1 + 1/2)"), "(acos(1.5) is not real" + rule));
+  CHECK(contains(refused("2 + 0*log(-3)"), "(log(-3) is not real" + rule));
+  // Over the parameters: a part that is not real at their defaults, where the whole is.
+  CHECK(refused("cos(sqrt(L))", "parameters: {L: -1}\n") ==
+        "r.yaml:9:13: joints[0].link.mass: expected a finite real number, found 'cos(sqrt(L))' (sqrt(L) is 0+1.0*I at the "
+        "parameters' defaults, not real" + rule);
+  CHECK(contains(refused("sqrt(L)", "parameters: {L: -1}\n"), "found 'sqrt(L)' (which does not evaluate to a real number)"));
+  // A parameter's own default, and any field, the same.
+  CHECK(contains(error_of([] { description::parse_yaml(one_joint_yaml("point", "L", "parameters: {L: sqrt(-1)^2 + 3}\n"), "r.yaml"); }),
+                 "r.yaml:2:17: parameters.L: expected a finite real number, found 'sqrt(-1)^2 + 3' (sqrt(-1) is not real"));
+  const std::string dh = "name: r\nkinematics: dh\nconvention: standard\njoints:\n  - name: a\n    type: revolute\n"
+                         "    a: 1\n    alpha: sqrt(-1)^2\n    link: {mass: 1, com: [0.5, 0, 0]}\n";
+  CHECK(error_of([&] { description::parse_yaml(dh, "r.yaml"); }) ==
+        "r.yaml:8:12: joints[0].alpha: expected a finite real number, found 'sqrt(-1)^2' (sqrt(-1) is not real" + rule);
+  // Real throughout: kept as GiNaC keeps them.
+  CHECK(description::parse_yaml(one_joint_yaml("point", "sqrt(2)^2"), "r.yaml").joints[0].link.mass == 2);
+  CHECK(description::parse_yaml(one_joint_yaml("point", "sqrt(L)", "parameters: {L: 4}\n"), "r.yaml").joints.size() == 1);
+  CHECK(description::parse_yaml(one_joint_yaml("point", "(-2)^3 + 9"), "r.yaml").joints[0].link.mass == 1);
+  // On the command line: every command refuses it, generate as the others (it used to get as far
+  // as the emitter, which said only that a complex number cannot be emitted).
+  Scratch scratch;
+  const std::string path = scratch.write("complex.yaml", dh);
+  const std::string err = scratch.write("err", ""), out = (scratch.dir / "out").string();
+  for (const std::string& command : std::vector<std::string>{"info", "print", "verify", "generate -o '" + out + "'"}) {
+    CAPTURE(command);
+    const std::string verb = command.substr(0, command.find(' '));
+    const std::string rest = command.find(' ') == std::string::npos ? "" : command.substr(command.find(' '));
+    CHECK(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' " + verb + " '" + path + "'" + rest + " > /dev/null 2> '" + err + "'") == 2);
+    CHECK(eomgen::testing::read_text(err) ==
+          path + ":8:12: joints[0].alpha: expected a finite real number, found 'sqrt(-1)^2' (sqrt(-1) is not real" + rule + "\n");
+  }
+  CHECK(!fs::exists(out));
+}
+
+TEST_CASE("sin, cos and tan of an argument too large to evaluate reliably are refused, and so are such angles") {
+  const auto refused = [](const std::string& mass, const std::string& extra = "") {
+    return error_of([&] { description::parse_yaml(one_joint_yaml("point", mass, extra), "r.yaml"); });
+  };
+  // GiNaC's floating point made sin(1e100) 0, a mass that loaded (it is -0.37).
+  CHECK(refused("sin(1e100)") ==
+        "r.yaml:8:13: joints[0].link.mass: expected the argument of sin to be at most 1e+06 in magnitude, found 'sin(1e100)' "
+        "(the argument of sin is 1e+100; beyond 1e+06, its rounding to floating point moves it by more than 1e-10, and sin of "
+        "it is the rounding's)");
+  CHECK(contains(refused("1 + cos(10^100)"), "expected the argument of cos to be at most 1e+06 in magnitude"));
+  CHECK(contains(refused("2 + tan(-3e7)"), "(the argument of tan is -3e+07; beyond 1e+06"));
+  // Over a parameter, at its default.
+  CHECK(refused("2 + sin(a)", "parameters: {a: 1e20}\n") ==
+        "r.yaml:9:13: joints[0].link.mass: expected the argument of sin to be at most 1e+06 in magnitude, found '2 + sin(a)' "
+        "(sin(a) at the parameters' defaults: the argument of sin is 1e+20; beyond 1e+06, its rounding to floating point moves "
+        "it by more than 1e-10, and sin of it is the rounding's)");
+  // Within the bound, evaluated as written (sin(1e5) = 0.0357487979720165...).
+  const model::Model fine = description::parse_yaml(one_joint_yaml("point", "1 + sin(1e5)"), "r.yaml");
+  CHECK(model::evaluate(fine.joints[0].link.mass, fine.defaults()) == doctest::Approx(1.0357487979720165).epsilon(1e-15));
+  // Angles become sines and cosines: the same bound, in the YAML (rpy, DH alpha) and the URDF.
+  const std::string angle = "expected an angle of at most 1e+06 rad in magnitude (beyond, its rounding to floating point moves "
+                            "it by more than 1e-10 rad, and its sine and cosine are the rounding's), found ";
+  CHECK(error_of([] {
+          description::parse_yaml("name: r\nparameters: {a: 1e25}\nkinematics: frames\njoints:\n  - {name: j, type: revolute, "
+                                  "axis: [0, 0, 1], origin: {rpy: [0, a, 0]}, link: {mass: 1}}\n",
+                                  "r.yaml");
+        }) == "r.yaml:5:66: joints[0].origin.rpy[1]: " + angle + "1e+25 ('a')");
+  CHECK(error_of([] {
+          description::parse_yaml(
+              "name: r\nkinematics: dh\nconvention: standard\njoints:\n  - {name: j, type: revolute, alpha: 1e7, link: {mass: 1}}\n",
+              "r.yaml");
+        }) == "r.yaml:5:38: joints[0].alpha: " + angle + "1e+07 ('1e7')");
+  Scratch scratch;
+  const std::string urdf = scratch.write(
+      "far.urdf", one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")", "", R"(<origin rpy="0 0 -1e20"/>)"));
+  CHECK(error_of([&] { description::load(urdf); }) == urdf + ":5:81: joint[j1].origin.rpy[2]: " + angle + "-1e+20");
+  CHECK(description::parse_yaml("name: r\nkinematics: frames\njoints:\n  - {name: j, type: revolute, axis: [0, 0, 1], "
+                                "origin: {rpy: [0, 1000, 0]}, link: {mass: 1}}\n",
+                                "r.yaml")
+            .joints.size() == 1);
 }
 
 TEST_CASE("hostile expressions are refused before GiNaC's parser sees them, quickly, with the field") {
