@@ -14,6 +14,7 @@ namespace eomgen::model {
 
 std::string Location::str() const {
   if (line <= 0) return file;
+  if (column <= 0) return file + ":" + std::to_string(line);
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 

@@ -38,7 +38,7 @@ struct Location {
   std::string file;
   int line = 0;
   int column = 0;
-  std::string str() const;  // "file:line:column", or "file" alone when the line is unknown
+  std::string str() const;  // "file:line:column"; "file:line" when the column is unknown, "file" when the line is
 };
 
 /// A 3x1 or 3x3 matrix of expressions.
