@@ -2,7 +2,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's headers include it
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
@@ -13,7 +14,7 @@ add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(eomgen_core PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eomgen_core PUBLIC eomgen::runtime PkgConfig::GINAC
-                      PRIVATE eomgen_runtime_double PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp fmt::fmt eomgen_warnings)
+                      PRIVATE eomgen_runtime_double PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::TINYXML2 yaml-cpp fmt::fmt eomgen_warnings)
 
 # The templates of templates/ compiled into eomgen_core at build time (emit/template.hpp), so an
 # installed eomgen needs no templates/; editing or adding one regenerates the source.

@@ -1,7 +1,6 @@
 #include "description/urdf.hpp"
 
 #include <console_bridge/console.h>
-#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Dense>
@@ -12,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -19,6 +19,7 @@
 #include "description/checks.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
+#include "description/xml.hpp"
 #include "description/yaml_description.hpp"
 #include "eomgen/frames.hpp"
 
@@ -28,6 +29,7 @@ namespace {
 
 using model::ex;
 using model::Location;
+using tinyxml2::XMLElement;
 
 // ---------------------------------------------------------------------------------------------
 // Numbers as written
@@ -81,24 +83,24 @@ struct Document {
   std::string path;
   LoadOptions options;
   std::vector<std::string> warnings;
-  std::map<const TiXmlElement*, Eigen::Vector3d> rpy;        // every origin's angles, snapped under --snap-angles
+  std::map<const XMLElement*, Eigen::Vector3d> rpy;          // every origin's angles, snapped under --snap-angles
   std::map<std::string, std::optional<NumericBody>> bodies;  // every link's <inertial>, checked
-  TiXmlDocument xml;
-  TiXmlElement* robot = nullptr;
-  std::map<std::string, TiXmlElement*> links, joints;
+  std::unique_ptr<XmlDocument> xml;
+  const XMLElement* robot = nullptr;
+  std::map<std::string, const XMLElement*> links, joints;
   std::vector<std::string> link_order;  // document order, for messages
 
-  Location at(const TiXmlNode* node) const {
-    if (node == nullptr) return {path};
-    return {path, node->Row(), node->Column()};
+  Location at(const XMLElement* element) const {
+    if (element == nullptr) return {path};
+    return xml->at(element);
   }
-  [[noreturn]] void fail(const TiXmlNode* node, const std::string& field, const std::string& message) const {
-    throw DescriptionError(at(node), field, message);
+  [[noreturn]] void fail(const XMLElement* element, const std::string& field, const std::string& message) const {
+    throw DescriptionError(at(element), field, message);
   }
 
   /// A number attribute: nullopt when absent; an error when it is not a finite number (or, when
   /// `bounded`, beyond max_magnitude: every number the dynamics use).
-  std::optional<double> number(const TiXmlElement* e, const char* attribute, const std::string& field,
+  std::optional<double> number(const XMLElement* e, const char* attribute, const std::string& field,
                                bool bounded = true) const {
     if (e == nullptr) return std::nullopt;
     const char* text = e->Attribute(attribute);
@@ -112,7 +114,7 @@ struct Document {
   }
 
   /// A vector attribute of three numbers (xyz, rpy): `fallback` when absent.
-  Eigen::Vector3d vector3(const TiXmlElement* e, const char* attribute, const std::string& field,
+  Eigen::Vector3d vector3(const XMLElement* e, const char* attribute, const std::string& field,
                           const Eigen::Vector3d& fallback) const {
     if (e == nullptr) return fallback;
     const char* text = e->Attribute(attribute);
@@ -127,13 +129,13 @@ struct Document {
   }
 
   /// An origin's roll-pitch-yaw, as index_document() read (and snapped) it.
-  Eigen::Vector3d angles(const TiXmlElement* origin, const std::string& field) const {
+  Eigen::Vector3d angles(const XMLElement* origin, const std::string& field) const {
     if (const auto it = rpy.find(origin); it != rpy.end()) return it->second;
     return vector3(origin, "rpy", field, Eigen::Vector3d::Zero());
   }
 
  private:
-  double parse(const TiXmlElement* e, const std::string& word, const std::string& field, const char* text) const {
+  double parse(const XMLElement* e, const std::string& word, const std::string& field, const char* text) const {
     char* end = nullptr;
     const double x = std::strtod(word.c_str(), &end);
     if (end == word.c_str() || *end != '\0')
@@ -170,103 +172,55 @@ class LogCapture : public console_bridge::OutputHandler {
   std::vector<std::string> errors;
 };
 
-/// TinyXML reads nested elements recursively: a file nested deeper than any URDF (a few levels)
-/// is refused before it is parsed, at the element that goes too deep.
-constexpr int max_xml_depth = 100;
-void check_depth(const std::string& path, const std::string& text) {
-  int depth = 0, line = 1;
-  std::size_t line_start = 0;
-  const auto skip_to = [&](std::size_t& i, const char* end) {
-    const std::size_t at = text.find(end, i);
-    const std::size_t stop = at == std::string::npos ? text.size() : at + std::char_traits<char>::length(end);
-    for (; i < stop; ++i)
-      if (text[i] == '\n') ++line, line_start = i + 1;
-  };
-  for (std::size_t i = 0; i < text.size();) {
-    if (text[i] == '\n') ++line, line_start = i + 1;
-    if (text[i] != '<') {
-      ++i;
-      continue;
-    }
-    if (text.compare(i, 4, "<!--") == 0) { skip_to(i, "-->"); continue; }
-    if (text.compare(i, 9, "<![CDATA[") == 0) { skip_to(i, "]]>"); continue; }
-    if (text.compare(i, 2, "<?") == 0) { skip_to(i, "?>"); continue; }
-    if (text.compare(i, 2, "<!") == 0 || text.compare(i, 2, "</") == 0) {
-      if (text[i + 1] == '/') --depth;
-      skip_to(i, ">");
-      continue;
-    }
-    const int column = static_cast<int>(i - line_start) + 1, start_line = line;
-    char quote_char = 0;
-    std::size_t k = i + 1;
-    for (; k < text.size() && (quote_char || text[k] != '>'); ++k) {
-      if (text[k] == '\n') ++line, line_start = k + 1;
-      if (quote_char && text[k] == quote_char) quote_char = 0;
-      else if (!quote_char && (text[k] == '"' || text[k] == '\'')) quote_char = text[k];
-    }
-    if (k < text.size() && text[k - 1] != '/' && ++depth > max_xml_depth)
-      throw DescriptionError({path, start_line, column}, "",
-                             "expected elements nested at most " + std::to_string(max_xml_depth) + " deep (a URDF has a few levels)");
-    i = k + 1;
-  }
-}
-
-/// TinyXML pass: well-formedness, the element index, numbers, and the tree structure (urdfdom
-/// silently accepts a link that is the child of two joints).
+/// The XML pass (description/xml.hpp: well-formedness and the nesting bound), the element index,
+/// numbers, and the tree structure (urdfdom silently accepts a link that is the child of two joints).
 void index_document(Document& doc, const std::string& text) {
-  check_depth(doc.path, text);
-  doc.xml.SetTabSize(1);
-  doc.xml.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
-  if (doc.xml.Error()) {
-    Location where{doc.path};
-    if (doc.xml.ErrorRow() > 0) where = {doc.path, doc.xml.ErrorRow(), doc.xml.ErrorCol()};
-    throw DescriptionError(where, "", std::string("malformed XML: ") + doc.xml.ErrorDesc());
-  }
-  doc.robot = doc.xml.RootElement();
+  doc.xml = std::make_unique<XmlDocument>(doc.path, text);
+  doc.robot = doc.xml->root();
   if (doc.robot == nullptr) throw DescriptionError({doc.path}, "", "empty file: expected a <robot> element");
-  if (std::string(doc.robot->Value()) != "robot")
-    doc.fail(doc.robot, "", "expected a <robot> element at the top, found <" + std::string(doc.robot->Value()) + ">");
+  if (std::string(doc.robot->Name()) != "robot")
+    doc.fail(doc.robot, "", "expected a <robot> element at the top, found <" + std::string(doc.robot->Name()) + ">");
 
-  for (TiXmlElement* e = doc.robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+  for (const XMLElement* e = doc.robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     const char* name = e->Attribute("name");
     if (name == nullptr) doc.fail(e, "link.name", "expected a name attribute, found none");
     if (doc.links.count(name))
       doc.fail(e, link_field(name, "name"),
                "expected unique link names, found a second link '" + std::string(name) + "' (the first is at line " +
-                   std::to_string(doc.links[name]->Row()) + ")");
+                   std::to_string(doc.at(doc.links[name]).line) + ")");
     doc.links[name] = e;
     doc.link_order.push_back(name);
   }
-  for (TiXmlElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+  for (const XMLElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const char* name = e->Attribute("name");
     if (name == nullptr) doc.fail(e, "joint.name", "expected a name attribute, found none");
     if (doc.joints.count(name))
       doc.fail(e, joint_field(name, "name"),
                "expected unique joint names, found a second joint '" + std::string(name) + "' (the first is at line " +
-                   std::to_string(doc.joints[name]->Row()) + ")");
+                   std::to_string(doc.at(doc.joints[name]).line) + ")");
     doc.joints[name] = e;
   }
 
   // Every number urdfdom would read, so that a NaN or a typo gets a position and a field.
   for (const auto& [name, e] : doc.joints) {
-    const TiXmlElement* origin = e->FirstChildElement("origin");
+    const XMLElement* origin = e->FirstChildElement("origin");
     doc.vector3(origin, "xyz", joint_field(name, "origin.xyz"), Eigen::Vector3d::Zero());
     doc.vector3(origin, "rpy", joint_field(name, "origin.rpy"), Eigen::Vector3d::Zero());
     doc.vector3(e->FirstChildElement("axis"), "xyz", joint_field(name, "axis"), Eigen::Vector3d::UnitX());
-    const TiXmlElement* limit = e->FirstChildElement("limit");
+    const XMLElement* limit = e->FirstChildElement("limit");
     for (const char* a : {"lower", "upper", "velocity", "effort"})
       doc.number(limit, a, joint_field(name, std::string("limit.") + a), false);
-    const TiXmlElement* dynamics = e->FirstChildElement("dynamics");
+    const XMLElement* dynamics = e->FirstChildElement("dynamics");
     for (const char* a : {"damping", "friction"}) doc.number(dynamics, a, joint_field(name, std::string("dynamics.") + a));
   }
   for (const auto& [name, e] : doc.links) {
-    const TiXmlElement* inertial = e->FirstChildElement("inertial");
+    const XMLElement* inertial = e->FirstChildElement("inertial");
     if (inertial == nullptr) continue;
-    const TiXmlElement* origin = inertial->FirstChildElement("origin");
+    const XMLElement* origin = inertial->FirstChildElement("origin");
     doc.vector3(origin, "xyz", link_field(name, "inertial.origin.xyz"), Eigen::Vector3d::Zero());
     doc.vector3(origin, "rpy", link_field(name, "inertial.origin.rpy"), Eigen::Vector3d::Zero());
     doc.number(inertial->FirstChildElement("mass"), "value", link_field(name, "inertial.mass"));
-    const TiXmlElement* inertia = inertial->FirstChildElement("inertia");
+    const XMLElement* inertia = inertial->FirstChildElement("inertia");
     for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
       doc.number(inertia, a, link_field(name, std::string("inertial.inertia.") + a));
   }
@@ -275,10 +229,10 @@ void index_document(Document& doc, const std::string& text) {
   std::map<std::string, std::string> parent_joint;  // child link -> joint
   std::map<std::string, std::string> parent_link;   // child link -> parent link
   bool complete = true;                             // every joint names its parent and child
-  for (TiXmlElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+  for (const XMLElement* e = doc.robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const std::string name = e->Attribute("name");
-    const TiXmlElement* child = e->FirstChildElement("child");
-    const TiXmlElement* parent = e->FirstChildElement("parent");
+    const XMLElement* child = e->FirstChildElement("child");
+    const XMLElement* parent = e->FirstChildElement("parent");
     const char* child_name = child ? child->Attribute("link") : nullptr;
     const char* parent_name = parent ? parent->Attribute("link") : nullptr;
     if (child_name == nullptr || parent_name == nullptr) {  // urdfdom says so below
@@ -320,7 +274,7 @@ void index_document(Document& doc, const std::string& text) {
   if (complete && roots.size() > 1)
     doc.fail(doc.links.at(roots[1]), "link[" + roots[1] + "]",
              "expected one root link (a link that is no joint's child), found a second: '" + roots[1] +
-                 "' besides '" + roots[0] + "' (line " + std::to_string(doc.links.at(roots[0])->Row()) +
+                 "' besides '" + roots[0] + "' (line " + std::to_string(doc.at(doc.links.at(roots[0])).line) +
                  "); attach it with a joint");
 }
 
@@ -330,19 +284,19 @@ std::optional<NumericBody> inertial_of(const Document& doc, const std::string& l
 /// or off it: origins' angles (snapped under --snap-angles), limits and friction, masses and inertias.
 void check_elements(Document& doc) {
   AngleSnapper snapper(doc.options);
-  const auto snap_origin = [&](const TiXmlElement* origin, const std::string& field) {
+  const auto snap_origin = [&](const XMLElement* origin, const std::string& field) {
     if (origin == nullptr) return;
     Eigen::Vector3d rpy = doc.vector3(origin, "rpy", field, Eigen::Vector3d::Zero());
     for (int k = 0; k < 3; ++k) rpy[k] = snapper.snap(rpy[k], doc.at(origin), field + "[" + std::to_string(k) + "]", doc.warnings);
     doc.rpy[origin] = rpy;
   };
-  for (const TiXmlElement* e = doc.robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    const std::string kind = e->Value();
+  for (const XMLElement* e = doc.robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string kind = e->Name();
     const char* name_attribute = e->Attribute("name");
     if (name_attribute == nullptr) continue;
     const std::string name = name_attribute;
     if (kind == "link" && doc.links.count(name) && doc.links.at(name) == e) {
-      if (const TiXmlElement* inertial = e->FirstChildElement("inertial"))
+      if (const XMLElement* inertial = e->FirstChildElement("inertial"))
         snap_origin(inertial->FirstChildElement("origin"), link_field(name, "inertial.origin.rpy"));
       doc.bodies[name] = inertial_of(doc, name, doc.warnings);
     }
@@ -350,19 +304,19 @@ void check_elements(Document& doc) {
     snap_origin(e->FirstChildElement("origin"), joint_field(name, "origin.rpy"));
     const char* type = e->Attribute("type");
     JointValues v;
-    const TiXmlElement* limit = e->FirstChildElement("limit");
+    const XMLElement* limit = e->FirstChildElement("limit");
     if (!without_limits(type)) {
       v.lower = doc.number(limit, "lower", joint_field(name, "limit.lower"), false);
       v.upper = doc.number(limit, "upper", joint_field(name, "limit.upper"), false);
     }
     v.velocity = doc.number(limit, "velocity", joint_field(name, "limit.velocity"), false);
     v.effort = doc.number(limit, "effort", joint_field(name, "limit.effort"), false);
-    const TiXmlElement* dynamics = e->FirstChildElement("dynamics");
+    const XMLElement* dynamics = e->FirstChildElement("dynamics");
     v.viscous = doc.number(dynamics, "damping", joint_field(name, "dynamics.damping")).value_or(0.0);
     v.coulomb = doc.number(dynamics, "friction", joint_field(name, "dynamics.friction")).value_or(0.0);
     if (const auto problem = joint_values_problem(v)) {
       // The YAML reader's field names, in URDF's terms.
-      const std::map<std::string, std::pair<const TiXmlElement*, std::string>> urdf_name = {
+      const std::map<std::string, std::pair<const XMLElement*, std::string>> urdf_name = {
           {"limits", {limit, "limit"}},
           {"limits.velocity", {limit, "limit.velocity"}},
           {"limits.effort", {limit, "limit.effort"}},
@@ -379,19 +333,20 @@ void check_elements(Document& doc) {
   snapper.finish(doc.warnings);
 }
 
-/// urdfdom's reading of the text; its error messages become one DescriptionError, placed at the
-/// first joint or link they name.
-urdf::ModelInterfaceSharedPtr parse_urdfdom(const Document& doc, const std::string& text) {
+/// urdfdom's reading of the document (the tree the XML pass read, as text: never the file, see
+/// description/xml.hpp); its error messages become one DescriptionError, placed at the first joint
+/// or link they name.
+urdf::ModelInterfaceSharedPtr parse_urdfdom(const Document& doc) {
   LogCapture capture;
   urdf::ModelInterfaceSharedPtr robot;
   try {
-    robot = urdf::parseURDF(text);
+    robot = urdf::parseURDF(doc.xml->text());
   } catch (const std::exception& e) {
     capture.errors.push_back(e.what());
   }
   if (robot) return robot;
   std::string message;
-  const TiXmlNode* where = doc.robot;
+  const XMLElement* where = doc.robot;
   bool placed = false;
   for (const std::string& m : capture.errors) {
     if (!message.empty()) message += "; ";
@@ -413,15 +368,15 @@ urdf::ModelInterfaceSharedPtr parse_urdfdom(const Document& doc, const std::stri
 
 using Transform = eomgen::Transform<double>;
 
-Transform origin_of(const Document& doc, const TiXmlElement* element, const std::string& field) {
-  const TiXmlElement* origin = element ? element->FirstChildElement("origin") : nullptr;
+Transform origin_of(const Document& doc, const XMLElement* element, const std::string& field) {
+  const XMLElement* origin = element ? element->FirstChildElement("origin") : nullptr;
   const Eigen::Vector3d xyz = doc.vector3(origin, "xyz", field + ".xyz", Eigen::Vector3d::Zero());
   const Eigen::Vector3d rpy = doc.angles(origin, field + ".rpy");
   return transform_xyz_rpy<double>(xyz, rpy);
 }
 
-model::Pose pose_of(const Document& doc, const TiXmlElement* element, const std::string& field) {
-  const TiXmlElement* origin = element ? element->FirstChildElement("origin") : nullptr;
+model::Pose pose_of(const Document& doc, const XMLElement* element, const std::string& field) {
+  const XMLElement* origin = element ? element->FirstChildElement("origin") : nullptr;
   const Eigen::Vector3d xyz = doc.vector3(origin, "xyz", field + ".xyz", Eigen::Vector3d::Zero());
   const Eigen::Vector3d rpy = doc.angles(origin, field + ".rpy");
   model::Pose pose;
@@ -433,15 +388,15 @@ model::Pose pose_of(const Document& doc, const TiXmlElement* element, const std:
 /// A link's <inertial>, checked (repaired under --repair-inertia), in the link frame; nullopt when
 /// the link has none.
 std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::vector<std::string>& warnings) {
-  const TiXmlElement* element = doc.links.at(link);
-  const TiXmlElement* inertial = element->FirstChildElement("inertial");
+  const XMLElement* element = doc.links.at(link);
+  const XMLElement* inertial = element->FirstChildElement("inertial");
   if (inertial == nullptr) return std::nullopt;
   NumericBody body;
   body.mass = doc.number(inertial->FirstChildElement("mass"), "value", link_field(link, "inertial.mass")).value_or(0.0);
   if (body.mass < 0)
     doc.fail(element, link_field(link, "inertial.mass"),
              "expected a mass >= 0, found " + format_double(body.mass));
-  const TiXmlElement* inertia = inertial->FirstChildElement("inertia");
+  const XMLElement* inertia = inertial->FirstChildElement("inertia");
   const auto moment = [&](const char* a) {
     return doc.number(inertia, a, link_field(link, std::string("inertial.inertia.") + a)).value_or(0.0);
   };
@@ -559,7 +514,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   doc.options = options;
   index_document(doc, text);
   check_elements(doc);
-  const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc, text);
+  const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc);
   const auto child_link = [&](const urdf::JointSharedPtr& j) { return robot->getLink(j->child_link_name); };
   const urdf::LinkConstSharedPtr root = robot->getRoot();
 
@@ -614,11 +569,11 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   };
 
   std::vector<std::string> mimics;  // "name (mimics other)"
-  const TiXmlElement* first_mimic = nullptr;
+  const XMLElement* first_mimic = nullptr;
   std::string first_mimic_joint;
   /// The Model joint of a moving URDF joint hanging from Model joint `parent` at `origin`.
   const auto moving_joint = [&](const urdf::Joint& j, int parent, const model::Pose& origin) {
-    const TiXmlElement* element = doc.joints.at(j.name);
+    const XMLElement* element = doc.joints.at(j.name);
     const char* written = element->Attribute("type");
     const std::string type = written ? written : "";
     const std::optional<model::JointType> moving = model::urdf_joint_type(type);  // (fixed joints do not come here)
@@ -648,11 +603,11 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
       joint.screw(model::traits(joint.type).rotation ? k : k + 3, 0) = a;  // a rotation's axis is the angular part
     }
 
-    if (const TiXmlElement* dynamics = element->FirstChildElement("dynamics")) {
+    if (const XMLElement* dynamics = element->FirstChildElement("dynamics")) {
       joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
       joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
     }
-    if (const TiXmlElement* limit = element->FirstChildElement("limit")) {
+    if (const XMLElement* limit = element->FirstChildElement("limit")) {
       const auto value = [&](const char* a) -> std::optional<ex> {
         if (auto x = doc.number(limit, a, joint_field(j.name, std::string("limit.") + a))) return num(*x);
         return std::nullopt;

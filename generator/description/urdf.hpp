@@ -1,10 +1,11 @@
 // The URDF importer: the kinematic tree of a URDF file (or the sub-tree to chosen tip links) as a
 // Model in the frames form, on a fixed base or, with --floating-base, on its root link set free.
 //
-// urdfdom reads the file (it is the reference reader of the format and rejects what ROS rejects);
-// TinyXML reads it a second time for what urdfdom does not keep: the line and column of every
-// element an error can be about, the roll-pitch-yaw angles as written, and which optional
-// attributes were given at all.
+// tinyxml2 reads the file (description/xml.hpp: well-formed, nested at most max_xml_depth deep),
+// and urdfdom reads the tree it read (it is the reference reader of the format and rejects what ROS
+// rejects); the tree also gives what urdfdom does not keep: the line and column of every element
+// an error can be about, the roll-pitch-yaw angles as written, and which optional attributes were
+// given at all.
 #pragma once
 
 #include <optional>

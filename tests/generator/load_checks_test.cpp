@@ -381,14 +381,30 @@ TEST_CASE("URDF is checked like YAML: limits, friction, axes; convert never writ
 
 TEST_CASE("URDFs that crashed or took minutes: deep nesting, long fixed chains") {
   Scratch scratch;
-  // 30,000 nested elements overflowed TinyXML's recursion.
+  // 30,000 nested elements overflowed TinyXML's recursion; tinyxml2 stops at the element 99 deep
+  // (the 98th <a>), whose content it would read next.
   std::string deep = "<robot name=\"r\">\n";
   for (int k = 0; k < 30000; ++k) deep += "<a>";
   for (int k = 0; k < 30000; ++k) deep += "</a>";
   deep += "</robot>\n";
   const std::string deep_path = scratch.write("deep.urdf", deep);
   const std::string message = error_of([&] { description::load(deep_path); });
-  CHECK(message.rfind(deep_path + ":2:298: expected elements nested at most 100 deep", 0) == 0);
+  CHECK(message == deep_path + ":2:292: expected elements nested at most 64 deep (a URDF has a few levels), found an "
+                               "element nested 99 deep");
+  // Between 64 and tinyxml2's bound, the first element too deep, by name.
+  std::string deeper = "<robot name=\"r\">\n";
+  for (int k = 2; k < 65; ++k) deeper += "<a>";
+  deeper += "\n\t<b/>";
+  for (int k = 2; k < 65; ++k) deeper += "</a>";
+  const std::string deeper_path = scratch.write("deeper.urdf", deeper + "</robot>\n");
+  CHECK(error_of([&] { description::load(deeper_path); }) ==
+        deeper_path + ":3:2: expected elements nested at most 64 deep (a URDF has a few levels), found <b> nested 65 deep");
+  // 64 levels are read (and urdfdom finds no link).
+  std::string deep_enough = "<robot name=\"r\">";
+  for (int k = 2; k <= 64; ++k) deep_enough += "<a>";
+  for (int k = 2; k <= 64; ++k) deep_enough += "</a>";
+  const std::string deep_enough_path = scratch.write("deep_enough.urdf", deep_enough + "</robot>\n");
+  CHECK(contains(error_of([&] { description::load(deep_enough_path); }), "urdfdom cannot read it: No link elements"));
   // Comments and attributes with '>' do not count as nesting.
   const std::string commented = scratch.write(
       "commented.urdf", "<!-- <a><a><a> -->\n" + one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")"));
