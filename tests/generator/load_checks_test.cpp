@@ -431,6 +431,77 @@ TEST_CASE("URDFs that crashed or took minutes: deep nesting, long fixed chains")
   CHECK(model::evaluate(m.joints[0].link.com(2, 0), values) == doctest::Approx(0.001 * fixed / 2).epsilon(1e-9));
 }
 
+/// `unit` `count` times.
+std::string times(const std::string& unit, int count) {
+  std::string out;
+  out.reserve(unit.size() * static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) out += unit;
+  return out;
+}
+
+TEST_CASE("URDFs 100,000 levels deep, wherever the nesting hides: one error line, exit status 2, no crash") {
+  // TinyXML 1 (urdfdom's parser) reads nested elements by recursion and overflowed the stack on
+  // each of these while the files it reads were the files themselves. Where the levels are
+  // elements of the XML, they are refused at the bound, whatever markup is around them; where they
+  // are inside a node (a processing instruction, a comment, CDATA, an attribute value), or where
+  // only TinyXML would have nested them (a character reference or a UTF-8 lead byte that runs over
+  // an end tag), they are no levels and the file is read as XML reads it.
+  const int n = 100000;
+  struct DeepCase {
+    const char* what;
+    std::string text;
+    bool levels;  // the 100,000 levels are elements: the message is the depth bound
+  };
+  const std::string robot = "<robot name=\"r\">";
+  const std::vector<DeepCase> cases = {
+      {"plain elements", robot + times("<a>", n) + times("</a>", n) + "</robot>", true},
+      {"after a processing instruction with '>'",
+       "<?xml version=\"1.0\"?><?pi > <a> ?>" + robot + times("<a>", n) + times("</a>", n) + "</robot>", true},
+      {"a comment with tags at every level", robot + times("<a><!-- --> <a> <!-- > </a> -->", n) + "</robot>", true},
+      {"CDATA with an end tag at every level", robot + times("<a><![CDATA[</a>]]>", n) + "</robot>", true},
+      {"a DOCTYPE whose internal subset holds them (the tag ends at the first '>')",
+       "<!DOCTYPE robot [ <!ENTITY e \"" + times("<a>", n) + "\"> ]><robot/>", true},
+      {"attribute values with '<' and '>' at every level",
+       robot + times("<a x=\"</a>\" y='<!--' z=\">\">", n) + "</robot>", true},
+      {"inside a processing instruction that TinyXML ends at the first '>'",
+       "<?xml version=\"1.0\"?><?pi > " + times("<a>", n) + " ?><robot/>", false},
+      {"inside a comment", "<!-- " + times("<a>", n) + " --><robot/>", false},
+      {"inside CDATA", "<robot><![CDATA[" + times("<a>", n) + "]]></robot>", false},
+      {"inside an attribute value", "<robot name=\"" + times("<a>", n) + "\"/>", false},
+      {"siblings that a character reference runs together for TinyXML",
+       "<robot>" + times("<a>&#x</a>x1;", n) + "</robot>", false},
+      {"siblings that a UTF-8 lead byte runs together for TinyXML", "<robot>" + times("<a>\xf0</a>", n) + "</robot>", false},
+  };
+  Scratch scratch;
+  const std::string bound = "expected elements nested at most 64 deep (a URDF has a few levels)";
+  for (const DeepCase& c : cases) {
+    CAPTURE(std::string(c.what));
+    const std::string path = scratch.write("deep.urdf", c.text);
+    const std::string message = error_of([&] { description::load(path); });
+    CAPTURE(message);
+    CHECK(message.rfind(path + ":1:", 0) == 0);
+    CHECK(message.find('\n') == std::string::npos);
+    CHECK(contains(message, bound) == c.levels);
+    const std::string err = (scratch.dir / "err.txt").string();
+    CHECK(testing::run("'" + std::string(EOMGEN_CLI) + "' info '" + path + "' >/dev/null 2>'" + err + "'") == 2);
+    CHECK(testing::read_text(err) == message + "\n");
+  }
+  // Levels that are no elements are no levels: around a robot, it loads.
+  const std::string arm = one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")");
+  for (const std::string& text :
+       {"<?xml version=\"1.0\"?><?pi > " + times("<a>", n) + " ?>" + arm,
+        std::string(arm).insert(arm.find("<link"), times("<a>&#x</a>x1;", n) + times("<a>\xf0</a>", n))}) {
+    const std::string path = scratch.write("hidden.urdf", text);
+    CHECK(description::load(path).dof() == 1);
+  }
+  // The processing instruction as a kept file (fuzz/regressions/urdf/, replayed by the fuzz
+  // regressions test too): 300 KB.
+  const std::string kept =
+      std::string(EOMGEN_SOURCE_DIR) + "/fuzz/regressions/urdf/segv-processing-instruction-ends-at-first-gt";
+  REQUIRE(testing::read_text(kept) == cases[6].text);
+  CHECK(testing::run("'" + std::string(EOMGEN_CLI) + "' info '" + kept + "' >/dev/null 2>&1") == 2);
+}
+
 TEST_CASE("messages quote what they found on one line, non-printable bytes escaped") {
   CHECK(description::quote(std::string("a\0b\nc", 5)) == "'a\\x00b\\nc'");
   CHECK(description::quote(std::string(100, 'x')) == "'" + std::string(60, 'x') + "...'");
