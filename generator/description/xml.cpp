@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "description/checks.hpp"
@@ -94,8 +95,8 @@ class Elements {
 };
 
 std::string too_deep(const std::string& element, int depth) {
-  return "expected elements nested at most " + std::to_string(max_xml_depth) + " deep (a URDF has a few levels), found " +
-         element + " nested " + std::to_string(depth) + " deep";
+  return "expected elements nested at most " + std::to_string(max_xml_depth) +
+         " deep (a URDF has a few levels), found " + element + " nested " + std::to_string(depth) + " deep";
 }
 
 /// What tinyxml2 says is wrong, in words: its error's name, and the element it names.
@@ -104,14 +105,17 @@ std::string malformed(const XMLDocument& tree) {
   const std::string said = tree.ErrorStr();
   const std::string name_is = ": XMLElement name=";
   const std::size_t name_at = said.find(name_is);
-  const std::string element = name_at == std::string::npos ? "an element" : "<" + said.substr(name_at + name_is.size()) + ">";
+  const std::string element =
+      name_at == std::string::npos ? "an element" : "<" + said.substr(name_at + name_is.size()) + ">";
   std::string what;
   switch (tree.ErrorID()) {
     case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "cannot read the tag of " + element; break;
     case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
       what = "cannot read an attribute of " + element + " (each given once, its value in quotes)";
       break;
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "expected the end tag of " + element + ", found another or none"; break;
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      what = "expected the end tag of " + element + ", found another or none";
+      break;
     case tinyxml2::XML_ERROR_PARSING_TEXT: what = "expected a tag after this text, found the end of the file"; break;
     case tinyxml2::XML_ERROR_PARSING_CDATA: what = "expected ']]>' at the end of a CDATA section, found none"; break;
     case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "expected '-->' at the end of a comment, found none"; break;
@@ -145,8 +149,10 @@ std::string malformed(const XMLDocument& tree) {
   throw DescriptionError(where, "", malformed(tree));
 }
 
+/// Appends `text` with the five characters XML escapes as the five entities TinyXML reads.
 void escape(std::string& out, const char* text) {
-  for (; *text != '\0'; ++text) switch (*text) {
+  for (; *text != '\0'; ++text) {
+    switch (*text) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
@@ -154,6 +160,7 @@ void escape(std::string& out, const char* text) {
       case '\'': out += "&apos;"; break;
       default: out += *text;
     }
+  }
 }
 
 }  // namespace
@@ -180,14 +187,15 @@ XmlDocument::XmlDocument(const std::string& path, const std::string& text) : pat
     if (here.get() == nullptr && there.get() == nullptr) column_ = std::move(columns);
   }
 
+  // The nesting, and names as TinyXML reads them (see the top of xml.hpp).
   for (Elements e(tree_); e.get() != nullptr; e.next()) {
-    if (e.depth() > max_xml_depth) throw DescriptionError(at(e.get()), "", too_deep("<" + std::string(e.get()->Name()) + ">", e.depth()));
-    if (e.get()->Name()[0] == ':')
-      throw DescriptionError(at(e.get()), "", "expected an element name that starts with a letter or '_', found " + quote(e.get()->Name()));
+    const std::string name = e.get()->Name();
+    if (e.depth() > max_xml_depth) throw DescriptionError(at(e.get()), "", too_deep("<" + name + ">", e.depth()));
+    const std::string starts = " name that starts with a letter or '_', found ";
+    if (name[0] == ':') throw DescriptionError(at(e.get()), "", "expected an element" + starts + quote(name));
     for (const tinyxml2::XMLAttribute* a = e.get()->FirstAttribute(); a != nullptr; a = a->Next())
       if (a->Name()[0] == ':')
-        throw DescriptionError(at(e.get()), "",
-                               "expected an attribute name that starts with a letter or '_', found " + quote(a->Name()));
+        throw DescriptionError(at(e.get()), "", "expected an attribute" + starts + quote(a->Name()));
   }
 }
 

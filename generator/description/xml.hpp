@@ -7,22 +7,21 @@
 // TinyXML ends `<?pi ... ?>` at the first '>', steps over `&#x</a>x1;` as one character
 // reference and over as many bytes as a UTF-8 lead byte announces (`\xf0</a` is one character),
 // so that 100,000 siblings or a processing instruction are 100,000 levels to it. Here tinyxml2
-// parses the file (refusing more than TINYXML2_MAX_ELEMENT_DEPTH levels without recursing
-// further), the tree is checked against max_xml_depth without recursion, and urdfdom is handed
-// text(): the tree's elements, attributes and text and nothing else, with every '&', '<', '>',
-// '"' and '\'' escaped, no declaration and no byte order mark (TinyXML then reads it byte by
-// byte, not as UTF-8), element and attribute names that start with a letter or '_' (as TinyXML
-// reads them; tinyxml2 also takes ':'). In that text every '<' starts a tag written from the
-// tree, and nothing TinyXML reads can run over one: an attribute value ends at its quote, text at
-// the next '<', an entity is one of the five written, a name at the ' ', '=', '/' or '>' after
-// it. So TinyXML's tree is this tree, nested at most max_xml_depth deep.
+// parses the file (it stops at TINYXML2_MAX_ELEMENT_DEPTH levels, the document counted, before
+// recursing further), the tree is checked against max_xml_depth without recursion, and urdfdom
+// is handed text(): the tree's elements, attributes and text and nothing else, with every '&',
+// '<', '>', '"' and '\'' escaped, no declaration and no byte order mark (so TinyXML reads it byte
+// by byte, not as UTF-8), and element and attribute names that start with a letter or '_' (as
+// TinyXML reads names; tinyxml2 also takes ':'). In that text every '<' starts a tag written
+// from the tree, and nothing TinyXML reads runs over one: an attribute value ends at its quote,
+// text at the next '<', an entity is one of the five written, a name at the ' ', '=', '/' or
+// '>' after it. So TinyXML's tree is this tree, nested at most max_xml_depth deep.
 #pragma once
 
 #include <tinyxml2.h>
 
 #include <string>
 #include <unordered_map>
-#include <utility>
 
 #include "model/model.hpp"
 
