@@ -1,9 +1,12 @@
 #include "readers.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
+#include "identify/log.hpp"
 #include "model/to_runtime.hpp"
 
 namespace eomgen::fuzz {
@@ -37,6 +40,20 @@ std::string quoted(const std::string& text) {
 void read_yaml(const std::string& text, const std::string& path) { convert(description::parse_yaml(text, path)); }
 
 void read_urdf(const std::string& path) { convert(description::load_urdf(path, std::nullopt)); }
+
+void read_log(const std::string& text) {
+  identify::LogColumns columns;
+  columns.q_names = {"", "shoulder"};
+  columns.v_names = {"", "shoulder"};
+  const identify::Log log = identify::parse_log(text, "log.csv", columns);
+  const Eigen::Index n = log.samples();
+  bool whole = n > 0 && log.q.cols() == 2 && log.qd.cols() == 2 && log.qdd.cols() == 2 && log.tau.cols() == 2 &&
+               log.qd.rows() == n && log.qdd.rows() == n && log.tau.rows() == n &&
+               log.lines.size() == static_cast<std::size_t>(n) && log.lines.back() < log.end_line;
+  for (std::size_t i = 1; whole && i < log.lines.size(); ++i) whole = log.lines[i - 1] < log.lines[i];
+  whole = whole && log.q.allFinite() && log.qd.allFinite() && log.qdd.allFinite() && log.tau.allFinite();
+  if (!whole) throw std::logic_error("parse_log accepted a log it does not hold whole");
+}
 
 void read_expression(const std::string& text) {
   const std::string yaml =

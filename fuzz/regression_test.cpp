@@ -65,5 +65,10 @@ TEST_CASE("fuzz regressions: every kept input is accepted or refused with one De
     replay(file, "expression.yaml", [&] { eomgen::fuzz::read_expression(text); });
     ++count;
   }
+  for (const auto& file : kept_inputs("log")) {
+    const std::string text = contents(file);
+    replay(file, "log.csv", [&] { eomgen::fuzz::read_log(text); });
+    ++count;
+  }
   CHECK(count > 0);  // an empty or lost fuzz/regressions/ would pass silently
 }

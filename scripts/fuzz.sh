@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ (clang++, ASan + UBSan) and runs each for SECONDS
 # (default 600), one after the other, on one core:
-#   scripts/fuzz.sh [SECONDS] [yaml|urdf|expression ...]
-# Seeds: robots/*.yaml, robots/urdf/*.urdf and fuzz/seeds/expression/, the inputs kept in
-# fuzz/regressions/<target>/, and what earlier runs added (build/fuzz/corpus/). An input that
-# crashes, leaks, times out or runs out of memory is written to build/fuzz/findings/<target>/
-# and the run goes on; keep each one, once fixed, in fuzz/regressions/<target>/ (the test suite
-# replays them). The URDF target takes inputs up to 512 KiB: 100,000 nested elements, the depth
-# that overflowed TinyXML's recursion.
+#   scripts/fuzz.sh [SECONDS] [yaml|urdf|expression|log ...]
+# Seeds: robots/*.yaml, robots/urdf/*.urdf, fuzz/seeds/expression/ and fuzz/seeds/log/, the
+# inputs kept in fuzz/regressions/<target>/, and what earlier runs added (build/fuzz/corpus/).
+# An input that crashes, leaks, times out or runs out of memory is written to
+# build/fuzz/findings/<target>/ and the run goes on; keep each one, once fixed, in
+# fuzz/regressions/<target>/ (the test suite replays them). The URDF target takes inputs up to
+# 512 KiB: 100,000 nested elements, the depth that overflowed TinyXML's recursion.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(yaml urdf expression)
+[ ${#targets[@]} -gt 0 ] || targets=(yaml urdf expression log)
 scripts/install-deps.sh build test
 
 build=build/fuzz
@@ -32,7 +32,8 @@ for target in "${targets[@]}"; do
     yaml) cp robots/*.yaml "$seeds"/; max_len=8192 ;;
     urdf) cp robots/urdf/*.urdf "$seeds"/ 2>/dev/null || true; max_len=524288 ;;
     expression) cp fuzz/seeds/expression/* "$seeds"/; max_len=2048 ;;
-    *) echo "fuzz.sh: unknown target '$target' (expected yaml, urdf or expression)" >&2; exit 2 ;;
+    log) cp fuzz/seeds/log/* "$seeds"/; max_len=8192 ;;
+    *) echo "fuzz.sh: unknown target '$target' (expected yaml, urdf, expression or log)" >&2; exit 2 ;;
   esac
   if [ -d "fuzz/regressions/$target" ]; then cp "fuzz/regressions/$target"/* "$seeds"/; fi
   log=$build/logs/$target.log
