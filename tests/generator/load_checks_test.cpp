@@ -2,7 +2,8 @@
 // inertias slightly off physical (warning, --strict, --repair-inertia), angles near multiples of
 // pi/2 (--snap-angles and its hint), names the structured form reserves, and hostile input
 // (deep nesting, huge exact numbers, values that overflow the dynamics) refused with one line
-// at the field instead of a crash or a hang. Deep and long inputs are built here, not committed.
+// at the field instead of a crash or a hang. Deep and long inputs are built here, not committed
+// (but for the one fuzz/regressions/urdf/ keeps, read from there).
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>

@@ -265,6 +265,16 @@ TEST_CASE("urdf: bad input is one error at the element it is about") {
     CHECK(std::atoi(message.c_str() + path.size() + 1) > 0);
     CHECK(message.find("malformed XML") != std::string::npos);
   }
+  SUBCASE("malformed XML at a tag: its line and column") {
+    check_error(scratch, "mismatched", two_link("revolute", "<calibration rising=\"0\">"), "<calibration", "",
+                {"malformed XML: expected the end tag of <calibration>, found another or none"});
+  }
+  SUBCASE("a name TinyXML reads otherwise than tinyxml2 (urdfdom reads the tree through TinyXML)") {
+    check_error(scratch, "colon", two_link("revolute", "<:x/>"), "<:x", "",
+                {"expected an element name that starts with a letter or '_', found ':x'"});
+    check_error(scratch, "colon_attribute", two_link("revolute", "<x :y=\"1\"/>"), "<x :y", "",
+                {"expected an attribute name that starts with a letter or '_', found ':y'"});
+  }
   SUBCASE("empty file") {
     for (const std::string text : {"", "  \n\t\n"}) {
       const std::string path = scratch.write("empty.urdf", text);
