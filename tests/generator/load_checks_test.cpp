@@ -2,7 +2,8 @@
 // inertias slightly off physical (warning, --strict, --repair-inertia), angles near multiples of
 // pi/2 (--snap-angles and its hint), names the structured form reserves, and hostile input
 // (deep nesting, huge exact numbers, values that overflow the dynamics) refused with one line
-// at the field instead of a crash or a hang. Deep and long inputs are built here, not committed.
+// at the field instead of a crash or a hang. Deep and long inputs are built here, not committed
+// (but for the one fuzz/regressions/urdf/ keeps, read from there).
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
@@ -502,14 +503,30 @@ TEST_CASE("URDF is checked like YAML: limits, friction, axes; convert never writ
 
 TEST_CASE("URDFs that crashed or took minutes: deep nesting, long fixed chains") {
   Scratch scratch;
-  // 30,000 nested elements overflowed TinyXML's recursion.
+  // 30,000 nested elements overflowed TinyXML's recursion; tinyxml2 stops at the element 99 deep
+  // (the 98th <a>), whose content it would read next.
   std::string deep = "<robot name=\"r\">\n";
   for (int k = 0; k < 30000; ++k) deep += "<a>";
   for (int k = 0; k < 30000; ++k) deep += "</a>";
   deep += "</robot>\n";
   const std::string deep_path = scratch.write("deep.urdf", deep);
   const std::string message = error_of([&] { description::load(deep_path); });
-  CHECK(message.rfind(deep_path + ":2:298: expected elements nested at most 100 deep", 0) == 0);
+  CHECK(message == deep_path + ":2:292: expected elements nested at most 64 deep (a URDF has a few levels), found an "
+                               "element nested 99 deep");
+  // Between 64 and tinyxml2's bound, the first element too deep, by name.
+  std::string deeper = "<robot name=\"r\">\n";
+  for (int k = 2; k < 65; ++k) deeper += "<a>";
+  deeper += "\n\t<b/>";
+  for (int k = 2; k < 65; ++k) deeper += "</a>";
+  const std::string deeper_path = scratch.write("deeper.urdf", deeper + "</robot>\n");
+  CHECK(error_of([&] { description::load(deeper_path); }) ==
+        deeper_path + ":3:2: expected elements nested at most 64 deep (a URDF has a few levels), found <b> nested 65 deep");
+  // 64 levels are read (and urdfdom finds no link).
+  std::string deep_enough = "<robot name=\"r\">";
+  for (int k = 2; k <= 64; ++k) deep_enough += "<a>";
+  for (int k = 2; k <= 64; ++k) deep_enough += "</a>";
+  const std::string deep_enough_path = scratch.write("deep_enough.urdf", deep_enough + "</robot>\n");
+  CHECK(contains(error_of([&] { description::load(deep_enough_path); }), "urdfdom cannot read it: No link elements"));
   // Comments and attributes with '>' do not count as nesting.
   const std::string commented = scratch.write(
       "commented.urdf", "<!-- <a><a><a> -->\n" + one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")"));
@@ -534,6 +551,77 @@ TEST_CASE("URDFs that crashed or took minutes: deep nesting, long fixed chains")
   CHECK(model::evaluate(m.joints[0].link.mass, values) == doctest::Approx(0.001 * (fixed + 1)).epsilon(1e-12));
   // The centre of mass of equal masses at 0, 0.001, ..., 3 m: halfway.
   CHECK(model::evaluate(m.joints[0].link.com(2, 0), values) == doctest::Approx(0.001 * fixed / 2).epsilon(1e-9));
+}
+
+/// `unit` `count` times.
+std::string times(const std::string& unit, int count) {
+  std::string out;
+  out.reserve(unit.size() * static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) out += unit;
+  return out;
+}
+
+TEST_CASE("URDFs 100,000 levels deep, wherever the nesting hides: one error line, exit status 2, no crash") {
+  // TinyXML 1 (urdfdom's parser) reads nested elements by recursion and overflowed the stack on
+  // each of these while the files it reads were the files themselves. Where the levels are
+  // elements of the XML, they are refused at the bound, whatever markup is around them; where they
+  // are inside a node (a processing instruction, a comment, CDATA, an attribute value), or where
+  // only TinyXML would have nested them (a character reference or a UTF-8 lead byte that runs over
+  // an end tag), they are no levels and the file is read as XML reads it.
+  const int n = 100000;
+  struct DeepCase {
+    const char* what;
+    std::string text;
+    bool levels;  // the 100,000 levels are elements: the message is the depth bound
+  };
+  const std::string robot = "<robot name=\"r\">";
+  const std::vector<DeepCase> cases = {
+      {"plain elements", robot + times("<a>", n) + times("</a>", n) + "</robot>", true},
+      {"after a processing instruction with '>'",
+       "<?xml version=\"1.0\"?><?pi > <a> ?>" + robot + times("<a>", n) + times("</a>", n) + "</robot>", true},
+      {"a comment with tags at every level", robot + times("<a><!-- --> <a> <!-- > </a> -->", n) + "</robot>", true},
+      {"CDATA with an end tag at every level", robot + times("<a><![CDATA[</a>]]>", n) + "</robot>", true},
+      {"a DOCTYPE whose internal subset holds them (the tag ends at the first '>')",
+       "<!DOCTYPE robot [ <!ENTITY e \"" + times("<a>", n) + "\"> ]><robot/>", true},
+      {"attribute values with '<' and '>' at every level",
+       robot + times("<a x=\"</a>\" y='<!--' z=\">\">", n) + "</robot>", true},
+      {"inside a processing instruction that TinyXML ends at the first '>'",
+       "<?xml version=\"1.0\"?><?pi > " + times("<a>", n) + " ?><robot/>", false},
+      {"inside a comment", "<!-- " + times("<a>", n) + " --><robot/>", false},
+      {"inside CDATA", "<robot><![CDATA[" + times("<a>", n) + "]]></robot>", false},
+      {"inside an attribute value", "<robot name=\"" + times("<a>", n) + "\"/>", false},
+      {"siblings that a character reference runs together for TinyXML",
+       "<robot>" + times("<a>&#x</a>x1;", n) + "</robot>", false},
+      {"siblings that a UTF-8 lead byte runs together for TinyXML", "<robot>" + times("<a>\xf0</a>", n) + "</robot>", false},
+  };
+  Scratch scratch;
+  const std::string bound = "expected elements nested at most 64 deep (a URDF has a few levels)";
+  for (const DeepCase& c : cases) {
+    CAPTURE(std::string(c.what));
+    const std::string path = scratch.write("deep.urdf", c.text);
+    const std::string message = error_of([&] { description::load(path); });
+    CAPTURE(message);
+    CHECK(message.rfind(path + ":1:", 0) == 0);
+    CHECK(message.find('\n') == std::string::npos);
+    CHECK(contains(message, bound) == c.levels);
+    const std::string err = (scratch.dir / "err.txt").string();
+    CHECK(testing::run("'" + std::string(EOMGEN_CLI) + "' info '" + path + "' >/dev/null 2>'" + err + "'") == 2);
+    CHECK(testing::read_text(err) == message + "\n");
+  }
+  // Levels that are no elements are no levels: around a robot, it loads.
+  const std::string arm = one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")");
+  for (const std::string& text :
+       {"<?xml version=\"1.0\"?><?pi > " + times("<a>", n) + " ?>" + arm,
+        std::string(arm).insert(arm.find("<link"), times("<a>&#x</a>x1;", n) + times("<a>\xf0</a>", n))}) {
+    const std::string path = scratch.write("hidden.urdf", text);
+    CHECK(description::load(path).dof() == 1);
+  }
+  // The processing instruction as a kept file (fuzz/regressions/urdf/, replayed by the fuzz
+  // regressions test too): 300 KB.
+  const std::string kept =
+      std::string(EOMGEN_SOURCE_DIR) + "/fuzz/regressions/urdf/segv-processing-instruction-ends-at-first-gt";
+  REQUIRE(testing::read_text(kept) == cases[6].text);
+  CHECK(testing::run("'" + std::string(EOMGEN_CLI) + "' info '" + kept + "' >/dev/null 2>&1") == 2);
 }
 
 TEST_CASE("messages quote what they found on one line, non-printable bytes escaped") {
