@@ -5,7 +5,8 @@
 # Seeds: robots/*.yaml, robots/urdf/*.urdf, fuzz/seeds/expression/ and fuzz/seeds/log/, the
 # inputs kept in fuzz/regressions/<target>/, and what earlier runs added (build/fuzz/corpus/).
 # An input that crashes, leaks, times out or runs out of memory is written to
-# build/fuzz/findings/<target>/ and the run goes on; keep each one, once fixed, in
+# build/fuzz/findings/<target>/ and the run goes on (each target's dictionary has the hostile
+# payloads of tests/data/hostile/ too); keep each one, once fixed, in
 # fuzz/regressions/<target>/ (the test suite replays them). The URDF target takes inputs up to
 # 512 KiB: 100,000 nested elements, the depth that overflowed TinyXML's recursion.
 set -euo pipefail
@@ -36,13 +37,26 @@ for target in "${targets[@]}"; do
     *) echo "fuzz.sh: unknown target '$target' (expected yaml, urdf, expression or log)" >&2; exit 2 ;;
   esac
   if [ -d "fuzz/regressions/$target" ]; then cp "fuzz/regressions/$target"/* "$seeds"/; fi
+  # The target's dictionary and the hostile payloads of tests/data/hostile/payloads.txt, as
+  # libFuzzer's entries ("..." with \xNN escapes, at most 64 bytes each).
+  dict=$build/$target.dict
+  { cat "fuzz/$target.dict"; python3 - tests/data/hostile/payloads.txt <<'PY'
+import sys
+for line in open(sys.argv[1], encoding="utf-8"):
+    # C's escapes and \uXXXX; a code point beyond a byte in UTF-8.
+    text = line.rstrip("\n").encode("utf-8").decode("unicode_escape")
+    raw = b"".join(bytes([ord(c)]) if ord(c) < 256 else c.encode("utf-8") for c in text)
+    if raw and len(raw) <= 64:
+        print('"' + "".join(chr(b) if 32 <= b < 127 and b not in (34, 92) else "\\x%02x" % b for b in raw) + '"')
+PY
+  } >"$dict"
   log=$build/logs/$target.log
   echo "fuzz_$target: $seconds s, log $log, findings $findings/"
   # One worker in a child process (-fork=1), so a finding is kept and the run goes on; bounded
   # time and memory per input so that a hang or a blow-up is a finding, not a stuck run.
   "$build/fuzz/fuzz_$target" "$corpus" "$seeds" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
-    -dict="fuzz/$target.dict" -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 || true
+    -dict="$dict" -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 || true
   grep -E '^#[0-9]+: cov' "$log" | tail -1 || tail -3 "$log"
   echo "findings: $(find "$findings" -type f | wc -l)"
 done
