@@ -188,11 +188,17 @@ std::string latex_text(const model::Text& text, std::size_t max_characters) {
 
 std::string markdown_text(const model::Text& text) {
   std::string out;
+  const auto add = [&](std::string_view bytes) {
+    for (const char ch : bytes) {
+      if (static_cast<unsigned char>(ch) < 0x80 && std::ispunct(static_cast<unsigned char>(ch))) out += '\\';
+      out += ch;
+    }
+  };
   for_each_code_point(text.raw(), [&](const CodePoint& c, std::string_view bytes) {
     const char32_t v = c.value;
-    if (!c.valid || model::is_hidden(v)) out += v == '\n' || v == '\t' || v == '\r' ? std::string(" ") : "\\<" + shown(c).substr(c.valid ? 1 : 0) + "\\>";
-    else if (v < 0x80 && std::ispunct(static_cast<int>(v))) out += "\\" + std::string(bytes);
-    else out += bytes;
+    if (c.valid && (v == '\n' || v == '\t' || v == '\r')) out += ' ';
+    else if (!c.valid || model::is_hidden(v)) add(shown(c));
+    else add(bytes);
   });
   return out;
 }
