@@ -101,6 +101,6 @@ TEST_CASE("a 40-joint chain: generate completes, in bounded memory" * doctest::t
   CHECK(contains(header, "constexpr bool mass_matrix_singular = false;"));
   for (const char* f : {"mass_matrix", "inverse_dynamics", "forward_dynamics", "tip_wrench_torque"}) {
     CAPTURE(f);
-    CHECK(contains(header, std::string(" ") + f + "(const Vector<S>& q, "));
+    CHECK(contains(header, std::string(" ") + f + "(const Eigen::MatrixBase<Q>& q"));
   }
 }
