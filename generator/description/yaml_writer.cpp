@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "emit/escape.hpp"
 #include "error.hpp"
 
 namespace eomgen::description {
@@ -271,9 +272,10 @@ void pose(YAML::Emitter& out, const model::Pose& p, const std::string& what) {
 }
 
 /// A link: name, mass, centre of mass (`com`, in the frame it is stated in) and inertia.
-void link(YAML::Emitter& out, const std::string& name, const model::Body& body, const model::Vec3& com) {
+void link(YAML::Emitter& out, const model::Text& name, const model::Body& body, const model::Vec3& com) {
   out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << name;
+  out << YAML::Key << "name" << YAML::Value;
+  emit::escape::yaml(out, name);
   out << YAML::Key << "mass" << YAML::Value << body.mass;
   out << YAML::Key << "com" << YAML::Value;
   vector3(out, com);
@@ -309,7 +311,7 @@ std::string write_yaml(const model::Model& m) {
     const model::Vec3 v = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
     if (!model::traits(j.type).rotation) {  // the frames form's axis is the translation's direction
       if (!zero_vec(w))
-        throw EmitError("convert", "joint " + j.name.raw() + " is " + model::traits(j.type).name + " with a rotation");
+        throw EmitError("convert", "joint " + emit::escape::terminal(j.name) + " is " + model::traits(j.type).name + " with a rotation");
       axes.push_back(v);
       continue;
     }
@@ -317,7 +319,7 @@ std::string write_yaml(const model::Model& m) {
     if (zero_vec(v)) continue;
     const ex pitch = (w(0, 0) * v(0, 0) + w(1, 0) * v(1, 0) + w(2, 0) * v(2, 0)).expand().normal();
     if (!pitch.is_zero())
-      throw EmitError("convert", "joint " + j.name.raw() + " has a screw with a pitch; the frames form has none");
+      throw EmitError("convert", "joint " + emit::escape::terminal(j.name) + " has a screw with a pitch; the frames form has none");
     const model::Vec3 r = model::vec3((w(1, 0) * v(2, 0) - w(2, 0) * v(1, 0)).expand(),
                                       (w(2, 0) * v(0, 0) - w(0, 0) * v(2, 0)).expand(),
                                       (w(0, 0) * v(1, 0) - w(1, 0) * v(0, 0)).expand());
@@ -330,15 +332,18 @@ std::string write_yaml(const model::Model& m) {
       if (m.tips[t].link == static_cast<int>(i)) tips[t] = back * tips[t];
   }
   const auto link_name = [&](int i) {
-    if (i < 0) return std::string("base");
+    if (i < 0) return model::Text("base");
     const model::Joint& j = m.joints[static_cast<std::size_t>(i)];
-    return j.link_name.empty() ? j.name.raw() + "_link" : j.link_name.raw();
+    return j.link_name.empty() ? j.name + "_link" : j.link_name;
   };
 
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << m.name;
-  if (!m.description.empty()) out << YAML::Key << "description" << YAML::Value << m.description.raw();
+  if (!m.description.empty()) {
+    out << YAML::Key << "description" << YAML::Value;
+    emit::escape::yaml(out, m.description);
+  }
   if (!m.parameters.empty()) {
     out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
     for (const model::Parameter& p : m.parameters) {
@@ -348,8 +353,14 @@ std::string write_yaml(const model::Model& m) {
         continue;
       }
       out << YAML::Flow << YAML::BeginMap << YAML::Key << "value" << YAML::Value << model::shortest_decimal(p.value);
-      if (!p.unit.empty()) out << YAML::Key << "unit" << YAML::Value << p.unit.raw();
-      if (!p.description.empty()) out << YAML::Key << "description" << YAML::Value << p.description.raw();
+      if (!p.unit.empty()) {
+        out << YAML::Key << "unit" << YAML::Value;
+        emit::escape::yaml(out, p.unit);
+      }
+      if (!p.description.empty()) {
+        out << YAML::Key << "description" << YAML::Value;
+        emit::escape::yaml(out, p.description);
+      }
       out << YAML::EndMap;
     }
     out << YAML::EndMap;
@@ -362,21 +373,23 @@ std::string write_yaml(const model::Model& m) {
     out << YAML::Key << "base" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "type" << YAML::Value << "floating";
     out << YAML::Key << "link" << YAML::Value;
-    link(out, m.base_name.empty() ? std::string("base") : m.base_name.raw(), m.base, m.base.com);
+    link(out, m.base_name.empty() ? model::Text("base") : m.base_name, m.base, m.base.com);
     out << YAML::EndMap;
   }
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
     const model::Joint& j = m.joints[i];
     out << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << j.name.raw();
-    if (j.parent != static_cast<int>(i) - 1)  // a tree: not the joint listed just above
-      out << YAML::Key << "parent" << YAML::Value
-          << (j.parent < 0 ? std::string("base") : m.joints[static_cast<std::size_t>(j.parent)].name.raw());
+    out << YAML::Key << "name" << YAML::Value;
+    emit::escape::yaml(out, j.name);
+    if (j.parent != static_cast<int>(i) - 1) {  // a tree: not the joint listed just above
+      out << YAML::Key << "parent" << YAML::Value;
+      emit::escape::yaml(out, j.parent < 0 ? model::Text("base") : m.joints[static_cast<std::size_t>(j.parent)].name);
+    }
     out << YAML::Key << "type" << YAML::Value << model::traits(j.type).name;
     if (j.q.get_name() != "q" + std::to_string(i + 1)) out << YAML::Key << "coordinate" << YAML::Value << j.q.get_name();
     out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    pose(out, origins[i], "joint " + j.name.raw() + "'s origin");
+    pose(out, origins[i], "joint " + emit::escape::terminal(j.name) + "'s origin");
     out << YAML::EndMap;
     out << YAML::Key << "axis" << YAML::Value;
     vector3(out, axes[i]);
@@ -407,7 +420,10 @@ std::string write_yaml(const model::Model& m) {
     const bool identity_tip = zero_vec(tip.p) && same_rotation(tip.R, model::identity3());
     if (!m.tip().name.empty() || !identity_tip) {
       out << YAML::Key << "tip" << YAML::Value << YAML::BeginMap;
-      if (!m.tip().name.empty()) out << YAML::Key << "name" << YAML::Value << m.tip().name.raw();
+      if (!m.tip().name.empty()) {
+        out << YAML::Key << "name" << YAML::Value;
+        emit::escape::yaml(out, m.tip().name);
+      }
       pose(out, tip, "the tip");
       out << YAML::EndMap;
     }
@@ -415,11 +431,13 @@ std::string write_yaml(const model::Model& m) {
     out << YAML::Key << "tips" << YAML::Value << YAML::BeginSeq;
     for (std::size_t t = 0; t < m.tips.size(); ++t) {
       const model::Frame& tip = m.tips[t];
-      const std::string name = !tip.name.empty() ? tip.name.raw() : "tip" + std::to_string(t + 1);
+      const model::Text name = !tip.name.empty() ? tip.name : "tip" + std::to_string(t + 1);
       out << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "name" << YAML::Value << name;
-      out << YAML::Key << "link" << YAML::Value << link_name(tip.link);
-      pose(out, tips[t], "tip " + name);
+      out << YAML::Key << "name" << YAML::Value;
+      emit::escape::yaml(out, name);
+      out << YAML::Key << "link" << YAML::Value;
+      emit::escape::yaml(out, link_name(tip.link));
+      pose(out, tips[t], "tip " + emit::escape::terminal(name));
       out << YAML::EndMap;
     }
     out << YAML::EndSeq;

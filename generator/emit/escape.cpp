@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string_view>
 
+#include <yaml-cpp/yaml.h>
+
 #include "error.hpp"
 
 namespace eomgen::emit::escape {
@@ -223,6 +225,18 @@ std::string json_string(const model::Text& text) {
     }
   });
   return out + "\"";
+}
+
+void yaml(YAML::Emitter& out, const model::Text& text) {
+  bool plain = true;
+  for_each_code_point(text.raw(), [&](const CodePoint& c, std::string_view) { plain = plain && c.valid && !model::is_hidden(c.value); });
+  if (plain) {
+    out << text.raw();
+    return;
+  }
+  out.SetOutputCharset(YAML::EscapeNonAscii);
+  out << YAML::DoubleQuoted << text.raw();
+  out.SetOutputCharset(YAML::EmitNonAscii);
 }
 
 std::string terminal(const model::Text& text) { return one_line(text.raw()); }

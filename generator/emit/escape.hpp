@@ -16,6 +16,10 @@
 
 #include "model/text.hpp"
 
+namespace YAML {
+class Emitter;
+}
+
 namespace eomgen::emit::escape {
 
 /// Text inside a C or C++ comment, `// ...` or `/* ... */`, on one line: no "*/" or "/*", no
@@ -51,6 +55,12 @@ std::string markdown_text(const model::Text& text);
 
 /// A JSON string with its quotes (RFC 8259).
 std::string json_string(const model::Text& text);
+
+/// Text as a YAML scalar, written to `out` (yaml-cpp quotes what a plain scalar cannot hold):
+/// text with a control, format or separator character, or not UTF-8, double-quoted with every
+/// character beyond printable ASCII escaped, so that it reads back as it was and shows nothing
+/// hidden.
+void yaml(YAML::Emitter& out, const model::Text& text);
 
 /// Text for a terminal message: one line (error.hpp's one_line).
 std::string terminal(const model::Text& text);

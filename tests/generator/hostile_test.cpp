@@ -143,6 +143,7 @@ struct Robot {
   std::vector<std::string> joints, links, tips;
   std::vector<std::array<std::string, 3>> parameters;  // name, unit, description
   std::string urdf;  // a URDF of its own instead, when given
+  std::vector<std::string> coordinates = {};  // the joints' coordinates, when given
 };
 
 /// A URDF of two joints whose robot, links and joints are named as given (links[0] the root).
@@ -166,7 +167,9 @@ std::string yaml_of(const Robot& r) {
     y += "  " + name + ": {value: 0.25, unit: " + yaml_quoted(unit) + ", description: " + yaml_quoted(text) + "}\n";
   y += "kinematics: frames\njoints:\n";
   for (std::size_t k = 0; k < 3; ++k) {
-    y += "  - name: " + yaml_quoted(r.joints[k]) + "\n    type: revolute\n    origin: {xyz: [" + (k ? "0.4" : "0") +
+    y += "  - name: " + yaml_quoted(r.joints[k]) + "\n    type: revolute\n";
+    if (!r.coordinates.empty()) y += "    coordinate: " + yaml_quoted(r.coordinates[k]) + "\n";
+    y += "    origin: {xyz: [" + std::string(k ? "0.4" : "0") +
          ", 0, 0]}\n    axis: [0, " + (k == 1 ? "1" : "0") + ", " + (k == 1 ? "0" : "1") + "]\n";
     y += "    link: {name: " + yaml_quoted(r.links[k]) + ", mass: m, com: [0.2, 0.01, 0.02], inertia: {ixx: 0.01, iyy: 0.02, izz: 0.015}}\n";
   }
@@ -258,7 +261,7 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
   // Identifiers: as the robot's name and a parameter's, refused by the one policy or taken by every
   // language (those taken go into one robot, and each names a robot of its own below).
   Robot identifiers{"hostile_identifiers", "", {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, ""};
-  std::vector<std::string> robot_names;
+  std::vector<std::string> robot_names, coordinates;
   for (const std::string& p : all) {
     if (p.size() > 80) continue;
     CAPTURE(hex(p));
@@ -273,7 +276,15 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
     if (eomgen::description::identifier_problem(p, eomgen::description::IdentifierUse::member))
       check_refused(scratch, as_parameter, "parameters." + eomgen::one_line(p));
     else identifiers.parameters.push_back({p, "kg", "taken"});
+    Robot as_coordinate{"x", "", {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, "", {p, "q2", "q3"}};
+    if (eomgen::description::identifier_problem(p, eomgen::description::IdentifierUse::member))
+      check_refused(scratch, yaml_of(as_coordinate), "joints[0].coordinate");
+    else coordinates.push_back(p);
   }
+  // The coordinates taken, three to a robot.
+  for (std::size_t at = 0; at + 3 <= coordinates.size(); at += 3)
+    robots.push_back({"hostile_coordinates_" + std::to_string(at / 3), "", {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, "",
+                      {coordinates[at], coordinates[at + 1], coordinates[at + 2]}});
   CHECK(!identifiers.parameters.empty());
   robots.push_back(identifiers);
   for (const std::string& name : robot_names) robots.push_back({name, "", {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, ""});
