@@ -184,9 +184,19 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
     tau.segment(s * nv, nv) = log.tau.row(s).transpose();
   }
 
+  // Every number of the fit finite: the log's bounds keep the regressor's products far from
+  // overflow, but a fit of such numbers can still lose itself (a residual past 1e154 squares to
+  // infinity); then there is no estimate to give.
+  const auto degenerate = [&](const std::string& what) {
+    return DescriptionError(model::Location{log.file}, "",
+                            "the fit degenerates: " + what +
+                                " is not finite (the log's torques and states are too large or too far apart in "
+                                "scale for double precision); no estimate is given");
+  };
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
   qr.setThreshold(rank_tolerance);
   const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
+  if (!R.allFinite()) throw degenerate("the QR decomposition of the stacked regressor");
   const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();  // those of W
   const double condition = sv(B - 1) > 0 ? sv(0) / sv(B - 1) : std::numeric_limits<double>::infinity();
   const auto& permutation = qr.colsPermutation().indices();  // W P = Q R: column j of W P is W's permutation(j)
@@ -233,6 +243,15 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
     for (Eigen::Index s = 0; s < n; ++s) sum += residual(s * nv + i) * residual(s * nv + i);
     result.residual_rms(i) = std::sqrt(sum / static_cast<double>(n));
   }
+  for (Eigen::Index k = 0; k < B; ++k) {
+    if (!std::isfinite(result.value(k))) throw degenerate("the estimate of " + names[static_cast<std::size_t>(k)]);
+    if (physical == nullptr && !std::isfinite(result.std_error(k)))
+      throw degenerate("the standard error of " + names[static_cast<std::size_t>(k)]);
+  }
+  if (!result.standard_value.allFinite()) throw degenerate("a standard parameter of the physically consistent fit");
+  for (Eigen::Index i = 0; i < nv; ++i)
+    if (!std::isfinite(result.residual_rms(i))) throw degenerate(fmt::format("the residual RMS of tau{}", i + 1));
+  if (!std::isfinite(condition)) throw degenerate("the condition number of the stacked regressor");
   if (condition > condition_warning_threshold)
     result.warnings.push_back(fmt::format(
         "{}: the trajectory does not excite the robot enough: condition number {:.3g} of the stacked regressor (above "

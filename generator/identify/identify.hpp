@@ -78,7 +78,9 @@ struct IdentifyResult {
 /// The least-squares fit of `log` (names, expressions: B each); with `physical`, over physically
 /// consistent standard parameters only (physical_fit), beta = K pi. Throws a DescriptionError when
 /// the log cannot determine beta: fewer samples than base parameters (at the end of the file), or
-/// a W of rank below B (naming the base parameters the log does not excite).
+/// a W of rank below B (naming the base parameters the log does not excite), or a fit that
+/// degenerates (an estimate, standard error, residual or the condition number not finite: what
+/// is returned is always finite, but for the standard errors of a physical fit).
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor,
                         const std::vector<std::string>& names, const std::vector<std::string>& expressions,
                         const PhysicalConstraint* physical = nullptr);

@@ -1,5 +1,7 @@
 #include "identify/log.hpp"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -75,6 +77,11 @@ bool parse_number(const std::string& text, double& value, std::string& problem) 
   }
   if (!std::isfinite(value)) {
     problem = "expected a finite number, found " + quote(text);
+    return false;
+  }
+  if (std::abs(value) > max_log_magnitude) {
+    problem = fmt::format("expected a magnitude of at most {:g} (the fit's products would overflow), found {}", max_log_magnitude,
+                          quote(text));
     return false;
   }
   return true;

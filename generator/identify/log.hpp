@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "description/checks.hpp"
 #include "model/model.hpp"
 
 namespace eomgen::identify {
@@ -37,9 +38,14 @@ struct Log {
   int samples() const { return static_cast<int>(q.rows()); }
 };
 
+/// The largest magnitude a number of a log may have: the description's bound
+/// (description::max_magnitude), so that the regressor's products of the log's numbers and the
+/// description's (m L^2 qd^2) and the fit's squares of them stay far from overflow.
+constexpr double max_log_magnitude = description::max_magnitude;
+
 /// The log in `text` (named `file` in messages). Throws a DescriptionError at the first problem:
-/// a missing or duplicate column, an empty cell, a non-number, NaN or infinity, a row with more
-/// or fewer cells than the header, no samples.
+/// a missing or duplicate column, an empty cell, a non-number, NaN or infinity, a number beyond
+/// max_log_magnitude, a row with more or fewer cells than the header, no samples.
 Log parse_log(const std::string& text, const std::string& file, const LogColumns& columns);
 
 /// parse_log() of the file at `path`; an IoError if it cannot be read.

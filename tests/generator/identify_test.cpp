@@ -231,6 +231,39 @@ TEST_CASE("identify: a log that hardly moves gives the condition number warning;
   CHECK(!contains(message, "nan"));
 }
 
+TEST_CASE("identify: a fit that degenerates (its numbers past double precision) is refused, never a NaN or an infinity") {
+  const std::string csv = log_text(random_states(100, 4), true_beta());
+  const identify::Log log = identify::parse_log(csv, "log.csv", columns);
+  // A regressor whose entries are finite but whose columns' squares overflow (|Y| 1e160).
+  const identify::BaseRegressorFunction huge = [](const VectorXd& q, const VectorXd& qd, const VectorXd& qdd, Eigen::MatrixXd& Y) {
+    planar_2r_regressor(q, qd, qdd, Y);
+    Y *= 1e160;
+  };
+  const std::string message = description_error([&] { identify::identify(log, huge, names, expressions); });
+  CAPTURE(message);
+  CHECK(message.rfind("log.csv: the fit degenerates: ", 0) == 0);
+  CHECK(contains(message, " is not finite (the log's torques and states are too large or too far apart in scale for double "
+                          "precision); no estimate is given"));
+  // Torques at the log's bound, on a regressor of ordinary size: a fit, every number finite.
+  std::vector<State> states = random_states(100, 4);
+  std::ostringstream text;
+  text.precision(17);
+  text << "q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n";
+  for (const State& s : states) {
+    const VectorXd tau = torque(s, true_beta()) * (identify::max_log_magnitude / 100);
+    text << s.q(0) << "," << s.q(1) << "," << s.qd(0) << "," << s.qd(1) << "," << s.qdd(0) << "," << s.qdd(1) << ","
+         << std::clamp(tau(0), -identify::max_log_magnitude, identify::max_log_magnitude) << ","
+         << std::clamp(tau(1), -identify::max_log_magnitude, identify::max_log_magnitude) << "\n";
+  }
+  const identify::IdentifyResult result = fit(text.str());
+  CHECK(result.value.allFinite());
+  CHECK(result.std_error.allFinite());
+  CHECK(result.residual_rms.allFinite());
+  CHECK(std::isfinite(result.condition_number));
+  CHECK(!contains(identify::identify_text(result, {"joint1", "joint2"}), "nan"));
+  CHECK(!contains(identify::identify_text(result, {"joint1", "joint2"}), "inf"));
+}
+
 TEST_CASE("identify: the log's columns by joint name, in any order, with spaces, CRLF, a byte order mark and no final newline") {
   const VectorXd beta = true_beta();
   const std::vector<State> states = random_states(20, 5);
@@ -302,6 +335,16 @@ TEST_CASE("identify: every bad log is one line at its place in the file, with wh
     CAPTURE(std::string(c.what));
     CHECK(description_error([&] { identify::parse_log(c.csv, "log.csv", columns); }) == c.message);
   }
+  // Finite but beyond the bound the fit's products need (1e308 squared is infinite), the place of
+  // the number; at the bound, a number.
+  CHECK(description_error([&] { identify::parse_log(header + row + "0,0.1,0.2,0.3,0.4,0.5,0.6,1e308,0.8\n", "log.csv", columns); }) ==
+        "log.csv:3:27: tau1: expected a magnitude of at most 1e+30 (the fit's products would overflow), found '1e308'");
+  CHECK(description_error([&] { identify::parse_log(header + "0,-1.0000001e30,0.2,0.3,0.4,0.5,0.6,0.7,0.8\n", "log.csv", columns); }) ==
+        "log.csv:2:3: q1: expected a magnitude of at most 1e+30 (the fit's products would overflow), found '-1.0000001e30'");
+  const identify::Log at_bound =
+      identify::parse_log(header + "0,0.1,0.2,1e30,0.4,0.5,0.6,-1e30,0.8\n", "log.csv", columns);
+  CHECK(at_bound.qd(0, 0) == identify::max_log_magnitude);
+  CHECK(at_bound.tau(0, 0) == -identify::max_log_magnitude);
   // Underflow is a number (zero or subnormal), not an error.
   CHECK(identify::parse_log(header + "0,1e-400,0.2,0.3,0.4,0.5,0.6,0.7,0.8\n", "log.csv", columns).q(0, 0) == doctest::Approx(0).epsilon(1e-12));
   // Fewer samples than base parameters: at the end of the file.
@@ -689,6 +732,13 @@ TEST_CASE("identify and excite on the command line: a bad log or option is one l
   const std::string bad = scratch.write("bad.csv", "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n0,1,2,abc,4,5,6,7,8\n");
   CHECK(eomgen_cli("identify '" + robot + "' '" + bad + "' -o '" + written + "'") == 2);
   CHECK(stderr_text() == bad + ":2:7: qd1: expected a number, found 'abc'\n");
+  CHECK(eomgen::testing::read_text(out).empty());
+  CHECK(!std::filesystem::exists(written));
+
+  // A torque of 1e308: a number, but one whose square is not; refused at its place, nothing written.
+  const std::string huge = scratch.write("huge.csv", "t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n0,1,2,3,4,5,6,1e308,8\n");
+  CHECK(eomgen_cli("identify '" + robot + "' '" + huge + "' -o '" + written + "'") == 2);
+  CHECK(stderr_text() == huge + ":2:15: tau1: expected a magnitude of at most 1e+30 (the fit's products would overflow), found '1e308'\n");
   CHECK(eomgen::testing::read_text(out).empty());
   CHECK(!std::filesystem::exists(written));
 
