@@ -3,6 +3,7 @@
 // reported as such with status 70. Output files are written atomically (output.hpp), and
 // stdout is checked.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include <unistd.h>
 
@@ -347,7 +348,7 @@ int run(int argc, char** argv) {
     if (!q0_text.empty()) report_options.arguments.insert(report_options.arguments.end(), {"--q0", q0_text});
     for (const auto& [flag, value] : {std::pair{"--duration", report_options.duration}, std::pair{"--step", report_options.step}})
       if (value != (flag == std::string("--duration") ? 3.0 : 1e-3))
-        report_options.arguments.insert(report_options.arguments.end(), {flag, eomgen::model::shortest_decimal(value)});
+        report_options.arguments.insert(report_options.arguments.end(), {flag, fmt::format("{}", value)});
     Progress progress("eomgen report", quiet);
     report_options.progress = progress.callback();
     const std::string tex = eomgen::emit::report_latex(model, report_options);

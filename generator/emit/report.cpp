@@ -44,18 +44,18 @@ void check_report_options(const model::Model& model, const ReportOptions& option
       throw UsageError("--q0", fmt::format("expected {} values (one per joint of {}), found {}", model.dof(), model.name,
                                            options.q0.size()));
     for (const double q : options.q0)
-      if (!std::isfinite(q)) throw UsageError("--q0", "expected finite numbers, found " + model::shortest_decimal(q));
+      if (!std::isfinite(q)) throw UsageError("--q0", fmt::format("expected finite numbers, found {}", q));
   }
   if (!std::isfinite(options.duration) || options.duration <= 0)
-    throw UsageError("--duration", "expected a positive number of seconds, found " + model::shortest_decimal(options.duration));
+    throw UsageError("--duration", fmt::format("expected a positive number of seconds, found {}", options.duration));
   if (!std::isfinite(options.step) || options.step <= 0)
-    throw UsageError("--step", "expected a positive number of seconds, found " + model::shortest_decimal(options.step));
+    throw UsageError("--step", fmt::format("expected a positive number of seconds, found {}", options.step));
   if (options.step > options.duration)
-    throw UsageError("--step", fmt::format("{} s is longer than the duration, {} s", model::shortest_decimal(options.step),
-                                           model::shortest_decimal(options.duration)));
+    throw UsageError("--step", fmt::format("{} s is longer than the duration, {} s", options.step,
+                                           options.duration));
   if (options.duration / options.step > max_report_steps)
-    throw UsageError("--step", fmt::format("{} s steps over {} s are more than {} steps", model::shortest_decimal(options.step),
-                                           model::shortest_decimal(options.duration), max_report_steps));
+    throw UsageError("--step", fmt::format("{} s steps over {} s are more than {} steps", options.step,
+                                           options.duration, max_report_steps));
 }
 
 model::Model without_friction(const model::Model& model) {
@@ -176,14 +176,30 @@ FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& op
 
 namespace {
 
-/// x for LaTeX's math mode with at most `digits` significant digits: 0.5, -2.793, 1.5 \times 10^{-5}.
+/// x for LaTeX's math mode with at most `digits` significant digits: 0.5, -2.793, 10, 1500,
+/// 1.5 \times 10^{-5}; written out where that takes fewer than `digits` digits before the point
+/// and no more than four zeros after it (%g's rule), as a power of ten otherwise.
 std::string tex_number(double x, int digits = 6) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "\\mathrm{NaN}" : x > 0 ? "\\infty" : "-\\infty";
   std::string s = model::shortest_decimal(x);
   if (s.size() > static_cast<std::size_t>(digits) + 2) s = fmt::format("{:.{}g}", x, digits);
-  const auto e = s.find('e');
+  auto e = s.find('e');
   if (e == std::string::npos) return s;
+  // shortest_decimal writes 10 as 1e+01 (its precision is the significant digits, 1): with as
+  // many digits as the integer part needs, %g writes it out.
+  const int exponent = std::stoi(s.substr(e + 1));
+  if (exponent >= -4 && exponent < digits) {
+    const int significant = static_cast<int>(std::count_if(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(e),
+                                                           [](char c) { return c >= '0' && c <= '9'; }));
+    s = fmt::format("{:.{}g}", x, std::max(significant, exponent + 1));
+    e = s.find('e');
+    if (e == std::string::npos) return s;
+  }
   return s.substr(0, e) + " \\times 10^{" + std::to_string(std::stoi(s.substr(e + 1))) + "}";
 }
+
+/// tex_number() in running text: in math mode, where "\\times 10^{1}" is typeset.
+std::string tex_text_number(double x, int digits = 6) { return "$" + tex_number(x, digits) + "$"; }
 
 /// A value of the description as a table shows it: a number at most 6 digits long, or the
 /// expression over the parameters.
@@ -590,8 +606,8 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
       "relative ${}$. Joint limits are not enforced.\n\n",
       tex_numbers(s.q0), options.q0.empty() ? "the default: 0.5 rad on each revolute joint, 0 on each prismatic one, within the limits"
                                             : coordinates_unit(model),
-      tex_number(options.duration), model.has_friction() ? "; the description's friction is left out, so that the total energy is conserved" : "",
-      tex_number(s.step), s.steps, tex_number(s.aba_difference, 2));
+      tex_text_number(options.duration), model.has_friction() ? "; the description's friction is left out, so that the total energy is conserved" : "",
+      tex_text_number(s.step), s.steps, tex_number(s.aba_difference, 2));
   // The text, then one figure: the joint coordinates above the energy's drift.
   out << fmt::format("The total energy $E = \\mathcal{{K}} + \\mathcal{{P}}$ (the header's \\texttt{{kinetic\\_energy}} and "
                      "\\texttt{{potential\\_energy}}) starts at $E(0) = {}$ J. With no torque and no friction it is conserved, so its "

@@ -208,6 +208,28 @@ TEST_CASE("report: the PUMA 560's report builds, fits the page and states a smal
   check_report("puma560", 15);
 }
 
+TEST_CASE("report: every number typeset in math mode, in the text as in the tables: durations of 10, 100 s, 1e-5 s compile") {
+  REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
+  const eomgen::testing::Scratch scratch;
+  struct Case {
+    std::string arguments, duration, step;  // as the text must state them
+  };
+  for (const Case& c : {Case{"--duration 10", "$10$", "$0.001$"}, Case{"--duration 100 --step 0.01", "$100$", "$0.01$"},
+                        Case{"--duration 1e-5 --step 1e-7 --q0 1e-7,25000", "$1 \\times 10^{-5}$", "$1 \\times 10^{-7}$"}}) {
+    CAPTURE(c.arguments);
+    const std::string tex = (scratch.dir / "r.tex").string(), pdf = (scratch.dir / "r.pdf").string();
+    REQUIRE(run(cli + " report robots/planar_2r.yaml " + c.arguments + " --quiet -o '" + tex + "'") == 0);
+    const std::string source = read_text(tex);
+    CHECK(contains(source, "for " + c.duration + " s under gravity"));
+    CHECK(contains(source, "with a fixed step of " + c.step + " s ("));
+    // The PDF: pdflatex stops at a "\\times" outside math mode ("Missing $ inserted").
+    CHECK(run(cli + " report robots/planar_2r.yaml " + c.arguments + " --quiet -o '" + pdf + "'") == 0);
+    CHECK(pages(scratch, pdf) >= 4);
+    // The command line in the subtitle as typed, not 1e+01.
+    if (c.arguments == "--duration 10") CHECK(contains(source, "--duration 10}"));
+  }
+}
+
 TEST_CASE("report: the .tex by its extension, and bad input refused with one line and nothing written") {
   const eomgen::testing::Scratch scratch;
   const std::string out = (scratch.dir / "r.pdf").string(), err = (scratch.dir / "err").string();
@@ -225,6 +247,7 @@ TEST_CASE("report: the .tex by its extension, and bad input refused with one lin
   refused("--duration -1", "eomgen: --duration: expected a positive number of seconds, found -1\n");
   refused("--duration 0", "eomgen: --duration: expected a positive number of seconds, found 0\n");
   refused("--step 5", "eomgen: --step: 5 s is longer than the duration, 3 s\n");
+  refused("--duration 10 --step 20", "eomgen: --step: 20 s is longer than the duration, 10 s\n");
 }
 
 TEST_CASE("report: a missing pdflatex or pgfplots, and a pdflatex that fails, are one line each, nothing written") {
