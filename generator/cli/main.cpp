@@ -204,6 +204,9 @@ int run(int argc, char** argv) {
   report->add_option("--duration", report_options.duration, "the free swing's length in seconds (default 3)");
   report->add_option("--step", report_options.step, "the integrator's fixed step in seconds (default 0.001)");
   report->add_flag("--latex", latex_source, "write the LaTeX source instead of the PDF (pdflatex then not needed)");
+  double pdflatex_timeout = eomgen::cli::default_pdflatex_timeout;
+  report->add_option("--pdflatex-timeout", pdflatex_timeout,
+                     "stop pdflatex after this many seconds (default 600): a report that takes longer is refused");
   report->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   report->add_option("--tip", tip, tip_help);
 
@@ -315,7 +318,9 @@ int run(int argc, char** argv) {
   const bool report_pdf = *report && !latex_source && std::filesystem::path(output).extension() != ".tex";
   if (*report) {
     if (!q0_text.empty()) report_options.q0 = parse_numbers(q0_text, "--q0");
-    if (report_pdf) eomgen::cli::check_latex_tools();
+    if (!(pdflatex_timeout > 0) || !std::isfinite(pdflatex_timeout))
+      throw eomgen::UsageError("--pdflatex-timeout", fmt::format("expected a positive number of seconds, found {}", pdflatex_timeout));
+    if (report_pdf) eomgen::cli::check_latex_tools(pdflatex_timeout);
   }
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
@@ -353,7 +358,7 @@ int run(int argc, char** argv) {
     report_options.progress = progress.callback();
     const std::string tex = eomgen::emit::report_latex(model, report_options);
     if (report_pdf && report_options.progress) report_options.progress("pdflatex");
-    const std::string text = report_pdf ? eomgen::cli::compile_latex(tex) : tex;
+    const std::string text = report_pdf ? eomgen::cli::compile_latex(tex, pdflatex_timeout) : tex;
     progress.clear();
     eomgen::cli::write_atomically(output, text);
   } else if (*generate) {

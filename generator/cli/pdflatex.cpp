@@ -5,7 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <climits>
 #include <csignal>
 #include <cstdlib>
@@ -14,6 +18,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "cli/output.hpp"
@@ -40,9 +45,14 @@ std::string find_program(const std::string& name) {
 // handler below to stop.
 volatile std::sig_atomic_t running_child = 0;
 
-/// Runs `argv` in `dir` (stdin, stdout and stderr on /dev/null); its exit status, 128 + the
-/// signal that ended it.
-int run_program(const std::vector<std::string>& argv, const std::string& dir) {
+/// The program's name in messages: "pdflatex" for /usr/bin/pdflatex.
+std::string program_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+/// Runs `argv` in `dir` (stdin, stdout and stderr on /dev/null), in a process group of its own;
+/// its exit status, 128 + the signal that ended it. Past `deadline` the whole group is killed
+/// (what the program started too) and an EmitError names the program and `limit`.
+int run_program(const std::vector<std::string>& argv, const std::string& dir, std::chrono::steady_clock::time_point deadline,
+                const std::string& limit) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -50,10 +60,14 @@ int run_program(const std::vector<std::string>& argv, const std::string& dir) {
   {
     const SignalsBlocked blocked;  // restored in the child too, before it runs the program
     pid = ::fork();
-    if (pid > 0) running_child = pid;
+    if (pid > 0) {
+      ::setpgid(pid, pid);  // as the child does: whichever runs first, the group exists before a kill
+      running_child = pid;
+    }
   }
-  if (pid < 0) throw EmitError("report: " + argv[0], std::string("cannot start: ") + std::strerror(errno));
+  if (pid < 0) throw EmitError("report: " + program_name(argv[0]), std::string("cannot start: ") + std::strerror(errno));
   if (pid == 0) {
+    ::setpgid(0, 0);
     if (!dir.empty() && ::chdir(dir.c_str()) != 0) ::_exit(127);
     const int null = ::open("/dev/null", O_RDWR);
     if (null >= 0) {
@@ -65,12 +79,26 @@ int run_program(const std::vector<std::string>& argv, const std::string& dir) {
     ::execv(args[0], args.data());
     ::_exit(127);
   }
+  // Polled, a few milliseconds at a time: a run takes seconds, and no signal handler is needed.
   int status = 0;
-  int waited = 0;
-  while ((waited = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+  pid_t waited = 0;
+  auto pause = std::chrono::milliseconds(1);
+  while (true) {
+    waited = ::waitpid(pid, &status, WNOHANG);
+    if (waited == pid || (waited < 0 && errno != EINTR)) break;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      ::kill(-pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      running_child = 0;
+      throw EmitError("report: " + program_name(argv[0]), "did not finish within " + limit + "; stopped it");
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(2 * pause, std::chrono::milliseconds(50));
   }
   running_child = 0;
-  if (waited < 0) throw EmitError("report: " + argv[0], std::string("cannot wait for it: ") + std::strerror(errno));
+  if (waited < 0)
+    throw EmitError("report: " + program_name(argv[0]), std::string("cannot wait for it: ") + std::strerror(errno));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -94,7 +122,7 @@ void remove_files(const char* dir) {
 }
 
 extern "C" void remove_temporary_dir(int signal) {
-  if (running_child > 0) ::kill(static_cast<pid_t>(running_child), SIGTERM);  // pdflatex stops writing there
+  if (running_child > 0) ::kill(-static_cast<pid_t>(running_child), SIGTERM);  // pdflatex (its group) stops writing there
   if (has_temporary_dir) remove_files(temporary_dir);
   has_temporary_dir = 0;
   ::raise(signal);  // SA_RESETHAND restored the default: the process ends as the signal says
@@ -160,18 +188,30 @@ std::string first_error(const std::string& log) {
   return error;
 }
 
+/// The time point `seconds` from now (a timeout too large for the clock: never).
+std::chrono::steady_clock::time_point deadline_after(double seconds) {
+  using clock = std::chrono::steady_clock;
+  const auto now = clock::now();
+  const double room = std::chrono::duration<double>(clock::time_point::max() - now).count();
+  if (!(seconds < room)) return clock::time_point::max();
+  return now + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+std::string timeout_text(double seconds) { return fmt::format("{} s (--pdflatex-timeout)", seconds); }
+
 }  // namespace
 
-void check_latex_tools() {
+void check_latex_tools(double timeout) {
   if (find_program("pdflatex").empty())
     throw EmitError("report", "pdflatex is not on PATH (on Debian: apt-get install texlive-latex-base texlive-pictures)");
   const std::string kpsewhich = find_program("kpsewhich");
   if (kpsewhich.empty()) throw EmitError("report", "kpsewhich is not on PATH (on Debian: apt-get install texlive-binaries)");
-  if (run_program({kpsewhich, "pgfplots.sty"}, "") != 0)
+  if (run_program({kpsewhich, "pgfplots.sty"}, "", deadline_after(timeout), timeout_text(timeout)) != 0)
     throw EmitError("report", "the LaTeX package pgfplots is not installed (on Debian: apt-get install texlive-pictures)");
 }
 
-std::string compile_latex(const std::string& tex) {
+std::string compile_latex(const std::string& tex, double timeout) {
+  const auto deadline = deadline_after(timeout);
   const std::string pdflatex = find_program("pdflatex");
   if (pdflatex.empty()) throw EmitError("report", "pdflatex is not on PATH (on Debian: apt-get install texlive-latex-base)");
   const TemporaryDirectory dir;
@@ -183,7 +223,8 @@ std::string compile_latex(const std::string& tex) {
     if (!out) throw IoError(source, "cannot write");
   }
   for (int run = 0; run < 3; ++run) {
-    const int status = run_program({pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "report.tex"}, dir.path());
+    const int status = run_program({pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "report.tex"}, dir.path(),
+                                   deadline, timeout_text(timeout));
     const std::string log = read_file(dir.path() + "/report.log");
     if (status != 0 || !std::filesystem::exists(dir.path() + "/report.pdf")) {
       const std::string error = first_error(log);

@@ -6,13 +6,21 @@
 
 namespace eomgen::cli {
 
+/// How long `report`'s pdflatex runs may take together, in seconds, unless --pdflatex-timeout says:
+/// a report of the robots here compiles in seconds, a large structured form in a minute or two.
+constexpr double default_pdflatex_timeout = 600;
+
 /// Throws EmitError naming what is missing, and the Debian package that has it: pdflatex
-/// (texlive-latex-base), kpsewhich (texlive-binaries) or pgfplots.sty (texlive-pictures).
-void check_latex_tools();
+/// (texlive-latex-base), kpsewhich (texlive-binaries) or pgfplots.sty (texlive-pictures); or
+/// kpsewhich's taking longer than `timeout` seconds.
+void check_latex_tools(double timeout = default_pdflatex_timeout);
 
 /// The PDF that pdflatex makes of `tex` (run again while its log asks for a rerun, at most three
 /// times), with SOURCE_DATE_EPOCH=0 unless set, so the same source gives the same bytes. On a
 /// failure throws EmitError("report: pdflatex", the log's first error line and its line number).
-std::string compile_latex(const std::string& tex);
+/// Each run is a process group of its own: if the runs take longer than `timeout` seconds
+/// together, the group is killed (pdflatex and whatever it started) and EmitError("report:
+/// pdflatex", "did not finish within ...") thrown.
+std::string compile_latex(const std::string& tex, double timeout = default_pdflatex_timeout);
 
 }  // namespace eomgen::cli

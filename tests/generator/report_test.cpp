@@ -3,12 +3,15 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "emit/evaluator.hpp"
@@ -278,4 +281,32 @@ TEST_CASE("report: a missing pdflatex or pgfplots, and a pdflatex that fails, ar
   CHECK(read_text(err) == "eomgen: report: pdflatex: Undefined control sequence. (report.tex line 42)\n");
   CHECK(!std::filesystem::exists(out));
   CHECK(entries(tmp).empty());
+
+  // A pdflatex that hangs, with a child of its own: both stopped at --pdflatex-timeout, one line
+  // naming what timed out, nothing written.
+  const std::string pid_file = (scratch.dir / "child.pid").string();
+  script("pdflatex", "PATH=/usr/bin:/bin\nsleep 60 &\necho $! > '" + pid_file + "'\nsleep 60\n");
+  const auto started = std::chrono::steady_clock::now();
+  CHECK(run("PATH='" + bin.string() + "' TMPDIR='" + tmp.string() + "' " + cli + " report robots/planar_2r.yaml -o '" + out +
+            "' --pdflatex-timeout 0.5 2>'" + err + "'") == 2);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  CHECK(seconds < 20);
+  CHECK(read_text(err) == "eomgen: report: pdflatex: did not finish within 0.5 s (--pdflatex-timeout); stopped it\n");
+  CHECK(!std::filesystem::exists(out));
+  CHECK(entries(tmp).empty());
+  // The script's own child is gone too (or a zombie its new parent has yet to reap).
+  const std::string child = read_text(pid_file);
+  REQUIRE(!child.empty());
+  const auto alive = [&] {
+    std::ifstream stat("/proc/" + std::to_string(std::stoi(child)) + "/stat");
+    std::string pid, name, state;
+    if (!(stat >> pid >> name >> state)) return false;
+    return state != "Z" && state != "X";
+  };
+  for (int k = 0; k < 100 && alive(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(!alive());
+  // The option itself: a positive number of seconds.
+  CHECK(run(cli + " report robots/planar_2r.yaml -o '" + out + "' --pdflatex-timeout 0 2>'" + err + "'") == 2);
+  CHECK(read_text(err) == "eomgen: --pdflatex-timeout: expected a positive number of seconds, found 0\n");
+  CHECK(!std::filesystem::exists(out));
 }
