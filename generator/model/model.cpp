@@ -1,5 +1,7 @@
 #include "model/model.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -235,6 +237,63 @@ Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values) {
   Eigen::Matrix3d out;
   for (unsigned r = 0; r < 3; ++r)
     for (unsigned c = 0; c < 3; ++c) out(r, c) = evaluate(m(r, c), values);
+  return out;
+}
+
+DynamicsScale dynamics_scale(const Model& model, const GiNaC::exmap& values, double travel) {
+  const int ov = model.nv() - model.dof();
+  DynamicsScale out;
+  out.inertia.assign(static_cast<std::size_t>(model.nv()), 0.0);
+  // Each joint's origin, its axis (a unit vector; a prismatic joint's direction) and the point of
+  // its axis closest to {j_i}'s origin, r = w x v (zero where the axis passes through it).
+  std::vector<Eigen::Vector3d> origin(model.joints.size()), axis(model.joints.size()), point(model.joints.size());
+  for (std::size_t i = 0; i < model.joints.size(); ++i) {
+    const Joint& j = model.joints[i];
+    origin[i] = evaluate_vec3(j.origin.p, values);
+    Eigen::Matrix<double, 6, 1> S;
+    for (unsigned k = 0; k < 6; ++k) S[k] = evaluate(j.screw(k, 0), values);
+    const bool rotation = traits(j.type).rotation;
+    axis[i] = (rotation ? S.head<3>() : S.tail<3>()).normalized();
+    point[i] = rotation ? Eigen::Vector3d(S.head<3>().cross(S.tail<3>())) : Eigen::Vector3d::Zero();
+    out.inertia[static_cast<std::size_t>(ov) + i] += std::abs(evaluate(j.armature, values));
+  }
+  // A body's centre of mass in the frame of each joint that moves it: the vector `near` (fixed in
+  // that frame) plus at most `far` more (turned by the joints between). Its distance from that
+  // joint's axis is at most |near| off the axis plus `far`: what the joint's M entry squares.
+  const auto add = [&](const Body& b, int link) {
+    const double m = std::abs(evaluate(b.mass, values)), I = evaluate_mat3(b.inertia, values).norm();
+    Eigen::Vector3d near = evaluate_vec3(b.com, values);
+    double far = 0;
+    for (int i = link; i >= 0; i = model.joints[static_cast<std::size_t>(i)].parent) {
+      const auto k = static_cast<std::size_t>(i);
+      const bool rotation = traits(model.joints[k].type).rotation;
+      const Eigen::Vector3d x = near - point[k];
+      const double off_axis = (x - x.dot(axis[k]) * axis[k]).norm() + far;
+      // A rotation's entry sums m |x_perp|^2, a translation's m: its lever arm is 1.
+      out.inertia[static_cast<std::size_t>(ov) + k] += rotation ? m * off_axis * off_axis + I : m;
+      far += near.norm() + 2 * point[k].norm() + (rotation ? 0.0 : travel);
+      near = origin[k];
+    }
+    const double reach = near.norm() + far;
+    out.inertia_from_base += m * reach * reach + I;
+    out.mass_reach += m * reach;
+    out.mass += m;
+  };
+  if (model.floating_base) add(model.base, -1);
+  for (std::size_t i = 0; i < model.joints.size(); ++i)
+    for (const Body& b : model.joints[i].bodies()) add(b, static_cast<int>(i));
+  for (int k = 0; k < ov; ++k) out.inertia[static_cast<std::size_t>(k)] = out.inertia_from_base + out.mass;
+  // A tip's way from the base, also to and back from each link's centre of mass on it (where the
+  // runtime states the link's frame, model/to_runtime.hpp).
+  for (const Frame& tip : model.tips) {
+    double reach = evaluate_vec3(tip.pose.p, values).norm();
+    for (int i = tip.link; i >= 0; i = model.joints[static_cast<std::size_t>(i)].parent) {
+      const auto k = static_cast<std::size_t>(i);
+      reach += origin[k].norm() + 2 * point[k].norm() + (traits(model.joints[k].type).rotation ? 0.0 : travel) +
+               2 * evaluate_vec3(model.joints[k].link.com, values).norm();
+    }
+    out.tip_reach.push_back(reach);
+  }
   return out;
 }
 

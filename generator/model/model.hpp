@@ -223,4 +223,23 @@ double evaluate(const ex& e, const GiNaC::exmap& values);
 Eigen::Vector3d evaluate_vec3(const Vec3& v, const GiNaC::exmap& values);
 Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values);
 
+/// The size of the terms the dynamics of `model` sum, at `values`: what a computed M, g or P
+/// can be trusted to in double precision is a rounding error of these, not of the result (a
+/// link 1e6 m from the axis of a joint that turns it about its own centre adds 1e12 to terms
+/// whose sum is 0.1). The reach of a body from a joint is the length of the chain between them:
+/// every joint's origin and axis offset on the way, `travel` for each prismatic joint between,
+/// then the body's centre of mass.
+struct DynamicsScale {
+  /// Per entry j of v (a floating base's six first): sum over the bodies that entry moves of
+  /// m reach^2 + |I_c| (Frobenius), plus the joint's armature: the size of M_jj's terms.
+  std::vector<double> inertia;
+  double inertia_from_base = 0;  // the same sum over every body, the reach from the base's origin
+  double mass_reach = 0;         // sum of m reach from the base's origin: times |gravity|, g's and P's
+  double mass = 0;               // every body's mass
+  /// Per tip frame: its origin's reach from the base's origin, by way of every centre of mass of
+  /// the links between (where the runtime's link frames are).
+  std::vector<double> tip_reach;
+};
+DynamicsScale dynamics_scale(const Model& model, const GiNaC::exmap& values, double travel);
+
 }  // namespace eomgen::model

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace eomgen::symbolic {
 
@@ -116,8 +117,14 @@ std::optional<matrix> solve_tree(Dag& dag, const matrix& M, const matrix& b) {
 std::vector<int> singular_pivots(const Dag& dag, const std::vector<ex>& M_entries, unsigned n,
                                  const model::Model& model, const GiNaC::exmap& values) {
   const Dag::Evaluator evaluate(dag, M_entries);
+  const double range = 3.0;
   std::mt19937 rng(1913);
-  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::uniform_real_distribution<double> angle(-range, range);
+  // Each pivot against the size of the terms its diagonal entry sums, not against M's largest
+  // entry: a joint near the tip of a chain with a link 1e30 m long has a pivot some 1e-60 of
+  // M_11 that is as well determined as any; one that vanishes is rounding noise of its own terms.
+  const std::vector<double> scale = model::dynamics_scale(model, values, range).inertia;
+  if (scale.size() != n) throw std::logic_error("singular_pivots: M is not nv x nv");
   std::vector<int> count(n, 0);
   const int samples = 3;
   for (int s = 0; s < samples; ++s) {
@@ -125,13 +132,11 @@ std::vector<int> singular_pivots(const Dag& dag, const std::vector<ex>& M_entrie
     for (const auto& j : model.joints) at[j.q] = angle(rng);
     const std::vector<double> m = evaluate(at);
     std::vector<double> A(m), D(n, 0.0);
-    double scale = 0;
-    for (unsigned j = 0; j < n; ++j) scale = std::max(scale, std::abs(m[j * n + j]));
     // A semi-definite LDL^T: a vanishing pivot's column is dropped (M is positive semi-definite,
     // so that column of the Schur complement vanishes with it).
     for (unsigned j = 0; j < n; ++j) {
       D[j] = A[j * n + j];
-      if (!(std::abs(D[j]) > 1e-12 * scale)) {
+      if (!(std::abs(D[j]) > 1e-12 * scale[j])) {
         ++count[j];
         continue;
       }

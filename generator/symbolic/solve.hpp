@@ -27,8 +27,9 @@ std::optional<std::vector<int>> solve_rows(Dag& dag, const GiNaC::matrix& M, con
 /// x = M^-1 b for a tree: the LDL^T of M with the joints in reverse order.
 std::optional<GiNaC::matrix> solve_tree(Dag& dag, const GiNaC::matrix& M, const GiNaC::matrix& b);
 
-/// The joints whose pivot in the LDL^T of M(q) vanishes (below 1e-12 of M's largest diagonal
-/// entry) at every one of a few seeded random configurations, for the parameters `values`.
+/// The joints whose pivot in the LDL^T of M(q) vanishes (below 1e-12 of the size of the terms
+/// its diagonal entry sums, model::dynamics_scale) at every one of a few seeded random
+/// configurations, for the parameters `values`.
 std::vector<int> singular_pivots(const Dag& dag, const std::vector<GiNaC::ex>& M_entries, unsigned n,
                                  const model::Model& model, const GiNaC::exmap& values);
 
