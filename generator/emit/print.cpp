@@ -12,6 +12,7 @@
 #include "ir/routine.hpp"
 #include "symbolic/regressor.hpp"
 #include "symbolic/structured.hpp"
+#include "symbolic/trig.hpp"
 
 namespace eomgen::emit {
 
@@ -157,9 +158,14 @@ GroupedEquations group_equations(const model::Model& model, const symbolic::Equa
     ex printed = ge.c(r, 0) + ge.g(r, 0) + ge.friction(r, 0);
     for (int k = 0; k < model.dof(); ++k) printed += ge.M(r, k) * eq.qdd[k];
     const ex raw = printed - eq.tau(r, 0) - eq.friction(r, 0);
-    ex difference = raw.subs(constant_double_angles(raw, order)).expand();
+    const GiNaC::exmap angles = constant_double_angles(raw, order);
+    const ex expanded = raw.subs(angles).expand();
+    ex difference = expanded;
     if (!difference.is_zero()) difference = difference.normal();
-    if (!difference.is_zero())
+    // In floating point the two sides may differ by rounding of their own terms (1e-22 qd2 qd3
+    // beside terms of 1e8 in a robot whose numbers span many orders of magnitude).
+    if (!difference.is_zero() &&
+        !symbolic::is_float_noise(expanded, (eq.tau(r, 0) + eq.friction(r, 0)).subs(angles).expand()))
       throw std::logic_error("tau != M qdd + c + g + friction for joint " + std::to_string(r + 1) +
                              " (a bug in eomgen::symbolic)");
   }

@@ -15,7 +15,7 @@ namespace {
 
 struct Context {
   std::vector<GiNaC::symbol> angles;
-  ex normal(const ex& e) const { return drop_float_noise(linearize_trig(e, angles)); }
+  ex normal(const ex& e) const { return drop_float_noise_per_monomial(linearize_trig(e, angles)); }
   GiNaC::matrix normal(const GiNaC::matrix& m) const {
     GiNaC::matrix out(m.rows(), m.cols());
     for (unsigned r = 0; r < m.rows(); ++r)

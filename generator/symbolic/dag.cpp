@@ -286,7 +286,10 @@ ex Dag::shared_factors(const ex& e) {
 }
 
 ex Dag::node(const ex& definition) {
-  const ex d = shared_factors(common_factors(common_coefficients(drop_float_noise(definition))));
+  // Rounding noise is dropped only beside terms that multiply the same nodes: a definition may
+  // sum the terms of a mass of 1e30 and an inertia of 0.1, neither of them noise.
+  const ex d = shared_factors(common_factors(common_coefficients(
+      drop_float_noise_per_monomial(definition, [this](const ex& f) { return trig_leaf(f).has_value(); }))));
   if (is_atom(d)) return d;
   // Keyed by a text independent of GiNaC's hash order, so the DAG is the same on every run.
   std::string key = key_text(d);

@@ -1,5 +1,8 @@
 #include "symbolic/trig.hpp"
 
+#include <functional>
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 
@@ -134,6 +137,71 @@ ex drop_float_noise(const ex& e, double relative) {
     if (c.is_rational() || std::abs(c.to_double()) >= relative * largest) kept.push_back(term);
   }
   return GiNaC::add(kept);
+}
+
+namespace {
+bool is_sin_or_cos(const ex& f) {
+  return GiNaC::is_the_function<GiNaC::sin_SERIAL>(f) || GiNaC::is_the_function<GiNaC::cos_SERIAL>(f);
+}
+
+/// A term without its numeric factor and its sines and cosines (`trig`, and their powers): what
+/// it multiplies (qdd1, qd1 qd2, m2 L1, 1).
+ex monomial(const ex& term, const std::function<bool(const ex&)>& trig) {
+  const auto ignored = [&](const ex& f) { return trig(GiNaC::is_a<GiNaC::power>(f) ? f.op(0) : f); };
+  if (GiNaC::is_a<GiNaC::numeric>(term) || ignored(term)) return 1;
+  if (!GiNaC::is_a<GiNaC::mul>(term)) return term;
+  ex out = 1;
+  for (const auto& f : term)
+    if (!GiNaC::is_a<GiNaC::numeric>(f) && !ignored(f)) out *= f;
+  return out;
+}
+}  // namespace
+
+ex drop_float_noise_per_monomial(const ex& e, double relative) { return drop_float_noise_per_monomial(e, is_sin_or_cos, relative); }
+
+ex drop_float_noise_per_monomial(const ex& e, const std::function<bool(const ex&)>& trig, double relative) {
+  if (!GiNaC::is_a<GiNaC::add>(e)) return e;
+  std::map<ex, double, GiNaC::ex_is_less> largest;
+  bool floats = false;
+  for (const auto& term : e) {
+    const GiNaC::numeric c = coefficient(term);
+    if (c.is_rational()) continue;
+    floats = true;
+    double& l = largest[monomial(term, trig)];
+    l = std::max(l, std::abs(c.to_double()));
+  }
+  if (!floats) return e;
+  GiNaC::exvector kept;
+  for (const auto& term : e) {
+    const GiNaC::numeric c = coefficient(term);
+    if (c.is_rational() || std::abs(c.to_double()) >= relative * largest[monomial(term, trig)]) kept.push_back(term);
+  }
+  return GiNaC::add(kept);
+}
+
+bool is_float_noise(const ex& difference, const ex& reference, double relative) {
+  const auto terms = [](const ex& e) {
+    GiNaC::exvector out;
+    if (GiNaC::is_a<GiNaC::add>(e))
+      for (const auto& t : e) out.push_back(t);
+    else if (!e.is_zero())
+      out.push_back(e);
+    return out;
+  };
+  std::map<ex, double, GiNaC::ex_is_less> largest;
+  for (const ex& t : terms(reference)) {
+    const GiNaC::numeric c = coefficient(t);
+    if (!c.is_real()) continue;
+    double& l = largest[monomial(t, is_sin_or_cos)];
+    l = std::max(l, std::abs(c.to_double()));
+  }
+  for (const ex& t : terms(difference)) {
+    const GiNaC::numeric c = coefficient(t);
+    if (c.is_rational() || !c.is_real()) return false;  // exact arithmetic leaves no rounding
+    const auto it = largest.find(monomial(t, is_sin_or_cos));
+    if (it == largest.end() || !(std::abs(c.to_double()) <= relative * it->second)) return false;
+  }
+  return true;
 }
 
 }  // namespace eomgen::symbolic

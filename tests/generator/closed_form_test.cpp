@@ -146,6 +146,19 @@ TEST_CASE("a six-joint closed form on request: the PUMA 560's M11 does not depen
   const GiNaC::symbol x("x");
   CHECK(zero(symbolic::drop_float_noise(GiNaC::numeric(1.5) * x + GiNaC::numeric(1e-20) * GiNaC::cos(x) + ex(1) / 3) -
              (GiNaC::numeric(1.5) * x + ex(1) / 3)));
+  // Per monomial: the noise beside terms that multiply what it multiplies goes, a small term of
+  // another monomial stays (an inertia of 1e30 times qdd beside a gravity term of 4.7).
+  const GiNaC::symbol qdd("qdd"), qd("qd");
+  const ex big = GiNaC::numeric(1e30) * qdd * GiNaC::cos(x), small = GiNaC::numeric(4.7) * GiNaC::cos(x);
+  CHECK(zero(symbolic::drop_float_noise_per_monomial(big + small + GiNaC::numeric(1e-3) * qdd * GiNaC::sin(2 * x)) - (big + small)));
+  CHECK(zero(symbolic::drop_float_noise(big + small) - big));  // the whole sum's scale: the term is lost
+  // What rounding leaves of an identity is noise of its own terms' size; anything exact, or larger, is not.
+  const ex reference = big + small + GiNaC::numeric(0.5) * qd * qd;
+  CHECK(symbolic::is_float_noise(GiNaC::numeric(1e-22) * qd * qd * GiNaC::sin(x), reference));
+  CHECK(symbolic::is_float_noise(GiNaC::numeric(1e10) * qdd * GiNaC::sin(x), reference));
+  CHECK(!symbolic::is_float_noise(GiNaC::numeric(1e-2) * qd * qd, reference));
+  CHECK(!symbolic::is_float_noise(ex(1) / 3 * qd * qd, reference));
+  CHECK(!symbolic::is_float_noise(GiNaC::numeric(1e-22) * x, reference));  // a monomial the reference does not have
   const std::string cmd = std::string(EOMGEN_CLI) + " print '" +
                           (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string() +
                           "' --closed-form --only M > /dev/null";
