@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <random>
@@ -53,7 +54,11 @@ namespace {
 /// small beside the terms it is the sum of. c vanishes for a link turning about a vertical axis
 /// through its own symmetry, and its computed value is then rounding noise of the size of
 /// eps ||M|| ||qd||^2, which no relative test can pass; measured against that scale, an error in
-/// c is still caught as soon as it matters. The floor 1e-9 compares an exact zero absolutely.
+/// c is still caught as soon as it matters. So for every quantity where the description's numbers
+/// span many orders of magnitude (model::dynamics_scale): a joint 1e6 m up the axis of the one
+/// before makes M_11 a sum of terms of 1e12 that cancel to 0.1, which double precision (the
+/// runtime's as much as the equations') holds to 1e-4 only. For a robot of ordinary proportions
+/// the scales are those of the results. The floor 1e-9 compares an exact zero absolutely.
 double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double scale = 0) {
   return (a - b).norm() / std::max({b.norm(), scale, 1e-9});
 }
@@ -77,8 +82,14 @@ void compare(const model::Model& model, const std::string& form, int samples, un
   const Model<double> rt = model::to_runtime(model);
   Data<double> data(rt);
   const int nq = model.nq(), nv = model.nv();
+  const double range = 3.14159;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
+  std::uniform_real_distribution<double> angle(-range, range), rate(-2, 2), accel(-5, 5), wrench(-10, 10);
+  // The sizes of the terms each quantity sums (a floating base's position is within `range` too).
+  const GiNaC::exmap defaults = model.defaults();
+  const model::DynamicsScale sizes = model::dynamics_scale(model, defaults, range);
+  const double base_reach = model.floating_base ? range * std::sqrt(3.0) : 0.0;
+  const double g_scale = model::evaluate_vec3(model.gravity, defaults).norm() * (sizes.mass_reach + sizes.mass * base_reach);
   const std::size_t first = result.rows.size();
   for (const char* q : {"M", "c", "C", "g", "tau", "J^T F_tip", "K", "P"}) result.rows.push_back({form, q, 0});
   bool has_tip = false;
@@ -93,21 +104,22 @@ void compare(const model::Model& model, const std::string& form, int samples, un
     for (int k = 0; k < 6; ++k) x.F_tip[k] = wrench(rng);
     const Quantities v = evaluate(x);
     const Eigen::MatrixXd M = crba(rt, data, x.q);
-    // The size of the terms that c (= C qd) sums: the kinetic energy's scale over the rates.
-    const double M_qd = M.norm() * x.qd.norm();
-    worst(0, relative(v.M, M));
+    // The size of the terms that M sums, and c (= C qd): the kinetic energy's scale over the rates.
+    const double M_scale = std::max(M.norm(), sizes.inertia_from_base), M_qd = M_scale * x.qd.norm();
+    worst(0, relative(v.M, M, sizes.inertia_from_base));
     worst(1, relative(v.c, coriolis_vector(rt, data, x.q, x.qd), M_qd * x.qd.norm()));
     if (!model.floating_base) worst(2, relative(v.C, coriolis_matrix(rt, data, x.q, x.qd), M_qd));
-    worst(3, relative(v.g, gravity_vector(rt, data, x.q)));
-    worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd)));
+    worst(3, relative(v.g, gravity_vector(rt, data, x.q), g_scale));
+    worst(4, relative(v.tau, rnea(rt, data, x.q, x.qd, x.qdd), M_scale * (x.qdd.norm() + x.qd.squaredNorm()) + g_scale));
     for (std::size_t t = 0; t < v.tip.size(); ++t) {
       has_tip = true;
-      worst(5, relative(v.tip[t], tip_wrench_torque(rt, data, x.q, x.F_tip, static_cast<int>(t))));
+      worst(5, relative(v.tip[t], tip_wrench_torque(rt, data, x.q, x.F_tip, static_cast<int>(t)),
+                        x.F_tip.norm() * (1 + sizes.tip_reach[t] + base_reach)));
     }
     const double K = kinetic_energy(rt, data, x.q, x.qd), P = potential_energy(rt, data, x.q);
-    worst(6, std::abs(v.K - K) / std::max(std::abs(K), 1e-9));
+    worst(6, std::abs(v.K - K) / std::max({std::abs(K), M_scale * x.qd.squaredNorm(), 1e-9}));
     // P is defined up to a constant; both place the zero at the base origin.
-    worst(7, std::abs(v.P - P) / std::max(std::abs(P), 1e-9));
+    worst(7, std::abs(v.P - P) / std::max({std::abs(P), g_scale, 1e-9}));
   }
   if (!has_tip) result.rows.erase(result.rows.begin() + static_cast<std::ptrdiff_t>(first + 5));
   if (!model.floating_base) return;
