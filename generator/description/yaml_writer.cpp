@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "description/yaml_description.hpp"
 #include "error.hpp"
 
 namespace eomgen::description {
@@ -426,7 +427,25 @@ std::string write_yaml(const model::Model& m) {
   }
   out << YAML::EndMap;
   if (!out.good()) throw std::logic_error("write_yaml: " + out.GetLastError());
-  return std::string(out.c_str()) + "\n";
+  std::string text = std::string(out.c_str()) + "\n";
+  // What is written loads: moving a joint frame onto its axis (a DH frame 1e30 m from it) can
+  // take a centre of mass, and the inertia about the frame, past the bounds the readers check.
+  try {
+    parse_yaml(text, "the YAML written");
+  } catch (const DescriptionError& e) {
+    model::Location where{m.source};
+    const std::string& field = e.field();
+    if (field.rfind("joints[", 0) == 0) {
+      const std::size_t index = std::strtoul(field.c_str() + 7, nullptr, 10);
+      if (index < m.joints.size() && !m.joints[index].where.file.empty()) where = m.joints[index].where;
+    }
+    const std::string what = e.what();
+    const std::string message = what.size() > e.subject().size() + 2 ? what.substr(e.subject().size() + 2) : what;
+    throw DescriptionError(where, "",
+                           "as eomgen's YAML (the frames form, each joint frame on its axis) this robot would be refused: " +
+                               (field.empty() ? "" : field + ": ") + message);
+  }
+  return text;
 }
 
 }  // namespace eomgen::description

@@ -379,6 +379,42 @@ TEST_CASE("URDF is checked like YAML: limits, friction, axes; convert never writ
   }
 }
 
+TEST_CASE("convert of a DH robot whose frames form would break the bounds: refused at the joint, nothing written") {
+  // Standard DH with a = 1e30: the link's frame {1} is 1e30 m from joint 1's axis, within the
+  // bounds; the frames form moves the joint frame onto the axis, the centre of mass 1e30 m out
+  // and the inertia about the frame to 1e60.
+  const std::string dh = R"(name: far
+kinematics: dh
+convention: standard
+joints:
+  - name: j1
+    type: revolute
+    a: 1e30
+    link: {name: l1, mass: 1, com: [0.5, 0, 0], inertia: {ixx: 0.1, iyy: 0.1, izz: 0.1}}
+  - name: j2
+    type: revolute
+    a: 1
+    link: {name: l2, mass: 1, com: [0.5, 0, 0], inertia: {ixx: 0.1, iyy: 0.1, izz: 0.1}}
+)";
+  Scratch scratch;
+  const std::string path = scratch.write("far.yaml", dh);
+  const model::Model m = description::load(path);  // the DH description itself is within the bounds
+  const std::string expected = path + ":5:5: as eomgen's YAML (the frames form, each joint frame on its axis) this robot would be "
+                                      "refused: joints[0].link: the inertia about the joint frame: expected a magnitude of at most "
+                                      "1e+30 (the equations of motion would overflow), found 1e+60";
+  CHECK(error_of([&] { description::write_yaml(m); }) == expected);
+  const std::string out = (scratch.dir / "far_frames.yaml").string(), err = (scratch.dir / "err").string();
+  CHECK(testing::run("'" + std::string(EOMGEN_CLI) + "' convert '" + path + "' -o '" + out + "' 2>'" + err + "'") == 2);
+  CHECK(testing::read_text(err) == expected + "\n");
+  CHECK(!fs::exists(out));
+  // Within what the frames form can hold (a = 1e10: the inertia about the joint frame 1e20), it
+  // converts, and what it writes loads.
+  std::string near = dh;
+  near.replace(near.find("1e30"), 4, "1e10");
+  const model::Model m_near = description::parse_yaml(near, "near.yaml");
+  CHECK_NOTHROW(description::parse_yaml(description::write_yaml(m_near), "converted.yaml"));
+}
+
 TEST_CASE("URDFs that crashed or took minutes: deep nesting, long fixed chains") {
   Scratch scratch;
   // 30,000 nested elements overflowed TinyXML's recursion.
