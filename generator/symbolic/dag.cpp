@@ -9,7 +9,6 @@
 #include <tuple>
 #include <unordered_set>
 
-#include "error.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/trig.hpp"
 #include "symbolic/writer.hpp"
@@ -68,7 +67,6 @@ void Dag::avoid_names(const std::set<std::string>& taken) {
 void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC::symbol& qdd, bool trig,
                     const std::string& index) {
   const int k = joints();
-  if (k >= max_joints) throw ModelError("the structured form", "takes at most " + std::to_string(max_joints) + " joints");
   Joint j{q, qd, qdd, std::nullopt, std::nullopt};
   leaves_[q] = {k, 0};
   leaves_[qd] = {k, 1};

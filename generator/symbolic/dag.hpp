@@ -11,8 +11,9 @@
 
 #include <ginac/ginac.h>
 
-#include <bitset>
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -22,11 +23,69 @@
 
 namespace eomgen::symbolic {
 
+/// A set of a DAG's variables (bit 3k + kind for joint k's q, qd, qdd), of any size: three words
+/// held in place (64 joints' variables: a small robot's DAG allocates nothing per node, and its
+/// operations are those of a std::bitset<192>), all the words on the heap once a bit beyond is set.
+class DependencySet {
+ public:
+  void set(std::size_t bit) {
+    if (small() && bit < 64 * inline_words) {
+      small_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      return;
+    }
+    make_large(bit / 64 + 1);
+    large_[bit / 64] |= std::uint64_t{1} << (bit % 64);
+  }
+  bool test(std::size_t bit) const { return bit / 64 < words() && ((data()[bit / 64] >> (bit % 64)) & 1U); }
+  bool any() const {
+    if (small()) return (small_[0] | small_[1] | small_[2]) != 0;
+    for (const std::uint64_t w : large_)
+      if (w != 0) return true;
+    return false;
+  }
+  bool none() const { return !any(); }
+  std::size_t count() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < words(); ++i) n += static_cast<std::size_t>(__builtin_popcountll(data()[i]));
+    return n;
+  }
+  DependencySet& operator|=(const DependencySet& o) {
+    if (small() && o.small()) {
+      for (std::size_t i = 0; i < inline_words; ++i) small_[i] |= o.small_[i];
+      return *this;
+    }
+    make_large(o.words());
+    for (std::size_t i = 0; i < o.words(); ++i) large_[i] |= o.data()[i];
+    return *this;
+  }
+  DependencySet& operator&=(const DependencySet& o) {
+    if (small() && o.small()) {
+      for (std::size_t i = 0; i < inline_words; ++i) small_[i] &= o.small_[i];
+      return *this;
+    }
+    std::uint64_t* w = small() ? small_.data() : large_.data();
+    for (std::size_t i = 0; i < words(); ++i) w[i] &= i < o.words() ? o.data()[i] : 0;
+    return *this;
+  }
+  friend DependencySet operator&(DependencySet a, const DependencySet& b) { return a &= b; }
+  friend DependencySet operator|(DependencySet a, const DependencySet& b) { return a |= b; }
+
+ private:
+  static constexpr std::size_t inline_words = 3;
+  bool small() const { return large_.empty(); }
+  std::size_t words() const { return small() ? inline_words : large_.size(); }
+  const std::uint64_t* data() const { return small() ? small_.data() : large_.data(); }
+  void make_large(std::size_t words) {
+    if (small()) large_.assign(small_.begin(), small_.end());
+    if (large_.size() < words) large_.resize(words, 0);
+  }
+  std::array<std::uint64_t, inline_words> small_{};
+  std::vector<std::uint64_t> large_;  // empty while the set is small_
+};
+
 class Dag {
  public:
-  /// The most joints a Dag takes (three variables per joint in a fixed-size dependency set).
-  static constexpr int max_joints = 64;
-  using Dependencies = std::bitset<3 * max_joints>;
+  using Dependencies = DependencySet;
 
   /// Names the DAG's own symbols so that none is one of `taken` (a description's parameters and
   /// coordinates): nodes t0, t1, ... and leaves s1, c1 by default, another letter for each kind

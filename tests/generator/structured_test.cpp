@@ -3,12 +3,16 @@
 // Mdot - 2C skew) on every robot, and tau's size linear in the number of joints.
 #include <doctest/doctest.h>
 
+#include <Eigen/Core>
+
 #include <filesystem>
 #include <random>
 
 #include "description/load.hpp"
 #include "description/synthetic.hpp"
 #include "description/yaml_description.hpp"
+#include "eomgen/runtime.hpp"
+#include "model/to_runtime.hpp"
 #include "ir/routine.hpp"
 #include "support/robot_files.hpp"
 #include "support/symbolic_checks.hpp"
@@ -331,4 +335,60 @@ TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly w
   MESSAGE("tau nodes: n=5 " << n5 << ", n=10 " << n10 << ", n=20 " << n20);
   // Linear growth: the nodes added per joint stay constant (within 20%) from 5 to 20 joints.
   CHECK((n20 - n10) / 10 < 1.2 * (n10 - n5) / 5);
+}
+
+TEST_CASE("the structured form takes any number of joints: a 100-joint chain's M and h = c + g are the runtime's") {
+  // Past 64 joints, the DAG's dependency sets leave the words they hold in place for the heap.
+  symbolic::DependencySet d;
+  d.set(3);
+  CHECK(d.count() == 1);
+  d.set(300);
+  CHECK(d.test(3));
+  CHECK(d.test(300));
+  CHECK(!d.test(299));
+  CHECK(!d.test(100000));
+  CHECK(d.count() == 2);
+  symbolic::DependencySet small;
+  small.set(3);
+  CHECK((d & small).count() == 1);
+  CHECK((small & d).count() == 1);
+  CHECK((small | d).test(300));
+  symbolic::DependencySet far;
+  far.set(301);
+  CHECK((d & far).none());
+
+  const int n = 100;
+  const model::Model m = description::parse_yaml(description::synthetic_chain_yaml(n, true), "chain100.yaml");
+  REQUIRE(m.dof() == n);
+  const symbolic::StructuredEquations eq = symbolic::derive_structured(m);
+  std::vector<ex> outputs;
+  for (unsigned r = 0; r < static_cast<unsigned>(n); ++r) {
+    outputs.push_back(eq.c(r, 0) + eq.g(r, 0));
+    for (unsigned k = 0; k < static_cast<unsigned>(n); ++k) outputs.push_back(eq.M(r, k));
+  }
+  const symbolic::Dag::Evaluator evaluate(eq.dag, outputs);
+  const eomgen::Model<double> rt = model::to_runtime(m);
+  eomgen::Data<double> data(rt);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int s = 0; s < 3; ++s) {
+    Eigen::VectorXd q(n), qd(n);
+    GiNaC::exmap at = m.defaults();
+    for (int k = 0; k < n; ++k) {
+      q[k] = u(rng), qd[k] = u(rng);
+      at[eq.q[static_cast<std::size_t>(k)]] = q[k];
+      at[eq.qd[static_cast<std::size_t>(k)]] = qd[k];
+    }
+    const std::vector<double> v = evaluate(at);
+    const Eigen::MatrixXd M = eomgen::crba(rt, data, q);
+    const Eigen::VectorXd h = eomgen::rnea(rt, data, q, qd, Eigen::VectorXd::Zero(n));
+    Eigen::MatrixXd M_dag(n, n);
+    Eigen::VectorXd h_dag(n);
+    for (int r = 0; r < n; ++r) {
+      h_dag[r] = v[static_cast<std::size_t>(r * (n + 1))];
+      for (int k = 0; k < n; ++k) M_dag(r, k) = v[static_cast<std::size_t>(r * (n + 1) + 1 + k)];
+    }
+    CHECK((M_dag - M).norm() <= 1e-10 * M.norm());
+    CHECK((h_dag - h).norm() <= 1e-10 * h.norm());
+  }
 }
