@@ -9,7 +9,6 @@
 #include <tuple>
 #include <unordered_set>
 
-#include "error.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/trig.hpp"
 #include "symbolic/writer.hpp"
@@ -68,7 +67,6 @@ void Dag::avoid_names(const std::set<std::string>& taken) {
 void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC::symbol& qdd, bool trig,
                     const std::string& index) {
   const int k = joints();
-  if (k >= max_joints) throw ModelError("the structured form", "takes at most " + std::to_string(max_joints) + " joints");
   Joint j{q, qd, qdd, std::nullopt, std::nullopt};
   leaves_[q] = {k, 0};
   leaves_[qd] = {k, 1};
@@ -286,7 +284,10 @@ ex Dag::shared_factors(const ex& e) {
 }
 
 ex Dag::node(const ex& definition) {
-  const ex d = shared_factors(common_factors(common_coefficients(drop_float_noise(definition))));
+  // Rounding noise is dropped only beside terms that multiply the same nodes: a definition may
+  // sum the terms of a mass of 1e30 and an inertia of 0.1, neither of them noise.
+  const ex d = shared_factors(common_factors(common_coefficients(
+      drop_float_noise_per_monomial(definition, [this](const ex& f) { return trig_leaf(f).has_value(); }))));
   if (is_atom(d)) return d;
   // Keyed by a text independent of GiNaC's hash order, so the DAG is the same on every run.
   std::string key = key_text(d);
