@@ -451,7 +451,7 @@ std::string write_yaml(const model::Model& m) {
   try {
     parse_yaml(text, "the YAML written");
   } catch (const DescriptionError& e) {
-    model::Location where{m.source};
+    model::Location where{emit::escape::terminal(m.source)};
     const std::string& field = e.field();
     if (field.rfind("joints[", 0) == 0) {
       const std::size_t index = std::strtoul(field.c_str() + 7, nullptr, 10);

@@ -245,9 +245,9 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
     result.residual_rms(i) = std::sqrt(sum / static_cast<double>(n));
   }
   for (Eigen::Index k = 0; k < B; ++k) {
-    if (!std::isfinite(result.value(k))) throw degenerate("the estimate of " + names[static_cast<std::size_t>(k)]);
+    if (!std::isfinite(result.value(k))) throw degenerate("the estimate of " + emit::escape::terminal(names[static_cast<std::size_t>(k)]));
     if (physical == nullptr && !std::isfinite(result.std_error(k)))
-      throw degenerate("the standard error of " + names[static_cast<std::size_t>(k)]);
+      throw degenerate("the standard error of " + emit::escape::terminal(names[static_cast<std::size_t>(k)]));
   }
   if (!result.standard_value.allFinite()) throw degenerate("a standard parameter of the physically consistent fit");
   for (Eigen::Index i = 0; i < nv; ++i)

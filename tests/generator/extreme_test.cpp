@@ -143,7 +143,7 @@ TEST_CASE("numbers at the magnitude limit beside ordinary ones: print, generate 
     CHECK_NOTHROW(text = emit::print(m, ascii));
     CHECK(contains(text, "M(q), the mass matrix:"));
     // generate: M is regular (each pivot against its own terms, not M_11's), forward dynamics emitted.
-    const emit::Header h = emit::generate_header(m, {"", m.source, "", {}, false, {}});
+    const emit::Header h = emit::generate_header(m, {"", m.source.raw(), "", {}, false, {}});
     CHECK(!h.singular);
     CHECK(h.warnings.empty());
     CHECK(contains(h.text, "constexpr bool has_forward_dynamics = true;"));

@@ -228,8 +228,8 @@ TEST_CASE("report: every number typeset in math mode, in the text as in the tabl
     // The PDF: pdflatex stops at a "\\times" outside math mode ("Missing $ inserted").
     CHECK(run(cli + " report robots/planar_2r.yaml " + c.arguments + " --quiet -o '" + pdf + "'") == 0);
     CHECK(pages(scratch, pdf) >= 4);
-    // The command line in the subtitle as typed, not 1e+01.
-    if (c.arguments == "--duration 10") CHECK(contains(source, "--duration 10}"));
+    // The command line in the subtitle as typed, not 1e+01 (each '-' kept from a TeX ligature).
+    if (c.arguments == "--duration 10") CHECK(contains(source, "-{}-{}duration 10}"));
   }
 }
 
