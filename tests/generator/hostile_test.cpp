@@ -236,6 +236,8 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
       check_refused(scratch, yaml_of({"refused", p, {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, ""}), "description");
     }
   REQUIRE(names.size() >= 100);
+  MESSAGE(all.size() << " payloads: " << all.size() - names.size() << " refused as names, " << names.size() << " taken as names, "
+                     << texts.size() << " taken as text, " << all.size() - texts.size() << " refused as text (not UTF-8)");
 
   std::vector<Robot> robots;
   for (std::size_t at = 0, batch = 0; at < names.size(); at += 30, ++batch) {
@@ -286,6 +288,8 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
     robots.push_back({"hostile_coordinates_" + std::to_string(at / 3), "", {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, "",
                       {coordinates[at], coordinates[at + 1], coordinates[at + 2]}});
   CHECK(!identifiers.parameters.empty());
+  MESSAGE(robot_names.size() << " taken as a robot's name, " << identifiers.parameters.size() << " as a parameter's, "
+                             << coordinates.size() << " as a coordinate; the rest refused there");
   robots.push_back(identifiers);
   for (const std::string& name : robot_names) robots.push_back({name, "", {"j1", "j2", "j3"}, {"l1", "l2", "l3"}, {"tip"}, {}, ""});
   // A URDF's names: the robot's made an identifier (with a warning), the links' and joints' kept.
@@ -415,6 +419,7 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
                           quoted(out / (r.name + ".json"))) == 0);
   }
 
+  MESSAGE(robots.size() << " robots, each in C++, C, Python and MATLAB; " << robots.size() << " JSON printouts and YAML round trips");
   // No payload ran.
   for (const auto& entry : fs::recursive_directory_iterator(dir)) CHECK(entry.path().filename() != "eomgen_canary");
   CHECK(!fs::exists(fs::path(EOMGEN_SOURCE_DIR) / "eomgen_canary"));
