@@ -418,9 +418,10 @@ TEST_CASE("cli: a description or a log that is a directory, a FIFO or a socket i
         {"report", "--latex -o '" + out + ".tex'"},           {"verify", ""},
         {"generate", "-o '" + out + "'"},                     {"identify", "log.csv"},
         {"excite", "-o '" + out + "'"}};
-    for (const auto& [command, rest] : commands) {
+    for (const auto& entry : commands) {
+      const std::string& command = entry.first;  // a named reference: doctest's CAPTURE takes no structured binding
       CAPTURE(command);
-      const Result r = run_cli(tmp, command + " '" + input + "' " + rest);
+      const Result r = run_cli(tmp, command + " '" + input + "' " + entry.second);
       CHECK(r.status == 2);
       CHECK(r.err == input + ": " + why + " (expected a robot description file)\n");
       CHECK(r.out.empty());
