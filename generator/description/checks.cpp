@@ -185,10 +185,20 @@ class Bounds {
   Estimate term(int depth) {
     Estimate e = unary(depth);
     for (;;) {
-      if (eat('*')) e = combine(e, unary(depth), [](double x, double y) { return x * y; });
-      else if (eat('/')) e = combine(e, unary(depth), [](double x, double y) { return y == 0 ? x : x / y; });
+      if (eat('*')) unsigned_after('*'), e = combine(e, unary(depth), [](double x, double y) { return x * y; });
+      else if (eat('/')) unsigned_after('/'), e = combine(e, unary(depth), [](double x, double y) { return y == 0 ? x : x / y; });
       else return e;
     }
+  }
+  /// GiNaC's parser reads a sign right after *, / or ^ as applying to all that follows (1/-2+3
+  /// is 1/(-2+3), and 3^+2+1 is 3^3): refused rather than read otherwise than it is written.
+  void unsigned_after(char op) {
+    skip();
+    if (i_ < s_.size() && (s_[i_] == '-' || s_[i_] == '+'))
+      throw Refused{std::string("expected parentheses around a signed operand after '") + op +
+                        "' (the expression parser would apply the sign to all that follows: 1/-2+3 reads as 1/(-2+3)); "
+                        "write 1/(-2)+3 or 2^(-2)",
+                    false, ""};
   }
   Estimate unary(int depth) {
     deeper(depth);
@@ -203,6 +213,7 @@ class Bounds {
   Estimate power(int depth) {
     Estimate base = primary(depth);
     if (!eat('^')) return base;
+    unsigned_after('^');
     const Estimate exponent = unary(depth + 1);
     Estimate r;
     r.symbolic = base.symbolic || exponent.symbolic;

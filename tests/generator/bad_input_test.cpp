@@ -766,6 +766,10 @@ parameters:
        "expected text in UTF-8, found the byte 0xe9 at offset 3, which is not"},
       {"tip name with a line separator", "name: r\nkinematics: frames\njoints:\n  - {name: a, type: revolute, axis: [0, 0, 1]}\ntip: {name: \"t\u2028\"}\n",
        "5:13", "tip.name", "found U+2028 at offset 1"},
+      {"a sign after / that the parser would stretch", "name: r\nparameters:\n  a: 1/-2+3\n", "3:6", "parameters.a",
+       "expected parentheses around a signed operand after '/' (the expression parser would apply the sign to all that follows"},
+      {"a sign after ^ (an exponent of all that follows)", "name: r\nparameters:\n  a: 3^+2+1\n", "3:6", "parameters.a",
+       "a signed operand after '^'"},
       {"pi redefined", R"(name: r
 parameters:
   pi: 3.14

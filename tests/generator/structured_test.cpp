@@ -337,7 +337,9 @@ TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly w
   CHECK((n20 - n10) / 10 < 1.2 * (n10 - n5) / 5);
 }
 
-TEST_CASE("the structured form takes any number of joints: a 100-joint chain's M and h = c + g are the runtime's") {
+// In the suite "long", a process of its own (about 100 s under the sanitizers).
+TEST_CASE("the structured form takes any number of joints: a 100-joint chain's M and h = c + g are the runtime's" *
+          doctest::test_suite("long")) {
   // Past 64 joints, the DAG's dependency sets leave the words they hold in place for the heap.
   symbolic::DependencySet d;
   d.set(3);
