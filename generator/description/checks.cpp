@@ -249,7 +249,15 @@ class Bounds {
         is_float = true;
         ++i_;
         if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
-        while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) ++i_;
+        double exponent = 0;
+        while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_])))
+          exponent = std::min(1e9, 10 * exponent + (s_[i_++] - '0'));
+        // GiNaC scales the digits by the power of ten exactly before it rounds: 1e-666666666
+        // would take longer than any robot is worth, 0e3333333333 all memory.
+        if (exponent > max_decimal_exponent)
+          throw Refused{"expected a decimal exponent of at most " + g(max_decimal_exponent) +
+                            " in magnitude (beyond, a double overflows or underflows)",
+                        false, ""};
       }
       const std::string literal = s_.substr(start, i_ - start);
       Estimate e;

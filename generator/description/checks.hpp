@@ -52,13 +52,15 @@ std::optional<ValueProblem> joint_values_problem(const JointValues& values);
 /// Bounds on an expression's text before any parser sees it (GiNaC's parser recurses once per
 /// nesting level; its arithmetic is exact): at most max_expression_length characters, nesting
 /// at most max_expression_depth deep, no exact intermediate result beyond max_exact_bits bits
-/// (2^(2^40) would take forever), no constant part that overflows a double, and a power of an
+/// (2^(2^40) would take forever), no decimal exponent beyond max_decimal_exponent (1e-666666666
+/// too), no constant part that overflows a double, and a power of an
 /// expression over the parameters at most max_symbolic_exponent (it may be expanded). The
 /// message (expected, found) when the text is refused, or nothing.
 constexpr std::size_t max_expression_length = 1000;
 constexpr int max_expression_depth = 50;
 constexpr double max_exact_bits = 1e5;
 constexpr double max_symbolic_exponent = 16;
+constexpr double max_decimal_exponent = 400;  // of a number written 1.5e-3: a double's range and a little more
 std::optional<std::string> expression_problem(const std::string& text);
 
 /// The largest magnitude of an angle (rpy, DH alpha and theta, an offset) and of the argument of

@@ -770,6 +770,8 @@ parameters:
        "expected parentheses around a signed operand after '/' (the expression parser would apply the sign to all that follows"},
       {"a sign after ^ (an exponent of all that follows)", "name: r\nparameters:\n  a: 3^+2+1\n", "3:6", "parameters.a",
        "a signed operand after '^'"},
+      {"a decimal exponent no double has", "name: r\nparameters:\n  a: 1e-666666666\n", "3:6", "parameters.a",
+       "expected a decimal exponent of at most 400 in magnitude (beyond, a double overflows or underflows)"},
       {"pi redefined", R"(name: r
 parameters:
   pi: 3.14
