@@ -66,29 +66,27 @@ std::vector<std::string> payloads() {
   return out;
 }
 
-/// What the test itself expects a name to be refused for, by its own reading: a byte that is not
-/// UTF-8, a control character, or one of the format and separator characters of the corpus.
-bool unprintable_name(const std::string& s) {
-  for (const char* hidden : {"\u202e", "\u2066", "\u2069", "\u200b", "\ufeff", "\u2028", "\u2029", "\xc2\x85"})
-    if (contains(s, hidden)) return true;
+/// True if `s` is UTF-8 by the test's own reading (no stray byte, overlong form or surrogate).
+bool valid_utf8(const std::string& s) {
   for (std::size_t k = 0; k < s.size();) {
     const auto u = static_cast<unsigned char>(s[k]);
-    if (u < 0x20 || u == 0x7f) return true;
     const std::size_t n = u < 0x80 ? 1 : (u & 0xe0) == 0xc0 ? 2 : (u & 0xf0) == 0xe0 ? 3 : (u & 0xf8) == 0xf0 ? 4 : 0;
     if (n == 0 || k + n > s.size() || (n == 2 && u < 0xc2) || (n == 3 && u == 0xed && static_cast<unsigned char>(s[k + 1]) >= 0xa0))
-      return true;
+      return false;
     for (std::size_t i = 1; i < n; ++i)
-      if ((static_cast<unsigned char>(s[k + i]) & 0xc0) != 0x80) return true;
+      if ((static_cast<unsigned char>(s[k + i]) & 0xc0) != 0x80) return false;
     k += n;
   }
-  return false;
+  return true;
 }
-bool valid_utf8(const std::string& s) {
-  std::string printable_only;
-  for (const char ch : s) printable_only += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f ? 'x' : ch;
+
+/// What the test itself expects a name to be refused for: not UTF-8, a control character, or
+/// one of the format and separator characters of the corpus.
+bool unprintable_name(const std::string& s) {
+  if (!valid_utf8(s)) return true;
   for (const char* hidden : {"\u202e", "\u2066", "\u2069", "\u200b", "\ufeff", "\u2028", "\u2029", "\xc2\x85"})
-    for (std::size_t at; (at = printable_only.find(hidden)) != std::string::npos;) printable_only.replace(at, std::string(hidden).size(), "x");
-  return !unprintable_name(printable_only);
+    if (contains(s, hidden)) return true;
+  return std::any_of(s.begin(), s.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; });
 }
 
 /// A YAML double-quoted scalar holding exactly `s` (bytes that are not UTF-8 as they are).
