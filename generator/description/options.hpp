@@ -7,6 +7,12 @@
 
 namespace eomgen::description {
 
+/// What a mimic joint (URDF <mimic>, a YAML joint's `mimic:`) becomes.
+enum class MimicPolicy {
+  coupled,      // its coordinate tied to its source's (model::Mimic): no degree of freedom of its own
+  independent,  // a joint of its own, the tie ignored (one warning names such joints)
+};
+
 struct LoadOptions {
   /// URDF: the tip links, comma-separated ("A" or "A,B"): the sub-tree of the paths from the root
   /// to them, tips in that order; unset, the whole tree.
@@ -24,6 +30,8 @@ struct LoadOptions {
   /// description's parameters named, payload.mass/com/inertia, gravity, LINK.mass/com/inertia.
   /// Unset, the description's own parameters.
   std::optional<std::string> params;
+  /// Mimic joints: independent until every function of the generator folds coupled joints.
+  MimicPolicy mimic = MimicPolicy::independent;
 };
 
 }  // namespace eomgen::description

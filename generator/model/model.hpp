@@ -122,6 +122,20 @@ struct Limits {
   std::optional<ex> lower, upper, velocity, effort;
 };
 
+/// A joint whose coordinate is tied to another's (URDF's <mimic>): q_i = multiplier q_source +
+/// offset, so qd_i = multiplier qd_source and qdd_i = multiplier qdd_source. `source` is a joint
+/// index of an independent joint (the readers resolve a mimic of a mimic to the joint at the end
+/// of the chain, multiplying the multipliers). The joint keeps its frame, screw, body and
+/// symbols; it adds no coordinate: nv counts the independent joints, and a generalized force on
+/// the coupled joint is folded into its source's, multiplier times it (G^T tau, G the coupling
+/// Jacobian d q_joints / d q).
+struct Mimic {
+  int source = -1;
+  ex multiplier = 1;
+  ex offset = 0;
+  Location where;  // the <mimic> element, or the YAML key
+};
+
 struct Joint {
   Text name;
   JointType type = JointType::revolute;
@@ -132,6 +146,7 @@ struct Joint {
   ex viscous = 0, coulomb = 0;      // friction: tau_f = viscous qd + coulomb sign(qd)
   ex armature = 0;                  // rotor inertia reflected to the joint
   Limits limits;
+  std::optional<Mimic> mimic;       // set: the coordinate is tied to another joint's
   int parent = -1;                  // lambda(i) - 1: the joint whose link carries this one, -1 the base
   Text link_name;
   Body link;                        // everything the joint moves up to the next joint (fixed links merged)
