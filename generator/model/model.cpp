@@ -93,6 +93,44 @@ std::vector<Body> Joint::bodies() const {
   return out;
 }
 
+int Model::coordinates() const {
+  return static_cast<int>(std::count_if(joints.begin(), joints.end(), [](const Joint& j) { return !j.mimic; }));
+}
+
+int Model::coordinate(int joint) const {
+  const Joint& j = joints.at(static_cast<std::size_t>(joint));
+  const int own = j.mimic ? j.mimic->source : joint;
+  if (own < 0 || own >= dof() || joints[static_cast<std::size_t>(own)].mimic)
+    throw std::logic_error("Model::coordinate: joint " + std::to_string(joint + 1) + " is coupled to no independent joint");
+  return static_cast<int>(std::count_if(joints.begin(), joints.begin() + own, [](const Joint& k) { return !k.mimic; }));
+}
+
+ex Model::multiplier(int joint) const {
+  const Joint& j = joints.at(static_cast<std::size_t>(joint));
+  return j.mimic ? j.mimic->multiplier : ex(1);
+}
+
+ex Model::offset(int joint) const {
+  const Joint& j = joints.at(static_cast<std::size_t>(joint));
+  return j.mimic ? j.mimic->offset : ex(0);
+}
+
+int Model::independent_joint(int k) const {
+  for (int i = 0, seen = 0; i < dof(); ++i)
+    if (!joints[static_cast<std::size_t>(i)].mimic && seen++ == k) return i;
+  throw std::logic_error("Model::independent_joint: no coordinate " + std::to_string(k));
+}
+
+bool Model::coupled() const {
+  return std::any_of(joints.begin(), joints.end(), [](const Joint& j) { return j.mimic.has_value(); });
+}
+
+GiNaC::matrix Model::coupling() const {
+  GiNaC::matrix G(static_cast<unsigned>(dof()), static_cast<unsigned>(coordinates()));
+  for (int i = 0; i < dof(); ++i) G(static_cast<unsigned>(i), static_cast<unsigned>(coordinate(i))) = multiplier(i);
+  return G;
+}
+
 bool Model::is_chain() const {
   for (int i = 0; i < dof(); ++i)
     if (joints[static_cast<std::size_t>(i)].parent != i - 1) return false;
@@ -242,12 +280,17 @@ Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values) {
 }
 
 DynamicsScale dynamics_scale(const Model& model, const GiNaC::exmap& values, double travel) {
-  const int ov = model.nv() - model.dof();
+  const int ov = model.nv() - model.coordinates();
   DynamicsScale out;
   out.inertia.assign(static_cast<std::size_t>(model.nv()), 0.0);
   // Each joint's origin, its axis (a unit vector; a prismatic joint's direction) and the point of
   // its axis closest to {j_i}'s origin, r = w x v (zero where the axis passes through it).
   std::vector<Eigen::Vector3d> origin(model.joints.size()), axis(model.joints.size()), point(model.joints.size());
+  // A coupled joint's terms enter its coordinate's entry times the square of its multiplier.
+  const auto lever = [&](int i) {
+    const double a = evaluate(model.multiplier(i), values);
+    return a * a;
+  };
   for (std::size_t i = 0; i < model.joints.size(); ++i) {
     const Joint& j = model.joints[i];
     origin[i] = evaluate_vec3(j.origin.p, values);
@@ -256,7 +299,8 @@ DynamicsScale dynamics_scale(const Model& model, const GiNaC::exmap& values, dou
     const bool rotation = traits(j.type).rotation;
     axis[i] = (rotation ? S.head<3>() : S.tail<3>()).normalized();
     point[i] = rotation ? Eigen::Vector3d(S.head<3>().cross(S.tail<3>())) : Eigen::Vector3d::Zero();
-    out.inertia[static_cast<std::size_t>(ov) + i] += std::abs(evaluate(j.armature, values));
+    out.inertia[static_cast<std::size_t>(ov + model.coordinate(static_cast<int>(i)))] +=
+        std::abs(evaluate(j.armature, values)) * lever(static_cast<int>(i));
   }
   // A body's centre of mass in the frame of each joint that moves it: the vector `near` (fixed in
   // that frame) plus at most `far` more (turned by the joints between). Its distance from that
@@ -271,7 +315,7 @@ DynamicsScale dynamics_scale(const Model& model, const GiNaC::exmap& values, dou
       const Eigen::Vector3d x = near - point[k];
       const double off_axis = (x - x.dot(axis[k]) * axis[k]).norm() + far;
       // A rotation's entry sums m |x_perp|^2, a translation's m: its lever arm is 1.
-      out.inertia[static_cast<std::size_t>(ov) + k] += rotation ? m * off_axis * off_axis + I : m;
+      out.inertia[static_cast<std::size_t>(ov + model.coordinate(i))] += (rotation ? m * off_axis * off_axis + I : m) * lever(i);
       far += near.norm() + 2 * point[k].norm() + (rotation ? 0.0 : travel);
       near = origin[k];
     }

@@ -194,10 +194,29 @@ struct Model {
   /// What the reader accepted with a doubt, one line each: "file:line:column: warning: field: ...".
   std::vector<std::string> warnings;
 
+  /// The joints, coupled ones included: joints.size(). Loops over joints run to it; entries of
+  /// q and v are counted by coordinates().
   int dof() const { return static_cast<int>(joints.size()); }
-  /// The sizes of v and q: dof() and dof() + 6, dof() + 7 with a floating base.
-  int nv() const { return dof() + (floating_base ? 6 : 0); }
-  int nq() const { return dof() + (floating_base ? 7 : 0); }
+  /// The independent joint coordinates: the joints that are not coupled (a mimic) to another.
+  int coordinates() const;
+  /// The sizes of v and q: coordinates() and coordinates() + 6, coordinates() + 7 with a
+  /// floating base.
+  int nv() const { return coordinates() + (floating_base ? 6 : 0); }
+  int nq() const { return coordinates() + (floating_base ? 7 : 0); }
+  /// Coupled joints: the joint space (one coordinate per joint) against the independent
+  /// coordinates q (after a floating base's entries): joint i's coordinate is
+  /// multiplier(i) q[coordinate(i)] + offset(i). An independent joint is coordinate k for the
+  /// k-th independent joint, with multiplier 1 and offset 0; a coupled one has its source's.
+  int coordinate(int joint) const;
+  ex multiplier(int joint) const;
+  ex offset(int joint) const;
+  /// The joint whose own coordinate is independent coordinate k.
+  int independent_joint(int k) const;
+  /// True if some joint is coupled to another.
+  bool coupled() const;
+  /// G = d q_joints / d q, dof() x coordinates(): row i is multiplier(i) in column coordinate(i).
+  /// A generalized force of the joints becomes G^T tau, their mass matrix G^T M G.
+  GiNaC::matrix coupling() const;
   const Frame& tip() const { return tips.front(); }
   Frame& tip() { return tips.front(); }
   /// True if every joint hangs from the one before it.
