@@ -2,6 +2,7 @@
 // call is made with the counter watching after a first warm-up call.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -40,10 +41,25 @@ template <class F> long allocations_in(F&& call) {
   for (int k = 0; k < 3; ++k) call();
   return allocations.load() - before;
 }
+
+/// `model` with its last joint coupled to the one before (-0.5 times it, 0.3 off): the
+/// algorithms expand and contract through their Data's buffers.
+Model<double> coupled(Model<double> model) {
+  const int n = model.joints();
+  std::vector<int> coordinate;
+  for (int i = 0; i < n; ++i) coordinate.push_back(std::min(i, n - 2));
+  std::vector<double> multiplier(static_cast<std::size_t>(n), 1.0), offset(static_cast<std::size_t>(n), 0.0);
+  multiplier.back() = -0.5;
+  offset.back() = 0.3;
+  model = with_coupling(std::move(model), coordinate, multiplier, offset);
+  model.name += " coupled";
+  return model;
+}
 }  // namespace
 
 TEST_CASE("the runtime's algorithms do not allocate") {
-  for (const auto& model : {ur5(), panda(), random_chain(12, 7), two_arm(), quadruped(true), floating_ur5()}) {
+  for (const auto& model : {ur5(), panda(), random_chain(12, 7), two_arm(), quadruped(true), floating_ur5(), coupled(panda()),
+                            coupled(two_arm()), coupled(floating_ur5())}) {
     CAPTURE(model.name);
     const int n = model.dof();
     Data<double> data(model);
@@ -71,7 +87,7 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CHECK(allocations_in([&] { body_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { space_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += kinetic_energy(model, data, q, qd) + potential_energy(model, data, q); }) == 0);
-    if (!model.floating) {
+    if (!model.floating && !model.coupled()) {
       ClosedForm<double> cf(model);
       std::vector<Transform<double>> T(static_cast<std::size_t>(n));
       CHECK(allocations_in([&] { sink += cf.inverse_dynamics(model, q, qd, qdd, T, F)[0]; }) == 0);

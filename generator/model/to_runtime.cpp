@@ -49,6 +49,17 @@ eomgen::Model<double> to_runtime(const Model& model, const GiNaC::exmap& values)
     runtime = with_floating_base(std::move(runtime),
                                  SpatialInertia<double>::from_com(m, c, evaluate_mat3(model.base.inertia, values)));
   }
+  if (model.coupled()) {
+    // A coupled joint's coordinate in the runtime is its source's, as in the Model.
+    std::vector<int> coordinate;
+    std::vector<double> multiplier, offset;
+    for (int i = 0; i < model.dof(); ++i) {
+      coordinate.push_back(model.coordinate(i));
+      multiplier.push_back(evaluate(model.multiplier(i), values));
+      offset.push_back(evaluate(model.offset(i), values));
+    }
+    runtime = with_coupling(std::move(runtime), std::move(coordinate), std::move(multiplier), std::move(offset));
+  }
   runtime.name = model.name;
   return runtime;
 }

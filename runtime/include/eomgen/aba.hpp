@@ -11,10 +11,26 @@
 
 namespace eomgen {
 
+/// qdd = M(q)^-1 (tau - h(q, qd) - J_b^T F_tip), with M factored by a dense LDLT. Returns data.qdd.
+template <class S>
+const VectorX<S>& forward_dynamics(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
+                                   const VecRef<S>& tau, const WrenchArg<S>& F_tip = Vec6<S>::Zero(), int tip = 0) {
+  detail::check_q("forward_dynamics", model, q);
+  detail::check_v("forward_dynamics", "qd", model, qd);
+  detail::check_v("forward_dynamics", "tau", model, tau);
+  detail::check_tip("forward_dynamics", model, tip);
+  detail::rnea_coupled(model, data, q, qd, data.zero, model.gravity, F_tip, tip, data.rhs);
+  data.rhs = tau - data.rhs;
+  data.ldlt.compute(crba(model, data, q));
+  data.qdd = data.ldlt.solve(data.rhs);
+  return data.qdd;
+}
+
 /// qdd from tau by the articulated-body algorithm, in the notes' frames and sign conventions
 /// (F_tip in the frame of tips[tip], the wrench the tip applies to the environment). With a
 /// floating base, the base's articulated inertia Ia_b is solved for its acceleration first.
-/// Returns data.qdd.
+/// A coupled model's joints move together, which the articulated-body recursion does not take:
+/// there it is forward_dynamics. Returns data.qdd.
 template <class S>
 const VectorX<S>& aba(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
                       const VecRef<S>& tau, const WrenchArg<S>& F_tip = Vec6<S>::Zero(), int tip = 0) {
@@ -22,6 +38,7 @@ const VectorX<S>& aba(const Model<S>& model, Data<S>& data, const VecRef<S>& q, 
   detail::check_v("aba", "qd", model, qd);
   detail::check_v("aba", "tau", model, tau);
   detail::check_tip("aba", model, tip);
+  if (model.coupled()) return forward_dynamics(model, data, q, qd, tau, F_tip, tip);
   const int n = model.joints(), oq = model.q_offset(), ov = model.v_offset();
   detail::base_motion(model, data, q, qd, data.zero, model.gravity);
   data.Ia_b = model.G_base.matrix();
@@ -66,25 +83,12 @@ const VectorX<S>& aba(const Model<S>& model, Data<S>& data, const VecRef<S>& q, 
   return data.qdd;
 }
 
-/// qdd = M(q)^-1 (tau - h(q, qd) - J_b^T F_tip), with M factored by a dense LDLT. Returns data.qdd.
-template <class S>
-const VectorX<S>& forward_dynamics(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
-                                   const VecRef<S>& tau, const WrenchArg<S>& F_tip = Vec6<S>::Zero(), int tip = 0) {
-  detail::check_q("forward_dynamics", model, q);
-  detail::check_v("forward_dynamics", "qd", model, qd);
-  detail::check_v("forward_dynamics", "tau", model, tau);
-  detail::check_tip("forward_dynamics", model, tip);
-  detail::rnea_pass(model, data, q, qd, data.zero, model.gravity, F_tip, tip, data.rhs);
-  data.rhs = tau - data.rhs;
-  data.ldlt.compute(crba(model, data, q));
-  data.qdd = data.ldlt.solve(data.rhs);
-  return data.qdd;
-}
-
 /// Featherstone's LTL factorization of data.Mq into data.L: D on the diagonal, and below it the
 /// unit lower-triangular L's entries (i, j) for j an ancestor of i in model.v_parent (a floating
 /// base's six velocities form a chain at the root). Only those entries are read or written.
+/// A coupled model's M does not follow the tree: throws std::invalid_argument.
 template <class S> void ltl_factor(const Model<S>& model, Data<S>& data) {
+  if (model.coupled()) throw std::invalid_argument("ltl_factor: a model with coupled joints has an M that does not follow the tree");
   MatrixX<S>& H = data.L;
   const std::vector<int>& lambda = model.v_parent;
   for (int k = model.nv() - 1; k >= 0; --k) {
@@ -113,8 +117,8 @@ template <class S> void ltl_solve(const Model<S>& model, const Data<S>& data, Ve
     for (int j = lambda[i]; j >= 0; j = lambda[j]) x[i] -= H(i, j) * x[j];
 }
 
-/// qdd = M(q)^-1 (tau - h(q, qd) - J_b^T F_tip), with M factored by LTL (see ltl_factor).
-/// Returns data.qdd.
+/// qdd = M(q)^-1 (tau - h(q, qd) - J_b^T F_tip), with M factored by LTL (see ltl_factor); a
+/// coupled model's by forward_dynamics. Returns data.qdd.
 template <class S>
 const VectorX<S>& forward_dynamics_ltl(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
                                        const VecRef<S>& tau, const WrenchArg<S>& F_tip = Vec6<S>::Zero(), int tip = 0) {
@@ -122,6 +126,7 @@ const VectorX<S>& forward_dynamics_ltl(const Model<S>& model, Data<S>& data, con
   detail::check_v("forward_dynamics_ltl", "qd", model, qd);
   detail::check_v("forward_dynamics_ltl", "tau", model, tau);
   detail::check_tip("forward_dynamics_ltl", model, tip);
+  if (model.coupled()) return forward_dynamics(model, data, q, qd, tau, F_tip, tip);
   detail::rnea_pass(model, data, q, qd, data.zero, model.gravity, F_tip, tip, data.rhs);
   data.qdd = tau - data.rhs;
   crba(model, data, q);

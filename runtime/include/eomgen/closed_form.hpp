@@ -22,6 +22,7 @@ template <class S> struct ClosedForm {
 
   explicit ClosedForm(const Model<S>& model) : n(model.dof()) {
     assert(!model.floating);
+    if (model.coupled()) throw std::invalid_argument("ClosedForm: a model with coupled joints is left to the recursive algorithms");
     const Eigen::Index N = 6 * n;
     W = L = G = ad_Aqd = ad_V = MatrixX<S>::Zero(N, N);
     A = LA = MatrixX<S>::Zero(N, n);

@@ -18,31 +18,33 @@ namespace detail {
 /// C += J^T (G Jd + B(V) J) for one body, over the velocity entries k, k = v_parent[k], ... from
 /// `last` to the root: the only columns of J and Jd that are not zero.
 template <class S>
-void add_body_coriolis(const Model<S>& model, Data<S>& data, const SpatialInertia<S>& G, const Vec6<S>& V,
-                       const Matrix6X<S>& J, const Matrix6X<S>& Jd, int last) {
+void add_body_coriolis(const Model<S>& model, const SpatialInertia<S>& G, const Vec6<S>& V,
+                       const Matrix6X<S>& J, const Matrix6X<S>& Jd, int last, MatrixX<S>& C) {
   const Vec6<S> GV = G * V;
   for (int k = last; k >= 0; k = model.v_parent[k]) {
     const Vec6<S> x = J.col(k);
     // Y = G Jd e_k + B(V) x, with [(G V) bar] x = -[ad_x]^T G V.
     const Vec6<S> y = G * Vec6<S>(Jd.col(k)) +
                       S(0.5) * (-ad_transpose<S>(V, G * x) + G * ad<S>(V, x) - ad_transpose<S>(x, GV));
-    for (int r = last; r >= 0; r = model.v_parent[r]) data.C(r, k) += J.col(r).dot(y);
+    for (int r = last; r >= 0; r = model.v_parent[r]) C(r, k) += J.col(r).dot(y);
   }
 }
 }  // namespace detail
 
-/// C(q, qd). Returns data.C.
+/// C(q, qd); a coupled model's G^T C_joints G. Returns data.C.
 template <class S>
-const MatrixX<S>& coriolis_matrix(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
+const MatrixX<S>& coriolis_matrix(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd_in) {
   detail::check_q("coriolis_matrix", model, q);
-  detail::check_v("coriolis_matrix", "qd", model, qd);
+  detail::check_v("coriolis_matrix", "qd", model, qd_in);
   const int n = model.joints(), ov = model.v_offset();
   update_transforms(model, data, q);
-  data.C.setZero();
+  const VecRef<S> qd = detail::joint_v(model, data.qd_j, qd_in);
+  MatrixX<S>& C = model.coupled() ? data.C_j : data.C;
+  C.setZero();
   data.V_b.setZero();
   if (model.floating) {
     data.V_b = qd.template head<6>();
-    detail::add_body_coriolis(model, data, model.G_base, data.V_b, data.J_b, data.Jd_b, ov - 1);
+    detail::add_body_coriolis(model, model.G_base, data.V_b, data.J_b, data.Jd_b, ov - 1, C);
   }
   for (int i = 0; i < n; ++i) {
     const int p = model.parent[i];
@@ -60,8 +62,9 @@ const MatrixX<S>& coriolis_matrix(const Model<S>& model, Data<S>& data, const Ve
     J.col(ov + i) = A;
     Jd.col(ov + i).setZero();
     data.V[i] = data.T[i].act(p >= 0 ? data.V[p] : data.V_b) + Aqd;
-    detail::add_body_coriolis(model, data, model.G[i], data.V[i], J, Jd, ov + i);
+    detail::add_body_coriolis(model, model.G[i], data.V[i], J, Jd, ov + i, C);
   }
+  if (model.coupled()) detail::contract_both(model, data.C_j, data.C);
   return data.C;
 }
 

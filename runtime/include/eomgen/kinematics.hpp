@@ -26,15 +26,17 @@ template <class S> Transform<S> tip_pose(const Model<S>& model, Data<S>& data, c
 
 /// The body Jacobian of tips[tip], in the tip's frame (6 x nv): column i is [Ad_{T_{tip,i}}] A_i
 /// for joint i between the tip and the base, zero for the joints on other branches; a floating
-/// base's six columns are [Ad_{T_{tip,b}}].
+/// base's six columns are [Ad_{T_{tip,b}}]. A coupled model's is J_joints G: a coupled joint's
+/// column added to its coordinate's, times the multiplier.
 template <class S>
-void body_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_b, int tip = 0) {
+void body_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix6X<S>& J_out, int tip = 0) {
   detail::check_q("body_jacobian", model, q);
-  detail::check_size("body_jacobian", "J_b", J_b.cols(), "nv", model.nv(), "columns");
+  detail::check_size("body_jacobian", "J_b", J_out.cols(), "nv", model.nv(), "columns");
   detail::check_tip("body_jacobian", model, tip);
   update_transforms(model, data, q);
   const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
   const int ov = model.v_offset();
+  Matrix6X<S>& J_b = model.coupled() ? data.J_tip_j : J_out;
   J_b.setZero();
   Transform<S> T_tip_i = t.M;  // T_{tip,i}, starting at the tip's link
   for (int i = t.body; i >= 0; i = model.parent[i]) {
@@ -42,6 +44,7 @@ void body_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Mat
     T_tip_i = T_tip_i * data.T[i];
   }
   if (model.floating) J_b.template leftCols<6>() = T_tip_i.adjoint();
+  if (model.coupled()) detail::contract_columns(model, data.J_tip_j, J_out);
 }
 
 /// The space Jacobian of tips[tip], in {0}: [Ad_{T_{0,tip}}] J_b.
@@ -57,10 +60,11 @@ void space_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Ma
 
 /// K = 1/2 sum_i V_i^T G_i V_i + 1/2 sum_i armature_i qd_i^2 (+ 1/2 V_b^T G_base V_b).
 template <class S>
-S kinetic_energy(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
+S kinetic_energy(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd_in) {
   detail::check_q("kinetic_energy", model, q);
-  detail::check_v("kinetic_energy", "qd", model, qd);
+  detail::check_v("kinetic_energy", "qd", model, qd_in);
   update_transforms(model, data, q);
+  const VecRef<S> qd = detail::joint_v(model, data.qd_j, qd_in);
   const int ov = model.v_offset();
   data.V_b.setZero();
   S K = S(0);

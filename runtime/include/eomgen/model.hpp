@@ -18,6 +18,12 @@
 //   tau = (m_b, f_b, tau_1..tau_n): the wrench applied to the base, in {b},
 // so nq = nv + 1 = n + 7. A fixed base has nq = nv = n. The functions below name joint space
 // (q, qd, qdd) as for chains: qd and qdd have nv entries, q has nq.
+// Coupled joints (a URDF's mimic, see with_coupling): joint i's coordinate is then
+//   theta_i = multiplier_i q[coordinate_i] + offset_i,  thetad_i = multiplier_i qd[coordinate_i], ...
+// so q, qd, qdd and tau have entries for the independent coordinates alone (nv counts those), and
+// with G = d theta / d q, the constant coupling Jacobian: M = G^T M_joints G, tau = G^T tau_joints,
+// J = J_joints G. Inside, every algorithm works on the joints' own vectors (joint space: the base's
+// entries, then one per joint, joint_nv() of them) and contracts its result by G.
 // A Model is constant once made by make_model() or make_tree_model(); all algorithms write into a
 // Data made from it, which holds every buffer they need, so no algorithm call allocates. An
 // algorithm returns a const reference into its Data (data.tau, data.Mq, ...): copy it before the
@@ -123,18 +129,28 @@ template <class S> struct Model {
   VectorX<S> armature;          // rotor inertia reflected to each joint, added to M_ii
   bool floating = false;        // a free base {b} with inertia G_base, see above
   SpatialInertia<S> G_base;
+  /// Coupled joints (with_coupling): per joint, the entry of the independent coordinates
+  /// (after the base's) that drives it, and theta_i = multiplier[i] q[coordinate[i]] + offset[i].
+  /// Empty: every joint is a coordinate of its own.
+  std::vector<int> coordinate;
+  std::vector<S> multiplier, offset;
   // Derived by make_tree_model:
   std::vector<JointMotion<S>> motion;
   std::vector<int> subtree_end;  // joints i .. subtree_end[i] - 1 are the subtree of joint i
-  std::vector<int> v_parent;     // lambda over the nv velocity entries (the base's six form a chain)
+  std::vector<int> v_parent;     // lambda over the joint_nv() joint-space velocities (the base's six form a chain)
 
   /// The number of joints n; dof() = nv() counts the base's six velocities too.
   int joints() const { return static_cast<int>(A.size()); }
-  int nv() const { return joints() + (floating ? 6 : 0); }
+  bool coupled() const { return !coordinate.empty(); }
+  /// The independent joint coordinates: joints() less the coupled ones.
+  int coordinates() const { return coupled() ? *std::max_element(coordinate.begin(), coordinate.end()) + 1 : joints(); }
+  int nv() const { return coordinates() + (floating ? 6 : 0); }
   /// The rigid bodies that carry inertia: the links, and a floating base.
   int bodies() const { return joints() + (floating ? 1 : 0); }
-  int nq() const { return joints() + (floating ? 7 : 0); }
+  int nq() const { return coordinates() + (floating ? 7 : 0); }
   int dof() const { return nv(); }
+  /// The size of the joint-space velocities the algorithms work in: nv() unless coupled.
+  int joint_nv() const { return joints() + (floating ? 6 : 0); }
   /// Where joint i's entries start in q and in v (0 for a fixed base).
   int q_offset() const { return floating ? 7 : 0; }
   int v_offset() const { return floating ? 6 : 0; }
@@ -150,7 +166,7 @@ namespace detail {
 /// entry from its parent's (the base's last entry for a root joint).
 template <class S> void set_v_parent(Model<S>& model) {
   const int o = model.v_offset();
-  model.v_parent.assign(static_cast<std::size_t>(model.nv()), -1);
+  model.v_parent.assign(static_cast<std::size_t>(model.joint_nv()), -1);
   for (int k = 1; k < o; ++k) model.v_parent[static_cast<std::size_t>(k)] = k - 1;
   for (int i = 0; i < model.joints(); ++i) {
     const int p = model.parent[static_cast<std::size_t>(i)];
@@ -229,6 +245,30 @@ template <class S> Model<S> with_floating_base(Model<S> model, const SpatialIner
   return model;
 }
 
+/// The same robot with coupled joints: joint i is driven by the independent coordinate
+/// coordinate[i] (0-based, after a floating base's entries) as theta_i = multiplier[i] q + offset[i].
+/// The coordinates are numbered 0, 1, ... without a gap, and an independent joint is the one
+/// coordinate of its own with multiplier 1 and offset 0. Throws std::invalid_argument on sizes
+/// that do not match or coordinates with a gap.
+template <class S>
+Model<S> with_coupling(Model<S> model, std::vector<int> coordinate, std::vector<S> multiplier, std::vector<S> offset) {
+  const auto n = static_cast<std::size_t>(model.joints());
+  if (coordinate.size() != n || multiplier.size() != n || offset.size() != n)
+    throw std::invalid_argument("with_coupling: coordinate, multiplier and offset must have one entry per joint");
+  std::vector<bool> used(n, false);
+  for (const int k : coordinate) {
+    if (k < 0 || static_cast<std::size_t>(k) >= n) throw std::invalid_argument("with_coupling: a coordinate out of range");
+    used[static_cast<std::size_t>(k)] = true;
+  }
+  const auto count = static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
+  for (std::size_t k = 0; k < count; ++k)
+    if (!used[k]) throw std::invalid_argument("with_coupling: the coordinates must be numbered without a gap");
+  model.coordinate = std::move(coordinate);
+  model.multiplier = std::move(multiplier);
+  model.offset = std::move(offset);
+  return model;
+}
+
 /// Makes a Model from the Modern Robotics inputs: Mlist = {M_01, M_12, ..., M_n,n+1} (the pose of
 /// {i} in {i-1} at home), Glist = {G_1, ..., G_n} and the space screw axes S_i as columns of Slist.
 /// A_i = [Ad_{M_0i^-1}] S_i.
@@ -270,16 +310,21 @@ template <class S> struct Data {
   std::vector<Vec6<S>> pa, c_bias, U;
   Vec6<S> pa_b;
   std::vector<S> D, u;
-  std::vector<Matrix6X<S>> J, Jd;  // body Jacobians of each link and their time derivatives
+  std::vector<Matrix6X<S>> J, Jd;  // body Jacobians of each link and their time derivatives (joint space)
   Matrix6X<S> J_b, Jd_b;           // the base's: [I6 0] for a floating base, 0 for a fixed one
   Matrix6X<S> Fc;                  // CRBA: the column wrenches Ic_k A_k, carried towards the base
   VectorX<S> tau, qdd, h, g, c, rhs, zero;
   MatrixX<S> Mq, C, L;             // L: the LTL factors of Mq
   MatrixX<S> Y;                    // the regressor, nv x 10 bodies
   Eigen::LDLT<MatrixX<S>> ldlt;
+  /// A coupled model's joint space (empty otherwise): the arguments expanded, q_j = (base,
+  /// multiplier q + offset), and the results before they are contracted by G.
+  VectorX<S> q_j, qd_j, qdd_j, tau_j;
+  MatrixX<S> M_j, C_j, Y_j;
+  Matrix6X<S> J_tip_j;
 
   explicit Data(const Model<S>& model) : ldlt(model.nv()) {
-    const int n = model.nv();
+    const int n = model.nv(), nj = model.joint_nv();
     const auto un = static_cast<std::size_t>(model.joints());
     T.resize(un);
     T_0i.resize(un);
@@ -295,16 +340,23 @@ template <class S> struct Data {
     U.assign(un, Vec6<S>::Zero());
     D.assign(un, S(0));
     u.assign(un, S(0));
-    J.assign(un, Matrix6X<S>::Zero(6, n));
-    Jd.assign(un, Matrix6X<S>::Zero(6, n));
-    J_b = Jd_b = Matrix6X<S>::Zero(6, n);
+    J.assign(un, Matrix6X<S>::Zero(6, nj));
+    Jd.assign(un, Matrix6X<S>::Zero(6, nj));
+    J_b = Jd_b = Matrix6X<S>::Zero(6, nj);
     if (model.floating) J_b.template leftCols<6>().setIdentity();
-    Fc = Matrix6X<S>::Zero(6, n);
+    Fc = Matrix6X<S>::Zero(6, nj);
     tau = qdd = h = g = c = rhs = zero = VectorX<S>::Zero(n);
     // Entries of M between joints on different branches are zero, and no algorithm writes them.
     Mq = C = L = MatrixX<S>::Zero(n, n);
     // Likewise Y's entries of a joint against a body off its subtree.
     Y = MatrixX<S>::Zero(n, 10 * model.bodies());
+    if (model.coupled()) {
+      q_j = VectorX<S>::Zero(model.joints() + (model.floating ? 7 : 0));
+      qd_j = qdd_j = tau_j = VectorX<S>::Zero(nj);
+      M_j = C_j = MatrixX<S>::Zero(nj, nj);
+      Y_j = MatrixX<S>::Zero(nj, 10 * model.bodies());
+      J_tip_j = Matrix6X<S>::Zero(6, nj);
+    }
   }
 };
 
@@ -358,12 +410,82 @@ template <class S> Transform<S> base_pose(const VecRef<S>& q) {
   return {quat.toRotationMatrix(), q.template head<3>()};
 }
 
+namespace detail {
+/// q in joint space: q itself, or a coupled model's data.q_j, every joint's coordinate
+/// multiplier q[coordinate] + offset after the base's entries.
+template <class S> VecRef<S> joint_q(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
+  if (!model.coupled()) return q;
+  const int o = model.q_offset();
+  data.q_j.head(o) = q.head(o);
+  for (int i = 0; i < model.joints(); ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    data.q_j[o + i] = model.multiplier[u] * q[o + model.coordinate[u]] + model.offset[u];
+  }
+  return data.q_j;
+}
+
+/// A velocity or acceleration v in joint space: v itself, or G v in `buffer` (joint_nv entries).
+template <class S> VecRef<S> joint_v(const Model<S>& model, VectorX<S>& buffer, const VecRef<S>& v) {
+  if (!model.coupled()) return v;
+  const int o = model.v_offset();
+  buffer.head(o) = v.head(o);
+  for (int i = 0; i < model.joints(); ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    buffer[o + i] = model.multiplier[u] * v[o + model.coordinate[u]];
+  }
+  return buffer;
+}
+
+/// The entry of the independent velocities that joint-space entry k (a base's or a joint's) is
+/// driven by, and dv_joints[k] / dv[entry].
+template <class S> int v_coordinate(const Model<S>& model, int k) {
+  const int o = model.v_offset();
+  return k < o ? k : o + model.coordinate[static_cast<std::size_t>(k - o)];
+}
+template <class S> S v_multiplier(const Model<S>& model, int k) {
+  const int o = model.v_offset();
+  return k < o ? S(1) : model.multiplier[static_cast<std::size_t>(k - o)];
+}
+
+/// x = G^T x_j: each joint's generalized force added to its coordinate's, times the multiplier.
+template <class S> void contract(const Model<S>& model, const VectorX<S>& x_j, VectorX<S>& x) {
+  x.setZero();
+  for (int k = 0; k < model.joint_nv(); ++k) x[v_coordinate(model, k)] += v_multiplier(model, k) * x_j[k];
+}
+
+/// The rows of Y = G^T Y_j.
+template <class S> void contract_rows(const Model<S>& model, const MatrixX<S>& Y_j, MatrixX<S>& Y) {
+  Y.setZero();
+  for (int k = 0; k < model.joint_nv(); ++k) Y.row(v_coordinate(model, k)) += v_multiplier(model, k) * Y_j.row(k);
+}
+
+/// M = G^T M_j G (a matrix of joint space on both sides: M, C).
+template <class S> void contract_both(const Model<S>& model, const MatrixX<S>& M_j, MatrixX<S>& M) {
+  M.setZero();
+  const int nj = model.joint_nv();
+  for (int r = 0; r < nj; ++r)
+    for (int k = 0; k < nj; ++k)
+      M(v_coordinate(model, r), v_coordinate(model, k)) += v_multiplier(model, r) * v_multiplier(model, k) * M_j(r, k);
+}
+
+/// The columns of J = J_j G.
+template <class S> void contract_columns(const Model<S>& model, const Matrix6X<S>& J_j, Matrix6X<S>& J) {
+  J.setZero();
+  for (int k = 0; k < model.joint_nv(); ++k) J.col(v_coordinate(model, k)) += v_multiplier(model, k) * J_j.col(k);
+}
+
+/// update_transforms at a configuration of joint space.
+template <class S> void joint_transforms(const Model<S>& model, Data<S>& data, const VecRef<S>& q_j) {
+  const int o = model.q_offset();
+  if (model.floating) data.T_0b = base_pose<S>(q_j);
+  for (int i = 0; i < model.joints(); ++i) model.motion[i].transform(q_j[o + i], data.T[i]);
+}
+}  // namespace detail
+
 /// data.T[i] = T_{i,lambda(i)}(q): the link transforms at q; data.T_0b the base pose.
 template <class S> void update_transforms(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
   detail::check_q("update_transforms", model, q);
-  const int o = model.q_offset();
-  if (model.floating) data.T_0b = base_pose<S>(q);
-  for (int i = 0; i < model.joints(); ++i) model.motion[i].transform(q[o + i], data.T[i]);
+  detail::joint_transforms(model, data, detail::joint_q(model, data, q));
 }
 
 /// q_next = q (+) v dt: the base moves along the exponential of its body twist, T_0b exp([V_b] dt),
@@ -376,7 +498,7 @@ void integrate(const Model<S>& model, const VecRef<S>& q, const VecRef<S>& v, co
   detail::check_v("integrate", "v", model, v);
   detail::check_size("integrate", "q_next", q_next.size(), "nq", model.nq());
   const int oq = model.q_offset(), ov = model.v_offset();
-  for (int i = 0; i < model.joints(); ++i) q_next[oq + i] = q[oq + i] + v[ov + i] * dt;
+  for (int i = 0; i < model.coordinates(); ++i) q_next[oq + i] = q[oq + i] + v[ov + i] * dt;
   if (!model.floating) return;
   const Vec6<S> V_b = v.template head<6>();
   const Transform<S> T = base_pose<S>(q);

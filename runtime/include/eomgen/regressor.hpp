@@ -92,14 +92,18 @@ template <class S> Matrix6x10<S> body_regressor(const Vec6<S>& V, const Vec6<S>&
 /// and any other. Returns data.Y (its entries off each joint's subtree stay zero); writes data.T,
 /// V, Vd as rnea does.
 template <class S>
-const MatrixX<S>& regressor(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd,
-                            const VecRef<S>& qdd) {
-  detail::check_q("regressor", model, q);
-  detail::check_v("regressor", "qd", model, qd);
-  detail::check_v("regressor", "qdd", model, qdd);
+const MatrixX<S>& regressor(const Model<S>& model, Data<S>& data, const VecRef<S>& q_in, const VecRef<S>& qd_in,
+                            const VecRef<S>& qdd_in) {
+  detail::check_q("regressor", model, q_in);
+  detail::check_v("regressor", "qd", model, qd_in);
+  detail::check_v("regressor", "qdd", model, qdd_in);
   const int n = model.joints(), ov = model.v_offset(), ob = model.floating ? 10 : 0;
+  // A coupled model's rows are G^T those of the joints (its columns are still per body).
+  const VecRef<S> q = detail::joint_q(model, data, q_in), qd = detail::joint_v(model, data.qd_j, qd_in),
+                  qdd = detail::joint_v(model, data.qdd_j, qdd_in);
+  MatrixX<S>& Y = model.coupled() ? data.Y_j : data.Y;
   detail::base_motion(model, data, q, qd, qdd, model.gravity);
-  if (model.floating) data.Y.template block<6, 10>(0, 0) = body_regressor<S>(data.V_b, data.Vd_b);
+  if (model.floating) Y.template block<6, 10>(0, 0) = body_regressor<S>(data.V_b, data.Vd_b);
   for (int j = 0; j < n; ++j) {
     detail::link_motion(model, data, q, qd, qdd, j);  // the parent's is done: parents come first
     const Matrix6x10<S> A_j = body_regressor<S>(data.V[j], data.Vd[j]);
@@ -107,11 +111,12 @@ const MatrixX<S>& regressor(const Model<S>& model, Data<S>& data, const VecRef<S
     Transform<S> T_ji;  // T_{j,i}, walking i from j towards the base
     for (int i = j; i >= 0; i = model.parent[i]) {
       const Vec6<S> A_i_in_j = T_ji.act(model.A[i]);
-      data.Y.template block<1, 10>(ov + i, col).noalias() = A_i_in_j.transpose() * A_j;
+      Y.template block<1, 10>(ov + i, col).noalias() = A_i_in_j.transpose() * A_j;
       T_ji = T_ji * data.T[i];
     }
-    if (model.floating) data.Y.template block<6, 10>(0, col).noalias() = T_ji.adjoint().transpose() * A_j;
+    if (model.floating) Y.template block<6, 10>(0, col).noalias() = T_ji.adjoint().transpose() * A_j;
   }
+  if (model.coupled()) detail::contract_rows(model, data.Y_j, data.Y);
   return data.Y;
 }
 

@@ -72,6 +72,18 @@ void rnea_pass(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const V
   }
   if (model.floating) out.template head<6>() = data.F_b;
 }
+
+/// rnea_pass on the independent coordinates' q, qd, qdd: expanded to joint space, and tau
+/// contracted by G^T, for a coupled model.
+template <class S>
+void rnea_coupled(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd, const VecRef<S>& qdd,
+                  const typename non_deduced<Vec3<S>>::type& gravity, const WrenchArg<S>& F_tip, int tip,
+                  VectorX<S>& out) {
+  if (!model.coupled()) return rnea_pass(model, data, q, qd, qdd, gravity, F_tip, tip, out);
+  rnea_pass(model, data, joint_q(model, data, q), joint_v(model, data.qd_j, qd), joint_v(model, data.qdd_j, qdd), gravity,
+            F_tip, tip, data.tau_j);
+  contract(model, data.tau_j, out);
+}
 }  // namespace detail
 
 /// tau = M(q) qdd + c(q, qd) + g(q) + J_b(q)^T F_tip, F_tip at tips[tip]. Returns data.tau.
@@ -82,7 +94,7 @@ const VectorX<S>& rnea(const Model<S>& model, Data<S>& data, const VecRef<S>& q,
   detail::check_v("rnea", "qd", model, qd);
   detail::check_v("rnea", "qdd", model, qdd);
   detail::check_tip("rnea", model, tip);
-  detail::rnea_pass(model, data, q, qd, qdd, model.gravity, F_tip, tip, data.tau);
+  detail::rnea_coupled(model, data, q, qd, qdd, model.gravity, F_tip, tip, data.tau);
   return data.tau;
 }
 
@@ -91,14 +103,14 @@ template <class S>
 const VectorX<S>& nonlinear_effects(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
   detail::check_q("nonlinear_effects", model, q);
   detail::check_v("nonlinear_effects", "qd", model, qd);
-  detail::rnea_pass(model, data, q, qd, data.zero, model.gravity, Vec6<S>::Zero(), 0, data.h);
+  detail::rnea_coupled(model, data, q, qd, data.zero, model.gravity, Vec6<S>::Zero(), 0, data.h);
   return data.h;
 }
 
 /// g(q): RNEA with qd = qdd = 0. Returns data.g.
 template <class S> const VectorX<S>& gravity_vector(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
   detail::check_q("gravity_vector", model, q);
-  detail::rnea_pass(model, data, q, data.zero, data.zero, model.gravity, Vec6<S>::Zero(), 0, data.g);
+  detail::rnea_coupled(model, data, q, data.zero, data.zero, model.gravity, Vec6<S>::Zero(), 0, data.g);
   return data.g;
 }
 
@@ -107,7 +119,7 @@ template <class S>
 const VectorX<S>& coriolis_vector(const Model<S>& model, Data<S>& data, const VecRef<S>& q, const VecRef<S>& qd) {
   detail::check_q("coriolis_vector", model, q);
   detail::check_v("coriolis_vector", "qd", model, qd);
-  detail::rnea_pass(model, data, q, qd, data.zero, Vec3<S>::Zero(), Vec6<S>::Zero(), 0, data.c);
+  detail::rnea_coupled(model, data, q, qd, data.zero, Vec3<S>::Zero(), Vec6<S>::Zero(), 0, data.c);
   return data.c;
 }
 
@@ -118,7 +130,7 @@ const VectorX<S>& tip_wrench_torque(const Model<S>& model, Data<S>& data, const 
                                     int tip = 0) {
   detail::check_q("tip_wrench_torque", model, q);
   detail::check_tip("tip_wrench_torque", model, tip);
-  detail::rnea_pass(model, data, q, data.zero, data.zero, Vec3<S>::Zero(), F_tip, tip, data.rhs);
+  detail::rnea_coupled(model, data, q, data.zero, data.zero, Vec3<S>::Zero(), F_tip, tip, data.rhs);
   return data.rhs;
 }
 
