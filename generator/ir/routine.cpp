@@ -145,8 +145,10 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
   std::vector<std::size_t> order;
   std::vector<char> state(dag.size(), 0);  // 0 new, 1 open, 2 done
   std::vector<bool> trig_used(2 * static_cast<std::size_t>(dag.joints()), false);
+  std::vector<bool> coupled_used(2 * dag.coupled_angles().size(), false);  // the same for coupled joints' angles
   const auto note_leaf = [&](const ex& s) {
     if (const auto t = dag.trig_leaf(s)) trig_used[2 * static_cast<std::size_t>(t->first) + (t->second ? 0 : 1)] = true;
+    if (const auto t = dag.coupled_leaf(s)) coupled_used[2 * static_cast<std::size_t>(t->first) + (t->second ? 0 : 1)] = true;
   };
   const auto visit = [&](const ex& root) {
     std::vector<std::pair<std::size_t, bool>> stack;  // (node, operands pushed)
@@ -192,6 +194,11 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
     const auto uk = static_cast<std::size_t>(k);
     if (trig_used[2 * uk]) routine.assignments.push_back({dag.sin_leaf(k), GiNaC::sin(dag.q(k))});
     if (trig_used[2 * uk + 1]) routine.assignments.push_back({dag.cos_leaf(k), GiNaC::cos(dag.q(k))});
+  }
+  for (std::size_t a = 0; a < dag.coupled_angles().size(); ++a) {
+    const symbolic::Dag::CoupledAngle& angle = dag.coupled_angles()[a];
+    if (coupled_used[2 * a]) routine.assignments.push_back({angle.s, GiNaC::sin(angle.angle())});
+    if (coupled_used[2 * a + 1]) routine.assignments.push_back({angle.c, GiNaC::cos(angle.angle())});
   }
   std::unordered_map<ex, ex> renamed;
   // e with its nodes renamed: a substitution of only the symbols e holds (one of the whole map per

@@ -43,6 +43,9 @@ Equations derive_closed_form(const model::Model& model, bool force, const Progre
   check_derivable(model);
   if (model.floating_base)
     throw ModelError(model.name, "has a floating base; the closed form is derived for fixed bases (the structured form takes both)");
+  if (model.coupled())
+    throw ModelError(model.name, "has coupled joints (mimic); the closed form is derived for independent joints (the structured form "
+                                 "takes both)");
   Equations eq;
   Context ctx;
   for (const auto& j : model.joints) {

@@ -82,6 +82,24 @@ void Dag::add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC
   joints_.push_back(j);
 }
 
+void Dag::add_coupled_angle(const GiNaC::symbol& q, int k, const ex& multiplier, const ex& offset, const std::string& index) {
+  if (k < 0 || k >= joints()) throw std::logic_error("Dag::add_coupled_angle: no joint " + std::to_string(k));
+  const int a = static_cast<int>(coupled_.size());
+  const GiNaC::symbol s(sin_letter_ + index, sin_letter_ + "_{" + index + "}");
+  const GiNaC::symbol c(cos_letter_ + index, cos_letter_ + "_{" + index + "}");
+  coupled_.push_back({k, joints_[static_cast<std::size_t>(k)].q, multiplier, offset, s, c});
+  leaves_[s] = {k, 5, a};
+  leaves_[c] = {k, 6, a};
+  trig_to_leaves_[GiNaC::sin(q)] = s;
+  trig_to_leaves_[GiNaC::cos(q)] = c;
+}
+
+std::optional<std::pair<int, bool>> Dag::coupled_leaf(const ex& e) const {
+  const Leaf* l = leaf(e);
+  if (l == nullptr || l->kind < 5) return std::nullopt;
+  return std::make_pair(l->angle, l->kind == 5);
+}
+
 ex Dag::to_leaves(const ex& e) const { return trig_to_leaves_.empty() ? e : e.subs(trig_to_leaves_); }
 
 std::vector<ex> Dag::symbols_of(const ex& e) const {
@@ -101,7 +119,10 @@ std::vector<ex> Dag::symbols_of(const ex& e) const {
     if (const auto it = by_symbol_.find(s); it != by_symbol_.end())
       keyed.push_back({0, it->second, {}, std::move(s)});
     else if (const Leaf* l = leaf(s))
-      keyed.push_back({1, static_cast<std::size_t>(5 * l->joint + l->kind), {}, std::move(s)});
+      // A coupled angle's leaves after every joint's, in the angles' order.
+      keyed.push_back({1, l->angle >= 0 ? std::size_t{5} * joints_.size() + static_cast<std::size_t>(2 * l->angle + l->kind - 5)
+                                        : static_cast<std::size_t>(5 * l->joint + l->kind),
+                       {}, std::move(s)});
     else
       keyed.push_back({2, 0, ex_to<GiNaC::symbol>(s).get_name(), std::move(s)});
   }
@@ -143,7 +164,7 @@ std::size_t Dag::index(const ex& node_symbol) const {
 
 std::optional<std::pair<int, bool>> Dag::trig_leaf(const ex& e) const {
   const Leaf* l = leaf(e);
-  if (l == nullptr || l->kind < 3) return std::nullopt;
+  if (l == nullptr || l->kind < 3 || l->kind > 4) return std::nullopt;
   return std::make_pair(l->joint, l->kind == 3);
 }
 
@@ -330,6 +351,10 @@ ex Dag::diff_symbol(const ex& s, const GiNaC::symbol& x, int v) {
     return result;
   }
   if (const Leaf* l = leaf(s); l != nullptr && l->kind >= 3 && 3 * l->joint == v) {
+    if (l->angle >= 0) {
+      const CoupledAngle& a = coupled_[static_cast<std::size_t>(l->angle)];
+      return l->kind == 5 ? ex(a.multiplier * a.c) : ex(-a.multiplier * a.s);
+    }
     const Joint& j = joints_[static_cast<std::size_t>(l->joint)];
     return l->kind == 3 ? ex(*j.c) : ex(-*j.s);
   }
@@ -415,6 +440,16 @@ Dag::TangentProgram Dag::tangent_program(const std::vector<ex>& ys, const std::v
     if (options.affine) throw std::invalid_argument("tangent_program: affine in a revolute joint's angle");
     connect(id.at(x), add_vertex(*j.s, dependencies(x), false), *j.c);
     connect(id.at(x), add_vertex(*j.c, dependencies(x), false), -*j.s);
+  }
+  for (const auto& x : xs) {
+    const Leaf* l = leaf(x);
+    if (l->kind != 0) continue;
+    for (const CoupledAngle& a : coupled_) {
+      if (a.joint != l->joint) continue;
+      if (options.affine) throw std::invalid_argument("tangent_program: affine in a revolute joint's angle");
+      connect(id.at(x), add_vertex(a.s, dependencies(x), false), a.multiplier * a.c);
+      connect(id.at(x), add_vertex(a.c, dependencies(x), false), -a.multiplier * a.s);
+    }
   }
   // Affine: what a definition is with its active operands zero enters from lane 0, and a partial
   // derivative must not depend on xs.
@@ -646,6 +681,8 @@ ex Dag::time_derivative_symbol(const ex& s) {
     case 1: return j.qdd;
     case 3: return *j.c * j.qd;
     case 4: return -*j.s * j.qd;
+    case 5: return coupled_[static_cast<std::size_t>(l->angle)].multiplier * coupled_[static_cast<std::size_t>(l->angle)].c * j.qd;
+    case 6: return -coupled_[static_cast<std::size_t>(l->angle)].multiplier * coupled_[static_cast<std::size_t>(l->angle)].s * j.qd;
     default: throw std::logic_error("time derivative of an acceleration");
   }
 }
@@ -703,6 +740,13 @@ std::vector<ex> Dag::gradient(const ex& y, const std::vector<GiNaC::symbol>& xs)
       const ex through_cos = total(*j.c);
       g = node(g + through_sin * *j.c - through_cos * *j.s);
     }
+    if (l->kind == 0)
+      for (const CoupledAngle& a : coupled_) {
+        if (a.joint != l->joint) continue;
+        const ex through_sin = total(a.s);
+        const ex through_cos = total(a.c);
+        g = node(g + a.multiplier * (through_sin * a.c - through_cos * a.s));
+      }
     out.push_back(g);
   }
   return out;
@@ -762,6 +806,7 @@ ex Dag::inline_all(const ex& e) const {
   GiNaC::exmap trig;
   for (const Joint& j : joints_)
     if (j.s) trig[*j.s] = GiNaC::sin(j.q), trig[*j.c] = GiNaC::cos(j.q);
+  for (const CoupledAngle& a : coupled_) trig[a.s] = GiNaC::sin(a.angle()), trig[a.c] = GiNaC::cos(a.angle());
   return e.subs(expanded).subs(trig);
 }
 
@@ -809,6 +854,14 @@ std::vector<double> Dag::Evaluator::operator()(const GiNaC::exmap& values) const
     if (it == leaves_.end()) continue;
     leaves_[*j.s] = std::sin(it->second);
     leaves_[*j.c] = std::cos(it->second);
+  }
+  for (const CoupledAngle& a : dag_.coupled_) {
+    const auto it = leaves_.find(dag_.joints_[static_cast<std::size_t>(a.joint)].q);
+    if (it == leaves_.end()) continue;
+    const ex angle = a.angle().subs(values).evalf();
+    if (!is_a<GiNaC::numeric>(angle)) throw std::invalid_argument("no value for a coupled joint's multiplier or offset");
+    leaves_[a.s] = std::sin(ex_to<GiNaC::numeric>(angle).to_double());
+    leaves_[a.c] = std::cos(ex_to<GiNaC::numeric>(angle).to_double());
   }
   for (const std::size_t i : order_) node_values_[i] = value(dag_.nodes_[i].definition);
   std::vector<double> out;

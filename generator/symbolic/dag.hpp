@@ -100,6 +100,23 @@ class Dag {
   void add_joint(const GiNaC::symbol& q, const GiNaC::symbol& qd, const GiNaC::symbol& qdd, bool trig,
                  const std::string& index);
   int joints() const { return static_cast<int>(joints_.size()); }
+  /// Registers the angle of a joint coupled to joint k (a mimic, registered with add_joint
+  /// already): multiplier q_k + offset, with multiplier and offset constants. sin(q) and cos(q)
+  /// of the coupled joint's own symbol q become its leaves s = sin(multiplier q_k + offset) and
+  /// c = cos(...), named by `index` (s8, c8 for "8"), whose calculus is the chain rule through
+  /// q_k: d s / d q_k = multiplier c.
+  void add_coupled_angle(const GiNaC::symbol& q, int k, const GiNaC::ex& multiplier, const GiNaC::ex& offset,
+                         const std::string& index);
+  struct CoupledAngle {
+    int joint;  // k
+    GiNaC::symbol q;  // joint k's
+    GiNaC::ex multiplier, offset;
+    GiNaC::symbol s, c;
+    GiNaC::ex angle() const { return multiplier * q + offset; }
+  };
+  const std::vector<CoupledAngle>& coupled_angles() const { return coupled_; }
+  /// The coupled angle whose leaf e is and whether it is the sine, or nullopt.
+  std::optional<std::pair<int, bool>> coupled_leaf(const GiNaC::ex& e) const;
   /// sin(q_k) and cos(q_k) of a joint k (0-based) registered with trig leaves.
   const GiNaC::symbol& sin_leaf(int k) const { return *joints_.at(k).s; }
   const GiNaC::symbol& cos_leaf(int k) const { return *joints_.at(k).c; }
@@ -219,7 +236,8 @@ class Dag {
   };
   struct Leaf {
     int joint = 0;
-    int kind = 0;  // 0 q, 1 qd, 2 qdd, 3 sin q, 4 cos q
+    int kind = 0;  // 0 q, 1 qd, 2 qdd, 3 sin q, 4 cos q, 5 and 6 sin and cos of coupled angle `angle` of q
+    int angle = -1;
   };
   const Leaf* leaf(const GiNaC::ex& e) const;
 
@@ -243,6 +261,7 @@ class Dag {
   int variable(const GiNaC::symbol& x) const;
 
   std::vector<Joint> joints_;
+  std::vector<CoupledAngle> coupled_;
   // Looked up only, never iterated: hashed (GiNaC's hash of a symbol is its serial number).
   std::unordered_map<GiNaC::ex, Leaf> leaves_;
   std::vector<Node> nodes_;

@@ -35,12 +35,28 @@ struct LinkMotion {
 };
 
 /// Registers the variables with `dag` and appends them to q, qd, qdd: a floating base's pose
-/// (constants to the DAG), twist and twist rate first, then each joint's. Returns the base's motion.
+/// (constants to the DAG), twist and twist rate first, then each independent joint's (a coupled
+/// joint has no variables of its own: its angle's sine and cosine are leaves over its source's,
+/// Dag::add_coupled_angle). Returns the base's motion.
 BaseMotion register_variables(const model::Model& model, Dag& dag, std::vector<GiNaC::symbol>& q,
                               std::vector<GiNaC::symbol>& qd, std::vector<GiNaC::symbol>& qdd);
 
+/// Joint i's coordinate, velocity and acceleration over the DAG's variables: its own symbols, or
+/// a coupled joint's multiplier q_source + offset, multiplier qd_source and multiplier qdd_source.
+struct JointVariables {
+  GiNaC::ex q, qd, qdd;
+};
+JointVariables joint_variables(const model::Model& model, int i);
+
 /// {j_i} in {j_parent} at q_i: origin times the joint's screw motion, sines and cosines as leaves.
-Frame joint_frame(Dag& dag, const model::Joint& joint);
+Frame joint_frame(Dag& dag, const model::Model& model, int i);
+
+/// G^T x for x with a row per entry of joint space (a floating base's six, then one per joint):
+/// each coupled joint's row added, times its multiplier, to its coordinate's (nv rows); x as it
+/// is without coupled joints. Each entry a node.
+GiNaC::matrix contract_rows(const model::Model& model, Dag& dag, const GiNaC::matrix& x);
+/// x G, for x with a column per entry of joint space.
+GiNaC::matrix contract_columns(const model::Model& model, Dag& dag, const GiNaC::matrix& x);
 
 /// The forward pass, base to tips: V_i = Ad V_p + S_i qd_i, Vd_i = Ad Vd_p + ad_{V_i} S_i qd_i +
 /// S_i qdd_i from Vd_b = (wd_b, vd_b - R_0b^T gravity); calls on_link(i, motion) for each joint in

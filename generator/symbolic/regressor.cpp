@@ -93,7 +93,7 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
   const auto n = static_cast<unsigned>(model.dof());
   const unsigned ov = model.floating_base ? 6 : 0, nv = n + ov;
   std::vector<detail::Frame> frames;
-  for (const model::Joint& j : model.joints) frames.push_back(detail::joint_frame(dag, j));
+  for (int i = 0; i < model.dof(); ++i) frames.push_back(detail::joint_frame(dag, model, i));
   std::vector<matrix> A(n);
   const detail::LinkMotion B = detail::forward_motion(model, dag, frames, base, model.gravity,
                                                       [&](unsigned i, const detail::LinkMotion& V) { A[i] = body_wrench_matrix(dag, V); });
@@ -118,18 +118,19 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
   std::vector<FrictionColumn> friction;
   for (unsigned i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[i];
+    const detail::JointVariables x = detail::joint_variables(model, static_cast<int>(i));
     const std::string index = std::to_string(i + 1);
     if (options.armature || !j.armature.is_zero()) {
       r.parameters.push_back(make_parameter(Kind::armature, static_cast<int>(i), j.name.raw(), index, j.armature));
-      friction.push_back({i, j.qdd});
+      friction.push_back({i, x.qdd});
     }
     if (options.friction || !j.viscous.is_zero()) {
       r.parameters.push_back(make_parameter(Kind::viscous, static_cast<int>(i), j.name.raw(), index, j.viscous));
-      friction.push_back({i, j.qd});
+      friction.push_back({i, x.qd});
     }
     if (options.friction || !j.coulomb.is_zero()) {
       r.parameters.push_back(make_parameter(Kind::coulomb, static_cast<int>(i), j.name.raw(), index, j.coulomb));
-      friction.push_back({i, GiNaC::csgn(j.qd)});
+      friction.push_back({i, GiNaC::csgn(x.qd)});
     }
   }
   r.Y = matrix(nv, static_cast<unsigned>(r.parameters.size()));
@@ -173,6 +174,9 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
   const unsigned first_friction = 10 * (n + first_link);
   for (std::size_t k = 0; k < friction.size(); ++k)
     r.Y(ov + friction[k].joint, first_friction + static_cast<unsigned>(k)) = friction[k].entry;
+  // Rows of joint space so far: a coupled robot's are G^T those, one per independent coordinate
+  // (the columns stay the bodies' and the joints' own).
+  r.Y = detail::contract_rows(model, dag, r.Y);
   return r;
 }
 
@@ -301,6 +305,23 @@ GiNaC::exmap random_state(const Regressor& r, std::mt19937& rng) {
       values[dag.sin_leaf(k)] = 2 * t / (1 + t * t);
       values[dag.cos_leaf(k)] = (1 - t * t) / (1 + t * t);
     }
+  }
+  // A coupled joint's angle a q + b from its source's: exactly where that is q or -q (a = +-1,
+  // b = 0; a source's angle from its leaves when it has them), else a float.
+  for (const Dag::CoupledAngle& a : dag.coupled_angles()) {
+    const bool trig = dag.has_trig(a.joint);
+    const ex s = trig ? values[dag.sin_leaf(a.joint)] : GiNaC::sin(values[a.q]);
+    const ex c = trig ? values[dag.cos_leaf(a.joint)] : GiNaC::cos(values[a.q]);
+    if (trig && a.offset.is_zero() && (a.multiplier.is_equal(1) || a.multiplier.is_equal(-1))) {
+      values[a.s] = a.multiplier * s;
+      values[a.c] = c;
+      continue;
+    }
+    const double theta = trig ? std::atan2(GiNaC::ex_to<numeric>(s.evalf()).to_double(), GiNaC::ex_to<numeric>(c.evalf()).to_double())
+                              : GiNaC::ex_to<numeric>(values[a.q].evalf()).to_double();
+    const ex angle = (a.multiplier * theta + a.offset).evalf();
+    values[a.s] = GiNaC::sin(angle).evalf();
+    values[a.c] = GiNaC::cos(angle).evalf();
   }
   // A floating base's pose: a unit quaternion with rational entries ((a, b, c, d) / |.| squared
   // is not rational; use the rotation of a rational Cayley vector's quaternion scaled: any

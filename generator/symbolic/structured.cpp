@@ -74,22 +74,65 @@ BaseMotion register_variables(const model::Model& model, Dag& dag, std::vector<G
   }
   for (int i = 0; i < model.dof(); ++i) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    if (j.mimic) continue;
     q.push_back(j.q);
     qd.push_back(j.qd);
     qdd.push_back(j.qdd);
     dag.add_joint(j.q, j.qd, j.qdd, model::traits(j.type).trig, std::to_string(i + 1));
   }
+  // The coupled joints' angles, once their sources are registered (a source may come after).
+  for (int i = 0; i < model.dof(); ++i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    if (j.mimic && model::traits(j.type).trig)
+      dag.add_coupled_angle(j.q, (floating ? 6 : 0) + model.coordinate(i), model.multiplier(i), model.offset(i),
+                            std::to_string(i + 1));
+  }
   return base;
 }
 
-Frame joint_frame(Dag& dag, const model::Joint& j) {
+JointVariables joint_variables(const model::Model& model, int i) {
+  const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+  if (!j.mimic) return {j.q, j.qd, j.qdd};
+  const model::Joint& source = model.joints[static_cast<std::size_t>(model.independent_joint(model.coordinate(i)))];
+  const ex a = model.multiplier(i);
+  return {a * source.q + model.offset(i), a * source.qd, a * source.qdd};
+}
+
+Frame joint_frame(Dag& dag, const model::Model& model, int i) {
+  const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
   const model::Pose T = j.origin * model::screw_motion(j.screw, j.q);  // {j_i} in {j_parent}
+  // A coupled joint's sines and cosines are its coupled angle's leaves; what is left of its own
+  // coordinate (a prismatic joint's travel) is its source's, through the coupling.
+  GiNaC::exmap coupled;
+  if (j.mimic) coupled[j.q] = joint_variables(model, i).q;
+  const auto leaves = [&](const ex& e) {
+    const ex l = dag.to_leaves(e.expand());
+    return coupled.empty() ? l : l.subs(coupled).expand();
+  };
   Frame frame{matrix(3, 3), matrix(3, 1)};
   for (unsigned r = 0; r < 3; ++r) {
-    for (unsigned k = 0; k < 3; ++k) frame.R(r, k) = dag.node(dag.to_leaves(T.R(r, k).expand()));
-    frame.p(r, 0) = dag.node(dag.to_leaves(T.p(r, 0).expand()));
+    for (unsigned k = 0; k < 3; ++k) frame.R(r, k) = dag.node(leaves(T.R(r, k)));
+    frame.p(r, 0) = dag.node(leaves(T.p(r, 0)));
   }
   return frame;
+}
+
+matrix contract_rows(const model::Model& model, Dag& dag, const matrix& x) {
+  if (!model.coupled()) return x;
+  const unsigned ov = model.floating_base ? 6 : 0;
+  matrix out(static_cast<unsigned>(model.nv()), x.cols());
+  for (unsigned c = 0; c < x.cols(); ++c) {
+    for (unsigned k = 0; k < ov; ++k) out(k, c) = x(k, c);
+    for (int i = 0; i < model.dof(); ++i) {
+      const unsigned r = ov + static_cast<unsigned>(model.coordinate(i));
+      out(r, c) = out(r, c) + model.multiplier(i) * x(ov + static_cast<unsigned>(i), c);
+    }
+  }
+  return dag.node(out);
+}
+
+matrix contract_columns(const model::Model& model, Dag& dag, const matrix& x) {
+  return contract_rows(model, dag, x.transpose()).transpose();
 }
 
 LinkMotion forward_motion(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
@@ -99,6 +142,7 @@ LinkMotion forward_motion(const model::Model& model, Dag& dag, const std::vector
   std::vector<LinkMotion> V(n);
   for (unsigned i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[i];
+    const JointVariables x = joint_variables(model, static_cast<int>(i));
     const LinkMotion& up = j.parent >= 0 ? V[static_cast<unsigned>(j.parent)] : B;
     const matrix Rt = frames[i].R.transpose();
     const matrix& p = frames[i].p;
@@ -110,11 +154,11 @@ LinkMotion forward_motion(const model::Model& model, Dag& dag, const std::vector
     const matrix wd_in = dag.node(Rt.mul(up.wd));
     const matrix vd_in = dag.node(Rt.mul(up.vd.add(cross(up.wd, p))));
     LinkMotion& m = V[i];
-    m.w = dag.node(w_in.add(sw.mul_scalar(j.qd)));
-    m.v = dag.node(v_in.add(sv.mul_scalar(j.qd)));
+    m.w = dag.node(w_in.add(sw.mul_scalar(x.qd)));
+    m.v = dag.node(v_in.add(sv.mul_scalar(x.qd)));
     // ad_{V_i} S qd = (w x sw, w x sv + v x sw) qd.
-    m.wd = dag.node(wd_in.add(cross(m.w, sw).mul_scalar(j.qd)).add(sw.mul_scalar(j.qdd)));
-    m.vd = dag.node(vd_in.add(cross(m.w, sv).add(cross(m.v, sw)).mul_scalar(j.qd)).add(sv.mul_scalar(j.qdd)));
+    m.wd = dag.node(wd_in.add(cross(m.w, sw).mul_scalar(x.qd)).add(sw.mul_scalar(x.qdd)));
+    m.vd = dag.node(vd_in.add(cross(m.w, sv).add(cross(m.v, sw)).mul_scalar(x.qd)).add(sv.mul_scalar(x.qdd)));
     on_link(i, m);
   }
   return B;
@@ -239,8 +283,8 @@ std::pair<matrix, matrix> body_wrench(Dag& dag, const Inertia& G, const matrix& 
 /// (w_p, wd_p, a_p) without the origin's velocity where the joint allows it: across {j_i}'s
 /// offset p and rotation R, a = R^T (a_p + wd_p x p + w_p x (w_p x p)); a revolute joint whose
 /// axis passes through the origin adds nothing to it, a prismatic one 2 w x s qd + s qdd.
-matrix classical_acceleration(Dag& dag, const model::Joint& j, const Frame& frame, const matrix& w_p,
-                              const matrix& wd_p, const matrix& a_p, const detail::LinkMotion& V) {
+matrix classical_acceleration(Dag& dag, const model::Joint& j, const detail::JointVariables& x, const Frame& frame,
+                              const matrix& w_p, const matrix& wd_p, const matrix& a_p, const detail::LinkMotion& V) {
   const matrix sw = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
   const matrix sv = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
   const bool through_origin = sv(0, 0).is_zero() && sv(1, 0).is_zero() && sv(2, 0).is_zero();
@@ -249,7 +293,7 @@ matrix classical_acceleration(Dag& dag, const model::Joint& j, const Frame& fram
   const matrix& p = frame.p;
   const matrix wp = dag.node(cross(w_p, p));
   matrix a = dag.node(frame.R.transpose().mul(a_p.add(cross(wd_p, p)).add(cross(w_p, wp))));
-  if (!through_origin) a = dag.node(a.add(cross(V.w, sv).mul_scalar(2 * j.qd)).add(sv.mul_scalar(j.qdd)));
+  if (!through_origin) a = dag.node(a.add(cross(V.w, sv).mul_scalar(2 * x.qd)).add(sv.mul_scalar(x.qdd)));
   return a;
 }
 
@@ -272,8 +316,8 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
     const int up = model.joints[i].parent;
     if (up >= 0) children[static_cast<unsigned>(up)].push_back(i);
     const auto u = static_cast<unsigned>(up);
-    a[i] = classical_acceleration(dag, model.joints[i], frames[i], up >= 0 ? w[u] : base.w, up >= 0 ? wd[u] : base.wd,
-                                  up >= 0 ? a[u] : a_base, V);
+    a[i] = classical_acceleration(dag, model.joints[i], detail::joint_variables(model, static_cast<int>(i)), frames[i],
+                                  up >= 0 ? w[u] : base.w, up >= 0 ? wd[u] : base.wd, up >= 0 ? a[u] : a_base, V);
     w[i] = V.w;
     wd[i] = V.wd;
     std::tie(m[i], f[i]) = body_wrench(dag, G.links[i], V.w, V.wd, a[i]);
@@ -299,7 +343,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
     const matrix& m_i = m[ii];
     tau(ov + ii, 0) = dag.node(j.screw(0, 0) * m_i(0, 0) + j.screw(1, 0) * m_i(1, 0) + j.screw(2, 0) * m_i(2, 0) +
                           j.screw(3, 0) * f_i(0, 0) + j.screw(4, 0) * f_i(1, 0) + j.screw(5, 0) * f_i(2, 0) +
-                          j.armature * j.qdd);
+                          j.armature * detail::joint_variables(model, static_cast<int>(ii)).qdd);
   }
   if (base.floating) {
     // The base's own wrench and its root joints' links', in {b}.
@@ -312,7 +356,7 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
     }
     for (unsigned k = 0; k < 3; ++k) tau(k, 0) = dag.node(m_b(k, 0)), tau(k + 3, 0) = dag.node(f_b(k, 0));
   }
-  return tau;
+  return detail::contract_rows(model, dag, tau);  // G^T tau for coupled joints
 }
 
 /// The composite of a body carried across a joint frame {c} -> {p} (R, p: {c} in {p}): about
@@ -400,7 +444,7 @@ matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vect
         M(r + 3, k + 3) = r == k ? Ib.mass : ex(0);
       }
   }
-  return M;
+  return detail::contract_columns(model, dag, detail::contract_rows(model, dag, M));  // G^T M G for coupled joints
 }
 
 }  // namespace
@@ -408,11 +452,21 @@ matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vect
 void check_derivable(const model::Model& model) {
   if (!model.depth_first())
     throw ModelError(model.name, "the joints are not in depth-first order (a parent before its children, each subtree's joints together)");
+  for (int i = 0; i < model.dof(); ++i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    if (!j.mimic) continue;
+    const int source = j.mimic->source;
+    if (source < 0 || source >= model.dof() || model.joints[static_cast<std::size_t>(source)].mimic)
+      throw ModelError(model.name, "joint " + std::to_string(i + 1) + " is coupled to joint " + std::to_string(source + 1) +
+                                       ", which is not an independent joint of the robot");
+    if (!GiNaC::is_a<GiNaC::numeric>(j.mimic->multiplier) || !GiNaC::is_a<GiNaC::numeric>(j.mimic->offset))
+      throw ModelError(model.name, "joint " + std::to_string(i + 1) + ": a coupled joint's multiplier and offset are numbers");
+  }
 }
 
 StructuredEquations derive_structured(const model::Model& model) {
   check_derivable(model);
-  const int n = model.dof();
+  const int n = model.dof(), nc = model.coordinates();  // the joints; the independent ones
   const bool floating = model.floating_base;
   const int ov = floating ? 6 : 0, nv = model.nv();
   StructuredEquations eq;
@@ -449,16 +503,17 @@ StructuredEquations derive_structured(const model::Model& model) {
     const matrix& v_p = j.parent >= 0 ? vs[up] : base.v;
     const matrix& gravity_p = j.parent >= 0 ? gravities[up] : gravity_b;
     const ex height_p = j.parent >= 0 ? heights[up] : height_b;
-    const Frame& frame = frames.emplace_back(detail::joint_frame(dag, j));
+    const detail::JointVariables x = detail::joint_variables(model, i);
+    const Frame& frame = frames.emplace_back(detail::joint_frame(dag, model, i));
     const matrix& p = frame.p;
     const matrix Rt = frame.R.transpose();
     const ex height = heights.emplace_back(dag.node(height_p + dot(gravity_p, p)));
     const matrix& gravity = gravities.emplace_back(dag.node(Rt.mul(gravity_p)));
     const matrix w_axis = model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0));
     const matrix v_axis = model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0));
-    const matrix& v = vs.emplace_back(dag.node(Rt.mul(v_p.add(cross(omega_p, p))).add(v_axis.mul_scalar(j.qd))));
-    const matrix& omega = omegas.emplace_back(dag.node(Rt.mul(omega_p).add(w_axis.mul_scalar(j.qd))));
-    ex K_link = j.armature * j.qd * j.qd / 2, P_link = 0;
+    const matrix& v = vs.emplace_back(dag.node(Rt.mul(v_p.add(cross(omega_p, p))).add(v_axis.mul_scalar(x.qd))));
+    const matrix& omega = omegas.emplace_back(dag.node(Rt.mul(omega_p).add(w_axis.mul_scalar(x.qd))));
+    ex K_link = j.armature * x.qd * x.qd / 2, P_link = 0;
     for (const model::Body& b : j.bodies()) {
       const matrix v_com = dag.node(v.add(cross(omega, b.com)));
       K_link += b.mass * dot(v_com, v_com) / 2 + dot(omega, b.inertia.mul(omega)) / 2;
@@ -494,7 +549,10 @@ StructuredEquations derive_structured(const model::Model& model) {
   eq.friction = matrix(unv, 1);
   for (int i = 0; i < n; ++i) {
     const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
-    eq.friction(static_cast<unsigned>(ov + i), 0) = j.viscous * j.qd + j.coulomb * GiNaC::csgn(j.qd);
+    // A coupled joint's friction acts on its own rate, and enters its coordinate's row G^T'd.
+    const ex qd = detail::joint_variables(model, i).qd;
+    const auto r = static_cast<unsigned>(ov + model.coordinate(i));
+    eq.friction(r, 0) = eq.friction(r, 0) + model.multiplier(i) * (j.viscous * qd + j.coulomb * GiNaC::csgn(qd));
   }
   // Lagrange's equations by one reverse sweep of K and one forward time derivative. A floating
   // base's velocities are quasi-velocities (the twist in {b}, not the rates of its coordinates),
@@ -511,13 +569,15 @@ StructuredEquations derive_structured(const model::Model& model) {
   const std::vector<ex> dW = dag.gradient(power, eq.qd);
   for (unsigned u = 0; u < unv; ++u) eq.tip[0](u, 0) = dW[u];
   if (!floating) {
-    for (int i = 0; i < n; ++i) {
+    // Lagrange's equations in the independent coordinates: K and P are functions of them alone
+    // (a coupled joint's angle is its source's through the coupling), so these rows are G^T's.
+    for (int i = 0; i < nc; ++i) {
       const auto u = static_cast<unsigned>(i);
-      inertial.push_back(dag.node(dag.time_derivative(dK_all[u + static_cast<unsigned>(n)]) - dK_all[u]));
+      inertial.push_back(dag.node(dag.time_derivative(dK_all[u + static_cast<unsigned>(nc)]) - dK_all[u]));
       eq.g(u, 0) = dP[u];
       eq.tau(u, 0) = dag.node(inertial.back() + dP[u]);
     }
-    dK.assign(dK_all.begin() + n, dK_all.end());
+    dK.assign(dK_all.begin() + nc, dK_all.end());
   }
   const GroupedInertias grouped = grouped_inertias(model, dag);
   eq.tau_newton_euler = newton_euler(model, dag, frames, base, grouped, model.gravity);

@@ -150,7 +150,8 @@ VerifyResult verify(const model::Model& model, int samples, const VerifyOptions&
   VerifyResult result = verify(model, structured, samples, seed);
   using ClosedForm = VerifyOptions::ClosedForm;
   if (options.closed_form == ClosedForm::always ||
-      (options.closed_form == ClosedForm::up_to_max_dof && model.dof() <= verify_closed_form_max_dof && !model.floating_base)) {
+      (options.closed_form == ClosedForm::up_to_max_dof && model.dof() <= verify_closed_form_max_dof && !model.floating_base &&
+       !model.coupled())) {
     const Equations eq = derive_closed_form(model, true, options.progress);
     stage("comparing the closed form at " + std::to_string(samples) + " states");
     VerifyResult closed = verify(model, eq, samples, seed);
