@@ -29,7 +29,8 @@ std::string expr(const GiNaC::ex& e) {
 std::string info_text(const model::Model& m) {
   const GiNaC::exmap values = m.defaults();
   std::string out;
-  out += fmt::format("robot {} ({}): {} joints{}{}\n", m.name, emit::escape::terminal(m.source), m.dof(), m.is_chain() ? "" : " in a tree",
+  out += fmt::format("robot {} ({}): {} joints{}{}{}\n", m.name, emit::escape::terminal(m.source), m.dof(), m.is_chain() ? "" : " in a tree",
+                     m.coupled() ? fmt::format(", {} of them independent", m.coordinates()) : "",
                      m.floating_base ? fmt::format(" on a floating base (nq = {}, nv = {})", m.nq(), m.nv()) : "");
   if (!m.description.empty()) out += "  " + emit::escape::terminal(m.description) + "\n";
   if (!m.parameters.empty()) {
@@ -54,6 +55,11 @@ std::string info_text(const model::Model& m) {
     const std::string on = m.is_chain() ? "" : j.parent < 0 ? ", on the base" : ", on joint " + std::to_string(j.parent + 1);
     out += fmt::format("  {} {}: {} ({}), coordinate {}, moves link {}{}\n", i + 1, emit::escape::terminal(j.name), model::traits(j.type).name,
                        model::traits(j.type).unit, j.q.get_name(), emit::escape::terminal(j.link_name), on);
+    if (j.mimic)
+      out += fmt::format("      coupled: {} = {} {} + {} (joint {}'s coordinate, no degree of freedom of its own)\n", j.q.get_name(),
+                         model::shortest_decimal(model::evaluate(j.mimic->multiplier, values)),
+                         m.joints[static_cast<std::size_t>(j.mimic->source)].q.get_name(),
+                         model::shortest_decimal(model::evaluate(j.mimic->offset, values)), j.mimic->source + 1);
     const std::string symbolic = GiNaC::is_a<GiNaC::numeric>(j.link.mass) ? "" : " = " + expr(j.link.mass);
     out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
                        vec(model::evaluate_vec3(j.link.com, values)));

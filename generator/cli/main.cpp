@@ -333,7 +333,8 @@ int run(int argc, char** argv) {
   } else if (*convert) {
     eomgen::cli::write_atomically(output, eomgen::description::write_yaml(model));
   } else if (*print) {
-    const bool closed = !structured && (closed_form || (model.dof() <= eomgen::symbolic::closed_form_max_dof && !model.floating_base));
+    const bool closed = !structured && (closed_form || (model.dof() <= eomgen::symbolic::closed_form_max_dof && !model.floating_base &&
+                                                        !model.coupled()));
     if (closed) announce_closed_form(model, "print", force, quiet);
     if (base_parameters) {
       eomgen::cli::write_stdout(eomgen::emit::print_base_parameters(model, print_options.format, ascii));

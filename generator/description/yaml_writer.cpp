@@ -302,6 +302,13 @@ std::string write_yaml(const model::Model& m) {
   std::vector<model::Vec3> axes, coms;
   std::vector<model::Pose> tips;
   for (const model::Frame& t : m.tips) tips.push_back(t.pose);
+  // A coupled joint would be written as an independent one, a robot with more degrees of freedom:
+  // refused rather than changed.
+  for (const model::Joint& j : m.joints)
+    if (j.mimic)
+      throw EmitError("convert", "joint " + emit::escape::terminal(j.name) + " is coupled to joint " +
+                                     emit::escape::terminal(m.joints[static_cast<std::size_t>(j.mimic->source)].name) +
+                                     " (mimic), which the YAML written here does not state");
   for (const model::Joint& j : m.joints) {
     origins.push_back(j.origin);
     coms.push_back(j.link.com);

@@ -339,7 +339,7 @@ model::Text undefined_reason(const std::string& function, const std::optional<Si
 
 std::optional<Singularity> find_singularity(const model::Model& model, const symbolic::StructuredEquations& eq) {
   const auto n = static_cast<unsigned>(model.nv());
-  const int ov = model.nv() - model.dof();
+  const int ov = model.nv() - model.coordinates();
   if (model.dof() == 0) return std::nullopt;
   std::vector<ex> M_entries;
   for (unsigned r = 0; r < n; ++r)
@@ -348,7 +348,7 @@ std::optional<Singularity> find_singularity(const model::Model& model, const sym
   // The pivots' velocity entries as joints: a floating base's six pivots vanish only for a robot
   // without mass, which the joints' entries then show too.
   for (const int k : symbolic::singular_pivots(eq.dag, M_entries, n, model, model.defaults()))
-    if (k >= ov) s.joints.push_back(k - ov);
+    if (k >= ov) s.joints.push_back(model.independent_joint(k - ov));
   if (s.joints.empty()) return std::nullopt;
   // Singular at other parameter values too (each moved off its default)? Then it is structural.
   GiNaC::exmap moved;
@@ -404,8 +404,8 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     return !selection || std::any_of(names.begin(), names.end(), [&](const char* name) { return selection->count(name) > 0; });
   };
   const auto n = static_cast<unsigned>(model.nv());
-  const unsigned ov = n - static_cast<unsigned>(model.dof());                         // a floating base's velocity entries
-  const unsigned oq = static_cast<unsigned>(model.nq()) - static_cast<unsigned>(model.dof());  // and configuration entries
+  const unsigned ov = n - static_cast<unsigned>(model.coordinates());                   // a floating base's velocity entries
+  const unsigned oq = static_cast<unsigned>(model.nq()) - static_cast<unsigned>(model.coordinates());  // and configuration entries
   symbolic::Dag& dag = eq.dag;
   const bool friction = model.has_friction();
   matrix tau(n, 1), tau_ne(n, 1), h(n, 1), h_ne(n, 1), b(n, 1);
@@ -592,8 +592,10 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
     std::vector<ex> ys;
     for (unsigned r = 0; r < n; ++r) ys.push_back(t(r, 0));
     for (int j = 0; j < model.dof(); ++j) {
-      const auto u = static_cast<unsigned>(j) + ov;
-      ys[u] = dag.node(ys[u] + model.joints[static_cast<unsigned>(j)].viscous * eq.qd[u]);
+      // A coupled joint's viscous torque a viscous (a qd) in its coordinate's row.
+      const auto u = static_cast<unsigned>(model.coordinate(j)) + ov;
+      const ex a = model.multiplier(j);
+      ys[u] = dag.node(ys[u] + a * a * model.joints[static_cast<unsigned>(j)].viscous * eq.qd[u]);
     }
     return ys;
   };
@@ -942,7 +944,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
         "M is singular at the default parameters in {}: forward_dynamics gives inf or nan there (it is right "
         "for parameters where M is regular)", escape::terminal(singular->text)));
   if (options.progress) options.progress("printing the header");
-  const auto n = static_cast<unsigned>(model.dof());
+  const auto n = static_cast<unsigned>(model.coordinates());  // the independent joints, in joint order
   const auto nv = static_cast<unsigned>(model.nv());
   const unsigned oq = model.nq() - n, ov = nv - n;  // a floating base's entries come first
 
@@ -1041,16 +1043,26 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
                   "//   Derivatives by q are in its tangent space (nv columns): the base's first, a rotation then a\n"
                   "//   translation in {b}, as its twist (q moved along integrate's exponential).\n";
   for (unsigned k = 0; k < n; ++k) {
-    const auto& j = model.joints[k];
+    const auto& j = model.joints[static_cast<unsigned>(model.independent_joint(static_cast<int>(k)))];
     const std::string on = chain ? "" : j.parent < 0 ? ", on the base" : ", on " + escape::c_comment(model.joints[static_cast<unsigned>(j.parent)].name);
     const std::string index = ov ? fmt::format("q[{}], qd[{}]", oq + k, ov + k) : fmt::format("q[{}]", k);
     const model::JointTypeTraits& type = model::traits(j.type);
     joint_list += fmt::format("//   {} {} ({}, {}{}){}", index, escape::c_comment(j.name), type.name, type.unit, on, k + 1 < n ? "\n" : "");
     joint_names += (k ? ", " : "") + escape::c_string(j.name);
   }
+  // A coupled joint has no entry: its coordinate follows its source's.
+  for (int i = 0; i < model.dof(); ++i) {
+    const model::Joint& j = model.joints[static_cast<unsigned>(i)];
+    if (!j.mimic) continue;
+    const model::Joint& source = model.joints[static_cast<unsigned>(j.mimic->source)];
+    joint_list += fmt::format("\n//   coupled: {} = {} {} + {} ({}, {}, no entry of its own)", escape::c_comment(j.name),
+                              model::shortest_decimal(model::evaluate(j.mimic->multiplier, model.defaults())), escape::c_comment(source.name),
+                              model::shortest_decimal(model::evaluate(j.mimic->offset, model.defaults())), model::traits(j.type).name,
+                              model::traits(j.type).unit);
+  }
   for (std::size_t k = 0; k < model.tips.size(); ++k) {
     const model::Frame& t = model.tips[k];
-    const model::Text name = t.name.empty() ? std::to_string(n + 1) : t.name;
+    const model::Text name = t.name.empty() ? std::to_string(model.dof() + 1) : t.name;
     frame_list += fmt::format("//   {} {}, fixed in {}{}{}", k, escape::c_comment(name), escape::c_comment(model.link_name(t.link)), k == 0 ? " (F_tip's frame)" : "",
                               k + 1 < model.tips.size() ? "\n" : "");
     frame_names += (k ? ", " : "") + escape::c_string(name);
@@ -1059,7 +1071,8 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   // infinities: -inf and inf for a position, inf for a velocity or an effort.
   std::string limits[4];
   for (unsigned k = 0; k < n; ++k) {
-    const model::Limits& l = model.joints[k].limits;
+    const auto joint = static_cast<unsigned>(model.independent_joint(static_cast<int>(k)));
+    const model::Limits& l = model.joints[joint].limits;
     const std::optional<ex>* given[4] = {&l.lower, &l.upper, &l.velocity, &l.effort};
     for (int i = 0; i < 4; ++i) {
       std::string text = i == 0 ? "-infinity" : "infinity";
@@ -1069,7 +1082,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
           x = model::evaluate(**given[i], model.defaults());
         } catch (const std::domain_error& e) {
           throw EmitError(fmt::format("generate: {} limit of joint {}", i == 0 ? "lower" : i == 1 ? "upper" : i == 2 ? "velocity" : "effort",
-                                      escape::terminal(model.joints[k].name)), e.what());
+                                      escape::terminal(model.joints[joint].name)), e.what());
         }
         if (std::isfinite(x)) text = cpp_double(x);
       }

@@ -499,7 +499,11 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
 std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p) {
   std::ostringstream out;
   out << "coordinates:";
-  for (int i = 0; i < model.dof(); ++i) out << (i ? ", " : " ") << p.print(model.joints[i].q);
+  for (int k = 0; k < model.coordinates(); ++k) out << (k ? ", " : " ") << p.print(model.joints[model.independent_joint(k)].q);
+  // A coupled joint's coordinate is its source's through the coupling.
+  for (const model::Joint& j : model.joints)
+    if (j.mimic)
+      out << "; " << p.print(j.q) << " = " << p.print(j.mimic->multiplier * model.joints[j.mimic->source].q + j.mimic->offset);
   if (model.floating_base)
     out << " after the floating base's position in {0}, unit quaternion, and twist in {b} (see generate's header)";
   out << "\n";

@@ -90,7 +90,9 @@ model::Text frame_name(const model::Model& model, std::size_t k) {
 template <class Quote>
 std::pair<std::string, std::string> name_lists(const model::Model& model, Quote quote) {
   std::string joints, frames;
-  for (const model::Joint& j : model.joints) joints += (joints.empty() ? "" : ", ") + quote(j.name);
+  // The independent joints: a coupled one has no entry of its own.
+  for (const model::Joint& j : model.joints)
+    if (!j.mimic) joints += (joints.empty() ? "" : ", ") + quote(j.name);
   for (std::size_t k = 0; k < model.tips.size(); ++k) frames += (frames.empty() ? "" : ", ") + quote(frame_name(model, k));
   return {joints, frames};
 }
@@ -118,12 +120,19 @@ std::vector<std::string> banner(const model::Model& model, const HeaderOptions& 
   if (model.floating_base)
     out.push_back("q = (base position in {0}, base unit quaternion x y z w, joints), qd = (base twist (omega, v) in {b}, joints).");
   out.push_back(one ? "Joints (q(k), 1-based):" : "Joints (q[k], 0-based):");
-  const unsigned oq = static_cast<unsigned>(model.nq() - model.dof()) + (one ? 1 : 0);
-  for (int k = 0; k < model.dof(); ++k) {
-    const model::Joint& j = model.joints[static_cast<std::size_t>(k)];
+  const unsigned oq = static_cast<unsigned>(model.nq() - model.coordinates()) + (one ? 1 : 0);
+  for (int k = 0; k < model.coordinates(); ++k) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(model.independent_joint(k))];
     out.push_back(fmt::format(one ? "  q({}) {} ({}, {})" : "  q[{}] {} ({}, {})", oq + static_cast<unsigned>(k), text(j.name),
                               model::traits(j.type).name, model::traits(j.type).unit));
   }
+  for (const model::Joint& j : model.joints)
+    if (j.mimic)
+      out.push_back(fmt::format("  coupled: {} = {} {} + {} ({}, {}, no entry of its own)", text(j.name),
+                                model::shortest_decimal(model::evaluate(j.mimic->multiplier, model.defaults())),
+                                text(model.joints[static_cast<std::size_t>(j.mimic->source)].name),
+                                model::shortest_decimal(model::evaluate(j.mimic->offset, model.defaults())), model::traits(j.type).name,
+                                model::traits(j.type).unit));
   out.push_back("Tip frames:");
   for (std::size_t k = 0; k < model.tips.size(); ++k)
     out.push_back(fmt::format("  {} {}, fixed in {}", k + (one ? 1 : 0), text(frame_name(model, k)), text(model.link_name(model.tips[k].link))));
@@ -204,7 +213,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
          "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n\"\"\"\n\n";
   out += "import numpy as np\nfrom numpy import cos, sign, sin, sqrt\n\n";
   out += fmt::format("nq = {}\nnv = {}\ndof = nv\nnum_joints = {}\nfloating_base = {}\nhas_friction = {}\n", model.nq(), model.nv(),
-                     model.dof(), model.floating_base ? "True" : "False", model.has_friction() ? "True" : "False");
+                     model.coordinates(), model.floating_base ? "True" : "False", model.has_friction() ? "True" : "False");
   const auto [joints, frames] = name_lists(model, escape::python_string);
   out += fmt::format("joint_names = [{}]\nframe_names = [{}]\nnum_frames = len(frame_names)\n\n\n", joints, frames);
   out += "class Params:\n    \"\"\"The model's parameters, with the description's defaults.\"\"\"\n\n";
@@ -294,7 +303,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
   out += fmt::format("#ifndef EOMGEN_{0}_H\n#define EOMGEN_{0}_H\n\n#include <math.h>\n\n", upper);
   out += fmt::format("#define {0}_NQ {1}\n#define {0}_NV {2}\n#define {0}_NUM_JOINTS {3}\n#define {0}_NUM_FRAMES {4}\n"
                      "#define {0}_FLOATING_BASE {5}\n#define {0}_HAS_FRICTION {6}\n\n",
-                     upper, model.nq(), model.nv(), model.dof(), model.tips.size(), model.floating_base ? 1 : 0, model.has_friction() ? 1 : 0);
+                     upper, model.nq(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? 1 : 0, model.has_friction() ? 1 : 0);
   std::string fields, defaults;
   for (const model::Parameter& par : model.parameters) {
     const model::Text comment = parameter_comment(par);
@@ -358,7 +367,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
   const auto [joints, frames] = name_lists(model, escape::matlab_string);
   out += fmt::format("  properties (Constant)\n    nq = {};\n    nv = {};\n    dof = {};\n    num_joints = {};\n    num_frames = {};\n"
                      "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n  end\n\n",
-                     model.nq(), model.nv(), model.nv(), model.dof(), model.tips.size(), model.floating_base ? "true" : "false",
+                     model.nq(), model.nv(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? "true" : "false",
                      model.has_friction() ? "true" : "false", joints, frames);
   out += "  methods (Static)\n";
   out += "    function p = default_params()\n      % The model's parameters, with the description's defaults.\n";

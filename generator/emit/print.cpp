@@ -230,7 +230,8 @@ std::string print_structured(const model::Model& model, const PrintOptions& opti
 }
 
 std::string print(const model::Model& model, const PrintOptions& options) {
-  if (options.structured || ((model.dof() > symbolic::closed_form_max_dof || model.floating_base) && !options.closed_form))
+  if (options.structured ||
+      ((model.dof() > symbolic::closed_form_max_dof || model.floating_base || model.coupled()) && !options.closed_form))
     return print_structured(model, options);
   return print_closed_form(model, options);
 }

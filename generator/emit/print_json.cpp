@@ -18,9 +18,10 @@ namespace {
 std::string json_opening(const model::Model& model, const std::string& form) {
   const auto names = [&](int dots) {
     std::string s = "[";
-    for (int i = 0; i < model.dof(); ++i) {
-      const auto& j = model.joints[static_cast<std::size_t>(i)];
-      s += (i ? ", " : "") + escape::json_string((dots == 0 ? j.q : dots == 1 ? j.qd : j.qdd).get_name());
+    // The independent joints': a coupled joint's coordinate is its source's.
+    for (int k = 0; k < model.coordinates(); ++k) {
+      const auto& j = model.joints[static_cast<std::size_t>(model.independent_joint(k))];
+      s += (k ? ", " : "") + escape::json_string((dots == 0 ? j.q : dots == 1 ? j.qd : j.qdd).get_name());
     }
     return s + "]";
   };

@@ -665,6 +665,10 @@ std::string command_line(const ReportOptions& options) {
 std::string report_latex(const model::Model& model, const ReportOptions& options) {
   check_report_options(model, options);
   if (model.dof() == 0) throw EmitError("report: " + model.name, "expected at least one moving joint, found none");
+  // The report's sketch, free swing and tables are per joint, each its own coordinate.
+  if (model.coupled())
+    throw EmitError("report: " + model.name, "has coupled joints (mimic); the report is written for robots whose joints are "
+                                             "independent (load it with its mimic joints independent)");
   const std::vector<double> q0 = options.q0.empty() ? default_start(model) : options.q0;
   if (options.progress) options.progress("the description");
   const std::string robot = robot_section(model, q0);

@@ -151,8 +151,8 @@ std::pair<Eigen::VectorXd, double> nelder_mead(const F& f, const Eigen::VectorXd
 
 std::vector<JointRange> joint_ranges(const model::Model& model) {
   const GiNaC::exmap values = model.defaults();
-  std::vector<JointRange> ranges;
-  for (const model::Joint& joint : model.joints) {
+  // Each joint's range of its own coordinate.
+  const auto own_range = [&](const model::Joint& joint) {
     const double half = model::traits(joint.type).free_range;
     JointRange range{-half, half, std::nullopt};
     const auto& limits = joint.limits;
@@ -164,7 +164,24 @@ std::vector<JointRange> joint_ranges(const model::Model& model) {
       const double v = model::evaluate(*limits.velocity, values);
       if (v > 0) range.velocity = v;  // a URDF's 0 says "not given"
     }
-    ranges.push_back(range);
+    return range;
+  };
+  // Per independent coordinate: its joint's range, narrowed to where each joint coupled to it
+  // stays within its own (q_i = a q + b, qd_i = a qd).
+  std::vector<JointRange> ranges(static_cast<std::size_t>(model.coordinates()));
+  for (int k = 0; k < model.coordinates(); ++k)
+    ranges[static_cast<std::size_t>(k)] = own_range(model.joints[static_cast<std::size_t>(model.independent_joint(k))]);
+  for (int i = 0; i < model.dof(); ++i) {
+    const model::Joint& joint = model.joints[static_cast<std::size_t>(i)];
+    if (!joint.mimic) continue;
+    const double a = model::evaluate(model.multiplier(i), values), b = model::evaluate(model.offset(i), values);
+    if (a == 0) continue;
+    const JointRange own = own_range(joint);
+    JointRange& range = ranges[static_cast<std::size_t>(model.coordinate(i))];
+    const double x = (own.lower - b) / a, y = (own.upper - b) / a;
+    range.lower = std::max(range.lower, std::min(x, y));
+    range.upper = std::min(range.upper, std::max(x, y));
+    if (own.velocity) range.velocity = std::min(range.velocity.value_or(*own.velocity / std::abs(a)), *own.velocity / std::abs(a));
   }
   return ranges;
 }

@@ -83,6 +83,7 @@ BaseRegressor base_regressor_function(const model::Model& model) {
     int body = -1;                             // the body block of Y_rt, or -1: friction
     Eigen::Matrix<double, 10, 1> map;          // Y_j column = Y_rt block * map
     int joint = 0;                             // friction: the joint
+    double multiplier = 1;                     // friction: the joint's coupling (its qd = multiplier qd[row])
     symbolic::StandardParameter::Kind kind{};  // friction: armature, viscous or coulomb
   };
   const int first_link = model.floating_base ? 1 : 0, bodies = model.dof() + first_link;
@@ -100,14 +101,17 @@ BaseRegressor base_regressor_function(const model::Model& model) {
     } else {
       column.joint = p.body;
       column.kind = p.kind;
+      column.multiplier = model::evaluate(model.multiplier(p.body), model.defaults());
     }
     columns.push_back(column);
   }
   const auto rt = std::make_shared<const Model<double>>(model::to_runtime(model));
   const auto data = std::make_shared<Data<double>>(*rt);
-  const int ov = model.nv() - model.dof();
-  out.evaluate = [rt, data, columns, ov](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                         Eigen::MatrixXd& Y_b) {
+  const int ov = model.nv() - model.coordinates();
+  std::vector<int> coordinate;
+  for (int i = 0; i < model.dof(); ++i) coordinate.push_back(model.coordinate(i));
+  out.evaluate = [rt, data, columns, ov, coordinate](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                                     Eigen::MatrixXd& Y_b) {
     const MatrixX<double>& Y = regressor(*rt, *data, q, qd, qdd);
     Y_b.setZero(Y.rows(), static_cast<Eigen::Index>(columns.size()));
     for (std::size_t k = 0; k < columns.size(); ++k) {
@@ -117,10 +121,11 @@ BaseRegressor base_regressor_function(const model::Model& model) {
         Y_b.col(col) = Y.middleCols<10>(10 * c.body) * c.map;
         continue;
       }
-      const Eigen::Index row = ov + c.joint;
+      // The joint's friction on its own rate, G^T'd into its coordinate's row.
+      const Eigen::Index row = ov + coordinate[static_cast<std::size_t>(c.joint)];
       using Kind = symbolic::StandardParameter::Kind;
-      const double v = qd[row];
-      Y_b(row, col) = c.kind == Kind::armature ? qdd[row] : c.kind == Kind::viscous ? v : (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+      const double a = c.multiplier, v = a * qd[row];
+      Y_b(row, col) = a * (c.kind == Kind::armature ? a * qdd[row] : c.kind == Kind::viscous ? v : (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0));
     }
   };
   return out;

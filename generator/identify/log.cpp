@@ -98,6 +98,7 @@ LogColumns log_columns(const model::Model& model) {
   columns.q_names.assign(static_cast<std::size_t>(base_q), "");
   columns.v_names.assign(static_cast<std::size_t>(base_v), "");
   for (const model::Joint& joint : model.joints) {
+    if (joint.mimic) continue;  // a coupled joint's coordinate is its source's: no column of its own
     columns.q_names.push_back(joint.name.raw());
     columns.v_names.push_back(joint.name.raw());
   }
