@@ -55,14 +55,17 @@ if(EOMGEN_BUILD_GENERATOR)
   # took 290 s in one): identification, printing, verification and the command line in one, the
   # rest in the other, about half the time each.
   set(generator_second_half "*identify_test.cpp,*print_test.cpp,*verify_test.cpp,*cli_test.cpp,*singular_test.cpp")
-  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long --source-file-exclude=${generator_second_half}
+  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long,mimic --source-file-exclude=${generator_second_half}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME generator_cli_print_identify
-           COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long --source-file=${generator_second_half}
+           COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long,mimic --source-file=${generator_second_half}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The hostile names and texts in every output language (compilers, Python, Octave, pdflatex), in
   # a process of their own beside the rest.
   add_test(NAME generator_hostile COMMAND generator_test --test-suite=hostile WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The headers of robots with coupled (mimic) joints, generated, compiled and run beside their
+  # uncoupled robots' (generator/mimic_test.cpp): in a process of their own beside the rest.
+  add_test(NAME generator_mimic COMMAND generator_test --test-suite=mimic WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # A 100-joint chain's structured form against the runtime: long under the sanitizers, so beside
   # the rest too.
   add_test(NAME generator_long COMMAND generator_test --test-suite=long WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

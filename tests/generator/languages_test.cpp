@@ -2,7 +2,8 @@
 // -Wpedantic -Werror, the Python module run by Debian's python3 with NumPy and the MATLAB class by
 // GNU Octave (octave-cli), each on 100 seeded
 // random states of a chain with symbolic parameters, one with friction, a tree and a floating base,
-// against the runtime: M, tau, qdd, g, c, K, the tip pose and J_b^T F.
+// and of three robots with coupled joints (a gripper, a tree, a floating base), against the
+// runtime: M, tau, qdd, g, c, K, the tip pose and J_b^T F.
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
@@ -15,6 +16,7 @@
 #include "description/load.hpp"
 #include "emit/languages.hpp"
 #include "eomgen/runtime.hpp"
+#include "generator/coupled_models.hpp"
 #include "model/to_runtime.hpp"
 #include "support/checks.hpp"
 #include "support/header_check_detail.hpp"
@@ -110,9 +112,13 @@ void compare(const eomgen::model::Model& m, const std::vector<State>& states, co
   CHECK(worst < 1e-10);
 }
 
-const std::vector<std::string> robots = {"planar_2r", "puma560", "torso_two_arms", "ur5_floating"};
+const std::vector<std::string> robots = {"planar_2r", "puma560", "torso_two_arms", "ur5_floating",
+                                          // with coupled joints (generator/coupled_models.hpp)
+                                          "panda_gripper", "torso_coupled", "ur5_floating_coupled"};
 
 eomgen::model::Model load(const std::string& name) {
+  for (const eomgen::testing::CoupledCase& c : eomgen::testing::coupled_cases())
+    if (c.name == name) return c.coupled;
   return eomgen::description::load(std::string(EOMGEN_SOURCE_DIR) + "/robots/" + name + ".yaml");
 }
 

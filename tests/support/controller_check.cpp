@@ -50,7 +50,7 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
   const detail::Friction friction = detail::friction_of(m);
-  const Vec& viscous = friction.viscous;
+  const Vec viscous = friction.viscous_rates();
   // q moved by dv in the tangent space: q + dv for a fixed base, along the exponential for a floating one.
   const auto moved = [&](const Vec& q, const Vec& dv) {
     Vec out(q.size());

@@ -75,7 +75,8 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
   const detail::Friction friction_at = detail::friction_of(m);
-  CHECK(facts.has_friction == (friction_at.viscous.norm() + friction_at.coulomb.norm() > 0));
+  const auto nonzero = [](const std::vector<double>& x) { return std::any_of(x.begin(), x.end(), [](double v) { return v != 0; }); };
+  CHECK(facts.has_friction == (nonzero(friction_at.viscous) || nonzero(friction_at.coulomb)));
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> rate(-2, 2), accel(-5, 5), wrench(-10, 10);
   double worst[10] = {};

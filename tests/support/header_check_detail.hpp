@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "description/load.hpp"
 #include "model/model.hpp"
@@ -22,24 +23,38 @@ inline model::Model load(const HeaderFacts& facts) {
   return description::load(facts.robot, options);
 }
 
-/// The description's joint friction over qd's nv entries (zero for a floating base's six).
+/// The description's joint friction over qd's nv entries (zero for a floating base's six): each
+/// joint's on its own rate, a coupled joint's (rate a qd[row]) G^T'd into its coordinate's row.
 struct Friction {
-  Vec viscous, coulomb;
-  /// viscous qd + coulomb sign(qd).
+  std::vector<Eigen::Index> row;
+  std::vector<double> multiplier, viscous, coulomb;  // per joint
+  Eigen::Index nv = 0;
+  /// viscous qd + coulomb sign(qd), per joint, contracted.
   Vec operator()(const Vec& qd) const {
-    Vec f(qd.size());
-    for (Eigen::Index k = 0; k < qd.size(); ++k)
-      f[k] = viscous[k] * qd[k] + coulomb[k] * (qd[k] > 0 ? 1.0 : (qd[k] < 0 ? -1.0 : 0.0));
+    Vec f = Vec::Zero(nv);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      const double a = multiplier[i], v = a * qd[row[i]];
+      f[row[i]] += a * (viscous[i] * v + coulomb[i] * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0)));
+    }
     return f;
+  }
+  /// d friction / d qd of its viscous part (diagonal: each joint drives one row), per entry of qd.
+  Vec viscous_rates() const {
+    Vec d = Vec::Zero(nv);
+    for (std::size_t i = 0; i < row.size(); ++i) d[row[i]] += multiplier[i] * multiplier[i] * viscous[i];
+    return d;
   }
 };
 
 inline Friction friction_of(const model::Model& m) {
-  const int N = m.nv(), ov = N - m.dof();
-  Friction f{Vec::Zero(N), Vec::Zero(N)};
+  const int ov = m.nv() - m.coordinates();
+  Friction f;
+  f.nv = m.nv();
   for (int k = 0; k < m.dof(); ++k) {
-    f.viscous[ov + k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].viscous, m.defaults());
-    f.coulomb[ov + k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].coulomb, m.defaults());
+    f.row.push_back(ov + m.coordinate(k));
+    f.multiplier.push_back(model::evaluate(m.multiplier(k), m.defaults()));
+    f.viscous.push_back(model::evaluate(m.joints[static_cast<std::size_t>(k)].viscous, m.defaults()));
+    f.coulomb.push_back(model::evaluate(m.joints[static_cast<std::size_t>(k)].coulomb, m.defaults()));
   }
   return f;
 }
