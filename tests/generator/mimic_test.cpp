@@ -31,7 +31,9 @@
 #include "support/checks.hpp"
 #include "support/header_check_detail.hpp"
 #include "support/robot_files.hpp"
+#include "description/load.hpp"
 #include "identify/excite.hpp"
+#include "identify/identify.hpp"
 #include "identify/log.hpp"
 #include "support/scratch.hpp"
 #include "symbolic/closed_form.hpp"
@@ -267,6 +269,94 @@ TEST_CASE("coupled joints: the printouts and identification count the independen
   REQUIRE(ranges.size() == static_cast<std::size_t>(panda.coordinates()));
   CHECK(ranges[7].upper == doctest::Approx(0.02));
   CHECK(eomgen::identify::joint_ranges(panda)[7].upper == doctest::Approx(eomgen::model::evaluate(*panda.joints[7].limits.upper, {})));
+}
+
+TEST_CASE("coupled joints: identify recovers a coupled gripper's base parameters from a log of its coordinates") {
+  // An arm with a wrist and two fingers sliding apart on the hand, the second tied to the first.
+  const eomgen::testing::Scratch scratch;
+  const std::string yaml = R"(name: gripper_arm
+gravity: [0, 0, -9.81]
+kinematics: frames
+joints:
+  - name: yaw
+    type: revolute
+    axis: [0, 0, 1]
+    link: {name: base_turn, mass: 2.0, com: [0.01, 0.02, 0.1], inertia: {ixx: 0.02, iyy: 0.03, izz: 0.01, ixy: 0.001, ixz: 0.002, iyz: 0.003}}
+  - name: shoulder
+    type: revolute
+    origin: {xyz: [0, 0, 0.3]}
+    axis: [0, 1, 0]
+    link: {name: upper_arm, mass: 1.5, com: [0.2, 0.01, 0.02], inertia: {ixx: 0.004, iyy: 0.03, izz: 0.031, ixy: 0.001, ixz: 0.0005, iyz: 0.0002}}
+  - name: elbow
+    type: revolute
+    origin: {xyz: [0.4, 0, 0]}
+    axis: [0, 1, 0]
+    link: {name: forearm, mass: 1.0, com: [0.15, 0.02, 0.01], inertia: {ixx: 0.002, iyy: 0.02, izz: 0.021, ixy: 0.0003, ixz: 0.0002, iyz: 0.0001}}
+  - name: wrist
+    type: revolute
+    origin: {xyz: [0.3, 0, 0]}
+    axis: [1, 0, 0]
+    link: {name: hand, mass: 0.5, com: [0.05, 0.01, 0.02], inertia: {ixx: 0.001, iyy: 0.0012, izz: 0.0011, ixy: 0.0001, ixz: 0.0002, iyz: 0.00015}}
+  - name: finger_1
+    type: prismatic
+    origin: {xyz: [0.1, 0.02, 0]}
+    axis: [0, 1, 0]
+    link: {name: finger_left, mass: 0.1, com: [0.02, 0.01, 0.003], inertia: {ixx: 0.00002, iyy: 0.00003, izz: 0.00004, ixy: 0.000001, ixz: 0.000002, iyz: 0.000003}}
+  - name: finger_2
+    parent: wrist
+    type: prismatic
+    origin: {xyz: [0.1, -0.02, 0]}
+    axis: [0, -1, 0]
+    link: {name: finger_right, mass: 0.12, com: [0.025, -0.01, 0.004], inertia: {ixx: 0.00003, iyy: 0.00002, izz: 0.00005, ixy: 0.000002, ixz: 0.000001, iyz: 0.000002}}
+tips:
+  - {name: between_fingers, link: hand, xyz: [0.15, 0, 0]}
+)";
+  const eomgen::model::Model independent = eomgen::description::load(scratch.write("gripper_arm.yaml", yaml));
+  const eomgen::model::Model gripper = eomgen::testing::couple(independent, {{"finger_2", "finger_1", 1, 0}});
+  REQUIRE(gripper.nv() == 5);
+  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(gripper);
+  const eomgen::identify::BaseRegressor base_independent = eomgen::identify::base_regressor_function(independent);
+  // The fingers moving together leave fewer combinations to identify than fingers of their own.
+  CHECK(base.names.size() < base_independent.names.size());
+  const eomgen::symbolic::Regressor reg = eomgen::symbolic::derive_regressor(gripper);
+  const eomgen::identify::BaseRegressorFunction on_dag =
+      eomgen::identify::dag_base_regressor(reg, eomgen::symbolic::base_parameters(reg, gripper), gripper);
+  const eomgen::Model<double> rt = eomgen::model::to_runtime(gripper);
+  eomgen::Data<double> data(rt);
+  const eomgen::testing::detail::Friction friction = eomgen::testing::detail::friction_of(gripper);
+  // A log of random states, tau from the runtime: the fit is exact.
+  const int samples = 200;
+  eomgen::identify::Log log;
+  log.file = "log.csv";
+  log.q.resize(samples, gripper.nq());
+  log.qd.resize(samples, gripper.nv());
+  log.qdd.resize(samples, gripper.nv());
+  log.tau.resize(samples, gripper.nv());
+  std::mt19937 rng(41);
+  double worst_dag = 0;
+  for (int s = 0; s < samples; ++s) {
+    const eomgen::testing::CoupledState x = eomgen::testing::random_coupled_state(gripper, rng);
+    log.q.row(s) = x.q.transpose();
+    log.qd.row(s) = x.qd.transpose();
+    log.qdd.row(s) = x.qdd.transpose();
+    log.tau.row(s) = (eomgen::rnea(rt, data, x.q, x.qd, x.qdd) + friction(x.qd)).transpose();
+    log.lines.push_back(s + 2);
+    if (s < 5) {
+      Mat Y_b(gripper.nv(), static_cast<Eigen::Index>(base.names.size())), Y_dag = Y_b;
+      base.evaluate(x.q, x.qd, x.qdd, Y_b);
+      on_dag(x.q, x.qd, x.qdd, Y_dag);
+      worst_dag = std::max(worst_dag, relative(Y_b, Y_dag));
+    }
+  }
+  log.end_line = samples + 2;
+  CHECK(worst_dag < 1e-12);
+  const eomgen::identify::IdentifyResult fit = eomgen::identify::identify(log, base.evaluate, base.names, base.expressions);
+  const Vec beta = base.K * eomgen::identify::standard_parameter_values(gripper, base.standard);
+  MESSAGE("gripper_arm: " << base.names.size() << " base parameters (" << base_independent.names.size()
+                          << " with the fingers independent), worst relative error " << relative(fit.value, beta)
+                          << ", residual " << fit.residual_rms.norm());
+  CHECK(fit.residual_rms.size() == gripper.nv());
+  CHECK(relative(fit.value, beta) < 1e-9);
 }
 
 namespace {

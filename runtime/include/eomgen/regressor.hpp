@@ -89,8 +89,8 @@ template <class S> Matrix6x10<S> body_regressor(const Vec6<S>& V, const Vec6<S>&
 }
 
 /// Y(q, qd, qdd), nv x 10 bodies(): rnea(q, qd, qdd) = Y pi + armature .* qdd for the model's pi
-/// and any other. Returns data.Y (its entries off each joint's subtree stay zero); writes data.T,
-/// V, Vd as rnea does.
+/// and any other (a coupled model's: + G^T (armature .* G qdd)). Returns data.Y (its entries off
+/// each joint's subtree stay zero); writes data.T, V, Vd as rnea does.
 template <class S>
 const MatrixX<S>& regressor(const Model<S>& model, Data<S>& data, const VecRef<S>& q_in, const VecRef<S>& qd_in,
                             const VecRef<S>& qdd_in) {
