@@ -56,10 +56,11 @@ std::string info_text(const model::Model& m) {
     out += fmt::format("  {} {}: {} ({}), coordinate {}, moves link {}{}\n", i + 1, emit::escape::terminal(j.name), model::traits(j.type).name,
                        model::traits(j.type).unit, j.q.get_name(), emit::escape::terminal(j.link_name), on);
     if (j.mimic)
-      out += fmt::format("      coupled: {} = {} {} + {} (joint {}'s coordinate, no degree of freedom of its own)\n", j.q.get_name(),
-                         model::shortest_decimal(model::evaluate(j.mimic->multiplier, values)),
-                         m.joints[static_cast<std::size_t>(j.mimic->source)].q.get_name(),
-                         model::shortest_decimal(model::evaluate(j.mimic->offset, values)), j.mimic->source + 1);
+      out += fmt::format("      coupled: {} = {} (joint {}'s coordinate, no degree of freedom of its own)\n", j.q.get_name(),
+                         model::affine_text(model::evaluate(j.mimic->multiplier, values),
+                                            m.joints[static_cast<std::size_t>(j.mimic->source)].q.get_name(),
+                                            model::evaluate(j.mimic->offset, values)),
+                         j.mimic->source + 1);
     const std::string symbolic = GiNaC::is_a<GiNaC::numeric>(j.link.mass) ? "" : " = " + expr(j.link.mass);
     out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
                        vec(model::evaluate_vec3(j.link.com, values)));

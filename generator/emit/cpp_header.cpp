@@ -1055,10 +1055,10 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     const model::Joint& j = model.joints[static_cast<unsigned>(i)];
     if (!j.mimic) continue;
     const model::Joint& source = model.joints[static_cast<unsigned>(j.mimic->source)];
-    joint_list += fmt::format("\n//   coupled: {} = {} {} + {} ({}, {}, no entry of its own)", escape::c_comment(j.name),
-                              model::shortest_decimal(model::evaluate(j.mimic->multiplier, model.defaults())), escape::c_comment(source.name),
-                              model::shortest_decimal(model::evaluate(j.mimic->offset, model.defaults())), model::traits(j.type).name,
-                              model::traits(j.type).unit);
+    joint_list += fmt::format("\n//   coupled: {} = {} ({}, {}, no entry of its own)", escape::c_comment(j.name),
+                              model::affine_text(model::evaluate(j.mimic->multiplier, model.defaults()), escape::c_comment(source.name),
+                                                 model::evaluate(j.mimic->offset, model.defaults())),
+                              model::traits(j.type).name, model::traits(j.type).unit);
   }
   for (std::size_t k = 0; k < model.tips.size(); ++k) {
     const model::Frame& t = model.tips[k];

@@ -128,11 +128,11 @@ std::vector<std::string> banner(const model::Model& model, const HeaderOptions& 
   }
   for (const model::Joint& j : model.joints)
     if (j.mimic)
-      out.push_back(fmt::format("  coupled: {} = {} {} + {} ({}, {}, no entry of its own)", text(j.name),
-                                model::shortest_decimal(model::evaluate(j.mimic->multiplier, model.defaults())),
-                                text(model.joints[static_cast<std::size_t>(j.mimic->source)].name),
-                                model::shortest_decimal(model::evaluate(j.mimic->offset, model.defaults())), model::traits(j.type).name,
-                                model::traits(j.type).unit));
+      out.push_back(fmt::format("  coupled: {} = {} ({}, {}, no entry of its own)", text(j.name),
+                                model::affine_text(model::evaluate(j.mimic->multiplier, model.defaults()),
+                                                   text(model.joints[static_cast<std::size_t>(j.mimic->source)].name),
+                                                   model::evaluate(j.mimic->offset, model.defaults())),
+                                model::traits(j.type).name, model::traits(j.type).unit));
   out.push_back("Tip frames:");
   for (std::size_t k = 0; k < model.tips.size(); ++k)
     out.push_back(fmt::format("  {} {}, fixed in {}", k + (one ? 1 : 0), text(frame_name(model, k)), text(model.link_name(model.tips[k].link))));

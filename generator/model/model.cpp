@@ -272,6 +272,12 @@ Eigen::Vector3d evaluate_vec3(const Vec3& v, const GiNaC::exmap& values) {
   return {evaluate(v(0, 0), values), evaluate(v(1, 0), values), evaluate(v(2, 0), values)};
 }
 
+std::string affine_text(double a, const std::string& x, double b) {
+  std::string out = a == 1 ? x : a == -1 ? "-" + x : shortest_decimal(a) + " " + x;
+  if (b != 0) out += (b < 0 ? " - " : " + ") + shortest_decimal(std::abs(b));
+  return out;
+}
+
 Eigen::Matrix3d evaluate_mat3(const Mat3& m, const GiNaC::exmap& values) {
   Eigen::Matrix3d out;
   for (unsigned r = 0; r < 3; ++r)

@@ -251,6 +251,9 @@ void make_joint_symbols(Joint& joint, const std::string& coordinate);
 GiNaC::numeric decimal(double x);
 /// The shortest %g text that reads back to x ("0.1", "1e-05", "3").
 std::string shortest_decimal(double x);
+/// a x + b as people write it, x a name: "x", "-x", "-0.5 x + 0.3", "2 x - 0.1" (a coupled joint's
+/// tie in the outputs' comments).
+std::string affine_text(double a, const std::string& x, double b);
 
 /// The value of e with every parameter at its default (or at `values`), as a double. Throws
 /// std::domain_error if e does not evaluate to a finite real number.

@@ -467,7 +467,14 @@ TEST_CASE("coupled joints: the generated header, compiled with -Werror, equals t
     const eomgen::emit::Header coupled = eomgen::emit::generate_header(c.coupled, coupled_options);
     CHECK(coupled.text.find(fmt::format("constexpr int nv = {};", c.coupled.nv())) != std::string::npos);
     CHECK(coupled.text.find("constexpr bool has_forward_dynamics = true;") != std::string::npos);
-    CHECK(coupled.text.find("//   coupled: ") != std::string::npos);
+    // Each coupled joint a comment line of its tie.
+    const std::map<std::string, std::string> tie = {
+        {"panda_gripper", "//   coupled: panda_finger_joint2 = panda_finger_joint1 (prismatic, m, no entry of its own)\n"},
+        {"ur5_coupled_wrist", "//   coupled: wrist_1_joint = -0.5 elbow_joint + 0.3 (revolute, rad, no entry of its own)\n"},
+        {"cartesian_coupled", "//   coupled: joint3 = 0.5 joint1 - 0.1 (prismatic, m, no entry of its own)\n"},
+        {"ur5_floating_coupled", "//   coupled: elbow_joint = -0.5 shoulder_lift_joint + 0.3 (revolute, rad, no entry of its own)\n"},
+        {"torso_coupled", "//   coupled: left_elbow = -right_shoulder_yaw (revolute, rad, no entry of its own)\n"}};
+    CHECK(coupled.text.find(tie.at(c.name)) != std::string::npos);
     scratch.write(c.name + ".hpp", coupled.text);
     eomgen::emit::HeaderOptions independent_options;
     independent_options.name = c.name + "_independent";
