@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "model/model.hpp"
 
@@ -50,12 +51,21 @@ class DescriptionError : public Error {
  public:
   DescriptionError(const model::Location& where, const std::string& field, const std::string& message)
       : Error(where.str() + (field.empty() ? "" : ": " + field), message), where_(where), field_(field) {}
+  /// The same, with more lines that belong to it: the other problems of one run ("file:line:column:
+  /// error: field: message" each), or a list too long for one line. Each is one line too.
+  DescriptionError(const model::Location& where, const std::string& field, const std::string& message,
+                   const std::vector<std::string>& details)
+      : DescriptionError(where, field, message) {
+    for (const std::string& d : details) details_.push_back(one_line(d));
+  }
   const model::Location& where() const { return where_; }
   const std::string& field() const { return field_; }
+  const std::vector<std::string>& details() const { return details_; }
 
  private:
   model::Location where_;
   std::string field_;
+  std::vector<std::string> details_;
 };
 
 /// A valid description of a robot the derivation cannot take (too many joints for a form); the

@@ -409,6 +409,7 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const eomgen::DescriptionError& e) {  // starts with file:line:column
     std::cerr << e.what() << "\n";
+    for (const std::string& line : e.details()) std::cerr << line << "\n";
     return 2;
   } catch (const eomgen::Error& e) {
     std::cerr << "eomgen: " << e.what() << "\n";

@@ -36,29 +36,54 @@ std::optional<std::string> magnitude_problem(double x) {
   return std::nullopt;
 }
 
+void Problems::add(const model::Location& where, const std::string& field, const std::string& message) {
+  problems_.push_back({where, field, message});
+}
+
+void Problems::raise() const {
+  if (problems_.empty()) return;
+  std::vector<std::string> details;
+  for (std::size_t k = 1; k < problems_.size() && k <= max_listed; ++k) {
+    const Problem& p = problems_[k];
+    details.push_back(p.where.str() + ": error: " + (p.field.empty() ? "" : p.field + ": ") + p.message);
+  }
+  if (problems_.size() > max_listed + 1)
+    details.push_back("... and " + std::to_string(problems_.size() - max_listed - 1) + " more errors");
+  const Problem& first = problems_.front();
+  const std::string count =
+      problems_.size() > 1 ? " (and " + std::to_string(problems_.size() - 1) + " more errors, below)" : "";
+  throw DescriptionError(first.where, first.field, first.message + count, details);
+}
+
 std::optional<Eigen::Matrix3d> settle_inertia(const Eigen::Matrix3d& I, const model::Location& where,
                                               const std::string& field, const std::string& written,
-                                              const LoadOptions& options, std::vector<std::string>& warnings) {
+                                              const LoadOptions& options, std::vector<std::string>& warnings,
+                                              Problems& problems) {
   const InertiaCheck check = check_inertia(I);
   using Verdict = InertiaCheck::Verdict;
   if (check.verdict == Verdict::physical) return std::nullopt;
-  const std::string tolerance = g(100 * inertia_tolerance) + "%";
   const std::string found = written.empty() ? "one that " : written + ", which ";
-  if (check.verdict == Verdict::invalid)
-    throw DescriptionError(where, field,
-                           "expected a physical inertia (symmetric, positive semi-definite, principal moments "
-                           "satisfying the triangle inequality; up to " + tolerance +
-                               " off is loaded with a warning), found " + found + check.problem);
-  if (options.strict)
-    throw DescriptionError(where, field, "expected a physical inertia (--strict), found " + found + check.problem);
+  const std::string expected = "expected a physical inertia (symmetric, positive semi-definite, principal moments "
+                               "satisfying the triangle inequality)";
+  if (check.verdict == Verdict::invalid) {
+    problems.add(where, field, expected + ", found " + found + check.problem);
+    return std::nullopt;
+  }
   if (!options.repair_inertia) {
-    warnings.push_back(warning_line(where, field,
-                                    "the inertia " + check.problem + "; loaded as written (--repair-inertia moves it to the "
-                                    "nearest physical inertia, --strict refuses it)"));
+    if (check.verdict == Verdict::indefinite)
+      problems.add(where, field,
+                   expected + ", found " + found + check.problem +
+                       "; such a body can make M indefinite (--repair-inertia moves it to the nearest physical inertia)");
+    else if (options.strict)
+      problems.add(where, field, "expected a physical inertia (--strict), found " + found + check.problem);
+    else
+      warnings.push_back(warning_line(where, field,
+                                      "the inertia " + check.problem + "; loaded as written (--repair-inertia moves it to the "
+                                      "nearest physical inertia, --strict refuses it)"));
     return std::nullopt;
   }
   const double moved = (check.nearest - I).norm();
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf, "; repaired: moved to the nearest physical inertia, a Frobenius distance of %.3g (%.3g%% of |I|)",
                 moved, 100 * moved / I.norm());
   warnings.push_back(warning_line(where, field, "the inertia " + check.problem + buf));

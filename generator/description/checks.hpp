@@ -26,13 +26,35 @@ constexpr double max_magnitude = 1e30;
 /// Why x cannot be a value the dynamics use (not finite, or beyond max_magnitude), or nothing.
 std::optional<std::string> magnitude_problem(double x);
 
-/// The policy for an inertia tensor read at `where`: physical, it is kept; slightly off, a warning
-/// (an error under options.strict), or the nearest physical inertia under options.repair_inertia
-/// (returned, with a warning saying how far it moved); anything else an error.
+/// The errors of one description, gathered so that one run reports them all: the first becomes
+/// the DescriptionError, the others its details ("file:line:column: error: field: message"),
+/// up to max_listed of them.
+class Problems {
+ public:
+  static constexpr std::size_t max_listed = 50;
+  void add(const model::Location& where, const std::string& field, const std::string& message);
+  bool empty() const { return problems_.empty(); }
+  std::size_t size() const { return problems_.size(); }
+  /// Throws them, if any.
+  void raise() const;
+
+ private:
+  struct Problem {
+    model::Location where;
+    std::string field, message;
+  };
+  std::vector<Problem> problems_;
+};
+
+/// The policy for an inertia tensor read at `where` (inertia.hpp's verdicts): physical, it is
+/// kept; non-physical, it loads as written with a warning (a problem under options.strict);
+/// indefinite or invalid, a problem. Under options.repair_inertia, a non-physical or indefinite
+/// one is moved to the nearest physical inertia (returned, with a warning saying how far).
 /// `written`: the values as the file has them, for the message ("" when the place says enough).
 std::optional<Eigen::Matrix3d> settle_inertia(const Eigen::Matrix3d& I, const model::Location& where,
                                               const std::string& field, const std::string& written,
-                                              const LoadOptions& options, std::vector<std::string>& warnings);
+                                              const LoadOptions& options, std::vector<std::string>& warnings,
+                                              Problems& problems);
 
 /// A direction read as three numbers: finite, not zero; its norm computed without overflow.
 std::optional<std::string> axis_problem(const Eigen::Vector3d& axis);

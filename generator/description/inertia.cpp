@@ -144,12 +144,10 @@ InertiaCheck check_inertia(const Eigen::Matrix3d& I) {
                   100 * check.margin / largest);
     check.problem += buf;
   }
-  if (l[2] > 0 && check.margin <= inertia_tolerance * largest) {
-    check.verdict = InertiaCheck::Verdict::slightly_off;
-    check.nearest = nearest_physical_inertia(I);
-  } else {
-    check.verdict = InertiaCheck::Verdict::invalid;
-  }
+  const bool harmless = negative <= rounding_tolerance * scale || negative <= negligible_moment ||
+                       (l[2] > 0 && negative <= inertia_tolerance * largest);
+  check.verdict = harmless ? InertiaCheck::Verdict::non_physical : InertiaCheck::Verdict::indefinite;
+  check.nearest = nearest_physical_inertia(I);
   return check;
 }
 

@@ -33,23 +33,31 @@ model::Body combine(const std::vector<model::Body>& bodies, const GiNaC::exmap& 
 struct InertiaCheck {
   enum class Verdict {
     physical,
-    slightly_off,  // positive semi-definiteness or the triangle inequality missed by <= 10% of the largest moment
-    invalid,       // not symmetric, not finite, or off by more
+    /// Not a body's, but harmless to M: the triangle inequality missed at any margin (a 1e-6
+    /// dummy link with every entry 1e-6, a sensor cover, a CAD placeholder), or a principal moment
+    /// negative by at most inertia_tolerance of the largest (rounding in the source).
+    non_physical,
+    indefinite,  // a principal moment negative by more: such a body can make M indefinite
+    invalid,     // not symmetric or not finite
   };
   Verdict verdict = Verdict::physical;
   std::string problem;      // what is wrong, with the principal moments and the margin ("" when physical)
   double margin = 0;        // by how much the worst inequality is missed
-  Eigen::Matrix3d nearest;  // slightly_off: the nearest physical inertia (Frobenius norm)
+  Eigen::Matrix3d nearest;  // non_physical and indefinite: the nearest physical inertia (Frobenius norm)
 };
-/// Up to this fraction of the largest principal moment, a missed inequality is rounding in the
-/// source (CAD exports, hand-edited URDFs) rather than a typo: it loads with a warning.
+/// Up to this fraction of the largest principal moment, a negative moment is rounding in the
+/// source (CAD exports, hand-edited URDFs) rather than a body that can make M indefinite.
 constexpr double inertia_tolerance = 0.1;
+/// A negative moment this small (kg m^2) is noise in the source however it compares to the
+/// others (iCub's point masses carry I_xz = 1.4e-20): no link's moments are this small, and it is
+/// far below the rounding of any robot's M.
+constexpr double negligible_moment = 1e-12;
 /// What is physical, relative to the largest entry of the tensor. A principal moment may be
 /// negative only by the rounding of computing it (the eigenvalues of a tensor in doubles are
 /// within a few ulps of its largest entry of the exact ones; 64 ulps here): any more is a moment
-/// no body has, however small (I_zz = -1e-10 beside I_xx = I_yy = 1), and is slightly off or
-/// invalid as above. The triangle inequality may be missed by 1e-9: a thin plate's I_zz = I_xx +
-/// I_yy, each written with nine digits, misses it by that much.
+/// no body has, however small (I_zz = -1e-10 beside I_xx = I_yy = 1). The triangle inequality
+/// may be missed by 1e-9: a thin plate's I_zz = I_xx + I_yy, each written with nine digits,
+/// misses it by that much.
 constexpr double rounding_tolerance = 64 * std::numeric_limits<double>::epsilon();
 constexpr double triangle_tolerance = 1e-9;
 InertiaCheck check_inertia(const Eigen::Matrix3d& I);

@@ -18,6 +18,7 @@
 #include "description/checks.hpp"
 #include "description/input_file.hpp"
 #include "description/names.hpp"
+#include "description/tree.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 #include "description/xml.hpp"
@@ -85,7 +86,6 @@ struct Document {
   LoadOptions options;
   std::vector<std::string> warnings;
   std::map<const XMLElement*, Eigen::Vector3d> rpy;          // every origin's angles, snapped under --snap-angles
-  std::map<std::string, std::optional<NumericBody>> bodies;  // every link's <inertial>, checked
   std::unique_ptr<XmlDocument> xml;
   const XMLElement* robot = nullptr;
   std::map<std::string, const XMLElement*> links, joints;
@@ -273,7 +273,7 @@ void index_document(Document& doc, const std::string& text) {
                  "); attach it with a joint");
 }
 
-std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::vector<std::string>& warnings);
+std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::string* written);
 
 /// In document order, what is checked on every joint and link of the file, in the modelled tree
 /// or off it: origins' angles (snapped under --snap-angles), limits and friction, masses and inertias.
@@ -297,7 +297,7 @@ void check_elements(Document& doc) {
     if (kind == "link" && doc.links.count(name) && doc.links.at(name) == e) {
       if (const XMLElement* inertial = e->FirstChildElement("inertial"))
         snap_origin(inertial->FirstChildElement("origin"), link_field(name, "inertial.origin.rpy"));
-      doc.bodies[name] = inertial_of(doc, name, doc.warnings);
+      inertial_of(doc, name, nullptr);  // its numbers, checked wherever the link is
     }
     if (kind != "joint" || !doc.joints.count(name) || doc.joints.at(name) != e) continue;
     snap_origin(e->FirstChildElement("origin"), joint_field(name, "origin.rpy"));
@@ -384,9 +384,9 @@ model::Pose pose_of(const Document& doc, const XMLElement* element, const std::s
   return pose;
 }
 
-/// A link's <inertial>, checked (repaired under --repair-inertia), in the link frame; nullopt when
-/// the link has none.
-std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::vector<std::string>& warnings) {
+/// A link's <inertial> in the link frame, as written (the tree builder checks it if the link is
+/// modelled); nullopt when the link has none. `written`: its inertia's numbers, for messages.
+std::optional<NumericBody> inertial_of(const Document& doc, const std::string& link, std::string* written) {
   const XMLElement* element = doc.links.at(link);
   const XMLElement* inertial = element->FirstChildElement("inertial");
   if (inertial == nullptr) return std::nullopt;
@@ -402,49 +402,14 @@ std::optional<NumericBody> inertial_of(const Document& doc, const std::string& l
   Eigen::Matrix3d I;
   I << moment("ixx"), moment("ixy"), moment("ixz"), moment("ixy"), moment("iyy"), moment("iyz"), moment("ixz"),
       moment("iyz"), moment("izz");
-  const std::string written = "ixx=" + format_double(I(0, 0)) + " iyy=" + format_double(I(1, 1)) + " izz=" +
-                              format_double(I(2, 2)) + " ixy=" + format_double(I(0, 1)) + " ixz=" +
-                              format_double(I(0, 2)) + " iyz=" + format_double(I(1, 2));
-  if (const auto repaired = settle_inertia(I, doc.at(element), link_field(link, "inertial.inertia"), written,
-                                           doc.options, warnings))
-    I = *repaired;
+  if (written != nullptr)
+    *written = "mass " + format_double(body.mass) + " kg, ixx=" + format_double(I(0, 0)) + " iyy=" + format_double(I(1, 1)) +
+               " izz=" + format_double(I(2, 2)) + " ixy=" + format_double(I(0, 1)) + " ixz=" + format_double(I(0, 2)) +
+               " iyz=" + format_double(I(1, 2));
   const Transform T = origin_of(doc, inertial, link_field(link, "inertial.origin"));
   body.com = T.p;
   body.inertia = T.R.isIdentity(0) ? I : Eigen::Matrix3d(T.R * I * T.R.transpose());
   return body;
-}
-
-bool is_zero(const NumericBody& b) { return b.mass == 0 && b.inertia.isZero(0); }
-
-/// The bodies moved to a common frame, summed: mass, mass-weighted centre, Steiner's theorem.
-NumericBody sum_bodies(const std::vector<NumericBody>& bodies) {
-  std::vector<NumericBody> parts;
-  for (const NumericBody& b : bodies)
-    if (!is_zero(b)) parts.push_back(b);
-  if (parts.empty()) return {};
-  if (parts.size() == 1) return parts.front();  // as written, not rounded through m c / m
-  NumericBody out;
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (const NumericBody& b : parts) {
-    out.mass += b.mass;
-    moment += b.mass * b.com;
-  }
-  if (out.mass > 0) out.com = moment / out.mass;
-  for (const NumericBody& b : parts) {
-    const Eigen::Vector3d d = b.com - out.com;
-    out.inertia += b.inertia + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  out.inertia = (0.5 * (out.inertia + out.inertia.transpose())).eval();
-  // Rounding left by the rotations and the sums (1e-19 where the parts cancel) is not a value
-  // anyone wrote; zero it rather than carry it into the equations.
-  const auto clean = [](auto& v) {
-    const double scale = v.cwiseAbs().maxCoeff();
-    for (Eigen::Index k = 0; k < v.size(); ++k)
-      if (std::abs(v.data()[k]) < 1e-15 * scale) v.data()[k] = 0;
-  };
-  clean(out.com);
-  clean(out.inertia);
-  return out;
 }
 
 model::Body to_body(const NumericBody& b) {
@@ -457,37 +422,74 @@ model::Body to_body(const NumericBody& b) {
   return body;
 }
 
-
-
-std::string few(const std::vector<std::string>& names, std::size_t count) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size() && i < count; ++i) out += (i ? ", " : "") + names[i];
-  if (names.size() > count) out += ", ... (" + std::to_string(names.size()) + " links)";
-  return out;
-}
-
 std::string listed(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
   return out;
 }
 
-/// The --tip list: link names separated by commas (blanks around a name ignored), each once.
-std::vector<std::string> tip_names(const Document& doc, const std::string& list) {
-  std::vector<std::string> names;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = list.find(',', start);
-    std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
-    while (!name.empty() && blank(name.back())) name.pop_back();
-    name.erase(name.begin(), std::find_if_not(name.begin(), name.end(), blank));
-    if (name.empty()) doc.fail(doc.robot, "--tip", "expected link names separated by commas, found " + quote(list));
-    if (std::find(names.begin(), names.end(), name) != names.end())
-      doc.fail(doc.robot, "--tip", "expected each link once, found '" + name + "' twice");
-    names.push_back(name);
-    if (comma == std::string::npos) return names;
-    start = comma + 1;
+/// A link as the tree builder takes it: its body as written, and whether it is only a shape.
+LinkSpec link_spec(const Document& doc, const std::string& name) {
+  const XMLElement* element = doc.links.at(name);
+  LinkSpec spec;
+  spec.name = name;
+  spec.where = doc.at(element);
+  spec.field = link_field(name, "inertial");
+  if (const auto body = inertial_of(doc, name, &spec.written)) spec.body = to_body(*body);
+  const bool geometry = element->FirstChildElement("visual") || element->FirstChildElement("collision");
+  spec.shape_only = geometry && (!spec.body || spec.body->mass.is_zero());
+  return spec;
+}
+
+/// The model::Joint of a moving URDF joint: type, screw, friction, limits, name and place (the
+/// tree builder adds its origin, parent and coordinate).
+model::Joint moving_joint(const Document& doc, const urdf::Joint& j) {
+  const XMLElement* element = doc.joints.at(j.name);
+  const char* written = element->Attribute("type");
+  const std::optional<model::JointType> moving = model::urdf_joint_type(written ? written : "");
+  model::Joint joint;
+  joint.name = j.name;
+  joint.where = doc.at(element);
+  joint.type = *moving;
+  const Eigen::Vector3d axis =
+      doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j.name, "axis"), Eigen::Vector3d::UnitX());
+  const double norm = axis.stableNorm();  // checked non-zero by check_elements()
+  const Eigen::Vector3d u = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
+  joint.screw = GiNaC::matrix(6, 1);
+  for (unsigned k = 0; k < 3; ++k)
+    joint.screw(model::traits(joint.type).rotation ? k : k + 3, 0) = num(u[static_cast<int>(k)]);  // a rotation's axis is the angular part
+  if (const XMLElement* dynamics = element->FirstChildElement("dynamics")) {
+    joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
+    joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
   }
+  if (const XMLElement* limit = element->FirstChildElement("limit")) {
+    const auto value = [&](const char* a) -> std::optional<ex> {
+      if (auto x = doc.number(limit, a, joint_field(j.name, std::string("limit.") + a))) return num(*x);
+      return std::nullopt;
+    };
+    if (!without_limits(written)) {
+      joint.limits.lower = value("lower");
+      joint.limits.upper = value("upper");
+    }
+    joint.limits.velocity = value("velocity");
+    joint.limits.effort = value("effort");
+  }
+  return joint;
+}
+
+/// A <mimic>: its joint, multiplier (1 when not given) and offset (0), checked as numbers.
+JointSpec::MimicSpec mimic_of(const Document& doc, const std::string& joint) {
+  const XMLElement* mimic = doc.joints.at(joint)->FirstChildElement("mimic");
+  JointSpec::MimicSpec spec;
+  const char* source = mimic->Attribute("joint");
+  if (source == nullptr) doc.fail(mimic, joint_field(joint, "mimic.joint"), "expected the name of the joint it follows, found none");
+  spec.joint = source;
+  spec.where = doc.at(mimic);
+  spec.multiplier = num(doc.number(mimic, "multiplier", joint_field(joint, "mimic.multiplier"), false).value_or(1.0));
+  const double offset = doc.number(mimic, "offset", joint_field(joint, "mimic.offset")).value_or(0.0);
+  if (const auto problem = angle_problem(offset)) doc.fail(mimic, joint_field(joint, "mimic.offset"), *problem);
+  spec.offset = num(offset);
+  return spec;
 }
 
 }  // namespace
@@ -509,24 +511,37 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   index_document(doc, text);
   check_elements(doc);
   const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc);
-  const auto child_link = [&](const urdf::JointSharedPtr& j) { return robot->getLink(j->child_link_name); };
   const urdf::LinkConstSharedPtr root = robot->getRoot();
 
-  // What is modelled: the whole tree, or the union of the paths from the root to the --tip links.
-  std::vector<urdf::LinkConstSharedPtr> tip_links;
-  if (options.tip)
-    for (const std::string& name : tip_names(doc, *options.tip)) {
-      const urdf::LinkConstSharedPtr link = robot->getLink(name);
-      if (!link)
-        doc.fail(doc.robot, "--tip",
-                 "expected the name of a link, found '" + name + "'; the links are " + few(doc.link_order, 8));
-      tip_links.push_back(link);
+  // The tree as urdfdom orders it: each link's child joints in its order, links depth-first.
+  TreeBuilder tree(doc.at(doc.robot), options, Summation::floating);
+  for (const std::string& warning : doc.warnings) tree.warn(warning);
+  std::vector<urdf::LinkConstSharedPtr> walk{root};
+  while (!walk.empty()) {
+    const urdf::LinkConstSharedPtr link = walk.back();
+    walk.pop_back();
+    if (link == root) tree.add_root(link_spec(doc, link->name));
+    else tree.add_link(link_spec(doc, link->name));
+    for (const urdf::JointSharedPtr& j : link->child_joints) {
+      JointSpec spec;
+      spec.name = j->name;
+      spec.where = doc.at(doc.joints.at(j->name));
+      spec.parent_link = link->name;
+      spec.child_link = j->child_link_name;
+      spec.origin = pose_of(doc, doc.joints.at(j->name), joint_field(j->name, "origin"));
+      const char* type = doc.joints.at(j->name)->Attribute("type");
+      if (j->type != urdf::Joint::FIXED && !model::urdf_joint_type(type ? type : ""))
+        spec.unsupported = "expected " + moving_urdf_types() + " or fixed inside the tree, found " + (type ? type : "") +
+                           (j->type == urdf::Joint::FLOATING ? " (a floating base is the root link's, with --floating-base)" : "");
+      else if (j->type != urdf::Joint::FIXED)
+        spec.moving = moving_joint(doc, *j);
+      if (j->mimic && spec.moving) spec.mimic = mimic_of(doc, j->name);
+      tree.add_joint(std::move(spec));
     }
-  std::set<std::string> selected;
-  for (const auto& tip : tip_links)
-    for (urdf::LinkConstSharedPtr link = tip; link && selected.insert(link->name).second; link = link->getParent()) {
-    }
-  const auto in_tree = [&](const urdf::Link& link) { return tip_links.empty() || selected.count(link.name) > 0; };
+    const auto& joints = link->child_joints;
+    for (auto j = joints.rbegin(); j != joints.rend(); ++j)
+      if (const auto child = robot->getLink((*j)->child_link_name)) walk.push_back(child);
+  }
 
   model::Model m;
   // A vendor's name ("kinova-gen3") is made an identifier rather than refused: the file is not
@@ -534,168 +549,13 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
   m.name = identifier_from(robot->getName(), "robot", IdentifierUse::robot);
   if (m.name != robot->getName()) {
     const auto problem = identifier_problem(robot->getName(), IdentifierUse::robot);
-    doc.warnings.push_back(warning_line(doc.at(doc.robot), "robot.name",
-                                        "the robot's name " + quote(robot->getName()) + ": " + problem.value_or("") +
-                                            " (it names the generated namespace, C prefix and MATLAB class); using " +
-                                            quote(m.name) + " (generate --name chooses another)"));
+    tree.warn(warning_line(doc.at(doc.robot), "robot.name",
+                           "the robot's name " + quote(robot->getName()) + ": " + problem.value_or("") +
+                               " (it names the generated namespace, C prefix and MATLAB class); using " + quote(m.name) +
+                               " (generate --name chooses another)"));
   }
   m.source = path;
-
-  // Links rigidly attached to a link (itself and everything below it through fixed joints, in the
-  // modelled tree or off it), with their poses in its frame; in depth-first order, with an
-  // explicit stack (a chain of 10,000 fixed joints is as deep).
-  const auto collect = [&](const urdf::LinkConstSharedPtr& top) {
-    std::vector<NumericBody> bodies;
-    std::vector<std::pair<urdf::LinkConstSharedPtr, Transform>> stack{{top, Transform::identity()}};
-    while (!stack.empty()) {
-      const auto [link, T] = stack.back();
-      stack.pop_back();
-      if (const auto& b = doc.bodies.at(link->name)) {
-        NumericBody moved = *b;
-        moved.com = T.R * b->com + T.p;
-        moved.inertia = T.R.isIdentity(0) ? b->inertia : Eigen::Matrix3d(T.R * b->inertia * T.R.transpose());
-        bodies.push_back(moved);
-      }
-      const auto& joints = link->child_joints;
-      for (auto j = joints.rbegin(); j != joints.rend(); ++j) {
-        if ((*j)->type != urdf::Joint::FIXED) continue;
-        if (const auto child = child_link(*j))
-          stack.push_back({child, T * origin_of(doc, doc.joints.at((*j)->name), joint_field((*j)->name, "origin"))});
-      }
-    }
-    return to_body(sum_bodies(bodies));
-  };
-
-  std::vector<std::string> mimics;  // "name (mimics other)"
-  const XMLElement* first_mimic = nullptr;
-  std::string first_mimic_joint;
-  /// The Model joint of a moving URDF joint hanging from Model joint `parent` at `origin`.
-  const auto moving_joint = [&](const urdf::Joint& j, int parent, const model::Pose& origin) {
-    const XMLElement* element = doc.joints.at(j.name);
-    const char* written = element->Attribute("type");
-    const std::string type = written ? written : "";
-    const std::optional<model::JointType> moving = model::urdf_joint_type(type);  // (fixed joints do not come here)
-    if (!moving)
-      doc.fail(element, joint_field(j.name, "type"),
-               "expected " + moving_urdf_types() + " or fixed inside the tree, found " + type +
-                   (j.type == urdf::Joint::FLOATING ? " (a floating base is the root link's, with --floating-base)" : ""));
-    if (j.mimic) {
-      mimics.push_back(j.name + " (mimics " + j.mimic->joint_name + ")");
-      if (first_mimic == nullptr) first_mimic = element->FirstChildElement("mimic"), first_mimic_joint = j.name;
-    }
-    model::Joint joint;
-    joint.parent = parent;
-    joint.name = j.name;
-    joint.where = doc.at(element);
-    joint.link_name = j.child_link_name;
-    joint.origin = origin;
-    joint.type = *moving;
-
-    const Eigen::Vector3d axis =
-        doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j.name, "axis"), Eigen::Vector3d::UnitX());
-    const double norm = axis.stableNorm();  // checked non-zero by check_elements()
-    const Eigen::Vector3d u = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
-    joint.screw = GiNaC::matrix(6, 1);
-    for (unsigned k = 0; k < 3; ++k) {
-      const ex a = num(u[static_cast<int>(k)]);
-      joint.screw(model::traits(joint.type).rotation ? k : k + 3, 0) = a;  // a rotation's axis is the angular part
-    }
-
-    if (const XMLElement* dynamics = element->FirstChildElement("dynamics")) {
-      joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
-      joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
-    }
-    if (const XMLElement* limit = element->FirstChildElement("limit")) {
-      const auto value = [&](const char* a) -> std::optional<ex> {
-        if (auto x = doc.number(limit, a, joint_field(j.name, std::string("limit.") + a))) return num(*x);
-        return std::nullopt;
-      };
-      if (!without_limits(written)) {
-        joint.limits.lower = value("lower");
-        joint.limits.upper = value("upper");
-      }
-      joint.limits.velocity = value("velocity");
-      joint.limits.effort = value("effort");
-    }
-    if (const auto child = robot->getLink(j.child_link_name)) joint.link = collect(child);
-    model::make_joint_symbols(joint, "q" + std::to_string(m.joints.size() + 1));
-    return joint;
-  };
-
-  // Depth-first from the root, children in document order (urdfdom's child_joints): each moving
-  // joint becomes the Model's next joint, so a parent comes before its children and a subtree's
-  // joints are consecutive; a fixed joint places its child link on the link it hangs from.
-  struct Placed {
-    int carrier = -1;   // the Model joint whose link carries the link (-1: the base)
-    model::Pose pose;   // the link's frame in {j_carrier} (in the root link's frame for -1)
-  };
-  struct Visit {
-    urdf::LinkConstSharedPtr link;
-    urdf::JointConstSharedPtr joint;  // the joint that reaches it; null for the root
-    Placed from;                      // where its parent link is
-  };
-  std::map<std::string, Placed> placed;
-  std::vector<Visit> stack{{root, nullptr, {}}};
-  while (!stack.empty()) {
-    const Visit visit = stack.back();
-    stack.pop_back();
-    Placed here = visit.from;
-    if (visit.joint) {
-      const urdf::Joint& j = *visit.joint;
-      const model::Pose origin = visit.from.pose * pose_of(doc, doc.joints.at(j.name), joint_field(j.name, "origin"));
-      if (j.type == urdf::Joint::FIXED) {
-        here.pose = origin;
-      } else {
-        m.joints.push_back(moving_joint(j, visit.from.carrier, origin));
-        here = {m.dof() - 1, model::Pose{}};
-      }
-    }
-    placed[visit.link->name] = here;
-    const auto& joints = visit.link->child_joints;
-    for (auto j = joints.rbegin(); j != joints.rend(); ++j)
-      if (const auto child = child_link(*j); child && in_tree(*child)) stack.push_back({child, *j, here});
-  }
-
-  std::vector<std::string> tip_list;
-  for (const auto& tip : tip_links) tip_list.push_back(tip->name);
-  if (m.joints.empty())
-    doc.fail(doc.robot, options.tip ? "--tip" : "",
-             "expected at least one moving joint between the root link " + root->name +
-                 (tip_links.empty() ? " and the ends of its tree"
-                                    : (tip_links.size() == 1 ? " and the tip link " : " and the tip links ") +
-                                          listed(tip_list)) +
-                 ", found none");
-
-  // The tips: the --tip links in their order; by default, past each moving joint that carries no
-  // other, the link reached by fixed joints while there is just one way to go.
-  m.tips.clear();
-  if (!tip_links.empty()) {
-    for (const auto& tip : tip_links) m.tips.push_back({tip->name, placed.at(tip->name).carrier, placed.at(tip->name).pose});
-  } else {
-    std::vector<bool> carries(m.joints.size(), false);
-    for (const model::Joint& joint : m.joints)
-      if (joint.parent >= 0) carries[static_cast<std::size_t>(joint.parent)] = true;
-    for (std::size_t i = 0; i < m.joints.size(); ++i) {
-      if (carries[i]) continue;
-      urdf::LinkConstSharedPtr link = robot->getLink(m.joints[i].link_name.raw());
-      while (link->child_joints.size() == 1 && child_link(link->child_joints.front()))
-        link = child_link(link->child_joints.front());
-      m.tips.push_back({link->name, static_cast<int>(i), placed.at(link->name).pose});
-    }
-  }
-
-  if (options.floating_base) {
-    m.floating_base = true;
-    m.base = collect(root);
-    m.base_name = root->name;
-  }
-  std::vector<Place> places;
-  for (const auto& joint : m.joints) places.push_back({doc.at(doc.links.at(joint.link_name.raw())), link_field(joint.link_name.raw(), "inertial")});
-  check_model_values(m, places, Place{doc.at(doc.links.at(root->name)), link_field(root->name, "inertial")});
-  if (!mimics.empty())
-    doc.warnings.push_back(warning_line(doc.at(first_mimic), joint_field(first_mimic_joint, "mimic"),
-                                        "modelled as independent joints, each with its own coordinate: " + listed(mimics)));
-  m.warnings = doc.warnings;
+  m = tree.finish(std::move(m));
 
   // What the model leaves out: moving joints hanging off it.
   std::set<std::string> modelled;

@@ -113,6 +113,7 @@ class Reader {
       read_tips(root["tips"], m);
     else
       default_tips(root["tip"], m);
+    problems_.raise();
     check_model_values(m, link_places_);
     angles_.finish(warnings_);
     m.warnings = warnings_;
@@ -394,7 +395,7 @@ class Reader {
       }
     }
     if (n["rotation"]) I = rotate_inertia(rotation(n["rotation"], field + ".rotation"), I);
-    if (const auto repaired = settle_inertia(model::evaluate_mat3(I, defaults_), where(n), field, "", options_, warnings_))
+    if (const auto repaired = settle_inertia(model::evaluate_mat3(I, defaults_), where(n), field, "", options_, warnings_, problems_))
       for (unsigned r = 0; r < 3; ++r)
         for (unsigned c = 0; c < 3; ++c) I(r, c) = model::decimal((*repaired)(r, c));
     return I;
@@ -771,6 +772,7 @@ class Reader {
   LoadOptions options_;
   AngleSnapper angles_;
   std::vector<std::string> warnings_;
+  mutable Problems problems_;  // inertias refused, reported together at the end
   std::vector<Place> link_places_;  // where each moving joint's link was written
   GiNaC::symtab symbols_;
   GiNaC::exmap defaults_;

@@ -72,8 +72,8 @@ std::string ur5_text() {
   return s.str();
 }
 
-/// The runtime model of the UR5 with the payload as a link fixed to wrist_3_link (the header's tip
-/// frame), its centre of mass at the joint's origin.
+/// The runtime model of the UR5 with the payload as a link fixed to tool0 (the header's tip frame),
+/// its centre of mass at the joint's origin.
 eomgen::Model<double> merged(const eomgen::testing::Scratch& scratch, const std::string& ur5, const Payload& p) {
   std::string text = ur5;
   const auto end = text.rfind("</robot>");
@@ -81,7 +81,7 @@ eomgen::Model<double> merged(const eomgen::testing::Scratch& scratch, const std:
   const Eigen::Matrix3d& I = p.inertia;
   char payload[1024];
   std::snprintf(payload, sizeof payload,
-                "<joint name=\"payload_joint\" type=\"fixed\"><parent link=\"wrist_3_link\"/><child link=\"payload\"/>"
+                "<joint name=\"payload_joint\" type=\"fixed\"><parent link=\"tool0\"/><child link=\"payload\"/>"
                 "<origin xyz=\"%.17g %.17g %.17g\" rpy=\"0 0 0\"/></joint>\n"
                 "<link name=\"payload\"><inertial><mass value=\"%.17g\"/><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>"
                 "<inertia ixx=\"%.17g\" ixy=\"%.17g\" ixz=\"%.17g\" iyy=\"%.17g\" iyz=\"%.17g\" izz=\"%.17g\"/></inertial></link>\n",

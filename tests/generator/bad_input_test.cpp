@@ -502,17 +502,7 @@ joints:
       inertia: {ixx: 1, iyy: 1, izz: 1, ixy: 2}
 )",
        "9:16", "joints[0].link.inertia", "not positive semi-definite"},
-      {"triangle inequality", R"(name: r
-kinematics: frames
-joints:
-  - name: a
-    type: revolute
-    axis: [0, 0, 1]
-    link:
-      mass: 1
-      inertia: {ixx: 1, iyy: 1, izz: 3}
-)",
-       "9:16", "joints[0].link.inertia", "violates the triangle inequality"},
+      // (Off the triangle inequality at any margin is a warning: load_checks_test.cpp.)
       {"inertia rotation not orthonormal", R"(name: r
 kinematics: frames
 joints:

@@ -111,9 +111,12 @@ TEST_CASE("inertias slightly off physical: a warning by default, an error under 
   CHECK(contains(refused, "triangle inequality"));
 
   const model::Model repaired = description::load(path, repair());
-  REQUIRE(repaired.warnings.size() == 1);
+  REQUIRE(repaired.warnings.size() == 2);
   CHECK(contains(repaired.warnings[0], "repaired"));
   CHECK(contains(repaired.warnings[0], "Frobenius distance"));
+  // And what the repair does to M, at three states.
+  CHECK(repaired.warnings[1].rfind(path + ": warning: --repair-inertia: the repairs change M by at most ", 0) == 0);
+  CHECK(contains(repaired.warnings[1], "its largest entry is"));
   const Eigen::Matrix3d I = numeric_inertia(repaired);
   CHECK(description::check_inertia(I).verdict == description::InertiaCheck::Verdict::physical);
   // Near the original: moved by less than the 2% the moments were off.
@@ -123,10 +126,10 @@ TEST_CASE("inertias slightly off physical: a warning by default, an error under 
 TEST_CASE("a negative principal moment beyond rounding is not physical, however small: a warning, refused under --strict") {
   using Verdict = description::InertiaCheck::Verdict;
   // Beside moments of 1, -1e-10 is no rounding of a double; -1e-17 is (of the order of an ulp of 1).
-  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-10).asDiagonal()).verdict == Verdict::slightly_off);
-  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-13).asDiagonal()).verdict == Verdict::slightly_off);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-10).asDiagonal()).verdict == Verdict::non_physical);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-13).asDiagonal()).verdict == Verdict::non_physical);
   CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -1e-17).asDiagonal()).verdict == Verdict::physical);
-  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -0.5).asDiagonal()).verdict == Verdict::invalid);
+  CHECK(description::check_inertia(Eigen::Vector3d(1, 1, -0.5).asDiagonal()).verdict == Verdict::indefinite);
   const std::string yaml = one_joint_yaml("{ixx: 1, iyy: 1, izz: -1e-10}");
   const model::Model loaded = description::parse_yaml(yaml, "r.yaml");
   REQUIRE(loaded.warnings.size() == 1);
@@ -175,38 +178,64 @@ TEST_CASE("the nearest physical inertia, by hand: moments (1, 1, 2.1) move to th
   CHECK((numeric_inertia(m) - expected).norm() < 1e-12);
 }
 
-TEST_CASE("inertias far from physical, negative masses, non-symmetric tensors stay errors, on every link") {
-  // 0.5 beside 0.01 and 0.01: a typo, not rounding.
-  const std::string typo = error_of([] { description::parse_yaml(one_joint_yaml("{ixx: 0.01, iyy: 0.01, izz: 0.5}"), "r.yaml"); });
-  CHECK(typo.rfind("r.yaml:9:16: joints[0].link.inertia: ", 0) == 0);
-  CHECK(contains(typo, "up to 10% off is loaded with a warning"));
-  CHECK(error_of([] {
-          description::parse_yaml(one_joint_yaml("{ixx: 0.01, iyy: 0.01, izz: 0.5}"), "r.yaml", repair());
-        }).size() > 0);
+TEST_CASE("inertias far off physical load as written with a warning, --strict lists them all, --repair-inertia takes any margin") {
+  // 0.5 beside 0.01 and 0.01 (a CAD placeholder, a sensor cover): loaded as written, as Pinocchio does.
+  const std::string yaml = one_joint_yaml("{ixx: 0.01, iyy: 0.01, izz: 0.5}");
+  const model::Model loaded = description::parse_yaml(yaml, "r.yaml");
+  REQUIRE(loaded.warnings.size() == 1);
+  CHECK(loaded.warnings[0].rfind("r.yaml:9:16: warning: joints[0].link.inertia: the inertia violates the triangle inequality", 0) == 0);
+  CHECK(contains(loaded.warnings[0], "0.01 + 0.01 < 0.5, missed by 0.48 (96% of the largest principal moment); loaded as written"));
+  CHECK(numeric_inertia(loaded)(2, 2) == 0.5);
+  CHECK(contains(error_of([&] { description::parse_yaml(yaml, "r.yaml", strict()); }), "expected a physical inertia (--strict)"));
+  const model::Model repaired = description::parse_yaml(yaml, "r.yaml", repair());
+  CHECK(description::check_inertia(numeric_inertia(repaired)).verdict == description::InertiaCheck::Verdict::physical);
+  // Not symmetric: an error whatever the options.
   CHECK(contains(error_of([] {
                    description::parse_yaml(one_joint_yaml("{matrix: [[1, 0.1, 0], [0, 1, 0], [0, 0, 1]]}"), "r.yaml", repair());
                  }),
                  "not symmetric"));
+  // A moment negative beyond rounding can make M indefinite: an error that says so, unless repaired.
+  const std::string indefinite = one_joint_yaml("{ixx: 1, iyy: 1, izz: -0.5}");
+  const std::string refused = error_of([&] { description::parse_yaml(indefinite, "r.yaml"); });
+  CHECK(refused.rfind("r.yaml:9:16: joints[0].link.inertia: expected a physical inertia", 0) == 0);
+  CHECK(contains(refused, "such a body can make M indefinite (--repair-inertia moves it to the nearest physical inertia)"));
+  CHECK(numeric_inertia(description::parse_yaml(indefinite, "r.yaml", repair()))(2, 2) == doctest::Approx(0).scale(1));
 
   Scratch scratch;
-  // The base link, welded to the world, is off the moving chain: its mass is still checked.
+  // A negative mass is refused on every link, in the model or not.
   const std::string base_negative = scratch.write(
       "base_negative.urdf",
       one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")", R"(<inertial><mass value="-3.7"/></inertial>)"));
   const std::string negative = error_of([&] { description::load(base_negative); });
   CHECK(negative.rfind(base_negative + ":2:1: link[base].inertial.mass: ", 0) == 0);
   CHECK(contains(negative, "found -3.7"));
-  // And so is its inertia: slightly off gives a warning, far off an error.
+  // Inertias are checked on the modelled bodies only: a base welded to the world is not one; set
+  // free, it is.
   const std::string base_off = scratch.write(
       "base_off.urdf", one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")",
-                                      R"(<inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="2.1" ixy="0" ixz="0" iyz="0"/></inertial>)"));
-  const model::Model m = description::load(base_off);
-  REQUIRE(m.warnings.size() == 1);
-  CHECK(contains(m.warnings[0], "link[base].inertial.inertia"));
-  const std::string base_typo = scratch.write(
-      "base_typo.urdf", one_joint_urdf(R"(ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0")",
-                                       R"(<inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="3" ixy="0" ixz="0" iyz="0"/></inertial>)"));
-  CHECK(contains(error_of([&] { description::load(base_typo); }), "link[base].inertial.inertia: expected a physical inertia"));
+                                      R"(<inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="3" ixy="0" ixz="0" iyz="0"/></inertial>)"));
+  CHECK(description::load(base_off).warnings.empty());
+  CHECK(description::load(base_off, strict()).warnings.empty());
+  LoadOptions floating;
+  floating.floating_base = true;
+  const model::Model free_base = description::load(base_off, floating);
+  REQUIRE(free_base.warnings.size() == 1);
+  CHECK(contains(free_base.warnings[0], base_off + ":2:1: warning: link[base].inertial.inertia: the inertia violates"));
+  // --strict: every offender in one error, the first its line and the others below it.
+  const std::string both_off = scratch.write(
+      "both_off.urdf", one_joint_urdf(tiago_arm_1, R"(<inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="3" ixy="0" ixz="0" iyz="0"/></inertial>)"));
+  floating.strict = true;
+  try {
+    description::load(both_off, floating);
+    FAIL("no DescriptionError under --strict");
+  } catch (const DescriptionError& e) {
+    const std::string message = e.what();
+    CAPTURE(message);
+    CHECK(message.rfind(both_off + ":2:1: link[base].inertial.inertia: expected a physical inertia (--strict)", 0) == 0);
+    CHECK(contains(message, "(and 1 more errors, below)"));
+    REQUIRE(e.details().size() == 1);
+    CHECK(e.details()[0].rfind(both_off + ":3:1: error: link[arm_1_link].inertial.inertia: expected a physical inertia (--strict)", 0) == 0);
+  }
 }
 
 TEST_CASE("--snap-angles: CAD angles near multiples of pi/2 become exact, each snap reported; a hint without it") {

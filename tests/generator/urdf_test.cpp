@@ -43,7 +43,9 @@ std::string error_of(const std::string& path, const std::optional<std::string>& 
   try {
     load_urdf(path, tip);
   } catch (const DescriptionError& e) {
-    return e.what();
+    std::string message = e.what();
+    for (const std::string& line : e.details()) message += "\n" + line;
+    return message;
   }
   FAIL("no DescriptionError for " << path);
   return "";
@@ -175,8 +177,9 @@ TEST_CASE("urdf: the UR5 has the dynamics and tip of the hand-written model") {
   // The importer takes the URDF\'s 1.57079632679 as pi/2 (model::snap_right_angle); the hand-written
   // model keeps the decimal, 5e-12 rad away.
   eomgen::testing::check_same_dynamics(eomgen::model::to_runtime(m), eomgen::testing::ur5(), 1e-10, 1);
-  // Without a tip the chain ends at the last moving link (wrist_3_link has two fixed children).
-  CHECK(load_urdf(urdf_dir + "ur5.urdf", std::nullopt).tip().name == "wrist_3_link");
+  // Without a tip the chain ends at its leaf frame: tool0, not ee_link (a collision box of no mass).
+  CHECK(load_urdf(urdf_dir + "ur5.urdf", std::nullopt).tip().name == "tool0");
+  CHECK(load_urdf(urdf_dir + "ur5.urdf", std::nullopt).tips.size() == 1);
 }
 
 TEST_CASE("urdf: the Panda has the dynamics and tip of the hand-written model") {
@@ -327,7 +330,8 @@ TEST_CASE("urdf: bad input is one error at the element it is about") {
     CHECK(load_urdf(scratch.write("branch3.urdf", text), std::string("other")).dof() == 1);
   }
   SUBCASE("unknown tip link") {
-    check_error(scratch, "tip", two_link(), "<robot", "--tip", {"found 'l3'", "base, l1, l2"}, std::string("l3"));
+    check_error(scratch, "tip", two_link(), "<robot", "--tip", {"found 'l3' (did you mean 'l1'?); the 3 links and frames are:\n  base, l1, l2"},
+                std::string("l3"));
   }
   SUBCASE("loop") {
     std::string text = two_link();
@@ -346,14 +350,26 @@ TEST_CASE("urdf: bad input is one error at the element it is about") {
                 two_link("revolute", "",
                          R"(<inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
                 "<link name=\"l1\"", "link[l1].inertial.inertia",
-                {"expected a physical inertia", "found ixx=1 iyy=1 izz=1 ixy=2", "not positive semi-definite"});
+                {"expected a physical inertia", "found mass 1 kg, ixx=1 iyy=1 izz=1 ixy=2", "not positive semi-definite",
+                 "such a body can make M indefinite"});
   }
-  SUBCASE("inertia violating the triangle inequality") {
-    check_error(scratch, "triangle",
-                two_link("revolute", "",
-                         R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3"/></inertial>)"),
-                "<link name=\"l1\"", "link[l1].inertial.inertia",
-                {"expected a physical inertia", "found ixx=1 iyy=1 izz=3", "triangle inequality"});
+  SUBCASE("inertia violating the triangle inequality: loaded as written, one warning; refused by --strict") {
+    const std::string text = two_link(
+        "revolute", "", R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3"/></inertial>)");
+    const std::string path = scratch.write("triangle.urdf", text);
+    const auto m = load_urdf(path, std::nullopt);
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0].rfind(path + ":" + position_of(text, "<link name=\"l1\"") +
+                                  ": warning: link[l1].inertial.inertia: the inertia violates the triangle inequality", 0) == 0);
+    eomgen::description::LoadOptions strict;
+    strict.strict = true;
+    try {
+      eomgen::description::load_urdf(path, strict);
+      FAIL("no DescriptionError under --strict");
+    } catch (const DescriptionError& e) {
+      CHECK(std::string(e.what()).find("link[l1].inertial.inertia: expected a physical inertia (--strict), found mass 1 kg, "
+                                       "ixx=1 iyy=1 izz=3") != std::string::npos);
+    }
   }
   SUBCASE("zero axis") {
     check_error(scratch, "axis", two_link("revolute", "", "", "", "<origin xyz=\"0 0 0.1\"/>", "<axis xyz=\"0 0 0\"/>"),

@@ -236,8 +236,8 @@ TEST_CASE("urdf trees: --tip A,B models the paths to A and B, tips in the given 
   // A name that is not a link, an empty name, a name twice: one error naming it.
   // (No structured bindings: clang 14 cannot capture one in CAPTURE's lambda.)
   for (const auto& entry : std::vector<std::pair<std::string, std::string>>{
-           {"FL_FOOT,nope", "found 'nope'; the links are base_link"},
-           {"FL_FOOT,,HR_FOOT", "expected link names separated by commas, found 'FL_FOOT,,HR_FOOT'"},
+           {"FL_FOOT,nope", "found 'nope'; the 17 links and frames are:"},
+           {"FL_FOOT,,HR_FOOT", "expected link or frame names separated by commas, found 'FL_FOOT,,HR_FOOT'"},
            {"FL_FOOT, FL_FOOT", "found 'FL_FOOT' twice"}}) {
     const std::string& list = entry.first;
     const std::string& words = entry.second;
@@ -380,7 +380,11 @@ TEST_CASE("urdf trees: the CLI refuses what a tree cannot hold with one line at 
       const std::string message = eomgen::testing::read_text(err);
       CAPTURE(message);
       CHECK(message.rfind(path + c.start, 0) == 0);
-      CHECK(message.find('\n') == message.size() - 1);
+      // One line; a list of names too long for it follows on lines of its own, indented.
+      const std::size_t first_end = message.find('\n');
+      CHECK(first_end != std::string::npos);
+      for (std::size_t at = first_end + 1; at < message.size(); at = message.find('\n', at) + 1) CHECK(message.compare(at, 2, "  ") == 0);
+      CHECK(message.back() == '\n');
       CHECK(!fs::exists(out));
     }
 }

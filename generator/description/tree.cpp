@@ -1,0 +1,545 @@
+#include "description/tree.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "description/checks.hpp"
+#include "description/inertia.hpp"
+#include "description/names.hpp"
+#include "eomgen/crba.hpp"
+#include "error.hpp"
+#include "model/to_runtime.hpp"
+
+namespace eomgen::description {
+
+namespace {
+
+using model::ex;
+
+// ---------------------------------------------------------------------------------------------
+// Summing bodies fixed together
+
+struct NumericBody {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+
+NumericBody numeric(const model::Body& b, const GiNaC::exmap& values) {
+  return {model::evaluate(b.mass, values), model::evaluate_vec3(b.com, values), model::evaluate_mat3(b.inertia, values)};
+}
+
+bool is_zero(const NumericBody& b) { return b.mass == 0 && b.inertia.isZero(0); }
+
+/// Bodies in one frame summed in doubles: mass, mass-weighted centre, Steiner's theorem.
+NumericBody sum_numeric(const std::vector<NumericBody>& bodies) {
+  std::vector<NumericBody> parts;
+  for (const NumericBody& b : bodies)
+    if (!is_zero(b)) parts.push_back(b);
+  if (parts.empty()) return {};
+  if (parts.size() == 1) return parts.front();  // as written, not rounded through m c / m
+  NumericBody out;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const NumericBody& b : parts) {
+    out.mass += b.mass;
+    moment += b.mass * b.com;
+  }
+  if (out.mass > 0) out.com = moment / out.mass;
+  for (const NumericBody& b : parts) {
+    const Eigen::Vector3d d = b.com - out.com;
+    out.inertia += b.inertia + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  out.inertia = (0.5 * (out.inertia + out.inertia.transpose())).eval();
+  // Rounding left by the rotations and the sums (1e-19 where the parts cancel) is not a value
+  // anyone wrote; zero it rather than carry it into the equations.
+  const auto clean = [](auto& v) {
+    const double scale = v.cwiseAbs().maxCoeff();
+    for (Eigen::Index k = 0; k < v.size(); ++k)
+      if (std::abs(v.data()[k]) < 1e-15 * scale) v.data()[k] = 0;
+  };
+  clean(out.com);
+  clean(out.inertia);
+  return out;
+}
+
+model::Body to_body(const NumericBody& b) {
+  model::Body body;
+  body.mass = model::decimal(b.mass);
+  body.com = model::vec3(model::decimal(b.com[0]), model::decimal(b.com[1]), model::decimal(b.com[2]));
+  body.inertia = model::zero3();
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = model::decimal(b.inertia(static_cast<int>(r), static_cast<int>(c)));
+  return body;
+}
+
+/// A body stated in a link's frame, placed in the carrier's frame at `pose` (numerically: the
+/// pose's rotation applied as the doubles it evaluates to).
+NumericBody moved(const NumericBody& b, const model::Pose& pose, const GiNaC::exmap& values) {
+  const Eigen::Matrix3d R = model::evaluate_mat3(pose.R, values);
+  NumericBody out = b;
+  out.com = R * b.com + model::evaluate_vec3(pose.p, values);
+  out.inertia = R.isIdentity(0) ? b.inertia : Eigen::Matrix3d(R * b.inertia * R.transpose());
+  return out;
+}
+
+bool is_identity(const model::Pose& pose) {
+  for (unsigned r = 0; r < 3; ++r) {
+    if (!pose.p(r, 0).is_zero()) return false;
+    for (unsigned c = 0; c < 3; ++c)
+      if (!(pose.R(r, c) - (r == c ? 1 : 0)).is_zero()) return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Names, for messages
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// " (did you mean 'x'?)" for the nearest name (case aside) within a third of its length, or "".
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const std::string& n : names) {
+    const std::size_t d = edit_distance(lower(word), lower(n));
+    if (d < best_d) best_d = d, best = n;
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
+/// Names as lines of at most about 100 characters, indented: a list too long for one line.
+std::vector<std::string> wrapped(const std::vector<std::string>& names) {
+  std::vector<std::string> lines;
+  std::string line;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string word = names[i] + (i + 1 < names.size() ? "," : "");
+    if (!line.empty() && line.size() + 1 + word.size() > 100) lines.push_back(line), line.clear();
+    line += (line.empty() ? "  " : " ") + word;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::string g(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+}  // namespace
+
+TreeBuilder::TreeBuilder(model::Location at, const LoadOptions& options, Summation summation, GiNaC::exmap defaults)
+    : at_(at), file_(at.file), options_(options), summation_(summation), defaults_(std::move(defaults)) {}
+
+void TreeBuilder::add_root(LinkSpec root) {
+  links_.insert(links_.begin(), Link{std::move(root), -1, {}, {}});
+}
+
+void TreeBuilder::add_link(LinkSpec link) { links_.push_back(Link{std::move(link), -1, {}, {}}); }
+
+void TreeBuilder::add_joint(JointSpec joint) { joints_.push_back(std::move(joint)); }
+
+void TreeBuilder::add_frame(FrameSpec frame) { frames_.push_back(std::move(frame)); }
+
+const TreeBuilder::Link& TreeBuilder::link(const std::string& name) const {
+  for (const Link& l : links_)
+    if (l.spec.name == name) return l;
+  throw std::logic_error("TreeBuilder: no link " + name);
+}
+
+std::vector<std::string> TreeBuilder::frame_names() const {
+  std::vector<std::string> names;
+  for (const Link& l : links_) names.push_back(l.spec.name);
+  for (const FrameSpec& f : frames_) names.push_back(f.name);
+  return names;
+}
+
+std::vector<std::string> TreeBuilder::tip_names(const std::string& list) const {
+  const model::Location& at = at_;
+  std::vector<std::string> names;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = list.find(',', start);
+    std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+    while (!name.empty() && blank(name.back())) name.pop_back();
+    name.erase(name.begin(), std::find_if_not(name.begin(), name.end(), blank));
+    if (name.empty()) throw DescriptionError(at, "--tip", "expected link or frame names separated by commas, found " + quote(list));
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw DescriptionError(at, "--tip", "expected each frame once, found '" + name + "' twice");
+    names.push_back(name);
+    if (comma == std::string::npos) return names;
+    start = comma + 1;
+  }
+}
+
+model::Model TreeBuilder::finish(model::Model m) {
+  Problems problems;
+  if (links_.empty()) throw std::logic_error("TreeBuilder: no root");
+
+  // The structure: each link's joints, by name.
+  std::map<std::string, int> link_index;
+  for (std::size_t k = 0; k < links_.size(); ++k) link_index[links_[k].spec.name] = static_cast<int>(k);
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    const JointSpec& spec = joints_[j];
+    Link& parent = links_[static_cast<std::size_t>(link_index.at(spec.parent_link))];
+    Link& child = links_[static_cast<std::size_t>(link_index.at(spec.child_link))];
+    parent.child_joints.push_back(static_cast<int>(j));
+    child.parent_joint = static_cast<int>(j);
+  }
+  std::map<std::string, std::pair<int, model::Location>> frame_of;  // frame name -> link index, where
+  for (std::size_t k = 0; k < links_.size(); ++k) frame_of[links_[k].spec.name] = {static_cast<int>(k), links_[k].spec.where};
+  for (std::size_t f = 0; f < frames_.size(); ++f) {
+    const FrameSpec& frame = frames_[f];
+    if (const auto twice = frame_of.find(frame.name); twice != frame_of.end())
+      problems.add(frame.where, "frame[" + frame.name + "]",
+                   "expected a frame name no link or frame has, found '" + frame.name + "' again (first at " +
+                       twice->second.second.str() + ")");
+    frame_of[frame.name] = {link_index.at(frame.link), frame.where};
+    links_[static_cast<std::size_t>(link_index.at(frame.link))].frames.push_back(static_cast<int>(f));
+  }
+  problems.raise();
+
+  // What is modelled: the whole tree, or the union of the paths from the root to the --tip frames.
+  std::vector<std::string> tips;
+  std::set<int> selected;  // link indices
+  if (options_.tip) {
+    const std::vector<std::string> known = frame_names();
+    for (const std::string& name : tip_names(*options_.tip)) {
+      const auto found = frame_of.find(name);
+      if (found == frame_of.end())
+        throw DescriptionError(at_, "--tip",
+                               "expected the name of a link or frame, found '" + name + "'" + did_you_mean(name, known) +
+                                   "; the " + std::to_string(known.size()) + " links and frames are:",
+                               wrapped(known));
+      tips.push_back(name);
+      for (int l = found->second.first; l >= 0 && selected.insert(l).second;) {
+        const int j = links_[static_cast<std::size_t>(l)].parent_joint;
+        l = j < 0 ? -1 : link_index.at(joints_[static_cast<std::size_t>(j)].parent_link);
+      }
+    }
+  }
+  const auto in_tree = [&](int l) { return tips.empty() || selected.count(l) > 0; };
+
+  // Depth-first from the root, children in the order stated: each moving joint becomes the
+  // Model's next joint; a fixed joint places its child link on the link it hangs from.
+  struct Placed {
+    int carrier = -1;   // the Model joint whose link carries the link (-1: the base)
+    model::Pose pose;   // the link's frame in {j_carrier} (in the root link's frame for -1)
+  };
+  std::vector<Placed> placed(links_.size());
+  std::vector<int> model_joint_of(joints_.size(), -1);
+  std::vector<int> carried;  // every link placed, depth-first: the modelled ones and those fixed to them
+  struct Visit {
+    int link;
+    Placed from;
+    bool modelled;  // on the modelled tree; otherwise fixed to a modelled link, off the --tip paths
+  };
+  std::vector<Visit> stack{{0, {}, true}};
+  while (!stack.empty()) {
+    const Visit visit = stack.back();
+    stack.pop_back();
+    const Link& here_link = links_[static_cast<std::size_t>(visit.link)];
+    Placed here = visit.from;
+    if (const int j = here_link.parent_joint; j >= 0) {
+      const JointSpec& spec = joints_[static_cast<std::size_t>(j)];
+      if (spec.unsupported) throw DescriptionError(spec.where, "joint[" + spec.name + "].type", *spec.unsupported);
+      const model::Pose origin = is_identity(visit.from.pose) ? spec.origin : visit.from.pose * spec.origin;
+      if (!spec.moving) {
+        here.pose = origin;
+      } else {
+        model::Joint joint = *spec.moving;
+        joint.parent = visit.from.carrier;
+        joint.origin = origin;
+        joint.link_name = spec.child_link;
+        model::make_joint_symbols(joint, spec.coordinate.empty() ? "q" + std::to_string(m.joints.size() + 1) : spec.coordinate);
+        model_joint_of[static_cast<std::size_t>(j)] = m.dof();
+        m.joints.push_back(joint);
+        here = {m.dof() - 1, model::Pose{}};
+      }
+    }
+    placed[static_cast<std::size_t>(visit.link)] = here;
+    carried.push_back(visit.link);
+    const auto& children = here_link.child_joints;
+    for (auto c = children.rbegin(); c != children.rend(); ++c) {
+      const JointSpec& spec = joints_[static_cast<std::size_t>(*c)];
+      const int child = link_index.at(spec.child_link);
+      // Off the modelled tree, the links fixed to a modelled link come along: they move with it.
+      if (visit.modelled && in_tree(child)) stack.push_back({child, here, true});
+      else if (!spec.moving && !spec.unsupported) stack.push_back({child, here, false});
+    }
+  }
+
+  if (m.joints.empty())
+    throw DescriptionError(at_, options_.tip ? "--tip" : "",
+                           "expected at least one moving joint between the root link " + links_.front().spec.name +
+                               (tips.empty() ? " and the ends of its tree"
+                                             : (tips.size() == 1 ? " and the tip " : " and the tips ") + listed(tips)) +
+                               ", found none");
+
+  // The bodies of the modelled links, as vendors ship them: checked, summed into their carriers.
+  const bool modelled_base = options_.floating_base;
+  std::vector<std::vector<NumericBody>> numeric_parts(m.joints.size() + 1);  // [carrier + 1]
+  std::vector<std::vector<model::Body>> exact_parts(m.joints.size() + 1);
+  std::vector<bool> has_inertial(m.joints.size() + 1, false);
+  bool repaired = false;
+  std::vector<model::Body> as_written_base;
+  std::vector<std::vector<NumericBody>> written_parts(m.joints.size() + 1);
+  for (const int l : carried) {
+    const Link& link = links_[static_cast<std::size_t>(l)];
+    const Placed& at = placed[static_cast<std::size_t>(l)];
+    if (at.carrier < 0 && !modelled_base) continue;  // welded to the world: not part of the dynamics
+    if (!link.spec.body) continue;
+    const std::size_t slot = static_cast<std::size_t>(at.carrier + 1);
+    has_inertial[slot] = true;
+    model::Body body = *link.spec.body;
+    NumericBody n = numeric(body, defaults_);
+    written_parts[slot].push_back(moved(n, at.pose, defaults_));
+    if (const auto nearest = settle_inertia(n.inertia, link.spec.where, link.spec.field + ".inertia", link.spec.written,
+                                            options_, warnings_, problems)) {
+      n.inertia = *nearest;
+      repaired = true;
+      for (unsigned r = 0; r < 3; ++r)
+        for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = model::decimal((*nearest)(static_cast<int>(r), static_cast<int>(c)));
+    }
+    if (summation_ == Summation::floating) numeric_parts[slot].push_back(moved(n, at.pose, defaults_));
+    else exact_parts[slot].push_back(is_identity(at.pose) ? body : transform_body(body, at.pose));
+  }
+  const auto summed = [&](std::size_t slot) {
+    if (summation_ == Summation::floating) return to_body(sum_numeric(numeric_parts[slot]));
+    if (exact_parts[slot].empty()) return model::Body{};
+    return combine(exact_parts[slot], defaults_);
+  };
+  for (std::size_t i = 0; i < m.joints.size(); ++i) m.joints[i].link = summed(i + 1);
+  if (modelled_base) {
+    m.floating_base = true;
+    m.base = summed(0);
+    m.base_name = links_.front().spec.name;
+  }
+
+  // Links that move and have no inertial anywhere in their rigid group: massless in the model.
+  std::vector<std::string> massless;
+  for (std::size_t i = 0; i < m.joints.size(); ++i)
+    if (!has_inertial[i + 1]) massless.push_back(m.joints[i].link_name.raw());
+  if (!massless.empty()) {
+    double mass = modelled_base ? model::evaluate(m.base.mass, defaults_) : 0;
+    for (const model::Joint& j : m.joints) mass += model::evaluate(j.link.mass, defaults_);
+    const model::Location where = link(massless.front()).spec.where;
+    warn(warning_line(where, "link[" + massless.front() + "]",
+                      std::to_string(massless.size()) + " of the " + std::to_string(m.joints.size()) +
+                          " moving links have no inertial and are massless in the model (its mass, " + g(mass) +
+                          " kg, is the other links'): " + listed(massless)));
+  }
+
+  // Mimic joints: coupled to their source, or independent with one warning.
+  std::map<std::string, int> joint_named;
+  for (std::size_t i = 0; i < m.joints.size(); ++i) joint_named[m.joints[i].name.raw()] = static_cast<int>(i);
+  std::vector<std::string> independent;
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    const JointSpec& spec = joints_[j];
+    const int i = model_joint_of[j];
+    if (!spec.mimic || i < 0) continue;
+    const std::string field = "joint[" + spec.name + "].mimic";
+    if (options_.mimic == MimicPolicy::independent) {
+      independent.push_back(spec.name + " (mimics " + spec.mimic->joint + ")");
+      continue;
+    }
+    const double multiplier = model::evaluate(spec.mimic->multiplier, defaults_);
+    if (multiplier == 0 || !std::isfinite(multiplier))
+      problems.add(spec.mimic->where, field + ".multiplier", "expected a finite multiplier other than 0, found " + g(multiplier));
+    if (spec.mimic->joint == spec.name) {
+      problems.add(spec.mimic->where, field, "expected another joint, found the joint itself");
+      continue;
+    }
+    const auto source = joint_named.find(spec.mimic->joint);
+    if (source == joint_named.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, k] : joint_named) names.push_back(name);
+      bool fixed = false;
+      for (const JointSpec& other : joints_)
+        if (other.name == spec.mimic->joint) fixed = true;
+      problems.add(spec.mimic->where, field,
+                   fixed ? "expected a moving joint of the model, found '" + spec.mimic->joint +
+                               "', which is fixed or off the modelled tree"
+                         : "expected the name of a joint, found '" + spec.mimic->joint + "'" +
+                               did_you_mean(spec.mimic->joint, names));
+      continue;
+    }
+    m.joints[static_cast<std::size_t>(i)].mimic = model::Mimic{source->second, spec.mimic->multiplier, spec.mimic->offset, spec.mimic->where};
+  }
+  // A mimic of a mimic: the chain followed to its independent end; a cycle refused.
+  for (std::size_t i = 0; i < m.joints.size(); ++i) {
+    model::Joint& joint = m.joints[i];
+    if (!joint.mimic) continue;
+    std::vector<int> path{static_cast<int>(i)};
+    ex multiplier = joint.mimic->multiplier, offset = joint.mimic->offset;
+    int source = joint.mimic->source;
+    bool cycle = false;
+    while (const auto& next = m.joints[static_cast<std::size_t>(source)].mimic) {
+      if (std::find(path.begin(), path.end(), source) != path.end()) {
+        cycle = true;
+        break;
+      }
+      path.push_back(source);
+      offset = multiplier * next->offset + offset;
+      multiplier = multiplier * next->multiplier;
+      source = next->source;
+    }
+    if (cycle) {
+      std::vector<std::string> names;
+      for (const int k : path) names.push_back(m.joints[static_cast<std::size_t>(k)].name.raw());
+      names.push_back(m.joints[static_cast<std::size_t>(source)].name.raw());
+      std::string loop;
+      for (const std::string& n : names) loop += (loop.empty() ? "" : " -> ") + n;
+      problems.add(joint.mimic->where, "joint[" + joint.name.raw() + "].mimic",
+                   "expected mimic joints that end at an independent joint, found a cycle: " + loop);
+      continue;
+    }
+    joint.mimic->multiplier = multiplier.expand();
+    joint.mimic->offset = offset.expand();
+    joint.mimic->source = source;
+  }
+  // A coordinate that moves nothing: M's row and column are zero at every q. (A coupled joint's
+  // bodies count for its source.)
+  std::vector<std::string> singular;
+  std::optional<model::Location> singular_at;
+  for (std::size_t i = 0; i < m.joints.size(); ++i) {
+    if (m.joints[i].mimic) continue;
+    std::vector<std::string> links;
+    bool moves_something = model::evaluate(m.joints[i].armature, defaults_) != 0;
+    for (std::size_t top = 0; top < m.joints.size(); ++top) {
+      const bool moved_by_i = top == i || (m.joints[top].mimic && m.joints[top].mimic->source == static_cast<int>(i));
+      if (!moved_by_i) continue;
+      for (const int k : m.subtree(static_cast<int>(top))) {
+        const model::Joint& j = m.joints[static_cast<std::size_t>(k)];
+        const NumericBody b = numeric(j.link, defaults_);
+        const bool rotates = model::traits(m.joints[i].type).rotation;  // a translation moves mass only
+        if (b.mass != 0 || (rotates && !b.inertia.isZero(0))) moves_something = true;
+        links.push_back(j.link_name.raw());
+      }
+    }
+    if (moves_something) continue;
+    singular.push_back(m.joints[i].name.raw() + " (" + listed(links) + ")");
+    if (!singular_at) singular_at = m.joints[i].where;
+  }
+  if (!singular.empty())
+    warn(warning_line(*singular_at, "",
+                      "M is singular at every q: " + std::to_string(singular.size()) +
+                          (singular.size() == 1 ? " joint moves" : " joints move") +
+                          " only massless links, without armature: " + listed(singular) +
+                          "; forward dynamics is left out of a header; give the links inertials, or model less (--tip)"));
+  problems.raise();
+  if (!independent.empty()) {
+    const JointSpec* first = nullptr;
+    for (const JointSpec& spec : joints_)
+      if (spec.mimic && !first) first = &spec;
+    warn(warning_line(first->mimic->where, "joint[" + first->name + "].mimic",
+                      "modelled as independent joints, each with its own coordinate: " + listed(independent)));
+  }
+
+  // The tips: the --tip frames in their order; by default, the leaf frames of each moving link
+  // that carries no other moving joint: the links fixed below it that carry no further link, and
+  // named frames. Shapes (geometry, no mass) count only where there is nothing else: a Go2's
+  // calf has its foot and a collision capsule, a UR5's wrist tool0 and ee_link (a box of no
+  // mass). A link with nothing fixed below it is its own tip.
+  const auto frame_at = [&](const std::string& name) {
+    const int l = frame_of.at(name).first;
+    const Placed& at = placed[static_cast<std::size_t>(l)];
+    for (const int f : links_[static_cast<std::size_t>(l)].frames)
+      if (frames_[static_cast<std::size_t>(f)].name == name) return model::Frame{name, at.carrier, at.pose * frames_[static_cast<std::size_t>(f)].pose};
+    return model::Frame{name, at.carrier, at.pose};
+  };
+  m.tips.clear();
+  if (!tips.empty()) {
+    for (const std::string& name : tips) m.tips.push_back(frame_at(name));
+  } else {
+    std::vector<bool> carries(m.joints.size(), false);
+    for (const model::Joint& joint : m.joints)
+      if (joint.parent >= 0) carries[static_cast<std::size_t>(joint.parent)] = true;
+    for (std::size_t i = 0; i < m.joints.size(); ++i) {
+      if (carries[i]) continue;
+      std::vector<std::string> leaves, shapes;
+      const int top = link_index.at(m.joints[i].link_name.raw());
+      std::vector<int> walk{top};
+      while (!walk.empty()) {
+        const int l = walk.back();
+        walk.pop_back();
+        const Link& here = links_[static_cast<std::size_t>(l)];
+        for (const int f : here.frames) leaves.push_back(frames_[static_cast<std::size_t>(f)].name);
+        std::vector<int> fixed_children;
+        for (const int c : here.child_joints)
+          if (!joints_[static_cast<std::size_t>(c)].moving && !joints_[static_cast<std::size_t>(c)].unsupported)
+            fixed_children.push_back(link_index.at(joints_[static_cast<std::size_t>(c)].child_link));
+        if (fixed_children.empty() && l != top) (here.spec.shape_only ? shapes : leaves).push_back(here.spec.name);
+        for (auto c = fixed_children.rbegin(); c != fixed_children.rend(); ++c) walk.push_back(*c);
+      }
+      if (leaves.empty()) leaves = shapes;  // a flange written with a collision sphere is still the flange
+      if (leaves.empty()) leaves.push_back(m.joints[i].link_name.raw());
+      for (const std::string& name : leaves) m.tips.push_back(frame_at(name));
+    }
+  }
+
+  std::vector<Place> places;
+  for (const model::Joint& joint : m.joints) {
+    const LinkSpec& spec = link(joint.link_name.raw()).spec;
+    places.push_back({spec.where, spec.field});
+  }
+  check_model_values(m, places, Place{links_.front().spec.where, links_.front().spec.field});
+
+  // What the repairs did to M: its largest entry, and the largest change, at q = 0 and two more states.
+  if (repaired) {
+    model::Model as_written = m;
+    for (std::size_t i = 0; i < m.joints.size(); ++i) as_written.joints[i].link = to_body(sum_numeric(written_parts[i + 1]));
+    if (modelled_base) as_written.base = to_body(sum_numeric(written_parts[0]));
+    model::Model fixed_model = m;
+    for (model::Model* each : {&as_written, &fixed_model})
+      for (model::Joint& j : each->joints) j.mimic.reset();  // M of every joint, coupled or not
+    const auto before = model::to_runtime(as_written, defaults_), after = model::to_runtime(fixed_model, defaults_);
+    eomgen::Data<double> data_before(before), data_after(after);
+    double largest = 0, change = 0;
+    for (int s = 0; s < 3; ++s) {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(before.nq());
+      if (modelled_base) q[6] = 1;
+      for (int k = modelled_base ? 7 : 0; k < q.size(); ++k) q[k] = s == 0 ? 0.0 : std::sin(1.7 * k + s);
+      const Eigen::MatrixXd Mb = eomgen::crba(before, data_before, q);
+      const Eigen::MatrixXd Ma = eomgen::crba(after, data_after, q);
+      largest = std::max(largest, Mb.cwiseAbs().maxCoeff());
+      change = std::max(change, (Ma - Mb).cwiseAbs().maxCoeff());
+    }
+    warn(warning_line({file_}, "--repair-inertia",
+                      "the repairs change M by at most " + g(change) + " (its largest entry is " + g(largest) + ", " +
+                          g(largest > 0 ? 100 * change / largest : 0) + "%), at q = 0 and two other states"));
+  }
+
+  m.warnings.insert(m.warnings.end(), warnings_.begin(), warnings_.end());
+  return m;
+}
+
+}  // namespace eomgen::description
