@@ -279,7 +279,7 @@ model::Model TreeBuilder::finish(model::Model m) {
         joint.parent = visit.from.carrier;
         joint.origin = origin;
         joint.link_name = spec.child_link;
-        model::make_joint_symbols(joint, spec.coordinate.empty() ? "q" + std::to_string(m.joints.size() + 1) : spec.coordinate);
+        if (spec.coordinate.empty()) model::make_joint_symbols(joint, "q" + std::to_string(m.joints.size() + 1));
         model_joint_of[static_cast<std::size_t>(j)] = m.dof();
         m.joints.push_back(joint);
         here = {m.dof() - 1, model::Pose{}};
@@ -308,7 +308,7 @@ model::Model TreeBuilder::finish(model::Model m) {
   const bool modelled_base = options_.floating_base;
   std::vector<std::vector<NumericBody>> numeric_parts(m.joints.size() + 1);  // [carrier + 1]
   std::vector<std::vector<model::Body>> exact_parts(m.joints.size() + 1);
-  std::vector<bool> has_inertial(m.joints.size() + 1, false);
+  std::vector<bool> has_inertial(m.joints.size() + 1, false), lacks_inertial(m.joints.size() + 1, false);
   bool repaired = false;
   std::vector<model::Body> as_written_base;
   std::vector<std::vector<NumericBody>> written_parts(m.joints.size() + 1);
@@ -316,21 +316,28 @@ model::Model TreeBuilder::finish(model::Model m) {
     const Link& link = links_[static_cast<std::size_t>(l)];
     const Placed& at = placed[static_cast<std::size_t>(l)];
     if (at.carrier < 0 && !modelled_base) continue;  // welded to the world: not part of the dynamics
-    if (!link.spec.body) continue;
     const std::size_t slot = static_cast<std::size_t>(at.carrier + 1);
+    if (!link.spec.body) {
+      lacks_inertial[slot] = true;
+      continue;
+    }
     has_inertial[slot] = true;
     model::Body body = *link.spec.body;
     NumericBody n = numeric(body, defaults_);
     written_parts[slot].push_back(moved(n, at.pose, defaults_));
-    if (const auto nearest = settle_inertia(n.inertia, link.spec.where, link.spec.field + ".inertia", link.spec.written,
-                                            options_, warnings_, problems)) {
+    if (const auto nearest = link.spec.checked ? std::nullopt
+                             : settle_inertia(n.inertia, link.spec.where, link.spec.field + ".inertia", link.spec.written,
+                                              options_, warnings_, problems)) {
       n.inertia = *nearest;
       repaired = true;
       for (unsigned r = 0; r < 3; ++r)
         for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = model::decimal((*nearest)(static_cast<int>(r), static_cast<int>(c)));
     }
     if (summation_ == Summation::floating) numeric_parts[slot].push_back(moved(n, at.pose, defaults_));
-    else exact_parts[slot].push_back(is_identity(at.pose) ? body : transform_body(body, at.pose));
+    else if (link.parent_joint < 0 || joints_[static_cast<std::size_t>(link.parent_joint)].moving)
+      exact_parts[slot].push_back(body);  // the carrier's own link, in its own frame
+    else
+      exact_parts[slot].push_back(transform_body(body, at.pose));
   }
   const auto summed = [&](std::size_t slot) {
     if (summation_ == Summation::floating) return to_body(sum_numeric(numeric_parts[slot]));
@@ -426,14 +433,16 @@ model::Model TreeBuilder::finish(model::Model m) {
     joint.mimic->offset = offset.expand();
     joint.mimic->source = source;
   }
-  // A coordinate that moves nothing: M's row and column are zero at every q. (A coupled joint's
-  // bodies count for its source.)
+  // A coordinate that moves nothing because the description leaves inertials out: M's row and
+  // column are zero at every q, said here at load. (A coupled joint's bodies count for its
+  // source. Masses written as zero, or parameters that are zero by default, are the symbolic
+  // engine's to find: it knows whether M is singular for every parameter value.)
   std::vector<std::string> singular;
   std::optional<model::Location> singular_at;
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
     if (m.joints[i].mimic) continue;
     std::vector<std::string> links;
-    bool moves_something = model::evaluate(m.joints[i].armature, defaults_) != 0;
+    bool moves_something = model::evaluate(m.joints[i].armature, defaults_) != 0, left_out = false;
     for (std::size_t top = 0; top < m.joints.size(); ++top) {
       const bool moved_by_i = top == i || (m.joints[top].mimic && m.joints[top].mimic->source == static_cast<int>(i));
       if (!moved_by_i) continue;
@@ -443,9 +452,10 @@ model::Model TreeBuilder::finish(model::Model m) {
         const bool rotates = model::traits(m.joints[i].type).rotation;  // a translation moves mass only
         if (b.mass != 0 || (rotates && !b.inertia.isZero(0))) moves_something = true;
         links.push_back(j.link_name.raw());
+        if (lacks_inertial[static_cast<std::size_t>(k) + 1]) left_out = true;
       }
     }
-    if (moves_something) continue;
+    if (moves_something || !left_out) continue;
     singular.push_back(m.joints[i].name.raw() + " (" + listed(links) + ")");
     if (!singular_at) singular_at = m.joints[i].where;
   }
@@ -453,7 +463,7 @@ model::Model TreeBuilder::finish(model::Model m) {
     warn(warning_line(*singular_at, "",
                       "M is singular at every q: " + std::to_string(singular.size()) +
                           (singular.size() == 1 ? " joint moves" : " joints move") +
-                          " only massless links, without armature: " + listed(singular) +
+                          " only massless links (inertials left out), without armature: " + listed(singular) +
                           "; forward dynamics is left out of a header; give the links inertials, or model less (--tip)"));
   problems.raise();
   if (!independent.empty()) {

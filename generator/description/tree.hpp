@@ -33,6 +33,9 @@ struct LinkSpec {
   /// a default tip (a calf's collision capsule beside its foot, a UR5's ee_link beside tool0).
   bool shape_only = false;
   std::string written;         // the inertia as written ("ixx=... iyy=..."), for messages; "" when the place says it
+  /// The reader applied the inertia policy (settle_inertia) where it read the inertia, to place
+  /// its messages at the tensor itself.
+  bool checked = false;
 };
 
 /// A joint between two links: `origin` is the child link's frame in the parent link's frame at
@@ -46,7 +49,9 @@ struct JointSpec {
   /// raised only if the joint is on the modelled tree. Off it, it and what hangs from it are left out.
   std::optional<std::string> unsupported;
   std::string name;
-  std::string coordinate;  // the coordinate's name (YAML `coordinate:`); "" gives q1, q2, ... in depth-first order
+  /// The coordinate's name (YAML `coordinate:`), its symbols made by the reader; "" gives q1, q2,
+  /// ... in depth-first order.
+  std::string coordinate;
   model::Location where;
   /// URDF <mimic>, a YAML joint's `mimic:`: q = multiplier q_joint + offset.
   struct MimicSpec {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 #include <cctype>
 #include <regex>
 #include <set>
@@ -14,6 +15,7 @@
 #include "description/checks.hpp"
 #include "description/input_file.hpp"
 #include "description/names.hpp"
+#include "description/tree.hpp"
 #include "error.hpp"
 #include "description/inertia.hpp"
 
@@ -105,6 +107,19 @@ class Reader {
     }
 
     if (root["base"]) read_base(root["base"], m);
+    // The tree builder sums each moving link's fixed links into it, resolves mimic joints and
+    // checks the whole; this reader keeps what only the YAML has (DH, poe homes, its tips).
+    LoadOptions tree_options = options_;
+    tree_options.floating_base = m.floating_base;
+    tree_ = std::make_unique<TreeBuilder>(Location{file_}, tree_options, Summation::exact, defaults_);
+    root_link_ = m.base_name.empty() ? std::string("base") : m.base_name.raw();
+    LinkSpec base;
+    base.name = root_link_;
+    base.where = root["base"] ? where(root["base"]) : Location{file_};
+    base.field = "base.link";
+    base.body = m.base;
+    base.checked = true;
+    tree_->add_root(base);
     const YAML::Node joints = require(root, "joints", "");
     if (!joints.IsSequence()) fail(joints, "joints", "expected a list of joints, found " + describe(joints));
     read_joints(joints, m);
@@ -114,10 +129,23 @@ class Reader {
     else
       default_tips(root["tip"], m);
     problems_.raise();
-    check_model_values(m, link_places_);
     angles_.finish(warnings_);
-    m.warnings = warnings_;
-    return m;
+    for (const std::string& w : warnings_) tree_->warn(w);
+
+    model::Model header = m;
+    header.joints.clear();
+    header.warnings.clear();
+    model::Model built = tree_->finish(header);
+    if (built.dof() != m.dof())
+      throw std::logic_error("YAML reader: the tree builder found " + std::to_string(built.dof()) + " joints, the reader " +
+                             std::to_string(m.dof()));
+    for (int i = 0; i < m.dof(); ++i)
+      if (built.joints[static_cast<std::size_t>(i)].name != m.joints[static_cast<std::size_t>(i)].name ||
+          built.joints[static_cast<std::size_t>(i)].parent != m.joints[static_cast<std::size_t>(i)].parent)
+        throw std::logic_error("YAML reader: the tree builder ordered joint " + std::to_string(i) + " differently");
+    built.tips = m.tips;            // as the YAML states them (or its defaults)
+    built.base_name = m.base_name;  // only when the file names it
+    return built;
   }
 
  private:
@@ -447,7 +475,7 @@ class Reader {
     for (std::size_t i = 0; i < joints.size(); ++i) {
       const YAML::Node j = joints[i];
       const std::string field = "joints[" + std::to_string(i) + "]";
-      std::vector<std::string> allowed = {"name", "type", "coordinate", "offset", "friction", "armature", "limits", "link", "parent"};
+      std::vector<std::string> allowed = {"name", "type", "coordinate", "offset", "friction", "armature", "limits", "link", "parent", "mimic"};
       if (form_ == "frames") allowed.insert(allowed.end(), {"origin", "axis"});
       if (form_ == "dh") allowed.insert(allowed.end(), {"a", "alpha", "d", "theta"});
       if (form_ == "poe") allowed.insert(allowed.end(), {"screw", "axis", "point", "pitch", "home"});
@@ -476,19 +504,33 @@ class Reader {
       std::string link_name = joint.name.raw() + "_link";
       model::Body body;
       if (j["link"]) body = link_body(j["link"], field + ".link", link_name);
-      if (!links.insert(link_name).second)
-        fail(j["link"] && j["link"]["name"] ? j["link"]["name"] : j["link"] ? j["link"] : j, field + ".link.name",
-             "duplicate link name '" + link_name + "'");
+      const YAML::Node link_node = j["link"] && j["link"]["name"] ? j["link"]["name"] : j["link"] ? j["link"] : j;
+      if (!links.insert(link_name).second) fail(link_node, field + ".link.name", "duplicate link name '" + link_name + "'");
+      if (link_name == root_link_)
+        fail(link_node, field + ".link.name", "'" + link_name + "' names the base; choose another link name");
+      LinkSpec link_spec;
+      link_spec.name = link_name;
+      link_spec.where = j["link"] ? where(j["link"]) : where(j);
+      link_spec.field = field + ".link";
+      link_spec.body = body;
+      link_spec.checked = true;
+      tree_->add_link(link_spec);
+      const std::string carrier_link = at.joint < 0 ? root_link_ : m.joints[static_cast<std::size_t>(at.joint)].link_name.raw();
 
       if (fixed) {
-        for (const char* k : {"axis", "coordinate", "offset", "friction", "armature", "limits"})
+        for (const char* k : {"axis", "coordinate", "offset", "friction", "armature", "limits", "mimic"})
           if (j[k]) fail(j[k], field + "." + k, "a fixed joint has no " + std::string(k));
         const model::Pose origin = j["origin"] ? pose(j["origin"], field + ".origin") : model::Pose{};
         const Attachment fixed_at{at.joint, at.offset * origin};
-        if (fixed_at.joint >= 0) {  // on the base, welded to the world: it does not move
-          model::Body& carrier = m.joints[static_cast<std::size_t>(fixed_at.joint)].link;
-          carrier = combine({carrier, transform_body(body, fixed_at.offset)}, defaults_);
-        }
+        // Placed on the moving link that carries it (the builder sums its body into that link's;
+        // on a fixed base, the base is welded to the world and it does not move).
+        JointSpec spec;
+        spec.name = joint.name.raw();
+        spec.where = joint.where;
+        spec.parent_link = carrier_link;
+        spec.child_link = link_name;
+        spec.origin = fixed_at.offset;
+        tree_->add_joint(spec);
         attach(joint.name.raw(), link_name, fixed_at);
         continue;
       }
@@ -568,11 +610,33 @@ class Reader {
       check_joint_values(j, field, joint);
       joint.link_name = link_name;
       joint.link = body;
-      link_places_.push_back({j["link"] ? where(j["link"]) : where(j), field + ".link"});
+      JointSpec spec;
+      spec.name = joint.name.raw();
+      spec.where = joint.where;
+      spec.parent_link = carrier_link;
+      spec.child_link = link_name;
+      spec.origin = joint.origin;
+      spec.coordinate = coordinate;
+      spec.moving = joint;
+      if (j["mimic"]) spec.mimic = mimic(j["mimic"], field + ".mimic", joint);
+      tree_->add_joint(spec);
       attach(joint.name.raw(), link_name, {m.dof(), model::Pose{}});
       m.joints.push_back(joint);
     }
     if (m.joints.empty()) fail(joints, "joints", "expected at least one moving joint");
+  }
+
+  /// `mimic: {joint: NAME, multiplier: x, offset: y}`: this joint's coordinate is multiplier
+  /// times NAME's plus offset (the tree builder resolves NAME, chains and cycles).
+  JointSpec::MimicSpec mimic(const YAML::Node& n, const std::string& field, const model::Joint& joint) {
+    keys(n, field, {"joint", "multiplier", "offset"});
+    JointSpec::MimicSpec spec;
+    spec.joint = name(require(n, "joint", field), field + ".joint");
+    spec.where = where(n);
+    if (n["multiplier"]) spec.multiplier = expression(n["multiplier"], field + ".multiplier");
+    if (n["offset"])
+      spec.offset = model::traits(joint.type).rotation ? angle(n["offset"], field + ".offset") : expression(n["offset"], field + ".offset");
+    return spec;
   }
 
   ex non_negative(const YAML::Node& n, const std::string& field) const {
@@ -773,7 +837,8 @@ class Reader {
   AngleSnapper angles_;
   std::vector<std::string> warnings_;
   mutable Problems problems_;  // inertias refused, reported together at the end
-  std::vector<Place> link_places_;  // where each moving joint's link was written
+  std::unique_ptr<TreeBuilder> tree_;
+  std::string root_link_;      // the base's name in the tree builder
   GiNaC::symtab symbols_;
   GiNaC::exmap defaults_;
   std::string form_;
