@@ -39,7 +39,9 @@ if(EOMGEN_BUILD_GENERATOR)
   # With the inputs the fuzz targets found (fuzz/regressions/), replayed through the same readers.
   add_executable(generator_test ${generator_tests} ${PROJECT_SOURCE_DIR}/fuzz/regression_test.cpp
                                 ${PROJECT_SOURCE_DIR}/fuzz/readers.cpp)
-  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_runtime_double eomgen_warnings)
+  # yaml-cpp also reads tests/data/pinocchio's reference values (JSON, which is YAML) in pinocchio_test.cpp.
+  find_package(yaml-cpp REQUIRED)
+  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_runtime_double eomgen_warnings yaml-cpp)
   target_compile_options(generator_test PRIVATE ${eomgen_test_code_level})
   target_include_directories(generator_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The lists of cmake/robot_files.cmake, as one string each (a ';' would split the definition).
