@@ -55,8 +55,9 @@ std::string info_text(const model::Model& m) {
     out += fmt::format("  {} {}: {} ({}), coordinate {}, moves link {}{}\n", i + 1, emit::escape::terminal(j.name), model::traits(j.type).name,
                        model::traits(j.type).unit, j.q.get_name(), emit::escape::terminal(j.link_name), on);
     const std::string symbolic = GiNaC::is_a<GiNaC::numeric>(j.link.mass) ? "" : " = " + expr(j.link.mass);
-    out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m\n", symbolic, mass,
-                       vec(model::evaluate_vec3(j.link.com, values)));
+    out += fmt::format("      mass{} = {:.6g} kg, centre of mass {} m{}\n", symbolic, mass,
+                       vec(model::evaluate_vec3(j.link.com, values)),
+                       j.inertial_given ? "" : " (no inertial in the description: massless)");
     out += "      inertia about the centre of mass (kg m^2):\n" + mat(model::evaluate_mat3(j.link.inertia, values), "        ");
     for (const model::Body& b : j.attached) {  // a payload (--param payload.*)
       const double payload = model::evaluate(b.mass, values);

@@ -33,6 +33,7 @@
 #include "error.hpp"
 #include "info.hpp"
 #include "symbolic/verify.hpp"
+#include "emit/escape.hpp"
 
 #ifndef EOMGEN_VERSION
 #define EOMGEN_VERSION "unknown"
@@ -396,7 +397,14 @@ int run(int argc, char** argv) {
     verify_options.progress = progress.callback();
     const eomgen::symbolic::VerifyResult result = eomgen::symbolic::verify(model, samples, verify_options);
     progress.clear();
-    eomgen::cli::write_stdout(result.text(model.name));
+    std::string text = result.text(model.name);
+    std::string massless;
+    for (const eomgen::model::Joint& j : model.joints)
+      if (!j.inertial_given) massless += (massless.empty() ? "" : ", ") + eomgen::emit::escape::terminal(j.link_name);
+    if (!massless.empty())
+      text += "note: links with no inertial in the description, massless in both the equations and the reference: " +
+              massless + "\n";
+    eomgen::cli::write_stdout(text);
     return result.passed() ? 0 : 1;
   }
   return 0;

@@ -105,6 +105,7 @@ std::optional<std::string> identifier_problem(std::string_view name, IdentifierU
 }
 
 std::string identifier_from(std::string_view name, std::string_view prefix, IdentifierUse use) {
+  if (!identifier_problem(name, use)) return std::string(name);  // a good name is kept as it is ("gen3_")
   std::string out;
   for (const char ch : name) {
     const char c = word_character(ch) ? ch : '_';

@@ -176,9 +176,15 @@ const TreeBuilder::Link& TreeBuilder::link(const std::string& name) const {
 }
 
 std::vector<std::string> TreeBuilder::frame_names() const {
+  std::vector<std::pair<model::Location, std::string>> placed;
+  for (const Link& l : links_) placed.emplace_back(l.spec.where, l.spec.name);
+  for (const FrameSpec& f : frames_) placed.emplace_back(f.where, f.name);
+  // In the order of the file, as a reader of it looks for them.
+  std::stable_sort(placed.begin(), placed.end(), [](const auto& a, const auto& b) {
+    return std::pair(a.first.line, a.first.column) < std::pair(b.first.line, b.first.column);
+  });
   std::vector<std::string> names;
-  for (const Link& l : links_) names.push_back(l.spec.name);
-  for (const FrameSpec& f : frames_) names.push_back(f.name);
+  for (const auto& [where, name] : placed) names.push_back(name);
   return names;
 }
 
@@ -354,7 +360,10 @@ model::Model TreeBuilder::finish(model::Model m) {
   // Links that move and have no inertial anywhere in their rigid group: massless in the model.
   std::vector<std::string> massless;
   for (std::size_t i = 0; i < m.joints.size(); ++i)
-    if (!has_inertial[i + 1]) massless.push_back(m.joints[i].link_name.raw());
+    if (!has_inertial[i + 1]) {
+      massless.push_back(m.joints[i].link_name.raw());
+      m.joints[i].inertial_given = false;
+    }
   if (!massless.empty()) {
     double mass = modelled_base ? model::evaluate(m.base.mass, defaults_) : 0;
     for (const model::Joint& j : m.joints) mass += model::evaluate(j.link.mass, defaults_);

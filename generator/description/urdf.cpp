@@ -207,6 +207,8 @@ void index_document(Document& doc, const std::string& text) {
       doc.number(limit, a, joint_field(name, std::string("limit.") + a), false);
     const XMLElement* dynamics = e->FirstChildElement("dynamics");
     for (const char* a : {"damping", "friction"}) doc.number(dynamics, a, joint_field(name, std::string("dynamics.") + a));
+    const XMLElement* mimic = e->FirstChildElement("mimic");
+    for (const char* a : {"multiplier", "offset"}) doc.number(mimic, a, joint_field(name, std::string("mimic.") + a));
   }
   for (const auto& [name, e] : doc.links) {
     const XMLElement* inertial = e->FirstChildElement("inertial");

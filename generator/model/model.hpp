@@ -150,6 +150,9 @@ struct Joint {
   int parent = -1;                  // lambda(i) - 1: the joint whose link carries this one, -1 the base
   Text link_name;
   Body link;                        // everything the joint moves up to the next joint (fixed links merged)
+  /// False when the description gives no inertial for the link nor for anything fixed to it (a
+  /// URDF link without <inertial>): the body is massless by omission, not by statement.
+  bool inertial_given = true;
   /// Bodies added to the link after loading (a payload, `--param payload.*`), in {j_i}. Kept
   /// apart from `link` so that each stays polynomial in its parameters: their sum's centre of
   /// mass would be a ratio of them. Every consumer sums over bodies().
