@@ -13,12 +13,13 @@
 #   SNAP_ANGLES <tol>      --snap-angles          FLOATING_BASE             --floating-base (URDF)
 #   REGRESSOR              --regressor            STRICT                    --strict
 #   REPAIR_INERTIA         --repair-inertia       STATS, QUIET              --stats, --quiet
+#   MIMIC coupled|independent  --mimic: mimic joints tied to their source (default) or joints of their own
 #
 # So a hint that eomgen prints into a build log (`--snap-angles 1e-4`) is acted on as
 # SNAP_ANGLES 1e-4. The banner names the description by its path relative to
 # ${CMAKE_CURRENT_SOURCE_DIR}. A test of eomgen holds these lists equal to the command line's.
 set(EOMGEN_GENERATE_FLAGS FLOATING_BASE REGRESSOR STRICT REPAIR_INERTIA STATS QUIET)
-set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP PARAM SNAP_ANGLES)
+set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP PARAM SNAP_ANGLES MIMIC)
 
 function(eomgen_generate)
   cmake_parse_arguments(arg "${EOMGEN_GENERATE_FLAGS}" "TARGET;ROBOT;OUTPUT_DIR;${EOMGEN_GENERATE_VALUES}" "" ${ARGN})

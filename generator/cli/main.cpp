@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <new>
 #include <optional>
 #include <set>
@@ -108,6 +109,7 @@ std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& 
   if (options.repair_inertia) out.push_back("--repair-inertia");
   if (options.snap_angles) out.insert(out.end(), {"--snap-angles", eomgen::model::shortest_decimal(*options.snap_angles)});
   if (options.params) out.insert(out.end(), {"--param", *options.params});
+  if (options.mimic == eomgen::description::MimicPolicy::independent) out.insert(out.end(), {"--mimic", "independent"});
   return out;
 }
 
@@ -281,6 +283,11 @@ int run(int argc, char** argv) {
                       "move inertias slightly off physical to the nearest physical ones (says how far)");
     command->add_option("--snap-angles", snap_angles, "make angles within TOL rad of a multiple of pi/2 exact (e.g. 1e-4)")
         ->check(CLI::Range(0.0, 0.1));
+    command->add_option("--mimic", load_options.mimic,
+                        "mimic joints (URDF <mimic>, a YAML's mimic:): coupled to their source, no degree of freedom of their "
+                        "own (default), or independent joints")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, eomgen::description::MimicPolicy>{
+            {"coupled", eomgen::description::MimicPolicy::coupled}, {"independent", eomgen::description::MimicPolicy::independent}}));
   }
   // Run-time parameters: what the header's Params hold (and print and verify show symbolic).
   std::string params;

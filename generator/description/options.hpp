@@ -1,5 +1,5 @@
 // How a description is loaded: the choices a user makes on the command line (--tip, --floating-base,
-// --strict, --repair-inertia, --snap-angles, --param), shared by every reader.
+// --strict, --repair-inertia, --snap-angles, --param, --mimic), shared by every reader.
 #pragma once
 
 #include <optional>
@@ -30,8 +30,8 @@ struct LoadOptions {
   /// description's parameters named, payload.mass/com/inertia, gravity, LINK.mass/com/inertia.
   /// Unset, the description's own parameters.
   std::optional<std::string> params;
-  /// Mimic joints: independent until every function of the generator folds coupled joints.
-  MimicPolicy mimic = MimicPolicy::independent;
+  /// Mimic joints: coupled (no degree of freedom of their own), or `--mimic independent`.
+  MimicPolicy mimic = MimicPolicy::coupled;
 };
 
 }  // namespace eomgen::description

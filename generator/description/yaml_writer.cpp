@@ -302,13 +302,6 @@ std::string write_yaml(const model::Model& m) {
   std::vector<model::Vec3> axes, coms;
   std::vector<model::Pose> tips;
   for (const model::Frame& t : m.tips) tips.push_back(t.pose);
-  // A coupled joint would be written as an independent one, a robot with more degrees of freedom:
-  // refused rather than changed.
-  for (const model::Joint& j : m.joints)
-    if (j.mimic)
-      throw EmitError("convert", "joint " + emit::escape::terminal(j.name) + " is coupled to joint " +
-                                     emit::escape::terminal(m.joints[static_cast<std::size_t>(j.mimic->source)].name) +
-                                     " (mimic), which the YAML written here does not state");
   for (const model::Joint& j : m.joints) {
     origins.push_back(j.origin);
     coms.push_back(j.link.com);
@@ -415,6 +408,14 @@ std::string write_yaml(const model::Model& m) {
       if (l.upper) out << YAML::Key << "upper" << YAML::Value << *l.upper;
       if (l.velocity) out << YAML::Key << "velocity" << YAML::Value << *l.velocity;
       if (l.effort) out << YAML::Key << "effort" << YAML::Value << *l.effort;
+      out << YAML::EndMap;
+    }
+    if (j.mimic) {  // a coupled joint: its source, as resolved at load
+      out << YAML::Key << "mimic" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "joint" << YAML::Value;
+      emit::escape::yaml(out, m.joints[static_cast<std::size_t>(j.mimic->source)].name);
+      if (!(j.mimic->multiplier - 1).is_zero()) out << YAML::Key << "multiplier" << YAML::Value << j.mimic->multiplier;
+      if (!zero(j.mimic->offset)) out << YAML::Key << "offset" << YAML::Value << j.mimic->offset;
       out << YAML::EndMap;
     }
     out << YAML::Key << "link" << YAML::Value;

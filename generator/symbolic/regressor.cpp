@@ -243,6 +243,15 @@ class ExactEvaluator {
       }
       if (const auto it = leaves_.find(e); it != leaves_.end()) return it->second;
       if (const auto it = parameters_.find(e); it != parameters_.end()) return it->second;
+      // A coupled joint's sine or cosine not set by the state: of its angle's value (its source's
+      // q of the state, the parameters' values), a float unless that is rational and the result too.
+      if (const auto coupled = dag_.coupled_leaf(e)) {
+        const Dag::CoupledAngle& a = dag_.coupled_angles()[static_cast<std::size_t>(coupled->first)];
+        const ex angle = value(a.multiplier) * value(a.q) + value(a.offset);
+        const ex v = coupled->second ? GiNaC::sin(angle) : GiNaC::cos(angle);
+        leaves_[e] = symbolic_ ? v : inexact_if_needed(v);
+        return leaves_[e];
+      }
       throw std::logic_error("base parameters: no value for " + GiNaC::ex_to<GiNaC::symbol>(e).get_name());
     }
     if (GiNaC::is_a<GiNaC::add>(e)) {
@@ -306,22 +315,12 @@ GiNaC::exmap random_state(const Regressor& r, std::mt19937& rng) {
       values[dag.cos_leaf(k)] = (1 - t * t) / (1 + t * t);
     }
   }
-  // A coupled joint's angle a q + b from its source's: exactly where that is q or -q (a = +-1,
-  // b = 0; a source's angle from its leaves when it has them), else a float.
+  // A coupled joint's angle a q + b where it is its source's q or -q (a = +-1, b = 0): its sine
+  // and cosine exactly from the source's. Any other is the evaluator's to compute (a float).
   for (const Dag::CoupledAngle& a : dag.coupled_angles()) {
-    const bool trig = dag.has_trig(a.joint);
-    const ex s = trig ? values[dag.sin_leaf(a.joint)] : GiNaC::sin(values[a.q]);
-    const ex c = trig ? values[dag.cos_leaf(a.joint)] : GiNaC::cos(values[a.q]);
-    if (trig && a.offset.is_zero() && (a.multiplier.is_equal(1) || a.multiplier.is_equal(-1))) {
-      values[a.s] = a.multiplier * s;
-      values[a.c] = c;
-      continue;
-    }
-    const double theta = trig ? std::atan2(GiNaC::ex_to<numeric>(s.evalf()).to_double(), GiNaC::ex_to<numeric>(c.evalf()).to_double())
-                              : GiNaC::ex_to<numeric>(values[a.q].evalf()).to_double();
-    const ex angle = (a.multiplier * theta + a.offset).evalf();
-    values[a.s] = GiNaC::sin(angle).evalf();
-    values[a.c] = GiNaC::cos(angle).evalf();
+    if (!dag.has_trig(a.joint) || !a.offset.is_zero() || !(a.multiplier.is_equal(1) || a.multiplier.is_equal(-1))) continue;
+    values[a.s] = a.multiplier * values[dag.sin_leaf(a.joint)];
+    values[a.c] = values[dag.cos_leaf(a.joint)];
   }
   // A floating base's pose: a unit quaternion with rational entries ((a, b, c, d) / |.| squared
   // is not rational; use the rotation of a rational Cayley vector's quaternion scaled: any

@@ -459,8 +459,6 @@ void check_derivable(const model::Model& model) {
     if (source < 0 || source >= model.dof() || model.joints[static_cast<std::size_t>(source)].mimic)
       throw ModelError(model.name, "joint " + std::to_string(i + 1) + " is coupled to joint " + std::to_string(source + 1) +
                                        ", which is not an independent joint of the robot");
-    if (!GiNaC::is_a<GiNaC::numeric>(j.mimic->multiplier) || !GiNaC::is_a<GiNaC::numeric>(j.mimic->offset))
-      throw ModelError(model.name, "joint " + std::to_string(i + 1) + ": a coupled joint's multiplier and offset are numbers");
   }
 }
 

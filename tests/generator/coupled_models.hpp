@@ -48,7 +48,9 @@ struct CoupledCase {
 inline std::vector<CoupledCase> coupled_cases() {
   const std::string dir = std::string(EOMGEN_SOURCE_DIR) + "/robots/";
   const auto make = [&](const std::string& name, const std::string& file, const std::vector<Coupling>& couplings) {
-    const model::Model independent = description::load(dir + file);
+    description::LoadOptions options;  // the file's own mimic joints independent: the couplings are the test's
+    options.mimic = description::MimicPolicy::independent;
+    const model::Model independent = description::load(dir + file, options);
     return CoupledCase{name, couple(independent, couplings), independent};
   };
   return {

@@ -242,7 +242,7 @@ TEST_CASE("coupled joints: the regressor's rows are per coordinate and Y pi is t
   }
 }
 
-TEST_CASE("coupled joints: the printouts and identification count the independent coordinates; what cannot state a coupling refuses it") {
+TEST_CASE("coupled joints: the printouts and identification count the independent coordinates; the report refuses a coupling") {
   const std::vector<CoupledCase> cases = eomgen::testing::coupled_cases();
   const eomgen::model::Model& torso = cases[4].coupled;
   // The structured form is printed (the closed form is derived for independent joints only).
@@ -256,7 +256,16 @@ TEST_CASE("coupled joints: the printouts and identification count the independen
   CHECK(text.find("s₄ = sin(-q₅)") != std::string::npos);
   CHECK_THROWS_AS(eomgen::symbolic::derive_closed_form(torso, true), eomgen::ModelError);
   CHECK_THROWS_AS(eomgen::emit::report_latex(torso, {}), eomgen::EmitError);
-  CHECK_THROWS_AS(eomgen::description::write_yaml(torso), eomgen::EmitError);
+  // convert writes each tie as a YAML mimic:, which reads back to the same coupling.
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model back = eomgen::description::load(scratch.write("torso.yaml", eomgen::description::write_yaml(torso)));
+  REQUIRE(back.dof() == torso.dof());
+  for (int i = 0; i < torso.dof(); ++i) {
+    CAPTURE(i);
+    CHECK(back.coordinate(i) == torso.coordinate(i));
+    CHECK((back.multiplier(i) - torso.multiplier(i)).is_zero());
+    CHECK((back.offset(i) - torso.offset(i)).is_zero());
+  }
   // identify: a log's columns and the excitation's ranges per independent coordinate, a coupled
   // joint's limits narrowing its source's.
   const eomgen::model::Model& panda = cases[0].coupled;
@@ -563,4 +572,76 @@ TEST_CASE("coupled joints: the generated header, compiled with -Werror, equals t
     }
     worst.check(c.name, 1e-9);
   }
+}
+
+TEST_CASE("coupled joints: --mimic coupled|independent on the command line, coupled by default, in the banner's command") {
+  const eomgen::testing::Scratch scratch;
+  const std::string cli = EOMGEN_CLI, urdf = std::string(EOMGEN_SOURCE_DIR) + "/robots/urdf/panda_with_fingers.urdf";
+  const auto run = [&](const std::string& args) {
+    const std::string out = (scratch.dir / "out.txt").string();
+    REQUIRE(eomgen::testing::run("'" + cli + "' " + args + " >'" + out + "' 2>&1") == 0);
+    return eomgen::testing::read_text(out);
+  };
+  const std::string coupled = run("info '" + urdf + "'"), also_coupled = run("info '" + urdf + "' --mimic coupled");
+  CHECK(coupled.find("9 joints in a tree, 8 of them independent") != std::string::npos);
+  CHECK(coupled.find("      coupled: q9 = q8 (joint 8's coordinate, no degree of freedom of its own)\n") != std::string::npos);
+  CHECK(also_coupled == coupled);
+  const std::string independent = run("info '" + urdf + "' --mimic independent");
+  CHECK(independent.find("9 joints in a tree\n") != std::string::npos);
+  CHECK(independent.find("coupled:") == std::string::npos);
+  CHECK(independent.find("modelled as independent joints, each with its own coordinate: panda_finger_joint2") != std::string::npos);
+  const std::string dir = scratch.dir.string();
+  run("generate '" + urdf + "' --name fingers -o '" + dir + "' --functions mass_matrix --quiet");
+  run("generate '" + urdf + "' --name fingers_independent -o '" + dir + "' --functions mass_matrix --mimic independent --quiet");
+  const std::string header = eomgen::testing::read_text(scratch.dir / "fingers.hpp");
+  const std::string header_independent = eomgen::testing::read_text(scratch.dir / "fingers_independent.hpp");
+  CHECK(header.find("constexpr int nv = 8;") != std::string::npos);
+  CHECK(header.find("--mimic") == std::string::npos);
+  CHECK(header_independent.find("constexpr int nv = 9;") != std::string::npos);
+  CHECK(header_independent.find(" --mimic independent") != std::string::npos);
+  const std::string wrong = (scratch.dir / "wrong.txt").string();
+  CHECK(eomgen::testing::run("'" + cli + "' info '" + urdf + "' --mimic sometimes >'" + wrong + "' 2>&1") != 0);
+  CHECK(eomgen::testing::read_text(wrong).find("--mimic") != std::string::npos);
+}
+
+TEST_CASE("coupled joints: a YAML's mimic with a multiplier over the parameters stays symbolic, and Params sets it") {
+  const eomgen::testing::Scratch scratch;
+  const std::string yaml = R"(name: tied_arm
+parameters:
+  k: {value: 0.7, description: "the third joint's ratio to the second"}
+kinematics: frames
+joints:
+  - name: j1
+    type: revolute
+    axis: [0, 0, 1]
+    link: {name: l1, mass: 2.0, com: [0.1, 0, 0.05], inertia: {ixx: 0.02, iyy: 0.03, izz: 0.01}}
+  - name: j2
+    type: revolute
+    origin: {xyz: [0, 0, 0.3]}
+    axis: [0, 1, 0]
+    link: {name: l2, mass: 1.5, com: [0.2, 0.01, 0], inertia: {ixx: 0.004, iyy: 0.03, izz: 0.031}}
+  - name: j3
+    type: revolute
+    origin: {xyz: [0.4, 0, 0]}
+    axis: [0, 1, 0]
+    mimic: {joint: j2, multiplier: k, offset: 0.1}
+    link: {name: l3, mass: 1.0, com: [0.15, 0, 0.01], inertia: {ixx: 0.002, iyy: 0.02, izz: 0.021}}
+)";
+  const eomgen::model::Model m = eomgen::description::load(scratch.write("tied_arm.yaml", yaml));
+  REQUIRE(m.joints[2].mimic);
+  CHECK(m.nv() == 2);
+  CHECK(!GiNaC::is_a<GiNaC::numeric>(m.joints[2].mimic->multiplier));
+  const eomgen::symbolic::VerifyResult r = eomgen::symbolic::verify(m, 20);
+  CHECK(r.passed());
+  // At another k the equations follow it: the same description with k = 0.4 written in.
+  eomgen::model::Model at = m;
+  at.parameters[0].value = 0.4;
+  CHECK(eomgen::symbolic::verify(at, 10).passed());
+  const eomgen::symbolic::Regressor reg = eomgen::symbolic::derive_regressor(m);
+  CHECK(!eomgen::symbolic::base_parameters(reg, m).independent.empty());
+  eomgen::emit::HeaderOptions options;
+  options.regressor = true;
+  const std::string header = eomgen::emit::generate_header(m, options).text;
+  CHECK(header.find("S(p.k)") != std::string::npos);
+  CHECK(header.find("//   coupled: j3 = 0.7 j2 + 0.1 (revolute, rad, no entry of its own)") != std::string::npos);
 }

@@ -68,7 +68,9 @@ TEST_CASE("eomgen info works on every robot and every URDF") {
     const model::Model m = description::load(path, load_options);
     const std::string text = testing::read_text(out);
     const std::string base = m.floating_base ? fmt::format(" on a floating base (nq = {}, nv = {})", m.nq(), m.nv()) : "";
-    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints{}{}\n", m.name, path, m.dof(), m.is_chain() ? "" : " in a tree", base), 0) == 0);
+    const std::string coupled = m.coupled() ? fmt::format(", {} of them independent", m.coordinates()) : "";
+    CHECK(text.rfind(fmt::format("robot {} ({}): {} joints{}{}{}\n", m.name, path, m.dof(), m.is_chain() ? "" : " in a tree", coupled, base), 0) ==
+          0);
     for (int k = 0; k < m.dof(); ++k) {
       const model::Joint& j = m.joints[static_cast<std::size_t>(k)];
       const std::string line = fmt::format("  {} {}: {}", k + 1, j.name.raw(), j.type == model::JointType::revolute ? "revolute" : "prismatic");

@@ -145,7 +145,7 @@ TEST_CASE("urdf: every vendor arm of robots/urdf loads with the DOF of SOURCES.m
       CHECK(j.where.file == path);
     }
     const auto runtime = eomgen::model::to_runtime(m);
-    const Eigen::VectorXd q = eomgen::testing::random_state(rng, m.dof(), 3.0);
+    const Eigen::VectorXd q = eomgen::testing::random_state(rng, m.nq(), 3.0);
     eomgen::Data<double> data(runtime);
     const Eigen::MatrixXd M = eomgen::crba(runtime, data, q);
     CHECK((M - M.transpose()).norm() <= 1e-12 * M.norm());
@@ -298,17 +298,28 @@ TEST_CASE("urdf: bad input is one error at the element it is about") {
     check_error(scratch, "planar", two_link("planar"), "<joint name=\"j1\"", "joint[j1].type",
                 {"expected revolute", "found planar"});
   }
-  SUBCASE("a mimic joint is an independent joint, with one warning") {
+  SUBCASE("a mimic joint is coupled to its source, or with --mimic independent a joint of its own with one warning") {
     const std::string text = two_link("revolute", "", "", "<mimic joint=\"j1\" multiplier=\"2\"/>");
     const std::string path = scratch.write("mimic.urdf", text);
-    const auto m = load_urdf(path, std::nullopt);
+    const auto coupled = load_urdf(path, std::nullopt);
+    CHECK(coupled.dof() == 2);
+    CHECK(coupled.nv() == 1);
+    CHECK(coupled.warnings.empty());
+    REQUIRE(coupled.joints[1].mimic);
+    CHECK(coupled.joints[1].mimic->source == 0);
+    CHECK(eomgen::model::evaluate(coupled.joints[1].mimic->multiplier, {}) == 2);
+    eomgen::description::LoadOptions independent;
+    independent.mimic = eomgen::description::MimicPolicy::independent;
+    const auto m = load_urdf(path, independent);
     CHECK(m.dof() == 2);
+    CHECK(m.nv() == 2);
     REQUIRE(m.warnings.size() == 1);
     CHECK(m.warnings[0] == path + ":" + position_of(text, "<mimic") +
                                ": warning: joint[j2].mimic: modelled as independent joints, each with its own "
                                "coordinate: j2 (mimics j1)");
-    // The chain to the mimic finger.
-    const auto panda = load_urdf(urdf_dir + "panda_with_fingers.urdf", std::string("panda_rightfinger"));
+    // The chain to the mimic finger, its source off the chain: a joint of its own.
+    independent.tip = "panda_rightfinger";
+    const auto panda = load_urdf(urdf_dir + "panda_with_fingers.urdf", independent);
     CHECK(panda.dof() == 8);
     CHECK(panda.joints.back().name == "panda_finger_joint2");
   }

@@ -39,6 +39,9 @@ eomgen::model::Model load(const std::string& path, const std::optional<std::stri
   LoadOptions options;
   options.tip = tip;
   options.floating_base = floating_base;
+  // The Panda's mimic finger a joint of its own: these tests compare its tree and chains joint by
+  // joint (its coupling is tests/generator/mimic_test.cpp's).
+  options.mimic = eomgen::description::MimicPolicy::independent;
   return load_urdf(path, options);
 }
 

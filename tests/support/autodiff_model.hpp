@@ -26,7 +26,11 @@ template <class AD> Model<AD> cast_model(const Model<double>& m) {
   }
   for (const Tip<double>& t : m.tips) tips.push_back({t.name, t.body, cast_transform<AD>(t.M)});
   Model<AD> out = make_tree_model<AD>(m.parent, M, A, G, tips, m.gravity.template cast<AD>(), m.armature.template cast<AD>());
-  return m.floating ? with_floating_base(out, cast_inertia<AD>(m.G_base)) : out;
+  if (m.floating) out = with_floating_base(out, cast_inertia<AD>(m.G_base));
+  if (!m.coupled()) return out;
+  std::vector<AD> multiplier, offset;
+  for (std::size_t i = 0; i < m.coordinate.size(); ++i) multiplier.push_back(AD(m.multiplier[i])), offset.push_back(AD(m.offset[i]));
+  return with_coupling(std::move(out), m.coordinate, multiplier, offset);
 }
 
 }  // namespace eomgen::testing

@@ -184,11 +184,11 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
                                              << worst[5] << ", dqdd_dtau " << worst[6] << ", Jdot_b qd " << worst[13]
                                              << ", dtau against autodiff rnea " << worst[16]);
 
-  // The limits as the description gives them, infinite where it does not.
+  // The limits as the description gives them, infinite where it does not: the independent joints'.
   const double infinity = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 4; ++i) REQUIRE(h.limits[i].size() == static_cast<std::size_t>(m.dof()));
-  for (int k = 0; k < m.dof(); ++k) {
-    const model::Limits& l = m.joints[static_cast<std::size_t>(k)].limits;
+  for (int i = 0; i < 4; ++i) REQUIRE(h.limits[i].size() == static_cast<std::size_t>(m.coordinates()));
+  for (int k = 0; k < m.coordinates(); ++k) {
+    const model::Limits& l = m.joints[static_cast<std::size_t>(m.independent_joint(k))].limits;
     const std::optional<GiNaC::ex>* given[4] = {&l.lower, &l.upper, &l.velocity, &l.effort};
     for (int i = 0; i < 4; ++i) {
       CAPTURE(k);

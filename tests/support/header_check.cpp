@@ -162,7 +162,8 @@ void check_regressor_against_runtime(const HeaderFacts& facts, const RegressorFu
   // The description's pi against the model as loaded (this checks standard_parameters), and a
   // random pi against the runtime model made from it.
   const Vec& pi0 = h.standard_parameters;
-  RuntimeWithPi as_loaded{model::to_runtime(m), Vec::Zero(m.dof()), Vec::Zero(m.dof())};
+  RuntimeWithPi as_loaded{model::to_runtime(m), Vec::Zero(m.dof()), Vec::Zero(m.dof()), {}, {}};
+  set_coupling(as_loaded, m);
   for (int k = 0; k < m.dof(); ++k) {
     as_loaded.viscous[k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].viscous, m.defaults());
     as_loaded.coulomb[k] = model::evaluate(m.joints[static_cast<std::size_t>(k)].coulomb, m.defaults());

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
@@ -20,10 +21,25 @@ namespace eomgen::testing {
 struct RuntimeWithPi {
   Model<double> rt;
   Eigen::VectorXd viscous, coulomb;  // per joint
+  /// Per joint: the entry of qd and tau of its coordinate, and its coupling's multiplier (a
+  /// coupled joint's friction acts on its own rate and is G^T'd into its coordinate's entry).
+  std::vector<Eigen::Index> row;
+  std::vector<double> multiplier;
 };
 
+/// RuntimeWithPi's coupling of `m`'s joints.
+inline void set_coupling(RuntimeWithPi& r, const model::Model& m) {
+  r.row.clear();
+  r.multiplier.clear();
+  for (int k = 0; k < m.dof(); ++k) {
+    r.row.push_back((m.floating_base ? 6 : 0) + m.coordinate(k));
+    r.multiplier.push_back(model::evaluate(m.multiplier(k), m.defaults()));
+  }
+}
+
 inline RuntimeWithPi runtime_with(const model::Model& m, const char* const* names, int P, const Eigen::VectorXd& pi) {
-  RuntimeWithPi out{model::to_runtime(m), Eigen::VectorXd::Zero(m.dof()), Eigen::VectorXd::Zero(m.dof())};
+  RuntimeWithPi out{model::to_runtime(m), Eigen::VectorXd::Zero(m.dof()), Eigen::VectorXd::Zero(m.dof()), {}, {}};
+  set_coupling(out, m);
   out.rt.armature.setZero();
   const int bodies = m.dof() + (m.floating_base ? 1 : 0);
   REQUIRE(P >= 10 * bodies);
@@ -57,10 +73,10 @@ inline RuntimeWithPi runtime_with(const model::Model& m, const char* const* name
 template <class Q, class V>
 Eigen::VectorXd runtime_torque(RuntimeWithPi& r, Data<double>& data, const Q& q, const V& qd, const V& qdd) {
   Eigen::VectorXd tau = rnea(r.rt, data, q, qd, qdd);
-  const auto ov = tau.size() - r.viscous.size();
   for (Eigen::Index k = 0; k < r.viscous.size(); ++k) {
-    const double v = qd[ov + k];
-    tau[ov + k] += r.viscous[k] * v + r.coulomb[k] * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+    const auto u = static_cast<std::size_t>(k);
+    const double a = r.multiplier[u], v = a * qd[r.row[u]];
+    tau[r.row[u]] += a * (r.viscous[k] * v + r.coulomb[k] * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0)));
   }
   return tau;
 }
