@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <functional>
 #include <sstream>
+#include <tuple>
+#include <algorithm>
 
 #include "error.hpp"
 #include "description/inertia.hpp"
@@ -42,14 +44,19 @@ void Problems::add(const model::Location& where, const std::string& field, const
 
 void Problems::raise() const {
   if (problems_.empty()) return;
+  // In the file's order, as a reader goes through them (a tree is found in another).
+  std::vector<Problem> problems = problems_;
+  std::stable_sort(problems.begin(), problems.end(), [](const Problem& a, const Problem& b) {
+    return std::tie(a.where.file, a.where.line, a.where.column) < std::tie(b.where.file, b.where.line, b.where.column);
+  });
   std::vector<std::string> details;
-  for (std::size_t k = 1; k < problems_.size() && k <= max_listed; ++k) {
-    const Problem& p = problems_[k];
+  for (std::size_t k = 1; k < problems.size() && k <= max_listed; ++k) {
+    const Problem& p = problems[k];
     details.push_back(p.where.str() + ": error: " + (p.field.empty() ? "" : p.field + ": ") + p.message);
   }
   if (problems_.size() > max_listed + 1)
     details.push_back("... and " + std::to_string(problems_.size() - max_listed - 1) + " more errors");
-  const Problem& first = problems_.front();
+  const Problem& first = problems.front();
   const std::string count =
       problems_.size() > 1 ? " (and " + std::to_string(problems_.size() - 1) + " more errors, below)" : "";
   throw DescriptionError(first.where, first.field, first.message + count, details);

@@ -405,9 +405,10 @@ std::optional<NumericBody> inertial_of(const Document& doc, const std::string& l
   I << moment("ixx"), moment("ixy"), moment("ixz"), moment("ixy"), moment("iyy"), moment("iyz"), moment("ixz"),
       moment("iyz"), moment("izz");
   if (written != nullptr)
-    *written = "mass " + format_double(body.mass) + " kg, ixx=" + format_double(I(0, 0)) + " iyy=" + format_double(I(1, 1)) +
-               " izz=" + format_double(I(2, 2)) + " ixy=" + format_double(I(0, 1)) + " ixz=" + format_double(I(0, 2)) +
-               " iyz=" + format_double(I(1, 2));
+    *written = "mass " + model::shortest_decimal(body.mass) + " kg, ixx=" + model::shortest_decimal(I(0, 0)) +
+               " iyy=" + model::shortest_decimal(I(1, 1)) + " izz=" + model::shortest_decimal(I(2, 2)) +
+               " ixy=" + model::shortest_decimal(I(0, 1)) + " ixz=" + model::shortest_decimal(I(0, 2)) +
+               " iyz=" + model::shortest_decimal(I(1, 2));
   const Transform T = origin_of(doc, inertial, link_field(link, "inertial.origin"));
   body.com = T.p;
   body.inertia = T.R.isIdentity(0) ? I : Eigen::Matrix3d(T.R * I * T.R.transpose());
