@@ -191,6 +191,16 @@ if(EOMGEN_BUILD_GENERATOR)
     add_header_test(NAME ${name} ROBOT ${urdf_dir}/${stem}.urdf REGRESSOR OUTPUT_DIR urdf)
   endforeach()
   add_header_test(NAME urdf_ur5_floating ROBOT ${urdf_dir}/ur5.urdf FLOATING_BASE REGRESSOR OUTPUT_DIR urdf)
+  # Vendor robots as they are shipped, inertias off physical included (tests/data/pinocchio, whose
+  # runtime models pinocchio_test.cpp proves against Pinocchio's values): ANYmal C on its floating
+  # base, with its four cameras and hatch 50-100% off the triangle inequality; Unitree's B1 with a
+  # Z1 arm (a 1e-6 kg dummy root link); the PR2 on its fixed base (sensor mounts 80% off, its
+  # grippers' mimic joints).
+  foreach(stem anymal_c b1_z1)
+    add_header_test(NAME vendor_${stem} ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/${stem}.urdf FLOATING_BASE
+                    OUTPUT_DIR vendor)
+  endforeach()
+  add_header_test(NAME vendor_pr2 ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/pr2.urdf OUTPUT_DIR vendor)
   # Run-time parameters (--param): the UR5 with its payload and gravity in Params, proved at the
   # defaults like the others and at random payloads against the URDF with the payload written in
   # as a fixed link (generated/payload_test.cpp); the notes' 2R with one of its parameters kept
