@@ -204,6 +204,8 @@ if(EOMGEN_BUILD_GENERATOR)
                     OUTPUT_DIR vendor)
   endforeach()
   add_header_test(NAME vendor_pr2 ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/pr2.urdf OUTPUT_DIR vendor)
+  # A Kinova Gen3 with a Robotiq 2F-85: the gripper's six joints tied to one by five mimic joints.
+  add_header_test(NAME vendor_gen3_robotiq_2f_85 ROBOT ${urdf_dir}/gen3_robotiq_2f_85.urdf OUTPUT_DIR vendor)
   # Run-time parameters (--param): the UR5 with its payload and gravity in Params, proved at the
   # defaults like the others and at random payloads against the URDF with the payload written in
   # as a fixed link (generated/payload_test.cpp); the notes' 2R with one of its parameters kept

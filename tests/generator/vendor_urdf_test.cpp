@@ -9,7 +9,12 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+#include <random>
+
 #include "description/load.hpp"
+#include "eomgen/runtime.hpp"
+#include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
 
 namespace fs = std::filesystem;
@@ -129,5 +134,67 @@ TEST_CASE("vendor urdf: robots with mimic joints load, each <mimic> joint named 
       }
       CHECK(tied);
     }
+  }
+}
+
+TEST_CASE("vendor urdf: the mimic robots coupled equal G^T M G and G^T tau of their uncoupled models, G from the file's ties") {
+  struct Robot {
+    const char* file;
+    bool floating;
+  };
+  const std::string pr2 = std::string(EOMGEN_SOURCE_DIR) + "/tests/data/pinocchio/urdf/pr2.urdf";
+  for (const auto& [file, floating] : {Robot{"talos_full_v2", true}, Robot{"g1_29dof_inspire_hand_dfq", true},
+                                       Robot{"gen3_robotiq_2f_85", false}, Robot{"", false}}) {
+    const std::string path = *file ? eomgen::testing::urdf_path(file) : pr2;
+    CAPTURE(path);
+    LoadOptions options;
+    options.floating_base = floating;
+    const eomgen::model::Model coupled = eomgen::description::load(path, options);
+    options.mimic = MimicPolicy::independent;
+    const eomgen::model::Model independent = eomgen::description::load(path, options);
+    REQUIRE(coupled.dof() == independent.dof());
+    const int ties = coupled.dof() - coupled.coordinates();
+    CHECK(ties == mimic_elements(eomgen::testing::read_text(path)));
+    CHECK(coupled.nv() == independent.nv() - ties);
+    // G, from the file's ties as the reader resolved them: joint i at multiplier(i) of coordinate(i).
+    const int base = floating ? 6 : 0;
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(independent.nv(), coupled.nv());
+    G.topLeftCorner(base, base).setIdentity();
+    Eigen::VectorXd offset = Eigen::VectorXd::Zero(independent.nv());
+    for (int i = 0; i < coupled.dof(); ++i) {
+      G(base + i, base + coupled.coordinate(i)) = eomgen::model::evaluate(coupled.multiplier(i), {});
+      offset[base + i] = eomgen::model::evaluate(coupled.offset(i), {});
+    }
+    const eomgen::Model<double> rc = eomgen::model::to_runtime(coupled), ri = eomgen::model::to_runtime(independent);
+    eomgen::Data<double> dc(rc), di(ri);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    double worst_M = 0, worst_tau = 0, worst_qdd = 0;
+    for (int s = 0; s < 5; ++s) {
+      Eigen::VectorXd q(coupled.nq()), qd(coupled.nv()), qdd(coupled.nv());
+      for (int k = 0; k < q.size(); ++k) q[k] = u(rng);
+      for (int k = 0; k < qd.size(); ++k) qd[k] = 2 * u(rng), qdd[k] = 5 * u(rng);
+      if (floating) q.segment(3, 4).normalize();
+      // The independent model's q: the base's seven entries, then every joint's angle.
+      Eigen::VectorXd q_joints(independent.nq());
+      q_joints.head(floating ? 7 : 0) = q.head(floating ? 7 : 0);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(coupled.nv());
+      x.tail(coupled.nv() - base) = q.tail(coupled.nv() - base);
+      q_joints.tail(independent.dof()) = (G * x + offset).tail(independent.dof());
+      const Eigen::MatrixXd M = eomgen::crba(ri, di, q_joints);
+      const Eigen::MatrixXd Mc = eomgen::crba(rc, dc, q);
+      worst_M = std::max(worst_M, (Mc - G.transpose() * M * G).cwiseAbs().maxCoeff() / std::max(1.0, Mc.cwiseAbs().maxCoeff()));
+      const Eigen::VectorXd tau = eomgen::rnea(ri, di, q_joints, G * qd, G * qdd);
+      const Eigen::VectorXd tau_c = eomgen::rnea(rc, dc, q, qd, qdd);
+      worst_tau = std::max(worst_tau, (tau_c - G.transpose() * tau).cwiseAbs().maxCoeff() / std::max(1.0, tau_c.cwiseAbs().maxCoeff()));
+      // Forward dynamics closes the loop: the coupled M and h give back qdd.
+      const Eigen::VectorXd back = eomgen::aba(rc, dc, q, qd, tau_c);
+      worst_qdd = std::max(worst_qdd, (back - qdd).cwiseAbs().maxCoeff() / std::max(1.0, qdd.cwiseAbs().maxCoeff()));
+    }
+    MESSAGE(path << ": " << ties << " ties, nv " << coupled.nv() << "; worst relative error of M " << worst_M << ", tau "
+                 << worst_tau << ", qdd " << worst_qdd);
+    CHECK(worst_M < 1e-12);
+    CHECK(worst_tau < 1e-12);
+    CHECK(worst_qdd < 1e-8);
   }
 }
