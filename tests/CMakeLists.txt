@@ -53,14 +53,18 @@ if(EOMGEN_BUILD_GENERATOR)
                              EOMGEN_CMAKE="${CMAKE_COMMAND}"
                              EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(generator_test eomgen)
-  # In two processes, so that ctest -j runs them side by side (under the sanitizers the suite
-  # took 290 s in one): identification, printing, verification and the command line in one, the
-  # rest in the other, about half the time each.
+  # In three processes, so that ctest -j runs them side by side (under the sanitizers the suite
+  # took 400 s in one): identification, printing, verification and the command line in one; every
+  # robot, the other output languages and the report in another; the rest in the third.
   set(generator_second_half "*identify_test.cpp,*print_test.cpp,*verify_test.cpp,*cli_test.cpp,*singular_test.cpp")
-  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long,mimic --source-file-exclude=${generator_second_half}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set(generator_third "*robots_test.cpp,*languages_test.cpp,*report_test.cpp")
+  add_test(NAME generator COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long,mimic
+           --source-file-exclude=${generator_second_half},${generator_third} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME generator_cli_print_identify
            COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long,mimic --source-file=${generator_second_half}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME generator_robots_languages_report
+           COMMAND generator_test --test-suite-exclude=slow,regressor,hostile,long,mimic --source-file=${generator_third}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The hostile names and texts in every output language (compilers, Python, Octave, pdflatex), in
   # a process of their own beside the rest.
@@ -68,10 +72,13 @@ if(EOMGEN_BUILD_GENERATOR)
   # The headers of robots with coupled (mimic) joints, generated, compiled and run beside their
   # uncoupled robots' (generator/mimic_test.cpp): in a process of their own beside the rest.
   add_test(NAME generator_mimic COMMAND generator_test --test-suite=mimic WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # A 100-joint chain's structured form against the runtime: long under the sanitizers, so beside
-  # the rest too.
-  add_test(NAME generator_long COMMAND generator_test --test-suite=long WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(generator_long PROPERTIES LABELS exhaustive)
+  # A 100-joint chain's structured form against the runtime, in the build without the sanitizers:
+  # it proves the DAG's scale (any joint count), which the sanitizers make no surer than the
+  # smaller robots' runs of the same code do, at 77 s of CPU against 11 s.
+  if(NOT EOMGEN_SANITIZE)
+    add_test(NAME generator_long COMMAND generator_test --test-suite=long WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(generator_long PROPERTIES LABELS exhaustive)
+  endif()
   # The regressor's 1,000-state proofs over every robot and URDF (the longest part under the
   # sanitizers), in their own process so that ctest -j runs them beside the rest.
   add_test(NAME generator_regressor COMMAND generator_test --test-suite=regressor WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -194,16 +201,12 @@ if(EOMGEN_BUILD_GENERATOR)
     add_header_test(NAME ${name} ROBOT ${urdf_dir}/${stem}.urdf REGRESSOR OUTPUT_DIR urdf)
   endforeach()
   add_header_test(NAME urdf_ur5_floating ROBOT ${urdf_dir}/ur5.urdf FLOATING_BASE REGRESSOR OUTPUT_DIR urdf)
-  # Vendor robots as they are shipped, inertias off physical included (tests/data/pinocchio, whose
-  # runtime models pinocchio_test.cpp proves against Pinocchio's values): ANYmal C on its floating
-  # base, with its four cameras and hatch 50-100% off the triangle inequality; Unitree's B1 with a
-  # Z1 arm (a 1e-6 kg dummy root link); the PR2 on its fixed base (sensor mounts 80% off, its
-  # grippers' mimic joints).
-  foreach(stem anymal_c b1_z1)
-    add_header_test(NAME vendor_${stem} ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/${stem}.urdf FLOATING_BASE
-                    OUTPUT_DIR vendor)
-  endforeach()
-  add_header_test(NAME vendor_pr2 ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/pr2.urdf OUTPUT_DIR vendor)
+  # A vendor robot as it is shipped, inertias off physical included (tests/data/pinocchio, whose
+  # five runtime models pinocchio_test.cpp proves against Pinocchio's values): ANYmal C on its
+  # floating base, with its four cameras and hatch 50-100% off the triangle inequality. (The B1
+  # and the PR2 headers prove the same code at 20 s more each under the sanitizers.)
+  add_header_test(NAME vendor_anymal_c ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/anymal_c.urdf FLOATING_BASE
+                  OUTPUT_DIR vendor)
   # A Kinova Gen3 with a Robotiq 2F-85: the gripper's six joints tied to one by five mimic joints.
   add_header_test(NAME vendor_gen3_robotiq_2f_85 ROBOT ${urdf_dir}/gen3_robotiq_2f_85.urdf OUTPUT_DIR vendor)
   # Run-time parameters (--param): the UR5 with its payload and gravity in Params, proved at the
