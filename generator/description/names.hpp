@@ -14,6 +14,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace eomgen::description {
@@ -48,5 +49,10 @@ std::optional<std::string> name_problem(std::string_view name);
 
 /// Why `text` cannot be free text of a description (invalid UTF-8), or nothing.
 std::optional<std::string> text_problem(std::string_view text);
+
+/// " (did you mean 'x'?)" for the name nearest to `word` (Levenshtein distance, case aside) within
+/// a third of its length (two edits at least), or "" when none is that near: the hint of every
+/// message about a name or a word that is not one of those allowed.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& names);
 
 }  // namespace eomgen::description

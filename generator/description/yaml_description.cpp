@@ -31,32 +31,6 @@ const std::set<std::string>& function_names() {
   return names;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-/// " (did you mean 'x'?)" for the closest candidate within two edits, or "".
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = 3;
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_d) best_d = d, best = c;
-  }
-  return best.empty() ? "" : " (did you mean '" + best + "'?)";
-}
-
 std::string join(const std::vector<std::string>& words) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
@@ -524,13 +498,7 @@ class Reader {
         const Attachment fixed_at{at.joint, at.offset * origin};
         // Placed on the moving link that carries it (the builder sums its body into that link's;
         // on a fixed base, the base is welded to the world and it does not move).
-        JointSpec spec;
-        spec.name = joint.name.raw();
-        spec.where = joint.where;
-        spec.parent_link = carrier_link;
-        spec.child_link = link_name;
-        spec.origin = fixed_at.offset;
-        tree_->add_joint(spec);
+        tree_->add_joint(joint_spec(joint, carrier_link, link_name, fixed_at.offset));
         attach(joint.name.raw(), link_name, fixed_at);
         continue;
       }
@@ -610,12 +578,7 @@ class Reader {
       check_joint_values(j, field, joint);
       joint.link_name = link_name;
       joint.link = body;
-      JointSpec spec;
-      spec.name = joint.name.raw();
-      spec.where = joint.where;
-      spec.parent_link = carrier_link;
-      spec.child_link = link_name;
-      spec.origin = joint.origin;
+      JointSpec spec = joint_spec(joint, carrier_link, link_name, joint.origin);
       spec.coordinate = coordinate;
       spec.moving = joint;
       if (j["mimic"]) spec.mimic = mimic(j["mimic"], field + ".mimic", joint);
@@ -624,6 +587,19 @@ class Reader {
       m.joints.push_back(joint);
     }
     if (m.joints.empty()) fail(joints, "joints", "expected at least one moving joint");
+  }
+
+  /// The tree builder's joint from `parent` to `child` at `origin` (in the parent's frame), fixed
+  /// until its moving part is set.
+  static JointSpec joint_spec(const model::Joint& joint, const std::string& parent, const std::string& child,
+                              const model::Pose& origin) {
+    JointSpec spec;
+    spec.name = joint.name.raw();
+    spec.where = joint.where;
+    spec.parent_link = parent;
+    spec.child_link = child;
+    spec.origin = origin;
+    return spec;
   }
 
   /// `mimic: {joint: NAME, multiplier: x, offset: y}`: this joint's coordinate is multiplier
