@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli/output.hpp"
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "emit/escape.hpp"
 #include "error.hpp"
 #include "identify/identify.hpp"
@@ -51,7 +51,7 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
     } else {
       applied = identify::apply_identified(identified, base.standard, base.single, result.value);
     }
-    yaml = description::write_yaml(identified);
+    yaml = emit::write_yaml(identified);
   }
 
   for (const std::string& warning : result.warnings) std::cerr << "eomgen: warning: " << warning << "\n";

@@ -25,7 +25,7 @@
 #include "description/load.hpp"
 #include "description/names.hpp"
 #include "description/yaml_description.hpp"
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/derivation.hpp"
 #include "emit/languages.hpp"
@@ -339,7 +339,7 @@ int run(int argc, char** argv) {
   if (*info) {
     eomgen::cli::write_stdout(eomgen::cli::info_text(model));
   } else if (*convert) {
-    eomgen::cli::write_atomically(output, eomgen::description::write_yaml(model));
+    eomgen::cli::write_atomically(output, eomgen::emit::write_yaml(model));
   } else if (*print) {
     const bool closed = !structured && (closed_form || (model.dof() <= eomgen::symbolic::closed_form_max_dof && !model.floating_base &&
                                                         !model.coupled()));

@@ -1,6 +1,6 @@
 // emit/escape.hpp: what each context's function guarantees, for any bytes; and that the emitters
 // have no other way to write a description's text (model::Text::raw() is not called in emit/,
-// cli/, identify/identify.cpp or description/yaml_writer.cpp but by escape.cpp).
+// cli/, identify/identify.cpp or emit/yaml_writer.cpp but by escape.cpp).
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -122,7 +122,7 @@ TEST_CASE("escape: no emitter writes a description's text but through emit/escap
   // Text has no conversion to std::string and no formatter; raw() is the one way around, and
   // the emitters never take it.
   const fs::path generator = fs::path(EOMGEN_SOURCE_DIR) / "generator";
-  std::vector<fs::path> emitters{generator / "identify" / "identify.cpp", generator / "description" / "yaml_writer.cpp"};
+  std::vector<fs::path> emitters{generator / "identify" / "identify.cpp"};
   for (const char* folder : {"emit", "cli"})
     for (const auto& entry : fs::directory_iterator(generator / folder))
       if (entry.path().filename() != "escape.cpp") emitters.push_back(entry.path());

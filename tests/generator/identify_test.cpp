@@ -23,7 +23,7 @@
 #include "description/inertia.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "eomgen/rnea.hpp"
 #include "error.hpp"
 #include "identify/excite.hpp"
@@ -477,7 +477,7 @@ TEST_CASE("identify: -o's description holds the estimates of the standard parame
   CHECK(applied.undetermined.front() == "upper.m");
 
   // Written and read back: the estimates where determined, the description's standard parameters elsewhere.
-  const model::Model back = description::parse_yaml(description::write_yaml(model), "identified.yaml");
+  const model::Model back = description::parse_yaml(emit::write_yaml(model), "identified.yaml");
   Eigen::Matrix<double, 10, 1> expected_upper = pi_upper, expected_fore = pi_fore;
   expected_upper(2) = -0.01;
   expected_fore(2) = 0.04;

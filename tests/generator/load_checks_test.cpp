@@ -18,7 +18,7 @@
 #include "description/load.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
 
@@ -518,15 +518,15 @@ TEST_CASE("URDF is checked like YAML: limits, friction, axes; convert never writ
   // inertia slightly off stays slightly off (the same warning), a repaired one is physical.
   const std::string tiago = scratch.write("tiago.urdf", one_joint_urdf(tiago_arm_1));
   const model::Model as_written = description::load(tiago);
-  const model::Model back = description::parse_yaml(description::write_yaml(as_written), "converted.yaml");
+  const model::Model back = description::parse_yaml(emit::write_yaml(as_written), "converted.yaml");
   REQUIRE(back.warnings.size() == 1);
   CHECK(contains(back.warnings[0], "converted.yaml:15:16: warning: joints[0].link.inertia: the inertia violates the triangle inequality"));
-  CHECK(description::parse_yaml(description::write_yaml(description::load(tiago, repair())), "converted.yaml").warnings.empty());
+  CHECK(description::parse_yaml(emit::write_yaml(description::load(tiago, repair())), "converted.yaml").warnings.empty());
   for (const std::string& path : eomgen::testing::vendor_arm_urdfs()) {
     if (fs::path(path).stem() == "panda_with_fingers") continue;
     CAPTURE(path);
     const model::Model from_urdf = description::load(path);
-    CHECK_NOTHROW(description::parse_yaml(description::write_yaml(from_urdf), "converted.yaml"));
+    CHECK_NOTHROW(description::parse_yaml(emit::write_yaml(from_urdf), "converted.yaml"));
   }
 }
 
@@ -553,7 +553,7 @@ joints:
   const std::string expected = path + ":5:5: as eomgen's YAML (the frames form, each joint frame on its axis) this robot would be "
                                       "refused: joints[0].link: the inertia about the joint frame: expected a magnitude of at most "
                                       "1e+30 (the equations of motion would overflow), found 1e+60";
-  CHECK(error_of([&] { description::write_yaml(m); }) == expected);
+  CHECK(error_of([&] { emit::write_yaml(m); }) == expected);
   const std::string out = (scratch.dir / "far_frames.yaml").string(), err = (scratch.dir / "err").string();
   CHECK(testing::run("'" + std::string(EOMGEN_CLI) + "' convert '" + path + "' -o '" + out + "' 2>'" + err + "'") == 2);
   CHECK(testing::read_text(err) == expected + "\n");
@@ -563,7 +563,7 @@ joints:
   std::string near = dh;
   near.replace(near.find("1e30"), 4, "1e10");
   const model::Model m_near = description::parse_yaml(near, "near.yaml");
-  CHECK_NOTHROW(description::parse_yaml(description::write_yaml(m_near), "converted.yaml"));
+  CHECK_NOTHROW(description::parse_yaml(emit::write_yaml(m_near), "converted.yaml"));
 }
 
 TEST_CASE("URDFs that crashed or took minutes: deep nesting, long fixed chains") {

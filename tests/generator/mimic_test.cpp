@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/print.hpp"
 #include "emit/report.hpp"
@@ -258,7 +258,7 @@ TEST_CASE("coupled joints: the printouts and identification count the independen
   CHECK_THROWS_AS(eomgen::emit::report_latex(torso, {}), eomgen::EmitError);
   // convert writes each tie as a YAML mimic:, which reads back to the same coupling.
   const eomgen::testing::Scratch scratch;
-  const eomgen::model::Model back = eomgen::description::load(scratch.write("torso.yaml", eomgen::description::write_yaml(torso)));
+  const eomgen::model::Model back = eomgen::description::load(scratch.write("torso.yaml", eomgen::emit::write_yaml(torso)));
   REQUIRE(back.dof() == torso.dof());
   for (int i = 0; i < torso.dof(); ++i) {
     CAPTURE(i);

@@ -11,7 +11,7 @@
 #include "error.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "eomgen/runtime.hpp"
 #include "support/properties.hpp"
 #include "support/scratch.hpp"
@@ -20,7 +20,7 @@
 namespace fs = std::filesystem;
 using eomgen::DescriptionError;
 using eomgen::description::load_urdf;
-using eomgen::description::write_yaml;
+using eomgen::emit::write_yaml;
 
 namespace {
 

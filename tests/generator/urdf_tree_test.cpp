@@ -11,7 +11,7 @@
 #include "description/load.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 #include "eomgen/runtime.hpp"
 #include "error.hpp"
 #include "model/to_runtime.hpp"
@@ -393,7 +393,7 @@ TEST_CASE("urdf trees: the CLI refuses what a tree cannot hold with one line at 
 }
 
 TEST_CASE("urdf trees: convert writes parent where a joint does not hang from the one above, tips and a floating base") {
-  const std::string panda = eomgen::description::write_yaml(load(urdf_dir + "panda_with_fingers.urdf"));
+  const std::string panda = eomgen::emit::write_yaml(load(urdf_dir + "panda_with_fingers.urdf"));
   CAPTURE(panda);
   CHECK(panda.find("  - name: panda_finger_joint2\n    parent: panda_joint7\n    type: prismatic\n") != std::string::npos);
   CHECK(panda.find("parent:") == panda.rfind("parent:"));  // finger 1 hangs from the joint above it
@@ -403,7 +403,7 @@ TEST_CASE("urdf trees: convert writes parent where a joint does not hang from th
         std::string::npos);
   CHECK(panda.find("base:") == std::string::npos);
 
-  const std::string solo = eomgen::description::write_yaml(load(solo12, std::nullopt, true));
+  const std::string solo = eomgen::emit::write_yaml(load(solo12, std::nullopt, true));
   CAPTURE(solo);
   // The base's link by the URDF's name for it.
   CHECK(solo.find("kinematics: frames\nbase:\n  type: floating\n  link:\n    name: base_link\n    mass: 1.16115091\n") !=
@@ -437,7 +437,7 @@ TEST_CASE("urdf trees: convert writes parent where a joint does not hang from th
   make_joint_symbols(c, "q3");
   m.joints = {a, b, c};
   m.tips = {Frame{"on_a", 0, Pose{}}, Frame{"on_b", 1, Pose{}}};
-  const std::string yaml = eomgen::description::write_yaml(m);
+  const std::string yaml = eomgen::emit::write_yaml(m);
   CAPTURE(yaml);
   CHECK(yaml.find("  - name: a\n    type: revolute\n    origin: {xyz: [L, 0, 0], rpy: [0, 0, 0]}") != std::string::npos);
   CHECK(yaml.find("  - name: b\n    type: revolute\n    origin: {xyz: [-L, 0, 1], rpy: [0, 0, 0]}") != std::string::npos);
@@ -453,9 +453,9 @@ TEST_CASE("urdf trees: convert writes trees and floating bases that read back to
       CAPTURE(path);
       CAPTURE(floating_base);
       const auto m = load(path, std::nullopt, floating_base);
-      const std::string yaml = eomgen::description::write_yaml(m);
+      const std::string yaml = eomgen::emit::write_yaml(m);
       CAPTURE(yaml);
-      CHECK(yaml == eomgen::description::write_yaml(load(path, std::nullopt, floating_base)));
+      CHECK(yaml == eomgen::emit::write_yaml(load(path, std::nullopt, floating_base)));
       CHECK(yaml.find("tips:") != std::string::npos);
       CHECK((yaml.find("base:\n  type: floating") != std::string::npos) == floating_base);
       eomgen::model::Model back;

@@ -6,7 +6,7 @@
 
 #include "model/model.hpp"
 
-namespace eomgen::description {
+namespace eomgen::emit {
 
 /// The frames-form YAML of a model. Expressions keep their parameters; float numbers are written
 /// with the fewest digits that read back to the same double. The same model always gives the
@@ -19,4 +19,4 @@ std::string write_yaml(const model::Model& m);
 /// One expression as the description format writes it (`pi`, `m1/2`, `0.1`), for messages too.
 std::string expression_text(const model::ex& e);
 
-}  // namespace eomgen::description
+}  // namespace eomgen::emit

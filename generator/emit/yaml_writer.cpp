@@ -1,4 +1,4 @@
-#include "description/yaml_writer.hpp"
+#include "emit/yaml_writer.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,7 +15,7 @@
 #include "emit/escape.hpp"
 #include "error.hpp"
 
-namespace eomgen::description {
+namespace eomgen::emit {
 
 namespace {
 
@@ -457,7 +457,7 @@ std::string write_yaml(const model::Model& m) {
   // What is written loads: moving a joint frame onto its axis (a DH frame 1e30 m from it) can
   // take a centre of mass, and the inertia about the frame, past the bounds the readers check.
   try {
-    parse_yaml(text, "the YAML written");
+    description::parse_yaml(text, "the YAML written");
   } catch (const DescriptionError& e) {
     model::Location where{emit::escape::terminal(m.source)};
     const std::string& field = e.field();
@@ -474,4 +474,4 @@ std::string write_yaml(const model::Model& m) {
   return text;
 }
 
-}  // namespace eomgen::description
+}  // namespace eomgen::emit
