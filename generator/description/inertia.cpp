@@ -58,6 +58,20 @@ model::Mat3 steiner(const ex& m, const model::Vec3& d) {
 }
 }  // namespace
 
+model::Body to_body(const NumericBody& b) {
+  model::Body body;
+  body.mass = model::decimal(b.mass);
+  body.com = model::vec3(model::decimal(b.com[0]), model::decimal(b.com[1]), model::decimal(b.com[2]));
+  body.inertia = model::zero3();
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = model::decimal(b.inertia(static_cast<int>(r), static_cast<int>(c)));
+  return body;
+}
+
+NumericBody numeric(const model::Body& b, const GiNaC::exmap& values) {
+  return {model::evaluate(b.mass, values), model::evaluate_vec3(b.com, values), model::evaluate_mat3(b.inertia, values)};
+}
+
 model::Body combine(const std::vector<model::Body>& bodies, const GiNaC::exmap& defaults) {
   if (bodies.size() == 1) return bodies.front();
   model::Body out;

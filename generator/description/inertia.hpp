@@ -29,6 +29,18 @@ model::Body transform_body(const model::Body& body, const model::Pose& pose);
 /// that centre by Steiner's theorem. A massless sum has its centre at the origin.
 model::Body combine(const std::vector<model::Body>& bodies, const GiNaC::exmap& defaults);
 
+/// A body in numbers (a URDF's <inertial>, a sum of bodies in doubles): mass, centre of mass,
+/// inertia about the centre of mass.
+struct NumericBody {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+/// A model::Body of it, each number the shortest decimal that reads back to it (model::decimal),
+/// and a model::Body's numbers at `values`.
+model::Body to_body(const NumericBody& b);
+NumericBody numeric(const model::Body& b, const GiNaC::exmap& values);
+
 /// How far a numeric inertia tensor (about the centre of mass) is from a physical one.
 struct InertiaCheck {
   enum class Verdict {

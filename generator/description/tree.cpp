@@ -23,16 +23,6 @@ using model::ex;
 // ---------------------------------------------------------------------------------------------
 // Summing bodies fixed together
 
-struct NumericBody {
-  double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-};
-
-NumericBody numeric(const model::Body& b, const GiNaC::exmap& values) {
-  return {model::evaluate(b.mass, values), model::evaluate_vec3(b.com, values), model::evaluate_mat3(b.inertia, values)};
-}
-
 bool is_zero(const NumericBody& b) { return b.mass == 0 && b.inertia.isZero(0); }
 
 /// Bodies in one frame summed in doubles: mass, mass-weighted centre, Steiner's theorem.
@@ -64,16 +54,6 @@ NumericBody sum_numeric(const std::vector<NumericBody>& bodies) {
   clean(out.com);
   clean(out.inertia);
   return out;
-}
-
-model::Body to_body(const NumericBody& b) {
-  model::Body body;
-  body.mass = model::decimal(b.mass);
-  body.com = model::vec3(model::decimal(b.com[0]), model::decimal(b.com[1]), model::decimal(b.com[2]));
-  body.inertia = model::zero3();
-  for (unsigned r = 0; r < 3; ++r)
-    for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = model::decimal(b.inertia(static_cast<int>(r), static_cast<int>(c)));
-  return body;
 }
 
 /// A body stated in a link's frame, placed in the carrier's frame at `pose` (numerically: the
@@ -285,7 +265,6 @@ model::Model TreeBuilder::finish(model::Model m) {
   std::vector<std::vector<model::Body>> exact_parts(m.joints.size() + 1);
   std::vector<bool> has_inertial(m.joints.size() + 1, false), lacks_inertial(m.joints.size() + 1, false);
   bool repaired = false;
-  std::vector<model::Body> as_written_base;
   std::vector<std::vector<NumericBody>> written_parts(m.joints.size() + 1);
   for (const int l : carried) {
     const Link& link = links_[static_cast<std::size_t>(l)];
@@ -300,15 +279,17 @@ model::Model TreeBuilder::finish(model::Model m) {
     model::Body body = *link.spec.body;
     NumericBody n = numeric(body, defaults_);
     written_parts[slot].push_back(moved(n, at.pose, defaults_));
-    if (const auto nearest = link.spec.checked ? std::nullopt
-                             : settle_inertia(n.inertia, link.spec.where, link.spec.field + ".inertia", link.spec.written,
-                                              options_, warnings_, problems)) {
+    const std::optional<Eigen::Matrix3d> nearest =
+        link.spec.checked ? std::nullopt
+                          : settle_inertia(n.inertia, link.spec.where, link.spec.field + ".inertia", link.spec.written,
+                                           options_, warnings_, problems);
+    if (nearest) {
       n.inertia = *nearest;
       repaired = true;
-      for (unsigned r = 0; r < 3; ++r)
-        for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = model::decimal((*nearest)(static_cast<int>(r), static_cast<int>(c)));
+      body.inertia = to_body(n).inertia;
     }
-    if (summation_ == Summation::floating) numeric_parts[slot].push_back(moved(n, at.pose, defaults_));
+    if (summation_ == Summation::floating)
+      numeric_parts[slot].push_back(nearest ? moved(n, at.pose, defaults_) : written_parts[slot].back());
     else if (link.parent_joint < 0 || joints_[static_cast<std::size_t>(link.parent_joint)].moving)
       exact_parts[slot].push_back(body);  // the carrier's own link, in its own frame
     else

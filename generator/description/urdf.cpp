@@ -74,12 +74,6 @@ std::string moving_urdf_types() {
   return out;
 }
 
-struct NumericBody {
-  double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-};
-
 /// Every error of the importer goes through here.
 struct Document {
   std::string path;
@@ -412,16 +406,6 @@ std::optional<NumericBody> inertial_of(const Document& doc, const std::string& l
   const Transform T = origin_of(doc, inertial, link_field(link, "inertial.origin"));
   body.com = T.p;
   body.inertia = T.R.isIdentity(0) ? I : Eigen::Matrix3d(T.R * I * T.R.transpose());
-  return body;
-}
-
-model::Body to_body(const NumericBody& b) {
-  model::Body body;
-  body.mass = num(b.mass);
-  body.com = model::vec3(num(b.com[0]), num(b.com[1]), num(b.com[2]));
-  body.inertia = model::zero3();
-  for (unsigned r = 0; r < 3; ++r)
-    for (unsigned c = 0; c < 3; ++c) body.inertia(r, c) = num(b.inertia(static_cast<int>(r), static_cast<int>(c)));
   return body;
 }
 
