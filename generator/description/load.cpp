@@ -1,29 +1,34 @@
 #include "description/load.hpp"
 
-#include "error.hpp"
+#include "description/format.hpp"
+#include "description/input_file.hpp"
 #include "description/params.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
+#include "error.hpp"
 
 namespace eomgen::description {
 
 namespace {
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 model::Model read(const std::string& path, const LoadOptions& options) {
-  if (ends_with(path, ".urdf") || ends_with(path, ".xml")) return load_urdf(path, options);
-  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) {
-    if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF files only");
-    if (options.floating_base)
-      throw DescriptionError({path}, "--floating-base",
-                             "applies to URDF files only; a YAML description states a floating base itself, with "
-                             "`base: {type: floating, link: {...}}`");
-    return load_yaml(path, options);
+  const Format format = detect_format(path, read_description_file(path));
+  switch (format) {
+    case Format::urdf: return load_urdf(path, options);
+    case Format::yaml:
+      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF files only");
+      if (options.floating_base)
+        throw DescriptionError({path}, "--floating-base",
+                               "applies to URDF files only; a YAML description states a floating base itself, with "
+                               "`base: {type: floating, link: {...}}`");
+      return load_yaml(path, options);
+    case Format::xacro:
+    case Format::mjcf:
+    case Format::sdf: break;
   }
-  throw DescriptionError({path}, "", "unknown description format: expected a .yaml, .yml or .urdf file");
+  throw DescriptionError({path}, "", std::string("a description in ") + format_name(format) + ", which this build does not read");
 }
+
 }  // namespace
 
 model::Model load(const std::string& path, const LoadOptions& options) {

@@ -1,4 +1,4 @@
-// One entry point for every description format: .yaml/.yml or .urdf, chosen by extension.
+// One entry point for every description format, told from the file's content (description/format.hpp).
 #pragma once
 
 #include <string>
