@@ -33,6 +33,7 @@ std::string info_text(const model::Model& m) {
                      m.coupled() ? fmt::format(", {} of them independent", m.coordinates()) : "",
                      m.floating_base ? fmt::format(" on a floating base (nq = {}, nv = {})", m.nq(), m.nv()) : "");
   if (!m.description.empty()) out += "  " + emit::escape::terminal(m.description) + "\n";
+  if (!m.format.empty()) out += "format: " + m.format + "\n";
   if (!m.parameters.empty()) {
     out += "parameters:\n";
     for (const auto& p : m.parameters)

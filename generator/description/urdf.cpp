@@ -542,6 +542,7 @@ model::Model load_urdf(const std::string& path, const LoadOptions& options) {
                                " (generate --name chooses another)"));
   }
   m.source = path;
+  m.format = "URDF, read by urdfdom";
   m = tree.finish(std::move(m));
 
   // What the model leaves out: moving joints hanging off it.

@@ -59,6 +59,7 @@ class Reader {
     keys(root, "", {"name", "description", "parameters", "gravity", "kinematics", "convention", "base", "joints", "tip", "tips"});
     model::Model m;
     m.source = file_;
+    m.format = "YAML (eomgen's own format), read by yaml-cpp";
     m.name = identifier(root["name"], "name", IdentifierUse::robot, scalar(require(root, "name", ""), "name"));
     if (root["description"]) m.description = scalar(root["description"], "description");
     if (root["parameters"]) read_parameters(root["parameters"], m);

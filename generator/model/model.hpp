@@ -180,6 +180,8 @@ struct Model {
   std::string name;                 // an identifier of every output (description/names.hpp)
   Text description;
   Text source;                      // the file it was read from
+  /// The format it was read in and by what: "URDF, read by urdfdom", "MJCF, compiled by MuJoCo 2.2.2".
+  std::string format;
   std::vector<Parameter> parameters;  // in description order
   std::vector<Joint> joints;
   /// The tip frames, at least one. tips[0] is the tip {n+1} whose wrench the header's
