@@ -10,6 +10,16 @@ else()
   set(eomgen_test_code_level -O1)
 endif()
 
+# The random states of each numeric proof of a header or a regressor (support/proof_states.hpp):
+# 1,000 in the build without the sanitizers, 100 under them, which check the code's paths, the
+# same at every state of a straight-line header, at 50-400 times the cost of a state.
+if(EOMGEN_SANITIZE)
+  set(PROOF_STATES 100)
+else()
+  set(PROOF_STATES 1000)
+endif()
+add_compile_definitions(EOMGEN_PROOF_STATES=${PROOF_STATES})
+
 add_library(eomgen_test_main OBJECT test_main.cpp)
 target_link_libraries(eomgen_test_main PUBLIC doctest::doctest)
 

@@ -1,6 +1,6 @@
 // eomgen generate --functions: the UR5's header with three functions only (tests/CMakeLists.txt:
 // ur5_functions, generated at build time), compiled with eomgen's warnings, against the runtime
-// on 1,000 random states (generate_test.cpp checks that the others are not in it).
+// on 1,000 random states (100 under the sanitizers) (generate_test.cpp checks that the others are not in it).
 #include <doctest/doctest.h>
 
 #include <random>
@@ -10,6 +10,7 @@
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
 #include "support/checks.hpp"
+#include "support/proof_states.hpp"
 #include "ur5_functions.hpp"
 
 namespace {
@@ -18,7 +19,7 @@ namespace robot = ur5_functions;
 
 }  // namespace
 
-TEST_CASE("generate --functions: the UR5's mass_matrix, inverse_dynamics and tip_pose alone equal the runtime on 1,000 random states") {
+TEST_CASE("generate --functions: the UR5's mass_matrix, inverse_dynamics and tip_pose alone equal the runtime on 1,000 random states (100 under the sanitizers)") {
   static_assert(!robot::has_forward_dynamics, "forward_dynamics was not asked for");
   const eomgen::Model<double> rt =
       eomgen::model::to_runtime(eomgen::description::load(std::string(EOMGEN_SOURCE_DIR) + "/robots/ur5.yaml"));
@@ -26,7 +27,7 @@ TEST_CASE("generate --functions: the UR5's mass_matrix, inverse_dynamics and tip
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-3, 3);
   double worst[3] = {0, 0, 0};
-  for (int k = 0; k < 1000; ++k) {
+  for (int k = 0; k < eomgen::testing::proof_states; ++k) {
     robot::Vector<double> q, qd, qdd;
     for (int i = 0; i < robot::nv; ++i) q[i] = u(rng), qd[i] = u(rng), qdd[i] = u(rng);
     const Eigen::VectorXd qx = q, qdx = qd, qddx = qdd;

@@ -13,6 +13,7 @@
 #include "emit/print.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
+#include "support/proof_states.hpp"
 #include "support/regressor_check.hpp"
 #include "support/robot_files.hpp"
 #include "symbolic/regressor.hpp"
@@ -110,16 +111,16 @@ void check_regressor(const model::Model& m, int states) {
 
 }  // namespace
 
-TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states for every robot in robots/" * doctest::test_suite("regressor")) {
+TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states (100 under the sanitizers) for every robot in robots/" * doctest::test_suite("regressor")) {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
     if (e.path().extension() != ".yaml") continue;
     CAPTURE(e.path().string());
     const model::Model m = description::load(e.path().string());
-    check_regressor(m, 1000);
+    check_regressor(m, testing::proof_states);
   }
 }
 
-TEST_CASE("Y pi is the runtime's torque at 1,000 states for every vendor arm's URDF as a whole tree, and for Solo-12 and the UR5 on floating bases" * doctest::test_suite("regressor")) {
+TEST_CASE("Y pi is the runtime's torque at 1,000 states (100 under the sanitizers) for every vendor arm's URDF as a whole tree, and for Solo-12 and the UR5 on floating bases" * doctest::test_suite("regressor")) {
   std::vector<std::pair<std::string, bool>> inputs;
   for (const std::string& path : eomgen::testing::vendor_arm_urdfs()) inputs.emplace_back(path, false);
   inputs.emplace_back(eomgen::testing::urdf_path("solo12"), true);
@@ -131,7 +132,7 @@ TEST_CASE("Y pi is the runtime's torque at 1,000 states for every vendor arm's U
     description::LoadOptions options;
     options.floating_base = input.second;
     const model::Model m = description::load(path, options);
-    check_regressor(m, 1000);
+    check_regressor(m, testing::proof_states);
   }
 }
 

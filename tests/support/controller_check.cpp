@@ -19,6 +19,7 @@
 #include "support/autodiff_model.hpp"
 #include "support/checks.hpp"
 #include "support/header_check_detail.hpp"
+#include "support/proof_states.hpp"
 
 namespace eomgen::testing {
 
@@ -99,7 +100,7 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
   constexpr int count = sizeof(names) / sizeof(names[0]);
   double worst[count] = {};
   const auto at = [&](int i, double e) { worst[i] = std::max(worst[i], e); };
-  for (int s = 0; s < 1000; ++s) {
+  for (int s = 0; s < proof_states; ++s) {
     Vec q(facts.nq), qd(N), qdd(N), tau(N), F(6);
     for (int k = 0; k < facts.nq; ++k) q[k] = angle(rng);
     if (facts.floating_base) q.segment<4>(3).normalize();

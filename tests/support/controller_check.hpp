@@ -32,7 +32,7 @@ struct ControllerFunctions {
   std::function<Vec(const Vec& q, const Vec& qd, const Vec& qdd)> inverse_dynamics_float;
 };
 
-/// On 1,000 seeded random states (relative errors):
+/// On proof_states seeded random states (1,000; 100 under the sanitizers), relative errors:
 /// - the derivatives against central differences of the runtime's rnea (plus the description's
 ///   friction; a floating base moved in its tangent space by the runtime's integrate), below 1e-6:
 ///   d tau/d q, d tau/d qd, and d qdd/d x = -M^-1 d tau/d x at qdd = aba(q, qd, tau) with the

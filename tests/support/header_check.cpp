@@ -15,6 +15,7 @@
 #include "model/to_runtime.hpp"
 #include "support/checks.hpp"
 #include "support/header_check_detail.hpp"
+#include "support/proof_states.hpp"
 #include "support/regressor_check.hpp"
 
 namespace eomgen::testing {
@@ -82,7 +83,7 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
   double worst[10] = {};
   int singular_states = 0;
   const char* names[10] = {"M", "c", "C", "g", "tau", "qdd", "K", "P", "friction", "J^T F_tip"};
-  for (int s = 0; s < 1000; ++s) {
+  for (int s = 0; s < proof_states; ++s) {
     const Vec q = random_configuration(rng, facts.nq, floating_base);
     Vec qd(N), qdd(N), tau(N);
     Vec F_tip(6);
@@ -111,7 +112,7 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
       at(9, relative(h.tip_wrench_torque[t](q, F_tip), tip_wrench_torque(rt, data, q, F_tip, static_cast<int>(t))));
   }
   // The header's word on M against the runtime's M: regular everywhere, or singular everywhere.
-  CHECK(singular_states == (facts.mass_matrix_singular ? 1000 : 0));
+  CHECK(singular_states == (facts.mass_matrix_singular ? proof_states : 0));
   if (!facts.has_forward_dynamics) CHECK(facts.mass_matrix_singular);
   for (int i = 0; i < 10; ++i) {
     const std::string quantity = names[i];
@@ -175,7 +176,7 @@ void check_regressor_against_runtime(const HeaderFacts& facts, const RegressorFu
   REQUIRE(beta_random.size() == B);
   std::uniform_real_distribution<double> rate(-2, 2), accel(-5, 5);
   double worst[4] = {};
-  for (int s = 0; s < 1000; ++s) {
+  for (int s = 0; s < proof_states; ++s) {
     const Vec q = random_configuration(rng, facts.nq, m.floating_base);
     Vec qd(N), qdd(N);
     for (int k = 0; k < N; ++k) qd[k] = rate(rng), qdd[k] = accel(rng);

@@ -41,8 +41,9 @@ struct HeaderFunctions {
   std::vector<std::function<Vec(const Vec& q, const Vec& F_tip)>> tip_wrench_torque;
 };
 
-/// Compares the header's functions with the runtime on 1,000 seeded random states, the model
-/// loaded from facts.robot (with --floating-base when facts.floating_base_option).
+/// Compares the header's functions with the runtime on proof_states seeded random states (1,000;
+/// 100 under the sanitizers: support/proof_states.hpp), the model loaded from facts.robot (with
+/// --floating-base when facts.floating_base_option).
 /// Where M is singular, forward dynamics is not defined: a header without forward_dynamics
 /// (has_forward_dynamics false) must have M singular at every state, and qdd is compared only
 /// where M is regular -- at every state when the header says nothing about a singular M.
@@ -67,9 +68,10 @@ struct RegressorFunctions {
 };
 
 /// regressor(q, qd, qdd) pi and base_regressor(q, qd, qdd) base_parameters(pi) against the
-/// runtime's Newton-Euler torque plus friction on 1,000 seeded random states, for the
-/// description's pi (against the model as loaded) and for a random, non-physical pi (against the
-/// runtime model given that pi, support/regressor_check.hpp).
+/// runtime's Newton-Euler torque plus friction on proof_states seeded random states (1,000; 100
+/// under the sanitizers: support/proof_states.hpp), for the description's pi (against the model
+/// as loaded) and for a random, non-physical pi (against the runtime model given that pi,
+/// support/regressor_check.hpp).
 void check_regressor_against_runtime(const HeaderFacts& facts, const RegressorFunctions& header);
 
 }  // namespace eomgen::testing
