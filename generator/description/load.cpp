@@ -3,6 +3,7 @@
 #include "description/format.hpp"
 #include "description/input_file.hpp"
 #include "description/params.hpp"
+#include "description/sdf.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
 #include "error.hpp"
@@ -13,18 +14,20 @@ namespace {
 
 model::Model read(const std::string& path, const LoadOptions& options) {
   const Format format = detect_format(path, read_description_file(path));
+  if (options.model && format != Format::sdf)
+    throw DescriptionError({path}, "--model", std::string("applies to SDF files only, found ") + format_name(format));
   switch (format) {
     case Format::urdf: return load_urdf(path, options);
+    case Format::sdf: return load_sdf(path, options);
     case Format::yaml:
-      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF files only");
+      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF and SDF files only");
       if (options.floating_base)
         throw DescriptionError({path}, "--floating-base",
-                               "applies to URDF files only; a YAML description states a floating base itself, with "
+                               "applies to URDF and SDF files only; a YAML description states a floating base itself, with "
                                "`base: {type: floating, link: {...}}`");
       return load_yaml(path, options);
     case Format::xacro:
-    case Format::mjcf:
-    case Format::sdf: break;
+    case Format::mjcf: break;
   }
   throw DescriptionError({path}, "", std::string("a description in ") + format_name(format) + ", which this build does not read");
 }

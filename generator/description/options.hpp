@@ -1,4 +1,4 @@
-// How a description is loaded: the choices a user makes on the command line (--tip, --floating-base,
+// How a description is loaded: the choices a user makes on the command line (--tip, --model, --floating-base,
 // --strict, --repair-inertia, --snap-angles, --param, --mimic), shared by every reader.
 #pragma once
 
@@ -14,10 +14,12 @@ enum class MimicPolicy {
 };
 
 struct LoadOptions {
-  /// URDF: the tip links, comma-separated ("A" or "A,B"): the sub-tree of the paths from the root
+  /// URDF, SDF: the tip links or frames, comma-separated ("A" or "A,B"): the sub-tree of the paths from the root
   /// to them, tips in that order; unset, the whole tree.
   std::optional<std::string> tip;
-  /// URDF: the root link is a free-floating base body (a YAML states it with `base:`).
+  /// SDF: the model of a world file to load (a world with one model takes it unasked).
+  std::optional<std::string> model;
+  /// URDF, SDF: the root link is a free-floating base body (a YAML states it with `base:`).
   bool floating_base = false;
   /// Refuse what is otherwise loaded with a warning (an inertia slightly off physical).
   bool strict = false;
