@@ -9,8 +9,9 @@
 #   NAME <name>            --name: the namespace and file name (default: the description's file name)
 #   LANG cpp|c|python|matlab   --lang: NAME.hpp (default), NAME.h, NAME.py or NAME.m
 #   FUNCTIONS <f>[,<f>...] --functions: only these functions of the header
-#   TIP <link>[,<link>...] --tip (URDF)           PARAM <name>[,<name>...]  --param
-#   SNAP_ANGLES <tol>      --snap-angles          FLOATING_BASE             --floating-base (URDF)
+#   TIP <link>[,<link>...] --tip (URDF, SDF)      PARAM <name>[,<name>...]  --param
+#   MODEL <name>           --model (SDF world)    FLOATING_BASE             --floating-base (URDF, SDF)
+#   SNAP_ANGLES <tol>      --snap-angles
 #   REGRESSOR              --regressor            STRICT                    --strict
 #   REPAIR_INERTIA         --repair-inertia       STATS, QUIET              --stats, --quiet
 #   MIMIC coupled|independent  --mimic: mimic joints tied to their source (default) or joints of their own
@@ -19,7 +20,7 @@
 # SNAP_ANGLES 1e-4. The banner names the description by its path relative to
 # ${CMAKE_CURRENT_SOURCE_DIR}. A test of eomgen holds these lists equal to the command line's.
 set(EOMGEN_GENERATE_FLAGS FLOATING_BASE REGRESSOR STRICT REPAIR_INERTIA STATS QUIET)
-set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP PARAM SNAP_ANGLES MIMIC)
+set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP MODEL PARAM SNAP_ANGLES MIMIC)
 
 function(eomgen_generate)
   cmake_parse_arguments(arg "${EOMGEN_GENERATE_FLAGS}" "TARGET;ROBOT;OUTPUT_DIR;${EOMGEN_GENERATE_VALUES}" "" ${ARGN})

@@ -104,6 +104,7 @@ void announce_closed_form(const eomgen::model::Model& model, const std::string& 
 std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& options) {
   std::vector<std::string> out;
   if (options.tip) out.insert(out.end(), {"--tip", *options.tip});
+  if (options.model) out.insert(out.end(), {"--model", *options.model});
   if (options.floating_base) out.push_back("--floating-base");
   if (options.strict) out.push_back("--strict");
   if (options.repair_inertia) out.push_back("--repair-inertia");
@@ -149,7 +150,8 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
 }
 
 constexpr const char* tip_help =
-    "URDF: the tip links, comma-separated (A or A,B): model the paths from the root to them (default the whole tree)";
+    "URDF, SDF: the tip links or frames, comma-separated (A or A,B): model the paths from the root to them (default the "
+    "whole tree)";
 
 int run(int argc, char** argv) {
   // A test hook: an internal error before any work, so a test can see its status (70) and message.
@@ -276,8 +278,10 @@ int run(int argc, char** argv) {
   // How descriptions are loaded, on every subcommand.
   eomgen::description::LoadOptions load_options;
   double snap_angles = 0;
+  std::string model_name;
   for (CLI::App* command : {info, convert, print, report, verify, generate, identify, excite}) {
-    command->add_flag("--floating-base", load_options.floating_base, "URDF: the root link is a free-floating base");
+    command->add_option("--model", model_name, "SDF: the model of a world file to load (a world with one model takes it)");
+    command->add_flag("--floating-base", load_options.floating_base, "URDF, SDF: the root link is a free-floating base");
     command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
     command->add_flag("--repair-inertia", load_options.repair_inertia,
                       "move inertias slightly off physical to the nearest physical ones (says how far)");
@@ -331,6 +335,7 @@ int run(int argc, char** argv) {
   }
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
+  if (!model_name.empty()) options.model = model_name;
   if (snap_angles > 0) options.snap_angles = snap_angles;
   if (!params.empty()) options.params = params;
   const eomgen::model::Model model = eomgen::description::load(robot, options);
