@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "description/sdf.hpp"
 #include "description/urdf.hpp"
 #include "description/yaml_description.hpp"
 #include "identify/log.hpp"
@@ -40,6 +41,8 @@ std::string quoted(const std::string& text) {
 void read_yaml(const std::string& text, const std::string& path) { convert(description::parse_yaml(text, path)); }
 
 void read_urdf(const std::string& path) { convert(description::load_urdf(path, std::nullopt)); }
+
+void read_sdf(const std::string& path) { convert(description::load_sdf(path, {})); }
 
 void read_log(const std::string& text) {
   identify::LogColumns columns;

@@ -1,10 +1,13 @@
 #include "description/sdf.hpp"
 
+#include <console_bridge/console.h>
 #include <sdf/sdf.hh>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -252,22 +255,112 @@ class Reader {
   std::multimap<std::string, const tinyxml2::XMLElement*> named_;
 };
 
-/// The ParserConfig of a load: model:// URIs found in GZ_SIM_RESOURCE_PATH, IGN_GAZEBO_RESOURCE_PATH
-/// and SDF_PATH, as Gazebo finds them.
-sdf::ParserConfig parser_config() {
-  sdf::ParserConfig config;
+/// The directories model:// URIs are found in: GZ_SIM_RESOURCE_PATH, IGN_GAZEBO_RESOURCE_PATH and
+/// SDF_PATH, as Gazebo finds them.
+std::vector<std::string> model_paths() {
+  std::vector<std::string> out;
   for (const char* variable : {"GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH", "SDF_PATH"}) {
     const char* value = std::getenv(variable);
     if (value == nullptr) continue;
     const std::string list = value;
     for (std::size_t start = 0; start <= list.size();) {
       const std::size_t colon = std::min(list.find(':', start), list.size());
-      if (colon > start) config.AddURIPath("model://", list.substr(start, colon - start));
+      if (colon > start) out.push_back(list.substr(start, colon - start));
       start = colon + 1;
     }
   }
+  return out;
+}
+
+/// How deep <include>s may nest (a world including a robot including its gripper is three).
+constexpr int max_include_depth = 16;
+
+/// The files libsdformat will read for the <include>s of `text` (the file `path`), checked before
+/// it reads them: each a regular file (a FIFO or a device would block it), well-formed and within
+/// max_xml_depth (description/xml.hpp), and no <include> cycle or nesting beyond
+/// max_include_depth (libsdformat follows either until it runs out of stack). A URI that cannot
+/// be found here is left to libsdformat, which says so.
+void check_includes(const std::string& path, const std::string& text, std::vector<std::string>& stack) {
+  namespace fs = std::filesystem;
+  const XmlDocument xml(path, text);
+  std::vector<const tinyxml2::XMLElement*> walk;
+  if (xml.root()) walk.push_back(xml.root());
+  const fs::path dir = fs::path(path).parent_path();
+  while (!walk.empty()) {
+    const tinyxml2::XMLElement* e = walk.back();
+    walk.pop_back();
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) walk.push_back(c);
+    if (std::string(e->Name()) != "include") continue;
+    const tinyxml2::XMLElement* uri_element = e->FirstChildElement("uri");
+    const char* written = uri_element ? uri_element->GetText() : nullptr;
+    if (written == nullptr) continue;
+    std::string uri = written;
+    uri.erase(0, uri.find_first_not_of(" \t\r\n"));
+    uri.erase(uri.find_last_not_of(" \t\r\n") + 1);
+    std::vector<fs::path> candidates;
+    if (uri.rfind("model://", 0) == 0) {
+      for (const std::string& root : model_paths()) candidates.push_back(fs::path(root) / uri.substr(8));
+    } else if (uri.find("://") == std::string::npos || uri.rfind("file://", 0) == 0) {
+      const fs::path file = uri.rfind("file://", 0) == 0 ? fs::path(uri.substr(7)) : fs::path(uri);
+      candidates.push_back(file.is_absolute() ? file : dir / file);
+    }
+    const Location where = xml.at(uri_element);
+    for (const fs::path& candidate : candidates) {
+      std::error_code ec;
+      const fs::file_status status = fs::status(candidate, ec);
+      if (ec || !fs::exists(status)) continue;
+      std::vector<fs::path> files;
+      if (fs::is_directory(status)) {
+        // A model's directory: libsdformat reads its model.config, then the <sdf> files it names.
+        const fs::path config = candidate / "model.config";
+        if (!fs::exists(config, ec)) break;
+        std::string config_text;
+        if (const auto problem = read_input_file(config.string(), false, config_text))
+          throw DescriptionError(where, "include.uri", config.string() + " " + problem->why);
+        const XmlDocument model_config(config.string(), config_text);
+        for (const tinyxml2::XMLElement* m = model_config.root(); m; m = nullptr)
+          for (const tinyxml2::XMLElement* f = m->FirstChildElement("sdf"); f; f = f->NextSiblingElement("sdf"))
+            if (f->GetText()) files.push_back(candidate / f->GetText());
+      } else {
+        files.push_back(candidate);
+      }
+      for (const fs::path& file : files) {
+        const std::string name = fs::weakly_canonical(file, ec).string();
+        if (std::find(stack.begin(), stack.end(), name) != stack.end())
+          throw DescriptionError(where, "include.uri", "expected includes that end, found a cycle: " + quote(uri) + " includes " +
+                                                           quote(file.string()) + " again");
+        if (stack.size() >= static_cast<std::size_t>(max_include_depth))
+          throw DescriptionError(where, "include.uri", "expected <include>s nested at most " + std::to_string(max_include_depth) +
+                                                           " deep, found more");
+        std::string included;
+        if (const auto problem = read_input_file(file.string(), false, included))
+          throw DescriptionError(where, "include.uri", quote(file.string()) + ": " + problem->why);
+        stack.push_back(name);
+        check_includes(file.string(), included, stack);
+        stack.pop_back();
+      }
+      break;  // libsdformat takes the first it finds
+    }
+  }
+}
+
+/// The ParserConfig of a load: model:// URIs found in model_paths().
+sdf::ParserConfig parser_config() {
+  sdf::ParserConfig config;
+  for (const std::string& dir : model_paths()) config.AddURIPath("model://", dir);
   return config;
 }
+
+/// Silences urdfdom, which libsdformat calls for an included URDF, during a load: libsdformat
+/// reports what it could not read itself.
+class QuietUrdfdom : public console_bridge::OutputHandler {
+ public:
+  QuietUrdfdom() { console_bridge::useOutputHandler(this); }
+  ~QuietUrdfdom() override { console_bridge::restorePreviousOutputHandler(); }
+  QuietUrdfdom(const QuietUrdfdom&) = delete;
+  QuietUrdfdom& operator=(const QuietUrdfdom&) = delete;
+  void log(const std::string&, console_bridge::LogLevel, const char*, int) override {}
+};
 
 /// libsdformat's errors as problems. An inertia it finds invalid is left to the tree builder's
 /// policy (tree.hpp), which loads a body slightly off physical with a warning; an <include> of a
@@ -434,12 +527,16 @@ model::Joint moving_joint(Reader& reader, const FlatJoint& flat, const Rigid& X_
 
 model::Model load_sdf(const std::string& path, const LoadOptions& options) {
   Reader reader(path, options);
-  reader.index(read_description_file(path));
+  const std::string text = read_description_file(path);
+  reader.index(text);
+  std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
+  check_includes(path, text, stack);
 
   sdf::Console::Instance()->SetQuiet(true);
   sdf::Root root;
   sdf::Errors errors;
   try {
+    const QuietUrdfdom quiet;
     errors = root.Load(path, parser_config());
   } catch (const std::exception& e) {
     throw DescriptionError({path}, "", std::string("libsdformat cannot read it: ") + e.what());
@@ -589,11 +686,12 @@ model::Model load_sdf(const std::string& path, const LoadOptions& options) {
 
   // Gravity in the root link's frame: the world's when the file states it.
   const Rigid X_world_root = X_world_model * reader.links[link_index.at(root_name)].X;
-  const bool stated = world && world->Element() && world->Element()->HasElement("gravity");
+  const sdf::ElementPtr gravity = world && world->Element() ? world->Element()->FindElement("gravity") : nullptr;
+  const bool stated = gravity && gravity->GetExplicitlySetInFile();  // libsdformat adds it, -9.8, when absent
   const Eigen::Vector3d g_world = stated ? vector(world->Gravity()) : Eigen::Vector3d(0, 0, -9.81);
   for (int k = 0; k < 3; ++k)
     if (const auto problem = magnitude_problem(g_world[k]))
-      throw DescriptionError(reader.at(world->Element()->GetElement("gravity")), "world.gravity", *problem);
+      throw DescriptionError(reader.at(gravity), "world.gravity", *problem);
   const Eigen::Matrix3d R_root = snapped(X_world_root.R);
   if (stated || !R_root.isIdentity(0)) m.gravity = vec3(cleaned(Eigen::Vector3d(R_root.transpose() * g_world)));
 
