@@ -497,6 +497,30 @@ TEST_CASE("cli: the banner's command carries --tip and a quoted path, and gives 
   CHECK(read_text(tmp / "b/pendulum.hpp") == header);
 }
 
+TEST_CASE("cli: an SDF world's --model is the banner's too; without it, a world of two models is status 2 naming them") {
+  const TempDir tmp;
+  const std::string model = R"(<link name="base"/><link name="bob"><pose>0 0 -1 0 0 0</pose>
+      <inertial><mass>1</mass><inertia><ixx>0.01</ixx><iyy>0.01</iyy><izz>0.01</izz></inertia></inertial></link>
+      <joint name="hinge" type="revolute"><parent>base</parent><child>bob</child><axis><xyz>1 0 0</xyz></axis></joint>)";
+  const std::string world = tmp / "lab.sdf";
+  std::ofstream(world) << "<sdf version='1.9'><world name='lab'><model name='left'>" << model << "</model><model name='right'>"
+                       << model << "</model></world></sdf>\n";
+  const Result several = run_cli(tmp, "info '" + world + "'");
+  CHECK(several.status == 2);
+  CHECK(several.err.find("--model: expected a world with one model, or --model naming one, found 2 models: left, right") !=
+        std::string::npos);
+  REQUIRE(run_cli(tmp, "generate '" + world + "' --model right --name pendulum -o '" + tmp / "a" + "'").status == 0);
+  const std::string header = read_text(tmp / "a/pendulum.hpp");
+  std::smatch m;
+  REQUIRE(std::regex_search(header, m, std::regex("regenerate with\n//   (eomgen generate [^\n]*)\n")));
+  std::string command = m[1].str();
+  CHECK(command == "eomgen generate " + world + " --model right --name pendulum -o DIR");  // quoted only where it needs
+  command.replace(command.find("-o DIR"), 6, "-o '" + tmp / "b" + "'");
+  command.replace(0, 6, "'" + cli + "'");
+  REQUIRE(run("cd / && " + command) == 0);
+  CHECK(read_text(tmp / "b/pendulum.hpp") == header);
+}
+
 TEST_CASE("cli: generate --name says what is wrong: a keyword, or not an identifier") {
   const TempDir tmp;
   const Result keyword = run_cli(tmp, "generate robots/planar_2r.yaml --name class -o '" + tmp / "out" + "'");
