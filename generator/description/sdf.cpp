@@ -54,6 +54,15 @@ template <class M> M cleaned(M m) {
   return m;
 }
 
+/// A position in metres with the rounding of composed poses (1e-17 where a pose gives 0) zeroed:
+/// entries within 1e-14 of the larger of 1 m and its largest entry.
+Eigen::Vector3d cleaned_position(Eigen::Vector3d p) {
+  const double floor = 1e-14 * std::max(1.0, p.cwiseAbs().maxCoeff());
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(p[k]) <= floor) p[k] = 0;
+  return p;
+}
+
 /// A rotation within model::right_angle_tolerance of a signed permutation (the rotations of
 /// right angles) as exactly that one, as the URDF reader snaps such angles; others cleaned.
 Eigen::Matrix3d snapped(const Eigen::Matrix3d& R) {
@@ -72,7 +81,7 @@ model::Pose pose_of(const Rigid& X) {
   const Eigen::Matrix3d R = snapped(X.R);
   for (unsigned r = 0; r < 3; ++r)
     for (unsigned c = 0; c < 3; ++c) pose.R(r, c) = model::decimal(R(static_cast<int>(r), static_cast<int>(c)));
-  pose.p = vec3(cleaned(X.p));
+  pose.p = vec3(cleaned_position(X.p));
   return pose;
 }
 
@@ -442,7 +451,7 @@ LinkSpec link_spec(Reader& reader, const FlatLink& link) {
       return spec;
     }
   if (body.mass < 0) reader.problems.add(link.where, spec.field + ".mass", "expected a mass >= 0, found " + model::shortest_decimal(body.mass));
-  body.com = cleaned(X.p);
+  body.com = cleaned_position(X.p);
   const Eigen::Matrix3d R = snapped(X.R);
   body.inertia = R.isIdentity(0) ? I : Eigen::Matrix3d(R * I * R.transpose());
   spec.written = "mass " + model::shortest_decimal(body.mass) + " kg, ixx=" + model::shortest_decimal(d[0]) +
@@ -472,12 +481,19 @@ model::Joint moving_joint(Reader& reader, const FlatJoint& flat, const Rigid& X_
     return joint;
   }
   const Eigen::Vector3d u = cleaned(Eigen::Vector3d(X_child.R.transpose() * flat.axis[a].normalized()));
-  const Eigen::Vector3d point = (X_child.inverse() * flat.X).p;  // the joint frame's origin in the child's frame
-  Eigen::Matrix<double, 6, 1> S;
-  if (model::traits(type).rotation) S << u, point.cross(u);
-  else S << Eigen::Vector3d::Zero(), u;
-  S.tail<3>() = cleaned(Eigen::Vector3d(S.tail<3>()));
-  for (unsigned k = 0; k < 6; ++k) joint.screw(k, 0) = model::decimal(S[static_cast<int>(k)]);
+  const bool rotation = model::traits(type).rotation;
+  for (unsigned k = 0; k < 3; ++k) joint.screw(rotation ? k : k + 3, 0) = model::decimal(u[static_cast<int>(k)]);
+  // A rotation about a line through the joint frame's origin r (in the child's frame), which need
+  // not be the child's origin: v = r x w, computed from the decimals of r and w exactly, so that
+  // the screw has no pitch (w . v = 0) in any form.
+  const Eigen::Vector3d r = cleaned_position((X_child.inverse() * flat.X).p);
+  if (rotation && !r.isZero(0)) {
+    const model::Vec3 rr = vec3(r);
+    const auto w = [&](unsigned k) { return joint.screw(k, 0); };
+    joint.screw(3, 0) = (rr(1, 0) * w(2) - rr(2, 0) * w(1)).expand();
+    joint.screw(4, 0) = (rr(2, 0) * w(0) - rr(0, 0) * w(2)).expand();
+    joint.screw(5, 0) = (rr(0, 0) * w(1) - rr(1, 0) * w(0)).expand();
+  }
   if (axis == nullptr) return joint;
 
   JointValues v;

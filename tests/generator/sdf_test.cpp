@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "description/load.hpp"
+#include "emit/yaml_writer.hpp"
 #include "eomgen/runtime.hpp"
 #include "error.hpp"
 #include "model/to_runtime.hpp"
@@ -305,6 +306,10 @@ TEST_CASE("sdf: a universal joint is two revolute joints through a massless cros
   CHECK(a.M < 1e-12);
   CHECK(a.h < 1e-12);
   CHECK(a.tau < 1e-12);
+  // The axes pass 0.1 below the arm's frame: screws (w, r x w) without a pitch, which convert's
+  // frames form takes (it moves the frame onto the axis).
+  CHECK(eomgen::model::evaluate(m.joints[0].screw(4, 0), {}) == -0.1);  // (0, 0, -0.1) x (1, 0, 0)
+  CHECK_NOTHROW(eomgen::emit::write_yaml(m));
 }
 
 TEST_CASE("sdf: static and floating models, ball joints on and off the tree, links without <inertial>") {
