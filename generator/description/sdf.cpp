@@ -129,6 +129,7 @@ struct FlatJoint {
   std::string name, parent, child;
   const sdf::Joint* joint = nullptr;
   Rigid X;                     // the joint's frame in {M}
+  Rigid in_child;              // the joint's frame in the child link's, as libsdformat resolves it
   Eigen::Vector3d axis[2];     // <axis> and <axis2> in {M}, as written (not normalized)
   Location where;
 };
@@ -217,6 +218,7 @@ class Reader {
       flat.parent = parent == "world" ? parent : prefix + parent;
       flat.child = prefix + child;
       flat.X = X * resolve(joint->SemanticPose(), "__model__", joint->Element(), joint_field(flat.name, "pose"));
+      flat.in_child = resolve(joint->SemanticPose(), "", joint->Element(), joint_field(flat.name, "pose"));  // its default: the child
       for (unsigned a = 0; a < 2; ++a) {
         flat.axis[a] = Eigen::Vector3d::UnitZ();
         const sdf::JointAxis* axis = joint->Axis(a);
@@ -486,7 +488,7 @@ model::Joint moving_joint(Reader& reader, const FlatJoint& flat, const Rigid& X_
   // A rotation about a line through the joint frame's origin r (in the child's frame), which need
   // not be the child's origin: v = r x w, computed from the decimals of r and w exactly, so that
   // the screw has no pitch (w . v = 0) in any form.
-  const Eigen::Vector3d r = cleaned_position((X_child.inverse() * flat.X).p);
+  const Eigen::Vector3d r = cleaned_position(flat.in_child.p);
   if (rotation && !r.isZero(0)) {
     const model::Vec3 rr = vec3(r);
     const auto w = [&](unsigned k) { return joint.screw(k, 0); };

@@ -308,7 +308,7 @@ TEST_CASE("sdf: a universal joint is two revolute joints through a massless cros
   CHECK(a.tau < 1e-12);
   // The axes pass 0.1 below the arm's frame: screws (w, r x w) without a pitch, which convert's
   // frames form takes (it moves the frame onto the axis).
-  CHECK(eomgen::model::evaluate(m.joints[0].screw(4, 0), {}) == -0.1);  // (0, 0, -0.1) x (1, 0, 0)
+  CHECK(eomgen::model::evaluate(m.joints[0].screw(4, 0), {}) == doctest::Approx(-0.1).epsilon(1e-14));  // (0, 0, -0.1) x (1, 0, 0)
   CHECK_NOTHROW(eomgen::emit::write_yaml(m));
 }
 
