@@ -616,7 +616,9 @@ model::Model load_sdf(const std::string& path, const LoadOptions& options) {
   std::set<std::string> reached;
   std::vector<std::string> defaulted;  // links without <inertial>
   const auto spec_of = [&](const FlatLink& link) {
-    if (link.link && !link.link->Element()->HasElement("inertial")) defaulted.push_back(link.name);
+    // The root's body is welded to the world unless it floats: its default is not said.
+    const bool welded = link.name == root_name && !options.floating_base;
+    if (link.link && !welded && !link.link->Element()->HasElement("inertial")) defaulted.push_back(link.name);
     return link_spec(reader, link);
   };
   std::vector<std::string> walk{root_name};
@@ -630,6 +632,8 @@ model::Model load_sdf(const std::string& path, const LoadOptions& options) {
     const std::vector<std::size_t>& below = children[name];
     for (const std::size_t j : below) {
       const FlatJoint& flat = reader.joints[j];
+      if (!link_index.count(flat.child))  // libsdformat resolves a joint's child to a link; said in case it does not
+        throw DescriptionError(flat.where, joint_field(flat.name, "child"), "expected a link, found " + quote(flat.child));
       const FlatLink& child = reader.links[link_index.at(flat.child)];
       JointSpec spec;
       spec.name = flat.name;
