@@ -182,6 +182,9 @@ class Reader {
   }
 
   const std::string& path() const { return path_; }
+  /// The world's <include>s libsdformat could not find ("file:line: URI"), each a warning unless
+  /// the model asked for is not in the world.
+  std::vector<std::string> missing_includes;
   const LoadOptions& options() const { return options_; }
   Problems problems;
   std::vector<std::string> warnings;
@@ -383,6 +386,7 @@ void add_errors(Reader& reader, const sdf::Errors& errors) {
     const bool world_include = xml_path.rfind("/sdf/world", 0) == 0 && xml_path.find("/model") == std::string::npos &&
                                xml_path.find("/include") != std::string::npos;
     if (e.Code() == sdf::ErrorCode::URI_LOOKUP && world_include) {
+      reader.missing_includes.push_back(reader.place(e).str() + ": " + e.Message());
       reader.warnings.push_back(warning_line(reader.place(e), "include",
                                              e.Message() + " (a model of the world beside the one loaded; left out)"));
       continue;
@@ -413,15 +417,23 @@ const sdf::Model* chosen_model(const Reader& reader, const sdf::Root& root, cons
       models.emplace_back(root.WorldByIndex(w), root.WorldByIndex(w)->ModelByIndex(m));
       names.push_back(models.back().second->Name());
     }
+  // A model asked for, or the only one, may be behind an <include> that could not be found.
+  const std::string unfound =
+      reader.missing_includes.empty()
+          ? ""
+          : "; " + std::to_string(reader.missing_includes.size()) +
+                " <include>s could not be found (model:// is looked up in GZ_SIM_RESOURCE_PATH, IGN_GAZEBO_RESOURCE_PATH "
+                "and SDF_PATH):";
   if (root.WorldCount() == 0) throw DescriptionError(file, "", "expected a <model> or a <world> in the <sdf>, found neither");
-  if (models.empty()) throw DescriptionError(file, "", "expected a <model> in the <world>, found none");
+  if (models.empty()) throw DescriptionError(file, "", "expected a <model> in the <world>, found none" + unfound, reader.missing_includes);
   if (wanted) {
     for (const auto& [w, m] : models)
       if (m->Name() == *wanted) return *world = w, m;
     throw DescriptionError(file, "--model",
                            "expected the name of a model of the world, found '" + *wanted + "'" +
                                did_you_mean(*wanted, names) + "; its " + std::to_string(names.size()) +
-                               (names.size() == 1 ? " model is " : " models are ") + listed(names));
+                               (names.size() == 1 ? " model is " : " models are ") + listed(names) + unfound,
+                           reader.missing_includes);
   }
   if (models.size() > 1)
     throw DescriptionError(file, "--model",

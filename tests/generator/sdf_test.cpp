@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -397,4 +398,44 @@ TEST_CASE("sdf: libsdformat's errors, and the reader's, come all in one run at t
   // Not XML at all: tinyxml2's place.
   CHECK(contains(load_error(scratch.write("broken.sdf", "<sdf version='1.9'><model name='m'>\n<link>\n</sdf>")).what(),
                  "broken.sdf:"));
+}
+
+TEST_CASE("sdf: an <include> of model://NAME is found through SDF_PATH; a world's that is not is named") {
+  Scratch scratch;
+  std::filesystem::create_directories(scratch.dir / "models" / "pendulum");
+  scratch.write("models/pendulum/model.config", "<?xml version='1.0'?><model><name>p</name><sdf version='1.9'>model.sdf</sdf></model>\n");
+  scratch.write("models/pendulum/model.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.9"><model name="pendulum"><link name="base"/>
+<link name="bob"><pose>0 0 -1 0 0 0</pose>)" + inertial(1) + R"(</link>
+<joint name="hinge" type="revolute"><parent>base</parent><child>bob</child><axis><xyz>1 0 0</xyz></axis></joint></model></sdf>
+)");
+  const std::string robot = scratch.write("robot.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.9"><model name="robot"><link name="root">)" + inertial(3) + R"(</link>
+  <include><uri>model://pendulum</uri><name>arm</name><pose>0 0 1 0 0 0</pose></include>
+  <joint name="mount" type="fixed"><parent>root</parent><child>arm::base</child></joint>
+</model></sdf>
+)");
+  const std::string world = scratch.write("world.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.9"><world name="w">
+  <include><uri>model://no_such_robot</uri></include>
+</world></sdf>
+)");
+  const char* before = std::getenv("SDF_PATH");
+  const std::string saved = before ? before : "";
+  ::setenv("SDF_PATH", (scratch.dir / "models").c_str(), 1);
+  const eomgen::model::Model m = eomgen::description::load(robot);
+  const eomgen::DescriptionError missing = load_error(world);
+  if (before) ::setenv("SDF_PATH", saved.c_str(), 1);
+  else ::unsetenv("SDF_PATH");
+  REQUIRE(m.dof() == 1);
+  CHECK(m.joints[0].name.raw() == "arm::hinge");
+  CHECK(m.tips[0].name.raw() == "arm::bob");
+  CHECK(m.joints[0].origin.p(2, 0) == 0);  // the include 1 up, the bob (the hinge's child) 1 below its base
+  // The included file's links are placed in that file (its line 2 holds the base).
+  bool placed = false;
+  for (const std::string& w : m.warnings) placed = placed || contains(w, "model.sdf:2: warning: link[arm::base]");
+  CHECK(placed);
+  CHECK(contains(missing.what(), "expected a <model> in the <world>, found none; 1 <include>s could not be found"));
+  REQUIRE(missing.details().size() == 1);
+  CHECK(contains(missing.details()[0], "world.sdf:3: Unable to find uri[model://no_such_robot]"));
 }
