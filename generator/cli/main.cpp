@@ -110,6 +110,9 @@ std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& 
   if (options.snap_angles) out.insert(out.end(), {"--snap-angles", eomgen::model::shortest_decimal(*options.snap_angles)});
   if (options.params) out.insert(out.end(), {"--param", *options.params});
   if (options.mimic == eomgen::description::MimicPolicy::independent) out.insert(out.end(), {"--mimic", "independent"});
+  for (const std::string& a : options.xacro_args) out.insert(out.end(), {"--xacro-arg", a});
+  for (const std::string& p : options.package_paths) out.insert(out.end(), {"--package-path", p});
+  if (options.xacro) out.insert(out.end(), {"--xacro", *options.xacro});
   return out;
 }
 
@@ -288,6 +291,15 @@ int run(int argc, char** argv) {
                         "own (default), or independent joints")
         ->transform(CLI::CheckedTransformer(std::map<std::string, eomgen::description::MimicPolicy>{
             {"coupled", eomgen::description::MimicPolicy::coupled}, {"independent", eomgen::description::MimicPolicy::independent}}));
+    command->add_option("--xacro-arg", load_options.xacro_args,
+                        "xacro: an argument NAME:=VALUE for $(arg NAME), over the file's default (repeatable)")
+        ->allow_extra_args(false);
+    command->add_option("--package-path", load_options.package_paths,
+                        "xacro: $(find PKG) is DIR, given as PKG=DIR (repeatable; else ROS_PACKAGE_PATH)")
+        ->allow_extra_args(false);
+    command->add_option("--xacro", load_options.xacro,
+                        "xacro: 'builtin' for eomgen's expander, or the xacro program to run (default: xacro on PATH if "
+                        "any, else eomgen's)");
   }
   // Run-time parameters: what the header's Params hold (and print and verify show symbolic).
   std::string params;

@@ -4,6 +4,7 @@
 #include "description/input_file.hpp"
 #include "description/params.hpp"
 #include "description/urdf.hpp"
+#include "description/xacro.hpp"
 #include "description/yaml_description.hpp"
 #include "error.hpp"
 
@@ -12,7 +13,8 @@ namespace eomgen::description {
 namespace {
 
 model::Model read(const std::string& path, const LoadOptions& options) {
-  const Format format = detect_format(path, read_description_file(path));
+  const std::string text = read_description_file(path);
+  const Format format = detect_format(path, text);
   switch (format) {
     case Format::urdf: return load_urdf(path, options);
     case Format::yaml:
@@ -22,7 +24,14 @@ model::Model read(const std::string& path, const LoadOptions& options) {
                                "applies to URDF files only; a YAML description states a floating base itself, with "
                                "`base: {type: floating, link: {...}}`");
       return load_yaml(path, options);
-    case Format::xacro:
+    case Format::xacro: {
+      const XacroExpansion expansion = expand_xacro(path, text, options);
+      model::Model m = load_urdf_text(expansion.text, "the expansion of " + path, options,
+                                      [&](const model::Location& at) { return xacro_source(expansion, path, at); });
+      m.source = path;
+      m.format = "xacro, expanded by " + expansion.expander + "; URDF read by urdfdom";
+      return m;
+    }
     case Format::mjcf:
     case Format::sdf: break;
   }

@@ -1,9 +1,10 @@
 // How a description is loaded: the choices a user makes on the command line (--tip, --floating-base,
-// --strict, --repair-inertia, --snap-angles, --param, --mimic), shared by every reader.
+// --strict, --repair-inertia, --snap-angles, --param, --mimic, the xacro options), shared by every reader.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace eomgen::description {
 
@@ -32,6 +33,14 @@ struct LoadOptions {
   std::optional<std::string> params;
   /// Mimic joints: coupled (no degree of freedom of their own), or `--mimic independent`.
   MimicPolicy mimic = MimicPolicy::coupled;
+  /// xacro: the arguments given on the command line (--xacro-arg NAME:=VALUE), in order, a later
+  /// one of the same name winning; they override the file's `xacro:arg` defaults.
+  std::vector<std::string> xacro_args;
+  /// xacro's $(find PKG): PKG=DIR each (--package-path), looked at before ROS_PACKAGE_PATH.
+  std::vector<std::string> package_paths;
+  /// xacro: "builtin" for eomgen's expander, or the path of a xacro program; unset, ROS's xacro
+  /// when it is on PATH, else eomgen's.
+  std::optional<std::string> xacro;
 };
 
 }  // namespace eomgen::description

@@ -84,10 +84,11 @@ struct Document {
   const XMLElement* robot = nullptr;
   std::map<std::string, const XMLElement*> links, joints;
   std::vector<std::string> link_order;  // document order, for messages
+  std::function<Location(const Location&)> locate;  // where the text's elements came from, if not from it
 
   Location at(const XMLElement* element) const {
     if (element == nullptr) return {path};
-    return xml->at(element);
+    return locate ? locate(xml->at(element)) : xml->at(element);
   }
   [[noreturn]] void fail(const XMLElement* element, const std::string& field, const std::string& message) const {
     throw DescriptionError(at(element), field, message);
@@ -488,13 +489,18 @@ model::Model load_urdf(const std::string& path, const std::optional<std::string>
 }
 
 model::Model load_urdf(const std::string& path, const LoadOptions& options) {
-  const std::string text = read_description_file(path);
+  return load_urdf_text(read_description_file(path), path, options);
+}
+
+model::Model load_urdf_text(const std::string& text, const std::string& path, const LoadOptions& options,
+                            const std::function<model::Location(const model::Location&)>& locate) {
   if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     throw DescriptionError({path}, "", "empty file: expected a URDF <robot> element");
 
   Document doc;
   doc.path = path;
   doc.options = options;
+  doc.locate = locate;
   index_document(doc, text);
   check_elements(doc);
   const urdf::ModelInterfaceSharedPtr robot = parse_urdfdom(doc);

@@ -8,6 +8,7 @@
 // given at all.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -31,5 +32,11 @@ namespace eomgen::description {
 /// slightly off (an inertia, see LoadOptions) is a warning in the model's `warnings`.
 model::Model load_urdf(const std::string& path, const LoadOptions& options);
 model::Model load_urdf(const std::string& path, const std::optional<std::string>& tip_link);
+
+/// The same of URDF `text` that is not a file's own (the expansion of a xacro file): `path` names
+/// it in messages, and `locate`, when given, says where an element at a line and column of the
+/// text came from (its xacro source), for every message about an element.
+model::Model load_urdf_text(const std::string& text, const std::string& path, const LoadOptions& options,
+                            const std::function<model::Location(const model::Location&)>& locate = {});
 
 }  // namespace eomgen::description
