@@ -432,8 +432,9 @@ class Parser {
       while (at_ < text_.size() && is_name_char(text_[at_])) ++at_;
       token_.kind = Token::Kind::name;
       token_.text = text_.substr(start, at_ - start);
-      if (at_ < text_.size() && (text_[at_] == '\'' || text_[at_] == '"') &&
-          (token_.text == "r" || token_.text == "u" || token_.text == "b" || token_.text == "f"))
+      const bool quote_next = at_ < text_.size() && (text_[at_] == '\'' || text_[at_] == '"');
+      if (quote_next && (token_.text == "u" || token_.text == "U")) return advance();  // u'...' is '...'
+      if (quote_next && (token_.text == "r" || token_.text == "b" || token_.text == "f"))
         error(outside("a prefixed string literal (" + token_.text + "'...')"));
       return;
     }
@@ -905,6 +906,7 @@ class Expander {
     Node out;
     out.name = root.name;
     out.where = root.where;
+    if (const std::string* ns = root.attribute("xacro:targetNamespace")) out.set_attribute("xmlns", *ns);
     eval_attributes(root, globals_, out);
     eval_children(root.children, globals_, macros_, out.children, &out);
     return out;
@@ -1857,7 +1859,9 @@ class Expander {
       bool keep = boolean(eval_text(written, symbols, node.where), written, node.where, field + ".value");
       if (tag == "unless") keep = !keep;
       drop_comments_before(out, out.size());
-      if (keep) eval_children(node.children, symbols, macros, out, parent);
+      std::vector<Node> content;
+      if (keep) eval_children(node.children, symbols, macros, content, parent);
+      for (Node& n : content) out.push_back(std::move(n));
       out.push_back(stop_mark());
       return;
     }
@@ -2048,12 +2052,9 @@ class Expander {
       fail(node.where, field, "expected a value for the parameters " + missing + " (no default), found none");
     }
     ++macro_depth_;
-    const std::size_t begin = out.size();
-    eval_children(macro.body->children, scoped, scoped_macros, out, parent);
+    std::vector<Node> expansion;  // apart: its comments are the body's, never the caller's to drop
+    eval_children(macro.body->children, scoped, scoped_macros, expansion, parent);
     --macro_depth_;
-    std::vector<Node> expansion(std::make_move_iterator(out.begin() + static_cast<std::ptrdiff_t>(begin)),
-                                std::make_move_iterator(out.end()));
-    out.resize(begin);
     drop_comments_before(out, out.size());
     for (Node& n : expansion) out.push_back(std::move(n));
     out.push_back(stop_mark());
@@ -2079,16 +2080,13 @@ class Expander {
     const Node& root = parse(path, text);
     files_.push_back(path);
     ++include_depth_;
-    const std::size_t begin = out.size();
-    eval_children(root.children, symbols, macros, out, parent);
+    std::vector<Node> expansion;
+    eval_children(root.children, symbols, macros, expansion, parent);
     --include_depth_;
     files_.pop_back();
     if (parent != nullptr)
       for (const auto& [k, v] : root.attributes)
         if (k.compare(0, 6, "xmlns:") == 0 && k != "xmlns:xacro" && parent->attribute(k) == nullptr) parent->set_attribute(k, v);
-    std::vector<Node> expansion(std::make_move_iterator(out.begin() + static_cast<std::ptrdiff_t>(begin)),
-                                std::make_move_iterator(out.end()));
-    out.resize(begin);
     drop_comments_before(out, out.size());
     for (Node& n : expansion) out.push_back(std::move(n));
     out.push_back(stop_mark());

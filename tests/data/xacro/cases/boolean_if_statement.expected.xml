@@ -1,0 +1,4 @@
+
+<robot>
+    <b />
+</robot>

@@ -1,0 +1,3 @@
+<a xmlns:xacro="http://www.ros.org/wiki/xacro">
+        <xacro:property name="name" value="foo"/>
+        <!-- ${name} --><!-- xacro:eval-comments:off --><!-- ${name} --></a>

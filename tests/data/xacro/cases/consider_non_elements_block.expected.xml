@@ -1,0 +1,6 @@
+
+<a>
+  <!-- comment -->
+  foo
+  <a_block />
+</a>

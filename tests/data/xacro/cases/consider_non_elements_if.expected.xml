@@ -1,0 +1,2 @@
+
+<a><!-- comment --> text <b>bar</b></a>

@@ -1,0 +1,1 @@
+a: !radians os.system('clear')

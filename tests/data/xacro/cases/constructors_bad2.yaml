@@ -1,0 +1,1 @@
+a: !radians __import__('os').system('clear')

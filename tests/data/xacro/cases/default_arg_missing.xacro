@@ -1,0 +1,4 @@
+
+<a xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <a arg="$(arg foo)"/>
+</a>

@@ -1,0 +1,5 @@
+
+<a>
+  <foo>bar</foo>
+  <bar>foo</bar>
+</a>

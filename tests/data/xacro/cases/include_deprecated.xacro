@@ -1,0 +1,1 @@
+<a><include filename="nada"><tag/></include></a>

@@ -1,0 +1,1 @@
+<a><inc1/><inc1/><subdir_inc1/><subdir_inc1/></a>

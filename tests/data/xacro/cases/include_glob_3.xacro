@@ -1,0 +1,1 @@
+<a xmlns:xacro="http://www.ros.org/xacro"><xacro:include filename="include[1-2].xml"/></a>

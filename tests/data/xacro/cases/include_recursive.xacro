@@ -1,0 +1,6 @@
+
+<a xmlns:xacro="http://www.ros.org/xacro">
+    <xacro:include filename="include1.xml"/>
+    <xacro:include filename="./include1.xml"/>
+    <xacro:include filename="subdir/include-recursive.xacro"/>
+</a>

@@ -1,0 +1,4 @@
+
+<robot>
+    <d />
+</robot>

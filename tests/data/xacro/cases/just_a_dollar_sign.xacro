@@ -1,0 +1,1 @@
+<a b="$" c="text $" d="text $ text"/>

@@ -1,0 +1,6 @@
+- name: foo
+  val:
+    x: 1
+- name: bar
+  val:
+    x: 2

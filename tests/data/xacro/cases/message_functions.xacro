@@ -1,0 +1,1 @@
+<a xmlns:xacro="http://www.ros.org/wiki/xacro">${xacro.message('colored', 'text', 2, 3.14)}</a>

@@ -1,0 +1,4 @@
+
+<robot>
+  <answer f="88.2"/>
+</robot>

@@ -1,0 +1,4 @@
+
+<robot>
+  <answer b="42 42 42"/>
+</robot>

@@ -1,0 +1,4 @@
+<a>
+  <a_block />
+  <a_block />
+</a>

@@ -1,0 +1,4 @@
+
+<robot>
+  <answer product="6"/>
+</robot>

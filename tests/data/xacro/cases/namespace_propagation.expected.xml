@@ -1,0 +1,1 @@
+<a><inc3 included="inner"/><inner/></a>

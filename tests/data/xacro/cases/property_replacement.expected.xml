@@ -1,0 +1,1 @@
+<a><the_foo result="42"/></a>

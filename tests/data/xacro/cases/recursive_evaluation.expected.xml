@@ -1,0 +1,4 @@
+
+<robot>
+  <a doubled="84"/>
+</robot>

@@ -1,0 +1,6 @@
+
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="a" value=" 42 "/>
+  <xacro:property name="a2" value="${ 2 * a }"/>
+  <a doubled="${a2}"/>
+</robot>

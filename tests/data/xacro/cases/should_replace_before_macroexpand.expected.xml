@@ -1,0 +1,1 @@
+<a><in_the_outer><in_the_inner><woot /></in_the_inner></in_the_outer></a>

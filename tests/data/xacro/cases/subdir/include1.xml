@@ -1,0 +1,1 @@
+<a><subdir_inc1/></a>

@@ -1,0 +1,1 @@
+<a><f v="$(arg sub_arg)" /></a>

@@ -1,0 +1,4 @@
+
+<robot>
+  <answer d="42"/>
+</robot>

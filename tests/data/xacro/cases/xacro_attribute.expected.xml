@@ -1,0 +1,1 @@
+<a><tag A="foo"/><tag B="bar"/></a>

@@ -1,0 +1,1 @@
+<a xmlns:a="http://www.ros.org/a" xmlns:b="http://www.ros.org/b" />

@@ -1,0 +1,1 @@
+<a>True False</a>
