@@ -25,7 +25,7 @@ namespace eomgen::description {
 
 constexpr int max_xacro_macro_depth = 100;        // macro calls inside macro calls
 constexpr int max_xacro_include_depth = 32;       // includes inside includes
-constexpr long max_xacro_steps = 5'000'000;       // elements, texts and expressions evaluated
+constexpr long max_xacro_steps = 1'000'000;       // elements, texts and expressions evaluated
 constexpr std::size_t max_xacro_output = 64 << 20;  // bytes of URDF text
 constexpr double xacro_timeout_seconds = 60;      // for ROS's xacro program
 

@@ -7,6 +7,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "error.hpp"
 #include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
+#include "support/scratch.hpp"
 #include "symbolic/verify.hpp"
 
 #include <eomgen/rnea.hpp>
@@ -166,4 +168,161 @@ TEST_CASE("xacro: the xacro project's test cases expand as xacro expands them, o
   CHECK(r.ported >= 150);
   CHECK(r.failed.empty());
   CHECK(r.passed + r.refused == r.ported);
+}
+
+namespace {
+
+fs::path vendor_dir(const std::string& package) { return fs::path(EOMGEN_SOURCE_DIR) / "robots" / "xacro" / package; }
+
+/// A vendor's description as its launch file expands it (the arguments it passes), by the built-in expander.
+model::Model load_vendor(const std::string& package, const std::string& file, const std::vector<std::string>& args,
+                         const std::optional<std::string>& tip = std::nullopt) {
+  description::LoadOptions options = builtin();
+  options.package_paths = {package + "=" + vendor_dir(package).string()};
+  options.xacro_args = args;
+  options.tip = tip;
+  return description::load((vendor_dir(package) / file).string(), options);
+}
+
+}  // namespace
+
+TEST_CASE("xacro: FR3, UR5e and Gen3 expand from their vendors' xacro, load and verify against the runtime") {
+  struct Robot {
+    std::string package, file;
+    std::vector<std::string> args;
+    int dof;
+  };
+  const std::vector<Robot> robots = {
+      {"franka_description", "robots/fr3/fr3.urdf.xacro", {"hand:=false"}, 7},
+      {"ur_description", "urdf/ur.urdf.xacro", {"name:=ur", "ur_type:=ur5e"}, 6},
+      {"kortex_description", "robots/gen3.xacro", {"dof:=7"}, 7},
+  };
+  for (const Robot& r : robots) {
+    CAPTURE(r.file);
+    const model::Model m = load_vendor(r.package, r.file, r.args);
+    CHECK(m.format == "xacro, expanded by eomgen's built-in expander; URDF read by urdfdom");
+    CHECK(m.nv() == r.dof);
+    symbolic::VerifyOptions options;
+    options.closed_form = symbolic::VerifyOptions::ClosedForm::never;
+    const symbolic::VerifyResult result = symbolic::verify(m, 2, options);
+    CHECK_MESSAGE(result.passed(), result.text(m.name));
+  }
+}
+
+// The published URDF carries a gripper (merged into the last link's body) and older limits of
+// joints 2, 4 and 6; up to the sixth joint's link the two robots are the same.
+TEST_CASE("xacro: Gen3 from ros2_kortex's xacro is the Gen3 of the URDF it publishes (same joints, masses, dynamics)") {
+  const std::string tip = "gen3_spherical_wrist_2_link";
+  const model::Model x = load_vendor("kortex_description", "robots/gen3.xacro", {"dof:=7", "prefix:=gen3_"}, tip);
+  description::LoadOptions options;
+  options.tip = tip;
+  const model::Model u = description::load(testing::urdf_path("gen3_robotiq_2f_85"), options);
+  REQUIRE(x.nv() == 6);
+  REQUIRE(x.nv() == u.nv());
+  for (int k = 0; k < x.nv(); ++k) {
+    CHECK(x.joints[k].name.raw() == u.joints[k].name.raw());
+    const auto mass = [](const model::Joint& j) {
+      GiNaC::ex total = 0;
+      for (const model::Body& b : j.bodies()) total += b.mass;
+      return GiNaC::ex_to<GiNaC::numeric>(total.evalf()).to_double();
+    };
+    CHECK(mass(x.joints[k]) == mass(u.joints[k]));
+  }
+  const Model<double> a = model::to_runtime(x), b = model::to_runtime(u);
+  Data<double> da(a), db(b);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-2, 2);
+  for (int sample = 0; sample < 5; ++sample) {
+    Eigen::VectorXd q(a.dof()), qd(a.dof()), qdd(a.dof());
+    for (int k = 0; k < a.dof(); ++k) q[k] = uniform(random), qd[k] = uniform(random), qdd[k] = uniform(random);
+    const Eigen::VectorXd tau_a = rnea(a, da, q, qd, qdd), tau_b = rnea(b, db, q, qd, qdd);
+    CHECK((tau_a - tau_b).norm() <= 1e-12 * (1 + tau_b.norm()));
+  }
+}
+
+TEST_CASE("xacro: ROS's xacro program, when on PATH, expands the file (run without a shell, its errors and hangs caught)") {
+  const testing::Scratch scratch;
+  const std::string robot = scratch.write("r.urdf.xacro", "<robot name=\"r\" xmlns:xacro=\"http://ros.org/wiki/xacro\"><xacro:property name=\"a\" value=\"1\"/></robot>");
+  // A stand-in for xacro: the robot it writes is named after its arguments, seen as one word each.
+  fs::create_directory(scratch.dir / "bin");
+  const std::string fake = scratch.write("bin/xacro",
+                                         "#!/bin/sh\n"
+                                         "[ \"$#\" = 2 ] || { echo \"expected 2 arguments, found $#\" >&2; exit 4; }\n"
+                                         "case \"$2\" in fail*) echo \"xacro: boom\" >&2; exit 3;; hang*) sleep 30;; esac\n"
+                                         "echo \"<robot name='$2'><link name='a'/><link name='b'><inertial><mass value='1'/>"
+                                         "<inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>"
+                                         "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+                                         "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>\"\n");
+  REQUIRE(::chmod(fake.c_str(), 0755) == 0);
+  const std::string path_was = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", ((scratch.dir / "bin").string() + ":" + path_was).c_str(), 1);
+  struct Restore {
+    std::string path;
+    ~Restore() { ::setenv("PATH", path.c_str(), 1); }
+  } restore{path_was};
+  CHECK(description::find_xacro_program() == fake);
+
+  description::LoadOptions options;
+  options.xacro_args = {"name_with;semicolon$(x)"};
+  const model::Model m = description::load(robot, options);
+  CHECK(m.name == "name_with_semicolon_x");  // the argument arrived whole, its name made an identifier
+  CHECK(m.format == "xacro, expanded by ROS's xacro (" + fake + "); URDF read by urdfdom");
+
+  options.xacro_args = {"fail"};
+  try {
+    description::load(robot, options);
+    FAIL("expected an error");
+  } catch (const DescriptionError& e) {
+    CHECK(std::string(e.what()).find("failed (exit status 3): xacro: boom") != std::string::npos);
+  }
+  options.xacro_args = {"hang"};
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH_AS(description::run_xacro_program(fake, robot, options, 0.3), doctest::Contains("did not finish within 0.3 s"),
+                       DescriptionError);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+  options.xacro = "builtin";  // the built-in expander even so
+  options.xacro_args.clear();
+  CHECK_THROWS_WITH_AS(description::load(robot, options), doctest::Contains("No link elements"), DescriptionError);
+}
+
+TEST_CASE("xacro: errors in the URDF point at the xacro source; a hostile file is refused, never hangs") {
+  const testing::Scratch scratch;
+  const std::string xmlns = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><xacro:property name=\"x\" value=\"0\"/>\n";
+  const auto error_of = [&](const std::string& name, const std::string& body) {
+    const std::string path = scratch.write(name, xmlns + body + "</robot>\n");
+    try {
+      description::load(path, builtin());
+    } catch (const DescriptionError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // A zero axis in a joint a macro writes: the message names the macro's file and the joint's line there.
+  scratch.write("arm.xacro",
+                "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n"
+                "<xacro:macro name=\"arm\" params=\"axis\">\n"
+                "  <link name=\"a\"/><link name=\"b\"/>\n"
+                "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"${axis}\"/>\n"
+                "  <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+                "</xacro:macro></robot>\n");
+  const std::string axis = error_of("axis.urdf.xacro", "<xacro:include filename=\"arm.xacro\"/><xacro:arm axis=\"0 0 0\"/>\n");
+  CHECK(axis.find((scratch.dir / "arm.xacro").string() + ":4:3: joint[j].axis") == 0);
+
+  CHECK(error_of("self.urdf.xacro", "<xacro:include filename=\"self.urdf.xacro\"/>").find("includes nested at most 32 deep") != std::string::npos);
+  CHECK(error_of("loop.urdf.xacro", "<xacro:macro name=\"m\"><xacro:m/></xacro:macro><xacro:m/>").find("macro calls nested at most 100 deep") !=
+        std::string::npos);
+  // Each call calls itself twice: 2^60 calls, unless the bound on steps stops it.
+  CHECK(error_of("fork.urdf.xacro",
+                 "<xacro:macro name=\"m\" params=\"n\"><xacro:if value=\"${n &lt; 60}\"><xacro:m n=\"${n+1}\"/><xacro:m n=\"${n+1}\"/>"
+                 "</xacro:if></xacro:macro><xacro:m n=\"0\"/>")
+            .find("steps, found more") != std::string::npos);
+  CHECK(error_of("cycle.urdf.xacro", "<xacro:property name=\"a\" value=\"${b}\"/><xacro:property name=\"b\" value=\"${a+1}\"/><link name=\"${a}\"/>")
+            .find("'a' is defined in terms of itself: a -> b -> a") != std::string::npos);
+  CHECK(error_of("big.urdf.xacro", "<link name=\"${'x' * 1000000000}\"/>").find("at most 16 MiB") != std::string::npos);
+  CHECK(error_of("pow.urdf.xacro", "<link name=\"${9 ** 99}\"/>").find("beyond 64 bits") != std::string::npos);
+  CHECK(error_of("import.urdf.xacro", "<link name=\"${__import__('os').system('true')}\"/>").find("'__import__'") != std::string::npos);
+  CHECK(error_of("lambda.urdf.xacro", "<link name=\"${(lambda: 1)()}\"/>").find("lambda is outside the xacro subset") != std::string::npos);
+  const std::string unknown = error_of("unknown.urdf.xacro", "<xacro:foo/>");
+  CHECK(unknown.find("unknown.urdf.xacro:2:1: <xacro:foo>: no macro named 'foo'") != std::string::npos);
+  CHECK(error_of("if.urdf.xacro", "<xacro:if value=\"maybe\"/>").find("expected a boolean (true, false, 1, 0), found 'maybe'") != std::string::npos);
 }
