@@ -14,15 +14,24 @@
 #   REGRESSOR              --regressor            STRICT                    --strict
 #   REPAIR_INERTIA         --repair-inertia       STATS, QUIET              --stats, --quiet
 #   MIMIC coupled|independent  --mimic: mimic joints tied to their source (default) or joints of their own
+#   XACRO_ARG <name>:=<value>...   --xacro-arg, once for each (xacro)
+#   PACKAGE_PATH <pkg>=<dir>...    --package-path, once for each: $(find pkg) in a xacro file
+#   XACRO builtin|<program>        --xacro: eomgen's expander, or the xacro program to run
+#
+# A xacro description's header is regenerated when the top file changes; the files it includes
+# are not dependencies of the build (list them in the target's sources to make them so).
 #
 # So a hint that eomgen prints into a build log (`--snap-angles 1e-4`) is acted on as
 # SNAP_ANGLES 1e-4. The banner names the description by its path relative to
 # ${CMAKE_CURRENT_SOURCE_DIR}. A test of eomgen holds these lists equal to the command line's.
 set(EOMGEN_GENERATE_FLAGS FLOATING_BASE REGRESSOR STRICT REPAIR_INERTIA STATS QUIET)
-set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP PARAM SNAP_ANGLES MIMIC)
+set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP PARAM SNAP_ANGLES MIMIC XACRO_ARG PACKAGE_PATH XACRO)
+set(EOMGEN_GENERATE_REPEATED XACRO_ARG PACKAGE_PATH)  # values that take a list, one option each
 
 function(eomgen_generate)
-  cmake_parse_arguments(arg "${EOMGEN_GENERATE_FLAGS}" "TARGET;ROBOT;OUTPUT_DIR;${EOMGEN_GENERATE_VALUES}" "" ${ARGN})
+  set(single ${EOMGEN_GENERATE_VALUES})
+  list(REMOVE_ITEM single ${EOMGEN_GENERATE_REPEATED})
+  cmake_parse_arguments(arg "${EOMGEN_GENERATE_FLAGS}" "TARGET;ROBOT;OUTPUT_DIR;${single}" "${EOMGEN_GENERATE_REPEATED}" ${ARGN})
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "eomgen_generate: unknown arguments: ${arg_UNPARSED_ARGUMENTS} (options: "
                         "${EOMGEN_GENERATE_VALUES} with a value, ${EOMGEN_GENERATE_FLAGS} without)")
@@ -64,7 +73,9 @@ function(eomgen_generate)
     if(NOT keyword STREQUAL "NAME" AND DEFINED arg_${keyword})
       string(TOLOWER "--${keyword}" option)
       string(REPLACE "_" "-" option "${option}")
-      list(APPEND options ${option} ${arg_${keyword}})
+      foreach(value ${arg_${keyword}})
+        list(APPEND options ${option} ${value})
+      endforeach()
     endif()
   endforeach()
   foreach(keyword ${EOMGEN_GENERATE_FLAGS})

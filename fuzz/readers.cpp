@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "description/urdf.hpp"
+#include "description/xacro.hpp"
 #include "description/yaml_description.hpp"
 #include "identify/log.hpp"
 #include "model/to_runtime.hpp"
@@ -40,6 +41,14 @@ std::string quoted(const std::string& text) {
 void read_yaml(const std::string& text, const std::string& path) { convert(description::parse_yaml(text, path)); }
 
 void read_urdf(const std::string& path) { convert(description::load_urdf(path, std::nullopt)); }
+
+void read_xacro(const std::string& text, const std::string& path) {
+  description::LoadOptions options;
+  options.xacro = "builtin";
+  const description::XacroExpansion expansion = description::expand_xacro_builtin(path, text, options);
+  convert(description::load_urdf_text(expansion.text, "the expansion of " + path, options,
+                                      [&](const model::Location& at) { return description::xacro_source(expansion, path, at); }));
+}
 
 void read_log(const std::string& text) {
   identify::LogColumns columns;

@@ -12,6 +12,9 @@ void read_yaml(const std::string& text, const std::string& path);
 
 /// The URDF file at `path`.
 void read_urdf(const std::string& path);
+/// `text` as a xacro file at `path` (whose folder its includes are relative to), expanded by the
+/// built-in expander and read as URDF.
+void read_xacro(const std::string& text, const std::string& path);
 
 /// `text` as an identification log (identify's CSV reader) of a model with a free entry and a
 /// joint named `shoulder`: columns q1, q2 or q_shoulder, qd1, ... An accepted log must hold as

@@ -60,6 +60,11 @@ TEST_CASE("fuzz regressions: every kept input is accepted or refused with one De
     replay(file, file.string(), [&] { eomgen::fuzz::read_urdf(file.string()); });
     ++count;
   }
+  for (const auto& file : kept_inputs("xacro")) {
+    const std::string text = contents(file);
+    replay(file, file.string(), [&] { eomgen::fuzz::read_xacro(text, file.string()); });
+    ++count;
+  }
   for (const auto& file : kept_inputs("expression")) {
     const std::string text = contents(file);
     replay(file, "expression.yaml", [&] { eomgen::fuzz::read_expression(text); });
