@@ -253,6 +253,12 @@ bool truth(const Value& v) {
   }
 }
 
+const Value* dict_find(const Dict& dict, const std::string& key) {
+  for (const auto& [k, v] : dict)
+    if (k == key) return &v;
+  return nullptr;
+}
+
 bool equal(const Value& a, const Value& b) {
   if (a.numeric() && b.numeric()) return a.as_double() == b.as_double() && (!a.integral() || !b.integral() || a.as_int() == b.as_int());
   if (a.kind != b.kind) return false;
@@ -266,20 +272,15 @@ bool equal(const Value& a, const Value& b) {
       return true;
     case Value::Kind::dict:
       if (a.dict->size() != b.dict->size()) return false;
-      for (const auto& [key, value] : *a.dict) {
-        const auto it = std::find_if(b.dict->begin(), b.dict->end(), [&](const auto& e) { return e.first == key; });
-        if (it == b.dict->end() || !equal(value, it->second)) return false;
+      for (const auto& entry : *a.dict) {
+        const Value* other = dict_find(*b.dict, entry.first);
+        if (other == nullptr || !equal(entry.second, *other)) return false;
       }
       return true;
     default: return a.s == b.s && a.node == b.node;
   }
 }
 
-const Value* dict_find(const Dict& dict, const std::string& key) {
-  for (const auto& [k, v] : dict)
-    if (k == key) return &v;
-  return nullptr;
-}
 
 /// Python's int() of a string: optional blanks and sign, decimal digits; nothing else.
 std::optional<long long> parse_int(const std::string& text) {
@@ -885,7 +886,7 @@ Param parse_param(const std::string& s) {
 
 class Expander {
  public:
-  Expander(const std::string& path, const LoadOptions& options) : options_(options) {
+  Expander(const std::string& path, const LoadOptions& options) {
     files_.push_back(path);
     for (const std::string& a : options.xacro_args) {
       const std::size_t sep = a.find(":=");
@@ -1746,10 +1747,10 @@ class Expander {
                         std::initializer_list<const char*> optional) {
     for (const char* r : required)
       if (node.attribute(r) == nullptr) fail(node.where, "<" + node.name + ">", "expected the attribute " + std::string(r) + ", found none");
-    for (const auto& [k, v] : node.attributes) {
-      const auto is = [&](const char* x) { return k == x; };
+    for (const auto& attribute : node.attributes) {
+      const auto is = [&](const char* x) { return attribute.first == x; };
       if (std::none_of(required.begin(), required.end(), is) && std::none_of(optional.begin(), optional.end(), is))
-        fail(node.where, "<" + node.name + ">", "unknown attribute " + quote(k));
+        fail(node.where, "<" + node.name + ">", "unknown attribute " + quote(attribute.first));
     }
   }
 
@@ -2092,7 +2093,6 @@ class Expander {
     out.push_back(stop_mark());
   }
 
-  const LoadOptions& options_;
   std::map<std::string, std::string> args_;
   std::vector<std::pair<std::string, std::string>> packages_;
   std::vector<std::unique_ptr<Node>> trees_;  // every file read, alive while macros point into them
