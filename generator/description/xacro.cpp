@@ -338,7 +338,8 @@ Value literal(const Value& v) {
 
 constexpr std::size_t max_expression_text = 100'000;
 constexpr int max_expression_nesting = 100;
-constexpr std::size_t max_string = 16 << 20;
+constexpr std::size_t max_string = 16 << 20;                  // one text
+constexpr std::size_t max_xacro_computed = std::size_t{256} << 20;  // all texts computed
 
 struct Token {
   enum class Kind { number, string, name, op, end };
@@ -799,7 +800,7 @@ struct Scope {
 };
 
 struct Macro {
-  const Node* body = nullptr;
+  std::shared_ptr<const Node> body;  // a copy: a macro may outlive the block it was defined in
   std::vector<std::string> params;
   std::map<std::string, std::pair<bool, std::optional<std::string>>> defaults;  // forward (^), default text
 };
@@ -916,11 +917,23 @@ class Expander {
  private:
   // --- Files
 
+  /// A file's identity: its path with links and '..' resolved (so that a file read again under
+  /// another spelling is read once), or the path as given.
+  static std::string canonical(const std::string& path) {
+    char* real = ::realpath(path.c_str(), nullptr);
+    if (real == nullptr) return path;
+    const std::string out = real;
+    std::free(real);
+    return out;
+  }
+
+  /// The tree of the file `path`, parsed once however often it is included.
   const Node& parse(const std::string& path, const std::string& text) {
+    const std::string key = canonical(path);
+    if (const auto it = trees_.find(key); it != trees_.end()) return *it->second;
     const XmlDocument document(path, text);
     if (document.root() == nullptr) fail({path}, "", "empty file: expected an XML element");
-    trees_.push_back(std::make_unique<Node>(convert(document, document.root())));
-    return *trees_.back();
+    return *(trees_[key] = std::make_unique<Node>(convert(document, document.root())));
   }
 
   std::string directory() const {
@@ -987,8 +1000,14 @@ class Expander {
 
   // --- Bounds
 
-  void step(const Location& where) {
-    if (++steps_ > max_xacro_steps)
+  static long size(const Node& node) {
+    long n = 1;
+    for (const Node& child : node.children) n += size(child);
+    return n;
+  }
+
+  void step(const Location& where, long count = 1) {
+    if ((steps_ += count) > max_xacro_steps)
       fail(where, "", "expected an expansion of at most " + std::to_string(max_xacro_steps) +
                           " steps, found more (a macro that calls itself without end?)");
   }
@@ -1039,7 +1058,7 @@ class Expander {
       joined += str(p);
       if (joined.size() > max_string) fail(where, "", "expected a text of at most 16 MiB, found more");
     }
-    return Value::string(joined);
+    return made(Value::string(joined), where);
   }
 
   std::string eval_string(const std::string& text, Scope& symbols, const Location& where) {
@@ -1098,6 +1117,7 @@ class Expander {
       const ExprPtr e = Parser(rest, where).parse();
       return Value::string(str(eval(*e, empty, where, rest)));
     }
+    if (command == "dirname") return Value::string(absolute(directory()));
     if (command == "cwd") {
       char buf[4096];
       if (::getcwd(buf, sizeof buf) == nullptr) fail(where, field, "the current directory cannot be told");
@@ -1179,7 +1199,8 @@ class Expander {
         return Value::real(-a.d);
       }
       case Expr::Kind::binary:
-        return binary(e.op, eval(*e.args[0], symbols, where, code), eval(*e.args[1], symbols, where, code), error);
+        return made(binary(e.op, eval(*e.args[0], symbols, where, code), eval(*e.args[1], symbols, where, code), error),
+                    where);
       case Expr::Kind::compare: {
         Value left = eval(*e.args[0], symbols, where, code);
         for (std::size_t k = 0; k < e.ops.size(); ++k) {
@@ -1241,10 +1262,19 @@ class Expander {
           if (k - 1 < n_positional) positional.push_back(std::move(v));
           else set_key(keywords, e.ops[k - 1 - n_positional], std::move(v));
         }
-        return call(f, positional, keywords, where, error);
+        return made(call(f, positional, keywords, where, error), where);
       }
     }
     return error("cannot evaluate it");
+  }
+
+  /// A value computed: the text it holds counts against the budget of all text computed (each text
+  /// is bounded, and so are the texts together, held in properties or not).
+  Value made(Value v, const Location& where) {
+    const std::size_t size = v.kind == Value::Kind::string ? v.s.size() : v.kind == Value::Kind::list ? v.list->size() * 8 : 0;
+    if ((computed_ += size) > max_xacro_computed)
+      fail(where, "", "expected at most " + std::to_string(max_xacro_computed >> 20) + " MiB of text computed by expressions, found more");
+    return v;
   }
 
   static void set_key(Dict& dict, const std::string& key, Value value) {
@@ -1690,8 +1720,11 @@ class Expander {
 
   // --- YAML
 
-  static Value from_yaml(const YAML::Node& node, int depth, const Location& where) {
+  /// The YAML as values; every node counts as a step (an alias is read again at each use, so a
+  /// file of aliases of aliases is bounded by the steps, not by its size).
+  Value from_yaml(const YAML::Node& node, int depth, const Location& where) {
     if (depth > max_xml_depth) fail(where, "xacro.load_yaml", "expected YAML nested at most 64 deep");
+    step(where);
     switch (node.Type()) {
       case YAML::NodeType::Null:
       case YAML::NodeType::Undefined: return Value{};
@@ -1729,7 +1762,14 @@ class Expander {
     return Value::string(s);
   }
 
+  /// A YAML file as values, read once however often it is loaded.
   Value load_yaml(const std::string& path, const Location& where) {
+    const std::string key = canonical(path);
+    if (const auto it = yaml_.find(key); it != yaml_.end()) return it->second;
+    return yaml_[key] = read_yaml(path, where);
+  }
+
+  Value read_yaml(const std::string& path, const Location& where) {
     std::string text;
     if (const auto problem = read_input_file(path, false, text)) fail(where, "xacro.load_yaml", path + ": " + problem->why);
     try {
@@ -1957,6 +1997,7 @@ class Expander {
     Scope::Entry entry;
     if (!text) {  // a block property: its content, inserted by insert_block
       entry.value.kind = Value::Kind::block;
+      step(node.where, size(node));
       entry.value.node = std::make_shared<const Node>(node);
       entry.value.content_only = true;
       target->table["**" + name] = entry;
@@ -1978,7 +2019,8 @@ class Expander {
     if (name.find('.') != std::string::npos) fail(node.where, field + ".name", "expected a name without '.', found " + quote(name));
     if (name.empty()) fail(node.where, field + ".name", "expected a name, found an empty one");
     auto macro = std::make_shared<Macro>();
-    macro->body = &node;
+    step(node.where, size(node));
+    macro->body = std::make_shared<const Node>(node);
     std::string params = node.attribute("params") ? *node.attribute("params") : "";
     while (params.find_first_not_of(" \t\r\n") != std::string::npos) {
       const Param p = parse_param(params);
@@ -2074,10 +2116,11 @@ class Expander {
                                   " deep, found more (a file that includes itself?)");
     const std::string path = resolve_path(name);
     std::string text;
-    if (const auto problem = read_input_file(path, false, text)) {
-      if (optional && !problem->not_a_file) return;
-      fail(node.where, field + ".filename", path + ": " + problem->why);
-    }
+    if (!trees_.count(canonical(path)))
+      if (const auto problem = read_input_file(path, false, text)) {
+        if (optional && !problem->not_a_file) return;
+        fail(node.where, field + ".filename", path + ": " + problem->why);
+      }
     const Node& root = parse(path, text);
     files_.push_back(path);
     ++include_depth_;
@@ -2095,69 +2138,80 @@ class Expander {
 
   std::map<std::string, std::string> args_;
   std::vector<std::pair<std::string, std::string>> packages_;
-  std::vector<std::unique_ptr<Node>> trees_;  // every file read, alive while macros point into them
+  std::map<std::string, std::unique_ptr<const Node>> trees_;  // every file read, by canonical path
+  std::map<std::string, Value> yaml_;                          // every YAML file loaded
   std::vector<std::string> files_;            // the file being read, and those that include it
   Scope globals_;
   Macros macros_;
   long steps_ = 0;
-  std::size_t output_ = 0;
+  std::size_t output_ = 0, computed_ = 0;
   int macro_depth_ = 0, include_depth_ = 0, resolve_depth_ = 0, nesting_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
 // Writing the expansion: one element per line, each line's source noted
 
-void escape_into(std::string& out, const std::string& text, bool attribute) {
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += attribute ? "&quot;" : "\""; break;
-      default: out += c;
-    }
-  }
-}
+/// Writes the expansion, one element per line, noting each line's source (lines counted as the
+/// text grows, never by reading it again).
+class Writer {
+ public:
+  explicit Writer(XacroExpansion& expansion) : x_(expansion) {}
 
-void write(const Node& node, XacroExpansion& expansion, int depth) {
-  std::string& out = expansion.text;
-  const auto lines = [&] { return static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n')); };
-  switch (node.kind) {
-    case Node::Kind::text: escape_into(out, node.name, false); return;
-    case Node::Kind::comment: {
-      std::string text = node.name;
-      for (std::size_t at; (at = text.find("--")) != std::string::npos;) text.replace(at, 2, "- -");
-      out += "<!--" + text + "-->";
-      return;
+  void write(const Node& node, int depth) {
+    switch (node.kind) {
+      case Node::Kind::text: return escaped(node.name, false);
+      case Node::Kind::comment: {
+        std::string text = node.name;
+        for (std::size_t at; (at = text.find("--")) != std::string::npos;) text.replace(at, 2, "- -");
+        return put("<!--" + text + "-->");
+      }
+      case Node::Kind::element: break;
     }
-    case Node::Kind::element: break;
+    if (!x_.text.empty() && x_.text.back() != '\n') put("\n");
+    if (x_.line_source.size() <= line_) x_.line_source.resize(line_ + 1);
+    x_.line_source[line_] = node.where;
+    put(std::string(static_cast<std::size_t>(depth) * 2, ' ') + "<" + node.name);
+    for (const auto& [k, v] : node.attributes) {
+      put(" " + k + "=\"");
+      escaped(v, true);
+      put("\"");
+    }
+    const bool empty = std::all_of(node.children.begin(), node.children.end(),
+                                   [](const Node& c) { return c.kind == Node::Kind::text && blank(c.name); });
+    if (empty) return put("/>");
+    put(">");
+    bool elements = false;
+    for (const Node& child : node.children) {
+      if (child.kind == Node::Kind::text && blank(child.name)) continue;  // the layout is this writer's
+      elements = elements || child.kind == Node::Kind::element;
+      write(child, depth + 1);
+    }
+    if (elements) put("\n" + std::string(static_cast<std::size_t>(depth) * 2, ' '));
+    put("</" + node.name + ">");
   }
-  if (!out.empty() && out.back() != '\n') out += '\n';
-  const std::size_t line = lines();
-  if (expansion.line_source.size() <= line) expansion.line_source.resize(line + 1);
-  expansion.line_source[line] = node.where;
-  out += std::string(static_cast<std::size_t>(depth) * 2, ' ') + "<" + node.name;
-  for (const auto& [k, v] : node.attributes) {
-    out += " " + k + "=\"";
-    escape_into(out, v, true);
-    out += '"';
+
+ private:
+  void put(const std::string& text) {
+    line_ += static_cast<std::size_t>(newlines(text));
+    x_.text += text;
   }
-  const bool empty = std::all_of(node.children.begin(), node.children.end(),
-                                 [](const Node& c) { return c.kind == Node::Kind::text && blank(c.name); });
-  if (empty) {
-    out += "/>";
-    return;
+  void escaped(const std::string& text, bool attribute) {
+    std::string out;
+    for (char c : text) {
+      switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += attribute ? "&quot;" : "\""; break;
+        default: out += c;
+      }
+    }
+    put(out);
   }
-  out += ">";
-  bool elements = false;
-  for (const Node& child : node.children) {
-    if (child.kind == Node::Kind::text && blank(child.name)) continue;  // the layout is this writer's
-    elements = elements || child.kind == Node::Kind::element;
-    write(child, expansion, depth + 1);
-  }
-  if (elements) out += "\n" + std::string(static_cast<std::size_t>(depth) * 2, ' ');
-  out += "</" + node.name + ">";
-}
+
+  XacroExpansion& x_;
+  std::size_t line_ = 0;  // of the end of the text, from 0
+};
 
 std::string shell_free_message(const std::string& text) {
   std::string out = text;
@@ -2173,7 +2227,7 @@ XacroExpansion expand_xacro_builtin(const std::string& path, const std::string& 
   const Node root = expander.expand(text);
   XacroExpansion expansion;
   expansion.expander = "eomgen's built-in expander";
-  write(root, expansion, 0);
+  Writer(expansion).write(root, 0);
   expansion.text += '\n';
   return expansion;
 }

@@ -10,9 +10,10 @@
 //   math functions, xacro.load_yaml), $${ escaping, macros (parameters, defaults p:=v, p:=^, p:=^|v,
 //   *block and **block arguments, insert_block, nested and recursive calls, xacro:call), include
 //   (relative to the including file, $(find PKG)), if/unless, element/attribute, arg with
-//   $(arg NAME), $(find PKG), $(env X), $(optenv X default), $(eval EXPR), $(cwd).
+//   $(arg NAME), $(find PKG), $(env X), $(optenv X default), $(eval EXPR), $(dirname), $(cwd).
 // Bounds keep a hostile file from hanging or exhausting memory: macro nesting, include nesting (a
-// file that includes itself), property chains, elements visited and the size of the output.
+// file that includes itself), property chains, steps of evaluation, the text computed and the
+// size of the output.
 #pragma once
 
 #include <string>

@@ -57,14 +57,15 @@ bool same_text(const std::string& a, const std::string& b) {
   return true;
 }
 
-bool blank_text(const tinyxml2::XMLNode* n) {
+bool blank_text(const tinyxml2::XMLNode* n, bool comments) {
+  if (!comments && n->ToComment()) return true;
   const tinyxml2::XMLText* t = n->ToText();
   return t != nullptr && words(t->Value()).empty();
 }
 
 /// test_xacro.py's nodes_match: elements by name and attributes (any order), texts and comments
-/// by same_text, blank texts skipped.
-bool same_tree(const tinyxml2::XMLNode* a, const tinyxml2::XMLNode* b, std::string& why) {
+/// by same_text (comments skipped unless `comments`), blank texts skipped.
+bool same_tree(const tinyxml2::XMLNode* a, const tinyxml2::XMLNode* b, std::string& why, bool comments = true) {
   if (a->ToElement() && b->ToElement()) {
     const tinyxml2::XMLElement *x = a->ToElement(), *y = b->ToElement();
     if (std::string(x->Name()) != y->Name()) return why = std::string("<") + x->Name() + "> vs <" + y->Name() + ">", false;
@@ -79,13 +80,13 @@ bool same_tree(const tinyxml2::XMLNode* a, const tinyxml2::XMLNode* b, std::stri
         return why = ax[k].first + "=\"" + ax[k].second + "\" vs " + ay[k].first + "=\"" + ay[k].second + "\"", false;
     const tinyxml2::XMLNode *p = x->FirstChild(), *q = y->FirstChild();
     while (true) {
-      while (p && blank_text(p)) p = p->NextSibling();
-      while (q && blank_text(q)) q = q->NextSibling();
+      while (p && blank_text(p, comments)) p = p->NextSibling();
+      while (q && blank_text(q, comments)) q = q->NextSibling();
       if (!p || !q) {
         if (p || q) return why = std::string("the children of <") + x->Name() + ">", false;
         return true;
       }
-      if (!same_tree(p, q, why)) return false;
+      if (!same_tree(p, q, why, comments)) return false;
       p = p->NextSibling();
       q = q->NextSibling();
     }
@@ -170,6 +171,24 @@ TEST_CASE("xacro: the xacro project's test cases expand as xacro expands them, o
   CHECK(r.passed + r.refused == r.ported);
 }
 
+// test_xacro.py's test_pr2: the PR2 as xacro's tests keep it, against the expansion they keep.
+TEST_CASE("xacro: the PR2 of xacro's tests expands to the URDF xacro gave (comments aside)") {
+  const fs::path dir = fs::path(EOMGEN_SOURCE_DIR) / "tests" / "data" / "xacro" / "pr2";
+  description::LoadOptions options = builtin();
+  options.package_paths = {"xacro=" + dir.string()};
+  const fs::path input = dir / "test" / "robots" / "pr2" / "pr2.urdf.xacro";
+  const description::XacroExpansion out = description::expand_xacro_builtin(input.string(), read(input), options);
+  tinyxml2::XMLDocument x, y;
+  x.Parse(out.text.c_str());
+  y.LoadFile((dir / "test" / "robots" / "pr2" / "pr2_1.11.4.xml").c_str());
+  REQUIRE(x.RootElement() != nullptr);
+  REQUIRE(y.RootElement() != nullptr);
+  std::string why;
+  CHECK_MESSAGE(same_tree(x.RootElement(), y.RootElement(), why, false), why);
+  const model::Model m = description::load(input.string(), options);
+  CHECK(m.nv() == 39);  // 45 moving joints, 6 of them mimic joints
+}
+
 namespace {
 
 fs::path vendor_dir(const std::string& package) { return fs::path(EOMGEN_SOURCE_DIR) / "robots" / "xacro" / package; }
@@ -249,9 +268,10 @@ TEST_CASE("xacro: ROS's xacro program, when on PATH, expands the file (run witho
                                          "#!/bin/sh\n"
                                          "[ \"$#\" = 2 ] || { echo \"expected 2 arguments, found $#\" >&2; exit 4; }\n"
                                          "case \"$2\" in fail*) echo \"xacro: boom\" >&2; exit 3;; hang*) sleep 30;; esac\n"
+                                         "axis='0 0 1'; [ \"$2\" = zero_axis ] && axis='0 0 0'\n"
                                          "echo \"<robot name='$2'><link name='a'/><link name='b'><inertial><mass value='1'/>"
                                          "<inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>"
-                                         "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+                                         "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='$axis'/>"
                                          "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>\"\n");
   REQUIRE(::chmod(fake.c_str(), 0755) == 0);
   const std::string path_was = std::getenv("PATH") ? std::getenv("PATH") : "";
@@ -275,6 +295,10 @@ TEST_CASE("xacro: ROS's xacro program, when on PATH, expands the file (run witho
   } catch (const DescriptionError& e) {
     CHECK(std::string(e.what()).find("failed (exit status 3): xacro: boom") != std::string::npos);
   }
+  // Its output keeps no source positions: an error in it is placed in "the expansion of" the file.
+  options.xacro_args = {"zero_axis"};
+  const std::string expansion_at = "the expansion of " + robot + ":1";
+  CHECK_THROWS_WITH_AS(description::load(robot, options), doctest::Contains(expansion_at.c_str()), DescriptionError);
   options.xacro_args = {"hang"};
   const auto start = std::chrono::steady_clock::now();
   CHECK_THROWS_WITH_AS(description::run_xacro_program(fake, robot, options, 0.3), doctest::Contains("did not finish within 0.3 s"),
@@ -324,5 +348,14 @@ TEST_CASE("xacro: errors in the URDF point at the xacro source; a hostile file i
   CHECK(error_of("lambda.urdf.xacro", "<link name=\"${(lambda: 1)()}\"/>").find("lambda is outside the xacro subset") != std::string::npos);
   const std::string unknown = error_of("unknown.urdf.xacro", "<xacro:foo/>");
   CHECK(unknown.find("unknown.urdf.xacro:2:1: <xacro:foo>: no macro named 'foo'") != std::string::npos);
+  std::string laughs = "l0: &l0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int k = 1; k < 9; ++k) {
+    laughs += "l" + std::to_string(k) + ": &l" + std::to_string(k) + " [";
+    for (int j = 0; j < 10; ++j) laughs += (j ? ", *l" : "*l") + std::to_string(k - 1);
+    laughs += "]\n";
+  }
+  scratch.write("laughs.yaml", laughs);  // 10^9 numbers through aliases of aliases
+  CHECK(error_of("laughs.urdf.xacro", "<link name=\"${len(xacro.load_yaml('laughs.yaml'))}\"/>").find("steps, found more") !=
+        std::string::npos);
   CHECK(error_of("if.urdf.xacro", "<xacro:if value=\"maybe\"/>").find("expected a boolean (true, false, 1, 0), found 'maybe'") != std::string::npos);
 }

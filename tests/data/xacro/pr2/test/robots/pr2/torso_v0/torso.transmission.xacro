@@ -1,0 +1,22 @@
+<?xml version="1.0"?>
+
+<robot xmlns:sensor="http://playerstage.sourceforge.net/gazebo/xmlschema/#sensor"
+       xmlns:controller="http://playerstage.sourceforge.net/gazebo/xmlschema/#controller"
+       xmlns:interface="http://playerstage.sourceforge.net/gazebo/xmlschema/#interface"
+       xmlns:xacro="http://ros.org/wiki/xacro">
+
+  <xacro:macro name="pr2_torso_transmission_v0" params="name">
+
+    <transmission type="pr2_mechanism_model/SimpleTransmission" name="${name}_trans">
+      <actuator name="${name}_motor" />
+      <joint name="${name}_joint" />
+      <mechanicalReduction>-47641.53</mechanicalReduction>
+      <simulated_actuated_joint name="${name}_motor_screw_joint"
+                                simulated_reduction="3141.6" />
+    </transmission>
+
+  </xacro:macro>
+
+
+
+</robot>
