@@ -1875,9 +1875,9 @@ class Expander {
   }
 
   void eval_element(const Node& node, Scope& symbols, Macros& macros, std::vector<Node>& out, Node* parent) {
-    if (++nesting_ > 4 * max_xml_depth + 4 * max_xacro_macro_depth)
+    if (++nesting_ > 2 * max_xml_depth + 2 * max_xacro_macro_depth)
       fail(node.where, "", "expected elements and macro calls nested at most " +
-                               std::to_string(4 * max_xml_depth + 4 * max_xacro_macro_depth) + " deep");
+                               std::to_string(2 * max_xml_depth + 2 * max_xacro_macro_depth) + " deep");
     struct Unnest {
       int& n;
       ~Unnest() { --n; }
