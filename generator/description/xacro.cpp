@@ -680,6 +680,8 @@ class Parser {
       } else if (is_op(".")) {
         advance();
         if (token_.kind != Token::Kind::name) error("expected a name after '.', found " + describe(token_));
+        if (token_.text.compare(0, 2, "__") == 0)
+          error("an attribute that starts with '__' (" + quote(token_.text) + ") is refused, as xacro refuses it");
         ExprPtr a = make(Expr::Kind::attribute, token_.text);
         advance();
         a->args.push_back(std::move(e));

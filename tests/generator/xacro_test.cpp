@@ -149,7 +149,7 @@ CaseResult run_cases() {
       if (!why.empty()) result.failed.push_back(name + ": " + why);
     } catch (const DescriptionError& e) {
       const std::string message = e.what();
-      if (fs::exists(error)) result.passed += 1;
+      if (fs::exists(error)) result.passed += 1, result.refusals.push_back(name + " (xacro refuses it too): " + message);
       else if (message.find("is outside the xacro subset") != std::string::npos)
         result.refused += 1, result.refusals.push_back(name + ": " + message);
       else result.failed.push_back(name + ": " + message);
@@ -345,6 +345,7 @@ TEST_CASE("xacro: errors in the URDF point at the xacro source; a hostile file i
   CHECK(error_of("big.urdf.xacro", "<link name=\"${'x' * 1000000000}\"/>").find("at most 16 MiB") != std::string::npos);
   CHECK(error_of("pow.urdf.xacro", "<link name=\"${9 ** 99}\"/>").find("beyond 64 bits") != std::string::npos);
   CHECK(error_of("import.urdf.xacro", "<link name=\"${__import__('os').system('true')}\"/>").find("'__import__'") != std::string::npos);
+  CHECK(error_of("dunder.urdf.xacro", "<link name=\"${''.__class__}\"/>").find("'__class__'") != std::string::npos);
   CHECK(error_of("lambda.urdf.xacro", "<link name=\"${(lambda: 1)()}\"/>").find("lambda is outside the xacro subset") != std::string::npos);
   const std::string unknown = error_of("unknown.urdf.xacro", "<xacro:foo/>");
   CHECK(unknown.find("unknown.urdf.xacro:2:1: <xacro:foo>: no macro named 'foo'") != std::string::npos);
