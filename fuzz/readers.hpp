@@ -12,6 +12,9 @@ void read_yaml(const std::string& text, const std::string& path);
 
 /// The URDF file at `path`.
 void read_urdf(const std::string& path);
+/// `text` as a xacro file at `path` (whose folder its includes are relative to), expanded by the
+/// built-in expander and read as URDF.
+void read_xacro(const std::string& text, const std::string& path);
 
 /// The SDF file at `path`.
 void read_sdf(const std::string& path);

@@ -5,6 +5,7 @@
 #include "description/params.hpp"
 #include "description/sdf.hpp"
 #include "description/urdf.hpp"
+#include "description/xacro.hpp"
 #include "description/yaml_description.hpp"
 #include "error.hpp"
 
@@ -13,7 +14,8 @@ namespace eomgen::description {
 namespace {
 
 model::Model read(const std::string& path, const LoadOptions& options) {
-  const Format format = detect_format(path, read_description_file(path));
+  const std::string text = read_description_file(path);
+  const Format format = detect_format(path, text);
   if (options.model && format != Format::sdf)
     throw DescriptionError({path}, "--model", std::string("applies to SDF files only, found ") + format_name(format));
   switch (format) {
@@ -26,7 +28,14 @@ model::Model read(const std::string& path, const LoadOptions& options) {
                                "applies to URDF and SDF files only; a YAML description states a floating base itself, with "
                                "`base: {type: floating, link: {...}}`");
       return load_yaml(path, options);
-    case Format::xacro:
+    case Format::xacro: {
+      const XacroExpansion expansion = expand_xacro(path, text, options);
+      model::Model m = load_urdf_text(expansion.text, "the expansion of " + path, options,
+                                      [&](const model::Location& at) { return xacro_source(expansion, path, at); });
+      m.source = path;
+      m.format = "xacro, expanded by " + expansion.expander + "; URDF read by urdfdom";
+      return m;
+    }
     case Format::mjcf: break;
   }
   throw DescriptionError({path}, "", std::string("a description in ") + format_name(format) + ", which this build does not read");
