@@ -8,6 +8,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(sdformat12 REQUIRED)  # Gazebo's SDF parser (libsdformat-dev)
+find_package(mujoco REQUIRED)  # MJCF: MuJoCo's own compiler reads it (description/mujoco_compile.hpp)
+# Debian's libmujoco-dev 2.2.2 names a folder of qhull's headers it does not ship among the
+# target's include folders, which CMake refuses; MuJoCo's own headers do not include them.
+get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+if(mujoco_includes)
+  list(FILTER mujoco_includes EXCLUDE REGEX "qhull")
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_includes}")
+endif()
 
 file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp identify/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
@@ -15,7 +23,7 @@ add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(eomgen_core PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eomgen_core PUBLIC eomgen::runtime PkgConfig::GINAC
-                      PRIVATE eomgen_runtime_double PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::TINYXML2 sdformat12::sdformat12 yaml-cpp fmt::fmt eomgen_warnings)
+                      PRIVATE eomgen_runtime_double PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::TINYXML2 sdformat12::sdformat12 mujoco::mujoco yaml-cpp fmt::fmt eomgen_warnings)
 
 # The templates of templates/ compiled into eomgen_core at build time (emit/template.hpp), so an
 # installed eomgen needs no templates/; editing or adding one regenerates the source.

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(cmake ninja-build g++ pkg-config libeigen3-dev libginac-dev libcln-dev libyaml-cpp-dev liburdfdom-dev
-  libtinyxml-dev libtinyxml2-dev libcli11-dev libfmt-dev libsdformat-dev)
+  libtinyxml-dev libtinyxml2-dev libcli11-dev libfmt-dev libsdformat-dev libmujoco-dev)
 for purpose in "$@"; do
   case "$purpose" in
     build) ;;

@@ -2,6 +2,7 @@
 
 #include "description/format.hpp"
 #include "description/input_file.hpp"
+#include "description/mjcf.hpp"
 #include "description/params.hpp"
 #include "description/sdf.hpp"
 #include "description/urdf.hpp"
@@ -36,7 +37,7 @@ model::Model read(const std::string& path, const LoadOptions& options) {
       m.format = "xacro, expanded by " + expansion.expander + "; URDF read by urdfdom";
       return m;
     }
-    case Format::mjcf: break;
+    case Format::mjcf: return load_mjcf(path, options);
   }
   throw DescriptionError({path}, "", std::string("a description in ") + format_name(format) + ", which this build does not read");
 }

@@ -204,8 +204,10 @@ model::Location XmlDocument::at(const XMLElement* element) const {
   return {path_, element->GetLineNum(), column == column_.end() ? 0 : column->second};
 }
 
-std::string XmlDocument::text() const {
+std::string XmlDocument::text(bool keep_lines) const {
   std::string out;
+  int line = 1;                // of the end of `out`
+  std::size_t counted = 0;     // the characters of `out` whose line breaks `line` counts
   std::vector<const XMLElement*> open;  // the elements whose end tag is still to be written
   const XMLNode* node = tree_.FirstChild();
   while (node != nullptr || !open.empty()) {
@@ -218,6 +220,11 @@ std::string XmlDocument::text() const {
       continue;
     }
     if (const XMLElement* e = node->ToElement()) {
+      if (keep_lines) {  // text written may hold line breaks of its own (a value over two lines)
+        line += static_cast<int>(std::count(out.begin() + static_cast<std::ptrdiff_t>(counted), out.end(), '\n'));
+        for (; line < e->GetLineNum(); ++line) out += '\n';
+        counted = out.size();
+      }
       out += '<';
       out += e->Name();
       for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {

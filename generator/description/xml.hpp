@@ -43,6 +43,9 @@ class XmlDocument {
 
   /// The first element of the document; null when there is none.
   const tinyxml2::XMLElement* root() const { return tree_.RootElement(); }
+  /// The tree itself, for a reader that edits the document before handing it on (the MJCF
+  /// reader drops what its MuJoCo does not read). at() places the elements read from the file.
+  tinyxml2::XMLDocument& tree() { return tree_; }
 
   /// Where the start tag of `element` (an element of this document) is: the line and the column
   /// of its '<' (characters from the start of the line, a tab one); the line alone where the
@@ -51,8 +54,10 @@ class XmlDocument {
 
   /// The document as XML text for urdfdom: its elements (those at the top and all below them),
   /// their attributes and text, without comments, declarations, processing instructions,
-  /// DOCTYPE or CDATA markup; see the top of this file.
-  std::string text() const;
+  /// DOCTYPE or CDATA markup; see the top of this file. With `keep_lines`, line breaks before the
+  /// start tags put each element read from the file on its line there, so that what a parser
+  /// says of a line of the text is true of the file (MuJoCo's messages name lines).
+  std::string text(bool keep_lines = false) const;
 
  private:
   std::string path_;
