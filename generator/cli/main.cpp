@@ -34,6 +34,7 @@
 #include "error.hpp"
 #include "info.hpp"
 #include "symbolic/verify.hpp"
+#include "description/mjcf_oracle.hpp"
 #include "emit/escape.hpp"
 
 #ifndef EOMGEN_VERSION
@@ -429,8 +430,15 @@ int run(int argc, char** argv) {
     if (!massless.empty())
       text += "note: links with no inertial in the description, massless in both the equations and the reference: " +
               massless + "\n";
+    // A model read from MJCF: MuJoCo's own dynamics of the file too, beside the runtime's.
+    bool mujoco_passed = true;
+    if (model.format.rfind("MJCF", 0) == 0) {
+      const eomgen::description::MujocoComparison mujoco = eomgen::description::compare_with_mujoco(model, samples);
+      text += mujoco.text();
+      mujoco_passed = mujoco.passed();
+    }
     eomgen::cli::write_stdout(text);
-    return result.passed() ? 0 : 1;
+    return result.passed() && mujoco_passed ? 0 : 1;
   }
   return 0;
 }
