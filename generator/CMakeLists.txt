@@ -16,6 +16,7 @@ if(mujoco_includes)
   list(FILTER mujoco_includes EXCLUDE REGEX "qhull")
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_includes}")
 endif()
+set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)  # the tests and the fuzz targets link it too
 
 file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp identify/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})

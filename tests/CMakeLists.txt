@@ -51,7 +51,9 @@ if(EOMGEN_BUILD_GENERATOR)
                                 ${PROJECT_SOURCE_DIR}/fuzz/readers.cpp)
   # yaml-cpp also reads tests/data/pinocchio's reference values (JSON, which is YAML) in pinocchio_test.cpp.
   find_package(yaml-cpp REQUIRED)
-  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_runtime_double eomgen_warnings yaml-cpp)
+  # mujoco: the MJCF tests compare with MuJoCo's own kinematics (generator/mjcf_test.cpp).
+  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_runtime_double eomgen_warnings yaml-cpp
+                        mujoco::mujoco)
   target_compile_options(generator_test PRIVATE ${eomgen_test_code_level})
   target_include_directories(generator_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The lists of cmake/robot_files.cmake, as one string each (a ';' would split the definition).

@@ -41,6 +41,20 @@ std::string MujocoComparison::text() const {
 }
 
 MujocoComparison compare_with_mujoco(const model::Model& model, int samples, unsigned seed) {
+  const Model<double> rt = model::to_runtime(model, model.defaults());
+  auto data = std::make_shared<Data<double>>(rt);
+  DynamicsFunctions runtime;
+  runtime.mass_matrix = [&rt, data](const Eigen::VectorXd& q) -> Eigen::MatrixXd { return crba(rt, *data, q); };
+  runtime.bias = [&rt, data](const Eigen::VectorXd& q, const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    return nonlinear_effects(rt, *data, q, v);
+  };
+  runtime.inverse_dynamics = [&rt, data](const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                         const Eigen::VectorXd& vd) -> Eigen::VectorXd { return rnea(rt, *data, q, v, vd); };
+  return compare_with_mujoco(model, runtime, samples, seed);
+}
+
+MujocoComparison compare_with_mujoco(const model::Model& model, const DynamicsFunctions& functions, int samples,
+                                     unsigned seed) {
   MujocoComparison result;
   if (model.format.rfind("MJCF", 0) != 0) {
     result.why_not = "the model is not read from MJCF";
@@ -74,8 +88,6 @@ MujocoComparison compare_with_mujoco(const model::Model& model, int samples, uns
     }
 
   const GiNaC::exmap defaults = model.defaults();
-  const Model<double> rt = model::to_runtime(model, defaults);
-  Data<double> data(rt);
   const std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m));
   const int nq = model.nq(), nv = model.nv(), o_q = model.floating_base ? 7 : 0, o_v = model.floating_base ? 6 : 0;
   std::vector<double> multiplier(model.joints.size()), offset(model.joints.size());
@@ -127,10 +139,10 @@ MujocoComparison compare_with_mujoco(const model::Model& model, int samples, uns
     // eomgen's c + g is tau at vd = 0, where MuJoCo's qacc is qacc_extra (the base's linear
     // velocity turns with it): qfrc_bias + M qacc_extra.
     const Eigen::VectorXd bias_ref = J.transpose() * (bias_mj + M_mj * qacc_extra), tau_ref = J.transpose() * tau_mj;
-    const Eigen::MatrixXd M = crba(rt, data, q);
-    const Eigen::VectorXd bias = nonlinear_effects(rt, data, q, v);
-    const double g_scale = gravity_vector(rt, data, q).norm();
-    const Eigen::VectorXd tau = rnea(rt, data, q, v, vd);
+    const Eigen::MatrixXd M = functions.mass_matrix(q);
+    const Eigen::VectorXd bias = functions.bias(q, v), tau = functions.inverse_dynamics(q, v, vd);
+    // The size of the terms the bias sums, gravity foremost: MuJoCo's bias forces.
+    const double g_scale = (J.transpose() * bias_mj).norm();
     const double M_scale = M_ref.norm();
     result.M = std::max(result.M, relative(M, M_ref, M_scale));
     result.bias = std::max(result.bias, relative(bias, bias_ref, M_scale * v.squaredNorm() + g_scale));

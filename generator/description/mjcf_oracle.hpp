@@ -14,6 +14,8 @@
 // (qfrc_bias + M (R (omega_b x v_b), 0)).
 #pragma once
 
+#include <Eigen/Core>
+#include <functional>
 #include <string>
 
 #include "model/model.hpp"
@@ -31,9 +33,19 @@ struct MujocoComparison {
   std::string text() const;
 };
 
-/// `model` as load() read it from an MJCF file (model.source), against MuJoCo at `samples`
-/// random states. Not compared (why_not set) when the model is not from MJCF, leaves joints of
-/// MuJoCo's model out (--tip) or carries bodies MuJoCo's has not (--param payload).
+/// The dynamics compared, in eomgen's coordinates (q with nq entries, v and vd with nv).
+struct DynamicsFunctions {
+  std::function<Eigen::MatrixXd(const Eigen::VectorXd& q)> mass_matrix;
+  std::function<Eigen::VectorXd(const Eigen::VectorXd& q, const Eigen::VectorXd& v)> bias;  // c + g
+  std::function<Eigen::VectorXd(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& vd)> inverse_dynamics;
+};
+
+/// `model` as load() read it from an MJCF file (model.source), its runtime's dynamics (or
+/// `functions`: a generated header's) against MuJoCo at `samples` random states. Not compared
+/// (why_not set) when the model is not from MJCF, leaves joints of MuJoCo's model out (--tip)
+/// or carries bodies MuJoCo's has not (--param payload).
 MujocoComparison compare_with_mujoco(const model::Model& model, int samples, unsigned seed = 1);
+MujocoComparison compare_with_mujoco(const model::Model& model, const DynamicsFunctions& functions, int samples,
+                                     unsigned seed = 1);
 
 }  // namespace eomgen::description

@@ -339,6 +339,16 @@ std::string quoted_after(const std::string& text, const std::string& key) {
       if (found) break;
     }
   }
+  // MuJoCo numbers an included file's elements 0: the one element of that name with the
+  // attribute the message names, if one alone has it.
+  const std::string attribute = quoted_after(error, "attribute '");
+  if (line == 0 && !element.empty() && !attribute.empty()) {
+    std::vector<model::Location> candidates;
+    for (const Source& s : sources)
+      for (const XMLElement* e : descendants(s.xml->tree().RootElement()))
+        if (element == e->Name() && e->Attribute(attribute.c_str())) candidates.push_back(s.xml->at(e));
+    if (candidates.size() == 1) where = candidates.front();
+  }
   if (!element.empty()) message = "<" + element + ">: " + message;
   if (error.find("unrecognized") != std::string::npos || error.find("invalid keyword") != std::string::npos)
     message += " (" + version() + ", which eomgen compiles with, does not read it, and it is not among what " +
@@ -406,6 +416,17 @@ Compiled compile(const std::string& path) {
   for (Source& s : sources) drop_what_is_not_dynamics(*s.xml, notes, out.unmodelled, unmodelled_at);
   if (!unmodelled_at.empty()) out.unmodelled_at = unmodelled_at.front();
   drop_missing_meshes(path, sources, out.warnings);
+  // Later MuJoCo versions take a range as a limit by default (compiler autolimits="true"), and
+  // files written for them leave `limited` out; 2.2.2 refuses a range without it.
+  if (compiler_setting(sources, "autolimits") == nullptr) {
+    tinyxml2::XMLDocument& tree = sources.front().xml->tree();
+    XMLElement* compiler = tree.RootElement()->FirstChildElement("compiler");
+    if (compiler == nullptr) compiler = tree.RootElement()->InsertNewChildElement("compiler");
+    compiler->SetAttribute("autolimits", "true");
+    out.warnings.push_back(warning_line(out.root, "compiler.autolimits",
+                                        "not set: \"true\", later MuJoCo versions' default (a range is a limit), "
+                                        "with which " + version() + " reads files that leave `limited` out"));
+  }
   if (!notes.empty())
     out.warnings.insert(out.warnings.begin(),
                         warning_line(out.root, "",
