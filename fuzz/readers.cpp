@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "description/mjcf.hpp"
 #include "description/sdf.hpp"
 #include "description/urdf.hpp"
 #include "description/xacro.hpp"
@@ -51,6 +52,8 @@ void read_xacro(const std::string& text, const std::string& path) {
   convert(description::load_urdf_text(expansion.text, "the expansion of " + path, options,
                                       [&](const model::Location& at) { return description::xacro_source(expansion, path, at); }));
 }
+
+void read_mjcf(const std::string& path) { convert(description::load_mjcf(path, {})); }
 
 void read_log(const std::string& text) {
   identify::LogColumns columns;

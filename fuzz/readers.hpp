@@ -19,6 +19,9 @@ void read_xacro(const std::string& text, const std::string& path);
 /// The SDF file at `path`.
 void read_sdf(const std::string& path);
 
+/// The MJCF file at `path` (MuJoCo compiles it; what it includes is read beside it).
+void read_mjcf(const std::string& path);
+
 /// `text` as an identification log (identify's CSV reader) of a model with a free entry and a
 /// joint named `shoulder`: columns q1, q2 or q_shoulder, qd1, ... An accepted log must hold as
 /// many rows of each quantity as it has samples, each a finite number.

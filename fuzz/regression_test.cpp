@@ -69,6 +69,10 @@ TEST_CASE("fuzz regressions: every kept input is accepted or refused with one De
     replay(file, file.string(), [&] { eomgen::fuzz::read_xacro(text, file.string()); });
     ++count;
   }
+  for (const auto& file : kept_inputs("mjcf")) {
+    replay(file, file.string(), [&] { eomgen::fuzz::read_mjcf(file.string()); });
+    ++count;
+  }
   for (const auto& file : kept_inputs("expression")) {
     const std::string text = contents(file);
     replay(file, "expression.yaml", [&] { eomgen::fuzz::read_expression(text); });

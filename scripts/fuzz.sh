@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ (clang++, ASan + UBSan) and runs each for SECONDS
 # (default 600), one after the other, on one core:
-#   scripts/fuzz.sh [SECONDS] [yaml|urdf|sdf|expression|log ...]
-# Seeds: robots/*.yaml, robots/urdf/*.urdf, robots/sdf/*.sdf, fuzz/seeds/expression/ and fuzz/seeds/log/, the
+#   scripts/fuzz.sh [SECONDS] [yaml|urdf|sdf|mjcf|expression|log ...]
+# Seeds: robots/*.yaml, robots/urdf/*.urdf, robots/sdf/*.sdf, robots/mjcf/*.xml and fuzz/seeds/mjcf/,
+# fuzz/seeds/expression/ and fuzz/seeds/log/, the
 # inputs kept in fuzz/regressions/<target>/, and what earlier runs added (build/fuzz/corpus/).
 # An input that crashes, leaks, times out or runs out of memory is written to
 # build/fuzz/findings/<target>/ and the run goes on (each target's dictionary has the hostile
@@ -14,7 +15,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(yaml urdf sdf expression log)
+[ ${#targets[@]} -gt 0 ] || targets=(yaml urdf sdf mjcf expression log)
 scripts/install-deps.sh build test
 
 build=build/fuzz
@@ -33,9 +34,10 @@ for target in "${targets[@]}"; do
     yaml) cp robots/*.yaml "$seeds"/; max_len=8192 ;;
     urdf) cp robots/urdf/*.urdf "$seeds"/ 2>/dev/null || true; max_len=524288 ;;
     sdf) cp robots/sdf/*.sdf "$seeds"/; max_len=65536 ;;
+    mjcf) cp robots/mjcf/*.xml fuzz/seeds/mjcf/* "$seeds"/; max_len=65536 ;;
     expression) cp fuzz/seeds/expression/* "$seeds"/; max_len=2048 ;;
     log) cp fuzz/seeds/log/* "$seeds"/; max_len=8192 ;;
-    *) echo "fuzz.sh: unknown target '$target' (expected yaml, urdf, sdf, expression or log)" >&2; exit 2 ;;
+    *) echo "fuzz.sh: unknown target '$target' (expected yaml, urdf, sdf, mjcf, expression or log)" >&2; exit 2 ;;
   esac
   if [ -d "fuzz/regressions/$target" ]; then cp "fuzz/regressions/$target"/* "$seeds"/; fi
   # The target's dictionary and the hostile payloads of tests/data/hostile/payloads.txt, as

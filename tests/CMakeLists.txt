@@ -115,7 +115,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # The checks every header's test runs (support/header_check.hpp), compiled once rather than in
   # each header's file: loading the description and the runtime's algorithms are most of a small
   # header's compile time.
-  add_library(eomgen_header_check OBJECT support/header_check.cpp support/controller_check.cpp)
+  add_library(eomgen_header_check OBJECT support/header_check.cpp support/controller_check.cpp support/mujoco_check.cpp)
   # They instantiate the runtime themselves (no eomgen_runtime_double): under clang++'s sanitizers
   # at -O1, calling the separately compiled algorithms made the derivative checks four times
   # slower (chain12's: 23 s against 5.8 s).
@@ -123,17 +123,22 @@ if(EOMGEN_BUILD_GENERATOR)
   target_include_directories(eomgen_header_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
   # add_header_test(NAME <name> ROBOT <description> [COMMITTED <header>] [AUTODIFF] [FLOATING_BASE]
-  #                 [REGRESSOR] [PARAM ...]): the proof of one header, the committed one or one
-  # generated at build time with these options. AUTODIFF also runs it with an autodiff scalar (in
+  #                 [REGRESSOR] [MUJOCO] [PARAM ...]): the proof of one header, the committed one or one
+  # generated at build time with these options; MUJOCO (an MJCF robot) also against MuJoCo's own
+  # dynamics of the file (support/mujoco_check.hpp). AUTODIFF also runs it with an autodiff scalar (in
   # the g++ build: it doubles a file's compile time, the UR5's 3.1 s to 6.8 s); the others are
   # proved in double and float (their derivatives against the runtime's autodiff rnea all the
   # same, support/controller_check.cpp).
   function(add_header_test)
-    cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
+    cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR;MUJOCO" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
     set(NAME ${arg_NAME})
     set(ROBOT ${arg_ROBOT})
     set(FLOATING_BASE_OPTION false)
     set(REGRESSOR_CHECK 0)
+    set(MUJOCO_CHECK 0)
+    if(arg_MUJOCO)
+      set(MUJOCO_CHECK 1)
+    endif()
     set(options)
     if(arg_FLOATING_BASE)
       set(FLOATING_BASE_OPTION true)
@@ -228,6 +233,17 @@ if(EOMGEN_BUILD_GENERATOR)
   add_header_test(NAME urdf_ur5_payload ROBOT ${urdf_dir}/ur5.urdf PARAM payload.mass,payload.com,payload.inertia,gravity
                   OUTPUT_DIR urdf)
   target_sources(generated_test PRIVATE generated/payload_test.cpp generated/support_test.cpp generated/functions_test.cpp)
+  # MuJoCo Menagerie's models of robots/mjcf: a 7-DOF and a 6-DOF arm, the Panda with its coupled
+  # fingers, a quadruped and a humanoid on their free joints, each header also against MuJoCo's
+  # dynamics of its file. In the g++ build without the sanitizers only: the five headers take
+  # about a minute and a half to compile (the humanoid's is 1.6 MB), and the sanitized build
+  # proves the same reader and emitter on the URDF robots; generator_test compares the runtime
+  # model of each file with MuJoCo in every build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT EOMGEN_SANITIZE)
+    foreach(stem panda_nohand ur5e panda go2 h1)
+      add_header_test(NAME mjcf_${stem} ROBOT ${PROJECT_SOURCE_DIR}/robots/mjcf/${stem}.xml MUJOCO OUTPUT_DIR mjcf)
+    endforeach()
+  endif()
   # --functions: three functions of the UR5 alone (generated/functions_test.cpp).
   eomgen_generate(TARGET generated_test ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5.yaml NAME ur5_functions
                   FUNCTIONS mass_matrix,inverse_dynamics,tip_pose OUTPUT_DIR ${header_test_dir}/robots)

@@ -88,6 +88,7 @@ MujocoComparison compare_with_mujoco(const model::Model& model, const DynamicsFu
     }
 
   const GiNaC::exmap defaults = model.defaults();
+  const mujoco::Handlers quiet;  // MuJoCo's warnings (a singular M at some state) kept from stdout
   const std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m));
   const int nq = model.nq(), nv = model.nv(), o_q = model.floating_base ? 7 : 0, o_v = model.floating_base ? 6 : 0;
   std::vector<double> multiplier(model.joints.size()), offset(model.joints.size());

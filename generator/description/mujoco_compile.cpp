@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 
 #include "description/checks.hpp"
 #include "description/input_file.hpp"
@@ -126,8 +127,8 @@ void drop_what_is_not_dynamics(XmlDocument& xml, Notes& notes, std::vector<std::
   for (XMLElement* e : descendants(xml.tree().RootElement())) {
     if (eraser.gone(e)) continue;
     const char* name = e->Name();
-    const tinyxml2::XMLNode* parent_node = e->Parent();
-    const XMLElement* parent = parent_node ? parent_node->ToElement() : nullptr;
+    tinyxml2::XMLNode* parent_node = e->Parent();
+    XMLElement* parent = parent_node ? parent_node->ToElement() : nullptr;
     if (parent == nullptr) continue;
     if (named(parent, "mujoco")) {
       if (is_one_of(name, {"visual", "statistic", "keyframe", "sensor", "custom", "extension", "contact", "size",
@@ -165,7 +166,7 @@ void drop_what_is_not_dynamics(XmlDocument& xml, Notes& notes, std::vector<std::
       }
       if (is_one_of(name, actuator_kinds)) {
         // One actuator default per class in MuJoCo: the kinds' attributes merged into <general>.
-        XMLElement* general = const_cast<XMLElement*>(parent)->FirstChildElement("general");
+        XMLElement* general = parent->FirstChildElement("general");
         if (general == nullptr || general == e) {
           e->SetName("general");
           keep_attributes(e, {"gear", "forcerange", "forcelimited"}, notes, "actuator attributes but gear and forcerange");
@@ -367,6 +368,26 @@ struct VfsDeleter {
 
 std::string version() { return std::string("MuJoCo ") + mj_versionString(); }
 
+Handlers::Handlers() : warning_(mju_user_warning), error_(mju_user_error) {
+  messages().clear();
+  mju_user_warning = &warn;
+  mju_user_error = &stop;
+}
+
+Handlers::~Handlers() {
+  mju_user_warning = warning_;
+  mju_user_error = error_;
+}
+
+std::vector<std::string>& Handlers::messages() {
+  static std::vector<std::string> kept;
+  return kept;
+}
+
+void Handlers::warn(const char* message) { messages().push_back(message ? message : ""); }
+
+void Handlers::stop(const char* message) { throw Stop(message ? message : ""); }
+
 Compiled compile(const std::string& path) {
   Compiled out;
   std::vector<Source> sources;
@@ -450,7 +471,16 @@ Compiled compile(const std::string& path) {
     std::memcpy(vfs->filedata[id], edited.data(), edited.size());
   }
   char error[2000] = "";
-  out.model.reset(mj_loadXML(path.c_str(), vfs.get(), error, sizeof error));
+  {
+    const Handlers handlers;
+    try {
+      out.model.reset(mj_loadXML(path.c_str(), vfs.get(), error, sizeof error));
+    } catch (const Handlers::Stop& e) {
+      throw DescriptionError({path}, "", version() + " stopped: " + one_line(e.what()));
+    }
+    for (const std::string& m : Handlers::messages())
+      out.warnings.push_back(warning_line(out.root, "", version() + ": " + one_line(m)));
+  }
   if (!out.model) compile_error(path, sources, error[0] ? error : "MuJoCo gave no reason");
   return out;
 }

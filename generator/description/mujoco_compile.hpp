@@ -25,6 +25,7 @@
 
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,29 @@ struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+
+/// MuJoCo's warnings and errors, while one lives, kept here: by default MuJoCo prints them,
+/// writes MUJOCO_LOG.TXT in the working directory and ends the process on an error. An error
+/// unwinds out of MuJoCo as a Stop (its compiler is C++; on x86-64 its C frames unwind too).
+/// MuJoCo's handlers are global: one Handlers at a time.
+class Handlers {
+ public:
+  struct Stop : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  Handlers();
+  ~Handlers();
+  Handlers(const Handlers&) = delete;
+  Handlers& operator=(const Handlers&) = delete;
+  /// The warnings since the newest Handlers was made.
+  static std::vector<std::string>& messages();
+
+ private:
+  static void warn(const char* message);
+  [[noreturn]] static void stop(const char* message);
+  void (*warning_)(const char*);
+  void (*error_)(const char*);
+};
 
 /// "MuJoCo 2.2.2": the version the model is compiled by.
 std::string version();
