@@ -353,7 +353,8 @@ std::string quoted_after(const std::string& text, const std::string& key) {
   if (!element.empty()) message = "<" + element + ">: " + message;
   if (error.find("unrecognized") != std::string::npos || error.find("invalid keyword") != std::string::npos)
     message += " (" + version() + ", which eomgen compiles with, does not read it, and it is not among what " +
-               "eomgen drops as outside rigid-body dynamics: a later MuJoCo's attribute that may change the model)";
+               "eomgen drops as outside rigid-body dynamics: a later MuJoCo's element or attribute, which may change "
+               "the model)";
   throw DescriptionError(where, "", version() + " cannot compile it: " + one_line(message));
 }
 
@@ -413,7 +414,12 @@ Compiled compile(const std::string& path) {
         throw DescriptionError(sources[k].xml->at(e), "include.file", "expected each file included once, found " + quote(file) + " again");
       if (sources.size() >= max_files)
         throw DescriptionError(sources[k].xml->at(e), "include", "expected at most " + std::to_string(max_files) + " files");
-      const std::string included = read_description_file(key);
+      std::string included;
+      try {
+        included = read_description_file(key);
+      } catch (const DescriptionError& unreadable) {  // placed at the <include> that names the file
+        throw DescriptionError(sources[k].xml->at(e), "include.file", unreadable.what());
+      }
       auto xml = std::make_unique<XmlDocument>(key, included);
       if (xml->root() == nullptr || !named(xml->root(), "mujoco"))
         throw DescriptionError({key}, "", "expected a <mujoco> element at the top of an included MJCF file");
