@@ -46,10 +46,13 @@ double snapped(double x) {
   return x;
 }
 
+/// A pose in exact decimals: the rotation's entries snapped, the position's rounding to zero
+/// (an anchor subtracted from itself through a rotation) made zero.
 model::Pose pose_of(const Transform& T) {
   model::Pose pose;
   for (unsigned r = 0; r < 3; ++r) {
-    pose.p(r, 0) = model::decimal(snapped(T.p[static_cast<int>(r)]) == 0 ? 0.0 : T.p[static_cast<int>(r)]);
+    const double p = T.p[static_cast<int>(r)];
+    pose.p(r, 0) = model::decimal(snapped(p) == 0 ? 0.0 : p);
     for (unsigned c = 0; c < 3; ++c) pose.R(r, c) = model::decimal(snapped(T.R(static_cast<int>(r), static_cast<int>(c))));
   }
   return pose;
@@ -82,6 +85,7 @@ class Reader {
   std::string joint(int j) const { return joints_[static_cast<std::size_t>(j)]; }
 
   void check_names() const;
+  void check_numbers() const;
   int floating_body() const;
   std::map<int, JointSpec::MimicSpec> couplings(std::vector<std::string>& unmodelled, Location& unmodelled_at) const;
   LinkSpec link_spec(int b, const Eigen::Vector3d& frame) const;
@@ -104,6 +108,55 @@ void Reader::check_names() const {
   for (int s = 0; s < m_.nsite; ++s)
     if (const char* name = mj_id2name(&m_, mjOBJ_SITE, s))
       if (const auto problem = name_problem(name)) problems.add(place("site", name, compiled_.root), "site.name", *problem);
+  problems.raise();
+}
+
+/// Every number read, finite and within max_magnitude (MuJoCo compiles 1e300 and what overflows
+/// from it, a geom's inertia), all of them in one run.
+void Reader::check_numbers() const {
+  Problems problems;
+  const auto check = [&](const mjtNum* x, int count, const Location& where, const std::string& field) {
+    for (int k = 0; k < count; ++k)
+      if (const auto problem = magnitude_problem(x[k])) {
+        problems.add(where, field + (count > 1 ? "[" + std::to_string(k) + "]" : ""), *problem + " (as MuJoCo compiled it)");
+        return;
+      }
+  };
+  for (int b = 1; b < m_.nbody; ++b) {
+    const std::string f = "body[" + body(b) + "].";
+    check(m_.body_pos + 3 * b, 3, body_place(b), f + "pos");
+    check(m_.body_quat + 4 * b, 4, body_place(b), f + "quat");
+    check(m_.body_mass + b, 1, body_place(b), f + "inertial.mass");
+    check(m_.body_ipos + 3 * b, 3, body_place(b), f + "inertial.pos");
+    check(m_.body_iquat + 4 * b, 4, body_place(b), f + "inertial.quat");
+    check(m_.body_inertia + 3 * b, 3, body_place(b), f + "inertial.diaginertia");
+  }
+  for (int j = 0; j < m_.njnt; ++j) {
+    const std::string f = "joint[" + joint(j) + "].";
+    check(m_.jnt_pos + 3 * j, 3, joint_place(j), f + "pos");
+    check(m_.jnt_axis + 3 * j, 3, joint_place(j), f + "axis");
+    check(m_.jnt_range + 2 * j, 2, joint_place(j), f + "range");
+    if (m_.jnt_type[j] != mjJNT_HINGE && m_.jnt_type[j] != mjJNT_SLIDE) continue;
+    const int dof = m_.jnt_dofadr[j];
+    check(m_.qpos0 + m_.jnt_qposadr[j], 1, joint_place(j), f + "ref");
+    check(m_.dof_armature + dof, 1, joint_place(j), f + "armature");
+    check(m_.dof_damping + dof, 1, joint_place(j), f + "damping");
+    check(m_.dof_frictionloss + dof, 1, joint_place(j), f + "frictionloss");
+  }
+  for (int s = 0; s < m_.nsite; ++s) {
+    const char* name = mj_id2name(&m_, mjOBJ_SITE, s);
+    const std::string f = "site[" + std::string(name ? name : std::to_string(s)) + "].";
+    const Location where = name ? place("site", name, compiled_.root) : compiled_.root;
+    check(m_.site_pos + 3 * s, 3, where, f + "pos");
+    check(m_.site_quat + 4 * s, 4, where, f + "quat");
+  }
+  for (int a = 0; a < m_.nu; ++a) {
+    check(m_.actuator_forcerange + 2 * a, 2, compiled_.root, "actuator[" + std::to_string(a) + "].forcerange");
+    check(m_.actuator_gear + 6 * a, 1, compiled_.root, "actuator[" + std::to_string(a) + "].gear");
+  }
+  for (int e = 0; e < m_.neq; ++e) check(m_.eq_data + static_cast<std::ptrdiff_t>(e) * mjNEQDATA, 5, compiled_.root,
+                                         "equality[" + std::to_string(e) + "].polycoef");
+  check(m_.opt.gravity, 3, compiled_.root, "option.gravity");
   problems.raise();
 }
 
@@ -213,6 +266,7 @@ model::Joint Reader::moving_joint(int j, double effort, bool effort_limited) con
 
 model::Model Reader::read() {
   check_names();
+  check_numbers();
   const int base = floating_body();
   if (options_.floating_base && base < 0)
     throw DescriptionError(compiled_.root, "--floating-base",

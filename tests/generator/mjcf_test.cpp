@@ -305,6 +305,31 @@ TEST_CASE("mjcf: a missing mesh an inertia comes from is named, with the body an
   for (const char* part : {"shell.stl", "parts/shell.stl", "from_geoms", "<inertial>"})
     CHECK_MESSAGE(what.find(part) != std::string::npos, part << " in: " << what);
   CHECK(what.find("cover") == std::string::npos);  // its body states its inertial: no error for it
+
+  // With the mesh there (a checkout as cloned, read from another folder), MuJoCo computes the
+  // body's inertia from it: a 0.2 m cube of density 1000, 8 kg, I = m (0.2^2 + 0.2^2) / 12 (to the
+  // float precision MuJoCo keeps a mesh's vertices in).
+  fs::create_directories(scratch.dir / "parts");
+  std::string cube;
+  for (int k = 0; k < 8; ++k)
+    cube += "v " + std::to_string(k & 1 ? 0.1 : -0.1) + " " + std::to_string(k & 2 ? 0.1 : -0.1) + " " +
+            std::to_string(k & 4 ? 0.1 : -0.1) + "\n";
+  for (const char* f : {"1 3 4 2", "5 6 8 7", "1 2 6 5", "3 7 8 4", "1 5 7 3", "2 4 8 6"}) cube += std::string("f ") + f + "\n";
+  scratch.write("parts/shell.obj", cube);
+  const std::string checkout = scratch.write("checkout.xml", R"(<mujoco>
+  <compiler meshdir="parts"/>
+  <asset><mesh name="shell" file="shell.obj"/></asset>
+  <worldbody>
+    <body name="from_geoms"><joint axis="1 0 0"/><geom type="mesh" mesh="shell" pos="0.3 0 0" density="1000"/></body>
+  </worldbody>
+</mujoco>
+)");
+  const eomgen::model::Model m = load(checkout);
+  REQUIRE(m.dof() == 1);
+  CHECK(eomgen::model::evaluate(m.joints[0].link.mass, {}) == doctest::Approx(8).epsilon(1e-6));
+  CHECK(eomgen::model::evaluate(m.joints[0].link.inertia(0, 0), {}) == doctest::Approx(8 * 0.08 / 12).epsilon(1e-6));
+  CHECK(eomgen::model::evaluate(m.joints[0].link.com(0, 0), {}) == doctest::Approx(0.3));
+  CHECK(!has_warning(m, "mesh files are missing"));
 }
 
 TEST_CASE("mjcf: a ball joint is refused by name; MuJoCo's own errors at their line, in an included file too") {
@@ -315,6 +340,15 @@ TEST_CASE("mjcf: a ball joint is refused by name; MuJoCo's own errors at their l
   CHECK(b.where().line == 4);
   CHECK(std::string(b.what()).find("joint[hip]") != std::string::npos);
   CHECK(std::string(b.what()).find("ball joint") != std::string::npos);
+
+  // Numbers MuJoCo compiles and the equations cannot hold: a mass of 1e300, and its inertia, inf.
+  const std::string huge = scratch.write("huge.xml", "<mujoco>\n<worldbody>\n<body name=\"a\">\n<joint/>\n"
+                                                     "<geom size=\"1e100\" mass=\"1e300\"/>\n</body>\n</worldbody>\n</mujoco>\n");
+  const DescriptionError h = load_error(huge);
+  CHECK(h.where().line == 3);
+  CHECK(std::string(h.what()).find("body[a].inertial.mass") != std::string::npos);
+  REQUIRE(h.details().size() == 1);
+  CHECK(h.details().front().find("body[a].inertial.diaginertia") != std::string::npos);
 
   // range takes two numbers: MuJoCo says so of the line of the joint, in the file that has it
   // (autolimits, 2.2.2's false, set to later versions' true).
