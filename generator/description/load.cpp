@@ -23,10 +23,10 @@ model::Model read(const std::string& path, const LoadOptions& options) {
     case Format::urdf: return load_urdf(path, options);
     case Format::sdf: return load_sdf(path, options);
     case Format::yaml:
-      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF and SDF files only");
+      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF, SDF and MJCF files only");
       if (options.floating_base)
         throw DescriptionError({path}, "--floating-base",
-                               "applies to URDF and SDF files only; a YAML description states a floating base itself, with "
+                               "applies to URDF, SDF and MJCF files only; a YAML description states a floating base itself, with "
                                "`base: {type: floating, link: {...}}`");
       return load_yaml(path, options);
     case Format::xacro: {
