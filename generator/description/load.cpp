@@ -1,5 +1,7 @@
 #include "description/load.hpp"
 
+#include <stdexcept>
+
 #include "description/format.hpp"
 #include "description/input_file.hpp"
 #include "description/mjcf.hpp"
@@ -23,10 +25,10 @@ model::Model read(const std::string& path, const LoadOptions& options) {
     case Format::urdf: return load_urdf(path, options);
     case Format::sdf: return load_sdf(path, options);
     case Format::yaml:
-      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF, SDF and MJCF files only");
+      if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF, xacro, SDF and MJCF files only");
       if (options.floating_base)
         throw DescriptionError({path}, "--floating-base",
-                               "applies to URDF, SDF and MJCF files only; a YAML description states a floating base itself, with "
+                               "applies to URDF, xacro, SDF and MJCF files only; a YAML description states a floating base itself, with "
                                "`base: {type: floating, link: {...}}`");
       return load_yaml(path, options);
     case Format::xacro: {
@@ -39,7 +41,7 @@ model::Model read(const std::string& path, const LoadOptions& options) {
     }
     case Format::mjcf: return load_mjcf(path, options);
   }
-  throw DescriptionError({path}, "", std::string("a description in ") + format_name(format) + ", which this build does not read");
+  throw std::logic_error(std::string("load: no reader for ") + format_name(format));
 }
 
 }  // namespace
