@@ -175,7 +175,7 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
     }
   }
   const double tolerance[count] = {1e-10, 1e-12, 1e-6, 1e-6, 1e-6, 1e-6, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-6, 1e-6, 1e-3, 1e-6, 1e-10};
-  CHECK(autodiff_states == (model_ad ? 50 : 0));
+  CHECK(autodiff_states == (model_ad ? (proof_states + 19) / 20 : 0));  // every 20th state
   for (int i = 0; i < count; ++i) {
     const std::string quantity = names[i];
     CAPTURE(quantity);
