@@ -211,9 +211,16 @@ if(EOMGEN_BUILD_GENERATOR)
   endforeach()
 
   # Every vendor arm as a whole tree (panda_with_fingers: the arm and both fingers); and on a
-  # floating base, the UR5 (the arm on a free base; Solo-12 is a showcase).
+  # floating base, the UR5 (the arm on a free base; Solo-12 is a showcase). Under the sanitizers,
+  # two of the twelve: a chain (the iiwa 14) and a tree (the Panda with its fingers). The others'
+  # headers are code of the same kinds, which the sanitizers see there; generating each with the
+  # sanitized generator and compiling it cost 9 s of CPU, their proofs of the numbers are the
+  # g++ build's.
   set(urdf_dir ${EOMGEN_URDF_DIR})
   foreach(stem ${EOMGEN_VENDOR_ARMS})
+    if(EOMGEN_SANITIZE AND NOT stem MATCHES "^(iiwa14|panda_with_fingers)$")
+      continue()
+    endif()
     string(MAKE_C_IDENTIFIER "urdf_${stem}" name)
     add_header_test(NAME ${name} ROBOT ${urdf_dir}/${stem}.urdf REGRESSOR OUTPUT_DIR urdf)
   endforeach()
