@@ -973,7 +973,7 @@ class Expander {
   }
 
   /// $(find PKG): --package-path first, then ROS_PACKAGE_PATH (each entry a package or a folder
-  /// of packages), then AMENT_PREFIX_PATH (PREFIX/share/PKG).
+  /// of packages), then AMENT_PREFIX_PATH (PREFIX/share/PKG), then the folders above the file.
   std::string find_package(const std::string& package, const Location& where) const {
     for (const auto& [name, dir] : packages_)
       if (name == package) return absolute(dir);
@@ -996,8 +996,16 @@ class Expander {
     }
     for (const std::string& prefix : entries("AMENT_PREFIX_PATH"))
       if (is_directory(prefix + "/share/" + package)) return absolute(prefix + "/share/" + package);
+    // Last, the package the file itself lies in, as a vendor's repository is cloned: the folders
+    // above the file read first, the nearest one whose package.xml names PKG or that is named PKG.
+    std::string dir = absolute(files_.front());
+    for (std::size_t slash = dir.rfind('/'); slash != std::string::npos && slash > 0; slash = dir.rfind('/')) {
+      dir.erase(slash);
+      if (dir.substr(dir.rfind('/') + 1) == package || package_name(dir) == package) return dir;
+    }
     fail(where, "$(find " + package + ")",
-         "no package " + quote(package) + " found (give --package-path " + package + "=DIR, or set ROS_PACKAGE_PATH)");
+         "no package " + quote(package) + " found (give --package-path " + package +
+             "=DIR, or set ROS_PACKAGE_PATH; no folder above the file is the package either)");
   }
 
   // --- Bounds

@@ -17,6 +17,7 @@
 
 #include "description/load.hpp"
 #include "description/xacro.hpp"
+#include "emit/yaml_writer.hpp"
 #include "error.hpp"
 #include "model/to_runtime.hpp"
 #include "support/robot_files.hpp"
@@ -228,6 +229,28 @@ TEST_CASE("xacro: FR3, UR5e and Gen3 expand from their vendors' xacro, load and 
   }
 }
 
+TEST_CASE("xacro: $(find PKG) without options finds the package the file lies in, as its repository is cloned") {
+  description::LoadOptions options = builtin();
+  options.xacro_args = {"name:=ur", "ur_type:=ur5e"};
+  const model::Model found = description::load((vendor_dir("ur_description") / "urdf/ur.urdf.xacro").string(), options);
+  const model::Model given = load_vendor("ur_description", "urdf/ur.urdf.xacro", {"name:=ur", "ur_type:=ur5e"});
+  REQUIRE(found.nv() == 6);
+  CHECK(emit::write_yaml(found) == emit::write_yaml(given));
+  // Outside any folder of that name it is still an error that says what to give.
+  eomgen::testing::Scratch scratch;
+  const std::string path = scratch.write("lost.urdf.xacro",
+                                         "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"r\">\n"
+                                         "  <xacro:include filename=\"$(find eomgen_no_such_package)/x.xacro\"/>\n</robot>\n");
+  std::string message;
+  try {
+    description::load(path, builtin());
+  } catch (const DescriptionError& e) {
+    message = e.what();
+  }
+  CHECK(message.find(path + ":2:3: ") == 0);
+  CHECK(message.find("no package 'eomgen_no_such_package' found (give --package-path eomgen_no_such_package=DIR") != std::string::npos);
+}
+
 // The published URDF carries a gripper (merged into the last link's body) and older limits of
 // joints 2, 4 and 6; up to the sixth joint's link the two robots are the same.
 TEST_CASE("xacro: Gen3 from ros2_kortex's xacro is the Gen3 of the URDF it publishes (same joints, masses, dynamics)") {
@@ -251,12 +274,15 @@ TEST_CASE("xacro: Gen3 from ros2_kortex's xacro is the Gen3 of the URDF it publi
   Data<double> da(a), db(b);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(-2, 2);
-  for (int sample = 0; sample < 5; ++sample) {
+  // tau = M qdd + h at 1,000 random states: M and h both, with qdd random.
+  double worst = 0;
+  for (int sample = 0; sample < 1000; ++sample) {
     Eigen::VectorXd q(a.dof()), qd(a.dof()), qdd(a.dof());
     for (int k = 0; k < a.dof(); ++k) q[k] = uniform(random), qd[k] = uniform(random), qdd[k] = uniform(random);
     const Eigen::VectorXd tau_a = rnea(a, da, q, qd, qdd), tau_b = rnea(b, db, q, qd, qdd);
-    CHECK((tau_a - tau_b).norm() <= 1e-12 * (1 + tau_b.norm()));
+    worst = std::max(worst, (tau_a - tau_b).norm() / (1 + tau_b.norm()));
   }
+  CHECK(worst <= 1e-12);
 }
 
 TEST_CASE("xacro: ROS's xacro program, when on PATH, expands the file (run without a shell, its errors and hangs caught)") {
