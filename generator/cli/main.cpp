@@ -168,18 +168,18 @@ int run(int argc, char** argv) {
   bool quiet = false, force = false;
 
   auto* info = app.add_subcommand("info", "print the model: joints, parameters, masses, inertias, and M_{i,i-1}, A_i, G_i");
-  info->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  info->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   info->add_option("--tip", tip, tip_help);
 
   auto* convert = app.add_subcommand("convert", "convert a description (e.g. a URDF) to eomgen's YAML (frames form)");
-  convert->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  convert->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   convert->add_option("-o,--output", output, "the YAML file to write")->required();
   convert->add_option("--tip", tip, tip_help);
 
   std::string format = "text", only;
   bool ascii = false, standalone = false, derivation = false;
   auto* print = app.add_subcommand("print", "print the closed-form equations of motion: M, c, C, g, tau, K, P");
-  print->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  print->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   print->add_option("--format", format, "text, latex, markdown or json (default text)");
   print->add_option("--only", only, "a comma-separated subset of M,c,C,g,tau,K,P (default all)");
   print->add_flag("--ascii", ascii, "text: ASCII instead of Unicode");
@@ -206,7 +206,7 @@ int run(int argc, char** argv) {
   bool latex_source = false;
   auto* report = app.add_subcommand(
       "report", "a PDF to hand in or learn from: the robot, the derivation, M, c, C, g, tau, and a simulated free swing");
-  report->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  report->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   report->add_option("-o,--output", output, "the PDF to write (a name ending in .tex: the LaTeX source)")->required();
   report->add_option("--q0", q0_text,
                      "the free swing's start, one value per joint, comma-separated (rad, m; default 0.5 rad on each revolute joint)");
@@ -222,7 +222,7 @@ int run(int argc, char** argv) {
   int samples = 100;
   bool structured_only = false;
   auto* verify = app.add_subcommand("verify", "compare the symbolic equations with the numeric Newton-Euler reference at random states");
-  verify->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  verify->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   verify->add_option("--samples", samples, "how many random states (default 100)")->check(CLI::Range(1, 100000));
   auto* verify_closed = verify->add_flag("--closed-form", closed_form, "also the closed form above 4 joints (it grows fast)");
   verify->add_flag("--structured-only", structured_only, "only the structured form, whatever the number of joints")
@@ -234,7 +234,7 @@ int run(int argc, char** argv) {
   std::string name;
   bool stats = false;
   auto* generate = app.add_subcommand("generate", "emit the C++ header NAME.hpp: M, c, C, g, inverse and forward dynamics, energies");
-  generate->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  generate->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   generate->add_option("-o,--output", output, "the directory to write NAME.hpp into (created if missing)")->required();
   generate->add_option("--name", name, "the header's namespace and file name (default: the robot's name)");
   generate->add_flag("--stats", stats, "print the operation counts of each function");
@@ -254,7 +254,7 @@ int run(int argc, char** argv) {
 
   eomgen::cli::IdentifyArguments identify_arguments;
   auto* identify = app.add_subcommand("identify", "fit the base parameters to a log of joint states and torques (least squares)");
-  identify->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  identify->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   identify->add_option("data", identify_arguments.data,
                        "the log: CSV with a header row, columns q1.., qd1.., qdd1.., tau1.. or q_JOINT, qd_JOINT, ...")
       ->required();
@@ -269,7 +269,7 @@ int run(int argc, char** argv) {
   eomgen::cli::ExciteArguments excite_arguments;
   auto* excite = app.add_subcommand(
       "excite", "write a trajectory for identification: Fourier series within the joint limits, optimised for the condition number");
-  excite->add_option("robot", robot, "robot description (.yaml, .urdf, .sdf or MJCF)")->required();
+  excite->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   excite->add_option("-o,--output", excite_arguments.output, "the CSV file to write: t, q1.., qd1.., qdd1..")->required();
   excite->add_option("--harmonics", excite_arguments.options.harmonics, "harmonics per joint (default 5)")
       ->check(CLI::Range(1, 50));
