@@ -31,14 +31,7 @@ model::Model read(const std::string& path, const LoadOptions& options) {
                                "applies to URDF, xacro, SDF and MJCF files only; a YAML description states a floating base itself, with "
                                "`base: {type: floating, link: {...}}`");
       return load_yaml(path, options);
-    case Format::xacro: {
-      const XacroExpansion expansion = expand_xacro(path, text, options);
-      model::Model m = load_urdf_text(expansion.text, "the expansion of " + path, options,
-                                      [&](const model::Location& at) { return xacro_source(expansion, path, at); });
-      m.source = path;
-      m.format = "xacro, expanded by " + expansion.expander + "; URDF read by urdfdom";
-      return m;
-    }
+    case Format::xacro: return load_xacro(path, text, options);
     case Format::mjcf: return load_mjcf(path, options);
   }
   throw std::logic_error(std::string("load: no reader for ") + format_name(format));

@@ -24,6 +24,7 @@
 
 #include "description/checks.hpp"
 #include "description/input_file.hpp"
+#include "description/urdf.hpp"
 #include "description/xml.hpp"
 #include "error.hpp"
 
@@ -521,29 +522,20 @@ class Parser {
     return e;
   }
 
-  ExprPtr logic_or() {
-    ExprPtr e = logic_and();
-    while (is_word("or")) {
+  /// `next (word next)*`, left-associative, each `word` a node of `kind`.
+  ExprPtr chain_of(const char* word, Expr::Kind kind, ExprPtr (Parser::*next)()) {
+    ExprPtr e = (this->*next)();
+    while (is_word(word)) {
       advance();
-      ExprPtr o = make(Expr::Kind::logic_or);
-      o->args.push_back(std::move(e));
-      o->args.push_back(logic_and());
-      e = std::move(o);
+      ExprPtr node = make(kind);
+      node->args.push_back(std::move(e));
+      node->args.push_back((this->*next)());
+      e = std::move(node);
     }
     return e;
   }
-
-  ExprPtr logic_and() {
-    ExprPtr e = logic_not();
-    while (is_word("and")) {
-      advance();
-      ExprPtr a = make(Expr::Kind::logic_and);
-      a->args.push_back(std::move(e));
-      a->args.push_back(logic_not());
-      e = std::move(a);
-    }
-    return e;
-  }
+  ExprPtr logic_or() { return chain_of("or", Expr::Kind::logic_or, &Parser::logic_and); }
+  ExprPtr logic_and() { return chain_of("and", Expr::Kind::logic_and, &Parser::logic_not); }
 
   ExprPtr logic_not() {
     if (is_word("not")) {
@@ -2369,6 +2361,15 @@ XacroExpansion expand_xacro(const std::string& path, const std::string& text, co
   const std::string program = find_xacro_program();
   if (!program.empty()) return run_xacro_program(program, path, options);
   return expand_xacro_builtin(path, text, options);
+}
+
+model::Model load_xacro(const std::string& path, const std::string& text, const LoadOptions& options) {
+  const XacroExpansion expansion = expand_xacro(path, text, options);
+  model::Model m = load_urdf_text(expansion.text, "the expansion of " + path, options,
+                                  [&](const model::Location& at) { return xacro_source(expansion, path, at); });
+  m.source = path;
+  m.format = "xacro, expanded by " + expansion.expander + "; URDF read by urdfdom";
+  return m;
 }
 
 model::Location xacro_source(const XacroExpansion& expansion, const std::string& path, const model::Location& at) {

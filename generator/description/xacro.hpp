@@ -47,6 +47,10 @@ struct XacroExpansion {
 /// failing (its message).
 XacroExpansion expand_xacro(const std::string& path, const std::string& text, const LoadOptions& options);
 
+/// The Model of the xacro file `path` (contents `text`): its expansion read by the URDF reader,
+/// each error placed at the xacro source of the element it is about (xacro_source).
+model::Model load_xacro(const std::string& path, const std::string& text, const LoadOptions& options);
+
 /// The built-in expander alone.
 XacroExpansion expand_xacro_builtin(const std::string& path, const std::string& text, const LoadOptions& options);
 

@@ -3,13 +3,12 @@
 // with the element it found.
 #include <doctest/doctest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "description/format.hpp"
 #include "description/load.hpp"
 #include "error.hpp"
+#include "support/robot_files.hpp"
 #include "support/scratch.hpp"
 
 using namespace eomgen;
@@ -17,13 +16,6 @@ using description::detect_format;
 using description::Format;
 
 namespace {
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string error_of(const std::string& path) {
   try {
@@ -59,7 +51,7 @@ TEST_CASE("the format comes from the content: the root element, or YAML where th
 
 TEST_CASE("a vendor URDF under any name loads as URDF; XML of another kind is refused at its root element") {
   eomgen::testing::Scratch scratch;
-  const std::string urdf = read(std::string(EOMGEN_SOURCE_DIR) + "/robots/urdf/double_pendulum.urdf");
+  const std::string urdf = testing::read_text(testing::urdf_path("double_pendulum"));
   const model::Model as_xml = description::load(scratch.write("double_pendulum.xml", urdf));
   const model::Model as_txt = description::load(scratch.write("double_pendulum.txt", urdf));
   CHECK(as_xml.format.rfind("URDF", 0) == 0);
