@@ -19,6 +19,10 @@ option(EOMGEN_BUILD_GENERATOR "Build the generator (needs GiNaC, yaml-cpp, urdfd
 option(EOMGEN_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(EOMGEN_WERROR "Treat warnings as errors" ${eomgen_top_level})
 option(EOMGEN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Precompiled headers of the largest targets (the standard library, GiNaC, Eigen, fmt, doctest),
+# which scripts/test.sh turns on: clang++ compiles generator_test a quarter faster. Off by
+# default, so that a developer's build still finds a file that does not include what it uses.
+option(EOMGEN_PCH "Precompile the common headers of eomgen_core and the test suites" OFF)
 option(EOMGEN_FUZZ "Build the libFuzzer targets of fuzz/ (clang++; sanitized like EOMGEN_SANITIZE)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

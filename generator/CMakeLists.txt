@@ -22,6 +22,10 @@ file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(EOMGEN_PCH)
+  target_precompile_headers(eomgen_core PRIVATE <algorithm> <functional> <map> <optional> <set> <sstream> <string> <vector>
+                            <fmt/format.h> <ginac/ginac.h> <Eigen/Dense> <model/model.hpp> <error.hpp>)
+endif()
 target_compile_definitions(eomgen_core PRIVATE EOMGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(eomgen_core PUBLIC eomgen::runtime PkgConfig::GINAC
                       PRIVATE eomgen_runtime_double PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::TINYXML2 sdformat12::sdformat12 mujoco::mujoco yaml-cpp fmt::fmt eomgen_warnings)

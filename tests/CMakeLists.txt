@@ -22,13 +22,23 @@ add_compile_definitions(EOMGEN_PROOF_STATES=${PROOF_STATES})
 
 add_library(eomgen_test_main OBJECT test_main.cpp)
 target_link_libraries(eomgen_test_main PUBLIC doctest::doctest)
+# The rigid-body properties the runtime's and the generator's suites check on every model
+# (support/properties.hpp), compiled once, at -O1 in both builds: at the suites' -O0 under the
+# sanitizers, the RK4 power balance over every robot of robots/ took 49 s instead of 6.
+add_library(eomgen_test_properties OBJECT support/properties.cpp)
+target_link_libraries(eomgen_test_properties PUBLIC doctest::doctest eomgen_runtime_double PRIVATE eomgen_warnings)
+target_compile_options(eomgen_test_properties PRIVATE -O1)
+target_include_directories(eomgen_test_properties PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The runtime's suites: the notes' examples, cross-checks between algorithms, properties, and the
 # Modern Robotics facade against the textbook library's documented values.
 add_executable(runtime_test spatial_test.cpp dynamics_test.cpp tree_test.cpp modern_robotics_test.cpp autodiff_test.cpp
                             regressor_test.cpp)
-target_link_libraries(runtime_test PRIVATE eomgen_test_main eomgen_runtime_double eomgen_warnings)
+target_link_libraries(runtime_test PRIVATE eomgen_test_main eomgen_test_properties eomgen_runtime_double eomgen_warnings)
 target_compile_options(runtime_test PRIVATE ${eomgen_test_code_level})
+if(EOMGEN_PCH)
+  target_precompile_headers(runtime_test PRIVATE <doctest/doctest.h> <Eigen/Dense> <random> <string> <vector> <eomgen/runtime.hpp>)
+endif()
 target_include_directories(runtime_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME runtime COMMAND runtime_test)
 
@@ -52,9 +62,14 @@ if(EOMGEN_BUILD_GENERATOR)
   # yaml-cpp also reads tests/data/pinocchio's reference values (JSON, which is YAML) in pinocchio_test.cpp.
   find_package(yaml-cpp REQUIRED)
   # mujoco: the MJCF tests compare with MuJoCo's own kinematics (generator/mjcf_test.cpp).
-  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_core eomgen_runtime_double eomgen_warnings yaml-cpp
+  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_test_properties eomgen_core eomgen_runtime_double eomgen_warnings yaml-cpp
                         mujoco::mujoco)
   target_compile_options(generator_test PRIVATE ${eomgen_test_code_level})
+  if(EOMGEN_PCH)
+    target_precompile_headers(generator_test PRIVATE <doctest/doctest.h> <Eigen/Dense> <ginac/ginac.h> <fmt/format.h> <filesystem>
+                              <fstream> <map> <random> <regex> <set> <sstream> <string> <vector> <model/model.hpp>
+                              <description/load.hpp> <eomgen/runtime.hpp>)
+  endif()
   target_include_directories(generator_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The lists of cmake/robot_files.cmake, as one string each (a ';' would split the definition).
   string(REPLACE ";" "," vendor_arms "${EOMGEN_VENDOR_ARMS}")
@@ -129,9 +144,21 @@ if(EOMGEN_BUILD_GENERATOR)
   # the g++ build: it doubles a file's compile time, the UR5's 3.1 s to 6.8 s); the others are
   # proved in double and float (their derivatives against the runtime's autodiff rnea all the
   # same, support/controller_check.cpp).
+  #
+  # Under the sanitizers, the headers of eomgen_sanitized_headers only: one of each kind of code
+  # the emitter writes (a chain of each joint type, a tree, floating bases, the regressor, Params,
+  # coupled joints, a singular M), each header's paths being the same at every robot of its kind.
+  # The g++ build proves every header's numbers; generating the others with the sanitized generator
+  # and compiling them under the sanitizers cost about 90 s of CPU.
+  set(eomgen_sanitized_headers planar_2r puma560 ur5 solo12 torso_two_arms cartesian_ppp ur5_floating planar_2r_param
+      singular_planar_2r_m2_zero extreme_prismatic_chain4 trees_floating_branches urdf_panda_with_fingers
+      vendor_gen3_robotiq_2f_85)
   function(add_header_test)
     cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR;MUJOCO" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
     set(NAME ${arg_NAME})
+    if(EOMGEN_SANITIZE AND NOT NAME IN_LIST eomgen_sanitized_headers)
+      return()
+    endif()
     set(ROBOT ${arg_ROBOT})
     set(FLOATING_BASE_OPTION false)
     set(REGRESSOR_CHECK 0)
@@ -211,16 +238,9 @@ if(EOMGEN_BUILD_GENERATOR)
   endforeach()
 
   # Every vendor arm as a whole tree (panda_with_fingers: the arm and both fingers); and on a
-  # floating base, the UR5 (the arm on a free base; Solo-12 is a showcase). Under the sanitizers,
-  # two of the twelve: a chain (the iiwa 14) and a tree (the Panda with its fingers). The others'
-  # headers are code of the same kinds, which the sanitizers see there; generating each with the
-  # sanitized generator and compiling it cost 9 s of CPU, their proofs of the numbers are the
-  # g++ build's.
+  # floating base, the UR5 (the arm on a free base; Solo-12 is a showcase).
   set(urdf_dir ${EOMGEN_URDF_DIR})
   foreach(stem ${EOMGEN_VENDOR_ARMS})
-    if(EOMGEN_SANITIZE AND NOT stem MATCHES "^(iiwa14|panda_with_fingers)$")
-      continue()
-    endif()
     string(MAKE_C_IDENTIFIER "urdf_${stem}" name)
     add_header_test(NAME ${name} ROBOT ${urdf_dir}/${stem}.urdf REGRESSOR OUTPUT_DIR urdf)
   endforeach()
@@ -239,7 +259,10 @@ if(EOMGEN_BUILD_GENERATOR)
   # and the others folded, and a payload.
   add_header_test(NAME urdf_ur5_payload ROBOT ${urdf_dir}/ur5.urdf PARAM payload.mass,payload.com,payload.inertia,gravity
                   OUTPUT_DIR urdf)
-  target_sources(generated_test PRIVATE generated/payload_test.cpp generated/support_test.cpp generated/functions_test.cpp)
+  target_sources(generated_test PRIVATE generated/support_test.cpp)
+  if(NOT EOMGEN_SANITIZE)  # their headers are not among eomgen_sanitized_headers
+    target_sources(generated_test PRIVATE generated/payload_test.cpp generated/functions_test.cpp)
+  endif()
   # MuJoCo Menagerie's models of robots/mjcf: a 7-DOF and a 6-DOF arm, the Panda with its coupled
   # fingers, a quadruped and a humanoid on their free joints, each header also against MuJoCo's
   # dynamics of its file. In the g++ build without the sanitizers only: the five headers take
@@ -252,8 +275,10 @@ if(EOMGEN_BUILD_GENERATOR)
     endforeach()
   endif()
   # --functions: three functions of the UR5 alone (generated/functions_test.cpp).
-  eomgen_generate(TARGET generated_test ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5.yaml NAME ur5_functions
-                  FUNCTIONS mass_matrix,inverse_dynamics,tip_pose OUTPUT_DIR ${header_test_dir}/robots)
+  if(NOT EOMGEN_SANITIZE)
+    eomgen_generate(TARGET generated_test ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5.yaml NAME ur5_functions
+                    FUNCTIONS mass_matrix,inverse_dynamics,tip_pose OUTPUT_DIR ${header_test_dir}/robots)
+  endif()
   # The headers' support code on its own: its vectorized sines, cosines and rows exist where the
   # compiler targets AVX2 (AVX): this machine's instruction set, optimized as a user's build would be.
   set_source_files_properties(generated/support_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-O2")
@@ -283,6 +308,11 @@ if(EOMGEN_BUILD_GENERATOR)
   # the optimizer takes most of a large header's compile time (chain12's derivatives: 48 s at -O2,
   # 5 s at -O0 with g++). The checks they call (eomgen_header_check) keep the build's level.
   target_compile_options(generated_test PRIVATE -O0)
+  if(EOMGEN_PCH)
+    target_precompile_headers(generated_test PRIVATE <doctest/doctest.h> <Eigen/Core> <cmath> <functional> <utility> <vector>
+                              <unsupported/Eigen/AutoDiff> <support/header_check.hpp> <support/controller_check.hpp>)
+    set_source_files_properties(generated/support_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # its own flags
+  endif()
   target_include_directories(generated_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME generated COMMAND generated_test)
 endif()
