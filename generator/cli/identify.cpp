@@ -10,6 +10,7 @@
 #include "error.hpp"
 #include "identify/identify.hpp"
 #include "identify/log.hpp"
+#include "identify/rates.hpp"
 
 namespace eomgen::cli {
 
@@ -26,12 +27,22 @@ std::string join(const std::vector<eomgen::model::Text>& items) {
 void run_identify(const model::Model& model, const IdentifyArguments& arguments) {
   // The log first: its errors need nothing of the regressor, which takes longer to derive.
   const identify::LogColumns columns = identify::log_columns(model);
-  const identify::Log log = identify::read_log(arguments.data, columns);
+  identify::Log log = identify::read_log(arguments.data, columns);
+  // A log of t, q and tau (what a robot records): its rates estimated, and said so.
+  std::string estimated;
+  if (!log.has_qd || !log.has_qdd) {
+    const identify::EstimatedRates rates = identify::estimate_rates(log, arguments.cutoff);
+    estimated = rates.summary();
+    log = rates.log;
+  } else if (arguments.cutoff) {
+    std::cerr << "eomgen: warning: " << arguments.data << ": --cutoff ignored: the log's qd and qdd columns are used as they are\n";
+  }
   const identify::BaseRegressor base = identify::base_regressor_function(model);
   identify::PhysicalConstraint constraint;
   if (arguments.physical) constraint = {base.K, base.standard, identify::standard_parameter_values(model, base.standard)};
   const identify::IdentifyResult result =
-      identify::identify(log, base.evaluate, base.names, base.expressions, arguments.physical ? &constraint : nullptr);
+      identify::identify(log, base.evaluate, base.names, base.expressions, arguments.physical ? &constraint : nullptr,
+                         identify::FitOptions{arguments.weights != "none"});
 
   std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
   for (std::size_t k = 0; k < columns.v_names.size(); ++k)
@@ -54,6 +65,7 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
     yaml = emit::write_yaml(identified);
   }
 
+  if (!estimated.empty()) std::cerr << "eomgen identify: " << estimated << "\n";
   for (const std::string& warning : result.warnings) std::cerr << "eomgen: warning: " << warning << "\n";
   if (!arguments.output.empty()) {
     write_atomically(arguments.output, yaml);

@@ -3,6 +3,7 @@
 // no file behind.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "identify/excite.hpp"
@@ -15,6 +16,8 @@ struct IdentifyArguments {
   std::string format = "text";  // text or json
   std::string output;         // -o: the description with the identified values ("" none)
   bool physical = false;      // fit physically consistent standard parameters only
+  std::optional<double> cutoff;  // --cutoff: the low-pass filter's (Hz) where rates are estimated
+  std::string weights = "joint";  // --weights: joint (1/sigma per joint) or none
 };
 
 /// Fits the base parameters of `model` to the log and prints the fit on stdout; with an output,

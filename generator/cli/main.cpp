@@ -256,12 +256,20 @@ int run(int argc, char** argv) {
   auto* identify = app.add_subcommand("identify", "fit the base parameters to a log of joint states and torques (least squares)");
   identify->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   identify->add_option("data", identify_arguments.data,
-                       "the log: CSV with a header row, columns q1.., qd1.., qdd1.., tau1.. or q_JOINT, qd_JOINT, ...")
+                       "the log: CSV with a header row, columns q1.., qd1.., qdd1.., tau1.. or q_JOINT, qd_JOINT, ...; "
+                       "without qd and qdd, a column t (s) to estimate them from q")
       ->required();
   identify->add_option("--format", identify_arguments.format, "text or json (default text)")
       ->check(CLI::IsMember({"text", "json"}));
   identify->add_option("-o,--output", identify_arguments.output,
                        "write a copy of the description (YAML) with the values the log determines");
+  identify->add_option("--cutoff", identify_arguments.cutoff,
+                       "where the log has no qd, qdd columns: the cutoff (Hz) of the zero-phase low-pass filter of q and tau "
+                       "before differentiation (default: a tenth of the sampling rate, at most 20 Hz)");
+  identify->add_option("--weights", identify_arguments.weights,
+                       "joint: each joint's rows weighted by 1/sigma of its residual in a first ordinary fit (default); "
+                       "none: ordinary least squares")
+      ->check(CLI::IsMember({"joint", "none"}));
   identify->add_flag("--physical", identify_arguments.physical,
                      "fit physically consistent parameters only (positive masses, inertias that satisfy the triangle inequality)");
   identify->add_option("--tip", tip, tip_help);

@@ -158,10 +158,11 @@ std::string join_names(const std::vector<model::Text>& names, const std::vector<
 }  // namespace
 
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor, const std::vector<model::Text>& names,
-                        const std::vector<std::string>& expressions, const PhysicalConstraint* physical) {
+                        const std::vector<std::string>& expressions, const PhysicalConstraint* physical, const FitOptions& options) {
   if (names.size() != expressions.size()) throw std::logic_error("identify: as many expressions as base parameters");
+  if (!log.has_qd || !log.has_qdd) throw std::logic_error("identify: a log's missing rates are estimated first (estimate_rates)");
   const auto B = static_cast<Eigen::Index>(names.size());
-  const Eigen::Index nv = log.qd.cols(), n = log.samples();
+  const Eigen::Index nv = log.nv(), n = log.samples();
   if (B == 0) throw std::logic_error("identify: no base parameters");
 
   // Enough samples: at least one per base parameter, and more equations than unknowns (for sigma).
@@ -225,12 +226,55 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   result.expressions = expressions;
   result.samples = static_cast<int>(n);
   result.condition_number = condition;
+
+  // The per-joint residual's sum of squares of a fit, joint by joint.
+  const auto joint_squares = [&](const Eigen::VectorXd& residual) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(nv);
+    for (Eigen::Index s = 0; s < n; ++s) sum += residual.segment(s * nv, nv).cwiseAbs2();
+    return sum;
+  };
+  // Weighted least squares: sigma_j from the ordinary fit, its m - B degrees of freedom shared
+  // among the joints by their rows (n each); rows of joint j divided by sigma_j. A joint whose
+  // residual is at round-off beside the others' keeps a weight of at most 1e6 times theirs.
+  Eigen::VectorXd weight = Eigen::VectorXd::Ones(nv);
+  const Eigen::VectorXd ordinary = qr.solve(tau);
+  if (options.weighted) {
+    const Eigen::VectorXd squares = joint_squares(W * ordinary - tau);
+    const double scale = std::sqrt(tau.squaredNorm() / static_cast<double>(m));
+    Eigen::VectorXd sigma = (squares * (static_cast<double>(m) / (static_cast<double>(m - B) * static_cast<double>(n)))).cwiseSqrt();
+    if (sigma.maxCoeff() > 1e-12 * std::max(scale, 1e-300)) {
+      sigma = sigma.cwiseMax(1e-6 * sigma.maxCoeff());
+      weight = sigma.cwiseInverse();
+      result.joint_sigma = sigma;
+    }
+  }
+  const bool weighted = result.joint_sigma.size() > 0;
+  Eigen::MatrixXd Ww;
+  Eigen::VectorXd tauw;
+  if (weighted) {
+    Ww = W;
+    tauw = tau;
+    for (Eigen::Index s = 0; s < n; ++s) {
+      Ww.middleRows(s * nv, nv) = weight.asDiagonal() * W.middleRows(s * nv, nv);
+      tauw.segment(s * nv, nv) = weight.asDiagonal() * tau.segment(s * nv, nv);
+    }
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_weighted;
+  if (weighted) {
+    qr_weighted.setThreshold(rank_tolerance);
+    qr_weighted.compute(Ww);
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd>& fit_qr = weighted ? qr_weighted : qr;
+  const Eigen::VectorXd& fit_tau = weighted ? tauw : tau;
+  const Eigen::MatrixXd R_fit = fit_qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
+  if (!R_fit.allFinite()) throw degenerate("the QR decomposition of the weighted regressor");
+  const auto& fit_permutation = fit_qr.colsPermutation().indices();
   if (physical == nullptr) {
-    result.value = qr.solve(tau);
+    result.value = weighted ? Eigen::VectorXd(fit_qr.solve(fit_tau)) : ordinary;
   } else {
     // ||W beta - tau||^2 = ||R P^T beta - (Q^T tau)_B||^2 + a constant: the fit needs only R and Q^T tau.
-    const Eigen::MatrixXd A = R * qr.colsPermutation().transpose();
-    const Eigen::VectorXd z = (qr.householderQ().transpose() * tau).head(B);
+    const Eigen::MatrixXd A = R_fit * fit_qr.colsPermutation().transpose();
+    const Eigen::VectorXd z = (fit_qr.householderQ().transpose() * fit_tau).head(B);
     if (physical->K.rows() != B) throw std::logic_error("identify: K must have a row per base parameter");
     result.standard_value = physical_fit(A, z, physical->K, physical->standard, physical->prior);
     result.value = physical->K * result.standard_value;
@@ -238,17 +282,14 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   const Eigen::VectorXd residual = W * result.value - tau;
   result.std_error.setConstant(B, std::numeric_limits<double>::quiet_NaN());
   if (physical == nullptr) {
-    const double sigma = std::sqrt(residual.squaredNorm() / static_cast<double>(m - B));
+    // Of the fit as solved: sigma^2 (W_w^T W_w)^-1 with W_w the weighted W (W itself unweighted).
+    const Eigen::VectorXd fit_residual = weighted ? Eigen::VectorXd(Ww * result.value - tauw) : residual;
+    const double sigma = std::sqrt(fit_residual.squaredNorm() / static_cast<double>(m - B));
     // diag((W^T W)^-1) = diag(P R^-1 R^-T P^T): row j of R^-1 belongs to W's column permutation(j).
-    const Eigen::MatrixXd R_inv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
-    for (Eigen::Index j = 0; j < B; ++j) result.std_error(permutation(j)) = sigma * R_inv.row(j).norm();
+    const Eigen::MatrixXd R_inv = R_fit.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
+    for (Eigen::Index j = 0; j < B; ++j) result.std_error(fit_permutation(j)) = sigma * R_inv.row(j).norm();
   }
-  result.residual_rms.resize(nv);
-  for (Eigen::Index i = 0; i < nv; ++i) {
-    double sum = 0;
-    for (Eigen::Index s = 0; s < n; ++s) sum += residual(s * nv + i) * residual(s * nv + i);
-    result.residual_rms(i) = std::sqrt(sum / static_cast<double>(n));
-  }
+  result.residual_rms = (joint_squares(residual) / static_cast<double>(n)).cwiseSqrt();
   for (Eigen::Index k = 0; k < B; ++k) {
     if (!std::isfinite(result.value(k))) throw degenerate("the estimate of " + emit::escape::terminal(names[static_cast<std::size_t>(k)]));
     if (physical == nullptr && !std::isfinite(result.std_error(k)))
@@ -294,6 +335,11 @@ std::string identify_text(const IdentifyResult& result, const std::vector<std::s
   out += "\nresidual RMS:";
   for (Eigen::Index i = 0; i < result.residual_rms.size(); ++i)
     out += fmt::format("{} {} {:.3g}", i ? "," : "", joint_labels[static_cast<std::size_t>(i)], result.residual_rms(i));
+  if (result.joint_sigma.size() > 0) {
+    out += "\nweighted least squares, each joint's rows by 1/sigma (sigma of a first ordinary fit's residual):";
+    for (Eigen::Index i = 0; i < result.joint_sigma.size(); ++i)
+      out += fmt::format("{} {} {:.3g}", i ? "," : "", joint_labels[static_cast<std::size_t>(i)], result.joint_sigma(i));
+  }
   out += fmt::format("\ncondition number: {:.4g}\n", result.condition_number);
   return out;
 }
@@ -311,7 +357,14 @@ std::string identify_json(const IdentifyResult& result) {
   out += "  \"residual_rms\": [";
   for (Eigen::Index i = 0; i < result.residual_rms.size(); ++i)
     out += (i ? ", " : "") + emit::json_number(result.residual_rms(i));
-  out += "],\n  \"condition_number\": " + emit::json_number(result.condition_number) + "\n}\n";
+  out += "],\n  \"joint_sigma\": ";
+  if (result.joint_sigma.size() == 0) out += "null";
+  else {
+    out += "[";
+    for (Eigen::Index i = 0; i < result.joint_sigma.size(); ++i) out += (i ? ", " : "") + emit::json_number(result.joint_sigma(i));
+    out += "]";
+  }
+  out += ",\n  \"condition_number\": " + emit::json_number(result.condition_number) + "\n}\n";
   return out;
 }
 

@@ -64,6 +64,15 @@ struct PhysicalConstraint {
   Eigen::VectorXd prior;                               // P: the description's pi
 };
 
+/// How identify() fits.
+struct FitOptions {
+  /// Weighted least squares (Khalil and Dombre 2002, ch. 12): each joint's rows scaled by 1 / sigma_j, sigma_j
+  /// the standard deviation of its residual in a first, ordinary fit, so that a noisy joint
+  /// counts for less and the standard errors hold for joints of unequal noise. Off: ordinary
+  /// least squares. An exact fit (every residual at round-off) is not weighted.
+  bool weighted = true;
+};
+
 struct IdentifyResult {
   std::vector<model::Text> names;  // B
   std::vector<std::string> expressions;  // B
@@ -71,12 +80,16 @@ struct IdentifyResult {
   Eigen::VectorXd std_error;     // B; NaN for a physical fit (its constraints make them meaningless)
   Eigen::VectorXd standard_value;  // P: a physical fit's pi, empty otherwise
   Eigen::VectorXd residual_rms;  // nv: the RMS of tau's residual, joint by joint
+  /// nv: each joint's sigma_j of the first, ordinary fit, by which its rows were divided; empty
+  /// where the fit is not weighted (FitOptions, or an exact fit).
+  Eigen::VectorXd joint_sigma;
   double condition_number = 0;   // of W, the ratio of its largest to its smallest singular value
   int samples = 0;
   std::vector<std::string> warnings;  // one line each, the log's file first
 };
 
-/// The least-squares fit of `log` (names, expressions: B each); with `physical`, over physically
+/// The least-squares fit of `log` (names, expressions: B each; qd and qdd given or estimated,
+/// rates.hpp), weighted as `options` say; with `physical`, over physically
 /// consistent standard parameters only (physical_fit), beta = K pi. Throws a DescriptionError when
 /// the log cannot determine beta: fewer samples than base parameters (at the end of the file), or
 /// a W of rank below B (naming the base parameters the log does not excite), or a fit that
@@ -84,14 +97,14 @@ struct IdentifyResult {
 /// is returned is always finite, but for the standard errors of a physical fit).
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor,
                         const std::vector<model::Text>& names, const std::vector<std::string>& expressions,
-                        const PhysicalConstraint* physical = nullptr);
+                        const PhysicalConstraint* physical = nullptr, const FitOptions& options = {});
 
 /// The fit as a table for people (name, expression, estimate, std error, relative std error),
 /// then the residual RMS per joint (labelled with `joint_labels`, nv of them) and the condition number.
 std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels);
 
 /// The fit as JSON: {"base_parameters": [{"name", "expression", "value", "std_error"}, ...],
-/// "residual_rms": [...], "condition_number": x}.
+/// "residual_rms": [...], "joint_sigma": [...] or null (not weighted), "condition_number": x}.
 std::string identify_json(const IdentifyResult& result);
 
 /// A body's standard parameters, Pinocchio's order: (m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy,

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -169,8 +170,21 @@ Log parse_log(const std::string& text, const std::string& file, const LogColumns
                std::to_string(header[static_cast<std::size_t>(from)].column) + ")");
     from = static_cast<int>(c);
   }
+  // The time, and the rates a log may leave out (all of a quantity's columns, not some) where it
+  // has the time to estimate them from.
+  int t_source = -1;
+  for (std::size_t c = 0; c < header.size(); ++c)
+    if (header[c].text == "t") t_source = static_cast<int>(c);
+  bool present[4] = {true, true, true, true};
+  for (int quantity = 1; quantity <= 2; ++quantity) {
+    const std::vector<int>& from = source[quantity];
+    present[quantity] = from.empty() || std::any_of(from.begin(), from.end(), [](int c) { return c >= 0; });
+  }
+  if (!present[1] && present[2])
+    fail(header_line, 1, "header", "expected qd1.. columns beside the qdd1.. columns (or neither, estimated from q and t), found none");
   std::string missing;
   for (int quantity = 0; quantity < 4; ++quantity) {
+    if (!present[quantity] && t_source >= 0) continue;
     const std::vector<std::string>& names = entry_names(quantity);
     for (std::size_t k = 0; k < names.size(); ++k) {
       if (source[quantity][k] >= 0) continue;
@@ -178,12 +192,19 @@ Log parse_log(const std::string& text, const std::string& file, const LogColumns
       if (!names[k].empty()) missing += " (or " + std::string(quantity_prefix[quantity]) + "_" + names[k] + ")";
     }
   }
-  if (!missing.empty()) fail(header_line, 1, "header", "expected the columns " + missing + ", found none of that name");
+  if (!missing.empty())
+    fail(header_line, 1, "header",
+         "expected the columns " + missing + ", found none of that name" +
+             (t_source < 0 && (!present[1] || !present[2]) ? " (without qd or qdd columns, a t column to estimate them from q)" : ""));
 
   // The samples.
   std::vector<std::vector<double>> values(4);
+  std::vector<double> times;
   Log log;
   log.file = file;
+  log.header_line = header_line;
+  log.has_qd = present[1];
+  log.has_qdd = present[2];
   for (std::size_t i = header_index + 1; i < lines.size(); ++i) {
     const std::string& line = lines[i];
     if (blank(line)) continue;
@@ -194,7 +215,16 @@ Log parse_log(const std::string& text, const std::string& file, const LogColumns
       fail(line_number, column, "", "expected " + std::to_string(header.size()) + " cells as in the header, found " +
                                         std::to_string(cells.size()));
     }
+    if (t_source >= 0) {
+      const Cell& cell = cells[static_cast<std::size_t>(t_source)];
+      double value = 0;
+      std::string problem;
+      if (!parse_number(cell.text, value, problem)) fail(line_number, cell.column, "t", problem);
+      times.push_back(value);
+      log.t_columns.push_back(cell.column);
+    }
     for (int quantity = 0; quantity < 4; ++quantity) {
+      if (!present[quantity]) continue;
       for (const int c : source[quantity]) {
         const Cell& cell = cells[static_cast<std::size_t>(c)];
         double value = 0;
@@ -218,9 +248,10 @@ Log parse_log(const std::string& text, const std::string& file, const LogColumns
     return m;
   };
   log.q = matrix(0, nq);
-  log.qd = matrix(1, nv);
-  log.qdd = matrix(2, nv);
+  if (present[1]) log.qd = matrix(1, nv);
+  if (present[2]) log.qdd = matrix(2, nv);
   log.tau = matrix(3, nv);
+  if (t_source >= 0) log.t = Eigen::Map<const Eigen::VectorXd>(times.data(), static_cast<Eigen::Index>(times.size()));
   return log;
 }
 

@@ -2,7 +2,7 @@
 //
 // A header row names the columns: `q1 .. q<nq>`, `qd1 .. qd<nv>`, `qdd1 .. qdd<nv>`,
 // `tau1 .. tau<nv>` (1-based), or by joint name `q_<joint>`, `qd_<joint>`, `qdd_<joint>`,
-// `tau_<joint>`; any other column (`t`, a current, ...) is ignored. Cells are separated by commas
+// `tau_<joint>`, and the time `t` in seconds; any other column (a current, ...) is ignored. Cells are separated by commas
 // with optional spaces around them; CRLF line ends, a UTF-8 byte order mark, blank lines and a
 // missing final newline are accepted. Everything else is refused with its place in the file
 // (a DescriptionError "data.csv:7:12: qd2: expected a number, found 'abc'").
@@ -29,13 +29,19 @@ struct LogColumns {
 /// quaternion (the first 7 entries of q) and its twist (the first 6 of v) are by index only.
 LogColumns log_columns(const model::Model& model);
 
-/// A log: the samples in file order.
+/// A log: the samples in file order. A log may lack the qd columns and the qdd columns (each
+/// all or none) where it has a `t` column: estimate_rates() (rates.hpp) estimates them.
 struct Log {
   std::string file;
-  Eigen::MatrixXd q, qd, qdd, tau;  // a row per sample: nq, nv, nv and nv columns
+  Eigen::MatrixXd q, qd, qdd, tau;  // a row per sample: nq, nv, nv and nv columns (qd, qdd empty where missing)
+  Eigen::VectorXd t;                // the times, where the log has a t column; empty otherwise
+  bool has_qd = true, has_qdd = true;
   std::vector<int> lines;           // the line of the file each sample is on
+  std::vector<int> t_columns;       // the column of each sample's t cell (where there is one)
+  int header_line = 1;
   int end_line = 1;                 // the line after the last one (where a missing sample would be)
   int samples() const { return static_cast<int>(q.rows()); }
+  int nv() const { return static_cast<int>(tau.cols()); }
 };
 
 /// The largest magnitude a number of a log may have: the description's bound

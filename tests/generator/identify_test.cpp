@@ -121,8 +121,8 @@ std::string log_text(const std::vector<State>& states, const VectorXd& beta, dou
   return out.str();
 }
 
-identify::IdentifyResult fit(const std::string& csv) {
-  return identify::identify(identify::parse_log(csv, "log.csv", columns), planar_2r_regressor, names, expressions);
+identify::IdentifyResult fit(const std::string& csv, const identify::FitOptions& options = {}) {
+  return identify::identify(identify::parse_log(csv, "log.csv", columns), planar_2r_regressor, names, expressions, nullptr, options);
 }
 
 /// The message of the DescriptionError that `f` throws ("" if none).
@@ -165,11 +165,12 @@ TEST_CASE("identify: noise-free data recovers beta to 1e-8") {
   CHECK(result.warnings.empty());
 }
 
-TEST_CASE("identify: with Gaussian noise, the fitted model predicts torques on fresh states better than the noise level") {
+TEST_CASE("identify --weights none: with Gaussian noise, the fitted model predicts torques on fresh states better than the noise level") {
   const double sigma = 0.05;  // N m
   const VectorXd beta = true_beta();
   const std::vector<State> states = random_states(2000, 11);
-  const identify::IdentifyResult result = fit(log_text(states, beta, sigma));
+  const identify::IdentifyResult result = fit(log_text(states, beta, sigma), identify::FitOptions{false});
+  CHECK(result.joint_sigma.size() == 0);  // ordinary least squares
 
   // Fresh states: the prediction's error against the true torques is well under the noise.
   double sum = 0;
@@ -195,6 +196,54 @@ TEST_CASE("identify: with Gaussian noise, the fitted model predicts torques on f
     CHECK(result.std_error(k) == doctest::Approx(sigma_hat * std::sqrt(info_inverse(k, k))).epsilon(1e-6));
     CHECK(std::abs(result.value(k) - beta(k)) < 5 * result.std_error(k));
   }
+}
+
+TEST_CASE("identify: weighted least squares finds each joint's noise, and its standard errors are the weighted fit's covariance") {
+  // Joint 2 ten times noisier than joint 1: the first, ordinary fit's residuals give each joint's
+  // sigma, and the weighted fit counts joint 2's rows a hundredth as much.
+  const VectorXd beta = true_beta();
+  const std::vector<State> states = random_states(3000, 13);
+  const double sigma[2] = {0.01, 0.1};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 1);
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n";
+  for (const State& s : states) {
+    const VectorXd tau = torque(s, beta);
+    csv << s.q(0) << "," << s.q(1) << "," << s.qd(0) << "," << s.qd(1) << "," << s.qdd(0) << "," << s.qdd(1) << ","
+        << tau(0) + sigma[0] * noise(rng) << "," << tau(1) + sigma[1] * noise(rng) << "\n";
+  }
+  const identify::IdentifyResult weighted = fit(csv.str()), ordinary = fit(csv.str(), identify::FitOptions{false});
+  REQUIRE(weighted.joint_sigma.size() == 2);
+  for (int i = 0; i < 2; ++i) CHECK(weighted.joint_sigma(i) == doctest::Approx(sigma[i]).epsilon(0.05));
+  CHECK(contains(identify::identify_text(weighted, {"joint1", "joint2"}), "weighted least squares, each joint's rows by 1/sigma"));
+  // The standard errors: sigma_w^2 ((D W)^T (D W))^-1, D = diag(1/sigma_j), computed here apart.
+  Eigen::MatrixXd W(2 * static_cast<Eigen::Index>(states.size()), 6), Y(2, 6);
+  VectorXd tau(W.rows());
+  const VectorXd parsed_tau = identify::parse_log(csv.str(), "log.csv", columns).tau.reshaped<Eigen::RowMajor>();
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    planar_2r_regressor(states[k].q, states[k].qd, states[k].qdd, Y);
+    for (int i = 0; i < 2; ++i) Y.row(i) /= weighted.joint_sigma(i);
+    W.middleRows(2 * static_cast<Eigen::Index>(k), 2) = Y;
+    for (int i = 0; i < 2; ++i) tau(2 * static_cast<Eigen::Index>(k) + i) = parsed_tau(2 * static_cast<Eigen::Index>(k) + i) / weighted.joint_sigma(i);
+  }
+  const VectorXd solution = W.colPivHouseholderQr().solve(tau);
+  const double sigma_w = std::sqrt((W * solution - tau).squaredNorm() / static_cast<double>(W.rows() - 6));
+  CHECK(sigma_w == doctest::Approx(1).epsilon(0.05));  // the weights are the noise's
+  const Eigen::MatrixXd info_inverse = (W.transpose() * W).inverse();
+  for (Eigen::Index k = 0; k < 6; ++k) {
+    CAPTURE(k);
+    CHECK(weighted.value(k) == doctest::Approx(solution(k)).epsilon(1e-9));
+    CHECK(weighted.std_error(k) == doctest::Approx(sigma_w * std::sqrt(info_inverse(k, k))).epsilon(1e-6));
+    CHECK(std::abs(weighted.value(k) - beta(k)) < 5 * weighted.std_error(k));
+  }
+  // Weighting pays: the estimates are nearer the truth than the ordinary fit's, in the metric of
+  // the weighted fit's covariance (the ordinary fit lets joint 2's noise into every parameter).
+  const VectorXd e_w = weighted.value - beta, e_o = ordinary.value - beta;
+  CHECK(e_w.dot(W.transpose() * W * e_w) < e_o.dot(W.transpose() * W * e_o));
+  // An exact fit is not weighted (every residual at round-off).
+  CHECK(fit(log_text(states, beta)).joint_sigma.size() == 0);
 }
 
 TEST_CASE("identify: a log that hardly moves gives the condition number warning; one that does not move, an error naming the unexcited") {
@@ -371,7 +420,7 @@ TEST_CASE("identify: the JSON reads back through jq, names and expressions escap
   CHECK(jq(".base_parameters | map(.value | type == \"number\") | all"));
   CHECK(jq(".residual_rms | length == 2"));
   CHECK(jq(".condition_number > 1"));
-  CHECK(jq("keys == [\"base_parameters\", \"condition_number\", \"residual_rms\"]"));
+  CHECK(jq("keys == [\"base_parameters\", \"condition_number\", \"joint_sigma\", \"residual_rms\"]"));
   // The values in the JSON are the estimates, to the last digit.
   const std::string value_path = scratch.write("value.txt", "");
   REQUIRE(eomgen::testing::run("jq -j '.base_parameters[2].value' '" + path + "' > '" + value_path + "'") == 0);
