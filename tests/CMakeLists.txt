@@ -19,6 +19,12 @@ else()
   set(PROOF_STATES 1000)
 endif()
 add_compile_definitions(EOMGEN_PROOF_STATES=${PROOF_STATES})
+# And the robots a loop over every robot of robots/ takes (support/robot_files.hpp).
+if(EOMGEN_SANITIZE)
+  add_compile_definitions(EOMGEN_TESTS_SANITIZED=1)
+else()
+  add_compile_definitions(EOMGEN_TESTS_SANITIZED=0)
+endif()
 
 add_library(eomgen_test_main OBJECT test_main.cpp)
 target_link_libraries(eomgen_test_main PUBLIC doctest::doctest)
@@ -41,6 +47,7 @@ if(EOMGEN_PCH)
 endif()
 target_include_directories(runtime_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME runtime COMMAND runtime_test)
+set_tests_properties(runtime PROPERTIES COST 16)
 
 # Its own binary: it replaces the global operator new to count allocations.
 add_executable(allocation_test allocation_test.cpp)
@@ -112,6 +119,14 @@ if(EOMGEN_BUILD_GENERATOR)
   set_tests_properties(generator_regressor PROPERTIES LABELS exhaustive)
   # The long cases (a 40-joint chain: over ten minutes of CPU, more than the whole CI's budget), in
   # their own process with the label slow, registered with -DEOMGEN_SLOW_TESTS=ON (`ctest -L slow`).
+  # The longest first, so that ctest -j on a fresh build (no timings of its own yet) does not
+  # leave one core waiting on a long test started last: their seconds under the sanitizers.
+  set_tests_properties(generator PROPERTIES COST 130)
+  set_tests_properties(generator_robots_languages_report PROPERTIES COST 95)
+  set_tests_properties(generator_cli_print_identify PROPERTIES COST 70)
+  set_tests_properties(generator_hostile PROPERTIES COST 69)
+  set_tests_properties(generator_mimic PROPERTIES COST 29)
+  set_tests_properties(generator_regressor PROPERTIES COST 18)
   option(EOMGEN_SLOW_TESTS "register the slow generator tests (a 40-joint chain)" OFF)
   if(EOMGEN_SLOW_TESTS)
     add_test(NAME generator_slow COMMAND generator_test --test-suite=slow WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -111,9 +111,9 @@ void check_regressor(const model::Model& m, int states) {
 
 }  // namespace
 
-TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states (100 under the sanitizers) for every robot in robots/" * doctest::test_suite("regressor")) {
+TEST_CASE("Y pi is the runtime's Newton-Euler torque, and Y_b K pi too, at 1,000 states for every robot in robots/ (under the sanitizers, 100 for one of each kind)" * doctest::test_suite("regressor")) {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
-    if (e.path().extension() != ".yaml") continue;
+    if (e.path().extension() != ".yaml" || !testing::in_every_robot_loop(e.path().stem().string())) continue;
     CAPTURE(e.path().string());
     const model::Model m = description::load(e.path().string());
     check_regressor(m, testing::proof_states);

@@ -26,14 +26,14 @@ using GiNaC::ex;
 namespace fs = std::filesystem;
 
 namespace {
-/// Every robot of robots/, and a 9-joint chain with prismatic joints.
-/// Every fixed-base robot of robots/ (not robots/urdf/), and a 9-joint chain. The Lagrange
+/// Every fixed-base robot of robots/ (not robots/urdf/; under the sanitizers one of each kind,
+/// testing::in_every_robot_loop), and a 9-joint chain with prismatic joints. The Lagrange
 /// identities below are for true velocities: a floating base's are quasi-velocities
 /// (tree_test.cpp and the generated headers' tests prove those robots).
 std::vector<model::Model> every_robot() {
   std::vector<model::Model> models;
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots"))
-    if (e.path().extension() == ".yaml") {
+    if (e.path().extension() == ".yaml" && testing::in_every_robot_loop(e.path().stem().string())) {
       model::Model m = description::load(e.path().string());
       if (!m.floating_base) models.push_back(std::move(m));
     }

@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 TEST_CASE("verify passes on every robot: the structured form always, the closed form up to four joints") {
   for (const auto& e : fs::directory_iterator(fs::path(EOMGEN_SOURCE_DIR) / "robots")) {
     if (e.path().extension() != ".yaml") continue;  // robots/urdf/ holds URDFs of trees
+    if (!testing::in_every_robot_loop(e.path().stem().string())) continue;
     const model::Model m = description::load(e.path().string());
     CAPTURE(m.name);
     const symbolic::VerifyResult r = symbolic::verify(m, 20);

@@ -20,6 +20,22 @@ inline model::Model load_robot(const std::string& name) {
   return description::load((std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());
 }
 
+/// Whether a loop over every YAML robot of robots/ takes robots/STEM.yaml. Under the sanitizers
+/// (EOMGEN_TESTS_SANITIZED), one robot of each kind: the notes' symbolic 2R, revolute and
+/// prismatic (planar_rp), prismatic only (cartesian_ppp), standard DH with friction and armature
+/// (puma560), a tree (torso_two_arms), compound bodies, a floating base (ur5_floating). The others
+/// are chains of the same code paths, which the sanitizers see on these; the g++ build runs all.
+inline bool in_every_robot_loop(const std::string& stem) {
+#if EOMGEN_TESTS_SANITIZED
+  for (const char* kind : {"planar_2r", "planar_rp", "cartesian_ppp", "puma560", "torso_two_arms", "compound_body", "ur5_floating"})
+    if (stem == kind) return true;
+  return false;
+#else
+  (void)stem;
+  return true;
+#endif
+}
+
 /// robots/urdf/STEM.urdf, REQUIREd to exist: a test whose data file is missing fails.
 inline std::string urdf_path(const std::string& stem) {
   const std::filesystem::path path = std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots" / "urdf" / (stem + ".urdf");
