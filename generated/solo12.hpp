@@ -93,10 +93,10 @@ inline constexpr const char* joint_names[num_joints] = {"FL_HAA", "FL_HFE", "FL_
 // The joints' limits from the description, in joint_names' order (rad or m, rad/s or m/s, N m or
 // N); infinity where it gives none.
 inline constexpr double infinity = std::numeric_limits<double>::infinity();
-inline constexpr double lower_limits[num_joints] = {-1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01, -1e+01};
-inline constexpr double upper_limits[num_joints] = {1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01, 1e+01};
-inline constexpr double velocity_limits[num_joints] = {1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03};
-inline constexpr double effort_limits[num_joints] = {1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03, 1e+03};
+inline constexpr double lower_limits[num_joints] = {-10.0, -10.0, -10.0, -10.0, -10.0, -10.0, -10.0, -10.0, -10.0, -10.0, -10.0, -10.0};
+inline constexpr double upper_limits[num_joints] = {10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0};
+inline constexpr double velocity_limits[num_joints] = {1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0};
+inline constexpr double effort_limits[num_joints] = {1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0};
 constexpr int num_frames = 4;
 inline constexpr const char* frame_names[num_frames] = {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"};
 constexpr bool has_friction = false;  // friction_torque is zero when false

@@ -249,7 +249,13 @@ std::string shortest_decimal(double x) {
       pending_zeros = 0;
     }
   }
-  std::snprintf(buf, sizeof buf, "%.*g", std::max(digits, 1), x);
+  // %g at precision p writes an exponent from 10^p on ("1e+01" for 10 at p = 1): below 10^6, as
+  // %g does at its default precision, the digits before the point are kept ("10", "150").
+  const char* e = std::find(static_cast<const char*>(buf), static_cast<const char*>(shortest.ptr), 'e');
+  int exponent = 0;  // to_chars writes no terminating NUL: the exponent is read up to its end
+  if (e < shortest.ptr) std::from_chars(e + (e[1] == '+' ? 2 : 1), shortest.ptr, exponent);
+  const int precision = exponent >= 0 && exponent < 6 ? std::max(digits, exponent + 1) : std::max(digits, 1);
+  std::snprintf(buf, sizeof buf, "%.*g", precision, x);
   return buf;
 }
 

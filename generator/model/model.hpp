@@ -254,7 +254,7 @@ void make_joint_symbols(Joint& joint, const std::string& coordinate);
 /// A double as the shortest decimal that reads back to it (0.1 stays 0.1, not 0.1000000000000000055),
 /// so that numbers imported from binary sources print as they were written.
 GiNaC::numeric decimal(double x);
-/// The shortest %g text that reads back to x ("0.1", "1e-05", "3").
+/// The shortest %g text that reads back to x ("0.1", "1e-05", "3", "150", "1e+06").
 std::string shortest_decimal(double x);
 /// a x + b as people write it, x a name: "x", "-x", "-0.5 x + 0.3", "2 x - 0.1" (a coupled joint's
 /// tie in the outputs' comments).

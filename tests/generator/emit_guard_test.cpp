@@ -79,12 +79,15 @@ TEST_CASE("cpp_double and require_finite refuse inf and nan, and pass every fini
   CHECK(emit_error([&] { emit::require_finite(x * GiNaC::pow(GiNaC::numeric(10), 308), "here"); }).empty());
 }
 
-TEST_CASE("shortest_decimal is printf's %g at the fewest digits that read back, for doubles of every magnitude") {
-  // The definition, digit count by digit count, against the one the emitters use.
+TEST_CASE("shortest_decimal is printf's %g at the fewest digits that read back (the integer part's at least, below 1e6), for doubles of every magnitude") {
+  // The definition, digit count by digit count, against the one the emitters use: from the digits
+  // before the point where |x| is in [1, 1e6), so that 10 is "10", not %.1g's "1e+01".
   const auto by_definition = [](double x) {
     if (x == 0) return std::string("0");
     char buf[40];
-    for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.16e", x);
+    const int exponent = std::atoi(std::strchr(buf, 'e') + 1);
+    for (int digits = exponent >= 0 && exponent < 6 ? exponent + 1 : 1; digits <= 17; ++digits) {
       std::snprintf(buf, sizeof buf, "%.*g", digits, x);
       if (std::strtod(buf, nullptr) == x) break;
     }
@@ -106,6 +109,11 @@ TEST_CASE("shortest_decimal is printf's %g at the fewest digits that read back, 
   CHECK(checked > 190000);
   for (const double x : {1.0, 100.0, 1e21, 1e-7, 0.1, 1.0 / 3.0, 5e-324, 1.7976931348623157e308, -2.5, 123456789012345680.0})
     CHECK(model::shortest_decimal(x) == by_definition(x));
+  CHECK(model::shortest_decimal(10) == "10");
+  CHECK(model::shortest_decimal(-150) == "-150");
+  CHECK(model::shortest_decimal(999999.5) == "999999.5");
+  CHECK(model::shortest_decimal(1e6) == "1e+06");
+  CHECK(model::shortest_decimal(2.5e-5) == "2.5e-05");
 }
 
 TEST_CASE("JSON: a description with a tab, quotes, a backslash, a control character and UTF-8 reads back through jq") {
