@@ -117,6 +117,7 @@ EstimatedRates estimate_rates(const Log& log, std::optional<double> cutoff) {
     if (std::abs(steps[k] - dt) > 1e-6 * dt) uneven = true;
   }
   const double rate = 1 / dt;
+  // Rates and cutoffs print at %g: the rate is measured from the log's decimal times (250.0000000000275).
   const double fc = cutoff ? *cutoff : default_cutoff(rate);
   if (!(fc > 0) || !(fc < rate / 2))
     throw UsageError("--cutoff", fmt::format("expected a frequency above 0 and below half the sampling rate ({} Hz), found {} Hz",
@@ -125,27 +126,32 @@ EstimatedRates estimate_rates(const Log& log, std::optional<double> cutoff) {
   // The samples on the grid t0 + k dt: the log's own where its steps are even, linear
   // interpolation between its samples otherwise (the line of the sample before, for messages).
   const Eigen::Index m = uneven ? static_cast<Eigen::Index>(std::floor((log.t(n - 1) - log.t(0)) / dt + 1e-9)) + 1 : n;
-  Eigen::VectorXd t(m);
-  std::vector<int> lines(static_cast<std::size_t>(m));
+  // Each grid point k between the log's samples before[k] and before[k] + 1, at weight w[k].
+  Eigen::VectorXd t = log.t;
+  std::vector<int> lines = log.lines;
+  std::vector<Eigen::Index> before;
+  std::vector<double> w;
+  if (uneven) {
+    t.resize(m);
+    lines.resize(static_cast<std::size_t>(m));
+    for (Eigen::Index k = 0, b = 0; k < m; ++k) {
+      t(k) = std::min(log.t(0) + static_cast<double>(k) * dt, log.t(n - 1));
+      while (b + 2 < n && log.t(b + 1) <= t(k)) ++b;
+      before.push_back(b);
+      w.push_back(std::clamp((t(k) - log.t(b)) / (log.t(b + 1) - log.t(b)), 0.0, 1.0));
+      lines[static_cast<std::size_t>(k)] = log.lines[static_cast<std::size_t>(w.back() < 0.5 ? b : b + 1)];
+    }
+  }
   const auto on_grid = [&](const Eigen::MatrixXd& x) {
-    if (!uneven) return Eigen::MatrixXd(x);
+    if (!uneven) return x;
     Eigen::MatrixXd y(m, x.cols());
-    Eigen::Index before = 0;
     for (Eigen::Index k = 0; k < m; ++k) {
-      const double tk = std::min(log.t(0) + static_cast<double>(k) * dt, log.t(n - 1));
-      while (before + 2 < n && log.t(before + 1) <= tk) ++before;
-      const double w = std::clamp((tk - log.t(before)) / (log.t(before + 1) - log.t(before)), 0.0, 1.0);
-      y.row(k) = (1 - w) * x.row(before) + w * x.row(before + 1);
-      t(k) = tk;
-      lines[static_cast<std::size_t>(k)] = log.lines[static_cast<std::size_t>(w < 0.5 ? before : before + 1)];
+      const auto i = static_cast<std::size_t>(k);
+      y.row(k) = (1 - w[i]) * x.row(before[i]) + w[i] * x.row(before[i] + 1);
     }
     return y;
   };
-  if (!uneven) {
-    t = log.t;
-    lines = log.lines;
-  }
-  const bool qd_given = log.qd.rows() == n && log.has_qd;
+  const bool qd_given = log.has_qd;
   const Eigen::MatrixXd q = on_grid(log.q), tau = on_grid(log.tau);
   const Eigen::MatrixXd qd_in = qd_given ? on_grid(log.qd) : Eigen::MatrixXd();
 
@@ -203,7 +209,6 @@ EstimatedRates estimate_rates(const Log& log, std::optional<double> cutoff) {
   out.resampled = uneven;
   out.dropped = drop;
   out.qd_estimated = !qd_given;
-  out.qdd_estimated = true;
   return out;
 }
 

@@ -30,7 +30,7 @@ struct EstimatedRates {
   double cutoff = 0;         // of the filter (Hz)
   bool resampled = false;    // the log's steps were uneven: q and tau interpolated onto the grid
   int dropped = 0;           // samples dropped at each end
-  bool qd_estimated = false, qdd_estimated = false;
+  bool qd_estimated = false;  // qd from q; otherwise qdd alone, from the given qd
   /// One line for people: what was estimated, and how.
   std::string summary() const;
 };
