@@ -56,3 +56,11 @@ if(TARGET eomgen::core)
                     NAME controller_${robot})
   endforeach()
 endif()
+
+# eomgen identify's wall time and peak memory on a log of a million samples of a 7-joint arm.
+if(TARGET eomgen::core)
+  add_executable(identify_bench identify_bench.cpp)
+  target_link_libraries(identify_bench PRIVATE eomgen::core eomgen::runtime eomgen_warnings)
+  target_compile_definitions(identify_bench PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOMGEN_CLI="$<TARGET_FILE:eomgen>")
+  add_dependencies(identify_bench eomgen)
+endif()

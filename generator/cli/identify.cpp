@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <iostream>
 
 #include "cli/output.hpp"
@@ -22,6 +25,19 @@ std::string join(const std::vector<eomgen::model::Text>& items) {
   return out;
 }
 
+/// On a terminal, for a log long enough to take a while: the samples done so far, on one line
+/// that is rewritten and then cleared.
+identify::Progress terminal_progress(Eigen::Index samples) {
+  if (samples < 100000 || isatty(STDERR_FILENO) == 0) return {};
+  return [last = Eigen::Index{-1}](Eigen::Index done, Eigen::Index total) mutable {
+    const Eigen::Index percent = 100 * done / std::max<Eigen::Index>(total, 1);
+    if (percent == last) return;
+    last = percent;
+    std::cerr << (done < total ? fmt::format("\reomgen identify: {} of {} samples ({}%)", done, total, percent) : "\r\033[K")
+              << std::flush;
+  };
+}
+
 }  // namespace
 
 void run_identify(const model::Model& model, const IdentifyArguments& arguments) {
@@ -40,9 +56,11 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   const identify::BaseRegressor base = identify::base_regressor_function(model);
   identify::PhysicalConstraint constraint;
   if (arguments.physical) constraint = {base.K, base.standard, identify::standard_parameter_values(model, base.standard)};
+  identify::FitOptions options;
+  options.weighted = arguments.weights != "none";
+  options.progress = terminal_progress(log.samples());
   const identify::IdentifyResult result =
-      identify::identify(log, base.evaluate, base.names, base.expressions, arguments.physical ? &constraint : nullptr,
-                         identify::FitOptions{arguments.weights != "none"});
+      identify::identify(log, base.evaluate, base.names, base.expressions, arguments.physical ? &constraint : nullptr, options);
 
   std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
   for (std::size_t k = 0; k < columns.v_names.size(); ++k)

@@ -157,6 +157,101 @@ std::string join_names(const std::vector<model::Text>& names, const std::vector<
 
 }  // namespace
 
+Eigen::VectorXd CompressedLog::joint_squares(const Eigen::VectorXd& beta) const {
+  Eigen::VectorXd x(beta.size() + 1);
+  x << beta, -1;
+  Eigen::VectorXd out(static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t j = 0; j < joints.size(); ++j) out(static_cast<Eigen::Index>(j)) = (joints[j] * x).squaredNorm();
+  return out;
+}
+
+Eigen::VectorXd CompressedLog::tau_squares() const {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t j = 0; j < joints.size(); ++j) out(static_cast<Eigen::Index>(j)) = joints[j].rightCols<1>().squaredNorm();
+  return out;
+}
+
+namespace {
+
+/// One joint's F_j while it is accumulated, over the columns its rows have touched so far.
+class JointFactor {
+ public:
+  explicit JointFactor(Eigen::Index B) : B_(B), touched_(B, false) {}
+
+  /// Adds `rows` (full width: B columns of W_j, then tau_j).
+  void add(const Eigen::MatrixXd& rows) {
+    for (Eigen::Index c = 0; c < B_; ++c)
+      if (!touched_[static_cast<std::size_t>(c)] && !rows.col(c).isZero(0)) {
+        touched_[static_cast<std::size_t>(c)] = true;
+        columns_.push_back(c);
+      }
+    const auto k = static_cast<Eigen::Index>(columns_.size());
+    // F_j's rows over the old columns, the new ones zero there, then the block's rows.
+    stacked_.setZero(F_.rows() + rows.rows(), k + 1);
+    stacked_.topLeftCorner(F_.rows(), F_.cols() - (F_.cols() > 0 ? 1 : 0)) = F_.leftCols(std::max<Eigen::Index>(F_.cols() - 1, 0));
+    if (F_.cols() > 0) stacked_.topRightCorner(F_.rows(), 1) = F_.rightCols<1>();
+    for (Eigen::Index c = 0; c < k; ++c) stacked_.col(c).tail(rows.rows()) = rows.col(columns_[static_cast<std::size_t>(c)]);
+    stacked_.col(k).tail(rows.rows()) = rows.col(B_);
+    qr_.compute(stacked_);
+    const Eigen::Index r = std::min(stacked_.rows(), k + 1);
+    F_ = qr_.matrixQR().topRows(r).triangularView<Eigen::Upper>();
+  }
+
+  /// F_j over all B + 1 columns.
+  Eigen::MatrixXd full() const {
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(F_.rows(), B_ + 1);
+    for (std::size_t c = 0; c < columns_.size(); ++c) out.col(columns_[c]) = F_.col(static_cast<Eigen::Index>(c));
+    if (F_.cols() > 0) out.col(B_) = F_.rightCols<1>();
+    return out;
+  }
+
+ private:
+  Eigen::Index B_;
+  std::vector<bool> touched_;
+  std::vector<Eigen::Index> columns_;  // F_'s columns but the last: those of W they are
+  Eigen::MatrixXd F_, stacked_;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
+};
+
+/// Samples per QR update: large enough that re-triangularising F_j (B + 1 rows) costs little
+/// beside the block, small enough that a block's rows stay in cache.
+constexpr Eigen::Index block_samples = 512;
+
+}  // namespace
+
+CompressedLog compress(const Log& log, const BaseRegressorFunction& base_regressor, Eigen::Index B, Eigen::Index first,
+                       Eigen::Index count, const Progress& progress) {
+  const Eigen::Index nv = log.nv(), end = count < 0 ? log.samples() : std::min<Eigen::Index>(first + count, log.samples());
+  std::vector<JointFactor> factors(static_cast<std::size_t>(nv), JointFactor(B));
+  std::vector<Eigen::MatrixXd> blocks(static_cast<std::size_t>(nv), Eigen::MatrixXd(block_samples, B + 1));
+  Eigen::MatrixXd Y_b(nv, B);
+  Eigen::VectorXd q, qd, qdd;
+  for (Eigen::Index from = first; from < end; from += block_samples) {
+    const Eigen::Index size = std::min(block_samples, end - from);
+    for (Eigen::Index s = 0; s < size; ++s) {
+      q = log.q.row(from + s).transpose();
+      qd = log.qd.row(from + s).transpose();
+      qdd = log.qdd.row(from + s).transpose();
+      Y_b.setZero();
+      base_regressor(q, qd, qdd, Y_b);
+      if (!Y_b.allFinite())
+        throw DescriptionError(model::Location{log.file, log.lines[static_cast<std::size_t>(from + s)], 1}, "",
+                               "the base regressor is not finite at this sample's state");
+      for (Eigen::Index j = 0; j < nv; ++j) {
+        Eigen::MatrixXd& block = blocks[static_cast<std::size_t>(j)];
+        block.row(s).head(B) = Y_b.row(j);
+        block(s, B) = log.tau(from + s, j);
+      }
+    }
+    for (Eigen::Index j = 0; j < nv; ++j) factors[static_cast<std::size_t>(j)].add(blocks[static_cast<std::size_t>(j)].topRows(size));
+    if (progress) progress(from + size - first, end - first);
+  }
+  CompressedLog out;
+  out.samples = std::max<Eigen::Index>(end - first, 0);
+  for (const JointFactor& factor : factors) out.joints.push_back(factor.full());
+  return out;
+}
+
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor, const std::vector<model::Text>& names,
                         const std::vector<std::string>& expressions, const PhysicalConstraint* physical, const FitOptions& options) {
   if (names.size() != expressions.size()) throw std::logic_error("identify: as many expressions as base parameters");
@@ -172,24 +267,23 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
                            "expected at least " + std::to_string(needed) + " samples to fit " + std::to_string(B) +
                                " base parameters, found " + std::to_string(n));
 
-  // W and tau stacked, sample after sample.
+  // The problem compressed joint by joint, then the joints' factors stacked: W and tau of few
+  // rows with the log's least squares (the weights scale each joint's rows).
+  const CompressedLog compressed = compress(log, base_regressor, B, 0, -1, options.progress);
   const Eigen::Index m = n * nv;
-  Eigen::MatrixXd W(m, B);
-  Eigen::VectorXd tau(m);
-  Eigen::MatrixXd Y_b(nv, B);
-  Eigen::VectorXd q, qd, qdd;
-  for (Eigen::Index s = 0; s < n; ++s) {
-    q = log.q.row(s).transpose();
-    qd = log.qd.row(s).transpose();
-    qdd = log.qdd.row(s).transpose();
-    Y_b.setZero();
-    base_regressor(q, qd, qdd, Y_b);
-    if (!Y_b.allFinite())
-      throw DescriptionError(model::Location{log.file, log.lines[static_cast<std::size_t>(s)], 1}, "",
-                             "the base regressor is not finite at this sample's state");
-    W.middleRows(s * nv, nv) = Y_b;
-    tau.segment(s * nv, nv) = log.tau.row(s).transpose();
-  }
+  const auto stacked = [&](const Eigen::VectorXd& weight) {
+    Eigen::Index rows = 0;
+    for (const Eigen::MatrixXd& F : compressed.joints) rows += F.rows();
+    // At least B + 1 rows (zero ones where columns go untouched), as the QR below reads R's B x B.
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(std::max(rows, B + 1), B + 1);
+    Eigen::Index row = 0;
+    for (Eigen::Index j = 0; j < nv; ++j) {
+      const Eigen::MatrixXd& F = compressed.joints[static_cast<std::size_t>(j)];
+      out.middleRows(row, F.rows()) = weight(j) * F;
+      row += F.rows();
+    }
+    return out;
+  };
 
   // Every number of the fit finite: the log's bounds keep the regressor's products far from
   // overflow, but a fit of such numbers can still lose itself (a residual past 1e154 squares to
@@ -200,7 +294,9 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
                                 " is not finite (the log's torques and states are too large or too far apart in "
                                 "scale for double precision); no estimate is given");
   };
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  const Eigen::MatrixXd ordinary_problem = stacked(Eigen::VectorXd::Ones(nv));
+  if (!ordinary_problem.allFinite()) throw degenerate("the QR decomposition of the stacked regressor");
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(ordinary_problem.leftCols(B));
   qr.setThreshold(rank_tolerance);
   const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
   if (!R.allFinite()) throw degenerate("the QR decomposition of the stacked regressor");
@@ -227,20 +323,14 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   result.samples = static_cast<int>(n);
   result.condition_number = condition;
 
-  // The per-joint residual's sum of squares of a fit, joint by joint.
-  const auto joint_squares = [&](const Eigen::VectorXd& residual) {
-    Eigen::VectorXd sum = Eigen::VectorXd::Zero(nv);
-    for (Eigen::Index s = 0; s < n; ++s) sum += residual.segment(s * nv, nv).cwiseAbs2();
-    return sum;
-  };
   // Weighted least squares: sigma_j from the ordinary fit, its m - B degrees of freedom shared
   // among the joints by their rows (n each); rows of joint j divided by sigma_j. A joint whose
   // residual is at round-off beside the others' keeps a weight of at most 1e6 times theirs.
   Eigen::VectorXd weight = Eigen::VectorXd::Ones(nv);
-  const Eigen::VectorXd ordinary = qr.solve(tau);
+  const Eigen::VectorXd ordinary = qr.solve(ordinary_problem.col(B));
   if (options.weighted) {
-    const Eigen::VectorXd squares = joint_squares(W * ordinary - tau);
-    const double scale = std::sqrt(tau.squaredNorm() / static_cast<double>(m));
+    const Eigen::VectorXd squares = compressed.joint_squares(ordinary);
+    const double scale = std::sqrt(compressed.tau_squares().sum() / static_cast<double>(m));
     Eigen::VectorXd sigma = (squares * (static_cast<double>(m) / (static_cast<double>(m - B) * static_cast<double>(n)))).cwiseSqrt();
     if (sigma.maxCoeff() > 1e-12 * std::max(scale, 1e-300)) {
       sigma = sigma.cwiseMax(1e-6 * sigma.maxCoeff());
@@ -249,23 +339,14 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
     }
   }
   const bool weighted = result.joint_sigma.size() > 0;
-  Eigen::MatrixXd Ww;
-  Eigen::VectorXd tauw;
-  if (weighted) {
-    Ww = W;
-    tauw = tau;
-    for (Eigen::Index s = 0; s < n; ++s) {
-      Ww.middleRows(s * nv, nv) = weight.asDiagonal() * W.middleRows(s * nv, nv);
-      tauw.segment(s * nv, nv) = weight.asDiagonal() * tau.segment(s * nv, nv);
-    }
-  }
+  const Eigen::MatrixXd weighted_problem = weighted ? stacked(weight) : Eigen::MatrixXd();
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_weighted;
   if (weighted) {
     qr_weighted.setThreshold(rank_tolerance);
-    qr_weighted.compute(Ww);
+    qr_weighted.compute(weighted_problem.leftCols(B));
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd>& fit_qr = weighted ? qr_weighted : qr;
-  const Eigen::VectorXd& fit_tau = weighted ? tauw : tau;
+  const Eigen::VectorXd fit_tau = (weighted ? weighted_problem : ordinary_problem).col(B);
   const Eigen::MatrixXd R_fit = fit_qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
   if (!R_fit.allFinite()) throw degenerate("the QR decomposition of the weighted regressor");
   const auto& fit_permutation = fit_qr.colsPermutation().indices();
@@ -279,17 +360,16 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
     result.standard_value = physical_fit(A, z, physical->K, physical->standard, physical->prior);
     result.value = physical->K * result.standard_value;
   }
-  const Eigen::VectorXd residual = W * result.value - tau;
+  const Eigen::VectorXd squares = compressed.joint_squares(result.value);
   result.std_error.setConstant(B, std::numeric_limits<double>::quiet_NaN());
   if (physical == nullptr) {
     // Of the fit as solved: sigma^2 (W_w^T W_w)^-1 with W_w the weighted W (W itself unweighted).
-    const Eigen::VectorXd fit_residual = weighted ? Eigen::VectorXd(Ww * result.value - tauw) : residual;
-    const double sigma = std::sqrt(fit_residual.squaredNorm() / static_cast<double>(m - B));
+    const double sigma = std::sqrt(squares.dot(weight.cwiseAbs2()) / static_cast<double>(m - B));
     // diag((W^T W)^-1) = diag(P R^-1 R^-T P^T): row j of R^-1 belongs to W's column permutation(j).
     const Eigen::MatrixXd R_inv = R_fit.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
     for (Eigen::Index j = 0; j < B; ++j) result.std_error(fit_permutation(j)) = sigma * R_inv.row(j).norm();
   }
-  result.residual_rms = (joint_squares(residual) / static_cast<double>(n)).cwiseSqrt();
+  result.residual_rms = (squares / static_cast<double>(n)).cwiseSqrt();
   for (Eigen::Index k = 0; k < B; ++k) {
     if (!std::isfinite(result.value(k))) throw degenerate("the estimate of " + emit::escape::terminal(names[static_cast<std::size_t>(k)]));
     if (physical == nullptr && !std::isfinite(result.std_error(k)))

@@ -2,7 +2,8 @@
 // tau = Y_b(q, qd, qdd) beta, by linear least squares over the stacked base regressor
 //   W = [Y_b(state_1); ...; Y_b(state_n)],  min_beta ||W beta - tau||,
 // solved by Householder QR with column pivoting (never the normal equations, which square the
-// condition number). With r the residual, m = n nv the rows and B the base parameters,
+// condition number), of W compressed joint by joint as the log is read (CompressedLog: memory
+// and the final QR independent of the log's length). With r the residual, m = n nv the rows and B the base parameters,
 //   sigma^2 = ||r||^2 / (m - B),  cov(beta) = sigma^2 (W^T W)^-1 = sigma^2 P R^-1 R^-T P^T,
 // the standard errors the square roots of its diagonal.
 //
@@ -64,6 +65,31 @@ struct PhysicalConstraint {
   Eigen::VectorXd prior;                               // P: the description's pi
 };
 
+/// A log's least-squares problem min ||W beta - tau||, compressed joint by joint: for joint j,
+/// with W_j and tau_j its n rows (one per sample), a matrix F_j of B + 1 columns (the last
+/// tau's) and at most B + 1 rows with F_j^T F_j = [W_j tau_j]^T [W_j tau_j]. So any residual
+/// is ||W_j beta - tau_j|| = ||F_j [beta; -1]||, a weighting of joint j scales F_j, and the
+/// stacked F_j have W's singular values: the fit needs nothing else of the log. F_j is
+/// accumulated by QR updates over blocks of samples (each block's rows stacked under F_j and
+/// triangularised again, Golub and Van Loan sec. 6.5), so memory does not grow with the log,
+/// and only over the columns that joint's rows touch (a distal joint's rows have few).
+struct CompressedLog {
+  Eigen::Index samples = 0;
+  std::vector<Eigen::MatrixXd> joints;  // nv
+  /// Sum over the joints of ||F_j [beta; -1]||^2 joint by joint: the residual's squares.
+  Eigen::VectorXd joint_squares(const Eigen::VectorXd& beta) const;
+  /// Each joint's sum of tau^2.
+  Eigen::VectorXd tau_squares() const;
+};
+
+/// Called now and then while a log is compressed: samples done, of the total.
+using Progress = std::function<void(Eigen::Index done, Eigen::Index total)>;
+
+/// The compressed problem of `log`'s samples [first, first + count) (count < 0: to the end),
+/// with `B` base parameters. Throws a DescriptionError at a sample where Y_b is not finite.
+CompressedLog compress(const Log& log, const BaseRegressorFunction& base_regressor, Eigen::Index B, Eigen::Index first = 0,
+                       Eigen::Index count = -1, const Progress& progress = {});
+
 /// How identify() fits.
 struct FitOptions {
   /// Weighted least squares (Khalil and Dombre 2002, ch. 12): each joint's rows scaled by 1 / sigma_j, sigma_j
@@ -71,6 +97,8 @@ struct FitOptions {
   /// counts for less and the standard errors hold for joints of unequal noise. Off: ordinary
   /// least squares. An exact fit (every residual at round-off) is not weighted.
   bool weighted = true;
+  /// Told how far the compression of the log has come (a log of a million samples takes seconds).
+  Progress progress;
 };
 
 struct IdentifyResult {

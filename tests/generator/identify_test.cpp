@@ -165,11 +165,59 @@ TEST_CASE("identify: noise-free data recovers beta to 1e-8") {
   CHECK(result.warnings.empty());
 }
 
+TEST_CASE("compress: the log's least squares in a few rows per joint, over blocks of samples, exactly") {
+  // 1300 samples: two full blocks and a partial one; joint 2's rows touch only three columns.
+  const std::vector<State> states = random_states(1300, 5);
+  const identify::Log log = identify::parse_log(log_text(states, true_beta(), 0.1), "log.csv", columns);
+  const identify::CompressedLog compressed = identify::compress(log, planar_2r_regressor, 6);
+  CHECK(compressed.samples == 1300);
+  REQUIRE(compressed.joints.size() == 2);
+  CHECK(compressed.joints[0].rows() == 7);  // B + 1 columns: at most B + 1 rows
+  CHECK(compressed.joints[1].rows() == 4);  // three columns and tau's
+  // The residual's squares, joint by joint, for any beta; and those of tau.
+  Eigen::MatrixXd W(2 * 1300, 6), Y(2, 6);
+  VectorXd tau(2 * 1300);
+  for (int s = 0; s < 1300; ++s) {
+    planar_2r_regressor(log.q.row(s).transpose(), log.qd.row(s).transpose(), log.qdd.row(s).transpose(), Y);
+    W.middleRows(2 * s, 2) = Y;
+    tau.segment(2 * s, 2) = log.tau.row(s).transpose();
+  }
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 5; ++trial) {
+    const VectorXd beta = VectorXd::NullaryExpr(6, [&] { return normal(rng); });
+    const VectorXd r = W * beta - tau;
+    VectorXd direct = VectorXd::Zero(2);
+    for (int s = 0; s < 1300; ++s) direct += r.segment(2 * s, 2).cwiseAbs2();
+    CHECK((compressed.joint_squares(beta) - direct).cwiseAbs().maxCoeff() < 1e-10 * direct.maxCoeff());
+  }
+  VectorXd tau_squares = VectorXd::Zero(2);
+  for (int s = 0; s < 1300; ++s) tau_squares += log.tau.row(s).transpose().cwiseAbs2();
+  CHECK((compressed.tau_squares() - tau_squares).cwiseAbs().maxCoeff() < 1e-10 * tau_squares.maxCoeff());
+  // A part of the log: samples [1000, 1300).
+  const identify::CompressedLog tail = identify::compress(log, planar_2r_regressor, 6, 1000, 300);
+  CHECK(tail.samples == 300);
+  VectorXd tail_squares = VectorXd::Zero(2);
+  for (int s = 1000; s < 1300; ++s) tail_squares += log.tau.row(s).transpose().cwiseAbs2();
+  CHECK((tail.tau_squares() - tail_squares).cwiseAbs().maxCoeff() < 1e-10 * tail_squares.maxCoeff());
+}
+
+namespace {
+
+/// Ordinary least squares: identify --weights none.
+identify::FitOptions unweighted() {
+  identify::FitOptions options;
+  options.weighted = false;
+  return options;
+}
+
+}  // namespace
+
 TEST_CASE("identify --weights none: with Gaussian noise, the fitted model predicts torques on fresh states better than the noise level") {
   const double sigma = 0.05;  // N m
   const VectorXd beta = true_beta();
   const std::vector<State> states = random_states(2000, 11);
-  const identify::IdentifyResult result = fit(log_text(states, beta, sigma), identify::FitOptions{false});
+  const identify::IdentifyResult result = fit(log_text(states, beta, sigma), unweighted());
   CHECK(result.joint_sigma.size() == 0);  // ordinary least squares
 
   // Fresh states: the prediction's error against the true torques is well under the noise.
@@ -214,7 +262,7 @@ TEST_CASE("identify: weighted least squares finds each joint's noise, and its st
     csv << s.q(0) << "," << s.q(1) << "," << s.qd(0) << "," << s.qd(1) << "," << s.qdd(0) << "," << s.qdd(1) << ","
         << tau(0) + sigma[0] * noise(rng) << "," << tau(1) + sigma[1] * noise(rng) << "\n";
   }
-  const identify::IdentifyResult weighted = fit(csv.str()), ordinary = fit(csv.str(), identify::FitOptions{false});
+  const identify::IdentifyResult weighted = fit(csv.str()), ordinary = fit(csv.str(), unweighted());
   REQUIRE(weighted.joint_sigma.size() == 2);
   for (int i = 0; i < 2; ++i) CHECK(weighted.joint_sigma(i) == doctest::Approx(sigma[i]).epsilon(0.05));
   CHECK(contains(identify::identify_text(weighted, {"joint1", "joint2"}), "weighted least squares, each joint's rows by 1/sigma"));
