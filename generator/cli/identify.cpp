@@ -25,6 +25,25 @@ std::string join(const std::vector<eomgen::model::Text>& items) {
   return out;
 }
 
+/// What the fit takes friction to be, where it fits any: "Coulomb friction fitted as f_c
+/// tanh(qd / 0.01) ..."; "" without friction columns.
+std::string friction_note(const identify::BaseRegressor& base, double coulomb_scale) {
+  using Kind = symbolic::StandardParameter::Kind;
+  bool coulomb = false, offset = false;
+  for (const symbolic::StandardParameter& p : base.standard) {
+    coulomb = coulomb || p.kind == Kind::coulomb;
+    offset = offset || p.kind == Kind::offset;
+  }
+  std::string note;
+  if (coulomb)
+    note = coulomb_scale > 0 ? fmt::format("Coulomb friction fitted as f_c tanh(qd / {:g}) (rad/s or m/s): sign(qd) smoothed near rest "
+                                           "(--coulomb-scale)",
+                                           coulomb_scale)
+                             : "Coulomb friction fitted as f_c sign(qd)";
+  if (offset) note += std::string(note.empty() ? "" : "; ") + "a constant torque offset fitted per joint";
+  return note;
+}
+
 /// On a terminal, for a log long enough to take a while: the samples done so far, on one line
 /// that is rewritten and then cleared.
 identify::Progress terminal_progress(Eigen::Index samples) {
@@ -53,7 +72,9 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   } else if (arguments.cutoff) {
     std::cerr << "eomgen: warning: " << arguments.data << ": --cutoff ignored: the log's qd and qdd columns are used as they are\n";
   }
-  const identify::BaseRegressor base = identify::base_regressor_function(model);
+  identify::FrictionOptions friction = arguments.friction;
+  for (const std::string& term : arguments.friction_terms) (term == "viscous" ? friction.viscous : term == "coulomb" ? friction.coulomb : friction.offset) = true;
+  const identify::BaseRegressor base = identify::base_regressor_function(model, friction);
   identify::PhysicalConstraint constraint;
   if (arguments.physical) constraint = {base.K, base.standard, identify::standard_parameter_values(model, base.standard)};
   identify::FitOptions options;
@@ -84,11 +105,15 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   }
 
   if (!estimated.empty()) std::cerr << "eomgen identify: " << estimated << "\n";
+  if (const std::string note = friction_note(base, friction.coulomb_scale); !note.empty()) std::cerr << "eomgen identify: " << note << "\n";
   for (const std::string& warning : result.warnings) std::cerr << "eomgen: warning: " << warning << "\n";
   if (!arguments.output.empty()) {
     write_atomically(arguments.output, yaml);
     for (const std::string& warning : applied.warnings)
       std::cerr << "eomgen: warning: " << arguments.output << ": " << warning << "\n";
+    if (!applied.not_written.empty())
+      std::cerr << "eomgen identify: " << arguments.output << ": fitted but not written (a description has no torque offset): "
+                << join(applied.not_written) << "\n";
     if (!applied.undetermined.empty())
       std::cerr << "eomgen identify: " << arguments.output
                 << ": the description's values kept where the log determines no standard parameter alone: "

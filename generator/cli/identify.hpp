@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "identify/excite.hpp"
 #include "model/model.hpp"
@@ -18,6 +19,8 @@ struct IdentifyArguments {
   bool physical = false;      // fit physically consistent standard parameters only
   std::optional<double> cutoff;  // --cutoff: the low-pass filter's (Hz) where rates are estimated
   std::string weights = "joint";  // --weights: joint (1/sigma per joint) or none
+  std::vector<std::string> friction_terms;  // --friction: viscous, coulomb, offset
+  identify::FrictionOptions friction;        // --coulomb-scale; the terms set from friction_terms
 };
 
 /// Fits the base parameters of `model` to the log and prints the fit on stdout; with an output,

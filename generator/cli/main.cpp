@@ -270,6 +270,15 @@ int run(int argc, char** argv) {
                        "joint: each joint's rows weighted by 1/sigma of its residual in a first ordinary fit (default); "
                        "none: ordinary least squares")
       ->check(CLI::IsMember({"joint", "none"}));
+  identify->add_option("--friction", identify_arguments.friction_terms,
+                       "fit these for every joint, comma-separated: viscous, coulomb, offset (a constant torque); "
+                       "-o writes viscous and coulomb into the description")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"viscous", "coulomb", "offset"}));
+  identify->add_option("--coulomb-scale", identify_arguments.friction.coulomb_scale,
+                       "Coulomb friction fitted as f_c tanh(qd / SCALE), sign(qd) smoothed near rest (rad/s or m/s; default 0.01; "
+                       "0: the sign itself)")
+      ->check(CLI::Range(0.0, 1e6));
   identify->add_flag("--physical", identify_arguments.physical,
                      "fit physically consistent parameters only (positive masses, inertias that satisfy the triangle inequality)");
   identify->add_option("--tip", tip, tip_help);

@@ -62,8 +62,11 @@ BaseRegressorFunction dag_base_regressor(const symbolic::Regressor& regressor, c
   };
 }
 
-BaseRegressor base_regressor_function(const model::Model& model) {
-  const symbolic::Regressor reg = symbolic::derive_regressor(model);
+BaseRegressor base_regressor_function(const model::Model& model, const FrictionOptions& friction) {
+  symbolic::RegressorOptions regressor_options;
+  regressor_options.viscous = friction.viscous;
+  regressor_options.coulomb = friction.coulomb;
+  const symbolic::Regressor reg = symbolic::derive_regressor(model, regressor_options);
   const symbolic::BaseParameters base = symbolic::base_parameters(reg, model);
   BaseRegressor out;
   out.names = base.names;
@@ -75,13 +78,12 @@ BaseRegressor base_regressor_function(const model::Model& model) {
   }
   out.standard = reg.parameters;
   out.K = symbolic::numeric_K(base, model);
-  out.single = single_standard_parameters(out.K);
   // Y_b from the runtime's numeric regressor (a microsecond a state, where the DAG's evaluator
   // takes a hundred): its body columns mapped from the runtime's link frames to the
   // description's, and the friction columns (qdd, qd, sign qd) of their joints.
   struct Column {
     int body = -1;                             // the body block of Y_rt, or -1: friction
-    Eigen::Matrix<double, 10, 1> map;          // Y_j column = Y_rt block * map
+    Eigen::Matrix<double, 10, 1> map = Eigen::Matrix<double, 10, 1>::Zero();  // Y_j column = Y_rt block * map
     int joint = 0;                             // friction: the joint
     double multiplier = 1;                     // friction: the joint's coupling (its qd = multiplier qd[row])
     symbolic::StandardParameter::Kind kind{};  // friction: armature, viscous or coulomb
@@ -105,13 +107,39 @@ BaseRegressor base_regressor_function(const model::Model& model) {
     }
     columns.push_back(column);
   }
+  // The offsets: one per coordinate (a coupled joint's torque is its source's), each a base
+  // parameter alone, K's identity block.
+  if (friction.offset) {
+    const auto B0 = out.K.rows(), P0 = out.K.cols(), coordinates = static_cast<Eigen::Index>(model.coordinates());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(B0 + coordinates, P0 + coordinates);
+    K.topLeftCorner(B0, P0) = out.K;
+    K.bottomRightCorner(coordinates, coordinates).setIdentity();
+    out.K = K;
+    int coordinate_index = 0;
+    for (int i = 0; i < model.dof(); ++i) {
+      if (model.coordinate(i) != coordinate_index) continue;  // a coupled joint: its source's coordinate
+      const model::Joint& joint = model.joints[static_cast<std::size_t>(i)];
+      symbolic::StandardParameter p = symbolic::standard_parameter(symbolic::StandardParameter::Kind::offset, i, joint.name.raw(),
+                                                                   std::to_string(coordinate_index + 1), 0);
+      out.expressions.push_back(printer.print(p.symbol));
+      out.names.push_back(p.name);
+      out.standard.push_back(p);
+      Column column;
+      column.joint = i;
+      column.kind = p.kind;
+      columns.push_back(column);
+      ++coordinate_index;
+    }
+  }
+  out.single = single_standard_parameters(out.K);
   const auto rt = std::make_shared<const Model<double>>(model::to_runtime(model));
   const auto data = std::make_shared<Data<double>>(*rt);
   const int ov = model.nv() - model.coordinates();
   std::vector<int> coordinate;
   for (int i = 0; i < model.dof(); ++i) coordinate.push_back(model.coordinate(i));
-  out.evaluate = [rt, data, columns, ov, coordinate](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                                     Eigen::MatrixXd& Y_b) {
+  const double scale = friction.coulomb_scale;
+  out.evaluate = [rt, data, columns, ov, coordinate, scale](const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                            const Eigen::VectorXd& qdd, Eigen::MatrixXd& Y_b) {
     const MatrixX<double>& Y = regressor(*rt, *data, q, qd, qdd);
     Y_b.setZero(Y.rows(), static_cast<Eigen::Index>(columns.size()));
     for (std::size_t k = 0; k < columns.size(); ++k) {
@@ -125,7 +153,8 @@ BaseRegressor base_regressor_function(const model::Model& model) {
       const Eigen::Index row = ov + coordinate[static_cast<std::size_t>(c.joint)];
       using Kind = symbolic::StandardParameter::Kind;
       const double a = c.multiplier, v = a * qd[row];
-      Y_b(row, col) = a * (c.kind == Kind::armature ? a * qdd[row] : c.kind == Kind::viscous ? v : (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0));
+      const double sign = scale > 0 ? std::tanh(v / scale) : (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+      Y_b(row, col) = c.kind == Kind::offset ? 1.0 : a * (c.kind == Kind::armature ? a * qdd[row] : c.kind == Kind::viscous ? v : sign);
     }
   };
   return out;
@@ -471,7 +500,8 @@ Eigen::VectorXd standard_parameter_values(const model::Model& model, const std::
       pi(at) = standard_parameters(body, values)(kind);
     } else {
       const model::Joint& joint = model.joints.at(static_cast<std::size_t>(p.body));
-      pi(at) = model::evaluate(p.kind == Kind::armature ? joint.armature : p.kind == Kind::viscous ? joint.viscous : joint.coulomb, values);
+      if (p.kind == Kind::offset) pi(at) = 0;  // no description has one
+      else pi(at) = model::evaluate(p.kind == Kind::armature ? joint.armature : p.kind == Kind::viscous ? joint.viscous : joint.coulomb, values);
     }
   }
   return pi;
@@ -571,6 +601,10 @@ AppliedParameters apply_identified(model::Model& model, const std::vector<symbol
     const auto kind = standard[j].kind;
     if (static_cast<int>(kind) < 10 || estimate_of[j] < 0) continue;
     const double value = beta(estimate_of[j]);
+    if (kind == Kind::offset) {
+      applied.not_written.push_back(standard[j].name);
+      continue;
+    }
     model::Joint& joint = model.joints.at(static_cast<std::size_t>(standard[j].body));
     if (value < 0) {
       applied.warnings.push_back(fmt::format("{}: kept as described: the estimate {:.6g} is negative", emit::escape::terminal(standard[j].name), value));
@@ -581,6 +615,7 @@ AppliedParameters apply_identified(model::Model& model, const std::vector<symbol
   }
 
   for (std::size_t j = 0; j < standard.size(); ++j) {
+    if (standard[j].kind == Kind::offset) continue;
     if (is_applied[j]) applied.determined.push_back(standard[j].name);
     else if (estimate_of[j] < 0) applied.undetermined.push_back(standard[j].name);
   }

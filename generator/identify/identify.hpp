@@ -38,9 +38,26 @@ struct BaseRegressor {
   BaseRegressorFunction evaluate;
 };
 
+/// Coulomb friction's sign smoothed over this speed (rad/s or m/s) by default: see FrictionOptions.
+constexpr double default_coulomb_scale = 0.01;
+
+/// What the fit adds to the description's parameters (identify --friction), and how it models
+/// Coulomb friction.
+struct FrictionOptions {
+  /// A column for every joint, not only where the description gives one: viscous friction
+  /// (f_v qd), Coulomb friction (f_c sign qd), and a constant torque offset (a sensor's bias,
+  /// which no description holds).
+  bool viscous = false, coulomb = false, offset = false;
+  /// Coulomb friction fitted as f_c tanh(qd / coulomb_scale): sign(qd) smoothed near zero speed,
+  /// where a log's velocity is mostly noise (at |qd| = 3 scales the two differ by 0.5%); 0: the
+  /// sign itself, as the generated header has it.
+  double coulomb_scale = default_coulomb_scale;
+};
+
 /// The base regressor of `model`: names and grouping from the symbolic base parameters
-/// (symbolic/regressor.hpp), Y_b evaluated by the runtime's numeric regressor.
-BaseRegressor base_regressor_function(const model::Model& model);
+/// (symbolic/regressor.hpp), Y_b evaluated by the runtime's numeric regressor, with the
+/// columns `friction` adds (each offset its own base parameter, after the others).
+BaseRegressor base_regressor_function(const model::Model& model, const FrictionOptions& friction = {});
 
 /// Y_b evaluated on the symbolic regressor's DAG instead: slower, the independent check of the
 /// runtime path above.
@@ -151,6 +168,7 @@ Eigen::VectorXd standard_parameter_values(const model::Model& model, const std::
 struct AppliedParameters {
   std::vector<model::Text> determined;    // standard parameters set from the log
   std::vector<model::Text> undetermined;  // kept at the description's values
+  std::vector<model::Text> not_written;   // fitted, but a description has no place for them (offsets)
   std::vector<std::string> warnings;      // bodies or joints left as described, and why
 };
 

@@ -57,6 +57,7 @@ namespace {
 struct Cones {
   std::vector<std::vector<Eigen::Index>> bodies;
   std::vector<Eigen::Index> coefficients;
+  std::vector<Eigen::Index> free;  // of either sign: torque offsets
   Eigen::Index size() const { return static_cast<Eigen::Index>(16 * bodies.size() + coefficients.size()); }
 };
 
@@ -66,6 +67,10 @@ Cones cones_of(const std::vector<symbolic::StandardParameter>& standard) {
   for (std::size_t j = 0; j < standard.size(); ++j) {
     const int kind = static_cast<int>(standard[j].kind);
     const auto at = static_cast<Eigen::Index>(j);
+    if (standard[j].kind == symbolic::StandardParameter::Kind::offset) {
+      cones.free.push_back(at);
+      continue;
+    }
     if (kind >= 10) {
       cones.coefficients.push_back(at);
       continue;
@@ -158,8 +163,11 @@ Eigen::VectorXd physical_fit(const Eigen::MatrixXd& A, const Eigen::VectorXd& z,
       solver.compute(H + rho * MtM);
     }
   }
-  // The cones' point, consistent exactly (pi itself is within the tolerance of it).
-  return pi_of(cones, Z, P);
+  // The cones' point, consistent exactly (pi itself is within the tolerance of it), and the
+  // free parameters as solved.
+  Eigen::VectorXd out = pi_of(cones, Z, P);
+  for (const Eigen::Index j : cones.free) out(j) = pi(j);
+  return out;
 }
 
 }  // namespace eomgen::identify

@@ -36,7 +36,7 @@ const KindInfo& info(Kind k) {
       {"mcz", "mcz", "(mc_{{z}})_{{{}}}"}, {"Ixx", "Ixx", "I_{{xx,{}}}"},       {"Ixy", "Ixy", "I_{{xy,{}}}"},
       {"Iyy", "Iyy", "I_{{yy,{}}}"},   {"Ixz", "Ixz", "I_{{xz,{}}}"},       {"Iyz", "Iyz", "I_{{yz,{}}}"},
       {"Izz", "Izz", "I_{{zz,{}}}"},   {"armature", "Ia", "I_{{a,{}}}"},      {"viscous", "fv", "f_{{v,{}}}"},
-      {"coulomb", "fc", "f_{{c,{}}}"},
+      {"coulomb", "fc", "f_{{c,{}}}"},     {"offset", "off", "\\tau_{{0,{}}}"},
   };
   return table[static_cast<int>(k)];
 }
@@ -85,6 +85,10 @@ matrix carried(Dag& dag, const detail::Frame& frame, const matrix& S) {
 
 }  // namespace
 
+StandardParameter standard_parameter(Kind kind, int body, const std::string& owner, const std::string& index, const ex& value) {
+  return make_parameter(kind, body, owner, index, value);
+}
+
 Regressor derive_regressor(const model::Model& model, const RegressorOptions& options) {
   check_derivable(model);
   Regressor r;
@@ -124,11 +128,11 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
       r.parameters.push_back(make_parameter(Kind::armature, static_cast<int>(i), j.name.raw(), index, j.armature));
       friction.push_back({i, x.qdd});
     }
-    if (options.friction || !j.viscous.is_zero()) {
+    if (options.viscous || !j.viscous.is_zero()) {
       r.parameters.push_back(make_parameter(Kind::viscous, static_cast<int>(i), j.name.raw(), index, j.viscous));
       friction.push_back({i, x.qd});
     }
-    if (options.friction || !j.coulomb.is_zero()) {
+    if (options.coulomb || !j.coulomb.is_zero()) {
       r.parameters.push_back(make_parameter(Kind::coulomb, static_cast<int>(i), j.name.raw(), index, j.coulomb));
       friction.push_back({i, GiNaC::csgn(x.qd)});
     }

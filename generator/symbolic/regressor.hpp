@@ -29,7 +29,9 @@
 namespace eomgen::symbolic {
 
 struct StandardParameter {
-  enum class Kind { mass, first_moment_x, first_moment_y, first_moment_z, Ixx, Ixy, Iyy, Ixz, Iyz, Izz, armature, viscous, coulomb };
+  /// offset: a constant torque of the joint's coordinate (a sensor's bias), which only
+  /// identification fits (identify --friction ...,offset); no description or header has it.
+  enum class Kind { mass, first_moment_x, first_moment_y, first_moment_z, Ixx, Ixy, Iyy, Ixz, Iyz, Izz, armature, viscous, coulomb, offset };
   Kind kind = Kind::mass;
   int body = 0;             // -1 the floating base, else the joint whose link (or whose friction) it is
   model::Text name;         // "link2.m", "link2.mcx", "link2.Ixx", "joint3.viscous" (link and joint names)
@@ -38,8 +40,8 @@ struct StandardParameter {
 };
 
 struct RegressorOptions {
-  /// Viscous and Coulomb columns for every joint, not only where the description gives friction.
-  bool friction = false;
+  /// Viscous, and Coulomb, columns for every joint, not only where the description gives friction.
+  bool viscous = false, coulomb = false;
   /// An armature column for every joint.
   bool armature = false;
 };
@@ -50,6 +52,11 @@ struct Regressor {
   std::vector<StandardParameter> parameters;  // P
   GiNaC::matrix Y;                         // nv x P: tau + friction = Y pi
 };
+
+/// A standard parameter of `kind`, named `owner`.suffix ("link2.mcx", "joint3.viscous") with the
+/// symbol of index `index` (mcx2, fv3), whose value over the model's parameters is `value`.
+StandardParameter standard_parameter(StandardParameter::Kind kind, int body, const std::string& owner, const std::string& index,
+                                     const GiNaC::ex& value);
 
 /// Y of `model` on a new DAG. Throws a ModelError as derive_structured does.
 Regressor derive_regressor(const model::Model& model, const RegressorOptions& options = {});

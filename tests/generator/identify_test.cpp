@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -859,8 +860,10 @@ TEST_CASE("identify and excite on the command line: a bad log or option is one l
 
 namespace {
 
-/// A log of `rows` random states of `m` with the runtime's torques (RNEA plus friction), as CSV.
-std::string synthetic_log(const eomgen::model::Model& m, int rows, unsigned seed) {
+/// A log of `rows` random states of `m` with the runtime's torques (RNEA plus friction, plus what
+/// `extra` adds to tau given qd), as CSV.
+std::string synthetic_log(const eomgen::model::Model& m, int rows, unsigned seed,
+                          const std::function<void(const Eigen::VectorXd& qd, Eigen::VectorXd& tau)>& extra = {}) {
   const eomgen::Model<double> rt = eomgen::model::to_runtime(m);
   eomgen::Data<double> data(rt);
   std::mt19937 rng(seed);
@@ -882,6 +885,7 @@ std::string synthetic_log(const eomgen::model::Model& m, int rows, unsigned seed
       tau[ov + i] += eomgen::model::evaluate(j.viscous, m.defaults()) * v +
                      eomgen::model::evaluate(j.coulomb, m.defaults()) * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
     }
+    if (extra) extra(qd, tau);
     csv += fmt::format("{}", 0.01 * r);
     for (const Eigen::VectorXd* x : {&q, &qd, &qdd, &tau})
       for (Eigen::Index k = 0; k < x->size(); ++k) csv += "," + eomgen::model::shortest_decimal((*x)[k]);
@@ -900,7 +904,9 @@ TEST_CASE("identify's base regressor: the runtime's numeric path equals Y_b on t
   models.push_back(eomgen::description::load((fs::path(EOMGEN_SOURCE_DIR) / "robots" / "urdf" / "solo12.urdf").string(), floating));
   for (const eomgen::model::Model& m : models) {
     CAPTURE(m.name);
-    const eomgen::identify::BaseRegressor fast = eomgen::identify::base_regressor_function(m);
+    eomgen::identify::FrictionOptions exact_sign;  // the DAG's Coulomb friction is f_c sign(qd)
+    exact_sign.coulomb_scale = 0;
+    const eomgen::identify::BaseRegressor fast = eomgen::identify::base_regressor_function(m, exact_sign);
     const eomgen::symbolic::Regressor reg = eomgen::symbolic::derive_regressor(m);
     const eomgen::identify::BaseRegressorFunction on_dag =
         eomgen::identify::dag_base_regressor(reg, eomgen::symbolic::base_parameters(reg, m), m);
@@ -929,7 +935,8 @@ TEST_CASE("eomgen identify on a noise-free log of the PUMA 560 (friction, armatu
   const fs::path log = scratch.dir / "puma.csv", json = scratch.dir / "fit.json", out = scratch.dir / "identified.yaml";
   std::ofstream(log) << synthetic_log(m, 400, 11);
   const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "puma560.yaml").string();
-  REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "' --format json -o '" +
+  // --coulomb-scale 0: the log's friction is f_c sign(qd) exactly.
+  REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "' --coulomb-scale 0 --format json -o '" +
                                out.string() + "' > '" + json.string() + "' 2>/dev/null") == 0);
   const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(m);
   const Eigen::VectorXd beta = base.K * eomgen::identify::standard_parameter_values(m, base.standard);
@@ -963,4 +970,48 @@ TEST_CASE("eomgen identify on a noise-free log of the PUMA 560 (friction, armatu
     const Eigen::VectorXd tau = Y * beta, tau_back = Y_back * beta_back;
     CHECK((tau_back - tau).cwiseAbs().maxCoeff() <= 1e-6 * (1 + tau.cwiseAbs().maxCoeff()));
   }
+}
+
+TEST_CASE("eomgen identify --friction viscous,coulomb,offset fits friction the description lacks; -o writes it") {
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model m = eomgen::testing::load_robot("planar_2r");  // no friction in its description
+  const double viscous[] = {0.3, 0.12}, coulomb[] = {0.8, 0.25}, offset[] = {-0.05, 0.02}, scale = 0.05;
+  const fs::path log = scratch.dir / "log.csv", json = scratch.dir / "fit.json", out = scratch.dir / "identified.yaml",
+                 err = scratch.dir / "err.txt";
+  std::ofstream(log) << synthetic_log(m, 300, 4, [&](const Eigen::VectorXd& qd, Eigen::VectorXd& tau) {
+    for (int i = 0; i < 2; ++i) tau[i] += viscous[i] * qd[i] + coulomb[i] * std::tanh(qd[i] / scale) + offset[i];
+  });
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string();
+  const std::string command = "'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "'";
+  REQUIRE(eomgen::testing::run(command + " --friction viscous,coulomb,offset --coulomb-scale 0.05 --format json -o '" + out.string() +
+                               "' > '" + json.string() + "' 2> '" + err.string() + "'") == 0);
+  const std::string said = eomgen::testing::read_text(err);
+  CHECK(said.find("Coulomb friction fitted as f_c tanh(qd / 0.05)") != std::string::npos);
+  CHECK(said.find("fitted but not written (a description has no torque offset): joint1.offset, joint2.offset") != std::string::npos);
+  // The fit, read back by jq: each friction parameter its own base parameter, recovered.
+  const auto value_of = [&](const std::string& name) {
+    const fs::path value = scratch.dir / "value.txt";
+    REQUIRE(eomgen::testing::run(fmt::format("jq -j '.base_parameters[] | select(.name == \"{}\") | .value' '{}' > '{}'", name,
+                                             json.string(), value.string())) == 0);
+    return std::stod(eomgen::testing::read_text(value));
+  };
+  for (int i = 0; i < 2; ++i) {
+    const std::string joint = "joint" + std::to_string(i + 1);
+    CHECK(value_of(joint + ".viscous") == doctest::Approx(viscous[i]).epsilon(1e-8));
+    CHECK(value_of(joint + ".coulomb") == doctest::Approx(coulomb[i]).epsilon(1e-8));
+    CHECK(value_of(joint + ".offset") == doctest::Approx(offset[i]).epsilon(1e-8));
+  }
+  // -o: the description now has the friction.
+  const eomgen::model::Model back = eomgen::description::load(out.string());
+  for (int i = 0; i < 2; ++i) {
+    const auto& joint = back.joints[static_cast<std::size_t>(i)];
+    CHECK(eomgen::model::evaluate(joint.viscous, back.defaults()) == doctest::Approx(viscous[i]).epsilon(1e-8));
+    CHECK(eomgen::model::evaluate(joint.coulomb, back.defaults()) == doctest::Approx(coulomb[i]).epsilon(1e-8));
+  }
+  // A term it does not know, or a negative scale: one line, exit 2, nothing written.
+  fs::remove(out);
+  CHECK(eomgen::testing::run(command + " --friction viscous,dry -o '" + out.string() + "' > /dev/null 2> '" + err.string() + "'") == 2);
+  CHECK(eomgen::testing::read_text(err).find("dry") != std::string::npos);
+  CHECK(eomgen::testing::run(command + " --coulomb-scale -1 > /dev/null 2> '" + err.string() + "'") == 2);
+  CHECK(!fs::exists(out));
 }

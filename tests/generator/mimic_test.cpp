@@ -323,8 +323,10 @@ tips:
   const eomgen::model::Model independent = eomgen::description::load(scratch.write("gripper_arm.yaml", yaml));
   const eomgen::model::Model gripper = eomgen::testing::couple(independent, {{"finger_2", "finger_1", 1, 0}});
   REQUIRE(gripper.nv() == 5);
-  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(gripper);
-  const eomgen::identify::BaseRegressor base_independent = eomgen::identify::base_regressor_function(independent);
+  eomgen::identify::FrictionOptions exact_sign;  // the runtime's Coulomb friction is f_c sign(qd)
+  exact_sign.coulomb_scale = 0;
+  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(gripper, exact_sign);
+  const eomgen::identify::BaseRegressor base_independent = eomgen::identify::base_regressor_function(independent, exact_sign);
   // The fingers moving together leave fewer combinations to identify than fingers of their own.
   CHECK(base.names.size() < base_independent.names.size());
   const eomgen::symbolic::Regressor reg = eomgen::symbolic::derive_regressor(gripper);
