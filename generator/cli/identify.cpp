@@ -44,6 +44,30 @@ std::string friction_note(const identify::BaseRegressor& base, double coulomb_sc
   return note;
 }
 
+/// What identify -o wrote: whether it keeps the fit, and what of it the log determined.
+std::string kept_text(const std::string& output, const identify::KeptFit& kept, const std::vector<std::string>& labels) {
+  std::string out;
+  if (kept.reproduces) {
+    out += fmt::format("eomgen identify: {}: keeps the fit: its base parameters are the fit's (to {:.1e})\n", output, kept.beta_error);
+  } else {
+    std::string joints;
+    for (Eigen::Index i = 0; i < kept.torque_difference_rms.size(); ++i)
+      joints += fmt::format("{} {} {:.3g} ({:.2g}% of its torque RMS)", i ? "," : "", labels[static_cast<std::size_t>(i)],
+                            kept.torque_difference_rms(i), 100 * kept.torque_difference_rms(i) / std::max(kept.tau_rms(i), 1e-300));
+    out += fmt::format("eomgen: warning: {}: no physically consistent description has the fit's base parameters; written: the "
+                       "consistent one whose torques are nearest the fit's, which differ from them by RMS{}\n",
+                       output, joints);
+  }
+  const auto list = [&](const std::vector<model::Text>& names, const std::string& what) {
+    if (!names.empty()) out += fmt::format("eomgen identify: {}: {} {}: {}\n", output, names.size(), what, join(names));
+  };
+  list(kept.determined, "from the log, each alone a base parameter");
+  list(kept.combined, "from the log's combinations, split as near the description as physical consistency allows");
+  list(kept.described, "from the description (no effect on the torques)");
+  list(kept.moved, "moved from the description's only to keep their bodies physical (no effect on the torques)");
+  return out;
+}
+
 /// On a terminal, for a log long enough to take a while: the samples done so far, on one line
 /// that is rewritten and then cleared.
 identify::Progress terminal_progress(Eigen::Index samples) {
@@ -88,18 +112,20 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
     labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : emit::escape::terminal(columns.v_names[k]));
   const std::string text = arguments.format == "json" ? identify::identify_json(result) : identify::identify_text(result, labels);
 
+  // The description written: every standard parameter of a consistent pi, the physical fit's or
+  // (without --physical) the one that keeps the fit's beta nearest the description.
   identify::AppliedParameters applied;
+  identify::KeptFit kept;
   std::string yaml;
   if (!arguments.output.empty()) {
     model::Model identified = model;
+    std::vector<int> every(base.standard.size());
+    for (std::size_t j = 0; j < every.size(); ++j) every[j] = static_cast<int>(j);
     if (arguments.physical) {
-      // Every standard parameter of the consistent fit: the log's combinations, split as near the
-      // description as physical consistency allows.
-      std::vector<int> every(base.standard.size());
-      for (std::size_t j = 0; j < every.size(); ++j) every[j] = static_cast<int>(j);
       applied = identify::apply_identified(identified, base.standard, every, result.standard_value);
     } else {
-      applied = identify::apply_identified(identified, base.standard, base.single, result.value);
+      kept = identify::keep_fit(result, {base.K, base.standard, identify::standard_parameter_values(model, base.standard)});
+      applied = identify::apply_identified(identified, base.standard, every, kept.pi);
     }
     yaml = emit::write_yaml(identified);
   }
@@ -114,10 +140,7 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
     if (!applied.not_written.empty())
       std::cerr << "eomgen identify: " << arguments.output << ": fitted but not written (a description has no torque offset): "
                 << join(applied.not_written) << "\n";
-    if (!applied.undetermined.empty())
-      std::cerr << "eomgen identify: " << arguments.output
-                << ": the description's values kept where the log determines no standard parameter alone: "
-                << join(applied.undetermined) << "\n";
+    if (!arguments.physical) std::cerr << kept_text(arguments.output, kept, labels);
   }
   write_stdout(text);
 }

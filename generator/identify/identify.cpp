@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "description/inertia.hpp"
 #include "emit/expression_printer.hpp"
@@ -298,7 +299,7 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
 
   // The problem compressed joint by joint, then the joints' factors stacked: W and tau of few
   // rows with the log's least squares (the weights scale each joint's rows).
-  const CompressedLog compressed = compress(log, base_regressor, B, 0, -1, options.progress);
+  CompressedLog compressed = compress(log, base_regressor, B, 0, -1, options.progress);
   const Eigen::Index m = n * nv;
   const auto stacked = [&](const Eigen::VectorXd& weight) {
     Eigen::Index rows = 0;
@@ -379,11 +380,12 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   const Eigen::MatrixXd R_fit = fit_qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
   if (!R_fit.allFinite()) throw degenerate("the QR decomposition of the weighted regressor");
   const auto& fit_permutation = fit_qr.colsPermutation().indices();
+  result.fit_factor = R_fit * fit_qr.colsPermutation().transpose();
   if (physical == nullptr) {
     result.value = weighted ? Eigen::VectorXd(fit_qr.solve(fit_tau)) : ordinary;
   } else {
     // ||W beta - tau||^2 = ||R P^T beta - (Q^T tau)_B||^2 + a constant: the fit needs only R and Q^T tau.
-    const Eigen::MatrixXd A = R_fit * fit_qr.colsPermutation().transpose();
+    const Eigen::MatrixXd& A = result.fit_factor;
     const Eigen::VectorXd z = (fit_qr.householderQ().transpose() * fit_tau).head(B);
     if (physical->K.rows() != B) throw std::logic_error("identify: K must have a row per base parameter");
     result.standard_value = physical_fit(A, z, physical->K, physical->standard, physical->prior);
@@ -408,12 +410,46 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   for (Eigen::Index i = 0; i < nv; ++i)
     if (!std::isfinite(result.residual_rms(i))) throw degenerate(fmt::format("the residual RMS of tau{}", i + 1));
   if (!std::isfinite(condition)) throw degenerate("the condition number of the stacked regressor");
+  result.compressed = std::move(compressed);
   if (condition > condition_warning_threshold)
     result.warnings.push_back(fmt::format(
         "{}: the trajectory does not excite the robot enough: condition number {:.3g} of the stacked regressor (above "
         "{:g}); eomgen excite writes a better one",
         log.file, condition, condition_warning_threshold));
   return result;
+}
+
+KeptFit keep_fit(const IdentifyResult& result, const PhysicalConstraint& constraint) {
+  const Eigen::VectorXd& beta = result.value;
+  const ConsistentSplit split = closest_consistent(beta, constraint.K, constraint.standard, constraint.prior);
+  KeptFit kept;
+  kept.pi = split.pi;
+  kept.reproduces = split.reproduces;
+  if (!split.reproduces) kept.pi = physical_fit(result.fit_factor, result.fit_factor * beta, constraint.K, constraint.standard, constraint.prior);
+  const Eigen::VectorXd difference = constraint.K * kept.pi - beta;
+  kept.beta_error = difference.cwiseAbs().maxCoeff();
+  const double n = std::max<double>(static_cast<double>(result.compressed.samples), 1);
+  Eigen::VectorXd with_zero_tau(difference.size() + 1);
+  with_zero_tau << difference, 0;
+  kept.torque_difference_rms.resize(static_cast<Eigen::Index>(result.compressed.joints.size()));
+  for (std::size_t j = 0; j < result.compressed.joints.size(); ++j)
+    kept.torque_difference_rms(static_cast<Eigen::Index>(j)) = std::sqrt((result.compressed.joints[j] * with_zero_tau).squaredNorm() / n);
+  kept.tau_rms = (result.compressed.tau_squares() / n).cwiseSqrt();
+
+  const std::vector<int> single = single_standard_parameters(constraint.K);
+  std::vector<bool> alone(constraint.standard.size(), false);
+  for (const int j : single)
+    if (j >= 0) alone[static_cast<std::size_t>(j)] = true;
+  const Eigen::VectorXd scale = parameter_scales(constraint.standard, constraint.prior);
+  for (std::size_t j = 0; j < constraint.standard.size(); ++j) {
+    const auto at = static_cast<Eigen::Index>(j);
+    const model::Text& name = constraint.standard[j].name;
+    if (alone[j]) kept.determined.push_back(name);
+    else if (constraint.K.col(at).cwiseAbs().maxCoeff() > 1e-12) kept.combined.push_back(name);
+    else if (std::abs(kept.pi(at) - constraint.prior(at)) <= 1e-9 * scale(at)) kept.described.push_back(name);
+    else kept.moved.push_back(name);
+  }
+  return kept;
 }
 
 std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels) {

@@ -130,6 +130,10 @@ struct IdentifyResult {
   Eigen::VectorXd joint_sigma;
   double condition_number = 0;   // of W, the ratio of its largest to its smallest singular value
   int samples = 0;
+  /// A (B x B) with ||A (beta' - beta)||^2 the growth of the fit's (weighted) sum of squares
+  /// at another beta': how far the log lets beta move (R P^T of the fit's QR).
+  Eigen::MatrixXd fit_factor;
+  CompressedLog compressed;      // the log's problem, unweighted: torques of another beta'
   std::vector<std::string> warnings;  // one line each, the log's file first
 };
 
@@ -163,6 +167,27 @@ model::Body body_of(const Eigen::Matrix<double, 10, 1>& pi);
 /// The values of `standard` in `model` (at its parameters' defaults): each body's ten standard
 /// parameters, each joint's armature and friction coefficients.
 Eigen::VectorXd standard_parameter_values(const model::Model& model, const std::vector<symbolic::StandardParameter>& standard);
+
+/// A description that keeps the fit (identify -o): its standard parameters, and what they owe to
+/// the log and what to the description.
+struct KeptFit {
+  Eigen::VectorXd pi;              // P: physically consistent
+  bool reproduces = false;         // K pi = beta to 1e-9 of beta's largest magnitude
+  double beta_error = 0;           // max |K pi - beta|
+  /// nv: where it does not reproduce the fit, the RMS over the log of the torques' difference
+  /// Y_b (K pi - beta), joint by joint; and each joint's torque RMS, to compare.
+  Eigen::VectorXd torque_difference_rms, tau_rms;
+  std::vector<model::Text> determined;  // alone in a base parameter: the log's estimate
+  std::vector<model::Text> combined;    // in combinations: split as near the description as physics allows
+  std::vector<model::Text> described;   // in no base parameter (no effect on the torques): the description's
+  std::vector<model::Text> moved;       // in no base parameter, but moved to keep its body physical
+};
+
+/// The physically consistent standard parameters nearest the description's (`constraint.prior`)
+/// whose base parameters are the fit's beta (closest_consistent); where none are, the consistent
+/// ones whose torques are nearest the fit's over the log (physical_fit on the fit's factor),
+/// with how far their torques are.
+KeptFit keep_fit(const IdentifyResult& result, const PhysicalConstraint& constraint);
 
 /// What apply_identified() did.
 struct AppliedParameters {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -167,6 +168,82 @@ Eigen::VectorXd physical_fit(const Eigen::MatrixXd& A, const Eigen::VectorXd& z,
   // free parameters as solved.
   Eigen::VectorXd out = pi_of(cones, Z, P);
   for (const Eigen::Index j : cones.free) out(j) = pi(j);
+  return out;
+}
+
+Eigen::VectorXd parameter_scales(const std::vector<symbolic::StandardParameter>& standard, const Eigen::VectorXd& prior) {
+  const auto P = static_cast<Eigen::Index>(standard.size());
+  const Cones cones = cones_of(standard);
+  // The robot's mean body mass, for a massless prior body.
+  double total = 0;
+  int massive = 0;
+  for (const auto& body : cones.bodies)
+    if (prior(body[0]) > 0) total += prior(body[0]), ++massive;
+  const double mean_mass = massive > 0 ? total / massive : 1.0;
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(P);
+  for (const auto& body : cones.bodies) {
+    StandardVector pi;
+    for (int k = 0; k < 10; ++k) pi(k) = prior(body[static_cast<std::size_t>(k)]);
+    double m = pi(0), l = 0.1;
+    if (m > 0) {
+      // tr I_c = tr I_o - 2 |h|^2 / m.
+      const double trace_c = pi(4) + pi(6) + pi(9) - 2 * pi.segment<3>(1).squaredNorm() / m;
+      if (trace_c > 0) l = std::max(std::sqrt(trace_c / m), 1e-3);
+    } else {
+      m = mean_mass;
+    }
+    for (int k = 0; k < 10; ++k) scale(body[static_cast<std::size_t>(k)]) = k == 0 ? m : k < 4 ? m * l : m * l * l;
+  }
+  for (const Eigen::Index j : cones.coefficients) scale(j) = std::max(std::abs(prior(j)), 1e-3);
+  return scale;
+}
+
+ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::MatrixXd& K,
+                                   const std::vector<symbolic::StandardParameter>& standard, const Eigen::VectorXd& prior) {
+  const auto P = static_cast<Eigen::Index>(standard.size()), B = K.rows();
+  if (K.cols() != P || prior.size() != P || beta.size() != B)
+    throw std::logic_error("closest_consistent: sizes of beta, K, the standard parameters and the prior disagree");
+  const Cones cones = cones_of(standard);
+  const Eigen::MatrixXd M = cone_map(cones, P);
+  const Eigen::MatrixXd MtM = M.transpose() * M;
+  const Eigen::VectorXd D2 = parameter_scales(standard, prior).cwiseInverse().cwiseAbs2();
+
+  // ADMM on pi (the quadratic, on the affine set K pi = beta) and Z (the cones), M pi = Z: each
+  // pi step the KKT system [H K^T; K 0] [pi; nu] = [g; beta] with H = D^2 + rho M^T M.
+  double rho = D2.mean() / std::max(MtM.diagonal().mean(), 1e-300);
+  const auto factor = [&](double r) {
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(P + B, P + B);
+    kkt.topLeftCorner(P, P) = Eigen::MatrixXd(D2.asDiagonal()) + r * MtM;
+    kkt.topRightCorner(P, B) = K.transpose();
+    kkt.bottomLeftCorner(B, P) = K;
+    return Eigen::PartialPivLU<Eigen::MatrixXd>(kkt);
+  };
+  Eigen::PartialPivLU<Eigen::MatrixXd> solver = factor(rho);
+  Eigen::VectorXd rhs(P + B), pi = prior;
+  Eigen::VectorXd Z = project(cones, M * prior), U = Eigen::VectorXd::Zero(M.rows());
+  const double scale = std::max(1e-300, (M * prior).norm() + (M * (K.completeOrthogonalDecomposition().solve(beta))).norm());
+  for (int iteration = 1; iteration <= 20000; ++iteration) {
+    rhs << D2.cwiseProduct(prior) + rho * M.transpose() * (Z - U), beta;
+    pi = solver.solve(rhs).head(P);
+    const Eigen::VectorXd Mpi = M * pi;
+    const Eigen::VectorXd Z_old = Z;
+    Z = project(cones, Mpi + U);
+    U += Mpi - Z;
+    const double primal = (Mpi - Z).norm(), dual = rho * (M.transpose() * (Z - Z_old)).norm();
+    const double tolerance = 1e-13 * std::max({scale, Mpi.norm(), Z.norm()});
+    if (primal <= tolerance && dual <= tolerance * std::max(1.0, rho)) break;
+    if (iteration % 25 == 0 && (primal > 10 * dual || dual > 10 * primal)) {
+      const double change = primal > dual ? 2.0 : 0.5;
+      rho *= change;
+      U /= change;
+      solver = factor(rho);
+    }
+  }
+  ConsistentSplit out;
+  out.pi = pi_of(cones, Z, P);
+  for (const Eigen::Index j : cones.free) out.pi(j) = pi(j);
+  out.beta_error = (K * out.pi - beta).cwiseAbs().maxCoeff();
+  out.reproduces = out.beta_error <= 1e-9 * std::max(beta.cwiseAbs().maxCoeff(), 1e-300);
   return out;
 }
 

@@ -48,4 +48,28 @@ constexpr double physical_prior_weight = 1e-6;
 Eigen::VectorXd physical_fit(const Eigen::MatrixXd& A, const Eigen::VectorXd& z, const Eigen::MatrixXd& K,
                              const std::vector<symbolic::StandardParameter>& standard, const Eigen::VectorXd& prior);
 
+/// Per standard parameter, the scale by which closest_consistent measures its change: a body's
+/// mass m by m, its first moments by m l and its inertias by m l^2, with m and l = sqrt(tr I_c /
+/// m) the prior's (where the prior body is massless, the robot's mean body mass and 0.1 m); an
+/// armature or friction coefficient by its prior magnitude (at least 1e-3); an offset by 1. So
+/// the distance is dimensionless, each body's change relative to its own size.
+Eigen::VectorXd parameter_scales(const std::vector<symbolic::StandardParameter>& standard, const Eigen::VectorXd& prior);
+
+/// What closest_consistent found.
+struct ConsistentSplit {
+  Eigen::VectorXd pi;      // P: physically consistent
+  bool reproduces = false;  // K pi = beta (to 1e-9 of beta's largest magnitude); else no consistent pi does
+  double beta_error = 0;    // max |K pi - beta|
+};
+
+/// The physically consistent standard parameters closest to `prior` (in the metric of
+/// parameter_scales) among those whose base parameters are `beta`: min ||(pi - prior) / scale||
+/// subject to K pi = beta and every body's pseudo-inertia positive semi-definite (armature and
+/// friction not negative), by ADMM as physical_fit with the equality kept exactly in each linear
+/// solve. The "closest to CAD, consistent with the data" fit (Sousa and Cortesao 2014; Wensing,
+/// Kim, Slotine 2018). Where no consistent pi has these base parameters, `reproduces` is false
+/// and pi is the ADMM's last cone point; the caller falls back to physical_fit.
+ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::MatrixXd& K,
+                                   const std::vector<symbolic::StandardParameter>& standard, const Eigen::VectorXd& prior);
+
 }  // namespace eomgen::identify

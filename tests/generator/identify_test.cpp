@@ -1015,3 +1015,109 @@ TEST_CASE("eomgen identify --friction viscous,coulomb,offset fits friction the d
   CHECK(eomgen::testing::run(command + " --coulomb-scale -1 > /dev/null 2> '" + err.string() + "'") == 2);
   CHECK(!fs::exists(out));
 }
+
+namespace {
+
+/// `m` with every link's mass scaled by 1 + 0.15 s, its centre of mass moved by 0.02 s m along
+/// each axis and its inertia scaled by 1 + 0.2 s: a robot other than its description, physical
+/// for s > -1/1.15 (scaled inertias keep the triangle inequality).
+eomgen::model::Model perturbed(eomgen::model::Model m, double s) {
+  for (auto& joint : m.joints) {
+    eomgen::model::Body& b = joint.link;
+    const GiNaC::exmap values = m.defaults();
+    b.mass = eomgen::model::decimal(eomgen::model::evaluate(b.mass, values) * (1 + 0.15 * s));
+    const Eigen::Vector3d c = eomgen::model::evaluate_vec3(b.com, values) + Eigen::Vector3d::Constant(0.02 * s);
+    b.com = eomgen::model::vec3(eomgen::model::decimal(c.x()), eomgen::model::decimal(c.y()), eomgen::model::decimal(c.z()));
+    const Eigen::Matrix3d I = eomgen::model::evaluate_mat3(b.inertia, values) * (1 + 0.2 * s);
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned k = 0; k < 3; ++k) b.inertia(r, k) = eomgen::model::decimal(I(r, k));
+  }
+  return m;
+}
+
+/// The RMS over `samples` random states of Y_b (of `of`) times its beta, against the runtime's
+/// torque of `truth`, relative to the true torque's RMS.
+double torque_error(const eomgen::model::Model& truth, const eomgen::identify::BaseRegressor& of, const Eigen::VectorXd& beta, int samples) {
+  const eomgen::Model<double> rt = eomgen::model::to_runtime(truth);
+  eomgen::Data<double> data(rt);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(-2, 2);
+  double error = 0, norm = 0;
+  for (int s = 0; s < samples; ++s) {
+    Eigen::VectorXd q(truth.nq()), qd(truth.nv()), qdd(truth.nv());
+    for (int k = 0; k < truth.nq(); ++k) q[k] = u(rng);
+    for (int k = 0; k < truth.nv(); ++k) qd[k] = u(rng), qdd[k] = u(rng);
+    Eigen::MatrixXd Y;
+    of.evaluate(q, qd, qdd, Y);
+    const Eigen::VectorXd tau = eomgen::rnea(rt, data, q, qd, qdd);
+    error += (Y * beta - tau).squaredNorm();
+    norm += tau.squaredNorm();
+  }
+  return std::sqrt(error / norm);
+}
+
+}  // namespace
+
+TEST_CASE("identify -o keeps the fit: the written description has the fitted beta, physical and nearest the description") {
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model nominal = eomgen::testing::load_robot("ur5"), truth = perturbed(nominal, 1);
+  const fs::path log = scratch.dir / "log.csv", out = scratch.dir / "identified.yaml", err = scratch.dir / "err.txt";
+  std::mt19937 rng(8);
+  std::normal_distribution<double> noise;
+  std::ofstream(log) << synthetic_log(truth, 600, 2, [&](const Eigen::VectorXd&, Eigen::VectorXd& tau) {
+    for (Eigen::Index i = 0; i < tau.size(); ++i) tau[i] += 0.01 * (1 + std::abs(tau[i])) * noise(rng);
+  });
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "ur5.yaml").string();
+  REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "' -o '" + out.string() +
+                               "' > /dev/null 2> '" + err.string() + "'") == 0);
+  const std::string said = eomgen::testing::read_text(err);
+  CHECK(said.find("keeps the fit: its base parameters are the fit's") != std::string::npos);
+  CHECK(said.find("from the log, each alone a base parameter") != std::string::npos);
+  CHECK(said.find("split as near the description as physical consistency allows") != std::string::npos);
+
+  // The fit itself, in process, and the description written: the same torques at any state.
+  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(nominal);
+  const eomgen::identify::IdentifyResult fit =
+      eomgen::identify::identify(eomgen::identify::read_log(log.string(), eomgen::identify::log_columns(nominal)), base.evaluate, base.names,
+                                 base.expressions);
+  const eomgen::model::Model back = eomgen::description::load(out.string());
+  const eomgen::identify::BaseRegressor again = eomgen::identify::base_regressor_function(back);
+  const Eigen::VectorXd beta_back = again.K * eomgen::identify::standard_parameter_values(back, again.standard);
+  CHECK((beta_back - fit.value).cwiseAbs().maxCoeff() <= 1e-9 * fit.value.cwiseAbs().maxCoeff());
+  // Every body physical.
+  for (const auto& joint : back.joints) CHECK(eomgen::identify::physically_consistent(eomgen::identify::standard_parameters(joint.link, back.defaults())));
+  // On fresh states, the description written predicts as the fit does, far better than the nominal.
+  const double nominal_error = torque_error(truth, base, base.K * eomgen::identify::standard_parameter_values(nominal, base.standard), 200);
+  const double fit_error = torque_error(truth, base, fit.value, 200), written_error = torque_error(truth, again, beta_back, 200);
+  MESSAGE("UR5, 15-20% off its description, 1% noise: torque error of the nominal " << nominal_error << ", of the fit " << fit_error
+                                                                                  << ", of the description written " << written_error);
+  CHECK(written_error <= 1.0001 * fit_error);
+  CHECK(written_error < 0.1 * nominal_error);
+}
+
+TEST_CASE("identify -o where no physical description has the fitted beta: the nearest physical one, and how far its torques are") {
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model nominal = eomgen::testing::load_robot("ur5");
+  // The log of a robot no rigid body can be: the last link's Iyy (alone a base parameter) negative.
+  eomgen::model::Model impossible = perturbed(nominal, 1);
+  impossible.joints.back().link.inertia(1, 1) = eomgen::model::decimal(-0.05);
+  const fs::path log = scratch.dir / "log.csv", out = scratch.dir / "identified.yaml", err = scratch.dir / "err.txt";
+  std::ofstream(log) << synthetic_log(impossible, 600, 2);
+  const std::string robot = (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "ur5.yaml").string();
+  REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "' -o '" + out.string() +
+                               "' > /dev/null 2> '" + err.string() + "'") == 0);
+  const std::string said = eomgen::testing::read_text(err);
+  CHECK(said.find("no physically consistent description has the fit's base parameters; written: the consistent one whose torques "
+                  "are nearest the fit's, which differ from them by RMS") != std::string::npos);
+  CHECK(said.find("wrist_3_joint") != std::string::npos);  // the joints' differences, by name
+  const eomgen::model::Model back = eomgen::description::load(out.string());
+  for (const auto& joint : back.joints) CHECK(eomgen::identify::physically_consistent(eomgen::identify::standard_parameters(joint.link, back.defaults())));
+  // What was written is --physical's fit: the same torques.
+  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(nominal);
+  const eomgen::identify::Log parsed = eomgen::identify::read_log(log.string(), eomgen::identify::log_columns(nominal));
+  const eomgen::identify::PhysicalConstraint constraint{base.K, base.standard, eomgen::identify::standard_parameter_values(nominal, base.standard)};
+  const eomgen::identify::IdentifyResult physical = eomgen::identify::identify(parsed, base.evaluate, base.names, base.expressions, &constraint);
+  const eomgen::identify::BaseRegressor again = eomgen::identify::base_regressor_function(back);
+  const Eigen::VectorXd beta_back = again.K * eomgen::identify::standard_parameter_values(back, again.standard);
+  CHECK((beta_back - physical.value).cwiseAbs().maxCoeff() <= 1e-6 * physical.value.cwiseAbs().maxCoeff());
+}
