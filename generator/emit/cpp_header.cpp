@@ -797,6 +797,33 @@ std::string regenerate_command(const HeaderOptions& options, const std::string& 
   return command + " --name " + name + " -o DIR";
 }
 
+RegressorRoutines regressor_routines(const model::Model& model) {
+  RegressorRoutines out{symbolic::derive_regressor(model), {}, {}, {}, {}};
+  const symbolic::Regressor& reg = out.regressor;
+  out.base = symbolic::base_parameters(reg, model);
+  const unsigned nv = reg.Y.rows(), P = reg.Y.cols();
+  const auto B = static_cast<unsigned>(out.base.independent.size());
+  matrix Yb(nv, B);
+  for (unsigned k = 0; k < B; ++k)
+    for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(out.base.independent[k]));
+  for (const ir::Signature& spec : ir::regressor_signatures()) {
+    out.routines.push_back(ir::make_routine(reg.dag, spec.name, {ir::matrix_output("Y", spec.name == "regressor" ? reg.Y : Yb)}));
+    out.routines.back().signature = &spec;
+  }
+  for (unsigned c = 0; c < P; ++c) {
+    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + escape::terminal(reg.parameters[c].name));
+    out.pi.emplace_back(fmt::format("pi{}", c));
+  }
+  for (unsigned k = 0; k < B; ++k) {
+    ex beta = 0;
+    for (unsigned c = 0; c < P; ++c)
+      if (!out.base.K_numbers(k, c).is_zero()) beta += out.base.K_numbers(k, c) * out.pi[c];
+    require_finite(beta, "generate: base_parameters: " + escape::terminal(out.base.names[k]));
+    out.beta.push_back(beta);
+  }
+  return out;
+}
+
 namespace {
 
 struct RegressorSection {
@@ -809,10 +836,10 @@ struct RegressorSection {
 /// beta = K pi.
 RegressorSection regressor_section(const model::Model& model, const CppPrinter& printer) {
   RegressorSection out;
-  symbolic::Regressor reg = symbolic::derive_regressor(model);
-  const symbolic::BaseParameters base = symbolic::base_parameters(reg, model);
-  const unsigned nv = reg.Y.rows(), P = reg.Y.cols();
-  const auto B = static_cast<unsigned>(base.independent.size());
+  const RegressorRoutines regressor = regressor_routines(model);
+  const symbolic::Regressor& reg = regressor.regressor;
+  const unsigned P = reg.Y.cols();
+  const auto B = static_cast<unsigned>(regressor.beta.size());
   CppPrinter numbers = printer;
   for (std::size_t k = 0; k < reg.q.size(); ++k) numbers.spell(reg.q[k], fmt::format("q[{}]", k));
   for (std::size_t k = 0; k < reg.qd.size(); ++k) {
@@ -823,40 +850,24 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   CppPrinter plain = printer;  // for standard_parameters, a function of doubles
   plain.set_scalar("");
   for (const model::Parameter& p : model.parameters) plain.spell(p.symbol, "p." + p.name);
-  matrix Yb(nv, B);
-  for (unsigned k = 0; k < B; ++k)
-    for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(base.independent[k]));
-  // Only with --regressor: not in ir::header_signatures().
-  const ir::Signature regressor{"regressor", "Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.",
-                                "", "Eigen::Matrix<S, dof, num_parameters>", {ir::Input::q, ir::Input::qd, ir::Input::qdd}, false};
-  const ir::Signature base_regressor{"base_regressor", "Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.",
-                                     "", "Eigen::Matrix<S, dof, num_base_parameters>", {ir::Input::q, ir::Input::qd, ir::Input::qdd}, false};
-  for (const auto& [name, spec, Y] : {std::tuple{"regressor", &regressor, &reg.Y}, std::tuple{"base_regressor", &base_regressor, &Yb}}) {
-    const ir::Routine r = ir::make_routine(reg.dag, name, {ir::matrix_output("Y", *Y)});
+  CppPrinter entries({});  // for base_parameters, of doubles
+  for (unsigned c = 0; c < P; ++c) entries.spell(regressor.pi[c], fmt::format("pi[{}]", c));
+  for (const ir::Routine& r : regressor.routines) {
+    const ir::Signature& spec = *r.signature;
     const ir::OpCount ops = r.ops();
-    out.stats.push_back({name, ops});
-    out.op_table += fmt::format("//   {:<28} {}\n", name, ops.text());
-    out.declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec->doc, ops.text(), signature(name, *spec, false));
-    out.definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(name, *spec, true), prologue(name, *spec), body(r, *spec, numbers));
+    out.stats.push_back({r.name, ops});
+    out.op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
+    out.declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, ops.text(), signature(r.name, spec, false));
+    out.definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, numbers));
   }
   std::string names, base_names, pi_code, beta_code;
   for (unsigned c = 0; c < P; ++c) {
     names += (c ? ", " : "") + escape::c_string(reg.parameters[c].name);
-    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + escape::terminal(reg.parameters[c].name));
     pi_code += fmt::format("  pi[{}] = {};\n", c, plain.print(reg.parameters[c].value));
   }
   for (unsigned k = 0; k < B; ++k) {
-    base_names += (k ? ", " : "") + escape::c_string(base.names[k]);
-    ex beta = 0;
-    CppPrinter entries({});
-    for (unsigned c = 0; c < P; ++c) {
-      if (base.K_numbers(k, c).is_zero()) continue;
-      const GiNaC::symbol x(fmt::format("pi{}", c));
-      entries.spell(x, fmt::format("pi[{}]", c));
-      beta += base.K_numbers(k, c) * x;
-    }
-    require_finite(beta, "generate: base_parameters: " + escape::terminal(base.names[k]));
-    beta_code += fmt::format("  beta[{}] = {};\n", k, entries.print(beta));
+    base_names += (k ? ", " : "") + escape::c_string(regressor.base.names[k]);
+    beta_code += fmt::format("  beta[{}] = {};\n", k, entries.print(regressor.beta[k]));
   }
   out.constants = fmt::format(
       "\n\n// The regressor (eomgen generate --regressor): tau = regressor(q, qd, qdd) pi for the standard\n"

@@ -12,6 +12,7 @@
 
 #include "ir/routine.hpp"
 #include "model/model.hpp"
+#include "symbolic/regressor.hpp"
 #include "symbolic/structured.hpp"
 
 namespace eomgen::emit {
@@ -101,6 +102,20 @@ std::vector<ir::Routine> header_routines(const model::Model& model, symbolic::St
                                         const std::function<void(const std::string&)>& progress = {},
                                         bool forward_dynamics = true, bool tangent_rows = false,
                                         const std::optional<std::set<std::string>>& selection = std::nullopt);
+
+/// `--regressor`'s part of every output (the C++ header's and the languages'): the regressor Y
+/// and the base regressor Y_b as routines on the regressor's own DAG, with the signatures of
+/// ir::regressor_signatures() (no Params: an emitter spells the model's parameters in them as
+/// their defaults, the geometry at which K holds), and what standard_parameters and
+/// base_parameters compute. Every number is checked finite here, named by function and entry.
+struct RegressorRoutines {
+  symbolic::Regressor regressor;      // Y's DAG and its q, qd, qdd; the standard parameters: names, values over the Params
+  symbolic::BaseParameters base;      // the base parameters' names
+  std::vector<ir::Routine> routines;  // regressor (output Y, nv x P) and base_regressor (output Y, nv x B)
+  std::vector<GiNaC::symbol> pi;      // P symbols: base_parameters' input, entry by entry
+  std::vector<GiNaC::ex> beta;        // B: beta = K pi over `pi`, K at the description's defaults
+};
+RegressorRoutines regressor_routines(const model::Model& model);
 
 Header generate_header(const model::Model& model, const HeaderOptions& options);
 

@@ -67,8 +67,8 @@ struct Rows {
 
 struct Routine {
   std::string name;
-  /// What it takes and returns, for a function of the generated header (ir/signature.hpp);
-  /// null for the others (the structured form's printout, the regressor's).
+  /// What it takes and returns, for a function of the generated header (ir/signature.hpp:
+  /// the table's, or the regressor's); null for the others (the structured form's printout).
   const Signature* signature = nullptr;
   std::string schedule;  // how its outputs were derived, when there were alternatives ("Newton-Euler")
   std::vector<Assignment> assignments;

@@ -79,6 +79,16 @@ const std::vector<Signature>& header_signatures() {
   return s;
 }
 
+const std::vector<Signature>& regressor_signatures() {
+  static const std::vector<Signature> s{
+      {"regressor", "Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.", "",
+       "Eigen::Matrix<S, dof, num_parameters>", {Input::q, Input::qd, Input::qdd}, false},
+      {"base_regressor", "Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.", "",
+       "Eigen::Matrix<S, dof, num_base_parameters>", {Input::q, Input::qd, Input::qdd}, false},
+  };
+  return s;
+}
+
 const Signature& signature(const std::string& name) {
   for (const Signature& s : header_signatures())
     if (s.name == name) return s;

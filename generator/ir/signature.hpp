@@ -48,6 +48,10 @@ struct Signature {
 
 /// The header's functions, in the header's order.
 const std::vector<Signature>& header_signatures();
+/// The functions `--regressor` adds to every output, after the table's: regressor and
+/// base_regressor. They take no Params: the description's geometry is in them as numbers, at which
+/// the base parameters group the standard ones (symbolic/regressor.hpp).
+const std::vector<Signature>& regressor_signatures();
 /// The signature of the header's function `name`; throws std::logic_error if there is none.
 const Signature& signature(const std::string& name);
 /// The structs the header's functions return, in the header's order.
