@@ -240,7 +240,8 @@ int run(int argc, char** argv) {
   generate->add_flag("--stats", stats, "print the operation counts of each function");
   bool regressor = false;
   generate->add_flag("--regressor", regressor,
-                     "also the dynamic regressor, the base regressor and the standard and base parameters (identification)");
+                     "also the dynamic regressor, the base regressor and the standard and base parameters (identification), "
+                     "in any --lang");
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   std::string lang = "cpp";
   generate->add_option("--lang", lang,
@@ -344,8 +345,8 @@ int run(int argc, char** argv) {
         throw eomgen::UsageError("--name", *problem);
     if (generate->count("--functions")) selected_functions = eomgen::emit::parse_functions(functions);
     eomgen::cli::check_output_directory(output);
-    if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && (regressor || stats))
-      throw eomgen::UsageError(regressor ? "--regressor" : "--stats", "applies to the C++ header only (--lang cpp)");
+    if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && stats)
+      throw eomgen::UsageError("--stats", "applies to the C++ header only (--lang cpp)");
   }
   const bool report_pdf = *report && !latex_source && std::filesystem::path(output).extension() != ".tex";
   if (*report) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -13,6 +14,7 @@
 #include "emit/escape.hpp"
 #include "emit/sha256.hpp"
 #include "error.hpp"
+#include "symbolic/regressor.hpp"
 #include "symbolic/structured.hpp"
 
 namespace eomgen::emit {
@@ -33,15 +35,16 @@ struct Prepared {
   symbolic::StructuredEquations eq;
   std::vector<GiNaC::symbol> tau_in;
   std::vector<ir::Routine> routines;
-  std::vector<HeaderFunction> functions;  // in the header's order (header_functions)
+  std::vector<HeaderFunction> functions;  // in the header's order (header_functions), then the regressor's
   std::vector<std::string> warnings;
+  std::optional<RegressorRoutines> regressor;  // --regressor
 };
 
-Prepared prepare(const model::Model& model, const std::optional<std::set<std::string>>& selection) {
+Prepared prepare(const model::Model& model, const std::optional<std::set<std::string>>& selection, bool regressor) {
   if (model.dof() == 0) throw EmitError("generate: " + model.name, "expected at least one moving joint, found none");
   for (const model::Parameter& par : model.parameters)
     if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
-  Prepared out{symbolic::derive_structured(model), {}, {}, {}, {}};
+  Prepared out{symbolic::derive_structured(model), {}, {}, {}, {}, {}};
   const std::optional<Singularity> singular = find_singularity(model, out.eq);
   const bool structural = singular && singular->every_parameter;
   if (singular)
@@ -51,7 +54,52 @@ Prepared prepare(const model::Model& model, const std::optional<std::set<std::st
   out.routines = header_routines(model, out.eq, out.tau_in, {}, !structural, false, selection);
   // What the model does not define, in its place, with the reason (as the C++ header does).
   out.functions = header_functions(out.routines, singular, selection);
+  // The regressor's functions after the others, as in the C++ header (whatever --functions says).
+  if (regressor) {
+    out.regressor = regressor_routines(model);
+    for (const ir::Routine& r : out.regressor->routines) out.functions.push_back({r.signature, {&r}, {}});
+  }
   return out;
+}
+
+/// Whether `f` is one of the regressor's (ir::regressor_signatures), printed by regressor_printer.
+bool is_regressor(const HeaderFunction& f) {
+  const std::vector<ir::Signature>& table = ir::regressor_signatures();
+  return std::any_of(table.begin(), table.end(), [&](const ir::Signature& s) { return &s == f.signature; });
+}
+
+/// The printer of the regressor's routines: `printer`, with the regressor's q, qd and qdd spelled
+/// by `index` and the model's parameters as their defaults (the geometry at which K holds: the
+/// regressor takes no parameters), a negative one in parentheses.
+CppPrinter regressor_printer(CppPrinter printer, const model::Model& model, const Prepared& p,
+                             const std::function<std::string(const char*, std::size_t)>& index) {
+  if (!p.regressor) return printer;
+  const symbolic::Regressor& reg = p.regressor->regressor;
+  for (std::size_t k = 0; k < reg.q.size(); ++k) printer.spell(reg.q[k], index("q", k));
+  for (std::size_t k = 0; k < reg.qd.size(); ++k) {
+    printer.spell(reg.qd[k], index("qd", k));
+    printer.spell(reg.qdd[k], index("qdd", k));
+  }
+  for (const model::Parameter& par : model.parameters)
+    printer.spell(par.symbol, par.value < 0 ? "(" + cpp_double(par.value) + ")" : cpp_double(par.value));
+  return printer;
+}
+
+/// The printer of base_parameters: the symbols of pi spelled by `index` ("pi", c).
+CppPrinter pi_printer(const Prepared& p, const std::function<std::string(const char*, std::size_t)>& index) {
+  CppPrinter printer({});
+  for (std::size_t c = 0; c < p.regressor->pi.size(); ++c) printer.spell(p.regressor->pi[c], index("pi", c));
+  return printer;
+}
+
+/// The standard and the base parameters' names as a language's list items, each a string literal
+/// by `quote`.
+template <class Quote>
+std::pair<std::string, std::string> parameter_name_lists(const RegressorRoutines& r, Quote quote) {
+  std::string standard, base;
+  for (const symbolic::StandardParameter& par : r.regressor.parameters) standard += (standard.empty() ? "" : ", ") + quote(par.name);
+  for (const model::Text& name : r.base.names) base += (base.empty() ? "" : ", ") + quote(name);
+  return {standard, base};
 }
 
 /// The size of an input as a language spells it: `nq`, `nv` or 6.
@@ -204,18 +252,50 @@ std::string python_body(const ir::Routine& r, const CppPrinter& printer, const s
   return out + fmt::format("{}return {}\n", indent, names);
 }
 
+/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors.
+std::string python_parameters(const RegressorRoutines& r, const CppPrinter& printer, const CppPrinter& pi) {
+  std::string out = "\n\ndef standard_parameters(p=None):\n"
+                    "    \"\"\"pi of the description at the Params: the bodies' standard parameters, then friction.\"\"\"\n"
+                    "    p = _DEFAULT if p is None else p\n";
+  out += fmt::format("    pi = np.zeros({})\n", r.pi.size());
+  for (std::size_t c = 0; c < r.pi.size(); ++c)
+    if (!r.regressor.parameters[c].value.is_zero()) out += fmt::format("    pi[{}] = {}\n", c, printer.print(r.regressor.parameters[c].value));
+  out += "    return pi\n\n\ndef base_parameters(pi=None):\n"
+         "    \"\"\"beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n\n"
+         "    pi None: the description's, standard_parameters().\n    \"\"\"\n"
+         "    pi = standard_parameters() if pi is None else pi\n"
+         "    _check(\"base_parameters\", \"pi\", pi, num_parameters)\n";
+  out += fmt::format("    beta = np.zeros({})\n", r.beta.size());
+  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("    beta[{}] = {}\n", k, pi.print(r.beta[k]));
+  return out + "    return beta\n";
+}
+
 std::string python_module(const model::Model& model, const HeaderOptions& options, const std::string& name, const Prepared& p) {
-  CppPrinter printer(spellings(model, p, [](const char* v, std::size_t k) { return fmt::format("{}[{}]", v, k); }, "p."));
+  const auto index = [](const char* v, std::size_t k) { return fmt::format("{}[{}]", v, k); };
+  CppPrinter printer(spellings(model, p, index, "p."));
   printer.rename_function("csgn", "sign");
+  const CppPrinter regressor = regressor_printer(printer, model, p, index);
   std::string out = "\"\"\"";
   for (const std::string& line : banner(model, options, name, "Python with NumPy", p, Indexing::zero_based, escape::python_docstring)) out += line + "\n";
   out += "\nEvery function takes NumPy arrays (or sequences) of the sizes nq and nv and returns floats or\n"
-         "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n\"\"\"\n\n";
+         "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n";
+  if (p.regressor)
+    out += "The regressors take no Params (the description's geometry is in them, at which the base\n"
+           "parameters hold): tau = base_regressor(q, qd, qdd) @ base_parameters().\n";
+  out += "\"\"\"\n\n";
   out += "import numpy as np\nfrom numpy import cos, sign, sin, sqrt\n\n";
   out += fmt::format("nq = {}\nnv = {}\ndof = nv\nnum_joints = {}\nfloating_base = {}\nhas_friction = {}\n", model.nq(), model.nv(),
                      model.coordinates(), model.floating_base ? "True" : "False", model.has_friction() ? "True" : "False");
   const auto [joints, frames] = name_lists(model, escape::python_string);
-  out += fmt::format("joint_names = [{}]\nframe_names = [{}]\nnum_frames = len(frame_names)\n\n\n", joints, frames);
+  out += fmt::format("joint_names = [{}]\nframe_names = [{}]\nnum_frames = len(frame_names)\n", joints, frames);
+  if (p.regressor) {
+    const auto [standard, base] = parameter_name_lists(*p.regressor, escape::python_string);
+    out += fmt::format("# --regressor: the standard parameters pi (regressor, standard_parameters) and the base parameters\n"
+                       "# beta (base_regressor, base_parameters), in these orders.\n"
+                       "num_parameters = {}\nparameter_names = [{}]\nnum_base_parameters = {}\nbase_parameter_names = [{}]\n",
+                       p.regressor->pi.size(), standard, p.regressor->beta.size(), base);
+  }
+  out += "\n\n";
   out += "class Params:\n    \"\"\"The model's parameters, with the description's defaults.\"\"\"\n\n";
   if (model.parameters.empty()) {
     out += "    pass\n";
@@ -250,7 +330,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
       out += fmt::format("    _check(\"{}\", \"{}\", {}, {})\n", f.signature->name, ir::name(in), ir::name(in), input_size(in, "nq", "nv"));
     if (sig.params) out += "    p = _DEFAULT if p is None else p\n";
     if (!sig.per_frame) {
-      out += python_body(*f.routines[0], printer, "    ");
+      out += python_body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ");
       continue;
     }
     for (std::size_t k = 0; k < f.routines.size(); ++k) {
@@ -259,6 +339,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
     }
     out += fmt::format("    raise ValueError(f\"{}: frame {{frame}} is not one of 0..{{num_frames - 1}}\")\n", f.signature->name);
   }
+  if (p.regressor) out += python_parameters(*p.regressor, printer, pi_printer(p, index));
   return out;
 }
 
@@ -289,21 +370,60 @@ std::string c_body(const ir::Routine& r, const CppPrinter& printer, const std::s
   return out;
 }
 
+/// --regressor's NAME_standard_parameters(params, pi) and NAME_base_parameters(pi, beta), after
+/// the regressors.
+std::string c_parameters(const RegressorRoutines& r, const std::string& name, const std::string& upper, const CppPrinter& printer,
+                         const CppPrinter& pi) {
+  std::string out = fmt::format("\n/* pi of the description at the parameters (NULL: the defaults): the bodies' standard parameters,\n"
+                                " * then friction, in {1}_parameter_names' order. */\n"
+                                "static inline void {1}_standard_parameters(const {1}_params* params, double pi[{0}_NUM_PARAMETERS]) {{\n"
+                                "  const {1}_params* p = params ? params : &{1}_default_params;\n  (void)p;\n",
+                                upper, name);
+  for (std::size_t c = 0; c < r.pi.size(); ++c) {
+    const GiNaC::ex& value = r.regressor.parameters[c].value;
+    out += fmt::format("  pi[{}] = {};\n", c, value.is_zero() ? std::string("0.0") : printer.print(value));
+  }
+  out += fmt::format("}}\n\n/* beta = K pi: the base parameters of any pi (physical or not), in {1}_base_parameter_names' order;\n"
+                     " * pi NULL: the description's, {1}_standard_parameters(NULL, pi). */\n"
+                     "static inline void {1}_base_parameters(const double pi[{0}_NUM_PARAMETERS], double beta[{0}_NUM_BASE_PARAMETERS]) {{\n"
+                     "  double defaults[{0}_NUM_PARAMETERS];\n"
+                     "  if (!pi) {{\n    {1}_standard_parameters(&{1}_default_params, defaults);\n    pi = defaults;\n  }}\n",
+                     upper, name);
+  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("  beta[{}] = {};\n", k, pi.print(r.beta[k]));
+  return out + "}\n";
+}
+
 std::string c_header(const model::Model& model, const HeaderOptions& options, const std::string& name, const Prepared& p) {
-  CppPrinter printer(spellings(model, p, [](const char* v, std::size_t k) { return fmt::format("{}[{}]", v, k); }, "p->"));
+  const auto index = [](const char* v, std::size_t k) { return fmt::format("{}[{}]", v, k); };
+  CppPrinter printer(spellings(model, p, index, "p->"));
   printer.rename_function("csgn", name + "_sign");
   printer.rename_function("abs", "fabs");
+  const CppPrinter regressor = regressor_printer(printer, model, p, index);
   std::string upper;
   for (const char ch : name) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   std::string out = "/*\n";
   for (const std::string& line : banner(model, options, name, "C99", p, Indexing::zero_based, escape::c_comment)) out += (line.empty() ? " *" : " * " + line) + "\n";
   out += " *\n * Every function takes plain arrays (q: NQ entries, qd, qdd and tau: NV), the parameters (NULL: the\n"
          " * defaults) and writes its results to the arrays given last, matrices row-major. No allocation,\n"
-         " * no loops; <math.h> only. A per-frame function returns -1 for a frame out of range, else 0.\n */\n";
+         " * no loops; <math.h> only. A per-frame function returns -1 for a frame out of range, else 0.\n";
+  if (p.regressor)
+    out += " * The regressors take no parameters (the description's geometry is in them, at which the base\n"
+           " * parameters hold): tau = Y_b beta for Y_b of NAME_base_regressor (NV x NUM_BASE_PARAMETERS,\n"
+           " * row-major) and beta of NAME_base_parameters.\n";
+  out += " */\n";
   out += fmt::format("#ifndef EOMGEN_{0}_H\n#define EOMGEN_{0}_H\n\n#include <math.h>\n\n", upper);
   out += fmt::format("#define {0}_NQ {1}\n#define {0}_NV {2}\n#define {0}_NUM_JOINTS {3}\n#define {0}_NUM_FRAMES {4}\n"
                      "#define {0}_FLOATING_BASE {5}\n#define {0}_HAS_FRICTION {6}\n\n",
                      upper, model.nq(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? 1 : 0, model.has_friction() ? 1 : 0);
+  if (p.regressor) {
+    const auto [standard, base] = parameter_name_lists(*p.regressor, escape::c_string);
+    out += fmt::format("/* --regressor: the standard parameters pi (regressor, standard_parameters) and the base\n"
+                       " * parameters beta (base_regressor, base_parameters), in these orders. */\n"
+                       "#define {0}_NUM_PARAMETERS {1}\n#define {0}_NUM_BASE_PARAMETERS {2}\n"
+                       "static const char* const {3}_parameter_names[{0}_NUM_PARAMETERS] = {{{4}}};\n"
+                       "static const char* const {3}_base_parameter_names[{0}_NUM_BASE_PARAMETERS] = {{{5}}};\n\n",
+                       upper, p.regressor->pi.size(), p.regressor->beta.size(), name, standard, base);
+  }
   std::string fields, defaults;
   for (const model::Parameter& par : model.parameters) {
     const model::Text comment = parameter_comment(par);
@@ -334,7 +454,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
     if (sig.params) out += fmt::format("  const {0}_params* p = params ? params : &{0}_default_params;\n  (void)p;\n", name);
     for (const ir::Input in : sig.inputs) out += fmt::format("  (void){};\n", ir::name(in));
     if (!sig.per_frame) {
-      out += c_body(first, printer, "  ") + "}\n";
+      out += c_body(first, is_regressor(f) ? regressor : printer, "  ") + "}\n";
       continue;
     }
     for (std::size_t k = 0; k < f.routines.size(); ++k) {
@@ -343,6 +463,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
     }
     out += "  } else {\n    return -1;\n  }\n  return 0;\n}\n";
   }
+  if (p.regressor) out += c_parameters(*p.regressor, name, upper, printer, pi_printer(p, index));
   out += fmt::format("\n#endif /* EOMGEN_{}_H */\n", upper);
   return out;
 }
@@ -353,22 +474,54 @@ const ArraySyntax matlab_syntax{
     1, "(", ")", ";", [](const ir::Output& o) { return fmt::format("zeros({}, {})", o.rows, o.cols); },
     [](const ir::Output& o) { return o.name + " = "; }};
 
+/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors.
+std::string matlab_parameters(const RegressorRoutines& r, const std::string& name, const CppPrinter& printer, const CppPrinter& pi) {
+  std::string out = fmt::format("\n    function pi = standard_parameters(p)\n"
+                                "      % pi of the description at the Params: the bodies' standard parameters, then friction.\n"
+                                "      if nargin < 1 || isempty(p), p = {}.default_params(); end\n      pi = zeros({}, 1);\n",
+                                name, r.pi.size());
+  for (std::size_t c = 0; c < r.pi.size(); ++c)
+    if (!r.regressor.parameters[c].value.is_zero()) out += fmt::format("      pi({}) = {};\n", c + 1, printer.print(r.regressor.parameters[c].value));
+  out += fmt::format("    end\n\n    function beta = base_parameters(pi)\n"
+                     "      % beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n"
+                     "      % pi omitted or []: the description's, standard_parameters().\n"
+                     "      if nargin < 1 || isempty(pi), pi = {0}.standard_parameters(); end\n"
+                     "      {0}.check_size('base_parameters', 'pi', pi, {0}.num_parameters);\n      beta = zeros({1}, 1);\n",
+                     name, r.beta.size());
+  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("      beta({}) = {};\n", k + 1, pi.print(r.beta[k]));
+  return out + "    end\n";
+}
+
 std::string matlab_class(const model::Model& model, const HeaderOptions& options, const std::string& name, const Prepared& p) {
-  CppPrinter printer(spellings(model, p, [](const char* v, std::size_t k) { return fmt::format("{}({})", v, k + 1); }, "p."));
+  const auto index = [](const char* v, std::size_t k) { return fmt::format("{}({})", v, k + 1); };
+  CppPrinter printer(spellings(model, p, index, "p."));
   printer.rename_function("csgn", "sign");
   printer.rename_function("pow", "power");
+  const CppPrinter regressor = regressor_printer(printer, model, p, index);
   std::string out = fmt::format("classdef {}\n", name);
   for (const std::string& line : banner(model, options, name, "MATLAB / GNU Octave", p, Indexing::one_based, escape::matlab_comment)) out += (line.empty() ? "  %" : "  % " + line) + "\n";
   out += "  %\n"
          "  % Every function is a static method, NAME.function(q, qd, ..., p): vectors (rows or columns) of\n"
          "  % nq and nv entries in, column vectors and matrices out, several results as several outputs.\n"
          "  % p is a struct like NAME.default_params(), which it defaults to. A per-frame function takes the\n"
-         "  % frame 1..num_frames after the vectors. Straight-line code, no toolbox.\n\n";
+         "  % frame 1..num_frames after the vectors. Straight-line code, no toolbox.\n";
+  if (p.regressor)
+    out += "  % The regressors take no p (the description's geometry is in them, at which the base parameters\n"
+           "  % hold): tau = NAME.base_regressor(q, qd, qdd) * NAME.base_parameters().\n";
+  out += "\n";
   const auto [joints, frames] = name_lists(model, escape::matlab_string);
   out += fmt::format("  properties (Constant)\n    nq = {};\n    nv = {};\n    dof = {};\n    num_joints = {};\n    num_frames = {};\n"
-                     "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n  end\n\n",
+                     "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n",
                      model.nq(), model.nv(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? "true" : "false",
                      model.has_friction() ? "true" : "false", joints, frames);
+  if (p.regressor) {
+    const auto [standard, base] = parameter_name_lists(*p.regressor, escape::matlab_string);
+    out += fmt::format("    % --regressor: the standard parameters pi (regressor, standard_parameters) and the base\n"
+                       "    % parameters beta (base_regressor, base_parameters), in these orders.\n"
+                       "    num_parameters = {};\n    parameter_names = {{{}}};\n    num_base_parameters = {};\n    base_parameter_names = {{{}}};\n",
+                       p.regressor->pi.size(), standard, p.regressor->beta.size(), base);
+  }
+  out += "  end\n\n";
   out += "  methods (Static)\n";
   out += "    function p = default_params()\n      % The model's parameters, with the description's defaults.\n";
   if (model.parameters.empty()) {
@@ -407,7 +560,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     if (sig.per_frame) out += fmt::format("      if nargin < {}, frame = 1; end\n", given);
     if (sig.params) out += fmt::format("      if nargin < {} || isempty(p), p = {}.default_params(); end\n", given + 1, name);
     if (!sig.per_frame) {
-      out += array_body(*f.routines[0], printer, "      ", matlab_syntax) + "    end\n";
+      out += array_body(*f.routines[0], is_regressor(f) ? regressor : printer, "      ", matlab_syntax) + "    end\n";
       continue;
     }
     for (std::size_t k = 0; k < f.routines.size(); ++k) {
@@ -417,6 +570,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     out += fmt::format("      else\n        error('{}:frame', '{}: frame %g is not one of 1..%d', frame, {}.num_frames);\n      end\n    end\n",
                        name, f.signature->name, name);
   }
+  if (p.regressor) out += matlab_parameters(*p.regressor, name, printer, pi_printer(p, index));
   out += "  end\n\n  methods (Static, Access = private)\n";
   out += "    function check_size(function_name, input, x, n)\n"
          "      if numel(x) ~= n\n"
@@ -430,8 +584,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
 LanguageFile generate_language(const model::Model& model, const HeaderOptions& options, Language language) {
   const std::string name = options.name.empty() ? model.name : options.name;
   if (const auto problem = description::identifier_problem(name, description::IdentifierUse::robot)) throw UsageError("--name", *problem);
-  if (options.regressor) throw UsageError("--regressor", "applies to the C++ header only (--lang cpp)");
-  const Prepared p = prepare(model, options.functions);
+  const Prepared p = prepare(model, options.functions, options.regressor);
   if (language == Language::python) return {name + ".py", python_module(model, options, name, p), p.warnings};
   if (language == Language::c) return {name + ".h", c_header(model, options, name, p), p.warnings};
   if (language == Language::matlab) return {name + ".m", matlab_class(model, options, name, p), p.warnings};

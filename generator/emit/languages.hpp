@@ -21,7 +21,8 @@ Language parse_language(const std::string& text);
 /// The files of a robot in `language` (not cpp: generate_header): NAME.h (C99, plain arrays, one
 /// static inline function per routine, NAME_ prefixed), NAME.py (a module of functions of NumPy
 /// arrays) or NAME.m (a classdef whose static methods are the functions, indices 1-based).
-/// `options` as for generate_header; its regressor is not offered here.
+/// `options` as for generate_header: with `regressor`, also the regressor's functions and the
+/// parameters' names (regressor_routines), after the others.
 struct LanguageFile {
   std::string name;  // the file name, NAME.h, NAME.py or NAME.m
   std::string text;

@@ -249,7 +249,7 @@ TEST_CASE("--name: a name one of the languages cannot take is refused by every l
 }
 
 #ifdef EOMGEN_CLI
-TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m, and refuses another language or the C++-only options in one line") {
+TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m (--regressor too), and refuses another language or --stats in one line") {
   const eomgen::testing::Scratch scratch;
   const std::string cli = std::string("'") + EOMGEN_CLI + "'", dir = (scratch.dir / "out").string();
   REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang python -o '" + dir + "'") == 0);
@@ -262,8 +262,14 @@ TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m, and refuses an
   CHECK(eomgen::testing::contains(eomgen::testing::read_text(dir + "/planar_2r.m"), "    function tau = inverse_dynamics(q, qd, qdd, p)"));
   CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang fortran -o '" + dir + "' 2>'" + err + "'") == 2);
   CHECK(eomgen::testing::read_text(err) == "eomgen: --lang: expected cpp, c, python or matlab, found 'fortran'\n");
-  CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang c --regressor -o '" + dir + "' 2>'" + err + "'") == 2);
-  CHECK(eomgen::testing::read_text(err) == "eomgen: --regressor: applies to the C++ header only (--lang cpp)\n");
+  CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang c --stats -o '" + dir + "' 2>'" + err + "'") == 2);
+  CHECK(eomgen::testing::read_text(err) == "eomgen: --stats: applies to the C++ header only (--lang cpp)\n");
+  // --regressor in any language, and in the command that regenerates the file.
+  REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang matlab --regressor --name arm_regressor -o '" + dir + "'") == 0);
+  const std::string with_regressor = eomgen::testing::read_text(dir + "/arm_regressor.m");
+  CHECK(eomgen::testing::contains(with_regressor, "    function Y = base_regressor(q, qd, qdd)"));
+  CHECK(eomgen::testing::contains(with_regressor, "    function beta = base_parameters(pi)"));
+  CHECK(eomgen::testing::contains(with_regressor, "regenerate with: eomgen generate robots/planar_2r.yaml --regressor --lang matlab --name arm_regressor -o DIR"));
   // A singular M is said, as for the C++ header, and the functions it leaves undefined say why.
   const std::string singular = std::string(EOMGEN_SOURCE_DIR) + "/tests/data/singular/planar_2r_massless_link2.yaml";
   REQUIRE(eomgen::testing::run(cli + " generate '" + singular + "' --lang python -o '" + dir + "' 2>'" + err + "'") == 0);
