@@ -3,10 +3,16 @@
 // GNU Octave (octave-cli), each on 100 seeded
 // random states of a chain with symbolic parameters, one with friction, a tree and a floating base,
 // and of three robots with coupled joints (a gripper, a tree, a floating base), against the
-// runtime: M, tau, qdd, g, c, K, the tip pose and J_b^T F.
+// runtime: M, tau, qdd, g, c, K, the tip pose and J_b^T F. With --regressor, each language's
+// regressor, base regressor and parameters on 10 states of a chain with symbolic parameters, the
+// PUMA 560 (armature, viscous and Coulomb friction) and a floating base, with hostile names for
+// the parameters' names: Y against the runtime's torque of each unit pi, Y_b against Y's columns,
+// Y pi and Y_b beta against the language's own inverse_dynamics and the runtime's, and
+// Y_b base_parameters(pi) against the runtime for a random, non-physical pi.
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <cctype>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -20,6 +26,7 @@
 #include "model/to_runtime.hpp"
 #include "support/checks.hpp"
 #include "support/header_check_detail.hpp"
+#include "support/regressor_check.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
 
@@ -127,6 +134,138 @@ std::string generated(const eomgen::model::Model& m, const std::string& name, eo
   options.name = name;
   options.source = "robots/" + name + ".yaml";
   return eomgen::emit::generate_language(m, options, language).text;
+}
+
+// ---- --regressor ------------------------------------------------------------------------------
+
+/// What the regressor drivers are checked against: the routines the outputs print (the columns
+/// Y_b keeps, the names), the runtime with each unit pi (Y's columns) and with a random pi.
+struct RegressorReference {
+  eomgen::emit::RegressorRoutines routines;
+  int P = 0, B = 0;
+  Vec pi;        // the description's
+  Vec pi_random;  // non-physical: each entry in [-1, 1]
+  std::vector<std::string> names;  // P standard, then B base
+};
+
+RegressorReference regressor_reference(const eomgen::model::Model& m) {
+  RegressorReference r{eomgen::emit::regressor_routines(m), 0, 0, {}, {}, {}};
+  r.P = static_cast<int>(r.routines.pi.size());
+  r.B = static_cast<int>(r.routines.beta.size());
+  r.pi.resize(r.P);
+  r.pi_random.resize(r.P);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int c = 0; c < r.P; ++c) {
+    r.pi[c] = eomgen::model::evaluate(r.routines.regressor.parameters[static_cast<std::size_t>(c)].value, m.defaults());
+    r.pi_random[c] = u(rng);
+  }
+  for (const auto& p : r.routines.regressor.parameters) r.names.push_back(p.name.raw());
+  for (const auto& name : r.routines.base.names) r.names.push_back(name.raw());
+  return r;
+}
+
+/// The runtime's torque with friction for `pi` (support/regressor_check.hpp) at each state.
+std::vector<Vec> runtime_torques(const eomgen::model::Model& m, const RegressorReference& r, const Vec& pi, const std::vector<State>& states) {
+  std::vector<const char*> names;
+  for (int c = 0; c < r.P; ++c) names.push_back(r.names[static_cast<std::size_t>(c)].c_str());
+  eomgen::testing::RuntimeWithPi rt = eomgen::testing::runtime_with(m, names.data(), r.P, pi);
+  eomgen::Data<double> data(rt.rt);
+  std::vector<Vec> out;
+  for (const State& s : states) out.push_back(eomgen::testing::runtime_torque(rt, data, s.q, s.qd, s.qdd));
+  return out;
+}
+
+/// The largest |a - b| relative to b's largest entry (at least 1).
+double error(const Mat& a, const Mat& b) {
+  REQUIRE(a.rows() == b.rows());
+  REQUIRE(a.cols() == b.cols());
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+/// A driver's output: per state a line of Y (nv x P, row-major), Y_b (nv x B, row-major) and its
+/// own inverse_dynamics; a line of standard_parameters(), base_parameters() and
+/// base_parameters(pi_random); then the P standard and the B base parameters' names, one a line.
+void compare_regressor(const eomgen::model::Model& m, const RegressorReference& r, const std::vector<State>& states,
+                       const std::string& output) {
+  std::vector<std::string> lines;
+  std::istringstream text(output);
+  for (std::string line; std::getline(text, line);) lines.push_back(line);
+  const std::size_t n = states.size();
+  REQUIRE(lines.size() == n + 1 + r.names.size());
+  const auto numbers = [&](std::size_t line) {
+    std::vector<double> out;
+    std::istringstream in(lines[line]);
+    for (double x = 0; in >> x;) out.push_back(x);
+    return out;
+  };
+  const Eigen::Index nv = m.nv(), P = r.P, B = r.B;
+  // The parameters: pi, beta and beta of pi_random, against the same numbers of the routines.
+  const std::vector<double> params = numbers(n);
+  REQUIRE(params.size() == static_cast<std::size_t>(P + 2 * B));
+  const Eigen::Map<const Vec> pi(params.data(), P), beta(params.data() + P, B), beta_random(params.data() + P + B, B);
+  const Eigen::MatrixXd K = eomgen::symbolic::numeric_K(r.routines.base, m);
+  const double parameters_error = std::max({error(pi, r.pi), error(beta, K * r.pi), error(beta_random, K * r.pi_random)});
+  // Y's columns: the runtime's torque for each unit pi; Y pi and Y_b beta the torques.
+  std::vector<std::vector<Vec>> columns;
+  for (Eigen::Index c = 0; c < P; ++c) columns.push_back(runtime_torques(m, r, Vec::Unit(P, c), states));
+  const std::vector<Vec> tau = runtime_torques(m, r, r.pi, states), tau_random = runtime_torques(m, r, r.pi_random, states);
+  double Y_error = 0, Yb_error = 0, tau_error = 0, random_error = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::vector<double> x = numbers(s);
+    REQUIRE(x.size() == static_cast<std::size_t>(nv * (P + B + 1)));
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Y(x.data(), nv, P), Yb(x.data() + nv * P, nv, B);
+    const Eigen::Map<const Vec> own(x.data() + nv * (P + B), nv);
+    Mat Y_runtime(nv, P), Yb_runtime(nv, B);
+    for (Eigen::Index c = 0; c < P; ++c) Y_runtime.col(c) = columns[static_cast<std::size_t>(c)][s];
+    for (Eigen::Index k = 0; k < B; ++k) Yb_runtime.col(k) = Y_runtime.col(r.routines.base.independent[static_cast<std::size_t>(k)]);
+    Y_error = std::max(Y_error, error(Y, Y_runtime));
+    Yb_error = std::max(Yb_error, error(Yb, Yb_runtime));
+    tau_error = std::max({tau_error, error(Yb * beta, own), error(Yb * beta, tau[s]), error(Y * pi, tau[s]), error(own, tau[s])});
+    random_error = std::max(random_error, error(Yb * beta_random, tau_random[s]));
+  }
+  MESSAGE(m.name << " (P = " << P << ", B = " << B << "): Y " << Y_error << ", Y_b " << Yb_error << ", Y_b beta and Y pi " << tau_error
+                 << ", Y_b K pi_random " << random_error << ", pi and beta " << parameters_error);
+  CHECK(Y_error < 1e-10);
+  CHECK(Yb_error < 1e-10);
+  CHECK(tau_error < 1e-10);
+  CHECK(random_error < 1e-10);
+  CHECK(parameters_error < 1e-12);
+  for (std::size_t k = 0; k < r.names.size(); ++k) CHECK(lines[n + 1 + k] == r.names[k]);
+}
+
+/// The regressor's robots: symbolic parameters, friction and armature, a floating base; the
+/// links and joints renamed with what each language must escape in a string, as the names of pi
+/// and beta carry them.
+std::vector<eomgen::model::Model> regressor_robots() {
+  std::vector<eomgen::model::Model> out;
+  for (const char* name : {"planar_2r", "puma560", "ur5_floating"}) {
+    eomgen::model::Model m = load(name);
+    for (std::size_t k = 0; k < m.joints.size(); ++k) {
+      m.joints[k].name = "j" + std::to_string(k) + " \"'%s\\n */ ]] $(x) {}";
+      m.joints[k].link_name = "link" + std::to_string(k) + " \"\"\" '' %d \\ // %}";
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::string generated_regressor(const eomgen::model::Model& m, eomgen::emit::Language language) {
+  eomgen::emit::HeaderOptions options;
+  options.name = m.name;
+  options.source = "robots/" + m.name + ".yaml";
+  options.regressor = true;
+  return eomgen::emit::generate_language(m, options, language).text;
+}
+
+/// A list of the numbers with `open` and `close` around it.
+std::string literal_list(const Vec& x, const std::string& open, const std::string& close) {
+  std::ostringstream out;
+  out.precision(17);
+  out << open;
+  for (Eigen::Index k = 0; k < x.size(); ++k) out << (k ? ", " : "") << x[k];
+  out << close;
+  return out.str();
 }
 
 }  // namespace
@@ -278,3 +417,110 @@ TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m (--regressor to
                                   "    raise NotImplementedError(\"forward_dynamics: M is singular in joint joint2"));
 }
 #endif
+
+TEST_CASE("--lang c --regressor: NAME_regressor, NAME_base_regressor and the parameters equal the runtime's, row-major") {
+  const eomgen::testing::Scratch scratch;
+  for (const eomgen::model::Model& m : regressor_robots()) {
+    const std::string& name = m.name;
+    CAPTURE(name);
+    const RegressorReference r = regressor_reference(m);
+    scratch.write(name + ".h", generated_regressor(m, eomgen::emit::Language::c));
+    const std::vector<State> states = random_states(m, 10);
+    const std::string in = scratch.write(name + ".states", states_text(states));
+    const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), P = std::to_string(r.P), B = std::to_string(r.B);
+    std::string driver = "#include <stdio.h>\n#include \"" + name + ".h\"\n";
+    driver += "static void put(const double* x, int n) { for (int k = 0; k < n; ++k) printf(\"%.17g \", x[k]); }\n";
+    driver += "static const double pi_random[" + P + "] = " + literal_list(r.pi_random, "{", "}") + ";\n";
+    driver += "int main(void) {\n  double q[" + nq + "], qd[" + nv + "], qdd[" + nv + "], tau[" + nv + "], t[" + nv + "];\n";
+    driver += "  double Y[" + nv + " * " + P + "], Yb[" + nv + " * " + B + "], pi[" + P + "], beta[" + B + "];\n  int k;\n";
+    std::string upper;
+    for (const char ch : name) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    driver += "  if (" + upper + "_NUM_PARAMETERS != " + P + " || " + upper + "_NUM_BASE_PARAMETERS != " + B + ") return 4;\n";
+    driver += "  for (;;) {\n    if (scanf(\"%lf\", &q[0]) != 1) break;\n";
+    driver += "    for (k = 1; k < " + nq + "; ++k) if (scanf(\"%lf\", &q[k]) != 1) return 1;\n";
+    for (const char* v : {"qd", "qdd", "tau"})
+      driver += "    for (k = 0; k < " + nv + "; ++k) if (scanf(\"%lf\", &" + std::string(v) + "[k]) != 1) return 1;\n";
+    driver += "    " + name + "_regressor(q, qd, qdd, Y); put(Y, " + nv + " * " + P + ");\n";
+    driver += "    " + name + "_base_regressor(q, qd, qdd, Yb); put(Yb, " + nv + " * " + B + ");\n";
+    driver += "    " + name + "_inverse_dynamics(q, qd, qdd, NULL, t); put(t, " + nv + ");\n    printf(\"\\n\");\n  }\n";
+    driver += "  " + name + "_standard_parameters(NULL, pi); put(pi, " + P + ");\n";
+    driver += "  " + name + "_base_parameters(NULL, beta); put(beta, " + B + ");\n";
+    driver += "  " + name + "_base_parameters(pi_random, beta); put(beta, " + B + ");\n  printf(\"\\n\");\n";
+    driver += "  for (k = 0; k < " + P + "; ++k) printf(\"%s\\n\", " + name + "_parameter_names[k]);\n";
+    driver += "  for (k = 0; k < " + B + "; ++k) printf(\"%s\\n\", " + name + "_base_parameter_names[k]);\n  return 0;\n}\n";
+    const std::string source = scratch.write(name + "_driver.c", driver);
+    const std::string exe = (scratch.dir / (name + "_driver")).string(), out = (scratch.dir / (name + ".out")).string();
+    REQUIRE(eomgen::testing::run("gcc -std=c99 -Wall -Wextra -Wpedantic -Werror -O1 -I'" + scratch.dir.string() + "' '" + source +
+                                 "' -lm -o '" + exe + "'") == 0);
+    REQUIRE(eomgen::testing::run("'" + exe + "' <'" + in + "' >'" + out + "'") == 0);
+    compare_regressor(m, r, states, eomgen::testing::read_text(out));
+  }
+}
+
+TEST_CASE("--lang python --regressor: regressor, base_regressor and the parameters equal the runtime's, as NumPy arrays") {
+  const eomgen::testing::Scratch scratch;
+  for (const eomgen::model::Model& m : regressor_robots()) {
+    const std::string& name = m.name;
+    CAPTURE(name);
+    const RegressorReference r = regressor_reference(m);
+    scratch.write(name + ".py", generated_regressor(m, eomgen::emit::Language::python));
+    const std::vector<State> states = random_states(m, 10);
+    const std::string in = scratch.write(name + ".states", states_text(states));
+    const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv());
+    std::string driver = "import sys\nimport numpy as np\nsys.path.insert(0, sys.argv[1])\nimport " + name + " as r\n";
+    driver += "pi_random = np.array(" + literal_list(r.pi_random, "[", "]") + ")\n";
+    driver += "assert (r.num_parameters, r.num_base_parameters) == (" + std::to_string(r.P) + ", " + std::to_string(r.B) + ")\n";
+    driver += "def put(*arrays):\n    print(' '.join(repr(float(x)) for x in np.concatenate([np.ravel(a) for a in arrays])))\n";
+    driver += "for row in np.atleast_2d(np.loadtxt(sys.argv[2])):\n";
+    driver += "    q, qd, qdd = row[:" + nq + "], row[" + nq + ":" + nq + "+" + nv + "], row[" + nq + "+" + nv + ":" + nq + "+2*" + nv + "]\n";
+    driver += "    Y, Yb = r.regressor(q, qd, qdd), r.base_regressor(q, qd, qdd)\n";
+    driver += "    assert Y.shape == (r.nv, r.num_parameters) and Yb.shape == (r.nv, r.num_base_parameters)\n";
+    driver += "    put(Y, Yb, r.inverse_dynamics(q, qd, qdd))\n";
+    driver += "put(r.standard_parameters(), r.base_parameters(), r.base_parameters(pi_random))\n";
+    driver += "for n in r.parameter_names + r.base_parameter_names:\n    print(n)\n";
+    driver += "try:\n    r.base_parameters(np.zeros(" + std::to_string(r.P + 1) + "))\n    sys.exit(3)\nexcept ValueError as e:\n"
+              "    sys.stderr.write(str(e) + '\\n')\n";
+    const std::string script = scratch.write(name + "_driver.py", driver);
+    const std::string out = (scratch.dir / (name + ".out")).string(), err = (scratch.dir / (name + ".err")).string();
+    REQUIRE(eomgen::testing::run("/usr/bin/python3 '" + script + "' '" + scratch.dir.string() + "' '" + in + "' >'" + out + "' 2>'" + err +
+                                 "'") == 0);
+    compare_regressor(m, r, states, eomgen::testing::read_text(out));
+    CHECK(eomgen::testing::read_text(err) ==
+          "base_parameters: pi has " + std::to_string(r.P + 1) + " entries, expected " + std::to_string(r.P) + "\n");
+  }
+}
+
+TEST_CASE("--lang matlab --regressor: the class's regressor, base_regressor and parameters, run by GNU Octave, equal the runtime's") {
+  const eomgen::testing::Scratch scratch;
+  for (const eomgen::model::Model& m : regressor_robots()) {
+    const std::string& name = m.name;
+    CAPTURE(name);
+    const RegressorReference r = regressor_reference(m);
+    scratch.write(name + ".m", generated_regressor(m, eomgen::emit::Language::matlab));
+    const std::vector<State> states = random_states(m, 10);
+    const std::string in = scratch.write(name + ".states", states_text(states));
+    const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), c = name + ".";
+    std::string driver = "args = argv();\naddpath(args{1});\nX = load(args{2});\n";
+    driver += "pi_random = " + literal_list(r.pi_random, "[", "]") + ";\n";
+    driver += "if " + c + "num_parameters ~= " + std::to_string(r.P) + " || " + c + "num_base_parameters ~= " + std::to_string(r.B) +
+              ", exit(4); end\n";
+    driver += "for s = 1:size(X, 1)\n  x = X(s, :);\n";
+    driver += "  q = x(1:" + nq + "); qd = x(" + nq + " + (1:" + nv + ")); qdd = x(" + nq + " + " + nv + " + (1:" + nv + "));\n";
+    driver += "  Y = " + c + "regressor(q, qd, qdd);\n  Yb = " + c + "base_regressor(q, qd, qdd);\n";
+    driver += "  if ~isequal(size(Y), [" + nv + ", " + c + "num_parameters]) || ~isequal(size(Yb), [" + nv + ", " + c +
+              "num_base_parameters]), exit(5); end\n";
+    driver += "  printf('%.17g ', [reshape(Y.', 1, []), reshape(Yb.', 1, []), " + c + "inverse_dynamics(q, qd, qdd).']);\n  printf('\\n');\nend\n";
+    // pi_random as a row: a vector either way, as the other inputs.
+    driver += "printf('%.17g ', [" + c + "standard_parameters().', " + c + "base_parameters().', " + c + "base_parameters(pi_random).']);\n";
+    driver += "printf('\\n');\nnames = [" + c + "parameter_names, " + c + "base_parameter_names];\n";
+    driver += "for k = 1:numel(names)\n  printf('%s\\n', names{k});\nend\n";
+    driver += "try\n  " + c + "base_parameters(zeros(1, " + std::to_string(r.P + 1) + "));\n  exit(3);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
+    const std::string script = scratch.write(name + "_driver.m", driver);
+    const std::string out = (scratch.dir / (name + ".out")).string(), err = (scratch.dir / (name + ".err")).string();
+    REQUIRE(eomgen::testing::run("octave-cli --no-history --quiet '" + script + "' '" + scratch.dir.string() + "' '" + in + "' >'" + out +
+                                 "' 2>'" + err + "'") == 0);
+    compare_regressor(m, r, states, eomgen::testing::read_text(out));
+    CHECK(eomgen::testing::read_text(err) ==
+          "base_parameters: pi has " + std::to_string(r.P + 1) + " entries, expected " + std::to_string(r.P) + "\n");
+  }
+}
