@@ -68,9 +68,15 @@ if(EOMGEN_BUILD_GENERATOR)
                                 ${PROJECT_SOURCE_DIR}/fuzz/readers.cpp)
   # yaml-cpp also reads tests/data/pinocchio's reference values (JSON, which is YAML) in pinocchio_test.cpp.
   find_package(yaml-cpp REQUIRED)
+  # Logs simulated by MuJoCo, data eomgen did not compute, for identification's closed-loop tests
+  # (support/mujoco_log.hpp), compiled once at the build's level: the simulation and the CSV of
+  # 10,000 samples are the test's cost.
+  add_library(eomgen_test_mujoco_log OBJECT support/mujoco_log.cpp)
+  target_link_libraries(eomgen_test_mujoco_log PUBLIC eomgen_core mujoco::mujoco PRIVATE eomgen_warnings)
+  target_include_directories(eomgen_test_mujoco_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   # mujoco: the MJCF tests compare with MuJoCo's own kinematics (generator/mjcf_test.cpp).
-  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_test_properties eomgen_core eomgen_runtime_double eomgen_warnings yaml-cpp
-                        mujoco::mujoco)
+  target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_test_properties eomgen_test_mujoco_log eomgen_core eomgen_runtime_double
+                        eomgen_warnings yaml-cpp mujoco::mujoco)
   target_compile_options(generator_test PRIVATE ${eomgen_test_code_level})
   if(EOMGEN_PCH)
     target_precompile_headers(generator_test PRIVATE <doctest/doctest.h> <Eigen/Dense> <ginac/ginac.h> <fmt/format.h> <filesystem>
