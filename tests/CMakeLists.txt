@@ -70,10 +70,12 @@ if(EOMGEN_BUILD_GENERATOR)
   find_package(yaml-cpp REQUIRED)
   # Logs simulated by MuJoCo, data eomgen did not compute, for identification's closed-loop tests
   # (support/mujoco_log.hpp), compiled once at the build's level: the simulation and the CSV of
-  # 10,000 samples are the test's cost.
+  # 10,000 samples are the test's cost. And the program that writes them from a trajectory file.
   add_library(eomgen_test_mujoco_log OBJECT support/mujoco_log.cpp)
   target_link_libraries(eomgen_test_mujoco_log PUBLIC eomgen_core mujoco::mujoco PRIVATE eomgen_warnings)
   target_include_directories(eomgen_test_mujoco_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(simulate_log tools/simulate_log.cpp)
+  target_link_libraries(simulate_log PRIVATE eomgen_test_mujoco_log eomgen_warnings)
   # mujoco: the MJCF tests compare with MuJoCo's own kinematics (generator/mjcf_test.cpp).
   target_link_libraries(generator_test PRIVATE eomgen_test_main eomgen_test_properties eomgen_test_mujoco_log eomgen_core eomgen_runtime_double
                         eomgen_warnings yaml-cpp mujoco::mujoco)
@@ -88,11 +90,11 @@ if(EOMGEN_BUILD_GENERATOR)
   string(REPLACE ";" "," vendor_arms "${EOMGEN_VENDOR_ARMS}")
   string(REPLACE ";" "|" showcase_headers "${EOMGEN_SHOWCASE_HEADERS}")
   target_compile_definitions(generator_test PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             EOMGEN_CLI="$<TARGET_FILE:eomgen>"
+                             EOMGEN_CLI="$<TARGET_FILE:eomgen>" EOMGEN_SIMULATE_LOG="$<TARGET_FILE:simulate_log>"
                              EOMGEN_VENDOR_ARMS="${vendor_arms}" EOMGEN_SHOWCASE_HEADERS="${showcase_headers}"
                              EOMGEN_CMAKE="${CMAKE_COMMAND}"
                              EOMGEN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-  add_dependencies(generator_test eomgen)
+  add_dependencies(generator_test eomgen simulate_log)
   # In three processes, so that ctest -j runs them side by side (under the sanitizers the suite
   # took 400 s in one): identification, printing, verification and the command line in one; every
   # robot, the other output languages and the report in another; the rest in the third.

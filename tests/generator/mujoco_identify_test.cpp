@@ -6,7 +6,7 @@
 // friction, so the fit is K pi of the file; with frictionloss on, its Coulomb columns find the
 // frictionloss values (MuJoCo's friction being a soft constraint, not sign(qd)); and a noisy log
 // of t, q and tau as a robot records it predicts the torques of another trajectory. Also the
-// helper's log format and determinism, and its trajectory files.
+// helper's log format and determinism, its trajectory files, and the simulate_log program.
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
@@ -28,8 +28,10 @@
 #include "model/model.hpp"
 #include "support/mujoco_log.hpp"
 #include "support/robot_files.hpp"
+#include "support/scratch.hpp"
 
 using namespace eomgen;
+using eomgen::testing::contains;
 using eomgen::testing::SimulatedLogOptions;
 using Eigen::VectorXd;
 using Kind = symbolic::StandardParameter::Kind;
@@ -360,4 +362,55 @@ TEST_CASE("mujoco identify: a trajectory file as excite writes it, between its s
   CHECK(refusal(header + "\n0" + row + "0" + row) == "traj.csv:3:1: t: expected a time after the previous sample's 0, found 0");
   CHECK(refusal(header + "\n0" + row + "1,x" + row.substr(2)) == "traj.csv:3:3: q1: expected a finite number, found 'x'");
   CHECK(refusal(header + "\n0" + row + "1,0\n") == "traj.csv:3:1: expected 22 cells as in the header, found 2");
+}
+
+TEST_CASE("mujoco identify: the simulate_log program writes the log of a trajectory file; bad input is one line, exit 2") {
+  const testing::Scratch scratch;
+  const model::Model& m = panda_robot(true).model;
+  identify::ExciteResult samples;
+  const int n = 51;  // 0.5 s at 100 Hz
+  samples.t.resize(n);
+  samples.q.resize(n, 7), samples.qd.resize(n, 7), samples.qdd.resize(n, 7);
+  for (int s = 0; s < n; ++s) {
+    VectorXd q, qd, qdd;
+    exciting(1).evaluate(s / 100.0, q, qd, qdd);
+    samples.t(s) = s / 100.0;
+    samples.q.row(s) = q.transpose(), samples.qd.row(s) = qd.transpose(), samples.qdd.row(s) = qdd.transpose();
+  }
+  const std::string traj = scratch.write("traj.csv", identify::excite_csv(samples));
+  const std::string log = (scratch.dir / "log.csv").string(), err = (scratch.dir / "err.txt").string();
+  const std::string tool = std::string(EOMGEN_SIMULATE_LOG) + " '" + panda + "' '";
+  REQUIRE(testing::run(tool + traj + "' -o '" + log + "' --noise 0.01 --jitter 0.2 --seed 3 --rates 2> '" + err + "'") == 0);
+  CHECK(testing::read_text(err).empty());
+  const identify::Log written = parse(testing::read_text(log), m);
+  CHECK(written.has_qd);
+  CHECK(written.samples() >= 400);
+  CHECK(written.t(written.samples() - 1) <= 0.5);
+  // The same seed, the same log; the helper's, with the same options.
+  SimulatedLogOptions options;
+  options.tau_noise = 0.01;
+  options.seed = 3;
+  options.rates = true;
+  options.duration = 0.5;
+  const testing::SampledTrajectory read = testing::parse_trajectory(identify::excite_csv(samples), "traj.csv", identify::log_columns(m));
+  const auto sampled = [&read](double t, VectorXd& q, VectorXd& qd, VectorXd& qdd) { read.evaluate(t, q, qd, qdd); };
+  CHECK(testing::read_text(log) == testing::simulate_log(panda, sampled, options));
+
+  const auto refused = [&](const std::string& arguments) {
+    std::filesystem::remove(log);
+    const int status = testing::run(tool + arguments + " 2> '" + err + "'");
+    const std::string message = testing::read_text(err);
+    CAPTURE(message);
+    CHECK(std::count(message.begin(), message.end(), '\n') == 1);
+    CHECK(!std::filesystem::exists(log));
+    return status == 2 ? message : "exit " + std::to_string(status) + ": " + message;
+  };
+  CHECK(refused(traj + "' -o '" + log + "' --jitter 1") == "simulate_log: --jitter: expected a number in [0, 1), found '1'\n");
+  CHECK(refused(traj + "' -o '" + log + "' --noise") == "simulate_log: --noise: expected a value, found none\n");
+  CHECK(refused(traj + "' -o '" + log + "' --seed 1.5") == "simulate_log: --seed: expected a whole number, found '1.5'\n");
+  CHECK(refused(traj + "' -o '" + log + "' --frobnicate") == "simulate_log: --frobnicate: unknown option\n");
+  CHECK(refused(traj + "'") == "simulate_log: -o LOG.csv is required\n");
+  const std::string short_traj = scratch.write("short.csv", "t,q1\n0,0\n");
+  CHECK(refused(short_traj + "' -o '" + log + "'") == "simulate_log: " + short_traj + ":1:1: expected a column q_joint2 or q2, found none\n");
+  CHECK(contains(refused((scratch.dir / "missing.csv").string() + "' -o '" + log + "'"), "missing.csv: cannot read"));
 }
