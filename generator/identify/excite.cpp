@@ -2,8 +2,10 @@
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -11,6 +13,7 @@
 #include <stdexcept>
 
 #include "error.hpp"
+#include "model/text.hpp"
 
 namespace eomgen::identify {
 
@@ -18,54 +21,117 @@ namespace {
 
 constexpr double two_pi = 6.283185307179586;
 
-/// How close to a limit the amplitude is scaled: the trajectory is checked on a grid, and the
-/// margin covers what a band-limited curve can do between its points.
+/// How close to a limit the amplitude is scaled. The bounds below hold for the continuous
+/// trajectory; the 1 % left is the robot's: a controller that tracks a trajectory touching its
+/// limits has no room for its tracking error.
 constexpr double limit_margin = 0.99;
-/// Grid points per period of the highest harmonic when checking the limits (between two points
-/// a sinusoid's extreme is missed by at most 1 - cos(pi / 64) = 0.12 %).
+/// Grid points per period of the highest harmonic when bounding the trajectory (the bound between
+/// two points adds (2 pi / 64)^2 / 8 = 0.12 % of the harmonics' amplitudes).
 constexpr int limit_grid_per_harmonic = 64;
+/// The same for the extents reported: a sinusoid's extreme missed by at most 1 - cos(pi / 256).
+constexpr int extent_grid_per_harmonic = 256;
 
 /// A deterministic uniform number in [-1, 1): mt19937's output is the same on every platform,
 /// unlike std::uniform_real_distribution's.
 double uniform(std::mt19937& rng) { return static_cast<double>(rng()) / 2147483648.0 - 1.0; }
 
-/// x (n 2L: per joint a_i1 .. a_iL, b_i1 .. b_iL) as a trajectory.
-FourierTrajectory trajectory_of(const Eigen::VectorXd& x, const Eigen::VectorXd& q0, int L, double period) {
+/// An orthonormal basis (L x L - 1) of the coefficient vectors orthogonal to `c`: the a_i at rest
+/// (sum_l a_il = 0: c = 1, .., 1) or the b_i (sum_l l b_il = 0: c = 1, 2, .., L). The last L - 1
+/// columns of the Householder reflection that takes c to its first axis.
+Eigen::MatrixXd null_space(const Eigen::VectorXd& c) {
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr{Eigen::MatrixXd(c)};
+  const Eigen::MatrixXd Q = qr.householderQ();
+  return Q.rightCols(c.size() - 1);
+}
+
+/// The search's coordinates of the coefficients at rest: per joint, L - 1 for a and L - 1 for b.
+struct RestBasis {
+  Eigen::MatrixXd a, b;  // L x L - 1 each
+  explicit RestBasis(int L)
+      : a(null_space(Eigen::VectorXd::Ones(L))), b(null_space(Eigen::VectorXd::LinSpaced(L, 1, L))) {}
+  Eigen::Index free_per_joint() const { return a.cols() + b.cols(); }
+};
+
+/// x (per joint its L - 1 coordinates of a, then L - 1 of b, in `basis`) as a trajectory.
+FourierTrajectory trajectory_of(const Eigen::VectorXd& x, const Eigen::VectorXd& q0, const RestBasis& basis, double period) {
   FourierTrajectory traj;
   traj.period = period;
   traj.q0 = q0;
   const auto n = q0.size();
-  traj.a.resize(n, L);
-  traj.b.resize(n, L);
+  const Eigen::Index free = basis.a.cols(), per_joint = basis.free_per_joint();
+  traj.a.resize(n, basis.a.rows());
+  traj.b.resize(n, basis.b.rows());
   for (Eigen::Index i = 0; i < n; ++i) {
-    traj.a.row(i) = x.segment(2 * L * i, L).transpose();
-    traj.b.row(i) = x.segment(2 * L * i + L, L).transpose();
+    traj.a.row(i) = (basis.a * x.segment(per_joint * i, free)).transpose();
+    traj.b.row(i) = (basis.b * x.segment(per_joint * i + free, free)).transpose();
   }
   return traj;
 }
 
-/// Scales each joint's coefficients down (never up) so that it stays within its range.
-void fit_to_ranges(FourierTrajectory& traj, const std::vector<JointRange>& ranges) {
+/// Per joint, upper bounds over the whole period on how far q goes above and below q0 and on
+/// |qd| and |qdd|: their largest values on a grid of step h, plus what a curve can do between two
+/// points. A function f is above its chord by at most max|f''| h^2 / 8, and max|f''| is bounded by
+/// the harmonics' amplitudes A_l = |(a_l, b_l)|: sum_l (w_f l)^k A_l, k = 1 for q, 2 for qd, 3
+/// for qdd. Every bound is linear in the coefficients, so scaling them scales it.
+struct TrajectoryBounds {
+  Eigen::VectorXd above, below, speed, acceleration;
+};
+
+TrajectoryBounds trajectory_bounds(const FourierTrajectory& traj) {
   const auto n = traj.q0.size();
   const int L = static_cast<int>(traj.a.cols());
   const int points = limit_grid_per_harmonic * std::max(L, 1);
-  Eigen::VectorXd high = Eigen::VectorXd::Zero(n), low = Eigen::VectorXd::Zero(n), speed = Eigen::VectorXd::Zero(n);
+  TrajectoryBounds bounds{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
   Eigen::VectorXd q, qd, qdd;
   for (int k = 0; k < points; ++k) {
     traj.evaluate(traj.period * k / points, q, qd, qdd);
-    high = high.cwiseMax(q - traj.q0);
-    low = low.cwiseMin(q - traj.q0);
-    speed = speed.cwiseMax(qd.cwiseAbs());
+    bounds.above = bounds.above.cwiseMax(q - traj.q0);
+    bounds.below = bounds.below.cwiseMax(traj.q0 - q);
+    bounds.speed = bounds.speed.cwiseMax(qd.cwiseAbs());
+    bounds.acceleration = bounds.acceleration.cwiseMax(qdd.cwiseAbs());
   }
+  const double w_f = two_pi / traj.period, h = traj.period / points;
   for (Eigen::Index i = 0; i < n; ++i) {
+    double curvature_q = 0, curvature_qd = 0, curvature_qdd = 0;  // bounds on |qdd|, |qddd|, |qdddd|
+    for (Eigen::Index l = 1; l <= L; ++l) {
+      const double w = w_f * static_cast<double>(l), amplitude = std::hypot(traj.a(i, l - 1), traj.b(i, l - 1));
+      curvature_q += w * amplitude;
+      curvature_qd += w * w * amplitude;
+      curvature_qdd += w * w * w * amplitude;
+    }
+    bounds.above(i) += curvature_q * h * h / 8;
+    bounds.below(i) += curvature_q * h * h / 8;
+    bounds.speed(i) += curvature_qd * h * h / 8;
+    bounds.acceleration(i) += curvature_qdd * h * h / 8;
+  }
+  return bounds;
+}
+
+/// Scales each joint's coefficients down (never up) so that it stays within its range and
+/// limits. The rest at both ends is kept: its constraints are linear and homogeneous.
+void fit_to_ranges(FourierTrajectory& traj, const std::vector<JointRange>& ranges) {
+  const TrajectoryBounds bounds = trajectory_bounds(traj);
+  for (Eigen::Index i = 0; i < traj.q0.size(); ++i) {
     const JointRange& range = ranges[static_cast<std::size_t>(i)];
     double scale = 1;
-    if (high(i) > 0) scale = std::min(scale, limit_margin * (range.upper - traj.q0(i)) / high(i));
-    if (low(i) < 0) scale = std::min(scale, limit_margin * (traj.q0(i) - range.lower) / -low(i));
-    if (range.velocity && speed(i) > 0) scale = std::min(scale, limit_margin * *range.velocity / speed(i));
+    const auto limit = [&](double room, double reach) {
+      if (reach > 0) scale = std::min(scale, limit_margin * room / reach);
+    };
+    limit(range.upper - traj.q0(i), bounds.above(i));
+    limit(traj.q0(i) - range.lower, bounds.below(i));
+    if (range.velocity) limit(*range.velocity, bounds.speed(i));
+    if (range.acceleration) limit(*range.acceleration, bounds.acceleration(i));
     traj.a.row(i) *= scale;
     traj.b.row(i) *= scale;
   }
+}
+
+/// The columns a name takes on a terminal: one per code point (a joint named in another script
+/// keeps the table aligned).
+std::size_t printed_width(const std::string& text) {
+  std::size_t width = 0;
+  for (std::size_t at = 0; at < text.size(); at += model::decode_utf8(text, at).length) ++width;
+  return width;
 }
 
 /// W stacked over the times `t`.
@@ -154,8 +220,9 @@ std::vector<JointRange> joint_ranges(const model::Model& model) {
   // Each joint's range of its own coordinate.
   const auto own_range = [&](const model::Joint& joint) {
     const double half = model::traits(joint.type).free_range;
-    JointRange range{-half, half, std::nullopt};
+    JointRange range{-half, half, std::nullopt, std::nullopt, false};
     const auto& limits = joint.limits;
+    range.position_limited = limits.lower || limits.upper;
     if (limits.lower) range.lower = model::evaluate(*limits.lower, values);
     if (limits.upper) range.upper = model::evaluate(*limits.upper, values);
     if (limits.lower && !limits.upper) range.upper = std::max(range.upper, range.lower + 2 * half);
@@ -181,8 +248,27 @@ std::vector<JointRange> joint_ranges(const model::Model& model) {
     const double x = (own.lower - b) / a, y = (own.upper - b) / a;
     range.lower = std::max(range.lower, std::min(x, y));
     range.upper = std::min(range.upper, std::max(x, y));
+    range.position_limited = range.position_limited || own.position_limited;
     if (own.velocity) range.velocity = std::min(range.velocity.value_or(*own.velocity / std::abs(a)), *own.velocity / std::abs(a));
   }
+  return ranges;
+}
+
+std::vector<JointRange> override_limits(std::vector<JointRange> ranges, const std::vector<double>& velocity,
+                                        const std::vector<double>& acceleration) {
+  const std::size_t n = ranges.size();
+  const auto apply = [&](const std::vector<double>& values, const std::string& option, std::optional<double> JointRange::*limit) {
+    if (values.empty()) return;
+    if (values.size() != 1 && values.size() != n)
+      throw UsageError(option, "expected one value for every joint or one per joint (" + std::to_string(n) + "), found " +
+                                   std::to_string(values.size()));
+    for (const double value : values)
+      if (!(value > 0) || !std::isfinite(value))
+        throw UsageError(option, "expected limits greater than 0, found " + model::shortest_decimal(value));
+    for (std::size_t i = 0; i < n; ++i) ranges[i].*limit = values[values.size() == 1 ? 0 : i];
+  };
+  apply(velocity, "--max-velocity", &JointRange::velocity);
+  apply(acceleration, "--max-acceleration", &JointRange::acceleration);
   return ranges;
 }
 
@@ -213,7 +299,8 @@ ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFu
                     const ExciteOptions& options) {
   const auto n = static_cast<Eigen::Index>(ranges.size());
   const int L = options.harmonics, B = num_base_parameters;
-  if (L < 1) throw UsageError("--harmonics", "expected at least 1, found " + std::to_string(L));
+  if (L < 2)
+    throw UsageError("--harmonics", "expected at least 2 (one harmonic at rest at both ends does not move), found " + std::to_string(L));
   if (!(options.period > 0) || !std::isfinite(options.period))
     throw UsageError("--period", "expected a positive number of seconds, found " + model::shortest_decimal(options.period));
   if (!(options.rate > 0) || !std::isfinite(options.rate))
@@ -229,12 +316,15 @@ ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFu
     if (!(range.lower < range.upper)) throw std::logic_error("excite: a joint range with lower >= upper");
 
   const double w_f = two_pi / options.period;
-  Eigen::VectorXd q0(n), scale(2 * L * n);
+  const RestBasis basis(L);
+  const Eigen::Index per_joint = basis.free_per_joint();
+  Eigen::VectorXd q0(n), scale(per_joint * n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const JointRange& range = ranges[static_cast<std::size_t>(i)];
     q0(i) = (range.lower + range.upper) / 2;
-    // A coefficient of this size moves the joint by about its half range at the base frequency.
-    scale.segment(2 * L * i, 2 * L).setConstant(w_f * (range.upper - range.lower) / 2);
+    // A coefficient of this size moves the joint by about its half range at the base frequency
+    // (the basis is orthonormal: the coefficients are as large as their coordinates).
+    scale.segment(per_joint * i, per_joint).setConstant(w_f * (range.upper - range.lower) / 2);
   }
 
   // The instants the condition number is minimised over: evenly over the period.
@@ -242,7 +332,7 @@ ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFu
       std::min<Eigen::Index>(samples, std::max<Eigen::Index>(options.optimization_samples, 2 * (B + n - 1) / n));
   const Eigen::VectorXd t_coarse = Eigen::VectorXd::LinSpaced(coarse, 0, options.period * static_cast<double>(coarse - 1) / static_cast<double>(coarse));
   const auto fitted = [&](const Eigen::VectorXd& x) {
-    FourierTrajectory traj = trajectory_of(x, q0, L, options.period);
+    FourierTrajectory traj = trajectory_of(x, q0, basis, options.period);
     fit_to_ranges(traj, ranges);
     return traj;
   };
@@ -253,8 +343,9 @@ ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFu
   };
 
   ExciteResult result;
-  result.t.resize(samples);
-  for (Eigen::Index k = 0; k < samples; ++k) result.t(k) = static_cast<double>(k) / options.rate;
+  // Both ends: the robot starts at rest at the first sample and stops at the last.
+  result.t.resize(samples + 1);
+  for (Eigen::Index k = 0; k <= samples; ++k) result.t(k) = options.period * static_cast<double>(k) / static_cast<double>(samples);
 
   std::mt19937 rng(options.seed);
   const int restarts = std::max(options.restarts, 1);
@@ -274,11 +365,11 @@ ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFu
   }
 
   result.trajectory = fitted(best_x);
-  result.q.resize(samples, n);
-  result.qd.resize(samples, n);
-  result.qdd.resize(samples, n);
+  result.q.resize(result.t.size(), n);
+  result.qd.resize(result.t.size(), n);
+  result.qdd.resize(result.t.size(), n);
   Eigen::VectorXd q, qd, qdd;
-  for (Eigen::Index k = 0; k < samples; ++k) {
+  for (Eigen::Index k = 0; k < result.t.size(); ++k) {
     result.trajectory.evaluate(result.t(k), q, qd, qdd);
     result.q.row(k) = q.transpose();
     result.qd.row(k) = qd.transpose();
@@ -286,6 +377,57 @@ ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFu
   }
   result.condition_number = condition_number(stacked_regressor(result.trajectory, base_regressor, B, result.t));
   return result;
+}
+
+std::vector<JointExtent> trajectory_extents(const FourierTrajectory& trajectory) {
+  const auto n = trajectory.q0.size();
+  const int points = extent_grid_per_harmonic * std::max(static_cast<int>(trajectory.a.cols()), 1);
+  std::vector<JointExtent> extents(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) extents[static_cast<std::size_t>(i)] = {trajectory.q0(i), trajectory.q0(i), 0, 0};
+  Eigen::VectorXd q, qd, qdd;
+  for (int k = 0; k < points; ++k) {
+    trajectory.evaluate(trajectory.period * k / points, q, qd, qdd);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      JointExtent& extent = extents[static_cast<std::size_t>(i)];
+      extent.lowest = std::min(extent.lowest, q(i));
+      extent.highest = std::max(extent.highest, q(i));
+      extent.speed = std::max(extent.speed, std::abs(qd(i)));
+      extent.acceleration = std::max(extent.acceleration, std::abs(qdd(i)));
+    }
+  }
+  return extents;
+}
+
+std::string limits_table(const FourierTrajectory& trajectory, const std::vector<JointRange>& ranges,
+                         const std::vector<std::string>& names) {
+  constexpr std::size_t columns = 8;
+  const std::vector<JointExtent> extents = trajectory_extents(trajectory);
+  const auto share = [](double used, std::optional<double> limit) {
+    return limit ? fmt::format("{:.1f} %", 100 * used / *limit) : std::string("-");
+  };
+  std::vector<std::array<std::string, columns>> rows;
+  rows.push_back({"joint", "q lowest", "q highest", "of range", "|qd| max", "of limit", "|qdd| max", "of limit"});
+  for (std::size_t i = 0; i < extents.size(); ++i) {
+    const JointExtent& extent = extents[i];
+    const JointRange& range = ranges[i];
+    // The position's share: how far it goes from the middle of the range towards the nearer limit.
+    const double middle = (range.lower + range.upper) / 2;
+    const double position = std::max((extent.highest - middle) / (range.upper - middle), (middle - extent.lowest) / (middle - range.lower));
+    rows.push_back({names[i], fmt::format("{:.4g}", extent.lowest), fmt::format("{:.4g}", extent.highest),
+                    range.position_limited ? share(position, 1.0) : "-", fmt::format("{:.4g}", extent.speed), share(extent.speed, range.velocity),
+                    fmt::format("{:.4g}", extent.acceleration), share(extent.acceleration, range.acceleration)});
+  }
+  std::array<std::size_t, columns> width{};
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < columns; ++c) width[c] = std::max(width[c], printed_width(row[c]));
+  std::string out;
+  for (const auto& row : rows) {
+    // Names to the left, numbers to the right.
+    std::string line = row[0] + std::string(width[0] - printed_width(row[0]), ' ');
+    for (std::size_t c = 1; c < columns; ++c) line += std::string(2 + width[c] - row[c].size(), ' ') + row[c];
+    out += line + "\n";
+  }
+  return out;
 }
 
 std::string excite_csv(const ExciteResult& result) {

@@ -670,7 +670,9 @@ namespace {
 
 /// The ranges of the excitation tests: joint 1 within [-1, 2] rad and 1.5 rad/s, joint 2 within
 /// +-0.5 rad.
-std::vector<identify::JointRange> test_ranges() { return {{-1, 2, 1.5}, {-0.5, 0.5, std::nullopt}}; }
+std::vector<identify::JointRange> test_ranges() {
+  return {{-1, 2, 1.5, std::nullopt, true}, {-0.5, 0.5, std::nullopt, std::nullopt, true}};
+}
 
 identify::ExciteOptions quick_options() {
   identify::ExciteOptions options;
@@ -689,8 +691,9 @@ TEST_CASE("excite: the optimized trajectory has a lower condition number than th
   CHECK(result.condition_number < result.initial_condition_number);
   CHECK(result.condition_number < 100);
   CHECK(result.evaluations <= 600 + 2 * 20);
-  REQUIRE(result.q.rows() == 1000);  // 10 s at 100 Hz
+  REQUIRE(result.q.rows() == 1001);  // 10 s at 100 Hz, both ends
   CHECK(result.t(999) == doctest::Approx(9.99).epsilon(1e-12));
+  CHECK(result.t(1000) == 10);
   const std::vector<identify::JointRange> ranges = test_ranges();
   for (Eigen::Index i = 0; i < 2; ++i) {
     CAPTURE(i);
@@ -724,7 +727,7 @@ TEST_CASE("excite: the optimized trajectory has a lower condition number than th
   CHECK(identify::excite_csv(identify::excite(test_ranges(), planar_2r_regressor, 6, other)) != csv);
   CHECK(csv.substr(0, csv.find('\n')) == "t,q1,q2,qd1,qd2,qdd1,qdd2");
   CHECK(contains(csv, "\n0.01,"));
-  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1001);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1002);
 
   // Identification on it: well conditioned, beta recovered.
   std::vector<State> states;
@@ -742,7 +745,7 @@ TEST_CASE("excite: the options, harmonics and rate, and the ranges of a model's 
   options.period = 4;
   options.rate = 50;
   const identify::ExciteResult result = identify::excite(test_ranges(), planar_2r_regressor, 6, options);
-  CHECK(result.q.rows() == 200);
+  CHECK(result.q.rows() == 201);
   CHECK(result.trajectory.a.cols() == 2);
   CHECK(result.trajectory.period == 4);
   CHECK(result.condition_number < result.initial_condition_number);
@@ -753,6 +756,9 @@ TEST_CASE("excite: the options, harmonics and rate, and the ranges of a model's 
   options.rate = 50;
   options.harmonics = 0;
   CHECK_THROWS_AS(identify::excite(test_ranges(), planar_2r_regressor, 6, options), UsageError);
+  options.harmonics = 1;  // at rest at t = 0, one harmonic is all zero
+  CHECK_THROWS_WITH_AS(identify::excite(test_ranges(), planar_2r_regressor, 6, options),
+                       "--harmonics: expected at least 2 (one harmonic at rest at both ends does not move), found 1", UsageError);
 
   // planar_2r has no limits: +-pi about 0. A joint with limits keeps them.
   const std::vector<identify::JointRange> ranges = identify::joint_ranges(eomgen::testing::load_robot("planar_2r"));
@@ -765,6 +771,176 @@ TEST_CASE("excite: the options, harmonics and rate, and the ranges of a model's 
   REQUIRE(ur5_ranges.size() == 6);
   REQUIRE(ur5.joints[0].limits.lower);
   CHECK(ur5_ranges[0].lower == doctest::Approx(model::evaluate(*ur5.joints[0].limits.lower, ur5.defaults())).epsilon(1e-12));
+}
+
+namespace {
+
+/// A trajectory's extremes per joint on a grid of `points` a period, far finer than its samples
+/// or eomgen's own grids.
+struct Extremes {
+  VectorXd lowest, highest, speed, acceleration;
+};
+
+Extremes dense_extremes(const identify::FourierTrajectory& trajectory, int points = 20000) {
+  VectorXd q, qd, qdd;
+  trajectory.evaluate(0, q, qd, qdd);
+  Extremes extremes{q, q, qd.cwiseAbs(), qdd.cwiseAbs()};
+  for (int k = 1; k < points; ++k) {
+    trajectory.evaluate(trajectory.period * k / points, q, qd, qdd);
+    extremes.lowest = extremes.lowest.cwiseMin(q);
+    extremes.highest = extremes.highest.cwiseMax(q);
+    extremes.speed = extremes.speed.cwiseMax(qd.cwiseAbs());
+    extremes.acceleration = extremes.acceleration.cwiseMax(qdd.cwiseAbs());
+  }
+  return extremes;
+}
+
+/// The words of a line, without the "%" that follows a share.
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string word; in >> word;)
+    if (word != "%") out.push_back(word);
+  return out;
+}
+
+/// The test's ranges with limits of the options: |qd| <= 0.9 on both joints (over joint 1's 1.5
+/// of the description), |qdd| <= 2 and 0.6.
+std::vector<identify::JointRange> limited_ranges() { return identify::override_limits(test_ranges(), {0.9}, {2, 0.6}); }
+
+}  // namespace
+
+TEST_CASE("excite: the trajectory starts and ends at rest, in the samples and between them") {
+  for (const int harmonics : {2, 5, 7}) {
+    CAPTURE(harmonics);
+    identify::ExciteOptions options = quick_options();
+    options.harmonics = harmonics;
+    const identify::ExciteResult result = identify::excite(test_ranges(), planar_2r_regressor, 6, options);
+    const Eigen::Index last = result.t.size() - 1;
+    REQUIRE(result.t(last) == result.trajectory.period);
+    CHECK(result.t(0) == 0);
+    // The first and the last samples, as written.
+    for (const Eigen::Index k : {Eigen::Index{0}, last}) {
+      CAPTURE(k);
+      CHECK(result.qd.row(k).cwiseAbs().maxCoeff() < 1e-13);
+      CHECK(result.qdd.row(k).cwiseAbs().maxCoeff() < 1e-13);
+    }
+    CHECK((result.q.row(last) - result.q.row(0)).cwiseAbs().maxCoeff() < 1e-12);
+    // The series itself: qd(0) = sum_l a_il, qdd(0) = w_f sum_l l b_il; at t = T the same.
+    const identify::FourierTrajectory& traj = result.trajectory;
+    const VectorXd l = VectorXd::LinSpaced(harmonics, 1, harmonics);
+    CHECK(traj.a.rowwise().sum().cwiseAbs().maxCoeff() < 1e-14);
+    CHECK((traj.b * l).cwiseAbs().maxCoeff() < 1e-14);
+    VectorXd q, qd, qdd;
+    for (const double t : {0.0, traj.period, 3 * traj.period}) {
+      traj.evaluate(t, q, qd, qdd);
+      CHECK(qd.cwiseAbs().maxCoeff() < 1e-13);
+      CHECK(qdd.cwiseAbs().maxCoeff() < 1e-13);
+    }
+    // And it moves in between: every joint over a good part of its range.
+    for (Eigen::Index i = 0; i < 2; ++i)
+      CHECK(result.q.col(i).maxCoeff() - result.q.col(i).minCoeff() > 0.2 * (test_ranges()[static_cast<std::size_t>(i)].upper -
+                                                                             test_ranges()[static_cast<std::size_t>(i)].lower));
+    CHECK(result.condition_number < result.initial_condition_number);
+  }
+}
+
+TEST_CASE("excite: the options' velocity and acceleration limits over the description's; a bad one is a usage error") {
+  const std::vector<identify::JointRange> kept = identify::override_limits(test_ranges(), {}, {});
+  REQUIRE(kept.size() == 2);
+  CHECK(kept[0].velocity == 1.5);
+  CHECK(!kept[1].velocity);
+  CHECK(!kept[0].acceleration);
+  const std::vector<identify::JointRange> ranges = limited_ranges();
+  CHECK(ranges[0].velocity == 0.9);  // over the description's 1.5
+  CHECK(ranges[1].velocity == 0.9);
+  CHECK(ranges[0].acceleration == 2);
+  CHECK(ranges[1].acceleration == 0.6);
+  CHECK(ranges[0].lower == -1);
+  CHECK(ranges[0].upper == 2);
+
+  CHECK_THROWS_WITH_AS(identify::override_limits(test_ranges(), {1, 2, 3}, {}),
+                       "--max-velocity: expected one value for every joint or one per joint (2), found 3", UsageError);
+  CHECK_THROWS_WITH_AS(identify::override_limits(test_ranges(), {1}, {0}), "--max-acceleration: expected limits greater than 0, found 0",
+                       UsageError);
+  CHECK_THROWS_WITH_AS(identify::override_limits(test_ranges(), {1, -0.5}, {}),
+                       "--max-velocity: expected limits greater than 0, found -0.5", UsageError);
+  CHECK_THROWS_AS(identify::override_limits(test_ranges(), {}, {std::nan("")}), UsageError);
+  CHECK_THROWS_AS(identify::override_limits(test_ranges(), {}, {HUGE_VAL}), UsageError);
+}
+
+TEST_CASE("excite: every position, velocity and acceleration limit holds on a dense grid, and the tightest is nearly reached") {
+  const std::vector<identify::JointRange> ranges = limited_ranges();
+  const identify::ExciteResult result = identify::excite(ranges, planar_2r_regressor, 6, quick_options());
+  const Extremes extremes = dense_extremes(result.trajectory);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    const auto j = static_cast<Eigen::Index>(i);
+    const identify::JointRange& range = ranges[i];
+    CHECK(extremes.lowest(j) >= range.lower);
+    CHECK(extremes.highest(j) <= range.upper);
+    CHECK(extremes.speed(j) <= *range.velocity);
+    CHECK(extremes.acceleration(j) <= *range.acceleration);
+    // The samples too (the bounds are the continuous trajectory's).
+    CHECK(result.qdd.col(j).cwiseAbs().maxCoeff() <= *range.acceleration);
+    // The amplitude is scaled to the tightest limit, not far below it: 99 % of it, less what the
+    // bound between grid points adds.
+    const double middle = (range.lower + range.upper) / 2;
+    const double tightest = std::max({(extremes.highest(j) - middle) / (range.upper - middle),
+                                      (middle - extremes.lowest(j)) / (middle - range.lower), extremes.speed(j) / *range.velocity,
+                                      extremes.acceleration(j) / *range.acceleration});
+    CHECK(tightest > 0.95);
+    CHECK(tightest <= 0.99);
+  }
+  // The acceleration limit of the options is the one that binds joint 2: without it, it goes faster.
+  CHECK(extremes.acceleration(1) / 0.6 > 0.95);
+  const identify::ExciteResult free = identify::excite(test_ranges(), planar_2r_regressor, 6, quick_options());
+  CHECK(dense_extremes(free.trajectory).acceleration(1) > 0.6);
+}
+
+TEST_CASE("excite: the limits table says how much of each limit the trajectory uses") {
+  std::vector<identify::JointRange> ranges = limited_ranges();
+  ranges[1].position_limited = false;  // a joint without position limits: its range is eomgen's own
+  ranges[1].velocity.reset();
+  const identify::ExciteResult result = identify::excite(ranges, planar_2r_regressor, 6, quick_options());
+  const std::string table = identify::limits_table(result.trajectory, ranges, {"\u00e9paule", "elbow"});
+  CAPTURE(table);
+  std::istringstream in(table);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[0].rfind("joint ", 0) == 0);
+  CHECK(contains(lines[0], "|qd| max"));
+  // Aligned: names padded, numbers right-aligned, every line as wide (in code points: a name in
+  // another script takes a column per letter, not per byte).
+  const auto printed_width = [](const std::string& line) {
+    return std::count_if(line.begin(), line.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; });
+  };
+  CHECK(printed_width(lines[1]) == printed_width(lines[0]));
+  CHECK(printed_width(lines[2]) == printed_width(lines[0]));
+
+  const Extremes extremes = dense_extremes(result.trajectory);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    const auto j = static_cast<Eigen::Index>(i);
+    const identify::JointRange& range = ranges[i];
+    const std::vector<std::string> row = words(lines[i + 1]);
+    REQUIRE(row.size() == 8);
+    CHECK(row[0] == (i == 0 ? "\u00e9paule" : "elbow"));
+    // Four significant digits of the extremes; shares to a tenth of a percent.
+    CHECK(std::stod(row[1]) == doctest::Approx(extremes.lowest(j)).epsilon(1e-3));
+    CHECK(std::stod(row[2]) == doctest::Approx(extremes.highest(j)).epsilon(1e-3));
+    CHECK(std::stod(row[4]) == doctest::Approx(extremes.speed(j)).epsilon(1e-3));
+    CHECK(std::stod(row[6]) == doctest::Approx(extremes.acceleration(j)).epsilon(1e-3));
+    CHECK(std::stod(row[7]) == doctest::Approx(100 * extremes.acceleration(j) / *range.acceleration).epsilon(1e-3));
+  }
+  const double middle = 0.5;  // of joint 1's [-1, 2]
+  const double position = std::max((extremes.highest(0) - middle) / 1.5, (middle - extremes.lowest(0)) / 1.5);
+  const std::vector<std::string> first = words(lines[1]), second = words(lines[2]);
+  CHECK(std::stod(first[3]) == doctest::Approx(100 * position).epsilon(1e-3));
+  CHECK(std::stod(first[5]) == doctest::Approx(100 * extremes.speed(0) / 0.9).epsilon(1e-3));
+  CHECK(second[3] == "-");  // no position limit
+  CHECK(second[5] == "-");  // no velocity limit
 }
 
 #ifdef EOMGEN_CLI
