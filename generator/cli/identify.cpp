@@ -83,14 +83,22 @@ void run_excite(const model::Model& model, const ExciteArguments& arguments) {
   if (model.floating_base)
     throw UsageError("excite", "a floating base's motion cannot be commanded; excite the joints of the robot on a fixed base "
                                "(without --floating-base)");
-  const std::vector<identify::JointRange> ranges = identify::joint_ranges(model);
+  // The options' limits checked before the regressor, which takes longer to derive.
+  const std::vector<identify::JointRange> ranges =
+      identify::override_limits(identify::joint_ranges(model), arguments.max_velocity, arguments.max_acceleration);
   const identify::BaseRegressor base = identify::base_regressor_function(model);
   const identify::ExciteResult result =
       identify::excite(ranges, base.evaluate, static_cast<int>(base.names.size()), arguments.options);
+  std::vector<std::string> names;  // each coordinate's joint: a description's names are printed escaped
+  for (int k = 0; k < model.coordinates(); ++k)
+    names.push_back(emit::escape::terminal(model.joints[static_cast<std::size_t>(model.independent_joint(k))].name));
   write_atomically(arguments.output, identify::excite_csv(result));
-  write_stdout(fmt::format("{}: {} samples over {} s; condition number {:.4g} (the first random trajectory's {:.4g})\n",
+  write_stdout(fmt::format("{}: {} samples over {} s, at rest at both ends; condition number {:.4g} (the first random "
+                           "trajectory's {:.4g})\n\nthe share of each limit it uses (of range: how far from the middle of the range towards "
+                           "a limit; -: no limit)\n{}",
                            arguments.output, result.t.size(), model::shortest_decimal(arguments.options.period),
-                           result.condition_number, result.initial_condition_number));
+                           result.condition_number, result.initial_condition_number,
+                           identify::limits_table(result.trajectory, ranges, names)));
 }
 
 }  // namespace eomgen::cli

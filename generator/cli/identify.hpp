@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "identify/excite.hpp"
 #include "model/model.hpp"
@@ -28,9 +29,13 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
 struct ExciteArguments {
   std::string output;  // -o: the CSV to write
   identify::ExciteOptions options;
+  /// --max-velocity, --max-acceleration: empty (the description's limits), one value for every
+  /// joint or one per joint.
+  std::vector<double> max_velocity, max_acceleration;
 };
 
-/// Writes the exciting trajectory of `model`'s joints and prints the condition number reached.
+/// Writes the exciting trajectory of `model`'s joints and prints the condition number reached
+/// and how much of each joint's limits it uses.
 void run_excite(const model::Model& model, const ExciteArguments& arguments);
 
 }  // namespace eomgen::cli

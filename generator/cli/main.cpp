@@ -279,12 +279,20 @@ int run(int argc, char** argv) {
       "excite", "write a trajectory for identification: Fourier series within the joint limits, optimised for the condition number");
   excite->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
   excite->add_option("-o,--output", excite_arguments.output, "the CSV file to write: t, q1.., qd1.., qdd1..")->required();
-  excite->add_option("--harmonics", excite_arguments.options.harmonics, "harmonics per joint (default 5)")
-      ->check(CLI::Range(1, 50));
+  excite->add_option("--harmonics", excite_arguments.options.harmonics,
+                     "harmonics per joint (default 5; at least 2, to start and end at rest)")
+      ->check(CLI::Range(2, 50));
   excite->add_option("--period", excite_arguments.options.period, "the period in seconds, its inverse the base frequency (default 10)")
       ->check(CLI::Range(1e-3, 1e6));
   excite->add_option("--rate", excite_arguments.options.rate, "samples per second (default 100)")->check(CLI::Range(1e-3, 1e6));
   excite->add_option("--seed", excite_arguments.options.seed, "of the random starts: the same seed, the same trajectory (default 1)");
+  std::string max_velocity, max_acceleration;
+  excite->add_option("--max-velocity", max_velocity,
+                     "the largest |qd| (rad/s, m/s): one value for every joint or one per joint, comma-separated; over the "
+                     "description's velocity limits");
+  excite->add_option("--max-acceleration", max_acceleration,
+                     "the largest |qdd| (rad/s^2, m/s^2): one value for every joint or one per joint, comma-separated "
+                     "(a description states none)");
   excite->add_option("--tip", tip, tip_help);
 
   // How descriptions are loaded, on every subcommand.
@@ -353,6 +361,11 @@ int run(int argc, char** argv) {
     if (!(pdflatex_timeout > 0) || !std::isfinite(pdflatex_timeout))
       throw eomgen::UsageError("--pdflatex-timeout", fmt::format("expected a positive number of seconds, found {}", pdflatex_timeout));
     if (report_pdf) eomgen::cli::check_latex_tools(pdflatex_timeout);
+  }
+  if (*excite) {
+    if (excite->count("--max-velocity")) excite_arguments.max_velocity = parse_numbers(max_velocity, "--max-velocity");
+    if (excite->count("--max-acceleration"))
+      excite_arguments.max_acceleration = parse_numbers(max_acceleration, "--max-acceleration");
   }
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;

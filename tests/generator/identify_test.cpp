@@ -983,6 +983,100 @@ TEST_CASE("identify and excite on the command line: a bad log or option is one l
   CHECK(contains(stderr_text(), "eomgen: excite: a floating base's motion cannot be commanded"));
   CHECK(!std::filesystem::exists(written));
 }
+
+TEST_CASE("excite on the command line: at rest at both ends, within the options' limits, a table of how much of each it uses") {
+  const eomgen::testing::Scratch scratch;
+  const std::string robot = std::string(EOMGEN_SOURCE_DIR) + "/robots/planar_2r.yaml";
+  const std::string out = (scratch.dir / "out").string(), err = (scratch.dir / "err").string();
+  const std::string written = (scratch.dir / "traj.csv").string();
+  const auto eomgen_cli = [&](const std::string& args) {
+    return eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' excite '" + robot + "' -o '" + written + "' " + args + " > '" +
+                                out + "' 2> '" + err + "'");
+  };
+  REQUIRE(eomgen_cli("--harmonics 3 --period 2 --rate 50 --max-velocity 1.5 --max-acceleration 4,3") == 0);
+  CHECK(eomgen::testing::read_text(err).empty());
+
+  // The CSV: t, q1, q2, qd1, qd2, qdd1, qdd2, from t = 0 to t = 2 at rest.
+  std::istringstream csv(eomgen::testing::read_text(written));
+  std::string line;
+  REQUIRE(std::getline(csv, line));
+  CHECK(line == "t,q1,q2,qd1,qd2,qdd1,qdd2");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
+    REQUIRE(row.size() == 7);
+    rows.push_back(row);
+  }
+  REQUIRE(rows.size() == 101);
+  CHECK(rows.front()[0] == 0);
+  CHECK(rows.back()[0] == 2);
+  for (const std::vector<double>* row : {&rows.front(), &rows.back()})
+    for (std::size_t c = 3; c < 7; ++c) CHECK(std::abs((*row)[c]) < 1e-13);
+  std::vector<double> speed(2, 0), acceleration(2, 0);
+  for (const std::vector<double>& row : rows)
+    for (std::size_t i = 0; i < 2; ++i) {
+      CHECK(std::abs(row[1 + i]) <= M_PI);  // planar_2r has no limits: +-pi
+      speed[i] = std::max(speed[i], std::abs(row[3 + i]));
+      acceleration[i] = std::max(acceleration[i], std::abs(row[5 + i]));
+    }
+  CHECK(speed[0] <= 1.5);
+  CHECK(speed[1] <= 1.5);
+  CHECK(acceleration[0] <= 4);
+  CHECK(acceleration[1] <= 3);
+
+  // stdout: the condition number, then per joint the extremes and their share of the limits, which
+  // the samples reach to within what falls between them (50 samples a period of the 3rd harmonic).
+  std::istringstream text(eomgen::testing::read_text(out));
+  REQUIRE(std::getline(text, line));
+  CHECK(line.rfind(written + ": 101 samples over 2 s, at rest at both ends; condition number ", 0) == 0);
+  REQUIRE(std::getline(text, line));
+  CHECK(line.empty());
+  REQUIRE(std::getline(text, line));
+  CHECK(line.rfind("the share of each limit it uses", 0) == 0);
+  REQUIRE(std::getline(text, line));
+  CHECK(words(line)[0] == "joint");
+  for (std::size_t i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    REQUIRE(std::getline(text, line));
+    const std::vector<std::string> row = words(line);
+    REQUIRE(row.size() == 8);
+    CHECK(row[0] == "joint" + std::to_string(i + 1));
+    CHECK(row[3] == "-");  // no position limits
+    const double table_speed = std::stod(row[4]), table_acceleration = std::stod(row[6]);
+    CHECK(speed[i] <= table_speed * (1 + 1e-3));
+    CHECK(speed[i] >= table_speed * 0.99);
+    CHECK(acceleration[i] <= table_acceleration * (1 + 1e-3));
+    CHECK(acceleration[i] >= table_acceleration * 0.99);
+    CHECK(std::stod(row[5]) == doctest::Approx(100 * table_speed / 1.5).epsilon(2e-3));
+    CHECK(std::stod(row[7]) == doctest::Approx(100 * table_acceleration / (i == 0 ? 4 : 3)).epsilon(2e-3));
+    // The tightest limit is nearly reached: the amplitude was scaled to it.
+    CHECK(std::max(std::stod(row[5]), std::stod(row[7])) > 95);
+  }
+  CHECK(!std::getline(text, line));
+
+  // A limit not > 0, not a number, or not one per joint: one line on stderr, exit 2, nothing written.
+  std::filesystem::remove(written);
+  for (const auto& refusal : std::vector<std::pair<std::string, std::string>>{
+           {"--max-velocity 0", "eomgen: --max-velocity: expected limits greater than 0, found 0\n"},
+           {"--max-velocity=-1", "eomgen: --max-velocity: expected limits greater than 0, found -1\n"},
+           {"--max-velocity 1,-2", "eomgen: --max-velocity: expected limits greater than 0, found -2\n"},
+           {"--max-acceleration fast", "eomgen: --max-acceleration: expected finite numbers separated by commas, found 'fast'\n"},
+           {"--max-acceleration 1,,2", "eomgen: --max-acceleration: expected finite numbers separated by commas, found ''\n"},
+           {"--max-acceleration inf", "eomgen: --max-acceleration: expected finite numbers separated by commas, found 'inf'\n"},
+           {"--max-acceleration 1,2,3",
+            "eomgen: --max-acceleration: expected one value for every joint or one per joint (2), found 3\n"}}) {
+    const std::string& args = refusal.first;  // a named reference: doctest's CAPTURE takes no structured binding
+    CAPTURE(args);
+    CHECK(eomgen_cli(args) == 2);
+    CHECK(eomgen::testing::read_text(err) == refusal.second);
+    CHECK(eomgen::testing::read_text(out).empty());
+    CHECK(!std::filesystem::exists(written));
+  }
+  CHECK(eomgen_cli("--harmonics 1") == 2);
+  CHECK(contains(eomgen::testing::read_text(err), "--harmonics"));
+}
 #endif
 
 namespace {
