@@ -277,7 +277,7 @@ int run(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"viscous", "coulomb", "offset"}));
   identify->add_option("--coulomb-scale", identify_arguments.friction.coulomb_scale,
-                       "Coulomb friction fitted as f_c tanh(qd / SCALE), sign(qd) smoothed near rest (rad/s or m/s; default 0.01; "
+                       "Coulomb friction fitted as f_c tanh(qd / SCALE), sign(qd) smoothed near rest (rad/s or m/s; default 0.001; "
                        "0: the sign itself)")
       ->check(CLI::Range(0.0, 1e6));
   identify->add_flag("--physical", identify_arguments.physical,

@@ -39,7 +39,7 @@ struct BaseRegressor {
 };
 
 /// Coulomb friction's sign smoothed over this speed (rad/s or m/s) by default: see FrictionOptions.
-constexpr double default_coulomb_scale = 0.01;
+constexpr double default_coulomb_scale = 1e-3;
 
 /// What the fit adds to the description's parameters (identify --friction), and how it models
 /// Coulomb friction.

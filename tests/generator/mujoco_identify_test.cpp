@@ -226,15 +226,15 @@ TEST_CASE("mujoco identify: noise-free, with MuJoCo's frictionloss on, the Coulo
   const identify::BaseRegressor& base = panda_robot(true).base;
   SimulatedLogOptions options;
   options.tau_noise = 0;
-  options.rates = true;  // the trajectory's whole period (10 s): on half of it, each estimate 1-3% lower
+  options.rates = true;  // the trajectory's whole period (10 s)
   const identify::Log log = parse(testing::simulate_log(panda, desired(exciting(1)), options), m);
   const identify::IdentifyResult fit = identify::identify(log, base.evaluate, base.names, base.expressions);
   const VectorXd beta = k_pi(m, base);
-  // MuJoCo's frictionloss is a soft constraint: its force reaches the frictionloss only past a
-  // small velocity, below which it is less (it holds a joint at rest), where the Coulomb column is
-  // sign(qd) times the full value. So the fit finds each a little low: measured 3.3% (joint2,
-  // joint4) to 5.0% (joint7) below the file's, and that misfit near each velocity reversal is the
-  // residual (0.04-0.12 N m RMS), which the other base parameters absorb a part of.
+  // MuJoCo's frictionloss is a soft constraint, made stiff in the test file (solreffriction,
+  // solimpfriction): it holds a joint at rest and slides at nearly the full frictionloss, as the
+  // Coulomb column's f_c tanh(qd / 1e-3) has it. Measured: each estimate within 1.1% of the file's
+  // (joint5 +1.1%, joint4 +0.86%, the others 0.04-0.24%), the residual 0.01-0.05 N m RMS, from the
+  // instants near each velocity reversal where the two differ.
   std::string figures;
   for (std::size_t k = 0; k < base.names.size(); ++k) {
     const int p = base.single[k];
@@ -244,8 +244,7 @@ TEST_CASE("mujoco identify: noise-free, with MuJoCo's frictionloss on, the Coulo
     CAPTURE(joint);
     CHECK(beta(e) == doctest::Approx(frictionloss[joint]).epsilon(1e-12));
     figures += fmt::format(" joint{} {:.4g} ({:+.2g}%)", joint + 1, fit.value(e), 100 * (fit.value(e) - beta(e)) / beta(e));
-    CHECK(fit.value(e) < beta(e));
-    CHECK(fit.value(e) > 0.93 * beta(e));
+    CHECK(std::abs(fit.value(e) - beta(e)) < 0.02 * beta(e));
   }
   CAPTURE(figures);
   CAPTURE(fit.residual_rms.transpose());
@@ -290,16 +289,14 @@ TEST_CASE("mujoco identify: a noisy log of t, q and tau (encoder counts, jitter,
       CHECK(factor.maxCoeff() < 0.25);
       continue;
     }
-    // Measured 0.86, 0.26, 0.64, 0.49, 2.28, 2.11, 1.67 times the noise (sigma 0.14, 0.41,
-    // 0.16, 0.15, 0.023, 0.021, 0.018 N m), within 0.04 of K pi's own 0.86, 0.26, 0.65, 0.49,
-    // 2.24, 2.13, 1.70: the fit is as good as the file's parameters, and what is left is MuJoCo's
-    // soft frictionloss against the Coulomb model's sign(qd), near each velocity reversal, which
-    // the wrist joints' small torques (and so small noise) show most. The target, 2 times the
-    // noise on every joint, is reached on joints 1-4 and 7, not on 5 and 6 until the friction
-    // model fits MuJoCo's better.
+    // Measured 0.88, 0.17, 0.32, 0.32, 0.99, 1.15, 0.68 times the noise, within 0.08 of K pi's
+    // own 0.80, 0.12, 0.30, 0.27, 0.96, 1.08, 0.67: the fit is as good as the file's
+    // parameters, and what is left is MuJoCo's friction near each velocity reversal against the
+    // Coulomb model, which the wrist joints' small torques (and so small noise) show most. The
+    // target: within 2 times the noise on every joint.
     for (int i = 0; i < 7; ++i) {
       CAPTURE(i);
-      CHECK(factor(i) < (i == 4 || i == 5 ? 2.5 : 2.0));
+      CHECK(factor(i) < 2.0);
       CHECK(factor(i) < floor(i) + 0.1);
     }
   }

@@ -1,8 +1,11 @@
 <!-- MuJoCo Menagerie's franka_emika_panda/panda_nohand.xml (github google-deepmind/mujoco_menagerie
      @ 9f1b308338c558aa3465c8190468524e783cfb21, Apache-2.0: the folder's LICENSE), a copy of
-     robots/mjcf/panda_nohand.xml with one change: a frictionloss (Coulomb friction, N m) on each
-     joint, 0.8 at joint1 down to 0.2 at joint7, as identification's test data
-     (tests/generator/mujoco_identify_test.cpp; SOURCES.md beside this file). -->
+     robots/mjcf/panda_nohand.xml with two changes: a frictionloss (Coulomb friction, N m) on each
+     joint, 0.8 at joint1 down to 0.2 at joint7, and that friction's soft constraint made stiff
+     (solreffriction, solimpfriction in the panda class: a joint slides at nearly the full
+     frictionloss, as a real joint's dry friction does, instead of MuJoCo's default give of 20 ms),
+     as identification's test data (tests/generator/mujoco_identify_test.cpp; SOURCES.md beside
+     this file). -->
 <mujoco model="panda">
   <compiler angle="radian" meshdir="assets" autolimits="true"/>
 
@@ -11,7 +14,7 @@
   <default>
     <default class="panda">
       <material specular="0.5" shininess="0.25"/>
-      <joint armature="0.1" damping="1" axis="0 0 1" range="-2.8973 2.8973"/>
+      <joint armature="0.1" damping="1" axis="0 0 1" range="-2.8973 2.8973" solreffriction="0.001 1" solimpfriction="0.99 0.999 0.001"/>
       <general dyntype="none" biastype="affine" ctrlrange="-2.8973 2.8973" forcerange="-87 87"/>
       <default class="finger">
         <joint axis="0 1 0" type="slide" range="0 0.04"/>
