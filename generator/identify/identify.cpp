@@ -119,9 +119,7 @@ BaseRegressor base_regressor_function(const model::Model& model, const FrictionO
     int coordinate_index = 0;
     for (int i = 0; i < model.dof(); ++i) {
       if (model.coordinate(i) != coordinate_index) continue;  // a coupled joint: its source's coordinate
-      const model::Joint& joint = model.joints[static_cast<std::size_t>(i)];
-      symbolic::StandardParameter p = symbolic::standard_parameter(symbolic::StandardParameter::Kind::offset, i, joint.name.raw(),
-                                                                   std::to_string(coordinate_index + 1), 0);
+      const symbolic::StandardParameter p = symbolic::offset_parameter(model, i, coordinate_index);
       out.expressions.push_back(printer.print(p.symbol));
       out.names.push_back(p.name);
       out.standard.push_back(p);

@@ -85,8 +85,8 @@ matrix carried(Dag& dag, const detail::Frame& frame, const matrix& S) {
 
 }  // namespace
 
-StandardParameter standard_parameter(Kind kind, int body, const std::string& owner, const std::string& index, const ex& value) {
-  return make_parameter(kind, body, owner, index, value);
+StandardParameter offset_parameter(const model::Model& model, int joint, int coordinate) {
+  return make_parameter(Kind::offset, joint, model.joints.at(static_cast<std::size_t>(joint)).name.raw(), std::to_string(coordinate + 1), 0);
 }
 
 Regressor derive_regressor(const model::Model& model, const RegressorOptions& options) {

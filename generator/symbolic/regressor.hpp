@@ -53,10 +53,9 @@ struct Regressor {
   GiNaC::matrix Y;                         // nv x P: tau + friction = Y pi
 };
 
-/// A standard parameter of `kind`, named `owner`.suffix ("link2.mcx", "joint3.viscous") with the
-/// symbol of index `index` (mcx2, fv3), whose value over the model's parameters is `value`.
-StandardParameter standard_parameter(StandardParameter::Kind kind, int body, const std::string& owner, const std::string& index,
-                                     const GiNaC::ex& value);
+/// The torque offset of coordinate `coordinate` (0-based), which joint `joint` drives: named
+/// "<joint>.offset", its symbol off<coordinate + 1>, zero in the description.
+StandardParameter offset_parameter(const model::Model& model, int joint, int coordinate);
 
 /// Y of `model` on a new DAG. Throws a ModelError as derive_structured does.
 Regressor derive_regressor(const model::Model& model, const RegressorOptions& options = {});
