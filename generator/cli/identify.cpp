@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <optional>
 #include <iostream>
 
 #include "cli/output.hpp"
@@ -54,9 +57,10 @@ std::string kept_text(const std::string& output, const identify::KeptFit& kept, 
     for (Eigen::Index i = 0; i < kept.torque_difference_rms.size(); ++i)
       joints += fmt::format("{} {} {:.3g} ({:.2g}% of its torque RMS)", i ? "," : "", labels[static_cast<std::size_t>(i)],
                             kept.torque_difference_rms(i), 100 * kept.torque_difference_rms(i) / std::max(kept.tau_rms(i), 1e-300));
-    out += fmt::format("eomgen: warning: {}: no physically consistent description has the fit's base parameters; written: the "
-                       "consistent one whose torques are nearest the fit's, which differ from them by RMS{}\n",
-                       output, joints);
+    out += fmt::format("eomgen: warning: {}: no physically consistent description found with the fit's base parameters (the "
+                       "nearest is {:.1e} from them); written: the consistent one whose torques are nearest the fit's, which "
+                       "differ from them by RMS{}\n",
+                       output, kept.beta_error, joints);
   }
   const auto list = [&](const std::vector<model::Text>& names, const std::string& what) {
     if (!names.empty()) out += fmt::format("eomgen identify: {}: {} {}: {}\n", output, names.size(), what, join(names));
@@ -98,6 +102,28 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   }
   identify::FrictionOptions friction = arguments.friction;
   for (const std::string& term : arguments.friction_terms) (term == "viscous" ? friction.viscous : term == "coulomb" ? friction.coulomb : friction.offset) = true;
+  // --validate: the log's last part held out, or a second log, read (and its rates estimated)
+  // before anything is derived, so that its errors come first.
+  std::optional<identify::Log> held_out;
+  if (!arguments.validate.empty()) {
+    double fraction = 0;
+    const char* end = arguments.validate.c_str() + arguments.validate.size();
+    const auto [stop, ec] = std::from_chars(arguments.validate.c_str(), end, fraction);
+    if (ec == std::errc() && stop == end) {
+      if (!(fraction > 0 && fraction < 1))
+        throw UsageError("--validate", fmt::format("expected a fraction between 0 and 1 (or a log's file name), found {}", arguments.validate));
+      const auto held = static_cast<Eigen::Index>(std::llround(fraction * log.samples()));
+      if (held < 1 || held >= log.samples())
+        throw UsageError("--validate", fmt::format("{} of {} samples leaves no samples to {}", arguments.validate, log.samples(),
+                                                   held < 1 ? "validate on" : "fit"));
+      held_out = identify::log_part(log, log.samples() - held, held);
+      log = identify::log_part(log, 0, log.samples() - held);
+    } else {
+      identify::Log second = identify::read_log(arguments.validate, columns);
+      if (!second.has_qd || !second.has_qdd) second = identify::estimate_rates(second, arguments.cutoff).log;
+      held_out = std::move(second);
+    }
+  }
   const identify::BaseRegressor base = identify::base_regressor_function(model, friction);
   identify::PhysicalConstraint constraint;
   if (arguments.physical) constraint = {base.K, base.standard, identify::standard_parameter_values(model, base.standard)};
@@ -110,7 +136,11 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
   for (std::size_t k = 0; k < columns.v_names.size(); ++k)
     labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : emit::escape::terminal(columns.v_names[k]));
-  const std::string text = arguments.format == "json" ? identify::identify_json(result) : identify::identify_text(result, labels);
+  std::optional<identify::Validation> validation;
+  if (held_out) validation = identify::validate(*held_out, base.evaluate, result.value);
+  const identify::Validation* shown = validation ? &*validation : nullptr;
+  const std::string text =
+      arguments.format == "json" ? identify::identify_json(result, shown) : identify::identify_text(result, labels, shown);
 
   // The description written: every standard parameter of a consistent pi, the physical fit's or
   // (without --physical) the one that keeps the fit's beta nearest the description.

@@ -271,6 +271,9 @@ int run(int argc, char** argv) {
                        "joint: each joint's rows weighted by 1/sigma of its residual in a first ordinary fit (default); "
                        "none: ordinary least squares")
       ->check(CLI::IsMember({"joint", "none"}));
+  identify->add_option("--validate", identify_arguments.validate,
+                       "FRACTION (0 to 1): fit on the log but its last FRACTION and report the torque error there, per joint; "
+                       "or FILE: a second log to report it on");
   identify->add_option("--friction", identify_arguments.friction_terms,
                        "fit these for every joint, comma-separated: viscous, coulomb, offset (a constant torque); "
                        "-o writes viscous and coulomb into the description")

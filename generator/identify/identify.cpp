@@ -390,9 +390,12 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
     result.value = physical->K * result.standard_value;
   }
   const Eigen::VectorXd squares = compressed.joint_squares(result.value);
-  result.std_error.setConstant(B, std::numeric_limits<double>::quiet_NaN());
-  if (physical == nullptr) {
+  result.std_error.resize(B);
+  {
     // Of the fit as solved: sigma^2 (W_w^T W_w)^-1 with W_w the weighted W (W itself unweighted).
+    // For a physical fit, linearized: the same covariance at its own residual, exact where no
+    // consistency constraint is active at the solution, an upper bound where one is (a
+    // constraint only narrows the estimate).
     const double sigma = std::sqrt(squares.dot(weight.cwiseAbs2()) / static_cast<double>(m - B));
     // diag((W^T W)^-1) = diag(P R^-1 R^-T P^T): row j of R^-1 belongs to W's column permutation(j).
     const Eigen::MatrixXd R_inv = R_fit.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(B, B));
@@ -401,7 +404,7 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   result.residual_rms = (squares / static_cast<double>(n)).cwiseSqrt();
   for (Eigen::Index k = 0; k < B; ++k) {
     if (!std::isfinite(result.value(k))) throw degenerate("the estimate of " + emit::escape::terminal(names[static_cast<std::size_t>(k)]));
-    if (physical == nullptr && !std::isfinite(result.std_error(k)))
+    if (!std::isfinite(result.std_error(k)))
       throw degenerate("the standard error of " + emit::escape::terminal(names[static_cast<std::size_t>(k)]));
   }
   if (!result.standard_value.allFinite()) throw degenerate("a standard parameter of the physically consistent fit");
@@ -450,7 +453,44 @@ KeptFit keep_fit(const IdentifyResult& result, const PhysicalConstraint& constra
   return kept;
 }
 
-std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels) {
+Eigen::VectorXd Validation::percent() const { return 100 * error_rms.cwiseQuotient(tau_rms.cwiseMax(1e-300)); }
+
+Validation validate(const Log& log, const BaseRegressorFunction& base_regressor, const Eigen::VectorXd& beta, const Progress& progress) {
+  const CompressedLog compressed = compress(log, base_regressor, beta.size(), 0, -1, progress);
+  Validation out;
+  out.file = log.file;
+  out.samples = log.samples();
+  const double n = std::max(1, out.samples);
+  out.error_rms = (compressed.joint_squares(beta) / n).cwiseSqrt();
+  out.tau_rms = (compressed.tau_squares() / n).cwiseSqrt();
+  return out;
+}
+
+Log log_part(const Log& log, Eigen::Index first, Eigen::Index count) {
+  Log out = log;
+  const auto rows = [&](const Eigen::MatrixXd& x) { return x.size() == 0 ? x : Eigen::MatrixXd(x.middleRows(first, count)); };
+  out.q = rows(log.q);
+  out.qd = rows(log.qd);
+  out.qdd = rows(log.qdd);
+  out.tau = rows(log.tau);
+  if (log.t.size() > 0) out.t = log.t.segment(first, count);
+  out.lines.assign(log.lines.begin() + first, log.lines.begin() + first + count);
+  if (!log.t_columns.empty()) out.t_columns.assign(log.t_columns.begin() + first, log.t_columns.begin() + first + count);
+  out.end_line = first + count < log.samples() ? log.lines[static_cast<std::size_t>(first + count)] : log.end_line;
+  return out;
+}
+
+Eigen::MatrixXd predicted_torques(const Log& log, const BaseRegressorFunction& base_regressor, const Eigen::VectorXd& beta) {
+  Eigen::MatrixXd out(log.samples(), log.nv()), Y_b(log.nv(), beta.size());
+  for (Eigen::Index s = 0; s < log.samples(); ++s) {
+    Y_b.setZero();
+    base_regressor(log.q.row(s).transpose(), log.qd.row(s).transpose(), log.qdd.row(s).transpose(), Y_b);
+    out.row(s) = (Y_b * beta).transpose();
+  }
+  return out;
+}
+
+std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels, const Validation* validation) {
   const std::size_t B = result.names.size();
   std::vector<std::array<std::string, 5>> rows;
   rows.push_back({"base parameter", "expression", "estimate", "std error", "rel. std error"});
@@ -483,11 +523,28 @@ std::string identify_text(const IdentifyResult& result, const std::vector<std::s
     for (Eigen::Index i = 0; i < result.joint_sigma.size(); ++i)
       out += fmt::format("{} {} {:.3g}", i ? "," : "", joint_labels[static_cast<std::size_t>(i)], result.joint_sigma(i));
   }
+  if (result.compressed.samples > 0) {
+    const Eigen::VectorXd tau_rms = (result.compressed.tau_squares() / static_cast<double>(result.compressed.samples)).cwiseSqrt();
+    out += "\nresidual RMS, % of each joint's torque RMS:";
+    for (Eigen::Index i = 0; i < result.residual_rms.size(); ++i)
+      out += fmt::format("{} {} {:.3g}%", i ? "," : "", joint_labels[static_cast<std::size_t>(i)],
+                         100 * result.residual_rms(i) / std::max(tau_rms(i), 1e-300));
+  }
+  if (result.standard_value.size() > 0)
+    out += "\nstandard errors of the physical fit linearized: the free fit's covariance at its residual (an upper bound where a "
+           "consistency constraint is active)";
   out += fmt::format("\ncondition number: {:.4g}\n", result.condition_number);
+  if (validation != nullptr) {
+    out += fmt::format("\nvalidation on {} ({} samples), torque error RMS per joint (% of its torque RMS):", validation->file, validation->samples);
+    const Eigen::VectorXd percent = validation->percent();
+    for (Eigen::Index i = 0; i < validation->error_rms.size(); ++i)
+      out += fmt::format("{} {} {:.3g} ({:.3g}%)", i ? "," : "", joint_labels[static_cast<std::size_t>(i)], validation->error_rms(i), percent(i));
+    out += "\n";
+  }
   return out;
 }
 
-std::string identify_json(const IdentifyResult& result) {
+std::string identify_json(const IdentifyResult& result, const Validation* validation) {
   std::string out = "{\n  \"base_parameters\": [";
   for (std::size_t k = 0; k < result.names.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
@@ -507,7 +564,18 @@ std::string identify_json(const IdentifyResult& result) {
     for (Eigen::Index i = 0; i < result.joint_sigma.size(); ++i) out += (i ? ", " : "") + emit::json_number(result.joint_sigma(i));
     out += "]";
   }
-  out += ",\n  \"condition_number\": " + emit::json_number(result.condition_number) + "\n}\n";
+  out += ",\n  \"condition_number\": " + emit::json_number(result.condition_number);
+  if (validation != nullptr) {
+    const auto array = [](const Eigen::VectorXd& x) {
+      std::string a = "[";
+      for (Eigen::Index i = 0; i < x.size(); ++i) a += (i ? ", " : "") + emit::json_number(x(i));
+      return a + "]";
+    };
+    out += ",\n  \"validation\": {\"file\": " + emit::escape::json_string(model::Text(validation->file)) +
+           ", \"samples\": " + std::to_string(validation->samples) + ", \"error_rms\": " + array(validation->error_rms) +
+           ", \"tau_rms\": " + array(validation->tau_rms) + "}";
+  }
+  out += "\n}\n";
   return out;
 }
 

@@ -122,7 +122,10 @@ struct IdentifyResult {
   std::vector<model::Text> names;  // B
   std::vector<std::string> expressions;  // B
   Eigen::VectorXd value;         // B: the estimates of beta
-  Eigen::VectorXd std_error;     // B; NaN for a physical fit (its constraints make them meaningless)
+  /// B: sqrt of diag(sigma^2 (W_w^T W_w)^-1), sigma^2 the weighted residual's mean square over
+  /// m - B; for a physical fit linearized (the same at its residual: an upper bound where a
+  /// consistency constraint is active)
+  Eigen::VectorXd std_error;
   Eigen::VectorXd standard_value;  // P: a physical fit's pi, empty otherwise
   Eigen::VectorXd residual_rms;  // nv: the RMS of tau's residual, joint by joint
   /// nv: each joint's sigma_j of the first, ordinary fit, by which its rows were divided; empty
@@ -143,18 +146,39 @@ struct IdentifyResult {
 /// the log cannot determine beta: fewer samples than base parameters (at the end of the file), or
 /// a W of rank below B (naming the base parameters the log does not excite), or a fit that
 /// degenerates (an estimate, standard error, residual or the condition number not finite: what
-/// is returned is always finite, but for the standard errors of a physical fit).
+/// is returned is always finite).
 IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regressor,
                         const std::vector<model::Text>& names, const std::vector<std::string>& expressions,
                         const PhysicalConstraint* physical = nullptr, const FitOptions& options = {});
 
+/// How well base parameters predict the torques of a log (identify --validate).
+struct Validation {
+  std::string file;
+  int samples = 0;
+  Eigen::VectorXd error_rms, tau_rms;  // nv: the torque error's RMS, and the measured torque's
+  /// Each joint's error as a percentage of its torque's RMS.
+  Eigen::VectorXd percent() const;
+};
+
+/// The torques Y_b beta of `log`'s samples against its tau, joint by joint (compressed, as the fit is).
+Validation validate(const Log& log, const BaseRegressorFunction& base_regressor, const Eigen::VectorXd& beta,
+                    const Progress& progress = {});
+
+/// The samples [first, first + count) of `log`, named as it is.
+Log log_part(const Log& log, Eigen::Index first, Eigen::Index count);
+
+/// Y_b beta at each of `log`'s samples: a row per sample (the plot's predicted torques).
+Eigen::MatrixXd predicted_torques(const Log& log, const BaseRegressorFunction& base_regressor, const Eigen::VectorXd& beta);
+
 /// The fit as a table for people (name, expression, estimate, std error, relative std error),
 /// then the residual RMS per joint (labelled with `joint_labels`, nv of them) and the condition number.
-std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels);
+std::string identify_text(const IdentifyResult& result, const std::vector<std::string>& joint_labels,
+                          const Validation* validation = nullptr);
 
 /// The fit as JSON: {"base_parameters": [{"name", "expression", "value", "std_error"}, ...],
 /// "residual_rms": [...], "joint_sigma": [...] or null (not weighted), "condition_number": x}.
-std::string identify_json(const IdentifyResult& result);
+/// With a validation, also "validation": {"file", "samples", "error_rms": [...], "tau_rms": [...]}.
+std::string identify_json(const IdentifyResult& result, const Validation* validation = nullptr);
 
 /// A body's standard parameters, Pinocchio's order: (m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy,
 /// I_xz, I_yz, I_zz) with I about the origin of the body's frame, at `values`.

@@ -681,9 +681,10 @@ TEST_CASE("identify --physical: a consistent fit; where the unconstrained one is
   // The constraint is inactive: the same fit as without it, up to the prior's small pull.
   CHECK((fit.value - free_fit.value).cwiseAbs().maxCoeff() < 1e-4);
   CHECK((fit.residual_rms - free_fit.residual_rms).cwiseAbs().maxCoeff() < 1e-6);
-  CHECK(std::isnan(fit.std_error(0)));
-  CHECK(contains(identify::identify_json(fit), "\"std_error\": null"));
-  CHECK(contains(identify::identify_text(fit, {"shoulder", "elbow"}), "  -  "));
+  // Its standard errors, linearized: with the constraint inactive, the free fit's.
+  REQUIRE(fit.std_error.allFinite());
+  CHECK((fit.std_error - free_fit.std_error).cwiseQuotient(free_fit.std_error).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK(!contains(identify::identify_json(fit), "\"std_error\": null"));
 
   // Data whose best base parameters no robot has: I_zz2 < 0 about the elbow.
   VectorXd beta_bad = beta_true;
@@ -1278,6 +1279,32 @@ TEST_CASE("eomgen identify --friction viscous,coulomb,offset fits friction the d
     CHECK(eomgen::model::evaluate(joint.viscous, back.defaults()) == doctest::Approx(viscous[i]).epsilon(1e-8));
     CHECK(eomgen::model::evaluate(joint.coulomb, back.defaults()) == doctest::Approx(coulomb[i]).epsilon(1e-8));
   }
+  // --validate: the last fifth held out, or a second log; the error per joint, in text and JSON.
+  const fs::path second = scratch.dir / "second.csv", text = scratch.dir / "fit.txt";
+  std::ofstream(second) << synthetic_log(m, 100, 9, [&](const Eigen::VectorXd& qd, Eigen::VectorXd& tau) {
+    for (int i = 0; i < 2; ++i) tau[i] += viscous[i] * qd[i] + coulomb[i] * std::tanh(qd[i] / scale) + offset[i];
+  });
+  const std::string fitted = command + " --friction viscous,coulomb,offset --coulomb-scale 0.05";
+  REQUIRE(eomgen::testing::run(fitted + " --validate 0.2 > '" + text.string() + "'") == 0);
+  CHECK(eomgen::testing::read_text(text).find("validation on " + log.string() + " (60 samples), torque error RMS per joint") !=
+        std::string::npos);
+  REQUIRE(eomgen::testing::run(fitted + " --validate '" + second.string() + "' --format json > '" + json.string() + "'") == 0);
+  const fs::path value = scratch.dir / "value.txt";
+  REQUIRE(eomgen::testing::run(fmt::format("jq -j '.validation | .samples, \" \", (.error_rms | max), \" \", (.tau_rms | min)' '{}' > '{}'",
+                                           json.string(), value.string())) == 0);
+  std::istringstream validation(eomgen::testing::read_text(value));
+  int samples = 0;
+  double worst = 1, smallest_tau = 0;
+  validation >> samples >> worst >> smallest_tau;
+  CHECK(samples == 100);
+  CHECK(worst < 1e-8 * smallest_tau);  // noise-free: the fit predicts the second log exactly
+  for (const char* bad : {"0", "1", "-0.5", "1e-9"}) {
+    CAPTURE(bad);
+    CHECK(eomgen::testing::run(fitted + " --validate " + bad + " > /dev/null 2> '" + err.string() + "'") == 2);
+    CHECK(eomgen::testing::read_text(err).find("--validate") != std::string::npos);
+  }
+  CHECK(eomgen::testing::run(fitted + " --validate '" + (scratch.dir / "none.csv").string() + "' > /dev/null 2> '" + err.string() + "'") == 2);
+
   // A term it does not know, or a negative scale: one line, exit 2, nothing written.
   fs::remove(out);
   CHECK(eomgen::testing::run(command + " --friction viscous,dry -o '" + out.string() + "' > /dev/null 2> '" + err.string() + "'") == 2);
@@ -1377,8 +1404,8 @@ TEST_CASE("identify -o where no physical description has the fitted beta: the ne
   REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot + "' '" + log.string() + "' -o '" + out.string() +
                                "' > /dev/null 2> '" + err.string() + "'") == 0);
   const std::string said = eomgen::testing::read_text(err);
-  CHECK(said.find("no physically consistent description has the fit's base parameters; written: the consistent one whose torques "
-                  "are nearest the fit's, which differ from them by RMS") != std::string::npos);
+  CHECK(said.find("no physically consistent description found with the fit's base parameters") != std::string::npos);
+  CHECK(said.find("written: the consistent one whose torques are nearest the fit's, which differ from them by RMS") != std::string::npos);
   CHECK(said.find("wrist_3_joint") != std::string::npos);  // the joints' differences, by name
   const eomgen::model::Model back = eomgen::description::load(out.string());
   for (const auto& joint : back.joints) CHECK(eomgen::identify::physically_consistent(eomgen::identify::standard_parameters(joint.link, back.defaults())));
