@@ -221,8 +221,8 @@ ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::Mat
   Eigen::PartialPivLU<Eigen::MatrixXd> solver = factor(rho);
   Eigen::VectorXd rhs(P + B), pi = prior;
   Eigen::VectorXd Z = project(cones, M * prior), U = Eigen::VectorXd::Zero(M.rows());
-  const double scale = std::max(1e-300, (M * prior).norm() + (M * (K.completeOrthogonalDecomposition().solve(beta))).norm());
-  for (int iteration = 1; iteration <= 20000; ++iteration) {
+  const double scale = std::max(1e-300, (M * prior).norm() + beta.norm());
+  for (int iteration = 1; iteration <= 50000; ++iteration) {
     rhs << D2.cwiseProduct(prior) + rho * M.transpose() * (Z - U), beta;
     pi = solver.solve(rhs).head(P);
     const Eigen::VectorXd Mpi = M * pi;
@@ -232,7 +232,9 @@ ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::Mat
     const double primal = (Mpi - Z).norm(), dual = rho * (M.transpose() * (Z - Z_old)).norm();
     const double tolerance = 1e-13 * std::max({scale, Mpi.norm(), Z.norm()});
     if (primal <= tolerance && dual <= tolerance * std::max(1.0, rho)) break;
-    if (iteration % 25 == 0 && (primal > 10 * dual || dual > 10 * primal)) {
+    // rho kept close to balancing the residuals: at the cones' edge, where the nearest
+    // consistent split usually lies, a looser balance converges many times slower.
+    if (iteration % 25 == 0 && (primal > 1.5 * dual || dual > 1.5 * primal)) {
       const double change = primal > dual ? 2.0 : 0.5;
       rho *= change;
       U /= change;

@@ -119,9 +119,15 @@ void compare(const eomgen::model::Model& m, const std::vector<State>& states, co
   CHECK(worst < 1e-10);
 }
 
+#if EOMGEN_TESTS_SANITIZED
+// Under the sanitizers, which look for memory errors in the emitter, one robot of each kind:
+// symbolic parameters, a tree, a floating base, coupled joints.
+const std::vector<std::string> robots = {"planar_2r", "torso_two_arms", "ur5_floating", "panda_gripper"};
+#else
 const std::vector<std::string> robots = {"planar_2r", "puma560", "torso_two_arms", "ur5_floating",
                                           // with coupled joints (generator/coupled_models.hpp)
                                           "panda_gripper", "torso_coupled", "ur5_floating_coupled"};
+#endif
 
 eomgen::model::Model load(const std::string& name) {
   for (const eomgen::testing::CoupledCase& c : eomgen::testing::coupled_cases())
@@ -239,7 +245,12 @@ void compare_regressor(const eomgen::model::Model& m, const RegressorReference& 
 /// and beta carry them.
 std::vector<eomgen::model::Model> regressor_robots() {
   std::vector<eomgen::model::Model> out;
-  for (const char* name : {"planar_2r", "puma560", "ur5_floating"}) {
+#if EOMGEN_TESTS_SANITIZED
+  const std::vector<const char*> names = {"puma560"};  // friction and armature: every kind of column
+#else
+  const std::vector<const char*> names = {"planar_2r", "puma560", "ur5_floating"};
+#endif
+  for (const char* name : names) {
     eomgen::model::Model m = load(name);
     for (std::size_t k = 0; k < m.joints.size(); ++k) {
       m.joints[k].name = "j" + std::to_string(k) + " \"'%s\\n */ ]] $(x) {}";

@@ -256,7 +256,12 @@ TEST_CASE("mujoco identify: a noisy log of t, q and tau (encoder counts, jitter,
   // noise of 1% of each joint's RMS, the period jittered by 20%; the rates estimated and the fit
   // weighted per joint, as `eomgen identify` does it. The fit's torques against MuJoCo's on
   // another trajectory, simulated noise-free, each joint's RMS error as a multiple of its noise.
-  for (const bool with_frictionloss : {false, true}) {
+#if EOMGEN_TESTS_SANITIZED
+  const std::vector<bool> cases = {true};  // under the sanitizers, the log with friction alone
+#else
+  const std::vector<bool> cases = {false, true};
+#endif
+  for (const bool with_frictionloss : cases) {
     CAPTURE(with_frictionloss);
     const model::Model& m = panda_robot(with_frictionloss).model;
     const identify::BaseRegressor& base = panda_robot(with_frictionloss).base;
@@ -294,6 +299,14 @@ TEST_CASE("mujoco identify: a noisy log of t, q and tau (encoder counts, jitter,
     // parameters, and what is left is MuJoCo's friction near each velocity reversal against the
     // Coulomb model, which the wrist joints' small torques (and so small noise) show most. The
     // target: within 2 times the noise on every joint.
+    // identify -o's description: the consistent standard parameters nearest the file's with the
+    // fit's base parameters; they predict as the fit does.
+    const identify::PhysicalConstraint constraint{base.K, base.standard, identify::standard_parameter_values(m, base.standard)};
+    const identify::KeptFit kept = identify::keep_fit(fit, constraint);
+    CHECK(kept.reproduces);
+    const VectorXd written = prediction_rms(fresh, base, base.K * kept.pi).cwiseQuotient(simulated.tau_sigma);
+    CAPTURE(written.transpose());
+    CHECK((written - factor).cwiseQuotient(factor).maxCoeff() < 0.1);  // within 1.1 times the fit's
     for (int i = 0; i < 7; ++i) {
       CAPTURE(i);
       CHECK(factor(i) < 2.0);
