@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <iostream>
 
 #include "cli/output.hpp"
+#include "cli/pdflatex.hpp"
 #include "emit/yaml_writer.hpp"
 #include "emit/escape.hpp"
+#include "emit/torque_plot.hpp"
 #include "error.hpp"
 #include "identify/identify.hpp"
 #include "identify/log.hpp"
@@ -57,9 +60,9 @@ std::string kept_text(const std::string& output, const identify::KeptFit& kept, 
     for (Eigen::Index i = 0; i < kept.torque_difference_rms.size(); ++i)
       joints += fmt::format("{} {} {:.3g} ({:.2g}% of its torque RMS)", i ? "," : "", labels[static_cast<std::size_t>(i)],
                             kept.torque_difference_rms(i), 100 * kept.torque_difference_rms(i) / std::max(kept.tau_rms(i), 1e-300));
-    out += fmt::format("eomgen: warning: {}: no physically consistent description found with the fit's base parameters (the "
-                       "nearest is {:.1e} from them); written: the consistent one whose torques are nearest the fit's, which "
-                       "differ from them by RMS{}\n",
+    out += fmt::format("eomgen: warning: {}: no physically consistent description found with the fit's base parameters (to "
+                       "1e-9 of the largest; the nearest written is {:.1e} from them); written: the consistent one whose "
+                       "torques are nearest the fit's, which differ from them by RMS{}\n",
                        output, kept.beta_error, joints);
   }
   const auto list = [&](const std::vector<model::Text>& names, const std::string& what) {
@@ -88,6 +91,14 @@ identify::Progress terminal_progress(Eigen::Index samples) {
 }  // namespace
 
 void run_identify(const model::Model& model, const IdentifyArguments& arguments) {
+  // --plot's tools, before any work.
+  const std::string plot_extension = std::filesystem::path(arguments.plot).extension().string();
+  if (!arguments.plot.empty()) {
+    if (plot_extension != ".pdf" && plot_extension != ".png")
+      throw UsageError("--plot", fmt::format("expected a file name ending in .pdf or .png, found {}", arguments.plot));
+    check_latex_tools();
+    if (plot_extension == ".png") check_png_tools();
+  }
   // The log first: its errors need nothing of the regressor, which takes longer to derive.
   const identify::LogColumns columns = identify::log_columns(model);
   identify::Log log = identify::read_log(arguments.data, columns);
@@ -138,6 +149,17 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
     labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : emit::escape::terminal(columns.v_names[k]));
   std::optional<identify::Validation> validation;
   if (held_out) validation = identify::validate(*held_out, base.evaluate, result.value);
+  std::string plot;
+  if (!arguments.plot.empty()) {
+    const identify::Log& shown_log = held_out ? *held_out : log;
+    std::vector<model::Text> joints;
+    for (std::size_t k = 0; k < columns.v_names.size(); ++k)
+      joints.emplace_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : columns.v_names[k]);
+    const std::string pdf = compile_latex(emit::torque_plot_latex(joints, shown_log.t, shown_log.tau,
+                                                                  identify::predicted_torques(shown_log, base.evaluate, result.value),
+                                                                  model::Text(shown_log.file)));
+    plot = plot_extension == ".png" ? pdf_to_png(pdf) : pdf;
+  }
   const identify::Validation* shown = validation ? &*validation : nullptr;
   const std::string text =
       arguments.format == "json" ? identify::identify_json(result, shown) : identify::identify_text(result, labels, shown);
@@ -163,6 +185,7 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   if (!estimated.empty()) std::cerr << "eomgen identify: " << estimated << "\n";
   if (const std::string note = friction_note(base, friction.coulomb_scale); !note.empty()) std::cerr << "eomgen identify: " << note << "\n";
   for (const std::string& warning : result.warnings) std::cerr << "eomgen: warning: " << warning << "\n";
+  if (!arguments.plot.empty()) write_atomically(arguments.plot, plot);
   if (!arguments.output.empty()) {
     write_atomically(arguments.output, yaml);
     for (const std::string& warning : applied.warnings)

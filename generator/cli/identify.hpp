@@ -19,6 +19,7 @@ struct IdentifyArguments {
   bool physical = false;      // fit physically consistent standard parameters only
   std::optional<double> cutoff;  // --cutoff: the low-pass filter's (Hz) where rates are estimated
   std::string weights = "joint";  // --weights: joint (1/sigma per joint) or none
+  std::string plot;      // --plot: FILE.pdf or FILE.png, measured against predicted torque per joint ("" none)
   std::string validate;  // --validate: a fraction in (0, 1) of the log held out at its end, or a second log ("" none)
   std::vector<std::string> friction_terms;  // --friction: viscous, coulomb, offset
   identify::FrictionOptions friction;        // --coulomb-scale; the terms set from friction_terms

@@ -274,6 +274,8 @@ int run(int argc, char** argv) {
   identify->add_option("--validate", identify_arguments.validate,
                        "FRACTION (0 to 1): fit on the log but its last FRACTION and report the torque error there, per joint; "
                        "or FILE: a second log to report it on");
+  identify->add_option("--plot", identify_arguments.plot,
+                       "FILE.pdf or FILE.png: measured against predicted torque, per joint, on the --validate samples (or the log)");
   identify->add_option("--friction", identify_arguments.friction_terms,
                        "fit these for every joint, comma-separated: viscous, coulomb, offset (a constant torque); "
                        "-o writes viscous and coulomb into the description")

@@ -230,4 +230,25 @@ std::string compile_latex(const std::string& tex, double timeout) {
   return read_file(dir.path() + "/report.pdf");
 }
 
+void check_png_tools() {
+  if (find_program("pdftoppm").empty()) throw EmitError("--plot", "pdftoppm is not on PATH, which a PNG needs (on Debian: apt-get install poppler-utils)");
+}
+
+std::string pdf_to_png(const std::string& pdf, int dpi, double timeout) {
+  const std::string pdftoppm = find_program("pdftoppm");
+  if (pdftoppm.empty()) check_png_tools();
+  const TemporaryDirectory dir;
+  {
+    std::ofstream out(dir.path() + "/plot.pdf", std::ios::binary);
+    out << pdf;
+    out.close();
+    if (!out) throw IoError(dir.path() + "/plot.pdf", "cannot write");
+  }
+  const int status = run_program({pdftoppm, "-png", "-r", std::to_string(dpi), "-singlefile", "plot.pdf", "plot"}, dir.path(),
+                                 deadline_after(timeout), fmt::format("{} s", timeout));
+  if (status != 0 || !std::filesystem::exists(dir.path() + "/plot.png"))
+    throw EmitError("--plot: pdftoppm", "exited with status " + std::to_string(status) + " and wrote no PNG");
+  return read_file(dir.path() + "/plot.png");
+}
+
 }  // namespace eomgen::cli

@@ -23,4 +23,10 @@ void check_latex_tools(double timeout = default_pdflatex_timeout);
 /// pdflatex", "did not finish within ...") thrown.
 std::string compile_latex(const std::string& tex, double timeout = default_pdflatex_timeout);
 
+/// Throws EmitError if pdftoppm (poppler-utils), which pdf_to_png runs, is not on PATH.
+void check_png_tools();
+
+/// The first page of `pdf` as a PNG (pdftoppm at `dpi`), within `timeout` seconds.
+std::string pdf_to_png(const std::string& pdf, int dpi = 110, double timeout = default_pdflatex_timeout);
+
 }  // namespace eomgen::cli

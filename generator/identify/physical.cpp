@@ -110,6 +110,17 @@ Eigen::VectorXd project(const Cones& cones, const Eigen::VectorXd& y) {
   return out;
 }
 
+/// Each body's pseudo-inertia in Z moved off the cone's edge, J + 1e-11 |J| 1: a fit usually
+/// ends on the edge (a flat or massless body), where rounding leaves it a hair outside; inside,
+/// it is a body (positive mass, inertia within the triangle inequality) to the description's
+/// checks too, and beta moves by 1e-11 of it.
+void move_inside(const Cones& cones, Eigen::VectorXd& Z) {
+  for (std::size_t b = 0; b < cones.bodies.size(); ++b) {
+    auto J = Z.segment<16>(static_cast<Eigen::Index>(16 * b)).reshaped(4, 4);
+    J += 1e-11 * J.norm() * Eigen::Matrix4d::Identity();
+  }
+}
+
 /// pi of a point of the cones (M's left inverse).
 Eigen::VectorXd pi_of(const Cones& cones, const Eigen::VectorXd& Z, Eigen::Index P) {
   Eigen::VectorXd pi = Eigen::VectorXd::Zero(P);
@@ -166,6 +177,7 @@ Eigen::VectorXd physical_fit(const Eigen::MatrixXd& A, const Eigen::VectorXd& z,
   }
   // The cones' point, consistent exactly (pi itself is within the tolerance of it), and the
   // free parameters as solved.
+  move_inside(cones, Z);
   Eigen::VectorXd out = pi_of(cones, Z, P);
   for (const Eigen::Index j : cones.free) out(j) = pi(j);
   return out;
@@ -241,6 +253,7 @@ ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::Mat
       solver = factor(rho);
     }
   }
+  move_inside(cones, Z);
   ConsistentSplit out;
   out.pi = pi_of(cones, Z, P);
   for (const Eigen::Index j : cones.free) out.pi(j) = pi(j);

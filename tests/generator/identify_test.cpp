@@ -24,6 +24,7 @@
 #include "description/inertia.hpp"
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
+#include "emit/torque_plot.hpp"
 #include "emit/yaml_writer.hpp"
 #include "eomgen/rnea.hpp"
 #include "error.hpp"
@@ -1417,4 +1418,80 @@ TEST_CASE("identify -o where no physical description has the fitted beta: the ne
   const eomgen::identify::BaseRegressor again = eomgen::identify::base_regressor_function(back);
   const Eigen::VectorXd beta_back = again.K * eomgen::identify::standard_parameter_values(back, again.standard);
   CHECK((beta_back - physical.value).cwiseAbs().maxCoeff() <= 1e-6 * physical.value.cwiseAbs().maxCoeff());
+}
+
+TEST_CASE("torque_plot_latex: a plot per joint, names escaped, a long log drawn every k-th sample") {
+  const int n = 4000;
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd measured(n, 2), predicted(n, 2);
+  for (int s = 0; s < n; ++s) {
+    t(s) = 0.001 * s;
+    measured.row(s) << std::sin(t(s)), std::cos(t(s));
+    predicted.row(s) = 1.01 * measured.row(s);
+  }
+  const std::string tex = eomgen::emit::torque_plot_latex({eomgen::model::Text("elbow_$1"), eomgen::model::Text("wrist\\x")}, t, measured,
+                                                          predicted, eomgen::model::Text("log_%.csv"));
+  CHECK(contains(tex, "ylabel={elbow\\_\\allowbreak{}\\$1 (N m)}"));
+  CHECK(contains(tex, "wrist\\textbackslash{}x"));
+  CHECK(contains(tex, "log\\_\\allowbreak{}\\%.csv"));
+  CHECK(!contains(tex, "elbow_$1"));
+  // Two curves per joint, each every 3rd sample: ceil(4000 / 3) = 1334 points, at most torque_plot_points.
+  std::size_t curves = 0;
+  for (std::size_t at = tex.find("\\addplot"); at != std::string::npos; at = tex.find("\\addplot", at + 1)) ++curves;
+  CHECK(curves == 4);
+  CHECK(contains(tex, fmt::format("({:.6g},{:.6g}) ", t(3), measured(3, 0))));
+  CHECK(!contains(tex, fmt::format("({:.6g},{:.6g}) ", t(1), measured(1, 0))));
+}
+
+TEST_CASE("eomgen identify --plot FILE.png draws measured against predicted torque; a name not .pdf or .png is refused") {
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model m = eomgen::testing::load_robot("planar_2r");
+  const fs::path log = scratch.dir / "log.csv", png = scratch.dir / "plot.png", err = scratch.dir / "err.txt";
+  std::ofstream(log) << synthetic_log(m, 200, 4);
+  const std::string command = "'" + std::string(EOMGEN_CLI) + "' identify '" +
+                              (fs::path(EOMGEN_SOURCE_DIR) / "robots" / "planar_2r.yaml").string() + "' '" + log.string() + "'";
+  REQUIRE(eomgen::testing::run(command + " --validate 0.25 --plot '" + png.string() + "' > /dev/null 2> '" + err.string() + "'") == 0);
+  const std::string bytes = eomgen::testing::read_text(png);
+  REQUIRE(bytes.size() > 24);
+  CHECK(bytes.substr(0, 8) == "\x89PNG\r\n\x1a\n");
+  // IHDR's width and height (big-endian, bytes 16-23): a page 18 cm wide at 110 dpi, two plots tall.
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+  };
+  CHECK(be32(16) == 780);
+  CHECK(be32(20) > 300);
+  CHECK(be32(20) < 600);
+  const fs::path bad = scratch.dir / "plot.svg";
+  CHECK(eomgen::testing::run(command + " --plot '" + bad.string() + "' > /dev/null 2> '" + err.string() + "'") == 2);
+  CHECK(contains(eomgen::testing::read_text(err), "--plot: expected a file name ending in .pdf or .png"));
+  CHECK(!fs::exists(bad));
+}
+
+TEST_CASE("identify -o on a description without inertias (massless links) writes the bodies the log found") {
+  const eomgen::testing::Scratch scratch;
+  const eomgen::model::Model truth = eomgen::testing::load_robot("ur5");
+  eomgen::model::Model massless = truth;
+  for (auto& joint : massless.joints) {
+    joint.link.mass = 0;
+    joint.link.com = eomgen::model::vec3(0, 0, 0);
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned k = 0; k < 3; ++k) joint.link.inertia(r, k) = 0;
+  }
+  const fs::path robot = scratch.dir / "massless.yaml", log = scratch.dir / "log.csv", out = scratch.dir / "identified.yaml",
+                 err = scratch.dir / "err.txt";
+  std::ofstream(robot) << eomgen::emit::write_yaml(massless);
+  std::ofstream(log) << synthetic_log(truth, 600, 2);
+  REQUIRE(eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' identify '" + robot.string() + "' '" + log.string() + "' -o '" +
+                               out.string() + "' > /dev/null 2> '" + err.string() + "'") == 0);
+  // From a massless prior, the split converges slowly: in its iterations it comes to 7e-4 of
+  // beta (measured), not 1e-9, and -o falls back to the physical fit, saying so.
+  CHECK(contains(eomgen::testing::read_text(err), "no physically consistent description found with the fit's base parameters"));
+  const eomgen::model::Model back = eomgen::description::load(out.string());
+  const eomgen::identify::BaseRegressor base = eomgen::identify::base_regressor_function(back);
+  const Eigen::VectorXd beta_true = base.K * eomgen::identify::standard_parameter_values(truth, base.standard);
+  const double written_error = torque_error(truth, base, base.K * eomgen::identify::standard_parameter_values(back, base.standard), 200);
+  CHECK(written_error < 1e-3);  // measured 5.2e-5 of the true robot's torques (the log is noise-free)
+  for (const auto& joint : back.joints) CHECK(eomgen::model::evaluate(joint.link.mass, back.defaults()) > 0);
 }
