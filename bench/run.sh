@@ -3,19 +3,21 @@
 # report: the runtime's ns per call, the emitted headers against the runtime (with
 # the target ratios), and eomgen generate's time, memory and op counts (g++ build).
 # Extra arguments go to the benchmark binaries (e.g. --benchmark_min_time=1).
-# EOMGEN_BENCH_GENERATION=0 skips the generation table; EOMGEN_BENCH_JOBS sets the build's -j (2).
+# EOMGEN_BENCH_GENERATION=0 skips the generation table, EOMGEN_BENCH_IDENTIFY=0 the identification one; EOMGEN_BENCH_JOBS sets the build's -j (2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh build bench
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 generation=${EOMGEN_BENCH_GENERATION:-1}
+identification=${EOMGEN_BENCH_IDENTIFY:-1}
 for cxx in g++ clang++; do
   dir=build/bench-${cxx%++}
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DEOMGEN_BUILD_BENCH=ON \
     -DEOMGEN_BUILD_TESTS=OFF -DEOMGEN_BUILD_EXAMPLES=OFF >/dev/null
   targets=(runtime_bench emitted_bench)
   if [ "$cxx" = g++ ] && [ "$generation" != 0 ]; then targets+=(generation_bench); fi
+  if [ "$cxx" = g++ ] && [ "$identification" != 0 ]; then targets+=(identify_bench); fi
   cmake --build "$dir" --parallel "${EOMGEN_BENCH_JOBS:-2}" --target "${targets[@]}" >/dev/null
   for b in runtime_bench emitted_bench; do
     "$dir/bench/$b" --benchmark_format=csv --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
@@ -98,4 +100,13 @@ if [ "$generation" != 0 ]; then
   echo "own process. Time is the best of 3 runs (one from 15 joints on)."
   echo
   cat "$out/generation.md"
+fi
+
+if [ "$identification" != 0 ]; then
+  echo
+  echo "### Identification"
+  echo
+  echo "eomgen identify (g++ build) in a child process, its wall time and peak resident memory."
+  echo
+  build/bench-g/bench/identify_bench
 fi
