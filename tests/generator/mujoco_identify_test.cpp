@@ -299,6 +299,7 @@ TEST_CASE("mujoco identify: a noisy log of t, q and tau (encoder counts, jitter,
     // parameters, and what is left is MuJoCo's friction near each velocity reversal against the
     // Coulomb model, which the wrist joints' small torques (and so small noise) show most. The
     // target: within 2 times the noise on every joint.
+#if !EOMGEN_TESTS_SANITIZED  // its ADMM takes half a minute at -O1 under the sanitizers; the UR5's -o tests run there
     // identify -o's description: the consistent standard parameters nearest the file's with the
     // fit's base parameters; they predict as the fit does.
     const identify::PhysicalConstraint constraint{base.K, base.standard, identify::standard_parameter_values(m, base.standard)};
@@ -307,6 +308,7 @@ TEST_CASE("mujoco identify: a noisy log of t, q and tau (encoder counts, jitter,
     const VectorXd written = prediction_rms(fresh, base, base.K * kept.pi).cwiseQuotient(simulated.tau_sigma);
     CAPTURE(written.transpose());
     CHECK((written - factor).cwiseQuotient(factor).maxCoeff() < 0.1);  // within 1.1 times the fit's
+#endif
     for (int i = 0; i < 7; ++i) {
       CAPTURE(i);
       CHECK(factor(i) < 2.0);
