@@ -32,7 +32,7 @@ std::string join(const std::vector<eomgen::model::Text>& items) {
 }
 
 /// What the fit takes friction to be, where it fits any: "Coulomb friction fitted as f_c
-/// tanh(qd / 0.01) ..."; "" without friction columns.
+/// tanh(qd / 0.001) ..."; "" without friction columns.
 std::string friction_note(const identify::BaseRegressor& base, double coulomb_scale) {
   using Kind = symbolic::StandardParameter::Kind;
   bool coulomb = false, offset = false;
