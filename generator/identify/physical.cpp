@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -234,6 +235,7 @@ ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::Mat
   Eigen::VectorXd rhs(P + B), pi = prior;
   Eigen::VectorXd Z = project(cones, M * prior), U = Eigen::VectorXd::Zero(M.rows());
   const double scale = std::max(1e-300, (M * prior).norm() + beta.norm());
+  double last_check = std::numeric_limits<double>::infinity();
   for (int iteration = 1; iteration <= 50000; ++iteration) {
     rhs << D2.cwiseProduct(prior) + rho * M.transpose() * (Z - U), beta;
     pi = solver.solve(rhs).head(P);
@@ -244,6 +246,12 @@ ConsistentSplit closest_consistent(const Eigen::VectorXd& beta, const Eigen::Mat
     const double primal = (Mpi - Z).norm(), dual = rho * (M.transpose() * (Z - Z_old)).norm();
     const double tolerance = 1e-13 * std::max({scale, Mpi.norm(), Z.norm()});
     if (primal <= tolerance && dual <= tolerance * std::max(1.0, rho)) break;
+    // Where no consistent pi has these base parameters, the primal residual settles at their
+    // distance instead of falling: stop once 5,000 iterations no longer halve it.
+    if (iteration % 5000 == 0) {
+      if (primal > 0.5 * last_check) break;
+      last_check = primal;
+    }
     // rho kept close to balancing the residuals: at the cones' edge, where the nearest
     // consistent split usually lies, a looser balance converges many times slower.
     if (iteration % 25 == 0 && (primal > 1.5 * dual || dual > 1.5 * primal)) {
