@@ -1,7 +1,6 @@
 #include "identify/excite.hpp"
 
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -283,16 +282,6 @@ void FourierTrajectory::evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& 
     qd += a.col(l - 1) * c + b.col(l - 1) * s;
     qdd += w * (b.col(l - 1) * c - a.col(l - 1) * s);
   }
-}
-
-double condition_number(const Eigen::MatrixXd& W) {
-  if (W.rows() < W.cols()) return std::numeric_limits<double>::infinity();
-  // The singular values of W are those of R in W = Q R; R is B x B, W may have thousands of rows.
-  const Eigen::MatrixXd R = Eigen::HouseholderQR<Eigen::MatrixXd>(W).matrixQR().topRows(W.cols()).triangularView<Eigen::Upper>();
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
-  const double smallest = sv(sv.size() - 1);
-  if (!(smallest > sv(0) * std::numeric_limits<double>::epsilon())) return std::numeric_limits<double>::infinity();
-  return sv(0) / smallest;
 }
 
 ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFunction& base_regressor, int num_base_parameters,

@@ -83,8 +83,6 @@ struct ExciteResult {
 ExciteResult excite(const std::vector<JointRange>& ranges, const BaseRegressorFunction& base_regressor,
                     int num_base_parameters, const ExciteOptions& options = {});
 
-/// The condition number of W (largest over smallest singular value; infinity when rank-deficient).
-double condition_number(const Eigen::MatrixXd& W);
 
 /// How far a trajectory goes, per joint: its lowest and highest q, its largest |qd| and |qdd|.
 struct JointExtent {

@@ -159,6 +159,16 @@ BaseRegressor base_regressor_function(const model::Model& model, const FrictionO
   return out;
 }
 
+double condition_number(const Eigen::MatrixXd& W) {
+  if (W.rows() < W.cols()) return std::numeric_limits<double>::infinity();
+  // The singular values of W are those of R in W = Q R; R is B x B, W may have thousands of rows.
+  const Eigen::MatrixXd R = Eigen::HouseholderQR<Eigen::MatrixXd>(W).matrixQR().topRows(W.cols()).triangularView<Eigen::Upper>();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
+  const double smallest = sv(sv.size() - 1);
+  if (!(smallest > sv(0) * std::numeric_limits<double>::epsilon())) return std::numeric_limits<double>::infinity();
+  return sv(0) / smallest;
+}
+
 std::vector<int> single_standard_parameters(const Eigen::MatrixXd& K) {
   std::vector<int> single(static_cast<std::size_t>(K.rows()), -1);
   for (Eigen::Index k = 0; k < K.rows(); ++k) {
@@ -328,8 +338,7 @@ IdentifyResult identify(const Log& log, const BaseRegressorFunction& base_regres
   qr.setThreshold(rank_tolerance);
   const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(B, B).triangularView<Eigen::Upper>();
   if (!R.allFinite()) throw degenerate("the QR decomposition of the stacked regressor");
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();  // those of W
-  const double condition = sv(B - 1) > 0 ? sv(0) / sv(B - 1) : std::numeric_limits<double>::infinity();
+  const double condition = condition_number(R);  // W's: R's singular values are W's
   const auto& permutation = qr.colsPermutation().indices();  // W P = Q R: column j of W P is W's permutation(j)
 
   if (qr.rank() < B) {

@@ -68,6 +68,9 @@ BaseRegressorFunction dag_base_regressor(const symbolic::Regressor& regressor, c
 /// equal to 1), or -1 where beta_k combines several standard parameters.
 std::vector<int> single_standard_parameters(const Eigen::MatrixXd& K);
 
+/// The condition number of W (largest over smallest singular value; infinity when rank-deficient).
+double condition_number(const Eigen::MatrixXd& W);
+
 /// Above this condition number of W, identify() warns that the log does not excite the robot.
 constexpr double condition_warning_threshold = 1e4;
 /// A column of W whose pivot in the QR is below this fraction of the largest pivot is taken as
