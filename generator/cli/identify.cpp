@@ -144,17 +144,17 @@ void run_identify(const model::Model& model, const IdentifyArguments& arguments)
   const identify::IdentifyResult result =
       identify::identify(log, base.evaluate, base.names, base.expressions, arguments.physical ? &constraint : nullptr, options);
 
-  std::vector<std::string> labels;  // each joint's name; a floating base's entries as tau's columns
-  for (std::size_t k = 0; k < columns.v_names.size(); ++k)
-    labels.push_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : emit::escape::terminal(columns.v_names[k]));
+  std::vector<model::Text> joints;   // each joint's name; a floating base's entries as tau's columns
+  std::vector<std::string> labels;   // the same for a terminal
+  for (std::size_t k = 0; k < columns.v_names.size(); ++k) {
+    joints.emplace_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : columns.v_names[k]);
+    labels.push_back(emit::escape::terminal(joints.back()));
+  }
   std::optional<identify::Validation> validation;
   if (held_out) validation = identify::validate(*held_out, base.evaluate, result.value);
   std::string plot;
   if (!arguments.plot.empty()) {
     const identify::Log& shown_log = held_out ? *held_out : log;
-    std::vector<model::Text> joints;
-    for (std::size_t k = 0; k < columns.v_names.size(); ++k)
-      joints.emplace_back(columns.v_names[k].empty() ? "tau" + std::to_string(k + 1) : columns.v_names[k]);
     const std::string pdf = compile_latex(emit::torque_plot_latex(joints, shown_log.t, shown_log.tau,
                                                                   identify::predicted_torques(shown_log, base.evaluate, result.value),
                                                                   model::Text(shown_log.file)));

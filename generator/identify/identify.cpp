@@ -195,12 +195,26 @@ std::string join_names(const std::vector<model::Text>& names, const std::vector<
 
 }  // namespace
 
-Eigen::VectorXd CompressedLog::joint_squares(const Eigen::VectorXd& beta) const {
-  Eigen::VectorXd x(beta.size() + 1);
-  x << beta, -1;
+Eigen::VectorXd CompressedLog::squares(const Eigen::VectorXd& x) const {
   Eigen::VectorXd out(static_cast<Eigen::Index>(joints.size()));
   for (std::size_t j = 0; j < joints.size(); ++j) out(static_cast<Eigen::Index>(j)) = (joints[j] * x).squaredNorm();
   return out;
+}
+
+Eigen::VectorXd CompressedLog::joint_squares(const Eigen::VectorXd& beta) const {
+  Eigen::VectorXd x(beta.size() + 1);
+  x << beta, -1;
+  return squares(x);
+}
+
+Eigen::VectorXd CompressedLog::residual_rms(const Eigen::VectorXd& beta) const {
+  return (joint_squares(beta) / std::max<double>(static_cast<double>(samples), 1)).cwiseSqrt();
+}
+
+Eigen::VectorXd CompressedLog::difference_rms(const Eigen::VectorXd& delta) const {
+  Eigen::VectorXd x(delta.size() + 1);
+  x << delta, 0;
+  return (squares(x) / std::max<double>(static_cast<double>(samples), 1)).cwiseSqrt();
 }
 
 Eigen::VectorXd CompressedLog::tau_squares() const {
@@ -208,6 +222,8 @@ Eigen::VectorXd CompressedLog::tau_squares() const {
   for (std::size_t j = 0; j < joints.size(); ++j) out(static_cast<Eigen::Index>(j)) = joints[j].rightCols<1>().squaredNorm();
   return out;
 }
+
+Eigen::VectorXd CompressedLog::tau_rms() const { return (tau_squares() / std::max<double>(static_cast<double>(samples), 1)).cwiseSqrt(); }
 
 namespace {
 
@@ -438,13 +454,8 @@ KeptFit keep_fit(const IdentifyResult& result, const PhysicalConstraint& constra
   if (!split.reproduces) kept.pi = physical_fit(result.fit_factor, result.fit_factor * beta, constraint.K, constraint.standard, constraint.prior);
   const Eigen::VectorXd difference = constraint.K * kept.pi - beta;
   kept.beta_error = difference.cwiseAbs().maxCoeff();
-  const double n = std::max<double>(static_cast<double>(result.compressed.samples), 1);
-  Eigen::VectorXd with_zero_tau(difference.size() + 1);
-  with_zero_tau << difference, 0;
-  kept.torque_difference_rms.resize(static_cast<Eigen::Index>(result.compressed.joints.size()));
-  for (std::size_t j = 0; j < result.compressed.joints.size(); ++j)
-    kept.torque_difference_rms(static_cast<Eigen::Index>(j)) = std::sqrt((result.compressed.joints[j] * with_zero_tau).squaredNorm() / n);
-  kept.tau_rms = (result.compressed.tau_squares() / n).cwiseSqrt();
+  kept.torque_difference_rms = result.compressed.difference_rms(difference);
+  kept.tau_rms = result.compressed.tau_rms();
 
   const std::vector<int> single = single_standard_parameters(constraint.K);
   std::vector<bool> alone(constraint.standard.size(), false);
@@ -469,9 +480,8 @@ Validation validate(const Log& log, const BaseRegressorFunction& base_regressor,
   Validation out;
   out.file = log.file;
   out.samples = log.samples();
-  const double n = std::max(1, out.samples);
-  out.error_rms = (compressed.joint_squares(beta) / n).cwiseSqrt();
-  out.tau_rms = (compressed.tau_squares() / n).cwiseSqrt();
+  out.error_rms = compressed.residual_rms(beta);
+  out.tau_rms = compressed.tau_rms();
   return out;
 }
 
@@ -533,7 +543,7 @@ std::string identify_text(const IdentifyResult& result, const std::vector<std::s
       out += fmt::format("{} {} {:.3g}", i ? "," : "", joint_labels[static_cast<std::size_t>(i)], result.joint_sigma(i));
   }
   if (result.compressed.samples > 0) {
-    const Eigen::VectorXd tau_rms = (result.compressed.tau_squares() / static_cast<double>(result.compressed.samples)).cwiseSqrt();
+    const Eigen::VectorXd tau_rms = result.compressed.tau_rms();
     out += "\nresidual RMS, % of each joint's torque RMS:";
     for (Eigen::Index i = 0; i < result.residual_rms.size(); ++i)
       out += fmt::format("{} {} {:.3g}%", i ? "," : "", joint_labels[static_cast<std::size_t>(i)],

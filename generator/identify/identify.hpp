@@ -96,10 +96,17 @@ struct PhysicalConstraint {
 struct CompressedLog {
   Eigen::Index samples = 0;
   std::vector<Eigen::MatrixXd> joints;  // nv
-  /// Sum over the joints of ||F_j [beta; -1]||^2 joint by joint: the residual's squares.
+  /// Each joint's ||F_j x||^2 for x of B + 1 entries: [beta; -1] gives the residual's squares,
+  /// [delta beta; 0] those of the torques delta beta adds.
+  Eigen::VectorXd squares(const Eigen::VectorXd& x) const;
+  /// The residual's squares of beta, joint by joint, and their RMS over the samples.
   Eigen::VectorXd joint_squares(const Eigen::VectorXd& beta) const;
-  /// Each joint's sum of tau^2.
+  Eigen::VectorXd residual_rms(const Eigen::VectorXd& beta) const;
+  /// The RMS of the torques Y_b delta, joint by joint.
+  Eigen::VectorXd difference_rms(const Eigen::VectorXd& delta) const;
+  /// Each joint's sum of tau^2, and tau's RMS.
   Eigen::VectorXd tau_squares() const;
+  Eigen::VectorXd tau_rms() const;
 };
 
 /// Called now and then while a log is compressed: samples done, of the total.
