@@ -18,7 +18,7 @@ if(mujoco_includes)
 endif()
 set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)  # the tests and the fuzz targets link it too
 
-file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp identify/*.cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp emit/*/*.cpp identify/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -365,7 +365,7 @@ int run(int argc, char** argv) {
     if (!name.empty())
       if (const auto problem = eomgen::description::identifier_problem(name, eomgen::description::IdentifierUse::robot))
         throw eomgen::UsageError("--name", *problem);
-    if (generate->count("--functions")) selected_functions = eomgen::emit::parse_functions(functions);
+    if (generate->count("--functions")) selected_functions = eomgen::ir::parse_functions(functions);
     eomgen::cli::check_output_directory(output);
     if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && stats)
       throw eomgen::UsageError("--stats", "applies to the C++ header only (--lang cpp)");

@@ -35,7 +35,7 @@ struct Prepared {
   symbolic::StructuredEquations eq;
   std::vector<GiNaC::symbol> tau_in;
   std::vector<ir::Routine> routines;
-  std::vector<HeaderFunction> functions;  // in the header's order (header_functions), then the regressor's
+  std::vector<ir::HeaderFunction> functions;  // in the header's order (ir::header_functions), then the regressor's
   std::vector<std::string> warnings;
   std::optional<RegressorRoutines> regressor;  // --regressor
 };
@@ -45,15 +45,15 @@ Prepared prepare(const model::Model& model, const std::optional<std::set<std::st
   for (const model::Parameter& par : model.parameters)
     if (!std::isfinite(par.value)) throw EmitError("generate: Params." + par.name, "the default is not finite");
   Prepared out{symbolic::derive_structured(model), {}, {}, {}, {}, {}};
-  const std::optional<Singularity> singular = find_singularity(model, out.eq);
+  const std::optional<symbolic::Singularity> singular = symbolic::find_singularity(model, out.eq);
   const bool structural = singular && singular->every_parameter;
   if (singular)
     out.warnings.push_back(structural ? fmt::format("M is singular in {} for any parameter values: forward_dynamics is not defined", escape::terminal(singular->text))
                                       : fmt::format("M is singular at the default parameters in {}: forward_dynamics gives inf or nan there",
                                                     escape::terminal(singular->text)));
-  out.routines = header_routines(model, out.eq, out.tau_in, {}, !structural, false, selection);
+  out.routines = ir::header_routines(model, out.eq, out.tau_in, {}, !structural, false, selection);
   // What the model does not define, in its place, with the reason (as the C++ header does).
-  out.functions = header_functions(out.routines, singular, selection);
+  out.functions = ir::header_functions(out.routines, singular, selection);
   // The regressor's functions after the others, as in the C++ header (whatever --functions says).
   if (regressor) {
     out.regressor = regressor_routines(model);
@@ -63,7 +63,7 @@ Prepared prepare(const model::Model& model, const std::optional<std::set<std::st
 }
 
 /// Whether `f` is one of the regressor's (ir::regressor_signatures), printed by regressor_printer.
-bool is_regressor(const HeaderFunction& f) {
+bool is_regressor(const ir::HeaderFunction& f) {
   const std::vector<ir::Signature>& table = ir::regressor_signatures();
   return std::any_of(table.begin(), table.end(), [&](const ir::Signature& s) { return &s == f.signature; });
 }
@@ -185,7 +185,7 @@ std::vector<std::string> banner(const model::Model& model, const HeaderOptions& 
   for (std::size_t k = 0; k < model.tips.size(); ++k)
     out.push_back(fmt::format("  {} {}, fixed in {}", k + (one ? 1 : 0), text(frame_name(model, k)), text(model.link_name(model.tips[k].link))));
   out.push_back("Operations per call:");
-  for (const HeaderFunction& f : p.functions)
+  for (const ir::HeaderFunction& f : p.functions)
     for (std::size_t k = 0; k < f.routines.size(); ++k)
       out.push_back(fmt::format("  {:<30} {}", f.routines.size() > 1 ? fmt::format("{} (frame {})", f.signature->name, k) : f.signature->name,
                                 f.routines[k]->ops().text()));
@@ -312,7 +312,7 @@ std::string python_module(const model::Model& model, const HeaderOptions& option
   out += "def _check(function, name, x, size):\n"
          "    if len(x) != size:\n"
          "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n";
-  for (const HeaderFunction& f : p.functions) {
+  for (const ir::HeaderFunction& f : p.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
     for (const ir::Input in : sig.inputs) args += (args.empty() ? "" : ", ") + std::string(ir::name(in));
@@ -434,7 +434,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
   out += fmt::format("/* The model's parameters. */\ntypedef struct {{\n{}}} {}_params;\n\n", fields, name);
   out += fmt::format("/* The description's values. */\nstatic const {0}_params {0}_default_params = {{{1}}};\n\n", name, defaults);
   out += fmt::format("static inline double {}_sign(double x) {{ return (double)((x > 0) - (x < 0)); }}\n", name);
-  for (const HeaderFunction& f : p.functions) {
+  for (const ir::HeaderFunction& f : p.functions) {
     if (f.routines.empty()) {
       out += fmt::format("\n/* {}: not defined: {}. */\n", f.signature->name, escape::c_comment(f.reason));
       continue;
@@ -533,7 +533,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     }
   }
   out += "    end\n";
-  for (const HeaderFunction& f : p.functions) {
+  for (const ir::HeaderFunction& f : p.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
     for (const ir::Input in : sig.inputs) args += (args.empty() ? "" : ", ") + std::string(ir::name(in));

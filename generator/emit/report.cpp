@@ -76,10 +76,10 @@ EmittedDynamics::EmittedDynamics(const model::Model& model) : n_(model.dof()) {
   if (model.floating_base) throw EmitError(subject, "a floating base falls freely: the free swing is simulated for a fixed base only");
   if (n_ == 0) throw EmitError(subject, "expected at least one moving joint, found none");
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
-  if (const std::optional<Singularity> singular = find_singularity(model, eq))
+  if (const std::optional<symbolic::Singularity> singular = symbolic::find_singularity(model, eq))
     throw EmitError(subject, "M is singular at the default parameters in " + escape::terminal(singular->text) + ": forward dynamics is not defined there");
   std::vector<GiNaC::symbol> tau_in;
-  const std::vector<ir::Routine> routines = header_routines(model, eq, tau_in);
+  const std::vector<ir::Routine> routines = ir::header_routines(model, eq, tau_in);
   std::vector<GiNaC::symbol> symbols(eq.q.begin(), eq.q.end());
   symbols.insert(symbols.end(), eq.qd.begin(), eq.qd.end());
   symbols.insert(symbols.end(), tau_in.begin(), tau_in.end());

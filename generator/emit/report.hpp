@@ -51,7 +51,7 @@ void check_report_options(const model::Model& model, const ReportOptions& option
 /// The model with every joint's viscous and Coulomb friction removed (a conservative system).
 model::Model without_friction(const model::Model& model);
 
-/// The header's forward_dynamics, kinetic_energy and potential_energy (header_routines) at the
+/// The header's forward_dynamics, kinetic_energy and potential_energy (ir::header_routines) at the
 /// parameters' defaults, evaluated with doubles by emit::Evaluator. Fixed-base models; throws
 /// EmitError for a floating base, and where the header would not define forward_dynamics or M
 /// is singular at the defaults.

@@ -12,6 +12,7 @@
 
 #include "ir/signature.hpp"
 #include "symbolic/dag.hpp"
+#include "symbolic/schedules.hpp"
 
 namespace eomgen::ir {
 
@@ -51,19 +52,7 @@ Output scalar_output(const std::string& name, const GiNaC::ex& e);
 /// A routine's tangent rows (symbolic::Dag::TangentProgram): each a row of lanes, computed whole
 /// from earlier rows and coefficients over the routine's inputs and targets; an output entry can
 /// be one lane of a row.
-struct Rows {
-  std::vector<symbolic::Dag::TangentProgram::Row> rows;
-  struct Entry {
-    std::size_t output;  // index into the routine's outputs
-    unsigned r, k;       // the entry
-    int row;
-    unsigned lane;
-  };
-  /// Each such output entry is its lane plus the entry's expression in the outputs (mostly zero;
-  /// h's friction in dynamics_terms). Of a symmetric output, either triangle's; the emitter
-  /// writes the entry and its mirror.
-  std::vector<Entry> entries;
-};
+using Rows = symbolic::TangentRows;
 
 struct Routine {
   std::string name;

@@ -72,7 +72,7 @@ TEST_CASE("a chain of prismatic joints only: M constant, c and C zero, every joi
   for (int k = 0; k < 4; ++k) CHECK(contains(h.text, fmt::format("//   q[{}] slide{} (prismatic, m)", k, k + 1)));
   symbolic::StructuredEquations eq = symbolic::derive_structured(m);
   std::vector<GiNaC::symbol> tau_in;
-  for (const ir::Routine& r : emit::header_routines(m, eq, tau_in)) {
+  for (const ir::Routine& r : ir::header_routines(m, eq, tau_in)) {
     CAPTURE(r.name);
     CHECK(r.ops().trig == 0);  // no angle anywhere
     const std::vector<GiNaC::ex> entries = ir::inline_routine(r);

@@ -80,7 +80,7 @@ TEST_CASE("the header's functions are the signatures' table, and the docs and th
   symbolic::StructuredEquations eq = symbolic::derive_structured(model);
   std::vector<GiNaC::symbol> tau_in;
   std::set<std::string> made;
-  for (const ir::Routine& r : emit::header_routines(model, eq, tau_in)) {
+  for (const ir::Routine& r : ir::header_routines(model, eq, tau_in)) {
     CAPTURE(r.name);
     REQUIRE(r.signature != nullptr);
     CHECK(r.signature->name == r.name);
@@ -204,7 +204,7 @@ TEST_CASE("a routine computes what it was made from (CSE round trip), for every 
     std::vector<GiNaC::symbol> tau_in;
     // The outputs as the DAG has them, before the routines rename and inline.
     const auto n = static_cast<unsigned>(m.dof());
-    const std::vector<ir::Routine> routines = emit::header_routines(m, eq, tau_in);
+    const std::vector<ir::Routine> routines = ir::header_routines(m, eq, tau_in);
     // One routine per function of the table (these chains have one tip frame), in its order.
     REQUIRE(routines.size() == ir::header_signatures().size());
     for (std::size_t k = 0; k < routines.size(); ++k) CHECK(routines[k].name == ir::header_signatures()[k].name);

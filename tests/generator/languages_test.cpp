@@ -377,7 +377,7 @@ TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal t
     compare(m, states, eomgen::testing::read_text(out));
     std::string want = "mass_matrix: q has " + std::to_string(m.nq() + 1) + " entries, expected " + nq + "\ntip_pose: frame " +
                        std::to_string(m.tips.size() + 1) + " is not one of 1.." + std::to_string(m.tips.size()) + "\n";
-    if (m.floating_base) want += "coriolis_matrix: " + eomgen::emit::undefined_reason("coriolis_matrix", std::nullopt).raw() + "\n";
+    if (m.floating_base) want += "coriolis_matrix: " + eomgen::ir::undefined_reason("coriolis_matrix", std::nullopt).raw() + "\n";
     CHECK(eomgen::testing::read_text(err) == want);
   }
 }
