@@ -51,6 +51,39 @@ Input input_kind(ir::Input in) {
   throw std::logic_error("input_kind: not an ir::Input");
 }
 
+/// A size as the header spells it: nq, dof, 6, 4, 1, num_parameters, num_base_parameters.
+const char* size_text(ir::Size z) {
+  switch (z) {
+    case ir::Size::nq: return "nq";
+    case ir::Size::nv: return "dof";
+    case ir::Size::six: return "6";
+    case ir::Size::four: return "4";
+    case ir::Size::one: return "1";
+    case ir::Size::parameters: return "num_parameters";
+    case ir::Size::base_parameters: return "num_base_parameters";
+  }
+  throw std::logic_error("size_text: not an ir::Size");
+}
+
+/// A result's C++ type: the header's aliases (S, Vector<S>, Matrix<S>, Pose<S>, Jacobian<S>,
+/// Twist<S>), else an Eigen::Matrix of its sizes.
+std::string cpp_type(const ir::Result& r) {
+  using Z = ir::Size;
+  const std::pair<Z, Z> shape{r.rows, r.cols};
+  if (shape == std::pair{Z::one, Z::one}) return "S";
+  if (shape == std::pair{Z::nv, Z::one}) return "Vector<S>";
+  if (shape == std::pair{Z::nv, Z::nv}) return "Matrix<S>";
+  if (shape == std::pair{Z::four, Z::four}) return "Pose<S>";
+  if (shape == std::pair{Z::six, Z::nv}) return "Jacobian<S>";
+  if (shape == std::pair{Z::six, Z::one}) return "Twist<S>";
+  return fmt::format("Eigen::Matrix<S, {}, {}>", size_text(r.rows), size_text(r.cols));
+}
+
+/// What a function returns: its one result's type, or its struct's.
+std::string result_type(const ir::Signature& s) {
+  return s.results.size() == 1 ? cpp_type(s.results[0]) : s.result_struct + "<S>";
+}
+
 /// template <class Q, class Qd, class S = typename Q::Scalar> Vector<S> name(const
 /// Eigen::MatrixBase<Q>& q, ...): any Eigen expression of the right size (a VectorXd, a Map, a
 /// segment), S its scalar; `definition`'s parameters are the arguments the prologue copies.
@@ -69,7 +102,7 @@ std::string signature(const std::string& name, const ir::Signature& spec, bool d
   parameters += definition ? "class S" : fmt::format("class S = typename {}::Scalar", input_kind(spec.inputs.at(0)).parameter);
   if (spec.params) args += std::string(definition ? "[[maybe_unused]] " : "") + "const P& p" + (definition ? "" : " = P{}");
   else if (!args.empty()) args.resize(args.size() - 2);
-  return fmt::format("template <{}>\n{} {}({})", parameters, spec.result, name, args);
+  return fmt::format("template <{}>\n{} {}({})", parameters, result_type(spec), name, args);
 }
 
 /// A definition's first lines: each input's size checked (at compile time where it is known), and
@@ -159,22 +192,18 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Cp
     require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
     return printer.print(e);
   };
-  const bool scalar = spec.result == "S";
-  const unsigned nv = r.outputs.at(0).rows;  // every routine's first output has nv rows (a tip pose's 4: unused)
+  const bool scalar = spec.scalar();
   std::string out, names;
   if (!scalar)
     for (const ir::Output& o : r.outputs) {
       const std::string& v = o.name;
-      // A single output is the result type; a struct's members are nv x nv, nv x 1, or spelled out.
-      const std::string type = r.outputs.size() == 1 ? spec.result
-                               : o.cols == 1                ? "Vector<S>"
-                               : o.rows == nv && o.cols == nv ? "Matrix<S>"
-                                                              : fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.cols);
-      // Several outputs are the result's members, written in place (returning {M, h} copied them).
+      // A single output is the result type; several are the result's members, written in place
+      // (returning {M, h} copied them).
+      const std::string type = result_type(spec);
       if (r.outputs.size() == 1)
         out += fmt::format("  {} {} = {}::Zero();\n", type, v, type);
       else
-        out += fmt::format("{}  auto& {} = result.{};\n  {}.setZero();\n", out.empty() ? "  " + spec.result + " result;\n" : "", v, v, v);
+        out += fmt::format("{}  auto& {} = result.{};\n  {}.setZero();\n", out.empty() ? "  " + type + " result;\n" : "", v, v, v);
       names += (names.empty() ? "" : ", ") + v;
     }
   const auto target = [&](std::size_t k) { return r.assignments[k].target.get_name(); };
@@ -406,16 +435,18 @@ std::string support_text() {
 /// The structs the functions return (ir::result_structs), for the template's $result_structs$.
 std::string result_structs_text() {
   std::string out;
-  for (const ir::ResultStruct& r : ir::result_structs()) {
+  for (const ir::Signature* s : ir::result_structs()) {
     // Members of one type share a line: Matrix<S> dtau_dq, dtau_dqd;
     std::string members, type;
-    for (const auto& [t, name] : r.members) {
+    for (const ir::Result& r : s->results) {
+      const std::string t = cpp_type(r);
       if (t != type) members += (type.empty() ? "  " : ";\n  ") + t + " ";
       else members += ", ";
-      members += name;
+      members += r.name;
       type = t;
     }
-    out += fmt::format("{}/// {}\ntemplate <class S> struct {} {{\n{};\n}};", out.empty() ? "" : "\n", r.doc, r.name, members);
+    out += fmt::format("{}/// {}\ntemplate <class S> struct {} {{\n{};\n}};", out.empty() ? "" : "\n", s->result_struct_doc,
+                       s->result_struct, members);
   }
   return out;
 }

@@ -104,12 +104,8 @@ std::pair<std::string, std::string> parameter_name_lists(const RegressorRoutines
 
 /// The size of an input as a language spells it: `nq`, `nv` or 6.
 std::string input_size(ir::Input in, const std::string& nq, const std::string& nv) {
-  switch (ir::size(in)) {
-    case ir::Size::nq: return nq;
-    case ir::Size::nv: return nv;
-    case ir::Size::six: return "6";
-  }
-  throw std::logic_error("input_size: not an ir::Size");
+  const ir::Size z = ir::size(in);
+  return z == ir::Size::nq ? nq : z == ir::Size::nv ? nv : std::to_string(ir::fixed_size(z));
 }
 
 /// The spellings of the inputs and parameters: `index(name, k)` for an input's entry k, `param`
@@ -221,7 +217,7 @@ std::string array_body(const ir::Routine& r, const CppPrinter& printer, const st
   };
   for (const ir::Assignment& a : r.assignments)
     out += fmt::format("{}{} = {}{}\n", indent, a.target.get_name(), print(a.value, a.target.get_name()), syntax.end);
-  if (r.signature->result == "S")
+  if (r.signature->scalar())
     return out + fmt::format("{}{}{}{}\n", indent, syntax.scalar(r.outputs[0]), print(r.outputs[0].at(0, 0), r.outputs[0].name), syntax.end);
   for (const ir::Output& o : r.outputs) {
     out += fmt::format("{}{} = {}{}\n", indent, o.name, syntax.zeros(o), syntax.end);
@@ -246,7 +242,7 @@ const ArraySyntax python_syntax{
 
 std::string python_body(const ir::Routine& r, const CppPrinter& printer, const std::string& indent) {
   std::string out = array_body(r, printer, indent, python_syntax);
-  if (r.signature->result == "S") return out;
+  if (r.signature->scalar()) return out;
   std::string names;
   for (const ir::Output& o : r.outputs) names += (names.empty() ? "" : ", ") + o.name;
   return out + fmt::format("{}return {}\n", indent, names);
@@ -354,7 +350,7 @@ std::string c_body(const ir::Routine& r, const CppPrinter& printer, const std::s
   for (const ir::Assignment& a : r.assignments)
     out += fmt::format("{}const double {} = {};\n", indent, a.target.get_name(), print(a.value, a.target.get_name()));
   const ir::Signature& sig = *r.signature;
-  if (sig.result == "S") return out + fmt::format("{}return {};\n", indent, print(r.outputs[0].at(0, 0), r.outputs[0].name));
+  if (sig.scalar()) return out + fmt::format("{}return {};\n", indent, print(r.outputs[0].at(0, 0), r.outputs[0].name));
   for (const ir::Output& o : r.outputs) {
     for (unsigned i = 0; i < o.rows; ++i)
       for (unsigned k = 0; k < o.cols; ++k) {
@@ -446,7 +442,7 @@ std::string c_header(const model::Model& model, const HeaderOptions& options, co
       args += fmt::format("{}const double {}[{}]", args.empty() ? "" : ", ", ir::name(in), input_size(in, upper + "_NQ", upper + "_NV"));
     if (sig.per_frame) args += ", int frame";
     if (sig.params) args += fmt::format(", const {}_params* params", name);
-    const bool scalar = sig.result == "S";
+    const bool scalar = sig.scalar();
     if (!scalar)
       for (const ir::Output& o : first.outputs) args += fmt::format(", double {}[{}]", o.name, o.rows * o.cols);
     out += fmt::format("\n/* {}{} */\nstatic inline {} {}_{}({}) {{\n", sig.doc, f.routines.size() == 1 ? " " + first.ops().text() + "." : "",
@@ -540,7 +536,7 @@ std::string matlab_class(const model::Model& model, const HeaderOptions& options
     if (sig.per_frame) args += ", frame";
     if (sig.params) args += ", p";
     std::string results;
-    if (f.routines.empty() || sig.result == "S") {
+    if (f.routines.empty() || sig.scalar()) {
       results = f.routines.empty() ? "varargout" : f.routines[0]->outputs[0].name;
     } else {
       for (const ir::Output& o : f.routines[0]->outputs) results += (results.empty() ? "" : ", ") + o.name;

@@ -52,8 +52,8 @@ std::string instantiation_header() {
       args += std::string(args.empty() ? "" : ", ") + (size == ir::Size::nq ? "q" : size == ir::Size::six ? "F" : "v");
     }
     std::string value = s.name + "(" + args + ")";
-    if (const ir::ResultStruct* r = ir::result_struct(s)) value += "." + r->members.front().second;
-    if (s.result != "S") value += ".sum()";
+    if (s.results.size() > 1) value += "." + s.results.front().name;
+    if (!s.scalar()) value += ".sum()";
     lines.push_back(s.defined_if == ir::Defined::always
                         ? fmt::format("  sum += {};", value)
                         : fmt::format("  if constexpr ({}) sum += {};", ir::header_condition(s.defined_if), value));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 #include "error.hpp"
@@ -19,6 +20,25 @@ std::vector<Output> outputs(const std::vector<symbolic::Quantity>& qs) {
   return out;
 }
 
+/// Throws std::logic_error unless `outputs` are s's results: the same names in order, and shapes
+/// that agree with the results' (the fixed sizes exact, nv and nq the same throughout).
+void check_outputs(const Signature& s, const std::vector<Output>& outputs, const std::string& schedule) {
+  std::string problem;
+  if (outputs.size() != s.results.size()) problem = fmt::format("{} outputs for {} results", outputs.size(), s.results.size());
+  std::map<Size, unsigned> robot_sizes;
+  for (std::size_t k = 0; problem.empty() && k < outputs.size(); ++k) {
+    const Result& r = s.results[k];
+    const Output& o = outputs[k];
+    if (o.name != r.name) problem = fmt::format("output {} is {}, the result {}", k, o.name, r.name);
+    for (const auto& [size, n] : {std::pair{r.rows, o.rows}, std::pair{r.cols, o.cols}}) {
+      const unsigned fixed = fixed_size(size);
+      const unsigned expected = fixed ? fixed : robot_sizes.emplace(size, n).first->second;
+      if (problem.empty() && n != expected) problem = fmt::format("{} is {} x {}, not of its result's shape", o.name, o.rows, o.cols);
+    }
+  }
+  if (!problem.empty()) throw std::logic_error(fmt::format("ir::choose: {} ({}): {}", s.name, schedule, problem));
+}
+
 }  // namespace
 
 int cost(const symbolic::Dag& dag, const symbolic::Schedule& s) {
@@ -29,14 +49,17 @@ Routine choose(const symbolic::Dag& dag, symbolic::FunctionSchedules f) {
   std::optional<Routine> best;
   int best_ops = 0;
   const bool several = f.candidates.size() > 1;
+  const Signature& s = signature(f.function);
   for (symbolic::Schedule& c : f.candidates) {
-    Routine r = make_routine(dag, f.function, outputs(c.outputs), std::move(c.rows));
+    std::vector<Output> made = outputs(c.outputs);
+    check_outputs(s, made, c.name);
+    Routine r = make_routine(dag, f.function, std::move(made), std::move(c.rows));
     r.schedule = several ? c.name : "";
     const int ops = several ? r.ops().total() : 0;
     if (!best || ops < best_ops) best = std::move(r), best_ops = ops;
   }
   if (!best) throw std::logic_error("ir::choose: no candidate for " + f.function);
-  best->signature = &signature(f.function);
+  best->signature = &s;
   return std::move(*best);
 }
 

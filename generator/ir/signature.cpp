@@ -35,56 +35,77 @@ Size size(Input in) {
   throw std::logic_error("ir::size: not an Input");
 }
 
+unsigned fixed_size(Size s) {
+  switch (s) {
+    case Size::six: return 6;
+    case Size::four: return 4;
+    case Size::one: return 1;
+    case Size::nq:
+    case Size::nv:
+    case Size::parameters:
+    case Size::base_parameters: return 0;
+  }
+  throw std::logic_error("ir::fixed_size: not a Size");
+}
+
 const std::vector<Signature>& header_signatures() {
+  using I = Input;
+  using Z = Size;
+  const std::vector<Input> q{I::q}, q_qd{I::q, I::qd}, q_qd_qdd{I::q, I::qd, I::qdd}, q_qd_tau{I::q, I::qd, I::tau};
   static const std::vector<Signature> s{
-      {"mass_matrix", "M(q): the mass matrix, symmetric positive definite.", "q: `Configuration<S>`, the others `Vector<S>`",
-       "Matrix<S>", {Input::q}},
-      {"coriolis_vector", "c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.", "", "Vector<S>", {Input::q, Input::qd}},
+      {"mass_matrix", "M(q): the mass matrix, symmetric positive definite.", "q: `Configuration<S>`, the others `Vector<S>`", q,
+       {{"M", Z::nv, Z::nv}}},
+      {"coriolis_vector", "c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques.", "", q_qd, {{"c", Z::nv, Z::one}}},
       {"coriolis_matrix", "C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd).",
-       "Not defined on a floating base, whose velocities are quasi-velocities", "Matrix<S>", {Input::q, Input::qd}, true, false,
+       "Not defined on a floating base, whose velocities are quasi-velocities", q_qd, {{"C", Z::nv, Z::nv}}, true, false,
        Defined::fixed_base},
-      {"gravity_vector", "g(q) = dP/dq: the torques that hold the robot against gravity.", "", "Vector<S>", {Input::q}},
-      {"inverse_dynamics", "tau = M qdd + c + g + friction.", "The header says which schedule on the DAG gave it",
-       "Vector<S>", {Input::q, Input::qd, Input::qdd}},
+      {"gravity_vector", "g(q) = dP/dq: the torques that hold the robot against gravity.", "", q, {{"g", Z::nv, Z::one}}},
+      {"inverse_dynamics", "tau = M qdd + c + g + friction.", "The header says which schedule on the DAG gave it", q_qd_qdd,
+       {{"tau", Z::nv, Z::one}}},
       {"forward_dynamics", "qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in).",
-       "Not defined where M is singular for any Params", "Vector<S>", {Input::q, Input::qd, Input::tau}, true, false, Defined::regular_mass_matrix},
-      {"kinetic_energy", "K(q, qd) = 1/2 qd^T M qd.", "", "S", {Input::q, Input::qd}},
-      {"potential_energy", "P(q): gravity's potential energy, zero at the base origin.", "", "S", {Input::q}},
-      {"friction_torque", "Viscous and Coulomb friction: viscous qd + coulomb sign(qd).",
-       "Zero when the description has no friction", "Vector<S>", {Input::qd}},
+       "Not defined where M is singular for any Params", q_qd_tau, {{"qdd", Z::nv, Z::one}}, true, false, Defined::regular_mass_matrix},
+      {"kinetic_energy", "K(q, qd) = 1/2 qd^T M qd.", "", q_qd, {{"K", Z::one, Z::one}}},
+      {"potential_energy", "P(q): gravity's potential energy, zero at the base origin.", "", q, {{"P", Z::one, Z::one}}},
+      {"friction_torque", "Viscous and Coulomb friction: viscous qd + coulomb sign(qd).", "Zero when the description has no friction",
+       {I::qd}, {{"tau_f", Z::nv, Z::one}}},
       {"tip_wrench_torque",
        "J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.",
-       "F_tip = (moment, force), applied by the tip to the environment", "Vector<S>", {Input::q, Input::F_tip}, true, true},
-      {"nonlinear_effects", "h(q, qd) = c + g + friction, so that tau = M qdd + h.", "", "Vector<S>", {Input::q, Input::qd}},
-      {"dynamics_terms", "{M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once).", "",
-       "DynamicsTerms<S>", {Input::q, Input::qd}},
+       "F_tip = (moment, force), applied by the tip to the environment", {I::q, I::F_tip}, {{"tau_tip", Z::nv, Z::one}}, true, true},
+      {"nonlinear_effects", "h(q, qd) = c + g + friction, so that tau = M qdd + h.", "", q_qd, {{"h", Z::nv, Z::one}}},
+      {"dynamics_terms", "{M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once).", "", q_qd,
+       {{"M", Z::nv, Z::nv}, {"h", Z::nv, Z::one}}, true, false, Defined::always, "DynamicsTerms",
+       "mass_matrix and nonlinear_effects together (dynamics_terms)."},
       {"inverse_dynamics_derivatives",
        "{d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).",
-       "Friction's viscous term is in d tau/d qd", "InverseDynamicsDerivatives<S>", {Input::q, Input::qd, Input::qdd}},
+       "Friction's viscous term is in d tau/d qd", q_qd_qdd, {{"dtau_dq", Z::nv, Z::nv}, {"dtau_dqd", Z::nv, Z::nv}}, true, false,
+       Defined::always, "InverseDynamicsDerivatives", "The derivatives of inverse_dynamics (d tau/d qdd is M)."},
       {"forward_dynamics_derivatives",
        "{d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd.",
-       "Not defined where M is singular for any Params", "ForwardDynamicsDerivatives<S>", {Input::q, Input::qd, Input::tau}, true, false,
-       Defined::regular_mass_matrix},
-      {"tip_pose", "T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.", "A 4 x 4 [R p; 0 1]", "Pose<S>",
-       {Input::q}, true, true},
+       "Not defined where M is singular for any Params", q_qd_tau,
+       {{"dqdd_dq", Z::nv, Z::nv}, {"dqdd_dqd", Z::nv, Z::nv}, {"dqdd_dtau", Z::nv, Z::nv}}, true, false,
+       Defined::regular_mass_matrix, "ForwardDynamicsDerivatives", "The derivatives of forward_dynamics."},
+      {"tip_pose", "T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.", "A 4 x 4 [R p; 0 1]", q,
+       {{"T", Z::four, Z::four}}, true, true},
       {"body_jacobian",
-       "J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.", "",
-       "Jacobian<S>", {Input::q}, true, true},
-      {"space_jacobian", "J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.", "",
-       "Jacobian<S>", {Input::q}, true, true},
+       "J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.", "", q,
+       {{"J_b", Z::six, Z::nv}}, true, true},
+      {"space_jacobian", "J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.", "", q,
+       {{"J_s", Z::six, Z::nv}}, true, true},
       {"body_jacobian_dot_times_qd",
-       "Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.", "", "Twist<S>", {Input::q, Input::qd},
+       "Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.", "", q_qd, {{"Jdot_qd", Z::six, Z::one}},
        true, true},
   };
   return s;
 }
 
 const std::vector<Signature>& regressor_signatures() {
+  using I = Input;
+  using Z = Size;
   static const std::vector<Signature> s{
       {"regressor", "Y(q, qd, qdd): tau = Y pi (with friction), linear in the standard parameters pi of parameter_names.", "",
-       "Eigen::Matrix<S, dof, num_parameters>", {Input::q, Input::qd, Input::qdd}, false},
+       {I::q, I::qd, I::qdd}, {{"Y", Z::nv, Z::parameters}}, false},
       {"base_regressor", "Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.", "",
-       "Eigen::Matrix<S, dof, num_base_parameters>", {Input::q, Input::qd, Input::qdd}, false},
+       {I::q, I::qd, I::qdd}, {{"Y", Z::nv, Z::base_parameters}}, false},
   };
   return s;
 }
@@ -95,21 +116,11 @@ const Signature& signature(const std::string& name) {
   throw std::logic_error("ir::signature: the header has no function " + name);
 }
 
-const std::vector<ResultStruct>& result_structs() {
-  static const std::vector<ResultStruct> s{
-      {"DynamicsTerms", "mass_matrix and nonlinear_effects together (dynamics_terms).", {{"Matrix<S>", "M"}, {"Vector<S>", "h"}}},
-      {"InverseDynamicsDerivatives", "The derivatives of inverse_dynamics (d tau/d qdd is M).",
-       {{"Matrix<S>", "dtau_dq"}, {"Matrix<S>", "dtau_dqd"}}},
-      {"ForwardDynamicsDerivatives", "The derivatives of forward_dynamics.",
-       {{"Matrix<S>", "dqdd_dq"}, {"Matrix<S>", "dqdd_dqd"}, {"Matrix<S>", "dqdd_dtau"}}},
-  };
-  return s;
-}
-
-const ResultStruct* result_struct(const Signature& s) {
-  for (const ResultStruct& r : result_structs())
-    if (s.result == r.name + "<S>") return &r;
-  return nullptr;
+std::vector<const Signature*> result_structs() {
+  std::vector<const Signature*> out;
+  for (const Signature& s : header_signatures())
+    if (!s.result_struct.empty()) out.push_back(&s);
+  return out;
 }
 
 }  // namespace eomgen::ir

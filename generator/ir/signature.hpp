@@ -1,7 +1,8 @@
-// What each routine of the generated header takes and returns, in one table: the C++ header
-// (emit/cpp_header.cpp), the C, Python and MATLAB files (emit/languages.cpp), the docs' table of
-// functions and the tests' instantiation of every function (emit/signature_text.hpp) are all
-// written from it, so that a new function is one entry here (and its routine).
+// What each routine of the generated header takes and returns, typed, in one table: the
+// declarations in every language (emit/), the docs' table of functions and the tests'
+// instantiation of every function (emit/signature_text.hpp) are all written from it, and
+// ir::choose checks each routine's outputs against its results, so that a new function is one
+// entry here and its derivation (symbolic/schedules.cpp).
 #pragma once
 
 #include <string>
@@ -10,21 +11,24 @@
 
 namespace eomgen::ir {
 
-/// A struct that functions return: one member per output of the routine, in its order.
-struct ResultStruct {
-  std::string name;  // DynamicsTerms (templated on S: DynamicsTerms<S>)
-  std::string doc;   // one line
-  std::vector<std::pair<std::string, std::string>> members;  // (C++ type, name): ("Matrix<S>", "M")
-};
-
 /// What a function takes, besides the Params. Each has one name in every language ("q") and a
-/// size: nq, nv or 6 (Size).
+/// size (Size).
 enum class Input { q, qd, qdd, tau, F_tip };
-enum class Size { nq, nv, six };
+/// The sizes of inputs and results: the configuration's nq entries, the velocities' nv, a twist's
+/// or wrench's 6, a pose's 4, a scalar's 1, and the regressor's standard and base parameters.
+enum class Size { nq, nv, six, four, one, parameters, base_parameters };
 /// "q", "qd", "qdd", "tau" or "F_tip": the argument's name in every emitted file.
 const char* name(Input in);
 /// nq for q, 6 for F_tip, nv for the others.
 Size size(Input in);
+/// The number of a size, or 0 where it is the robot's (nq, nv, parameters, base_parameters).
+unsigned fixed_size(Size s);
+
+/// One result of a function: its name in every language (a struct's member) and its shape.
+struct Result {
+  std::string name;  // "M", "tau", "dqdd_dq"
+  Size rows, cols;   // M: nv x nv; tau: nv x 1; T: 4 x 4; K: 1 x 1
+};
 
 /// Where a function is defined: always; on a fixed base only (coriolis_matrix: a floating base's
 /// velocities are quasi-velocities, which Christoffel symbols do not take); where M is regular for
@@ -38,12 +42,16 @@ struct Signature {
   std::string name;
   std::string doc;                  // one line, in the header above the function
   std::string details;              // more for the docs' table, after the doc line; may be empty
-  std::string result;               // the C++ return type: "S" a scalar, "Vector<S>", "DynamicsTerms<S>"
   std::vector<Input> inputs;        // in order
+  /// What it returns: one result, or several as the members of the struct `result_struct`.
+  std::vector<Result> results;
   bool params = true;               // takes the Params last
   bool per_frame = false;           // one function for all tip frames, the frame a template argument
   /// Where the function is defined; elsewhere a call fails to compile and says why.
   Defined defined_if = Defined::always;
+  /// With several results: the struct's name ("DynamicsTerms") and one line of documentation.
+  std::string result_struct = {}, result_struct_doc = {};
+  bool scalar() const { return results.size() == 1 && results[0].rows == Size::one && results[0].cols == Size::one; }
 };
 
 /// The header's functions, in the header's order.
@@ -54,9 +62,7 @@ const std::vector<Signature>& header_signatures();
 const std::vector<Signature>& regressor_signatures();
 /// The signature of the header's function `name`; throws std::logic_error if there is none.
 const Signature& signature(const std::string& name);
-/// The structs the header's functions return, in the header's order.
-const std::vector<ResultStruct>& result_structs();
-/// The struct a signature returns, or nullptr for a matrix, vector or scalar.
-const ResultStruct* result_struct(const Signature& s);
+/// The signatures that return a struct (result_struct), in the header's order.
+std::vector<const Signature*> result_structs();
 
 }  // namespace eomgen::ir

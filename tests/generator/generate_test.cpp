@@ -84,14 +84,14 @@ TEST_CASE("the header's functions are the signatures' table, and the docs and th
     CAPTURE(r.name);
     REQUIRE(r.signature != nullptr);
     CHECK(r.signature->name == r.name);
-    CHECK(r.outputs.size() == (ir::result_struct(*r.signature) ? ir::result_struct(*r.signature)->members.size() : 1));
+    CHECK(r.outputs.size() == r.signature->results.size());
     made.insert(r.name);
   }
   std::set<std::string> table;
   for (const ir::Signature& s : ir::header_signatures()) table.insert(s.name);
   CHECK(made == table);
   const std::string header = read_text(fs::path(EOMGEN_SOURCE_DIR) / "generated" / "ur5.hpp");
-  for (const ir::ResultStruct& r : ir::result_structs()) CHECK(header.find("struct " + r.name + " {") != std::string::npos);
+  for (const ir::Signature* s : ir::result_structs()) CHECK(header.find("struct " + s->result_struct + " {") != std::string::npos);
 
   eomgen::testing::check_golden(fs::path(EOMGEN_SOURCE_DIR) / "tests" / "generated" / "instantiate.hpp", emit::instantiation_header());
   // docs/generated-header.md with its table of functions (up to the first blank line) as written now.
