@@ -22,6 +22,17 @@ file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/
 add_library(eomgen_core STATIC ${core_sources})
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The output languages: every folder of emit/ with a backend.cpp, listed for emit/backend.cpp as
+# EOMGEN_BACKEND(folder) lines, so that a new language is a new folder (emit/backend.hpp).
+file(GLOB backend_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/emit/*/backend.cpp)
+set(backend_list "")
+foreach(source IN LISTS backend_sources)
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  string(APPEND backend_list "EOMGEN_BACKEND(${folder})\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/backends.inc CONTENT "${backend_list}")
+target_include_directories(eomgen_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 if(EOMGEN_PCH)
   target_precompile_headers(eomgen_core PRIVATE <algorithm> <functional> <map> <optional> <set> <sstream> <string> <vector>
                             <fmt/format.h> <ginac/ginac.h> <Eigen/Dense> <model/model.hpp> <error.hpp>)

@@ -26,9 +26,9 @@
 #include "description/names.hpp"
 #include "description/yaml_description.hpp"
 #include "emit/yaml_writer.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "emit/derivation.hpp"
-#include "emit/languages.hpp"
+#include "emit/backend.hpp"
 #include "emit/print.hpp"
 #include "emit/report.hpp"
 #include "error.hpp"
@@ -244,9 +244,9 @@ int run(int argc, char** argv) {
                      "in any --lang");
   generate->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   std::string lang = "cpp";
-  generate->add_option("--lang", lang,
-                       "cpp (NAME.hpp, default), c (NAME.h: C99, plain arrays), python (NAME.py: NumPy) or matlab (NAME.m: "
-                       "MATLAB / GNU Octave), from the same routines");
+  std::string languages;
+  for (const eomgen::emit::Backend* b : eomgen::emit::backends()) languages += (languages.empty() ? "" : "; ") + b->name() + " (" + b->description() + ")";
+  generate->add_option("--lang", lang, languages + "; all from the same routines");
   generate->add_option("--tip", tip, tip_help);
   std::string functions;
   generate->add_option("--functions", functions,
@@ -367,8 +367,7 @@ int run(int argc, char** argv) {
         throw eomgen::UsageError("--name", *problem);
     if (generate->count("--functions")) selected_functions = eomgen::ir::parse_functions(functions);
     eomgen::cli::check_output_directory(output);
-    if (eomgen::emit::parse_language(lang) != eomgen::emit::Language::cpp && stats)
-      throw eomgen::UsageError("--stats", "applies to the C++ header only (--lang cpp)");
+    eomgen::emit::backend(lang);  // a known language, checked before any work
   }
   const bool report_pdf = *report && !latex_source && std::filesystem::path(output).extension() != ".tex";
   if (*report) {
@@ -431,21 +430,13 @@ int run(int argc, char** argv) {
     if (selected_functions) header_options.arguments.insert(header_options.arguments.end(), {"--functions", functions});
     Progress progress("eomgen generate", quiet);
     header_options.progress = progress.callback();
-    if (const auto language = eomgen::emit::parse_language(lang); language != eomgen::emit::Language::cpp) {
-      if (lang != "cpp") header_options.arguments.insert(header_options.arguments.end(), {"--lang", lang});
-      const eomgen::emit::LanguageFile file = eomgen::emit::generate_language(model, header_options, language);
-      progress.clear();
-      for (const std::string& warning : file.warnings) std::cerr << "eomgen: warning: " << robot << ": " << warning << "\n";
-      eomgen::cli::create_output_directory(output);
-      eomgen::cli::write_atomically((std::filesystem::path(output) / file.name).string(), file.text);
-      return 0;
-    }
-    const eomgen::emit::Header header = eomgen::emit::generate_header(model, header_options);
+    if (lang != "cpp") header_options.arguments.insert(header_options.arguments.end(), {"--lang", lang});
+    const eomgen::emit::Generated file = eomgen::emit::generate(model, header_options, eomgen::emit::backend(lang));
     progress.clear();
-    for (const std::string& warning : header.warnings) std::cerr << "eomgen: warning: " << robot << ": " << warning << "\n";
+    for (const std::string& warning : file.warnings) std::cerr << "eomgen: warning: " << robot << ": " << warning << "\n";
     eomgen::cli::create_output_directory(output);
-    eomgen::cli::write_atomically((std::filesystem::path(output) / (header.name + ".hpp")).string(), header.text);
-    if (stats) eomgen::cli::write_stdout(eomgen::emit::stats_text(header));
+    eomgen::cli::write_atomically((std::filesystem::path(output) / file.file).string(), file.text);
+    if (stats) eomgen::cli::write_stdout(eomgen::emit::stats_text(file));
   } else if (*identify) {
     eomgen::cli::run_identify(model, identify_arguments);
   } else if (*excite) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "emit/cpp_printer.hpp"
+#include "emit/code_printer.hpp"
 
 namespace eomgen::emit {
 
@@ -88,7 +88,7 @@ int Evaluator::compile(const ex& e) {
 }
 
 std::vector<ex> Evaluator::ordered_operands(const ex& e) const {
-  const CppPrinter printer({});
+  const CodePrinter printer({});
   std::vector<std::pair<std::string, ex>> keyed;
   for (std::size_t k = 0; k < e.nops(); ++k) keyed.emplace_back(printer.print(e.op(k)), e.op(k));
   std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -2,7 +2,7 @@
 // the emitted code computes without compiling it. The routine's assignments and outputs are
 // translated once into a flat list of operations on a table of values (the inputs, the numbers,
 // then one slot per operation's result), so an evaluation is a loop of plain arithmetic, no GiNaC
-// in it. Sums and products are taken in the order of their operands' C++ text (CppPrinter), not
+// in it. Sums and products are taken in the order of their operands' C++ text (CodePrinter), not
 // GiNaC's hash order, so the same routine gives the same bits on every run. For the report's
 // simulation (emit/report.hpp) and for tests that check the emitted routines against the runtime.
 #pragma once

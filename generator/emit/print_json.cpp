@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "emit/cpp_printer.hpp"
+#include "emit/code_printer.hpp"
 #include "emit/escape.hpp"
 #include "emit/json.hpp"
 #include "emit/print_formats.hpp"

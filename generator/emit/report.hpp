@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "emit/evaluator.hpp"
 #include "model/model.hpp"
 #include "symbolic/closed_form.hpp"

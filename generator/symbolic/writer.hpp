@@ -1,6 +1,6 @@
 // One ordered walk over GiNaC expressions for every text the project writes: the canonical text
 // the DAG hash-conses on (symbolic/canonical.hpp), the code of the emitted files
-// (emit/cpp_printer.hpp: C++, C99, Python, MATLAB) and the equations for people
+// (emit/code_printer.hpp: C++, C99, Python, MATLAB) and the equations for people
 // (emit/expression_printer.hpp: Unicode, ASCII, LaTeX, GiNaC's syntax).
 //
 // The walk is the same for all of them: a sum is its terms; a term is its sign, its numeric

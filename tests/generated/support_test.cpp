@@ -1,4 +1,4 @@
-// The headers' support code (templates/header_support.hpp, which every header carries verbatim)
+// The headers' support code (templates/cpp/header_support.hpp, which every header carries verbatim)
 // on its own, compiled for this machine (-march=native, tests/CMakeLists.txt) so that where it has
 // AVX2 the vector paths are the ones proved; elsewhere the per-angle sincos and the generic rows
 // are. The sines and cosines of all joint angles at once against std::sin and std::cos: random
@@ -16,7 +16,7 @@
 
 // As a header has it: inside its namespace, after <cmath>, <cstring> and <limits>.
 namespace support {
-#include "../../templates/header_support.hpp"
+#include "../../templates/cpp/header_support.hpp"
 }  // namespace support
 
 namespace {

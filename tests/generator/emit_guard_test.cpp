@@ -14,8 +14,8 @@
 
 #include "error.hpp"
 #include "description/load.hpp"
-#include "emit/cpp_header.hpp"
-#include "emit/cpp_printer.hpp"
+#include "emit/cpp/backend.hpp"
+#include "emit/code_printer.hpp"
 #include "emit/print.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"

@@ -17,7 +17,7 @@
 #include "description/synthetic.hpp"
 #include "description/yaml_description.hpp"
 #include "description/checks.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "emit/print.hpp"
 #include "ir/routine.hpp"
 #include "symbolic/structured.hpp"

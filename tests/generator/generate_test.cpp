@@ -11,7 +11,7 @@
 
 #include "description/load.hpp"
 #include "description/yaml_description.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "emit/sha256.hpp"
 #include "emit/signature_text.hpp"
 #include "ir/routine.hpp"
@@ -295,8 +295,8 @@ TEST_CASE("generate --functions: only those functions, in every language; an unk
   }
 }
 
-TEST_CASE("every header carries templates/header_support.hpp verbatim, from its namespace detail on") {
-  const std::string support = read_text(fs::path(EOMGEN_SOURCE_DIR) / "templates" / "header_support.hpp");
+TEST_CASE("every header carries templates/cpp/header_support.hpp verbatim, from its namespace detail on") {
+  const std::string support = read_text(fs::path(EOMGEN_SOURCE_DIR) / "templates" / "cpp" / "header_support.hpp");
   const std::size_t at = support.find("\nnamespace detail {\n");
   REQUIRE(at != std::string::npos);
   const std::string block = support.substr(at + 1);

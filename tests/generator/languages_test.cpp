@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -20,7 +21,7 @@
 #include <vector>
 
 #include "description/load.hpp"
-#include "emit/languages.hpp"
+#include "emit/backend.hpp"
 #include "eomgen/runtime.hpp"
 #include "generator/coupled_models.hpp"
 #include "model/to_runtime.hpp"
@@ -135,11 +136,11 @@ eomgen::model::Model load(const std::string& name) {
   return eomgen::description::load(std::string(EOMGEN_SOURCE_DIR) + "/robots/" + name + ".yaml");
 }
 
-std::string generated(const eomgen::model::Model& m, const std::string& name, eomgen::emit::Language language) {
+std::string generated(const eomgen::model::Model& m, const std::string& name, const std::string& language) {
   eomgen::emit::HeaderOptions options;
   options.name = name;
   options.source = "robots/" + name + ".yaml";
-  return eomgen::emit::generate_language(m, options, language).text;
+  return eomgen::emit::generate(m, options, eomgen::emit::backend(language)).text;
 }
 
 // ---- --regressor ------------------------------------------------------------------------------
@@ -261,12 +262,12 @@ std::vector<eomgen::model::Model> regressor_robots() {
   return out;
 }
 
-std::string generated_regressor(const eomgen::model::Model& m, eomgen::emit::Language language) {
+std::string generated_regressor(const eomgen::model::Model& m, const std::string& language) {
   eomgen::emit::HeaderOptions options;
   options.name = m.name;
   options.source = "robots/" + m.name + ".yaml";
   options.regressor = true;
-  return eomgen::emit::generate_language(m, options, language).text;
+  return eomgen::emit::generate(m, options, eomgen::emit::backend(language)).text;
 }
 
 /// A list of the numbers with `open` and `close` around it.
@@ -286,7 +287,7 @@ TEST_CASE("--lang c: the C99 header compiles with -Wall -Wextra -Wpedantic -Werr
   for (const std::string& name : robots) {
     CAPTURE(name);
     const eomgen::model::Model m = load(name);
-    scratch.write(name + ".h", generated(m, name, eomgen::emit::Language::c));
+    scratch.write(name + ".h", generated(m, name, "c"));
     const std::vector<State> states = random_states(m, 100);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const int nq = m.nq(), nv = m.nv();
@@ -323,7 +324,7 @@ TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, and
   for (const std::string& name : robots) {
     CAPTURE(name);
     const eomgen::model::Model m = load(name);
-    scratch.write(name + ".py", generated(m, name, eomgen::emit::Language::python));
+    scratch.write(name + ".py", generated(m, name, "python"));
     const std::vector<State> states = random_states(m, 100);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv());
@@ -351,7 +352,7 @@ TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal t
   for (const std::string& name : robots) {
     CAPTURE(name);
     const eomgen::model::Model m = load(name);
-    scratch.write(name + ".m", generated(m, name, eomgen::emit::Language::matlab));
+    scratch.write(name + ".m", generated(m, name, "matlab"));
     const std::vector<State> states = random_states(m, 100);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), r = name + ".";
@@ -389,17 +390,17 @@ TEST_CASE("--name: a name one of the languages cannot take is refused by every l
     CAPTURE(name);
     options.name = name;
     const std::string expected = "--name: expected a name that no output takes already, found '" + std::string(name) + "', ";
-    for (const auto language : {eomgen::emit::Language::python, eomgen::emit::Language::c, eomgen::emit::Language::matlab})
-      CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, language), doctest::Contains(expected.c_str()));
-    CHECK_THROWS_WITH(eomgen::emit::generate_header(m, options), doctest::Contains("--name: expected a name that no output"));
+    for (const std::string language : {"python", "c", "matlab"})
+      CHECK_THROWS_WITH(eomgen::emit::generate(m, options, eomgen::emit::backend(language)), doctest::Contains(expected.c_str()));
+    CHECK_THROWS_WITH(eomgen::emit::generate(m, options, eomgen::emit::backend("cpp")), doctest::Contains("--name: expected a name that no output"));
   }
   options.name = std::string(64, 'a');
-  CHECK_THROWS_WITH(eomgen::emit::generate_language(m, options, eomgen::emit::Language::matlab),
+  CHECK_THROWS_WITH(eomgen::emit::generate(m, options, eomgen::emit::backend("matlab")),
                     doctest::Contains("at most 63 characters), found 'aaaa"));
 }
 
 #ifdef EOMGEN_CLI
-TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m (--regressor too), and refuses another language or --stats in one line") {
+TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m (--regressor and --stats too), and refuses another language in one line") {
   const eomgen::testing::Scratch scratch;
   const std::string cli = std::string("'") + EOMGEN_CLI + "'", dir = (scratch.dir / "out").string();
   REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang python -o '" + dir + "'") == 0);
@@ -411,9 +412,14 @@ TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m (--regressor to
   REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang matlab -o '" + dir + "'") == 0);
   CHECK(eomgen::testing::contains(eomgen::testing::read_text(dir + "/planar_2r.m"), "    function tau = inverse_dynamics(q, qd, qdd, p)"));
   CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang fortran -o '" + dir + "' 2>'" + err + "'") == 2);
-  CHECK(eomgen::testing::read_text(err) == "eomgen: --lang: expected cpp, c, python or matlab, found 'fortran'\n");
-  CHECK(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang c --stats -o '" + dir + "' 2>'" + err + "'") == 2);
-  CHECK(eomgen::testing::read_text(err) == "eomgen: --stats: applies to the C++ header only (--lang cpp)\n");
+  CHECK(eomgen::testing::read_text(err) == "eomgen: --lang: expected one of c, cpp, matlab, python, found 'fortran'\n");
+  CHECK(!std::filesystem::exists(dir + "/planar_2r.f90"));
+  // --stats counts the routines of the language's file (no tangent rows outside C++).
+  const std::string stats = (scratch.dir / "stats").string();
+  REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang c --stats -o '" + dir + "' >'" + stats + "'") == 0);
+  const std::string counts = eomgen::testing::read_text(stats);
+  CHECK(eomgen::testing::contains(counts, "planar_2r: operations per call\n"));
+  CHECK(eomgen::testing::contains(counts, "  inverse_dynamics "));
   // --regressor in any language, and in the command that regenerates the file.
   REQUIRE(eomgen::testing::run(cli + " generate robots/planar_2r.yaml --lang matlab --regressor --name arm_regressor -o '" + dir + "'") == 0);
   const std::string with_regressor = eomgen::testing::read_text(dir + "/arm_regressor.m");
@@ -435,7 +441,7 @@ TEST_CASE("--lang c --regressor: NAME_regressor, NAME_base_regressor and the par
     const std::string& name = m.name;
     CAPTURE(name);
     const RegressorReference r = regressor_reference(m);
-    scratch.write(name + ".h", generated_regressor(m, eomgen::emit::Language::c));
+    scratch.write(name + ".h", generated_regressor(m, "c"));
     const std::vector<State> states = random_states(m, 10);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), P = std::to_string(r.P), B = std::to_string(r.B);
@@ -474,7 +480,7 @@ TEST_CASE("--lang python --regressor: regressor, base_regressor and the paramete
     const std::string& name = m.name;
     CAPTURE(name);
     const RegressorReference r = regressor_reference(m);
-    scratch.write(name + ".py", generated_regressor(m, eomgen::emit::Language::python));
+    scratch.write(name + ".py", generated_regressor(m, "python"));
     const std::vector<State> states = random_states(m, 10);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv());
@@ -507,7 +513,7 @@ TEST_CASE("--lang matlab --regressor: the class's regressor, base_regressor and 
     const std::string& name = m.name;
     CAPTURE(name);
     const RegressorReference r = regressor_reference(m);
-    scratch.write(name + ".m", generated_regressor(m, eomgen::emit::Language::matlab));
+    scratch.write(name + ".m", generated_regressor(m, "matlab"));
     const std::vector<State> states = random_states(m, 10);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), c = name + ".";

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "emit/yaml_writer.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "emit/print.hpp"
 #include "emit/report.hpp"
 #include "error.hpp"

@@ -10,7 +10,7 @@
 
 #include "description/inertia.hpp"
 #include "description/load.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "error.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "description/load.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
 
@@ -34,7 +34,7 @@ TEST_CASE("a massless last link: M_22 = 0 for any parameters, forward_dynamics l
   CHECK(h.singular->every_parameter);
   CHECK(h.singular->text == "joint joint2 (link2 has no mass)");
   REQUIRE(h.warnings.size() == 1);
-  CHECK(contains(h.warnings[0], "joint joint2 (link2 has no mass) for any parameter values: forward_dynamics is not emitted"));
+  CHECK(contains(h.warnings[0], "joint joint2 (link2 has no mass) for any parameter values: forward_dynamics is not defined (a call to it fails to compile and says why)"));
   CHECK(contains(h.text, "constexpr bool has_forward_dynamics = false;"));
   CHECK(contains(h.text, "constexpr bool mass_matrix_singular = true;"));
   CHECK(contains(h.text, "static_assert(sizeof(S) == 0, \"forward_dynamics: M is singular in joint joint2 (link2 has no mass)"));

@@ -1,4 +1,4 @@
-#include "emit/cpp_printer.hpp"
+#include "emit/code_printer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,11 +42,11 @@ using symbolic::Piece;
 using symbolic::Precedence;
 using symbolic::Written;
 
-std::string CppPrinter::literal(double x) const {
+std::string CodePrinter::literal(double x) const {
   return scalar_.empty() ? cpp_double(x) : scalar_ + "(" + cpp_double(x) + ")";
 }
 
-Piece CppPrinter::factor(const ex& f, bool& negative) const {
+Piece CodePrinter::factor(const ex& f, bool& negative) const {
   // A power with a negative integer exponent goes under the line as its reciprocal.
   const bool inverse = symbolic::integer_exponent(is_a<GiNaC::power>(f) ? f.op(1) : ex(0)) < 0;
   const ex g = inverse ? GiNaC::pow(f.op(0), -f.op(1)) : f;
@@ -62,18 +62,18 @@ Piece CppPrinter::factor(const ex& f, bool& negative) const {
   return {f, text, false, inverse};
 }
 
-void CppPrinter::order_terms(std::vector<Piece>& ts) const {
+void CodePrinter::order_terms(std::vector<Piece>& ts) const {
   // Positive terms first, each group in the order of its text.
   std::sort(ts.begin(), ts.end(), [](const Piece& a, const Piece& b) {
     return a.negative != b.negative ? !a.negative : a.text < b.text;
   });
 }
 
-void CppPrinter::order_factors(std::vector<Piece>& fs) const {
+void CodePrinter::order_factors(std::vector<Piece>& fs) const {
   std::sort(fs.begin(), fs.end(), [](const Piece& a, const Piece& b) { return a.text < b.text; });
 }
 
-std::string CppPrinter::product(const GiNaC::numeric& magnitude, const std::vector<Piece>& fs) const {
+std::string CodePrinter::product(const GiNaC::numeric& magnitude, const std::vector<Piece>& fs) const {
   const bool numerator = std::any_of(fs.begin(), fs.end(), [](const Piece& f) { return !f.denominator; });
   std::string out;
   if (magnitude != 1 || !numerator) out = literal(magnitude.to_double());
@@ -84,29 +84,29 @@ std::string CppPrinter::product(const GiNaC::numeric& magnitude, const std::vect
   return out;
 }
 
-std::string CppPrinter::sum(const std::vector<Piece>& ts) const {
+std::string CodePrinter::sum(const std::vector<Piece>& ts) const {
   std::string out = ts[0].negative ? "-" + ts[0].text : ts[0].text;
   for (std::size_t k = 1; k < ts.size(); ++k) out += (ts[k].negative ? " - " : " + ") + ts[k].text;
   return out;
 }
 
-Written CppPrinter::number(const GiNaC::numeric& n) const {
+Written CodePrinter::number(const GiNaC::numeric& n) const {
   if (!n.is_real()) throw EmitError("generate", "a complex number cannot be emitted as C++");
   const double x = n.to_double();
   return x < 0 ? Written{"-" + literal(-x), Precedence::sum} : Written{literal(x), Precedence::atom};
 }
 
-std::string CppPrinter::symbol(const GiNaC::symbol& s) const {
+std::string CodePrinter::symbol(const GiNaC::symbol& s) const {
   const auto it = spellings_.find(s);
   return it == spellings_.end() ? s.get_name() : it->second;
 }
 
-std::string CppPrinter::other(const ex& e) const {
+std::string CodePrinter::other(const ex& e) const {
   if (is_a<GiNaC::constant>(e)) return literal(ex_to<GiNaC::numeric>(e.evalf()).to_double());
   throw EmitError("generate", "an expression of this kind cannot be emitted as C++");
 }
 
-Written CppPrinter::power(const ex& base, const ex& exponent) const {
+Written CodePrinter::power(const ex& base, const ex& exponent) const {
   if (const long k = symbolic::integer_exponent(exponent); k != 0) {
     // A sum in its canonical sign (Writer::sum_factor): an odd power takes the flip out as a minus.
     bool flipped = false;
@@ -123,7 +123,7 @@ Written CppPrinter::power(const ex& base, const ex& exponent) const {
   return {(it == functions_.end() ? std::string("pow") : it->second) + "(" + print(base) + ", " + print(exponent) + ")"};
 }
 
-std::string CppPrinter::function(const ex& e) const {
+std::string CodePrinter::function(const ex& e) const {
   std::string name = ex_to<GiNaC::function>(e).get_name();
   if (name != "csgn" && name != "sin" && name != "cos" && name != "sqrt" && name != "abs")
     throw EmitError("generate", "the function " + name + " cannot be emitted as C++");

@@ -1,7 +1,7 @@
 // C++ text of the IR's expressions, for the emitted headers: every symbol spelled as the caller
 // says (q[0], p.m1, t17), numbers as double literals, integer powers as products, sums and
 // products in an order fixed by their text (never by GiNaC's hash order). The same text is C99's,
-// Python's and MATLAB's with the functions renamed (emit/languages.hpp). A back-end of the one walk
+// Python's and MATLAB's with the functions renamed (each back-end of emit/, emit/backend.hpp). A back-end of the one walk
 // over sums and products (symbolic/writer.hpp).
 #pragma once
 
@@ -16,13 +16,13 @@
 
 namespace eomgen::emit {
 
-class CppPrinter : public symbolic::Writer {
+class CodePrinter : public symbolic::Writer {
  public:
   /// `spellings`: the C++ text of each symbol an expression may hold; a symbol missing from it
   /// prints as its name.
   /// `scalar`: the type that numbers are written as ("S": S(0.5) * x, so that a float or autodiff
   /// scalar takes no double); empty, plain double literals.
-  explicit CppPrinter(std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings, std::string scalar = "")
+  explicit CodePrinter(std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> spellings, std::string scalar = "")
       : spellings_(std::move(spellings)), scalar_(std::move(scalar)) {}
   std::string print(const GiNaC::ex& e) const { return write(e); }
   void spell(const GiNaC::ex& symbol, std::string text) { spellings_[symbol] = std::move(text); }

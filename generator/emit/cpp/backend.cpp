@@ -1,4 +1,4 @@
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +13,7 @@
 
 #include "error.hpp"
 #include "description/names.hpp"
-#include "emit/cpp_printer.hpp"
+#include "emit/code_printer.hpp"
 #include "emit/escape.hpp"
 #include "emit/sha256.hpp"
 #include "emit/template.hpp"
@@ -135,11 +135,11 @@ std::string indented(const std::string& text) {
   return out;
 }
 
-std::string statements(const ir::Routine& r, const ir::Signature& spec, const CppPrinter& printer);
+std::string statements(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer);
 
 /// The routine's code, after `using std::cos;` (and sin, sqrt, abs) where it calls them, so that a
 /// float or autodiff argument finds its overload and not the C library's double one.
-std::string body(const ir::Routine& r, const ir::Signature& spec, const CppPrinter& printer) {
+std::string body(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer) {
   const std::string code = statements(r, spec, printer);
   const auto calls = [&](const char* f) {
     for (std::size_t at = code.find(f); at != std::string::npos; at = code.find(f, at + 1))
@@ -186,7 +186,7 @@ std::string row_code(const ir::Routine& r, std::size_t k, const Print& print) {
   return code;
 }
 
-std::string statements(const ir::Routine& r, const ir::Signature& spec, const CppPrinter& printer) {
+std::string statements(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer) {
   // No inf or nan in a header: each entry is checked, named by function and entry.
   const auto print = [&](const ex& e, const std::string& entry) {
     require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
@@ -281,110 +281,35 @@ std::string vector3_text(const model::Model& model, const model::Vec3& v) {
 
 }  // namespace
 
-model::Text parameter_comment(const model::Parameter& p) {
-  if (p.description.empty()) return p.unit;
-  return p.unit.empty() ? p.description : p.unit + ": " + p.description;
-}
-
-
-
-
-
-namespace {
-
-/// `s` with control characters as \xHH, so that it stays on its comment line.
-std::string printable(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(ch));
-    else out += ch;
-  }
-  return out;
-}
-
-/// `s` as one word of a POSIX shell command: as is when it holds nothing the shell interprets,
-/// else in single quotes ($'...' with \xHH escapes when it holds control characters).
-std::string shell_word(const std::string& s) {
-  const bool plain = !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                       "0123456789_./:=+-,@%") == std::string::npos;
-  if (plain) return s;
-  if (printable(s) != s) {
-    std::string out = "$'";
-    for (const char ch : s) out += (ch == '\'' || ch == '\\') ? std::string("\\") + ch : printable(std::string(1, ch));
-    return out + "'";
-  }
-  std::string out = "'";
-  for (const char ch : s) out += (ch == '\'' ? std::string("'\\''") : std::string(1, ch));
-  return out + "'";
-}
-
-}  // namespace
-
-std::string regenerate_command(const HeaderOptions& options, const std::string& name) {
-  std::string command = "eomgen generate " + shell_word(options.source);
-  for (const std::string& a : options.arguments) command += " " + shell_word(a);
-  return command + " --name " + name + " -o DIR";
-}
-
-RegressorRoutines regressor_routines(const model::Model& model) {
-  RegressorRoutines out{symbolic::derive_regressor(model), {}, {}, {}, {}};
-  const symbolic::Regressor& reg = out.regressor;
-  out.base = symbolic::base_parameters(reg, model);
-  const unsigned nv = reg.Y.rows(), P = reg.Y.cols();
-  const auto B = static_cast<unsigned>(out.base.independent.size());
-  matrix Yb(nv, B);
-  for (unsigned k = 0; k < B; ++k)
-    for (unsigned i = 0; i < nv; ++i) Yb(i, k) = reg.Y(i, static_cast<unsigned>(out.base.independent[k]));
-  for (const ir::Signature& spec : ir::regressor_signatures()) {
-    out.routines.push_back(ir::make_routine(reg.dag, spec.name, {ir::matrix_output("Y", spec.name == "regressor" ? reg.Y : Yb)}));
-    out.routines.back().signature = &spec;
-  }
-  for (unsigned c = 0; c < P; ++c) {
-    require_finite(reg.parameters[c].value, "generate: standard_parameters: " + escape::terminal(reg.parameters[c].name));
-    out.pi.emplace_back(fmt::format("pi{}", c));
-  }
-  for (unsigned k = 0; k < B; ++k) {
-    ex beta = 0;
-    for (unsigned c = 0; c < P; ++c)
-      if (!out.base.K_numbers(k, c).is_zero()) beta += out.base.K_numbers(k, c) * out.pi[c];
-    require_finite(beta, "generate: base_parameters: " + escape::terminal(out.base.names[k]));
-    out.beta.push_back(beta);
-  }
-  return out;
-}
-
 namespace {
 
 struct RegressorSection {
   std::string constants, declarations, definitions, op_table;
-  std::vector<RoutineStats> stats;
 };
 
 /// `eomgen generate --regressor`: the standard and base parameters' names, the regressor and the
 /// base regressor (the description's geometry as numbers: K holds for it), pi of the Params, and
 /// beta = K pi.
-RegressorSection regressor_section(const model::Model& model, const CppPrinter& printer) {
+RegressorSection regressor_section(const model::Model& model, const RegressorRoutines& regressor, const CodePrinter& printer) {
   RegressorSection out;
-  const RegressorRoutines regressor = regressor_routines(model);
   const symbolic::Regressor& reg = regressor.regressor;
   const unsigned P = reg.Y.cols();
   const auto B = static_cast<unsigned>(regressor.beta.size());
-  CppPrinter numbers = printer;
+  CodePrinter numbers = printer;
   for (std::size_t k = 0; k < reg.q.size(); ++k) numbers.spell(reg.q[k], fmt::format("q[{}]", k));
   for (std::size_t k = 0; k < reg.qd.size(); ++k) {
     numbers.spell(reg.qd[k], fmt::format("qd[{}]", k));
     numbers.spell(reg.qdd[k], fmt::format("qdd[{}]", k));
   }
   for (const model::Parameter& p : model.parameters) numbers.spell(p.symbol, "S(" + cpp_double(p.value) + ")");
-  CppPrinter plain = printer;  // for standard_parameters, a function of doubles
+  CodePrinter plain = printer;  // for standard_parameters, a function of doubles
   plain.set_scalar("");
   for (const model::Parameter& p : model.parameters) plain.spell(p.symbol, "p." + p.name);
-  CppPrinter entries({});  // for base_parameters, of doubles
+  CodePrinter entries({});  // for base_parameters, of doubles
   for (unsigned c = 0; c < P; ++c) entries.spell(regressor.pi[c], fmt::format("pi[{}]", c));
   for (const ir::Routine& r : regressor.routines) {
     const ir::Signature& spec = *r.signature;
     const ir::OpCount ops = r.ops();
-    out.stats.push_back({r.name, ops});
     out.op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
     out.declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, ops.text(), signature(r.name, spec, false));
     out.definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, numbers));
@@ -421,12 +346,12 @@ RegressorSection regressor_section(const model::Model& model, const CppPrinter& 
   return out;
 }
 
-/// templates/header_support.hpp from its line `namespace detail {` on, as every header carries
+/// templates/cpp/header_support.hpp from its line `namespace detail {` on, as every header carries
 /// it (without its last newline, which the template's line has).
 std::string support_text() {
-  const std::string_view file = embedded_template("header_support.hpp");
+  const std::string_view file = embedded_template("cpp/header_support.hpp");
   const std::size_t at = file.find("\nnamespace detail {\n");
-  if (at == std::string_view::npos) throw std::logic_error("templates/header_support.hpp: no line `namespace detail {`");
+  if (at == std::string_view::npos) throw std::logic_error("templates/cpp/header_support.hpp: no line `namespace detail {`");
   std::string text(file.substr(at + 1));
   if (!text.empty() && text.back() == '\n') text.pop_back();
   return text;
@@ -451,41 +376,24 @@ std::string result_structs_text() {
   return out;
 }
 
-}  // namespace
 
-Header generate_header(const model::Model& model, const HeaderOptions& options) {
-  Header header;
-  header.name = options.name.empty() ? model.name : options.name;
-  if (const auto problem = description::identifier_problem(header.name, description::IdentifierUse::robot))
-    throw UsageError("--name", *problem);
-  // The loaders refuse a robot without a moving joint; a Model made otherwise is refused here (a
-  // header of zero-size Eigen types and an empty joint_names[] would not compile).
-  if (model.dof() == 0) throw EmitError("generate: " + model.name, "expected at least one moving joint, found none");
-  if (options.progress) options.progress(fmt::format("deriving the structured form ({} joints)", model.dof()));
-  symbolic::StructuredEquations eq = symbolic::derive_structured(model);
-  // A singular M (massless distal links) is no error: everything but forward dynamics is defined.
-  // Where M is singular for any Params, forward_dynamics is a function whose call fails to compile
-  // with the reason, rather than one that returns inf or nan in a controller at run time.
-  if (options.progress) options.progress("checking M for singular joints");
-  header.singular = symbolic::find_singularity(model, eq);
-  std::vector<GiNaC::symbol> tau_in;
-  const std::vector<ir::Routine> routines = ir::header_routines(
-      model, eq, tau_in, options.progress, !(header.singular && header.singular->every_parameter), true, options.functions);
-  const bool has_forward_dynamics =
-      std::any_of(routines.begin(), routines.end(), [](const ir::Routine& r) { return r.name == "forward_dynamics"; });
-  const bool forward_dynamics_wanted = !options.functions || options.functions->count("forward_dynamics");
-  if (forward_dynamics_wanted && !has_forward_dynamics && !(header.singular && header.singular->every_parameter))
-    header.singular = symbolic::Singularity{{}, true, "a joint whose pivot in its LDL^T is zero"};
-  const std::optional<symbolic::Singularity>& singular = header.singular;
-  if (singular && singular->every_parameter)
-    header.warnings.push_back(fmt::format(
-        "M is singular in {} for any parameter values: forward_dynamics is not emitted (a call to it fails to "
-        "compile and says why); give those links mass and inertia, or the joints an armature", escape::terminal(singular->text)));
-  else if (singular)
-    header.warnings.push_back(fmt::format(
-        "M is singular at the default parameters in {}: forward_dynamics gives inf or nan there (it is right "
-        "for parameters where M is regular)", escape::terminal(singular->text)));
-  if (options.progress) options.progress("printing the header");
+class CppBackend : public Backend {
+ public:
+  std::string name() const override { return "cpp"; }
+  std::string description() const override { return "NAME.hpp: C++17 over Eigen, templated on the scalar (default)"; }
+  std::string file(const std::string& name) const override { return name + ".hpp"; }
+  bool tangent_rows() const override { return true; }
+  std::string undefined_call() const override { return "fails to compile and says why"; }
+  std::string text(const Unit& unit) const override;
+};
+
+std::string CppBackend::text(const Unit& unit) const {
+  const model::Model& model = unit.model;
+  const HeaderOptions& options = unit.options;
+  const symbolic::StructuredEquations& eq = unit.eq;
+  const std::vector<GiNaC::symbol>& tau_in = unit.tau_in;
+  const std::optional<symbolic::Singularity>& singular = unit.singular;
+  const bool has_forward_dynamics = unit.has_forward_dynamics;
   const auto n = static_cast<unsigned>(model.coordinates());  // the independent joints, in joint order
   const auto nv = static_cast<unsigned>(model.nv());
   const unsigned oq = model.nq() - n, ov = nv - n;  // a floating base's entries come first
@@ -499,15 +407,15 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
   for (const auto& p : model.parameters) spellings[p.symbol] = "S(p." + p.name + ")";
   for (unsigned k = 0; k < 6; ++k) spellings[eq.F_tip[k]] = fmt::format("F_tip[{}]", k);
   for (unsigned k = 0; k < nv; ++k) spellings[tau_in[k]] = fmt::format("tau[{}]", k);
-  const CppPrinter printer(spellings, "S");
+  const CodePrinter printer(spellings, "S");
 
   std::string declarations, definitions, op_table;
-  const std::vector<ir::HeaderFunction> functions = ir::header_functions(routines, singular, options.functions);
-  // The functions templated on the tip frame (one routine per frame each) after the others.
-  for (const ir::HeaderFunction& f : functions) {
+  // The functions templated on the tip frame (one routine per frame each) after the others, and
+  // the regressor's in a section of their own.
+  for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& spec = *f.signature;
     const std::string& name = spec.name;
-    if (spec.per_frame) continue;
+    if (spec.per_frame || is_regressor(f)) continue;
     if (f.routines.empty()) {
       // In the place of a function the model does not define: a declaration whose use fails to
       // compile, saying why.
@@ -520,7 +428,6 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     }
     const ir::Routine& r = *f.routines.front();
     const ir::OpCount ops = r.ops();
-    header.stats.push_back({r.name, ops});
     // "tau = M qdd + c + g + friction (Newton-Euler on the DAG)."
     std::string doc = spec.doc;
     if (!r.schedule.empty()) doc = doc.substr(0, doc.size() - 1) + " (" + r.schedule + " on the DAG).";
@@ -536,7 +443,7 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, printer));
     op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
   }
-  for (const ir::HeaderFunction& f : functions) {
+  for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& spec = *f.signature;
     const std::string& name = spec.name;
     if (!spec.per_frame) continue;
@@ -544,7 +451,6 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     std::string counts;
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const std::string entry = k == 0 ? name : fmt::format("{}<{}>", name, k);
-      header.stats.push_back({entry, frames[k]->ops()});
       op_table += fmt::format("//   {:<28} {}\n", entry, frames[k]->ops().text());
       counts += fmt::format("{}{}: {}", k ? "; " : "", k, frames[k]->ops().text());
     }
@@ -564,14 +470,12 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
     definitions += fmt::format("{} {{\n{}}}\n\n", signature(name, spec, true), code);
   }
   std::string regressor_constants;
-  if (options.regressor) {
-    if (options.progress) options.progress("deriving the regressor and the base parameters");
-    const RegressorSection section = regressor_section(model, printer);
+  if (unit.regressor) {
+    const RegressorSection section = regressor_section(model, *unit.regressor, printer);
     declarations += section.declarations;
     definitions += section.definitions;
     op_table += section.op_table;
     regressor_constants = section.constants;
-    header.stats.insert(header.stats.end(), section.stats.begin(), section.stats.end());
   }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
@@ -650,12 +554,12 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       "//   centripetal terms and g(q) the gravity terms, for gravity {} m/s^2 in {{0}}\n"
       "//   (their first six entries: the wrench the base needs); no C (see the joint order below).";
   const std::map<std::string, std::string> variables{
-      {"name", header.name},
+      {"name", unit.name},
       {"title", model.description.empty() ? model.name : model.name + " (" + escape::c_comment(model.description) + ")"},
       {"version", EOMGEN_VERSION},
       {"source", escape::c_comment(options.source)},
       {"sha256", sha256_hex(options.source_text)},
-      {"command", escape::c_comment(regenerate_command(options, header.name))},
+      {"command", escape::c_comment(regenerate_command(options, unit.name))},
       {"friction_term", model.has_friction() ? " + friction(qd)" : ""},
       {"tip_frame", model.tip().name.empty() ? fmt::format("{}", n + 1) : fmt::format("{}: {}", n + 1, escape::c_comment(model.tip().name))},
       {"joint_list", joint_list},
@@ -685,14 +589,17 @@ Header generate_header(const model::Model& model, const HeaderOptions& options) 
       {"regressor_constants", regressor_constants},
       {"definitions", definitions},
   };
-  header.text = render("header.hpp", embedded_template("header.hpp"), variables);
-  return header;
+  return render("cpp/header.hpp", embedded_template("cpp/header.hpp"), variables);
 }
 
-std::string stats_text(const Header& header) {
-  std::string out = header.name + ": operations per call\n";
-  for (const auto& s : header.stats) out += fmt::format("  {:<28} {:>6} ops  ({})\n", s.name, s.ops.total(), s.ops.text());
-  return out;
+}  // namespace
+
+const Backend& cpp_backend() {
+  static const CppBackend b;
+  return b;
 }
+
+Header generate_header(const model::Model& model, const HeaderOptions& options) { return generate(model, options, cpp_backend()); }
+
 
 }  // namespace eomgen::emit

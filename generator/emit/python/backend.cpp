@@ -1,0 +1,156 @@
+// NAME.py: a module of functions of NumPy arrays (Python 3, NumPy only), from the same routines as
+// every language.
+#include <fmt/format.h>
+
+#include "emit/backend.hpp"
+#include "emit/escape.hpp"
+#include "error.hpp"
+
+namespace eomgen::emit {
+
+namespace {
+
+using GiNaC::ex;
+
+/// A batch of sines and cosines: three pairs or more as NumPy's sin and cos of their angles,
+/// unpacked (each call's overhead once: the PUMA 560's mass_matrix took 17.4 us, 18.7 us a call per
+/// sine), fewer as a call each (two angles took 2.5 us as one call each for sines and cosines, 1.5
+/// us as four).
+std::string python_sin_cos(const std::vector<std::array<std::string, 3>>& pairs, const std::string& indent) {
+  if (pairs.size() < 3) {
+    std::string out;
+    for (const auto& [s, c, a] : pairs) out += fmt::format("{0}{1} = sin({3})\n{0}{2} = cos({3})\n", indent, s, c, a);
+    return out;
+  }
+  std::string sines, cosines, angles;
+  for (const auto& [s, c, a] : pairs) {
+    sines += (sines.empty() ? "" : ", ") + s;
+    cosines += (cosines.empty() ? "" : ", ") + c;
+    angles += (angles.empty() ? "" : ", ") + a;
+  }
+  return fmt::format("{0}angles = ({3})\n{0}{1} = sin(angles)\n{0}{2} = cos(angles)\n", indent, sines, cosines, angles);
+}
+
+const ArraySyntax python_syntax{
+    0, "[", "]", "",
+    [](const ir::Output& o) { return o.cols == 1 ? fmt::format("np.zeros({})", o.rows) : fmt::format("np.zeros(({}, {}))", o.rows, o.cols); },
+    [](const ir::Output&) { return std::string("return "); }, python_sin_cos};
+
+/// A routine's body, returning its outputs (a tuple of several).
+std::string body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent) {
+  std::string out = array_body(r, printer, indent, python_syntax);
+  if (r.signature->scalar()) return out;
+  std::string names;
+  for (const ir::Output& o : r.outputs) names += (names.empty() ? "" : ", ") + o.name;
+  return out + fmt::format("{}return {}\n", indent, names);
+}
+
+class PythonBackend : public Backend {
+ public:
+  std::string name() const override { return "python"; }
+  std::string description() const override { return "NAME.py: NumPy"; }
+  std::string file(const std::string& name) const override { return name + ".py"; }
+  std::string undefined_call() const override { return "raises NotImplementedError, saying why"; }
+  std::string text(const Unit& unit) const override;
+};
+
+/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors.
+std::string python_parameters(const RegressorRoutines& r, const CodePrinter& printer, const CodePrinter& pi) {
+  std::string out = "\n\ndef standard_parameters(p=None):\n"
+                    "    \"\"\"pi of the description at the Params: the bodies' standard parameters, then friction.\"\"\"\n"
+                    "    p = _DEFAULT if p is None else p\n";
+  out += fmt::format("    pi = np.zeros({})\n", r.pi.size());
+  for (std::size_t c = 0; c < r.pi.size(); ++c)
+    if (!r.regressor.parameters[c].value.is_zero()) out += fmt::format("    pi[{}] = {}\n", c, printer.print(r.regressor.parameters[c].value));
+  out += "    return pi\n\n\ndef base_parameters(pi=None):\n"
+         "    \"\"\"beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n\n"
+         "    pi None: the description's, standard_parameters().\n    \"\"\"\n"
+         "    pi = standard_parameters() if pi is None else pi\n"
+         "    _check(\"base_parameters\", \"pi\", pi, num_parameters)\n";
+  out += fmt::format("    beta = np.zeros({})\n", r.beta.size());
+  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("    beta[{}] = {}\n", k, pi.print(r.beta[k]));
+  return out + "    return beta\n";
+}
+
+std::string PythonBackend::text(const Unit& unit) const {
+  const model::Model& model = unit.model;
+  const auto index = [](const char* v, std::size_t k) { return fmt::format("{}[{}]", v, k); };
+  CodePrinter printer(spellings(unit, index, "p."));
+  printer.rename_function("csgn", "sign");
+  const CodePrinter regressor = regressor_printer(printer, unit, index);
+  std::string out = "\"\"\"";
+  for (const std::string& line : banner(unit, "Python with NumPy", Indexing::zero_based, escape::python_docstring)) out += line + "\n";
+  out += "\nEvery function takes NumPy arrays (or sequences) of the sizes nq and nv and returns floats or\n"
+         "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n";
+  if (unit.regressor)
+    out += "The regressors take no Params (the description's geometry is in them, at which the base\n"
+           "parameters hold): tau = base_regressor(q, qd, qdd) @ base_parameters().\n";
+  out += "\"\"\"\n\n";
+  out += "import numpy as np\nfrom numpy import cos, sign, sin, sqrt\n\n";
+  out += fmt::format("nq = {}\nnv = {}\ndof = nv\nnum_joints = {}\nfloating_base = {}\nhas_friction = {}\n", model.nq(), model.nv(),
+                     model.coordinates(), model.floating_base ? "True" : "False", model.has_friction() ? "True" : "False");
+  const auto [joints, frames] = name_lists(unit.model, escape::python_string);
+  out += fmt::format("joint_names = [{}]\nframe_names = [{}]\nnum_frames = len(frame_names)\n", joints, frames);
+  if (unit.regressor) {
+    const auto [standard, base] = parameter_name_lists(*unit.regressor, escape::python_string);
+    out += fmt::format("# --regressor: the standard parameters pi (regressor, standard_parameters) and the base parameters\n"
+                       "# beta (base_regressor, base_parameters), in these orders.\n"
+                       "num_parameters = {}\nparameter_names = [{}]\nnum_base_parameters = {}\nbase_parameter_names = [{}]\n",
+                       unit.regressor->pi.size(), standard, unit.regressor->beta.size(), base);
+  }
+  out += "\n\n";
+  out += "class Params:\n    \"\"\"The model's parameters, with the description's defaults.\"\"\"\n\n";
+  if (model.parameters.empty()) {
+    out += "    pass\n";
+  } else {
+    std::string args, body;
+    for (const model::Parameter& par : model.parameters) {
+      args += fmt::format(", {}={}", par.name, cpp_double(par.value));
+      const model::Text comment = parameter_comment(par);
+      body += fmt::format("        self.{} = {}{}\n", par.name, par.name, comment.empty() ? "" : "  # " + escape::python_comment(comment));
+    }
+    out += fmt::format("    def __init__(self{}):\n{}", args, body);
+  }
+  out += "\n\n_DEFAULT = Params()\n\n\n";
+  out += "def _check(function, name, x, size):\n"
+         "    if len(x) != size:\n"
+         "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n";
+  for (const ir::HeaderFunction& f : unit.functions) {
+    const ir::Signature& sig = *f.signature;
+    std::string args;
+    for (const ir::Input in : sig.inputs) args += (args.empty() ? "" : ", ") + std::string(ir::name(in));
+    if (sig.per_frame) args += ", frame=0";
+    if (sig.params) args += ", p=None";
+    out += fmt::format("\n\ndef {}({}):\n    \"\"\"{}", f.signature->name, args, sig.doc);
+    if (f.routines.empty()) {
+      out += fmt::format("\n\n    Not defined: {}.\n    \"\"\"\n    raise NotImplementedError({})\n", escape::python_docstring(f.reason),
+                         escape::python_string(f.signature->name + ": " + f.reason));
+      continue;
+    }
+    if (f.routines.size() == 1) out += fmt::format("\n\n    {}.", f.routines[0]->ops().text());
+    out += "\n    \"\"\"\n";
+    for (const ir::Input in : sig.inputs)
+      out += fmt::format("    _check(\"{}\", \"{}\", {}, {})\n", f.signature->name, ir::name(in), ir::name(in), input_size(in, "nq", "nv"));
+    if (sig.params) out += "    p = _DEFAULT if p is None else p\n";
+    if (!sig.per_frame) {
+      out += body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ");
+      continue;
+    }
+    for (std::size_t k = 0; k < f.routines.size(); ++k) {
+      out += fmt::format("    {} frame == {}:\n", k == 0 ? "if" : "elif", k);
+      out += body(*f.routines[k], printer, "        ");
+    }
+    out += fmt::format("    raise ValueError(f\"{}: frame {{frame}} is not one of 0..{{num_frames - 1}}\")\n", f.signature->name);
+  }
+  if (unit.regressor) out += python_parameters(*unit.regressor, printer, pi_printer(unit, index));
+  return out;
+}
+
+}  // namespace
+
+const Backend& python_backend() {
+  static const PythonBackend b;
+  return b;
+}
+
+}  // namespace eomgen::emit
