@@ -32,7 +32,7 @@
 
 #include "description/synthetic.hpp"
 #include "description/yaml_description.hpp"
-#include "emit/cpp_header.hpp"
+#include "emit/cpp/backend.hpp"
 
 namespace {
 
