@@ -1,4 +1,5 @@
 #include "description/checks.hpp"
+#include "description/expression.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -158,12 +159,16 @@ class Bounds {
       skip();
       if (i_ != s_.size()) throw Refused{"", true, ""};
     } catch (const Refused& r) {
+      syntax_ = r.syntax;
       // GiNaC's parser would take more (lists in braces, for one), without bounds: refused here.
       if (r.syntax) return "expected a number or an expression over the parameters, found " + quote(s_);
       return r.why + ", found " + quote(s_) + r.detail;
     }
     return std::nullopt;
   }
+  /// After run() refused: where the reading stopped, and whether for the grammar.
+  std::size_t stopped() const { return i_; }
+  bool syntax() const { return syntax_; }
 
  private:
   struct Refused {
@@ -344,6 +349,7 @@ class Bounds {
 
   const std::string& s_;
   std::size_t i_ = 0;
+  bool syntax_ = false;
 };
 
 }  // namespace
@@ -393,6 +399,19 @@ std::optional<std::string> expression_problem(const std::string& text) {
     return "expected an expression of at most " + std::to_string(max_expression_length) + " characters, found " +
            std::to_string(text.size()) + " characters (" + quote(text) + ")";
   return Bounds(text).run();
+}
+
+const std::set<std::string>& expression_functions() {
+  static const std::set<std::string> names = {"sin", "cos", "tan", "asin", "acos", "atan", "sqrt", "exp", "log", "abs"};
+  return names;
+}
+
+std::optional<ExpressionProblem> expression_problem_at(const std::string& text) {
+  if (text.size() > max_expression_length) return ExpressionProblem{false, *expression_problem(text), 0};
+  Bounds bounds(text);
+  const std::optional<std::string> message = bounds.run();
+  if (!message) return std::nullopt;
+  return ExpressionProblem{bounds.syntax(), *message, std::min(bounds.stopped(), text.size())};
 }
 
 // ---------------------------------------------------------------------------------------------
