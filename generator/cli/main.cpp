@@ -26,6 +26,7 @@
 #include "description/names.hpp"
 #include "description/yaml_description.hpp"
 #include "emit/yaml_writer.hpp"
+#include "emit/check.hpp"
 #include "emit/cpp_header.hpp"
 #include "emit/derivation.hpp"
 #include "emit/languages.hpp"
@@ -310,11 +311,24 @@ int run(int argc, char** argv) {
                      "(a description states none)");
   excite->add_option("--tip", tip, tip_help);
 
+  std::string answers_file;
+  std::vector<std::string> answer_options;
+  bool check_ascii = false;
+  auto* check = app.add_subcommand(
+      "check", "compare hand-derived expressions (M11 = ..., c1 = ..., g1 = ..., K = ...) with the closed form, exactly");
+  check->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
+  check->add_option("answers", answers_file,
+                    "a file of answers, NAME = expression per line (M11, C12, c1, g1, tau1, K, P; # comments; docs/check.md)");
+  check->add_option("--expr", answer_options, "one answer, 'NAME = expression' (repeatable; with or without the file)")
+      ->allow_extra_args(false);
+  check->add_flag("--ascii", check_ascii, "the expressions printed in ASCII (print --ascii's names) instead of Unicode");
+  check->add_option("--tip", tip, tip_help);
+
   // How descriptions are loaded, on every subcommand.
   eomgen::description::LoadOptions load_options;
   double snap_angles = 0;
   std::string model_name;
-  for (CLI::App* command : {info, convert, print, report, verify, generate, identify, excite}) {
+  for (CLI::App* command : {info, convert, print, report, verify, generate, identify, excite, check}) {
     command->add_option("--model", model_name, "SDF: the model of a world file to load (a world with one model takes it)");
     command->add_flag("--floating-base", load_options.floating_base, "URDF, SDF: the root link is a free-floating base");
     command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
@@ -382,6 +396,8 @@ int run(int argc, char** argv) {
     if (excite->count("--max-acceleration"))
       excite_arguments.max_acceleration = parse_numbers(max_acceleration, "--max-acceleration");
   }
+  if (*check && answers_file.empty() && answer_options.empty())
+    throw eomgen::UsageError("check", "expected an ANSWERS file or --expr 'NAME = expression', found neither");
   eomgen::description::LoadOptions options = load_options;
   if (!tip.empty()) options.tip = tip;
   if (!model_name.empty()) options.model = model_name;
@@ -450,6 +466,14 @@ int run(int argc, char** argv) {
     eomgen::cli::run_identify(model, identify_arguments);
   } else if (*excite) {
     eomgen::cli::run_excite(model, excite_arguments);
+  } else if (*check) {
+    std::vector<eomgen::emit::AnswerInput> inputs;
+    if (!answers_file.empty()) inputs.push_back(eomgen::emit::read_answer_file(answers_file));
+    for (std::size_t k = 0; k < answer_options.size(); ++k)
+      inputs.push_back({"--expr " + std::to_string(k + 1), answer_options[k], true});
+    const eomgen::emit::CheckResult result = eomgen::emit::check(model, inputs, {check_ascii});
+    eomgen::cli::write_stdout(result.text);
+    return result.all_equal() ? 0 : 1;
   } else if (*verify) {
     using ClosedForm = eomgen::symbolic::VerifyOptions::ClosedForm;
     eomgen::symbolic::VerifyOptions verify_options;
