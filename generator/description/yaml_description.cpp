@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "description/checks.hpp"
+#include "description/expression.hpp"
 #include "description/input_file.hpp"
 #include "description/names.hpp"
 #include "description/tree.hpp"
@@ -26,10 +27,7 @@ using model::Location;
 
 namespace {
 
-const std::set<std::string>& function_names() {
-  static const std::set<std::string> names = {"sin", "cos", "tan", "asin", "acos", "atan", "sqrt", "exp", "log", "abs"};
-  return names;
-}
+const std::set<std::string>& function_names() { return expression_functions(); }
 
 std::string join(const std::vector<std::string>& words) {
   std::string out;
