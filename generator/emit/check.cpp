@@ -323,9 +323,11 @@ class Reader {
       // Digits before a letter belong to a number such as 1e-3.
       if (pos > 0 && (std::isdigit(static_cast<unsigned char>(ascii[pos - 1])) || ascii[pos - 1] == '.')) continue;
       if (symbols_.table.count(w) || description::expression_functions().count(w)) continue;
+      const std::string hint = entry_of(w, n_) ? " (an answer cannot use another's name: write its expression)"
+                                               : nearest(w, symbols_.names);
       problems_.add(back(pos), field,
                     "expected a symbol of " + model_.name + " (" + join(symbols_.names) + ", pi), found " +
-                        description::quote(w) + nearest(w, symbols_.names));
+                        description::quote(w) + hint);
       unknown = true;
     }
     if (unknown) return std::nullopt;

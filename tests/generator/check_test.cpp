@@ -246,6 +246,13 @@ TEST_CASE("check: bad answers are every one reported at its line and column, bef
     REQUIRE(e.details().size() == 1);
     CHECK(contains(e.details()[0], "--expr 1:1:24: error: g2: expected a symbol of planar_2r"));
   }
+  // An answer is written out, not by another's name.
+  try {
+    emit::check(robot, {{"--expr 1", "P = M11", true}});
+    FAIL("M11 as a symbol was accepted");
+  } catch (const DescriptionError& e) {
+    CHECK(contains(e.what(), "found 'M11' (an answer cannot use another's name: write its expression)"));
+  }
   // Juxtaposition and superscripts, as print's Unicode shows products and powers, are not the syntax.
   for (const auto& [text, message] :
        {std::pair{"M22 = m2 L2^2", "--expr 1:1:10: M22: expected an operator (+, -, *, /, ^) or the end, found 'L2'"},
