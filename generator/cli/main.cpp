@@ -29,6 +29,7 @@
 #include "emit/cpp_header.hpp"
 #include "emit/derivation.hpp"
 #include "emit/languages.hpp"
+#include "emit/newton_euler_print.hpp"
 #include "emit/print.hpp"
 #include "emit/report.hpp"
 #include "error.hpp"
@@ -193,6 +194,15 @@ int run(int argc, char** argv) {
   bool base_parameters = false;
   print->add_flag("--base-parameters", base_parameters,
                   "the base parameters: the fewest combinations of the standard inertial parameters that determine tau");
+  bool newton_euler = false, closed_form_matrices = false;
+  std::string at_text;
+  print->add_flag("--newton-euler", newton_euler,
+                  "the recursive Newton-Euler algorithm step by step in the notes' twist-wrench form: T_{i,i-1}, V_i, Vdot_i, "
+                  "F_i, tau_i, checked against Lagrange's tau (text, latex or markdown; up to 4 joints)");
+  print->add_flag("--closed-form-matrices", closed_form_matrices,
+                  "the notes' closed-form matrices W, L = (I - W)^-1, A, G and M = A^T L^T G L A, checked against M "
+                  "(symbolic up to 3 joints; --at for numbers)");
+  print->add_option("--at", at_text, "--closed-form-matrices at these joint values: q=Q1,Q2,... (the parameters at their defaults)");
   print->add_flag("--force", force, "--closed-form: derive it even above 6 joints (minutes to hours)");
   int digits = 0;
   print->add_option("--digits", digits,
@@ -360,6 +370,16 @@ int run(int argc, char** argv) {
     throw eomgen::UsageError("--digits", "applies to text, latex and markdown; JSON keeps every digit");
   if (*print && closed_form && structured)
     throw eomgen::UsageError("print", "--closed-form and --structured exclude each other");
+  if (*print && (newton_euler || closed_form_matrices)) {
+    const char* flag = newton_euler ? "--newton-euler" : "--closed-form-matrices";
+    if (newton_euler && closed_form_matrices)
+      throw eomgen::UsageError("print", "--newton-euler and --closed-form-matrices exclude each other");
+    for (const auto& [other, set] : {std::pair{"--derivation", derivation}, std::pair{"--structured", structured},
+                                     std::pair{"--closed-form", closed_form}, std::pair{"--base-parameters", base_parameters}})
+      if (set) throw eomgen::UsageError("print", std::string(flag) + " and " + other + " exclude each other");
+  }
+  if (*print && print->count("--at") && !closed_form_matrices)
+    throw eomgen::UsageError("--at", "applies to --closed-form-matrices");
   std::optional<std::set<std::string>> selected_functions;  // --functions, checked before any work
   if (*generate) {
     if (!name.empty())
@@ -397,6 +417,17 @@ int run(int argc, char** argv) {
   } else if (*print) {
     const bool closed = !structured && (closed_form || (model.dof() <= eomgen::symbolic::closed_form_max_dof && !model.floating_base &&
                                                         !model.coupled()));
+    if (newton_euler || closed_form_matrices) {
+      Progress progress("eomgen print", quiet);
+      print_options.progress = progress.callback();
+      std::optional<std::vector<double>> at;
+      if (print->count("--at")) at = eomgen::emit::parse_joint_values(at_text, model);
+      const std::string text = newton_euler ? eomgen::emit::print_newton_euler(model, print_options)
+                                            : eomgen::emit::print_closed_form_matrices(model, print_options, at);
+      progress.clear();
+      eomgen::cli::write_stdout(text);
+      return 0;
+    }
     if (closed) announce_closed_form(model, "print", force, quiet);
     if (base_parameters) {
       eomgen::cli::write_stdout(eomgen::emit::print_base_parameters(model, print_options.format, ascii));
