@@ -284,6 +284,7 @@ ClosedFormMatrices closed_form_matrices(const model::Model& model, const std::ve
 
 std::vector<double> parse_joint_values(const std::string& text, const model::Model& model) {
   const std::size_t n = static_cast<std::size_t>(model.dof());
+  if (model.floating_base || model.coupled()) notes_links(model);  // refused before its values are counted
   if (text.rfind("q=", 0) != 0)
     throw UsageError("--at", "expected q=VALUES (one number per joint, comma-separated: q=0.1,0.2), found '" + text + "'");
   std::vector<double> out;
@@ -628,7 +629,8 @@ std::vector<std::string> latex_rows(const ExpressionPrinter& p, const Section& s
             break;
           }
         }
-        if (markdown || latex_fits(widest + 2, latex_width(label))) {
+        // The estimate undercounts arrays' column gaps and fractions: a quarter more.
+        if (markdown || latex_fits(widest + widest / 4 + 2, latex_width(label))) {
           rows.push_back(label + " &= " + latex_matrix(p, m));
           break;
         }
@@ -819,7 +821,7 @@ std::vector<Section> closed_form_sections(const model::Model& model, const std::
   for (int i = 0; i < n; ++i)
     for (int j = links[static_cast<std::size_t>(i)].parent; j >= 0; j = links[static_cast<std::size_t>(j)].parent)
       below[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = true;
-  Section s{"The closed form: W(theta) and L(theta) = (I - W)^-1", {}};
+  Section s{"The closed form: the matrices W and L", {}};
   s.items.push_back(sentence_item({"(W has [Ad_Tᵢ,ᵢ₋₁] at block (i, i-1); L = I + W + ... + Wⁿ⁻¹ has [Ad_Tᵢ,ⱼ] at block (i, j) "
                                    "for each link j below i, I on the diagonal: 6 x 6 blocks)",
                                    "(W has [Ad_T_i,i-1] at block (i, i-1); L = I + W + ... + W^(n-1) has [Ad_T_i,j] at block (i, j) "
@@ -858,7 +860,7 @@ std::vector<Section> closed_form_sections(const model::Model& model, const std::
   out.push_back(stacked);
   bool armature = false;
   for (const auto& j : model.joints) armature = armature || !j.armature.is_zero();
-  Section mass{"The mass matrix M = A^T L^T G L A", {}};
+  Section mass{"The mass matrix", {}};
   mass.items.push_back(formula_item({"M(" + vu.q + ")", "M(" + va.q + ")", "\\mathbf{M}(" + vl.q + ")"},
                                     {std::string("Aᵀ Lᵀ(") + vu.q + ") G L(" + vu.q + ") A" + (armature ? " + diag(I_a)" : ""),
                                      "A^T L^T(" + va.q + ") G L(" + va.q + ") A" + (armature ? " + diag(I_a)" : ""),
