@@ -9,6 +9,7 @@
 
 #include "emit/escape.hpp"
 #include "emit/derivation.hpp"
+#include "emit/newton_euler_print.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/print.hpp"
 #include "emit/template.hpp"
@@ -573,6 +574,7 @@ std::string equations_section(const model::Model& model, const ReportOptions& op
          "From the Lagrangian $\\mathcal{L} = \\mathcal{K} - \\mathcal{P}$, Lagrange's equations "
          "$\\tau_i = \\frac{d}{dt} \\frac{\\partial \\mathcal{L}}{\\partial \\dot{q}_i} - \\frac{\\partial \\mathcal{L}}{\\partial q_i}$.\n";
   out << print_derivation(model, eq, print_options);
+  out << newton_euler_latex_section(model, options.progress);
   out << "\\subsection{The equations of motion}\n";
   out << print_equations(model, eq, print_options);
   return out.str();
