@@ -589,7 +589,7 @@ TEST_CASE("cli: an internal error is status 70 and asks for a report, and nothin
 // address space.
 TEST_CASE("cli: out of memory is status 71 with one line, and nothing is written") {
   const TempDir tmp;
-  const std::string limit = "ulimit -v 24000; ";
+  const std::string limit = "ulimit -v 28000; ";  // eomgen --version needs some 24.5 MB of address space
   REQUIRE(run(limit + "'" + cli + "' --version >/dev/null") == 0);
   const int status = run("(" + limit + "exec '" + cli + "' generate robots/chain12.yaml -o '" + tmp / "out" + "') 2>'" + tmp / "err" + "'");
   CHECK(status == 71);
