@@ -634,14 +634,19 @@ std::vector<std::string> latex_rows(const ExpressionPrinter& p, const Section& s
           rows.push_back(label + " &= " + latex_matrix(p, m));
           break;
         }
-        // Entry by entry: (V_{2})_{4} &= ...
+        // Entry by entry: (V_{2})_{4} &= ..., M_{1,2} &= ...
+        bool zeros = false;
         for (unsigned r = 0; r < m.rows(); ++r)
           for (unsigned k = 0; k < m.cols(); ++k) {
-            if (m(r, k).is_zero()) continue;
-            const std::string entry = "(" + label + ")_{" + (m.cols() == 1 ? std::to_string(r + 1) : idx2(int(r) + 1, int(k) + 1)) + "}";
+            if (m(r, k).is_zero()) {
+              zeros = true;
+              continue;
+            }
+            const std::string index = "_{" + (m.cols() == 1 ? std::to_string(r + 1) : idx2(int(r) + 1, int(k) + 1)) + "}";
+            const std::string entry = label.find('_') == std::string::npos ? label + index : "(" + label + ")" + index;
             rows.push_back(entry + " &= " + latex_fitted(p.terms(m(r, k)), latex_width(entry)));
           }
-        rows.push_back("& \\text{(the other entries of } " + label + " \\text{ are 0)}");
+        if (zeros) rows.push_back("& \\text{(the other entries of } " + label + " \\text{ are 0)}");
         break;
       }
     }
