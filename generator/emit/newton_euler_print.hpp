@@ -46,8 +46,7 @@ struct NewtonEulerSteps {
   std::vector<GiNaC::matrix> V, Vd, F;  // 6 x 1 each, in {i}
   GiNaC::matrix tau{0, 0};           // n x 1, with the rotor inertias' I_a thetadd
 };
-/// `q`: the joints' coordinates to substitute (empty: symbolic); `values`: the parameters' values
-/// to substitute (empty: symbolic).
+/// Symbolic, over the model's symbols (no tip wrench).
 NewtonEulerSteps newton_euler_steps(const model::Model& model, const std::vector<NotesLink>& links);
 
 /// The matrices of the closed form, in normal form.
@@ -56,6 +55,7 @@ struct ClosedFormMatrices {
   std::vector<model::Pose> T;  // T_{i,lambda(i)}(theta)
   GiNaC::matrix M;           // A^T L^T G L A, plus the rotor inertias on the diagonal
 };
+/// Symbolic, over the model's symbols.
 ClosedFormMatrices closed_form_matrices(const model::Model& model, const std::vector<NotesLink>& links);
 
 /// `--at q=0.1,0.2,...`: one finite number per joint. Throws UsageError naming --at, saying what
