@@ -147,6 +147,31 @@ TEST_CASE("M is symmetric positive definite and K = 1/2 qd^T M qd; g = dP/dq") {
   }
 }
 
+TEST_CASE("center_of_mass: the 2R's two point masses by hand, and P = -m g . c for every robot, a floating one too") {
+  // The notes' 2R: m1 at L1 (cos th1, sin th1), m2 at that plus L2 (cos(th1 + th2), sin(th1 + th2)).
+  const double m1 = 1.3, m2 = 0.7, L1 = 0.9, L2 = 0.6;
+  const Model<double> arm = planar_2r(m1, m2, L1, L2, 9.81);
+  Data<double> data(arm);
+  const VecX q = (VecX(2) << 0.4, -1.1).finished();
+  const Vec3d p1(L1 * std::cos(q[0]), L1 * std::sin(q[0]), 0);
+  const Vec3d p2 = p1 + Vec3d(L2 * std::cos(q[0] + q[1]), L2 * std::sin(q[0] + q[1]), 0);
+  CHECK_CLOSE(center_of_mass(arm, data, q), Vec3d((m1 * p1 + m2 * p2) / (m1 + m2)), 1e-15);
+  std::vector<Model<double>> robots = test_robots();
+  robots.push_back(floating_ur5());
+  std::mt19937 rng(43);
+  for (const Model<double>& model : robots) {
+    Data<double> d(model);
+    double mass = model.floating ? model.G_base.m : 0;
+    for (const SpatialInertia<double>& G : model.G) mass += G.m;
+    for (int k = 0; k < 5; ++k) {
+      const VecX x = random_configuration(rng, model, M_PI);
+      // P is gravity's potential of the bodies' first moments, which are m c.
+      CHECK(std::abs(potential_energy(model, d, x) + mass * model.gravity.dot(center_of_mass(model, d, x))) <
+            1e-12 * (1 + std::abs(potential_energy(model, d, x))));
+    }
+  }
+}
+
 TEST_CASE("forward dynamics inverts inverse dynamics: ABA and LDLT agree") {
   for (const auto& model : test_robots()) {
     CAPTURE(model.name);

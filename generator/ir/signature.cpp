@@ -39,6 +39,7 @@ unsigned fixed_size(Size s) {
   switch (s) {
     case Size::six: return 6;
     case Size::four: return 4;
+    case Size::three: return 3;
     case Size::one: return 1;
     case Size::nq:
     case Size::nv:
@@ -84,6 +85,8 @@ const std::vector<Signature>& header_signatures() {
        "Not defined where M is singular for any Params", q_qd_tau,
        {{"dqdd_dq", Z::nv, Z::nv}, {"dqdd_dqd", Z::nv, Z::nv}, {"dqdd_dtau", Z::nv, Z::nv}}, true, false,
        Defined::regular_mass_matrix, "ForwardDynamicsDerivatives", "The derivatives of forward_dynamics."},
+      {"center_of_mass", "p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.",
+       "The origin for a robot without mass", q, {{"com", Z::three, Z::one}}},
       {"tip_pose", "T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.", "A 4 x 4 [R p; 0 1]", q,
        {{"T", Z::four, Z::four}}, true, true},
       {"body_jacobian",

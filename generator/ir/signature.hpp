@@ -15,8 +15,8 @@ namespace eomgen::ir {
 /// size (Size).
 enum class Input { q, qd, qdd, tau, F_tip };
 /// The sizes of inputs and results: the configuration's nq entries, the velocities' nv, a twist's
-/// or wrench's 6, a pose's 4, a scalar's 1, and the regressor's standard and base parameters.
-enum class Size { nq, nv, six, four, one, parameters, base_parameters };
+/// or wrench's 6, a pose's 4, a point's 3, a scalar's 1, and the regressor's standard and base parameters.
+enum class Size { nq, nv, six, four, three, one, parameters, base_parameters };
 /// "q", "qd", "qdd", "tau" or "F_tip": the argument's name in every emitted file.
 const char* name(Input in);
 /// nq for q, 6 for F_tip, nv for the others.

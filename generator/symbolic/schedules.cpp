@@ -360,6 +360,8 @@ std::vector<FunctionSchedules> function_schedules(const model::Model& model, Str
     if (!candidates.empty()) add("forward_dynamics_derivatives", std::move(candidates));
   }
 
+  add("center_of_mass", {{Quantity("com", eq.center_of_mass), ""}});
+
   // Per tip frame: T_{0,tip}; J_b = dV_tip/dqd (V_tip linear in qd); J_s = Ad_{T_{0,tip}} J_b;
   // Jdot_b qd = sum_k dV_tip/dq_k qd_k over the joints (J_b does not depend on a base's pose).
   if (!wanted({"tip_pose", "body_jacobian", "space_jacobian", "body_jacobian_dot_times_qd"})) return out;

@@ -640,6 +640,18 @@ StructuredEquations derive_structured(const model::Model& model) {
     for (unsigned k = 0; k < 3; ++k) V(k, 0) = omega_tip(k, 0), V(k + 3, 0) = v_tip(k, 0);
     eq.tip_kinematics.push_back({dag.node(link.R.mul(tip.pose.R)), dag.node(link.p.add(link.R.mul(tip.pose.p))), V});
   }
+  // The centre of mass in {0}: every body's first moment m (p + R c), over the total mass.
+  matrix first = model::vec3(0, 0, 0);
+  ex mass = 0;
+  const auto add_body = [&](const Frame& at, const model::Body& b) {
+    first = first.add(at.p.add(at.R.mul(b.com)).mul_scalar(b.mass));
+    mass += b.mass;
+  };
+  if (floating) add_body(base_pose, model.base);
+  for (int i = 0; i < n; ++i)
+    for (const model::Body& b : model.joints[static_cast<std::size_t>(i)].bodies()) add_body(in_base[static_cast<std::size_t>(i)], b);
+  eq.total_mass = dag.node(mass);
+  eq.center_of_mass = eq.total_mass.is_zero() ? first : dag.node(first.mul_scalar(dag.node(1 / eq.total_mass)));
   return eq;
 }
 

@@ -52,6 +52,10 @@ struct StructuredEquations {
     GiNaC::matrix R, p, V;
   };
   std::vector<TipKinematics> tip_kinematics;
+  /// The total mass (a floating base's too) and the centre of mass in {0} (3 x 1; the origin for
+  /// a robot without mass).
+  GiNaC::ex total_mass;
+  GiNaC::matrix center_of_mass{3, 1};
   /// A floating base's gravity in {b}, R_0b^T gravity (3 x 1; zero for a fixed base): the only way
   /// tau depends on the base's orientation.
   GiNaC::matrix gravity_base{3, 1};

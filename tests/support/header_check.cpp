@@ -73,6 +73,7 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
   REQUIRE(h.kinetic_energy);
   REQUIRE(h.potential_energy);
   REQUIRE(h.friction_torque);
+  REQUIRE(h.center_of_mass);
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
   const detail::Friction friction_at = detail::friction_of(m);
@@ -80,9 +81,9 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
   CHECK(facts.has_friction == (nonzero(friction_at.viscous) || nonzero(friction_at.coulomb)));
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> rate(-2, 2), accel(-5, 5), wrench(-10, 10);
-  double worst[10] = {};
+  double worst[11] = {};
   int singular_states = 0;
-  const char* names[10] = {"M", "c", "C", "g", "tau", "qdd", "K", "P", "friction", "J^T F_tip"};
+  const char* names[11] = {"M", "c", "C", "g", "tau", "qdd", "K", "P", "friction", "J^T F_tip", "center of mass"};
   for (int s = 0; s < proof_states; ++s) {
     const Vec q = random_configuration(rng, facts.nq, floating_base);
     Vec qd(N), qdd(N), tau(N);
@@ -107,6 +108,7 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
     at(6, std::abs(h.kinetic_energy(q, qd) - K) / std::max(std::abs(K), 1e-9));
     at(7, std::abs(h.potential_energy(q) - P) / std::max(std::abs(P), 1e-9));
     at(8, relative(h.friction_torque(qd), friction));
+    at(10, relative(h.center_of_mass(q), Vec(center_of_mass(rt, data, q))));
     REQUIRE(h.tip_wrench_torque.size() == m.tips.size());
     for (std::size_t t = 0; t < h.tip_wrench_torque.size(); ++t)
       at(9, relative(h.tip_wrench_torque[t](q, F_tip), tip_wrench_torque(rt, data, q, F_tip, static_cast<int>(t))));
@@ -114,7 +116,7 @@ void check_header_against_runtime(const HeaderFacts& facts, const HeaderFunction
   // The header's word on M against the runtime's M: regular everywhere, or singular everywhere.
   CHECK(singular_states == (facts.mass_matrix_singular ? proof_states : 0));
   if (!facts.has_forward_dynamics) CHECK(facts.mass_matrix_singular);
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < 11; ++i) {
     const std::string quantity = names[i];
     CAPTURE(quantity);
     CHECK(worst[i] < 1e-10);

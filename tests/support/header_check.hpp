@@ -37,6 +37,7 @@ struct HeaderFunctions {
   std::function<double(const Vec& q, const Vec& qd)> kinetic_energy;
   std::function<double(const Vec& q)> potential_energy;
   std::function<Vec(const Vec& qd)> friction_torque;
+  std::function<Vec(const Vec& q)> center_of_mass;
   /// J_b^T F_tip, one function per tip frame (frame_names' order).
   std::vector<std::function<Vec(const Vec& q, const Vec& F_tip)>> tip_wrench_torque;
 };

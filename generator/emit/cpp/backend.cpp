@@ -58,6 +58,7 @@ const char* size_text(ir::Size z) {
     case ir::Size::nv: return "dof";
     case ir::Size::six: return "6";
     case ir::Size::four: return "4";
+    case ir::Size::three: return "3";
     case ir::Size::one: return "1";
     case ir::Size::parameters: return "num_parameters";
     case ir::Size::base_parameters: return "num_base_parameters";

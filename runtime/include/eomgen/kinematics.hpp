@@ -97,4 +97,24 @@ template <class S> S potential_energy(const Model<S>& model, Data<S>& data, cons
   return P;
 }
 
+/// The centre of mass of the whole robot (every body, a floating base's too) in {0}: the bodies'
+/// first moments R_0i h_i + m_i p_0i summed, over their total mass; the origin for a robot
+/// without mass.
+template <class S> Vec3<S> center_of_mass(const Model<S>& model, Data<S>& data, const VecRef<S>& q) {
+  detail::check_q("center_of_mass", model, q);
+  update_transforms(model, data, q);
+  const Transform<S>& T_0b = data.T_0b;
+  Vec3<S> first = Vec3<S>::Zero();
+  S mass = S(0);
+  if (model.floating) first += T_0b.R * model.G_base.h + model.G_base.m * T_0b.p, mass += model.G_base.m;
+  for (int i = 0; i < model.joints(); ++i) {
+    const int p = model.parent[i];
+    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : T_0b) * data.T[i].inverse();
+    const SpatialInertia<S>& G = model.G[i];
+    first += data.T_0i[i].R * G.h + G.m * data.T_0i[i].p;
+    mass += G.m;
+  }
+  return mass == S(0) ? first : Vec3<S>(first / mass);
+}
+
 }  // namespace eomgen

@@ -45,6 +45,7 @@
   X template void space_jacobian(const Model<double>&, Data<double>&, const VecRef<double>&, Matrix6X<double>&, int);      \
   X template double kinetic_energy(const Model<double>&, Data<double>&, const VecRef<double>&, const VecRef<double>&);     \
   X template double potential_energy(const Model<double>&, Data<double>&, const VecRef<double>&);                         \
+  X template Vec3<double> center_of_mass(const Model<double>&, Data<double>&, const VecRef<double>&);                     \
   X template const MatrixX<double>& regressor(const Model<double>&, Data<double>&, const VecRef<double>&,                  \
                                               const VecRef<double>&, const VecRef<double>&);                              \
   X template void update_transforms(const Model<double>&, Data<double>&, const VecRef<double>&);                          \
