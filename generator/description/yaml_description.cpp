@@ -322,9 +322,15 @@ class Reader {
       const YAML::Node v = kv.second;
       // (A yaml-cpp Node is a handle: assigning one to another overwrites the node, so none is reassigned.)
       if (v.IsMap()) {
-        keys(v, field, {"value", "unit", "description"});
+        keys(v, field, {"value", "unit", "description", "latex"});
         if (v["unit"]) p.unit = scalar(v["unit"], field + ".unit");
         if (v["description"]) p.description = scalar(v["description"], field + ".description");
+        if (v["latex"]) {
+          const std::string tex = scalar(v["latex"], field + ".latex");
+          const std::string problem = model::latex_symbol_problem(tex);
+          if (!problem.empty()) fail(v["latex"], field + ".latex", problem);
+          p.symbol = GiNaC::symbol(name, tex);
+        }
       }
       const YAML::Node value = v.IsMap() ? require(v, "value", field) : v;
       // A default is a number or an expression over the parameters before it.
@@ -527,6 +533,7 @@ class Reader {
         const auto get = [&](const char* k) { return j[k] ? expression(j[k], field + "." + k) : ex(0); };
         const auto get_angle = [&](const char* k) { return j[k] ? angle(j[k], field + "." + k) : ex(0); };
         const ex a = get("a"), alpha = get_angle("alpha"), d = get("d"), theta = get_angle("theta");
+        joint.dh = model::DhRow{a, alpha, d, theta, offset, modified_dh_};
         const model::Pose Rz{model::rotation_about(2, theta), model::vec3(0, 0, 0)};
         const model::Pose Tz{model::identity3(), model::vec3(0, 0, d)};
         const model::Pose Tx{model::identity3(), model::vec3(a, 0, 0)};

@@ -216,10 +216,83 @@ std::string latex_name(const std::string& base, const std::string& index, int do
   return s;
 }
 
-GiNaC::symbol make_symbol(const std::string& name) {
-  const auto [base, index] = split_index(name);
-  return GiNaC::symbol(name, latex_name(base, index, 0));
+namespace {
+/// A word of a subscript: Greek by name, upright from three letters, its trailing digits apart
+/// by a comma (zz2 -> zz,2).
+std::string subscript_word(const std::string& word) {
+  const auto [letters, digits] = split_index(word);
+  std::string out = letters;
+  if (greek().count(letters)) out = "\\" + letters;
+  else if (letters.size() >= 3) out = "\\mathrm{" + letters + "}";
+  return digits.empty() ? out : out + "," + digits;
 }
+}  // namespace
+
+std::string symbol_latex(const std::string& name) {
+  std::vector<std::string> words;
+  std::string word;
+  for (const char c : name + "_") {
+    if (c != '_') {
+      word += c;
+    } else if (!word.empty()) {
+      words.push_back(word);
+      word.clear();
+    }
+  }
+  if (words.empty()) return name;
+  // The first word: a Greek letter's name or one letter, the rest of its letters and its digits
+  // the first subscript (lc1 -> l, c1; theta2 -> \theta, 2); a word of four letters or more
+  // (mass) is a name of its own, upright.
+  const auto [letters, digits] = split_index(words[0]);
+  std::string symbol, first;
+  if (greek().count(letters)) {
+    symbol = "\\" + letters, first = digits;
+  } else {
+    if (letters.size() >= 4) {
+      symbol = "\\mathrm{" + letters + "}", first = digits;
+    } else {
+      // lc1 -> l_{c1}; Izz2 -> I_{zz,2}
+      const std::string rest = letters.substr(1);
+      symbol = letters.substr(0, 1), first = rest.size() >= 2 && !digits.empty() ? rest + "," + digits : rest + digits;
+    }
+  }
+  std::vector<std::string> subscripts;
+  if (!first.empty()) subscripts.push_back(first);
+  for (std::size_t k = 1; k < words.size(); ++k) subscripts.push_back(subscript_word(words[k]));
+  if (subscripts.empty()) return symbol;
+  std::string out = symbol + "_{";
+  for (std::size_t k = 0; k < subscripts.size(); ++k) out += (k ? "," : "") + subscripts[k];
+  return out + "}";
+}
+
+std::string latex_symbol_problem(const std::string& tex) {
+  if (tex.find_first_not_of(" \t") == std::string::npos) return "expected LaTeX for math mode, found nothing";
+  int depth = 0;
+  for (const char c : tex) {
+    if (c == '\n' || c == '\r' || static_cast<unsigned char>(c) < 0x20) return "expected one line of LaTeX";
+    if (std::string("$%#&~").find(c) != std::string::npos)
+      return std::string("'") + c + "' cannot appear in a symbol's LaTeX (math mode, one symbol)";
+    if (c == '{') ++depth;
+    if (c == '}' && --depth < 0) return "a '}' closes no '{'";
+  }
+  if (depth != 0) return "a '{' is not closed";
+  static const std::set<std::string> refused = {"input",  "include", "write",     "openout", "openin", "read",   "def",
+                                                "edef",   "gdef",    "xdef",      "let",     "catcode", "csname", "newcommand",
+                                                "renewcommand", "providecommand", "begin", "end", "immediate", "special",
+                                                "usepackage", "documentclass", "expandafter", "makeatletter", "loop"};
+  for (std::size_t k = 0; k < tex.size(); ++k) {
+    if (tex[k] != '\\') continue;
+    std::size_t e = k + 1;
+    while (e < tex.size() && std::isalpha(static_cast<unsigned char>(tex[e]))) ++e;
+    const std::string command = tex.substr(k + 1, e - k - 1);
+    if (refused.count(command)) return "\\" + command + " is not allowed in a symbol's LaTeX";
+    if (command.empty()) ++e;  // \\, \{: the character after the backslash
+    k = e - 1;
+  }
+  return "";
+}
+
+GiNaC::symbol make_symbol(const std::string& name) { return GiNaC::symbol(name, symbol_latex(name)); }
 
 void make_joint_symbols(Joint& joint, const std::string& coordinate) {
   const auto [base, index] = split_index(coordinate);

@@ -122,6 +122,14 @@ struct Limits {
   std::optional<ex> lower, upper, velocity, effort;
 };
 
+/// A joint's row of a Denavit-Hartenberg table, as a description in the DH form gives it (the
+/// report prints the table): a, alpha, d, theta, the joint's offset and the convention.
+struct DhRow {
+  ex a = 0, alpha = 0, d = 0, theta = 0;
+  ex offset = 0;
+  bool modified = false;  // Craig's modified convention; the standard one otherwise
+};
+
 /// A joint whose coordinate is tied to another's (URDF's <mimic>): q_i = multiplier q_source +
 /// offset, so qd_i = multiplier qd_source and qdd_i = multiplier qdd_source. `source` is a joint
 /// index of an independent joint (the readers resolve a mimic of a mimic to the joint at the end
@@ -147,6 +155,7 @@ struct Joint {
   ex armature = 0;                  // rotor inertia reflected to the joint
   Limits limits;
   std::optional<Mimic> mimic;       // set: the coordinate is tied to another joint's
+  std::optional<DhRow> dh;          // set: the description gave the joint as a DH row
   int parent = -1;                  // lambda(i) - 1: the joint whose link carries this one, -1 the base
   Text link_name;
   Body link;                        // everything the joint moves up to the next joint (fixed links merged)
@@ -242,9 +251,18 @@ struct Model {
   const Parameter* parameter(const std::string& parameter_name) const;
 };
 
-/// A symbol named `name` (a C identifier) whose LaTeX name is derived from it: m1 -> m_{1},
-/// theta2 -> \theta_{2}, L_1 -> L_{1}.
+/// A symbol named `name` (a C identifier) whose LaTeX name is symbol_latex(name).
 GiNaC::symbol make_symbol(const std::string& name);
+/// A parameter's LaTeX name read from the structure of its identifier: the first letter (or a
+/// Greek letter's name) is the symbol, the rest of the first word and its digits its subscript,
+/// each further word after '_' one more subscript, digits after letters apart by a comma:
+/// m1 -> m_{1}, L_1 -> L_{1}, lc1 -> l_{c1}, I_zz2 -> I_{zz,2}, theta2 -> \theta_{2},
+/// m_cyl -> m_{\mathrm{cyl}} (a word of three letters or more upright), g -> g.
+std::string symbol_latex(const std::string& name);
+/// Why `tex` cannot be a symbol's LaTeX name in math mode (a description's `latex:` field), or
+/// "" if it can: not empty, one line, braces balanced, none of $ % # & ~, no command that
+/// reads or writes files or defines commands.
+std::string latex_symbol_problem(const std::string& tex);
 /// LaTeX for a coordinate's base name with a dot count: ("theta", "1", 1) -> \dot{\theta}_{1}.
 std::string latex_name(const std::string& base, const std::string& index, int dots);
 /// The coordinate, velocity and acceleration symbols for a coordinate name: q1 -> q1, qd1, qdd1;
