@@ -279,12 +279,21 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
   std::ostringstream out;
   if (!options.standalone)
     out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
-  for (const Section& s : sections(model, eq, d, Style::latex, options.digits)) {
+  std::vector<Section> all = sections(model, eq, d, Style::latex, options.digits);
+  if (!options.gathered_entries && !all.empty()) {
+    all.back().lines.clear();
+    all.back().note.clear();
+  }
+  for (const Section& s : all) {
     if (options.standalone || !options.latex_heading.empty())
       out << "\n\\" << (options.standalone ? "subsection*" : options.latex_heading) << "{" << escape::latex_text(s.heading) << "}\n";
     else
       out << "\n% " << s.heading << "\n";
     if (!s.formula.empty()) out << "\\[\n" << s.formula << "\n\\]\n";
+    if (s.lines.empty()) {
+      if (!s.note.empty()) out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << escape::latex_text(s.note) << "\n";
+      continue;
+    }
     out << "\\begin{align*}\n";
     // The label column is as wide as its widest label, on every line.
     size_t label_width = 0;

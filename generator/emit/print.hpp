@@ -30,6 +30,9 @@ struct PrintOptions {
   bool closed_form = false; // print the closed form also above symbolic::closed_form_max_dof joints
   bool structured = false;  // print the structured form whatever the number of joints
   int digits = 0;           // > 0: decimals rounded to that many significant digits, for reading
+  /// --derivation: its last step lists M, c and g entry by entry; false: it states the form
+  /// only, for a document that prints the matrices next (eomgen report prints each once).
+  bool gathered_entries = true;
   symbolic::Progress progress;  // told each stage of the closed form's derivation
 };
 
