@@ -218,6 +218,13 @@ int run(int argc, char** argv) {
                      "stop pdflatex after this many seconds (default 600): a report that takes longer is refused");
   report->add_flag("--quiet", quiet, "no progress on the terminal (shown for runs over a second)");
   report->add_option("--tip", tip, tip_help);
+  report->add_option("--title", report_options.title, "the report's title (default: the robot's name and \"equations of motion\")");
+  report->add_option("--author", report_options.author, "the author's name under the title (default: none)");
+  report->add_option("--course", report_options.course, "the course under the author (default: none)");
+  std::string report_date;
+  report->add_option("--date", report_date, "the date under the title, as it is to be printed (default: today; '' for none)");
+  report->add_flag("--full", report_options.full,
+                   "above four joints: every intermediate quantity of the structured form (default: a summary)");
 
   int samples = 100;
   bool structured_only = false;
@@ -373,6 +380,9 @@ int run(int argc, char** argv) {
   const bool report_pdf = *report && !latex_source && std::filesystem::path(output).extension() != ".tex";
   if (*report) {
     if (!q0_text.empty()) report_options.q0 = parse_numbers(q0_text, "--q0");
+    report_options.title_given = report->count("--title") > 0;
+    report_options.date = report_date;
+    eomgen::emit::check_report_text(report_options);
     if (!(pdflatex_timeout > 0) || !std::isfinite(pdflatex_timeout))
       throw eomgen::UsageError("--pdflatex-timeout", fmt::format("expected a positive number of seconds, found {}", pdflatex_timeout));
     if (report_pdf) eomgen::cli::check_latex_tools(pdflatex_timeout);
@@ -411,11 +421,14 @@ int run(int argc, char** argv) {
   } else if (*report) {
     eomgen::emit::check_report_options(model, report_options);
     report_options.source = robot;
+    report_options.title_given = report->count("--title") > 0;
+    report_options.date = report->count("--date") ? report_date : eomgen::cli::today();
     report_options.arguments = load_arguments(options);
     if (!q0_text.empty()) report_options.arguments.insert(report_options.arguments.end(), {"--q0", q0_text});
     for (const auto& [flag, value] : {std::pair{"--duration", report_options.duration}, std::pair{"--step", report_options.step}})
       if (value != (flag == std::string("--duration") ? 3.0 : 1e-3))
         report_options.arguments.insert(report_options.arguments.end(), {flag, fmt::format("{}", value)});
+    if (report_options.full) report_options.arguments.push_back("--full");
     Progress progress("eomgen report", quiet);
     report_options.progress = progress.callback();
     const std::string tex = eomgen::emit::report_latex(model, report_options);

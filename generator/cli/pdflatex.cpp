@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -249,6 +250,21 @@ std::string pdf_to_png(const std::string& pdf, int dpi, double timeout) {
   if (status != 0 || !std::filesystem::exists(dir.path() + "/plot.png"))
     throw EmitError("--plot: pdftoppm", "exited with status " + std::to_string(status) + " and wrote no PNG");
   return read_file(dir.path() + "/plot.png");
+}
+
+std::string today() {
+  std::time_t now = std::time(nullptr);
+  bool utc = false;
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long seconds = std::strtoll(epoch, &end, 10);
+    if (end != epoch && *end == '\0' && seconds >= 0) now = static_cast<std::time_t>(seconds), utc = true;
+  }
+  std::tm tm{};
+  if (utc ? gmtime_r(&now, &tm) == nullptr : localtime_r(&now, &tm) == nullptr) return "";
+  static const char* months[] = {"January", "February", "March",     "April",   "May",      "June",
+                                 "July",    "August",   "September", "October", "November", "December"};
+  return fmt::format("{} {} {}", tm.tm_mday, months[tm.tm_mon], tm.tm_year + 1900);
 }
 
 }  // namespace eomgen::cli

@@ -23,6 +23,11 @@ void check_latex_tools(double timeout = default_pdflatex_timeout);
 /// pdflatex", "did not finish within ...") thrown.
 std::string compile_latex(const std::string& tex, double timeout = default_pdflatex_timeout);
 
+/// Today's date as the report prints it under its title, "24 December 2026" (local time; the
+/// date of SOURCE_DATE_EPOCH, in UTC, when that is set to a number of seconds, for a
+/// reproducible document).
+std::string today();
+
 /// Throws EmitError if pdftoppm (poppler-utils), which pdf_to_png runs, is not on PATH.
 void check_png_tools();
 

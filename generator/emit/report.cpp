@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <filesystem>
 #include <sstream>
 
 #include "emit/escape.hpp"
@@ -43,7 +46,22 @@ std::vector<double> default_start(const model::Model& model) {
   return q0;
 }
 
+void check_report_text(const ReportOptions& options) {
+  for (const auto& [option, text] : {std::pair{"--title", &options.title}, std::pair{"--author", &options.author},
+                                     std::pair{"--course", &options.course}, std::pair{"--date", &options.date}}) {
+    for (const char c : *text)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        throw UsageError(option, c == '\n' || c == '\r' ? "expected one line of text, found a line break"
+                                                         : "expected text, found a control character");
+    if (text->size() > max_title_characters)
+      throw UsageError(option, fmt::format("expected at most {} characters, found {}", max_title_characters, text->size()));
+  }
+  if (options.title_given && options.title.find_first_not_of(' ') == std::string::npos)
+    throw UsageError("--title", "expected a title, found nothing (leave --title out for the robot's name)");
+}
+
 void check_report_options(const model::Model& model, const ReportOptions& options) {
+  check_report_text(options);
   if (!options.q0.empty()) {
     if (options.q0.size() != static_cast<std::size_t>(model.dof()))
       throw UsageError("--q0", fmt::format("expected {} values (one per joint of {}), found {}", model.dof(), model.name,
@@ -143,35 +161,85 @@ FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& op
   const long stride = std::max(1L, s.steps / 300);
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.q0.data(), n), qd = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
-  s.energy = emitted.kinetic_energy(q, qd) + emitted.potential_energy(q);
-  const auto sample = [&](double t, double drift) {
+  // The limits at the defaults; a joint whose start lies outside them is not stopped by them.
+  const GiNaC::exmap values = model.defaults();
+  std::vector<double> lower(static_cast<std::size_t>(n), -INFINITY), upper(static_cast<std::size_t>(n), INFINITY);
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const model::Joint& j = model.joints[ui];
+    if (j.limits.lower) lower[ui] = model::evaluate(*j.limits.lower, values);
+    if (j.limits.upper) upper[ui] = model::evaluate(*j.limits.upper, values);
+    if (q[i] < lower[ui] || q[i] > upper[ui]) {
+      s.outside_at_start.push_back(i);
+      lower[ui] = -INFINITY, upper[ui] = INFINITY;
+    }
+  }
+  const double K0 = emitted.kinetic_energy(q, qd), P0 = emitted.potential_energy(q);
+  s.energy = K0 + P0;
+  const auto sample = [&](double t, double K, double P) {
     s.t.push_back(t);
     s.q.push_back(q);
-    s.drift.push_back(drift);
+    s.kinetic.push_back(K);
+    s.potential.push_back(P);
+    s.drift.push_back(K + P - s.energy);
   };
-  sample(0, 0);
+  sample(0, K0, P0);
   const auto qdd_of = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) { return emitted.forward_dynamics(x, xd, tau); };
+  // One RK4 step of length dt from (x, xd), a1 the acceleration there.
+  const auto rk4 = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd, const Eigen::VectorXd& a1, double dt,
+                       Eigen::VectorXd& x_out, Eigen::VectorXd& xd_out) {
+    const Eigen::VectorXd v2 = xd + dt / 2 * a1;
+    const Eigen::VectorXd a2 = qdd_of(x + dt / 2 * xd, v2);
+    const Eigen::VectorXd v3 = xd + dt / 2 * a2;
+    const Eigen::VectorXd a3 = qdd_of(x + dt / 2 * v2, v3);
+    const Eigen::VectorXd v4 = xd + dt * a3;
+    const Eigen::VectorXd a4 = qdd_of(x + dt * v3, v4);
+    x_out = x + dt / 6 * (xd + 2 * v2 + 2 * v3 + v4);
+    xd_out = xd + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+  };
+  // The first joint past a limit in x, or -1.
+  const auto past = [&](const Eigen::VectorXd& x) {
+    for (int i = 0; i < n; ++i)
+      if (x[i] < lower[static_cast<std::size_t>(i)] || x[i] > upper[static_cast<std::size_t>(i)]) return i;
+    return -1;
+  };
   for (long k = 0; k < s.steps; ++k) {
     const Eigen::VectorXd a1 = qdd_of(q, qd);
     const Eigen::VectorXd& reference = eomgen::aba(runtime, data, q, qd, tau);
     s.aba_difference = std::max(s.aba_difference, (a1 - reference).lpNorm<Eigen::Infinity>() /
                                                       std::max(1.0, reference.lpNorm<Eigen::Infinity>()));
-    const Eigen::VectorXd v2 = qd + h / 2 * a1;
-    const Eigen::VectorXd a2 = qdd_of(q + h / 2 * qd, v2);
-    const Eigen::VectorXd v3 = qd + h / 2 * a2;
-    const Eigen::VectorXd a3 = qdd_of(q + h / 2 * v2, v3);
-    const Eigen::VectorXd v4 = qd + h * a3;
-    const Eigen::VectorXd a4 = qdd_of(q + h * v3, v4);
-    q += h / 6 * (qd + 2 * v2 + 2 * v3 + v4);
-    qd += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
-    const double t = static_cast<double>(k + 1) * h;
+    Eigen::VectorXd q_next, qd_next;
+    rk4(q, qd, a1, h, q_next, qd_next);
+    double t = static_cast<double>(k + 1) * h;
+    bool stop = false;
+    if (q_next.allFinite() && past(q_next) >= 0) {
+      // Bisect the step for the moment the first joint reaches its limit.
+      double inside = 0, outside = 1;
+      while ((outside - inside) > 1e-9) {
+        const double mid = (inside + outside) / 2;
+        Eigen::VectorXd x, xd;
+        rk4(q, qd, a1, mid * h, x, xd);
+        (past(x) >= 0 ? outside : inside) = mid;
+      }
+      rk4(q, qd, a1, outside * h, q_next, qd_next);
+      const int i = past(q_next);
+      const auto ui = static_cast<std::size_t>(i);
+      s.limit_joint = i;
+      s.limit_upper = q_next[i] > upper[ui];
+      s.limit_value = s.limit_upper ? upper[ui] : lower[ui];
+      t = (static_cast<double>(k) + outside) * h;
+      s.limit_time = t;
+      stop = true;
+    }
+    q = q_next, qd = qd_next;
     if (!q.allFinite() || !qd.allFinite())
       throw EmitError("report: " + model.name, fmt::format("the free swing's state is not finite at t = {:.4g} s", t));
-    const double K = emitted.kinetic_energy(q, qd);
-    const double drift = K + emitted.potential_energy(q) - s.energy;
+    const double K = emitted.kinetic_energy(q, qd), P = emitted.potential_energy(q);
+    const double drift = K + P - s.energy;
     s.max_kinetic = std::max(s.max_kinetic, K);
     s.max_drift = std::max(s.max_drift, std::abs(drift));
-    if ((k + 1) % stride == 0 || k + 1 == s.steps) sample(t, drift);
+    if (stop || (k + 1) % stride == 0 || k + 1 == s.steps) sample(t, K, P);
+    if (stop) break;
   }
   s.relative_drift = s.max_kinetic > 0 ? s.max_drift / s.max_kinetic : 0;
   return s;
@@ -231,7 +299,73 @@ std::string tex_numbers(const std::vector<double>& x, int digits = 4) {
   return tex_vector(entries);
 }
 
-std::string joint_unit(const model::Joint& j) { return model::traits(j.type).unit; }
+}  // namespace
+
+// A unit as written in a description (kg, m/s^2, kg*m^2, N m s/rad, kg.m2) typeset in math
+/// mode, its names upright: \mathrm{m}/\mathrm{s}^{2}. Text that is not such a product of powers
+/// of names is set as it is, in text mode. Without the dollars.
+std::string unit_math(const std::string& unit) {
+  std::string out;
+  std::size_t k = 0;
+  const auto is_letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  const auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  bool expect_name = true;
+  while (k < unit.size()) {
+    const char c = unit[k];
+    if (is_letter(c) && expect_name) {
+      std::size_t e = k;
+      while (e < unit.size() && is_letter(unit[e])) ++e;
+      out += "\\mathrm{" + unit.substr(k, e - k) + "}";
+      k = e;
+      // An exponent: ^2, ^-1, ^(-2), ^{-2}, or digits right after the name (m2).
+      std::string exponent;
+      if (k < unit.size() && unit[k] == '^') {
+        ++k;
+        const char close = k < unit.size() && unit[k] == '(' ? ')' : k < unit.size() && unit[k] == '{' ? '}' : 0;
+        if (close) ++k;
+        const std::size_t start = k;
+        if (k < unit.size() && unit[k] == '-') ++k;
+        while (k < unit.size() && is_digit(unit[k])) ++k;
+        if (k == start || !is_digit(unit[k - 1])) return "";
+        exponent = unit.substr(start, k - start);
+        if (close) {
+          if (k >= unit.size() || unit[k] != close) return "";
+          ++k;
+        }
+      } else {
+        const std::size_t start = k;
+        while (k < unit.size() && is_digit(unit[k])) ++k;
+        exponent = unit.substr(start, k - start);
+      }
+      if (!exponent.empty()) out += "^{" + exponent + "}";
+      expect_name = false;
+    } else if (!expect_name && (c == ' ' || c == '*' || c == '.')) {
+      while (k < unit.size() && (unit[k] == ' ' || unit[k] == '*' || unit[k] == '.')) ++k;
+      if (k < unit.size() && unit[k] == '/') continue;  // m / s
+      out += "\\,";
+      expect_name = true;
+    } else if (!expect_name && c == '/') {
+      ++k;
+      while (k < unit.size() && unit[k] == ' ') ++k;
+      out += "/";
+      expect_name = true;
+    } else {
+      return "";
+    }
+  }
+  return expect_name ? "" : out;
+}
+
+namespace {
+
+/// unit_math() in running text or a table's cell: in math mode where it parses, as text otherwise.
+std::string tex_unit(const model::Text& unit) {
+  if (unit.empty()) return "";
+  const std::string math = unit_math(unit.raw());
+  return math.empty() ? escape::latex_text(unit, cell_characters) : "$" + math + "$";
+}
+
+std::string joint_unit(const model::Joint& j) { return tex_unit(model::traits(j.type).unit); }
 
 /// The units of the joint coordinates together, each once in the order of model::joint_types:
 /// rad, m, or "rad, m" for a mix (rad without joints).
@@ -241,9 +375,9 @@ std::string coordinates_unit(const model::Model& model) {
     const bool used = std::any_of(model.joints.begin(), model.joints.end(), [&](const model::Joint& j) { return j.type == t.type; });
     if (used && std::find(units.begin(), units.end(), t.unit) == units.end()) units.push_back(t.unit);
   }
-  if (units.empty()) return model::joint_types[0].unit;
-  std::string out = units[0];
-  for (std::size_t k = 1; k < units.size(); ++k) out += ", " + units[k];
+  if (units.empty()) units.push_back(model::joint_types[0].unit);
+  std::string out = tex_unit(units[0]);
+  for (std::size_t k = 1; k < units.size(); ++k) out += ", " + tex_unit(units[k]);
   return out;
 }
 
@@ -261,14 +395,14 @@ std::string parameters_table(const model::Model& model, const ExpressionPrinter&
                     "sketch and the free swing):\n\n\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{lllp{8cm}}\n\\toprule\n"
                     "parameter & value & unit & meaning \\\\\n\\midrule\n";
   for (const model::Parameter& par : model.parameters)
-    out += fmt::format("${}$ & ${}$ & {} & {} \\\\\n", p.print(par.symbol), tex_number(par.value), escape::latex_text(par.unit, cell_characters),
+    out += fmt::format("${}$ & ${}$ & {} & {} \\\\\n", p.print(par.symbol), tex_number(par.value), tex_unit(par.unit),
                        escape::latex_text(par.description));
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
 }
 
 std::string joints_table(const model::Model& model, const ExpressionPrinter& p) {
   std::string out = "\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{llllll}\n\\toprule\n"
-                    "joint & type & axis in $\\{j_i\\}$ & parent & origin in parent (m) & limits \\\\\n\\midrule\n";
+                    "joint & type & axis in $\\{j_i\\}$ & parent & origin in parent ($\\mathrm{m}$) & limits \\\\\n\\midrule\n";
   for (const model::Joint& j : model.joints) {
     const unsigned o = model::traits(j.type).rotation ? 0 : 3;  // the axis: the screw's angular or linear part
     const std::string axis = tex_vector({tex_value(j.screw(o, 0), p), tex_value(j.screw(o + 1, 0), p), tex_value(j.screw(o + 2, 0), p)});
@@ -285,9 +419,62 @@ std::string joints_table(const model::Model& model, const ExpressionPrinter& p) 
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
 }
 
+/// An angle of a DH row: a multiple of pi with a small denominator as such (\frac{\pi}{2}), a
+/// number otherwise, or the expression over the parameters.
+std::string tex_angle(const ex& e, const ExpressionPrinter& p) {
+  const ex v = e.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return p.print(e);
+  const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double(), pi = std::acos(-1.0);
+  if (x == 0) return "0";
+  for (int den = 1; den <= 12; ++den) {
+    const double num = x / pi * den;
+    if (std::abs(num - std::round(num)) > 1e-12 * std::max(1.0, std::abs(num))) continue;
+    const long k = std::lround(num);
+    const std::string sign = k < 0 ? "-" : "", top = std::abs(k) == 1 ? "\\pi" : std::to_string(std::abs(k)) + "\\pi";
+    return den == 1 ? sign + top : sign + "\\frac{" + top + "}{" + std::to_string(den) + "}";
+  }
+  return tex_number(x);
+}
+
+/// The Denavit-Hartenberg table of a description in the DH form: a, alpha, d, theta per joint,
+/// the joint's coordinate in theta (revolute) or d (prismatic), its offset with it.
+std::string dh_table(const model::Model& model, const ExpressionPrinter& p) {
+  const bool dh = !model.joints.empty() && std::all_of(model.joints.begin(), model.joints.end(), [](const model::Joint& j) { return j.dh.has_value(); });
+  if (!dh) return "";
+  const bool modified = model.joints[0].dh->modified;
+  std::string out = "\\subsection*{Denavit--Hartenberg parameters}\n";
+  out += modified ? "The description gives the joints in Craig's modified convention: "
+                    "${}^{i-1}\\mathbf{T}_{i} = \\mathrm{Rot}_x(\\alpha_{i-1})\\,\\mathrm{Trans}_x(a_{i-1})\\,\\mathrm{Rot}_z(\\theta_i)\\,"
+                    "\\mathrm{Trans}_z(d_i)$, each joint moving about its own $z_i$.\n"
+                  : "The description gives the joints in the standard convention: "
+                    "${}^{i-1}\\mathbf{T}_{i} = \\mathrm{Rot}_z(\\theta_i)\\,\\mathrm{Trans}_z(d_i)\\,\\mathrm{Trans}_x(a_i)\\,"
+                    "\\mathrm{Rot}_x(\\alpha_i)$, joint $i$ moving about $z_{i-1}$.\n";
+  const std::string a_head = modified ? "$a_{i-1}$" : "$a_i$", alpha_head = modified ? "$\\alpha_{i-1}$" : "$\\alpha_i$";
+  out += "\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{rlllll}\n\\toprule\n$i$ & joint & " + a_head + " ($\\mathrm{m}$) & " +
+         alpha_head + " ($\\mathrm{rad}$) & $d_i$ ($\\mathrm{m}$) & $\\theta_i$ ($\\mathrm{rad}$) \\\\\n\\midrule\n";
+  for (std::size_t i = 0; i < model.joints.size(); ++i) {
+    const model::Joint& j = model.joints[i];
+    const model::DhRow& r = *j.dh;
+    const bool rotation = model::traits(j.type).rotation;
+    // The coordinate where it enters, the constant part beside it.
+    const auto with_coordinate = [&](const ex& constant, bool angle) {
+      const ex c = constant + r.offset;
+      const std::string q = p.print(j.q);
+      const std::string rest = angle ? tex_angle(c, p) : tex_value(c, p);
+      if (rest == "0") return q;
+      return rest[0] == '-' ? q + " - " + rest.substr(1) : q + " + " + rest;
+    };
+    const std::string theta = rotation ? with_coordinate(r.theta, true) : tex_angle(r.theta, p);
+    const std::string d = rotation ? tex_value(r.d, p) : with_coordinate(r.d, false);
+    out += fmt::format("{} & {} & ${}$ & ${}$ & ${}$ & ${}$ \\\\\n", i + 1, escape::latex_text(j.name, cell_characters), tex_value(r.a, p),
+                       tex_angle(r.alpha, p), d, theta);
+  }
+  return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
+}
+
 std::string links_table(const model::Model& model, const ExpressionPrinter& p) {
   std::string out = "\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{lllll}\n\\toprule\n"
-                    "link & mass (kg) & centre of mass in $\\{j_i\\}$ (m) & $(I_{xx}, I_{yy}, I_{zz})$ (kg\\,m$^2$) & "
+                    "link & mass ($\\mathrm{kg}$) & centre of mass in $\\{j_i\\}$ ($\\mathrm{m}$) & $(I_{xx}, I_{yy}, I_{zz})$ ($\\mathrm{kg}\\,\\mathrm{m}^{2}$) & "
                     "$(I_{xy}, I_{xz}, I_{yz})$ \\\\\n\\midrule\n";
   const auto row = [&](const std::string& name, const model::Body& b) {
     const model::Mat3& I = b.inertia;
@@ -310,6 +497,8 @@ std::string links_table(const model::Model& model, const ExpressionPrinter& p) {
 /// the tips.
 struct ChainPose {
   std::vector<Eigen::Vector3d> joints, axes, tips;
+  std::vector<Eigen::Vector3d> coms;  // each link's centre of mass (its bodies together)
+  std::vector<double> masses;         // each link's mass
 };
 
 /// From the runtime's forward kinematics: a tip frame at every joint frame's origin, beside the
@@ -337,6 +526,15 @@ ChainPose chain_pose(const model::Model& model, const std::vector<double>& q) {
     const bool rotation = model::traits(j.type).rotation;
     pose.joints.push_back(rotation ? Eigen::Vector3d(T.p + T.R * w.cross(v)) : T.p);
     pose.axes.push_back(T.R * (rotation ? w : v).normalized());
+    double mass = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (const model::Body& b : j.bodies()) {
+      const double m = model::evaluate(b.mass, values);
+      mass += m;
+      moment += m * model::evaluate_vec3(b.com, values);
+    }
+    pose.masses.push_back(mass);
+    pose.coms.push_back(T.p + T.R * (mass > 0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero()));
   }
   return pose;
 }
@@ -412,29 +610,46 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
   };
   const Eigen::Vector3d base = Eigen::Vector3d::Zero();
   std::ostringstream out;
+  std::string legend;
   out << "\\begin{tikzpicture}[>=stealth,\n"
          "  link/.style={line width=1.2pt},\n"
          "  joint/.style={circle, draw, fill=white, line width=0.8pt, inner sep=0pt, minimum size=2.4mm},\n"
          "  slider/.style={rectangle, draw, fill=white, line width=0.8pt, inner sep=0pt, minimum size=2.4mm},\n"
          "  tag/.style={font=\\scriptsize, inner sep=1pt}]\n";
+  const auto page = [&](const Eigen::Vector3d& x) -> Eigen::Vector2d { return scale * project(x); };
+  // What the labels must not cover: the lines drawn and the boxes placed (on the page, in cm).
+  struct Box {
+    Eigen::Vector2d lo, hi;
+    bool overlaps(const Box& o) const { return (lo.array() < o.hi.array()).all() && (o.lo.array() < hi.array()).all(); }
+    bool contains(const Eigen::Vector2d& x) const { return (lo.array() <= x.array()).all() && (x.array() <= hi.array()).all(); }
+  };
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments;
+  std::vector<Box> boxes;
+  const auto box_at = [](const Eigen::Vector2d& centre, const Eigen::Vector2d& half) { return Box{centre - half, centre + half}; };
+  const auto segment = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to) { segments.emplace_back(page(from), page(to)); };
   // The axes of {0} at the base.
   static const char* names = "xyz";
   for (int a = 0; a < 3; ++a) {
     const Eigen::Vector3d e = arrow * Eigen::Vector3d::Unit(a);
     if ((project(e) * scale).norm() < 0.05) continue;  // the plane's normal
     out << fmt::format("  \\draw[->, gray] {} -- {} node[tag, pos=1.08] {{${}_0$}};\n", at(base), at(e), names[a]);
+    segment(base, e);
+    const Eigen::Vector2d tip = page(e) + 0.08 * (page(e) - page(base));
+    boxes.push_back(box_at(tip, Eigen::Vector2d(0.2, 0.15)));
   }
   // The chain: the links from the parent's joint origin, then the tips.
   const auto chain = [&](const ChainPose& c, const std::string& style) {
     for (int i = 0; i < n; ++i) {
       const int parent = model.joints[static_cast<std::size_t>(i)].parent;
-      out << fmt::format("  \\draw[{}] {} -- {};\n", style, at(parent < 0 ? base : c.joints[static_cast<std::size_t>(parent)]),
-                         at(c.joints[static_cast<std::size_t>(i)]));
+      const Eigen::Vector3d from = parent < 0 ? base : c.joints[static_cast<std::size_t>(parent)];
+      out << fmt::format("  \\draw[{}] {} -- {};\n", style, at(from), at(c.joints[static_cast<std::size_t>(i)]));
+      segment(from, c.joints[static_cast<std::size_t>(i)]);
     }
     for (std::size_t k = 0; k < model.tips.size(); ++k) {
       const int link = model.tips[k].link;
-      out << fmt::format("  \\draw[{}] {} -- {};\n", style, at(link < 0 ? base : c.joints[static_cast<std::size_t>(link)]),
-                         at(c.tips[k]));
+      const Eigen::Vector3d from = link < 0 ? base : c.joints[static_cast<std::size_t>(link)];
+      out << fmt::format("  \\draw[{}] {} -- {};\n", style, at(from), at(c.tips[k]));
+      segment(from, c.tips[k]);
     }
   };
   if (moved) {
@@ -443,30 +658,27 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
       out << fmt::format("  \\node[joint, draw=gray!45, minimum size=1.6mm] at {} {{}};\n", at(at_zero.joints[static_cast<std::size_t>(i)]));
   }
   out << fmt::format("  \\fill[gray!60] {} ++(-0.25,-0.12) rectangle ++(0.5,0.12);\n", at(base));
+  boxes.push_back(box_at(page(base) + Eigen::Vector2d(0, -0.06), Eigen::Vector2d(0.27, 0.08)));
   chain(at_q0, "link");
   // The joints' axes, short arrows from their origins (a dot where the axis points out of the page).
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d& p = at_q0.joints[static_cast<std::size_t>(i)];
     const Eigen::Vector3d tip = p + 0.6 * arrow * at_q0.axes[static_cast<std::size_t>(i)];
-    if ((scale * (project(tip) - project(p))).norm() > 0.05) out << fmt::format("  \\draw[->, blue!70!black] {} -- {};\n", at(p), at(tip));
+    if ((scale * (project(tip) - project(p))).norm() > 0.05) {
+      out << fmt::format("  \\draw[->, blue!70!black] {} -- {};\n", at(p), at(tip));
+      segment(p, tip);
+    }
   }
-  // A label beside a point of the page, away from the lines that leave it (to `neighbours`).
-  const auto page = [&](const Eigen::Vector3d& x) -> Eigen::Vector2d { return scale * project(x); };
-  const auto label = [&](const Eigen::Vector2d& point, const std::vector<Eigen::Vector2d>& neighbours, const std::string& text) {
-    Eigen::Vector2d pull = Eigen::Vector2d::Zero(), along = Eigen::Vector2d::UnitX();
-    for (const Eigen::Vector2d& x : neighbours)
-      if ((x - point).norm() > 0.2) pull += (x - point).normalized(), along = (x - point).normalized();
-    Eigen::Vector2d away = -pull;
-    if (away.norm() < 0.3) away = Eigen::Vector2d(-along.y(), along.x()) * (along.x() < 0 ? -1.0 : 1.0);  // beside a straight line, above it
-    away.normalize();
-    const double angle = std::atan2(away.y(), away.x()) * 180 / std::acos(-1.0);
-    const Eigen::Vector2d at_label = point + 0.18 * away;
-    out << fmt::format("  \\node[tag, anchor={:.0f}] at ({:.3f},{:.3f}) {{{}}};\n", std::fmod(angle + 360 + 180, 360.0),
-                       page_cm(at_label.x()), page_cm(at_label.y()), text);
-  };
-  // The joints (a dot where the axis points out of the page); joints at one point (a wrist)
-  // share a label.
-  std::vector<bool> labelled(static_cast<std::size_t>(n), false);
+  // The centres of mass of the links with mass: a small cross in a circle.
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!(at_q0.masses[ui] > 0)) continue;
+    const std::string c = at(at_q0.coms[ui]);  // the centre-of-mass symbol: a circle, two quarters filled
+    out << fmt::format("  \\draw[fill=white, line width=0.5pt] {0} circle (0.8mm);\n  \\fill {0} -- ++(0.8mm,0) arc (0:90:0.8mm) -- cycle;\n"
+                       "  \\fill {0} -- ++(-0.8mm,0) arc (180:270:0.8mm) -- cycle;\n", c);
+    boxes.push_back(box_at(page(at_q0.coms[ui]), Eigen::Vector2d(0.09, 0.09)));
+  }
+  // The joints (a dot where the axis points out of the page).
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const Eigen::Vector3d& p = at_q0.joints[ui];
@@ -474,40 +686,135 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
     const Eigen::Vector3d tip = p + 0.6 * arrow * at_q0.axes[ui];
     out << fmt::format("  \\node[{}] at {} {{}};\n", rotation ? "joint" : "slider", at(p));
     if ((page(tip) - page(p)).norm() <= 0.05) out << fmt::format("  \\fill {} circle (0.35mm);\n", at(p));
+    boxes.push_back(box_at(page(p), Eigen::Vector2d(0.13, 0.13)));
   }
+  // A label near `point`, where it covers no line and no other label: the first free place on
+  // rings around it, tried from `preferred` (a direction) round both ways; the least covered
+  // place if none is free.
+  const auto visible_width = [](const std::string& tex) {
+    double w = 0;
+    for (std::size_t k = 0; k < tex.size(); ++k) {
+      const char c = tex[k];
+      if (c == '\\') {
+        std::size_t e = k + 1;
+        while (e < tex.size() && std::isalpha(static_cast<unsigned char>(tex[e]))) ++e;
+        const std::string command = tex.substr(k + 1, e - k - 1);
+        if (command != "mathrm" && command != "allowbreak" && command != "mathbf") w += 0.18;
+        k = e - 1;
+      } else if (c == '{' || c == '}' || c == '$' || c == '^' || c == '_') {
+      } else {
+        w += (c == ',' || c == ' ') ? 0.07 : 0.16;
+      }
+    }
+    return w;
+  };
+  const auto covered = [&](const Box& b) {
+    int count = 0;
+    for (const Box& o : boxes) count += b.overlaps(o) ? 2 : 0;
+    for (const auto& [u, v] : segments)
+      for (int k = 0; k <= 24; ++k)
+        if (b.contains(u + (v - u) * (k / 24.0))) {
+          ++count;
+          break;
+        }
+    return count;
+  };
+  const auto label = [&](const Eigen::Vector2d& point, Eigen::Vector2d preferred, const std::string& text) {
+    const Eigen::Vector2d half(visible_width(text) / 2 + 0.05, 0.14);
+    if (preferred.norm() < 1e-9) preferred = Eigen::Vector2d(1, 1);
+    preferred.normalize();
+    const double base_angle = std::atan2(preferred.y(), preferred.x()), pi = std::acos(-1.0);
+    Box best{};
+    Eigen::Vector2d best_centre = point;
+    int best_count = 1 << 30;
+    for (const double ring : {0.0, 0.15, 0.35, 0.6}) {
+      for (int k = 0; k < 16 && best_count > 0; ++k) {
+        const double angle = base_angle + (k % 2 ? 1 : -1) * ((k + 1) / 2) * pi / 8;
+        const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+        // From the point's edge: as far as the box's half-extent along the direction, plus the ring.
+        const double distance = std::abs(direction.x()) * half.x() + std::abs(direction.y()) * half.y() + 0.17 + ring;
+        const Eigen::Vector2d centre = point + distance * direction;
+        const Box b = box_at(centre, half);
+        const int count = covered(b);
+        if (count < best_count) best_count = count, best = b, best_centre = centre;
+      }
+      if (best_count == 0) break;
+    }
+    boxes.push_back(best);
+    out << fmt::format("  \\node[tag] at ({:.3f},{:.3f}) {{{}}};\n", page_cm(best_centre.x()), page_cm(best_centre.y()), text);
+  };
+  const ExpressionPrinter printer(model, Style::latex);
+  // Away from the drawing's middle: labels go outward.
+  const Eigen::Vector2d middle = scale * (lo + hi) / 2;
+  // The joints' coordinates; joints at one point (a wrist) share a label.
+  std::vector<bool> labelled(static_cast<std::size_t>(n), false);
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (labelled[ui]) continue;
     const Eigen::Vector2d p = page(at_q0.joints[ui]);
     std::string names_here;
-    std::vector<Eigen::Vector2d> neighbours;
     for (int k = i; k < n; ++k) {
       const auto uk = static_cast<std::size_t>(k);
       if ((page(at_q0.joints[uk]) - p).norm() > 0.2) continue;
       labelled[uk] = true;
-      names_here += (names_here.empty() ? "" : ", ") + escape::latex_text(model.joints[uk].name, cell_characters);
-      const int parent = model.joints[uk].parent;
-      neighbours.push_back(page(parent < 0 ? base : at_q0.joints[static_cast<std::size_t>(parent)]));
-      neighbours.push_back(page(at_q0.joints[uk] + 0.6 * arrow * at_q0.axes[uk]));
-      for (int c = 0; c < n; ++c)
-        if (model.joints[static_cast<std::size_t>(c)].parent == k) neighbours.push_back(page(at_q0.joints[static_cast<std::size_t>(c)]));
-      for (std::size_t t = 0; t < model.tips.size(); ++t)
-        if (model.tips[t].link == k) neighbours.push_back(page(at_q0.tips[t]));
+      names_here += (names_here.empty() ? "" : ", ") + printer.print(model.joints[uk].q);
     }
-    label(p, neighbours, names_here);
+    label(p, p - middle, "$" + names_here + "$");
+  }
+  // The links' lengths, from a joint to the next (or to the tip), at their middles: L_i for the
+  // link joint i moves, the first segment of it that shows.
+  std::vector<std::string> lengths;
+  std::vector<bool> length_labelled(static_cast<std::size_t>(n), false);
+  const auto length_label = [&](int link, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    const auto ul = static_cast<std::size_t>(link);
+    if (link < 0 || length_labelled[ul] || (page(to) - page(from)).norm() < 0.5) return;
+    length_labelled[ul] = true;
+    const Eigen::Vector2d u = page(from), v = page(to), along = (v - u).normalized();
+    const Eigen::Vector2d normal(-along.y(), along.x());
+    const Eigen::Vector2d mid = (u + v) / 2;
+    label(mid, (mid - middle).dot(normal) >= 0 ? normal : Eigen::Vector2d(-normal), fmt::format("$L_{{{}}}$", link + 1));
+    lengths.push_back(fmt::format("$L_{{{}}} = {}$", link + 1, tex_number((to - from).norm(), 3)));
+  };
+  for (int i = 0; i < n; ++i) {
+    const int parent = model.joints[static_cast<std::size_t>(i)].parent;
+    if (parent >= 0) length_label(parent, at_q0.joints[static_cast<std::size_t>(parent)], at_q0.joints[static_cast<std::size_t>(i)]);
   }
   for (std::size_t k = 0; k < model.tips.size(); ++k) {
-    const model::Text name = model.tips[k].name.empty() ? "tip" : model.tips[k].name;
     const int link = model.tips[k].link;
-    out << fmt::format("  \\fill {} circle (0.6mm);\n", at(at_q0.tips[k]));
-    label(page(at_q0.tips[k]), {page(link < 0 ? base : at_q0.joints[static_cast<std::size_t>(link)])}, escape::latex_text(name, cell_characters));
+    if (link >= 0) length_label(link, at_q0.joints[static_cast<std::size_t>(link)], at_q0.tips[k]);
   }
+  // The masses at the centres of mass.
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!(at_q0.masses[ui] > 0)) continue;
+    const Eigen::Vector2d c = page(at_q0.coms[ui]);
+    label(c, c - middle, fmt::format("$m_{{{}}}$", i + 1));
+  }
+  // The tips.
+  for (std::size_t k = 0; k < model.tips.size(); ++k) {
+    const model::Text name = model.tips[k].name.empty() ? "tip" : model.tips[k].name;
+    out << fmt::format("  \\fill {} circle (0.6mm);\n", at(at_q0.tips[k]));
+    const Eigen::Vector2d t = page(at_q0.tips[k]);
+    label(t, t - middle, escape::latex_text(name, cell_characters));
+  }
+  std::string masses;
+  for (int i = 0; i < n; ++i)
+    if (at_q0.masses[static_cast<std::size_t>(i)] > 0)
+      masses += (masses.empty() ? "" : ", ") + fmt::format("$m_{{{}}} = {}$", i + 1, tex_number(at_q0.masses[static_cast<std::size_t>(i)], 3));
+  std::string length_text;
+  for (std::size_t k = 0; k < lengths.size(); ++k) length_text += (k ? ", " : "") + lengths[k];
+  legend = fmt::format("$\\theta_i$ (or the joint's coordinate) marks joint $i$, "
+                       "$L_i$ the length of link $i$ from joint $i$ to the next joint or the tip{}, and $m_i$ at a quartered "
+                       "circle the centre of mass of link $i$, its mass{}.",
+                       length_text.empty() ? "" : " (" + length_text + " m)", masses.empty() ? "" : " (" + masses + " kg)");
   // Gravity, beside the drawing.
   const Eigen::Vector3d g_unit = gravity.norm() > 0 ? Eigen::Vector3d(gravity.normalized()) : Eigen::Vector3d::Zero();
   const Eigen::Vector2d g_page = project(g_unit);
   std::string gravity_text;
   if (g_page.norm() > 0.05) {
-    const Eigen::Vector2d start(scale * hi.x() + 2.2, scale * hi.y());
+    double right = scale * hi.x();
+    for (const Box& b : boxes) right = std::max(right, b.hi.x());
+    const Eigen::Vector2d start(right + 0.8, scale * hi.y());
     const Eigen::Vector2d end = start + 1.0 * g_page.normalized();
     out << fmt::format("  \\draw[->, line width=0.8pt] ({:.3f},{:.3f}) -- ({:.3f},{:.3f}) node[tag, right] {{$\\mathbf{{g}}$}};\n",
                        start.x(), start.y(), end.x(), end.y());
@@ -518,9 +825,9 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
   caption = fmt::format("The chain at $\\mathbf{{q}}_0 = {}$ ({}){}, drawn from the runtime's forward kinematics in {}: circles are "
                         "the joints on their axes (squares prismatic joints), lines the links from joint to joint, blue arrows the "
                         "joints' axes (a dot in the circle: an axis out of the page), the grey axes those of the base "
-                        "frame $\\{{0\\}}$ and the arrow $\\mathbf{{g}}$ gravity.{}",
+                        "frame $\\{{0\\}}$ and the arrow $\\mathbf{{g}}$ gravity. {}{}",
                         tex_numbers(q0), coordinates_unit(model),
-                        moved ? ", and at $\\mathbf{q} = \\mathbf{0}$ (grey, dashed)" : "", project.text, gravity_text);
+                        moved ? ", and at $\\mathbf{q} = \\mathbf{0}$ (grey, dashed)" : "", project.text, legend, gravity_text);
   return out.str();
 }
 
@@ -532,13 +839,14 @@ std::string robot_section(const model::Model& model, const std::vector<double>& 
   for (std::size_t k = 0; k < model.tips.size(); ++k)
     tips += (k ? ", " : "") + escape::latex_text(model.tips[k].name.empty() ? "tip" : model.tips[k].name, cell_characters) + " on " +
             escape::latex_text(model.link_name(model.tips[k].link), cell_characters);
-  out << fmt::format("{} has {} joint{} on a {} base, gravity $\\mathbf{{g}} = {}$ in the base frame $\\{{0\\}}$ (m/s$^2$), and the "
+  out << fmt::format("{} has {} joint{} on a {} base, gravity $\\mathbf{{g}} = {}$ in the base frame $\\{{0\\}}$ ($\\mathrm{{m}}/\\mathrm{{s}}^{{2}}$), and the "
                      "tip frame{} {}. Each joint $i$ has a frame $\\{{j_i\\}}$ fixed in the link it moves; its origin is given in "
                      "the parent joint's frame at $\\mathbf{{q}} = \\mathbf{{0}}$.\n\n",
                      escape::latex_text(model.name), n, n == 1 ? "" : "s", model.floating_base ? "floating" : "fixed",
                      tex_vec3(model.gravity, p), model.tips.size() == 1 ? "" : "s", tips);
   out << parameters_table(model, p);
   out << "\\subsection*{Joints}\n" << joints_table(model, p);
+  out << dh_table(model, p);
   out << "\\subsection*{Links}\n" << links_table(model, p);
   std::string caption;
   const std::string picture = sketch(model, q0, caption);
@@ -549,6 +857,105 @@ std::string robot_section(const model::Model& model, const std::vector<double>& 
 
 // ---- The equations ----
 
+/// A path's file name: the report names no folder (a home folder, a build tree).
+std::string file_name(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  return name.empty() ? path : name;
+}
+
+/// Above closed_form_max_dof joints, without --full: the structured form's size, and M(q0) and
+/// g(q0) with the coordinates each entry depends on, from the runtime (crba, gravity_vector).
+std::string structured_summary(const model::Model& model, const std::string& structured, const ReportOptions& options) {
+  const ExpressionPrinter p(model, Style::latex);
+  // Its intermediate quantities: one line each of its align environments, "t_{k} &= ...".
+  std::size_t intermediates = 0;
+  for (std::size_t at = structured.find("\nt_{"); at != std::string::npos; at = structured.find("\nt_{", at + 1)) ++intermediates;
+  std::ostringstream out;
+  out << fmt::format("They take {} intermediate quantities, too many to read with profit; they are left out here (the report "
+                     "with \\texttt{{-{{}}-full}} prints every one, as does \\texttt{{eomgen print {} -{{}}-structured -{{}}-format latex}}). "
+                     "What the equations say is summarized instead: $\\mathbf{{M}}$ and $\\mathbf{{g}}$ at $\\mathbf{{q}}_0$, evaluated "
+                     "at the parameters' defaults, and the coordinates each of their entries depends on.\n",
+                     intermediates, escape::latex_text(file_name(options.source.empty() ? model.name + ".yaml" : options.source)));
+  const eomgen::Model<double> runtime = model::to_runtime(model);
+  eomgen::Data<double> data(runtime);
+  const int n = model.dof();
+  const std::vector<double> q0 = options.q0.empty() ? default_start(model) : options.q0;
+  const auto state = [&](const std::vector<double>& q) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(runtime.nq());
+    if (model.floating_base) x[6] = 1;
+    for (int i = 0; i < n; ++i) x[runtime.q_offset() + i] = q[static_cast<std::size_t>(i)];
+    return x;
+  };
+  const Eigen::MatrixXd M0 = eomgen::crba(runtime, data, state(q0));
+  const Eigen::VectorXd g0 = eomgen::gravity_vector(runtime, data, state(q0));
+  const auto o = static_cast<Eigen::Index>(runtime.nv() - n);  // a floating base's six first
+  // Which coordinates each entry depends on: its change when one coordinate moves, at three
+  // configurations (a change at none of them: independent).
+  std::vector<std::vector<std::vector<int>>> M_depends(static_cast<std::size_t>(n), std::vector<std::vector<int>>(static_cast<std::size_t>(n)));
+  std::vector<std::vector<int>> g_depends(static_cast<std::size_t>(n));
+  const double scale_M = std::max(1e-300, M0.cwiseAbs().maxCoeff()), scale_g = std::max(1e-300, g0.cwiseAbs().maxCoeff());
+  for (int j = 0; j < n; ++j) {
+    std::vector<std::vector<bool>> changed(static_cast<std::size_t>(n), std::vector<bool>(static_cast<std::size_t>(n), false));
+    std::vector<bool> g_changed(static_cast<std::size_t>(n), false);
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<double> a(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) a[static_cast<std::size_t>(i)] = 0.3 + 0.7 * trial + 0.41 * i;
+      std::vector<double> b = a;
+      b[static_cast<std::size_t>(j)] += 0.77;
+      const Eigen::MatrixXd Ma = eomgen::crba(runtime, data, state(a));
+      const Eigen::VectorXd ga = eomgen::gravity_vector(runtime, data, state(a));
+      const Eigen::MatrixXd Mb = eomgen::crba(runtime, data, state(b));
+      const Eigen::VectorXd gb = eomgen::gravity_vector(runtime, data, state(b));
+      for (int r = 0; r < n; ++r) {
+        for (int c = 0; c < n; ++c)
+          if (std::abs(Ma(o + r, o + c) - Mb(o + r, o + c)) > 1e-9 * scale_M) changed[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = true;
+        if (std::abs(ga[o + r] - gb[o + r]) > 1e-9 * scale_g) g_changed[static_cast<std::size_t>(r)] = true;
+      }
+    }
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c)
+        if (changed[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]) M_depends[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].push_back(j);
+      if (g_changed[static_cast<std::size_t>(r)]) g_depends[static_cast<std::size_t>(r)].push_back(j);
+    }
+  }
+  const auto matrix = [&](const std::function<std::string(int, int)>& entry, int columns) {
+    std::string m = "\\begin{pmatrix}\n";
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < columns; ++c) m += (c ? " & " : "") + entry(r, c);
+      m += r + 1 < n ? " \\\\\n" : "\n";
+    }
+    return m + "\\end{pmatrix}";
+  };
+  const auto indices = [&](const std::vector<int>& js) {
+    if (js.empty()) return std::string("\\cdot");
+    std::string t;
+    for (std::size_t k = 0; k < js.size(); ++k) t += (k ? "," : "") + std::to_string(js[k] + 1);
+    return t;
+  };
+  out << "\\subsection*{The mass matrix and the gravity vector at $\\mathbf{q}_0$}\n";
+  out << fmt::format("At $\\mathbf{{q}}_0 = {}$ ({}), in SI units (the entries of $\\mathbf{{M}}$ in $\\mathrm{{kg}}\\,\\mathrm{{m}}^{{2}}$ "
+                     "between revolute joints, those of $\\mathbf{{g}}$ in $\\mathrm{{N}}\\,\\mathrm{{m}}$ for a revolute joint):\n",
+                     tex_numbers(q0), coordinates_unit(model));
+  out << "\\begin{center}\\fitwidth{$\\displaystyle\\mathbf{M}(\\mathbf{q}_0) = "
+      << matrix([&](int r, int c) { return tex_number(M0(o + r, o + c), 4); }, n) << ",\\qquad \\mathbf{g}(\\mathbf{q}_0) = "
+      << matrix([&](int r, int) { return tex_number(g0[o + r], 4); }, 1) << "$}\\end{center}\n";
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(M0.bottomRightCorner(n, n));
+  out << fmt::format("$\\mathbf{{M}}(\\mathbf{{q}}_0)$ is symmetric and positive definite: its eigenvalues run from ${}$ to ${}$.\n\n",
+                     tex_number(eigen.eigenvalues().minCoeff(), 3), tex_number(eigen.eigenvalues().maxCoeff(), 3));
+  std::string coordinates;
+  for (int j = 0; j < n; ++j) coordinates += (j ? ", " : "") + std::to_string(j + 1) + fmt::format(": ${}$", p.print(model.joints[static_cast<std::size_t>(j)].q));
+  out << "Which coordinates each entry depends on (the indices $j$ of the $q_j$ that change it; a dot: a constant), "
+         "found by moving one coordinate at a time:\n";
+  out << "\\begin{center}\\fitwidth{$\\displaystyle\\mathbf{M}: "
+      << matrix([&](int r, int c) { return indices(M_depends[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]); }, n)
+      << ",\\qquad \\mathbf{g}: " << matrix([&](int r, int) { return indices(g_depends[static_cast<std::size_t>(r)]); }, 1)
+      << "$}\\end{center}\n";
+  out << "(the coordinates: " << coordinates << "). ";
+  out << "No entry $M_{ik}$ depends on the coordinate of a joint $j$ that carries both joints $i$ and $k$ (in a chain: "
+         "$j \\le \\min(i, k)$): moving it moves both joints' axes and everything beyond them rigidly.\n";
+  return out.str();
+}
+
 std::string equations_section(const model::Model& model, const ReportOptions& options) {
   PrintOptions print_options;
   print_options.format = Format::latex;
@@ -558,22 +965,32 @@ std::string equations_section(const model::Model& model, const ReportOptions& op
   const bool closed = model.dof() <= symbolic::closed_form_max_dof && !model.floating_base;
   std::ostringstream out;
   if (!closed) {
-    out << fmt::format("With {} joints{} the closed form grows too large to read, so the equations are given in the structured "
-                       "form, as \\texttt{{eomgen print}} gives them above {} joints: the intermediate quantities $t_k$ (and the "
-                       "sines $s_i$ and cosines $c_i$ of the coordinates), each computed once from earlier ones, then $\\mathbf{{M}}$, "
-                       "$\\mathbf{{c}}$, $\\mathbf{{C}}$, $\\mathbf{{g}}$ and $\\boldsymbol{{\\tau}}$ over them. Substituting the $t_k$ "
-                       "back gives the closed form.\n",
-                       model.dof(), model.floating_base ? " and a floating base" : "", symbolic::closed_form_max_dof);
     print_options.structured = true;
-    out << print_structured(model, print_options);
+    const std::string structured = print_structured(model, print_options);
+    const std::string intro = fmt::format(
+        "With {} joints{} the closed form grows too large to read (it grows exponentially with the joints), so the equations "
+        "are derived in the structured form, as \\texttt{{eomgen print}} gives them above {} joints: intermediate quantities "
+        "$t_k$ (and the sines $s_i$ and cosines $c_i$ of the coordinates), each computed once from earlier ones, then "
+        "$\\mathbf{{M}}$, $\\mathbf{{c}}$, $\\mathbf{{C}}$, $\\mathbf{{g}}$ and $\\boldsymbol{{\\tau}}$ over them. Substituting "
+        "the $t_k$ back gives the closed form.",
+        model.dof(), model.floating_base ? " and a floating base" : "", symbolic::closed_form_max_dof);
+    if (options.full) {
+      out << intro << "\n" << structured;
+      return out.str();
+    }
+    out << intro << " " << structured_summary(model, structured, options) << "\n";
     return out.str();
   }
   const symbolic::Equations eq = symbolic::derive_closed_form(model, false, options.progress);
   out << "\\subsection{The derivation step by step}\n"
          "From the Lagrangian $\\mathcal{L} = \\mathcal{K} - \\mathcal{P}$, Lagrange's equations "
          "$\\tau_i = \\frac{d}{dt} \\frac{\\partial \\mathcal{L}}{\\partial \\dot{q}_i} - \\frac{\\partial \\mathcal{L}}{\\partial q_i}$.\n";
-  out << print_derivation(model, eq, print_options);
-  out << "\\subsection{The equations of motion}\n";
+  PrintOptions derivation_options = print_options;
+  derivation_options.gathered_entries = false;  // M, c and g once: as matrices in the next subsection
+  out << print_derivation(model, eq, derivation_options);
+  out << "\\subsection{The equations of motion}\n"
+         "Gathered into matrices, Lagrange's equations above give $\\mathbf{M}$, $\\mathbf{c}$ and $\\mathbf{g}$; with "
+         "$\\mathbf{C}$ (so that $\\mathbf{c} = \\mathbf{C}\\dot{\\mathbf{q}}$) and $\\boldsymbol{\\tau}$ written out:\n";
   out << print_equations(model, eq, print_options);
   return out.str();
 }
@@ -601,21 +1018,46 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
   const FreeSwing& s = *swing;
   const ExpressionPrinter p(model, Style::latex);
   const int n = model.dof();
+  const double end = s.t.back();  // the duration, or the moment a joint reached a limit
+  const auto joint_text = [&](int i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    return fmt::format("joint {} ({}, ${}$)", i + 1, escape::latex_text(j.name, cell_characters), p.print(j.q));
+  };
   std::ostringstream out;
   out << fmt::format("% eomgen: relative energy drift {:.3e}, ABA difference {:.3e}\n", s.relative_drift, s.aba_difference);
+  if (s.limit_joint >= 0)
+    out << fmt::format("% eomgen: joint {} reached its {} limit at t = {:.6g} s\n", s.limit_joint + 1, s.limit_upper ? "upper" : "lower",
+                       s.limit_time);
   out << fmt::format(
       "The robot is let go at rest from $\\mathbf{{q}}_0 = {}$ ({}) with no joint torques, $\\boldsymbol{{\\tau}} = \\mathbf{{0}}$, "
       "for {} s under gravity{}. The equations are integrated by the classical fourth-order Runge-Kutta method with a fixed step "
       "of {} s ({} steps), using the header's own \\texttt{{forward\\_dynamics}} (the routine \\texttt{{eomgen generate}} emits, "
       "evaluated with doubles), which at the start of every step agreed with the runtime's articulated-body algorithm to a "
-      "relative ${}$. Joint limits are not enforced.\n\n",
+      "relative ${}$.\n\n",
       tex_numbers(s.q0), options.q0.empty() ? "the default: 0.5 rad on each revolute joint, 0 on each prismatic one, within the limits"
                                             : coordinates_unit(model),
       tex_text_number(options.duration), model.has_friction() ? "; the description's friction is left out, so that the total energy is conserved" : "",
       tex_text_number(s.step), s.steps, tex_number(s.aba_difference, 2));
-  // The text, then one figure: the joint coordinates above the energy's drift.
+  // The joint limits: the swing stops at the first one reached.
+  const bool limited = std::any_of(model.joints.begin(), model.joints.end(),
+                                   [](const model::Joint& j) { return j.limits.lower || j.limits.upper; });
+  if (s.limit_joint >= 0) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(s.limit_joint)];
+    out << fmt::format("\\textbf{{The swing stops at a joint limit:}} {} reaches its {} limit, ${} = {}$ {}, at $t = {}$ s, "
+                       "where the real robot would hit its stop. The simulation, which has no model of the stop, ends there; the "
+                       "plots show the swing up to that moment.\n\n",
+                       joint_text(s.limit_joint), s.limit_upper ? "upper" : "lower", p.print(j.q), tex_number(s.limit_value, 4),
+                       joint_unit(j), tex_number(s.limit_time, 4));
+  } else if (limited) {
+    out << "No joint reaches its limits during the swing.\n\n";
+  } else {
+    out << "The description sets no joint limits: every joint swings freely.\n\n";
+  }
+  for (const int i : s.outside_at_start)
+    out << fmt::format("Note: $\\mathbf{{q}}_0$ puts {} outside its limits; the swing is not stopped for it.\n\n", joint_text(i));
   out << fmt::format("The total energy $E = \\mathcal{{K}} + \\mathcal{{P}}$ (the header's \\texttt{{kinetic\\_energy}} and "
-                     "\\texttt{{potential\\_energy}}) starts at $E(0) = {}$ J. With no torque and no friction it is conserved, so its "
+                     "\\texttt{{potential\\_energy}}) starts at $E(0) = {}$ J. With no torque and no friction it is conserved: "
+                     "$\\mathcal{{K}}$ and $\\mathcal{{P}}$ trade energy while their sum stays put, and its "
                      "drift $E(t) - E(0)$ is the integration's error: at most ${}$ J, ",
                      tex_number(s.energy, 6), tex_number(s.max_drift, 2));
   if (s.max_kinetic > 0)
@@ -623,7 +1065,7 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
                        tex_number(s.max_kinetic, 4));
   else
     out << "and the robot does not move: $\\mathbf{q}_0$ is an equilibrium.";
-  out << " Figure~\\ref{fig:swing} shows the swing.\n";
+  out << " Figure~\\ref{fig:swing} shows the joint coordinates and Figure~\\ref{fig:energy} the energies.\n";
   // Colours apart for up to eight joints, dashed for the next eight.
   const std::string colours = "blue, red, green!55!black, orange, violet, cyan!70!black, black, brown";
   std::string cycle;
@@ -633,31 +1075,68 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
     while (std::getline(list, colour, ',')) cycle += fmt::format("{{{}, {}}},", colour.substr(colour.find_first_not_of(' ')), dash);
   }
   cycle.pop_back();
-  out << "\\begin{figure}[htbp]\n\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=6.5cm, "
-      << fmt::format("ylabel={{joint coordinates ({})}}, ", coordinates_unit(model))
-      << "xmin=0, xmax=" << model::shortest_decimal(options.duration)
-      << ", grid=major, no markers, cycle list={" << cycle << "}, legend style={at={(0.5,-0.12)}, anchor=north, legend columns="
+  const std::string xmax = model::shortest_decimal(end);
+  out << "\\begin{figure}[htbp]\n\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=7cm, "
+      << fmt::format("xlabel={{$t$ (s)}}, ylabel={{joint coordinates ({})}}, ", coordinates_unit(model))
+      << "xmin=0, xmax=" << xmax
+      << ", grid=major, no markers, cycle list={" << cycle << "}, legend style={at={(0.5,-0.18)}, anchor=north, legend columns="
       << std::min(n, 8) << ", font=\\small}, every axis plot/.append style={thick}]\n";
   for (int i = 0; i < n; ++i) {
     out << "\\addplot coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.q[k][i]; }) << "};\n";
     out << "\\addlegendentry{$" << p.print(model.joints[static_cast<std::size_t>(i)].q) << "$}\n";
   }
-  out << "\\end{axis}\n\\end{tikzpicture}\n\n\\medskip\n";
+  out << "\\end{axis}\n\\end{tikzpicture}\n\\caption{The free swing from $\\mathbf{q}_0$ at rest: the joint coordinates"
+      << (s.limit_joint >= 0 ? fmt::format(", until {} reaches its {} limit at $t = {}$ s", joint_text(s.limit_joint),
+                                           s.limit_upper ? "upper" : "lower", tex_number(s.limit_time, 4))
+                             : std::string())
+      << ".}\n\\label{fig:swing}\n\\end{figure}\n";
+  // The energies, and the drift below them.
   const bool flat = s.max_drift == 0;
-  out << "\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=5cm, xlabel={$t$ (s)}, "
+  out << "\\begin{figure}[htbp]\n\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=6.5cm, "
+         "xlabel={$t$ (s)}, ylabel={energy (J)}, xmin=0, xmax="
+      << xmax << ", grid=major, no markers, legend style={at={(0.5,-0.2)}, anchor=north, legend columns=3, font=\\small}, "
+                 "every axis plot/.append style={thick}]\n";
+  out << "\\addplot[red] coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.kinetic[k]; }) << "};\n"
+      << "\\addlegendentry{$\\mathcal{K}$ (kinetic)}\n";
+  out << "\\addplot[blue] coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.potential[k]; }) << "};\n"
+      << "\\addlegendentry{$\\mathcal{P}$ (potential)}\n";
+  out << "\\addplot[black, dashed] coordinates {\n"
+      << plot_coordinates(s, [&](std::size_t k) { return s.kinetic[k] + s.potential[k]; }) << "};\n"
+      << "\\addlegendentry{$E = \\mathcal{K} + \\mathcal{P}$}\n";
+  out << "\\end{axis}\n\\end{tikzpicture}\n\n\\medskip\n";
+  out << "\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=4.5cm, xlabel={$t$ (s)}, "
          "ylabel={$E(t) - E(0)$ (J)}, xmin=0, xmax="
-      << model::shortest_decimal(options.duration) << (flat ? ", ymin=-1, ymax=1" : "")
-      << ", grid=major, no markers, every axis plot/.append style={thick, blue}]\n";
+      << xmax << (flat ? ", ymin=-1, ymax=1" : "") << ", grid=major, no markers, every axis plot/.append style={thick, blue}]\n";
   out << "\\addplot coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.drift[k]; }) << "};\n";
-  out << "\\end{axis}\n\\end{tikzpicture}\n\\caption{The free swing from $\\mathbf{q}_0$ at rest: the joint coordinates (top) and "
-         "the drift of the total energy, $E(t) - E(0)$, the integration's error (bottom).}\n\\label{fig:swing}\n\\end{figure}\n";
+  out << "\\end{axis}\n\\end{tikzpicture}\n\\caption{The energies over the swing: the kinetic energy $\\mathcal{K}$, the potential "
+         "energy $\\mathcal{P}$ and their sum $E$ (top), and the drift of $E$, $E(t) - E(0)$, the integration's error "
+         "(bottom).}\n\\label{fig:energy}\n\\end{figure}\n";
   return out.str();
 }
 
 std::string command_line(const ReportOptions& options) {
-  std::string out = "eomgen report " + options.source;
-  for (const std::string& a : options.arguments) out += " " + a;
+  std::string out = "eomgen report " + file_name(options.source);
+  for (const std::string& a : options.arguments) out += " " + (a.find('/') != std::string::npos ? file_name(a) : a);
   return out;
+}
+
+/// Text of the title block: as latex_text, but the letters of Latin-1 and Latin Extended-A
+/// (Müller, Łukasz) kept as they are, for pdflatex's UTF-8 input to set as accented letters.
+std::string title_text(const std::string& text) {
+  std::string out, ascii;
+  for (std::size_t at = 0; at < text.size();) {
+    const model::CodePoint c = model::decode_utf8(text, at);
+    const std::string bytes = text.substr(at, c.length);
+    at += c.length;
+    const bool latin = c.valid && c.value >= 0xC0 && c.value <= 0x17F && c.value != 0xD7 && c.value != 0xF7;
+    if (!latin) {
+      ascii += bytes;
+      continue;
+    }
+    out += escape::latex_text(ascii) + bytes;
+    ascii.clear();
+  }
+  return out + escape::latex_text(ascii);
 }
 
 }  // namespace
@@ -686,9 +1165,15 @@ std::string report_latex(const model::Model& model, const ReportOptions& options
   std::string equations_body = equations, robot_body = robot;
   for (std::string* s : {&robot_body, &equations_body, &swing, &introduction})
     while (!s->empty() && s->back() == '\n') s->pop_back();
+  std::string byline;
+  if (!options.author.empty()) byline += "{\\large " + title_text(options.author) + "}\\par\n";
+  if (!options.course.empty()) byline += title_text(options.course) + "\\par\n";
+  if (!options.date.empty()) byline += title_text(options.date) + "\\par\n";
+  const std::string title = options.title.empty() ? escape::latex_text(model.name) + ": equations of motion" : title_text(options.title);
   return render("report.tex", embedded_template("report.tex"),
                 {{"name", model.name},
-                 {"title", escape::latex_text(model.name) + ": equations of motion"},
+                 {"title", title},
+                 {"byline", byline.empty() ? "" : "\\medskip\n" + byline},
                  {"subtitle", "Made by eomgen " EOMGEN_VERSION " with \\texttt{" + escape::latex_text(command_line(options)) + "}"},
                  {"introduction", introduction},
                  {"robot", robot_body},

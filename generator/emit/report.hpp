@@ -30,7 +30,15 @@ struct ReportOptions {
   std::vector<double> q0;  // the start of the free swing (one per joint); empty: default_start()
   double duration = 3;     // s
   double step = 1e-3;      // s, RK4's fixed step
-  std::string source;      // the description's path as the report names it
+  std::string source;      // the description's path (the report names its file name only)
+  /// The title block: the title (empty: "NAME: equations of motion"), the author and the course
+  /// (empty: left out), and the date as it is to be printed (empty: none; the command line
+  /// gives today's date unless --date is given).
+  std::string title, author, course, date;
+  bool title_given = false;  // --title was given (it must not be empty then)
+  /// Above symbolic::closed_form_max_dof joints the report summarizes the structured form (its
+  /// size, M(q0), g(q0), what each entry depends on); true: every intermediate quantity.
+  bool full = false;
   /// The command-line options besides -o that changed the model or the swing, for the report's
   /// "made with" line.
   std::vector<std::string> arguments;
@@ -44,9 +52,14 @@ std::vector<double> default_start(const model::Model& model);
 
 /// Throws UsageError for options the report cannot use: a q0 of another size than the joints or
 /// not finite, a duration or step not positive and finite, a step longer than the duration, or
-/// more than max_report_steps steps.
+/// more than max_report_steps steps; a title, author, course or date longer than
+/// max_title_characters or with a line break or control character, or an empty --title.
 constexpr double max_report_steps = 1e6;
+constexpr std::size_t max_title_characters = 200;
 void check_report_options(const model::Model& model, const ReportOptions& options);
+/// The checks of check_report_options on the title, author, course and date alone (before the
+/// description is read).
+void check_report_text(const ReportOptions& options);
 
 /// The model with every joint's viscous and Coulomb friction removed (a conservative system).
 model::Model without_friction(const model::Model& model);
@@ -77,6 +90,7 @@ struct FreeSwing {
   std::vector<double> t;               // s
   std::vector<Eigen::VectorXd> q;      // at t
   std::vector<double> drift;           // E(t) - E(0), J
+  std::vector<double> kinetic, potential;  // K(t), P(t) at t, J
   double energy = 0;                   // E(0) = P(q0), J
   double max_kinetic = 0;              // the largest K on the swing, J
   double max_drift = 0;                // max |E(t) - E(0)| over every step, J
@@ -84,11 +98,25 @@ struct FreeSwing {
   double relative_drift = 0;
   /// The largest |qdd - aba(q, qd, 0)|_inf / max(1, |aba|_inf) at the steps' starts.
   double aba_difference = 0;
+  /// The swing stops at the first step that takes a joint past one of its limits (the limits at
+  /// the parameters' defaults): the joint, the limit it reached and when, found by bisecting the
+  /// step (to 1e-9 of it); the last sample is there. joint < 0: no limit was reached.
+  int limit_joint = -1;
+  bool limit_upper = false;
+  double limit_value = 0, limit_time = 0;
+  /// The joints whose q0 lies outside their limits (--q0): the swing is not stopped for them.
+  std::vector<int> outside_at_start;
 };
 
 /// The free swing of `model` without friction, from `options` (q0, duration, step). Throws
 /// EmitError as EmittedDynamics, and where the state stops being finite.
 FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& options);
+
+/// A unit as a description writes it (kg, m/s^2, kg*m^2, N m s/rad, kg.m2) in LaTeX's math mode,
+/// its names upright and its powers raised: m/s^2 -> \mathrm{m}/\mathrm{s}^{2}, kg m^2 ->
+/// \mathrm{kg}\,\mathrm{m}^{2}; "" where the text is not a product of powers of names (the
+/// report sets it as text then).
+std::string unit_math(const std::string& unit);
 
 /// The report as a LaTeX document for pdflatex with amsmath, booktabs, geometry, TikZ and pgfplots.
 std::string report_latex(const model::Model& model, const ReportOptions& options);
