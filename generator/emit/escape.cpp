@@ -188,6 +188,60 @@ std::string latex_text(const model::Text& text, std::size_t max_characters) {
   return latex_text(s.substr(0, at)) + "\\ldots{}";
 }
 
+std::string latex_unit_math(const model::Text& text, std::size_t max_characters) {
+  const std::string& unit = text.raw();
+  if (unit.size() > max_characters) return "";
+  std::string out;
+  std::size_t k = 0;
+  const auto is_letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  const auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  bool expect_name = true;
+  while (k < unit.size()) {
+    const char c = unit[k];
+    if (is_letter(c) && expect_name) {
+      std::size_t e = k;
+      while (e < unit.size() && is_letter(unit[e])) ++e;
+      out += "\\mathrm{" + unit.substr(k, e - k) + "}";
+      k = e;
+      // An exponent: ^2, ^-1, ^(-2), ^{-2}, or digits right after the name (m2).
+      std::string exponent;
+      if (k < unit.size() && unit[k] == '^') {
+        ++k;
+        const char close = k < unit.size() && unit[k] == '(' ? ')' : k < unit.size() && unit[k] == '{' ? '}' : 0;
+        if (close) ++k;
+        const std::size_t start = k;
+        if (k < unit.size() && unit[k] == '-') ++k;
+        while (k < unit.size() && is_digit(unit[k])) ++k;
+        if (k == start || !is_digit(unit[k - 1])) return "";
+        exponent = unit.substr(start, k - start);
+        if (close) {
+          if (k >= unit.size() || unit[k] != close) return "";
+          ++k;
+        }
+      } else {
+        const std::size_t start = k;
+        while (k < unit.size() && is_digit(unit[k])) ++k;
+        exponent = unit.substr(start, k - start);
+      }
+      if (!exponent.empty()) out += "^{" + exponent + "}";
+      expect_name = false;
+    } else if (!expect_name && (c == ' ' || c == '*' || c == '.')) {
+      while (k < unit.size() && (unit[k] == ' ' || unit[k] == '*' || unit[k] == '.')) ++k;
+      if (k < unit.size() && unit[k] == '/') continue;  // m / s
+      out += "\\,";
+      expect_name = true;
+    } else if (!expect_name && c == '/') {
+      ++k;
+      while (k < unit.size() && unit[k] == ' ') ++k;
+      out += "/";
+      expect_name = true;
+    } else {
+      return "";
+    }
+  }
+  return expect_name ? "" : out;
+}
+
 std::string markdown_text(const model::Text& text) {
   std::string out;
   const auto add = [&](std::string_view bytes) {

@@ -48,6 +48,10 @@ std::string latex_text(const model::Text& text);
 /// The same, cut after `max_characters` characters with an ellipsis: for a table's cell or a
 /// sketch's label, where a box cannot break (the full text is in the description).
 std::string latex_text(const model::Text& text, std::size_t max_characters);
+/// A unit as a description writes it (kg, m/s^2, kg*m^2, N m s/rad, kg.m2) for LaTeX's math mode,
+/// its names upright and its powers raised: m/s^2 -> \mathrm{m}/\mathrm{s}^{2}; "" where the
+/// text is not a product of powers of names or is longer than `max_characters` (set it as text).
+std::string latex_unit_math(const model::Text& unit, std::size_t max_characters);
 
 /// Text for Markdown (CommonMark), on one line: every ASCII punctuation character backslashed, so
 /// that no emphasis, code, link, heading or HTML starts; a newline as a space.

@@ -301,67 +301,14 @@ std::string tex_numbers(const std::vector<double>& x, int digits = 4) {
 
 }  // namespace
 
-// A unit as written in a description (kg, m/s^2, kg*m^2, N m s/rad, kg.m2) typeset in math
-/// mode, its names upright: \mathrm{m}/\mathrm{s}^{2}. Text that is not such a product of powers
-/// of names is set as it is, in text mode. Without the dollars.
-std::string unit_math(const std::string& unit) {
-  std::string out;
-  std::size_t k = 0;
-  const auto is_letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
-  const auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
-  bool expect_name = true;
-  while (k < unit.size()) {
-    const char c = unit[k];
-    if (is_letter(c) && expect_name) {
-      std::size_t e = k;
-      while (e < unit.size() && is_letter(unit[e])) ++e;
-      out += "\\mathrm{" + unit.substr(k, e - k) + "}";
-      k = e;
-      // An exponent: ^2, ^-1, ^(-2), ^{-2}, or digits right after the name (m2).
-      std::string exponent;
-      if (k < unit.size() && unit[k] == '^') {
-        ++k;
-        const char close = k < unit.size() && unit[k] == '(' ? ')' : k < unit.size() && unit[k] == '{' ? '}' : 0;
-        if (close) ++k;
-        const std::size_t start = k;
-        if (k < unit.size() && unit[k] == '-') ++k;
-        while (k < unit.size() && is_digit(unit[k])) ++k;
-        if (k == start || !is_digit(unit[k - 1])) return "";
-        exponent = unit.substr(start, k - start);
-        if (close) {
-          if (k >= unit.size() || unit[k] != close) return "";
-          ++k;
-        }
-      } else {
-        const std::size_t start = k;
-        while (k < unit.size() && is_digit(unit[k])) ++k;
-        exponent = unit.substr(start, k - start);
-      }
-      if (!exponent.empty()) out += "^{" + exponent + "}";
-      expect_name = false;
-    } else if (!expect_name && (c == ' ' || c == '*' || c == '.')) {
-      while (k < unit.size() && (unit[k] == ' ' || unit[k] == '*' || unit[k] == '.')) ++k;
-      if (k < unit.size() && unit[k] == '/') continue;  // m / s
-      out += "\\,";
-      expect_name = true;
-    } else if (!expect_name && c == '/') {
-      ++k;
-      while (k < unit.size() && unit[k] == ' ') ++k;
-      out += "/";
-      expect_name = true;
-    } else {
-      return "";
-    }
-  }
-  return expect_name ? "" : out;
-}
+std::string unit_math(const std::string& unit) { return escape::latex_unit_math(model::Text(unit), cell_characters); }
 
 namespace {
 
 /// unit_math() in running text or a table's cell: in math mode where it parses, as text otherwise.
 std::string tex_unit(const model::Text& unit) {
   if (unit.empty()) return "";
-  const std::string math = unit_math(unit.raw());
+  const std::string math = escape::latex_unit_math(unit, cell_characters);
   return math.empty() ? escape::latex_text(unit, cell_characters) : "$" + math + "$";
 }
 
@@ -400,26 +347,7 @@ std::string parameters_table(const model::Model& model, const ExpressionPrinter&
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
 }
 
-std::string joints_table(const model::Model& model, const ExpressionPrinter& p) {
-  std::string out = "\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{llllll}\n\\toprule\n"
-                    "joint & type & axis in $\\{j_i\\}$ & parent & origin in parent ($\\mathrm{m}$) & limits \\\\\n\\midrule\n";
-  for (const model::Joint& j : model.joints) {
-    const unsigned o = model::traits(j.type).rotation ? 0 : 3;  // the axis: the screw's angular or linear part
-    const std::string axis = tex_vector({tex_value(j.screw(o, 0), p), tex_value(j.screw(o + 1, 0), p), tex_value(j.screw(o + 2, 0), p)});
-    std::string limits = "--";
-    const std::string lower = j.limits.lower ? tex_value(*j.limits.lower, p) : "-\\infty";
-    const std::string upper = j.limits.upper ? tex_value(*j.limits.upper, p) : "\\infty";
-    if (j.limits.lower || j.limits.upper)
-      limits = lower == "-" + upper ? fmt::format("$\\pm {}$ {}", upper, joint_unit(j)) : fmt::format("$[{}, {}]$ {}", lower, upper, joint_unit(j));
-    const std::string parent = j.parent < 0 ? (model.floating_base ? "base (floating)" : "base")
-                                            : escape::latex_text(model.joints[static_cast<std::size_t>(j.parent)].name, cell_characters);
-    out += fmt::format("{} (${}$) & {} & ${}$ & {} & ${}$ & {} \\\\\n", escape::latex_text(j.name, cell_characters), p.print(j.q),
-                       model::traits(j.type).name, axis, parent, tex_vec3(j.origin.p, p), limits);
-  }
-  return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
-}
-
-/// An angle of a DH row: a multiple of pi with a small denominator as such (\frac{\pi}{2}), a
+/// An angle (a DH row's, a revolute joint's limit): a multiple of pi with a small denominator as such (\frac{\pi}{2}), a
 /// number otherwise, or the expression over the parameters.
 std::string tex_angle(const ex& e, const ExpressionPrinter& p) {
   const ex v = e.evalf();
@@ -434,6 +362,26 @@ std::string tex_angle(const ex& e, const ExpressionPrinter& p) {
     return den == 1 ? sign + top : sign + "\\frac{" + top + "}{" + std::to_string(den) + "}";
   }
   return tex_number(x);
+}
+
+std::string joints_table(const model::Model& model, const ExpressionPrinter& p) {
+  std::string out = "\\begin{center}\\small\n\\fitwidth{\\begin{tabular}{llllll}\n\\toprule\n"
+                    "joint & type & axis in $\\{j_i\\}$ & parent & origin in parent ($\\mathrm{m}$) & limits \\\\\n\\midrule\n";
+  for (const model::Joint& j : model.joints) {
+    const unsigned o = model::traits(j.type).rotation ? 0 : 3;  // the axis: the screw's angular or linear part
+    const std::string axis = tex_vector({tex_value(j.screw(o, 0), p), tex_value(j.screw(o + 1, 0), p), tex_value(j.screw(o + 2, 0), p)});
+    std::string limits = "--";
+    const auto limit = [&](const ex& x) { return model::traits(j.type).rotation ? tex_angle(x, p) : tex_value(x, p); };
+    const std::string lower = j.limits.lower ? limit(*j.limits.lower) : "-\\infty";
+    const std::string upper = j.limits.upper ? limit(*j.limits.upper) : "\\infty";
+    if (j.limits.lower || j.limits.upper)
+      limits = lower == "-" + upper ? fmt::format("$\\pm {}$ {}", upper, joint_unit(j)) : fmt::format("$[{}, {}]$ {}", lower, upper, joint_unit(j));
+    const std::string parent = j.parent < 0 ? (model.floating_base ? "base (floating)" : "base")
+                                            : escape::latex_text(model.joints[static_cast<std::size_t>(j.parent)].name, cell_characters);
+    out += fmt::format("{} (${}$) & {} & ${}$ & {} & ${}$ & {} \\\\\n", escape::latex_text(j.name, cell_characters), p.print(j.q),
+                       model::traits(j.type).name, axis, parent, tex_vec3(j.origin.p, p), limits);
+  }
+  return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
 }
 
 /// The Denavit-Hartenberg table of a description in the DH form: a, alpha, d, theta per joint,
@@ -869,7 +817,14 @@ std::string structured_summary(const model::Model& model, const std::string& str
   const ExpressionPrinter p(model, Style::latex);
   // Its intermediate quantities: one line each of its align environments, "t_{k} &= ...".
   std::size_t intermediates = 0;
-  for (std::size_t at = structured.find("\nt_{"); at != std::string::npos; at = structured.find("\nt_{", at + 1)) ++intermediates;
+  {
+    std::istringstream lines(structured);
+    std::string line;
+    while (std::getline(lines, line)) {
+      const std::size_t at = line.find_first_not_of(' ');
+      if (at != std::string::npos && line.compare(at, 3, "t_{") == 0 && line.find("} &= ") != std::string::npos) ++intermediates;
+    }
+  }
   std::ostringstream out;
   out << fmt::format("They take {} intermediate quantities, too many to read with profit; they are left out here (the report "
                      "with \\texttt{{-{{}}-full}} prints every one, as does \\texttt{{eomgen print {} -{{}}-structured -{{}}-format latex}}). "
@@ -886,8 +841,12 @@ std::string structured_summary(const model::Model& model, const std::string& str
     for (int i = 0; i < n; ++i) x[runtime.q_offset() + i] = q[static_cast<std::size_t>(i)];
     return x;
   };
-  const Eigen::MatrixXd M0 = eomgen::crba(runtime, data, state(q0));
-  const Eigen::VectorXd g0 = eomgen::gravity_vector(runtime, data, state(q0));
+  Eigen::MatrixXd M0 = eomgen::crba(runtime, data, state(q0));
+  Eigen::VectorXd g0 = eomgen::gravity_vector(runtime, data, state(q0));
+  // Round-off (1e-21 beside 3) printed as what it is, zero.
+  const double M_max = M0.cwiseAbs().maxCoeff(), g_max = g0.cwiseAbs().maxCoeff();
+  M0 = M0.unaryExpr([&](double x) { return std::abs(x) <= 1e-12 * M_max ? 0.0 : x; });
+  g0 = g0.unaryExpr([&](double x) { return std::abs(x) <= 1e-12 * g_max ? 0.0 : x; });
   const auto o = static_cast<Eigen::Index>(runtime.nv() - n);  // a floating base's six first
   // Which coordinates each entry depends on: its change when one coordinate moves, at three
   // configurations (a change at none of them: independent).
@@ -1079,7 +1038,7 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
   out << "\\begin{figure}[htbp]\n\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=7cm, "
       << fmt::format("xlabel={{$t$ (s)}}, ylabel={{joint coordinates ({})}}, ", coordinates_unit(model))
       << "xmin=0, xmax=" << xmax
-      << ", grid=major, no markers, cycle list={" << cycle << "}, legend style={at={(0.5,-0.18)}, anchor=north, legend columns="
+      << ", grid=major, no markers, scaled x ticks=false, xticklabel style={/pgf/number format/fixed, /pgf/number format/precision=3}, cycle list={" << cycle << "}, legend style={at={(0.5,-0.18)}, anchor=north, legend columns="
       << std::min(n, 8) << ", font=\\small}, every axis plot/.append style={thick}]\n";
   for (int i = 0; i < n; ++i) {
     out << "\\addplot coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.q[k][i]; }) << "};\n";
@@ -1094,7 +1053,7 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
   const bool flat = s.max_drift == 0;
   out << "\\begin{figure}[htbp]\n\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=6.5cm, "
          "xlabel={$t$ (s)}, ylabel={energy (J)}, xmin=0, xmax="
-      << xmax << ", grid=major, no markers, legend style={at={(0.5,-0.2)}, anchor=north, legend columns=3, font=\\small}, "
+      << xmax << ", grid=major, no markers, scaled x ticks=false, xticklabel style={/pgf/number format/fixed, /pgf/number format/precision=3}, legend style={at={(0.5,-0.2)}, anchor=north, legend columns=3, font=\\small}, "
                  "every axis plot/.append style={thick}]\n";
   out << "\\addplot[red] coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.kinetic[k]; }) << "};\n"
       << "\\addlegendentry{$\\mathcal{K}$ (kinetic)}\n";
@@ -1106,7 +1065,7 @@ std::string swing_section(const model::Model& model, const ReportOptions& option
   out << "\\end{axis}\n\\end{tikzpicture}\n\n\\medskip\n";
   out << "\\begin{tikzpicture}\n\\begin{axis}[width=0.92\\linewidth, height=4.5cm, xlabel={$t$ (s)}, "
          "ylabel={$E(t) - E(0)$ (J)}, xmin=0, xmax="
-      << xmax << (flat ? ", ymin=-1, ymax=1" : "") << ", grid=major, no markers, every axis plot/.append style={thick, blue}]\n";
+      << xmax << (flat ? ", ymin=-1, ymax=1" : "") << ", grid=major, no markers, scaled x ticks=false, xticklabel style={/pgf/number format/fixed, /pgf/number format/precision=3}, every axis plot/.append style={thick, blue}]\n";
   out << "\\addplot coordinates {\n" << plot_coordinates(s, [&](std::size_t k) { return s.drift[k]; }) << "};\n";
   out << "\\end{axis}\n\\end{tikzpicture}\n\\caption{The energies over the swing: the kinetic energy $\\mathcal{K}$, the potential "
          "energy $\\mathcal{P}$ and their sum $E$ (top), and the drift of $E$, $E(t) - E(0)$, the integration's error "

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "description/yaml_description.hpp"
 #include "emit/evaluator.hpp"
 #include "emit/report.hpp"
 #include "eomgen/runtime.hpp"
@@ -208,7 +209,7 @@ TEST_CASE("report: the 2R's report builds, fits the page and states a small drif
 }
 
 TEST_CASE("report: the PUMA 560's report builds, fits the page and states a small drift") {
-  check_report("puma560", 15);
+  check_report("puma560", 4);
 }
 
 TEST_CASE("report: every number typeset in math mode, in the text as in the tables: durations of 10, 100 s, 1e-5 s compile") {
@@ -309,4 +310,229 @@ TEST_CASE("report: a missing pdflatex or pgfplots, and a pdflatex that fails, ar
   CHECK(run(cli + " report robots/planar_2r.yaml -o '" + out + "' --pdflatex-timeout 0 2>'" + err + "'") == 2);
   CHECK(read_text(err) == "eomgen: --pdflatex-timeout: expected a positive number of seconds, found 0\n");
   CHECK(!std::filesystem::exists(out));
+}
+
+// ---- The hand-in's parts: the title block, names and units, the DH table, limits, the summary ----
+
+namespace {
+
+/// The report's LaTeX source through the command line (--latex), `arguments` after the robot.
+std::string report_source(const eomgen::testing::Scratch& scratch, const std::string& robot, const std::string& arguments,
+                          const std::string& environment = "") {
+  const std::string tex = (scratch.dir / "r.tex").string();
+  REQUIRE(run(environment + " " + cli + " report " + robot + " " + arguments + " --quiet --latex -o '" + tex + "'") == 0);
+  return read_text(tex);
+}
+
+/// A 2R with parameters named as people name them, one of them given its own LaTeX.
+const char* const named_2r = R"(name: named_2r
+parameters:
+  m1: {value: 1.0, unit: kg}
+  m2: {value: 1.0, unit: kg}
+  L1: {value: 1.0, unit: m}
+  lc1: {value: 0.5, unit: m, description: distance to the centre of mass of link 1}
+  lc2: {value: 0.5, unit: m, latex: '\ell_{c,2}'}
+  I_zz2: {value: 0.1, unit: kg*m^2}
+  g: {value: 9.81, unit: m/s^2}
+gravity: [0, -g, 0]
+kinematics: frames
+joints:
+  - name: joint1
+    type: revolute
+    coordinate: theta1
+    origin: {xyz: [0, 0, 0]}
+    axis: [0, 0, 1]
+    link: {name: link1, mass: m1, com: [lc1, 0, 0], inertia: point}
+  - name: joint2
+    type: revolute
+    coordinate: theta2
+    origin: {xyz: [L1, 0, 0]}
+    axis: [0, 0, 1]
+    link: {name: link2, mass: m2, com: [lc2, 0, 0], inertia: {ixx: 0, iyy: 0, izz: I_zz2}}
+)";
+
+}  // namespace
+
+TEST_CASE("report: parameters are typeset by the structure of their names") {
+  using eomgen::model::symbol_latex;
+  CHECK(symbol_latex("m1") == "m_{1}");
+  CHECK(symbol_latex("L1") == "L_{1}");
+  CHECK(symbol_latex("L_1") == "L_{1}");
+  CHECK(symbol_latex("lc1") == "l_{c1}");
+  CHECK(symbol_latex("I_zz2") == "I_{zz,2}");
+  CHECK(symbol_latex("I_zz_2") == "I_{zz,2}");
+  CHECK(symbol_latex("Izz2") == "I_{zz,2}");
+  CHECK(symbol_latex("theta2") == "\\theta_{2}");
+  CHECK(symbol_latex("phi") == "\\phi");
+  CHECK(symbol_latex("m_cyl") == "m_{\\mathrm{cyl}}");
+  CHECK(symbol_latex("mass") == "\\mathrm{mass}");
+  CHECK(symbol_latex("g") == "g");
+  CHECK(symbol_latex("lx") == "l_{x}");
+  // In the report's tables and equations, the same names.
+  const eomgen::model::Model model = eomgen::description::parse_yaml(named_2r, "named_2r.yaml");
+  eomgen::emit::ReportOptions options;
+  options.duration = 0.1;
+  const std::string tex = eomgen::emit::report_latex(model, options);
+  for (const char* name : {"l_{c1}", "I_{zz,2}", "m_{1}", "L_{1}", "\\ell_{c,2}"}) {
+    CAPTURE(name);
+    CHECK(contains(tex, name));
+  }
+  CHECK(!contains(tex, "lc_{1}"));
+  CHECK(!contains(tex, "I_zz"));
+}
+
+TEST_CASE("report: a parameter's latex: field names it in LaTeX, and LaTeX that cannot be a symbol is refused") {
+  const eomgen::model::Model model = eomgen::description::parse_yaml(named_2r, "named_2r.yaml");
+  CHECK(model.parameter("lc2")->symbol.get_TeX_name() == "\\ell_{c,2}");
+  CHECK(model.parameter("lc1")->symbol.get_TeX_name() == "l_{c1}");
+  const auto refused = [](const std::string& latex, const std::string& fragment) {
+    CAPTURE(latex);
+    std::string yaml = named_2r;
+    const std::string old = "latex: '\\ell_{c,2}'";
+    yaml.replace(yaml.find(old), old.size(), "latex: '" + latex + "'");
+    try {
+      eomgen::description::parse_yaml(yaml, "bad.yaml");
+      FAIL_CHECK("accepted latex: " << latex);
+    } catch (const eomgen::DescriptionError& e) {
+      const std::string message = e.what();
+      CAPTURE(message);
+      CHECK(message.rfind("bad.yaml:7:", 0) == 0);
+      CHECK(contains(message, "parameters.lc2.latex: "));
+      CHECK(contains(message, fragment));
+    }
+  };
+  refused("\\input{secret}", "\\input is not allowed");
+  refused("x_{1", "'{' is not closed");
+  refused("x}", "'}' closes no '{'");
+  refused("$x$", "'$' cannot appear");
+  refused(" ", "found nothing");
+}
+
+TEST_CASE("report: units typeset upright, powers raised") {
+  using eomgen::emit::unit_math;
+  CHECK(unit_math("m/s^2") == "\\mathrm{m}/\\mathrm{s}^{2}");
+  CHECK(unit_math("kg*m^2") == "\\mathrm{kg}\\,\\mathrm{m}^{2}");
+  CHECK(unit_math("kg m^2") == "\\mathrm{kg}\\,\\mathrm{m}^{2}");
+  CHECK(unit_math("N m s/rad") == "\\mathrm{N}\\,\\mathrm{m}\\,\\mathrm{s}/\\mathrm{rad}");
+  CHECK(unit_math("m s^-1") == "\\mathrm{m}\\,\\mathrm{s}^{-1}");
+  CHECK(unit_math("kg.m2") == "\\mathrm{kg}\\,\\mathrm{m}^{2}");
+  CHECK(unit_math("m / s") == "\\mathrm{m}/\\mathrm{s}");
+  CHECK(unit_math("kg") == "\\mathrm{kg}");
+  CHECK(unit_math("1/s").empty());  // not a product of names: set as text
+  CHECK(unit_math("m^").empty());
+  CHECK(unit_math("").empty());
+  const eomgen::testing::Scratch scratch;
+  const std::string tex = report_source(scratch, "robots/planar_2r.yaml", "--duration 0.1");
+  CHECK(contains(tex, "$\\mathrm{m}/\\mathrm{s}^{2}$"));
+  CHECK(!contains(tex, "m/s^2"));
+  CHECK(!contains(tex, "m/\\allowbreak{}s\\^{}2"));
+}
+
+TEST_CASE("report: the title block from --title, --author, --course and --date, and no folder of the description") {
+  const eomgen::testing::Scratch scratch;
+  const std::string robot = std::string(EOMGEN_SOURCE_DIR) + "/robots/planar_2r.yaml";
+  const std::string tex = report_source(scratch, "'" + robot + "'",
+                                        "--title 'Homework 3: a planar arm' --author 'Ada Müller' --course 'ME 599 Robot Dynamics' "
+                                        "--date '2 March 2027' --duration 0.1");
+  CHECK(contains(tex, "{\\LARGE\\bfseries Homework 3: a planar arm}"));
+  CHECK(contains(tex, "{\\large Ada Müller}\\par"));
+  CHECK(contains(tex, "ME 599 Robot Dynamics\\par"));
+  CHECK(contains(tex, "2 March 2027\\par"));
+  // The description by its file name: no folder anywhere.
+  CHECK(contains(tex, "eomgen report planar\\_\\allowbreak{}2r.yaml"));
+  CHECK(!contains(tex, EOMGEN_SOURCE_DIR));
+  CHECK(!contains(tex, "/\\allowbreak{}robots"));
+  // The defaults: the robot's name, today's date (SOURCE_DATE_EPOCH's when set), no author.
+  const std::string defaults = report_source(scratch, "robots/planar_2r.yaml", "--duration 0.1", "SOURCE_DATE_EPOCH=31536000");
+  CHECK(contains(defaults, "{\\LARGE\\bfseries planar\\_\\allowbreak{}2r: equations of motion}"));
+  CHECK(contains(defaults, "1 January 1971\\par"));
+  CHECK(!contains(defaults, "\\large "));
+  CHECK(!contains(defaults, "robots/"));
+  // --date '': no date.
+  const std::string undated = report_source(scratch, "robots/planar_2r.yaml", "--date '' --duration 0.1", "SOURCE_DATE_EPOCH=31536000");
+  CHECK(!contains(undated, "1971"));
+  // The PDF: its text names the file, not the folder.
+  REQUIRE(run(cli + " report '" + robot + "' --author 'Ada Müller' --duration 0.1 --quiet -o '" + (scratch.dir / "r.pdf").string() + "'") == 0);
+  REQUIRE(run("pdftotext '" + (scratch.dir / "r.pdf").string() + "' '" + (scratch.dir / "r.txt").string() + "'") == 0);
+  const std::string text = read_text(scratch.dir / "r.txt");
+  CHECK(contains(text, "Ada M"));  // ü may come out decomposed
+  CHECK(contains(text, "2r.yaml"));   // OT1's underscore is a rule, not a character
+  CHECK(!contains(text, EOMGEN_SOURCE_DIR));
+}
+
+TEST_CASE("report: bad --title, --author, --course and --date values are one line each, nothing written") {
+  const eomgen::testing::Scratch scratch;
+  const std::string out = (scratch.dir / "r.pdf").string(), err = (scratch.dir / "err").string();
+  const auto refused = [&](const std::string& arguments, const std::string& message) {
+    CAPTURE(arguments);
+    CHECK(run(cli + " report robots/planar_2r.yaml -o '" + out + "' " + arguments + " 2>'" + err + "'") == 2);
+    CHECK(read_text(err) == message);
+    CHECK(!std::filesystem::exists(out));
+  };
+  refused("--title ''", "eomgen: --title: expected a title, found nothing (leave --title out for the robot's name)\n");
+  refused("--author \"$(printf 'Ada\\nLovelace')\"", "eomgen: --author: expected one line of text, found a line break\n");
+  refused("--course \"$(printf 'ME\\001')\"", "eomgen: --course: expected text, found a control character\n");
+  refused("--date \"$(printf '%0201d' 0)\"", "eomgen: --date: expected at most 200 characters, found 201\n");
+}
+
+TEST_CASE("report: a DH description's table of a, alpha, d, theta; none for the frames form") {
+  const eomgen::testing::Scratch scratch;
+  const std::string puma = report_source(scratch, "robots/puma560.yaml", "--duration 0.01");
+  CHECK(contains(puma, "\\subsection*{Denavit--Hartenberg parameters}"));
+  CHECK(contains(puma, "the standard convention"));
+  // The PUMA's second row: a = 0.4318, alpha = 0, d = 0, theta = theta2.
+  CHECK(contains(puma, "2 & joint2 & $0.4318$ & $0$ & $0$ & $q_{2}$ \\\\"));
+  CHECK(contains(puma, "1 & joint1 & $0$ & $\\frac{\\pi}{2}$ & $0$ & $q_{1}$ \\\\"));
+  const std::string planar = report_source(scratch, "robots/planar_2r.yaml", "--duration 0.01");
+  CHECK(!contains(planar, "Denavit"));
+}
+
+TEST_CASE("report: the free swing stops where a joint reaches its limit, and the report says which and when") {
+  eomgen::model::Model model = eomgen::testing::load_robot("planar_2r");
+  model.joints[0].limits.lower = GiNaC::numeric(1, 5);  // theta1 falls from 0.5 rad: it reaches 0.2 rad
+  eomgen::emit::ReportOptions options;
+  options.duration = 3;
+  const eomgen::emit::FreeSwing swing = eomgen::emit::simulate_free_swing(model, options);
+  REQUIRE(swing.limit_joint == 0);
+  CHECK(!swing.limit_upper);
+  CHECK(swing.limit_value == doctest::Approx(0.2));
+  CHECK(swing.limit_time > 0.1);
+  CHECK(swing.limit_time < 1);
+  CHECK(swing.t.back() == doctest::Approx(swing.limit_time).epsilon(1e-12));
+  CHECK(std::abs(swing.q.back()[0] - 0.2) < 1e-6);  // at the limit, bisected to it
+  CHECK(swing.relative_drift < 1e-8);
+  const std::string tex = eomgen::emit::report_latex(model, options);
+  CHECK(contains(tex, "\\textbf{The swing stops at a joint limit:} joint 1 (joint1, $\\theta_{1}$) reaches its lower limit"));
+  CHECK(contains(tex, "% eomgen: joint 1 reached its lower limit at t = "));
+  // Without the limit it swings the whole duration.
+  const eomgen::emit::FreeSwing free = eomgen::emit::simulate_free_swing(eomgen::testing::load_robot("planar_2r"), options);
+  CHECK(free.limit_joint == -1);
+  CHECK(free.t.back() == doctest::Approx(3.0));
+  // A start outside a limit: said so, and not stopped by it.
+  options.q0 = {0.1, 0.5};
+  const eomgen::emit::FreeSwing outside = eomgen::emit::simulate_free_swing(model, options);
+  CHECK(outside.outside_at_start == std::vector<int>{0});
+  CHECK(outside.limit_joint == -1);
+  // The PUMA 560's swing, which ran joint 3 through its limits, stops at one.
+  const eomgen::emit::FreeSwing puma = eomgen::emit::simulate_free_swing(eomgen::testing::load_robot("puma560"), eomgen::emit::ReportOptions{});
+  CHECK(puma.limit_joint >= 0);
+  for (const Eigen::VectorXd& q : puma.q) CHECK(q.cwiseAbs().maxCoeff() < 5);
+}
+
+TEST_CASE("report: above four joints a summary of the structured form, every intermediate with --full") {
+  const eomgen::testing::Scratch scratch;
+  const std::string summary = report_source(scratch, "robots/puma560.yaml", "");
+  CHECK(contains(summary, "intermediate quantities, too many to read"));
+  CHECK(contains(summary, "\\mathbf{M}(\\mathbf{q}_0) = "));
+  const std::string full = report_source(scratch, "robots/puma560.yaml", "--full");
+  CHECK(full.size() > 3 * summary.size());
+  CHECK(contains(full, "-{}-{}full"));  // the command line in the subtitle
+  const std::string pdf = (scratch.dir / "r.pdf").string();
+  REQUIRE(run(cli + " report robots/puma560.yaml --quiet -o '" + pdf + "'") == 0);
+  const int short_pages = pages(scratch, pdf);
+  REQUIRE(run(cli + " report robots/puma560.yaml --full --quiet -o '" + pdf + "'") == 0);
+  const int long_pages = pages(scratch, pdf);
+  MESSAGE("PUMA 560: " << short_pages << " pages summarized, " << long_pages << " with --full");
+  CHECK(short_pages <= 10);
+  CHECK(long_pages >= short_pages + 8);
 }
