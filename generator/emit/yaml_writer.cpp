@@ -349,7 +349,10 @@ std::string write_yaml(const model::Model& m) {
     out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
     for (const model::Parameter& p : m.parameters) {
       out << YAML::Key << p.name << YAML::Value;
-      if (p.unit.empty() && p.description.empty()) {
+      // A LaTeX name of the description's own (latex:), kept.
+      const std::string tex = p.symbol.get_TeX_name();
+      const bool own_tex = tex != model::symbol_latex(p.name);
+      if (p.unit.empty() && p.description.empty() && !own_tex) {
         out << model::shortest_decimal(p.value);
         continue;
       }
@@ -362,6 +365,7 @@ std::string write_yaml(const model::Model& m) {
         out << YAML::Key << "description" << YAML::Value;
         emit::escape::yaml(out, p.description);
       }
+      if (own_tex) out << YAML::Key << "latex" << YAML::Value << YAML::SingleQuoted << tex;
       out << YAML::EndMap;
     }
     out << YAML::EndMap;

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "description/load.hpp"
 #include "description/yaml_description.hpp"
 #include "emit/evaluator.hpp"
 #include "emit/report.hpp"
@@ -401,6 +402,16 @@ TEST_CASE("report: a parameter's latex: field names it in LaTeX, and LaTeX that 
       CHECK(contains(message, fragment));
     }
   };
+  // convert keeps it.
+  {
+    const eomgen::testing::Scratch scratch;
+    const std::string in = scratch.write("named_2r.yaml", named_2r), out = (scratch.dir / "converted.yaml").string();
+    REQUIRE(run(cli + " convert '" + in + "' -o '" + out + "'") == 0);
+    const eomgen::model::Model back = eomgen::description::load(out);
+    CHECK(back.parameter("lc2")->symbol.get_TeX_name() == "\\ell_{c,2}");
+    CHECK(back.parameter("lc1")->symbol.get_TeX_name() == "l_{c1}");
+    CHECK(!contains(read_text(out), "latex: 'l_{c1}'"));  // a name's own LaTeX is not written out
+  }
   refused("\\input{secret}", "\\input is not allowed");
   refused("x_{1", "'{' is not closed");
   refused("x}", "'}' closes no '{'");
