@@ -347,14 +347,14 @@ std::string parameters_table(const model::Model& model, const ExpressionPrinter&
   return out + "\\bottomrule\n\\end{tabular}}\n\\end{center}\n";
 }
 
-/// An angle (a DH row's, a revolute joint's limit): a multiple of pi with a small denominator as such (\frac{\pi}{2}), a
+/// An angle (a DH row's, a revolute joint's limit): a multiple of pi with a denominator up to 36 as such (\frac{\pi}{2}), a
 /// number otherwise, or the expression over the parameters.
 std::string tex_angle(const ex& e, const ExpressionPrinter& p) {
   const ex v = e.evalf();
   if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return p.print(e);
   const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double(), pi = std::acos(-1.0);
   if (x == 0) return "0";
-  for (int den = 1; den <= 12; ++den) {
+  for (int den = 1; den <= 36; ++den) {
     const double num = x / pi * den;
     if (std::abs(num - std::round(num)) > 1e-12 * std::max(1.0, std::abs(num))) continue;
     const long k = std::lround(num);
@@ -893,8 +893,9 @@ std::string structured_summary(const model::Model& model, const std::string& str
   };
   out << "\\subsection*{The mass matrix and the gravity vector at $\\mathbf{q}_0$}\n";
   out << fmt::format("At $\\mathbf{{q}}_0 = {}$ ({}), in SI units (the entries of $\\mathbf{{M}}$ in $\\mathrm{{kg}}\\,\\mathrm{{m}}^{{2}}$ "
-                     "between revolute joints, those of $\\mathbf{{g}}$ in $\\mathrm{{N}}\\,\\mathrm{{m}}$ for a revolute joint):\n",
-                     tex_numbers(q0), coordinates_unit(model));
+                     "between revolute joints, those of $\\mathbf{{g}}$ in $\\mathrm{{N}}\\,\\mathrm{{m}}$ for a revolute joint){}:\n",
+                     tex_numbers(q0), coordinates_unit(model),
+                     model.floating_base ? "; the joints' rows and columns, the floating base at rest at the origin of $\\{0\\}$" : "");
   out << "\\begin{center}\\fitwidth{$\\displaystyle\\mathbf{M}(\\mathbf{q}_0) = "
       << matrix([&](int r, int c) { return tex_number(M0(o + r, o + c), 4); }, n) << ",\\qquad \\mathbf{g}(\\mathbf{q}_0) = "
       << matrix([&](int r, int) { return tex_number(g0[o + r], 4); }, 1) << "$}\\end{center}\n";
