@@ -1,13 +1,19 @@
 // `eomgen report ROBOT -o report.pdf`: one document a student can hand in or learn from, in
 // LaTeX for pdflatex (templates/report.tex; the command line compiles it, cli/pdflatex.hpp):
-//  1. the description: the joints and links as tables, and a sketch of the chain at q0 (and at
-//     q = 0, in grey) drawn with TikZ from the runtime's forward kinematics;
+//  0. a title block: the title, author, course and date of ReportOptions, and the command that
+//     made it, which names the description by its file name only;
+//  1. the description: the parameters (units typeset), joints and links as tables, a DH table
+//     for a description in the DH form, and a sketch of the chain at q0 (and at q = 0, in grey)
+//     drawn with TikZ from the runtime's forward kinematics, each joint labelled with its
+//     coordinate, each link with L_i and m_i at its centre of mass, no label over another;
 //  2. the derivation step by step (derivation.hpp) and M, c, C, g and tau (print.hpp) up to
-//     symbolic::closed_form_max_dof joints, the structured form above that, as `eomgen print`;
+//     symbolic::closed_form_max_dof joints, each once; above that a summary of the structured
+//     form (M(q0), g(q0), what each entry depends on), or all of it with ReportOptions::full;
 //  3. a free swing (pgfplots): from q0 at rest, no torque, under gravity, friction left out,
 //     integrated by fixed-step RK4 over the header's own forward_dynamics routine (evaluated by
-//     emit::Evaluator, checked at every step against the runtime's ABA), the joint angles and the
-//     drift of the total energy K + P (the header's kinetic_energy and potential_energy).
+//     emit::Evaluator, checked at every step against the runtime's ABA) until the duration ends or
+//     a joint reaches a limit, the joint angles, K, P and E = K + P, and the drift of E (the
+//     header's kinetic_energy and potential_energy).
 // docs/report.md describes the document. Deterministic: the same model and options give the
 // same bytes.
 #pragma once

@@ -547,3 +547,70 @@ TEST_CASE("report: above four joints a summary of the structured form, every int
   CHECK(short_pages <= 10);
   CHECK(long_pages >= short_pages + 8);
 }
+
+namespace {
+
+/// The number of times `part` occurs in `text`.
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size())) ++count;
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("report: M, c and g once each: the derivation's last step states the form, the matrices follow") {
+  const eomgen::testing::Scratch scratch;
+  const std::string planar = report_source(scratch, "robots/planar_2r.yaml", "--duration 0.1");
+  CHECK(occurrences(planar, "\\mathbf{M}(\\boldsymbol{\\theta}) = \\begin") == 1);
+  CHECK(occurrences(planar, "\\mathbf{g}(\\boldsymbol{\\theta}) = \\begin") == 1);
+  CHECK(occurrences(planar, "\\mathbf{c}(\\boldsymbol{\\theta}, \\dot{\\boldsymbol{\\theta}}) = \\begin") == 1);
+  CHECK(occurrences(planar, "M_{11} &=") == 0);  // the derivation lists no entries
+  CHECK(contains(planar, "{5. Gathered into the textbook form}"));
+  const std::string elbow = report_source(scratch, "robots/elbow_3r.yaml", "--duration 0.1");
+  for (const char* entry : {"M_{11} &=", "M_{23} &=", "c_{1} &=", "\\mathbf{g}(\\boldsymbol{\\theta}) = \\begin"}) {
+    CAPTURE(entry);
+    CHECK(occurrences(elbow, entry) == 1);
+  }
+  CHECK(occurrences(elbow, "g_{2} &=") == 0);
+}
+
+TEST_CASE("report: the sketch labels each joint's coordinate, each link's length and mass, none over another") {
+  const eomgen::testing::Scratch scratch;
+  struct Expected {
+    const char* robot;
+    std::vector<std::string> labels;
+  };
+  for (const Expected& e : {Expected{"planar_2r", {"$\\theta_{1}$", "$\\theta_{2}$", "$L_{1}$", "$L_{2}$", "$m_{1}$", "$m_{2}$"}},
+                            Expected{"elbow_3r", {"$\\theta_{1}$", "$\\theta_{3}$", "$L_{1}$", "$L_{3}$", "$m_{1}$", "$m_{3}$"}},
+                            Expected{"puma560", {"$q_{4}, q_{5}, q_{6}$", "$L_{3}$", "$m_{6}$", "tip"}}}) {
+    CAPTURE(e.robot);
+    const std::string tex = report_source(scratch, std::string("robots/") + e.robot + ".yaml", "--duration 0.01");
+    // The labels: \node[tag] at (x,y) {text};
+    struct Label {
+      double x, y;
+      std::string text;
+    };
+    std::vector<Label> labels;
+    const std::regex node("\\\\node\\[tag\\] at \\(([-0-9.]+),([-0-9.]+)\\) \\{(.*)\\};");
+    for (std::sregex_iterator it(tex.begin(), tex.end(), node), end; it != end; ++it)
+      labels.push_back({std::stod((*it)[1]), std::stod((*it)[2]), (*it)[3]});
+    for (const std::string& want : e.labels) {
+      CAPTURE(want);
+      CHECK(std::any_of(labels.begin(), labels.end(), [&](const Label& l) { return l.text == want; }));
+    }
+    // Apart: a line's height vertically, or half of both widths (0.12 cm a visible character, at
+    // least) horizontally.
+    const auto width = [](const std::string& t) {  // a command one character, braces and $ _ ^ none
+      const std::string bare = std::regex_replace(std::regex_replace(t, std::regex("\\\\[a-zA-Z]+"), "x"), std::regex("[${}_^]"), "");
+      return 0.13 * static_cast<double>(bare.size());
+    };
+    for (std::size_t a = 0; a < labels.size(); ++a)
+      for (std::size_t b = a + 1; b < labels.size(); ++b) {
+        CAPTURE(labels[a].text);
+        CAPTURE(labels[b].text);
+        const double dx = std::abs(labels[a].x - labels[b].x), dy = std::abs(labels[a].y - labels[b].y);
+        CHECK((dy >= 0.26 || dx >= (width(labels[a].text) + width(labels[b].text)) / 2));
+      }
+  }
+}
