@@ -573,6 +573,7 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
   };
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments;
   std::vector<Box> boxes;
+  std::vector<int> base_axes;  // the axes of {0} drawn, labelled with the rest
   const auto box_at = [](const Eigen::Vector2d& centre, const Eigen::Vector2d& half) { return Box{centre - half, centre + half}; };
   const auto segment = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to) { segments.emplace_back(page(from), page(to)); };
   // The axes of {0} at the base.
@@ -580,10 +581,9 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
   for (int a = 0; a < 3; ++a) {
     const Eigen::Vector3d e = arrow * Eigen::Vector3d::Unit(a);
     if ((project(e) * scale).norm() < 0.05) continue;  // the plane's normal
-    out << fmt::format("  \\draw[->, gray] {} -- {} node[tag, pos=1.08] {{${}_0$}};\n", at(base), at(e), names[a]);
+    out << fmt::format("  \\draw[->, gray] {} -- {};\n", at(base), at(e));
     segment(base, e);
-    const Eigen::Vector2d tip = page(e) + 0.08 * (page(e) - page(base));
-    boxes.push_back(box_at(tip, Eigen::Vector2d(0.2, 0.15)));
+    base_axes.push_back(a);
   }
   // The chain: the links from the parent's joint origin, then the tips.
   const auto chain = [&](const ChainPose& c, const std::string& style) {
@@ -667,7 +667,8 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
         }
     return count;
   };
-  const auto label = [&](const Eigen::Vector2d& point, Eigen::Vector2d preferred, const std::string& text) {
+  const auto label = [&](const Eigen::Vector2d& point, Eigen::Vector2d preferred, const std::string& text,
+                         const std::string& style = "tag") {
     const Eigen::Vector2d half(visible_width(text) / 2 + 0.05, 0.14);
     if (preferred.norm() < 1e-9) preferred = Eigen::Vector2d(1, 1);
     preferred.normalize();
@@ -689,11 +690,16 @@ std::string sketch(const model::Model& model, const std::vector<double>& q0, std
       if (best_count == 0) break;
     }
     boxes.push_back(best);
-    out << fmt::format("  \\node[tag] at ({:.3f},{:.3f}) {{{}}};\n", page_cm(best_centre.x()), page_cm(best_centre.y()), text);
+    out << fmt::format("  \\node[{}] at ({:.3f},{:.3f}) {{{}}};\n", style, page_cm(best_centre.x()), page_cm(best_centre.y()), text);
   };
   const ExpressionPrinter printer(model, Style::latex);
   // Away from the drawing's middle: labels go outward.
   const Eigen::Vector2d middle = scale * (lo + hi) / 2;
+  // The base's axes, beyond their arrows' heads where that is free.
+  for (const int a : base_axes) {
+    const Eigen::Vector3d e = arrow * Eigen::Vector3d::Unit(a);
+    label(page(e), page(e) - page(base), fmt::format("${}_0$", names[a]), "tag, gray");
+  }
   // The joints' coordinates; joints at one point (a wrist) share a label.
   std::vector<bool> labelled(static_cast<std::size_t>(n), false);
   for (int i = 0; i < n; ++i) {
