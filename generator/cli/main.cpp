@@ -421,7 +421,6 @@ int run(int argc, char** argv) {
   } else if (*report) {
     eomgen::emit::check_report_options(model, report_options);
     report_options.source = robot;
-    report_options.title_given = report->count("--title") > 0;
     report_options.date = report->count("--date") ? report_date : eomgen::cli::today();
     report_options.arguments = load_arguments(options);
     if (!q0_text.empty()) report_options.arguments.insert(report_options.arguments.end(), {"--q0", q0_text});
