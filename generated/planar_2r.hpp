@@ -33,6 +33,7 @@
 //   dynamics_terms               10 add, 24 mul, 2 sin/cos pairs
 //   inverse_dynamics_derivatives 13 add, 10 mul, 2 sin/cos pairs, 17 four-lane multiply-adds
 //   forward_dynamics_derivatives 26 add, 35 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds
+//   center_of_mass               7 add, 16 mul, 1 div, 2 sin/cos pairs
 //   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -164,6 +165,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBa
 /// 26 add, 35 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
+
+/// p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.
+/// 7 add, 16 mul, 1 div, 2 sin/cos pairs.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 3 add, 4 mul, 1 sin/cos pair.
@@ -895,6 +901,30 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dq(0, 0) = row17.v[1];
   dqdd_dq(0, 1) = row17.v[3];
   return result;
+}
+
+template <class Q, class P, class S>
+Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "center_of_mass: q is a vector of nq entries");
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 3, 1> com = Eigen::Matrix<S, 3, 1>::Zero();
+  const S angles[2] = {S(q[0]), S(q[1])};
+  S sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S t0 = S(1.0) / (S(p.m1) + S(p.m2));
+  const S t1 = c1 * c2 - s1 * s2;
+  const S t2 = (S(p.L1) * c1 + S(p.L2) * t1) * S(p.m2) + S(p.L1) * S(p.m1) * c1;
+  const S t3 = -c1 * s2 - c2 * s1;
+  const S t4 = -(S(p.L1) * s1 - S(p.L2) * t3) * S(p.m2) - S(p.L1) * S(p.m1) * s1;
+  com(0) = t0 * t2;
+  com(1) = -t0 * t4;
+  return com;
 }
 
 template <int Frame, class Q, class W, class P, class S>

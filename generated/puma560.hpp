@@ -37,6 +37,7 @@
 //   dynamics_terms               138 add, 161 mul, 5 sin/cos pairs, 6 other, 140 four-lane multiply-adds
 //   inverse_dynamics_derivatives 220 add, 282 mul, 5 sin/cos pairs, 738 four-lane multiply-adds
 //   forward_dynamics_derivatives 649 add, 899 mul, 6 div, 5 sin/cos pairs, 6 other, 864 four-lane multiply-adds
+//   center_of_mass               35 add, 60 mul, 5 sin/cos pairs
 //   tip_wrench_torque            27 add, 45 mul, 5 sin/cos pairs
 //   tip_pose                     30 add, 63 mul, 6 sin/cos pairs
 //   body_jacobian                28 add, 69 mul, 5 sin/cos pairs
@@ -163,6 +164,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBa
 /// 649 add, 899 mul, 6 div, 5 sin/cos pairs, 6 other, 864 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
+
+/// p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.
+/// 35 add, 60 mul, 5 sin/cos pairs.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 27 add, 45 mul, 5 sin/cos pairs.
@@ -3886,6 +3892,46 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dq(0, 4) = row111.v[9];
   dqdd_dq(0, 5) = row111.v[11];
   return result;
+}
+
+template <class Q, class P, class S>
+Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "center_of_mass: q is a vector of nq entries");
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 3, 1> com = Eigen::Matrix<S, 3, 1>::Zero();
+  const S angles[5] = {S(q[0]), S(q[1]), S(q[2]), S(q[3]), S(q[4])};
+  S sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s3 = sines[2], c3 = cosines[2];
+  const S s4 = sines[3], c4 = cosines[3];
+  const S s5 = sines[4], c5 = cosines[4];
+  const S t0 = c1 * c2;
+  const S t1 = -c1 * s2;
+  const S t2 = S(0.4318) * c1 * c2;
+  const S t3 = c3 * t0 + s3 * t1;
+  const S t4 = c3 * t1 - s3 * t0;
+  const S t5 = S(0.0203) * t3 + S(0.15005) * s1 + t2;
+  const S t6 = c5 * t4 - (c4 * t3 - s1 * s4) * s5;
+  const S t7 = c2 * s1;
+  const S t8 = -s1 * s2;
+  const S t9 = S(0.4318) * c2 * s1;
+  const S t10 = c3 * t7 + s3 * t8;
+  const S t11 = c3 * t8 - s3 * t7;
+  const S t12 = S(0.0203) * t10 + t9 - S(0.15005) * c1;
+  const S t13 = c5 * t11 - (c1 * s4 + c4 * t10) * s5;
+  const S t14 = -c2 * s3 - c3 * s2;
+  const S t15 = s2 * s3 - c2 * c3;
+  const S t16 = S(0.4318) * s2 - S(0.0203) * t14;
+  com(0) = S(0.00012281449893390193) * t6 + S(0.004452025586353945) * t1 + S(0.038009808102345416) * t4 + S(0.17169211087420042) * s1 + S(0.2579957356076759) * t5 + S(0.7420042643923241) * t2 - S(0.004155223880597015) * t3 - S(0.2699411513859275) * t0;
+  com(1) = S(0.00012281449893390193) * t13 + S(0.004452025586353945) * t8 + S(0.038009808102345416) * t11 + S(0.2579957356076759) * t12 + S(0.7420042643923241) * t9 - S(0.004155223880597015) * t10 - S(0.17169211087420042) * c1 - S(0.2699411513859275) * t7;
+  com(2) = S(0.00012281449893390193) * c4 * s5 * t14 + S(0.004155223880597015) * t14 + S(0.004452025586353945) * c2 + S(0.050456289978678036) * s2 + S(0.2579957356076759) * t16 - S(0.00012281449893390193) * c5 * t15 - S(0.038009808102345416) * t15;
+  return com;
 }
 
 template <int Frame, class Q, class W, class P, class S>

@@ -52,6 +52,7 @@
 //   dynamics_terms               864 add, 1173 mul, 12 sin/cos pairs
 //   inverse_dynamics_derivatives 3083 add, 4418 mul, 12 sin/cos pairs
 //   forward_dynamics_derivatives 11013 add, 14795 mul, 14 div, 12 sin/cos pairs
+//   center_of_mass               216 add, 262 mul, 12 sin/cos pairs
 //   tip_wrench_torque            26 add, 38 mul, 3 sin/cos pairs
 //   tip_wrench_torque<1>         26 add, 38 mul, 3 sin/cos pairs
 //   tip_wrench_torque<2>         26 add, 38 mul, 3 sin/cos pairs
@@ -204,6 +205,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBa
 /// 11013 add, 14795 mul, 14 div, 12 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
+
+/// p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.
+/// 216 add, 262 mul, 12 sin/cos pairs.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// Per frame, 0: 26 add, 38 mul, 3 sin/cos pairs; 1: 26 add, 38 mul, 3 sin/cos pairs; 2: 26 add, 38 mul, 3 sin/cos pairs; 3: 26 add, 38 mul, 3 sin/cos pairs.
@@ -10174,6 +10180,138 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t3589 = -t143 * t3355 - t226 * t3319 - t289 * t3301 - t3284 * t53 - t3373 * t52 - t3571 * t56;
   dqdd_dtau(17, 17) = S(0.4266157182460592) * t3553 * t51 + S(1842.9129686423128) + S(1842.9129686423128) * t3589 - S(7.091992922587524) * t178 * t3337;
   return result;
+}
+
+template <class Q, class P, class S>
+Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "center_of_mass: q is a vector of nq entries");
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 3, 1> com = Eigen::Matrix<S, 3, 1>::Zero();
+  const S angles[12] = {S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11]), S(q[12]), S(q[13]), S(q[14]), S(q[15]), S(q[16]), S(q[17]), S(q[18])};
+  S sines[12], cosines[12];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s3 = sines[2], c3 = cosines[2];
+  const S s4 = sines[3], c4 = cosines[3];
+  const S s5 = sines[4], c5 = cosines[4];
+  const S s6 = sines[5], c6 = cosines[5];
+  const S s7 = sines[6], c7 = cosines[6];
+  const S s8 = sines[7], c8 = cosines[7];
+  const S s9 = sines[8], c9 = cosines[8];
+  const S s10 = sines[9], c10 = cosines[9];
+  const S s11 = sines[10], c11 = cosines[10];
+  const S s12 = sines[11], c12 = cosines[11];
+  const S t0 = -q[4] * q[4] - q[5] * q[5];
+  const S t1 = S(1.0) + S(2.0) * t0;
+  const S t2 = q[3] * q[4] - q[5] * q[6];
+  const S t3 = q[3] * q[5] + q[4] * q[6];
+  const S t4 = c1 * t3 - s1 * t2;
+  const S t5 = c2 * t1 - S(2.0) * s2 * t4;
+  const S t6 = c4 * t3 - s4 * t2;
+  const S t7 = c5 * t1 - S(2.0) * s5 * t6;
+  const S t8 = c7 * t3 - s7 * t2;
+  const S t9 = c8 * t1 - S(2.0) * s8 * t8;
+  const S t10 = c10 * t3 - s10 * t2;
+  const S t11 = c11 * t1 - S(2.0) * s11 * t10;
+  const S t12 = S(2.0) * c2 * t4 + s2 * t1;
+  const S t13 = S(2.0) * c5 * t6 + s5 * t1;
+  const S t14 = S(2.0) * c8 * t8 + s8 * t1;
+  const S t15 = S(2.0) * c11 * t10 + s11 * t1;
+  const S t16 = -c12 * t15 - c3 * t12 - c6 * t13 - c9 * t14 - s12 * t11 - s3 * t5 - s6 * t7 - s9 * t9;
+  const S t17 = c1 * t2 + s1 * t3;
+  const S t18 = c4 * t2 + s4 * t3;
+  const S t19 = c7 * t2 + s7 * t3;
+  const S t20 = c10 * t2 + s10 * t3;
+  const S t21 = S(0.175) * t2 + S(0.1946) * t1 + q[0];
+  const S t22 = S(0.028) * t17 + t21;
+  const S t23 = S(0.1946) * t1 + q[0] - S(0.175) * t2;
+  const S t24 = t23 - S(0.028) * t18;
+  const S t25 = S(0.175) * t2 + q[0] - S(0.1946) * t1;
+  const S t26 = S(0.028) * t19 + t25;
+  const S t27 = q[0] - S(0.175) * t2 - S(0.1946) * t1;
+  const S t28 = t27 - S(0.028) * t20;
+  const S t29 = S(0.0749) * t17 + S(0.0749) * t19 + t22 + t24 + t26 + t28 - S(0.0749) * t18 - S(0.0749) * t20 - S(0.16) * t12 - S(0.16) * t13 - S(0.16) * t14 - S(0.16) * t15;
+  const S t30 = t21 + t22 + t23 + t24 + t25 + t26 + t27 + t28;
+  const S t31 = t5 + t9 - t11 - t7;
+  const S t32 = t17 + t19 - t18 - t20;
+  const S t33 = -t12 - t13 - t14 - t15;
+  const S t34 = q[3] * q[4] + q[5] * q[6];
+  const S t35 = -q[3] * q[3] - q[5] * q[5];
+  const S t36 = S(1.0) + S(2.0) * t35;
+  const S t37 = q[4] * q[5] - q[3] * q[6];
+  const S t38 = S(2.0) * c1 * t37 - s1 * t36;
+  const S t39 = S(2.0) * c2 * t34 - s2 * t38;
+  const S t40 = S(2.0) * c4 * t37 - s4 * t36;
+  const S t41 = S(2.0) * c5 * t34 - s5 * t40;
+  const S t42 = S(2.0) * c7 * t37 - s7 * t36;
+  const S t43 = S(2.0) * c8 * t34 - s8 * t42;
+  const S t44 = S(2.0) * c10 * t37 - s10 * t36;
+  const S t45 = S(2.0) * c11 * t34 - s11 * t44;
+  const S t46 = S(2.0) * s2 * t34 + c2 * t38;
+  const S t47 = S(2.0) * s5 * t34 + c5 * t40;
+  const S t48 = S(2.0) * s8 * t34 + c8 * t42;
+  const S t49 = S(2.0) * s11 * t34 + c11 * t44;
+  const S t50 = -c12 * t49 - c3 * t46 - c6 * t47 - c9 * t48 - s12 * t45 - s3 * t39 - s6 * t41 - s9 * t43;
+  const S t51 = S(2.0) * s1 * t37 + c1 * t36;
+  const S t52 = S(2.0) * s4 * t37 + c4 * t36;
+  const S t53 = S(2.0) * s7 * t37 + c7 * t36;
+  const S t54 = S(2.0) * s10 * t37 + c10 * t36;
+  const S t55 = S(0.0875) * t36 + S(0.3892) * t34 + q[1];
+  const S t56 = S(0.014) * t51 + t55;
+  const S t57 = S(0.3892) * t34 + q[1] - S(0.0875) * t36;
+  const S t58 = t57 - S(0.014) * t52;
+  const S t59 = S(0.0875) * t36 + q[1] - S(0.3892) * t34;
+  const S t60 = S(0.014) * t53 + t59;
+  const S t61 = q[1] - S(0.0875) * t36 - S(0.3892) * t34;
+  const S t62 = t61 - S(0.014) * t54;
+  const S t63 = S(0.03745) * t51 + S(0.03745) * t53 + t56 + t58 + t60 + t62 - S(0.03745) * t52 - S(0.03745) * t54 - S(0.16) * t46 - S(0.16) * t47 - S(0.16) * t48 - S(0.16) * t49;
+  const S t64 = t55 + t56 + t57 + t58 + t59 + t60 + t61 + t62;
+  const S t65 = t39 + t43 - t41 - t45;
+  const S t66 = t51 + t53 - t52 - t54;
+  const S t67 = -t46 - t47 - t48 - t49;
+  const S t68 = q[3] * q[5] - q[4] * q[6];
+  const S t69 = q[3] * q[6] + q[4] * q[5];
+  const S t70 = -q[3] * q[3] - q[4] * q[4];
+  const S t71 = S(1.0) + S(2.0) * t70;
+  const S t72 = c1 * t71 - S(2.0) * s1 * t69;
+  const S t73 = S(2.0) * c2 * t68 - s2 * t72;
+  const S t74 = c4 * t71 - S(2.0) * s4 * t69;
+  const S t75 = S(2.0) * c5 * t68 - s5 * t74;
+  const S t76 = c7 * t71 - S(2.0) * s7 * t69;
+  const S t77 = S(2.0) * c8 * t68 - s8 * t76;
+  const S t78 = c10 * t71 - S(2.0) * s10 * t69;
+  const S t79 = S(2.0) * c11 * t68 - s11 * t78;
+  const S t80 = S(2.0) * s2 * t68 + c2 * t72;
+  const S t81 = S(2.0) * s5 * t68 + c5 * t74;
+  const S t82 = S(2.0) * s8 * t68 + c8 * t76;
+  const S t83 = S(2.0) * s11 * t68 + c11 * t78;
+  const S t84 = -c12 * t83 - c3 * t80 - c6 * t81 - c9 * t82 - s12 * t79 - s3 * t73 - s6 * t75 - s9 * t77;
+  const S t85 = S(2.0) * c1 * t69 + s1 * t71;
+  const S t86 = S(2.0) * c4 * t69 + s4 * t71;
+  const S t87 = S(2.0) * c7 * t69 + s7 * t71;
+  const S t88 = S(2.0) * c10 * t69 + s10 * t71;
+  const S t89 = S(0.175) * t69 + S(0.3892) * t68 + q[2];
+  const S t90 = S(0.014) * t85 + t89;
+  const S t91 = S(0.3892) * t68 + q[2] - S(0.175) * t69;
+  const S t92 = t91 - S(0.014) * t86;
+  const S t93 = S(0.175) * t69 + q[2] - S(0.3892) * t68;
+  const S t94 = S(0.014) * t87 + t93;
+  const S t95 = q[2] - S(0.175) * t69 - S(0.3892) * t68;
+  const S t96 = t95 - S(0.014) * t88;
+  const S t97 = S(0.03745) * t85 + S(0.03745) * t87 + t90 + t92 + t94 + t96 - S(0.03745) * t86 - S(0.03745) * t88 - S(0.16) * t80 - S(0.16) * t81 - S(0.16) * t82 - S(0.16) * t83;
+  const S t98 = t89 + t90 + t91 + t92 + t93 + t94 + t95 + t96;
+  const S t99 = t73 + t77 - t75 - t79;
+  const S t100 = t85 + t87 - t86 - t88;
+  const S t101 = -t80 - t81 - t82 - t83;
+  com(0) = S(0.0015392989530388884) * t16 + S(0.0037265284869885287) * t32 + S(0.004676401094796378) * t33 + S(0.015054411199277102) * t29 + S(0.05941531369250992) * t30 + S(0.46445984566281223) * q[0] + S(8.181488695458616e-07) * t31;
+  com(1) = S(0.0015392989530388884) * t50 + S(0.0018632642434942644) * t66 + S(0.004676401094796378) * t67 + S(0.015054411199277102) * t63 + S(0.05941531369250992) * t64 + S(0.46445984566281223) * q[1] + S(8.181488695458616e-07) * t65;
+  com(2) = S(0.0015392989530388884) * t84 + S(0.0018632642434942644) * t100 + S(0.004676401094796378) * t101 + S(0.015054411199277102) * t97 + S(0.05941531369250992) * t98 + S(0.46445984566281223) * q[2] + S(8.181488695458616e-07) * t99;
+  return com;
 }
 
 template <int Frame, class Q, class W, class P, class S>

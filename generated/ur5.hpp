@@ -37,6 +37,7 @@
 //   dynamics_terms               84 add, 98 mul, 5 sin/cos pairs, 111 four-lane multiply-adds
 //   inverse_dynamics_derivatives 142 add, 187 mul, 5 sin/cos pairs, 526 four-lane multiply-adds
 //   forward_dynamics_derivatives 476 add, 694 mul, 6 div, 5 sin/cos pairs, 652 four-lane multiply-adds
+//   center_of_mass               34 add, 51 mul, 4 sin/cos pairs
 //   tip_wrench_torque            31 add, 49 mul, 5 sin/cos pairs
 //   tip_pose                     36 add, 66 mul, 6 sin/cos pairs
 //   body_jacobian                32 add, 74 mul, 5 sin/cos pairs
@@ -163,6 +164,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBa
 /// 476 add, 694 mul, 6 div, 5 sin/cos pairs, 652 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
+
+/// p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.
+/// 34 add, 51 mul, 4 sin/cos pairs.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q)^T F_tip: the torques that hold the wrench F_tip at tip frame_names[Frame], in that frame.
 /// 31 add, 49 mul, 5 sin/cos pairs.
@@ -3214,6 +3220,46 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dq(0, 4) = row91.v[9];
   dqdd_dq(0, 5) = row91.v[11];
   return result;
+}
+
+template <class Q, class P, class S>
+Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const P& p) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "center_of_mass: q is a vector of nq entries");
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 3, 1> com = Eigen::Matrix<S, 3, 1>::Zero();
+  const S angles[4] = {S(q[0]), S(q[1]), S(q[2]), S(q[3])};
+  S sines[4], cosines[4];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s3 = sines[2], c3 = cosines[2];
+  const S s4 = sines[3], c4 = cosines[3];
+  const S t0 = c1 * c2;
+  const S t1 = -c1 * s2;
+  const S t2 = c3 * t0 + s3 * t1;
+  const S t3 = S(0.425) * t0 - S(0.01615) * s1;
+  const S t4 = (c3 * t1 - s3 * t0) * c4 - s4 * t2;
+  const S t5 = S(0.39225) * t2 + t3;
+  const S t6 = t5 - S(0.093) * s1;
+  const S t7 = c2 * s1;
+  const S t8 = -s1 * s2;
+  const S t9 = c3 * t7 + s3 * t8;
+  const S t10 = S(0.01615) * c1 + S(0.425) * t7;
+  const S t11 = (c3 * t8 - s3 * t7) * c4 - s4 * t9;
+  const S t12 = S(0.39225) * t9 + t10;
+  const S t13 = S(0.093) * c1 + t12;
+  const S t14 = c2 * s3 + c3 * s2;
+  const S t15 = S(0.089159) - S(0.425) * s2;
+  const S t16 = t15 - S(0.39225) * t14;
+  const S t17 = (c2 * c3 - s2 * s3) * c4 - s4 * t14;
+  com(0) = S(0.0010465364042391682) * t4 + S(0.03346789141986242) * t2 + S(0.07173162134648314) * t5 + S(0.08278853000194188) * t6 + S(0.1338715656794497) * t3 + S(0.1382872677843226) * t0 - S(0.06709401903035796) * s1;
+  com(1) = S(0.0010465364042391682) * t11 + S(0.03346789141986242) * t9 + S(0.06709401903035796) * c1 + S(0.07173162134648314) * t12 + S(0.08278853000194188) * t13 + S(0.1338715656794497) * t10 + S(0.1382872677843226) * t7;
+  com(2) = S(0.06344628290151172) + S(0.1338715656794497) * t15 + S(0.15452015134842503) * t16 - S(0.0010465364042391682) * t17 - S(0.03346789141986242) * t14 - S(0.1382872677843226) * s2;
+  return com;
 }
 
 template <int Frame, class Q, class W, class P, class S>

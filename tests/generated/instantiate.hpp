@@ -30,6 +30,7 @@
     sum += dynamics_terms(q, v).M.sum();                                                            \
     sum += inverse_dynamics_derivatives(q, v, v).dtau_dq.sum();                                     \
     if constexpr (has_forward_dynamics) sum += forward_dynamics_derivatives(q, v, v).dqdd_dq.sum(); \
+    sum += center_of_mass(q).sum();                                                                 \
     sum += tip_pose(q).sum();                                                                       \
     sum += body_jacobian(q).sum();                                                                  \
     sum += space_jacobian(q).sum();                                                                 \
