@@ -283,20 +283,26 @@ std::string stats_text(const Generated& file) {
   return out;
 }
 
-std::string array_body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent, const ArraySyntax& syntax) {
+std::string array_body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent, const ArraySyntax& syntax,
+                       const std::vector<model::Parameter>& parameters) {
   std::string out;
   const auto print = [&](const ex& e, const std::string& what) {
     require_finite(e, fmt::format("generate: {}: {}", r.name, what));
     return printer.print(e);
   };
-  const auto at = [&](const ir::Output& o, unsigned i, unsigned k) {
-    const std::string index = o.cols == 1 ? std::to_string(i + syntax.base) : fmt::format("{}, {}", i + syntax.base, k + syntax.base);
-    return o.name + syntax.open + index + syntax.close;
-  };
   const bool scalar = r.signature->scalar();
   if (!scalar)
     for (const ir::Output& o : r.outputs) out += fmt::format("{}{} = {}{}\n", indent, o.name, syntax.zeros(o), syntax.end);
   const auto target = [&](std::size_t k) { return r.assignments[k].target.get_name(); };
+  // Whether an angle reads the state: a symbol other than a parameter (the sines and cosines come
+  // first: their angles read no assignment).
+  const auto reads_state = [&](const ex& angle) {
+    for (GiNaC::const_preorder_iterator it = angle.preorder_begin(); it != angle.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it) &&
+          std::none_of(parameters.begin(), parameters.end(), [&](const model::Parameter& p) { return GiNaC::ex(p.symbol).is_equal(*it); }))
+        return true;
+    return false;
+  };
   const ir::Program program = ir::lower(r);
   for (const ir::Statement& s : program.statements) {
     switch (s.kind) {
@@ -304,27 +310,31 @@ std::string array_body(const ir::Routine& r, const CodePrinter& printer, const s
         std::vector<std::array<std::string, 3>> pairs;
         for (const std::size_t k : s.pairs) {
           require_finite(r.assignments[k].value, fmt::format("generate: {}: {}", r.name, target(k)));
-          pairs.push_back({target(k), target(k + 1), printer.print(r.assignments[k].value.op(0))});
+          const ex& angle = r.assignments[k].value.op(0);
+          const std::array<std::string, 3> pair{target(k), target(k + 1), printer.print(angle)};
+          if (reads_state(angle)) pairs.push_back(pair);
+          else out += syntax.sin_cos({pair}, indent);
         }
-        out += syntax.sin_cos(pairs, indent);
+        if (!pairs.empty()) out += syntax.sin_cos(pairs, indent);
         break;
       }
       case ir::Statement::Kind::assign:
         out += fmt::format("{}{} = {}{}\n", indent, target(s.index), print(r.assignments[s.index].value, target(s.index)), syntax.end);
         break;
-      case ir::Statement::Kind::store:
+      case ir::Statement::Kind::store: {
         if (scalar) break;  // the result, at the end
-        out += fmt::format("{}{} = {}{}\n", indent, at(r.outputs[s.output], s.r, s.k),
-                           print(r.outputs[s.output].at(s.r, s.k), at(r.outputs[s.output], s.r, s.k)), syntax.end);
+        const ir::Output& o = r.outputs[s.output];
+        const std::string at = syntax.entry(o, s.r, s.k);
+        out += fmt::format("{}{} = {}{}\n", indent, at, print(o.at(s.r, s.k), at), syntax.end);
         break;
+      }
       case ir::Statement::Kind::row:
       case ir::Statement::Kind::row_entry: throw std::logic_error("array_body: tangent rows are the C++ header's");
     }
   }
-  if (scalar)
-    return out + fmt::format("{}{}{}{}\n", indent, syntax.scalar(r.outputs[0]), print(r.outputs[0].at(0, 0), r.outputs[0].name), syntax.end);
+  if (scalar) return out + syntax.scalar(r.outputs[0], print(r.outputs[0].at(0, 0), r.outputs[0].name), indent);
   for (const auto& [n, i, k] : program.mirrors)
-    out += fmt::format("{}{} = {}{}\n", indent, at(r.outputs[n], i, k), at(r.outputs[n], k, i), syntax.end);
+    out += fmt::format("{}{} = {}{}\n", indent, syntax.entry(r.outputs[n], i, k), syntax.entry(r.outputs[n], k, i), syntax.end);
   return out;
 }
 

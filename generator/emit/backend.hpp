@@ -163,19 +163,23 @@ std::vector<std::pair<unsigned, unsigned>> entries_of(const ir::Output& o);
 /// The text of `eomgen generate --stats`: one line per routine.
 std::string stats_text(const Generated& file);
 
-/// How the array languages (Python, MATLAB) write a routine: the first index, the brackets, the
-/// statement's end, a zero array, what gives a scalar result ("return " or "K = "), and the
-/// statements that set a batch of sines and cosines, each (sine, cosine, angle) as written.
+/// How the array languages (Python, MATLAB) write a routine: the statement's end, a zero array,
+/// an output's entry (M[0, 1], M(1, 2), the N states' M(1, 2, :)), the statements that give a
+/// scalar result from its expression, and those that set a batch of sines and cosines, each
+/// (sine, cosine, angle) as written.
 struct ArraySyntax {
-  unsigned base;
-  const char *open, *close, *end;
+  const char* end;
   std::string (*zeros)(const ir::Output&);
-  std::string (*scalar)(const ir::Output&);
+  std::string (*entry)(const ir::Output&, unsigned row, unsigned col);
+  std::string (*scalar)(const ir::Output&, const std::string& value, const std::string& indent);
   std::string (*sin_cos)(const std::vector<std::array<std::string, 3>>& pairs, const std::string& indent);
 };
 /// A routine's body in an array language, in the statements' order (ir::lower): each output a
 /// zero array first, then the sines and cosines, the assignments and the entries, the symmetric
-/// outputs' lower triangles copied at the end; or a scalar result.
-std::string array_body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent, const ArraySyntax& syntax);
+/// outputs' lower triangles copied at the end; or a scalar result. The sines and cosines of an
+/// angle over `parameters` alone are set apart from the batch, which holds the angles of the
+/// state: on N states at once, each of those is N angles, the others one.
+std::string array_body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent, const ArraySyntax& syntax,
+                       const std::vector<model::Parameter>& parameters);
 
 }  // namespace eomgen::emit

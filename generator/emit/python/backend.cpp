@@ -31,18 +31,39 @@ std::string python_sin_cos(const std::vector<std::array<std::string, 3>>& pairs,
   return fmt::format("{0}angles = ({3})\n{0}{1} = sin(angles)\n{0}{2} = cos(angles)\n", indent, sines, cosines, angles);
 }
 
+/// An output's entries on one state or N: n is () or (N,), the N states' last index (each entry
+/// a row of N, as the inputs' transposed rows are); the results are turned to N first on return.
 const ArraySyntax python_syntax{
-    0, "[", "]", "",
-    [](const ir::Output& o) { return o.cols == 1 ? fmt::format("np.zeros({})", o.rows) : fmt::format("np.zeros(({}, {}))", o.rows, o.cols); },
-    [](const ir::Output&) { return std::string("return "); }, python_sin_cos};
+    "",
+    [](const ir::Output& o) {
+      return o.cols == 1 ? fmt::format("np.zeros(({},) + n)", o.rows) : fmt::format("np.zeros(({}, {}) + n)", o.rows, o.cols);
+    },
+    [](const ir::Output& o, unsigned i, unsigned k) { return o.cols == 1 ? fmt::format("{}[{}]", o.name, i) : fmt::format("{}[{}, {}]", o.name, i, k); },
+    [](const ir::Output& o, const std::string& value, const std::string& indent) {
+      return fmt::format("{0}{1} = {2}\n{0}if n:\n{0}    return np.full(n, {1})\n{0}return {1}\n", indent, o.name, value);
+    },
+    python_sin_cos};
+
+/// An output as returned for N states: (N, rows) or (N, rows, cols), views of the routine's arrays.
+std::string batched(const ir::Output& o) { return o.cols == 1 ? o.name + ".T" : o.name + ".transpose(2, 0, 1)"; }
 
 /// A routine's body, returning its outputs (a tuple of several).
-std::string body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent) {
-  std::string out = array_body(r, printer, indent, python_syntax);
+std::string body(const ir::Routine& r, const CodePrinter& printer, const std::string& indent, const std::vector<model::Parameter>& parameters) {
+  std::string out = array_body(r, printer, indent, python_syntax, parameters);
   if (r.signature->scalar()) return out;
-  std::string names;
-  for (const ir::Output& o : r.outputs) names += (names.empty() ? "" : ", ") + o.name;
-  return out + fmt::format("{}return {}\n", indent, names);
+  std::string names, rows;
+  for (const ir::Output& o : r.outputs) {
+    names += (names.empty() ? "" : ", ") + o.name;
+    rows += (rows.empty() ? "" : ", ") + batched(o);
+  }
+  return out + fmt::format("{0}if n:\n{0}    return {1}\n{0}return {2}\n", indent, rows, names);
+}
+
+/// The inputs' names, "q, qd, qdd".
+std::string args_of(const ir::Signature& sig) {
+  std::string out;
+  for (const ir::Input in : sig.inputs) out += (out.empty() ? "" : ", ") + std::string(ir::name(in));
+  return out;
 }
 
 class PythonBackend : public Backend {
@@ -81,7 +102,10 @@ std::string PythonBackend::text(const Unit& unit) const {
   std::string out = "\"\"\"";
   for (const std::string& line : banner(unit, "Python with NumPy", Indexing::zero_based, escape::python_docstring)) out += line + "\n";
   out += "\nEvery function takes NumPy arrays (or sequences) of the sizes nq and nv and returns floats or\n"
-         "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n";
+         "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n"
+         "N states at once: (N, nq) and (N, nv) arrays, a row a state (a vector among them holds for\n"
+         "every row), give N results in one call: (N,) for a float, (N, rows) for a vector and\n"
+         "(N, rows, cols) for a matrix, row k state k's (views of arrays whose last index is the state).\n";
   if (unit.regressor)
     out += "The regressors take no Params (the description's geometry is in them, at which the base\n"
            "parameters hold): tau = base_regressor(q, qd, qdd) @ base_parameters().\n";
@@ -114,7 +138,38 @@ std::string PythonBackend::text(const Unit& unit) const {
   out += "\n\n_DEFAULT = Params()\n\n\n";
   out += "def _check(function, name, x, size):\n"
          "    if len(x) != size:\n"
-         "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n";
+         "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n\n\n";
+  // One state: each input as given, read entry by entry. N states: _states reads each (N, size)
+  // input transposed, so that x[k] is entry k of the N states (a row of N, contiguous), and each
+  // function computes every statement once on N values.
+  out += "_ndarray = np.ndarray\n_arrays = (list, tuple, np.ndarray)\n\n\n"
+         "def _vector(x, size):\n"
+         "    \"\"\"Whether x is one state's vector of size entries (1-D), read as given.\"\"\"\n"
+         "    if type(x) is _ndarray:\n"
+         "        return x.ndim == 1 and len(x) == size\n"
+         "    return len(x) == size and not isinstance(x[0], _arrays)\n\n\n"
+         "def _states(function, names, sizes, *xs):\n"
+         "    \"\"\"The inputs of N states and n = (N,), or of one and n = (): an (N, size) array holds N\n"
+         "    states, a row each, and is read transposed (x[k]: entry k of the N states); a vector of size\n"
+         "    entries is one state, as given, and with N states of another input it holds for each.\n"
+         "    \"\"\"\n"
+         "    out, n, first = [], (), None\n"
+         "    for name, size, x in zip(names, sizes, xs):\n"
+         "        a = np.asarray(x, dtype=float)\n"
+         "        if a.ndim <= 1:\n"
+         "            if a.size != size:\n"
+         "                raise ValueError(f\"{function}: {name} has {a.size} entries, expected {size}\")\n"
+         "            out.append(x)\n"
+         "            continue\n"
+         "        if a.ndim > 2:\n"
+         "            raise ValueError(f\"{function}: {name} has shape {a.shape}, expected ({size},) for one state or (N, {size}) for N\")\n"
+         "        if a.shape[1] != size:\n"
+         "            raise ValueError(f\"{function}: {name} has {a.shape[1]} columns, expected {size} (an (N, {size}) array: N states, one a row)\")\n"
+         "        if n and len(a) != n[0]:\n"
+         "            raise ValueError(f\"{function}: {name} has {len(a)} rows (states), {first} has {n[0]}\")\n"
+         "        out.append(a.T.copy())\n"
+         "        n, first = (len(a),), first or name\n"
+         "    return (*out, n)\n";
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
@@ -129,16 +184,25 @@ std::string PythonBackend::text(const Unit& unit) const {
     }
     if (f.routines.size() == 1) out += fmt::format("\n\n    {}.", f.routines[0]->ops().text());
     out += "\n    \"\"\"\n";
-    for (const ir::Input in : sig.inputs)
-      out += fmt::format("    _check(\"{}\", \"{}\", {}, {})\n", f.signature->name, ir::name(in), ir::name(in), input_size(in, "nq", "nv"));
+    std::string vectors, names, sizes;
+    for (const ir::Input in : sig.inputs) {
+      vectors += fmt::format("{}_vector({}, {})", vectors.empty() ? "" : " and ", ir::name(in), input_size(in, "nq", "nv"));
+      names += fmt::format("\"{}\", ", ir::name(in));
+      sizes += input_size(in, "nq", "nv") + ", ";
+    }
+    names.pop_back(), sizes.pop_back();  // ("q",) for one
+    if (sig.inputs.size() > 1) names.pop_back(), sizes.pop_back();
+    if (sig.inputs.size() > 1) vectors = "(" + vectors + ")";
+    out += fmt::format("    n = ()\n    if not {}:\n        {}, n = _states(\"{}\", ({}), ({}), {})\n", vectors, args_of(sig), f.signature->name,
+                       names, sizes, args_of(sig));
     if (sig.params) out += "    p = _DEFAULT if p is None else p\n";
     if (!sig.per_frame) {
-      out += body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ");
+      out += body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ", model.parameters);
       continue;
     }
     for (std::size_t k = 0; k < f.routines.size(); ++k) {
       out += fmt::format("    {} frame == {}:\n", k == 0 ? "if" : "elif", k);
-      out += body(*f.routines[k], printer, "        ");
+      out += body(*f.routines[k], printer, "        ", model.parameters);
     }
     out += fmt::format("    raise ValueError(f\"{}: frame {{frame}} is not one of 0..{{num_frames - 1}}\")\n", f.signature->name);
   }
