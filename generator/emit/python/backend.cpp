@@ -59,6 +59,13 @@ std::string body(const ir::Routine& r, const CodePrinter& printer, const std::st
   return out + fmt::format("{0}if n:\n{0}    return {1}\n{0}return {2}\n", indent, rows, names);
 }
 
+/// Python's tuple of `items`: (), (q,), (q, qd).
+std::string tuple(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return "(" + out + (items.size() == 1 ? ",)" : ")");
+}
+
 /// The inputs' names, "q, qd, qdd".
 std::string args_of(const ir::Signature& sig) {
   std::string out;
@@ -105,7 +112,7 @@ std::string PythonBackend::text(const Unit& unit) const {
          "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n"
          "N states at once: (N, nq) and (N, nv) arrays, a row a state (a vector among them holds for\n"
          "every row), give N results in one call: (N,) for a float, (N, rows) for a vector and\n"
-         "(N, rows, cols) for a matrix, row k state k's (views of arrays whose last index is the state).\n";
+         "(N, rows, cols) for a matrix, row k state k's.\n";
   if (unit.regressor)
     out += "The regressors take no Params (the description's geometry is in them, at which the base\n"
            "parameters hold): tau = base_regressor(q, qd, qdd) @ base_parameters().\n";
@@ -169,7 +176,20 @@ std::string PythonBackend::text(const Unit& unit) const {
          "            raise ValueError(f\"{function}: {name} has {len(a)} rows (states), {first} has {n[0]}\")\n"
          "        out.append(a.T.copy())\n"
          "        n, first = (len(a),), first or name\n"
-         "    return (*out, n)\n";
+         "    return (*out, n)\n\n\n";
+  // Blocks: each statement on 100,000 states made and freed arrays of 800 kB, which glibc maps
+  // afresh each time (above its 128 kB threshold) and the kernel clears page by page: the 2R's
+  // mass_matrix took 19 ms, 0.4 ms with the allocator told to keep its memory. Blocks of 8,192
+  // states (64 kB arrays) stay in the memory it reuses, and in the cache.
+  out += "# States per block of a call on more: arrays of 64 kB, which the allocator reuses (larger ones it\n"
+         "# maps afresh and the kernel clears each time) and which stay in the cache.\n"
+         "_block = 8192\n\n\n"
+         "def _blocks(f, N, xs, extra):\n"
+         "    \"\"\"f on N states, _block at a time, its results joined: inputs as _states returns them.\"\"\"\n"
+         "    parts = [f(*[x.T[k:k + _block] if np.ndim(x) == 2 else x for x in xs], *extra) for k in range(0, N, _block)]\n"
+         "    if isinstance(parts[0], tuple):\n"
+         "        return tuple(np.concatenate(r) for r in zip(*parts))\n"
+         "    return np.concatenate(parts)\n";
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
@@ -193,8 +213,13 @@ std::string PythonBackend::text(const Unit& unit) const {
     names.pop_back(), sizes.pop_back();  // ("q",) for one
     if (sig.inputs.size() > 1) names.pop_back(), sizes.pop_back();
     if (sig.inputs.size() > 1) vectors = "(" + vectors + ")";
-    out += fmt::format("    n = ()\n    if not {}:\n        {}, n = _states(\"{}\", ({}), ({}), {})\n", vectors, args_of(sig), f.signature->name,
-                       names, sizes, args_of(sig));
+    std::vector<std::string> inputs, extra;
+    for (const ir::Input in : sig.inputs) inputs.emplace_back(ir::name(in));
+    if (sig.per_frame) extra.emplace_back("frame");
+    if (sig.params) extra.emplace_back("p");
+    out += fmt::format("    n = ()\n    if not {}:\n        {}, n = _states(\"{}\", ({}), ({}), {})\n"
+                       "        if n[0] > _block:\n            return _blocks({}, n[0], {}, {})\n",
+                       vectors, args_of(sig), f.signature->name, names, sizes, args_of(sig), f.signature->name, tuple(inputs), tuple(extra));
     if (sig.params) out += "    p = _DEFAULT if p is None else p\n";
     if (!sig.per_frame) {
       out += body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ", model.parameters);
