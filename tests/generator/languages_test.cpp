@@ -13,8 +13,10 @@
 
 #include <Eigen/Core>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -141,6 +143,66 @@ std::string generated(const eomgen::model::Model& m, const std::string& name, co
   options.name = name;
   options.source = "robots/" + name + ".yaml";
   return eomgen::emit::generate(m, options, eomgen::emit::backend(language)).text;
+}
+
+// ---- N states at once (Python, MATLAB) ----------------------------------------------------------
+
+/// A function of the file as the batched drivers call it: its inputs' names, its frames (0: not
+/// per frame) and the number of its results.
+struct Callable {
+  std::string name;
+  std::vector<std::string> inputs;
+  std::size_t frames = 0;
+  std::size_t results = 1;
+};
+
+/// The file of `language` and the functions it defines (those the model does not, left out).
+std::pair<std::string, std::vector<Callable>> generated_callables(const eomgen::model::Model& m, const std::string& name,
+                                                                  const std::string& language) {
+  eomgen::emit::HeaderOptions options;
+  options.name = name;
+  options.source = "robots/" + name + ".yaml";
+  const eomgen::emit::Backend& backend = eomgen::emit::backend(language);
+  const eomgen::emit::Unit unit = eomgen::emit::prepare(m, options, backend);
+  std::vector<Callable> functions;
+  for (const eomgen::ir::HeaderFunction& f : unit.functions) {
+    if (f.routines.empty()) continue;
+    Callable c{f.signature->name, {}, f.signature->per_frame ? f.routines.size() : 0, f.signature->results.size()};
+    for (const eomgen::ir::Input in : f.signature->inputs) c.inputs.emplace_back(eomgen::ir::name(in));
+    functions.push_back(c);
+  }
+  return {backend.text(unit), functions};
+}
+
+/// Two drivers' lines of numbers (one state's results per line) the same to `tolerance`, each
+/// entry relative to its line's largest (at least 1).
+void compare_lines(const std::string& a, const std::string& b, double tolerance) {
+  const std::vector<std::vector<double>> x = parse(a), y = parse(b);
+  REQUIRE(x.size() == y.size());
+  double worst = 0;
+  for (std::size_t s = 0; s < x.size(); ++s) {
+    REQUIRE(x[s].size() == y[s].size());
+    double largest = 1;
+    for (const double v : y[s]) largest = std::max(largest, std::abs(v));
+    for (std::size_t k = 0; k < x[s].size(); ++k) worst = std::max(worst, std::abs(x[s][k] - y[s][k]) / largest);
+  }
+  MESSAGE("N states at once against one at a time: worst error " << worst);
+  CHECK(worst < tolerance);
+}
+
+/// A driver's lines "function frame error": every function on N states at once, each state's
+/// results against the function's on that state alone (inf for a result of the wrong shape).
+void check_batched(const std::vector<Callable>& functions, const std::string& text) {
+  std::size_t expected = 0;
+  for (const Callable& c : functions) expected += std::max<std::size_t>(c.frames, 1);
+  std::istringstream in(text);
+  std::size_t lines = 0;
+  for (std::string function, frame, error; in >> function >> frame >> error; ++lines) {
+    CAPTURE(function);
+    CAPTURE(frame);
+    CHECK(std::stod(error) < 1e-12);
+  }
+  CHECK(lines == expected);
 }
 
 // ---- --regressor ------------------------------------------------------------------------------
@@ -319,12 +381,13 @@ TEST_CASE("--lang c: the C99 header compiles with -Wall -Wextra -Wpedantic -Werr
   }
 }
 
-TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, and says what is wrong with an input") {
+TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, one at a time and all at once, and says what is wrong with an input") {
   const eomgen::testing::Scratch scratch;
   for (const std::string& name : robots) {
     CAPTURE(name);
     const eomgen::model::Model m = load(name);
-    scratch.write(name + ".py", generated(m, name, "python"));
+    const auto [text, functions] = generated_callables(m, name, "python");
+    scratch.write(name + ".py", text);
     const std::vector<State> states = random_states(m, 100);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv());
@@ -336,23 +399,67 @@ TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, and
     driver += "    out = [r.mass_matrix(q).ravel(), r.inverse_dynamics(q, qd, qdd), r.forward_dynamics(q, qd, tau), r.gravity_vector(q),\n"
               "           r.coriolis_vector(q, qd), [r.kinetic_energy(q, qd)], r.tip_pose(q, 0).ravel(), r.tip_wrench_torque(q, F, 0)]\n";
     driver += "    print(' '.join(repr(float(x)) for x in np.concatenate(out)))\n";
-    driver += "try:\n    r.mass_matrix(np.zeros(" + std::to_string(m.nq() + 1) + "))\n    sys.exit(3)\nexcept ValueError as e:\n"
-              "    sys.stderr.write(str(e) + '\\n')\n";
+    // All the states at once: (N, nq) and (N, nv) arrays, F one vector for every state; the
+    // results' rows printed as above. Then every function on all of them (F_tip an (N, 6) array)
+    // against its calls one state at a time, in blocks.
+    driver += "X = np.atleast_2d(np.loadtxt(sys.argv[2]))\nN = len(X)\n";
+    driver += "batch = {'q': X[:, :" + nq + "], 'qd': X[:, " + nq + ":" + nq + "+" + nv + "], 'qdd': X[:, " + nq + "+" + nv + ":" + nq + "+2*" + nv +
+              "], 'tau': X[:, " + nq + "+2*" + nv + ":], 'F_tip': np.outer(1 + np.arange(N) / N, F)}\n";
+    driver += "Q, QD, QDD, TAU = batch['q'], batch['qd'], batch['qdd'], batch['tau']\n";
+    driver += "rows = [r.mass_matrix(Q).reshape(N, -1), r.inverse_dynamics(Q, QD, QDD), r.forward_dynamics(Q, QD, TAU), r.gravity_vector(Q),\n"
+              "        r.coriolis_vector(Q, QD), r.kinetic_energy(Q, QD)[:, None], r.tip_pose(Q, 0).reshape(N, -1), r.tip_wrench_torque(Q, F, 0)]\n";
+    driver += "with open(sys.argv[3], 'w') as out:\n    for s in range(N):\n"
+              "        out.write(' '.join(repr(float(x)) for x in np.concatenate([a[s] for a in rows])) + '\\n')\n";
+    driver += "def worst(f, inputs, extra):\n"
+              "    got = f(*[batch[k] for k in inputs], *extra)\n"
+              "    got = got if isinstance(got, tuple) else (got,)\n"
+              "    error = 0.0\n"
+              "    for s in range(N):\n"
+              "        one = f(*[batch[k][s] for k in inputs], *extra)\n"
+              "        for g, o in zip(got, one if isinstance(one, tuple) else (one,)):\n"
+              "            o = np.asarray(o)\n"
+              "            if g.shape != (N,) + o.shape:\n"
+              "                return float('inf')\n"
+              "            error = max(error, float(np.abs(g[s] - o).max()) / max(1.0, float(np.abs(o).max())))\n"
+              "    return error\n";
+    // Blocks of 16 states here (8,192 by default), so that these 100 take the path of a larger N.
+    driver += "r._block = 16\nwith open(sys.argv[4], 'w') as out:\n";
+    for (const Callable& c : functions) {
+      std::string inputs;
+      for (const std::string& i : c.inputs) inputs += "'" + i + "', ";
+      for (std::size_t frame = 0; frame < std::max<std::size_t>(c.frames, 1); ++frame)
+        driver += "    out.write('" + c.name + " " + std::to_string(frame) + " ' + repr(worst(r." + c.name + ", (" + inputs + "), " +
+                  (c.frames ? "(" + std::to_string(frame) + ",)" : std::string("()")) + ")) + '\\n')\n";
+    }
+    driver += "for call in (lambda: r.mass_matrix(np.zeros(" + std::to_string(m.nq() + 1) + ")), lambda: r.mass_matrix(np.zeros((3, " +
+              std::to_string(m.nq() + 1) + "))),\n             lambda: r.mass_matrix(np.zeros((2, 3, " + nq +
+              "))), lambda: r.inverse_dynamics(Q, QD[:50], QDD)):\n"
+              "    try:\n        call()\n        sys.exit(3)\n    except ValueError as e:\n        sys.stderr.write(str(e) + '\\n')\n";
     const std::string script = scratch.write(name + "_driver.py", driver);
     const std::string out = (scratch.dir / (name + ".out")).string(), err = (scratch.dir / (name + ".err")).string();
-    REQUIRE(eomgen::testing::run("/usr/bin/python3 '" + script + "' '" + scratch.dir.string() + "' '" + in + "' >'" + out + "' 2>'" + err +
-                                 "'") == 0);
+    const std::string rows = (scratch.dir / (name + ".rows")).string(), each = (scratch.dir / (name + ".each")).string();
+    REQUIRE(eomgen::testing::run("/usr/bin/python3 '" + script + "' '" + scratch.dir.string() + "' '" + in + "' '" + rows + "' '" + each +
+                                 "' >'" + out + "' 2>'" + err + "'") == 0);
     compare(m, states, eomgen::testing::read_text(out));
-    CHECK(eomgen::testing::read_text(err) == "mass_matrix: q has " + std::to_string(m.nq() + 1) + " entries, expected " + nq + "\n");
+    compare(m, states, eomgen::testing::read_text(rows));
+    compare_lines(eomgen::testing::read_text(rows), eomgen::testing::read_text(out), 1e-12);
+    check_batched(functions, eomgen::testing::read_text(each));
+    const std::string q1 = std::to_string(m.nq() + 1);
+    CHECK(eomgen::testing::read_text(err) ==
+          "mass_matrix: q has " + q1 + " entries, expected " + nq + "\n" +
+          "mass_matrix: q has " + q1 + " columns, expected " + nq + " (an (N, " + nq + ") array: N states, one a row)\n" +
+          "mass_matrix: q has shape (2, 3, " + nq + "), expected (" + nq + ",) for one state or (N, " + nq + ") for N\n" +
+          "inverse_dynamics: qd has 50 rows (states), q has 100\n");
   }
 }
 
-TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal the runtime on 100 states and check their inputs") {
+TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal the runtime on 100 states, one at a time and all at once, and check their inputs") {
   const eomgen::testing::Scratch scratch;
   for (const std::string& name : robots) {
     CAPTURE(name);
     const eomgen::model::Model m = load(name);
-    scratch.write(name + ".m", generated(m, name, "matlab"));
+    const auto [text, functions] = generated_callables(m, name, "matlab");
+    scratch.write(name + ".m", text);
     const std::vector<State> states = random_states(m, 100);
     const std::string in = scratch.write(name + ".states", states_text(states));
     const std::string nq = std::to_string(m.nq()), nv = std::to_string(m.nv()), r = name + ".";
@@ -371,14 +478,55 @@ TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal t
     // What a floating base does not define is an error with the reason, quotes and all.
     if (m.floating_base)
       driver += "try\n  " + r + "coriolis_matrix(zeros(1, " + nq + "), zeros(1, " + nv + "));\n  exit(5);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
+    // All the states at once: N x nq and N x nv matrices, F one vector for every state; the
+    // results' rows printed as above (a matrix's page s, a vector's row s). Then every function on
+    // all of them (F_tip an N x 6 matrix) against its calls one state at a time.
+    driver += "N = size(X, 1);\nQ = X(:, 1:" + nq + "); QD = X(:, " + nq + " + (1:" + nv + ")); QDD = X(:, " + nq + " + " + nv + " + (1:" + nv +
+              ")); TAU = X(:, " + nq + " + 2 * " + nv + " + (1:" + nv + "));\nFT = (1 + (0:N - 1)' / N) * F;\n";
+    driver += "M = " + r + "mass_matrix(Q); T = " + r + "tip_pose(Q, 1); tau = " + r + "inverse_dynamics(Q, QD, QDD); qdd = " + r +
+              "forward_dynamics(Q, QD, TAU);\ng = " + r + "gravity_vector(Q); c = " + r + "coriolis_vector(Q, QD); K = " + r +
+              "kinetic_energy(Q, QD); w = " + r + "tip_wrench_torque(Q, F, 1);\n";
+    driver += "fid = fopen(args{3}, 'w');\nfor s = 1:N\n"
+              "  fprintf(fid, '%.17g ', [reshape(M(:, :, s).', 1, []), tau(s, :), qdd(s, :), g(s, :), c(s, :), K(s), reshape(T(:, :, s).', 1, []), w(s, :)]);\n"
+              "  fprintf(fid, '\\n');\nend\nfclose(fid);\nfid = fopen(args{4}, 'w');\n";
+    const std::map<std::string, std::string> batch = {{"q", "Q"}, {"qd", "QD"}, {"qdd", "QDD"}, {"tau", "TAU"}, {"F_tip", "FT"}};
+    for (const Callable& c : functions)
+      for (std::size_t frame = 0; frame < std::max<std::size_t>(c.frames, 1); ++frame) {
+        std::string all, one;
+        for (const std::string& i : c.inputs) {
+          all += (all.empty() ? "" : ", ") + batch.at(i);
+          one += (one.empty() ? "" : ", ") + batch.at(i) + "(s, :)";
+        }
+        if (c.frames) all += ", " + std::to_string(frame + 1), one += ", " + std::to_string(frame + 1);
+        const std::string k = std::to_string(c.results);
+        driver += "R = cell(1, " + k + "); [R{:}] = " + r + c.name + "(" + all + ");\nworst = 0;\nfor s = 1:N\n  O = cell(1, " + k +
+                  "); [O{:}] = " + r + c.name + "(" + one + ");\n";
+        driver += "  for j = 1:" + k + "\n    o = O{j}; b = R{j};\n"
+                  "    if isscalar(o), x = b(s); want = [N, 1]; elseif iscolumn(o), x = b(s, :).'; want = [N, numel(o)]; else x = b(:, :, s); want = [size(o), N]; end\n"
+                  "    if ~isequal(size(b), want), worst = Inf; else worst = max(worst, max(abs(x(:) - o(:))) / max(1, max(abs(o(:))))); end\n"
+                  "  end\nend\n";
+        driver += "fprintf(fid, '" + c.name + " " + std::to_string(frame) + " %.17g\\n', worst);\n";
+      }
+    driver += "fclose(fid);\n";
+    for (const std::string& call : {r + "mass_matrix(zeros(3, " + std::to_string(m.nq() + 1) + "))", r + "mass_matrix(zeros(2, 3, " + nq + "))",
+                                    r + "inverse_dynamics(Q, QD(1:50, :), QDD)"})
+      driver += "try\n  " + call + ";\n  exit(6);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
     const std::string script = scratch.write(name + "_driver.m", driver);
     const std::string out = (scratch.dir / (name + ".out")).string(), err = (scratch.dir / (name + ".err")).string();
-    REQUIRE(eomgen::testing::run("octave-cli --no-history --quiet '" + script + "' '" + scratch.dir.string() + "' '" + in + "' >'" + out +
-                                 "' 2>'" + err + "'") == 0);
+    const std::string rows = (scratch.dir / (name + ".rows")).string(), each = (scratch.dir / (name + ".each")).string();
+    REQUIRE(eomgen::testing::run("octave-cli --no-history --quiet '" + script + "' '" + scratch.dir.string() + "' '" + in + "' '" + rows +
+                                 "' '" + each + "' >'" + out + "' 2>'" + err + "'") == 0);
     compare(m, states, eomgen::testing::read_text(out));
-    std::string want = "mass_matrix: q has " + std::to_string(m.nq() + 1) + " entries, expected " + nq + "\ntip_pose: frame " +
+    compare(m, states, eomgen::testing::read_text(rows));
+    compare_lines(eomgen::testing::read_text(rows), eomgen::testing::read_text(out), 1e-12);
+    check_batched(functions, eomgen::testing::read_text(each));
+    const std::string q1 = std::to_string(m.nq() + 1);
+    std::string want = "mass_matrix: q has " + q1 + " entries, expected " + nq + "\ntip_pose: frame " +
                        std::to_string(m.tips.size() + 1) + " is not one of 1.." + std::to_string(m.tips.size()) + "\n";
     if (m.floating_base) want += "coriolis_matrix: " + eomgen::ir::undefined_reason("coriolis_matrix", std::nullopt).raw() + "\n";
+    want += "mass_matrix: q is 3 x " + q1 + ", expected " + nq + " columns (an N x " + nq + " matrix: N states, one a row)\n" +
+            "mass_matrix: q has 3 dimensions, expected a vector of " + nq + " entries or an N x " + nq + " matrix\n" +
+            "inverse_dynamics: qd has 50 rows (states), the inputs before it 100\n";
     CHECK(eomgen::testing::read_text(err) == want);
   }
 }
@@ -495,6 +643,16 @@ TEST_CASE("--lang python --regressor: regressor, base_regressor and the paramete
     driver += "    put(Y, Yb, r.inverse_dynamics(q, qd, qdd))\n";
     driver += "put(r.standard_parameters(), r.base_parameters(), r.base_parameters(pi_random))\n";
     driver += "for n in r.parameter_names + r.base_parameter_names:\n    print(n)\n";
+    // Both regressors on the 10 states at once: (N, nv, P) and (N, nv, B), each page the state's.
+    driver += "X = np.atleast_2d(np.loadtxt(sys.argv[2]))\nQ, QD, QDD = X[:, :" + nq + "], X[:, " + nq + ":" + nq + "+" + nv + "], X[:, " + nq +
+              "+" + nv + ":" + nq + "+2*" + nv + "]\n";
+    driver += "for f, P in ((r.regressor, r.num_parameters), (r.base_regressor, r.num_base_parameters)):\n"
+              "    Y = f(Q, QD, QDD)\n"
+              "    if Y.shape != (len(X), r.nv, P):\n        sys.exit(f'{f.__name__}: shape {Y.shape}')\n"
+              "    for s in range(len(X)):\n"
+              "        one = f(Q[s], QD[s], QDD[s])\n"
+              "        if np.abs(Y[s] - one).max() > 1e-12 * max(1.0, np.abs(one).max()):\n"
+              "            sys.exit(f'{f.__name__}: state {s} differs by {np.abs(Y[s] - one).max()}')\n";
     driver += "try:\n    r.base_parameters(np.zeros(" + std::to_string(r.P + 1) + "))\n    sys.exit(3)\nexcept ValueError as e:\n"
               "    sys.stderr.write(str(e) + '\\n')\n";
     const std::string script = scratch.write(name + "_driver.py", driver);
@@ -531,6 +689,15 @@ TEST_CASE("--lang matlab --regressor: the class's regressor, base_regressor and 
     driver += "printf('%.17g ', [" + c + "standard_parameters().', " + c + "base_parameters().', " + c + "base_parameters(pi_random).']);\n";
     driver += "printf('\\n');\nnames = [" + c + "parameter_names, " + c + "base_parameter_names];\n";
     driver += "for k = 1:numel(names)\n  printf('%s\\n', names{k});\nend\n";
+    // Both regressors on the 10 states at once: nv x P x N and nv x B x N, each page the state's.
+    driver += "Q = X(:, 1:" + nq + "); QD = X(:, " + nq + " + (1:" + nv + ")); QDD = X(:, " + nq + " + " + nv + " + (1:" + nv + "));\n";
+    driver += "Ys = {" + c + "regressor(Q, QD, QDD), " + c + "base_regressor(Q, QD, QDD)};\n"
+              "P = [" + c + "num_parameters, " + c + "num_base_parameters];\n"
+              "for j = 1:2\n  if ~isequal(size(Ys{j}), [" + nv + ", P(j), size(X, 1)]), exit(6); end\n"
+              "  for s = 1:size(X, 1)\n"
+              "    if j == 1, one = " + c + "regressor(Q(s, :), QD(s, :), QDD(s, :)); else one = " + c + "base_regressor(Q(s, :), QD(s, :), QDD(s, :)); end\n"
+              "    if max(max(abs(Ys{j}(:, :, s) - one))) > 1e-12 * max(1, max(abs(one(:)))), exit(7); end\n"
+              "  end\nend\n";
     driver += "try\n  " + c + "base_parameters(zeros(1, " + std::to_string(r.P + 1) + "));\n  exit(3);\ncatch e\n  fprintf(2, '%s\\n', e.message);\nend\n";
     const std::string script = scratch.write(name + "_driver.m", driver);
     const std::string out = (scratch.dir / (name + ".out")).string(), err = (scratch.dir / (name + ".err")).string();
