@@ -143,9 +143,11 @@ std::string PythonBackend::text(const Unit& unit) const {
     out += fmt::format("    def __init__(self{}):\n{}", args, body);
   }
   out += "\n\n_DEFAULT = Params()\n\n\n";
-  out += "def _check(function, name, x, size):\n"
-         "    if len(x) != size:\n"
-         "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n\n\n";
+  // base_parameters' pi: one vector, not a state.
+  if (unit.regressor)
+    out += "def _check(function, name, x, size):\n"
+           "    if len(x) != size:\n"
+           "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n\n\n";
   // One state: each input as given, read entry by entry. N states: _states reads each (N, size)
   // input transposed, so that x[k] is entry k of the N states (a row of N, contiguous), and each
   // function computes every statement once on N values.
