@@ -254,7 +254,7 @@ TEST_CASE("check: bad answers are every one reported at its line and column, bef
     CHECK(contains(e.what(), "found 'M11' (an answer cannot use another's name: write its expression)"));
   }
   // Juxtaposition and superscripts, as print's Unicode shows products and powers, are not the syntax.
-  for (const auto& [text, message] :
+  for (const auto& entry :
        {std::pair{"M22 = m2 L2^2", "--expr 1:1:10: M22: expected an operator (+, -, *, /, ^) or the end, found 'L2'"},
         std::pair{"M22 = m2*L2²", "--expr 1:1:12: M22: expected a number, a symbol, an operator (+, -, *, /, ^) or "
                                   "parentheses, found '²' (a power is written ^2)"},
@@ -264,6 +264,8 @@ TEST_CASE("check: bad answers are every one reported at its line and column, bef
                               "tau1, tau2, K, P (planar_2r has 2 joints), found 'M33'"},
         std::pair{"m11 = m2", "--expr 1:1:1: m11: expected one of M11, M12, M21, M22, C11, C12, C21, C22, c1, c2, g1, g2, "
                               "tau1, tau2, K, P (planar_2r has 2 joints), found 'm11' (did you mean 'M11'?)"}}) {
+    // Not a structured binding: CAPTURE's lambda may not name one in C++17 (clang refuses).
+    const std::string text = entry.first, message = entry.second;
     CAPTURE(text);
     try {
       emit::check(robot, {{"--expr 1", text, true}});

@@ -220,9 +220,12 @@ TEST_CASE("newton-euler and closed-form matrices: the command line, its errors, 
   CHECK(read_text(dir / "ne.txt") == read_text(data / "planar_2r_newton_euler.txt"));
   REQUIRE(run(cli + " print " + robot("planar_rp") + " --closed-form-matrices --format latex > '" + (dir / "cf.tex").string() + "'") == 0);
   CHECK(read_text(dir / "cf.tex") == read_text(data / "planar_rp_closed_form_matrices.tex"));
-  for (const auto& [name, flag] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& entry : std::vector<std::pair<std::string, std::string>>{
            {"planar_2r", "--newton-euler"}, {"planar_rp", "--newton-euler"}, {"planar_2r", "--closed-form-matrices"},
            {"elbow_3r", "--closed-form-matrices"}, {"ur5", "--closed-form-matrices --at q=0.1,-0.4,1.2,0.3,-0.7,2"}}) {
+    // Not a structured binding: CAPTURE's lambda may not name one in C++17 (clang refuses).
+    const std::string& name = entry.first;
+    const std::string& flag = entry.second;
     CAPTURE(name);
     CAPTURE(flag);
     const std::string stem = name + "_" + std::to_string(flag.size());
