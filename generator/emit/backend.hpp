@@ -113,6 +113,9 @@ Generated generate(const model::Model& model, const HeaderOptions& options, cons
 
 // ---- What the back-ends share -------------------------------------------------------------------
 
+/// eomgen's version as every banner names it.
+const char* version_text();
+
 /// A parameter's comment in every emitted file: its unit and description ("kg: point mass at the
 /// end of link 1"), empty if it has neither.
 model::Text parameter_comment(const model::Parameter& p);

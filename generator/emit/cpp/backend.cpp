@@ -22,9 +22,6 @@
 #include "symbolic/regressor.hpp"
 #include "symbolic/solve.hpp"
 
-#ifndef EOMGEN_VERSION
-#define EOMGEN_VERSION "unknown"
-#endif
 
 namespace eomgen::emit {
 
@@ -538,8 +535,6 @@ std::string CppBackend::text(const Unit& unit) const {
   }
   for (const auto& p : model.parameters) {
     const model::Text comment = parameter_comment(p);
-    if (!std::isfinite(p.value))
-      throw EmitError("generate: Params." + p.name, fmt::format("the default {} is not finite", model::shortest_decimal(p.value)));
     params += fmt::format("  S {} = S({});{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + escape::c_comment(comment));
   }
   if (!params.empty()) params.pop_back();
@@ -557,7 +552,7 @@ std::string CppBackend::text(const Unit& unit) const {
   const std::map<std::string, std::string> variables{
       {"name", unit.name},
       {"title", model.description.empty() ? model.name : model.name + " (" + escape::c_comment(model.description) + ")"},
-      {"version", EOMGEN_VERSION},
+      {"version", version_text()},
       {"source", escape::c_comment(options.source)},
       {"sha256", sha256_hex(options.source_text)},
       {"command", escape::c_comment(regenerate_command(options, unit.name))},
