@@ -78,6 +78,7 @@ class Parameterizer {
     model::Parameter p;
     p.name = name;
     p.symbol = GiNaC::symbol(name, latex);
+    p.latex = latex;
     try {
       p.value = model::evaluate(value, defaults_);
     } catch (const std::domain_error& e) {

@@ -27,6 +27,42 @@ using model::Location;
 
 namespace {
 
+/// Why a parameter's `latex:` is refused, or "": it becomes LaTeX in print's and the report's
+/// output, so it is math of a small vocabulary only: letters, digits, _ ^ { } , ' . + - and
+/// spaces, and the control words of letters and accents below; braces balanced; 64 characters.
+std::string latex_problem(const std::string& tex) {
+  static const std::set<std::string> words = {
+      "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta", "vartheta", "iota",
+      "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "varphi", "chi",
+      "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega", "ell",
+      "mathrm", "mathit", "mathbf", "mathsf", "mathcal", "boldsymbol", "bar", "hat", "tilde", "dot", "ddot", "vec",
+      "prime"};
+  if (tex.empty()) return "expected LaTeX math, found nothing";
+  if (tex.size() > 64) return "expected at most 64 characters of LaTeX math";
+  int depth = 0;
+  for (std::size_t i = 0; i < tex.size(); ++i) {
+    const char c = tex[i];
+    if (c == '\\') {
+      std::size_t k = i + 1;
+      while (k < tex.size() && std::isalpha(static_cast<unsigned char>(tex[k]))) ++k;
+      const std::string word = tex.substr(i + 1, k - i - 1);
+      if (!words.count(word))
+        return "expected LaTeX math of letters, digits, _ ^ { } and Greek letters or \\mathrm-like words, found '\\" +
+               word + "'";
+      i = k - 1;
+    } else if (c == '{') {
+      ++depth;
+    } else if (c == '}') {
+      if (--depth < 0) return "expected balanced braces";
+    } else if (!std::isalnum(static_cast<unsigned char>(c)) && std::string("_^,'.+- ").find(c) == std::string::npos) {
+      return std::string("expected LaTeX math of letters, digits, _ ^ { } and Greek letters, found '") + c + "'";
+    }
+  }
+  if (depth != 0) return "expected balanced braces";
+  return "";
+}
+
+
 const std::set<std::string>& function_names() { return expression_functions(); }
 
 std::string join(const std::vector<std::string>& words) {
@@ -320,8 +356,12 @@ class Reader {
       const YAML::Node v = kv.second;
       // (A yaml-cpp Node is a handle: assigning one to another overwrites the node, so none is reassigned.)
       if (v.IsMap()) {
-        keys(v, field, {"value", "unit", "description"});
+        keys(v, field, {"value", "unit", "description", "latex"});
         if (v["unit"]) p.unit = scalar(v["unit"], field + ".unit");
+        if (v["latex"]) {
+          p.latex = scalar(v["latex"], field + ".latex");
+          if (const std::string problem = latex_problem(p.latex); !problem.empty()) fail(v["latex"], field + ".latex", problem);
+        }
         if (v["description"]) p.description = scalar(v["description"], field + ".description");
       }
       const YAML::Node value = v.IsMap() ? require(v, "value", field) : v;
@@ -413,7 +453,9 @@ class Reader {
     return m;
   }
 
-  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name) {
+  /// The link's body; a composite link's bodies each, before they are summed, in `parts`.
+  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name,
+                        std::vector<model::Joint::Part>* parts_out = nullptr) {
     keys(n, field, {"name", "mass", "com", "inertia", "bodies"});
     if (n["name"]) name = this->name(n["name"], field + ".name");
     if (n["bodies"]) {
@@ -432,6 +474,8 @@ class Reader {
         if (b["inertia"]) body.inertia = inertia(b["inertia"], bf + ".inertia", body.mass);
         const model::Pose at = b["origin"] ? pose(b["origin"], bf + ".origin") : model::Pose{};
         parts.push_back(transform_body(body, at));
+        if (parts_out)
+          parts_out->push_back({b["name"] ? scalar(b["name"], bf + ".name") : "body " + std::to_string(k + 1), parts.back()});
       }
       return combine(parts, defaults_);
     }
@@ -476,7 +520,8 @@ class Reader {
 
       std::string link_name = joint.name.raw() + "_link";
       model::Body body;
-      if (j["link"]) body = link_body(j["link"], field + ".link", link_name);
+      std::vector<model::Joint::Part> parts;
+      if (j["link"]) body = link_body(j["link"], field + ".link", link_name, &parts);
       const YAML::Node link_node = j["link"] && j["link"]["name"] ? j["link"]["name"] : j["link"] ? j["link"] : j;
       if (!links.insert(link_name).second) fail(link_node, field + ".link.name", "duplicate link name '" + link_name + "'");
       if (link_name == root_link_)
@@ -577,6 +622,7 @@ class Reader {
       check_joint_values(j, field, joint);
       joint.link_name = link_name;
       joint.link = body;
+      if (parts.size() > 1) joint.parts = parts;
       JointSpec spec = joint_spec(joint, carrier_link, link_name, joint.origin);
       spec.coordinate = coordinate;
       spec.moving = joint;

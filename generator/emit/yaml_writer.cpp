@@ -349,7 +349,7 @@ std::string write_yaml(const model::Model& m) {
     out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
     for (const model::Parameter& p : m.parameters) {
       out << YAML::Key << p.name << YAML::Value;
-      if (p.unit.empty() && p.description.empty()) {
+      if (p.unit.empty() && p.description.empty() && p.latex.empty()) {
         out << model::shortest_decimal(p.value);
         continue;
       }
@@ -361,6 +361,10 @@ std::string write_yaml(const model::Model& m) {
       if (!p.description.empty()) {
         out << YAML::Key << "description" << YAML::Value;
         emit::escape::yaml(out, p.description);
+      }
+      if (!p.latex.empty()) {
+        out << YAML::Key << "latex" << YAML::Value;
+        emit::escape::yaml(out, model::Text(p.latex));
       }
       out << YAML::EndMap;
     }

@@ -159,6 +159,15 @@ struct Joint {
   std::vector<Body> attached;
   /// The link's bodies: `link`, then `attached`.
   std::vector<Body> bodies() const;
+  /// The bodies a composite link is described as (the YAML's `bodies:`), each in {j_i} about its
+  /// own centre of mass, before they are summed into `link`; empty otherwise. Only the printed
+  /// derivation reads them (each body's own position, velocity and energy); every other consumer
+  /// uses `link`. A reader or an edit that changes `link` afterwards clears them.
+  struct Part {
+    Text name;
+    Body body;
+  };
+  std::vector<Part> parts;
 };
 
 /// A frame fixed in a link: `pose` is the frame in {j_link} (link -1: in the base {0}).
@@ -173,6 +182,9 @@ struct Parameter {
   GiNaC::symbol symbol;
   double value = 0;                 // the default
   Text unit, description;
+  /// How LaTeX typesets it (the YAML's `latex:`, or a reader's own name such as m_{link1}); empty:
+  /// from the name's structure (emit::latex_parameter_name).
+  std::string latex;
   Location where;
 };
 
