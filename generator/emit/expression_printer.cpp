@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -108,7 +109,9 @@ ExpressionPrinter::ExpressionPrinter(const model::Model& model, Style style, int
   int i = 0;
   for (const auto& p : model.parameters) {
     const auto [base, index] = split_name(p.name);
-    symbols_[p.symbol] = {1, i++, p.name, unicode_name(base, index, 0), p.symbol.get_TeX_name()};
+    const ParameterRole role = parameter_role(model, p);
+    symbols_[p.symbol] = {1, static_cast<int>(role) * 100000 + i++, p.name, unicode_name(base, index, 0),
+                          latex_parameter_name(p), role == ParameterRole::gravity};
   }
   for (int j = 0; j < model.dof(); ++j) {
     const auto& joint = model.joints[j];
@@ -398,21 +401,30 @@ ExpressionPrinter::FactorKey ExpressionPrinter::factor_key(const ex& f) const {
   std::vector<GiNaC::symbol> syms;
   collect_symbols(f, syms);
   int max_class = 0;
+  bool gravity = !syms.empty();
   key.lead = 1 << 30;
   for (const auto& s : syms) {
     const SymbolInfo& i = info(s);
     max_class = std::max(max_class, i.rank_class);
-    key.lead = std::min(key.lead, i.rank_class * 100000 + i.index);
+    gravity = gravity && i.gravity;
+    key.lead = std::min(key.lead, i.rank_class * 10000000 + i.index);
   }
+  // The classes, ten apart: gravity (a factor of nothing but gravity's parameters) goes between
+  // the coordinates and the velocities, m2 d2 g cos(theta1), as a textbook writes it.
   if (is_a<GiNaC::numeric>(base)) {
     key.cls = 0;
   } else if (is_a<GiNaC::function>(base)) {
-    key.cls = 6;
+    key.cls = 60;
   } else if (is_a<GiNaC::add>(base)) {
     key.is_sum = 1;
-    key.cls = max_class <= 1 ? 1 : 7;
+    // A sum of parameters, or of parameters and coordinates without a function (m1 L1 + m2 d2),
+    // is read as a coefficient and goes by its lowest-ranked symbol; any other sum last.
+    bool function = false;
+    for (GiNaC::const_preorder_iterator it = base.preorder_begin(); it != base.preorder_end(); ++it)
+      function = function || is_a<GiNaC::function>(*it);
+    key.cls = max_class <= 1 || (max_class == 2 && !function) ? 10 : 70;
   } else {
-    key.cls = max_class;
+    key.cls = gravity && max_class == 1 ? 25 : max_class * 10;
   }
   key.text = StyleWriter(*this, Style::ginac).factor_text(f);
   return key;
@@ -496,6 +508,74 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
   return out.str();
 }
 
+namespace {
+bool all_letters(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); });
+}
+/// One word of a name in LaTeX: a Greek letter's command, a short word as it is (math italic),
+/// a longer one upright.
+std::string latex_word(const std::string& w) {
+  if (greek().count(w)) return "\\" + w;
+  if (w.size() <= 3) return w;
+  return "\\mathrm{" + w + "}";
+}
+}  // namespace
+
+std::string latex_name_of(const std::string& name) {
+  if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      }))
+    return "";
+  const auto [base, index] = split_name(name);  // I_zz2 -> (I_zz, 2), lc1 -> (lc, 1)
+  std::vector<std::string> words;
+  for (std::size_t at = 0; at <= base.size();) {
+    const std::size_t end = std::min(base.find('_', at), base.size());
+    if (end > at) words.push_back(base.substr(at, end - at));
+    at = end + 1;
+  }
+  if (words.empty() || !std::all_of(words.begin(), words.end(), all_letters)) return "";
+  std::string head = words.front();
+  std::vector<std::string> subscript;
+  if (greek().count(head) || head.size() == 1) {
+    head = latex_word(head);
+  } else if (head.size() <= 3) {
+    // A letter and a short subscript written together: lc1 -> l_{c1}, Ia -> I_{a}.
+    subscript.push_back(head.substr(1) + (words.size() == 1 ? index : ""));
+    head = head.substr(0, 1);
+    if (words.size() == 1 && !index.empty()) return head + "_{" + subscript.front() + "}";
+  } else {
+    head = latex_word(head);
+  }
+  for (std::size_t k = 1; k < words.size(); ++k) subscript.push_back(latex_word(words[k]));
+  if (!index.empty()) subscript.push_back(index);
+  if (subscript.empty()) return head;
+  std::string sub;
+  for (std::size_t k = 0; k < subscript.size(); ++k) sub += (k ? "," : "") + subscript[k];
+  return head + "_{" + sub + "}";
+}
+
+std::string latex_parameter_name(const model::Parameter& p) {
+  if (!p.latex.empty()) return p.latex;
+  const std::string structured = latex_name_of(p.name);
+  return structured.empty() ? p.symbol.get_TeX_name() : structured;
+}
+
+ParameterRole parameter_role(const model::Model& model, const model::Parameter& p) {
+  for (unsigned a = 0; a < 3; ++a)
+    if (model.gravity(a, 0).has(p.symbol)) return ParameterRole::gravity;
+  std::string unit;
+  for (char c : p.unit.raw())
+    if (!std::isspace(static_cast<unsigned char>(c))) unit += c;
+  if (unit == "kg") return ParameterRole::mass;
+  if (unit == "m") return ParameterRole::length;
+  if (unit == "m/s^2" || unit == "m/s2" || unit == "m/s\xC2\xB2" || unit == "ms^-2") return ParameterRole::gravity;
+  if (!unit.empty()) return ParameterRole::other;
+  for (const auto& j : model.joints)
+    for (const model::Body& b : j.bodies())
+      if (b.mass.has(p.symbol)) return ParameterRole::mass;
+  return ParameterRole::other;
+}
+
 std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p) {
   std::ostringstream out;
   out << "coordinates:";
@@ -508,14 +588,32 @@ std::string coordinates_and_parameters(const model::Model& model, const Expressi
     out << " after the floating base's position in {0}, unit quaternion, and twist in {b} (see generate's header)";
   out << "\n";
   if (!model.parameters.empty()) {
+    // With the description's own words for them, one to a line; else all on one line.
+    const bool described = std::any_of(model.parameters.begin(), model.parameters.end(),
+                                       [](const model::Parameter& par) { return !par.description.empty(); });
     out << "parameters:";
     for (size_t i = 0; i < model.parameters.size(); ++i) {
       const auto& par = model.parameters[i];
-      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << spell_decimal(model::shortest_decimal(par.value), p.style())
+      out << (described ? "\n  " : i ? ", " : " ") << p.print(par.symbol) << " = "
+          << spell_decimal(model::shortest_decimal(par.value), p.style())
           << (par.unit.empty() ? "" : " " + escape::terminal(par.unit));
+      if (described && !par.description.empty()) out << ": " << escape::terminal(par.description);
     }
     out << "\n";
   }
+  return out.str();
+}
+
+std::string latex_parameters(const model::Model& model, const ExpressionPrinter& p) {
+  if (model.parameters.empty()) return "";
+  std::ostringstream out;
+  out << "\\begin{itemize}\n";
+  for (const auto& par : model.parameters) {
+    out << "\\item $" << p.print(par.symbol) << " = " << spell_decimal(model::shortest_decimal(par.value), Style::latex)
+        << "$" << (par.unit.empty() ? "" : "~" + escape::latex_text(par.unit))
+        << (par.description.empty() ? "" : ": " + escape::latex_text(par.description)) << "\n";
+  }
+  out << "\\end{itemize}\n";
   return out.str();
 }
 

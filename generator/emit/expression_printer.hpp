@@ -4,11 +4,14 @@
 // (symbolic/writer.hpp), with an order of its own.
 //
 // The stable order, used for every sum and every product:
-//  - the symbols rank as: parameters in description order, then the joint coordinates q, then
+//  - the symbols rank as: parameters by their role (masses, lengths, others, gravity: ParameterRole)
+//    and within a role in description order, then the joint coordinates q, then
 //    the velocities qd, then the accelerations qdd (each in joint order), then any other symbol
 //    by name;
 //  - the factors of a product: the numeric coefficient first, then factors over parameters only
-//    (symbols, powers and sums of parameters), then powers of coordinates, of velocities, of
+//    (symbols, powers and sums of parameters; a sum of parameters and coordinates with no function
+//    in it, such as m1 L1 + m2 d2, by its lowest-ranked symbol), then powers of coordinates, then
+//    gravity (m2 d2 g cos(theta1)), then powers of velocities, of
 //    accelerations, of other symbols, then functions (sin, cos, ...) by their argument, and last
 //    the sums that involve coordinates or velocities. Within one class by the lowest-ranked symbol
 //    in the factor, a single symbol before a sum, and higher degree first;
@@ -38,10 +41,11 @@ enum class Style {
 /// How one symbol prints and where it ranks.
 struct SymbolInfo {
   int rank_class = 5;     // 1 parameter, 2 coordinate, 3 velocity, 4 acceleration, 5 other
-  int index = 0;          // description order within its class
+  int index = 0;          // order within its class: a parameter's role (ParameterRole), then description order
   std::string name;       // the C identifier (ASCII and GiNaC syntax)
   std::string unicode;    // θ̇₁
   std::string latex;      // \dot{\theta}_{1}
+  bool gravity = false;   // a parameter of ParameterRole::gravity: a product's factor after the coordinates
 };
 
 /// One term of a sum, printed: its sign apart from its magnitude's text.
@@ -102,8 +106,25 @@ std::string unicode_name(const std::string& base, const std::string& index, int 
 /// Splits a trailing index off a name: theta12 -> (theta, 12), L_1 -> (L, 1), g -> (g, "").
 std::pair<std::string, std::string> split_name(const std::string& name);
 
+/// A parameter's LaTeX by its name's structure: m1 -> m_{1}, L1 -> L_{1}, lc1 -> l_{c1},
+/// I_zz2 -> I_{zz,2}, phi -> \varphi's spelling \phi, theta1 -> \theta_{1}; a name of no such
+/// structure (a long word, an identifier with inner digits) upright, \mathrm{payload}. Empty for
+/// a name that is not an identifier.
+std::string latex_name_of(const std::string& name);
+/// How print's LaTeX typesets a parameter: its `latex:` when given, else latex_name_of(name).
+std::string latex_parameter_name(const model::Parameter& p);
+
+/// What a parameter stands for, by its unit (kg, m, m/s^2) or else by where the model uses it
+/// (a body's mass, the gravity vector): print's products order their factors by it, as a textbook
+/// writes m2 L1 L2 g cos(theta1): numbers, masses, lengths, other parameters, then gravity.
+enum class ParameterRole { mass = 1, length = 2, other = 3, gravity = 4 };
+ParameterRole parameter_role(const model::Model& model, const model::Parameter& p);
+
 
 /// The lines "coordinates: q1, q2" and "parameters: m1 = 1 kg, ..." of a printout.
+/// With a parameter's description (the description's own words for it), one parameter to a line.
 std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p);
+/// The parameters as a LaTeX itemize list: value, unit and description (p a Style::latex printer).
+std::string latex_parameters(const model::Model& model, const ExpressionPrinter& p);
 
 }  // namespace eomgen::emit
