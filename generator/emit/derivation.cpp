@@ -1,6 +1,7 @@
 #include "emit/derivation.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -86,12 +87,136 @@ struct Section {
   std::string heading;  // plain text (LaTeX-escaped when printed as LaTeX); may hold a formula
   std::string formula;  // the step's general formula, in the style
   std::vector<Line> lines;
-  std::string note;     // a remark after the lines, plain text
+  std::string note;     // a remark after the lines, plain text (lines apart by \n)
+  std::vector<std::string> matrix;  // a display before the lines (text: its lines; LaTeX: one formula)
 };
+
+/// Text columns of a matrix display, each a column of cells (the bracket's rows).
+struct Column {
+  std::vector<std::string> cells;
+  bool bracket = true;  // a matrix or vector in brackets, else a sign (=, +) on the middle row
+};
+
+/// The display width of UTF-8 text: code points, less the combining marks (the dots over θ̇).
+std::size_t display_width(const std::string& s) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if ((c & 0xC0) == 0x80) continue;
+    if (c == 0xCC && i + 1 < s.size()) {
+      const auto c2 = static_cast<unsigned char>(s[i + 1]);
+      if (c2 >= 0x80 && c2 <= 0xBF) continue;  // U+0300..U+033F
+    }
+    if (c == 0xCD && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) <= 0xAF) continue;  // ..U+036F
+    ++w;
+  }
+  return w;
+}
+
+/// Columns side by side as a matrix equation in text, brackets in Unicode (⎡ ⎢ ⎣) or ASCII ([ ]).
+std::vector<std::string> text_display(const std::vector<Column>& columns, int rows, bool unicode) {
+  std::vector<std::string> out(static_cast<std::size_t>(rows));
+  for (const Column& c : columns) {
+    std::size_t width = 0;
+    for (const auto& cell : c.cells) width = std::max(width, display_width(cell));
+    for (int r = 0; r < rows; ++r) {
+      const std::string& cell = c.cells[static_cast<std::size_t>(r)];
+      const std::string pad(width - display_width(cell), ' ');
+      if (!c.bracket) {
+        out[r] += " " + cell + pad + " ";
+        continue;
+      }
+      std::string open = "[", close = "]";
+      if (unicode && rows > 1) {
+        open = r == 0 ? "⎡" : r + 1 == rows ? "⎣" : "⎢";
+        close = r == 0 ? "⎤" : r + 1 == rows ? "⎦" : "⎥";
+      }
+      out[r] += open + cell + pad + close;
+    }
+  }
+  for (auto& l : out)
+    while (!l.empty() && l.back() == ' ') l.pop_back();
+  return out;
+}
+
+template <class Names>
+std::vector<std::string> matrix_equation(const model::Model& model, const symbolic::Equations& eq, const Names& nm, int n,
+                                         bool friction) {
+  (void)model;
+  const bool latex = nm.latex();
+  const int mid = (n - 1) / 2;
+  auto vec = [&](const std::function<std::string(int)>& cell) {
+    Column c;
+    for (int r = 0; r < n; ++r) c.cells.push_back(cell(r));
+    return c;
+  };
+  auto sign = [&](const std::string& s) {
+    Column c{std::vector<std::string>(static_cast<std::size_t>(n)), false};
+    c.cells[static_cast<std::size_t>(mid)] = s;
+    return c;
+  };
+  std::vector<Column> cols;
+  cols.push_back(vec([&](int r) { return nm.tau(nm.index(r + 1)); }));
+  cols.push_back(sign("="));
+  for (int k = 0; k < n; ++k)
+    cols.push_back(vec([&](int r) { return "M" + nm.indices(r + 1, k + 1); }));
+  cols.push_back(vec([&](int r) { return nm.p.print(eq.qdd[r]); }));
+  cols.push_back(sign("+"));
+  cols.push_back(vec([&](int r) { return "c" + nm.index(r + 1); }));
+  cols.push_back(sign("+"));
+  cols.push_back(vec([&](int r) { return "g" + nm.index(r + 1); }));
+  if (friction) {
+    cols.push_back(sign("+"));
+    cols.push_back(vec([&](int r) { return latex ? "\\tau_{f" + std::to_string(r + 1) + "}" : "friction" + nm.index(r + 1); }));
+  }
+  if (!latex) {
+    // The matrix M's columns in one bracket: merge the n columns of M.
+    std::vector<Column> merged;
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      if (i >= 2 && i < 2 + static_cast<std::size_t>(n)) {
+        if (i == 2) merged.push_back(Column{std::vector<std::string>(static_cast<std::size_t>(n)), true});
+        std::size_t width = 0;
+        for (const auto& cell : cols[i].cells) width = std::max(width, display_width(cell));
+        for (int r = 0; r < n; ++r) {
+          std::string& m = merged.back().cells[static_cast<std::size_t>(r)];
+          const std::string& cell = cols[i].cells[static_cast<std::size_t>(r)];
+          m += (i > 2 ? "  " : "") + cell + std::string(width - display_width(cell), ' ');
+        }
+        continue;
+      }
+      merged.push_back(cols[i]);
+    }
+    return text_display(merged, n, nm.style == Style::unicode);
+  }
+  // LaTeX: bmatrix for each, M's columns joined.
+  auto bmatrix = [&](const std::vector<const Column*>& cs) {
+    std::string s = "\\begin{bmatrix} ";
+    for (int r = 0; r < n; ++r) {
+      for (std::size_t k = 0; k < cs.size(); ++k) s += (k ? " & " : "") + cs[k]->cells[static_cast<std::size_t>(r)];
+      s += r + 1 < n ? " \\\\ " : " ";
+    }
+    return s + "\\end{bmatrix}";
+  };
+  std::string f;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (!cols[i].bracket) {
+      f += " " + cols[i].cells[static_cast<std::size_t>(mid)] + " ";
+    } else if (i == 2) {
+      std::vector<const Column*> m;
+      for (int k = 0; k < n; ++k) m.push_back(&cols[2 + static_cast<std::size_t>(k)]);
+      f += bmatrix(m);
+      i += static_cast<std::size_t>(n) - 1;
+    } else {
+      f += bmatrix({&cols[i]});
+    }
+  }
+  return {f};
+}
 
 std::vector<Section> sections(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
                               Style style, int digits) {
   const ExpressionPrinter p(model, style, digits);
+  const ExpressionPrinter plain(model, style == Style::latex ? Style::ascii : style, digits);  // in a note's plain text
   const Names nm{style, p};
   const int n = model.dof();
   const std::string base = coordinate_base(model);
@@ -139,27 +264,44 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
   const std::string T = style == Style::unicode ? "ᵀ" : "^T";
   std::vector<Section> out;
 
-  // 1. Kinematics.
+  // 1. Kinematics: each body apart (a composite link's bodies each at their own centre of mass).
+  const int B = static_cast<int>(d.bodies.size());
+  const bool composite = B != n;
   Section kin;
-  kin.heading = "1. Kinematics: each link's centre of mass in {0}, its velocity, and its angular velocity "
-                "in the link's joint frame";
-  for (int i = 0; i < n; ++i) {
-    const auto& l = d.links[i];
+  kin.heading = composite ? "1. Kinematics: each body's own centre of mass in {0}, its velocity, and its angular velocity "
+                            "in its link's joint frame"
+                          : "1. Kinematics: each link's centre of mass in {0}, its velocity, and its angular velocity "
+                            "in the link's joint frame";
+  for (int i = 0; i < B; ++i) {
+    const auto& b = d.bodies[i];
     for (int a = 0; a < 3; ++a)
-      if (d.axes[a]) kin.lines.push_back(line(nm.coordinate(axis_names[a], i + 1, 0), l.p(a, 0)));
+      if (d.axes[a]) kin.lines.push_back(line(nm.coordinate(axis_names[a], i + 1, 0), b.p(a, 0)));
     for (int a = 0; a < 3; ++a)
-      if (d.axes[a]) kin.lines.push_back(line(nm.coordinate(axis_names[a], i + 1, 1), l.v(a, 0)));
-    kin.lines.push_back({nm.omega(i + 1), row(l.omega), {}});
+      if (d.axes[a]) kin.lines.push_back(line(nm.coordinate(axis_names[a], i + 1, 1), b.v(a, 0)));
+    kin.lines.push_back({nm.omega(i + 1), row(b.omega), {}});
   }
   std::string zero;
   for (int a = 0; a < 3; ++a)
     if (!d.axes[a]) zero += std::string(zero.empty() ? "" : " and ") + axis_names[a];
-  if (!zero.empty()) kin.note = "(the " + zero + " components of every link's position and velocity are zero)";
+  const std::string whose = composite ? "body's" : "link's";
+  if (composite) {
+    // Which body is which: body i of link j, its name and mass.
+    std::string which;
+    for (int i = 0; i < B; ++i) {
+      const auto& b = d.bodies[i];
+      which += std::string(i ? "; " : "") + std::to_string(i + 1) + ": " + b.name.raw() + " of " +
+               model.joints[b.link].link_name.raw() + ", mass " + plain.print(b.mass);
+    }
+    kin.note = "(the bodies: " + which + ")";
+  }
+  if (!zero.empty())
+    kin.note += (kin.note.empty() ? "" : "\n") + std::string("(the ") + zero + " components of every " + whose +
+                " position and velocity are zero)";
   out.push_back(kin);
 
-  // 2. The links' energies.
+  // 2. The bodies' energies.
   Section energy;
-  energy.heading = "2. Each link's kinetic and potential energy";
+  energy.heading = composite ? "2. Each body's kinetic and potential energy" : "2. Each link's kinetic and potential energy";
   if (latex) {
     energy.formula = "\\mathcal{K}_{i} = \\frac{1}{2} m_{i} \\mathbf{v}_{i}^{T} \\mathbf{v}_{i} + \\frac{1}{2} "
                      "\\boldsymbol{\\omega}_{i}^{T} \\mathbf{I}_{i} \\boldsymbol{\\omega}_{i}, \\quad "
@@ -169,20 +311,21 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
     energy.formula = "K" + i_sub + " = " + half + " m" + i_sub + " v" + i_sub + T + " v" + i_sub + " + " + half + " " + w +
                      i_sub + T + " I" + i_sub + " " + w + i_sub + ",  P" + i_sub + " = -m" + i_sub + " g" + T + " p" + i_sub;
   }
-  for (int i = 0; i < n; ++i) {
-    energy.lines.push_back(line(nm.K(nm.index(i + 1)), d.links[i].K));
-    energy.lines.push_back(line(nm.P(nm.index(i + 1)), d.links[i].P));
+  for (int i = 0; i < B; ++i) {
+    energy.lines.push_back(line(nm.K(nm.index(i + 1)), d.bodies[i].K));
+    energy.lines.push_back(line(nm.P(nm.index(i + 1)), d.bodies[i].P));
   }
   bool armature = false;
   for (const auto& j : model.joints) armature = armature || !j.armature.is_zero();
-  if (armature) energy.note = "(K of a link includes its joint's rotor inertia, 1/2 I_a qd^2)";
+  if (armature) energy.note = std::string("(K of a ") + (composite ? "link's first body" : "link") +
+                              " includes its joint's rotor inertia, 1/2 I_a qd^2)";
   out.push_back(energy);
 
-  // 3. The Lagrangian.
+  // 3. The Lagrangian: L = K - P with K's terms and P's apart, as a student writes it.
   Section lag;
   lag.heading = "3. The Lagrangian";
   std::string sumK, sumP;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < B; ++i) {
     sumK += (i ? " + " : "") + nm.K(nm.index(i + 1));
     sumP += (i ? " + " : "") + nm.P(nm.index(i + 1));
   }
@@ -190,7 +333,17 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
                 (latex ? ", \\quad " : ",  ") + nm.L() + " = " + nm.K() + " " + nm.minus() + " " + nm.P();
   lag.lines.push_back(line(nm.K(), d.K));
   lag.lines.push_back(line(nm.P(), d.P));
-  lag.lines.push_back(line(nm.L(), d.L));
+  {
+    std::vector<SignedTerm> terms;
+    for (const auto& t : p.terms(d.K))
+      if (!(t.text == "0" && !t.negative)) terms.push_back(t);
+    const std::vector<SignedTerm> pot = p.terms(d.P);
+    if (pot.size() > 1)
+      terms.push_back({true, "(" + p.print(d.P) + ")"});  // plain parentheses: LaTeX may break inside them
+    else if (!d.P.is_zero())
+      terms.push_back({!pot.front().negative, pot.front().text});
+    lag.lines.push_back({nm.L(), ExpressionPrinter::join(terms), terms});
+  }
   out.push_back(lag);
 
   // 4. Lagrange's equations, each tau_i collected as the notes write it: the accelerations' terms,
@@ -240,6 +393,7 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
       group.formula = nm.tau() + " = M(" + q + ") " + qdd + " + c(" + q + ", " + qd + ") + g(" + q + ")" +
                       (friction ? " + friction" : "");
   }
+  group.matrix = matrix_equation(model, eq, nm, n, friction);
   for (int r = 0; r < n; ++r)
     for (int k = 0; k < n; ++k) group.lines.push_back(line("M" + nm.indices(r + 1, k + 1), ge.M(r, k)));
   for (int r = 0; r < n; ++r) group.lines.push_back(line("c" + nm.index(r + 1), ge.c(r, 0)));
@@ -249,6 +403,14 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
       group.lines.push_back({(latex ? "\\tau_{f" + std::to_string(r + 1) + "}" : "friction" + nm.index(r + 1)),
                              p.print(ge.friction(r, 0)), p.terms(ge.friction(r, 0))});
   out.push_back(group);
+  return out;
+}
+
+/// A note's lines.
+std::vector<std::string> note_lines(const std::string& note) {
+  std::vector<std::string> out;
+  std::istringstream in(note);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
   return out;
 }
 
@@ -268,8 +430,9 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
   out << coordinates_and_parameters(model, p);
   for (const Section& s : sections(model, eq, d, style, options.digits)) {
     out << "\n" << s.heading << (s.formula.empty() ? ":" : ":\n  " + s.formula) << "\n";
+    for (const std::string& m : s.matrix) out << "  " << m << "\n";
     for (const Line& l : s.lines) out << "  " << l.label << " = " << l.value << "\n";
-    if (!s.note.empty()) out << "  " << s.note << "\n";
+    for (const std::string& note : note_lines(s.note)) out << "  " << note << "\n";
   }
   return out.str();
 }
@@ -277,14 +440,28 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
 std::string print_latex(const model::Model& model, const symbolic::Equations& eq, const DerivationSteps& d,
                         const PrintOptions& options) {
   std::ostringstream out;
-  if (!options.standalone)
+  const bool prose = options.standalone || !options.latex_heading.empty();
+  if (!options.standalone) {
     out << "% " << model.name << ": the derivation of the equations of motion (eomgen print --derivation); needs amsmath\n";
+    if (!model.description.empty() && !prose) out << "% " << escape::latex_text(model.description) << "\n";
+  }
+  if (!options.standalone && !model.description.empty() && prose) out << "\n" << escape::latex_text(model.description) << "\n";
+  // The parameters in the description's own words.
+  if (prose) {
+    const ExpressionPrinter p(model, Style::latex, options.digits);
+    const std::string list = latex_parameters(model, p);
+    if (!list.empty()) out << "\nParameters:\n" << list;
+  } else {
+    for (const auto& par : model.parameters)
+      if (!par.description.empty()) out << "% " << par.name << ": " << escape::latex_text(par.description) << "\n";
+  }
   for (const Section& s : sections(model, eq, d, Style::latex, options.digits)) {
     if (options.standalone || !options.latex_heading.empty())
       out << "\n\\" << (options.standalone ? "subsection*" : options.latex_heading) << "{" << escape::latex_text(s.heading) << "}\n";
     else
       out << "\n% " << s.heading << "\n";
     if (!s.formula.empty()) out << "\\[\n" << s.formula << "\n\\]\n";
+    for (const std::string& m : s.matrix) out << "\\[\n" << m << "\n\\]\n";
     out << "\\begin{align*}\n";
     // The label column is as wide as its widest label, on every line.
     size_t label_width = 0;
@@ -292,7 +469,8 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     for (size_t i = 0; i < s.lines.size(); ++i)
       out << s.lines[i].label << " &= " << latex_broken(s.lines[i], label_width) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
     out << "\\end{align*}\n";
-    if (!s.note.empty()) out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << escape::latex_text(s.note) << "\n";
+    for (const std::string& note : note_lines(s.note))
+      out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << escape::latex_text(note) << "\n";
   }
   if (!options.standalone) return out.str();
   std::string body = out.str();
@@ -301,6 +479,43 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
                 {{"title", escape::latex_text(model.name) + ": the derivation of the equations of motion"},
                  {"description", escape::latex_text(model.description)},
                  {"body", body}});
+}
+
+/// The bodies the derivation prints for a link: a composite link's parts each (when they still sum
+/// to the link: a fixed link merged into it, or a --param edit, leaves the sum), then the
+/// attached bodies; else the link's body as one.
+std::vector<model::Joint::Part> printed_bodies(const model::Joint& j) {
+  std::vector<model::Joint::Part> out;
+  bool whole = !j.parts.empty();
+  if (whole) {
+    // Same mass, first moment and inertia about the joint frame's origin as the link's body.
+    auto about_origin = [](const model::Body& b) {
+      GiNaC::matrix I = b.inertia;
+      const ex cc = b.com(0, 0) * b.com(0, 0) + b.com(1, 0) * b.com(1, 0) + b.com(2, 0) * b.com(2, 0);
+      for (unsigned r = 0; r < 3; ++r)
+        for (unsigned c = 0; c < 3; ++c) I(r, c) = I(r, c) + b.mass * ((r == c ? cc : ex(0)) - b.com(r, 0) * b.com(c, 0));
+      return I;
+    };
+    ex mass = 0;
+    GiNaC::matrix moment(3, 1), I(3, 3);
+    for (const auto& part : j.parts) {
+      mass += part.body.mass;
+      moment = moment.add(part.body.com.mul_scalar(part.body.mass));
+      I = I.add(about_origin(part.body));
+    }
+    const GiNaC::matrix I_link = about_origin(j.link);
+    whole = (mass - j.link.mass).normal().is_zero();
+    for (unsigned r = 0; r < 3 && whole; ++r) {
+      whole = (moment(r, 0) - j.link.mass * j.link.com(r, 0)).normal().is_zero();
+      for (unsigned c = 0; c < 3 && whole; ++c) whole = (I(r, c) - I_link(r, c)).normal().is_zero();
+    }
+  }
+  if (whole)
+    out = j.parts;
+  else
+    out.push_back({j.link_name, j.link});
+  for (std::size_t k = 0; k < j.attached.size(); ++k) out.push_back({"attached body " + std::to_string(k + 1), j.attached[k]});
+  return out;
 }
 
 }  // namespace
@@ -314,13 +529,45 @@ DerivationSteps derivation_steps(const model::Model& model, const symbolic::Equa
     for (unsigned r = 0; r < 3; ++r) out(r, 0) = group(m(r, 0));
     return out;
   };
+  // A position or velocity as the shorter of its trigonometric normal form and its products as
+  // they are: (l1 + l2 cos(phi)) cos(theta), not l1 cos(theta) + 1/2 l2 cos(theta - phi) + ...
+  auto kinematic3 = [&](const GiNaC::matrix& m) {
+    GiNaC::matrix out(3, 1);
+    for (unsigned r = 0; r < 3; ++r) {
+      const ex normal = group(m(r, 0)), products = group_for_reading(m(r, 0).expand(), masses, order);
+      out(r, 0) = order.print(products).size() < order.print(normal).size() ? products : normal;
+    }
+    return out;
+  };
   DerivationSteps d;
   for (int i = 0; i < model.dof(); ++i) {
     const auto& l = eq.links.at(i);
-    DerivationSteps::Link link{model.joints[i].link_name, model.joints[i].link.mass, group3(l.p), group3(l.v),
-                               group3(l.omega), group(l.K), group(l.P)};
-    for (int a = 0; a < 3; ++a) d.axes[a] = d.axes[a] || !link.p(a, 0).is_zero() || !link.v(a, 0).is_zero();
-    d.links.push_back(link);
+    const model::Joint& j = model.joints[i];
+    const std::vector<model::Joint::Part> bodies = printed_bodies(j);
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const model::Body& b = bodies[k].body;
+      GiNaC::matrix p(3, 1), v(3, 1);
+      for (unsigned r = 0; r < 3; ++r) {
+        ex pr = l.T.p(r, 0);
+        for (unsigned c = 0; c < 3; ++c) pr += l.T.R(r, c) * b.com(c, 0);
+        p(r, 0) = pr;
+      }
+      for (unsigned r = 0; r < 3; ++r) {
+        ex vr = 0;
+        for (int q = 0; q <= i; ++q) vr += p(r, 0).diff(eq.q[q]) * eq.qd[q];
+        v(r, 0) = vr;
+      }
+      ex K = 0, P = 0;
+      for (unsigned r = 0; r < 3; ++r) {
+        K += b.mass * v(r, 0) * v(r, 0) / 2;
+        for (unsigned c = 0; c < 3; ++c) K += l.omega(r, 0) * b.inertia(r, c) * l.omega(c, 0) / 2;
+        P -= b.mass * model.gravity(r, 0) * p(r, 0);
+      }
+      if (k == 0) K += j.armature * j.qd * j.qd / 2;
+      DerivationSteps::Body body{bodies[k].name, i, b.mass, kinematic3(p), kinematic3(v), group3(l.omega), group(K), group(P)};
+      for (int a = 0; a < 3; ++a) d.axes[a] = d.axes[a] || !body.p(a, 0).is_zero() || !body.v(a, 0).is_zero();
+      d.bodies.push_back(body);
+    }
   }
   d.K = group(eq.K);
   d.P = group(eq.P);

@@ -91,7 +91,7 @@ Equations derive_closed_form(const model::Model& model, bool force, const Progre
     }
     K += K_i;
     P += P_i;
-    eq.links.push_back({ps.front(), vs.front(), omega, K_i, P_i});
+    eq.links.push_back({ps.front(), vs.front(), omega, K_i, P_i, T_0i});
   }
   eq.K = ctx.normal(K);
   eq.P = ctx.normal(P);

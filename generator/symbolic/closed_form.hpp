@@ -26,6 +26,7 @@ struct LinkTerms {
   GiNaC::matrix v;      // 3 x 1: its velocity in {0}, sum_k dp/dq_k qd_k
   GiNaC::matrix omega;  // 3 x 1: the link's angular velocity in its joint frame {j_i}
   GiNaC::ex K, P;       // the link's kinetic energy (with the joint's rotor inertia) and potential energy
+  model::Pose T;        // the link's joint frame {j_i} in {0}, in trigonometric normal form
 };
 
 /// One joint's terms of Lagrange's equation, as computed (not normalized).
