@@ -205,7 +205,13 @@ bool ExpressionPrinter::is_negative(const ex& term) const {
 
 std::vector<ExpressionPrinter::FactorKey> ExpressionPrinter::term_key(const ex& term) const {
   std::vector<FactorKey> keys;
-  for (const ex& f : canonical(term).factors) keys.push_back(factor_key(f));
+  for (const ex& f : canonical(term).factors) {
+    // Gravity goes after the coordinates inside a product only: the terms of a sum rank it as the
+    // parameter it is, m2 (g sin(theta1) - d2 thetad1^2 + ...).
+    FactorKey k = factor_key(f);
+    if (k.cls == 25) k.cls = 10;
+    keys.push_back(k);
+  }
   std::sort(keys.begin(), keys.end());
   return keys;
 }
