@@ -7,7 +7,7 @@
 # Expected: f1 = (m1 + m2 + m3) (d1'' + g), f2 = (m2 + m3) d2'', f3 = m3 d3''.
 # The parameter defaults are arbitrary (the notes give none).
 name: cartesian_ppp
-description: The notes' Example 4, a Cartesian PPP robot (z, x, y) with point masses.
+description: "The notes' Example 4, a Cartesian PPP robot (z, x, y) with point masses. The notes' figure is missing; the geometry assumed here: joint 1 slides along the vertical z0, joint 2 along x, joint 3 along y, all frames aligned with {0} at q = 0; gravity along -z0."
 parameters:
   m1: {value: 3.0, unit: kg, description: mass of link 1 (moves along z)}
   m2: {value: 2.0, unit: kg, description: "mass of link 2 (moves along z and x)"}

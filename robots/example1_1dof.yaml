@@ -12,7 +12,7 @@
 # of both masses do not change with theta, so gravity gives no torque (g(theta) = 0).
 # The parameter defaults are arbitrary (the notes give none).
 name: example1_1dof
-description: The notes' Example 1, a 1-DOF link of two parts at a constant angle phi.
+description: "The notes' Example 1, a 1-DOF link of two parts at a constant angle phi, turning by theta about z0. The notes' figure is missing; the geometry assumed here: z0 vertical (gravity along -z0); part 1 leaves the axis horizontally along x of the joint frame, m1 at its end (l1, 0, 0); part 2 rises from the end of part 1 at phi above the horizontal, m2 at its end (l1 + l2 cos phi, 0, l2 sin phi). Neither height changes with theta, so gravity gives no torque."
 parameters:
   m1: {value: 1.0, unit: kg, description: point mass at the end of part 1}
   m2: {value: 1.0, unit: kg, description: point mass at the end of part 2}

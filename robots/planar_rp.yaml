@@ -11,7 +11,7 @@
 #           f2 = m2 d2'' - m2 d2 th1'^2 + m2 g sin th1.
 # The parameter defaults are arbitrary (the notes give none).
 name: planar_rp
-description: The notes' Example 3, a planar RP chain with point masses.
+description: "The notes' Example 3, a planar RP chain with point masses. The notes' figure is missing; the geometry assumed here: joint 1 turns about z, theta1 from x, m1 at L1 along the arm; joint 2 slides along the arm, the slider m2 at d2 from joint 1; gravity along -y, so the heights are L1 sin theta1 and d2 sin theta1."
 parameters:
   m1: {value: 1.0, unit: kg, description: point mass of link 1}
   m2: {value: 1.0, unit: kg, description: point mass of the slider (link 2)}
