@@ -153,7 +153,7 @@ TEST_CASE("check: Examples 1, 3, 4 and the compound body, each mistake with its 
     CHECK(r.differing == 3);
     CHECK(findings(r.text, "M11") == std::set<std::string>{"missing: m2*d2^2"});
     CHECK(findings(r.text, "c1") == std::set<std::string>{"wrong sign: 2*m2*d2*thetad1*dd2 (yours -2*m2*d2*thetad1*dd2)"});
-    CHECK(findings(r.text, "g1") == std::set<std::string>{"missing: m2*g*d2*cos(theta1)"});
+    CHECK(findings(r.text, "g1") == std::set<std::string>{"missing: m2*d2*g*cos(theta1)"});
   }
   SUBCASE("Example 4: the mass carried, gravity's sign, the weight in tau1") {
     const emit::CheckResult r = check_file("cartesian_ppp", "example4_mistakes.txt");

@@ -18,6 +18,7 @@
 #include "support/robot_files.hpp"
 #include "support/scratch.hpp"
 #include "support/symbolic_checks.hpp"
+#include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
 #include "emit/print.hpp"
 #include "symbolic/closed_form.hpp"
@@ -375,8 +376,8 @@ TEST_CASE("print: a float with an exponent reads 2.527 \\times 10^{-5} in LaTeX 
   // A parameter's value in the text printout.
   m.parameters[0].value = 2.527e-05;
   const auto eq = symbolic::derive_closed_form(m);
-  CHECK(emit::print_equations(m, eq, options("text")).find("parameters: m₁ = 2.527×10⁻⁵ kg, ") != std::string::npos);
-  CHECK(emit::print_equations(m, eq, options("text", "", true)).find("parameters: m1 = 2.527e-05 kg, ") != std::string::npos);
+  CHECK(emit::print_equations(m, eq, options("text")).find("parameters:\n  m₁ = 2.527×10⁻⁵ kg: ") != std::string::npos);
+  CHECK(emit::print_equations(m, eq, options("text", "", true)).find("parameters:\n  m1 = 2.527e-05 kg: ") != std::string::npos);
 
   // A model with such a number in its equations, printed in LaTeX.
   const model::Model tiny = description::parse_yaml(R"(name: tiny
@@ -547,4 +548,55 @@ TEST_CASE("print: the notes' Example 1 reads as the notes write it, m2 (l1 + l2 
   // A planar 2R has no constant angle: its cos(theta2) terms stay as they are.
   CHECK(emit::print(load_robot("planar_2r"), options("text", "M")).find("M₁₁ = m₁ L₁² + m₂ (L₁² + 2 L₁ L₂ cos(θ₂) + L₂²)") !=
         std::string::npos);
+}
+
+TEST_CASE("print: parameter names typeset by their structure in LaTeX, or by the description's latex: field") {
+  CHECK(emit::latex_name_of("m1") == "m_{1}");
+  CHECK(emit::latex_name_of("L1") == "L_{1}");
+  CHECK(emit::latex_name_of("lc1") == "l_{c1}");
+  CHECK(emit::latex_name_of("I_zz2") == "I_{zz,2}");
+  CHECK(emit::latex_name_of("I_zz") == "I_{zz}");
+  CHECK(emit::latex_name_of("phi") == "\\phi");
+  CHECK(emit::latex_name_of("theta1") == "\\theta_{1}");
+  CHECK(emit::latex_name_of("g") == "g");
+  CHECK(emit::latex_name_of("payload") == "\\mathrm{payload}");
+  CHECK(emit::latex_name_of("m_payload") == "m_{\\mathrm{payload}}");
+  CHECK(emit::latex_name_of("link1_mass").empty());  // no such structure: the reader's own name is kept
+  const eomgen::testing::Scratch scratch;
+  std::ofstream(scratch.dir / "pendulum.yaml") << R"(name: pendulum
+parameters:
+  m1: {value: 1, unit: kg, description: mass of the link}
+  lc1: {value: 0.5, unit: m, description: distance of the centre of mass from the axis}
+  I_zz1: {value: 0.1, unit: kg m^2, description: inertia about the centre of mass}
+  gacc: {value: 9.81, unit: m/s^2, latex: "g_{0}", description: gravitational acceleration}
+gravity: [0, -gacc, 0]
+kinematics: frames
+joints:
+  - name: joint1
+    type: revolute
+    coordinate: theta1
+    origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    axis: [0, 0, 1]
+    link: {name: link1, mass: m1, com: [lc1, 0, 0], inertia: {ixx: 0, iyy: 0, izz: I_zz1, ixy: 0, ixz: 0, iyz: 0}}
+)";
+  const model::Model m = description::load((scratch.dir / "pendulum.yaml").string());
+  const std::string latex = emit::print(m, options("latex"));
+  CAPTURE(latex);
+  CHECK(latex.find("m_{1} l_{c1}^{2} + I_{zz,1}") != std::string::npos);
+  CHECK(latex.find("m_{1} l_{c1} g_{0} \\cos\\theta_{1}") != std::string::npos);  // g last but the cosine
+  CHECK(latex.find("lc_{1}") == std::string::npos);
+  CHECK(latex.find("I_zz") == std::string::npos);
+  // The text keeps the names; the head lists the parameters in the description's words.
+  const std::string text = emit::print(m, options("text", "", true));
+  CAPTURE(text);
+  CHECK(text.find("\n  lc1 = 0.5 m: distance of the centre of mass from the axis\n") != std::string::npos);
+  CHECK(text.find("m1*lc1*gacc*cos(theta1)") != std::string::npos);
+  // latex: is LaTeX in the outputs: a small vocabulary of math only.
+  for (const char* bad : {"\\\\input{x}", "g}", "\\\\write18{ls}", "a$b", "x%"}) {
+    CAPTURE(bad);
+    std::string yaml = read_text(scratch.dir / "pendulum.yaml");
+    yaml.replace(yaml.find("\"g_{0}\""), 7, std::string("\"") + bad + "\"");
+    std::ofstream(scratch.dir / "bad.yaml") << yaml;
+    CHECK_THROWS_AS(description::load((scratch.dir / "bad.yaml").string()), DescriptionError);
+  }
 }
