@@ -87,7 +87,7 @@ struct Section {
   std::string heading;  // plain text (LaTeX-escaped when printed as LaTeX); may hold a formula
   std::string formula;  // the step's general formula, in the style
   std::vector<Line> lines;
-  std::string note;     // a remark after the lines, plain text (lines apart by \n)
+  std::vector<model::Text> notes;  // remarks after the lines, plain text, one a line (a body's name is the description's)
   std::vector<std::string> matrix;  // a display before the lines (text: its lines; LaTeX: one formula)
 };
 
@@ -286,17 +286,16 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
   const std::string whose = composite ? "body's" : "link's";
   if (composite) {
     // Which body is which: body i of link j, its name and mass.
-    std::string which;
+    model::Text which;
     for (int i = 0; i < B; ++i) {
       const auto& b = d.bodies[i];
-      which += std::string(i ? "; " : "") + std::to_string(i + 1) + ": " + b.name.raw() + " of " +
-               model.joints[b.link].link_name.raw() + ", mass " + plain.print(b.mass);
+      which += std::string(i ? "; " : "") + std::to_string(i + 1) + ": " + b.name + " of " +
+               model.joints[b.link].link_name + ", mass " + plain.print(b.mass);
     }
-    kin.note = "(the bodies: " + which + ")";
+    kin.notes.push_back("(the bodies: " + which + ")");
   }
   if (!zero.empty())
-    kin.note += (kin.note.empty() ? "" : "\n") + std::string("(the ") + zero + " components of every " + whose +
-                " position and velocity are zero)";
+    kin.notes.push_back(std::string("(the ") + zero + " components of every " + whose + " position and velocity are zero)");
   out.push_back(kin);
 
   // 2. The bodies' energies.
@@ -317,8 +316,8 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
   }
   bool armature = false;
   for (const auto& j : model.joints) armature = armature || !j.armature.is_zero();
-  if (armature) energy.note = std::string("(K of a ") + (composite ? "link's first body" : "link") +
-                              " includes its joint's rotor inertia, 1/2 I_a qd^2)";
+  if (armature) energy.notes.push_back(std::string("(K of a ") + (composite ? "link's first body" : "link") +
+                              " includes its joint's rotor inertia, 1/2 I_a qd^2)");
   out.push_back(energy);
 
   // 3. The Lagrangian: L = K - P with K's terms and P's apart, as a student writes it.
@@ -406,14 +405,6 @@ std::vector<Section> sections(const model::Model& model, const symbolic::Equatio
   return out;
 }
 
-/// A note's lines.
-std::vector<std::string> note_lines(const std::string& note) {
-  std::vector<std::string> out;
-  std::istringstream in(note);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
-
 /// A line's value in LaTeX, over as many lines as the page leaves after labels `label_width` wide
 /// (latex_breaking.hpp); a value without terms to break at (a matrix row) as it is.
 std::string latex_broken(const Line& l, std::size_t label_width) {
@@ -432,7 +423,7 @@ std::string print_text(const model::Model& model, const symbolic::Equations& eq,
     out << "\n" << s.heading << (s.formula.empty() ? ":" : ":\n  " + s.formula) << "\n";
     for (const std::string& m : s.matrix) out << "  " << m << "\n";
     for (const Line& l : s.lines) out << "  " << l.label << " = " << l.value << "\n";
-    for (const std::string& note : note_lines(s.note)) out << "  " << note << "\n";
+    for (const model::Text& note : s.notes) out << "  " << escape::terminal(note) << "\n";
   }
   return out.str();
 }
@@ -469,7 +460,7 @@ std::string print_latex(const model::Model& model, const symbolic::Equations& eq
     for (size_t i = 0; i < s.lines.size(); ++i)
       out << s.lines[i].label << " &= " << latex_broken(s.lines[i], label_width) << (i + 1 < s.lines.size() ? " \\\\\n" : "\n");
     out << "\\end{align*}\n";
-    for (const std::string& note : note_lines(s.note))
+    for (const model::Text& note : s.notes)
       out << (options.standalone || !options.latex_heading.empty() ? "" : "% ") << escape::latex_text(note) << "\n";
   }
   if (!options.standalone) return out.str();

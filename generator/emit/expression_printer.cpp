@@ -569,12 +569,11 @@ std::string latex_parameter_name(const model::Parameter& p) {
 ParameterRole parameter_role(const model::Model& model, const model::Parameter& p) {
   for (unsigned a = 0; a < 3; ++a)
     if (model.gravity(a, 0).has(p.symbol)) return ParameterRole::gravity;
-  std::string unit;
-  for (char c : p.unit.raw())
-    if (!std::isspace(static_cast<unsigned char>(c))) unit += c;
+  const model::Text& unit = p.unit;
   if (unit == "kg") return ParameterRole::mass;
   if (unit == "m") return ParameterRole::length;
-  if (unit == "m/s^2" || unit == "m/s2" || unit == "m/s\xC2\xB2" || unit == "ms^-2") return ParameterRole::gravity;
+  for (const char* a : {"m/s^2", "m/s2", "m/s\xC2\xB2", "m s^-2", "m/s/s"})
+    if (unit == a) return ParameterRole::gravity;
   if (!unit.empty()) return ParameterRole::other;
   for (const auto& j : model.joints)
     for (const model::Body& b : j.bodies())

@@ -315,7 +315,8 @@ TEST_CASE("a parameter or coordinate may be named like the structured form's own
   Scratch scratch;
   const std::string out = scratch.write("printed.txt", "");
   REQUIRE(eomgen::testing::run(std::string(EOMGEN_CLI) + " print '" + path + "' --structured --param c1,s2,t0,t3,t5 > '" + out + "'") == 0);
-  const std::string printed = eomgen::testing::read_text(out);
+  // (after the head, whose list of parameters names the description's t0)
+  const std::string whole = eomgen::testing::read_text(out), printed = whole.substr(whole.find("\n\n"));
   CHECK(contains(printed, "\n  sn\u2081 = sin(c\u2082)\n  cs\u2081 = cos(c\u2082)\n"));
   CHECK(contains(printed, "\n  u\u2080 = "));
   CHECK(!contains(printed, "\n  t\u2080 = "));
