@@ -419,7 +419,9 @@ class Reader {
     return m;
   }
 
-  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name) {
+  /// The link's body; a composite link's bodies each, before they are summed, in `parts`.
+  model::Body link_body(const YAML::Node& n, const std::string& field, std::string& name,
+                        std::vector<model::Joint::Part>* parts_out = nullptr) {
     keys(n, field, {"name", "mass", "com", "inertia", "bodies"});
     if (n["name"]) name = this->name(n["name"], field + ".name");
     if (n["bodies"]) {
@@ -438,6 +440,8 @@ class Reader {
         if (b["inertia"]) body.inertia = inertia(b["inertia"], bf + ".inertia", body.mass);
         const model::Pose at = b["origin"] ? pose(b["origin"], bf + ".origin") : model::Pose{};
         parts.push_back(transform_body(body, at));
+        if (parts_out)
+          parts_out->push_back({b["name"] ? scalar(b["name"], bf + ".name") : "body " + std::to_string(k + 1), parts.back()});
       }
       return combine(parts, defaults_);
     }
@@ -482,7 +486,8 @@ class Reader {
 
       std::string link_name = joint.name.raw() + "_link";
       model::Body body;
-      if (j["link"]) body = link_body(j["link"], field + ".link", link_name);
+      std::vector<model::Joint::Part> parts;
+      if (j["link"]) body = link_body(j["link"], field + ".link", link_name, &parts);
       const YAML::Node link_node = j["link"] && j["link"]["name"] ? j["link"]["name"] : j["link"] ? j["link"] : j;
       if (!links.insert(link_name).second) fail(link_node, field + ".link.name", "duplicate link name '" + link_name + "'");
       if (link_name == root_link_)
@@ -584,6 +589,7 @@ class Reader {
       check_joint_values(j, field, joint);
       joint.link_name = link_name;
       joint.link = body;
+      if (parts.size() > 1) joint.parts = parts;
       JointSpec spec = joint_spec(joint, carrier_link, link_name, joint.origin);
       spec.coordinate = coordinate;
       spec.moving = joint;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -108,7 +109,9 @@ ExpressionPrinter::ExpressionPrinter(const model::Model& model, Style style, int
   int i = 0;
   for (const auto& p : model.parameters) {
     const auto [base, index] = split_name(p.name);
-    symbols_[p.symbol] = {1, i++, p.name, unicode_name(base, index, 0), p.symbol.get_TeX_name()};
+    const ParameterRole role = parameter_role(model, p);
+    symbols_[p.symbol] = {1, static_cast<int>(role) * 100000 + i++, p.name, unicode_name(base, index, 0),
+                          p.symbol.get_TeX_name(), role == ParameterRole::gravity};
   }
   for (int j = 0; j < model.dof(); ++j) {
     const auto& joint = model.joints[j];
@@ -202,7 +205,13 @@ bool ExpressionPrinter::is_negative(const ex& term) const {
 
 std::vector<ExpressionPrinter::FactorKey> ExpressionPrinter::term_key(const ex& term) const {
   std::vector<FactorKey> keys;
-  for (const ex& f : canonical(term).factors) keys.push_back(factor_key(f));
+  for (const ex& f : canonical(term).factors) {
+    // Gravity goes after the coordinates inside a product only: the terms of a sum rank it as the
+    // parameter it is, m2 (g sin(theta1) - d2 thetad1^2 + ...).
+    FactorKey k = factor_key(f);
+    if (k.cls == 25) k.cls = 10;
+    keys.push_back(k);
+  }
   std::sort(keys.begin(), keys.end());
   return keys;
 }
@@ -398,21 +407,30 @@ ExpressionPrinter::FactorKey ExpressionPrinter::factor_key(const ex& f) const {
   std::vector<GiNaC::symbol> syms;
   collect_symbols(f, syms);
   int max_class = 0;
+  bool gravity = !syms.empty();
   key.lead = 1 << 30;
   for (const auto& s : syms) {
     const SymbolInfo& i = info(s);
     max_class = std::max(max_class, i.rank_class);
-    key.lead = std::min(key.lead, i.rank_class * 100000 + i.index);
+    gravity = gravity && i.gravity;
+    key.lead = std::min(key.lead, i.rank_class * 10000000 + i.index);
   }
+  // The classes, ten apart: gravity (a factor of nothing but gravity's parameters) goes between
+  // the coordinates and the velocities, m2 d2 g cos(theta1), as a textbook writes it.
   if (is_a<GiNaC::numeric>(base)) {
     key.cls = 0;
   } else if (is_a<GiNaC::function>(base)) {
-    key.cls = 6;
+    key.cls = 60;
   } else if (is_a<GiNaC::add>(base)) {
     key.is_sum = 1;
-    key.cls = max_class <= 1 ? 1 : 7;
+    // A sum of parameters, or of parameters and coordinates without a function (m1 L1 + m2 d2),
+    // is read as a coefficient and goes by its lowest-ranked symbol; any other sum last.
+    bool function = false;
+    for (GiNaC::const_preorder_iterator it = base.preorder_begin(); it != base.preorder_end(); ++it)
+      function = function || is_a<GiNaC::function>(*it);
+    key.cls = max_class <= 1 || (max_class == 2 && !function) ? 10 : 70;
   } else {
-    key.cls = max_class;
+    key.cls = gravity && max_class == 1 ? 25 : max_class * 10;
   }
   key.text = StyleWriter(*this, Style::ginac).factor_text(f);
   return key;
@@ -496,6 +514,21 @@ std::string ExpressionPrinter::print_number(const GiNaC::numeric& n, Style s) co
   return out.str();
 }
 
+ParameterRole parameter_role(const model::Model& model, const model::Parameter& p) {
+  for (unsigned a = 0; a < 3; ++a)
+    if (model.gravity(a, 0).has(p.symbol)) return ParameterRole::gravity;
+  const model::Text& unit = p.unit;
+  if (unit == "kg") return ParameterRole::mass;
+  if (unit == "m") return ParameterRole::length;
+  for (const char* a : {"m/s^2", "m/s2", "m/s\xC2\xB2", "m s^-2", "m/s/s"})
+    if (unit == a) return ParameterRole::gravity;
+  if (!unit.empty()) return ParameterRole::other;
+  for (const auto& j : model.joints)
+    for (const model::Body& b : j.bodies())
+      if (b.mass.has(p.symbol)) return ParameterRole::mass;
+  return ParameterRole::other;
+}
+
 std::string coordinates_and_parameters(const model::Model& model, const ExpressionPrinter& p) {
   std::ostringstream out;
   out << "coordinates:";
@@ -508,14 +541,41 @@ std::string coordinates_and_parameters(const model::Model& model, const Expressi
     out << " after the floating base's position in {0}, unit quaternion, and twist in {b} (see generate's header)";
   out << "\n";
   if (!model.parameters.empty()) {
+    // With the description's own words for them, one to a line; else all on one line.
+    const bool described = std::any_of(model.parameters.begin(), model.parameters.end(),
+                                       [](const model::Parameter& par) { return !par.description.empty(); });
     out << "parameters:";
     for (size_t i = 0; i < model.parameters.size(); ++i) {
       const auto& par = model.parameters[i];
-      out << (i ? ", " : " ") << p.print(par.symbol) << " = " << spell_decimal(model::shortest_decimal(par.value), p.style())
+      out << (described ? "\n  " : i ? ", " : " ") << p.print(par.symbol) << " = "
+          << spell_decimal(model::shortest_decimal(par.value), p.style())
           << (par.unit.empty() ? "" : " " + escape::terminal(par.unit));
+      if (described && !par.description.empty()) out << ": " << escape::terminal(par.description);
     }
     out << "\n";
   }
+  return out.str();
+}
+
+namespace {
+/// A unit after a value in LaTeX: in math, upright with its powers raised, where it parses.
+std::string unit_text(const model::Text& unit) {
+  if (unit.empty()) return "";
+  const std::string math = escape::latex_unit_math(unit, 40);
+  return math.empty() ? "~" + escape::latex_text(unit) : "~$" + math + "$";
+}
+}  // namespace
+
+std::string latex_parameters(const model::Model& model, const ExpressionPrinter& p) {
+  if (model.parameters.empty()) return "";
+  std::ostringstream out;
+  out << "\\begin{itemize}\n";
+  for (const auto& par : model.parameters) {
+    out << "\\item $" << p.print(par.symbol) << " = " << spell_decimal(model::shortest_decimal(par.value), Style::latex)
+        << "$" << unit_text(par.unit)
+        << (par.description.empty() ? "" : ": " + escape::latex_text(par.description)) << "\n";
+  }
+  out << "\\end{itemize}\n";
   return out.str();
 }
 

@@ -33,6 +33,9 @@ struct PrintOptions {
   /// --derivation: its last step lists M, c and g entry by entry; false: it states the form
   /// only, for a document that prints the matrices next (eomgen report prints each once).
   bool gathered_entries = true;
+  /// --derivation in LaTeX: the description's text and its parameters first; false for a document
+  /// that states them itself (eomgen report).
+  bool head = true;
   symbolic::Progress progress;  // told each stage of the closed form's derivation
 };
 

@@ -954,6 +954,7 @@ std::string equations_section(const model::Model& model, const ReportOptions& op
          "$\\tau_i = \\frac{d}{dt} \\frac{\\partial \\mathcal{L}}{\\partial \\dot{q}_i} - \\frac{\\partial \\mathcal{L}}{\\partial q_i}$.\n";
   PrintOptions derivation_options = print_options;
   derivation_options.gathered_entries = false;  // M, c and g once: as matrices in the next subsection
+  derivation_options.head = false;              // the description and the parameters are the report's first section
   out << print_derivation(model, eq, derivation_options);
   out << "\\subsection{The equations of motion}\n"
          "Gathered into matrices, Lagrange's equations above give $\\mathbf{M}$, $\\mathbf{c}$ and $\\mathbf{g}$; with "

@@ -267,6 +267,7 @@ std::string symbol_latex(const std::string& name) {
 
 std::string latex_symbol_problem(const std::string& tex) {
   if (tex.find_first_not_of(" \t") == std::string::npos) return "expected LaTeX for math mode, found nothing";
+  if (tex.size() > 64) return "expected at most 64 characters of LaTeX, found " + std::to_string(tex.size());
   int depth = 0;
   for (const char c : tex) {
     if (c == '\n' || c == '\r' || static_cast<unsigned char>(c) < 0x20) return "expected one line of LaTeX";
@@ -276,17 +277,35 @@ std::string latex_symbol_problem(const std::string& tex) {
     if (c == '}' && --depth < 0) return "a '}' closes no '{'";
   }
   if (depth != 0) return "a '{' is not closed";
-  static const std::set<std::string> refused = {"input",  "include", "write",     "openout", "openin", "read",   "def",
-                                                "edef",   "gdef",    "xdef",      "let",     "catcode", "csname", "newcommand",
-                                                "renewcommand", "providecommand", "begin", "end", "immediate", "special",
-                                                "usepackage", "documentclass", "expandafter", "makeatletter", "loop"};
+  // It becomes LaTeX in print's and the report's outputs, so only a small vocabulary of math is
+  // allowed: letters, digits, punctuation, and the control words below (no command that could
+  // read, write or define anything).
+  static const std::set<std::string> allowed = {
+      "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta", "vartheta", "iota",
+      "kappa", "lambda", "mu", "nu", "xi", "pi", "varpi", "rho", "varrho", "sigma", "varsigma", "tau", "upsilon",
+      "phi", "varphi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon",
+      "Phi", "Psi", "Omega", "ell", "mathrm", "mathit", "mathbf", "mathsf", "mathcal", "boldsymbol", "bar", "hat",
+      "tilde", "dot", "ddot", "vec", "prime", "text"};
   for (std::size_t k = 0; k < tex.size(); ++k) {
-    if (tex[k] != '\\') continue;
+    const char c = tex[k];
+    if (c != '\\') {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && std::string(" _^{},'.+-()[]|/*=<>:;!").find(c) == std::string::npos)
+        return std::string("'") + c + "' cannot appear in a symbol's LaTeX (letters, digits and _ ^ { } , ' . + - only)";
+      continue;
+    }
     std::size_t e = k + 1;
     while (e < tex.size() && std::isalpha(static_cast<unsigned char>(tex[e]))) ++e;
     const std::string command = tex.substr(k + 1, e - k - 1);
-    if (refused.count(command)) return "\\" + command + " is not allowed in a symbol's LaTeX";
-    if (command.empty()) ++e;  // \\, \{: the character after the backslash
+    if (command.empty()) {
+      // \, \; \! and \  (spacing) only
+      if (e < tex.size() && std::string(",;! ").find(tex[e]) != std::string::npos) {
+        k = e;
+        continue;
+      }
+      return "a backslash must start a control word (a Greek letter, \\mathrm, ...) or a space (\\,)";
+    }
+    if (!allowed.count(command))
+      return "\\" + command + " is not allowed in a symbol's LaTeX (Greek letters, \\ell, \\mathrm, \\mathbf, \\bar, \\hat, \\dot, ... only)";
     k = e - 1;
   }
   return "";
