@@ -281,6 +281,45 @@ std::string json_string(const model::Text& text) {
   return out + "\"";
 }
 
+std::string html_text(const model::Text& text) {
+  std::string out;
+  for_each_code_point(text.raw(), [&](const CodePoint& c, std::string_view bytes) {
+    const char32_t v = c.value;
+    // A hidden character is shown as its escape, itself escaped: <U+202E> must not read as a tag.
+    const std::string shown_text = !c.valid || (model::is_hidden(v) && v != '\n' && v != '\t' && v != '\r') ? shown(c) : "";
+    for (const char ch : shown_text.empty() ? bytes : std::string_view(shown_text)) {
+      switch (ch) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&#39;"; break;
+        case '\n': case '\t': case '\r': out += ' '; break;
+        default: out += ch;
+      }
+    }
+  });
+  return out;
+}
+
+std::string html_attribute(const model::Text& text) {
+  // html_text already turns both quotes into references: a quoted value cannot end early.
+  return html_text(text);
+}
+
+std::string script_json(std::string_view json) {
+  std::string out;
+  for_each_code_point(json, [&](const CodePoint& c, std::string_view bytes) {
+    if (c.valid && c.value == '<') out += "\\u003c";
+    else if (c.valid && c.value == '>') out += "\\u003e";
+    else if (c.valid && c.value == '&') out += "\\u0026";
+    else if (c.valid && (c.value == 0x2028 || c.value == 0x2029)) out += printf_text("\\u%04x", static_cast<unsigned>(c.value));
+    else if (!c.valid) out += "\\ufffd";  // the program's JSON is UTF-8: this is not reached
+    else out += bytes;
+  });
+  return out;
+}
+
 void yaml(YAML::Emitter& out, const model::Text& text) {
   bool plain = true;
   for_each_code_point(text.raw(), [&](const CodePoint& c, std::string_view) { plain = plain && c.valid && !model::is_hidden(c.value); });

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "model/text.hpp"
 
@@ -59,6 +60,19 @@ std::string markdown_text(const model::Text& text);
 
 /// A JSON string with its quotes (RFC 8259).
 std::string json_string(const model::Text& text);
+
+/// Text for HTML's element content (a <p>, a <pre>, a <title>, an SVG <title>; never <script> or
+/// <style>, whose content is not parsed for references): &, <, >, " and ' as character
+/// references, so that no tag, comment or reference starts; a newline, tab or carriage return as
+/// a space, and any other hidden character shown as its escape (<U+202E>, \x01).
+std::string html_text(const model::Text& text);
+/// The same for an attribute's value in double or single quotes: aria-label="...".
+std::string html_attribute(const model::Text& text);
+/// JSON (the program's own, written with json_string and json_number) for a <script> element:
+/// every <, > and & as \u003c, \u003e, \u0026 (inside a JSON string, the only place they can
+/// be, they read back as themselves), so that neither </script> nor <!-- can occur in it; and
+/// U+2028 and U+2029 as \u2028 and \u2029, which older JavaScript does not take in a string.
+std::string script_json(std::string_view json);
 
 /// Text as a YAML scalar, written to `out` (yaml-cpp quotes what a plain scalar cannot hold):
 /// text with a control, format or separator character, or not UTF-8, double-quoted with every

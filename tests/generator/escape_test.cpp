@@ -62,7 +62,8 @@ TEST_CASE("escape: every context's text is valid UTF-8, on one line, with nothin
     const Text t(s);
     for (const std::string& out : {escape::c_comment(t), escape::c_string(t), escape::python_string(t), escape::python_docstring(t),
                                    escape::python_comment(t), escape::matlab_string(t), escape::matlab_comment(t),
-                                   escape::latex_text(t), escape::markdown_text(t), escape::json_string(t), escape::terminal(t)}) {
+                                   escape::latex_text(t), escape::markdown_text(t), escape::json_string(t), escape::terminal(t),
+                                   escape::html_text(t), escape::html_attribute(t)}) {
       CAPTURE(out);
       CHECK(valid_utf8(out));
       CHECK(!has_hidden(out));
@@ -102,6 +103,35 @@ TEST_CASE("escape: a comment cannot end, splice or turn into a trigraph; a strin
       if (md[k] == '\\') ++k;
       else CHECK(!(static_cast<unsigned char>(md[k]) < 0x80 && std::ispunct(static_cast<unsigned char>(md[k]))));
   }
+}
+
+TEST_CASE("escape: HTML text starts no tag, comment or reference and ends no attribute; JSON in a script cannot end it") {
+  const std::regex reference("&(amp|lt|gt|quot|#39);");
+  for (std::string s : samples()) {
+    for (const char* hostile : {"</script><script>alert(1)</script>", "\"'&<>", "<!-- -->", "]]>", "&amp;", "<img src=x onerror=alert(1)>"})
+      s += hostile;
+    CAPTURE(eomgen::one_line(s));
+    const Text t(s);
+    for (const std::string& html : {escape::html_text(t), escape::html_attribute(t)}) {
+      CAPTURE(html);
+      for (const char c : {'<', '>', '"', '\''}) CHECK(html.find(c) == std::string::npos);
+      // Every & starts one of the five references it writes.
+      const std::string bare = std::regex_replace(html, reference, "");
+      CHECK(bare.find('&') == std::string::npos);
+    }
+    // JSON holding the text (as the program writes JSON: json_string) keeps no <, > or & for a
+    // <script> to see, and reads back as the same JSON string.
+    const std::string json = escape::script_json("[" + escape::json_string(t) + "]");
+    CAPTURE(json);
+    for (const char c : {'<', '>', '&'}) CHECK(json.find(c) == std::string::npos);
+    CHECK(!contains(json, "\xe2\x80\xa8"));
+    CHECK(!contains(json, "\xe2\x80\xa9"));
+  }
+  CHECK(escape::html_text(Text("</script><script>alert(1)</script>")) == "&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt;");
+  CHECK(escape::html_text(Text("\"'&<>")) == "&quot;&#39;&amp;&lt;&gt;");
+  CHECK(escape::html_attribute(Text("a\"b' c")) == "a&quot;b&#39; c");
+  CHECK(escape::html_text(Text("two\nlines\xe2\x80\xae\x01\xff")) == "two lines&lt;U+202E&gt;\\x01\\xff");
+  CHECK(escape::script_json("{\"a\":\"</script><!--&\xe2\x80\xa8\"}") == "{\"a\":\"\\u003c/script\\u003e\\u003c!--\\u0026\\u2028\"}");
 }
 
 TEST_CASE("escape: string literals keep the value, comments show an escape where a character was") {
