@@ -13,7 +13,10 @@ for purpose in "$@"; do
     # runs (it says so when they are missing) and the LaTeX tests compile with
     # poppler-utils: the report's test counts the PDF's pages with pdfinfo
     # python3-numpy, octave: the tests run the Python and the MATLAB code that `generate --lang` writes
-    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base texlive-pictures poppler-utils jq python3-numpy octave) ;;
+    # chromium: the report's test loads the page of `report --html` in a headless browser, reads the
+    # arm it drew and the script's errors from the DOM and takes screenshots at two times
+    test) packages+=(doctest-dev clang libclang-rt-14-dev texlive-latex-base texlive-pictures poppler-utils jq python3-numpy octave
+                     chromium) ;;
     bench) packages+=(libbenchmark-dev clang) ;;
     *) echo "install-deps.sh: unknown purpose '$purpose' (expected build, test or bench)" >&2; exit 2 ;;
   esac
