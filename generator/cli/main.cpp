@@ -216,9 +216,14 @@ int run(int argc, char** argv) {
   eomgen::emit::ReportOptions report_options;
   bool latex_source = false;
   auto* report = app.add_subcommand(
-      "report", "a PDF to hand in or learn from: the robot, the derivation, M, c, C, g, tau, and a simulated free swing");
+      "report", "a PDF to hand in or learn from: the robot, the derivation, M, c, C, g, tau, and a simulated free swing "
+                "(--html: a page that plays the swing beside the equations)");
   report->add_option("robot", robot, "robot description (YAML, URDF, xacro, SDF or MJCF)")->required();
-  report->add_option("-o,--output", output, "the PDF to write (a name ending in .tex: the LaTeX source)")->required();
+  report->add_option("-o,--output", output, "the PDF to write (a name ending in .tex: the LaTeX source)");
+  std::string html_output;
+  report->add_option("--html", html_output,
+                     "an HTML page to write, with -o or without it: the free swing played beside M, c, g and tau (no network, "
+                     "no other file)");
   report->add_option("--q0", q0_text,
                      "the free swing's start, one value per joint, comma-separated (rad, m; default 0.5 rad on each revolute joint)");
   report->add_option("--duration", report_options.duration, "the free swing's length in seconds (default 3)");
@@ -410,8 +415,17 @@ int run(int argc, char** argv) {
     eomgen::cli::check_output_directory(output);
     eomgen::emit::backend(lang);  // a known language, checked before any work
   }
-  const bool report_pdf = *report && !latex_source && std::filesystem::path(output).extension() != ".tex";
+  const bool report_document = *report && report->count("--output") > 0;
+  const bool report_pdf = report_document && !latex_source && std::filesystem::path(output).extension() != ".tex";
   if (*report) {
+    // -o writes the PDF (or its LaTeX source), --html the page; either, or both from one run.
+    if (report->count("--html") && html_output.empty()) throw eomgen::UsageError("--html", "expected a file name, found ''");
+    if (!report_document && html_output.empty())
+      throw eomgen::UsageError("report", "expected -o FILE.pdf, --html FILE.html or both, found neither");
+    if (latex_source && !report_document) throw eomgen::UsageError("--latex", "applies to -o (the PDF's LaTeX source)");
+    if (report_document && !html_output.empty() &&
+        std::filesystem::absolute(output).lexically_normal() == std::filesystem::absolute(html_output).lexically_normal())
+      throw eomgen::UsageError("--html", "names the file -o writes (" + output + "); give each its own");
     if (!q0_text.empty()) report_options.q0 = parse_numbers(q0_text, "--q0");
     report_options.title_given = report->count("--title") > 0;
     report_options.date = report_date;
@@ -476,11 +490,17 @@ int run(int argc, char** argv) {
     if (report_options.full) report_options.arguments.push_back("--full");
     Progress progress("eomgen report", quiet);
     report_options.progress = progress.callback();
-    const std::string tex = eomgen::emit::report_latex(model, report_options);
-    if (report_pdf && report_options.progress) report_options.progress("pdflatex");
-    const std::string text = report_pdf ? eomgen::cli::compile_latex(tex, pdflatex_timeout) : tex;
+    // Both made before either is written: a failure writes nothing.
+    const std::string page = html_output.empty() ? "" : eomgen::emit::report_html(model, report_options);
+    std::string text;
+    if (report_document) {
+      const std::string tex = eomgen::emit::report_latex(model, report_options);
+      if (report_pdf && report_options.progress) report_options.progress("pdflatex");
+      text = report_pdf ? eomgen::cli::compile_latex(tex, pdflatex_timeout) : tex;
+    }
     progress.clear();
-    eomgen::cli::write_atomically(output, text);
+    if (!html_output.empty()) eomgen::cli::write_atomically(html_output, page);
+    if (report_document) eomgen::cli::write_atomically(output, text);
   } else if (*generate) {
     const std::string source_text = eomgen::description::read_description_file(robot);
     eomgen::emit::HeaderOptions header_options{name, robot, source_text, load_arguments(options), regressor, {}};

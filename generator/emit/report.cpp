@@ -14,6 +14,7 @@
 #include "emit/derivation.hpp"
 #include "emit/newton_euler_print.hpp"
 #include "emit/expression_printer.hpp"
+#include "emit/json.hpp"
 #include "emit/print.hpp"
 #include "emit/template.hpp"
 #include "eomgen/runtime.hpp"
@@ -147,7 +148,7 @@ double EmittedDynamics::potential_energy(const Eigen::VectorXd& q) {
 
 // ---- The free swing ----------------------------------------------------------------------------
 
-FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& options) {
+FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& options, long samples) {
   check_report_options(model, options);
   const model::Model frictionless = without_friction(model);
   EmittedDynamics emitted(frictionless);
@@ -159,7 +160,7 @@ FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& op
   s.steps = std::max(1L, std::lround(options.duration / options.step));
   const double h = options.duration / static_cast<double>(s.steps);
   s.step = h;
-  const long stride = std::max(1L, s.steps / 300);
+  const long stride = std::max(1L, s.steps / std::max(1L, samples));
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.q0.data(), n), qd = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
   // The limits at the defaults; a joint whose start lies outside them is not stopped by them.
@@ -451,42 +452,57 @@ struct ChainPose {
 };
 
 /// From the runtime's forward kinematics: a tip frame at every joint frame's origin, beside the
-/// model's own tips (a floating base at the origin of {0}).
-ChainPose chain_pose(const model::Model& model, const std::vector<double>& q) {
-  model::Model framed = model;
-  for (int i = 0; i < model.dof(); ++i) framed.tips.push_back(model::Frame{"joint_frame", i, model::Pose{}});
-  const eomgen::Model<double> runtime = model::to_runtime(framed);
-  eomgen::Data<double> data(runtime);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(runtime.nq());
-  if (model.floating_base) x[6] = 1;  // the identity quaternion
-  for (int i = 0; i < model.dof(); ++i) x[runtime.q_offset() + i] = q[static_cast<std::size_t>(i)];
-  const GiNaC::exmap values = model.defaults();
-  ChainPose pose;
-  const int tips = static_cast<int>(model.tips.size());
-  for (int k = 0; k < tips; ++k) pose.tips.push_back(eomgen::tip_pose(runtime, data, x, k).p);
-  for (int i = 0; i < model.dof(); ++i) {
-    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
-    const eomgen::Transform<double> T = eomgen::tip_pose(runtime, data, x, tips + i);
-    Eigen::Matrix<double, 6, 1> S;
-    for (unsigned k = 0; k < 6; ++k) S[k] = model::evaluate(j.screw(k, 0), values);
-    const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
-    // A rotation where its axis passes closest to {j_i}'s origin (w x v, |w| = 1: a DH frame or
-    // a product-of-exponentials home need not lie on the axis); a translation at the origin.
-    const bool rotation = model::traits(j.type).rotation;
-    pose.joints.push_back(rotation ? Eigen::Vector3d(T.p + T.R * w.cross(v)) : T.p);
-    pose.axes.push_back(T.R * (rotation ? w : v).normalized());
-    double mass = 0;
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (const model::Body& b : j.bodies()) {
-      const double m = model::evaluate(b.mass, values);
-      mass += m;
-      moment += m * model::evaluate_vec3(b.com, values);
+/// model's own tips (a floating base at the origin of {0}). Built once for a model, so that the
+/// page's thousand frames do not each convert the model again.
+class ChainPoser {
+ public:
+  explicit ChainPoser(const model::Model& model)
+      : model_(model), runtime_(model::to_runtime(framed(model))), data_(runtime_), values_(model.defaults()) {}
+
+  ChainPose operator()(const std::vector<double>& q) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(runtime_.nq());
+    if (model_.floating_base) x[6] = 1;  // the identity quaternion
+    for (int i = 0; i < model_.dof(); ++i) x[runtime_.q_offset() + i] = q[static_cast<std::size_t>(i)];
+    ChainPose pose;
+    const int tips = static_cast<int>(model_.tips.size());
+    for (int k = 0; k < tips; ++k) pose.tips.push_back(eomgen::tip_pose(runtime_, data_, x, k).p);
+    for (int i = 0; i < model_.dof(); ++i) {
+      const model::Joint& j = model_.joints[static_cast<std::size_t>(i)];
+      const eomgen::Transform<double> T = eomgen::tip_pose(runtime_, data_, x, tips + i);
+      Eigen::Matrix<double, 6, 1> S;
+      for (unsigned k = 0; k < 6; ++k) S[k] = model::evaluate(j.screw(k, 0), values_);
+      const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
+      // A rotation where its axis passes closest to {j_i}'s origin (w x v, |w| = 1: a DH frame or
+      // a product-of-exponentials home need not lie on the axis); a translation at the origin.
+      const bool rotation = model::traits(j.type).rotation;
+      pose.joints.push_back(rotation ? Eigen::Vector3d(T.p + T.R * w.cross(v)) : T.p);
+      pose.axes.push_back(T.R * (rotation ? w : v).normalized());
+      double mass = 0;
+      Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+      for (const model::Body& b : j.bodies()) {
+        const double m = model::evaluate(b.mass, values_);
+        mass += m;
+        moment += m * model::evaluate_vec3(b.com, values_);
+      }
+      pose.masses.push_back(mass);
+      pose.coms.push_back(T.p + T.R * (mass > 0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero()));
     }
-    pose.masses.push_back(mass);
-    pose.coms.push_back(T.p + T.R * (mass > 0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero()));
+    return pose;
   }
-  return pose;
-}
+
+ private:
+  static model::Model framed(const model::Model& model) {
+    model::Model out = model;
+    for (int i = 0; i < model.dof(); ++i) out.tips.push_back(model::Frame{"joint_frame", i, model::Pose{}});
+    return out;
+  }
+  const model::Model& model_;
+  eomgen::Model<double> runtime_;
+  eomgen::Data<double> data_;
+  GiNaC::exmap values_;
+};
+
+ChainPose chain_pose(const model::Model& model, const std::vector<double>& q) { return ChainPoser(model)(q); }
 
 /// How the sketch maps {0} to the page: onto a coordinate plane the chain lies in, or an
 /// isometric view (x to the lower left, y to the lower right, z up).
@@ -494,6 +510,7 @@ struct Projection {
   bool isometric = true;
   int u = 0, v = 2;  // the plane's horizontal and vertical axes
   std::string text;  // for the caption
+  std::string plain;  // the same as plain text, for the page
   Eigen::Vector2d operator()(const Eigen::Vector3d& p) const {
     if (!isometric) return {p[u], p[v]};
     const double c = std::sqrt(3.0) / 2;
@@ -514,6 +531,7 @@ Projection choose_projection(const std::vector<Eigen::Vector3d>& points, const E
   Projection out;
   if (extent[normal] > 1e-9 * largest && largest > 0) {
     out.text = "an isometric view ($z$ up)";
+    out.plain = "an isometric view (z up)";
     return out;
   }
   out.isometric = false;
@@ -523,6 +541,7 @@ Projection choose_projection(const std::vector<Eigen::Vector3d>& points, const E
   out.v = std::abs(gravity[first]) > std::abs(gravity[second]) ? first : second;
   out.u = out.v == first ? second : first;
   out.text = fmt::format("the ${}$-${}$ plane, in which the chain lies", names[out.u], names[out.v]);
+  out.plain = fmt::format("the {}-{} plane, in which the chain lies", names[out.u], names[out.v]);
   return out;
 }
 
@@ -1110,13 +1129,22 @@ std::string title_text(const std::string& text) {
 
 }  // namespace
 
-std::string report_latex(const model::Model& model, const ReportOptions& options) {
-  check_report_options(model, options);
+namespace {
+
+/// Throws EmitError for a model the report cannot describe: no moving joint, or coupled joints.
+void check_report_model(const model::Model& model) {
   if (model.dof() == 0) throw EmitError("report: " + model.name, "expected at least one moving joint, found none");
   // The report's sketch, free swing and tables are per joint, each its own coordinate.
   if (model.coupled())
     throw EmitError("report: " + model.name, "has coupled joints (mimic); the report is written for robots whose joints are "
                                              "independent (load it with its mimic joints independent)");
+}
+
+}  // namespace
+
+std::string report_latex(const model::Model& model, const ReportOptions& options) {
+  check_report_options(model, options);
+  check_report_model(model);
   const std::vector<double> q0 = options.q0.empty() ? default_start(model) : options.q0;
   if (options.progress) options.progress("the description");
   const std::string robot = robot_section(model, q0);
@@ -1148,6 +1176,242 @@ std::string report_latex(const model::Model& model, const ReportOptions& options
                  {"robot", robot_body},
                  {"equations", equations_body},
                  {"swing", swing}});
+}
+
+
+// ---- The page ----------------------------------------------------------------------------------
+
+SwingFrames swing_frames(const model::Model& model, const ReportOptions& options) {
+  check_report_options(model, options);
+  SwingFrames out;
+  if (model.floating_base) {
+    out.not_simulated = "a floating base falls freely under gravity, and the report simulates fixed-base models only";
+  } else {
+    // About 60 frames a second of the swing plays smoothly; 300 to 1000 samples keep a short
+    // swing's curves and a long one's page small.
+    const long samples = std::clamp(std::lround(60 * options.duration), 300L, 1000L);
+    try {
+      out.swing = simulate_free_swing(model, options, samples);
+    } catch (const EmitError& e) {
+      out.not_simulated = escape::terminal(e.what());
+    }
+  }
+  if (out.swing) {
+    const FreeSwing& s = *out.swing;
+    // At most max_page_frames of the samples, spread evenly, the first and the last among them.
+    const std::size_t count = s.t.size(), kept = std::min(count, max_page_frames);
+    for (std::size_t k = 0; k < kept; ++k) {
+      const std::size_t at = kept == 1 ? 0 : k * (count - 1) / (kept - 1);
+      out.t.push_back(s.t[at]);
+      out.q.push_back(s.q[at]);
+      out.kinetic.push_back(s.kinetic[at]);
+      out.potential.push_back(s.potential[at]);
+    }
+  } else {
+    const std::vector<double> q0 = options.q0.empty() ? default_start(model) : options.q0;
+    out.t.push_back(0);
+    out.q.push_back(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(q0.data(), static_cast<Eigen::Index>(q0.size()))));
+    out.kinetic.push_back(0);
+    out.potential.push_back(0);
+  }
+  ChainPoser pose(model);
+  std::vector<ChainPose> poses;
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::VectorXd& q : out.q) {
+    poses.push_back(pose(std::vector<double>(q.data(), q.data() + q.size())));
+    points.insert(points.end(), poses.back().joints.begin(), poses.back().joints.end());
+    points.insert(points.end(), poses.back().tips.begin(), poses.back().tips.end());
+  }
+  // The sketch's projection, chosen over the whole swing: a chain that stays in a plane is drawn in it.
+  const Projection project = choose_projection(points, model::evaluate_vec3(model.gravity, model.defaults()));
+  out.view = project.plain;
+  for (const ChainPose& c : poses) {
+    out.joints.emplace_back();
+    out.tips.emplace_back();
+    for (const Eigen::Vector3d& p : c.joints) out.joints.back().push_back(project(p));
+    for (const Eigen::Vector3d& p : c.tips) out.tips.back().push_back(project(p));
+  }
+  return out;
+}
+
+namespace {
+
+/// A number of the page (a coordinate, an energy) to 6 significant digits: finer than a screen
+/// shows, and half the bytes of every digit.
+std::string page_number(double x) { return json_number(std::isfinite(x) ? std::strtod(fmt::format("{:.6g}", x).c_str(), nullptr) : x); }
+
+/// Text of several lines for a <pre>: each line through escape::html_text, which keeps none, in
+/// a span of its own, so that a long line wraps under its own start.
+std::string html_lines(const std::string& text) {
+  std::string out;
+  std::istringstream lines(text);
+  std::string line;
+  for (bool first = true; std::getline(lines, line); first = false)
+    out += (first ? "" : "\n") + std::string("<span class=\"line\">") + escape::html_text(line) + "</span>";
+  return out;
+}
+
+/// The joints' colours on the page's chart of coordinates (and in its legend), in turn.
+const std::vector<std::string>& page_colours() {
+  static const std::vector<std::string> colours{"#1f4e9a", "#c0392b", "#2e7d32", "#e67e22", "#7b3fa0", "#00838f", "#5d4037", "#616161"};
+  return colours;
+}
+
+}  // namespace
+
+std::string report_html(const model::Model& model, const ReportOptions& options) {
+  check_report_options(model, options);
+  check_report_model(model);
+  const int n = model.dof();
+  if (options.progress) options.progress("the free swing");
+  const SwingFrames frames = swing_frames(model, options);
+  const std::size_t count = frames.t.size();
+
+  // The arm: a line per link from its parent's joint (or the base) to its joint and from a tip's
+  // link to the tip, as the sketch draws them; the joints as circles, the tips as dots, the tips'
+  // paths over the swing as faint lines.
+  std::vector<std::pair<int, int>> links;  // point indices: the joints, then the tips; -1 the base
+  for (int i = 0; i < n; ++i) links.emplace_back(model.joints[static_cast<std::size_t>(i)].parent, i);
+  for (std::size_t k = 0; k < model.tips.size(); ++k) links.emplace_back(model.tips[k].link, n + static_cast<int>(k));
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
+  for (std::size_t f = 0; f < count; ++f) {
+    for (const Eigen::Vector2d& p : frames.joints[f]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    for (const Eigen::Vector2d& p : frames.tips[f]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  const double size = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-3});
+  const double radius = 0.03 * size, margin = 0.08 * size + radius;
+  const auto at = [&](std::size_t f, int index) -> Eigen::Vector2d {
+    if (index < 0) return Eigen::Vector2d::Zero();
+    return index < n ? frames.joints[f][static_cast<std::size_t>(index)] : frames.tips[f][static_cast<std::size_t>(index - n)];
+  };
+  const ExpressionPrinter unicode(model, Style::unicode);
+  std::ostringstream arm;
+  // The base under its origin, and the chain at q = 0 is left out: the page shows motion, the
+  // PDF's sketch the rest pose.
+  arm << fmt::format("<rect class=\"base\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>\n", page_number(-2 * radius),
+                     page_number(-radius), page_number(4 * radius), page_number(radius));
+  const std::size_t traced = model.tips.empty() ? 1 : model.tips.size();
+  for (std::size_t k = 0; k < traced && count > 1; ++k) {
+    std::string trace;
+    for (std::size_t f = 0; f < count; ++f) {
+      const Eigen::Vector2d p = model.tips.empty() ? at(f, n - 1) : frames.tips[f][k];
+      trace += (f ? " " : "") + page_number(p.x()) + "," + page_number(p.y());
+    }
+    arm << "<polyline class=\"trace\" points=\"" << trace << "\"/>\n";
+  }
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const Eigen::Vector2d a = at(0, links[l].first), b = at(0, links[l].second);
+    arm << fmt::format("<line class=\"link\" id=\"link-{}\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>\n", l, page_number(a.x()),
+                       page_number(a.y()), page_number(b.x()), page_number(b.y()));
+  }
+  for (int i = 0; i < n; ++i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d p = at(0, i);
+    arm << fmt::format("<circle class=\"joint\" id=\"joint-{}\" cx=\"{}\" cy=\"{}\" r=\"{}\"><title>joint {}: {} ({})</title></circle>\n",
+                       i + 1, page_number(p.x()), page_number(p.y()), page_number(radius), i + 1, escape::html_text(j.name),
+                       escape::html_text(unicode.print(j.q)));
+  }
+  for (std::size_t k = 0; k < model.tips.size(); ++k) {
+    const Eigen::Vector2d p = at(0, n + static_cast<int>(k));
+    arm << fmt::format("<circle class=\"tip\" id=\"tip-{}\" cx=\"{}\" cy=\"{}\" r=\"{}\"><title>{}</title></circle>\n", k + 1,
+                       page_number(p.x()), page_number(p.y()), page_number(0.6 * radius),
+                       escape::html_text(model.tips[k].name.empty() ? "tip" : model.tips[k].name));
+  }
+  std::string arm_text = arm.str();
+  arm_text.pop_back();  // the template's line ends the last element
+  // The view box in SVG's coordinates, whose y runs down: the drawing's group flips it.
+  const std::string view_box = fmt::format("{} {} {} {}", page_number(lo.x() - margin), page_number(-(hi.y() + margin)),
+                                           page_number(hi.x() - lo.x() + 2 * margin), page_number(hi.y() - lo.y() + 2 * margin));
+
+  // The frames as JSON: the points (x, y of each joint, then of each tip), the coordinates and the energies.
+  std::string json = "{\"joints\":" + std::to_string(n) + ",\"tips\":" + std::to_string(model.tips.size()) + ",\"links\":[";
+  for (std::size_t l = 0; l < links.size(); ++l) json += fmt::format("{}[{},{}]", l ? "," : "", links[l].first, links[l].second);
+  json += "],\"colours\":[";
+  for (std::size_t c = 0; c < page_colours().size(); ++c) json += (c ? "," : "") + escape::json_string(page_colours()[c]);
+  const auto series = [&](const char* name, const std::function<std::string(std::size_t)>& value) {
+    json += std::string("],\"") + name + "\":[";
+    for (std::size_t f = 0; f < count; ++f) json += (f ? "," : "") + value(f);
+  };
+  series("t", [&](std::size_t f) { return json_number(frames.t[f]); });
+  series("points", [&](std::size_t f) {
+    std::string row = "[";
+    for (int index = 0; index < n + static_cast<int>(model.tips.size()); ++index) {
+      const Eigen::Vector2d p = at(f, index);
+      row += (index ? "," : "") + page_number(p.x()) + "," + page_number(p.y());
+    }
+    return row + "]";
+  });
+  series("q", [&](std::size_t f) {
+    std::string row = "[";
+    for (int i = 0; i < n; ++i) row += (i ? "," : "") + page_number(frames.q[f][i]);
+    return row + "]";
+  });
+  series("K", [&](std::size_t f) { return page_number(frames.kinetic[f]); });
+  series("P", [&](std::size_t f) { return page_number(frames.potential[f]); });
+  json += "]}";
+
+  // The legend of the coordinates' chart.
+  std::string legend;
+  for (int i = 0; i < n; ++i) {
+    const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+    legend += fmt::format("{}<li><span style=\"background: {}\"></span>{} ({}, {})</li>", i ? "\n" : "",
+                          page_colours()[static_cast<std::size_t>(i) % page_colours().size()], escape::html_text(unicode.print(j.q)),
+                          escape::html_text(j.name), model::traits(j.type).unit);
+  }
+
+  // What the swing is, in a sentence or two.
+  const std::vector<double> q0 = options.q0.empty() ? default_start(model) : options.q0;
+  std::string start;
+  for (std::size_t i = 0; i < q0.size(); ++i) start += (i ? ", " : "") + fmt::format("{:.4g}", q0[i]);
+  std::string note;
+  if (frames.swing) {
+    const FreeSwing& s = *frames.swing;
+    note = fmt::format("Let go at rest from q₀ = ({}) with no joint torques, under gravity{}, integrated by fourth-order Runge-Kutta "
+                       "with a fixed step of {:.4g} s over the header's own forward_dynamics; drawn in {}. The relative energy "
+                       "drift is {:.2g}.",
+                       start, model.has_friction() ? ", friction left out" : "", s.step, frames.view, s.relative_drift);
+    if (s.limit_joint >= 0)
+      note += fmt::format(" The swing stops at t = {:.4g} s, where joint {} ({}) reaches its {} limit.", s.limit_time, s.limit_joint + 1,
+                          escape::html_text(model.joints[static_cast<std::size_t>(s.limit_joint)].name),
+                          s.limit_upper ? "upper" : "lower");
+  } else {
+    note = "Not simulated: " + escape::html_text(frames.not_simulated) + ". The robot is drawn at q₀ = (" + start + "), in " +
+           frames.view + ".";
+  }
+
+  // The equations as `eomgen print` writes them in text.
+  if (options.progress) options.progress("the equations");
+  PrintOptions print_options;
+  print_options.format = Format::text;
+  print_options.only = {Quantity::M, Quantity::c, Quantity::g, Quantity::tau};
+  print_options.progress = options.progress;
+  const bool closed = n <= symbolic::closed_form_max_dof && !model.floating_base;
+  const std::string equations = closed ? print_closed_form(model, print_options) : print_structured(model, print_options);
+  const std::string equations_note =
+      closed ? "M, c, g and τ in closed form, as <code>eomgen print</code> writes them (the PDF report has the derivation step by step)."
+             : fmt::format("With {} joints{} the closed form grows too large to read: the structured form, as <code>eomgen print "
+                           "--structured</code> writes it, intermediate quantities each computed once from earlier ones, then M, c, "
+                           "g and τ over them.",
+                           n, model.floating_base ? " and a floating base" : "");
+
+  std::string byline;
+  for (const std::string* text : {&options.author, &options.course, &options.date})
+    if (!text->empty()) byline += (byline.empty() ? "" : " · ") + escape::html_text(*text);
+  const std::string title = options.title.empty() ? model.name + ": equations of motion" : options.title;
+  return render("report/page.html", embedded_template("report/page.html"),
+                {{"title", escape::html_text(title)},
+                 {"byline", byline.empty() ? "" : "<p class=\"byline\">" + byline + "</p>"},
+                 {"subtitle", "Made by eomgen " EOMGEN_VERSION " with <code>" + escape::html_text(command_line(options)) + "</code>"},
+                 {"description", model.description.empty() ? "" : "<p class=\"description\">" + escape::html_text(model.description) + "</p>"},
+                 {"view_box", view_box},
+                 {"arm_label", escape::html_attribute(model.name + " in " + frames.view)},
+                 {"arm", arm_text},
+                 {"end", json_number(frames.t.back())},
+                 {"swing_note", note},
+                 {"coordinates_legend", legend},
+                 {"equations_note", equations_note},
+                 {"equations", html_lines(equations)},
+                 {"data", escape::script_json(json)}});
 }
 
 }  // namespace eomgen::emit

@@ -14,8 +14,9 @@
 //     emit::Evaluator, checked at every step against the runtime's ABA) until the duration ends or
 //     a joint reaches a limit, the joint angles, K, P and E = K + P, and the drift of E (the
 //     header's kinetic_energy and potential_energy).
-// docs/report.md describes the document. Deterministic: the same model and options give the
-// same bytes.
+// With --html, one HTML page plays the swing beside the equations (report_html). docs/report.md
+// describes the document and the page. Deterministic: the same model and options give the same
+// bytes.
 #pragma once
 
 #include <Eigen/Core>
@@ -114,9 +115,27 @@ struct FreeSwing {
   std::vector<int> outside_at_start;
 };
 
-/// The free swing of `model` without friction, from `options` (q0, duration, step). Throws
-/// EmitError as EmittedDynamics, and where the state stops being finite.
-FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& options);
+/// The free swing of `model` without friction, from `options` (q0, duration, step), sampled
+/// about `samples` times (every steps / samples steps, and at the end). Throws EmitError as
+/// EmittedDynamics, and where the state stops being finite.
+FreeSwing simulate_free_swing(const model::Model& model, const ReportOptions& options, long samples = 300);
+
+/// The free swing as the page of report_html plays it: its frames (the swing sampled 60 times a
+/// second of it, 300 to 1000 times, and at most max_page_frames frames kept), and at each the
+/// points the report's sketch draws, projected as the sketch projects them (onto the plane the
+/// chain lies in during the whole swing, or the isometric view), in m: each joint on its axis
+/// and each tip. The base's origin projects to (0, 0).
+constexpr std::size_t max_page_frames = 2000;
+struct SwingFrames {
+  std::optional<FreeSwing> swing;  // empty where the swing is not simulated: the frames are q0 alone then
+  std::string not_simulated;       // why not (a floating base, a singular M), one line
+  std::vector<double> t;           // s
+  std::vector<Eigen::VectorXd> q;  // at t
+  std::vector<double> kinetic, potential;                 // J, at t (0 where not simulated)
+  std::vector<std::vector<Eigen::Vector2d>> joints, tips;  // [frame][joint], [frame][tip]
+  std::string view;                // the projection in words: "the x-y plane, in which the chain lies"
+};
+SwingFrames swing_frames(const model::Model& model, const ReportOptions& options);
 
 /// A unit as a description writes it (kg, m/s^2, kg*m^2, N m s/rad, kg.m2) in LaTeX's math mode,
 /// its names upright and its powers raised: m/s^2 -> \mathrm{m}/\mathrm{s}^{2}, kg m^2 ->
@@ -126,5 +145,13 @@ std::string unit_math(const std::string& unit);
 
 /// The report as a LaTeX document for pdflatex with amsmath, booktabs, geometry, TikZ and pgfplots.
 std::string report_latex(const model::Model& model, const ReportOptions& options);
+
+/// The report as one HTML page that needs nothing else (templates/report/page.html: no network,
+/// no other file): the free swing of swing_frames() played in SVG, with a play/pause button, a
+/// time slider and charts of the joint coordinates and of K, P and E, beside M, c, g and tau as
+/// `eomgen print` writes them in text (the structured form above symbolic::closed_form_max_dof
+/// joints). The URL's fragment #t=SECONDS shows that time, paused. Every description's text goes
+/// through escape::html_text, the frames' JSON through escape::script_json. Deterministic.
+std::string report_html(const model::Model& model, const ReportOptions& options);
 
 }  // namespace eomgen::emit

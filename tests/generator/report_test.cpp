@@ -1,6 +1,8 @@
 // `eomgen report`: the evaluator of the emitted routines against the runtime, the free swing's
-// energy, and the PDF through the command line (pages, pdflatex's log, bad input, missing tools).
+// energy, the PDF through the command line (pages, pdflatex's log, bad input, missing tools), and
+// the page of --html in headless Chromium (the arm where the simulation has it, no script errors).
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <Eigen/Core>
 #include <chrono>
@@ -613,4 +615,209 @@ TEST_CASE("report: the sketch labels each joint's coordinate, each link's length
         CHECK((dy >= 0.26 || dx >= (width(labels[a].text) + width(labels[b].text)) / 2));
       }
   }
+}
+
+// ---- The page of --html, in a real browser ----
+
+namespace {
+
+/// One run of headless Chromium on `page` at URL fragment `fragment` with `arguments` (--dump-dom,
+/// --screenshot=...), held to 60 s, its profile in the scratch directory; its exit status. The
+/// virtual time budget lets the page's script run to its end before the DOM is dumped.
+int chromium(const eomgen::testing::Scratch& scratch, const std::string& page, const std::string& fragment,
+             const std::string& arguments, const std::string& output) {
+  return run("timeout 60 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir='" +
+             (scratch.dir / "profile").string() + "' --virtual-time-budget=2000 --window-size=1280,900 " + arguments +
+             " 'file://" + page + fragment + "' >'" + output + "' 2>/dev/null");
+}
+
+/// The page's DOM after its script ran, at URL fragment `fragment` (#t=0.25).
+std::string page_dom(const eomgen::testing::Scratch& scratch, const std::string& page, const std::string& fragment) {
+  const std::string dom = (scratch.dir / "dom.html").string();
+  REQUIRE(chromium(scratch, page, fragment, "--dump-dom", dom) == 0);
+  return read_text(dom);
+}
+
+/// The value of attribute `name` of the element with id `id` in `dom`; REQUIREd to be there.
+std::string attribute(const std::string& dom, const std::string& id, const std::string& name) {
+  std::smatch tag;
+  CAPTURE(id);
+  CAPTURE(name);
+  REQUIRE(std::regex_search(dom, tag, std::regex("<[a-z]+ [^>]*id=\"" + id + "\"[^>]*>")));
+  const std::string element = tag.str();
+  std::smatch value;
+  REQUIRE(std::regex_search(element, value, std::regex(" " + name + "=\"([^\"]*)\"")));
+  return value[1];
+}
+
+/// The body's attribute `name` in `dom`.
+std::string body_attribute(const std::string& dom, const std::string& name) {
+  std::smatch tag, value;
+  REQUIRE(std::regex_search(dom, tag, std::regex("<body[^>]*>")));
+  const std::string element = tag.str();
+  CAPTURE(element);
+  REQUIRE(std::regex_search(element, value, std::regex(" " + name + "=\"([^\"]*)\"")));
+  return value[1];
+}
+
+/// The frame the page shows at time t: the nearest, the earlier of two as near.
+std::size_t frame_at(const std::vector<double>& times, double t) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (std::abs(times[k] - t) < std::abs(times[best] - t)) best = k;
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("report: --html writes a page that plays the swing in a browser, the arm where the simulation puts it") {
+  // Chromium is part of the test's tools (scripts/install-deps.sh test): without it this fails.
+  REQUIRE_MESSAGE(run("command -v chromium >/dev/null 2>&1") == 0, "chromium is not on PATH: scripts/install-deps.sh test installs it");
+  const eomgen::testing::Scratch scratch;
+  for (const std::string name : {"planar_2r", "elbow_3r"}) {
+    CAPTURE(name);
+    const std::string page = (scratch.dir / (name + ".html")).string();
+    REQUIRE(run(cli + " report robots/" + name + ".yaml --html '" + page + "' --quiet") == 0);
+    const std::string html = read_text(page);
+    // Self-contained: nothing fetched from anywhere (the one address is SVG's namespace, a name).
+    CHECK(!contains(std::regex_replace(html, std::regex("'http://www\\.w3\\.org/2000/svg'"), ""), "http"));
+    for (const char* fetch : {"src=", "href=", "<link", "url(", "@import", "fetch(", "XMLHttpRequest", "//cdn"}) CHECK(!contains(html, fetch));
+    // The frames the page plays, from the report's own code, and the swing they come from.
+    const eomgen::model::Model model = eomgen::testing::load_robot(name);
+    const eomgen::emit::SwingFrames frames = eomgen::emit::swing_frames(model, eomgen::emit::ReportOptions{});
+    REQUIRE(frames.swing);
+    REQUIRE(frames.t.size() > 100);
+    CHECK(frames.t.size() <= eomgen::emit::max_page_frames);
+    CHECK(frames.t.back() == doctest::Approx(frames.swing->t.back()));
+    const int n = model.dof();
+    double size = 0;
+    for (const auto& joints : frames.joints)
+      for (const Eigen::Vector2d& p : joints) size = std::max(size, p.norm());
+    REQUIRE(size > 0);
+
+    std::vector<std::vector<Eigen::Vector2d>> drawn;
+    std::vector<std::string> screenshots;
+    for (const double t : {0.25, 1.1}) {
+      CAPTURE(t);
+      const std::string fragment = fmt::format("#t={}", t);
+      const std::string dom = page_dom(scratch, page, fragment);
+      CHECK(body_attribute(dom, "data-ready") == "1");  // the script ran to its end
+      CHECK(body_attribute(dom, "data-errors") == "0");
+      const std::size_t k = frame_at(frames.t, t);
+      CHECK(attribute(dom, "arm", "data-frame") == std::to_string(k));
+      CHECK(std::stod(body_attribute(dom, "data-time")) == doctest::Approx(frames.t[k]).epsilon(1e-12));
+      CHECK(std::abs(frames.t[k] - t) < 0.02);
+      // Each joint drawn where the frame has it (the page keeps 6 significant digits).
+      drawn.emplace_back();
+      for (int i = 0; i < n; ++i) {
+        CAPTURE(i);
+        const Eigen::Vector2d p(std::stod(attribute(dom, "joint-" + std::to_string(i + 1), "cx")),
+                                std::stod(attribute(dom, "joint-" + std::to_string(i + 1), "cy")));
+        drawn.back().push_back(p);
+        CHECK((p - frames.joints[k][static_cast<std::size_t>(i)]).norm() < 1e-5 * size);
+      }
+      // The 2R in its x-y plane: joint 2 at L1 (cos theta1, sin theta1), theta1 the swing's at that time.
+      if (name == "planar_2r") {
+        CHECK(frames.view == "the x-y plane, in which the chain lies");
+        const double theta1 = frames.q[k][0];
+        CHECK(std::abs(drawn.back()[1].x() - std::cos(theta1)) < 1e-5);
+        CHECK(std::abs(drawn.back()[1].y() - std::sin(theta1)) < 1e-5);
+        const Eigen::Vector2d tip(std::stod(attribute(dom, "tip-1", "cx")), std::stod(attribute(dom, "tip-1", "cy")));
+        const double theta12 = theta1 + frames.q[k][1];
+        CHECK((tip - Eigen::Vector2d(std::cos(theta1) + std::cos(theta12), std::sin(theta1) + std::sin(theta12))).norm() < 1e-5);
+      }
+      // The link lines end at the joints they join.
+      CHECK(std::abs(std::stod(attribute(dom, "link-" + std::to_string(n - 1), "x2")) - drawn.back()[static_cast<std::size_t>(n - 1)].x()) <
+            1e-9);
+      CHECK(attribute(dom, "clock", "for") == "time");
+      CHECK(contains(dom, fmt::format("t = {:.3f} s", frames.t[k])));
+      const std::string png = (scratch.dir / fmt::format("{}_{}.png", name, screenshots.size())).string();
+      CHECK(chromium(scratch, page, fragment, "--screenshot='" + png + "'", (scratch.dir / "screenshot.log").string()) == 0);
+      const std::string bytes = read_text(png);
+      CHECK(bytes.size() > 10000);
+      CHECK(bytes.rfind("\x89PNG", 0) == 0);
+      screenshots.push_back(bytes);
+      if (const char* keep = std::getenv("EOMGEN_KEEP_SCREENSHOTS"))  // to look at them
+        std::filesystem::copy_file(png, std::filesystem::path(keep) / std::filesystem::path(png).filename(),
+                                   std::filesystem::copy_options::overwrite_existing);
+    }
+    // The arm moved between the two times, and the screenshots show it.
+    double moved = 0;
+    for (int i = 0; i < n; ++i) moved = std::max(moved, (drawn[0][static_cast<std::size_t>(i)] - drawn[1][static_cast<std::size_t>(i)]).norm());
+    CHECK(moved > 0.01 * size);
+    REQUIRE(screenshots.size() == 2);
+    CHECK(screenshots[0] != screenshots[1]);
+  }
+}
+
+TEST_CASE("report: the page shows hostile names as text, and its script runs without errors") {
+  REQUIRE_MESSAGE(run("command -v chromium >/dev/null 2>&1") == 0, "chromium is not on PATH: scripts/install-deps.sh test installs it");
+  const eomgen::testing::Scratch scratch;
+  std::string yaml = named_2r;
+  const std::string script = "</script><script>alert(1)</script>", quotes = "\"'&<>", comment = "<!-- x --> ]]>";
+  yaml = std::regex_replace(yaml, std::regex("name: joint1"), "name: '" + script + "'");
+  yaml = std::regex_replace(yaml, std::regex("name: joint2"), "name: '" + std::regex_replace(quotes, std::regex("'"), "''") + "'");
+  yaml = std::regex_replace(yaml, std::regex("name: named_2r\n"), "name: named_2r\ndescription: '" + comment + " " + script + "'\n");
+  yaml += "tip: {name: '<img src=x onerror=alert(1)>', xyz: [0.5, 0, 0]}\n";
+  const std::string robot = scratch.write("hostile.yaml", yaml);
+  const std::string page = (scratch.dir / "hostile.html").string();
+  REQUIRE(run(cli + " report '" + robot + "' --html '" + page + "' --title '</title><script>alert(2)</script>' --quiet 2>/dev/null") == 0);
+  const std::string html = read_text(page);
+  // Our two scripts (the data and the player), none of the description's.
+  const auto occurrences = [&](const std::string& part) {
+    std::size_t count = 0;
+    for (std::size_t at = html.find(part); at != std::string::npos; at = html.find(part, at + 1)) ++count;
+    return count;
+  };
+  CHECK(occurrences("<script") == 2);
+  CHECK(occurrences("</script>") == 2);
+  CHECK(occurrences("<!--") == 1);  // the page's own comment at its top
+  CHECK(!contains(html, "<img"));
+  CHECK(!contains(html, "alert(1)</"));
+  CHECK(contains(html, "&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt;"));
+  CHECK(contains(html, "&quot;&#39;&amp;&lt;&gt;"));
+  CHECK(contains(html, "&lt;/title&gt;&lt;script&gt;alert(2)&lt;/script&gt;"));
+  // In the browser: the script ran to its end without an error, and the names are text.
+  const std::string dom = page_dom(scratch, page, "#t=0.5");
+  CHECK(body_attribute(dom, "data-ready") == "1");
+  CHECK(body_attribute(dom, "data-errors") == "0");
+  CHECK(!contains(dom, "<img"));
+  CHECK(contains(dom, "&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt;"));
+}
+
+TEST_CASE("report: --html alone or beside -o, and bad input refused with one line and nothing written") {
+  const eomgen::testing::Scratch scratch;
+  const std::string page = (scratch.dir / "r.html").string(), tex = (scratch.dir / "r.tex").string(), err = (scratch.dir / "err").string();
+  // Both from one run: the page and the LaTeX source.
+  REQUIRE(run(cli + " report robots/planar_2r.yaml -o '" + tex + "' --html '" + page + "' --quiet") == 0);
+  CHECK(read_text(page).rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(contains(read_text(tex), "\\section{A free swing}"));
+  // The same options give the same page.
+  const std::string first = read_text(page);
+  REQUIRE(run(cli + " report robots/planar_2r.yaml --html '" + page + "' --quiet") == 0);
+  CHECK(read_text(page) == first);
+  std::filesystem::remove(page);
+  std::filesystem::remove(tex);
+  const auto refused = [&](const std::string& arguments, const std::string& message) {
+    CAPTURE(arguments);
+    CHECK(run(cli + " report robots/planar_2r.yaml " + arguments + " 2>'" + err + "'") == 2);
+    CHECK(read_text(err) == message);
+    CHECK(entries(scratch.dir) == std::vector<std::string>{"err"});
+  };
+  refused("", "eomgen: report: expected -o FILE.pdf, --html FILE.html or both, found neither\n");
+  refused("--html ''", "eomgen: --html: expected a file name, found ''\n");
+  refused("--html '" + page + "' --latex", "eomgen: --latex: applies to -o (the PDF's LaTeX source)\n");
+  refused("--html '" + page + "' -o '" + page + "'", "eomgen: --html: names the file -o writes (" + page + "); give each its own\n");
+  refused("--html '" + page + "' --q0 0.1", "eomgen: --q0: expected 2 values (one per joint of planar_2r), found 1\n");
+  refused("--html '" + page + "' --duration 0", "eomgen: --duration: expected a positive number of seconds, found 0\n");
+  // A directory where the page would go: refused, nothing else written.
+  std::filesystem::create_directory(scratch.dir / "dir.html");
+  CHECK(run(cli + " report robots/planar_2r.yaml --html '" + (scratch.dir / "dir.html").string() + "' --quiet 2>'" + err + "'") != 0);
+  CHECK(contains(read_text(err), "dir.html"));
+  CHECK(std::filesystem::is_empty(scratch.dir / "dir.html"));
+  // A floating base is not simulated: the page draws it at q0 and says why.
+  REQUIRE(run(cli + " report robots/ur5_floating.yaml --html '" + page + "' --quiet") == 0);
+  const std::string floating = read_text(page);
+  CHECK(contains(floating, "Not simulated: a floating base falls freely"));
+  CHECK(contains(floating, "structured form"));
 }
