@@ -324,12 +324,24 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
     for (std::size_t j = 0; j < r.joints.size(); ++j) CHECK(hex(back.joints[j].name.raw()) == hex(r.joints[j]));
     modules.push_back(r.name);
   }
-  // The reports (pdflatex), of the robots that carry names and texts.
+  // The reports (pdflatex) and their pages (--html), of the robots that carry names and texts: a
+  // page holds its own two scripts and comment, and no tag of a name.
   for (const Robot& r : robots)
     if (r.name.rfind("hostile_", 0) == 0) {
       CAPTURE(r.name);
       CHECK(run_in(dir, cli + " report " + quoted(dir / (r.name == "hostile_texts" ? odd_file : r.name + ".yaml")) + " -o " +
-                            quoted(out / (r.name + ".pdf"))) == 0);
+                            quoted(out / (r.name + ".pdf")) + " --html " + quoted(out / (r.name + ".html"))) == 0);
+      const std::string page = eomgen::testing::read_text(out / (r.name + ".html"));
+      const auto count = [&](const std::string& part) {
+        std::size_t found = 0;
+        for (std::size_t at = page.find(part); at != std::string::npos; at = page.find(part, at + 1)) ++found;
+        return found;
+      };
+      CHECK(count("<script") == 2);
+      CHECK(count("</script") == 2);
+      CHECK(count("<!--") == 1);
+      CHECK(count("<img") == 0);
+      CHECK(eomgen::model::invalid_utf8_at(page) == std::string::npos);
     }
 
   // C++: every header in one translation unit; joint_names and frame_names printed as hex.
