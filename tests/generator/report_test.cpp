@@ -783,6 +783,19 @@ TEST_CASE("report: the page shows hostile names as text, and its script runs wit
   CHECK(body_attribute(dom, "data-errors") == "0");
   CHECK(!contains(dom, "<img"));
   CHECK(contains(dom, "&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt;"));
+  // Without a time in the address the swing plays from its start.
+  const std::string playing = page_dom(scratch, page, "");
+  CHECK(body_attribute(playing, "data-ready") == "1");
+  CHECK(body_attribute(playing, "data-errors") == "0");
+  CHECK(contains(playing, "aria-label=\"play or pause the swing\">Pause</button>"));
+  // The error count is no formality: a page whose frames do not parse counts its error, says so
+  // on the page, and is not ready.
+  const std::string broken = scratch.write("broken.html", std::regex_replace(html, std::regex("\"t\":\\[0,"), "\"t\":[x,"));
+  REQUIRE(read_text(broken) != html);
+  const std::string failed = page_dom(scratch, broken, "#t=0.5");
+  CHECK(body_attribute(failed, "data-errors") == "1");
+  CHECK(body_attribute(failed, "data-ready") == "0");
+  CHECK(contains(failed, "The player stopped on an error: "));
 }
 
 TEST_CASE("report: --html alone or beside -o, and bad input refused with one line and nothing written") {
