@@ -828,9 +828,15 @@ TEST_CASE("report: --html alone or beside -o, and bad input refused with one lin
   CHECK(run(cli + " report robots/planar_2r.yaml --html '" + (scratch.dir / "dir.html").string() + "' --quiet 2>'" + err + "'") != 0);
   CHECK(contains(read_text(err), "dir.html"));
   CHECK(std::filesystem::is_empty(scratch.dir / "dir.html"));
-  // A floating base is not simulated: the page draws it at q0 and says why.
+  // A floating base is not simulated: the page draws it at q0 and says why, and its player
+  // takes the one frame.
   REQUIRE(run(cli + " report robots/ur5_floating.yaml --html '" + page + "' --quiet") == 0);
   const std::string floating = read_text(page);
   CHECK(contains(floating, "Not simulated: a floating base falls freely"));
   CHECK(contains(floating, "structured form"));
+  REQUIRE_MESSAGE(run("command -v chromium >/dev/null 2>&1") == 0, "chromium is not on PATH: scripts/install-deps.sh test installs it");
+  const std::string dom = page_dom(scratch, page, "");
+  CHECK(body_attribute(dom, "data-ready") == "1");
+  CHECK(body_attribute(dom, "data-errors") == "0");
+  CHECK(attribute(dom, "arm", "data-frame") == "0");
 }
