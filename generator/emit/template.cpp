@@ -110,6 +110,11 @@ std::string render(std::string_view name, std::string_view text, const std::map<
   return Renderer(name, variables).run(text);
 }
 
+std::string template_lines(std::string text) {
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  return text;
+}
+
 std::string_view embedded_template(std::string_view name) {
   const auto& all = embedded_templates();
   const auto found = all.find(name);

@@ -23,6 +23,10 @@ namespace eomgen::emit {
 /// `text` with its placeholders replaced; `name` says which template an error is in.
 std::string render(std::string_view name, std::string_view text, const std::map<std::string, std::string>& variables);
 
+/// `text`, lines each ending in a newline, without its last newline: the value of a placeholder
+/// alone on its line, which ends the last line itself (and removes its line for an empty value).
+std::string template_lines(std::string text);
+
 /// The template templates/NAME as compiled into eomgen; throws EmitError, listing the known names,
 /// for an unknown one.
 std::string_view embedded_template(std::string_view name);

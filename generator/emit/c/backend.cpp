@@ -6,6 +6,7 @@
 
 #include "emit/backend.hpp"
 #include "emit/escape.hpp"
+#include "emit/template.hpp"
 #include "error.hpp"
 #include "ir/program.hpp"
 
@@ -69,26 +70,17 @@ class CBackend : public Backend {
 };
 
 /// --regressor's NAME_standard_parameters(params, pi) and NAME_base_parameters(pi, beta), after
-/// the regressors.
+/// the regressors: templates/c/regressor_parameters.h around the entries of pi and beta.
 std::string c_parameters(const RegressorRoutines& r, const std::string& name, const std::string& upper, const CodePrinter& printer,
                          const CodePrinter& pi) {
-  std::string out = fmt::format("\n/* pi of the description at the parameters (NULL: the defaults): the bodies' standard parameters,\n"
-                                " * then friction, in {1}_parameter_names' order. */\n"
-                                "static inline void {1}_standard_parameters(const {1}_params* params, double pi[{0}_NUM_PARAMETERS]) {{\n"
-                                "  const {1}_params* p = params ? params : &{1}_default_params;\n  (void)p;\n",
-                                upper, name);
+  std::string pi_entries, beta_entries;
   for (std::size_t c = 0; c < r.pi.size(); ++c) {
     const GiNaC::ex& value = r.regressor.parameters[c].value;
-    out += fmt::format("  pi[{}] = {};\n", c, value.is_zero() ? std::string("0.0") : printer.print(value));
+    pi_entries += fmt::format("pi[{}] = {};\n", c, value.is_zero() ? std::string("0.0") : printer.print(value));
   }
-  out += fmt::format("}}\n\n/* beta = K pi: the base parameters of any pi (physical or not), in {1}_base_parameter_names' order;\n"
-                     " * pi NULL: the description's, {1}_standard_parameters(NULL, pi). */\n"
-                     "static inline void {1}_base_parameters(const double pi[{0}_NUM_PARAMETERS], double beta[{0}_NUM_BASE_PARAMETERS]) {{\n"
-                     "  double defaults[{0}_NUM_PARAMETERS];\n"
-                     "  if (!pi) {{\n    {1}_standard_parameters(&{1}_default_params, defaults);\n    pi = defaults;\n  }}\n",
-                     upper, name);
-  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("  beta[{}] = {};\n", k, pi.print(r.beta[k]));
-  return out + "}\n";
+  for (std::size_t k = 0; k < r.beta.size(); ++k) beta_entries += fmt::format("beta[{}] = {};\n", k, pi.print(r.beta[k]));
+  return render("c/regressor_parameters.h", embedded_template("c/regressor_parameters.h"),
+                {{"name", name}, {"upper", upper}, {"pi", template_lines(pi_entries)}, {"beta", template_lines(beta_entries)}});
 }
 
 std::string CBackend::text(const Unit& unit) const {
@@ -101,39 +93,27 @@ std::string CBackend::text(const Unit& unit) const {
   const CodePrinter regressor = regressor_printer(printer, unit, index);
   std::string upper;
   for (const char ch : name) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  std::string out = "/*\n";
-  for (const std::string& line : banner(unit, "C99", Indexing::zero_based, escape::c_comment)) out += (line.empty() ? " *" : " * " + line) + "\n";
-  out += " *\n * Every function takes plain arrays (q: NQ entries, qd, qdd and tau: NV), the parameters (NULL: the\n"
-         " * defaults) and writes its results to the arrays given last, matrices row-major. No allocation,\n"
-         " * no loops; <math.h> only. A per-frame function returns -1 for a frame out of range, else 0.\n";
-  if (unit.regressor)
-    out += " * The regressors take no parameters (the description's geometry is in them, at which the base\n"
-           " * parameters hold): tau = Y_b beta for Y_b of NAME_base_regressor (NV x NUM_BASE_PARAMETERS,\n"
-           " * row-major) and beta of NAME_base_parameters.\n";
-  out += " */\n";
-  out += fmt::format("#ifndef EOMGEN_{0}_H\n#define EOMGEN_{0}_H\n\n#include <math.h>\n\n", upper);
-  out += fmt::format("#define {0}_NQ {1}\n#define {0}_NV {2}\n#define {0}_NUM_JOINTS {3}\n#define {0}_NUM_FRAMES {4}\n"
-                     "#define {0}_FLOATING_BASE {5}\n#define {0}_HAS_FRICTION {6}\n\n",
-                     upper, model.nq(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? 1 : 0, model.has_friction() ? 1 : 0);
+  // The banner's lines after the template's " ": "* line", or "*" alone for an empty one.
+  std::string banner_lines;
+  for (const std::string& line : banner(unit, "C99", Indexing::zero_based, escape::c_comment)) banner_lines += (line.empty() ? "*" : "* " + line) + "\n";
+  std::string regressor_note, regressor_constants;
   if (unit.regressor) {
+    regressor_note = render("c/regressor_note.h", embedded_template("c/regressor_note.h"), {});
     const auto [standard, base] = parameter_name_lists(*unit.regressor, escape::c_string);
-    out += fmt::format("/* --regressor: the standard parameters pi (regressor, standard_parameters) and the base\n"
-                       " * parameters beta (base_regressor, base_parameters), in these orders. */\n"
-                       "#define {0}_NUM_PARAMETERS {1}\n#define {0}_NUM_BASE_PARAMETERS {2}\n"
-                       "static const char* const {3}_parameter_names[{0}_NUM_PARAMETERS] = {{{4}}};\n"
-                       "static const char* const {3}_base_parameter_names[{0}_NUM_BASE_PARAMETERS] = {{{5}}};\n\n",
-                       upper, unit.regressor->pi.size(), unit.regressor->beta.size(), name, standard, base);
+    regressor_constants = render("c/regressor_constants.h", embedded_template("c/regressor_constants.h"),
+                                 {{"name", name}, {"upper", upper}, {"num_parameters", std::to_string(unit.regressor->pi.size())},
+                                  {"num_base_parameters", std::to_string(unit.regressor->beta.size())},
+                                  {"parameter_names", standard}, {"base_parameter_names", base}});
   }
   std::string fields, defaults;
   for (const model::Parameter& par : model.parameters) {
     const model::Text comment = parameter_comment(par);
-    fields += fmt::format("  double {};{}\n", par.name, comment.empty() ? "" : " /* " + escape::c_comment(comment) + " */");
+    fields += fmt::format("double {};{}\n", par.name, comment.empty() ? "" : " /* " + escape::c_comment(comment) + " */");
     defaults += (defaults.empty() ? "" : ", ") + cpp_double(par.value);
   }
-  if (fields.empty()) fields = "  int none; /* the model has no parameters */\n", defaults = "0";
-  out += fmt::format("/* The model's parameters. */\ntypedef struct {{\n{}}} {}_params;\n\n", fields, name);
-  out += fmt::format("/* The description's values. */\nstatic const {0}_params {0}_default_params = {{{1}}};\n\n", name, defaults);
-  out += fmt::format("static inline double {}_sign(double x) {{ return (double)((x > 0) - (x < 0)); }}\n", name);
+  // C has no empty struct.
+  if (fields.empty()) fields = "int none; /* the model has no parameters */\n", defaults = "0";
+  std::string out;
   for (const ir::HeaderFunction& f : unit.functions) {
     if (f.routines.empty()) {
       out += fmt::format("\n/* {}: not defined: {}. */\n", f.signature->name, escape::c_comment(f.reason));
@@ -164,8 +144,21 @@ std::string CBackend::text(const Unit& unit) const {
     out += "  } else {\n    return -1;\n  }\n  return 0;\n}\n";
   }
   if (unit.regressor) out += c_parameters(*unit.regressor, name, upper, printer, pi_printer(unit, index));
-  out += fmt::format("\n#endif /* EOMGEN_{}_H */\n", upper);
-  return out;
+  return render("c/header.h", embedded_template("c/header.h"),
+                {{"banner", template_lines(banner_lines)},
+                 {"regressor_note", template_lines(regressor_note)},
+                 {"upper", upper},
+                 {"name", name},
+                 {"nq", std::to_string(model.nq())},
+                 {"nv", std::to_string(model.nv())},
+                 {"num_joints", std::to_string(model.coordinates())},
+                 {"num_frames", std::to_string(model.tips.size())},
+                 {"floating_base", model.floating_base ? "1" : "0"},
+                 {"has_friction", model.has_friction() ? "1" : "0"},
+                 {"regressor_constants", template_lines(regressor_constants)},
+                 {"fields", template_lines(fields)},
+                 {"defaults", defaults},
+                 {"functions", template_lines(out)}});
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "emit/backend.hpp"
 #include "emit/escape.hpp"
+#include "emit/template.hpp"
 #include "error.hpp"
 
 namespace eomgen::emit {
@@ -57,22 +58,16 @@ class MatlabBackend : public Backend {
   std::string text(const Unit& unit) const override;
 };
 
-/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors.
+/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors:
+/// templates/matlab/regressor_parameters.m around the entries of pi and beta.
 std::string matlab_parameters(const RegressorRoutines& r, const std::string& name, const CodePrinter& printer, const CodePrinter& pi) {
-  std::string out = fmt::format("\n    function pi = standard_parameters(p)\n"
-                                "      % pi of the description at the Params: the bodies' standard parameters, then friction.\n"
-                                "      if nargin < 1 || isempty(p), p = {}.default_params(); end\n      pi = zeros({}, 1);\n",
-                                name, r.pi.size());
+  std::string pi_entries, beta_entries;
   for (std::size_t c = 0; c < r.pi.size(); ++c)
-    if (!r.regressor.parameters[c].value.is_zero()) out += fmt::format("      pi({}) = {};\n", c + 1, printer.print(r.regressor.parameters[c].value));
-  out += fmt::format("    end\n\n    function beta = base_parameters(pi)\n"
-                     "      % beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n"
-                     "      % pi omitted or []: the description's, standard_parameters().\n"
-                     "      if nargin < 1 || isempty(pi), pi = {0}.standard_parameters(); end\n"
-                     "      {0}.check_size('base_parameters', 'pi', pi, {0}.num_parameters);\n      beta = zeros({1}, 1);\n",
-                     name, r.beta.size());
-  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("      beta({}) = {};\n", k + 1, pi.print(r.beta[k]));
-  return out + "    end\n";
+    if (!r.regressor.parameters[c].value.is_zero()) pi_entries += fmt::format("pi({}) = {};\n", c + 1, printer.print(r.regressor.parameters[c].value));
+  for (std::size_t k = 0; k < r.beta.size(); ++k) beta_entries += fmt::format("beta({}) = {};\n", k + 1, pi.print(r.beta[k]));
+  return render("matlab/regressor_parameters.m", embedded_template("matlab/regressor_parameters.m"),
+                {{"name", name}, {"num_parameters", std::to_string(r.pi.size())}, {"num_base_parameters", std::to_string(r.beta.size())},
+                 {"pi", template_lines(pi_entries)}, {"beta", template_lines(beta_entries)}});
 }
 
 std::string MatlabBackend::text(const Unit& unit) const {
@@ -102,45 +97,26 @@ std::string MatlabBackend::text(const Unit& unit) const {
     return fmt::format("{0}if N == 1\n{1}{0}else\n{2}{3}{0}end\n", indent,
                        array_body(r, reg ? regressor : printer, indent + "  ", matlab_syntax, model.parameters), reshape, rows);
   };
-  std::string out = fmt::format("classdef {}\n", name);
-  for (const std::string& line : banner(unit, "MATLAB / GNU Octave", Indexing::one_based, escape::matlab_comment)) out += (line.empty() ? "  %" : "  % " + line) + "\n";
-  out += "  %\n"
-         "  % Every function is a static method, NAME.function(q, qd, ..., p): vectors (rows or columns) of\n"
-         "  % nq and nv entries in, column vectors and matrices out, several results as several outputs.\n"
-         "  % p is a struct like NAME.default_params(), which it defaults to. A per-frame function takes the\n"
-         "  % frame 1..num_frames after the vectors. Straight-line code, no toolbox.\n"
-         "  % N states at once: N x nq and N x nv matrices, a row a state (a vector among them holds for\n"
-         "  % every row), give N results in one call: N x 1 for a scalar, N x rows for a vector (row k state\n"
-         "  % k's) and rows x cols x N for a matrix (page k state k's, M(:, :, k)). A matrix of one row is\n"
-         "  % one state (a vector).\n";
-  if (unit.regressor)
-    out += "  % The regressors take no p (the description's geometry is in them, at which the base parameters\n"
-           "  % hold): tau = NAME.base_regressor(q, qd, qdd) * NAME.base_parameters().\n";
-  out += "\n";
+  // The banner's lines after the template's "  ": "% line", or "%" alone for an empty one.
+  std::string banner_lines;
+  for (const std::string& line : banner(unit, "MATLAB / GNU Octave", Indexing::one_based, escape::matlab_comment))
+    banner_lines += (line.empty() ? "%" : "% " + line) + "\n";
   const auto [joints, frames] = name_lists(unit.model, escape::matlab_string);
-  out += fmt::format("  properties (Constant)\n    nq = {};\n    nv = {};\n    dof = {};\n    num_joints = {};\n    num_frames = {};\n"
-                     "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n",
-                     model.nq(), model.nv(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? "true" : "false",
-                     model.has_friction() ? "true" : "false", joints, frames);
+  std::string regressor_note, regressor_constants;
   if (unit.regressor) {
+    regressor_note = render("matlab/regressor_note.m", embedded_template("matlab/regressor_note.m"), {});
     const auto [standard, base] = parameter_name_lists(*unit.regressor, escape::matlab_string);
-    out += fmt::format("    % --regressor: the standard parameters pi (regressor, standard_parameters) and the base\n"
-                       "    % parameters beta (base_regressor, base_parameters), in these orders.\n"
-                       "    num_parameters = {};\n    parameter_names = {{{}}};\n    num_base_parameters = {};\n    base_parameter_names = {{{}}};\n",
-                       unit.regressor->pi.size(), standard, unit.regressor->beta.size(), base);
+    regressor_constants = render("matlab/regressor_constants.m", embedded_template("matlab/regressor_constants.m"),
+                                 {{"num_parameters", std::to_string(unit.regressor->pi.size())}, {"parameter_names", standard},
+                                  {"num_base_parameters", std::to_string(unit.regressor->beta.size())}, {"base_parameter_names", base}});
   }
-  out += "  end\n\n";
-  out += "  methods (Static)\n";
-  out += "    function p = default_params()\n      % The model's parameters, with the description's defaults.\n";
-  if (model.parameters.empty()) {
-    out += "      p = struct();\n";
-  } else {
-    for (const model::Parameter& par : model.parameters) {
-      const model::Text comment = parameter_comment(par);
-      out += fmt::format("      p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + escape::matlab_comment(comment));
-    }
+  // default_params: an empty struct for a model without parameters.
+  std::string params = model.parameters.empty() ? "p = struct();\n" : "";
+  for (const model::Parameter& par : model.parameters) {
+    const model::Text comment = parameter_comment(par);
+    params += fmt::format("p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + escape::matlab_comment(comment));
   }
-  out += "    end\n";
+  std::string out;
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
@@ -179,30 +155,21 @@ std::string MatlabBackend::text(const Unit& unit) const {
                        name, f.signature->name, name);
   }
   if (unit.regressor) out += matlab_parameters(*unit.regressor, name, printer, pi_printer(unit, index));
-  out += "  end\n\n  methods (Static, Access = private)\n";
-  out += "    function check_size(function_name, input, x, n)\n"
-         "      if numel(x) ~= n\n"
-         "        error('eomgen:size', '%s: %s has %d entries, expected %d', function_name, input, numel(x), n);\n"
-         "      end\n    end\n\n"
-         "    function N = states(function_name, input, x, n, N)\n"
-         "      % The states of x, given N of the inputs before it: one for a vector of n entries (a row or\n"
-         "      % a column), size(x, 1) for an N x n matrix (a row a state), which the others match.\n"
-         "      if isvector(x) && numel(x) == n\n"
-         "        return;\n"
-         "      elseif isvector(x) || isempty(x)\n"
-         "        error('eomgen:size', '%s: %s has %d entries, expected %d', function_name, input, numel(x), n);\n"
-         "      elseif ndims(x) > 2\n"
-         "        error('eomgen:size', '%s: %s has %d dimensions, expected a vector of %d entries or an N x %d matrix', ...\n"
-         "              function_name, input, ndims(x), n, n);\n"
-         "      elseif size(x, 2) ~= n\n"
-         "        error('eomgen:size', '%s: %s is %d x %d, expected %d columns (an N x %d matrix: N states, one a row)', ...\n"
-         "              function_name, input, size(x, 1), size(x, 2), n, n);\n"
-         "      elseif N > 1 && size(x, 1) ~= N\n"
-         "        error('eomgen:size', '%s: %s has %d rows (states), the inputs before it %d', function_name, input, size(x, 1), N);\n"
-         "      end\n"
-         "      N = size(x, 1);\n"
-         "    end\n  end\nend\n";
-  return out;
+  return render("matlab/class.m", embedded_template("matlab/class.m"),
+                {{"name", name},
+                 {"banner", template_lines(banner_lines)},
+                 {"regressor_note", template_lines(regressor_note)},
+                 {"nq", std::to_string(model.nq())},
+                 {"nv", std::to_string(model.nv())},
+                 {"num_joints", std::to_string(model.coordinates())},
+                 {"num_frames", std::to_string(model.tips.size())},
+                 {"floating_base", model.floating_base ? "true" : "false"},
+                 {"has_friction", model.has_friction() ? "true" : "false"},
+                 {"joint_names", joints},
+                 {"frame_names", frames},
+                 {"regressor_constants", template_lines(regressor_constants)},
+                 {"params", template_lines(params)},
+                 {"functions", template_lines(out)}});
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "emit/backend.hpp"
 #include "emit/escape.hpp"
+#include "emit/template.hpp"
 #include "error.hpp"
 
 namespace eomgen::emit {
@@ -82,22 +83,16 @@ class PythonBackend : public Backend {
   std::string text(const Unit& unit) const override;
 };
 
-/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors.
+/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors:
+/// templates/python/regressor_parameters.py around the entries of pi and beta.
 std::string python_parameters(const RegressorRoutines& r, const CodePrinter& printer, const CodePrinter& pi) {
-  std::string out = "\n\ndef standard_parameters(p=None):\n"
-                    "    \"\"\"pi of the description at the Params: the bodies' standard parameters, then friction.\"\"\"\n"
-                    "    p = _DEFAULT if p is None else p\n";
-  out += fmt::format("    pi = np.zeros({})\n", r.pi.size());
+  std::string pi_entries, beta_entries;
   for (std::size_t c = 0; c < r.pi.size(); ++c)
-    if (!r.regressor.parameters[c].value.is_zero()) out += fmt::format("    pi[{}] = {}\n", c, printer.print(r.regressor.parameters[c].value));
-  out += "    return pi\n\n\ndef base_parameters(pi=None):\n"
-         "    \"\"\"beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n\n"
-         "    pi None: the description's, standard_parameters().\n    \"\"\"\n"
-         "    pi = standard_parameters() if pi is None else pi\n"
-         "    _check(\"base_parameters\", \"pi\", pi, num_parameters)\n";
-  out += fmt::format("    beta = np.zeros({})\n", r.beta.size());
-  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("    beta[{}] = {}\n", k, pi.print(r.beta[k]));
-  return out + "    return beta\n";
+    if (!r.regressor.parameters[c].value.is_zero()) pi_entries += fmt::format("pi[{}] = {}\n", c, printer.print(r.regressor.parameters[c].value));
+  for (std::size_t k = 0; k < r.beta.size(); ++k) beta_entries += fmt::format("beta[{}] = {}\n", k, pi.print(r.beta[k]));
+  return render("python/regressor_parameters.py", embedded_template("python/regressor_parameters.py"),
+                {{"num_parameters", std::to_string(r.pi.size())}, {"num_base_parameters", std::to_string(r.beta.size())},
+                 {"pi", template_lines(pi_entries)}, {"beta", template_lines(beta_entries)}});
 }
 
 std::string PythonBackend::text(const Unit& unit) const {
@@ -106,92 +101,38 @@ std::string PythonBackend::text(const Unit& unit) const {
   CodePrinter printer(spellings(unit, index, "p."));
   printer.rename_function("csgn", "sign");
   const CodePrinter regressor = regressor_printer(printer, unit, index);
-  std::string out = "\"\"\"";
-  for (const std::string& line : banner(unit, "Python with NumPy", Indexing::zero_based, escape::python_docstring)) out += line + "\n";
-  out += "\nEvery function takes NumPy arrays (or sequences) of the sizes nq and nv and returns floats or\n"
-         "NumPy arrays; several results come as a tuple, in the order the docstring names them.\n"
-         "N states at once: (N, nq) and (N, nv) arrays, a row a state (a vector among them holds for\n"
-         "every row), give N results in one call: (N,) for a float, (N, rows) for a vector and\n"
-         "(N, rows, cols) for a matrix, row k state k's.\n";
-  if (unit.regressor)
-    out += "The regressors take no Params (the description's geometry is in them, at which the base\n"
-           "parameters hold): tau = base_regressor(q, qd, qdd) @ base_parameters().\n";
-  out += "\"\"\"\n\n";
-  out += "import numpy as np\nfrom numpy import cos, sign, sin, sqrt\n\n";
-  out += fmt::format("nq = {}\nnv = {}\ndof = nv\nnum_joints = {}\nfloating_base = {}\nhas_friction = {}\n", model.nq(), model.nv(),
-                     model.coordinates(), model.floating_base ? "True" : "False", model.has_friction() ? "True" : "False");
+  std::string banner_lines;
+  for (const std::string& line : banner(unit, "Python with NumPy", Indexing::zero_based, escape::python_docstring)) banner_lines += line + "\n";
   const auto [joints, frames] = name_lists(unit.model, escape::python_string);
-  out += fmt::format("joint_names = [{}]\nframe_names = [{}]\nnum_frames = len(frame_names)\n", joints, frames);
+  // base_parameters' pi is one vector, not a state: _check reads it so.
+  std::string regressor_note, regressor_constants, regressor_check;
   if (unit.regressor) {
+    regressor_note = render("python/regressor_note.py", embedded_template("python/regressor_note.py"), {});
     const auto [standard, base] = parameter_name_lists(*unit.regressor, escape::python_string);
-    out += fmt::format("# --regressor: the standard parameters pi (regressor, standard_parameters) and the base parameters\n"
-                       "# beta (base_regressor, base_parameters), in these orders.\n"
-                       "num_parameters = {}\nparameter_names = [{}]\nnum_base_parameters = {}\nbase_parameter_names = [{}]\n",
-                       unit.regressor->pi.size(), standard, unit.regressor->beta.size(), base);
+    regressor_constants = render("python/regressor_constants.py", embedded_template("python/regressor_constants.py"),
+                                 {{"num_parameters", std::to_string(unit.regressor->pi.size())}, {"parameter_names", standard},
+                                  {"num_base_parameters", std::to_string(unit.regressor->beta.size())}, {"base_parameter_names", base}});
+    regressor_check = render("python/regressor_check.py", embedded_template("python/regressor_check.py"), {});
   }
-  out += "\n\n";
-  out += "class Params:\n    \"\"\"The model's parameters, with the description's defaults.\"\"\"\n\n";
-  if (model.parameters.empty()) {
-    out += "    pass\n";
-  } else {
+  // Params: a class without fields has only `pass`.
+  std::string params = "pass\n";
+  if (!model.parameters.empty()) {
     std::string args, body;
     for (const model::Parameter& par : model.parameters) {
       args += fmt::format(", {}={}", par.name, cpp_double(par.value));
       const model::Text comment = parameter_comment(par);
-      body += fmt::format("        self.{} = {}{}\n", par.name, par.name, comment.empty() ? "" : "  # " + escape::python_comment(comment));
+      body += fmt::format("    self.{} = {}{}\n", par.name, par.name, comment.empty() ? "" : "  # " + escape::python_comment(comment));
     }
-    out += fmt::format("    def __init__(self{}):\n{}", args, body);
+    params = fmt::format("def __init__(self{}):\n{}", args, body);
   }
-  out += "\n\n_DEFAULT = Params()\n\n\n";
-  // base_parameters' pi: one vector, not a state.
-  if (unit.regressor)
-    out += "def _check(function, name, x, size):\n"
-           "    if len(x) != size:\n"
-           "        raise ValueError(f\"{function}: {name} has {len(x)} entries, expected {size}\")\n\n\n";
-  // One state: each input as given, read entry by entry. N states: _states reads each (N, size)
-  // input transposed, so that x[k] is entry k of the N states (a row of N, contiguous), and each
-  // function computes every statement once on N values.
-  out += "_ndarray = np.ndarray\n_arrays = (list, tuple, np.ndarray)\n\n\n"
-         "def _vector(x, size):\n"
-         "    \"\"\"Whether x is one state's vector of size entries (1-D), read as given.\"\"\"\n"
-         "    if type(x) is _ndarray:\n"
-         "        return x.ndim == 1 and len(x) == size\n"
-         "    return len(x) == size and not isinstance(x[0], _arrays)\n\n\n"
-         "def _states(function, names, sizes, *xs):\n"
-         "    \"\"\"The inputs of N states and n = (N,), or of one and n = (): an (N, size) array holds N\n"
-         "    states, a row each, and is read transposed (x[k]: entry k of the N states); a vector of size\n"
-         "    entries is one state, as given, and with N states of another input it holds for each.\n"
-         "    \"\"\"\n"
-         "    out, n, first = [], (), None\n"
-         "    for name, size, x in zip(names, sizes, xs):\n"
-         "        a = np.asarray(x, dtype=float)\n"
-         "        if a.ndim <= 1:\n"
-         "            if a.size != size:\n"
-         "                raise ValueError(f\"{function}: {name} has {a.size} entries, expected {size}\")\n"
-         "            out.append(x)\n"
-         "            continue\n"
-         "        if a.ndim > 2:\n"
-         "            raise ValueError(f\"{function}: {name} has shape {a.shape}, expected ({size},) for one state or (N, {size}) for N\")\n"
-         "        if a.shape[1] != size:\n"
-         "            raise ValueError(f\"{function}: {name} has {a.shape[1]} columns, expected {size} (an (N, {size}) array: N states, one a row)\")\n"
-         "        if n and len(a) != n[0]:\n"
-         "            raise ValueError(f\"{function}: {name} has {len(a)} rows (states), {first} has {n[0]}\")\n"
-         "        out.append(a.T.copy())\n"
-         "        n, first = (len(a),), first or name\n"
-         "    return (*out, n)\n\n\n";
+  // One state: each input as given, read entry by entry. N states: the module's _states reads
+  // each (N, size) input transposed, so that x[k] is entry k of the N states (a row of N,
+  // contiguous), and each function computes every statement once on N values.
   // Blocks: each statement on 100,000 states made and freed arrays of 800 kB, which glibc maps
   // afresh each time (above its 128 kB threshold) and the kernel clears page by page: the 2R's
-  // mass_matrix took 19 ms, 0.4 ms with the allocator told to keep its memory. Blocks of 8,192
-  // states (64 kB arrays) stay in the memory it reuses, and in the cache.
-  out += "# States per block of a call on more: arrays of 64 kB, which the allocator reuses (larger ones it\n"
-         "# maps afresh and the kernel clears each time) and which stay in the cache.\n"
-         "_block = 8192\n\n\n"
-         "def _blocks(f, N, xs, extra):\n"
-         "    \"\"\"f on N states, _block at a time, its results joined: inputs as _states returns them.\"\"\"\n"
-         "    parts = [f(*[x.T[k:k + _block] if np.ndim(x) == 2 else x for x in xs], *extra) for k in range(0, N, _block)]\n"
-         "    if isinstance(parts[0], tuple):\n"
-         "        return tuple(np.concatenate(r) for r in zip(*parts))\n"
-         "    return np.concatenate(parts)\n";
+  // mass_matrix took 19 ms, 0.4 ms with the allocator told to keep its memory. The module's
+  // _blocks of 8,192 states (64 kB arrays) stay in the memory it reuses, and in the cache.
+  std::string out;
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
@@ -234,7 +175,20 @@ std::string PythonBackend::text(const Unit& unit) const {
     out += fmt::format("    raise ValueError(f\"{}: frame {{frame}} is not one of 0..{{num_frames - 1}}\")\n", f.signature->name);
   }
   if (unit.regressor) out += python_parameters(*unit.regressor, printer, pi_printer(unit, index));
-  return out;
+  return render("python/module.py", embedded_template("python/module.py"),
+                {{"banner", template_lines(banner_lines)},
+                 {"regressor_note", template_lines(regressor_note)},
+                 {"nq", std::to_string(model.nq())},
+                 {"nv", std::to_string(model.nv())},
+                 {"num_joints", std::to_string(model.coordinates())},
+                 {"floating_base", model.floating_base ? "True" : "False"},
+                 {"has_friction", model.has_friction() ? "True" : "False"},
+                 {"joint_names", joints},
+                 {"frame_names", frames},
+                 {"regressor_constants", template_lines(regressor_constants)},
+                 {"params", template_lines(params)},
+                 {"regressor_check", template_lines(regressor_check)},
+                 {"functions", template_lines(out)}});
 }
 
 }  // namespace
