@@ -1,5 +1,6 @@
 // NAME.h: C99 over plain arrays, one static inline function per routine, NAME_ prefixed, from the
-// same routines as every language.
+// same routines as every language. The code here computes the file's values; its fixed text is in
+// templates/c/.
 #include <fmt/format.h>
 
 #include <cctype>
@@ -95,7 +96,8 @@ std::string CBackend::text(const Unit& unit) const {
   for (const char ch : name) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   // The banner's lines after the template's " ": "* line", or "*" alone for an empty one.
   std::string banner_lines;
-  for (const std::string& line : banner(unit, "C99", Indexing::zero_based, escape::c_comment)) banner_lines += (line.empty() ? "*" : "* " + line) + "\n";
+  for (const std::string& line : banner(unit, "C99", Indexing::zero_based, escape::c_comment))
+    banner_lines += (line.empty() ? "*" : "* " + line) + "\n";
   std::string regressor_note, regressor_constants;
   if (unit.regressor) {
     regressor_note = render("c/regressor_note.h", embedded_template("c/regressor_note.h"), {});
@@ -114,9 +116,11 @@ std::string CBackend::text(const Unit& unit) const {
   // C has no empty struct.
   if (fields.empty()) fields = "int none; /* the model has no parameters */\n", defaults = "0";
   std::string out;
+  // Each function: templates/c/function.h around its signature's parts and its body, a per-frame
+  // one's frames dispatched by an if chain that templates/c/frames.h ends.
   for (const ir::HeaderFunction& f : unit.functions) {
     if (f.routines.empty()) {
-      out += fmt::format("\n/* {}: not defined: {}. */\n", f.signature->name, escape::c_comment(f.reason));
+      out += render("c/undefined.h", embedded_template("c/undefined.h"), {{"function", f.signature->name}, {"reason", escape::c_comment(f.reason)}});
       continue;
     }
     const ir::Signature& sig = *f.signature;
@@ -129,19 +133,24 @@ std::string CBackend::text(const Unit& unit) const {
     const bool scalar = sig.scalar();
     if (!scalar)
       for (const ir::Output& o : first.outputs) args += fmt::format(", double {}[{}]", o.name, o.rows * o.cols);
-    out += fmt::format("\n/* {}{} */\nstatic inline {} {}_{}({}) {{\n", sig.doc, f.routines.size() == 1 ? " " + first.ops().text() + "." : "",
-                       scalar ? "double" : sig.per_frame ? "int" : "void", name, f.signature->name, args);
-    if (sig.params) out += fmt::format("  const {0}_params* p = params ? params : &{0}_default_params;\n  (void)p;\n", name);
-    for (const ir::Input in : sig.inputs) out += fmt::format("  (void){};\n", ir::name(in));
+    std::string prologue = sig.params ? render("c/params.h", embedded_template("c/params.h"), {{"name", name}}) : "";
+    for (const ir::Input in : sig.inputs) prologue += fmt::format("  (void){};\n", ir::name(in));
+    std::string code;
     if (!sig.per_frame) {
-      out += body(first, is_regressor(f) ? regressor : printer, "  ") + "}\n";
-      continue;
+      code = body(first, is_regressor(f) ? regressor : printer, "  ");
+    } else {
+      for (std::size_t k = 0; k < f.routines.size(); ++k)
+        code += fmt::format("  {}if (frame == {}) {{\n", k == 0 ? "" : "} else ", k) + body(*f.routines[k], printer, "    ");
+      code += render("c/frames.h", embedded_template("c/frames.h"), {});
     }
-    for (std::size_t k = 0; k < f.routines.size(); ++k) {
-      out += fmt::format("  {}if (frame == {}) {{\n", k == 0 ? "" : "} else ", k);
-      out += body(*f.routines[k], printer, "    ");
-    }
-    out += "  } else {\n    return -1;\n  }\n  return 0;\n}\n";
+    out += render("c/function.h", embedded_template("c/function.h"),
+                  {{"doc", sig.doc + (f.routines.size() == 1 ? " " + first.ops().text() + "." : "")},
+                   {"result", scalar ? "double" : sig.per_frame ? "int" : "void"},
+                   {"name", name},
+                   {"function", f.signature->name},
+                   {"args", args},
+                   {"prologue", template_lines(prologue)},
+                   {"body", template_lines(code)}});
   }
   if (unit.regressor) out += c_parameters(*unit.regressor, name, upper, printer, pi_printer(unit, index));
   return render("c/header.h", embedded_template("c/header.h"),

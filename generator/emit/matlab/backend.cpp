@@ -1,5 +1,6 @@
 // NAME.m: MATLAB / GNU Octave, one classdef whose static methods are the functions (indices
-// 1-based), from the same routines as every language.
+// 1-based), from the same routines as every language. The code here computes the class's values;
+// its fixed text is in templates/matlab/.
 #include <fmt/format.h>
 
 #include "emit/backend.hpp"
@@ -117,42 +118,51 @@ std::string MatlabBackend::text(const Unit& unit) const {
     params += fmt::format("p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + escape::matlab_comment(comment));
   }
   std::string out;
+  // Each function: templates/matlab/function.m around its signature's parts and its body, a
+  // per-frame one's frames dispatched by an if chain that templates/matlab/frames.m ends.
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
     for (const ir::Input in : sig.inputs) args += (args.empty() ? "" : ", ") + std::string(ir::name(in));
     if (sig.per_frame) args += ", frame";
     if (sig.params) args += ", p";
+    if (f.routines.empty()) {
+      out += render("matlab/undefined.m", embedded_template("matlab/undefined.m"),
+                    {{"name", name}, {"function", f.signature->name}, {"args", args}, {"doc", sig.doc},
+                     {"reason", escape::matlab_comment(f.reason)}, {"message", escape::matlab_string(f.signature->name + ": " + f.reason)}});
+      continue;
+    }
     std::string results;
-    if (f.routines.empty() || sig.scalar()) {
-      results = f.routines.empty() ? "varargout" : f.routines[0]->outputs[0].name;
+    if (sig.scalar()) {
+      results = f.routines[0]->outputs[0].name;
     } else {
       for (const ir::Output& o : f.routines[0]->outputs) results += (results.empty() ? "" : ", ") + o.name;
       if (f.routines[0]->outputs.size() > 1) results = "[" + results + "]";
     }
-    out += fmt::format("\n    function {} = {}({})\n      % {}\n", results, f.signature->name, args, sig.doc);
-    if (f.routines.empty()) {
-      out += fmt::format("      % Not defined: {}.\n      error('{}:undefined', '%s', {});\n    end\n", escape::matlab_comment(f.reason), name,
-                         escape::matlab_string(f.signature->name + ": " + f.reason));
-      continue;
-    }
-    if (f.routines.size() == 1) out += fmt::format("      % {}.\n", f.routines[0]->ops().text());
+    std::string prologue;
     for (std::size_t k = 0; k < sig.inputs.size(); ++k)
-      out += fmt::format("      N = {}.states('{}', '{}', {}, {}, {});\n", name, f.signature->name, ir::name(sig.inputs[k]), ir::name(sig.inputs[k]),
-                         input_size(sig.inputs[k], name + ".nq", name + ".nv"), k == 0 ? "1" : "N");
+      prologue += fmt::format("      N = {}.states('{}', '{}', {}, {}, {});\n", name, f.signature->name, ir::name(sig.inputs[k]), ir::name(sig.inputs[k]),
+                              input_size(sig.inputs[k], name + ".nq", name + ".nv"), k == 0 ? "1" : "N");
     const std::size_t given = sig.inputs.size() + (sig.per_frame ? 1 : 0);
-    if (sig.per_frame) out += fmt::format("      if nargin < {}, frame = 1; end\n", given);
-    if (sig.params) out += fmt::format("      if nargin < {} || isempty(p), p = {}.default_params(); end\n", given + 1, name);
+    if (sig.per_frame) prologue += fmt::format("      if nargin < {}, frame = 1; end\n", given);
+    if (sig.params)
+      prologue += render("matlab/params.m", embedded_template("matlab/params.m"), {{"given", std::to_string(given + 1)}, {"name", name}});
+    std::string code;
     if (!sig.per_frame) {
-      out += routine(f, *f.routines[0], "      ") + "    end\n";
-      continue;
+      code = routine(f, *f.routines[0], "      ");
+    } else {
+      for (std::size_t k = 0; k < f.routines.size(); ++k)
+        code += fmt::format("      {} frame == {}\n", k == 0 ? "if" : "elseif", k + 1) + routine(f, *f.routines[k], "        ");
+      code += render("matlab/frames.m", embedded_template("matlab/frames.m"), {{"name", name}, {"function", f.signature->name}});
     }
-    for (std::size_t k = 0; k < f.routines.size(); ++k) {
-      out += fmt::format("      {} frame == {}\n", k == 0 ? "if" : "elseif", k + 1);
-      out += routine(f, *f.routines[k], "        ");
-    }
-    out += fmt::format("      else\n        error('{}:frame', '{}: frame %g is not one of 1..%d', frame, {}.num_frames);\n      end\n    end\n",
-                       name, f.signature->name, name);
+    out += render("matlab/function.m", embedded_template("matlab/function.m"),
+                  {{"results", results},
+                   {"function", f.signature->name},
+                   {"args", args},
+                   {"doc", sig.doc},
+                   {"ops", f.routines.size() == 1 ? "% " + f.routines[0]->ops().text() + "." : ""},
+                   {"prologue", template_lines(prologue)},
+                   {"body", template_lines(code)}});
   }
   if (unit.regressor) out += matlab_parameters(*unit.regressor, name, printer, pi_printer(unit, index));
   return render("matlab/class.m", embedded_template("matlab/class.m"),

@@ -1,5 +1,6 @@
 // NAME.py: a module of functions of NumPy arrays (Python 3, NumPy only), from the same routines as
-// every language.
+// every language. The code here computes the module's values; its fixed text is in
+// templates/python/.
 #include <fmt/format.h>
 
 #include "emit/backend.hpp"
@@ -133,20 +134,20 @@ std::string PythonBackend::text(const Unit& unit) const {
   // mass_matrix took 19 ms, 0.4 ms with the allocator told to keep its memory. The module's
   // _blocks of 8,192 states (64 kB arrays) stay in the memory it reuses, and in the cache.
   std::string out;
+  // Each function: templates/python/function.py around its signature's parts and its body, a
+  // per-frame one's frames dispatched by an if chain that templates/python/frames.py ends.
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
     for (const ir::Input in : sig.inputs) args += (args.empty() ? "" : ", ") + std::string(ir::name(in));
     if (sig.per_frame) args += ", frame=0";
     if (sig.params) args += ", p=None";
-    out += fmt::format("\n\ndef {}({}):\n    \"\"\"{}", f.signature->name, args, sig.doc);
     if (f.routines.empty()) {
-      out += fmt::format("\n\n    Not defined: {}.\n    \"\"\"\n    raise NotImplementedError({})\n", escape::python_docstring(f.reason),
-                         escape::python_string(f.signature->name + ": " + f.reason));
+      out += render("python/undefined.py", embedded_template("python/undefined.py"),
+                    {{"function", f.signature->name}, {"args", args}, {"doc", sig.doc}, {"reason", escape::python_docstring(f.reason)},
+                     {"message", escape::python_string(f.signature->name + ": " + f.reason)}});
       continue;
     }
-    if (f.routines.size() == 1) out += fmt::format("\n\n    {}.", f.routines[0]->ops().text());
-    out += "\n    \"\"\"\n";
     std::string vectors, names, sizes;
     for (const ir::Input in : sig.inputs) {
       vectors += fmt::format("{}_vector({}, {})", vectors.empty() ? "" : " and ", ir::name(in), input_size(in, "nq", "nv"));
@@ -160,19 +161,28 @@ std::string PythonBackend::text(const Unit& unit) const {
     for (const ir::Input in : sig.inputs) inputs.emplace_back(ir::name(in));
     if (sig.per_frame) extra.emplace_back("frame");
     if (sig.params) extra.emplace_back("p");
-    out += fmt::format("    n = ()\n    if not {}:\n        {}, n = _states(\"{}\", ({}), ({}), {})\n"
-                       "        if n[0] > _block:\n            return _blocks({}, n[0], {}, {})\n",
-                       vectors, args_of(sig), f.signature->name, names, sizes, args_of(sig), f.signature->name, tuple(inputs), tuple(extra));
-    if (sig.params) out += "    p = _DEFAULT if p is None else p\n";
+    std::string code;
     if (!sig.per_frame) {
-      out += body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ", model.parameters);
-      continue;
+      code = body(*f.routines[0], is_regressor(f) ? regressor : printer, "    ", model.parameters);
+    } else {
+      for (std::size_t k = 0; k < f.routines.size(); ++k)
+        code += fmt::format("    {} frame == {}:\n", k == 0 ? "if" : "elif", k) + body(*f.routines[k], printer, "        ", model.parameters);
+      code += render("python/frames.py", embedded_template("python/frames.py"), {{"function", f.signature->name}});
     }
-    for (std::size_t k = 0; k < f.routines.size(); ++k) {
-      out += fmt::format("    {} frame == {}:\n", k == 0 ? "if" : "elif", k);
-      out += body(*f.routines[k], printer, "        ", model.parameters);
-    }
-    out += fmt::format("    raise ValueError(f\"{}: frame {{frame}} is not one of 0..{{num_frames - 1}}\")\n", f.signature->name);
+    // The operations after a blank line of the docstring, for a function of one routine.
+    out += render("python/function.py", embedded_template("python/function.py"),
+                  {{"function", f.signature->name},
+                   {"args", args},
+                   {"doc", sig.doc},
+                   {"ops", f.routines.size() == 1 ? "\n" + f.routines[0]->ops().text() + "." : ""},
+                   {"vectors", vectors},
+                   {"inputs", args_of(sig)},
+                   {"names", names},
+                   {"sizes", sizes},
+                   {"input_tuple", tuple(inputs)},
+                   {"extra_tuple", tuple(extra)},
+                   {"prologue", sig.params ? template_lines(render("python/params.py", embedded_template("python/params.py"), {})) : ""},
+                   {"body", template_lines(code)}});
   }
   if (unit.regressor) out += python_parameters(*unit.regressor, printer, pi_printer(unit, index));
   return render("python/module.py", embedded_template("python/module.py"),

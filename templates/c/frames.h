@@ -1,0 +1,4 @@
+  } else {
+    return -1;
+  }
+  return 0;

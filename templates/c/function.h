@@ -1,0 +1,6 @@
+
+/* $doc$ */
+static inline $result$ $name$_$function$($args$) {
+$prologue$
+$body$
+}

@@ -1,0 +1,2 @@
+  const $name$_params* p = params ? params : &$name$_default_params;
+  (void)p;

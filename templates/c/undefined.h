@@ -1,0 +1,2 @@
+
+/* $function$: not defined: $reason$. */

@@ -1,0 +1,7 @@
+
+    function $results$ = $function$($args$)
+      % $doc$
+      $ops$
+$prologue$
+$body$
+    end

@@ -1,0 +1,1 @@
+      if nargin < $given$ || isempty(p), p = $name$.default_params(); end

@@ -1,0 +1,6 @@
+
+    function varargout = $function$($args$)
+      % $doc$
+      % Not defined: $reason$.
+      error('$name$:undefined', '%s', $message$);
+    end

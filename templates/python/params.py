@@ -1,0 +1,1 @@
+    p = _DEFAULT if p is None else p

@@ -1,0 +1,8 @@
+
+
+def $function$($args$):
+    """$doc$
+
+    Not defined: $reason$.
+    """
+    raise NotImplementedError($message$)
