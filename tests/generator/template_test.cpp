@@ -1,6 +1,7 @@
-// Templates (emit/template.hpp): `$name$` substitution, `$$`, multi-line values indented as their
-// placeholder, empty values removing their line, every error as "template NAME:LINE:COLUMN: ...",
-// and the templates compiled into eomgen equal to the files of templates/ byte for byte.
+// Templates (emit/template.hpp): `$name$` substitution, `$$`, values inserted as they are (never
+// rendered), multi-line values indented as their placeholder, empty values removing their line,
+// every error as "template NAME:LINE:COLUMN: ...", and the templates compiled into eomgen equal to
+// the files of templates/ byte for byte.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -42,6 +43,18 @@ TEST_CASE("template: placeholders take their variables, $$ is a dollar") {
   // Not alone on its line: inserted verbatim, a multi-line value too.
   CHECK(render("t", "  f($v$);\n", {{"v", "a,\nb"}}) == "  f(a,\nb);\n");
   CHECK(render("t", "  x$v$\n", {{"v", ""}}) == "  x\n");
+}
+
+TEST_CASE("template: a value is inserted, never rendered: the placeholders and dollars in it stay as they are") {
+  // A value naming another variable, or itself, wherever its placeholder is: each back-end puts a
+  // description's text into its template, and that text may hold the templates' own syntax.
+  const std::map<std::string, std::string> variables{{"a", "$b$ and $a$, $$5"}, {"b", "B"}};
+  CHECK(render("t", "[$a$] $b$\n", variables) == "[$b$ and $a$, $$5] B\n");
+  CHECK(render("t", "  $a$\n$b$\n", variables) == "  $b$ and $a$, $$5\nB\n");
+  CHECK(render("t", "  $a$\n", {{"a", "$a$\n  $a$\n$"}}) == "  $a$\n    $a$\n  $\n");
+  // A value that would be an error in a template (a lone '$', no identifier, no variable) is none.
+  CHECK(render("t", "<$a$>", {{"a", "$ $1a$ $missing$ $"}}) == "<$ $1a$ $missing$ $>");
+  CHECK(render("t", "$a$", {{"a", "$"}}) == "$");
 }
 
 TEST_CASE("template: a placeholder alone on its line indents a multi-line value, an empty one removes the line") {
