@@ -1,9 +1,11 @@
 // One interface for every output language. A language is a folder of emit/ (cpp/, c/, python/,
-// matlab/) whose backend.cpp defines `const Backend& NAME_backend()`, with its template in
-// templates/NAME/; the build lists the folders (generator/CMakeLists.txt writes backends.inc), so
-// a new language is a new folder and nothing else. Every back-end prints the same prepared Unit:
-// each function's routine chosen among its schedules (ir/schedule.hpp), paired with the
-// signatures' table, and lowered to its statements (ir/program.hpp) as it prints it.
+// matlab/) whose backend.cpp defines `const Backend& NAME_backend()` and computes the file's
+// values, with the file's fixed text in templates/NAME/ (emit/template.hpp); the build lists the
+// folders (generator/CMakeLists.txt writes backends.inc), so that no list of the back-ends is
+// written by hand (what else a language needs: docs/architecture.md). Every back-end prints the
+// same prepared Unit: each function's routine chosen among its schedules (ir/schedule.hpp),
+// paired with the signatures' table, and lowered to its statements (ir/program.hpp) as it prints
+// it.
 #pragma once
 
 #include <array>
