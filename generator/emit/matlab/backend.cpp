@@ -1,9 +1,11 @@
 // NAME.m: MATLAB / GNU Octave, one classdef whose static methods are the functions (indices
-// 1-based), from the same routines as every language.
+// 1-based), from the same routines as every language. The code here computes the class's values;
+// its fixed text is in templates/matlab/.
 #include <fmt/format.h>
 
 #include "emit/backend.hpp"
 #include "emit/escape.hpp"
+#include "emit/template.hpp"
 #include "error.hpp"
 
 namespace eomgen::emit {
@@ -57,22 +59,16 @@ class MatlabBackend : public Backend {
   std::string text(const Unit& unit) const override;
 };
 
-/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors.
+/// --regressor's standard_parameters(p) and base_parameters(pi), after the regressors:
+/// templates/matlab/regressor_parameters.m around the entries of pi and beta.
 std::string matlab_parameters(const RegressorRoutines& r, const std::string& name, const CodePrinter& printer, const CodePrinter& pi) {
-  std::string out = fmt::format("\n    function pi = standard_parameters(p)\n"
-                                "      % pi of the description at the Params: the bodies' standard parameters, then friction.\n"
-                                "      if nargin < 1 || isempty(p), p = {}.default_params(); end\n      pi = zeros({}, 1);\n",
-                                name, r.pi.size());
+  std::string pi_entries, beta_entries;
   for (std::size_t c = 0; c < r.pi.size(); ++c)
-    if (!r.regressor.parameters[c].value.is_zero()) out += fmt::format("      pi({}) = {};\n", c + 1, printer.print(r.regressor.parameters[c].value));
-  out += fmt::format("    end\n\n    function beta = base_parameters(pi)\n"
-                     "      % beta = K pi: the base parameters of any pi (physical or not), base_parameter_names' order.\n"
-                     "      % pi omitted or []: the description's, standard_parameters().\n"
-                     "      if nargin < 1 || isempty(pi), pi = {0}.standard_parameters(); end\n"
-                     "      {0}.check_size('base_parameters', 'pi', pi, {0}.num_parameters);\n      beta = zeros({1}, 1);\n",
-                     name, r.beta.size());
-  for (std::size_t k = 0; k < r.beta.size(); ++k) out += fmt::format("      beta({}) = {};\n", k + 1, pi.print(r.beta[k]));
-  return out + "    end\n";
+    if (!r.regressor.parameters[c].value.is_zero()) pi_entries += fmt::format("pi({}) = {};\n", c + 1, printer.print(r.regressor.parameters[c].value));
+  for (std::size_t k = 0; k < r.beta.size(); ++k) beta_entries += fmt::format("beta({}) = {};\n", k + 1, pi.print(r.beta[k]));
+  return render("matlab/regressor_parameters.m", embedded_template("matlab/regressor_parameters.m"),
+                {{"name", name}, {"num_parameters", std::to_string(r.pi.size())}, {"num_base_parameters", std::to_string(r.beta.size())},
+                 {"pi", template_lines(pi_entries)}, {"beta", template_lines(beta_entries)}});
 }
 
 std::string MatlabBackend::text(const Unit& unit) const {
@@ -102,107 +98,88 @@ std::string MatlabBackend::text(const Unit& unit) const {
     return fmt::format("{0}if N == 1\n{1}{0}else\n{2}{3}{0}end\n", indent,
                        array_body(r, reg ? regressor : printer, indent + "  ", matlab_syntax, model.parameters), reshape, rows);
   };
-  std::string out = fmt::format("classdef {}\n", name);
-  for (const std::string& line : banner(unit, "MATLAB / GNU Octave", Indexing::one_based, escape::matlab_comment)) out += (line.empty() ? "  %" : "  % " + line) + "\n";
-  out += "  %\n"
-         "  % Every function is a static method, NAME.function(q, qd, ..., p): vectors (rows or columns) of\n"
-         "  % nq and nv entries in, column vectors and matrices out, several results as several outputs.\n"
-         "  % p is a struct like NAME.default_params(), which it defaults to. A per-frame function takes the\n"
-         "  % frame 1..num_frames after the vectors. Straight-line code, no toolbox.\n"
-         "  % N states at once: N x nq and N x nv matrices, a row a state (a vector among them holds for\n"
-         "  % every row), give N results in one call: N x 1 for a scalar, N x rows for a vector (row k state\n"
-         "  % k's) and rows x cols x N for a matrix (page k state k's, M(:, :, k)). A matrix of one row is\n"
-         "  % one state (a vector).\n";
-  if (unit.regressor)
-    out += "  % The regressors take no p (the description's geometry is in them, at which the base parameters\n"
-           "  % hold): tau = NAME.base_regressor(q, qd, qdd) * NAME.base_parameters().\n";
-  out += "\n";
+  // The banner's lines after the template's "  ": "% line", or "%" alone for an empty one.
+  std::string banner_lines;
+  for (const std::string& line : banner(unit, "MATLAB / GNU Octave", Indexing::one_based, escape::matlab_comment))
+    banner_lines += (line.empty() ? "%" : "% " + line) + "\n";
   const auto [joints, frames] = name_lists(unit.model, escape::matlab_string);
-  out += fmt::format("  properties (Constant)\n    nq = {};\n    nv = {};\n    dof = {};\n    num_joints = {};\n    num_frames = {};\n"
-                     "    floating_base = {};\n    has_friction = {};\n    joint_names = {{{}}};\n    frame_names = {{{}}};\n",
-                     model.nq(), model.nv(), model.nv(), model.coordinates(), model.tips.size(), model.floating_base ? "true" : "false",
-                     model.has_friction() ? "true" : "false", joints, frames);
+  std::string regressor_note, regressor_constants;
   if (unit.regressor) {
+    regressor_note = render("matlab/regressor_note.m", embedded_template("matlab/regressor_note.m"), {});
     const auto [standard, base] = parameter_name_lists(*unit.regressor, escape::matlab_string);
-    out += fmt::format("    % --regressor: the standard parameters pi (regressor, standard_parameters) and the base\n"
-                       "    % parameters beta (base_regressor, base_parameters), in these orders.\n"
-                       "    num_parameters = {};\n    parameter_names = {{{}}};\n    num_base_parameters = {};\n    base_parameter_names = {{{}}};\n",
-                       unit.regressor->pi.size(), standard, unit.regressor->beta.size(), base);
+    regressor_constants = render("matlab/regressor_constants.m", embedded_template("matlab/regressor_constants.m"),
+                                 {{"num_parameters", std::to_string(unit.regressor->pi.size())}, {"parameter_names", standard},
+                                  {"num_base_parameters", std::to_string(unit.regressor->beta.size())}, {"base_parameter_names", base}});
   }
-  out += "  end\n\n";
-  out += "  methods (Static)\n";
-  out += "    function p = default_params()\n      % The model's parameters, with the description's defaults.\n";
-  if (model.parameters.empty()) {
-    out += "      p = struct();\n";
-  } else {
-    for (const model::Parameter& par : model.parameters) {
-      const model::Text comment = parameter_comment(par);
-      out += fmt::format("      p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + escape::matlab_comment(comment));
-    }
+  // default_params: an empty struct for a model without parameters.
+  std::string params = model.parameters.empty() ? "p = struct();\n" : "";
+  for (const model::Parameter& par : model.parameters) {
+    const model::Text comment = parameter_comment(par);
+    params += fmt::format("p.{} = {};{}\n", par.name, cpp_double(par.value), comment.empty() ? "" : "  % " + escape::matlab_comment(comment));
   }
-  out += "    end\n";
+  std::string out;
+  // Each function: templates/matlab/function.m around its signature's parts and its body, a
+  // per-frame one's frames dispatched by an if chain that templates/matlab/frames.m ends.
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& sig = *f.signature;
     std::string args;
     for (const ir::Input in : sig.inputs) args += (args.empty() ? "" : ", ") + std::string(ir::name(in));
     if (sig.per_frame) args += ", frame";
     if (sig.params) args += ", p";
+    if (f.routines.empty()) {
+      out += render("matlab/undefined.m", embedded_template("matlab/undefined.m"),
+                    {{"name", name}, {"function", f.signature->name}, {"args", args}, {"doc", sig.doc},
+                     {"reason", escape::matlab_comment(f.reason)}, {"message", escape::matlab_string(f.signature->name + ": " + f.reason)}});
+      continue;
+    }
     std::string results;
-    if (f.routines.empty() || sig.scalar()) {
-      results = f.routines.empty() ? "varargout" : f.routines[0]->outputs[0].name;
+    if (sig.scalar()) {
+      results = f.routines[0]->outputs[0].name;
     } else {
       for (const ir::Output& o : f.routines[0]->outputs) results += (results.empty() ? "" : ", ") + o.name;
       if (f.routines[0]->outputs.size() > 1) results = "[" + results + "]";
     }
-    out += fmt::format("\n    function {} = {}({})\n      % {}\n", results, f.signature->name, args, sig.doc);
-    if (f.routines.empty()) {
-      out += fmt::format("      % Not defined: {}.\n      error('{}:undefined', '%s', {});\n    end\n", escape::matlab_comment(f.reason), name,
-                         escape::matlab_string(f.signature->name + ": " + f.reason));
-      continue;
-    }
-    if (f.routines.size() == 1) out += fmt::format("      % {}.\n", f.routines[0]->ops().text());
+    std::string prologue;
     for (std::size_t k = 0; k < sig.inputs.size(); ++k)
-      out += fmt::format("      N = {}.states('{}', '{}', {}, {}, {});\n", name, f.signature->name, ir::name(sig.inputs[k]), ir::name(sig.inputs[k]),
-                         input_size(sig.inputs[k], name + ".nq", name + ".nv"), k == 0 ? "1" : "N");
+      prologue += fmt::format("      N = {}.states('{}', '{}', {}, {}, {});\n", name, f.signature->name, ir::name(sig.inputs[k]), ir::name(sig.inputs[k]),
+                              input_size(sig.inputs[k], name + ".nq", name + ".nv"), k == 0 ? "1" : "N");
     const std::size_t given = sig.inputs.size() + (sig.per_frame ? 1 : 0);
-    if (sig.per_frame) out += fmt::format("      if nargin < {}, frame = 1; end\n", given);
-    if (sig.params) out += fmt::format("      if nargin < {} || isempty(p), p = {}.default_params(); end\n", given + 1, name);
+    if (sig.per_frame) prologue += fmt::format("      if nargin < {}, frame = 1; end\n", given);
+    if (sig.params)
+      prologue += render("matlab/params.m", embedded_template("matlab/params.m"), {{"given", std::to_string(given + 1)}, {"name", name}});
+    std::string code;
     if (!sig.per_frame) {
-      out += routine(f, *f.routines[0], "      ") + "    end\n";
-      continue;
+      code = routine(f, *f.routines[0], "      ");
+    } else {
+      for (std::size_t k = 0; k < f.routines.size(); ++k)
+        code += fmt::format("      {} frame == {}\n", k == 0 ? "if" : "elseif", k + 1) + routine(f, *f.routines[k], "        ");
+      code += render("matlab/frames.m", embedded_template("matlab/frames.m"), {{"name", name}, {"function", f.signature->name}});
     }
-    for (std::size_t k = 0; k < f.routines.size(); ++k) {
-      out += fmt::format("      {} frame == {}\n", k == 0 ? "if" : "elseif", k + 1);
-      out += routine(f, *f.routines[k], "        ");
-    }
-    out += fmt::format("      else\n        error('{}:frame', '{}: frame %g is not one of 1..%d', frame, {}.num_frames);\n      end\n    end\n",
-                       name, f.signature->name, name);
+    out += render("matlab/function.m", embedded_template("matlab/function.m"),
+                  {{"results", results},
+                   {"function", f.signature->name},
+                   {"args", args},
+                   {"doc", sig.doc},
+                   {"ops", f.routines.size() == 1 ? "% " + f.routines[0]->ops().text() + "." : ""},
+                   {"prologue", template_lines(prologue)},
+                   {"body", template_lines(code)}});
   }
   if (unit.regressor) out += matlab_parameters(*unit.regressor, name, printer, pi_printer(unit, index));
-  out += "  end\n\n  methods (Static, Access = private)\n";
-  out += "    function check_size(function_name, input, x, n)\n"
-         "      if numel(x) ~= n\n"
-         "        error('eomgen:size', '%s: %s has %d entries, expected %d', function_name, input, numel(x), n);\n"
-         "      end\n    end\n\n"
-         "    function N = states(function_name, input, x, n, N)\n"
-         "      % The states of x, given N of the inputs before it: one for a vector of n entries (a row or\n"
-         "      % a column), size(x, 1) for an N x n matrix (a row a state), which the others match.\n"
-         "      if isvector(x) && numel(x) == n\n"
-         "        return;\n"
-         "      elseif isvector(x) || isempty(x)\n"
-         "        error('eomgen:size', '%s: %s has %d entries, expected %d', function_name, input, numel(x), n);\n"
-         "      elseif ndims(x) > 2\n"
-         "        error('eomgen:size', '%s: %s has %d dimensions, expected a vector of %d entries or an N x %d matrix', ...\n"
-         "              function_name, input, ndims(x), n, n);\n"
-         "      elseif size(x, 2) ~= n\n"
-         "        error('eomgen:size', '%s: %s is %d x %d, expected %d columns (an N x %d matrix: N states, one a row)', ...\n"
-         "              function_name, input, size(x, 1), size(x, 2), n, n);\n"
-         "      elseif N > 1 && size(x, 1) ~= N\n"
-         "        error('eomgen:size', '%s: %s has %d rows (states), the inputs before it %d', function_name, input, size(x, 1), N);\n"
-         "      end\n"
-         "      N = size(x, 1);\n"
-         "    end\n  end\nend\n";
-  return out;
+  return render("matlab/class.m", embedded_template("matlab/class.m"),
+                {{"name", name},
+                 {"banner", template_lines(banner_lines)},
+                 {"regressor_note", template_lines(regressor_note)},
+                 {"nq", std::to_string(model.nq())},
+                 {"nv", std::to_string(model.nv())},
+                 {"num_joints", std::to_string(model.coordinates())},
+                 {"num_frames", std::to_string(model.tips.size())},
+                 {"floating_base", model.floating_base ? "true" : "false"},
+                 {"has_friction", model.has_friction() ? "true" : "false"},
+                 {"joint_names", joints},
+                 {"frame_names", frames},
+                 {"regressor_constants", template_lines(regressor_constants)},
+                 {"params", template_lines(params)},
+                 {"functions", template_lines(out)}});
 }
 
 }  // namespace
