@@ -58,11 +58,6 @@ model::Pose pose_of(const Transform& T) {
   return pose;
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
-}
 
 class Reader {
  public:

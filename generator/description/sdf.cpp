@@ -85,14 +85,7 @@ model::Pose pose_of(const Rigid& X) {
   return pose;
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
-}
 
-std::string joint_field(const std::string& name, const std::string& rest) { return "joint[" + name + "]." + rest; }
-std::string link_field(const std::string& name, const std::string& rest) { return "link[" + name + "]." + rest; }
 
 /// The joint types of SDF that become joints, for messages.
 constexpr const char* moving_sdf_types = "revolute, continuous, prismatic, universal, revolute2";

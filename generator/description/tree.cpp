@@ -78,12 +78,6 @@ bool is_identity(const model::Pose& pose) {
 // ---------------------------------------------------------------------------------------------
 // Names, for messages
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
-}
-
 /// Names as lines of at most about 100 characters, indented: a list too long for one line.
 std::vector<std::string> wrapped(const std::vector<std::string>& names) {
   std::vector<std::string> lines;

@@ -22,6 +22,15 @@
 
 namespace eomgen::description {
 
+/// Names for a reader's messages: "a, b, c"; a URDF or SDF joint's or link's field, joint[NAME].REST.
+inline std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+inline std::string joint_field(const std::string& name, const std::string& rest) { return "joint[" + name + "]." + rest; }
+inline std::string link_field(const std::string& name, const std::string& rest) { return "link[" + name + "]." + rest; }
+
 /// A link as the reader found it. Its frame is the frame of the joint that reaches it (for the
 /// root, the base frame); its body is stated in that frame.
 struct LinkSpec {

@@ -141,8 +141,6 @@ struct Document {
   }
 };
 
-std::string joint_field(const std::string& name, const std::string& rest) { return "joint[" + name + "]." + rest; }
-std::string link_field(const std::string& name, const std::string& rest) { return "link[" + name + "]." + rest; }
 
 // ---------------------------------------------------------------------------------------------
 // Reading
@@ -410,11 +408,6 @@ std::optional<NumericBody> inertial_of(const Document& doc, const std::string& l
   return body;
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
-}
 
 /// A link as the tree builder takes it: its body as written, and whether it is only a shape.
 LinkSpec link_spec(const Document& doc, const std::string& name) {

@@ -10,6 +10,15 @@ using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
 
+std::vector<ex> terms_of(const ex& expanded) {
+  std::vector<ex> out;
+  if (is_a<GiNaC::add>(expanded))
+    for (size_t i = 0; i < expanded.nops(); ++i) out.push_back(expanded.op(i));
+  else if (!expanded.is_zero())
+    out.push_back(expanded);
+  return out;
+}
+
 namespace {
 
 using Groups = std::vector<std::pair<ex, ex>>;  // (key monomial, coefficient), in first-seen order
@@ -21,15 +30,6 @@ void add_to(Groups& groups, const ex& key, const ex& coefficient) {
       return;
     }
   groups.emplace_back(key, coefficient);
-}
-
-std::vector<ex> terms_of(const ex& expanded) {
-  std::vector<ex> out;
-  if (is_a<GiNaC::add>(expanded))
-    for (size_t i = 0; i < expanded.nops(); ++i) out.push_back(expanded.op(i));
-  else if (!expanded.is_zero())
-    out.push_back(expanded);
-  return out;
 }
 
 std::vector<ex> factors_of(const ex& term) {

@@ -45,4 +45,7 @@ GiNaC::exmap constant_double_angles(const GiNaC::ex& e, const ExpressionPrinter&
 /// which symbols are parameters.
 GiNaC::ex group_for_reading(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& masses, const ExpressionPrinter& order);
 
+/// The terms of an expanded sum (one term for anything else, none for zero).
+std::vector<GiNaC::ex> terms_of(const GiNaC::ex& expanded);
+
 }  // namespace eomgen::emit

@@ -15,6 +15,7 @@
 #include "emit/escape.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/grouping.hpp"
+#include "emit/grouping.hpp"
 #include "emit/latex_breaking.hpp"
 #include "emit/print_formats.hpp"
 #include "emit/template.hpp"
@@ -120,14 +121,6 @@ GiNaC::numeric coefficient_of(const ex& term) {
   return c;
 }
 
-std::vector<ex> terms_of(const ex& e) {
-  std::vector<ex> out;
-  if (GiNaC::is_a<GiNaC::add>(e))
-    for (std::size_t k = 0; k < e.nops(); ++k) out.push_back(e.op(k));
-  else if (!e.is_zero())
-    out.push_back(e);
-  return out;
-}
 
 Agreement agreement(const ex& a, const ex& reference, const std::vector<GiNaC::symbol>& angles) {
   const ex d = symbolic::linearize_trig(a - reference, angles).expand();

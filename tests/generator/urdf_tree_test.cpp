@@ -419,7 +419,7 @@ TEST_CASE("urdf trees: convert writes parent where a joint does not hang from th
   Model m;
   m.name = "offset_tree";
   const GiNaC::symbol L = make_symbol("L");
-  m.parameters.push_back(Parameter{"L", L, 0.5, "m", "", "", {}});
+  m.parameters.push_back(Parameter{"L", L, 0.5, "m", "", {}});
   Joint a;
   a.name = "a";
   a.screw = GiNaC::matrix(6, 1);
