@@ -23,6 +23,12 @@ option(EOMGEN_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 # which scripts/test.sh turns on: clang++ compiles generator_test a quarter faster. Off by
 # default, so that a developer's build still finds a file that does not include what it uses.
 option(EOMGEN_PCH "Precompile the common headers of eomgen_core and the test suites" OFF)
+# Unity batches (CMake's UNITY_BUILD, eight sources to a unit) of eomgen_core,
+# which scripts/test.sh turns on: their sources instantiate the same templates (Eigen, GiNaC, fmt,
+# the runtime's algorithms), and a batch does it once (g++: eomgen_core in 277 s of CPU instead of
+# 356). Off by default, so that a developer's change recompiles one file, and a file that leans on
+# another's includes or names is still found.
+option(EOMGEN_UNITY "Compile eomgen_core in unity batches" OFF)
 option(EOMGEN_FUZZ "Build the libFuzzer targets of fuzz/ (clang++; sanitized like EOMGEN_SANITIZE)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -20,6 +20,9 @@ set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)  # the tes
 
 file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp description/*.cpp symbolic/*.cpp ir/*.cpp emit/*.cpp emit/*/*.cpp identify/*.cpp)
 add_library(eomgen_core STATIC ${core_sources})
+if(EOMGEN_UNITY)
+  set_target_properties(eomgen_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 add_library(eomgen::core ALIAS eomgen_core)
 target_include_directories(eomgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The output languages: every folder of emit/ with a backend.cpp, listed for emit/backend.cpp as

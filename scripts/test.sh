@@ -17,7 +17,7 @@ scripts/install-deps.sh build test
 jobs=$(nproc)
 
 if ! $sanitize_only; then
-  cmake -S . -B build/test-gcc -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DEOMGEN_PCH=ON >/dev/null
+  cmake -S . -B build/test-gcc -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DEOMGEN_PCH=ON -DEOMGEN_UNITY=ON >/dev/null
   cmake --build build/test-gcc -j "$jobs"
   (cd build/test-gcc && ctest --output-on-failure -j "$jobs")
 fi
@@ -26,6 +26,6 @@ fi
 # (the tests' own code at -O0, tests/CMakeLists.txt). The examples are built and run by the g++
 # build.
 cmake -S . -B build/test-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-  -DCMAKE_CXX_COMPILER=clang++ -DEOMGEN_SANITIZE=ON -DEOMGEN_BUILD_EXAMPLES=OFF -DEOMGEN_PCH=ON >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DEOMGEN_SANITIZE=ON -DEOMGEN_BUILD_EXAMPLES=OFF -DEOMGEN_PCH=ON -DEOMGEN_UNITY=ON >/dev/null
 cmake --build build/test-sanitize -j "$jobs"
 (cd build/test-sanitize && ctest --output-on-failure -j "$jobs")

@@ -16,17 +16,6 @@ using namespace eomgen::testing;
 constexpr int max_dof = 7;
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, max_dof, 1>>;
 
-namespace {
-/// A free rigid body: nq = 7, nv = 6.
-Model<double> free_body() {
-  std::mt19937 rng(3);
-  auto body = with_floating_base(make_tree_model<double>({}, {}, {}, {}, {{"body", -1, {}}}, Vec3<double>(0, 0, -9.81)),
-                                 random_inertia(rng));
-  body.name = "free_body";
-  return body;
-}
-}  // namespace
-
 TEST_CASE("d tau / d q and d M / d q by autodiff equal central differences") {
   for (const auto& model : {ur5(), random_chain(7, 5), two_arm(), free_body()}) {
     CAPTURE(model.name);

@@ -27,15 +27,6 @@ Model<double> floating_tree() {
   return model;
 }
 
-/// A free rigid body: no joints, only the base's six rows and its one block.
-Model<double> free_body() {
-  std::mt19937 rng(3);
-  auto model = with_floating_base(make_tree_model<double>({}, {}, {}, {}, {{"body", -1, {}}}, Vec3d(0, 0, -9.81)),
-                                  random_inertia(rng));
-  model.name = "free_body";
-  return model;
-}
-
 /// The robots of the Y pi test, each with a random armature, which Y must leave out.
 std::vector<Model<double>> regressor_robots() {
   std::vector<Model<double>> robots = {random_chain(7, 11), ur5(),         random_tree(branches, 3), two_arm(),

@@ -105,8 +105,8 @@ int run_program(const std::vector<std::string>& argv, const std::string& dir, st
 
 // The temporary directory of a compilation, for the signal handler to remove: the files pdflatex
 // writes there, then the directory. Set and cleared only with the signals blocked.
-char temporary_dir[PATH_MAX];
-volatile std::sig_atomic_t has_temporary_dir = 0;
+char latex_dir[PATH_MAX];
+volatile std::sig_atomic_t has_latex_dir = 0;
 constexpr const char* written_files[] = {"report.tex", "report.log", "report.aux", "report.pdf", "report.out", "texput.log"};
 
 void remove_files(const char* dir) {
@@ -122,10 +122,10 @@ void remove_files(const char* dir) {
   ::rmdir(dir);
 }
 
-extern "C" void remove_temporary_dir(int signal) {
+extern "C" void remove_latex_dir(int signal) {
   if (running_child > 0) ::kill(-static_cast<pid_t>(running_child), SIGTERM);  // pdflatex (its group) stops writing there
-  if (has_temporary_dir) remove_files(temporary_dir);
-  has_temporary_dir = 0;
+  if (has_latex_dir) remove_files(latex_dir);
+  has_latex_dir = 0;
   end_by_signal(signal);
 }
 
@@ -138,17 +138,17 @@ class TemporaryDirectory {
     const SignalsBlocked blocked;
     if (::mkdtemp(name.data()) == nullptr) throw IoError(name, std::string("cannot create: ") + std::strerror(errno));
     path_ = name;
-    if (name.size() < sizeof temporary_dir) {
-      std::memcpy(temporary_dir, name.c_str(), name.size() + 1);
-      has_temporary_dir = 1;
+    if (name.size() < sizeof latex_dir) {
+      std::memcpy(latex_dir, name.c_str(), name.size() + 1);
+      has_latex_dir = 1;
     }
-    old_ = install_cleanup_handler(remove_temporary_dir);
+    old_ = install_cleanup_handler(remove_latex_dir);
   }
   ~TemporaryDirectory() {
     const SignalsBlocked blocked;
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
-    has_temporary_dir = 0;
+    has_latex_dir = 0;
     restore_actions(old_);
   }
   TemporaryDirectory(const TemporaryDirectory&) = delete;

@@ -324,13 +324,16 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
     for (std::size_t j = 0; j < r.joints.size(); ++j) CHECK(hex(back.joints[j].name.raw()) == hex(r.joints[j]));
     modules.push_back(r.name);
   }
-  // The reports (pdflatex) and their pages (--html), of the robots that carry names and texts: a
-  // page holds its own two scripts and comment, and no tag of a name.
+  // The reports (pdflatex; under the sanitizers their LaTeX source) and their pages (--html), of
+  // the robots that carry names and texts: a page holds its own two scripts and comment, and no
+  // tag of a name.
+  const std::string report_kind = eomgen::testing::external_programs ? ".pdf" : ".tex";
   for (const Robot& r : robots)
     if (r.name.rfind("hostile_", 0) == 0) {
       CAPTURE(r.name);
       CHECK(run_in(dir, cli + " report " + quoted(dir / (r.name == "hostile_texts" ? odd_file : r.name + ".yaml")) + " -o " +
-                            quoted(out / (r.name + ".pdf")) + " --html " + quoted(out / (r.name + ".html"))) == 0);
+                            quoted(out / (r.name + report_kind)) + " --html " + quoted(out / (r.name + ".html"))) == 0);
+      CHECK(fs::file_size(out / (r.name + report_kind)) > 0);
       const std::string page = eomgen::testing::read_text(out / (r.name + ".html"));
       const auto count = [&](const std::string& part) {
         std::size_t found = 0;
@@ -343,6 +346,9 @@ TEST_CASE("hostile names and texts: each is refused where it is, or neutral in e
       CHECK(count("<img") == 0);
       CHECK(eomgen::model::invalid_utf8_at(page) == std::string::npos);
     }
+
+  // What the compilers, Python and Octave make of every output: in the g++ build.
+  if (!eomgen::testing::external_programs) return;
 
   // C++: every header in one translation unit; joint_names and frame_names printed as hex.
   std::string cpp = "#include <cstdio>\n";

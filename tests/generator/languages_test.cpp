@@ -344,7 +344,7 @@ std::string literal_list(const Vec& x, const std::string& open, const std::strin
 
 }  // namespace
 
-TEST_CASE("--lang c: the C99 header compiles with -Wall -Wextra -Wpedantic -Werror and equals the runtime on 100 states") {
+TEST_CASE("--lang c: the C99 header compiles with -Wall -Wextra -Wpedantic -Werror and equals the runtime on 100 states" * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const std::string& name : robots) {
     CAPTURE(name);
@@ -381,7 +381,7 @@ TEST_CASE("--lang c: the C99 header compiles with -Wall -Wextra -Wpedantic -Werr
   }
 }
 
-TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, one at a time and all at once, and says what is wrong with an input") {
+TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, one at a time and all at once, and says what is wrong with an input" * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const std::string& name : robots) {
     CAPTURE(name);
@@ -453,7 +453,7 @@ TEST_CASE("--lang python: the NumPy module equals the runtime on 100 states, one
   }
 }
 
-TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal the runtime on 100 states, one at a time and all at once, and check their inputs") {
+TEST_CASE("--lang matlab: the class's static methods, run by GNU Octave, equal the runtime on 100 states, one at a time and all at once, and check their inputs" * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const std::string& name : robots) {
     CAPTURE(name);
@@ -583,7 +583,7 @@ TEST_CASE("cli: generate --lang writes NAME.py, NAME.h or NAME.m (--regressor an
 }
 #endif
 
-TEST_CASE("--lang c --regressor: NAME_regressor, NAME_base_regressor and the parameters equal the runtime's, row-major") {
+TEST_CASE("--lang c --regressor: NAME_regressor, NAME_base_regressor and the parameters equal the runtime's, row-major" * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const eomgen::model::Model& m : regressor_robots()) {
     const std::string& name = m.name;
@@ -622,7 +622,7 @@ TEST_CASE("--lang c --regressor: NAME_regressor, NAME_base_regressor and the par
   }
 }
 
-TEST_CASE("--lang python --regressor: regressor, base_regressor and the parameters equal the runtime's, as NumPy arrays") {
+TEST_CASE("--lang python --regressor: regressor, base_regressor and the parameters equal the runtime's, as NumPy arrays" * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const eomgen::model::Model& m : regressor_robots()) {
     const std::string& name = m.name;
@@ -665,7 +665,7 @@ TEST_CASE("--lang python --regressor: regressor, base_regressor and the paramete
   }
 }
 
-TEST_CASE("--lang matlab --regressor: the class's regressor, base_regressor and parameters, run by GNU Octave, equal the runtime's") {
+TEST_CASE("--lang matlab --regressor: the class's regressor, base_regressor and parameters, run by GNU Octave, equal the runtime's" * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const eomgen::model::Model& m : regressor_robots()) {
     const std::string& name = m.name;

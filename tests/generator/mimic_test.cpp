@@ -467,7 +467,7 @@ Mat as_matrix(const Vec& v, Eigen::Index rows) {
 }  // namespace
 
 TEST_CASE("coupled joints: the generated header, compiled with -Werror, equals the runtime and the uncoupled robot's header through G" *
-          doctest::test_suite("mimic")) {
+          doctest::test_suite("mimic") * eomgen::testing::external_programs_only) {
   const eomgen::testing::Scratch scratch;
   for (const CoupledCase& c : eomgen::testing::coupled_cases()) {
     CAPTURE(c.name);

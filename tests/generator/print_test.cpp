@@ -306,7 +306,8 @@ double widest_overfull(const std::string& log_text) {
 
 }  // namespace
 
-TEST_CASE("print: LaTeX fits the page, no overfull \\hbox over 1 pt: a 3R, the PUMA 560's closed form, the notes' examples' derivations") {
+TEST_CASE("print: LaTeX fits the page, no overfull \\hbox over 1 pt: a 3R, the PUMA 560's closed form, the notes' examples' derivations" *
+          eomgen::testing::external_programs_only) {
   // Entries of a few hundred terms are printed one equation per entry, broken over lines, a term
   // too wide for a line broken inside its parentheses; the derivation likewise.
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);

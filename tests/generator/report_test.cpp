@@ -207,15 +207,15 @@ void check_report(const std::string& name, int min_pages) {
 
 }  // namespace
 
-TEST_CASE("report: the 2R's report builds, fits the page and states a small drift") {
+TEST_CASE("report: the 2R's report builds, fits the page and states a small drift" * eomgen::testing::external_programs_only) {
   check_report("planar_2r", 4);
 }
 
-TEST_CASE("report: the PUMA 560's report builds, fits the page and states a small drift") {
+TEST_CASE("report: the PUMA 560's report builds, fits the page and states a small drift" * eomgen::testing::external_programs_only) {
   check_report("puma560", 4);
 }
 
-TEST_CASE("report: every number typeset in math mode, in the text as in the tables: durations of 10, 100 s, 1e-5 s compile") {
+TEST_CASE("report: every number typeset in math mode, in the text as in the tables: durations of 10, 100 s, 1e-5 s compile" * eomgen::testing::external_programs_only) {
   REQUIRE(run("command -v pdflatex > /dev/null 2>&1") == 0);
   const eomgen::testing::Scratch scratch;
   struct Case {
@@ -540,6 +540,7 @@ TEST_CASE("report: above four joints a summary of the structured form, every int
   const std::string full = report_source(scratch, "robots/puma560.yaml", "--full");
   CHECK(full.size() > 3 * summary.size());
   CHECK(contains(full, "-{}-{}full"));  // the command line in the subtitle
+  if (!eomgen::testing::external_programs) return;  // pdflatex
   const std::string pdf = (scratch.dir / "r.pdf").string();
   REQUIRE(run(cli + " report robots/puma560.yaml --quiet -o '" + pdf + "'") == 0);
   const int short_pages = pages(scratch, pdf);
@@ -670,7 +671,7 @@ std::size_t frame_at(const std::vector<double>& times, double t) {
 
 }  // namespace
 
-TEST_CASE("report: --html writes a page that plays the swing in a browser, the arm where the simulation puts it") {
+TEST_CASE("report: --html writes a page that plays the swing in a browser, the arm where the simulation puts it" * eomgen::testing::external_programs_only) {
   // Chromium is part of the test's tools (scripts/install-deps.sh test): without it this fails.
   REQUIRE_MESSAGE(run("command -v chromium >/dev/null 2>&1") == 0, "chromium is not on PATH: scripts/install-deps.sh test installs it");
   const eomgen::testing::Scratch scratch;
@@ -750,7 +751,7 @@ TEST_CASE("report: --html writes a page that plays the swing in a browser, the a
   }
 }
 
-TEST_CASE("report: the page shows hostile names as text, and its script runs without errors") {
+TEST_CASE("report: the page shows hostile names as text, and its script runs without errors" * eomgen::testing::external_programs_only) {
   REQUIRE_MESSAGE(run("command -v chromium >/dev/null 2>&1") == 0, "chromium is not on PATH: scripts/install-deps.sh test installs it");
   const eomgen::testing::Scratch scratch;
   std::string yaml = named_2r;
@@ -834,6 +835,7 @@ TEST_CASE("report: --html alone or beside -o, and bad input refused with one lin
   const std::string floating = read_text(page);
   CHECK(contains(floating, "Not simulated: a floating base falls freely"));
   CHECK(contains(floating, "structured form"));
+  if (!eomgen::testing::external_programs) return;  // Chromium
   REQUIRE_MESSAGE(run("command -v chromium >/dev/null 2>&1") == 0, "chromium is not on PATH: scripts/install-deps.sh test installs it");
   const std::string dom = page_dom(scratch, page, "");
   CHECK(body_attribute(dom, "data-ready") == "1");

@@ -15,6 +15,15 @@
 
 namespace eomgen::testing {
 
+/// Whether the tests run the programs outside eomgen on what eomgen wrote: the compilers, Python
+/// with NumPy, GNU Octave, pdflatex and Chromium. Not under the sanitizers (EOMGEN_TESTS_SANITIZED),
+/// which do not look into those programs: the g++ build runs them all on the same outputs, and the
+/// sanitized build still runs every eomgen command that writes them (hostile_test.cpp writes every
+/// output of every hostile robot there), which is what its sanitizers look into.
+constexpr bool external_programs = !EOMGEN_TESTS_SANITIZED;
+/// A test case whose substance is such a program's run: skipped under the sanitizers.
+inline const doctest::skip external_programs_only{!external_programs};
+
 /// robots/NAME.yaml, loaded.
 inline model::Model load_robot(const std::string& name) {
   return description::load((std::filesystem::path(EOMGEN_SOURCE_DIR) / "robots" / (name + ".yaml")).string());

@@ -240,6 +240,15 @@ inline Model<double> two_arm() {
   return model;
 }
 
+/// A free rigid body: no joints, nq = 7, nv = 6, the base's six rows and its one block.
+inline Model<double> free_body() {
+  std::mt19937 rng(3);
+  auto body = with_floating_base(make_tree_model<double>({}, {}, {}, {}, {{"body", -1, {}}}, Vec3d(0, 0, -9.81)),
+                                 random_inertia(rng));
+  body.name = "free_body";
+  return body;
+}
+
 /// The UR5 on a free base (a 4 kg plate under its shoulder).
 inline Model<double> floating_ur5() {
   auto model = with_floating_base(ur5(), box(4.0, 0.3, 0.3, 0.05, {0, 0, -0.03}));
