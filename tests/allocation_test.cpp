@@ -63,7 +63,8 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CAPTURE(model.name);
     const int n = model.dof();
     Data<double> data(model);
-    Matrix6X<double> J(6, n);
+    Matrix6X<double> J(6, n), A_G(6, n);
+    Matrix3X<double> J3(3, n);
     std::mt19937 rng(1);
     const VectorX<double> q = random_configuration(rng, model), qd = random_state(rng, n), qdd = random_state(rng, n);
     VectorX<double> q_next(model.nq());
@@ -87,6 +88,10 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CHECK(allocations_in([&] { body_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { space_jacobian(model, data, q, J); sink += J(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += kinetic_energy(model, data, q, qd) + potential_energy(model, data, q); }) == 0);
+    CHECK(allocations_in([&] { sink += total_mass(model); }) == 0);
+    CHECK(allocations_in([&] { center_of_mass_jacobian(model, data, q, J3); sink += J3(0, 0); }) == 0);
+    CHECK(allocations_in([&] { centroidal_momentum_matrix(model, data, q, A_G); sink += A_G(0, 0); }) == 0);
+    CHECK(allocations_in([&] { sink += centroidal_momentum_bias(model, data, q, qd)[0]; }) == 0);
     if (!model.floating && !model.coupled()) {
       ClosedForm<double> cf(model);
       std::vector<Transform<double>> T(static_cast<std::size_t>(n));

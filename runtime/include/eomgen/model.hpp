@@ -48,6 +48,7 @@ namespace eomgen {
 template <class S> using VectorX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 template <class S> using MatrixX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 template <class S> using Matrix6X = Eigen::Matrix<S, 6, Eigen::Dynamic>;
+template <class S> using Matrix3X = Eigen::Matrix<S, 3, Eigen::Dynamic>;
 
 /// s = sin(x), c = cos(x) in one call where the C library has one (clang does not fuse the two
 /// calls itself; g++ does).
@@ -303,7 +304,7 @@ template <class S> struct Data {
   Transform<S> T_0b;               // the base pose (identity for a fixed base)
   std::vector<Vec6<S>> V, Vd, F;
   Vec6<S> V_b, Vd_b, F_b;
-  std::vector<SpatialInertia<S>> Ic;  // composite inertias (CRBA)
+  std::vector<SpatialInertia<S>> Ic;  // composite inertias (CRBA, the centroidal momentum)
   SpatialInertia<S> Ic_b;
   std::vector<Mat6<S>> Ia;            // articulated-body inertias (ABA)
   Mat6<S> Ia_b;
@@ -472,6 +473,14 @@ template <class S> void contract_both(const Model<S>& model, const MatrixX<S>& M
 template <class S> void contract_columns(const Model<S>& model, const Matrix6X<S>& J_j, Matrix6X<S>& J) {
   J.setZero();
   for (int k = 0; k < model.joint_nv(); ++k) J.col(v_coordinate(model, k)) += v_multiplier(model, k) * J_j.col(k);
+}
+
+/// Adds the column of joint-space entry k to J (of any row count): to column k, or a coupled
+/// model's to its coordinate's column, times the multiplier, as contract_columns does.
+template <class S, class Matrix, class Column>
+EOMGEN_INLINE void add_joint_column(const Model<S>& model, int k, Matrix& J, const Column& column) {
+  if (!model.coupled()) J.col(k) += column;
+  else J.col(v_coordinate(model, k)) += v_multiplier(model, k) * column;
 }
 
 /// update_transforms at a configuration of joint space.

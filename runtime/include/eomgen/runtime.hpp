@@ -2,6 +2,7 @@
 #pragma once
 
 #include "eomgen/aba.hpp"
+#include "eomgen/centroidal.hpp"
 #include "eomgen/closed_form.hpp"
 #include "eomgen/coriolis.hpp"
 #include "eomgen/crba.hpp"
@@ -46,6 +47,12 @@
   X template double kinetic_energy(const Model<double>&, Data<double>&, const VecRef<double>&, const VecRef<double>&);     \
   X template double potential_energy(const Model<double>&, Data<double>&, const VecRef<double>&);                         \
   X template Vec3<double> center_of_mass(const Model<double>&, Data<double>&, const VecRef<double>&);                     \
+  X template double total_mass(const Model<double>&);                                                                     \
+  X template void center_of_mass_jacobian(const Model<double>&, Data<double>&, const VecRef<double>&, Matrix3X<double>&); \
+  X template void centroidal_momentum_matrix(const Model<double>&, Data<double>&, const VecRef<double>&,                  \
+                                             Matrix6X<double>&);                                                          \
+  X template Vec6<double> centroidal_momentum_bias(const Model<double>&, Data<double>&, const VecRef<double>&,            \
+                                                   const VecRef<double>&);                                                \
   X template const MatrixX<double>& regressor(const Model<double>&, Data<double>&, const VecRef<double>&,                  \
                                               const VecRef<double>&, const VecRef<double>&);                              \
   X template void update_transforms(const Model<double>&, Data<double>&, const VecRef<double>&);                          \
