@@ -92,6 +92,8 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CHECK(allocations_in([&] { center_of_mass_jacobian(model, data, q, J3); sink += J3(0, 0); }) == 0);
     CHECK(allocations_in([&] { centroidal_momentum_matrix(model, data, q, A_G); sink += A_G(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += centroidal_momentum_bias(model, data, q, qd)[0]; }) == 0);
+    CHECK(allocations_in([&] { contact_jacobian(model, data, q, J3, last_tip); sink += J3(0, 0); }) == 0);
+    CHECK(allocations_in([&] { sink += contact_jacobian_dot_times_qd(model, data, q, qd, last_tip)[0]; }) == 0);
     if (!model.floating && !model.coupled()) {
       ClosedForm<double> cf(model);
       std::vector<Transform<double>> T(static_cast<std::size_t>(n));

@@ -1,8 +1,8 @@
 // What a legged robot's controller asks of the runtime: the total mass, the centre of mass's
-// Jacobian, and the centroidal momentum matrix and its bias. Each against central differences of
-// the quantity it differentiates, against the momentum summed body by body, against a free body's
-// closed form, and against Newton and Euler: the centroidal momentum changes by the external
-// wrenches alone.
+// Jacobian, the centroidal momentum matrix and its bias, and a contact point's Jacobian and its
+// Jdot qd. Each against central differences of the quantity it differentiates, against the
+// momentum summed body by body, against a free body's closed form, and against Newton and Euler:
+// the centroidal momentum changes by the external wrenches alone.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -247,6 +247,66 @@ TEST_CASE("the centroidal momentum changes by the external wrenches alone: gravi
   }
 }
 
+TEST_CASE("contact_jacobian: R_0tip times J_b's linear rows, central differences of the tip's position") {
+  for (const auto& model : robots()) {
+    CAPTURE(model.name);
+    const int n = model.nv();
+    Data<double> data(model);
+    Matrix3Xd J(3, n);
+    Matrix6Xd Jb(6, n);
+    std::mt19937 rng(106);
+    for (int tip = 0; tip < static_cast<int>(model.tips.size()); ++tip) {
+      CAPTURE(tip);
+      for (int k = 0; k < 3; ++k) {
+        const VecX q = random_configuration(rng, model, M_PI), qd = random_state(rng, n, 2.0);
+        contact_jacobian(model, data, q, J, tip);
+        body_jacobian(model, data, q, Jb, tip);
+        const Mat3d R = tip_pose(model, data, q, tip).R;
+        CHECK(rel_error(MatX(J), MatX(R * Jb.bottomRows<3>()), 1e-12) < 1e-12);
+        const double dt = 1e-6;
+        const Vec3d p_p = tip_pose(model, data, moved(model, q, qd, dt), tip).p;
+        const Vec3d p_m = tip_pose(model, data, moved(model, q, qd, -dt), tip).p;
+        const Vec3d pdot = (p_p - p_m) / (2 * dt);
+        CHECK(pdot.norm() > 1e-3);
+        CHECK_CLOSE(Vec3d(J * qd), pdot, 1e-7);
+      }
+    }
+  }
+}
+
+TEST_CASE("contact_jacobian_dot_times_qd: central differences of J(q(t)) qd along qd, and the point's acceleration") {
+  for (const auto& model : robots()) {
+    CAPTURE(model.name);
+    const int n = model.nv();
+    Data<double> data(model);
+    Matrix3Xd J_p(3, n), J_m(3, n), J(3, n);
+    std::mt19937 rng(107);
+    for (int tip = 0; tip < static_cast<int>(model.tips.size()); ++tip) {
+      CAPTURE(tip);
+      for (int k = 0; k < 3; ++k) {
+        const VecX q = random_configuration(rng, model, M_PI), qd = random_state(rng, n, 2.0);
+        const double dt = 1e-6;
+        contact_jacobian(model, data, moved(model, q, qd, dt), J_p, tip);
+        contact_jacobian(model, data, moved(model, q, qd, -dt), J_m, tip);
+        const Vec3d rate = (J_p - J_m) * qd / (2 * dt);
+        const Vec3d Jdot_qd = contact_jacobian_dot_times_qd(model, data, q, qd, tip);
+        CHECK(rate.norm() > 1e-2);
+        CHECK_CLOSE(Jdot_qd, rate, 1e-7);
+        // With qdd as well: the point's acceleration J qdd + Jdot qd is the second central
+        // difference of its position along q(t) = q + qd t + qdd t^2 / 2 (a fixed base's
+        // coordinates; a floating base's q is not a vector space).
+        if (model.floating) continue;
+        const VecX qdd = random_state(rng, n, 3.0);
+        const double h = 1e-4;
+        const auto p_at = [&](double t) { return tip_pose(model, data, VecX(q + qd * t + qdd * (t * t / 2)), tip).p; };
+        const Vec3d pddot = (p_at(h) - 2 * p_at(0) + p_at(-h)) / (h * h);
+        contact_jacobian(model, data, q, J, tip);
+        CHECK_CLOSE(Vec3d(J * qdd + Jdot_qd), pddot, 1e-5);
+      }
+    }
+  }
+}
+
 TEST_CASE("a robot without mass: no centre of mass to move, no momentum") {
   Model<double> model = quadruped(true);
   model.G_base = SpatialInertia<double>();
@@ -263,11 +323,15 @@ TEST_CASE("a robot without mass: no centre of mass to move, no momentum") {
   CHECK(J.isZero(0));
   CHECK(A_G.isZero(0));
   CHECK(centroidal_momentum_bias(model, data, q, qd).isZero(0));
+  // The contact point still moves.
+  Matrix3Xd Jc(3, n);
+  contact_jacobian(model, data, q, Jc, 0);
+  CHECK(Jc.norm() > 0.1);
 }
 
-TEST_CASE("the centroidal functions refuse arguments of the wrong size") {
+TEST_CASE("the centroidal and contact functions refuse arguments of the wrong size or a tip out of range") {
   using E = std::invalid_argument;
-  const auto model = quadruped(true);  // nq = 19, nv = 18
+  const auto model = quadruped(true);  // nq = 19, nv = 18, four tips
   Data<double> data(model);
   std::mt19937 rng(109);
   const VecX q = random_configuration(rng, model), qd = random_state(rng, 18), v17 = VecX::Zero(17), v18 = VecX::Zero(18);
@@ -285,13 +349,26 @@ TEST_CASE("the centroidal functions refuse arguments of the wrong size") {
                        "centroidal_momentum_bias: q has 18 entries, expected nq = 19", E);
   CHECK_THROWS_WITH_AS(centroidal_momentum_bias(model, data, q, v17),
                        "centroidal_momentum_bias: qd has 17 entries, expected nv = 18", E);
+  CHECK_THROWS_WITH_AS(contact_jacobian(model, data, v18, J), "contact_jacobian: q has 18 entries, expected nq = 19", E);
+  CHECK_THROWS_WITH_AS(contact_jacobian(model, data, q, J17), "contact_jacobian: J has 17 columns, expected nv = 18", E);
+  CHECK_THROWS_WITH_AS(contact_jacobian(model, data, q, J, 4),
+                       "contact_jacobian: tip is 4, expected 0 <= tip < 4 (the model's tips)", E);
+  CHECK_THROWS_WITH_AS(contact_jacobian_dot_times_qd(model, data, v18, qd),
+                       "contact_jacobian_dot_times_qd: q has 18 entries, expected nq = 19", E);
+  CHECK_THROWS_WITH_AS(contact_jacobian_dot_times_qd(model, data, q, v17),
+                       "contact_jacobian_dot_times_qd: qd has 17 entries, expected nv = 18", E);
+  CHECK_THROWS_WITH_AS(contact_jacobian_dot_times_qd(model, data, q, qd, -1),
+                       "contact_jacobian_dot_times_qd: tip is -1, expected 0 <= tip < 4 (the model's tips)", E);
   // The checks come before any write: a refused call leaves its output as it was.
   J.setConstant(7);
-  CHECK_THROWS_AS(center_of_mass_jacobian(model, data, q, J17), E);
-  CHECK_THROWS_AS(center_of_mass_jacobian(model, data, v18, J), E);
+  CHECK_THROWS_AS(contact_jacobian(model, data, q, J, 4), E);
   CHECK(J == Matrix3Xd::Constant(3, 18, 7));
-  // The right sizes pass.
+  // The right sizes pass, at every tip.
   CHECK_NOTHROW(center_of_mass_jacobian(model, data, q, J));
   CHECK_NOTHROW(centroidal_momentum_matrix(model, data, q, A));
   CHECK_NOTHROW(centroidal_momentum_bias(model, data, q, qd));
+  for (int tip = 0; tip < 4; ++tip) {
+    CHECK_NOTHROW(contact_jacobian(model, data, q, J, tip));
+    CHECK_NOTHROW(contact_jacobian_dot_times_qd(model, data, q, qd, tip));
+  }
 }

@@ -1,7 +1,9 @@
-// Forward kinematics of the links and the tips, the tip Jacobians, and the energies.
+// Forward kinematics of the links and the tips, the tip Jacobians (a contact point's too), and the
+// energies.
 #pragma once
 
 #include "eomgen/model.hpp"
+#include "eomgen/rnea.hpp"
 
 namespace eomgen {
 
@@ -56,6 +58,58 @@ void space_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Ma
   body_jacobian(model, data, q, J_s, tip);
   const Transform<S> T_0tip = detail::tip_pose_of(model, data, tip);
   for (int i = 0; i < model.nv(); ++i) J_s.col(i) = T_0tip.act(Vec6<S>(J_s.col(i)));
+}
+
+/// The contact Jacobian of tips[tip] (3 x nv): J qd is the velocity in {0} of the point at the
+/// tip frame's origin, J = R_{0,tip} times the linear rows of body_jacobian's J_b (the origin's
+/// velocity in the tip's axes). Column i is R_{0,tip} times the linear part of [Ad_{T_{tip,i}}] A_i,
+/// zero off the tip's branch; a floating base's six are R_{0,tip} ([p] R, R) for T_{tip,b} =
+/// (R, p), that is (-[p_{0,tip} - p_{0,b}] R_{0,b}, R_{0,b}). A coupled model's is J_joints G.
+template <class S>
+void contact_jacobian(const Model<S>& model, Data<S>& data, const VecRef<S>& q, Matrix3X<S>& J, int tip = 0) {
+  detail::check_q("contact_jacobian", model, q);
+  detail::check_size("contact_jacobian", "J", J.cols(), "nv", model.nv(), "columns");
+  detail::check_tip("contact_jacobian", model, tip);
+  update_transforms(model, data, q);
+  const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
+  const Mat3<S> R_0tip = detail::tip_pose_of(model, data, tip).R;
+  const int ov = model.v_offset();
+  J.setZero();
+  Transform<S> T_tip_i = t.M;  // T_{tip,i}, starting at the tip's link
+  for (int i = t.body; i >= 0; i = model.parent[i]) {
+    const Vec6<S> column = T_tip_i.act(model.A[i]);  // in the tip's frame
+    detail::add_joint_column(model, ov + i, J, Vec3<S>(R_0tip * column.template tail<3>()));
+    T_tip_i = T_tip_i * data.T[i];
+  }
+  if (model.floating) {
+    J.template leftCols<3>() = R_0tip * skew<S>(T_tip_i.p) * T_tip_i.R;
+    J.template middleCols<3>(3) = R_0tip * T_tip_i.R;
+  }
+}
+
+/// Jdot qd for contact_jacobian's J: the acceleration in {0} of the point at tips[tip]'s origin
+/// at qdd = 0, so that the point's acceleration is J qdd + Jdot qd. The classical acceleration,
+/// not the spatial one: with the tip's body twist V = (omega, v) and its rate Vd = (omegad, vd) at
+/// qdd = 0 without gravity (the RNEA's forward pass, carried from the link to the tip by the
+/// constant [Ad_{M_tip}]), the origin's velocity is R_{0,tip} v and its acceleration
+/// R_{0,tip} (vd + omega x v).
+template <class S>
+Vec3<S> contact_jacobian_dot_times_qd(const Model<S>& model, Data<S>& data, const VecRef<S>& q_in,
+                                      const VecRef<S>& qd_in, int tip = 0) {
+  detail::check_q("contact_jacobian_dot_times_qd", model, q_in);
+  detail::check_v("contact_jacobian_dot_times_qd", "qd", model, qd_in);
+  detail::check_tip("contact_jacobian_dot_times_qd", model, tip);
+  const VecRef<S> q = detail::joint_q(model, data, q_in);
+  const VecRef<S> qd = detail::joint_v(model, data.qd_j, qd_in);
+  const VecRef<S> qdd = detail::joint_v(model, data.qdd_j, data.zero);
+  const Vec3<S> no_gravity = Vec3<S>::Zero();
+  detail::base_motion(model, data, q, qd, qdd, no_gravity);
+  for (int i = 0; i < model.joints(); ++i) detail::link_motion(model, data, q, qd, qdd, i);
+  const Tip<S>& t = model.tips[static_cast<std::size_t>(tip)];
+  const Vec6<S> V = t.M.act(t.body >= 0 ? data.V[t.body] : data.V_b);
+  const Vec6<S> Vd = t.M.act(t.body >= 0 ? data.Vd[t.body] : data.Vd_b);
+  const Vec3<S> omega = V.template head<3>(), v = V.template tail<3>();
+  return detail::tip_pose_of(model, data, tip).R * Vec3<S>(Vd.template tail<3>() + omega.cross(v));
 }
 
 /// K = 1/2 sum_i V_i^T G_i V_i + 1/2 sum_i armature_i qd_i^2 (+ 1/2 V_b^T G_base V_b).

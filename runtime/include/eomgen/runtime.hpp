@@ -47,6 +47,9 @@
   X template double kinetic_energy(const Model<double>&, Data<double>&, const VecRef<double>&, const VecRef<double>&);     \
   X template double potential_energy(const Model<double>&, Data<double>&, const VecRef<double>&);                         \
   X template Vec3<double> center_of_mass(const Model<double>&, Data<double>&, const VecRef<double>&);                     \
+  X template void contact_jacobian(const Model<double>&, Data<double>&, const VecRef<double>&, Matrix3X<double>&, int);    \
+  X template Vec3<double> contact_jacobian_dot_times_qd(const Model<double>&, Data<double>&, const VecRef<double>&,        \
+                                                        const VecRef<double>&, int);                                      \
   X template double total_mass(const Model<double>&);                                                                     \
   X template void center_of_mass_jacobian(const Model<double>&, Data<double>&, const VecRef<double>&, Matrix3X<double>&); \
   X template void centroidal_momentum_matrix(const Model<double>&, Data<double>&, const VecRef<double>&,                  \
