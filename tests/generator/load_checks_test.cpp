@@ -199,7 +199,7 @@ TEST_CASE("inertias far off physical load as written with a warning, --strict li
   const std::string refused = error_of([&] { description::parse_yaml(indefinite, "r.yaml"); });
   CHECK(refused.rfind("r.yaml:9:16: joints[0].link.inertia: expected a physical inertia", 0) == 0);
   CHECK(contains(refused, "such a body can make M indefinite (--repair-inertia moves it to the nearest physical inertia)"));
-  CHECK(numeric_inertia(description::parse_yaml(indefinite, "r.yaml", repair()))(2, 2) == doctest::Approx(0).scale(1));
+  CHECK(numeric_inertia(description::parse_yaml(indefinite, "r.yaml", repair()))(2, 2) == doctest::Approx(0).epsilon(1e-12).scale(1));
 
   Scratch scratch;
   // A negative mass is refused on every link, in the model or not.

@@ -276,8 +276,8 @@ TEST_CASE("coupled joints: the printouts and identification count the independen
   narrowed.joints[8].limits.upper = GiNaC::numeric(1, 50);
   const std::vector<eomgen::identify::JointRange> ranges = eomgen::identify::joint_ranges(narrowed);
   REQUIRE(ranges.size() == static_cast<std::size_t>(panda.coordinates()));
-  CHECK(ranges[7].upper == doctest::Approx(0.02));
-  CHECK(eomgen::identify::joint_ranges(panda)[7].upper == doctest::Approx(eomgen::model::evaluate(*panda.joints[7].limits.upper, {})));
+  CHECK(ranges[7].upper == doctest::Approx(0.02).epsilon(1e-12));
+  CHECK(eomgen::identify::joint_ranges(panda)[7].upper == doctest::Approx(eomgen::model::evaluate(*panda.joints[7].limits.upper, {})).epsilon(1e-12));
 }
 
 TEST_CASE("coupled joints: identify recovers a coupled gripper's base parameters from a log of its coordinates") {

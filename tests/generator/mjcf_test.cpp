@@ -200,7 +200,7 @@ TEST_CASE("mjcf: q and v map to MuJoCo's qpos and qvel as documented, checked ag
   // Two joints in one body: a massless link between them, named after the body and the joint.
   CHECK(m.joints[0].link_name.raw() == "shoulder/yaw");
   CHECK(eomgen::model::evaluate(m.joints[0].link.mass, {}) == 0);
-  CHECK(eomgen::model::evaluate(m.joints[1].link.mass, {}) == doctest::Approx(1.2));
+  CHECK(eomgen::model::evaluate(m.joints[1].link.mass, {}) == doctest::Approx(1.2).epsilon(1e-12));
   CHECK(eomgen::model::evaluate(m.gravity(1, 0), {}) == -0.2);
 }
 
@@ -240,7 +240,7 @@ TEST_CASE("mjcf: a site is a tip, and the Panda's fingers are coupled by their j
   REQUIRE(coupled.dof() == 2);
   REQUIRE(coupled.joints[1].mimic);
   CHECK(eomgen::model::evaluate(coupled.joints[1].mimic->multiplier, {}) == -2);
-  CHECK(eomgen::model::evaluate(coupled.joints[1].mimic->offset, {}) == doctest::Approx(-0.2 + 0.1 + 2 * 0.3));
+  CHECK(eomgen::model::evaluate(coupled.joints[1].mimic->offset, {}) == doctest::Approx(-0.2 + 0.1 + 2 * 0.3).epsilon(1e-12));
   CHECK(coupled.joints[1].mimic->where.line == 8);
   const auto result = compare_with_mujoco(coupled, 100);
   REQUIRE_MESSAGE(result.compared, result.why_not);
@@ -328,7 +328,7 @@ TEST_CASE("mjcf: a missing mesh an inertia comes from is named, with the body an
   REQUIRE(m.dof() == 1);
   CHECK(eomgen::model::evaluate(m.joints[0].link.mass, {}) == doctest::Approx(8).epsilon(1e-6));
   CHECK(eomgen::model::evaluate(m.joints[0].link.inertia(0, 0), {}) == doctest::Approx(8 * 0.08 / 12).epsilon(1e-6));
-  CHECK(eomgen::model::evaluate(m.joints[0].link.com(0, 0), {}) == doctest::Approx(0.3));
+  CHECK(eomgen::model::evaluate(m.joints[0].link.com(0, 0), {}) == doctest::Approx(0.3).epsilon(1e-12));
   CHECK(!has_warning(m, "mesh files are missing"));
 }
 

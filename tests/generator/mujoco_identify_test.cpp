@@ -334,7 +334,7 @@ TEST_CASE("mujoco identify: a trajectory file as excite writes it, between its s
   }
   const testing::SampledTrajectory read = testing::parse_trajectory(identify::excite_csv(samples), "traj.csv", columns);
   CHECK(read.start() == 0);
-  CHECK(read.end() == doctest::Approx(9.99));
+  CHECK(read.end() == doctest::Approx(9.99).epsilon(1e-12));
   double error[3] = {0, 0, 0}, scale[3] = {0, 0, 0};
   for (double t = 0.003; t < 9.98; t += 0.0137) {
     VectorXd q, qd, qdd, q_i, qd_i, qdd_i;

@@ -109,7 +109,7 @@ TEST_CASE("estimate_rates: a trajectory's qd and qdd by the zero-phase filter an
   // would be 8e-3 in qd.
   const identify::EstimatedRates even = identify::estimate_rates(sampled(f, 3000, 0));
   CHECK(even.cutoff == 20);
-  CHECK(even.sampling_rate == doctest::Approx(1000));
+  CHECK(even.sampling_rate == doctest::Approx(1000).epsilon(1e-12));
   CHECK_FALSE(even.resampled);
   CHECK(even.dropped == 150);
   REQUIRE(even.log.samples() == 2700);

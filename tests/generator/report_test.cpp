@@ -508,7 +508,7 @@ TEST_CASE("report: the free swing stops where a joint reaches its limit, and the
   const eomgen::emit::FreeSwing swing = eomgen::emit::simulate_free_swing(model, options);
   REQUIRE(swing.limit_joint == 0);
   CHECK(!swing.limit_upper);
-  CHECK(swing.limit_value == doctest::Approx(0.2));
+  CHECK(swing.limit_value == doctest::Approx(0.2).epsilon(1e-12));
   CHECK(swing.limit_time > 0.1);
   CHECK(swing.limit_time < 1);
   CHECK(swing.t.back() == doctest::Approx(swing.limit_time).epsilon(1e-12));
@@ -520,7 +520,7 @@ TEST_CASE("report: the free swing stops where a joint reaches its limit, and the
   // Without the limit it swings the whole duration.
   const eomgen::emit::FreeSwing free = eomgen::emit::simulate_free_swing(eomgen::testing::load_robot("planar_2r"), options);
   CHECK(free.limit_joint == -1);
-  CHECK(free.t.back() == doctest::Approx(3.0));
+  CHECK(free.t.back() == doctest::Approx(3.0).epsilon(1e-12));
   // A start outside a limit: said so, and not stopped by it.
   options.q0 = {0.1, 0.5};
   const eomgen::emit::FreeSwing outside = eomgen::emit::simulate_free_swing(model, options);
@@ -689,7 +689,7 @@ TEST_CASE("report: --html writes a page that plays the swing in a browser, the a
     REQUIRE(frames.swing);
     REQUIRE(frames.t.size() > 100);
     CHECK(frames.t.size() <= eomgen::emit::max_page_frames);
-    CHECK(frames.t.back() == doctest::Approx(frames.swing->t.back()));
+    CHECK(frames.t.back() == doctest::Approx(frames.swing->t.back()).epsilon(1e-12));
     const int n = model.dof();
     double size = 0;
     for (const auto& joints : frames.joints)

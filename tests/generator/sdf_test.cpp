@@ -333,7 +333,7 @@ TEST_CASE("sdf: static and floating models, ball joints on and off the tree, lin
   CHECK(fixed.dof() == 2);
   CHECK_FALSE(fixed.floating_base);
   // "bare" has no <inertial>: libsdformat's default body, 1 kg, summed into l1, with a warning.
-  CHECK(eomgen::model::evaluate(fixed.joints[0].link.mass, {}) == doctest::Approx(2));
+  CHECK(eomgen::model::evaluate(fixed.joints[0].link.mass, {}) == doctest::Approx(2).epsilon(1e-12));
   bool warned = false;
   for (const std::string& w : fixed.warnings) warned = warned || contains(w, "SDF's default body, 1 kg");
   CHECK(warned);
@@ -342,7 +342,7 @@ TEST_CASE("sdf: static and floating models, ball joints on and off the tree, lin
   const eomgen::model::Model free = eomgen::description::load(plain, floating);
   CHECK(free.floating_base);
   CHECK(free.nq() == 9);
-  CHECK(eomgen::model::evaluate(free.base.mass, {}) == doctest::Approx(2));
+  CHECK(eomgen::model::evaluate(free.base.mass, {}) == doctest::Approx(2).epsilon(1e-12));
 
   const std::string fixed_static = file("static.sdf", "<static>true</static>", "revolute");
   CHECK_FALSE(eomgen::description::load(fixed_static).floating_base);

@@ -106,7 +106,7 @@ joints:
   REQUIRE(m.joints[1].mimic);
   CHECK(m.joints[1].mimic->source == 0);
   CHECK(evaluate(m.joints[1].mimic->multiplier, {}) == -0.5);
-  CHECK(evaluate(m.joints[1].mimic->offset, {}) == doctest::Approx(3.14159265358979 / 6));
+  CHECK(evaluate(m.joints[1].mimic->offset, {}) == doctest::Approx(3.14159265358979 / 6).epsilon(1e-12));
   CHECK(m.joints[1].mimic->where.line == 6);
   CHECK(contains(
       [&] {
@@ -196,7 +196,7 @@ TEST_CASE("tree builder: every link merged through a fixed joint stays a frame, 
   CHECK(m.tips[0].link == 0);
   CHECK(m.tips[1].name == "foot");
   CHECK(m.tips[1].link == 1);
-  CHECK(evaluate(m.tips[1].pose.p(2, 0), {}) == doctest::Approx(0.1));  // the fixed joint's origin
+  CHECK(evaluate(m.tips[1].pose.p(2, 0), {}) == doctest::Approx(0.1).epsilon(1e-12));  // the fixed joint's origin
   // The foot's mass is merged into lb: 2 kg.
   CHECK(evaluate(m.joints[1].link.mass, {}) == 2);
   // A shape is a frame on request.
