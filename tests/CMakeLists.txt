@@ -153,7 +153,8 @@ if(EOMGEN_BUILD_GENERATOR)
   # The checks every header's test runs (support/header_check.hpp), compiled once rather than in
   # each header's file: loading the description and the runtime's algorithms are most of a small
   # header's compile time.
-  add_library(eomgen_header_check OBJECT support/header_check.cpp support/controller_check.cpp support/mujoco_check.cpp)
+  add_library(eomgen_header_check OBJECT support/header_check.cpp support/controller_check.cpp support/bound_functions.cpp
+              support/momentum_check.cpp support/mujoco_check.cpp)
   # They instantiate the runtime themselves (no eomgen_runtime_double): under clang++'s sanitizers
   # at -O1, calling the separately compiled algorithms made the derivative checks four times
   # slower (chain12's: 23 s against 5.8 s).
@@ -333,7 +334,8 @@ if(EOMGEN_BUILD_GENERATOR)
   target_compile_options(generated_test PRIVATE -O0)
   if(EOMGEN_PCH)
     target_precompile_headers(generated_test PRIVATE <doctest/doctest.h> <Eigen/Core> <cmath> <functional> <utility> <vector>
-                              <unsupported/Eigen/AutoDiff> <support/header_check.hpp> <support/controller_check.hpp>)
+                              <unsupported/Eigen/AutoDiff> <support/header_check.hpp> <support/controller_check.hpp>
+                              <support/bound_functions.hpp> <support/momentum_check.hpp>)
     set_source_files_properties(generated/support_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # its own flags
   endif()
   target_include_directories(generated_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -19,6 +19,66 @@ std::string call_text(const ir::Signature& s) {
   return s.name + (s.per_frame ? "<Frame = 0>" : "") + "(" + args + ")";
 }
 
+/// A header file of `head` and the macro `define` whose body is `lines`, the backslashes aligned.
+std::string macro_file(const std::string& head, const std::string& define, const std::vector<std::string>& lines) {
+  std::size_t width = define.size() + 8;
+  for (const std::string& l : lines) width = std::max(width, l.size());
+  std::string out = head + "#define " + define;
+  out += std::string(width + 3 - ("#define " + define).size(), ' ') + "\\\n";
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    out += "  " + lines[k] + (k + 1 < lines.size() ? std::string(width - lines[k].size(), ' ') + " \\" : "") + "\n";
+  return out;
+}
+
+/// The body of a macro that defines ns::FUNCTION<S>(), the functions of `signatures` by name.
+std::vector<std::string> binding_lines(const std::vector<ir::Signature>& signatures, const std::string& function) {
+  std::vector<std::string> lines{
+      "namespace ns {",
+      "template <class S>",
+      "std::vector<eomgen::testing::BoundFunction> " + function + "() {",
+      "  using eomgen::testing::as_mat;",
+      "  using X = std::vector<Eigen::VectorXd>;",
+      "  using R = std::vector<Eigen::MatrixXd>;",
+      "  std::vector<eomgen::testing::BoundFunction> all;",
+  };
+  for (const ir::Signature& s : signatures) {
+    // The inputs converted to the header's fixed-size types, in the signature's order.
+    std::string args;
+    for (std::size_t k = 0; k < s.inputs.size(); ++k) {
+      const ir::Size size = ir::size(s.inputs[k]);
+      const char* type = size == ir::Size::nq ? "Configuration<S>" : size == ir::Size::six ? "Wrench<S>" : "Vector<S>";
+      args += fmt::format("{}{}(x[{}])", k ? ", " : "", type, k);
+    }
+    std::string results;
+    for (const ir::Result& r : s.results)
+      results += fmt::format("{}as_mat(r{})", results.empty() ? "" : ", ", s.results.size() > 1 ? "." + r.name : "");
+    // A function defined under a condition: the statement under `if constexpr`, indented.
+    std::string indent = "  ";
+    if (s.defined_if != ir::Defined::always) {
+      lines.push_back(fmt::format("  if constexpr ({})", ir::header_condition(s.defined_if)));
+      indent = "    ";
+    }
+    std::string names;
+    for (const ir::Result& r : s.results) names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", r.name);
+    const std::string head =
+        fmt::format("{}all.push_back({{\"{}\", {}, {{{}}}, ", indent, s.name, s.per_frame ? "true" : "false", names);
+    if (s.per_frame) {
+      lines.push_back(head + "[](int frame, const X& x) {");
+      lines.push_back(indent + "  return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {");
+      lines.push_back(fmt::format("{}    const auto r = {}<decltype(k)::value>({});", indent, s.name, args));
+      lines.push_back(fmt::format("{}    return {{{}}};", indent, results));
+      lines.push_back(indent + "  });");
+    } else {
+      lines.push_back(head + "[](int, const X& x) -> R {");
+      lines.push_back(fmt::format("{}  const auto r = {}({});", indent, s.name, args));
+      lines.push_back(fmt::format("{}  return {{{}}};", indent, results));
+    }
+    lines.push_back(indent + "}});");
+  }
+  lines.insert(lines.end(), {"  return all;", "}", "}"});
+  return lines;
+}
+
 }  // namespace
 
 std::string function_table() {
@@ -60,9 +120,7 @@ std::string instantiation_header() {
   }
   lines.insert(lines.end(), {"  return sum;", "}", "template double instantiate_every_function<double>();",
                              "template float instantiate_every_function<float>();", "}"});
-  std::size_t width = 0;
-  for (const std::string& l : lines) width = std::max(width, l.size());
-  std::string out =
+  return macro_file(
       "// Every function of a generated header instantiated with S = double and S = float, so that the\n"
       "// compiler checks (and warns about) every body, and that the constants, written S(...), take\n"
       "// no double into a float computation (-Wconversion). Frame 0 for the functions of a tip frame\n"
@@ -71,12 +129,30 @@ std::string instantiation_header() {
       "// Written by eomgen::emit::instantiation_header() from the header's signatures\n"
       "// (generator/ir/signature.cpp); the generator's tests compare it and EOMGEN_UPDATE_GOLDEN=1\n"
       "// rewrites it.\n"
+      "#pragma once\n\n",
+      "EOMGEN_INSTANTIATE_HEADER(ns)", lines);
+}
+
+std::string binding_header() {
+  return macro_file(
+      "// Every function of a generated header at double, by name, over dynamic sizes: the macro\n"
+      "// EOMGEN_BIND_HEADER(ns) defines ns::bound_functions<double>(), which each header's test hands\n"
+      "// to the checks (support/bound_functions.hpp). The checks take each function by name, and one\n"
+      "// that no check takes fails the test, so that a function added to the signatures is checked.\n"
+      "// The inputs reach the header as its fixed-size types, the results return as matrices (a\n"
+      "// scalar 1 x 1, a struct's members in order). A template, so that what the header does not\n"
+      "// define (if constexpr) is never instantiated.\n"
+      "//\n"
+      "// Written by eomgen::emit::binding_header() from the header's signatures\n"
+      "// (generator/ir/signature.cpp); the generator's tests compare it and EOMGEN_UPDATE_GOLDEN=1\n"
+      "// rewrites it.\n"
       "#pragma once\n\n"
-      "#define EOMGEN_INSTANTIATE_HEADER(ns)";
-  out += std::string(width + 3 - std::string("#define EOMGEN_INSTANTIATE_HEADER(ns)").size(), ' ') + "\\\n";
-  for (std::size_t k = 0; k < lines.size(); ++k)
-    out += "  " + lines[k] + (k + 1 < lines.size() ? std::string(width - lines[k].size(), ' ') + " \\" : "") + "\n";
-  return out;
+      "#include <Eigen/Core>\n"
+      "#include <vector>\n\n"
+      "#include \"support/bound_functions.hpp\"\n\n",
+      "EOMGEN_BIND_HEADER(ns)", binding_lines(ir::header_signatures(), "bound_functions")) +
+         macro_file("\n// The functions --regressor adds, the same way: ns::bound_regressor_functions<double>().\n",
+                    "EOMGEN_BIND_REGRESSOR(ns)", binding_lines(ir::regressor_signatures(), "bound_regressor_functions"));
 }
 
 }  // namespace eomgen::emit

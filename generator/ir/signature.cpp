@@ -87,6 +87,13 @@ const std::vector<Signature>& header_signatures() {
        Defined::regular_mass_matrix, "ForwardDynamicsDerivatives", "The derivatives of forward_dynamics."},
       {"center_of_mass", "p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.",
        "The origin for a robot without mass", q, {{"com", Z::three, Z::one}}},
+      {"center_of_mass_jacobian", "J_com(q): the centre of mass's velocity in {0} is J_com qd.", "Zero for a robot without mass", q,
+       {{"J_com", Z::three, Z::nv}}},
+      {"centroidal_momentum_matrix",
+       "A_G(q): h_G = A_G qd, the momentum (angular, linear) about the centre of mass in axes parallel to {0}.",
+       "Its linear rows are the total mass times center_of_mass_jacobian", q, {{"A_G", Z::six, Z::nv}}},
+      {"centroidal_momentum_bias", "Adot_G(q, qd) qd: the rate of h_G is A_G qdd + Adot_G qd.", "", q_qd,
+       {{"Adot_qd", Z::six, Z::one}}},
       {"tip_pose", "T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.", "A 4 x 4 [R p; 0 1]", q,
        {{"T", Z::four, Z::four}}, true, true},
       {"body_jacobian",
@@ -97,6 +104,10 @@ const std::vector<Signature>& header_signatures() {
       {"body_jacobian_dot_times_qd",
        "Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.", "", q_qd, {{"Jdot_qd", Z::six, Z::one}},
        true, true},
+      {"contact_jacobian", "J_c(q): the velocity in {0} of the point at tip frame_names[Frame]'s origin is J_c qd.",
+       "R_{0,tip} times J_b's linear rows: a point contact's constraint J_c qd = 0", q, {{"J_c", Z::three, Z::nv}}, true, true},
+      {"contact_jacobian_dot_times_qd", "Jdot_c(q, qd) qd: that point's acceleration in {0} is J_c qdd + Jdot_c qd.", "", q_qd,
+       {{"Jdot_qd", Z::three, Z::one}}, true, true},
   };
   return s;
 }

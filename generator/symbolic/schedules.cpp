@@ -362,10 +362,57 @@ std::vector<FunctionSchedules> function_schedules(const model::Model& model, Str
 
   add("center_of_mass", {{Quantity("com", eq.center_of_mass), ""}});
 
+  // Read in {0}, what the structured form has in {b}'s axes: x = R_0b x_b.
+  const auto in_0 = [&](const matrix& x_b) { return dag.node(eq.R_0b.mul(x_b)); };
+  // The momentum about the centre of mass from the one about {b}'s origin (B qd, and its rate at
+  // qdd = 0): the moment less c_b x the force, the force as it is, both turned into {0} (Orin,
+  // Goswami and Lee's A_G, from the composite inertias). The rate of c adds v_G x m v_G = 0.
+  const auto about_com = [&](const matrix& rows) {
+    matrix moved(6, rows.cols());
+    for (unsigned k = 0; k < rows.cols(); ++k) {
+      const matrix moment = model::vec3(rows(0, k), rows(1, k), rows(2, k)), force = model::vec3(rows(3, k), rows(4, k), rows(5, k));
+      const matrix angular = in_0(dag.node(moment.sub(detail::cross(eq.com_b, force)))), linear = in_0(force);
+      for (unsigned r = 0; r < 3; ++r) moved(r, k) = angular(r, 0), moved(r + 3, k) = linear(r, 0);
+    }
+    return moved;
+  };
+  if (wanted({"center_of_mass_jacobian", "centroidal_momentum_matrix"})) {
+    const matrix A_G = about_com(eq.momentum_rows);
+    // J_com: A_G's linear rows over the total mass.
+    matrix J_com(3, n);
+    if (!eq.total_mass.is_zero()) {
+      const ex inverse_mass = dag.node(1 / eq.total_mass);
+      for (unsigned r = 0; r < 3; ++r)
+        for (unsigned k = 0; k < n; ++k) J_com(r, k) = dag.node(A_G(r + 3, k) * inverse_mass);
+    }
+    add("center_of_mass_jacobian", {{Quantity("J_com", J_com), ""}});
+    add("centroidal_momentum_matrix", {{Quantity("A_G", A_G), ""}});
+  }
+  if (wanted({"centroidal_momentum_bias"})) add("centroidal_momentum_bias", {{Quantity("Adot_qd", about_com(eq.momentum_rate)), ""}});
+  // A point's velocity x_b in {b}'s axes, linear in qd: its Jacobian R_0b dx_b/dqd, and its rate
+  // at qdd = 0 (the bias Jdot qd), R_0b (omega_b x x_b + sum over the joints' coordinates
+  // dx_b/dq_k qd_k), as the base's pose is not a variable of the DAG.
+  const auto jacobian_in_0 = [&](const matrix& x_b) {
+    matrix J(3, n);
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned k = 0; k < n; ++k) J(r, k) = dag.diff(x_b(r, 0), eq.qd[k]);
+    return in_0(J);
+  };
+  const auto rate_in_0 = [&](const matrix& x_b) {
+    matrix rate = detail::cross(eq.omega_b, x_b);
+    for (unsigned r = 0; r < 3; ++r) {
+      ex sum = rate(r, 0);
+      for (unsigned k = ov; k < n; ++k) sum += dag.diff(x_b(r, 0), eq.q[k - ov + oq]) * eq.qd[k];
+      rate(r, 0) = dag.node(sum);
+    }
+    return in_0(rate);
+  };
+
   // Per tip frame: T_{0,tip}; J_b = dV_tip/dqd (V_tip linear in qd); J_s = Ad_{T_{0,tip}} J_b;
   // Jdot_b qd = sum_k dV_tip/dq_k qd_k over the joints (J_b does not depend on a base's pose).
-  if (!wanted({"tip_pose", "body_jacobian", "space_jacobian", "body_jacobian_dot_times_qd"})) return out;
+  const bool tip_functions = wanted({"tip_pose", "body_jacobian", "space_jacobian", "body_jacobian_dot_times_qd"});
   for (const StructuredEquations::TipKinematics& tip : eq.tip_kinematics) {
+    if (!tip_functions) break;
     matrix T(4, 4), J_b(6, n), J_s(6, n), bias(6, 1);
     for (unsigned r = 0; r < 3; ++r) {
       for (unsigned k = 0; k < 3; ++k) T(r, k) = tip.R(r, k);
@@ -388,6 +435,13 @@ std::vector<FunctionSchedules> function_schedules(const model::Model& model, Str
     add("body_jacobian", {{Quantity("J_b", J_b), ""}});
     add("space_jacobian", {{Quantity("J_s", J_s), ""}});
     add("body_jacobian_dot_times_qd", {{Quantity("Jdot_qd", bias), ""}});
+  }
+  // Per tip frame, the point at its origin: its velocity in {0} is J_c qd, its acceleration
+  // J_c qdd + Jdot_c qd.
+  if (!wanted({"contact_jacobian", "contact_jacobian_dot_times_qd"})) return out;
+  for (const matrix& v_b : eq.tip_velocity_b) {
+    add("contact_jacobian", {{Quantity("J_c", jacobian_in_0(v_b)), ""}});
+    add("contact_jacobian_dot_times_qd", {{Quantity("Jdot_qd", rate_in_0(v_b)), ""}});
   }
   return out;
 }

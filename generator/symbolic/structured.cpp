@@ -302,9 +302,11 @@ matrix classical_acceleration(Dag& dag, const model::Joint& j, const detail::Joi
 ///   V_i = Ad_{T_{i,p}} V_p + S_i qd_i,  Vd_i = Ad_{T_{i,p}} Vd_p + ad_{V_i} S_i qd_i + S_i qdd_i,
 ///   Vd_b = (wd_b, vd_b - R_0b^T gravity);  F_i = sum over children c of Ad_{T_{c,i}}^T F_c + G_i Vd_i - ad_{V_i}^T G_i V_i;
 ///   tau_i = S_i^T F_i + armature_i qdd_i; a floating base's rows are its own F_b (moment, force).
-/// G: the inertias, grouped (grouped_inertias). Returns tau, nv x 1.
+/// G: the inertias, grouped (grouped_inertias). Returns tau, nv x 1. With `base_wrench`, also the
+/// wrench (moment, force) the robot takes from its base: a floating base's F_b, or on a fixed base
+/// the root links' carried into {0} (the inertias then ungrouped, for the wrench to be the bodies').
 matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
-                    const GroupedInertias& G, const matrix& gravity) {
+                    const GroupedInertias& G, const matrix& gravity, matrix* base_wrench = nullptr) {
   const auto n = static_cast<unsigned>(model.dof());
   const unsigned ov = base.floating ? 6 : 0;
   std::vector<matrix> f(n), m(n);
@@ -345,16 +347,21 @@ matrix newton_euler(const model::Model& model, Dag& dag, const std::vector<Frame
                           j.screw(3, 0) * f_i(0, 0) + j.screw(4, 0) * f_i(1, 0) + j.screw(5, 0) * f_i(2, 0) +
                           j.armature * detail::joint_variables(model, static_cast<int>(ii)).qdd);
   }
-  if (base.floating) {
+  if (base.floating || base_wrench) {
     // The base's own wrench and its root joints' links', in {b}.
-    auto [m_b, f_b] = body_wrench(dag, G.base, B.w, B.wd, a_base);
+    auto [m_b, f_b] = base.floating ? body_wrench(dag, G.base, B.w, B.wd, a_base) : std::pair{model::vec3(0, 0, 0), model::vec3(0, 0, 0)};
     for (unsigned c = 0; c < n; ++c) {
       if (model.joints[c].parent != -1) continue;
       const matrix Rf = dag.node(frames[c].R.mul(f[c]));
       f_b = f_b.add(Rf);
       m_b = m_b.add(frames[c].R.mul(m[c])).add(cross(frames[c].p, Rf));
     }
-    for (unsigned k = 0; k < 3; ++k) tau(k, 0) = dag.node(m_b(k, 0)), tau(k + 3, 0) = dag.node(f_b(k, 0));
+    if (base.floating)
+      for (unsigned k = 0; k < 3; ++k) tau(k, 0) = dag.node(m_b(k, 0)), tau(k + 3, 0) = dag.node(f_b(k, 0));
+    if (base_wrench) {
+      *base_wrench = matrix(6, 1);
+      for (unsigned k = 0; k < 3; ++k) (*base_wrench)(k, 0) = dag.node(m_b(k, 0)), (*base_wrench)(k + 3, 0) = dag.node(f_b(k, 0));
+    }
   }
   return detail::contract_rows(model, dag, tau);  // G^T tau for coupled joints
 }
@@ -390,7 +397,10 @@ Inertia sum(Dag& dag, const Inertia& a, const Inertia& b) {
 /// inertia (its subtree's bodies, carried in from the leaves), F_j = Ic_j S_j, and F_j carried
 /// toward the base gives M_ij = S_i . F_j for each ancestor i of j, and a floating base's six rows
 /// (F_j in {b}; its own block the whole robot's composite inertia). One entry per ancestor pair.
-matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vector<Frame>& frames) {
+/// With `base_rows`, also the map B from qd to the whole robot's spatial momentum (angular,
+/// linear) about {b}'s origin in {b}'s axes ({0} on a fixed base), 6 x nv: a floating base's six
+/// rows of M, or on a fixed base each F_j carried on into {0}.
+matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, matrix* base_rows = nullptr) {
   const auto n = static_cast<unsigned>(model.dof());
   const bool floating = model.floating_base;
   const unsigned ov = floating ? 6 : 0;
@@ -408,6 +418,7 @@ matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vect
     return std::pair{model::vec3(j.screw(0, 0), j.screw(1, 0), j.screw(2, 0)), model::vec3(j.screw(3, 0), j.screw(4, 0), j.screw(5, 0))};
   };
   matrix M(n + ov, n + ov);
+  matrix B(6, n + ov);
   for (unsigned j = 0; j < n; ++j) {
     const auto [w, v] = axes(j);
     // F = Ic S = (I w + h x v, m v - h x w), the wrench (moment, force) about {j_j}'s origin.
@@ -416,14 +427,18 @@ matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vect
     M(ov + j, ov + j) = dag.node(dot(w, moment) + dot(v, force) + model.joints[j].armature);
     for (unsigned i = j;;) {
       const int up = model.joints[i].parent;
-      if (up < 0 && !floating) break;
+      if (up < 0 && !floating && !base_rows) break;
       // Into the parent's frame: f' = R f, m' = R m + p x f'.
       force = dag.node(frames[i].R.mul(force));
       moment = dag.node(frames[i].R.mul(moment).add(cross(frames[i].p, force)));
       if (up < 0) {
         for (unsigned k = 0; k < 3; ++k) {
-          M(k, ov + j) = M(ov + j, k) = moment(k, 0);
-          M(k + 3, ov + j) = M(ov + j, k + 3) = force(k, 0);
+          B(k, ov + j) = moment(k, 0);
+          B(k + 3, ov + j) = force(k, 0);
+          if (floating) {
+            M(k, ov + j) = M(ov + j, k) = moment(k, 0);
+            M(k + 3, ov + j) = M(ov + j, k + 3) = force(k, 0);
+          }
         }
         break;
       }
@@ -443,7 +458,10 @@ matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vect
         M(k + 3, r) = hx(r, k);
         M(r + 3, k + 3) = r == k ? Ib.mass : ex(0);
       }
+    for (unsigned r = 0; r < 6; ++r)
+      for (unsigned k = 0; k < 6; ++k) B(r, k) = M(r, k);
   }
+  if (base_rows) *base_rows = detail::contract_columns(model, dag, B);
   return detail::contract_columns(model, dag, detail::contract_rows(model, dag, M));  // G^T M G for coupled joints
 }
 
@@ -652,6 +670,49 @@ StructuredEquations derive_structured(const model::Model& model) {
     for (const model::Body& b : model.joints[static_cast<std::size_t>(i)].bodies()) add_body(in_base[static_cast<std::size_t>(i)], b);
   eq.total_mass = dag.node(mass);
   eq.center_of_mass = eq.total_mass.is_zero() ? first : dag.node(first.mul_scalar(dag.node(1 / eq.total_mass)));
+
+  // The momentum and the tips' points, in axes parallel to {b} (StructuredEquations::R_0b): the
+  // joint frames in {b}, in_base itself on a fixed base.
+  std::vector<Frame> in_b = in_base;
+  if (floating)
+    for (int i = 0; i < n; ++i) {
+      const model::Joint& j = model.joints[static_cast<std::size_t>(i)];
+      const Frame& local = frames[static_cast<std::size_t>(i)];
+      if (j.parent < 0) {
+        in_b[static_cast<std::size_t>(i)] = local;
+        continue;
+      }
+      const Frame& up = in_b[static_cast<std::size_t>(j.parent)];
+      in_b[static_cast<std::size_t>(i)] = Frame{dag.node(up.R.mul(local.R)), dag.node(up.p.add(up.R.mul(local.p)))};
+    }
+  eq.R_0b = floating ? base_pose.R : model::identity3();
+  eq.omega_b = base.w;
+  // The centre of mass in {b}, and the momentum about {b}'s origin as B qd (the composite
+  // inertias' F_j carried to the base) and its rate at qdd = 0 without gravity (Newton-Euler's
+  // wrench from the base, with the bodies' own inertias): what the centroidal functions read.
+  matrix first_b = model::vec3(0, 0, 0);
+  const auto first_moment = [&](const Frame& at, const model::Body& b) { first_b = first_b.add(at.p.add(at.R.mul(b.com)).mul_scalar(b.mass)); };
+  if (floating) first_moment(Frame{model::identity3(), model::vec3(0, 0, 0)}, model.base);
+  for (int i = 0; i < n; ++i)
+    for (const model::Body& b : model.joints[static_cast<std::size_t>(i)].bodies()) first_moment(in_b[static_cast<std::size_t>(i)], b);
+  eq.com_b = eq.total_mass.is_zero() ? model::vec3(0, 0, 0) : dag.node(first_b.mul_scalar(dag.node(1 / eq.total_mass)));
+  composite_rigid_body(model, dag, frames, &eq.momentum_rows);
+  GroupedInertias own;
+  for (int i = 0; i < n; ++i) own.links.push_back(inertia_about_origin(dag, model.joints[static_cast<std::size_t>(i)].bodies()));
+  if (floating) own.base = inertia_about_origin(dag, {model.base});
+  matrix wrench(6, 1);
+  newton_euler(model, dag, frames, base, own, model::vec3(0, 0, 0), &wrench);
+  std::vector<ex> entries;
+  for (unsigned k = 0; k < 6; ++k) entries.push_back(wrench(k, 0));
+  const std::vector<ex> at_rest_entries = dag.substitute(entries, at_rest);
+  for (unsigned k = 0; k < 6; ++k) eq.momentum_rate(k, 0) = at_rest_entries[k];
+  // Each tip's origin's velocity in {b}'s axes: R_{b,tip} v_tip.
+  for (std::size_t t = 0; t < model.tips.size(); ++t) {
+    const model::Frame& tip = model.tips[t];
+    const Frame& link = tip.link >= 0 ? in_b[static_cast<std::size_t>(tip.link)] : Frame{model::identity3(), model::vec3(0, 0, 0)};
+    const matrix& V = eq.tip_kinematics[t].V;
+    eq.tip_velocity_b.push_back(dag.node(link.R.mul(tip.pose.R).mul(model::vec3(V(3, 0), V(4, 0), V(5, 0)))));
+  }
   return eq;
 }
 

@@ -56,6 +56,18 @@ struct StructuredEquations {
   /// a robot without mass).
   GiNaC::ex total_mass;
   GiNaC::matrix center_of_mass{3, 1};
+  /// What is linear in qd and read in {0} is held in axes parallel to {b}, the base's frame, with
+  /// R_0b and the base's angular velocity omega_b in {b} (I and 0 on a fixed base): its rate is
+  /// R_0b (omega_b x x_b + sum_k dx_b/dq_k qd_k) over the joints' coordinates, as the base's pose
+  /// is not a variable of the DAG.
+  GiNaC::matrix R_0b{3, 3}, omega_b{3, 1};
+  /// The centre of mass in {b} (3 x 1); the whole robot's spatial momentum (angular, linear)
+  /// about {b}'s origin in {b}'s axes as B qd (momentum_rows, 6 x nv: a floating base's six rows
+  /// of M), and its rate at qdd = 0 without gravity (momentum_rate, 6 x 1: the wrench the robot
+  /// takes from its base then).
+  GiNaC::matrix com_b{3, 1}, momentum_rows, momentum_rate{6, 1};
+  /// Per tip frame: the velocity of its origin, in {b}'s axes, 3 x 1.
+  std::vector<GiNaC::matrix> tip_velocity_b;
   /// A floating base's gravity in {b}, R_0b^T gravity (3 x 1; zero for a fixed base): the only way
   /// tau depends on the base's orientation.
   GiNaC::matrix gravity_base{3, 1};

@@ -31,10 +31,15 @@
     sum += inverse_dynamics_derivatives(q, v, v).dtau_dq.sum();                                     \
     if constexpr (has_forward_dynamics) sum += forward_dynamics_derivatives(q, v, v).dqdd_dq.sum(); \
     sum += center_of_mass(q).sum();                                                                 \
+    sum += center_of_mass_jacobian(q).sum();                                                        \
+    sum += centroidal_momentum_matrix(q).sum();                                                     \
+    sum += centroidal_momentum_bias(q, v).sum();                                                    \
     sum += tip_pose(q).sum();                                                                       \
     sum += body_jacobian(q).sum();                                                                  \
     sum += space_jacobian(q).sum();                                                                 \
     sum += body_jacobian_dot_times_qd(q, v).sum();                                                  \
+    sum += contact_jacobian(q).sum();                                                               \
+    sum += contact_jacobian_dot_times_qd(q, v).sum();                                               \
     return sum;                                                                                     \
   }                                                                                                 \
   template double instantiate_every_function<double>();                                             \

@@ -73,7 +73,7 @@ TEST_CASE("generated/ holds the showcase headers as eomgen generate makes them n
   }
 }
 
-TEST_CASE("the header's functions are the signatures' table, and the docs and the tests' instantiation are written from them") {
+TEST_CASE("the header's functions are the signatures' table, and the docs, the tests' instantiation and their binding to the checks are written from them") {
   // A fixed-base arm with forward dynamics defines every function of the table, each routine
   // carrying its signature; per tip frame, one routine each.
   model::Model model = load_robot("ur5");
@@ -94,6 +94,7 @@ TEST_CASE("the header's functions are the signatures' table, and the docs and th
   for (const ir::Signature* s : ir::result_structs()) CHECK(header.find("struct " + s->result_struct + " {") != std::string::npos);
 
   eomgen::testing::check_golden(fs::path(EOMGEN_SOURCE_DIR) / "tests" / "generated" / "instantiate.hpp", emit::instantiation_header());
+  eomgen::testing::check_golden(fs::path(EOMGEN_SOURCE_DIR) / "tests" / "generated" / "bind.hpp", emit::binding_header());
   // docs/generated-header.md with its table of functions (up to the first blank line) as written now.
   const fs::path docs = fs::path(EOMGEN_SOURCE_DIR) / "docs" / "generated-header.md";
   const std::string text = read_text(docs);

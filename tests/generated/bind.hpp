@@ -1,0 +1,163 @@
+// Every function of a generated header at double, by name, over dynamic sizes: the macro
+// EOMGEN_BIND_HEADER(ns) defines ns::bound_functions<double>(), which each header's test hands
+// to the checks (support/bound_functions.hpp). The checks take each function by name, and one
+// that no check takes fails the test, so that a function added to the signatures is checked.
+// The inputs reach the header as its fixed-size types, the results return as matrices (a
+// scalar 1 x 1, a struct's members in order). A template, so that what the header does not
+// define (if constexpr) is never instantiated.
+//
+// Written by eomgen::emit::binding_header() from the header's signatures
+// (generator/ir/signature.cpp); the generator's tests compare it and EOMGEN_UPDATE_GOLDEN=1
+// rewrites it.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "support/bound_functions.hpp"
+
+#define EOMGEN_BIND_HEADER(ns)                                                                                               \
+  namespace ns {                                                                                                             \
+  template <class S>                                                                                                         \
+  std::vector<eomgen::testing::BoundFunction> bound_functions() {                                                            \
+    using eomgen::testing::as_mat;                                                                                           \
+    using X = std::vector<Eigen::VectorXd>;                                                                                  \
+    using R = std::vector<Eigen::MatrixXd>;                                                                                  \
+    std::vector<eomgen::testing::BoundFunction> all;                                                                         \
+    all.push_back({"mass_matrix", false, {"M"}, [](int, const X& x) -> R {                                                   \
+      const auto r = mass_matrix(Configuration<S>(x[0]));                                                                    \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"coriolis_vector", false, {"c"}, [](int, const X& x) -> R {                                               \
+      const auto r = coriolis_vector(Configuration<S>(x[0]), Vector<S>(x[1]));                                               \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    if constexpr (!floating_base)                                                                                            \
+      all.push_back({"coriolis_matrix", false, {"C"}, [](int, const X& x) -> R {                                             \
+        const auto r = coriolis_matrix(Configuration<S>(x[0]), Vector<S>(x[1]));                                             \
+        return {as_mat(r)};                                                                                                  \
+      }});                                                                                                                   \
+    all.push_back({"gravity_vector", false, {"g"}, [](int, const X& x) -> R {                                                \
+      const auto r = gravity_vector(Configuration<S>(x[0]));                                                                 \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"inverse_dynamics", false, {"tau"}, [](int, const X& x) -> R {                                            \
+      const auto r = inverse_dynamics(Configuration<S>(x[0]), Vector<S>(x[1]), Vector<S>(x[2]));                             \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    if constexpr (has_forward_dynamics)                                                                                      \
+      all.push_back({"forward_dynamics", false, {"qdd"}, [](int, const X& x) -> R {                                          \
+        const auto r = forward_dynamics(Configuration<S>(x[0]), Vector<S>(x[1]), Vector<S>(x[2]));                           \
+        return {as_mat(r)};                                                                                                  \
+      }});                                                                                                                   \
+    all.push_back({"kinetic_energy", false, {"K"}, [](int, const X& x) -> R {                                                \
+      const auto r = kinetic_energy(Configuration<S>(x[0]), Vector<S>(x[1]));                                                \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"potential_energy", false, {"P"}, [](int, const X& x) -> R {                                              \
+      const auto r = potential_energy(Configuration<S>(x[0]));                                                               \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"friction_torque", false, {"tau_f"}, [](int, const X& x) -> R {                                           \
+      const auto r = friction_torque(Vector<S>(x[0]));                                                                       \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"tip_wrench_torque", true, {"tau_tip"}, [](int frame, const X& x) {                                       \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = tip_wrench_torque<decltype(k)::value>(Configuration<S>(x[0]), Wrench<S>(x[1]));                       \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"nonlinear_effects", false, {"h"}, [](int, const X& x) -> R {                                             \
+      const auto r = nonlinear_effects(Configuration<S>(x[0]), Vector<S>(x[1]));                                             \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"dynamics_terms", false, {"M", "h"}, [](int, const X& x) -> R {                                           \
+      const auto r = dynamics_terms(Configuration<S>(x[0]), Vector<S>(x[1]));                                                \
+      return {as_mat(r.M), as_mat(r.h)};                                                                                     \
+    }});                                                                                                                     \
+    all.push_back({"inverse_dynamics_derivatives", false, {"dtau_dq", "dtau_dqd"}, [](int, const X& x) -> R {                \
+      const auto r = inverse_dynamics_derivatives(Configuration<S>(x[0]), Vector<S>(x[1]), Vector<S>(x[2]));                 \
+      return {as_mat(r.dtau_dq), as_mat(r.dtau_dqd)};                                                                        \
+    }});                                                                                                                     \
+    if constexpr (has_forward_dynamics)                                                                                      \
+      all.push_back({"forward_dynamics_derivatives", false, {"dqdd_dq", "dqdd_dqd", "dqdd_dtau"}, [](int, const X& x) -> R { \
+        const auto r = forward_dynamics_derivatives(Configuration<S>(x[0]), Vector<S>(x[1]), Vector<S>(x[2]));               \
+        return {as_mat(r.dqdd_dq), as_mat(r.dqdd_dqd), as_mat(r.dqdd_dtau)};                                                 \
+      }});                                                                                                                   \
+    all.push_back({"center_of_mass", false, {"com"}, [](int, const X& x) -> R {                                              \
+      const auto r = center_of_mass(Configuration<S>(x[0]));                                                                 \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"center_of_mass_jacobian", false, {"J_com"}, [](int, const X& x) -> R {                                   \
+      const auto r = center_of_mass_jacobian(Configuration<S>(x[0]));                                                        \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"centroidal_momentum_matrix", false, {"A_G"}, [](int, const X& x) -> R {                                  \
+      const auto r = centroidal_momentum_matrix(Configuration<S>(x[0]));                                                     \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"centroidal_momentum_bias", false, {"Adot_qd"}, [](int, const X& x) -> R {                                \
+      const auto r = centroidal_momentum_bias(Configuration<S>(x[0]), Vector<S>(x[1]));                                      \
+      return {as_mat(r)};                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"tip_pose", true, {"T"}, [](int frame, const X& x) {                                                      \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = tip_pose<decltype(k)::value>(Configuration<S>(x[0]));                                                 \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"body_jacobian", true, {"J_b"}, [](int frame, const X& x) {                                               \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = body_jacobian<decltype(k)::value>(Configuration<S>(x[0]));                                            \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"space_jacobian", true, {"J_s"}, [](int frame, const X& x) {                                              \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = space_jacobian<decltype(k)::value>(Configuration<S>(x[0]));                                           \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"body_jacobian_dot_times_qd", true, {"Jdot_qd"}, [](int frame, const X& x) {                              \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = body_jacobian_dot_times_qd<decltype(k)::value>(Configuration<S>(x[0]), Vector<S>(x[1]));              \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"contact_jacobian", true, {"J_c"}, [](int frame, const X& x) {                                            \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = contact_jacobian<decltype(k)::value>(Configuration<S>(x[0]));                                         \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    all.push_back({"contact_jacobian_dot_times_qd", true, {"Jdot_qd"}, [](int frame, const X& x) {                           \
+      return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {                                                 \
+        const auto r = contact_jacobian_dot_times_qd<decltype(k)::value>(Configuration<S>(x[0]), Vector<S>(x[1]));           \
+        return {as_mat(r)};                                                                                                  \
+      });                                                                                                                    \
+    }});                                                                                                                     \
+    return all;                                                                                                              \
+  }                                                                                                                          \
+  }
+
+// The functions --regressor adds, the same way: ns::bound_regressor_functions<double>().
+#define EOMGEN_BIND_REGRESSOR(ns)                                                              \
+  namespace ns {                                                                               \
+  template <class S>                                                                           \
+  std::vector<eomgen::testing::BoundFunction> bound_regressor_functions() {                    \
+    using eomgen::testing::as_mat;                                                             \
+    using X = std::vector<Eigen::VectorXd>;                                                    \
+    using R = std::vector<Eigen::MatrixXd>;                                                    \
+    std::vector<eomgen::testing::BoundFunction> all;                                           \
+    all.push_back({"regressor", false, {"Y"}, [](int, const X& x) -> R {                       \
+      const auto r = regressor(Configuration<S>(x[0]), Vector<S>(x[1]), Vector<S>(x[2]));      \
+      return {as_mat(r)};                                                                      \
+    }});                                                                                       \
+    all.push_back({"base_regressor", false, {"Y"}, [](int, const X& x) -> R {                  \
+      const auto r = base_regressor(Configuration<S>(x[0]), Vector<S>(x[1]), Vector<S>(x[2])); \
+      return {as_mat(r)};                                                                      \
+    }});                                                                                       \
+    return all;                                                                                \
+  }                                                                                            \
+  }
