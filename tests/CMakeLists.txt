@@ -114,9 +114,12 @@ if(EOMGEN_BUILD_GENERATOR)
   # The headers of robots with coupled (mimic) joints, generated, compiled and run beside their
   # uncoupled robots' (generator/mimic_test.cpp): in a process of their own beside the rest.
   add_test(NAME generator_mimic COMMAND generator_test --test-suite=mimic WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # A 100-joint chain's structured form against the runtime, in the build without the sanitizers:
-  # it proves the DAG's scale (any joint count), which the sanitizers make no surer than the
-  # smaller robots' runs of the same code do, at 77 s of CPU against 11 s.
+  # In the build without the sanitizers: a 100-joint chain's structured form against the runtime,
+  # which proves the DAG's scale (any joint count), and the cases that repeat over many robots or
+  # runs what the other cases run once (every robot's DAG elimination, chains of growing length,
+  # generate's determinism across processes, the base parameters by SVD, the showcase headers'
+  # freshness). The sanitizers make them no surer than the smaller runs of the same code do: under
+  # them the 100-joint chain takes 77 s of CPU against 11 s, the others 68 s against 21 s.
   if(NOT EOMGEN_SANITIZE)
     add_test(NAME generator_long COMMAND generator_test --test-suite=long WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(generator_long PROPERTIES LABELS exhaustive)

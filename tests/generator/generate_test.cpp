@@ -48,7 +48,7 @@ std::string without_source_lines(const std::string& header) {
 
 }  // namespace
 
-TEST_CASE("generated/ holds the showcase headers as eomgen generate makes them now, and nothing else") {
+TEST_CASE("generated/ holds the showcase headers as eomgen generate makes them now, and nothing else" * doctest::test_suite("long")) {
   // cmake/robot_files.cmake's list: NAME:DESCRIPTION OPTIONS, run as a user would from the source
   // directory (the banner names the description by that relative path).
   const fs::path generated = fs::path(EOMGEN_SOURCE_DIR) / "generated";
@@ -105,7 +105,7 @@ TEST_CASE("the header's functions are the signatures' table, and the docs, the t
   eomgen::testing::check_golden(docs, text.substr(0, start) + emit::function_table() + text.substr(end + 1));
 }
 
-TEST_CASE("generate is deterministic across processes, and the YAML's key order does not matter") {
+TEST_CASE("generate is deterministic across processes, and the YAML's key order does not matter" * doctest::test_suite("long")) {
   const eomgen::testing::Scratch scratch;
   const fs::path& dir = scratch.dir;
   for (const char* robot : {"panda", "puma560"}) {

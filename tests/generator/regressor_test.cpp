@@ -171,7 +171,7 @@ TEST_CASE("eomgen print --base-parameters: the PUMA 560's as printed (a reviewed
   CHECK_FALSE(base.geometry_symbols);
 }
 
-TEST_CASE("the base parameters against an independent computation: the runtime's numeric regressor, stacked, by SVD") {
+TEST_CASE("the base parameters against an independent computation: the runtime's numeric regressor, stacked, by SVD" * doctest::test_suite("long")) {
   // The runtime's Y (in its link frames, mapped to the description's column by column, friction
   // columns added) over 60 random states: its numeric rank is the count of base parameters, and
   // its columns are the kept ones times K, so Y_b spans Y's column space.

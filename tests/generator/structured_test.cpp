@@ -183,7 +183,7 @@ TEST_CASE("the Newton-Euler schedule on the DAG equals Lagrange's equations on e
   }
 }
 
-TEST_CASE("DAG: the Jacobian after vertex elimination equals forward mode on every robot, in fewer operations") {
+TEST_CASE("DAG: the Jacobian after vertex elimination equals forward mode on every robot, in fewer operations" * doctest::test_suite("long")) {
   // Newton-Euler's tau by (qd, q): forward mode (diff) against tangent_program's rows, lane by
   // lane, with and without elimination, one lane at a time and in groups of four.
   const std::vector<symbolic::Dag::TangentOptions> variants = {{false, 0, 1}, {true, 0, 1}, {true, 10, 1}, {true, 0, 4}, {true, 20, 4}};
@@ -323,7 +323,7 @@ TEST_CASE("DAG: tau's rows in (1, qdd) are h and M's columns, and narrowed, M's 
   }
 }
 
-TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly with the chain") {
+TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly with the chain" * doctest::test_suite("long")) {
   const auto tau_nodes = [](int n) {
     const model::Model m = description::parse_yaml(description::synthetic_chain_yaml(n), "chain.yaml");
     const symbolic::StructuredEquations s = symbolic::derive_structured(m);
@@ -337,7 +337,7 @@ TEST_CASE("Lagrange's equations on the DAG are O(n): tau's nodes grow linearly w
   CHECK((n20 - n10) / 10 < 1.2 * (n10 - n5) / 5);
 }
 
-// In the suite "long", a process of its own (about 100 s under the sanitizers).
+// In the suite "long": the g++ build only (tests/CMakeLists.txt, generator_long).
 TEST_CASE("the structured form takes any number of joints: a 100-joint chain's M and h = c + g are the runtime's" *
           doctest::test_suite("long")) {
   // Past 64 joints, the DAG's dependency sets leave the words they hold in place for the heap.
