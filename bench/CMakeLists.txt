@@ -57,6 +57,22 @@ if(TARGET eomgen::core)
   endforeach()
 endif()
 
+# What a legged robot's whole-body controller calls (centre of mass and its Jacobian, A_G and its
+# bias, a foot's contact Jacobian and its bias) against the runtime, in one binary: Solo-12 and
+# Go2 on their floating bases, generated at build time.
+if(TARGET eomgen::core)
+  add_executable(centroidal_bench centroidal_bench.cpp)
+  target_link_libraries(centroidal_bench PRIVATE eomgen::core eomgen::runtime benchmark::benchmark eomgen_warnings)
+  # Without -march=native: the runtime's Model is made by eomgen_core, which is built without it,
+  # and freed here; with AVX, Eigen would free its vectors with its own aligned allocator, not
+  # the malloc that made them.
+  target_compile_definitions(centroidal_bench PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  eomgen_generate(TARGET centroidal_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/urdf/solo12.urdf NAME centroidal_solo12 FLOATING_BASE
+                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd QUIET)
+  eomgen_generate(TARGET centroidal_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/mjcf/go2.xml NAME centroidal_go2
+                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd QUIET)
+endif()
+
 # eomgen identify's wall time and peak memory on a log of a million samples of a 7-joint arm.
 if(TARGET eomgen::core)
   add_executable(identify_bench identify_bench.cpp)
