@@ -362,6 +362,12 @@ std::vector<FunctionSchedules> function_schedules(const model::Model& model, Str
 
   add("center_of_mass", {{Quantity("com", eq.center_of_mass), ""}});
 
+  // sum_k dx/dq_k qd_k over the joints' coordinates: x's rate at fixed qd, the base's pose held.
+  const auto along_joints = [&](const ex& x) {
+    ex rate = 0;
+    for (unsigned k = ov; k < n; ++k) rate += dag.diff(x, eq.q[k - ov + oq]) * eq.qd[k];
+    return rate;
+  };
   // Read in {0}, what the structured form has in {b}'s axes: x = R_0b x_b.
   const auto in_0 = [&](const matrix& x_b) { return dag.node(eq.R_0b.mul(x_b)); };
   // The momentum about the centre of mass from the one about {b}'s origin (B qd, and its rate at
@@ -400,11 +406,7 @@ std::vector<FunctionSchedules> function_schedules(const model::Model& model, Str
   };
   const auto rate_in_0 = [&](const matrix& x_b) {
     matrix rate = detail::cross(eq.omega_b, x_b);
-    for (unsigned r = 0; r < 3; ++r) {
-      ex sum = rate(r, 0);
-      for (unsigned k = ov; k < n; ++k) sum += dag.diff(x_b(r, 0), eq.q[k - ov + oq]) * eq.qd[k];
-      rate(r, 0) = dag.node(sum);
-    }
+    for (unsigned r = 0; r < 3; ++r) rate(r, 0) = dag.node(rate(r, 0) + along_joints(x_b(r, 0)));
     return in_0(rate);
   };
 
@@ -421,9 +423,7 @@ std::vector<FunctionSchedules> function_schedules(const model::Model& model, Str
     T(3, 3) = 1;
     for (unsigned r = 0; r < 6; ++r) {
       for (unsigned k = 0; k < n; ++k) J_b(r, k) = dag.diff(tip.V(r, 0), eq.qd[k]);
-      ex rate = 0;
-      for (unsigned k = ov; k < n; ++k) rate += dag.diff(tip.V(r, 0), eq.q[k - ov + oq]) * eq.qd[k];
-      bias(r, 0) = dag.node(rate);
+      bias(r, 0) = dag.node(along_joints(tip.V(r, 0)));
     }
     for (unsigned k = 0; k < n; ++k) {
       const matrix w = model::vec3(J_b(0, k), J_b(1, k), J_b(2, k)), v = model::vec3(J_b(3, k), J_b(4, k), J_b(5, k));

@@ -52,12 +52,6 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
   Data<double> data(rt);
   const detail::Friction friction = detail::friction_of(m);
   const Vec viscous = friction.viscous_rates();
-  // q moved by dv in the tangent space: q + dv for a fixed base, along the exponential for a floating one.
-  const auto moved = [&](const Vec& q, const Vec& dv) {
-    Vec out(q.size());
-    integrate(rt, q, dv, 1.0, out);
-    return out;
-  };
   const auto tau_of = [&](const Vec& q, const Vec& qd, const Vec& qdd) { return Vec(rnea(rt, data, q, qd, qdd) + friction(qd)); };
   const auto qdd_of = [&](const Vec& q, const Vec& qd, const Vec& tau) { return Vec(aba(rt, data, q, qd, Vec(tau - friction(qd)))); };
   // {d tau/d q, d tau/d qd} at (q, qd, qdd), from the runtime's rnea alone. In q, by the
@@ -71,7 +65,7 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
     const double dx = 1e-3;
     for (int k = 0; k < N; ++k) {
       const Vec e = dx * Vec::Unit(N, k);
-      dq.col(k) = (8 * (f(moved(q, e), qd) - f(moved(q, -e), qd)) - (f(moved(q, 2 * e), qd) - f(moved(q, -2 * e), qd))) / (12 * dx);
+      dq.col(k) = (8 * (f(detail::moved(rt, q, e), qd) - f(detail::moved(rt, q, -e), qd)) - (f(detail::moved(rt, q, 2 * e), qd) - f(detail::moved(rt, q, -2 * e), qd))) / (12 * dx);
       const Vec unit = Vec::Unit(N, k);
       dqd.col(k) = (f(q, Vec(qd + unit)) - f(q, Vec(qd - unit))) / 2;
       dqd(k, k) += viscous[k];
@@ -167,7 +161,7 @@ void check_controller_functions(const HeaderFacts& facts, const HeaderFunctions&
       const Transform<double> T_0tip{T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>()};
       at(11, relative(J_s, Mat(T_0tip.adjoint() * J_b)));
       // Along qd: T^-1 dT/dt is the body twist J_b qd; d/dt J_b(q) qd is Jdot_b qd.
-      const Vec q_plus = moved(q, step * qd), q_minus = moved(q, -step * qd);
+      const Vec q_plus = detail::moved(rt, q, step * qd), q_minus = detail::moved(rt, q, -step * qd);
       const Mat dT = (tip.pose(q_plus) - tip.pose(q_minus)) / (2 * step);
       at(12, relative(Vec(J_b * qd), twist_of(T.inverse() * dT)));
       const Vec Jdot_qd = (tip.body_jacobian(q_plus) - tip.body_jacobian(q_minus)) * qd / (2 * step);

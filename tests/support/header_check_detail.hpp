@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "description/load.hpp"
+#include "eomgen/runtime.hpp"
 #include "model/model.hpp"
 #include "support/checks.hpp"
 #include "support/header_check.hpp"
@@ -15,6 +16,14 @@ namespace eomgen::testing::detail {
 
 /// ||a - b|| / ||b||, floored at 1e-9 so that an exact zero compares absolutely.
 inline double relative(const Mat& a, const Mat& b) { return rel_error(a, b, 1e-9); }
+
+/// q moved by dv in the tangent space: q + dv for a fixed base, along the exponential for a
+/// floating one (the runtime's integrate).
+inline Vec moved(const Model<double>& rt, const Vec& q, const Vec& dv) {
+  Vec out(q.size());
+  integrate(rt, q, dv, 1.0, out);
+  return out;
+}
 
 /// The description the header came from, loaded with --floating-base when the header's was.
 inline model::Model load(const HeaderFacts& facts) {

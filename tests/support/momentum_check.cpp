@@ -28,11 +28,6 @@ void check_momentum_functions(const HeaderFacts& facts, const MomentumFunctions&
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
   const double mass = total_mass(rt);
-  const auto moved = [&](const Vec& q, const Vec& dv) {
-    Vec out(q.size());
-    integrate(rt, q, dv, 1.0, out);
-    return out;
-  };
   constexpr double step = 1e-6;
   std::mt19937 rng(2031);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2);
@@ -47,7 +42,7 @@ void check_momentum_functions(const HeaderFacts& facts, const MomentumFunctions&
     for (int k = 0; k < facts.nq; ++k) q[k] = angle(rng);
     if (facts.floating_base) q.segment<4>(3).normalize();
     for (int k = 0; k < N; ++k) qd[k] = rate(rng);
-    const Vec q_plus = moved(q, step * qd), q_minus = moved(q, -step * qd);
+    const Vec q_plus = detail::moved(rt, q, step * qd), q_minus = detail::moved(rt, q, -step * qd);
 
     const Mat J_com = h.center_of_mass_jacobian(q), A_G = h.centroidal_momentum_matrix(q);
     const Vec bias = h.centroidal_momentum_bias(q, qd);

@@ -26,14 +26,6 @@ template <class S> Vec6<S> wrench_at_com(const Transform<S>& T_0a, const Vec3<S>
   out << T_0a.R * F.template head<3>() + (T_0a.p - c).cross(f), f;
   return out;
 }
-
-/// data.T_0i[i] = T_{0i}, the pose of every link in {0}, from data.T and data.T_0b.
-template <class S> void link_poses(const Model<S>& model, Data<S>& data) {
-  for (int i = 0; i < model.joints(); ++i) {
-    const int p = model.parent[i];
-    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : data.T_0b) * data.T[i].inverse();
-  }
-}
 }  // namespace detail
 
 /// M: the mass of every body, a floating base's too.
@@ -145,10 +137,9 @@ Vec6<S> centroidal_momentum_bias(const Model<S>& model, Data<S>& data, const Vec
     first += T_0b.R * model.G_base.h + model.G_base.m * T_0b.p;
     mass += model.G_base.m;
   }
+  for (int i = 0; i < model.joints(); ++i) detail::link_motion(model, data, q, qd, qdd, i);
+  detail::link_poses(model, data);
   for (int i = 0; i < model.joints(); ++i) {
-    detail::link_motion(model, data, q, qd, qdd, i);
-    const int p = model.parent[i];
-    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : T_0b) * data.T[i].inverse();
     const SpatialInertia<S>& G = model.G[i];
     const Vec6<S> F = G * data.Vd[i] - ad_transpose<S>(data.V[i], G * data.V[i]);
     rate += detail::wrench_at_com(data.T_0i[i], origin, F);

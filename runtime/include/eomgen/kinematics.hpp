@@ -16,6 +16,14 @@ template <class S> Transform<S> tip_pose_of(const Model<S>& model, const Data<S>
   if (model.floating) T_tip_j = T_tip_j * data.T_0b.inverse();
   return T_tip_j.inverse();
 }
+
+/// data.T_0i[i] = T_{0i}, the pose of every link in {0}, from data.T and data.T_0b.
+template <class S> void link_poses(const Model<S>& model, Data<S>& data) {
+  for (int i = 0; i < model.joints(); ++i) {
+    const int p = model.parent[i];
+    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : data.T_0b) * data.T[i].inverse();
+  }
+}
 }  // namespace detail
 
 /// T_{0,tip}(q): the pose of tips[tip] in {0} (tip 0 is a chain's {n+1}).
@@ -142,9 +150,8 @@ template <class S> S potential_energy(const Model<S>& model, Data<S>& data, cons
   const Transform<S>& T_0b = data.T_0b;  // the identity for a fixed base
   S P = S(0);
   if (model.floating) P -= model.gravity.dot(T_0b.R * model.G_base.h + model.G_base.m * T_0b.p);
+  detail::link_poses(model, data);
   for (int i = 0; i < model.joints(); ++i) {
-    const int p = model.parent[i];
-    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : T_0b) * data.T[i].inverse();
     const SpatialInertia<S>& G = model.G[i];
     P -= model.gravity.dot(data.T_0i[i].R * G.h + G.m * data.T_0i[i].p);
   }
@@ -161,9 +168,8 @@ template <class S> Vec3<S> center_of_mass(const Model<S>& model, Data<S>& data, 
   Vec3<S> first = Vec3<S>::Zero();
   S mass = S(0);
   if (model.floating) first += T_0b.R * model.G_base.h + model.G_base.m * T_0b.p, mass += model.G_base.m;
+  detail::link_poses(model, data);
   for (int i = 0; i < model.joints(); ++i) {
-    const int p = model.parent[i];
-    data.T_0i[i] = (p >= 0 ? data.T_0i[p] : T_0b) * data.T[i].inverse();
     const SpatialInertia<S>& G = model.G[i];
     first += data.T_0i[i].R * G.h + G.m * data.T_0i[i].p;
     mass += G.m;
