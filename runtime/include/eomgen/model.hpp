@@ -323,6 +323,19 @@ template <class S> struct Data {
   VectorX<S> q_j, qd_j, qdd_j, tau_j;
   MatrixX<S> M_j, C_j, Y_j;
   Matrix6X<S> J_tip_j;
+  /// Point contacts (contact.hpp), with room for contact_capacity frames of 3 rows each (the
+  /// model's tips, each once; a longer list grows them): the stacked contact Jacobians Jc (in
+  /// {0}), their Jdot qd (gamma), M^-1 Jc^T, the Schur complement Kc = Jc M^-1 Jc^T (then its
+  /// damped Cholesky factor), the forces solved for, a residual (r_c) and M^-1 Jc^T of it (v_c);
+  /// the damping mu of the last solve. And one
+  /// tip's contact Jacobian J3, its body Jacobian J6 and M^-1 J6^T (the operational space).
+  Eigen::Index contact_capacity = 0;
+  MatrixX<S> Jc, MinvJt, Kc;
+  VectorX<S> gamma, lambda_c, r_c, v_c;
+  S contact_mu = S(0);
+  Matrix3X<S> J3;
+  Matrix6X<S> J6;
+  Eigen::Matrix<S, Eigen::Dynamic, 6> MinvJ6t;
 
   explicit Data(const Model<S>& model) : ldlt(model.nv()) {
     const int n = model.nv(), nj = model.joint_nv();
@@ -358,6 +371,16 @@ template <class S> struct Data {
       Y_j = MatrixX<S>::Zero(nj, 10 * model.bodies());
       J_tip_j = Matrix6X<S>::Zero(6, nj);
     }
+    contact_capacity = static_cast<Eigen::Index>(model.tips.size());
+    const Eigen::Index nc = 3 * contact_capacity;
+    Jc = MatrixX<S>::Zero(nc, n);
+    MinvJt = MatrixX<S>::Zero(n, nc);
+    Kc = MatrixX<S>::Zero(nc, nc);
+    gamma = lambda_c = r_c = VectorX<S>::Zero(nc);
+    v_c = VectorX<S>::Zero(n);
+    J3 = Matrix3X<S>::Zero(3, n);
+    J6 = Matrix6X<S>::Zero(6, n);
+    MinvJ6t = Eigen::Matrix<S, Eigen::Dynamic, 6>::Zero(n, 6);
   }
 };
 

@@ -4,6 +4,7 @@
 #include "eomgen/aba.hpp"
 #include "eomgen/centroidal.hpp"
 #include "eomgen/closed_form.hpp"
+#include "eomgen/contact.hpp"
 #include "eomgen/coriolis.hpp"
 #include "eomgen/crba.hpp"
 #include "eomgen/frames.hpp"
@@ -56,6 +57,15 @@
                                              Matrix6X<double>&);                                                          \
   X template Vec6<double> centroidal_momentum_bias(const Model<double>&, Data<double>&, const VecRef<double>&,            \
                                                    const VecRef<double>&);                                                \
+  X template void contact_forward_dynamics(const Model<double>&, Data<double>&, const VecRef<double>&,                    \
+                                           const VecRef<double>&, const VecRef<double>&, const ContactFrames&,            \
+                                           VectorX<double>&, VectorX<double>&, const double&);                            \
+  X template void impulse_dynamics(const Model<double>&, Data<double>&, const VecRef<double>&, const VecRef<double>&,      \
+                                   const double&, const ContactFrames&, VectorX<double>&, VectorX<double>&);               \
+  X template void operational_space_inertia_inverse(const Model<double>&, Data<double>&, const VecRef<double>&, int,      \
+                                                    Mat6<double>&);                                                       \
+  X template void operational_space_inertia(const Model<double>&, Data<double>&, const VecRef<double>&, int,              \
+                                            Mat6<double>&);                                                               \
   X template const MatrixX<double>& regressor(const Model<double>&, Data<double>&, const VecRef<double>&,                  \
                                               const VecRef<double>&, const VecRef<double>&);                              \
   X template void update_transforms(const Model<double>&, Data<double>&, const VecRef<double>&);                          \
