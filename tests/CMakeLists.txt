@@ -39,7 +39,7 @@ target_include_directories(eomgen_test_properties PUBLIC ${CMAKE_CURRENT_SOURCE_
 # The runtime's suites: the notes' examples, cross-checks between algorithms, properties, and the
 # Modern Robotics facade against the textbook library's documented values.
 add_executable(runtime_test spatial_test.cpp dynamics_test.cpp tree_test.cpp modern_robotics_test.cpp autodiff_test.cpp
-                            regressor_test.cpp centroidal_test.cpp)
+                            regressor_test.cpp centroidal_test.cpp contact_test.cpp)
 target_link_libraries(runtime_test PRIVATE eomgen_test_main eomgen_test_properties eomgen_runtime_double eomgen_warnings)
 target_compile_options(runtime_test PRIVATE ${eomgen_test_code_level})
 if(EOMGEN_PCH)
