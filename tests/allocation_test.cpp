@@ -94,6 +94,23 @@ TEST_CASE("the runtime's algorithms do not allocate") {
     CHECK(allocations_in([&] { sink += centroidal_momentum_bias(model, data, q, qd)[0]; }) == 0);
     CHECK(allocations_in([&] { contact_jacobian(model, data, q, J3, last_tip); sink += J3(0, 0); }) == 0);
     CHECK(allocations_in([&] { sink += contact_jacobian_dot_times_qd(model, data, q, qd, last_tip)[0]; }) == 0);
+    // Contacts at every tip (the room Data is made with), and one tip listed twice more: after the
+    // warm-up call has grown Data's room, no allocation either.
+    Eigen::VectorXi frames = Eigen::VectorXi::LinSpaced(last_tip + 1, 0, last_tip);
+    Eigen::VectorXi more(last_tip + 3);
+    more << frames, last_tip, last_tip;
+    VectorX<double> qdd_c(n), lambda(3 * frames.size()), lambda_more(3 * more.size()), qd_plus(n);
+    Mat6<double> L;
+    const auto contacts = [&](const Eigen::VectorXi& list, VectorX<double>& forces, double baumgarte) {
+      contact_forward_dynamics(model, data, q, qd, qdd, list, qdd_c, forces, baumgarte);
+      sink += forces[0] + qdd_c[0];
+    };
+    CHECK(allocations_in([&] { contacts(frames, lambda, 0.0); }) == 0);
+    CHECK(allocations_in([&] { contacts(frames, lambda, 5.0); }) == 0);
+    CHECK(allocations_in([&] { contacts(more, lambda_more, 0.0); }) == 0);
+    CHECK(allocations_in([&] { impulse_dynamics(model, data, q, qd, 0.5, frames, qd_plus, lambda); sink += lambda[0]; }) == 0);
+    CHECK(allocations_in([&] { operational_space_inertia_inverse(model, data, q, last_tip, L); sink += L(0, 0); }) == 0);
+    CHECK(allocations_in([&] { operational_space_inertia(model, data, q, last_tip, L); sink += L(0, 0); }) == 0);
     if (!model.floating && !model.coupled()) {
       ClosedForm<double> cf(model);
       std::vector<Transform<double>> T(static_cast<std::size_t>(n));
