@@ -16,7 +16,7 @@ namespace eomgen {
 
 template <class S> struct ClosedForm {
   int n = 0;
-  MatrixX<S> W, L, A, G, ad_Aqd, ad_V, LA;
+  MatrixX<S> W, L, A, G, ad_Aqd, ad_V, LA, GLA;
   VectorX<S> V, Vd, F, V_base, Vd_base, Ftip_bar, x, y, tau;
   MatrixX<S> M;
 
@@ -25,7 +25,7 @@ template <class S> struct ClosedForm {
     if (model.coupled()) throw std::invalid_argument("ClosedForm: a model with coupled joints is left to the recursive algorithms");
     const Eigen::Index N = 6 * n;
     W = L = G = ad_Aqd = ad_V = MatrixX<S>::Zero(N, N);
-    A = LA = MatrixX<S>::Zero(N, n);
+    A = LA = GLA = MatrixX<S>::Zero(N, n);
     V = Vd = F = V_base = Vd_base = Ftip_bar = x = y = VectorX<S>::Zero(N);
     tau = VectorX<S>::Zero(n);
     M = MatrixX<S>::Zero(n, n);
@@ -96,7 +96,8 @@ template <class S> struct ClosedForm {
   const MatrixX<S>& mass_matrix(const Model<S>& model, const VecRef<S>& q, std::vector<Transform<S>>& T) {
     update(model, q, T);
     LA.noalias() = L * A;
-    M.noalias() = LA.transpose() * G * LA;
+    GLA.noalias() = G * LA;  // apart: a product of three would be evaluated into a temporary
+    M.noalias() = LA.transpose() * GLA;
     M.diagonal() += model.armature;
     return M;
   }
