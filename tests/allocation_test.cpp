@@ -1,5 +1,6 @@
-// No algorithm call allocates: the global operator new is replaced by one that counts, and every
-// call is made with the counter watching after a first warm-up call.
+// No algorithm call allocates: the global operator new is replaced by one that counts (and, with
+// glibc, malloc, which Eigen allocates with), and every call is made with the counter watching
+// after a first warm-up call.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -20,8 +21,30 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
-void* operator new(std::size_t size) {
+// Eigen allocates its dynamic matrices and temporaries with std::malloc, not operator new: with
+// glibc, malloc itself is counted too, by a definition of it here that forwards to glibc's own.
+// Not under AddressSanitizer, whose malloc this would bypass (operator new is counted there).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EOMGEN_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define EOMGEN_ASAN 1
+#endif
+#if defined(__GLIBC__) && !defined(EOMGEN_ASAN)
+#define EOMGEN_COUNT_MALLOC 1
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) noexcept {
   ++allocations;
+  return __libc_malloc(size);
+}
+#else
+#define EOMGEN_COUNT_MALLOC 0
+#endif
+
+void* operator new(std::size_t size) {
+  if (!EOMGEN_COUNT_MALLOC) ++allocations;  // otherwise counted by malloc
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
@@ -129,4 +152,15 @@ TEST_CASE("the allocation counter sees an allocation") {
           kept = new std::vector<double>(100, 1.0);
         }) >= 3);
   delete kept;
+}
+
+TEST_CASE("the allocation counter sees Eigen's allocations, which do not go through operator new") {
+  if (!EOMGEN_COUNT_MALLOC) return;  // under AddressSanitizer, operator new's alone
+  static double* volatile escaped = nullptr;  // the matrix's storage escapes: its malloc stays
+  volatile int size = 100;
+  CHECK(allocations_in([&] {
+          Eigen::VectorXd v = Eigen::VectorXd::Constant(size, 1.0);
+          escaped = v.data();
+        }) >= 3);
+  CHECK(escaped != nullptr);
 }
