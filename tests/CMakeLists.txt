@@ -306,6 +306,14 @@ if(EOMGEN_BUILD_GENERATOR)
     eomgen_generate(TARGET generated_test ROBOT ${PROJECT_SOURCE_DIR}/robots/ur5.yaml NAME ur5_functions
                     FUNCTIONS mass_matrix,inverse_dynamics,tip_pose OUTPUT_DIR ${header_test_dir}/robots)
   endif()
+  # --param base.* and payload@FRAME.*: Solo-12's trunk and a payload at a foot in Params
+  # (generated/base_payload_test.cpp), proved there at the defaults and at random values.
+  if(NOT EOMGEN_SANITIZE)
+    eomgen_generate(TARGET generated_test ROBOT ${urdf_dir}/solo12.urdf NAME urdf_solo12_params FLOATING_BASE
+                    PARAM base.mass,base.com,base.inertia,payload@HR_FOOT.mass,payload@HR_FOOT.com,payload@HR_FOOT.inertia
+                    OUTPUT_DIR ${header_test_dir}/urdf)
+    target_sources(generated_test PRIVATE generated/base_payload_test.cpp)
+  endif()
   # The headers' support code on its own: its vectorized sines, cosines and rows exist where the
   # compiler targets AVX2 (AVX): this machine's instruction set, optimized as a user's build would be.
   set_source_files_properties(generated/support_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-O2")

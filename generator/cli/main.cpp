@@ -378,7 +378,8 @@ int run(int argc, char** argv) {
   for (CLI::App* command : {info, print, report, verify, generate})
     command->add_option("--param", params,
                         "keep these symbolic, comma-separated, defaults the description's values: a YAML's parameters, "
-                        "payload.mass, payload.com, payload.inertia (a body on the tip frame), gravity, LINK.mass, "
+                        "payload.mass, payload.com, payload.inertia (a body on the tip frame), payload@FRAME.mass and the like (on "
+                        "that tip frame), base.mass, base.com, base.inertia (a floating base), gravity, LINK.mass, "
                         "LINK.com, LINK.inertia (Params holds exactly these; a YAML's others are folded)");
 
   try {

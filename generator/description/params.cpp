@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <set>
 #include <vector>
@@ -132,6 +133,30 @@ std::vector<std::string> split(const std::string& spec) {
 
 }  // namespace
 
+namespace {
+
+/// A payload's body at a tip frame: `payload.*` at tips[0], `payload@FRAME.*` at the frame so named.
+struct Payload {
+  int frame = 0;
+  std::string what;     // "payload" or "payload@FRAME", as named
+  std::string id;       // the prefix of its parameters' names
+  model::Body body;
+};
+
+/// The tip frame a `payload@FRAME` names (0 for `payload`), or an error listing the frames.
+int payload_frame(const model::Model& m, const std::string& owner) {
+  if (owner == "payload") return 0;
+  const std::string frame = owner.substr(std::string("payload@").size());
+  for (std::size_t k = 0; k < m.tips.size(); ++k)
+    if (m.tips[k].name.raw() == frame) return static_cast<int>(k);
+  std::string frames;
+  for (const model::Frame& t : m.tips) frames += (frames.empty() ? "" : ", ") + t.name.raw();
+  throw DescriptionError({m.source.raw()}, "--param",
+                         fmt::format("'{}': no tip frame is named '{}'; the tip frames are {}", owner, frame, frames));
+}
+
+}  // namespace
+
 void apply_params(model::Model& m, const std::string& spec) {
   const std::vector<std::string> names = split(spec);
   std::set<std::string> seen;
@@ -142,10 +167,16 @@ void apply_params(model::Model& m, const std::string& spec) {
   std::set<std::string> yaml_kept;
   Parameterizer params(m);
   std::vector<model::Parameter> order;  // Params' fields, in the order named
-  const model::Frame& tip = m.tip();
-  const std::string tip_name = tip.name.empty() ? "the tip frame" : "tip frame " + tip.name.raw();
-  model::Body payload;
-  bool has_payload = false;
+  std::vector<Payload> payloads;        // in the order first named
+  const auto is_body_field = [](const std::string& field) { return field == "mass" || field == "com" || field == "inertia"; };
+  /// `body`'s mass, centre of mass or inertia as parameters named `id`_mass, `id`_com_x, `id`_ixx, ...,
+  /// described as what[0], what[1] and what[2] say.
+  const auto parameterize = [&](const std::string& name, const std::string& field, model::Body& body, const std::string& id,
+                                const std::string& latex, const std::array<std::string, 3>& what) {
+    if (field == "mass") body.mass = params.add(name, id + "_mass", "m_{" + latex + "}", body.mass, "kg", what[0]);
+    if (field == "com") body.com = params.add_vec3(name, id + "_com", "c_{" + latex + ",", body.com, "m", what[1]);
+    if (field == "inertia") body.inertia = params.add_inertia(name, id + "_i", "I_{" + latex + ",", body.inertia, what[2]);
+  };
   for (const std::string& name : names) {
     if (const model::Parameter* p = m.parameter(name)) {
       yaml_kept.insert(name);
@@ -156,50 +187,78 @@ void apply_params(model::Model& m, const std::string& spec) {
     const auto dot = name.find('.');
     const std::string owner = dot == std::string::npos ? name : name.substr(0, dot);
     const std::string field = dot == std::string::npos ? "" : name.substr(dot + 1);
+    const auto joint = std::find_if(m.joints.begin(), m.joints.end(), [&](const model::Joint& j) { return j.link_name == owner; });
+    const bool floating_body = m.floating_base && (owner == "base" || (!m.base_name.empty() && owner == m.base_name.raw()));
     if (name == "gravity") {
       m.gravity = params.add_vec3(name, "gravity", "g_{", m.gravity, "m/s^2", "gravity in {0}");
-    } else if (owner == "payload" && (field == "mass" || field == "com" || field == "inertia")) {
+    } else if ((owner == "payload" || owner.rfind("payload@", 0) == 0) && is_body_field(field)) {
+      const int frame = payload_frame(m, owner);
+      const model::Frame& tip = m.tips[static_cast<std::size_t>(frame)];
+      const std::string tip_name = tip.name.empty() ? "the tip frame" : "tip frame " + tip.name.raw();
       if (tip.link < 0)
-        throw DescriptionError({m.source.raw()}, "--param", fmt::format("{}: {} is fixed in the base, where a payload moves nothing", name, tip_name));
-      has_payload = true;
-      const std::string link = m.link_name(tip.link).raw();
-      const std::string on = "the payload's {}, in " + tip_name + (tip.name.raw() == link ? "" : " on link " + link);
-      if (field == "mass") payload.mass = params.add(name, "payload_mass", "m_{\\mathrm{payload}}", 0, "kg", fmt::format(fmt::runtime(on), "mass"));
-      if (field == "com")
-        payload.com = params.add_vec3(name, "payload_com", "c_{\\mathrm{payload},", model::vec3(0, 0, 0), "m", fmt::format(fmt::runtime(on), "centre of mass"));
-      if (field == "inertia")
-        payload.inertia = params.add_inertia(name, "payload_i", "I_{\\mathrm{payload},", model::zero3(),
-                                             fmt::format(fmt::runtime(on), "inertia about its centre of mass"));
-    } else {
-      const auto joint = std::find_if(m.joints.begin(), m.joints.end(), [&](const model::Joint& j) { return j.link_name == owner; });
-      if (joint == m.joints.end() || !(field == "mass" || field == "com" || field == "inertia")) {
-        std::string known;
-        for (const model::Parameter& p : m.parameters) known += (known.empty() ? "" : ", ") + p.name;
-        std::string links;
-        for (const model::Joint& j : m.joints) links += (links.empty() ? "" : ", ") + j.link_name.raw();
-        const std::string what =
-            joint != m.joints.end()
-                ? fmt::format("'{}': a link's quantity is mass, com or inertia, found '{}'", name, field)
-                : fmt::format("'{}' is none of {}payload.mass, payload.com, payload.inertia, gravity or LINK.mass, LINK.com, "
-                              "LINK.inertia with LINK a moving link ({})",
-                              name, known.empty() ? "" : "the description's parameters (" + known + "), ", links);
-        throw DescriptionError({m.source.raw()}, "--param", what);
+        throw DescriptionError({m.source.raw()}, "--param",
+                               m.floating_base
+                                   ? fmt::format("{}: {} is fixed in the floating base; name base.mass, base.com and base.inertia "
+                                                 "for what the base carries",
+                                                 name, tip_name)
+                                   : fmt::format("{}: {} is fixed in the base, where a payload moves nothing", name, tip_name));
+      auto payload = std::find_if(payloads.begin(), payloads.end(), [&](const Payload& p) { return p.frame == frame; });
+      if (payload != payloads.end() && payload->what != owner)
+        throw DescriptionError({m.source.raw()}, "--param",
+                               fmt::format("'{}': {} and {} name the same tip frame", name, payload->what, owner));
+      if (payload == payloads.end()) {
+        Payload fresh;
+        fresh.frame = frame;
+        fresh.what = owner;
+        fresh.id = owner == "payload" ? "payload" : identifier_from("payload_" + tip.name.raw(), "payload");
+        fresh.body.mass = 0;
+        fresh.body.com = model::vec3(0, 0, 0);
+        fresh.body.inertia = model::zero3();
+        payloads.push_back(fresh);
+        payload = payloads.end() - 1;
       }
-      model::Body& body = joint->link;
-      const std::string id = identifier_from(owner, "link"), latex = latex_text(owner);
-      if (field == "mass") body.mass = params.add(name, id + "_mass", "m_{" + latex + "}", body.mass, "kg", "the mass of " + owner);
-      if (field == "com")
-        body.com = params.add_vec3(name, id + "_com", "c_{" + latex + ",", body.com, "m", "the centre of mass of " + owner + ", in its joint frame");
-      if (field == "inertia")
-        body.inertia = params.add_inertia(name, id + "_i", "I_{" + latex + ",", body.inertia, "the inertia of " + owner + " about its centre of mass");
+      const std::string link = m.link_name(tip.link).raw();
+      const std::string in = tip_name + (tip.name.raw() == link ? "" : " on link " + link);
+      const std::string latex = owner == "payload" ? "\\mathrm{payload}" : latex_text("payload@" + tip.name.raw());
+      parameterize(name, field, payload->body, payload->id, latex,
+                   {"the payload's mass, in " + in, "the payload's centre of mass, in " + in,
+                    "the payload's inertia about its centre of mass, in " + in});
+    } else if (floating_body && is_body_field(field)) {
+      parameterize(name, field, m.base, "base", "\\mathrm{base}",
+                   {"the mass of the floating base", "the centre of mass of the floating base, in its frame {b}",
+                    "the inertia of the floating base about its centre of mass"});
+    } else if (joint != m.joints.end() && is_body_field(field)) {
+      parameterize(name, field, joint->link, identifier_from(owner, "link"), latex_text(owner),
+                   {"the mass of " + owner, "the centre of mass of " + owner + ", in its joint frame",
+                    "the inertia of " + owner + " about its centre of mass"});
+    } else {
+      std::string known;
+      for (const model::Parameter& p : m.parameters) known += (known.empty() ? "" : ", ") + p.name;
+      std::string links;
+      for (const model::Joint& j : m.joints) links += (links.empty() ? "" : ", ") + j.link_name.raw();
+      std::string frames;
+      for (const model::Frame& t : m.tips) frames += (frames.empty() ? "" : ", ") + t.name.raw();
+      std::string what;
+      if (joint != m.joints.end() || floating_body || owner == "payload" || owner.rfind("payload@", 0) == 0)
+        what = fmt::format("'{}': a body's quantity is mass, com or inertia, found '{}'", name, field);
+      else if (owner == "base" && !m.floating_base)
+        what = fmt::format("'{}': the base is fixed (no --floating-base), so its body moves nothing", name);
+      else
+        what = fmt::format("'{}' is none of {}payload.mass, payload.com, payload.inertia (at tip frame {}), payload@FRAME.mass, "
+                           "payload@FRAME.com, payload@FRAME.inertia with FRAME a tip frame ({}), gravity, {}or LINK.mass, "
+                           "LINK.com, LINK.inertia with LINK a moving link ({})",
+                           name, known.empty() ? "" : "the description's parameters (" + known + "), ", m.tip().name.raw(), frames,
+                           m.floating_base ? "base.mass, base.com, base.inertia (the floating base), " : "", links);
+      throw DescriptionError({m.source.raw()}, "--param", what);
     }
     order.insert(order.end(), params.added().begin() + static_cast<std::ptrdiff_t>(added_before), params.added().end());
   }
-  if (has_payload) {
-    if (payload.mass.is_zero())
+  for (const Payload& payload : payloads) {
+    if (payload.body.mass.is_zero())
       throw DescriptionError({m.source.raw()}, "--param",
-                             "payload.com and payload.inertia need payload.mass too: the payload's mass is otherwise 0");
-    m.joints[static_cast<std::size_t>(tip.link)].attached.push_back(transform_body(payload, tip.pose));
+                             fmt::format("{0}.com and {0}.inertia need {0}.mass too: the payload's mass is otherwise 0", payload.what));
+    const model::Frame& tip = m.tips[static_cast<std::size_t>(payload.frame)];
+    m.joints[static_cast<std::size_t>(tip.link)].attached.push_back(transform_body(payload.body, tip.pose));
   }
   // The description's parameters not named: folded to their values.
   GiNaC::exmap folded;

@@ -115,11 +115,75 @@ TEST_CASE("--param: LINK.mass, LINK.com and LINK.inertia make a moving link's bo
   CHECK(m.parameter("forearm_link_izz")->value == doctest::Approx(eomgen::model::evaluate(plain.joints[2].link.inertia(2, 2), {})).epsilon(1e-12));
 }
 
+TEST_CASE("--param: base.* makes a floating base's body parameters, payload@FRAME.* a payload at any tip frame") {
+  eomgen::description::LoadOptions options;
+  options.floating_base = true;
+  options.params = "base.mass,base.com,payload@HR_FOOT.mass,payload@FL_FOOT.mass,payload@HR_FOOT.com";
+  const std::string solo = std::string(EOMGEN_SOURCE_DIR) + "/robots/urdf/solo12.urdf";
+  const Model m = eomgen::description::load(solo, options);
+  CHECK(names(m) == std::vector<std::string>{"base_mass", "base_com_x", "base_com_y", "base_com_z", "payload_HR_FOOT_mass",
+                                            "payload_FL_FOOT_mass", "payload_HR_FOOT_com_x", "payload_HR_FOOT_com_y",
+                                            "payload_HR_FOOT_com_z"});
+  options.params.reset();
+  const Model plain = eomgen::description::load(solo, options);
+  CHECK(m.parameter("base_mass")->value == doctest::Approx(eomgen::model::evaluate(plain.base.mass, {})).epsilon(1e-12));
+  CHECK(m.base.mass.is_equal(m.parameter("base_mass")->symbol));
+  CHECK(contains(m.parameter("payload_HR_FOOT_mass")->description.raw(), "in tip frame HR_FOOT on link HR_LOWER_LEG"));
+  // Each payload on its foot's link; at the defaults (no payload) the same robot.
+  const auto link_of = [&](const std::string& frame) {
+    for (const auto& t : m.tips)
+      if (t.name.raw() == frame) return static_cast<std::size_t>(t.link);
+    FAIL("no tip frame " << frame);
+    return std::size_t{0};
+  };
+  CHECK(m.joints[link_of("HR_FOOT")].attached.size() == 1);
+  CHECK(m.joints[link_of("FL_FOOT")].attached.size() == 1);
+  eomgen::Model<double> a = eomgen::model::to_runtime(m), b = eomgen::model::to_runtime(plain);
+  eomgen::Data<double> da(a), db(b);
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(19, 0.3), qd = Eigen::VectorXd::Constant(18, -0.7), qdd = Eigen::VectorXd::Constant(18, 0.4);
+  q.segment<4>(3) = Eigen::Vector4d(0.1, -0.2, 0.3, 0.9).normalized();
+  CHECK(eomgen::testing::rel_error(eomgen::rnea(a, da, q, qd, qdd), eomgen::rnea(b, db, q, qd, qdd)) < 1e-14);
+  // A trunk of 2 kg: the base's mass in the runtime model, the robot's total mass grown by the difference.
+  GiNaC::exmap values = m.defaults();
+  values[m.parameter("base_mass")->symbol] = 2.0;
+  values[m.parameter("payload_FL_FOOT_mass")->symbol] = 0.5;
+  const eomgen::Model<double> heavy = eomgen::model::to_runtime(m, values);
+  CHECK(heavy.G_base.m == doctest::Approx(2.0).epsilon(1e-15));
+  CHECK(eomgen::total_mass(heavy) == doctest::Approx(eomgen::total_mass(b) + 2.0 - b.G_base.m + 0.5).epsilon(1e-14));
+}
+
+TEST_CASE("--param: base.* and payload@FRAME.* refused where they mean nothing, each in one line") {
+  const std::string solo = std::string(EOMGEN_SOURCE_DIR) + "/robots/urdf/solo12.urdf";
+  const auto floating_error = [&](const std::string& params) {
+    eomgen::description::LoadOptions options;
+    options.floating_base = true;
+    options.params = params;
+    try {
+      eomgen::description::load(solo, options);
+    } catch (const eomgen::DescriptionError& e) {
+      CHECK(e.field() == "--param");
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(contains(error_of(ur5, "base.mass"), "'base.mass': the base is fixed (no --floating-base), so its body moves nothing"));
+  CHECK(contains(floating_error("payload@NOPE.mass"), "no tip frame is named 'NOPE'; the tip frames are FL_FOOT, FR_FOOT, HL_FOOT, HR_FOOT"));
+  CHECK(contains(floating_error("payload.mass,payload@FL_FOOT.com"), "payload and payload@FL_FOOT name the same tip frame"));
+  CHECK(contains(floating_error("base.size"), "'base.size': a body's quantity is mass, com or inertia, found 'size'"));
+  CHECK(contains(floating_error("payload@FR_FOOT.com"), "payload@FR_FOOT.com and payload@FR_FOOT.inertia need payload@FR_FOOT.mass too"));
+  CHECK(contains(floating_error("trunk.mass"), "base.mass, base.com, base.inertia (the floating base)"));
+  CHECK(contains(floating_error("trunk.mass"), "payload@FRAME.mass"));
+  // The base link by its own name is the floating base.
+  CHECK(floating_error("base_link.mass").empty());
+}
+
 TEST_CASE("--param: a wrong name is refused in one line that says what it may be") {
-  CHECK(contains(error_of(ur5, "payload.mas"), "'payload.mas' is none of payload.mass, payload.com, payload.inertia, gravity"));
-  CHECK(contains(error_of(ur5, "payload.mas"), "wrist_3_link"));  // the links it may name
+  CHECK(contains(error_of(ur5, "payload.mas"), "'payload.mas': a body's quantity is mass, com or inertia, found 'mas'"));
+  CHECK(contains(error_of(ur5, "payloads.mass"), "'payloads.mass' is none of payload.mass, payload.com, payload.inertia (at tip frame tool0)"));
+  CHECK(contains(error_of(ur5, "payloads.mass"), "wrist_3_link"));  // the links it may name
+  CHECK(!contains(error_of(ur5, "payloads.mass"), "base.mass"));   // a fixed base has no body to name
   CHECK(contains(error_of("robots/planar_2r.yaml", "m3"), "the description's parameters (m1, m2, L1, L2, g)"));
-  CHECK(contains(error_of(ur5, "wrist_3_link.size"), "a link's quantity is mass, com or inertia, found 'size'"));
+  CHECK(contains(error_of(ur5, "wrist_3_link.size"), "a body's quantity is mass, com or inertia, found 'size'"));
   CHECK(contains(error_of(ur5, "gravity,gravity"), "'gravity' is named twice"));
   CHECK(contains(error_of(ur5, "gravity,,payload.mass"), "an empty name"));
   CHECK(contains(error_of(ur5, "payload.com"), "need payload.mass too"));
@@ -145,12 +209,12 @@ TEST_CASE("--param: a generated header's Params hold exactly the named fields, a
 TEST_CASE("cli: --param with a wrong name exits 2 with one line and writes nothing") {
   const eomgen::testing::Scratch scratch;
   const std::string out = (scratch.dir / "out").string(), err = (scratch.dir / "err").string();
-  const int status = eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' generate '" + ur5 + "' --param payload.weight -o '" + out +
+  const int status = eomgen::testing::run("'" + std::string(EOMGEN_CLI) + "' generate '" + ur5 + "' --param payloads.mass -o '" + out +
                                           "' 2>'" + err + "'");
   CHECK(status == 2);
   const std::string message = eomgen::testing::read_text(err);
   CHECK(std::count(message.begin(), message.end(), '\n') == 1);
-  CHECK(contains(message, "--param: 'payload.weight' is none of"));
+  CHECK(contains(message, "--param: 'payloads.mass' is none of"));
   CHECK(!std::filesystem::exists(out + "/ur5.hpp"));
   // print shows the equations in the payload's symbol.
   const std::string text = (scratch.dir / "print").string();
