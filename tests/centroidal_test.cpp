@@ -69,12 +69,6 @@ std::vector<Model<double>> robots() {
           mimic(quadruped(true), {{2, 1}, {5, 4}, {8, 7}, {11, 10}}, -1.6, 0.4)};
 }
 
-/// q moved by v dt (the exponential map on a floating base).
-VecX moved(const Model<double>& model, const VecX& q, const VecX& v, double dt) {
-  VecX out(model.nq());
-  integrate(model, q, v, dt, out);
-  return out;
-}
 
 /// h_G summed body by body, apart from A_G's composite inertias: each body's linear momentum
 /// m v_com and its angular momentum about c, R I_c omega + (p_com - c) x m v_com, in {0}, from the

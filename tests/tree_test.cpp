@@ -27,12 +27,6 @@ std::vector<Model<double>> tree_robots() {
   return {quadruped(false), quadruped(true), two_arm(), floating_ur5(), random_tree(branches, 3), floating_tree};
 }
 
-/// q moved by v dt (the exponential map on a floating base).
-VecX moved(const Model<double>& model, const VecX& q, const VecX& v, double dt) {
-  VecX out(model.nq());
-  integrate(model, q, v, dt, out);
-  return out;
-}
 
 /// The pose of every link in {0}, walked from data.T independently of the algorithms.
 std::vector<Transform<double>> link_poses(const Model<double>& model, const Data<double>& data) {

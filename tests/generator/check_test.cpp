@@ -88,7 +88,7 @@ std::pair<double, double> values_at_state(const std::string& report, const std::
   return {0, 0};
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using eomgen::testing::contains;
 
 }  // namespace
 

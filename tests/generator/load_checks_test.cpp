@@ -42,7 +42,7 @@ std::string error_of(Load&& load) {
   return "";
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using eomgen::testing::contains;
 
 LoadOptions strict() {
   LoadOptions o;

@@ -11,6 +11,7 @@
 #include "description/yaml_description.hpp"
 #include "error.hpp"
 #include "support/scratch.hpp"
+#include "support/robot_files.hpp"
 
 namespace {
 
@@ -63,7 +64,7 @@ Refusal refusal(const std::string& path, const LoadOptions& options) {
   return {};
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using eomgen::testing::contains;
 
 }  // namespace
 

@@ -60,11 +60,7 @@ std::vector<int> parents(const eomgen::model::Model& m) {
   for (const auto& j : m.joints) out.push_back(j.parent);
   return out;
 }
-std::vector<std::string> tip_names(const eomgen::model::Model& m) {
-  std::vector<std::string> out;
-  for (const auto& t : m.tips) out.push_back(t.name.raw());
-  return out;
-}
+using eomgen::testing::tip_names;
 std::vector<int> tip_links(const eomgen::model::Model& m) {
   std::vector<int> out;
   for (const auto& t : m.tips) out.push_back(t.link);

@@ -23,11 +23,7 @@ using eomgen::description::MimicPolicy;
 
 namespace {
 
-std::vector<std::string> tip_names(const eomgen::model::Model& m) {
-  std::vector<std::string> out;
-  for (const auto& t : m.tips) out.push_back(t.name.raw());
-  return out;
-}
+using eomgen::testing::tip_names;
 
 /// The <mimic> elements of a URDF's text outside comments (not <mimicJoint> and the like, which a
 /// Gazebo plugin's parameters use): a scan of the text, independent of the reader.

@@ -91,6 +91,13 @@ inline void check_data_golden(const std::string& file, const std::string& text) 
 /// True if `part` occurs in `text`.
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+/// The names of a model's tip frames, in order.
+inline std::vector<std::string> tip_names(const model::Model& m) {
+  std::vector<std::string> out;
+  for (const model::Frame& t : m.tips) out.push_back(t.name.raw());
+  return out;
+}
+
 /// Runs a shell command; its exit status, or -1 when it did not exit normally.
 inline int run(const std::string& command) {
   const int status = std::system(command.c_str());

@@ -270,6 +270,13 @@ inline VectorX<double> random_configuration(std::mt19937& rng, const Model<doubl
   return q;
 }
 
+/// q moved by v dt (the exponential map on a floating base).
+inline VectorX<double> moved(const Model<double>& model, const VectorX<double>& q, const VectorX<double>& v, double dt) {
+  VectorX<double> out(model.nq());
+  integrate(model, q, v, dt, out);
+  return out;
+}
+
 /// A random state with entries uniform in [-scale, scale].
 inline VectorX<double> random_state(std::mt19937& rng, int n, double scale = 1.0) {
   std::uniform_real_distribution<double> u(-scale, scale);
