@@ -21,12 +21,12 @@
 #include "description/load.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
+#include "pool.hpp"
 
 using namespace eomgen;
 
 namespace {
 
-constexpr std::size_t pool_size = 256;  // a power of two: the index wraps with a mask
 
 template <int NQ, int N> struct Pool {
   using Q = Eigen::Matrix<double, NQ, 1>;
@@ -50,15 +50,6 @@ template <int NQ, int N> struct Pool {
 
 template <class A, class B> double relative(const A& a, const B& b) { return (a - b).norm() / std::max(b.norm(), 1e-9); }
 
-template <class Pool, class Call> void bench(const std::string& name, std::shared_ptr<const Pool> s, Call call) {
-  benchmark::RegisterBenchmark(name.c_str(), [s, call](benchmark::State& state) {
-    std::size_t k = 0;
-    for (auto _ : state) {
-      call(*s, k);
-      k = (k + 1) & (pool_size - 1);
-    }
-  });
-}
 
 /// NS: the header's namespace, as a struct of its functions (the header's templates need no
 /// instantiation here beyond the calls).

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "pool.hpp"
 #include "support/robots.hpp"
 #include "generated/ur5.hpp"
 #ifdef EOMGEN_BENCH_HAVE_CORE
@@ -61,7 +62,6 @@ EOMGEN_EMITTED(panda_tree)
 #endif
 #undef EOMGEN_EMITTED
 
-constexpr std::size_t pool_size = 256;  // a power of two: the index wraps with a mask
 
 /// The shared pool: q, qd, qdd and tau, fixed-size so that the emitted functions take them as they
 /// are; the runtime's Eigen::Ref<const VectorXd> arguments bind to the same storage without a copy.
@@ -122,15 +122,6 @@ void check(const std::string& name, const Model<double>& model, const Pool<E::NQ
                name.c_str(), std::max(std::max(worst[0], worst[1]), std::max(worst[2], worst[3])));
 }
 
-template <class Pool, class Call> void bench(const std::string& name, std::shared_ptr<const Pool> s, Call call) {
-  benchmark::RegisterBenchmark(name.c_str(), [s, call](benchmark::State& state) {
-    std::size_t k = 0;
-    for (auto _ : state) {
-      call(*s, k);
-      k = (k + 1) & (pool_size - 1);
-    }
-  });
-}
 
 template <class E> void register_robot(const std::string& name, const Model<double>& model) {
   using P = Pool<E::NQ, E::N>;

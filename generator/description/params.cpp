@@ -10,6 +10,7 @@
 
 #include "description/inertia.hpp"
 #include "description/names.hpp"
+#include "description/tree.hpp"
 #include "description/yaml_description.hpp"
 #include "error.hpp"
 
@@ -143,16 +144,24 @@ struct Payload {
   model::Body body;
 };
 
+/// name(item) for each of `items`, as description::listed puts them: "a, b, c".
+template <class Items, class Name> std::string names_listed(const Items& items, Name name) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(name(item));
+  return description::listed(names);
+}
+std::string tip_frames(const model::Model& m) {
+  return names_listed(m.tips, [](const model::Frame& t) { return t.name.raw(); });
+}
+
 /// The tip frame a `payload@FRAME` names (0 for `payload`), or an error listing the frames.
 int payload_frame(const model::Model& m, const std::string& owner) {
   if (owner == "payload") return 0;
   const std::string frame = owner.substr(std::string("payload@").size());
   for (std::size_t k = 0; k < m.tips.size(); ++k)
     if (m.tips[k].name.raw() == frame) return static_cast<int>(k);
-  std::string frames;
-  for (const model::Frame& t : m.tips) frames += (frames.empty() ? "" : ", ") + t.name.raw();
   throw DescriptionError({m.source.raw()}, "--param",
-                         fmt::format("'{}': no tip frame is named '{}'; the tip frames are {}", owner, frame, frames));
+                         fmt::format("'{}': no tip frame is named '{}'; the tip frames are {}", owner, frame, tip_frames(m)));
 }
 
 }  // namespace
@@ -188,10 +197,11 @@ void apply_params(model::Model& m, const std::string& spec) {
     const std::string owner = dot == std::string::npos ? name : name.substr(0, dot);
     const std::string field = dot == std::string::npos ? "" : name.substr(dot + 1);
     const auto joint = std::find_if(m.joints.begin(), m.joints.end(), [&](const model::Joint& j) { return j.link_name == owner; });
+    const bool is_payload = owner == "payload" || owner.rfind("payload@", 0) == 0;
     const bool floating_body = m.floating_base && (owner == "base" || (!m.base_name.empty() && owner == m.base_name.raw()));
     if (name == "gravity") {
       m.gravity = params.add_vec3(name, "gravity", "g_{", m.gravity, "m/s^2", "gravity in {0}");
-    } else if ((owner == "payload" || owner.rfind("payload@", 0) == 0) && is_body_field(field)) {
+    } else if (is_payload && is_body_field(field)) {
       const int frame = payload_frame(m, owner);
       const model::Frame& tip = m.tips[static_cast<std::size_t>(frame)];
       const std::string tip_name = tip.name.empty() ? "the tip frame" : "tip frame " + tip.name.raw();
@@ -211,9 +221,6 @@ void apply_params(model::Model& m, const std::string& spec) {
         fresh.frame = frame;
         fresh.what = owner;
         fresh.id = owner == "payload" ? "payload" : identifier_from("payload_" + tip.name.raw(), "payload");
-        fresh.body.mass = 0;
-        fresh.body.com = model::vec3(0, 0, 0);
-        fresh.body.inertia = model::zero3();
         payloads.push_back(fresh);
         payload = payloads.end() - 1;
       }
@@ -232,14 +239,10 @@ void apply_params(model::Model& m, const std::string& spec) {
                    {"the mass of " + owner, "the centre of mass of " + owner + ", in its joint frame",
                     "the inertia of " + owner + " about its centre of mass"});
     } else {
-      std::string known;
-      for (const model::Parameter& p : m.parameters) known += (known.empty() ? "" : ", ") + p.name;
-      std::string links;
-      for (const model::Joint& j : m.joints) links += (links.empty() ? "" : ", ") + j.link_name.raw();
-      std::string frames;
-      for (const model::Frame& t : m.tips) frames += (frames.empty() ? "" : ", ") + t.name.raw();
+      const std::string known = names_listed(m.parameters, [](const model::Parameter& p) { return p.name; });
+      const std::string links = names_listed(m.joints, [](const model::Joint& j) { return j.link_name.raw(); });
       std::string what;
-      if (joint != m.joints.end() || floating_body || owner == "payload" || owner.rfind("payload@", 0) == 0)
+      if (joint != m.joints.end() || floating_body || is_payload)
         what = fmt::format("'{}': a body's quantity is mass, com or inertia, found '{}'", name, field);
       else if (owner == "base" && !m.floating_base)
         what = fmt::format("'{}': the base is fixed (no --floating-base), so its body moves nothing", name);
@@ -247,7 +250,7 @@ void apply_params(model::Model& m, const std::string& spec) {
         what = fmt::format("'{}' is none of {}payload.mass, payload.com, payload.inertia (at tip frame {}), payload@FRAME.mass, "
                            "payload@FRAME.com, payload@FRAME.inertia with FRAME a tip frame ({}), gravity, {}or LINK.mass, "
                            "LINK.com, LINK.inertia with LINK a moving link ({})",
-                           name, known.empty() ? "" : "the description's parameters (" + known + "), ", m.tip().name.raw(), frames,
+                           name, known.empty() ? "" : "the description's parameters (" + known + "), ", m.tip().name.raw(), tip_frames(m),
                            m.floating_base ? "base.mass, base.com, base.inertia (the floating base), " : "", links);
       throw DescriptionError({m.source.raw()}, "--param", what);
     }
