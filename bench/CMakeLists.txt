@@ -68,9 +68,9 @@ if(TARGET eomgen::core)
   # the malloc that made them.
   target_compile_definitions(centroidal_bench PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   eomgen_generate(TARGET centroidal_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/urdf/solo12.urdf NAME centroidal_solo12 FLOATING_BASE
-                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd QUIET)
+                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd,contact_forward_dynamics,friction_torque QUIET)
   eomgen_generate(TARGET centroidal_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/mjcf/go2.xml NAME centroidal_go2
-                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd QUIET)
+                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd,contact_forward_dynamics,friction_torque QUIET)
 endif()
 
 # eomgen identify's wall time and peak memory on a log of a million samples of a 7-joint arm.

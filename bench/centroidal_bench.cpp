@@ -5,6 +5,11 @@
 //   ROBOT/emitted/centroidal_momentum_and_bias   against ROBOT/runtime/centroidal_momentum_and_bias
 //   ROBOT/emitted/contact_jacobian_and_bias      against ROBOT/runtime/contact_jacobian_and_bias
 //     (tip frame 0, a foot: its Jacobian and its Jdot qd)
+//   ROBOT/emitted/contact_forward_dynamics       against ROBOT/runtime/contact_forward_dynamics
+//   ROBOT/emitted/impulse_dynamics               against ROBOT/runtime/impulse_dynamics
+//     (the four feet in contact; the impulse plastic)
+//   ROBOT/emitted/operational_space_inertia_inverse against ROBOT/runtime/operational_space_inertia_inverse
+//     (foot 0's 6 x 6 Lambda^-1)
 // Before timing, each pair is checked to agree on the pool.
 #include <benchmark/benchmark.h>
 
@@ -19,6 +24,7 @@
 #include "centroidal_go2.hpp"
 #include "centroidal_solo12.hpp"
 #include "description/load.hpp"
+#include "eomgen/contact.hpp"
 #include "eomgen/runtime.hpp"
 #include "model/to_runtime.hpp"
 #include "pool.hpp"
@@ -32,18 +38,20 @@ template <int NQ, int N> struct Pool {
   using Q = Eigen::Matrix<double, NQ, 1>;
   using V = Eigen::Matrix<double, N, 1>;
   std::vector<Q> q;
-  std::vector<V> qd;
+  std::vector<V> qd, tau;
+  std::vector<V> tau_runtime;  // tau less the header's joint friction, which the runtime's h does not hold
   Pool() {
     std::mt19937 rng(2024);
-    std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0);
+    std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), torque(-10.0, 10.0);
     for (std::size_t k = 0; k < pool_size; ++k) {
       Q qk;
-      V vk;
+      V vk, tk;
       for (int i = 0; i < NQ; ++i) qk[i] = angle(rng);
       qk.template segment<4>(3).normalize();
-      for (int i = 0; i < N; ++i) vk[i] = rate(rng);
+      for (int i = 0; i < N; ++i) vk[i] = rate(rng), tk[i] = torque(rng);
       q.push_back(qk);
       qd.push_back(vk);
+      tau.push_back(tk);
     }
   }
 };
@@ -66,6 +74,14 @@ template <class A, class B> double relative(const A& a, const B& b) { return (a 
     template <class Q, class V> static auto contact_jacobian_dot_times_qd(const Q& q, const V& v) {           \
       return ns::contact_jacobian_dot_times_qd<0>(q, v);                                                      \
     }                                                                                                         \
+    template <class Q, class V> static auto contact_dynamics(const Q& q, const V& v, const V& tau) {          \
+      return ns::contact_forward_dynamics<0, 1, 2, 3>(q, v, tau);                                             \
+    }                                                                                                         \
+    template <class Q, class V> static auto impulse(const Q& q, const V& v) {                                 \
+      return ns::impulse_dynamics<0, 1, 2, 3>(q, v, 0.0);                                                     \
+    }                                                                                                         \
+    template <class Q> static auto inertia_inverse(const Q& q) { return ns::operational_space_inertia_inverse<0>(q); } \
+    template <class V> static auto friction(const V& v) { return ns::friction_torque(v); }                    \
   };
 EOMGEN_CENTROIDAL(centroidal_solo12)
 EOMGEN_CENTROIDAL(centroidal_go2)
@@ -73,7 +89,9 @@ EOMGEN_CENTROIDAL(centroidal_go2)
 
 template <class E> void register_robot(const std::string& name, const Model<double>& model) {
   using P = Pool<E::NQ, E::N>;
-  const auto s = std::make_shared<const P>();
+  const auto pool = std::make_shared<P>();
+  for (std::size_t k = 0; k < pool_size; ++k) pool->tau_runtime.push_back(pool->tau[k] - E::friction(pool->qd[k]));
+  const std::shared_ptr<const P> s = pool;
   const auto data = std::make_shared<Data<double>>(model);
   const auto m = std::make_shared<const Model<double>>(model);
   // The emitted functions against the runtime on the whole pool, before any timing.
@@ -91,6 +109,19 @@ template <class E> void register_robot(const std::string& name, const Model<doub
     worst = std::max(worst, relative(E::contact_jacobian(s->q[k]), J3));
     worst = std::max(worst, relative(E::contact_jacobian_dot_times_qd(s->q[k], s->qd[k]),
                                      contact_jacobian_dot_times_qd(model, *data, s->q[k], s->qd[k], 0)));
+  }
+  const Eigen::VectorXi feet = (Eigen::VectorXi(4) << 0, 1, 2, 3).finished();
+  VectorX<double> qdd(E::N), lambda(12), qd_plus(E::N), impulse(12);
+  Mat6<double> Linv;
+  for (std::size_t k = 0; k < pool_size; ++k) {
+    const auto c = E::contact_dynamics(s->q[k], s->qd[k], s->tau[k]);
+    contact_forward_dynamics(model, *data, s->q[k], s->qd[k], s->tau_runtime[k], feet, qdd, lambda);
+    worst = std::max({worst, relative(c.qdd, qdd), relative(c.lambda, lambda)});
+    const auto i = E::impulse(s->q[k], s->qd[k]);
+    impulse_dynamics(model, *data, s->q[k], s->qd[k], 0.0, feet, qd_plus, impulse);
+    worst = std::max({worst, relative(i.qd_plus, qd_plus), relative(i.impulse, impulse)});
+    operational_space_inertia_inverse(model, *data, s->q[k], 0, Linv);
+    worst = std::max(worst, relative(E::inertia_inverse(s->q[k]), Linv));
   }
   if (worst > 1e-8) {
     std::fprintf(stderr, "centroidal_bench: %s: emitted and runtime differ by %.3g (relative); not the same model\n", name.c_str(), worst);
@@ -136,6 +167,39 @@ template <class E> void register_robot(const std::string& name, const Model<doub
     auto b = contact_jacobian_dot_times_qd(*m, *data, p.q[k], p.qd[k], 0);
     benchmark::DoNotOptimize(out3->data());
     benchmark::DoNotOptimize(b);
+  });
+  bench(e + "contact_forward_dynamics", s, [](const P& p, std::size_t k) {
+    auto c = E::contact_dynamics(p.q[k], p.qd[k], p.tau[k]);
+    benchmark::DoNotOptimize(c);
+  });
+  struct Out {
+    Eigen::VectorXi feet = (Eigen::VectorXi(4) << 0, 1, 2, 3).finished();
+    VectorX<double> v, f = VectorX<double>(12);
+    Mat6<double> L;
+  };
+  const auto out = std::make_shared<Out>();
+  out->v.resize(E::N);
+  bench(r + "contact_forward_dynamics", s, [m, data, out](const P& p, std::size_t k) {
+    contact_forward_dynamics(*m, *data, p.q[k], p.qd[k], p.tau_runtime[k], out->feet, out->v, out->f);
+    benchmark::DoNotOptimize(out->v.data());
+    benchmark::DoNotOptimize(out->f.data());
+  });
+  bench(e + "impulse_dynamics", s, [](const P& p, std::size_t k) {
+    auto i = E::impulse(p.q[k], p.qd[k]);
+    benchmark::DoNotOptimize(i);
+  });
+  bench(r + "impulse_dynamics", s, [m, data, out](const P& p, std::size_t k) {
+    impulse_dynamics(*m, *data, p.q[k], p.qd[k], 0.0, out->feet, out->v, out->f);
+    benchmark::DoNotOptimize(out->v.data());
+    benchmark::DoNotOptimize(out->f.data());
+  });
+  bench(e + "operational_space_inertia_inverse", s, [](const P& p, std::size_t k) {
+    auto L = E::inertia_inverse(p.q[k]);
+    benchmark::DoNotOptimize(L);
+  });
+  bench(r + "operational_space_inertia_inverse", s, [m, data, out](const P& p, std::size_t k) {
+    operational_space_inertia_inverse(*m, *data, p.q[k], 0, out->L);
+    benchmark::DoNotOptimize(out->L.data());
   });
 }
 

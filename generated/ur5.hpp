@@ -76,10 +76,14 @@ inline constexpr const char* frame_names[num_frames] = {"ee_link"};
 constexpr bool has_friction = false;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = false;  // at the default Params: see mass_matrix
 constexpr bool has_forward_dynamics = true;  // false: M is singular for any Params
+// The tree of the velocities: M(k, j) for j < k is zero unless j is on k's path through
+// velocity_parent (-1 ends it), so that M = L^T D L has no fill-in (the contact functions).
+inline constexpr int velocity_parent[nv] = {-1, 0, 1, 2, 3, 4};
 
 /// The model's parameters, with the description's defaults, as S: every function takes a
 /// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
 template <class S> struct ParamsOf {
+  using Scalar = S;
 };
 using Params = ParamsOf<double>;
 
@@ -438,6 +442,164 @@ EOMGEN_ROW_INLINE void row_lane_add(Row<double, W>& out, const double& x) {
   std::memcpy(out.v + k, &y, sizeof y);
 }
 #endif
+
+// Linear algebra of the contact functions, on any matrix type with (i, j) and any vector with [i]
+// (Eigen's, fixed-size in a header), loops of counts fixed at compile time.
+
+/// The paths of a tree of N entries: path[i][0..count[i]) are i's ancestors through `parent`
+/// (parent[i] < i, -1 ending a path), nearest first. A constant expression: the loops over a path
+/// then load independent indices, where following `parent` chains each load on the one before.
+template <int N> struct TreePaths {
+  int count[N];
+  int path[N][N];
+};
+template <int N>
+constexpr TreePaths<N> tree_paths(const int (&parent)[N]) {
+  TreePaths<N> t{};
+  for (int i = 0; i < N; ++i) {
+    int c = 0;
+    for (int j = parent[i]; j >= 0; j = parent[j]) t.path[i][c++] = j;
+    t.count[i] = c;
+  }
+  return t;
+}
+/// M = L^T D L in place (Featherstone's LTDL factorization, "Rigid Body Dynamics Algorithms" 6.5)
+/// over the tree of `paths`: M(k, j) is zero unless j is on k's path to the root. H's strictly
+/// lower triangle becomes L's (its unit diagonal implied) and its diagonal D; the upper triangle is
+/// left as it was. Only the entries on the paths are touched: a tree's factorization has no
+/// fill-in. M positive definite: no pivots.
+template <int N, class H>
+void tree_ltdl(H& h, const TreePaths<N>& paths) {
+  for (int k = N - 1; k >= 0; --k) {
+    const auto inverse = 1 / h(k, k);  // one division per row (a division costs about ten products)
+    const int* path = paths.path[k];
+    for (int m = 0; m < paths.count[k]; ++m) {
+      const int i = path[m];
+      const auto a = h(k, i) * inverse;
+      // i's path is the rest of k's.
+      h(i, i) -= a * h(k, i);
+      for (int n = m + 1; n < paths.count[k]; ++n) h(i, path[n]) -= a * h(k, path[n]);
+      h(k, i) = a;
+    }
+  }
+}
+/// x = L^-T x with tree_ltdl's L (L^T y = x, from the leaves up).
+template <int N, class H, class X>
+void tree_solve_lt(const H& h, const TreePaths<N>& paths, X&& x) {
+  for (int i = N - 1; i >= 0; --i)
+    for (int m = 0; m < paths.count[i]; ++m) x[paths.path[i][m]] -= h(i, paths.path[i][m]) * x[i];
+}
+/// x = L^-1 D^-1 x with tree_ltdl's L and D (from the roots down).
+template <int N, class H, class X>
+void tree_solve_dl(const H& h, const TreePaths<N>& paths, X&& x) {
+  for (int i = 0; i < N; ++i) {
+    auto xi = x[i] / h(i, i);
+    for (int m = 0; m < paths.count[i]; ++m) xi -= h(i, paths.path[i][m]) * x[paths.path[i][m]];
+    x[i] = xi;
+  }
+}
+/// x = M^-1 x with M = L^T D L of tree_ltdl.
+template <int N, class H, class X>
+void tree_solve(const H& h, const TreePaths<N>& paths, X&& x) {
+  tree_solve_lt(h, paths, x);
+  tree_solve_dl(h, paths, x);
+}
+/// Y = L^-T Y for the C columns of an N x C matrix at once, tree_solve_lt's steps each done on a row
+/// of C: with a row-major Y every step is one short vector operation (the row it reads held in a
+/// local array, which the compiler knows no other row aliases), where a column at a time chains
+/// each step's load on the store before it.
+template <int N, int C, class H, class Y>
+void tree_solve_lt_columns(const H& h, const TreePaths<N>& paths, Y& y) {
+  using T = typename std::decay<decltype(h(0, 0))>::type;
+  T row[C];
+  for (int i = N - 1; i >= 0; --i) {
+    for (int c = 0; c < C; ++c) row[c] = y(i, c);
+    for (int m = 0; m < paths.count[i]; ++m) {
+      const int j = paths.path[i][m];
+      const T a = h(i, j);
+      for (int c = 0; c < C; ++c) y(j, c) -= a * row[c];
+    }
+  }
+}
+/// A = L L^T in place, A symmetric positive definite (N x N): its lower triangle becomes L's;
+/// inverse[j] = 1 / L(j, j), for cholesky_solve. Column by column (each column's updates
+/// independent of each other).
+template <int N, class A, class D>
+void cholesky(A& a, D& inverse) {
+  using std::sqrt;
+  for (int j = 0; j < N; ++j) {
+    a(j, j) = sqrt(a(j, j));
+    inverse[j] = 1 / a(j, j);
+    for (int i = j + 1; i < N; ++i) a(i, j) *= inverse[j];
+    for (int k = j + 1; k < N; ++k) {
+      const auto l = a(k, j);
+      for (int i = k; i < N; ++i) a(i, k) -= a(i, j) * l;
+    }
+  }
+}
+/// x = (L L^T)^-1 x with cholesky's L and inverse.
+template <int N, class A, class D, class X>
+void cholesky_solve(const A& l, const D& inverse, X&& x) {
+  for (int k = 0; k < N; ++k) {  // L y = x, a column at a time
+    x[k] *= inverse[k];
+    for (int i = k + 1; i < N; ++i) x[i] -= l(i, k) * x[k];
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+    auto xi = x[i];
+    for (int k = i + 1; k < N; ++k) xi -= l(k, i) * x[k];
+    x[i] = xi * inverse[i];
+  }
+}
+/// The eigenvalues w and eigenvectors V (its columns) of a symmetric N x N matrix A, so that
+/// A = V diag(w) V^T, by cyclic Jacobi rotations (Golub and Van Loan, "Matrix Computations",
+/// 8.5.2): each zeroes one off-diagonal entry; sweeps over all of them until the off-diagonal part
+/// is below eps times A's norm (quadratic convergence: 5 to 7 sweeps at N = 6 in double), at most
+/// 30. A is destroyed (its diagonal becomes w). Accurate to eps |A| in every eigenvalue.
+template <int N, class A, class V, class W>
+void symmetric_eigen(A& a, V& v, W& w) {
+  using std::abs;
+  using std::sqrt;
+  using T = typename std::decay<decltype(a(0, 0))>::type;
+  T norm2(0);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      norm2 += a(i, j) * a(i, j);
+      v(i, j) = T(i == j ? 1 : 0);
+    }
+  const T eps = std::numeric_limits<T>::epsilon();
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    T off(0);
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j) off += a(i, j) * a(i, j);
+    if (!(off > eps * eps * norm2)) break;  // NaN stops too
+    for (int p = 0; p < N; ++p)
+      for (int q = p + 1; q < N; ++q) {
+        if (a(p, q) == T(0)) continue;
+        // The 2 x 2 symmetric Schur decomposition: c, s with t = s / c the smaller root of
+        // t^2 + 2 tau t - 1 = 0.
+        const T tau = (a(q, q) - a(p, p)) / (T(2) * a(p, q));
+        const T t = (tau >= T(0) ? T(1) : T(-1)) / (abs(tau) + sqrt(T(1) + tau * tau));
+        const T c = T(1) / sqrt(T(1) + t * t), s = t * c;
+        for (int k = 0; k < N; ++k) {  // A J
+          const T akp = a(k, p), akq = a(k, q);
+          a(k, p) = c * akp - s * akq;
+          a(k, q) = s * akp + c * akq;
+        }
+        for (int k = 0; k < N; ++k) {  // J^T (A J)
+          const T apk = a(p, k), aqk = a(q, k);
+          a(p, k) = c * apk - s * aqk;
+          a(q, k) = s * apk + c * aqk;
+        }
+        a(p, q) = a(q, p) = T(0);
+        for (int k = 0; k < N; ++k) {  // V J
+          const T vkp = v(k, p), vkq = v(k, q);
+          v(k, p) = c * vkp - s * vkq;
+          v(k, q) = s * vkp + c * vkq;
+        }
+      }
+  }
+  for (int i = 0; i < N; ++i) w[i] = a(i, i);
+}
 }  // namespace detail
 
 template <class Q, class P, class S>
@@ -4248,5 +4410,197 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   return Jdot_qd;
 }
 
+/// The robot's mass in kg: every body's, a floating base's too (a constant).
+template <class P = Params, class S = typename P::Scalar>
+S total_mass([[maybe_unused]] const P& p = P{}) {
+  return S(16.9939);
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Contact dynamics and operational-space inertia: numeric algorithms over the functions above
+// (dynamics_terms, mass_matrix, body_jacobian, contact_jacobian and its bias), with M factored as
+// L^T D L along velocity_parent (no fill-in on a tree) and the contacts' Schur complement
+// K = J M^-1 J^T = W^T D^-1 W, W = L^-T J^T, solved by Cholesky.
+//
+// Frames and signs. A point contact at frame F acts at the origin of tip frame_names[F]: J stacks
+// contact_jacobian<F> of each frame in the list's order (3 rows each; a frame may be listed twice),
+// and lambda is the force the environment (the ground) exerts on the robot at each point, in {0}:
+//   M qdd + h = tau + J^T lambda.
+// The damping. K is singular where contacts are redundant (a frame listed twice, more constraints
+// than velocities); every solve is of (K + mu I) x = b, mu = 1e4 eps tr(K) / (3 frames) (2.2e-12
+// of K's mean eigenvalue in double), refined once, x += (K + mu I)^-1 (b - K x). Where K is
+// regular, x is the rigid solution to (mu / sigma_min(K))^2 relatively, below roundoff unless K's
+// condition number passes 1e5; where it is singular, the regularized (minimum-norm-like) force,
+// and nothing fails. Where the velocity already breaks redundant constraints, no force meets them
+// all: list independent contacts there.
+// Branches on data: none but the Jacobi sweeps of operational_space_inertia (until converged).
+
+/// False where M is singular for any Params (these functions then fail to compile, saying so);
+/// unlike has_forward_dynamics, true whether or not --functions kept forward_dynamics.
+constexpr bool has_contact_dynamics = true;
+/// velocity_parent's paths, for the factorization's loops.
+inline constexpr detail::TreePaths<nv> velocity_paths = detail::tree_paths(velocity_parent);
+
+/// contact_forward_dynamics' result: the accelerations and, 3 per frame in the frames' order, the
+/// ground's force on the robot at each contact point, in {0}.
+template <class S, int Frames> struct ContactDynamics {
+  Vector<S> qdd;
+  Eigen::Matrix<S, 3 * Frames, 1> lambda;
+};
+/// impulse_dynamics' result: the velocities after the impact and, 3 per frame, the ground's
+/// impulse on the robot at each contact point, in {0} (N s).
+template <class S, int Frames> struct ImpulseDynamics {
+  Vector<S> qd_plus;
+  Eigen::Matrix<S, 3 * Frames, 1> impulse;
+};
+
+namespace detail {
+/// The frames' contact Jacobians stacked (3 rows each, in order) and, given qd, their Jdot qd.
+template <int... Frames, class Q, class Qd, class P, class S, int C>
+void stack_contacts(const Q& q, const Qd* qd, const P& p, Eigen::Matrix<S, C, nv>& J, Eigen::Matrix<S, C, 1>& gamma) {
+  int k = 0;
+  ((J.template middleRows<3>(3 * k) = contact_jacobian<Frames>(q, p), ++k), ...);
+  k = 0;
+  if (qd) ((gamma.template segment<3>(3 * k) = contact_jacobian_dot_times_qd<Frames>(q, *qd, p), ++k), ...);
+}
+/// W = L^-T J^T (M = L^T D L), row-major: each step of the tree's solve is one row of C entries.
+template <class S, int C> using Solved = Eigen::Matrix<S, nv, C, Eigen::RowMajor>;
+/// H = M factored in place (tree_ltdl along velocity_parent), W = L^-T J^T and the Schur
+/// complement K = J M^-1 J^T = W^T D^-1 W (half the tree's solve per column, and M^-1 J^T x later
+/// as L^-1 D^-1 (W x), one vector's).
+template <class S, int C>
+void contact_schur(Matrix<S>& H, const Eigen::Matrix<S, C, nv>& J, Solved<S, C>& W, Eigen::Matrix<S, C, C>& K) {
+  tree_ltdl(H, velocity_paths);
+  W = J.transpose();
+  tree_solve_lt_columns<nv, C>(H, velocity_paths, W);
+  K.setZero();
+  for (int i = 0; i < nv; ++i) {
+    const Eigen::Matrix<S, 1, C> scaled = W.row(i) / H(i, i);
+    K.noalias() += W.row(i).transpose() * scaled;
+  }
+}
+/// M^-1 J^T x = L^-1 D^-1 (W x).
+template <class S, int C>
+Vector<S> solve_transposed(const Matrix<S>& H, const Solved<S, C>& W, const Eigen::Matrix<S, C, 1>& x) {
+  Vector<S> y = W * x;
+  tree_solve_dl(H, velocity_paths, y);
+  return y;
+}
+/// x = (K + mu I)^-1 x refined once (see above).
+template <class S, int C>
+void solve_contacts(const Eigen::Matrix<S, C, C>& K, Eigen::Matrix<S, C, 1>& x) {
+  Eigen::Matrix<S, C, C> F = K;
+  S trace(0);
+  for (int i = 0; i < C; ++i) trace += K(i, i);
+  const S mu = trace > S(0) ? S(1e4) * Eigen::NumTraits<S>::epsilon() * trace / S(C) : S(1);
+  for (int i = 0; i < C; ++i) F(i, i) += mu;
+  Eigen::Matrix<S, C, 1> inverse;
+  cholesky<C>(F, inverse);
+  const Eigen::Matrix<S, C, 1> b = x;
+  cholesky_solve<C>(F, inverse, x);
+  Eigen::Matrix<S, C, 1> r = b - K * x;
+  cholesky_solve<C>(F, inverse, r);
+  x += r;
+}
+}  // namespace detail
+
+/// Forward dynamics under rigid point contacts at the origins of the tip frames Frames...: qdd and
+/// lambda (3 per frame, the ground's force on the robot in {0}) such that M qdd + h = tau + J^T lambda
+/// and J qdd + Jdot qd + 2 baumgarte J qd = 0 (to the damping above). baumgarte = alpha >= 0 (1/s)
+/// adds Baumgarte's velocity term: a contact point's drift velocity decays as exp(-2 alpha t).
+/// By the Schur complement: qdd_free = M^-1 (tau - h), K lambda = -(J qdd_free + Jdot qd +
+/// 2 alpha J qd), qdd = qdd_free + M^-1 J^T lambda. No frames: forward dynamics.
+template <int... Frames, class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+ContactDynamics<S, int(sizeof...(Frames))> contact_forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd,
+                                                                    const Eigen::MatrixBase<Tau>& tau, const S& baumgarte = S(0),
+                                                                    const P& p = P{}) {
+  static_assert(has_contact_dynamics || sizeof(S) == 0, "contact_forward_dynamics: M is singular for any Params");
+  static_assert(((Frames >= 0 && Frames < num_frames) && ...), "contact_forward_dynamics: every frame indexes frame_names");
+  constexpr int C = 3 * int(sizeof...(Frames));
+  const Vector<S> v = qd;
+  const DynamicsTerms<S> terms = dynamics_terms(q, v, p);
+  Matrix<S> H = terms.M;
+  ContactDynamics<S, int(sizeof...(Frames))> out;
+  out.qdd = tau - terms.h;
+  if constexpr (C == 0) {
+    detail::tree_ltdl(H, velocity_paths);
+    detail::tree_solve(H, velocity_paths, out.qdd);
+  } else {
+    Eigen::Matrix<S, C, nv> J;
+    Eigen::Matrix<S, C, 1> gamma;
+    detail::stack_contacts<Frames...>(q, &v, p, J, gamma);
+    detail::Solved<S, C> W;
+    Eigen::Matrix<S, C, C> K;
+    detail::contact_schur(H, J, W, K);
+    detail::tree_solve(H, velocity_paths, out.qdd);
+    out.lambda = -(J * (out.qdd + (S(2) * baumgarte) * v) + gamma);
+    detail::solve_contacts(K, out.lambda);
+    out.qdd += detail::solve_transposed(H, W, out.lambda);
+  }
+  return out;
+}
+
+/// The impulse of rigid point contacts at the tip frames Frames..., struck at velocity qd_minus
+/// with restitution e (0: plastic, the points stop; 1: they bounce back as fast as they came):
+/// qd_plus and impulse (3 per frame, N s, the ground's on the robot in {0}) such that
+/// M (qd_plus - qd_minus) = J^T impulse and J qd_plus = -e J qd_minus (to the damping above).
+/// Every listed point takes the impulse, approaching or not: the list is the set of contacts.
+template <int... Frames, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+ImpulseDynamics<S, int(sizeof...(Frames))> impulse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd_minus,
+                                                            const S& restitution, const P& p = P{}) {
+  static_assert(has_contact_dynamics || sizeof(S) == 0, "impulse_dynamics: M is singular for any Params");
+  static_assert(((Frames >= 0 && Frames < num_frames) && ...), "impulse_dynamics: every frame indexes frame_names");
+  constexpr int C = 3 * int(sizeof...(Frames));
+  ImpulseDynamics<S, int(sizeof...(Frames))> out;
+  out.qd_plus = qd_minus;
+  if constexpr (C > 0) {
+    Matrix<S> H = mass_matrix(q, p);
+    Eigen::Matrix<S, C, nv> J;
+    Eigen::Matrix<S, C, 1> unused;
+    detail::stack_contacts<Frames...>(q, static_cast<const Vector<S>*>(nullptr), p, J, unused);
+    detail::Solved<S, C> W;
+    Eigen::Matrix<S, C, C> K;
+    detail::contact_schur(H, J, W, K);
+    out.impulse = -(S(1) + restitution) * (J * out.qd_plus);
+    detail::solve_contacts(K, out.impulse);
+    out.qd_plus += detail::solve_transposed(H, W, out.impulse);
+  }
+  return out;
+}
+
+/// Lambda^-1 = J_b M^-1 J_b^T (6 x 6, symmetric) at tip frame_names[Frame], J_b body_jacobian's:
+/// twists and wrenches in the tip's frame, angular first. A wrench F on the tip changes its body
+/// acceleration by Lambda^-1 F. Defined wherever M is regular.
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6, 6> operational_space_inertia_inverse(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(has_contact_dynamics || sizeof(S) == 0, "operational_space_inertia_inverse: M is singular for any Params");
+  static_assert(Frame >= 0 && Frame < num_frames, "operational_space_inertia_inverse: Frame indexes frame_names");
+  Matrix<S> H = mass_matrix(q, p);
+  const Jacobian<S> J = body_jacobian<Frame>(q, p);
+  detail::Solved<S, 6> W;
+  Eigen::Matrix<S, 6, 6> K;
+  detail::contact_schur(H, J, W, K);  // W^T D^-1 W: symmetric to the last bit
+  return K;
+}
+
+/// Lambda, the operational-space inertia (Khatib) at tip frame_names[Frame], in its frame: the
+/// inverse of operational_space_inertia_inverse, F = Lambda Vdot. Where Lambda^-1 is singular (a
+/// tip moved by fewer than six velocities, or at a singularity of J_b), the pseudo-inverse: with
+/// Lambda^-1 = sum sigma_i v_i v_i^T (Jacobi's eigenvalues), Lambda = the sum over sigma_i >= delta
+/// of v_i v_i^T / sigma_i, delta = sqrt(eps) sigma_max. So Lambda is bounded by 1 / delta, zero on
+/// the directions the tip cannot accelerate in, and the exact inverse where every sigma_i >= delta.
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6, 6> operational_space_inertia(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  using std::sqrt;
+  static_assert(Frame >= 0 && Frame < num_frames, "operational_space_inertia: Frame indexes frame_names");
+  Eigen::Matrix<S, 6, 6> A = operational_space_inertia_inverse<Frame>(q, p), V;
+  Eigen::Matrix<S, 6, 1> sigma;
+  detail::symmetric_eigen<6>(A, V, sigma);
+  const S delta = sqrt(Eigen::NumTraits<S>::epsilon()) * sigma.maxCoeff();
+  Eigen::Matrix<S, 6, 1> f;
+  for (int i = 0; i < 6; ++i) f[i] = sigma[i] >= delta && sigma[i] > S(0) ? S(1) / sigma[i] : S(0);
+  return V * f.asDiagonal() * V.transpose();
+}
 
 }  // namespace ur5

@@ -157,7 +157,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # each header's file: loading the description and the runtime's algorithms are most of a small
   # header's compile time.
   add_library(eomgen_header_check OBJECT support/header_check.cpp support/controller_check.cpp support/bound_functions.cpp
-              support/momentum_check.cpp support/mujoco_check.cpp)
+              support/momentum_check.cpp support/mujoco_check.cpp support/contact_check.cpp)
   # They instantiate the runtime themselves (no eomgen_runtime_double): under clang++'s sanitizers
   # at -O1, calling the separately compiled algorithms made the derivative checks four times
   # slower (chain12's: 23 s against 5.8 s).
@@ -165,9 +165,11 @@ if(EOMGEN_BUILD_GENERATOR)
   target_include_directories(eomgen_header_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
   # add_header_test(NAME <name> ROBOT <description> [COMMITTED <header>] [AUTODIFF] [FLOATING_BASE]
-  #                 [REGRESSOR] [MUJOCO] [PARAM ...]): the proof of one header, the committed one or one
+  #                 [REGRESSOR] [MUJOCO] [CONTACT] [PARAM ...]): the proof of one header, the committed one or one
   # generated at build time with these options; MUJOCO (an MJCF robot) also against MuJoCo's own
-  # dynamics of the file (support/mujoco_check.hpp). AUTODIFF also runs it with an autodiff scalar (in
+  # dynamics of the file (support/mujoco_check.hpp); CONTACT its contact and impulse dynamics and
+  # operational-space inertias (support/contact_check.hpp: the legged robots, the floating UR5 and
+  # the two-armed torso). AUTODIFF also runs it with an autodiff scalar (in
   # the g++ build: it doubles a file's compile time, the UR5's 3.1 s to 6.8 s); the others are
   # proved in double and float (their derivatives against the runtime's autodiff rnea all the
   # same, support/controller_check.cpp).
@@ -181,7 +183,7 @@ if(EOMGEN_BUILD_GENERATOR)
       singular_planar_2r_m2_zero extreme_prismatic_chain4 trees_floating_branches urdf_panda_with_fingers
       vendor_gen3_robotiq_2f_85)
   function(add_header_test)
-    cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR;MUJOCO" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
+    cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR;MUJOCO;CONTACT" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
     set(NAME ${arg_NAME})
     if(EOMGEN_SANITIZE AND NOT NAME IN_LIST eomgen_sanitized_headers)
       return()
@@ -192,6 +194,10 @@ if(EOMGEN_BUILD_GENERATOR)
     set(MUJOCO_CHECK 0)
     if(arg_MUJOCO)
       set(MUJOCO_CHECK 1)
+    endif()
+    set(CONTACT_CHECK 0)
+    if(arg_CONTACT)
+      set(CONTACT_CHECK 1)
     endif()
     set(options)
     if(arg_FLOATING_BASE)
@@ -227,11 +233,13 @@ if(EOMGEN_BUILD_GENERATOR)
     string(REGEX MATCH "^([a-z0-9_]+):([^ ]+)(.*)$" match "${entry}")
     set(name ${CMAKE_MATCH_1})
     set(robot ${CMAKE_MATCH_2})
+    # Kept: each if(MATCHES) below sets CMAKE_MATCH_3 again.
+    set(header_options "${CMAKE_MATCH_3}")
     set(flags)
-    if(CMAKE_MATCH_3 MATCHES "--floating-base")
-      list(APPEND flags FLOATING_BASE)
+    if(header_options MATCHES "--floating-base")
+      list(APPEND flags FLOATING_BASE CONTACT)
     endif()
-    if(CMAKE_MATCH_3 MATCHES "--regressor")
+    if(header_options MATCHES "--regressor")
       list(APPEND flags REGRESSOR)
     endif()
     list(APPEND showcase_names ${name})
@@ -252,7 +260,10 @@ if(EOMGEN_BUILD_GENERATOR)
     endif()
     set(flags)
     if(name STREQUAL "torso_two_arms")
-      set(flags REGRESSOR)
+      set(flags REGRESSOR CONTACT)
+    endif()
+    if(name STREQUAL "ur5_floating")
+      set(flags CONTACT)
     endif()
     if(name IN_LIST autodiff_robots)
       list(APPEND flags AUTODIFF)
@@ -276,7 +287,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # five runtime models pinocchio_test.cpp proves against Pinocchio's values): ANYmal C on its
   # floating base, with its four cameras and hatch 50-100% off the triangle inequality. (The B1
   # and the PR2 headers prove the same code at 20 s more each under the sanitizers.)
-  add_header_test(NAME vendor_anymal_c ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/anymal_c.urdf FLOATING_BASE
+  add_header_test(NAME vendor_anymal_c ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/pinocchio/urdf/anymal_c.urdf FLOATING_BASE CONTACT
                   OUTPUT_DIR vendor)
   # A Kinova Gen3 with a Robotiq 2F-85: the gripper's six joints tied to one by five mimic joints.
   add_header_test(NAME vendor_gen3_robotiq_2f_85 ROBOT ${urdf_dir}/gen3_robotiq_2f_85.urdf OUTPUT_DIR vendor)
@@ -286,7 +297,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # and the others folded, and a payload.
   add_header_test(NAME urdf_ur5_payload ROBOT ${urdf_dir}/ur5.urdf PARAM payload.mass,payload.com,payload.inertia,gravity
                   OUTPUT_DIR urdf)
-  target_sources(generated_test PRIVATE generated/support_test.cpp)
+  target_sources(generated_test PRIVATE generated/support_test.cpp generated/linear_algebra_test.cpp)
   if(NOT EOMGEN_SANITIZE)  # their headers are not among eomgen_sanitized_headers
     target_sources(generated_test PRIVATE generated/payload_test.cpp generated/functions_test.cpp)
   endif()
@@ -298,7 +309,11 @@ if(EOMGEN_BUILD_GENERATOR)
   # model of each file with MuJoCo in every build.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT EOMGEN_SANITIZE)
     foreach(stem panda_nohand ur5e panda go2 h1)
-      add_header_test(NAME mjcf_${stem} ROBOT ${PROJECT_SOURCE_DIR}/robots/mjcf/${stem}.xml MUJOCO OUTPUT_DIR mjcf)
+      set(flags MUJOCO)
+      if(stem STREQUAL "go2" OR stem STREQUAL "h1")
+        list(APPEND flags CONTACT)
+      endif()
+      add_header_test(NAME mjcf_${stem} ROBOT ${PROJECT_SOURCE_DIR}/robots/mjcf/${stem}.xml ${flags} OUTPUT_DIR mjcf)
     endforeach()
   endif()
   # --functions: three functions of the UR5 alone (generated/functions_test.cpp).

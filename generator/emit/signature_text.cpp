@@ -91,6 +91,7 @@ std::string function_table() {
     for (const char ch : text) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
     out += fmt::format("| `{}` | {} |\n", call_text(s), cell);
   }
+  for (const ir::Composite& c : ir::composite_functions()) out += fmt::format("| `{}` | {}. |\n", c.call, c.doc);
   return out;
 }
 
@@ -118,6 +119,12 @@ std::string instantiation_header() {
                         ? fmt::format("  sum += {};", value)
                         : fmt::format("  if constexpr ({}) sum += {};", ir::header_condition(s.defined_if), value));
   }
+  lines.push_back("  sum += total_mass<ParamsOf<S>>();");
+  // The contact functions, at frame 0 listed twice (redundant contacts) and at none.
+  lines.insert(lines.end(), {"  if constexpr (has_contact_dynamics) {",
+                             "    sum += contact_forward_dynamics<0, 0>(q, v, v).lambda.sum() + contact_forward_dynamics<>(q, v, v).qdd.sum();",
+                             "    sum += impulse_dynamics<0, 0>(q, v, S(0)).impulse.sum();",
+                             "    sum += operational_space_inertia_inverse(q).sum() + operational_space_inertia(q).sum();", "  }"});
   lines.insert(lines.end(), {"  return sum;", "}", "template double instantiate_every_function<double>();",
                              "template float instantiate_every_function<float>();", "}"});
   return macro_file(

@@ -91,13 +91,18 @@ std::set<std::string> parse_functions(const std::string& text) {
   while (true) {
     const std::size_t comma = text.find(',', start);
     const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (std::none_of(table.begin(), table.end(), [&](const Signature& s) { return s.name == item; })) {
+    const auto& composites = composite_functions();
+    const auto composite = std::find_if(composites.begin(), composites.end(), [&](const Composite& c) { return c.name == item; });
+    if (composite == composites.end() && std::none_of(table.begin(), table.end(), [&](const Signature& s) { return s.name == item; })) {
       std::string known;
       for (const Signature& s : table) known += (known.empty() ? "" : ", ") + s.name;
+      for (const Composite& c : composites) known += ", " + c.name;
       throw UsageError("--functions", fmt::format("expected names of the header's functions separated by commas ({}), found '{}'",
                                                   known, item));
     }
     out.insert(item);
+    // A composite comes with what it calls.
+    if (composite != composites.end()) out.insert(composite->uses.begin(), composite->uses.end());
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }

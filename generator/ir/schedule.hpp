@@ -32,8 +32,9 @@ std::vector<Routine> header_routines(const model::Model& model, symbolic::Struct
                                      bool tangent_rows = false, const std::optional<std::set<std::string>>& selection = std::nullopt);
 
 /// The names of `eomgen generate --functions mass_matrix,inverse_dynamics`: each one of the
-/// header's table (header_signatures); UsageError (--functions) for an empty list or an unknown
-/// name, with the names there are.
+/// header's table (header_signatures) or a composite (composite_functions, which brings the
+/// functions it calls); UsageError (--functions) for an empty list or an unknown name, with the
+/// names there are.
 std::set<std::string> parse_functions(const std::string& text);
 
 /// Why the model does not define `function` (forward_dynamics and its derivatives where M is

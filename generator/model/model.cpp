@@ -105,6 +105,33 @@ int Model::coordinate(int joint) const {
   return static_cast<int>(std::count_if(joints.begin(), joints.begin() + own, [](const Joint& k) { return !k.mimic; }));
 }
 
+std::vector<int> Model::velocity_parents() const {
+  const int base_entries = floating_base ? 6 : 0, n = nv();
+  // linked[a][b]: entries a and b of v move a common body, so M(a, b) may be nonzero; then the
+  // fill-in of the elimination from the last entry up.
+  std::vector<std::vector<char>> linked(static_cast<std::size_t>(n), std::vector<char>(static_cast<std::size_t>(n), 0));
+  const auto link = [&](int a, int b) {
+    linked[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = 1;
+    linked[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = 1;
+  };
+  for (int a = 0; a < base_entries; ++a)
+    for (int b = 0; b < n; ++b) link(a, b);
+  // Two joints move a common body where one is on the other's path to the base.
+  for (int i = 0; i < dof(); ++i)
+    for (int j : path_to(i)) link(base_entries + coordinate(i), base_entries + coordinate(j));
+  std::vector<int> parent(static_cast<std::size_t>(n), -1);
+  for (int k = n - 1; k >= 0; --k) {
+    std::vector<int> row;
+    for (int j = 0; j < k; ++j)
+      if (linked[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)]) row.push_back(j);
+    if (row.empty()) continue;
+    parent[static_cast<std::size_t>(k)] = row.back();
+    for (int a : row)
+      for (int b : row) link(a, b);
+  }
+  return parent;
+}
+
 ex Model::multiplier(int joint) const {
   const Joint& j = joints.at(static_cast<std::size_t>(joint));
   return j.mimic ? j.mimic->multiplier : ex(1);

@@ -253,6 +253,14 @@ struct Model {
   std::vector<int> subtree(int i) const;
   /// The joints from the base to joint i, in order (i included).
   std::vector<int> path_to(int i) const;
+  /// The tree of the velocities for a factorization of M without fill-in: parent[k] < k is the
+  /// entry of v whose elimination row k of M = L^T D L reaches first (-1: none), so that L(k, j)
+  /// is zero unless j is on k's path to the root (Featherstone's lambda for the LTDL
+  /// factorization). Entries a and b of M are zero unless some body moves with both: a floating
+  /// base's six move every body, a joint its subtree and a coupled joint's its source's. A chain
+  /// gives k - 1; a coupled joint off its source's branch joins the branches (the fill-in of
+  /// eliminating from the last entry up).
+  std::vector<int> velocity_parents() const;
   /// True if some joint has viscous or Coulomb friction.
   bool has_friction() const;
   /// parameter symbol -> default value, for evaluate().

@@ -45,11 +45,15 @@ constexpr int num_frames = $num_frames$;
 inline constexpr const char* frame_names[num_frames] = {$frame_names$};
 constexpr bool has_friction = $has_friction$;  // friction_torque is zero when false
 constexpr bool mass_matrix_singular = $mass_matrix_singular$;  // at the default Params: see mass_matrix
-constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params$regressor_constants$
+constexpr bool has_forward_dynamics = $has_forward_dynamics$;  // false: M is singular for any Params
+// The tree of the velocities: M(k, j) for j < k is zero unless j is on k's path through
+// velocity_parent (-1 ends it), so that M = L^T D L has no fill-in (the contact functions).
+inline constexpr int velocity_parent[nv] = {$velocity_parent$};$regressor_constants$
 
 /// The model's parameters, with the description's defaults, as S: every function takes a
 /// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
 template <class S> struct ParamsOf {
+  using Scalar = S;
 $params$
 };
 using Params = ParamsOf<double>;
@@ -71,5 +75,5 @@ $declarations$
 
 $support$
 
-$definitions$
+$definitions$$contact$
 }  // namespace $name$

@@ -214,4 +214,162 @@ EOMGEN_ROW_INLINE void row_lane_add(Row<double, W>& out, const double& x) {
   std::memcpy(out.v + k, &y, sizeof y);
 }
 #endif
+
+// Linear algebra of the contact functions, on any matrix type with (i, j) and any vector with [i]
+// (Eigen's, fixed-size in a header), loops of counts fixed at compile time.
+
+/// The paths of a tree of N entries: path[i][0..count[i]) are i's ancestors through `parent`
+/// (parent[i] < i, -1 ending a path), nearest first. A constant expression: the loops over a path
+/// then load independent indices, where following `parent` chains each load on the one before.
+template <int N> struct TreePaths {
+  int count[N];
+  int path[N][N];
+};
+template <int N>
+constexpr TreePaths<N> tree_paths(const int (&parent)[N]) {
+  TreePaths<N> t{};
+  for (int i = 0; i < N; ++i) {
+    int c = 0;
+    for (int j = parent[i]; j >= 0; j = parent[j]) t.path[i][c++] = j;
+    t.count[i] = c;
+  }
+  return t;
+}
+/// M = L^T D L in place (Featherstone's LTDL factorization, "Rigid Body Dynamics Algorithms" 6.5)
+/// over the tree of `paths`: M(k, j) is zero unless j is on k's path to the root. H's strictly
+/// lower triangle becomes L's (its unit diagonal implied) and its diagonal D; the upper triangle is
+/// left as it was. Only the entries on the paths are touched: a tree's factorization has no
+/// fill-in. M positive definite: no pivots.
+template <int N, class H>
+void tree_ltdl(H& h, const TreePaths<N>& paths) {
+  for (int k = N - 1; k >= 0; --k) {
+    const auto inverse = 1 / h(k, k);  // one division per row (a division costs about ten products)
+    const int* path = paths.path[k];
+    for (int m = 0; m < paths.count[k]; ++m) {
+      const int i = path[m];
+      const auto a = h(k, i) * inverse;
+      // i's path is the rest of k's.
+      h(i, i) -= a * h(k, i);
+      for (int n = m + 1; n < paths.count[k]; ++n) h(i, path[n]) -= a * h(k, path[n]);
+      h(k, i) = a;
+    }
+  }
+}
+/// x = L^-T x with tree_ltdl's L (L^T y = x, from the leaves up).
+template <int N, class H, class X>
+void tree_solve_lt(const H& h, const TreePaths<N>& paths, X&& x) {
+  for (int i = N - 1; i >= 0; --i)
+    for (int m = 0; m < paths.count[i]; ++m) x[paths.path[i][m]] -= h(i, paths.path[i][m]) * x[i];
+}
+/// x = L^-1 D^-1 x with tree_ltdl's L and D (from the roots down).
+template <int N, class H, class X>
+void tree_solve_dl(const H& h, const TreePaths<N>& paths, X&& x) {
+  for (int i = 0; i < N; ++i) {
+    auto xi = x[i] / h(i, i);
+    for (int m = 0; m < paths.count[i]; ++m) xi -= h(i, paths.path[i][m]) * x[paths.path[i][m]];
+    x[i] = xi;
+  }
+}
+/// x = M^-1 x with M = L^T D L of tree_ltdl.
+template <int N, class H, class X>
+void tree_solve(const H& h, const TreePaths<N>& paths, X&& x) {
+  tree_solve_lt(h, paths, x);
+  tree_solve_dl(h, paths, x);
+}
+/// Y = L^-T Y for the C columns of an N x C matrix at once, tree_solve_lt's steps each done on a row
+/// of C: with a row-major Y every step is one short vector operation (the row it reads held in a
+/// local array, which the compiler knows no other row aliases), where a column at a time chains
+/// each step's load on the store before it.
+template <int N, int C, class H, class Y>
+void tree_solve_lt_columns(const H& h, const TreePaths<N>& paths, Y& y) {
+  using T = typename std::decay<decltype(h(0, 0))>::type;
+  T row[C];
+  for (int i = N - 1; i >= 0; --i) {
+    for (int c = 0; c < C; ++c) row[c] = y(i, c);
+    for (int m = 0; m < paths.count[i]; ++m) {
+      const int j = paths.path[i][m];
+      const T a = h(i, j);
+      for (int c = 0; c < C; ++c) y(j, c) -= a * row[c];
+    }
+  }
+}
+/// A = L L^T in place, A symmetric positive definite (N x N): its lower triangle becomes L's;
+/// inverse[j] = 1 / L(j, j), for cholesky_solve. Column by column (each column's updates
+/// independent of each other).
+template <int N, class A, class D>
+void cholesky(A& a, D& inverse) {
+  using std::sqrt;
+  for (int j = 0; j < N; ++j) {
+    a(j, j) = sqrt(a(j, j));
+    inverse[j] = 1 / a(j, j);
+    for (int i = j + 1; i < N; ++i) a(i, j) *= inverse[j];
+    for (int k = j + 1; k < N; ++k) {
+      const auto l = a(k, j);
+      for (int i = k; i < N; ++i) a(i, k) -= a(i, j) * l;
+    }
+  }
+}
+/// x = (L L^T)^-1 x with cholesky's L and inverse.
+template <int N, class A, class D, class X>
+void cholesky_solve(const A& l, const D& inverse, X&& x) {
+  for (int k = 0; k < N; ++k) {  // L y = x, a column at a time
+    x[k] *= inverse[k];
+    for (int i = k + 1; i < N; ++i) x[i] -= l(i, k) * x[k];
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+    auto xi = x[i];
+    for (int k = i + 1; k < N; ++k) xi -= l(k, i) * x[k];
+    x[i] = xi * inverse[i];
+  }
+}
+/// The eigenvalues w and eigenvectors V (its columns) of a symmetric N x N matrix A, so that
+/// A = V diag(w) V^T, by cyclic Jacobi rotations (Golub and Van Loan, "Matrix Computations",
+/// 8.5.2): each zeroes one off-diagonal entry; sweeps over all of them until the off-diagonal part
+/// is below eps times A's norm (quadratic convergence: 5 to 7 sweeps at N = 6 in double), at most
+/// 30. A is destroyed (its diagonal becomes w). Accurate to eps |A| in every eigenvalue.
+template <int N, class A, class V, class W>
+void symmetric_eigen(A& a, V& v, W& w) {
+  using std::abs;
+  using std::sqrt;
+  using T = typename std::decay<decltype(a(0, 0))>::type;
+  T norm2(0);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      norm2 += a(i, j) * a(i, j);
+      v(i, j) = T(i == j ? 1 : 0);
+    }
+  const T eps = std::numeric_limits<T>::epsilon();
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    T off(0);
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j) off += a(i, j) * a(i, j);
+    if (!(off > eps * eps * norm2)) break;  // NaN stops too
+    for (int p = 0; p < N; ++p)
+      for (int q = p + 1; q < N; ++q) {
+        if (a(p, q) == T(0)) continue;
+        // The 2 x 2 symmetric Schur decomposition: c, s with t = s / c the smaller root of
+        // t^2 + 2 tau t - 1 = 0.
+        const T tau = (a(q, q) - a(p, p)) / (T(2) * a(p, q));
+        const T t = (tau >= T(0) ? T(1) : T(-1)) / (abs(tau) + sqrt(T(1) + tau * tau));
+        const T c = T(1) / sqrt(T(1) + t * t), s = t * c;
+        for (int k = 0; k < N; ++k) {  // A J
+          const T akp = a(k, p), akq = a(k, q);
+          a(k, p) = c * akp - s * akq;
+          a(k, q) = s * akp + c * akq;
+        }
+        for (int k = 0; k < N; ++k) {  // J^T (A J)
+          const T apk = a(p, k), aqk = a(q, k);
+          a(p, k) = c * apk - s * aqk;
+          a(q, k) = s * apk + c * aqk;
+        }
+        a(p, q) = a(q, p) = T(0);
+        for (int k = 0; k < N; ++k) {  // V J
+          const T vkp = v(k, p), vkq = v(k, q);
+          v(k, p) = c * vkp - s * vkq;
+          v(k, q) = s * vkp + c * vkq;
+        }
+      }
+  }
+  for (int i = 0; i < N; ++i) w[i] = a(i, i);
+}
 }  // namespace detail

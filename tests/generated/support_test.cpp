@@ -5,6 +5,7 @@
 // angles, angles next to multiples of pi/2 (where the reduction cancels), the ends of the reduced
 // range, and what goes to the C library (beyond 1e5 rad, infinities, NaN). The row kernels, in
 // double (four lanes at a time) and in float (the generic loops), against plain loops.
+// The contact functions' linear algebra is proved in linear_algebra_test.cpp.
 #include <doctest/doctest.h>
 
 #include <algorithm>

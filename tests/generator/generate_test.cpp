@@ -165,13 +165,19 @@ TEST_CASE("the header's banner and API section") {
   // The joints' limits, as the description gives them (ur5.yaml: position and effort limits).
   CHECK(eomgen::testing::contains(h.text, "inline constexpr double lower_limits[num_joints] = {"));
   CHECK(eomgen::testing::contains(h.text, "inline constexpr double effort_limits[num_joints] = {"));
-  // Only Eigen and <cmath>; no loops in the functions (only the helpers in detail have them: the
-  // sines and cosines of all angles at once).
+  // Only Eigen and <cmath>; no loops in the routines (only the helpers in detail have them: the
+  // sines and cosines of all angles at once, the rows, the contacts' linear algebra), and the
+  // contact functions over the routines, at the end, loops of a fixed count.
   CHECK(h.text.find("#include <Eigen/Core>") != std::string::npos);
   CHECK(h.text.find("#include <vector>") == std::string::npos);
   const std::size_t helpers_end = h.text.find("}  // namespace detail");
   REQUIRE(helpers_end != std::string::npos);
-  CHECK(h.text.find("for (", helpers_end) == std::string::npos);
+  const std::size_t contact = h.text.find("// Contact dynamics and operational-space inertia", helpers_end);
+  REQUIRE(contact != std::string::npos);
+  CHECK(h.text.substr(helpers_end, contact - helpers_end).find("for (") == std::string::npos);
+  for (const ir::Composite& c : ir::composite_functions())
+    CHECK(eomgen::testing::contains(c.contact ? h.text.substr(contact) : h.text, " " + c.name + "("));
+  CHECK(eomgen::testing::contains(h.text, "S total_mass([[maybe_unused]] const P& p = P{}) {\n  return S("));
 }
 
 TEST_CASE("SHA-256 of known messages (FIPS 180-4 examples)") {
@@ -268,6 +274,16 @@ TEST_CASE("generate --functions: only those functions, in every language; an unk
   CHECK(contains(small, "regenerate with\n//   eomgen generate robots/ur5.yaml --functions inverse_dynamics,tip_pose --name ur5_small -o DIR"));
   CHECK(contains(small, "constexpr bool has_forward_dynamics = false;"));
   CHECK(small.size() * 3 < full.size());
+  CHECK(!contains(small, "contact_forward_dynamics"));
+  // A composite brings what it calls, and the other composites (one section).
+  REQUIRE(run(cli + " generate robots/ur5.yaml --functions impulse_dynamics --name ur5_contact -o '" + dir.string() + "'") == 0);
+  const std::string contact = read_text(dir / "ur5_contact.hpp");
+  for (const ir::Signature& s : ir::header_signatures()) {
+    CAPTURE(s.name);
+    const auto& uses = ir::composite_uses();
+    CHECK(contains(contact, " " + s.name + "(") == (std::find(uses.begin(), uses.end(), s.name) != uses.end()));
+  }
+  for (const ir::Composite& c : ir::composite_functions()) CHECK(contains(contact, " " + c.name + "(") == c.contact);
   // A function the model does not define, asked for: in its place, a call that fails to compile.
   REQUIRE(run(cli + " generate robots/ur5_floating.yaml --functions coriolis_matrix,gravity_vector -o '" + dir.string() + "'") == 0);
   const std::string floating = read_text(dir / "ur5_floating.hpp");
@@ -291,7 +307,7 @@ TEST_CASE("generate --functions: only those functions, in every language; an unk
     CHECK(run(cli + " generate robots/ur5.yaml --functions " + list + " -o '" + none.string() + "' 2>'" + err.string() + "'") == 2);
     const std::string text = read_text(err);
     CHECK(text.rfind("eomgen: --functions: expected names of the header's functions separated by commas (mass_matrix, ", 0) == 0);
-    CHECK(contains(text, ir::header_signatures().back().name + "), found '"));
+    CHECK(contains(text, ir::composite_functions().back().name + "), found '"));
     CHECK(!fs::exists(none));
   }
 }

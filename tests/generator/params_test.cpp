@@ -197,7 +197,7 @@ TEST_CASE("--param: a generated header's Params hold exactly the named fields, a
   options.source = "ur5.urdf";
   options.arguments = {"--param", "payload.mass,gravity"};
   const std::string text = eomgen::emit::generate_header(m, options).text;
-  CHECK(contains(text, "template <class S> struct ParamsOf {\n  S payload_mass = S(0.0);  // kg: the payload's mass, in tip frame tool0 on link wrist_3_link\n"));
+  CHECK(contains(text, "template <class S> struct ParamsOf {\n  using Scalar = S;\n  S payload_mass = S(0.0);  // kg: the payload's mass, in tip frame tool0 on link wrist_3_link\n"));
   CHECK(contains(text, "  S gravity_z = S(-9.81);"));
   CHECK(contains(text, "using Params = ParamsOf<double>;"));
   CHECK(contains(text, "eomgen generate ur5.urdf --param payload.mass,gravity --name ur5p -o DIR"));

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -28,6 +29,8 @@ void check_momentum_functions(const HeaderFacts& facts, const MomentumFunctions&
   const Model<double> rt = model::to_runtime(m);
   Data<double> data(rt);
   const double mass = total_mass(rt);
+  REQUIRE(h.total_mass);
+  CHECK(std::abs(h.total_mass() - mass) <= 1e-14 * std::max(mass, 1.0));
   constexpr double step = 1e-6;
   std::mt19937 rng(2031);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2);

@@ -15,6 +15,7 @@ namespace eomgen::testing {
 struct MomentumFunctions {
   std::function<Mat(const Vec& q)> center_of_mass_jacobian, centroidal_momentum_matrix;
   std::function<Vec(const Vec& q, const Vec& qd)> centroidal_momentum_bias;
+  std::function<double()> total_mass;
   /// Per tip frame (frame_names' order): the point at its origin.
   struct Contact {
     std::function<Mat(const Vec& q)> jacobian;
@@ -23,7 +24,8 @@ struct MomentumFunctions {
   std::vector<Contact> contacts;
 };
 
-/// On proof_states seeded random states (1,000; 100 under the sanitizers), relative errors:
+/// total_mass against the runtime's, to 1e-14 relatively; then on proof_states seeded random
+/// states (1,000; 100 under the sanitizers), relative errors:
 /// - J_com, A_G, Adot_G qd, and per tip J_c and Jdot_c qd against the runtime's
 ///   center_of_mass_jacobian, centroidal_momentum_matrix, centroidal_momentum_bias,
 ///   contact_jacobian and contact_jacobian_dot_times_qd, below 1e-10;

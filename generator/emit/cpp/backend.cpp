@@ -355,6 +355,38 @@ std::string support_text() {
   return text;
 }
 
+/// templates/cpp/header_contact.hpp, the contact functions (ir::composite_functions), where the
+/// header has every function they call and --functions, if given, names one of them; else "".
+std::string contact_text(const Unit& unit) {
+  const std::optional<std::set<std::string>>& selection = unit.options.functions;
+  const auto& composites = ir::composite_functions();
+  if (selection && std::none_of(composites.begin(), composites.end(),
+                                [&](const ir::Composite& c) { return c.contact && selection->count(c.name) > 0; }))
+    return "";
+  for (const std::string& used : ir::composite_uses()) {
+    const auto has = [&](const ir::HeaderFunction& f) { return f.signature->name == used && !f.routines.empty(); };
+    if (std::none_of(unit.functions.begin(), unit.functions.end(), has)) return "";
+  }
+  const bool regular = !(unit.singular && unit.singular->every_parameter);
+  return "\n" + render("cpp/header_contact.hpp", embedded_template("cpp/header_contact.hpp"),
+                       {{"has_contact_dynamics", regular ? "true" : "false"}});
+}
+
+/// total_mass(p): the model's masses summed (a floating base's too), "" where --functions leaves it out.
+std::string total_mass_text(const Unit& unit, const CodePrinter& printer) {
+  if (unit.options.functions && !unit.options.functions->count("total_mass")) return "";
+  const model::Model& model = unit.model;
+  GiNaC::ex mass = model.floating_base ? model.base.mass : GiNaC::ex(0);
+  for (const model::Joint& j : model.joints) mass += j.link.mass;
+  mass = mass.expand();
+  require_finite(mass, "total_mass");
+  const bool constant = GiNaC::is_a<GiNaC::numeric>(mass);
+  return fmt::format("/// The robot's mass in kg: every body's, a floating base's too{}.\n"
+                     "template <class P = Params, class S = typename P::Scalar>\n"
+                     "S total_mass([[maybe_unused]] const P& p = P{{}}) {{\n  return {};\n}}\n\n",
+                     constant ? " (a constant)" : ", a function of Params", printer.print(mass));
+}
+
 /// The structs the functions return (ir::result_structs), for the template's $result_structs$.
 std::string result_structs_text() {
   std::string out;
@@ -467,6 +499,7 @@ std::string CppBackend::text(const Unit& unit) const {
     }
     definitions += fmt::format("{} {{\n{}}}\n\n", signature(name, spec, true), code);
   }
+  definitions += total_mass_text(unit, printer);
   std::string regressor_constants;
   if (unit.regressor) {
     const RegressorSection section = regressor_section(model, *unit.regressor, printer);
@@ -477,6 +510,8 @@ std::string CppBackend::text(const Unit& unit) const {
   }
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
+  std::string velocity_parent;
+  for (const int k : model.velocity_parents()) velocity_parent += (velocity_parent.empty() ? "" : ", ") + std::to_string(k);
   std::string joint_list, joint_names, frame_list, frame_names, params;
   const bool chain = model.is_chain() && !model.floating_base;
   if (model.floating_base)
@@ -584,6 +619,8 @@ std::string CppBackend::text(const Unit& unit) const {
       {"declarations", declarations},
       {"regressor_constants", regressor_constants},
       {"definitions", definitions},
+      {"contact", contact_text(unit)},
+      {"velocity_parent", velocity_parent},
   };
   return render("cpp/header.hpp", embedded_template("cpp/header.hpp"), variables);
 }
