@@ -11,6 +11,7 @@
 #   FUNCTIONS <f>[,<f>...] --functions: only these functions of the header
 #   TIP <link>[,<link>...] --tip (URDF, SDF)      PARAM <name>[,<name>...]  --param
 #   MODEL <name>           --model (SDF world)    FLOATING_BASE             --floating-base (URDF, SDF)
+#                                                 PLANAR_BASE               --planar-base (URDF, SDF, MJCF)
 #   SNAP_ANGLES <tol>      --snap-angles
 #   REGRESSOR              --regressor            STRICT                    --strict
 #   REPAIR_INERTIA         --repair-inertia       STATS, QUIET              --stats, --quiet
@@ -25,7 +26,7 @@
 # So a hint that eomgen prints into a build log (`--snap-angles 1e-4`) is acted on as
 # SNAP_ANGLES 1e-4. The banner names the description by its path relative to
 # ${CMAKE_CURRENT_SOURCE_DIR}. A test of eomgen holds these lists equal to the command line's.
-set(EOMGEN_GENERATE_FLAGS FLOATING_BASE REGRESSOR STRICT REPAIR_INERTIA STATS QUIET)
+set(EOMGEN_GENERATE_FLAGS FLOATING_BASE PLANAR_BASE REGRESSOR STRICT REPAIR_INERTIA STATS QUIET)
 set(EOMGEN_GENERATE_VALUES NAME LANG FUNCTIONS TIP MODEL PARAM SNAP_ANGLES MIMIC XACRO_ARG PACKAGE_PATH XACRO)
 set(EOMGEN_GENERATE_REPEATED XACRO_ARG PACKAGE_PATH)  # values that take a list, one option each
 

@@ -344,8 +344,8 @@ if(EOMGEN_BUILD_GENERATOR)
   endforeach()
   # Models at the edges, each header generated at build time and proved the same way: data/singular
   # (M singular: massless distal links; the header holds what is defined, and the proof compares
-  # that) and data/extreme (a chain of prismatic joints only) and data/trees (a floating base with two branches).
-  foreach(kind singular extreme trees)
+  # that) and data/extreme (a chain of prismatic joints only) and data/trees (a floating base with two branches) and data/planar (a mobile base on a URDF planar joint).
+  foreach(kind singular extreme trees planar)
     file(GLOB edge_robots CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${kind}/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/${kind}/*.urdf)
     foreach(robot ${edge_robots})
       get_filename_component(stem ${robot} NAME_WE)

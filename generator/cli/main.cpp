@@ -109,6 +109,7 @@ std::vector<std::string> load_arguments(const eomgen::description::LoadOptions& 
   if (options.tip) out.insert(out.end(), {"--tip", *options.tip});
   if (options.model) out.insert(out.end(), {"--model", *options.model});
   if (options.floating_base) out.push_back("--floating-base");
+  if (options.planar_base) out.push_back("--planar-base");
   if (options.strict) out.push_back("--strict");
   if (options.repair_inertia) out.push_back("--repair-inertia");
   if (options.snap_angles) out.insert(out.end(), {"--snap-angles", eomgen::model::shortest_decimal(*options.snap_angles)});
@@ -353,6 +354,8 @@ int run(int argc, char** argv) {
   for (CLI::App* command : {info, convert, print, report, verify, generate, identify, excite, check}) {
     command->add_option("--model", model_name, "SDF: the model of a world file to load (a world with one model takes it)");
     command->add_flag("--floating-base", load_options.floating_base, "URDF, SDF: the root link is a free-floating base");
+    command->add_flag("--planar-base", load_options.planar_base,
+                      "URDF, SDF, MJCF: the root link moves in the x-y plane (joints base_x, base_y, base_yaw first)");
     command->add_flag("--strict", load_options.strict, "refuse inertias slightly off physical (loaded with a warning otherwise)");
     command->add_flag("--repair-inertia", load_options.repair_inertia,
                       "move inertias slightly off physical to the nearest physical ones (says how far)");

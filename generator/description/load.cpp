@@ -26,6 +26,9 @@ model::Model read(const std::string& path, const LoadOptions& options) {
     case Format::sdf: return load_sdf(path, options);
     case Format::yaml:
       if (options.tip) throw DescriptionError({path}, "--tip", "applies to URDF, xacro, SDF and MJCF files only");
+      if (options.planar_base)
+        throw DescriptionError({path}, "--planar-base",
+                               "applies to URDF, xacro, SDF and MJCF files only; a YAML description states its joints itself");
       if (options.floating_base)
         throw DescriptionError({path}, "--floating-base",
                                "applies to URDF, xacro, SDF and MJCF files only; a YAML description states a floating base itself, with "

@@ -23,6 +23,10 @@ struct LoadOptions {
   std::optional<std::string> model;
   /// URDF, SDF: the root link is a free-floating base body (a YAML states it with `base:`).
   bool floating_base = false;
+  /// URDF, SDF, MJCF: the root link moves in the base frame's x-y plane, on three joints of the
+  /// model before the description's: base_x and base_y (prismatic along {0}'s x and y) and base_yaw
+  /// (revolute about z), a mobile manipulator's base. nq = nv = 3 + the joints.
+  bool planar_base = false;
   /// Refuse what is otherwise loaded with a warning (an inertia slightly off physical).
   bool strict = false;
   /// Move an inertia that is slightly off physical to the nearest physical one (and say how far).

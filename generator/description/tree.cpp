@@ -211,7 +211,52 @@ model::Model TreeBuilder::finish(model::Model m) {
     Placed from;
     bool modelled;  // on the modelled tree; otherwise fixed to a modelled link, off the --tip paths
   };
-  std::vector<Visit> stack{{0, {}, true}};
+  // Joints the builder makes (a planar joint's three, a planar base's): no link of the file's own
+  // but the last, so none of them is reported massless.
+  std::set<int> made;
+  // Three joints of the model for a plane's motion: along e1, along e2, about n = e1 x e2, the
+  // first at `origin` on `carrier`; returns the last (which carries the link).
+  const auto add_plane = [&](const model::Joint& like, int carrier, const model::Pose& origin, const Eigen::Vector3d& n,
+                             const std::string& link_name) {
+    const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d e1 = (a - a.dot(n) * n).normalized(), e2 = n.cross(e1);
+    const Eigen::Vector3d plane_axes[3] = {e1, e2, n};
+    const char* suffix[3] = {"_x", "_y", "_yaw"};
+    for (int k = 0; k < 3; ++k) {
+      model::Joint joint = like;
+      joint.name = like.name.raw() + suffix[k];
+      joint.type = k < 2 ? model::JointType::prismatic : model::JointType::revolute;
+      joint.screw = GiNaC::matrix(6, 1);
+      for (unsigned i = 0; i < 3; ++i)
+        joint.screw(k < 2 ? i + 3 : i, 0) = model::decimal(plane_axes[k][static_cast<int>(i)]);
+      // A planar joint's limits in a file are of the whole motion: none for its parts; its damping
+      // and friction act on each.
+      joint.limits = {};
+      joint.parent = k == 0 ? carrier : m.dof() - 1;
+      joint.origin = k == 0 ? origin : model::Pose{};
+      joint.link_name = k == 2 ? link_name : link_name + suffix[k];
+      model::make_joint_symbols(joint, "q" + std::to_string(m.joints.size() + 1));
+      if (k < 2) made.insert(m.dof());
+      m.joints.push_back(joint);
+    }
+    return m.dof() - 1;
+  };
+  Placed root_placed;
+  if (options_.planar_base) {
+    if (options_.floating_base)
+      throw DescriptionError(at_, "--planar-base", "expected a planar or a floating base, found both (--floating-base, or the "
+                                                   "description's own free joint)");
+    for (const JointSpec& spec : joints_)
+      for (const char* name : {"base_x", "base_y", "base_yaw"})
+        if (spec.name == name)
+          throw DescriptionError(spec.where, "--planar-base",
+                                 std::string("the planar base's joints are base_x, base_y and base_yaw; the description has a joint ") + name);
+    model::Joint base;
+    base.name = "base";
+    base.where = at_;
+    root_placed.carrier = add_plane(base, -1, model::Pose{}, Eigen::Vector3d::UnitZ(), links_.front().spec.name);
+  }
+  std::vector<Visit> stack{{0, root_placed, true}};
   while (!stack.empty()) {
     const Visit visit = stack.back();
     stack.pop_back();
@@ -221,7 +266,12 @@ model::Model TreeBuilder::finish(model::Model m) {
       const JointSpec& spec = joints_[static_cast<std::size_t>(j)];
       if (spec.unsupported) throw DescriptionError(spec.where, "joint[" + spec.name + "].type", *spec.unsupported);
       const model::Pose origin = is_identity(visit.from.pose) ? spec.origin : visit.from.pose * spec.origin;
-      if (!spec.moving) {
+      if (spec.planar) {
+        const auto& n = *spec.planar;
+        model_joint_of[static_cast<std::size_t>(j)] = add_plane(*spec.moving, visit.from.carrier, origin,
+                                                                Eigen::Vector3d(n[0], n[1], n[2]), spec.child_link);
+        here = {m.dof() - 1, model::Pose{}};
+      } else if (!spec.moving) {
         here.pose = origin;
       } else {
         model::Joint joint = *spec.moving;
@@ -304,7 +354,7 @@ model::Model TreeBuilder::finish(model::Model m) {
   // Links that move and have no inertial anywhere in their rigid group: massless in the model.
   std::vector<std::string> massless;
   for (std::size_t i = 0; i < m.joints.size(); ++i)
-    if (!has_inertial[i + 1]) {
+    if (!has_inertial[i + 1] && !made.count(static_cast<int>(i))) {
       massless.push_back(m.joints[i].link_name.raw());
       m.joints[i].inertial_given = false;
     }
@@ -470,8 +520,14 @@ model::Model TreeBuilder::finish(model::Model m) {
   }
 
   std::vector<Place> places;
-  for (const model::Joint& joint : m.joints) {
-    const LinkSpec& spec = link(joint.link_name.raw()).spec;
+  for (std::size_t i = 0; i < m.joints.size(); ++i) {
+    // A joint the builder made (a plane's x and y) has no link of the file's: its place is the
+    // joint's own, in the file.
+    if (made.count(static_cast<int>(i))) {
+      places.push_back({m.joints[i].where, "joint[" + m.joints[i].name.raw() + "]"});
+      continue;
+    }
+    const LinkSpec& spec = link(m.joints[i].link_name.raw()).spec;
     places.push_back({spec.where, spec.field});
   }
   check_model_values(m, places, Place{links_.front().spec.where, links_.front().spec.field});

@@ -13,6 +13,7 @@
 //     DescriptionError whose details list the others.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,11 @@ struct JointSpec {
   std::string parent_link, child_link;
   model::Pose origin;
   std::optional<model::Joint> moving;  // none: a fixed joint (or an unsupported one)
+  /// A planar joint (URDF's `planar`): the unit normal of its plane, in the child's frame. The
+  /// builder makes it three joints of the model, NAME_x and NAME_y (prismatic along the plane's
+  /// axes) then NAME_yaw (revolute about the normal), the child link on the last; `moving` holds
+  /// its name, place, limits and friction, given to the three.
+  std::optional<std::array<double, 3>> planar;
   /// A joint the generator cannot model (a floating or planar joint inside the tree): the error,
   /// raised only if the joint is on the modelled tree. Off it, it and what hangs from it are left out.
   std::optional<std::string> unsupported;

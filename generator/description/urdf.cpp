@@ -424,6 +424,31 @@ LinkSpec link_spec(const Document& doc, const std::string& name) {
 
 /// The model::Joint of a moving URDF joint: type, screw, friction, limits, name and place (the
 /// tree builder adds its origin, parent and coordinate).
+/// A joint's <axis>, made unit (URDF's default: x).
+Eigen::Vector3d unit_axis(const Document& doc, const urdf::Joint& j) {
+  const XMLElement* element = doc.joints.at(j.name);
+  const Eigen::Vector3d axis =
+      doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j.name, "axis"), Eigen::Vector3d::UnitX());
+  const double norm = axis.stableNorm();  // checked non-zero by check_elements()
+  return norm == 1 ? axis : Eigen::Vector3d(axis / norm);
+}
+
+/// A planar joint's name, place, damping and friction (the builder makes it three joints), and the
+/// normal of its plane: its <axis>.
+void planar_joint(const Document& doc, const urdf::Joint& j, JointSpec& spec) {
+  const XMLElement* element = doc.joints.at(j.name);
+  model::Joint joint;
+  joint.name = j.name;
+  joint.where = doc.at(element);
+  if (const XMLElement* dynamics = element->FirstChildElement("dynamics")) {
+    joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
+    joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
+  }
+  spec.moving = joint;
+  const Eigen::Vector3d n = unit_axis(doc, j);
+  spec.planar = std::array<double, 3>{n.x(), n.y(), n.z()};
+}
+
 model::Joint moving_joint(const Document& doc, const urdf::Joint& j) {
   const XMLElement* element = doc.joints.at(j.name);
   const char* written = element->Attribute("type");
@@ -432,10 +457,7 @@ model::Joint moving_joint(const Document& doc, const urdf::Joint& j) {
   joint.name = j.name;
   joint.where = doc.at(element);
   joint.type = *moving;
-  const Eigen::Vector3d axis =
-      doc.vector3(element->FirstChildElement("axis"), "xyz", joint_field(j.name, "axis"), Eigen::Vector3d::UnitX());
-  const double norm = axis.stableNorm();  // checked non-zero by check_elements()
-  const Eigen::Vector3d u = norm == 1 ? axis : Eigen::Vector3d(axis / norm);
+  const Eigen::Vector3d u = unit_axis(doc, j);
   joint.screw = GiNaC::matrix(6, 1);
   for (unsigned k = 0; k < 3; ++k)
     joint.screw(model::traits(joint.type).rotation ? k : k + 3, 0) = num(u[static_cast<int>(k)]);  // a rotation's axis is the angular part
@@ -516,12 +538,14 @@ model::Model load_urdf_text(const std::string& text, const std::string& path, co
       spec.child_link = j->child_link_name;
       spec.origin = pose_of(doc, doc.joints.at(j->name), joint_field(j->name, "origin"));
       const char* type = doc.joints.at(j->name)->Attribute("type");
-      if (j->type != urdf::Joint::FIXED && !model::urdf_joint_type(type ? type : ""))
-        spec.unsupported = "expected " + moving_urdf_types() + " or fixed inside the tree, found " + (type ? type : "") +
+      if (j->type == urdf::Joint::PLANAR)
+        planar_joint(doc, *j, spec);
+      else if (j->type != urdf::Joint::FIXED && !model::urdf_joint_type(type ? type : ""))
+        spec.unsupported = "expected " + moving_urdf_types() + ", planar or fixed inside the tree, found " + (type ? type : "") +
                            (j->type == urdf::Joint::FLOATING ? " (a floating base is the root link's, with --floating-base)" : "");
       else if (j->type != urdf::Joint::FIXED)
         spec.moving = moving_joint(doc, *j);
-      if (j->mimic && spec.moving) spec.mimic = mimic_of(doc, j->name);
+      if (j->mimic && spec.moving && !spec.planar) spec.mimic = mimic_of(doc, j->name);
       tree.add_joint(std::move(spec));
     }
     const auto& joints = link->child_joints;
@@ -548,8 +572,11 @@ model::Model load_urdf_text(const std::string& text, const std::string& path, co
   std::set<std::string> modelled;
   for (const model::Joint& joint : m.joints) modelled.insert(joint.name.raw());
   std::vector<std::string> skipped;
-  for (const auto& [name, joint] : robot->joints_)
-    if (joint->type != urdf::Joint::FIXED && !modelled.count(name)) skipped.push_back(name);
+  for (const auto& [name, joint] : robot->joints_) {
+    // A planar joint is modelled as NAME_x, NAME_y and NAME_yaw.
+    const std::string modelled_as = joint->type == urdf::Joint::PLANAR ? name + "_yaw" : name;
+    if (joint->type != urdf::Joint::FIXED && !modelled.count(modelled_as)) skipped.push_back(name);
+  }
   std::vector<std::string> ends;
   for (const model::Frame& tip : m.tips) ends.push_back(tip.name.raw());
   const bool chain = m.is_chain() && m.tips.size() == 1;

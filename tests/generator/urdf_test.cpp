@@ -294,10 +294,6 @@ TEST_CASE("urdf: bad input is one error at the element it is about") {
     check_error(scratch, "floating", two_link("floating"), "<joint name=\"j1\"", "joint[j1].type",
                 {"expected revolute", "found floating"});
   }
-  SUBCASE("planar joint") {
-    check_error(scratch, "planar", two_link("planar"), "<joint name=\"j1\"", "joint[j1].type",
-                {"expected revolute", "found planar"});
-  }
   SUBCASE("a mimic joint is coupled to its source, or with --mimic independent a joint of its own with one warning") {
     const std::string text = two_link("revolute", "", "", "<mimic joint=\"j1\" multiplier=\"2\"/>");
     const std::string path = scratch.write("mimic.urdf", text);

@@ -325,29 +325,28 @@ TEST_CASE("urdf trees: --floating-base makes the root link and its fixed childre
   }
 }
 
-TEST_CASE("urdf trees: a branching tree loads whole; floating and planar joints in it, and two roots, are errors") {
+TEST_CASE("urdf trees: a branching tree loads whole; a floating joint in it, and two roots, are errors; a planar joint is three") {
   Scratch scratch;
   const auto m = load(scratch.write("forked.urdf", tree()));
   CHECK(m.dof() == 3);
   CHECK(parents(m) == std::vector<int>{-1, 0, -1});
   CHECK(tip_names(m) == std::vector<std::string>{"l2", "l3"});
-  for (const auto& entry :
-       std::vector<std::pair<std::string, std::string>>{{"floating", "found floating (a floating base is the root link's, with --floating-base)"},
-                                                        {"planar", "found planar"}}) {
-    const std::string& type = entry.first;
-    const std::string& words = entry.second;
-    CAPTURE(type);
-    const std::string text = tree(type);
-    const std::string path = scratch.write(type + ".urdf", text);
+  {
+    const std::string path = scratch.write("floating.urdf", tree("floating"));
     const std::string message = error_of(path);
     CAPTURE(message);
-    CHECK(message.rfind(path + ":8:3: joint[j3].type: expected revolute, continuous, prismatic or fixed", 0) == 0);
-    CHECK(message.find(words) != std::string::npos);
+    CHECK(message.rfind(path + ":8:3: joint[j3].type: expected revolute, continuous, prismatic, planar or fixed", 0) == 0);
+    CHECK(message.find("found floating (a floating base is the root link's, with --floating-base)") != std::string::npos);
     // Off the modelled sub-tree it is left out, and said so.
     const auto without = load(path, std::string("l2"));
     CHECK(without.dof() == 2);
     CHECK(without.description.raw().find("Not modelled (off the chain): j3.") != std::string::npos);
   }
+  // A planar joint in the tree: three joints of the model on the same parent.
+  const auto planar = load(scratch.write("planar.urdf", tree("planar")));
+  CHECK(planar.dof() == 5);
+  CHECK(parents(planar) == std::vector<int>{-1, 0, -1, 2, 3});
+  CHECK(planar.joints[4].name.raw() == "j3_yaw");
   const std::string two_roots = scratch.write("two_roots.urdf", tree("revolute", "  <link name=\"stray\"/>\n"));
   const std::string message = error_of(two_roots);
   CHECK(message.rfind(two_roots + ":10:3: link[stray]: expected one root link", 0) == 0);
@@ -361,7 +360,7 @@ TEST_CASE("urdf trees: the CLI refuses what a tree cannot hold with one line at 
   };
   const Case cases[] = {
       {"floating.urdf", tree("floating"), "", ":8:3: joint[j3].type: "},
-      {"planar.urdf", tree("planar"), "", ":8:3: joint[j3].type: "},
+      {"both_bases.urdf", tree(), " --planar-base --floating-base", ":2:1: --planar-base: "},
       {"two_roots.urdf", tree("revolute", "  <link name=\"stray\"/>\n"), "", ":10:3: link[stray]: "},
       {"forked.urdf", tree(), " --tip l2,nope", ":2:1: --tip: "},
       {"planar_2r.yaml", eomgen::testing::read_text(fs::path(EOMGEN_SOURCE_DIR) / "robots/planar_2r.yaml"),
