@@ -13,4 +13,12 @@ if(TARGET eomgen::eomgen)
   if(EOMGEN_BUILD_TESTS)
     add_test(NAME computed_torque_ur5 COMMAND computed_torque_ur5)
   endif()
+  # Standing balance of Solo-12 under a push, simulated with its header's contact dynamics.
+  add_executable(solo12_balance solo12_balance.cpp)
+  target_link_libraries(solo12_balance PRIVATE Eigen3::Eigen eomgen_warnings)
+  eomgen_generate(TARGET solo12_balance ROBOT ../robots/urdf/solo12.urdf NAME solo12 FLOATING_BASE
+                  FUNCTIONS contact_forward_dynamics,total_mass,nonlinear_effects,center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,tip_pose)
+  if(EOMGEN_BUILD_TESTS)
+    add_test(NAME solo12_balance COMMAND solo12_balance)
+  endif()
 endif()
