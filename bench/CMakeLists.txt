@@ -73,6 +73,15 @@ if(TARGET eomgen::core)
                   FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_jacobian,contact_jacobian_dot_times_qd,contact_forward_dynamics,friction_torque QUIET)
 endif()
 
+# A legged robot's functions from its header alone, built as a controller would be (-march=native).
+if(TARGET eomgen::eomgen)
+  add_executable(legged_bench legged_bench.cpp)
+  target_link_libraries(legged_bench PRIVATE Eigen3::Eigen benchmark::benchmark eomgen_warnings)
+  target_compile_options(legged_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  eomgen_generate(TARGET legged_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/urdf/solo12.urdf NAME legged_solo12 FLOATING_BASE
+                  FUNCTIONS center_of_mass,center_of_mass_jacobian,centroidal_momentum_matrix,centroidal_momentum_bias,contact_forward_dynamics QUIET)
+endif()
+
 # eomgen identify's wall time and peak memory on a log of a million samples of a 7-joint arm.
 if(TARGET eomgen::core)
   add_executable(identify_bench identify_bench.cpp)

@@ -1430,6 +1430,8 @@ S total_mass([[maybe_unused]] const P& p = P{}) {
 // and nothing fails. Where the velocity already breaks redundant constraints, no force meets them
 // all: list independent contacts there.
 // Branches on data: none but the Jacobi sweeps of operational_space_inertia (until converged).
+// Products are Eigen's lazy (coefficient-based) ones: its matrix-vector kernels warn under g++
+// -march=native -Werror (AVX-512 intrinsics), and these sizes gain nothing from them.
 
 /// False where M is singular for any Params (these functions then fail to compile, saying so);
 /// unlike has_forward_dynamics, true whether or not --functions kept forward_dynamics.
@@ -1472,13 +1474,13 @@ void contact_schur(Matrix<S>& H, const Eigen::Matrix<S, C, nv>& J, Solved<S, C>&
   K.setZero();
   for (int i = 0; i < nv; ++i) {
     const Eigen::Matrix<S, 1, C> scaled = W.row(i) / H(i, i);
-    K.noalias() += W.row(i).transpose() * scaled;
+    K.noalias() += W.row(i).transpose().lazyProduct(scaled);
   }
 }
 /// M^-1 J^T x = L^-1 D^-1 (W x).
 template <class S, int C>
 Vector<S> solve_transposed(const Matrix<S>& H, const Solved<S, C>& W, const Eigen::Matrix<S, C, 1>& x) {
-  Vector<S> y = W * x;
+  Vector<S> y = W.lazyProduct(x);
   tree_solve_dl(H, velocity_paths, y);
   return y;
 }
@@ -1494,7 +1496,7 @@ void solve_contacts(const Eigen::Matrix<S, C, C>& K, Eigen::Matrix<S, C, 1>& x) 
   cholesky<C>(F, inverse);
   const Eigen::Matrix<S, C, 1> b = x;
   cholesky_solve<C>(F, inverse, x);
-  Eigen::Matrix<S, C, 1> r = b - K * x;
+  Eigen::Matrix<S, C, 1> r = b - K.lazyProduct(x);
   cholesky_solve<C>(F, inverse, r);
   x += r;
 }
@@ -1529,7 +1531,8 @@ ContactDynamics<S, int(sizeof...(Frames))> contact_forward_dynamics(const Eigen:
     Eigen::Matrix<S, C, C> K;
     detail::contact_schur(H, J, W, K);
     detail::tree_solve(H, velocity_paths, out.qdd);
-    out.lambda = -(J * (out.qdd + (S(2) * baumgarte) * v) + gamma);
+    const Vector<S> drift = out.qdd + (S(2) * baumgarte) * v;
+    out.lambda = -(J.lazyProduct(drift) + gamma);
     detail::solve_contacts(K, out.lambda);
     out.qdd += detail::solve_transposed(H, W, out.lambda);
   }
@@ -1557,7 +1560,7 @@ ImpulseDynamics<S, int(sizeof...(Frames))> impulse_dynamics(const Eigen::MatrixB
     detail::Solved<S, C> W;
     Eigen::Matrix<S, C, C> K;
     detail::contact_schur(H, J, W, K);
-    out.impulse = -(S(1) + restitution) * (J * out.qd_plus);
+    out.impulse = -(S(1) + restitution) * J.lazyProduct(out.qd_plus);
     detail::solve_contacts(K, out.impulse);
     out.qd_plus += detail::solve_transposed(H, W, out.impulse);
   }
@@ -1595,7 +1598,8 @@ Eigen::Matrix<S, 6, 6> operational_space_inertia(const Eigen::MatrixBase<Q>& q, 
   const S delta = sqrt(Eigen::NumTraits<S>::epsilon()) * sigma.maxCoeff();
   Eigen::Matrix<S, 6, 1> f;
   for (int i = 0; i < 6; ++i) f[i] = sigma[i] >= delta && sigma[i] > S(0) ? S(1) / sigma[i] : S(0);
-  return V * f.asDiagonal() * V.transpose();
+  const Eigen::Matrix<S, 6, 6> scaled = V * f.asDiagonal();
+  return scaled.lazyProduct(V.transpose());
 }
 
 }  // namespace planar_2r
