@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -96,6 +97,7 @@ TEST_CASE("--param base.* and payload@FRAME.*: Solo-12's header at random trunks
                                 robot::mass_matrix(robot::Configuration<double>::Unit(6), params_of(base, payload))) < 1e-14);
     const eomgen::Model<double> rt = with_bodies(plain, base, payload);
     eomgen::Data<double> data(rt);
+    CHECK(std::abs(robot::total_mass(p) - eomgen::total_mass(rt)) <= 1e-14 * eomgen::total_mass(rt));
     for (int s = 0; s < 30; ++s) {
       robot::Configuration<double> q;
       V qd, qdd, tau;

@@ -377,7 +377,8 @@ std::string total_mass_text(const Unit& unit, const CodePrinter& printer) {
   if (unit.options.functions && !unit.options.functions->count("total_mass")) return "";
   const model::Model& model = unit.model;
   GiNaC::ex mass = model.floating_base ? model.base.mass : GiNaC::ex(0);
-  for (const model::Joint& j : model.joints) mass += j.link.mass;
+  for (const model::Joint& j : model.joints)
+    for (const model::Body& b : j.bodies()) mass += b.mass;  // a payload (--param payload.*) too
   mass = mass.expand();
   require_finite(mass, "total_mass");
   const bool constant = GiNaC::is_a<GiNaC::numeric>(mass);
