@@ -110,18 +110,22 @@ template <class E> void register_robot(const std::string& name, const Model<doub
     worst = std::max(worst, relative(E::contact_jacobian_dot_times_qd(s->q[k], s->qd[k]),
                                      contact_jacobian_dot_times_qd(model, *data, s->q[k], s->qd[k], 0)));
   }
-  const Eigen::VectorXi feet = (Eigen::VectorXi(4) << 0, 1, 2, 3).finished();
-  VectorX<double> qdd(E::N), lambda(12), qd_plus(E::N), impulse(12);
-  Mat6<double> Linv;
+  // The runtime's contact outputs, made once: the four feet, a velocity, a force, a 6 x 6.
+  struct Out {
+    Eigen::VectorXi feet = (Eigen::VectorXi(4) << 0, 1, 2, 3).finished();
+    VectorX<double> v = VectorX<double>(E::N), f = VectorX<double>(12);
+    Mat6<double> L;
+  };
+  const auto out = std::make_shared<Out>();
   for (std::size_t k = 0; k < pool_size; ++k) {
     const auto c = E::contact_dynamics(s->q[k], s->qd[k], s->tau[k]);
-    contact_forward_dynamics(model, *data, s->q[k], s->qd[k], s->tau_runtime[k], feet, qdd, lambda);
-    worst = std::max({worst, relative(c.qdd, qdd), relative(c.lambda, lambda)});
+    contact_forward_dynamics(model, *data, s->q[k], s->qd[k], s->tau_runtime[k], out->feet, out->v, out->f);
+    worst = std::max({worst, relative(c.qdd, out->v), relative(c.lambda, out->f)});
     const auto i = E::impulse(s->q[k], s->qd[k]);
-    impulse_dynamics(model, *data, s->q[k], s->qd[k], 0.0, feet, qd_plus, impulse);
-    worst = std::max({worst, relative(i.qd_plus, qd_plus), relative(i.impulse, impulse)});
-    operational_space_inertia_inverse(model, *data, s->q[k], 0, Linv);
-    worst = std::max(worst, relative(E::inertia_inverse(s->q[k]), Linv));
+    impulse_dynamics(model, *data, s->q[k], s->qd[k], 0.0, out->feet, out->v, out->f);
+    worst = std::max({worst, relative(i.qd_plus, out->v), relative(i.impulse, out->f)});
+    operational_space_inertia_inverse(model, *data, s->q[k], 0, out->L);
+    worst = std::max(worst, relative(E::inertia_inverse(s->q[k]), out->L));
   }
   if (worst > 1e-8) {
     std::fprintf(stderr, "centroidal_bench: %s: emitted and runtime differ by %.3g (relative); not the same model\n", name.c_str(), worst);
@@ -172,13 +176,6 @@ template <class E> void register_robot(const std::string& name, const Model<doub
     auto c = E::contact_dynamics(p.q[k], p.qd[k], p.tau[k]);
     benchmark::DoNotOptimize(c);
   });
-  struct Out {
-    Eigen::VectorXi feet = (Eigen::VectorXi(4) << 0, 1, 2, 3).finished();
-    VectorX<double> v, f = VectorX<double>(12);
-    Mat6<double> L;
-  };
-  const auto out = std::make_shared<Out>();
-  out->v.resize(E::N);
   bench(r + "contact_forward_dynamics", s, [m, data, out](const P& p, std::size_t k) {
     contact_forward_dynamics(*m, *data, p.q[k], p.qd[k], p.tau_runtime[k], out->feet, out->v, out->f);
     benchmark::DoNotOptimize(out->v.data());

@@ -16813,13 +16813,17 @@ template <class S, int Frames> struct ImpulseDynamics {
 };
 
 namespace detail {
-/// The frames' contact Jacobians stacked (3 rows each, in order) and, given qd, their Jdot qd.
-template <int... Frames, class Q, class Qd, class P, class S, int C>
-void stack_contacts(const Q& q, const Qd* qd, const P& p, Eigen::Matrix<S, C, nv>& J, Eigen::Matrix<S, C, 1>& gamma) {
+/// The frames' contact Jacobians stacked, 3 rows each in the frames' order.
+template <int... Frames, class Q, class P, class S, int C>
+void stack_jacobians(const Q& q, const P& p, Eigen::Matrix<S, C, nv>& J) {
   int k = 0;
   ((J.template middleRows<3>(3 * k) = contact_jacobian<Frames>(q, p), ++k), ...);
-  k = 0;
-  if (qd) ((gamma.template segment<3>(3 * k) = contact_jacobian_dot_times_qd<Frames>(q, *qd, p), ++k), ...);
+}
+/// Their Jdot qd stacked alike.
+template <int... Frames, class Q, class Qd, class P, class S, int C>
+void stack_biases(const Q& q, const Qd& qd, const P& p, Eigen::Matrix<S, C, 1>& gamma) {
+  int k = 0;
+  ((gamma.template segment<3>(3 * k) = contact_jacobian_dot_times_qd<Frames>(q, qd, p), ++k), ...);
 }
 /// W = L^-T J^T (M = L^T D L), row-major: each step of the tree's solve is one row of C entries.
 template <class S, int C> using Solved = Eigen::Matrix<S, nv, C, Eigen::RowMajor>;
@@ -16886,7 +16890,8 @@ ContactDynamics<S, int(sizeof...(Frames))> contact_forward_dynamics(const Eigen:
   } else {
     Eigen::Matrix<S, C, nv> J;
     Eigen::Matrix<S, C, 1> gamma;
-    detail::stack_contacts<Frames...>(q, &v, p, J, gamma);
+    detail::stack_jacobians<Frames...>(q, p, J);
+    detail::stack_biases<Frames...>(q, v, p, gamma);
     detail::Solved<S, C> W;
     Eigen::Matrix<S, C, C> K;
     detail::contact_schur(H, J, W, K);
@@ -16915,8 +16920,7 @@ ImpulseDynamics<S, int(sizeof...(Frames))> impulse_dynamics(const Eigen::MatrixB
   if constexpr (C > 0) {
     Matrix<S> H = mass_matrix(q, p);
     Eigen::Matrix<S, C, nv> J;
-    Eigen::Matrix<S, C, 1> unused;
-    detail::stack_contacts<Frames...>(q, static_cast<const Vector<S>*>(nullptr), p, J, unused);
+    detail::stack_jacobians<Frames...>(q, p, J);
     detail::Solved<S, C> W;
     Eigen::Matrix<S, C, C> K;
     detail::contact_schur(H, J, W, K);

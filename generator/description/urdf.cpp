@@ -422,8 +422,6 @@ LinkSpec link_spec(const Document& doc, const std::string& name) {
   return spec;
 }
 
-/// The model::Joint of a moving URDF joint: type, screw, friction, limits, name and place (the
-/// tree builder adds its origin, parent and coordinate).
 /// A joint's <axis>, made unit (URDF's default: x).
 Eigen::Vector3d unit_axis(const Document& doc, const urdf::Joint& j) {
   const XMLElement* element = doc.joints.at(j.name);
@@ -433,9 +431,8 @@ Eigen::Vector3d unit_axis(const Document& doc, const urdf::Joint& j) {
   return norm == 1 ? axis : Eigen::Vector3d(axis / norm);
 }
 
-/// A planar joint's name, place, damping and friction (the builder makes it three joints), and the
-/// normal of its plane: its <axis>.
-void planar_joint(const Document& doc, const urdf::Joint& j, JointSpec& spec) {
+/// What every moving URDF joint has: its name, place, and <dynamics> damping and friction.
+model::Joint joint_basics(const Document& doc, const urdf::Joint& j) {
   const XMLElement* element = doc.joints.at(j.name);
   model::Joint joint;
   joint.name = j.name;
@@ -444,27 +441,29 @@ void planar_joint(const Document& doc, const urdf::Joint& j, JointSpec& spec) {
     joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
     joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
   }
-  spec.moving = joint;
+  return joint;
+}
+
+/// A planar joint's basics (the builder makes it three joints), and the normal of its plane: its
+/// <axis>.
+void planar_joint(const Document& doc, const urdf::Joint& j, JointSpec& spec) {
+  spec.moving = joint_basics(doc, j);
   const Eigen::Vector3d n = unit_axis(doc, j);
   spec.planar = std::array<double, 3>{n.x(), n.y(), n.z()};
 }
 
+/// The model::Joint of a moving URDF joint: type, screw, friction, limits, name and place (the
+/// tree builder adds its origin, parent and coordinate).
 model::Joint moving_joint(const Document& doc, const urdf::Joint& j) {
   const XMLElement* element = doc.joints.at(j.name);
   const char* written = element->Attribute("type");
   const std::optional<model::JointType> moving = model::urdf_joint_type(written ? written : "");
-  model::Joint joint;
-  joint.name = j.name;
-  joint.where = doc.at(element);
+  model::Joint joint = joint_basics(doc, j);
   joint.type = *moving;
   const Eigen::Vector3d u = unit_axis(doc, j);
   joint.screw = GiNaC::matrix(6, 1);
   for (unsigned k = 0; k < 3; ++k)
     joint.screw(model::traits(joint.type).rotation ? k : k + 3, 0) = num(u[static_cast<int>(k)]);  // a rotation's axis is the angular part
-  if (const XMLElement* dynamics = element->FirstChildElement("dynamics")) {
-    joint.viscous = num(doc.number(dynamics, "damping", joint_field(j.name, "dynamics.damping")).value_or(0.0));
-    joint.coulomb = num(doc.number(dynamics, "friction", joint_field(j.name, "dynamics.friction")).value_or(0.0));
-  }
   if (const XMLElement* limit = element->FirstChildElement("limit")) {
     const auto value = [&](const char* a) -> std::optional<ex> {
       if (auto x = doc.number(limit, a, joint_field(j.name, std::string("limit.") + a))) return num(*x);

@@ -137,17 +137,17 @@ const std::vector<Composite>& composite_functions() {
        "{qdd, lambda}: forward dynamics under rigid point contacts at the tip frames Frames..., M qdd + h = tau + J^T lambda and "
        "J qdd + Jdot qd (+ 2 baumgarte J qd) = 0; lambda is the ground's force on the robot, 3 per frame in {0}. Redundant contacts "
        "get a damped solution (below). C++ only",
-       true, composite_uses()},
+       composite_uses()},
       {"impulse_dynamics", "impulse_dynamics<Frames...>(q, qd_minus, restitution, p = {})",
        "{qd_plus, impulse}: rigid point contacts struck at qd_minus, M (qd_plus - qd_minus) = J^T impulse and J qd_plus = "
        "-restitution J qd_minus. C++ only",
-       true, composite_uses()},
+       composite_uses()},
       {"operational_space_inertia_inverse", "operational_space_inertia_inverse<Frame = 0>(q, p = {})",
-       "Lambda^-1 = J_b M^-1 J_b^T: 6 x 6 in the tip's frame, angular first. Defined where Lambda is not. C++ only", true,
+       "Lambda^-1 = J_b M^-1 J_b^T: 6 x 6 in the tip's frame, angular first. Defined where Lambda is not. C++ only",
        composite_uses()},
       {"operational_space_inertia", "operational_space_inertia<Frame = 0>(q, p = {})",
        "Lambda = (J_b M^-1 J_b^T)^-1, Khatib's operational-space inertia at the tip; a pseudo-inverse where J_b loses rank. C++ only",
-       true, composite_uses()},
+       composite_uses()},
   };
   return c;
 }

@@ -62,13 +62,13 @@ const std::vector<Signature>& header_signatures();
 const std::vector<Signature>& regressor_signatures();
 /// The C++ header's functions besides the table's, each with its call as the docs show it and one
 /// line of documentation; the C, Python and MATLAB files do not have them. The contact functions
-/// (contact = true) are numeric algorithms over the table's functions `uses` (templates/cpp/
+/// (those with `uses`) are numeric algorithms over the table's functions `uses` (templates/cpp/
 /// header_contact.hpp: the contact dynamics and the operational-space inertia, templated on a list
 /// of tip frames), which a header then has too; total_mass is the model's masses summed.
 struct Composite {
   std::string name, call, doc;
-  bool contact = false;
   std::vector<std::string> uses = {};
+  bool contact() const { return !uses.empty(); }
 };
 const std::vector<Composite>& composite_functions();
 /// The table's functions the contact functions call: a header has the contact functions where it

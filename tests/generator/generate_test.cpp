@@ -176,7 +176,7 @@ TEST_CASE("the header's banner and API section") {
   REQUIRE(contact != std::string::npos);
   CHECK(h.text.substr(helpers_end, contact - helpers_end).find("for (") == std::string::npos);
   for (const ir::Composite& c : ir::composite_functions())
-    CHECK(eomgen::testing::contains(c.contact ? h.text.substr(contact) : h.text, " " + c.name + "("));
+    CHECK(eomgen::testing::contains(c.contact() ? h.text.substr(contact) : h.text, " " + c.name + "("));
   CHECK(eomgen::testing::contains(h.text, "S total_mass([[maybe_unused]] const P& p = P{}) {\n  return S("));
 }
 
@@ -283,7 +283,7 @@ TEST_CASE("generate --functions: only those functions, in every language; an unk
     const auto& uses = ir::composite_uses();
     CHECK(contains(contact, " " + s.name + "(") == (std::find(uses.begin(), uses.end(), s.name) != uses.end()));
   }
-  for (const ir::Composite& c : ir::composite_functions()) CHECK(contains(contact, " " + c.name + "(") == c.contact);
+  for (const ir::Composite& c : ir::composite_functions()) CHECK(contains(contact, " " + c.name + "(") == c.contact());
   // A function the model does not define, asked for: in its place, a call that fails to compile.
   REQUIRE(run(cli + " generate robots/ur5_floating.yaml --functions coriolis_matrix,gravity_vector -o '" + dir.string() + "'") == 0);
   const std::string floating = read_text(dir / "ur5_floating.hpp");

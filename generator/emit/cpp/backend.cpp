@@ -361,7 +361,7 @@ std::string contact_text(const Unit& unit) {
   const std::optional<std::set<std::string>>& selection = unit.options.functions;
   const auto& composites = ir::composite_functions();
   if (selection && std::none_of(composites.begin(), composites.end(),
-                                [&](const ir::Composite& c) { return c.contact && selection->count(c.name) > 0; }))
+                                [&](const ir::Composite& c) { return c.contact() && selection->count(c.name) > 0; }))
     return "";
   for (const std::string& used : ir::composite_uses()) {
     const auto has = [&](const ir::HeaderFunction& f) { return f.signature->name == used && !f.routines.empty(); };
