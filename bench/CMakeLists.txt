@@ -89,3 +89,16 @@ if(TARGET eomgen::core)
   target_compile_definitions(identify_bench PRIVATE EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EOMGEN_CLI="$<TARGET_FILE:eomgen>")
   add_dependencies(identify_bench eomgen)
 endif()
+
+# The batch forms (NAME_batch, a state to each SIMD lane) against a loop over the states, from the
+# header alone, built as a controller would be (-march=native): UR5, Panda, Solo-12.
+if(TARGET eomgen::eomgen)
+  add_executable(batch_bench batch_bench.cpp)
+  target_link_libraries(batch_bench PRIVATE Eigen3::Eigen benchmark::benchmark eomgen_warnings)
+  target_compile_options(batch_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  set(batch_functions inverse_dynamics,mass_matrix,forward_dynamics,inverse_dynamics_derivatives,forward_dynamics_derivatives)
+  eomgen_generate(TARGET batch_bench ROBOT ${EOMGEN_URDF_DIR}/ur5.urdf NAME batch_ur5 FUNCTIONS ${batch_functions} QUIET)
+  eomgen_generate(TARGET batch_bench ROBOT ${EOMGEN_URDF_DIR}/panda_arm.urdf NAME batch_panda FUNCTIONS ${batch_functions} QUIET)
+  eomgen_generate(TARGET batch_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/urdf/solo12.urdf NAME batch_solo12 FLOATING_BASE
+                  FUNCTIONS ${batch_functions} QUIET)
+endif()

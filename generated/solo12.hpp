@@ -91,8 +91,10 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace solo12 {
 
@@ -662,6 +664,136 @@ void symmetric_eigen(A& a, V& v, W& w) {
       }
   }
   for (int i = 0; i < N; ++i) w[i] = a(i, i);
+}
+// ---------------------------------------------------------------------------------------------
+// Batches: the _batch functions evaluate one function at many states, a state to each SIMD lane
+// of Lanes<T, W> (W values of T, each lane's arithmetic that of T), by instantiating the function
+// on it. The header's code has no branch on data, so every lane takes the scalar function's own
+// operations in its own order: a batch equals the scalar function state by state (the sines and
+// cosines are the scalar path's too).
+#if defined(__AVX512F__)
+inline constexpr int lane_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr int lane_bytes = 32;
+#else
+inline constexpr int lane_bytes = 16;
+#endif
+/// A batch's lanes of T: a vector register's worth (8 doubles with AVX-512, 4 with AVX, 2 else).
+template <class T>
+inline constexpr int batch_lanes = lane_bytes / int(sizeof(T));
+
+#if defined(__GNUC__) && !defined(EOMGEN_NO_VECTOR_EXTENSIONS)
+#define EOMGEN_LANE_VECTORS 1  // GCC's vector extensions, which clang++ has too
+#endif
+template <class T, int W>
+struct Lanes {
+  static_assert(std::is_floating_point<T>::value && W > 0, "Lanes: W > 0 lanes of a floating-point type");
+  static constexpr int width = W;
+#ifdef EOMGEN_LANE_VECTORS
+  typedef T Values __attribute__((vector_size(sizeof(T) * W)));  // one operation for all lanes
+#else
+  struct Values {  // elsewhere an array, lane by lane
+    T x[W];
+    T& operator[](int l) { return x[l]; }
+    const T& operator[](int l) const { return x[l]; }
+  };
+#endif
+  Values v;
+
+  Lanes() = default;
+  /// Every lane x (the header's constants and Params).
+  template <class U, class = typename std::enable_if<std::is_arithmetic<U>::value>::type>
+  Lanes(U x) {
+    for (int l = 0; l < W; ++l) v[l] = T(x);
+  }
+  T lane(int l) const { return v[l]; }
+  void set_lane(int l, T x) { v[l] = x; }
+  /// f(x) of each lane's x.
+  template <class F>
+  Lanes map(F f) const {
+    Lanes r;
+    for (int l = 0; l < W; ++l) r.v[l] = f(v[l]);
+    return r;
+  }
+  friend Lanes operator+(const Lanes& a) { return a; }
+  friend Lanes operator-(const Lanes& a) {
+#ifdef EOMGEN_LANE_VECTORS
+    Lanes r;
+    r.v = -a.v;
+    return r;
+#else
+    return a.map([](T x) { return -x; });
+#endif
+  }
+#ifdef EOMGEN_LANE_VECTORS
+#define EOMGEN_LANE_OPERATOR(op)                            \
+  friend Lanes operator op(const Lanes& a, const Lanes& b) { \
+    Lanes r;                                                \
+    r.v = a.v op b.v;                                       \
+    return r;                                               \
+  }                                                         \
+  Lanes& operator op##=(const Lanes& b) {                   \
+    v = v op b.v;                                           \
+    return *this;                                           \
+  }
+#else
+#define EOMGEN_LANE_OPERATOR(op)                                       \
+  friend Lanes operator op(const Lanes& a, const Lanes& b) {            \
+    Lanes r;                                                           \
+    for (int l = 0; l < W; ++l) r.v[l] = a.v[l] op b.v[l];             \
+    return r;                                                          \
+  }                                                                    \
+  Lanes& operator op##=(const Lanes& b) {                              \
+    for (int l = 0; l < W; ++l) v[l] = v[l] op b.v[l];                 \
+    return *this;                                                      \
+  }
+#endif
+  EOMGEN_LANE_OPERATOR(+)
+  EOMGEN_LANE_OPERATOR(-)
+  EOMGEN_LANE_OPERATOR(*)
+  EOMGEN_LANE_OPERATOR(/)
+#undef EOMGEN_LANE_OPERATOR
+  friend Lanes sqrt(const Lanes& a) { return a.map([](T x) { using std::sqrt; return sqrt(x); }); }
+  friend Lanes abs(const Lanes& a) { return a.map([](T x) { using std::abs; return abs(x); }); }
+  friend Lanes sin(const Lanes& a) { return a.map([](T x) { using std::sin; return sin(x); }); }
+  friend Lanes cos(const Lanes& a) { return a.map([](T x) { using std::cos; return cos(x); }); }
+};
+/// sign of each lane, as sign(x) of T.
+template <class T, int W>
+Lanes<T, W> sign(const Lanes<T, W>& x) {
+  return x.map([](T y) { return sign(y); });
+}
+/// The sines and cosines of each lane by the scalar path for T (for double with AVX2 the vector
+/// routine above, over the lanes as it runs over a function's angles).
+template <class T, int W>
+void sin_cos(const Lanes<T, W>& x, Lanes<T, W>& s, Lanes<T, W>& c) {
+  T xs[W], ss[W], cs[W];
+  for (int l = 0; l < W; ++l) xs[l] = x.v[l];
+  sin_cos(xs, ss, cs);
+  for (int l = 0; l < W; ++l) s.v[l] = ss[l], c.v[l] = cs[l];
+}
+/// The lanes of group `first` of a batch that hold states: m = min(W, n - first).
+template <class L>
+int lanes_used(std::ptrdiff_t left) {
+  return left < L::width ? int(left) : L::width;
+}
+/// out[r] = column first + l of x in lane l < m, for every row r of out; the lanes past m repeat
+/// the group's first state (a valid one: no inf or nan from them).
+template <class V, class X>
+void gather(V& out, const X& x, std::ptrdiff_t first, int m) {
+  for (int l = 0; l < V::Scalar::width; ++l)
+    for (int r = 0; r < int(out.rows()); ++r) out[r].set_lane(l, x(r, first + (l < m ? l : 0)));
+}
+/// Column first + l of out from lane l < m of r, its entries column by column from row `row`.
+template <class Out, class R>
+void scatter(Out& out, int row, std::ptrdiff_t first, int m, const R& r) {
+  for (int l = 0; l < m; ++l)
+    for (int j = 0; j < int(r.cols()); ++j)
+      for (int i = 0; i < int(r.rows()); ++i) out(row + i + j * int(r.rows()), first + l) = r(i, j).lane(l);
+}
+template <class Out, class T, int W>
+void scatter(Out& out, int row, std::ptrdiff_t first, int m, const Lanes<T, W>& r) {
+  for (int l = 0; l < m; ++l) out(row, first + l) = r.lane(l);
 }
 }  // namespace detail
 
@@ -16771,6 +16903,548 @@ inline Eigen::Matrix<double, num_base_parameters, 1> base_parameters(const Eigen
   return beta;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Batches: each function above at many states at once (detail::Lanes).
+
+/// mass_matrix at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (dof * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof * dof, Eigen::Dynamic> mass_matrix_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "mass_matrix_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, dof * dof, Eigen::Dynamic> out(dof * dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = mass_matrix(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// coriolis_vector at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> coriolis_vector_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "coriolis_vector_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = coriolis_vector(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// gravity_vector at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> gravity_vector_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "gravity_vector_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = gravity_vector(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// inverse_dynamics at N states at once: q (nq x N), qd (nv x N), qdd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> inverse_dynamics_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "inverse_dynamics_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(qdd.rows() == nv && qdd.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> qdd_lanes;
+    detail::gather(qdd_lanes, qdd, first, m);
+    const auto r = inverse_dynamics(q_lanes, qd_lanes, qdd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// forward_dynamics at N states at once: q (nq x N), qd (nv x N), tau (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> forward_dynamics_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "forward_dynamics_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(tau.rows() == nv && tau.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> tau_lanes;
+    detail::gather(tau_lanes, tau, first, m);
+    const auto r = forward_dynamics(q_lanes, qd_lanes, tau_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// kinetic_energy at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (1). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 1, Eigen::Dynamic> kinetic_energy_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "kinetic_energy_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, 1, Eigen::Dynamic> out(1, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = kinetic_energy(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// potential_energy at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries (1). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 1, Eigen::Dynamic> potential_energy_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "potential_energy_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 1, Eigen::Dynamic> out(1, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = potential_energy(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// friction_torque at N states at once: qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Qd, class P = Params, class S = typename Qd::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> friction_torque_batch(const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "friction_torque_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = qd.cols();
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = friction_torque(qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// tip_wrench_torque at N states at once: q (nq x N), F_tip (6 x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class W, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> tip_wrench_torque_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "tip_wrench_torque_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(F_tip.rows() == 6 && F_tip.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Wrench<L> F_tip_lanes;
+    detail::gather(F_tip_lanes, F_tip, first, m);
+    const auto r = tip_wrench_torque<Frame>(q_lanes, F_tip_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// nonlinear_effects at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> nonlinear_effects_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "nonlinear_effects_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = nonlinear_effects(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// dynamics_terms at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// M (dof * dof), then h (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, (dof * dof + dof), Eigen::Dynamic> dynamics_terms_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "dynamics_terms_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, (dof * dof + dof), Eigen::Dynamic> out((dof * dof + dof), n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = dynamics_terms(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r.M);
+    detail::scatter(out, dof * dof, first, m, r.h);
+  }
+  return out;
+}
+
+/// inverse_dynamics_derivatives at N states at once: q (nq x N), qd (nv x N), qdd (nv x N), column j state j. Column j of the result is state j's:
+/// dtau_dq (dof * dof), then dtau_dqd (dof * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, (dof * dof + dof * dof), Eigen::Dynamic> inverse_dynamics_derivatives_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "inverse_dynamics_derivatives_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(qdd.rows() == nv && qdd.cols() == n);
+  Eigen::Matrix<S, (dof * dof + dof * dof), Eigen::Dynamic> out((dof * dof + dof * dof), n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> qdd_lanes;
+    detail::gather(qdd_lanes, qdd, first, m);
+    const auto r = inverse_dynamics_derivatives(q_lanes, qd_lanes, qdd_lanes, p);
+    detail::scatter(out, 0, first, m, r.dtau_dq);
+    detail::scatter(out, dof * dof, first, m, r.dtau_dqd);
+  }
+  return out;
+}
+
+/// forward_dynamics_derivatives at N states at once: q (nq x N), qd (nv x N), tau (nv x N), column j state j. Column j of the result is state j's:
+/// dqdd_dq (dof * dof), then dqdd_dqd (dof * dof), then dqdd_dtau (dof * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, (dof * dof + dof * dof + dof * dof), Eigen::Dynamic> forward_dynamics_derivatives_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "forward_dynamics_derivatives_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(tau.rows() == nv && tau.cols() == n);
+  Eigen::Matrix<S, (dof * dof + dof * dof + dof * dof), Eigen::Dynamic> out((dof * dof + dof * dof + dof * dof), n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> tau_lanes;
+    detail::gather(tau_lanes, tau, first, m);
+    const auto r = forward_dynamics_derivatives(q_lanes, qd_lanes, tau_lanes, p);
+    detail::scatter(out, 0, first, m, r.dqdd_dq);
+    detail::scatter(out, dof * dof, first, m, r.dqdd_dqd);
+    detail::scatter(out, dof * dof + dof * dof, first, m, r.dqdd_dtau);
+  }
+  return out;
+}
+
+/// center_of_mass at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries (3). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3, Eigen::Dynamic> center_of_mass_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "center_of_mass_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 3, Eigen::Dynamic> out(3, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = center_of_mass(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// center_of_mass_jacobian at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (3 * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3 * dof, Eigen::Dynamic> center_of_mass_jacobian_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "center_of_mass_jacobian_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 3 * dof, Eigen::Dynamic> out(3 * dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = center_of_mass_jacobian(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// centroidal_momentum_matrix at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (6 * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6 * dof, Eigen::Dynamic> centroidal_momentum_matrix_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "centroidal_momentum_matrix_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 6 * dof, Eigen::Dynamic> out(6 * dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = centroidal_momentum_matrix(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// centroidal_momentum_bias at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (6). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6, Eigen::Dynamic> centroidal_momentum_bias_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "centroidal_momentum_bias_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, 6, Eigen::Dynamic> out(6, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = centroidal_momentum_bias(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// tip_pose at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (4 * 4). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 4 * 4, Eigen::Dynamic> tip_pose_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "tip_pose_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 4 * 4, Eigen::Dynamic> out(4 * 4, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = tip_pose<Frame>(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// body_jacobian at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (6 * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6 * dof, Eigen::Dynamic> body_jacobian_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "body_jacobian_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 6 * dof, Eigen::Dynamic> out(6 * dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = body_jacobian<Frame>(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// space_jacobian at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (6 * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6 * dof, Eigen::Dynamic> space_jacobian_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "space_jacobian_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 6 * dof, Eigen::Dynamic> out(6 * dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = space_jacobian<Frame>(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// body_jacobian_dot_times_qd at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (6). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 6, Eigen::Dynamic> body_jacobian_dot_times_qd_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "body_jacobian_dot_times_qd_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, 6, Eigen::Dynamic> out(6, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = body_jacobian_dot_times_qd<Frame>(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// contact_jacobian at N states at once: q (nq x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (3 * dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3 * dof, Eigen::Dynamic> contact_jacobian_batch(const Eigen::MatrixBase<Q>& q, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "contact_jacobian_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  Eigen::Matrix<S, 3 * dof, Eigen::Dynamic> out(3 * dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    const auto r = contact_jacobian<Frame>(q_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// contact_jacobian_dot_times_qd at N states at once: q (nq x N), qd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries (3). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
+Eigen::Matrix<S, 3, Eigen::Dynamic> contact_jacobian_dot_times_qd_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{}) {
+  static_assert(std::is_floating_point<S>::value, "contact_jacobian_dot_times_qd_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  Eigen::Matrix<S, 3, Eigen::Dynamic> out(3, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    const auto r = contact_jacobian_dot_times_qd<Frame>(q_lanes, qd_lanes, p);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// regressor at N states at once: q (nq x N), qd (nv x N), qdd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (dof * num_parameters). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof * num_parameters, Eigen::Dynamic> regressor_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd) {
+  static_assert(std::is_floating_point<S>::value, "regressor_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(qdd.rows() == nv && qdd.cols() == n);
+  Eigen::Matrix<S, dof * num_parameters, Eigen::Dynamic> out(dof * num_parameters, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> qdd_lanes;
+    detail::gather(qdd_lanes, qdd, first, m);
+    const auto r = regressor(q_lanes, qd_lanes, qdd_lanes);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// base_regressor at N states at once: q (nq x N), qd (nv x N), qdd (nv x N), column j state j. Column j of the result is state j's:
+/// its entries column by column (dof * num_base_parameters). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof * num_base_parameters, Eigen::Dynamic> base_regressor_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd) {
+  static_assert(std::is_floating_point<S>::value, "base_regressor_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(qdd.rows() == nv && qdd.cols() == n);
+  Eigen::Matrix<S, dof * num_base_parameters, Eigen::Dynamic> out(dof * num_base_parameters, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> qdd_lanes;
+    detail::gather(qdd_lanes, qdd, first, m);
+    const auto r = base_regressor(q_lanes, qd_lanes, qdd_lanes);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
 
 // ---------------------------------------------------------------------------------------------
 // Contact dynamics and operational-space inertia: numeric algorithms over the functions above
@@ -16967,3 +17641,16 @@ Eigen::Matrix<S, 6, 6> operational_space_inertia(const Eigen::MatrixBase<Q>& q, 
 }
 
 }  // namespace solo12
+
+// Eigen's traits of the batches' lanes (solo12::detail::Lanes: W floats or doubles), so that the
+// header's functions take them as their scalar.
+namespace Eigen {
+template <class T, int W>
+struct NumTraits<solo12::detail::Lanes<T, W>> : NumTraits<T> {
+  using Real = solo12::detail::Lanes<T, W>;
+  using NonInteger = Real;
+  using Nested = Real;
+  using Literal = Real;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = W, AddCost = W, MulCost = W };
+};
+}  // namespace Eigen

@@ -79,6 +79,52 @@ std::vector<std::string> binding_lines(const std::vector<ir::Signature>& signatu
   return lines;
 }
 
+/// The body of a macro that defines ns::FUNCTION<S>(q, v, F): for every function of `signatures`
+/// the header defines, the largest difference between its _batch form and itself state by state
+/// (eomgen::testing::batch_error), at the columns of q (nq x N), v (nv x 3N: the velocity inputs
+/// in turn) and F (6 x N). A function of a tip frame at frame 0.
+std::vector<std::string> batch_lines(const std::vector<ir::Signature>& signatures, const std::string& function) {
+  std::vector<std::string> lines{
+      "namespace ns {",
+      "template <class S>",
+      "std::vector<std::pair<std::string, double>> " + function +
+          "(const Eigen::Matrix<S, nq, Eigen::Dynamic>& q, [[maybe_unused]] const Eigen::Matrix<S, nv, Eigen::Dynamic>& v,",
+      "    [[maybe_unused]] const Eigen::Matrix<S, 6, Eigen::Dynamic>& F) {",
+      "  using eomgen::testing::flat;",
+      "  const Eigen::Index n = q.cols();",
+      "  std::vector<std::pair<std::string, double>> all;",
+  };
+  for (const ir::Signature& s : signatures) {
+    std::string batch_args, args;
+    int velocity = 0;
+    for (const ir::Input in : s.inputs) {
+      const ir::Size size = ir::size(in);
+      std::string whole;
+      if (size == ir::Size::nq) whole = "q";
+      else if (size == ir::Size::six) whole = "F";
+      else whole = fmt::format("v.middleCols({} * n, n)", velocity++);
+      const char* type = size == ir::Size::nq ? "Configuration<S>" : size == ir::Size::six ? "Wrench<S>" : "Vector<S>";
+      batch_args += (batch_args.empty() ? "" : ", ") + whole;
+      args += fmt::format("{}{}({}.col(j))", args.empty() ? "" : ", ", type, whole);
+    }
+    std::string results;
+    for (const ir::Result& r : s.results) results += fmt::format("{}r{}", results.empty() ? "" : ", ", s.results.size() > 1 ? "." + r.name : "");
+    const std::string frame = s.per_frame ? "<0>" : "";
+    std::string indent = "  ";
+    if (s.defined_if != ir::Defined::always) {
+      lines.push_back(fmt::format("  if constexpr ({})", ir::header_condition(s.defined_if)));
+      indent = "    ";
+    }
+    lines.push_back(fmt::format("{}all.push_back({{\"{}\", eomgen::testing::batch_error({}_batch{}({}), [&](Eigen::Index j) {{", indent, s.name,
+                                s.name, frame, batch_args));
+    lines.push_back(fmt::format("{}  const auto r = {}{}({});", indent, s.name, frame, args));
+    lines.push_back(fmt::format("{}  return flat<S>({});", indent, results));
+    lines.push_back(indent + "})});");
+  }
+  lines.insert(lines.end(), {"  return all;", "}", "}"});
+  return lines;
+}
+
 }  // namespace
 
 std::string function_table() {
@@ -155,11 +201,17 @@ std::string binding_header() {
       "// rewrites it.\n"
       "#pragma once\n\n"
       "#include <Eigen/Core>\n"
+      "#include <string>\n"
+      "#include <utility>\n"
       "#include <vector>\n\n"
       "#include \"support/bound_functions.hpp\"\n\n",
       "EOMGEN_BIND_HEADER(ns)", binding_lines(ir::header_signatures(), "bound_functions")) +
          macro_file("\n// The functions --regressor adds, the same way: ns::bound_regressor_functions<double>().\n",
-                    "EOMGEN_BIND_REGRESSOR(ns)", binding_lines(ir::regressor_signatures(), "bound_regressor_functions"));
+                    "EOMGEN_BIND_REGRESSOR(ns)", binding_lines(ir::regressor_signatures(), "bound_regressor_functions")) +
+         macro_file("\n// Every function's batch form (NAME_batch) against the function itself, state by state:\n"
+                    "// ns::batch_errors<S>(q, v, F), and ns::regressor_batch_errors<S>(q, v, F) for --regressor's.\n",
+                    "EOMGEN_BIND_BATCHES(ns)", batch_lines(ir::header_signatures(), "batch_errors")) +
+         macro_file("\n", "EOMGEN_BIND_REGRESSOR_BATCHES(ns)", batch_lines(ir::regressor_signatures(), "regressor_batch_errors"));
 }
 
 }  // namespace eomgen::emit

@@ -23,8 +23,10 @@ $op_table$
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace $name$ {
 
@@ -77,3 +79,16 @@ $support$
 
 $definitions$$contact$
 }  // namespace $name$
+
+// Eigen's traits of the batches' lanes ($name$::detail::Lanes: W floats or doubles), so that the
+// header's functions take them as their scalar.
+namespace Eigen {
+template <class T, int W>
+struct NumTraits<$name$::detail::Lanes<T, W>> : NumTraits<T> {
+  using Real = $name$::detail::Lanes<T, W>;
+  using NonInteger = Real;
+  using Nested = Real;
+  using Literal = Real;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = W, AddCost = W, MulCost = W };
+};
+}  // namespace Eigen

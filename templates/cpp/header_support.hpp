@@ -372,4 +372,134 @@ void symmetric_eigen(A& a, V& v, W& w) {
   }
   for (int i = 0; i < N; ++i) w[i] = a(i, i);
 }
+// ---------------------------------------------------------------------------------------------
+// Batches: the _batch functions evaluate one function at many states, a state to each SIMD lane
+// of Lanes<T, W> (W values of T, each lane's arithmetic that of T), by instantiating the function
+// on it. The header's code has no branch on data, so every lane takes the scalar function's own
+// operations in its own order: a batch equals the scalar function state by state (the sines and
+// cosines are the scalar path's too).
+#if defined(__AVX512F__)
+inline constexpr int lane_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr int lane_bytes = 32;
+#else
+inline constexpr int lane_bytes = 16;
+#endif
+/// A batch's lanes of T: a vector register's worth (8 doubles with AVX-512, 4 with AVX, 2 else).
+template <class T>
+inline constexpr int batch_lanes = lane_bytes / int(sizeof(T));
+
+#if defined(__GNUC__) && !defined(EOMGEN_NO_VECTOR_EXTENSIONS)
+#define EOMGEN_LANE_VECTORS 1  // GCC's vector extensions, which clang++ has too
+#endif
+template <class T, int W>
+struct Lanes {
+  static_assert(std::is_floating_point<T>::value && W > 0, "Lanes: W > 0 lanes of a floating-point type");
+  static constexpr int width = W;
+#ifdef EOMGEN_LANE_VECTORS
+  typedef T Values __attribute__((vector_size(sizeof(T) * W)));  // one operation for all lanes
+#else
+  struct Values {  // elsewhere an array, lane by lane
+    T x[W];
+    T& operator[](int l) { return x[l]; }
+    const T& operator[](int l) const { return x[l]; }
+  };
+#endif
+  Values v;
+
+  Lanes() = default;
+  /// Every lane x (the header's constants and Params).
+  template <class U, class = typename std::enable_if<std::is_arithmetic<U>::value>::type>
+  Lanes(U x) {
+    for (int l = 0; l < W; ++l) v[l] = T(x);
+  }
+  T lane(int l) const { return v[l]; }
+  void set_lane(int l, T x) { v[l] = x; }
+  /// f(x) of each lane's x.
+  template <class F>
+  Lanes map(F f) const {
+    Lanes r;
+    for (int l = 0; l < W; ++l) r.v[l] = f(v[l]);
+    return r;
+  }
+  friend Lanes operator+(const Lanes& a) { return a; }
+  friend Lanes operator-(const Lanes& a) {
+#ifdef EOMGEN_LANE_VECTORS
+    Lanes r;
+    r.v = -a.v;
+    return r;
+#else
+    return a.map([](T x) { return -x; });
+#endif
+  }
+#ifdef EOMGEN_LANE_VECTORS
+#define EOMGEN_LANE_OPERATOR(op)                            \
+  friend Lanes operator op(const Lanes& a, const Lanes& b) { \
+    Lanes r;                                                \
+    r.v = a.v op b.v;                                       \
+    return r;                                               \
+  }                                                         \
+  Lanes& operator op##=(const Lanes& b) {                   \
+    v = v op b.v;                                           \
+    return *this;                                           \
+  }
+#else
+#define EOMGEN_LANE_OPERATOR(op)                                       \
+  friend Lanes operator op(const Lanes& a, const Lanes& b) {            \
+    Lanes r;                                                           \
+    for (int l = 0; l < W; ++l) r.v[l] = a.v[l] op b.v[l];             \
+    return r;                                                          \
+  }                                                                    \
+  Lanes& operator op##=(const Lanes& b) {                              \
+    for (int l = 0; l < W; ++l) v[l] = v[l] op b.v[l];                 \
+    return *this;                                                      \
+  }
+#endif
+  EOMGEN_LANE_OPERATOR(+)
+  EOMGEN_LANE_OPERATOR(-)
+  EOMGEN_LANE_OPERATOR(*)
+  EOMGEN_LANE_OPERATOR(/)
+#undef EOMGEN_LANE_OPERATOR
+  friend Lanes sqrt(const Lanes& a) { return a.map([](T x) { using std::sqrt; return sqrt(x); }); }
+  friend Lanes abs(const Lanes& a) { return a.map([](T x) { using std::abs; return abs(x); }); }
+  friend Lanes sin(const Lanes& a) { return a.map([](T x) { using std::sin; return sin(x); }); }
+  friend Lanes cos(const Lanes& a) { return a.map([](T x) { using std::cos; return cos(x); }); }
+};
+/// sign of each lane, as sign(x) of T.
+template <class T, int W>
+Lanes<T, W> sign(const Lanes<T, W>& x) {
+  return x.map([](T y) { return sign(y); });
+}
+/// The sines and cosines of each lane by the scalar path for T (for double with AVX2 the vector
+/// routine above, over the lanes as it runs over a function's angles).
+template <class T, int W>
+void sin_cos(const Lanes<T, W>& x, Lanes<T, W>& s, Lanes<T, W>& c) {
+  T xs[W], ss[W], cs[W];
+  for (int l = 0; l < W; ++l) xs[l] = x.v[l];
+  sin_cos(xs, ss, cs);
+  for (int l = 0; l < W; ++l) s.v[l] = ss[l], c.v[l] = cs[l];
+}
+/// The lanes of group `first` of a batch that hold states: m = min(W, n - first).
+template <class L>
+int lanes_used(std::ptrdiff_t left) {
+  return left < L::width ? int(left) : L::width;
+}
+/// out[r] = column first + l of x in lane l < m, for every row r of out; the lanes past m repeat
+/// the group's first state (a valid one: no inf or nan from them).
+template <class V, class X>
+void gather(V& out, const X& x, std::ptrdiff_t first, int m) {
+  for (int l = 0; l < V::Scalar::width; ++l)
+    for (int r = 0; r < int(out.rows()); ++r) out[r].set_lane(l, x(r, first + (l < m ? l : 0)));
+}
+/// Column first + l of out from lane l < m of r, its entries column by column from row `row`.
+template <class Out, class R>
+void scatter(Out& out, int row, std::ptrdiff_t first, int m, const R& r) {
+  for (int l = 0; l < m; ++l)
+    for (int j = 0; j < int(r.cols()); ++j)
+      for (int i = 0; i < int(r.rows()); ++i) out(row + i + j * int(r.rows()), first + l) = r(i, j).lane(l);
+}
+template <class Out, class T, int W>
+void scatter(Out& out, int row, std::ptrdiff_t first, int m, const Lanes<T, W>& r) {
+  for (int l = 0; l < m; ++l) out(row, first + l) = r.lane(l);
+}
 }  // namespace detail

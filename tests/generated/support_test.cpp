@@ -10,12 +10,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <type_traits>
 #include <vector>
 
-// As a header has it: inside its namespace, after <cmath>, <cstring> and <limits>.
+// As a header has it: inside its namespace, after <cmath>, <cstddef>, <cstring>, <limits> and
+// <type_traits>.
 namespace support {
 #include "../../templates/cpp/header_support.hpp"
 }  // namespace support
@@ -168,4 +171,106 @@ TEST_CASE("the headers' sign is -1, 0 or 1") {
   CHECK(support::detail::sign(0.0) == 0.0);
   CHECK(support::detail::sign(-0.0) == 0.0);
   CHECK(support::detail::sign(3.0f) == 1.0f);
+}
+
+namespace {
+
+/// A column-major matrix of T, as the batches' gather and scatter take one (x(r, c), rows()).
+template <class T>
+struct Columns {
+  int n_rows, n_cols;
+  std::vector<T> x;
+  Columns(int r, int c) : n_rows(r), n_cols(c), x(std::size_t(r) * std::size_t(c), T(-7)) {}
+  T& operator()(int r, std::ptrdiff_t c) { return x[std::size_t(c) * std::size_t(n_rows) + std::size_t(r)]; }
+  const T& operator()(int r, std::ptrdiff_t c) const { return x[std::size_t(c) * std::size_t(n_rows) + std::size_t(r)]; }
+  int rows() const { return n_rows; }
+  int cols() const { return n_cols; }
+};
+/// A fixed column of lanes, as a header's Configuration<Lanes> is to gather.
+template <class L, int N>
+struct LaneColumn {
+  using Scalar = L;
+  L v[N];
+  L& operator[](int k) { return v[k]; }
+  L& operator()(int i, int) { return v[i]; }
+  const L& operator()(int i, int) const { return v[i]; }
+  static constexpr int rows() { return N; }
+  static constexpr int cols() { return 1; }
+};
+
+/// Lanes<T, W>: each operation and function lane by lane equals T's, bit for bit; gather and
+/// scatter move states to lanes and back, the last group's unused lanes filled and never written.
+template <class T, int W>
+void check_lanes() {
+  using L = support::detail::Lanes<T, W>;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-4, 4);
+  L a, b;
+  for (int l = 0; l < W; ++l) a.set_lane(l, T(u(rng))), b.set_lane(l, T(u(rng)) + T(5));
+  b.set_lane(0, T(0.5));
+  a.set_lane(W - 1, T(0));  // sign's zero
+  const L sum = a + b, difference = a - b, product = a * b, quotient = a / b, negated = -a, scaled = T(3) * a;
+  L compound = a;
+  compound += b;
+  compound *= b;
+  compound -= a;
+  compound /= b;
+  L s, c;
+  support::detail::sin_cos(a, s, c);
+  const L root = sqrt(b), magnitude = abs(a), sine = sin(a), cosine = cos(a), signs = support::detail::sign(a);
+  for (int l = 0; l < W; ++l) {
+    CAPTURE(l);
+    const T x = a.lane(l), y = b.lane(l);
+    CHECK(sum.lane(l) == x + y);
+    CHECK(difference.lane(l) == x - y);
+    CHECK(product.lane(l) == x * y);
+    CHECK(quotient.lane(l) == x / y);
+    CHECK(negated.lane(l) == -x);
+    CHECK(scaled.lane(l) == T(3) * x);
+    // One operation a statement, as the lanes take them (no contraction into an FMA).
+    T e = x + y;
+    e *= y;
+    e -= x;
+    e /= y;
+    CHECK(compound.lane(l) == e);
+    CHECK(root.lane(l) == std::sqrt(y));
+    CHECK(magnitude.lane(l) == std::abs(x));
+    CHECK(sine.lane(l) == std::sin(x));
+    CHECK(cosine.lane(l) == std::cos(x));
+    CHECK(signs.lane(l) == support::detail::sign(x));
+    // The scalar path's sines: one angle's, as a header's function of T takes them.
+    T s1[1] = {}, c1[1] = {};
+    const T x1[1] = {x};
+    support::detail::sin_cos(x1, s1, c1);
+    CHECK(s.lane(l) == s1[0]);
+    CHECK(c.lane(l) == c1[0]);
+  }
+  // Gather and scatter at N = 2 W + 1 states: the last group has one state.
+  const int n = 2 * W + 1, rows = 3;
+  Columns<T> in(rows, n), out(rows, n);
+  for (int j = 0; j < n; ++j)
+    for (int r = 0; r < rows; ++r) in(r, j) = T(10 * j + r);
+  for (std::ptrdiff_t first = 0; first < n; first += W) {
+    const int m = support::detail::lanes_used<L>(n - first);
+    CHECK(m == (first + W <= n ? W : n - first));
+    LaneColumn<L, rows> column;
+    support::detail::gather(column, in, first, m);
+    for (int r = 0; r < rows; ++r)
+      for (int l = 0; l < W; ++l) CHECK(column[r].lane(l) == in(r, first + (l < m ? l : 0)));
+    support::detail::scatter(out, 0, first, m, column);
+  }
+  CHECK(out.x == in.x);
+}
+
+}  // namespace
+
+TEST_CASE("the batches' lanes: arithmetic, sqrt, abs, sin, cos and sign lane by lane as the scalar's; gather and scatter") {
+  MESSAGE("lanes of a batch here: " << support::detail::batch_lanes<double> << " doubles, " << support::detail::batch_lanes<float>
+                                    << " floats");
+  check_lanes<double, support::detail::batch_lanes<double>>();
+  check_lanes<double, 2>();
+  check_lanes<double, 4>();
+  check_lanes<double, 8>();
+  check_lanes<float, support::detail::batch_lanes<float>>();
+  check_lanes<float, 16>();
 }

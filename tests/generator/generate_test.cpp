@@ -166,15 +166,24 @@ TEST_CASE("the header's banner and API section") {
   CHECK(eomgen::testing::contains(h.text, "inline constexpr double lower_limits[num_joints] = {"));
   CHECK(eomgen::testing::contains(h.text, "inline constexpr double effort_limits[num_joints] = {"));
   // Only Eigen and <cmath>; no loops in the routines (only the helpers in detail have them: the
-  // sines and cosines of all angles at once, the rows, the contacts' linear algebra), and the
-  // contact functions over the routines, at the end, loops of a fixed count.
+  // sines and cosines of all angles at once, the rows, the lanes, the contacts' linear algebra);
+  // then every function's batch form, a loop over groups of states each; and the contact
+  // functions over the routines, at the end, loops of a fixed count.
   CHECK(h.text.find("#include <Eigen/Core>") != std::string::npos);
   CHECK(h.text.find("#include <vector>") == std::string::npos);
   const std::size_t helpers_end = h.text.find("}  // namespace detail");
   REQUIRE(helpers_end != std::string::npos);
+  const std::size_t batches = h.text.find("// Batches: each function above at many states at once", helpers_end);
   const std::size_t contact = h.text.find("// Contact dynamics and operational-space inertia", helpers_end);
+  REQUIRE(batches != std::string::npos);
   REQUIRE(contact != std::string::npos);
-  CHECK(h.text.substr(helpers_end, contact - helpers_end).find("for (") == std::string::npos);
+  REQUIRE(batches < contact);
+  CHECK(h.text.substr(helpers_end, batches - helpers_end).find("for (") == std::string::npos);
+  for (const auto& s : h.stats) {
+    const std::string base = s.name.substr(0, s.name.find('<'));
+    CAPTURE(base);
+    CHECK(eomgen::testing::contains(h.text.substr(batches, contact - batches), " " + base + "_batch(const Eigen::MatrixBase<"));
+  }
   for (const ir::Composite& c : ir::composite_functions())
     CHECK(eomgen::testing::contains(c.contact() ? h.text.substr(contact) : h.text, " " + c.name + "("));
   CHECK(eomgen::testing::contains(h.text, "S total_mass([[maybe_unused]] const P& p = P{}) {\n  return S("));

@@ -6,7 +6,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -48,6 +51,39 @@ std::vector<Mat> at_frame(int frame, F& f, std::integer_sequence<int, K...>) {
 template <int N, class F>
 std::vector<Mat> at_frame(int frame, F&& f) {
   return at_frame(frame, f, std::make_integer_sequence<int, N>{});
+}
+
+/// The entries of `parts` (matrices column by column, scalars) one after another, as a batch
+/// function's column holds a state's results (bind.hpp's EOMGEN_BIND_BATCHES).
+template <class S, class... Parts>
+Eigen::Matrix<S, Eigen::Dynamic, 1> flat(const Parts&... parts) {
+  std::vector<S> entries;
+  const auto add = [&](const auto& part) {
+    if constexpr (std::is_arithmetic<std::decay_t<decltype(part)>>::value) {
+      entries.push_back(part);
+    } else {
+      for (Eigen::Index j = 0; j < part.cols(); ++j)
+        for (Eigen::Index i = 0; i < part.rows(); ++i) entries.push_back(part(i, j));
+    }
+  };
+  (add(parts), ...);
+  return Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(entries.data(), Eigen::Index(entries.size()));
+}
+
+/// max over the columns j of a batch's result `out` of |out.col(j) - scalar(j)| / max(1, |scalar(j)|):
+/// how far the batch is from the scalar function at state j. Infinite where the sizes differ.
+template <class Out, class F>
+double batch_error(const Out& out, F scalar) {
+  double worst = 0;
+  for (Eigen::Index j = 0; j < out.cols(); ++j) {
+    const auto want = scalar(j);
+    if (want.size() != out.rows()) return std::numeric_limits<double>::infinity();
+    const double scale = std::max(1.0, double(want.template cast<double>().norm()));
+    const double e = double((out.col(j).template cast<double>() - want.template cast<double>()).norm()) / scale;
+    if (std::isnan(e)) return e;
+    worst = std::max(worst, e);
+  }
+  return worst;
 }
 
 /// The functions of one header, which the checks take by name.

@@ -388,6 +388,86 @@ std::string total_mass_text(const Unit& unit, const CodePrinter& printer) {
                      constant ? " (a constant)" : ", a function of Params", printer.print(mass));
 }
 
+/// NAME_batch of a function: the function at many states, a state to each SIMD lane of
+/// detail::Lanes (templates/cpp/header_support.hpp), the scalar function instantiated on them.
+/// Input k's column j is state j; column j of the result is state j's results, each matrix column
+/// by column, a struct's members in its order.
+std::string batch_function(const ir::Signature& spec) {
+  const std::string& name = spec.name;
+  std::string rows, layout;
+  for (const ir::Result& r : spec.results) {
+    const std::string entries = r.cols == ir::Size::one ? size_text(r.rows) : fmt::format("{} * {}", size_text(r.rows), size_text(r.cols));
+    if (!layout.empty()) layout += ", then ";
+    layout += spec.results.size() > 1 ? r.name : (r.cols == ir::Size::one ? std::string("its entries") : "its entries column by column");
+    layout += fmt::format(" ({})", entries);
+    rows += (rows.empty() ? "" : " + ") + entries;
+  }
+  std::string parameters = spec.per_frame ? "int Frame = 0, " : "";
+  std::string args, gathers, call_args, inputs_doc, checks;
+  for (const ir::Input in : spec.inputs) {
+    const Input kind = input_kind(in);
+    const std::string arg = ir::name(in);
+    parameters += fmt::format("class {}, ", kind.parameter);
+    args += fmt::format("const Eigen::MatrixBase<{}>& {}, ", kind.parameter, arg);
+    std::string lane_type = kind.type;
+    lane_type.replace(lane_type.find("<S>"), 3, "<L>");
+    gathers += fmt::format("    {} {}_lanes;\n    detail::gather({}_lanes, {}, first, m);\n", lane_type, arg, arg, arg);
+    call_args += (call_args.empty() ? "" : ", ") + arg + "_lanes";
+    inputs_doc += fmt::format("{}{} ({} x N)", inputs_doc.empty() ? "" : ", ", arg, kind.size);
+    checks += fmt::format("  eigen_assert({}.rows() == {} && {}.cols() == n);\n", arg, kind.size, arg);
+  }
+  if (spec.params) {
+    parameters += "class P = Params, ";
+    args += "const P& p = P{}";
+    call_args += ", p";
+  } else {
+    args.resize(args.size() - 2);
+  }
+  const std::string first_input = ir::name(spec.inputs.at(0));
+  parameters += fmt::format("class S = typename {}::Scalar", input_kind(spec.inputs.at(0)).parameter);
+  std::string scatters;
+  if (spec.results.size() == 1) {
+    scatters = "    detail::scatter(out, 0, first, m, r);\n";
+  } else {
+    std::string row = "0";
+    for (const ir::Result& r : spec.results) {
+      scatters += fmt::format("    detail::scatter(out, {}, first, m, r.{});\n", row, r.name);
+      const std::string entries = r.cols == ir::Size::one ? size_text(r.rows) : fmt::format("{} * {}", size_text(r.rows), size_text(r.cols));
+      row = row == "0" ? entries : row + " + " + entries;
+    }
+  }
+  return fmt::format(
+      "/// {0} at N states at once: {1}, column j state j. Column j of the result is state j's:\n"
+      "/// {2}. In SIMD lanes, detail::batch_lanes<S> states at a time; any N.\n"
+      "template <{3}>\n"
+      "Eigen::Matrix<S, {4}, Eigen::Dynamic> {0}_batch({5}) {{\n"
+      "  static_assert(std::is_floating_point<S>::value, \"{0}_batch: of float or double\");\n"
+      "  using L = detail::Lanes<S, detail::batch_lanes<S>>;\n"
+      "  const std::ptrdiff_t n = {6}.cols();\n"
+      "{7}"
+      "  Eigen::Matrix<S, {4}, Eigen::Dynamic> out({4}, n);\n"
+      "  for (std::ptrdiff_t first = 0; first < n; first += L::width) {{\n"
+      "    const int m = detail::lanes_used<L>(n - first);\n"
+      "{8}"
+      "    const auto r = {0}{9}({10});\n"
+      "{11}"
+      "  }}\n"
+      "  return out;\n"
+      "}}\n\n",
+      name, inputs_doc, layout, parameters, spec.results.size() > 1 ? "(" + rows + ")" : rows, args, first_input, checks, gathers,
+      spec.per_frame ? "<Frame>" : "", call_args, scatters);
+}
+
+/// The batch forms (batch_function) of every function the header defines, after them.
+std::string batch_text(const Unit& unit) {
+  std::string out;
+  for (const ir::HeaderFunction& f : unit.functions)
+    if (!f.routines.empty()) out += batch_function(*f.signature);
+  if (out.empty()) return "";
+  return "// ---------------------------------------------------------------------------------------------\n"
+         "// Batches: each function above at many states at once (detail::Lanes).\n\n" + out;
+}
+
 /// The structs the functions return (ir::result_structs), for the template's $result_structs$.
 std::string result_structs_text() {
   std::string out;
@@ -509,6 +589,7 @@ std::string CppBackend::text(const Unit& unit) const {
     op_table += section.op_table;
     regressor_constants = section.constants;
   }
+  definitions += batch_text(unit);
   while (!declarations.empty() && declarations.back() == '\n') declarations.pop_back();
 
   std::string velocity_parent;
