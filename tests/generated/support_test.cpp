@@ -22,6 +22,14 @@
 namespace support {
 #include "../../templates/cpp/header_support.hpp"
 }  // namespace support
+// Again as a header compiled without GCC's vector extensions has it (EOMGEN_NO_VECTOR_EXTENSIONS:
+// the batches' lanes an array), for the lanes' tests.
+#undef EOMGEN_LANE_VECTORS
+#define EOMGEN_NO_VECTOR_EXTENSIONS
+namespace support_arrays {
+#include "../../templates/cpp/header_support.hpp"
+}  // namespace support_arrays
+#undef EOMGEN_NO_VECTOR_EXTENSIONS
 
 namespace {
 
@@ -198,11 +206,14 @@ struct LaneColumn {
   static constexpr int cols() { return 1; }
 };
 
-/// Lanes<T, W>: each operation and function lane by lane equals T's, bit for bit; gather and
+/// Lanes<T, W> (L): each operation and function lane by lane equals T's, bit for bit; gather and
 /// scatter move states to lanes and back, the last group's unused lanes filled and never written.
-template <class T, int W>
+/// The lanes' functions by argument-dependent lookup, in L's namespace (vectors or arrays).
+template <class L>
 void check_lanes() {
-  using L = support::detail::Lanes<T, W>;
+  using T = decltype(L{}.lane(0));
+  constexpr int W = L::width;
+  static_assert(sizeof(L) == sizeof(T) * W, "a lane group is its W values");
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-4, 4);
   L a, b;
@@ -216,8 +227,8 @@ void check_lanes() {
   compound -= a;
   compound /= b;
   L s, c;
-  support::detail::sin_cos(a, s, c);
-  const L root = sqrt(b), magnitude = abs(a), sine = sin(a), cosine = cos(a), signs = support::detail::sign(a);
+  sin_cos(a, s, c);
+  const L root = sqrt(b), magnitude = abs(a), sine = sin(a), cosine = cos(a), signs = sign(a);
   for (int l = 0; l < W; ++l) {
     CAPTURE(l);
     const T x = a.lane(l), y = b.lane(l);
@@ -254,23 +265,29 @@ void check_lanes() {
     const int m = support::detail::lanes_used<L>(n - first);
     CHECK(m == (first + W <= n ? W : n - first));
     LaneColumn<L, rows> column;
-    support::detail::gather(column, in, first, m);
+    gather(column, in, first, m);
     for (int r = 0; r < rows; ++r)
       for (int l = 0; l < W; ++l) CHECK(column[r].lane(l) == in(r, first + (l < m ? l : 0)));
-    support::detail::scatter(out, 0, first, m, column);
+    scatter(out, 0, first, m, column);
   }
   CHECK(out.x == in.x);
 }
 
 }  // namespace
 
-TEST_CASE("the batches' lanes: arithmetic, sqrt, abs, sin, cos and sign lane by lane as the scalar's; gather and scatter") {
+TEST_CASE("the batches' lanes, vectors and arrays: arithmetic, sqrt, abs, sin, cos and sign lane by lane as the scalar's; gather and scatter") {
   MESSAGE("lanes of a batch here: " << support::detail::batch_lanes<double> << " doubles, " << support::detail::batch_lanes<float>
                                     << " floats");
-  check_lanes<double, support::detail::batch_lanes<double>>();
-  check_lanes<double, 2>();
-  check_lanes<double, 4>();
-  check_lanes<double, 8>();
-  check_lanes<float, support::detail::batch_lanes<float>>();
-  check_lanes<float, 16>();
+  using support::detail::batch_lanes;
+  using support::detail::Lanes;
+  check_lanes<Lanes<double, batch_lanes<double>>>();
+  check_lanes<Lanes<double, 2>>();
+  check_lanes<Lanes<double, 4>>();
+  check_lanes<Lanes<double, 8>>();
+  check_lanes<Lanes<float, batch_lanes<float>>>();
+  check_lanes<Lanes<float, 16>>();
+  // Without the vector extensions: an array per lane group, lane by lane.
+  check_lanes<support_arrays::detail::Lanes<double, 4>>();
+  check_lanes<support_arrays::detail::Lanes<double, 3>>();
+  check_lanes<support_arrays::detail::Lanes<float, 8>>();
 }
