@@ -19,6 +19,12 @@ std::string call_text(const ir::Signature& s) {
   return s.name + (s.per_frame ? "<Frame = 0>" : "") + "(" + args + ")";
 }
 
+/// An input's fixed-size type in the header: Configuration<S>, Wrench<S> or Vector<S>.
+const char* input_type(ir::Input in) {
+  const ir::Size size = ir::size(in);
+  return size == ir::Size::nq ? "Configuration<S>" : size == ir::Size::six ? "Wrench<S>" : "Vector<S>";
+}
+
 /// A header file of `head` and the macro `define` whose body is `lines`, the backslashes aligned.
 std::string macro_file(const std::string& head, const std::string& define, const std::vector<std::string>& lines) {
   std::size_t width = define.size() + 8;
@@ -44,11 +50,7 @@ std::vector<std::string> binding_lines(const std::vector<ir::Signature>& signatu
   for (const ir::Signature& s : signatures) {
     // The inputs converted to the header's fixed-size types, in the signature's order.
     std::string args;
-    for (std::size_t k = 0; k < s.inputs.size(); ++k) {
-      const ir::Size size = ir::size(s.inputs[k]);
-      const char* type = size == ir::Size::nq ? "Configuration<S>" : size == ir::Size::six ? "Wrench<S>" : "Vector<S>";
-      args += fmt::format("{}{}(x[{}])", k ? ", " : "", type, k);
-    }
+    for (std::size_t k = 0; k < s.inputs.size(); ++k) args += fmt::format("{}{}(x[{}])", k ? ", " : "", input_type(s.inputs[k]), k);
     std::string results;
     for (const ir::Result& r : s.results)
       results += fmt::format("{}as_mat(r{})", results.empty() ? "" : ", ", s.results.size() > 1 ? "." + r.name : "");
@@ -103,9 +105,8 @@ std::vector<std::string> batch_lines(const std::vector<ir::Signature>& signature
       if (size == ir::Size::nq) whole = "q";
       else if (size == ir::Size::six) whole = "F";
       else whole = fmt::format("v.middleCols({} * n, n)", velocity++);
-      const char* type = size == ir::Size::nq ? "Configuration<S>" : size == ir::Size::six ? "Wrench<S>" : "Vector<S>";
       batch_args += (batch_args.empty() ? "" : ", ") + whole;
-      args += fmt::format("{}{}({}.col(j))", args.empty() ? "" : ", ", type, whole);
+      args += fmt::format("{}{}({}.col(j))", args.empty() ? "" : ", ", input_type(in), whole);
     }
     std::string results;
     for (const ir::Result& r : s.results) results += fmt::format("{}r{}", results.empty() ? "" : ", ", s.results.size() > 1 ? "." + r.name : "");

@@ -394,12 +394,16 @@ std::string total_mass_text(const Unit& unit, const CodePrinter& printer) {
 /// by column, a struct's members in its order.
 std::string batch_function(const ir::Signature& spec) {
   const std::string& name = spec.name;
-  std::string rows, layout;
+  // Each result's entries ("dof * dof"), its first row in a column of the batch ("0", "dof * dof")
+  // and the rows of all ("dof * dof + dof * dof").
+  std::string rows, layout, scatters;
   for (const ir::Result& r : spec.results) {
     const std::string entries = r.cols == ir::Size::one ? size_text(r.rows) : fmt::format("{} * {}", size_text(r.rows), size_text(r.cols));
     if (!layout.empty()) layout += ", then ";
     layout += spec.results.size() > 1 ? r.name : (r.cols == ir::Size::one ? std::string("its entries") : "its entries column by column");
     layout += fmt::format(" ({})", entries);
+    scatters += fmt::format("    detail::scatter(out, {}, first, m, r{});\n", rows.empty() ? "0" : rows,
+                            spec.results.size() > 1 ? "." + r.name : "");
     rows += (rows.empty() ? "" : " + ") + entries;
   }
   std::string parameters = spec.per_frame ? "int Frame = 0, " : "";
@@ -425,17 +429,6 @@ std::string batch_function(const ir::Signature& spec) {
   }
   const std::string first_input = ir::name(spec.inputs.at(0));
   parameters += fmt::format("class S = typename {}::Scalar", input_kind(spec.inputs.at(0)).parameter);
-  std::string scatters;
-  if (spec.results.size() == 1) {
-    scatters = "    detail::scatter(out, 0, first, m, r);\n";
-  } else {
-    std::string row = "0";
-    for (const ir::Result& r : spec.results) {
-      scatters += fmt::format("    detail::scatter(out, {}, first, m, r.{});\n", row, r.name);
-      const std::string entries = r.cols == ir::Size::one ? size_text(r.rows) : fmt::format("{} * {}", size_text(r.rows), size_text(r.cols));
-      row = row == "0" ? entries : row + " + " + entries;
-    }
-  }
   return fmt::format(
       "/// {0} at N states at once: {1}, column j state j. Column j of the result is state j's:\n"
       "/// {2}. In SIMD lanes, detail::batch_lanes<S> states at a time; any N.\n"
