@@ -4,6 +4,7 @@
 #include <string>
 
 #include "error.hpp"
+#include "symbolic/newton_euler.hpp"
 #include "symbolic/structured.hpp"
 #include "symbolic/trig.hpp"
 
@@ -24,13 +25,9 @@ struct Context {
   }
 };
 
-ex dot(const GiNaC::matrix& a, const GiNaC::matrix& b) {
-  ex s = 0;
-  for (unsigned k = 0; k < a.rows(); ++k) s += a(k, 0) * b(k, 0);
-  return s;
-}
-
 }  // namespace
+
+using detail::dot;
 
 Equations derive_closed_form(const model::Model& model, bool force, const Progress& progress) {
   const auto stage = [&](const std::string& what, int i, int n) {
