@@ -20,23 +20,23 @@
 //   0 end_effector, fixed in link2 (F_tip's frame)
 //
 // Operations per call (straight-line code after common-subexpression elimination):
-//   mass_matrix                  4 add, 11 mul, 1 sin or cos
-//   coriolis_vector              2 add, 9 mul, 1 sin or cos
-//   coriolis_matrix              5 add, 13 mul, 1 sin or cos
-//   gravity_vector               3 add, 8 mul, 2 sin/cos pairs
-//   inverse_dynamics             12 add, 25 mul, 2 sin/cos pairs
-//   forward_dynamics             15 add, 30 mul, 2 div, 2 sin/cos pairs
-//   kinetic_energy               4 add, 13 mul, 1 sin/cos pair
-//   potential_energy             3 add, 9 mul, 2 sin/cos pairs
+//   mass_matrix                  2 add, 3 mul, 1 sin or cos; given the Params, also 2 add, 8 mul of the Params alone
+//   coriolis_vector              2 add, 6 mul, 1 sin or cos; given the Params, also 0 add, 2 mul of the Params alone
+//   coriolis_matrix              5 add, 9 mul, 1 sin or cos; given the Params, also 0 add, 4 mul of the Params alone
+//   gravity_vector               2 add, 6 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul of the Params alone
+//   inverse_dynamics             10 add, 17 mul, 2 sin/cos pairs; given the Params, also 2 add, 8 mul of the Params alone
+//   forward_dynamics             12 add, 20 mul, 2 div, 2 sin/cos pairs; given the Params, also 3 add, 10 mul of the Params alone
+//   kinetic_energy               4 add, 11 mul, 1 sin/cos pair; given the Params, also 0 add, 2 mul of the Params alone
+//   potential_energy             3 add, 8 mul, 2 sin/cos pairs; given the Params, also 0 add, 1 mul of the Params alone
 //   friction_torque              0 add, 0 mul
-//   nonlinear_effects            6 add, 14 mul, 2 sin/cos pairs
-//   dynamics_terms               10 add, 24 mul, 2 sin/cos pairs
-//   inverse_dynamics_derivatives 13 add, 10 mul, 2 sin/cos pairs, 17 four-lane multiply-adds
-//   forward_dynamics_derivatives 26 add, 35 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds
-//   center_of_mass               7 add, 16 mul, 1 div, 2 sin/cos pairs
-//   center_of_mass_jacobian      7 add, 18 mul, 1 div, 2 sin/cos pairs
-//   centroidal_momentum_matrix   21 add, 43 mul, 1 div, 2 sin/cos pairs
-//   centroidal_momentum_bias     17 add, 41 mul, 1 div, 2 sin/cos pairs
+//   nonlinear_effects            5 add, 11 mul, 2 sin/cos pairs; given the Params, also 1 add, 3 mul of the Params alone
+//   dynamics_terms               7 add, 14 mul, 2 sin/cos pairs; given the Params, also 3 add, 10 mul of the Params alone
+//   inverse_dynamics_derivatives 12 add, 8 mul, 2 sin/cos pairs, 17 four-lane multiply-adds; given the Params, also 1 add, 2 mul of the Params alone
+//   forward_dynamics_derivatives 23 add, 26 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds; given the Params, also 3 add, 9 mul of the Params alone
+//   center_of_mass               6 add, 14 mul, 2 sin/cos pairs; given the Params, also 1 add, 1 mul, 1 div of the Params alone
+//   center_of_mass_jacobian      5 add, 15 mul, 2 sin/cos pairs; given the Params, also 2 add, 3 mul, 1 div of the Params alone
+//   centroidal_momentum_matrix   17 add, 31 mul, 2 sin/cos pairs; given the Params, also 4 add, 11 mul, 1 div of the Params alone
+//   centroidal_momentum_bias     16 add, 37 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul, 1 div of the Params alone
 //   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -87,8 +87,75 @@ template <class S> struct ParamsOf {
   S L1 = S(1.0);  // m: length of link 1
   S L2 = S(1.0);  // m: length of link 2
   S g = S(9.81);  // m/s^2: gravitational acceleration
+  /// f(name, value) for each parameter, in the order above: to set them, or read them, by name.
+  template <class F> void for_each([[maybe_unused]] F&& f) { f("m1", m1); f("m2", m2); f("L1", L1); f("L2", L2); f("g", g); }
+  template <class F> void for_each([[maybe_unused]] F&& f) const { f("m1", m1); f("m2", m2); f("L1", L1); f("L2", L2); f("g", g); }
 };
 using Params = ParamsOf<double>;
+
+/// What the functions compute from the Params alone (23 values here: products of
+/// parameters, centres of mass of first moments, inertias regrouped over links), done once. Every
+/// function takes a PreparedOf<T> where it takes a ParamsOf<T>, with the same result, and reads the
+/// values instead of computing them: make it when the Params change (prepare(p), or set(p)) and
+/// pass it at every call. Each function's comment says what a call given the Params adds.
+constexpr int num_prepared = 23;  // PreparedOf's values
+constexpr int num_prepared_storage = num_prepared > 0 ? num_prepared : 1;
+template <class S> class PreparedOf {
+ public:
+  using Scalar = S;
+  PreparedOf() { set(ParamsOf<S>{}); }
+  explicit PreparedOf(const ParamsOf<S>& p) { set(p); }
+  /// Computes the values for the Params p.
+  void set([[maybe_unused]] const ParamsOf<S>& p) {
+    params_ = p;
+    values_[0] = -(S(p.m1) + S(p.m2)) * S(p.L1);
+    values_[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    values_[2] = -S(p.L2) * S(p.m2);
+    values_[3] = -S(p.g);
+    values_[4] = S(0.5) * S(p.m1);
+    values_[5] = S(0.5) * S(p.m2);
+    values_[6] = S(2.0) * S(p.L1);
+    values_[7] = S(p.L1) * S(p.m1);
+    values_[8] = S(p.L2) * S(p.m2);
+    values_[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    values_[10] = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
+    values_[11] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
+    values_[12] = S(p.L1);
+    values_[13] = S(p.L2);
+    values_[14] = S(1.0) / (S(p.m1) + S(p.m2));
+    values_[15] = S(p.g);
+    values_[16] = S(p.m2);
+    values_[17] = -values_[1];
+    values_[18] = -values_[2];
+    values_[19] = S(2.0) * values_[2];
+    values_[20] = S(2.0) * S(p.L1) * values_[2];
+    values_[21] = S(p.L1) * values_[2];
+    values_[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + values_[9];
+  }
+  /// The Params it was made for.
+  const ParamsOf<S>& params() const { return params_; }
+  /// The values, as the functions read them.
+  const S* values() const { return values_; }
+
+ private:
+  ParamsOf<S> params_;
+  S values_[num_prepared_storage] = {};
+};
+using Prepared = PreparedOf<double>;
+
+/// The Params' values computed once, for every function to take in place of p.
+template <class S> PreparedOf<S> prepare(const ParamsOf<S>& p) { return PreparedOf<S>(p); }
+
+namespace detail {
+template <class P> struct is_prepared : std::false_type {};
+template <class S> struct is_prepared<PreparedOf<S>> : std::true_type {};
+/// The Params of a ParamsOf or of a PreparedOf.
+template <class S> const ParamsOf<S>& params_of(const ParamsOf<S>& p) { return p; }
+template <class S> const ParamsOf<S>& params_of(const PreparedOf<S>& p) { return p.params(); }
+/// The values a function reads: a Prepared's, or those it computes into `local` from Params.
+template <class T, class S> const T* prepared_values(const PreparedOf<T>& p, S*) { return p.values(); }
+template <class T, class S> const S* prepared_values(const ParamsOf<T>&, S* local) { return local; }
+}  // namespace detail
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -113,42 +180,42 @@ template <class S> struct ForwardDynamicsDerivatives {
 };
 
 /// M(q): the mass matrix, symmetric positive definite (composite rigid bodies on the DAG).
-/// 4 add, 11 mul, 1 sin or cos.
+/// 2 add, 3 mul, 1 sin or cos; given the Params, also 2 add, 8 mul of the Params alone.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 2 add, 9 mul, 1 sin or cos.
+/// 2 add, 6 mul, 1 sin or cos; given the Params, also 0 add, 2 mul of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd of Newton-Euler's c, as rows on the DAG).
-/// 5 add, 13 mul, 1 sin or cos.
+/// 5 add, 9 mul, 1 sin or cos; given the Params, also 0 add, 4 mul of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Newton-Euler on the DAG).
-/// 3 add, 8 mul, 2 sin/cos pairs.
+/// 2 add, 6 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul of the Params alone.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 12 add, 25 mul, 2 sin/cos pairs.
+/// 10 add, 17 mul, 2 sin/cos pairs; given the Params, also 2 add, 8 mul of the Params alone.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 15 add, 30 mul, 2 div, 2 sin/cos pairs.
+/// 12 add, 20 mul, 2 div, 2 sin/cos pairs; given the Params, also 3 add, 10 mul of the Params alone.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 4 add, 13 mul, 1 sin/cos pair.
+/// 4 add, 11 mul, 1 sin/cos pair; given the Params, also 0 add, 2 mul of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// P(q): gravity's potential energy, zero at the base origin.
-/// 3 add, 9 mul, 2 sin/cos pairs.
+/// 3 add, 8 mul, 2 sin/cos pairs; given the Params, also 0 add, 1 mul of the Params alone.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 S potential_energy(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
@@ -158,42 +225,42 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 6 add, 14 mul, 2 sin/cos pairs.
+/// 5 add, 11 mul, 2 sin/cos pairs; given the Params, also 1 add, 3 mul of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M: composite rigid bodies, h: Newton-Euler on the DAG).
-/// 10 add, 24 mul, 2 sin/cos pairs.
+/// 7 add, 14 mul, 2 sin/cos pairs; given the Params, also 3 add, 10 mul of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
-/// 13 add, 10 mul, 2 sin/cos pairs, 17 four-lane multiply-adds.
+/// 12 add, 8 mul, 2 sin/cos pairs, 17 four-lane multiply-adds; given the Params, also 1 add, 2 mul of the Params alone.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 26 add, 35 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds.
+/// 23 add, 26 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds; given the Params, also 3 add, 9 mul of the Params alone.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.
-/// 7 add, 16 mul, 1 div, 2 sin/cos pairs.
+/// 6 add, 14 mul, 2 sin/cos pairs; given the Params, also 1 add, 1 mul, 1 div of the Params alone.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_com(q): the centre of mass's velocity in {0} is J_com qd.
-/// 7 add, 18 mul, 1 div, 2 sin/cos pairs.
+/// 5 add, 15 mul, 2 sin/cos pairs; given the Params, also 2 add, 3 mul, 1 div of the Params alone.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, dof> center_of_mass_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// A_G(q): h_G = A_G qd, the momentum (angular, linear) about the centre of mass in axes parallel to {0}.
-/// 21 add, 43 mul, 1 div, 2 sin/cos pairs.
+/// 17 add, 31 mul, 2 sin/cos pairs; given the Params, also 4 add, 11 mul, 1 div of the Params alone.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> centroidal_momentum_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Adot_G(q, qd) qd: the rate of h_G is A_G qdd + Adot_G qd.
-/// 17 add, 41 mul, 1 div, 2 sin/cos pairs.
+/// 16 add, 37 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul, 1 div of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> centroidal_momentum_bias(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -744,12 +811,20 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   using std::cos;
   using std::sin;
   Matrix<S> M = Matrix<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[6] = S(2.0) * S(p.L1);
+    pv_local[8] = S(p.L2) * S(p.m2);
+    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+  }
+  M(1, 1) = S(pv[9]);
   const S c2 = cos(q[1]);
-  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t1 = S(p.L2) * S(p.m2) * c2;
-  M(0, 0) = S(2.0) * S(p.L1) * t1 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
-  M(0, 1) = S(p.L1) * t1 + t0;
-  M(1, 1) = t0;
+  const S t1 = S(pv[8]) * c2;
+  M(0, 0) = S(pv[22]) + S(pv[6]) * t1;
+  M(0, 1) = S(pv[12]) * t1 + S(pv[9]);
   M(1, 0) = M(0, 1);
   return M;
 }
@@ -767,11 +842,16 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::cos;
   using std::sin;
   Vector<S> c = Vector<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[21] = S(p.L1) * S(pv[2]);
+  }
   const S s2 = sin(q[1]);
   const S t0 = qd[0] + qd[1];
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -S(p.L1) * qd[0] * qd[0] * s2 * t1;
-  c(0) = S(p.L1) * s2 * t0 * t0 * t1 + t2;
+  const S t2 = -S(pv[21]) * qd[0] * qd[0] * s2;
+  c(0) = S(pv[21]) * s2 * t0 * t0 + t2;
   c(1) = t2;
   return c;
 }
@@ -789,12 +869,19 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::cos;
   using std::sin;
   Matrix<S> C = Matrix<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[19] = S(2.0) * S(pv[2]);
+    pv_local[20] = S(2.0) * S(p.L1) * S(pv[2]);
+  }
   const S s2 = sin(q[1]);
-  const S t0 = S(p.L1) * s2;
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -S(2.0) * S(p.L1) * qd[0] * s2 * t1;
+  const S t0 = S(pv[12]) * s2;
+  const S t2 = -S(pv[20]) * qd[0] * s2;
   const S t3 = qd[0] + qd[1];
-  const S t4 = S(2.0) * t1 * t3;
+  const S t4 = S(pv[19]) * t3;
   const S t5 = t0 * t4 + t2;
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
@@ -819,15 +906,22 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   using std::cos;
   using std::sin;
   Vector<S> g = Vector<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[8] = S(p.L2) * S(p.m2);
+    pv_local[15] = S(p.g);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(p.g) * c1;
-  const S t1 = S(p.g) * s1 * s2 + c2 * t0;
-  const S t2 = -S(p.L2) * S(p.m2) * t1;
-  g(0) = t2 - (S(p.m1) + S(p.m2)) * S(p.L1) * t0;
+  const S t0 = -S(pv[15]) * c1;
+  const S t1 = S(pv[15]) * s1 * s2 + c2 * t0;
+  const S t2 = -S(pv[8]) * t1;
+  g(0) = t2 - S(pv[1]) * t0;
   g(1) = t2;
   return g;
 }
@@ -849,21 +943,29 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::cos;
   using std::sin;
   Vector<S> tau = Vector<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[10] = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[15] = S(p.g);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(p.g) * c1;
-  const S t1 = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
-  const S t2 = -(S(p.m1) + S(p.m2)) * S(p.L1) * t0 - qdd[0] * t1;
-  const S t3 = -S(p.L2) * S(p.m2);
+  const S t0 = -S(pv[15]) * c1;
+  const S t2 = -S(pv[10]) * qdd[0] - S(pv[1]) * t0;
   const S t4 = qdd[0] + qdd[1];
-  const S t5 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 + (S(p.L1) * qdd[0] - t0) * c2;
-  const S t6 = S(p.L2) * S(p.L2) * S(p.m2) * t4 - t3 * t5;
+  const S t5 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 + (S(pv[12]) * qdd[0] - t0) * c2;
+  const S t6 = S(pv[9]) * t4 - S(pv[2]) * t5;
   const S t7 = qd[0] + qd[1];
-  const S t8 = s2 * t3 * t7 * t7 - c2 * t3 * t4;
-  tau(0) = S(p.L1) * t8 + t2 + t6;
+  const S t8 = S(pv[2]) * s2 * t7 * t7 - S(pv[2]) * c2 * t4;
+  tau(0) = S(pv[12]) * t8 + t2 + t6;
   tau(1) = t6;
   return tau;
 }
@@ -885,25 +987,35 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::cos;
   using std::sin;
   Vector<S> qdd = Vector<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[6] = S(2.0) * S(p.L1);
+    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[15] = S(p.g);
+    pv_local[21] = S(p.L1) * S(pv[2]);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
   const S t0 = qd[0] + qd[1];
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -S(p.g) * c1;
-  const S t3 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t2;
-  const S t4 = -t1 * t3;
-  const S t5 = S(p.L1) * s2 * t0 * t0 * t1 + t4 - (S(p.m1) + S(p.m2)) * S(p.L1) * t2;
+  const S t2 = -S(pv[15]) * c1;
+  const S t3 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 - c2 * t2;
+  const S t4 = -S(pv[2]) * t3;
+  const S t5 = S(pv[21]) * s2 * t0 * t0 + t4 - S(pv[1]) * t2;
   const S t6 = tau[0] - t5;
-  const S t7 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t8 = -c2 * t1;
-  const S t9 = S(2.0) * S(p.L1) * t8 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t7;
+  const S t8 = -S(pv[2]) * c2;
+  const S t9 = S(pv[22]) + S(pv[6]) * t8;
   const S t10 = S(1.0) / t9;
-  const S t11 = (S(p.L1) * t8 + t7) * t10;
+  const S t11 = (S(pv[12]) * t8 + S(pv[9])) * t10;
   const S t12 = tau[1] - t11 * t6 - t4;
-  const S t13 = -t12 / (t11 * t11 * t9 - t7);
+  const S t13 = t12 / (S(pv[9]) - t11 * t11 * t9);
   qdd(0) = t10 * t6 - t11 * t13;
   qdd(1) = t13;
   return qdd;
@@ -921,14 +1033,22 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   eigen_assert(qd.size() == nv);
   using std::cos;
   using std::sin;
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[4] = S(0.5) * S(p.m1);
+    pv_local[5] = S(0.5) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(p.L1) * qd[0];
-  const S t1 = S(p.L1) * qd[0] * s2;
+  const S t0 = S(pv[12]) * qd[0];
+  const S t1 = S(pv[12]) * qd[0] * s2;
   const S t2 = qd[0] + qd[1];
-  const S t3 = S(p.L1) * c2 * qd[0] + S(p.L2) * t2;
-  const S t4 = S(0.5) * (t1 * t1 + t3 * t3) * S(p.m2);
-  return S(S(0.5) * S(p.m1) * t0 * t0 + t4);
+  const S t3 = S(pv[12]) * c2 * qd[0] + S(pv[13]) * t2;
+  const S t4 = (t1 * t1 + t3 * t3) * S(pv[5]);
+  return S(S(pv[4]) * t0 * t0 + t4);
 }
 
 template <class Q, class P, class S>
@@ -939,14 +1059,23 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   eigen_assert(q.size() == nq);
   using std::cos;
   using std::sin;
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[7] = S(p.L1) * S(p.m1);
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+    pv_local[15] = S(p.g);
+    pv_local[16] = S(p.m2);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(p.g) * s1;
-  const S t1 = c2 * t0 - S(p.g) * c1 * s2;
-  return S(-(S(p.L1) * t0 + S(p.L2) * t1) * S(p.m2) - S(p.L1) * S(p.m1) * t0);
+  const S t0 = -S(pv[15]) * s1;
+  const S t1 = c2 * t0 - S(pv[15]) * c1 * s2;
+  return S(-(S(pv[12]) * t0 + S(pv[13]) * t1) * S(pv[16]) - S(pv[7]) * t0);
 }
 
 template <class Qd, class P, class S>
@@ -972,17 +1101,25 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   using std::cos;
   using std::sin;
   Vector<S> h = Vector<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[15] = S(p.g);
+    pv_local[21] = S(p.L1) * S(pv[2]);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
   const S t0 = qd[0] + qd[1];
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -S(p.g) * c1;
-  const S t3 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t2;
-  const S t4 = -t1 * t3;
-  h(0) = S(p.L1) * s2 * t0 * t0 * t1 + t4 - (S(p.m1) + S(p.m2)) * S(p.L1) * t2;
+  const S t2 = -S(pv[15]) * c1;
+  const S t3 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 - c2 * t2;
+  const S t4 = -S(pv[2]) * t3;
+  h(0) = S(pv[21]) * s2 * t0 * t0 + t4 - S(pv[1]) * t2;
   h(1) = t4;
   return h;
 }
@@ -1004,22 +1141,32 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   M.setZero();
   auto& h = result.h;
   h.setZero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[6] = S(2.0) * S(p.L1);
+    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[15] = S(p.g);
+    pv_local[21] = S(p.L1) * S(pv[2]);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+  }
+  M(1, 1) = S(pv[9]);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -c2 * t1;
+  const S t2 = -S(pv[2]) * c2;
   const S t3 = qd[0] + qd[1];
-  const S t4 = -S(p.g) * c1;
-  const S t5 = (S(p.L1) * qd[0] * qd[0] - S(p.g) * s1) * s2 - c2 * t4;
-  const S t6 = -t1 * t5;
-  M(0, 0) = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
-  M(0, 1) = S(p.L1) * t2 + t0;
-  M(1, 1) = t0;
-  h(0) = S(p.L1) * s2 * t1 * t3 * t3 + t6 - (S(p.m1) + S(p.m2)) * S(p.L1) * t4;
+  const S t4 = -S(pv[15]) * c1;
+  const S t5 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 - c2 * t4;
+  const S t6 = -S(pv[2]) * t5;
+  M(0, 0) = S(pv[22]) + S(pv[6]) * t2;
+  M(0, 1) = S(pv[12]) * t2 + S(pv[9]);
+  h(0) = S(pv[21]) * s2 * t3 * t3 + t6 - S(pv[1]) * t4;
   h(1) = t6;
   M(1, 0) = M(0, 1);
   return result;
@@ -1046,22 +1193,33 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   dtau_dq.setZero();
   auto& dtau_dqd = result.dtau_dqd;
   dtau_dqd.setZero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[0] = -(S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[3] = -S(p.g);
+    pv_local[12] = S(p.L1);
+    pv_local[15] = S(p.g);
+    pv_local[18] = -S(pv[2]);
+  }
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
-  detail::row_lane_add<0>(row5, S(S(p.L1)));
+  detail::row_lane_add<0>(row5, S(S(pv[12])));
   detail::Row<S, 4> row6;
   detail::row_zero(row6);
   detail::row_lane_add<0>(row6, S(1.0));
   detail::row_lane_add<2>(row6, S(1.0));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(pv[18])), row6);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L1) * qd[0];
-  const S t1 = -S(p.L2) * S(p.m2);
+  const S t0 = S(pv[12]) * qd[0];
   const S t2 = qd[0] + qd[1];
-  const S t3 = -t1 * t2;
+  const S t3 = -S(pv[2]) * t2;
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
   detail::row_lane_add<1>(row0, S(c1));
@@ -1075,34 +1233,32 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_zero(row3);
   detail::row_lane_add<3>(row3, S(-s2));
   detail::Row<S, 4> row4;
-  detail::row_set(row4, S(-S(p.g)), row1);
+  detail::row_set(row4, S(S(pv[3])), row1);
   detail::Row<S, 4> row7;
-  detail::row_set_lane<0>(row7, S(-S(p.g)), row0, S(t0));
+  detail::row_set_lane<0>(row7, S(S(pv[3])), row0, S(t0));
   detail::row_add(row7, S(qd[0]), row5);
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(qd[0] * t0 - S(p.g) * s1), row2);
-  detail::row_add(row8, S(S(p.L1) * qdd[0] + S(p.g) * c1), row3);
+  detail::row_set(row8, S(qd[0] * t0 - S(pv[15]) * s1), row2);
+  detail::row_add(row8, S(S(pv[12]) * qdd[0] + S(pv[15]) * c1), row3);
   detail::row_add(row8, S(-c2), row4);
   detail::row_add(row8, S(s2), row7);
-  detail::Row<S, 4> row9;
-  detail::row_set(row9, S(-t1), row6);
   detail::Row<S, 4> row10;
   detail::row_set(row10, S(-t3), row6);
   detail::row_add(row10, S(-t2), row9);
   detail::Row<S, 4> row11;
   detail::row_set(row11, S(-t2 * t3), row2);
-  detail::row_add(row11, S(-(qdd[0] + qdd[1]) * t1), row3);
+  detail::row_add(row11, S(-(qdd[0] + qdd[1]) * S(pv[2])), row3);
   detail::row_add(row11, S(s2), row10);
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(-(S(p.m1) + S(p.m2)) * S(p.L1)), row4);
-  detail::row_add(row12, S(-t1), row8);
-  detail::row_add(row12, S(S(p.L1)), row11);
+  detail::row_set(row12, S(S(pv[0])), row4);
+  detail::row_add(row12, S(S(pv[18])), row8);
+  detail::row_add(row12, S(S(pv[12])), row11);
   dtau_dqd(0, 0) = row12.v[0];
   dtau_dqd(0, 1) = row12.v[2];
   dtau_dq(0, 0) = row12.v[1];
   dtau_dq(0, 1) = row12.v[3];
   detail::Row<S, 4> row13;
-  detail::row_set(row13, S(-t1), row8);
+  detail::row_set(row13, S(S(pv[18])), row8);
   dtau_dqd(1, 0) = row13.v[0];
   dtau_dqd(1, 1) = row13.v[2];
   dtau_dq(1, 0) = row13.v[1];
@@ -1133,35 +1289,48 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   dqdd_dqd.setZero();
   auto& dqdd_dtau = result.dqdd_dtau;
   dqdd_dtau.setZero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[3] = -S(p.g);
+    pv_local[6] = S(2.0) * S(p.L1);
+    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[15] = S(p.g);
+    pv_local[17] = -S(pv[1]);
+    pv_local[18] = -S(pv[2]);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+  }
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
-  detail::row_lane_add<0>(row5, S(S(p.L1)));
+  detail::row_lane_add<0>(row5, S(S(pv[12])));
   detail::Row<S, 4> row6;
   detail::row_zero(row6);
   detail::row_lane_add<0>(row6, S(1.0));
   detail::row_lane_add<2>(row6, S(1.0));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(pv[18])), row6);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -c2 * t1;
-  const S t3 = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
+  const S t2 = -S(pv[2]) * c2;
+  const S t3 = S(pv[22]) + S(pv[6]) * t2;
   const S t4 = S(1.0) / t3;
-  const S t5 = (S(p.L1) * t2 + t0) * t4;
-  const S t6 = S(1.0) / (t0 - t3 * t5 * t5);
+  const S t5 = (S(pv[12]) * t2 + S(pv[9])) * t4;
+  const S t6 = S(1.0) / (S(pv[9]) - t3 * t5 * t5);
   const S t7 = -t5 * t6;
-  const S t8 = S(p.L1) * qd[0];
-  const S t9 = qd[0] * t8 - S(p.g) * s1;
-  const S t10 = -S(p.g) * c1;
+  const S t8 = S(pv[12]) * qd[0];
+  const S t9 = qd[0] * t8 - S(pv[15]) * s1;
+  const S t10 = -S(pv[15]) * c1;
   const S t11 = qd[0] + qd[1];
-  const S t12 = -t1 * t11;
+  const S t12 = -S(pv[2]) * t11;
   const S t13 = -t11 * t12;
-  const S t14 = (S(p.m1) + S(p.m2)) * S(p.L1);
-  const S t15 = (c2 * t10 - s2 * t9) * t1;
-  const S t16 = S(p.L1) * s2 * t13 + t15 - t10 * t14;
+  const S t15 = (c2 * t10 - s2 * t9) * S(pv[2]);
+  const S t16 = S(pv[12]) * s2 * t13 + t15 - S(pv[1]) * t10;
   const S t17 = tau[0] - t16;
   const S t18 = -(t15 + t17 * t5 - tau[1]) * t6;
   const S t19 = t17 * t4 - t18 * t5;
@@ -1182,30 +1351,28 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_zero(row3);
   detail::row_lane_add<3>(row3, S(-s2));
   detail::Row<S, 4> row4;
-  detail::row_set(row4, S(-S(p.g)), row1);
+  detail::row_set(row4, S(S(pv[3])), row1);
   detail::Row<S, 4> row7;
-  detail::row_set_lane<0>(row7, S(-S(p.g)), row0, S(t8));
+  detail::row_set_lane<0>(row7, S(S(pv[3])), row0, S(t8));
   detail::row_add(row7, S(qd[0]), row5);
   detail::Row<S, 4> row8;
   detail::row_set(row8, S(t9), row2);
-  detail::row_add(row8, S(S(p.L1) * t19 - t10), row3);
+  detail::row_add(row8, S(S(pv[12]) * t19 - t10), row3);
   detail::row_add(row8, S(-c2), row4);
   detail::row_add(row8, S(s2), row7);
-  detail::Row<S, 4> row9;
-  detail::row_set(row9, S(-t1), row6);
   detail::Row<S, 4> row10;
   detail::row_set(row10, S(-t12), row6);
   detail::row_add(row10, S(-t11), row9);
   detail::Row<S, 4> row11;
   detail::row_set(row11, S(t13), row2);
-  detail::row_add(row11, S(-(t18 + t19) * t1), row3);
+  detail::row_add(row11, S(-(t18 + t19) * S(pv[2])), row3);
   detail::row_add(row11, S(s2), row10);
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(-t14), row4);
-  detail::row_add(row12, S(-t1), row8);
-  detail::row_add(row12, S(S(p.L1)), row11);
+  detail::row_set(row12, S(S(pv[17])), row4);
+  detail::row_add(row12, S(S(pv[18])), row8);
+  detail::row_add(row12, S(S(pv[12])), row11);
   detail::Row<S, 4> row13;
-  detail::row_set(row13, S(-t1), row8);
+  detail::row_set(row13, S(S(pv[18])), row8);
   detail::Row<S, 4> row14;
   detail::row_set(row14, S(-1), row12);
   detail::Row<S, 4> row15;
@@ -1236,18 +1403,26 @@ Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, 1> com = Eigen::Matrix<S, 3, 1>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[7] = S(p.L1) * S(p.m1);
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[16] = S(p.m2);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(1.0) / (S(p.m1) + S(p.m2));
   const S t1 = c1 * c2 - s1 * s2;
-  const S t2 = (S(p.L1) * c1 + S(p.L2) * t1) * S(p.m2) + S(p.L1) * S(p.m1) * c1;
+  const S t2 = (S(pv[12]) * c1 + S(pv[13]) * t1) * S(pv[16]) + S(pv[7]) * c1;
   const S t3 = -c1 * s2 - c2 * s1;
-  const S t4 = -(S(p.L1) * s1 - S(p.L2) * t3) * S(p.m2) - S(p.L1) * S(p.m1) * s1;
-  com(0) = t0 * t2;
-  com(1) = -t0 * t4;
+  const S t4 = -(S(pv[12]) * s1 - S(pv[13]) * t3) * S(pv[16]) - S(pv[7]) * s1;
+  com(0) = S(pv[14]) * t2;
+  com(1) = -S(pv[14]) * t4;
   return com;
 }
 
@@ -1260,20 +1435,25 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, dof> J_com = Eigen::Matrix<S, 3, dof>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[11] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
+    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(1.0) / (S(p.m1) + S(p.m2));
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = s2 * t1;
-  const S t3 = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2) - c2 * t1;
-  const S t4 = -c2 * t1;
-  J_com(0, 0) = (c1 * t2 - s1 * t3) * t0;
-  J_com(0, 1) = (c1 * t2 - s1 * t4) * t0;
-  J_com(1, 0) = (c1 * t3 + s1 * t2) * t0;
-  J_com(1, 1) = (c1 * t4 + s1 * t2) * t0;
+  const S t2 = S(pv[2]) * s2;
+  const S t3 = S(pv[11]) - S(pv[2]) * c2;
+  const S t4 = -S(pv[2]) * c2;
+  J_com(0, 0) = (c1 * t2 - s1 * t3) * S(pv[14]);
+  J_com(0, 1) = (c1 * t2 - s1 * t4) * S(pv[14]);
+  J_com(1, 0) = (c1 * t3 + s1 * t2) * S(pv[14]);
+  J_com(1, 1) = (c1 * t4 + s1 * t2) * S(pv[14]);
   return J_com;
 }
 
@@ -1286,30 +1466,41 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   using std::cos;
   using std::sin;
   Jacobian<S> A_G = Jacobian<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[6] = S(2.0) * S(p.L1);
+    pv_local[7] = S(p.L1) * S(p.m1);
+    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[11] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[16] = S(p.m2);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L2) * S(p.L2) * S(p.m2);
-  const S t1 = -S(p.L2) * S(p.m2);
-  const S t2 = -c2 * t1;
-  const S t3 = S(2.0) * S(p.L1) * t2 + S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + t0;
-  const S t4 = S(1.0) / (S(p.m1) + S(p.m2));
+  const S t2 = -S(pv[2]) * c2;
+  const S t3 = S(pv[22]) + S(pv[6]) * t2;
   const S t5 = c1 * c2 - s1 * s2;
-  const S t6 = (S(p.L1) * c1 + S(p.L2) * t5) * S(p.m2) + S(p.L1) * S(p.m1) * c1;
-  const S t7 = t4 * t6;
+  const S t6 = (S(pv[12]) * c1 + S(pv[13]) * t5) * S(pv[16]) + S(pv[7]) * c1;
+  const S t7 = S(pv[14]) * t6;
   const S t8 = -c1 * s2 - c2 * s1;
-  const S t9 = -(S(p.L1) * s1 - S(p.L2) * t8) * S(p.m2) - S(p.L1) * S(p.m1) * s1;
-  const S t10 = -t4 * t9;
-  const S t11 = s2 * t1;
-  const S t12 = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2) - c2 * t1;
+  const S t9 = -(S(pv[12]) * s1 - S(pv[13]) * t8) * S(pv[16]) - S(pv[7]) * s1;
+  const S t10 = -S(pv[14]) * t9;
+  const S t11 = S(pv[2]) * s2;
+  const S t12 = S(pv[11]) - S(pv[2]) * c2;
   const S t13 = c1 * t11 - s1 * t12;
   const S t14 = c1 * t12 + s1 * t11;
   const S t15 = c1 * t11 - s1 * t2;
   const S t16 = c1 * t2 + s1 * t11;
   A_G(2, 0) = t10 * t13 + t3 - t14 * t7;
-  A_G(2, 1) = S(p.L1) * t2 + t0 + t10 * t15 - t16 * t7;
+  A_G(2, 1) = S(pv[12]) * t2 + S(pv[9]) + t10 * t15 - t16 * t7;
   A_G(3, 0) = t13;
   A_G(3, 1) = t15;
   A_G(4, 0) = t14;
@@ -1330,29 +1521,37 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   using std::cos;
   using std::sin;
   Twist<S> Adot_qd = Twist<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[2] = -S(p.L2) * S(p.m2);
+    pv_local[7] = S(p.L1) * S(p.m1);
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[16] = S(p.m2);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(1.0) / (S(p.m1) + S(p.m2));
   const S t1 = c1 * c2 - s1 * s2;
-  const S t2 = (S(p.L1) * c1 + S(p.L2) * t1) * S(p.m2) + S(p.L1) * S(p.m1) * c1;
+  const S t2 = (S(pv[12]) * c1 + S(pv[13]) * t1) * S(pv[16]) + S(pv[7]) * c1;
   const S t3 = -c1 * s2 - c2 * s1;
-  const S t4 = -(S(p.L1) * s1 - S(p.L2) * t3) * S(p.m2) - S(p.L1) * S(p.m1) * s1;
-  const S t5 = -S(p.L2) * S(p.m2);
-  const S t6 = S(p.L1) * qd[0];
+  const S t4 = -(S(pv[12]) * s1 - S(pv[13]) * t3) * S(pv[16]) - S(pv[7]) * s1;
+  const S t6 = S(pv[12]) * qd[0];
   const S t7 = qd[0] * s2 * t6;
   const S t8 = qd[0] + qd[1];
-  const S t9 = t5 * t8 * t8 - S(p.m2) * c2 * qd[0] * t6;
-  const S t10 = S(p.m2) * t7;
+  const S t9 = S(pv[2]) * t8 * t8 - S(pv[16]) * c2 * qd[0] * t6;
+  const S t10 = S(pv[16]) * t7;
   const S t11 = c2 * t10 + s2 * t9;
   const S t12 = c2 * t9 - s2 * t10;
-  const S t13 = t12 - S(p.L1) * S(p.m1) * qd[0] * qd[0];
+  const S t13 = t12 - S(pv[7]) * qd[0] * qd[0];
   const S t14 = c1 * t13 - s1 * t11;
   const S t15 = c1 * t11 + s1 * t13;
-  const S t16 = S(p.L1) * t11 - t5 * t7;
-  Adot_qd(2) = t16 - t0 * t14 * t4 - t0 * t15 * t2;
+  const S t16 = S(pv[12]) * t11 - S(pv[2]) * t7;
+  Adot_qd(2) = t16 - S(pv[14]) * t14 * t4 - S(pv[14]) * t15 * t2;
   Adot_qd(3) = t14;
   Adot_qd(4) = t15;
   return Adot_qd;
@@ -1372,10 +1571,16 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   using std::cos;
   using std::sin;
   Vector<S> tau_tip = Vector<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = F_tip[2] + F_tip[4] * S(p.L2);
-  tau_tip(0) = (F_tip[3] * s2 + F_tip[4] * c2) * S(p.L1) + t0;
+  const S t0 = F_tip[2] + F_tip[4] * S(pv[13]);
+  tau_tip(0) = (F_tip[3] * s2 + F_tip[4] * c2) * S(pv[12]) + t0;
   tau_tip(1) = t0;
   return tau_tip;
 }
@@ -1390,6 +1595,12 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   using std::cos;
   using std::sin;
   Pose<S> T = Pose<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   T(2, 2) = S(1.0);
   T(3, 3) = S(1.0);
   const S angles[2] = {S(q[0]), S(q[1])};
@@ -1401,10 +1612,10 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S t1 = -c1 * s2 - c2 * s1;
   T(0, 0) = t0;
   T(0, 1) = t1;
-  T(0, 3) = S(p.L1) * c1 + S(p.L2) * t0;
+  T(0, 3) = S(pv[12]) * c1 + S(pv[13]) * t0;
   T(1, 0) = -t1;
   T(1, 1) = t0;
-  T(1, 3) = S(p.L1) * s1 - S(p.L2) * t1;
+  T(1, 3) = S(pv[12]) * s1 - S(pv[13]) * t1;
   return T;
 }
 
@@ -1418,13 +1629,19 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   using std::cos;
   using std::sin;
   Jacobian<S> J_b = Jacobian<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   J_b(2, 0) = S(1.0);
   J_b(2, 1) = S(1.0);
-  J_b(4, 1) = S(p.L2);
+  J_b(4, 1) = S(pv[13]);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  J_b(3, 0) = S(p.L1) * s2;
-  J_b(4, 0) = S(p.L1) * c2 + S(p.L2);
+  J_b(3, 0) = S(pv[12]) * s2;
+  J_b(4, 0) = S(pv[12]) * c2 + S(pv[13]);
   return J_b;
 }
 
@@ -1438,6 +1655,12 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   using std::cos;
   using std::sin;
   Jacobian<S> J_s = Jacobian<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   J_s(2, 0) = S(1.0);
   J_s(2, 1) = S(1.0);
   const S angles[2] = {S(q[0]), S(q[1])};
@@ -1445,16 +1668,16 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L1) * c2 + S(p.L2);
-  const S t1 = S(p.L1) * s2;
+  const S t0 = S(pv[12]) * c2 + S(pv[13]);
+  const S t1 = S(pv[12]) * s2;
   const S t2 = c1 * c2 - s1 * s2;
   const S t3 = -c1 * s2 - c2 * s1;
-  const S t4 = S(p.L1) * s1 - S(p.L2) * t3;
-  const S t5 = S(p.L1) * c1 + S(p.L2) * t2;
+  const S t4 = S(pv[12]) * s1 - S(pv[13]) * t3;
+  const S t5 = S(pv[12]) * c1 + S(pv[13]) * t2;
   J_s(3, 0) = t0 * t3 + t1 * t2 + t4;
-  J_s(3, 1) = S(p.L2) * t3 + t4;
+  J_s(3, 1) = S(pv[13]) * t3 + t4;
   J_s(4, 0) = t0 * t2 - t1 * t3 - t5;
-  J_s(4, 1) = S(p.L2) * t2 - t5;
+  J_s(4, 1) = S(pv[13]) * t2 - t5;
   return J_s;
 }
 
@@ -1472,10 +1695,15 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   using std::cos;
   using std::sin;
   Twist<S> Jdot_qd = Twist<S>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+  }
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  Jdot_qd(3) = S(p.L1) * c2 * qd[0] * qd[1];
-  Jdot_qd(4) = -S(p.L1) * qd[0] * qd[1] * s2;
+  Jdot_qd(3) = S(pv[12]) * c2 * qd[0] * qd[1];
+  Jdot_qd(4) = -S(pv[12]) * qd[0] * qd[1] * s2;
   return Jdot_qd;
 }
 
@@ -1489,19 +1717,25 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, dof> J_c = Eigen::Matrix<S, 3, dof>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L1) * c2 + S(p.L2);
-  const S t1 = S(p.L1) * s2;
+  const S t0 = S(pv[12]) * c2 + S(pv[13]);
+  const S t1 = S(pv[12]) * s2;
   const S t2 = c1 * c2 - s1 * s2;
   const S t3 = -c1 * s2 - c2 * s1;
   J_c(0, 0) = t0 * t3 + t1 * t2;
-  J_c(0, 1) = S(p.L2) * t3;
+  J_c(0, 1) = S(pv[13]) * t3;
   J_c(1, 0) = t0 * t2 - t1 * t3;
-  J_c(1, 1) = S(p.L2) * t2;
+  J_c(1, 1) = S(pv[13]) * t2;
   return J_c;
 }
 
@@ -1519,14 +1753,20 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, 1> Jdot_qd = Eigen::Matrix<S, 3, 1>::Zero();
+  [[maybe_unused]] S pv_local[num_prepared_storage];
+  const auto* const pv = detail::prepared_values(p, pv_local);
+  if constexpr (!detail::is_prepared<P>::value) {
+    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L2);
+  }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(p.L1) * qd[0] * s2;
-  const S t1 = S(p.L1) * c2 * qd[0];
-  const S t2 = (qd[0] + qd[1]) * S(p.L2) + t1;
+  const S t0 = S(pv[12]) * qd[0] * s2;
+  const S t1 = S(pv[12]) * c2 * qd[0];
+  const S t2 = (qd[0] + qd[1]) * S(pv[13]) + t1;
   const S t3 = c1 * c2 - s1 * s2;
   const S t4 = -c1 * s2 - c2 * s1;
   const S t5 = t1 - t2;
@@ -1540,7 +1780,7 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
 /// The robot's mass in kg: every body's, a floating base's too, a function of Params.
 template <class P = Params, class S = typename P::Scalar>
 S total_mass([[maybe_unused]] const P& p = P{}) {
-  return S(p.m1) + S(p.m2);
+  return S(detail::params_of(p).m1) + S(detail::params_of(p).m2);
 }
 
 // ---------------------------------------------------------------------------------------------

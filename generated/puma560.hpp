@@ -86,8 +86,52 @@ inline constexpr int velocity_parent[nv] = {-1, 0, 1, 2, 3, 4};
 /// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
 template <class S> struct ParamsOf {
   using Scalar = S;
+  /// f(name, value) for each parameter, in the order above: to set them, or read them, by name.
+  template <class F> void for_each([[maybe_unused]] F&& f) {}
+  template <class F> void for_each([[maybe_unused]] F&& f) const {}
 };
 using Params = ParamsOf<double>;
+
+/// What the functions compute from the Params alone (0 values here: products of
+/// parameters, centres of mass of first moments, inertias regrouped over links), done once. Every
+/// function takes a PreparedOf<T> where it takes a ParamsOf<T>, with the same result, and reads the
+/// values instead of computing them: make it when the Params change (prepare(p), or set(p)) and
+/// pass it at every call. Each function's comment says what a call given the Params adds.
+constexpr int num_prepared = 0;  // PreparedOf's values
+constexpr int num_prepared_storage = num_prepared > 0 ? num_prepared : 1;
+template <class S> class PreparedOf {
+ public:
+  using Scalar = S;
+  PreparedOf() { set(ParamsOf<S>{}); }
+  explicit PreparedOf(const ParamsOf<S>& p) { set(p); }
+  /// Computes the values for the Params p.
+  void set([[maybe_unused]] const ParamsOf<S>& p) {
+    params_ = p;
+  }
+  /// The Params it was made for.
+  const ParamsOf<S>& params() const { return params_; }
+  /// The values, as the functions read them.
+  const S* values() const { return values_; }
+
+ private:
+  ParamsOf<S> params_;
+  S values_[num_prepared_storage] = {};
+};
+using Prepared = PreparedOf<double>;
+
+/// The Params' values computed once, for every function to take in place of p.
+template <class S> PreparedOf<S> prepare(const ParamsOf<S>& p) { return PreparedOf<S>(p); }
+
+namespace detail {
+template <class P> struct is_prepared : std::false_type {};
+template <class S> struct is_prepared<PreparedOf<S>> : std::true_type {};
+/// The Params of a ParamsOf or of a PreparedOf.
+template <class S> const ParamsOf<S>& params_of(const ParamsOf<S>& p) { return p; }
+template <class S> const ParamsOf<S>& params_of(const PreparedOf<S>& p) { return p.params(); }
+/// The values a function reads: a Prepared's, or those it computes into `local` from Params.
+template <class T, class S> const T* prepared_values(const PreparedOf<T>& p, S*) { return p.values(); }
+template <class T, class S> const S* prepared_values(const ParamsOf<T>&, S* local) { return local; }
+}  // namespace detail
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;

@@ -86,6 +86,7 @@
 //   contact_jacobian_dot_times_qd<3> 112 add, 173 mul, 3 sin/cos pairs
 //   regressor                    1557 add, 2480 mul, 12 sin/cos pairs
 //   base_regressor               1185 add, 1848 mul, 12 sin/cos pairs
+//   inverse_dynamics_base        772 add, 968 mul, 12 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -128,13 +129,58 @@ constexpr int num_parameters = 130;
 inline constexpr const char* parameter_names[num_parameters] = {"base.m", "base.mcx", "base.mcy", "base.mcz", "base.Ixx", "base.Ixy", "base.Iyy", "base.Ixz", "base.Iyz", "base.Izz", "FL_SHOULDER.m", "FL_SHOULDER.mcx", "FL_SHOULDER.mcy", "FL_SHOULDER.mcz", "FL_SHOULDER.Ixx", "FL_SHOULDER.Ixy", "FL_SHOULDER.Iyy", "FL_SHOULDER.Ixz", "FL_SHOULDER.Iyz", "FL_SHOULDER.Izz", "FL_UPPER_LEG.m", "FL_UPPER_LEG.mcx", "FL_UPPER_LEG.mcy", "FL_UPPER_LEG.mcz", "FL_UPPER_LEG.Ixx", "FL_UPPER_LEG.Ixy", "FL_UPPER_LEG.Iyy", "FL_UPPER_LEG.Ixz", "FL_UPPER_LEG.Iyz", "FL_UPPER_LEG.Izz", "FL_LOWER_LEG.m", "FL_LOWER_LEG.mcx", "FL_LOWER_LEG.mcy", "FL_LOWER_LEG.mcz", "FL_LOWER_LEG.Ixx", "FL_LOWER_LEG.Ixy", "FL_LOWER_LEG.Iyy", "FL_LOWER_LEG.Ixz", "FL_LOWER_LEG.Iyz", "FL_LOWER_LEG.Izz", "FR_SHOULDER.m", "FR_SHOULDER.mcx", "FR_SHOULDER.mcy", "FR_SHOULDER.mcz", "FR_SHOULDER.Ixx", "FR_SHOULDER.Ixy", "FR_SHOULDER.Iyy", "FR_SHOULDER.Ixz", "FR_SHOULDER.Iyz", "FR_SHOULDER.Izz", "FR_UPPER_LEG.m", "FR_UPPER_LEG.mcx", "FR_UPPER_LEG.mcy", "FR_UPPER_LEG.mcz", "FR_UPPER_LEG.Ixx", "FR_UPPER_LEG.Ixy", "FR_UPPER_LEG.Iyy", "FR_UPPER_LEG.Ixz", "FR_UPPER_LEG.Iyz", "FR_UPPER_LEG.Izz", "FR_LOWER_LEG.m", "FR_LOWER_LEG.mcx", "FR_LOWER_LEG.mcy", "FR_LOWER_LEG.mcz", "FR_LOWER_LEG.Ixx", "FR_LOWER_LEG.Ixy", "FR_LOWER_LEG.Iyy", "FR_LOWER_LEG.Ixz", "FR_LOWER_LEG.Iyz", "FR_LOWER_LEG.Izz", "HL_SHOULDER.m", "HL_SHOULDER.mcx", "HL_SHOULDER.mcy", "HL_SHOULDER.mcz", "HL_SHOULDER.Ixx", "HL_SHOULDER.Ixy", "HL_SHOULDER.Iyy", "HL_SHOULDER.Ixz", "HL_SHOULDER.Iyz", "HL_SHOULDER.Izz", "HL_UPPER_LEG.m", "HL_UPPER_LEG.mcx", "HL_UPPER_LEG.mcy", "HL_UPPER_LEG.mcz", "HL_UPPER_LEG.Ixx", "HL_UPPER_LEG.Ixy", "HL_UPPER_LEG.Iyy", "HL_UPPER_LEG.Ixz", "HL_UPPER_LEG.Iyz", "HL_UPPER_LEG.Izz", "HL_LOWER_LEG.m", "HL_LOWER_LEG.mcx", "HL_LOWER_LEG.mcy", "HL_LOWER_LEG.mcz", "HL_LOWER_LEG.Ixx", "HL_LOWER_LEG.Ixy", "HL_LOWER_LEG.Iyy", "HL_LOWER_LEG.Ixz", "HL_LOWER_LEG.Iyz", "HL_LOWER_LEG.Izz", "HR_SHOULDER.m", "HR_SHOULDER.mcx", "HR_SHOULDER.mcy", "HR_SHOULDER.mcz", "HR_SHOULDER.Ixx", "HR_SHOULDER.Ixy", "HR_SHOULDER.Iyy", "HR_SHOULDER.Ixz", "HR_SHOULDER.Iyz", "HR_SHOULDER.Izz", "HR_UPPER_LEG.m", "HR_UPPER_LEG.mcx", "HR_UPPER_LEG.mcy", "HR_UPPER_LEG.mcz", "HR_UPPER_LEG.Ixx", "HR_UPPER_LEG.Ixy", "HR_UPPER_LEG.Iyy", "HR_UPPER_LEG.Ixz", "HR_UPPER_LEG.Iyz", "HR_UPPER_LEG.Izz", "HR_LOWER_LEG.m", "HR_LOWER_LEG.mcx", "HR_LOWER_LEG.mcy", "HR_LOWER_LEG.mcz", "HR_LOWER_LEG.Ixx", "HR_LOWER_LEG.Ixy", "HR_LOWER_LEG.Iyy", "HR_LOWER_LEG.Ixz", "HR_LOWER_LEG.Iyz", "HR_LOWER_LEG.Izz"};
 constexpr int num_base_parameters = 94;
 inline constexpr const char* base_parameter_names[num_base_parameters] = {"base.mR", "base.mcxR", "base.mcyR", "base.mcz", "base.IxxR", "base.IxyR", "base.IyyR", "base.Ixz", "base.Iyz", "base.IzzR", "FL_SHOULDER.mcyR", "FL_SHOULDER.mcz", "FL_SHOULDER.IxxR", "FL_SHOULDER.Ixy", "FL_SHOULDER.IyyR", "FL_SHOULDER.Ixz", "FL_SHOULDER.Iyz", "FL_UPPER_LEG.mcx", "FL_UPPER_LEG.mczR", "FL_UPPER_LEG.IxxR", "FL_UPPER_LEG.Ixy", "FL_UPPER_LEG.IyyR", "FL_UPPER_LEG.Ixz", "FL_UPPER_LEG.IyzR", "FL_LOWER_LEG.mcx", "FL_LOWER_LEG.mcz", "FL_LOWER_LEG.IxxR", "FL_LOWER_LEG.Ixy", "FL_LOWER_LEG.Iyy", "FL_LOWER_LEG.Ixz", "FL_LOWER_LEG.Iyz", "FR_SHOULDER.mcyR", "FR_SHOULDER.mcz", "FR_SHOULDER.IxxR", "FR_SHOULDER.Ixy", "FR_SHOULDER.IyyR", "FR_SHOULDER.Ixz", "FR_SHOULDER.Iyz", "FR_UPPER_LEG.mcx", "FR_UPPER_LEG.mczR", "FR_UPPER_LEG.IxxR", "FR_UPPER_LEG.Ixy", "FR_UPPER_LEG.IyyR", "FR_UPPER_LEG.Ixz", "FR_UPPER_LEG.IyzR", "FR_LOWER_LEG.mcx", "FR_LOWER_LEG.mcz", "FR_LOWER_LEG.IxxR", "FR_LOWER_LEG.Ixy", "FR_LOWER_LEG.Iyy", "FR_LOWER_LEG.Ixz", "FR_LOWER_LEG.Iyz", "HL_SHOULDER.mcyR", "HL_SHOULDER.mcz", "HL_SHOULDER.IxxR", "HL_SHOULDER.Ixy", "HL_SHOULDER.IyyR", "HL_SHOULDER.Ixz", "HL_SHOULDER.Iyz", "HL_UPPER_LEG.mcx", "HL_UPPER_LEG.mczR", "HL_UPPER_LEG.IxxR", "HL_UPPER_LEG.Ixy", "HL_UPPER_LEG.IyyR", "HL_UPPER_LEG.Ixz", "HL_UPPER_LEG.IyzR", "HL_LOWER_LEG.mcx", "HL_LOWER_LEG.mcz", "HL_LOWER_LEG.IxxR", "HL_LOWER_LEG.Ixy", "HL_LOWER_LEG.Iyy", "HL_LOWER_LEG.Ixz", "HL_LOWER_LEG.Iyz", "HR_SHOULDER.mcyR", "HR_SHOULDER.mcz", "HR_SHOULDER.IxxR", "HR_SHOULDER.Ixy", "HR_SHOULDER.IyyR", "HR_SHOULDER.Ixz", "HR_SHOULDER.Iyz", "HR_UPPER_LEG.mcx", "HR_UPPER_LEG.mczR", "HR_UPPER_LEG.IxxR", "HR_UPPER_LEG.Ixy", "HR_UPPER_LEG.IyyR", "HR_UPPER_LEG.Ixz", "HR_UPPER_LEG.IyzR", "HR_LOWER_LEG.mcx", "HR_LOWER_LEG.mcz", "HR_LOWER_LEG.IxxR", "HR_LOWER_LEG.Ixy", "HR_LOWER_LEG.Iyy", "HR_LOWER_LEG.Ixz", "HR_LOWER_LEG.Iyz"};
+template <class S> using BaseParameterVector = Eigen::Matrix<S, num_base_parameters, 1>;
 
 /// The model's parameters, with the description's defaults, as S: every function takes a
 /// ParamsOf<T> (Params by default), so that a parameter may be an autodiff variable.
 template <class S> struct ParamsOf {
   using Scalar = S;
+  /// f(name, value) for each parameter, in the order above: to set them, or read them, by name.
+  template <class F> void for_each([[maybe_unused]] F&& f) {}
+  template <class F> void for_each([[maybe_unused]] F&& f) const {}
 };
 using Params = ParamsOf<double>;
+
+/// What the functions compute from the Params alone (0 values here: products of
+/// parameters, centres of mass of first moments, inertias regrouped over links), done once. Every
+/// function takes a PreparedOf<T> where it takes a ParamsOf<T>, with the same result, and reads the
+/// values instead of computing them: make it when the Params change (prepare(p), or set(p)) and
+/// pass it at every call. Each function's comment says what a call given the Params adds.
+constexpr int num_prepared = 0;  // PreparedOf's values
+constexpr int num_prepared_storage = num_prepared > 0 ? num_prepared : 1;
+template <class S> class PreparedOf {
+ public:
+  using Scalar = S;
+  PreparedOf() { set(ParamsOf<S>{}); }
+  explicit PreparedOf(const ParamsOf<S>& p) { set(p); }
+  /// Computes the values for the Params p.
+  void set([[maybe_unused]] const ParamsOf<S>& p) {
+    params_ = p;
+  }
+  /// The Params it was made for.
+  const ParamsOf<S>& params() const { return params_; }
+  /// The values, as the functions read them.
+  const S* values() const { return values_; }
+
+ private:
+  ParamsOf<S> params_;
+  S values_[num_prepared_storage] = {};
+};
+using Prepared = PreparedOf<double>;
+
+/// The Params' values computed once, for every function to take in place of p.
+template <class S> PreparedOf<S> prepare(const ParamsOf<S>& p) { return PreparedOf<S>(p); }
+
+namespace detail {
+template <class P> struct is_prepared : std::false_type {};
+template <class S> struct is_prepared<PreparedOf<S>> : std::true_type {};
+/// The Params of a ParamsOf or of a PreparedOf.
+template <class S> const ParamsOf<S>& params_of(const ParamsOf<S>& p) { return p; }
+template <class S> const ParamsOf<S>& params_of(const PreparedOf<S>& p) { return p.params(); }
+/// The values a function reads: a Prepared's, or those it computes into `local` from Params.
+template <class T, class S> const T* prepared_values(const PreparedOf<T>& p, S*) { return p.values(); }
+template <class T, class S> const S* prepared_values(const ParamsOf<T>&, S* local) { return local; }
+}  // namespace detail
 
 template <class S> using Configuration = Eigen::Matrix<S, nq, 1>;
 template <class S> using Vector = Eigen::Matrix<S, dof, 1>;
@@ -287,6 +333,11 @@ Eigen::Matrix<S, dof, num_parameters> regressor(const Eigen::MatrixBase<Q>& q, c
 /// 1185 add, 1848 mul, 12 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class S = typename Q::Scalar>
 Eigen::Matrix<S, dof, num_base_parameters> base_regressor(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd);
+
+/// tau(q, qd, qdd) over the base parameters beta (base_parameters(pi), or identify's fit): Y_b beta by Newton-Euler.
+/// 772 add, 968 mul, 12 sin/cos pairs.
+template <class Q, class Qd, class Qdd, class B, class S = typename Q::Scalar>
+Vector<S> inverse_dynamics_base(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Eigen::MatrixBase<B>& beta);
 
 /// pi of the description at the Params: the bodies' standard parameters, then friction.
 Eigen::Matrix<double, num_parameters, 1> standard_parameters(const Params& p = {});
@@ -16666,6 +16717,449 @@ Eigen::Matrix<S, dof, num_base_parameters> base_regressor([[maybe_unused]] const
   return Y;
 }
 
+template <class Q, class Qd, class Qdd, class B, class S>
+Vector<S> inverse_dynamics_base([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unused]] const Eigen::MatrixBase<Qd>& qd_arg, [[maybe_unused]] const Eigen::MatrixBase<Qdd>& qdd_arg, [[maybe_unused]] const Eigen::MatrixBase<B>& beta_arg) {
+  static_assert(Q::ColsAtCompileTime == 1 && (Q::RowsAtCompileTime == nq || Q::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_base: q is a vector of nq entries");
+  static_assert(Qd::ColsAtCompileTime == 1 && (Qd::RowsAtCompileTime == nv || Qd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_base: qd is a vector of nv entries");
+  static_assert(Qdd::ColsAtCompileTime == 1 && (Qdd::RowsAtCompileTime == nv || Qdd::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_base: qdd is a vector of nv entries");
+  static_assert(B::ColsAtCompileTime == 1 && (B::RowsAtCompileTime == num_base_parameters || B::RowsAtCompileTime == Eigen::Dynamic),
+                "inverse_dynamics_base: beta is a vector of num_base_parameters entries");
+  [[maybe_unused]] const auto& q = q_arg.eval();
+  eigen_assert(q.size() == nq);
+  [[maybe_unused]] const auto& qd = qd_arg.eval();
+  eigen_assert(qd.size() == nv);
+  [[maybe_unused]] const auto& qdd = qdd_arg.eval();
+  eigen_assert(qdd.size() == nv);
+  [[maybe_unused]] const auto& beta = beta_arg.eval();
+  eigen_assert(beta.size() == num_base_parameters);
+  using std::cos;
+  using std::sin;
+  Vector<S> tau = Vector<S>::Zero();
+  const S angles[12] = {S(q[7]), S(q[8]), S(q[9]), S(q[10]), S(q[11]), S(q[12]), S(q[13]), S(q[14]), S(q[15]), S(q[16]), S(q[17]), S(q[18])};
+  S sines[12], cosines[12];
+  detail::sin_cos(angles, sines, cosines);
+  const S s1 = sines[0], c1 = cosines[0];
+  const S s2 = sines[1], c2 = cosines[1];
+  const S s3 = sines[2], c3 = cosines[2];
+  const S s4 = sines[3], c4 = cosines[3];
+  const S s5 = sines[4], c5 = cosines[4];
+  const S s6 = sines[5], c6 = cosines[5];
+  const S s7 = sines[6], c7 = cosines[6];
+  const S s8 = sines[7], c8 = cosines[7];
+  const S s9 = sines[8], c9 = cosines[8];
+  const S s10 = sines[9], c10 = cosines[9];
+  const S s11 = sines[10], c11 = cosines[10];
+  const S s12 = sines[11], c12 = cosines[11];
+  const S t0 = c10 * qd[1] + qd[2] * s10;
+  const S t1 = c10 * qd[2] - qd[1] * s10;
+  const S t2 = qdd[0] + qdd[15];
+  const S t3 = c10 * qdd[1] + qd[15] * t1 + qdd[2] * s10;
+  const S t4 = c10 * qdd[2] - qd[15] * t0 - qdd[1] * s10;
+  const S t5 = q[3] * q[6] + q[4] * q[5];
+  const S t6 = S(19.62) * t5 + qd[2] * qd[3] + qdd[4] - qd[0] * qd[5];
+  const S t7 = S(0.0875) * qd[0] - S(0.1946) * qd[1];
+  const S t8 = S(0.0875) * qd[2] * qd[2] + qd[0] * t7 + t6 - S(0.1946) * qdd[2];
+  const S t9 = qdd[1] - qd[0] * qd[2];
+  const S t10 = qd[1] * qd[2] + qdd[0];
+  const S t11 = -q[3] * q[3] - q[4] * q[4];
+  const S t12 = S(19.62) * t11 + S(9.81) + qd[0] * qd[4] + qdd[5] - qd[1] * qd[3];
+  const S t13 = S(0.0875) * t10 - S(0.1946) * t9 - t12;
+  const S t14 = c10 * t8 - s10 * t13;
+  const S t15 = -c10 * t13 - s10 * t8;
+  const S t16 = qd[0] + qd[15];
+  const S t17 = beta[76] * t16 + beta[77] * t0 + beta[79] * t1;
+  const S t18 = beta[78] * t16 + beta[79] * t0;
+  const S t19 = beta[73] * t15 + beta[75] * t2 + beta[76] * t3 + beta[78] * t4 + t0 * t18 - beta[74] * t14 - t1 * t17;
+  const S t20 = c11 * t1 + s11 * t16;
+  const S t21 = qd[16] + t0;
+  const S t22 = c11 * t2 - qd[16] * t20 - s11 * t4;
+  const S t23 = qdd[16] + t3;
+  const S t24 = c11 * t16 - s11 * t1;
+  const S t25 = c11 * t4 + qd[16] * t24 + s11 * t2;
+  const S t26 = -t1 * t1 - t16 * t16;
+  const S t27 = t14 - S(0.014) * t26;
+  const S t28 = beta[83] * t24 + beta[84] * t21 + beta[86] * t20;
+  const S t29 = beta[85] * t24 + beta[86] * t21;
+  const S t30 = beta[82] * t22 + beta[83] * t23 + beta[85] * t25 + t21 * t29 - beta[81] * t27 - t20 * t28;
+  const S t31 = c12 * t20 + s12 * t24;
+  const S t32 = qd[17] + t21;
+  const S t33 = c12 * t22 - qd[17] * t31 - s12 * t25;
+  const S t34 = qdd[17] + t23;
+  const S t35 = c12 * t24 - s12 * t20;
+  const S t36 = c12 * t25 + qd[17] * t35 + s12 * t22;
+  const S t37 = S(0.03745) * t20 - S(0.16) * t21;
+  const S t38 = S(0.03745) * t24 * t24 + S(0.16) * t22 + t20 * t37 + t27;
+  const S t39 = beta[90] * t35 + beta[91] * t32 + beta[93] * t31;
+  const S t40 = beta[92] * t35 + beta[93] * t32;
+  const S t41 = beta[89] * t33 + beta[90] * t34 + beta[92] * t36 + t32 * t40 - beta[88] * t38 - t31 * t39;
+  const S t42 = beta[89] * t35 + beta[90] * t32 + beta[92] * t31;
+  const S t43 = beta[87] * t38 + beta[92] * t33 + beta[93] * t34 + t35 * t39 - t32 * t42;
+  const S t44 = beta[88] * t32;
+  const S t45 = -beta[87] * t32;
+  const S t46 = beta[87] * t36 + t31 * t44 - beta[88] * t33 - t35 * t45;
+  const S t47 = beta[87] * t31 - beta[88] * t35;
+  const S t48 = beta[88] * t34 + t32 * t45 - t31 * t47;
+  const S t49 = t35 * t47 - beta[87] * t34 - t32 * t44;
+  const S t50 = c12 * t49 - s12 * t48;
+  const S t51 = S(0.16) * t46 + c12 * t41 + s12 * t43 + t30 - S(0.03745) * t50;
+  const S t52 = beta[82] * t24 + beta[83] * t21 + beta[85] * t20;
+  const S t53 = beta[80] * t27 + beta[85] * t22 + beta[86] * t23 + t24 * t28 - t21 * t52;
+  const S t54 = c12 * t48 + s12 * t49;
+  const S t55 = S(0.03745) * t54 + c12 * t43 + t53 - s12 * t41;
+  const S t56 = beta[80] * t20 - beta[81] * t24;
+  const S t57 = -beta[80] * t21;
+  const S t58 = beta[81] * t23 + t21 * t57 - t20 * t56;
+  const S t59 = t54 + t58;
+  const S t60 = beta[81] * t21;
+  const S t61 = t24 * t56 - beta[80] * t23 - t21 * t60;
+  const S t62 = t50 + t61;
+  const S t63 = c11 * t62 - s11 * t59;
+  const S t64 = c11 * t51 + s11 * t55 + t19 - S(0.014) * t63;
+  const S t65 = c7 * qd[1] + qd[2] * s7;
+  const S t66 = c7 * qd[2] - qd[1] * s7;
+  const S t67 = qdd[0] + qdd[12];
+  const S t68 = c7 * qdd[1] + qd[12] * t66 + qdd[2] * s7;
+  const S t69 = c7 * qdd[2] - qd[12] * t65 - qdd[1] * s7;
+  const S t70 = -S(0.0875) * qd[0] - S(0.1946) * qd[1];
+  const S t71 = S(0.0875) * qd[2] * qd[2] + S(0.1946) * qdd[2] - qd[0] * t70 - t6;
+  const S t72 = S(0.0875) * t10 + S(0.1946) * t9 + t12;
+  const S t73 = s7 * t72 - c7 * t71;
+  const S t74 = c7 * t72 + s7 * t71;
+  const S t75 = qd[0] + qd[12];
+  const S t76 = beta[55] * t75 + beta[56] * t65 + beta[58] * t66;
+  const S t77 = beta[57] * t75 + beta[58] * t65;
+  const S t78 = beta[52] * t74 + beta[54] * t67 + beta[55] * t68 + beta[57] * t69 + t65 * t77 - beta[53] * t73 - t66 * t76;
+  const S t79 = c8 * t66 + s8 * t75;
+  const S t80 = qd[13] + t65;
+  const S t81 = c8 * t67 - qd[13] * t79 - s8 * t69;
+  const S t82 = qdd[13] + t68;
+  const S t83 = c8 * t75 - s8 * t66;
+  const S t84 = c8 * t69 + qd[13] * t83 + s8 * t67;
+  const S t85 = -t66 * t66 - t75 * t75;
+  const S t86 = S(0.014) * t85 + t73;
+  const S t87 = beta[62] * t83 + beta[63] * t80 + beta[65] * t79;
+  const S t88 = beta[64] * t83 + beta[65] * t80;
+  const S t89 = beta[61] * t81 + beta[62] * t82 + beta[64] * t84 + t80 * t88 - beta[60] * t86 - t79 * t87;
+  const S t90 = c9 * t79 + s9 * t83;
+  const S t91 = qd[14] + t80;
+  const S t92 = c9 * t81 - qd[14] * t90 - s9 * t84;
+  const S t93 = qdd[14] + t82;
+  const S t94 = c9 * t83 - s9 * t79;
+  const S t95 = c9 * t84 + qd[14] * t94 + s9 * t81;
+  const S t96 = -S(0.03745) * t79 - S(0.16) * t80;
+  const S t97 = S(0.16) * t81 + t79 * t96 + t86 - S(0.03745) * t83 * t83;
+  const S t98 = beta[69] * t94 + beta[70] * t91 + beta[72] * t90;
+  const S t99 = beta[71] * t94 + beta[72] * t91;
+  const S t100 = beta[68] * t92 + beta[69] * t93 + beta[71] * t95 + t91 * t99 - beta[67] * t97 - t90 * t98;
+  const S t101 = beta[68] * t94 + beta[69] * t91 + beta[71] * t90;
+  const S t102 = beta[66] * t97 + beta[71] * t92 + beta[72] * t93 + t94 * t98 - t101 * t91;
+  const S t103 = beta[67] * t91;
+  const S t104 = -beta[66] * t91;
+  const S t105 = beta[66] * t95 + t103 * t90 - beta[67] * t92 - t104 * t94;
+  const S t106 = beta[66] * t90 - beta[67] * t94;
+  const S t107 = beta[67] * t93 + t104 * t91 - t106 * t90;
+  const S t108 = t106 * t94 - beta[66] * t93 - t103 * t91;
+  const S t109 = c9 * t108 - s9 * t107;
+  const S t110 = S(0.03745) * t109 + S(0.16) * t105 + c9 * t100 + s9 * t102 + t89;
+  const S t111 = beta[61] * t83 + beta[62] * t80 + beta[64] * t79;
+  const S t112 = beta[59] * t86 + beta[64] * t81 + beta[65] * t82 + t83 * t87 - t111 * t80;
+  const S t113 = c9 * t107 + s9 * t108;
+  const S t114 = c9 * t102 + t112 - S(0.03745) * t113 - s9 * t100;
+  const S t115 = beta[59] * t79 - beta[60] * t83;
+  const S t116 = -beta[59] * t80;
+  const S t117 = beta[60] * t82 + t116 * t80 - t115 * t79;
+  const S t118 = t113 + t117;
+  const S t119 = beta[60] * t80;
+  const S t120 = t115 * t83 - beta[59] * t82 - t119 * t80;
+  const S t121 = t109 + t120;
+  const S t122 = c8 * t121 - s8 * t118;
+  const S t123 = S(0.014) * t122 + c8 * t110 + s8 * t114 + t78;
+  const S t124 = c4 * qd[1] + qd[2] * s4;
+  const S t125 = c4 * qd[2] - qd[1] * s4;
+  const S t126 = qdd[0] + qdd[9];
+  const S t127 = c4 * qdd[1] + qd[9] * t125 + qdd[2] * s4;
+  const S t128 = c4 * qdd[2] - qd[9] * t124 - qdd[1] * s4;
+  const S t129 = S(0.0875) * qd[2] * qd[2] + S(0.1946) * qdd[2] + t6 - qd[0] * t70;
+  const S t130 = S(0.0875) * t10 + S(0.1946) * t9 - t12;
+  const S t131 = c4 * t129 - s4 * t130;
+  const S t132 = -c4 * t130 - s4 * t129;
+  const S t133 = qd[0] + qd[9];
+  const S t134 = beta[34] * t133 + beta[35] * t124 + beta[37] * t125;
+  const S t135 = beta[36] * t133 + beta[37] * t124;
+  const S t136 = beta[31] * t132 + beta[33] * t126 + beta[34] * t127 + beta[36] * t128 + t124 * t135 - beta[32] * t131 - t125 * t134;
+  const S t137 = c5 * t125 + s5 * t133;
+  const S t138 = qd[10] + t124;
+  const S t139 = c5 * t126 - qd[10] * t137 - s5 * t128;
+  const S t140 = qdd[10] + t127;
+  const S t141 = c5 * t133 - s5 * t125;
+  const S t142 = c5 * t128 + qd[10] * t141 + s5 * t126;
+  const S t143 = -t125 * t125 - t133 * t133;
+  const S t144 = t131 - S(0.014) * t143;
+  const S t145 = beta[41] * t141 + beta[42] * t138 + beta[44] * t137;
+  const S t146 = beta[43] * t141 + beta[44] * t138;
+  const S t147 = beta[40] * t139 + beta[41] * t140 + beta[43] * t142 + t138 * t146 - beta[39] * t144 - t137 * t145;
+  const S t148 = c6 * t137 + s6 * t141;
+  const S t149 = qd[11] + t138;
+  const S t150 = c6 * t139 - qd[11] * t148 - s6 * t142;
+  const S t151 = qdd[11] + t140;
+  const S t152 = c6 * t141 - s6 * t137;
+  const S t153 = c6 * t142 + qd[11] * t152 + s6 * t139;
+  const S t154 = S(0.03745) * t137 - S(0.16) * t138;
+  const S t155 = S(0.03745) * t141 * t141 + S(0.16) * t139 + t137 * t154 + t144;
+  const S t156 = beta[48] * t152 + beta[49] * t149 + beta[51] * t148;
+  const S t157 = beta[50] * t152 + beta[51] * t149;
+  const S t158 = beta[47] * t150 + beta[48] * t151 + beta[50] * t153 + t149 * t157 - beta[46] * t155 - t148 * t156;
+  const S t159 = beta[47] * t152 + beta[48] * t149 + beta[50] * t148;
+  const S t160 = beta[45] * t155 + beta[50] * t150 + beta[51] * t151 + t152 * t156 - t149 * t159;
+  const S t161 = beta[46] * t149;
+  const S t162 = -beta[45] * t149;
+  const S t163 = beta[45] * t153 + t148 * t161 - beta[46] * t150 - t152 * t162;
+  const S t164 = beta[45] * t148 - beta[46] * t152;
+  const S t165 = beta[46] * t151 + t149 * t162 - t148 * t164;
+  const S t166 = t152 * t164 - beta[45] * t151 - t149 * t161;
+  const S t167 = c6 * t166 - s6 * t165;
+  const S t168 = S(0.16) * t163 + c6 * t158 + s6 * t160 + t147 - S(0.03745) * t167;
+  const S t169 = beta[40] * t141 + beta[41] * t138 + beta[43] * t137;
+  const S t170 = beta[38] * t144 + beta[43] * t139 + beta[44] * t140 + t141 * t145 - t138 * t169;
+  const S t171 = c6 * t165 + s6 * t166;
+  const S t172 = S(0.03745) * t171 + c6 * t160 + t170 - s6 * t158;
+  const S t173 = beta[38] * t137 - beta[39] * t141;
+  const S t174 = -beta[38] * t138;
+  const S t175 = beta[39] * t140 + t138 * t174 - t137 * t173;
+  const S t176 = t171 + t175;
+  const S t177 = beta[39] * t138;
+  const S t178 = t141 * t173 - beta[38] * t140 - t138 * t177;
+  const S t179 = t167 + t178;
+  const S t180 = c5 * t179 - s5 * t176;
+  const S t181 = c5 * t168 + s5 * t172 + t136 - S(0.014) * t180;
+  const S t182 = c1 * qd[1] + qd[2] * s1;
+  const S t183 = c1 * qd[2] - qd[1] * s1;
+  const S t184 = qdd[0] + qdd[6];
+  const S t185 = c1 * qdd[1] + qd[6] * t183 + qdd[2] * s1;
+  const S t186 = c1 * qdd[2] - qd[6] * t182 - qdd[1] * s1;
+  const S t187 = S(0.0875) * qd[2] * qd[2] + qd[0] * t7 - S(0.1946) * qdd[2] - t6;
+  const S t188 = S(0.0875) * t10 + t12 - S(0.1946) * t9;
+  const S t189 = s1 * t188 - c1 * t187;
+  const S t190 = c1 * t188 + s1 * t187;
+  const S t191 = qd[0] + qd[6];
+  const S t192 = beta[13] * t191 + beta[14] * t182 + beta[16] * t183;
+  const S t193 = beta[15] * t191 + beta[16] * t182;
+  const S t194 = beta[10] * t190 + beta[12] * t184 + beta[13] * t185 + beta[15] * t186 + t182 * t193 - beta[11] * t189 - t183 * t192;
+  const S t195 = c2 * t183 + s2 * t191;
+  const S t196 = qd[7] + t182;
+  const S t197 = c2 * t184 - qd[7] * t195 - s2 * t186;
+  const S t198 = qdd[7] + t185;
+  const S t199 = c2 * t191 - s2 * t183;
+  const S t200 = c2 * t186 + qd[7] * t199 + s2 * t184;
+  const S t201 = -t183 * t183 - t191 * t191;
+  const S t202 = S(0.014) * t201 + t189;
+  const S t203 = beta[20] * t199 + beta[21] * t196 + beta[23] * t195;
+  const S t204 = beta[22] * t199 + beta[23] * t196;
+  const S t205 = beta[19] * t197 + beta[20] * t198 + beta[22] * t200 + t196 * t204 - beta[18] * t202 - t195 * t203;
+  const S t206 = c3 * t195 + s3 * t199;
+  const S t207 = qd[8] + t196;
+  const S t208 = c3 * t197 - qd[8] * t206 - s3 * t200;
+  const S t209 = qdd[8] + t198;
+  const S t210 = c3 * t199 - s3 * t195;
+  const S t211 = c3 * t200 + qd[8] * t210 + s3 * t197;
+  const S t212 = -S(0.03745) * t195 - S(0.16) * t196;
+  const S t213 = S(0.16) * t197 + t195 * t212 + t202 - S(0.03745) * t199 * t199;
+  const S t214 = beta[27] * t210 + beta[28] * t207 + beta[30] * t206;
+  const S t215 = beta[29] * t210 + beta[30] * t207;
+  const S t216 = beta[26] * t208 + beta[27] * t209 + beta[29] * t211 + t207 * t215 - beta[25] * t213 - t206 * t214;
+  const S t217 = beta[26] * t210 + beta[27] * t207 + beta[29] * t206;
+  const S t218 = beta[24] * t213 + beta[29] * t208 + beta[30] * t209 + t210 * t214 - t207 * t217;
+  const S t219 = beta[25] * t207;
+  const S t220 = -beta[24] * t207;
+  const S t221 = beta[24] * t211 + t206 * t219 - beta[25] * t208 - t210 * t220;
+  const S t222 = beta[24] * t206 - beta[25] * t210;
+  const S t223 = beta[25] * t209 + t207 * t220 - t206 * t222;
+  const S t224 = t210 * t222 - beta[24] * t209 - t207 * t219;
+  const S t225 = c3 * t224 - s3 * t223;
+  const S t226 = S(0.03745) * t225 + S(0.16) * t221 + c3 * t216 + s3 * t218 + t205;
+  const S t227 = beta[19] * t199 + beta[20] * t196 + beta[22] * t195;
+  const S t228 = beta[17] * t202 + beta[22] * t197 + beta[23] * t198 + t199 * t203 - t196 * t227;
+  const S t229 = c3 * t223 + s3 * t224;
+  const S t230 = c3 * t218 + t228 - S(0.03745) * t229 - s3 * t216;
+  const S t231 = beta[17] * t195 - beta[18] * t199;
+  const S t232 = -beta[17] * t196;
+  const S t233 = beta[18] * t198 + t196 * t232 - t195 * t231;
+  const S t234 = t229 + t233;
+  const S t235 = beta[18] * t196;
+  const S t236 = t199 * t231 - beta[17] * t198 - t196 * t235;
+  const S t237 = t225 + t236;
+  const S t238 = c2 * t237 - s2 * t234;
+  const S t239 = S(0.014) * t238 + c2 * t226 + s2 * t230 + t194;
+  const S t240 = beta[5] * qd[0] + beta[6] * qd[1] + beta[8] * qd[2];
+  const S t241 = beta[7] * qd[0] + beta[8] * qd[1] + beta[9] * qd[2];
+  const S t242 = beta[2] * t12 + beta[4] * qdd[0] + beta[5] * qdd[1] + beta[7] * qdd[2] + qd[1] * t241 - beta[3] * t6 - qd[2] * t240;
+  const S t243 = beta[11] * t182 - beta[10] * t183;
+  const S t244 = beta[10] * t191;
+  const S t245 = t183 * t243 - beta[11] * t184 - t191 * t244;
+  const S t246 = beta[17] * t200 + t195 * t235 - beta[18] * t197 - t199 * t232;
+  const S t247 = t221 + t245 + t246;
+  const S t248 = -beta[11] * t191;
+  const S t249 = beta[10] * t184 + t191 * t248 - t182 * t243;
+  const S t250 = t238 + t249;
+  const S t251 = c1 * t250 + s1 * t247;
+  const S t252 = beta[32] * t124 - beta[31] * t125;
+  const S t253 = beta[31] * t133;
+  const S t254 = t125 * t252 - beta[32] * t126 - t133 * t253;
+  const S t255 = beta[38] * t142 + t137 * t177 - beta[39] * t139 - t141 * t174;
+  const S t256 = t163 + t254 + t255;
+  const S t257 = -beta[32] * t133;
+  const S t258 = beta[31] * t126 + t133 * t257 - t124 * t252;
+  const S t259 = t180 + t258;
+  const S t260 = c4 * t259 + s4 * t256;
+  const S t261 = beta[53] * t65 - beta[52] * t66;
+  const S t262 = beta[52] * t75;
+  const S t263 = t261 * t66 - beta[53] * t67 - t262 * t75;
+  const S t264 = beta[59] * t84 + t119 * t79 - beta[60] * t81 - t116 * t83;
+  const S t265 = t105 + t263 + t264;
+  const S t266 = -beta[53] * t75;
+  const S t267 = beta[52] * t67 + t266 * t75 - t261 * t65;
+  const S t268 = t122 + t267;
+  const S t269 = c7 * t268 + s7 * t265;
+  const S t270 = beta[74] * t0 - beta[73] * t1;
+  const S t271 = beta[73] * t16;
+  const S t272 = t1 * t270 - beta[74] * t2 - t16 * t271;
+  const S t273 = beta[80] * t25 + t20 * t60 - beta[81] * t22 - t24 * t57;
+  const S t274 = t272 + t273 + t46;
+  const S t275 = -beta[74] * t16;
+  const S t276 = beta[73] * t2 + t16 * t275 - t0 * t270;
+  const S t277 = t276 + t63;
+  const S t278 = c10 * t277 + s10 * t274;
+  const S t279 = t251 + t269 - t260 - t278;
+  const S t280 = q[3] * q[5] - q[4] * q[6];
+  const S t281 = S(19.62) * t280 + qd[1] * qd[5] + qdd[3] - qd[2] * qd[4];
+  const S t282 = S(0.0875) * qdd[2] + S(0.1946) * qd[2] * qd[2] + t281 - qd[1] * t7;
+  const S t283 = beta[75] * t16 + beta[76] * t0 + beta[78] * t1;
+  const S t284 = beta[74] * t282 + beta[76] * t2 + beta[77] * t3 + beta[79] * t4 + t1 * t283 - t16 * t18;
+  const S t285 = t0 * t1 + t2;
+  const S t286 = S(0.014) * t285 - t15;
+  const S t287 = t4 - t0 * t16;
+  const S t288 = -S(0.014) * t287 - t282;
+  const S t289 = s11 * t286 - c11 * t288;
+  const S t290 = -c11 * t286 - s11 * t288;
+  const S t291 = beta[81] * t289 + beta[83] * t22 + beta[84] * t23 + beta[86] * t25 + t20 * t52 - beta[80] * t290 - t24 * t29;
+  const S t292 = t25 - t21 * t24;
+  const S t293 = t20 * t24 + t23;
+  const S t294 = S(0.16) * t293 - S(0.03745) * t292 - t289;
+  const S t295 = S(0.03745) * t22 + t21 * t37 - S(0.16) * t24 * t24 - t290;
+  const S t296 = (c12 * t295 + s12 * t294) * beta[87] + beta[90] * t33 + beta[91] * t34 + beta[93] * t36 + t31 * t42 - (c12 * t294 - s12 * t295) * beta[88] - t35 * t40;
+  const S t297 = t291 + t296 - S(0.16) * t54;
+  const S t298 = t284 + t297;
+  const S t299 = beta[78] * t2 + beta[79] * t3 + t16 * t17 - beta[73] * t282 - t0 * t283;
+  const S t300 = c11 * t59 + s11 * t62;
+  const S t301 = S(0.014) * t300 + c11 * t55 + t299 - s11 * t51;
+  const S t302 = S(0.1946) * qd[2] * qd[2] + t281 - S(0.0875) * qdd[2] - qd[1] * t70;
+  const S t303 = beta[54] * t75 + beta[55] * t65 + beta[57] * t66;
+  const S t304 = beta[53] * t302 + beta[55] * t67 + beta[56] * t68 + beta[58] * t69 + t303 * t66 - t75 * t77;
+  const S t305 = t65 * t66 + t67;
+  const S t306 = S(0.014) * t305 + t74;
+  const S t307 = t69 - t65 * t75;
+  const S t308 = t302 - S(0.014) * t307;
+  const S t309 = c8 * t308 - s8 * t306;
+  const S t310 = c8 * t306 + s8 * t308;
+  const S t311 = beta[60] * t309 + beta[62] * t81 + beta[63] * t82 + beta[65] * t84 + t111 * t79 - beta[59] * t310 - t83 * t88;
+  const S t312 = t84 - t80 * t83;
+  const S t313 = t79 * t83 + t82;
+  const S t314 = t309 - S(0.03745) * t312 - S(0.16) * t313;
+  const S t315 = S(0.03745) * t81 + S(0.16) * t83 * t83 + t310 - t80 * t96;
+  const S t316 = (c9 * t314 - s9 * t315) * beta[67] + beta[69] * t92 + beta[70] * t93 + beta[72] * t95 + t101 * t90 - (c9 * t315 + s9 * t314) * beta[66] - t94 * t99;
+  const S t317 = t311 + t316 - S(0.16) * t113;
+  const S t318 = t304 + t317;
+  const S t319 = beta[57] * t67 + beta[58] * t68 + t75 * t76 - beta[52] * t302 - t303 * t65;
+  const S t320 = c8 * t118 + s8 * t121;
+  const S t321 = c8 * t114 + t319 - S(0.014) * t320 - s8 * t110;
+  const S t322 = S(0.0875) * qdd[2] + qd[1] * t70 + t281 - S(0.1946) * qd[2] * qd[2];
+  const S t323 = beta[33] * t133 + beta[34] * t124 + beta[36] * t125;
+  const S t324 = beta[32] * t322 + beta[34] * t126 + beta[35] * t127 + beta[37] * t128 + t125 * t323 - t133 * t135;
+  const S t325 = t124 * t125 + t126;
+  const S t326 = S(0.014) * t325 - t132;
+  const S t327 = t128 - t124 * t133;
+  const S t328 = -S(0.014) * t327 - t322;
+  const S t329 = s5 * t326 - c5 * t328;
+  const S t330 = -c5 * t326 - s5 * t328;
+  const S t331 = beta[39] * t329 + beta[41] * t139 + beta[42] * t140 + beta[44] * t142 + t137 * t169 - beta[38] * t330 - t141 * t146;
+  const S t332 = t142 - t138 * t141;
+  const S t333 = t137 * t141 + t140;
+  const S t334 = S(0.16) * t333 - S(0.03745) * t332 - t329;
+  const S t335 = S(0.03745) * t139 + t138 * t154 - S(0.16) * t141 * t141 - t330;
+  const S t336 = (c6 * t335 + s6 * t334) * beta[45] + beta[48] * t150 + beta[49] * t151 + beta[51] * t153 + t148 * t159 - (c6 * t334 - s6 * t335) * beta[46] - t152 * t157;
+  const S t337 = t331 + t336 - S(0.16) * t171;
+  const S t338 = t324 + t337;
+  const S t339 = beta[36] * t126 + beta[37] * t127 + t133 * t134 - beta[31] * t322 - t124 * t323;
+  const S t340 = c5 * t176 + s5 * t179;
+  const S t341 = S(0.014) * t340 + c5 * t172 + t339 - s5 * t168;
+  const S t342 = qd[1] * t7 + t281 - S(0.0875) * qdd[2] - S(0.1946) * qd[2] * qd[2];
+  const S t343 = beta[12] * t191 + beta[13] * t182 + beta[15] * t183;
+  const S t344 = beta[11] * t342 + beta[13] * t184 + beta[14] * t185 + beta[16] * t186 + t183 * t343 - t191 * t193;
+  const S t345 = t182 * t183 + t184;
+  const S t346 = S(0.014) * t345 + t190;
+  const S t347 = t186 - t182 * t191;
+  const S t348 = t342 - S(0.014) * t347;
+  const S t349 = c2 * t348 - s2 * t346;
+  const S t350 = c2 * t346 + s2 * t348;
+  const S t351 = beta[18] * t349 + beta[20] * t197 + beta[21] * t198 + beta[23] * t200 + t195 * t227 - beta[17] * t350 - t199 * t204;
+  const S t352 = t200 - t196 * t199;
+  const S t353 = t195 * t199 + t198;
+  const S t354 = t349 - S(0.03745) * t352 - S(0.16) * t353;
+  const S t355 = S(0.03745) * t197 + S(0.16) * t199 * t199 + t350 - t196 * t212;
+  const S t356 = (c3 * t354 - s3 * t355) * beta[25] + beta[27] * t208 + beta[28] * t209 + beta[30] * t211 + t206 * t217 - (c3 * t355 + s3 * t354) * beta[24] - t210 * t215;
+  const S t357 = t351 + t356 - S(0.16) * t229;
+  const S t358 = t344 + t357;
+  const S t359 = beta[15] * t184 + beta[16] * t185 + t191 * t192 - beta[10] * t342 - t182 * t343;
+  const S t360 = c2 * t234 + s2 * t237;
+  const S t361 = c2 * t230 + t359 - S(0.014) * t360 - s2 * t226;
+  const S t362 = beta[4] * qd[0] + beta[5] * qd[1] + beta[7] * qd[2];
+  const S t363 = beta[3] * t281 + beta[5] * qdd[0] + beta[6] * qdd[1] + beta[8] * qdd[2] + qd[2] * t362 - beta[1] * t12 - qd[0] * t241;
+  const S t364 = t269 + t278 - t251 - t260;
+  const S t365 = beta[1] * t6 + beta[7] * qdd[0] + beta[8] * qdd[1] + beta[9] * qdd[2] + qd[0] * t240 - beta[2] * t281 - qd[1] * t362;
+  const S t366 = beta[74] * t3 + t0 * t271 - beta[73] * t4 - t1 * t275;
+  const S t367 = t300 + t366;
+  const S t368 = beta[53] * t68 + t262 * t65 - beta[52] * t69 - t266 * t66;
+  const S t369 = t320 + t368;
+  const S t370 = beta[32] * t127 + t124 * t253 - beta[31] * t128 - t125 * t257;
+  const S t371 = t340 + t370;
+  const S t372 = beta[11] * t185 + t182 * t244 - beta[10] * t186 - t183 * t248;
+  const S t373 = t360 + t372;
+  const S t374 = c1 * t247 - s1 * t250;
+  const S t375 = c4 * t256 - s4 * t259;
+  const S t376 = c7 * t265 - s7 * t268;
+  const S t377 = c10 * t274 - s10 * t277;
+  const S t378 = t367 + t371 - t369 - t373;
+  const S t379 = t374 + t375 - t376 - t377;
+  const S t380 = beta[1] * qd[2] - beta[3] * qd[0];
+  const S t381 = beta[2] * qd[0] - beta[1] * qd[1];
+  const S t382 = beta[0] * t281 + beta[3] * qdd[1] + qd[1] * t381 - beta[2] * qdd[2] - qd[2] * t380;
+  const S t383 = beta[3] * qd[1] - beta[2] * qd[2];
+  const S t384 = beta[0] * t6 + beta[1] * qdd[2] + qd[2] * t383 - beta[3] * qdd[0] - qd[0] * t381;
+  const S t385 = beta[0] * t12 + beta[2] * qdd[0] + qd[0] * t380 - beta[1] * qdd[1] - qd[1] * t383;
+  tau(0) = S(0.0875) * t279 + t123 + t181 + t239 + t242 + t64;
+  tau(1) = S(0.1946) * t364 + c1 * t358 + c10 * t298 + c4 * t338 + c7 * t318 + t363 - s1 * t361 - s10 * t301 - s4 * t341 - s7 * t321;
+  tau(2) = S(0.0875) * t378 + S(0.1946) * t379 + c1 * t361 + c10 * t301 + c4 * t341 + c7 * t321 + s1 * t358 + s10 * t298 + s4 * t338 + s7 * t318 + t365;
+  tau(3) = t367 + t369 + t371 + t373 + t382;
+  tau(4) = t374 + t375 + t376 + t377 + t384;
+  tau(5) = t251 + t260 + t269 + t278 + t385;
+  tau(6) = t239;
+  tau(7) = t357;
+  tau(8) = t356;
+  tau(9) = t181;
+  tau(10) = t337;
+  tau(11) = t336;
+  tau(12) = t123;
+  tau(13) = t317;
+  tau(14) = t316;
+  tau(15) = t64;
+  tau(16) = t297;
+  tau(17) = t296;
+  return tau;
+}
+
 inline Eigen::Matrix<double, num_parameters, 1> standard_parameters([[maybe_unused]] const Params& p) {
   using std::cos;
   using std::sin;
@@ -17440,6 +17934,34 @@ Eigen::Matrix<S, dof * num_base_parameters, Eigen::Dynamic> base_regressor_batch
     Vector<L> qdd_lanes;
     detail::gather(qdd_lanes, qdd, first, m);
     const auto r = base_regressor(q_lanes, qd_lanes, qdd_lanes);
+    detail::scatter(out, 0, first, m, r);
+  }
+  return out;
+}
+
+/// inverse_dynamics_base at N states at once: q (nq x N), qd (nv x N), qdd (nv x N), beta (num_base_parameters x N), column j state j. Column j of the result is state j's:
+/// its entries (dof). In SIMD lanes, detail::batch_lanes<S> states at a time; any N.
+template <class Q, class Qd, class Qdd, class B, class S = typename Q::Scalar>
+Eigen::Matrix<S, dof, Eigen::Dynamic> inverse_dynamics_base_batch(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const Eigen::MatrixBase<B>& beta) {
+  static_assert(std::is_floating_point<S>::value, "inverse_dynamics_base_batch: of float or double");
+  using L = detail::Lanes<S, detail::batch_lanes<S>>;
+  const std::ptrdiff_t n = q.cols();
+  eigen_assert(q.rows() == nq && q.cols() == n);
+  eigen_assert(qd.rows() == nv && qd.cols() == n);
+  eigen_assert(qdd.rows() == nv && qdd.cols() == n);
+  eigen_assert(beta.rows() == num_base_parameters && beta.cols() == n);
+  Eigen::Matrix<S, dof, Eigen::Dynamic> out(dof, n);
+  for (std::ptrdiff_t first = 0; first < n; first += L::width) {
+    const int m = detail::lanes_used<L>(n - first);
+    Configuration<L> q_lanes;
+    detail::gather(q_lanes, q, first, m);
+    Vector<L> qd_lanes;
+    detail::gather(qd_lanes, qd, first, m);
+    Vector<L> qdd_lanes;
+    detail::gather(qdd_lanes, qdd, first, m);
+    BaseParameterVector<L> beta_lanes;
+    detail::gather(beta_lanes, beta, first, m);
+    const auto r = inverse_dynamics_base(q_lanes, qd_lanes, qdd_lanes, beta_lanes);
     detail::scatter(out, 0, first, m, r);
   }
   return out;

@@ -183,7 +183,7 @@ if(EOMGEN_BUILD_GENERATOR)
       singular_planar_2r_m2_zero extreme_prismatic_chain4 trees_floating_branches urdf_panda_with_fingers
       vendor_gen3_robotiq_2f_85)
   function(add_header_test)
-    cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR;MUJOCO;CONTACT;BATCH" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
+    cmake_parse_arguments(arg "AUTODIFF;FLOATING_BASE;REGRESSOR;MUJOCO;CONTACT;BATCH;PREPARED" "NAME;ROBOT;COMMITTED;PARAM;OUTPUT_DIR" "" ${ARGN})
     set(NAME ${arg_NAME})
     if(EOMGEN_SANITIZE AND NOT NAME IN_LIST eomgen_sanitized_headers)
       return()
@@ -202,6 +202,10 @@ if(EOMGEN_BUILD_GENERATOR)
     set(BATCH_CHECK 0)
     if(arg_BATCH)
       set(BATCH_CHECK 1)
+    endif()
+    set(PREPARED_CHECK 0)
+    if(arg_PREPARED)
+      set(PREPARED_CHECK 1)
     endif()
     set(options)
     if(arg_FLOATING_BASE)
@@ -269,6 +273,10 @@ if(EOMGEN_BUILD_GENERATOR)
     if(name STREQUAL "ur5_floating")
       set(flags CONTACT)
     endif()
+    # Every inertial parameter in Params: each function given a Prepared against it given them.
+    if(name STREQUAL "rx90")
+      set(flags PREPARED)
+    endif()
     if(name IN_LIST autodiff_robots)
       list(APPEND flags AUTODIFF)
       list(APPEND cxx20_headers ${header_test_dir}/robots/${name}.hpp)
@@ -304,7 +312,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # as a fixed link (generated/payload_test.cpp); the notes' 2R with one of its parameters kept
   # and the others folded, and a payload.
   add_header_test(NAME urdf_ur5_payload ROBOT ${urdf_dir}/ur5.urdf PARAM payload.mass,payload.com,payload.inertia,gravity
-                  OUTPUT_DIR urdf)
+                  PREPARED OUTPUT_DIR urdf)
   target_sources(generated_test PRIVATE generated/support_test.cpp generated/linear_algebra_test.cpp)
   if(NOT EOMGEN_SANITIZE)  # their headers are not among eomgen_sanitized_headers
     target_sources(generated_test PRIVATE generated/payload_test.cpp generated/functions_test.cpp)
@@ -341,7 +349,7 @@ if(EOMGEN_BUILD_GENERATOR)
   # compiler targets AVX2 (AVX): this machine's instruction set, optimized as a user's build would be.
   set_source_files_properties(generated/support_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-O2")
   target_compile_definitions(generated_test PRIVATE EOMGEN_URDF_DIR="${urdf_dir}" EOMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_header_test(NAME planar_2r_param ROBOT ${PROJECT_SOURCE_DIR}/robots/planar_2r.yaml PARAM m1,payload.mass BATCH OUTPUT_DIR robots)
+  add_header_test(NAME planar_2r_param ROBOT ${PROJECT_SOURCE_DIR}/robots/planar_2r.yaml PARAM m1,payload.mass BATCH PREPARED OUTPUT_DIR robots)
   # Parameters and coordinates named like the structured form's own symbols, kept in Params.
   add_header_test(NAME planar_2r_dag_names ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/data/names/planar_2r_dag_names.yaml
                   PARAM c1,s2,t0,t3,t5 OUTPUT_DIR names)

@@ -45,7 +45,7 @@ const Backend& backend(const std::string& name) {
 }
 
 Unit prepare(const model::Model& model, const HeaderOptions& options, const Backend& backend) {
-  Unit unit{model, options, options.name.empty() ? model.name : options.name, {}, {}, {}, {}, {}, false, {}};
+  Unit unit{model, options, options.name.empty() ? model.name : options.name, {}, {}, {}, {}, {}, {}, false, {}};
   if (const auto problem = description::identifier_problem(unit.name, description::IdentifierUse::robot)) throw UsageError("--name", *problem);
   // The loaders refuse a robot without a moving joint; a Model made otherwise is refused here (a
   // header of zero-size Eigen types and an empty joint_names[] would not compile).
@@ -63,6 +63,7 @@ Unit prepare(const model::Model& model, const HeaderOptions& options, const Back
   unit.singular = symbolic::find_singularity(model, unit.eq);
   const bool structural = unit.singular && unit.singular->every_parameter;
   unit.routines = ir::header_routines(model, unit.eq, unit.tau_in, options.progress, !structural, backend.tangent_rows(), options.functions);
+  ir::set_apart_parameters(unit.routines, model, unit.values);
   unit.has_forward_dynamics =
       std::any_of(unit.routines.begin(), unit.routines.end(), [](const ir::Routine& r) { return r.name == "forward_dynamics"; });
   const bool forward_dynamics_wanted = !options.functions || options.functions->count("forward_dynamics");
@@ -94,7 +95,7 @@ Generated generate(const model::Model& model, const HeaderOptions& options, cons
   for (const ir::HeaderFunction& f : unit.functions)
     for (std::size_t k = 0; k < f.routines.size(); ++k)
       out.stats.push_back({f.routines.size() > 1 && k > 0 ? fmt::format("{}<{}>", f.signature->name, k) : f.signature->name,
-                           f.routines[k]->ops()});
+                           f.routines[k]->ops(), f.routines[k]->prepared_ops()});
   return out;
 }
 
@@ -142,7 +143,7 @@ std::string regenerate_command(const HeaderOptions& options, const std::string& 
 }
 
 RegressorRoutines regressor_routines(const model::Model& model) {
-  RegressorRoutines out{symbolic::derive_regressor(model), {}, {}, {}, {}};
+  RegressorRoutines out{symbolic::derive_regressor(model), {}, {}, {}, {}, {}, {}};
   const symbolic::Regressor& reg = out.regressor;
   out.base = symbolic::base_parameters(reg, model);
   const unsigned nv = reg.Y.rows(), P = reg.Y.cols();
@@ -165,6 +166,15 @@ RegressorRoutines regressor_routines(const model::Model& model) {
     require_finite(beta, "generate: base_parameters: " + escape::terminal(out.base.names[k]));
     out.beta.push_back(beta);
   }
+  // pi with beta at the kept columns and zero at the others: Y pi is then Y_b beta.
+  std::vector<ex> pi(P, 0);
+  for (unsigned k = 0; k < B; ++k) {
+    out.beta_in.emplace_back(fmt::format("beta{}", k));
+    pi[static_cast<std::size_t>(out.base.independent[k])] = out.beta_in.back();
+  }
+  const matrix tau = symbolic::dynamics_of_parameters(out.regressor, model, pi);
+  out.base_dynamics = ir::make_routine(out.regressor.dag, "inverse_dynamics_base", {ir::matrix_output("tau", tau)});
+  out.base_dynamics.signature = &ir::inverse_dynamics_base_signature();
   return out;
 }
 
@@ -210,7 +220,7 @@ std::vector<std::string> banner(const Unit& unit, const std::string& language, I
   for (const ir::HeaderFunction& f : unit.functions)
     for (std::size_t k = 0; k < f.routines.size(); ++k)
       out.push_back(fmt::format("  {:<30} {}", f.routines.size() > 1 ? fmt::format("{} (frame {})", f.signature->name, k) : f.signature->name,
-                                f.routines[k]->ops().text()));
+                                operations_text(*f.routines[k])));
   return out;
 }
 
@@ -238,6 +248,7 @@ CodePrinter regressor_printer(CodePrinter printer, const Unit& unit, const Index
   }
   for (const model::Parameter& par : unit.model.parameters)
     printer.spell(par.symbol, par.value < 0 ? "(" + cpp_double(par.value) + ")" : cpp_double(par.value));
+  for (std::size_t k = 0; k < unit.regressor->beta_in.size(); ++k) printer.spell(unit.regressor->beta_in[k], index("beta", k));
   return printer;
 }
 
@@ -279,9 +290,22 @@ bool is_regressor(const ir::HeaderFunction& f) {
   const std::vector<ir::Signature>& table = ir::regressor_signatures();
   return std::any_of(table.begin(), table.end(), [&](const ir::Signature& s) { return &s == f.signature; });
 }
+std::string operations_text(const ir::Routine& r) {
+  const ir::OpCount prepared = r.prepared_ops();
+  return r.ops().text() + (prepared.total() ? "; given the Params, also " + prepared.text() + " of the Params alone" : "");
+}
+
+std::string operations_with_values_text(const ir::Routine& r) {
+  ir::OpCount all = r.ops();
+  all += r.prepared_ops();
+  return all.text();
+}
+
 std::string stats_text(const Generated& file) {
   std::string out = file.name + ": operations per call\n";
-  for (const auto& s : file.stats) out += fmt::format("  {:<28} {:>6} ops  ({})\n", s.name, s.ops.total(), s.ops.text());
+  for (const auto& s : file.stats)
+    out += fmt::format("  {:<28} {:>6} ops  ({}){}\n", s.name, s.ops.total(), s.ops.text(),
+                       s.prepared.total() ? fmt::format("; given the Params, also {} of the Params alone", s.prepared.text()) : "");
   return out;
 }
 
@@ -323,6 +347,11 @@ std::string array_body(const ir::Routine& r, const CodePrinter& printer, const s
       case ir::Statement::Kind::assign:
         out += fmt::format("{}{} = {}{}\n", indent, target(s.index), print(r.assignments[s.index].value, target(s.index)), syntax.end);
         break;
+      case ir::Statement::Kind::value: {
+        const ir::Assignment& v = r.prepared[s.index];
+        out += fmt::format("{}{} = {}{}\n", indent, v.target.get_name(), print(v.value, v.target.get_name()), syntax.end);
+        break;
+      }
       case ir::Statement::Kind::store: {
         if (scalar) break;  // the result, at the end
         const ir::Output& o = r.outputs[s.output];

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "emit/code_printer.hpp"
+#include "ir/prepared.hpp"
 #include "ir/routine.hpp"
 #include "ir/schedule.hpp"
 #include "model/model.hpp"
@@ -52,6 +53,10 @@ struct RegressorRoutines {
   std::vector<ir::Routine> routines;  // regressor (output Y, nv x P) and base_regressor (output Y, nv x B)
   std::vector<GiNaC::symbol> pi;      // P symbols: base_parameters' input, entry by entry
   std::vector<GiNaC::ex> beta;        // B: beta = K pi over `pi`, K at the description's defaults
+  /// The C++ header's inverse_dynamics_base (ir::inverse_dynamics_base_signature): Y_b beta by
+  /// Newton-Euler (symbolic::dynamics_of_parameters) over `beta_in`, the B entries of its input.
+  ir::Routine base_dynamics;
+  std::vector<GiNaC::symbol> beta_in;
 };
 RegressorRoutines regressor_routines(const model::Model& model);
 
@@ -63,6 +68,8 @@ struct Unit {
   symbolic::StructuredEquations eq;
   std::vector<GiNaC::symbol> tau_in;  // forward dynamics' torques
   std::vector<ir::Routine> routines;
+  /// The values of the Params alone that the routines read (ir/prepared.hpp): the C++ header's Prepared.
+  ir::ParameterValues values;
   /// The table's functions in its order (ir::header_functions), then --regressor's.
   std::vector<ir::HeaderFunction> functions;
   std::optional<symbolic::Singularity> singular;
@@ -72,7 +79,8 @@ struct Unit {
 
 struct RoutineStats {
   std::string name;
-  ir::OpCount ops;
+  ir::OpCount ops;       // a call's, with the Params' values prepared
+  ir::OpCount prepared;  // what those values cost (a call given the Params computes them)
 };
 
 /// A generated file.
@@ -164,6 +172,14 @@ std::string input_size(ir::Input in, const std::string& nq, const std::string& n
 
 /// An output's entries to compute: (row, column), its upper triangle when symmetric.
 std::vector<std::pair<unsigned, unsigned>> entries_of(const ir::Output& o);
+
+/// A routine's operations per call as every file states them: "276 add, 300 mul, 6 sin/cos pairs",
+/// then what the Params' values add where it reads some that cost operations ("; given the
+/// Params, also 15 div, 71 mul, 59 add of the Params alone").
+std::string operations_text(const ir::Routine& r);
+/// The operations of a call that computes the Params' values itself (C, Python, MATLAB, which have
+/// no Prepared): the routine's and its values' together.
+std::string operations_with_values_text(const ir::Routine& r);
 
 /// The text of `eomgen generate --stats`: one line per routine.
 std::string stats_text(const Generated& file);

@@ -22,6 +22,7 @@ std::string call_text(const ir::Signature& s) {
 /// An input's fixed-size type in the header: Configuration<S>, Wrench<S> or Vector<S>.
 const char* input_type(ir::Input in) {
   const ir::Size size = ir::size(in);
+  if (size == ir::Size::base_parameters) return "BaseParameterVector<S>";
   return size == ir::Size::nq ? "Configuration<S>" : size == ir::Size::six ? "Wrench<S>" : "Vector<S>";
 }
 
@@ -40,8 +41,8 @@ std::string macro_file(const std::string& head, const std::string& define, const
 std::vector<std::string> binding_lines(const std::vector<ir::Signature>& signatures, const std::string& function) {
   std::vector<std::string> lines{
       "namespace ns {",
-      "template <class S>",
-      "std::vector<eomgen::testing::BoundFunction> " + function + "() {",
+      "template <class S, class P = Params>",
+      "std::vector<eomgen::testing::BoundFunction> " + function + "([[maybe_unused]] const P& p = P{}) {",
       "  using eomgen::testing::as_mat;",
       "  using X = std::vector<Eigen::VectorXd>;",
       "  using R = std::vector<Eigen::MatrixXd>;",
@@ -50,7 +51,15 @@ std::vector<std::string> binding_lines(const std::vector<ir::Signature>& signatu
   for (const ir::Signature& s : signatures) {
     // The inputs converted to the header's fixed-size types, in the signature's order.
     std::string args;
-    for (std::size_t k = 0; k < s.inputs.size(); ++k) args += fmt::format("{}{}(x[{}])", k ? ", " : "", input_type(s.inputs[k]), k);
+    std::string sizes;
+    for (std::size_t k = 0; k < s.inputs.size(); ++k) {
+      args += fmt::format("{}{}(x[{}])", k ? ", " : "", input_type(s.inputs[k]), k);
+      const ir::Size z = ir::size(s.inputs[k]);
+      sizes += (k ? ", " : "") + std::string(z == ir::Size::nq ? "nq" : z == ir::Size::nv ? "nv" : std::to_string(ir::fixed_size(z)));
+    }
+    // The Params (or a Prepared) the functions are bound at.
+    const std::string capture = s.params ? "[p]" : "[]";
+    if (s.params) args += ", p";
     std::string results;
     for (const ir::Result& r : s.results)
       results += fmt::format("{}as_mat(r{})", results.empty() ? "" : ", ", s.results.size() > 1 ? "." + r.name : "");
@@ -65,17 +74,17 @@ std::vector<std::string> binding_lines(const std::vector<ir::Signature>& signatu
     const std::string head =
         fmt::format("{}all.push_back({{\"{}\", {}, {{{}}}, ", indent, s.name, s.per_frame ? "true" : "false", names);
     if (s.per_frame) {
-      lines.push_back(head + "[](int frame, const X& x) {");
+      lines.push_back(head + capture + "(int frame, const X& x) {");
       lines.push_back(indent + "  return eomgen::testing::at_frame<num_frames>(frame, [&](auto k) -> R {");
       lines.push_back(fmt::format("{}    const auto r = {}<decltype(k)::value>({});", indent, s.name, args));
       lines.push_back(fmt::format("{}    return {{{}}};", indent, results));
       lines.push_back(indent + "  });");
     } else {
-      lines.push_back(head + "[](int, const X& x) -> R {");
+      lines.push_back(head + capture + "(int, const X& x) -> R {");
       lines.push_back(fmt::format("{}  const auto r = {}({});", indent, s.name, args));
       lines.push_back(fmt::format("{}  return {{{}}};", indent, results));
     }
-    lines.push_back(indent + "}});");
+    lines.push_back(indent + "}, {" + sizes + "}});");
   }
   lines.insert(lines.end(), {"  return all;", "}", "}"});
   return lines;
@@ -190,7 +199,8 @@ std::string instantiation_header() {
 std::string binding_header() {
   return macro_file(
       "// Every function of a generated header at double, by name, over dynamic sizes: the macro\n"
-      "// EOMGEN_BIND_HEADER(ns) defines ns::bound_functions<double>(), which each header's test hands\n"
+      "// EOMGEN_BIND_HEADER(ns) defines ns::bound_functions<double>(p), at Params or a Prepared p (the\n"
+      "// default Params if none), with the sizes of each function's inputs, which each header's test hands\n"
       "// to the checks (support/bound_functions.hpp). The checks take each function by name, and one\n"
       "// that no check takes fails the test, so that a function added to the signatures is checked.\n"
       "// The inputs reach the header as its fixed-size types, the results return as matrices (a\n"

@@ -73,6 +73,7 @@ Program lower(const Routine& r) {
     for (const std::size_t e : row_entries[k]) after[ready].emplace_back(Statement::Kind::row_entry, e);
   }
   const auto append = [&](const std::vector<Statement>& ss) { out.statements.insert(out.statements.end(), ss.begin(), ss.end()); };
+  for (std::size_t k = 0; k < r.prepared.size(); ++k) out.statements.emplace_back(Statement::Kind::value, k);
   append(after[0]);
   std::size_t trig_end = 0;
   while (trig_end < r.assignments.size() &&

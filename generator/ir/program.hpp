@@ -1,5 +1,7 @@
 // A routine lowered to the order in which every language writes it: the IR's last passes, so that
 // C++, C, Python and MATLAB get the same schedule.
+// - The values of the Params alone that it reads (ir/prepared.hpp) come first, before anything
+//   reads them.
 // - Sine and cosine batching: the sines and cosines come first (make_routine); a joint's sine and
 //   cosine of one angle are a pair, and the pairs are one batch, computed side by side (the C++
 //   header's detail::sin_cos, NumPy's and MATLAB's sin and cos of a vector); a lone sine or cosine
@@ -27,6 +29,7 @@ struct Statement {
     store,      // output `output`'s entry (r, k) = its expression (a symmetric output's r <= k)
     row,        // tangent row `index` (Rows::rows)
     row_entry,  // Rows::entries[index]: an output entry that is that row's lane (plus its expression)
+    value,      // Routine::prepared[index], a value of the Params alone: computed here from the Params, or read
   };
   explicit Statement(Kind what, std::size_t at = 0) : kind(what), index(at) {}
   Kind kind;

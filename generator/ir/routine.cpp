@@ -297,8 +297,15 @@ OpCount Routine::ops() const {
   return n;
 }
 
+OpCount Routine::prepared_ops() const {
+  OpCount n;
+  for (const Assignment& a : prepared) n += count_ops(a.value);
+  return n;
+}
+
 std::vector<ex> inline_routine(const Routine& routine) {
   GiNaC::exmap values;
+  for (const Assignment& a : routine.prepared) values[a.target] = a.value.subs(values);
   for (const Assignment& a : routine.assignments) values[a.target] = a.value.subs(values);
   std::vector<ex> out;
   for (const Output& o : routine.outputs)

@@ -63,9 +63,14 @@ struct Routine {
   std::vector<Assignment> assignments;
   std::vector<Output> outputs;  // over the inputs and the targets
   Rows rows;
+  /// The values of the Params alone that it reads (ir/prepared.hpp), in the order they are
+  /// computed: a function given a Prepared reads them, one given Params computes them first.
+  std::vector<Assignment> prepared;
   /// The operations of the assignments and of every output entry computed (a symmetric
-  /// output's upper triangle).
+  /// output's upper triangle): a call's, with the Params' values prepared.
   OpCount ops() const;
+  /// The operations of `prepared`: what a call given the Params themselves adds.
+  OpCount prepared_ops() const;
 };
 
 struct RoutineOptions {

@@ -11,6 +11,7 @@ const char* name(Input in) {
     case Input::qdd: return "qdd";
     case Input::tau: return "tau";
     case Input::F_tip: return "F_tip";
+    case Input::beta: return "beta";
   }
   throw std::logic_error("ir::name: not an Input");
 }
@@ -28,6 +29,7 @@ Size size(Input in) {
   switch (in) {
     case Input::q: return Size::nq;
     case Input::F_tip: return Size::six;
+    case Input::beta: return Size::base_parameters;
     case Input::qd:
     case Input::qdd:
     case Input::tau: return Size::nv;
@@ -121,6 +123,18 @@ const std::vector<Signature>& regressor_signatures() {
       {"base_regressor", "Y_b(q, qd, qdd): tau = Y_b beta, beta = base_parameters(pi); Y_b is Y's columns of base_parameter_names.", "",
        {I::q, I::qd, I::qdd}, {{"Y", Z::nv, Z::base_parameters}}, false},
   };
+  return s;
+}
+
+const Signature& inverse_dynamics_base_signature() {
+  using I = Input;
+  using Z = Size;
+  static const Signature s{"inverse_dynamics_base",
+                           "tau(q, qd, qdd) over the base parameters beta (base_parameters(pi), or identify's fit): Y_b beta by Newton-Euler.",
+                           "",
+                           {I::q, I::qd, I::qdd, I::beta},
+                           {{"tau", Z::nv, Z::one}},
+                           false};
   return s;
 }
 

@@ -13,13 +13,13 @@ namespace eomgen::ir {
 
 /// What a function takes, besides the Params. Each has one name in every language ("q") and a
 /// size (Size).
-enum class Input { q, qd, qdd, tau, F_tip };
+enum class Input { q, qd, qdd, tau, F_tip, beta };
 /// The sizes of inputs and results: the configuration's nq entries, the velocities' nv, a twist's
 /// or wrench's 6, a pose's 4, a point's 3, a scalar's 1, and the regressor's standard and base parameters.
 enum class Size { nq, nv, six, four, three, one, parameters, base_parameters };
-/// "q", "qd", "qdd", "tau" or "F_tip": the argument's name in every emitted file.
+/// "q", "qd", "qdd", "tau", "F_tip" or "beta": the argument's name in every emitted file.
 const char* name(Input in);
-/// nq for q, 6 for F_tip, nv for the others.
+/// nq for q, 6 for F_tip, the base parameters' count for beta, nv for the others.
 Size size(Input in);
 /// The number of a size, or 0 where it is the robot's (nq, nv, parameters, base_parameters).
 unsigned fixed_size(Size s);
@@ -60,6 +60,9 @@ const std::vector<Signature>& header_signatures();
 /// base_regressor. They take no Params: the description's geometry is in them as numbers, at which
 /// the base parameters group the standard ones (symbolic/regressor.hpp).
 const std::vector<Signature>& regressor_signatures();
+/// --regressor's inverse dynamics over the base parameters, which the C++ header adds to the
+/// regressor's functions (C++ only): inverse_dynamics_base(q, qd, qdd, beta).
+const Signature& inverse_dynamics_base_signature();
 /// The C++ header's functions besides the table's, each with its call as the docs show it and one
 /// line of documentation; the C, Python and MATLAB files do not have them. The contact functions
 /// (those with `uses`) are numeric algorithms over the table's functions `uses` (templates/cpp/

@@ -64,4 +64,16 @@ GiNaC::matrix contract_columns(const model::Model& model, Dag& dag, const GiNaC:
 LinkMotion forward_motion(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
                           const GiNaC::matrix& gravity, const std::function<void(unsigned, const LinkMotion&)>& on_link);
 
+/// A body's inertia about its frame's origin, in that frame: I_o, the first moment h = m c, the mass.
+struct BodyInertia {
+  GiNaC::matrix I_o = GiNaC::matrix(3, 3), h = GiNaC::matrix(3, 1);
+  GiNaC::ex mass = 0;
+};
+
+/// tau (nv x 1, coupled joints contracted) by the structured form's Newton-Euler schedule, with
+/// the links' inertias `links` (joint order) and a floating base's `base_body` as given (not
+/// regrouped), the joints' armature the model's; without friction.
+GiNaC::matrix newton_euler_tau(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
+                               const std::vector<BodyInertia>& links, const BodyInertia& base_body, const GiNaC::matrix& gravity);
+
 }  // namespace eomgen::symbolic::detail

@@ -89,6 +89,50 @@ StandardParameter offset_parameter(const model::Model& model, int joint, int coo
   return make_parameter(Kind::offset, joint, model.joints.at(static_cast<std::size_t>(joint)).name.raw(), std::to_string(coordinate + 1), 0);
 }
 
+matrix dynamics_of_parameters(Regressor& reg, const model::Model& model, const std::vector<ex>& pi) {
+  if (pi.size() != reg.parameters.size()) throw std::logic_error("dynamics_of_parameters: pi is not of the regressor's parameters");
+  const auto n = static_cast<unsigned>(model.dof());
+  const unsigned ov = model.floating_base ? 6 : 0;
+  model::Model m = model;  // the joints' armature from pi
+  for (model::Joint& j : m.joints) j.armature = 0;
+  std::vector<detail::BodyInertia> links(n);
+  detail::BodyInertia base_body;
+  std::vector<ex> viscous(n, 0), coulomb(n, 0);
+  for (std::size_t c = 0; c < pi.size(); ++c) {
+    const StandardParameter& par = reg.parameters[c];
+    const ex& v = pi[c];
+    detail::BodyInertia& b = par.body < 0 ? base_body : links.at(static_cast<unsigned>(par.body));
+    const auto symmetric = [&](unsigned i, unsigned k) { b.I_o(i, k) = v, b.I_o(k, i) = v; };
+    switch (par.kind) {
+      case Kind::mass: b.mass = v; break;
+      case Kind::first_moment_x: b.h(0, 0) = v; break;
+      case Kind::first_moment_y: b.h(1, 0) = v; break;
+      case Kind::first_moment_z: b.h(2, 0) = v; break;
+      case Kind::Ixx: symmetric(0, 0); break;
+      case Kind::Ixy: symmetric(0, 1); break;
+      case Kind::Iyy: symmetric(1, 1); break;
+      case Kind::Ixz: symmetric(0, 2); break;
+      case Kind::Iyz: symmetric(1, 2); break;
+      case Kind::Izz: symmetric(2, 2); break;
+      case Kind::armature: m.joints.at(static_cast<unsigned>(par.body)).armature = v; break;
+      case Kind::viscous: viscous.at(static_cast<unsigned>(par.body)) = v; break;
+      case Kind::coulomb: coulomb.at(static_cast<unsigned>(par.body)) = v; break;
+      case Kind::offset: throw std::logic_error("dynamics_of_parameters: a torque offset is identification's alone");
+    }
+  }
+  matrix tau = detail::newton_euler_tau(m, reg.dag, reg.frames, reg.base, links, base_body, model.gravity);
+  matrix friction(n + ov, 1);
+  bool any = false;
+  for (unsigned i = 0; i < n; ++i) {
+    if (viscous[i].is_zero() && coulomb[i].is_zero()) continue;
+    const detail::JointVariables x = detail::joint_variables(model, static_cast<int>(i));
+    friction(ov + i, 0) = viscous[i] * x.qd + coulomb[i] * GiNaC::csgn(x.qd);
+    any = true;
+  }
+  if (any) tau = reg.dag.node(tau.add(detail::contract_rows(model, reg.dag, friction)));
+  return tau;
+}
+
 Regressor derive_regressor(const model::Model& model, const RegressorOptions& options) {
   check_derivable(model);
   Regressor r;
@@ -138,6 +182,8 @@ Regressor derive_regressor(const model::Model& model, const RegressorOptions& op
     }
   }
   r.Y = matrix(nv, static_cast<unsigned>(r.parameters.size()));
+  r.frames = frames;
+  r.base = base;
 
   // Row `row` of block `body`: the row's axis carried into the body's frame, dotted with A_body.
   const auto fill = [&](unsigned row, unsigned body_column, const matrix& axis, const matrix& A_body) {

@@ -25,6 +25,7 @@
 
 #include "model/model.hpp"
 #include "symbolic/dag.hpp"
+#include "symbolic/newton_euler.hpp"
 
 namespace eomgen::symbolic {
 
@@ -51,7 +52,16 @@ struct Regressor {
   std::vector<GiNaC::symbol> q, qd, qdd;   // as StructuredEquations: nq, nv, nv (the model's joint symbols)
   std::vector<StandardParameter> parameters;  // P
   GiNaC::matrix Y;                         // nv x P: tau + friction = Y pi
+  std::vector<detail::Frame> frames;       // the joint frames on `dag`, for dynamics_of_parameters
+  detail::BaseMotion base;
 };
+
+/// tau = Y pi by Newton-Euler on the regressor's DAG (the structured form's schedule, O(n), where
+/// Y pi sums a product per pair of joints), for pi given entry by entry as any expressions: each
+/// body's ten from pi, each joint's armature, viscous and Coulomb friction where Y has their
+/// columns. With the base parameters beta at Y_b's columns and zero at the others, it is
+/// Y_b beta: the dynamics over the base parameters (Khalil and Kleinfinger's form).
+GiNaC::matrix dynamics_of_parameters(Regressor& regressor, const model::Model& model, const std::vector<GiNaC::ex>& pi);
 
 /// The torque offset of coordinate `coordinate` (0-based), which joint `joint` drives: named
 /// "<joint>.offset", its symbol off<coordinate + 1>, zero in the description.

@@ -467,6 +467,19 @@ matrix composite_rigid_body(const model::Model& model, Dag& dag, const std::vect
 
 }  // namespace
 
+namespace detail {
+
+matrix newton_euler_tau(const model::Model& model, Dag& dag, const std::vector<Frame>& frames, const BaseMotion& base,
+                        const std::vector<BodyInertia>& links, const BodyInertia& base_body, const matrix& gravity) {
+  GroupedInertias G;
+  const auto as_nodes = [&](const BodyInertia& b) { return Inertia{dag.node(b.I_o), dag.node(b.h), dag.node(b.mass)}; };
+  for (const BodyInertia& b : links) G.links.push_back(as_nodes(b));
+  G.base = as_nodes(base_body);
+  return newton_euler(model, dag, frames, base, G, gravity);
+}
+
+}  // namespace detail
+
 void check_derivable(const model::Model& model) {
   if (!model.depth_first())
     throw ModelError(model.name, "the joints are not in depth-first order (a parent before its children, each subtree's joints together)");

@@ -171,11 +171,12 @@ TEST_CASE("the header's banner and API section") {
   // functions over the routines, at the end, loops of a fixed count.
   CHECK(h.text.find("#include <Eigen/Core>") != std::string::npos);
   CHECK(h.text.find("#include <vector>") == std::string::npos);
-  const std::size_t helpers_end = h.text.find("}  // namespace detail");
-  REQUIRE(helpers_end != std::string::npos);
-  const std::size_t batches = h.text.find("// Batches: each function above at many states at once", helpers_end);
-  const std::size_t contact = h.text.find("// Contact dynamics and operational-space inertia", helpers_end);
+  const std::size_t batches = h.text.find("// Batches: each function above at many states at once");
   REQUIRE(batches != std::string::npos);
+  // The support code's namespace detail, the last before the functions.
+  const std::size_t helpers_end = h.text.rfind("}  // namespace detail", batches);
+  REQUIRE(helpers_end != std::string::npos);
+  const std::size_t contact = h.text.find("// Contact dynamics and operational-space inertia", helpers_end);
   REQUIRE(contact != std::string::npos);
   REQUIRE(batches < contact);
   CHECK(h.text.substr(helpers_end, batches - helpers_end).find("for (") == std::string::npos);

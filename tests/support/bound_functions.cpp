@@ -1,5 +1,6 @@
 #include "support/bound_functions.hpp"
 
+#include <random>
 #include <stdexcept>
 #include <tuple>
 
@@ -40,6 +41,32 @@ const BoundFunction* take(BoundFunctions& bound, const std::string& name, const 
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, double>> differences(const std::vector<BoundFunction>& a, const std::vector<BoundFunction>& b,
+                                                        int num_frames, bool floating_base, int states) {
+  if (a.size() != b.size()) throw std::logic_error("differences: the two bindings differ in their functions");
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<double> u(-2, 2);
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t f = 0; f < a.size(); ++f) {
+    if (a[f].name != b[f].name) throw std::logic_error("differences: " + a[f].name + " against " + b[f].name);
+    double worst = 0;
+    for (int frame = 0; frame < (a[f].per_frame ? num_frames : 1); ++frame)
+      for (int k = 0; k < states; ++k) {
+        std::vector<Vec> x;
+        for (const int n : a[f].input_sizes) x.push_back(Vec::NullaryExpr(n, [&] { return u(rng); }));
+        // q: the first input of nq entries, where a floating base's quaternion is q[3..6].
+        if (floating_base && !x.empty() && x[0].size() >= 7) x[0].segment<4>(3).normalize();
+        const std::vector<Mat> ra = a[f].call(frame, x), rb = b[f].call(frame, x);
+        for (std::size_t r = 0; r < ra.size(); ++r) {
+          const double e = (ra[r] - rb[r]).norm() / std::max(1.0, ra[r].norm());
+          worst = std::isnan(e) ? e : std::max(worst, e);
+        }
+      }
+    out.emplace_back(a[f].name, worst);
+  }
+  return out;
+}
 
 BoundFunctions::BoundFunctions(std::vector<BoundFunction> functions, int num_frames)
     : functions_(std::move(functions)), taken_(functions_.size(), false), num_frames_(num_frames) {}

@@ -30,6 +30,7 @@ struct BoundFunction {
   /// The results at (frame, inputs), the inputs in the signature's order, the results as
   /// matrices (a scalar 1 x 1, a vector n x 1).
   std::function<std::vector<Mat>(int frame, const std::vector<Vec>& inputs)> call;
+  std::vector<int> input_sizes;       // each input's entries, in order
 };
 
 inline Mat as_mat(double x) { return Mat::Constant(1, 1, x); }
@@ -101,6 +102,12 @@ class BoundFunctions {
   std::vector<bool> taken_;
   int num_frames_;
 };
+
+/// Every function of `a` against its namesake in `b` (the same header bound at a Params and at the
+/// Prepared of it) at `states` seeded random inputs, every frame: the largest difference of each,
+/// relative to max(1, |a's result|), by name. A floating base's quaternion is made unit.
+std::vector<std::pair<std::string, double>> differences(const std::vector<BoundFunction>& a, const std::vector<BoundFunction>& b,
+                                                        int num_frames, bool floating_base, int states);
 
 /// The dynamics' functions (check_header_against_runtime) from the bound ones.
 HeaderFunctions header_functions(BoundFunctions& bound);

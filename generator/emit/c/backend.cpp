@@ -46,6 +46,11 @@ std::string body(const ir::Routine& r, const CodePrinter& printer, const std::st
         for (const std::size_t k : s.pairs) out += assign(k) + assign(k + 1);
         break;
       case ir::Statement::Kind::assign: out += assign(s.index); break;
+      case ir::Statement::Kind::value: {
+        const ir::Assignment& v = r.prepared[s.index];
+        out += fmt::format("{}const double {} = {};\n", indent, v.target.get_name(), print(v.value, v.target.get_name()));
+        break;
+      }
       case ir::Statement::Kind::store:
         if (scalar) break;  // returned at the end
         out += fmt::format("{}{} = {};\n", indent, at(r.outputs[s.output], s.r, s.k),
@@ -144,7 +149,7 @@ std::string CBackend::text(const Unit& unit) const {
       code += render("c/frames.h", embedded_template("c/frames.h"), {});
     }
     out += render("c/function.h", embedded_template("c/function.h"),
-                  {{"doc", sig.doc + (f.routines.size() == 1 ? " " + first.ops().text() + "." : "")},
+                  {{"doc", sig.doc + (f.routines.size() == 1 ? " " + operations_with_values_text(first) + "." : "")},
                    {"result", scalar ? "double" : sig.per_frame ? "int" : "void"},
                    {"name", name},
                    {"function", f.signature->name},

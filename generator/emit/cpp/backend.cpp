@@ -44,6 +44,7 @@ Input input_kind(ir::Input in) {
     case ir::Input::qdd: return {"Qdd", "Vector<S>", "nv"};
     case ir::Input::tau: return {"Tau", "Vector<S>", "nv"};
     case ir::Input::F_tip: return {"W", "Wrench<S>", "6"};
+    case ir::Input::beta: return {"B", "BaseParameterVector<S>", "num_base_parameters"};
   }
   throw std::logic_error("input_kind: not an ir::Input");
 }
@@ -133,12 +134,14 @@ std::string indented(const std::string& text) {
   return out;
 }
 
-std::string statements(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer);
+std::string statements(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer, const ir::ParameterValues& values);
 
 /// The routine's code, after `using std::cos;` (and sin, sqrt, abs) where it calls them, so that a
 /// float or autodiff argument finds its overload and not the C library's double one.
-std::string body(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer) {
-  const std::string code = statements(r, spec, printer);
+std::string body(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer, const ir::ParameterValues& values) {
+  CodePrinter with_values = printer;
+  for (const ir::Assignment& v : r.prepared) with_values.spell(v.target, fmt::format("S(pv[{}])", values.index_of(v.target)));
+  const std::string code = statements(r, spec, with_values, values);
   const auto calls = [&](const char* f) {
     for (std::size_t at = code.find(f); at != std::string::npos; at = code.find(f, at + 1))
       if (at == 0 || !(std::isalnum(static_cast<unsigned char>(code[at - 1])) || code[at - 1] == '_' || code[at - 1] == ':')) return true;
@@ -184,7 +187,21 @@ std::string row_code(const ir::Routine& r, std::size_t k, const Print& print) {
   return code;
 }
 
-std::string statements(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer) {
+/// The values of the Params alone that r reads (ir/prepared.hpp), before anything else: a Prepared's
+/// own, read where they are used (read into locals first, g++ kept sixty of them live and spilled
+/// them: the RX-90's inverse_dynamics took 99 ns, 80 at numeric values), or computed from the
+/// Params into a local array. `printer` spells value k S(pv[k]).
+std::string prepared_code(const ir::Routine& r, const CodePrinter& printer, const ir::ParameterValues& values) {
+  std::string computed;
+  for (const ir::Assignment& v : r.prepared) {
+    require_finite(v.value, fmt::format("generate: {}: {}", r.name, v.target.get_name()));
+    computed += fmt::format("    pv_local[{}] = {};\n", values.index_of(v.target), printer.print(v.value));
+  }
+  return "  [[maybe_unused]] S pv_local[num_prepared_storage];\n  const auto* const pv = detail::prepared_values(p, pv_local);\n"
+         "  if constexpr (!detail::is_prepared<P>::value) {\n" + computed + "  }\n";
+}
+
+std::string statements(const ir::Routine& r, const ir::Signature& spec, const CodePrinter& printer, const ir::ParameterValues& values) {
   // No inf or nan in a header: each entry is checked, named by function and entry.
   const auto print = [&](const ex& e, const std::string& entry) {
     require_finite(e, fmt::format("generate: {}: {}", r.name, entry));
@@ -219,6 +236,9 @@ std::string statements(const ir::Routine& r, const ir::Signature& spec, const Co
         out += fmt::format("  {}({}) = {};\n", o.name, index, print(o.at(s.r, s.k), fmt::format("{}({})", o.name, index)));
         break;
       }
+      case ir::Statement::Kind::value:
+        if (s.index == 0) out += prepared_code(r, printer, values);
+        break;
       case ir::Statement::Kind::row: out += row_code(r, s.index, print); break;
       case ir::Statement::Kind::row_entry: {
         const ir::Rows::Entry& e = r.rows.entries[s.index];
@@ -300,17 +320,22 @@ RegressorSection regressor_section(const model::Model& model, const RegressorRou
     numbers.spell(reg.qdd[k], fmt::format("qdd[{}]", k));
   }
   for (const model::Parameter& p : model.parameters) numbers.spell(p.symbol, "S(" + cpp_double(p.value) + ")");
+  for (std::size_t k = 0; k < regressor.beta_in.size(); ++k) numbers.spell(regressor.beta_in[k], fmt::format("beta[{}]", k));
   CodePrinter plain = printer;  // for standard_parameters, a function of doubles
   plain.set_scalar("");
   for (const model::Parameter& p : model.parameters) plain.spell(p.symbol, "p." + p.name);
   CodePrinter entries({});  // for base_parameters, of doubles
   for (unsigned c = 0; c < P; ++c) entries.spell(regressor.pi[c], fmt::format("pi[{}]", c));
-  for (const ir::Routine& r : regressor.routines) {
+  std::vector<const ir::Routine*> routines;
+  for (const ir::Routine& r : regressor.routines) routines.push_back(&r);
+  routines.push_back(&regressor.base_dynamics);
+  for (const ir::Routine* each : routines) {
+    const ir::Routine& r = *each;
     const ir::Signature& spec = *r.signature;
     const ir::OpCount ops = r.ops();
     out.op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
     out.declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, ops.text(), signature(r.name, spec, false));
-    out.definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, numbers));
+    out.definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, numbers, ir::ParameterValues{}));
   }
   std::string names, base_names, pi_code, beta_code;
   for (unsigned c = 0; c < P; ++c) {
@@ -329,7 +354,8 @@ RegressorSection regressor_section(const model::Model& model, const RegressorRou
       "constexpr int num_parameters = {};\n"
       "inline constexpr const char* parameter_names[num_parameters] = {{{}}};\n"
       "constexpr int num_base_parameters = {};\n"
-      "inline constexpr const char* base_parameter_names[num_base_parameters] = {{{}}};",
+      "inline constexpr const char* base_parameter_names[num_base_parameters] = {{{}}};\n"
+      "template <class S> using BaseParameterVector = Eigen::Matrix<S, num_base_parameters, 1>;",
       P, names, B, base_names);
   out.declarations += "/// pi of the description at the Params: the bodies' standard parameters, then friction.\n"
                       "Eigen::Matrix<double, num_parameters, 1> standard_parameters(const Params& p = {});\n\n"
@@ -382,10 +408,13 @@ std::string total_mass_text(const Unit& unit, const CodePrinter& printer) {
   mass = mass.expand();
   require_finite(mass, "total_mass");
   const bool constant = GiNaC::is_a<GiNaC::numeric>(mass);
+  // A Prepared's Params too.
+  CodePrinter params_printer = printer;
+  for (const model::Parameter& p : model.parameters) params_printer.spell(p.symbol, "S(detail::params_of(p)." + p.name + ")");
   return fmt::format("/// The robot's mass in kg: every body's, a floating base's too{}.\n"
                      "template <class P = Params, class S = typename P::Scalar>\n"
                      "S total_mass([[maybe_unused]] const P& p = P{{}}) {{\n  return {};\n}}\n\n",
-                     constant ? " (a constant)" : ", a function of Params", printer.print(mass));
+                     constant ? " (a constant)" : ", a function of Params", params_printer.print(mass));
 }
 
 /// NAME_batch of a function: the function at many states, a state to each SIMD lane of
@@ -456,6 +485,7 @@ std::string batch_text(const Unit& unit) {
   std::string out;
   for (const ir::HeaderFunction& f : unit.functions)
     if (!f.routines.empty()) out += batch_function(*f.signature);
+  if (unit.regressor) out += batch_function(*unit.regressor->base_dynamics.signature);
   if (out.empty()) return "";
   return "// ---------------------------------------------------------------------------------------------\n"
          "// Batches: each function above at many states at once (detail::Lanes).\n\n" + out;
@@ -531,7 +561,6 @@ std::string CppBackend::text(const Unit& unit) const {
       continue;
     }
     const ir::Routine& r = *f.routines.front();
-    const ir::OpCount ops = r.ops();
     // "tau = M qdd + c + g + friction (Newton-Euler on the DAG)."
     std::string doc = spec.doc;
     if (!r.schedule.empty()) doc = doc.substr(0, doc.size() - 1) + " (" + r.schedule + " on the DAG).";
@@ -543,9 +572,9 @@ std::string CppBackend::text(const Unit& unit) const {
     if ((r.name == "forward_dynamics" || r.name == "forward_dynamics_derivatives") && singular)
       doc += fmt::format("\n/// M is singular at the default Params in {}: set them first (the result is inf or nan there).",
                          escape::c_comment(singular->text));
-    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, ops.text(), signature(r.name, spec, false));
-    definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, printer));
-    op_table += fmt::format("//   {:<28} {}\n", r.name, ops.text());
+    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", doc, operations_text(r), signature(r.name, spec, false));
+    definitions += fmt::format("{} {{\n{}{}}}\n\n", signature(r.name, spec, true), prologue(r.name, spec), body(r, spec, printer, unit.values));
+    op_table += fmt::format("//   {:<28} {}\n", r.name, operations_text(r));
   }
   for (const ir::HeaderFunction& f : unit.functions) {
     const ir::Signature& spec = *f.signature;
@@ -555,19 +584,19 @@ std::string CppBackend::text(const Unit& unit) const {
     std::string counts;
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const std::string entry = k == 0 ? name : fmt::format("{}<{}>", name, k);
-      op_table += fmt::format("//   {:<28} {}\n", entry, frames[k]->ops().text());
-      counts += fmt::format("{}{}: {}", k ? "; " : "", k, frames[k]->ops().text());
+      op_table += fmt::format("//   {:<28} {}\n", entry, operations_text(*frames[k]));
+      counts += fmt::format("{}{}: {}", k ? "; " : "", k, operations_text(*frames[k]));
     }
-    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, frames.size() == 1 ? frames[0]->ops().text() : "Per frame, " + counts,
+    declarations += fmt::format("/// {}\n/// {}.\n{};\n\n", spec.doc, frames.size() == 1 ? operations_text(*frames[0]) : "Per frame, " + counts,
                                 signature(name, spec, false));
     std::string code = fmt::format("  static_assert(Frame >= 0 && Frame < num_frames, \"{}: Frame indexes frame_names\");\n", name) +
                        prologue(name, spec);
     if (frames.size() == 1) {
-      code += body(*frames[0], spec, printer);
+      code += body(*frames[0], spec, printer, unit.values);
     } else {
       for (std::size_t k = 0; k < frames.size(); ++k) {
         const std::string branch = k == 0 ? "  if constexpr (Frame == 0) {" : k + 1 < frames.size() ? fmt::format(" else if constexpr (Frame == {}) {{", k) : " else {";
-        code += branch + "\n" + indented(body(*frames[k], spec, printer)) + "  }";
+        code += branch + "\n" + indented(body(*frames[k], spec, printer, unit.values)) + "  }";
       }
       code += "\n";
     }
@@ -648,6 +677,20 @@ std::string CppBackend::text(const Unit& unit) const {
     params += fmt::format("  S {} = S({});{}\n", p.name, cpp_double(p.value), comment.empty() ? "" : "  // " + escape::c_comment(comment));
   }
   if (!params.empty()) params.pop_back();
+  std::string params_for_each, prepare_code;
+  for (const auto& p : model.parameters) params_for_each += fmt::format(" f({}, {});", escape::c_string(p.name), p.name);
+  if (!params_for_each.empty()) params_for_each += " ";
+  {
+    // PreparedOf::set: each value over the Params and the values before it.
+    CodePrinter values_printer = printer;
+    for (std::size_t k = 0; k < unit.values.values.size(); ++k) values_printer.spell(unit.values.values[k].target, fmt::format("values_[{}]", k));
+    for (std::size_t k = 0; k < unit.values.values.size(); ++k) {
+      const ir::Assignment& v = unit.values.values[k];
+      require_finite(v.value, fmt::format("generate: prepare: value {}", k));
+      prepare_code += fmt::format("    values_[{}] = {};\n", k, values_printer.print(v.value));
+    }
+    if (!prepare_code.empty()) prepare_code.pop_back();
+  }
   while (!op_table.empty() && op_table.back() == '\n') op_table.pop_back();
 
   // The banner's M, c, C and g: with a floating base, c and g come from Newton-Euler and there is no C.
@@ -689,6 +732,9 @@ std::string CppBackend::text(const Unit& unit) const {
       {"velocity_limits", limits[2]},
       {"effort_limits", limits[3]},
       {"params", params},
+      {"params_for_each", params_for_each},
+      {"num_prepared", std::to_string(unit.values.values.size())},
+      {"prepare", prepare_code},
       {"result_structs", result_structs_text()},
       {"support", support_text()},
       {"declarations", declarations},

@@ -160,7 +160,7 @@ std::string MatlabBackend::text(const Unit& unit) const {
                    {"function", f.signature->name},
                    {"args", args},
                    {"doc", sig.doc},
-                   {"ops", f.routines.size() == 1 ? "% " + f.routines[0]->ops().text() + "." : ""},
+                   {"ops", f.routines.size() == 1 ? "% " + operations_with_values_text(*f.routines[0]) + "." : ""},
                    {"prologue", template_lines(prologue)},
                    {"body", template_lines(code)}});
   }

@@ -174,7 +174,7 @@ std::string PythonBackend::text(const Unit& unit) const {
                   {{"function", f.signature->name},
                    {"args", args},
                    {"doc", sig.doc},
-                   {"ops", f.routines.size() == 1 ? "\n" + f.routines[0]->ops().text() + "." : ""},
+                   {"ops", f.routines.size() == 1 ? "\n" + operations_with_values_text(*f.routines[0]) + "." : ""},
                    {"vectors", vectors},
                    {"inputs", args_of(sig)},
                    {"names", names},
