@@ -93,6 +93,16 @@ endif()
 # The batch forms (NAME_batch, a state to each SIMD lane) against a loop over the states, from the
 # header alone, built as a controller would be (-march=native): UR5, Panda, Solo-12.
 if(TARGET eomgen::eomgen)
+  # Run-time parameters: the RX-90 with its 60 inertial parameters in Params, given them or a
+  # Prepared, against the same arm with them as numbers, and its dynamics over the base parameters.
+  add_executable(prepared_bench prepared_bench.cpp)
+  target_link_libraries(prepared_bench PRIVATE Eigen3::Eigen benchmark::benchmark eomgen_warnings)
+  target_compile_options(prepared_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  eomgen_generate(TARGET prepared_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/rx90.yaml NAME rx90_params
+                  FUNCTIONS inverse_dynamics REGRESSOR QUIET)
+  eomgen_generate(TARGET prepared_bench ROBOT ${PROJECT_SOURCE_DIR}/robots/rx90.yaml NAME rx90_numbers
+                  FUNCTIONS inverse_dynamics PARAM gravity QUIET)
+
   add_executable(batch_bench batch_bench.cpp)
   target_link_libraries(batch_bench PRIVATE Eigen3::Eigen benchmark::benchmark eomgen_warnings)
   target_compile_options(batch_bench PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
