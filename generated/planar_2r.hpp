@@ -22,7 +22,7 @@
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  2 add, 3 mul, 1 sin or cos; given the Params, also 2 add, 8 mul of the Params alone
 //   coriolis_vector              2 add, 6 mul, 1 sin or cos; given the Params, also 0 add, 2 mul of the Params alone
-//   coriolis_matrix              5 add, 9 mul, 1 sin or cos; given the Params, also 0 add, 4 mul of the Params alone
+//   coriolis_matrix              5 add, 7 mul, 1 sin or cos; given the Params, also 0 add, 4 mul of the Params alone
 //   gravity_vector               2 add, 6 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul of the Params alone
 //   inverse_dynamics             10 add, 17 mul, 2 sin/cos pairs; given the Params, also 2 add, 8 mul of the Params alone
 //   forward_dynamics             12 add, 20 mul, 2 div, 2 sin/cos pairs; given the Params, also 3 add, 10 mul of the Params alone
@@ -31,12 +31,12 @@
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            5 add, 11 mul, 2 sin/cos pairs; given the Params, also 1 add, 3 mul of the Params alone
 //   dynamics_terms               7 add, 14 mul, 2 sin/cos pairs; given the Params, also 3 add, 10 mul of the Params alone
-//   inverse_dynamics_derivatives 12 add, 8 mul, 2 sin/cos pairs, 17 four-lane multiply-adds; given the Params, also 1 add, 2 mul of the Params alone
-//   forward_dynamics_derivatives 23 add, 26 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds; given the Params, also 3 add, 9 mul of the Params alone
+//   inverse_dynamics_derivatives 11 add, 11 mul, 2 sin/cos pairs, 15 four-lane multiply-adds; given the Params, also 1 add, 2 mul of the Params alone
+//   forward_dynamics_derivatives 22 add, 29 mul, 2 div, 2 sin/cos pairs, 21 four-lane multiply-adds; given the Params, also 3 add, 9 mul of the Params alone
 //   center_of_mass               6 add, 14 mul, 2 sin/cos pairs; given the Params, also 1 add, 1 mul, 1 div of the Params alone
 //   center_of_mass_jacobian      5 add, 15 mul, 2 sin/cos pairs; given the Params, also 2 add, 3 mul, 1 div of the Params alone
 //   centroidal_momentum_matrix   17 add, 31 mul, 2 sin/cos pairs; given the Params, also 4 add, 11 mul, 1 div of the Params alone
-//   centroidal_momentum_bias     16 add, 37 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul, 1 div of the Params alone
+//   centroidal_momentum_bias     16 add, 35 mul, 2 sin/cos pairs; given the Params, also 1 add, 3 mul, 1 div of the Params alone
 //   tip_wrench_torque            3 add, 4 mul, 1 sin/cos pair
 //   tip_pose                     4 add, 8 mul, 2 sin/cos pairs
 //   body_jacobian                1 add, 2 mul, 1 sin/cos pair
@@ -105,7 +105,7 @@ template <class S> class PreparedOf {
   using Scalar = S;
   PreparedOf() { set(ParamsOf<S>{}); }
   explicit PreparedOf(const ParamsOf<S>& p) { set(p); }
-  /// Computes the values for the Params p.
+  /// Computes the values for the Params p: 7 add, 24 mul, 1 div.
   void set([[maybe_unused]] const ParamsOf<S>& p) {
     params_ = p;
     values_[0] = -(S(p.m1) + S(p.m2)) * S(p.L1);
@@ -116,21 +116,21 @@ template <class S> class PreparedOf {
     values_[5] = S(0.5) * S(p.m2);
     values_[6] = S(2.0) * S(p.L1);
     values_[7] = S(p.L1) * S(p.m1);
-    values_[8] = S(p.L2) * S(p.m2);
-    values_[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    values_[10] = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
-    values_[11] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
-    values_[12] = S(p.L1);
-    values_[13] = S(p.L2);
-    values_[14] = S(1.0) / (S(p.m1) + S(p.m2));
-    values_[15] = S(p.g);
-    values_[16] = S(p.m2);
-    values_[17] = -values_[1];
-    values_[18] = -values_[2];
-    values_[19] = S(2.0) * values_[2];
+    values_[8] = S(p.L1) * S(p.m2);
+    values_[9] = S(p.L2) * S(p.m2);
+    values_[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    values_[11] = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
+    values_[12] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
+    values_[13] = S(p.L1);
+    values_[14] = S(p.L2);
+    values_[15] = S(1.0) / (S(p.m1) + S(p.m2));
+    values_[16] = S(p.g);
+    values_[17] = S(p.m2);
+    values_[18] = -values_[1];
+    values_[19] = -values_[2];
     values_[20] = S(2.0) * S(p.L1) * values_[2];
     values_[21] = S(p.L1) * values_[2];
-    values_[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + values_[9];
+    values_[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + values_[10];
   }
   /// The Params it was made for.
   const ParamsOf<S>& params() const { return params_; }
@@ -190,7 +190,7 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// C(q, qd) of the Christoffel symbols of M (Mdot - 2C skew, c = C qd) (1/2 d c/d qd of Newton-Euler's c, as rows on the DAG).
-/// 5 add, 9 mul, 1 sin or cos; given the Params, also 0 add, 4 mul of the Params alone.
+/// 5 add, 7 mul, 1 sin or cos; given the Params, also 0 add, 4 mul of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -235,12 +235,12 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
-/// 12 add, 8 mul, 2 sin/cos pairs, 17 four-lane multiply-adds; given the Params, also 1 add, 2 mul of the Params alone.
+/// 11 add, 11 mul, 2 sin/cos pairs, 15 four-lane multiply-adds; given the Params, also 1 add, 2 mul of the Params alone.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 23 add, 26 mul, 2 div, 2 sin/cos pairs, 23 four-lane multiply-adds; given the Params, also 3 add, 9 mul of the Params alone.
+/// 22 add, 29 mul, 2 div, 2 sin/cos pairs, 21 four-lane multiply-adds; given the Params, also 3 add, 9 mul of the Params alone.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -260,7 +260,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> centroidal_momentum_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Adot_G(q, qd) qd: the rate of h_G is A_G qdd + Adot_G qd.
-/// 16 add, 37 mul, 2 sin/cos pairs; given the Params, also 1 add, 2 mul, 1 div of the Params alone.
+/// 16 add, 35 mul, 2 sin/cos pairs; given the Params, also 1 add, 3 mul, 1 div of the Params alone.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> centroidal_momentum_bias(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -815,16 +815,16 @@ Matrix<S> mass_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[mayb
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[6] = S(2.0) * S(p.L1);
-    pv_local[8] = S(p.L2) * S(p.m2);
-    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+    pv_local[9] = S(p.L2) * S(p.m2);
+    pv_local[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[10]);
   }
-  M(1, 1) = S(pv[9]);
+  M(1, 1) = S(pv[10]);
   const S c2 = cos(q[1]);
-  const S t1 = S(pv[8]) * c2;
+  const S t1 = S(pv[9]) * c2;
   M(0, 0) = S(pv[22]) + S(pv[6]) * t1;
-  M(0, 1) = S(pv[12]) * t1 + S(pv[9]);
+  M(0, 1) = S(pv[10]) + S(pv[13]) * t1;
   M(1, 0) = M(0, 1);
   return M;
 }
@@ -849,9 +849,9 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
     pv_local[21] = S(p.L1) * S(pv[2]);
   }
   const S s2 = sin(q[1]);
-  const S t0 = qd[0] + qd[1];
+  const S t1 = qd[0] + qd[1];
   const S t2 = -S(pv[21]) * qd[0] * qd[0] * s2;
-  c(0) = S(pv[21]) * s2 * t0 * t0 + t2;
+  c(0) = S(pv[21]) * s2 * t1 * t1 + t2;
   c(1) = t2;
   return c;
 }
@@ -873,20 +873,17 @@ Matrix<S> coriolis_matrix([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[2] = -S(p.L2) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[19] = S(2.0) * S(pv[2]);
     pv_local[20] = S(2.0) * S(p.L1) * S(pv[2]);
+    pv_local[21] = S(p.L1) * S(pv[2]);
   }
   const S s2 = sin(q[1]);
-  const S t0 = S(pv[12]) * s2;
+  const S t0 = qd[0] + qd[1];
   const S t2 = -S(pv[20]) * qd[0] * s2;
-  const S t3 = qd[0] + qd[1];
-  const S t4 = S(pv[19]) * t3;
-  const S t5 = t0 * t4 + t2;
+  const S t3 = S(pv[21]) * s2;
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
-  detail::row_lane_add<0>(row0, S(S(0.5) * t5));
-  detail::row_lane_add<1>(row0, S(S(0.5) * t0 * t4));
+  detail::row_lane_add<0>(row0, S(S(0.5) * t2 + t0 * t3));
+  detail::row_lane_add<1>(row0, S(t0 * t3));
   C(0, 0) = row0.v[0];
   C(0, 1) = row0.v[1];
   detail::Row<S, 4> row1;
@@ -910,17 +907,17 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
-    pv_local[8] = S(p.L2) * S(p.m2);
-    pv_local[15] = S(p.g);
+    pv_local[9] = S(p.L2) * S(p.m2);
+    pv_local[16] = S(p.g);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(pv[15]) * c1;
-  const S t1 = S(pv[15]) * s1 * s2 + c2 * t0;
-  const S t2 = -S(pv[8]) * t1;
+  const S t0 = -S(pv[16]) * c1;
+  const S t1 = S(pv[16]) * s1 * s2 + c2 * t0;
+  const S t2 = -S(pv[9]) * t1;
   g(0) = t2 - S(pv[1]) * t0;
   g(1) = t2;
   return g;
@@ -948,24 +945,24 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
     pv_local[2] = -S(p.L2) * S(p.m2);
-    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    pv_local[10] = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[15] = S(p.g);
+    pv_local[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[11] = -S(p.L1) * S(p.L1) * S(p.m1) - S(p.L1) * S(p.L1) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[16] = S(p.g);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(pv[15]) * c1;
-  const S t2 = -S(pv[10]) * qdd[0] - S(pv[1]) * t0;
+  const S t0 = -S(pv[16]) * c1;
+  const S t2 = -S(pv[11]) * qdd[0] - S(pv[1]) * t0;
   const S t4 = qdd[0] + qdd[1];
-  const S t5 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 + (S(pv[12]) * qdd[0] - t0) * c2;
-  const S t6 = S(pv[9]) * t4 - S(pv[2]) * t5;
+  const S t5 = (S(pv[13]) * qd[0] * qd[0] - S(pv[16]) * s1) * s2 + (S(pv[13]) * qdd[0] - t0) * c2;
+  const S t6 = S(pv[10]) * t4 - S(pv[2]) * t5;
   const S t7 = qd[0] + qd[1];
   const S t8 = S(pv[2]) * s2 * t7 * t7 - S(pv[2]) * c2 * t4;
-  tau(0) = S(pv[12]) * t8 + t2 + t6;
+  tau(0) = S(pv[13]) * t8 + t2 + t6;
   tau(1) = t6;
   return tau;
 }
@@ -993,29 +990,29 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
     pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
     pv_local[2] = -S(p.L2) * S(p.m2);
     pv_local[6] = S(2.0) * S(p.L1);
-    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[15] = S(p.g);
+    pv_local[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[16] = S(p.g);
     pv_local[21] = S(p.L1) * S(pv[2]);
-    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[10]);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = qd[0] + qd[1];
-  const S t2 = -S(pv[15]) * c1;
-  const S t3 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 - c2 * t2;
+  const S t1 = qd[0] + qd[1];
+  const S t2 = -S(pv[16]) * c1;
+  const S t3 = (S(pv[13]) * qd[0] * qd[0] - S(pv[16]) * s1) * s2 - c2 * t2;
   const S t4 = -S(pv[2]) * t3;
-  const S t5 = S(pv[21]) * s2 * t0 * t0 + t4 - S(pv[1]) * t2;
+  const S t5 = S(pv[21]) * s2 * t1 * t1 + t4 - S(pv[1]) * t2;
   const S t6 = tau[0] - t5;
   const S t8 = -S(pv[2]) * c2;
   const S t9 = S(pv[22]) + S(pv[6]) * t8;
   const S t10 = S(1.0) / t9;
-  const S t11 = (S(pv[12]) * t8 + S(pv[9])) * t10;
+  const S t11 = (S(pv[10]) + S(pv[13]) * t8) * t10;
   const S t12 = tau[1] - t11 * t6 - t4;
-  const S t13 = t12 / (S(pv[9]) - t11 * t11 * t9);
+  const S t13 = t12 / (S(pv[10]) - t11 * t11 * t9);
   qdd(0) = t10 * t6 - t11 * t13;
   qdd(1) = t13;
   return qdd;
@@ -1038,15 +1035,15 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[4] = S(0.5) * S(p.m1);
     pv_local[5] = S(0.5) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = S(pv[12]) * qd[0];
-  const S t1 = S(pv[12]) * qd[0] * s2;
+  const S t0 = S(pv[13]) * qd[0];
+  const S t1 = S(pv[13]) * qd[0] * s2;
   const S t2 = qd[0] + qd[1];
-  const S t3 = S(pv[12]) * c2 * qd[0] + S(pv[13]) * t2;
+  const S t3 = S(pv[13]) * c2 * qd[0] + S(pv[14]) * t2;
   const S t4 = (t1 * t1 + t3 * t3) * S(pv[5]);
   return S(S(pv[4]) * t0 * t0 + t4);
 }
@@ -1063,19 +1060,19 @@ S potential_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_u
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[7] = S(p.L1) * S(p.m1);
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
-    pv_local[15] = S(p.g);
-    pv_local[16] = S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
+    pv_local[16] = S(p.g);
+    pv_local[17] = S(p.m2);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = -S(pv[15]) * s1;
-  const S t1 = c2 * t0 - S(pv[15]) * c1 * s2;
-  return S(-(S(pv[12]) * t0 + S(pv[13]) * t1) * S(pv[16]) - S(pv[7]) * t0);
+  const S t0 = -S(pv[16]) * s1;
+  const S t1 = c2 * t0 - S(pv[16]) * c1 * s2;
+  return S(-(S(pv[13]) * t0 + S(pv[14]) * t1) * S(pv[17]) - S(pv[7]) * t0);
 }
 
 template <class Qd, class P, class S>
@@ -1106,8 +1103,8 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
     pv_local[2] = -S(p.L2) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[15] = S(p.g);
+    pv_local[13] = S(p.L1);
+    pv_local[16] = S(p.g);
     pv_local[21] = S(p.L1) * S(pv[2]);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
@@ -1115,11 +1112,11 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = qd[0] + qd[1];
-  const S t2 = -S(pv[15]) * c1;
-  const S t3 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 - c2 * t2;
+  const S t1 = qd[0] + qd[1];
+  const S t2 = -S(pv[16]) * c1;
+  const S t3 = (S(pv[13]) * qd[0] * qd[0] - S(pv[16]) * s1) * s2 - c2 * t2;
   const S t4 = -S(pv[2]) * t3;
-  h(0) = S(pv[21]) * s2 * t0 * t0 + t4 - S(pv[1]) * t2;
+  h(0) = S(pv[21]) * s2 * t1 * t1 + t4 - S(pv[1]) * t2;
   h(1) = t4;
   return h;
 }
@@ -1147,13 +1144,13 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
     pv_local[1] = (S(p.m1) + S(p.m2)) * S(p.L1);
     pv_local[2] = -S(p.L2) * S(p.m2);
     pv_local[6] = S(2.0) * S(p.L1);
-    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[15] = S(p.g);
+    pv_local[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[16] = S(p.g);
     pv_local[21] = S(p.L1) * S(pv[2]);
-    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[10]);
   }
-  M(1, 1) = S(pv[9]);
+  M(1, 1) = S(pv[10]);
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -1161,11 +1158,11 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S s2 = sines[1], c2 = cosines[1];
   const S t2 = -S(pv[2]) * c2;
   const S t3 = qd[0] + qd[1];
-  const S t4 = -S(pv[15]) * c1;
-  const S t5 = (S(pv[12]) * qd[0] * qd[0] - S(pv[15]) * s1) * s2 - c2 * t4;
+  const S t4 = -S(pv[16]) * c1;
+  const S t5 = (S(pv[13]) * qd[0] * qd[0] - S(pv[16]) * s1) * s2 - c2 * t4;
   const S t6 = -S(pv[2]) * t5;
   M(0, 0) = S(pv[22]) + S(pv[6]) * t2;
-  M(0, 1) = S(pv[12]) * t2 + S(pv[9]);
+  M(0, 1) = S(pv[10]) + S(pv[13]) * t2;
   h(0) = S(pv[21]) * s2 * t3 * t3 + t6 - S(pv[1]) * t4;
   h(1) = t6;
   M(1, 0) = M(0, 1);
@@ -1199,27 +1196,19 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
     pv_local[0] = -(S(p.m1) + S(p.m2)) * S(p.L1);
     pv_local[2] = -S(p.L2) * S(p.m2);
     pv_local[3] = -S(p.g);
-    pv_local[12] = S(p.L1);
-    pv_local[15] = S(p.g);
-    pv_local[18] = -S(pv[2]);
+    pv_local[13] = S(p.L1);
+    pv_local[16] = S(p.g);
+    pv_local[19] = -S(pv[2]);
   }
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
-  detail::row_lane_add<0>(row5, S(S(pv[12])));
-  detail::Row<S, 4> row6;
-  detail::row_zero(row6);
-  detail::row_lane_add<0>(row6, S(1.0));
-  detail::row_lane_add<2>(row6, S(1.0));
-  detail::Row<S, 4> row9;
-  detail::row_set(row9, S(S(pv[18])), row6);
+  detail::row_lane_add<0>(row5, S(S(2.0) * qd[0]));
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(pv[12]) * qd[0];
-  const S t2 = qd[0] + qd[1];
-  const S t3 = -S(pv[2]) * t2;
+  const S t0 = qd[0] + qd[1];
   detail::Row<S, 4> row0;
   detail::row_zero(row0);
   detail::row_lane_add<1>(row0, S(c1));
@@ -1234,35 +1223,38 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   detail::row_lane_add<3>(row3, S(-s2));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(S(pv[3])), row1);
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(S(pv[3])), row0);
+  detail::row_add(row6, S(S(pv[13])), row5);
   detail::Row<S, 4> row7;
-  detail::row_set_lane<0>(row7, S(S(pv[3])), row0, S(t0));
-  detail::row_add(row7, S(qd[0]), row5);
+  detail::row_set(row7, S(S(pv[13]) * qd[0] * qd[0] - S(pv[16]) * s1), row2);
+  detail::row_add(row7, S(S(pv[13]) * qdd[0] + S(pv[16]) * c1), row3);
+  detail::row_add(row7, S(-c2), row4);
+  detail::row_add(row7, S(s2), row6);
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(qd[0] * t0 - S(pv[15]) * s1), row2);
-  detail::row_add(row8, S(S(pv[12]) * qdd[0] + S(pv[15]) * c1), row3);
-  detail::row_add(row8, S(-c2), row4);
-  detail::row_add(row8, S(s2), row7);
+  detail::row_zero(row8);
+  detail::row_lane_add<0>(row8, S(S(2.0) * t0));
+  detail::row_lane_add<2>(row8, S(S(2.0) * t0));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(pv[2])), row8);
   detail::Row<S, 4> row10;
-  detail::row_set(row10, S(-t3), row6);
-  detail::row_add(row10, S(-t2), row9);
+  detail::row_set(row10, S(S(pv[2]) * t0 * t0), row2);
+  detail::row_add(row10, S(-(qdd[0] + qdd[1]) * S(pv[2])), row3);
+  detail::row_add(row10, S(s2), row9);
   detail::Row<S, 4> row11;
-  detail::row_set(row11, S(-t2 * t3), row2);
-  detail::row_add(row11, S(-(qdd[0] + qdd[1]) * S(pv[2])), row3);
-  detail::row_add(row11, S(s2), row10);
+  detail::row_set(row11, S(S(pv[0])), row4);
+  detail::row_add(row11, S(S(pv[19])), row7);
+  detail::row_add(row11, S(S(pv[13])), row10);
+  dtau_dqd(0, 0) = row11.v[0];
+  dtau_dqd(0, 1) = row11.v[2];
+  dtau_dq(0, 0) = row11.v[1];
+  dtau_dq(0, 1) = row11.v[3];
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(S(pv[0])), row4);
-  detail::row_add(row12, S(S(pv[18])), row8);
-  detail::row_add(row12, S(S(pv[12])), row11);
-  dtau_dqd(0, 0) = row12.v[0];
-  dtau_dqd(0, 1) = row12.v[2];
-  dtau_dq(0, 0) = row12.v[1];
-  dtau_dq(0, 1) = row12.v[3];
-  detail::Row<S, 4> row13;
-  detail::row_set(row13, S(S(pv[18])), row8);
-  dtau_dqd(1, 0) = row13.v[0];
-  dtau_dqd(1, 1) = row13.v[2];
-  dtau_dq(1, 0) = row13.v[1];
-  dtau_dq(1, 1) = row13.v[3];
+  detail::row_set(row12, S(S(pv[19])), row7);
+  dtau_dqd(1, 0) = row12.v[0];
+  dtau_dqd(1, 1) = row12.v[2];
+  dtau_dq(1, 0) = row12.v[1];
+  dtau_dq(1, 1) = row12.v[3];
   return result;
 }
 
@@ -1296,22 +1288,16 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
     pv_local[2] = -S(p.L2) * S(p.m2);
     pv_local[3] = -S(p.g);
     pv_local[6] = S(2.0) * S(p.L1);
-    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[15] = S(p.g);
-    pv_local[17] = -S(pv[1]);
-    pv_local[18] = -S(pv[2]);
-    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+    pv_local[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[16] = S(p.g);
+    pv_local[18] = -S(pv[1]);
+    pv_local[19] = -S(pv[2]);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[10]);
   }
   detail::Row<S, 4> row5;
   detail::row_zero(row5);
-  detail::row_lane_add<0>(row5, S(S(pv[12])));
-  detail::Row<S, 4> row6;
-  detail::row_zero(row6);
-  detail::row_lane_add<0>(row6, S(1.0));
-  detail::row_lane_add<2>(row6, S(1.0));
-  detail::Row<S, 4> row9;
-  detail::row_set(row9, S(S(pv[18])), row6);
+  detail::row_lane_add<0>(row5, S(S(2.0) * qd[0]));
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
@@ -1320,20 +1306,18 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t2 = -S(pv[2]) * c2;
   const S t3 = S(pv[22]) + S(pv[6]) * t2;
   const S t4 = S(1.0) / t3;
-  const S t5 = (S(pv[12]) * t2 + S(pv[9])) * t4;
-  const S t6 = S(1.0) / (S(pv[9]) - t3 * t5 * t5);
+  const S t5 = (S(pv[10]) + S(pv[13]) * t2) * t4;
+  const S t6 = S(1.0) / (S(pv[10]) - t3 * t5 * t5);
   const S t7 = -t5 * t6;
-  const S t8 = S(pv[12]) * qd[0];
-  const S t9 = qd[0] * t8 - S(pv[15]) * s1;
-  const S t10 = -S(pv[15]) * c1;
-  const S t11 = qd[0] + qd[1];
-  const S t12 = -S(pv[2]) * t11;
-  const S t13 = -t11 * t12;
-  const S t15 = (c2 * t10 - s2 * t9) * S(pv[2]);
-  const S t16 = S(pv[12]) * s2 * t13 + t15 - S(pv[1]) * t10;
-  const S t17 = tau[0] - t16;
-  const S t18 = -(t15 + t17 * t5 - tau[1]) * t6;
-  const S t19 = t17 * t4 - t18 * t5;
+  const S t8 = S(pv[13]) * qd[0] * qd[0] - S(pv[16]) * s1;
+  const S t9 = -S(pv[16]) * c1;
+  const S t10 = qd[0] + qd[1];
+  const S t11 = S(pv[2]) * t10 * t10;
+  const S t13 = (c2 * t9 - s2 * t8) * S(pv[2]);
+  const S t14 = S(pv[13]) * s2 * t11 + t13 - S(pv[1]) * t9;
+  const S t15 = tau[0] - t14;
+  const S t16 = -(t13 + t15 * t5 - tau[1]) * t6;
+  const S t17 = t15 * t4 - t16 * t5;
   dqdd_dtau(0, 0) = t4 - t5 * t7;
   dqdd_dtau(0, 1) = t7;
   dqdd_dtau(1, 0) = t7;
@@ -1352,45 +1336,48 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_lane_add<3>(row3, S(-s2));
   detail::Row<S, 4> row4;
   detail::row_set(row4, S(S(pv[3])), row1);
+  detail::Row<S, 4> row6;
+  detail::row_set(row6, S(S(pv[3])), row0);
+  detail::row_add(row6, S(S(pv[13])), row5);
   detail::Row<S, 4> row7;
-  detail::row_set_lane<0>(row7, S(S(pv[3])), row0, S(t8));
-  detail::row_add(row7, S(qd[0]), row5);
+  detail::row_set(row7, S(t8), row2);
+  detail::row_add(row7, S(S(pv[13]) * t17 - t9), row3);
+  detail::row_add(row7, S(-c2), row4);
+  detail::row_add(row7, S(s2), row6);
   detail::Row<S, 4> row8;
-  detail::row_set(row8, S(t9), row2);
-  detail::row_add(row8, S(S(pv[12]) * t19 - t10), row3);
-  detail::row_add(row8, S(-c2), row4);
-  detail::row_add(row8, S(s2), row7);
+  detail::row_zero(row8);
+  detail::row_lane_add<0>(row8, S(S(2.0) * t10));
+  detail::row_lane_add<2>(row8, S(S(2.0) * t10));
+  detail::Row<S, 4> row9;
+  detail::row_set(row9, S(S(pv[2])), row8);
   detail::Row<S, 4> row10;
-  detail::row_set(row10, S(-t12), row6);
-  detail::row_add(row10, S(-t11), row9);
+  detail::row_set(row10, S(t11), row2);
+  detail::row_add(row10, S(-(t16 + t17) * S(pv[2])), row3);
+  detail::row_add(row10, S(s2), row9);
   detail::Row<S, 4> row11;
-  detail::row_set(row11, S(t13), row2);
-  detail::row_add(row11, S(-(t18 + t19) * S(pv[2])), row3);
-  detail::row_add(row11, S(s2), row10);
+  detail::row_set(row11, S(S(pv[18])), row4);
+  detail::row_add(row11, S(S(pv[19])), row7);
+  detail::row_add(row11, S(S(pv[13])), row10);
   detail::Row<S, 4> row12;
-  detail::row_set(row12, S(S(pv[17])), row4);
-  detail::row_add(row12, S(S(pv[18])), row8);
-  detail::row_add(row12, S(S(pv[12])), row11);
+  detail::row_set(row12, S(S(pv[19])), row7);
   detail::Row<S, 4> row13;
-  detail::row_set(row13, S(S(pv[18])), row8);
+  detail::row_set(row13, S(-1), row11);
   detail::Row<S, 4> row14;
   detail::row_set(row14, S(-1), row12);
+  detail::row_add(row14, S(-t5), row13);
   detail::Row<S, 4> row15;
-  detail::row_set(row15, S(-1), row13);
-  detail::row_add(row15, S(-t5), row14);
+  detail::row_set(row15, S(t6), row14);
+  dqdd_dqd(1, 0) = row15.v[0];
+  dqdd_dqd(1, 1) = row15.v[2];
+  dqdd_dq(1, 0) = row15.v[1];
+  dqdd_dq(1, 1) = row15.v[3];
   detail::Row<S, 4> row16;
-  detail::row_set(row16, S(t6), row15);
-  dqdd_dqd(1, 0) = row16.v[0];
-  dqdd_dqd(1, 1) = row16.v[2];
-  dqdd_dq(1, 0) = row16.v[1];
-  dqdd_dq(1, 1) = row16.v[3];
-  detail::Row<S, 4> row17;
-  detail::row_set(row17, S(t4), row14);
-  detail::row_add(row17, S(-t5), row16);
-  dqdd_dqd(0, 0) = row17.v[0];
-  dqdd_dqd(0, 1) = row17.v[2];
-  dqdd_dq(0, 0) = row17.v[1];
-  dqdd_dq(0, 1) = row17.v[3];
+  detail::row_set(row16, S(t4), row13);
+  detail::row_add(row16, S(-t5), row15);
+  dqdd_dqd(0, 0) = row16.v[0];
+  dqdd_dqd(0, 1) = row16.v[2];
+  dqdd_dq(0, 0) = row16.v[1];
+  dqdd_dq(0, 1) = row16.v[3];
   return result;
 }
 
@@ -1407,10 +1394,10 @@ Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[7] = S(p.L1) * S(p.m1);
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
-    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
-    pv_local[16] = S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
+    pv_local[15] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[17] = S(p.m2);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
@@ -1418,11 +1405,11 @@ Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
   const S t1 = c1 * c2 - s1 * s2;
-  const S t2 = (S(pv[12]) * c1 + S(pv[13]) * t1) * S(pv[16]) + S(pv[7]) * c1;
+  const S t2 = (S(pv[13]) * c1 + S(pv[14]) * t1) * S(pv[17]) + S(pv[7]) * c1;
   const S t3 = -c1 * s2 - c2 * s1;
-  const S t4 = -(S(pv[12]) * s1 - S(pv[13]) * t3) * S(pv[16]) - S(pv[7]) * s1;
-  com(0) = S(pv[14]) * t2;
-  com(1) = -S(pv[14]) * t4;
+  const S t4 = -(S(pv[13]) * s1 - S(pv[14]) * t3) * S(pv[17]) - S(pv[7]) * s1;
+  com(0) = S(pv[15]) * t2;
+  com(1) = -S(pv[15]) * t4;
   return com;
 }
 
@@ -1439,8 +1426,8 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[2] = -S(p.L2) * S(p.m2);
-    pv_local[11] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
-    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[12] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
+    pv_local[15] = S(1.0) / (S(p.m1) + S(p.m2));
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
@@ -1448,12 +1435,12 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
   const S t2 = S(pv[2]) * s2;
-  const S t3 = S(pv[11]) - S(pv[2]) * c2;
+  const S t3 = S(pv[12]) - S(pv[2]) * c2;
   const S t4 = -S(pv[2]) * c2;
-  J_com(0, 0) = (c1 * t2 - s1 * t3) * S(pv[14]);
-  J_com(0, 1) = (c1 * t2 - s1 * t4) * S(pv[14]);
-  J_com(1, 0) = (c1 * t3 + s1 * t2) * S(pv[14]);
-  J_com(1, 1) = (c1 * t4 + s1 * t2) * S(pv[14]);
+  J_com(0, 0) = (c1 * t2 - s1 * t3) * S(pv[15]);
+  J_com(0, 1) = (c1 * t2 - s1 * t4) * S(pv[15]);
+  J_com(1, 0) = (c1 * t3 + s1 * t2) * S(pv[15]);
+  J_com(1, 1) = (c1 * t4 + s1 * t2) * S(pv[15]);
   return J_com;
 }
 
@@ -1472,13 +1459,13 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
     pv_local[2] = -S(p.L2) * S(p.m2);
     pv_local[6] = S(2.0) * S(p.L1);
     pv_local[7] = S(p.L1) * S(p.m1);
-    pv_local[9] = S(p.L2) * S(p.L2) * S(p.m2);
-    pv_local[11] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
-    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
-    pv_local[16] = S(p.m2);
-    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[9]);
+    pv_local[10] = S(p.L2) * S(p.L2) * S(p.m2);
+    pv_local[12] = S(p.L1) * S(p.m1) + S(p.L1) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
+    pv_local[15] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[17] = S(p.m2);
+    pv_local[22] = S(p.L1) * S(p.L1) * S(p.m1) + S(p.L1) * S(p.L1) * S(p.m2) + S(pv[10]);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
@@ -1488,19 +1475,19 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t2 = -S(pv[2]) * c2;
   const S t3 = S(pv[22]) + S(pv[6]) * t2;
   const S t5 = c1 * c2 - s1 * s2;
-  const S t6 = (S(pv[12]) * c1 + S(pv[13]) * t5) * S(pv[16]) + S(pv[7]) * c1;
-  const S t7 = S(pv[14]) * t6;
+  const S t6 = (S(pv[13]) * c1 + S(pv[14]) * t5) * S(pv[17]) + S(pv[7]) * c1;
+  const S t7 = S(pv[15]) * t6;
   const S t8 = -c1 * s2 - c2 * s1;
-  const S t9 = -(S(pv[12]) * s1 - S(pv[13]) * t8) * S(pv[16]) - S(pv[7]) * s1;
-  const S t10 = -S(pv[14]) * t9;
+  const S t9 = -(S(pv[13]) * s1 - S(pv[14]) * t8) * S(pv[17]) - S(pv[7]) * s1;
+  const S t10 = -S(pv[15]) * t9;
   const S t11 = S(pv[2]) * s2;
-  const S t12 = S(pv[11]) - S(pv[2]) * c2;
+  const S t12 = S(pv[12]) - S(pv[2]) * c2;
   const S t13 = c1 * t11 - s1 * t12;
   const S t14 = c1 * t12 + s1 * t11;
   const S t15 = c1 * t11 - s1 * t2;
   const S t16 = c1 * t2 + s1 * t11;
   A_G(2, 0) = t10 * t13 + t3 - t14 * t7;
-  A_G(2, 1) = S(pv[12]) * t2 + S(pv[9]) + t10 * t15 - t16 * t7;
+  A_G(2, 1) = S(pv[10]) + S(pv[13]) * t2 + t10 * t15 - t16 * t7;
   A_G(3, 0) = t13;
   A_G(3, 1) = t15;
   A_G(4, 0) = t14;
@@ -1526,10 +1513,11 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   if constexpr (!detail::is_prepared<P>::value) {
     pv_local[2] = -S(p.L2) * S(p.m2);
     pv_local[7] = S(p.L1) * S(p.m1);
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
-    pv_local[14] = S(1.0) / (S(p.m1) + S(p.m2));
-    pv_local[16] = S(p.m2);
+    pv_local[8] = S(p.L1) * S(p.m2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
+    pv_local[15] = S(1.0) / (S(p.m1) + S(p.m2));
+    pv_local[17] = S(p.m2);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
@@ -1537,21 +1525,21 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
   const S t1 = c1 * c2 - s1 * s2;
-  const S t2 = (S(pv[12]) * c1 + S(pv[13]) * t1) * S(pv[16]) + S(pv[7]) * c1;
+  const S t2 = (S(pv[13]) * c1 + S(pv[14]) * t1) * S(pv[17]) + S(pv[7]) * c1;
   const S t3 = -c1 * s2 - c2 * s1;
-  const S t4 = -(S(pv[12]) * s1 - S(pv[13]) * t3) * S(pv[16]) - S(pv[7]) * s1;
-  const S t6 = S(pv[12]) * qd[0];
-  const S t7 = qd[0] * s2 * t6;
+  const S t4 = -(S(pv[13]) * s1 - S(pv[14]) * t3) * S(pv[17]) - S(pv[7]) * s1;
+  const S t6 = qd[0] * qd[0];
+  const S t7 = S(pv[13]) * s2 * t6;
   const S t8 = qd[0] + qd[1];
-  const S t9 = S(pv[2]) * t8 * t8 - S(pv[16]) * c2 * qd[0] * t6;
-  const S t10 = S(pv[16]) * t7;
+  const S t9 = S(pv[2]) * t8 * t8 - S(pv[8]) * c2 * t6;
+  const S t10 = S(pv[17]) * t7;
   const S t11 = c2 * t10 + s2 * t9;
   const S t12 = c2 * t9 - s2 * t10;
-  const S t13 = t12 - S(pv[7]) * qd[0] * qd[0];
+  const S t13 = t12 - S(pv[7]) * t6;
   const S t14 = c1 * t13 - s1 * t11;
   const S t15 = c1 * t11 + s1 * t13;
-  const S t16 = S(pv[12]) * t11 - S(pv[2]) * t7;
-  Adot_qd(2) = t16 - S(pv[14]) * t14 * t4 - S(pv[14]) * t15 * t2;
+  const S t16 = S(pv[13]) * t11 - S(pv[2]) * t7;
+  Adot_qd(2) = t16 - S(pv[15]) * t14 * t4 - S(pv[15]) * t15 * t2;
   Adot_qd(3) = t14;
   Adot_qd(4) = t15;
   return Adot_qd;
@@ -1574,13 +1562,13 @@ Vector<S> tip_wrench_torque([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  const S t0 = F_tip[2] + F_tip[4] * S(pv[13]);
-  tau_tip(0) = (F_tip[3] * s2 + F_tip[4] * c2) * S(pv[12]) + t0;
+  const S t0 = F_tip[2] + F_tip[4] * S(pv[14]);
+  tau_tip(0) = (F_tip[3] * s2 + F_tip[4] * c2) * S(pv[13]) + t0;
   tau_tip(1) = t0;
   return tau_tip;
 }
@@ -1598,8 +1586,8 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   T(2, 2) = S(1.0);
   T(3, 3) = S(1.0);
@@ -1612,10 +1600,10 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S t1 = -c1 * s2 - c2 * s1;
   T(0, 0) = t0;
   T(0, 1) = t1;
-  T(0, 3) = S(pv[12]) * c1 + S(pv[13]) * t0;
+  T(0, 3) = S(pv[13]) * c1 + S(pv[14]) * t0;
   T(1, 0) = -t1;
   T(1, 1) = t0;
-  T(1, 3) = S(pv[12]) * s1 - S(pv[13]) * t1;
+  T(1, 3) = S(pv[13]) * s1 - S(pv[14]) * t1;
   return T;
 }
 
@@ -1632,16 +1620,16 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   J_b(2, 0) = S(1.0);
   J_b(2, 1) = S(1.0);
-  J_b(4, 1) = S(pv[13]);
+  J_b(4, 1) = S(pv[14]);
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  J_b(3, 0) = S(pv[12]) * s2;
-  J_b(4, 0) = S(pv[12]) * c2 + S(pv[13]);
+  J_b(3, 0) = S(pv[13]) * s2;
+  J_b(4, 0) = S(pv[13]) * c2 + S(pv[14]);
   return J_b;
 }
 
@@ -1658,8 +1646,8 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   J_s(2, 0) = S(1.0);
   J_s(2, 1) = S(1.0);
@@ -1668,16 +1656,16 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(pv[12]) * c2 + S(pv[13]);
-  const S t1 = S(pv[12]) * s2;
+  const S t0 = S(pv[13]) * c2 + S(pv[14]);
+  const S t1 = S(pv[13]) * s2;
   const S t2 = c1 * c2 - s1 * s2;
   const S t3 = -c1 * s2 - c2 * s1;
-  const S t4 = S(pv[12]) * s1 - S(pv[13]) * t3;
-  const S t5 = S(pv[12]) * c1 + S(pv[13]) * t2;
+  const S t4 = S(pv[13]) * s1 - S(pv[14]) * t3;
+  const S t5 = S(pv[13]) * c1 + S(pv[14]) * t2;
   J_s(3, 0) = t0 * t3 + t1 * t2 + t4;
-  J_s(3, 1) = S(pv[13]) * t3 + t4;
+  J_s(3, 1) = S(pv[14]) * t3 + t4;
   J_s(4, 0) = t0 * t2 - t1 * t3 - t5;
-  J_s(4, 1) = S(pv[13]) * t2 - t5;
+  J_s(4, 1) = S(pv[14]) * t2 - t5;
   return J_s;
 }
 
@@ -1698,12 +1686,12 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
+    pv_local[13] = S(p.L1);
   }
   S s2, c2;
   detail::sin_cos(S(q[1]), s2, c2);
-  Jdot_qd(3) = S(pv[12]) * c2 * qd[0] * qd[1];
-  Jdot_qd(4) = -S(pv[12]) * qd[0] * qd[1] * s2;
+  Jdot_qd(3) = S(pv[13]) * c2 * qd[0] * qd[1];
+  Jdot_qd(4) = -S(pv[13]) * qd[0] * qd[1] * s2;
   return Jdot_qd;
 }
 
@@ -1720,22 +1708,22 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(pv[12]) * c2 + S(pv[13]);
-  const S t1 = S(pv[12]) * s2;
+  const S t0 = S(pv[13]) * c2 + S(pv[14]);
+  const S t1 = S(pv[13]) * s2;
   const S t2 = c1 * c2 - s1 * s2;
   const S t3 = -c1 * s2 - c2 * s1;
   J_c(0, 0) = t0 * t3 + t1 * t2;
-  J_c(0, 1) = S(pv[13]) * t3;
+  J_c(0, 1) = S(pv[14]) * t3;
   J_c(1, 0) = t0 * t2 - t1 * t3;
-  J_c(1, 1) = S(pv[13]) * t2;
+  J_c(1, 1) = S(pv[14]) * t2;
   return J_c;
 }
 
@@ -1756,17 +1744,17 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   [[maybe_unused]] S pv_local[num_prepared_storage];
   const auto* const pv = detail::prepared_values(p, pv_local);
   if constexpr (!detail::is_prepared<P>::value) {
-    pv_local[12] = S(p.L1);
-    pv_local[13] = S(p.L2);
+    pv_local[13] = S(p.L1);
+    pv_local[14] = S(p.L2);
   }
   const S angles[2] = {S(q[0]), S(q[1])};
   S sines[2], cosines[2];
   detail::sin_cos(angles, sines, cosines);
   const S s1 = sines[0], c1 = cosines[0];
   const S s2 = sines[1], c2 = cosines[1];
-  const S t0 = S(pv[12]) * qd[0] * s2;
-  const S t1 = S(pv[12]) * c2 * qd[0];
-  const S t2 = (qd[0] + qd[1]) * S(pv[13]) + t1;
+  const S t0 = S(pv[13]) * qd[0] * s2;
+  const S t1 = S(pv[13]) * c2 * qd[0];
+  const S t2 = (qd[0] + qd[1]) * S(pv[14]) + t1;
   const S t3 = c1 * c2 - s1 * s2;
   const S t4 = -c1 * s2 - c2 * s1;
   const S t5 = t1 - t2;

@@ -75,7 +75,7 @@ template <class S> class PreparedOf {
   using Scalar = S;
   PreparedOf() { set(ParamsOf<S>{}); }
   explicit PreparedOf(const ParamsOf<S>& p) { set(p); }
-  /// Computes the values for the Params p.
+  /// Computes the values for the Params p: $prepare_ops$.
   void set([[maybe_unused]] const ParamsOf<S>& p) {
     params_ = p;
 $prepare$

@@ -734,6 +734,7 @@ std::string CppBackend::text(const Unit& unit) const {
       {"params", params},
       {"params_for_each", params_for_each},
       {"num_prepared", std::to_string(unit.values.values.size())},
+      {"prepare_ops", unit.values.ops().text()},
       {"prepare", prepare_code},
       {"result_structs", result_structs_text()},
       {"support", support_text()},
