@@ -25,29 +25,29 @@
 //
 // Operations per call (straight-line code after common-subexpression elimination):
 //   mass_matrix                  20 add, 6 mul, 4 sin/cos pairs, 115 four-lane multiply-adds
-//   coriolis_vector              163 add, 235 mul, 5 sin/cos pairs
+//   coriolis_vector              163 add, 233 mul, 5 sin/cos pairs
 //   coriolis_matrix              68 add, 92 mul, 5 sin/cos pairs, 319 four-lane multiply-adds
-//   gravity_vector               13 add, 27 mul, 4 sin/cos pairs
-//   inverse_dynamics             215 add, 283 mul, 5 sin/cos pairs, 6 other
-//   forward_dynamics             374 add, 560 mul, 6 div, 5 sin/cos pairs, 6 other
+//   gravity_vector               13 add, 25 mul, 4 sin/cos pairs
+//   inverse_dynamics             215 add, 279 mul, 5 sin/cos pairs, 6 other
+//   forward_dynamics             374 add, 550 mul, 6 div, 5 sin/cos pairs, 6 other
 //   kinetic_energy               75 add, 118 mul, 5 sin/cos pairs
 //   potential_energy             12 add, 20 mul, 3 sin/cos pairs, 1 sin or cos
 //   friction_torque              6 add, 12 mul, 6 other
-//   nonlinear_effects            181 add, 255 mul, 5 sin/cos pairs, 6 other
-//   dynamics_terms               139 add, 150 mul, 5 sin/cos pairs, 6 other, 148 four-lane multiply-adds
-//   inverse_dynamics_derivatives 219 add, 280 mul, 5 sin/cos pairs, 728 four-lane multiply-adds
-//   forward_dynamics_derivatives 649 add, 890 mul, 6 div, 5 sin/cos pairs, 6 other, 854 four-lane multiply-adds
-//   center_of_mass               35 add, 60 mul, 5 sin/cos pairs
-//   center_of_mass_jacobian      25 add, 75 mul, 5 sin/cos pairs
-//   centroidal_momentum_matrix   226 add, 361 mul, 6 sin/cos pairs
-//   centroidal_momentum_bias     242 add, 351 mul, 6 sin/cos pairs
+//   nonlinear_effects            181 add, 253 mul, 5 sin/cos pairs, 6 other
+//   dynamics_terms               139 add, 149 mul, 5 sin/cos pairs, 6 other, 148 four-lane multiply-adds
+//   inverse_dynamics_derivatives 219 add, 276 mul, 5 sin/cos pairs, 728 four-lane multiply-adds
+//   forward_dynamics_derivatives 649 add, 871 mul, 6 div, 5 sin/cos pairs, 6 other, 854 four-lane multiply-adds
+//   center_of_mass               35 add, 59 mul, 5 sin/cos pairs
+//   center_of_mass_jacobian      25 add, 68 mul, 5 sin/cos pairs
+//   centroidal_momentum_matrix   226 add, 352 mul, 6 sin/cos pairs
+//   centroidal_momentum_bias     242 add, 347 mul, 6 sin/cos pairs
 //   tip_wrench_torque            27 add, 45 mul, 5 sin/cos pairs
-//   tip_pose                     30 add, 63 mul, 6 sin/cos pairs
-//   body_jacobian                28 add, 69 mul, 5 sin/cos pairs
-//   space_jacobian               118 add, 214 mul, 6 sin/cos pairs
-//   body_jacobian_dot_times_qd   72 add, 139 mul, 5 sin/cos pairs
-//   contact_jacobian             60 add, 124 mul, 6 sin/cos pairs
-//   contact_jacobian_dot_times_qd 154 add, 280 mul, 6 sin/cos pairs
+//   tip_pose                     30 add, 62 mul, 6 sin/cos pairs
+//   body_jacobian                28 add, 65 mul, 5 sin/cos pairs
+//   space_jacobian               118 add, 209 mul, 6 sin/cos pairs
+//   body_jacobian_dot_times_qd   72 add, 134 mul, 5 sin/cos pairs
+//   contact_jacobian             60 add, 120 mul, 6 sin/cos pairs
+//   contact_jacobian_dot_times_qd 154 add, 275 mul, 6 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -161,7 +161,7 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Matrix<S> mass_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// c(q, qd) = C(q, qd) qd: Coriolis and centripetal torques (Newton-Euler on the DAG).
-/// 163 add, 235 mul, 5 sin/cos pairs.
+/// 163 add, 233 mul, 5 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> coriolis_vector(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -171,17 +171,17 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Matrix<S> coriolis_matrix(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// g(q) = dP/dq: the torques that hold the robot against gravity (Lagrange's equations on the DAG).
-/// 13 add, 27 mul, 4 sin/cos pairs.
+/// 13 add, 25 mul, 4 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 215 add, 283 mul, 5 sin/cos pairs, 6 other.
+/// 215 add, 279 mul, 5 sin/cos pairs, 6 other.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 374 add, 560 mul, 6 div, 5 sin/cos pairs, 6 other.
+/// 374 add, 550 mul, 6 div, 5 sin/cos pairs, 6 other.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -201,42 +201,42 @@ template <class Qd, class P = Params, class S = typename Qd::Scalar>
 Vector<S> friction_torque(const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// h(q, qd) = c + g + friction, so that tau = M qdd + h (Newton-Euler on the DAG).
-/// 181 add, 255 mul, 5 sin/cos pairs, 6 other.
+/// 181 add, 253 mul, 5 sin/cos pairs, 6 other.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Vector<S> nonlinear_effects(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {M, h}: mass_matrix and nonlinear_effects from one routine (the kinematics computed once) (M, h: Newton-Euler as rows of (1, qdd) on the DAG).
-/// 139 add, 150 mul, 5 sin/cos pairs, 6 other, 148 four-lane multiply-adds.
+/// 139 add, 149 mul, 5 sin/cos pairs, 6 other, 148 four-lane multiply-adds.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
-/// 219 add, 280 mul, 5 sin/cos pairs, 728 four-lane multiply-adds.
+/// 219 add, 276 mul, 5 sin/cos pairs, 728 four-lane multiply-adds.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 649 add, 890 mul, 6 div, 5 sin/cos pairs, 6 other, 854 four-lane multiply-adds.
+/// 649 add, 871 mul, 6 div, 5 sin/cos pairs, 6 other, 854 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// p_com(q): the centre of mass of the whole robot (every body, a floating base's too) in {0}.
-/// 35 add, 60 mul, 5 sin/cos pairs.
+/// 35 add, 59 mul, 5 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_com(q): the centre of mass's velocity in {0} is J_com qd.
-/// 25 add, 75 mul, 5 sin/cos pairs.
+/// 25 add, 68 mul, 5 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, dof> center_of_mass_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// A_G(q): h_G = A_G qd, the momentum (angular, linear) about the centre of mass in axes parallel to {0}.
-/// 226 add, 361 mul, 6 sin/cos pairs.
+/// 226 add, 352 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> centroidal_momentum_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Adot_G(q, qd) qd: the rate of h_G is A_G qdd + Adot_G qd.
-/// 242 add, 351 mul, 6 sin/cos pairs.
+/// 242 add, 347 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> centroidal_momentum_bias(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -246,32 +246,32 @@ template <int Frame = 0, class Q, class W, class P = Params, class S = typename 
 Vector<S> tip_wrench_torque(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<W>& F_tip, const P& p = P{});
 
 /// T_{0,tip}(q): the pose of tip frame_names[Frame] in the base frame {0}.
-/// 30 add, 63 mul, 6 sin/cos pairs.
+/// 30 add, 62 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Pose<S> tip_pose(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_b(q): the twist (omega, v) of tip frame_names[Frame] in itself is J_b qd; tip_wrench_torque is J_b^T F_tip.
-/// 28 add, 69 mul, 5 sin/cos pairs.
+/// 28 add, 65 mul, 5 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 118 add, 214 mul, 6 sin/cos pairs.
+/// 118 add, 209 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 72 add, 139 mul, 5 sin/cos pairs.
+/// 72 add, 134 mul, 5 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// J_c(q): the velocity in {0} of the point at tip frame_names[Frame]'s origin is J_c qd.
-/// 60 add, 124 mul, 6 sin/cos pairs.
+/// 60 add, 120 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, dof> contact_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_c(q, qd) qd: that point's acceleration in {0} is J_c qdd + Jdot_c qd.
-/// 154 add, 280 mul, 6 sin/cos pairs.
+/// 154 add, 275 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -1021,14 +1021,15 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t104 = S(0.4318) * qd[1];
   const S t0 = c2 * qd[0];
   const S t1 = qd[0] * s2;
   const S t2 = S(0.03798072) * t1 + S(3.727456406) * t0 - S(0.023751) * qd[1];
   const S t3 = S(1.4401023) * t1 + S(2.842524056) * qd[1] - S(0.023751) * t0;
   const S t4 = qd[1] * t1;
   const S t5 = qd[1] * t0;
-  const S t6 = S(0.4318) * qd[1] * t1;
-  const S t7 = S(0.4318) * qd[1] * t1 + t6;
+  const S t6 = t1 * t104;
+  const S t7 = t1 * t104 + t6;
   const S t8 = -S(0.4318) * c2 * qd[0];
   const S t9 = -t1 * t8;
   const S t10 = S(0.1044) * t7 + S(1.03118515) * t5 + t0 * t3 - S(0.03798072) * t4 - S(3.9585) * t9 - qd[1] * t2;
@@ -1067,8 +1068,9 @@ Vector<S> coriolis_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t43 = c5 * t23 - qd[4] * t26 - s5 * t21;
   const S t44 = S(0.00064216) * t14 * t26 - S(0.00020216) * t43;
   const S t45 = qd[5] + t18;
-  const S t46 = S(4e-05) * (c6 * t14 - s6 * t26) * t45;
-  const S t47 = -S(4e-05) * (c6 * t26 + s6 * t14) * t45;
+  const S t105 = S(4e-05) * t45;
+  const S t46 = (c6 * t14 - s6 * t26) * t105;
+  const S t47 = -(c6 * t26 + s6 * t14) * t105;
   const S t48 = t12 * t16;
   const S t49 = t48 - t20;
   const S t50 = S(0.4318) * t49 + t39;
@@ -1599,14 +1601,16 @@ Vector<S> gravity_vector([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[m
   const S s3 = sines[1], c3 = cosines[1];
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
+  const S t4 = S(0.0282528) * c4;
+  const S t5 = S(0.0282528) * s5;
   const S t0 = -S(0.0282528) * c5 - S(8.7439473);
-  const S t1 = S(0.0282528) * c4 * s5 - S(0.24892875);
+  const S t1 = c4 * t5 - S(0.24892875);
   const S t2 = -c2 * s3 - c3 * s2;
   const S t3 = s2 * s3 - c2 * c3;
   g(1) = (S(37.2347379) + s3 * t0 - c3 * t1) * c2 - (S(1.024164) - c3 * t0 - s3 * t1) * s2;
   g(2) = (c2 * t0 + s2 * t1) * s3 - (c2 * t1 - s2 * t0) * c3;
-  g(3) = -S(0.0282528) * s4 * s5 * t2;
-  g(4) = S(0.0282528) * c4 * c5 * t2 + S(0.0282528) * s5 * t3;
+  g(3) = -s4 * t2 * t5;
+  g(4) = c5 * t2 * t4 + t3 * t5;
   return g;
 }
 
@@ -1635,15 +1639,19 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t119 = S(0.0203) * qdd[1];
+  const S t120 = S(0.0203) * s3;
+  const S t121 = S(0.4318) * c2;
+  const S t122 = S(0.4318) * qd[1];
   const S t0 = c2 * qd[0];
   const S t1 = qd[1] * t0 + qdd[0] * s2;
   const S t2 = qd[0] * s2;
   const S t3 = c2 * qdd[0] - qd[1] * t2;
-  const S t4 = -S(0.4318) * c2 * qd[0];
+  const S t4 = -qd[0] * t121;
   const S t5 = S(0.4318) * qdd[1] + S(9.81) * c2;
   const S t6 = t5 - t2 * t4;
-  const S t7 = S(0.4318) * qd[1] * t2 - S(0.4318) * c2 * qdd[0];
-  const S t8 = S(0.4318) * qd[1] * t2 + t7;
+  const S t7 = t122 * t2 - qdd[0] * t121;
+  const S t8 = t122 * t2 + t7;
   const S t9 = S(0.03798072) * t2 + S(3.727456406) * t0 - S(0.023751) * qd[1];
   const S t10 = S(1.4401023) * t2 + S(2.842524056) * qd[1] - S(0.023751) * t0;
   const S t11 = S(0.03798072) * t3 + S(0.1044) * t8 + S(1.03118515) * t1 + S(1.4401023) * qdd[1] + t0 * t10 - S(3.9585) * t6 - qd[1] * t9;
@@ -1655,14 +1663,14 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t17 = c3 * t3 - s3 * t1;
   const S t18 = t17 - qd[2] * t16;
   const S t19 = S(0.15005) * t2 - (S(0.0203) * c3 + S(0.4318)) * qd[1];
-  const S t20 = S(0.15005) * t0 - S(0.0203) * qd[1] * s3;
+  const S t20 = S(0.15005) * t0 - qd[1] * t120;
   const S t21 = c3 * t20 - s3 * t19;
   const S t22 = S(0.0203) * qd[2] - c3 * t19 - s3 * t20;
   const S t23 = S(0.0203) * t17 - S(0.0203) * qd[2] * t16 - t7;
   const S t24 = t12 * t21 + t23 - t16 * t22;
   const S t25 = S(0.0203) * t12 - t4;
-  const S t26 = S(0.15005) * t1 - S(0.0203) * c3 * qdd[1] - t5;
-  const S t27 = S(0.15005) * t3 + S(9.81) * s2 - S(0.0203) * qdd[1] * s3;
+  const S t26 = S(0.15005) * t1 - c3 * t119 - t5;
+  const S t27 = S(0.15005) * t3 + S(9.81) * s2 - s3 * t119;
   const S t28 = S(0.0203) * qdd[2] - c3 * t26 - qd[2] * t21 - s3 * t27;
   const S t29 = t16 * t25 + t28 - t13 * t21;
   const S t30 = S(0.0047376) * t12 + S(0.34065515) * t13 - S(0.001373904) * t16;
@@ -1684,8 +1692,9 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t46 = s4 * t42 - c4 * t45;
   const S t47 = c5 * t36 + s5 * t33;
   const S t48 = qd[5] + t37;
-  const S t49 = S(4e-05) * (c6 * t35 - s6 * t47) * t48;
-  const S t50 = -S(4e-05) * (c6 * t47 + s6 * t35) * t48;
+  const S t123 = S(4e-05) * t48;
+  const S t49 = (c6 * t35 - s6 * t47) * t123;
+  const S t50 = -(c6 * t47 + s6 * t35) * t123;
   const S t51 = S(0.00288) * t46 + c6 * t49 - S(0.00088432) * t35 * t37 - s6 * t50;
   const S t52 = c4 * t15 + s4 * t14 - qd[3] * t34;
   const S t53 = qdd[3] + t18;
@@ -1788,14 +1797,21 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t232 = S(0.00288) * c4;
+  const S t233 = S(0.00288) * s4;
+  const S t234 = S(0.00288) * s5;
+  const S t235 = S(0.0203) * s3;
+  const S t237 = S(0.4318) * qd[1];
+  const S t238 = S(4e-05) * c5;
+  const S t239 = S(4e-05) * s5;
   const S t0 = c2 * qd[0];
   const S t1 = qd[0] * s2;
   const S t2 = S(0.03798072) * t1 + S(3.727456406) * t0 - S(0.023751) * qd[1];
   const S t3 = S(1.4401023) * t1 + S(2.842524056) * qd[1] - S(0.023751) * t0;
   const S t4 = qd[1] * t1;
   const S t5 = qd[1] * t0;
-  const S t6 = S(0.4318) * qd[1] * t1;
-  const S t7 = S(0.4318) * qd[1] * t1 + t6;
+  const S t6 = t1 * t237;
+  const S t7 = t1 * t237 + t6;
   const S t8 = -S(0.4318) * c2 * qd[0];
   const S t9 = S(9.81) * c2 - t1 * t8;
   const S t10 = S(0.1044) * t7 + S(1.03118515) * t5 + t0 * t3 - S(0.03798072) * t4 - S(3.9585) * t9 - qd[1] * t2;
@@ -1822,7 +1838,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t31 = S(0.0047376) * t16 + S(0.34065515) * t12 - S(0.001373904) * t11;
   const S t32 = S(0.0047376) * t12 + S(0.0068208) * t11 + S(0.01543232) * t16;
   const S t33 = S(0.15005) * t1 - (S(0.0203) * c3 + S(0.4318)) * qd[1];
-  const S t34 = S(0.15005) * t0 - S(0.0203) * qd[1] * s3;
+  const S t34 = S(0.15005) * t0 - qd[1] * t235;
   const S t35 = c3 * t34 - s3 * t33;
   const S t36 = S(0.0203) * qd[2] - c3 * t33 - s3 * t34;
   const S t37 = S(0.0203) * t21 - S(0.0203) * qd[2] * t11 - t6;
@@ -1836,8 +1852,9 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t45 = c5 * t22 - qd[4] * t25 - s5 * t20;
   const S t46 = S(0.00064216) * t14 * t25 - S(0.00020216) * t45;
   const S t47 = qd[5] + t18;
-  const S t48 = S(4e-05) * (c6 * t14 - s6 * t25) * t47;
-  const S t49 = -S(4e-05) * (c6 * t25 + s6 * t14) * t47;
+  const S t240 = S(4e-05) * t47;
+  const S t48 = (c6 * t14 - s6 * t25) * t240;
+  const S t49 = -(c6 * t25 + s6 * t14) * t240;
   const S t50 = t12 * t16;
   const S t51 = t50 - t19;
   const S t52 = S(0.4318) * t51 + t38;
@@ -1889,7 +1906,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t98 = s2 * t88 - (S(0.4318) * t97 - t96) * c2;
   const S t99 = S(25.9836065) * detail::sign(qd[0]) + S(5.8018217679508) * qd[0] + t98;
   const S t100 = tau[0] - t99;
-  const S t101 = -S(0.00288) * s4 * s5 - S(0.06768);
+  const S t101 = -S(0.06768) - s4 * t234;
   const S t102 = S(0.00288) * c5 + S(0.01558);
   const S t103 = c6 * c6 + s6 * s6;
   const S t104 = S(0.00024216) * t103 + S(0.0003);
@@ -1900,11 +1917,11 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t109 = S(0.00209602) + t108;
   const S t110 = s4 * t109;
   const S t111 = S(0.323538338) + S(0.8636) * t102 + c4 * t107 + s4 * t110;
-  const S t112 = -S(0.00288) * c4 * s5;
+  const S t112 = -c4 * t234;
   const S t113 = -(S(0.00034) * c5 - t105) * s5;
   const S t114 = S(0.0068208) + c4 * t113 - S(0.4318) * t112;
   const S t115 = c3 * t111 - s3 * t114;
-  const S t116 = -S(0.00288) * c4 * s5 - S(0.09744);
+  const S t116 = -S(0.09744) - c4 * t234;
   const S t117 = S(0.87575) + t102;
   const S t118 = c3 * t117 + s3 * t116;
   const S t119 = S(0.00034) * c5 * c5 + S(0.0013) + s5 * s5 * t104;
@@ -1925,7 +1942,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t134 = S(0.784029968642) + t133;
   const S t135 = S(1.0) / t134;
   const S t136 = s4 * t107 - S(0.001373904) - c4 * t110;
-  const S t137 = -S(0.00288) * s4 * s5;
+  const S t137 = -s4 * t234;
   const S t138 = S(0.0047376) + s4 * t113 - S(0.4318) * t137;
   const S t139 = S(0.0203) * t101 - S(0.01842839075);
   const S t140 = s3 * t139 - S(0.023751) - S(0.15005) * t118 - c3 * t138 - s3 * t136;
@@ -1946,17 +1963,18 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t155 = S(0.15005) * t154 + s3 * t150 - c3 * t152;
   const S t156 = (S(0.4318) * t112 + t155) * c2 + s2 * t153;
   const S t157 = t135 * t156;
-  const S t158 = -S(0.00288) * c5 * s4;
+  const S t158 = -c5 * t233;
+  const S t236 = S(0.0203) * t158;
   const S t159 = s4 * t108 - S(0.4318) * t158;
-  const S t160 = -S(0.00288) * c4 * c5;
-  const S t161 = s3 * t160 - S(0.00288) * c3 * s5;
-  const S t162 = c3 * t159 - S(0.0203) * s3 * t158 - S(0.15005) * t161;
-  const S t163 = S(0.00288) * s3 * s5 + c3 * t160;
-  const S t164 = S(0.0203) * c3 * t158 + S(0.15005) * t163 + s3 * t159;
+  const S t160 = -c5 * t232;
+  const S t161 = s3 * t160 - c3 * t234;
+  const S t162 = c3 * t159 - S(0.15005) * t161 - t158 * t235;
+  const S t163 = c3 * t160 + s3 * t234;
+  const S t164 = S(0.15005) * t163 + c3 * t236 + s3 * t159;
   const S t165 = (S(0.4318) * t158 + t164) * c2 + s2 * t162;
   const S t166 = t135 * t165;
-  const S t167 = -S(4e-05) * c4 * s5;
-  const S t168 = (S(4e-05) * c3 * c5 + s3 * t167) * c2 - (S(4e-05) * c5 * s3 - c3 * t167) * s2;
+  const S t167 = -c4 * t239;
+  const S t168 = (c3 * t167 - s3 * t238) * s2 + (c3 * t238 + s3 * t167) * c2;
   const S t169 = t135 * t168;
   const S t170 = S(0.324562082) + S(0.8636) * t102 + c4 * c4 * t109 + s4 * s4 * t106;
   const S t171 = c3 * c3 + s3 * s3;
@@ -1964,7 +1982,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t173 = S(0.0024931445) * t171 + S(0.0406) * t172 + S(2.842524056) + t170;
   const S t174 = S(0.8636) * t128 + S(6.697096423) + t173 - t134 * t143 * t143;
   const S t175 = S(1.0) / t174;
-  const S t176 = -S(4e-05) * s4 * s5;
+  const S t176 = -s4 * t239;
   const S t177 = -(t134 * t143 * t169 + t176) * t175;
   const S t178 = -S(0.0203) * t116 - t170;
   const S t179 = c3 * t145 - s3 * t147;
@@ -2163,14 +2181,15 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t107 = S(0.4318) * qd[1];
   const S t0 = c2 * qd[0];
   const S t1 = qd[0] * s2;
   const S t2 = S(0.03798072) * t1 + S(3.727456406) * t0 - S(0.023751) * qd[1];
   const S t3 = S(1.4401023) * t1 + S(2.842524056) * qd[1] - S(0.023751) * t0;
   const S t4 = qd[1] * t1;
   const S t5 = qd[1] * t0;
-  const S t6 = S(0.4318) * qd[1] * t1;
-  const S t7 = S(0.4318) * qd[1] * t1 + t6;
+  const S t6 = t1 * t107;
+  const S t7 = t1 * t107 + t6;
   const S t8 = -S(0.4318) * c2 * qd[0];
   const S t9 = S(9.81) * c2 - t1 * t8;
   const S t10 = S(0.1044) * t7 + S(1.03118515) * t5 + t0 * t3 - S(0.03798072) * t4 - S(3.9585) * t9 - qd[1] * t2;
@@ -2211,8 +2230,9 @@ Vector<S> nonlinear_effects([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, 
   const S t45 = c5 * t22 - qd[4] * t25 - s5 * t20;
   const S t46 = S(0.00064216) * t14 * t25 - S(0.00020216) * t45;
   const S t47 = qd[5] + t18;
-  const S t48 = S(4e-05) * (c6 * t14 - s6 * t25) * t47;
-  const S t49 = -S(4e-05) * (c6 * t25 + s6 * t14) * t47;
+  const S t108 = S(4e-05) * t47;
+  const S t48 = (c6 * t14 - s6 * t25) * t108;
+  const S t49 = -(c6 * t25 + s6 * t14) * t108;
   const S t50 = t12 * t16;
   const S t51 = t50 - t19;
   const S t52 = S(0.4318) * t51 + t38;
@@ -2337,8 +2357,9 @@ DynamicsTerms<S> dynamics_terms([[maybe_unused]] const Eigen::MatrixBase<Q>& q_a
   const S t26 = c5 * t24 - s5 * t20;
   const S t27 = -qd[4] - t19;
   const S t28 = qd[5] + t26;
-  const S t29 = S(4e-05) * (c6 * t27 - s6 * t25) * t28;
-  const S t30 = -S(4e-05) * (c6 * t25 + s6 * t27) * t28;
+  const S t45 = S(4e-05) * t28;
+  const S t29 = (c6 * t27 - s6 * t25) * t45;
+  const S t30 = -(c6 * t25 + s6 * t27) * t45;
   const S t31 = -t25 * t25 - t27 * t27;
   const S t32 = t7 * t7;
   const S t33 = S(0.0047376) * t7 + S(0.34065515) * t10 - S(0.001373904) * t8;
@@ -2654,11 +2675,15 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t111 = S(0.0203) * qdd[1];
+  const S t112 = S(0.0203) * s3;
+  const S t113 = S(0.4318) * c2;
+  const S t114 = S(0.4318) * qd[1];
   const S t0 = -S(0.0203) * c3 - S(0.4318);
   const S t1 = qd[0] * s2;
   const S t2 = S(0.15005) * t1 + qd[1] * t0;
   const S t3 = c2 * qd[0];
-  const S t4 = S(0.15005) * t3 - S(0.0203) * qd[1] * s3;
+  const S t4 = S(0.15005) * t3 - qd[1] * t112;
   const S t5 = -qd[1] - qd[2];
   const S t6 = c3 * t1 + s3 * t3;
   const S t7 = c3 * t3 - s3 * t1;
@@ -2667,12 +2692,12 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t10 = s4 * t6 - c4 * t5;
   const S t11 = -qd[4] - t10;
   const S t12 = c5 * t9 + s5 * t8;
-  const S t13 = -S(0.4318) * c2 * qd[0];
+  const S t13 = -qd[0] * t113;
   const S t14 = qd[1] * t3 + qdd[0] * s2;
   const S t15 = c2 * qdd[0] - qd[1] * t1;
   const S t16 = S(0.4318) * qdd[1] + S(9.81) * c2;
-  const S t17 = S(0.15005) * t14 - S(0.0203) * c3 * qdd[1] - t16;
-  const S t18 = S(0.15005) * t15 + S(9.81) * s2 - S(0.0203) * qdd[1] * s3;
+  const S t17 = S(0.15005) * t14 - c3 * t111 - t16;
+  const S t18 = S(0.15005) * t15 + S(9.81) * s2 - s3 * t111;
   const S t19 = S(0.0203) * t7 - t13;
   const S t20 = S(0.0203) * qd[2] - c3 * t2 - s3 * t4;
   const S t21 = -S(0.0203) * qd[2] - t20;
@@ -2681,7 +2706,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t24 = c3 * t4 - s3 * t2;
   const S t25 = -qdd[1] - qdd[2];
   const S t26 = c3 * t14 + qd[2] * t7 + s3 * t15;
-  const S t27 = S(0.4318) * qd[1] * t1 - S(0.4318) * c2 * qdd[0];
+  const S t27 = t1 * t114 - qdd[0] * t113;
   const S t28 = c3 * t15 - s3 * t14;
   const S t29 = S(0.0203) * t28 - S(0.0203) * qd[2] * t6 - t27;
   const S t30 = t24 * t7 + t29 - t20 * t6;
@@ -2705,10 +2730,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t48 = c4 * t38 + s4 * t33;
   const S t49 = c5 * t8 - s5 * t9;
   const S t50 = qd[5] + t49;
+  const S t115 = S(4e-05) * t50;
   const S t51 = c6 * t11 - s6 * t12;
   const S t52 = c6 * t12 + s6 * t11;
-  const S t53 = -S(4e-05) * t50 * t52;
-  const S t54 = S(4e-05) * t50 * t51;
+  const S t53 = -t115 * t52;
+  const S t54 = t115 * t51;
   const S t55 = -t11 * t11 - t12 * t12;
   const S t56 = qd[3] * t9 + s4 * t26 - c4 * t25;
   const S t57 = -qdd[4] - t56;
@@ -2752,7 +2778,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t95 = S(1.4401023) * t1 + S(2.842524056) * qd[1] - S(0.023751) * t3;
   const S t96 = S(0.03798072) * t1 + S(3.727456406) * t3 - S(0.023751) * qd[1];
   const S t97 = S(0.03798072) * t3 + S(1.03118515) * t1 + S(1.4401023) * qd[1];
-  const S t98 = S(0.4318) * qd[1] * t1 + t27;
+  const S t98 = t1 * t114 + t27;
   const S t99 = t16 - t1 * t13;
   const S t100 = S(0.03798072) * t15 + S(0.1044) * t98 + S(1.03118515) * t14 + S(1.4401023) * qdd[1] + t3 * t95 - S(3.9585) * t99 - qd[1] * t96;
   const S t101 = c3 * t77 + s3 * t84;
@@ -3396,7 +3422,17 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row8;
   detail::row_zero(row8);
   detail::row_lane_add<11>(row8, S(c6));
-  const S t0 = -S(0.00288) * s4 * s5 - S(0.06768);
+  const S t347 = S(0.00288) * c4;
+  const S t348 = S(0.00288) * s4;
+  const S t349 = S(0.00288) * s5;
+  const S t350 = S(0.0203) * c3;
+  const S t351 = S(0.0203) * qd[2];
+  const S t352 = S(0.0203) * s3;
+  const S t353 = S(0.4318) * c2;
+  const S t354 = S(0.4318) * qd[1];
+  const S t356 = S(4e-05) * c5;
+  const S t357 = S(4e-05) * s5;
+  const S t0 = -S(0.06768) - s4 * t349;
   const S t1 = S(0.00288) * c5 + S(0.01558);
   const S t2 = c6 * c6 + s6 * s6;
   const S t3 = S(0.00024216) * t2 + S(0.0003);
@@ -3407,11 +3443,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t8 = S(0.00209602) + t7;
   const S t9 = s4 * t8;
   const S t10 = S(0.323538338) + S(0.8636) * t1 + c4 * t6 + s4 * t9;
-  const S t11 = -S(0.00288) * c4 * s5;
+  const S t11 = -c4 * t349;
   const S t12 = -(S(0.00034) * c5 - t4) * s5;
   const S t13 = S(0.0068208) + c4 * t12 - S(0.4318) * t11;
   const S t14 = c3 * t10 - s3 * t13;
-  const S t15 = -S(0.00288) * c4 * s5 - S(0.09744);
+  const S t15 = -S(0.09744) - c4 * t349;
   const S t16 = S(0.87575) + t1;
   const S t17 = c3 * t16 + s3 * t15;
   const S t18 = S(0.00034) * c5 * c5 + S(0.0013) + s5 * s5 * t3;
@@ -3432,7 +3468,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t33 = S(0.784029968642) + t32;
   const S t34 = S(1.0) / t33;
   const S t35 = s4 * t6 - S(0.001373904) - c4 * t9;
-  const S t36 = -S(0.00288) * s4 * s5;
+  const S t36 = -s4 * t349;
   const S t37 = S(0.0047376) + s4 * t12 - S(0.4318) * t36;
   const S t38 = S(0.0203) * t0 - S(0.01842839075);
   const S t39 = s3 * t38 - S(0.023751) - S(0.15005) * t17 - c3 * t37 - s3 * t35;
@@ -3453,17 +3489,17 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t54 = S(0.15005) * t53 + s3 * t49 - c3 * t51;
   const S t55 = (S(0.4318) * t11 + t54) * c2 + s2 * t52;
   const S t56 = t34 * t55;
-  const S t57 = -S(0.00288) * c5 * s4;
+  const S t57 = -c5 * t348;
   const S t58 = s4 * t7 - S(0.4318) * t57;
-  const S t59 = -S(0.00288) * c4 * c5;
-  const S t60 = s3 * t59 - S(0.00288) * c3 * s5;
-  const S t61 = c3 * t58 - S(0.0203) * s3 * t57 - S(0.15005) * t60;
-  const S t62 = S(0.00288) * s3 * s5 + c3 * t59;
-  const S t63 = S(0.0203) * c3 * t57 + S(0.15005) * t62 + s3 * t58;
+  const S t59 = -c5 * t347;
+  const S t60 = s3 * t59 - c3 * t349;
+  const S t61 = c3 * t58 - S(0.15005) * t60 - t352 * t57;
+  const S t62 = c3 * t59 + s3 * t349;
+  const S t63 = S(0.15005) * t62 + s3 * t58 + t350 * t57;
   const S t64 = (S(0.4318) * t57 + t63) * c2 + s2 * t61;
   const S t65 = t34 * t64;
-  const S t66 = -S(4e-05) * c4 * s5;
-  const S t67 = (S(4e-05) * c3 * c5 + s3 * t66) * c2 - (S(4e-05) * c5 * s3 - c3 * t66) * s2;
+  const S t66 = -c4 * t357;
+  const S t67 = (c3 * t356 + s3 * t66) * c2 + (c3 * t66 - s3 * t356) * s2;
   const S t68 = t34 * t67;
   const S t69 = S(0.324562082) + S(0.8636) * t1 + c4 * c4 * t8 + s4 * s4 * t5;
   const S t70 = c3 * c3 + s3 * s3;
@@ -3471,7 +3507,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t72 = S(0.0024931445) * t70 + S(0.0406) * t71 + S(2.842524056) + t69;
   const S t73 = S(0.8636) * t27 + S(6.697096423) + t72 - t33 * t42 * t42;
   const S t74 = S(1.0) / t73;
-  const S t75 = -S(4e-05) * s4 * s5;
+  const S t75 = -s4 * t357;
   const S t76 = -(t33 * t42 * t68 + t75) * t74;
   const S t77 = -S(0.0203) * t15 - t69;
   const S t78 = c3 * t44 - s3 * t46;
@@ -3621,7 +3657,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row54, S(0.01543232), row16);
   detail::row_add(row54, S(0.0068208), row18);
   detail::row_add(row54, S(0.0047376), row19);
-  const S t149 = S(0.15005) * t148 - S(0.0203) * qd[1] * s3;
+  const S t149 = S(0.15005) * t148 - qd[1] * t352;
   detail::Row<S, 8> row15;
   detail::row_set(row15, S(-t147), row2);
   detail::row_add(row15, S(t149), row3);
@@ -3666,6 +3702,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row59, S(-S(2.0) * t152), row16);
   detail::row_add(row59, S(-S(2.0) * t151), row18);
   const S t153 = qd[3] + t152;
+  const S t346 = S(0.00184216) * t153;
   const S t154 = c4 * t151 + s4 * t150;
   detail::Row<S, 12> row23;
   detail::row_set(row23, S(t153), row6);
@@ -3679,8 +3716,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row25, S(c5), row21);
   detail::Row<S, 12> row28;
   detail::row_set_lane<10>(row28, S(1), row25, S(1.0));
+  const S t359 = S(0.00054216) * t154;
   const S t155 = s4 * t151 - c4 * t150;
   const S t156 = -qd[4] - t155;
+  const S t360 = S(0.00064216) * t156;
+  const S t361 = S(0.00088432) * t156;
   const S t157 = c5 * t154 + s5 * t153;
   detail::Row<S, 12> row26;
   detail::row_set(row26, S(t156), row8);
@@ -3695,13 +3735,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::Row<S, 12> row72;
   detail::row_set(row72, S(-S(2.0) * t157), row23);
   detail::row_add(row72, S(-S(2.0) * t156), row24);
+  const S t355 = S(0.00024216) * t157;
   const S t158 = S(0.03798072) * t146 + S(3.727456406) * t148 - S(0.023751) * qd[1];
   const S t159 = S(1.4401023) * t146 + S(2.842524056) * qd[1] - S(0.023751) * t148;
   const S t160 = qd[1] * t146;
   const S t161 = qd[1] * t148;
-  const S t162 = S(0.4318) * qd[1] * t146;
-  const S t163 = S(0.4318) * qd[1] * t146 + t162;
-  const S t164 = -S(0.4318) * c2 * qd[0];
+  const S t162 = t146 * t354;
+  const S t163 = t146 * t354 + t162;
+  const S t164 = -qd[0] * t353;
   detail::Row<S, 4> row32;
   detail::row_set_lane<2>(row32, S(9.81), row0, S(-S(0.8636) * qd[1]));
   detail::row_add(row32, S(t148), row10);
@@ -3730,7 +3771,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t182 = S(0.0047376) * t150 + S(0.0068208) * t151 + S(0.01543232) * t152;
   const S t183 = c3 * t149 - s3 * t147;
   const S t184 = S(0.0203) * qd[2] - c3 * t147 - s3 * t149;
-  const S t185 = S(0.0203) * t171 - S(0.0203) * qd[2] * t151 - t162;
+  const S t185 = S(0.0203) * t171 - t151 * t351 - t162;
   const S t186 = t152 * t183 + t185 - t151 * t184;
   const S t187 = S(0.0203) * t152 - t164;
   const S t188 = S(0.15005) * t161 - S(9.81) * c2;
@@ -3740,18 +3781,19 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t192 = S(0.0068208) * t172 + S(0.339631406) * t169 + t150 * t182 - S(0.06768) * t191 - S(0.89133) * t186 - t152 * t181;
   const S t193 = -S(0.00238432) * t153 * t155;
   const S t194 = c5 * t172 - qd[4] * t157 - s5 * t170;
-  const S t195 = S(0.00064216) * t156 * t157 - S(0.00020216) * t194;
+  const S t195 = t157 * t360 - S(0.00020216) * t194;
   const S t196 = c6 * t156 - s6 * t157;
   const S t197 = qd[5] + t167;
   detail::Row<S, 12> row73;
   detail::row_set(row73, S(S(4e-05) * t197), row27);
   detail::row_add(row73, S(S(4e-05) * t196), row28);
-  const S t198 = S(4e-05) * t196 * t197;
+  const S t358 = S(4e-05) * t197;
+  const S t198 = t196 * t358;
   const S t199 = c6 * t157 + s6 * t156;
   detail::Row<S, 12> row74;
   detail::row_set(row74, S(-S(4e-05) * t197), row26);
   detail::row_add(row74, S(-S(4e-05) * t199), row28);
-  const S t200 = -S(4e-05) * t197 * t199;
+  const S t200 = -t199 * t358;
   const S t201 = t150 * t152;
   const S t202 = t201 - t169;
   const S t203 = S(0.4318) * t202 + t186;
@@ -3761,15 +3803,15 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t207 = t150 * t184 + t206 - t152 * t187;
   const S t208 = S(0.4318) * t204 + t207;
   const S t209 = s4 * t208 - c4 * t203;
-  const S t210 = S(0.00288) * t209 + c6 * t198 - S(0.00088432) * t156 * t167 - s6 * t200;
+  const S t210 = S(0.00288) * t209 + c6 * t198 - s6 * t200 - t167 * t361;
   const S t211 = c5 * t210 + t193 - s5 * t195;
   const S t212 = t150 * t150;
   const S t213 = t151 * t151;
   const S t214 = -t212 - t213;
   const S t215 = (S(0.4318) * t214 + t191) * s5 + (c4 * t208 + s4 * t203) * c5;
-  const S t216 = S(0.00024216) * t157 * t167 + S(0.00288) * t215 - S(0.00064216) * t177;
+  const S t216 = S(0.00288) * t215 + t167 * t355 - S(0.00064216) * t177;
   const S t217 = c6 * t200 + s6 * t198 + t216;
-  const S t218 = S(0.00184216) * t153 * t154 - S(0.00054216) * t177 - t217;
+  const S t218 = S(1.0) * t154 * t346 - S(0.00054216) * t177 - t217;
   const S t219 = c4 * t211 + s4 * t218 + t192 - S(0.001243584) * t180;
   const S t220 = c4 * t179 - s4 * t174;
   const S t221 = t152 * t152;
@@ -3789,7 +3831,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t235 = S(0.00288) * t180 + t234;
   const S t236 = S(0.0068208) * t152 + S(0.339631406) * t151 - S(0.001373904) * t150;
   const S t237 = S(0.0068208) * t169 + S(0.01543232) * t172 + S(0.06768) * t207 + t151 * t181 - S(0.09744) * t186 - t150 * t236;
-  const S t238 = S(0.00054216) * t154 * t155 + S(0.00184216) * t172 + c5 * t195 + s5 * t210;
+  const S t238 = S(0.00184216) * t172 + c5 * t195 + s5 * t210 + t155 * t359;
   const S t239 = -S(0.0203) * t235 - t237 - t238;
   const S t240 = c3 * t219 + s3 * t239 + t166 - S(0.15005) * t231;
   const S t241 = t146 * t146;
@@ -3871,8 +3913,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row60, S(-1), row47);
   detail::row_add(row60, S(1), row57);
   const S t279 = S(0.4318) * t275 + S(9.81) * c2;
-  const S t280 = S(0.15005) * t277 - S(0.0203) * c3 * t275 - t279;
-  const S t281 = S(0.15005) * t278 + S(9.81) * s2 - S(0.0203) * s3 * t275;
+  const S t280 = S(0.15005) * t277 - t275 * t350 - t279;
+  const S t281 = S(0.15005) * t278 + S(9.81) * s2 - t275 * t352;
   const S t282 = -S(0.0203) * qd[2] - t184;
   detail::Row<S, 8> row50;
   detail::row_set_lane<4>(row50, S(t152), row15, S(-S(0.0203) * t151));
@@ -3922,9 +3964,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_set(row70, S(t167), row23);
   detail::row_add(row70, S(t157), row25);
   detail::row_add(row70, S(-1), row63);
-  const S t286 = S(0.4318) * qd[1] * t146 - S(0.4318) * c2 * t276;
+  const S t286 = t146 * t354 - t276 * t353;
   const S t287 = c3 * t278 - s3 * t277;
-  const S t288 = S(0.0203) * t287 - S(0.0203) * qd[2] * t151 - t286;
+  const S t288 = S(0.0203) * t287 - t151 * t351 - t286;
   const S t289 = t152 * t183 + t288 - t151 * t184;
   const S t290 = t201 - t285;
   const S t291 = S(0.4318) * t290 + t289;
@@ -4019,9 +4061,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row87, S(-S(0.06768)), row57);
   detail::row_add(row87, S(0.89133), row61);
   const S t306 = c5 * t298 - qd[4] * t157 - s5 * t296;
-  const S t307 = S(0.00064216) * t156 * t157 + S(4e-05) * t271 - S(0.00020216) * t306;
+  const S t307 = S(4e-05) * t271 + t157 * t360 - S(0.00020216) * t306;
   const S t308 = s4 * t295 - c4 * t291;
-  const S t309 = S(0.00288) * t308 + c6 * t198 - S(0.00088432) * t156 * t167 - s6 * t200;
+  const S t309 = S(0.00288) * t308 + c6 * t198 - s6 * t200 - t167 * t361;
   detail::Row<S, 12> row80;
   detail::row_set(row80, S(-t307), row6);
   detail::row_add(row80, S(t309), row7);
@@ -4078,8 +4120,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row92, S(-t151), row53);
   detail::row_add(row92, S(-S(0.0203)), row86);
   const S t313 = c5 * t302 + s5 * t301;
-  const S t314 = S(0.00024216) * t157 * t167 + S(0.00064216) * t304 + S(0.00288) * t313;
-  const S t315 = S(0.00184216) * t153 * t154 - S(0.00054216) * t303 - c6 * t200 - s6 * t198 - t314;
+  const S t314 = S(0.00064216) * t304 + S(0.00288) * t313 + t167 * t355;
+  const S t315 = S(1.0) * t154 * t346 - S(0.00054216) * t303 - c6 * t200 - s6 * t198 - t314;
   const S t316 = c5 * t309 + t193 - s5 * t307;
   detail::Row<S, 12> row88;
   detail::row_set(row88, S(c4), row80);
@@ -4136,7 +4178,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t328 = c4 * t311 + s4 * t312;
   const S t329 = S(0.00288) * t328 + t327;
   const S t330 = S(0.0047376) * t284 + S(0.0068208) * t285 + S(0.01543232) * t297 + S(0.06768) * t293 + t151 * t181 - S(0.09744) * t289 - t150 * t236;
-  const S t331 = S(0.00054216) * t154 * t155 + S(0.00184216) * t298 + c5 * t307 + s5 * t309;
+  const S t331 = S(0.00184216) * t298 + c5 * t307 + s5 * t309 + t155 * t359;
   const S t332 = -S(0.0203) * t329 - t330 - t331;
   const S t333 = S(0.0068208) * t297 + S(0.339631406) * t285 + t150 * t182 - S(0.001373904) * t284 - S(0.06768) * t300 - S(0.89133) * t289 - t152 * t181;
   const S t334 = c4 * t316 + s4 * t315 + t333 - S(0.001243584) * t328;
@@ -4170,7 +4212,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   detail::row_add(row94, S(-s3), row88);
   detail::row_add(row94, S(-S(0.15005)), row90);
   detail::row_add(row94, S(c3), row92);
-  const S t335 = S(0.4318) * qd[1] * t146 + t286;
+  const S t335 = t146 * t354 + t286;
   const S t336 = t279 - t146 * t164;
   const S t337 = S(0.03798072) * t278 + S(0.1044) * t335 + S(1.03118515) * t277 + S(1.4401023) * t275 + t148 * t159 - S(3.9585) * t336 - qd[1] * t158;
   const S t338 = c3 * t321 + s3 * t325;
@@ -4349,16 +4391,17 @@ Eigen::Matrix<S, 3, 1> center_of_mass([[maybe_unused]] const Eigen::MatrixBase<Q
   const S s3 = sines[2], c3 = cosines[2];
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
+  const S t17 = S(0.4318) * c2;
   const S t0 = c1 * c2;
   const S t1 = -c1 * s2;
-  const S t2 = S(0.4318) * c1 * c2;
+  const S t2 = c1 * t17;
   const S t3 = c3 * t0 + s3 * t1;
   const S t4 = c3 * t1 - s3 * t0;
   const S t5 = S(0.0203) * t3 + S(0.15005) * s1 + t2;
   const S t6 = c5 * t4 - (c4 * t3 - s1 * s4) * s5;
   const S t7 = c2 * s1;
   const S t8 = -s1 * s2;
-  const S t9 = S(0.4318) * c2 * s1;
+  const S t9 = s1 * t17;
   const S t10 = c3 * t7 + s3 * t8;
   const S t11 = c3 * t8 - s3 * t7;
   const S t12 = S(0.0203) * t10 + t9 - S(0.15005) * c1;
@@ -4389,9 +4432,14 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   const S s3 = sines[2], c3 = cosines[2];
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
-  const S t0 = S(0.00288) * s4 * s5 + S(4.9339825);
+  const S t29 = S(0.00288) * c4;
+  const S t30 = S(0.00288) * s4;
+  const S t31 = S(0.00288) * s5;
+  const S t32 = S(0.042643923240938165) * c1;
+  const S t33 = S(0.042643923240938165) * s1;
+  const S t0 = S(4.9339825) + s4 * t31;
   const S t1 = S(0.00288) * c5 + S(0.89133);
-  const S t2 = S(0.025375) - S(0.00288) * c4 * s5;
+  const S t2 = S(0.025375) - c4 * t31;
   const S t3 = S(0.1044) + c3 * t1 + s3 * t2;
   const S t4 = S(3.79559) + c3 * t2 - s3 * t1;
   const S t5 = c2 * t4 - s2 * t3;
@@ -4399,15 +4447,15 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   const S t7 = -c3 * t1 - s3 * t2;
   const S t8 = c3 * t2 - s3 * t1;
   const S t9 = c2 * t7 - s2 * t8;
-  const S t10 = -S(0.00288) * c4 * s5;
-  const S t11 = -S(0.00288) * s4 * s5;
+  const S t10 = -c4 * t31;
+  const S t11 = -s4 * t31;
   const S t12 = -c3 * t11;
   const S t13 = -s3 * t11;
   const S t14 = c2 * t12 - s2 * t13;
-  const S t15 = -S(0.00288) * c5 * s4;
-  const S t16 = -S(0.00288) * c4 * c5;
-  const S t17 = S(0.00288) * s3 * s5 + c3 * t16;
-  const S t18 = s3 * t16 - S(0.00288) * c3 * s5;
+  const S t15 = -c5 * t30;
+  const S t16 = -c5 * t29;
+  const S t17 = c3 * t16 + s3 * t31;
+  const S t18 = s3 * t16 - c3 * t31;
   const S t19 = c2 * t17 - s2 * t18;
   const S t20 = c1 * t0 - s1 * t5;
   const S t21 = c1 * t14 - s1 * t10;
@@ -4419,13 +4467,13 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   const S t27 = c2 * t13 + s2 * t12;
   const S t28 = c2 * t18 + s2 * t17;
   J_com(0, 0) = S(0.042643923240938165) * t20;
-  J_com(0, 1) = -S(0.042643923240938165) * c1 * t6;
-  J_com(0, 2) = S(0.042643923240938165) * c1 * t9;
+  J_com(0, 1) = -t32 * t6;
+  J_com(0, 2) = t32 * t9;
   J_com(0, 3) = S(0.042643923240938165) * t21;
   J_com(0, 4) = S(0.042643923240938165) * t22;
   J_com(1, 0) = S(0.042643923240938165) * t23;
-  J_com(1, 1) = -S(0.042643923240938165) * s1 * t6;
-  J_com(1, 2) = S(0.042643923240938165) * s1 * t9;
+  J_com(1, 1) = -t33 * t6;
+  J_com(1, 2) = t33 * t9;
   J_com(1, 3) = S(0.042643923240938165) * t24;
   J_com(1, 4) = S(0.042643923240938165) * t25;
   J_com(2, 1) = S(0.042643923240938165) * t5;
@@ -4453,15 +4501,21 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t136 = S(0.00288) * c4;
+  const S t137 = S(0.00288) * s4;
+  const S t138 = S(0.00288) * s5;
+  const S t140 = S(0.4318) * c2;
+  const S t141 = S(4e-05) * c5;
+  const S t142 = S(4e-05) * s5;
   const S t0 = -c2 * s3 - c3 * s2;
   const S t1 = s2 * s3 - c2 * c3;
   const S t2 = S(0.4318) * s2 - S(0.0203) * t0;
   const S t3 = S(0.00012281449893390193) * c4 * s5 * t0 + S(0.004155223880597015) * t0 + S(0.004452025586353945) * c2 + S(0.050456289978678036) * s2 + S(0.2579957356076759) * t2 - S(0.00012281449893390193) * c5 * t1 - S(0.038009808102345416) * t1;
-  const S t4 = -S(0.00288) * s4 * s5 - S(0.06768);
+  const S t4 = -S(0.06768) - s4 * t138;
   const S t5 = S(4.8663025) - t4;
   const S t6 = S(0.00288) * c5 + S(0.01558);
   const S t7 = S(0.87575) + t6;
-  const S t8 = -S(0.00288) * c4 * s5 - S(0.09744);
+  const S t8 = -S(0.09744) - c4 * t138;
   const S t9 = S(0.122815) + t8;
   const S t10 = S(0.1044) + c3 * t7 + s3 * t9;
   const S t11 = c3 * t9 - S(6.33012) - s3 * t7;
@@ -4477,7 +4531,7 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t21 = S(0.00209602) + t20;
   const S t22 = s4 * t21;
   const S t23 = S(0.323538338) + S(0.8636) * t6 + c4 * t19 + s4 * t22;
-  const S t24 = -S(0.00288) * c4 * s5;
+  const S t24 = -c4 * t138;
   const S t25 = -(S(0.00034) * c5 - t17) * s5;
   const S t26 = S(0.0068208) + c4 * t25 - S(0.4318) * t24;
   const S t27 = c3 * t23 - s3 * t26;
@@ -4497,7 +4551,7 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t41 = c2 * t36 - S(4.372281578) * s2 - s2 * t40;
   const S t42 = (c2 * t32 - s2 * t36) * s2 + S(0.4318) * t38 + c2 * t41;
   const S t43 = s4 * t19 - S(0.001373904) - c4 * t22;
-  const S t44 = -S(0.00288) * s4 * s5;
+  const S t44 = -s4 * t138;
   const S t45 = S(0.0047376) + s4 * t25 - S(0.4318) * t44;
   const S t46 = S(0.0203) * t4 - S(0.01842839075);
   const S t47 = S(1.4401023) + c3 * t46 + s3 * t45 - S(0.15005) * t33 - c3 * t43;
@@ -4505,7 +4559,7 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t49 = c2 * t48 + s2 * t47 - S(0.4318) * s2 * t5;
   const S t50 = c2 * s1;
   const S t51 = -s1 * s2;
-  const S t52 = S(0.4318) * c2 * s1;
+  const S t52 = s1 * t140;
   const S t53 = c3 * t50 + s3 * t51;
   const S t54 = c3 * t51 - s3 * t50;
   const S t55 = S(0.0203) * t53 + t52 - S(0.15005) * c1;
@@ -4552,16 +4606,17 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t96 = S(0.0203) * t95 - t94;
   const S t97 = c2 * t85 - s2 * t86;
   const S t98 = S(0.4318) * t97 + t96;
-  const S t99 = -S(0.00288) * c4 * c5;
-  const S t100 = S(0.00288) * s3 * s5 + c3 * t99;
-  const S t101 = s3 * t99 - S(0.00288) * c3 * s5;
+  const S t99 = -c5 * t136;
+  const S t100 = c3 * t99 + s3 * t138;
+  const S t101 = s3 * t99 - c3 * t138;
   const S t102 = c2 * t101 + s2 * t100;
-  const S t103 = -S(0.00288) * c5 * s4;
+  const S t103 = -c5 * t137;
+  const S t139 = S(0.0203) * t103;
   const S t104 = c2 * t100 - s2 * t101;
   const S t105 = c1 * t103 + s1 * t104;
   const S t106 = s4 * t20 - S(0.4318) * t103;
-  const S t107 = c3 * t106 - S(0.0203) * s3 * t103 - S(0.15005) * t101;
-  const S t108 = S(0.0203) * c3 * t103 + S(0.15005) * t100 + s3 * t106;
+  const S t107 = c3 * t106 - S(0.15005) * t101 - s3 * t139;
+  const S t108 = S(0.15005) * t100 + c3 * t139 + s3 * t106;
   const S t109 = -S(0.4318) * t103 - t108;
   const S t110 = c2 * t107 + s2 * t109;
   const S t111 = S(0.4318) * t99 - c4 * t20;
@@ -4569,15 +4624,15 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t113 = S(0.0203) * t112 - t111;
   const S t114 = c2 * t102 - s2 * t104;
   const S t115 = S(0.4318) * t114 + t113;
-  const S t116 = -S(4e-05) * s4 * s5;
-  const S t117 = -S(4e-05) * c4 * s5;
-  const S t118 = c3 * t117 - S(4e-05) * c5 * s3;
-  const S t119 = S(4e-05) * c3 * c5 + s3 * t117;
+  const S t116 = -s4 * t142;
+  const S t117 = -c4 * t142;
+  const S t118 = c3 * t117 - s3 * t141;
+  const S t119 = c3 * t141 + s3 * t117;
   const S t120 = c2 * t118 - s2 * t119;
   const S t121 = c1 * t5 - s1 * t13;
   const S t122 = c1 * c2;
   const S t123 = -c1 * s2;
-  const S t124 = S(0.4318) * c1 * c2;
+  const S t124 = c1 * t140;
   const S t125 = c3 * t122 + s3 * t123;
   const S t126 = c3 * t123 - s3 * t122;
   const S t127 = S(0.0203) * t125 + S(0.15005) * s1 + t124;
@@ -4646,9 +4701,11 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t157 = S(0.4318) * c2;
+  const S t158 = S(0.4318) * qd[1];
   const S t0 = c2 * s1;
   const S t1 = -s1 * s2;
-  const S t2 = S(0.4318) * c2 * s1;
+  const S t2 = s1 * t157;
   const S t3 = c3 * t0 + s3 * t1;
   const S t4 = c3 * t1 - s3 * t0;
   const S t5 = S(0.0203) * t3 + t2 - S(0.15005) * c1;
@@ -4666,7 +4723,7 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t17 = t14 * t14;
   const S t18 = -qd[1] - qd[2];
   const S t19 = t18 * t18;
-  const S t20 = -S(0.4318) * c2 * qd[0];
+  const S t20 = -qd[0] * t157;
   const S t21 = S(0.0203) * t14 - t20;
   const S t22 = S(0.15005) * t12 - (S(0.0203) * c3 + S(0.4318)) * qd[1];
   const S t23 = S(0.15005) * t13 - S(0.0203) * qd[1] * s3;
@@ -4682,7 +4739,7 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t33 = t30 - t31;
   const S t34 = S(0.336) * t16 + S(4.8) * t29 - S(0.06768) * t33 - S(0.09744) * t32;
   const S t35 = c3 * t23 - s3 * t22;
-  const S t36 = S(0.4318) * qd[1] * t12;
+  const S t36 = t12 * t158;
   const S t37 = S(0.0203) * t27 - S(0.0203) * qd[2] * t15 - t36;
   const S t38 = t14 * t35 + t37 - t15 * t24;
   const S t39 = t14 * t18;
@@ -4694,6 +4751,7 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t45 = c4 * t44 + s4 * t43;
   const S t46 = c4 * t15 + s4 * t18;
   const S t47 = qd[3] + t14;
+  const S t161 = S(0.00079602) * t47;
   const S t48 = qd[3] * t46 + s4 * t41;
   const S t49 = t46 * t47 - t48;
   const S t50 = t15 * t15;
@@ -4706,9 +4764,11 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t57 = c5 * t46 + s5 * t47;
   const S t58 = s4 * t15 - c4 * t18;
   const S t59 = -qd[4] - t58;
+  const S t159 = S(0.0001) * t59;
   const S t60 = c6 * t57 + s6 * t59;
   const S t61 = c5 * t47 - s5 * t46;
   const S t62 = qd[5] + t61;
+  const S t160 = S(0.00020216) * t62;
   const S t63 = c4 * t41 - qd[3] * t58;
   const S t64 = c5 * t63 + qd[4] * t61 + s5 * t31;
   const S t65 = -c6 * t48 - qd[5] * t60 - s6 * t64;
@@ -4751,19 +4811,19 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t102 = c2 * t101 + s2 * t95;
   const S t103 = S(0.03798072) * t12 + S(3.727456406) * t13 - S(0.023751) * qd[1];
   const S t104 = S(1.4401023) * t12 + S(2.842524056) * qd[1] - S(0.023751) * t13;
-  const S t105 = S(0.4318) * qd[1] * t12 + t36;
+  const S t105 = t12 * t158 + t36;
   const S t106 = S(0.1044) * t105 + S(1.03118515) * t26 + t104 * t13 - S(0.03798072) * t25 - S(3.9585) * t97 - qd[1] * t103;
   const S t107 = S(0.0047376) * t18 + S(0.0068208) * t15 + S(0.01543232) * t14;
   const S t108 = S(0.0047376) * t14 + S(0.091498032) * t18 - S(0.001373904) * t15;
   const S t109 = S(0.0068208) * t31 + S(0.090474288) * t41 + t107 * t18 - S(0.06768) * t52 - S(0.336) * t38 - t108 * t14;
-  const S t110 = S(0.00079602) * t47 * t58 + S(0.00209602) * t63 + S(0.01558) * t55;
-  const S t111 = S(0.00024216) * t70 - S(0.00020216) * t62 * t69 - S(0.00288) * t68;
-  const S t112 = S(0.00020216) * t60 * t62 + S(0.00024216) * t65 + S(0.00288) * t56;
-  const S t113 = S(0.0003) * t64 + c6 * t111 - S(0.0001) * t59 * t61 - s6 * t112;
+  const S t110 = S(0.00209602) * t63 + S(0.01558) * t55 + S(1.0) * t161 * t58;
+  const S t111 = S(0.00024216) * t70 - S(0.00288) * t68 - t160 * t69;
+  const S t112 = S(0.00024216) * t65 + S(0.00288) * t56 + t160 * t60;
+  const S t113 = S(0.0003) * t64 + c6 * t111 - s6 * t112 - t159 * t61;
   const S t114 = c5 * t31 - qd[4] * t57 - s5 * t63;
-  const S t115 = S(0.0001) * t57 * t59 + S(0.00034) * t114;
+  const S t115 = S(0.00034) * t114 + t159 * t57;
   const S t116 = c5 * t113 + t110 - s5 * t115;
-  const S t117 = S(0.00209602) * t48 - S(0.00079602) * t46 * t47 - S(0.01558) * t45;
+  const S t117 = S(0.00209602) * t48 - S(0.01558) * t45 - S(1.0) * t161 * t46;
   const S t118 = c6 * t112 + s6 * t111 - S(0.0004) * t48;
   const S t119 = t117 - t118;
   const S t120 = s4 * t77 - c4 * t80;
@@ -4796,7 +4856,7 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t147 = s1 * t143 - c1 * t133;
   const S t148 = c1 * c2;
   const S t149 = -c1 * s2;
-  const S t150 = S(0.4318) * c1 * c2;
+  const S t150 = c1 * t157;
   const S t151 = c3 * t148 + s3 * t149;
   const S t152 = c3 * t149 - s3 * t148;
   const S t153 = S(0.0203) * t151 + S(0.15005) * s1 + t150;
@@ -4880,6 +4940,7 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t21 = S(0.4318) * c2;
   const S t0 = c1 * c2;
   const S t1 = -c1 * s2;
   const S t2 = c3 * t0 + s3 * t1;
@@ -4887,7 +4948,7 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S t4 = c3 * t1 - s3 * t0;
   const S t5 = c4 * t2 - s1 * s4;
   const S t6 = c5 * t5 + s5 * t4;
-  const S t7 = S(0.0203) * t2 + S(0.15005) * s1 + S(0.4318) * c1 * c2;
+  const S t7 = S(0.0203) * t2 + S(0.15005) * s1 + c1 * t21;
   const S t8 = c2 * s1;
   const S t9 = -s1 * s2;
   const S t10 = c3 * t8 + s3 * t9;
@@ -4895,7 +4956,7 @@ Pose<S> tip_pose([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S t12 = c3 * t9 - s3 * t8;
   const S t13 = c1 * s4 + c4 * t10;
   const S t14 = c5 * t13 + s5 * t12;
-  const S t15 = S(0.0203) * t10 + S(0.4318) * c2 * s1 - S(0.15005) * c1;
+  const S t15 = S(0.0203) * t10 + s1 * t21 - S(0.15005) * c1;
   const S t16 = -c2 * s3 - c3 * s2;
   const S t17 = -s4 * t16;
   const S t18 = s2 * s3 - c2 * c3;
@@ -4935,9 +4996,13 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t22 = S(0.4318) * c4;
+  const S t23 = S(0.4318) * s4;
   const S t0 = -c2 * s3 - c3 * s2;
+  const S t20 = S(0.15005) * t0;
   const S t1 = -s4 * t0;
   const S t2 = s2 * s3 - c2 * c3;
+  const S t21 = S(0.15005) * t2;
   const S t3 = -c4 * t0;
   const S t4 = c5 * t3 - s5 * t2;
   const S t5 = -c5 * s4;
@@ -4945,16 +5010,16 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t7 = -c4 * c6 - s6 * t5;
   const S t8 = s4 * s5;
   const S t9 = S(0.0203) * t2 - S(0.4318) * c2 - S(0.4318) * t0;
-  const S t10 = c4 * t9 - S(0.15005) * s4 * t2;
-  const S t11 = -S(0.15005) * c4 * t2 - s4 * t9;
-  const S t12 = S(0.15005) * s5 * t0 + c5 * t11;
+  const S t10 = c4 * t9 - s4 * t21;
+  const S t11 = -c4 * t21 - s4 * t9;
+  const S t12 = c5 * t11 + s5 * t20;
   const S t13 = -S(0.0203) * c3 - S(0.4318);
   const S t14 = -(S(0.0203) * c3 + t13) * s3 - S(0.4318);
   const S t15 = s4 * t14;
   const S t16 = S(0.0203) * s3 * s3 - c3 * t13;
   const S t17 = c4 * t14;
   const S t18 = c5 * t17 + s5 * t16;
-  const S t19 = S(0.0203) * s5 - S(0.4318) * c4 * c5;
+  const S t19 = S(0.0203) * s5 - c5 * t22;
   J_b(0, 0) = c6 * t4 - s6 * t1;
   J_b(0, 1) = t6;
   J_b(0, 2) = t6;
@@ -4971,13 +5036,13 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   J_b(2, 3) = c5;
   J_b(3, 0) = c6 * t12 - s6 * t10;
   J_b(3, 1) = c6 * t18 - s6 * t15;
-  J_b(3, 2) = S(0.4318) * s4 * s6 + c6 * t19;
+  J_b(3, 2) = c6 * t19 + s6 * t23;
   J_b(4, 0) = -c6 * t10 - s6 * t12;
   J_b(4, 1) = -c6 * t15 - s6 * t18;
-  J_b(4, 2) = S(0.4318) * c6 * s4 - s6 * t19;
-  J_b(5, 0) = S(0.15005) * c5 * t0 - s5 * t11;
+  J_b(4, 2) = c6 * t23 - s6 * t19;
+  J_b(5, 0) = c5 * t20 - s5 * t11;
   J_b(5, 1) = c5 * t16 - s5 * t17;
-  J_b(5, 2) = S(0.0203) * c5 + S(0.4318) * c4 * s5;
+  J_b(5, 2) = S(0.0203) * c5 + s5 * t22;
   return J_b;
 }
 
@@ -5000,9 +5065,14 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t73 = S(0.4318) * c2;
+  const S t74 = S(0.4318) * c4;
+  const S t75 = S(0.4318) * s4;
   const S t0 = -c2 * s3 - c3 * s2;
+  const S t71 = S(0.15005) * t0;
   const S t1 = -s4 * t0;
   const S t2 = s2 * s3 - c2 * c3;
+  const S t72 = S(0.15005) * t2;
   const S t3 = -c4 * t0;
   const S t4 = c5 * t3 - s5 * t2;
   const S t5 = -c6 * t1 - s6 * t4;
@@ -5047,13 +5117,13 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t44 = c5 * t7 + t24 * t5 + t25 * t6;
   const S t45 = -c6 * t5 - s6 * t6;
   const S t46 = S(0.0203) * t2 - S(0.4318) * c2 - S(0.4318) * t0;
-  const S t47 = c4 * t46 - S(0.15005) * s4 * t2;
-  const S t48 = -S(0.15005) * c4 * t2 - s4 * t46;
-  const S t49 = S(0.15005) * s5 * t0 + c5 * t48;
+  const S t47 = c4 * t46 - s4 * t72;
+  const S t48 = -c4 * t72 - s4 * t46;
+  const S t49 = c5 * t48 + s5 * t71;
   const S t50 = c6 * t49 - s6 * t47;
   const S t51 = -c6 * t47 - s6 * t49;
-  const S t52 = S(0.15005) * c5 * t0 - s5 * t48;
-  const S t53 = S(0.0203) * t31 + S(0.4318) * c2 * s1 - S(0.15005) * c1;
+  const S t52 = c5 * t71 - s5 * t48;
+  const S t53 = S(0.0203) * t31 + s1 * t73 - S(0.15005) * c1;
   const S t54 = S(0.4318) * t30 + t53;
   const S t55 = S(0.4318) * s2 - S(0.0203) * t0 - S(0.4318) * t2;
   const S t56 = -S(0.0203) * c3 - S(0.4318);
@@ -5065,11 +5135,11 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t62 = c6 * t61 - s6 * t58;
   const S t63 = -c6 * t58 - s6 * t61;
   const S t64 = c5 * t59 - s5 * t60;
-  const S t65 = S(0.0203) * s5 - S(0.4318) * c4 * c5;
-  const S t66 = S(0.4318) * s4 * s6 + c6 * t65;
-  const S t67 = S(0.4318) * c6 * s4 - s6 * t65;
-  const S t68 = S(0.0203) * c5 + S(0.4318) * c4 * s5;
-  const S t69 = S(0.0203) * t11 + S(0.15005) * s1 + S(0.4318) * c1 * c2;
+  const S t65 = S(0.0203) * s5 - c5 * t74;
+  const S t66 = c6 * t65 + s6 * t75;
+  const S t67 = c6 * t75 - s6 * t65;
+  const S t68 = S(0.0203) * c5 + s5 * t74;
+  const S t69 = S(0.0203) * t11 + S(0.15005) * s1 + c1 * t73;
   const S t70 = S(0.4318) * t10 + t69;
   J_s(0, 0) = t18;
   J_s(0, 1) = t23;
@@ -5132,12 +5202,16 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t54 = S(0.0203) * qd[1];
+  const S t57 = S(0.4318) * qd[0];
   const S t0 = -qd[1] - qd[2];
   const S t1 = qd[0] * s2;
   const S t2 = c2 * qd[0];
   const S t3 = c3 * t1 + s3 * t2;
+  const S t55 = S(0.15005) * t3;
   const S t4 = c4 * t3 + s4 * t0;
   const S t5 = c3 * t2 - s3 * t1;
+  const S t56 = S(0.15005) * t5;
   const S t6 = qd[3] + t5;
   const S t7 = c5 * t4 + s5 * t6;
   const S t8 = s4 * t3 - c4 * t0;
@@ -5154,9 +5228,9 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t19 = -c6 * t10 - s6 * t12;
   const S t20 = -c6 * t4 - s6 * t13;
   const S t21 = -c5 * t3 - s5 * t11;
-  const S t22 = S(0.4318) * t3 - S(0.0203) * t5 - S(0.4318) * c2 * qd[0];
+  const S t22 = S(0.4318) * t3 - S(0.0203) * t5 - c2 * t57;
   const S t23 = S(0.15005) * t1 - (S(0.0203) * c3 + S(0.4318)) * qd[1];
-  const S t24 = S(0.15005) * t2 - S(0.0203) * qd[1] * s3;
+  const S t24 = S(0.15005) * t2 - s3 * t54;
   const S t25 = S(0.4318) * t0 + c3 * t24 - s3 * t23;
   const S t26 = c4 * t22 + s4 * t25;
   const S t27 = S(0.0203) * qd[2] - c3 * t23 - s3 * t24;
@@ -5164,13 +5238,13 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t29 = c5 * t28 + s5 * t27;
   const S t30 = -c5 * t26;
   const S t31 = c5 * t27 - s5 * t28;
-  const S t32 = S(0.0203) * t3 + S(0.4318) * qd[0] * s2 + S(0.4318) * t5;
-  const S t33 = c4 * t32 - S(0.15005) * s4 * t3;
-  const S t34 = -S(0.15005) * c4 * t3 - s4 * t32;
-  const S t35 = c5 * t34 - S(0.15005) * s5 * t5;
+  const S t32 = S(0.0203) * t3 + S(0.4318) * t5 + s2 * t57;
+  const S t33 = c4 * t32 - s4 * t55;
+  const S t34 = -c4 * t55 - s4 * t32;
+  const S t35 = c5 * t34 - s5 * t56;
   const S t36 = S(0.0203) * t3 + S(0.4318) * t5;
-  const S t37 = -S(0.0203) * qd[1] * s3 - t24;
-  const S t38 = -S(0.0203) * c3 * qd[1] - t23;
+  const S t37 = -s3 * t54 - t24;
+  const S t38 = -c3 * t54 - t23;
   const S t39 = c3 * t38 + s3 * t37;
   const S t40 = c4 * t36 + s4 * t39;
   const S t41 = c3 * t37 - s3 * t38;
@@ -5184,7 +5258,7 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t49 = -c6 * t28 - s6 * t30;
   const S t50 = -c6 * t33 - s6 * t35;
   const S t51 = -c6 * t40 - s6 * t43;
-  const S t52 = -S(0.15005) * c5 * t5 - s5 * t34;
+  const S t52 = -c5 * t56 - s5 * t34;
   const S t53 = c5 * t41 - s5 * t42;
   Jdot_qd(0) = c6 * qd[4] * t14 + qd[3] * t17 + qd[5] * t15 - t0 * t16;
   Jdot_qd(1) = qd[3] * t20 - qd[4] * s6 * t14 - qd[5] * t18 - t0 * t19;
@@ -5214,15 +5288,19 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t50 = S(0.4318) * c4;
+  const S t51 = S(0.4318) * s4;
   const S t0 = s2 * s3 - c2 * c3;
+  const S t48 = S(0.15005) * t0;
   const S t1 = -c2 * s3 - c3 * s2;
+  const S t49 = S(0.15005) * t1;
   const S t2 = S(0.0203) * t0 - S(0.4318) * c2 - S(0.4318) * t1;
-  const S t3 = c4 * t2 - S(0.15005) * s4 * t0;
-  const S t4 = -S(0.15005) * c4 * t0 - s4 * t2;
-  const S t5 = S(0.15005) * s5 * t1 + c5 * t4;
+  const S t3 = c4 * t2 - s4 * t48;
+  const S t4 = -c4 * t48 - s4 * t2;
+  const S t5 = c5 * t4 + s5 * t49;
   const S t6 = c6 * t5 - s6 * t3;
   const S t7 = -c6 * t3 - s6 * t5;
-  const S t8 = S(0.15005) * c5 * t1 - s5 * t4;
+  const S t8 = c5 * t49 - s5 * t4;
   const S t9 = c1 * c2;
   const S t10 = -c1 * s2;
   const S t11 = c3 * t10 - s3 * t9;
@@ -5242,10 +5320,10 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   const S t25 = c6 * t24 - s6 * t21;
   const S t26 = -c6 * t21 - s6 * t24;
   const S t27 = c5 * t22 - s5 * t23;
-  const S t28 = S(0.0203) * s5 - S(0.4318) * c4 * c5;
-  const S t29 = S(0.4318) * s4 * s6 + c6 * t28;
-  const S t30 = S(0.4318) * c6 * s4 - s6 * t28;
-  const S t31 = S(0.0203) * c5 + S(0.4318) * c4 * s5;
+  const S t28 = S(0.0203) * s5 - c5 * t50;
+  const S t29 = c6 * t28 + s6 * t51;
+  const S t30 = c6 * t51 - s6 * t28;
+  const S t31 = S(0.0203) * c5 + s5 * t50;
   const S t32 = c2 * s1;
   const S t33 = -s1 * s2;
   const S t34 = c3 * t33 - s3 * t32;
@@ -5297,14 +5375,18 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t110 = S(0.0203) * qd[1];
+  const S t113 = S(0.4318) * qd[0];
   const S t0 = qd[0] * s2;
   const S t1 = S(0.15005) * t0 - (S(0.0203) * c3 + S(0.4318)) * qd[1];
   const S t2 = c2 * qd[0];
-  const S t3 = S(0.15005) * t2 - S(0.0203) * qd[1] * s3;
+  const S t3 = S(0.15005) * t2 - s3 * t110;
   const S t4 = S(0.0203) * qd[2] - c3 * t1 - s3 * t3;
   const S t5 = c3 * t2 - s3 * t0;
+  const S t111 = S(0.15005) * t5;
   const S t6 = c3 * t0 + s3 * t2;
-  const S t7 = S(0.4318) * t6 - S(0.0203) * t5 - S(0.4318) * c2 * qd[0];
+  const S t112 = S(0.15005) * t6;
+  const S t7 = S(0.4318) * t6 - S(0.0203) * t5 - c2 * t113;
   const S t8 = c3 * t3 - s3 * t1;
   const S t9 = -qd[1] - qd[2];
   const S t10 = S(0.4318) * t9 + t8;
@@ -5335,13 +5417,13 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S t35 = c5 * t32 + s5 * t30;
   const S t36 = c6 * t35 - s6 * t34;
   const S t37 = -c6 * t34 - s6 * t35;
-  const S t38 = S(0.0203) * t6 + S(0.4318) * qd[0] * s2 + S(0.4318) * t5;
-  const S t39 = c4 * t38 - S(0.15005) * s4 * t6;
-  const S t40 = -S(0.15005) * c4 * t6 - s4 * t38;
-  const S t41 = c5 * t40 - S(0.15005) * s5 * t5;
+  const S t38 = S(0.0203) * t6 + S(0.4318) * t5 + s2 * t113;
+  const S t39 = c4 * t38 - s4 * t112;
+  const S t40 = -c4 * t112 - s4 * t38;
+  const S t41 = c5 * t40 - s5 * t111;
   const S t42 = c6 * t41 - s6 * t39;
   const S t43 = -c6 * t39 - s6 * t41;
-  const S t44 = -S(0.15005) * c5 * t5 - s5 * t40;
+  const S t44 = -c5 * t111 - s5 * t40;
   const S t45 = c4 * t30;
   const S t46 = -c5 * t31 - s5 * t45;
   const S t47 = s4 * t30;
@@ -5350,8 +5432,8 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S t50 = -c6 * t47 - s6 * t48;
   const S t51 = t12 * t46 + t15 * t49 + t16 * t50 + t33 * t44 + t36 * t42 + t37 * t43;
   const S t52 = S(0.0203) * t6 + S(0.4318) * t5;
-  const S t53 = -S(0.0203) * qd[1] * s3 - t3;
-  const S t54 = -S(0.0203) * c3 * qd[1] - t1;
+  const S t53 = -s3 * t110 - t3;
+  const S t54 = -c3 * t110 - t1;
   const S t55 = c3 * t54 + s3 * t53;
   const S t56 = c4 * t52 + s4 * t55;
   const S t57 = c3 * t53 - s3 * t54;

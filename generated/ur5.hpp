@@ -28,26 +28,26 @@
 //   coriolis_vector              100 add, 159 mul, 5 sin/cos pairs
 //   coriolis_matrix              40 add, 53 mul, 5 sin/cos pairs, 226 four-lane multiply-adds
 //   gravity_vector               5 add, 10 mul, 3 sin/cos pairs
-//   inverse_dynamics             128 add, 181 mul, 5 sin/cos pairs
-//   forward_dynamics             258 add, 421 mul, 6 div, 5 sin/cos pairs
-//   kinetic_energy               61 add, 99 mul, 5 sin/cos pairs
+//   inverse_dynamics             128 add, 180 mul, 5 sin/cos pairs
+//   forward_dynamics             258 add, 418 mul, 6 div, 5 sin/cos pairs
+//   kinetic_energy               61 add, 98 mul, 5 sin/cos pairs
 //   potential_energy             10 add, 13 mul, 3 sin/cos pairs
 //   friction_torque              0 add, 0 mul
 //   nonlinear_effects            103 add, 162 mul, 5 sin/cos pairs
 //   dynamics_terms               84 add, 93 mul, 5 sin/cos pairs, 113 four-lane multiply-adds
-//   inverse_dynamics_derivatives 141 add, 183 mul, 5 sin/cos pairs, 527 four-lane multiply-adds
-//   forward_dynamics_derivatives 470 add, 677 mul, 6 div, 5 sin/cos pairs, 653 four-lane multiply-adds
+//   inverse_dynamics_derivatives 141 add, 182 mul, 5 sin/cos pairs, 527 four-lane multiply-adds
+//   forward_dynamics_derivatives 470 add, 669 mul, 6 div, 5 sin/cos pairs, 653 four-lane multiply-adds
 //   center_of_mass               34 add, 51 mul, 4 sin/cos pairs
-//   center_of_mass_jacobian      15 add, 47 mul, 4 sin/cos pairs
-//   centroidal_momentum_matrix   177 add, 283 mul, 6 sin/cos pairs
-//   centroidal_momentum_bias     170 add, 262 mul, 6 sin/cos pairs
+//   center_of_mass_jacobian      15 add, 40 mul, 4 sin/cos pairs
+//   centroidal_momentum_matrix   177 add, 277 mul, 6 sin/cos pairs
+//   centroidal_momentum_bias     170 add, 258 mul, 6 sin/cos pairs
 //   tip_wrench_torque            31 add, 49 mul, 5 sin/cos pairs
 //   tip_pose                     36 add, 66 mul, 6 sin/cos pairs
 //   body_jacobian                32 add, 74 mul, 5 sin/cos pairs
-//   space_jacobian               137 add, 231 mul, 6 sin/cos pairs
-//   body_jacobian_dot_times_qd   86 add, 139 mul, 5 sin/cos pairs
-//   contact_jacobian             75 add, 155 mul, 6 sin/cos pairs
-//   contact_jacobian_dot_times_qd 171 add, 283 mul, 6 sin/cos pairs
+//   space_jacobian               137 add, 229 mul, 6 sin/cos pairs
+//   body_jacobian_dot_times_qd   86 add, 137 mul, 5 sin/cos pairs
+//   contact_jacobian             75 add, 153 mul, 6 sin/cos pairs
+//   contact_jacobian_dot_times_qd 171 add, 280 mul, 6 sin/cos pairs
 #pragma once
 
 #include <Eigen/Core>
@@ -176,17 +176,17 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Vector<S> gravity_vector(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// tau = M qdd + c + g + friction (Newton-Euler on the DAG).
-/// 128 add, 181 mul, 5 sin/cos pairs.
+/// 128 add, 180 mul, 5 sin/cos pairs.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 Vector<S> inverse_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// qdd = M^-1 (tau - c - g - friction), by a straight-line LDL^T of M (a tree: L^T D L, no fill-in) (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 258 add, 421 mul, 6 div, 5 sin/cos pairs.
+/// 258 add, 418 mul, 6 div, 5 sin/cos pairs.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 Vector<S> forward_dynamics(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
 /// K(q, qd) = 1/2 qd^T M qd.
-/// 61 add, 99 mul, 5 sin/cos pairs.
+/// 61 add, 98 mul, 5 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 S kinetic_energy(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -211,12 +211,12 @@ template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 DynamicsTerms<S> dynamics_terms(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// {d tau/d q, d tau/d qd} of inverse_dynamics at (q, qd, qdd) (d tau/d qdd is M; friction's sign term has none).
-/// 141 add, 183 mul, 5 sin/cos pairs, 527 four-lane multiply-adds.
+/// 141 add, 182 mul, 5 sin/cos pairs, 527 four-lane multiply-adds.
 template <class Q, class Qd, class Qdd, class P = Params, class S = typename Q::Scalar>
 InverseDynamicsDerivatives<S> inverse_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Qdd>& qdd, const P& p = P{});
 
 /// {d qdd/d q, d qdd/d qd, d qdd/d tau = M^-1} of forward_dynamics at (q, qd, tau): -M^-1 d tau/d q and -M^-1 d tau/d qd at its qdd (M: composite rigid bodies, c + g: Newton-Euler on the DAG).
-/// 470 add, 677 mul, 6 div, 5 sin/cos pairs, 653 four-lane multiply-adds.
+/// 470 add, 669 mul, 6 div, 5 sin/cos pairs, 653 four-lane multiply-adds.
 template <class Q, class Qd, class Tau, class P = Params, class S = typename Q::Scalar>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const Eigen::MatrixBase<Tau>& tau, const P& p = P{});
 
@@ -226,17 +226,17 @@ template <class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, 1> center_of_mass(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_com(q): the centre of mass's velocity in {0} is J_com qd.
-/// 15 add, 47 mul, 4 sin/cos pairs.
+/// 15 add, 40 mul, 4 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, dof> center_of_mass_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// A_G(q): h_G = A_G qd, the momentum (angular, linear) about the centre of mass in axes parallel to {0}.
-/// 177 add, 283 mul, 6 sin/cos pairs.
+/// 177 add, 277 mul, 6 sin/cos pairs.
 template <class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> centroidal_momentum_matrix(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Adot_G(q, qd) qd: the rate of h_G is A_G qdd + Adot_G qd.
-/// 170 add, 262 mul, 6 sin/cos pairs.
+/// 170 add, 258 mul, 6 sin/cos pairs.
 template <class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> centroidal_momentum_bias(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -256,22 +256,22 @@ template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar
 Jacobian<S> body_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// J_s(q) = Ad_{T_{0,tip}} J_b: the tip's twist (omega, v) in {0} (the space twist) is J_s qd.
-/// 137 add, 231 mul, 6 sin/cos pairs.
+/// 137 add, 229 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Jacobian<S> space_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_b(q, qd) qd: the tip's bias acceleration, d/dt (J_b qd) = J_b qdd + Jdot_b qd.
-/// 86 add, 139 mul, 5 sin/cos pairs.
+/// 86 add, 137 mul, 5 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Twist<S> body_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
 /// J_c(q): the velocity in {0} of the point at tip frame_names[Frame]'s origin is J_c qd.
-/// 75 add, 155 mul, 6 sin/cos pairs.
+/// 75 add, 153 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, dof> contact_jacobian(const Eigen::MatrixBase<Q>& q, const P& p = P{});
 
 /// Jdot_c(q, qd) qd: that point's acceleration in {0} is J_c qdd + Jdot_c qd.
-/// 171 add, 283 mul, 6 sin/cos pairs.
+/// 171 add, 280 mul, 6 sin/cos pairs.
 template <int Frame = 0, class Q, class Qd, class P = Params, class S = typename Q::Scalar>
 Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd(const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<Qd>& qd, const P& p = P{});
 
@@ -1467,6 +1467,7 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t86 = S(0.13585) * qdd[0];
   const S t0 = -qd[0] * s2;
   const S t1 = qd[0] * qd[0];
   const S t2 = S(0.19371331275) * t0 + S(1.77012693841) * qd[1];
@@ -1539,11 +1540,11 @@ Vector<S> inverse_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t69 = qdd[1] + t0 * t5;
   const S t70 = -qd[1] * qd[1] - t18;
   const S t71 = (S(4.4329225) * t70 + t64) * c2 - (S(4.4329225) * t69 + t67) * s2;
-  const S t72 = S(0.13585) * qdd[0] * s2 - S(9.81) * c2;
+  const S t72 = s2 * t86 - S(9.81) * c2;
   const S t73 = S(0.19371331275) * t8 + S(1.77012693841) * qdd[1] + S(4.4329225) * t72 - t3 * t5;
   const S t74 = qd[1] * t5 - t8;
   const S t75 = S(0.425) * t69 + t72 - S(0.1197) * t74;
-  const S t76 = -S(0.13585) * c2 * qdd[0] - S(9.81) * s2;
+  const S t76 = -S(9.81) * s2 - c2 * t86;
   const S t77 = t19 + t7;
   const S t78 = S(0.425) * t70 + t76 - S(0.1197) * t77;
   const S t79 = c3 * t75 - s3 * t78;
@@ -1587,6 +1588,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t169 = S(0.0171364731454) * s5;
+  const S t170 = S(0.017784735) * c4;
   const S t0 = -qd[0] * s2;
   const S t1 = qd[0] * qd[0];
   const S t2 = S(0.19371331275) * t0 + S(1.77012693841) * qd[1];
@@ -1653,7 +1656,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t63 = -S(0.13585) * t62 - c2 * t57 - s2 * t59;
   const S t64 = tau[0] - t63;
   const S t65 = S(1.598759275) - S(0.017784735) * s4;
-  const S t66 = c3 * t65 - S(0.017784735) * c4 * s3;
+  const S t66 = c3 * t65 - s3 * t170;
   const S t67 = S(0.0166855268546) * c6 * s6;
   const S t68 = c5 * t67;
   const S t69 = S(0.0171364731454) * s6 * s6 + S(0.033822) * c6 * c6 + S(0.21942);
@@ -1669,7 +1672,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t79 = (c4 * t68 + s4 * t70) * s4 + (c4 * t74 + s4 * t68) * c4 + S(0.004095);
   const S t80 = c3 * t77 + s3 * t79;
   const S t81 = S(0.85) * t66 + S(1.809023971711) + c3 * t78 + s3 * t80;
-  const S t82 = S(0.017784735) * c3 * c4 + s3 * t65;
+  const S t82 = c3 * t170 + s3 * t65;
   const S t83 = c3 * t80 - S(0.425) * t82 - s3 * t78;
   const S t84 = (c3 * t79 - s3 * t77) * c3 + S(0.054004433301) - (c3 * t77 - s3 * t76) * s3;
   const S t85 = (c2 * t81 + s2 * t83) * c2 + (c2 * t83 + s2 * t84) * s2 + S(0.12816210104175);
@@ -1681,7 +1684,7 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t91 = -S(0.051322656825) - c4 * t87 - s4 * t89;
   const S t92 = S(0.1197) * t82 + c3 * t90 + s3 * t91;
   const S t93 = S(0.1197) * t66 + S(0.19371331275) + c3 * t91 - s3 * t90;
-  const S t94 = S(4.4329225) + c3 * t65 - S(0.017784735) * c4 * s3;
+  const S t94 = S(4.4329225) + c3 * t65 - s3 * t170;
   const S t95 = -c2 * t82 - s2 * t94;
   const S t96 = -S(0.13585) * t95 - c2 * t92 - s2 * t93;
   const S t97 = t86 * t96;
@@ -1702,8 +1705,8 @@ Vector<S> forward_dynamics([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t112 = -c4 * t68 - s4 * t69;
   const S t113 = -(c3 * t111 + s3 * t112) * c2 - (c3 * t112 - s3 * t111) * s2;
   const S t114 = t113 * t86;
-  const S t115 = S(0.0171364731454) * s4 * s5;
-  const S t116 = S(0.0171364731454) * c4 * s5;
+  const S t115 = s4 * t169;
+  const S t116 = c4 * t169;
   const S t117 = -(c3 * t115 + s3 * t116) * c2 - (c3 * t116 - s3 * t115) * s2;
   const S t118 = t117 * t86;
   const S t119 = S(0.111172755531) + S(0.12999255384415) * c5 * c5 + s5 * s5 * t72;
@@ -1785,10 +1788,11 @@ S kinetic_energy([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[maybe_unu
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t49 = S(0.13585) * qd[0];
   const S t0 = -c2 * qd[0];
   const S t1 = -qd[0] * s2;
-  const S t2 = -S(0.13585) * c2 * qd[0];
-  const S t3 = S(0.13585) * qd[0] * s2;
+  const S t2 = -c2 * t49;
+  const S t3 = s2 * t49;
   const S t4 = S(0.28) * qd[1] + t3;
   const S t5 = t2 * t2 + t4 * t4;
   const S t6 = S(0.0075537) * t1 * t1 + S(0.113445337955) * qd[1] * qd[1] + S(0.442450937955) * t0 * t0 + S(4.1965) * t5;
@@ -2274,6 +2278,7 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t79 = S(0.13585) * qdd[0];
   const S t0 = -qd[0] * s2;
   const S t1 = -c2 * qd[0];
   const S t2 = c3 * t1 - s3 * t0;
@@ -2289,11 +2294,11 @@ InverseDynamicsDerivatives<S> inverse_dynamics_derivatives([[maybe_unused]] cons
   const S t12 = qd[1] * t0;
   const S t13 = t1 * t1;
   const S t14 = -qd[1] * qd[1] - t13;
-  const S t15 = -S(0.13585) * c2 * qdd[0] - S(9.81) * s2;
+  const S t15 = -S(9.81) * s2 - c2 * t79;
   const S t16 = t11 + t12;
   const S t17 = S(0.425) * t14 + t15 - S(0.1197) * t16;
   const S t18 = qdd[1] + t0 * t1;
-  const S t19 = S(0.13585) * qdd[0] * s2 - S(9.81) * c2;
+  const S t19 = s2 * t79 - S(9.81) * c2;
   const S t20 = qd[1] * t1 - t10;
   const S t21 = S(0.425) * t18 + t19 - S(0.1197) * t20;
   const S t22 = c3 * t11 - qd[2] * t3 - s3 * t10;
@@ -2825,8 +2830,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t260 = S(0.0171364731454) * s5;
+  const S t263 = S(0.017784735) * c4;
   const S t0 = S(1.598759275) - S(0.017784735) * s4;
-  const S t1 = c3 * t0 - S(0.017784735) * c4 * s3;
+  const S t1 = c3 * t0 - s3 * t263;
   const S t2 = S(0.0166855268546) * c6 * s6;
   const S t3 = c5 * t2;
   const S t4 = S(0.0171364731454) * s6 * s6 + S(0.033822) * c6 * c6 + S(0.21942);
@@ -2842,7 +2849,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t14 = (c4 * t3 + s4 * t5) * s4 + (c4 * t9 + s4 * t3) * c4 + S(0.004095);
   const S t15 = c3 * t12 + s3 * t14;
   const S t16 = S(0.85) * t1 + S(1.809023971711) + c3 * t13 + s3 * t15;
-  const S t17 = S(0.017784735) * c3 * c4 + s3 * t0;
+  const S t17 = c3 * t263 + s3 * t0;
   const S t18 = c3 * t15 - S(0.425) * t17 - s3 * t13;
   const S t19 = (c3 * t14 - s3 * t12) * c3 + S(0.054004433301) - (c3 * t12 - s3 * t11) * s3;
   const S t20 = (c2 * t16 + s2 * t18) * c2 + (c2 * t18 + s2 * t19) * s2 + S(0.12816210104175);
@@ -2854,7 +2861,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t26 = -S(0.051322656825) - c4 * t22 - s4 * t24;
   const S t27 = S(0.1197) * t17 + c3 * t25 + s3 * t26;
   const S t28 = S(0.1197) * t1 + S(0.19371331275) + c3 * t26 - s3 * t25;
-  const S t29 = S(4.4329225) + c3 * t0 - S(0.017784735) * c4 * s3;
+  const S t29 = S(4.4329225) + c3 * t0 - s3 * t263;
   const S t30 = -c2 * t17 - s2 * t29;
   const S t31 = -S(0.13585) * t30 - c2 * t27 - s2 * t28;
   const S t32 = t21 * t31;
@@ -2875,8 +2882,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t47 = -c4 * t3 - s4 * t4;
   const S t48 = -(c3 * t46 + s3 * t47) * c2 - (c3 * t47 - s3 * t46) * s2;
   const S t49 = t21 * t48;
-  const S t50 = S(0.0171364731454) * s4 * s5;
-  const S t51 = S(0.0171364731454) * c4 * s5;
+  const S t50 = s4 * t260;
+  const S t51 = c4 * t260;
   const S t52 = -(c3 * t50 + s3 * t51) * c2 - (c3 * t51 - s3 * t50) * s2;
   const S t53 = t21 * t52;
   const S t54 = S(0.111172755531) + S(0.12999255384415) * c5 * c5 + s5 * s5 * t7;
@@ -2955,7 +2962,9 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t127 = -c4 * t124 - s4 * t123;
   const S t128 = c4 * t123 - s4 * t124;
   const S t129 = qd[4] + t128;
+  const S t265 = S(0.2365564731454) * t129;
   const S t130 = c5 * t127 + s5 * t126;
+  const S t262 = S(0.0171364731454) * t130;
   const S t131 = qd[0] * qd[0];
   const S t132 = S(0.19371331275) * t121 + S(1.77012693841) * qd[1];
   const S t133 = S(0.19371331275) * qd[1] - S(1.75501953841) * t121;
@@ -2980,20 +2989,22 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t152 = t126 * t151 - S(0.00697606230375) * t139 - S(0.017784735) * t148 - t128 * t150;
   const S t153 = c5 * t126 - s5 * t127;
   const S t154 = qd[5] + t153;
+  const S t261 = S(0.0171364731454) * t154;
   const S t155 = c6 * t129 + s6 * t130;
+  const S t259 = S(0.0166855268546) * t155;
   const S t156 = -S(0.0004509462908) * t154 * t155;
   const S t157 = c5 * t142 + qd[4] * t153;
   const S t158 = c6 * t130 - s6 * t129;
   const S t159 = c4 * t138 + qd[3] * t127 - s4 * t141;
   const S t160 = c6 * t159 + qd[5] * t158 + s6 * t157;
-  const S t161 = S(0.0166855268546) * t160 + S(0.0171364731454) * t154 * t158;
-  const S t162 = S(0.0171364731454) * t157 + S(0.2365564731454) * t129 * t153 + c6 * t156 + s6 * t161;
+  const S t161 = S(0.0166855268546) * t160 + t158 * t261;
+  const S t162 = S(0.0171364731454) * t157 + c6 * t156 + s6 * t161 + t153 * t265;
   const S t163 = -S(0.21942) * t129 * t130;
   const S t164 = -qd[4] * t130 - s5 * t142;
-  const S t165 = S(0.0171364731454) * t164 - S(0.0166855268546) * t155 * t158;
+  const S t165 = S(0.0171364731454) * t164 - t158 * t259;
   const S t166 = t163 + t165;
   const S t167 = c5 * t162 + t152 - s5 * t166;
-  const S t168 = S(0.2365564731454) * t159 + c6 * t161 - S(0.0171364731454) * t130 * t153 - s6 * t156;
+  const S t168 = S(0.2365564731454) * t159 + c6 * t161 - s6 * t156 - t153 * t262;
   const S t169 = t127 * t150 + t168 - S(0.00460883622975) * t159;
   const S t170 = c4 * t169 + t149 - S(0.00697606230375) * t143 - s4 * t167;
   const S t171 = t123 * t144 - S(0.59155695167475) * t141 - c4 * t167 - s4 * t169;
@@ -3035,13 +3046,14 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t207 = t200 * t62 - t204 * t64 - t205 * t76 - t206 * t69;
   const S t208 = t199 * t57 - t204 * t58 - t205 * t74 - t206 * t67 - t207 * t60;
   const S t209 = t188 * t21 - t204 * t53 - t205 * t49 - t206 * t45 - t207 * t37 - t208 * t32;
+  const S t264 = S(0.13585) * t209;
   const S t210 = qd[1] * t122 - s2 * t209;
   const S t211 = -c2 * t209 - qd[1] * t121;
-  const S t212 = -S(0.13585) * c2 * t209 - S(9.81) * s2;
+  const S t212 = -S(9.81) * s2 - c2 * t264;
   const S t213 = t137 + t211;
   const S t214 = S(0.425) * t185 + t212 - S(0.1197) * t213;
   const S t215 = t184 + t208;
-  const S t216 = S(0.13585) * s2 * t209 - S(9.81) * c2;
+  const S t216 = s2 * t264 - S(9.81) * c2;
   const S t217 = t136 - t210;
   const S t218 = S(0.425) * t215 + t216 - S(0.1197) * t217;
   const S t219 = c3 * t211 - qd[2] * t124 - s3 * t210;
@@ -3056,11 +3068,11 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t228 = c4 * t219 + qd[3] * t127 - s4 * t220;
   const S t229 = t205 + t228;
   const S t230 = c6 * t229 + qd[5] * t158 + s6 * t227;
-  const S t231 = S(0.0166855268546) * t230 + S(0.0171364731454) * t154 * t158;
+  const S t231 = S(0.0166855268546) * t230 + t158 * t261;
   const S t232 = c5 * t225 - qd[4] * t130 - s5 * t226;
   const S t233 = t204 + t232;
-  const S t234 = S(0.0171364731454) * t233 + t163 - S(0.0166855268546) * t155 * t158;
-  const S t235 = S(0.0171364731454) * t227 + S(0.2365564731454) * t129 * t153 + c6 * t156 + s6 * t231;
+  const S t234 = S(0.0171364731454) * t233 + t163 - t158 * t259;
+  const S t235 = S(0.0171364731454) * t227 + c6 * t156 + s6 * t231 + t153 * t265;
   const S t236 = t173 + t225;
   const S t237 = t137 - t211;
   const S t238 = S(0.425) * t237 - S(0.1197) * t147 - S(0.13585) * t131;
@@ -3068,7 +3080,7 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives([[maybe_unused]] cons
   const S t240 = t126 * t151 - S(0.00697606230375) * t239 - S(0.017784735) * t238 - t128 * t150;
   const S t241 = c5 * t235 + t240 - s5 * t234;
   const S t242 = t127 * t150 - S(0.001653980355) * t225 - S(0.00460883622975) * t228;
-  const S t243 = S(0.2365564731454) * t229 + c6 * t231 - S(0.0171364731454) * t130 * t153 - s6 * t156;
+  const S t243 = S(0.2365564731454) * t229 + c6 * t231 - s6 * t156 - t153 * t262;
   const S t244 = t242 + t243;
   const S t245 = -c4 * t236 - s4 * t174;
   const S t246 = S(0.017784735) * t245 + S(1.598759275) * t177;
@@ -3662,26 +3674,30 @@ Eigen::Matrix<S, 3, dof> center_of_mass_jacobian([[maybe_unused]] const Eigen::M
   const S s2 = sines[1], c2 = cosines[1];
   const S s3 = sines[2], c3 = cosines[2];
   const S s4 = sines[3], c4 = cosines[3];
+  const S t13 = S(0.017784735) * c4;
+  const S t14 = S(0.058844644254703156) * c1;
+  const S t15 = S(0.058844644254703156) * s1;
   const S t0 = S(1.598759275) - S(0.017784735) * s4;
-  const S t1 = S(0.017784735) * c3 * c4 + s3 * t0;
-  const S t2 = S(4.4329225) + c3 * t0 - S(0.017784735) * c4 * s3;
+  const S t1 = c3 * t13 + s3 * t0;
+  const S t2 = S(4.4329225) + c3 * t0 - s3 * t13;
   const S t3 = c2 * t2 - s2 * t1;
   const S t4 = -c2 * t1 - s2 * t2;
-  const S t5 = c3 * t0 - S(0.017784735) * c4 * s3;
+  const S t5 = c3 * t0 - s3 * t13;
   const S t6 = -c2 * t1 - s2 * t5;
   const S t7 = -c3 * s4 - c4 * s3;
   const S t8 = s3 * s4 - c3 * c4;
   const S t9 = c2 * t8 - s2 * t7;
+  const S t12 = S(0.0010465364042391682) * t9;
   const S t10 = s2 * t1 - c2 * t5;
   const S t11 = -c2 * t7 - s2 * t8;
-  J_com(0, 0) = -S(0.058844644254703156) * s1 * t3 - S(0.07945087855053873) * c1;
-  J_com(0, 1) = S(0.058844644254703156) * c1 * t4;
-  J_com(0, 2) = S(0.058844644254703156) * c1 * t6;
-  J_com(0, 3) = S(0.0010465364042391682) * c1 * t9;
-  J_com(1, 0) = S(0.058844644254703156) * c1 * t3 - S(0.07945087855053873) * s1;
-  J_com(1, 1) = S(0.058844644254703156) * s1 * t4;
-  J_com(1, 2) = S(0.058844644254703156) * s1 * t6;
-  J_com(1, 3) = S(0.0010465364042391682) * s1 * t9;
+  J_com(0, 0) = -S(0.07945087855053873) * c1 - t15 * t3;
+  J_com(0, 1) = t14 * t4;
+  J_com(0, 2) = t14 * t6;
+  J_com(0, 3) = c1 * t12;
+  J_com(1, 0) = t14 * t3 - S(0.07945087855053873) * s1;
+  J_com(1, 1) = t15 * t4;
+  J_com(1, 2) = t15 * t6;
+  J_com(1, 3) = s1 * t12;
   J_com(2, 1) = -S(0.058844644254703156) * t3;
   J_com(2, 2) = S(0.058844644254703156) * t10;
   J_com(2, 3) = S(0.0010465364042391682) * t11;
@@ -3706,17 +3722,20 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t101 = S(0.0171364731454) * c5;
+  const S t102 = S(0.0171364731454) * s5;
+  const S t103 = S(0.017784735) * c4;
   const S t0 = c2 * s3 + c3 * s2;
   const S t1 = S(0.089159) - S(0.425) * s2;
   const S t2 = t1 - S(0.39225) * t0;
   const S t3 = (c2 * c3 - s2 * s3) * c4 - s4 * t0;
   const S t4 = S(0.06344628290151172) + S(0.1338715656794497) * t1 + S(0.15452015134842503) * t2 - S(0.0010465364042391682) * t3 - S(0.03346789141986242) * t0 - S(0.1382872677843226) * s2;
   const S t5 = S(1.598759275) - S(0.017784735) * s4;
-  const S t6 = S(0.017784735) * c3 * c4 + s3 * t5;
-  const S t7 = S(4.4329225) + c3 * t5 - S(0.017784735) * c4 * s3;
+  const S t6 = c3 * t103 + s3 * t5;
+  const S t7 = S(4.4329225) + c3 * t5 - s3 * t103;
   const S t8 = c2 * t7 - s2 * t6;
   const S t9 = c1 * t8 - S(1.350180285) * s1;
-  const S t10 = c3 * t5 - S(0.017784735) * c4 * s3;
+  const S t10 = c3 * t5 - s3 * t103;
   const S t11 = S(0.0166855268546) * c6 * s6;
   const S t12 = c5 * t11;
   const S t13 = S(0.0171364731454) * s6 * s6 + S(0.033822) * c6 * c6 + S(0.21942);
@@ -3770,8 +3789,10 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t61 = -c3 * s4 - c4 * s3;
   const S t62 = s3 * s4 - c3 * c4;
   const S t63 = -c2 * t61 - s2 * t62;
+  const S t104 = S(0.017784735) * t63;
   const S t64 = c2 * t62 - s2 * t61;
-  const S t65 = S(0.017784735) * s1 * t64;
+  const S t105 = S(0.017784735) * t64;
+  const S t65 = s1 * t105;
   const S t66 = S(0.007558512375) * t61 + t48 - S(0.00697606230375) * s4;
   const S t67 = -c4 * t29 - s4 * t31;
   const S t68 = c3 * t32 + s3 * t67 - S(0.0021288327795) * t62;
@@ -3783,8 +3804,8 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t74 = c3 * t72 + s3 * t73;
   const S t75 = c3 * t73 - s3 * t72;
   const S t76 = c2 * t75 - s2 * t74;
-  const S t77 = S(0.0171364731454) * s4 * s5;
-  const S t78 = S(0.0171364731454) * c4 * s5;
+  const S t77 = s4 * t102;
+  const S t78 = c4 * t102;
   const S t79 = c3 * t77 + s3 * t78;
   const S t80 = c3 * t78 - s3 * t77;
   const S t81 = c2 * t80 - s2 * t79;
@@ -3802,7 +3823,7 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   const S t93 = S(0.089159) * t92 + c1 * t50 + s1 * t51;
   const S t94 = c1 * t54;
   const S t95 = S(0.089159) * t94 + c1 * t56 + s1 * t59;
-  const S t96 = S(0.017784735) * c1 * t64;
+  const S t96 = c1 * t105;
   const S t97 = S(0.089159) * t96 + c1 * t66 + s1 * t70;
   const S t98 = (c2 * t25 + s2 * t26) * c2 + (c2 * t26 + s2 * t27) * s2 + S(0.12816210104175);
   const S t99 = -S(0.13585) * t54 - c2 * t57 - s2 * t58;
@@ -3810,15 +3831,15 @@ Jacobian<S> centroidal_momentum_matrix([[maybe_unused]] const Eigen::MatrixBase<
   A_G(0, 0) = t38 + t4 * t9;
   A_G(0, 1) = t4 * t47 + t46 * t8 + t52;
   A_G(0, 2) = t4 * t55 + t60 - t46 * t53;
-  A_G(0, 3) = t4 * t65 + t71 - S(0.017784735) * t46 * t63;
+  A_G(0, 3) = t4 * t65 + t71 - t104 * t46;
   A_G(0, 4) = c1 * t76 - s1 * t30;
-  A_G(0, 5) = c1 * t81 - S(0.0171364731454) * c5 * s1;
+  A_G(0, 5) = c1 * t81 - s1 * t101;
   A_G(1, 0) = t83 - t4 * t82;
   A_G(1, 1) = t93 - t4 * t92 - t8 * t91;
   A_G(1, 2) = t53 * t91 + t95 - t4 * t94;
-  A_G(1, 3) = S(0.017784735) * t63 * t91 + t97 - t4 * t96;
+  A_G(1, 3) = t104 * t91 + t97 - t4 * t96;
   A_G(1, 4) = c1 * t30 + s1 * t76;
-  A_G(1, 5) = S(0.0171364731454) * c1 * c5 + s1 * t81;
+  A_G(1, 5) = c1 * t101 + s1 * t81;
   A_G(2, 0) = t46 * t82 + t98 - t9 * t91;
   A_G(2, 1) = t37 + t46 * t92 - t47 * t91;
   A_G(2, 2) = t46 * t94 + t99 - t55 * t91;
@@ -3876,9 +3897,11 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t12 = S(0.06344628290151172) + S(0.1338715656794497) * t9 + S(0.15452015134842503) * t10 - S(0.0010465364042391682) * t11 - S(0.03346789141986242) * t8 - S(0.1382872677843226) * s2;
   const S t13 = -c2 * qd[0];
   const S t14 = -qd[0] * s2;
+  const S t122 = S(0.86979447591) * t14;
   const S t15 = t13 * t14;
   const S t16 = c3 * t13 - s3 * t14;
   const S t17 = c3 * t14 + s3 * t13;
+  const S t121 = S(0.187535813556) * t17;
   const S t18 = t16 * t17;
   const S t19 = t13 * t13;
   const S t20 = -qd[1] * qd[1] - t19;
@@ -3890,6 +3913,7 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t26 = S(0.39225) * t24 + S(0.425) * t25;
   const S t27 = -c4 * t26 - s4 * t22;
   const S t28 = c4 * t16 - s4 * t17;
+  const S t119 = S(0.108247244469) * t28;
   const S t29 = -c4 * t17 - s4 * t16;
   const S t30 = qd[1] * t13;
   const S t31 = qd[1] * t14;
@@ -3909,6 +3933,7 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t45 = c5 * t44 + s5 * t39;
   const S t46 = c5 * t29 + s5 * t40;
   const S t47 = qd[4] + t28;
+  const S t120 = S(0.108247244469) * t47;
   const S t48 = -c4 * t41 - qd[3] * t28 - s4 * t32;
   const S t49 = -qd[4] * t46 - s5 * t48;
   const S t50 = t46 * t47 + t49;
@@ -3948,18 +3973,20 @@ Twist<S> centroidal_momentum_bias([[maybe_unused]] const Eigen::MatrixBase<Q>& q
   const S t84 = c1 * t82 + s1 * t83;
   const S t85 = c6 * t46 - s6 * t47;
   const S t86 = c6 * t42 + qd[5] * t85 + s6 * t63;
+  const S t118 = S(0.033822) * t86;
   const S t87 = c6 * t47 + s6 * t46;
+  const S t117 = S(0.0166855268546) * t87;
   const S t88 = c6 * t63 - qd[5] * t87 - s6 * t42;
-  const S t89 = S(0.0166855268546) * (qd[5] + t52) * t87 + S(0.0171364731454) * t88;
-  const S t90 = S(0.033822) * s6 * t86 + S(0.108247244469) * t47 * t52 + S(0.111172755531) * t63 + c6 * t89 - S(0.017784735) * t65;
-  const S t91 = S(0.017784735) * t60 + S(0.1283092286764) * t49 - S(0.0166855268546) * t85 * t87 - S(0.108247244469) * t46 * t47;
-  const S t92 = c5 * t91 + s5 * t90 - S(0.108247244469) * t28 * t29;
-  const S t93 = S(0.187535813556) * t16 * t17 + S(0.24171875) * t21 + S(0.39225) * t72 + t92;
-  const S t94 = S(0.425) * t75 + S(0.86979447591) * t13 * t14 + t93;
-  const S t95 = S(0.319252934) * t34 - S(0.86979447591) * qd[1] * t14 - S(0.88490187591) * t31;
-  const S t96 = S(0.191630813556) * t32 - S(0.187535813556) * t17 * t23 - S(0.56875) * t36;
-  const S t97 = S(0.093) * t70 + S(0.108247244469) * t28 * t40 + S(0.111172755531) * t48 + c5 * t90 - s5 * t91;
-  const S t98 = S(0.033822) * c6 * t86 + S(0.21942) * t42 - s6 * t89;
+  const S t89 = (qd[5] + t52) * t117 + S(0.0171364731454) * t88;
+  const S t90 = S(0.111172755531) * t63 + c6 * t89 + s6 * t118 + t120 * t52 - S(0.017784735) * t65;
+  const S t91 = S(0.017784735) * t60 + S(0.1283092286764) * t49 - t117 * t85 - t120 * t46;
+  const S t92 = c5 * t91 + s5 * t90 - t119 * t29;
+  const S t93 = S(0.24171875) * t21 + S(0.39225) * t72 + S(1.0) * t121 * t16 + t92;
+  const S t94 = S(0.425) * t75 + t122 * t13 + t93;
+  const S t95 = S(0.319252934) * t34 - S(0.88490187591) * t31 - qd[1] * t122;
+  const S t96 = S(0.191630813556) * t32 - S(0.56875) * t36 - S(1.0) * t121 * t23;
+  const S t97 = S(0.093) * t70 + S(0.111172755531) * t48 + c5 * t90 + t119 * t40 - s5 * t91;
+  const S t98 = S(0.21942) * t42 + c6 * t118 - s6 * t89;
   const S t99 = S(0.21942) * t42 + t98 - S(0.093) * t67;
   const S t100 = c4 * t99 + t96 - S(0.39225) * t80 - s4 * t97;
   const S t101 = S(0.004095) * t41 - c4 * t97 - s4 * t99;
@@ -4119,11 +4146,17 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t17 = S(0.09465) * c5;
+  const S t20 = S(0.39225) * c4;
+  const S t21 = S(0.39225) * s4;
+  const S t22 = S(0.425) * s3;
   const S t0 = c2 * c3 - s2 * s3;
   const S t1 = c2 * s3 + c3 * s2;
   const S t2 = -c4 * t1 - s4 * t0;
+  const S t18 = S(0.10915) * t2;
   const S t3 = s5 * t2;
   const S t4 = c4 * t0 - s4 * t1;
+  const S t19 = S(0.10915) * t4;
   const S t5 = -c5 * t2;
   const S t6 = c6 * t5 + s6 * t4;
   const S t7 = c6 * s5;
@@ -4131,11 +4164,11 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   const S t9 = s5 * s6;
   const S t10 = S(0.39225) * t0 + S(0.425) * c2;
   const S t11 = S(0.39225) + S(0.425) * c3;
-  const S t12 = -S(0.425) * c4 * s3 - s4 * t11;
-  const S t13 = S(0.09465) * t3 + S(0.10915) * c5 * t4 + s5 * t10;
-  const S t14 = c4 * t11 - S(0.425) * s3 * s4;
+  const S t12 = -S(1.0) * c4 * t22 - s4 * t11;
+  const S t13 = S(0.09465) * t3 + S(1.0) * c5 * t19 + s5 * t10;
+  const S t14 = c4 * t11 - S(1.0) * s4 * t22;
   const S t15 = S(0.09465) * c5 + c5 * t12;
-  const S t16 = S(0.09465) * c5 - S(0.39225) * c5 * s4;
+  const S t16 = S(0.09465) * c5 - c5 * t21;
   J_b(0, 0) = t3;
   J_b(0, 1) = c5;
   J_b(0, 2) = c5;
@@ -4150,19 +4183,19 @@ Jacobian<S> body_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [[
   J_b(2, 2) = t9;
   J_b(2, 3) = t9;
   J_b(2, 4) = c6;
-  J_b(3, 0) = c5 * t10 - S(0.09465) * t5 - S(0.10915) * s5 * t4;
+  J_b(3, 0) = c5 * t10 - S(0.09465) * t5 - S(1.0) * s5 * t19;
   J_b(3, 1) = -S(0.09465) * s5 - s5 * t12;
-  J_b(3, 2) = S(0.39225) * s4 * s5 - S(0.09465) * s5;
+  J_b(3, 2) = s5 * t21 - S(0.09465) * s5;
   J_b(3, 3) = -S(0.09465) * s5;
-  J_b(4, 0) = S(0.0823) * t8 - S(0.10915) * s6 * t2 - c6 * t13;
+  J_b(4, 0) = S(0.0823) * t8 - S(1.0) * s6 * t18 - c6 * t13;
   J_b(4, 1) = S(0.0823) * t9 + s6 * t14 - c6 * t15;
-  J_b(4, 2) = S(0.0823) * t9 + S(0.39225) * c4 * s6 - c6 * t16;
-  J_b(4, 3) = S(0.0823) * t9 - S(0.09465) * c5 * c6;
+  J_b(4, 2) = S(0.0823) * t9 + s6 * t20 - c6 * t16;
+  J_b(4, 3) = S(0.0823) * t9 - c6 * t17;
   J_b(4, 4) = S(0.0823) * c6;
-  J_b(5, 0) = S(0.0823) * t6 + s6 * t13 - S(0.10915) * c6 * t2;
+  J_b(5, 0) = S(0.0823) * t6 + s6 * t13 - S(1.0) * c6 * t18;
   J_b(5, 1) = S(0.0823) * t7 + c6 * t14 + s6 * t15;
-  J_b(5, 2) = S(0.0823) * t7 + S(0.39225) * c4 * c6 + s6 * t16;
-  J_b(5, 3) = S(0.0823) * t7 + S(0.09465) * c5 * s6;
+  J_b(5, 2) = S(0.0823) * t7 + c6 * t20 + s6 * t16;
+  J_b(5, 3) = S(0.0823) * t7 + s6 * t17;
   J_b(5, 4) = -S(0.0823) * s6;
   return J_b;
 }
@@ -4186,10 +4219,17 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t66 = S(0.09465) * c5;
+  const S t67 = S(0.09465) * s5;
+  const S t70 = S(0.39225) * c4;
+  const S t71 = S(0.39225) * s4;
+  const S t72 = S(0.425) * s3;
   const S t0 = c2 * c3 - s2 * s3;
   const S t1 = c2 * s3 + c3 * s2;
   const S t2 = c4 * t0 - s4 * t1;
+  const S t68 = S(0.10915) * t2;
   const S t3 = -c4 * t1 - s4 * t0;
+  const S t69 = S(0.10915) * t3;
   const S t4 = -c5 * t3;
   const S t5 = c6 * t4 + s6 * t2;
   const S t6 = s6 * t4 - c6 * t2;
@@ -4226,27 +4266,27 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   const S t37 = c5 * t7 + t19 * t5 + t20 * t6;
   const S t38 = c6 * t6 - s6 * t5;
   const S t39 = S(0.39225) * t0 + S(0.425) * c2;
-  const S t40 = c5 * t39 - S(0.09465) * t4 - S(0.10915) * s5 * t2;
+  const S t40 = c5 * t39 - S(0.09465) * t4 - S(1.0) * s5 * t68;
   const S t41 = S(0.01615) * c1 + S(0.39225) * t26 + S(0.425) * t24;
   const S t42 = S(0.0823) * t28 + S(0.093) * c1 + S(0.09465) * t29 + t41;
   const S t43 = S(0.089159) - S(0.09465) * t2 - S(0.39225) * t1 - S(0.425) * s2;
   const S t44 = S(0.0823) * t7 + t43;
-  const S t45 = S(0.09465) * t7 + S(0.10915) * c5 * t2 + s5 * t39;
-  const S t46 = S(0.0823) * t6 - S(0.10915) * s6 * t3 - c6 * t45;
-  const S t47 = S(0.0823) * t5 + s6 * t45 - S(0.10915) * c6 * t3;
+  const S t45 = S(0.09465) * t7 + S(1.0) * c5 * t68 + s5 * t39;
+  const S t46 = S(0.0823) * t6 - S(1.0) * s6 * t69 - c6 * t45;
+  const S t47 = S(0.0823) * t5 + s6 * t45 - S(1.0) * c6 * t69;
   const S t48 = S(0.39225) + S(0.425) * c3;
-  const S t49 = -S(0.425) * c4 * s3 - s4 * t48;
+  const S t49 = -S(1.0) * c4 * t72 - s4 * t48;
   const S t50 = -S(0.09465) * s5 - s5 * t49;
-  const S t51 = c4 * t48 - S(0.425) * s3 * s4;
+  const S t51 = c4 * t48 - S(1.0) * s4 * t72;
   const S t52 = S(0.09465) * c5 + c5 * t49;
   const S t53 = S(0.0823) * t20 + s6 * t51 - c6 * t52;
   const S t54 = S(0.0823) * t19 + c6 * t51 + s6 * t52;
-  const S t55 = S(0.39225) * s4 * s5 - S(0.09465) * s5;
-  const S t56 = S(0.09465) * c5 - S(0.39225) * c5 * s4;
-  const S t57 = S(0.0823) * t20 + S(0.39225) * c4 * s6 - c6 * t56;
-  const S t58 = S(0.0823) * t19 + S(0.39225) * c4 * c6 + s6 * t56;
-  const S t59 = S(0.0823) * t20 - S(0.09465) * c5 * c6;
-  const S t60 = S(0.0823) * t19 + S(0.09465) * c5 * s6;
+  const S t55 = s5 * t71 - S(0.09465) * s5;
+  const S t56 = S(0.09465) * c5 - c5 * t71;
+  const S t57 = S(0.0823) * t20 + s6 * t70 - c6 * t56;
+  const S t58 = S(0.0823) * t19 + c6 * t70 + s6 * t56;
+  const S t59 = S(0.0823) * t20 - c6 * t66;
+  const S t60 = S(0.0823) * t19 + s6 * t66;
   const S t61 = -c6 * t16 - s6 * t17;
   const S t62 = S(0.39225) * t11 + S(0.425) * t9 - S(0.01615) * s1;
   const S t63 = S(0.0823) * t13 + S(0.09465) * t14 + t62 - S(0.093) * s1;
@@ -4273,19 +4313,19 @@ Jacobian<S> space_jacobian([[maybe_unused]] const Eigen::MatrixBase<Q>& q_arg, [
   J_s(3, 0) = t13 * t40 + t17 * t47 + t36 * t42 - t16 * t46 - t33 * t44;
   J_s(3, 1) = t13 * t50 + t17 * t54 + t37 * t42 - t16 * t53 - t34 * t44;
   J_s(3, 2) = t13 * t55 + t17 * t58 + t37 * t42 - t16 * t57 - t34 * t44;
-  J_s(3, 3) = t17 * t60 + t37 * t42 - S(0.09465) * s5 * t13 - t16 * t59 - t34 * t44;
+  J_s(3, 3) = t17 * t60 + t37 * t42 - t13 * t67 - t16 * t59 - t34 * t44;
   J_s(3, 4) = S(0.0823) * t61 + t38 * t42 - t35 * t44;
   J_s(3, 5) = t42 * t7 - t28 * t44;
   J_s(4, 0) = t18 * t44 + t28 * t40 + t32 * t47 - t31 * t46 - t36 * t63;
   J_s(4, 1) = t21 * t44 + t28 * t50 + t32 * t54 - t31 * t53 - t37 * t63;
   J_s(4, 2) = t21 * t44 + t28 * t55 + t32 * t58 - t31 * t57 - t37 * t63;
-  J_s(4, 3) = t21 * t44 + t32 * t60 - S(0.09465) * s5 * t28 - t31 * t59 - t37 * t63;
+  J_s(4, 3) = t21 * t44 + t32 * t60 - t28 * t67 - t31 * t59 - t37 * t63;
   J_s(4, 4) = S(0.0823) * t64 + t22 * t44 - t38 * t63;
   J_s(4, 5) = t13 * t44 - t63 * t7;
   J_s(5, 0) = t33 * t63 + t40 * t7 + t47 * t6 - t18 * t42 - t46 * t5;
   J_s(5, 1) = t34 * t63 + t50 * t7 + t54 * t6 - t21 * t42 - t5 * t53;
   J_s(5, 2) = t34 * t63 + t55 * t7 + t58 * t6 - t21 * t42 - t5 * t57;
-  J_s(5, 3) = t34 * t63 + t6 * t60 - S(0.09465) * s5 * t7 - t21 * t42 - t5 * t59;
+  J_s(5, 3) = t34 * t63 + t6 * t60 - t21 * t42 - t5 * t59 - t67 * t7;
   J_s(5, 4) = S(0.0823) * t65 + t35 * t63 - t22 * t42;
   J_s(5, 5) = t28 * t63 - t13 * t42;
   return J_s;
@@ -4313,10 +4353,12 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S s4 = sines[2], c4 = cosines[2];
   const S s5 = sines[3], c5 = cosines[3];
   const S s6 = sines[4], c6 = cosines[4];
+  const S t52 = S(0.13585) * qd[0];
   const S t0 = -c2 * qd[0];
   const S t1 = -qd[0] * s2;
   const S t2 = c3 * t0 - s3 * t1;
   const S t3 = c3 * t1 + s3 * t0;
+  const S t53 = S(0.39225) * t3;
   const S t4 = -c4 * t3 - s4 * t2;
   const S t5 = qd[1] + qd[2];
   const S t6 = qd[3] + t5;
@@ -4334,9 +4376,9 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t18 = c6 * t4 + s6 * t13;
   const S t19 = s6 * t15;
   const S t20 = -S(0.39225) * t2 - S(0.425) * t0;
-  const S t21 = S(0.13585) * qd[0] * s2;
+  const S t21 = s2 * t52;
   const S t22 = S(0.1197) * t1 + S(0.425) * qd[1] + t21;
-  const S t23 = S(0.1197) * t0 + S(0.13585) * c2 * qd[0];
+  const S t23 = S(0.1197) * t0 + c2 * t52;
   const S t24 = s3 * t22 - c3 * t23;
   const S t25 = c3 * t22 + s3 * t23;
   const S t26 = S(0.39225) * t5 + t25;
@@ -4349,14 +4391,14 @@ Twist<S> body_jacobian_dot_times_qd([[maybe_unused]] const Eigen::MatrixBase<Q>&
   const S t33 = S(0.093) * t4 + c4 * t31 + s4 * t32;
   const S t34 = c5 * t29 + s5 * t33 - S(0.09465) * t13;
   const S t35 = S(0.093) * t4 + c4 * t25 - s4 * t24;
-  const S t36 = S(0.39225) * c5 * t3 + s5 * t35 - S(0.09465) * t13;
+  const S t36 = c5 * t53 + s5 * t35 - S(0.09465) * t13;
   const S t37 = S(0.093) * t4 + c4 * t26 - s4 * t24;
   const S t38 = S(0.0823) * t17 + c6 * t37 + s6 * t28;
   const S t39 = c4 * t32 - S(0.093) * t8 - s4 * t31;
   const S t40 = S(0.09465) * t9 + s5 * t29 - c5 * t33;
   const S t41 = S(0.0823) * t18 + s6 * t39 - c6 * t40;
   const S t42 = -S(0.093) * t8 - c4 * t24 - s4 * t25;
-  const S t43 = S(0.09465) * t9 + S(0.39225) * s5 * t3 - c5 * t35;
+  const S t43 = S(0.09465) * t9 + s5 * t53 - c5 * t35;
   const S t44 = S(0.0823) * t18 + s6 * t42 - c6 * t43;
   const S t45 = S(0.09465) * t9 - c5 * t37;
   const S t46 = S(0.0823) * t18 - c6 * t45 - s6 * t27;
@@ -4393,13 +4435,20 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t51 = S(0.09465) * c5;
+  const S t52 = S(0.09465) * s5;
+  const S t55 = S(0.39225) * c4;
+  const S t56 = S(0.39225) * s4;
+  const S t57 = S(0.425) * s3;
   const S t0 = c2 * c3 - s2 * s3;
   const S t1 = c2 * s3 + c3 * s2;
   const S t2 = -c4 * t1 - s4 * t0;
+  const S t53 = S(0.10915) * t2;
   const S t3 = -c5 * t2;
   const S t4 = c4 * t0 - s4 * t1;
+  const S t54 = S(0.10915) * t4;
   const S t5 = S(0.39225) * t0 + S(0.425) * c2;
-  const S t6 = c5 * t5 - S(0.09465) * t3 - S(0.10915) * s5 * t4;
+  const S t6 = c5 * t5 - S(0.09465) * t3 - S(1.0) * s5 * t54;
   const S t7 = -c1 * s2;
   const S t8 = c1 * c2;
   const S t9 = c3 * t7 - s3 * t8;
@@ -4412,25 +4461,25 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   const S t16 = c6 * t13 + s6 * t14;
   const S t17 = s6 * t3 - c6 * t4;
   const S t18 = s5 * t2;
-  const S t19 = S(0.09465) * t18 + S(0.10915) * c5 * t4 + s5 * t5;
-  const S t20 = S(0.0823) * t17 - S(0.10915) * s6 * t2 - c6 * t19;
+  const S t19 = S(0.09465) * t18 + S(1.0) * c5 * t54 + s5 * t5;
+  const S t20 = S(0.0823) * t17 - S(1.0) * s6 * t53 - c6 * t19;
   const S t21 = c6 * t3 + s6 * t4;
-  const S t22 = S(0.0823) * t21 + s6 * t19 - S(0.10915) * c6 * t2;
+  const S t22 = S(0.0823) * t21 + s6 * t19 - S(1.0) * c6 * t53;
   const S t23 = S(0.39225) + S(0.425) * c3;
-  const S t24 = -S(0.425) * c4 * s3 - s4 * t23;
+  const S t24 = -S(1.0) * c4 * t57 - s4 * t23;
   const S t25 = -S(0.09465) * s5 - s5 * t24;
   const S t26 = s5 * s6;
-  const S t27 = c4 * t23 - S(0.425) * s3 * s4;
+  const S t27 = c4 * t23 - S(1.0) * s4 * t57;
   const S t28 = S(0.09465) * c5 + c5 * t24;
   const S t29 = S(0.0823) * t26 + s6 * t27 - c6 * t28;
   const S t30 = c6 * s5;
   const S t31 = S(0.0823) * t30 + c6 * t27 + s6 * t28;
-  const S t32 = S(0.39225) * s4 * s5 - S(0.09465) * s5;
-  const S t33 = S(0.09465) * c5 - S(0.39225) * c5 * s4;
-  const S t34 = S(0.0823) * t26 + S(0.39225) * c4 * s6 - c6 * t33;
-  const S t35 = S(0.0823) * t30 + S(0.39225) * c4 * c6 + s6 * t33;
-  const S t36 = S(0.0823) * t26 - S(0.09465) * c5 * c6;
-  const S t37 = S(0.0823) * t30 + S(0.09465) * c5 * s6;
+  const S t32 = s5 * t56 - S(0.09465) * s5;
+  const S t33 = S(0.09465) * c5 - c5 * t56;
+  const S t34 = S(0.0823) * t26 + s6 * t55 - c6 * t33;
+  const S t35 = S(0.0823) * t30 + c6 * t55 + s6 * t33;
+  const S t36 = S(0.0823) * t26 - c6 * t51;
+  const S t37 = S(0.0823) * t30 + s6 * t51;
   const S t38 = -s1 * s2;
   const S t39 = c2 * s1;
   const S t40 = c3 * t38 - s3 * t39;
@@ -4447,17 +4496,17 @@ Eigen::Matrix<S, 3, dof> contact_jacobian([[maybe_unused]] const Eigen::MatrixBa
   J_c(0, 0) = t12 * t6 + t16 * t22 - t15 * t20;
   J_c(0, 1) = t12 * t25 + t16 * t31 - t15 * t29;
   J_c(0, 2) = t12 * t32 + t16 * t35 - t15 * t34;
-  J_c(0, 3) = t16 * t37 - S(0.09465) * s5 * t12 - t15 * t36;
+  J_c(0, 3) = t16 * t37 - t12 * t52 - t15 * t36;
   J_c(0, 4) = S(0.0823) * t48;
   J_c(1, 0) = t22 * t47 + t43 * t6 - t20 * t46;
   J_c(1, 1) = t25 * t43 + t31 * t47 - t29 * t46;
   J_c(1, 2) = t32 * t43 + t35 * t47 - t34 * t46;
-  J_c(1, 3) = t37 * t47 - S(0.09465) * s5 * t43 - t36 * t46;
+  J_c(1, 3) = t37 * t47 - t36 * t46 - t43 * t52;
   J_c(1, 4) = S(0.0823) * t49;
   J_c(2, 0) = t17 * t22 + t18 * t6 - t20 * t21;
   J_c(2, 1) = t17 * t31 + t18 * t25 - t21 * t29;
   J_c(2, 2) = t17 * t35 + t18 * t32 - t21 * t34;
-  J_c(2, 3) = t17 * t37 - S(0.09465) * s5 * t18 - t21 * t36;
+  J_c(2, 3) = t17 * t37 - t18 * t52 - t21 * t36;
   J_c(2, 4) = S(0.0823) * t50;
   return J_c;
 }
@@ -4485,18 +4534,20 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S s4 = sines[3], c4 = cosines[3];
   const S s5 = sines[4], c5 = cosines[4];
   const S s6 = sines[5], c6 = cosines[5];
+  const S t109 = S(0.13585) * qd[0];
   const S t0 = -c2 * qd[0];
   const S t1 = -qd[0] * s2;
   const S t2 = c3 * t0 - s3 * t1;
   const S t3 = -S(0.39225) * t2 - S(0.425) * t0;
-  const S t4 = S(0.13585) * qd[0] * s2;
+  const S t4 = s2 * t109;
   const S t5 = S(0.1197) * t1 + S(0.425) * qd[1] + t4;
-  const S t6 = S(0.1197) * t0 + S(0.13585) * c2 * qd[0];
+  const S t6 = S(0.1197) * t0 + c2 * t109;
   const S t7 = s3 * t5 - c3 * t6;
   const S t8 = c3 * t5 + s3 * t6;
   const S t9 = qd[1] + qd[2];
   const S t10 = S(0.39225) * t9 + t8;
   const S t11 = c3 * t1 + s3 * t0;
+  const S t110 = S(0.39225) * t11;
   const S t12 = c4 * t2 - s4 * t11;
   const S t13 = S(0.093) * t12 + c4 * t7 + s4 * t10;
   const S t14 = -c4 * t11 - s4 * t2;
@@ -4505,6 +4556,7 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S t17 = c5 * t3 + s5 * t13 - S(0.09465) * t16;
   const S t18 = S(0.093) * t14 + c4 * t10 - s4 * t7;
   const S t19 = c5 * t15 - s5 * t14;
+  const S t108 = S(0.0823) * t19;
   const S t20 = S(0.09465) * t19 + s5 * t3 - c5 * t13;
   const S t21 = qd[4] + t12;
   const S t22 = c6 * t20 - s6 * t18;
@@ -4554,9 +4606,9 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S t66 = c6 * t43 + s6 * t64;
   const S t67 = t17 * t63 + t27 * t66 + t44 * t55 + t48 * t62 - t24 * t65 - t47 * t60;
   const S t68 = S(0.093) * t14 + c4 * t8 - s4 * t7;
-  const S t69 = S(0.39225) * c5 * t11 + s5 * t68 - S(0.09465) * t49;
+  const S t69 = c5 * t110 + s5 * t68 - S(0.09465) * t49;
   const S t70 = -S(0.093) * t12 - c4 * t7 - s4 * t8;
-  const S t71 = S(0.09465) * t58 + S(0.39225) * s5 * t11 - c5 * t68;
+  const S t71 = S(0.09465) * t58 + s5 * t110 - c5 * t68;
   const S t72 = S(0.0823) * t56 + s6 * t70 - c6 * t71;
   const S t73 = S(0.0823) * t61 + c6 * t70 + s6 * t71;
   const S t74 = t17 * t63 + t27 * t66 + t44 * t69 + t48 * t73 - t24 * t65 - t47 * t72;
@@ -4565,8 +4617,8 @@ Eigen::Matrix<S, 3, 1> contact_jacobian_dot_times_qd([[maybe_unused]] const Eige
   const S t77 = S(0.0823) * t56 - c6 * t76 - s6 * t13;
   const S t78 = S(0.0823) * t61 + s6 * t76 - c6 * t13;
   const S t79 = t17 * t63 + t27 * t66 + t44 * t75 + t48 * t78 - t24 * t65 - t47 * t77;
-  const S t80 = S(0.0823) * s6 * t19 - c6 * t17;
-  const S t81 = S(0.0823) * c6 * t19 + s6 * t17;
+  const S t80 = s6 * t108 - c6 * t17;
+  const S t81 = c6 * t108 + s6 * t17;
   const S t82 = s6 * t27 * t44 + t48 * t81 - c6 * t24 * t44 - t17 * t46 - t20 * t44 - t47 * t80;
   const S t83 = t17 * t44 + t27 * t48 - t24 * t47;
   const S t84 = s5 * t34;

@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <functional>
 #include <map>
+#include <optional>
+#include <sstream>
 #include <set>
 #include <unordered_map>
 
@@ -133,6 +136,107 @@ void count_uses(const ex& e, std::unordered_map<ex, int>& uses, int weight = 1) 
 
 }  // namespace
 
+namespace {
+
+/// A product's number (its overall coefficient; 1 if none).
+GiNaC::numeric coefficient_of(const ex& product) {
+  const ex& last = product.op(product.nops() - 1);
+  return is_a<GiNaC::numeric>(last) ? ex_to<GiNaC::numeric>(last) : GiNaC::numeric(1);
+}
+
+/// Every expression a routine computes, in its order: the assignments', the entries', the rows'.
+template <class F>
+void for_each_expression(Routine& r, F f) {
+  for (Assignment& a : r.assignments) f(a.value);
+  for_each_computed(r.outputs, r.rows, f);
+}
+
+/// Calls f on every product of e with a number other than +-1 and a symbol among its factors.
+template <class F>
+void for_each_scaled_product(const ex& e, F f) {
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (is_a<GiNaC::mul>(*it) && !is_unit(coefficient_of(*it))) f(*it);
+}
+
+}  // namespace
+
+void share_scaled_factors(Routine& routine, const std::function<GiNaC::symbol()>& fresh) {
+  // (|c|, x) -> the products c x y... that hold them, for a number c and a symbol x with another
+  // factor y: each pays a multiplication for c that one temporary c x would pay once.
+  using Key = std::pair<std::string, std::string>;  // c's and x's texts: an order the same every run
+  std::map<Key, int> uses;
+  std::map<Key, std::pair<GiNaC::numeric, ex>> what;
+  const auto key = [](const GiNaC::numeric& c, const ex& x) {
+    std::ostringstream text;
+    text << c;
+    return Key{text.str(), ex_to<GiNaC::symbol>(x).get_name()};
+  };
+  const auto candidates = [&](const ex& product, const std::function<void(const Key&, const GiNaC::numeric&, const ex&)>& f) {
+    const GiNaC::numeric c = abs(coefficient_of(product));
+    const std::size_t factors = product.nops() - 1;  // without the number
+    if (factors < 2) return;
+    for (std::size_t k = 0; k < factors; ++k)
+      if (is_a<GiNaC::symbol>(product.op(k))) f(key(c, product.op(k)), c, product.op(k));
+  };
+  for_each_expression(routine, [&](ex& e) {
+    for_each_scaled_product(e, [&](const ex& product) {
+      candidates(product, [&](const Key& k, const GiNaC::numeric& c, const ex& x) {
+        ++uses[k];
+        what.emplace(k, std::pair{c, x});
+      });
+    });
+  });
+  // Each product takes the pair of most uses (of two or more), the first by text of equals.
+  const auto best_of = [&](const ex& product) {
+    std::optional<Key> best;
+    candidates(product, [&](const Key& k, const GiNaC::numeric&, const ex&) {
+      if (uses[k] >= 2 && (!best || uses[k] > uses[*best] || (uses[k] == uses[*best] && k < *best))) best = k;
+    });
+    return best;
+  };
+  // The temporaries named in the pairs' order (GiNaC's order of terms differs between runs).
+  std::map<Key, GiNaC::symbol> made;
+  for_each_expression(routine, [&](ex& e) {
+    for_each_scaled_product(e, [&](const ex& product) {
+      if (const std::optional<Key> best = best_of(product)) made.emplace(*best, GiNaC::symbol());
+    });
+  });
+  if (made.empty()) return;
+  for (auto& entry : made) entry.second = fresh();
+  struct Share : GiNaC::map_function {
+    const std::function<ex(const ex&)>* rewrite;
+    ex operator()(const ex& e) override { return (*rewrite)(e); }
+  } share;
+  std::function<ex(const ex&)> rewrite = [&](const ex& e) -> ex {
+    const ex inner = e.nops() ? e.map(share) : e;
+    if (!is_a<GiNaC::mul>(inner) || is_unit(coefficient_of(inner))) return inner;
+    const std::optional<Key> best = best_of(inner);
+    if (!best) return inner;
+    const auto [c, x] = what.at(*best);
+    // c' x y... = sign(c') (|c'| / c) t y..., t = c x: the rest of the number stays.
+    return inner / (coefficient_of(inner) * x) * (coefficient_of(inner) / c) * made.at(*best);
+  };
+  share.rewrite = &rewrite;
+  for_each_expression(routine, [&](ex& e) { e = rewrite(e); });
+  // Each temporary after the assignment of its symbol, or after the sines and cosines.
+  std::size_t trig_end = 0;
+  while (trig_end < routine.assignments.size() && is_a<GiNaC::function>(routine.assignments[trig_end].value)) ++trig_end;
+  std::map<ex, std::size_t, GiNaC::ex_is_less> position;
+  for (std::size_t k = 0; k < routine.assignments.size(); ++k) position.emplace(routine.assignments[k].target, k + 1);
+  std::vector<std::vector<Assignment>> after(routine.assignments.size() + 1);
+  for (const auto& [k, t] : made) {
+    const auto& [c, x] = what.at(k);
+    const auto p = position.find(x);
+    after[p == position.end() ? trig_end : std::max(p->second, trig_end)].push_back({t, c * x});
+  }
+  std::vector<Assignment> out;
+  for (std::size_t k = 0; k <= routine.assignments.size(); ++k) {
+    if (k > 0) out.push_back(routine.assignments[k - 1]);
+    out.insert(out.end(), after[k].begin(), after[k].end());
+  }
+  routine.assignments = std::move(out);
+}
+
 Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs,
                      const RoutineOptions& options) {
   return make_routine(dag, name, std::move(outputs), Rows{}, options);
@@ -261,6 +365,12 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
   routine.assignments.assign(kept.rbegin(), kept.rend());
   routine.outputs = std::move(outputs);
   routine.rows = std::move(rows);
+  if (options.fewest_operations) share_scaled_factors(routine, [&] {
+    const std::string& letter = dag.node_letter();
+    const GiNaC::symbol t(letter + std::to_string(next), letter + "_{" + std::to_string(next) + "}");
+    ++next;
+    return t;
+  });
   return routine;
 }
 

@@ -7,6 +7,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,12 @@ Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vec
 /// The same with tangent rows, whose coefficients are computed as the outputs' entries are.
 Routine make_routine(const symbolic::Dag& dag, const std::string& name, std::vector<Output> outputs, Rows rows,
                      const RoutineOptions& options = {});
+
+/// A number times a symbol that two or more of r's products hold (0.45 b9 t13 and 0.45 b8 t13: the
+/// DAG keeps a number times a symbol inline) made a temporary of `fresh` once, so that each
+/// product pays one multiplication for it, not two. make_routine does it where it makes the
+/// fewest operations.
+void share_scaled_factors(Routine& r, const std::function<GiNaC::symbol()>& fresh);
 
 /// The outputs with every assignment substituted back: a check that the routine computes what
 /// it was made from (`round trip`), for small routines.

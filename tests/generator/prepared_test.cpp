@@ -77,8 +77,7 @@ TEST_CASE("set apart, the Params' values make each routine compute what it compu
 TEST_CASE("with all 60 inertial parameters in Params, a call given a Prepared costs no more than OpenSYMORO's customized "
           "Newton-Euler; inverse_dynamics_base as little as the same arm at numeric values, within OpenSYMORO's additions") {
   // OpenSYMORO's counts (mul / add, the banner's rule): 60 standard parameters symbolic, then the
-  // base parameters (287 and 301 mul: 3 and 1 fewer than eomgen's Newton-Euler over beta, where
-  // a number times a beta times a temporary costs two products each time).
+  // base parameters (287 and 301 mul: one fewer each than eomgen's Newton-Euler over beta).
   struct Target {
     const char* robot;
     int mul, add, base_mul, base_add;
@@ -104,7 +103,7 @@ TEST_CASE("with all 60 inertial parameters in Params, a call given a Prepared co
     // which has the numbers folded into its values; far below Y_b beta.
     const ir::OpCount base = unit.regressor->base_dynamics.ops();
     CHECK(base.mul <= call.mul + 3);
-    CHECK(base.mul <= t.base_mul + 3);
+    CHECK(base.mul <= t.base_mul + 1);
     CHECK(base.add <= t.base_add);
     CHECK(base.div == 0);
     const ir::OpCount by_regressor = unit.regressor->routines.at(1).ops();
