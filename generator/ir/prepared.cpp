@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -32,6 +33,18 @@ OpCount ParameterValues::ops() const {
 }
 
 namespace {
+
+/// e with the symbols of `map` (any map from a symbol to an expression) that it holds replaced: a
+/// substitution of only those (one of the whole map per expression is quadratic).
+template <class Map>
+ex substituted(const ex& e, const Map& map) {
+  if (map.empty()) return e;
+  GiNaC::exmap local;
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (is_a<GiNaC::symbol>(*it))
+      if (const auto at = map.find(*it); at != map.end()) local.emplace(*it, at->second);
+  return local.empty() ? e : e.subs(local, GiNaC::subs_options::no_pattern);
+}
 
 /// One routine's pass: its expressions rebuilt over values where they read the Params alone.
 class SetApart {
@@ -76,14 +89,7 @@ class SetApart {
   }
 
   /// e (over the Params alone) with the targets set apart replaced by their values.
-  ex replaced(const ex& e) const {
-    if (replaced_.empty()) return e;
-    GiNaC::exmap local;
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-      if (is_a<GiNaC::symbol>(*it))
-        if (const auto at = replaced_.find(*it); at != replaced_.end()) local.emplace(*it, at->second);
-    return local.empty() ? e : e.subs(local, GiNaC::subs_options::no_pattern);
-  }
+  ex replaced(const ex& e) const { return substituted(e, replaced_); }
 
   /// A product as (its factors over the Params alone and numbers, the others each applied).
   std::pair<ex, ex> split(const ex& product) {
@@ -136,13 +142,13 @@ class SetApart {
 
 /// The values `r` reads, with those they read in turn, in the order they are computed.
 std::vector<Assignment> values_read(const Routine& r, const ParameterValues& values) {
-  std::map<std::size_t, bool> used;  // value index -> seen
+  std::set<std::size_t> used;  // the values' indices, ascending: their order of computation
   std::vector<std::size_t> stack;
   const auto note = [&](const ex& e) {
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
       if (is_a<GiNaC::symbol>(*it) && values.is_value(*it)) {
         const std::size_t k = values.index_of(*it);
-        if (used.emplace(k, true).second) stack.push_back(k);
+        if (used.insert(k).second) stack.push_back(k);
       }
   };
   for (const Assignment& a : r.assignments) note(a.value);
@@ -158,7 +164,7 @@ std::vector<Assignment> values_read(const Routine& r, const ParameterValues& val
     note(values.values[k].value);
   }
   std::vector<Assignment> out;
-  for (const auto& entry : used) out.push_back(values.values[entry.first]);
+  for (const std::size_t k : used) out.push_back(values.values[k]);
   return out;
 }
 
@@ -193,13 +199,7 @@ std::string canonical_text(const ex& e, const std::unordered_map<ex, std::string
 
 /// Each expression of the routines with `map`'s symbols replaced.
 void substitute(std::vector<Routine>& routines, const GiNaC::exmap& map) {
-  const auto renamed = [&](const ex& e) {
-    GiNaC::exmap local;
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-      if (is_a<GiNaC::symbol>(*it))
-        if (const auto at = map.find(*it); at != map.end()) local.insert(*at);
-    return local.empty() ? e : e.subs(local, GiNaC::subs_options::no_pattern);
-  };
+  const auto renamed = [&](const ex& e) { return substituted(e, map); };
   for (Routine& r : routines) {
     for (Assignment& a : r.assignments) a.value = renamed(a.value);
     for (Output& o : r.outputs)
